@@ -1,0 +1,6 @@
+# Meshing-complexity metrics and cyclic-symmetry analysis; kernel, and CGAL where needed
+# (kept to few translation units).
+brepscope_library(brepscope_analysis analysis SOURCES
+  src/topology_view.cpp
+)
+target_link_libraries(brepscope_analysis PUBLIC brepscope_kernel)

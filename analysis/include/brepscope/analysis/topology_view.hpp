@@ -1,0 +1,15 @@
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+namespace brepscope::analysis {
+
+/// Which topology the metrics run on (see the complexity paper's reading notes, item 7):
+/// the file's own faces and edges, or the exporter-independent maximal faces and edges.
+enum class TopologyView { file, maximal };
+
+std::string_view to_string(TopologyView v);
+std::optional<TopologyView> parse_topology_view(std::string_view s);
+
+}  // namespace brepscope::analysis

@@ -1,0 +1,8 @@
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  message(STATUS "Google Benchmark not found: bench/ is skipped")
+  return()
+endif()
+add_executable(brepscope_bench bench_geometry.cpp)
+target_link_libraries(brepscope_bench PRIVATE brepscope_kernel benchmark::benchmark_main)
+brepscope_set_warnings(brepscope_bench)

@@ -1,0 +1,26 @@
+brepscope_library(brepscope_kernel kernel SOURCES
+  src/arc_length.cpp
+  src/bspline_curve.cpp
+  src/bspline_surface.cpp
+  src/circle.cpp
+  src/conical_surface.cpp
+  src/curve.cpp
+  src/curve_projection.cpp
+  src/cylindrical_surface.cpp
+  src/ellipse.cpp
+  src/frame.cpp
+  src/knot_vector.cpp
+  src/line.cpp
+  src/plane.cpp
+  src/quadrature.cpp
+  src/spherical_surface.cpp
+  src/surface.cpp
+  src/surface_of_extrusion.cpp
+  src/surface_of_revolution.cpp
+  src/surface_projection.cpp
+  src/tolerance.cpp
+  src/toroidal_surface.cpp
+  src/version.cpp
+)
+target_link_libraries(brepscope_kernel PUBLIC Eigen3::Eigen)
+target_compile_definitions(brepscope_kernel PRIVATE BREPSCOPE_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <optional>
+#include <string_view>
+#include <variant>
+
+#include "brepscope/kernel/bspline_surface.hpp"
+#include "brepscope/kernel/conical_surface.hpp"
+#include "brepscope/kernel/cylindrical_surface.hpp"
+#include "brepscope/kernel/plane.hpp"
+#include "brepscope/kernel/spherical_surface.hpp"
+#include "brepscope/kernel/surface_of_extrusion.hpp"
+#include "brepscope/kernel/surface_of_revolution.hpp"
+#include "brepscope/kernel/toroidal_surface.hpp"
+
+namespace brepscope {
+
+/// A surface is a value: one of the concrete kinds, dispatched with std::visit.
+using Surface = std::variant<Plane, CylindricalSurface, ConicalSurface, SphericalSurface,
+                             ToroidalSurface, BSplineSurface, SurfaceOfRevolution,
+                             SurfaceOfExtrusion>;
+
+Point3 point(const Surface& s, double u, double v);
+SurfaceDerivatives derivatives(const Surface& s, double u, double v);
+std::optional<Vector3> unit_normal(const Surface& s, double u, double v,
+                                   const Tolerance& tol = {});
+SurfaceDomain domain(const Surface& s);
+bool is_u_periodic(const Surface& s);
+bool is_v_periodic(const Surface& s);
+double u_period(const Surface& s);
+double v_period(const Surface& s);
+Singularities singularities(const Surface& s, const Tolerance& tol = {});
+Surface transformed(const Surface& s, const Transform& t);
+/// "plane", "cylinder", "cone", "sphere", "torus", "bspline", "revolution", "extrusion".
+std::string_view kind_name(const Surface& s);
+
+/// The rotation axis of a surface that has one (cylinder, cone, sphere, torus, surface of
+/// revolution); the symmetry analysis reads it.
+std::optional<Axis> rotation_axis(const Surface& s);
+
+}  // namespace brepscope

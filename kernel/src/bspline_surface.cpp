@@ -1,0 +1,156 @@
+#include "brepscope/kernel/bspline_surface.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "brepscope/kernel/geometry_error.hpp"
+#include "brepscope/kernel/knot_vector.hpp"
+#include "surface_normal.hpp"
+
+namespace brepscope {
+
+namespace {
+double wrap_into(double t, const Interval& d) {
+    const double period = d.length();
+    double w = std::fmod(t - d.lo, period);
+    if (w < 0.0) {
+        w += period;
+    }
+    return d.lo + w;
+}
+}  // namespace
+
+BSplineSurface::BSplineSurface(int u_degree, int v_degree, std::vector<double> u_knots,
+                               std::vector<double> v_knots, int u_count, int v_count,
+                               std::vector<Point3> poles, std::vector<double> weights,
+                               bool u_periodic, bool v_periodic)
+    : p_(u_degree),
+      q_(v_degree),
+      u_knots_(std::move(u_knots)),
+      v_knots_(std::move(v_knots)),
+      nu_(u_count),
+      nv_(v_count),
+      poles_(std::move(poles)),
+      weights_(std::move(weights)),
+      u_periodic_(u_periodic),
+      v_periodic_(v_periodic) {
+    if (u_count < 1 || v_count < 1 ||
+        poles_.size() != static_cast<std::size_t>(u_count) * static_cast<std::size_t>(v_count)) {
+        throw GeometryError(GeometryErrorKind::invalid_poles,
+                            "B-spline surface has " + std::to_string(poles_.size()) +
+                                " poles for a " + std::to_string(u_count) + " x " +
+                                std::to_string(v_count) + " grid");
+    }
+    knots::validate(u_knots_, p_, nu_);
+    knots::validate(v_knots_, q_, nv_);
+    if (!weights_.empty()) {
+        if (weights_.size() != poles_.size()) {
+            throw GeometryError(GeometryErrorKind::invalid_weights,
+                                "B-spline surface weight count differs from its pole count");
+        }
+        for (double w : weights_) {
+            if (!(w > 0.0) || !std::isfinite(w)) {
+                throw GeometryError(GeometryErrorKind::invalid_weights,
+                                    "B-spline surface has a non-positive weight");
+            }
+        }
+    }
+    domain_ = {knots::domain(u_knots_, p_), knots::domain(v_knots_, q_)};
+}
+
+Point3 BSplineSurface::point(double u, double v) const { return derivatives(u, v).point; }
+
+SurfaceDerivatives BSplineSurface::derivatives(double u_in, double v_in) const {
+    const double u = u_periodic_ ? wrap_into(u_in, domain_.u) : u_in;
+    const double v = v_periodic_ ? wrap_into(v_in, domain_.v) : v_in;
+    const int su = knots::find_span(u_knots_, p_, u);
+    const int sv = knots::find_span(v_knots_, q_, v);
+    constexpr int kN = kMaxBSplineDegree + 1;
+    double bu[3 * kN], bv[3 * kN];
+    knots::basis_derivatives(u_knots_, p_, su, u, 2, bu);
+    knots::basis_derivatives(v_knots_, q_, sv, v, 2, bv);
+    // skl[k][l] = ∂^{k+l} S^w / ∂u^k ∂v^l in homogeneous coordinates, k + l <= 2.
+    Eigen::Vector4d skl[3][3];
+    for (auto& row : skl) {
+        for (auto& x : row) x.setZero();
+    }
+    for (int a = 0; a <= p_; ++a) {
+        const int i = su - p_ + a;
+        // temp[l] = Σ_b N_b^(l)(v) P^w_{i, b}
+        Eigen::Vector4d temp[3] = {Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero(),
+                                   Eigen::Vector4d::Zero()};
+        for (int b = 0; b <= q_; ++b) {
+            const int j = sv - q_ + b;
+            const double w = weight(i, j);
+            Eigen::Vector4d pw;
+            pw << w * pole(i, j), w;
+            for (int l = 0; l < 3; ++l) {
+                temp[l] += bv[l * (q_ + 1) + b] * pw;
+            }
+        }
+        for (int k = 0; k < 3; ++k) {
+            for (int l = 0; k + l < 3; ++l) {
+                skl[k][l] += bu[k * (p_ + 1) + a] * temp[l];
+            }
+        }
+    }
+    if (!is_rational()) {
+        return {skl[0][0].head<3>(), skl[1][0].head<3>(), skl[0][1].head<3>(),
+                skl[2][0].head<3>(), skl[1][1].head<3>(), skl[0][2].head<3>()};
+    }
+    // Rational surface derivatives by the quotient rule (A4.4).
+    const double w = skl[0][0].w();
+    const double wu = skl[1][0].w(), wv = skl[0][1].w();
+    const double wuu = skl[2][0].w(), wuv = skl[1][1].w(), wvv = skl[0][2].w();
+    const Vector3 s = skl[0][0].head<3>() / w;
+    const Vector3 su_ = (skl[1][0].head<3>() - wu * s) / w;
+    const Vector3 sv_ = (skl[0][1].head<3>() - wv * s) / w;
+    const Vector3 suu = (skl[2][0].head<3>() - 2.0 * wu * su_ - wuu * s) / w;
+    const Vector3 svv = (skl[0][2].head<3>() - 2.0 * wv * sv_ - wvv * s) / w;
+    const Vector3 suv = (skl[1][1].head<3>() - wu * sv_ - wv * su_ - wuv * s) / w;
+    return {s, su_, sv_, suu, suv, svv};
+}
+
+std::optional<Vector3> BSplineSurface::unit_normal(double u, double v, const Tolerance& tol) const {
+    return detail::normal_from_derivatives(derivatives(u, v), u, v, domain_, tol);
+}
+
+Singularities BSplineSurface::singularities(const Tolerance& tol) const {
+    Singularities out;
+    auto row_collapsed = [&](int i) {
+        for (int j = 1; j < nv_; ++j) {
+            if (!tol.same_point(pole(i, j), pole(i, 0))) return false;
+        }
+        return true;
+    };
+    auto col_collapsed = [&](int j) {
+        for (int i = 1; i < nu_; ++i) {
+            if (!tol.same_point(pole(i, j), pole(0, j))) return false;
+        }
+        return true;
+    };
+    if (!u_periodic_) {
+        if (row_collapsed(0)) out.push_back({Singularity::Iso::u_constant, domain_.u.lo, pole(0, 0)});
+        if (row_collapsed(nu_ - 1)) {
+            out.push_back({Singularity::Iso::u_constant, domain_.u.hi, pole(nu_ - 1, 0)});
+        }
+    }
+    if (!v_periodic_) {
+        if (col_collapsed(0)) out.push_back({Singularity::Iso::v_constant, domain_.v.lo, pole(0, 0)});
+        if (col_collapsed(nv_ - 1)) {
+            out.push_back({Singularity::Iso::v_constant, domain_.v.hi, pole(0, nv_ - 1)});
+        }
+    }
+    return out;
+}
+
+BSplineSurface BSplineSurface::transformed(const Transform& t) const {
+    std::vector<Point3> poles(poles_.size());
+    for (std::size_t i = 0; i < poles_.size(); ++i) {
+        poles[i] = t * poles_[i];
+    }
+    return BSplineSurface(p_, q_, u_knots_, v_knots_, nu_, nv_, std::move(poles), weights_,
+                          u_periodic_, v_periodic_);
+}
+
+}  // namespace brepscope

@@ -1,0 +1,74 @@
+#include "brepscope/kernel/surface.hpp"
+
+namespace brepscope {
+
+Point3 point(const Surface& s, double u, double v) {
+    return std::visit([u, v](const auto& k) { return k.point(u, v); }, s);
+}
+
+SurfaceDerivatives derivatives(const Surface& s, double u, double v) {
+    return std::visit([u, v](const auto& k) { return k.derivatives(u, v); }, s);
+}
+
+std::optional<Vector3> unit_normal(const Surface& s, double u, double v, const Tolerance& tol) {
+    return std::visit([&](const auto& k) { return k.unit_normal(u, v, tol); }, s);
+}
+
+SurfaceDomain domain(const Surface& s) {
+    return std::visit([](const auto& k) { return k.domain(); }, s);
+}
+
+bool is_u_periodic(const Surface& s) {
+    return std::visit([](const auto& k) { return k.is_u_periodic(); }, s);
+}
+
+bool is_v_periodic(const Surface& s) {
+    return std::visit([](const auto& k) { return k.is_v_periodic(); }, s);
+}
+
+double u_period(const Surface& s) {
+    return std::visit([](const auto& k) { return k.u_period(); }, s);
+}
+
+double v_period(const Surface& s) {
+    return std::visit([](const auto& k) { return k.v_period(); }, s);
+}
+
+Singularities singularities(const Surface& s, const Tolerance& tol) {
+    return std::visit([&tol](const auto& k) { return k.singularities(tol); }, s);
+}
+
+Surface transformed(const Surface& s, const Transform& t) {
+    return std::visit([&t](const auto& k) -> Surface { return k.transformed(t); }, s);
+}
+
+namespace {
+struct SurfaceKindName {
+    std::string_view operator()(const Plane&) const { return "plane"; }
+    std::string_view operator()(const CylindricalSurface&) const { return "cylinder"; }
+    std::string_view operator()(const ConicalSurface&) const { return "cone"; }
+    std::string_view operator()(const SphericalSurface&) const { return "sphere"; }
+    std::string_view operator()(const ToroidalSurface&) const { return "torus"; }
+    std::string_view operator()(const BSplineSurface&) const { return "bspline"; }
+    std::string_view operator()(const SurfaceOfRevolution&) const { return "revolution"; }
+    std::string_view operator()(const SurfaceOfExtrusion&) const { return "extrusion"; }
+};
+
+struct RotationAxis {
+    std::optional<Axis> operator()(const CylindricalSurface& k) const { return k.axis(); }
+    std::optional<Axis> operator()(const ConicalSurface& k) const { return k.axis(); }
+    std::optional<Axis> operator()(const SphericalSurface& k) const { return k.axis(); }
+    std::optional<Axis> operator()(const ToroidalSurface& k) const { return k.axis(); }
+    std::optional<Axis> operator()(const SurfaceOfRevolution& k) const { return k.axis(); }
+    template <class Other>
+    std::optional<Axis> operator()(const Other&) const {
+        return std::nullopt;
+    }
+};
+}  // namespace
+
+std::string_view kind_name(const Surface& s) { return std::visit(SurfaceKindName{}, s); }
+
+std::optional<Axis> rotation_axis(const Surface& s) { return std::visit(RotationAxis{}, s); }
+
+}  // namespace brepscope

@@ -1,0 +1,205 @@
+#include "brepscope/kernel/surface_projection.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "brepscope/kernel/curve_projection.hpp"
+#include "brepscope/kernel/geometry_error.hpp"
+#include "nearest_point.hpp"
+
+namespace brepscope {
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+// Grid density of the sampled search: per knot span (B-splines), per full turn (angular
+// directions), or across a bounded linear direction.
+constexpr int kSamplesPerTurn = 16;
+constexpr int kSamplesLinear = 8;
+
+double angle_0_2pi(double y, double x) {
+    const double a = std::atan2(y, x);
+    return a < 0.0 ? a + kTwoPi : a;
+}
+
+SurfaceProjection make(const Surface& s, double u, double v, const Point3& p) {
+    const Point3 q = point(s, u, v);
+    return {u, v, q, (q - p).norm()};
+}
+
+int spans(const std::vector<double>& k) {
+    int n = 0;
+    for (std::size_t i = 1; i < k.size(); ++i) {
+        n += k[i] > k[i - 1] ? 1 : 0;
+    }
+    return std::max(n, 1);
+}
+
+// Closed-form unrestricted projections: each returns (u, v) of a global minimum.
+struct FreeProjection {
+    const Point3& p;
+    const Tolerance& tol;
+
+    std::pair<double, double> operator()(const Plane& k) const {
+        const Vector3 l = k.frame().to_local(p);
+        return {l.x(), l.y()};
+    }
+    std::pair<double, double> operator()(const CylindricalSurface& k) const {
+        const Vector3 l = k.frame().to_local(p);
+        return {angle_0_2pi(l.y(), l.x()), l.z()};
+    }
+    std::pair<double, double> operator()(const SphericalSurface& k) const {
+        const Vector3 l = k.frame().to_local(p);
+        return {angle_0_2pi(l.y(), l.x()), std::atan2(l.z(), std::hypot(l.x(), l.y()))};
+    }
+    std::pair<double, double> operator()(const ToroidalSurface& k) const {
+        const Vector3 l = k.frame().to_local(p);
+        const double rho = std::hypot(l.x(), l.y());
+        return {angle_0_2pi(l.y(), l.x()), angle_0_2pi(l.z(), rho - k.major_radius())};
+    }
+    std::pair<double, double> operator()(const ConicalSurface& k) const {
+        // In the plane through the axis and p the cone is two generator lines,
+        // s = R + v tan α (at u = θ) and s = -(R + v tan α) (at u = θ + π).
+        const Vector3 l = k.frame().to_local(p);
+        const double rho = std::hypot(l.x(), l.y()), z = l.z();
+        const double t = std::tan(k.semi_angle()), r = k.radius();
+        const double theta = angle_0_2pi(l.y(), l.x());
+        const double v1 = (z + t * (rho - r)) / (1.0 + t * t);
+        const double v2 = (z - t * (r + rho)) / (1.0 + t * t);
+        const double d1 = std::hypot(r + v1 * t - rho, v1 - z);
+        const double d2 = std::hypot(-(r + v2 * t) - rho, v2 - z);
+        if (d1 <= d2) {
+            return {theta, v1};
+        }
+        return {std::fmod(theta + std::numbers::pi, kTwoPi), v2};
+    }
+    std::pair<double, double> operator()(const SurfaceOfRevolution& k) const {
+        // Rotating freely, the distance to the circle swept by C(u) only depends on the
+        // meridian coordinates (ρ, h): a 1D problem on the swept curve.
+        const Vector3& z = k.axis().direction;
+        const Point3& o = k.axis().origin;
+        const Vector3 wp = p - o;
+        const double hp = wp.dot(z);
+        const Vector3 qp = wp - hp * z;
+        const Point3 target(qp.norm(), hp, 0.0);
+        const Curve& c = k.swept_curve();
+        const auto meridian = [&](double u) {
+            const CurveDerivatives d = derivatives(c, u);
+            const Vector3 w = d.point - o;
+            const double h = w.dot(z), h1 = d.d1.dot(z), h2 = d.d2.dot(z);
+            const Vector3 q = w - h * z, q1 = d.d1 - h1 * z, q2 = d.d2 - h2 * z;
+            const double rho = q.norm();
+            double r1 = q1.norm(), r2 = 0.0;
+            if (rho > 0.0) {  // off the axis the radius is differentiable
+                r1 = q.dot(q1) / rho;
+                r2 = (q1.squaredNorm() + q.dot(q2) - r1 * r1) / rho;
+            }
+            return CurveDerivatives{Point3(rho, h, 0.0), Vector3(r1, h1, 0.0),
+                                    Vector3(r2, h2, 0.0)};
+        };
+        Interval r = range(c);
+        int samples = kSamplesPerTurn;
+        if (const auto* line = std::get_if<Line>(&c)) {
+            // The nearest point's meridian lies within |p - o| + (distance to the curve's
+            // origin) of the axis origin, which bounds the line parameter.
+            const double reach = wp.norm() + (line->origin() - o).norm() +
+                                 (p - line->origin()).norm();
+            const double t0 = line->parameter_of(o);
+            const double dt = reach / line->direction().norm();
+            r = {t0 - dt, t0 + dt};
+            samples = kSamplesLinear;
+        } else if (const auto* b = std::get_if<BSplineCurve>(&c)) {
+            samples = spans(b->knots()) * (2 * b->degree() + 2);
+        }
+        const detail::Nearest1D n =
+            detail::nearest_on_curve(meridian, target, r, is_periodic(c), samples, tol);
+        const Vector3 w = point(c, n.t) - o;
+        const Vector3 q = w - w.dot(z) * z;
+        const double v = angle_0_2pi(q.cross(qp).dot(z), q.dot(qp));
+        return {n.t, v};
+    }
+    std::pair<double, double> operator()(const SurfaceOfExtrusion& k) const {
+        // Along the direction the distance is minimised in closed form, leaving the
+        // nearest point of the swept curve projected onto the plane orthogonal to d.
+        const Vector3 d = k.direction().normalized();
+        const Curve& c = k.swept_curve();
+        auto flat = [&d](const Vector3& x) { return Vector3(x - x.dot(d) * d); };
+        double u = 0.0;
+        if (const auto* line = std::get_if<Line>(&c)) {
+            const Vector3 dir = flat(line->direction());
+            if (dir.squaredNorm() > 0.0) {
+                u = flat(p - line->origin()).dot(dir) / dir.squaredNorm();
+            }
+        } else {
+            const auto eval = [&](double t) {
+                const CurveDerivatives cd = derivatives(c, t);
+                return CurveDerivatives{flat(cd.point), flat(cd.d1), flat(cd.d2)};
+            };
+            int samples = kSamplesPerTurn;
+            if (const auto* b = std::get_if<BSplineCurve>(&c)) {
+                samples = spans(b->knots()) * (2 * b->degree() + 2);
+            }
+            u = detail::nearest_on_curve(eval, flat(p), range(c), is_periodic(c), samples, tol).t;
+        }
+        const double v = (p - point(c, u)).dot(k.direction()) / k.direction().squaredNorm();
+        return {u, v};
+    }
+    std::pair<double, double> operator()(const BSplineSurface&) const {
+        throw GeometryError(GeometryErrorKind::invalid_parameter,
+                            "B-spline surfaces have no closed-form projection");
+    }
+};
+
+// A parameter of a periodic direction shifted by whole periods into `w`, if possible.
+std::optional<double> fit(double t, const Interval& w, double period) {
+    if (w.contains(t)) return t;
+    if (period > 0.0) {
+        const double shifted = t + period * std::ceil((w.lo - t) / period);
+        if (w.contains(shifted)) return shifted;
+    }
+    return std::nullopt;
+}
+
+SurfaceProjection sampled(const Surface& s, const Point3& p, const SurfaceDomain& d,
+                          const Tolerance& tol) {
+    const bool pu = is_u_periodic(s) && tol.same_parameter(d.u.length(), u_period(s));
+    const bool pv = is_v_periodic(s) && tol.same_parameter(d.v.length(), v_period(s));
+    int nu = kSamplesLinear, nv = kSamplesLinear;
+    if (const auto* b = std::get_if<BSplineSurface>(&s)) {
+        const SurfaceDomain nat = b->domain();
+        const double fu = d.u.length() / nat.u.length(), fv = d.v.length() / nat.v.length();
+        nu = static_cast<int>(std::ceil(spans(b->u_knots()) * (b->u_degree() + 1) * fu));
+        nv = static_cast<int>(std::ceil(spans(b->v_knots()) * (b->v_degree() + 1) * fv));
+    } else {
+        if (is_u_periodic(s)) nu = static_cast<int>(std::ceil(kSamplesPerTurn * d.u.length() / u_period(s)));
+        if (is_v_periodic(s)) nv = static_cast<int>(std::ceil(kSamplesPerTurn * d.v.length() / v_period(s)));
+    }
+    const auto eval = [&s](double u, double v) { return derivatives(s, u, v); };
+    const detail::Nearest2D n = detail::nearest_on_surface(eval, p, d.u, d.v, pu, pv, nu, nv, tol);
+    return {n.u, n.v, n.point, std::sqrt(n.dist2)};
+}
+
+}  // namespace
+
+SurfaceProjection project(const Surface& s, const Point3& p, const Tolerance& tol,
+                          std::optional<SurfaceDomain> domain_opt) {
+    const SurfaceDomain nat = domain(s);
+    const SurfaceDomain d = domain_opt.value_or(nat);
+    if (std::holds_alternative<BSplineSurface>(s)) {
+        return sampled(s, p, d, tol);
+    }
+    const auto [u, v] = std::visit(FreeProjection{p, tol}, s);
+    const auto fu = fit(u, d.u, u_period(s));
+    const auto fv = fit(v, d.v, v_period(s));
+    if (fu && fv) {
+        return make(s, *fu, *fv, p);
+    }
+    if (d.u.is_bounded() && d.v.is_bounded()) {
+        return sampled(s, p, d, tol);
+    }
+    // A restricted but unbounded window: the clamped free minimum (exact where u and v
+    // separate, as on planes and cylinders).
+    return make(s, fu.value_or(d.u.clamp(u)), fv.value_or(d.v.clamp(v)), p);
+}
+
+}  // namespace brepscope

@@ -1,0 +1,7 @@
+#include "brepscope/kernel/version.hpp"
+
+namespace brepscope {
+
+std::string_view version() { return BREPSCOPE_VERSION; }
+
+}  // namespace brepscope

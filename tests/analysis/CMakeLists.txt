@@ -1,0 +1,1 @@
+brepscope_test(analysis_tests SOURCES test_topology_view.cpp LIBS brepscope_analysis)

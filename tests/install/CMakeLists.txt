@@ -1,0 +1,12 @@
+# Installs the build tree into a scratch prefix and builds a tiny consumer project against
+# it with find_package(brepscope), proving the installed CMake package is usable.
+add_test(NAME "install: find_package(brepscope) consumer builds and runs"
+         COMMAND ${CMAKE_COMMAND}
+                 -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
+                 -DGENERATOR=${CMAKE_GENERATOR}
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
+set_tests_properties("install: find_package(brepscope) consumer builds and runs"
+                     PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)

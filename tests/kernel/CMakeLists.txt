@@ -1,0 +1,9 @@
+brepscope_test(kernel_tests
+  SOURCES
+    test_tolerance.cpp
+    test_curves.cpp
+    test_nurbs.cpp
+    test_surfaces.cpp
+    test_arc_length.cpp
+    test_transforms.cpp
+  LIBS brepscope_kernel)
