@@ -1,1 +1,231 @@
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "brepscope/kernel/arc_length.hpp"
+#include "brepscope/kernel/geometry_error.hpp"
+#include "brepscope/kernel/knot_vector.hpp"
+#include "test_support.hpp"
+
+using namespace brepscope;
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+GeometryErrorKind error_kind(const std::function<void()>& make) {
+    try {
+        make();
+    } catch (const GeometryError& e) {
+        return e.kind();
+    }
+    FAIL("expected a GeometryError");
+    return GeometryErrorKind::invalid_parameter;
+}
+}  // namespace
+
+TEST_CASE("the 9-pole rational quadratic circle is exact", "[nurbs]") {
+    const double r = 3.7;
+    const BSplineCurve c = testing::nurbs_circle(r);
+    CHECK(c.is_rational());
+    double worst = 0.0;
+    for (int i = 0; i <= 4000; ++i) {
+        const double t = i / 4000.0;
+        const CurveDerivatives d = c.derivatives(t);
+        worst = std::max(worst, std::abs(d.point.norm() - r));
+        CHECK(std::abs(d.point.z()) <= 1e-15);
+        // Tangent orthogonal to the radius everywhere, as on a true circle.
+        CHECK(std::abs(d.d1.dot(d.point)) <= 1e-12 * d.d1.norm() * r);
+    }
+    CHECK(worst <= 1e-12);
+    const double len = length(Curve(c));
+    CHECK(std::abs(len - 2 * kPi * r) <= 1e-10 * 2 * kPi * r);
+    CHECK(std::abs(length(Curve(c), Interval{0.0, 0.25}) - kPi * r / 2) <= 1e-10 * kPi * r / 2);
+}
+
+TEST_CASE("knot insertion leaves the curve unchanged", "[nurbs]") {
+    const Tolerance tol;
+    for (bool rational : {false, true}) {
+        for (int degree : {2, 3, 5}) {
+            INFO("degree " << degree << (rational ? " rational" : ""));
+            const BSplineCurve c = testing::wavy_bspline(degree, degree + 6, rational);
+            // A new knot, the same knot again, and an existing interior knot.
+            const double existing = c.knots()[static_cast<std::size_t>(degree + 2)];
+            BSplineCurve refined = c.insert_knot(0.4137).insert_knot(0.4137, 2).insert_knot(existing);
+            CHECK(refined.poles().size() > c.poles().size());
+            CHECK(refined.knots().size() == refined.poles().size() + static_cast<std::size_t>(degree) + 1);
+            for (int i = 0; i <= 500; ++i) {
+                const double t = i / 500.0;
+                CHECK((refined.point(t) - c.point(t)).norm() <= 1e-12);
+            }
+            // Multiplicity is capped at the degree.
+            BSplineCurve capped = c.insert_knot(0.61, degree + 4);
+            const knots::Distinct dk = knots::distinct(capped.knots(), tol);
+            int mult = 0;
+            for (std::size_t k = 0; k < dk.values.size(); ++k) {
+                if (tol.same_parameter(dk.values[k], 0.61)) mult = dk.multiplicities[k];
+            }
+            CHECK(mult == degree);
+            CHECK((capped.point(0.61) - c.point(0.61)).norm() <= 1e-12);
+            CHECK((capped.point(0.3) - c.point(0.3)).norm() <= 1e-12);
+        }
+    }
+}
+
+TEST_CASE("a bicubic B-spline surface reproduces a bilinear patch exactly", "[nurbs][surfaces]") {
+    const Point3 p00(0, 0, 0), p10(4, 0.5, 1), p01(-0.5, 3, 0.2), p11(4.5, 3.5, -2);
+    auto bilinear = [&](double u, double v) {
+        return Point3((1 - u) * (1 - v) * p00 + u * (1 - v) * p10 + (1 - u) * v * p01 + u * v * p11);
+    };
+    // Non-uniform knots; poles at the Greville abscissae, where the linear precision of
+    // B-splines makes the tensor product reproduce any bilinear map.
+    const std::vector<double> k = {0, 0, 0, 0, 0.3, 0.7, 1, 1, 1, 1};
+    const int n = 6, p = 3;
+    std::vector<double> greville(n);
+    for (int i = 0; i < n; ++i) {
+        greville[i] = (k[i + 1] + k[i + 2] + k[i + 3]) / p;
+    }
+    std::vector<Point3> poles;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) poles.push_back(bilinear(greville[i], greville[j]));
+    const BSplineSurface s(p, p, k, k, n, n, poles);
+    for (int i = 0; i <= 30; ++i) {
+        for (int j = 0; j <= 30; ++j) {
+            const double u = i / 30.0, v = j / 30.0;
+            const SurfaceDerivatives d = s.derivatives(u, v);
+            CHECK((d.point - bilinear(u, v)).norm() <= 1e-12);
+            CHECK((d.du - ((1 - v) * (p10 - p00) + v * (p11 - p01))).norm() <= 1e-12);
+            CHECK((d.dv - ((1 - u) * (p01 - p00) + u * (p11 - p10))).norm() <= 1e-12);
+            CHECK((d.duv - (p11 - p10 - p01 + p00)).norm() <= 1e-11);
+            CHECK(d.duu.norm() <= 1e-11);
+            CHECK(d.dvv.norm() <= 1e-11);
+        }
+    }
+    // A plane is the special case of coplanar corners.
+    const Point3 q11 = p10 + p01 - p00;
+    std::vector<Point3> plane_poles;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            plane_poles.push_back(p00 + greville[i] * (p10 - p00) + greville[j] * (p01 - p00));
+    const BSplineSurface plane(p, p, k, k, n, n, plane_poles);
+    const Vector3 normal = (p10 - p00).cross(p01 - p00).normalized();
+    for (int i = 0; i <= 10; ++i) {
+        const double u = i / 10.0, v = 1.0 - i / 10.0;
+        CHECK(std::abs((plane.point(u, v) - p00).dot(normal)) <= 1e-12);
+        CHECK((*plane.unit_normal(u, v) - normal).norm() <= 1e-12);
+    }
+    CHECK((plane.point(1, 1) - q11).norm() <= 1e-12);
+}
+
+TEST_CASE("a rational quadratic surface patch lies on its cylinder", "[nurbs][surfaces]") {
+    // Quarter circle of radius 2 (weights 1, √2/2, 1) extruded linearly along z.
+    const double w = std::numbers::sqrt2 / 2, r = 2.0;
+    const std::vector<Point3> arc = {{r, 0, 0}, {r, r, 0}, {0, r, 0}};
+    std::vector<Point3> poles;
+    std::vector<double> weights;
+    for (int i = 0; i < 3; ++i) {
+        for (double z : {0.0, 5.0}) {
+            poles.push_back(arc[i] + Vector3(0, 0, z));
+            weights.push_back(i == 1 ? w : 1.0);
+        }
+    }
+    const BSplineSurface s(2, 1, {0, 0, 0, 1, 1, 1}, {0, 0, 1, 1}, 3, 2, poles, weights);
+    for (int i = 0; i <= 40; ++i) {
+        for (int j = 0; j <= 4; ++j) {
+            const Point3 x = s.point(i / 40.0, j / 4.0);
+            CHECK(std::abs(std::hypot(x.x(), x.y()) - r) <= 1e-12);
+            CHECK(x.z() == Approx(5.0 * j / 4.0).margin(1e-12));
+            const Vector3 n = *s.unit_normal(i / 40.0, j / 4.0);
+            CHECK((n - Vector3(x.x(), x.y(), 0).normalized()).norm() <= 1e-12);
+        }
+    }
+}
+
+TEST_CASE("knot vectors normalise and compare within the parametric tolerance", "[nurbs]") {
+    const Tolerance tol(1e-6, 1e-9, 1e-9);
+    const std::vector<double> a = {0, 0, 0, 0, 0.25, 0.5, 0.5, 1, 1, 1, 1};
+    std::vector<double> b;  // the same vector on [10, 30]
+    for (double k : a) b.push_back(10.0 + 20.0 * k);
+    CHECK(knots::same_knot_vector(a, b, 3, tol));
+    CHECK_FALSE(knots::same_knot_vector(a, b, 3, tol, /*normalize=*/false));
+    const std::vector<double> nb = knots::normalized(b, 3);
+    for (std::size_t i = 0; i < a.size(); ++i) CHECK(nb[i] == Approx(a[i]).margin(1e-15));
+
+    std::vector<double> inside = a, outside = a;
+    inside[4] += 0.9e-9;
+    outside[4] += 1.1e-9;
+    CHECK(knots::same_knot_vector(a, inside, 3, tol));
+    CHECK_FALSE(knots::same_knot_vector(a, outside, 3, tol));
+    // Same distinct values but a different multiplicity.
+    const std::vector<double> c = {0, 0, 0, 0, 0.25, 0.25, 0.5, 1, 1, 1, 1};
+    CHECK_FALSE(knots::same_knot_vector(a, c, 3, tol));
+    CHECK_FALSE(knots::same_knot_vector(a, std::vector<double>(a.begin(), a.end() - 1), 3, tol));
+
+    const knots::Distinct d = knots::distinct(a, tol);
+    CHECK(d.values == std::vector<double>{0, 0.25, 0.5, 1});
+    CHECK(d.multiplicities == std::vector<int>{4, 1, 2, 4});
+    CHECK(knots::expand(d.values, d.multiplicities) == a);
+}
+
+TEST_CASE("find_span and the basis functions partition unity", "[nurbs]") {
+    const std::vector<double> k = {0, 0, 0, 1, 2, 2, 3, 4, 4, 4};  // degree 2, 7 poles
+    CHECK(knots::find_span(k, 2, 0.0) == 2);
+    CHECK(knots::find_span(k, 2, 0.5) == 2);
+    CHECK(knots::find_span(k, 2, 1.0) == 3);
+    CHECK(knots::find_span(k, 2, 2.0) == 5);
+    CHECK(knots::find_span(k, 2, 3.999) == 6);
+    CHECK(knots::find_span(k, 2, 4.0) == 6);  // the right end belongs to the last span
+    for (int i = 0; i <= 40; ++i) {
+        const double u = i / 10.0;
+        double ders[3 * 3];
+        knots::basis_derivatives(k, 2, knots::find_span(k, 2, u), u, 2, ders);
+        CHECK(ders[0] + ders[1] + ders[2] == Approx(1.0).margin(1e-15));
+        CHECK(ders[3] + ders[4] + ders[5] == Approx(0.0).margin(1e-13));
+        CHECK(ders[6] + ders[7] + ders[8] == Approx(0.0).margin(1e-12));
+        for (int j = 0; j < 3; ++j) CHECK(ders[j] >= -1e-15);
+    }
+}
+
+TEST_CASE("invalid NURBS are rejected with the reason", "[nurbs]") {
+    const std::vector<Point3> p4 = {{0, 0, 0}, {1, 0, 0}, {2, 1, 0}, {3, 0, 0}};
+    CHECK(error_kind([&] { BSplineCurve(3, {0, 0, 0, 1, 1, 1, 1}, p4); }) == GeometryErrorKind::invalid_knots);
+    CHECK(error_kind([&] { BSplineCurve(3, {0, 0, 0, 0, 1, 0.5, 1, 1}, p4); }) == GeometryErrorKind::invalid_knots);
+    CHECK(error_kind([&] { BSplineCurve(3, {1, 1, 1, 1, 1, 1, 1, 1}, p4); }) == GeometryErrorKind::invalid_knots);
+    CHECK(error_kind([&] { BSplineCurve(3, {0, 0, 0, 0, 1, 1, 1, 1}, p4, {1, 0, 1, 1}); }) ==
+          GeometryErrorKind::invalid_weights);
+    CHECK(error_kind([&] { BSplineCurve(3, {0, 0, 0, 0, 1, 1, 1, 1}, p4, {1, 1, 1}); }) ==
+          GeometryErrorKind::invalid_weights);
+    CHECK(error_kind([&] { BSplineCurve(4, {0, 0, 0, 0, 0, 1, 1, 1, 1}, p4); }) == GeometryErrorKind::invalid_poles);
+    CHECK(error_kind([&] { BSplineCurve(0, {0, 1, 2, 3}, p4); }) == GeometryErrorKind::unsupported_degree);
+    CHECK(error_kind([&] { BSplineSurface(1, 1, {0, 0, 1, 1}, {0, 0, 1, 1}, 2, 2, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}); }) ==
+          GeometryErrorKind::invalid_poles);
+    CHECK(error_kind([&] {
+              BSplineSurface(1, 1, {0, 0, 1, 1}, {0, 0, 1, 1}, 2, 2,
+                             {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {1, 1, -1, 1});
+          }) == GeometryErrorKind::invalid_weights);
+}
+
+TEST_CASE("a B-spline surface with a collapsed pole row reports its singularity", "[nurbs][surfaces]") {
+    // Half a sphere-like dome: the u = 0 row of poles is one point (the apex).
+    std::vector<Point3> poles;
+    const int nu = 4, nv = 4;
+    for (int i = 0; i < nu; ++i) {
+        for (int j = 0; j < nv; ++j) {
+            const double rad = i / 3.0, ang = j * std::numbers::pi / 3.0;
+            poles.emplace_back(rad * std::cos(ang), rad * std::sin(ang), 1.0 - rad * rad);
+        }
+    }
+    const std::vector<double> k = {0, 0, 0, 0, 1, 1, 1, 1};
+    const BSplineSurface s(3, 3, k, k, nu, nv, poles);
+    const Singularities sing = s.singularities();
+    REQUIRE(sing.size() == 1);
+    CHECK(sing[0].iso == Singularity::Iso::u_constant);
+    CHECK(sing[0].parameter == 0.0);
+    CHECK((sing[0].point - Point3(0, 0, 1)).norm() <= 1e-15);
+    // Sv vanishes at the apex; the normal is its limit from inside the patch.
+    const auto n = s.unit_normal(0.0, 0.5);
+    REQUIRE(n.has_value());
+    const auto inside = s.unit_normal(1e-6, 0.5);
+    REQUIRE(inside.has_value());
+    CHECK((*n - *inside).norm() <= 1e-4);
+}
