@@ -68,6 +68,12 @@ double length(const Curve& c, std::optional<Interval> range_opt) {
             const double q = std::numbers::pi / 2;
             return integrate_speed(c, pieces(t0, t1, {0.0, q, 2 * q, 3 * q}, 2 * std::numbers::pi));
         }
+        double operator()(const Parabola& k) const {
+            // |C'(t)| = 2f sqrt(1 + t²), whose antiderivative is f (t sqrt(1+t²) + asinh t).
+            auto F = [](double t) { return t * std::sqrt(1.0 + t * t) + std::asinh(t); };
+            return k.focal_distance() * (F(t1) - F(t0));
+        }
+        double operator()(const Hyperbola&) const { return integrate_speed(c, {t0, t1}); }
         double operator()(const BSplineCurve& b) const {
             std::vector<double> breaks;
             const Interval d = b.range();

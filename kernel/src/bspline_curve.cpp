@@ -70,7 +70,28 @@ BSplineCurve BSplineCurve::periodic_uniform(int degree, std::vector<Point3> pole
 
 double BSplineCurve::wrap(double t) const { return periodic_ ? wrap_into(t, domain_) : t; }
 
-Point3 BSplineCurve::point(double t) const { return derivatives(t).point; }
+Point3 BSplineCurve::point(double t) const {
+    // de Boor's triangular scheme on the homogeneous poles: cheaper than the basis
+    // functions when no derivative is wanted.
+    const double u = wrap(t);
+    const int p = degree_;
+    const int k = knots::find_span(knots_, p, u);
+    Eigen::Vector4d d[kMaxBSplineDegree + 1];
+    for (int j = 0; j <= p; ++j) {
+        const std::size_t idx = static_cast<std::size_t>(k - p + j);
+        const double w = weight(idx);
+        d[j] << w * poles_[idx], w;
+    }
+    for (int r = 1; r <= p; ++r) {
+        for (int j = p; j >= r; --j) {
+            const double lo = knots_[static_cast<std::size_t>(j + k - p)];
+            const double hi = knots_[static_cast<std::size_t>(j + 1 + k - r)];
+            const double alpha = (u - lo) / (hi - lo);
+            d[j] = (1.0 - alpha) * d[j - 1] + alpha * d[j];
+        }
+    }
+    return d[p].head<3>() / d[p].w();
+}
 
 CurveDerivatives BSplineCurve::derivatives(double t) const {
     const double u = wrap(t);

@@ -31,6 +31,8 @@ struct CurveKindName {
     std::string_view operator()(const Line&) const { return "line"; }
     std::string_view operator()(const Circle&) const { return "circle"; }
     std::string_view operator()(const Ellipse&) const { return "ellipse"; }
+    std::string_view operator()(const Parabola&) const { return "parabola"; }
+    std::string_view operator()(const Hyperbola&) const { return "hyperbola"; }
     std::string_view operator()(const BSplineCurve&) const { return "bspline"; }
 };
 }  // namespace

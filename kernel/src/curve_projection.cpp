@@ -1,6 +1,9 @@
 #include "brepscope/kernel/curve_projection.hpp"
 
 #include <cmath>
+#include <numbers>
+#include <vector>
+#include <algorithm>
 
 #include "brepscope/kernel/geometry_error.hpp"
 #include "nearest_point.hpp"
@@ -31,6 +34,41 @@ CurveProjection restrict_to(const Curve& c, const Point3& p, double t_free, cons
     const CurveProjection lo = make(r.lo, point(c, r.lo), p);
     const CurveProjection hi = make(r.hi, point(c, r.hi), p);
     return lo.distance <= hi.distance ? lo : hi;
+}
+
+// The stationary points of the squared distance to a parabola are the real roots of
+// f t³ + (2f − x) t − y = 0 (x, y: the point in the parabola's frame); the minimum over a
+// window is at one of them or at a window end.
+CurveProjection project_parabola(const Parabola& k, const Point3& p, const Interval& r) {
+    const Vector3 l = k.frame().to_local(p);
+    const double f = k.focal_distance();
+    // Depressed cubic t³ + a t + b = 0.
+    const double a = (2.0 * f - l.x()) / f, b = -l.y() / f;
+    std::vector<double> roots;
+    const double disc = b * b / 4.0 + a * a * a / 27.0;
+    if (disc >= 0.0) {
+        const double sq = std::sqrt(disc);
+        roots.push_back(std::cbrt(-b / 2.0 + sq) + std::cbrt(-b / 2.0 - sq));
+    } else {
+        const double m = 2.0 * std::sqrt(-a / 3.0);
+        const double theta = std::acos(3.0 * b / (a * m)) / 3.0;
+        for (int i = 0; i < 3; ++i) {
+            roots.push_back(m * std::cos(theta - 2.0 * std::numbers::pi * i / 3.0));
+        }
+    }
+    CurveProjection best = make(r.lo, k.point(r.lo), p);
+    auto consider = [&](double t) {
+        const CurveProjection c = make(t, k.point(t), p);
+        if (c.distance < best.distance) best = c;
+    };
+    consider(r.hi);
+    for (double t : roots) {
+        // One Newton step on the cubic polishes the closed-form root.
+        const double g = t * t * t + a * t + b, dg = 3.0 * t * t + a;
+        if (std::abs(dg) > 0.0) t -= g / dg;  // guard the division only
+        if (r.contains(t)) consider(t);
+    }
+    return best;
 }
 
 int bspline_samples(const BSplineCurve& b) {
@@ -65,10 +103,17 @@ CurveProjection project(const Curve& c, const Point3& p, const Tolerance& tol,
         throw GeometryError(GeometryErrorKind::invalid_parameter,
                             "projection onto an unbounded curve range");
     }
+    if (const auto* parabola = std::get_if<Parabola>(&c)) {
+        return project_parabola(*parabola, p, r);
+    }
     const bool periodic = is_periodic(c) && covers_period(r, period(c), tol);
     int samples = kEllipseSamples;
     if (const auto* b = std::get_if<BSplineCurve>(&c)) {
         samples = bspline_samples(*b);
+    } else if (std::holds_alternative<Hyperbola>(c)) {
+        // Four samples per unit of t keep the (at most four) critical points apart where
+        // cosh grows fastest within any practical window.
+        samples = std::clamp(static_cast<int>(std::ceil(4.0 * r.length())), kEllipseSamples, 4096);
     }
     if (!periodic && is_periodic(c)) {
         // A window of a periodic curve: keep the sample density of the whole period.

@@ -3,6 +3,7 @@
 #include <numbers>
 #include <random>
 
+#include "brepscope/kernel/arc_length.hpp"
 #include "brepscope/kernel/curve_projection.hpp"
 #include "brepscope/kernel/geometry_error.hpp"
 #include "test_support.hpp"
@@ -122,11 +123,13 @@ TEST_CASE("projection of points off a curve finds the global minimum", "[curves]
     for (const auto& [name, c] : all_curves()) {
         if (std::holds_alternative<Line>(c)) continue;  // closed form, checked separately
         INFO(name);
-        const Interval r = range(c);
+        const Interval r = sample_window(range(c));
+        const std::optional<Interval> window =
+            range(c).is_bounded() ? std::nullopt : std::optional<Interval>(r);
         std::uniform_real_distribution<double> t(r.lo, r.hi);
         for (int i = 0; i < 8; ++i) {
             const Point3 p = point(c, t(rng)) + Vector3(off(rng), off(rng), off(rng));
-            const CurveProjection proj = project(c, p, tol);
+            const CurveProjection proj = project(c, p, tol, window);
             const double brute = brute_force_distance(c, p, r);
             // Never worse than the dense sample, and not better than it by more than the
             // sample spacing allows.
@@ -231,4 +234,34 @@ TEST_CASE("a frame orthonormalises its reference direction as ISO 10303-42 does"
     CHECK((g.x().cross(g.y()) - g.z()).norm() <= 1e-15);
     const Vector3 local(0.3, -2.0, 5.0);
     CHECK((f.to_local(f.to_world(local)) - local).norm() <= 1e-14);
+}
+
+TEST_CASE("parabola and hyperbola follow ISO 10303-42", "[curves]") {
+    const Frame f = testing::tilted_frame();
+    const Parabola par(f, 0.75);
+    const Hyperbola hyp(f, 2.0, 1.25);
+    for (int i = -20; i <= 20; ++i) {
+        const double t = 0.17 * i;
+        CHECK((par.point(t) - (f.origin() + 0.75 * (t * t * f.x() + 2 * t * f.y()))).norm() <= 1e-12);
+        // Every parabola point is as far from the focus as from the directrix x = -f.
+        const Vector3 l = f.to_local(par.point(t));
+        CHECK(std::hypot(l.x() - 0.75, l.y()) == Approx(l.x() + 0.75).epsilon(1e-13));
+        const Vector3 h = f.to_local(hyp.point(t));
+        CHECK(h.x() * h.x() / 4.0 - h.y() * h.y() / (1.25 * 1.25) == Approx(1.0).epsilon(1e-12));
+        CHECK(h.x() > 0.0);
+    }
+    const Tolerance tol;
+    // Closed-form parabola projection against a dense sample: the point inside the
+    // parabola's bowl has three stationary points.
+    const Curve pc = par;
+    const Point3 inside = f.to_world(Vector3(5.0, 0.3, 0.2));
+    const CurveProjection pp = project(pc, inside, tol, Interval{-10.0, 10.0});
+    CHECK(pp.distance == Approx(brute_force_distance(pc, inside, {-10.0, 10.0}, 400000)).margin(1e-8));
+    CHECK(std::abs(f.to_local(pp.point).y()) > 1.0);  // not the vertex: one of the side minima
+    // Length of a parabola arc in closed form against quadrature of |C'|.
+    const double l = length(pc, Interval{-1.0, 2.0});
+    double chord = 0.0;
+    for (int i = 0; i < 30000; ++i) chord += (par.point(-1.0 + 3.0 * (i + 1) / 30000) - par.point(-1.0 + 3.0 * i / 30000)).norm();
+    CHECK(l == Approx(chord).epsilon(1e-8));
+    CHECK(length(Curve(hyp), Interval{0.0, 1.0}) > (hyp.point(1.0) - hyp.point(0.0)).norm());
 }

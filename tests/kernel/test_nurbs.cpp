@@ -229,3 +229,16 @@ TEST_CASE("a B-spline surface with a collapsed pole row reports its singularity"
     REQUIRE(inside.has_value());
     CHECK((*n - *inside).norm() <= 1e-4);
 }
+
+TEST_CASE("de Boor evaluation agrees with the basis-function evaluation", "[nurbs]") {
+    for (bool rational : {false, true}) {
+        for (int degree : {1, 2, 3, 5, 7}) {
+            INFO("degree " << degree << (rational ? " rational" : ""));
+            const BSplineCurve c = testing::wavy_bspline(degree, degree + 8, rational, 17);
+            for (int i = 0; i <= 333; ++i) {
+                const double t = i / 333.0;
+                CHECK((c.point(t) - c.derivatives(t).point).norm() <= 1e-13);
+            }
+        }
+    }
+}

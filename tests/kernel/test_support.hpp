@@ -95,6 +95,8 @@ inline std::vector<NamedCurve> all_curves() {
         {"line", Line(Point3(1, 2, 3), Vector3(0.5, -1.0, 2.0))},
         {"circle", Circle(tilted_frame(), 2.5)},
         {"ellipse", Ellipse(tilted_frame(), 4.0, 1.5)},
+        {"parabola", Parabola(tilted_frame(), 0.75)},
+        {"hyperbola", Hyperbola(tilted_frame(), 2.0, 1.25)},
         {"bspline cubic", wavy_bspline(3, 9, false)},
         {"nurbs cubic", wavy_bspline(3, 9, true)},
         {"nurbs quintic", wavy_bspline(5, 11, true)},
