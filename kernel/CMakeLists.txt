@@ -25,3 +25,4 @@ brepscope_library(brepscope_kernel kernel SOURCES
 target_link_libraries(brepscope_kernel PUBLIC Eigen3::Eigen)
 target_compile_definitions(brepscope_kernel PRIVATE BREPSCOPE_VERSION="${PROJECT_VERSION}")
 target_sources(brepscope_kernel PRIVATE src/conics.cpp)
+target_sources(brepscope_kernel PRIVATE src/offset_surface.cpp)

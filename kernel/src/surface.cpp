@@ -52,6 +52,7 @@ struct SurfaceKindName {
     std::string_view operator()(const BSplineSurface&) const { return "bspline"; }
     std::string_view operator()(const SurfaceOfRevolution&) const { return "revolution"; }
     std::string_view operator()(const SurfaceOfExtrusion&) const { return "extrusion"; }
+    std::string_view operator()(const OffsetSurface&) const { return "offset"; }
 };
 
 struct RotationAxis {
@@ -60,6 +61,8 @@ struct RotationAxis {
     std::optional<Axis> operator()(const SphericalSurface& k) const { return k.axis(); }
     std::optional<Axis> operator()(const ToroidalSurface& k) const { return k.axis(); }
     std::optional<Axis> operator()(const SurfaceOfRevolution& k) const { return k.axis(); }
+    // Offsetting along the normal keeps a surface of revolution one about the same axis.
+    std::optional<Axis> operator()(const OffsetSurface& k) const { return rotation_axis(basis(k)); }
     template <class Other>
     std::optional<Axis> operator()(const Other&) const {
         return std::nullopt;

@@ -40,24 +40,24 @@ struct FreeProjection {
     const Point3& p;
     const Tolerance& tol;
 
-    std::pair<double, double> operator()(const Plane& k) const {
+    std::optional<std::pair<double, double>> operator()(const Plane& k) const {
         const Vector3 l = k.frame().to_local(p);
-        return {l.x(), l.y()};
+        return std::pair{l.x(), l.y()};
     }
-    std::pair<double, double> operator()(const CylindricalSurface& k) const {
+    std::optional<std::pair<double, double>> operator()(const CylindricalSurface& k) const {
         const Vector3 l = k.frame().to_local(p);
-        return {angle_0_2pi(l.y(), l.x()), l.z()};
+        return std::pair{angle_0_2pi(l.y(), l.x()), l.z()};
     }
-    std::pair<double, double> operator()(const SphericalSurface& k) const {
+    std::optional<std::pair<double, double>> operator()(const SphericalSurface& k) const {
         const Vector3 l = k.frame().to_local(p);
-        return {angle_0_2pi(l.y(), l.x()), std::atan2(l.z(), std::hypot(l.x(), l.y()))};
+        return std::pair{angle_0_2pi(l.y(), l.x()), std::atan2(l.z(), std::hypot(l.x(), l.y()))};
     }
-    std::pair<double, double> operator()(const ToroidalSurface& k) const {
+    std::optional<std::pair<double, double>> operator()(const ToroidalSurface& k) const {
         const Vector3 l = k.frame().to_local(p);
         const double rho = std::hypot(l.x(), l.y());
-        return {angle_0_2pi(l.y(), l.x()), angle_0_2pi(l.z(), rho - k.major_radius())};
+        return std::pair{angle_0_2pi(l.y(), l.x()), angle_0_2pi(l.z(), rho - k.major_radius())};
     }
-    std::pair<double, double> operator()(const ConicalSurface& k) const {
+    std::optional<std::pair<double, double>> operator()(const ConicalSurface& k) const {
         // In the plane through the axis and p the cone is two generator lines,
         // s = R + v tan α (at u = θ) and s = -(R + v tan α) (at u = θ + π).
         const Vector3 l = k.frame().to_local(p);
@@ -69,11 +69,11 @@ struct FreeProjection {
         const double d1 = std::hypot(r + v1 * t - rho, v1 - z);
         const double d2 = std::hypot(-(r + v2 * t) - rho, v2 - z);
         if (d1 <= d2) {
-            return {theta, v1};
+            return std::pair{theta, v1};
         }
-        return {std::fmod(theta + std::numbers::pi, kTwoPi), v2};
+        return std::pair{std::fmod(theta + std::numbers::pi, kTwoPi), v2};
     }
-    std::pair<double, double> operator()(const SurfaceOfRevolution& k) const {
+    std::optional<std::pair<double, double>> operator()(const SurfaceOfRevolution& k) const {
         // Rotating freely, the distance to the circle swept by C(u) only depends on the
         // meridian coordinates (ρ, h): a 1D problem on the swept curve.
         const Vector3& z = k.axis().direction;
@@ -116,9 +116,9 @@ struct FreeProjection {
         const Vector3 w = point(c, n.t) - o;
         const Vector3 q = w - w.dot(z) * z;
         const double v = angle_0_2pi(q.cross(qp).dot(z), q.dot(qp));
-        return {n.t, v};
+        return std::pair{n.t, v};
     }
-    std::pair<double, double> operator()(const SurfaceOfExtrusion& k) const {
+    std::optional<std::pair<double, double>> operator()(const SurfaceOfExtrusion& k) const {
         // Along the direction the distance is minimised in closed form, leaving the
         // nearest point of the swept curve projected onto the plane orthogonal to d.
         const Vector3 d = k.direction().normalized();
@@ -142,11 +142,40 @@ struct FreeProjection {
             u = detail::nearest_on_curve(eval, flat(p), range(c), is_periodic(c), samples, tol).t;
         }
         const double v = (p - point(c, u)).dot(k.direction()) / k.direction().squaredNorm();
-        return {u, v};
+        return std::pair{u, v};
     }
-    std::pair<double, double> operator()(const BSplineSurface&) const {
-        throw GeometryError(GeometryErrorKind::invalid_parameter,
-                            "B-spline surfaces have no closed-form projection");
+    std::optional<std::pair<double, double>> operator()(const BSplineSurface&) const {
+        return std::nullopt;  // no closed form: sampled search
+    }
+    std::optional<std::pair<double, double>> operator()(const OffsetSurface& k) const {
+        // Offsets of the analytic surfaces are analytic surfaces of the same kind, with the
+        // same parametrisation up to a shift of the cone's v.
+        const Surface& b = basis(k);
+        const double d = k.distance();
+        if (const auto* pl = std::get_if<Plane>(&b)) {
+            const Frame& f = pl->frame();
+            return (*this)(Plane(Frame(f.origin() + d * f.z(), f.z(), f.x())));
+        }
+        if (const auto* cy = std::get_if<CylindricalSurface>(&b); cy && cy->radius() + d > 0.0) {
+            return (*this)(CylindricalSurface(cy->frame(), cy->radius() + d));
+        }
+        if (const auto* sp = std::get_if<SphericalSurface>(&b); sp && sp->radius() + d > 0.0) {
+            return (*this)(SphericalSurface(sp->frame(), sp->radius() + d));
+        }
+        if (const auto* to = std::get_if<ToroidalSurface>(&b); to && to->minor_radius() + d > 0.0) {
+            return (*this)(ToroidalSurface(to->frame(), to->major_radius(), to->minor_radius() + d));
+        }
+        if (const auto* co = std::get_if<ConicalSurface>(&b)) {
+            // S + d n = o + (R + d/cos α + w tan α) e + w z with w = v − d sin α; placed at
+            // its apex (w = w0) so that the radius there is zero.
+            const double a = co->semi_angle(), t = std::tan(a);
+            const double w0 = -(co->radius() + d / std::cos(a)) / t;
+            const Frame& f = co->frame();
+            const ConicalSurface apex_cone(Frame(f.origin() + w0 * f.z(), f.z(), f.x()), 0.0, a);
+            const auto uv = (*this)(apex_cone);
+            return std::pair{uv->first, uv->second + w0 + d * std::sin(a)};
+        }
+        return std::nullopt;
     }
 };
 
@@ -185,10 +214,15 @@ SurfaceProjection project(const Surface& s, const Point3& p, const Tolerance& to
                           std::optional<SurfaceDomain> domain_opt) {
     const SurfaceDomain nat = domain(s);
     const SurfaceDomain d = domain_opt.value_or(nat);
-    if (std::holds_alternative<BSplineSurface>(s)) {
+    const auto free = std::visit(FreeProjection{p, tol}, s);
+    if (!free) {
+        if (!d.u.is_bounded() || !d.v.is_bounded()) {
+            throw GeometryError(GeometryErrorKind::invalid_parameter,
+                                "projection onto an unbounded surface domain");
+        }
         return sampled(s, p, d, tol);
     }
-    const auto [u, v] = std::visit(FreeProjection{p, tol}, s);
+    const auto [u, v] = *free;
     const auto fu = fit(u, d.u, u_period(s));
     const auto fv = fit(v, d.v, v_period(s));
     if (fu && fv) {

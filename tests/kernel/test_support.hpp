@@ -125,6 +125,8 @@ inline std::vector<NamedSurface> all_surfaces() {
         {"nurbs biquintic", wavy_bspline_surface(5, 8, true)},
         {"revolution", SurfaceOfRevolution(profile, Axis{Point3::Zero(), Vector3::UnitZ()})},
         {"extrusion", SurfaceOfExtrusion(wavy_bspline(3, 6, true), Vector3(0.2, 0.3, 1.5))},
+        {"offset nurbs", offset(wavy_bspline_surface(3, 6, true, 13), 0.15)},
+        {"offset torus", offset(ToroidalSurface(tilted_frame(), 5.0, 1.5), -0.5)},
     };
 }
 

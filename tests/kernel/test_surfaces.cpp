@@ -275,3 +275,48 @@ TEST_CASE("surfaces expose their placement and periodicity", "[surfaces]") {
         }
     }
 }
+
+TEST_CASE("offsets of analytic surfaces are the analytic surfaces they should be", "[surfaces][offset]") {
+    const Tolerance tol;
+    const Frame f = testing::tilted_frame();
+    const Surface sph = offset(SphericalSurface(f, 2.0), 0.5);
+    const Surface cyl = offset(CylindricalSurface(f, 2.0), -0.5);
+    const Surface tor = offset(ToroidalSurface(f, 5.0, 1.0), 0.25);
+    const Surface pla = offset(Plane(f), 1.5);
+    const Surface con = offset(ConicalSurface(f, 1.0, 0.5), 0.3);
+    CHECK(kind_name(sph) == "offset");
+    for (int i = 0; i < 40; ++i) {
+        const double u = 0.157 * i, v = -1.4 + 0.07 * i;
+        CHECK((point(sph, u, v) - SphericalSurface(f, 2.5).point(u, v)).norm() <= 1e-12);
+        CHECK((point(cyl, u, v) - CylindricalSurface(f, 1.5).point(u, v)).norm() <= 1e-12);
+        CHECK((point(tor, u, v) - ToroidalSurface(f, 5.0, 1.25).point(u, v)).norm() <= 1e-12);
+        CHECK((point(pla, u, v) - (Plane(f).point(u, v) + 1.5 * f.z())).norm() <= 1e-12);
+        const SurfaceDerivatives ds = derivatives(sph, u, v), de = SphericalSurface(f, 2.5).derivatives(u, v);
+        CHECK((ds.du - de.du).norm() <= 1e-12);
+        CHECK((ds.dv - de.dv).norm() <= 1e-12);
+        CHECK((ds.duu - de.duu).norm() <= 1e-6);
+        // The offset cone keeps its semi-angle: its points are 0.3 from the basis cone.
+        const Point3 q = point(con, u, v);
+        CHECK(project(Surface(ConicalSurface(f, 1.0, 0.5)), q, tol).distance == Approx(0.3).margin(1e-12));
+    }
+    // Closed-form projection onto each offset, against the known analytic answer.
+    const Point3 p = f.to_world(Vector3(0.7, -0.4, 3.1));
+    CHECK(project(sph, p, tol).distance == Approx(std::abs((p - f.origin()).norm() - 2.5)).margin(1e-12));
+    CHECK(project(cyl, p, tol).distance == Approx(std::abs(std::hypot(0.7, 0.4) - 1.5)).margin(1e-12));
+    CHECK(project(pla, p, tol).distance == Approx(1.6).margin(1e-12));
+    const SurfaceProjection pc = project(con, p, tol);
+    CHECK((point(con, pc.u, pc.v) - pc.point).norm() <= 1e-12);
+    // Parallel surfaces: the distance to the offset is |signed distance to the basis − d|.
+    const Surface base_cone = ConicalSurface(f, 1.0, 0.5);
+    const SurfaceProjection pb = project(base_cone, p, tol);
+    const double signed_base = (p - pb.point).dot(*unit_normal(base_cone, pb.u, pb.v));
+    CHECK(signed_base < 0.0);  // p is inside the cone, so the outward offset is farther
+    CHECK(pc.distance == Approx(std::abs(signed_base - 0.3)).margin(1e-10));
+    // Singularities: the offset sphere keeps its poles; the offset cone's apex opens up.
+    const Singularities ss = singularities(sph);
+    REQUIRE(ss.size() == 2);
+    CHECK((ss[1].point - (f.origin() + 2.5 * f.z())).norm() <= 1e-12);
+    CHECK(singularities(con).empty());
+    REQUIRE(rotation_axis(tor).has_value());
+    CHECK((rotation_axis(tor)->direction - f.z()).norm() <= 1e-15);
+}

@@ -54,7 +54,10 @@ TEST_CASE("a rigidly moved surface evaluates to the moved points and normals", "
                     CHECK((b.point - t * a.point).norm() <= 1e-11);
                     CHECK((b.du - t.linear() * a.du).norm() <= 1e-10 * std::max(1.0, a.du.norm()));
                     CHECK((b.dv - t.linear() * a.dv).norm() <= 1e-10 * std::max(1.0, a.dv.norm()));
-                    CHECK((b.duv - t.linear() * a.duv).norm() <= 1e-9 * std::max(1.0, a.duv.norm()));
+                    // An offset's second derivatives are central differences (documented in
+                    // offset_surface.hpp), so they carry that method's rounding noise.
+                    const double second_accuracy = std::holds_alternative<OffsetSurface>(s) ? 1e-6 : 1e-9;
+                    CHECK((b.duv - t.linear() * a.duv).norm() <= second_accuracy * std::max(1.0, a.duv.norm()));
                     CHECK((*unit_normal(m, u, v) - t.linear() * *unit_normal(s, u, v)).norm() <= 1e-10);
                 }
             }

@@ -7,6 +7,7 @@
 #include "brepscope/kernel/bspline_surface.hpp"
 #include "brepscope/kernel/conical_surface.hpp"
 #include "brepscope/kernel/cylindrical_surface.hpp"
+#include "brepscope/kernel/offset_surface.hpp"
 #include "brepscope/kernel/plane.hpp"
 #include "brepscope/kernel/spherical_surface.hpp"
 #include "brepscope/kernel/surface_of_extrusion.hpp"
@@ -18,7 +19,15 @@ namespace brepscope {
 /// A surface is a value: one of the concrete kinds, dispatched with std::visit.
 using Surface = std::variant<Plane, CylindricalSurface, ConicalSurface, SphericalSurface,
                              ToroidalSurface, BSplineSurface, SurfaceOfRevolution,
-                             SurfaceOfExtrusion>;
+                             SurfaceOfExtrusion, OffsetSurface>;
+
+struct SurfaceHolder {
+    Surface surface;
+};
+
+/// The surface at signed distance `distance` along the normal of `basis`.
+OffsetSurface offset(Surface basis, double distance);
+inline const Surface& basis(const OffsetSurface& s) { return s.basis_holder().surface; }
 
 Point3 point(const Surface& s, double u, double v);
 SurfaceDerivatives derivatives(const Surface& s, double u, double v);
@@ -31,7 +40,8 @@ double u_period(const Surface& s);
 double v_period(const Surface& s);
 Singularities singularities(const Surface& s, const Tolerance& tol = {});
 Surface transformed(const Surface& s, const Transform& t);
-/// "plane", "cylinder", "cone", "sphere", "torus", "bspline", "revolution", "extrusion".
+/// "plane", "cylinder", "cone", "sphere", "torus", "bspline", "revolution", "extrusion",
+/// "offset".
 std::string_view kind_name(const Surface& s);
 
 /// The rotation axis of a surface that has one (cylinder, cone, sphere, torus, surface of
