@@ -1,5 +1,15 @@
 # ISO 10303-21 reading and writing; depends on the kernel only.
 brepscope_library(brepscope_step step SOURCES
+  src/diagnostic.cpp
+  src/entity_table.cpp
+  src/header.cpp
+  src/id_index.cpp
+  src/iso8859_tables.cpp
+  src/mapped_file.cpp
+  src/parser.cpp
+  src/reader.cpp
   src/schema.cpp
+  src/string_codec.cpp
+  src/symbol_table.cpp
 )
 target_link_libraries(brepscope_step PUBLIC brepscope_kernel)
