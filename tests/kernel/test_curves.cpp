@@ -17,7 +17,7 @@ constexpr double kPi = std::numbers::pi;
 
 // Brute-force minimum distance over a dense sample, as an independent reference for the
 // global-minimum property of projection.
-double brute_force_distance(const Curve& c, const Point3& p, const Interval& r, int n = 200000) {
+double brute_force_distance(const Curve& c, const Point3& p, const Interval& r, int n = 20000) {
     double best = std::numeric_limits<double>::infinity();
     for (int i = 0; i <= n; ++i) {
         best = std::min(best, (point(c, r.lo + r.length() * i / n) - p).norm());

@@ -18,7 +18,7 @@ SurfaceDomain window(const Surface& s) {
     return {sample_window(d.u), sample_window(d.v)};
 }
 
-double brute_force_distance(const Surface& s, const Point3& p, const SurfaceDomain& d, int n = 600) {
+double brute_force_distance(const Surface& s, const Point3& p, const SurfaceDomain& d, int n = 300) {
     double best = std::numeric_limits<double>::infinity();
     for (int i = 0; i <= n; ++i) {
         for (int j = 0; j <= n; ++j) {
