@@ -6,4 +6,5 @@ brepscope_test(kernel_tests
     test_surfaces.cpp
     test_arc_length.cpp
     test_transforms.cpp
+    test_same_geometry.cpp
   LIBS brepscope_kernel)
