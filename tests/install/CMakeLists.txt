@@ -7,6 +7,7 @@ add_test(NAME "install: find_package(brepscope) consumer builds and runs"
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
                  -DGENERATOR=${CMAKE_GENERATOR}
                  -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DSANITIZE=${BREPSCOPE_SANITIZE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties("install: find_package(brepscope) consumer builds and runs"
                      PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)

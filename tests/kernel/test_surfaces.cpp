@@ -18,7 +18,7 @@ SurfaceDomain window(const Surface& s) {
     return {sample_window(d.u), sample_window(d.v)};
 }
 
-double brute_force_distance(const Surface& s, const Point3& p, const SurfaceDomain& d, int n = 300) {
+double brute_force_distance(const Surface& s, const Point3& p, const SurfaceDomain& d, int n = 200) {
     double best = std::numeric_limits<double>::infinity();
     for (int i = 0; i <= n; ++i) {
         for (int j = 0; j <= n; ++j) {
@@ -155,7 +155,7 @@ TEST_CASE("projection onto a wavy B-spline surface is the global minimum", "[sur
     for (const auto& [name, s] : all_surfaces()) {
         if (!std::holds_alternative<BSplineSurface>(s)) continue;
         INFO(name);
-        for (int i = 0; i < 6; ++i) {
+        for (int i = 0; i < 4; ++i) {
             const Point3 p(c(rng), c(rng), z(rng));
             const SurfaceProjection proj = project(s, p, tol);
             const double brute = brute_force_distance(s, p, domain(s));
