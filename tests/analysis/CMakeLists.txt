@@ -1,1 +1,6 @@
-brepscope_test(analysis_tests SOURCES test_topology_view.cpp test_rotation_match.cpp LIBS brepscope_analysis)
+brepscope_test(analysis_tests
+  SOURCES
+    test_complexity_combination.cpp
+    test_rotation_match.cpp
+    test_topology_view.cpp
+  LIBS brepscope_analysis)
