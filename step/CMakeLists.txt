@@ -7,7 +7,9 @@ brepscope_library(brepscope_step step SOURCES
   src/iso8859_tables.cpp
   src/mapped_file.cpp
   src/parser.cpp
+  src/part21_writer.cpp
   src/reader.cpp
+  src/reference_cycles.cpp
   src/schema.cpp
   src/string_codec.cpp
   src/symbol_table.cpp

@@ -1,6 +1,8 @@
 #include "parser.hpp"
 
+#include <algorithm>
 #include <array>
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -8,6 +10,10 @@
 
 #include "brepscope/step/detail/tape.hpp"
 #include "brepscope/step/string_codec.hpp"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace brepscope::step::detail {
 
@@ -52,6 +58,37 @@ inline bool is(char c, std::uint8_t cls) {
 
 constexpr std::size_t kMaxQuoted = 40;  // longest token excerpt quoted in a message
 
+// 10^0 .. 10^22: the powers of ten that are exact doubles.
+constexpr double kPowersOf10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                  1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                  1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// The first of `;`, `'`, `/`, CR or LF at or after p: where recovery must look closer.
+// Vectorised, so skipping a huge run of garbage costs a fraction of a cycle per byte.
+const char* find_recovery_stop(const char* p, const char* end) {
+#if defined(__SSE2__)
+    const __m128i semicolon = _mm_set1_epi8(';');
+    const __m128i quote = _mm_set1_epi8('\'');
+    const __m128i slash = _mm_set1_epi8('/');
+    const __m128i lf = _mm_set1_epi8('\n');
+    const __m128i cr = _mm_set1_epi8('\r');
+    while (end - p >= 16) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+        const __m128i hit =
+            _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi8(v, semicolon), _mm_cmpeq_epi8(v, quote)),
+                         _mm_or_si128(_mm_cmpeq_epi8(v, slash),
+                                      _mm_or_si128(_mm_cmpeq_epi8(v, lf), _mm_cmpeq_epi8(v, cr))));
+        const auto mask = static_cast<unsigned>(_mm_movemask_epi8(hit));
+        if (mask != 0)
+            return p + std::countr_zero(mask);
+        p += 16;
+    }
+#endif
+    while (p < end && *p != ';' && *p != '\'' && *p != '/' && *p != '\n' && *p != '\r')
+        ++p;
+    return p;
+}
+
 std::string hex_byte(unsigned char c) {
     static constexpr char kDigits[] = "0123456789ABCDEF";
     return std::string("byte 0x") + kDigits[c >> 4] + kDigits[c & 0xF];
@@ -81,9 +118,11 @@ class Parser {
         const std::size_t n = static_cast<std::size_t>(end_ - begin_);
         // Rough sizes from real files (about one tape word per 5 bytes, one entity per 60),
         // so most files never reallocate; capacity beyond use is never touched.
-        st_.tape.reserve(n / 5 + 64);
-        st_.entities.reserve(n / 60 + 16);
-        st_.arena.reserve(n / 32 + 64);
+        // Capped, so a huge hostile file reserves nothing it will not use; beyond the caps
+        // the buffers grow by realloc (mremap for large blocks).
+        st_.tape.reserve(std::min<std::size_t>(n / 8 + 64, std::size_t{1} << 21));
+        st_.entities.reserve(std::min<std::size_t>(n / 64 + 16, std::size_t{1} << 18));
+        st_.arena.reserve(std::min<std::size_t>(n / 32 + 64, std::size_t{1} << 22));
 
         skip_ws();
         if (!match_literal("ISO-10303-21")) {
@@ -266,13 +305,31 @@ class Parser {
         return false;
     }
 
-    // Skips to just past the next ';' outside strings and comments: the recovery point.
-    void recover() {
+    // Skips to just past the next ';' outside strings and comments: the recovery point. Also
+    // stops before a line that starts with `#<digit>`, so an entity that lost its ';' does
+    // not swallow the next one.
+    void recover(bool entity_failed = false) {
+        if (entity_failed && starts_entity_line(p_))
+            return;  // the error token is the next entity: nothing to skip
         while (p_ < end_) {
+            p_ = find_recovery_stop(p_, end_);
+            if (p_ == end_)
+                return;
             const char c = *p_;
             if (c == ';') {
                 ++p_;
                 return;
+            }
+            if (c == '\n' || c == '\r') {
+                const char* q = p_ + 1;
+                while (q < end_ && (*q == ' ' || *q == '\t' || *q == '\n' || *q == '\r'))
+                    ++q;
+                if (end_ - q >= 2 && *q == '#' && is(q[1], c_digit)) {
+                    p_ = q;
+                    return;
+                }
+                p_ = q;
+                continue;
             }
             if (c == '\'') {
                 const void* q = std::memchr(p_ + 1, '\'', static_cast<std::size_t>(end_ - p_ - 1));
@@ -283,6 +340,20 @@ class Parser {
                 ++p_;
             }
         }
+    }
+
+    // Whether `q` is a `#<digit>` with only blanks before it on its line.
+    bool starts_entity_line(const char* q) const {
+        if (end_ - q < 2 || *q != '#' || !is(q[1], c_digit))
+            return false;
+        for (const char* b = q; b > begin_; --b) {
+            const char c = b[-1];
+            if (c == '\n' || c == '\r')
+                return true;
+            if (c != ' ' && c != '\t')
+                return false;
+        }
+        return true;
     }
 
     // Scans a keyword at p_ (which is a keyword start). The name is upper-cased (EXPRESS is
@@ -331,8 +402,9 @@ class Parser {
         return true;
     }
 
-    // `#` has been consumed; reads the digits of an id.
-    bool read_id(EntityId& id, const char* hash) {
+    // `#` has been consumed; reads the digits of an id: an entity's name (`#12=`) when
+    // `name`, else a reference in a parameter.
+    bool read_id(EntityId& id, const char* hash, bool name) {
         const char* s = p_;
         std::uint64_t v = 0;
         bool overflow = false;
@@ -349,14 +421,17 @@ class Parser {
             if (at_end())
                 return eof_error();
             error(DiagnosticKind::syntax_error, hash, [&] {
-                return "expected digits after '#' in " + context() + ", found " + describe(p_);
+                return "expected digits after '#' in " +
+                       (name ? std::string("an entity name") : position(false)) + ", found " +
+                       describe(p_);
             });
             return false;
         }
         if (overflow) {
             error(DiagnosticKind::id_out_of_range, hash, [&] {
-                return "entity id #" + excerpt(s, static_cast<std::size_t>(p_ - s)) + " in " +
-                       context() + " is beyond the largest id, 2^63 - 1";
+                return "entity id #" + excerpt(s, static_cast<std::size_t>(p_ - s)) +
+                       (name ? std::string() : " in " + position(false)) +
+                       " is beyond the largest id, 2^63 - 1";
             });
             return false;
         }
@@ -375,8 +450,7 @@ class Parser {
             len >>= 7;
             a.push_back(len ? static_cast<unsigned char>(b | 0x80) : b);
         } while (len);
-        a.insert(a.end(), reinterpret_cast<const unsigned char*>(s),
-                 reinterpret_cast<const unsigned char*>(s) + n);
+        a.append(reinterpret_cast<const unsigned char*>(s), n);
         return at;
     }
 
@@ -449,7 +523,7 @@ class Parser {
             });
             return false;
         }
-        if (p_ == s || *s > '3' || (p_ - s == 1 && *s != '0')) {
+        if (p_ == s || *s > '3') {
             error(DiagnosticKind::invalid_binary, open, [&] {
                 return "a binary starts with its count of unused bits, 0 to 3 (" + position(false) +
                        ")";
@@ -508,8 +582,14 @@ class Parser {
         if (*q == '+' || *q == '-')
             ++q;
         const char* digits = q;
-        while (q < end_ && is(*q, c_digit))
+        // The digits as an integer, for the exact fast path below; 19 digits cannot overflow.
+        std::uint64_t mantissa = 0;
+        int significant = 0;  // digits accumulated after leading zeros
+        bool exact = true;    // every significant digit is in `mantissa`
+        while (q < end_ && is(*q, c_digit)) {
+            accumulate(mantissa, significant, exact, *q);
             ++q;
+        }
         if (q == digits) {
             p_ = q;
             if (at_end())
@@ -523,20 +603,31 @@ class Parser {
         const char* int_end = q;
         bool real = false;
         bool point = false;
+        std::int64_t exponent = 0;  // decimal exponent applying to `mantissa`
         if (q < end_ && *q == '.') {
             real = point = true;
             ++q;
-            while (q < end_ && is(*q, c_digit))
+            const char* f = q;
+            while (q < end_ && is(*q, c_digit)) {
+                accumulate(mantissa, significant, exact, *q);
                 ++q;
+            }
+            exponent -= q - f;
         }
         if (q < end_ && (*q == 'E' || *q == 'e')) {
             real = true;
             ++q;
+            const bool exp_negative = q < end_ && *q == '-';
             if (q < end_ && (*q == '+' || *q == '-'))
                 ++q;
             const char* e = q;
-            while (q < end_ && is(*q, c_digit))
+            std::int64_t written = 0;
+            while (q < end_ && is(*q, c_digit)) {
+                if (written < 1'000'000'000)
+                    written = written * 10 + (*q - '0');
                 ++q;
+            }
+            exponent += exp_negative ? -written : written;
             if (q == e) {
                 p_ = q;
                 if (at_end())
@@ -559,6 +650,19 @@ class Parser {
                 });
             }
             double v = 0;
+            if (exact && mantissa <= (std::uint64_t{1} << 53) && exponent >= -22 &&
+                exponent <= 22) {
+                // Clinger's fast path: mantissa and 10^|exponent| are exact doubles, so one
+                // IEEE multiplication or division gives the correctly rounded result.
+                const auto m = static_cast<double>(mantissa);
+                v = exponent >= 0 ? m * kPowersOf10[exponent] : m / kPowersOf10[-exponent];
+                scratch_.push_back(real_word(negative ? -v : v));
+                return true;
+            }
+            if (exact && mantissa == 0) {
+                scratch_.push_back(real_word(negative ? -0.0 : 0.0));
+                return true;
+            }
             const auto r = std::from_chars(*s == '+' ? s + 1 : s, q, v);
             if (r.ec == std::errc::result_out_of_range) {
                 if (decimal_magnitude(digits, q) < 0) {
@@ -603,6 +707,17 @@ class Parser {
                                ? box_integer(v)
                                : wide_word(Tag::wide_integer, v));
         return true;
+    }
+
+    static void accumulate(std::uint64_t& mantissa, int& significant, bool& exact, char digit) {
+        if (significant == 0 && digit == '0')
+            return;  // leading zeros change nothing
+        if (significant < 19) {
+            mantissa = mantissa * 10 + static_cast<std::uint64_t>(digit - '0');
+            ++significant;
+        } else {
+            exact = false;
+        }
     }
 
     // Decimal exponent of the leading significant digit of a real's text (digits..end),
@@ -673,9 +788,8 @@ class Parser {
         } else {
             const std::uint64_t block = tape.size();
             tape.push_back(scratch_.size() - f.start);
-            tape.insert(tape.end(), scratch_.begin() + static_cast<std::ptrdiff_t>(f.start),
-                        scratch_.end());
-            scratch_.resize(f.start);
+            tape.append(scratch_.data() + f.start, scratch_.size() - f.start);
+            scratch_.truncate(f.start);
             w = box(Tag::list, block);
         }
         if (frames_.empty()) {
@@ -733,7 +847,7 @@ class Parser {
                 case '#': {
                     const char* at = p_++;
                     EntityId id = 0;
-                    if (!read_id(id, at))
+                    if (!read_id(id, at, false))
                         return false;
                     scratch_.push_back(
                         id <= kPayloadMask
@@ -826,9 +940,9 @@ class Parser {
     };
     Marks marks() const { return {st_.tape.size(), st_.arena.size(), st_.wide.size()}; }
     void rollback(const Marks& m) {
-        st_.tape.resize(m.tape);
-        st_.arena.resize(m.arena);
-        st_.wide.resize(m.wide);
+        st_.tape.truncate(m.tape);
+        st_.arena.truncate(m.arena);
+        st_.wide.truncate(m.wide);
     }
 
     void sections() {
@@ -1040,15 +1154,16 @@ class Parser {
 
     void entity() {
         const char* start = p_++;
-        where_ = Where::entity;
+        where_ = Where::top;  // no id yet to name in diagnostics
         entity_has_type_ = false;
         entity_id_ = 0;
         EntityId id = 0;
-        if (!read_id(id, start)) {
+        if (!read_id(id, start, true)) {
             if (!at_end())
                 recover();
             return;
         }
+        where_ = Where::entity;
         entity_id_ = id;
         const Marks m = marks();
         EntitySlot slot;
@@ -1063,7 +1178,7 @@ class Parser {
             slot.type = entity_type_;
             st_.entities.push_back(slot);
             if (!at_end())
-                recover();
+                recover(true);
             return;
         }
         st_.entities.push_back(slot);
@@ -1154,7 +1269,7 @@ class Parser {
             auto& tape = st_.tape;
             slot.block = tape.size();
             tape.push_back(complex_.size() / 2);
-            tape.insert(tape.end(), complex_.begin(), complex_.end());
+            tape.append(complex_.data(), complex_.size());
             slot.type = entity_type_;
             slot.partials = static_cast<std::uint32_t>(complex_.size() / 2);
             slot.flags = entity_complex;
@@ -1194,9 +1309,9 @@ class Parser {
     Symbol header_type_{};
     bool eof_explained_ = false;  // an unterminated string/comment already explains the EOF
 
-    std::vector<std::uint64_t> scratch_;  // elements of the open lists, innermost last
+    PodBuffer<std::uint64_t> scratch_;  // elements of the open lists, innermost last
     std::vector<Frame> frames_;
-    std::vector<std::uint64_t> complex_;
+    PodBuffer<std::uint64_t> complex_;
     std::string upper_;
     std::string decoded_;
     std::vector<StringIssue> issues_;

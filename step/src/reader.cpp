@@ -51,12 +51,12 @@ void index_and_resolve(detail::TableStorage& st, detail::DiagnosticSink& sink) {
         }
     }
     auto& tape = st.tape;
+    std::vector<EntityId> reported;  // dangling ids already reported for this entity
     for (std::size_t k = 0; k < entities.size(); ++k) {
         const std::uint64_t begin = entities[k].tape_begin;
         const std::uint64_t end =
             k + 1 < entities.size() ? entities[k + 1].tape_begin : tape.size();
-        EntityId last_dangling = 0;
-        bool reported = false;
+        reported.clear();
         for (std::uint64_t t = begin; t < end; ++t) {
             const std::uint64_t w = tape[t];
             const Tag tag = detail::tag_of(w);
@@ -70,10 +70,9 @@ void index_and_resolve(detail::TableStorage& st, detail::DiagnosticSink& sink) {
                 tape[t] = detail::box(Tag::entity, target);
                 continue;
             }
-            if (reported && id == last_dangling)
+            if (std::find(reported.begin(), reported.end(), id) != reported.end())
                 continue;  // once per entity and id
-            reported = true;
-            last_dangling = id;
+            reported.push_back(id);
             const auto& e = entities[k];
             if (!sink.accepting()) {
                 sink.count_suppressed(Severity::error);

@@ -206,7 +206,11 @@ class Decoder {
                             std::to_string(at) + " needs groups of " + std::to_string(digits) +
                             " hexadecimal digits ended by \\X0\\");
                 append_utf8(out_, kReplacement);
-                return;  // the rest is read as plain text
+                // Drop the rest of the sequence up to its \X0\, if there is one.
+                const std::size_t close = raw_.find("\\X0\\", i_);
+                if (close != std::string_view::npos)
+                    i_ = close + 4;
+                return;
             }
             i_ += static_cast<std::size_t>(digits);
             auto cp = static_cast<char32_t>(v);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "brepscope/step/detail/id_index.hpp"
+#include "brepscope/step/detail/pod_buffer.hpp"
 #include "brepscope/step/diagnostic.hpp"
 #include "brepscope/step/symbol_table.hpp"
 
@@ -28,11 +29,11 @@ struct EntitySlot {
 };
 
 struct TableStorage {
-    std::vector<std::uint64_t> tape;  // tape[0] == 0: the shared empty list block
-    std::vector<unsigned char> arena;
-    std::vector<std::int64_t> wide;
+    PodBuffer<std::uint64_t> tape;   // tape[0] == 0: the shared empty list block
+    PodBuffer<unsigned char> arena;  // arena[0] == 0: the shared empty string
+    PodBuffer<std::int64_t> wide;
     SymbolTable symbols;
-    std::vector<EntitySlot> entities;  // in file order
+    PodBuffer<EntitySlot> entities;  // in file order
     IdIndex ids;
 };
 
