@@ -21,6 +21,16 @@ brepscope_library(brepscope_kernel kernel SOURCES
   src/tolerance.cpp
   src/toroidal_surface.cpp
   src/version.cpp
+  src/topology/builders.cpp
+  src/topology/diagnostic.cpp
+  src/topology/euler_ops.cpp
+  src/topology/geometry_match.cpp
+  src/topology/loop_geometry.cpp
+  src/topology/maximal_view.cpp
+  src/topology/model.cpp
+  src/topology/pcurve.cpp
+  src/topology/queries.cpp
+  src/topology/validator.cpp
 )
 target_link_libraries(brepscope_kernel PUBLIC Eigen3::Eigen)
 target_compile_definitions(brepscope_kernel PRIVATE BREPSCOPE_VERSION="${PROJECT_VERSION}")

@@ -18,6 +18,7 @@ function(brepscope_test name)
 endfunction()
 
 add_subdirectory(kernel)
+add_subdirectory(topology)
 add_subdirectory(step)
 add_subdirectory(analysis)
 add_subdirectory(install)

@@ -1,0 +1,60 @@
+#pragma once
+
+#include <optional>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "brepscope/kernel/tolerance.hpp"
+#include "brepscope/kernel/topology/model.hpp"
+
+namespace brepscope::topology {
+
+/// Samples per curved piece (a conic or B-spline p-curve, or a 3D curve projected when a
+/// half-edge has no p-curve): enough for a faithful polygon of arcs up to a full turn for
+/// orientation, intersection and area purposes.
+inline constexpr int kLoopSamplesPerCurvedEdge = 16;
+
+/// The (u, v) image of a loop as a polygon: each half-edge contributes its samples in
+/// traversal order (a p-curve where present, else its 3D curve projected onto the face's
+/// surface), moved by whole periods so that each piece starts where the previous one
+/// ended. Junction points appear once per piece (consecutive duplicates are possible).
+struct UvLoop {
+    std::vector<Point2> points;
+    /// Index in `points` of the first sample of each half-edge, in loop order.
+    std::vector<std::size_t> piece_start;
+    std::vector<HalfEdgeId> pieces;
+    /// The last point meets the first without a period jump (poles excepted).
+    bool closed = false;
+    /// Every half-edge contributed from a p-curve (none was projected).
+    bool from_pcurves = true;
+    /// The loop passes through a surface singularity (a pole, an apex) with no degenerate
+    /// edge there: its (u, v) image jumps along the singular line by an amount the loop
+    /// does not say, so areas and orientations of this polygon mean nothing.
+    bool through_pole = false;
+};
+
+/// nullopt for a vertex loop or a loop whose links are broken.
+std::optional<UvLoop> uv_loop(const Model& model, LoopId loop, const Tolerance& tol);
+
+/// Shoelace signed area of a closed polygon (counter-clockwise positive).
+double signed_area(std::span<const Point2> polygon);
+
+/// The first pair of non-adjacent segments of a polyline that cross properly (closed: the
+/// segment from the last point to the first is included). Segments are numbered by their
+/// first point.
+std::optional<std::pair<std::size_t, std::size_t>> first_self_intersection(
+    std::span<const Point2> points, bool closed);
+
+/// Area of a face by Green's theorem over its loops' (u, v) polygons: the integral of
+/// |Su × Sv| over the trimmed domain, positive when the loops are oriented as the face sense
+/// requires (outer counter-clockwise about the face normal). nullopt when a loop does not
+/// close in (u, v) (a seamless periodic band), passes through a pole without a degenerate
+/// edge, or cannot be imaged.
+std::optional<double> face_area(const Model& model, FaceId face, const Tolerance& tol);
+
+/// 3D samples along a loop (vertices and curve interiors), in traversal order.
+std::vector<Point3> loop_points(const Model& model, LoopId loop,
+                                int samples_per_curved_edge = kLoopSamplesPerCurvedEdge);
+
+}  // namespace brepscope::topology

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <vector>
+
+#include "brepscope/kernel/tolerance.hpp"
+#include "brepscope/kernel/topology/model.hpp"
+
+namespace brepscope::topology {
+
+/// The symmetry paper's maximal topology: an intrinsic topology that does not depend on how
+/// an exporter split periodic faces or edges.
+///
+/// - Maximal faces: adjacent faces (across a manifold edge) on the same underlying surface
+///   (same_underlying_surface: same kind and geometry within tolerance, any frame) with
+///   agreeing face normals are merged. An edge left with both half-edges in one loop is
+///   removed when it is a spur, or a bridge on a non-periodic surface; on a periodic surface
+///   it is the merged face's seam and stays (seams are not model edges: counts() and the
+///   metrics skip them).
+/// - Maximal edges: two edges on the same underlying curve meeting at a vertex that no other
+///   edge uses are merged, repeatedly.
+///
+/// The result is a new, compacted model with maps both ways.
+struct MaximalView {
+    Model model;
+    /// By original face index: the maximal face containing it (invalid for removed faces).
+    std::vector<FaceId> face_map;
+    /// By maximal face index: the original faces merged into it, in increasing order.
+    std::vector<std::vector<FaceId>> face_origins;
+    /// By original edge index: the maximal edge it is part of; invalid when it vanished
+    /// inside a merged face (see vanished_into).
+    std::vector<EdgeId> edge_map;
+    /// By original edge index: for an edge that vanished, the maximal face it lies inside.
+    std::vector<FaceId> vanished_into;
+    /// By maximal edge index: the original edges it is made of, in increasing order.
+    std::vector<std::vector<EdgeId>> edge_origins;
+    /// By original vertex index: the same vertex in the view; invalid when it vanished.
+    std::vector<VertexId> vertex_map;
+};
+
+MaximalView maximal_view(const Model& model, const Tolerance& tol);
+
+}  // namespace brepscope::topology

@@ -1,0 +1,258 @@
+#include <map>
+#include <numbers>
+
+#include "support.hpp"
+
+using namespace topo_test;
+
+namespace {
+
+const Tolerance kTol = test_tolerance();
+
+HalfEdgeId leaving(const Model& m, FaceId face, VertexId v) {
+    for (const HalfEdgeId h : loop_half_edges(m, *outer_loop(m, face))) {
+        if (m.start_vertex(h) == v) {
+            return h;
+        }
+    }
+    return HalfEdgeId();
+}
+
+void require_same_counts(const Model& a, const Model& b) {
+    const TopologyCounts x = counts(a), y = counts(b);
+    CHECK(x.faces == y.faces);
+    CHECK(x.edges == y.edges);
+    CHECK(x.seam_edges == y.seam_edges);
+    CHECK(x.degenerate_edges == y.degenerate_edges);
+    CHECK(x.model_edges == y.model_edges);
+    CHECK(x.vertices == y.vertices);
+    CHECK(x.loops == y.loops);
+}
+
+}  // namespace
+
+TEST_CASE("maximal view: a split box face merges back", "[topology][maximal]") {
+    Model box;
+    make_box(box, tilted_frame(), 2, 3, 4);
+    Model m = box;
+    const FaceId top = FaceId(1);
+    const auto hs = loop_half_edges(m, *outer_loop(m, top));
+    const EdgeId e0 = m.half_edge(hs[0]).edge, e2 = m.half_edge(hs[2]).edge;
+    const SplitEdge s0 = m.split_edge(e0, 0.5), s2 = m.split_edge(e2, 0.5);
+    const CurveId chord_curve = m.add_curve(
+        Line(m.vertex(s0.vertex).point, m.vertex(s2.vertex).point - m.vertex(s0.vertex).point));
+    const SplitFace sf = m.split_face(leaving(m, top, s0.vertex), leaving(m, top, s2.vertex),
+                                      chord_curve, {0.0, 1.0}, true, kTol);
+    REQUIRE_VALID(m, kTol);
+    REQUIRE(counts(m).faces == 7);
+
+    const MaximalView v = maximal_view(m, kTol);
+    require_same_counts(v.model, box);
+    REQUIRE_VALID(v.model, kTol);
+    // Both halves map to one maximal face made of exactly them.
+    const FaceId merged = v.face_map[top.index()];
+    CHECK(v.face_map[sf.face.index()] == merged);
+    CHECK(v.face_origins[merged.index()] == std::vector<FaceId>{top, sf.face});
+    CHECK(*face_area(v.model, merged, kTol) == Approx(6.0));
+    // The chord vanished inside it; each split edge's halves form one maximal edge.
+    CHECK_FALSE(v.edge_map[sf.edge.index()].valid());
+    CHECK(v.vanished_into[sf.edge.index()] == merged);
+    CHECK(v.edge_map[e0.index()] == v.edge_map[s0.edge.index()]);
+    CHECK(v.edge_origins[v.edge_map[e0.index()].index()] == std::vector<EdgeId>{e0, s0.edge});
+    CHECK_FALSE(v.vertex_map[s0.vertex.index()].valid());
+    // Untouched faces map one to one.
+    for (const FaceId f : {FaceId(0), FaceId(2), FaceId(5)}) {
+        CHECK(v.face_origins[v.face_map[f.index()].index()] == std::vector<FaceId>{f});
+    }
+}
+
+TEST_CASE("maximal view: a cylinder split into two half-faces", "[topology][maximal]") {
+    Model cyl;
+    make_cylinder(cyl, tilted_frame(), 1.5, 2.0);
+    const double pi = std::numbers::pi;
+
+    SECTION("split by operations on one surface") {
+        Model m = cyl;
+        FaceId lateral;
+        std::vector<VertexId> at_pi;
+        for (const FaceId f : m.faces()) {
+            if (std::holds_alternative<CylindricalSurface>(m.face_surface(f))) {
+                lateral = f;
+            }
+        }
+        for (const EdgeId e : std::vector<EdgeId>(m.edges().begin(), m.edges().end())) {
+            if (std::holds_alternative<Circle>(m.curve(m.edge(e).curve))) {
+                at_pi.push_back(m.split_edge(e, pi).vertex);
+            }
+        }
+        const CurveId line = m.add_curve(
+            Line(m.vertex(at_pi[0]).point, m.vertex(at_pi[1]).point - m.vertex(at_pi[0]).point));
+        const SplitFace sf =
+            m.split_face(leaving(m, lateral, at_pi[0]), leaving(m, lateral, at_pi[1]), line,
+                         {0.0, 1.0}, true, kTol);
+        REQUIRE_VALID(m, kTol);
+        const TopologyCounts split = counts(m);
+        CHECK(split.faces == 4);
+        CHECK(split.edges == 6);
+        CHECK(split.seam_edges == 0);  // the old seam now separates the two halves
+        CHECK(split.vertices == 4);
+
+        const MaximalView v = maximal_view(m, kTol);
+        require_same_counts(v.model, cyl);
+        CHECK(counts(v.model).model_edges == 2);
+        REQUIRE_VALID(v.model, kTol);
+        CHECK(v.face_map[lateral.index()] == v.face_map[sf.face.index()]);
+        CHECK(*face_area(v.model, v.face_map[lateral.index()], kTol) ==
+              Approx(2 * pi * 1.5 * 2.0).epsilon(1e-9));
+        require_same_counts(maximal_view(v.model, kTol).model, v.model);  // idempotent
+    }
+
+    SECTION("two half-cylinders on different surface entities, as some exporters write") {
+        Model m;
+        const ShellId sh = m.add_shell(m.add_solid(), true);
+        const Frame f0(Point3::Zero(), Vector3::UnitZ(), Vector3::UnitX());
+        const Frame f1(Point3::Zero(), Vector3::UnitZ(), Vector3::UnitY());  // u shifted by π/2
+        const double r = 1.5, h = 2.0;
+        std::array<VertexId, 4> v = {m.add_vertex({r, 0, 0}), m.add_vertex({-r, 0, 0}),
+                                     m.add_vertex({r, 0, h}), m.add_vertex({-r, 0, h})};
+        const Circle bottom(f0, r);
+        const Circle top(Frame(Point3(0, 0, h), Vector3::UnitZ(), Vector3::UnitX()), r);
+        const EdgeId b0 = add_arc_edge(m, v[0], v[1], bottom, 0, pi);
+        const EdgeId b1 = add_arc_edge(m, v[1], v[0], bottom, pi, 2 * pi);
+        const EdgeId t0 = add_arc_edge(m, v[2], v[3], top, 0, pi);
+        const EdgeId t1 = add_arc_edge(m, v[3], v[2], top, pi, 2 * pi);
+        const EdgeId l0 = add_line_edge(m, v[0], v[2]);
+        const EdgeId l1 = add_line_edge(m, v[1], v[3]);
+        const SurfaceId s0 = m.add_surface(CylindricalSurface(f0, r));
+        const SurfaceId s1 = m.add_surface(CylindricalSurface(f1, r));
+        const LoopSpec half0{{{b0, true, {}}, {l1, true, {}}, {t0, false, {}}, {l0, false, {}}},
+                             true};
+        const LoopSpec half1{{{b1, true, {}}, {l0, true, {}}, {t1, false, {}}, {l1, false, {}}},
+                             true};
+        const FaceId a = add_face_from_loops(m, sh, s0, true, std::span(&half0, 1), kTol);
+        const FaceId b = add_face_from_loops(m, sh, s1, true, std::span(&half1, 1), kTol);
+        const SurfaceId pb =
+            m.add_surface(Plane(Frame(Point3::Zero(), -Vector3::UnitZ(), Vector3::UnitX())));
+        const SurfaceId pt =
+            m.add_surface(Plane(Frame(Point3(0, 0, h), Vector3::UnitZ(), Vector3::UnitX())));
+        const LoopSpec lb{{{b1, false, {}}, {b0, false, {}}}, true};
+        const LoopSpec lt{{{t0, true, {}}, {t1, true, {}}}, true};
+        add_face_from_loops(m, sh, pb, true, std::span(&lb, 1), kTol);
+        add_face_from_loops(m, sh, pt, true, std::span(&lt, 1), kTol);
+        REQUIRE_VALID(m, kTol);
+
+        const MaximalView mv = maximal_view(m, kTol);
+        require_same_counts(mv.model, cyl);
+        REQUIRE_VALID(mv.model, kTol);
+        CHECK(mv.face_map[a.index()] == mv.face_map[b.index()]);
+        CHECK(mv.face_origins[mv.face_map[a.index()].index()] == std::vector<FaceId>{a, b});
+        // One of the two lines became the seam, the other vanished inside the face.
+        const bool l0_seam = mv.edge_map[l0.index()].valid();
+        const EdgeId kept = l0_seam ? l0 : l1, gone = l0_seam ? l1 : l0;
+        CHECK(is_seam(mv.model, mv.edge_map[kept.index()]));
+        CHECK(mv.vanished_into[gone.index()] == mv.face_map[a.index()]);
+        CHECK(mv.edge_map[b0.index()] == mv.edge_map[b1.index()]);
+    }
+}
+
+TEST_CASE("maximal view: coplanar faces on different plane entities", "[topology][maximal]") {
+    Model m;
+    const ShellId sh = m.add_shell(SolidId(), false);
+    std::vector<VertexId> v;
+    for (const auto& [x, y] :
+         std::vector<std::pair<double, double>>{{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {0, 1}}) {
+        v.push_back(m.add_vertex({x, y, 0}));
+    }
+    const EdgeId e01 = add_line_edge(m, v[0], v[1]), e12 = add_line_edge(m, v[1], v[2]),
+                 e23 = add_line_edge(m, v[2], v[3]), e34 = add_line_edge(m, v[3], v[4]),
+                 e45 = add_line_edge(m, v[4], v[5]), e50 = add_line_edge(m, v[5], v[0]),
+                 e14 = add_line_edge(m, v[1], v[4]);
+    const SurfaceId p0 = m.add_surface(Plane(Frame()));
+    // The same plane, another frame and the opposite normal (the face flips its sense).
+    const SurfaceId p1 =
+        m.add_surface(Plane(Frame(Point3(5, 5, 0), -Vector3::UnitZ(), Vector3(1, 1, 0))));
+    const LoopSpec left{{{e01, true, {}}, {e14, true, {}}, {e45, true, {}}, {e50, true, {}}}, true};
+    const LoopSpec right{{{e12, true, {}}, {e23, true, {}}, {e34, true, {}}, {e14, false, {}}},
+                         true};
+    add_face_from_loops(m, sh, p0, true, std::span(&left, 1), kTol);
+    add_face_from_loops(m, sh, p1, false, std::span(&right, 1), kTol);
+    REQUIRE_VALID(m, kTol);
+    const MaximalView mv = maximal_view(m, kTol);
+    REQUIRE_VALID(mv.model, kTol);
+    const TopologyCounts c = counts(mv.model);
+    CHECK(c.faces == 1);
+    CHECK(c.edges == 4);
+    CHECK(c.vertices == 4);
+    CHECK(*face_area(mv.model, FaceId(0), kTol) == Approx(2.0));
+    CHECK(mv.edge_origins[mv.edge_map[e01.index()].index()] == std::vector<EdgeId>{e01, e12});
+}
+
+TEST_CASE("maximal view: two U-shaped faces make a plate with a hole", "[topology][maximal]") {
+    Model m;
+    const ShellId sh = m.add_shell(SolidId(), false);
+    const SurfaceId pl = m.add_surface(Plane(Frame()));
+    std::map<std::pair<double, double>, VertexId> vs;
+    std::map<std::pair<VertexId, VertexId>, EdgeId> es;
+    auto vert = [&](double x, double y) {
+        auto it = vs.find({x, y});
+        if (it == vs.end()) {
+            it = vs.emplace(std::pair{x, y}, m.add_vertex({x, y, 0})).first;
+        }
+        return it->second;
+    };
+    auto face = [&](const std::vector<std::pair<double, double>>& pts) {
+        LoopSpec l;
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            const VertexId a = vert(pts[i].first, pts[i].second);
+            const VertexId b =
+                vert(pts[(i + 1) % pts.size()].first, pts[(i + 1) % pts.size()].second);
+            const auto key = std::minmax(a, b);
+            auto it = es.find(key);
+            if (it == es.end()) {
+                it = es.emplace(key, add_line_edge(m, key.first, key.second)).first;
+            }
+            l.coedges.push_back({it->second, a == key.first, std::nullopt});
+        }
+        add_face_from_loops(m, sh, pl, true, std::span(&l, 1), kTol);
+    };
+    face({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 3}, {2, 3}, {2, 4}, {0, 4}});
+    face({{2, 0}, {4, 0}, {4, 4}, {2, 4}, {2, 3}, {3, 3}, {3, 1}, {2, 1}});
+    REQUIRE_VALID(m, kTol);
+    const MaximalView mv = maximal_view(m, kTol);
+    REQUIRE_VALID(mv.model, kTol);
+    const TopologyCounts c = counts(mv.model);
+    CHECK(c.faces == 1);
+    CHECK(c.loops == 2);
+    CHECK(c.edges == 8);
+    CHECK(c.vertices == 8);
+    CHECK(outer_loop(mv.model, FaceId(0)).has_value());
+    CHECK(inner_loops(mv.model, FaceId(0)).size() == 1);
+    CHECK(*face_area(mv.model, FaceId(0), kTol) == Approx(12.0));
+    const ShellEuler eu = shell_euler(mv.model, ShellId(0));
+    CHECK(eu.boundaries == 2);
+    CHECK(eu.genus == 0);
+}
+
+TEST_CASE("maximal view: nothing to merge leaves the model unchanged", "[topology][maximal]") {
+    std::vector<Model> models(5);
+    make_box(models[0], tilted_frame(), 1, 2, 3);
+    make_sphere(models[1], tilted_frame(), 2);
+    make_torus(models[2], tilted_frame(), 3, 1);
+    make_cone(models[3], tilted_frame(), 2, 0, 1);
+    make_extrusion(models[4], Frame(),
+                   std::vector<ProfileLoop>{{line_from({0, 0}), arc_from({3, 0}, {3, 1}, true),
+                                             line_from({3, 2}), line_from({0, 2})}},
+                   1.0);
+    for (const Model& m : models) {
+        const MaximalView v = maximal_view(m, kTol);
+        require_same_counts(v.model, m);
+        REQUIRE_VALID(v.model, kTol);
+        for (const FaceId f : m.faces()) {
+            CHECK(v.face_map[f.index()] == f);
+            CHECK(v.face_origins[f.index()] == std::vector<FaceId>{f});
+        }
+        for (const EdgeId e : m.edges()) {
+            CHECK(v.edge_map[e.index()] == e);
+        }
+    }
+}

@@ -1,0 +1,293 @@
+#include <algorithm>
+#include <map>
+
+#include "support.hpp"
+
+using namespace topo_test;
+
+namespace {
+
+// Planar faces in z = 0 from point lists, in one open shell; each list is traversed in the
+// order given (counter-clockwise about +z is a correctly oriented face with same_sense).
+struct Sheet {
+    Model m;
+    ShellId shell;
+    SurfaceId plane;
+    std::vector<VertexId> v;
+    std::map<std::pair<std::size_t, std::size_t>, EdgeId> edges;
+
+    Sheet() {
+        shell = m.add_shell(SolidId(), false);
+        plane = m.add_surface(Plane(Frame()));
+    }
+    std::size_t point(double x, double y) {
+        v.push_back(m.add_vertex(Point3(x, y, 0)));
+        return v.size() - 1;
+    }
+    CoedgeSpec coedge(std::size_t a, std::size_t b) {
+        const auto key = std::minmax(a, b);
+        auto it = edges.find(key);
+        if (it == edges.end()) {
+            it = edges.emplace(key, add_line_edge(m, v[key.first], v[key.second])).first;
+        }
+        return {it->second, a < b, std::nullopt};
+    }
+    FaceId face(const std::vector<std::size_t>& ring, bool same_sense = true) {
+        LoopSpec l;
+        for (std::size_t i = 0; i < ring.size(); ++i) {
+            l.coedges.push_back(coedge(ring[i], ring[(i + 1) % ring.size()]));
+        }
+        return add_face_from_loops(m, shell, plane, same_sense, std::span(&l, 1), test_tolerance());
+    }
+};
+
+const Tolerance kTol = test_tolerance();
+
+void require_only(const std::vector<Diagnostic>& ds, DiagnosticKind kind,
+                  std::vector<EntityRef> entities) {
+    INFO(describe(ds));
+    std::vector<EntityRef> got;
+    for (const Diagnostic& d : ds) {
+        CHECK(d.kind == kind);
+        got.push_back(d.entity);
+    }
+    std::sort(got.begin(), got.end());
+    std::sort(entities.begin(), entities.end());
+    REQUIRE(got == entities);
+}
+
+}  // namespace
+
+TEST_CASE("validator: partner symmetry", "[topology][validator]") {
+    Model m;
+    make_box(m, Frame(), 2, 3, 4);
+    const auto hs = edge_half_edges(m, EdgeId(5));
+    REQUIRE(hs.size() == 2);
+    m.raw(hs[1]).radial_next = hs[1];  // a ring that never returns to the first half-edge
+    const auto ds = check(m, kTol);
+    require_only(ds, DiagnosticKind::partner_asymmetric, {ref(hs[1])});
+    CHECK(ds[0].related == std::vector<EntityRef>{ref(EdgeId(5))});
+}
+
+TEST_CASE("validator: loop next-chain not a cycle", "[topology][validator]") {
+    Model m;
+    make_box(m, Frame(), 2, 3, 4);
+    const LoopId l = LoopId(2);
+    const auto hs = loop_half_edges(m, l);
+    m.raw(hs[1]).next = hs[3];  // skips hs[2]
+    require_only(check(m, kTol), DiagnosticKind::loop_not_closed, {ref(l)});
+}
+
+TEST_CASE("validator: vertex continuity along a loop", "[topology][validator]") {
+    Sheet s;
+    const auto a = s.point(0, 0), b = s.point(1, 0), c = s.point(1, 1), d = s.point(0, 1);
+    const auto d2 = s.point(0, 1.001);  // a second vertex near d
+    LoopSpec l;
+    l.coedges = {s.coedge(a, b), s.coedge(b, c), s.coedge(c, d), s.coedge(d2, a)};
+    const FaceId f = add_face_from_loops(s.m, s.shell, s.plane, true, std::span(&l, 1), kTol);
+    const auto ds = check(s.m, kTol);
+    require_only(ds, DiagnosticKind::loop_vertex_gap, {ref(*outer_loop(s.m, f))});
+    REQUIRE(ds[0].deviation);
+    CHECK(*ds[0].deviation == Approx(0.001));
+}
+
+TEST_CASE("validator: vertex-edge disk cycle", "[topology][validator]") {
+    Model m;
+    make_box(m, Frame(), 2, 3, 4);
+    // Vertex 0 claims an edge of the opposite corner.
+    const EdgeId far = vertex_edges(m, VertexId(7))[0];
+    m.raw(VertexId(0)).first_edge = far;
+    require_only(check(m, kTol), DiagnosticKind::disk_cycle_broken, {ref(VertexId(0))});
+}
+
+TEST_CASE("validator: face loop list and dangling references", "[topology][validator]") {
+    SECTION("a face that lost its loop list") {
+        Model m;
+        make_box(m, Frame(), 2, 3, 4);
+        m.raw(FaceId(4)).first_loop = LoopId();
+        require_only(check(m, kTol), DiagnosticKind::list_inconsistent, {ref(FaceId(4))});
+    }
+    SECTION("a half-edge naming a missing p-curve") {
+        Model m;
+        make_box(m, Frame(), 2, 3, 4);
+        m.raw(HalfEdgeId(9)).pcurve = PCurveId(100000);
+        require_only(check(m, kTol), DiagnosticKind::invalid_reference, {ref(HalfEdgeId(9))});
+    }
+}
+
+TEST_CASE("validator: vertex off its curves", "[topology][validator]") {
+    Model m;
+    make_box(m, Frame(), 2, 3, 4);
+    m.raw(VertexId(0)).point += Vector3(0.01, 0, 0);
+    const auto ds = check(m, kTol);
+    require_only(ds, DiagnosticKind::vertex_off_curve, {ref(VertexId(0))});
+    CHECK(ds[0].related.size() == 3);
+    CHECK(*ds[0].deviation == Approx(0.01));
+}
+
+TEST_CASE("validator: edge curve off its faces' surfaces", "[topology][validator]") {
+    Model m;
+    make_box(m, Frame(), 2, 3, 4);
+    // Bend edge 0 outward: a quadratic through both ends whose middle bulges off both faces.
+    const EdgeId e = EdgeId(0);
+    const Edge& ed = m.edge(e);
+    const Point3 a = m.vertex(ed.start).point, b = m.vertex(ed.end).point;
+    std::vector<FaceId> fs = edge_faces(m, e);
+    REQUIRE(fs.size() == 2);
+    Vector3 out = Vector3::Zero();
+    for (const FaceId f : fs) {
+        out += std::get<Plane>(m.face_surface(f)).normal();
+    }
+    const Point3 mid = 0.5 * (a + b) + 0.05 * out;
+    m.raw(ed.curve) = BSplineCurve(2, {0, 0, 0, 1, 1, 1}, {a, 2.0 * mid - 0.5 * (a + b), b});
+    const auto ds = check(m, kTol);
+    require_only(ds, DiagnosticKind::edge_off_surface, {ref(e)});
+    CHECK(ds[0].related.size() == 2);
+    CHECK(*ds[0].deviation == Approx(0.05).epsilon(0.05));
+}
+
+TEST_CASE("validator: p-curve disagreeing with its edge", "[topology][validator]") {
+    Model m;
+    make_box(m, Frame(), 2, 3, 4);
+    const HalfEdgeId h = HalfEdgeId(0);
+    PCurve& p = m.raw(m.half_edge(h).pcurve);
+    p = shifted(p, Vector2(0.0, -0.1));
+    const auto ds = check(m, kTol);
+    require_only(ds, DiagnosticKind::pcurve_off_curve, {ref(h)});
+    CHECK(*ds[0].deviation == Approx(0.1));
+}
+
+TEST_CASE("validator: degenerate edge away from any pole", "[topology][validator]") {
+    Sheet s;
+    const auto a = s.point(0, 0), b = s.point(1, 0), c = s.point(1, 1), d = s.point(0, 1);
+    const EdgeId deg = s.m.add_degenerate_edge(s.v[a], {0.0, 1.0});
+    LoopSpec l;
+    l.coedges = {
+        s.coedge(a, b), s.coedge(b, c), s.coedge(c, d), s.coedge(d, a), {deg, true, std::nullopt}};
+    add_face_from_loops(s.m, s.shell, s.plane, true, std::span(&l, 1), kTol);
+    require_only(check(s.m, kTol), DiagnosticKind::degenerate_edge_not_at_pole, {ref(deg)});
+}
+
+TEST_CASE("validator: zero-length edge (a warning)", "[topology][validator]") {
+    Model m;
+    const VertexId a = m.add_vertex({0, 0, 0}), b = m.add_vertex({1e-8, 0, 0});
+    const EdgeId e = add_line_edge(m, a, b);
+    const auto ds = check(m, kTol);
+    require_only(ds, DiagnosticKind::zero_length_edge, {ref(e)});
+    CHECK(ds[0].severity == Severity::warning);
+}
+
+TEST_CASE("validator: orientation across a manifold edge", "[topology][validator]") {
+    Sheet s;
+    const auto a = s.point(0, 0), b = s.point(1, 0), c = s.point(1, 1), d = s.point(0, 1);
+    const auto e = s.point(2, 0), f = s.point(2, 1);
+    s.face({a, b, c, d});
+    SECTION("consistent") {
+        s.face({b, e, f, c});
+        REQUIRE_VALID(s.m, kTol);
+    }
+    SECTION("the second face reversed (and its sense flipped, so it is valid alone)") {
+        s.face({c, f, e, b}, false);
+        require_only(check(s.m, kTol), DiagnosticKind::orientation_inconsistent,
+                     {ref(s.edges.at({b, c}))});
+    }
+}
+
+TEST_CASE("validator: closed shell with free edges", "[topology][validator]") {
+    Model m;
+    make_box(m, Frame(), 2, 3, 4);
+    const std::vector<EdgeId> lost = face_edges(m, FaceId(1));
+    m.remove_face(FaceId(1));
+    std::vector<EntityRef> want;
+    for (const EdgeId e : lost) {
+        want.push_back(ref(e));
+    }
+    require_only(check(m, kTol), DiagnosticKind::shell_not_closed, want);
+    // Declared open, the same shell is fine.
+    m.raw(*m.shells().begin()).closed = false;
+    REQUIRE_VALID(m, kTol);
+}
+
+TEST_CASE("validator: self-intersecting loop in (u, v)", "[topology][validator]") {
+    Sheet s;
+    const auto a = s.point(0, 0), b = s.point(2, 0), c = s.point(0, 1), d = s.point(2, 3);
+    const FaceId f = s.face({a, b, c, d});
+    const auto ds = check(s.m, kTol);
+    require_only(ds, DiagnosticKind::loop_self_intersection, {ref(*outer_loop(s.m, f))});
+    // Related: the face and the two crossing half-edges (b→c and d→a).
+    CHECK(ds[0].related.size() == 3);
+}
+
+TEST_CASE("validator: loop orientation", "[topology][validator]") {
+    Sheet s;
+    const auto a = s.point(0, 0), b = s.point(1, 0), c = s.point(1, 1), d = s.point(0, 1);
+    const FaceId f = s.face({a, d, c, b});  // clockwise about the face normal
+    require_only(check(s.m, kTol), DiagnosticKind::loop_orientation, {ref(*outer_loop(s.m, f))});
+}
+
+TEST_CASE("validator: zero-area face", "[topology][validator]") {
+    Sheet s;
+    const auto a = s.point(0, 0), b = s.point(1, 0), c = s.point(0.5, 1e-9);
+    const FaceId f = s.face({a, b, c});
+    const auto ds = check(s.m, kTol);
+    require_only(ds, DiagnosticKind::zero_area_face, {ref(f)});
+    CHECK(*ds[0].deviation == Approx(0.5e-9).epsilon(1e-3));
+}
+
+TEST_CASE("validator: inverted shells through the volume hook", "[topology][validator]") {
+    Model m;
+    const SolidId so = make_box(m, Frame(), 2, 3, 4);
+    const ShellId outer = solid_shells(m, so)[0];
+    const ShellId cavity = m.add_shell(so, true, true);
+    CheckOptions o;
+    o.shell_volume = [&](const Model&, ShellId s) -> std::optional<double> {
+        return s == outer ? -24.0 : 1.0;  // both wrong
+    };
+    const auto ds = check(m, kTol, o);
+    require_only(ds, DiagnosticKind::inverted_shell, {ref(outer), ref(cavity)});
+    CHECK(*ds[0].deviation == Approx(24.0));
+    o.shell_volume = [&](const Model&, ShellId s) -> std::optional<double> {
+        return s == outer ? 24.0 : -1.0;
+    };
+    CHECK(check(m, kTol, o).empty());
+}
+
+TEST_CASE("validator: NURBS data and degenerate NURBS", "[topology][validator]") {
+    SECTION("raw data as a file might state it") {
+        const std::vector<double> dec = {0, 0, 0, 0.6, 0.4, 1, 1, 1};
+        const auto d1 = check_bspline_curve_data(2, dec, 5, {});
+        REQUIRE(d1.size() == 1);
+        CHECK(d1[0].kind == DiagnosticKind::invalid_nurbs);
+        const std::vector<double> k = {0, 0, 0, 1, 1, 1};
+        CHECK(check_bspline_curve_data(2, k, 4, {}).size() == 1);  // pole count
+        const std::vector<double> w = {1, -0.5, 1};
+        CHECK(check_bspline_curve_data(2, k, 3, w).size() == 1);  // weight sign
+        CHECK(check_bspline_curve_data(2, k, 3, {}).empty());
+        CHECK(check_bspline_surface_data(2, 2, k, k, 3, 3, std::vector<double>(8, 1.0)).size() ==
+              1);
+    }
+    SECTION("a B-spline edge with a zero derivative") {
+        Model m;
+        const std::vector<Point3> poles = {{0, 0, 0}, {0, 0, 0}, {1, 1, 0}, {2, 0, 0}};
+        const CurveId c = m.add_curve(BSplineCurve(3, {0, 0, 0, 0, 1, 1, 1, 1}, poles));
+        const VertexId a = m.add_vertex({0, 0, 0}), b = m.add_vertex({2, 0, 0});
+        const EdgeId e = m.add_edge(a, b, c, {0, 1});
+        const auto ds = check(m, kTol);
+        require_only(ds, DiagnosticKind::degenerate_nurbs, {ref(c)});
+        CHECK(ds[0].related == std::vector<EntityRef>{ref(e)});
+    }
+}
+
+TEST_CASE("validator: diagnostics carry STEP ids and count entities", "[topology][validator]") {
+    Model m;
+    make_box(m, Frame(), 2, 3, 4);
+    m.set_source_id(ref(VertexId(0)), 4711);
+    m.raw(VertexId(0)).point += Vector3(0, 0, 0.5);
+    m.raw(VertexId(7)).point += Vector3(0, 0, 0.5);
+    const auto ds = check(m, kTol);
+    REQUIRE(ds.size() == 2);
+    CHECK(ds[0].step_id == 4711);
+    CHECK_FALSE(ds[1].step_id.has_value());
+    CHECK(count_flagged_entities(ds) == 2);
+    CHECK(format(ds[0]).find("#4711") != std::string::npos);
+}
