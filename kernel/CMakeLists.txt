@@ -37,3 +37,4 @@ target_compile_definitions(brepscope_kernel PRIVATE BREPSCOPE_VERSION="${PROJECT
 target_sources(brepscope_kernel PRIVATE src/conics.cpp)
 target_sources(brepscope_kernel PRIVATE src/offset_surface.cpp)
 target_sources(brepscope_kernel PRIVATE src/same_geometry.cpp)
+target_sources(brepscope_kernel PRIVATE src/bspline_nearest.cpp)

@@ -58,7 +58,29 @@ BSplineSurface::BSplineSurface(int u_degree, int v_degree, std::vector<double> u
     domain_ = {knots::domain(u_knots_, p_), knots::domain(v_knots_, q_)};
 }
 
-Point3 BSplineSurface::point(double u, double v) const { return derivatives(u, v).point; }
+Point3 BSplineSurface::point(double u_in, double v_in) const {
+    // Basis values only: the sampled searches call this far more often than derivatives().
+    const double u = u_periodic_ ? wrap_into(u_in, domain_.u) : u_in;
+    const double v = v_periodic_ ? wrap_into(v_in, domain_.v) : v_in;
+    const int su = knots::find_span(u_knots_, p_, u);
+    const int sv = knots::find_span(v_knots_, q_, v);
+    double bu[kMaxBSplineDegree + 1], bv[kMaxBSplineDegree + 1];
+    knots::basis_functions(u_knots_, p_, su, u, bu);
+    knots::basis_functions(v_knots_, q_, sv, v, bv);
+    Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+    for (int a = 0; a <= p_; ++a) {
+        const int i = su - p_ + a;
+        Eigen::Vector4d row = Eigen::Vector4d::Zero();
+        for (int b = 0; b <= q_; ++b) {
+            const int j = sv - q_ + b;
+            const double w = weight(i, j);
+            row.head<3>() += (bv[b] * w) * pole(i, j);
+            row.w() += bv[b] * w;
+        }
+        sum += bu[a] * row;
+    }
+    return sum.head<3>() / sum.w();
+}
 
 SurfaceDerivatives BSplineSurface::derivatives(double u_in, double v_in) const {
     const double u = u_periodic_ ? wrap_into(u_in, domain_.u) : u_in;

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "brepscope/kernel/geometry_error.hpp"
+#include "bspline_nearest.hpp"
 #include "nearest_point.hpp"
 
 namespace brepscope {
@@ -105,6 +106,11 @@ CurveProjection project(const Curve& c, const Point3& p, const Tolerance& tol,
     }
     if (const auto* parabola = std::get_if<Parabola>(&c)) {
         return project_parabola(*parabola, p, r);
+    }
+    if (const auto* b = std::get_if<BSplineCurve>(&c);
+        b && b->range().contains(r.lo) && b->range().contains(r.hi)) {
+        const detail::Nearest1D n = detail::nearest_on_bspline(*b, p, r, tol);
+        return {b->wrap(n.t), n.point, std::sqrt(n.dist2)};
     }
     const bool periodic = is_periodic(c) && covers_period(r, period(c), tol);
     int samples = kEllipseSamples;

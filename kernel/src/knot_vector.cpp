@@ -88,6 +88,22 @@ int find_span(std::span<const double> knots, int degree, double u) {
     return static_cast<int>(it - knots.begin()) - 1;
 }
 
+void basis_functions(std::span<const double> knots, int degree, int span, double u, double* n) {
+    double left[kMaxBSplineDegree + 1], right[kMaxBSplineDegree + 1];
+    n[0] = 1.0;
+    for (int j = 1; j <= degree; ++j) {
+        left[j] = u - knots[static_cast<std::size_t>(span + 1 - j)];
+        right[j] = knots[static_cast<std::size_t>(span + j)] - u;
+        double saved = 0.0;
+        for (int r = 0; r < j; ++r) {
+            const double temp = n[r] / (right[r + 1] + left[j - r]);
+            n[r] = saved + right[r + 1] * temp;
+            saved = left[j - r] * temp;
+        }
+        n[j] = saved;
+    }
+}
+
 void basis_derivatives(std::span<const double> knots, int degree, int span, double u, int order,
                        double* ders) {
     const int p = degree;

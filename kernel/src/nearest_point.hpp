@@ -36,6 +36,51 @@ struct Nearest1D {
     double dist2;
 };
 
+/// Safeguarded Newton on d/dt |C(t) − target|² from t inside the bracket [a, b]; every
+/// evaluated point updates `best`.
+template <class Eval>
+void refine_1d(const Eval& eval, const Point3& target, double t, double a, double b,
+               const Tolerance& tol, Nearest1D& best) {
+    const double t_stop = kNewtonStopFraction * tol.parametric();
+    const double p_stop = kNewtonStopFraction * tol.linear();
+    auto consider = [&](double x, const CurveDerivatives& cd) {
+        const double dd = (cd.point - target).squaredNorm();
+        if (dd < best.dist2) {
+            best = {x, cd.point, dd};
+        }
+    };
+    // An interior minimum needs the slope of the squared distance to go from negative at a
+    // to positive at b; otherwise the bracket's best point is one of its ends.
+    const CurveDerivatives ca = eval(a), cb = eval(b);
+    consider(a, ca);
+    consider(b, cb);
+    if (!((ca.point - target).dot(ca.d1) < 0.0 && (cb.point - target).dot(cb.d1) > 0.0)) {
+        return;
+    }
+    for (int it = 0; it < kNewtonMaxIterations; ++it) {
+        const CurveDerivatives cd = eval(t);
+        consider(t, cd);
+        const Vector3 r = cd.point - target;
+        const double g1 = r.dot(cd.d1);
+        const double g2 = cd.d1.squaredNorm() + r.dot(cd.d2);
+        if (g1 > 0.0) {
+            b = t;
+        } else {
+            a = t;
+        }
+        double next = g2 > 0.0 ? t - g1 / g2 : 0.5 * (a + b);
+        if (!(next > a && next < b)) {
+            next = 0.5 * (a + b);
+        }
+        const double dt = std::abs(next - t);
+        t = next;
+        if (dt <= t_stop || dt * cd.d1.norm() <= p_stop || !(b > a)) {
+            break;
+        }
+    }
+    consider(t, eval(t));
+}
+
 /// `eval(t)` returns CurveDerivatives. `range` must be bounded; `periodic` means the range
 /// is one full period and the parameter wraps.
 template <class Eval>
@@ -68,15 +113,7 @@ Nearest1D nearest_on_curve(const Eval& eval, const Point3& target, const Interva
         cand.resize(kMaxCandidates);
     }
 
-    const double t_stop = kNewtonStopFraction * tol.parametric();
-    const double p_stop = kNewtonStopFraction * tol.linear();
     Nearest1D best{ts[0], eval(ts[0]).point, d2[0]};
-    auto consider = [&](double t, const CurveDerivatives& cd) {
-        const double dd = (cd.point - target).squaredNorm();
-        if (dd < best.dist2) {
-            best = {t, cd.point, dd};
-        }
-    };
     for (int i : cand) {
         double a = ts[static_cast<std::size_t>(i)] - step;
         double b = ts[static_cast<std::size_t>(i)] + step;
@@ -84,31 +121,7 @@ Nearest1D nearest_on_curve(const Eval& eval, const Point3& target, const Interva
             a = std::max(a, range.lo);
             b = std::min(b, range.hi);
         }
-        double t = ts[static_cast<std::size_t>(i)];
-        for (int it = 0; it < kNewtonMaxIterations; ++it) {
-            const CurveDerivatives cd = eval(t);
-            consider(t, cd);
-            const Vector3 r = cd.point - target;
-            const double g1 = r.dot(cd.d1);
-            const double g2 = cd.d1.squaredNorm() + r.dot(cd.d2);
-            if (g1 > 0.0) {
-                b = t;
-            } else {
-                a = t;
-            }
-            double next = g2 > 0.0 ? t - g1 / g2 : 0.5 * (a + b);
-            if (!(next > a && next < b)) {
-                next = 0.5 * (a + b);
-            }
-            const double dt = std::abs(next - t);
-            t = next;
-            if (dt <= t_stop || dt * cd.d1.norm() <= p_stop || !(b > a)) {
-                break;
-            }
-        }
-        consider(t, eval(t));
-        consider(a, eval(a));
-        consider(b, eval(b));
+        refine_1d(eval, target, ts[static_cast<std::size_t>(i)], a, b, tol, best);
     }
     if (periodic) {
         best.t = wrap_periodic(best.t, range);
@@ -121,6 +134,78 @@ struct Nearest2D {
     Point3 point;
     double dist2;
 };
+
+/// Projected Newton on |S(u, v) − target|² from (u, v), with bound constraints on the
+/// non-periodic directions and a halving line search; the result updates `best`.
+template <class Eval>
+void refine_2d(const Eval& eval, const Point3& target, double u, double v, const Interval& du,
+               const Interval& dv, bool periodic_u, bool periodic_v, const Tolerance& tol,
+               Nearest2D& best) {
+    const double t_stop = kNewtonStopFraction * tol.parametric();
+    const double p_stop = kNewtonStopFraction * tol.linear();
+    auto clamp_u = [&](double x) { return periodic_u ? x : du.clamp(x); };
+    auto clamp_v = [&](double x) { return periodic_v ? x : dv.clamp(x); };
+    u = clamp_u(u);
+    v = clamp_v(v);
+    SurfaceDerivatives sd = eval(u, v);
+    double f = (sd.point - target).squaredNorm();
+    for (int it = 0; it < kNewtonMaxIterations; ++it) {
+        const Vector3 r = sd.point - target;
+        const double gu = r.dot(sd.du), gv = r.dot(sd.dv);
+        const double huu = sd.du.squaredNorm() + r.dot(sd.duu);
+        const double huv = sd.du.dot(sd.dv) + r.dot(sd.duv);
+        const double hvv = sd.dv.squaredNorm() + r.dot(sd.dvv);
+        // Bound constraints that the gradient pushes against stay active.
+        const bool fix_u = !periodic_u && ((u <= du.lo && gu > 0.0) || (u >= du.hi && gu < 0.0));
+        const bool fix_v = !periodic_v && ((v <= dv.lo && gv > 0.0) || (v >= dv.hi && gv < 0.0));
+        double stu = 0.0, stv = 0.0;
+        const double det = huu * hvv - huv * huv;
+        if (!fix_u && !fix_v && huu > 0.0 && det > 0.0) {
+            stu = -(hvv * gu - huv * gv) / det;
+            stv = -(huu * gv - huv * gu) / det;
+        } else {
+            const double su2 = sd.du.squaredNorm(), sv2 = sd.dv.squaredNorm();
+            if (!fix_u) stu = huu > 0.0 ? -gu / huu : (su2 > 0.0 ? -gu / su2 : 0.0);
+            if (!fix_v) stv = hvv > 0.0 ? -gv / hvv : (sv2 > 0.0 ? -gv / sv2 : 0.0);
+        }
+        // Converged: the proposed step itself is below the stopping size (trying it would
+        // only meet rounding noise in the line search).
+        if ((std::abs(stu) <= t_stop && std::abs(stv) <= t_stop) ||
+            (stu * sd.du + stv * sd.dv).norm() <= p_stop) {
+            break;
+        }
+        bool moved = false;
+        double nu = u, nv = v;
+        SurfaceDerivatives nsd = sd;
+        for (int half = 0; half < 40; ++half) {
+            nu = clamp_u(u + stu);
+            nv = clamp_v(v + stv);
+            nsd = eval(nu, nv);
+            const double nf = (nsd.point - target).squaredNorm();
+            if (nf <= f) {
+                f = nf;
+                moved = true;
+                break;
+            }
+            stu *= 0.5;
+            stv *= 0.5;
+        }
+        if (!moved) {
+            break;
+        }
+        const double dun = std::abs(nu - u), dvn = std::abs(nv - v);
+        const double moved_len = (nsd.point - sd.point).norm();
+        u = nu;
+        v = nv;
+        sd = nsd;
+        if ((dun <= t_stop && dvn <= t_stop) || moved_len <= p_stop) {
+            break;
+        }
+    }
+    if (f < best.dist2) {
+        best = {u, v, sd.point, f};
+    }
+}
 
 /// `eval(u, v)` returns SurfaceDerivatives. Both intervals bounded; a periodic direction
 /// spans one period.
@@ -167,65 +252,9 @@ Nearest2D nearest_on_surface(const Eval& eval, const Point3& target, const Inter
         cand.resize(kMaxCandidates);
     }
 
-    const double t_stop = kNewtonStopFraction * tol.parametric();
-    const double p_stop = kNewtonStopFraction * tol.linear();
-    auto clamp_u = [&](double u) { return periodic_u ? u : du.clamp(u); };
-    auto clamp_v = [&](double v) { return periodic_v ? v : dv.clamp(v); };
     Nearest2D best{U(0), V(0), eval(U(0), V(0)).point, at(0, 0)};
     for (auto [ci, cj] : cand) {
-        double u = U(ci), v = V(cj);
-        SurfaceDerivatives sd = eval(u, v);
-        double f = (sd.point - target).squaredNorm();
-        for (int it = 0; it < kNewtonMaxIterations; ++it) {
-            const Vector3 r = sd.point - target;
-            const double gu = r.dot(sd.du), gv = r.dot(sd.dv);
-            const double huu = sd.du.squaredNorm() + r.dot(sd.duu);
-            const double huv = sd.du.dot(sd.dv) + r.dot(sd.duv);
-            const double hvv = sd.dv.squaredNorm() + r.dot(sd.dvv);
-            // Bound constraints that the gradient pushes against stay active.
-            const bool fix_u = !periodic_u && ((u <= du.lo && gu > 0.0) || (u >= du.hi && gu < 0.0));
-            const bool fix_v = !periodic_v && ((v <= dv.lo && gv > 0.0) || (v >= dv.hi && gv < 0.0));
-            double stu = 0.0, stv = 0.0;
-            const double det = huu * hvv - huv * huv;
-            if (!fix_u && !fix_v && huu > 0.0 && det > 0.0) {
-                stu = -(hvv * gu - huv * gv) / det;
-                stv = -(huu * gv - huv * gu) / det;
-            } else {
-                const double su2 = sd.du.squaredNorm(), sv2 = sd.dv.squaredNorm();
-                if (!fix_u) stu = huu > 0.0 ? -gu / huu : (su2 > 0.0 ? -gu / su2 : 0.0);
-                if (!fix_v) stv = hvv > 0.0 ? -gv / hvv : (sv2 > 0.0 ? -gv / sv2 : 0.0);
-            }
-            bool moved = false;
-            double nu_ = u, nv_ = v;
-            SurfaceDerivatives nsd = sd;
-            for (int half = 0; half < 40; ++half) {
-                nu_ = clamp_u(u + stu);
-                nv_ = clamp_v(v + stv);
-                nsd = eval(nu_, nv_);
-                const double nf = (nsd.point - target).squaredNorm();
-                if (nf <= f) {
-                    f = nf;
-                    moved = true;
-                    break;
-                }
-                stu *= 0.5;
-                stv *= 0.5;
-            }
-            if (!moved) {
-                break;
-            }
-            const double dun = std::abs(nu_ - u), dvn = std::abs(nv_ - v);
-            const double moved_len = (nsd.point - sd.point).norm();
-            u = nu_;
-            v = nv_;
-            sd = nsd;
-            if ((dun <= t_stop && dvn <= t_stop) || moved_len <= p_stop) {
-                break;
-            }
-        }
-        if (f < best.dist2) {
-            best = {u, v, sd.point, f};
-        }
+        refine_2d(eval, target, U(ci), V(cj), du, dv, periodic_u, periodic_v, tol, best);
     }
     if (periodic_u) best.u = wrap_periodic(best.u, du);
     if (periodic_v) best.v = wrap_periodic(best.v, dv);

@@ -5,6 +5,7 @@
 
 #include "brepscope/kernel/curve_projection.hpp"
 #include "brepscope/kernel/geometry_error.hpp"
+#include "bspline_nearest.hpp"
 #include "nearest_point.hpp"
 
 namespace brepscope {
@@ -191,6 +192,14 @@ std::optional<double> fit(double t, const Interval& w, double period) {
 
 SurfaceProjection sampled(const Surface& s, const Point3& p, const SurfaceDomain& d,
                           const Tolerance& tol) {
+    if (const auto* b = std::get_if<BSplineSurface>(&s)) {
+        const SurfaceDomain nat = b->domain();
+        if (nat.u.contains(d.u.lo) && nat.u.contains(d.u.hi) && nat.v.contains(d.v.lo) &&
+            nat.v.contains(d.v.hi)) {
+            const detail::Nearest2D n = detail::nearest_on_bspline(*b, p, d, tol);
+            return {n.u, n.v, n.point, std::sqrt(n.dist2)};
+        }
+    }
     const bool pu = is_u_periodic(s) && tol.same_parameter(d.u.length(), u_period(s));
     const bool pv = is_v_periodic(s) && tol.same_parameter(d.v.length(), v_period(s));
     int nu = kSamplesLinear, nv = kSamplesLinear;

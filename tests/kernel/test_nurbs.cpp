@@ -242,3 +242,15 @@ TEST_CASE("de Boor evaluation agrees with the basis-function evaluation", "[nurb
         }
     }
 }
+
+TEST_CASE("basis_functions equals the zeroth row of basis_derivatives", "[nurbs]") {
+    const std::vector<double> k = {0, 0, 0, 0, 0.2, 0.2, 0.5, 0.9, 1, 1, 1, 1};  // degree 3
+    for (int i = 0; i <= 50; ++i) {
+        const double u = i / 50.0;
+        const int span = knots::find_span(k, 3, u);
+        double n[4], d[3 * 4];
+        knots::basis_functions(k, 3, span, u, n);
+        knots::basis_derivatives(k, 3, span, u, 2, d);
+        for (int j = 0; j < 4; ++j) CHECK(n[j] == Approx(d[j]).margin(1e-15));
+    }
+}

@@ -160,7 +160,9 @@ TEST_CASE("projection onto a wavy B-spline surface is the global minimum", "[sur
             const SurfaceProjection proj = project(s, p, tol);
             const double brute = brute_force_distance(s, p, domain(s));
             CHECK(proj.distance <= brute + 1e-12);
-            CHECK(proj.distance >= brute - 1e-3);
+            // The 200² grid is ~0.035 apart in space: near a minimum at distance ~0.2 it
+            // overestimates by up to ~0.003, so it can only bound the answer that loosely.
+            CHECK(proj.distance >= brute - 1e-2);
             CHECK(std::abs((point(s, proj.u, proj.v) - p).norm() - proj.distance) <= 1e-12);
         }
     }

@@ -29,6 +29,10 @@ Interval domain(std::span<const double> knots, int degree);
 /// u outside the domain is taken at the nearest end (A2.1).
 int find_span(std::span<const double> knots, int degree, double u);
 
+/// Non-zero basis functions N_{span-p..span, p}(u), written to n[0..p] (A2.2): the cheap
+/// path when no derivative is needed.
+void basis_functions(std::span<const double> knots, int degree, int span, double u, double* n);
+
 /// Non-zero basis functions N_{span-p..span, p}(u) and their derivatives up to `order`
 /// (<= 2), written to ders[k * (p + 1) + j] (A2.3).
 void basis_derivatives(std::span<const double> knots, int degree, int span, double u, int order,
