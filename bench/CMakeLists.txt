@@ -6,3 +6,12 @@ endif()
 add_executable(brepscope_bench bench_geometry.cpp)
 target_link_libraries(brepscope_bench PRIVATE brepscope_kernel benchmark::benchmark_main)
 brepscope_set_warnings(brepscope_bench)
+
+# Part 21 parse throughput against a raw read of the same files (has its own main for the
+# summary table). Built along with brepscope_bench.
+add_executable(brepscope_bench_part21 bench_part21.cpp)
+target_link_libraries(brepscope_bench_part21 PRIVATE brepscope_step benchmark::benchmark)
+target_compile_definitions(brepscope_bench_part21 PRIVATE
+                           BREPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+brepscope_set_warnings(brepscope_bench_part21)
+add_dependencies(brepscope_bench brepscope_bench_part21)

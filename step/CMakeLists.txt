@@ -8,6 +8,7 @@ brepscope_library(brepscope_step step SOURCES
   src/mapped_file.cpp
   src/parser.cpp
   src/part21_writer.cpp
+  src/pod_buffer.cpp
   src/reader.cpp
   src/reference_cycles.cpp
   src/schema.cpp

@@ -122,9 +122,9 @@ std::vector<std::pair<std::string, std::size_t>> EntityTable::type_counts() cons
 }
 
 std::size_t EntityTable::memory_bytes() const {
-    return st_->tape.capacity() * sizeof(std::uint64_t) + st_->arena.capacity() +
-           st_->wide.capacity() * sizeof(std::int64_t) + st_->symbols.memory_bytes() +
-           st_->entities.capacity() * sizeof(detail::EntitySlot) + st_->ids.memory_bytes();
+    return st_->tape.size() * sizeof(std::uint64_t) + st_->arena.size() +
+           st_->wide.size() * sizeof(std::int64_t) + st_->symbols.memory_bytes() +
+           st_->entities.size() * sizeof(detail::EntitySlot) + st_->ids.memory_bytes();
 }
 
 }  // namespace brepscope::step

@@ -56,6 +56,22 @@ class LineCounter {
             }
             q += 16;
         }
+        // The last partial block, masked to the target, while a 17-byte load stays in bounds.
+        if (target > q && end_ - q >= 17) {
+            const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(q));
+            const __m128i next = _mm_loadu_si128(reinterpret_cast<const __m128i*>(q + 1));
+            const __m128i is_lf = _mm_cmpeq_epi8(v, lf);
+            const __m128i lone_cr =
+                _mm_andnot_si128(_mm_cmpeq_epi8(next, lf), _mm_cmpeq_epi8(v, cr));
+            const unsigned valid = (1u << (target - q)) - 1;
+            const auto mask =
+                static_cast<unsigned>(_mm_movemask_epi8(_mm_or_si128(is_lf, lone_cr))) & valid;
+            if (mask != 0) {
+                line_ += static_cast<unsigned>(std::popcount(mask));
+                line_start_ = q + (31 - std::countl_zero(mask)) + 1;
+            }
+            q = target;
+        }
 #endif
         for (; q < target; ++q) {
             if (breaks_at(q)) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <new>
 
 #include "brepscope/step/detail/tape.hpp"
 #include "brepscope/step/string_codec.hpp"
@@ -116,13 +117,17 @@ class Parser {
         st_.tape.assign(1, 0);   // tape[0]: the empty list block shared by every `()`
         st_.arena.assign(1, 0);  // arena[0]: the empty string shared by every `''`
         const std::size_t n = static_cast<std::size_t>(end_ - begin_);
-        // Rough sizes from real files (about one tape word per 5 bytes, one entity per 60),
-        // so most files never reallocate; capacity beyond use is never touched.
-        // Capped, so a huge hostile file reserves nothing it will not use; beyond the caps
-        // the buffers grow by realloc (mremap for large blocks).
-        st_.tape.reserve(std::min<std::size_t>(n / 8 + 64, std::size_t{1} << 21));
-        st_.entities.reserve(std::min<std::size_t>(n / 64 + 16, std::size_t{1} << 18));
-        st_.arena.reserve(std::min<std::size_t>(n / 32 + 64, std::size_t{1} << 22));
+        // Rough sizes from real files (about one tape word per 8 bytes, one entity per 64),
+        // so most files never reallocate. Untouched capacity costs address space only (big
+        // blocks are mapped lazily, see PodBuffer); the caps keep even that bounded for a
+        // huge hostile input, beyond them the buffers grow by mremap.
+        try {
+            st_.tape.reserve(std::min<std::size_t>(n / 8 + 64, std::size_t{1} << 26));
+            st_.entities.reserve(std::min<std::size_t>(n / 64 + 16, std::size_t{1} << 23));
+            st_.arena.reserve(std::min<std::size_t>(n / 32 + 64, std::size_t{1} << 26));
+        } catch (const std::bad_alloc&) {
+            // Address space is tight (strict overcommit): grow on demand instead.
+        }
 
         skip_ws();
         if (!match_literal("ISO-10303-21")) {

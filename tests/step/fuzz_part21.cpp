@@ -27,10 +27,16 @@ bool valid_utf8(std::string_view s) {
     std::size_t i = 0;
     while (i < s.size()) {
         const auto b = static_cast<unsigned char>(s[i]);
-        std::size_t n = b < 0x80 ? 1 : (b >> 5) == 6 ? 2 : (b >> 4) == 14 ? 3 : (b >> 3) == 30 ? 4 : 0;
-        if (n == 0 || i + n > s.size()) return false;
+        std::size_t n = b < 0x80         ? 1
+                        : (b >> 5) == 6  ? 2
+                        : (b >> 4) == 14 ? 3
+                        : (b >> 3) == 30 ? 4
+                                         : 0;
+        if (n == 0 || i + n > s.size())
+            return false;
         for (std::size_t k = 1; k < n; ++k)
-            if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return false;
+            if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80)
+                return false;
         i += n;
     }
     return true;
@@ -39,24 +45,30 @@ bool valid_utf8(std::string_view s) {
 void check_value(const Value& v, const EntityTable& t, int depth) {
     switch (v.kind()) {
         case ValueKind::string:
-            if (!valid_utf8(v.as_string())) violated("string is not UTF-8");
+            if (!valid_utf8(v.as_string()))
+                violated("string is not UTF-8");
             break;
         case ValueKind::reference:
             if (auto i = v.referenced_index()) {
-                if (*i >= t.size()) violated("reference index out of range");
-                if (t[*i].id() != v.reference_id()) violated("reference resolved to another id");
+                if (*i >= t.size())
+                    violated("reference index out of range");
+                if (t[*i].id() != v.reference_id())
+                    violated("reference resolved to another id");
             } else if (t.find(v.reference_id())) {
                 violated("dangling reference to an existing id");
             }
             break;
         case ValueKind::list:
-            if (depth > 100) violated("nesting beyond the limit");
-            for (Value e : v.as_list()) check_value(e, t, depth + 1);
+            if (depth > 100)
+                violated("nesting beyond the limit");
+            for (Value e : v.as_list())
+                check_value(e, t, depth + 1);
             break;
         case ValueKind::typed:
             check_value(v.typed_value(), t, depth + 1);
             break;
-        default: break;
+        default:
+            break;
     }
 }
 
@@ -74,13 +86,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     options.max_diagnostics = 64;
     const ReadResult r = read_part21(input, "fuzz", options);
     for (const Diagnostic& d : r.diagnostics) {
-        if (d.kind == DiagnosticKind::too_many_diagnostics) continue;
-        if (d.offset > size || d.line == 0 || d.column == 0) violated("diagnostic outside input");
+        if (d.kind == DiagnosticKind::too_many_diagnostics)
+            continue;
+        if (d.offset > size || d.line == 0 || d.column == 0)
+            violated("diagnostic outside input");
     }
     for (Entity e : r.entities) {
         for (std::size_t p = 0; p < e.partial_count(); ++p)
-            for (Value v : e.partial(p).parameters) check_value(v, r.entities, 1);
-        if (!r.entities.find(e.id())) violated("entity not found by its id");
+            for (Value v : e.partial(p).parameters)
+                check_value(v, r.entities, 1);
+        if (!r.entities.find(e.id()))
+            violated("entity not found by its id");
     }
     (void)find_reference_cycles(r.entities, 8);
 
@@ -91,7 +107,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             __builtin_printf("%s\n--- rewritten ---\n%s\n", to_string(d).c_str(), once.c_str());
             violated("the writer produced input the reader rejects");
         }
-    if (again.entities.size() != r.entities.size()) violated("rewrite changed the entity count");
-    if (write_part21(again.header, again.entities) != once) violated("rewrite is not a fixpoint");
+    if (again.entities.size() != r.entities.size())
+        violated("rewrite changed the entity count");
+    if (write_part21(again.header, again.entities) != once)
+        violated("rewrite is not a fixpoint");
     return 0;
 }

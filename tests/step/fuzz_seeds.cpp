@@ -40,7 +40,8 @@ std::vector<std::string> seeds() {
         "#1=A(1.E999,99999999999999999999);\n",
     };
     std::vector<std::string> out;
-    for (const std::string& b : bodies) out.push_back(kHeader + b + kEnd);
+    for (const std::string& b : bodies)
+        out.push_back(kHeader + b + kEnd);
     out.push_back(kHeader + "#1=A();\nENDSEC;\nDATA('second',('S'));\n#2=B(#1);\n" + kEnd);
     out.push_back(kHeader + "#1=A();\nENDSEC;\nANCHOR;\n<a>=#1;\n" + kEnd + "trailing");
     out.push_back("ISO-10303-21;\nHEADER;\nFILE_NAME('n',42);\nENDSEC;\nDATA;\n#1=A();\n" + kEnd);

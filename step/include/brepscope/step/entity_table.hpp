@@ -76,7 +76,8 @@ class EntityTable {
     /// types joined as written, in parentheses: `(BOUNDED_CURVE B_SPLINE_CURVE ...)`.
     std::vector<std::pair<std::string, std::size_t>> type_counts() const;
 
-    /// Heap bytes held (tape, strings, symbols, entities, id index).
+    /// Bytes in use (tape, strings, symbols, entities, id index). Reserved capacity beyond
+    /// that is address space that is never touched, so it is not counted.
     std::size_t memory_bytes() const;
 
   private:

@@ -1,7 +1,9 @@
 #pragma once
 
-// A growable array of trivially copyable values on malloc/realloc: appends are a bounds
-// check and a store, bulk appends a memcpy, and large buffers grow by mremap instead of copy.
+// A growable array of trivially copyable values: appends are a bounds check and a store,
+// bulk appends a memcpy. Small buffers live on malloc; from 32 MB on they are mapped
+// directly with transparent huge pages requested and grow by mremap, because for a big file
+// first-touch page faults on 4 KB pages would otherwise cost more than the parsing.
 
 #include <cstddef>
 #include <cstdlib>
@@ -11,6 +13,12 @@
 #include <utility>
 
 namespace brepscope::step::detail {
+
+/// Storage for PodBuffer: (re)allocates `new_bytes` keeping the first `keep_bytes` of `old`;
+/// `mapped` says whether the block is an mmap (in and out). Throws std::bad_alloc.
+void* pod_reallocate(void* old, std::size_t old_bytes, std::size_t keep_bytes,
+                     std::size_t new_bytes, bool& mapped);
+void pod_free(void* p, std::size_t bytes, bool mapped) noexcept;
 
 template <class T>
 class PodBuffer {
@@ -23,17 +31,19 @@ class PodBuffer {
     PodBuffer(PodBuffer&& o) noexcept
         : data_(std::exchange(o.data_, nullptr)),
           size_(std::exchange(o.size_, 0)),
-          capacity_(std::exchange(o.capacity_, 0)) {}
+          capacity_(std::exchange(o.capacity_, 0)),
+          mapped_(std::exchange(o.mapped_, false)) {}
     PodBuffer& operator=(PodBuffer&& o) noexcept {
         if (this != &o) {
-            std::free(data_);
+            pod_free(data_, capacity_ * sizeof(T), mapped_);
             data_ = std::exchange(o.data_, nullptr);
             size_ = std::exchange(o.size_, 0);
             capacity_ = std::exchange(o.capacity_, 0);
+            mapped_ = std::exchange(o.mapped_, false);
         }
         return *this;
     }
-    ~PodBuffer() { std::free(data_); }
+    ~PodBuffer() { pod_free(data_, capacity_ * sizeof(T), mapped_); }
 
     T* data() { return data_; }
     const T* data() const { return data_; }
@@ -93,16 +103,15 @@ class PodBuffer {
     void reallocate(std::size_t n) {
         if (n > static_cast<std::size_t>(-1) / sizeof(T))
             throw std::bad_alloc();
-        void* p = std::realloc(data_, n * sizeof(T));
-        if (p == nullptr)
-            throw std::bad_alloc();
-        data_ = static_cast<T*>(p);
+        data_ = static_cast<T*>(pod_reallocate(data_, capacity_ * sizeof(T), size_ * sizeof(T),
+                                               n * sizeof(T), mapped_));
         capacity_ = n;
     }
 
     T* data_ = nullptr;
     std::size_t size_ = 0;
     std::size_t capacity_ = 0;
+    bool mapped_ = false;
 };
 
 }  // namespace brepscope::step::detail

@@ -1,0 +1,247 @@
+// Part 21 parse throughput (MB/s) per corpus file, on a ~100 MB synthetic file, and in
+// aggregate, each against the physical floor measured in the same run: reading the file's
+// bytes (open + read into a buffer, from the page cache). Prints a summary table with the
+// ratio parse time / raw-read time.
+//
+//   brepscope_bench_part21 [google-benchmark flags]
+//   BREPSCOPE_CORPUS_DIR=/path/to/step/files overrides ../shared/corpus/step;
+//   BREPSCOPE_SYNTHETIC_MB=100 sets the synthetic file's size.
+#include <benchmark/benchmark.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "brepscope/step/reader.hpp"
+
+namespace fs = std::filesystem;
+using namespace brepscope::step;
+
+namespace {
+
+// Reads the whole file with read(2) into `buffer`: what any reader must at least pay.
+std::size_t raw_read(const fs::path& path, std::vector<char>& buffer) {
+    const int fd = ::open(path.c_str(), O_RDONLY);
+    if (fd < 0)
+        return 0;
+    std::size_t total = 0;
+    for (;;) {
+        if (buffer.size() - total < (1 << 16))
+            buffer.resize(buffer.size() * 2 + (1 << 16));
+        const ssize_t n = ::read(fd, buffer.data() + total, buffer.size() - total);
+        if (n <= 0)
+            break;
+        total += static_cast<std::size_t>(n);
+    }
+    ::close(fd);
+    return total;
+}
+
+// A deterministic synthetic part of about `target` bytes in the shape of real B-Rep
+// exports: points, directions, placements, edges, loops, faces, B-spline surfaces with
+// nested control-point lists, complex rational curves, names with escapes; CRLF line ends.
+void write_synthetic(const fs::path& path, std::size_t target) {
+    std::mt19937_64 rng(20240601);
+    std::uniform_real_distribution<double> coord(-500.0, 500.0);
+    std::uniform_int_distribution<int> digits(1, 16);
+    std::string out =
+        "ISO-10303-21;\r\nHEADER;\r\nFILE_DESCRIPTION(('synthetic brepscope benchmark part'),"
+        "'2;1');\r\nFILE_NAME('synthetic.stp','2024-06-01T00:00:00',('brepscope'),(''),"
+        "'bench','bench','');\r\nFILE_SCHEMA(('AUTOMOTIVE_DESIGN { 1 0 10303 214 1 1 1 1 }'));"
+        "\r\nENDSEC;\r\nDATA;\r\n";
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f)
+        return;
+    std::size_t written = 0;
+    long id = 1;
+    char num[64];
+    auto real = [&]() {
+        const double v = coord(rng);
+        std::snprintf(num, sizeof num, "%.*G", digits(rng), v);
+        std::string s = num;
+        if (s.find('.') == std::string::npos) {
+            const auto e = s.find('E');
+            s.insert(e == std::string::npos ? s.size() : e, ".");
+        }
+        return s;
+    };
+    auto ref = [&](long back) { return "#" + std::to_string(std::max(1L, id - back)); };
+    while (written + out.size() < target) {
+        const long base = id;
+        for (int k = 0; k < 8; ++k, ++id)
+            out += "#" + std::to_string(id) + "=CARTESIAN_POINT('',(" + real() + "," + real() +
+                   "," + real() + "));\r\n";
+        out += "#" + std::to_string(id++) + "=DIRECTION('',(0.,0.,1.));\r\n";
+        out += "#" + std::to_string(id++) + "=DIRECTION('',(1.,0.,0.));\r\n";
+        out += "#" + std::to_string(id) + "=AXIS2_PLACEMENT_3D(''," + ref(10) + "," + ref(2) + "," +
+               ref(1) + ");\r\n";
+        ++id;
+        out += "#" + std::to_string(id) + "=VERTEX_POINT(''," + ref(11) + ");\r\n";
+        ++id;
+        out += "#" + std::to_string(id) + "=EDGE_CURVE(''," + ref(1) + "," + ref(1) + "," + ref(3) +
+               ",.T.);\r\n";
+        ++id;
+        out += "#" + std::to_string(id) + "=ORIENTED_EDGE('',*,*," + ref(1) + ",.F.);\r\n";
+        ++id;
+        out += "#" + std::to_string(id) + "=EDGE_LOOP('',(" + ref(1) + "," + ref(1) + "," + ref(1) +
+               "));\r\n";
+        ++id;
+        out += "#" + std::to_string(id) + "=B_SPLINE_SURFACE_WITH_KNOTS('face " +
+               std::to_string(base) + " \\X2\\00E9\\X0\\',3,3,((" + ref(20) + "," + ref(19) + "," +
+               ref(18) + "," + ref(17) + "),(" + ref(16) + "," + ref(15) + "," + ref(14) + "," +
+               ref(13) + ")),.UNSPECIFIED.,.F.,.F.,.F.,(4,4),(4,4),(0.,1.),(0.," + real() +
+               "),.UNSPECIFIED.);\r\n";
+        ++id;
+        out += "#" + std::to_string(id) + "=(BOUNDED_CURVE()B_SPLINE_CURVE(2,(" + ref(21) + "," +
+               ref(20) + "," + ref(19) +
+               "),.UNSPECIFIED.,.F.,.F.)B_SPLINE_CURVE_WITH_KNOTS((3,3),(0.,1.),.UNSPECIFIED.)"
+               "CURVE()GEOMETRIC_REPRESENTATION_ITEM()RATIONAL_B_SPLINE_CURVE((1.," +
+               real() + ",1.))REPRESENTATION_ITEM(''));\r\n";
+        ++id;
+        out += "#" + std::to_string(id) + "=ADVANCED_FACE('',(" + ref(3) + ")," + ref(2) +
+               ",.T.);\r\n";
+        ++id;
+        out += "#" + std::to_string(id) + "=MEASURE_REPRESENTATION_ITEM('length',LENGTH_MEASURE(" +
+               real() + ")," + ref(1) + ");\r\n";
+        ++id;
+        if (out.size() > (1 << 20)) {
+            written += std::fwrite(out.data(), 1, out.size(), f);
+            out.clear();
+        }
+    }
+    out += "ENDSEC;\r\nEND-ISO-10303-21;\r\n";
+    std::fwrite(out.data(), 1, out.size(), f);
+    std::fclose(f);
+}
+
+struct Input {
+    std::string name;
+    fs::path path;
+    std::size_t bytes;
+    bool corpus;
+};
+
+void bm_raw_read(benchmark::State& state, const Input& in) {
+    std::vector<char> buffer(in.bytes + (1 << 16));
+    std::size_t n = 0;
+    for (auto _ : state) {
+        n = raw_read(in.path, buffer);
+        benchmark::DoNotOptimize(buffer.data());
+    }
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * n));
+}
+
+void bm_parse(benchmark::State& state, const Input& in) {
+    std::size_t entities = 0;
+    for (auto _ : state) {
+        ReadResult r = read_file(in.path);
+        entities = r.entities.size();
+        if (!r.diagnostics.empty())
+            state.SkipWithError("diagnostics while parsing");
+        benchmark::DoNotOptimize(entities);
+    }
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * in.bytes));
+    state.counters["entities"] = static_cast<double>(entities);
+}
+
+// Seconds per iteration of every run, by benchmark name, to print the summary.
+class SummaryReporter : public benchmark::ConsoleReporter {
+  public:
+    void ReportRuns(const std::vector<Run>& runs) override {
+        ConsoleReporter::ReportRuns(runs);
+        for (const Run& r : runs) {
+            if (r.run_type != Run::RT_Iteration || r.iterations == 0)
+                continue;
+            std::string name = r.benchmark_name();
+            const std::string suffix = "/real_time";
+            if (name.size() > suffix.size() && name.ends_with(suffix))
+                name.resize(name.size() - suffix.size());
+            seconds[name] = r.real_accumulated_time / static_cast<double>(r.iterations);
+        }
+    }
+    std::map<std::string, double> seconds;
+};
+
+fs::path corpus_dir() {
+    if (const char* env = std::getenv("BREPSCOPE_CORPUS_DIR"))
+        return env;
+    return (fs::path(BREPSCOPE_SOURCE_DIR) / ".." / "shared" / "corpus" / "step")
+        .lexically_normal();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<Input> inputs;
+    std::error_code ec;
+    const fs::path dir = corpus_dir();
+    if (fs::is_directory(dir, ec)) {
+        for (const auto& e : fs::directory_iterator(dir)) {
+            const auto ext = e.path().extension().string();
+            if (ext == ".stp" || ext == ".step" || ext == ".STP" || ext == ".STEP")
+                inputs.push_back({e.path().filename().string(), e.path(),
+                                  static_cast<std::size_t>(e.file_size()), true});
+        }
+        std::sort(inputs.begin(), inputs.end(),
+                  [](const Input& a, const Input& b) { return a.name < b.name; });
+    } else {
+        std::fprintf(stderr, "corpus %s not found: synthetic file only\n", dir.c_str());
+    }
+    // BREPSCOPE_SYNTHETIC_PATH keeps the synthetic file there (to profile or inspect it).
+    const char* keep = std::getenv("BREPSCOPE_SYNTHETIC_PATH");
+    const fs::path synthetic =
+        keep ? fs::path(keep)
+             : fs::temp_directory_path() /
+                   ("brepscope_bench_synthetic_" + std::to_string(::getpid()) + ".stp");
+    std::size_t synthetic_mb = 100;
+    if (const char* env = std::getenv("BREPSCOPE_SYNTHETIC_MB"))
+        synthetic_mb = std::strtoul(env, nullptr, 10);
+    write_synthetic(synthetic, synthetic_mb << 20);
+    inputs.push_back({"synthetic_" + std::to_string(synthetic_mb) + "MB.stp", synthetic,
+                      static_cast<std::size_t>(fs::file_size(synthetic, ec)), false});
+
+    for (const Input& in : inputs) {
+        benchmark::RegisterBenchmark(("RawRead/" + in.name).c_str(), bm_raw_read, in)
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(("Parse/" + in.name).c_str(), bm_parse, in)
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond);
+    }
+    benchmark::Initialize(&argc, argv);
+    SummaryReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    if (!keep)
+        fs::remove(synthetic, ec);
+
+    std::printf("\n%-36s %10s %12s %12s %8s\n", "file", "MB", "raw MB/s", "parse MB/s", "ratio");
+    double corpus_bytes = 0, corpus_raw = 0, corpus_parse = 0;
+    for (const Input& in : inputs) {
+        const auto raw = reporter.seconds.find("RawRead/" + in.name);
+        const auto parse = reporter.seconds.find("Parse/" + in.name);
+        if (raw == reporter.seconds.end() || parse == reporter.seconds.end())
+            continue;
+        const double mb = static_cast<double>(in.bytes) / 1e6;
+        std::printf("%-36s %10.2f %12.0f %12.0f %8.1f\n", in.name.c_str(), mb, mb / raw->second,
+                    mb / parse->second, parse->second / raw->second);
+        if (in.corpus) {
+            corpus_bytes += mb;
+            corpus_raw += raw->second;
+            corpus_parse += parse->second;
+        }
+    }
+    if (corpus_parse > 0)
+        std::printf("%-36s %10.2f %12.0f %12.0f %8.1f\n", "aggregate (corpus)", corpus_bytes,
+                    corpus_bytes / corpus_raw, corpus_bytes / corpus_parse,
+                    corpus_parse / corpus_raw);
+    std::printf("(MB = 10^6 bytes; ratio = parse time / raw read time, same run)\n");
+    return 0;
+}
