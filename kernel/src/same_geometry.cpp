@@ -99,9 +99,12 @@ struct SameCurve {
 
 struct SameSurface {
     const Tolerance& tol;
+    Orientation orientation;
     bool operator()(const Plane& a, const Plane& b) const {
-        return tol.same_direction(a.normal(), b.normal()) &&
-               tol.is_zero(a.signed_distance(b.origin()));
+        const bool normals = orientation == Orientation::respect
+                                 ? tol.same_direction(a.normal(), b.normal())
+                                 : tol.parallel(a.normal(), b.normal());
+        return normals && tol.is_zero(a.signed_distance(b.origin()));
     }
     bool operator()(const CylindricalSurface& a, const CylindricalSurface& b) const {
         return tol.same_radius(a.radius(), b.radius()) &&
@@ -109,9 +112,10 @@ struct SameSurface {
                tol.is_zero(a.axis().distance(b.axis().origin));
     }
     bool operator()(const ConicalSurface& a, const ConicalSurface& b) const {
-        // A cone opens towards its frame's +z: the apex and that direction fix it.
+        // ISO cones are double cones (v is unbounded): apex, axis line and semi-angle fix
+        // the point set, and the normal points away from the axis on both nappes.
         return tol.same_angle(a.semi_angle(), b.semi_angle()) &&
-               tol.same_direction(a.axis().direction, b.axis().direction) &&
+               tol.parallel(a.axis().direction, b.axis().direction) &&
                tol.same_point(a.apex(), b.apex());
     }
     bool operator()(const SphericalSurface& a, const SphericalSurface& b) const {
@@ -142,7 +146,7 @@ struct SameSurface {
     }
     bool operator()(const OffsetSurface& a, const OffsetSurface& b) const {
         return tol.same_length(a.distance(), b.distance()) &&
-               same_surface(basis(a), basis(b), tol);
+               same_surface(basis(a), basis(b), tol, orientation);
     }
     template <class A, class B>
     bool operator()(const A&, const B&) const {
@@ -156,8 +160,9 @@ bool same_curve(const Curve& a, const Curve& b, const Tolerance& tol) {
     return std::visit(SameCurve{tol}, a, b);
 }
 
-bool same_surface(const Surface& a, const Surface& b, const Tolerance& tol) {
-    return std::visit(SameSurface{tol}, a, b);
+bool same_surface(const Surface& a, const Surface& b, const Tolerance& tol,
+                  Orientation orientation) {
+    return std::visit(SameSurface{tol, orientation}, a, b);
 }
 
 }  // namespace brepscope

@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "brepscope/kernel/same_geometry.hpp"
+#include "brepscope/kernel/surface_projection.hpp"
 #include "test_support.hpp"
 
 using namespace brepscope;
@@ -63,6 +64,7 @@ TEST_CASE("same_surface compares oriented surfaces, not their frames", "[same-ge
     CHECK(same_surface(Plane(f), Plane(Frame(f.origin() + 2.0 * f.x() - 5.0 * f.y(), f.z(), f.y())), kTol));
     CHECK_FALSE(same_surface(Plane(f), Plane(shifted), kTol));  // parallel, 3 apart
     CHECK_FALSE(same_surface(Plane(f), Plane(Frame(f.origin(), -f.z(), f.x())), kTol));
+    CHECK(same_surface(Plane(f), Plane(Frame(f.origin(), -f.z(), f.x())), kTol, Orientation::ignore));
     CHECK_FALSE(same_surface(Plane(f), Plane(Frame(f.origin() + 1.1e-6 * f.z(), f.z(), f.x())), kTol));
     // Cylinders: any point of the axis, either axis direction (the normal is outward anyway).
     const Frame along(f.origin() - 7.0 * f.z(), -f.z(), f.y());
@@ -76,6 +78,15 @@ TEST_CASE("same_surface compares oriented surfaces, not their frames", "[same-ge
     CHECK(same_surface(c1, c2, kTol));
     CHECK_FALSE(same_surface(c1, ConicalSurface(f, 1.0, a + 1e-8), kTol));
     CHECK_FALSE(same_surface(c1, ConicalSurface(Frame(f.origin(), -f.z(), f.x()), 1.0, a), kTol));
+    // The same double cone placed from the other side of its apex, frame axis reversed.
+    const double apex_v = -1.0 / std::tan(a);
+    const ConicalSurface c3(Frame(f.origin() + 2.0 * apex_v * f.z(), -f.z(), f.x()), 1.0, a);
+    CHECK((c3.apex() - c1.apex()).norm() <= 1e-12);
+    CHECK(same_surface(c1, c3, kTol));
+    const Point3 on = c1.point(0.4, 1.0);
+    const SurfaceProjection pr = project(Surface(c3), on, kTol);
+    CHECK(pr.distance <= 1e-12);
+    CHECK((*c3.unit_normal(pr.u, pr.v) - *c1.unit_normal(0.4, 1.0)).norm() <= 1e-12);
     CHECK(same_surface(SphericalSurface(f, 2.0), SphericalSurface(shifted.transformed(Transform(Eigen::Translation3d(-(shifted.origin() - f.origin())))), 2.0), kTol));
     CHECK(same_surface(ToroidalSurface(f, 5.0, 1.0), ToroidalSurface(Frame(f.origin(), -f.z(), f.y()), 5.0, 1.0), kTol));
     CHECK_FALSE(same_surface(ToroidalSurface(f, 5.0, 1.0), ToroidalSurface(f, 5.0, 1.01), kTol));
