@@ -1,6 +1,7 @@
 brepscope_test(topology_tests
   SOURCES
     test_model.cpp
+    test_pcurve.cpp
     test_builders.cpp
     test_validator.cpp
     test_euler_ops.cpp

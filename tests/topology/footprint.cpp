@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
     std::printf("sizeof: Curve %zu, Surface %zu, PCurve %zu, Instance %zu\n", sizeof(Curve),
                 sizeof(Surface), sizeof(PCurve), sizeof(Instance));
 
-    const auto heap_before = mallinfo2().uordblks;
+    const auto heap_before = mallinfo2().uordblks + mallinfo2().hblkhd;
     const auto t0 = std::chrono::steady_clock::now();
     Model m;
     std::size_t boxes = 0;
@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
         make_box(m, Frame(Point3(x, y, 0), Vector3::UnitZ(), Vector3::UnitX()), 1, 1, 1);
     }
     const auto t1 = std::chrono::steady_clock::now();
-    const auto heap_after = mallinfo2().uordblks;
+    const auto heap_after = mallinfo2().uordblks + mallinfo2().hblkhd;
     const TopologyCounts c = counts(m);
     const double faces = static_cast<double>(c.faces);
     std::printf(
@@ -65,5 +65,13 @@ int main(int argc, char** argv) {
     const auto t3 = std::chrono::steady_clock::now();
     std::printf("compacted copy: %.1f MB in %.3f s\n", static_cast<double>(k.memory_bytes()) / 1e6,
                 std::chrono::duration<double>(t3 - t2).count());
-    return 0;
+    const auto t4 = std::chrono::steady_clock::now();
+    const auto diags = check(m, Tolerance());
+    const auto t5 = std::chrono::steady_clock::now();
+    const MaximalView view = maximal_view(m, Tolerance());
+    const auto t6 = std::chrono::steady_clock::now();
+    std::printf("check: %zu diagnostics in %.2f s; maximal_view: %zu faces in %.2f s\n",
+                diags.size(), std::chrono::duration<double>(t5 - t4).count(),
+                counts(view.model).faces, std::chrono::duration<double>(t6 - t5).count());
+    return diags.empty() ? 0 : 1;
 }

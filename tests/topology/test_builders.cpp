@@ -199,6 +199,7 @@ TEST_CASE("extrusion of a profile with lines, arcs and holes", "[topology][build
             if (face_loops(m, f).size() == 2) {
                 CHECK(outer_loop(m, f).has_value());
                 CHECK(inner_loops(m, f).size() == 1);
+                CHECK(geometric_outer_loop(m, f, tol) == outer_loop(m, f));
                 top = *face_area(m, f, tol);
             }
         }

@@ -1,5 +1,6 @@
 #include <map>
 #include <numbers>
+#include <random>
 
 #include "support.hpp"
 
@@ -254,5 +255,60 @@ TEST_CASE("maximal view: nothing to merge leaves the model unchanged", "[topolog
         for (const EdgeId e : m.edges()) {
             CHECK(v.edge_map[e.index()] == e);
         }
+    }
+}
+
+TEST_CASE("maximal view undoes random splits of a cylinder (property test)",
+          "[topology][maximal][property]") {
+    std::mt19937 rng(77);
+    const double pi = std::numbers::pi;
+    for (int trial = 0; trial < 6; ++trial) {
+        Model m;
+        make_cylinder(m, tilted_frame(), 1.0, 3.0);
+        Model original = m;
+        const int k = 1 + trial % 4;
+        std::vector<double> angles;
+        for (int i = 0; i < k; ++i) {
+            angles.push_back(std::uniform_real_distribution<double>(0.1, 2 * pi - 0.1)(rng));
+        }
+        std::sort(angles.begin(), angles.end());
+        // Split both circles at every angle (the piece holding the angle), then the lateral
+        // face along the ruling between each pair of new vertices.
+        std::vector<std::pair<VertexId, VertexId>> rulings;
+        for (const double t : angles) {
+            std::vector<VertexId> made;
+            for (const EdgeId e : std::vector<EdgeId>(m.edges().begin(), m.edges().end())) {
+                const Edge& ed = m.edge(e);
+                if (std::holds_alternative<Circle>(m.curve(ed.curve)) && ed.range.lo < t &&
+                    t < ed.range.hi) {
+                    made.push_back(m.split_edge(e, t).vertex);
+                }
+            }
+            REQUIRE(made.size() == 2);
+            rulings.emplace_back(made[0], made[1]);
+        }
+        for (const auto& [a, b] : rulings) {
+            bool done = false;
+            for (const FaceId f : std::vector<FaceId>(m.faces().begin(), m.faces().end())) {
+                if (!std::holds_alternative<CylindricalSurface>(m.face_surface(f))) {
+                    continue;
+                }
+                const HalfEdgeId ha = leaving(m, f, a), hb = leaving(m, f, b);
+                if (ha.valid() && hb.valid()) {
+                    const CurveId c =
+                        m.add_curve(Line(m.vertex(a).point, m.vertex(b).point - m.vertex(a).point));
+                    m.split_face(ha, hb, c, {0.0, 1.0}, true, kTol);
+                    done = true;
+                    break;
+                }
+            }
+            REQUIRE(done);
+        }
+        INFO("trial " << trial << ", " << k << " rulings");
+        REQUIRE_VALID(m, kTol);
+        CHECK(counts(m).faces == 2 + static_cast<std::size_t>(k) + 1);
+        const MaximalView v = maximal_view(m, kTol);
+        require_same_counts(v.model, original);
+        REQUIRE_VALID(v.model, kTol);
     }
 }

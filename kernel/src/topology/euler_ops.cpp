@@ -194,8 +194,10 @@ void Model::realign_pcurves(LoopId loop, std::span<const HalfEdgeId> recompute,
     if (hs.empty()) {
         return;
     }
+    std::vector<HalfEdgeId> sorted(recompute.begin(), recompute.end());
+    std::sort(sorted.begin(), sorted.end());
     auto pending = [&](HalfEdgeId h) {
-        return std::find(recompute.begin(), recompute.end(), h) != recompute.end();
+        return std::binary_search(sorted.begin(), sorted.end(), h);
     };
     std::vector<std::optional<PCurve>> fresh(hs.size());
     std::size_t anchor = hs.size();

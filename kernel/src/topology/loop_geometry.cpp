@@ -373,6 +373,30 @@ std::optional<double> face_area(const Model& m, FaceId f, const Tolerance& tol) 
     return fa.same_sense ? total : -total;
 }
 
+std::optional<LoopId> geometric_outer_loop(const Model& m, FaceId f, const Tolerance& tol) {
+    std::optional<LoopId> best;
+    double best_area = 0.0;
+    const LoopId first = m.face(f).first_loop;
+    for (LoopId l = first; l.valid();) {
+        if (m.loop(l).first.valid()) {
+            const auto uv = uv_loop(m, l, tol);
+            if (!uv || !uv->closed || uv->through_pole) {
+                return std::nullopt;
+            }
+            const double a = std::abs(signed_area(uv->points));
+            if (!best || a > best_area) {
+                best = l;
+                best_area = a;
+            }
+        }
+        l = m.loop(l).next;
+        if (l == first) {
+            break;
+        }
+    }
+    return best;
+}
+
 std::vector<Point3> loop_points(const Model& m, LoopId l, int samples) {
     std::vector<Point3> out;
     const auto hs = loop_cycle(m, l);

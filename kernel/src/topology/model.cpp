@@ -803,7 +803,7 @@ std::size_t Model::memory_bytes() const {
     }
     for (const PCurve& p : pcurves_) {
         if (const auto* b = std::get_if<PBSpline>(&p)) {
-            n += heap_bytes(b->curve);
+            n += sizeof(BSplineCurve) + heap_bytes(b->curve());
         }
     }
     for (const Instance& in : instances_) {

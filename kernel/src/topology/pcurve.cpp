@@ -108,8 +108,8 @@ PBSpline make_pbspline(int degree, std::vector<double> knots, const std::vector<
     for (const Point2& p : poles) {
         p3.emplace_back(p.x(), p.y(), 0.0);
     }
-    return PBSpline{
-        BSplineCurve(degree, std::move(knots), std::move(p3), std::move(weights), periodic)};
+    return PBSpline{std::make_shared<const BSplineCurve>(degree, std::move(knots), std::move(p3),
+                                                         std::move(weights), periodic)};
 }
 
 Point2 point(const PCurve& c, double t) {
@@ -118,7 +118,7 @@ Point2 point(const PCurve& c, double t) {
                           [t](const PConic& k) -> Point2 {
                               return k.center + std::cos(t) * k.a + std::sin(t) * k.b;
                           },
-                          [t](const PBSpline& k) -> Point2 { return xy(k.curve.point(t)); },
+                          [t](const PBSpline& k) -> Point2 { return xy(k.curve().point(t)); },
                       },
                       c);
 }
@@ -128,26 +128,27 @@ Vector2 derivative(const PCurve& c, double t) {
         Overloaded{
             [](const PLine& k) -> Vector2 { return k.direction; },
             [t](const PConic& k) -> Vector2 { return -std::sin(t) * k.a + std::cos(t) * k.b; },
-            [t](const PBSpline& k) -> Vector2 { return xy(k.curve.derivatives(t).d1); },
+            [t](const PBSpline& k) -> Vector2 { return xy(k.curve().derivatives(t).d1); },
         },
         c);
 }
 
 PCurve shifted(const PCurve& c, const Vector2& offset) {
-    return std::visit(Overloaded{
-                          [&](const PLine& k) -> PCurve {
-                              return PLine{k.origin + offset, k.direction};
-                          },
-                          [&](const PConic& k) -> PCurve {
-                              return PConic{k.center + offset, k.a, k.b};
-                          },
-                          [&](const PBSpline& k) -> PCurve {
-                              Transform t = Transform::Identity();
-                              t.translate(Vector3(offset.x(), offset.y(), 0.0));
-                              return PBSpline{k.curve.transformed(t)};
-                          },
-                      },
-                      c);
+    return std::visit(
+        Overloaded{
+            [&](const PLine& k) -> PCurve {
+                return PLine{k.origin + offset, k.direction};
+            },
+            [&](const PConic& k) -> PCurve {
+                return PConic{k.center + offset, k.a, k.b};
+            },
+            [&](const PBSpline& k) -> PCurve {
+                Transform t = Transform::Identity();
+                t.translate(Vector3(offset.x(), offset.y(), 0.0));
+                return PBSpline{std::make_shared<const BSplineCurve>(k.curve().transformed(t))};
+            },
+        },
+        c);
 }
 
 std::string_view kind_name(const PCurve& c) {

@@ -53,6 +53,12 @@ std::optional<std::pair<std::size_t, std::size_t>> first_self_intersection(
 /// edge, or cannot be imaged.
 std::optional<double> face_area(const Model& model, FaceId face, const Tolerance& tol);
 
+/// The loop of a face that geometry says is outer, for files that mark no FACE_OUTER_BOUND:
+/// the loop whose closed (u, v) polygon has the largest area. nullopt when some edge loop
+/// does not image to a closed polygon (a seamless periodic band has no outer loop) or the
+/// face has no edge loop.
+std::optional<LoopId> geometric_outer_loop(const Model& model, FaceId face, const Tolerance& tol);
+
 /// 3D samples along a loop (vertices and curve interiors), in traversal order.
 std::vector<Point3> loop_points(const Model& model, LoopId loop,
                                 int samples_per_curved_edge = kLoopSamplesPerCurvedEdge);

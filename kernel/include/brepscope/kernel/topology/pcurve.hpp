@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string_view>
 #include <variant>
@@ -32,8 +33,12 @@ struct PConic {
 };
 
 /// A 2D B-spline (optionally rational), stored as a BSplineCurve whose poles have z = 0.
+/// The spline is held by a shared immutable pointer (as OffsetSurface holds its basis):
+/// copies are cheap, it is never mutated, so PCurve still behaves as a value, and the
+/// variant stays small (lines and conics are most p-curves).
 struct PBSpline {
-    BSplineCurve curve;
+    std::shared_ptr<const BSplineCurve> spline;
+    const BSplineCurve& curve() const { return *spline; }
 };
 
 using PCurve = std::variant<PLine, PConic, PBSpline>;
