@@ -26,14 +26,6 @@ void validate_weights(const std::vector<double>& weights, std::size_t pole_count
     }
 }
 
-double wrap_into(double t, const Interval& d) {
-    const double period = d.length();
-    double w = std::fmod(t - d.lo, period);
-    if (w < 0.0) {
-        w += period;
-    }
-    return d.lo + w;
-}
 }  // namespace
 
 BSplineCurve::BSplineCurve(int degree, std::vector<double> knots, std::vector<Point3> poles,
@@ -68,7 +60,7 @@ BSplineCurve BSplineCurve::periodic_uniform(int degree, std::vector<Point3> pole
     return BSplineCurve(degree, std::move(knots), std::move(poles), std::move(weights), true);
 }
 
-double BSplineCurve::wrap(double t) const { return periodic_ ? wrap_into(t, domain_) : t; }
+double BSplineCurve::wrap(double t) const { return periodic_ ? domain_.wrap(t) : t; }
 
 Point3 BSplineCurve::point(double t) const {
     // de Boor's triangular scheme on the homogeneous poles: cheaper than the basis

@@ -9,17 +9,6 @@
 
 namespace brepscope {
 
-namespace {
-double wrap_into(double t, const Interval& d) {
-    const double period = d.length();
-    double w = std::fmod(t - d.lo, period);
-    if (w < 0.0) {
-        w += period;
-    }
-    return d.lo + w;
-}
-}  // namespace
-
 BSplineSurface::BSplineSurface(int u_degree, int v_degree, std::vector<double> u_knots,
                                std::vector<double> v_knots, int u_count, int v_count,
                                std::vector<Point3> poles, std::vector<double> weights,
@@ -60,8 +49,8 @@ BSplineSurface::BSplineSurface(int u_degree, int v_degree, std::vector<double> u
 
 Point3 BSplineSurface::point(double u_in, double v_in) const {
     // Basis values only: the sampled searches call this far more often than derivatives().
-    const double u = u_periodic_ ? wrap_into(u_in, domain_.u) : u_in;
-    const double v = v_periodic_ ? wrap_into(v_in, domain_.v) : v_in;
+    const double u = u_periodic_ ? domain_.u.wrap(u_in) : u_in;
+    const double v = v_periodic_ ? domain_.v.wrap(v_in) : v_in;
     const int su = knots::find_span(u_knots_, p_, u);
     const int sv = knots::find_span(v_knots_, q_, v);
     double bu[kMaxBSplineDegree + 1], bv[kMaxBSplineDegree + 1];
@@ -83,8 +72,8 @@ Point3 BSplineSurface::point(double u_in, double v_in) const {
 }
 
 SurfaceDerivatives BSplineSurface::derivatives(double u_in, double v_in) const {
-    const double u = u_periodic_ ? wrap_into(u_in, domain_.u) : u_in;
-    const double v = v_periodic_ ? wrap_into(v_in, domain_.v) : v_in;
+    const double u = u_periodic_ ? domain_.u.wrap(u_in) : u_in;
+    const double v = v_periodic_ ? domain_.v.wrap(v_in) : v_in;
     const int su = knots::find_span(u_knots_, p_, u);
     const int sv = knots::find_span(v_knots_, q_, v);
     constexpr int kN = kMaxBSplineDegree + 1;

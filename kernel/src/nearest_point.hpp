@@ -21,15 +21,6 @@ inline constexpr int kNewtonMaxIterations = 100;
 /// How many sampled local minima are refined.
 inline constexpr std::size_t kMaxCandidates = 16;
 
-inline double wrap_periodic(double t, const Interval& d) {
-    const double period = d.length();
-    double w = std::fmod(t - d.lo, period);
-    if (w < 0.0) {
-        w += period;
-    }
-    return d.lo + w;
-}
-
 struct Nearest1D {
     double t;
     Point3 point;
@@ -124,7 +115,7 @@ Nearest1D nearest_on_curve(const Eval& eval, const Point3& target, const Interva
         refine_1d(eval, target, ts[static_cast<std::size_t>(i)], a, b, tol, best);
     }
     if (periodic) {
-        best.t = wrap_periodic(best.t, range);
+        best.t = range.wrap(best.t);
     }
     return best;
 }
@@ -256,8 +247,8 @@ Nearest2D nearest_on_surface(const Eval& eval, const Point3& target, const Inter
     for (auto [ci, cj] : cand) {
         refine_2d(eval, target, U(ci), V(cj), du, dv, periodic_u, periodic_v, tol, best);
     }
-    if (periodic_u) best.u = wrap_periodic(best.u, du);
-    if (periodic_v) best.v = wrap_periodic(best.v, dv);
+    if (periodic_u) best.u = du.wrap(best.u);
+    if (periodic_v) best.v = dv.wrap(best.v);
     return best;
 }
 
