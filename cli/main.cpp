@@ -1,8 +1,10 @@
 #include <iostream>
 #include <string_view>
+#include <vector>
 
 #include "brepscope/kernel/version.hpp"
 #include "demo.hpp"
+#include "info.hpp"
 
 namespace {
 
@@ -10,6 +12,8 @@ constexpr std::string_view kUsage = R"(usage: brepscope <command> [options]
 
 commands:
   demo          run a short self-check of the geometry kernel
+  info FILE...  read STEP files and print units, tolerance and per-solid counts
+                (--json: one JSON object per file; --mm: lengths in millimetres)
   --version     print the version
   --help        print this help
 )";
@@ -29,6 +33,10 @@ int main(int argc, char** argv) {
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
         std::cout << kUsage;
         return 0;
+    }
+    if (cmd == "info") {
+        const std::vector<std::string_view> args(argv + 2, argv + argc);
+        return brepscope::cli::run_info(args, std::cout, std::cerr);
     }
     if (cmd == "demo") {
         return brepscope::cli::run_demo(std::cout);

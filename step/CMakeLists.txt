@@ -16,3 +16,5 @@ brepscope_library(brepscope_step step SOURCES
   src/symbol_table.cpp
 )
 target_link_libraries(brepscope_step PUBLIC brepscope_kernel)
+# STEP → kernel B-Rep import (issue 5).
+target_sources(brepscope_step PRIVATE src/import/importer.cpp)

@@ -1,0 +1,249 @@
+#include "info.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "brepscope/kernel/curve.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
+#include "brepscope/step/import.hpp"
+
+namespace brepscope::cli {
+
+namespace {
+
+using topology::Model;
+
+// Points sampled per edge for the bounding box: the curve's ends and interior points, so
+// an arc bulging past its vertices is included (exact boxes come with the measures issue).
+constexpr int kBoxSamplesPerEdge = 9;
+
+std::string json_number(double v) {
+    if (!std::isfinite(v))
+        return "null";
+    std::array<char, 64> buf{};
+    const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+    return std::string(buf.data(), res.ptr);
+}
+
+std::string json_string(std::string_view s) {
+    std::string o = "\"";
+    for (const char ch : s) {
+        const auto c = static_cast<unsigned char>(ch);
+        switch (c) {
+            case '"':
+                o += "\\\"";
+                break;
+            case '\\':
+                o += "\\\\";
+                break;
+            case '\n':
+                o += "\\n";
+                break;
+            case '\r':
+                o += "\\r";
+                break;
+            case '\t':
+                o += "\\t";
+                break;
+            default:
+                if (c < 0x20) {
+                    static constexpr char kHex[] = "0123456789abcdef";
+                    o += "\\u00";
+                    o += kHex[c >> 4];
+                    o += kHex[c & 15];
+                } else {
+                    o += ch;
+                }
+        }
+    }
+    o += '"';
+    return o;
+}
+
+struct Box {
+    Point3 lo = Point3::Constant(std::numeric_limits<double>::infinity());
+    Point3 hi = Point3::Constant(-std::numeric_limits<double>::infinity());
+    void add(const Point3& p) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    bool empty() const { return !(lo.x() <= hi.x()); }
+};
+
+Box solid_box(const Model& m, topology::SolidId solid, const Transform& placement) {
+    Box b;
+    for (const auto s : topology::solid_shells(m, solid)) {
+        for (const auto f : topology::shell_faces(m, s)) {
+            for (const auto e : topology::face_edges(m, f)) {
+                const topology::Edge& ed = m.edge(e);
+                b.add(placement * m.vertex(ed.start).point);
+                b.add(placement * m.vertex(ed.end).point);
+                if (!ed.curve.valid())
+                    continue;
+                const Curve& c = m.curve(ed.curve);
+                for (int i = 1; i < kBoxSamplesPerEdge - 1; ++i) {
+                    const double t = ed.range.lo + ed.range.length() * i / (kBoxSamplesPerEdge - 1);
+                    b.add(placement * point(c, t));
+                }
+            }
+        }
+    }
+    return b;
+}
+
+std::string file_json(const step::ImportResult& r) {
+    std::string o = "{";
+    o += "\"file\": " + json_string(r.file);
+    o += ", \"schema\": " + json_string(r.schema);
+    o += ", \"length_unit_m\": " + json_number(r.length_unit_m);
+    o += ", \"length_unit\": " + json_string(r.length_unit_name);
+    o += ", \"angle_unit_rad\": " + json_number(r.file_angle_unit_rad);
+    o += ", \"tolerance\": " + json_number(r.tolerance.linear());
+    o += ", \"tolerance_from_file\": " + std::string(r.tolerance_from_file ? "true" : "false");
+    o += ", \"read_seconds\": " + json_number(r.read_seconds);
+    o += ", \"import_seconds\": " + json_number(r.import_seconds);
+    o += ", \"entities\": " + std::to_string(r.entity_count);
+    o += ", \"brep_entities\": " + std::to_string(r.brep_entities);
+    o += ", \"skipped_entities\": " + std::to_string(r.skipped_entities);
+    o += ", \"skipped\": {";
+    for (std::size_t i = 0; i < r.skipped.size(); ++i) {
+        if (i)
+            o += ", ";
+        o += json_string(r.skipped[i].first) + ": " + std::to_string(r.skipped[i].second);
+    }
+    o += "}, \"diagnostics\": [";
+    for (std::size_t i = 0; i < r.diagnostics.size(); ++i) {
+        const auto& d = r.diagnostics[i];
+        if (i)
+            o += ", ";
+        o += "{\"kind\": " + json_string(d.kind_name());
+        o += ", \"severity\": " + json_string(step::to_string(d.severity));
+        o += ", \"line\": " + std::to_string(d.line);
+        o += ", \"step_id\": " + (d.step_id ? std::to_string(*d.step_id) : std::string("null"));
+        o += ", \"message\": " + json_string(d.message) + "}";
+    }
+    o += "], \"suppressed_diagnostics\": " + std::to_string(r.suppressed_diagnostics);
+    o += ", \"solid_definitions\": " + std::to_string(r.solid_definitions);
+    o += ", \"solids\": [";
+    for (std::size_t i = 0; i < r.solids.size(); ++i) {
+        const auto& s = r.solids[i];
+        const auto c = step::count_solid(r.model, s.solid);
+        if (i)
+            o += ", ";
+        o += "{\"index\": " + std::to_string(i);
+        o += ", \"step_id\": " + std::to_string(s.step_id);
+        o += ", \"name\": " + json_string(s.name);
+        o += ", \"definition\": " + std::to_string(s.solid.value());
+        o += ", \"shells\": " + std::to_string(c.shells);
+        o += ", \"faces\": " + std::to_string(c.faces);
+        o += ", \"edges\": " + std::to_string(c.edges);
+        o += ", \"seam_edges\": " + std::to_string(c.seam_edges);
+        o += ", \"degenerate_edges\": " + std::to_string(c.degenerate_edges);
+        o += ", \"vertices\": " + std::to_string(c.vertices);
+        o += ", \"surface_types\": {";
+        const auto st = step::surface_type_counts(r.model, s.solid);
+        for (std::size_t k = 0; k < st.size(); ++k) {
+            if (k)
+                o += ", ";
+            o += json_string(st[k].first) + ": " + std::to_string(st[k].second);
+        }
+        o += "}, \"bbox\": ";
+        const Box b = solid_box(r.model, s.solid, s.placement);
+        if (b.empty()) {
+            o += "null";
+        } else {
+            o += "[" + json_number(b.lo.x()) + ", " + json_number(b.lo.y()) + ", " + json_number(b.lo.z()) +
+                 ", " + json_number(b.hi.x()) + ", " + json_number(b.hi.y()) + ", " + json_number(b.hi.z()) + "]";
+        }
+        o += "}";
+    }
+    o += "], \"free_shells\": [";
+    for (std::size_t i = 0; i < r.free_shells.size(); ++i) {
+        const auto& s = r.free_shells[i];
+        const auto c = step::count_shell(r.model, s.shell);
+        if (i)
+            o += ", ";
+        o += "{\"index\": " + std::to_string(i) + ", \"step_id\": " + std::to_string(s.step_id) +
+             ", \"closed\": " + (r.model.shell(s.shell).closed ? "true" : "false") +
+             ", \"faces\": " + std::to_string(c.faces) + ", \"edges\": " + std::to_string(c.edges) +
+             ", \"seam_edges\": " + std::to_string(c.seam_edges) + ", \"vertices\": " + std::to_string(c.vertices) + "}";
+    }
+    o += "]}";
+    return o;
+}
+
+void file_text(const step::ImportResult& r, std::ostream& out) {
+    out << r.file << "\n";
+    out << "  schema      " << (r.schema.empty() ? "(none)" : r.schema) << "\n";
+    out << "  units       " << r.length_unit_name << " (" << json_number(r.length_unit_m) << " m), angles "
+        << json_number(r.file_angle_unit_rad) << " rad\n";
+    out << "  tolerance   " << json_number(r.tolerance.linear()) << (r.tolerance_from_file ? "" : " (default)") << "\n";
+    out << "  timings     read " << json_number(r.read_seconds) << " s, import " << json_number(r.import_seconds)
+        << " s\n";
+    out << "  entities    " << r.entity_count << " (" << r.brep_entities << " B-Rep mapped, " << r.skipped_entities
+        << " not imported)\n";
+    out << "  solids      " << r.solids.size() << " placed, " << r.solid_definitions << " definitions; "
+        << r.free_shells.size() << " free shells\n";
+    for (std::size_t i = 0; i < r.solids.size(); ++i) {
+        const auto& s = r.solids[i];
+        const auto c = step::count_solid(r.model, s.solid);
+        out << "    [" << i << "] #" << s.step_id << " " << json_string(s.name) << ": " << c.shells << " shells, "
+            << c.faces << " faces, " << c.edges << " edges (+" << c.seam_edges << " seam, " << c.degenerate_edges
+            << " degenerate), " << c.vertices << " vertices\n";
+    }
+    if (!r.skipped.empty()) {
+        out << "  not imported (by type):";
+        std::size_t shown = 0;
+        for (const auto& [name, count] : r.skipped) {
+            out << (shown++ % 4 == 0 ? "\n    " : ", ") << name << " " << count;
+        }
+        out << "\n";
+    }
+    for (const auto& d : r.diagnostics)
+        out << "  " << step::to_string(d) << "\n";
+    if (r.suppressed_diagnostics)
+        out << "  (" << r.suppressed_diagnostics << " more diagnostics)\n";
+}
+
+}  // namespace
+
+int run_info(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
+    bool json = false, mm = false;
+    std::vector<std::string_view> files;
+    for (const std::string_view a : args) {
+        if (a == "--json")
+            json = true;
+        else if (a == "--mm")
+            mm = true;
+        else if (!a.empty() && a[0] == '-') {
+            err << "brepscope info: unknown option '" << a << "'\nusage: brepscope info FILE... [--json] [--mm]\n";
+            return 2;
+        } else
+            files.push_back(a);
+    }
+    if (files.empty()) {
+        err << "usage: brepscope info FILE... [--json] [--mm]\n";
+        return 2;
+    }
+    int rc = 0;
+    for (const std::string_view f : files) {
+        step::ImportOptions opt;
+        if (mm)
+            opt.target_length_unit_m = 1e-3;
+        const step::ImportResult r = step::import_file(std::string(f), opt);
+        if (json)
+            out << file_json(r) << "\n";
+        else
+            file_text(r, out);
+        if (!r.has_brep())
+            rc = 1;
+    }
+    return rc;
+}
+
+}  // namespace brepscope::cli

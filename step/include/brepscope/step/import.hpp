@@ -1,0 +1,135 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "brepscope/kernel/tolerance.hpp"
+#include "brepscope/kernel/topology/model.hpp"
+#include "brepscope/step/diagnostic.hpp"
+#include "brepscope/step/header.hpp"
+#include "brepscope/step/reader.hpp"
+
+namespace brepscope::step {
+
+/// What the STEP → kernel mapping found wrong (reader problems keep the reader's kind).
+enum class ImportDiagnosticKind : std::uint8_t {
+    read_error,          ///< a Part 21 reader diagnostic (see reader_kind)
+    wrong_parameter,     ///< a parameter of the wrong kind or count (a real where a ref was due)
+    dangling_reference,  ///< a reference to an entity that does not exist
+    wrong_entity_type,   ///< a reference to an entity of a type that cannot stand there
+    invalid_geometry,    ///< a radius, direction, frame or curve the kernel rejects
+    invalid_nurbs,       ///< B-spline knots, multiplicities, poles or weights inconsistent
+    unsupported_entity,  ///< an entity type brepscope does not map (its dependants are skipped)
+    units,               ///< a unit or uncertainty that could not be understood
+    structure,           ///< product / representation structure problems (cycles, orphans)
+    no_brep,             ///< the file holds no B-Rep solid or shell
+};
+std::string_view to_string(ImportDiagnosticKind kind);
+
+struct ImportDiagnostic {
+    ImportDiagnosticKind kind = ImportDiagnosticKind::wrong_parameter;
+    DiagnosticKind reader_kind = DiagnosticKind::syntax_error;  ///< when kind == read_error
+    Severity severity = Severity::error;
+    std::string file;
+    std::uint64_t line = 0;  ///< 1-based line of the entity's `#`; 0 when none
+    std::optional<EntityId> step_id;
+    std::string message;
+
+    /// "kind" as reported (`wrong_parameter`, or the reader's kind for read errors).
+    std::string_view kind_name() const;
+};
+/// `file:line: error: #id: kind: message`.
+std::string to_string(const ImportDiagnostic& d);
+
+struct ImportOptions {
+    ReadOptions read;
+    /// Convert lengths to this unit (in metres, e.g. 0.001 for millimetres); nullopt keeps
+    /// the file's length unit (ImportResult::length_unit_m says which it is).
+    std::optional<double> target_length_unit_m;
+    /// Diagnostics kept; later ones are counted in ImportResult::suppressed_diagnostics.
+    std::size_t max_diagnostics = 1000;
+};
+
+/// One placed solid, assemblies expanded (a part placed n times gives n of these, all
+/// naming one kernel Solid): what Open CASCADE calls a solid of the transferred shape.
+struct ImportedSolid {
+    topology::SolidId solid;
+    topology::InstanceId instance;
+    EntityId step_id = 0;  ///< the MANIFOLD_SOLID_BREP / BREP_WITH_VOIDS / FACETED_BREP
+    std::string name;      ///< product name, else the B-Rep's own name
+    Transform placement = Transform::Identity();
+};
+
+/// A shell that belongs to no solid (SHELL_BASED_SURFACE_MODEL, loose OPEN_SHELL), placed.
+struct ImportedShell {
+    topology::ShellId shell;
+    EntityId step_id = 0;
+    Transform placement = Transform::Identity();
+};
+
+struct ImportResult {
+    std::string file;
+    Header header;
+    std::string schema;  ///< first FILE_SCHEMA name, e.g. AUTOMOTIVE_DESIGN
+    topology::Model model;
+
+    /// Model length unit in metres (the file's, or the target unit when converting).
+    double length_unit_m = 1e-3;
+    std::string length_unit_name = "millimetre";
+    /// The file's plane-angle unit in radians (angles are always converted to radians).
+    double file_angle_unit_rad = 1.0;
+    /// Linear tolerance from UNCERTAINTY_MEASURE_WITH_UNIT (model units) when the file has
+    /// one (tolerance_from_file), else Tolerance's default.
+    Tolerance tolerance;
+    bool tolerance_from_file = false;
+
+    std::size_t entity_count = 0;  ///< entities in the DATA section
+    std::size_t brep_entities = 0; ///< entities mapped to kernel geometry or topology
+    /// Entities not imported, by type (sorted by type name): unsupported representation
+    /// items, and everything the B-Rep does not use (presentation, PMI, tessellation).
+    std::vector<std::pair<std::string, std::size_t>> skipped;
+    std::size_t skipped_entities = 0;
+
+    std::vector<ImportDiagnostic> diagnostics;
+    std::size_t suppressed_diagnostics = 0;
+
+    std::vector<ImportedSolid> solids;        ///< expanded occurrences, deterministic order
+    std::vector<ImportedShell> free_shells;   ///< expanded occurrences of sheet shells
+    std::size_t solid_definitions = 0;        ///< distinct kernel solids
+
+    double read_seconds = 0.0;    ///< Part 21 parse
+    double import_seconds = 0.0;  ///< mapping to the kernel
+
+    bool has_brep() const { return !solids.empty() || !free_shells.empty(); }
+    std::size_t error_count() const;
+};
+
+/// Reads and maps a STEP file. Never throws for bad data: problems are diagnostics and
+/// whatever could be mapped is kept.
+ImportResult import_file(const std::filesystem::path& path, const ImportOptions& options = {});
+/// The same from bytes in memory; `file_name` labels diagnostics.
+ImportResult import_part21(std::string_view bytes, std::string_view file_name = {},
+                           const ImportOptions& options = {});
+/// Maps an already-read file.
+ImportResult import_read_result(ReadResult&& read, std::string_view file_name,
+                                const ImportOptions& options = {});
+
+/// Per-solid counts as Open CASCADE's reference counts them (TopExp maps of the solid):
+/// `edges` are distinct edges without seams and degenerate edges.
+struct SolidCounts {
+    std::size_t shells = 0, faces = 0, edges = 0, seam_edges = 0, degenerate_edges = 0;
+    std::size_t vertices = 0;
+};
+SolidCounts count_solid(const topology::Model& model, topology::SolidId solid);
+SolidCounts count_shell(const topology::Model& model, topology::ShellId shell);
+
+/// Faces by surface kind name (kind_name(Surface)), sorted by name.
+std::vector<std::pair<std::string, std::size_t>> surface_type_counts(const topology::Model& model,
+                                                                     topology::SolidId solid);
+
+}  // namespace brepscope::step

@@ -1,0 +1,2008 @@
+// STEP (AP203 / AP214 / AP242) B-Rep → kernel mapping.
+//
+// One Importer per file. Entities are classified once by interned type symbol (O(1) per
+// entity); every mapped entity is cached by its EntityTable index, so a shared point,
+// curve, edge or surface is mapped once. Errors in one entity become one diagnostic naming
+// its #id and line; dependants skip what they cannot use and go on.
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <string>
+#include <utility>
+
+#include "brepscope/kernel/curve_projection.hpp"
+#include "brepscope/kernel/geometry_error.hpp"
+#include "brepscope/kernel/knot_vector.hpp"
+#include "brepscope/kernel/surface.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
+#include "brepscope/kernel/topology/validator.hpp"
+#include "brepscope/step/entity.hpp"
+#include "brepscope/step/import.hpp"
+
+namespace brepscope::step {
+
+namespace {
+
+using topology::Coedge;
+using topology::CurveId;
+using topology::EdgeId;
+using topology::EntityKind;
+using topology::FaceId;
+using topology::Model;
+using topology::ShellId;
+using topology::SolidId;
+using topology::SurfaceId;
+using topology::VertexId;
+
+// Longest chain of nested representations (assembly depth) or unit conversions followed;
+// real assemblies are under 20 deep, so this only stops cycles and hostile files.
+constexpr int kMaxNestingDepth = 64;
+
+enum class K : std::uint8_t {
+    other,
+    // geometry
+    cartesian_point,
+    direction,
+    vector,
+    axis1_placement,
+    axis2_placement_2d,
+    axis2_placement_3d,
+    line,
+    circle,
+    ellipse,
+    parabola,
+    hyperbola,
+    bspline_curve,  // any B-spline curve form, simple or complex
+    trimmed_curve,
+    polyline,
+    surface_curve,  // SURFACE_CURVE, SEAM_CURVE, INTERSECTION_CURVE, BOUNDED_SURFACE_CURVE
+    composite_curve,
+    plane,
+    cylindrical_surface,
+    conical_surface,
+    spherical_surface,
+    toroidal_surface,
+    degenerate_toroidal_surface,
+    bspline_surface,
+    surface_of_revolution,
+    surface_of_linear_extrusion,
+    offset_surface,
+    rectangular_trimmed_surface,
+    // topology
+    vertex_point,
+    edge_curve,
+    oriented_edge,
+    edge_loop,
+    vertex_loop,
+    poly_loop,
+    face_bound,
+    face_outer_bound,
+    advanced_face,  // ADVANCED_FACE, FACE_SURFACE
+    closed_shell,
+    open_shell,
+    oriented_closed_shell,
+    oriented_open_shell,
+    manifold_solid_brep,
+    brep_with_voids,
+    faceted_brep,
+    shell_based_surface_model,
+    // structure
+    mapped_item,
+    representation_map,
+    item_defined_transformation,
+    representation_relationship,
+    shape_definition_representation,
+    product_definition_shape,
+    product_definition,
+    product_definition_formation,
+    product,
+    representation,  // any *SHAPE_REPRESENTATION with (name, items, context)
+    context,         // a representation context (units, uncertainty)
+    unit,
+    measure_with_unit,
+    uncertainty,
+    pcurve,
+    definitional_representation,
+    next_assembly_usage_occurrence,
+    context_dependent_shape_representation,
+};
+
+struct NamedKind {
+    std::string_view name;
+    K kind;
+};
+
+// Simple-instance type names and what they map to.
+constexpr std::array kSimpleKinds = {
+    NamedKind{"CARTESIAN_POINT", K::cartesian_point},
+    NamedKind{"DIRECTION", K::direction},
+    NamedKind{"VECTOR", K::vector},
+    NamedKind{"AXIS1_PLACEMENT", K::axis1_placement},
+    NamedKind{"AXIS2_PLACEMENT_2D", K::axis2_placement_2d},
+    NamedKind{"AXIS2_PLACEMENT_3D", K::axis2_placement_3d},
+    NamedKind{"LINE", K::line},
+    NamedKind{"CIRCLE", K::circle},
+    NamedKind{"ELLIPSE", K::ellipse},
+    NamedKind{"PARABOLA", K::parabola},
+    NamedKind{"HYPERBOLA", K::hyperbola},
+    NamedKind{"B_SPLINE_CURVE_WITH_KNOTS", K::bspline_curve},
+    NamedKind{"BEZIER_CURVE", K::bspline_curve},
+    NamedKind{"UNIFORM_CURVE", K::bspline_curve},
+    NamedKind{"QUASI_UNIFORM_CURVE", K::bspline_curve},
+    NamedKind{"TRIMMED_CURVE", K::trimmed_curve},
+    NamedKind{"POLYLINE", K::polyline},
+    NamedKind{"SURFACE_CURVE", K::surface_curve},
+    NamedKind{"SEAM_CURVE", K::surface_curve},
+    NamedKind{"INTERSECTION_CURVE", K::surface_curve},
+    NamedKind{"BOUNDED_SURFACE_CURVE", K::surface_curve},
+    NamedKind{"COMPOSITE_CURVE", K::composite_curve},
+    NamedKind{"PLANE", K::plane},
+    NamedKind{"CYLINDRICAL_SURFACE", K::cylindrical_surface},
+    NamedKind{"CONICAL_SURFACE", K::conical_surface},
+    NamedKind{"SPHERICAL_SURFACE", K::spherical_surface},
+    NamedKind{"TOROIDAL_SURFACE", K::toroidal_surface},
+    NamedKind{"DEGENERATE_TOROIDAL_SURFACE", K::degenerate_toroidal_surface},
+    NamedKind{"B_SPLINE_SURFACE_WITH_KNOTS", K::bspline_surface},
+    NamedKind{"BEZIER_SURFACE", K::bspline_surface},
+    NamedKind{"UNIFORM_SURFACE", K::bspline_surface},
+    NamedKind{"QUASI_UNIFORM_SURFACE", K::bspline_surface},
+    NamedKind{"SURFACE_OF_REVOLUTION", K::surface_of_revolution},
+    NamedKind{"SURFACE_OF_LINEAR_EXTRUSION", K::surface_of_linear_extrusion},
+    NamedKind{"OFFSET_SURFACE", K::offset_surface},
+    NamedKind{"RECTANGULAR_TRIMMED_SURFACE", K::rectangular_trimmed_surface},
+    NamedKind{"VERTEX_POINT", K::vertex_point},
+    NamedKind{"EDGE_CURVE", K::edge_curve},
+    NamedKind{"ORIENTED_EDGE", K::oriented_edge},
+    NamedKind{"EDGE_LOOP", K::edge_loop},
+    NamedKind{"VERTEX_LOOP", K::vertex_loop},
+    NamedKind{"POLY_LOOP", K::poly_loop},
+    NamedKind{"FACE_BOUND", K::face_bound},
+    NamedKind{"FACE_OUTER_BOUND", K::face_outer_bound},
+    NamedKind{"ADVANCED_FACE", K::advanced_face},
+    NamedKind{"FACE_SURFACE", K::advanced_face},
+    NamedKind{"CLOSED_SHELL", K::closed_shell},
+    NamedKind{"OPEN_SHELL", K::open_shell},
+    NamedKind{"ORIENTED_CLOSED_SHELL", K::oriented_closed_shell},
+    NamedKind{"ORIENTED_OPEN_SHELL", K::oriented_open_shell},
+    NamedKind{"MANIFOLD_SOLID_BREP", K::manifold_solid_brep},
+    NamedKind{"BREP_WITH_VOIDS", K::brep_with_voids},
+    NamedKind{"FACETED_BREP", K::faceted_brep},
+    NamedKind{"SHELL_BASED_SURFACE_MODEL", K::shell_based_surface_model},
+    NamedKind{"MAPPED_ITEM", K::mapped_item},
+    NamedKind{"REPRESENTATION_MAP", K::representation_map},
+    NamedKind{"ITEM_DEFINED_TRANSFORMATION", K::item_defined_transformation},
+    NamedKind{"SHAPE_REPRESENTATION_RELATIONSHIP", K::representation_relationship},
+    NamedKind{"REPRESENTATION_RELATIONSHIP", K::representation_relationship},
+    NamedKind{"SHAPE_DEFINITION_REPRESENTATION", K::shape_definition_representation},
+    NamedKind{"PRODUCT_DEFINITION_SHAPE", K::product_definition_shape},
+    NamedKind{"PRODUCT_DEFINITION", K::product_definition},
+    NamedKind{"PRODUCT_DEFINITION_WITH_ASSOCIATED_DOCUMENTS", K::product_definition},
+    NamedKind{"PRODUCT_DEFINITION_FORMATION", K::product_definition_formation},
+    NamedKind{"PRODUCT_DEFINITION_FORMATION_WITH_SPECIFIED_SOURCE",
+              K::product_definition_formation},
+    NamedKind{"PRODUCT", K::product},
+    NamedKind{"LENGTH_MEASURE_WITH_UNIT", K::measure_with_unit},
+    NamedKind{"PLANE_ANGLE_MEASURE_WITH_UNIT", K::measure_with_unit},
+    NamedKind{"MEASURE_WITH_UNIT", K::measure_with_unit},
+    NamedKind{"UNCERTAINTY_MEASURE_WITH_UNIT", K::uncertainty},
+    NamedKind{"PCURVE", K::pcurve},
+    NamedKind{"DEFINITIONAL_REPRESENTATION", K::definitional_representation},
+    NamedKind{"NEXT_ASSEMBLY_USAGE_OCCURRENCE", K::next_assembly_usage_occurrence},
+    NamedKind{"CONTEXT_DEPENDENT_SHAPE_REPRESENTATION",
+              K::context_dependent_shape_representation},
+};
+
+struct MapError {
+    ImportDiagnosticKind kind;
+    std::string message;
+};
+
+double si_prefix(std::string_view p) {
+    static constexpr std::pair<std::string_view, double> kPrefixes[] = {
+        {"EXA", 1e18},  {"PETA", 1e15}, {"TERA", 1e12},  {"GIGA", 1e9},  {"MEGA", 1e6},
+        {"KILO", 1e3},  {"HECTO", 1e2}, {"DECA", 1e1},   {"DECI", 1e-1}, {"CENTI", 1e-2},
+        {"MILLI", 1e-3}, {"MICRO", 1e-6}, {"NANO", 1e-9}, {"PICO", 1e-12}, {"FEMTO", 1e-15},
+        {"ATTO", 1e-18}};
+    for (const auto& [name, f] : kPrefixes) {
+        if (name == p)
+            return f;
+    }
+    throw MapError{ImportDiagnosticKind::units, "unknown SI prefix ." + std::string(p) + "."};
+}
+
+std::string length_unit_label(double metres) {
+    struct Named {
+        double m;
+        const char* name;
+    };
+    // Exact values of the units exporters use; compared relatively because a file's
+    // conversion factor (25.4 mm) goes through one multiplication.
+    static constexpr Named kNames[] = {{1.0, "metre"},     {1e-2, "centimetre"},
+                                       {1e-3, "millimetre"}, {1e-6, "micrometre"},
+                                       {0.0254, "inch"},   {0.3048, "foot"},
+                                       {1e3, "kilometre"}};
+    constexpr double kRelative = 1e-9;  // far above one rounding, far below any unit ratio
+    for (const Named& n : kNames) {
+        if (std::abs(metres - n.m) <= kRelative * n.m)
+            return n.name;
+    }
+    return "unit of " + std::to_string(metres) + " m";
+}
+
+enum class UnitKind : std::uint8_t { none, length, angle, solid_angle, other };
+
+struct Unit {
+    UnitKind kind = UnitKind::none;
+    double factor = 1.0;  // metres or radians per unit
+    std::string name;
+};
+
+struct RepNode {
+    EntityIndex entity;
+    std::vector<EntityIndex> breps;   // solids and shell models among its items
+    std::size_t group = 0;
+};
+
+struct Child {
+    std::size_t child_group;
+    Transform placement;  // child coordinates → parent coordinates
+    std::string name;
+};
+
+class Importer {
+  public:
+    Importer(const EntityTable& table, std::string file, const ImportOptions& options,
+             ImportResult& result)
+        : t_(table), file_(std::move(file)), options_(options), r_(result),
+          state_(table.size(), kUnmapped), used_(table.size(), 0) {
+        kinds_.assign(table.symbols().size(), K::other);
+        for (const NamedKind& nk : kSimpleKinds) {
+            if (auto s = table.symbol(nk.name))
+                kinds_[s->index] = nk.kind;
+        }
+    }
+
+    void run();
+
+  private:
+    static constexpr std::uint32_t kUnmapped = 0xFFFFFFFFu;
+    static constexpr std::uint32_t kFailed = 0xFFFFFFFEu;
+    static constexpr std::uint32_t kInProgress = 0xFFFFFFFDu;
+
+    // ---- diagnostics ---------------------------------------------------------------
+    void diag(ImportDiagnosticKind kind, Severity sev, std::optional<Entity> e,
+              std::string message) {
+        if (r_.diagnostics.size() >= options_.max_diagnostics) {
+            ++r_.suppressed_diagnostics;
+            return;
+        }
+        ImportDiagnostic d;
+        d.kind = kind;
+        d.severity = sev;
+        d.file = file_;
+        if (e) {
+            d.line = e->line();
+            d.step_id = e->id();
+        }
+        d.message = std::move(message);
+        r_.diagnostics.push_back(std::move(d));
+    }
+    static std::string ref_name(const Entity& e) {
+        return "#" + std::to_string(e.id()) + " " + std::string(e.type());
+    }
+
+    // ---- classification -------------------------------------------------------------
+    K simple_kind(Symbol s) const { return s.index < kinds_.size() ? kinds_[s.index] : K::other; }
+    K kind_of(const Entity& e) {
+        if (e.is_malformed())
+            return K::other;
+        if (!e.is_complex()) {
+            const K k = simple_kind(e.type_symbol());
+            if (k == K::other && is_representation_type(e.type(), e.parameters()))
+                return K::representation;
+            return k;
+        }
+        // Complex instances: the partial that decides what the instance is.
+        bool rep = false, ctx = false, unit = false, rel = false, mwu = false;
+        for (std::size_t i = 0; i < e.partial_count(); ++i) {
+            const Partial p = e.partial(i);
+            const K k = simple_kind(p.type);
+            switch (k) {
+                case K::bspline_curve:
+                case K::bspline_surface:
+                    return k;
+                case K::representation_relationship:
+                    rel = true;
+                    break;
+                case K::measure_with_unit:
+                    mwu = true;
+                    break;
+                default:
+                    break;
+            }
+            const std::string_view n = p.type_name;
+            if (n == "B_SPLINE_CURVE")
+                return K::bspline_curve;
+            if (n == "B_SPLINE_SURFACE")
+                return K::bspline_surface;
+            if (n == "GLOBAL_UNIT_ASSIGNED_CONTEXT" || n == "GEOMETRIC_REPRESENTATION_CONTEXT")
+                ctx = true;
+            if (n == "NAMED_UNIT" || n == "SI_UNIT" || n == "CONVERSION_BASED_UNIT")
+                unit = true;
+            if (n == "REPRESENTATION" && p.parameters.size() == 3)
+                rep = true;
+        }
+        if (rel)
+            return K::representation_relationship;
+        if (ctx)
+            return K::context;
+        if (unit)
+            return K::unit;
+        if (mwu)
+            return K::measure_with_unit;
+        if (rep)
+            return K::representation;
+        return K::other;
+    }
+    static bool is_representation_type(std::string_view type, const List& params) {
+        if (type.find("SHAPE_REPRESENTATION") == std::string_view::npos &&
+            type != "REPRESENTATION")
+            return false;
+        if (type == "SHAPE_DEFINITION_REPRESENTATION" ||
+            type == "CONTEXT_DEPENDENT_SHAPE_REPRESENTATION" ||
+            type.find("RELATIONSHIP") != std::string_view::npos)
+            return false;
+        return params.size() == 3 && params[1].is_list() && params[2].is_reference();
+    }
+
+    // ---- parameter access ------------------------------------------------------------
+    List params(const Entity& e, std::size_t min_count) {
+        if (e.is_complex())
+            throw MapError{ImportDiagnosticKind::wrong_parameter,
+                           "complex instance where a simple one was expected"};
+        List l = e.parameters();
+        if (l.size() < min_count)
+            throw MapError{ImportDiagnosticKind::wrong_parameter,
+                           "expected at least " + std::to_string(min_count) + " parameters, found " +
+                               std::to_string(l.size())};
+        return l;
+    }
+    List partial_params(const Entity& e, std::string_view type, std::size_t min_count) {
+        if (!e.is_complex()) {
+            if (e.type() == type)
+                return params(e, min_count);
+            throw MapError{ImportDiagnosticKind::wrong_parameter,
+                           "no " + std::string(type) + " in this instance"};
+        }
+        auto p = e.find_partial(type);
+        if (!p)
+            throw MapError{ImportDiagnosticKind::wrong_parameter,
+                           "complex instance has no " + std::string(type) + " part"};
+        if (p->parameters.size() < min_count)
+            throw MapError{ImportDiagnosticKind::wrong_parameter,
+                           std::string(type) + " needs " + std::to_string(min_count) +
+                               " parameters, found " + std::to_string(p->parameters.size())};
+        return p->parameters;
+    }
+    Entity deref(const Value& v, std::string_view what) {
+        if (!v.is_reference())
+            throw MapError{ImportDiagnosticKind::wrong_parameter,
+                           std::string(what) + ": expected a reference, found " +
+                               std::string(to_string(v.kind()))};
+        auto e = v.referenced_entity();
+        if (!e)
+            throw MapError{ImportDiagnosticKind::dangling_reference,
+                           std::string(what) + ": #" + std::to_string(v.reference_id()) +
+                               " does not exist"};
+        used_[e->index()] = 1;
+        return *e;
+    }
+    static double number(const Value& v, std::string_view what) {
+        Value x = v;
+        if (x.is_typed())
+            x = x.typed_value();
+        if (!x.is_number())
+            throw MapError{ImportDiagnosticKind::wrong_parameter,
+                           std::string(what) + ": expected a number, found " +
+                               std::string(to_string(x.kind()))};
+        const double d = x.as_number();
+        if (!std::isfinite(d))
+            throw MapError{ImportDiagnosticKind::wrong_parameter, std::string(what) + ": not finite"};
+        return d;
+    }
+    static std::int64_t integer(const Value& v, std::string_view what) {
+        if (!v.is_integer())
+            throw MapError{ImportDiagnosticKind::wrong_parameter,
+                           std::string(what) + ": expected an integer, found " +
+                               std::string(to_string(v.kind()))};
+        return v.as_integer();
+    }
+    static bool boolean(const Value& v, std::string_view what) {
+        if (v.is_enumeration()) {
+            if (auto l = v.as_logical()) {
+                if (*l == Logical::true_value)
+                    return true;
+                if (*l == Logical::false_value)
+                    return false;
+            }
+        }
+        throw MapError{ImportDiagnosticKind::wrong_parameter,
+                       std::string(what) + ": expected .T. or .F."};
+    }
+    static List list(const Value& v, std::string_view what) {
+        if (!v.is_list())
+            throw MapError{ImportDiagnosticKind::wrong_parameter,
+                           std::string(what) + ": expected a list, found " +
+                               std::string(to_string(v.kind()))};
+        return v.as_list();
+    }
+    static std::string text(const Value& v) {
+        return v.is_string() ? std::string(v.as_string()) : std::string();
+    }
+    void expect(const Entity& e, K k, std::string_view what) {
+        if (kind_of(e) != k)
+            throw MapError{ImportDiagnosticKind::wrong_entity_type,
+                           std::string(what) + ": " + ref_name(e) + " cannot stand here"};
+    }
+
+    // Runs `f` for entity `e` with its error handling: a MapError or kernel exception is one
+    // diagnostic at `e`, and the entity is marked failed. Returns false on failure.
+    template <class F>
+    bool guarded(const Entity& e, F&& f) {
+        try {
+            f();
+            return true;
+        } catch (const MapError& m) {
+            diag(m.kind, Severity::error, e, m.message);
+        } catch (const GeometryError& g) {
+            diag(g.kind() == GeometryErrorKind::invalid_knots ||
+                         g.kind() == GeometryErrorKind::invalid_poles ||
+                         g.kind() == GeometryErrorKind::invalid_weights ||
+                         g.kind() == GeometryErrorKind::unsupported_degree
+                     ? ImportDiagnosticKind::invalid_nurbs
+                     : ImportDiagnosticKind::invalid_geometry,
+                 Severity::error, e, g.what());
+        } catch (const topology::TopologyError& te) {
+            diag(ImportDiagnosticKind::invalid_geometry, Severity::error, e, te.what());
+        } catch (const ValueKindError& ve) {
+            diag(ImportDiagnosticKind::wrong_parameter, Severity::error, e, ve.what());
+        } catch (const std::out_of_range& oe) {
+            diag(ImportDiagnosticKind::wrong_parameter, Severity::error, e, oe.what());
+        }
+        return false;
+    }
+
+    // ---- units ---------------------------------------------------------------------
+    Unit unit(const Entity& e, int depth);
+    double measure(const Entity& mwu, UnitKind expected, int depth);
+    void resolve_context(const Entity& ctx);
+
+    // ---- geometry ------------------------------------------------------------------
+    Point3 point(const Entity& e);
+    Vector3 direction(const Entity& e);
+    Frame frame(const Entity& e);
+    Axis axis1(const Entity& e);
+    CurveId curve(const Entity& e);
+    Curve make_curve(const Entity& e);
+    Curve make_bspline_curve(const Entity& e);
+    SurfaceId surface(const Entity& e);
+    Surface make_surface(const Entity& e);
+    Surface make_bspline_surface(const Entity& e);
+    double length(const Value& v, std::string_view what) { return number(v, what) * scale_; }
+    double angle(const Value& v, std::string_view what) { return number(v, what) * angle_; }
+
+    // ---- topology ------------------------------------------------------------------
+    VertexId vertex(const Entity& e);
+    VertexId vertex_at_point(const Entity& point_entity);
+    EdgeId edge(const Entity& e);
+    std::optional<Interval> trimmed_range(const Entity& trimmed, const Curve& basis,
+                                          bool& sense);
+    double parameter_on(const Curve& c, const Point3& p);
+    void face(const Entity& e, ShellId shell, bool flip);
+    void add_bound(const Entity& bound, FaceId f, bool flip, bool only_bound);
+    ShellId shell(const Entity& e, SolidId solid, bool is_void, bool flip);
+    SolidId solid(const Entity& e);
+    std::vector<ShellId> shell_model(const Entity& e);
+
+    // ---- structure -----------------------------------------------------------------
+    void collect_structure();
+    std::string product_name(const Entity& pds_or_pd);
+    void place(std::size_t group, const Transform& placement, std::string_view name, int depth);
+    Transform transformation(const Entity& from_item, const Entity& to_item);
+    std::size_t find(std::size_t g) {
+        while (parent_[g] != g) {
+            parent_[g] = parent_[parent_[g]];
+            g = parent_[g];
+        }
+        return g;
+    }
+
+    void finish_report();
+
+    const EntityTable& t_;
+    std::string file_;
+    const ImportOptions& options_;
+    ImportResult& r_;
+    std::vector<K> kinds_;
+    std::vector<std::uint32_t> state_;  // per entity: kernel id / kFailed / kUnmapped
+    std::vector<std::uint8_t> used_;    // per entity: read by the importer
+    std::vector<Point3> points_;        // mapped CARTESIAN_POINTs (state_ indexes these)
+
+    double scale_ = 1.0;  // file length unit → model length unit
+    double angle_ = 1.0;  // file angle unit → radians
+    bool units_resolved_ = false;
+    std::optional<double> context_length_m_, context_angle_rad_;
+
+    std::vector<RepNode> reps_;
+    std::vector<std::uint32_t> rep_of_entity_;  // entity index → reps_ index + 1 (0 none)
+    std::vector<std::size_t> parent_;            // union-find over reps_
+    std::vector<std::vector<Child>> children_;   // by group root
+    std::vector<std::uint8_t> has_parent_;
+    std::vector<std::string> group_name_;
+    std::vector<std::uint8_t> on_stack_;
+    std::map<std::uint32_t, SolidId> solid_defs_;   // entity index → solid (ordered)
+    std::vector<std::uint8_t> brep_placed_;         // per entity index
+    std::map<EntityIndex, VertexId> poly_vertices_;  // POLY_LOOP points → vertices
+    std::map<std::pair<std::uint32_t, std::uint32_t>, EdgeId> poly_edges_;  // facet edges
+    std::vector<Coedge> coedge_buffer_;
+};
+
+// ---------------------------------------------------------------------------------------
+// Units
+// ---------------------------------------------------------------------------------------
+
+Unit Importer::unit(const Entity& e, int depth) {
+    if (depth > kMaxNestingDepth)
+        throw MapError{ImportDiagnosticKind::units, "unit conversion chain too deep (a cycle?)"};
+    used_[e.index()] = 1;
+    Unit u;
+    auto has = [&](std::string_view type) {
+        if (!e.is_complex())
+            return e.type() == type;
+        return e.find_partial(type).has_value();
+    };
+    if (has("LENGTH_UNIT"))
+        u.kind = UnitKind::length;
+    else if (has("PLANE_ANGLE_UNIT"))
+        u.kind = UnitKind::angle;
+    else if (has("SOLID_ANGLE_UNIT"))
+        u.kind = UnitKind::solid_angle;
+    else
+        u.kind = UnitKind::other;
+    if (has("SI_UNIT")) {
+        const List p = partial_params(e, "SI_UNIT", 2);
+        const double prefix = p[0].is_enumeration() ? si_prefix(p[0].as_enumeration()) : 1.0;
+        if (!p[1].is_enumeration())
+            throw MapError{ImportDiagnosticKind::units, "SI_UNIT name is not an enumeration"};
+        const std::string_view name = p[1].as_enumeration();
+        if (name == "METRE") {
+            u.kind = UnitKind::length;
+        } else if (name == "RADIAN") {
+            u.kind = UnitKind::angle;
+        } else if (name == "STERADIAN") {
+            u.kind = UnitKind::solid_angle;
+        }
+        u.factor = prefix;
+        u.name = std::string(name);
+        return u;
+    }
+    if (has("CONVERSION_BASED_UNIT")) {
+        const List p = partial_params(e, "CONVERSION_BASED_UNIT", 2);
+        u.name = text(p[0]);
+        const Entity m = deref(p[1], "conversion_factor");
+        u.factor = measure(m, u.kind, depth + 1);
+        return u;
+    }
+    throw MapError{ImportDiagnosticKind::units, "unit " + ref_name(e) + " is neither SI nor conversion based"};
+}
+
+double Importer::measure(const Entity& m, UnitKind expected, int depth) {
+    used_[m.index()] = 1;
+    List p = m.is_complex() ? partial_params(m, "MEASURE_WITH_UNIT", 2) : params(m, 2);
+    const double value = number(p[0], "value_component");
+    const Unit u = unit(deref(p[1], "unit_component"), depth + 1);
+    if (expected != UnitKind::none && u.kind != expected && u.kind != UnitKind::other)
+        throw MapError{ImportDiagnosticKind::units, "measure of the wrong unit kind"};
+    return value * u.factor;
+}
+
+void Importer::resolve_context(const Entity& ctx) {
+    used_[ctx.index()] = 1;
+    if (!ctx.is_complex())
+        return;
+    std::optional<double> len, ang;
+    if (auto p = ctx.find_partial("GLOBAL_UNIT_ASSIGNED_CONTEXT"); p && !p->parameters.empty()) {
+        for (const Value v : list(p->parameters[0], "units")) {
+            guarded(ctx, [&] {
+                const Unit u = unit(deref(v, "unit"), 0);
+                if (u.kind == UnitKind::length)
+                    len = u.factor;
+                else if (u.kind == UnitKind::angle)
+                    ang = u.factor;
+            });
+        }
+    }
+    if (!units_resolved_) {
+        units_resolved_ = true;
+        const double file_m = len.value_or(1e-3);
+        if (!len)
+            diag(ImportDiagnosticKind::units, Severity::warning, ctx,
+                 "no LENGTH_UNIT in the representation context; assuming millimetres");
+        const double model_m = options_.target_length_unit_m.value_or(file_m);
+        scale_ = file_m / model_m;
+        r_.length_unit_m = model_m;
+        r_.length_unit_name = length_unit_label(model_m);
+        angle_ = ang.value_or(1.0);
+        r_.file_angle_unit_rad = angle_;
+        context_length_m_ = file_m;
+        context_angle_rad_ = angle_;
+        if (auto p = ctx.find_partial("GLOBAL_UNCERTAINTY_ASSIGNED_CONTEXT");
+            p && !p->parameters.empty()) {
+            for (const Value v : list(p->parameters[0], "uncertainty")) {
+                guarded(ctx, [&] {
+                    const Entity um = deref(v, "uncertainty");
+                    if (kind_of(um) != K::uncertainty)
+                        return;
+                    const double metres = measure(um, UnitKind::length, 0);
+                    if (!(metres > 0.0))
+                        throw MapError{ImportDiagnosticKind::units, "uncertainty not positive"};
+                    if (!r_.tolerance_from_file) {
+                        r_.tolerance = r_.tolerance.with_linear(metres / model_m);
+                        r_.tolerance_from_file = true;
+                    }
+                });
+            }
+        }
+        return;
+    }
+    // Another context: warn when it disagrees (geometry is mapped with the first).
+    constexpr double kRelative = 1e-9;  // unit factors agree exactly or differ by >= 10x
+    if (len && context_length_m_ && std::abs(*len - *context_length_m_) > kRelative * *len)
+        diag(ImportDiagnosticKind::units, Severity::warning, ctx,
+             "representation context with a different length unit; geometry uses the first "
+             "context's unit");
+    if (ang && context_angle_rad_ && std::abs(*ang - *context_angle_rad_) > kRelative * *ang)
+        diag(ImportDiagnosticKind::units, Severity::warning, ctx,
+             "representation context with a different angle unit; geometry uses the first "
+             "context's unit");
+}
+
+// ---------------------------------------------------------------------------------------
+// Geometry
+// ---------------------------------------------------------------------------------------
+
+Point3 Importer::point(const Entity& e) {
+    std::uint32_t& s = state_[e.index()];
+    if (s < kInProgress)
+        return points_[s];
+    if (s == kFailed)
+        throw MapError{ImportDiagnosticKind::invalid_geometry, "uses failed point #" + std::to_string(e.id())};
+    Point3 p = Point3::Zero();
+    const bool ok = guarded(e, [&] {
+        expect(e, K::cartesian_point, "point");
+        const List c = list(params(e, 2)[1], "coordinates");
+        if (c.empty() || c.size() > 3)
+            throw MapError{ImportDiagnosticKind::wrong_parameter, "a point needs 1 to 3 coordinates"};
+        for (std::size_t i = 0; i < c.size(); ++i)
+            p[static_cast<Eigen::Index>(i)] = number(c[i], "coordinate") * scale_;
+    });
+    if (!ok) {
+        s = kFailed;
+        throw MapError{ImportDiagnosticKind::invalid_geometry, "uses failed point #" + std::to_string(e.id())};
+    }
+    s = static_cast<std::uint32_t>(points_.size());
+    points_.push_back(p);
+    ++r_.brep_entities;
+    return p;
+}
+
+Vector3 Importer::direction(const Entity& e) {
+    used_[e.index()] = 1;
+    expect(e, K::direction, "direction");
+    const List c = list(params(e, 2)[1], "direction_ratios");
+    if (c.empty() || c.size() > 3)
+        throw MapError{ImportDiagnosticKind::wrong_parameter, "a direction needs 1 to 3 ratios"};
+    Vector3 d = Vector3::Zero();
+    for (std::size_t i = 0; i < c.size(); ++i)
+        d[static_cast<Eigen::Index>(i)] = number(c[i], "direction ratio");
+    const double n = d.norm();
+    if (!(n > 0.0))
+        throw MapError{ImportDiagnosticKind::invalid_geometry, "zero direction " + ref_name(e)};
+    return d / n;
+}
+
+Frame Importer::frame(const Entity& e) {
+    used_[e.index()] = 1;
+    const K k = kind_of(e);
+    if (k == K::axis2_placement_3d) {
+        const List p = params(e, 4);
+        const Point3 o = point(deref(p[1], "location"));
+        const Vector3 z = p[2].is_omitted() ? Vector3::UnitZ() : direction(deref(p[2], "axis"));
+        Vector3 x;
+        if (p[3].is_omitted()) {
+            // ISO 10303-42 first_proj_axis: (1, 0, 0) unless the axis is along it.
+            const Tolerance tol;
+            x = tol.parallel(z, Vector3::UnitX()) ? Vector3::UnitZ() : Vector3::UnitX();
+        } else {
+            x = direction(deref(p[3], "ref_direction"));
+        }
+        return Frame(o, z, x);
+    }
+    if (k == K::axis2_placement_2d) {
+        const List p = params(e, 3);
+        const Point3 o = point(deref(p[1], "location"));
+        const Vector3 x = p[2].is_omitted() ? Vector3::UnitX() : direction(deref(p[2], "ref_direction"));
+        return Frame(o, Vector3::UnitZ(), x);
+    }
+    throw MapError{ImportDiagnosticKind::wrong_entity_type,
+                   "placement: " + ref_name(e) + " is not an AXIS2_PLACEMENT"};
+}
+
+Axis Importer::axis1(const Entity& e) {
+    used_[e.index()] = 1;
+    expect(e, K::axis1_placement, "axis");
+    const List p = params(e, 3);
+    const Point3 o = point(deref(p[1], "location"));
+    const Vector3 d = p[2].is_omitted() ? Vector3::UnitZ() : direction(deref(p[2], "axis"));
+    return Axis::make(o, d);
+}
+
+CurveId Importer::curve(const Entity& e) {
+    std::uint32_t& s = state_[e.index()];
+    if (s < kInProgress)
+        return CurveId(s);
+    if (s == kFailed || s == kInProgress)
+        return CurveId();
+    s = kInProgress;
+    used_[e.index()] = 1;
+    CurveId id;
+    const bool ok = guarded(e, [&] {
+        const K k = kind_of(e);
+        if (k == K::surface_curve) {
+            const List p = params(e, 2);
+            const CurveId c3 = curve(deref(p[1], "curve_3d"));
+            if (!c3.valid())
+                throw MapError{ImportDiagnosticKind::invalid_geometry, "its 3D curve failed"};
+            id = c3;
+            // The associated p-curves are read for the record (their 2D geometry is not
+            // attached yet: see the import note).
+            if (p.size() > 2 && p[2].is_list()) {
+                for (const Value v : p[2].as_list()) {
+                    if (v.is_reference())
+                        if (auto pc = v.referenced_entity())
+                            used_[pc->index()] = 1;
+                }
+            }
+            return;
+        }
+        if (k == K::trimmed_curve) {
+            const List p = params(e, 6);
+            id = curve(deref(p[1], "basis_curve"));
+            if (!id.valid())
+                throw MapError{ImportDiagnosticKind::invalid_geometry, "its basis curve failed"};
+            return;
+        }
+        id = r_.model.add_curve(make_curve(e));
+        r_.model.set_source_id(topology::ref(id), static_cast<std::int64_t>(e.id()));
+        ++r_.brep_entities;
+    });
+    s = ok ? id.value() : kFailed;
+    return ok ? id : CurveId();
+}
+
+Curve Importer::make_curve(const Entity& e) {
+    const K k = kind_of(e);
+    switch (k) {
+        case K::line: {
+            const List p = params(e, 3);
+            const Point3 o = point(deref(p[1], "pnt"));
+            const Entity ve = deref(p[2], "dir");
+            expect(ve, K::vector, "dir");
+            const List vp = params(ve, 3);
+            const Vector3 d = direction(deref(vp[1], "orientation"));
+            return Line(o, d * length(vp[2], "magnitude"));
+        }
+        case K::circle: {
+            const List p = params(e, 3);
+            return Circle(frame(deref(p[1], "position")), length(p[2], "radius"));
+        }
+        case K::ellipse: {
+            const List p = params(e, 4);
+            return Ellipse(frame(deref(p[1], "position")), length(p[2], "semi_axis_1"),
+                           length(p[3], "semi_axis_2"));
+        }
+        case K::parabola: {
+            const List p = params(e, 3);
+            return Parabola(frame(deref(p[1], "position")), length(p[2], "focal_dist"));
+        }
+        case K::hyperbola: {
+            const List p = params(e, 4);
+            return Hyperbola(frame(deref(p[1], "position")), length(p[2], "semi_axis"),
+                             length(p[3], "semi_imag_axis"));
+        }
+        case K::bspline_curve:
+            return make_bspline_curve(e);
+        case K::polyline: {
+            const List pts = list(params(e, 2)[1], "points");
+            if (pts.size() < 2)
+                throw MapError{ImportDiagnosticKind::invalid_geometry, "a polyline needs 2 points"};
+            std::vector<Point3> poles;
+            poles.reserve(pts.size());
+            for (const Value v : pts)
+                poles.push_back(point(deref(v, "point")));
+            // ISO 10303-42: segment i is parametrised over [i - 1, i].
+            std::vector<double> kn;
+            kn.reserve(poles.size() + 2);
+            kn.push_back(0.0);
+            for (std::size_t i = 0; i < poles.size(); ++i)
+                kn.push_back(static_cast<double>(i));
+            kn.push_back(static_cast<double>(poles.size() - 1));
+            return BSplineCurve(1, std::move(kn), std::move(poles));
+        }
+        case K::composite_curve:
+            throw MapError{ImportDiagnosticKind::unsupported_entity,
+                           "COMPOSITE_CURVE as edge geometry is not supported"};
+        default:
+            break;
+    }
+    throw MapError{e.is_complex() || kind_of(e) != K::other ? ImportDiagnosticKind::wrong_entity_type
+                                                            : ImportDiagnosticKind::unsupported_entity,
+                   "curve: " + ref_name(e) + " is not a supported curve"};
+}
+
+namespace {
+// Knots of the B-spline forms whose knot vector is implied (ISO 10303-42 4.3.6-4.3.8).
+std::vector<double> implied_knots(std::string_view form, int degree, std::size_t poles) {
+    const auto n = static_cast<long>(poles) - 1;
+    std::vector<double> k;
+    if (form == "BEZIER") {
+        k.assign(static_cast<std::size_t>(degree + 1), 0.0);
+        k.insert(k.end(), static_cast<std::size_t>(degree + 1), 1.0);
+    } else if (form == "UNIFORM") {
+        for (long i = -degree; i <= n + 1; ++i)
+            k.push_back(static_cast<double>(i));
+    } else {  // QUASI_UNIFORM
+        k.assign(static_cast<std::size_t>(degree + 1), 0.0);
+        for (long i = 1; i <= n - degree; ++i)
+            k.push_back(static_cast<double>(i));
+        k.insert(k.end(), static_cast<std::size_t>(degree + 1), static_cast<double>(n - degree + 1));
+    }
+    return k;
+}
+
+std::string_view bspline_form(const Entity& e, std::string_view simple_knots,
+                              std::string_view bezier, std::string_view uniform,
+                              std::string_view quasi) {
+    auto is = [&](std::string_view type) {
+        return e.is_complex() ? e.find_partial(type).has_value() : e.type() == type;
+    };
+    if (is(simple_knots))
+        return "KNOTS";
+    if (is(bezier))
+        return "BEZIER";
+    if (is(uniform))
+        return "UNIFORM";
+    if (is(quasi))
+        return "QUASI_UNIFORM";
+    return {};
+}
+}  // namespace
+
+Curve Importer::make_bspline_curve(const Entity& e) {
+    const std::string_view form = bspline_form(e, "B_SPLINE_CURVE_WITH_KNOTS", "BEZIER_CURVE",
+                                               "UNIFORM_CURVE", "QUASI_UNIFORM_CURVE");
+    if (form.empty())
+        throw MapError{ImportDiagnosticKind::unsupported_entity, "B-spline curve without a knot form"};
+    // Simple: (name, degree, poles, form, closed, self_intersect, [mults, knots, spec]).
+    // Complex: B_SPLINE_CURVE(degree, poles, form, closed, si) + the form's partial.
+    List base;
+    std::size_t o = 0;
+    if (e.is_complex()) {
+        base = partial_params(e, "B_SPLINE_CURVE", 5);
+    } else {
+        base = params(e, form == "KNOTS" ? 9 : 6);
+        o = 1;
+    }
+    const std::int64_t degree = integer(base[o], "degree");
+    if (degree < 1 || degree > kMaxBSplineDegree)
+        throw MapError{ImportDiagnosticKind::invalid_nurbs, "degree " + std::to_string(degree) + " out of range"};
+    const List cps = list(base[o + 1], "control_points_list");
+    std::vector<Point3> poles;
+    poles.reserve(cps.size());
+    for (const Value v : cps)
+        poles.push_back(point(deref(v, "control point")));
+    std::vector<double> kn;
+    if (form == "KNOTS") {
+        const List kp = e.is_complex() ? partial_params(e, "B_SPLINE_CURVE_WITH_KNOTS", 2) : base;
+        const std::size_t ko = e.is_complex() ? 0 : 6;
+        const List ml = list(kp[ko], "knot_multiplicities");
+        const List kl = list(kp[ko + 1], "knots");
+        if (ml.size() != kl.size())
+            throw MapError{ImportDiagnosticKind::invalid_nurbs,
+                           std::to_string(ml.size()) + " multiplicities for " + std::to_string(kl.size()) + " knots"};
+        std::vector<double> values;
+        std::vector<int> mults;
+        for (std::size_t i = 0; i < kl.size(); ++i) {
+            values.push_back(number(kl[i], "knot"));
+            const std::int64_t m = integer(ml[i], "multiplicity");
+            if (m < 1 || m > degree + 1)
+                throw MapError{ImportDiagnosticKind::invalid_nurbs, "knot multiplicity " + std::to_string(m) + " out of range"};
+            mults.push_back(static_cast<int>(m));
+        }
+        kn = knots::expand(values, mults);
+    } else {
+        kn = implied_knots(form, static_cast<int>(degree), poles.size());
+    }
+    std::vector<double> weights;
+    if (e.is_complex() && e.find_partial("RATIONAL_B_SPLINE_CURVE")) {
+        const List w = list(partial_params(e, "RATIONAL_B_SPLINE_CURVE", 1)[0], "weights_data");
+        for (const Value v : w)
+            weights.push_back(number(v, "weight"));
+    }
+    const auto problems = topology::check_bspline_curve_data(static_cast<int>(degree), kn, poles.size(),
+                                                             weights);
+    if (!problems.empty())
+        throw MapError{ImportDiagnosticKind::invalid_nurbs, problems.front().message};
+    return BSplineCurve(static_cast<int>(degree), std::move(kn), std::move(poles), std::move(weights));
+}
+
+SurfaceId Importer::surface(const Entity& e) {
+    std::uint32_t& s = state_[e.index()];
+    if (s < kInProgress)
+        return SurfaceId(s);
+    if (s == kFailed || s == kInProgress)
+        return SurfaceId();
+    s = kInProgress;
+    used_[e.index()] = 1;
+    SurfaceId id;
+    const bool ok = guarded(e, [&] {
+        if (kind_of(e) == K::rectangular_trimmed_surface) {
+            // The face's loops bound it; the trim box is implied by them.
+            id = surface(deref(params(e, 2)[1], "basis_surface"));
+            if (!id.valid())
+                throw MapError{ImportDiagnosticKind::invalid_geometry, "its basis surface failed"};
+            return;
+        }
+        id = r_.model.add_surface(make_surface(e));
+        r_.model.set_source_id(topology::ref(id), static_cast<std::int64_t>(e.id()));
+        ++r_.brep_entities;
+    });
+    s = ok ? id.value() : kFailed;
+    return ok ? id : SurfaceId();
+}
+
+Surface Importer::make_surface(const Entity& e) {
+    switch (kind_of(e)) {
+        case K::plane:
+            return Plane(frame(deref(params(e, 2)[1], "position")));
+        case K::cylindrical_surface: {
+            const List p = params(e, 3);
+            return CylindricalSurface(frame(deref(p[1], "position")), length(p[2], "radius"));
+        }
+        case K::conical_surface: {
+            const List p = params(e, 4);
+            return ConicalSurface(frame(deref(p[1], "position")), length(p[2], "radius"),
+                                  angle(p[3], "semi_angle"));
+        }
+        case K::spherical_surface: {
+            const List p = params(e, 3);
+            return SphericalSurface(frame(deref(p[1], "position")), length(p[2], "radius"));
+        }
+        case K::toroidal_surface:
+        case K::degenerate_toroidal_surface: {
+            const List p = params(e, 4);
+            return ToroidalSurface(frame(deref(p[1], "position")), length(p[2], "major_radius"),
+                                   length(p[3], "minor_radius"));
+        }
+        case K::bspline_surface:
+            return make_bspline_surface(e);
+        case K::surface_of_revolution: {
+            const List p = params(e, 3);
+            const CurveId c = curve(deref(p[1], "swept_curve"));
+            if (!c.valid())
+                throw MapError{ImportDiagnosticKind::invalid_geometry, "its swept curve failed"};
+            return SurfaceOfRevolution(r_.model.curve(c), axis1(deref(p[2], "axis_position")));
+        }
+        case K::surface_of_linear_extrusion: {
+            const List p = params(e, 3);
+            const CurveId c = curve(deref(p[1], "swept_curve"));
+            if (!c.valid())
+                throw MapError{ImportDiagnosticKind::invalid_geometry, "its swept curve failed"};
+            const Entity ve = deref(p[2], "extrusion_axis");
+            expect(ve, K::vector, "extrusion_axis");
+            const List vp = params(ve, 3);
+            const Vector3 d = direction(deref(vp[1], "orientation"));
+            return SurfaceOfExtrusion(r_.model.curve(c), d * length(vp[2], "magnitude"));
+        }
+        case K::offset_surface: {
+            const List p = params(e, 3);
+            const SurfaceId b = surface(deref(p[1], "basis_surface"));
+            if (!b.valid())
+                throw MapError{ImportDiagnosticKind::invalid_geometry, "its basis surface failed"};
+            return offset(r_.model.surface(b), length(p[2], "distance"));
+        }
+        default:
+            break;
+    }
+    throw MapError{ImportDiagnosticKind::unsupported_entity,
+                   "surface: " + ref_name(e) + " is not a supported surface"};
+}
+
+Surface Importer::make_bspline_surface(const Entity& e) {
+    const std::string_view form = bspline_form(e, "B_SPLINE_SURFACE_WITH_KNOTS", "BEZIER_SURFACE",
+                                               "UNIFORM_SURFACE", "QUASI_UNIFORM_SURFACE");
+    if (form.empty())
+        throw MapError{ImportDiagnosticKind::unsupported_entity, "B-spline surface without a knot form"};
+    List base;
+    std::size_t o = 0;
+    if (e.is_complex()) {
+        base = partial_params(e, "B_SPLINE_SURFACE", 7);
+    } else {
+        base = params(e, form == "KNOTS" ? 13 : 8);
+        o = 1;
+    }
+    const std::int64_t ud = integer(base[o], "u_degree");
+    const std::int64_t vd = integer(base[o + 1], "v_degree");
+    if (ud < 1 || ud > kMaxBSplineDegree || vd < 1 || vd > kMaxBSplineDegree)
+        throw MapError{ImportDiagnosticKind::invalid_nurbs, "degree out of range"};
+    const List rows = list(base[o + 2], "control_points_list");
+    const std::size_t nu = rows.size();
+    std::size_t nv = 0;
+    std::vector<Point3> poles;
+    for (const Value row : rows) {
+        const List r = list(row, "control point row");
+        if (nv == 0)
+            nv = r.size();
+        if (r.size() != nv || nv == 0)
+            throw MapError{ImportDiagnosticKind::invalid_nurbs, "control point rows of unequal length"};
+        for (const Value v : r)
+            poles.push_back(point(deref(v, "control point")));
+    }
+    std::vector<double> uk, vk;
+    if (form == "KNOTS") {
+        const List kp = e.is_complex() ? partial_params(e, "B_SPLINE_SURFACE_WITH_KNOTS", 4) : base;
+        const std::size_t ko = e.is_complex() ? 0 : 8;
+        auto expand_one = [&](const Value& mv, const Value& kv, std::int64_t deg) {
+            const List ml = list(mv, "multiplicities");
+            const List kl = list(kv, "knots");
+            if (ml.size() != kl.size())
+                throw MapError{ImportDiagnosticKind::invalid_nurbs, "multiplicity and knot counts differ"};
+            std::vector<double> values;
+            std::vector<int> mults;
+            for (std::size_t i = 0; i < kl.size(); ++i) {
+                values.push_back(number(kl[i], "knot"));
+                const std::int64_t m = integer(ml[i], "multiplicity");
+                if (m < 1 || m > deg + 1)
+                    throw MapError{ImportDiagnosticKind::invalid_nurbs, "knot multiplicity out of range"};
+                mults.push_back(static_cast<int>(m));
+            }
+            return knots::expand(values, mults);
+        };
+        uk = expand_one(kp[ko], kp[ko + 2], ud);
+        vk = expand_one(kp[ko + 1], kp[ko + 3], vd);
+    } else {
+        uk = implied_knots(form, static_cast<int>(ud), nu);
+        vk = implied_knots(form, static_cast<int>(vd), nv);
+    }
+    std::vector<double> weights;
+    if (e.is_complex() && e.find_partial("RATIONAL_B_SPLINE_SURFACE")) {
+        const List w = list(partial_params(e, "RATIONAL_B_SPLINE_SURFACE", 1)[0], "weights_data");
+        if (w.size() != nu)
+            throw MapError{ImportDiagnosticKind::invalid_nurbs, "weight rows differ from pole rows"};
+        for (const Value row : w) {
+            const List r = list(row, "weight row");
+            if (r.size() != nv)
+                throw MapError{ImportDiagnosticKind::invalid_nurbs, "weight row of the wrong length"};
+            for (const Value v : r)
+                weights.push_back(number(v, "weight"));
+        }
+    }
+    const auto problems = topology::check_bspline_surface_data(static_cast<int>(ud), static_cast<int>(vd),
+                                                               uk, vk, nu, nv, weights);
+    if (!problems.empty())
+        throw MapError{ImportDiagnosticKind::invalid_nurbs, problems.front().message};
+    return BSplineSurface(static_cast<int>(ud), static_cast<int>(vd), std::move(uk), std::move(vk),
+                          static_cast<int>(nu), static_cast<int>(nv), std::move(poles), std::move(weights));
+}
+
+// ---------------------------------------------------------------------------------------
+// Topology
+// ---------------------------------------------------------------------------------------
+
+VertexId Importer::vertex(const Entity& e) {
+    std::uint32_t& s = state_[e.index()];
+    if (s < kInProgress)
+        return VertexId(s);
+    if (s == kFailed)
+        return VertexId();
+    used_[e.index()] = 1;
+    VertexId id;
+    const bool ok = guarded(e, [&] {
+        expect(e, K::vertex_point, "vertex");
+        id = r_.model.add_vertex(point(deref(params(e, 2)[1], "vertex_geometry")));
+        r_.model.set_source_id(topology::ref(id), static_cast<std::int64_t>(e.id()));
+        ++r_.brep_entities;
+    });
+    s = ok ? id.value() : kFailed;
+    return ok ? id : VertexId();
+}
+
+double Importer::parameter_on(const Curve& c, const Point3& p) {
+    const Tolerance& tol = r_.tolerance;
+    return std::visit(
+        [&](const auto& g) -> double {
+            using G = std::decay_t<decltype(g)>;
+            if constexpr (std::is_same_v<G, Line> || std::is_same_v<G, Circle>) {
+                return g.parameter_of(p);
+            } else if constexpr (std::is_same_v<G, Ellipse>) {
+                const Vector3 l = g.frame().to_local(p);
+                double t = std::atan2(l.y() / g.semi_axis_2(), l.x() / g.semi_axis_1());
+                if (t < 0.0)
+                    t += 2.0 * std::numbers::pi;
+                return t;
+            } else if constexpr (std::is_same_v<G, Parabola>) {
+                return g.frame().to_local(p).y() / (2.0 * g.focal_distance());
+            } else if constexpr (std::is_same_v<G, Hyperbola>) {
+                return std::asinh(g.frame().to_local(p).y() / g.semi_imag_axis());
+            } else {
+                const Interval d = g.range();
+                if (tol.same_point(g.point(d.lo), p))
+                    return d.lo;
+                if (tol.same_point(g.point(d.hi), p))
+                    return d.hi;
+                return project(c, p, tol).parameter;
+            }
+        },
+        c);
+}
+
+std::optional<Interval> Importer::trimmed_range(const Entity& tc, const Curve& basis, bool& sense) {
+    // TRIMMED_CURVE(name, basis, trim_1, trim_2, sense_agreement, master_representation):
+    // each trim is a set of a CARTESIAN_POINT and/or a PARAMETER_VALUE; parameters of conics
+    // are angles in the file's angle unit.
+    const List p = params(tc, 6);
+    sense = boolean(p[4], "sense_agreement");
+    const bool conic = std::holds_alternative<Circle>(basis) || std::holds_alternative<Ellipse>(basis);
+    const bool lengthy = std::holds_alternative<Line>(basis);
+    auto trim = [&](const Value& v) -> std::optional<double> {
+        std::optional<double> from_point;
+        for (const Value x : list(v, "trim")) {
+            if (x.is_typed() && x.typed_name() == "PARAMETER_VALUE") {
+                double t = number(x, "parameter");
+                if (conic)
+                    t *= angle_;
+                else if (lengthy)
+                    t *= scale_;
+                return t;
+            }
+            if (x.is_reference())
+                from_point = parameter_on(basis, point(deref(x, "trim point")));
+        }
+        return from_point;
+    };
+    const auto t1 = trim(p[2]);
+    const auto t2 = trim(p[3]);
+    if (!t1 || !t2)
+        return std::nullopt;
+    double lo = sense ? *t1 : *t2;
+    double hi = sense ? *t2 : *t1;
+    if (is_periodic(basis)) {
+        const double per = period(basis);
+        while (hi <= lo)
+            hi += per;
+    }
+    if (!(lo < hi))
+        return std::nullopt;
+    return Interval{lo, hi};
+}
+
+EdgeId Importer::edge(const Entity& e) {
+    std::uint32_t& s = state_[e.index()];
+    if (s < kInProgress)
+        return EdgeId(s);
+    if (s == kFailed)
+        return EdgeId();
+    used_[e.index()] = 1;
+    EdgeId id;
+    const bool ok = guarded(e, [&] {
+        expect(e, K::edge_curve, "edge");
+        const List p = params(e, 5);
+        const Entity ve1 = deref(p[1], "edge_start");
+        const Entity ve2 = deref(p[2], "edge_end");
+        const VertexId v1 = vertex(ve1);
+        const VertexId v2 = vertex(ve2);
+        if (!v1.valid() || !v2.valid())
+            throw MapError{ImportDiagnosticKind::invalid_geometry, "an end vertex failed"};
+        const Entity ge = deref(p[3], "edge_geometry");
+        const bool same_sense = boolean(p[4], "same_sense");
+        const CurveId c = curve(ge);
+        if (!c.valid())
+            throw MapError{ImportDiagnosticKind::invalid_geometry, "its curve " + ref_name(ge) + " failed"};
+        const Curve& cv = r_.model.curve(c);
+        const Point3 p1 = r_.model.vertex(v1).point;
+        const Point3 p2 = r_.model.vertex(v2).point;
+        // The edge runs v1 → v2: along the curve (lo → hi) when same_sense.
+        double t1 = parameter_on(cv, p1);
+        double t2 = parameter_on(cv, p2);
+        if (kind_of(ge) == K::trimmed_curve) {
+            bool sense = true;
+            if (auto tr = trimmed_range(ge, cv, sense)) {
+                // Use the trims when they agree with the vertices (they carry the exact
+                // parameters; a degree file's angles come out in radians).
+                const bool fwd = (sense == same_sense);
+                const double a = fwd ? tr->lo : tr->hi, b = fwd ? tr->hi : tr->lo;
+                if (r_.tolerance.same_point(brepscope::point(cv, a), p1) &&
+                    r_.tolerance.same_point(brepscope::point(cv, b), p2)) {
+                    t1 = a;
+                    t2 = b;
+                }
+            }
+        }
+        double lo = same_sense ? t1 : t2;
+        double hi = same_sense ? t2 : t1;
+        if (is_periodic(cv)) {
+            const double per = period(cv);
+            if (v1 == v2 || ve1.index() == ve2.index()) {
+                hi = lo + per;
+            } else {
+                while (hi <= lo)
+                    hi += per;
+                while (hi - lo > per)
+                    hi -= per;
+            }
+        } else if (v1 == v2 && !(lo < hi)) {
+            const Interval d = range(cv);  // a closed B-spline edge runs over the whole curve
+            lo = d.lo;
+            hi = d.hi;
+        }
+        if (!(lo < hi)) {
+            diag(ImportDiagnosticKind::invalid_geometry, Severity::warning, e,
+                 "edge runs against its curve's parameter (same_sense disagrees with the vertices); "
+                 "range reordered");
+            std::swap(lo, hi);
+        }
+        if (!(lo < hi) || !Interval{lo, hi}.is_bounded())
+            throw MapError{ImportDiagnosticKind::invalid_geometry, "edge has an empty parameter range"};
+        id = r_.model.add_edge(v1, v2, c, {lo, hi}, same_sense);
+        r_.model.set_source_id(topology::ref(id), static_cast<std::int64_t>(e.id()));
+        ++r_.brep_entities;
+    });
+    s = ok ? id.value() : kFailed;
+    return ok ? id : EdgeId();
+}
+
+VertexId Importer::vertex_at_point(const Entity& pe) {
+    // POLY_LOOP vertices: one per CARTESIAN_POINT (shared by the facets that use it). The
+    // point itself is cached in points_; the vertex is kept in a separate map.
+    (void)point(pe);
+    const auto it = poly_vertices_.find(pe.index());
+    if (it != poly_vertices_.end())
+        return it->second;
+    const VertexId v = r_.model.add_vertex(point(pe));
+    r_.model.set_source_id(topology::ref(v), static_cast<std::int64_t>(pe.id()));
+    poly_vertices_.emplace(pe.index(), v);
+    return v;
+}
+
+void Importer::add_bound(const Entity& bound, FaceId f, bool flip, bool only_bound) {
+    used_[bound.index()] = 1;
+    const K bk = kind_of(bound);
+    if (bk != K::face_bound && bk != K::face_outer_bound)
+        throw MapError{ImportDiagnosticKind::wrong_entity_type, "bound: " + ref_name(bound) + " is not a FACE_BOUND"};
+    const List bp = params(bound, 3);
+    const Entity le = deref(bp[1], "bound");
+    const bool orientation = boolean(bp[2], "orientation") != flip;
+    const bool outer = bk == K::face_outer_bound || only_bound;
+    used_[le.index()] = 1;
+    ++r_.brep_entities;
+    const K lk = kind_of(le);
+    if (lk == K::vertex_loop) {
+        const VertexId v = vertex(deref(params(le, 2)[1], "loop_vertex"));
+        if (!v.valid())
+            throw MapError{ImportDiagnosticKind::invalid_geometry, "vertex loop's vertex failed"};
+        const auto l = r_.model.add_vertex_loop(f, v, outer);
+        r_.model.set_source_id(topology::ref(l), static_cast<std::int64_t>(le.id()));
+        return;
+    }
+    std::vector<Coedge>& coedges = coedge_buffer_;
+    coedges.clear();
+    if (lk == K::edge_loop) {
+        for (const Value v : list(params(le, 2)[1], "edge_list")) {
+            Entity oe = deref(v, "oriented edge");
+            if (kind_of(oe) != K::oriented_edge) {
+                diag(ImportDiagnosticKind::wrong_entity_type, Severity::error, le,
+                     "edge_list member " + ref_name(oe) + " is not an ORIENTED_EDGE; skipped");
+                continue;
+            }
+            EdgeId ed;
+            bool fwd = true;
+            guarded(oe, [&] {
+                const List op = params(oe, 5);
+                ed = edge(deref(op[3], "edge_element"));
+                fwd = boolean(op[4], "orientation");
+                ++r_.brep_entities;
+            });
+            if (ed.valid())
+                coedges.push_back({ed, fwd, {}});
+        }
+    } else if (lk == K::poly_loop) {
+        const List pts = list(params(le, 2)[1], "polygon");
+        std::vector<VertexId> vs;
+        for (const Value v : pts)
+            vs.push_back(vertex_at_point(deref(v, "polygon point")));
+        for (std::size_t i = 0; i < vs.size(); ++i) {
+            const VertexId a = vs[i], b = vs[(i + 1) % vs.size()];
+            if (a == b)
+                continue;
+            const auto key = std::minmax(a.value(), b.value());
+            auto it = poly_edges_.find(key);
+            EdgeId ed;
+            if (it == poly_edges_.end()) {
+                const Point3 pa = r_.model.vertex(a).point, pb = r_.model.vertex(b).point;
+                const VertexId s0 = VertexId(key.first), s1 = VertexId(key.second);
+                const Point3 q0 = r_.model.vertex(s0).point, q1 = r_.model.vertex(s1).point;
+                (void)pa;
+                (void)pb;
+                const CurveId c = r_.model.add_curve(Line(q0, q1 - q0));
+                ed = r_.model.add_edge(s0, s1, c, {0.0, 1.0}, true);
+                r_.model.set_source_id(topology::ref(ed), static_cast<std::int64_t>(le.id()));
+                poly_edges_.emplace(key, ed);
+            } else {
+                ed = it->second;
+            }
+            coedges.push_back({ed, a.value() == key.first, {}});
+        }
+    } else {
+        throw MapError{ImportDiagnosticKind::unsupported_entity, "loop " + ref_name(le) + " is not supported"};
+    }
+    if (coedges.empty()) {
+        diag(ImportDiagnosticKind::invalid_geometry, Severity::error, le, "loop has no usable edges; dropped");
+        return;
+    }
+    if (!orientation) {
+        std::reverse(coedges.begin(), coedges.end());
+        for (Coedge& c : coedges)
+            c.forward = !c.forward;
+    }
+    const auto l = r_.model.add_loop(f, coedges, outer);
+    r_.model.set_source_id(topology::ref(l), static_cast<std::int64_t>(le.id()));
+}
+
+void Importer::face(const Entity& e, ShellId sh, bool flip) {
+    used_[e.index()] = 1;
+    guarded(e, [&] {
+        if (kind_of(e) != K::advanced_face)
+            throw MapError{ImportDiagnosticKind::unsupported_entity,
+                           "face: " + ref_name(e) + " is not an ADVANCED_FACE or FACE_SURFACE"};
+        if (state_[e.index()] != kUnmapped)
+            diag(ImportDiagnosticKind::structure, Severity::warning, e,
+                 "face used by more than one shell; mapped again");
+        const List p = params(e, 4);
+        const List bounds = list(p[1], "bounds");
+        const Entity se = deref(p[2], "face_geometry");
+        const SurfaceId s = surface(se);
+        if (!s.valid())
+            throw MapError{ImportDiagnosticKind::invalid_geometry, "face surface " + ref_name(se) + " failed; face dropped"};
+        const bool same_sense = boolean(p[3], "same_sense") != flip;
+        const FaceId f = r_.model.add_face(sh, s, same_sense);
+        r_.model.set_source_id(topology::ref(f), static_cast<std::int64_t>(e.id()));
+        state_[e.index()] = f.value();
+        ++r_.brep_entities;
+        for (const Value b : bounds) {
+            const Entity be = deref(b, "bound");
+            guarded(be, [&] { add_bound(be, f, flip, bounds.size() == 1); });
+        }
+    });
+}
+
+ShellId Importer::shell(const Entity& e, SolidId so, bool is_void, bool flip) {
+    used_[e.index()] = 1;
+    ShellId id;
+    guarded(e, [&] {
+        const K k = kind_of(e);
+        if (k == K::oriented_closed_shell || k == K::oriented_open_shell) {
+            const List p = params(e, 4);
+            const Entity inner = deref(p[2], "shell_element");
+            const bool orientation = boolean(p[3], "orientation");
+            ++r_.brep_entities;
+            id = shell(inner, so, is_void, flip != !orientation);
+            return;
+        }
+        if (k != K::closed_shell && k != K::open_shell)
+            throw MapError{ImportDiagnosticKind::unsupported_entity, "shell: " + ref_name(e) + " is not a supported shell"};
+        if (state_[e.index()] != kUnmapped) {
+            diag(ImportDiagnosticKind::structure, Severity::warning, e,
+                 "shell used by more than one solid; mapped again");
+        }
+        const List faces = list(params(e, 2)[1], "cfs_faces");
+        id = r_.model.add_shell(so, k == K::closed_shell, is_void);
+        r_.model.set_source_id(topology::ref(id), static_cast<std::int64_t>(e.id()));
+        state_[e.index()] = id.value();
+        ++r_.brep_entities;
+        for (const Value fv : faces) {
+            guarded(e, [&] { face(deref(fv, "face"), id, flip); });
+        }
+    });
+    return id;
+}
+
+SolidId Importer::solid(const Entity& e) {
+    if (auto it = solid_defs_.find(e.index()); it != solid_defs_.end())
+        return it->second;
+    used_[e.index()] = 1;
+    SolidId id;
+    const bool ok = guarded(e, [&] {
+        const K k = kind_of(e);
+        const List p = params(e, k == K::brep_with_voids ? 3 : 2);
+        const Entity outer = deref(p[1], "outer");
+        id = r_.model.add_solid();
+        r_.model.set_source_id(topology::ref(id), static_cast<std::int64_t>(e.id()));
+        ++r_.brep_entities;
+        shell(outer, id, false, false);
+        if (k == K::brep_with_voids) {
+            for (const Value v : list(p[2], "voids"))
+                shell(deref(v, "void"), id, true, false);
+        }
+    });
+    if (!ok && !id.valid())
+        id = SolidId();
+    solid_defs_.emplace(e.index(), id);
+    if (id.valid())
+        ++r_.solid_definitions;
+    return id;
+}
+
+std::vector<ShellId> Importer::shell_model(const Entity& e) {
+    std::vector<ShellId> out;
+    used_[e.index()] = 1;
+    guarded(e, [&] {
+        const K k = kind_of(e);
+        if (k == K::open_shell || k == K::closed_shell || k == K::oriented_open_shell ||
+            k == K::oriented_closed_shell) {
+            const ShellId s = shell(e, SolidId(), false, false);
+            if (s.valid())
+                out.push_back(s);
+            return;
+        }
+        ++r_.brep_entities;
+        for (const Value v : list(params(e, 2)[1], "sbsm_boundary")) {
+            const Entity se = deref(v, "shell");
+            const ShellId s = shell(se, SolidId(), false, false);
+            if (s.valid())
+                out.push_back(s);
+        }
+    });
+    return out;
+}
+
+// ---------------------------------------------------------------------------------------
+// Structure: representations, assemblies, products
+// ---------------------------------------------------------------------------------------
+
+Transform Importer::transformation(const Entity& from_item, const Entity& to_item) {
+    // Maps coordinates relative to `from_item` onto `to_item`: T = F_to · F_from⁻¹.
+    auto iso = [&](const Frame& f) {
+        Transform t = Transform::Identity();
+        t.linear().col(0) = f.x();
+        t.linear().col(1) = f.y();
+        t.linear().col(2) = f.z();
+        t.translation() = f.origin();
+        return t;
+    };
+    return iso(frame(to_item)) * iso(frame(from_item)).inverse(Eigen::Isometry);
+}
+
+std::string Importer::product_name(const Entity& start) {
+    // PRODUCT_DEFINITION_SHAPE → PRODUCT_DEFINITION → ..._FORMATION → PRODUCT(id, name, ...)
+    Entity e = start;
+    for (int depth = 0; depth < 4; ++depth) {
+        used_[e.index()] = 1;
+        const K k = kind_of(e);
+        if (e.is_complex())
+            return {};
+        const List p = e.parameters();
+        if (k == K::product)
+            return p.size() > 1 ? text(p[1]) : std::string();
+        std::size_t slot = 0;
+        if (k == K::product_definition_shape)
+            slot = 2;
+        else if (k == K::product_definition)
+            slot = 2;
+        else if (k == K::product_definition_formation)
+            slot = 2;
+        else
+            return {};
+        if (p.size() <= slot || !p[slot].is_reference())
+            return {};
+        auto next = p[slot].referenced_entity();
+        if (!next)
+            return {};
+        e = *next;
+    }
+    return {};
+}
+
+void Importer::collect_structure() {
+    const std::size_t n = t_.size();
+    rep_of_entity_.assign(n, 0);
+    std::vector<EntityIndex> relationships, sdrs, all_breps;
+    bool first_context_done = false;
+    for (EntityIndex i = 0; i < n; ++i) {
+        const Entity e = t_[i];
+        const K k = kind_of(e);
+        switch (k) {
+            case K::representation: {
+                RepNode node;
+                node.entity = i;
+                reps_.push_back(node);
+                rep_of_entity_[i] = static_cast<std::uint32_t>(reps_.size());
+                break;
+            }
+            case K::representation_relationship:
+                relationships.push_back(i);
+                break;
+            case K::shape_definition_representation:
+                sdrs.push_back(i);
+                break;
+            case K::manifold_solid_brep:
+            case K::brep_with_voids:
+            case K::faceted_brep:
+            case K::shell_based_surface_model:
+                all_breps.push_back(i);
+                break;
+            default:
+                break;
+        }
+    }
+    parent_.resize(reps_.size());
+    for (std::size_t g = 0; g < reps_.size(); ++g)
+        parent_[g] = g;
+    children_.resize(reps_.size());
+    has_parent_.assign(reps_.size(), 0);
+    group_name_.assign(reps_.size(), {});
+    on_stack_.assign(reps_.size(), 0);
+
+    auto rep_index = [&](const Value& v) -> std::optional<std::size_t> {
+        if (!v.is_reference())
+            return std::nullopt;
+        auto i = v.referenced_index();
+        if (!i || rep_of_entity_[*i] == 0)
+            return std::nullopt;
+        used_[*i] = 1;
+        return rep_of_entity_[*i] - 1;
+    };
+    auto rep_list = [&](const Entity& e) -> List {
+        return e.is_complex() ? partial_params(e, "REPRESENTATION", 3) : params(e, 3);
+    };
+
+    // Items: B-Reps, and MAPPED_ITEMs (directed edges); the context gives the units.
+    struct Directed {
+        std::size_t parent, child;
+        Transform placement;
+    };
+    std::vector<Directed> directed;
+    for (std::size_t ri = 0; ri < reps_.size(); ++ri) {
+        const Entity re = t_[reps_[ri].entity];
+        guarded(re, [&] {
+            const List p = rep_list(re);
+            bool has_brep = false;
+            for (const Value v : list(p[1], "items")) {
+                if (!v.is_reference())
+                    continue;
+                auto ie = v.referenced_entity();
+                if (!ie)
+                    throw MapError{ImportDiagnosticKind::dangling_reference,
+                                   "item #" + std::to_string(v.reference_id()) + " does not exist"};
+                const K ik = kind_of(*ie);
+                if (ik == K::manifold_solid_brep || ik == K::brep_with_voids || ik == K::faceted_brep ||
+                    ik == K::shell_based_surface_model || ik == K::open_shell || ik == K::closed_shell) {
+                    reps_[ri].breps.push_back(ie->index());
+                    has_brep = true;
+                } else if (ik == K::mapped_item) {
+                    used_[ie->index()] = 1;
+                    guarded(*ie, [&] {
+                        const List mp = params(*ie, 3);
+                        const Entity map = deref(mp[1], "mapping_source");
+                        expect(map, K::representation_map, "mapping_source");
+                        const List rm = params(map, 2);
+                        const auto child = rep_index(rm[1]);
+                        if (!child)
+                            throw MapError{ImportDiagnosticKind::wrong_entity_type,
+                                           "mapped_representation is not a shape representation"};
+                        const Transform tr = transformation(deref(rm[0], "mapping_origin"),
+                                                            deref(mp[2], "mapping_target"));
+                        directed.push_back({ri, *child, tr});
+                    });
+                    has_brep = true;
+                }
+            }
+            if (has_brep && p[2].is_reference()) {
+                if (auto ctx = p[2].referenced_entity()) {
+                    resolve_context(*ctx);
+                    first_context_done = true;
+                }
+            }
+        });
+    }
+    if (!first_context_done) {
+        // No B-Rep representation: still report the file's units from any context.
+        for (std::size_t ri = 0; ri < reps_.size() && !units_resolved_; ++ri) {
+            const Entity re = t_[reps_[ri].entity];
+            guarded(re, [&] {
+                const List p = rep_list(re);
+                if (p[2].is_reference())
+                    if (auto ctx = p[2].referenced_entity())
+                        resolve_context(*ctx);
+            });
+        }
+    }
+
+    // Relationships: with a transformation, rep_1 is placed in rep_2 (AP214 / AP242
+    // assembly convention); without one, the two describe the same shape.
+    for (EntityIndex ri : relationships) {
+        const Entity re = t_[ri];
+        used_[ri] = 1;
+        guarded(re, [&] {
+            const List p = re.is_complex() ? partial_params(re, "REPRESENTATION_RELATIONSHIP", 4) : params(re, 4);
+            const auto r1 = rep_index(p[2]);
+            const auto r2 = rep_index(p[3]);
+            if (!r1 || !r2)
+                return;  // e.g. relationships between PMI representations
+            std::optional<Transform> tr;
+            if (re.is_complex()) {
+                if (auto wt = re.find_partial("REPRESENTATION_RELATIONSHIP_WITH_TRANSFORMATION")) {
+                    if (wt->parameters.empty())
+                        throw MapError{ImportDiagnosticKind::wrong_parameter, "no transformation"};
+                    const Entity te = deref(wt->parameters[0], "transformation_operator");
+                    if (kind_of(te) != K::item_defined_transformation)
+                        throw MapError{ImportDiagnosticKind::unsupported_entity,
+                                       "transformation " + ref_name(te) + " is not supported"};
+                    const List tp = params(te, 4);
+                    tr = transformation(deref(tp[2], "transform_item_1"), deref(tp[3], "transform_item_2"));
+                }
+            }
+            if (tr)
+                directed.push_back({*r2, *r1, *tr});
+            else {
+                const std::size_t a = find(*r1), b = find(*r2);
+                if (a != b)
+                    parent_[std::max(a, b)] = std::min(a, b);
+            }
+        });
+    }
+
+    // Names: SHAPE_DEFINITION_REPRESENTATION(definition, used_representation).
+    for (EntityIndex si : sdrs) {
+        const Entity se = t_[si];
+        used_[si] = 1;
+        guarded(se, [&] {
+            const List p = params(se, 2);
+            const auto r = rep_index(p[1]);
+            if (!r || !p[0].is_reference())
+                return;
+            auto def = p[0].referenced_entity();
+            if (!def)
+                return;
+            const std::string name = product_name(*def);
+            const std::size_t g = find(*r);
+            if (group_name_[g].empty())
+                group_name_[g] = name;
+        });
+    }
+
+    for (const Directed& d : directed) {
+        const std::size_t pg = find(d.parent), cg = find(d.child);
+        if (pg == cg)
+            continue;  // a representation mapping itself (or its twin): nothing to place
+        children_[pg].push_back({cg, d.placement, {}});
+        has_parent_[cg] = 1;
+    }
+
+    // Expand from the roots, in file order of their first representation.
+    brep_placed_.assign(n, 0);
+    for (std::size_t ri = 0; ri < reps_.size(); ++ri) {
+        const std::size_t g = find(ri);
+        if (g != ri || has_parent_[g])
+            continue;
+        place(g, Transform::Identity(), group_name_[g], 0);
+    }
+    // B-Reps in no representation (or only in unreachable cycles): placed where they are.
+    for (EntityIndex bi : all_breps) {
+        if (brep_placed_[bi])
+            continue;
+        const Entity be = t_[bi];
+        diag(ImportDiagnosticKind::structure, Severity::warning, be,
+             ref_name(be) + " is in no placed shape representation; imported in place");
+        brep_placed_[bi] = 1;
+        const K k = kind_of(be);
+        if (k == K::shell_based_surface_model) {
+            for (ShellId s : shell_model(be))
+                r_.free_shells.push_back({s, be.id(), Transform::Identity()});
+        } else {
+            const SolidId so = solid(be);
+            if (so.valid()) {
+                const auto inst = r_.model.add_instance(so, Transform::Identity(), {});
+                r_.solids.push_back({so, inst, be.id(), {}, Transform::Identity()});
+            }
+        }
+    }
+}
+
+void Importer::place(std::size_t group, const Transform& placement, std::string_view name, int depth) {
+    if (depth > kMaxNestingDepth || on_stack_[group]) {
+        diag(ImportDiagnosticKind::structure, Severity::error, t_[reps_[group].entity],
+             "representation structure has a cycle or is too deep; branch skipped");
+        return;
+    }
+    on_stack_[group] = 1;
+    const std::string own = group_name_[group].empty() ? std::string(name) : group_name_[group];
+    // All representations of this group, in file order.
+    for (std::size_t ri = 0; ri < reps_.size(); ++ri) {
+        if (find(ri) != group)
+            continue;
+        for (EntityIndex bi : reps_[ri].breps) {
+            const Entity be = t_[bi];
+            brep_placed_[bi] = 1;
+            const K k = kind_of(be);
+            if (k == K::shell_based_surface_model || k == K::open_shell || k == K::closed_shell) {
+                if (state_[bi] == kUnmapped || k == K::shell_based_surface_model) {
+                    // A sheet model is mapped once per placement (shells have no instances).
+                    for (ShellId s : shell_model(be))
+                        r_.free_shells.push_back({s, be.id(), placement});
+                    if (k != K::shell_based_surface_model && state_[bi] == kUnmapped)
+                        state_[bi] = kFailed;
+                }
+                continue;
+            }
+            const SolidId so = solid(be);
+            if (!so.valid())
+                continue;
+            std::string sname = own;
+            if (sname.empty() && !be.is_complex() && !be.parameters().empty())
+                sname = text(be.parameters()[0]);
+            const auto inst = r_.model.add_instance(so, placement, sname);
+            r_.model.set_source_id(topology::ref(inst), static_cast<std::int64_t>(be.id()));
+            r_.solids.push_back({so, inst, be.id(), std::move(sname), placement});
+        }
+    }
+    for (const Child& c : children_[group])
+        place(c.child_group, placement * c.placement, own, depth + 1);
+    on_stack_[group] = 0;
+}
+
+void Importer::finish_report() {
+    std::map<std::string, std::size_t> skipped;
+    std::map<std::string, std::size_t> unsupported_tess;
+    for (EntityIndex i = 0; i < t_.size(); ++i) {
+        if (used_[i] || state_[i] != kUnmapped)
+            continue;
+        const Entity e = t_[i];
+        std::string name;
+        if (e.is_complex()) {
+            name = "(";
+            for (std::size_t p = 0; p < e.partial_count(); ++p) {
+                if (p)
+                    name += ' ';
+                name += e.partial(p).type_name;
+            }
+            name += ")";
+        } else {
+            name = std::string(e.type());
+        }
+        if (name.find("TESSELLATED") != std::string::npos || name.find("TRIANGULATED") != std::string::npos)
+            ++unsupported_tess[name];
+        ++skipped[name];
+        ++r_.skipped_entities;
+    }
+    r_.skipped.assign(skipped.begin(), skipped.end());
+    if (!r_.has_brep()) {
+        std::string msg = "no B-Rep solid or shell in the file";
+        if (!unsupported_tess.empty()) {
+            msg += "; it holds tessellated geometry, which is not imported:";
+            for (const auto& [name, count] : unsupported_tess)
+                msg += " " + std::to_string(count) + " " + name + ",";
+            msg.pop_back();
+        }
+        diag(ImportDiagnosticKind::no_brep, Severity::error, std::nullopt, msg);
+    }
+}
+
+void Importer::run() {
+    collect_structure();
+    finish_report();
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------
+// Public API
+// ---------------------------------------------------------------------------------------
+
+std::string_view to_string(ImportDiagnosticKind kind) {
+    switch (kind) {
+        case ImportDiagnosticKind::read_error:
+            return "read_error";
+        case ImportDiagnosticKind::wrong_parameter:
+            return "wrong_parameter";
+        case ImportDiagnosticKind::dangling_reference:
+            return "dangling_reference";
+        case ImportDiagnosticKind::wrong_entity_type:
+            return "wrong_entity_type";
+        case ImportDiagnosticKind::invalid_geometry:
+            return "invalid_geometry";
+        case ImportDiagnosticKind::invalid_nurbs:
+            return "invalid_nurbs";
+        case ImportDiagnosticKind::unsupported_entity:
+            return "unsupported_entity";
+        case ImportDiagnosticKind::units:
+            return "units";
+        case ImportDiagnosticKind::structure:
+            return "structure";
+        case ImportDiagnosticKind::no_brep:
+            return "no_brep";
+    }
+    return "unknown";
+}
+
+std::string_view ImportDiagnostic::kind_name() const {
+    return kind == ImportDiagnosticKind::read_error ? to_string(reader_kind) : to_string(kind);
+}
+
+std::string to_string(const ImportDiagnostic& d) {
+    std::string s = d.file.empty() ? std::string("<input>") : d.file;
+    if (d.line != 0)
+        s += ":" + std::to_string(d.line);
+    s += ": ";
+    s += to_string(d.severity);
+    s += ": ";
+    if (d.step_id)
+        s += "#" + std::to_string(*d.step_id) + ": ";
+    s += d.kind_name();
+    s += ": ";
+    s += d.message;
+    return s;
+}
+
+std::size_t ImportResult::error_count() const {
+    return static_cast<std::size_t>(std::count_if(diagnostics.begin(), diagnostics.end(), [](const ImportDiagnostic& d) {
+        return d.severity == Severity::error;
+    }));
+}
+
+ImportResult import_read_result(ReadResult&& read, std::string_view file_name, const ImportOptions& options) {
+    ImportResult r;
+    r.file = std::string(file_name);
+    for (const Diagnostic& d : read.diagnostics) {
+        ImportDiagnostic id;
+        id.kind = ImportDiagnosticKind::read_error;
+        id.reader_kind = d.kind;
+        id.severity = d.severity;
+        id.file = d.file.empty() ? r.file : d.file;
+        id.line = d.line;
+        id.step_id = d.entity;
+        id.message = d.message;
+        r.diagnostics.push_back(std::move(id));
+    }
+    r.suppressed_diagnostics = read.suppressed_diagnostics;
+    r.header = std::move(read.header);
+    if (!r.header.schemas.empty())
+        r.schema = r.header.schemas.front().name;
+    r.entity_count = read.entities.size();
+    const auto t0 = std::chrono::steady_clock::now();
+    {
+        Importer imp(read.entities, r.file, options, r);
+        imp.run();
+    }
+    r.import_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
+ImportResult import_part21(std::string_view bytes, std::string_view file_name, const ImportOptions& options) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ReadResult read = read_part21(bytes, file_name, options.read);
+    const double rs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ImportResult r = import_read_result(std::move(read), file_name, options);
+    r.read_seconds = rs;
+    return r;
+}
+
+ImportResult import_file(const std::filesystem::path& path, const ImportOptions& options) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ReadResult read = read_file(path, options.read);
+    const double rs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ImportResult r = import_read_result(std::move(read), path.string(), options);
+    r.read_seconds = rs;
+    return r;
+}
+
+SolidCounts count_shell(const Model& m, ShellId shell) {
+    SolidCounts c;
+    std::vector<std::uint8_t> edge_seen(m.edge_capacity(), 0), vertex_seen(m.vertex_capacity(), 0);
+    auto see_vertex = [&](VertexId v) {
+        if (v.valid() && !vertex_seen[v.index()]) {
+            vertex_seen[v.index()] = 1;
+            ++c.vertices;
+        }
+    };
+    c.shells = 1;
+    for (FaceId f : topology::shell_faces(m, shell)) {
+        ++c.faces;
+        for (topology::LoopId l : topology::face_loops(m, f)) {
+            const topology::Loop& lp = m.loop(l);
+            if (!lp.first.valid()) {
+                see_vertex(lp.vertex);
+                continue;
+            }
+            for (topology::HalfEdgeId h : topology::loop_half_edges(m, l)) {
+                const EdgeId e = m.half_edge(h).edge;
+                if (edge_seen[e.index()])
+                    continue;
+                edge_seen[e.index()] = 1;
+                if (topology::is_degenerate(m, e))
+                    ++c.degenerate_edges;
+                else if (topology::is_seam(m, e))
+                    ++c.seam_edges;
+                else
+                    ++c.edges;
+                see_vertex(m.edge(e).start);
+                see_vertex(m.edge(e).end);
+            }
+        }
+    }
+    return c;
+}
+
+SolidCounts count_solid(const Model& m, SolidId solid) {
+    // Distinct over the whole solid (a void shell shares nothing with the outer one, but
+    // count through one set anyway, as TopExp does).
+    SolidCounts c;
+    std::vector<std::uint8_t> edge_seen(m.edge_capacity(), 0), vertex_seen(m.vertex_capacity(), 0);
+    auto see_vertex = [&](VertexId v) {
+        if (v.valid() && !vertex_seen[v.index()]) {
+            vertex_seen[v.index()] = 1;
+            ++c.vertices;
+        }
+    };
+    for (ShellId s : topology::solid_shells(m, solid)) {
+        ++c.shells;
+        for (FaceId f : topology::shell_faces(m, s)) {
+            ++c.faces;
+            for (topology::LoopId l : topology::face_loops(m, f)) {
+                const topology::Loop& lp = m.loop(l);
+                if (!lp.first.valid()) {
+                    see_vertex(lp.vertex);
+                    continue;
+                }
+                for (topology::HalfEdgeId h : topology::loop_half_edges(m, l)) {
+                    const EdgeId e = m.half_edge(h).edge;
+                    if (edge_seen[e.index()])
+                        continue;
+                    edge_seen[e.index()] = 1;
+                    if (topology::is_degenerate(m, e))
+                        ++c.degenerate_edges;
+                    else if (topology::is_seam(m, e))
+                        ++c.seam_edges;
+                    else
+                        ++c.edges;
+                    see_vertex(m.edge(e).start);
+                    see_vertex(m.edge(e).end);
+                }
+            }
+        }
+    }
+    return c;
+}
+
+std::vector<std::pair<std::string, std::size_t>> surface_type_counts(const Model& m, SolidId solid) {
+    std::map<std::string, std::size_t> counts;
+    for (ShellId s : topology::solid_shells(m, solid))
+        for (FaceId f : topology::shell_faces(m, s))
+            ++counts[std::string(kind_name(m.face_surface(f)))];
+    return {counts.begin(), counts.end()};
+}
+
+}  // namespace brepscope::step
