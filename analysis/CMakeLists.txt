@@ -5,5 +5,22 @@ brepscope_library(brepscope_analysis analysis SOURCES
   src/rank_correlation.cpp
   src/rotation_match.cpp
   src/topology_view.cpp
+  # Geometric measures: tessellation, mass properties, lengths, angles, distances, boxes.
+  src/measures/angles.cpp
+  src/measures/bounding_box.cpp
+  src/measures/cdt_cgal.cpp
+  src/measures/distances.cpp
+  src/measures/face_domain.cpp
+  src/measures/lengths.cpp
+  src/measures/mass_properties.cpp
+  src/measures/mesh_io.cpp
+  src/measures/tessellation.cpp
 )
 target_link_libraries(brepscope_analysis PUBLIC brepscope_kernel)
+
+# CGAL (header-only; GMP/MPFR for its exact predicates) is used by one translation unit,
+# src/measures/cdt_cgal.cpp. Consumers of the installed static library find it again
+# (brepscopeConfig.cmake).
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL 5.5 REQUIRED)
+target_link_libraries(brepscope_analysis PRIVATE CGAL::CGAL)

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <span>
+
+#include <Eigen/Geometry>
+
+#include "brepscope/kernel/tolerance.hpp"
+#include "brepscope/kernel/topology/model.hpp"
+
+namespace brepscope::analysis::measures {
+
+using Box3 = Eigen::AlignedBox3d;
+
+/// Tight axis-aligned boxes from the geometry (not control points): the extremes of every
+/// boundary curve along each axis (sampled, then refined by golden-section search) and the
+/// interior extremes of the surface (critical points of x, y, z over the trimmed domain,
+/// found by Newton iteration from the best interior samples). Empty for nothing to bound.
+Box3 face_box(const topology::Model& model, topology::FaceId face, const Tolerance& tol);
+Box3 faces_box(const topology::Model& model, std::span<const topology::FaceId> faces,
+               const Tolerance& tol);
+Box3 shell_box(const topology::Model& model, topology::ShellId shell, const Tolerance& tol);
+Box3 solid_box(const topology::Model& model, topology::SolidId solid, const Tolerance& tol);
+/// Box of one edge.
+Box3 edge_box(const topology::Model& model, topology::EdgeId edge, const Tolerance& tol);
+
+}  // namespace brepscope::analysis::measures

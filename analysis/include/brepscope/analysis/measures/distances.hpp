@@ -1,0 +1,34 @@
+#pragma once
+
+#include <optional>
+#include <span>
+
+#include "brepscope/kernel/tolerance.hpp"
+#include "brepscope/kernel/topology/model.hpp"
+
+namespace brepscope::analysis::measures {
+
+/// The closest pair of points between two sets of edges, with where they are. An invalid
+/// edge id with t = 0 marks a vertex (a vertex loop, or a degenerate edge's pole).
+struct ClosestPair {
+    double distance = 0.0;
+    Point3 a = Point3::Zero(), b = Point3::Zero();
+    topology::EdgeId edge_a, edge_b;
+    double t_a = 0.0, t_b = 0.0;
+};
+
+/// Polyline segments per curved edge for the bounding-volume search; the exact minimum is
+/// then found by local refinement on the curves (alternating global projections), so this
+/// only needs to separate the candidate pairs.
+inline constexpr int kDistanceSegmentsPerCurvedEdge = 64;
+
+/// Minimum 3D distance between two edges.
+std::optional<ClosestPair> edge_distance(const topology::Model& model, topology::EdgeId a,
+                                         topology::EdgeId b, const Tolerance& tol);
+/// Minimum 3D distance between two loops (seams skipped; a degenerate edge or a vertex loop
+/// counts as its vertex). A bounding-volume hierarchy over boundary segments prunes the
+/// search, then the best candidate edge pairs are refined on the exact curves.
+std::optional<ClosestPair> loop_distance(const topology::Model& model, topology::LoopId a,
+                                         topology::LoopId b, const Tolerance& tol);
+
+}  // namespace brepscope::analysis::measures

@@ -1,0 +1,86 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "brepscope/analysis/measures/tessellation.hpp"
+
+namespace brepscope::analysis::measures {
+
+/// Gauss–Legendre points per direction of the collapsed (Duffy) product rule on each (u, v)
+/// triangle and of the tensor rule on each curved-boundary sliver: 8 × 8 integrates a
+/// polynomial of total degree 14 exactly; on triangles a tenth of a radian across, the
+/// analytic integrands (trigonometric in the angles) are then exact to round-off.
+inline constexpr int kDefaultGaussPoints = 8;
+/// The quadrature triangulation is coarser than a display mesh: the integrand is smooth and
+/// the rule is high order, so triangles only need to resolve it, not the silhouette. A
+/// chordal deviation of 1 % of the model size with a 30-degree normal turn.
+inline constexpr double kMassRelativeChordalDeviation = 1e-2;
+inline constexpr double kMassAngleTolerance = 0.5235987755982988;
+
+struct MassOptions {
+    int gauss_points = kDefaultGaussPoints;
+    TessellationOptions tessellation = {0.0, kMassAngleTolerance, kDefaultRefinementPasses, 1};
+    /// Used when tessellation.chordal_deviation is 0: this fraction of the model size.
+    double relative_chordal_deviation = kMassRelativeChordalDeviation;
+};
+
+/// Surface integrals over one face with the exact surface Jacobian: Gauss quadrature on the
+/// (u, v) triangles plus, along every curved piece of boundary, the sliver between the
+/// boundary chord and the exact p-curve (or projected edge), so the trimmed domain is
+/// integrated exactly, not its polygon. r = x − reference, n the unit face normal.
+struct FaceIntegrals {
+    double area = 0.0;                            ///< ∫ dA
+    Vector3 first_moment = Vector3::Zero();       ///< ∫ r dA
+    double flux = 0.0;                            ///< ∫ r·n dA (3 × the cone volume)
+    Vector3 second_flux = Vector3::Zero();        ///< (∫ r_x² n_x dA, ∫ r_y² n_y dA, ∫ r_z² n_z dA)
+    /// |high-order − lower-order rule| (the rule with two points fewer per direction), a
+    /// conservative bound on the error of the values above.
+    double area_error = 0.0;
+    double flux_error = 0.0;
+    std::size_t triangles = 0;
+    std::string problem;  ///< empty when the face was integrated
+    bool ok() const { return problem.empty(); }
+};
+
+/// Integrates one face whose domain is given by `tri` (from triangulate_face).
+FaceIntegrals integrate_face(const topology::Model& model, const FaceTriangulation& tri,
+                             const ModelSampling& sampling, const Point3& reference,
+                             const Tolerance& tol, int gauss_points = kDefaultGaussPoints);
+
+/// Mass properties of a set of faces. For a closed shell (or solid: outer shell plus voids,
+/// whose faces point into the cavity), volume = (1/3) ∮ r·n dA (divergence theorem),
+/// centroid = reference + (1/2V) ∮ r_i² n_i dA.
+struct MassProperties {
+    double area = 0.0;
+    double volume = 0.0;
+    Point3 centroid = Point3::Zero();       ///< of the enclosed volume
+    Point3 area_centroid = Point3::Zero();  ///< of the surface
+    double area_error = 0.0;                ///< estimated absolute errors
+    double volume_error = 0.0;
+    std::size_t faces = 0;
+    std::size_t triangles = 0;
+    std::vector<std::pair<topology::FaceId, std::string>> failed_faces;
+    bool ok() const { return failed_faces.empty(); }
+};
+
+MassProperties face_mass_properties(const topology::Model& model,
+                                    std::span<const topology::FaceId> faces, const Tolerance& tol,
+                                    const MassOptions& options = {});
+MassProperties shell_mass_properties(const topology::Model& model, topology::ShellId shell,
+                                     const Tolerance& tol, const MassOptions& options = {});
+MassProperties solid_mass_properties(const topology::Model& model, topology::SolidId solid,
+                                     const Tolerance& tol, const MassOptions& options = {});
+
+/// Area of one face (nullopt when its domain cannot be built).
+std::optional<double> face_area(const topology::Model& model, topology::FaceId face,
+                                const Tolerance& tol, const MassOptions& options = {});
+
+/// Signed enclosed volume of a shell (positive when its faces point out of the region they
+/// bound): the validator's CheckOptions::shell_volume hook.
+std::optional<double> shell_volume(const topology::Model& model, topology::ShellId shell,
+                                   const Tolerance& tol);
+
+}  // namespace brepscope::analysis::measures

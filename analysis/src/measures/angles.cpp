@@ -1,0 +1,144 @@
+#include "brepscope/analysis/measures/angles.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "brepscope/kernel/surface_projection.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
+
+namespace brepscope::analysis::measures {
+
+using namespace topology;
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+// Two edges leaving a vertex in the same tangent direction (an angle of 0 or 360: edges
+// meeting tangentially) are told apart by their chords over this fraction of each edge's
+// parameter range, which bend away from the common tangent to the side they lie on.
+constexpr double kCuspChordFraction = 1e-3;
+// Tangent angles closer than this to 0 or 360 degrees are decided by the chords (radians):
+// far above round-off in the atan2, far below any modelled angle.
+constexpr double kCuspAngle = 1e-7;
+
+bool skipped(const Model& m, EdgeId e) {
+    return is_seam(m, e) || is_degenerate(m, e) || !m.contains(m.edge(e).curve);
+}
+
+// Surface parameters of the point at curve parameter t of half-edge h on its face.
+Point2 uv_on_face(const Model& m, HalfEdgeId h, double t, const Tolerance& tol) {
+    const HalfEdge& he = m.half_edge(h);
+    const Surface& s = m.face_surface(face_of(m, h));
+    if (m.contains(he.pcurve)) {
+        return point(m.pcurve(he.pcurve), t);
+    }
+    const Point3 p = point(m.curve(m.edge(he.edge).curve), t);
+    const SurfaceProjection pr = project(s, p, tol);
+    return {pr.u, pr.v};
+}
+
+std::optional<Vector3> face_normal(const Model& m, HalfEdgeId h, double t, const Tolerance& tol) {
+    const FaceId f = face_of(m, h);
+    const Point2 uv = uv_on_face(m, h, t, tol);
+    auto n = unit_normal(m.face_surface(f), uv.x(), uv.y(), tol);
+    if (n && !m.face(f).same_sense) {
+        *n = -*n;
+    }
+    return n;
+}
+
+// Direction of travel of h at curve parameter t.
+Vector3 travel(const Model& m, HalfEdgeId h, double t) {
+    const Curve& c = m.curve(m.edge(m.half_edge(h).edge).curve);
+    const double sign = m.start_parameter(h) <= m.end_parameter(h) ? 1.0 : -1.0;
+    return sign * derivatives(c, t).d1;
+}
+
+double ccw_angle(const Vector3& a, const Vector3& b, const Vector3& n) {
+    double ang = std::atan2(n.dot(a.cross(b)), a.dot(b));
+    if (ang < 0.0) {
+        ang += 2.0 * std::numbers::pi;
+    }
+    return ang;
+}
+
+Vector3 in_plane(const Vector3& v, const Vector3& n) {
+    return v - v.dot(n) * n;
+}
+
+}  // namespace
+
+std::optional<double> vertex_angle(const Model& m, HalfEdgeId in, const Tolerance& tol) {
+    const HalfEdgeId out = m.half_edge(in).next;
+    if (!m.contains(out) || skipped(m, m.half_edge(in).edge) ||
+        skipped(m, m.half_edge(out).edge)) {
+        return std::nullopt;
+    }
+    const double t_in = m.end_parameter(in), t_out = m.start_parameter(out);
+    const auto n = face_normal(m, out, t_out, tol);
+    if (!n) {
+        return std::nullopt;
+    }
+    const Vector3 a = in_plane(travel(m, out, t_out), *n);
+    const Vector3 b = in_plane(-travel(m, in, t_in), *n);
+    if (tol.is_zero_vector(a) || tol.is_zero_vector(b)) {
+        return std::nullopt;
+    }
+    double ang = ccw_angle(a, b, *n);
+    if (ang < kCuspAngle || ang > 2.0 * std::numbers::pi - kCuspAngle) {
+        // Tangential meeting: compare short chords instead of tangents.
+        const VertexId v = m.end_vertex(in);
+        const Point3 pv = m.vertex(v).point;
+        const Curve& ci = m.curve(m.edge(m.half_edge(in).edge).curve);
+        const Curve& co = m.curve(m.edge(m.half_edge(out).edge).curve);
+        const double di = (m.start_parameter(in) - t_in) * kCuspChordFraction;
+        const double dout = (m.end_parameter(out) - t_out) * kCuspChordFraction;
+        const Vector3 ca = in_plane(point(co, t_out + dout) - pv, *n);
+        const Vector3 cb = in_plane(point(ci, t_in + di) - pv, *n);
+        if (!tol.is_zero_vector(ca) && !tol.is_zero_vector(cb)) {
+            // 360 itself is outside [0, 360): the largest double below it stands for it.
+            return ccw_angle(ca, cb, *n) < std::numbers::pi ? 0.0 : std::nextafter(360.0, 0.0);
+        }
+    }
+    return ang * kRadToDeg;
+}
+
+std::vector<VertexAngle> loop_vertex_angles(const Model& m, LoopId l, const Tolerance& tol) {
+    std::vector<VertexAngle> out;
+    for (const HalfEdgeId h : loop_half_edges(m, l)) {
+        if (const auto a = vertex_angle(m, h, tol)) {
+            out.push_back({h, m.half_edge(h).next, m.end_vertex(h), *a});
+        }
+    }
+    return out;
+}
+
+std::optional<double> dihedral_angle(const Model& m, EdgeId e, double t, const Tolerance& tol) {
+    if (skipped(m, e)) {
+        return std::nullopt;
+    }
+    const std::vector<HalfEdgeId> hs = edge_half_edges(m, e);
+    if (hs.size() != 2) {
+        return std::nullopt;
+    }
+    const auto n1 = face_normal(m, hs[0], t, tol);
+    const auto n2 = face_normal(m, hs[1], t, tol);
+    if (!n1 || !n2) {
+        return std::nullopt;
+    }
+    const Vector3 t1 = travel(m, hs[0], t), t2 = travel(m, hs[1], t);
+    if (tol.is_zero_vector(t1) || tol.is_zero_vector(t2)) {
+        return std::nullopt;
+    }
+    const Vector3 d1 = n1->cross(t1).normalized();
+    const Vector3 d2 = n2->cross(t2).normalized();
+    const Vector3 axis = -t1.normalized();
+    return ccw_angle(d1, d2, axis) * kRadToDeg;
+}
+
+std::optional<double> dihedral_angle(const Model& m, EdgeId e, const Tolerance& tol) {
+    const Edge& ed = m.edge(e);
+    return dihedral_angle(m, e, 0.5 * (ed.range.lo + ed.range.hi), tol);
+}
+
+}  // namespace brepscope::analysis::measures

@@ -1,0 +1,194 @@
+#include "brepscope/analysis/measures/bounding_box.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "brepscope/analysis/measures/mass_properties.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
+
+namespace brepscope::analysis::measures {
+
+using namespace topology;
+
+namespace {
+
+// Samples per curved edge before the golden-section refinement of each local extreme: many
+// more than the extremes of x, y or z an edge piece can have between samples.
+constexpr int kBoxSamplesPerEdge = 64;
+// Golden-section steps: the bracket shrinks to 0.618^60 ≈ 3e-13 of a sample spacing; the
+// extreme value, quadratic in the parameter error, is then exact to round-off.
+constexpr int kGoldenSteps = 60;
+// Newton steps for an interior critical point of x, y or z on the surface.
+constexpr int kNewtonSteps = 30;
+// Interior starts per axis direction: the best samples, in case of several local extremes.
+constexpr std::size_t kInteriorStarts = 4;
+
+double golden_max(const Curve& c, int axis, double sign, double lo, double hi) {
+    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+    double a = lo, b = hi;
+    double x1 = b - g * (b - a), x2 = a + g * (b - a);
+    double f1 = sign * point(c, x1)[axis], f2 = sign * point(c, x2)[axis];
+    for (int i = 0; i < kGoldenSteps; ++i) {
+        if (f1 < f2) {
+            a = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = a + g * (b - a);
+            f2 = sign * point(c, x2)[axis];
+        } else {
+            b = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = b - g * (b - a);
+            f1 = sign * point(c, x1)[axis];
+        }
+    }
+    return 0.5 * (a + b);
+}
+
+bool inside(const FaceDomain& d, const Point2& p) {
+    bool in = false;
+    for (const DomainLoop& l : d.loops) {
+        const std::size_t n = l.points.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            const Point2& a = l.points[i].uv;
+            const Point2& b = l.points[(i + 1) % n].uv;
+            if ((a.y() > p.y()) != (b.y() > p.y())) {
+                const double x = a.x() + (p.y() - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
+                if (p.x() < x) {
+                    in = !in;
+                }
+            }
+        }
+    }
+    return in;
+}
+
+}  // namespace
+
+Box3 edge_box(const Model& m, EdgeId e, const Tolerance&) {
+    Box3 box;
+    const Edge& ed = m.edge(e);
+    if (ed.degenerate || !m.contains(ed.curve)) {
+        if (m.contains(ed.start)) {
+            box.extend(m.vertex(ed.start).point);
+        }
+        return box;
+    }
+    const Curve& c = m.curve(ed.curve);
+    if (std::holds_alternative<Line>(c)) {
+        box.extend(point(c, ed.range.lo));
+        box.extend(point(c, ed.range.hi));
+        return box;
+    }
+    std::vector<double> t(kBoxSamplesPerEdge + 1);
+    std::vector<Point3> p(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        t[i] = ed.range.lo + ed.range.length() * static_cast<double>(i) / kBoxSamplesPerEdge;
+        p[i] = point(c, t[i]);
+        box.extend(p[i]);
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+        for (const double sign : {1.0, -1.0}) {
+            for (std::size_t i = 1; i + 1 < t.size(); ++i) {
+                const double f = sign * p[i][axis];
+                if (f >= sign * p[i - 1][axis] && f >= sign * p[i + 1][axis]) {
+                    box.extend(point(c, golden_max(c, axis, sign, t[i - 1], t[i + 1])));
+                }
+            }
+        }
+    }
+    return box;
+}
+
+Box3 face_box(const Model& m, FaceId f, const Tolerance& tol) {
+    Box3 box;
+    const std::vector<EdgeId> edges = face_edges(m, f);
+    for (const EdgeId e : edges) {
+        box.extend(edge_box(m, e, tol));
+    }
+    MassOptions mo;
+    TessellationOptions topt = mo.tessellation;
+    topt.chordal_deviation = mo.relative_chordal_deviation * model_size(m);
+    const ModelSampling sampling = sample_edges(m, tol, topt, edges);
+    const FaceTriangulation tri = triangulate_face(m, f, sampling, tol);
+    if (!tri.ok()) {
+        return box;
+    }
+    const Surface& s = m.face_surface(f);
+    std::vector<Point2> starts;
+    for (const auto& tr : tri.triangles) {
+        starts.push_back((tri.uv[tr[0]] + tri.uv[tr[1]] + tri.uv[tr[2]]) / 3.0);
+    }
+    for (std::size_t i = 0; i < tri.uv.size(); ++i) {
+        if (tri.nodes[i] == kInteriorVertex) {
+            starts.push_back(tri.uv[i]);
+        }
+    }
+    std::vector<Point3> at(starts.size());
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+        at[i] = point(s, starts[i].x(), starts[i].y());
+        box.extend(at[i]);
+    }
+    std::vector<std::size_t> order(starts.size());
+    for (int axis = 0; axis < 3; ++axis) {
+        for (const double sign : {1.0, -1.0}) {
+            for (std::size_t i = 0; i < order.size(); ++i) {
+                order[i] = i;
+            }
+            const std::size_t k = std::min(kInteriorStarts, order.size());
+            std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k),
+                              order.end(), [&](std::size_t a, std::size_t b) {
+                                  const double fa = sign * at[a][axis], fb = sign * at[b][axis];
+                                  return fa > fb || (!(fb > fa) && a < b);
+                              });
+            for (std::size_t j = 0; j < k; ++j) {
+                Point2 uv = starts[order[j]];
+                bool converged = false;
+                for (int it = 0; it < kNewtonSteps; ++it) {
+                    const SurfaceDerivatives d = derivatives(s, uv.x(), uv.y());
+                    const Vector2 g(sign * d.du[axis], sign * d.dv[axis]);
+                    Eigen::Matrix2d h;
+                    h << sign * d.duu[axis], sign * d.duv[axis], sign * d.duv[axis],
+                        sign * d.dvv[axis];
+                    if (!(h.determinant() > 0.0 && h(0, 0) < 0.0)) {
+                        break;  // not near a maximum: the samples already bound it
+                    }
+                    const Vector2 step = -h.inverse() * g;
+                    uv += step;
+                    if (tol.same_parameter(step.norm(), 0.0)) {
+                        converged = true;
+                        break;
+                    }
+                }
+                if (converged && inside(tri.domain, uv)) {
+                    box.extend(point(s, uv.x(), uv.y()));
+                }
+            }
+        }
+    }
+    return box;
+}
+
+Box3 faces_box(const Model& m, std::span<const FaceId> faces, const Tolerance& tol) {
+    Box3 box;
+    for (const FaceId f : faces) {
+        box.extend(face_box(m, f, tol));
+    }
+    return box;
+}
+
+Box3 shell_box(const Model& m, ShellId shell, const Tolerance& tol) {
+    const std::vector<FaceId> faces = shell_faces(m, shell);
+    return faces_box(m, faces, tol);
+}
+
+Box3 solid_box(const Model& m, SolidId solid, const Tolerance& tol) {
+    Box3 box;
+    for (const ShellId sh : solid_shells(m, solid)) {
+        box.extend(shell_box(m, sh, tol));
+    }
+    return box;
+}
+
+}  // namespace brepscope::analysis::measures

@@ -1,0 +1,346 @@
+#include "brepscope/analysis/measures/distances.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <Eigen/Geometry>
+
+#include "brepscope/kernel/curve_projection.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
+
+namespace brepscope::analysis::measures {
+
+using namespace topology;
+
+namespace {
+
+// Alternating projections between the two curves stop when a step moves both points by
+// less than tol.linear, or after this many steps (their convergence is linear, fast unless
+// the curves are nearly parallel, where any pair is nearly as close).
+constexpr int kMaxAlternations = 200;
+// Edge pairs refined on the exact curves: those whose polylines come within the best
+// polyline distance plus both polylines' sag; at most this many (closest first).
+constexpr std::size_t kMaxRefinedPairs = 16;
+// Leaf size of the segment hierarchy.
+constexpr std::size_t kLeafSegments = 4;
+
+// One sampled boundary element: an edge's polyline, or a single point (vertex).
+struct Element {
+    EdgeId edge;  // invalid: a point
+    std::vector<Point3> pts;
+    std::vector<double> params;
+    double sag = 0.0;  // bound on polyline-to-curve distance
+};
+
+struct Segment {
+    std::uint32_t element;
+    std::uint32_t index;  // first point
+    Eigen::AlignedBox3d box;
+};
+
+Element sample(const Model& m, EdgeId e) {
+    Element el;
+    el.edge = e;
+    const Edge& ed = m.edge(e);
+    const Curve& c = m.curve(ed.curve);
+    const int n = std::holds_alternative<Line>(c) ? 1 : kDistanceSegmentsPerCurvedEdge;
+    for (int i = 0; i <= n; ++i) {
+        const double t = ed.range.lo + ed.range.length() * i / n;
+        el.params.push_back(t);
+        el.pts.push_back(point(c, t));
+    }
+    for (int i = 0; i < n; ++i) {
+        const double tm = 0.5 * (el.params[static_cast<std::size_t>(i)] +
+                                 el.params[static_cast<std::size_t>(i + 1)]);
+        const Point3 mid = 0.5 * (el.pts[static_cast<std::size_t>(i)] +
+                                  el.pts[static_cast<std::size_t>(i + 1)]);
+        // Twice the midpoint sag bounds the sag of a smooth short arc.
+        el.sag = std::max(el.sag, 2.0 * (point(c, tm) - mid).norm());
+    }
+    return el;
+}
+
+std::vector<Element> loop_elements(const Model& m, LoopId l) {
+    std::vector<Element> out;
+    const Loop& lp = m.loop(l);
+    if (!lp.first.valid()) {
+        if (m.contains(lp.vertex)) {
+            Element el;
+            el.pts.push_back(m.vertex(lp.vertex).point);
+            el.params.push_back(0.0);
+            out.push_back(el);
+        }
+        return out;
+    }
+    std::vector<EdgeId> seen;
+    for (const HalfEdgeId h : loop_half_edges(m, l)) {
+        const EdgeId e = m.half_edge(h).edge;
+        if (is_seam(m, e) || std::find(seen.begin(), seen.end(), e) != seen.end()) {
+            continue;
+        }
+        seen.push_back(e);
+        if (is_degenerate(m, e) || !m.contains(m.edge(e).curve)) {
+            Element el;
+            el.pts.push_back(m.vertex(m.start_vertex(h)).point);
+            el.params.push_back(0.0);
+            out.push_back(el);
+            continue;
+        }
+        out.push_back(sample(m, e));
+    }
+    return out;
+}
+
+std::vector<Segment> segments(const std::vector<Element>& els) {
+    std::vector<Segment> out;
+    for (std::size_t e = 0; e < els.size(); ++e) {
+        const auto& pts = els[e].pts;
+        if (pts.size() == 1) {
+            Segment s{static_cast<std::uint32_t>(e), 0, {}};
+            s.box.extend(pts[0]);
+            out.push_back(s);
+            continue;
+        }
+        for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+            Segment s{static_cast<std::uint32_t>(e), static_cast<std::uint32_t>(i), {}};
+            s.box.extend(pts[i]);
+            s.box.extend(pts[i + 1]);
+            out.push_back(s);
+        }
+    }
+    return out;
+}
+
+// Closest points of segments p0p1 and q0q1 (clamped parameters).
+double segment_distance(const Point3& p0, const Point3& p1, const Point3& q0, const Point3& q1,
+                        double* s_out, double* t_out) {
+    const Vector3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+    const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+    double s = 0.0, t = 0.0;
+    if (!(a > 0.0) && !(e > 0.0)) {
+        s = t = 0.0;
+    } else if (!(a > 0.0)) {
+        t = std::clamp(f / e, 0.0, 1.0);
+    } else {
+        const double c = d1.dot(r);
+        if (!(e > 0.0)) {
+            s = std::clamp(-c / a, 0.0, 1.0);
+        } else {
+            const double b = d1.dot(d2);
+            const double denom = a * e - b * b;
+            s = denom > 0.0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+            t = (b * s + f) / e;
+            if (t < 0.0) {
+                t = 0.0;
+                s = std::clamp(-c / a, 0.0, 1.0);
+            } else if (t > 1.0) {
+                t = 1.0;
+                s = std::clamp((b - c) / a, 0.0, 1.0);
+            }
+        }
+    }
+    *s_out = s;
+    *t_out = t;
+    return ((p0 + s * d1) - (q0 + t * d2)).norm();
+}
+
+// A bounding-volume hierarchy over segments (median split on the longest axis).
+struct Bvh {
+    struct Node {
+        Eigen::AlignedBox3d box;
+        std::uint32_t first = 0, count = 0;  // leaf range in `order`
+        std::uint32_t left = 0, right = 0;   // children (count == 0)
+    };
+    std::vector<Node> nodes;
+    std::vector<std::uint32_t> order;
+    const std::vector<Segment>* segs = nullptr;
+
+    explicit Bvh(const std::vector<Segment>& s) : segs(&s) {
+        order.resize(s.size());
+        std::iota(order.begin(), order.end(), 0U);
+        if (!s.empty()) {
+            build(0, static_cast<std::uint32_t>(s.size()));
+        }
+    }
+    std::uint32_t build(std::uint32_t first, std::uint32_t count) {
+        const auto id = static_cast<std::uint32_t>(nodes.size());
+        nodes.emplace_back();
+        Eigen::AlignedBox3d box;
+        for (std::uint32_t i = first; i < first + count; ++i) {
+            box.extend((*segs)[order[i]].box);
+        }
+        nodes[id].box = box;
+        if (count <= kLeafSegments) {
+            nodes[id].first = first;
+            nodes[id].count = count;
+            return id;
+        }
+        int axis = 0;
+        box.diagonal().maxCoeff(&axis);
+        const std::uint32_t mid = first + count / 2;
+        std::nth_element(order.begin() + first, order.begin() + mid, order.begin() + first + count,
+                         [&](std::uint32_t a, std::uint32_t b) {
+                             const double ca = (*segs)[a].box.center()[axis];
+                             const double cb = (*segs)[b].box.center()[axis];
+                             return ca < cb || (!(cb < ca) && a < b);
+                         });
+        const std::uint32_t l = build(first, mid - first);
+        const std::uint32_t r = build(mid, first + count - mid);
+        nodes[id].left = l;
+        nodes[id].right = r;
+        return id;
+    }
+};
+
+double box_distance(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+    const Vector3 gap = (a.min() - b.max()).cwiseMax(b.min() - a.max()).cwiseMax(0.0);
+    return gap.norm();
+}
+
+struct Candidate {
+    double distance;
+    std::uint32_t ea, eb;
+    double sa, sb;  // parameters along the curves (from the polyline)
+};
+
+void refine(const Model& m, const Element& a, const Element& b, Candidate c,
+            const Tolerance& tol, ClosestPair* best) {
+    ClosestPair cp;
+    cp.edge_a = a.edge;
+    cp.edge_b = b.edge;
+    cp.t_a = c.sa;
+    cp.t_b = c.sb;
+    auto at = [&](const Element& el, double t) {
+        return el.edge.valid() ? point(m.curve(m.edge(el.edge).curve), t) : el.pts[0];
+    };
+    cp.a = at(a, cp.t_a);
+    cp.b = at(b, cp.t_b);
+    for (int it = 0; it < kMaxAlternations; ++it) {
+        Point3 nb = cp.b, na = cp.a;
+        double tb = cp.t_b, ta = cp.t_a;
+        if (b.edge.valid()) {
+            const CurveProjection pr =
+                project(m.curve(m.edge(b.edge).curve), cp.a, tol, m.edge(b.edge).range);
+            nb = pr.point;
+            tb = pr.parameter;
+        }
+        if (a.edge.valid()) {
+            const CurveProjection pr =
+                project(m.curve(m.edge(a.edge).curve), nb, tol, m.edge(a.edge).range);
+            na = pr.point;
+            ta = pr.parameter;
+        }
+        const bool done = tol.same_point(na, cp.a) && tol.same_point(nb, cp.b);
+        cp.a = na;
+        cp.b = nb;
+        cp.t_a = ta;
+        cp.t_b = tb;
+        if (done || (!a.edge.valid() && !b.edge.valid())) {
+            break;
+        }
+    }
+    cp.distance = (cp.a - cp.b).norm();
+    if (best->distance < 0.0 || cp.distance < best->distance) {
+        *best = cp;
+    }
+}
+
+std::optional<ClosestPair> closest(const Model& m, const std::vector<Element>& ea,
+                                   const std::vector<Element>& eb, const Tolerance& tol) {
+    if (ea.empty() || eb.empty()) {
+        return std::nullopt;
+    }
+    const std::vector<Segment> sa = segments(ea), sb = segments(eb);
+    const Bvh tree(sb);
+    // Best polyline distance per element pair.
+    std::vector<Candidate> per_pair(ea.size() * eb.size(), Candidate{-1.0, 0, 0, 0, 0});
+    double best = std::numeric_limits<double>::infinity();
+    double max_sag = 0.0;
+    for (const Element& e : ea) {
+        max_sag = std::max(max_sag, e.sag);
+    }
+    for (const Element& e : eb) {
+        max_sag = std::max(max_sag, e.sag);
+    }
+    std::vector<std::uint32_t> stack;
+    for (const Segment& s : sa) {
+        const Element& el_a = ea[s.element];
+        const Point3& p0 = el_a.pts[s.index];
+        const Point3& p1 = el_a.pts.size() > 1 ? el_a.pts[s.index + 1] : p0;
+        stack.assign(1, 0U);
+        while (!stack.empty()) {
+            const Bvh::Node& nd = tree.nodes[stack.back()];
+            stack.pop_back();
+            if (box_distance(nd.box, s.box) > best + 2.0 * max_sag) {
+                continue;
+            }
+            if (nd.count == 0) {
+                stack.push_back(nd.left);
+                stack.push_back(nd.right);
+                continue;
+            }
+            for (std::uint32_t i = nd.first; i < nd.first + nd.count; ++i) {
+                const Segment& t = sb[tree.order[i]];
+                const Element& el_b = eb[t.element];
+                const Point3& q0 = el_b.pts[t.index];
+                const Point3& q1 = el_b.pts.size() > 1 ? el_b.pts[t.index + 1] : q0;
+                double u = 0.0, w = 0.0;
+                const double d = segment_distance(p0, p1, q0, q1, &u, &w);
+                best = std::min(best, d);
+                Candidate& c = per_pair[s.element * eb.size() + t.element];
+                if (c.distance < 0.0 || d < c.distance) {
+                    auto param = [](const Element& el, std::uint32_t idx, double f) {
+                        if (el.params.size() == 1) {
+                            return el.params[0];
+                        }
+                        return el.params[idx] + f * (el.params[idx + 1] - el.params[idx]);
+                    };
+                    c = {d, s.element, t.element, param(el_a, s.index, u),
+                         param(el_b, t.index, w)};
+                }
+            }
+        }
+    }
+    std::vector<Candidate> cands;
+    for (const Candidate& c : per_pair) {
+        if (c.distance >= 0.0 && c.distance <= best + 2.0 * max_sag) {
+            cands.push_back(c);
+        }
+    }
+    std::sort(cands.begin(), cands.end(), [](const Candidate& x, const Candidate& y) {
+        return x.distance < y.distance ||
+               (!(y.distance < x.distance) && std::tie(x.ea, x.eb) < std::tie(y.ea, y.eb));
+    });
+    if (cands.size() > kMaxRefinedPairs) {
+        cands.resize(kMaxRefinedPairs);
+    }
+    ClosestPair out;
+    out.distance = -1.0;
+    for (const Candidate& c : cands) {
+        refine(m, ea[c.ea], eb[c.eb], c, tol, &out);
+    }
+    if (out.distance < 0.0) {
+        return std::nullopt;
+    }
+    return out;
+}
+
+}  // namespace
+
+std::optional<ClosestPair> edge_distance(const Model& m, EdgeId a, EdgeId b, const Tolerance& tol) {
+    if (!m.contains(a) || !m.contains(b) || !m.contains(m.edge(a).curve) ||
+        !m.contains(m.edge(b).curve) || m.edge(a).degenerate || m.edge(b).degenerate) {
+        return std::nullopt;
+    }
+    return closest(m, {sample(m, a)}, {sample(m, b)}, tol);
+}
+
+std::optional<ClosestPair> loop_distance(const Model& m, LoopId a, LoopId b, const Tolerance& tol) {
+    if (!m.contains(a) || !m.contains(b)) {
+        return std::nullopt;
+    }
+    return closest(m, loop_elements(m, a), loop_elements(m, b), tol);
+}
+
+}  // namespace brepscope::analysis::measures

@@ -1,0 +1,462 @@
+#include "brepscope/analysis/measures/face_domain.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "brepscope/kernel/surface_projection.hpp"
+#include "brepscope/kernel/topology/loop_geometry.hpp"
+#include "brepscope/kernel/topology/pcurve.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
+#include "internal.hpp"
+
+namespace brepscope::analysis::measures {
+
+using namespace topology;
+
+namespace {
+
+// Segments of a degenerate edge, or of a jump along a singular line (the (u, v) image of a
+// pole): enough that the triangles fanning into the pole are not slivers in (u, v).
+constexpr int kDegenerateEdgeSegments = 16;
+// Samples per edge checked when deciding whether a p-curve agrees with its 3D edge.
+constexpr int kPCurveCheckSamples = 5;
+// Curves other than lines and circles are bisected adaptively from this many segments (per
+// knot span of a B-spline): a smooth curve's deviation is then well estimated at midpoints.
+constexpr int kInitialCurveSegments = 4;
+// Bisection depth limit: 2^20 segments per initial segment is far beyond any useful density.
+constexpr int kMaxBisectionDepth = 20;
+// Samples per edge for the model-size box.
+constexpr int kSizeSamplesPerEdge = 16;
+
+double turn_angle(const Vector3& a, const Vector3& b) {
+    return angle_between(a, b);
+}
+
+void bisect(const Curve& c, double a, double b, const Point3& pa, const Point3& pb, double dev,
+            double angle, int depth, std::vector<double>& out) {
+    const double m = 0.5 * (a + b);
+    const Point3 pm = point(c, m);
+    const Point3 mid_chord = 0.5 * (pa + pb);
+    const CurveDerivatives da = derivatives(c, a), db = derivatives(c, b);
+    const bool too_far = (pm - mid_chord).norm() > dev;
+    const bool too_turned = turn_angle(da.d1, db.d1) > angle;
+    if (depth < kMaxBisectionDepth && (too_far || too_turned)) {
+        bisect(c, a, m, pa, pm, dev, angle, depth + 1, out);
+        bisect(c, m, b, pm, pb, dev, angle, depth + 1, out);
+        return;
+    }
+    out.push_back(b);
+}
+
+std::vector<double> curve_params(const Curve& c, const Interval& r, double dev, double angle) {
+    std::vector<double> out{r.lo};
+    if (std::holds_alternative<Line>(c)) {
+        out.push_back(r.hi);
+        return out;
+    }
+    if (const auto* ci = std::get_if<Circle>(&c)) {
+        const double rad = ci->radius();
+        const double sag_step = dev < rad ? 2.0 * std::acos(1.0 - dev / rad) : std::numbers::pi;
+        const double step = std::min({sag_step, angle, std::numbers::pi / 2});
+        const int n = std::max(1, static_cast<int>(std::ceil(r.length() / step)));
+        for (int i = 1; i <= n; ++i) {
+            out.push_back(i == n ? r.hi : r.lo + r.length() * i / n);
+        }
+        return out;
+    }
+    std::vector<double> breaks{r.lo};
+    if (const auto* bs = std::get_if<BSplineCurve>(&c)) {
+        for (const double k : bs->knots()) {
+            if (k > breaks.back() && k < r.hi) {
+                breaks.push_back(k);
+            }
+        }
+    }
+    breaks.push_back(r.hi);
+    for (std::size_t s = 0; s + 1 < breaks.size(); ++s) {
+        for (int i = 0; i < kInitialCurveSegments; ++i) {
+            const double a = breaks[s] + (breaks[s + 1] - breaks[s]) * i / kInitialCurveSegments;
+            const double b =
+                i + 1 == kInitialCurveSegments
+                    ? breaks[s + 1]
+                    : breaks[s] + (breaks[s + 1] - breaks[s]) * (i + 1) / kInitialCurveSegments;
+            bisect(c, a, b, point(c, a), point(c, b), dev, angle, 0, out);
+        }
+    }
+    return out;
+}
+
+bool same_uv(const Point2& a, const Point2& b, const Tolerance& tol) {
+    return tol.same_parameter(a.x(), b.x()) && tol.same_parameter(a.y(), b.y());
+}
+
+std::optional<Singularity> singular_at(const Point3& p, const Singularities& sing,
+                                       const Tolerance& tol) {
+    for (const Singularity& s : sing) {
+        if (tol.same_point(p, s.point)) {
+            return s;
+        }
+    }
+    return std::nullopt;
+}
+
+// Offset that moves `from` nearest `to` by whole periods, except along the free coordinate
+// of a singular point (there the loop's jump is what the p-curves say).
+Vector2 align(const Surface& s, const Point2& from, const Point2& to,
+              const std::optional<Singularity>& pole) {
+    Vector2 off = period_offset(s, from, to);
+    if (pole) {
+        if (pole->iso == Singularity::Iso::v_constant) {
+            off.x() = 0.0;
+        } else {
+            off.y() = 0.0;
+        }
+    }
+    return off;
+}
+
+}  // namespace
+
+double model_size(const Model& m) {
+    Eigen::AlignedBox3d box;
+    for (const VertexId v : m.vertices()) {
+        box.extend(m.vertex(v).point);
+    }
+    for (const EdgeId e : m.edges()) {
+        const Edge& ed = m.edge(e);
+        if (ed.degenerate || !m.contains(ed.curve) || !ed.range.is_bounded()) {
+            continue;
+        }
+        const Curve& c = m.curve(ed.curve);
+        for (int i = 0; i <= kSizeSamplesPerEdge; ++i) {
+            box.extend(point(c, ed.range.lo + ed.range.length() * i / kSizeSamplesPerEdge));
+        }
+    }
+    return box.isEmpty() ? 0.0 : box.diagonal().norm();
+}
+
+ModelSampling sample_edges(const Model& m, const Tolerance& tol, const TessellationOptions& opt,
+                           std::optional<std::span<const EdgeId>> which) {
+    ModelSampling out;
+    out.chordal_deviation = opt.chordal_deviation;
+    if (!(out.chordal_deviation > 0.0)) {
+        out.chordal_deviation = kDefaultRelativeChordalDeviation * model_size(m);
+    }
+    if (!(out.chordal_deviation > 0.0)) {
+        out.chordal_deviation = std::max(tol.linear(), kDefaultRelativeChordalDeviation);
+    }
+    out.angle_tolerance = opt.angle_tolerance;
+    out.refinement_passes = opt.max_refinement_passes;
+    out.vertex_nodes.assign(m.vertex_capacity(), kNoNode);
+    out.edges.resize(m.edge_capacity());
+    for (const VertexId v : m.vertices()) {
+        out.vertex_nodes[v.index()] = static_cast<NodeId>(out.nodes.size());
+        out.nodes.push_back(m.vertex(v).point);
+    }
+    std::vector<EdgeId> all;
+    if (!which) {
+        for (const EdgeId e : m.edges()) {
+            all.push_back(e);
+        }
+    } else {
+        all.assign(which->begin(), which->end());
+        std::sort(all.begin(), all.end());
+        all.erase(std::unique(all.begin(), all.end()), all.end());
+    }
+    const int sub = std::max(1, opt.edge_subdivision);
+    for (const EdgeId e : all) {
+        if (!m.contains(e)) {
+            continue;
+        }
+        const Edge& ed = m.edge(e);
+        EdgeSamples& es = out.edges[e.index()];
+        const VertexId at_lo = ed.same_sense ? ed.start : ed.end;
+        const VertexId at_hi = ed.same_sense ? ed.end : ed.start;
+        std::vector<double> base;
+        const bool degenerate = ed.degenerate || !m.contains(ed.curve);
+        if (degenerate) {
+            for (int i = 0; i <= kDegenerateEdgeSegments; ++i) {
+                base.push_back(ed.range.lo + ed.range.length() * i / kDegenerateEdgeSegments);
+            }
+        } else {
+            base = curve_params(m.curve(ed.curve), ed.range, out.chordal_deviation,
+                                out.angle_tolerance);
+        }
+        es.params.push_back(base.front());
+        for (std::size_t i = 0; i + 1 < base.size(); ++i) {
+            for (int k = 1; k <= sub; ++k) {
+                es.params.push_back(k == sub ? base[i + 1]
+                                             : base[i] + (base[i + 1] - base[i]) * k / sub);
+            }
+        }
+        const std::size_t n = es.params.size();
+        es.nodes.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (i == 0 && m.contains(at_lo)) {
+                es.nodes[i] = out.vertex_nodes[at_lo.index()];
+            } else if (i + 1 == n && m.contains(at_hi)) {
+                es.nodes[i] = out.vertex_nodes[at_hi.index()];
+            } else if (degenerate && m.contains(at_lo)) {
+                es.nodes[i] = out.vertex_nodes[at_lo.index()];
+            } else {
+                es.nodes[i] = static_cast<NodeId>(out.nodes.size());
+                out.nodes.push_back(degenerate ? Point3::Zero()
+                                               : point(m.curve(ed.curve), es.params[i]));
+            }
+        }
+    }
+    return out;
+}
+
+namespace {
+
+struct Piece {
+    HalfEdgeId h;
+    std::vector<BoundaryPoint> pts;
+    UvSource source = UvSource::pcurve;
+    Vector2 offset = Vector2::Zero();
+};
+
+// Projection of one 3D sample, with the free coordinate at a singular point left NaN (filled
+// from a neighbour by the caller).
+Point2 project_uv(const Surface& s, const Point3& p, const Singularities& sing,
+                  const Tolerance& tol, int* free_coord) {
+    const SurfaceProjection pr = project(s, p, tol);
+    Point2 uv(pr.u, pr.v);
+    *free_coord = -1;
+    if (const auto sg = singular_at(pr.point, sing, tol)) {
+        *free_coord = sg->iso == Singularity::Iso::v_constant ? 0 : 1;
+    }
+    return uv;
+}
+
+}  // namespace
+
+FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
+                       const Tolerance& tol) {
+    FaceDomain out;
+    out.face = f;
+    if (!m.contains(f) || !m.contains(m.face(f).surface)) {
+        out.problem = "face or surface missing";
+        return out;
+    }
+    const Surface& s = m.face_surface(f);
+    const Singularities sing = singularities(s, tol);
+    std::vector<DomainLoop> open;
+    for (const LoopId l : face_loops(m, f)) {
+        if (!m.loop(l).first.valid()) {
+            continue;  // a vertex loop bounds no area
+        }
+        std::vector<Piece> pieces;
+        for (const HalfEdgeId h : loop_half_edges(m, l)) {
+            const HalfEdge& he = m.half_edge(h);
+            if (!m.contains(he.edge) || sampling.edges.size() <= he.edge.index() ||
+                sampling.edges[he.edge.index()].params.empty()) {
+                out.problem = "edge not sampled";
+                return out;
+            }
+            const Edge& e = m.edge(he.edge);
+            const EdgeSamples& es = sampling.edges[he.edge.index()];
+            const bool degenerate = e.degenerate || !m.contains(e.curve);
+            const bool ascending = m.start_parameter(h) <= m.end_parameter(h);
+            Piece pc;
+            pc.h = h;
+            const bool has_pc = m.contains(he.pcurve);
+            bool trust = has_pc;
+            if (has_pc && !degenerate) {
+                trust = pcurve_deviation(s, m.pcurve(he.pcurve), m.curve(e.curve), e.range,
+                                         kPCurveCheckSamples) <=
+                        kPCurveConsistencyFactor * tol.linear();
+            }
+            if (degenerate && !has_pc) {
+                // No image at all: the pole junction is closed along the singular line below.
+                continue;
+            }
+            pc.source = degenerate ? UvSource::pole
+                                   : (trust ? UvSource::pcurve : UvSource::projected);
+            if (pc.source == UvSource::projected) {
+                out.from_pcurves = false;
+            }
+            const std::size_t n = es.params.size();
+            std::vector<int> free_coord(n, -1);
+            for (std::size_t k = 0; k < n; ++k) {
+                const std::size_t i = ascending ? k : n - 1 - k;
+                BoundaryPoint bp;
+                bp.half_edge = h;
+                bp.t = es.params[i];
+                bp.node = es.nodes[i];
+                if (pc.source == UvSource::projected) {
+                    bp.uv = project_uv(s, point(m.curve(e.curve), bp.t), sing, tol, &free_coord[k]);
+                } else {
+                    bp.uv = point(m.pcurve(he.pcurve), bp.t);
+                }
+                pc.pts.push_back(bp);
+            }
+            if (pc.source == UvSource::projected) {
+                // Unwrap along the piece; singular samples take the free coordinate of a
+                // regular neighbour.
+                for (std::size_t k = 1; k < n; ++k) {
+                    pc.pts[k].uv += period_offset(s, pc.pts[k].uv, pc.pts[k - 1].uv);
+                }
+                for (std::size_t k = 0; k < n; ++k) {
+                    if (free_coord[k] < 0) {
+                        continue;
+                    }
+                    const std::size_t from = k == 0 ? 1 : k - 1;
+                    if (from < n && free_coord[from] < 0) {
+                        pc.pts[k].uv[free_coord[k]] = pc.pts[from].uv[free_coord[k]];
+                    } else if (k + 1 < n) {
+                        pc.pts[k].uv[free_coord[k]] = pc.pts[k + 1].uv[free_coord[k]];
+                    }
+                }
+            }
+            pieces.push_back(std::move(pc));
+        }
+        if (pieces.empty()) {
+            continue;
+        }
+        // Align each piece to the end of the previous one.
+        for (std::size_t k = 1; k < pieces.size(); ++k) {
+            const BoundaryPoint& prev = pieces[k - 1].pts.back();
+            const auto pole = singular_at(sampling.nodes[prev.node], sing, tol);
+            const Vector2 off = align(s, pieces[k].pts.front().uv, prev.uv, pole);
+            pieces[k].offset = off;
+            for (BoundaryPoint& p : pieces[k].pts) {
+                p.uv += off;
+            }
+        }
+        DomainLoop dl;
+        dl.loop = l;
+        auto push = [&](const BoundaryPoint& p, UvSource src, const Vector2& off) {
+            if (!dl.points.empty() && dl.points.back().node == p.node &&
+                same_uv(dl.points.back().uv, p.uv, tol)) {
+                return;
+            }
+            // A jump along a singular line between pieces: subdivide it (all at the pole).
+            if (!dl.points.empty() && dl.points.back().node == p.node) {
+                const BoundaryPoint a = dl.points.back();
+                dl.source.back() = UvSource::pole;
+                for (int i = 1; i < kDegenerateEdgeSegments; ++i) {
+                    BoundaryPoint q = a;
+                    q.uv = a.uv + (p.uv - a.uv) * (static_cast<double>(i) / kDegenerateEdgeSegments);
+                    dl.points.push_back(q);
+                    dl.source.push_back(UvSource::pole);
+                    dl.offset.push_back(Vector2::Zero());
+                }
+            }
+            dl.points.push_back(p);
+            dl.source.push_back(src);
+            dl.offset.push_back(off);
+        };
+        for (const Piece& pc : pieces) {
+            for (const BoundaryPoint& p : pc.pts) {
+                push(p, pc.source, pc.offset);
+            }
+        }
+        // Closure: the last point is the first node again.
+        if (dl.points.size() >= 2 && dl.points.back().node == dl.points.front().node) {
+            const Point2 last = dl.points.back().uv, first = dl.points.front().uv;
+            const bool period_jump =
+                (is_u_periodic(s) && std::abs(last.x() - first.x()) >= 0.5 * u_period(s)) ||
+                (is_v_periodic(s) && std::abs(last.y() - first.y()) >= 0.5 * v_period(s));
+            const auto pole = singular_at(sampling.nodes[dl.points.front().node], sing, tol);
+            if (same_uv(last, first, tol)) {
+                dl.points.pop_back();
+                dl.source.pop_back();
+                dl.offset.pop_back();
+            } else if (period_jump && !pole) {
+                dl.closed = false;
+            } else {
+                // A pole jump back to the start: the subdivision in push() handles it.
+                BoundaryPoint start = dl.points.front();
+                push(start, UvSource::pole, Vector2::Zero());
+                dl.points.pop_back();
+                dl.source.pop_back();
+                dl.offset.pop_back();
+            }
+        } else if (dl.points.size() >= 2) {
+            out.problem = "loop does not return to its first vertex";
+            return out;
+        }
+        std::vector<Point2> poly;
+        for (const BoundaryPoint& p : dl.points) {
+            poly.push_back(p.uv);
+        }
+        dl.signed_area = topology::signed_area(poly);
+        if (dl.closed) {
+            out.loops.push_back(std::move(dl));
+        } else {
+            open.push_back(std::move(dl));
+        }
+    }
+    if (!open.empty()) {
+        if (open.size() != 2) {
+            out.problem = "loops do not close in (u, v) and do not pair into a periodic band";
+            return out;
+        }
+        // A seamless periodic band: join the two open loops by a virtual cut from the start
+        // of the first to the nearest (in the periodic coordinate) node of the second.
+        DomainLoop& a = open[0];
+        DomainLoop& b = open[1];
+        const Vector2 pa = a.points.back().uv - a.points.front().uv;
+        const Vector2 pb = b.points.back().uv - b.points.front().uv;
+        const int dir = std::abs(pa.x()) >= std::abs(pa.y()) ? 0 : 1;
+        const double period = dir == 0 ? u_period(s) : v_period(s);
+        if ((pa + pb).norm() >= 0.5 * period) {
+            out.problem = "open loops do not run a period in opposite directions";
+            return out;
+        }
+        // Rotate b (dropping its repeated last point) to start nearest a's end.
+        b.points.pop_back();
+        b.source.pop_back();
+        b.offset.pop_back();
+        const Point2 target = a.points.back().uv;
+        std::size_t best = 0;
+        double best_d = 0.0;
+        for (std::size_t i = 0; i < b.points.size(); ++i) {
+            double d = std::fmod(b.points[i].uv[dir] - target[dir], period);
+            d = std::abs(d - period * std::round(d / period));
+            if (i == 0 || d < best_d) {
+                best = i;
+                best_d = d;
+            }
+        }
+        DomainLoop joined;
+        joined.loop = a.loop;
+        joined.points = a.points;
+        joined.source = a.source;
+        joined.offset = a.offset;
+        joined.source.back() = UvSource::pole;  // the cut is straight in (u, v)
+        const std::size_t nb = b.points.size();
+        Vector2 shift = Vector2::Zero();
+        {
+            const Point2 q = b.points[best].uv;
+            shift[dir] = period * std::round((target[dir] - q[dir]) / period);
+        }
+        for (std::size_t k = 0; k <= nb; ++k) {
+            const std::size_t i = (best + k) % nb;
+            BoundaryPoint p = b.points[i];
+            Vector2 wrap = Vector2::Zero();
+            if (best + k >= nb) {
+                wrap = pb;  // past b's end: continue one period on
+            }
+            p.uv += shift + wrap;
+            joined.points.push_back(p);
+            joined.source.push_back(k == nb ? UvSource::pole : b.source[i]);
+            joined.offset.push_back(b.offset[i] + shift + wrap);
+        }
+        std::vector<Point2> poly;
+        for (const BoundaryPoint& p : joined.points) {
+            poly.push_back(p.uv);
+        }
+        joined.signed_area = topology::signed_area(poly);
+        out.loops.push_back(std::move(joined));
+        out.band_cut = true;
+    }
+    if (out.loops.empty()) {
+        out.problem = "face has no edge loop";
+    }
+    return out;
+}
+
+}  // namespace brepscope::analysis::measures

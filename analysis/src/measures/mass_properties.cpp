@@ -1,0 +1,316 @@
+#include "brepscope/analysis/measures/mass_properties.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "brepscope/kernel/surface_projection.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
+#include "internal.hpp"
+
+namespace brepscope::analysis::measures {
+
+using namespace topology;
+
+namespace {
+
+// The lower-order rule of the error estimate has this many points fewer per direction.
+constexpr int kErrorRuleDrop = 2;
+
+struct Sums {
+    double area = 0.0;
+    Vector3 moment = Vector3::Zero();
+    double flux = 0.0;
+    Vector3 second = Vector3::Zero();
+
+    void add(const SurfaceDerivatives& d, const Point3& ref, double sense, double w) {
+        const Vector3 n = d.du.cross(d.dv);
+        const double j = n.norm();
+        const Vector3 r = d.point - ref;
+        area += w * j;
+        moment += (w * j) * r;
+        flux += w * sense * r.dot(n);
+        second += (w * sense) * r.cwiseProduct(r).cwiseProduct(n);
+    }
+    void add(const Sums& o, double scale) {
+        area += scale * o.area;
+        moment += scale * o.moment;
+        flux += scale * o.flux;
+        second += scale * o.second;
+    }
+};
+
+// Collapsed (Duffy) product rule on the triangle a, b, c (counter-clockwise).
+void triangle_rule(const Surface& s, const Point2& a, const Point2& b, const Point2& c,
+                   const detail::GaussRule& g, const Point3& ref, double sense, Sums& out) {
+    const Vector2 e1 = b - a, e2 = c - a;
+    const double det = e1.x() * e2.y() - e1.y() * e2.x();
+    for (std::size_t j = 0; j < g.x.size(); ++j) {
+        const double eta = g.x[j];
+        for (std::size_t i = 0; i < g.x.size(); ++i) {
+            const double xi = g.x[i];
+            const Point2 p = a + (xi * (1.0 - eta)) * e1 + eta * e2;
+            const double w = g.w[i] * g.w[j] * (1.0 - eta) * det;
+            out.add(derivatives(s, p.x(), p.y()), ref, sense, w);
+        }
+    }
+}
+
+// The exact boundary between two boundary points of one half-edge: its (u, v) image and
+// derivative at fraction tau of the chord.
+struct BoundaryCurve {
+    const Surface* s;
+    const Curve* curve = nullptr;    // projected pieces
+    const PCurve* pcurve = nullptr;  // p-curve pieces
+    Vector2 offset = Vector2::Zero();
+    double t0 = 0.0, t1 = 0.0;
+    Point2 a, b;
+    const Tolerance* tol;
+
+    void eval(double tau, Point2* uv, Vector2* duv) const {
+        const double t = t0 + tau * (t1 - t0);
+        if (pcurve) {
+            *uv = point(*pcurve, t) + offset;
+            *duv = derivative(*pcurve, t) * (t1 - t0);
+            return;
+        }
+        const CurveDerivatives cd = derivatives(*curve, t);
+        const SurfaceProjection pr = project(*s, cd.point, *tol);
+        const Point2 chord = a + tau * (b - a);
+        Point2 q(pr.u, pr.v);
+        q += period_offset(*s, q, chord);
+        *uv = q;
+        // (u', v') from C' = Su u' + Sv v' (least squares).
+        const SurfaceDerivatives sd = derivatives(*s, q.x(), q.y());
+        Eigen::Matrix<double, 3, 2> jac;
+        jac.col(0) = sd.du;
+        jac.col(1) = sd.dv;
+        const Eigen::Matrix2d jtj = jac.transpose() * jac;
+        const Eigen::Vector2d rhs = jac.transpose() * cd.d1;
+        const double dt = jtj.determinant();
+        Vector2 d = Vector2::Zero();
+        if (std::abs(dt) > 0.0) {
+            d = jtj.inverse() * rhs;
+        }
+        *duv = d * (t1 - t0);
+    }
+};
+
+// ∫∫ g over the map x(tau, lambda) = c(tau) + lambda (γ(tau) − c(tau)) with its signed
+// Jacobian: the region between the chord and the exact boundary.
+void sliver_rule(const Surface& s, const BoundaryCurve& bc, const detail::GaussRule& gt,
+                 const detail::GaussRule& gl, const Point3& ref, double sense, Sums& out) {
+    const Vector2 chord = bc.b - bc.a;
+    for (std::size_t i = 0; i < gt.x.size(); ++i) {
+        const double tau = gt.x[i];
+        Point2 gamma;
+        Vector2 dgamma;
+        bc.eval(tau, &gamma, &dgamma);
+        const Point2 c = bc.a + tau * chord;
+        const Vector2 dl = gamma - c;
+        for (std::size_t j = 0; j < gl.x.size(); ++j) {
+            const double lambda = gl.x[j];
+            const Vector2 dtau = (1.0 - lambda) * chord + lambda * dgamma;
+            const double det = dtau.x() * dl.y() - dtau.y() * dl.x();
+            const Point2 p = c + lambda * dl;
+            out.add(derivatives(s, p.x(), p.y()), ref, sense, gt.w[i] * gl.w[j] * det);
+        }
+    }
+}
+
+bool straight_image(const Model& m, const BoundaryPoint& p, UvSource src, const Surface& s) {
+    if (src == UvSource::pole) {
+        return true;
+    }
+    const HalfEdge& he = m.half_edge(p.half_edge);
+    if (src == UvSource::pcurve) {
+        return std::holds_alternative<PLine>(m.pcurve(he.pcurve));
+    }
+    const Edge& e = m.edge(he.edge);
+    return std::holds_alternative<Plane>(s) && std::holds_alternative<Line>(m.curve(e.curve));
+}
+
+Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
+               const Tolerance& tol, const detail::GaussRule& g, const detail::GaussRule& gl,
+               bool with_slivers) {
+    const Surface& s = m.face_surface(tri.face);
+    const double sense = m.face(tri.face).same_sense ? 1.0 : -1.0;
+    Sums sums;
+    for (const auto& t : tri.triangles) {
+        triangle_rule(s, tri.uv[t[0]], tri.uv[t[1]], tri.uv[t[2]], g, ref, sense, sums);
+    }
+    if (!with_slivers) {
+        return sums;
+    }
+    // Which side of each boundary chord the domain lies on: directed edges of the domain's
+    // counter-clockwise triangles.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> directed;
+    directed.reserve(3 * tri.triangles.size());
+    for (const auto& t : tri.triangles) {
+        directed.emplace_back(t[0], t[1]);
+        directed.emplace_back(t[1], t[2]);
+        directed.emplace_back(t[2], t[0]);
+    }
+    std::sort(directed.begin(), directed.end());
+    auto has = [&](std::uint32_t a, std::uint32_t b) {
+        return std::binary_search(directed.begin(), directed.end(), std::make_pair(a, b));
+    };
+    std::uint32_t base = 0;
+    for (const DomainLoop& l : tri.domain.loops) {
+        const auto n = static_cast<std::uint32_t>(l.points.size());
+        for (std::uint32_t i = 0; i < n; ++i) {
+            const BoundaryPoint& p = l.points[i];
+            const BoundaryPoint& q = l.points[(i + 1) % n];
+            if (p.half_edge != q.half_edge || straight_image(m, p, l.source[i], s)) {
+                continue;
+            }
+            const std::uint32_t a = tri.boundary_alias[base + i];
+            const std::uint32_t b = tri.boundary_alias[base + (i + 1) % n];
+            double side = 0.0;
+            if (has(a, b)) {
+                side = 1.0;
+            } else if (has(b, a)) {
+                side = -1.0;
+            } else {
+                continue;
+            }
+            const HalfEdge& he = m.half_edge(p.half_edge);
+            BoundaryCurve bc;
+            bc.s = &s;
+            bc.tol = &tol;
+            bc.t0 = p.t;
+            bc.t1 = q.t;
+            bc.a = p.uv;
+            bc.b = q.uv;
+            if (l.source[i] == UvSource::pcurve) {
+                bc.pcurve = &m.pcurve(he.pcurve);
+                bc.offset = l.offset[i];
+            } else {
+                bc.curve = &m.curve(m.edge(he.edge).curve);
+            }
+            Sums sl;
+            sliver_rule(s, bc, g, gl, ref, sense, sl);
+            sums.add(sl, -side);
+        }
+        base += n;
+    }
+    return sums;
+}
+
+Point3 reference_point(const ModelSampling& sampling, std::span<const FaceId> faces,
+                       const Model& m) {
+    Eigen::AlignedBox3d box;
+    for (const FaceId f : faces) {
+        for (const EdgeId e : face_edges(m, f)) {
+            for (const NodeId n : sampling.edges[e.index()].nodes) {
+                box.extend(sampling.nodes[n]);
+            }
+        }
+    }
+    return box.isEmpty() ? Point3::Zero() : Point3(box.center());
+}
+
+}  // namespace
+
+FaceIntegrals integrate_face(const Model& m, const FaceTriangulation& tri,
+                             const ModelSampling& /*sampling*/, const Point3& ref,
+                             const Tolerance& tol, int gauss_points) {
+    FaceIntegrals out;
+    if (!tri.ok()) {
+        out.problem = tri.problem;
+        return out;
+    }
+    const int n = std::max(1, gauss_points);
+    const int n_low = std::max(1, n - kErrorRuleDrop);
+    // The λ direction of a sliver: its Jacobian is linear in λ and the sliver is thin, so
+    // half the points suffice.
+    const detail::GaussRule g = detail::gauss_legendre(n);
+    const detail::GaussRule gl = detail::gauss_legendre(std::max(1, (n + 1) / 2));
+    const detail::GaussRule g_low = detail::gauss_legendre(n_low);
+    const detail::GaussRule gl_low = detail::gauss_legendre(std::max(1, (n_low + 1) / 2));
+    const Sums hi = integrate(m, tri, ref, tol, g, gl, true);
+    const Sums lo = integrate(m, tri, ref, tol, g_low, gl_low, true);
+    out.area = hi.area;
+    out.first_moment = hi.moment;
+    out.flux = hi.flux;
+    out.second_flux = hi.second;
+    out.area_error = std::abs(hi.area - lo.area);
+    out.flux_error = std::abs(hi.flux - lo.flux);
+    out.triangles = tri.triangles.size();
+    return out;
+}
+
+MassProperties face_mass_properties(const Model& m, std::span<const FaceId> faces,
+                                    const Tolerance& tol, const MassOptions& options) {
+    MassProperties out;
+    TessellationOptions topt = options.tessellation;
+    if (!(topt.chordal_deviation > 0.0)) {
+        topt.chordal_deviation = options.relative_chordal_deviation * model_size(m);
+    }
+    std::vector<EdgeId> edges;
+    for (const FaceId f : faces) {
+        for (const EdgeId e : face_edges(m, f)) {
+            edges.push_back(e);
+        }
+    }
+    const ModelSampling sampling = sample_edges(m, tol, topt, edges);
+    const Point3 ref = reference_point(sampling, faces, m);
+    Vector3 moment = Vector3::Zero(), second = Vector3::Zero();
+    double flux = 0.0;
+    for (const FaceId f : faces) {
+        const FaceTriangulation tri = triangulate_face(m, f, sampling, tol);
+        const FaceIntegrals fi = integrate_face(m, tri, sampling, ref, tol, options.gauss_points);
+        if (!fi.ok()) {
+            out.failed_faces.emplace_back(f, fi.problem);
+            continue;
+        }
+        ++out.faces;
+        out.triangles += fi.triangles;
+        out.area += fi.area;
+        moment += fi.first_moment;
+        flux += fi.flux;
+        second += fi.second_flux;
+        out.area_error += fi.area_error;
+        out.volume_error += fi.flux_error / 3.0;
+    }
+    out.volume = flux / 3.0;
+    out.area_centroid = out.area > 0.0 ? Point3(ref + moment / out.area) : ref;
+    out.centroid = std::abs(out.volume) > 0.0 ? Point3(ref + second / (2.0 * out.volume)) : ref;
+    return out;
+}
+
+MassProperties shell_mass_properties(const Model& m, ShellId shell, const Tolerance& tol,
+                                     const MassOptions& options) {
+    const std::vector<FaceId> faces = shell_faces(m, shell);
+    return face_mass_properties(m, faces, tol, options);
+}
+
+MassProperties solid_mass_properties(const Model& m, SolidId solid, const Tolerance& tol,
+                                     const MassOptions& options) {
+    std::vector<FaceId> faces;
+    for (const ShellId sh : solid_shells(m, solid)) {
+        for (const FaceId f : shell_faces(m, sh)) {
+            faces.push_back(f);
+        }
+    }
+    return face_mass_properties(m, faces, tol, options);
+}
+
+std::optional<double> face_area(const Model& m, FaceId face, const Tolerance& tol,
+                                const MassOptions& options) {
+    const FaceId one[] = {face};
+    const MassProperties mp = face_mass_properties(m, one, tol, options);
+    if (!mp.ok()) {
+        return std::nullopt;
+    }
+    return mp.area;
+}
+
+std::optional<double> shell_volume(const Model& m, ShellId shell, const Tolerance& tol) {
+    const MassProperties mp = shell_mass_properties(m, shell, tol);
+    if (!mp.ok() || mp.faces == 0) {
+        return std::nullopt;
+    }
+    return mp.volume;
+}
+
+}  // namespace brepscope::analysis::measures

@@ -1,0 +1,287 @@
+#include "brepscope/analysis/measures/tessellation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "brepscope/kernel/topology/queries.hpp"
+#include "cdt.hpp"
+#include "internal.hpp"
+
+namespace brepscope::analysis::measures {
+
+using namespace topology;
+
+namespace {
+
+// Interior points per face are capped: a face needing more than this is meshed as far as
+// the cap allows (a pathological surface must not exhaust memory).
+constexpr std::size_t kMaxInteriorPoints = 200000;
+// (u, v) is scaled by the mean speeds |Su|, |Sv| before the Delaunay triangulation, so that
+// its triangles are well shaped in 3D; speeds below this fraction of the larger one (near a
+// pole) are not taken as representative.
+constexpr double kMinSpeedFraction = 1e-3;
+
+struct Scale {
+    double su = 1.0, sv = 1.0;
+};
+
+Scale uv_scale(const Surface& s, const FaceDomain& d) {
+    double su = 0.0, sv = 0.0;
+    int n = 0;
+    for (const DomainLoop& l : d.loops) {
+        for (const BoundaryPoint& p : l.points) {
+            const SurfaceDerivatives der = derivatives(s, p.uv.x(), p.uv.y());
+            su += der.du.norm();
+            sv += der.dv.norm();
+            ++n;
+        }
+    }
+    Scale sc;
+    if (n == 0) {
+        return sc;
+    }
+    su /= n;
+    sv /= n;
+    const double big = std::max(su, sv);
+    if (!(big > 0.0)) {
+        return sc;
+    }
+    sc.su = std::max(su, kMinSpeedFraction * big);
+    sc.sv = std::max(sv, kMinSpeedFraction * big);
+    return sc;
+}
+
+}  // namespace
+
+FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling& sampling,
+                                   const Tolerance& tol) {
+    FaceTriangulation out;
+    out.face = f;
+    out.domain = face_domain(m, f, sampling, tol);
+    if (!out.domain.ok()) {
+        out.problem = out.domain.problem;
+        return out;
+    }
+    const Surface& s = m.face_surface(f);
+    const Scale sc = uv_scale(s, out.domain);
+    std::vector<Point2> scaled;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> segs;
+    std::set<std::pair<std::uint32_t, std::uint32_t>> boundary;
+    for (const DomainLoop& l : out.domain.loops) {
+        const auto base = static_cast<std::uint32_t>(out.uv.size());
+        const auto n = static_cast<std::uint32_t>(l.points.size());
+        for (const BoundaryPoint& p : l.points) {
+            out.uv.push_back(p.uv);
+            out.nodes.push_back(p.node);
+            scaled.emplace_back(p.uv.x() * sc.su, p.uv.y() * sc.sv);
+        }
+        for (std::uint32_t i = 0; i < n; ++i) {
+            segs.emplace_back(base + i, base + (i + 1) % n);
+        }
+    }
+    const std::size_t n_boundary = out.uv.size();
+    detail::DomainTriangulation dt(scaled, segs);
+    out.boundary_alias = dt.alias();
+    for (const auto& [a, b] : segs) {
+        const std::uint32_t x = dt.alias()[a], y = dt.alias()[b];
+        boundary.emplace(std::min(x, y), std::max(x, y));
+    }
+    auto sync = [&] {
+        for (std::size_t i = out.uv.size(); i < dt.points().size(); ++i) {
+            const Point2& q = dt.points()[i];
+            out.uv.emplace_back(q.x() / sc.su, q.y() / sc.sv);
+            out.nodes.push_back(kInteriorVertex);
+        }
+    };
+    sync();
+    auto position = [&](std::uint32_t i) -> Point3 {
+        if (i < n_boundary) {
+            return sampling.nodes[out.nodes[i]];
+        }
+        return point(s, out.uv[i].x(), out.uv[i].y());
+    };
+    const double dev = sampling.chordal_deviation;
+    const double cos_angle = std::cos(sampling.angle_tolerance);
+    std::size_t inserted = 0;
+    std::vector<std::optional<Vector3>> normal_cache;
+    int passes = 0;
+    for (;;) {
+        out.triangles = dt.domain_triangles();
+        if (passes >= sampling.refinement_passes || inserted >= kMaxInteriorPoints) {
+            break;
+        }
+        ++passes;
+        normal_cache.assign(out.uv.size(), std::nullopt);
+        std::vector<bool> have_normal(out.uv.size(), false);
+        auto normal_at = [&](std::uint32_t i) -> const std::optional<Vector3>& {
+            if (!have_normal[i]) {
+                have_normal[i] = true;
+                normal_cache[i] = unit_normal(s, out.uv[i].x(), out.uv[i].y(), tol);
+            }
+            return normal_cache[i];
+        };
+        std::vector<Point2> to_insert;
+        for (const auto& t : out.triangles) {
+            const Point3 p0 = position(t[0]), p1 = position(t[1]), p2 = position(t[2]);
+            bool bad = false;
+            // Interior edges: the surface under the edge midpoint vs the chord.
+            for (int k = 0; k < 3 && !bad; ++k) {
+                const std::uint32_t a = t[static_cast<std::size_t>(k)];
+                const std::uint32_t b = t[static_cast<std::size_t>((k + 1) % 3)];
+                if (boundary.count({std::min(a, b), std::max(a, b)}) != 0) {
+                    continue;
+                }
+                const Point2 mid = 0.5 * (out.uv[a] + out.uv[b]);
+                const Point3 chord = 0.5 * (position(a) + position(b));
+                bad = (point(s, mid.x(), mid.y()) - chord).norm() > dev;
+            }
+            const Point2 c = (out.uv[t[0]] + out.uv[t[1]] + out.uv[t[2]]) / 3.0;
+            if (!bad) {
+                bad = (point(s, c.x(), c.y()) - (p0 + p1 + p2) / 3.0).norm() > dev;
+            }
+            if (!bad) {
+                const auto& n0 = normal_at(t[0]);
+                const auto& n1 = normal_at(t[1]);
+                const auto& n2 = normal_at(t[2]);
+                if (n0 && n1 && n2) {
+                    bad = n0->dot(*n1) < cos_angle || n1->dot(*n2) < cos_angle ||
+                          n2->dot(*n0) < cos_angle;
+                }
+            }
+            if (bad) {
+                to_insert.emplace_back(c.x() * sc.su, c.y() * sc.sv);
+            }
+        }
+        if (to_insert.empty()) {
+            break;
+        }
+        for (const Point2& q : to_insert) {
+            dt.insert(q);
+            ++inserted;
+        }
+        sync();
+    }
+    return out;
+}
+
+namespace {
+
+Mesh assemble(const Model& m, std::span<const FaceId> faces, const ModelSampling& sampling,
+              const Tolerance& tol) {
+    Mesh mesh;
+    mesh.positions = sampling.nodes;
+    for (const FaceId f : faces) {
+        const FaceTriangulation ft = triangulate_face(m, f, sampling, tol);
+        if (!ft.ok()) {
+            mesh.failed_faces.emplace_back(f, ft.problem);
+            continue;
+        }
+        const Surface& s = m.face_surface(f);
+        std::vector<std::uint32_t> global(ft.uv.size());
+        for (std::size_t i = 0; i < ft.uv.size(); ++i) {
+            if (ft.nodes[i] == kInteriorVertex) {
+                global[i] = static_cast<std::uint32_t>(mesh.positions.size());
+                mesh.positions.push_back(point(s, ft.uv[i].x(), ft.uv[i].y()));
+            } else {
+                global[i] = ft.nodes[i];
+            }
+        }
+        const bool flip = !m.face(f).same_sense;
+        for (const auto& t : ft.triangles) {
+            std::array<std::uint32_t, 3> g = {global[t[0]], global[t[1]], global[t[2]]};
+            if (g[0] == g[1] || g[1] == g[2] || g[2] == g[0]) {
+                continue;  // collapsed onto a pole
+            }
+            if (flip) {
+                std::swap(g[1], g[2]);
+            }
+            mesh.triangles.push_back(g);
+            mesh.triangle_faces.push_back(f);
+        }
+    }
+    // Drop nodes no triangle uses (edges of faces not asked for), renumbering in order.
+    std::vector<std::uint32_t> remap(mesh.positions.size(), kNoNode);
+    for (const auto& t : mesh.triangles) {
+        for (const std::uint32_t v : t) {
+            remap[v] = 0;
+        }
+    }
+    std::vector<Point3> kept;
+    for (std::size_t i = 0; i < remap.size(); ++i) {
+        if (remap[i] == 0) {
+            remap[i] = static_cast<std::uint32_t>(kept.size());
+            kept.push_back(mesh.positions[i]);
+        }
+    }
+    for (auto& t : mesh.triangles) {
+        for (std::uint32_t& v : t) {
+            v = remap[v];
+        }
+    }
+    mesh.positions = std::move(kept);
+    return mesh;
+}
+
+}  // namespace
+
+Mesh tessellate_faces(const Model& m, std::span<const FaceId> faces, const Tolerance& tol,
+                      const TessellationOptions& options) {
+    TessellationOptions opt = options;
+    if (!(opt.chordal_deviation > 0.0)) {
+        opt.chordal_deviation = kDefaultRelativeChordalDeviation * model_size(m);
+    }
+    std::vector<EdgeId> edges;
+    for (const FaceId f : faces) {
+        for (const EdgeId e : face_edges(m, f)) {
+            edges.push_back(e);
+        }
+    }
+    const ModelSampling sampling = sample_edges(m, tol, opt, edges);
+    return assemble(m, faces, sampling, tol);
+}
+
+Mesh tessellate(const Model& m, const Tolerance& tol, const TessellationOptions& options) {
+    std::vector<FaceId> faces;
+    for (const FaceId f : m.faces()) {
+        faces.push_back(f);
+    }
+    const ModelSampling sampling = sample_edges(m, tol, options);
+    return assemble(m, faces, sampling, tol);
+}
+
+MeshEdgeUse mesh_edge_use(const Mesh& mesh) {
+    // Directed edge counts keyed by (min, max) with the direction in the value.
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::pair<int, int>> uses;
+    MeshEdgeUse out;
+    for (const auto& t : mesh.triangles) {
+        if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
+            ++out.degenerate_triangles;
+            continue;
+        }
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = t[static_cast<std::size_t>(k)];
+            const std::uint32_t b = t[static_cast<std::size_t>((k + 1) % 3)];
+            auto& u = uses[{std::min(a, b), std::max(a, b)}];
+            (a < b ? u.first : u.second)++;
+        }
+    }
+    out.edges = uses.size();
+    for (const auto& [key, u] : uses) {
+        const int total = u.first + u.second;
+        if (total == 1) {
+            ++out.used_once;
+        } else if (total == 2) {
+            ++out.used_twice;
+            if (u.first != 1) {
+                ++out.same_direction;
+            }
+        } else {
+            ++out.used_more;
+        }
+    }
+    return out;
+}
+
+}  // namespace brepscope::analysis::measures
