@@ -152,6 +152,20 @@ void bm_parse(benchmark::State& state, const Input& in) {
     state.counters["entities"] = static_cast<double>(entities);
 }
 
+// The parser alone: the bytes are already in memory (no mapping, no page-cache faults).
+void bm_parse_bytes(benchmark::State& state, const Input& in) {
+    std::vector<char> buffer(in.bytes + (1 << 16));
+    const std::size_t n = raw_read(in.path, buffer);
+    const std::string_view bytes(buffer.data(), n);
+    for (auto _ : state) {
+        ReadResult r = read_part21(bytes);
+        if (!r.diagnostics.empty())
+            state.SkipWithError("diagnostics while parsing");
+        benchmark::DoNotOptimize(r.entities.size());
+    }
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * n));
+}
+
 // Seconds per iteration of every run, by benchmark name, to print the summary.
 class SummaryReporter : public benchmark::ConsoleReporter {
   public:
@@ -165,9 +179,11 @@ class SummaryReporter : public benchmark::ConsoleReporter {
             if (name.size() > suffix.size() && name.ends_with(suffix))
                 name.resize(name.size() - suffix.size());
             seconds[name] = r.real_accumulated_time / static_cast<double>(r.iterations);
+            cpu_seconds[name] = r.cpu_accumulated_time / static_cast<double>(r.iterations);
         }
     }
     std::map<std::string, double> seconds;
+    std::map<std::string, double> cpu_seconds;  // shows the parser's own cost on a busy machine
 };
 
 fs::path corpus_dir() {
@@ -215,6 +231,9 @@ int main(int argc, char** argv) {
         benchmark::RegisterBenchmark(("Parse/" + in.name).c_str(), bm_parse, in)
             ->UseRealTime()
             ->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(("ParseBytes/" + in.name).c_str(), bm_parse_bytes, in)
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond);
     }
     benchmark::Initialize(&argc, argv);
     SummaryReporter reporter;
@@ -222,26 +241,37 @@ int main(int argc, char** argv) {
     if (!keep)
         fs::remove(synthetic, ec);
 
-    std::printf("\n%-36s %10s %12s %12s %8s\n", "file", "MB", "raw MB/s", "parse MB/s", "ratio");
-    double corpus_bytes = 0, corpus_raw = 0, corpus_parse = 0;
+    std::printf("\n%-36s %8s %10s %11s %11s %10s %7s\n", "file", "MB", "raw MB/s", "file MB/s",
+                "bytes MB/s", "bytes cpu", "ratio");
+    double corpus_bytes = 0, corpus_raw = 0, corpus_parse = 0, corpus_in_memory = 0, corpus_cpu = 0;
     for (const Input& in : inputs) {
         const auto raw = reporter.seconds.find("RawRead/" + in.name);
         const auto parse = reporter.seconds.find("Parse/" + in.name);
-        if (raw == reporter.seconds.end() || parse == reporter.seconds.end())
+        const auto memory = reporter.seconds.find("ParseBytes/" + in.name);
+        if (raw == reporter.seconds.end() || parse == reporter.seconds.end() ||
+            memory == reporter.seconds.end())
             continue;
         const double mb = static_cast<double>(in.bytes) / 1e6;
-        std::printf("%-36s %10.2f %12.0f %12.0f %8.1f\n", in.name.c_str(), mb, mb / raw->second,
-                    mb / parse->second, parse->second / raw->second);
+        const double cpu = reporter.cpu_seconds["ParseBytes/" + in.name];
+        std::printf("%-36s %8.2f %10.0f %11.0f %11.0f %10.0f %7.1f\n", in.name.c_str(), mb,
+                    mb / raw->second, mb / parse->second, mb / memory->second, mb / cpu,
+                    parse->second / raw->second);
         if (in.corpus) {
             corpus_bytes += mb;
             corpus_raw += raw->second;
             corpus_parse += parse->second;
+            corpus_in_memory += memory->second;
+            corpus_cpu += cpu;
         }
     }
     if (corpus_parse > 0)
-        std::printf("%-36s %10.2f %12.0f %12.0f %8.1f\n", "aggregate (corpus)", corpus_bytes,
-                    corpus_bytes / corpus_raw, corpus_bytes / corpus_parse,
+        std::printf("%-36s %8.2f %10.0f %11.0f %11.0f %10.0f %7.1f\n", "aggregate (corpus)",
+                    corpus_bytes, corpus_bytes / corpus_raw, corpus_bytes / corpus_parse,
+                    corpus_bytes / corpus_in_memory, corpus_bytes / corpus_cpu,
                     corpus_parse / corpus_raw);
-    std::printf("(MB = 10^6 bytes; ratio = parse time / raw read time, same run)\n");
+    std::printf(
+        "(MB = 10^6 bytes. raw: read(2) of the file into a buffer; file: read_file, i.e. mmap +\n"
+        " parse + resolve; bytes: read_part21 on bytes already in memory, by wall time and by\n"
+        " CPU time; ratio = file-parse time / raw-read time, same run.)\n");
     return 0;
 }

@@ -28,8 +28,8 @@ MappedFile::MappedFile(const std::filesystem::path& path) {
         return;
     }
     if (S_ISREG(st.st_mode) && st.st_size > 0) {
-        void* p =
-            ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+        void* p = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ,
+                         MAP_PRIVATE | MAP_POPULATE, fd, 0);
         if (p != MAP_FAILED) {
             ::madvise(p, static_cast<std::size_t>(st.st_size), MADV_SEQUENTIAL);
             data_ = static_cast<const char*>(p);
