@@ -542,6 +542,7 @@ class Importer {
     std::vector<std::size_t> parent_;            // union-find over reps_
     std::vector<std::vector<Child>> children_;   // by group root
     std::vector<std::uint8_t> has_parent_;
+    std::vector<std::uint8_t> product_rep_;  // by reps_ index: the shape of a product
     std::vector<std::string> group_name_;
     std::vector<std::uint8_t> on_stack_;
     std::map<std::uint32_t, SolidId> solid_defs_;   // entity index → solid (ordered)
@@ -1149,11 +1150,13 @@ double Importer::parameter_on(const Curve& c, const Point3& p) {
             } else if constexpr (std::is_same_v<G, Hyperbola>) {
                 return std::asinh(g.frame().to_local(p).y() / g.semi_imag_axis());
             } else {
+                // Vertices usually sit on the spline's ends: take the nearer end when it is
+                // within tolerance (a short edge can have both ends within it).
                 const Interval d = g.range();
-                if (tol.same_point(g.point(d.lo), p))
-                    return d.lo;
-                if (tol.same_point(g.point(d.hi), p))
-                    return d.hi;
+                const Point3 a = g.point(d.lo), b = g.point(d.hi);
+                const bool lo_nearer = (a - p).squaredNorm() <= (b - p).squaredNorm();
+                if (tol.same_point(lo_nearer ? a : b, p))
+                    return lo_nearer ? d.lo : d.hi;
                 return project(c, p, tol).parameter;
             }
         },
@@ -1559,6 +1562,7 @@ void Importer::collect_structure() {
         }
     }
     parent_.resize(reps_.size());
+    product_rep_.assign(reps_.size(), 0);
     for (std::size_t g = 0; g < reps_.size(); ++g)
         parent_[g] = g;
     children_.resize(reps_.size());
@@ -1689,6 +1693,14 @@ void Importer::collect_structure() {
                 return;
             const std::string name = product_name(*def);
             const std::size_t g = find(*r);
+            // The shape of a product (PRODUCT_DEFINITION_SHAPE of a PRODUCT_DEFINITION), as
+            // opposed to a property's representation (validation properties repeat the solid).
+            if (kind_of(*def) == K::product_definition_shape && !def->is_complex()) {
+                const List dp = def->parameters();
+                if (dp.size() > 2 && dp[2].is_reference())
+                    if (auto pd = dp[2].referenced_entity(); pd && kind_of(*pd) == K::product_definition)
+                        product_rep_[*r] = 1;
+            }
             if (group_name_[g].empty())
                 group_name_[g] = name;
         });
@@ -1702,11 +1714,21 @@ void Importer::collect_structure() {
         has_parent_[cg] = 1;
     }
 
-    // Expand from the roots, in file order of their first representation.
+    // Expand from the roots, in file order of their first representation. Roots are the
+    // parentless groups that are a product's shape; files without product structure use
+    // every parentless group.
+    std::vector<std::uint8_t> product_group(reps_.size(), 0);
+    bool any_product = false;
+    for (std::size_t ri = 0; ri < reps_.size(); ++ri) {
+        if (product_rep_[ri]) {
+            product_group[find(ri)] = 1;
+            any_product = true;
+        }
+    }
     brep_placed_.assign(n, 0);
     for (std::size_t ri = 0; ri < reps_.size(); ++ri) {
         const std::size_t g = find(ri);
-        if (g != ri || has_parent_[g])
+        if (g != ri || has_parent_[g] || (any_product && !product_group[g]))
             continue;
         place(g, Transform::Identity(), group_name_[g], 0);
     }
@@ -1740,11 +1762,16 @@ void Importer::place(std::size_t group, const Transform& placement, std::string_
     }
     on_stack_[group] = 1;
     const std::string own = group_name_[group].empty() ? std::string(name) : group_name_[group];
-    // All representations of this group, in file order.
+    // All representations of this group, in file order; a B-Rep listed by several of them
+    // is one shape.
+    std::vector<EntityIndex> seen;
     for (std::size_t ri = 0; ri < reps_.size(); ++ri) {
         if (find(ri) != group)
             continue;
         for (EntityIndex bi : reps_[ri].breps) {
+            if (std::find(seen.begin(), seen.end(), bi) != seen.end())
+                continue;
+            seen.push_back(bi);
             const Entity be = t_[bi];
             brep_placed_[bi] = 1;
             const K k = kind_of(be);
