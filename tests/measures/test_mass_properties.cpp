@@ -4,18 +4,258 @@
 #include <numbers>
 
 #include "brepscope/analysis/measures/measures.hpp"
-#include "brepscope/kernel/topology/topology.hpp"
+#include "fixtures.hpp"
 
 using namespace brepscope;
 using namespace brepscope::topology;
 using namespace brepscope::analysis::measures;
+using namespace measures_test;
 
-TEST_CASE("smoke: unit cube") {
-    Model m;
-    const SolidId s = make_box(m, Frame(), 1, 1, 1);
+namespace {
+
+// Analytic fixtures must come out to this relative accuracy (issue 6).
+constexpr double kRel = 1e-9;
+
+double rel(double got, double want) {
+    return std::abs(got - want) / std::abs(want);
+}
+
+struct Expected {
+    double area, volume;
+    Point3 centroid;  // in the part's own frame
+};
+
+void check_solid(const Model& m, SolidId s, const Frame& f, const Expected& e,
+                 const char* what) {
     const Tolerance tol;
     const MassProperties mp = solid_mass_properties(m, s, tol);
-    CHECK(mp.ok());
-    CHECK(mp.area == Approx(6.0).epsilon(1e-12));
-    CHECK(mp.volume == Approx(1.0).epsilon(1e-12));
+    INFO(what << ": area " << mp.area << " (" << rel(mp.area, e.area) << "), volume "
+              << mp.volume << " (" << rel(mp.volume, e.volume) << ")");
+    for (const auto& [face, why] : mp.failed_faces) {
+        INFO("face " << face.value() << ": " << why);
+        CHECK(false);
+    }
+    REQUIRE(mp.ok());
+    CHECK(rel(mp.area, e.area) < kRel);
+    CHECK(rel(mp.volume, e.volume) < kRel);
+    const Point3 c = f.to_world(e.centroid);
+    const double size = std::cbrt(e.volume);
+    CHECK((mp.centroid - c).norm() < kRel * size);
+    // The error estimate bounds the actual error.
+    CHECK(std::abs(mp.area - e.area) <= mp.area_error + kRel * e.area);
+    CHECK(std::abs(mp.volume - e.volume) <= mp.volume_error + kRel * e.volume);
+}
+
+}  // namespace
+
+TEST_CASE("box: area, volume, centroid") {
+    for (const unsigned seed : {0U, 1U, 2U}) {
+        const Frame f = seed == 0 ? Frame() : random_frame(seed);
+        Model m;
+        const SolidId s = make_box(m, f, 1, 2, 3);
+        check_solid(m, s, f, {2 * (2 + 3 + 6), 6, {0.5, 1, 1.5}}, "box");
+        const Model bare = without_pcurves(m);
+        check_solid(bare, s, f, {2 * (2 + 3 + 6), 6, {0.5, 1, 1.5}}, "box without p-curves");
+    }
+}
+
+TEST_CASE("cylinder: seam, curved boundary") {
+    const double r = 2.0, h = 3.0;
+    for (const unsigned seed : {0U, 7U}) {
+        const Frame f = seed == 0 ? Frame() : random_frame(seed);
+        Model m;
+        const SolidId s = make_cylinder(m, f, r, h);
+        const Expected e{2 * kPi * r * h + 2 * kPi * r * r, kPi * r * r * h, {0, 0, h / 2}};
+        check_solid(m, s, f, e, "cylinder");
+        check_solid(without_pcurves(m), s, f, e, "cylinder without p-curves");
+    }
+}
+
+TEST_CASE("cylinder without seam: a periodic band face") {
+    const double r = 1.5, h = 2.0;
+    const Frame f = random_frame(3);
+    Model m;
+    const SolidId s = seamless_cylinder(m, f, r, h);
+    const Expected e{2 * kPi * r * h + 2 * kPi * r * r, kPi * r * r * h, {0, 0, h / 2}};
+    check_solid(m, s, f, e, "seamless cylinder");
+    check_solid(without_pcurves(m), s, f, e, "seamless cylinder without p-curves");
+}
+
+TEST_CASE("cone with apex, and frustum") {
+    const double r = 1.5, h = 2.0;
+    const double slant = std::sqrt(r * r + h * h);
+    for (const bool degenerate : {true, false}) {
+        const Frame f = random_frame(11);
+        Model m;
+        BuildOptions opt;
+        opt.degenerate_pole_edges = degenerate;
+        const SolidId s = make_cone(m, f, r, 0.0, h, opt);
+        check_solid(m, s, f, {kPi * r * slant + kPi * r * r, kPi * r * r * h / 3, {0, 0, h / 4}},
+                    degenerate ? "cone" : "cone, apex without degenerate edge");
+    }
+    {
+        const double r1 = 2.0, r2 = 0.5;
+        const double sl = std::sqrt((r1 - r2) * (r1 - r2) + h * h);
+        const double vol = kPi * h * (r1 * r1 + r1 * r2 + r2 * r2) / 3;
+        const double zc = h * (r1 * r1 + 2 * r1 * r2 + 3 * r2 * r2) /
+                          (4 * (r1 * r1 + r1 * r2 + r2 * r2));
+        Model m;
+        const Frame f = random_frame(12);
+        const SolidId s = make_cone(m, f, r1, r2, h);
+        check_solid(m, s, f, {kPi * (r1 + r2) * sl + kPi * (r1 * r1 + r2 * r2), vol, {0, 0, zc}},
+                    "frustum");
+    }
+}
+
+TEST_CASE("sphere: poles") {
+    const double r = 1.3;
+    for (const bool degenerate : {true, false}) {
+        Model m;
+        const Frame f = random_frame(5);
+        BuildOptions opt;
+        opt.degenerate_pole_edges = degenerate;
+        const SolidId s = make_sphere(m, f, r, opt);
+        check_solid(m, s, f, {4 * kPi * r * r, 4 * kPi * r * r * r / 3, {0, 0, 0}},
+                    degenerate ? "sphere" : "sphere, poles without degenerate edges");
+    }
+}
+
+TEST_CASE("torus") {
+    const double R = 3.0, r = 1.0;
+    Model m;
+    const Frame f = random_frame(9);
+    const SolidId s = make_torus(m, f, R, r);
+    const Expected e{4 * kPi * kPi * R * r, 2 * kPi * kPi * R * r * r, {0, 0, 0}};
+    check_solid(m, s, f, e, "torus");
+    check_solid(without_pcurves(m), s, f, e, "torus without p-curves");
+}
+
+TEST_CASE("plate with holes") {
+    const Frame f = random_frame(21);
+    Model m;
+    const SolidId s = plate_with_holes(m, f);
+    const double holes = kPi * (1.0 + 0.25);
+    const double area = 2 * (60 - holes) + 32 + 2 * kPi * 1.5;
+    // Centroid: plate minus holes.
+    const Vector3 cx = (60 * Vector3(5, 3, 0.5) - kPi * Vector3(3, 3, 0.5) -
+                        0.25 * kPi * Vector3(7, 3, 0.5)) /
+                       (60 - holes);
+    check_solid(m, s, f, {area, 60 - holes, cx}, "plate with holes");
+    check_solid(without_pcurves(m), s, f, {area, 60 - holes, cx},
+                "plate with holes without p-curves");
+}
+
+TEST_CASE("spherical cap trimmed by a circle") {
+    const double R = 2.0, h0 = 0.8, H = R - h0;
+    const Frame f = random_frame(31);
+    Model m;
+    const SolidId s = spherical_cap(m, f, R, h0);
+    const double a2 = R * R - h0 * h0;
+    const double vol = kPi * H * H * (3 * R - H) / 3;
+    const double zc = 3 * (2 * R - H) * (2 * R - H) / (4 * (3 * R - H));  // from the centre
+    check_solid(m, s, f, {2 * kPi * R * H + kPi * a2, vol, {0, 0, zc}}, "spherical cap");
+}
+
+TEST_CASE("B-spline patch reproducing a plane region") {
+    const double r = 0.3;
+    const Frame f = random_frame(41);
+    Model m;
+    const FaceId face = bspline_disk(m, f, r);
+    const Tolerance tol;
+    const auto a = analysis::measures::face_area(m, face, tol);
+    REQUIRE(a);
+    CHECK(rel(*a, kPi * r * r) < kRel);
+}
+
+TEST_CASE("quadrature converges monotonically under refinement") {
+    // Torus: the integrand is trigonometric in both angles; with few Gauss points per
+    // triangle the error must fall at every step until round-off.
+    const double R = 3.0, r = 1.0;
+    Model m;
+    const SolidId s = make_torus(m, Frame(), R, r);
+    const double want = 2 * kPi * kPi * R * r * r;
+    double prev = std::numeric_limits<double>::infinity();
+    for (int n = 1; n <= 6; ++n) {
+        MassOptions opt;
+        opt.gauss_points = n;
+        const double err = rel(solid_mass_properties(m, s, Tolerance(), opt).volume, want);
+        INFO("gauss points " << n << ": relative error " << err);
+        if (prev > 1e-13) {
+            CHECK(err < prev);
+        }
+        prev = err;
+    }
+    // Under mesh refinement at a fixed low order: the refinement inserts centroids, so the
+    // triangulations are not nested and only the overall decrease is asserted.
+    double coarse = 0.0, fine = 0.0;
+    for (const double dev : {0.05, 0.00075}) {
+        MassOptions opt;
+        opt.gauss_points = 2;
+        opt.tessellation.chordal_deviation = dev;
+        const double err = rel(solid_mass_properties(m, s, Tolerance(), opt).volume, want);
+        (dev > 0.01 ? coarse : fine) = err;
+    }
+    CHECK(fine < 1e-2 * coarse);
+}
+
+TEST_CASE("quadrature order refinement on a trimmed B-spline face and a sphere") {
+    const double r = 0.3;
+    Model m;
+    const FaceId face = bspline_disk(m, random_frame(43), r);
+    Model ms;
+    const SolidId sphere = make_sphere(ms, random_frame(44), 1.0);
+    double prev_a = std::numeric_limits<double>::infinity();
+    double prev_s = prev_a;
+    for (int n = 1; n <= 7; ++n) {
+        MassOptions opt;
+        opt.gauss_points = n;
+        const double ea = rel(*analysis::measures::face_area(m, face, Tolerance(), opt), kPi * r * r);
+        const double es =
+            rel(solid_mass_properties(ms, sphere, Tolerance(), opt).area, 4 * kPi);
+        INFO("gauss points " << n << ": B-spline disk " << ea << ", sphere " << es);
+        // The B-spline disk levels off near 1e-10 (its boundary is found by point
+        // inversion, not written as a p-curve): monotone down to 1e-9.
+        if (prev_a > 1e-9) {
+            CHECK(ea < prev_a);
+        }
+        if (prev_s > 1e-13) {
+            CHECK(es < prev_s);
+        }
+        prev_a = ea;
+        prev_s = es;
+    }
+}
+
+TEST_CASE("measures are invariant under rigid motions") {
+    Model a;
+    const SolidId sa = plate_with_holes(a, Frame());
+    const MassProperties ma = solid_mass_properties(a, sa, Tolerance());
+    for (const unsigned seed : {101U, 102U, 103U}) {
+        const Frame f = random_frame(seed);
+        Model b;
+        const SolidId sb = plate_with_holes(b, f);
+        const MassProperties mb = solid_mass_properties(b, sb, Tolerance());
+        CHECK(rel(mb.area, ma.area) < kRel);
+        CHECK(rel(mb.volume, ma.volume) < kRel);
+        CHECK((mb.centroid - f.to_world(ma.centroid)).norm() < kRel * 10);
+    }
+}
+
+TEST_CASE("validator hook: shell volume sign") {
+    Model m;
+    const SolidId s = make_box(m, Frame(), 1, 1, 1);
+    const ShellId sh = m.solid(s).first_shell;
+    const auto v = shell_volume(m, sh, Tolerance());
+    REQUIRE(v);
+    CHECK(*v == Approx(1.0).epsilon(1e-12));
+    CheckOptions opt;
+    opt.shell_volume = [](const Model& mm, ShellId id) { return shell_volume(mm, id, Tolerance()); };
+    CHECK(check(m, Tolerance(), opt).empty());
+    // Inverting every face makes the volume negative.
+    for (const FaceId fc : m.faces()) {
+        m.raw(fc).same_sense = !m.face(fc).same_sense;
+    }
+    const auto vi = shell_volume(m, sh, Tolerance());
+    REQUIRE(vi);
+    CHECK(*vi == Approx(-1.0).epsilon(1e-12));
 }

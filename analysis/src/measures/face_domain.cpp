@@ -230,6 +230,83 @@ Point2 project_uv(const Surface& s, const Point3& p, const Singularities& sing,
     return uv;
 }
 
+// Loops through a pole without a degenerate edge there (or with one lacking a p-curve)
+// leave the jump along the singular line open: a whole number of periods. At most this
+// many such junctions are resolved (3^k candidates); more is no real face.
+constexpr std::size_t kMaxPoleJunctions = 4;
+
+double polygon_area(const std::vector<Piece>& pieces) {
+    std::vector<Point2> poly;
+    for (const Piece& pc : pieces) {
+        for (const BoundaryPoint& p : pc.pts) {
+            poly.push_back(p.uv);
+        }
+    }
+    return topology::signed_area(poly);
+}
+
+// Chooses the jump (−1, 0 or +1 period) at each pole junction: the loop must close and run
+// the way its face says (outer loops counter-clockwise about the face normal), enclosing
+// the most area. The file's own jumps (all zero) win when they already do.
+void choose_pole_jumps(const Surface& s, std::vector<Piece>& pieces,
+                       const std::vector<std::size_t>& junctions, const std::vector<int>& coords,
+                       bool returns, const std::optional<Singularity>& closure_pole,
+                       double expected_sign, const Tolerance& tol) {
+    const std::size_t k = junctions.size();
+    std::size_t combos = 1;
+    for (std::size_t i = 0; i < k; ++i) {
+        combos *= 3;
+    }
+    const std::vector<Piece> base = pieces;
+    auto apply = [&](std::size_t combo) {
+        pieces = base;
+        Vector2 shift = Vector2::Zero();
+        std::size_t j = 0;
+        for (std::size_t p = 0; p < pieces.size(); ++p) {
+            if (j < k && junctions[j] == p) {
+                const int digit = static_cast<int>(combo % 3);
+                combo /= 3;
+                const double step = digit == 0 ? 0.0 : (digit == 1 ? 1.0 : -1.0);
+                const int c = coords[j];
+                shift[c] += step * (c == 0 ? u_period(s) : v_period(s));
+                ++j;
+            }
+            pieces[p].offset += shift;
+            for (BoundaryPoint& q : pieces[p].pts) {
+                q.uv += shift;
+            }
+        }
+    };
+    auto closes = [&]() {
+        if (!returns) {
+            return true;
+        }
+        const Point2 a = pieces.back().pts.back().uv, b = pieces.front().pts.front().uv;
+        if (closure_pole) {
+            const int free = closure_pole->iso == Singularity::Iso::v_constant ? 0 : 1;
+            return tol.same_parameter(a[1 - free], b[1 - free]);
+        }
+        return same_uv(a, b, tol);
+    };
+    std::optional<std::size_t> best;
+    double best_score = 0.0;
+    for (std::size_t combo = 0; combo < combos; ++combo) {
+        apply(combo);
+        if (!closes()) {
+            continue;
+        }
+        const double area = polygon_area(pieces) * expected_sign;
+        if (combo == 0 && area > 0.0) {
+            return;  // the file's jumps are consistent
+        }
+        if (!best || area > best_score) {
+            best = combo;
+            best_score = area;
+        }
+    }
+    apply(best.value_or(0));
+}
+
 }  // namespace
 
 FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
@@ -315,7 +392,10 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
         if (pieces.empty()) {
             continue;
         }
-        // Align each piece to the end of the previous one.
+        // Align each piece to the end of the previous one; note the junctions at a singular
+        // point whose free coordinate is periodic (the jump there is not fixed by alignment).
+        std::vector<std::size_t> pole_junctions;
+        std::vector<int> pole_coords;
         for (std::size_t k = 1; k < pieces.size(); ++k) {
             const BoundaryPoint& prev = pieces[k - 1].pts.back();
             const auto pole = singular_at(sampling.nodes[prev.node], sing, tol);
@@ -324,16 +404,31 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
             for (BoundaryPoint& p : pieces[k].pts) {
                 p.uv += off;
             }
+            if (pole) {
+                const int c = pole->iso == Singularity::Iso::v_constant ? 0 : 1;
+                if (c == 0 ? is_u_periodic(s) : is_v_periodic(s)) {
+                    pole_junctions.push_back(k);
+                    pole_coords.push_back(c);
+                }
+            }
+        }
+        const NodeId first_node = pieces.front().pts.front().node;
+        const bool returns = pieces.back().pts.back().node == first_node;
+        const auto closure_pole = singular_at(sampling.nodes[first_node], sing, tol);
+        if (!pole_junctions.empty() && pole_junctions.size() <= kMaxPoleJunctions) {
+            choose_pole_jumps(s, pieces, pole_junctions, pole_coords, returns, closure_pole,
+                              m.loop(l).outer == m.face(f).same_sense ? 1.0 : -1.0, tol);
         }
         DomainLoop dl;
         dl.loop = l;
-        auto push = [&](const BoundaryPoint& p, UvSource src, const Vector2& off) {
+        auto push = [&](const BoundaryPoint& p, UvSource src, const Vector2& off,
+                        bool piece_start) {
             if (!dl.points.empty() && dl.points.back().node == p.node &&
                 same_uv(dl.points.back().uv, p.uv, tol)) {
                 return;
             }
             // A jump along a singular line between pieces: subdivide it (all at the pole).
-            if (!dl.points.empty() && dl.points.back().node == p.node) {
+            if (piece_start && !dl.points.empty() && dl.points.back().node == p.node) {
                 const BoundaryPoint a = dl.points.back();
                 dl.source.back() = UvSource::pole;
                 for (int i = 1; i < kDegenerateEdgeSegments; ++i) {
@@ -349,27 +444,27 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
             dl.offset.push_back(off);
         };
         for (const Piece& pc : pieces) {
+            bool piece_start = true;
             for (const BoundaryPoint& p : pc.pts) {
-                push(p, pc.source, pc.offset);
+                push(p, pc.source, pc.offset, piece_start);
+                piece_start = false;
             }
         }
         // Closure: the last point is the first node again.
-        if (dl.points.size() >= 2 && dl.points.back().node == dl.points.front().node) {
+        if (dl.points.size() >= 2 && returns) {
             const Point2 last = dl.points.back().uv, first = dl.points.front().uv;
             const bool period_jump =
                 (is_u_periodic(s) && std::abs(last.x() - first.x()) >= 0.5 * u_period(s)) ||
                 (is_v_periodic(s) && std::abs(last.y() - first.y()) >= 0.5 * v_period(s));
-            const auto pole = singular_at(sampling.nodes[dl.points.front().node], sing, tol);
-            if (same_uv(last, first, tol)) {
+            if (closure_pole && !same_uv(last, first, tol)) {
+                // A pole jump back to the start, subdivided like the others.
+                push(dl.points.front(), UvSource::pole, Vector2::Zero(), true);
                 dl.points.pop_back();
                 dl.source.pop_back();
                 dl.offset.pop_back();
-            } else if (period_jump && !pole) {
+            } else if (period_jump) {
                 dl.closed = false;
             } else {
-                // A pole jump back to the start: the subdivision in push() handles it.
-                BoundaryPoint start = dl.points.front();
-                push(start, UvSource::pole, Vector2::Zero());
                 dl.points.pop_back();
                 dl.source.pop_back();
                 dl.offset.pop_back();

@@ -13,6 +13,10 @@ using namespace topology;
 
 namespace {
 
+// The exact boundary of a projected piece (no p-curve) is found by point inversion to this
+// parametric accuracy: a boundary off by δ in (u, v) costs perimeter × δ of area, so the
+// Newton iteration runs to round-off rather than to the model's parametric tolerance.
+constexpr double kBoundaryInversionParametric = 1e-15;
 // The lower-order rule of the error estimate has this many points fewer per direction.
 constexpr int kErrorRuleDrop = 2;
 
@@ -74,7 +78,8 @@ struct BoundaryCurve {
             return;
         }
         const CurveDerivatives cd = derivatives(*curve, t);
-        const SurfaceProjection pr = project(*s, cd.point, *tol);
+        const SurfaceProjection pr =
+            project(*s, cd.point, tol->with_parametric(kBoundaryInversionParametric));
         const Point2 chord = a + tau * (b - a);
         Point2 q(pr.u, pr.v);
         q += period_offset(*s, q, chord);
@@ -178,7 +183,9 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             bc.s = &s;
             bc.tol = &tol;
             bc.t0 = p.t;
-            bc.t1 = q.t;
+            // The closing segment of a loop made of one closed edge ends at the edge's end
+            // parameter, not at the first sample's (the same point, a period away).
+            bc.t1 = i + 1 == n ? m.end_parameter(p.half_edge) : q.t;
             bc.a = p.uv;
             bc.b = q.uv;
             if (l.source[i] == UvSource::pcurve) {
