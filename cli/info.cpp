@@ -157,8 +157,9 @@ std::string file_json(const step::ImportResult& r) {
         if (b.empty()) {
             o += "null";
         } else {
-            o += "[" + json_number(b.lo.x()) + ", " + json_number(b.lo.y()) + ", " + json_number(b.lo.z()) +
-                 ", " + json_number(b.hi.x()) + ", " + json_number(b.hi.y()) + ", " + json_number(b.hi.z()) + "]";
+            o += "[" + json_number(b.lo.x()) + ", " + json_number(b.lo.y()) + ", " +
+                 json_number(b.lo.z()) + ", " + json_number(b.hi.x()) + ", " +
+                 json_number(b.hi.y()) + ", " + json_number(b.hi.z()) + "]";
         }
         o += "}";
     }
@@ -171,7 +172,8 @@ std::string file_json(const step::ImportResult& r) {
         o += "{\"index\": " + std::to_string(i) + ", \"step_id\": " + std::to_string(s.step_id) +
              ", \"closed\": " + (r.model.shell(s.shell).closed ? "true" : "false") +
              ", \"faces\": " + std::to_string(c.faces) + ", \"edges\": " + std::to_string(c.edges) +
-             ", \"seam_edges\": " + std::to_string(c.seam_edges) + ", \"vertices\": " + std::to_string(c.vertices) + "}";
+             ", \"seam_edges\": " + std::to_string(c.seam_edges) +
+             ", \"vertices\": " + std::to_string(c.vertices) + "}";
     }
     o += "]}";
     return o;
@@ -180,21 +182,22 @@ std::string file_json(const step::ImportResult& r) {
 void file_text(const step::ImportResult& r, std::ostream& out) {
     out << r.file << "\n";
     out << "  schema      " << (r.schema.empty() ? "(none)" : r.schema) << "\n";
-    out << "  units       " << r.length_unit_name << " (" << json_number(r.length_unit_m) << " m), angles "
-        << json_number(r.file_angle_unit_rad) << " rad\n";
-    out << "  tolerance   " << json_number(r.tolerance.linear()) << (r.tolerance_from_file ? "" : " (default)") << "\n";
-    out << "  timings     read " << json_number(r.read_seconds) << " s, import " << json_number(r.import_seconds)
-        << " s\n";
-    out << "  entities    " << r.entity_count << " (" << r.brep_entities << " B-Rep mapped, " << r.skipped_entities
-        << " not imported)\n";
-    out << "  solids      " << r.solids.size() << " placed, " << r.solid_definitions << " definitions; "
-        << r.free_shells.size() << " free shells\n";
+    out << "  units       " << r.length_unit_name << " (" << json_number(r.length_unit_m)
+        << " m), angles " << json_number(r.file_angle_unit_rad) << " rad\n";
+    out << "  tolerance   " << json_number(r.tolerance.linear())
+        << (r.tolerance_from_file ? "" : " (default)") << "\n";
+    out << "  timings     read " << json_number(r.read_seconds) << " s, import "
+        << json_number(r.import_seconds) << " s\n";
+    out << "  entities    " << r.entity_count << " (" << r.brep_entities << " B-Rep mapped, "
+        << r.skipped_entities << " not imported)\n";
+    out << "  solids      " << r.solids.size() << " placed, " << r.solid_definitions
+        << " definitions; " << r.free_shells.size() << " free shells\n";
     for (std::size_t i = 0; i < r.solids.size(); ++i) {
         const auto& s = r.solids[i];
         const auto c = step::count_solid(r.model, s.solid);
-        out << "    [" << i << "] #" << s.step_id << " " << json_string(s.name) << ": " << c.shells << " shells, "
-            << c.faces << " faces, " << c.edges << " edges (+" << c.seam_edges << " seam, " << c.degenerate_edges
-            << " degenerate), " << c.vertices << " vertices\n";
+        out << "    [" << i << "] #" << s.step_id << " " << json_string(s.name) << ": " << c.shells
+            << " shells, " << c.faces << " faces, " << c.edges << " edges (+" << c.seam_edges
+            << " seam, " << c.degenerate_edges << " degenerate), " << c.vertices << " vertices\n";
     }
     if (!r.skipped.empty()) {
         out << "  not imported (by type):";
@@ -221,7 +224,8 @@ int run_info(std::span<const std::string_view> args, std::ostream& out, std::ost
         else if (a == "--mm")
             mm = true;
         else if (!a.empty() && a[0] == '-') {
-            err << "brepscope info: unknown option '" << a << "'\nusage: brepscope info FILE... [--json] [--mm]\n";
+            err << "brepscope info: unknown option '" << a
+                << "'\nusage: brepscope info FILE... [--json] [--mm]\n";
             return 2;
         } else
             files.push_back(a);

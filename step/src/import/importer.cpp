@@ -192,8 +192,7 @@ constexpr std::array kSimpleKinds = {
     NamedKind{"PCURVE", K::pcurve},
     NamedKind{"DEFINITIONAL_REPRESENTATION", K::definitional_representation},
     NamedKind{"NEXT_ASSEMBLY_USAGE_OCCURRENCE", K::next_assembly_usage_occurrence},
-    NamedKind{"CONTEXT_DEPENDENT_SHAPE_REPRESENTATION",
-              K::context_dependent_shape_representation},
+    NamedKind{"CONTEXT_DEPENDENT_SHAPE_REPRESENTATION", K::context_dependent_shape_representation},
 };
 
 struct MapError {
@@ -203,10 +202,10 @@ struct MapError {
 
 double si_prefix(std::string_view p) {
     static constexpr std::pair<std::string_view, double> kPrefixes[] = {
-        {"EXA", 1e18},  {"PETA", 1e15}, {"TERA", 1e12},  {"GIGA", 1e9},  {"MEGA", 1e6},
-        {"KILO", 1e3},  {"HECTO", 1e2}, {"DECA", 1e1},   {"DECI", 1e-1}, {"CENTI", 1e-2},
-        {"MILLI", 1e-3}, {"MICRO", 1e-6}, {"NANO", 1e-9}, {"PICO", 1e-12}, {"FEMTO", 1e-15},
-        {"ATTO", 1e-18}};
+        {"EXA", 1e18},  {"PETA", 1e15},  {"TERA", 1e12},   {"GIGA", 1e9},
+        {"MEGA", 1e6},  {"KILO", 1e3},   {"HECTO", 1e2},   {"DECA", 1e1},
+        {"DECI", 1e-1}, {"CENTI", 1e-2}, {"MILLI", 1e-3},  {"MICRO", 1e-6},
+        {"NANO", 1e-9}, {"PICO", 1e-12}, {"FEMTO", 1e-15}, {"ATTO", 1e-18}};
     for (const auto& [name, f] : kPrefixes) {
         if (name == p)
             return f;
@@ -221,10 +220,9 @@ std::string length_unit_label(double metres) {
     };
     // Exact values of the units exporters use; compared relatively because a file's
     // conversion factor (25.4 mm) goes through one multiplication.
-    static constexpr Named kNames[] = {{1.0, "metre"},     {1e-2, "centimetre"},
-                                       {1e-3, "millimetre"}, {1e-6, "micrometre"},
-                                       {0.0254, "inch"},   {0.3048, "foot"},
-                                       {1e3, "kilometre"}};
+    static constexpr Named kNames[] = {
+        {1.0, "metre"},   {1e-2, "centimetre"}, {1e-3, "millimetre"}, {1e-6, "micrometre"},
+        {0.0254, "inch"}, {0.3048, "foot"},     {1e3, "kilometre"}};
     constexpr double kRelative = 1e-9;  // far above one rounding, far below any unit ratio
     for (const Named& n : kNames) {
         if (std::abs(metres - n.m) <= kRelative * n.m)
@@ -243,7 +241,7 @@ struct Unit {
 
 struct RepNode {
     EntityIndex entity;
-    std::vector<EntityIndex> breps;   // solids and shell models among its items
+    std::vector<EntityIndex> breps;  // solids and shell models among its items
     std::size_t group = 0;
 };
 
@@ -257,8 +255,12 @@ class Importer {
   public:
     Importer(const EntityTable& table, std::string file, const ImportOptions& options,
              ImportResult& result)
-        : t_(table), file_(std::move(file)), options_(options), r_(result),
-          state_(table.size(), kUnmapped), used_(table.size(), 0) {
+        : t_(table),
+          file_(std::move(file)),
+          options_(options),
+          r_(result),
+          state_(table.size(), kUnmapped),
+          used_(table.size(), 0) {
         kinds_.assign(table.symbols().size(), K::other);
         for (const NamedKind& nk : kSimpleKinds) {
             if (auto s = table.symbol(nk.name))
@@ -349,8 +351,7 @@ class Importer {
         return K::other;
     }
     static bool is_representation_type(std::string_view type, const List& params) {
-        if (type.find("SHAPE_REPRESENTATION") == std::string_view::npos &&
-            type != "REPRESENTATION")
+        if (type.find("SHAPE_REPRESENTATION") == std::string_view::npos && type != "REPRESENTATION")
             return false;
         if (type == "SHAPE_DEFINITION_REPRESENTATION" ||
             type == "CONTEXT_DEPENDENT_SHAPE_REPRESENTATION" ||
@@ -367,8 +368,8 @@ class Importer {
         List l = e.parameters();
         if (l.size() < min_count)
             throw MapError{ImportDiagnosticKind::wrong_parameter,
-                           "expected at least " + std::to_string(min_count) + " parameters, found " +
-                               std::to_string(l.size())};
+                           "expected at least " + std::to_string(min_count) +
+                               " parameters, found " + std::to_string(l.size())};
         return l;
     }
     List partial_params(const Entity& e, std::string_view type, std::size_t min_count) {
@@ -395,9 +396,9 @@ class Importer {
                                std::string(to_string(v.kind()))};
         auto e = v.referenced_entity();
         if (!e)
-            throw MapError{ImportDiagnosticKind::dangling_reference,
-                           std::string(what) + ": #" + std::to_string(v.reference_id()) +
-                               " does not exist"};
+            throw MapError{
+                ImportDiagnosticKind::dangling_reference,
+                std::string(what) + ": #" + std::to_string(v.reference_id()) + " does not exist"};
         used_[e->index()] = 1;
         return *e;
     }
@@ -411,7 +412,8 @@ class Importer {
                                std::string(to_string(x.kind()))};
         const double d = x.as_number();
         if (!std::isfinite(d))
-            throw MapError{ImportDiagnosticKind::wrong_parameter, std::string(what) + ": not finite"};
+            throw MapError{ImportDiagnosticKind::wrong_parameter,
+                           std::string(what) + ": not finite"};
         return d;
     }
     static std::int64_t integer(const Value& v, std::string_view what) {
@@ -435,9 +437,9 @@ class Importer {
     }
     static List list(const Value& v, std::string_view what) {
         if (!v.is_list())
-            throw MapError{ImportDiagnosticKind::wrong_parameter,
-                           std::string(what) + ": expected a list, found " +
-                               std::string(to_string(v.kind()))};
+            throw MapError{
+                ImportDiagnosticKind::wrong_parameter,
+                std::string(what) + ": expected a list, found " + std::string(to_string(v.kind()))};
         return v.as_list();
     }
     static std::string text(const Value& v) {
@@ -499,8 +501,7 @@ class Importer {
     VertexId vertex(const Entity& e);
     VertexId vertex_at_point(const Entity& point_entity);
     EdgeId edge(const Entity& e);
-    std::optional<Interval> trimmed_range(const Entity& trimmed, const Curve& basis,
-                                          bool& sense);
+    std::optional<Interval> trimmed_range(const Entity& trimmed, const Curve& basis, bool& sense);
     double parameter_on(const Curve& c, const Point3& p);
     void face(const Entity& e, ShellId shell, bool flip);
     void add_bound(const Entity& bound, FaceId f, bool flip, bool only_bound);
@@ -539,14 +540,14 @@ class Importer {
 
     std::vector<RepNode> reps_;
     std::vector<std::uint32_t> rep_of_entity_;  // entity index → reps_ index + 1 (0 none)
-    std::vector<std::size_t> parent_;            // union-find over reps_
-    std::vector<std::vector<Child>> children_;   // by group root
+    std::vector<std::size_t> parent_;           // union-find over reps_
+    std::vector<std::vector<Child>> children_;  // by group root
     std::vector<std::uint8_t> has_parent_;
     std::vector<std::uint8_t> product_rep_;  // by reps_ index: the shape of a product
     std::vector<std::string> group_name_;
     std::vector<std::uint8_t> on_stack_;
-    std::map<std::uint32_t, SolidId> solid_defs_;   // entity index → solid (ordered)
-    std::vector<std::uint8_t> brep_placed_;         // per entity index
+    std::map<std::uint32_t, SolidId> solid_defs_;    // entity index → solid (ordered)
+    std::vector<std::uint8_t> brep_placed_;          // per entity index
     std::map<EntityIndex, VertexId> poly_vertices_;  // POLY_LOOP points → vertices
     std::map<std::pair<std::uint32_t, std::uint32_t>, EdgeId> poly_edges_;  // facet edges
     std::vector<Coedge> coedge_buffer_;
@@ -598,7 +599,8 @@ Unit Importer::unit(const Entity& e, int depth) {
         u.factor = measure(m, u.kind, depth + 1);
         return u;
     }
-    throw MapError{ImportDiagnosticKind::units, "unit " + ref_name(e) + " is neither SI nor conversion based"};
+    throw MapError{ImportDiagnosticKind::units,
+                   "unit " + ref_name(e) + " is neither SI nor conversion based"};
 }
 
 double Importer::measure(const Entity& m, UnitKind expected, int depth) {
@@ -681,19 +683,22 @@ Point3 Importer::point(const Entity& e) {
     if (s < kInProgress)
         return points_[s];
     if (s == kFailed)
-        throw MapError{ImportDiagnosticKind::invalid_geometry, "uses failed point #" + std::to_string(e.id())};
+        throw MapError{ImportDiagnosticKind::invalid_geometry,
+                       "uses failed point #" + std::to_string(e.id())};
     Point3 p = Point3::Zero();
     const bool ok = guarded(e, [&] {
         expect(e, K::cartesian_point, "point");
         const List c = list(params(e, 2)[1], "coordinates");
         if (c.empty() || c.size() > 3)
-            throw MapError{ImportDiagnosticKind::wrong_parameter, "a point needs 1 to 3 coordinates"};
+            throw MapError{ImportDiagnosticKind::wrong_parameter,
+                           "a point needs 1 to 3 coordinates"};
         for (std::size_t i = 0; i < c.size(); ++i)
             p[static_cast<Eigen::Index>(i)] = number(c[i], "coordinate") * scale_;
     });
     if (!ok) {
         s = kFailed;
-        throw MapError{ImportDiagnosticKind::invalid_geometry, "uses failed point #" + std::to_string(e.id())};
+        throw MapError{ImportDiagnosticKind::invalid_geometry,
+                       "uses failed point #" + std::to_string(e.id())};
     }
     s = static_cast<std::uint32_t>(points_.size());
     points_.push_back(p);
@@ -736,7 +741,8 @@ Frame Importer::frame(const Entity& e) {
     if (k == K::axis2_placement_2d) {
         const List p = params(e, 3);
         const Point3 o = point(deref(p[1], "location"));
-        const Vector3 x = p[2].is_omitted() ? Vector3::UnitX() : direction(deref(p[2], "ref_direction"));
+        const Vector3 x =
+            p[2].is_omitted() ? Vector3::UnitX() : direction(deref(p[2], "ref_direction"));
         return Frame(o, Vector3::UnitZ(), x);
     }
     throw MapError{ImportDiagnosticKind::wrong_entity_type,
@@ -850,8 +856,9 @@ Curve Importer::make_curve(const Entity& e) {
         default:
             break;
     }
-    throw MapError{e.is_complex() || kind_of(e) != K::other ? ImportDiagnosticKind::wrong_entity_type
-                                                            : ImportDiagnosticKind::unsupported_entity,
+    throw MapError{e.is_complex() || kind_of(e) != K::other
+                       ? ImportDiagnosticKind::wrong_entity_type
+                       : ImportDiagnosticKind::unsupported_entity,
                    "curve: " + ref_name(e) + " is not a supported curve"};
 }
 
@@ -870,7 +877,8 @@ std::vector<double> implied_knots(std::string_view form, int degree, std::size_t
         k.assign(static_cast<std::size_t>(degree + 1), 0.0);
         for (long i = 1; i <= n - degree; ++i)
             k.push_back(static_cast<double>(i));
-        k.insert(k.end(), static_cast<std::size_t>(degree + 1), static_cast<double>(n - degree + 1));
+        k.insert(k.end(), static_cast<std::size_t>(degree + 1),
+                 static_cast<double>(n - degree + 1));
     }
     return k;
 }
@@ -897,7 +905,8 @@ Curve Importer::make_bspline_curve(const Entity& e) {
     const std::string_view form = bspline_form(e, "B_SPLINE_CURVE_WITH_KNOTS", "BEZIER_CURVE",
                                                "UNIFORM_CURVE", "QUASI_UNIFORM_CURVE");
     if (form.empty())
-        throw MapError{ImportDiagnosticKind::unsupported_entity, "B-spline curve without a knot form"};
+        throw MapError{ImportDiagnosticKind::unsupported_entity,
+                       "B-spline curve without a knot form"};
     // Simple: (name, degree, poles, form, closed, self_intersect, [mults, knots, spec]).
     // Complex: B_SPLINE_CURVE(degree, poles, form, closed, si) + the form's partial.
     List base;
@@ -910,7 +919,8 @@ Curve Importer::make_bspline_curve(const Entity& e) {
     }
     const std::int64_t degree = integer(base[o], "degree");
     if (degree < 1 || degree > kMaxBSplineDegree)
-        throw MapError{ImportDiagnosticKind::invalid_nurbs, "degree " + std::to_string(degree) + " out of range"};
+        throw MapError{ImportDiagnosticKind::invalid_nurbs,
+                       "degree " + std::to_string(degree) + " out of range"};
     const List cps = list(base[o + 1], "control_points_list");
     std::vector<Point3> poles;
     poles.reserve(cps.size());
@@ -924,14 +934,16 @@ Curve Importer::make_bspline_curve(const Entity& e) {
         const List kl = list(kp[ko + 1], "knots");
         if (ml.size() != kl.size())
             throw MapError{ImportDiagnosticKind::invalid_nurbs,
-                           std::to_string(ml.size()) + " multiplicities for " + std::to_string(kl.size()) + " knots"};
+                           std::to_string(ml.size()) + " multiplicities for " +
+                               std::to_string(kl.size()) + " knots"};
         std::vector<double> values;
         std::vector<int> mults;
         for (std::size_t i = 0; i < kl.size(); ++i) {
             values.push_back(number(kl[i], "knot"));
             const std::int64_t m = integer(ml[i], "multiplicity");
             if (m < 1 || m > degree + 1)
-                throw MapError{ImportDiagnosticKind::invalid_nurbs, "knot multiplicity " + std::to_string(m) + " out of range"};
+                throw MapError{ImportDiagnosticKind::invalid_nurbs,
+                               "knot multiplicity " + std::to_string(m) + " out of range"};
             mults.push_back(static_cast<int>(m));
         }
         kn = knots::expand(values, mults);
@@ -944,11 +956,12 @@ Curve Importer::make_bspline_curve(const Entity& e) {
         for (const Value v : w)
             weights.push_back(number(v, "weight"));
     }
-    const auto problems = topology::check_bspline_curve_data(static_cast<int>(degree), kn, poles.size(),
-                                                             weights);
+    const auto problems =
+        topology::check_bspline_curve_data(static_cast<int>(degree), kn, poles.size(), weights);
     if (!problems.empty())
         throw MapError{ImportDiagnosticKind::invalid_nurbs, problems.front().message};
-    return BSplineCurve(static_cast<int>(degree), std::move(kn), std::move(poles), std::move(weights));
+    return BSplineCurve(static_cast<int>(degree), std::move(kn), std::move(poles),
+                        std::move(weights));
 }
 
 SurfaceId Importer::surface(const Entity& e) {
@@ -1037,7 +1050,8 @@ Surface Importer::make_bspline_surface(const Entity& e) {
     const std::string_view form = bspline_form(e, "B_SPLINE_SURFACE_WITH_KNOTS", "BEZIER_SURFACE",
                                                "UNIFORM_SURFACE", "QUASI_UNIFORM_SURFACE");
     if (form.empty())
-        throw MapError{ImportDiagnosticKind::unsupported_entity, "B-spline surface without a knot form"};
+        throw MapError{ImportDiagnosticKind::unsupported_entity,
+                       "B-spline surface without a knot form"};
     List base;
     std::size_t o = 0;
     if (e.is_complex()) {
@@ -1059,7 +1073,8 @@ Surface Importer::make_bspline_surface(const Entity& e) {
         if (nv == 0)
             nv = r.size();
         if (r.size() != nv || nv == 0)
-            throw MapError{ImportDiagnosticKind::invalid_nurbs, "control point rows of unequal length"};
+            throw MapError{ImportDiagnosticKind::invalid_nurbs,
+                           "control point rows of unequal length"};
         for (const Value v : r)
             poles.push_back(point(deref(v, "control point")));
     }
@@ -1071,14 +1086,16 @@ Surface Importer::make_bspline_surface(const Entity& e) {
             const List ml = list(mv, "multiplicities");
             const List kl = list(kv, "knots");
             if (ml.size() != kl.size())
-                throw MapError{ImportDiagnosticKind::invalid_nurbs, "multiplicity and knot counts differ"};
+                throw MapError{ImportDiagnosticKind::invalid_nurbs,
+                               "multiplicity and knot counts differ"};
             std::vector<double> values;
             std::vector<int> mults;
             for (std::size_t i = 0; i < kl.size(); ++i) {
                 values.push_back(number(kl[i], "knot"));
                 const std::int64_t m = integer(ml[i], "multiplicity");
                 if (m < 1 || m > deg + 1)
-                    throw MapError{ImportDiagnosticKind::invalid_nurbs, "knot multiplicity out of range"};
+                    throw MapError{ImportDiagnosticKind::invalid_nurbs,
+                                   "knot multiplicity out of range"};
                 mults.push_back(static_cast<int>(m));
             }
             return knots::expand(values, mults);
@@ -1093,21 +1110,24 @@ Surface Importer::make_bspline_surface(const Entity& e) {
     if (e.is_complex() && e.find_partial("RATIONAL_B_SPLINE_SURFACE")) {
         const List w = list(partial_params(e, "RATIONAL_B_SPLINE_SURFACE", 1)[0], "weights_data");
         if (w.size() != nu)
-            throw MapError{ImportDiagnosticKind::invalid_nurbs, "weight rows differ from pole rows"};
+            throw MapError{ImportDiagnosticKind::invalid_nurbs,
+                           "weight rows differ from pole rows"};
         for (const Value row : w) {
             const List r = list(row, "weight row");
             if (r.size() != nv)
-                throw MapError{ImportDiagnosticKind::invalid_nurbs, "weight row of the wrong length"};
+                throw MapError{ImportDiagnosticKind::invalid_nurbs,
+                               "weight row of the wrong length"};
             for (const Value v : r)
                 weights.push_back(number(v, "weight"));
         }
     }
-    const auto problems = topology::check_bspline_surface_data(static_cast<int>(ud), static_cast<int>(vd),
-                                                               uk, vk, nu, nv, weights);
+    const auto problems = topology::check_bspline_surface_data(
+        static_cast<int>(ud), static_cast<int>(vd), uk, vk, nu, nv, weights);
     if (!problems.empty())
         throw MapError{ImportDiagnosticKind::invalid_nurbs, problems.front().message};
     return BSplineSurface(static_cast<int>(ud), static_cast<int>(vd), std::move(uk), std::move(vk),
-                          static_cast<int>(nu), static_cast<int>(nv), std::move(poles), std::move(weights));
+                          static_cast<int>(nu), static_cast<int>(nv), std::move(poles),
+                          std::move(weights));
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1169,7 +1189,8 @@ std::optional<Interval> Importer::trimmed_range(const Entity& tc, const Curve& b
     // are angles in the file's angle unit.
     const List p = params(tc, 6);
     sense = boolean(p[4], "sense_agreement");
-    const bool conic = std::holds_alternative<Circle>(basis) || std::holds_alternative<Ellipse>(basis);
+    const bool conic =
+        std::holds_alternative<Circle>(basis) || std::holds_alternative<Ellipse>(basis);
     const bool lengthy = std::holds_alternative<Line>(basis);
     auto trim = [&](const Value& v) -> std::optional<double> {
         std::optional<double> from_point;
@@ -1224,7 +1245,8 @@ EdgeId Importer::edge(const Entity& e) {
         const bool same_sense = boolean(p[4], "same_sense");
         const CurveId c = curve(ge);
         if (!c.valid())
-            throw MapError{ImportDiagnosticKind::invalid_geometry, "its curve " + ref_name(ge) + " failed"};
+            throw MapError{ImportDiagnosticKind::invalid_geometry,
+                           "its curve " + ref_name(ge) + " failed"};
         const Curve& cv = r_.model.curve(c);
         const Point3 p1 = r_.model.vertex(v1).point;
         const Point3 p2 = r_.model.vertex(v2).point;
@@ -1263,13 +1285,15 @@ EdgeId Importer::edge(const Entity& e) {
             hi = d.hi;
         }
         if (!(lo < hi)) {
-            diag(ImportDiagnosticKind::invalid_geometry, Severity::warning, e,
-                 "edge runs against its curve's parameter (same_sense disagrees with the vertices); "
-                 "range reordered");
+            diag(
+                ImportDiagnosticKind::invalid_geometry, Severity::warning, e,
+                "edge runs against its curve's parameter (same_sense disagrees with the vertices); "
+                "range reordered");
             std::swap(lo, hi);
         }
         if (!(lo < hi) || !Interval{lo, hi}.is_bounded())
-            throw MapError{ImportDiagnosticKind::invalid_geometry, "edge has an empty parameter range"};
+            throw MapError{ImportDiagnosticKind::invalid_geometry,
+                           "edge has an empty parameter range"};
         id = r_.model.add_edge(v1, v2, c, {lo, hi}, same_sense);
         r_.model.set_source_id(topology::ref(id), static_cast<std::int64_t>(e.id()));
         ++r_.brep_entities;
@@ -1295,7 +1319,8 @@ void Importer::add_bound(const Entity& bound, FaceId f, bool flip, bool only_bou
     used_[bound.index()] = 1;
     const K bk = kind_of(bound);
     if (bk != K::face_bound && bk != K::face_outer_bound)
-        throw MapError{ImportDiagnosticKind::wrong_entity_type, "bound: " + ref_name(bound) + " is not a FACE_BOUND"};
+        throw MapError{ImportDiagnosticKind::wrong_entity_type,
+                       "bound: " + ref_name(bound) + " is not a FACE_BOUND"};
     const List bp = params(bound, 3);
     const Entity le = deref(bp[1], "bound");
     const bool orientation = boolean(bp[2], "orientation") != flip;
@@ -1341,7 +1366,9 @@ void Importer::add_bound(const Entity& bound, FaceId f, bool flip, bool only_bou
             const VertexId a = vs[i], b = vs[(i + 1) % vs.size()];
             if (a == b)
                 continue;
-            const auto key = std::minmax(a.value(), b.value());
+            const std::pair<std::uint32_t, std::uint32_t> key =
+                a.value() < b.value() ? std::pair{a.value(), b.value()}
+                                      : std::pair{b.value(), a.value()};
             auto it = poly_edges_.find(key);
             EdgeId ed;
             if (it == poly_edges_.end()) {
@@ -1360,10 +1387,12 @@ void Importer::add_bound(const Entity& bound, FaceId f, bool flip, bool only_bou
             coedges.push_back({ed, a.value() == key.first, {}});
         }
     } else {
-        throw MapError{ImportDiagnosticKind::unsupported_entity, "loop " + ref_name(le) + " is not supported"};
+        throw MapError{ImportDiagnosticKind::unsupported_entity,
+                       "loop " + ref_name(le) + " is not supported"};
     }
     if (coedges.empty()) {
-        diag(ImportDiagnosticKind::invalid_geometry, Severity::error, le, "loop has no usable edges; dropped");
+        diag(ImportDiagnosticKind::invalid_geometry, Severity::error, le,
+             "loop has no usable edges; dropped");
         return;
     }
     if (!orientation) {
@@ -1389,7 +1418,8 @@ void Importer::face(const Entity& e, ShellId sh, bool flip) {
         const Entity se = deref(p[2], "face_geometry");
         const SurfaceId s = surface(se);
         if (!s.valid())
-            throw MapError{ImportDiagnosticKind::invalid_geometry, "face surface " + ref_name(se) + " failed; face dropped"};
+            throw MapError{ImportDiagnosticKind::invalid_geometry,
+                           "face surface " + ref_name(se) + " failed; face dropped"};
         const bool same_sense = boolean(p[3], "same_sense") != flip;
         const FaceId f = r_.model.add_face(sh, s, same_sense);
         r_.model.set_source_id(topology::ref(f), static_cast<std::int64_t>(e.id()));
@@ -1416,7 +1446,8 @@ ShellId Importer::shell(const Entity& e, SolidId so, bool is_void, bool flip) {
             return;
         }
         if (k != K::closed_shell && k != K::open_shell)
-            throw MapError{ImportDiagnosticKind::unsupported_entity, "shell: " + ref_name(e) + " is not a supported shell"};
+            throw MapError{ImportDiagnosticKind::unsupported_entity,
+                           "shell: " + ref_name(e) + " is not a supported shell"};
         if (state_[e.index()] != kUnmapped) {
             diag(ImportDiagnosticKind::structure, Severity::warning, e,
                  "shell used by more than one solid; mapped again");
@@ -1602,8 +1633,9 @@ void Importer::collect_structure() {
                     throw MapError{ImportDiagnosticKind::dangling_reference,
                                    "item #" + std::to_string(v.reference_id()) + " does not exist"};
                 const K ik = kind_of(*ie);
-                if (ik == K::manifold_solid_brep || ik == K::brep_with_voids || ik == K::faceted_brep ||
-                    ik == K::shell_based_surface_model || ik == K::open_shell || ik == K::closed_shell) {
+                if (ik == K::manifold_solid_brep || ik == K::brep_with_voids ||
+                    ik == K::faceted_brep || ik == K::shell_based_surface_model ||
+                    ik == K::open_shell || ik == K::closed_shell) {
                     reps_[ri].breps.push_back(ie->index());
                     has_brep = true;
                 } else if (ik == K::mapped_item) {
@@ -1617,8 +1649,18 @@ void Importer::collect_structure() {
                         if (!child)
                             throw MapError{ImportDiagnosticKind::wrong_entity_type,
                                            "mapped_representation is not a shape representation"};
-                        const Transform tr = transformation(deref(rm[0], "mapping_origin"),
-                                                            deref(mp[2], "mapping_target"));
+                        const Entity origin = deref(rm[0], "mapping_origin");
+                        const Entity target = deref(mp[2], "mapping_target");
+                        if (kind_of(origin) != K::axis2_placement_3d ||
+                            kind_of(target) != K::axis2_placement_3d) {
+                            // e.g. a presentation view mapped onto a CAMERA_MODEL_D3: valid
+                            // STEP, but no placement of a shape.
+                            diag(ImportDiagnosticKind::structure, Severity::warning, *ie,
+                                 "MAPPED_ITEM from " + ref_name(origin) + " to " +
+                                     ref_name(target) + " is not a 3D placement; not placed");
+                            return;
+                        }
+                        const Transform tr = transformation(origin, target);
                         directed.push_back({ri, *child, tr});
                     });
                     has_brep = true;
@@ -1651,7 +1693,8 @@ void Importer::collect_structure() {
         const Entity re = t_[ri];
         used_[ri] = 1;
         guarded(re, [&] {
-            const List p = re.is_complex() ? partial_params(re, "REPRESENTATION_RELATIONSHIP", 4) : params(re, 4);
+            const List p = re.is_complex() ? partial_params(re, "REPRESENTATION_RELATIONSHIP", 4)
+                                           : params(re, 4);
             const auto r1 = rep_index(p[2]);
             const auto r2 = rep_index(p[3]);
             if (!r1 || !r2)
@@ -1666,7 +1709,8 @@ void Importer::collect_structure() {
                         throw MapError{ImportDiagnosticKind::unsupported_entity,
                                        "transformation " + ref_name(te) + " is not supported"};
                     const List tp = params(te, 4);
-                    tr = transformation(deref(tp[2], "transform_item_1"), deref(tp[3], "transform_item_2"));
+                    tr = transformation(deref(tp[2], "transform_item_1"),
+                                        deref(tp[3], "transform_item_2"));
                 }
             }
             if (tr)
@@ -1698,7 +1742,8 @@ void Importer::collect_structure() {
             if (kind_of(*def) == K::product_definition_shape && !def->is_complex()) {
                 const List dp = def->parameters();
                 if (dp.size() > 2 && dp[2].is_reference())
-                    if (auto pd = dp[2].referenced_entity(); pd && kind_of(*pd) == K::product_definition)
+                    if (auto pd = dp[2].referenced_entity();
+                        pd && kind_of(*pd) == K::product_definition)
                         product_rep_[*r] = 1;
             }
             if (group_name_[g].empty())
@@ -1754,7 +1799,8 @@ void Importer::collect_structure() {
     }
 }
 
-void Importer::place(std::size_t group, const Transform& placement, std::string_view name, int depth) {
+void Importer::place(std::size_t group, const Transform& placement, std::string_view name,
+                     int depth) {
     if (depth > kMaxNestingDepth || on_stack_[group]) {
         diag(ImportDiagnosticKind::structure, Severity::error, t_[reps_[group].entity],
              "representation structure has a cycle or is too deep; branch skipped");
@@ -1820,7 +1866,8 @@ void Importer::finish_report() {
         } else {
             name = std::string(e.type());
         }
-        if (name.find("TESSELLATED") != std::string::npos || name.find("TRIANGULATED") != std::string::npos)
+        if (name.find("TESSELLATED") != std::string::npos ||
+            name.find("TRIANGULATED") != std::string::npos)
             ++unsupported_tess[name];
         ++skipped[name];
         ++r_.skipped_entities;
@@ -1895,12 +1942,13 @@ std::string to_string(const ImportDiagnostic& d) {
 }
 
 std::size_t ImportResult::error_count() const {
-    return static_cast<std::size_t>(std::count_if(diagnostics.begin(), diagnostics.end(), [](const ImportDiagnostic& d) {
-        return d.severity == Severity::error;
-    }));
+    return static_cast<std::size_t>(
+        std::count_if(diagnostics.begin(), diagnostics.end(),
+                      [](const ImportDiagnostic& d) { return d.severity == Severity::error; }));
 }
 
-ImportResult import_read_result(ReadResult&& read, std::string_view file_name, const ImportOptions& options) {
+ImportResult import_read_result(ReadResult&& read, std::string_view file_name,
+                                const ImportOptions& options) {
     ImportResult r;
     r.file = std::string(file_name);
     for (const Diagnostic& d : read.diagnostics) {
@@ -1928,7 +1976,8 @@ ImportResult import_read_result(ReadResult&& read, std::string_view file_name, c
     return r;
 }
 
-ImportResult import_part21(std::string_view bytes, std::string_view file_name, const ImportOptions& options) {
+ImportResult import_part21(std::string_view bytes, std::string_view file_name,
+                           const ImportOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
     ReadResult read = read_part21(bytes, file_name, options.read);
     const double rs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -2024,7 +2073,8 @@ SolidCounts count_solid(const Model& m, SolidId solid) {
     return c;
 }
 
-std::vector<std::pair<std::string, std::size_t>> surface_type_counts(const Model& m, SolidId solid) {
+std::vector<std::pair<std::string, std::size_t>> surface_type_counts(const Model& m,
+                                                                     SolidId solid) {
     std::map<std::string, std::size_t> counts;
     for (ShellId s : topology::solid_shells(m, solid))
         for (FaceId f : topology::shell_faces(m, s))

@@ -88,8 +88,8 @@ struct ImportResult {
     Tolerance tolerance;
     bool tolerance_from_file = false;
 
-    std::size_t entity_count = 0;  ///< entities in the DATA section
-    std::size_t brep_entities = 0; ///< entities mapped to kernel geometry or topology
+    std::size_t entity_count = 0;   ///< entities in the DATA section
+    std::size_t brep_entities = 0;  ///< entities mapped to kernel geometry or topology
     /// Entities not imported, by type (sorted by type name): unsupported representation
     /// items, and everything the B-Rep does not use (presentation, PMI, tessellation).
     std::vector<std::pair<std::string, std::size_t>> skipped;
@@ -98,9 +98,9 @@ struct ImportResult {
     std::vector<ImportDiagnostic> diagnostics;
     std::size_t suppressed_diagnostics = 0;
 
-    std::vector<ImportedSolid> solids;        ///< expanded occurrences, deterministic order
-    std::vector<ImportedShell> free_shells;   ///< expanded occurrences of sheet shells
-    std::size_t solid_definitions = 0;        ///< distinct kernel solids
+    std::vector<ImportedSolid> solids;       ///< expanded occurrences, deterministic order
+    std::vector<ImportedShell> free_shells;  ///< expanded occurrences of sheet shells
+    std::size_t solid_definitions = 0;       ///< distinct kernel solids
 
     double read_seconds = 0.0;    ///< Part 21 parse
     double import_seconds = 0.0;  ///< mapping to the kernel

@@ -1,0 +1,1 @@
+brepscope_test(import_tests SOURCES import_entities_test.cpp import_corpus_test.cpp LIBS brepscope_step)
