@@ -69,11 +69,11 @@ inline SolidId wedge(Model& m, const Frame& f, double degrees) {
     return make_extrusion(m, f, loops, 1.0);
 }
 
-/// Profile of a box 4 x 1 with a half-cylinder (radius 1) standing on it tangentially: a
-/// "stadium" end: line, arc tangent to the lines at both ends.
+/// A slot: a 4 x 2 block whose right end is a half-cylinder of radius 1 meeting the flat
+/// sides tangentially (dihedral 180 along those edges), extruded by 1.
 inline SolidId slot(Model& m, const Frame& f) {
-    const ProfileLoop outer = {line_from({0, 0}), line_from({4, 0}), arc_from({4, 0}, {4, 1}),
-                               line_from({4, 2}), line_from({0, 2})};
+    const ProfileLoop outer = {line_from({0, 0}), arc_from({4, 0}, {4, 1}), line_from({4, 2}),
+                               line_from({0, 2})};
     const ProfileLoop loops[] = {outer};
     return make_extrusion(m, f, loops, 1.0);
 }

@@ -458,7 +458,8 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                 (is_v_periodic(s) && std::abs(last.y() - first.y()) >= 0.5 * v_period(s));
             if (closure_pole && !same_uv(last, first, tol)) {
                 // A pole jump back to the start, subdivided like the others.
-                push(dl.points.front(), UvSource::pole, Vector2::Zero(), true);
+                const BoundaryPoint start = dl.points.front();  // a copy: push() grows points
+                push(start, UvSource::pole, Vector2::Zero(), true);
                 dl.points.pop_back();
                 dl.source.pop_back();
                 dl.offset.pop_back();

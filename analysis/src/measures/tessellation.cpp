@@ -102,6 +102,19 @@ FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling
         }
         return point(s, out.uv[i].x(), out.uv[i].y());
     };
+    // Boundary vertices at a singular point of the surface (a pole, an apex): the normal
+    // there is a limit and the angle criterion does not apply to triangles touching them.
+    std::vector<bool> pole_node(n_boundary, false);
+    {
+        const Singularities sing = singularities(s, tol);
+        for (std::size_t i = 0; i < n_boundary; ++i) {
+            for (const Singularity& sg : sing) {
+                if (tol.same_point(sampling.nodes[out.nodes[i]], sg.point)) {
+                    pole_node[i] = true;
+                }
+            }
+        }
+    }
     const double dev = sampling.chordal_deviation;
     const double cos_angle = std::cos(sampling.angle_tolerance);
     std::size_t inserted = 0;
@@ -125,6 +138,13 @@ FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling
         std::vector<Point2> to_insert;
         for (const auto& t : out.triangles) {
             const Point3 p0 = position(t[0]), p1 = position(t[1]), p2 = position(t[2]);
+            // A triangle smaller than the deviation cannot be improved by splitting it (near
+            // an apex the normals turn over any distance).
+            const double size =
+                std::max({(p1 - p0).norm(), (p2 - p1).norm(), (p0 - p2).norm()});
+            if (size <= dev) {
+                continue;
+            }
             bool bad = false;
             // Interior edges: the surface under the edge midpoint vs the chord.
             for (int k = 0; k < 3 && !bad; ++k) {
@@ -141,7 +161,10 @@ FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling
             if (!bad) {
                 bad = (point(s, c.x(), c.y()) - (p0 + p1 + p2) / 3.0).norm() > dev;
             }
-            if (!bad) {
+            const bool at_pole = (t[0] < n_boundary && pole_node[t[0]]) ||
+                                 (t[1] < n_boundary && pole_node[t[1]]) ||
+                                 (t[2] < n_boundary && pole_node[t[2]]);
+            if (!bad && !at_pole) {
                 const auto& n0 = normal_at(t[0]);
                 const auto& n1 = normal_at(t[1]);
                 const auto& n2 = normal_at(t[2]);
