@@ -2,4 +2,5 @@ brepscope_test(measures_tests
   SOURCES
     test_mass_properties.cpp
     test_tessellation.cpp
+    test_angles_distances.cpp
   LIBS brepscope_analysis)

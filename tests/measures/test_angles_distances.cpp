@@ -1,0 +1,260 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "brepscope/analysis/measures/measures.hpp"
+#include "fixtures.hpp"
+
+using namespace brepscope;
+using namespace brepscope::topology;
+using namespace brepscope::analysis::measures;
+using namespace measures_test;
+
+namespace {
+
+constexpr double kAngleEps = 1e-9;  // degrees
+constexpr double kRel = 1e-9;
+
+std::vector<double> all_vertex_angles(const Model& m, FaceId f) {
+    std::vector<double> out;
+    for (const LoopId l : face_loops(m, f)) {
+        for (const VertexAngle& a : loop_vertex_angles(m, l, Tolerance())) {
+            out.push_back(a.degrees);
+        }
+    }
+    return out;
+}
+
+std::size_t count_near(const std::vector<double>& v, double x) {
+    return static_cast<std::size_t>(
+        std::count_if(v.begin(), v.end(), [&](double a) { return std::abs(a - x) < kAngleEps; }));
+}
+
+}  // namespace
+
+TEST_CASE("box: every vertex angle and dihedral angle is 90") {
+    Model m;
+    make_box(m, random_frame(1), 1, 2, 3);
+    for (const FaceId f : m.faces()) {
+        const auto a = all_vertex_angles(m, f);
+        CHECK(a.size() == 4);
+        CHECK(count_near(a, 90.0) == 4);
+    }
+    for (const EdgeId e : m.edges()) {
+        for (const double frac : {0.0, 0.3, 1.0}) {
+            const Edge& ed = m.edge(e);
+            const auto d = dihedral_angle(m, e, ed.range.lo + frac * ed.range.length(), Tolerance());
+            REQUIRE(d);
+            CHECK(std::abs(*d - 90.0) < kAngleEps);
+        }
+    }
+}
+
+TEST_CASE("L-bracket: a 270 vertex on each cap, a 270 (concave) edge") {
+    Model m;
+    l_bracket(m, random_frame(2));
+    std::size_t caps = 0;
+    for (const FaceId f : m.faces()) {
+        const auto a = all_vertex_angles(m, f);
+        if (a.size() == 6) {
+            ++caps;
+            CHECK(count_near(a, 90.0) == 5);
+            CHECK(count_near(a, 270.0) == 1);
+        } else {
+            CHECK(count_near(a, 90.0) == 4);
+        }
+    }
+    CHECK(caps == 2);
+    std::vector<double> d;
+    for (const EdgeId e : m.edges()) {
+        d.push_back(dihedral_angle(m, e, Tolerance()).value());
+    }
+    CHECK(d.size() == 18);
+    CHECK(count_near(d, 270.0) == 1);
+    CHECK(count_near(d, 90.0) == 17);
+}
+
+TEST_CASE("cylinder meeting planes tangentially: 180") {
+    Model m;
+    slot(m, random_frame(3));
+    std::vector<double> d;
+    for (const EdgeId e : m.edges()) {
+        d.push_back(dihedral_angle(m, e, Tolerance()).value());
+    }
+    // Two vertical edges where the half-cylinder meets the flat sides.
+    CHECK(count_near(d, 180.0) == 2);
+    CHECK(count_near(d, 90.0) == d.size() - 2);
+    for (const FaceId f : m.faces()) {
+        if (std::holds_alternative<Plane>(m.face_surface(f)) && all_vertex_angles(m, f).size() == 4) {
+            const auto a = all_vertex_angles(m, f);
+            if (count_near(a, 180.0) == 2) {
+                CHECK(count_near(a, 90.0) == 2);  // a cap: line-arc junctions are smooth
+            }
+        }
+    }
+}
+
+TEST_CASE("wedge with a 15-degree edge: a bad angle") {
+    Model m;
+    wedge(m, random_frame(4), 15.0);
+    std::vector<double> d;
+    for (const EdgeId e : m.edges()) {
+        d.push_back(dihedral_angle(m, e, Tolerance()).value());
+    }
+    CHECK(count_near(d, 15.0) == 1);
+    CHECK(count_near(d, 75.0) == 1);
+    CHECK(count_near(d, 90.0) == 7);
+    std::size_t fifteen = 0;
+    for (const FaceId f : m.faces()) {
+        fifteen += count_near(all_vertex_angles(m, f), 15.0);
+    }
+    CHECK(fifteen == 2);  // top and bottom caps
+}
+
+TEST_CASE("seams and degenerate edges are not measured") {
+    Model m;
+    make_sphere(m, random_frame(5), 1.0);
+    for (const EdgeId e : m.edges()) {
+        CHECK_FALSE(dihedral_angle(m, e, Tolerance()));
+    }
+    for (const FaceId f : m.faces()) {
+        CHECK(all_vertex_angles(m, f).empty());
+    }
+    Model c;
+    make_cylinder(c, random_frame(6), 1.0, 2.0);
+    std::size_t measured = 0;
+    for (const EdgeId e : c.edges()) {
+        if (const auto d = dihedral_angle(c, e, Tolerance())) {
+            CHECK(std::abs(*d - 90.0) < kAngleEps);
+            ++measured;
+        } else {
+            CHECK(is_seam(c, e));
+        }
+    }
+    CHECK(measured == 2);
+}
+
+TEST_CASE("lengths and perimeters") {
+    Model m;
+    plate_with_holes(m, random_frame(7));
+    for (const FaceId f : m.faces()) {
+        if (face_loops(m, f).size() == 3) {  // a cap
+            CHECK(std::abs(face_perimeter(m, f) - (32 + 2 * kPi * 1.5)) < kRel * 40);
+            const auto outer = outer_loop(m, f).value();
+            CHECK(std::abs(loop_perimeter(m, outer) - 32) < kRel * 32);
+        }
+    }
+    Model c;
+    make_cylinder(c, random_frame(8), 1.5, 2.0);
+    for (const FaceId f : c.faces()) {
+        if (std::holds_alternative<CylindricalSurface>(c.face_surface(f))) {
+            CHECK(std::abs(face_perimeter(c, f) - 2 * 2 * kPi * 1.5) < kRel * 20);
+            CHECK(std::abs(face_perimeter(c, f, Seams::include) - (6 * kPi + 4.0)) < kRel * 20);
+        }
+    }
+}
+
+TEST_CASE("distance between the two circles of a thin annulus") {
+    const double ro = 2.0, ri = 1.9;
+    const Frame f = random_frame(9);
+    Model m;
+    const ProfileLoop outer = {arc_from({ro, 0}, {0, 0})};
+    const ProfileLoop hole = {arc_from({ri, 0}, {0, 0})};
+    const ProfileLoop loops[] = {outer, hole};
+    make_extrusion(m, f, loops, 0.5);
+    std::size_t checked = 0;
+    for (const FaceId face : m.faces()) {
+        const auto ls = face_loops(m, face);
+        if (ls.size() != 2 || !std::holds_alternative<Plane>(m.face_surface(face))) {
+            continue;
+        }
+        const auto d = loop_distance(m, ls[0], ls[1], Tolerance());
+        REQUIRE(d);
+        CHECK(std::abs(d->distance - (ro - ri)) < 1e-9);
+        CHECK(std::abs((d->a - d->b).norm() - d->distance) < 1e-12);
+        const Vector3 la = f.to_local(d->a), lb = f.to_local(d->b);
+        CHECK(std::abs(std::hypot(la.x(), la.y()) - ro) + std::abs(std::hypot(lb.x(), lb.y()) - ri) <
+              2e-9);
+        ++checked;
+    }
+    CHECK(checked == 2);
+}
+
+TEST_CASE("distance from a hole to a nearby outer boundary, with its location") {
+    const Frame f = random_frame(10);
+    Model m;
+    const ProfileLoop outer = {line_from({0, 0}), line_from({10, 0}), line_from({10, 6}),
+                               line_from({0, 6})};
+    const ProfileLoop hole = {arc_from({2.25, 3}, {1.25, 3})};
+    const ProfileLoop loops[] = {outer, hole};
+    make_extrusion(m, f, loops, 1.0);
+    std::size_t checked = 0;
+    for (const FaceId face : m.faces()) {
+        const auto ls = face_loops(m, face);
+        if (ls.size() != 2) {
+            continue;
+        }
+        const auto d = loop_distance(m, ls[0], ls[1], Tolerance());
+        REQUIRE(d);
+        CHECK(std::abs(d->distance - 0.25) < 1e-9);
+        const Vector3 la = f.to_local(d->a), lb = f.to_local(d->b);
+        const Vector3 on_outer = m.loop(ls[0]).outer ? la : lb;
+        const Vector3 on_hole = m.loop(ls[0]).outer ? lb : la;
+        CHECK(std::abs(on_outer.x()) < 1e-9);
+        CHECK(std::abs(on_outer.y() - 3) < 1e-6);
+        CHECK(std::abs(on_hole.x() - 0.25) < 1e-9);
+        ++checked;
+    }
+    CHECK(checked == 2);
+}
+
+TEST_CASE("edge to edge distance: skew lines") {
+    Model m;
+    const VertexId a0 = m.add_vertex({0, 0, 0}), a1 = m.add_vertex({1, 0, 0});
+    const VertexId b0 = m.add_vertex({0.5, -1, 2}), b1 = m.add_vertex({0.5, 1, 2});
+    const EdgeId ea = add_line_edge(m, a0, a1), eb = add_line_edge(m, b0, b1);
+    const auto d = edge_distance(m, ea, eb, Tolerance());
+    REQUIRE(d);
+    CHECK(std::abs(d->distance - 2.0) < 1e-12);
+    CHECK((d->a - Point3(0.5, 0, 0)).norm() < 1e-9);
+    CHECK((d->b - Point3(0.5, 0, 2)).norm() < 1e-9);
+}
+
+TEST_CASE("tight bounding boxes from the geometry") {
+    const Tolerance tol;
+    {
+        const Frame f = random_frame(11);
+        const double r = 1.5, h = 2.0;
+        Model m;
+        const SolidId s = make_cylinder(m, f, r, h);
+        const Box3 box = solid_box(m, s, tol);
+        const Point3 c0 = f.origin(), c1 = f.origin() + h * f.z();
+        for (int k = 0; k < 3; ++k) {
+            const double ext = r * std::sqrt(1 - f.z()[k] * f.z()[k]);
+            CHECK(std::abs(box.min()[k] - (std::min(c0[k], c1[k]) - ext)) < 1e-9);
+            CHECK(std::abs(box.max()[k] - (std::max(c0[k], c1[k]) + ext)) < 1e-9);
+        }
+    }
+    {
+        const Frame f = random_frame(12);
+        Model m;
+        const SolidId s = make_sphere(m, f, 1.25);
+        const Box3 box = solid_box(m, s, tol);
+        for (int k = 0; k < 3; ++k) {
+            CHECK(std::abs(box.min()[k] - (f.origin()[k] - 1.25)) < 1e-9);
+            CHECK(std::abs(box.max()[k] - (f.origin()[k] + 1.25)) < 1e-9);
+        }
+    }
+    {
+        const Frame f = random_frame(13);
+        const double R = 3.0, r = 0.5;
+        Model m;
+        const SolidId s = make_torus(m, f, R, r);
+        const Box3 box = solid_box(m, s, tol);
+        for (int k = 0; k < 3; ++k) {
+            const double ext = R * std::sqrt(1 - f.z()[k] * f.z()[k]) + r;
+            CHECK(std::abs(box.min()[k] - (f.origin()[k] - ext)) < 1e-9);
+            CHECK(std::abs(box.max()[k] - (f.origin()[k] + ext)) < 1e-9);
+        }
+    }
+}
