@@ -92,7 +92,8 @@ inline SolidId seamless_cylinder(Model& m, const Frame& f, double r, double h) {
     const EdgeId e1 = add_arc_edge(m, v1, v1, c1, 0.0, 2 * kPi);
     const Tolerance tol;
     const SurfaceId cyl = m.add_surface(CylindricalSurface(f, r));
-    const LoopSpec side[] = {{{{e0, true, std::nullopt}}, true}, {{{e1, false, std::nullopt}}, false}};
+    const LoopSpec side[] = {{{{e0, true, std::nullopt}}, true},
+                             {{{e1, false, std::nullopt}}, false}};
     add_face_from_loops(m, shell, cyl, true, side, tol);
     const LoopSpec bottom[] = {{{{e0, false, std::nullopt}}, true}};
     add_face_from_loops(m, shell, m.add_surface(Plane(f)), false, bottom, tol);

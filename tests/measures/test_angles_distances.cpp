@@ -43,7 +43,8 @@ TEST_CASE("box: every vertex angle and dihedral angle is 90") {
     for (const EdgeId e : m.edges()) {
         for (const double frac : {0.0, 0.3, 1.0}) {
             const Edge& ed = m.edge(e);
-            const auto d = dihedral_angle(m, e, ed.range.lo + frac * ed.range.length(), Tolerance());
+            const auto d =
+                dihedral_angle(m, e, ed.range.lo + frac * ed.range.length(), Tolerance());
             REQUIRE(d);
             CHECK(std::abs(*d - 90.0) < kAngleEps);
         }
@@ -85,7 +86,8 @@ TEST_CASE("cylinder meeting planes tangentially: 180") {
     CHECK(count_near(d, 180.0) == 2);
     CHECK(count_near(d, 90.0) == d.size() - 2);
     for (const FaceId f : m.faces()) {
-        if (std::holds_alternative<Plane>(m.face_surface(f)) && all_vertex_angles(m, f).size() == 4) {
+        if (std::holds_alternative<Plane>(m.face_surface(f)) &&
+            all_vertex_angles(m, f).size() == 4) {
             const auto a = all_vertex_angles(m, f);
             if (count_near(a, 180.0) == 2) {
                 CHECK(count_near(a, 90.0) == 2);  // a cap: line-arc junctions are smooth
@@ -173,7 +175,8 @@ TEST_CASE("distance between the two circles of a thin annulus") {
         CHECK(std::abs(d->distance - (ro - ri)) < 1e-9);
         CHECK(std::abs((d->a - d->b).norm() - d->distance) < 1e-12);
         const Vector3 la = f.to_local(d->a), lb = f.to_local(d->b);
-        CHECK(std::abs(std::hypot(la.x(), la.y()) - ro) + std::abs(std::hypot(lb.x(), lb.y()) - ri) <
+        CHECK(std::abs(std::hypot(la.x(), la.y()) - ro) +
+                  std::abs(std::hypot(lb.x(), lb.y()) - ri) <
               2e-9);
         ++checked;
     }

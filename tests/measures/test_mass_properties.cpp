@@ -25,12 +25,11 @@ struct Expected {
     Point3 centroid;  // in the part's own frame
 };
 
-void check_solid(const Model& m, SolidId s, const Frame& f, const Expected& e,
-                 const char* what) {
+void check_solid(const Model& m, SolidId s, const Frame& f, const Expected& e, const char* what) {
     const Tolerance tol;
     const MassProperties mp = solid_mass_properties(m, s, tol);
-    INFO(what << ": area " << mp.area << " (" << rel(mp.area, e.area) << "), volume "
-              << mp.volume << " (" << rel(mp.volume, e.volume) << ")");
+    INFO(what << ": area " << mp.area << " (" << rel(mp.area, e.area) << "), volume " << mp.volume
+              << " (" << rel(mp.volume, e.volume) << ")");
     for (const auto& [face, why] : mp.failed_faces) {
         INFO("face " << face.value() << ": " << why);
         CHECK(false);
@@ -97,8 +96,8 @@ TEST_CASE("cone with apex, and frustum") {
         const double r1 = 2.0, r2 = 0.5;
         const double sl = std::sqrt((r1 - r2) * (r1 - r2) + h * h);
         const double vol = kPi * h * (r1 * r1 + r1 * r2 + r2 * r2) / 3;
-        const double zc = h * (r1 * r1 + 2 * r1 * r2 + 3 * r2 * r2) /
-                          (4 * (r1 * r1 + r1 * r2 + r2 * r2));
+        const double zc =
+            h * (r1 * r1 + 2 * r1 * r2 + 3 * r2 * r2) / (4 * (r1 * r1 + r1 * r2 + r2 * r2));
         Model m;
         const Frame f = random_frame(12);
         const SolidId s = make_cone(m, f, r1, r2, h);
@@ -137,9 +136,9 @@ TEST_CASE("plate with holes") {
     const double holes = kPi * (1.0 + 0.25);
     const double area = 2 * (60 - holes) + 32 + 2 * kPi * 1.5;
     // Centroid: plate minus holes.
-    const Vector3 cx = (60 * Vector3(5, 3, 0.5) - kPi * Vector3(3, 3, 0.5) -
-                        0.25 * kPi * Vector3(7, 3, 0.5)) /
-                       (60 - holes);
+    const Vector3 cx =
+        (60 * Vector3(5, 3, 0.5) - kPi * Vector3(3, 3, 0.5) - 0.25 * kPi * Vector3(7, 3, 0.5)) /
+        (60 - holes);
     check_solid(m, s, f, {area, 60 - holes, cx}, "plate with holes");
     check_solid(without_pcurves(m), s, f, {area, 60 - holes, cx},
                 "plate with holes without p-curves");
@@ -209,9 +208,9 @@ TEST_CASE("quadrature order refinement on a trimmed B-spline face and a sphere")
     for (int n = 1; n <= 7; ++n) {
         MassOptions opt;
         opt.gauss_points = n;
-        const double ea = rel(*analysis::measures::face_area(m, face, Tolerance(), opt), kPi * r * r);
-        const double es =
-            rel(solid_mass_properties(ms, sphere, Tolerance(), opt).area, 4 * kPi);
+        const double ea =
+            rel(*analysis::measures::face_area(m, face, Tolerance(), opt), kPi * r * r);
+        const double es = rel(solid_mass_properties(ms, sphere, Tolerance(), opt).area, 4 * kPi);
         INFO("gauss points " << n << ": B-spline disk " << ea << ", sphere " << es);
         // The B-spline disk levels off near 1e-10 (its boundary is found by point
         // inversion, not written as a p-curve): monotone down to 1e-9.
@@ -249,7 +248,9 @@ TEST_CASE("validator hook: shell volume sign") {
     REQUIRE(v);
     CHECK(*v == Approx(1.0).epsilon(1e-12));
     CheckOptions opt;
-    opt.shell_volume = [](const Model& mm, ShellId id) { return shell_volume(mm, id, Tolerance()); };
+    opt.shell_volume = [](const Model& mm, ShellId id) {
+        return shell_volume(mm, id, Tolerance());
+    };
     CHECK(check(m, Tolerance(), opt).empty());
     // Inverting every face makes the volume negative.
     for (const FaceId fc : m.faces()) {

@@ -141,7 +141,8 @@ TEST_CASE("tessellations of closed solids are watertight and consistently orient
         CHECK(use.watertight());
         // Every face got triangles.
         std::set<FaceId> seen(mesh.triangle_faces.begin(), mesh.triangle_faces.end());
-        CHECK(seen.size() == static_cast<std::size_t>(std::distance(m.faces().begin(), m.faces().end())));
+        CHECK(seen.size() ==
+              static_cast<std::size_t>(std::distance(m.faces().begin(), m.faces().end())));
         // Without p-curves too (projected boundaries).
         const Mesh bare = tessellate(without_pcurves(m), Tolerance());
         CHECK(mesh_edge_use(bare).watertight());
@@ -165,8 +166,10 @@ TEST_CASE("mesh volume converges to the exact volume, triangles lie within the d
             vol += a.dot(b.cross(c)) / 6.0;
             worst = std::max(worst, std::abs(((a + b + c) / 3.0).norm() - r));
         }
-        const double err = std::abs(vol - 4.0 / 3.0 * kPi * r * r * r) / (4.0 / 3.0 * kPi * r * r * r);
-        INFO("deviation " << dev << ": mesh volume error " << err << ", worst centroid sag " << worst);
+        const double err =
+            std::abs(vol - 4.0 / 3.0 * kPi * r * r * r) / (4.0 / 3.0 * kPi * r * r * r);
+        INFO("deviation " << dev << ": mesh volume error " << err << ", worst centroid sag "
+                          << worst);
         CHECK(vol > 0.0);  // outward orientation
         CHECK(worst <= dev * 1.01);
         CHECK(err < prev);

@@ -70,8 +70,7 @@ Vector3 in_plane(const Vector3& v, const Vector3& n) {
 
 std::optional<double> vertex_angle(const Model& m, HalfEdgeId in, const Tolerance& tol) {
     const HalfEdgeId out = m.half_edge(in).next;
-    if (!m.contains(out) || skipped(m, m.half_edge(in).edge) ||
-        skipped(m, m.half_edge(out).edge)) {
+    if (!m.contains(out) || skipped(m, m.half_edge(in).edge) || skipped(m, m.half_edge(out).edge)) {
         return std::nullopt;
     }
     const double t_in = m.end_parameter(in), t_out = m.start_parameter(out);

@@ -53,8 +53,8 @@ Element sample(const Model& m, EdgeId e) {
     for (int i = 0; i < n; ++i) {
         const double tm = 0.5 * (el.params[static_cast<std::size_t>(i)] +
                                  el.params[static_cast<std::size_t>(i + 1)]);
-        const Point3 mid = 0.5 * (el.pts[static_cast<std::size_t>(i)] +
-                                  el.pts[static_cast<std::size_t>(i + 1)]);
+        const Point3 mid =
+            0.5 * (el.pts[static_cast<std::size_t>(i)] + el.pts[static_cast<std::size_t>(i + 1)]);
         // Twice the midpoint sag bounds the sag of a smooth short arc.
         el.sag = std::max(el.sag, 2.0 * (point(c, tm) - mid).norm());
     }
@@ -204,8 +204,8 @@ struct Candidate {
     double sa, sb;  // parameters along the curves (from the polyline)
 };
 
-void refine(const Model& m, const Element& a, const Element& b, Candidate c,
-            const Tolerance& tol, ClosestPair* best) {
+void refine(const Model& m, const Element& a, const Element& b, Candidate c, const Tolerance& tol,
+            ClosestPair* best) {
     ClosestPair cp;
     cp.edge_a = a.edge;
     cp.edge_b = b.edge;
@@ -296,8 +296,7 @@ std::optional<ClosestPair> closest(const Model& m, const std::vector<Element>& e
                         }
                         return el.params[idx] + f * (el.params[idx + 1] - el.params[idx]);
                     };
-                    c = {d, s.element, t.element, param(el_a, s.index, u),
-                         param(el_b, t.index, w)};
+                    c = {d, s.element, t.element, param(el_a, s.index, u), param(el_b, t.index, w)};
                 }
             }
         }

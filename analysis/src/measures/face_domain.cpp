@@ -349,8 +349,8 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                 // No image at all: the pole junction is closed along the singular line below.
                 continue;
             }
-            pc.source = degenerate ? UvSource::pole
-                                   : (trust ? UvSource::pcurve : UvSource::projected);
+            pc.source =
+                degenerate ? UvSource::pole : (trust ? UvSource::pcurve : UvSource::projected);
             if (pc.source == UvSource::projected) {
                 out.from_pcurves = false;
             }
@@ -433,7 +433,8 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                 dl.source.back() = UvSource::pole;
                 for (int i = 1; i < kDegenerateEdgeSegments; ++i) {
                     BoundaryPoint q = a;
-                    q.uv = a.uv + (p.uv - a.uv) * (static_cast<double>(i) / kDegenerateEdgeSegments);
+                    q.uv =
+                        a.uv + (p.uv - a.uv) * (static_cast<double>(i) / kDegenerateEdgeSegments);
                     dl.points.push_back(q);
                     dl.source.push_back(UvSource::pole);
                     dl.offset.push_back(Vector2::Zero());

@@ -11,10 +11,10 @@ namespace brepscope::analysis::measures {
 namespace {
 
 // glTF 2.0 constants (the specification's enumerations).
-constexpr std::uint32_t kGlbMagic = 0x46546C67;      // "glTF"
+constexpr std::uint32_t kGlbMagic = 0x46546C67;  // "glTF"
 constexpr std::uint32_t kGlbVersion = 2;
-constexpr std::uint32_t kChunkJson = 0x4E4F534A;     // "JSON"
-constexpr std::uint32_t kChunkBin = 0x004E4942;      // "BIN\0"
+constexpr std::uint32_t kChunkJson = 0x4E4F534A;  // "JSON"
+constexpr std::uint32_t kChunkBin = 0x004E4942;   // "BIN\0"
 constexpr int kComponentFloat = 5126;
 constexpr int kComponentUnsignedInt = 5125;
 constexpr int kTargetArrayBuffer = 34962;

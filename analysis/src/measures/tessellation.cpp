@@ -140,8 +140,7 @@ FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling
             const Point3 p0 = position(t[0]), p1 = position(t[1]), p2 = position(t[2]);
             // A triangle smaller than the deviation cannot be improved by splitting it (near
             // an apex the normals turn over any distance).
-            const double size =
-                std::max({(p1 - p0).norm(), (p2 - p1).norm(), (p0 - p2).norm()});
+            const double size = std::max({(p1 - p0).norm(), (p2 - p1).norm(), (p0 - p2).norm()});
             if (size <= dev) {
                 continue;
             }

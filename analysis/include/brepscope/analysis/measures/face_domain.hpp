@@ -51,8 +51,8 @@ struct ModelSampling {
     double angle_tolerance = 0.0;
     int refinement_passes = 0;
     std::vector<Point3> nodes;
-    std::vector<EdgeSamples> edges;      ///< by edge index (empty: not sampled)
-    std::vector<NodeId> vertex_nodes;    ///< by vertex index
+    std::vector<EdgeSamples> edges;    ///< by edge index (empty: not sampled)
+    std::vector<NodeId> vertex_nodes;  ///< by vertex index
 };
 
 /// Bounding-box diagonal of the model's vertices and sampled edge curves: the "size" that

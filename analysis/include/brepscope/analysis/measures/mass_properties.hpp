@@ -16,8 +16,10 @@ namespace brepscope::analysis::measures {
 inline constexpr int kDefaultGaussPoints = 8;
 /// The quadrature triangulation is coarser than a display mesh: the integrand is smooth and
 /// the rule is high order, so triangles only need to resolve it, not the silhouette. A
-/// chordal deviation of 1 % of the model size with a 30-degree normal turn.
-inline constexpr double kMassRelativeChordalDeviation = 1e-2;
+/// 30-degree normal turn per triangle (the integrands are then low-frequency trigonometric
+/// or polynomial over each triangle) and a chordal deviation of 10 % of the model size,
+/// which only matters for faces whose normals barely turn.
+inline constexpr double kMassRelativeChordalDeviation = 1e-1;
 inline constexpr double kMassAngleTolerance = 0.5235987755982988;
 
 struct MassOptions {
@@ -32,10 +34,10 @@ struct MassOptions {
 /// boundary chord and the exact p-curve (or projected edge), so the trimmed domain is
 /// integrated exactly, not its polygon. r = x − reference, n the unit face normal.
 struct FaceIntegrals {
-    double area = 0.0;                            ///< ∫ dA
-    Vector3 first_moment = Vector3::Zero();       ///< ∫ r dA
-    double flux = 0.0;                            ///< ∫ r·n dA (3 × the cone volume)
-    Vector3 second_flux = Vector3::Zero();        ///< (∫ r_x² n_x dA, ∫ r_y² n_y dA, ∫ r_z² n_z dA)
+    double area = 0.0;                       ///< ∫ dA
+    Vector3 first_moment = Vector3::Zero();  ///< ∫ r dA
+    double flux = 0.0;                       ///< ∫ r·n dA (3 × the cone volume)
+    Vector3 second_flux = Vector3::Zero();  ///< (∫ r_x² n_x dA, ∫ r_y² n_y dA, ∫ r_z² n_z dA)
     /// |high-order − lower-order rule| (the rule with two points fewer per direction), a
     /// conservative bound on the error of the values above.
     double area_error = 0.0;

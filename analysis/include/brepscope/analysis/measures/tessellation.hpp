@@ -68,8 +68,7 @@ struct MeshEdgeUse {
     /// Triangles with two equal vertices (none in tessellate()'s output).
     std::size_t degenerate_triangles = 0;
     bool watertight() const {
-        return used_once == 0 && used_more == 0 && same_direction == 0 &&
-               degenerate_triangles == 0;
+        return used_once == 0 && used_more == 0 && same_direction == 0 && degenerate_triangles == 0;
     }
 };
 MeshEdgeUse mesh_edge_use(const Mesh& mesh);
