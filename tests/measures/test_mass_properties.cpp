@@ -260,3 +260,41 @@ TEST_CASE("validator hook: shell volume sign") {
     REQUIRE(vi);
     CHECK(*vi == Approx(-1.0).epsilon(1e-12));
 }
+
+TEST_CASE("box whose top face lies on a B-spline surface (projected boundary)") {
+    Model m;
+    const SolidId s = make_box(m, Frame(), 1, 1, 1);
+    std::size_t replaced = 0;
+    for (const FaceId f : m.faces()) {
+        const auto* pl = std::get_if<Plane>(&m.face_surface(f));
+        REQUIRE(pl);
+        const Vector3 outward = m.face(f).same_sense ? pl->normal() : Vector3(-pl->normal());
+        if (outward.z() < 0.5) {
+            continue;
+        }
+        // A bicubic patch on the plane z = 1 over [-0.2, 1.3]^2, non-affinely parametrised,
+        // normal +z.
+        const Frame fr(Point3(-0.2, -0.2, 1.0), Vector3::UnitZ(), Vector3::UnitX());
+        const BSplineSurface bs = planar_bspline(fr);
+        std::vector<Point3> poles = bs.poles();
+        for (Point3& p : poles) {
+            p.x() = -0.2 + 1.5 * (p.x() + 0.2);
+            p.y() = -0.2 + 1.5 * (p.y() + 0.2);
+        }
+        m.raw(m.face(f).surface) = BSplineSurface(3, 3, bs.u_knots(), bs.v_knots(), 4, 4, poles);
+        m.raw(f).same_sense = true;
+        for (const LoopId l : face_loops(m, f)) {
+            for (const HalfEdgeId h : loop_half_edges(m, l)) {
+                m.raw(h).pcurve = PCurveId();
+            }
+        }
+        ++replaced;
+    }
+    REQUIRE(replaced == 1);
+    const MassProperties mp = solid_mass_properties(m, s, Tolerance());
+    REQUIRE(mp.ok());
+    CHECK(rel(mp.area, 6.0) < kRel);
+    CHECK(rel(mp.volume, 1.0) < kRel);
+    CHECK((mp.centroid - Point3(0.5, 0.5, 0.5)).norm() < kRel);
+    CHECK(mesh_edge_use(tessellate(m, Tolerance())).watertight());
+}

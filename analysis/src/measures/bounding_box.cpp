@@ -101,16 +101,15 @@ Box3 edge_box(const Model& m, EdgeId e, const Tolerance&) {
     return box;
 }
 
-Box3 face_box(const Model& m, FaceId f, const Tolerance& tol) {
+namespace {
+
+// Box of one face given edge samples covering its edges.
+Box3 face_box_sampled(const Model& m, FaceId f, const ModelSampling& sampling,
+                      const Tolerance& tol) {
     Box3 box;
-    const std::vector<EdgeId> edges = face_edges(m, f);
-    for (const EdgeId e : edges) {
+    for (const EdgeId e : face_edges(m, f)) {
         box.extend(edge_box(m, e, tol));
     }
-    MassOptions mo;
-    TessellationOptions topt = mo.tessellation;
-    topt.chordal_deviation = mo.relative_chordal_deviation * model_size(m);
-    const ModelSampling sampling = sample_edges(m, tol, topt, edges);
     const FaceTriangulation tri = triangulate_face(m, f, sampling, tol);
     if (!tri.ok()) {
         return box;
@@ -170,10 +169,31 @@ Box3 face_box(const Model& m, FaceId f, const Tolerance& tol) {
     return box;
 }
 
+ModelSampling box_sampling(const Model& m, std::span<const FaceId> faces, const Tolerance& tol) {
+    MassOptions mo;
+    TessellationOptions topt = mo.tessellation;
+    topt.chordal_deviation = mo.relative_chordal_deviation * model_size(m);
+    std::vector<EdgeId> edges;
+    for (const FaceId f : faces) {
+        for (const EdgeId e : face_edges(m, f)) {
+            edges.push_back(e);
+        }
+    }
+    return sample_edges(m, tol, topt, edges);
+}
+
+}  // namespace
+
+Box3 face_box(const Model& m, FaceId f, const Tolerance& tol) {
+    const FaceId one[] = {f};
+    return face_box_sampled(m, f, box_sampling(m, one, tol), tol);
+}
+
 Box3 faces_box(const Model& m, std::span<const FaceId> faces, const Tolerance& tol) {
+    const ModelSampling sampling = box_sampling(m, faces, tol);
     Box3 box;
     for (const FaceId f : faces) {
-        box.extend(face_box(m, f, tol));
+        box.extend(face_box_sampled(m, f, sampling, tol));
     }
     return box;
 }
