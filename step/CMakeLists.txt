@@ -18,3 +18,5 @@ brepscope_library(brepscope_step step SOURCES
 target_link_libraries(brepscope_step PUBLIC brepscope_kernel)
 # STEP → kernel B-Rep import (issue 5).
 target_sources(brepscope_step PRIVATE src/import/importer.cpp)
+# STEP export (issue 5).
+target_sources(brepscope_step PRIVATE src/export/exporter.cpp)
