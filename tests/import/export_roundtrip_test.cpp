@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -290,6 +292,82 @@ TEST_CASE("export round trip: every curve and surface kind") {
     CHECK(bytes.find("SURFACE_OF_LINEAR_EXTRUSION(") != std::string::npos);
 }
 
+namespace {
+
+// A tetrahedron with corners o, o + s x, o + s y, o + s z in `sh`: its faces on outward
+// planes; a cavity's faces point inwards (into the cavity), as planes of the opposite sense.
+void add_tetra(Model& m, ShellId sh, double s, double o, bool cavity) {
+    const Point3 p[4] = {{o, o, o}, {o + s, o, o}, {o, o + s, o}, {o, o, o + s}};
+    VertexId v[4];
+    for (int i = 0; i < 4; ++i)
+        v[i] = m.add_vertex(p[i]);
+    std::map<std::pair<int, int>, EdgeId> edges;
+    auto coedge = [&](int a, int b) {
+        const std::pair<int, int> key = std::minmax(a, b);
+        if (!edges.count(key))
+            edges[key] = add_line_edge(m, v[key.first], v[key.second]);
+        return CoedgeSpec{edges[key], a == key.first, std::nullopt};
+    };
+    const int tris[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};  // outward
+    for (const auto& t : tris) {
+        const int a = t[0], b = cavity ? t[2] : t[1], c = cavity ? t[1] : t[2];
+        const Vector3 n = (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]);
+        const SurfaceId pl = m.add_surface(Plane(Frame(p[a], n, p[t[1]] - p[t[0]])));
+        const LoopSpec loop{{coedge(a, b), coedge(b, c), coedge(c, a)}, true};
+        add_face_from_loops(m, sh, pl, !cavity, std::span<const LoopSpec>(&loop, 1), kTol);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("export round trip: a solid with a void (BREP_WITH_VOIDS)") {
+    Model m;
+    const SolidId s = m.add_solid();
+    add_tetra(m, m.add_shell(s, true, false), 10.0, 0.0, false);
+    add_tetra(m, m.add_shell(s, true, true), 1.0, 1.0, true);
+    const std::string bytes = write_string(m, Schema::ap214);
+    CHECK(bytes.find("BREP_WITH_VOIDS(") != std::string::npos);
+    CHECK(bytes.find("ORIENTED_CLOSED_SHELL('',*,") != std::string::npos);
+    const ImportResult r = import_part21(bytes, "void.stp");
+    REQUIRE(r.error_count() == 0);
+    REQUIRE(r.solids.size() == 1);
+    const auto sa = solid_shells(m, s);
+    const auto sb = solid_shells(r.model, r.solids[0].solid);
+    REQUIRE(sb.size() == 2);
+    CHECK_FALSE(r.model.shell(sb[0]).is_void);
+    CHECK(r.model.shell(sb[1]).is_void);
+    for (std::size_t i = 0; i < 2; ++i)
+        check_shell(m, sa[i], r.model, sb[i]);
+    // The void's faces keep pointing into the cavity, and its loops keep their direction.
+    for (FaceId f : shell_faces(r.model, sb[1]))
+        CHECK_FALSE(r.model.face(f).same_sense);
+    const auto fa = shell_faces(m, sa[1]);
+    const auto fb = shell_faces(r.model, sb[1]);
+    for (std::size_t i = 0; i < fa.size(); ++i) {
+        const auto ha = loop_half_edges(m, *outer_loop(m, fa[i]));
+        const auto hb = loop_half_edges(r.model, *outer_loop(r.model, fb[i]));
+        REQUIRE(ha.size() == hb.size());
+        for (std::size_t k = 0; k < ha.size(); ++k)
+            CHECK(kTol.same_point(m.vertex(m.start_vertex(ha[k])).point,
+                                  r.model.vertex(r.model.start_vertex(hb[k])).point));
+    }
+}
+
+TEST_CASE("export: write() to a file gives write_string()'s bytes") {
+    Model m;
+    make_torus(m, Frame(), 5.0, 1.0);
+    const auto path = std::filesystem::temp_directory_path() / "brepscope_export_test.stp";
+    write(m, path, Schema::ap203);
+    std::ifstream f(path, std::ios::binary);
+    const std::string read((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    CHECK(read == write_string(m, Schema::ap203));
+    const ImportResult r = import_file(path);
+    CHECK(r.error_count() == 0);
+    CHECK(r.solids.size() == 1);
+    std::filesystem::remove(path);
+    CHECK_THROWS(write(m, std::filesystem::path("/nonexistent-dir/x.stp"), Schema::ap214));
+}
+
 TEST_CASE("export round trip: a solid placed twice is one definition and two instances") {
     Model m;
     const SolidId s = make_cylinder(m, Frame(), 2.0, 5.0);
@@ -424,6 +502,19 @@ TEST_CASE("export round trip: every corpus file (read, write, read)") {
         std::sort(k2.begin(), k2.end());
         const bool same_solids = k1 == k2;
         CHECK(same_solids);
+        // Geometry: where both expansions list the solids alike, face by face and edge by
+        // edge (same_surface, same_curve, same ends, range and sense).
+        if (same_solids && r1.solids.size() == r2.solids.size()) {
+            for (std::size_t i = 0; i < r1.solids.size(); ++i) {
+                if (solid_key(r1.model, r1.solids[i].solid) !=
+                    solid_key(r2.model, r2.solids[i].solid))
+                    continue;
+                const auto s1 = solid_shells(r1.model, r1.solids[i].solid);
+                const auto s2 = solid_shells(r2.model, r2.solids[i].solid);
+                for (std::size_t k = 0; k < s1.size() && k < s2.size(); ++k)
+                    check_shell(r1.model, s1[k], r2.model, s2[k]);
+            }
+        }
         const bool same_curves = curve_kinds(r1.model) == curve_kinds(r2.model);
         CHECK(same_curves);
         // Deterministic: the same model gives the same bytes.
