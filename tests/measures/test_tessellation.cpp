@@ -119,6 +119,13 @@ std::vector<std::pair<const char*, Model>> parts() {
         o.degenerate_pole_edges = false;
         make_sphere(m, random_frame(7), 1.5, o);
     });
+    add("sphere without pole edges, p-curves on one side", [](Model& m) {
+        // Regression: the builder writes both seam uses at the same u; the pole jumps are
+        // resolved by orientation, not taken from a collapsed polygon.
+        BuildOptions o;
+        o.degenerate_pole_edges = false;
+        make_sphere(m, random_frame(5), 1.3, o);
+    });
     add("torus", [](Model& m) { make_torus(m, random_frame(8), 3, 1); });
     add("plate with holes", [](Model& m) { plate_with_holes(m, random_frame(9)); });
     add("L-bracket", [](Model& m) { l_bracket(m, random_frame(10)); });

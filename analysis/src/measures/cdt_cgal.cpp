@@ -84,6 +84,9 @@ std::uint32_t DomainTriangulation::insert(const Point2& p) {
 
 std::vector<std::array<std::uint32_t, 3>> DomainTriangulation::domain_triangles() {
     Cdt& cdt = impl_->cdt;
+    if (cdt.dimension() < 2) {
+        return {};  // collinear or too few points: no area
+    }
     // Nesting depth by flood fill from the infinite face, crossing one constraint per
     // level (CGAL's polygon-with-holes recipe): odd depth is inside the trimmed domain.
     for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) {

@@ -247,7 +247,8 @@ double polygon_area(const std::vector<Piece>& pieces) {
 
 // Chooses the jump (−1, 0 or +1 period) at each pole junction: the loop must close and run
 // the way its face says (outer loops counter-clockwise about the face normal), enclosing
-// the most area. The file's own jumps (all zero) win when they already do.
+// the most area (round-off makes a collapsed polygon's area a tiny number of either sign, so
+// the file's own jumps are not taken just because their area is positive).
 void choose_pole_jumps(const Surface& s, std::vector<Piece>& pieces,
                        const std::vector<std::size_t>& junctions, const std::vector<int>& coords,
                        bool returns, const std::optional<Singularity>& closure_pole,
@@ -288,20 +289,40 @@ void choose_pole_jumps(const Surface& s, std::vector<Piece>& pieces,
         }
         return same_uv(a, b, tol);
     };
+    // A polygon whose area is below this fraction of its (u, v) box diagonal squared has
+    // collapsed (round-off gives it a tiny area of either sign).
+    constexpr double kCollapsedAreaFraction = 1e-9;
+    auto box_scale = [&]() {
+        Eigen::AlignedBox2d b;
+        for (const Piece& pc : pieces) {
+            for (const BoundaryPoint& q : pc.pts) {
+                b.extend(q.uv);
+            }
+        }
+        return b.isEmpty() ? 0.0 : b.diagonal().squaredNorm();
+    };
     std::optional<std::size_t> best;
-    double best_score = 0.0;
+    int best_jumps = 0;
+    double best_area = 0.0;
     for (std::size_t combo = 0; combo < combos; ++combo) {
         apply(combo);
         if (!closes()) {
             continue;
         }
         const double area = polygon_area(pieces) * expected_sign;
-        if (combo == 0 && area > 0.0) {
-            return;  // the file's jumps are consistent
+        if (!(area > kCollapsedAreaFraction * box_scale())) {
+            continue;
         }
-        if (!best || area > best_score) {
+        int jumps = 0;
+        for (std::size_t c = combo; c > 0; c /= 3) {
+            jumps += c % 3 != 0 ? 1 : 0;
+        }
+        // The file's own jumps (combination 0) win when valid; otherwise the fewest jumps,
+        // then the larger area.
+        if (!best || jumps < best_jumps || (jumps == best_jumps && area > best_area)) {
             best = combo;
-            best_score = area;
+            best_jumps = jumps;
+            best_area = area;
         }
     }
     apply(best.value_or(0));
@@ -404,7 +425,10 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
             for (BoundaryPoint& p : pieces[k].pts) {
                 p.uv += off;
             }
-            if (pole) {
+            // Next to a degenerate edge with a p-curve the file says where the pole runs.
+            const bool explicit_pole =
+                pieces[k - 1].source == UvSource::pole || pieces[k].source == UvSource::pole;
+            if (pole && !explicit_pole) {
                 const int c = pole->iso == Singularity::Iso::v_constant ? 0 : 1;
                 if (c == 0 ? is_u_periodic(s) : is_v_periodic(s)) {
                     pole_junctions.push_back(k);

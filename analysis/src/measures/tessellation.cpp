@@ -185,6 +185,9 @@ FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling
         }
         sync();
     }
+    if (out.triangles.empty()) {
+        out.problem = "the (u, v) domain has no area";
+    }
     return out;
 }
 
