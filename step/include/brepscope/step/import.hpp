@@ -53,7 +53,19 @@ struct ImportOptions {
     std::optional<double> target_length_unit_m;
     /// Diagnostics kept; later ones are counted in ImportResult::suppressed_diagnostics.
     std::size_t max_diagnostics = 1000;
+    /// Attach the file's PCURVEs (of SURFACE_CURVE / SEAM_CURVE edge geometry) to the
+    /// half-edges of the faces on their basis surface: 2D LINE, CIRCLE, ELLIPSE and
+    /// B_SPLINE_CURVE_WITH_KNOTS (rational too), angular (u, v) coordinates and conic
+    /// parameters converted to radians, lengths to the model unit. Each p-curve is checked
+    /// same-parameter against its edge's 3D curve (pcurve_deviation within
+    /// kPCurveAcceptance × the linear tolerance) and dropped otherwise; the two p-curves
+    /// of a seam go to its two uses by continuity along the loop. Off by default.
+    bool attach_pcurves = false;
 };
+
+/// A file's p-curve is kept when it stays within this many linear tolerances of its edge:
+/// exporters fit p-curves to their own edge tolerances, which are looser than the model's.
+inline constexpr double kPCurveAcceptance = 100.0;
 
 /// One placed solid, assemblies expanded (a part placed n times gives n of these, all
 /// naming one kernel Solid): what Open CASCADE calls a solid of the transferred shape.
@@ -97,6 +109,11 @@ struct ImportResult {
 
     std::vector<ImportDiagnostic> diagnostics;
     std::size_t suppressed_diagnostics = 0;
+
+    /// With ImportOptions::attach_pcurves: p-curves attached, and file p-curves on a face's
+    /// surface that were not (unsupported 2D curve kinds, or off their edge).
+    std::size_t pcurves_attached = 0;
+    std::size_t pcurves_rejected = 0;
 
     std::vector<ImportedSolid> solids;       ///< expanded occurrences, deterministic order
     std::vector<ImportedShell> free_shells;  ///< expanded occurrences of sheet shells
