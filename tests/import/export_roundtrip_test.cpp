@@ -86,6 +86,65 @@ void check_shell(const Model& a, ShellId sa, const Model& b, ShellId sb) {
     }
 }
 
+// The half-edges' p-curves come back (read with attach_pcurves) on the same half-edges,
+// loop by loop (degenerate half-edges are not written), through the same (u, v) points.
+void check_pcurves_roundtrip(const Model& m, SolidId s) {
+    const std::string bytes = write_string(m, Schema::ap214);
+    ImportOptions io;
+    io.attach_pcurves = true;
+    const ImportResult r = import_part21(bytes, "pcurves.stp", io);
+    REQUIRE(r.error_count() == 0);
+    REQUIRE(r.solids.size() == 1);
+    std::size_t written = 0;
+    for (std::size_t at = bytes.find("=PCURVE("); at != std::string::npos;
+         at = bytes.find("=PCURVE(", at + 1))
+        ++written;
+    CHECK(r.pcurves_rejected == 0);
+    CHECK(r.pcurves_attached == written);
+    std::size_t original = 0, matched = 0, conics = 0;
+    const auto sa = solid_shells(m, s);
+    const auto sb = solid_shells(r.model, r.solids[0].solid);
+    for (std::size_t i = 0; i < sa.size(); ++i) {
+        const auto fa = shell_faces(m, sa[i]);
+        const auto fb = shell_faces(r.model, sb[i]);
+        for (std::size_t f = 0; f < fa.size(); ++f) {
+            const auto la = face_loops(m, fa[f]);
+            const auto lb = face_loops(r.model, fb[f]);
+            REQUIRE(la.size() == lb.size());
+            for (std::size_t l = 0; l < la.size(); ++l) {
+                std::vector<HalfEdgeId> ha;
+                for (HalfEdgeId h : loop_half_edges(m, la[l]))
+                    if (!m.edge(m.half_edge(h).edge).degenerate)
+                        ha.push_back(h);
+                const auto hb = loop_half_edges(r.model, lb[l]);
+                REQUIRE(ha.size() == hb.size());
+                for (std::size_t k = 0; k < ha.size(); ++k) {
+                    const PCurveId pa = m.half_edge(ha[k]).pcurve;
+                    if (!pa.valid())
+                        continue;
+                    ++original;
+                    conics += std::holds_alternative<PConic>(m.pcurve(pa)) ? 1 : 0;
+                    const PCurveId pb = r.model.half_edge(hb[k]).pcurve;
+                    if (!pb.valid())
+                        continue;
+                    const Edge& e = m.edge(m.half_edge(ha[k]).edge);
+                    for (double w : {0.0, 0.3, 1.0}) {
+                        const double t = e.range.lo + w * e.range.length();
+                        INFO("k " << k << " t " << t << " orig " << point(m.pcurve(pa), t).transpose() << " back " << point(r.model.pcurve(pb), t).transpose() << " seam " << is_seam(m, m.half_edge(ha[k]).edge));
+                        CHECK(kTol.same_point(point(m.pcurve(pa), t), point(r.model.pcurve(pb), t)));
+                    }
+                    ++matched;
+                }
+            }
+        }
+    }
+    INFO(original << " p-curves, " << conics << " conics, " << written << " written");
+    CHECK(matched == written);
+    // Lines and B-splines are always written; only clockwise (u, v) conics may be left out.
+    CHECK(written + conics >= original);
+    CHECK(written > 0);
+}
+
 // One solid built by `build` survives the round trip: counts and geometry.
 void check_primitive_roundtrip(Model& m, SolidId s, bool degenerate_edges_expected) {
     const ImportResult r = reimport(m);
@@ -109,6 +168,7 @@ void check_primitive_roundtrip(Model& m, SolidId s, bool degenerate_edges_expect
         check_shell(m, sa[i], r.model, sb[i]);
     // Writing the same model again gives the same bytes.
     CHECK(write_string(m, Schema::ap214) == write_string(m, Schema::ap214));
+    check_pcurves_roundtrip(m, s);
 }
 
 }  // namespace

@@ -142,6 +142,14 @@ class Exporter {
     std::uint64_t bspline_surface(const BSplineSurface& b);
 
     void units();
+    std::uint64_t pcurve_2d(const PCurve& c);
+    std::uint64_t edge_geometry(EdgeId e);
+    std::uint64_t point2(const Point2& p) {
+        return emit("CARTESIAN_POINT('',(" + real(p.x()) + "," + real(p.y()) + "))");
+    }
+    std::uint64_t direction2(const Vector2& d) {
+        return emit("DIRECTION('',(" + real(d.x()) + "," + real(d.y()) + "))");
+    }
     std::uint64_t face(FaceId f, bool flip);
     std::uint64_t shell(ShellId s, bool flip);
     std::uint64_t solid(SolidId s);
@@ -151,7 +159,7 @@ class Exporter {
     const WriteOptions& o_;
     std::string data_;
     std::uint64_t next_ = 1;
-    std::uint64_t length_unit_ = 0, context_ = 0;
+    std::uint64_t length_unit_ = 0, context_ = 0, context_2d_ = 0;
     std::vector<std::uint64_t> curve_ids_, surface_ids_, vertex_ids_, edge_ids_;
 };
 
@@ -324,6 +332,89 @@ void Exporter::units() {
                     ref(angle) + "," + ref(solid) + ")) REPRESENTATION_CONTEXT('',''))");
 }
 
+std::uint64_t Exporter::pcurve_2d(const PCurve& c) {
+    // 0 when the p-curve has no same-parameter STEP form (a conic turning clockwise in (u, v),
+    // or not a circle or ellipse of orthogonal axes).
+    const Tolerance& tol = o_.tolerance;
+    return std::visit(
+        [&](const auto& g) -> std::uint64_t {
+            using G = std::decay_t<decltype(g)>;
+            if constexpr (std::is_same_v<G, PLine>) {
+                const double n = g.direction.norm();
+                if (!(n > 0.0))
+                    return 0;
+                const std::uint64_t p = point2(g.origin);
+                const std::uint64_t d = direction2(g.direction / n);
+                const std::uint64_t v = emit("VECTOR(''," + ref(d) + "," + real(n) + ")");
+                return emit("LINE(''," + ref(p) + "," + ref(v) + ")");
+            } else if constexpr (std::is_same_v<G, PConic>) {
+                const double ra = g.a.norm(), rb = g.b.norm();
+                if (!(ra > 0.0) || !(rb > 0.0))
+                    return 0;
+                const Vector2 x = g.a / ra;
+                const Vector2 y(-x.y(), x.x());
+                // b must be the counter-clockwise perpendicular of a (STEP's 2D placement).
+                if (!tol.same_direction(Vector3(g.b.x(), g.b.y(), 0.0), Vector3(y.x(), y.y(), 0.0)))
+                    return 0;
+                const std::uint64_t p = point2(g.center);
+                const std::uint64_t d = direction2(x);
+                const std::uint64_t a = emit("AXIS2_PLACEMENT_2D(''," + ref(p) + "," + ref(d) + ")");
+                if (tol.same_length(ra, rb))
+                    return emit("CIRCLE(''," + ref(a) + "," + real(ra) + ")");
+                return emit("ELLIPSE(''," + ref(a) + "," + real(ra) + "," + real(rb) + ")");
+            } else {
+                const BSplineCurve& b = g.curve();
+                std::vector<std::uint64_t> poles;
+                for (const Point3& p : b.poles())
+                    poles.push_back(point2(Point2(p.x(), p.y())));
+                std::vector<double> kv;
+                std::vector<int> km;
+                compress_knots(b.knots(), kv, km);
+                const std::string deg = std::to_string(b.degree());
+                const std::string closed = boolean(b.is_periodic());
+                if (!b.is_rational())
+                    return emit("B_SPLINE_CURVE_WITH_KNOTS(''," + deg + "," + ref_list(poles) +
+                                ",.UNSPECIFIED.," + closed + ",.F.," + int_list(km) + "," +
+                                real_list(kv) + ",.UNSPECIFIED.)");
+                return emit("(BOUNDED_CURVE() B_SPLINE_CURVE(" + deg + "," + ref_list(poles) +
+                            ",.UNSPECIFIED.," + closed + ",.F.) B_SPLINE_CURVE_WITH_KNOTS(" +
+                            int_list(km) + "," + real_list(kv) +
+                            ",.UNSPECIFIED.) CURVE() GEOMETRIC_REPRESENTATION_ITEM() "
+                            "RATIONAL_B_SPLINE_CURVE(" +
+                            real_list(b.weights()) + ") REPRESENTATION_ITEM(''))");
+            }
+        },
+        c);
+}
+
+std::uint64_t Exporter::edge_geometry(EdgeId e) {
+    // The 3D curve, or a SURFACE_CURVE / SEAM_CURVE (a seam) carrying the p-curves of the
+    // edge's half-edges, in radial order, when it has any.
+    const std::uint64_t c3 = curve_ids_[m_.edge(e).curve.index()];
+    std::vector<std::uint64_t> pcs;
+    for (HalfEdgeId h : edge_half_edges(m_, e)) {
+        const HalfEdge& he = m_.half_edge(h);
+        if (!he.pcurve.valid())
+            continue;
+        const std::uint64_t c2 = pcurve_2d(m_.pcurve(he.pcurve));
+        if (c2 == 0)
+            continue;
+        if (context_2d_ == 0)
+            context_2d_ = emit("(GEOMETRIC_REPRESENTATION_CONTEXT(2) "
+                               "PARAMETRIC_REPRESENTATION_CONTEXT() REPRESENTATION_CONTEXT("
+                               "'2D SPACE',''))");
+        const std::uint64_t dr =
+            emit("DEFINITIONAL_REPRESENTATION(''," + ref_list({c2}) + "," + ref(context_2d_) + ")");
+        const FaceId f = m_.loop(he.loop).face;
+        pcs.push_back(
+            emit("PCURVE(''," + ref(surface_ids_[m_.face(f).surface.index()]) + "," + ref(dr) + ")"));
+    }
+    if (pcs.empty())
+        return c3;
+    return emit(std::string(is_seam(m_, e) ? "SEAM_CURVE" : "SURFACE_CURVE") + "(''," + ref(c3) +
+                "," + ref_list(pcs) + ",.CURVE_3D.)");
+}
+
 std::uint64_t Exporter::face(FaceId f, bool flip) {
     // A flipped face (of a void's underlying shell) has the opposite sense and its bounds
     // are read backwards (orientation .F.), so the oriented shell restores the model's.
@@ -447,9 +538,10 @@ std::string Exporter::run() {
         if (!use_edge[e.index()])
             continue;
         const Edge& ed = m_.edge(e);
+        const std::uint64_t geometry = edge_geometry(e);
         edge_ids_[e.index()] =
             emit("EDGE_CURVE(''," + ref(vertex_ids_[ed.start.index()]) + "," +
-                 ref(vertex_ids_[ed.end.index()]) + "," + ref(curve_ids_[ed.curve.index()]) +
+                 ref(vertex_ids_[ed.end.index()]) + "," + ref(geometry) +
                  "," + boolean(ed.same_sense) + ")");
     }
 

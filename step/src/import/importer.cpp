@@ -1577,36 +1577,30 @@ void Importer::attach_pcurves(topology::LoopId l, EntityIndex surface_entity) {
             }
         });
     }
-    // One candidate: it. Two (a seam): the one that starts where the previous half-edge's
-    // p-curve ends (else ends where the next one starts).
+    // One candidate: it. Two (a seam's two p-curves, a period apart): the face lies on the
+    // left of its loops in (u, v) (on the right when the face is reversed), so the use on the
+    // lower side of the period runs so that the face is towards higher u (or v).
+    const bool same_sense = m.face(m.loop(l).face).same_sense;
     std::vector<std::optional<topology::PCurve>> chosen(hs.size());
-    for (std::size_t i = 0; i < hs.size(); ++i)
-        if (cand[i].size() == 1)
+    for (std::size_t i = 0; i < hs.size(); ++i) {
+        if (cand[i].size() == 1) {
             chosen[i] = cand[i][0];
-    for (int pass = 0; pass < 2; ++pass) {
-        for (std::size_t i = 0; i < hs.size(); ++i) {
-            if (chosen[i] || cand[i].size() < 2)
-                continue;
-            const std::size_t n = hs.size();
-            const std::size_t prev = (i + n - 1) % n, next = (i + 1) % n;
-            double best = Interval::infinity();
-            for (const auto& c : cand[i]) {
-                double d = Interval::infinity();
-                if (chosen[prev])
-                    d = (topology::point(*chosen[prev], m.end_parameter(hs[prev])) -
-                         topology::point(c, m.start_parameter(hs[i])))
-                            .norm();
-                else if (chosen[next])
-                    d = (topology::point(*chosen[next], m.start_parameter(hs[next])) -
-                         topology::point(c, m.end_parameter(hs[i])))
-                            .norm();
-                else if (pass == 1 && !(best < Interval::infinity()))
-                    d = 0.0;  // nothing to follow: the file's first p-curve
-                if (d < best) {
-                    best = d;
-                    chosen[i] = c;
-                }
-            }
+        } else if (cand[i].size() == 2) {
+            const double t0 = m.start_parameter(hs[i]), t1 = m.end_parameter(hs[i]);
+            const double tm = 0.5 * (t0 + t1);
+            const Point2 p0 = topology::point(cand[i][0], tm), p1 = topology::point(cand[i][1], tm);
+            const Vector2 gap = p1 - p0;
+            const bool u_seam = std::abs(gap.x()) >= std::abs(gap.y());
+            const std::size_t low = (u_seam ? gap.x() : gap.y()) > 0.0 ? 0 : 1;
+            // Direction of travel in (u, v) of the lower candidate.
+            Vector2 d = topology::derivative(cand[i][low], tm);
+            if (t1 < t0)
+                d = -d;
+            // Left normal (-d.y, d.x): its u (or v) component points into the face when the
+            // lower candidate is the right one (for a face along its surface's normal).
+            const double into = u_seam ? -d.y() : d.x();
+            const bool lower = (into > 0.0) == same_sense;
+            chosen[i] = cand[i][lower ? low : 1 - low];
         }
     }
     for (std::size_t i = 0; i < hs.size(); ++i) {

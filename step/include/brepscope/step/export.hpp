@@ -44,7 +44,10 @@ struct WriteOptions {
 /// as EDGE_CURVE on their 3D curve with same_sense; half-edges as ORIENTED_EDGEs. Degenerate
 /// edges (poles) have no STEP counterpart and are left out of their loops, which then pass
 /// through the pole vertex, as most exporters write it; a loop of degenerate edges only
-/// becomes a VERTEX_LOOP. P-curves are not written.
+/// becomes a VERTEX_LOOP. Half-edges' p-curves are written as PCURVEs of a SURFACE_CURVE
+/// (SEAM_CURVE for a seam) on the face's surface: 2D LINE, CIRCLE / ELLIPSE (when they turn
+/// counter-clockwise in (u, v), as a STEP 2D placement does; others are left out) and
+/// B-splines, in radians and model units, same-parameter with the edge's 3D curve.
 ///
 /// Deterministic: entity ids follow the model's arena order (geometry, then vertices, edges,
 /// faces, shells, solids), so the same model gives the same bytes. Throws
