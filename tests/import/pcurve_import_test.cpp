@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "brepscope/kernel/topology/queries.hpp"
+#include "brepscope/step/export.hpp"
 #include "brepscope/step/import.hpp"
 
 using namespace brepscope;
@@ -194,10 +195,30 @@ TEST_CASE("p-curves: every attached corpus p-curve lies on its edge") {
         }
         CHECK(bad == 0);
         CHECK(with == r.pcurves_attached);
-        attached += with;
         table += path.filename().string() + ": " + std::to_string(r.pcurves_attached) +
                  " attached, " + std::to_string(r.pcurves_rejected) + " rejected, angle unit " +
                  std::to_string(r.file_angle_unit_rad) + " rad\n";
+        // Written back and read again, the p-curves return (all but clockwise (u, v) conics,
+        // which STEP's 2D placements cannot express with the edge's parameter).
+        if (r.has_brep()) {
+            std::size_t conics = 0;
+            for (HalfEdgeId h : m.half_edges())
+                if (m.half_edge(h).pcurve.valid() &&
+                    std::holds_alternative<PConic>(m.pcurve(m.half_edge(h).pcurve)))
+                    ++conics;
+            WriteOptions wo;
+            wo.length_unit_m = r.length_unit_m;
+            wo.tolerance = r.tolerance;
+            const ImportResult back =
+                import_part21(write_string(m, Schema::ap214, wo), path.filename().string(), o);
+            CHECK(back.error_count() == 0);
+            CHECK(back.pcurves_rejected == 0);
+            CHECK(back.pcurves_attached <= r.pcurves_attached);
+            CHECK(back.pcurves_attached + conics >= r.pcurves_attached);
+            table += "  written back: " + std::to_string(back.pcurves_attached) + " attached (" +
+                     std::to_string(conics) + " conics)\n";
+        }
+        attached += with;
     }
     WARN("corpus p-curves:\n" << table);
     CHECK(attached > 0);
