@@ -32,8 +32,7 @@ namespace {
 
 const Tolerance kTol;  // the default 1e-6 linear: what the exporter writes as uncertainty
 
-ImportResult reimport(const Model& m, Schema schema = Schema::ap214,
-                      const WriteOptions& o = {}) {
+ImportResult reimport(const Model& m, Schema schema = Schema::ap214, const WriteOptions& o = {}) {
     const std::string bytes = write_string(m, schema, o);
     ImportResult r = import_part21(bytes, "roundtrip.stp");
     for (const auto& d : r.diagnostics)
@@ -60,8 +59,7 @@ void check_face_edges(const Model& a, FaceId fa, const Model& b, FaceId fb) {
             const bool ends = kTol.same_point(a.vertex(x.start).point, b.vertex(y.start).point) &&
                               kTol.same_point(a.vertex(x.end).point, b.vertex(y.end).point);
             const bool sense = x.same_sense == y.same_sense;
-            const bool through =
-                kTol.same_point(mid, point(cy, 0.5 * (y.range.lo + y.range.hi)));
+            const bool through = kTol.same_point(mid, point(cy, 0.5 * (y.range.lo + y.range.hi)));
             const bool length = kTol.same_parameter(x.range.length(), y.range.length());
             if (ends && sense && through && length && is_seam(a, e) == is_seam(b, f))
                 found = true;
@@ -130,8 +128,12 @@ void check_pcurves_roundtrip(const Model& m, SolidId s) {
                     const Edge& e = m.edge(m.half_edge(ha[k]).edge);
                     for (double w : {0.0, 0.3, 1.0}) {
                         const double t = e.range.lo + w * e.range.length();
-                        INFO("k " << k << " t " << t << " orig " << point(m.pcurve(pa), t).transpose() << " back " << point(r.model.pcurve(pb), t).transpose() << " seam " << is_seam(m, m.half_edge(ha[k]).edge));
-                        CHECK(kTol.same_point(point(m.pcurve(pa), t), point(r.model.pcurve(pb), t)));
+                        INFO("k " << k << " t " << t << " orig "
+                                  << point(m.pcurve(pa), t).transpose() << " back "
+                                  << point(r.model.pcurve(pb), t).transpose() << " seam "
+                                  << is_seam(m, m.half_edge(ha[k]).edge));
+                        CHECK(
+                            kTol.same_point(point(m.pcurve(pa), t), point(r.model.pcurve(pb), t)));
                     }
                     ++matched;
                 }
@@ -252,8 +254,7 @@ TEST_CASE("export: units, uncertainty and schemas") {
         const ImportResult mm = import_part21(bytes, "inch.stp", io);
         bool far_mm = false;
         for (VertexId v : mm.model.vertices())
-            far_mm = far_mm ||
-                     kTol.same_point(mm.model.vertex(v).point, Point3(25.4, 50.8, 76.2));
+            far_mm = far_mm || kTol.same_point(mm.model.vertex(v).point, Point3(25.4, 50.8, 76.2));
         CHECK(far_mm);
     }
     SECTION("metre, AP214") {
@@ -281,14 +282,13 @@ TEST_CASE("export round trip: every curve and surface kind") {
                                 {1.0, std::numbers::sqrt2 / 2, 1.0});
     const BSplineCurve periodic =
         BSplineCurve::periodic_uniform(3, {{0, 0, 0}, {4, 0, 0}, {4, 4, 1}, {0, 4, 1}});
-    const BSplineSurface patch(2, 3, {0, 0, 0, 1, 1, 1}, {0, 0, 0, 0, 0.4, 1, 1, 1, 1}, 3, 5,
-                               [] {
-                                   std::vector<Point3> p;
-                                   for (int i = 0; i < 3; ++i)
-                                       for (int j = 0; j < 5; ++j)
-                                           p.emplace_back(i, j, 0.1 * i * j - 0.2 * j);
-                                   return p;
-                               }());
+    const BSplineSurface patch(2, 3, {0, 0, 0, 1, 1, 1}, {0, 0, 0, 0, 0.4, 1, 1, 1, 1}, 3, 5, [] {
+        std::vector<Point3> p;
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 5; ++j)
+                p.emplace_back(i, j, 0.1 * i * j - 0.2 * j);
+        return p;
+    }());
     const BSplineSurface rational_patch(
         2, 1, {0, 0, 0, 1, 1, 1}, {0, 0, 1, 1}, 3, 2,
         {{1, 0, 0}, {1, 0, 2}, {1, 1, 0}, {1, 1, 2}, {0, 1, 0}, {0, 1, 2}},
@@ -301,10 +301,9 @@ TEST_CASE("export round trip: every curve and surface kind") {
         ToroidalSurface(f, 6.0, 1.5),
         patch,
         rational_patch,
-        SurfaceOfRevolution(Curve(Circle(Frame(Point3(5, 0, 0), Vector3::UnitY(),
-                                               Vector3::UnitX()),
-                                         1.0)),
-                            Axis::make(Point3::Zero(), Vector3::UnitZ())),
+        SurfaceOfRevolution(
+            Curve(Circle(Frame(Point3(5, 0, 0), Vector3::UnitY(), Vector3::UnitX()), 1.0)),
+            Axis::make(Point3::Zero(), Vector3::UnitZ())),
         SurfaceOfExtrusion(Curve(spline), Vector3(0.0, 0.0, 2.5)),
         offset(Surface(CylindricalSurface(f, 3.0)), 0.5),
         offset(Surface(patch), -0.25),
@@ -453,7 +452,12 @@ using Counts = std::tuple<std::size_t, std::size_t, std::size_t, std::size_t, st
 
 Counts solid_key(const Model& m, SolidId s) {
     const SolidCounts c = count_solid(m, s);
-    return {c.shells, c.faces, c.edges, c.seam_edges, c.degenerate_edges, c.vertices,
+    return {c.shells,
+            c.faces,
+            c.edges,
+            c.seam_edges,
+            c.degenerate_edges,
+            c.vertices,
             surface_type_counts(m, s)};
 }
 
@@ -478,7 +482,8 @@ bool starts_number(std::string_view s, std::size_t i) {
 
 std::size_t number_length(std::string_view s, std::size_t i) {
     std::size_t n = 0;
-    while (i + n < s.size() && std::string_view("0123456789.E+-").find(s[i + n]) != std::string_view::npos)
+    while (i + n < s.size() &&
+           std::string_view("0123456789.E+-").find(s[i + n]) != std::string_view::npos)
         ++n;
     return n;
 }
@@ -590,24 +595,25 @@ TEST_CASE("export round trip: every corpus file (read, write, read)") {
         const bool second_same = same_up_to_rounding(w1, w2);
         const ImportResult r3 = import_part21(w2, name);
         const std::string w3 = write_string(r3.model, Schema::ap214, options_of(r3));
-        const bool fixed_point = same_up_to_rounding(w2, w3) &&
-                                 std::count(w1.begin(), w1.end(), '\n') ==
-                                     std::count(w2.begin(), w2.end(), '\n');
+        const bool fixed_point =
+            same_up_to_rounding(w2, w3) &&
+            std::count(w1.begin(), w1.end(), '\n') == std::count(w2.begin(), w2.end(), '\n');
         CHECK(fixed_point);
         renumbered += second_same ? 0 : 1;
         exact_fixed_points += w2 == w1 ? 1 : 0;
         const bool ok = no_errors && same_solids && same_curves && deterministic && fixed_point &&
                         r2.solids.size() == r1.solids.size();
         passed += ok ? 1 : 0;
-        table << name << ": " << (ok ? "pass" : "FAIL") << " (" << r1.solids.size()
-              << " solids, " << w1.size() << " bytes"
-              << (w1 == w2 ? ", second write byte-identical"
-                           : second_same ? ", second write equal up to rounding"
-                                         : ", renumbered once") << ")\n";
+        table << name << ": " << (ok ? "pass" : "FAIL") << " (" << r1.solids.size() << " solids, "
+              << w1.size() << " bytes"
+              << (w1 == w2      ? ", second write byte-identical"
+                  : second_same ? ", second write equal up to rounding"
+                                : ", renumbered once")
+              << ")\n";
     }
     WARN("corpus export round trip: " << passed << "/" << tried << " pass (" << exact_fixed_points
-                                       << " byte-identical on the second write, " << renumbered
-                                       << " renumbered by the first re-read)\n"
-                                       << table.str());
+                                      << " byte-identical on the second write, " << renumbered
+                                      << " renumbered by the first re-read)\n"
+                                      << table.str());
     CHECK(passed == tried);
 }

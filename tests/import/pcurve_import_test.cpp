@@ -28,10 +28,11 @@ std::string frustum(bool degrees) {
     const std::string turn = degrees ? "360." : "6.283185307179586";
     const std::string semi = degrees ? "45." : "0.7853981633974483";
     const std::string angle_unit =
-        degrees ? "#902=(CONVERSION_BASED_UNIT('DEGREE',#907) NAMED_UNIT(*) PLANE_ANGLE_UNIT());\n"
-                  "#907=PLANE_ANGLE_MEASURE_WITH_UNIT(PLANE_ANGLE_MEASURE(0.0174532925199433),#908);\n"
-                  "#908=(NAMED_UNIT(*) PLANE_ANGLE_UNIT() SI_UNIT($,.RADIAN.));\n"
-                : "#902=(NAMED_UNIT(*) PLANE_ANGLE_UNIT() SI_UNIT($,.RADIAN.));\n";
+        degrees
+            ? "#902=(CONVERSION_BASED_UNIT('DEGREE',#907) NAMED_UNIT(*) PLANE_ANGLE_UNIT());\n"
+              "#907=PLANE_ANGLE_MEASURE_WITH_UNIT(PLANE_ANGLE_MEASURE(0.0174532925199433),#908);\n"
+              "#908=(NAMED_UNIT(*) PLANE_ANGLE_UNIT() SI_UNIT($,.RADIAN.));\n"
+            : "#902=(NAMED_UNIT(*) PLANE_ANGLE_UNIT() SI_UNIT($,.RADIAN.));\n";
     return "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION((''),'2;1');\n"
            "FILE_NAME('t.stp','2024-01-01T00:00:00',(''),(''),'','','');\n"
            "FILE_SCHEMA(('AUTOMOTIVE_DESIGN { 1 0 10303 214 1 1 1 1 }'));\nENDSEC;\nDATA;\n"
@@ -39,7 +40,8 @@ std::string frustum(bool degrees) {
            "GLOBAL_UNIT_ASSIGNED_CONTEXT((#901,#902)) REPRESENTATION_CONTEXT('',''));\n"
            "#901=(LENGTH_UNIT() NAMED_UNIT(*) SI_UNIT(.MILLI.,.METRE.));\n" +
            angle_unit +
-           "#903=UNCERTAINTY_MEASURE_WITH_UNIT(LENGTH_MEASURE(1.E-06),#901,'distance_accuracy_value','');\n"
+           "#903=UNCERTAINTY_MEASURE_WITH_UNIT(LENGTH_MEASURE(1.E-06),#901,'distance_accuracy_"
+           "value','');\n"
            "#904=(GEOMETRIC_REPRESENTATION_CONTEXT(2) PARAMETRIC_REPRESENTATION_CONTEXT() "
            "REPRESENTATION_CONTEXT('2D',''));\n"
            "#1=MANIFOLD_SOLID_BREP('frustum',#2);\n"
@@ -77,7 +79,9 @@ std::string frustum(bool degrees) {
            "#123=LINE('',#100,#122);\n"
            "#124=DEFINITIONAL_REPRESENTATION('',(#123),#904);\n"
            "#125=PCURVE('',#52,#124);\n"
-           "#130=CARTESIAN_POINT('',(" + turn + ",0.));\n"
+           "#130=CARTESIAN_POINT('',(" +
+           turn +
+           ",0.));\n"
            "#133=LINE('',#130,#122);\n"
            "#134=DEFINITIONAL_REPRESENTATION('',(#133),#904);\n"
            "#135=PCURVE('',#52,#134);\n"
@@ -89,7 +93,9 @@ std::string frustum(bool degrees) {
            "#42=EDGE_CURVE('seam',#22,#23,#142,.T.);\n"
            "#50=PLANE('',#17);\n"
            "#51=PLANE('',#15);\n"
-           "#52=CONICAL_SURFACE('',#13,10.," + semi + ");\n"
+           "#52=CONICAL_SURFACE('',#13,10.," +
+           semi +
+           ");\n"
            "#60=ORIENTED_EDGE('',*,*,#40,.F.);\n"
            "#61=EDGE_LOOP('',(#60));\n"
            "#62=FACE_OUTER_BOUND('',#61,.T.);\n"

@@ -112,12 +112,11 @@ class Exporter {
     static std::string str(std::string_view s) { return encode_part21_string(s); }
 
     std::uint64_t point(const Point3& p) {
-        return emit("CARTESIAN_POINT('',(" + real(p.x()) + "," + real(p.y()) + "," +
-                    real(p.z()) + "))");
+        return emit("CARTESIAN_POINT('',(" + real(p.x()) + "," + real(p.y()) + "," + real(p.z()) +
+                    "))");
     }
     std::uint64_t direction(const Vector3& d) {
-        return emit("DIRECTION('',(" + real(d.x()) + "," + real(d.y()) + "," + real(d.z()) +
-                    "))");
+        return emit("DIRECTION('',(" + real(d.x()) + "," + real(d.y()) + "," + real(d.z()) + "))");
     }
     std::uint64_t vector(const Vector3& v) {
         const double n = v.norm();
@@ -277,8 +276,7 @@ std::uint64_t Exporter::surface(const Surface& s) {
                 const std::uint64_t c = curve(g.swept_curve());
                 const std::uint64_t o = point(g.axis().origin);
                 const std::uint64_t d = direction(g.axis().direction);
-                const std::uint64_t a =
-                    emit("AXIS1_PLACEMENT(''," + ref(o) + "," + ref(d) + ")");
+                const std::uint64_t a = emit("AXIS1_PLACEMENT(''," + ref(o) + "," + ref(d) + ")");
                 return emit("SURFACE_OF_REVOLUTION(''," + ref(c) + "," + ref(a) + ")");
             } else if constexpr (std::is_same_v<G, SurfaceOfExtrusion>) {
                 const std::uint64_t c = curve(g.swept_curve());
@@ -301,8 +299,8 @@ void Exporter::units() {
         double factor;
         const char* prefix;
     };
-    static constexpr Si kSi[] = {{1.0, "$"},        {1e-3, ".MILLI."}, {1e-2, ".CENTI."},
-                                 {1e-1, ".DECI."},  {1e-6, ".MICRO."}, {1e-9, ".NANO."},
+    static constexpr Si kSi[] = {{1.0, "$"},       {1e-3, ".MILLI."}, {1e-2, ".CENTI."},
+                                 {1e-1, ".DECI."}, {1e-6, ".MICRO."}, {1e-9, ".NANO."},
                                  {1e3, ".KILO."}};
     for (const Si& si : kSi) {
         if (same_factor(f, si.factor)) {
@@ -358,7 +356,8 @@ std::uint64_t Exporter::pcurve_2d(const PCurve& c) {
                     return 0;
                 const std::uint64_t p = point2(g.center);
                 const std::uint64_t d = direction2(x);
-                const std::uint64_t a = emit("AXIS2_PLACEMENT_2D(''," + ref(p) + "," + ref(d) + ")");
+                const std::uint64_t a =
+                    emit("AXIS2_PLACEMENT_2D(''," + ref(p) + "," + ref(d) + ")");
                 if (tol.same_length(ra, rb))
                     return emit("CIRCLE(''," + ref(a) + "," + real(ra) + ")");
                 return emit("ELLIPSE(''," + ref(a) + "," + real(ra) + "," + real(rb) + ")");
@@ -400,14 +399,15 @@ std::uint64_t Exporter::edge_geometry(EdgeId e) {
         if (c2 == 0)
             continue;
         if (context_2d_ == 0)
-            context_2d_ = emit("(GEOMETRIC_REPRESENTATION_CONTEXT(2) "
-                               "PARAMETRIC_REPRESENTATION_CONTEXT() REPRESENTATION_CONTEXT("
-                               "'2D SPACE',''))");
+            context_2d_ = emit(
+                "(GEOMETRIC_REPRESENTATION_CONTEXT(2) "
+                "PARAMETRIC_REPRESENTATION_CONTEXT() REPRESENTATION_CONTEXT("
+                "'2D SPACE',''))");
         const std::uint64_t dr =
             emit("DEFINITIONAL_REPRESENTATION(''," + ref_list({c2}) + "," + ref(context_2d_) + ")");
         const FaceId f = m_.loop(he.loop).face;
-        pcs.push_back(
-            emit("PCURVE(''," + ref(surface_ids_[m_.face(f).surface.index()]) + "," + ref(dr) + ")"));
+        pcs.push_back(emit("PCURVE(''," + ref(surface_ids_[m_.face(f).surface.index()]) + "," +
+                           ref(dr) + ")"));
     }
     if (pcs.empty())
         return c3;
@@ -432,8 +432,8 @@ std::uint64_t Exporter::face(FaceId f, bool flip) {
                 const HalfEdge& he = m_.half_edge(h);
                 if (m_.edge(he.edge).degenerate)
                     continue;
-                oes.push_back(emit("ORIENTED_EDGE('',*,*," + ref(edge_ids_[he.edge.index()]) +
-                                   "," + boolean(he.forward) + ")"));
+                oes.push_back(emit("ORIENTED_EDGE('',*,*," + ref(edge_ids_[he.edge.index()]) + "," +
+                                   boolean(he.forward) + ")"));
             }
             if (oes.empty()) {
                 const VertexId v = m_.start_vertex(hs.front());
@@ -442,13 +442,12 @@ std::uint64_t Exporter::face(FaceId f, bool flip) {
                 lid = emit("EDGE_LOOP(''," + ref_list(oes) + ")");
             }
         }
-        bounds.push_back(emit(std::string(loop.outer ? "FACE_OUTER_BOUND" : "FACE_BOUND") +
-                              "(''," + ref(lid) + "," + orientation + ")"));
+        bounds.push_back(emit(std::string(loop.outer ? "FACE_OUTER_BOUND" : "FACE_BOUND") + "(''," +
+                              ref(lid) + "," + orientation + ")"));
     }
     const Face& fa = m_.face(f);
     return emit("ADVANCED_FACE(''," + ref_list(bounds) + "," +
-                ref(surface_ids_[fa.surface.index()]) + "," + boolean(fa.same_sense != flip) +
-                ")");
+                ref(surface_ids_[fa.surface.index()]) + "," + boolean(fa.same_sense != flip) + ")");
 }
 
 std::uint64_t Exporter::shell(ShellId s, bool flip) {
@@ -539,10 +538,9 @@ std::string Exporter::run() {
             continue;
         const Edge& ed = m_.edge(e);
         const std::uint64_t geometry = edge_geometry(e);
-        edge_ids_[e.index()] =
-            emit("EDGE_CURVE(''," + ref(vertex_ids_[ed.start.index()]) + "," +
-                 ref(vertex_ids_[ed.end.index()]) + "," + ref(geometry) +
-                 "," + boolean(ed.same_sense) + ")");
+        edge_ids_[e.index()] = emit("EDGE_CURVE(''," + ref(vertex_ids_[ed.start.index()]) + "," +
+                                    ref(vertex_ids_[ed.end.index()]) + "," + ref(geometry) + "," +
+                                    boolean(ed.same_sense) + ")");
     }
 
     // Solids and their placements: a solid with no instance, or with exactly one at the
@@ -561,9 +559,9 @@ std::string Exporter::run() {
         const auto& p = placements[s.index()];
         if (p.size() > 1)
             mapped = true;
-        if (p.size() == 1 && !(exact.same_point(Point3(p[0].translation()), Point3(Point3::Zero())) &&
-                               (p[0].linear() - Eigen::Matrix3d::Identity()).norm() <=
-                                   exact.angular()))
+        if (p.size() == 1 &&
+            !(exact.same_point(Point3(p[0].translation()), Point3(Point3::Zero())) &&
+              (p[0].linear() - Eigen::Matrix3d::Identity()).norm() <= exact.angular()))
             mapped = true;
     }
     std::vector<std::uint64_t> solid_ids(m_.solid_capacity(), 0);
@@ -581,8 +579,8 @@ std::string Exporter::run() {
         for (SolidId s : m_.solids()) {
             const std::uint64_t o = placement(Frame());
             const std::uint64_t rep =
-                emit("ADVANCED_BREP_SHAPE_REPRESENTATION(''," + ref_list({solid_ids[s.index()], o}) +
-                     "," + ref(context_) + ")");
+                emit("ADVANCED_BREP_SHAPE_REPRESENTATION(''," +
+                     ref_list({solid_ids[s.index()], o}) + "," + ref(context_) + ")");
             maps[s.index()] = emit("REPRESENTATION_MAP(" + ref(o) + "," + ref(rep) + ")");
         }
         auto map_item = [&](SolidId s, const Transform& t) {
@@ -635,7 +633,8 @@ std::string Exporter::run() {
     const std::uint64_t pds = emit("PRODUCT_DEFINITION_SHAPE('',''," + ref(pd) + ")");
     emit("SHAPE_DEFINITION_REPRESENTATION(" + ref(pds) + "," + ref(main_rep) + ")");
 
-    std::string out = "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION(('brepscope STEP export'),'2;1');\n";
+    std::string out =
+        "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION(('brepscope STEP export'),'2;1');\n";
     out += "FILE_NAME(" + str(o_.file_name) + "," + str(o_.time_stamp) +
            ",(''),(''),'brepscope','brepscope','');\n";
     out += ap203 ? "FILE_SCHEMA(('CONFIG_CONTROL_DESIGN'));\n"
