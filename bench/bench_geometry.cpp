@@ -19,12 +19,16 @@ BSplineCurve random_bspline(int degree, int poles, bool rational) {
     std::vector<double> ws;
     for (int i = 0; i < poles; ++i) {
         p.emplace_back(i, d(rng), d(rng));
-        if (rational) ws.push_back(w(rng));
+        if (rational)
+            ws.push_back(w(rng));
     }
     std::vector<double> k;
-    for (int i = 0; i <= degree; ++i) k.push_back(0.0);
-    for (int i = 1; i < poles - degree; ++i) k.push_back(i);
-    for (int i = 0; i <= degree; ++i) k.push_back(poles - degree);
+    for (int i = 0; i <= degree; ++i)
+        k.push_back(0.0);
+    for (int i = 1; i < poles - degree; ++i)
+        k.push_back(i);
+    for (int i = 0; i <= degree; ++i)
+        k.push_back(poles - degree);
     return BSplineCurve(degree, k, p, ws);
 }
 
@@ -36,23 +40,33 @@ BSplineSurface random_bspline_surface(int degree, int n, bool rational) {
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) {
             p.emplace_back(i, j, d(rng));
-            if (rational) ws.push_back(w(rng));
+            if (rational)
+                ws.push_back(w(rng));
         }
     std::vector<double> k;
-    for (int i = 0; i <= degree; ++i) k.push_back(0.0);
-    for (int i = 1; i < n - degree; ++i) k.push_back(i);
-    for (int i = 0; i <= degree; ++i) k.push_back(n - degree);
+    for (int i = 0; i <= degree; ++i)
+        k.push_back(0.0);
+    for (int i = 1; i < n - degree; ++i)
+        k.push_back(i);
+    for (int i = 0; i <= degree; ++i)
+        k.push_back(n - degree);
     return BSplineSurface(degree, degree, k, k, n, n, p, ws);
 }
 
 Curve curve_of_kind(int kind) {
     switch (kind) {
-        case 0: return Line(Point3::Zero(), Vector3(1, 2, 3));
-        case 1: return Circle(Frame(), 2.0);
-        case 2: return Ellipse(Frame(), 3.0, 1.0);
-        case 3: return random_bspline(3, 20, false);
-        case 4: return random_bspline(3, 20, true);
-        default: return random_bspline(5, 20, true);
+        case 0:
+            return Line(Point3::Zero(), Vector3(1, 2, 3));
+        case 1:
+            return Circle(Frame(), 2.0);
+        case 2:
+            return Ellipse(Frame(), 3.0, 1.0);
+        case 3:
+            return random_bspline(3, 20, false);
+        case 4:
+            return random_bspline(3, 20, true);
+        default:
+            return random_bspline(5, 20, true);
     }
 }
 
@@ -63,24 +77,34 @@ const char* curve_name(int kind) {
 
 Surface surface_of_kind(int kind) {
     switch (kind) {
-        case 0: return Plane(Frame());
-        case 1: return CylindricalSurface(Frame(), 2.0);
-        case 2: return ConicalSurface(Frame(), 2.0, 0.3);
-        case 3: return SphericalSurface(Frame(), 2.0);
-        case 4: return ToroidalSurface(Frame(), 5.0, 1.0);
-        case 5: return random_bspline_surface(3, 8, false);
-        case 6: return random_bspline_surface(3, 8, true);
-        case 7: return random_bspline_surface(5, 8, true);
-        case 8: return SurfaceOfRevolution(random_bspline(3, 8, true).transformed(
-                                               Transform(Eigen::Translation3d(0, 3, 0))),
-                                           Axis{Point3::Zero(), Vector3::UnitX()});
-        default: return SurfaceOfExtrusion(random_bspline(3, 8, false), Vector3(0, 0, 1));
+        case 0:
+            return Plane(Frame());
+        case 1:
+            return CylindricalSurface(Frame(), 2.0);
+        case 2:
+            return ConicalSurface(Frame(), 2.0, 0.3);
+        case 3:
+            return SphericalSurface(Frame(), 2.0);
+        case 4:
+            return ToroidalSurface(Frame(), 5.0, 1.0);
+        case 5:
+            return random_bspline_surface(3, 8, false);
+        case 6:
+            return random_bspline_surface(3, 8, true);
+        case 7:
+            return random_bspline_surface(5, 8, true);
+        case 8:
+            return SurfaceOfRevolution(
+                random_bspline(3, 8, true).transformed(Transform(Eigen::Translation3d(0, 3, 0))),
+                Axis{Point3::Zero(), Vector3::UnitX()});
+        default:
+            return SurfaceOfExtrusion(random_bspline(3, 8, false), Vector3(0, 0, 1));
     }
 }
 
 const char* surface_name(int kind) {
-    static const char* names[] = {"plane",   "cylinder", "cone",   "sphere",     "torus",
-                                  "bspline3", "nurbs3",  "nurbs5", "revolution", "extrusion"};
+    static const char* names[] = {"plane",    "cylinder", "cone",   "sphere",     "torus",
+                                  "bspline3", "nurbs3",   "nurbs5", "revolution", "extrusion"};
     return names[kind];
 }
 
@@ -106,7 +130,8 @@ void BM_CurveProjection(benchmark::State& state) {
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> d(-0.2, 0.2), t(r.lo, r.hi);
     std::vector<Point3> pts;
-    for (int i = 0; i < 64; ++i) pts.push_back(point(c, t(rng)) + Vector3(d(rng), d(rng), d(rng)));
+    for (int i = 0; i < 64; ++i)
+        pts.push_back(point(c, t(rng)) + Vector3(d(rng), d(rng), d(rng)));
     std::size_t i = 0;
     for (auto _ : state) {
         benchmark::DoNotOptimize(project(c, pts[i++ & 63], tol));

@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <string>
 #include <numbers>
+#include <string>
 
 #include "brepscope/kernel/arc_length.hpp"
 #include "brepscope/kernel/curve_projection.hpp"
@@ -24,7 +24,7 @@ std::string format(const char* f, Args... args) {
 // and edge midpoints, corner weights √2/2).
 BSplineCurve nurbs_circle(double r) {
     const double w = std::numbers::sqrt2 / 2;
-    std::vector<Point3> poles = {{r, 0, 0},  {r, r, 0},   {0, r, 0},  {-r, r, 0}, {-r, 0, 0},
+    std::vector<Point3> poles = {{r, 0, 0},   {r, r, 0},  {0, r, 0},  {-r, r, 0}, {-r, 0, 0},
                                  {-r, -r, 0}, {0, -r, 0}, {r, -r, 0}, {r, 0, 0}};
     std::vector<double> weights = {1, w, 1, w, 1, w, 1, w, 1};
     std::vector<double> knots = {0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1};
@@ -45,19 +45,19 @@ int run_demo(std::ostream& out) {
     out << "rational quadratic NURBS circle, r = " << r << "\n";
     out << format("  max |distance from centre - r| over 1001 samples: %.3e\n", worst);
     out << format("  length %.15f   2*pi*r %.15f   rel. error %.2e\n", len,
-                       2 * std::numbers::pi * r, std::abs(len / (2 * std::numbers::pi * r) - 1));
+                  2 * std::numbers::pi * r, std::abs(len / (2 * std::numbers::pi * r) - 1));
 
     const Point3 p(0.3, 0.1, 0.0);  // near the centre: the distance is multimodal
     const CurveProjection cp = project(circle, p, tol);
     out << format("  nearest point to (%g, %g, %g): t = %.12f, distance %.12f (exact %.12f)\n",
-                       p.x(), p.y(), p.z(), cp.parameter, cp.distance, r - p.norm());
+                  p.x(), p.y(), p.z(), cp.parameter, cp.distance, r - p.norm());
 
     const Surface torus = ToroidalSurface(Frame(), 10.0, 2.0);
     const Point3 q(3.0, 4.0, 5.0);
     const SurfaceProjection sp = project(torus, q, tol);
     out << "torus R = 10, r = 2\n";
-    out << format("  nearest point to (3, 4, 5): (u, v) = (%.12f, %.12f), distance %.12f\n",
-                       sp.u, sp.v, sp.distance);
+    out << format("  nearest point to (3, 4, 5): (u, v) = (%.12f, %.12f), distance %.12f\n", sp.u,
+                  sp.v, sp.distance);
     out << format("  exact distance %.12f\n", std::hypot(5.0 - 10.0, 5.0) - 2.0);
     const bool ok = worst <= 1e-12 && std::abs(len / (2 * std::numbers::pi * r) - 1) <= 1e-10 &&
                     tol.same_length(cp.distance, r - p.norm()) &&

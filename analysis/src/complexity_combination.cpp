@@ -14,9 +14,12 @@ constexpr double kBoxFaces = 6.0, kBoxEdges = 12.0;
 }  // namespace
 
 double cartesian_edges_weight(double ce) {
-    if (ce >= kCartesianStep3) return kCartesianWeight3;
-    if (ce >= kCartesianStep2) return kCartesianWeight2;
-    if (ce >= kCartesianStep1) return kCartesianWeight1;
+    if (ce >= kCartesianStep3)
+        return kCartesianWeight3;
+    if (ce >= kCartesianStep2)
+        return kCartesianWeight2;
+    if (ce >= kCartesianStep1)
+        return kCartesianWeight1;
     return 0.0;
 }
 
@@ -24,7 +27,8 @@ double inverse_topology_count(std::size_t faces, std::size_t edges) {
     if (faces == 0 || edges == 0) {
         return 1.0;
     }
-    const double sum = kBoxFaces / static_cast<double>(faces) + kBoxEdges / static_cast<double>(edges);
+    const double sum =
+        kBoxFaces / static_cast<double>(faces) + kBoxEdges / static_cast<double>(edges);
     return sum > 2.0 ? 1.0 : sum / 2.0;
 }
 

@@ -10,14 +10,17 @@ namespace brepscope::analysis {
 std::vector<double> fractional_ranks(std::span<const double> v) {
     std::vector<std::size_t> order(v.size());
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
     std::vector<double> ranks(v.size());
     for (std::size_t i = 0; i < order.size();) {
         std::size_t j = i;
         // Ties are exact repeats of a value (data, not geometry).
-        while (j + 1 < order.size() && !(v[order[i]] < v[order[j + 1]])) ++j;
+        while (j + 1 < order.size() && !(v[order[i]] < v[order[j + 1]]))
+            ++j;
         const double avg = 0.5 * static_cast<double>(i + j) + 1.0;
-        for (std::size_t k = i; k <= j; ++k) ranks[order[k]] = avg;
+        for (std::size_t k = i; k <= j; ++k)
+            ranks[order[k]] = avg;
         i = j + 1;
     }
     return ranks;

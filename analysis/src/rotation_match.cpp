@@ -17,7 +17,9 @@ Vector3 radial(const Axis& axis, const Point3& p) {
     return d - d.dot(axis.direction) * axis.direction;
 }
 
-double height(const Axis& axis, const Point3& p) { return (p - axis.origin).dot(axis.direction); }
+double height(const Axis& axis, const Point3& p) {
+    return (p - axis.origin).dot(axis.direction);
+}
 
 bool on_axis(const Axis& axis, const Point3& p, const Tolerance& tol) {
     return tol.is_zero(radial(axis, p).norm());
@@ -40,7 +42,9 @@ struct Feature {
     Point3 alternate;
 };
 
-void add(std::vector<Feature>& out, const Point3& p) { out.push_back({p, p}); }
+void add(std::vector<Feature>& out, const Point3& p) {
+    out.push_back({p, p});
+}
 void add_pm(std::vector<Feature>& out, const Point3& base, const Vector3& d) {
     out.push_back({base + d, base - d});
 }
@@ -71,7 +75,8 @@ struct CurveFeatures {
     void operator()(const BSplineCurve& b) const {
         // Reversed copies match too, so pair each pole with its mirror index.
         const auto& p = b.poles();
-        for (std::size_t i = 0; i < p.size(); ++i) out.push_back({p[i], p[p.size() - 1 - i]});
+        for (std::size_t i = 0; i < p.size(); ++i)
+            out.push_back({p[i], p[p.size() - 1 - i]});
     }
 };
 
@@ -105,7 +110,8 @@ struct SurfaceFeatures {
         add_pm(out, k.frame().origin(), k.axis().direction);
     }
     void operator()(const BSplineSurface& k) const {
-        for (const Point3& p : k.poles()) add(out, p);
+        for (const Point3& p : k.poles())
+            add(out, p);
     }
     void operator()(const SurfaceOfRevolution& k) const {
         const Point3 f = foot_on_line(axis.origin, k.axis().origin, k.axis().direction);
@@ -134,7 +140,8 @@ std::optional<double> angle_taking(const Axis& axis, const Point3& p, const Poin
         return std::nullopt;
     }
     double a = std::atan2(rp.cross(rq).dot(axis.direction), rp.dot(rq));
-    if (a < 0.0) a += kTwoPi;
+    if (a < 0.0)
+        a += kTwoPi;
     return a;
 }
 
@@ -153,20 +160,24 @@ RotationMatch match(const Geometry& a, const Geometry& b, const Axis& axis, cons
     }
     // The first feature of `a` off the axis fixes the candidate angles.
     for (std::size_t k = 0; k < fa.size(); ++k) {
-        if (on_axis(axis, fa[k].p, tol)) continue;
+        if (on_axis(axis, fa[k].p, tol))
+            continue;
         std::vector<double> candidates;
         for (const Point3& target : {fb[k].p, fb[k].alternate}) {
-            if (auto ang = angle_taking(axis, fa[k].p, target, tol)) candidates.push_back(*ang);
+            if (auto ang = angle_taking(axis, fa[k].p, target, tol))
+                candidates.push_back(*ang);
         }
         // Mirror-paired features (reversed B-splines) take the k-th feature to the mirror one.
         if (!tol.same_point(fa[k].p, fa[k].alternate)) {
-            if (auto ang = angle_taking(axis, fa[k].alternate, fb[k].p, tol)) candidates.push_back(*ang);
+            if (auto ang = angle_taking(axis, fa[k].alternate, fb[k].p, tol))
+                candidates.push_back(*ang);
         }
         std::sort(candidates.begin(), candidates.end());
         for (double c : candidates) {
             const bool fresh = std::none_of(m.angles.begin(), m.angles.end(),
                                             [&](double x) { return tol.same_angle_mod_2pi(x, c); });
-            if (fresh && same(a, b, c)) m.angles.push_back(c);
+            if (fresh && same(a, b, c))
+                m.angles.push_back(c);
         }
         return m;
     }
@@ -209,10 +220,10 @@ RotationMatch rotations_between(const Surface& a, const Surface& b, const Axis& 
 
 RotationMatch rotations_between(const Curve& a, const Curve& b, const Axis& axis,
                                 const Tolerance& tol) {
-    RotationMatch m = match(a, b, axis, tol, curve_features,
-                            [&](const Curve& x, const Curve& y, double ang) {
-                                return rotates_onto(x, y, axis, ang, tol);
-                            });
+    RotationMatch m =
+        match(a, b, axis, tol, curve_features, [&](const Curve& x, const Curve& y, double ang) {
+            return rotates_onto(x, y, axis, ang, tol);
+        });
     if (m.any_angle) {
         m.any_angle = is_axisymmetric(a, axis, tol);
     }

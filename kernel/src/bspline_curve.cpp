@@ -60,7 +60,9 @@ BSplineCurve BSplineCurve::periodic_uniform(int degree, std::vector<Point3> pole
     return BSplineCurve(degree, std::move(knots), std::move(poles), std::move(weights), true);
 }
 
-double BSplineCurve::wrap(double t) const { return periodic_ ? domain_.wrap(t) : t; }
+double BSplineCurve::wrap(double t) const {
+    return periodic_ ? domain_.wrap(t) : t;
+}
 
 Point3 BSplineCurve::point(double t) const {
     // de Boor's triangular scheme on the homogeneous poles: cheaper than the basis
@@ -144,28 +146,36 @@ BSplineCurve BSplineCurve::insert_knot(double t, int times, const Tolerance& tol
         return v;
     };
     std::vector<double> uq(knots_.size() + static_cast<std::size_t>(r));
-    for (int i = 0; i <= k; ++i) uq[static_cast<std::size_t>(i)] = knots_[static_cast<std::size_t>(i)];
-    for (int i = 1; i <= r; ++i) uq[static_cast<std::size_t>(k + i)] = u;
+    for (int i = 0; i <= k; ++i)
+        uq[static_cast<std::size_t>(i)] = knots_[static_cast<std::size_t>(i)];
+    for (int i = 1; i <= r; ++i)
+        uq[static_cast<std::size_t>(k + i)] = u;
     for (int i = k + 1; i < static_cast<int>(knots_.size()); ++i) {
         uq[static_cast<std::size_t>(i + r)] = knots_[static_cast<std::size_t>(i)];
     }
     std::vector<Vec4> q(static_cast<std::size_t>(n + 1 + r));
-    for (int i = 0; i <= k - p; ++i) q[static_cast<std::size_t>(i)] = hom(i);
-    for (int i = k - s; i <= n; ++i) q[static_cast<std::size_t>(i + r)] = hom(i);
+    for (int i = 0; i <= k - p; ++i)
+        q[static_cast<std::size_t>(i)] = hom(i);
+    for (int i = k - s; i <= n; ++i)
+        q[static_cast<std::size_t>(i + r)] = hom(i);
     std::vector<Vec4> rw(static_cast<std::size_t>(p - s + 1));
-    for (int i = 0; i <= p - s; ++i) rw[static_cast<std::size_t>(i)] = hom(k - p + i);
+    for (int i = 0; i <= p - s; ++i)
+        rw[static_cast<std::size_t>(i)] = hom(k - p + i);
     int L = 0;
     for (int j = 1; j <= r; ++j) {
         L = k - p + j;
         for (int i = 0; i <= p - j - s; ++i) {
             const double alpha = (u - knots_[static_cast<std::size_t>(L + i)]) /
-                                 (knots_[static_cast<std::size_t>(i + k + 1)] - knots_[static_cast<std::size_t>(L + i)]);
-            rw[static_cast<std::size_t>(i)] = alpha * rw[static_cast<std::size_t>(i + 1)] + (1.0 - alpha) * rw[static_cast<std::size_t>(i)];
+                                 (knots_[static_cast<std::size_t>(i + k + 1)] -
+                                  knots_[static_cast<std::size_t>(L + i)]);
+            rw[static_cast<std::size_t>(i)] = alpha * rw[static_cast<std::size_t>(i + 1)] +
+                                              (1.0 - alpha) * rw[static_cast<std::size_t>(i)];
         }
         q[static_cast<std::size_t>(L)] = rw[0];
         q[static_cast<std::size_t>(k + r - j - s)] = rw[static_cast<std::size_t>(p - j - s)];
     }
-    for (int i = L + 1; i < k - s; ++i) q[static_cast<std::size_t>(i)] = rw[static_cast<std::size_t>(i - L)];
+    for (int i = L + 1; i < k - s; ++i)
+        q[static_cast<std::size_t>(i)] = rw[static_cast<std::size_t>(i - L)];
 
     std::vector<Point3> poles(q.size());
     std::vector<double> weights;

@@ -17,8 +17,8 @@ double box_distance2(const Point3& lo, const Point3& hi, const Point3& p) {
 }
 
 struct Piece {
-    double bound2;   // squared lower bound of the distance
-    Interval u, v;   // parameter box, clipped to the requested domain
+    double bound2;       // squared lower bound of the distance
+    Interval u, v;       // parameter box, clipped to the requested domain
     int su = 0, sv = 0;  // knot span indices (surfaces)
 };
 
@@ -29,17 +29,23 @@ std::vector<std::pair<Interval, int>> spans_in(const std::vector<double>& k, int
     const int n = static_cast<int>(k.size()) - degree - 1;  // pole count
     for (int i = degree; i < n; ++i) {
         const Interval s{k[static_cast<std::size_t>(i)], k[static_cast<std::size_t>(i + 1)]};
-        if (!(s.hi > s.lo)) continue;
+        if (!(s.hi > s.lo))
+            continue;
         const Interval c{std::max(s.lo, window.lo), std::min(s.hi, window.hi)};
-        if (c.hi >= c.lo && (c.hi > c.lo || out.empty())) out.push_back({c, i});
+        if (c.hi >= c.lo && (c.hi > c.lo || out.empty()))
+            out.push_back({c, i});
     }
     return out;
 }
 
 // Samples across one span: enough to separate the local minima of a degree-p piece.
-int samples_per_span(int degree) { return 2 * degree + 2; }
+int samples_per_span(int degree) {
+    return 2 * degree + 2;
+}
 
-bool less_bound(const Piece& a, const Piece& b) { return a.bound2 < b.bound2; }
+bool less_bound(const Piece& a, const Piece& b) {
+    return a.bound2 < b.bound2;
+}
 
 }  // namespace
 
@@ -61,17 +67,20 @@ Nearest1D nearest_on_bspline(const BSplineCurve& c, const Point3& target, const 
     const int m = samples_per_span(p);
     std::vector<double> ts(static_cast<std::size_t>(m + 1)), d2(ts.size());
     for (const Piece& piece : pieces) {
-        if (piece.bound2 > best.dist2) break;
+        if (piece.bound2 > best.dist2)
+            break;
         const double step = piece.u.length() / m;
         for (int i = 0; i <= m; ++i) {
             ts[static_cast<std::size_t>(i)] = i == m ? piece.u.hi : piece.u.lo + i * step;
-            d2[static_cast<std::size_t>(i)] = (c.point(ts[static_cast<std::size_t>(i)]) - target).squaredNorm();
+            d2[static_cast<std::size_t>(i)] =
+                (c.point(ts[static_cast<std::size_t>(i)]) - target).squaredNorm();
         }
         for (int i = 0; i <= m; ++i) {
             const double di = d2[static_cast<std::size_t>(i)];
             const bool left = i == 0 || di <= d2[static_cast<std::size_t>(i - 1)];
             const bool right = i == m || di <= d2[static_cast<std::size_t>(i + 1)];
-            if (!left || !right) continue;
+            if (!left || !right)
+                continue;
             // The bracket may reach into the neighbouring span: a minimum at a span end
             // belongs to both.
             const double a = std::max(range.lo, ts[static_cast<std::size_t>(i)] - step);
@@ -114,23 +123,29 @@ Nearest2D nearest_on_bspline(const BSplineSurface& s, const Point3& target,
     std::vector<std::pair<double, double>> found;
     std::vector<Eigen::Vector4d> hom;
     for (const Piece& piece : pieces) {
-        if (piece.bound2 > best.dist2) break;
+        if (piece.bound2 > best.dist2)
+            break;
         const double hu = piece.u.length() / mu, hv = piece.v.length() / mv;
         auto U = [&](int i) { return i == mu ? piece.u.hi : piece.u.lo + i * hu; };
         auto V = [&](int j) { return j == mv ? piece.v.hi : piece.v.lo + j * hv; };
-        auto at = [&](int i, int j) -> double& { return d2[static_cast<std::size_t>(i * (mv + 1) + j)]; };
+        auto at = [&](int i, int j) -> double& {
+            return d2[static_cast<std::size_t>(i * (mv + 1) + j)];
+        };
         // The grid is evaluated with the patch's own spans and its homogeneous poles
         // gathered once: basis values per grid line, not per grid point.
         double bu[(kMaxBSplineDegree + 2) * (kMaxBSplineDegree + 1)];
         double bv[(kMaxBSplineDegree + 2) * (kMaxBSplineDegree + 1)];
-        for (int i = 0; i <= mu; ++i) knots::basis_functions(s.u_knots(), p, piece.su, U(i), bu + i * (p + 1));
-        for (int j = 0; j <= mv; ++j) knots::basis_functions(s.v_knots(), q, piece.sv, V(j), bv + j * (q + 1));
+        for (int i = 0; i <= mu; ++i)
+            knots::basis_functions(s.u_knots(), p, piece.su, U(i), bu + i * (p + 1));
+        for (int j = 0; j <= mv; ++j)
+            knots::basis_functions(s.v_knots(), q, piece.sv, V(j), bv + j * (q + 1));
         hom.clear();
         for (int a = 0; a <= p; ++a) {
             for (int b = 0; b <= q; ++b) {
                 const int pi = piece.su - p + a, pj = piece.sv - q + b;
                 const double w = s.weight(pi, pj);
-                hom.emplace_back(w * s.pole(pi, pj).x(), w * s.pole(pi, pj).y(), w * s.pole(pi, pj).z(), w);
+                hom.emplace_back(w * s.pole(pi, pj).x(), w * s.pole(pi, pj).y(),
+                                 w * s.pole(pi, pj).z(), w);
             }
         }
         for (int i = 0; i <= mu; ++i) {
@@ -138,7 +153,8 @@ Nearest2D nearest_on_bspline(const BSplineSurface& s, const Point3& target,
                 Eigen::Vector4d sum = Eigen::Vector4d::Zero();
                 for (int a = 0; a <= p; ++a) {
                     Eigen::Vector4d row = Eigen::Vector4d::Zero();
-                    for (int b = 0; b <= q; ++b) row += bv[j * (q + 1) + b] * hom[static_cast<std::size_t>(a * (q + 1) + b)];
+                    for (int b = 0; b <= q; ++b)
+                        row += bv[j * (q + 1) + b] * hom[static_cast<std::size_t>(a * (q + 1) + b)];
                     sum += bu[i * (p + 1) + a] * row;
                 }
                 at(i, j) = (sum.head<3>() / sum.w() - target).squaredNorm();
@@ -150,10 +166,12 @@ Nearest2D nearest_on_bspline(const BSplineSurface& s, const Point3& target,
                 for (int di = -1; di <= 1 && is_min; ++di)
                     for (int dj = -1; dj <= 1 && is_min; ++dj) {
                         const int ii = i + di, jj = j + dj;
-                        if ((di == 0 && dj == 0) || ii < 0 || jj < 0 || ii > mu || jj > mv) continue;
+                        if ((di == 0 && dj == 0) || ii < 0 || jj < 0 || ii > mu || jj > mv)
+                            continue;
                         is_min = at(i, j) <= at(ii, jj);
                     }
-                if (!is_min) continue;
+                if (!is_min)
+                    continue;
                 // A sample within one grid step of a minimum already converged to lies in
                 // its basin (patches share their edge samples): refining it again finds
                 // nothing new.
@@ -161,11 +179,13 @@ Nearest2D nearest_on_bspline(const BSplineSurface& s, const Point3& target,
                 const bool known = std::any_of(found.begin(), found.end(), [&](const auto& f) {
                     return std::abs(f.first - u0) <= hu && std::abs(f.second - v0) <= hv;
                 });
-                if (known) continue;
+                if (known)
+                    continue;
                 Nearest2D local{u0, v0, Point3::Zero(), std::numeric_limits<double>::infinity()};
                 refine_2d(eval, target, u0, v0, domain.u, domain.v, pu, pv, tol, local);
                 found.emplace_back(local.u, local.v);
-                if (local.dist2 < best.dist2) best = local;
+                if (local.dist2 < best.dist2)
+                    best = local;
             }
         }
     }

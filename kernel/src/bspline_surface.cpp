@@ -83,7 +83,8 @@ SurfaceDerivatives BSplineSurface::derivatives(double u_in, double v_in) const {
     // skl[k][l] = ∂^{k+l} S^w / ∂u^k ∂v^l in homogeneous coordinates, k + l <= 2.
     Eigen::Vector4d skl[3][3];
     for (auto& row : skl) {
-        for (auto& x : row) x.setZero();
+        for (auto& x : row)
+            x.setZero();
     }
     for (int a = 0; a <= p_; ++a) {
         const int i = su - p_ + a;
@@ -130,24 +131,28 @@ Singularities BSplineSurface::singularities(const Tolerance& tol) const {
     Singularities out;
     auto row_collapsed = [&](int i) {
         for (int j = 1; j < nv_; ++j) {
-            if (!tol.same_point(pole(i, j), pole(i, 0))) return false;
+            if (!tol.same_point(pole(i, j), pole(i, 0)))
+                return false;
         }
         return true;
     };
     auto col_collapsed = [&](int j) {
         for (int i = 1; i < nu_; ++i) {
-            if (!tol.same_point(pole(i, j), pole(0, j))) return false;
+            if (!tol.same_point(pole(i, j), pole(0, j)))
+                return false;
         }
         return true;
     };
     if (!u_periodic_) {
-        if (row_collapsed(0)) out.push_back({Singularity::Iso::u_constant, domain_.u.lo, pole(0, 0)});
+        if (row_collapsed(0))
+            out.push_back({Singularity::Iso::u_constant, domain_.u.lo, pole(0, 0)});
         if (row_collapsed(nu_ - 1)) {
             out.push_back({Singularity::Iso::u_constant, domain_.u.hi, pole(nu_ - 1, 0)});
         }
     }
     if (!v_periodic_) {
-        if (col_collapsed(0)) out.push_back({Singularity::Iso::v_constant, domain_.v.lo, pole(0, 0)});
+        if (col_collapsed(0))
+            out.push_back({Singularity::Iso::v_constant, domain_.v.lo, pole(0, 0)});
         if (col_collapsed(nv_ - 1)) {
             out.push_back({Singularity::Iso::v_constant, domain_.v.hi, pole(0, nv_ - 1)});
         }

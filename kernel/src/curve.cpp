@@ -37,6 +37,8 @@ struct CurveKindName {
 };
 }  // namespace
 
-std::string_view kind_name(const Curve& c) { return std::visit(CurveKindName{}, c); }
+std::string_view kind_name(const Curve& c) {
+    return std::visit(CurveKindName{}, c);
+}
 
 }  // namespace brepscope

@@ -1,9 +1,9 @@
 #include "brepscope/kernel/curve_projection.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
-#include <algorithm>
 
 #include "brepscope/kernel/geometry_error.hpp"
 #include "bspline_nearest.hpp"
@@ -60,14 +60,17 @@ CurveProjection project_parabola(const Parabola& k, const Point3& p, const Inter
     CurveProjection best = make(r.lo, k.point(r.lo), p);
     auto consider = [&](double t) {
         const CurveProjection c = make(t, k.point(t), p);
-        if (c.distance < best.distance) best = c;
+        if (c.distance < best.distance)
+            best = c;
     };
     consider(r.hi);
     for (double t : roots) {
         // One Newton step on the cubic polishes the closed-form root.
         const double g = t * t * t + a * t + b, dg = 3.0 * t * t + a;
-        if (std::abs(dg) > 0.0) t -= g / dg;  // guard the division only
-        if (r.contains(t)) consider(t);
+        if (std::abs(dg) > 0.0)
+            t -= g / dg;  // guard the division only
+        if (r.contains(t))
+            consider(t);
     }
     return best;
 }
@@ -93,8 +96,10 @@ CurveProjection project(const Curve& c, const Point3& p, const Tolerance& tol,
     if (const auto* circle = std::get_if<Circle>(&c)) {
         double t = circle->parameter_of(p);
         // Bring the free minimum into the requested window before restricting.
-        if (t < r.lo) t += circle->period() * std::ceil((r.lo - t) / circle->period());
-        if (t > r.hi) t -= circle->period() * std::ceil((t - r.hi) / circle->period());
+        if (t < r.lo)
+            t += circle->period() * std::ceil((r.lo - t) / circle->period());
+        if (t > r.hi)
+            t -= circle->period() * std::ceil((t - r.hi) / circle->period());
         if (r.contains(t)) {
             return make(t, circle->point(t), p);
         }

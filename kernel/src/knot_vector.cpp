@@ -22,10 +22,10 @@ void validate(std::span<const double> knots, int degree, int pole_count) {
     }
     const std::size_t expected = static_cast<std::size_t>(pole_count + degree + 1);
     if (knots.size() != expected) {
-        throw GeometryError(GeometryErrorKind::invalid_knots,
-                            "knot vector has " + std::to_string(knots.size()) +
-                                " knots, expected poles + degree + 1 = " +
-                                std::to_string(expected));
+        throw GeometryError(
+            GeometryErrorKind::invalid_knots,
+            "knot vector has " + std::to_string(knots.size()) +
+                " knots, expected poles + degree + 1 = " + std::to_string(expected));
     }
     for (std::size_t i = 0; i < knots.size(); ++i) {
         if (!std::isfinite(knots[i])) {
@@ -69,14 +69,16 @@ int find_span(std::span<const double> knots, int degree, double u) {
     if (u >= knots[static_cast<std::size_t>(n + 1)]) {
         // Right end of the domain belongs to the last non-empty span.
         int i = n;
-        while (i > degree && !(knots[static_cast<std::size_t>(i)] < knots[static_cast<std::size_t>(i + 1)])) {
+        while (i > degree &&
+               !(knots[static_cast<std::size_t>(i)] < knots[static_cast<std::size_t>(i + 1)])) {
             --i;
         }
         return i;
     }
     if (u <= knots[static_cast<std::size_t>(degree)]) {
         int i = degree;
-        while (i < n && !(knots[static_cast<std::size_t>(i)] < knots[static_cast<std::size_t>(i + 1)])) {
+        while (i < n &&
+               !(knots[static_cast<std::size_t>(i)] < knots[static_cast<std::size_t>(i + 1)])) {
             ++i;
         }
         return i;

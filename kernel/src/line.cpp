@@ -10,7 +10,8 @@ Line::Line(const Point3& origin, const Vector3& direction)
     : origin_(origin), direction_(direction) {
     const double n = direction.squaredNorm();
     if (!(n > 0.0) || !std::isfinite(n)) {
-        throw GeometryError(GeometryErrorKind::invalid_parameter, "line direction is a zero vector");
+        throw GeometryError(GeometryErrorKind::invalid_parameter,
+                            "line direction is a zero vector");
     }
 }
 

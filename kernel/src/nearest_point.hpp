@@ -156,8 +156,10 @@ void refine_2d(const Eval& eval, const Point3& target, double u, double v, const
             stv = -(huu * gv - huv * gu) / det;
         } else {
             const double su2 = sd.du.squaredNorm(), sv2 = sd.dv.squaredNorm();
-            if (!fix_u) stu = huu > 0.0 ? -gu / huu : (su2 > 0.0 ? -gu / su2 : 0.0);
-            if (!fix_v) stv = hvv > 0.0 ? -gv / hvv : (sv2 > 0.0 ? -gv / sv2 : 0.0);
+            if (!fix_u)
+                stu = huu > 0.0 ? -gu / huu : (su2 > 0.0 ? -gu / su2 : 0.0);
+            if (!fix_v)
+                stv = hvv > 0.0 ? -gv / hvv : (sv2 > 0.0 ? -gv / sv2 : 0.0);
         }
         // Converged: the proposed step itself is below the stopping size (trying it would
         // only meet rounding noise in the line search).
@@ -213,7 +215,8 @@ Nearest2D nearest_on_surface(const Eval& eval, const Point3& target, const Inter
     auto V = [&](int j) { return j == nv ? dv.hi : dv.lo + j * sv; };
     for (int i = 0; i <= nu; ++i) {
         for (int j = 0; j <= nv; ++j) {
-            d2[static_cast<std::size_t>(i * cols + j)] = (eval(U(i), V(j)).point - target).squaredNorm();
+            d2[static_cast<std::size_t>(i * cols + j)] =
+                (eval(U(i), V(j)).point - target).squaredNorm();
         }
     }
     const int lu = periodic_u ? nu - 1 : nu, lv = periodic_v ? nv - 1 : nv;
@@ -225,9 +228,12 @@ Nearest2D nearest_on_surface(const Eval& eval, const Point3& target, const Inter
             for (int di = -1; di <= 1 && is_min; ++di) {
                 for (int dj = -1; dj <= 1 && is_min; ++dj) {
                     int ii = i + di, jj = j + dj;
-                    if (periodic_u) ii = (ii + lu + 1) % (lu + 1);
-                    if (periodic_v) jj = (jj + lv + 1) % (lv + 1);
-                    if (ii < 0 || ii > lu || jj < 0 || jj > lv || (di == 0 && dj == 0)) continue;
+                    if (periodic_u)
+                        ii = (ii + lu + 1) % (lu + 1);
+                    if (periodic_v)
+                        jj = (jj + lv + 1) % (lv + 1);
+                    if (ii < 0 || ii > lu || jj < 0 || jj > lv || (di == 0 && dj == 0))
+                        continue;
                     is_min = at(i, j) <= at(ii, jj);
                 }
             }
@@ -236,9 +242,8 @@ Nearest2D nearest_on_surface(const Eval& eval, const Point3& target, const Inter
             }
         }
     }
-    std::stable_sort(cand.begin(), cand.end(), [&](auto a, auto b) {
-        return at(a.first, a.second) < at(b.first, b.second);
-    });
+    std::stable_sort(cand.begin(), cand.end(),
+                     [&](auto a, auto b) { return at(a.first, a.second) < at(b.first, b.second); });
     if (cand.size() > kMaxCandidates) {
         cand.resize(kMaxCandidates);
     }
@@ -247,8 +252,10 @@ Nearest2D nearest_on_surface(const Eval& eval, const Point3& target, const Inter
     for (auto [ci, cj] : cand) {
         refine_2d(eval, target, U(ci), V(cj), du, dv, periodic_u, periodic_v, tol, best);
     }
-    if (periodic_u) best.u = du.wrap(best.u);
-    if (periodic_v) best.v = dv.wrap(best.v);
+    if (periodic_u)
+        best.u = du.wrap(best.u);
+    if (periodic_v)
+        best.v = dv.wrap(best.v);
     return best;
 }
 

@@ -37,7 +37,9 @@ NormalDerivatives normal_derivatives(const Surface& s, const SurfaceDerivatives&
     return {n, (mu - n * n.dot(mu)) / len, (mv - n * n.dot(mv)) / len, true};
 }
 
-double step_for(double t) { return kSecondDerivativeStep * std::max(1.0, std::abs(t)); }
+double step_for(double t) {
+    return kSecondDerivativeStep * std::max(1.0, std::abs(t));
+}
 }  // namespace
 
 OffsetSurface::OffsetSurface(std::shared_ptr<const SurfaceHolder> basis, double distance)
@@ -49,8 +51,8 @@ OffsetSurface::OffsetSurface(std::shared_ptr<const SurfaceHolder> basis, double 
 }
 
 OffsetSurface offset(Surface basis_surface, double distance) {
-    return OffsetSurface(std::make_shared<const SurfaceHolder>(SurfaceHolder{std::move(basis_surface)}),
-                         distance);
+    return OffsetSurface(
+        std::make_shared<const SurfaceHolder>(SurfaceHolder{std::move(basis_surface)}), distance);
 }
 
 Point3 OffsetSurface::point(double u, double v) const {
@@ -65,8 +67,12 @@ SurfaceDerivatives OffsetSurface::derivatives(double u, double v) const {
     auto first = [&](double a, double b) {
         const SurfaceDerivatives d = brepscope::derivatives(s, a, b);
         const NormalDerivatives nd = normal_derivatives(s, d, a, b);
-        return SurfaceDerivatives{d.point + distance_ * nd.n, d.du + distance_ * nd.nu,
-                                  d.dv + distance_ * nd.nv, d.duu, d.duv, d.dvv};
+        return SurfaceDerivatives{d.point + distance_ * nd.n,
+                                  d.du + distance_ * nd.nu,
+                                  d.dv + distance_ * nd.nv,
+                                  d.duu,
+                                  d.duv,
+                                  d.dvv};
     };
     SurfaceDerivatives out = first(u, v);
     const double hu = step_for(u), hv = step_for(v);
@@ -83,11 +89,21 @@ std::optional<Vector3> OffsetSurface::unit_normal(double u, double v, const Tole
     return brepscope::unit_normal(basis(*this), u, v, tol);
 }
 
-SurfaceDomain OffsetSurface::domain() const { return brepscope::domain(basis(*this)); }
-bool OffsetSurface::is_u_periodic() const { return brepscope::is_u_periodic(basis(*this)); }
-bool OffsetSurface::is_v_periodic() const { return brepscope::is_v_periodic(basis(*this)); }
-double OffsetSurface::u_period() const { return brepscope::u_period(basis(*this)); }
-double OffsetSurface::v_period() const { return brepscope::v_period(basis(*this)); }
+SurfaceDomain OffsetSurface::domain() const {
+    return brepscope::domain(basis(*this));
+}
+bool OffsetSurface::is_u_periodic() const {
+    return brepscope::is_u_periodic(basis(*this));
+}
+bool OffsetSurface::is_v_periodic() const {
+    return brepscope::is_v_periodic(basis(*this));
+}
+double OffsetSurface::u_period() const {
+    return brepscope::u_period(basis(*this));
+}
+double OffsetSurface::v_period() const {
+    return brepscope::v_period(basis(*this));
+}
 
 Singularities OffsetSurface::singularities(const Tolerance& tol) const {
     // A basis singularity stays one only where the offset iso-line still collapses (a

@@ -44,7 +44,8 @@ struct GaussLegendreRule {
         const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
         double sum = 0.0;
         for (int i = 0; i < kOrder; ++i) {
-            sum += weights[static_cast<std::size_t>(i)] * f(mid + half * nodes[static_cast<std::size_t>(i)]);
+            sum += weights[static_cast<std::size_t>(i)] *
+                   f(mid + half * nodes[static_cast<std::size_t>(i)]);
         }
         return sum * half;
     }

@@ -30,13 +30,15 @@ bool same_weights(const std::vector<double>& a, const std::vector<double>& b, st
                   const Tolerance& tol) {
     for (std::size_t i = 0; i < n; ++i) {
         const double wa = a.empty() ? 1.0 : a[i], wb = b.empty() ? 1.0 : b[i];
-        if (!same_weight(wa, wb, tol)) return false;
+        if (!same_weight(wa, wb, tol))
+            return false;
     }
     return true;
 }
 
 bool same_bspline(const BSplineCurve& a, const BSplineCurve& b, const Tolerance& tol) {
-    if (a.degree() != b.degree() || a.poles().size() != b.poles().size()) return false;
+    if (a.degree() != b.degree() || a.poles().size() != b.poles().size())
+        return false;
     const std::size_t n = a.poles().size();
     if (knots::same_knot_vector(a.knots(), b.knots(), a.degree(), tol) &&
         same_poles(a.poles(), b.poles(), tol) && same_weights(a.weights(), b.weights(), n, tol)) {
@@ -44,7 +46,8 @@ bool same_bspline(const BSplineCurve& a, const BSplineCurve& b, const Tolerance&
     }
     // The same curve traversed backwards: reversed poles and weights, mirrored knots.
     std::vector<double> mirrored(b.knots().rbegin(), b.knots().rend());
-    for (double& k : mirrored) k = -k;
+    for (double& k : mirrored)
+        k = -k;
     std::vector<Point3> poles(b.poles().rbegin(), b.poles().rend());
     std::vector<double> weights(b.weights().rbegin(), b.weights().rend());
     return knots::same_knot_vector(a.knots(), mirrored, a.degree(), tol) &&
@@ -62,7 +65,8 @@ struct SameCurve {
                tol.parallel(a.axis(), b.axis());
     }
     bool operator()(const Ellipse& a, const Ellipse& b) const {
-        if (!tol.same_point(a.center(), b.center()) || !tol.parallel(a.frame().z(), b.frame().z())) {
+        if (!tol.same_point(a.center(), b.center()) ||
+            !tol.parallel(a.frame().z(), b.frame().z())) {
             return false;
         }
         // Semi-axes may be listed in either order, with the frame's x turned by 90°.

@@ -15,9 +15,8 @@ SphericalSurface::SphericalSurface(const Frame& frame, double radius)
 
 Point3 SphericalSurface::point(double u, double v) const {
     const double cv = std::cos(v);
-    return frame_.origin() +
-           radius_ * (cv * (std::cos(u) * frame_.x() + std::sin(u) * frame_.y()) +
-                      std::sin(v) * frame_.z());
+    return frame_.origin() + radius_ * (cv * (std::cos(u) * frame_.x() + std::sin(u) * frame_.y()) +
+                                        std::sin(v) * frame_.z());
 }
 
 SurfaceDerivatives SphericalSurface::derivatives(double u, double v) const {

@@ -70,8 +70,12 @@ struct RotationAxis {
 };
 }  // namespace
 
-std::string_view kind_name(const Surface& s) { return std::visit(SurfaceKindName{}, s); }
+std::string_view kind_name(const Surface& s) {
+    return std::visit(SurfaceKindName{}, s);
+}
 
-std::optional<Axis> rotation_axis(const Surface& s) { return std::visit(RotationAxis{}, s); }
+std::optional<Axis> rotation_axis(const Surface& s) {
+    return std::visit(RotationAxis{}, s);
+}
 
 }  // namespace brepscope

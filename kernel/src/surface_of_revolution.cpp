@@ -37,8 +37,8 @@ SurfaceDerivatives SurfaceOfRevolution::derivatives(double u, double v) const {
         return Vector3(-cv * q - sv * z.cross(q));
     };
     const Vector3 w0 = c.point - axis_.origin;
-    return {axis_.origin + rotate(w0), rotate(c.d1), rotate_dv(w0),
-            rotate(c.d2),              rotate_dv(c.d1), rotate_dvv(w0)};
+    return {axis_.origin + rotate(w0), rotate(c.d1),  rotate_dv(w0), rotate(c.d2),
+            rotate_dv(c.d1),           rotate_dvv(w0)};
 }
 
 std::optional<Vector3> SurfaceOfRevolution::unit_normal(double u, double v,

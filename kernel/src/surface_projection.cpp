@@ -103,8 +103,8 @@ struct FreeProjection {
         if (const auto* line = std::get_if<Line>(&c)) {
             // The nearest point's meridian lies within |p - o| + (distance to the curve's
             // origin) of the axis origin, which bounds the line parameter.
-            const double reach = wp.norm() + (line->origin() - o).norm() +
-                                 (p - line->origin()).norm();
+            const double reach =
+                wp.norm() + (line->origin() - o).norm() + (p - line->origin()).norm();
             const double t0 = line->parameter_of(o);
             const double dt = reach / line->direction().norm();
             r = {t0 - dt, t0 + dt};
@@ -164,7 +164,8 @@ struct FreeProjection {
             return (*this)(SphericalSurface(sp->frame(), sp->radius() + d));
         }
         if (const auto* to = std::get_if<ToroidalSurface>(&b); to && to->minor_radius() + d > 0.0) {
-            return (*this)(ToroidalSurface(to->frame(), to->major_radius(), to->minor_radius() + d));
+            return (*this)(
+                ToroidalSurface(to->frame(), to->major_radius(), to->minor_radius() + d));
         }
         if (const auto* co = std::get_if<ConicalSurface>(&b)) {
             // S + d n = o + (R + d/cos α + w tan α) e + w z with w = v − d sin α; placed at
@@ -182,10 +183,12 @@ struct FreeProjection {
 
 // A parameter of a periodic direction shifted by whole periods into `w`, if possible.
 std::optional<double> fit(double t, const Interval& w, double period) {
-    if (w.contains(t)) return t;
+    if (w.contains(t))
+        return t;
     if (period > 0.0) {
         const double shifted = t + period * std::ceil((w.lo - t) / period);
-        if (w.contains(shifted)) return shifted;
+        if (w.contains(shifted))
+            return shifted;
     }
     return std::nullopt;
 }
@@ -209,8 +212,10 @@ SurfaceProjection sampled(const Surface& s, const Point3& p, const SurfaceDomain
         nu = static_cast<int>(std::ceil(spans(b->u_knots()) * (b->u_degree() + 1) * fu));
         nv = static_cast<int>(std::ceil(spans(b->v_knots()) * (b->v_degree() + 1) * fv));
     } else {
-        if (is_u_periodic(s)) nu = static_cast<int>(std::ceil(kSamplesPerTurn * d.u.length() / u_period(s)));
-        if (is_v_periodic(s)) nv = static_cast<int>(std::ceil(kSamplesPerTurn * d.v.length() / v_period(s)));
+        if (is_u_periodic(s))
+            nu = static_cast<int>(std::ceil(kSamplesPerTurn * d.u.length() / u_period(s)));
+        if (is_v_periodic(s))
+            nv = static_cast<int>(std::ceil(kSamplesPerTurn * d.v.length() / v_period(s)));
     }
     const auto eval = [&s](double u, double v) { return derivatives(s, u, v); };
     const detail::Nearest2D n = detail::nearest_on_surface(eval, p, d.u, d.v, pu, pv, nu, nv, tol);

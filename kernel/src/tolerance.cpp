@@ -11,9 +11,13 @@ Tolerance Tolerance::for_model_size(double model_size) {
     return {kDefaultRelativeLinear * size, kDefaultAngular, kDefaultParametric};
 }
 
-bool Tolerance::is_zero(double length) const { return std::abs(length) <= linear_; }
+bool Tolerance::is_zero(double length) const {
+    return std::abs(length) <= linear_;
+}
 
-bool Tolerance::same_length(double a, double b) const { return std::abs(a - b) <= linear_; }
+bool Tolerance::same_length(double a, double b) const {
+    return std::abs(a - b) <= linear_;
+}
 
 bool Tolerance::same_point(const Point3& a, const Point3& b) const {
     return (a - b).norm() <= linear_;
@@ -23,14 +27,18 @@ bool Tolerance::same_point(const Point2& a, const Point2& b) const {
     return (a - b).norm() <= linear_;
 }
 
-bool Tolerance::is_zero_vector(const Vector3& v) const { return v.norm() <= linear_; }
+bool Tolerance::is_zero_vector(const Vector3& v) const {
+    return v.norm() <= linear_;
+}
 
 double angle_between(const Vector3& a, const Vector3& b) {
     return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
 namespace {
-bool nonzero(const Vector3& v) { return v.squaredNorm() > 0.0; }
+bool nonzero(const Vector3& v) {
+    return v.squaredNorm() > 0.0;
+}
 }  // namespace
 
 bool Tolerance::same_direction(const Vector3& a, const Vector3& b) const {
@@ -50,7 +58,9 @@ bool Tolerance::perpendicular(const Vector3& a, const Vector3& b) const {
            std::abs(angle_between(a, b) - std::numbers::pi / 2) <= angular_;
 }
 
-bool Tolerance::same_angle(double a, double b) const { return std::abs(a - b) <= angular_; }
+bool Tolerance::same_angle(double a, double b) const {
+    return std::abs(a - b) <= angular_;
+}
 
 bool Tolerance::same_angle_mod_2pi(double a, double b) const {
     const double turn = 2.0 * std::numbers::pi;

@@ -10,8 +10,7 @@ ToroidalSurface::ToroidalSurface(const Frame& frame, double major_radius, double
     : frame_(frame), major_(major_radius), minor_(minor_radius) {
     if (!(minor_radius > 0.0) || !(major_radius > 0.0) || !std::isfinite(minor_radius) ||
         !std::isfinite(major_radius)) {
-        throw GeometryError(GeometryErrorKind::invalid_parameter,
-                            "torus radii must be positive");
+        throw GeometryError(GeometryErrorKind::invalid_parameter, "torus radii must be positive");
     }
 }
 

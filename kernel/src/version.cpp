@@ -2,6 +2,8 @@
 
 namespace brepscope {
 
-std::string_view version() { return BREPSCOPE_VERSION; }
+std::string_view version() {
+    return BREPSCOPE_VERSION;
+}
 
 }  // namespace brepscope

@@ -27,17 +27,21 @@ double ellipse_perimeter_agm(double a_in, double b_in) {
         a = an;
         b = bn;
     }
-    return static_cast<double>(2.0L * std::numbers::pi_v<long double> / a * (a_in * static_cast<long double>(a_in) - sum));
+    return static_cast<double>(2.0L * std::numbers::pi_v<long double> / a *
+                               (a_in * static_cast<long double>(a_in) - sum));
 }
 }  // namespace
 
-TEST_CASE("Gauss-Legendre quadrature integrates smooth functions to full precision", "[quadrature]") {
-    const auto poly = integrate([](double x) { return 3 * x * x * x * x - x + 2; }, -1.0, 2.0, 1e-14);
+TEST_CASE("Gauss-Legendre quadrature integrates smooth functions to full precision",
+          "[quadrature]") {
+    const auto poly =
+        integrate([](double x) { return 3 * x * x * x * x - x + 2; }, -1.0, 2.0, 1e-14);
     CHECK(poly.value == Approx(3.0 * 33.0 / 5.0 - 1.5 + 6.0).epsilon(1e-14));
     const auto e = integrate([](double x) { return std::exp(x); }, 0.0, 5.0, 1e-14);
     CHECK(e.value == Approx(std::exp(5.0) - 1.0).epsilon(1e-14));
     // A kink needs subdivision; the adaptive rule still converges.
-    const auto kink = integrate([](double x) { return std::sqrt(std::abs(x - 0.3)); }, 0.0, 1.0, 1e-12);
+    const auto kink =
+        integrate([](double x) { return std::sqrt(std::abs(x - 0.3)); }, 0.0, 1.0, 1e-12);
     const double exact = (2.0 / 3.0) * (std::pow(0.3, 1.5) + std::pow(0.7, 1.5));
     CHECK(kink.value == Approx(exact).epsilon(1e-9));
     CHECK(kink.intervals > 1);
@@ -55,7 +59,8 @@ TEST_CASE("line and circle arc lengths are exact", "[arc-length]") {
 }
 
 TEST_CASE("ellipse arc length matches the AGM reference to 1e-10", "[arc-length]") {
-    for (auto [a, b] : {std::pair{4.0, 1.5}, std::pair{10.0, 0.1}, std::pair{1.0, 1.0}, std::pair{3.0, 2.999}}) {
+    for (auto [a, b] :
+         {std::pair{4.0, 1.5}, std::pair{10.0, 0.1}, std::pair{1.0, 1.0}, std::pair{3.0, 2.999}}) {
         INFO("a = " << a << ", b = " << b);
         const Curve e = Ellipse(testing::tilted_frame(), a, b);
         const double ref = ellipse_perimeter_agm(a, b);
@@ -64,18 +69,21 @@ TEST_CASE("ellipse arc length matches the AGM reference to 1e-10", "[arc-length]
         CHECK(std::abs(length(e, Interval{0.0, kPi}) - ref / 2) <= 1e-10 * ref);
         CHECK(std::abs(length(e, Interval{kPi / 2, kPi}) - ref / 4) <= 1e-10 * ref);
         // A window across the period boundary equals its wrapped counterpart.
-        CHECK(length(e, Interval{-0.5, 0.7}) == Approx(length(e, Interval{2 * kPi - 0.5, 2 * kPi + 0.7})).epsilon(1e-12));
+        CHECK(length(e, Interval{-0.5, 0.7}) ==
+              Approx(length(e, Interval{2 * kPi - 0.5, 2 * kPi + 0.7})).epsilon(1e-12));
     }
     CHECK(ellipse_perimeter_agm(1.0, 1.0) == Approx(2 * kPi).epsilon(1e-15));
 }
 
 TEST_CASE("B-spline arc lengths", "[arc-length][nurbs]") {
     // Degree 1: exactly the polygon's length.
-    const Curve polyline = BSplineCurve(1, {0, 0, 1, 2, 3, 3}, {{0, 0, 0}, {3, 4, 0}, {3, 4, 12}, {0, 0, 12}});
+    const Curve polyline =
+        BSplineCurve(1, {0, 0, 1, 2, 3, 3}, {{0, 0, 0}, {3, 4, 0}, {3, 4, 12}, {0, 0, 12}});
     CHECK(length(polyline) == Approx(5.0 + 12.0 + 5.0).epsilon(1e-14));
     CHECK(length(polyline, Interval{0.5, 1.5}) == Approx(2.5 + 6.0).epsilon(1e-14));
     // Collinear poles with a non-uniform parametrisation: a straight segment.
-    const Curve straight = testing::clamped_bspline(3, {{0, 0, 0}, {0.5, 1, 0}, {2, 4, 0}, {2.2, 4.4, 0}, {3, 6, 0}});
+    const Curve straight =
+        testing::clamped_bspline(3, {{0, 0, 0}, {0.5, 1, 0}, {2, 4, 0}, {2.2, 4.4, 0}, {3, 6, 0}});
     CHECK(std::abs(length(straight) - std::hypot(3.0, 6.0)) <= 1e-10 * std::hypot(3.0, 6.0));
     // Rational: the NURBS circle (also in the NURBS tests) and a half of it.
     const Curve circle = testing::nurbs_circle(2.0);
@@ -84,10 +92,12 @@ TEST_CASE("B-spline arc lengths", "[arc-length][nurbs]") {
     // Additivity over a split at a non-knot parameter.
     const Curve wavy = testing::wavy_bspline(5, 11, true);
     const double whole = length(wavy);
-    CHECK(length(wavy, Interval{0.0, 0.3141}) + length(wavy, Interval{0.3141, 1.0}) == Approx(whole).epsilon(1e-12));
+    CHECK(length(wavy, Interval{0.0, 0.3141}) + length(wavy, Interval{0.3141, 1.0}) ==
+          Approx(whole).epsilon(1e-12));
     // Never shorter than the chord polygon through many samples, and close to it.
     double chord = 0.0;
-    for (int i = 0; i < 20000; ++i) chord += (point(wavy, (i + 1) / 20000.0) - point(wavy, i / 20000.0)).norm();
+    for (int i = 0; i < 20000; ++i)
+        chord += (point(wavy, (i + 1) / 20000.0) - point(wavy, i / 20000.0)).norm();
     CHECK(whole >= chord);
     CHECK(whole == Approx(chord).epsilon(1e-6));
 }

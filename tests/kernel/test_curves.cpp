@@ -60,8 +60,10 @@ TEST_CASE("B-spline curves of degree 1 and Bezier form match closed forms", "[cu
     const BSplineCurve bez(3, {0, 0, 0, 0, 1, 1, 1, 1}, b);
     for (int i = 0; i <= 20; ++i) {
         const double u = i / 20.0, w = 1 - u;
-        const Point3 ref = w * w * w * b[0] + 3 * u * w * w * b[1] + 3 * u * u * w * b[2] + u * u * u * b[3];
-        const Vector3 d1 = 3 * (w * w * (b[1] - b[0]) + 2 * u * w * (b[2] - b[1]) + u * u * (b[3] - b[2]));
+        const Point3 ref =
+            w * w * w * b[0] + 3 * u * w * w * b[1] + 3 * u * u * w * b[2] + u * u * u * b[3];
+        const Vector3 d1 =
+            3 * (w * w * (b[1] - b[0]) + 2 * u * w * (b[2] - b[1]) + u * u * (b[3] - b[2]));
         const Vector3 d2 = 6 * (w * (b[2] - 2 * b[1] + b[0]) + u * (b[3] - 2 * b[2] + b[1]));
         const CurveDerivatives d = bez.derivatives(u);
         CHECK((d.point - ref).norm() <= 1e-12);
@@ -90,7 +92,8 @@ TEST_CASE("curve derivatives agree with central finite differences", "[curves]")
     }
 }
 
-TEST_CASE("projection of points on and near a curve recovers the parameter", "[curves][projection]") {
+TEST_CASE("projection of points on and near a curve recovers the parameter",
+          "[curves][projection]") {
     const Tolerance tol;
     std::mt19937 rng(21);
     for (const auto& [name, c] : all_curves()) {
@@ -121,7 +124,8 @@ TEST_CASE("projection of points off a curve finds the global minimum", "[curves]
     std::mt19937 rng(22);
     std::uniform_real_distribution<double> off(-1.5, 1.5);
     for (const auto& [name, c] : all_curves()) {
-        if (std::holds_alternative<Line>(c)) continue;  // closed form, checked separately
+        if (std::holds_alternative<Line>(c))
+            continue;  // closed form, checked separately
         INFO(name);
         const Interval r = sample_window(range(c));
         const std::optional<Interval> window =
@@ -140,7 +144,8 @@ TEST_CASE("projection of points off a curve finds the global minimum", "[curves]
     }
 }
 
-TEST_CASE("projection from near the centre of an arc picks the right branch", "[curves][projection]") {
+TEST_CASE("projection from near the centre of an arc picks the right branch",
+          "[curves][projection]") {
     const Tolerance tol;
     // Every point of a circle is almost equidistant from a point near its centre: the
     // distance has one shallow minimum, which sampling plus Newton must still find.
@@ -165,11 +170,14 @@ TEST_CASE("projection from near the centre of an arc picks the right branch", "[
     // Near an ellipse's centre the nearest points are the minor-axis vertices.
     const Curve ellipse = Ellipse(Frame(), 3.0, 1.0);
     const CurveProjection el = project(ellipse, Point3(0.01, 0.001, 0.0), tol);
-    CHECK(el.distance == Approx(brute_force_distance(ellipse, Point3(0.01, 0.001, 0), range(ellipse), 400000)).margin(1e-9));
+    CHECK(el.distance ==
+          Approx(brute_force_distance(ellipse, Point3(0.01, 0.001, 0), range(ellipse), 400000))
+              .margin(1e-9));
     CHECK(std::abs(el.point.y()) == Approx(1.0).margin(1e-3));
 }
 
-TEST_CASE("a line projects in closed form and respects a parameter window", "[curves][projection]") {
+TEST_CASE("a line projects in closed form and respects a parameter window",
+          "[curves][projection]") {
     const Tolerance tol;
     const Curve line = Line(Point3(0, 0, 0), Vector3(2, 0, 0));
     const CurveProjection free = project(line, Point3(3, 4, 0), tol);
@@ -182,7 +190,8 @@ TEST_CASE("a line projects in closed form and respects a parameter window", "[cu
 
 TEST_CASE("periodic curves wrap their parameter", "[curves]") {
     for (const auto& [name, c] : all_curves()) {
-        if (!is_periodic(c)) continue;
+        if (!is_periodic(c))
+            continue;
         INFO(name);
         const Interval r = range(c);
         const double per = period(c);
@@ -195,13 +204,16 @@ TEST_CASE("periodic curves wrap their parameter", "[curves]") {
         }
     }
     // The periodic B-spline is closed and C2 across its seam.
-    const BSplineCurve per = BSplineCurve::periodic_uniform(3, {{2, 0, 0}, {0, 2, 1}, {-2, 0, 0}, {0, -2, -1}});
+    const BSplineCurve per =
+        BSplineCurve::periodic_uniform(3, {{2, 0, 0}, {0, 2, 1}, {-2, 0, 0}, {0, -2, -1}});
     const CurveDerivatives lo = per.derivatives(per.range().lo);
     const CurveDerivatives hi = per.derivatives(per.range().hi - 1e-13);
     CHECK((lo.point - hi.point).norm() <= 1e-11);
     CHECK((lo.d1 - hi.d1).norm() <= 1e-10);
     CHECK((lo.d2 - hi.d2).norm() <= 1e-9);
-    CHECK_FALSE(BSplineCurve(3, {0, 0, 0, 0, 1, 1, 1, 1}, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}).is_periodic());
+    CHECK_FALSE(
+        BSplineCurve(3, {0, 0, 0, 0, 1, 1, 1, 1}, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}})
+            .is_periodic());
 }
 
 TEST_CASE("invalid analytic curves are rejected with a typed error", "[curves]") {
@@ -216,8 +228,10 @@ TEST_CASE("invalid analytic curves are rejected with a typed error", "[curves]")
     };
     CHECK(kind_of([] { Circle(Frame(), 0.0); }) == GeometryErrorKind::invalid_parameter);
     CHECK(kind_of([] { Circle(Frame(), -1.0); }) == GeometryErrorKind::invalid_parameter);
-    CHECK(kind_of([] { Ellipse(Frame(), 1.0, std::nan("")); }) == GeometryErrorKind::invalid_parameter);
-    CHECK(kind_of([] { Line(Point3::Zero(), Vector3::Zero()); }) == GeometryErrorKind::invalid_parameter);
+    CHECK(kind_of([] { Ellipse(Frame(), 1.0, std::nan("")); }) ==
+          GeometryErrorKind::invalid_parameter);
+    CHECK(kind_of([] { Line(Point3::Zero(), Vector3::Zero()); }) ==
+          GeometryErrorKind::invalid_parameter);
     CHECK(kind_of([] { Frame(Point3::Zero(), Vector3::Zero(), Vector3::UnitX()); }) ==
           GeometryErrorKind::degenerate_frame);
     CHECK(kind_of([] { Frame(Point3::Zero(), Vector3::UnitZ(), Vector3(0, 0, 2)); }) ==
@@ -242,7 +256,8 @@ TEST_CASE("parabola and hyperbola follow ISO 10303-42", "[curves]") {
     const Hyperbola hyp(f, 2.0, 1.25);
     for (int i = -20; i <= 20; ++i) {
         const double t = 0.17 * i;
-        CHECK((par.point(t) - (f.origin() + 0.75 * (t * t * f.x() + 2 * t * f.y()))).norm() <= 1e-12);
+        CHECK((par.point(t) - (f.origin() + 0.75 * (t * t * f.x() + 2 * t * f.y()))).norm() <=
+              1e-12);
         // Every parabola point is as far from the focus as from the directrix x = -f.
         const Vector3 l = f.to_local(par.point(t));
         CHECK(std::hypot(l.x() - 0.75, l.y()) == Approx(l.x() + 0.75).epsilon(1e-13));
@@ -256,12 +271,15 @@ TEST_CASE("parabola and hyperbola follow ISO 10303-42", "[curves]") {
     const Curve pc = par;
     const Point3 inside = f.to_world(Vector3(5.0, 0.3, 0.2));
     const CurveProjection pp = project(pc, inside, tol, Interval{-10.0, 10.0});
-    CHECK(pp.distance == Approx(brute_force_distance(pc, inside, {-10.0, 10.0}, 400000)).margin(1e-8));
+    CHECK(pp.distance ==
+          Approx(brute_force_distance(pc, inside, {-10.0, 10.0}, 400000)).margin(1e-8));
     CHECK(std::abs(f.to_local(pp.point).y()) > 1.0);  // not the vertex: one of the side minima
     // Length of a parabola arc in closed form against quadrature of |C'|.
     const double l = length(pc, Interval{-1.0, 2.0});
     double chord = 0.0;
-    for (int i = 0; i < 30000; ++i) chord += (par.point(-1.0 + 3.0 * (i + 1) / 30000) - par.point(-1.0 + 3.0 * i / 30000)).norm();
+    for (int i = 0; i < 30000; ++i)
+        chord +=
+            (par.point(-1.0 + 3.0 * (i + 1) / 30000) - par.point(-1.0 + 3.0 * i / 30000)).norm();
     CHECK(l == Approx(chord).epsilon(1e-8));
     CHECK(length(Curve(hyp), Interval{0.0, 1.0}) > (hyp.point(1.0) - hyp.point(0.0)).norm());
 }

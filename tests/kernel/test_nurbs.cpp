@@ -51,9 +51,11 @@ TEST_CASE("knot insertion leaves the curve unchanged", "[nurbs]") {
             const BSplineCurve c = testing::wavy_bspline(degree, degree + 6, rational);
             // A new knot, the same knot again, and an existing interior knot.
             const double existing = c.knots()[static_cast<std::size_t>(degree + 2)];
-            BSplineCurve refined = c.insert_knot(0.4137).insert_knot(0.4137, 2).insert_knot(existing);
+            BSplineCurve refined =
+                c.insert_knot(0.4137).insert_knot(0.4137, 2).insert_knot(existing);
             CHECK(refined.poles().size() > c.poles().size());
-            CHECK(refined.knots().size() == refined.poles().size() + static_cast<std::size_t>(degree) + 1);
+            CHECK(refined.knots().size() ==
+                  refined.poles().size() + static_cast<std::size_t>(degree) + 1);
             for (int i = 0; i <= 500; ++i) {
                 const double t = i / 500.0;
                 CHECK((refined.point(t) - c.point(t)).norm() <= 1e-12);
@@ -63,7 +65,8 @@ TEST_CASE("knot insertion leaves the curve unchanged", "[nurbs]") {
             const knots::Distinct dk = knots::distinct(capped.knots(), tol);
             int mult = 0;
             for (std::size_t k = 0; k < dk.values.size(); ++k) {
-                if (tol.same_parameter(dk.values[k], 0.61)) mult = dk.multiplicities[k];
+                if (tol.same_parameter(dk.values[k], 0.61))
+                    mult = dk.multiplicities[k];
             }
             CHECK(mult == degree);
             CHECK((capped.point(0.61) - c.point(0.61)).norm() <= 1e-12);
@@ -75,7 +78,8 @@ TEST_CASE("knot insertion leaves the curve unchanged", "[nurbs]") {
 TEST_CASE("a bicubic B-spline surface reproduces a bilinear patch exactly", "[nurbs][surfaces]") {
     const Point3 p00(0, 0, 0), p10(4, 0.5, 1), p01(-0.5, 3, 0.2), p11(4.5, 3.5, -2);
     auto bilinear = [&](double u, double v) {
-        return Point3((1 - u) * (1 - v) * p00 + u * (1 - v) * p10 + (1 - u) * v * p01 + u * v * p11);
+        return Point3((1 - u) * (1 - v) * p00 + u * (1 - v) * p10 + (1 - u) * v * p01 +
+                      u * v * p11);
     };
     // Non-uniform knots; poles at the Greville abscissae, where the linear precision of
     // B-splines makes the tensor product reproduce any bilinear map.
@@ -87,7 +91,8 @@ TEST_CASE("a bicubic B-spline surface reproduces a bilinear patch exactly", "[nu
     }
     std::vector<Point3> poles;
     for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) poles.push_back(bilinear(greville[i], greville[j]));
+        for (int j = 0; j < n; ++j)
+            poles.push_back(bilinear(greville[i], greville[j]));
     const BSplineSurface s(p, p, k, k, n, n, poles);
     for (int i = 0; i <= 30; ++i) {
         for (int j = 0; j <= 30; ++j) {
@@ -145,11 +150,13 @@ TEST_CASE("knot vectors normalise and compare within the parametric tolerance", 
     const Tolerance tol(1e-6, 1e-9, 1e-9);
     const std::vector<double> a = {0, 0, 0, 0, 0.25, 0.5, 0.5, 1, 1, 1, 1};
     std::vector<double> b;  // the same vector on [10, 30]
-    for (double k : a) b.push_back(10.0 + 20.0 * k);
+    for (double k : a)
+        b.push_back(10.0 + 20.0 * k);
     CHECK(knots::same_knot_vector(a, b, 3, tol));
     CHECK_FALSE(knots::same_knot_vector(a, b, 3, tol, /*normalize=*/false));
     const std::vector<double> nb = knots::normalized(b, 3);
-    for (std::size_t i = 0; i < a.size(); ++i) CHECK(nb[i] == Approx(a[i]).margin(1e-15));
+    for (std::size_t i = 0; i < a.size(); ++i)
+        CHECK(nb[i] == Approx(a[i]).margin(1e-15));
 
     std::vector<double> inside = a, outside = a;
     inside[4] += 0.9e-9;
@@ -182,30 +189,46 @@ TEST_CASE("find_span and the basis functions partition unity", "[nurbs]") {
         CHECK(ders[0] + ders[1] + ders[2] == Approx(1.0).margin(1e-15));
         CHECK(ders[3] + ders[4] + ders[5] == Approx(0.0).margin(1e-13));
         CHECK(ders[6] + ders[7] + ders[8] == Approx(0.0).margin(1e-12));
-        for (int j = 0; j < 3; ++j) CHECK(ders[j] >= -1e-15);
+        for (int j = 0; j < 3; ++j)
+            CHECK(ders[j] >= -1e-15);
     }
 }
 
 TEST_CASE("invalid NURBS are rejected with the reason", "[nurbs]") {
     const std::vector<Point3> p4 = {{0, 0, 0}, {1, 0, 0}, {2, 1, 0}, {3, 0, 0}};
-    CHECK(error_kind([&] { BSplineCurve(3, {0, 0, 0, 1, 1, 1, 1}, p4); }) == GeometryErrorKind::invalid_knots);
-    CHECK(error_kind([&] { BSplineCurve(3, {0, 0, 0, 0, 1, 0.5, 1, 1}, p4); }) == GeometryErrorKind::invalid_knots);
-    CHECK(error_kind([&] { BSplineCurve(3, {1, 1, 1, 1, 1, 1, 1, 1}, p4); }) == GeometryErrorKind::invalid_knots);
-    CHECK(error_kind([&] { BSplineCurve(3, {0, 0, 0, 0, 1, 1, 1, 1}, p4, {1, 0, 1, 1}); }) ==
-          GeometryErrorKind::invalid_weights);
-    CHECK(error_kind([&] { BSplineCurve(3, {0, 0, 0, 0, 1, 1, 1, 1}, p4, {1, 1, 1}); }) ==
-          GeometryErrorKind::invalid_weights);
-    CHECK(error_kind([&] { BSplineCurve(4, {0, 0, 0, 0, 0, 1, 1, 1, 1}, p4); }) == GeometryErrorKind::invalid_poles);
-    CHECK(error_kind([&] { BSplineCurve(0, {0, 1, 2, 3}, p4); }) == GeometryErrorKind::unsupported_degree);
-    CHECK(error_kind([&] { BSplineSurface(1, 1, {0, 0, 1, 1}, {0, 0, 1, 1}, 2, 2, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}); }) ==
-          GeometryErrorKind::invalid_poles);
+    CHECK(error_kind([&] {
+              BSplineCurve(3, {0, 0, 0, 1, 1, 1, 1}, p4);
+          }) == GeometryErrorKind::invalid_knots);
+    CHECK(error_kind([&] {
+              BSplineCurve(3, {0, 0, 0, 0, 1, 0.5, 1, 1}, p4);
+          }) == GeometryErrorKind::invalid_knots);
+    CHECK(error_kind([&] {
+              BSplineCurve(3, {1, 1, 1, 1, 1, 1, 1, 1}, p4);
+          }) == GeometryErrorKind::invalid_knots);
+    CHECK(error_kind([&] {
+              BSplineCurve(3, {0, 0, 0, 0, 1, 1, 1, 1}, p4, {1, 0, 1, 1});
+          }) == GeometryErrorKind::invalid_weights);
+    CHECK(error_kind([&] {
+              BSplineCurve(3, {0, 0, 0, 0, 1, 1, 1, 1}, p4, {1, 1, 1});
+          }) == GeometryErrorKind::invalid_weights);
+    CHECK(error_kind([&] {
+              BSplineCurve(4, {0, 0, 0, 0, 0, 1, 1, 1, 1}, p4);
+          }) == GeometryErrorKind::invalid_poles);
+    CHECK(error_kind([&] {
+              BSplineCurve(0, {0, 1, 2, 3}, p4);
+          }) == GeometryErrorKind::unsupported_degree);
+    CHECK(error_kind([&] {
+              BSplineSurface(1, 1, {0, 0, 1, 1}, {0, 0, 1, 1}, 2, 2,
+                             {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+          }) == GeometryErrorKind::invalid_poles);
     CHECK(error_kind([&] {
               BSplineSurface(1, 1, {0, 0, 1, 1}, {0, 0, 1, 1}, 2, 2,
                              {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {1, 1, -1, 1});
           }) == GeometryErrorKind::invalid_weights);
 }
 
-TEST_CASE("a B-spline surface with a collapsed pole row reports its singularity", "[nurbs][surfaces]") {
+TEST_CASE("a B-spline surface with a collapsed pole row reports its singularity",
+          "[nurbs][surfaces]") {
     // Half a sphere-like dome: the u = 0 row of poles is one point (the apex).
     std::vector<Point3> poles;
     const int nu = 4, nv = 4;
@@ -251,6 +274,7 @@ TEST_CASE("basis_functions equals the zeroth row of basis_derivatives", "[nurbs]
         double n[4], d[3 * 4];
         knots::basis_functions(k, 3, span, u, n);
         knots::basis_derivatives(k, 3, span, u, 2, d);
-        for (int j = 0; j < 4; ++j) CHECK(n[j] == Approx(d[j]).margin(1e-15));
+        for (int j = 0; j < 4; ++j)
+            CHECK(n[j] == Approx(d[j]).margin(1e-15));
     }
 }

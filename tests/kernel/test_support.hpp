@@ -37,7 +37,8 @@ inline BSplineCurve clamped_bspline(int degree, std::vector<Point3> poles,
     std::vector<double> k(static_cast<std::size_t>(degree + 1), 0.0);
     if (interior.empty()) {
         const int n = static_cast<int>(poles.size()) - degree;
-        for (int i = 1; i < n; ++i) interior.push_back(static_cast<double>(i) / n);
+        for (int i = 1; i < n; ++i)
+            interior.push_back(static_cast<double>(i) / n);
     }
     k.insert(k.end(), interior.begin(), interior.end());
     k.insert(k.end(), static_cast<std::size_t>(degree + 1), 1.0);
@@ -52,7 +53,8 @@ inline BSplineCurve wavy_bspline(int degree, int n, bool rational, unsigned seed
     std::vector<double> ws;
     for (int i = 0; i < n; ++i) {
         p.emplace_back(2.0 * i, d(rng), d(rng));
-        if (rational) ws.push_back(w(rng));
+        if (rational)
+            ws.push_back(w(rng));
     }
     return clamped_bspline(degree, p, ws);
 }
@@ -60,7 +62,7 @@ inline BSplineCurve wavy_bspline(int degree, int n, bool rational, unsigned seed
 /// Rational quadratic full circle with 9 poles in the xy plane, centred at the origin.
 inline BSplineCurve nurbs_circle(double r) {
     const double w = std::numbers::sqrt2 / 2;
-    std::vector<Point3> poles = {{r, 0, 0},   {r, r, 0},   {0, r, 0},  {-r, r, 0}, {-r, 0, 0},
+    std::vector<Point3> poles = {{r, 0, 0},   {r, r, 0},  {0, r, 0},  {-r, r, 0}, {-r, 0, 0},
                                  {-r, -r, 0}, {0, -r, 0}, {r, -r, 0}, {r, 0, 0}};
     std::vector<double> weights = {1, w, 1, w, 1, w, 1, w, 1};
     std::vector<double> knots = {0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1};
@@ -76,11 +78,13 @@ inline BSplineSurface wavy_bspline_surface(int degree, int n, bool rational, uns
     for (int i = 0; i < n; ++i) {
         for (int j = 0; j < n; ++j) {
             p.emplace_back(i, j, d(rng));
-            if (rational) ws.push_back(w(rng));
+            if (rational)
+                ws.push_back(w(rng));
         }
     }
     std::vector<double> k(static_cast<std::size_t>(degree + 1), 0.0);
-    for (int i = 1; i < n - degree; ++i) k.push_back(static_cast<double>(i) / (n - degree));
+    for (int i = 1; i < n - degree; ++i)
+        k.push_back(static_cast<double>(i) / (n - degree));
     k.insert(k.end(), static_cast<std::size_t>(degree + 1), 1.0);
     return BSplineSurface(degree, degree, k, k, n, n, p, ws);
 }
@@ -101,8 +105,8 @@ inline std::vector<NamedCurve> all_curves() {
         {"nurbs cubic", wavy_bspline(3, 9, true)},
         {"nurbs quintic", wavy_bspline(5, 11, true)},
         {"nurbs circle", nurbs_circle(3.0)},
-        {"periodic cubic",
-         BSplineCurve::periodic_uniform(3, {{2, 0, 0}, {0, 2, 1}, {-2, 0, 0}, {0, -2, -1}, {1, -1, 0}})},
+        {"periodic cubic", BSplineCurve::periodic_uniform(
+                               3, {{2, 0, 0}, {0, 2, 1}, {-2, 0, 0}, {0, -2, -1}, {1, -1, 0}})},
     };
 }
 
@@ -112,8 +116,8 @@ struct NamedSurface {
 };
 
 inline std::vector<NamedSurface> all_surfaces() {
-    const BSplineCurve profile = clamped_bspline(
-        3, {{3, 0, -1}, {4, 0, -0.5}, {3.5, 0, 0.5}, {4.5, 0, 1}, {3.8, 0, 2}});
+    const BSplineCurve profile =
+        clamped_bspline(3, {{3, 0, -1}, {4, 0, -0.5}, {3.5, 0, 0.5}, {4.5, 0, 1}, {3.8, 0, 2}});
     return {
         {"plane", Plane(tilted_frame())},
         {"cylinder", CylindricalSurface(tilted_frame(), 2.0)},

@@ -18,7 +18,8 @@ SurfaceDomain window(const Surface& s) {
     return {sample_window(d.u), sample_window(d.v)};
 }
 
-double brute_force_distance(const Surface& s, const Point3& p, const SurfaceDomain& d, int n = 200) {
+double brute_force_distance(const Surface& s, const Point3& p, const SurfaceDomain& d,
+                            int n = 200) {
     double best = std::numeric_limits<double>::infinity();
     for (int i = 0; i <= n; ++i) {
         for (int j = 0; j <= n; ++j) {
@@ -46,8 +47,10 @@ TEST_CASE("analytic surfaces evaluate to their closed forms", "[surfaces]") {
         CHECK((plane.point(v, phi) - (o + v * f.x() + phi * f.y())).norm() <= 1e-12);
         CHECK((cyl.point(u, v) - (o + 2.0 * e + v * f.z())).norm() <= 1e-12);
         CHECK((cone.point(u, v) - (o + (1.5 + v * std::tan(0.4)) * e + v * f.z())).norm() <= 1e-12);
-        CHECK((sph.point(u, phi) - (o + 3.0 * std::cos(phi) * e + 3.0 * std::sin(phi) * f.z())).norm() <= 1e-12);
-        CHECK((tor.point(u, w) - (o + (5.0 + 1.5 * std::cos(w)) * e + 1.5 * std::sin(w) * f.z())).norm() <= 1e-12);
+        CHECK((sph.point(u, phi) - (o + 3.0 * std::cos(phi) * e + 3.0 * std::sin(phi) * f.z()))
+                  .norm() <= 1e-12);
+        CHECK((tor.point(u, w) - (o + (5.0 + 1.5 * std::cos(w)) * e + 1.5 * std::sin(w) * f.z()))
+                  .norm() <= 1e-12);
         // Geometric invariants independent of the parametrisation.
         CHECK(std::abs(cyl.axis().distance(cyl.point(u, v)) - 2.0) <= 1e-12);
         CHECK(std::abs((sph.point(u, phi) - o).norm() - 3.0) <= 1e-12);
@@ -66,8 +69,10 @@ TEST_CASE("surface partial derivatives agree with central finite differences", "
                 const double u = d.u.lo + d.u.length() * (i + 0.31) / 13.0;
                 const double v = d.v.lo + d.v.length() * (j + 0.17) / 13.0;
                 const SurfaceDerivatives c = derivatives(s, u, v);
-                const SurfaceDerivatives up = derivatives(s, u + hu, v), um = derivatives(s, u - hu, v);
-                const SurfaceDerivatives vp = derivatives(s, u, v + hv), vm = derivatives(s, u, v - hv);
+                const SurfaceDerivatives up = derivatives(s, u + hu, v),
+                                         um = derivatives(s, u - hu, v);
+                const SurfaceDerivatives vp = derivatives(s, u, v + hv),
+                                         vm = derivatives(s, u, v - hv);
                 const double s1 = std::max({1.0, c.du.norm(), c.dv.norm()});
                 const double s2 = std::max({1.0, c.duu.norm(), c.duv.norm(), c.dvv.norm()});
                 CHECK(((up.point - um.point) / (2 * hu) - c.du).norm() <= 1e-6 * s1);
@@ -94,9 +99,11 @@ TEST_CASE("analytic normals point away from the axis or centre", "[surfaces]") {
     for (int i = 0; i < 50; ++i) {
         const double u = 0.13 * i, v = -1.5 + 0.06 * i;
         CHECK((*sph.unit_normal(u, v) - (sph.point(u, v) - f.origin()) / 3.0).norm() <= 1e-12);
-        const Vector3 radial = cyl.point(u, v) - f.origin() - (cyl.point(u, v) - f.origin()).dot(f.z()) * f.z();
+        const Vector3 radial =
+            cyl.point(u, v) - f.origin() - (cyl.point(u, v) - f.origin()).dot(f.z()) * f.z();
         CHECK((*cyl.unit_normal(u, v) - radial / 2.0).norm() <= 1e-12);
-        const Vector3 tube = tor.point(u, v) - (f.origin() + 5.0 * (std::cos(u) * f.x() + std::sin(u) * f.y()));
+        const Vector3 tube =
+            tor.point(u, v) - (f.origin() + 5.0 * (std::cos(u) * f.x() + std::sin(u) * f.y()));
         CHECK((*tor.unit_normal(u, v) - tube / 1.5).norm() <= 1e-12);
     }
     // Sphere poles: the normal is defined there too (the limit), pointing along the axis.
@@ -104,7 +111,8 @@ TEST_CASE("analytic normals point away from the axis or centre", "[surfaces]") {
     CHECK((*sph.unit_normal(0.7, -kPi / 2) + f.z()).norm() <= 1e-12);
 }
 
-TEST_CASE("projection round trips recover (u, v) and the offset distance", "[surfaces][projection]") {
+TEST_CASE("projection round trips recover (u, v) and the offset distance",
+          "[surfaces][projection]") {
     const Tolerance tol;
     std::mt19937 rng(41);
     for (const auto& [name, s] : all_surfaces()) {
@@ -112,17 +120,22 @@ TEST_CASE("projection round trips recover (u, v) and the offset distance", "[sur
         const SurfaceDomain nat = domain(s);
         SurfaceDomain d = window(s);
         // Stay clear of the poles and of the far nappe: there (u, v) is not unique.
-        if (std::holds_alternative<SphericalSurface>(s)) d.v = {-1.3, 1.3};
-        if (std::holds_alternative<ConicalSurface>(s)) d.v = {-1.0, 3.0};
+        if (std::holds_alternative<SphericalSurface>(s))
+            d.v = {-1.3, 1.3};
+        if (std::holds_alternative<ConicalSurface>(s))
+            d.v = {-1.0, 3.0};
         const bool bspline = std::holds_alternative<BSplineSurface>(s);
-        if (bspline) d = {{0.05, 0.95}, {0.05, 0.95}};
+        if (bspline)
+            d = {{0.05, 0.95}, {0.05, 0.95}};
         const std::optional<SurfaceDomain> search =
             nat.u.is_bounded() && nat.v.is_bounded() ? std::nullopt
             : std::holds_alternative<SurfaceOfExtrusion>(s) || std::holds_alternative<Plane>(s) ||
-                      std::holds_alternative<CylindricalSurface>(s) || std::holds_alternative<ConicalSurface>(s)
+                    std::holds_alternative<CylindricalSurface>(s) ||
+                    std::holds_alternative<ConicalSurface>(s)
                 ? std::nullopt
                 : std::optional<SurfaceDomain>(d);
-        std::uniform_real_distribution<double> U(d.u.lo, d.u.hi), V(d.v.lo, d.v.hi), off(-0.05, 0.05);
+        std::uniform_real_distribution<double> U(d.u.lo, d.u.hi), V(d.v.lo, d.v.hi),
+            off(-0.05, 0.05);
         for (int i = 0; i < 40; ++i) {
             const double u0 = U(rng), v0 = V(rng);
             const Point3 on = point(s, u0, v0);
@@ -148,12 +161,14 @@ TEST_CASE("projection round trips recover (u, v) and the offset distance", "[sur
     }
 }
 
-TEST_CASE("projection onto a wavy B-spline surface is the global minimum", "[surfaces][projection]") {
+TEST_CASE("projection onto a wavy B-spline surface is the global minimum",
+          "[surfaces][projection]") {
     const Tolerance tol;
     std::mt19937 rng(43);
     std::uniform_real_distribution<double> c(-1.0, 7.0), z(-2.0, 2.0);
     for (const auto& [name, s] : all_surfaces()) {
-        if (!std::holds_alternative<BSplineSurface>(s)) continue;
+        if (!std::holds_alternative<BSplineSurface>(s))
+            continue;
         INFO(name);
         for (int i = 0; i < 4; ++i) {
             const Point3 p(c(rng), c(rng), z(rng));
@@ -180,19 +195,23 @@ TEST_CASE("closed-form projections onto the analytic surfaces", "[surfaces][proj
     const SurfaceProjection pl = project(cone, Point3(0.1, 0, -3), tol);
     CHECK(pl.v < -1.0);
     CHECK(pl.distance <= (Point3(0.1, 0, -3) - Point3(0, 0, -1)).norm());
-    CHECK(pl.distance == Approx(brute_force_distance(cone, Point3(0.1, 0, -3), {{0, 2 * kPi}, {-6, 4}}, 1500)).margin(1e-4));
+    CHECK(pl.distance ==
+          Approx(brute_force_distance(cone, Point3(0.1, 0, -3), {{0, 2 * kPi}, {-6, 4}}, 1500))
+              .margin(1e-4));
     // Torus from a point inside the hole.
     const Surface torus = ToroidalSurface(w, 4.0, 1.0);
     const SurfaceProjection pt = project(torus, Point3(0.5, 0, 0.3), tol);
     CHECK(pt.distance == Approx(std::hypot(3.5, 0.3) - 1.0).margin(1e-12));
     // A restricted window on a cylinder: the nearest point is on the window's edge.
     const Surface cyl = CylindricalSurface(w, 1.0);
-    const SurfaceProjection pw = project(cyl, Point3(-2, 0, 0.5), tol, SurfaceDomain{{0, kPi / 2}, {0, 1}});
+    const SurfaceProjection pw =
+        project(cyl, Point3(-2, 0, 0.5), tol, SurfaceDomain{{0, kPi / 2}, {0, 1}});
     CHECK(pw.u == Approx(kPi / 2).margin(1e-7));
     CHECK(pw.distance == Approx(std::hypot(2.0, 1.0)).margin(1e-9));
 }
 
-TEST_CASE("surfaces of revolution and extrusion match the analytic surfaces they generate", "[surfaces]") {
+TEST_CASE("surfaces of revolution and extrusion match the analytic surfaces they generate",
+          "[surfaces]") {
     const Tolerance tol;
     // A circle of radius 1 centred 4 from the z axis, in the xz plane, revolved about z,
     // is the torus R = 4, r = 1 (u = circle angle = torus v, v = rotation = torus u).
@@ -206,7 +225,8 @@ TEST_CASE("surfaces of revolution and extrusion match the analytic surfaces they
         CHECK((*rev.unit_normal(a, b) + *tor.unit_normal(b, a)).norm() <= 1e-12);
     }
     const Point3 q(1.0, 2.0, 0.7);
-    CHECK(project(Surface(rev), q, tol).distance == Approx(project(Surface(tor), q, tol).distance).margin(1e-12));
+    CHECK(project(Surface(rev), q, tol).distance ==
+          Approx(project(Surface(tor), q, tol).distance).margin(1e-12));
 
     // A circle extruded along its axis is a cylinder.
     const Circle base(Frame(), 2.0);
@@ -221,7 +241,8 @@ TEST_CASE("surfaces of revolution and extrusion match the analytic surfaces they
     CHECK(pe.v == Approx(5.0 / 3.0).margin(1e-12));
 
     // A line revolved about a parallel axis is a cylinder; about a skew axis a hyperboloid.
-    const SurfaceOfRevolution rl(Line(Point3(2, 0, 0), Vector3(0, 0, 1)), Axis{Point3::Zero(), Vector3::UnitZ()});
+    const SurfaceOfRevolution rl(Line(Point3(2, 0, 0), Vector3(0, 0, 1)),
+                                 Axis{Point3::Zero(), Vector3::UnitZ()});
     CHECK(project(Surface(rl), Point3(0, 5, 7), tol).distance == Approx(3.0).margin(1e-12));
 }
 
@@ -244,8 +265,9 @@ TEST_CASE("singular points: poles, apices and revolved curve ends on the axis", 
     CHECK(ToroidalSurface(f, 1.0, 2.0).singularities().size() == 2);  // spindle torus
 
     // A segment from the axis outwards, revolved: a cone whose apex is the segment's start.
-    const SurfaceOfRevolution cone_like(BSplineCurve(1, {0, 0, 1, 1}, {Point3(0, 0, 1), Point3(1, 0, 0)}),
-                                        Axis{Point3::Zero(), Vector3::UnitZ()});
+    const SurfaceOfRevolution cone_like(
+        BSplineCurve(1, {0, 0, 1, 1}, {Point3(0, 0, 1), Point3(1, 0, 0)}),
+        Axis{Point3::Zero(), Vector3::UnitZ()});
     const Singularities sr = cone_like.singularities();
     REQUIRE(sr.size() == 1);
     CHECK(sr[0].iso == Singularity::Iso::u_constant);
@@ -271,14 +293,18 @@ TEST_CASE("surfaces expose their placement and periodicity", "[surfaces]") {
         INFO(name);
         const SurfaceDomain d = window(s);
         for (int i = 0; i < 10; ++i) {
-            const double u = d.u.lo + d.u.length() * i / 10.0, v = d.v.lo + d.v.length() * (i + 0.5) / 10.0;
-            if (is_u_periodic(s)) CHECK((point(s, u + u_period(s), v) - point(s, u, v)).norm() <= 1e-11);
-            if (is_v_periodic(s)) CHECK((point(s, u, v - v_period(s)) - point(s, u, v)).norm() <= 1e-11);
+            const double u = d.u.lo + d.u.length() * i / 10.0,
+                         v = d.v.lo + d.v.length() * (i + 0.5) / 10.0;
+            if (is_u_periodic(s))
+                CHECK((point(s, u + u_period(s), v) - point(s, u, v)).norm() <= 1e-11);
+            if (is_v_periodic(s))
+                CHECK((point(s, u, v - v_period(s)) - point(s, u, v)).norm() <= 1e-11);
         }
     }
 }
 
-TEST_CASE("offsets of analytic surfaces are the analytic surfaces they should be", "[surfaces][offset]") {
+TEST_CASE("offsets of analytic surfaces are the analytic surfaces they should be",
+          "[surfaces][offset]") {
     const Tolerance tol;
     const Frame f = testing::tilted_frame();
     const Surface sph = offset(SphericalSurface(f, 2.0), 0.5);
@@ -293,18 +319,22 @@ TEST_CASE("offsets of analytic surfaces are the analytic surfaces they should be
         CHECK((point(cyl, u, v) - CylindricalSurface(f, 1.5).point(u, v)).norm() <= 1e-12);
         CHECK((point(tor, u, v) - ToroidalSurface(f, 5.0, 1.25).point(u, v)).norm() <= 1e-12);
         CHECK((point(pla, u, v) - (Plane(f).point(u, v) + 1.5 * f.z())).norm() <= 1e-12);
-        const SurfaceDerivatives ds = derivatives(sph, u, v), de = SphericalSurface(f, 2.5).derivatives(u, v);
+        const SurfaceDerivatives ds = derivatives(sph, u, v),
+                                 de = SphericalSurface(f, 2.5).derivatives(u, v);
         CHECK((ds.du - de.du).norm() <= 1e-12);
         CHECK((ds.dv - de.dv).norm() <= 1e-12);
         CHECK((ds.duu - de.duu).norm() <= 1e-6);
         // The offset cone keeps its semi-angle: its points are 0.3 from the basis cone.
         const Point3 q = point(con, u, v);
-        CHECK(project(Surface(ConicalSurface(f, 1.0, 0.5)), q, tol).distance == Approx(0.3).margin(1e-12));
+        CHECK(project(Surface(ConicalSurface(f, 1.0, 0.5)), q, tol).distance ==
+              Approx(0.3).margin(1e-12));
     }
     // Closed-form projection onto each offset, against the known analytic answer.
     const Point3 p = f.to_world(Vector3(0.7, -0.4, 3.1));
-    CHECK(project(sph, p, tol).distance == Approx(std::abs((p - f.origin()).norm() - 2.5)).margin(1e-12));
-    CHECK(project(cyl, p, tol).distance == Approx(std::abs(std::hypot(0.7, 0.4) - 1.5)).margin(1e-12));
+    CHECK(project(sph, p, tol).distance ==
+          Approx(std::abs((p - f.origin()).norm() - 2.5)).margin(1e-12));
+    CHECK(project(cyl, p, tol).distance ==
+          Approx(std::abs(std::hypot(0.7, 0.4) - 1.5)).margin(1e-12));
     CHECK(project(pla, p, tol).distance == Approx(1.6).margin(1e-12));
     const SurfaceProjection pc = project(con, p, tol);
     CHECK((point(con, pc.u, pc.v) - pc.point).norm() <= 1e-12);

@@ -29,13 +29,16 @@ TEST_CASE("a rigidly moved curve evaluates to the moved points", "[transform][cu
                 CHECK(length(m) == Approx(length(c)).epsilon(1e-12));
             }
             const Point3 p = point(c, r.lo + 0.3 * r.length()) + Vector3(0.3, -0.2, 0.1);
-            const std::optional<Interval> w = range(c).is_bounded() ? std::nullopt : std::optional<Interval>(r);
-            CHECK(project(m, t * p, tol, w).distance == Approx(project(c, p, tol, w).distance).margin(1e-9));
+            const std::optional<Interval> w =
+                range(c).is_bounded() ? std::nullopt : std::optional<Interval>(r);
+            CHECK(project(m, t * p, tol, w).distance ==
+                  Approx(project(c, p, tol, w).distance).margin(1e-9));
         }
     }
 }
 
-TEST_CASE("a rigidly moved surface evaluates to the moved points and normals", "[transform][surfaces]") {
+TEST_CASE("a rigidly moved surface evaluates to the moved points and normals",
+          "[transform][surfaces]") {
     std::mt19937 rng(52);
     const Tolerance tol;
     for (const auto& [name, s] : testing::all_surfaces()) {
@@ -56,9 +59,12 @@ TEST_CASE("a rigidly moved surface evaluates to the moved points and normals", "
                     CHECK((b.dv - t.linear() * a.dv).norm() <= 1e-10 * std::max(1.0, a.dv.norm()));
                     // An offset's second derivatives are central differences (documented in
                     // offset_surface.hpp), so they carry that method's rounding noise.
-                    const double second_accuracy = std::holds_alternative<OffsetSurface>(s) ? 1e-6 : 1e-9;
-                    CHECK((b.duv - t.linear() * a.duv).norm() <= second_accuracy * std::max(1.0, a.duv.norm()));
-                    CHECK((*unit_normal(m, u, v) - t.linear() * *unit_normal(s, u, v)).norm() <= 1e-10);
+                    const double second_accuracy =
+                        std::holds_alternative<OffsetSurface>(s) ? 1e-6 : 1e-9;
+                    CHECK((b.duv - t.linear() * a.duv).norm() <=
+                          second_accuracy * std::max(1.0, a.duv.norm()));
+                    CHECK((*unit_normal(m, u, v) - t.linear() * *unit_normal(s, u, v)).norm() <=
+                          1e-10);
                 }
             }
             const auto ax = rotation_axis(s);
@@ -68,8 +74,10 @@ TEST_CASE("a rigidly moved surface evaluates to the moved points and normals", "
                 CHECK((max->direction - t.linear() * ax->direction).norm() <= 1e-12);
                 CHECK(max->distance(t * ax->origin) <= 1e-10);
             }
-            const Point3 p = point(s, du.lo + 0.4 * du.length(), dv.lo + 0.6 * dv.length()) + Vector3(0.05, 0.02, -0.04);
-            CHECK(project(m, t * p, tol).distance == Approx(project(s, p, tol).distance).margin(1e-9));
+            const Point3 p = point(s, du.lo + 0.4 * du.length(), dv.lo + 0.6 * dv.length()) +
+                             Vector3(0.05, 0.02, -0.04);
+            CHECK(project(m, t * p, tol).distance ==
+                  Approx(project(s, p, tol).distance).margin(1e-9));
         }
     }
 }

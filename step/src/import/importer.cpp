@@ -1462,7 +1462,8 @@ std::optional<topology::PCurve> Importer::pcurve_2d(const Entity& c2d, const Sur
         expect(e, k, "2D point or direction");
         const List c = list(params(e, 2)[1], "coordinates");
         if (c.size() != 2)
-            throw MapError{ImportDiagnosticKind::wrong_parameter, "a 2D p-curve point needs 2 coordinates"};
+            throw MapError{ImportDiagnosticKind::wrong_parameter,
+                           "a 2D p-curve point needs 2 coordinates"};
         return Vector2(number(c[0], "u"), number(c[1], "v"));
     };
     auto uv = [&](const Vector2& p) { return Vector2(p.x() * su, p.y() * sv); };
@@ -1490,17 +1491,17 @@ std::optional<topology::PCurve> Importer::pcurve_2d(const Entity& c2d, const Sur
         expect(pl, K::axis2_placement_2d, "position");
         const List pp = params(pl, 3);
         const Vector2 c = raw2(deref(pp[1], "location"), K::cartesian_point);
-        const Vector2 x = pp[2].is_omitted()
-                              ? Vector2::UnitX()
-                              : Vector2(raw2(deref(pp[2], "ref_direction"), K::direction).normalized());
+        const Vector2 x =
+            pp[2].is_omitted()
+                ? Vector2::UnitX()
+                : Vector2(raw2(deref(pp[2], "ref_direction"), K::direction).normalized());
         const Vector2 y(-x.y(), x.x());
         const double a = number(p[2], "radius");
         const double b = k == K::circle ? a : number(p[3], "semi_axis_2");
         return topology::PConic{uv(c), uv(a * x), uv(b * y)};
     }
-    if (k == K::bspline_curve &&
-        bspline_form(c2d, "B_SPLINE_CURVE_WITH_KNOTS", "BEZIER_CURVE", "UNIFORM_CURVE",
-                     "QUASI_UNIFORM_CURVE") == "KNOTS") {
+    if (k == K::bspline_curve && bspline_form(c2d, "B_SPLINE_CURVE_WITH_KNOTS", "BEZIER_CURVE",
+                                              "UNIFORM_CURVE", "QUASI_UNIFORM_CURVE") == "KNOTS") {
         const bool complex = c2d.is_complex();
         const List base = complex ? partial_params(c2d, "B_SPLINE_CURVE", 5) : params(c2d, 9);
         const std::size_t o = complex ? 0 : 1;
@@ -1566,8 +1567,8 @@ void Importer::attach_pcurves(topology::LoopId l, EntityIndex surface_entity) {
                         return;
                     const Curve& c3 = m.curve(e.curve);
                     auto c = pcurve_2d(deref(items[0], "p-curve"), s, c3);
-                    if (c && topology::pcurve_deviation(s, *c, c3, e.range, kCheckSamples) <=
-                                 accept) {
+                    if (c &&
+                        topology::pcurve_deviation(s, *c, c3, e.range, kCheckSamples) <= accept) {
                         cand[i].push_back(std::move(*c));
                         kept = true;
                     }
@@ -2206,7 +2207,7 @@ namespace {
 // Distinct faces, edges (seams and degenerate edges apart) and vertices over any number of
 // shells, counted through one set of marks as TopExp does.
 class TopologyCounter {
-public:
+  public:
     explicit TopologyCounter(const Model& m)
         : m_(m), edge_seen_(m.edge_capacity(), 0), vertex_seen_(m.vertex_capacity(), 0) {}
 
@@ -2228,7 +2229,7 @@ public:
     }
     const SolidCounts& counts() const { return c_; }
 
-private:
+  private:
     void see_vertex(VertexId v) {
         if (v.valid() && !vertex_seen_[v.index()]) {
             vertex_seen_[v.index()] = 1;
@@ -2236,7 +2237,8 @@ private:
         }
     }
     void see_edge(EdgeId e) {
-        if (edge_seen_[e.index()]) return;
+        if (edge_seen_[e.index()])
+            return;
         edge_seen_[e.index()] = 1;
         if (topology::is_degenerate(m_, e))
             ++c_.degenerate_edges;
@@ -2263,7 +2265,8 @@ SolidCounts count_shell(const Model& m, ShellId shell) {
 SolidCounts count_solid(const Model& m, SolidId solid) {
     // A void shell shares nothing with the outer one, but one set of marks serves both.
     TopologyCounter counter(m);
-    for (ShellId s : topology::solid_shells(m, solid)) counter.add_shell(s);
+    for (ShellId s : topology::solid_shells(m, solid))
+        counter.add_shell(s);
     return counter.counts();
 }
 

@@ -16,7 +16,7 @@ namespace brepscope {
 /// which the last `degree` poles repeat the first `degree` ones; its parameter wraps over
 /// the domain [k_p, k_{m-p}].
 class BSplineCurve {
-public:
+  public:
     /// Throws GeometryError on a wrong knot count, decreasing knots, non-positive weights,
     /// a weight count different from the pole count, or a degree out of range.
     /// An empty `weights` means non-rational.
@@ -52,7 +52,7 @@ public:
 
     BSplineCurve transformed(const Transform& t) const;
 
-private:
+  private:
     int degree_;
     std::vector<double> knots_;
     std::vector<Point3> poles_;

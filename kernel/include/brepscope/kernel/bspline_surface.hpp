@@ -13,13 +13,13 @@ namespace brepscope {
 /// `u_count` × `v_count`, stored u-major: pole(i, j) = poles[i * v_count + j], i along u.
 /// Periodic directions use the unclamped wrapped representation (see BSplineCurve).
 class BSplineSurface {
-public:
+  public:
     /// Throws GeometryError on inconsistent knot / pole / weight counts, decreasing knots,
     /// non-positive weights or a degree out of range. Empty `weights` means non-rational.
     BSplineSurface(int u_degree, int v_degree, std::vector<double> u_knots,
-                   std::vector<double> v_knots, int u_count, int v_count,
-                   std::vector<Point3> poles, std::vector<double> weights = {},
-                   bool u_periodic = false, bool v_periodic = false);
+                   std::vector<double> v_knots, int u_count, int v_count, std::vector<Point3> poles,
+                   std::vector<double> weights = {}, bool u_periodic = false,
+                   bool v_periodic = false);
 
     int u_degree() const { return p_; }
     int v_degree() const { return q_; }
@@ -50,7 +50,7 @@ public:
 
     BSplineSurface transformed(const Transform& t) const;
 
-private:
+  private:
     int p_, q_;
     std::vector<double> u_knots_, v_knots_;
     int nu_, nv_;

@@ -10,7 +10,7 @@ namespace brepscope {
 
 /// C(t) = o + r (cos t x + sin t y), t in [0, 2π), in its frame (ISO 10303-42).
 class Circle {
-public:
+  public:
     /// Throws GeometryError unless radius > 0.
     Circle(const Frame& frame, double radius);
 
@@ -29,7 +29,7 @@ public:
     double parameter_of(const Point3& p) const;
     Circle transformed(const Transform& t) const;
 
-private:
+  private:
     Frame frame_;
     double radius_;
 };

@@ -13,7 +13,7 @@ namespace brepscope {
 /// S(u, v) = o + (r + v tan α)(cos u x + sin u y) + v z (ISO 10303-42: v is the axial
 /// coordinate, r the radius at v = 0, α the semi-angle). The apex is at v = -r / tan α.
 class ConicalSurface {
-public:
+  public:
     /// Throws GeometryError unless radius >= 0 and 0 < semi_angle < π/2.
     ConicalSurface(const Frame& frame, double radius, double semi_angle);
 
@@ -29,9 +29,7 @@ public:
     /// Outward normal (away from the axis) on the nappe that holds v; at the apex, the
     /// limit from the v > apex side.
     std::optional<Vector3> unit_normal(double u, double v, const Tolerance& = {}) const;
-    SurfaceDomain domain() const {
-        return {{0.0, 2.0 * std::numbers::pi}, Interval::unbounded()};
-    }
+    SurfaceDomain domain() const { return {{0.0, 2.0 * std::numbers::pi}, Interval::unbounded()}; }
     bool is_u_periodic() const { return true; }
     bool is_v_periodic() const { return false; }
     double u_period() const { return 2.0 * std::numbers::pi; }
@@ -40,7 +38,7 @@ public:
 
     ConicalSurface transformed(const Transform& t) const;
 
-private:
+  private:
     Frame frame_;
     double radius_;
     double semi_angle_;

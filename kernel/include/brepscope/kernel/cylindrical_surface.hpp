@@ -13,7 +13,7 @@ namespace brepscope {
 /// S(u, v) = o + r (cos u x + sin u y) + v z; u periodic in [0, 2π). Normal points away
 /// from the axis.
 class CylindricalSurface {
-public:
+  public:
     /// Throws GeometryError unless radius > 0.
     CylindricalSurface(const Frame& frame, double radius);
 
@@ -24,9 +24,7 @@ public:
     Point3 point(double u, double v) const;
     SurfaceDerivatives derivatives(double u, double v) const;
     std::optional<Vector3> unit_normal(double u, double v, const Tolerance& = {}) const;
-    SurfaceDomain domain() const {
-        return {{0.0, 2.0 * std::numbers::pi}, Interval::unbounded()};
-    }
+    SurfaceDomain domain() const { return {{0.0, 2.0 * std::numbers::pi}, Interval::unbounded()}; }
     bool is_u_periodic() const { return true; }
     bool is_v_periodic() const { return false; }
     double u_period() const { return 2.0 * std::numbers::pi; }
@@ -35,7 +33,7 @@ public:
 
     CylindricalSurface transformed(const Transform& t) const;
 
-private:
+  private:
     Frame frame_;
     double radius_;
 };

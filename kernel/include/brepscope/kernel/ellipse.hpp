@@ -10,7 +10,7 @@ namespace brepscope {
 
 /// C(t) = o + a cos t x + b sin t y (ISO 10303-42: semi_axis_1 along x, semi_axis_2 along y).
 class Ellipse {
-public:
+  public:
     /// Throws GeometryError unless both semi-axes are > 0.
     Ellipse(const Frame& frame, double semi_axis_1, double semi_axis_2);
 
@@ -27,7 +27,7 @@ public:
 
     Ellipse transformed(const Transform& t) const;
 
-private:
+  private:
     Frame frame_;
     double a_, b_;
 };

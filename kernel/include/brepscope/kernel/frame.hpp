@@ -7,7 +7,7 @@ namespace brepscope {
 /// A right-handed orthonormal placement, as STEP's AXIS2_PLACEMENT_3D: origin, main axis z
 /// and reference direction x (y = z × x). The analytic curves and surfaces are defined in it.
 class Frame {
-public:
+  public:
     /// World frame.
     Frame();
     /// `axis` and `ref_direction` need not be unit or orthogonal: x is the part of
@@ -22,7 +22,9 @@ public:
     const Vector3& y() const { return y_; }
     const Vector3& z() const { return z_; }
 
-    Point3 to_world(const Vector3& local) const { return origin_ + local.x() * x_ + local.y() * y_ + local.z() * z_; }
+    Point3 to_world(const Vector3& local) const {
+        return origin_ + local.x() * x_ + local.y() * y_ + local.z() * z_;
+    }
     Vector3 to_local(const Point3& world) const {
         const Vector3 d = world - origin_;
         return {d.dot(x_), d.dot(y_), d.dot(z_)};
@@ -30,7 +32,7 @@ public:
 
     Frame transformed(const Transform& t) const;
 
-private:
+  private:
     Point3 origin_;
     Vector3 x_, y_, z_;
 };
@@ -42,9 +44,7 @@ struct Axis {
 
     /// Throws GeometryError for a zero direction.
     static Axis make(const Point3& origin, const Vector3& direction);
-    Axis transformed(const Transform& t) const {
-        return {t * origin, t.linear() * direction};
-    }
+    Axis transformed(const Transform& t) const { return {t * origin, t.linear() * direction}; }
     /// Distance of a point from the (infinite) axis line.
     double distance(const Point3& p) const;
 };

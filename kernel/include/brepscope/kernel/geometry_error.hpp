@@ -17,12 +17,12 @@ enum class GeometryErrorKind {
 };
 
 class GeometryError : public std::runtime_error {
-public:
+  public:
     GeometryError(GeometryErrorKind kind, const std::string& message)
         : std::runtime_error(message), kind_(kind) {}
     GeometryErrorKind kind() const { return kind_; }
 
-private:
+  private:
     GeometryErrorKind kind_;
 };
 

@@ -9,7 +9,7 @@ namespace brepscope {
 /// One branch: C(t) = o + a cosh t x + b sinh t y, a the semi-axis, b the semi-imaginary
 /// axis (ISO 10303-42). Unbounded: projection and length need a parameter window.
 class Hyperbola {
-public:
+  public:
     /// Throws GeometryError unless both semi-axes are > 0.
     Hyperbola(const Frame& frame, double semi_axis, double semi_imag_axis);
 
@@ -25,7 +25,7 @@ public:
 
     Hyperbola transformed(const Transform& t) const;
 
-private:
+  private:
     Frame frame_;
     double a_, b_;
 };

@@ -17,7 +17,7 @@ struct SurfaceHolder;
 /// surface.hpp. The basis is held by a shared immutable pointer: copies are cheap and,
 /// since it is never mutated, still behave as values.
 class OffsetSurface {
-public:
+  public:
     OffsetSurface(std::shared_ptr<const SurfaceHolder> basis, double distance);
 
     const SurfaceHolder& basis_holder() const { return *basis_; }
@@ -38,7 +38,7 @@ public:
 
     OffsetSurface transformed(const Transform& t) const;
 
-private:
+  private:
     std::shared_ptr<const SurfaceHolder> basis_;
     double distance_;
 };

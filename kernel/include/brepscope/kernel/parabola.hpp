@@ -9,7 +9,7 @@ namespace brepscope {
 /// C(t) = o + f (t² x + 2 t y), f the focal distance, vertex at o, focus at o + f x
 /// (ISO 10303-42). Unbounded: projection and length need a parameter window.
 class Parabola {
-public:
+  public:
     /// Throws GeometryError unless focal_distance > 0.
     Parabola(const Frame& frame, double focal_distance);
 
@@ -24,7 +24,7 @@ public:
 
     Parabola transformed(const Transform& t) const;
 
-private:
+  private:
     Frame frame_;
     double focal_;
 };

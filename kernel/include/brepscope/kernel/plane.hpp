@@ -11,14 +11,16 @@ namespace brepscope {
 
 /// S(u, v) = o + u x + v y; normal z.
 class Plane {
-public:
+  public:
     explicit Plane(const Frame& frame) : frame_(frame) {}
 
     const Frame& frame() const { return frame_; }
     const Point3& origin() const { return frame_.origin(); }
     const Vector3& normal() const { return frame_.z(); }
 
-    Point3 point(double u, double v) const { return frame_.origin() + u * frame_.x() + v * frame_.y(); }
+    Point3 point(double u, double v) const {
+        return frame_.origin() + u * frame_.x() + v * frame_.y();
+    }
     SurfaceDerivatives derivatives(double u, double v) const;
     std::optional<Vector3> unit_normal(double, double, const Tolerance& = {}) const {
         return frame_.z();
@@ -34,7 +36,7 @@ public:
     double signed_distance(const Point3& p) const { return (p - origin()).dot(normal()); }
     Plane transformed(const Transform& t) const { return Plane(frame_.transformed(t)); }
 
-private:
+  private:
     Frame frame_;
 };
 

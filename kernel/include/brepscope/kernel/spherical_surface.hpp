@@ -13,7 +13,7 @@ namespace brepscope {
 /// S(u, v) = o + r cos v (cos u x + sin u y) + r sin v z; u in [0, 2π) periodic,
 /// v in [-π/2, π/2] with poles at both ends. Normal points outward.
 class SphericalSurface {
-public:
+  public:
     /// Throws GeometryError unless radius > 0.
     SphericalSurface(const Frame& frame, double radius);
 
@@ -36,7 +36,7 @@ public:
 
     SphericalSurface transformed(const Transform& t) const;
 
-private:
+  private:
     Frame frame_;
     double radius_;
 };

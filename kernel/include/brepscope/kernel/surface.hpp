@@ -17,9 +17,9 @@
 namespace brepscope {
 
 /// A surface is a value: one of the concrete kinds, dispatched with std::visit.
-using Surface = std::variant<Plane, CylindricalSurface, ConicalSurface, SphericalSurface,
-                             ToroidalSurface, BSplineSurface, SurfaceOfRevolution,
-                             SurfaceOfExtrusion, OffsetSurface>;
+using Surface =
+    std::variant<Plane, CylindricalSurface, ConicalSurface, SphericalSurface, ToroidalSurface,
+                 BSplineSurface, SurfaceOfRevolution, SurfaceOfExtrusion, OffsetSurface>;
 
 struct SurfaceHolder {
     Surface surface;
@@ -27,12 +27,13 @@ struct SurfaceHolder {
 
 /// The surface at signed distance `distance` along the normal of `basis`.
 OffsetSurface offset(Surface basis, double distance);
-inline const Surface& basis(const OffsetSurface& s) { return s.basis_holder().surface; }
+inline const Surface& basis(const OffsetSurface& s) {
+    return s.basis_holder().surface;
+}
 
 Point3 point(const Surface& s, double u, double v);
 SurfaceDerivatives derivatives(const Surface& s, double u, double v);
-std::optional<Vector3> unit_normal(const Surface& s, double u, double v,
-                                   const Tolerance& tol = {});
+std::optional<Vector3> unit_normal(const Surface& s, double u, double v, const Tolerance& tol = {});
 SurfaceDomain domain(const Surface& s);
 bool is_u_periodic(const Surface& s);
 bool is_v_periodic(const Surface& s);

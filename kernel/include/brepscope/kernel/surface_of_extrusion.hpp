@@ -12,7 +12,7 @@ namespace brepscope {
 /// A curve swept along a vector (ISO 10303-42 surface_of_linear_extrusion):
 /// S(u, v) = C(u) + v d, where d keeps its magnitude.
 class SurfaceOfExtrusion {
-public:
+  public:
     /// Throws GeometryError for a zero direction.
     SurfaceOfExtrusion(Curve swept_curve, const Vector3& direction);
 
@@ -31,7 +31,7 @@ public:
 
     SurfaceOfExtrusion transformed(const Transform& t) const;
 
-private:
+  private:
     Curve curve_;
     Vector3 direction_;
 };

@@ -14,7 +14,7 @@ namespace brepscope {
 /// A curve swept about an axis (ISO 10303-42): u is the parameter of the swept curve and
 /// v the rotation angle in [0, 2π), S(u, v) = the point C(u) rotated by v about the axis.
 class SurfaceOfRevolution {
-public:
+  public:
     SurfaceOfRevolution(Curve swept_curve, const Axis& axis);
 
     const Curve& swept_curve() const { return curve_; }
@@ -35,7 +35,7 @@ public:
 
     SurfaceOfRevolution transformed(const Transform& t) const;
 
-private:
+  private:
     Curve curve_;
     Axis axis_;
 };

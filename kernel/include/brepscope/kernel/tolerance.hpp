@@ -9,7 +9,7 @@ namespace brepscope {
 /// `angular` (radians), two curve/surface parameters when within `parametric`.
 /// No geometry code compares doubles with == or with an epsilon of its own.
 class Tolerance {
-public:
+  public:
     /// Linear tolerance as a fraction of the model size when nothing else is known
     /// (a STEP file's UNCERTAINTY_MEASURE_WITH_UNIT overrides it).
     static constexpr double kDefaultRelativeLinear = 1e-6;
@@ -30,9 +30,7 @@ public:
 
     Tolerance with_linear(double linear) const { return {linear, angular_, parametric_}; }
     Tolerance with_angular(double angular) const { return {linear_, angular, parametric_}; }
-    Tolerance with_parametric(double parametric) const {
-        return {linear_, angular_, parametric};
-    }
+    Tolerance with_parametric(double parametric) const { return {linear_, angular_, parametric}; }
 
     // Lengths and points (linear).
     bool is_zero(double length) const;
@@ -58,7 +56,7 @@ public:
     // share the linear scale.
     bool same_radius(double a, double b) const { return same_length(a, b); }
 
-private:
+  private:
     double linear_ = kDefaultRelativeLinear;
     double angular_ = kDefaultAngular;
     double parametric_ = kDefaultParametric;

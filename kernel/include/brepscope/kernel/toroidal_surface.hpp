@@ -14,7 +14,7 @@ namespace brepscope {
 /// R = major radius (centre circle), r = minor radius. R <= r gives a spindle torus whose
 /// self-intersection points are reported as singularities.
 class ToroidalSurface {
-public:
+  public:
     /// Throws GeometryError unless minor_radius > 0 and major_radius > 0.
     ToroidalSurface(const Frame& frame, double major_radius, double minor_radius);
 
@@ -37,7 +37,7 @@ public:
 
     ToroidalSurface transformed(const Transform& t) const;
 
-private:
+  private:
     Frame frame_;
     double major_;
     double minor_;
