@@ -45,34 +45,28 @@ std::string ref(std::uint64_t id) {
     return "#" + std::to_string(id);
 }
 
-std::string ref_list(const std::vector<std::uint64_t>& ids) {
+// A Part 21 aggregate `(a,b,...)` of elements written by `format`.
+template <class T, class Format>
+std::string list_of(const std::vector<T>& v, Format format) {
     std::string s = "(";
-    for (std::size_t i = 0; i < ids.size(); ++i) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
         if (i)
             s += ',';
-        s += ref(ids[i]);
+        s += format(v[i]);
     }
     return s + ")";
+}
+
+std::string ref_list(const std::vector<std::uint64_t>& ids) {
+    return list_of(ids, [](std::uint64_t id) { return ref(id); });
 }
 
 std::string real_list(const std::vector<double>& v) {
-    std::string s = "(";
-    for (std::size_t i = 0; i < v.size(); ++i) {
-        if (i)
-            s += ',';
-        s += real(v[i]);
-    }
-    return s + ")";
+    return list_of(v, [](double x) { return real(x); });
 }
 
 std::string int_list(const std::vector<int>& v) {
-    std::string s = "(";
-    for (std::size_t i = 0; i < v.size(); ++i) {
-        if (i)
-            s += ',';
-        s += std::to_string(v[i]);
-    }
-    return s + ")";
+    return list_of(v, [](int x) { return std::to_string(x); });
 }
 
 /// An expanded knot vector as STEP's distinct knots and multiplicities. Knots are grouped
