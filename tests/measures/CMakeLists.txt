@@ -3,4 +3,5 @@ brepscope_test(measures_tests
     test_mass_properties.cpp
     test_tessellation.cpp
     test_angles_distances.cpp
-  LIBS brepscope_analysis)
+    test_corpus.cpp
+  LIBS brepscope_analysis brepscope_step)

@@ -449,6 +449,14 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                         bool piece_start) {
             if (!dl.points.empty() && dl.points.back().node == p.node &&
                 same_uv(dl.points.back().uv, p.uv, tol)) {
+                if (piece_start) {
+                    // The shared vertex starts the new piece: the boundary from here on is
+                    // the new half-edge's, imaged its way.
+                    dl.points.back().half_edge = p.half_edge;
+                    dl.points.back().t = p.t;
+                    dl.source.back() = src;
+                    dl.offset.back() = off;
+                }
                 return;
             }
             // A jump along a singular line between pieces: subdivide it (all at the pole).

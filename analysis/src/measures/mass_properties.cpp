@@ -165,7 +165,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         for (std::uint32_t i = 0; i < n; ++i) {
             const BoundaryPoint& p = l.points[i];
             const BoundaryPoint& q = l.points[(i + 1) % n];
-            if (p.half_edge != q.half_edge || straight_image(m, p, l.source[i], s)) {
+            if (straight_image(m, p, l.source[i], s)) {
                 continue;
             }
             const std::uint32_t a = tri.boundary_alias[base + i];
@@ -183,9 +183,10 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             bc.s = &s;
             bc.tol = &tol;
             bc.t0 = p.t;
-            // The closing segment of a loop made of one closed edge ends at the edge's end
-            // parameter, not at the first sample's (the same point, a period away).
-            bc.t1 = i + 1 == n ? m.end_parameter(p.half_edge) : q.t;
+            // A piece's last segment ends at its half-edge's end parameter: the next point
+            // starts the next half-edge (or, closing a loop of one closed edge, is the first
+            // sample, the same point a period away).
+            bc.t1 = i + 1 == n || q.half_edge != p.half_edge ? m.end_parameter(p.half_edge) : q.t;
             bc.a = p.uv;
             bc.b = q.uv;
             if (l.source[i] == UvSource::pcurve) {

@@ -69,8 +69,10 @@ ModelSampling sample_edges(const topology::Model& model, const Tolerance& tol,
 struct BoundaryPoint {
     Point2 uv;
     NodeId node;
-    topology::HalfEdgeId half_edge;  ///< the half-edge whose sample this is
-    double t = 0.0;                  ///< its edge-curve parameter
+    /// The half-edge whose sample this is; at a vertex between two half-edges, the one
+    /// leaving it (the boundary from this point to the next is that half-edge's).
+    topology::HalfEdgeId half_edge;
+    double t = 0.0;  ///< its edge-curve parameter
 };
 
 /// How a piece of boundary gets its (u, v) image.
