@@ -13,6 +13,7 @@ brepscope_library(brepscope_analysis analysis SOURCES
   src/measures/face_domain.cpp
   src/measures/lengths.cpp
   src/measures/mass_properties.cpp
+  src/measures/periods.cpp
   src/measures/mesh_io.cpp
   src/measures/tessellation.cpp
 )

@@ -8,6 +8,7 @@
 #include "brepscope/kernel/topology/pcurve.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "internal.hpp"
+#include "periods.hpp"
 
 namespace brepscope::analysis::measures {
 
@@ -102,9 +103,9 @@ std::optional<Singularity> singular_at(const Point3& p, const Singularities& sin
 
 // Offset that moves `from` nearest `to` by whole periods, except along the free coordinate
 // of a singular point (there the loop's jump is what the p-curves say).
-Vector2 align(const Surface& s, const Point2& from, const Point2& to,
+Vector2 align(const detail::Periods& per, const Point2& from, const Point2& to,
               const std::optional<Singularity>& pole) {
-    Vector2 off = period_offset(s, from, to);
+    Vector2 off = detail::period_shift(per, from, to);
     if (pole) {
         if (pole->iso == Singularity::Iso::v_constant) {
             off.x() = 0.0;
@@ -205,6 +206,24 @@ ModelSampling sample_edges(const Model& m, const Tolerance& tol, const Tessellat
             }
         }
     }
+    std::vector<FaceId> faces;
+    for (const EdgeId e : all) {
+        if (m.contains(e)) {
+            const std::vector<FaceId> ef = edge_faces(m, e);
+            faces.insert(faces.end(), ef.begin(), ef.end());
+        }
+    }
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    for (const FaceId f : faces) {
+        if (!m.contains(m.face(f).surface)) {
+            continue;
+        }
+        for (const Singularity& sg : singularities(m.face_surface(f), tol)) {
+            out.pole_nodes.push_back({f, sg.point, static_cast<NodeId>(out.nodes.size())});
+            out.nodes.push_back(sg.point);
+        }
+    }
     return out;
 }
 
@@ -249,7 +268,7 @@ double polygon_area(const std::vector<Piece>& pieces) {
 // the way its face says (outer loops counter-clockwise about the face normal), enclosing
 // the most area (round-off makes a collapsed polygon's area a tiny number of either sign, so
 // the file's own jumps are not taken just because their area is positive).
-void choose_pole_jumps(const Surface& s, std::vector<Piece>& pieces,
+void choose_pole_jumps(const detail::Periods& per, std::vector<Piece>& pieces,
                        const std::vector<std::size_t>& junctions, const std::vector<int>& coords,
                        bool returns, const std::optional<Singularity>& closure_pole,
                        double expected_sign, const Tolerance& tol) {
@@ -269,7 +288,7 @@ void choose_pole_jumps(const Surface& s, std::vector<Piece>& pieces,
                 combo /= 3;
                 const double step = digit == 0 ? 0.0 : (digit == 1 ? 1.0 : -1.0);
                 const int c = coords[j];
-                shift[c] += step * (c == 0 ? u_period(s) : v_period(s));
+                shift[c] += step * per.along(c);
                 ++j;
             }
             pieces[p].offset += shift;
@@ -328,6 +347,80 @@ void choose_pole_jumps(const Surface& s, std::vector<Piece>& pieces,
     apply(best.value_or(0));
 }
 
+// Closes a loop that runs once round the periodic coordinate `dir` through the pole of the
+// face: a straight cut from the loop's end to the singular line, along it (all at the
+// pole's node) back above the loop's start, and a cut down to the start. The pole is the
+// one at a vertex loop of the face, else the one that orients the loop as the face's
+// single boundary must be (counter-clockwise in (u, v) about the face normal).
+bool close_at_pole(const Model& m, FaceId f, const ModelSampling& sampling, const Tolerance& tol,
+                   DomainLoop& dl) {
+    const Surface& s = m.face_surface(f);
+    const Vector2 run = dl.points.back().uv - dl.points.front().uv;
+    const int dir = std::abs(run.x()) >= std::abs(run.y()) ? 0 : 1;
+    const Singularity::Iso iso =
+        dir == 0 ? Singularity::Iso::v_constant : Singularity::Iso::u_constant;
+    const double expected = m.face(f).same_sense ? 1.0 : -1.0;
+    std::vector<VertexId> loop_vertices;
+    for (const LoopId l : face_loops(m, f)) {
+        if (!m.loop(l).first.valid() && m.contains(m.loop(l).vertex)) {
+            loop_vertices.push_back(m.loop(l).vertex);
+        }
+    }
+    std::optional<DomainLoop> best;
+    bool best_at_vertex = false;
+    for (const Singularity& sg : singularities(s, tol)) {
+        if (sg.iso != iso) {
+            continue;
+        }
+        NodeId node = kNoNode;
+        bool at_vertex = false;
+        for (const VertexId v : loop_vertices) {
+            if (tol.same_point(m.vertex(v).point, sg.point)) {
+                node = sampling.vertex_nodes[v.index()];
+                at_vertex = true;
+            }
+        }
+        for (const ModelSampling::PoleNode& pn : sampling.pole_nodes) {
+            if (node == kNoNode && pn.face == f && tol.same_point(pn.point, sg.point)) {
+                node = pn.node;
+            }
+        }
+        if (node == kNoNode) {
+            continue;
+        }
+        DomainLoop c = dl;
+        const BoundaryPoint end = c.points.back();
+        const Point2 start_uv = c.points.front().uv;
+        c.source.back() = UvSource::pole;  // the cut to the pole is straight in (u, v)
+        for (int i = 0; i <= kDegenerateEdgeSegments; ++i) {
+            BoundaryPoint q = end;
+            q.node = node;
+            const double a = static_cast<double>(i) / kDegenerateEdgeSegments;
+            q.uv[dir] = end.uv[dir] + a * (start_uv[dir] - end.uv[dir]);
+            q.uv[1 - dir] = sg.parameter;
+            c.points.push_back(q);
+            c.source.push_back(UvSource::pole);
+            c.offset.push_back(Vector2::Zero());
+        }
+        std::vector<Point2> poly;
+        for (const BoundaryPoint& p : c.points) {
+            poly.push_back(p.uv);
+        }
+        c.signed_area = topology::signed_area(poly);
+        c.closed = true;
+        const bool oriented = c.signed_area * expected > 0.0;
+        if (at_vertex || (oriented && !best_at_vertex && !best)) {
+            best = std::move(c);
+            best_at_vertex = at_vertex;
+        }
+    }
+    if (!best) {
+        return false;
+    }
+    dl = std::move(*best);
+    return true;
+}
+
 }  // namespace
 
 FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
@@ -340,6 +433,7 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
     }
     const Surface& s = m.face_surface(f);
     const Singularities sing = singularities(s, tol);
+    const detail::Periods per = detail::periods(s, tol);
     std::vector<DomainLoop> open;
     for (const LoopId l : face_loops(m, f)) {
         if (!m.loop(l).first.valid()) {
@@ -394,7 +488,7 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                 // Unwrap along the piece; singular samples take the free coordinate of a
                 // regular neighbour.
                 for (std::size_t k = 1; k < n; ++k) {
-                    pc.pts[k].uv += period_offset(s, pc.pts[k].uv, pc.pts[k - 1].uv);
+                    pc.pts[k].uv += detail::period_shift(per, pc.pts[k].uv, pc.pts[k - 1].uv);
                 }
                 for (std::size_t k = 0; k < n; ++k) {
                     if (free_coord[k] < 0) {
@@ -420,7 +514,7 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
         for (std::size_t k = 1; k < pieces.size(); ++k) {
             const BoundaryPoint& prev = pieces[k - 1].pts.back();
             const auto pole = singular_at(sampling.nodes[prev.node], sing, tol);
-            const Vector2 off = align(s, pieces[k].pts.front().uv, prev.uv, pole);
+            const Vector2 off = align(per, pieces[k].pts.front().uv, prev.uv, pole);
             pieces[k].offset = off;
             for (BoundaryPoint& p : pieces[k].pts) {
                 p.uv += off;
@@ -430,7 +524,7 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                 pieces[k - 1].source == UvSource::pole || pieces[k].source == UvSource::pole;
             if (pole && !explicit_pole) {
                 const int c = pole->iso == Singularity::Iso::v_constant ? 0 : 1;
-                if (c == 0 ? is_u_periodic(s) : is_v_periodic(s)) {
+                if (per.closed(c)) {
                     pole_junctions.push_back(k);
                     pole_coords.push_back(c);
                 }
@@ -440,7 +534,7 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
         const bool returns = pieces.back().pts.back().node == first_node;
         const auto closure_pole = singular_at(sampling.nodes[first_node], sing, tol);
         if (!pole_junctions.empty() && pole_junctions.size() <= kMaxPoleJunctions) {
-            choose_pole_jumps(s, pieces, pole_junctions, pole_coords, returns, closure_pole,
+            choose_pole_jumps(per, pieces, pole_junctions, pole_coords, returns, closure_pole,
                               m.loop(l).outer == m.face(f).same_sense ? 1.0 : -1.0, tol);
         }
         DomainLoop dl;
@@ -487,8 +581,8 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
         if (dl.points.size() >= 2 && returns) {
             const Point2 last = dl.points.back().uv, first = dl.points.front().uv;
             const bool period_jump =
-                (is_u_periodic(s) && std::abs(last.x() - first.x()) >= 0.5 * u_period(s)) ||
-                (is_v_periodic(s) && std::abs(last.y() - first.y()) >= 0.5 * v_period(s));
+                (per.closed(0) && std::abs(last.x() - first.x()) >= 0.5 * per.u) ||
+                (per.closed(1) && std::abs(last.y() - first.y()) >= 0.5 * per.v);
             if (closure_pole && !same_uv(last, first, tol)) {
                 // A pole jump back to the start, subdivided like the others.
                 const BoundaryPoint start = dl.points.front();  // a copy: push() grows points
@@ -518,6 +612,16 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
             open.push_back(std::move(dl));
         }
     }
+    if (open.size() == 1) {
+        // One loop round a periodic direction and nothing else (a cone up to its apex, a
+        // spherical cap): the face reaches a pole, where it closes.
+        if (!close_at_pole(m, f, sampling, tol, open.front())) {
+            out.problem = "a loop does not close in (u, v) and no pole closes it";
+            return out;
+        }
+        out.loops.push_back(std::move(open.front()));
+        open.clear();
+    }
     if (!open.empty()) {
         if (open.size() != 2) {
             out.problem = "loops do not close in (u, v) and do not pair into a periodic band";
@@ -530,7 +634,7 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
         const Vector2 pa = a.points.back().uv - a.points.front().uv;
         const Vector2 pb = b.points.back().uv - b.points.front().uv;
         const int dir = std::abs(pa.x()) >= std::abs(pa.y()) ? 0 : 1;
-        const double period = dir == 0 ? u_period(s) : v_period(s);
+        const double period = per.along(dir);
         if ((pa + pb).norm() >= 0.5 * period) {
             out.problem = "open loops do not run a period in opposite directions";
             return out;

@@ -6,6 +6,7 @@
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "internal.hpp"
+#include "periods.hpp"
 
 namespace brepscope::analysis::measures {
 
@@ -44,7 +45,7 @@ struct Sums {
 };
 
 // Collapsed (Duffy) product rule on the triangle a, b, c (counter-clockwise).
-void triangle_rule(const Surface& s, const Point2& a, const Point2& b, const Point2& c,
+void triangle_rule(const detail::FaceSurface& s, const Point2& a, const Point2& b, const Point2& c,
                    const detail::GaussRule& g, const Point3& ref, double sense, Sums& out) {
     const Vector2 e1 = b - a, e2 = c - a;
     const double det = e1.x() * e2.y() - e1.y() * e2.x();
@@ -54,7 +55,7 @@ void triangle_rule(const Surface& s, const Point2& a, const Point2& b, const Poi
             const double xi = g.x[i];
             const Point2 p = a + (xi * (1.0 - eta)) * e1 + eta * e2;
             const double w = g.w[i] * g.w[j] * (1.0 - eta) * det;
-            out.add(derivatives(s, p.x(), p.y()), ref, sense, w);
+            out.add(s.derivatives(p), ref, sense, w);
         }
     }
 }
@@ -62,7 +63,7 @@ void triangle_rule(const Surface& s, const Point2& a, const Point2& b, const Poi
 // The exact boundary between two boundary points of one half-edge: its (u, v) image and
 // derivative at fraction tau of the chord.
 struct BoundaryCurve {
-    const Surface* s;
+    const detail::FaceSurface* s;
     const Curve* curve = nullptr;    // projected pieces
     const PCurve* pcurve = nullptr;  // p-curve pieces
     Vector2 offset = Vector2::Zero();
@@ -79,13 +80,13 @@ struct BoundaryCurve {
         }
         const CurveDerivatives cd = derivatives(*curve, t);
         const SurfaceProjection pr =
-            project(*s, cd.point, tol->with_parametric(kBoundaryInversionParametric));
+            project(s->surface(), cd.point, tol->with_parametric(kBoundaryInversionParametric));
         const Point2 chord = a + tau * (b - a);
         Point2 q(pr.u, pr.v);
-        q += period_offset(*s, q, chord);
+        q += detail::period_shift(s->periods(), q, chord);
         *uv = q;
         // (u', v') from C' = Su u' + Sv v' (least squares).
-        const SurfaceDerivatives sd = derivatives(*s, q.x(), q.y());
+        const SurfaceDerivatives sd = s->derivatives(q);
         Eigen::Matrix<double, 3, 2> jac;
         jac.col(0) = sd.du;
         jac.col(1) = sd.dv;
@@ -102,7 +103,7 @@ struct BoundaryCurve {
 
 // ∫∫ g over the map x(tau, lambda) = c(tau) + lambda (γ(tau) − c(tau)) with its signed
 // Jacobian: the region between the chord and the exact boundary.
-void sliver_rule(const Surface& s, const BoundaryCurve& bc, const detail::GaussRule& gt,
+void sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, const detail::GaussRule& gt,
                  const detail::GaussRule& gl, const Point3& ref, double sense, Sums& out) {
     const Vector2 chord = bc.b - bc.a;
     for (std::size_t i = 0; i < gt.x.size(); ++i) {
@@ -117,7 +118,7 @@ void sliver_rule(const Surface& s, const BoundaryCurve& bc, const detail::GaussR
             const Vector2 dtau = (1.0 - lambda) * chord + lambda * dgamma;
             const double det = dtau.x() * dl.y() - dtau.y() * dl.x();
             const Point2 p = c + lambda * dl;
-            out.add(derivatives(s, p.x(), p.y()), ref, sense, gt.w[i] * gl.w[j] * det);
+            out.add(s.derivatives(p), ref, sense, gt.w[i] * gl.w[j] * det);
         }
     }
 }
@@ -137,7 +138,8 @@ bool straight_image(const Model& m, const BoundaryPoint& p, UvSource src, const 
 Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                const Tolerance& tol, const detail::GaussRule& g, const detail::GaussRule& gl,
                bool with_slivers) {
-    const Surface& s = m.face_surface(tri.face);
+    const Surface& surface = m.face_surface(tri.face);
+    const detail::FaceSurface s(surface, tol);
     const double sense = m.face(tri.face).same_sense ? 1.0 : -1.0;
     Sums sums;
     for (const auto& t : tri.triangles) {
@@ -165,7 +167,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         for (std::uint32_t i = 0; i < n; ++i) {
             const BoundaryPoint& p = l.points[i];
             const BoundaryPoint& q = l.points[(i + 1) % n];
-            if (straight_image(m, p, l.source[i], s)) {
+            if (straight_image(m, p, l.source[i], surface)) {
                 continue;
             }
             const std::uint32_t a = tri.boundary_alias[base + i];

@@ -8,6 +8,7 @@
 #include "brepscope/kernel/topology/queries.hpp"
 #include "cdt.hpp"
 #include "internal.hpp"
+#include "periods.hpp"
 
 namespace brepscope::analysis::measures {
 
@@ -27,12 +28,12 @@ struct Scale {
     double su = 1.0, sv = 1.0;
 };
 
-Scale uv_scale(const Surface& s, const FaceDomain& d) {
+Scale uv_scale(const detail::FaceSurface& s, const FaceDomain& d) {
     double su = 0.0, sv = 0.0;
     int n = 0;
     for (const DomainLoop& l : d.loops) {
         for (const BoundaryPoint& p : l.points) {
-            const SurfaceDerivatives der = derivatives(s, p.uv.x(), p.uv.y());
+            const SurfaceDerivatives der = s.derivatives(p.uv);
             su += der.du.norm();
             sv += der.dv.norm();
             ++n;
@@ -64,7 +65,8 @@ FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling
         out.problem = out.domain.problem;
         return out;
     }
-    const Surface& s = m.face_surface(f);
+    const Surface& surface = m.face_surface(f);
+    const detail::FaceSurface s(surface, tol);
     const Scale sc = uv_scale(s, out.domain);
     std::vector<Point2> scaled;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> segs;
@@ -100,13 +102,13 @@ FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling
         if (i < n_boundary) {
             return sampling.nodes[out.nodes[i]];
         }
-        return point(s, out.uv[i].x(), out.uv[i].y());
+        return s.point(out.uv[i]);
     };
     // Boundary vertices at a singular point of the surface (a pole, an apex): the normal
     // there is a limit and the angle criterion does not apply to triangles touching them.
     std::vector<bool> pole_node(n_boundary, false);
     {
-        const Singularities sing = singularities(s, tol);
+        const Singularities sing = singularities(surface, tol);
         for (std::size_t i = 0; i < n_boundary; ++i) {
             for (const Singularity& sg : sing) {
                 if (tol.same_point(sampling.nodes[out.nodes[i]], sg.point)) {
@@ -131,7 +133,7 @@ FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling
         auto normal_at = [&](std::uint32_t i) -> const std::optional<Vector3>& {
             if (!have_normal[i]) {
                 have_normal[i] = true;
-                normal_cache[i] = unit_normal(s, out.uv[i].x(), out.uv[i].y(), tol);
+                normal_cache[i] = s.normal(out.uv[i], tol);
             }
             return normal_cache[i];
         };
@@ -154,11 +156,11 @@ FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling
                 }
                 const Point2 mid = 0.5 * (out.uv[a] + out.uv[b]);
                 const Point3 chord = 0.5 * (position(a) + position(b));
-                bad = (point(s, mid.x(), mid.y()) - chord).norm() > dev;
+                bad = (s.point(mid) - chord).norm() > dev;
             }
             const Point2 c = (out.uv[t[0]] + out.uv[t[1]] + out.uv[t[2]]) / 3.0;
             if (!bad) {
-                bad = (point(s, c.x(), c.y()) - (p0 + p1 + p2) / 3.0).norm() > dev;
+                bad = (s.point(c) - (p0 + p1 + p2) / 3.0).norm() > dev;
             }
             const bool at_pole = (t[0] < n_boundary && pole_node[t[0]]) ||
                                  (t[1] < n_boundary && pole_node[t[1]]) ||
@@ -203,12 +205,12 @@ Mesh assemble(const Model& m, std::span<const FaceId> faces, const ModelSampling
             mesh.failed_faces.emplace_back(f, ft.problem);
             continue;
         }
-        const Surface& s = m.face_surface(f);
+        const detail::FaceSurface s(m.face_surface(f), tol);
         std::vector<std::uint32_t> global(ft.uv.size());
         for (std::size_t i = 0; i < ft.uv.size(); ++i) {
             if (ft.nodes[i] == kInteriorVertex) {
                 global[i] = static_cast<std::uint32_t>(mesh.positions.size());
-                mesh.positions.push_back(point(s, ft.uv[i].x(), ft.uv[i].y()));
+                mesh.positions.push_back(s.point(ft.uv[i]));
             } else {
                 global[i] = ft.nodes[i];
             }

@@ -53,6 +53,15 @@ struct ModelSampling {
     std::vector<Point3> nodes;
     std::vector<EdgeSamples> edges;    ///< by edge index (empty: not sampled)
     std::vector<NodeId> vertex_nodes;  ///< by vertex index
+    /// A node for each singular point (sphere pole, cone apex) of the surfaces of the
+    /// sampled edges' faces, sorted by face: a face bounded by one loop round the axis
+    /// (a cap written without a vertex loop) is closed through it.
+    struct PoleNode {
+        topology::FaceId face;
+        Point3 point;
+        NodeId node;
+    };
+    std::vector<PoleNode> pole_nodes;
 };
 
 /// Bounding-box diagonal of the model's vertices and sampled edge curves: the "size" that

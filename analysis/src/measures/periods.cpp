@@ -1,0 +1,98 @@
+#include "periods.hpp"
+
+#include <cmath>
+
+namespace brepscope::analysis::measures::detail {
+
+namespace {
+
+// Points compared along the two boundary iso-lines when deciding whether a direction closes:
+// a B-spline's rows either coincide or differ by far more than the tolerance, so a handful
+// of samples decides.
+constexpr int kClosureSamples = 9;
+
+bool closes(const Surface& s, const SurfaceDomain& d, int dir, const Tolerance& tol) {
+    const Interval& a = dir == 0 ? d.u : d.v;
+    const Interval& b = dir == 0 ? d.v : d.u;
+    if (!a.is_bounded() || !b.is_bounded() || !(a.length() > 0.0)) {
+        return false;
+    }
+    for (int i = 0; i < kClosureSamples; ++i) {
+        const double t = b.lo + b.length() * i / (kClosureSamples - 1);
+        const Point3 p = dir == 0 ? point(s, a.lo, t) : point(s, t, a.lo);
+        const Point3 q = dir == 0 ? point(s, a.hi, t) : point(s, t, a.hi);
+        if (!tol.same_point(p, q)) {
+            return false;
+        }
+    }
+    return true;
+}
+
+double wrap_into(double t, double lo, double period) {
+    double w = std::fmod(t - lo, period);
+    if (w < 0.0) {
+        w += period;
+    }
+    return lo + w;
+}
+
+}  // namespace
+
+Periods periods(const Surface& s, const Tolerance& tol) {
+    Periods p;
+    const SurfaceDomain d = domain(s);
+    p.u_lo = d.u.lo;
+    p.v_lo = d.v.lo;
+    if (is_u_periodic(s)) {
+        p.u = u_period(s);
+    } else if (closes(s, d, 0, tol)) {
+        p.u = d.u.length();
+        p.u_wraps = true;
+    }
+    if (is_v_periodic(s)) {
+        p.v = v_period(s);
+    } else if (closes(s, d, 1, tol)) {
+        p.v = d.v.length();
+        p.v_wraps = true;
+    }
+    return p;
+}
+
+Vector2 period_shift(const Periods& p, const Point2& from, const Point2& to) {
+    Vector2 off = Vector2::Zero();
+    if (p.u > 0.0) {
+        off.x() = std::round((to.x() - from.x()) / p.u) * p.u;
+    }
+    if (p.v > 0.0) {
+        off.y() = std::round((to.y() - from.y()) / p.v) * p.v;
+    }
+    return off;
+}
+
+Point2 FaceSurface::wrapped(const Point2& uv) const {
+    Point2 w = uv;
+    if (p_.u_wraps) {
+        w.x() = wrap_into(w.x(), p_.u_lo, p_.u);
+    }
+    if (p_.v_wraps) {
+        w.y() = wrap_into(w.y(), p_.v_lo, p_.v);
+    }
+    return w;
+}
+
+Point3 FaceSurface::point(const Point2& uv) const {
+    const Point2 w = wrapped(uv);
+    return brepscope::point(*s_, w.x(), w.y());
+}
+
+SurfaceDerivatives FaceSurface::derivatives(const Point2& uv) const {
+    const Point2 w = wrapped(uv);
+    return brepscope::derivatives(*s_, w.x(), w.y());
+}
+
+std::optional<Vector3> FaceSurface::normal(const Point2& uv, const Tolerance& tol) const {
+    const Point2 w = wrapped(uv);
+    return unit_normal(*s_, w.x(), w.y(), tol);
+}
+
+}  // namespace brepscope::analysis::measures::detail
