@@ -501,6 +501,25 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                         pc.pts[k].uv[free_coord[k]] = pc.pts[k + 1].uv[free_coord[k]];
                     }
                 }
+                // A pole crossed inside the edge (a meridian through both poles of a
+                // sphere): the jump along the singular line there is chosen like one
+                // between pieces, so the piece is split at it, each side taking the free
+                // coordinate of its own regular neighbour.
+                std::size_t from = 0;
+                for (std::size_t k = 1; k + 1 < n; ++k) {
+                    const int c = free_coord[k];
+                    if (c < 0 || free_coord[k - 1] >= 0 || free_coord[k + 1] >= 0) {
+                        continue;
+                    }
+                    Piece head = pc;
+                    head.pts.assign(pc.pts.begin() + static_cast<std::ptrdiff_t>(from),
+                                    pc.pts.begin() + static_cast<std::ptrdiff_t>(k + 1));
+                    head.pts.back().uv[c] = pc.pts[k - 1].uv[c];
+                    pieces.push_back(std::move(head));
+                    pc.pts[k].uv[c] = pc.pts[k + 1].uv[c];
+                    from = k;
+                }
+                pc.pts.erase(pc.pts.begin(), pc.pts.begin() + static_cast<std::ptrdiff_t>(from));
             }
             pieces.push_back(std::move(pc));
         }
@@ -688,7 +707,13 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
     }
     if (out.loops.empty()) {
         out.problem = "face has no edge loop";
+        return out;
     }
+    double total = 0.0;
+    for (const DomainLoop& dl : out.loops) {
+        total += dl.signed_area;
+    }
+    out.normal_along_uv = total > 0.0 || (!(total < 0.0) && m.face(f).same_sense);
     return out;
 }
 

@@ -140,7 +140,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                bool with_slivers) {
     const Surface& surface = m.face_surface(tri.face);
     const detail::FaceSurface s(surface, tol);
-    const double sense = m.face(tri.face).same_sense ? 1.0 : -1.0;
+    const double sense = tri.domain.normal_along_uv ? 1.0 : -1.0;
     Sums sums;
     for (const auto& t : tri.triangles) {
         triangle_rule(s, tri.uv[t[0]], tri.uv[t[1]], tri.uv[t[2]], g, ref, sense, sums);

@@ -215,7 +215,7 @@ Mesh assemble(const Model& m, std::span<const FaceId> faces, const ModelSampling
                 global[i] = ft.nodes[i];
             }
         }
-        const bool flip = !m.face(f).same_sense;
+        const bool flip = !ft.domain.normal_along_uv;
         for (const auto& t : ft.triangles) {
             std::array<std::uint32_t, 3> g = {global[t[0]], global[t[1]], global[t[2]]};
             if (g[0] == g[1] || g[1] == g[2] || g[2] == g[0]) {

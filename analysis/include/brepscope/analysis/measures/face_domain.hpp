@@ -112,6 +112,11 @@ struct FaceDomain {
     /// Two loops that do not close in (u, v) (a seamless periodic band) were joined by a
     /// virtual cut between existing boundary nodes.
     bool band_cut = false;
+    /// The loops run counter-clockwise in (u, v) (their signed areas add up positive): the
+    /// face normal is Su × Sv. Normally that is the face's same_sense; an exporter
+    /// occasionally writes the flag against the loops, and then the loops, which the
+    /// neighbouring faces share, decide (as Open CASCADE's shell fixing does).
+    bool normal_along_uv = true;
     /// Empty when the domain is usable; otherwise why not.
     std::string problem;
     bool ok() const { return problem.empty(); }
