@@ -347,6 +347,112 @@ void choose_pole_jumps(const detail::Periods& per, std::vector<Piece>& pieces,
     apply(best.value_or(0));
 }
 
+// The direction an open loop runs a period in.
+int open_direction(const DomainLoop& dl) {
+    const Vector2 run = dl.points.back().uv - dl.points.front().uv;
+    return std::abs(run.x()) >= std::abs(run.y()) ? 0 : 1;
+}
+
+// Range of a loop's points along one coordinate.
+std::pair<double, double> extent(const DomainLoop& dl, int dir) {
+    double lo = dl.points.front().uv[dir], hi = lo;
+    for (const BoundaryPoint& p : dl.points) {
+        lo = std::min(lo, p.uv[dir]);
+        hi = std::max(hi, p.uv[dir]);
+    }
+    return {lo, hi};
+}
+
+// Rotates an open loop (its last point is its first a period on) to start at the point
+// whose periodic coordinate is farthest from every closed loop's range, so that the cuts
+// through its start cross no hole. Unchanged without closed loops.
+void start_cut_clear_of(DomainLoop& dl, const std::vector<DomainLoop>& holes) {
+    const std::size_t n = dl.points.size() - 1;  // distinct points
+    if (holes.empty() || n < 2) {
+        return;
+    }
+    const int dir = open_direction(dl);
+    const Vector2 run = dl.points.back().uv - dl.points.front().uv;
+    const double period = std::abs(run[dir]);
+    std::vector<std::pair<double, double>> ranges;
+    for (const DomainLoop& h : holes) {
+        ranges.push_back(extent(h, dir));
+    }
+    // Periodic distance from t to the range [lo, hi] (0 inside it).
+    auto clearance = [&](double t) {
+        double best = period;
+        for (const auto& [lo, hi] : ranges) {
+            const double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+            double d = std::fmod(t - mid, period);
+            d = std::abs(d - period * std::round(d / period));
+            best = std::min(best, std::max(0.0, d - half));
+        }
+        return best;
+    };
+    std::size_t j = 0;
+    double best = clearance(dl.points[0].uv[dir]);
+    for (std::size_t i = 1; i < n; ++i) {
+        const double c = clearance(dl.points[i].uv[dir]);
+        if (c > best) {
+            best = c;
+            j = i;
+        }
+    }
+    if (j == 0) {
+        return;
+    }
+    DomainLoop r = dl;
+    r.points.clear();
+    r.source.clear();
+    r.offset.clear();
+    for (std::size_t k = 0; k <= n; ++k) {
+        const std::size_t i = (j + k) % n;
+        const Vector2 shift = j + k >= n ? run : Vector2::Zero();
+        BoundaryPoint p = dl.points[i];
+        p.uv += shift;
+        r.points.push_back(p);
+        r.source.push_back(dl.source[i]);
+        r.offset.push_back(dl.offset[i] + shift);
+    }
+    dl = std::move(r);
+}
+
+// Moves every loop but the largest (the face's outer region: the outer loop, a band or a
+// cap) by whole periods so that it lies in that region's copy of the periodic domain:
+// loops are unwrapped one by one and a hole may come out a period away from its face.
+void shift_into_container(const detail::Periods& per, std::vector<DomainLoop>& loops) {
+    if (loops.size() < 2) {
+        return;
+    }
+    std::size_t outer = 0;
+    for (std::size_t i = 1; i < loops.size(); ++i) {
+        if (std::abs(loops[i].signed_area) > std::abs(loops[outer].signed_area)) {
+            outer = i;
+        }
+    }
+    for (int dir = 0; dir < 2; ++dir) {
+        if (!per.closed(dir)) {
+            continue;
+        }
+        const double period = per.along(dir);
+        const auto [olo, ohi] = extent(loops[outer], dir);
+        for (std::size_t i = 0; i < loops.size(); ++i) {
+            if (i == outer) {
+                continue;
+            }
+            const auto [lo, hi] = extent(loops[i], dir);
+            const long k = std::lround((0.5 * (olo + ohi) - 0.5 * (lo + hi)) / period);
+            if (k != 0) {
+                const double shift = static_cast<double>(k) * period;
+                for (std::size_t q = 0; q < loops[i].points.size(); ++q) {
+                    loops[i].points[q].uv[dir] += shift;
+                    loops[i].offset[q][dir] += shift;
+                }
+            }
+        }
+    }
+}
+
 // Closes a loop that runs once round the periodic coordinate `dir` through the pole of the
 // face: a straight cut from the loop's end to the singular line, along it (all at the
 // pole's node) back above the loop's start, and a cut down to the start. The pole is the
@@ -631,6 +737,12 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
             open.push_back(std::move(dl));
         }
     }
+    // The straight cuts that close a periodic band or a cap run along the periodic
+    // direction's iso-line through an open loop's first point: start there away from the
+    // holes, which must lie wholly on one side of the cut.
+    for (DomainLoop& dl : open) {
+        start_cut_clear_of(dl, out.loops);
+    }
     if (open.size() == 1) {
         // One loop round a periodic direction and nothing else (a cone up to its apex, a
         // spherical cap): the face reaches a pole, where it closes.
@@ -709,6 +821,7 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
         out.problem = "face has no edge loop";
         return out;
     }
+    shift_into_container(per, out.loops);
     double total = 0.0;
     for (const DomainLoop& dl : out.loops) {
         total += dl.signed_area;

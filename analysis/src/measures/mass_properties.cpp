@@ -137,16 +137,15 @@ bool straight_image(const Model& m, const BoundaryPoint& p, UvSource src, const 
 
 Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                const Tolerance& tol, const detail::GaussRule& g, const detail::GaussRule& gl,
-               bool with_slivers) {
+               bool orient_by_loops) {
     const Surface& surface = m.face_surface(tri.face);
     const detail::FaceSurface s(surface, tol);
-    const double sense = tri.domain.normal_along_uv ? 1.0 : -1.0;
+    const bool normal_along_uv =
+        orient_by_loops ? tri.domain.normal_along_uv : m.face(tri.face).same_sense;
+    const double sense = normal_along_uv ? 1.0 : -1.0;
     Sums sums;
     for (const auto& t : tri.triangles) {
         triangle_rule(s, tri.uv[t[0]], tri.uv[t[1]], tri.uv[t[2]], g, ref, sense, sums);
-    }
-    if (!with_slivers) {
-        return sums;
     }
     // Which side of each boundary chord the domain lies on: directed edges of the domain's
     // counter-clockwise triangles.
@@ -186,9 +185,11 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             bc.tol = &tol;
             bc.t0 = p.t;
             // A piece's last segment ends at its half-edge's end parameter: the next point
-            // starts the next half-edge (or, closing a loop of one closed edge, is the first
-            // sample, the same point a period away).
-            bc.t1 = i + 1 == n || q.half_edge != p.half_edge ? m.end_parameter(p.half_edge) : q.t;
+            // starts the next half-edge (or, closing a loop of one closed edge, is its first
+            // sample, the same point a period of the curve back).
+            const double ts = m.start_parameter(p.half_edge), te = m.end_parameter(p.half_edge);
+            const bool along = q.half_edge == p.half_edge && (q.t - p.t) * (te - ts) > 0.0;
+            bc.t1 = along ? q.t : te;
             bc.a = p.uv;
             bc.b = q.uv;
             if (l.source[i] == UvSource::pcurve) {
@@ -223,7 +224,7 @@ Point3 reference_point(const ModelSampling& sampling, std::span<const FaceId> fa
 
 FaceIntegrals integrate_face(const Model& m, const FaceTriangulation& tri,
                              const ModelSampling& /*sampling*/, const Point3& ref,
-                             const Tolerance& tol, int gauss_points) {
+                             const Tolerance& tol, int gauss_points, bool orient_by_loops) {
     FaceIntegrals out;
     if (!tri.ok()) {
         out.problem = tri.problem;
@@ -237,8 +238,8 @@ FaceIntegrals integrate_face(const Model& m, const FaceTriangulation& tri,
     const detail::GaussRule gl = detail::gauss_legendre(std::max(1, (n + 1) / 2));
     const detail::GaussRule g_low = detail::gauss_legendre(n_low);
     const detail::GaussRule gl_low = detail::gauss_legendre(std::max(1, (n_low + 1) / 2));
-    const Sums hi = integrate(m, tri, ref, tol, g, gl, true);
-    const Sums lo = integrate(m, tri, ref, tol, g_low, gl_low, true);
+    const Sums hi = integrate(m, tri, ref, tol, g, gl, orient_by_loops);
+    const Sums lo = integrate(m, tri, ref, tol, g_low, gl_low, orient_by_loops);
     out.area = hi.area;
     out.first_moment = hi.moment;
     out.flux = hi.flux;
@@ -268,7 +269,8 @@ MassProperties face_mass_properties(const Model& m, std::span<const FaceId> face
     double flux = 0.0;
     for (const FaceId f : faces) {
         const FaceTriangulation tri = triangulate_face(m, f, sampling, tol);
-        const FaceIntegrals fi = integrate_face(m, tri, sampling, ref, tol, options.gauss_points);
+        const FaceIntegrals fi = integrate_face(m, tri, sampling, ref, tol, options.gauss_points,
+                                                options.orient_by_loops);
         if (!fi.ok()) {
             out.failed_faces.emplace_back(f, fi.problem);
             continue;
@@ -316,7 +318,9 @@ std::optional<double> face_area(const Model& m, FaceId face, const Tolerance& to
 }
 
 std::optional<double> shell_volume(const Model& m, ShellId shell, const Tolerance& tol) {
-    const MassProperties mp = shell_mass_properties(m, shell, tol);
+    MassOptions opt;
+    opt.orient_by_loops = false;
+    const MassProperties mp = shell_mass_properties(m, shell, tol, opt);
     if (!mp.ok() || mp.faces == 0) {
         return std::nullopt;
     }

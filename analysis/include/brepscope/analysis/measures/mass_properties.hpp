@@ -27,6 +27,9 @@ struct MassOptions {
     TessellationOptions tessellation = {0.0, kMassAngleTolerance, kDefaultRefinementPasses, 1};
     /// Used when tessellation.chordal_deviation is 0: this fraction of the model size.
     double relative_chordal_deviation = kMassRelativeChordalDeviation;
+    /// Each face's normal side from its loops (FaceDomain::normal_along_uv), which survive
+    /// an exporter's wrong same_sense flag; false: from same_sense as written.
+    bool orient_by_loops = true;
 };
 
 /// Surface integrals over one face with the exact surface Jacobian: Gauss quadrature on the
@@ -50,7 +53,8 @@ struct FaceIntegrals {
 /// Integrates one face whose domain is given by `tri` (from triangulate_face).
 FaceIntegrals integrate_face(const topology::Model& model, const FaceTriangulation& tri,
                              const ModelSampling& sampling, const Point3& reference,
-                             const Tolerance& tol, int gauss_points = kDefaultGaussPoints);
+                             const Tolerance& tol, int gauss_points = kDefaultGaussPoints,
+                             bool orient_by_loops = true);
 
 /// Mass properties of a set of faces. For a closed shell (or solid: outer shell plus voids,
 /// whose faces point into the cavity), volume = (1/3) ∮ r·n dA (divergence theorem),
@@ -81,7 +85,7 @@ std::optional<double> face_area(const topology::Model& model, topology::FaceId f
                                 const Tolerance& tol, const MassOptions& options = {});
 
 /// Signed enclosed volume of a shell (positive when its faces point out of the region they
-/// bound): the validator's CheckOptions::shell_volume hook.
+/// bound, by their same_sense flags): the validator's CheckOptions::shell_volume hook.
 std::optional<double> shell_volume(const topology::Model& model, topology::ShellId shell,
                                    const Tolerance& tol);
 
