@@ -1,5 +1,6 @@
 #include "info.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/kernel/curve.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/import.hpp"
@@ -96,7 +98,34 @@ Box solid_box(const Model& m, topology::SolidId solid, const Transform& placemen
     return b;
 }
 
+// Surface area and enclosed volume of each solid definition (placements are rigid, so a
+// part placed n times is integrated once), with the faces that could not be integrated.
+struct SolidMeasures {
+    double area = 0.0, volume = 0.0;
+    std::size_t failed_faces = 0;
+};
+
+std::vector<SolidMeasures> solid_measures(const step::ImportResult& r) {
+    std::vector<SolidMeasures> out;
+    std::vector<std::pair<topology::SolidId, SolidMeasures>> done;
+    for (const auto& s : r.solids) {
+        const auto hit = std::find_if(done.begin(), done.end(),
+                                      [&](const auto& d) { return d.first == s.solid; });
+        if (hit != done.end()) {
+            out.push_back(hit->second);
+            continue;
+        }
+        const analysis::measures::MassProperties mp =
+            analysis::measures::solid_mass_properties(r.model, s.solid, r.tolerance);
+        const SolidMeasures sm{mp.area, mp.volume, mp.failed_faces.size()};
+        done.emplace_back(s.solid, sm);
+        out.push_back(sm);
+    }
+    return out;
+}
+
 std::string file_json(const step::ImportResult& r) {
+    const std::vector<SolidMeasures> measures = solid_measures(r);
     std::string o = "{";
     o += "\"file\": " + json_string(r.file);
     o += ", \"schema\": " + json_string(r.schema);
@@ -145,6 +174,9 @@ std::string file_json(const step::ImportResult& r) {
         o += ", \"seam_edges\": " + std::to_string(c.seam_edges);
         o += ", \"degenerate_edges\": " + std::to_string(c.degenerate_edges);
         o += ", \"vertices\": " + std::to_string(c.vertices);
+        o += ", \"area\": " + json_number(measures[i].area);
+        o += ", \"volume\": " + json_number(measures[i].volume);
+        o += ", \"unmeasured_faces\": " + std::to_string(measures[i].failed_faces);
         o += ", \"surface_types\": {";
         const auto st = step::surface_type_counts(r.model, s.solid);
         for (std::size_t k = 0; k < st.size(); ++k) {
@@ -180,6 +212,7 @@ std::string file_json(const step::ImportResult& r) {
 }
 
 void file_text(const step::ImportResult& r, std::ostream& out) {
+    const std::vector<SolidMeasures> measures = solid_measures(r);
     out << r.file << "\n";
     out << "  schema      " << (r.schema.empty() ? "(none)" : r.schema) << "\n";
     out << "  units       " << r.length_unit_name << " (" << json_number(r.length_unit_m)
@@ -198,6 +231,11 @@ void file_text(const step::ImportResult& r, std::ostream& out) {
         out << "    [" << i << "] #" << s.step_id << " " << json_string(s.name) << ": " << c.shells
             << " shells, " << c.faces << " faces, " << c.edges << " edges (+" << c.seam_edges
             << " seam, " << c.degenerate_edges << " degenerate), " << c.vertices << " vertices\n";
+        out << "        area " << json_number(measures[i].area) << ", volume "
+            << json_number(measures[i].volume) << " (lengths in " << r.length_unit_name << ")";
+        if (measures[i].failed_faces)
+            out << ", " << measures[i].failed_faces << " faces not measured";
+        out << "\n";
     }
     if (!r.skipped.empty()) {
         out << "  not imported (by type):";

@@ -265,12 +265,33 @@ MassProperties face_mass_properties(const Model& m, std::span<const FaceId> face
     }
     const ModelSampling sampling = sample_edges(m, tol, topt, edges);
     const Point3 ref = reference_point(sampling, faces, m);
+    const double size = model_size(m);
     Vector3 moment = Vector3::Zero(), second = Vector3::Zero();
     double flux = 0.0;
     for (const FaceId f : faces) {
         const FaceTriangulation tri = triangulate_face(m, f, sampling, tol);
-        const FaceIntegrals fi = integrate_face(m, tri, sampling, ref, tol, options.gauss_points,
+        FaceIntegrals fi = integrate_face(m, tri, sampling, ref, tol, options.gauss_points,
+                                          options.orient_by_loops);
+        // A face whose two rules disagree (a B-spline surface whose knot lines cross the
+        // triangles, where the integrand is only piecewise smooth) is re-triangulated
+        // finer, alone, until they agree to the target or the levels run out.
+        TessellationOptions fine = topt;
+        for (int level = 0; level < options.max_adaptive_levels && fi.ok() &&
+                            (fi.area_error > options.relative_accuracy * std::abs(fi.area) ||
+                             fi.flux_error > options.relative_accuracy * std::abs(fi.area) * size);
+             ++level) {
+            fine.angle_tolerance *= kAdaptiveAngleFactor;
+            fine.chordal_deviation *= kAdaptiveDeviationFactor;
+            const std::vector<EdgeId> own = face_edges(m, f);
+            const ModelSampling local = sample_edges(m, tol, fine, own);
+            const FaceTriangulation finer = triangulate_face(m, f, local, tol);
+            FaceIntegrals next = integrate_face(m, finer, local, ref, tol, options.gauss_points,
                                                 options.orient_by_loops);
+            if (!next.ok()) {
+                break;
+            }
+            fi = std::move(next);
+        }
         if (!fi.ok()) {
             out.failed_faces.emplace_back(f, fi.problem);
             continue;

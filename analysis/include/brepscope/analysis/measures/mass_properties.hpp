@@ -22,6 +22,15 @@ inline constexpr int kDefaultGaussPoints = 8;
 inline constexpr double kMassRelativeChordalDeviation = 1e-1;
 inline constexpr double kMassAngleTolerance = 0.5235987755982988;
 
+/// A face's integrals are accepted when the high- and lower-order rules agree to this
+/// fraction of its area (and of area × model size for the flux); otherwise the face is
+/// re-triangulated finer, at most kDefaultAdaptiveLevels times, each level halving the
+/// angle tolerance and quartering the chordal deviation (about four times the triangles).
+inline constexpr double kDefaultRelativeAccuracy = 1e-10;
+inline constexpr int kDefaultAdaptiveLevels = 3;
+inline constexpr double kAdaptiveAngleFactor = 0.5;
+inline constexpr double kAdaptiveDeviationFactor = 0.25;
+
 struct MassOptions {
     int gauss_points = kDefaultGaussPoints;
     TessellationOptions tessellation = {0.0, kMassAngleTolerance, kDefaultRefinementPasses, 1};
@@ -30,6 +39,8 @@ struct MassOptions {
     /// Each face's normal side from its loops (FaceDomain::normal_along_uv), which survive
     /// an exporter's wrong same_sense flag; false: from same_sense as written.
     bool orient_by_loops = true;
+    double relative_accuracy = kDefaultRelativeAccuracy;
+    int max_adaptive_levels = kDefaultAdaptiveLevels;
 };
 
 /// Surface integrals over one face with the exact surface Jacobian: Gauss quadrature on the
