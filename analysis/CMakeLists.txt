@@ -1,10 +1,14 @@
 # Meshing-complexity metrics and cyclic-symmetry analysis; kernel, and CGAL where needed
 # (kept to few translation units).
 brepscope_library(brepscope_analysis analysis SOURCES
+  src/base_metrics.cpp
+  src/cartesian_edges.cpp
   src/complexity_combination.cpp
   src/rank_correlation.cpp
   src/rotation_match.cpp
+  src/sweep_detection.cpp
   src/topology_view.cpp
+  src/viewed_model.cpp
   # Geometric measures: tessellation, mass properties, lengths, angles, distances, boxes.
   src/measures/angles.cpp
   src/measures/bounding_box.cpp

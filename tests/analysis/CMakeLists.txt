@@ -4,3 +4,12 @@ brepscope_test(analysis_tests
     test_rotation_match.cpp
     test_topology_view.cpp
   LIBS brepscope_analysis)
+
+# Base metrics of the meshing-complexity paper (issue #8): builders' parts, fixtures and the
+# corpus (read with the STEP importer).
+brepscope_test(base_metrics_tests
+  SOURCES
+    test_base_metrics.cpp
+  LIBS brepscope_analysis brepscope_step)
+target_compile_definitions(base_metrics_tests PRIVATE
+                           BREPSCOPE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

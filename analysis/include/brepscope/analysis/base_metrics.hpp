@@ -1,0 +1,67 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "brepscope/analysis/complexity_combination.hpp"
+#include "brepscope/analysis/sweep_detection.hpp"
+#include "brepscope/analysis/topology_view.hpp"
+#include "brepscope/analysis/viewed_model.hpp"
+#include "brepscope/kernel/tolerance.hpp"
+#include "brepscope/kernel/topology/model.hpp"
+
+namespace brepscope::analysis {
+
+/// Section 3.1.3: an edge between two planar faces is Cartesian when its dihedral angle is
+/// within this many degrees of 90, 180 or 270.
+inline constexpr double kCartesianAngleDegrees = 3.0;
+/// Below this ratio the Cartesian-edges metric is "inaccurate and arbitrary" and set to 0.
+inline constexpr double kCartesianRatioFloor = 0.4;
+
+struct BaseMetricsOptions {
+    TopologyView view = TopologyView::maximal;
+    /// The model's tolerance (a STEP import's ImportResult::tolerance).
+    Tolerance tolerance;
+};
+
+/// The base side of the meshing-complexity metric for one solid, with the facts behind it.
+/// The negative-metrics side (issue #9) extends this result; the CLI prints it.
+struct BaseMetricsResult {
+    topology::SolidId solid;  ///< same id in the original model and the view
+    TopologyView view = TopologyView::maximal;
+    /// B1, B2, B3 and the sweepable flag, ready for combine().
+    BaseMetrics metrics;
+
+    /// Topology counted on the view: F, E (model edges: seams and degenerate edges
+    /// excluded, item 6) and the excluded edges apart.
+    std::size_t faces = 0, edges = 0, seam_edges = 0, degenerate_edges = 0;
+
+    /// Cartesian edges: count, ratio over E (B3 is the ratio, or 0 below kCartesianRatioFloor)
+    /// and Algorithm 3's weight of B3.
+    std::size_t cartesian_edge_count = 0;
+    double cartesian_ratio = 0.0;
+    double cartesian_weight = 0.0;
+
+    /// Sweep detection in full (its face ids are the view's).
+    SweepResult sweep;
+};
+
+/// Counts, I, B3 and sweep detection of `solid` on an already built view (build the view
+/// once per model when there are several solids).
+BaseMetricsResult compute_base_metrics(const ViewedModel& view, topology::SolidId solid,
+                                       const Tolerance& tol);
+/// Builds the view of options.view and computes the metrics on it.
+BaseMetricsResult compute_base_metrics(const topology::Model& model, topology::SolidId solid,
+                                       const BaseMetricsOptions& options = {});
+
+/// The faces of a solid (every shell), increasing ids.
+std::vector<topology::FaceId> solid_faces(const topology::Model& model, topology::SolidId solid);
+/// The model edges of a solid's faces (seams and degenerate edges excluded), increasing ids.
+std::vector<topology::EdgeId> solid_model_edges(const topology::Model& model,
+                                                topology::SolidId solid);
+
+/// Section 3.1.3 on the given edges: the number of Cartesian edges among them.
+std::size_t count_cartesian_edges(const topology::Model& model,
+                                  const std::vector<topology::EdgeId>& edges, const Tolerance& tol);
+
+}  // namespace brepscope::analysis
