@@ -7,6 +7,7 @@ brepscope_library(brepscope_analysis analysis SOURCES
   src/rank_correlation.cpp
   src/rotation_match.cpp
   src/sweep_detection.cpp
+  src/sweep_faces.cpp
   src/topology_view.cpp
   src/viewed_model.cpp
   # Geometric measures: tessellation, mass properties, lengths, angles, distances, boxes.

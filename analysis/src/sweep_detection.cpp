@@ -1,6 +1,26 @@
+// Sweep detection (complexity paper Section 3.1.2): procedures 3 and 4 of auto sweep
+// detection, primitives (Algorithm 1) and the partial sweep ζ(V) (Algorithm 2, Eq. 5).
+
 #include "brepscope/analysis/sweep_detection.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include "brepscope/analysis/base_metrics.hpp"
+#include "brepscope/analysis/measures/angles.hpp"
+#include "brepscope/analysis/measures/bounding_box.hpp"
+#include "brepscope/analysis/measures/mass_properties.hpp"
+#include "brepscope/kernel/surface_projection.hpp"
+#include "brepscope/kernel/topology/geometry_match.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
+#include "sweep_internal.hpp"
+
 namespace brepscope::analysis {
+
+using namespace topology;
+using namespace sweep;
 
 std::string_view to_string(Primitive p) {
     switch (p) {
@@ -34,11 +54,454 @@ std::string_view to_string(FaceScheme s) {
     return "unstructured";
 }
 
-// PLACEHOLDER (API published early for issue #9): auto sweep detection, primitives and
-// the partial sweep land in the next commits; until then B2 is 0 with this reason.
-SweepResult detect_sweep(const topology::Model&, topology::SolidId, const Tolerance&) {
+namespace {
+
+// Mb by the number of axes on which the chains' box equals the volume's (Section 3.1.2).
+constexpr std::array<double, 4> kBoxModifier = {0.9, 1.4, 2.0, 4.0};
+
+// Procedure 3, cached per edge: the dihedral angle's Cartesian type, or kUnmeasured.
+constexpr std::int8_t kUnknown = 99, kUnmeasured = 100;
+
+class EdgeTypes {
+  public:
+    EdgeTypes(const Model& m, const Tolerance& tol)
+        : m_(m), tol_(tol), types_(m.edge_capacity(), kUnknown) {}
+    std::int8_t operator()(EdgeId e) {
+        std::int8_t& t = types_[e.index()];
+        if (t == kUnknown) {
+            const auto a = measures::dihedral_angle(m_, e, tol_);
+            t = a ? static_cast<std::int8_t>(cartesian_type(*a)) : kUnmeasured;
+        }
+        return t;
+    }
+
+  private:
+    const Model& m_;
+    const Tolerance& tol_;
+    std::vector<std::int8_t> types_;
+};
+
+enum class RoleKind : std::uint8_t { unset, source, target, linking };
+struct Role {
+    RoleKind kind = RoleKind::unset;
+    int axis = 0;  ///< linking: the axis along which its chain crosses it
+    int up = 0;    ///< linking: the side label facing the sources
+    bool operator==(const Role& o) const {
+        return kind == o.kind && (kind != RoleKind::linking || (axis == o.axis && up == o.up));
+    }
+};
+
+struct SweepContext {
+    const Model& m;
+    const Tolerance& tol;
+    const std::vector<FaceId>& faces;
+    const std::vector<FaceSides>& sides;
+    const Chains& chains;
+    EdgeTypes& types;
+
+    std::optional<std::size_t> index_of(FaceId g) const {
+        const auto it = std::lower_bound(faces.begin(), faces.end(), g);
+        if (it == faces.end() || *it != g) {
+            return std::nullopt;
+        }
+        return static_cast<std::size_t>(it - faces.begin());
+    }
+    bool good_chain(std::size_t k, int axis) const {
+        const int c = chains.chain_of[k][static_cast<std::size_t>(axis)];
+        if (c < 0) {
+            return false;
+        }
+        const SweepChain& ch = chains.chains[static_cast<std::size_t>(c)];
+        return ch.complete && !ch.self_intersecting;
+    }
+};
+
+struct Attempt {
+    bool ok = false;
+    std::vector<Role> roles;
+    std::string why;
+};
+
+int side_of(int label) {
+    return ((label % 4) + 4) % 4;
+}
+
+// Procedure 4: depth-first traversal from `start` (a source) assigning source, target and
+// linking faces; fails on the first contradiction.
+Attempt traverse(const SweepContext& cx, std::size_t start) {
+    Attempt at;
+    at.roles.assign(cx.faces.size(), Role{});
+    std::vector<std::size_t> stack;
+    at.roles[start] = {RoleKind::source, 0, 0};
+    stack.push_back(start);
+    const auto fail = [&](std::string why) {
+        at.ok = false;
+        at.why = std::move(why);
+        return at;
+    };
+    const auto face_name = [&](std::size_t k) {
+        return "face " + std::to_string(cx.faces[k].value());
+    };
+    while (!stack.empty()) {
+        const std::size_t k = stack.back();
+        stack.pop_back();
+        const Role r = at.roles[k];
+        for (const LogicalLoop& l : cx.sides[k].loops) {
+            for (const HalfEdgeId h : l.half_edges) {
+                const EdgeId e = cx.m.half_edge(h).edge;
+                const auto p = partner(cx.m, h);
+                const auto kg = p ? cx.index_of(face_of(cx.m, *p)) : std::nullopt;
+                if (!kg) {
+                    return fail("edge " + std::to_string(e.value()) + " is not manifold");
+                }
+                const std::int8_t t = cx.types(e);
+                if (t == kUnmeasured) {
+                    return fail("no dihedral angle at edge " + std::to_string(e.value()));
+                }
+                const FaceSides& gs = cx.sides[*kg];
+                const int lg = gs.scheme == FaceScheme::submappable || gs.scheme == FaceScheme::band
+                                   ? gs.label(*p)
+                                   : kNoSide;
+                // A linking face entered through its side lg, that side facing the sources
+                // (up) or the targets.
+                const auto linking = [&](bool lg_is_up) -> std::optional<Role> {
+                    if (lg == kNoSide) {
+                        return std::nullopt;
+                    }
+                    const int axis = 1 - axis_entered_by(lg);
+                    if (!cx.good_chain(*kg, axis)) {
+                        return std::nullopt;
+                    }
+                    return Role{RoleKind::linking, axis, lg_is_up ? lg : side_of(lg + 2)};
+                };
+                std::optional<Role> want;
+                if (r.kind != RoleKind::linking) {
+                    const bool src = r.kind == RoleKind::source;
+                    if (t == 0) {
+                        want = r;
+                    } else if (t == 1 || t == -1) {
+                        want = linking(src == (t == 1));
+                    }
+                } else {
+                    const int lf = cx.sides[k].label(h);
+                    if (chain_label(lf, r.axis)) {
+                        // Along the chain: the neighbour's up side is at the same end of the
+                        // shared edge (the two half-edges run opposite ways).
+                        if (lg != kNoSide) {
+                            const int up =
+                                r.up == side_of(lf + 1) ? side_of(lg - 1) : side_of(lg + 1);
+                            want = Role{RoleKind::linking, axis_entered_by(lg), up};
+                        }
+                    } else if (lf == r.up || lf == side_of(r.up + 2)) {
+                        const bool up_side = lf == r.up;
+                        if (t == 0) {
+                            want = linking(!up_side);
+                        } else if (t == 1) {
+                            want = Role{up_side ? RoleKind::source : RoleKind::target, 0, 0};
+                        } else if (t == -1) {
+                            want = Role{up_side ? RoleKind::target : RoleKind::source, 0, 0};
+                        }
+                    }
+                }
+                if (!want) {
+                    return fail(face_name(*kg) + " cannot follow " + face_name(k) +
+                                " across edge " + std::to_string(e.value()) + " (edge type " +
+                                std::to_string(t) + ")");
+                }
+                Role& have = at.roles[*kg];
+                if (have.kind == RoleKind::unset) {
+                    have = *want;
+                    stack.push_back(*kg);
+                } else if (!(have == *want)) {
+                    return fail(face_name(*kg) + " would be both a " +
+                                (have.kind == RoleKind::linking ? "linking" : "cap") + " and a " +
+                                (want->kind == RoleKind::linking ? "linking" : "cap") +
+                                " face (from " + face_name(k) + ")");
+                }
+            }
+        }
+    }
+    for (std::size_t k = 0; k < at.roles.size(); ++k) {
+        if (at.roles[k].kind == RoleKind::unset) {
+            return fail(face_name(k) + " is not reached from the sources");
+        }
+    }
+    at.ok = true;
+    return at;
+}
+
+// A unit outward normal of a face, at the middle of its first boundary edge.
+std::optional<Vector3> face_normal(const Model& m, FaceId f, const FaceSides& fs,
+                                   const Tolerance& tol) {
+    if (fs.loops.empty() || fs.loops[0].half_edges.empty()) {
+        return std::nullopt;
+    }
+    const HalfEdgeId h = fs.loops[0].half_edges[0];
+    const Edge& e = m.edge(m.half_edge(h).edge);
+    const Point3 p = point(m.curve(e.curve), 0.5 * (e.range.lo + e.range.hi));
+    const Surface& s = m.face_surface(f);
+    const SurfaceProjection pr = project(s, p, tol);
+    auto n = unit_normal(s, pr.u, pr.v, tol);
+    if (n && !m.face(f).same_sense) {
+        *n = -*n;
+    }
+    return n;
+}
+
+std::optional<Vector3> sweep_direction(const SweepContext& cx, const SweepResult& r) {
+    Vector3 d = Vector3::Zero();
+    const auto add = [&](const std::vector<FaceId>& fs, double sign) {
+        Vector3 sum = Vector3::Zero();
+        for (const FaceId f : fs) {
+            if (const auto n = face_normal(cx.m, f, cx.sides[*cx.index_of(f)], cx.tol)) {
+                sum += *n;
+            }
+        }
+        d += sign * sum / static_cast<double>(fs.size());
+    };
+    add(r.target_faces, 1.0);
+    add(r.source_faces, -1.0);
+    if (cx.tol.is_zero_vector(d)) {
+        return std::nullopt;
+    }
+    return Vector3(d.normalized());
+}
+
+// Runs procedure 4 from the paper's start faces; fills the sweepable part of `r`.
+bool auto_sweep(const SweepContext& cx, SweepResult& r) {
+    std::vector<std::size_t> starts;
+    for (std::size_t k = 0; k < cx.faces.size(); ++k) {
+        if (cx.sides[k].scheme == FaceScheme::unstructured) {
+            starts.push_back(k);  // it must be a source or target: one start decides
+            break;
+        }
+    }
+    if (starts.empty()) {
+        // Every face is structured: any face may start; try each, keep a one-to-one sweep
+        // if there is one, else the first many-to-one.
+        for (std::size_t k = 0; k < cx.faces.size(); ++k) {
+            starts.push_back(k);
+        }
+    }
+    std::optional<Attempt> best;
+    std::size_t best_caps = 0;
+    std::string first_why;
+    for (const std::size_t s : starts) {
+        Attempt at = traverse(cx, s);
+        if (at.ok) {
+            std::size_t ns = 0, nt = 0;
+            for (const Role& ro : at.roles) {
+                ns += ro.kind == RoleKind::source;
+                nt += ro.kind == RoleKind::target;
+            }
+            if (ns == 0 || nt == 0) {
+                at.ok = false;
+                at.why = "no target faces";
+            } else if (ns > 1 && nt > 1) {
+                at.ok = false;
+                at.why = "several sources and several targets";
+            } else if (!best || ns + nt < best_caps) {
+                best = std::move(at);
+                best_caps = ns + nt;
+                if (best_caps == 2) {
+                    break;
+                }
+                continue;
+            }
+        }
+        if (first_why.empty()) {
+            first_why = at.why;
+        }
+    }
+    if (!best) {
+        r.reason = "not sweepable: " + first_why;
+        return false;
+    }
+    std::size_t ns = 0, nt = 0;
+    for (const Role& ro : best->roles) {
+        ns += ro.kind == RoleKind::source;
+        nt += ro.kind == RoleKind::target;
+    }
+    // Many-to-one: the single cap is the target (a sweep can run either way).
+    const bool swap = ns == 1 && nt > 1;
+    for (std::size_t k = 0; k < cx.faces.size(); ++k) {
+        const RoleKind kind = best->roles[k].kind;
+        if (kind == RoleKind::linking) {
+            r.linking_faces.push_back(cx.faces[k]);
+        } else if ((kind == RoleKind::source) != swap) {
+            r.source_faces.push_back(cx.faces[k]);
+        } else {
+            r.target_faces.push_back(cx.faces[k]);
+        }
+    }
+    r.direction = sweep_direction(cx, r);
+    r.reason = "sweepable";
+    return true;
+}
+
+template <class S>
+bool all_of_kind(const Model& m, const std::vector<FaceId>& faces) {
+    return std::all_of(faces.begin(), faces.end(),
+                       [&](FaceId f) { return std::holds_alternative<S>(m.face_surface(f)); });
+}
+
+bool one_surface(const Model& m, const std::vector<FaceId>& faces, const Tolerance& tol) {
+    return std::all_of(faces.begin(), faces.end(), [&](FaceId f) {
+        return same_underlying_surface(m.face_surface(faces[0]), m.face_surface(f), tol);
+    });
+}
+
+// Algorithm 1 step 5 (item 11): from surface kinds and face counts.
+Primitive primitive_shape(const Model& m, const std::vector<FaceId>& faces, const Tolerance& tol) {
+    if (faces.empty()) {
+        return Primitive::none;
+    }
+    if (one_surface(m, faces, tol)) {
+        if (all_of_kind<SphericalSurface>(m, faces)) {
+            return Primitive::sphere;
+        }
+        if (all_of_kind<ToroidalSurface>(m, faces)) {
+            return Primitive::torus;
+        }
+    }
+    std::vector<FaceId> planes, others;
+    for (const FaceId f : faces) {
+        (std::holds_alternative<Plane>(m.face_surface(f)) ? planes : others).push_back(f);
+    }
+    if (!planes.empty() && !others.empty() && one_surface(m, planes, tol) &&
+        one_surface(m, others, tol)) {
+        const Surface& s = m.face_surface(others[0]);
+        const Plane& pl = std::get<Plane>(m.face_surface(planes[0]));
+        if (const auto* sph = std::get_if<SphericalSurface>(&s)) {
+            if (tol.is_zero(pl.signed_distance(sph->center()))) {
+                return Primitive::half_sphere;
+            }
+        }
+        if (std::holds_alternative<ConicalSurface>(s)) {
+            return Primitive::cone;
+        }
+    }
+    if (faces.size() == 4 && others.empty()) {
+        std::vector<VertexId> vs;
+        for (const FaceId f : faces) {
+            const std::vector<EdgeId> es = face_edges(m, f);
+            if (face_loops(m, f).size() != 1 || es.size() != 3) {
+                return Primitive::none;
+            }
+            for (const EdgeId e : es) {
+                vs.push_back(m.edge(e).start);
+                vs.push_back(m.edge(e).end);
+            }
+        }
+        std::sort(vs.begin(), vs.end());
+        vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
+        if (vs.size() == 4) {
+            return Primitive::tetrahedron;
+        }
+    }
+    return Primitive::none;
+}
+
+// Algorithm 2 with Eq. (5).
+void partial_sweep(const Model& m, const std::vector<FaceId>& faces, std::vector<FaceSides> sides,
+                   const Tolerance& tol, SweepResult& r) {
+    r.partial = true;
+    for (std::size_t k = 0; k < faces.size(); ++k) {
+        if (sides[k].scheme == FaceScheme::unstructured &&
+            sides[k].holes > kRectanglePrimitiveMinHoles && force_rectangle(m, sides[k])) {
+            ++r.forced_rectangles;
+            r.schemes[k] = FaceScheme::rectangle;
+        }
+    }
+    const Chains chains = find_chains(m, faces, sides, tol);
+    r.chains.clear();
+    for (const SweepChain& c : chains.chains) {
+        if (c.complete && !c.self_intersecting) {
+            r.chains.push_back(c);
+        }
+    }
+    if (r.chains.empty()) {
+        r.value = 0.0;
+        r.reason = "no linking chains";
+        return;
+    }
+    std::vector<double> area(faces.size(), 0.0);
+    double total_area = 0.0;
+    for (std::size_t k = 0; k < faces.size(); ++k) {
+        area[k] = measures::face_area(m, faces[k], tol).value_or(0.0);
+        total_area += area[k];
+    }
+    const auto index_of = [&](FaceId f) {
+        return static_cast<std::size_t>(std::lower_bound(faces.begin(), faces.end(), f) -
+                                        faces.begin());
+    };
+    double chain_area = 0.0;
+    std::vector<FaceId> in_chains;
+    std::size_t holes = 0;
+    for (const SweepChain& c : r.chains) {
+        r.chain_faces += c.faces.size();
+        for (const FaceId f : c.faces) {
+            chain_area += area[index_of(f)];
+            in_chains.push_back(f);
+        }
+        holes += c.cylinder_hole;
+    }
+    std::sort(in_chains.begin(), in_chains.end());
+    in_chains.erase(std::unique(in_chains.begin(), in_chains.end()), in_chains.end());
+    r.face_fraction = static_cast<double>(r.chain_faces) / static_cast<double>(faces.size());
+    r.area_fraction = total_area > 0.0 ? chain_area / total_area : 0.0;
+
+    const measures::Box3 chain_box = measures::faces_box(m, in_chains, tol);
+    const measures::Box3 volume_box = measures::faces_box(m, faces, tol);
+    for (int d = 0; d < 3; ++d) {
+        const double slack =
+            kBoxAxisRelativeTolerance * (volume_box.max()(d) - volume_box.min()(d));
+        r.box_axes_equal += std::abs(chain_box.min()(d) - volume_box.min()(d)) <= slack &&
+                            std::abs(chain_box.max()(d) - volume_box.max()(d)) <= slack;
+    }
+    const std::size_t nc = r.chains.size();
+    r.mb = kBoxModifier[r.box_axes_equal];
+    r.mh = std::max(kHoleModifierFloor, static_cast<double>(nc - holes) / static_cast<double>(nc));
+    r.mc = nc > kManyChains && r.box_axes_equal < 3 ? 1.0 / static_cast<double>(nc) : 1.0;
+    r.unclamped = r.mb * r.mh * r.mc * std::max(r.face_fraction, r.area_fraction);
+    r.value = std::min(r.unclamped, kPartialSweepCap);
+    r.reason = "partial";
+}
+
+}  // namespace
+
+SweepResult detect_sweep(const Model& m, SolidId solid, const Tolerance& tol) {
     SweepResult r;
-    r.reason = "not implemented yet";
+    r.faces = solid_faces(m, solid);
+    std::vector<FaceSides> sides;
+    sides.reserve(r.faces.size());
+    for (const FaceId f : r.faces) {
+        sides.push_back(face_sides(m, f, tol));
+        r.schemes.push_back(sides.back().scheme);
+    }
+    const Chains chains = find_chains(m, r.faces, sides, tol);
+    for (const SweepChain& c : chains.chains) {
+        if (c.complete && !c.self_intersecting) {
+            r.chains.push_back(c);
+        }
+    }
+    EdgeTypes types(m, tol);
+    const SweepContext cx{m, tol, r.faces, sides, chains, types};
+    const std::string why = r.faces.empty() ? "no faces" : "";
+    if (!r.faces.empty() && auto_sweep(cx, r)) {
+        r.sweepable = true;
+        r.value = kSweepableValue;
+        return r;
+    }
+    r.primitive = primitive_shape(m, r.faces, tol);
+    if (r.primitive != Primitive::none) {
+        r.value = kPrimitiveValue;
+        r.reason = "primitive: " + std::string(to_string(r.primitive));
+        return r;
+    }
+    const std::string failed = r.reason;
+    partial_sweep(m, r.faces, std::move(sides), tol, r);
+    r.reason += " (" + (why.empty() ? failed : why) + ")";
     return r;
 }
 

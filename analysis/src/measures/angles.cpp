@@ -69,7 +69,11 @@ Vector3 in_plane(const Vector3& v, const Vector3& n) {
 }  // namespace
 
 std::optional<double> vertex_angle(const Model& m, HalfEdgeId in, const Tolerance& tol) {
-    const HalfEdgeId out = m.half_edge(in).next;
+    return vertex_angle(m, in, m.half_edge(in).next, tol);
+}
+
+std::optional<double> vertex_angle(const Model& m, HalfEdgeId in, HalfEdgeId out,
+                                   const Tolerance& tol) {
     if (!m.contains(out) || skipped(m, m.half_edge(in).edge) || skipped(m, m.half_edge(out).edge)) {
         return std::nullopt;
     }

@@ -38,6 +38,10 @@ namespace brepscope::analysis::measures {
 /// loop, in degrees.
 std::optional<double> vertex_angle(const topology::Model& model, topology::HalfEdgeId incoming,
                                    const Tolerance& tol);
+/// The same angle between `incoming` and any half-edge `outgoing` of the same face leaving
+/// its end vertex (the sweep detection joins loop pieces across a seam this way).
+std::optional<double> vertex_angle(const topology::Model& model, topology::HalfEdgeId incoming,
+                                   topology::HalfEdgeId outgoing, const Tolerance& tol);
 
 struct VertexAngle {
     topology::HalfEdgeId incoming, outgoing;

@@ -1,0 +1,186 @@
+#include <catch2/catch.hpp>
+
+#include <numbers>
+#include <sstream>
+
+#include "brepscope/analysis/base_metrics.hpp"
+#include "brepscope/analysis/sweep_detection.hpp"
+#include "brepscope/kernel/topology/builders.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
+#include "sweep_test_parts.hpp"
+
+using namespace brepscope;
+using namespace brepscope::analysis;
+using namespace brepscope::topology;
+using namespace sweep_test;
+
+namespace {
+
+std::string describe(const SweepResult& r) {
+    std::ostringstream s;
+    s << "value " << r.value << " reason '" << r.reason << "' sources";
+    for (const FaceId f : r.source_faces) {
+        s << ' ' << f.value();
+    }
+    s << " targets";
+    for (const FaceId f : r.target_faces) {
+        s << ' ' << f.value();
+    }
+    s << " schemes";
+    for (const FaceScheme x : r.schemes) {
+        s << ' ' << to_string(x);
+    }
+    s << " chains " << r.chains.size();
+    return s.str();
+}
+
+const char* kind_name(const Model& m, FaceId f) {
+    return std::visit(
+        [](const auto& s) -> const char* {
+            using S = std::decay_t<decltype(s)>;
+            if constexpr (std::is_same_v<S, Plane>) {
+                return "plane";
+            } else if constexpr (std::is_same_v<S, CylindricalSurface>) {
+                return "cylinder";
+            } else {
+                return "other";
+            }
+        },
+        m.face_surface(f));
+}
+
+// The outward normal of a planar face.
+Vector3 plane_normal(const Model& m, FaceId f) {
+    const Plane& p = std::get<Plane>(m.face_surface(f));
+    return m.face(f).same_sense ? p.normal() : Vector3(-p.normal());
+}
+
+void require_single_caps(const SweepResult& r) {
+    INFO(describe(r));
+    REQUIRE(r.sweepable);
+    REQUIRE(r.source_faces.size() == 1);
+    REQUIRE(r.target_faces.size() == 1);
+}
+
+}  // namespace
+
+TEST_CASE("sweep: a cube sweeps between two opposite faces", "[analysis][sweep]") {
+    Model m;
+    const SolidId s = make_box(m, Frame(), 2, 3, 4);
+    const SweepResult r = detect_sweep(m, s, kTol);
+    require_single_caps(r);
+    CHECK(r.value == kSweepableValue);
+    CHECK(r.linking_faces.size() == 4);
+    for (const FaceScheme x : r.schemes) {
+        CHECK(x == FaceScheme::submappable);
+    }
+    // Three rings of four faces (x, y, z), none self-intersecting.
+    CHECK(r.chains.size() == 3);
+    for (const SweepChain& c : r.chains) {
+        CHECK(c.faces.size() == 4);
+        CHECK(c.complete);
+    }
+    const Vector3 ns = plane_normal(m, r.source_faces[0]);
+    const Vector3 nt = plane_normal(m, r.target_faces[0]);
+    CHECK(ns.dot(nt) == Approx(-1.0));
+    REQUIRE(r.direction.has_value());
+    CHECK(r.direction->dot(nt) == Approx(1.0));
+}
+
+TEST_CASE("sweep: an extruded L-bracket sweeps between its two L faces", "[analysis][sweep]") {
+    Model m;
+    const SolidId s = make_l_bracket(m, Frame(), 5, 4, 1, 3);
+    const SweepResult r = detect_sweep(m, s, kTol);
+    require_single_caps(r);
+    CHECK(r.linking_faces.size() == 6);
+    // The caps are the L faces, perpendicular to the extrusion (z).
+    CHECK(std::abs(plane_normal(m, r.source_faces[0]).z()) == Approx(1.0));
+    CHECK(std::abs(plane_normal(m, r.target_faces[0]).z()) == Approx(1.0));
+    CHECK(face_edges(m, r.source_faces[0]).size() == 6);
+    REQUIRE(r.direction.has_value());
+    CHECK(std::abs(r.direction->z()) == Approx(1.0));
+}
+
+TEST_CASE("sweep: a plate with through holes sweeps through its thickness", "[analysis][sweep]") {
+    Model m;
+    const SolidId s = make_plate_with_holes(m, Frame(), 10, 6, 1, 2);
+    const SweepResult r = detect_sweep(m, s, kTol);
+    require_single_caps(r);
+    CHECK(face_loops(m, r.source_faces[0]).size() == 3);
+    CHECK(face_loops(m, r.target_faces[0]).size() == 3);
+    std::size_t bands = 0, holes = 0;
+    for (std::size_t k = 0; k < r.faces.size(); ++k) {
+        bands += r.schemes[k] == FaceScheme::band;
+    }
+    for (const SweepChain& c : r.chains) {
+        holes += c.cylinder_hole;
+    }
+    CHECK(bands == 2);
+    CHECK(holes == 2);
+    CHECK(r.linking_faces.size() == 6);
+}
+
+TEST_CASE("sweep: a cylinder and a frustum sweep between their caps", "[analysis][sweep]") {
+    Model m;
+    const SolidId cyl = make_cylinder(m, Frame(), 1.0, 3.0);
+    const SolidId fru = make_cone(m, Frame(), 2.0, 1.0, 1.5);
+    for (const SolidId s : {cyl, fru}) {
+        const SweepResult r = detect_sweep(m, s, kTol);
+        require_single_caps(r);
+        CHECK(r.linking_faces.size() == 1);
+        CHECK(std::string(kind_name(m, r.source_faces[0])) == "plane");
+        CHECK(std::string(kind_name(m, r.target_faces[0])) == "plane");
+        REQUIRE(r.direction.has_value());
+        CHECK(std::abs(r.direction->z()) == Approx(1.0));
+    }
+}
+
+TEST_CASE("sweep: primitives score 0.95", "[analysis][sweep]") {
+    Model m;
+    const Frame f;
+    const std::pair<SolidId, Primitive> parts[] = {
+        {make_sphere(m, f, 2.0), Primitive::sphere},
+        {make_torus(m, f, 3.0, 1.0), Primitive::torus},
+        {make_cone(m, f, 2.0, 0.0, 3.0), Primitive::cone},
+        {make_half_sphere(m, f, 2.0), Primitive::half_sphere},
+        {make_tetrahedron(m), Primitive::tetrahedron},
+    };
+    for (const auto& [s, p] : parts) {
+        const SweepResult r = detect_sweep(m, s, kTol);
+        INFO(to_string(p) << ": " << describe(r));
+        CHECK_FALSE(r.sweepable);
+        CHECK(r.primitive == p);
+        CHECK(r.value == kPrimitiveValue);
+    }
+    // Without degenerate pole edges too.
+    BuildOptions no_poles;
+    no_poles.degenerate_pole_edges = false;
+    const SolidId cone = make_cone(m, f, 2.0, 0.0, 3.0, no_poles);
+    CHECK(detect_sweep(m, cone, kTol).primitive == Primitive::cone);
+    CHECK(detect_sweep(m, make_sphere(m, f, 1.0, no_poles), kTol).primitive == Primitive::sphere);
+}
+
+TEST_CASE("sweep: a cylinder with a spherical end is a partial sweep", "[analysis][sweep]") {
+    Model m;
+    const double r0 = 1.0, h = 2.0;
+    const SolidId s = make_domed_cylinder(m, Frame(), r0, h);
+    const SweepResult r = detect_sweep(m, s, kTol);
+    INFO(describe(r));
+    CHECK_FALSE(r.sweepable);
+    CHECK(r.primitive == Primitive::none);
+    REQUIRE(r.partial);
+    // One chain: the side band round its period. It spans the box in x and y, not z.
+    REQUIRE(r.chains.size() == 1);
+    CHECK_FALSE(r.chains[0].cylinder_hole);
+    CHECK(r.chain_faces == 1);
+    CHECK(r.face_fraction == Approx(1.0 / 3.0));
+    const double pi = std::numbers::pi;
+    const double band = 2 * pi * r0 * h, disk = pi * r0 * r0, dome = 2 * pi * r0 * r0;
+    CHECK(r.area_fraction == Approx(band / (band + disk + dome)).epsilon(1e-6));
+    CHECK(r.box_axes_equal == 2);
+    CHECK(r.mb == 2.0);
+    CHECK(r.mh == 1.0);
+    CHECK(r.mc == 1.0);
+    CHECK(r.unclamped == Approx(2.0 * band / (band + disk + dome)).epsilon(1e-6));
+    CHECK(r.value == kPartialSweepCap);  // clamped (item 10)
+}
