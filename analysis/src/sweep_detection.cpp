@@ -425,34 +425,36 @@ void partial_sweep(const Model& m, const std::vector<FaceId>& faces, std::vector
         r.reason = "no linking chains";
         return;
     }
+    // A face whose area cannot be measured counts as 0 (the validator reports it).
+    const std::vector<std::optional<double>> areas = measures::face_areas(m, faces, tol);
     std::vector<double> area(faces.size(), 0.0);
     double total_area = 0.0;
     for (std::size_t k = 0; k < faces.size(); ++k) {
-        area[k] = measures::face_area(m, faces[k], tol).value_or(0.0);
+        area[k] = areas[k].value_or(0.0);
         total_area += area[k];
     }
+    const std::vector<measures::Box3> boxes = measures::face_boxes(m, faces, tol);
     const auto index_of = [&](FaceId f) {
         return static_cast<std::size_t>(std::lower_bound(faces.begin(), faces.end(), f) -
                                         faces.begin());
     };
     double chain_area = 0.0;
-    std::vector<FaceId> in_chains;
+    measures::Box3 chain_box, volume_box;
     std::size_t holes = 0;
     for (const SweepChain& c : r.chains) {
         r.chain_faces += c.faces.size();
         for (const FaceId f : c.faces) {
             chain_area += area[index_of(f)];
-            in_chains.push_back(f);
+            chain_box.extend(boxes[index_of(f)]);
         }
         holes += c.cylinder_hole;
     }
-    std::sort(in_chains.begin(), in_chains.end());
-    in_chains.erase(std::unique(in_chains.begin(), in_chains.end()), in_chains.end());
+    for (const measures::Box3& b : boxes) {
+        volume_box.extend(b);
+    }
     r.face_fraction = static_cast<double>(r.chain_faces) / static_cast<double>(faces.size());
     r.area_fraction = total_area > 0.0 ? chain_area / total_area : 0.0;
 
-    const measures::Box3 chain_box = measures::faces_box(m, in_chains, tol);
-    const measures::Box3 volume_box = measures::faces_box(m, faces, tol);
     for (int d = 0; d < 3; ++d) {
         const double slack =
             kBoxAxisRelativeTolerance * (volume_box.max()(d) - volume_box.min()(d));

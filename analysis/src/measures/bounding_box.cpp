@@ -198,6 +198,16 @@ Box3 faces_box(const Model& m, std::span<const FaceId> faces, const Tolerance& t
     return box;
 }
 
+std::vector<Box3> face_boxes(const Model& m, std::span<const FaceId> faces, const Tolerance& tol) {
+    const ModelSampling sampling = box_sampling(m, faces, tol);
+    std::vector<Box3> out;
+    out.reserve(faces.size());
+    for (const FaceId f : faces) {
+        out.push_back(face_box_sampled(m, f, sampling, tol));
+    }
+    return out;
+}
+
 Box3 shell_box(const Model& m, ShellId shell, const Tolerance& tol) {
     const std::vector<FaceId> faces = shell_faces(m, shell);
     return faces_box(m, faces, tol);

@@ -312,6 +312,30 @@ std::optional<double> face_area(const Model& m, FaceId face, const Tolerance& to
     return mp.area;
 }
 
+std::vector<std::optional<double>> face_areas(const Model& m, std::span<const FaceId> faces,
+                                              const Tolerance& tol, const MassOptions& options) {
+    TessellationOptions topt = options.tessellation;
+    if (!(topt.chordal_deviation > 0.0)) {
+        topt.chordal_deviation = options.relative_chordal_deviation * model_size(m);
+    }
+    std::vector<EdgeId> edges;
+    for (const FaceId f : faces) {
+        for (const EdgeId e : face_edges(m, f)) {
+            edges.push_back(e);
+        }
+    }
+    const ModelSampling sampling = sample_edges(m, tol, topt, edges);
+    const Point3 ref = reference_point(sampling, faces, m);
+    std::vector<std::optional<double>> out;
+    out.reserve(faces.size());
+    for (const FaceId f : faces) {
+        const FaceTriangulation tri = triangulate_face(m, f, sampling, tol);
+        const FaceIntegrals fi = integrate_face(m, tri, sampling, ref, tol, options.gauss_points);
+        out.push_back(fi.ok() ? std::optional<double>(fi.area) : std::nullopt);
+    }
+    return out;
+}
+
 std::optional<double> shell_volume(const Model& m, ShellId shell, const Tolerance& tol) {
     const MassProperties mp = shell_mass_properties(m, shell, tol);
     if (!mp.ok() || mp.faces == 0) {

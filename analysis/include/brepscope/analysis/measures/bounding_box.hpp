@@ -1,6 +1,7 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -18,6 +19,9 @@ using Box3 = Eigen::AlignedBox3d;
 Box3 face_box(const topology::Model& model, topology::FaceId face, const Tolerance& tol);
 Box3 faces_box(const topology::Model& model, std::span<const topology::FaceId> faces,
                const Tolerance& tol);
+/// Boxes of many faces (same order), sampling the model's edges once.
+std::vector<Box3> face_boxes(const topology::Model& model, std::span<const topology::FaceId> faces,
+                             const Tolerance& tol);
 Box3 shell_box(const topology::Model& model, topology::ShellId shell, const Tolerance& tol);
 Box3 solid_box(const topology::Model& model, topology::SolidId solid, const Tolerance& tol);
 /// Box of one edge.

@@ -80,6 +80,13 @@ MassProperties solid_mass_properties(const topology::Model& model, topology::Sol
 std::optional<double> face_area(const topology::Model& model, topology::FaceId face,
                                 const Tolerance& tol, const MassOptions& options = {});
 
+/// Areas of many faces (same order; nullopt where a domain cannot be built), sampling the
+/// model and its edges once rather than once per face as face_area() does.
+std::vector<std::optional<double>> face_areas(const topology::Model& model,
+                                              std::span<const topology::FaceId> faces,
+                                              const Tolerance& tol,
+                                              const MassOptions& options = {});
+
 /// Signed enclosed volume of a shell (positive when its faces point out of the region they
 /// bound): the validator's CheckOptions::shell_volume hook.
 std::optional<double> shell_volume(const topology::Model& model, topology::ShellId shell,
