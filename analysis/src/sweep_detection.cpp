@@ -59,6 +59,10 @@ namespace {
 // Mb by the number of axes on which the chains' box equals the volume's (Section 3.1.2).
 constexpr std::array<double, 4> kBoxModifier = {0.9, 1.4, 2.0, 4.0};
 
+// Eq. (5) needs area ratios to a few digits: 4 Gauss points per direction agree with the
+// default 8 to 1e-7 relative on the corpus's largest part, at a quarter of the cost.
+constexpr int kAreaGaussPoints = 4;
+
 // Procedure 3, cached per edge: the dihedral angle's Cartesian type, or kUnmeasured.
 constexpr std::int8_t kUnknown = 99, kUnmeasured = 100;
 
@@ -402,6 +406,93 @@ Primitive primitive_shape(const Model& m, const std::vector<FaceId>& faces, cons
     return Primitive::none;
 }
 
+// Mb compares boxes axis by axis, which the paper does in the world axes; brepscope does it
+// in the part's own axes so that the metric does not change when the part is moved
+// (for a part modelled along the world axes they are the world axes, up to order and
+// sign). The axes: the direction carrying the most area (plane normals, axes of
+// cylinders, cones, tori and revolutions, extrusion directions), then the heaviest one
+// perpendicular to it; the world axes when no face gives a direction.
+constexpr double kFrameAngularTolerance = 1e-6;  // radians: exporters' round-off, not design
+
+std::optional<Vector3> face_direction(const Surface& s) {
+    return std::visit(
+        [](const auto& x) -> std::optional<Vector3> {
+            using S = std::decay_t<decltype(x)>;
+            if constexpr (std::is_same_v<S, Plane>) {
+                return x.normal();
+            } else if constexpr (std::is_same_v<S, CylindricalSurface> ||
+                                 std::is_same_v<S, ConicalSurface> ||
+                                 std::is_same_v<S, ToroidalSurface> ||
+                                 std::is_same_v<S, SurfaceOfRevolution>) {
+                return x.axis().direction;
+            } else if constexpr (std::is_same_v<S, SurfaceOfExtrusion>) {
+                return x.direction();
+            } else {
+                return std::nullopt;
+            }
+        },
+        s);
+}
+
+Transform part_frame(const Model& m, const std::vector<FaceId>& faces,
+                     const std::vector<double>& area, const Tolerance& tol) {
+    const Tolerance atol = tol.with_angular(kFrameAngularTolerance);
+    std::vector<std::pair<Vector3, double>> dirs;  // in order of first appearance
+    for (std::size_t k = 0; k < faces.size(); ++k) {
+        const auto d = face_direction(m.face_surface(faces[k]));
+        if (!d) {
+            continue;
+        }
+        const auto it = std::find_if(dirs.begin(), dirs.end(),
+                                     [&](const auto& x) { return atol.parallel(x.first, *d); });
+        if (it == dirs.end()) {
+            dirs.emplace_back(d->normalized(), area[k]);
+        } else {
+            it->second += area[k];
+        }
+    }
+    const auto heaviest = [&](auto&& keep) -> std::optional<Vector3> {
+        std::optional<Vector3> best;
+        double w = -1.0;
+        for (const auto& [d, a] : dirs) {
+            if (keep(d) && a > w) {
+                best = d;
+                w = a;
+            }
+        }
+        return best;
+    };
+    const auto d1 = heaviest([](const Vector3&) { return true; });
+    if (!d1) {
+        return Transform::Identity();
+    }
+    const auto d2 = heaviest([&](const Vector3& d) { return atol.perpendicular(d, *d1); });
+    const Frame f = d2 ? Frame(Point3::Zero(), *d1, *d2) : Frame::from_axis(Point3::Zero(), *d1);
+    Eigen::Matrix3d r;
+    r.row(0) = f.x().transpose();
+    r.row(1) = f.y().transpose();
+    r.row(2) = f.z().transpose();
+    Transform t = Transform::Identity();
+    t.linear() = r;  // world coordinates to the part's axes
+    return t;
+}
+
+Model moved(const Model& m, const Transform& t) {
+    Model c = m;
+    for (std::size_t i = 0; i < c.curve_count(); ++i) {
+        Curve& x = c.raw(CurveId::from_index(i));
+        x = transformed(x, t);
+    }
+    for (std::size_t i = 0; i < c.surface_count(); ++i) {
+        Surface& x = c.raw(SurfaceId::from_index(i));
+        x = transformed(x, t);
+    }
+    for (const VertexId v : m.vertices()) {
+        c.raw(v).point = t * m.vertex(v).point;
+    }
+    return c;
+}
+
 // Algorithm 2 with Eq. (5).
 void partial_sweep(const Model& m, const std::vector<FaceId>& faces, std::vector<FaceSides> sides,
                    const Tolerance& tol, SweepResult& r) {
@@ -426,14 +517,18 @@ void partial_sweep(const Model& m, const std::vector<FaceId>& faces, std::vector
         return;
     }
     // A face whose area cannot be measured counts as 0 (the validator reports it).
-    const std::vector<std::optional<double>> areas = measures::face_areas(m, faces, tol);
+    measures::MassOptions area_options;
+    area_options.gauss_points = kAreaGaussPoints;
+    const std::vector<std::optional<double>> areas =
+        measures::face_areas(m, faces, tol, area_options);
     std::vector<double> area(faces.size(), 0.0);
     double total_area = 0.0;
     for (std::size_t k = 0; k < faces.size(); ++k) {
         area[k] = areas[k].value_or(0.0);
         total_area += area[k];
     }
-    const std::vector<measures::Box3> boxes = measures::face_boxes(m, faces, tol);
+    const std::vector<measures::Box3> boxes =
+        measures::face_boxes(moved(m, part_frame(m, faces, area, tol)), faces, tol);
     const auto index_of = [&](FaceId f) {
         return static_cast<std::size_t>(std::lower_bound(faces.begin(), faces.end(), f) -
                                         faces.begin());

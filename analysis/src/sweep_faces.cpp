@@ -224,21 +224,21 @@ FaceSides face_sides(const Model& m, FaceId f, const Tolerance& tol) {
     if (!fs.measured || point_loop || fs.loops.empty()) {
         return fs;
     }
-    const bool seam_split =
-        std::any_of(fs.loops.begin(), fs.loops.end(), [](const auto& l) { return l.seam_split; });
-    if (seam_split) {
-        // Item 8: a periodic band between two corner-free loops maps round its period.
-        const Surface& s = m.face_surface(f);
-        const bool corner_free = std::all_of(fs.loops.begin(), fs.loops.end(), [](const auto& l) {
-            return l.seam_split &&
-                   std::all_of(l.types.begin(), l.types.end(), [](int t) { return t == 0; });
-        });
-        if ((is_u_periodic(s) || is_v_periodic(s)) && fs.loops.size() == 2 && corner_free) {
-            fs.scheme = FaceScheme::band;
-            set_labels(fs, fs.loops[0], std::vector<int>(fs.loops[0].half_edges.size(), 0));
-            set_labels(fs, fs.loops[1], std::vector<int>(fs.loops[1].half_edges.size(), 2));
-            sort_labels(fs);
-        }
+    // Item 8: a periodic band between two corner-free loops maps round its period, whether
+    // the file gave it a seam (one loop over the seam, split into two here) or not (two
+    // loops, as ACIS writes it).
+    const Surface& s = m.face_surface(f);
+    const bool corner_free = std::all_of(fs.loops.begin(), fs.loops.end(), [](const auto& l) {
+        return std::all_of(l.types.begin(), l.types.end(), [](int t) { return t == 0; });
+    });
+    if ((is_u_periodic(s) || is_v_periodic(s)) && fs.loops.size() == 2 && corner_free) {
+        fs.scheme = FaceScheme::band;
+        set_labels(fs, fs.loops[0], std::vector<int>(fs.loops[0].half_edges.size(), 0));
+        set_labels(fs, fs.loops[1], std::vector<int>(fs.loops[1].half_edges.size(), 2));
+        sort_labels(fs);
+        return fs;
+    }
+    if (std::any_of(fs.loops.begin(), fs.loops.end(), [](const auto& l) { return l.seam_split; })) {
         return fs;
     }
     std::size_t outers = 0;

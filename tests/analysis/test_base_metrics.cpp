@@ -1,8 +1,13 @@
 #include <catch2/catch.hpp>
 
+#include <random>
+
+#include <Eigen/Geometry>
+
 #include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/kernel/topology/builders.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
+#include "sweep_test_parts.hpp"
 
 using namespace brepscope;
 using namespace brepscope::analysis;
@@ -10,7 +15,7 @@ using namespace brepscope::topology;
 
 namespace {
 
-const Tolerance kTol;
+using sweep_test::kTol;
 
 HalfEdgeId leaving(const Model& m, FaceId face, VertexId v) {
     for (const HalfEdgeId h : loop_half_edges(m, *outer_loop(m, face))) {
@@ -89,4 +94,91 @@ TEST_CASE("base metrics: seams and poles are counted apart, not in E", "[analysi
     CHECK(s.seam_edges == 1);
     CHECK(s.degenerate_edges == 2);
     CHECK(s.metrics.inverse_topology_count == Approx(1.0));
+}
+
+namespace {
+
+// A part made in `frame` with lengths times `scale`.
+using PartMaker = SolidId (*)(Model&, const Frame&, double);
+
+SolidId cube_part(Model& m, const Frame& f, double s) {
+    return make_box(m, f, 2 * s, 3 * s, 4 * s);
+}
+SolidId l_part(Model& m, const Frame& f, double s) {
+    return sweep_test::make_l_bracket(m, f, 5 * s, 4 * s, 1 * s, 3 * s);
+}
+SolidId plate_part(Model& m, const Frame& f, double s) {
+    return sweep_test::make_plate_with_holes(m, f, 10 * s, 6 * s, 1 * s, 2);
+}
+SolidId domed_part(Model& m, const Frame& f, double s) {
+    return sweep_test::make_domed_cylinder(m, f, 1 * s, 2 * s);
+}
+SolidId torus_part(Model& m, const Frame& f, double s) {
+    return make_torus(m, f, 3 * s, 1 * s);
+}
+
+// A random rigid frame (rotation from a random unit quaternion, translation in a cube).
+Frame random_frame(std::mt19937& rng) {
+    std::normal_distribution<double> g;
+    std::uniform_real_distribution<double> u(-50.0, 50.0);
+    const Eigen::Quaterniond q = Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)).normalized();
+    const Eigen::Matrix3d r = q.toRotationMatrix();
+    return Frame(Point3(u(rng), u(rng), u(rng)), r.col(2), r.col(0));
+}
+
+void require_same(const BaseMetricsResult& a, const BaseMetricsResult& b) {
+    CHECK(a.faces == b.faces);
+    CHECK(a.edges == b.edges);
+    CHECK(a.metrics.inverse_topology_count == Approx(b.metrics.inverse_topology_count));
+    CHECK(a.cartesian_edge_count == b.cartesian_edge_count);
+    CHECK(a.metrics.cartesian_edges == Approx(b.metrics.cartesian_edges));
+    CHECK(a.metrics.sweepable == b.metrics.sweepable);
+    CHECK(a.sweep.primitive == b.sweep.primitive);
+    CHECK(a.sweep.source_faces == b.sweep.source_faces);
+    CHECK(a.sweep.target_faces == b.sweep.target_faces);
+    CHECK(a.sweep.chains.size() == b.sweep.chains.size());
+    CHECK(a.sweep.box_axes_equal == b.sweep.box_axes_equal);
+    CHECK(a.sweep.unclamped == Approx(b.sweep.unclamped).epsilon(1e-6));
+    CHECK(a.metrics.sweep_detection == Approx(b.metrics.sweep_detection).epsilon(1e-6));
+}
+
+}  // namespace
+
+TEST_CASE("base metrics: unchanged under random rigid motions and uniform scaling",
+          "[analysis][base]") {
+    std::mt19937 rng(20261213);
+    const std::pair<const char*, PartMaker> parts[] = {{"cube", cube_part},
+                                                       {"L-bracket", l_part},
+                                                       {"plate with holes", plate_part},
+                                                       {"domed cylinder", domed_part},
+                                                       {"torus", torus_part}};
+    for (const auto& [name, make] : parts) {
+        Model m0;
+        const SolidId s0 = make(m0, Frame(), 1.0);
+        const BaseMetricsResult ref = metrics(m0, s0, TopologyView::maximal);
+        for (int trial = 0; trial < 3; ++trial) {
+            INFO(name << ", trial " << trial);
+            Model m;
+            const SolidId s = make(m, random_frame(rng), 1.0);
+            require_same(compute_base_metrics(m, s, {TopologyView::maximal, kTol}), ref);
+        }
+        for (const double scale : {1e-3, 250.0}) {
+            INFO(name << ", scale " << scale);
+            Model m;
+            const SolidId s = make(m, random_frame(rng), scale);
+            const Tolerance tol = kTol.with_linear(kTol.linear() * scale);
+            require_same(compute_base_metrics(m, s, {TopologyView::maximal, tol}), ref);
+        }
+    }
+}
+
+TEST_CASE("base metrics: a split face changes the file view, not the maximal view",
+          "[analysis][base]") {
+    Model box;
+    const SolidId b = make_box(box, Frame(), 3, 2, 1);
+    Model split;
+    const SolidId s = make_split_box(split, 3, 2, 1);
+    const BaseMetricsResult ref = metrics(box, b, TopologyView::file);
+    require_same(metrics(split, s, TopologyView::maximal), ref);
+    CHECK(metrics(split, s, TopologyView::file).faces == ref.faces + 1);
 }
