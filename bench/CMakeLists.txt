@@ -21,3 +21,12 @@ add_executable(brepscope_bench_measures bench_measures.cpp)
 target_link_libraries(brepscope_bench_measures PRIVATE brepscope_analysis benchmark::benchmark_main)
 brepscope_set_warnings(brepscope_bench_measures)
 add_dependencies(brepscope_bench brepscope_bench_measures)
+
+# Base metrics (inverse topology count, Cartesian edges, sweep detection) per solid.
+add_executable(brepscope_bench_complexity bench_complexity.cpp)
+target_link_libraries(brepscope_bench_complexity PRIVATE brepscope_analysis brepscope_step
+                      benchmark::benchmark_main)
+target_compile_definitions(brepscope_bench_complexity PRIVATE
+                           BREPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+brepscope_set_warnings(brepscope_bench_complexity)
+add_dependencies(brepscope_bench brepscope_bench_complexity)

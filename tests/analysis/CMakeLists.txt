@@ -10,6 +10,7 @@ brepscope_test(analysis_tests
 brepscope_test(base_metrics_tests
   SOURCES
     test_base_metrics.cpp
+    test_base_metrics_corpus.cpp
     test_sweep_detection.cpp
   LIBS brepscope_analysis brepscope_step)
 target_compile_definitions(base_metrics_tests PRIVATE
