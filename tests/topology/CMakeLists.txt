@@ -6,6 +6,7 @@ brepscope_test(topology_tests
     test_validator.cpp
     test_euler_ops.cpp
     test_maximal_view.cpp
+    test_polyhedron_patterns.cpp
   LIBS brepscope_kernel)
 
 # Not a test: prints sizeof of the entities and the footprint of a 100k-face model.

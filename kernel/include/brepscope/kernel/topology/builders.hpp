@@ -99,4 +99,7 @@ SolidId make_extrusion(Model& m, const Frame& frame, std::span<const ProfileLoop
 SolidId make_revolution(Model& m, const Frame& frame, const ProfileLoop& profile,
                         const BuildOptions& options = {});
 
+// More builders, each in its own header: polyhedron.hpp (planar polyhedra), patterns.hpp
+// (circular and linear patterns of profile loops).
+
 }  // namespace brepscope::topology
