@@ -110,13 +110,17 @@ std::string file_json(const step::ImportResult& r) {
     o += ", \"entities\": " + std::to_string(r.entity_count);
     o += ", \"brep_entities\": " + std::to_string(r.brep_entities);
     o += ", \"skipped_entities\": " + std::to_string(r.skipped_entities);
-    o += ", \"skipped\": {";
-    for (std::size_t i = 0; i < r.skipped.size(); ++i) {
-        if (i)
-            o += ", ";
-        o += json_string(r.skipped[i].first) + ": " + std::to_string(r.skipped[i].second);
-    }
-    o += "}, \"diagnostics\": [";
+    const auto by_type = [](const std::vector<std::pair<std::string, std::size_t>>& m) {
+        std::string t = "{";
+        for (std::size_t i = 0; i < m.size(); ++i)
+            t += (i ? ", " : "") + json_string(m[i].first) + ": " + std::to_string(m[i].second);
+        return t + "}";
+    };
+    o += ", \"skipped\": " + by_type(r.skipped);
+    o += ", \"unsupported\": " + by_type(r.unsupported);
+    o += ", \"not_brep_entities\": " + std::to_string(r.not_brep_entities);
+    o += ", \"not_brep\": " + by_type(r.not_brep);
+    o += ", \"diagnostics\": [";
     for (std::size_t i = 0; i < r.diagnostics.size(); ++i) {
         const auto& d = r.diagnostics[i];
         if (i)
@@ -189,7 +193,8 @@ void file_text(const step::ImportResult& r, std::ostream& out) {
     out << "  timings     read " << json_number(r.read_seconds) << " s, import "
         << json_number(r.import_seconds) << " s\n";
     out << "  entities    " << r.entity_count << " (" << r.brep_entities << " B-Rep mapped, "
-        << r.skipped_entities << " not imported)\n";
+        << r.skipped_entities << " shape skipped, " << r.not_brep_entities
+        << " not B-Rep: presentation, PMI, product data)\n";
     out << "  solids      " << r.solids.size() << " placed, " << r.solid_definitions
         << " definitions; " << r.free_shells.size() << " free shells\n";
     for (std::size_t i = 0; i < r.solids.size(); ++i) {
@@ -200,7 +205,7 @@ void file_text(const step::ImportResult& r, std::ostream& out) {
             << " seam, " << c.degenerate_edges << " degenerate), " << c.vertices << " vertices\n";
     }
     if (!r.skipped.empty()) {
-        out << "  not imported (by type):";
+        out << "  shape skipped (by type):";
         std::size_t shown = 0;
         for (const auto& [name, count] : r.skipped) {
             out << (shown++ % 4 == 0 ? "\n    " : ", ") << name << " " << count;

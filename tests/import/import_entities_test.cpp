@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <string>
 
@@ -426,7 +427,46 @@ TEST_CASE("tessellated-only file: a clear no-B-Rep report, nothing dropped silen
     for (const auto& [name, n] : r.skipped)
         skipped += n;
     CHECK(skipped == r.skipped_entities);
-    CHECK(r.skipped_entities >= 3);  // the tessellation entities are all listed
+    // The unsupported shape item and everything reachable only through it are listed.
+    REQUIRE(r.unsupported.size() == 1);
+    CHECK(r.unsupported[0] == std::pair<std::string, std::size_t>{"TESSELLATED_SOLID", 1});
+    CHECK(r.skipped_entities == 3);
+    std::map<std::string, std::size_t> skipped_types(r.skipped.begin(), r.skipped.end());
+    CHECK(skipped_types["TRIANGULATED_FACE"] == 1);
+    CHECK(skipped_types["COORDINATES_LIST"] == 1);
+}
+
+TEST_CASE("skipped shape is told apart from presentation and product data") {
+    // A B-Rep solid, a wireframe curve set beside it in the shape representation (not
+    // imported: shape lost), and a colour style (not B-Rep at all).
+    const std::string data = context(kMillimetre, kRadian) + frustum("0.785398163397448") +
+                             "#700=CARTESIAN_POINT('',(0.,0.,0.));\n"
+                             "#701=CARTESIAN_POINT('',(1.,0.,0.));\n"
+                             "#702=POLYLINE('',(#700,#701));\n"
+                             "#703=GEOMETRIC_CURVE_SET('',(#702));\n"
+                             "#704=SHAPE_REPRESENTATION('',(#703),#900);\n"
+                             "#710=COLOUR_RGB('',1.,0.,0.);\n"
+                             "#711=FILL_AREA_STYLE_COLOUR('',#710);\n";
+    const ImportResult r = import_part21(file(data), "mixed.stp");
+    CHECK(r.has_brep());
+    REQUIRE(r.unsupported.size() == 1);
+    CHECK(r.unsupported[0].first == "GEOMETRIC_CURVE_SET");
+    // The curve set, its polyline and the polyline's two points.
+    CHECK(r.skipped_entities == 4);
+    std::map<std::string, std::size_t> other(r.not_brep.begin(), r.not_brep.end());
+    CHECK(other["COLOUR_RGB"] == 1);
+    CHECK(other["FILL_AREA_STYLE_COLOUR"] == 1);
+    CHECK(other.count("POLYLINE") == 0);
+    std::size_t n = 0;
+    for (const auto& [name, k] : r.not_brep)
+        n += k;
+    CHECK(n == r.not_brep_entities);
+    CHECK(r.brep_entities + r.skipped_entities + r.not_brep_entities <= r.entity_count);
+    bool warned = false;
+    for (const auto& d : r.diagnostics)
+        warned = warned || (d.kind == ImportDiagnosticKind::unsupported_entity &&
+                            d.message.find("GEOMETRIC_CURVE_SET") != std::string::npos);
+    CHECK(warned);
 }
 
 TEST_CASE("same input gives the same model") {

@@ -15,6 +15,7 @@
 #include <string>
 #include <utility>
 
+#include "../table_access.hpp"
 #include "brepscope/kernel/curve_projection.hpp"
 #include "brepscope/kernel/geometry_error.hpp"
 #include "brepscope/kernel/knot_vector.hpp"
@@ -2055,39 +2056,125 @@ void Importer::place(std::size_t group, const Transform& placement, std::string_
     on_stack_[group] = 0;
 }
 
+namespace {
+
+// A representation whose items are shape (B-Rep, wireframe, tessellated) rather than
+// presentation or PMI: SHAPE_REPRESENTATION and its *_SHAPE_REPRESENTATION subtypes.
+bool is_shape_representation_type(std::string_view name) {
+    constexpr std::string_view kSuffix = "_SHAPE_REPRESENTATION";
+    return name == "SHAPE_REPRESENTATION" ||
+           (name.size() > kSuffix.size() && name.substr(name.size() - kSuffix.size()) == kSuffix);
+}
+
+std::string type_label(const Entity& e) {
+    if (!e.is_complex())
+        return std::string(e.type());
+    std::string name = "(";
+    for (std::size_t p = 0; p < e.partial_count(); ++p) {
+        if (p)
+            name += ' ';
+        name += e.partial(p).type_name;
+    }
+    return name + ")";
+}
+
+}  // namespace
+
 void Importer::finish_report() {
-    std::map<std::string, std::size_t> skipped;
-    std::map<std::string, std::size_t> unsupported_tess;
-    for (EntityIndex i = 0; i < t_.size(); ++i) {
-        if (used_[i] || state_[i] != kUnmapped)
-            continue;
-        const Entity e = t_[i];
-        std::string name;
-        if (e.is_complex()) {
-            name = "(";
-            for (std::size_t p = 0; p < e.partial_count(); ++p) {
-                if (p)
-                    name += ' ';
-                name += e.partial(p).type_name;
-            }
-            name += ")";
+    // Unmapped entities fall in two groups. Shape items brepscope does not import (an item
+    // of a shape representation that is neither mapped nor a placement, e.g. a
+    // TESSELLATED_SOLID or a wireframe GEOMETRIC_CURVE_SET), together with what is reachable
+    // only through them, are `skipped`: shape the user loses. The rest (presentation, PMI,
+    // product data, annotation geometry) is `not_brep`: none of it is B-Rep.
+    const std::size_t n = t_.size();
+    const detail::TableStorage& st = detail::TableAccess::storage(t_);
+    auto unmapped = [&](EntityIndex i) { return !used_[i] && state_[i] == kUnmapped; };
+    std::vector<std::uint8_t> lost(n, 0);
+    std::vector<EntityIndex> stack;
+    std::map<std::string, std::size_t> unsupported_roots;
+    for (EntityIndex i = 0; i < n; ++i) {
+        const Entity re = t_[i];
+        bool shape_rep = false;
+        if (re.is_complex()) {
+            for (std::size_t p = 0; p < re.partial_count(); ++p)
+                shape_rep = shape_rep || is_shape_representation_type(re.partial(p).type_name);
         } else {
-            name = std::string(e.type());
+            shape_rep = is_shape_representation_type(re.type());
         }
-        if (name.find("TESSELLATED") != std::string::npos ||
-            name.find("TRIANGULATED") != std::string::npos)
-            ++unsupported_tess[name];
-        ++skipped[name];
-        ++r_.skipped_entities;
+        if (!shape_rep)
+            continue;
+        List p;
+        try {
+            p = re.is_complex() ? partial_params(re, "REPRESENTATION", 3) : params(re, 3);
+        } catch (const MapError&) {
+            continue;  // already reported when the structure was collected
+        }
+        if (!p[1].is_list())
+            continue;
+        for (const Value v : p[1].as_list()) {
+            if (!v.is_reference())
+                continue;
+            const auto ii = v.referenced_index();
+            if (!ii || !unmapped(*ii) || lost[*ii])
+                continue;
+            const K k = kind_of(t_[*ii]);
+            if (k == K::axis2_placement_3d || k == K::axis2_placement_2d)
+                continue;
+            lost[*ii] = 1;
+            ++unsupported_roots[type_label(t_[*ii])];
+            stack.push_back(*ii);
+        }
+    }
+    while (!stack.empty()) {
+        const EntityIndex e = stack.back();
+        stack.pop_back();
+        const std::uint64_t end = e + 1 < n ? st.entities[e + 1].tape_begin : st.tape.size();
+        for (std::uint64_t c = st.entities[e].tape_begin; c < end; ++c) {
+            const std::uint64_t w = st.tape[c];
+            if (detail::tag_of(w) != detail::Tag::entity)
+                continue;
+            const auto target = static_cast<EntityIndex>(detail::payload_of(w));
+            if (target < n && unmapped(target) && !lost[target]) {
+                lost[target] = 1;
+                stack.push_back(target);
+            }
+        }
+    }
+
+    std::map<std::string, std::size_t> skipped, not_brep;
+    for (EntityIndex i = 0; i < n; ++i) {
+        if (!unmapped(i))
+            continue;
+        if (lost[i]) {
+            ++skipped[type_label(t_[i])];
+            ++r_.skipped_entities;
+        } else {
+            ++not_brep[type_label(t_[i])];
+            ++r_.not_brep_entities;
+        }
     }
     r_.skipped.assign(skipped.begin(), skipped.end());
+    r_.unsupported.assign(unsupported_roots.begin(), unsupported_roots.end());
+    r_.not_brep.assign(not_brep.begin(), not_brep.end());
+    if (!unsupported_roots.empty()) {
+        std::string msg = "shape items of unsupported types not imported:";
+        for (const auto& [name, count] : unsupported_roots)
+            msg += " " + std::to_string(count) + " " + name + ",";
+        msg.pop_back();
+        msg += "; " + std::to_string(r_.skipped_entities) + " entities skipped as a result";
+        diag(ImportDiagnosticKind::unsupported_entity, Severity::warning, std::nullopt, msg);
+    }
     if (!r_.has_brep()) {
         std::string msg = "no B-Rep solid or shell in the file";
-        if (!unsupported_tess.empty()) {
-            msg += "; it holds tessellated geometry, which is not imported:";
-            for (const auto& [name, count] : unsupported_tess)
+        if (!unsupported_roots.empty()) {
+            msg += "; its shape is held by items that are not imported:";
+            for (const auto& [name, count] : unsupported_roots)
                 msg += " " + std::to_string(count) + " " + name + ",";
             msg.pop_back();
+            msg += " (skipped with them:";
+            for (const auto& [name, count] : skipped)
+                msg += " " + std::to_string(count) + " " + name + ",";
+            msg.back() = ')';
         }
         diag(ImportDiagnosticKind::no_brep, Severity::error, std::nullopt, msg);
     }

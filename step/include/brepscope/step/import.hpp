@@ -102,10 +102,17 @@ struct ImportResult {
 
     std::size_t entity_count = 0;   ///< entities in the DATA section
     std::size_t brep_entities = 0;  ///< entities mapped to kernel geometry or topology
-    /// Entities not imported, by type (sorted by type name): unsupported representation
-    /// items, and everything the B-Rep does not use (presentation, PMI, tessellation).
+    /// Shape lost on import, by type (sorted by type name): items of shape representations
+    /// whose types brepscope does not import (`unsupported`, e.g. TESSELLATED_SOLID or a
+    /// wireframe GEOMETRIC_CURVE_SET) and every unmapped entity reachable through them.
     std::vector<std::pair<std::string, std::size_t>> skipped;
     std::size_t skipped_entities = 0;
+    /// The unsupported shape items themselves, by type (the roots of `skipped`).
+    std::vector<std::pair<std::string, std::size_t>> unsupported;
+    /// Unmapped entities that are not shape at all, by type: presentation, PMI, product
+    /// data, annotation geometry. Listed so that nothing is dropped silently.
+    std::vector<std::pair<std::string, std::size_t>> not_brep;
+    std::size_t not_brep_entities = 0;
 
     std::vector<ImportDiagnostic> diagnostics;
     std::size_t suppressed_diagnostics = 0;
