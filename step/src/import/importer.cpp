@@ -2066,6 +2066,15 @@ bool is_shape_representation_type(std::string_view name) {
            (name.size() > kSuffix.size() && name.substr(name.size() - kSuffix.size()) == kSuffix);
 }
 
+// Presentation and annotation items (styles, callouts, text) are not shape even when an
+// exporter lists them among a shape representation's items.
+bool is_presentation_type(std::string_view name) {
+    for (std::string_view key : {"STYLED_ITEM", "ANNOTATION", "CALLOUT", "TEXT", "CAMERA"})
+        if (name.find(key) != std::string_view::npos)
+            return true;
+    return false;
+}
+
 std::string type_label(const Entity& e) {
     if (!e.is_complex())
         return std::string(e.type());
@@ -2094,14 +2103,17 @@ void Importer::finish_report() {
     std::map<std::string, std::size_t> unsupported_roots;
     for (EntityIndex i = 0; i < n; ++i) {
         const Entity re = t_[i];
-        bool shape_rep = false;
+        // A complex DRAUGHTING_MODEL + SHAPE_REPRESENTATION (AP242 PMI) holds annotations.
+        bool shape_rep = false, draughting = false;
         if (re.is_complex()) {
-            for (std::size_t p = 0; p < re.partial_count(); ++p)
+            for (std::size_t p = 0; p < re.partial_count(); ++p) {
                 shape_rep = shape_rep || is_shape_representation_type(re.partial(p).type_name);
+                draughting = draughting || re.partial(p).type_name == "DRAUGHTING_MODEL";
+            }
         } else {
             shape_rep = is_shape_representation_type(re.type());
         }
-        if (!shape_rep)
+        if (!shape_rep || draughting)
             continue;
         List p;
         try {
@@ -2120,8 +2132,11 @@ void Importer::finish_report() {
             const K k = kind_of(t_[*ii]);
             if (k == K::axis2_placement_3d || k == K::axis2_placement_2d)
                 continue;
+            const std::string label = type_label(t_[*ii]);
+            if (is_presentation_type(label))
+                continue;
             lost[*ii] = 1;
-            ++unsupported_roots[type_label(t_[*ii])];
+            ++unsupported_roots[label];
             stack.push_back(*ii);
         }
     }
