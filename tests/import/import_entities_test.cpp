@@ -407,6 +407,15 @@ TEST_CASE(
     CHECK(nurbs);
 }
 
+namespace {
+std::size_t total(const std::vector<std::pair<std::string, std::size_t>>& by_type) {
+    std::size_t n = 0;
+    for (const auto& [name, count] : by_type)
+        n += count;
+    return n;
+}
+}  // namespace
+
 TEST_CASE("tessellated-only file: a clear no-B-Rep report, nothing dropped silently") {
     const std::string data = context(kMillimetre, kRadian) +
                              "#1=COORDINATES_LIST('',3,((0.,0.,0.),(1.,0.,0.),(0.,1.,0.)));\n"
@@ -423,10 +432,7 @@ TEST_CASE("tessellated-only file: a clear no-B-Rep report, nothing dropped silen
             CHECK(d.message.find("TRIANGULATED_FACE") != std::string::npos);
         }
     CHECK(no_brep);
-    std::size_t skipped = 0;
-    for (const auto& [name, n] : r.skipped)
-        skipped += n;
-    CHECK(skipped == r.skipped_entities);
+    CHECK(total(r.skipped) == r.skipped_entities);
     // The unsupported shape item and everything reachable only through it are listed.
     REQUIRE(r.unsupported.size() == 1);
     CHECK(r.unsupported[0] == std::pair<std::string, std::size_t>{"TESSELLATED_SOLID", 1});
@@ -457,10 +463,7 @@ TEST_CASE("skipped shape is told apart from presentation and product data") {
     CHECK(other["COLOUR_RGB"] == 1);
     CHECK(other["FILL_AREA_STYLE_COLOUR"] == 1);
     CHECK(other.count("POLYLINE") == 0);
-    std::size_t n = 0;
-    for (const auto& [name, k] : r.not_brep)
-        n += k;
-    CHECK(n == r.not_brep_entities);
+    CHECK(total(r.not_brep) == r.not_brep_entities);
     CHECK(r.brep_entities + r.skipped_entities + r.not_brep_entities <= r.entity_count);
     bool warned = false;
     for (const auto& d : r.diagnostics)

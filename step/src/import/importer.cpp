@@ -2171,26 +2171,23 @@ void Importer::finish_report() {
     r_.skipped.assign(skipped.begin(), skipped.end());
     r_.unsupported.assign(unsupported_roots.begin(), unsupported_roots.end());
     r_.not_brep.assign(not_brep.begin(), not_brep.end());
-    if (!unsupported_roots.empty()) {
-        std::string msg = "shape items of unsupported types not imported:";
-        for (const auto& [name, count] : unsupported_roots)
-            msg += " " + std::to_string(count) + " " + name + ",";
-        msg.pop_back();
-        msg += "; " + std::to_string(r_.skipped_entities) + " entities skipped as a result";
-        diag(ImportDiagnosticKind::unsupported_entity, Severity::warning, std::nullopt, msg);
-    }
+    // " 3 TYPE_A, 1 TYPE_B"
+    const auto counted = [](const std::map<std::string, std::size_t>& by_type) {
+        std::string t;
+        for (const auto& [name, count] : by_type)
+            t += (t.empty() ? " " : ", ") + std::to_string(count) + " " + name;
+        return t;
+    };
+    if (!unsupported_roots.empty())
+        diag(ImportDiagnosticKind::unsupported_entity, Severity::warning, std::nullopt,
+             "shape items of unsupported types not imported:" + counted(unsupported_roots) + "; " +
+                 std::to_string(r_.skipped_entities) + " entities skipped as a result");
     if (!r_.has_brep()) {
         std::string msg = "no B-Rep solid or shell in the file";
-        if (!unsupported_roots.empty()) {
-            msg += "; its shape is held by items that are not imported:";
-            for (const auto& [name, count] : unsupported_roots)
-                msg += " " + std::to_string(count) + " " + name + ",";
-            msg.pop_back();
-            msg += " (skipped with them:";
-            for (const auto& [name, count] : skipped)
-                msg += " " + std::to_string(count) + " " + name + ",";
-            msg.back() = ')';
-        }
+        if (!unsupported_roots.empty())
+            msg +=
+                "; its shape is held by items that are not imported:" + counted(unsupported_roots) +
+                " (skipped with them:" + counted(skipped) + ")";
         diag(ImportDiagnosticKind::no_brep, Severity::error, std::nullopt, msg);
     }
 }
