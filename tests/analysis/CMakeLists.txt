@@ -11,7 +11,8 @@ brepscope_test(base_metrics_tests
   SOURCES
     test_base_metrics.cpp
     test_base_metrics_corpus.cpp
+    test_base_metrics_fixtures.cpp
     test_sweep_detection.cpp
-  LIBS brepscope_analysis brepscope_step)
+  LIBS brepscope_analysis brepscope_step brepscope_fixtures)
 target_compile_definitions(base_metrics_tests PRIVATE
                            BREPSCOPE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
