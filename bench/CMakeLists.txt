@@ -1,6 +1,17 @@
+# Programs that need neither Google Benchmark nor anything optional come first.
+
+# Import time against the face count on generated parts, with fitted exponents, CSV and SVG.
+add_executable(brepscope_scaling scaling.cpp svg_plot.cpp)
+target_link_libraries(brepscope_scaling PRIVATE brepscope_step)
+brepscope_set_warnings(brepscope_scaling)
+
+# Side-by-side import against Open CASCADE, only when it is installed (its own folder, so
+# that the directory-wide definitions OCCT's CMake package adds stay there).
+add_subdirectory(compare_occt)
+
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
-  message(STATUS "Google Benchmark not found: bench/ is skipped")
+  message(STATUS "Google Benchmark not found: the bench/ suites are skipped")
   return()
 endif()
 add_executable(brepscope_bench bench_geometry.cpp)
@@ -21,3 +32,11 @@ add_executable(brepscope_bench_measures bench_measures.cpp)
 target_link_libraries(brepscope_bench_measures PRIVATE brepscope_analysis benchmark::benchmark_main)
 brepscope_set_warnings(brepscope_bench_measures)
 add_dependencies(brepscope_bench brepscope_bench_measures)
+
+# STEP import (parse + kernel model) throughput per corpus file and on generated parts.
+add_executable(brepscope_bench_import bench_import.cpp)
+target_link_libraries(brepscope_bench_import PRIVATE brepscope_step benchmark::benchmark)
+target_compile_definitions(brepscope_bench_import PRIVATE
+                           BREPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+brepscope_set_warnings(brepscope_bench_import)
+add_dependencies(brepscope_bench brepscope_bench_import)

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 
 #include "brepscope/kernel/curve_projection.hpp"
@@ -65,13 +66,21 @@ Curve curve_of_kind(int kind) {
             return random_bspline(3, 20, false);
         case 4:
             return random_bspline(3, 20, true);
-        default:
+        case 5:
             return random_bspline(5, 20, true);
+        case 6:
+            return Parabola(Frame(), 0.5);
+        default:
+            return Hyperbola(Frame(), 2.0, 1.0);
     }
 }
 
+/// Where unbounded curves (lines, parabolas, hyperbolas) are evaluated and projected.
+constexpr Interval kUnboundedCurveRange{-2.0, 2.0};
+
 const char* curve_name(int kind) {
-    static const char* names[] = {"line", "circle", "ellipse", "bspline3", "nurbs3", "nurbs5"};
+    static const char* names[] = {"line",   "circle", "ellipse",  "bspline3",
+                                  "nurbs3", "nurbs5", "parabola", "hyperbola"};
     return names[kind];
 }
 
@@ -97,21 +106,24 @@ Surface surface_of_kind(int kind) {
             return SurfaceOfRevolution(
                 random_bspline(3, 8, true).transformed(Transform(Eigen::Translation3d(0, 3, 0))),
                 Axis{Point3::Zero(), Vector3::UnitX()});
-        default:
+        case 9:
             return SurfaceOfExtrusion(random_bspline(3, 8, false), Vector3(0, 0, 1));
+        default:  // offset of a rational cubic patch, as exporters write shelled parts
+            return offset(random_bspline_surface(3, 8, true), 0.05);
     }
 }
 
 const char* surface_name(int kind) {
-    static const char* names[] = {"plane",    "cylinder", "cone",   "sphere",     "torus",
-                                  "bspline3", "nurbs3",   "nurbs5", "revolution", "extrusion"};
+    static const char* names[] = {"plane",      "cylinder",  "cone",         "sphere",
+                                  "torus",      "bspline3",  "nurbs3",       "nurbs5",
+                                  "revolution", "extrusion", "offset_nurbs3"};
     return names[kind];
 }
 
 void BM_CurveDerivatives(benchmark::State& state) {
     const Curve c = curve_of_kind(static_cast<int>(state.range(0)));
     state.SetLabel(curve_name(static_cast<int>(state.range(0))));
-    const Interval r = range(c).is_bounded() ? range(c) : Interval{0.0, 1.0};
+    const Interval r = range(c).is_bounded() ? range(c) : kUnboundedCurveRange;
     double t = r.lo;
     const double dt = r.length() / 997.0;
     for (auto _ : state) {
@@ -120,25 +132,29 @@ void BM_CurveDerivatives(benchmark::State& state) {
     }
     state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_CurveDerivatives)->DenseRange(0, 5);
+BENCHMARK(BM_CurveDerivatives)->DenseRange(0, 7);
 
 void BM_CurveProjection(benchmark::State& state) {
     const Curve c = curve_of_kind(static_cast<int>(state.range(0)));
     state.SetLabel(curve_name(static_cast<int>(state.range(0))));
     const Tolerance tol;
-    const Interval r = range(c).is_bounded() ? range(c) : Interval{0.0, 1.0};
+    const Interval r = range(c).is_bounded() ? range(c) : kUnboundedCurveRange;
     std::mt19937 rng(1);
+    // Conics other than lines have no closed-form global minimum over an unbounded range.
+    const std::optional<Interval> limit = range(c).is_bounded() || std::holds_alternative<Line>(c)
+                                              ? std::nullopt
+                                              : std::optional<Interval>(r);
     std::uniform_real_distribution<double> d(-0.2, 0.2), t(r.lo, r.hi);
     std::vector<Point3> pts;
     for (int i = 0; i < 64; ++i)
         pts.push_back(point(c, t(rng)) + Vector3(d(rng), d(rng), d(rng)));
     std::size_t i = 0;
     for (auto _ : state) {
-        benchmark::DoNotOptimize(project(c, pts[i++ & 63], tol));
+        benchmark::DoNotOptimize(project(c, pts[i++ & 63], tol, limit));
     }
     state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_CurveProjection)->DenseRange(0, 5);
+BENCHMARK(BM_CurveProjection)->DenseRange(0, 7);
 
 void BM_SurfaceDerivatives(benchmark::State& state) {
     const Surface s = surface_of_kind(static_cast<int>(state.range(0)));
@@ -154,7 +170,7 @@ void BM_SurfaceDerivatives(benchmark::State& state) {
     }
     state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_SurfaceDerivatives)->DenseRange(0, 9);
+BENCHMARK(BM_SurfaceDerivatives)->DenseRange(0, 10);
 
 void BM_SurfaceProjection(benchmark::State& state) {
     const Surface s = surface_of_kind(static_cast<int>(state.range(0)));
@@ -175,6 +191,6 @@ void BM_SurfaceProjection(benchmark::State& state) {
     }
     state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_SurfaceProjection)->DenseRange(0, 9);
+BENCHMARK(BM_SurfaceProjection)->DenseRange(0, 10);
 
 }  // namespace

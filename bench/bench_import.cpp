@@ -1,0 +1,165 @@
+// STEP import throughput (parse + mapping to the kernel B-Rep): MB/s and faces/s per corpus
+// file and on generated parts written by step::write, with a summary table (per file, median
+// file, aggregate).
+//
+//   brepscope_bench_import [google-benchmark flags]
+//   BREPSCOPE_CORPUS_DIR=/path/to/step/files overrides ../shared/corpus/step.
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "bench_support.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
+#include "brepscope/step/export.hpp"
+#include "brepscope/step/import.hpp"
+
+namespace fs = std::filesystem;
+using namespace brepscope;
+
+namespace {
+
+struct Input {
+    bench::InputFile file;
+    bool corpus = true;
+    std::size_t faces = 0;  // kernel faces the import builds (filled by the first run)
+};
+
+std::string slurp(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void set_counters(benchmark::State& state, const Input& in, std::size_t faces) {
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * in.file.bytes));
+    state.counters["faces"] = static_cast<double>(faces);
+    state.counters["faces/s"] = benchmark::Counter(static_cast<double>(faces),
+                                                   benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// What a user pays: import_file maps the file, parses it and builds the model.
+void bm_import(benchmark::State& state, Input* in) {
+    std::size_t faces = 0;
+    for (auto _ : state) {
+        step::ImportResult r = step::import_file(in->file.path);
+        faces = topology::counts(r.model).faces;
+        benchmark::DoNotOptimize(r.model.face_capacity());
+    }
+    in->faces = faces;
+    set_counters(state, *in, faces);
+}
+
+// The same from bytes already in memory (no mapping, no page-cache faults).
+void bm_import_bytes(benchmark::State& state, const Input* in) {
+    const std::string bytes = slurp(in->file.path);
+    std::size_t faces = 0;
+    for (auto _ : state) {
+        step::ImportResult r = step::import_part21(bytes, in->file.name);
+        faces = topology::counts(r.model).faces;
+        benchmark::DoNotOptimize(r.model.face_capacity());
+    }
+    set_counters(state, *in, faces);
+}
+
+class SummaryReporter : public benchmark::ConsoleReporter {
+  public:
+    void ReportRuns(const std::vector<Run>& runs) override {
+        ConsoleReporter::ReportRuns(runs);
+        for (const Run& r : runs) {
+            if (r.run_type != Run::RT_Iteration || r.iterations == 0)
+                continue;
+            std::string name = r.benchmark_name();
+            const std::string suffix = "/real_time";
+            if (name.ends_with(suffix))
+                name.resize(name.size() - suffix.size());
+            seconds[name] = r.real_accumulated_time / static_cast<double>(r.iterations);
+            cpu_seconds[name] = r.cpu_accumulated_time / static_cast<double>(r.iterations);
+        }
+    }
+    std::map<std::string, double> seconds;
+    std::map<std::string, double> cpu_seconds;
+};
+
+double median(std::vector<double> v) {
+    if (v.empty())
+        return 0.0;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<Input> inputs;
+    for (const bench::InputFile& f : bench::step_files(bench::corpus_dir(BREPSCOPE_SOURCE_DIR)))
+        inputs.push_back({f, true, 0});
+
+    // Generated parts: hole plates written by step::write into the temp folder.
+    std::vector<fs::path> generated;
+    for (const int holes : {100, 1000}) {
+        topology::Model m;
+        bench::hole_plate(m, holes);
+        const std::string name = "hole_plate_" + std::to_string(holes) + ".stp";
+        const fs::path path = fs::temp_directory_path() /
+                              ("brepscope_bench_" + std::to_string(::getpid()) + "_" + name);
+        step::write(m, path);
+        generated.push_back(path);
+        inputs.push_back({{name, path, static_cast<std::size_t>(fs::file_size(path))}, false, 0});
+    }
+
+    for (Input& in : inputs) {
+        benchmark::RegisterBenchmark(("Import/" + in.file.name).c_str(), bm_import, &in)
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(("ImportBytes/" + in.file.name).c_str(), bm_import_bytes, &in)
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond);
+    }
+    benchmark::Initialize(&argc, argv);
+    SummaryReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    std::error_code ec;
+    for (const fs::path& p : generated)
+        fs::remove(p, ec);
+
+    std::printf("\n%-36s %8s %8s %9s %9s %9s %7s %10s\n", "file", "MB", "ms", "MB/s", "bytes MB/s",
+                "cpu MB/s", "faces", "kfaces/s");
+    std::vector<double> corpus_rates;
+    double total_mb = 0, total_s = 0, total_faces = 0;
+    for (const Input& in : inputs) {
+        const auto t = reporter.seconds.find("Import/" + in.file.name);
+        const auto tb = reporter.seconds.find("ImportBytes/" + in.file.name);
+        if (t == reporter.seconds.end() || tb == reporter.seconds.end())
+            continue;
+        const double mb = static_cast<double>(in.file.bytes) / 1e6;
+        const double cpu = reporter.cpu_seconds["ImportBytes/" + in.file.name];
+        std::printf("%-36s %8.2f %8.2f %9.1f %9.1f %9.1f %7zu %10.1f\n", in.file.name.c_str(), mb,
+                    t->second * 1e3, mb / t->second, mb / tb->second, mb / cpu, in.faces,
+                    static_cast<double>(in.faces) / t->second / 1e3);
+        if (in.corpus) {
+            corpus_rates.push_back(mb / t->second);
+            total_mb += mb;
+            total_s += t->second;
+            total_faces += static_cast<double>(in.faces);
+        }
+    }
+    if (!corpus_rates.empty()) {
+        std::printf("%-36s %8.2f %8.2f %9.1f %9s %9s %7.0f %10.1f\n", "aggregate (corpus)",
+                    total_mb, total_s * 1e3, total_mb / total_s, "", "", total_faces,
+                    total_faces / total_s / 1e3);
+        std::printf("median corpus file: %.1f MB/s (%zu files)\n", median(corpus_rates),
+                    corpus_rates.size());
+    }
+    std::printf(
+        "(MB = 10^6 bytes. Import: import_file = mmap + parse + build the kernel model; bytes:\n"
+        " import_part21 on bytes in memory, by wall and CPU time; faces = kernel faces built.)\n");
+    return 0;
+}

@@ -1,0 +1,383 @@
+// Side-by-side STEP import against Open CASCADE (Debian's libocct 7.6), per file:
+//
+// - time: in this one process, runs alternate between OCCT's STEPControl_Reader::ReadFile +
+//   TransferRoots and brepscope's step::import_file (the order flips every run, the median
+//   run is reported), after one untimed warm-up of each on the first file;
+// - peak memory: each reader runs alone in a fresh child process (this program exec'd with
+//   --child occt|ours FILE) and the parent reads the child's ru_maxrss from wait4(); the
+//   peak of a child that imports nothing (--child idle: the loaded libraries) is subtracted;
+//   these children run first, while this process is still small (see main);
+// - answers: face count, total face area and solid volume, OCCT's BRepGProp against
+//   brepscope's measures, in millimetres, so that speed is never bought with wrong answers.
+//
+//   compare_occt [--runs N] [--no-memory] [--no-check] [FILE|DIR...]
+//
+// Without files it reads every .stp / .step file of ../shared/corpus/step (or
+// BREPSCOPE_CORPUS_DIR). Built only when CMake finds Open CASCADE; nothing else needs it.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <BRepGProp.hxx>
+#include <GProp_GProps.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_PrinterOStream.hxx>
+#include <STEPControl_Reader.hxx>
+#include <TopAbs_ShapeEnum.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS_Shape.hxx>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bench_support.hpp"
+#include "brepscope/analysis/measures/mass_properties.hpp"
+#include "brepscope/step/import.hpp"
+
+namespace fs = std::filesystem;
+using namespace brepscope;
+
+namespace {
+
+/// Relative differences above this are flagged: both sides integrate exact geometry, to
+/// 1e-6 (OCCT's adaptive rule below) and better (brepscope's error estimate), so a
+/// disagreement beyond 1e-4 is a different shape, not round-off.
+constexpr double kAnswerRelativeTolerance = 1e-4;
+/// OCCT's adaptive Gauss integration, maximal relative error per face.
+constexpr double kOcctIntegrationEps = 1e-6;
+
+void silence_occt() {
+    Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
+}
+
+struct OcctRead {
+    bool read = false;  // ReadFile succeeded
+    bool ok = false;    // and the transfer gave a shape
+    TopoDS_Shape shape;
+};
+
+// The timed OCCT work: ReadFile + TransferRoots (the reader is constructed outside).
+OcctRead occt_read(STEPControl_Reader& reader, const fs::path& path) {
+    OcctRead r;
+    if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
+        return r;
+    r.read = true;
+    reader.TransferRoots();
+    r.shape = reader.OneShape();
+    r.ok = !r.shape.IsNull();
+    return r;
+}
+
+struct Answers {
+    bool ok = false;
+    std::size_t faces = 0;
+    double area = 0.0;    // mm²
+    double volume = 0.0;  // mm³
+    std::string problem;
+};
+
+Answers occt_answers(const TopoDS_Shape& shape) {
+    Answers a;
+    if (shape.IsNull()) {
+        a.problem = "no shape";
+        return a;
+    }
+    for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next())
+        ++a.faces;
+    GProp_GProps surface;
+    BRepGProp::SurfaceProperties(shape, surface, kOcctIntegrationEps);
+    a.area = surface.Mass();
+    for (TopExp_Explorer ex(shape, TopAbs_SOLID); ex.More(); ex.Next()) {
+        GProp_GProps volume;
+        BRepGProp::VolumeProperties(ex.Current(), volume, kOcctIntegrationEps);
+        a.volume += volume.Mass();
+    }
+    a.ok = true;
+    return a;
+}
+
+// Faces, area and volume of every placed solid and free shell (a placement is rigid, so a
+// definition placed n times is measured once and counted n times).
+Answers brepscope_answers(const step::ImportResult& r) {
+    namespace ms = analysis::measures;
+    Answers a;
+    const double to_mm = r.length_unit_m / 1e-3;
+    std::map<std::size_t, ms::MassProperties> by_solid;
+    for (const step::ImportedSolid& s : r.solids) {
+        auto it = by_solid.find(s.solid.index());
+        if (it == by_solid.end())
+            it = by_solid
+                     .emplace(s.solid.index(),
+                              ms::solid_mass_properties(r.model, s.solid, r.tolerance))
+                     .first;
+        const ms::MassProperties& mp = it->second;
+        if (!mp.ok() && a.problem.empty())
+            a.problem = std::to_string(mp.failed_faces.size()) + " faces not integrated";
+        a.faces += step::count_solid(r.model, s.solid).faces;
+        a.area += mp.area * to_mm * to_mm;
+        a.volume += mp.volume * to_mm * to_mm * to_mm;
+    }
+    for (const step::ImportedShell& s : r.free_shells) {
+        const ms::MassProperties mp = ms::shell_mass_properties(r.model, s.shell, r.tolerance);
+        if (!mp.ok() && a.problem.empty())
+            a.problem = std::to_string(mp.failed_faces.size()) + " faces not integrated";
+        a.faces += step::count_shell(r.model, s.shell).faces;
+        a.area += mp.area * to_mm * to_mm;
+    }
+    a.ok = r.has_brep();
+    if (!a.ok && a.problem.empty())
+        a.problem = "no B-Rep";
+    return a;
+}
+
+// Child mode: one import, then exit; the parent reads the peak RSS.
+int run_child(const std::string& mode, const fs::path& path) {
+    if (mode == "idle")
+        return 0;
+    if (mode == "occt") {
+        silence_occt();
+        STEPControl_Reader reader;
+        return occt_read(reader, path).read ? 0 : 3;  // the peak counts, shape or not
+    }
+    if (mode == "ours") {
+        const step::ImportResult r = step::import_file(path);
+        return r.entity_count > 0 ? 0 : 3;  // the peak is what counts, B-Rep or not
+    }
+    return 2;
+}
+
+/// Peak resident set (bytes) of this program run as `--child mode path`; nullopt when the
+/// child could not run or failed.
+std::optional<double> child_peak_rss(const std::string& mode, const fs::path& path) {
+    const pid_t pid = ::fork();
+    if (pid < 0)
+        return std::nullopt;
+    if (pid == 0) {
+        const std::string p = path.string();
+        const char* argv[] = {"compare_occt", "--child", mode.c_str(), p.c_str(), nullptr};
+        ::execv("/proc/self/exe", const_cast<char* const*>(argv));
+        ::_exit(127);
+    }
+    int status = 0;
+    rusage usage{};
+    if (::wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        return std::nullopt;
+    return static_cast<double>(usage.ru_maxrss) * 1024.0;  // ru_maxrss is in kilobytes
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+    if (v.empty())
+        return std::nan("");
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double relative_difference(double a, double b) {
+    const double scale = std::max(std::abs(a), std::abs(b));
+    return scale > 0.0 ? std::abs(a - b) / scale : 0.0;
+}
+
+struct Row {
+    bench::InputFile file;
+    double occt_s = std::nan(""), ours_s = std::nan("");
+    std::optional<double> occt_rss, ours_rss;
+    Answers occt, ours;
+    bool occt_ok = false;
+};
+
+std::string mb(std::optional<double> bytes) {
+    if (!bytes)
+        return "-";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f", *bytes / 1e6);
+    return buf;
+}
+
+int usage() {
+    std::fprintf(stderr,
+                 "usage: compare_occt [--runs N] [--no-memory] [--no-check] [FILE|DIR...]\n");
+    return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc == 4 && std::strcmp(argv[1], "--child") == 0)
+        return run_child(argv[2], argv[3]);
+
+    int runs = 3;
+    bool memory = true, check = true;
+    std::vector<bench::InputFile> files;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--runs" && i + 1 < argc) {
+            runs = std::max(1, std::atoi(argv[++i]));
+        } else if (a == "--no-memory") {
+            memory = false;
+        } else if (a == "--no-check") {
+            check = false;
+        } else if (a.starts_with("--")) {
+            return usage();
+        } else if (fs::is_directory(a)) {
+            for (bench::InputFile& f : bench::step_files(a))
+                files.push_back(std::move(f));
+        } else if (fs::is_regular_file(a)) {
+            files.push_back(
+                {fs::path(a).filename().string(), a, static_cast<std::size_t>(fs::file_size(a))});
+        } else {
+            std::fprintf(stderr, "compare_occt: %s: no such file or folder\n", a.c_str());
+            return 1;
+        }
+    }
+    if (argc == 1 || files.empty()) {
+        if (argc > 1)
+            return usage();
+        files = bench::step_files(bench::corpus_dir(BREPSCOPE_SOURCE_DIR));
+        if (files.empty())
+            return 1;
+    }
+    silence_occt();
+
+    std::vector<Row> rows;
+    for (const bench::InputFile& f : files)
+        rows.push_back(Row{f, std::nan(""), std::nan(""), {}, {}, {}, {}, false});
+
+    // Memory first: a child's ru_maxrss also counts the address space it was forked from
+    // (Linux keeps the pre-exec high-water mark), so children are started while this
+    // process is as small as the idle child, before it has imported anything.
+    std::optional<double> baseline;
+    if (memory) {
+        baseline = child_peak_rss("idle", files.front().path);
+        for (Row& row : rows) {
+            const auto net = [&](std::optional<double> peak) -> std::optional<double> {
+                if (!peak || !baseline)
+                    return std::nullopt;
+                return std::max(0.0, *peak - *baseline);
+            };
+            row.occt_rss = net(child_peak_rss("occt", row.file.path));
+            row.ours_rss = net(child_peak_rss("ours", row.file.path));
+        }
+    }
+
+    // Warm-up: OCCT's first reader initialises its static tables and unit maps.
+    {
+        STEPControl_Reader reader;
+        occt_read(reader, files.front().path);
+        step::import_file(files.front().path);
+    }
+
+    for (Row& row : rows) {
+        std::vector<double> occt_t, ours_t;
+        for (int run = 0; run < runs; ++run) {
+            for (int k = 0; k < 2; ++k) {
+                if ((k == 0) == (run % 2 == 0)) {
+                    STEPControl_Reader reader;
+                    const auto t0 = std::chrono::steady_clock::now();
+                    OcctRead r = occt_read(reader, row.file.path);
+                    occt_t.push_back(seconds_since(t0));
+                    if (run == 0) {
+                        row.occt_ok = r.ok;
+                        if (check)
+                            row.occt = occt_answers(r.shape);
+                    }
+                } else {
+                    const auto t0 = std::chrono::steady_clock::now();
+                    step::ImportResult r = step::import_file(row.file.path);
+                    ours_t.push_back(seconds_since(t0));
+                    if (run == 0 && check)
+                        row.ours = brepscope_answers(r);
+                }
+            }
+        }
+        row.occt_s = median(occt_t);
+        row.ours_s = median(ours_t);
+        std::fprintf(stderr, "%s: OCCT %.3f s, brepscope %.4f s\n", row.file.name.c_str(),
+                     row.occt_s, row.ours_s);
+    }
+
+    std::printf("%-34s %6s %8s %8s %7s %8s %8s %6s", "file", "MB", "OCCT s", "ours s", "speed",
+                "OCCT MB", "ours MB", "mem");
+    if (check)
+        std::printf(" %11s %9s %9s  %s", "faces O/b", "area rel", "vol rel", "answers");
+    std::printf("\n");
+    std::vector<double> speed, mem;
+    double occt_total = 0, ours_total = 0, occt_rss_total = 0, ours_rss_total = 0;
+    std::size_t mismatches = 0;
+    for (const Row& row : rows) {
+        const double ratio = row.occt_s / row.ours_s;
+        std::optional<double> mem_ratio;
+        if (row.occt_rss && row.ours_rss && *row.ours_rss > 0)
+            mem_ratio = *row.occt_rss / *row.ours_rss;
+        std::printf("%-34s %6.2f %8.3f %8.4f %6.1fx %8s %8s", row.file.name.c_str(),
+                    static_cast<double>(row.file.bytes) / 1e6, row.occt_s, row.ours_s, ratio,
+                    mb(row.occt_rss).c_str(), mb(row.ours_rss).c_str());
+        if (mem_ratio)
+            std::printf(" %5.1fx", *mem_ratio);
+        else
+            std::printf(" %6s", "-");
+        // Only files both readers turn into a B-Rep count in the ratios.
+        const bool both = row.occt_ok && (!check || row.ours.ok);
+        if (check) {
+            const double da = relative_difference(row.occt.area, row.ours.area);
+            const double dv = relative_difference(row.occt.volume, row.ours.volume);
+            const bool agree = row.occt.ok && row.ours.ok && row.occt.faces == row.ours.faces &&
+                               da <= kAnswerRelativeTolerance && dv <= kAnswerRelativeTolerance &&
+                               row.ours.problem.empty();
+            char faces[32];
+            std::snprintf(faces, sizeof faces, "%zu/%zu", row.occt.faces, row.ours.faces);
+            std::string verdict = agree ? "ok" : "DIFF";
+            if (!row.occt.ok)
+                verdict += " (OCCT: " + row.occt.problem + ")";
+            if (!row.ours.problem.empty())
+                verdict += " (brepscope: " + row.ours.problem + ")";
+            if (!agree && both)
+                ++mismatches;
+            std::printf(" %11s %9.1e %9.1e  %s", faces, da, dv, verdict.c_str());
+        }
+        std::printf("\n");
+        if (!both)
+            continue;
+        speed.push_back(ratio);
+        occt_total += row.occt_s;
+        ours_total += row.ours_s;
+        if (mem_ratio) {
+            mem.push_back(*mem_ratio);
+            occt_rss_total += *row.occt_rss;
+            ours_rss_total += *row.ours_rss;
+        }
+    }
+    std::printf("\nfiles both read as B-Rep: %zu of %zu; runs per file: %d (median run)\n",
+                speed.size(), rows.size(), runs);
+    std::printf(
+        "speed ratio OCCT/brepscope: median file %.1fx, aggregate (total time) %.1fx, "
+        "min %.1fx, max %.1fx\n",
+        median(speed), occt_total / ours_total,
+        speed.empty() ? 0.0 : *std::min_element(speed.begin(), speed.end()),
+        speed.empty() ? 0.0 : *std::max_element(speed.begin(), speed.end()));
+    if (!mem.empty())
+        std::printf(
+            "peak memory ratio OCCT/brepscope (above the %.1f MB of a child that imports "
+            "nothing): median file %.1fx, aggregate %.1fx, min %.1fx\n",
+            *baseline / 1e6, median(mem), occt_rss_total / ours_rss_total,
+            *std::min_element(mem.begin(), mem.end()));
+    if (check)
+        std::printf(
+            "answers (faces equal, area and volume within %.0e relative): %zu "
+            "disagreement(s) among the files both read\n",
+            kAnswerRelativeTolerance, mismatches);
+    return 0;
+}
