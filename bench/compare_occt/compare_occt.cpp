@@ -1,8 +1,8 @@
 // Side-by-side STEP import against Open CASCADE (Debian's libocct 7.6), per file:
 //
 // - time: in this one process, runs alternate between OCCT's STEPControl_Reader::ReadFile +
-//   TransferRoots and brepscope's step::import_file (the order flips every run, the median
-//   run is reported), after one untimed warm-up of each on the first file;
+//   TransferRoots and brepscope's step::import_file (the order flips every run; the best
+//   run by CPU time and by wall time is reported), after one untimed warm-up of each;
 // - peak memory: each reader runs alone in a fresh child process (this program exec'd with
 //   --child occt|ours FILE) and the parent reads the child's ru_maxrss from wait4(); the
 //   peak of a child that imports nothing (--child idle: the loaded libraries) is subtracted;
@@ -33,7 +33,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -174,9 +176,35 @@ std::optional<double> child_peak_rss(const std::string& mode, const fs::path& pa
     return static_cast<double>(usage.ru_maxrss) * 1024.0;  // ru_maxrss is in kilobytes
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+double process_cpu_seconds() {
+    timespec ts{};
+    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
+
+/// Best (least disturbed) run by wall time and, separately, by CPU time of this process
+/// (user + system, every thread): on a shared machine, waiting for a core inflates wall
+/// time, and far more for a 5 ms import than for a 2 s one, so CPU time is the fair ratio.
+struct Timing {
+    double wall = std::numeric_limits<double>::infinity();
+    double cpu = std::numeric_limits<double>::infinity();
+};
+
+class Stopwatch {
+  public:
+    Stopwatch() : wall0_(std::chrono::steady_clock::now()), cpu0_(process_cpu_seconds()) {}
+    void stop_into(Timing& best) const {
+        const double cpu = process_cpu_seconds() - cpu0_;
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
+        best.wall = std::min(best.wall, wall);
+        best.cpu = std::min(best.cpu, cpu);
+    }
+
+  private:
+    std::chrono::steady_clock::time_point wall0_;
+    double cpu0_;
+};
 
 double median(std::vector<double> v) {
     if (v.empty())
@@ -193,11 +221,19 @@ double relative_difference(double a, double b) {
 
 struct Row {
     bench::InputFile file;
-    double occt_s = std::nan(""), ours_s = std::nan("");
+    Timing occt_t, ours_t;
     std::optional<double> occt_rss, ours_rss;
     Answers occt, ours;
     bool occt_ok = false;
 };
+
+// Same face count, area and volume within kAnswerRelativeTolerance, every face integrated.
+bool agree(const Row& row) {
+    return row.occt.ok && row.ours.ok && row.ours.problem.empty() &&
+           row.occt.faces == row.ours.faces &&
+           relative_difference(row.occt.area, row.ours.area) <= kAnswerRelativeTolerance &&
+           relative_difference(row.occt.volume, row.ours.volume) <= kAnswerRelativeTolerance;
+}
 
 std::string mb(std::optional<double> bytes) {
     if (!bytes)
@@ -222,6 +258,7 @@ int main(int argc, char** argv) {
     int runs = 3;
     bool memory = true, check = true;
     std::vector<bench::InputFile> files;
+    bool named_inputs = false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--runs" && i + 1 < argc) {
@@ -232,29 +269,31 @@ int main(int argc, char** argv) {
             check = false;
         } else if (a.starts_with("--")) {
             return usage();
-        } else if (fs::is_directory(a)) {
-            for (bench::InputFile& f : bench::step_files(a))
-                files.push_back(std::move(f));
-        } else if (fs::is_regular_file(a)) {
-            files.push_back(
-                {fs::path(a).filename().string(), a, static_cast<std::size_t>(fs::file_size(a))});
         } else {
-            std::fprintf(stderr, "compare_occt: %s: no such file or folder\n", a.c_str());
-            return 1;
+            named_inputs = true;
+            if (fs::is_directory(a)) {
+                for (bench::InputFile& f : bench::step_files(a))
+                    files.push_back(std::move(f));
+            } else if (fs::is_regular_file(a)) {
+                files.push_back({fs::path(a).filename().string(), a,
+                                 static_cast<std::size_t>(fs::file_size(a))});
+            } else {
+                std::fprintf(stderr, "compare_occt: %s: no such file or folder\n", a.c_str());
+                return 1;
+            }
         }
     }
-    if (argc == 1 || files.empty()) {
-        if (argc > 1)
-            return usage();
+    if (!named_inputs)
         files = bench::step_files(bench::corpus_dir(BREPSCOPE_SOURCE_DIR));
-        if (files.empty())
-            return 1;
+    if (files.empty()) {
+        std::fprintf(stderr, "compare_occt: no STEP files to compare\n");
+        return 1;
     }
     silence_occt();
 
     std::vector<Row> rows;
     for (const bench::InputFile& f : files)
-        rows.push_back(Row{f, std::nan(""), std::nan(""), {}, {}, {}, {}, false});
+        rows.push_back(Row{f, {}, {}, {}, {}, {}, {}, false});
 
     // Memory first: a child's ru_maxrss also counts the address space it was forked from
     // (Linux keeps the pre-exec high-water mark), so children are started while this
@@ -281,99 +320,109 @@ int main(int argc, char** argv) {
     }
 
     for (Row& row : rows) {
-        std::vector<double> occt_t, ours_t;
         for (int run = 0; run < runs; ++run) {
             for (int k = 0; k < 2; ++k) {
                 if ((k == 0) == (run % 2 == 0)) {
                     STEPControl_Reader reader;
-                    const auto t0 = std::chrono::steady_clock::now();
+                    const Stopwatch clock;
                     OcctRead r = occt_read(reader, row.file.path);
-                    occt_t.push_back(seconds_since(t0));
+                    clock.stop_into(row.occt_t);
                     if (run == 0) {
                         row.occt_ok = r.ok;
                         if (check)
                             row.occt = occt_answers(r.shape);
                     }
                 } else {
-                    const auto t0 = std::chrono::steady_clock::now();
+                    const Stopwatch clock;
                     step::ImportResult r = step::import_file(row.file.path);
-                    ours_t.push_back(seconds_since(t0));
+                    clock.stop_into(row.ours_t);
                     if (run == 0 && check)
                         row.ours = brepscope_answers(r);
                 }
             }
         }
-        row.occt_s = median(occt_t);
-        row.ours_s = median(ours_t);
-        std::fprintf(stderr, "%s: OCCT %.3f s, brepscope %.4f s\n", row.file.name.c_str(),
-                     row.occt_s, row.ours_s);
+        std::fprintf(stderr, "%s: OCCT %.3f s, brepscope %.4f s (CPU)\n", row.file.name.c_str(),
+                     row.occt_t.cpu, row.ours_t.cpu);
     }
 
-    std::printf("%-34s %6s %8s %8s %7s %8s %8s %6s", "file", "MB", "OCCT s", "ours s", "speed",
-                "OCCT MB", "ours MB", "mem");
-    if (check)
-        std::printf(" %11s %9s %9s  %s", "faces O/b", "area rel", "vol rel", "answers");
+    std::printf("%-34s %6s %8s %8s %7s %7s %8s %8s %6s", "file", "MB", "OCCT s", "ours s", "speed",
+                "wall", "OCCT MB", "ours MB", "mem");
     std::printf("\n");
-    std::vector<double> speed, mem;
-    double occt_total = 0, ours_total = 0, occt_rss_total = 0, ours_rss_total = 0;
+    std::vector<double> speed, wall_speed, mem;
+    Timing occt_total{0, 0}, ours_total{0, 0};
+    double occt_rss_total = 0, ours_rss_total = 0;
     std::size_t mismatches = 0;
     for (const Row& row : rows) {
-        const double ratio = row.occt_s / row.ours_s;
+        const double ratio = row.occt_t.cpu / row.ours_t.cpu;
+        const double wall_ratio = row.occt_t.wall / row.ours_t.wall;
         std::optional<double> mem_ratio;
         if (row.occt_rss && row.ours_rss && *row.ours_rss > 0)
             mem_ratio = *row.occt_rss / *row.ours_rss;
-        std::printf("%-34s %6.2f %8.3f %8.4f %6.1fx %8s %8s", row.file.name.c_str(),
-                    static_cast<double>(row.file.bytes) / 1e6, row.occt_s, row.ours_s, ratio,
-                    mb(row.occt_rss).c_str(), mb(row.ours_rss).c_str());
+        std::printf("%-34s %6.2f %8.3f %8.4f %6.1fx %6.1fx %8s %8s", row.file.name.c_str(),
+                    static_cast<double>(row.file.bytes) / 1e6, row.occt_t.cpu, row.ours_t.cpu,
+                    ratio, wall_ratio, mb(row.occt_rss).c_str(), mb(row.ours_rss).c_str());
         if (mem_ratio)
             std::printf(" %5.1fx", *mem_ratio);
         else
             std::printf(" %6s", "-");
         // Only files both readers turn into a B-Rep count in the ratios.
         const bool both = row.occt_ok && (!check || row.ours.ok);
-        if (check) {
-            const double da = relative_difference(row.occt.area, row.ours.area);
-            const double dv = relative_difference(row.occt.volume, row.ours.volume);
-            const bool agree = row.occt.ok && row.ours.ok && row.occt.faces == row.ours.faces &&
-                               da <= kAnswerRelativeTolerance && dv <= kAnswerRelativeTolerance &&
-                               row.ours.problem.empty();
-            char faces[32];
-            std::snprintf(faces, sizeof faces, "%zu/%zu", row.occt.faces, row.ours.faces);
-            std::string verdict = agree ? "ok" : "DIFF";
-            if (!row.occt.ok)
-                verdict += " (OCCT: " + row.occt.problem + ")";
-            if (!row.ours.problem.empty())
-                verdict += " (brepscope: " + row.ours.problem + ")";
-            if (!agree && both)
-                ++mismatches;
-            std::printf(" %11s %9.1e %9.1e  %s", faces, da, dv, verdict.c_str());
-        }
+        if (both && check && !agree(row))
+            ++mismatches;
         std::printf("\n");
         if (!both)
             continue;
         speed.push_back(ratio);
-        occt_total += row.occt_s;
-        ours_total += row.ours_s;
+        wall_speed.push_back(wall_ratio);
+        occt_total.cpu += row.occt_t.cpu;
+        occt_total.wall += row.occt_t.wall;
+        ours_total.cpu += row.ours_t.cpu;
+        ours_total.wall += row.ours_t.wall;
         if (mem_ratio) {
             mem.push_back(*mem_ratio);
             occt_rss_total += *row.occt_rss;
             ours_rss_total += *row.ours_rss;
         }
     }
-    std::printf("\nfiles both read as B-Rep: %zu of %zu; runs per file: %d (median run)\n",
+    std::printf("\nfiles both read as B-Rep: %zu of %zu; best of %d alternating runs per file\n",
                 speed.size(), rows.size(), runs);
+    const auto minmax = [](const std::vector<double>& v) {
+        return v.empty() ? std::pair(0.0, 0.0)
+                         : std::pair(*std::min_element(v.begin(), v.end()),
+                                     *std::max_element(v.begin(), v.end()));
+    };
     std::printf(
-        "speed ratio OCCT/brepscope: median file %.1fx, aggregate (total time) %.1fx, "
-        "min %.1fx, max %.1fx\n",
-        median(speed), occt_total / ours_total,
-        speed.empty() ? 0.0 : *std::min_element(speed.begin(), speed.end()),
-        speed.empty() ? 0.0 : *std::max_element(speed.begin(), speed.end()));
+        "speed ratio OCCT/brepscope by CPU time: median file %.1fx, aggregate (total time) "
+        "%.1fx, min %.1fx, max %.1fx\n",
+        median(speed), occt_total.cpu / ours_total.cpu, minmax(speed).first, minmax(speed).second);
+    std::printf(
+        "speed ratio OCCT/brepscope by wall time: median file %.1fx, aggregate %.1fx, min "
+        "%.1fx, max %.1fx\n",
+        median(wall_speed), occt_total.wall / ours_total.wall, minmax(wall_speed).first,
+        minmax(wall_speed).second);
     if (!mem.empty())
         std::printf(
             "peak memory ratio OCCT/brepscope (above the %.1f MB of a child that imports "
             "nothing): median file %.1fx, aggregate %.1fx, min %.1fx\n",
             *baseline / 1e6, median(mem), occt_rss_total / ours_rss_total,
             *std::min_element(mem.begin(), mem.end()));
+    if (check) {
+        std::printf("\n%-34s %6s %6s %14s %14s %8s %14s %14s %8s  %s\n", "file", "faces", "",
+                    "area OCCT mm2", "brepscope", "rel", "volume OCCT", "brepscope", "rel",
+                    "answers");
+        for (const Row& row : rows) {
+            std::string verdict = agree(row) ? "ok" : "DIFF";
+            if (!row.occt.ok)
+                verdict += " (OCCT: " + row.occt.problem + ")";
+            if (!row.ours.problem.empty())
+                verdict += " (brepscope: " + row.ours.problem + ")";
+            std::printf("%-34s %6zu %6zu %14.6g %14.6g %8.1e %14.6g %14.6g %8.1e  %s\n",
+                        row.file.name.c_str(), row.occt.faces, row.ours.faces, row.occt.area,
+                        row.ours.area, relative_difference(row.occt.area, row.ours.area),
+                        row.occt.volume, row.ours.volume,
+                        relative_difference(row.occt.volume, row.ours.volume), verdict.c_str());
+        }
+    }
     if (check)
         std::printf(
             "answers (faces equal, area and volume within %.0e relative): %zu "
