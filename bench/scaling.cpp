@@ -28,6 +28,7 @@
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/export.hpp"
 #include "brepscope/step/import.hpp"
+#include "power_law.hpp"
 #include "svg_plot.hpp"
 
 namespace fs = std::filesystem;
@@ -84,25 +85,6 @@ struct Sample {
     std::string stage;
     Timing time;
 };
-
-std::optional<bench::PowerLaw> fit_power_law(const std::vector<std::pair<double, double>>& pts) {
-    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (const auto& [x, y] : pts) {
-        if (!(x > 0 && y > 0))
-            continue;
-        const double lx = std::log(x), ly = std::log(y);
-        n += 1;
-        sx += lx;
-        sy += ly;
-        sxx += lx * lx;
-        sxy += lx * ly;
-    }
-    const double det = n * sxx - sx * sx;
-    if (n < 2 || !(det > 0))
-        return std::nullopt;
-    const double k = (n * sxy - sx * sy) / det;
-    return bench::PowerLaw{std::exp((sy - k * sx) / n), k};
-}
 
 void print_sample(const Sample& s) {
     std::printf("%-12s %7d %7zu %10zu %-10s %10.5f %10.5f %12.2f\n", s.family.c_str(), s.parameter,
@@ -193,10 +175,10 @@ int main(int argc, char** argv) {
                     large_wall.emplace_back(f, s.time.wall);
                 }
             }
-        ps.fit = fit_power_law(large_cpu);
+        ps.fit = bench::fit_power_law(large_cpu);
         std::printf("%-24s %22.2f %22.2f %22.2f\n", ps.label.c_str(),
-                    exponent(fit_power_law(ps.points)), exponent(ps.fit),
-                    exponent(fit_power_law(large_wall)));
+                    exponent(bench::fit_power_law(ps.points)), exponent(ps.fit),
+                    exponent(bench::fit_power_law(large_wall)));
         series.push_back(std::move(ps));
     }
 
@@ -215,8 +197,9 @@ int main(int argc, char** argv) {
     {
         std::ofstream svg(out / "scaling.svg");
         svg << bench::svg_log_log_plot(
-            series,
-            {"brepscope: time against face count (best of repeats)", "faces", "seconds", 860, 560});
+            series, {"brepscope: CPU time against face count (best of repeats; dashed: power law "
+                     "fitted from 100 faces on)",
+                     "faces", "CPU seconds", 860, 560});
     }
     std::printf("\nwrote %s and %s\n", (out / "scaling.csv").c_str(),
                 (out / "scaling.svg").c_str());

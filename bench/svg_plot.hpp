@@ -7,18 +7,14 @@
 #include <utility>
 #include <vector>
 
-namespace brepscope::bench {
+#include "power_law.hpp"
 
-/// y = coefficient · x^exponent, drawn dashed over the series' x range.
-struct PowerLaw {
-    double coefficient = 1.0;
-    double exponent = 1.0;
-};
+namespace brepscope::bench {
 
 struct PlotSeries {
     std::string label;
     std::vector<std::pair<double, double>> points;  ///< (x, y), both > 0; others are dropped
-    std::optional<PowerLaw> fit;
+    std::optional<PowerLaw> fit;                    ///< drawn dashed over the series' x range
 };
 
 struct PlotOptions {
