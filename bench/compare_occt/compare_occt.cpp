@@ -7,8 +7,11 @@
 //   --child occt|ours FILE) and the parent reads the child's ru_maxrss from wait4(); the
 //   peak of a child that imports nothing (--child idle: the loaded libraries) is subtracted;
 //   these children run first, while this process is still small (see main);
+// - brepscope is timed twice: the default import, and with ImportOptions::attach_pcurves
+//   (the file's p-curves on the half-edges, as measures and the analyses read it);
 // - answers: face count, total face area and solid volume, OCCT's BRepGProp against
-//   brepscope's measures, in millimetres, so that speed is never bought with wrong answers.
+//   brepscope's measures on the import with p-curves, in millimetres, so that speed is
+//   never bought with wrong answers.
 //
 //   compare_occt [--runs N] [--no-memory] [--no-check] [FILE|DIR...]
 //
@@ -221,7 +224,7 @@ double relative_difference(double a, double b) {
 
 struct Row {
     bench::InputFile file;
-    Timing occt_t, ours_t;
+    Timing occt_t, ours_t, ours_pcurves_t;
     std::optional<double> occt_rss, ours_rss;
     Answers occt, ours;
     bool occt_ok = false;
@@ -293,7 +296,7 @@ int main(int argc, char** argv) {
 
     std::vector<Row> rows;
     for (const bench::InputFile& f : files)
-        rows.push_back(Row{f, {}, {}, {}, {}, {}, {}, false});
+        rows.push_back(Row{f, {}, {}, {}, {}, {}, {}, {}, false});
 
     // Memory first: a child's ru_maxrss also counts the address space it was forked from
     // (Linux keeps the pre-exec high-water mark), so children are started while this
@@ -319,10 +322,13 @@ int main(int argc, char** argv) {
         step::import_file(files.front().path);
     }
 
+    step::ImportOptions with_pcurves;
+    with_pcurves.attach_pcurves = true;
     for (Row& row : rows) {
         for (int run = 0; run < runs; ++run) {
-            for (int k = 0; k < 2; ++k) {
-                if ((k == 0) == (run % 2 == 0)) {
+            for (int k = 0; k < 3; ++k) {  // the order rotates from run to run
+                const int op = (run + k) % 3;
+                if (op == 0) {
                     STEPControl_Reader reader;
                     const Stopwatch clock;
                     OcctRead r = occt_read(reader, row.file.path);
@@ -332,10 +338,16 @@ int main(int argc, char** argv) {
                         if (check)
                             row.occt = occt_answers(r.shape);
                     }
-                } else {
+                } else if (op == 1) {
                     const Stopwatch clock;
-                    step::ImportResult r = step::import_file(row.file.path);
+                    const step::ImportResult r = step::import_file(row.file.path);
                     clock.stop_into(row.ours_t);
+                } else {
+                    // With the file's p-curves on the half-edges: what measures and the
+                    // analyses read, and what OCCT's transfer builds too.
+                    const Stopwatch clock;
+                    const step::ImportResult r = step::import_file(row.file.path, with_pcurves);
+                    clock.stop_into(row.ours_pcurves_t);
                     if (run == 0 && check)
                         row.ours = brepscope_answers(r);
                 }
@@ -345,22 +357,24 @@ int main(int argc, char** argv) {
                      row.occt_t.cpu, row.ours_t.cpu);
     }
 
-    std::printf("%-34s %6s %8s %8s %7s %7s %8s %8s %6s", "file", "MB", "OCCT s", "ours s", "speed",
-                "wall", "OCCT MB", "ours MB", "mem");
+    std::printf("%-34s %6s %8s %8s %7s %7s %9s %7s %8s %8s %6s", "file", "MB", "OCCT s", "ours s",
+                "speed", "wall", "+pcurves", "speed", "OCCT MB", "ours MB", "mem");
     std::printf("\n");
-    std::vector<double> speed, wall_speed, mem;
-    Timing occt_total{0, 0}, ours_total{0, 0};
+    std::vector<double> speed, wall_speed, pcurves_speed, mem;
+    Timing occt_total{0, 0}, ours_total{0, 0}, ours_pcurves_total{0, 0};
     double occt_rss_total = 0, ours_rss_total = 0;
     std::size_t mismatches = 0;
     for (const Row& row : rows) {
         const double ratio = row.occt_t.cpu / row.ours_t.cpu;
         const double wall_ratio = row.occt_t.wall / row.ours_t.wall;
+        const double pcurves_ratio = row.occt_t.cpu / row.ours_pcurves_t.cpu;
         std::optional<double> mem_ratio;
         if (row.occt_rss && row.ours_rss && *row.ours_rss > 0)
             mem_ratio = *row.occt_rss / *row.ours_rss;
-        std::printf("%-34s %6.2f %8.3f %8.4f %6.1fx %6.1fx %8s %8s", row.file.name.c_str(),
-                    static_cast<double>(row.file.bytes) / 1e6, row.occt_t.cpu, row.ours_t.cpu,
-                    ratio, wall_ratio, mb(row.occt_rss).c_str(), mb(row.ours_rss).c_str());
+        std::printf("%-34s %6.2f %8.3f %8.4f %6.1fx %6.1fx %9.4f %6.1fx %8s %8s",
+                    row.file.name.c_str(), static_cast<double>(row.file.bytes) / 1e6,
+                    row.occt_t.cpu, row.ours_t.cpu, ratio, wall_ratio, row.ours_pcurves_t.cpu,
+                    pcurves_ratio, mb(row.occt_rss).c_str(), mb(row.ours_rss).c_str());
         if (mem_ratio)
             std::printf(" %5.1fx", *mem_ratio);
         else
@@ -374,6 +388,8 @@ int main(int argc, char** argv) {
             continue;
         speed.push_back(ratio);
         wall_speed.push_back(wall_ratio);
+        pcurves_speed.push_back(pcurves_ratio);
+        ours_pcurves_total.cpu += row.ours_pcurves_t.cpu;
         occt_total.cpu += row.occt_t.cpu;
         occt_total.wall += row.occt_t.wall;
         ours_total.cpu += row.ours_t.cpu;
@@ -400,6 +416,11 @@ int main(int argc, char** argv) {
         "%.1fx, max %.1fx\n",
         median(wall_speed), occt_total.wall / ours_total.wall, minmax(wall_speed).first,
         minmax(wall_speed).second);
+    std::printf(
+        "speed ratio OCCT/brepscope with p-curves attached, by CPU time: median file %.1fx, "
+        "aggregate %.1fx, min %.1fx\n",
+        median(pcurves_speed), occt_total.cpu / ours_pcurves_total.cpu,
+        minmax(pcurves_speed).first);
     if (!mem.empty())
         std::printf(
             "peak memory ratio OCCT/brepscope (above the %.1f MB of a child that imports "
