@@ -130,36 +130,44 @@ int main(int argc, char** argv) {
     for (const fs::path& p : generated)
         fs::remove(p, ec);
 
-    std::printf("\n%-36s %8s %8s %9s %9s %9s %7s %10s\n", "file", "MB", "ms", "MB/s", "bytes MB/s",
-                "cpu MB/s", "faces", "kfaces/s");
-    std::vector<double> corpus_rates;
-    double total_mb = 0, total_s = 0, total_faces = 0;
+    // By wall time and by CPU time (the benchmark thread's): on a shared machine the CPU
+    // figures are the import's own cost, the wall figures include waiting for a core.
+    std::printf("\n%-36s %7s %8s %8s %8s %8s %8s %6s %9s\n", "file", "MB", "wall ms", "MB/s",
+                "cpu ms", "MB/s", "bytes", "faces", "kfaces/s");
+    std::printf("%-36s %7s %8s %8s %8s %8s %8s %6s %9s\n", "", "", "", "", "", "", "cpu MB/s", "",
+                "(cpu)");
+    std::vector<double> wall_rates, cpu_rates;
+    double total_mb = 0, total_wall = 0, total_cpu = 0, total_faces = 0;
     for (const Input& in : inputs) {
         const auto t = reporter.seconds.find("Import/" + in.file.name);
         const auto tb = reporter.seconds.find("ImportBytes/" + in.file.name);
         if (t == reporter.seconds.end() || tb == reporter.seconds.end())
             continue;
         const double mb = static_cast<double>(in.file.bytes) / 1e6;
-        const double cpu = reporter.cpu_seconds["ImportBytes/" + in.file.name];
-        std::printf("%-36s %8.2f %8.2f %9.1f %9.1f %9.1f %7zu %10.1f\n", in.file.name.c_str(), mb,
-                    t->second * 1e3, mb / t->second, mb / tb->second, mb / cpu, in.faces,
-                    static_cast<double>(in.faces) / t->second / 1e3);
+        const double cpu = reporter.cpu_seconds["Import/" + in.file.name];
+        const double cpu_bytes = reporter.cpu_seconds["ImportBytes/" + in.file.name];
+        std::printf("%-36s %7.2f %8.2f %8.1f %8.2f %8.1f %8.1f %6zu %9.1f\n", in.file.name.c_str(),
+                    mb, t->second * 1e3, mb / t->second, cpu * 1e3, mb / cpu, mb / cpu_bytes,
+                    in.faces, static_cast<double>(in.faces) / cpu / 1e3);
         if (in.corpus) {
-            corpus_rates.push_back(mb / t->second);
+            wall_rates.push_back(mb / t->second);
+            cpu_rates.push_back(mb / cpu);
             total_mb += mb;
-            total_s += t->second;
+            total_wall += t->second;
+            total_cpu += cpu;
             total_faces += static_cast<double>(in.faces);
         }
     }
-    if (!corpus_rates.empty()) {
-        std::printf("%-36s %8.2f %8.2f %9.1f %9s %9s %7.0f %10.1f\n", "aggregate (corpus)",
-                    total_mb, total_s * 1e3, total_mb / total_s, "", "", total_faces,
-                    total_faces / total_s / 1e3);
-        std::printf("median corpus file: %.1f MB/s (%zu files)\n", median(corpus_rates),
-                    corpus_rates.size());
+    if (!cpu_rates.empty()) {
+        std::printf("%-36s %7.2f %8.2f %8.1f %8.2f %8.1f %8s %6.0f %9.1f\n", "aggregate (corpus)",
+                    total_mb, total_wall * 1e3, total_mb / total_wall, total_cpu * 1e3,
+                    total_mb / total_cpu, "", total_faces, total_faces / total_cpu / 1e3);
+        std::printf(
+            "median corpus file (%zu files): %.1f MB/s by wall time, %.1f MB/s by CPU time\n",
+            cpu_rates.size(), median(wall_rates), median(cpu_rates));
     }
     std::printf(
-        "(MB = 10^6 bytes. Import: import_file = mmap + parse + build the kernel model; bytes:\n"
-        " import_part21 on bytes in memory, by wall and CPU time; faces = kernel faces built.)\n");
+        "(MB = 10^6 bytes. import_file = mmap + parse + build the kernel model; bytes:\n"
+        " import_part21 on bytes already in memory; faces = kernel faces built.)\n");
     return 0;
 }
