@@ -1,9 +1,14 @@
 # Meshing-complexity metrics and cyclic-symmetry analysis; kernel, and CGAL where needed
 # (kept to few translation units).
 brepscope_library(brepscope_analysis analysis SOURCES
+  src/axis_frame.cpp
+  src/axis_proposal.cpp
   src/complexity_combination.cpp
+  src/cyclic_faces.cpp
+  src/pattern.cpp
   src/rank_correlation.cpp
   src/rotation_match.cpp
+  src/symmetry.cpp
   src/topology_view.cpp
   # Geometric measures: tessellation, mass properties, lengths, angles, distances, boxes.
   src/measures/angles.cpp

@@ -4,3 +4,12 @@ brepscope_test(analysis_tests
     test_rotation_match.cpp
     test_topology_view.cpp
   LIBS brepscope_analysis)
+
+# Cyclic symmetry: builder-made parts, and every corpus solid with a proposed axis.
+brepscope_test(symmetry_tests
+  SOURCES
+    test_symmetry.cpp
+    test_symmetry_corpus.cpp
+  LIBS brepscope_analysis brepscope_step)
+target_compile_definitions(symmetry_tests PRIVATE
+                           BREPSCOPE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,93 @@
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "brepscope/analysis/axis_proposal.hpp"
+#include "brepscope/analysis/cyclic_faces.hpp"
+#include "brepscope/analysis/pattern.hpp"
+#include "brepscope/kernel/topology/maximal_view.hpp"
+
+namespace brepscope::analysis {
+
+/// One face of the analysed solid (a maximal face).
+struct FaceSymmetry {
+    topology::FaceId face;
+    FaceClass face_class = FaceClass::non_axisymmetric;
+    double area = 0.0;
+    std::optional<std::size_t> group;  ///< index into SolidSymmetry::groups
+};
+
+/// Where cyclic symmetry stops: several orders in one part (the paper's Figure 6), or faces
+/// that break a pattern (its Figure 5).
+struct Interaction {
+    enum class Kind { mixed_orders, broken_pattern };
+    Kind kind = Kind::mixed_orders;
+    std::vector<std::size_t> groups;
+    /// mixed_orders: the faces where groups of different orders meet (a group face next to
+    /// a face of another order, or another face next to two orders). broken_pattern: the
+    /// non-axisymmetric faces next to the group's faces or standing where a missing
+    /// repetition of a partial arc would be.
+    std::vector<topology::FaceId> faces;
+    std::vector<std::size_t> orders;  ///< mixed_orders: the distinct n, ascending
+};
+/// "mixed_orders", "broken_pattern".
+std::string_view to_string(Interaction::Kind kind);
+
+/// Surface-area fractions by face class (they add up to 1 when any area was measured).
+struct AreaFractions {
+    double axisymmetric = 0.0;
+    double pseudo_axisymmetric = 0.0;
+    double cyclic = 0.0;
+    double non_axisymmetric = 0.0;
+};
+
+struct SolidSymmetry {
+    std::vector<FaceSymmetry> faces;  ///< every face of the solid, by increasing id
+    std::vector<CyclicGroup> groups;  ///< ordered by their smallest face id
+    std::vector<Pattern> patterns;
+    std::vector<Interaction> interactions;
+    AreaFractions area_fraction;
+    double total_area = 0.0;
+    std::vector<topology::FaceId> unmeasured_faces;  ///< whose area could not be computed
+};
+
+/// Analyses one solid of a model that is already a maximal view (maximal_view), about
+/// `axis`: face classes, cyclic groups (faces bucketed by FaceSignature and compared only
+/// within a bucket, along increasing distance from the axis, each against the first face of
+/// its group), self-symmetric faces, patterns, interactions and area fractions.
+/// `face_areas` (by face index) may be given to skip measuring them.
+SolidSymmetry analyze_solid_symmetry(const topology::Model& view, topology::SolidId solid,
+                                     const Axis& axis, const Tolerance& tol,
+                                     std::span<const double> face_areas = {});
+
+/// A solid to analyse and where it stands in the world (an assembly occurrence).
+struct PlacedSolid {
+    topology::SolidId solid;
+    Transform placement = Transform::Identity();
+};
+
+struct SymmetryOptions {
+    /// The axis in world coordinates; nullopt proposes one (propose_axes).
+    std::optional<Axis> axis = Axis{Point3::Zero(), Vector3::UnitZ()};
+};
+
+struct ModelSymmetry {
+    topology::MaximalView view;
+    Axis axis;  ///< world coordinates
+    bool axis_proposed = false;
+    std::vector<AxisCandidate> candidates;  ///< when proposed
+    /// Per placed solid, in the order given; each about the axis brought into the solid's
+    /// own coordinates. Face ids are the view's.
+    std::vector<SolidSymmetry> solids;
+    std::vector<topology::SolidId> view_solids;  ///< the solid in the view, per placed solid
+};
+
+/// The maximal view of `model`, the axis (given, or proposed from every placed solid's
+/// faces), then analyze_solid_symmetry on each placed solid.
+ModelSymmetry analyze_symmetry(const topology::Model& model, std::span<const PlacedSolid> solids,
+                               const SymmetryOptions& options, const Tolerance& tol);
+
+}  // namespace brepscope::analysis

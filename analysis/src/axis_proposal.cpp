@@ -1,0 +1,119 @@
+#include "brepscope/analysis/axis_proposal.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <tuple>
+
+#include "brepscope/analysis/axis_frame.hpp"
+#include "brepscope/kernel/surface.hpp"
+
+namespace brepscope::analysis {
+
+namespace {
+
+struct Vote {
+    Axis axis;  // canonical, world
+    double area = 0.0;
+};
+
+struct Cluster {
+    Axis axis;  // the first (largest) vote's line
+    double area = 0.0;
+    std::size_t faces = 0;
+};
+
+std::optional<Point3> sphere_centre(const Surface& s) {
+    if (const auto* sp = std::get_if<SphericalSurface>(&s))
+        return sp->center();
+    if (const auto* off = std::get_if<OffsetSurface>(&s))
+        return sphere_centre(basis(*off));
+    return std::nullopt;
+}
+
+bool lexicographic_less(const Vector3& a, const Vector3& b) {
+    return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
+}
+
+}  // namespace
+
+std::vector<AxisCandidate> propose_axes(std::span<const AxisVoter> voters, const Tolerance& tol) {
+    std::vector<Vote> votes;
+    std::vector<std::pair<Point3, double>> spheres;
+    double total = 0.0;
+    for (const AxisVoter& v : voters) {
+        total += v.area;
+        const Surface& s = v.model->face_surface(v.face);
+        if (const auto c = sphere_centre(s)) {
+            spheres.emplace_back(v.placement * *c, v.area);
+            continue;
+        }
+        if (const auto a = rotation_axis(s))
+            votes.push_back({canonical_axis(a->transformed(v.placement)), v.area});
+    }
+    // Directions first: few distinct ones in practice (parallel holes, radial struts).
+    std::vector<std::vector<std::size_t>> by_direction;
+    std::vector<Vector3> directions;
+    for (std::size_t i = 0; i < votes.size(); ++i) {
+        std::size_t k = 0;
+        while (k < directions.size() && !tol.parallel(directions[k], votes[i].axis.direction))
+            ++k;
+        if (k == directions.size()) {
+            directions.push_back(votes[i].axis.direction);
+            by_direction.emplace_back();
+        }
+        by_direction[k].push_back(i);
+    }
+    // Then lines within a direction: the canonical origins lie in the plane through the
+    // world origin normal to the direction; sort them along one in-plane coordinate and
+    // only compare those within the linear tolerance of each other.
+    std::vector<Cluster> clusters;
+    for (std::size_t k = 0; k < directions.size(); ++k) {
+        const AxisFrame plane = AxisFrame::about({Point3::Zero(), directions[k]});
+        std::vector<std::pair<double, std::size_t>> order;
+        for (const std::size_t i : by_direction[k])
+            order.emplace_back(votes[i].axis.origin.dot(plane.x), i);
+        std::stable_sort(order.begin(), order.end(),
+                         [](const auto& a, const auto& b) { return a.first < b.first; });
+        std::vector<bool> used(order.size(), false);
+        for (std::size_t a = 0; a < order.size(); ++a) {
+            if (used[a])
+                continue;
+            const Vote& first = votes[order[a].second];
+            Cluster c{first.axis, 0.0, 0};
+            for (std::size_t b = a;
+                 b < order.size() && order[b].first - order[a].first <= tol.linear(); ++b) {
+                const Vote& v = votes[order[b].second];
+                if (!used[b] && tol.same_point(v.axis.origin, first.axis.origin)) {
+                    used[b] = true;
+                    c.area += v.area;
+                    ++c.faces;
+                }
+            }
+            clusters.push_back(c);
+        }
+    }
+    for (Cluster& c : clusters) {
+        for (const auto& [centre, area] : spheres) {
+            if (tol.is_zero(c.axis.distance(centre))) {
+                c.area += area;
+                ++c.faces;
+            }
+        }
+    }
+    std::stable_sort(clusters.begin(), clusters.end(), [](const Cluster& a, const Cluster& b) {
+        if (a.area != b.area)
+            return a.area > b.area;
+        if (a.axis.direction != b.axis.direction)
+            return lexicographic_less(a.axis.direction, b.axis.direction);
+        return lexicographic_less(a.axis.origin, b.axis.origin);
+    });
+    std::vector<AxisCandidate> out;
+    for (std::size_t i = 0; i < clusters.size() && i < kMaxAxisCandidates; ++i) {
+        out.push_back({clusters[i].axis, clusters[i].area,
+                       total > 0.0 ? clusters[i].area / total : 0.0, clusters[i].faces});
+    }
+    return out;
+}
+
+}  // namespace brepscope::analysis

@@ -1,0 +1,368 @@
+#include "brepscope/analysis/cyclic_faces.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "brepscope/analysis/axis_frame.hpp"
+#include "brepscope/analysis/rotation_match.hpp"
+#include "brepscope/kernel/same_geometry.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
+
+namespace brepscope::analysis {
+
+using topology::CurveId;
+using topology::EdgeId;
+using topology::FaceId;
+using topology::LoopId;
+using topology::Model;
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+// Curve kinds are the Curve variant's indices; a degenerate edge (a pole) is one more.
+constexpr std::uint32_t kDegenerateKind = std::variant_size_v<Curve>;
+constexpr std::uint32_t kKeySeparator = 0xffffffffu;
+
+// The edges of a loop that are not seams, in loop order.
+std::vector<EdgeId> loop_edges(const Model& m, LoopId loop) {
+    std::vector<EdgeId> out;
+    for (const auto h : topology::loop_half_edges(m, loop)) {
+        const EdgeId e = m.half_edge(h).edge;
+        if (!topology::is_seam(m, e))
+            out.push_back(e);
+    }
+    return out;
+}
+
+bool axisymmetric_edge(const Model& m, EdgeId e, const Axis& axis, const Tolerance& tol) {
+    const topology::Edge& ed = m.edge(e);
+    return ed.degenerate || !ed.curve.valid() || is_axisymmetric(m.curve(ed.curve), axis, tol);
+}
+
+bool loop_has_seam_or_pole(const Model& m, LoopId loop) {
+    for (const auto h : topology::loop_half_edges(m, loop)) {
+        const EdgeId e = m.half_edge(h).edge;
+        if (topology::is_seam(m, e) || m.edge(e).degenerate)
+            return true;
+    }
+    return false;
+}
+
+// A point of a closed curve that moves with it under rotation whatever its parametrisation:
+// a conic's centre, a B-spline's pole centroid (exact for the same poles), else `fallback`.
+Point3 curve_anchor(const Curve& c, const Point3& fallback) {
+    if (const auto* k = std::get_if<Circle>(&c))
+        return k->center();
+    if (const auto* k = std::get_if<Ellipse>(&c))
+        return k->frame().origin();
+    if (const auto* k = std::get_if<BSplineCurve>(&c)) {
+        Vector3 sum = Vector3::Zero();
+        for (const Point3& p : k->poles())
+            sum += p;
+        return Point3(sum / static_cast<double>(k->poles().size()));
+    }
+    return fallback;
+}
+
+}  // namespace
+
+std::string_view to_string(FaceClass c) {
+    switch (c) {
+        case FaceClass::axisymmetric:
+            return "axisymmetric";
+        case FaceClass::pseudo_axisymmetric:
+            return "pseudo_axisymmetric";
+        case FaceClass::cyclic:
+            return "cyclic";
+        case FaceClass::non_axisymmetric:
+            break;
+    }
+    return "non_axisymmetric";
+}
+
+FaceClass axisymmetric_class(const Model& m, FaceId face, const Axis& axis, const Tolerance& tol) {
+    const Surface& s = m.face_surface(face);
+    if (!is_axisymmetric(s, axis, tol))
+        return FaceClass::non_axisymmetric;
+    const AxisFrame frame = AxisFrame::about(axis);
+    std::size_t peripheral = 0;
+    double peripheral_radius = 0.0;
+    std::vector<LoopId> features;
+    for (const LoopId l : topology::face_loops(m, face)) {
+        const topology::Loop& lp = m.loop(l);
+        if (!lp.first.valid()) {
+            // A vertex loop: a pole on the axis is peripheral, a point elsewhere a feature.
+            if (tol.is_zero(frame.radius(m.vertex(lp.vertex).point)))
+                ++peripheral;
+            else
+                return FaceClass::non_axisymmetric;
+            continue;
+        }
+        const std::vector<EdgeId> edges = loop_edges(m, l);
+        if (std::all_of(edges.begin(), edges.end(),
+                        [&](EdgeId e) { return axisymmetric_edge(m, e, axis, tol); })) {
+            ++peripheral;
+            for (const EdgeId e : edges) {
+                if (const auto* c = m.edge(e).curve.valid()
+                                        ? std::get_if<Circle>(&m.curve(m.edge(e).curve))
+                                        : nullptr)
+                    peripheral_radius = std::max(peripheral_radius, c->radius());
+            }
+        } else if (loop_has_seam_or_pole(m, l)) {
+            // A feature crossing the periphery: the outer boundary is not axisymmetric.
+            return FaceClass::non_axisymmetric;
+        } else {
+            features.push_back(l);
+        }
+    }
+    if (peripheral == 0)
+        return FaceClass::non_axisymmetric;
+    if (features.empty())
+        return FaceClass::axisymmetric;
+    if (std::holds_alternative<Plane>(s)) {
+        // On a plane a feature loop may be the outer boundary (a square plate with a
+        // central hole): it must lie inside a peripheral circle to be a hole.
+        for (const LoopId l : features) {
+            std::vector<Point3> pts;
+            for (const EdgeId e : loop_edges(m, l))
+                edge_samples(m, e, pts);
+            for (const Point3& p : pts) {
+                if (frame.radius(p) >= peripheral_radius - tol.linear())
+                    return FaceClass::non_axisymmetric;
+            }
+        }
+    }
+    return FaceClass::pseudo_axisymmetric;
+}
+
+struct CyclicMatcher::Boundary {
+    struct BoundaryEdge {
+        CurveId curve;
+        Point3 start, end;
+        /// A closed edge's vertex is where its curve's parametrisation starts, which a
+        /// rotated copy need not share: it is found by a point of the curve itself.
+        bool closed = false;
+        Point3 anchor;  ///< the lookup point: start, or a closed curve's centre
+        std::uint32_t kind = 0;
+        bool axisymmetric = false;
+    };
+    std::vector<BoundaryEdge> edges;
+    /// x coordinate of every edge end, with the edge's index, sorted: the rotated ends of
+    /// one face are looked up in the other's in O(log n).
+    std::vector<std::pair<double, std::uint32_t>> by_x;
+    FaceSignature signature;
+    FaceId face;
+};
+
+CyclicMatcher::CyclicMatcher(const Model& model, const Axis& axis, const Tolerance& tol)
+    : model_(model),
+      axis_{axis.origin, axis.direction.normalized()},
+      tol_(tol),
+      cache_(model.face_capacity()) {}
+
+CyclicMatcher::~CyclicMatcher() = default;
+
+const CyclicMatcher::Boundary& CyclicMatcher::boundary(FaceId face) {
+    auto& slot = cache_.at(face.index());
+    if (slot)
+        return *slot;
+    auto b = std::make_unique<Boundary>();
+    b->face = face;
+    const AxisFrame frame = AxisFrame::about(axis_);
+    const Surface& s = model_.face_surface(face);
+    std::vector<std::uint32_t> loop_sizes;
+    std::vector<std::uint32_t> kinds(kDegenerateKind + 1, 0);
+    bool any_vertex = false;
+    auto extend = [&](const Point3& p) {
+        const double r = frame.radius(p), h = frame.height(p);
+        FaceSignature& sig = b->signature;
+        if (!any_vertex) {
+            sig.r_min = sig.r_max = r;
+            sig.h_min = sig.h_max = h;
+            any_vertex = true;
+        }
+        sig.r_min = std::min(sig.r_min, r);
+        sig.r_max = std::max(sig.r_max, r);
+        sig.h_min = std::min(sig.h_min, h);
+        sig.h_max = std::max(sig.h_max, h);
+    };
+    for (const LoopId l : topology::face_loops(model_, face)) {
+        const std::vector<EdgeId> edges = loop_edges(model_, l);
+        loop_sizes.push_back(static_cast<std::uint32_t>(edges.size()));
+        if (!model_.loop(l).first.valid())
+            extend(model_.vertex(model_.loop(l).vertex).point);
+        for (const EdgeId e : edges) {
+            const topology::Edge& ed = model_.edge(e);
+            Boundary::BoundaryEdge be;
+            be.curve = ed.degenerate ? CurveId{} : ed.curve;
+            be.start = model_.vertex(ed.start).point;
+            be.end = model_.vertex(ed.end).point;
+            be.kind = be.curve.valid() ? static_cast<std::uint32_t>(model_.curve(be.curve).index())
+                                       : kDegenerateKind;
+            be.axisymmetric = axisymmetric_edge(model_, e, axis_, tol_);
+            be.closed = be.curve.valid() && ed.start == ed.end;
+            be.anchor = be.closed ? curve_anchor(model_.curve(be.curve), be.start) : be.start;
+            ++kinds[be.kind];
+            extend(be.anchor);
+            if (!be.closed)
+                extend(be.end);
+            const auto index = static_cast<std::uint32_t>(b->edges.size());
+            b->by_x.emplace_back(be.anchor.x(), index);
+            if (!be.closed && !tol_.same_point(be.start, be.end))
+                b->by_x.emplace_back(be.end.x(), index);
+            b->edges.push_back(be);
+        }
+    }
+    std::sort(b->by_x.begin(), b->by_x.end());
+    std::sort(loop_sizes.begin(), loop_sizes.end());
+    auto& key = b->signature.key;
+    key.push_back(static_cast<std::uint32_t>(s.index()));
+    key.push_back(model_.face(face).same_sense ? 1u : 0u);
+    key.push_back(static_cast<std::uint32_t>(loop_sizes.size()));
+    key.insert(key.end(), loop_sizes.begin(), loop_sizes.end());
+    key.push_back(kKeySeparator);
+    key.insert(key.end(), kinds.begin(), kinds.end());
+    slot = std::move(b);
+    return *slot;
+}
+
+const FaceSignature& CyclicMatcher::signature(FaceId face) {
+    return boundary(face).signature;
+}
+
+bool CyclicMatcher::same_signature(FaceId a, FaceId b) {
+    const FaceSignature& sa = signature(a);
+    const FaceSignature& sb = signature(b);
+    return sa.key == sb.key && tol_.same_length(sa.r_min, sb.r_min) &&
+           tol_.same_length(sa.r_max, sb.r_max) && tol_.same_length(sa.h_min, sb.h_min) &&
+           tol_.same_length(sa.h_max, sb.h_max);
+}
+
+std::vector<double> CyclicMatcher::candidate_angles(const Boundary& a, const Boundary& b,
+                                                    bool self) {
+    std::vector<double> out;
+    const Surface& sa = model_.face_surface(a.face);
+    const Surface& sb = model_.face_surface(b.face);
+    bool from_boundary = false;
+    if (is_axisymmetric(sa, axis_, tol_)) {
+        // Table 1 leaves every angle open (a plane normal to the axis, a cylinder on it);
+        // the boundary fixes it.
+        from_boundary = is_axisymmetric(sb, axis_, tol_) && same_surface(sa, sb, tol_);
+        if (!from_boundary)
+            return out;
+    } else {
+        const RotationMatch m = rotations_between(sa, sb, axis_, tol_);
+        out = m.angles;
+    }
+    if (from_boundary) {
+        // The first edge that is not a circle about the axis fixes the candidates: each
+        // edge of `b` of its kind that it rotates onto gives one (or two) angles.
+        const auto e0 = std::find_if(a.edges.begin(), a.edges.end(), [](const auto& e) {
+            return e.curve.valid() && !e.axisymmetric;
+        });
+        if (e0 == a.edges.end())
+            return out;
+        const Curve& c0 = model_.curve(e0->curve);
+        const AxisFrame frame = AxisFrame::about(axis_);
+        for (const auto& eb : b.edges) {
+            if (eb.kind != e0->kind || !eb.curve.valid())
+                continue;
+            // Ends at the same radii and heights, cheaply, before the exact curve test.
+            const bool plausible =
+                (tol_.same_length(frame.radius(e0->start), frame.radius(eb.start)) &&
+                 tol_.same_length(frame.height(e0->start), frame.height(eb.start))) ||
+                (tol_.same_length(frame.radius(e0->start), frame.radius(eb.end)) &&
+                 tol_.same_length(frame.height(e0->start), frame.height(eb.end)));
+            if (!plausible)
+                continue;
+            const RotationMatch m = rotations_between(c0, model_.curve(eb.curve), axis_, tol_);
+            for (const double ang : m.angles)
+                out.push_back(ang);
+        }
+    }
+    std::sort(out.begin(), out.end());
+    std::vector<double> unique;
+    const Tolerance at = angle_tolerance_at(tol_, a.signature.r_max);
+    for (const double ang : out) {
+        if (self && at.same_angle_mod_2pi(ang, 0.0))
+            continue;
+        if (unique.empty() || !at.same_angle_mod_2pi(unique.back(), ang))
+            unique.push_back(ang);
+    }
+    return unique;
+}
+
+std::vector<double> CyclicMatcher::rotations(FaceId a, FaceId b) {
+    const Boundary& ba = boundary(a);
+    const Boundary& bb = boundary(b);
+    std::vector<double> out;
+    if (ba.signature.key != bb.signature.key)
+        return out;
+    for (const double ang : candidate_angles(ba, bb, false)) {
+        if (boundary_maps(ba, bb, ang))
+            out.push_back(ang);
+    }
+    return out;
+}
+
+bool CyclicMatcher::rotates_onto(FaceId a, FaceId b, double angle) {
+    const Boundary& ba = boundary(a);
+    const Boundary& bb = boundary(b);
+    return ba.signature.key == bb.signature.key &&
+           analysis::rotates_onto(model_.face_surface(a), model_.face_surface(b), axis_, angle,
+                                  tol_) &&
+           boundary_maps(ba, bb, angle);
+}
+
+std::optional<double> CyclicMatcher::self_rotation(FaceId face) {
+    const Boundary& b = boundary(face);
+    const Tolerance at = angle_tolerance_at(tol_, b.signature.r_max);
+    for (const double ang : candidate_angles(b, b, true)) {
+        const double order = std::round(kTwoPi / ang);
+        if (order < 2.0 || !at.same_angle(order * ang, kTwoPi))
+            continue;
+        if (boundary_maps(b, b, ang))
+            return ang;
+    }
+    return std::nullopt;
+}
+
+bool CyclicMatcher::boundary_maps(const Boundary& a, const Boundary& b, double angle) const {
+    if (a.edges.size() != b.edges.size())
+        return false;
+    const Transform r = rotation_about(axis_, angle);
+    std::vector<bool> used(b.edges.size(), false);
+    for (const auto& ea : a.edges) {
+        const Point3 ps = r * ea.anchor, pe = r * ea.end;
+        std::optional<Curve> rotated;
+        if (ea.curve.valid())
+            rotated = transformed(model_.curve(ea.curve), r);
+        auto it = std::lower_bound(b.by_x.begin(), b.by_x.end(),
+                                   std::make_pair(ps.x() - tol_.linear(), std::uint32_t{0}));
+        bool found = false;
+        for (; it != b.by_x.end() && it->first <= ps.x() + tol_.linear(); ++it) {
+            const std::uint32_t j = it->second;
+            const auto& eb = b.edges[j];
+            if (used[j] || eb.kind != ea.kind)
+                continue;
+            const bool ends =
+                eb.closed == ea.closed &&
+                (ea.closed ? tol_.same_point(eb.anchor, ps)
+                           : (tol_.same_point(eb.start, ps) && tol_.same_point(eb.end, pe)) ||
+                                 (tol_.same_point(eb.end, ps) && tol_.same_point(eb.start, pe)));
+            if (!ends)
+                continue;
+            if (rotated && !same_curve(*rotated, model_.curve(eb.curve), tol_))
+                continue;
+            used[j] = true;
+            found = true;
+            break;
+        }
+        if (!found)
+            return false;
+    }
+    return true;
+}
+
+}  // namespace brepscope::analysis

@@ -1,0 +1,295 @@
+#include "brepscope/analysis/symmetry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <numbers>
+
+#include "brepscope/analysis/measures/mass_properties.hpp"
+#include "brepscope/analysis/rotation_match.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
+
+namespace brepscope::analysis {
+
+using topology::FaceId;
+using topology::Model;
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr std::size_t kNoGroup = static_cast<std::size_t>(-1);
+
+std::vector<FaceId> solid_faces(const Model& m, topology::SolidId solid) {
+    std::vector<FaceId> out;
+    for (const auto sh : topology::solid_shells(m, solid)) {
+        for (const FaceId f : topology::shell_faces(m, sh))
+            out.push_back(f);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::optional<double> measured_area(const Model& m, FaceId f, const Tolerance& tol) {
+    try {
+        return measures::face_area(m, f, tol);
+    } catch (const std::exception&) {
+        // A face whose domain cannot be built counts as unmeasured, not as a failure.
+        return std::nullopt;
+    }
+}
+
+// Pairs faces within signature buckets: sorted by (key, largest distance from the axis),
+// each face is compared only with the faces after it whose distance is within the linear
+// tolerance, and each matched face leaves the pool, so a group of n costs n − 1 tests.
+std::vector<CyclicGroup> pair_faces(const std::vector<FaceId>& candidates, CyclicMatcher& matcher,
+                                    const Tolerance& tol) {
+    std::vector<FaceId> order = candidates;
+    std::stable_sort(order.begin(), order.end(), [&](FaceId a, FaceId b) {
+        const FaceSignature& sa = matcher.signature(a);
+        const FaceSignature& sb = matcher.signature(b);
+        if (sa.key != sb.key)
+            return sa.key < sb.key;
+        if (sa.r_max != sb.r_max)
+            return sa.r_max < sb.r_max;
+        return a < b;
+    });
+    std::vector<bool> taken(order.size(), false);
+    std::vector<CyclicGroup> groups;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        if (taken[i])
+            continue;
+        const FaceSignature& si = matcher.signature(order[i]);
+        std::vector<std::pair<double, FaceId>> members{{0.0, order[i]}};
+        for (std::size_t j = i + 1; j < order.size(); ++j) {
+            const FaceSignature& sj = matcher.signature(order[j]);
+            if (sj.key != si.key || sj.r_max - si.r_max > tol.linear())
+                break;
+            if (taken[j] || !matcher.same_signature(order[i], order[j]))
+                continue;
+            const std::vector<double> angles = matcher.rotations(order[i], order[j]);
+            if (angles.empty())
+                continue;
+            taken[j] = true;
+            members.emplace_back(angles.front(), order[j]);
+        }
+        if (members.size() >= 2)
+            groups.push_back(make_group(std::move(members), angle_tolerance_at(tol, si.r_max)));
+    }
+    return groups;
+}
+
+}  // namespace
+
+std::string_view to_string(Interaction::Kind kind) {
+    return kind == Interaction::Kind::mixed_orders ? "mixed_orders" : "broken_pattern";
+}
+
+SolidSymmetry analyze_solid_symmetry(const Model& view, topology::SolidId solid, const Axis& axis,
+                                     const Tolerance& tol, std::span<const double> face_areas) {
+    SolidSymmetry out;
+    const Axis unit_axis{axis.origin, axis.direction.normalized()};
+    const AxisFrame frame = AxisFrame::about(unit_axis);
+    const std::vector<FaceId> faces = solid_faces(view, solid);
+    std::vector<std::size_t> slot(view.face_capacity(), kNoGroup);
+    std::vector<FaceId> candidates;
+    for (const FaceId f : faces) {
+        FaceSymmetry fs;
+        fs.face = f;
+        fs.face_class = axisymmetric_class(view, f, unit_axis, tol);
+        if (f.index() < face_areas.size()) {
+            fs.area = face_areas[f.index()];
+        } else if (const auto a = measured_area(view, f, tol)) {
+            fs.area = *a;
+        } else {
+            out.unmeasured_faces.push_back(f);
+        }
+        if (fs.face_class == FaceClass::non_axisymmetric)
+            candidates.push_back(f);
+        slot[f.index()] = out.faces.size();
+        out.faces.push_back(fs);
+    }
+
+    // Groups of faces equivalent by rotation, then self-symmetric faces among the rest.
+    CyclicMatcher matcher(view, unit_axis, tol);
+    std::vector<CyclicGroup> groups = pair_faces(candidates, matcher, tol);
+    std::vector<bool> grouped(view.face_capacity(), false);
+    for (const CyclicGroup& g : groups) {
+        for (const FaceId f : g.faces)
+            grouped[f.index()] = true;
+    }
+    for (const FaceId f : candidates) {
+        if (grouped[f.index()])
+            continue;
+        if (const auto step = matcher.self_rotation(f)) {
+            CyclicGroup g;
+            g.faces = {f};
+            g.angles = {0.0};
+            g.step = *step;
+            g.n = static_cast<std::size_t>(std::lround(kTwoPi / *step));
+            g.full_circle = g.regular = g.self_symmetric = true;
+            g.angle_tolerance = angle_tolerance_at(tol, matcher.signature(f).r_max).angular();
+            groups.push_back(std::move(g));
+        }
+    }
+    std::stable_sort(groups.begin(), groups.end(), [](const CyclicGroup& a, const CyclicGroup& b) {
+        return *std::min_element(a.faces.begin(), a.faces.end()) <
+               *std::min_element(b.faces.begin(), b.faces.end());
+    });
+    std::vector<std::size_t> group_of(view.face_capacity(), kNoGroup);
+    for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+        for (const FaceId f : groups[gi].faces) {
+            group_of[f.index()] = gi;
+            FaceSymmetry& fs = out.faces[slot[f.index()]];
+            fs.face_class = FaceClass::cyclic;
+            fs.group = gi;
+        }
+    }
+    out.patterns = find_patterns(view, groups, frame, tol);
+
+    // Interactions. Several orders: where groups of different n meet.
+    std::vector<std::size_t> orders;
+    for (const CyclicGroup& g : groups)
+        orders.push_back(g.n);
+    std::sort(orders.begin(), orders.end());
+    orders.erase(std::unique(orders.begin(), orders.end()), orders.end());
+    if (orders.size() > 1) {
+        Interaction in;
+        in.kind = Interaction::Kind::mixed_orders;
+        in.orders = orders;
+        for (std::size_t gi = 0; gi < groups.size(); ++gi)
+            in.groups.push_back(gi);
+        for (const FaceId f : faces) {
+            std::vector<std::size_t> seen;
+            if (group_of[f.index()] != kNoGroup)
+                seen.push_back(groups[group_of[f.index()]].n);
+            for (const FaceId nb : topology::adjacent_faces(view, f)) {
+                if (group_of[nb.index()] != kNoGroup)
+                    seen.push_back(groups[group_of[nb.index()]].n);
+            }
+            std::sort(seen.begin(), seen.end());
+            seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
+            if (seen.size() > 1)
+                in.faces.push_back(f);
+        }
+        out.interactions.push_back(std::move(in));
+    }
+    // Broken patterns: non-axisymmetric faces touching a group, or standing where a
+    // partial arc's missing repetitions would be; irregular spacing breaks it too.
+    std::vector<FaceId> loose;  // non-axisymmetric faces in no group
+    for (const FaceSymmetry& fs : out.faces) {
+        if (fs.face_class == FaceClass::non_axisymmetric)
+            loose.push_back(fs.face);
+    }
+    std::vector<std::optional<AngularArc>> loose_extent(view.face_capacity());
+    for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+        const CyclicGroup& g = groups[gi];
+        if (g.self_symmetric)
+            continue;
+        std::vector<FaceId> breakers;
+        for (const FaceId f : g.faces) {
+            for (const FaceId nb : topology::adjacent_faces(view, f)) {
+                if (out.faces[slot[nb.index()]].face_class == FaceClass::non_axisymmetric)
+                    breakers.push_back(nb);
+            }
+        }
+        bool missing = false;
+        if (g.regular && !g.full_circle) {
+            const Tolerance at = tol.with_angular(g.angle_tolerance);
+            const double whole = std::round(kTwoPi / g.step);
+            if (whole > static_cast<double>(g.n) && at.same_angle(whole * g.step, kTwoPi)) {
+                missing = true;
+                const FaceId root = g.faces.front();
+                const AngularArc ra = angular_extent(view, std::span(&root, 1), frame, tol);
+                for (std::size_t k = g.n; k < static_cast<std::size_t>(whole); ++k) {
+                    // Where repetition k would stand: the first face's arc turned k steps.
+                    const AngularArc expected{
+                        std::fmod(ra.start + static_cast<double>(k) * g.step, kTwoPi), ra.span};
+                    for (const FaceId f : loose) {
+                        auto& ext = loose_extent[f.index()];
+                        if (!ext)
+                            ext = angular_extent(view, std::span(&f, 1), frame, tol);
+                        if (arc_contains(*ext, expected.start, at) ||
+                            arc_contains(expected, ext->start, at))
+                            breakers.push_back(f);
+                    }
+                }
+            }
+        }
+        std::sort(breakers.begin(), breakers.end());
+        breakers.erase(std::unique(breakers.begin(), breakers.end()), breakers.end());
+        if (!breakers.empty() || missing || !g.regular) {
+            Interaction in;
+            in.kind = Interaction::Kind::broken_pattern;
+            in.groups = {gi};
+            in.faces = std::move(breakers);
+            out.interactions.push_back(std::move(in));
+        }
+    }
+
+    double sums[4] = {0, 0, 0, 0};
+    for (const FaceSymmetry& fs : out.faces) {
+        sums[static_cast<int>(fs.face_class)] += fs.area;
+        out.total_area += fs.area;
+    }
+    if (out.total_area > 0.0) {
+        out.area_fraction.axisymmetric = sums[0] / out.total_area;
+        out.area_fraction.pseudo_axisymmetric = sums[1] / out.total_area;
+        out.area_fraction.cyclic = sums[2] / out.total_area;
+        out.area_fraction.non_axisymmetric = sums[3] / out.total_area;
+    }
+    out.groups = std::move(groups);
+    return out;
+}
+
+ModelSymmetry analyze_symmetry(const Model& model, std::span<const PlacedSolid> solids,
+                               const SymmetryOptions& options, const Tolerance& tol) {
+    ModelSymmetry out;
+    out.view = topology::maximal_view(model, tol);
+    const Model& v = out.view.model;
+    std::vector<double> areas(v.face_capacity(), 0.0);
+    std::vector<bool> measured(v.face_capacity(), false);
+    for (const PlacedSolid& ps : solids) {
+        topology::SolidId vs;
+        for (const FaceId f : solid_faces(model, ps.solid)) {
+            const FaceId vf = out.view.face_map.at(f.index());
+            if (vf.valid()) {
+                vs = v.shell(v.face(vf).shell).solid;
+                break;
+            }
+        }
+        out.view_solids.push_back(vs);
+        if (!vs.valid())
+            continue;
+        for (const FaceId f : solid_faces(v, vs)) {
+            if (measured[f.index()])
+                continue;
+            measured[f.index()] = true;
+            areas[f.index()] = measured_area(v, f, tol).value_or(0.0);
+        }
+    }
+    if (options.axis) {
+        out.axis = {options.axis->origin, options.axis->direction.normalized()};
+    } else {
+        out.axis_proposed = true;
+        std::vector<AxisVoter> voters;
+        for (std::size_t i = 0; i < solids.size(); ++i) {
+            if (!out.view_solids[i].valid())
+                continue;
+            for (const FaceId f : solid_faces(v, out.view_solids[i]))
+                voters.push_back({&v, f, solids[i].placement, areas[f.index()]});
+        }
+        out.candidates = propose_axes(voters, tol);
+        out.axis = out.candidates.empty() ? Axis{} : out.candidates.front().axis;
+    }
+    for (std::size_t i = 0; i < solids.size(); ++i) {
+        if (!out.view_solids[i].valid()) {
+            out.solids.emplace_back();
+            continue;
+        }
+        const Axis local = out.axis.transformed(solids[i].placement.inverse());
+        out.solids.push_back(analyze_solid_symmetry(v, out.view_solids[i], local, tol, areas));
+    }
+    return out;
+}
+
+}  // namespace brepscope::analysis

@@ -1,0 +1,49 @@
+#include <catch2/catch.hpp>
+#include <sstream>
+
+#include "brepscope/analysis/symmetry.hpp"
+#include "brepscope/step/import.hpp"
+#include "step/step_test_support.hpp"
+
+using namespace brepscope;
+using namespace brepscope::analysis;
+
+TEST_CASE("symmetry with a proposed axis runs on every corpus solid", "[symmetry][corpus]") {
+    const auto dir = step_test::corpus_dir();
+    if (!dir) {
+        WARN("../shared/corpus not found: corpus symmetry test skipped");
+        return;
+    }
+    for (const auto& file : step_test::corpus_files(*dir)) {
+        const step::ImportResult r = step::import_file(file);
+        std::vector<PlacedSolid> solids;
+        for (const auto& s : r.solids)
+            solids.push_back({s.solid, s.placement});
+        SymmetryOptions o;
+        o.axis = std::nullopt;
+        ModelSymmetry sym;
+        REQUIRE_NOTHROW(sym = analyze_symmetry(r.model, solids, o, r.tolerance));
+        REQUIRE(sym.solids.size() == solids.size());
+        std::ostringstream note;
+        note << file.filename().string() << ": " << solids.size() << " solids";
+        if (!sym.candidates.empty())
+            note << ", axis support " << sym.candidates.front().support_fraction;
+        for (const SolidSymmetry& s : sym.solids) {
+            note << " | faces " << s.faces.size() << " groups";
+            for (const CyclicGroup& g : s.groups)
+                note << " " << g.n << (g.self_symmetric ? "s" : "") << (g.full_circle ? "" : "p");
+            note << " patterns " << s.patterns.size() << " axi "
+                 << s.area_fraction.axisymmetric + s.area_fraction.pseudo_axisymmetric << " cyclic "
+                 << s.area_fraction.cyclic;
+            double sum = s.area_fraction.axisymmetric + s.area_fraction.pseudo_axisymmetric +
+                         s.area_fraction.cyclic + s.area_fraction.non_axisymmetric;
+            if (s.total_area > 0.0)
+                CHECK(sum == Approx(1.0).epsilon(1e-9));
+            for (const CyclicGroup& g : s.groups) {
+                CHECK(g.faces.size() >= 1);
+                CHECK(g.n >= 2);
+            }
+        }
+        WARN(note.str());
+    }
+}
