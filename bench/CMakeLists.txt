@@ -21,3 +21,10 @@ add_executable(brepscope_bench_measures bench_measures.cpp)
 target_link_libraries(brepscope_bench_measures PRIVATE brepscope_analysis benchmark::benchmark_main)
 brepscope_set_warnings(brepscope_bench_measures)
 add_dependencies(brepscope_bench brepscope_bench_measures)
+
+# Cyclic symmetry on generated blade rings and bolt circles of growing size.
+add_executable(brepscope_bench_symmetry bench_symmetry.cpp)
+target_link_libraries(brepscope_bench_symmetry PRIVATE brepscope_analysis benchmark::benchmark_main)
+target_include_directories(brepscope_bench_symmetry PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+brepscope_set_warnings(brepscope_bench_symmetry)
+add_dependencies(brepscope_bench brepscope_bench_symmetry)

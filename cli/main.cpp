@@ -5,6 +5,7 @@
 #include "brepscope/kernel/version.hpp"
 #include "demo.hpp"
 #include "info.hpp"
+#include "symmetry.hpp"
 
 namespace {
 
@@ -14,6 +15,9 @@ commands:
   demo          run a short self-check of the geometry kernel
   info FILE...  read STEP files and print units, tolerance and per-solid counts
                 (--json: one JSON object per file; --mm: lengths in millimetres)
+  symmetry FILE... [--axis ox,oy,oz,dx,dy,dz|auto] [--json]
+                cyclic symmetry about an axis (default z): face classes, groups,
+                patterns, interactions, area fractions
   --version     print the version
   --help        print this help
 )";
@@ -37,6 +41,10 @@ int main(int argc, char** argv) {
     if (cmd == "info") {
         const std::vector<std::string_view> args(argv + 2, argv + argc);
         return brepscope::cli::run_info(args, std::cout, std::cerr);
+    }
+    if (cmd == "symmetry") {
+        const std::vector<std::string_view> args(argv + 2, argv + argc);
+        return brepscope::cli::run_symmetry(args, std::cout, std::cerr);
     }
     if (cmd == "demo") {
         return brepscope::cli::run_demo(std::cout);

@@ -29,7 +29,8 @@ Axis canonical_axis(const Axis& axis) {
     if (d[big] < 0.0)
         d = -d;
     const Point3 foot = axis.origin - axis.origin.dot(d) * d;
-    return {foot, d};
+    // Adding +0 turns a negative zero into a positive one, so equal axes print the same.
+    return {foot + Vector3::Zero(), d + Vector3::Zero()};
 }
 
 AxisFrame AxisFrame::about(const Axis& axis) {

@@ -256,7 +256,9 @@ std::vector<Pattern> find_patterns(const Model& model, std::span<const CyclicGro
         p.step = g0.step;
         p.full_circle = g0.full_circle;
         p.groups = comp;
-        long lo = 0, hi = static_cast<long>(p.n) - 1;
+        // A full circle has n instances; an arc those k for which every group has a face
+        // k steps from the chosen one.
+        long lo = p.full_circle ? 0 : 1 - static_cast<long>(p.n), hi = static_cast<long>(p.n) - 1;
         if (!p.full_circle) {
             for (const std::size_t gi : comp) {
                 const long a = static_cast<long>(index_in_group[chosen[gi].index()]);

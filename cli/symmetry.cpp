@@ -1,0 +1,297 @@
+#include "symmetry.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "brepscope/analysis/symmetry.hpp"
+#include "brepscope/step/import.hpp"
+
+namespace brepscope::cli {
+
+namespace {
+
+using analysis::ModelSymmetry;
+using topology::FaceId;
+
+constexpr std::string_view kUsage =
+    "usage: brepscope symmetry FILE... [--axis ox,oy,oz,dx,dy,dz|auto] [--json]\n";
+constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
+
+std::string number(double v) {
+    if (!std::isfinite(v))
+        return "null";
+    std::array<char, 64> buf{};
+    const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+    return std::string(buf.data(), res.ptr);
+}
+
+std::string json_text(std::string_view s) {
+    std::string o = "\"";
+    for (const char ch : s) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c == '"' || c == '\\') {
+            o += '\\';
+            o += ch;
+        } else if (c < 0x20) {
+            static constexpr char kHex[] = "0123456789abcdef";
+            o += "\\u00";
+            o += kHex[c >> 4];
+            o += kHex[c & 15];
+        } else {
+            o += ch;
+        }
+    }
+    return o + '"';
+}
+
+std::string vec(const Vector3& v) {
+    return "[" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + "]";
+}
+
+template <class T, class F>
+std::string list(const std::vector<T>& items, F each) {
+    std::string o = "[";
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        if (i)
+            o += ", ";
+        o += each(items[i]);
+    }
+    return o + "]";
+}
+
+std::string face_ids(const std::vector<FaceId>& faces) {
+    return list(faces, [](FaceId f) { return std::to_string(f.value()); });
+}
+
+std::string degrees(double rad) {
+    return number(rad * kDegreesPerRadian);
+}
+
+/// The axis option: nullopt for "auto", an axis for six numbers; false on a bad value.
+bool parse_axis(std::string_view s, std::optional<Axis>& axis) {
+    if (s == "auto") {
+        axis.reset();
+        return true;
+    }
+    std::array<double, 6> v{};
+    std::size_t k = 0;
+    const char* p = s.data();
+    const char* end = s.data() + s.size();
+    while (k < 6) {
+        const auto res = std::from_chars(p, end, v[k]);
+        if (res.ec != std::errc() || !std::isfinite(v[k]))
+            return false;
+        p = res.ptr;
+        ++k;
+        if (k < 6) {
+            if (p == end || *p != ',')
+                return false;
+            ++p;
+        }
+    }
+    const Vector3 d(v[3], v[4], v[5]);
+    if (p != end || !(d.norm() > 0.0))
+        return false;
+    axis = Axis{Point3(v[0], v[1], v[2]), d.normalized()};
+    return true;
+}
+
+ModelSymmetry analyse(const step::ImportResult& r, const std::optional<Axis>& axis) {
+    std::vector<analysis::PlacedSolid> solids;
+    for (const auto& s : r.solids)
+        solids.push_back({s.solid, s.placement});
+    analysis::SymmetryOptions o;
+    o.axis = axis;
+    return analysis::analyze_symmetry(r.model, solids, o, r.tolerance);
+}
+
+std::string step_id_of(const step::ImportResult& r, const ModelSymmetry& m, FaceId view_face) {
+    const auto& origins = m.view.face_origins.at(view_face.index());
+    if (origins.empty())
+        return "null";
+    const auto id = r.model.source_id(topology::ref(origins.front()));
+    return id ? std::to_string(*id) : "null";
+}
+
+std::string json(const step::ImportResult& r, const ModelSymmetry& m) {
+    const Axis shown = analysis::canonical_axis(m.axis);
+    std::string o = "{\"file\": " + json_text(r.file);
+    o += ", \"axis\": {\"origin\": " + vec(shown.origin) +
+         ", \"direction\": " + vec(shown.direction) + ", \"source\": \"" +
+         (m.axis_proposed ? "auto" : "given") + "\"";
+    const analysis::AxisFrame frame = analysis::AxisFrame::about(m.axis);
+    o += ", \"angle_reference\": " + vec(frame.x);
+    if (m.axis_proposed) {
+        o += ", \"candidates\": " + list(m.candidates, [](const analysis::AxisCandidate& c) {
+                 return "{\"origin\": " + vec(c.axis.origin) +
+                        ", \"direction\": " + vec(c.axis.direction) +
+                        ", \"support_area\": " + number(c.support_area) +
+                        ", \"support_fraction\": " + number(c.support_fraction) +
+                        ", \"faces\": " + std::to_string(c.faces) + "}";
+             });
+    }
+    o += "}, \"solids\": [";
+    for (std::size_t i = 0; i < m.solids.size(); ++i) {
+        const analysis::SolidSymmetry& s = m.solids[i];
+        if (i)
+            o += ", ";
+        o += "{\"index\": " + std::to_string(i);
+        o += ", \"step_id\": " + std::to_string(r.solids[i].step_id);
+        o += ", \"faces\": " + list(s.faces, [&](const analysis::FaceSymmetry& f) {
+                 return "{\"id\": " + std::to_string(f.face.value()) +
+                        ", \"step_id\": " + step_id_of(r, m, f.face) + ", \"class\": \"" +
+                        std::string(analysis::to_string(f.face_class)) +
+                        "\", \"area\": " + number(f.area) + ", \"group\": " +
+                        (f.group ? std::to_string(*f.group) : std::string("null")) + "}";
+             });
+        o += ", \"groups\": " + list(s.groups, [](const analysis::CyclicGroup& g) {
+                 return "{\"n\": " + std::to_string(g.n) + ", \"step_deg\": " + degrees(g.step) +
+                        ", \"full_circle\": " + (g.full_circle ? "true" : "false") +
+                        ", \"regular\": " + (g.regular ? "true" : "false") +
+                        ", \"self_symmetric\": " + (g.self_symmetric ? "true" : "false") +
+                        ", \"faces\": " + face_ids(g.faces) +
+                        ", \"angles_deg\": " + list(g.angles, [](double a) { return degrees(a); }) +
+                        "}";
+             });
+        o += ", \"patterns\": " + list(s.patterns, [](const analysis::Pattern& p) {
+                 return "{\"n\": " + std::to_string(p.n) + ", \"step_deg\": " + degrees(p.step) +
+                        ", \"full_circle\": " + (p.full_circle ? "true" : "false") +
+                        ", \"groups\": " +
+                        list(p.groups, [](std::size_t g) { return std::to_string(g); }) +
+                        ", \"instances\": " + list(p.instances, face_ids) +
+                        ", \"shared_edges\": " + std::to_string(p.shared_edges) +
+                        ", \"span_deg\": " + degrees(p.extent.span) +
+                        ", \"start_deg\": " + degrees(p.extent.start) + ", \"cut_angles_deg\": " +
+                        list(p.cut_angles, [](double a) { return degrees(a); }) + "}";
+             });
+        o += ", \"interactions\": " + list(s.interactions, [](const analysis::Interaction& in) {
+                 std::string x = "{\"kind\": \"" + std::string(analysis::to_string(in.kind)) +
+                                 "\", \"groups\": " +
+                                 list(in.groups, [](std::size_t g) { return std::to_string(g); }) +
+                                 ", \"faces\": " + face_ids(in.faces);
+                 if (in.kind == analysis::Interaction::Kind::mixed_orders)
+                     x += ", \"orders\": " +
+                          list(in.orders, [](std::size_t n) { return std::to_string(n); });
+                 return x + "}";
+             });
+        const auto& a = s.area_fraction;
+        o += ", \"area_fraction\": {\"axisymmetric\": " + number(a.axisymmetric) +
+             ", \"pseudo_axisymmetric\": " + number(a.pseudo_axisymmetric) +
+             ", \"cyclic\": " + number(a.cyclic) +
+             ", \"non_axisymmetric\": " + number(a.non_axisymmetric) + "}";
+        o += ", \"total_area\": " + number(s.total_area);
+        o += ", \"unmeasured_faces\": " + face_ids(s.unmeasured_faces) + "}";
+    }
+    return o + "]}";
+}
+
+void text(const step::ImportResult& r, const ModelSymmetry& m, std::ostream& out) {
+    const Axis shown = analysis::canonical_axis(m.axis);
+    out << r.file << "\n  axis        origin " << vec(shown.origin) << " direction "
+        << vec(shown.direction) << (m.axis_proposed ? " (proposed" : " (given");
+    if (m.axis_proposed && !m.candidates.empty())
+        out << ", " << number(100.0 * m.candidates.front().support_fraction)
+            << " % of the area on it";
+    out << ")\n";
+    for (std::size_t i = 0; i < m.solids.size(); ++i) {
+        const analysis::SolidSymmetry& s = m.solids[i];
+        const auto& a = s.area_fraction;
+        out << "  solid [" << i << "] #" << r.solids[i].step_id << ": " << s.faces.size()
+            << " faces; area " << number(100 * a.axisymmetric) << " % axisymmetric, "
+            << number(100 * a.pseudo_axisymmetric) << " % pseudo, " << number(100 * a.cyclic)
+            << " % cyclic, " << number(100 * a.non_axisymmetric) << " % non-axisymmetric\n";
+        for (std::size_t g = 0; g < s.groups.size(); ++g) {
+            const auto& gr = s.groups[g];
+            out << "    group " << g << ": n " << gr.n << ", step " << degrees(gr.step) << " deg, "
+                << (gr.self_symmetric ? "one self-symmetric face"
+                    : gr.full_circle  ? "full circle"
+                    : gr.regular      ? "partial arc"
+                                      : "irregular")
+                << ", faces " << face_ids(gr.faces) << "\n";
+        }
+        for (const auto& p : s.patterns) {
+            out << "    pattern: n " << p.n << ", " << p.instances.size() << " instances of "
+                << p.groups.size() << " faces, " << p.shared_edges << " shared edges, span "
+                << degrees(p.extent.span) << " deg, "
+                << (p.cut_angles.empty() ? std::string("no separating half-plane")
+                                         : std::to_string(p.cut_angles.size()) + " cut angles")
+                << "\n";
+        }
+        for (const auto& in : s.interactions) {
+            out << "    " << analysis::to_string(in.kind) << ": groups "
+                << list(in.groups, [](std::size_t g) { return std::to_string(g); }) << ", faces "
+                << face_ids(in.faces) << "\n";
+        }
+    }
+}
+
+}  // namespace
+
+std::string symmetry_json(const step::ImportResult& r, std::string_view axis_arg) {
+    std::optional<Axis> axis = Axis{};
+    if (!axis_arg.empty() && !parse_axis(axis_arg, axis))
+        axis = Axis{};
+    return json(r, analyse(r, axis));
+}
+
+int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
+    bool as_json = false;
+    std::optional<Axis> axis = Axis{};
+    std::vector<std::string_view> files;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string_view a = args[i];
+        if (a == "--json") {
+            as_json = true;
+        } else if (a == "--axis" || a.starts_with("--axis=")) {
+            std::string_view value;
+            if (a == "--axis") {
+                if (i + 1 >= args.size()) {
+                    err << "brepscope symmetry: --axis needs a value\n" << kUsage;
+                    return 2;
+                }
+                value = args[++i];
+            } else {
+                value = a.substr(7);
+            }
+            if (!parse_axis(value, axis)) {
+                err << "brepscope symmetry: bad axis '" << value
+                    << "' (six numbers ox,oy,oz,dx,dy,dz with a non-zero direction, or auto)\n"
+                    << kUsage;
+                return 2;
+            }
+        } else if (!a.empty() && a[0] == '-') {
+            err << "brepscope symmetry: unknown option '" << a << "'\n" << kUsage;
+            return 2;
+        } else {
+            files.push_back(a);
+        }
+    }
+    if (files.empty()) {
+        err << kUsage;
+        return 2;
+    }
+    int rc = 0;
+    for (const std::string_view f : files) {
+        const step::ImportResult r = step::import_file(std::string(f));
+        if (!r.has_brep()) {
+            err << "brepscope symmetry: " << f << ": no B-Rep solid could be read";
+            if (!r.diagnostics.empty())
+                err << " (" << step::to_string(r.diagnostics.front()) << ")";
+            err << "\n";
+            rc = 1;
+        }
+        const ModelSymmetry m = analyse(r, axis);
+        if (as_json)
+            out << json(r, m) << "\n";
+        else
+            text(r, m, out);
+    }
+    return rc;
+}
+
+}  // namespace brepscope::cli
