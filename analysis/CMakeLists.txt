@@ -3,13 +3,17 @@
 brepscope_library(brepscope_analysis analysis SOURCES
   src/axis_frame.cpp
   src/axis_proposal.cpp
+  src/base_metrics.cpp
+  src/cartesian_edges.cpp
   src/complexity_combination.cpp
   src/cyclic_faces.cpp
   src/pattern.cpp
   src/rank_correlation.cpp
   src/rotation_match.cpp
   src/symmetry.cpp
+  src/sweep_detection.cpp
   src/topology_view.cpp
+  src/viewed_model.cpp
   # Geometric measures: tessellation, mass properties, lengths, angles, distances, boxes.
   src/measures/angles.cpp
   src/measures/bounding_box.cpp

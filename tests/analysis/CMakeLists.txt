@@ -5,6 +5,15 @@ brepscope_test(analysis_tests
     test_topology_view.cpp
   LIBS brepscope_analysis)
 
+# Base metrics of the meshing-complexity paper (issue #8): builders' parts, fixtures and the
+# corpus (read with the STEP importer).
+brepscope_test(base_metrics_tests
+  SOURCES
+    test_base_metrics.cpp
+  LIBS brepscope_analysis brepscope_step)
+target_compile_definitions(base_metrics_tests PRIVATE
+                           BREPSCOPE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Cyclic symmetry: builder-made parts, and every corpus solid with a proposed axis.
 brepscope_test(symmetry_tests
   SOURCES
