@@ -16,3 +16,12 @@ brepscope_test(base_metrics_tests
   LIBS brepscope_analysis brepscope_step brepscope_fixtures)
 target_compile_definitions(base_metrics_tests PRIVATE
                            BREPSCOPE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Cyclic symmetry: builder-made parts, and every corpus solid with a proposed axis.
+brepscope_test(symmetry_tests
+  SOURCES
+    test_symmetry.cpp
+    test_symmetry_corpus.cpp
+  LIBS brepscope_analysis brepscope_step)
+target_compile_definitions(symmetry_tests PRIVATE
+                           BREPSCOPE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
