@@ -2,6 +2,12 @@
 # (kept to few translation units).
 brepscope_library(brepscope_analysis analysis SOURCES
   src/complexity_combination.cpp
+  # Negative metrics (Section 3.2) with per-item explanations, and the per-solid report.
+  src/blend_groups.cpp
+  src/negative_metrics.cpp
+  src/negative_provenance.cpp
+  src/small_features.cpp
+  src/tangential_intersections.cpp
   src/rank_correlation.cpp
   src/rotation_match.cpp
   src/topology_view.cpp

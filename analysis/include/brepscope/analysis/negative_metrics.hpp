@@ -1,0 +1,69 @@
+#pragma once
+
+#include <vector>
+
+#include "brepscope/analysis/complexity_combination.hpp"
+#include "brepscope/analysis/negative_item.hpp"
+#include "brepscope/analysis/negative_provenance.hpp"
+#include "brepscope/kernel/tolerance.hpp"
+#include "brepscope/kernel/topology/diagnostic.hpp"
+#include "brepscope/kernel/topology/model.hpp"
+
+namespace brepscope::analysis {
+
+/// Small edges, small faces and close loops are measured against this fraction of the
+/// element size (Section 3.2.1: "less than or equal to 1/5 the element size").
+inline constexpr double kSmallFeatureFraction = 0.2;
+/// Bad angles (Section 3.2.2): vertex and dihedral angles below / above these (degrees).
+inline constexpr double kSmallAngleDegrees = 20.0;
+inline constexpr double kLargeAngleDegrees = 340.0;
+
+struct NegativeOptions {
+    /// The analyst's element size, in model units (> 0).
+    double element_size = 1.0;
+    Tolerance tolerance;
+};
+
+/// The negative metrics of one solid with every counted item. Items are in a deterministic
+/// order (by entity id, then rule).
+struct NegativeMetricsResult {
+    std::vector<NegativeItem> small_edges;  ///< length <= size/5 (value: the length)
+    std::vector<NegativeItem> small_faces;  ///< 4A/P <= size/5 (value: 4A/P)
+    std::vector<NegativeItem> close_loops;  ///< boundary pairs within size/5 (value: distance)
+    std::vector<NegativeItem> bad_angles;   ///< vertex / dihedral angles (value: degrees)
+    /// Distinct entities the kernel validator flags. These name entities of the FILE model
+    /// (the definitions as the file states them; a derived view can hide or add problems),
+    /// kind = the validator rule, value = its measured deviation.
+    std::vector<NegativeItem> bad_definitions;
+    std::vector<NegativeItem> blend_groups;  ///< the group's faces (value: face count)
+    /// value: the small vertex angle; message: the tangential edge's dihedral angle.
+    std::vector<NegativeItem> tangential_intersections;
+    /// Faces whose area could not be measured (so the small-face rule could not run on them).
+    std::vector<NegativeItem> unmeasured;
+
+    std::size_t small_items() const {
+        return small_edges.size() + small_faces.size() + close_loops.size();
+    }
+    NegativeMetrics counts() const;
+};
+
+/// All negative metrics of `solid` of the analysed view `model` (the file model or its
+/// maximal view, as `provenance` says). `file_diagnostics` are the validator's findings on
+/// the whole file model (check()); those naming entities of `file_solid` are counted.
+NegativeMetricsResult compute_negative_metrics(
+    const topology::Model& model, topology::SolidId solid, const Provenance& provenance,
+    topology::SolidId file_solid, const std::vector<topology::Diagnostic>& file_diagnostics,
+    const NegativeOptions& options);
+
+/// The validator run the bad-definitions metric uses: check() with the inverted-shell rule
+/// fed by the measured enclosed volume.
+std::vector<topology::Diagnostic> validate_for_complexity(const topology::Model& file,
+                                                          const Tolerance& tol);
+
+/// Bad CAD definitions of one solid: one item per distinct flagged entity of the solid
+/// (several findings on one entity are one item, their messages joined).
+std::vector<NegativeItem> bad_definition_items(
+    const topology::Model& file, topology::SolidId solid,
+    const std::vector<topology::Diagnostic>& diagnostics);
+
+}  // namespace brepscope::analysis

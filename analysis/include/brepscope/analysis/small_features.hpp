@@ -1,0 +1,47 @@
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "brepscope/analysis/negative_item.hpp"
+#include "brepscope/analysis/negative_provenance.hpp"
+#include "brepscope/kernel/tolerance.hpp"
+#include "brepscope/kernel/topology/model.hpp"
+
+namespace brepscope::analysis {
+
+/// Section 3.2.1 (reading-the-seeds item 12) on a set of faces, against `limit`
+/// (= element size / 5). A value within tol.linear of the limit counts ("less than or
+/// equal").
+
+/// Model edges (seams and degenerate edges excluded) of length <= limit.
+std::vector<NegativeItem> small_edges(const topology::Model& model,
+                                      std::span<const topology::EdgeId> edges, double limit,
+                                      const Provenance& provenance, const Tolerance& tol);
+
+/// Faces whose hydraulic radius 4A/P (P: boundary length without seams) is <= limit. Faces
+/// whose area cannot be measured go to `unmeasured`.
+std::vector<NegativeItem> small_faces(const topology::Model& model,
+                                      std::span<const topology::FaceId> faces, double limit,
+                                      const Provenance& provenance, const Tolerance& tol,
+                                      std::vector<NegativeItem>& unmeasured);
+
+/// One boundary of a face as ACIS would see it: a loop, or one side of a loop that runs over
+/// a seam twice (a seam splits a periodic band's two boundaries into one loop; see
+/// reading-the-seeds, symmetry item 2). Seam half-edges are left out; a boundary made only
+/// of degenerate edges (a pole) is a point, not a loop, and is dropped.
+struct FaceBoundary {
+    topology::LoopId loop;
+    std::vector<topology::HalfEdgeId> half_edges;  ///< in loop order; empty for a vertex loop
+    std::vector<topology::EdgeId> edges;           ///< their edges
+    bool whole_loop = true;                        ///< the loop itself (no seam split it)
+};
+std::vector<FaceBoundary> face_boundaries(const topology::Model& model, topology::FaceId face);
+
+/// Pairs of distinct boundaries of one face whose minimum 3D distance is <= limit, one item
+/// per pair (value: the distance, at: the middle of the closest pair of points).
+std::vector<NegativeItem> close_loops(const topology::Model& model,
+                                      std::span<const topology::FaceId> faces, double limit,
+                                      const Provenance& provenance, const Tolerance& tol);
+
+}  // namespace brepscope::analysis

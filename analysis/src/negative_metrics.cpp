@@ -1,0 +1,257 @@
+#include "brepscope/analysis/negative_metrics.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <map>
+
+#include "brepscope/analysis/blend_groups.hpp"
+#include "brepscope/analysis/measures/angles.hpp"
+#include "brepscope/analysis/measures/mass_properties.hpp"
+#include "brepscope/analysis/small_features.hpp"
+#include "brepscope/analysis/tangential_intersections.hpp"
+#include "brepscope/kernel/topology/validator.hpp"
+#include "negative_support.hpp"
+
+namespace brepscope::analysis {
+
+using namespace topology;
+
+namespace {
+
+struct SolidScope {
+    std::vector<FaceId> faces;
+    std::vector<EdgeId> edges;  ///< distinct, ascending
+};
+
+SolidScope scope_of(const Model& m, SolidId solid) {
+    SolidScope s;
+    for (const ShellId sh : solid_shells(m, solid)) {
+        for (const FaceId f : shell_faces(m, sh)) {
+            s.faces.push_back(f);
+            for (const EdgeId e : face_edges(m, f))
+                s.edges.push_back(e);
+        }
+    }
+    std::sort(s.faces.begin(), s.faces.end());
+    std::sort(s.edges.begin(), s.edges.end());
+    s.edges.erase(std::unique(s.edges.begin(), s.edges.end()), s.edges.end());
+    return s;
+}
+
+bool bad_angle(double degrees) {
+    return degrees < kSmallAngleDegrees || degrees > kLargeAngleDegrees;
+}
+
+// Every entity of a solid, by kind: which validator findings are this solid's.
+std::vector<std::vector<bool>> solid_members(const Model& m, SolidId solid) {
+    std::vector<std::vector<bool>> in(kEntityKindCount);
+    for (std::size_t k = 0; k < kEntityKindCount; ++k)
+        in[k].assign(m.capacity(static_cast<EntityKind>(k)), false);
+    auto mark = [&](EntityKind k, std::size_t i) {
+        auto& v = in[static_cast<std::size_t>(k)];
+        if (i < v.size())
+            v[i] = true;
+    };
+    mark(EntityKind::solid, solid.index());
+    for (const ShellId sh : solid_shells(m, solid)) {
+        mark(EntityKind::shell, sh.index());
+        for (const FaceId f : shell_faces(m, sh)) {
+            mark(EntityKind::face, f.index());
+            mark(EntityKind::surface, m.face(f).surface.index());
+            for (const LoopId l : face_loops(m, f)) {
+                mark(EntityKind::loop, l.index());
+                if (m.contains(m.loop(l).vertex))
+                    mark(EntityKind::vertex, m.loop(l).vertex.index());
+                for (const HalfEdgeId h : loop_half_edges(m, l)) {
+                    const HalfEdge& he = m.half_edge(h);
+                    mark(EntityKind::half_edge, h.index());
+                    if (he.pcurve.valid())
+                        mark(EntityKind::pcurve, he.pcurve.index());
+                    const Edge& ed = m.edge(he.edge);
+                    mark(EntityKind::edge, he.edge.index());
+                    if (ed.curve.valid())
+                        mark(EntityKind::curve, ed.curve.index());
+                    mark(EntityKind::vertex, ed.start.index());
+                    mark(EntityKind::vertex, ed.end.index());
+                }
+            }
+        }
+    }
+    return in;
+}
+
+std::optional<Point3> location(const Model& m, EntityRef e) {
+    try {
+        switch (e.kind) {
+            case EntityKind::vertex:
+                return m.vertex(VertexId(e.index)).point;
+            case EntityKind::edge:
+                return detail::edge_middle(m, EdgeId(e.index));
+            case EntityKind::half_edge:
+                return detail::edge_middle(m, m.half_edge(HalfEdgeId(e.index)).edge);
+            case EntityKind::loop: {
+                const Loop& l = m.loop(LoopId(e.index));
+                if (m.contains(l.first))
+                    return detail::edge_middle(m, m.half_edge(l.first).edge);
+                if (m.contains(l.vertex))
+                    return m.vertex(l.vertex).point;
+                return std::nullopt;
+            }
+            case EntityKind::face:
+                return detail::face_point(m, FaceId(e.index));
+            case EntityKind::shell: {
+                const Shell& s = m.shell(ShellId(e.index));
+                if (m.contains(s.first_face))
+                    return detail::face_point(m, s.first_face);
+                return std::nullopt;
+            }
+            default:
+                return std::nullopt;
+        }
+    } catch (const std::exception&) {
+        // A structurally broken entity (what the validator reports) may have no location.
+        return std::nullopt;
+    }
+}
+
+}  // namespace
+
+NegativeMetrics NegativeMetricsResult::counts() const {
+    NegativeMetrics n;
+    n.small_items = small_items();
+    n.bad_angles = bad_angles.size();
+    n.bad_definitions = bad_definitions.size();
+    n.blend_groups = blend_groups.size();
+    n.tangential_intersections = tangential_intersections.size();
+    return n;
+}
+
+std::vector<Diagnostic> validate_for_complexity(const Model& file, const Tolerance& tol) {
+    CheckOptions opt;
+    opt.shell_volume = [&tol](const Model& m, ShellId s) {
+        return measures::shell_volume(m, s, tol);
+    };
+    return check(file, tol, opt);
+}
+
+std::vector<NegativeItem> bad_definition_items(const Model& file, SolidId solid,
+                                               const std::vector<Diagnostic>& diagnostics) {
+    const auto in = solid_members(file, solid);
+    std::map<EntityRef, NegativeItem> by_entity;
+    for (const Diagnostic& d : diagnostics) {
+        const auto& v = in[static_cast<std::size_t>(d.entity.kind)];
+        if (d.entity.index >= v.size() || !v[d.entity.index])
+            continue;
+        auto [pos, fresh] = by_entity.try_emplace(d.entity);
+        NegativeItem& it = pos->second;
+        const std::string kind(to_string(d.kind));
+        if (fresh) {
+            it.entities = {d.entity};
+            if (d.step_id)
+                it.step_ids = {*d.step_id};
+            it.kind = kind;
+            it.value = d.deviation;
+            it.at = location(file, d.entity);
+            it.message = d.message;
+        } else {
+            if (it.kind.find(kind) == std::string::npos)
+                it.kind += "+" + kind;
+            if (d.deviation && (!it.value || *d.deviation > *it.value))
+                it.value = d.deviation;
+            it.message += "; " + d.message;
+        }
+    }
+    std::vector<NegativeItem> out;
+    for (auto& [e, it] : by_entity)
+        out.push_back(std::move(it));
+    return out;
+}
+
+NegativeMetricsResult compute_negative_metrics(const Model& m, SolidId solid,
+                                               const Provenance& prov, SolidId file_solid,
+                                               const std::vector<Diagnostic>& file_diagnostics,
+                                               const NegativeOptions& options) {
+    const Tolerance& tol = options.tolerance;
+    const double limit = kSmallFeatureFraction * options.element_size;
+    const SolidScope scope = scope_of(m, solid);
+    NegativeMetricsResult r;
+
+    // 3.2.1
+    r.small_edges = small_edges(m, scope.edges, limit, prov, tol);
+    r.small_faces = small_faces(m, scope.faces, limit, prov, tol, r.unmeasured);
+    r.close_loops = close_loops(m, scope.faces, limit, prov, tol);
+
+    // 3.2.2: vertex angles per (face, vertex use), then dihedral angles per edge.
+    std::vector<SmallVertexAngle> small_angles;
+    for (const FaceId f : scope.faces) {
+        for (const LoopId l : face_loops(m, f)) {
+            for (const measures::VertexAngle& a : measures::loop_vertex_angles(m, l, tol)) {
+                if (!bad_angle(a.degrees))
+                    continue;
+                if (a.degrees < kSmallAngleDegrees)
+                    small_angles.push_back({f, a.vertex, a.incoming, a.outgoing, a.degrees});
+                NegativeItem it;
+                it.entities = {{EntityKind::face, f.value()},
+                               {EntityKind::vertex, a.vertex.value()},
+                               {EntityKind::edge, m.half_edge(a.incoming).edge.value()},
+                               {EntityKind::edge, m.half_edge(a.outgoing).edge.value()}};
+                it.step_ids = prov.step_ids(it.entities);
+                it.kind = "vertex_angle";
+                it.value = a.degrees;
+                it.at = m.vertex(a.vertex).point;
+                r.bad_angles.push_back(std::move(it));
+            }
+        }
+    }
+    for (const EdgeId e : scope.edges) {
+        if (!detail::model_edge(m, e))
+            continue;
+        const auto d = measures::dihedral_angle(m, e, tol);
+        if (!d || !bad_angle(*d))
+            continue;
+        NegativeItem it;
+        it.entities = {{EntityKind::edge, e.value()}};
+        for (const FaceId f : edge_faces(m, e))
+            it.entities.push_back({EntityKind::face, f.value()});
+        it.step_ids = prov.step_ids(it.entities);
+        it.kind = "dihedral_angle";
+        it.value = *d;
+        it.at = detail::edge_middle(m, e);
+        r.bad_angles.push_back(std::move(it));
+    }
+
+    // 3.2.3
+    r.bad_definitions = bad_definition_items(prov.file_model(), file_solid, file_diagnostics);
+
+    // 3.2.4
+    const std::vector<BlendFace> blends = detect_blend_faces(m, scope.faces, tol);
+    for (const std::vector<FaceId>& g : group_blend_faces(m, blends)) {
+        NegativeItem it;
+        for (const FaceId f : g)
+            it.entities.push_back({EntityKind::face, f.value()});
+        it.step_ids = prov.step_ids(it.entities);
+        it.value = static_cast<double>(g.size());
+        it.at = detail::face_point(m, g.front());
+        r.blend_groups.push_back(std::move(it));
+    }
+
+    // 3.2.5
+    for (const TangentialIntersection& t : tangential_intersections(m, small_angles, tol)) {
+        NegativeItem it;
+        it.entities = {{EntityKind::edge, t.edge.value()},
+                       {EntityKind::face, t.cap.value()},
+                       {EntityKind::vertex, t.vertex.value()},
+                       {EntityKind::face, t.side.value()}};
+        it.step_ids = prov.step_ids(it.entities);
+        it.value = t.vertex_angle;
+        it.at = m.vertex(t.vertex).point;
+        std::array<char, 64> buf{};
+        std::snprintf(buf.data(), buf.size(), "tangential edge dihedral %.3f deg", t.dihedral);
+        it.message = buf.data();
+        r.tangential_intersections.push_back(std::move(it));
+    }
+    return r;
+}
+
+}  // namespace brepscope::analysis

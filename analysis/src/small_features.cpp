@@ -1,0 +1,204 @@
+#include "brepscope/analysis/small_features.hpp"
+
+#include <algorithm>
+#include <optional>
+
+#include "brepscope/analysis/measures/bounding_box.hpp"
+#include "brepscope/analysis/measures/distances.hpp"
+#include "brepscope/analysis/measures/lengths.hpp"
+#include "brepscope/analysis/measures/mass_properties.hpp"
+#include "brepscope/kernel/surface_projection.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
+#include "negative_support.hpp"
+
+namespace brepscope::analysis {
+
+using namespace topology;
+
+namespace {
+
+bool within_limit(double value, double limit, const Tolerance& tol) {
+    return value <= limit || tol.same_length(value, limit);
+}
+
+// Whole-loop pair: the measures' BVH search; a split boundary: every edge pair (the pieces
+// of a split band are few edges each).
+std::optional<measures::ClosestPair> boundary_distance(const Model& m, const FaceBoundary& a,
+                                                       const FaceBoundary& b,
+                                                       const Tolerance& tol) {
+    if (a.whole_loop && b.whole_loop) {
+        return measures::loop_distance(m, a.loop, b.loop, tol);
+    }
+    std::optional<measures::ClosestPair> best;
+    for (const EdgeId ea : a.edges) {
+        for (const EdgeId eb : b.edges) {
+            const auto d = measures::edge_distance(m, ea, eb, tol);
+            if (d && (!best || d->distance < best->distance))
+                best = d;
+        }
+    }
+    return best;
+}
+
+measures::Box3 boundary_box(const Model& m, const FaceBoundary& b, const Tolerance& tol) {
+    measures::Box3 box;
+    if (b.edges.empty()) {
+        const Loop& l = m.loop(b.loop);
+        if (m.contains(l.vertex))
+            box.extend(m.vertex(l.vertex).point);
+        return box;
+    }
+    for (const EdgeId e : b.edges)
+        box.extend(measures::edge_box(m, e, tol));
+    return box;
+}
+
+}  // namespace
+
+std::vector<NegativeItem> small_edges(const Model& m, std::span<const EdgeId> edges, double limit,
+                                      const Provenance& prov, const Tolerance& tol) {
+    std::vector<NegativeItem> out;
+    for (const EdgeId e : edges) {
+        if (is_seam(m, e) || is_degenerate(m, e))
+            continue;
+        const double len = measures::edge_length(m, e);
+        if (!within_limit(len, limit, tol))
+            continue;
+        NegativeItem it;
+        it.entities = {{EntityKind::edge, e.value()}};
+        it.step_ids = prov.step_ids(it.entities);
+        it.value = len;
+        it.at = detail::edge_middle(m, e);
+        out.push_back(std::move(it));
+    }
+    return out;
+}
+
+std::vector<NegativeItem> small_faces(const Model& m, std::span<const FaceId> faces, double limit,
+                                      const Provenance& prov, const Tolerance& tol,
+                                      std::vector<NegativeItem>& unmeasured) {
+    std::vector<NegativeItem> out;
+    for (const FaceId f : faces) {
+        const double perimeter = measures::face_perimeter(m, f, measures::Seams::exclude);
+        // No boundary but seams and poles (a whole sphere or torus): ACIS's face has no
+        // edges, P = 0 and the hydraulic radius is unbounded; never small.
+        if (tol.is_zero(perimeter))
+            continue;
+        const FaceId one[] = {f};
+        const measures::MassProperties mp = measures::face_mass_properties(m, one, tol);
+        NegativeItem it;
+        it.entities = {{EntityKind::face, f.value()}};
+        it.step_ids = prov.step_ids(it.entities);
+        if (!mp.ok()) {
+            it.message = "area not measured: " + mp.failed_faces.front().second;
+            it.at = detail::face_point(m, f);
+            unmeasured.push_back(std::move(it));
+            continue;
+        }
+        const double rh = 4.0 * mp.area / perimeter;
+        if (!within_limit(rh, limit, tol))
+            continue;
+        it.value = rh;
+        // The area centroid of a curved face is off the face: project it onto the surface.
+        const Surface& s = m.face_surface(f);
+        const SurfaceProjection pr = project(s, mp.area_centroid, tol);
+        it.at = point(s, pr.u, pr.v);
+        out.push_back(std::move(it));
+    }
+    return out;
+}
+
+std::vector<FaceBoundary> face_boundaries(const Model& m, FaceId f) {
+    std::vector<FaceBoundary> out;
+    for (const LoopId l : face_loops(m, f)) {
+        const std::vector<HalfEdgeId> hs = loop_half_edges(m, l);
+        if (hs.empty()) {
+            out.push_back({l, {}, {}, true});
+            continue;
+        }
+        std::vector<bool> seam(hs.size());
+        bool any_seam = false;
+        for (std::size_t i = 0; i < hs.size(); ++i) {
+            const EdgeId e = m.half_edge(hs[i]).edge;
+            // A seam of this loop (both uses here), not one whose other use is in another loop.
+            if (is_seam(m, e)) {
+                std::size_t uses = 0;
+                for (const HalfEdgeId h : hs)
+                    uses += m.half_edge(h).edge == e ? 1 : 0;
+                seam[i] = uses >= 2;
+            }
+            any_seam = any_seam || seam[i];
+        }
+        auto real_edges = [&](std::vector<EdgeId> run) {
+            return std::any_of(run.begin(), run.end(),
+                               [&](EdgeId e) { return !is_degenerate(m, e); });
+        };
+        if (!any_seam) {
+            std::vector<EdgeId> es;
+            for (const HalfEdgeId h : hs)
+                es.push_back(m.half_edge(h).edge);
+            if (real_edges(es))
+                out.push_back({l, hs, std::move(es), true});
+            continue;
+        }
+        // Runs between seam uses, starting after the first seam use so no run wraps.
+        const std::size_t first =
+            static_cast<std::size_t>(std::find(seam.begin(), seam.end(), true) - seam.begin());
+        std::vector<HalfEdgeId> run_h;
+        std::vector<EdgeId> run;
+        for (std::size_t k = 1; k <= hs.size(); ++k) {
+            const std::size_t i = (first + k) % hs.size();
+            if (seam[i]) {
+                if (!run.empty() && real_edges(run))
+                    out.push_back({l, run_h, run, false});
+                run.clear();
+                run_h.clear();
+            } else {
+                run_h.push_back(hs[i]);
+                run.push_back(m.half_edge(hs[i]).edge);
+            }
+        }
+    }
+    return out;
+}
+
+std::vector<NegativeItem> close_loops(const Model& m, std::span<const FaceId> faces, double limit,
+                                      const Provenance& prov, const Tolerance& tol) {
+    std::vector<NegativeItem> out;
+    for (const FaceId f : faces) {
+        const std::vector<FaceBoundary> bs = face_boundaries(m, f);
+        if (bs.size() < 2)
+            continue;
+        std::vector<measures::Box3> boxes;
+        for (const FaceBoundary& b : bs)
+            boxes.push_back(boundary_box(m, b, tol));
+        for (std::size_t i = 0; i < bs.size(); ++i) {
+            for (std::size_t j = i + 1; j < bs.size(); ++j) {
+                // Boxes farther apart than the limit cannot hold a closer pair of points.
+                if (!boxes[i].isEmpty() && !boxes[j].isEmpty() &&
+                    !within_limit(boxes[i].exteriorDistance(boxes[j]), limit, tol))
+                    continue;
+                const auto d = boundary_distance(m, bs[i], bs[j], tol);
+                if (!d || !within_limit(d->distance, limit, tol))
+                    continue;
+                NegativeItem it;
+                it.entities.push_back({EntityKind::face, f.value()});
+                it.entities.push_back({EntityKind::loop, bs[i].loop.value()});
+                if (bs[j].loop != bs[i].loop)
+                    it.entities.push_back({EntityKind::loop, bs[j].loop.value()});
+                for (const EdgeId e : {d->edge_a, d->edge_b}) {
+                    if (e.valid())
+                        it.entities.push_back({EntityKind::edge, e.value()});
+                }
+                it.step_ids = prov.step_ids(it.entities);
+                it.value = d->distance;
+                it.at = Point3(0.5 * (d->a + d->b));
+                it.kind = bs[i].loop == bs[j].loop ? "band_rims" : "loops";
+                out.push_back(std::move(it));
+            }
+        }
+    }
+    return out;
+}
+
+}  // namespace brepscope::analysis

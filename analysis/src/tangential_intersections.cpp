@@ -1,0 +1,72 @@
+#include "brepscope/analysis/tangential_intersections.hpp"
+
+#include <algorithm>
+
+#include "negative_support.hpp"
+
+namespace brepscope::analysis {
+
+using namespace topology;
+
+namespace {
+
+// Step 3: the edge of the side face at the vertex that the cap does not use. `p` is the
+// side face's half-edge of the shared edge; `forward_from_p` says whether the vertex is at
+// p's end (look at what follows p) or at its start (look at what precedes it). Seams and
+// degenerate edges at the vertex are stepped over.
+EdgeId edge_off_cap(const Model& m, HalfEdgeId p, bool forward_from_p, FaceId cap) {
+    HalfEdgeId h = p;
+    for (std::size_t guard = loop_half_edges(m, m.half_edge(p).loop).size(); guard > 0; --guard) {
+        h = forward_from_p ? m.half_edge(h).next : m.half_edge(h).prev;
+        if (h == p)
+            return {};
+        const EdgeId e = m.half_edge(h).edge;
+        if (!detail::model_edge(m, e))
+            continue;
+        const std::vector<FaceId> fs = edge_faces(m, e);
+        if (std::find(fs.begin(), fs.end(), cap) != fs.end())
+            return {};
+        return e;
+    }
+    return {};
+}
+
+}  // namespace
+
+std::vector<TangentialIntersection> tangential_intersections(
+    const Model& m, std::span<const SmallVertexAngle> small_angles, const Tolerance& tol) {
+    detail::DihedralCache dihedral(m, tol);
+    std::vector<TangentialIntersection> out;
+    std::vector<bool> found(m.edge_capacity(), false);
+    for (const SmallVertexAngle& s : small_angles) {
+        // Step 2: the face across either edge of the cap at the vertex, at 90 degrees.
+        for (const bool incoming : {true, false}) {
+            const HalfEdgeId h = incoming ? s.incoming : s.outgoing;
+            const EdgeId e = m.half_edge(h).edge;
+            const auto p = partner(m, h);
+            if (!p || !detail::model_edge(m, e))
+                continue;
+            const FaceId side = face_of(m, *p);
+            const auto d = dihedral(e);
+            if (side == s.face || !d || !detail::near_degrees(*d, 90.0))
+                continue;
+            // The partner runs the other way: the vertex is at its start when h came in.
+            const EdgeId t = edge_off_cap(m, *p, !incoming, s.face);
+            if (!t.valid() || found[t.index()])
+                continue;
+            // Step 4: a tangential intersection has a dihedral angle of 180 degrees.
+            const auto dt = dihedral(t);
+            if (!dt || !detail::near_degrees(*dt, 180.0))
+                continue;
+            found[t.index()] = true;
+            out.push_back({t, s.face, s.vertex, side, s.degrees, *dt});
+        }
+    }
+    std::sort(out.begin(), out.end(),
+              [](const TangentialIntersection& a, const TangentialIntersection& b) {
+                  return a.edge < b.edge;
+              });
+    return out;
+}
+
+}  // namespace brepscope::analysis

@@ -1,0 +1,324 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "brepscope/analysis/blend_groups.hpp"
+#include "brepscope/analysis/negative_metrics.hpp"
+#include "brepscope/analysis/small_features.hpp"
+#include "brepscope/kernel/topology/builders.hpp"
+#include "brepscope/kernel/topology/maximal_view.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
+
+using namespace brepscope;
+using namespace brepscope::topology;
+using namespace brepscope::analysis;
+
+namespace {
+
+Tolerance tolerance() {
+    return Tolerance(1e-7, 1e-9, 1e-9);
+}
+
+Frame tilted() {
+    return Frame(Point3(3.0, -2.0, 7.5), Vector3(0.3, -0.4, 0.866), Vector3(1.0, 0.2, 0.1));
+}
+
+struct Analysed {
+    Model model;
+    NegativeMetricsResult file, maximal;
+};
+
+// The negative metrics of the model's first solid on both views.
+NegativeMetricsResult negative_of(const Model& m, double size, bool maximal) {
+    const Tolerance tol = tolerance();
+    const auto diags = validate_for_complexity(m, tol);
+    NegativeOptions o;
+    o.element_size = size;
+    o.tolerance = tol;
+    const SolidId solid = *m.solids().begin();
+    if (!maximal) {
+        const Provenance prov(m);
+        return compute_negative_metrics(m, solid, prov, solid, diags, o);
+    }
+    const MaximalView v = maximal_view(m, tol);
+    const Provenance prov(m, v);
+    return compute_negative_metrics(v.model, *v.model.solids().begin(), prov, solid, diags, o);
+}
+
+std::size_t count_kind(const std::vector<NegativeItem>& items, const std::string& kind) {
+    return static_cast<std::size_t>(std::count_if(
+        items.begin(), items.end(), [&](const NegativeItem& i) { return i.kind == kind; }));
+}
+
+// A rectangle w × h with the corners listed (0: (w,0), 1: (w,h), 2: (0,h), 3: (0,0))
+// rounded with radius r, counter-clockwise.
+ProfileLoop rounded_rectangle(double w, double h, double r, std::vector<int> rounded) {
+    auto is = [&](int c) { return std::find(rounded.begin(), rounded.end(), c) != rounded.end(); };
+    ProfileLoop p;
+    const Point2 corner[4] = {{w, 0}, {w, h}, {0, h}, {0, 0}};
+    const Point2 in_dir[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};  // direction arriving
+    // Walk the corners from the origin: each corner contributes its entry point (a line
+    // starts there) and, when rounded, an arc to its exit point.
+    for (int i = 0; i < 4; ++i) {
+        const int k = (3 + i) % 4;
+        const Point2 at = corner[k];
+        const Point2 din = in_dir[k], dout = in_dir[(k + 1) % 4];
+        if (is(k)) {
+            p.push_back(arc_from(at - r * din, at - r * din + r * dout, true));
+            p.push_back(line_from(at + r * dout));
+        } else {
+            p.push_back(line_from(at));
+        }
+    }
+    return p;
+}
+
+}  // namespace
+
+TEST_CASE("negative metrics: a cube has nothing to count at a fine size", "[negative]") {
+    Model m;
+    make_box(m, tilted(), 10.0, 10.0, 10.0);
+    for (const bool maximal : {false, true}) {
+        const auto r = negative_of(m, 2.0, maximal);
+        CHECK(r.counts().sum() == 0);
+        CHECK(r.unmeasured.empty());
+    }
+    // At size 50 the limit is 10: every edge (length 10) and every face (4A/P = 10) is small,
+    // "less than or equal"; the faces' loops are single.
+    const auto big = negative_of(m, 50.0, true);
+    CHECK(big.small_edges.size() == 12);
+    CHECK(big.small_faces.size() == 6);
+    CHECK(big.close_loops.empty());
+    REQUIRE_FALSE(big.small_faces.empty());
+    CHECK(*big.small_faces.front().value == Approx(10.0).epsilon(1e-6));
+    const auto bigger_than = negative_of(m, 49.9, true);
+    CHECK(bigger_than.small_edges.empty());
+    CHECK(bigger_than.small_faces.empty());
+}
+
+TEST_CASE("negative metrics: a tiny edge and sliver faces at the stated size and just above",
+          "[negative]") {
+    Model m;
+    make_box(m, tilted(), 10.0, 8.0, 0.3);
+    // Edges of 0.3 count when size/5 >= 0.3.
+    const auto at = negative_of(m, 1.5, true);
+    CHECK(at.small_edges.size() == 4);
+    for (const auto& it : at.small_edges)
+        CHECK(*it.value == Approx(0.3).epsilon(1e-9));
+    const auto fine = negative_of(m, 1.49, true);
+    CHECK(fine.small_edges.empty());
+    // Side faces 10 × 0.3 and 8 × 0.3: 4A/P = 12/20.6 and 9.6/16.6.
+    const double rh_long = 4.0 * 3.0 / 20.6, rh_short = 4.0 * 2.4 / 16.6;
+    const auto slivers = negative_of(m, 5.0 * rh_long, true);
+    CHECK(slivers.small_faces.size() == 4);  // rh_short < rh_long
+    const auto only_short = negative_of(m, 5.0 * (0.5 * (rh_long + rh_short)), true);
+    CHECK(only_short.small_faces.size() == 2);
+    for (const auto& it : only_short.small_faces)
+        CHECK(*it.value == Approx(rh_short).epsilon(1e-6));
+}
+
+TEST_CASE("negative metrics: a wedge with a 15 degree edge has three bad angles", "[negative]") {
+    Model m;
+    const double a = 15.0 * std::numbers::pi / 180.0;
+    const ProfileLoop tri = {line_from({0, 0}), line_from({10, 0}),
+                             line_from({0, 10 * std::tan(a)})};
+    // Angles 90 at the origin, 15 at (10, 0), 75 at the top.
+    const ProfileLoop loops[] = {tri};
+    make_extrusion(m, tilted(), loops, 4.0);
+    for (const bool maximal : {false, true}) {
+        const auto r = negative_of(m, 2.0, maximal);
+        INFO("maximal " << maximal);
+        CHECK(r.bad_angles.size() == 3);
+        CHECK(count_kind(r.bad_angles, "vertex_angle") == 2);
+        CHECK(count_kind(r.bad_angles, "dihedral_angle") == 1);
+        for (const auto& it : r.bad_angles)
+            CHECK(*it.value == Approx(15.0).epsilon(1e-6));
+        CHECK(r.blend_groups.empty());
+        CHECK(r.tangential_intersections.empty());
+    }
+}
+
+TEST_CASE("negative metrics: two holes closer than size/5 make one close loop per face",
+          "[negative]") {
+    Model m;
+    const ProfileLoop outer = {line_from({0, 0}), line_from({20, 0}), line_from({20, 10}),
+                               line_from({0, 10})};
+    // Circles of radius 2 about (6, 5) and (10.5, 5): 0.5 apart.
+    const ProfileLoop h1 = {arc_from({8, 5}, {6, 5})};
+    const ProfileLoop h2 = {arc_from({12.5, 5}, {10.5, 5})};
+    const ProfileLoop loops[] = {outer, h1, h2};
+    make_extrusion(m, tilted(), loops, 1.0);
+    for (const bool maximal : {false, true}) {
+        INFO("maximal " << maximal);
+        // Limit 0.6: the holes on the top and bottom faces; the holes' rims are 1 apart.
+        const auto r = negative_of(m, 3.0, maximal);
+        REQUIRE(r.close_loops.size() == 2);
+        for (const auto& it : r.close_loops) {
+            CHECK(*it.value == Approx(0.5).epsilon(1e-6));
+            CHECK(it.kind == "loops");
+        }
+        CHECK(negative_of(m, 2.45, maximal).close_loops.empty());
+        // Limit 1.2: each hole's cylinder band (one loop over its seam) has rims 1 apart.
+        const auto wide = negative_of(m, 6.0, maximal);
+        CHECK(wide.close_loops.size() == 4);
+        CHECK(count_kind(wide.close_loops, "band_rims") == 2);
+    }
+}
+
+TEST_CASE("negative metrics: rounded corners are blend groups", "[negative][blend]") {
+    const Tolerance tol = tolerance();
+    SECTION("one rounded corner: one group") {
+        Model m;
+        const ProfileLoop loops[] = {rounded_rectangle(10, 6, 2, {1})};
+        make_extrusion(m, tilted(), loops, 3.0);
+        for (const bool maximal : {false, true}) {
+            const auto r = negative_of(m, 2.0, maximal);
+            REQUIRE(r.blend_groups.size() == 1);
+            CHECK(*r.blend_groups[0].value == 1.0);
+        }
+        // The blend face is the cylinder; its opposite edge is the other tangent line, with
+        // the normals a quarter turn apart.
+        std::vector<FaceId> faces(m.faces().begin(), m.faces().end());
+        const auto blends = detect_blend_faces(m, faces, tol);
+        REQUIRE(blends.size() == 1);
+        CHECK(std::holds_alternative<CylindricalSurface>(m.face_surface(blends[0].face)));
+        CHECK(blends[0].normal_angle == Approx(90.0).epsilon(1e-6));
+        CHECK(blends[0].opposite_dihedral == Approx(180.0).epsilon(1e-6));
+        CHECK(std::holds_alternative<Line>(m.curve(m.edge(blends[0].opposite).curve)));
+    }
+    SECTION("two separate rounded corners: two groups") {
+        Model m;
+        const ProfileLoop loops[] = {rounded_rectangle(10, 6, 2, {0, 2})};
+        make_extrusion(m, tilted(), loops, 3.0);
+        for (const bool maximal : {false, true})
+            CHECK(negative_of(m, 2.0, maximal).blend_groups.size() == 2);
+    }
+    SECTION("two tangent quarter rounds in a row: one group of two faces") {
+        Model m;
+        // (0,0) -> (10,0), a quarter of radius 2 about (10,2), a quarter of radius 3 about
+        // (9,2), then back along y = 5 and x = 0. The rounds meet tangentially at (12, 2).
+        const ProfileLoop p = {line_from({0, 0}), arc_from({10, 0}, {10, 2}),
+                               arc_from({12, 2}, {9, 2}), line_from({9, 5}), line_from({0, 5})};
+        const ProfileLoop loops[] = {p};
+        make_extrusion(m, tilted(), loops, 3.0);
+        for (const bool maximal : {false, true}) {
+            const auto r = negative_of(m, 2.0, maximal);
+            REQUIRE(r.blend_groups.size() == 1);
+            CHECK(*r.blend_groups[0].value == 2.0);
+        }
+    }
+    SECTION("a stadium's half rounds (normals half a turn apart)") {
+        Model m;
+        const ProfileLoop p = {line_from({0, 0}), arc_from({10, 0}, {10, 2}), line_from({10, 4}),
+                               arc_from({0, 4}, {0, 2})};
+        const ProfileLoop loops[] = {p};
+        make_extrusion(m, tilted(), loops, 3.0);
+        std::vector<FaceId> faces(m.faces().begin(), m.faces().end());
+        const auto blends = detect_blend_faces(m, faces, tol);
+        REQUIRE(blends.size() == 2);
+        for (const auto& b : blends)
+            CHECK(b.normal_angle == Approx(180.0).epsilon(1e-6));
+        CHECK(negative_of(m, 2.0, true).blend_groups.size() == 2);
+    }
+    SECTION("a plain cylinder and a box have no blends") {
+        Model m;
+        make_cylinder(m, tilted(), 3.0, 5.0);
+        make_box(m, Frame(), 1, 2, 3);
+        std::vector<FaceId> faces(m.faces().begin(), m.faces().end());
+        CHECK(detect_blend_faces(m, faces, tol).empty());
+    }
+}
+
+TEST_CASE("negative metrics: the validator's flagged entities are the bad definitions",
+          "[negative]") {
+    Model m;
+    make_box(m, Frame(), 10.0, 10.0, 10.0);
+    CHECK(negative_of(m, 2.0, false).bad_definitions.empty());
+    // Inject two problems: one vertex moved off its edges' ends, one face's surface moved.
+    const VertexId v = *m.vertices().begin();
+    m.raw(v).point += Vector3(0.5, 0.0, 0.0);
+    FaceId top;
+    for (const FaceId f : m.faces()) {
+        const auto& s = m.face_surface(f);
+        if (const auto* pl = std::get_if<Plane>(&s); pl && pl->frame().origin().z() > 5.0)
+            top = f;
+    }
+    REQUIRE(top.valid());
+    m.raw(m.face(top).surface) =
+        Plane(Frame(Point3(0, 0, 10.7), Vector3::UnitZ(), Vector3::UnitX()));
+    const auto r = negative_of(m, 2.0, false);
+    std::vector<std::string> kinds;
+    for (const auto& it : r.bad_definitions) {
+        kinds.push_back(it.kind);
+        CHECK(it.at.has_value());
+    }
+    INFO([&] {
+        std::string s;
+        for (const auto& it : r.bad_definitions)
+            s += it.kind + " " + it.message + "\n";
+        return s;
+    }());
+    CHECK(std::count(kinds.begin(), kinds.end(), "vertex_off_curve") == 1);
+    // The moved surface puts its 4 edges off it (one finding per edge: edge_off_surface).
+    CHECK(std::count(kinds.begin(), kinds.end(), "edge_off_surface") == 4);
+    CHECK(r.bad_definitions.size() == 5);
+}
+
+TEST_CASE("negative metrics: small counts never decrease as the element size grows", "[negative]") {
+    Model m;
+    const ProfileLoop outer = rounded_rectangle(20, 10, 1.5, {0, 1, 2, 3});
+    const ProfileLoop h1 = {arc_from({8, 5}, {6, 5})};
+    const ProfileLoop h2 = {arc_from({12.5, 5}, {10.5, 5})};
+    const ProfileLoop loops[] = {outer, h1, h2};
+    make_extrusion(m, tilted(), loops, 0.8);
+    std::size_t e = 0, f = 0, l = 0;
+    for (const double size : {0.5, 1.0, 2.0, 2.5, 3.0, 4.0, 6.0, 10.0, 20.0, 60.0, 200.0}) {
+        const auto r = negative_of(m, size, true);
+        INFO("size " << size);
+        CHECK(r.small_edges.size() >= e);
+        CHECK(r.small_faces.size() >= f);
+        CHECK(r.close_loops.size() >= l);
+        e = r.small_edges.size();
+        f = r.small_faces.size();
+        l = r.close_loops.size();
+    }
+    CHECK(e > 0);
+    CHECK(f > 0);
+    CHECK(l > 0);
+}
+
+TEST_CASE("negative metrics: invariant under rigid motion and uniform scaling", "[negative]") {
+    auto build = [](const Frame& frame, double s) {
+        Model m;
+        const ProfileLoop outer = rounded_rectangle(20 * s, 10 * s, 1.5 * s, {0, 2});
+        const ProfileLoop h1 = {arc_from(Point2(8, 5) * s, Point2(6, 5) * s)};
+        const ProfileLoop h2 = {arc_from(Point2(12.5, 5) * s, Point2(10.5, 5) * s)};
+        const ProfileLoop wedge = {line_from(Point2(15, 2) * s), line_from(Point2(18, 2) * s),
+                                   line_from(Point2(15, 2.6) * s)};
+        const ProfileLoop loops[] = {outer, h1, h2, wedge};
+        make_extrusion(m, frame, loops, 0.8 * s);
+        return m;
+    };
+    auto signature = [](const NegativeMetricsResult& r) {
+        const auto c = r.counts();
+        return std::vector<std::size_t>{
+            r.small_edges.size(), r.small_faces.size(), r.close_loops.size(),      c.bad_angles,
+            c.bad_definitions,    c.blend_groups,       c.tangential_intersections};
+    };
+    const Model base = build(Frame(), 1.0);
+    const Model moved = build(tilted(), 1.0);
+    const Model scaled = build(tilted(), 7.0);
+    for (const double size : {1.0, 3.0, 8.0}) {
+        for (const bool maximal : {false, true}) {
+            INFO("size " << size << " maximal " << maximal);
+            const auto a = negative_of(base, size, maximal);
+            CHECK(signature(a) == signature(negative_of(moved, size, maximal)));
+            CHECK(signature(a) == signature(negative_of(scaled, 7.0 * size, maximal)));
+            CHECK(a.bad_angles.size() == 3);
+            CHECK(a.blend_groups.size() == 2);
+        }
+    }
+}
