@@ -6,6 +6,7 @@ brepscope_library(brepscope_analysis analysis SOURCES
   src/complexity_combination.cpp
   # Negative metrics (Section 3.2) with per-item explanations, and the per-solid report.
   src/blend_groups.cpp
+  src/complexity_report.cpp
   src/negative_metrics.cpp
   src/negative_provenance.cpp
   src/small_features.cpp

@@ -14,14 +14,6 @@
 
 namespace brepscope::cli {
 
-namespace {
-
-using topology::Model;
-
-// Points sampled per edge for the bounding box: the curve's ends and interior points, so
-// an arc bulging past its vertices is included (exact boxes come with the measures issue).
-constexpr int kBoxSamplesPerEdge = 9;
-
 std::string json_number(double v) {
     if (!std::isfinite(v))
         return "null";
@@ -65,6 +57,14 @@ std::string json_string(std::string_view s) {
     return o;
 }
 
+namespace {
+
+using topology::Model;
+
+// Points sampled per edge for the bounding box: the curve's ends and interior points, so
+// an arc bulging past its vertices is included (exact boxes come with the measures issue).
+constexpr int kBoxSamplesPerEdge = 9;
+
 struct Box {
     Point3 lo = Point3::Constant(std::numeric_limits<double>::infinity());
     Point3 hi = Point3::Constant(-std::numeric_limits<double>::infinity());
@@ -95,6 +95,8 @@ Box solid_box(const Model& m, topology::SolidId solid, const Transform& placemen
     }
     return b;
 }
+
+}  // namespace
 
 std::string file_json(const step::ImportResult& r) {
     std::string o = "{";
@@ -212,8 +214,6 @@ void file_text(const step::ImportResult& r, std::ostream& out) {
     if (r.suppressed_diagnostics)
         out << "  (" << r.suppressed_diagnostics << " more diagnostics)\n";
 }
-
-}  // namespace
 
 int run_info(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     bool json = false, mm = false;

@@ -2,7 +2,9 @@
 #include <string_view>
 #include <vector>
 
+#include "analyze.hpp"
 #include "brepscope/kernel/version.hpp"
+#include "complexity.hpp"
 #include "demo.hpp"
 #include "info.hpp"
 
@@ -14,6 +16,12 @@ commands:
   demo          run a short self-check of the geometry kernel
   info FILE...  read STEP files and print units, tolerance and per-solid counts
                 (--json: one JSON object per file; --mm: lengths in millimetres)
+  complexity FILE... --element-size S
+                meshing complexity C of each solid with its base and negative metrics
+                and every counted item (--view maximal|file, --json, --all, --timing)
+  analyze FILE...
+                info and complexity together (element size: --element-size S, default
+                1/50 of the part's diagonal)
   --version     print the version
   --help        print this help
 )";
@@ -37,6 +45,11 @@ int main(int argc, char** argv) {
     if (cmd == "info") {
         const std::vector<std::string_view> args(argv + 2, argv + argc);
         return brepscope::cli::run_info(args, std::cout, std::cerr);
+    }
+    if (cmd == "complexity" || cmd == "analyze") {
+        const std::vector<std::string_view> args(argv + 2, argv + argc);
+        return cmd == "complexity" ? brepscope::cli::run_complexity(args, std::cout, std::cerr)
+                                   : brepscope::cli::run_analyze(args, std::cout, std::cerr);
     }
     if (cmd == "demo") {
         return brepscope::cli::run_demo(std::cout);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/analysis/blend_groups.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
@@ -18,26 +19,6 @@ namespace brepscope::analysis {
 using namespace topology;
 
 namespace {
-
-struct SolidScope {
-    std::vector<FaceId> faces;
-    std::vector<EdgeId> edges;  ///< distinct, ascending
-};
-
-SolidScope scope_of(const Model& m, SolidId solid) {
-    SolidScope s;
-    for (const ShellId sh : solid_shells(m, solid)) {
-        for (const FaceId f : shell_faces(m, sh)) {
-            s.faces.push_back(f);
-            for (const EdgeId e : face_edges(m, f))
-                s.edges.push_back(e);
-        }
-    }
-    std::sort(s.faces.begin(), s.faces.end());
-    std::sort(s.edges.begin(), s.edges.end());
-    s.edges.erase(std::unique(s.edges.begin(), s.edges.end()), s.edges.end());
-    return s;
-}
 
 bool bad_angle(double degrees) {
     return degrees < kSmallAngleDegrees || degrees > kLargeAngleDegrees;
@@ -174,17 +155,19 @@ NegativeMetricsResult compute_negative_metrics(const Model& m, SolidId solid,
                                                const NegativeOptions& options) {
     const Tolerance& tol = options.tolerance;
     const double limit = kSmallFeatureFraction * options.element_size;
-    const SolidScope scope = scope_of(m, solid);
+    const std::vector<FaceId> faces = solid_faces(m, solid);
+    const std::vector<EdgeId> edges = solid_model_edges(m, solid);
     NegativeMetricsResult r;
 
     // 3.2.1
-    r.small_edges = small_edges(m, scope.edges, limit, prov, tol);
-    r.small_faces = small_faces(m, scope.faces, limit, prov, tol, r.unmeasured);
-    r.close_loops = close_loops(m, scope.faces, limit, prov, tol);
+    EdgeLengths lengths(m);
+    r.small_edges = small_edges(m, edges, limit, prov, tol, lengths);
+    r.small_faces = small_faces(m, faces, limit, prov, tol, lengths, r.unmeasured);
+    r.close_loops = close_loops(m, faces, limit, prov, tol);
 
     // 3.2.2: vertex angles per (face, vertex use), then dihedral angles per edge.
     std::vector<SmallVertexAngle> small_angles;
-    for (const FaceId f : scope.faces) {
+    for (const FaceId f : faces) {
         for (const LoopId l : face_loops(m, f)) {
             for (const measures::VertexAngle& a : measures::loop_vertex_angles(m, l, tol)) {
                 if (!bad_angle(a.degrees))
@@ -204,7 +187,7 @@ NegativeMetricsResult compute_negative_metrics(const Model& m, SolidId solid,
             }
         }
     }
-    for (const EdgeId e : scope.edges) {
+    for (const EdgeId e : edges) {
         if (!detail::model_edge(m, e))
             continue;
         const auto d = measures::dihedral_angle(m, e, tol);
@@ -225,7 +208,7 @@ NegativeMetricsResult compute_negative_metrics(const Model& m, SolidId solid,
     r.bad_definitions = bad_definition_items(prov.file_model(), file_solid, file_diagnostics);
 
     // 3.2.4
-    const std::vector<BlendFace> blends = detect_blend_faces(m, scope.faces, tol);
+    const std::vector<BlendFace> blends = detect_blend_faces(m, faces, tol);
     for (const std::vector<FaceId>& g : group_blend_faces(m, blends)) {
         NegativeItem it;
         for (const FaceId f : g)

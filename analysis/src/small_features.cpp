@@ -17,6 +17,10 @@ using namespace topology;
 
 namespace {
 
+// Gauss points per direction of the screening pass of the small-face test (the full rule
+// has measures::kDefaultGaussPoints).
+constexpr int kScreeningGaussPoints = 4;
+
 bool within_limit(double value, double limit, const Tolerance& tol) {
     return value <= limit || tol.same_length(value, limit);
 }
@@ -55,13 +59,35 @@ measures::Box3 boundary_box(const Model& m, const FaceBoundary& b, const Toleran
 
 }  // namespace
 
+EdgeLengths::EdgeLengths(const Model& m) : model_(m), length_(m.edge_capacity(), -1.0) {}
+
+double EdgeLengths::operator()(EdgeId e) {
+    double& l = length_[e.index()];
+    if (l < 0.0)
+        l = measures::edge_length(model_, e);
+    return l;
+}
+
+double EdgeLengths::face_perimeter(FaceId f) {
+    double p = 0.0;
+    for (const LoopId l : face_loops(model_, f)) {
+        for (const HalfEdgeId h : loop_half_edges(model_, l)) {
+            const EdgeId e = model_.half_edge(h).edge;
+            if (!is_seam(model_, e))
+                p += (*this)(e);
+        }
+    }
+    return p;
+}
+
 std::vector<NegativeItem> small_edges(const Model& m, std::span<const EdgeId> edges, double limit,
-                                      const Provenance& prov, const Tolerance& tol) {
+                                      const Provenance& prov, const Tolerance& tol,
+                                      EdgeLengths& lengths) {
     std::vector<NegativeItem> out;
     for (const EdgeId e : edges) {
         if (is_seam(m, e) || is_degenerate(m, e))
             continue;
-        const double len = measures::edge_length(m, e);
+        const double len = lengths(e);
         if (!within_limit(len, limit, tol))
             continue;
         NegativeItem it;
@@ -76,16 +102,31 @@ std::vector<NegativeItem> small_edges(const Model& m, std::span<const EdgeId> ed
 
 std::vector<NegativeItem> small_faces(const Model& m, std::span<const FaceId> faces, double limit,
                                       const Provenance& prov, const Tolerance& tol,
-                                      std::vector<NegativeItem>& unmeasured) {
+                                      EdgeLengths& lengths, std::vector<NegativeItem>& unmeasured) {
     std::vector<NegativeItem> out;
+    // The default relative chordal deviation, resolved once for the model instead of once per
+    // face (face_mass_properties measures the model for it on every call).
+    measures::MassOptions mass;
+    mass.tessellation.chordal_deviation = mass.relative_chordal_deviation * measures::model_size(m);
+    measures::MassOptions coarse = mass;
+    coarse.gauss_points = kScreeningGaussPoints;
     for (const FaceId f : faces) {
-        const double perimeter = measures::face_perimeter(m, f, measures::Seams::exclude);
+        const double perimeter = lengths.face_perimeter(f);
         // No boundary but seams and poles (a whole sphere or torus): ACIS's face has no
         // edges, P = 0 and the hydraulic radius is unbounded; never small.
         if (tol.is_zero(perimeter))
             continue;
         const FaceId one[] = {f};
-        const measures::MassProperties mp = measures::face_mass_properties(m, one, tol);
+        // A low-order rule first: its error estimate (the difference to a rule two points
+        // lower) settles most faces far from the limit; the others, and every face counted,
+        // get the full rule.
+        measures::MassProperties mp = measures::face_mass_properties(m, one, tol, coarse);
+        if (mp.ok()) {
+            const double lo = 4.0 * (mp.area - mp.area_error) / perimeter;
+            if (lo > limit && !tol.same_length(lo, limit))
+                continue;
+        }
+        mp = measures::face_mass_properties(m, one, tol, mass);
         NegativeItem it;
         it.entities = {{EntityKind::face, f.value()}};
         it.step_ids = prov.step_ids(it.entities);

@@ -14,17 +14,32 @@ namespace brepscope::analysis {
 /// (= element size / 5). A value within tol.linear of the limit counts ("less than or
 /// equal").
 
+/// Edge lengths (measures::edge_length), each measured once: B-spline arc lengths are
+/// costly and every edge is needed by the small-edge test and by two faces' perimeters.
+class EdgeLengths {
+  public:
+    explicit EdgeLengths(const topology::Model& model);
+    double operator()(topology::EdgeId e);
+    /// measures::face_perimeter(model, f, Seams::exclude) from the cached lengths.
+    double face_perimeter(topology::FaceId f);
+
+  private:
+    const topology::Model& model_;
+    std::vector<double> length_;  ///< by edge index; negative: not measured yet
+};
+
 /// Model edges (seams and degenerate edges excluded) of length <= limit.
 std::vector<NegativeItem> small_edges(const topology::Model& model,
                                       std::span<const topology::EdgeId> edges, double limit,
-                                      const Provenance& provenance, const Tolerance& tol);
+                                      const Provenance& provenance, const Tolerance& tol,
+                                      EdgeLengths& lengths);
 
 /// Faces whose hydraulic radius 4A/P (P: boundary length without seams) is <= limit. Faces
 /// whose area cannot be measured go to `unmeasured`.
 std::vector<NegativeItem> small_faces(const topology::Model& model,
                                       std::span<const topology::FaceId> faces, double limit,
                                       const Provenance& provenance, const Tolerance& tol,
-                                      std::vector<NegativeItem>& unmeasured);
+                                      EdgeLengths& lengths, std::vector<NegativeItem>& unmeasured);
 
 /// One boundary of a face as ACIS would see it: a loop, or one side of a loop that runs over
 /// a seam twice (a seam splits a periodic band's two boundaries into one loop; see

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <iosfwd>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "brepscope/analysis/topology_view.hpp"
+
+namespace brepscope::step {
+struct ImportResult;
+}
+
+namespace brepscope::cli {
+
+/// Options shared by `complexity` and `analyze`.
+struct ComplexityCliOptions {
+    /// Model units; nullopt: the command's default (complexity requires it).
+    std::optional<double> element_size;
+    analysis::TopologyView view = analysis::TopologyView::maximal;
+    bool json = false;
+    bool all = false;     ///< every item, not the first few
+    bool timing = false;  ///< add analysis seconds (makes output vary between runs)
+    std::vector<std::string_view> files;
+};
+
+/// Parses `FILE... [--element-size S] [--view maximal|file] [--json] [--all] [--timing]`;
+/// on a usage error writes the message to `err` and returns nullopt.
+std::optional<ComplexityCliOptions> parse_complexity_args(std::span<const std::string_view> args,
+                                                          std::string_view command,
+                                                          std::ostream& err);
+
+/// When `analyze` is given no element size: this fraction of the bounding-box diagonal of
+/// the file's model (about 50 elements along the part's longest extent), so the default
+/// scales with the part.
+inline constexpr double kDefaultElementSizeFraction = 1.0 / 50.0;
+
+/// The complexity of every placed solid of an imported file, as JSON (one object) or text.
+/// Returns false when some solid could not be analysed (the error is in the output).
+bool complexity_json(const step::ImportResult& r, double element_size,
+                     const ComplexityCliOptions& o, std::string& json);
+bool complexity_text(const step::ImportResult& r, double element_size,
+                     const ComplexityCliOptions& o, std::ostream& out);
+
+/// `brepscope complexity FILE... --element-size S [--view maximal|file] [--json] [--all]`.
+/// Exit codes as for info: 0 ok, 1 some file unreadable (or a solid not analysable), 2 usage.
+int run_complexity(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+
+/// Reads each file and prints its complexity (after its info when `with_info`).
+int run_complexity_files(const ComplexityCliOptions& o, bool with_info, std::ostream& out,
+                         std::ostream& err);
+
+}  // namespace brepscope::cli
