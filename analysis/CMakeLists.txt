@@ -1,9 +1,13 @@
 # Meshing-complexity metrics and cyclic-symmetry analysis; kernel, and CGAL where needed
 # (kept to few translation units).
 brepscope_library(brepscope_analysis analysis SOURCES
+  src/axis_frame.cpp
+  src/axis_proposal.cpp
   src/base_metrics.cpp
   src/cartesian_edges.cpp
   src/complexity_combination.cpp
+  src/cyclic_faces.cpp
+  src/pattern.cpp
   # Negative metrics (Section 3.2) with per-item explanations, and the per-solid report.
   src/blend_groups.cpp
   src/complexity_report.cpp
@@ -13,6 +17,7 @@ brepscope_library(brepscope_analysis analysis SOURCES
   src/tangential_intersections.cpp
   src/rank_correlation.cpp
   src/rotation_match.cpp
+  src/symmetry.cpp
   src/sweep_detection.cpp
   src/topology_view.cpp
   src/viewed_model.cpp

@@ -7,6 +7,7 @@
 #include "complexity.hpp"
 #include "demo.hpp"
 #include "info.hpp"
+#include "symmetry.hpp"
 
 namespace {
 
@@ -22,6 +23,9 @@ commands:
   analyze FILE...
                 info and complexity together (element size: --element-size S, default
                 1/50 of the part's diagonal)
+  symmetry FILE... [--axis ox,oy,oz,dx,dy,dz|auto] [--json]
+                cyclic symmetry about an axis (default z): face classes, groups,
+                patterns, interactions, area fractions
   --version     print the version
   --help        print this help
 )";
@@ -50,6 +54,10 @@ int main(int argc, char** argv) {
         const std::vector<std::string_view> args(argv + 2, argv + argc);
         return cmd == "complexity" ? brepscope::cli::run_complexity(args, std::cout, std::cerr)
                                    : brepscope::cli::run_analyze(args, std::cout, std::cerr);
+    }
+    if (cmd == "symmetry") {
+        const std::vector<std::string_view> args(argv + 2, argv + argc);
+        return brepscope::cli::run_symmetry(args, std::cout, std::cerr);
     }
     if (cmd == "demo") {
         return brepscope::cli::run_demo(std::cout);
