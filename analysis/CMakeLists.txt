@@ -8,6 +8,13 @@ brepscope_library(brepscope_analysis analysis SOURCES
   src/complexity_combination.cpp
   src/cyclic_faces.cpp
   src/pattern.cpp
+  # Negative metrics (Section 3.2) with per-item explanations, and the per-solid report.
+  src/blend_groups.cpp
+  src/complexity_report.cpp
+  src/negative_metrics.cpp
+  src/negative_provenance.cpp
+  src/small_features.cpp
+  src/tangential_intersections.cpp
   src/rank_correlation.cpp
   src/rotation_match.cpp
   src/symmetry.cpp
