@@ -165,7 +165,8 @@ std::filesystem::path temp_dir() {
 }
 
 // A 10 × 8 × 0.3 plate with one rounded corner and a 15-degree notch, written as STEP.
-std::filesystem::path plate_file() {
+// Each test case writes its own file: CTest runs test cases in parallel.
+std::filesystem::path plate_file(const std::string& name) {
     using namespace brepscope::topology;
     Model m;
     // (0,0) -> (8,0), a quarter round about (8, 2) to (10, 2), up to (10, 8), back to (0, 8).
@@ -176,7 +177,7 @@ std::filesystem::path plate_file() {
                                line_from({3, 3.8038475772933680})};
     const ProfileLoop loops[] = {outer, notch};
     make_extrusion(m, Frame(), loops, 0.3);
-    const auto p = temp_dir() / "plate.stp";
+    const auto p = temp_dir() / (name + ".stp");
     step::write(m, p);
     return p;
 }
@@ -206,7 +207,7 @@ void require_keys(const Json& j, std::initializer_list<const char*> keys) {
 }  // namespace
 
 TEST_CASE("complexity --json has the documented keys and explained items", "[cli][complexity]") {
-    const auto file = plate_file().string();
+    const auto file = plate_file("plate_json").string();
     // Size 1.5: the 0.3 edges are small (limit 0.3).
     const Run r = run({file, "--element-size", "1.5", "--json"});
     INFO(r.err);
@@ -273,7 +274,7 @@ TEST_CASE("complexity --json has the documented keys and explained items", "[cli
 }
 
 TEST_CASE("complexity text output and analyze", "[cli][complexity]") {
-    const auto file = plate_file().string();
+    const auto file = plate_file("plate_text").string();
     const Run r = run({file, "--element-size", "1.5"});
     REQUIRE(r.rc == 0);
     CHECK(r.out.find("C           ") != std::string::npos);
@@ -294,7 +295,7 @@ TEST_CASE("complexity text output and analyze", "[cli][complexity]") {
 }
 
 TEST_CASE("complexity rejects bad arguments with a message and exit code", "[cli][complexity]") {
-    const auto file = plate_file().string();
+    const auto file = plate_file("plate_args").string();
     struct Case {
         std::vector<std::string> args;
         int rc;
