@@ -1,9 +1,15 @@
 # Programs that need neither Google Benchmark nor anything optional come first.
 
-# Import time against the face count on generated parts, with fitted exponents, CSV and SVG.
-add_executable(brepscope_scaling scaling.cpp svg_plot.cpp)
-target_link_libraries(brepscope_scaling PRIVATE brepscope_step)
-brepscope_set_warnings(brepscope_scaling)
+# Import, complexity and symmetry time against the face count on the fixtures' parametric
+# parts, with fitted exponents, CSV and SVG.
+if(TARGET brepscope_fixtures)
+  add_executable(brepscope_scaling scaling.cpp svg_plot.cpp)
+  target_link_libraries(brepscope_scaling PRIVATE brepscope_step brepscope_analysis
+                        brepscope_fixtures)
+  brepscope_set_warnings(brepscope_scaling)
+else()
+  message(STATUS "fixtures not built (BREPSCOPE_BUILD_FIXTURES=OFF): brepscope_scaling is skipped")
+endif()
 
 # Side-by-side import against Open CASCADE, only when it is installed (its own folder, so
 # that the directory-wide definitions OCCT's CMake package adds stay there).
@@ -34,12 +40,15 @@ brepscope_set_warnings(brepscope_bench_measures)
 add_dependencies(brepscope_bench brepscope_bench_measures)
 
 # STEP import (parse + kernel model) throughput per corpus file and on generated parts.
-add_executable(brepscope_bench_import bench_import.cpp)
-target_link_libraries(brepscope_bench_import PRIVATE brepscope_step benchmark::benchmark)
-target_compile_definitions(brepscope_bench_import PRIVATE
-                           BREPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-brepscope_set_warnings(brepscope_bench_import)
-add_dependencies(brepscope_bench brepscope_bench_import)
+if(TARGET brepscope_fixtures)
+  add_executable(brepscope_bench_import bench_import.cpp)
+  target_link_libraries(brepscope_bench_import PRIVATE brepscope_step brepscope_fixtures
+                        benchmark::benchmark)
+  target_compile_definitions(brepscope_bench_import PRIVATE
+                             BREPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  brepscope_set_warnings(brepscope_bench_import)
+  add_dependencies(brepscope_bench brepscope_bench_import)
+endif()
 
 # Cyclic symmetry on generated blade rings and bolt circles of growing size.
 add_executable(brepscope_bench_symmetry bench_symmetry.cpp)

@@ -11,12 +11,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "bench_support.hpp"
+#include "brepscope/fixtures/families.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/export.hpp"
 #include "brepscope/step/import.hpp"
@@ -102,18 +104,30 @@ int main(int argc, char** argv) {
     for (const bench::InputFile& f : bench::step_files(bench::corpus_dir(BREPSCOPE_SOURCE_DIR)))
         inputs.push_back({f, true, 0});
 
-    // Generated parts: hole plates written by step::write into the temp folder.
+    // Generated parts from the fixtures library, written by step::write into the temp folder
+    // (a family not available yet is reported and left out).
     std::vector<fs::path> generated;
-    for (const int holes : {100, 1000}) {
+    const auto generate = [&](const std::string& name,
+                              const std::function<topology::Model()>& build) {
         topology::Model m;
-        bench::hole_plate(m, holes);
-        const std::string name = "hole_plate_" + std::to_string(holes) + ".stp";
+        try {
+            m = build();
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "%s not generated: %s\n", name.c_str(), e.what());
+            return;
+        }
         const fs::path path = fs::temp_directory_path() /
                               ("brepscope_bench_" + std::to_string(::getpid()) + "_" + name);
         step::write(m, path);
         generated.push_back(path);
         inputs.push_back({{name, path, static_cast<std::size_t>(fs::file_size(path))}, false, 0});
-    }
+    };
+    for (const int holes : {100, 1000})
+        generate("holed_plate_" + std::to_string(holes) + ".stp",
+                 [holes] { return fixtures::holed_plate(holes).build(); });
+    for (const int blades : {10, 100})
+        generate("blade_hub_" + std::to_string(blades) + ".stp",
+                 [blades] { return fixtures::blade_hub(blades).build(); });
 
     for (Input& in : inputs) {
         benchmark::RegisterBenchmark(("Import/" + in.file.name).c_str(), bm_import, &in)

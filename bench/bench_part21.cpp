@@ -20,10 +20,12 @@
 #include <string>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "brepscope/step/reader.hpp"
 
 namespace fs = std::filesystem;
 using namespace brepscope::step;
+namespace bench = brepscope::bench;
 
 namespace {
 
@@ -186,31 +188,15 @@ class SummaryReporter : public benchmark::ConsoleReporter {
     std::map<std::string, double> cpu_seconds;  // shows the parser's own cost on a busy machine
 };
 
-fs::path corpus_dir() {
-    if (const char* env = std::getenv("BREPSCOPE_CORPUS_DIR"))
-        return env;
-    return (fs::path(BREPSCOPE_SOURCE_DIR) / ".." / "shared" / "corpus" / "step")
-        .lexically_normal();
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
     std::vector<Input> inputs;
     std::error_code ec;
-    const fs::path dir = corpus_dir();
-    if (fs::is_directory(dir, ec)) {
-        for (const auto& e : fs::directory_iterator(dir)) {
-            const auto ext = e.path().extension().string();
-            if (ext == ".stp" || ext == ".step" || ext == ".STP" || ext == ".STEP")
-                inputs.push_back({e.path().filename().string(), e.path(),
-                                  static_cast<std::size_t>(e.file_size()), true});
-        }
-        std::sort(inputs.begin(), inputs.end(),
-                  [](const Input& a, const Input& b) { return a.name < b.name; });
-    } else {
-        std::fprintf(stderr, "corpus %s not found: synthetic file only\n", dir.c_str());
-    }
+    for (const bench::InputFile& f : bench::step_files(bench::corpus_dir(BREPSCOPE_SOURCE_DIR)))
+        inputs.push_back({f.name, f.path, f.bytes, true});
+    if (inputs.empty())
+        std::fprintf(stderr, "no corpus files: synthetic file only\n");
     // BREPSCOPE_SYNTHETIC_PATH keeps the synthetic file there (to profile or inspect it).
     const char* keep = std::getenv("BREPSCOPE_SYNTHETIC_PATH");
     const fs::path synthetic =

@@ -1,16 +1,13 @@
-// What several benchmark programs share: the corpus file list and the parts generated at
-// run time (until the fixtures library provides them).
+// What several benchmark programs share: where the corpus is and its STEP files.
 #pragma once
 
 #include <algorithm>
-#include <cmath>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include "brepscope/kernel/topology/builders.hpp"
 
 namespace brepscope::bench {
 
@@ -49,26 +46,6 @@ inline std::vector<InputFile> step_files(const std::filesystem::path& dir) {
     std::sort(files.begin(), files.end(),
               [](const InputFile& a, const InputFile& b) { return a.name < b.name; });
     return files;
-}
-
-/// A plate with `holes` through holes of radius 1 on a square grid of pitch 4 (the last row
-/// may be short), thickness 2: an extrusion of one outer rectangle and `holes` circles, so
-/// 6 + holes faces.
-inline topology::SolidId hole_plate(topology::Model& m, int holes) {
-    using topology::ProfileLoop;
-    constexpr double pitch = 4.0, radius = 1.0, thickness = 2.0;
-    const int cols =
-        std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(holes)))));
-    const int rows = std::max(1, (holes + cols - 1) / cols);
-    std::vector<ProfileLoop> loops;
-    loops.push_back({topology::line_from({0, 0}), topology::line_from({cols * pitch, 0}),
-                     topology::line_from({cols * pitch, rows * pitch}),
-                     topology::line_from({0, rows * pitch})});
-    for (int i = 0; i < holes; ++i) {
-        const Point2 c((i % cols + 0.5) * pitch, (i / cols + 0.5) * pitch);
-        loops.push_back({topology::arc_from(c + Point2(radius, 0), c)});
-    }
-    return topology::make_extrusion(m, Frame(), loops, thickness);
 }
 
 }  // namespace brepscope::bench

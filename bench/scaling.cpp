@@ -1,11 +1,16 @@
-// How the cost of each stage grows with the face count, on parts generated at run time:
-// a hole plate (10 … 10^4 through holes), each written with step::write and read back.
+// How the cost of each stage grows with the face count, on parts generated at run time by
+// the fixtures library: the holed plate (10 … 10^4 through holes) and the blade hub
+// (10 … 1000 NURBS blades), each written with step::write and read back with
+// import_part21 ("import"); then, on the imported solid, the base complexity metrics
+// (compute_base_metrics: maximal view, counts, Cartesian edges, sweep detection) and the
+// cyclic-symmetry analysis about z (analyze_symmetry). A stage whose run exceeds
+// --stage-limit CPU seconds is not run on the family's larger members.
 // Per part and stage: the best of a few repeats by wall and by CPU time (the machine is
 // shared; the minimum is the least disturbed run); then the power law t = c · faces^k
 // fitted by least squares on log t against log faces, over all sizes and over the sizes
 // with at least kAsymptoticFaces faces.
 //
-//   brepscope_scaling [--out DIR] [--max-faces N] [--min-time SECONDS]
+//   brepscope_scaling [--out DIR] [--max-faces N] [--min-time S] [--stage-limit S]
 //
 // Writes DIR/scaling.csv (family, parameter, faces, bytes, stage, wall and CPU seconds) and
 // DIR/scaling.svg (log-log plot with the fitted laws); prints the table and the exponents.
@@ -24,7 +29,9 @@
 #include <string>
 #include <vector>
 
-#include "bench_support.hpp"
+#include "brepscope/analysis/base_metrics.hpp"
+#include "brepscope/analysis/symmetry.hpp"
+#include "brepscope/fixtures/families.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/export.hpp"
 #include "brepscope/step/import.hpp"
@@ -51,13 +58,13 @@ struct Timing {
     double cpu = std::numeric_limits<double>::infinity();  // user + system of this process
 };
 
-// Best of at least three repeats and of as many as fit in `min_time` seconds (at most
-// 100), by wall time and, separately, by CPU time: on a shared machine the CPU time is the
-// steadier of the two.
+// Best of the repeats, by wall time and, separately, by CPU time: on a shared machine the
+// CPU time is the steadier of the two.
 Timing best_time(const std::function<void()>& work, double min_time) {
     Timing best;
     double total = 0.0;
-    for (int i = 0; (i < 3 || total < min_time) && i < 100; ++i) {
+    // At least three repeats and min_time, at most 100 repeats or 10 × min_time in all.
+    for (int i = 0; (i < 3 || total < min_time) && i < 100 && total < 10 * min_time; ++i) {
         const auto t0 = std::chrono::steady_clock::now();
         const double c0 = process_cpu_seconds();
         work();
@@ -74,7 +81,14 @@ Timing best_time(const std::function<void()>& work, double min_time) {
 struct Family {
     std::string name;
     std::vector<int> parameters;
-    std::function<void(topology::Model&, int)> build;
+    std::function<topology::Model(int)> build;
+};
+
+/// An analysis timed on the imported part; returns the faces it saw (kept alive so that the
+/// work is not optimised away).
+struct Stage {
+    std::string name;
+    std::function<std::size_t(const step::ImportResult&)> run;
 };
 
 struct Sample {
@@ -94,7 +108,9 @@ void print_sample(const Sample& s) {
 }
 
 int usage() {
-    std::fprintf(stderr, "usage: brepscope_scaling [--out DIR] [--max-faces N] [--min-time S]\n");
+    std::fprintf(stderr,
+                 "usage: brepscope_scaling [--out DIR] [--max-faces N] [--min-time S] "
+                 "[--stage-limit S]\n");
     return 2;
 }
 
@@ -102,7 +118,7 @@ int usage() {
 
 int main(int argc, char** argv) {
     fs::path out = ".";
-    double max_faces = 1e9, min_time = 0.3;
+    double max_faces = 1e9, min_time = 0.3, stage_limit = 5.0;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--out" && i + 1 < argc)
@@ -111,6 +127,8 @@ int main(int argc, char** argv) {
             max_faces = std::atof(argv[++i]);
         else if (a == "--min-time" && i + 1 < argc)
             min_time = std::atof(argv[++i]);
+        else if (a == "--stage-limit" && i + 1 < argc)
+            stage_limit = std::atof(argv[++i]);
         else
             return usage();
     }
@@ -118,17 +136,47 @@ int main(int argc, char** argv) {
     const std::vector<Family> families = {
         {"hole plate",
          {10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000},
-         [](topology::Model& m, int holes) { bench::hole_plate(m, holes); }},
+         [](int holes) { return fixtures::holed_plate(holes).build(); }},
+        {"blade hub",
+         {10, 20, 50, 100, 200, 500, 1000},
+         [](int blades) { return fixtures::blade_hub(blades).build(); }},
+    };
+    // Each stage runs on the imported model's first solid.
+    const std::vector<Stage> stages = {
+        {"complexity",
+         [](const step::ImportResult& r) {
+             analysis::BaseMetricsOptions o;
+             o.tolerance = r.tolerance;
+             const analysis::BaseMetricsResult m =
+                 analysis::compute_base_metrics(r.model, r.solids.front().solid, o);
+             return m.faces;
+         }},
+        {"symmetry",
+         [](const step::ImportResult& r) {
+             const analysis::PlacedSolid solids[] = {
+                 {r.solids.front().solid, Transform::Identity()}};
+             const analysis::ModelSymmetry m =
+                 analysis::analyze_symmetry(r.model, solids, {}, r.tolerance);
+             return m.solids.front().faces.size();
+         }},
     };
 
     std::vector<Sample> samples;
+    std::vector<std::string> notes;
     int failures = 0;
     std::printf("%-12s %7s %7s %10s %-10s %10s %10s %12s\n", "part", "n", "faces", "bytes", "stage",
                 "wall s", "cpu s", "cpu us/face");
     for (const Family& family : families) {
+        std::vector<std::uint8_t> over_limit(stages.size(), 0);
         for (const int n : family.parameters) {
             topology::Model model;
-            family.build(model, n);
+            try {
+                model = family.build(n);
+            } catch (const std::exception& e) {
+                notes.push_back(family.name + " n=" + std::to_string(n) +
+                                " not built: " + e.what());
+                break;  // larger members will not build either
+            }
             const std::size_t faces = topology::counts(model).faces;
             if (static_cast<double>(faces) > max_faces)
                 continue;
@@ -147,9 +195,33 @@ int main(int argc, char** argv) {
             }
             samples.push_back({family.name, n, faces, bytes.size(), "import", t});
             print_sample(samples.back());
-            std::fflush(stdout);
+
+            const step::ImportResult imported = step::import_part21(bytes, family.name);
+            if (imported.solids.empty())
+                continue;
+            for (std::size_t k = 0; k < stages.size(); ++k) {
+                if (over_limit[k])
+                    continue;
+                try {
+                    const Timing st = best_time([&] { stages[k].run(imported); }, min_time);
+                    samples.push_back({family.name, n, faces, bytes.size(), stages[k].name, st});
+                    print_sample(samples.back());
+                    if (st.cpu > stage_limit) {
+                        over_limit[k] = 1;
+                        notes.push_back(family.name + " " + stages[k].name +
+                                        ": stopped after n=" + std::to_string(n) + " (over " +
+                                        std::to_string(stage_limit).substr(0, 4) + " s)");
+                    }
+                } catch (const std::exception& e) {
+                    over_limit[k] = 1;
+                    notes.push_back(family.name + " n=" + std::to_string(n) + " " + stages[k].name +
+                                    " failed: " + e.what());
+                }
+            }
         }
     }
+    for (const std::string& note : notes)
+        std::printf("note: %s\n", note.c_str());
 
     // One series per (family, stage), in order of first appearance; plotted by CPU time.
     std::vector<bench::PlotSeries> series;
