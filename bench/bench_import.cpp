@@ -22,6 +22,7 @@
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/export.hpp"
 #include "brepscope/step/import.hpp"
+#include "summary_reporter.hpp"
 
 namespace fs = std::filesystem;
 using namespace brepscope;
@@ -70,33 +71,6 @@ void bm_import_bytes(benchmark::State& state, const Input* in) {
     set_counters(state, *in, faces);
 }
 
-class SummaryReporter : public benchmark::ConsoleReporter {
-  public:
-    void ReportRuns(const std::vector<Run>& runs) override {
-        ConsoleReporter::ReportRuns(runs);
-        for (const Run& r : runs) {
-            if (r.run_type != Run::RT_Iteration || r.iterations == 0)
-                continue;
-            std::string name = r.benchmark_name();
-            const std::string suffix = "/real_time";
-            if (name.ends_with(suffix))
-                name.resize(name.size() - suffix.size());
-            seconds[name] = r.real_accumulated_time / static_cast<double>(r.iterations);
-            cpu_seconds[name] = r.cpu_accumulated_time / static_cast<double>(r.iterations);
-        }
-    }
-    std::map<std::string, double> seconds;
-    std::map<std::string, double> cpu_seconds;
-};
-
-double median(std::vector<double> v) {
-    if (v.empty())
-        return 0.0;
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -138,7 +112,7 @@ int main(int argc, char** argv) {
             ->Unit(benchmark::kMillisecond);
     }
     benchmark::Initialize(&argc, argv);
-    SummaryReporter reporter;
+    bench::SummaryReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
     std::error_code ec;
     for (const fs::path& p : generated)
@@ -178,7 +152,7 @@ int main(int argc, char** argv) {
                     total_mb / total_cpu, "", total_faces, total_faces / total_cpu / 1e3);
         std::printf(
             "median corpus file (%zu files): %.1f MB/s by wall time, %.1f MB/s by CPU time\n",
-            cpu_rates.size(), median(wall_rates), median(cpu_rates));
+            cpu_rates.size(), bench::median(wall_rates), bench::median(cpu_rates));
     }
     std::printf(
         "(MB = 10^6 bytes. import_file = mmap + parse + build the kernel model; bytes:\n"

@@ -22,6 +22,7 @@
 
 #include "bench_support.hpp"
 #include "brepscope/step/reader.hpp"
+#include "summary_reporter.hpp"
 
 namespace fs = std::filesystem;
 using namespace brepscope::step;
@@ -168,26 +169,6 @@ void bm_parse_bytes(benchmark::State& state, const Input& in) {
     state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * n));
 }
 
-// Seconds per iteration of every run, by benchmark name, to print the summary.
-class SummaryReporter : public benchmark::ConsoleReporter {
-  public:
-    void ReportRuns(const std::vector<Run>& runs) override {
-        ConsoleReporter::ReportRuns(runs);
-        for (const Run& r : runs) {
-            if (r.run_type != Run::RT_Iteration || r.iterations == 0)
-                continue;
-            std::string name = r.benchmark_name();
-            const std::string suffix = "/real_time";
-            if (name.size() > suffix.size() && name.ends_with(suffix))
-                name.resize(name.size() - suffix.size());
-            seconds[name] = r.real_accumulated_time / static_cast<double>(r.iterations);
-            cpu_seconds[name] = r.cpu_accumulated_time / static_cast<double>(r.iterations);
-        }
-    }
-    std::map<std::string, double> seconds;
-    std::map<std::string, double> cpu_seconds;  // shows the parser's own cost on a busy machine
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -222,7 +203,7 @@ int main(int argc, char** argv) {
             ->Unit(benchmark::kMillisecond);
     }
     benchmark::Initialize(&argc, argv);
-    SummaryReporter reporter;
+    bench::SummaryReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
     if (!keep)
         fs::remove(synthetic, ec);

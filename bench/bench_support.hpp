@@ -1,8 +1,9 @@
-// What several benchmark programs share: where the corpus is and its STEP files.
+// What several benchmark programs share: where the corpus is, its STEP files, the median.
 #pragma once
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -46,6 +47,15 @@ inline std::vector<InputFile> step_files(const std::filesystem::path& dir) {
     std::sort(files.begin(), files.end(),
               [](const InputFile& a, const InputFile& b) { return a.name < b.name; });
     return files;
+}
+
+/// The median of `v` (the mean of the middle two for an even count); NaN when empty.
+inline double median(std::vector<double> v) {
+    if (v.empty())
+        return std::nan("");
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 }  // namespace brepscope::bench

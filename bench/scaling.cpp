@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "best_time.hpp"
 #include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/fixtures/families.hpp"
@@ -47,33 +48,16 @@ namespace {
 /// per-file costs (header, units, buffers) flatten the curve.
 constexpr double kAsymptoticFaces = 100.0;
 
-double process_cpu_seconds() {
-    timespec ts{};
-    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-struct Timing {
-    double wall = std::numeric_limits<double>::infinity();
-    double cpu = std::numeric_limits<double>::infinity();  // user + system of this process
-};
-
 // Best of the repeats, by wall time and, separately, by CPU time: on a shared machine the
 // CPU time is the steadier of the two.
-Timing best_time(const std::function<void()>& work, double min_time) {
-    Timing best;
+bench::Timing best_time(const std::function<void()>& work, double min_time) {
+    bench::Timing best;
     double total = 0.0;
     // At least three repeats and min_time, at most 100 repeats or 10 × min_time in all.
     for (int i = 0; (i < 3 || total < min_time) && i < 100 && total < 10 * min_time; ++i) {
-        const auto t0 = std::chrono::steady_clock::now();
-        const double c0 = process_cpu_seconds();
+        const bench::Stopwatch clock;
         work();
-        const double c = process_cpu_seconds() - c0;
-        const double t =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        best.wall = std::min(best.wall, t);
-        best.cpu = std::min(best.cpu, c);
-        total += t;
+        total += clock.stop_into(best);
     }
     return best;
 }
@@ -97,7 +81,7 @@ struct Sample {
     std::size_t faces = 0;
     std::size_t bytes = 0;
     std::string stage;
-    Timing time;
+    bench::Timing time;
 };
 
 void print_sample(const Sample& s) {
@@ -182,7 +166,7 @@ int main(int argc, char** argv) {
                 continue;
             const std::string bytes = step::write_string(model, step::Schema::ap214);
             std::size_t imported_faces = 0;
-            const Timing t = best_time(
+            const bench::Timing t = best_time(
                 [&] {
                     const step::ImportResult r = step::import_part21(bytes, family.name);
                     imported_faces = topology::counts(r.model).faces;
@@ -203,7 +187,7 @@ int main(int argc, char** argv) {
                 if (over_limit[k])
                     continue;
                 try {
-                    const Timing st = best_time([&] { stages[k].run(imported); }, min_time);
+                    const bench::Timing st = best_time([&] { stages[k].run(imported); }, min_time);
                     samples.push_back({family.name, n, faces, bytes.size(), stages[k].name, st});
                     print_sample(samples.back());
                     if (st.cpu > stage_limit) {

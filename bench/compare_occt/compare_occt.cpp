@@ -45,6 +45,7 @@
 #include <vector>
 
 #include "bench_support.hpp"
+#include "best_time.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/step/import.hpp"
 
@@ -179,43 +180,10 @@ std::optional<double> child_peak_rss(const std::string& mode, const fs::path& pa
     return static_cast<double>(usage.ru_maxrss) * 1024.0;  // ru_maxrss is in kilobytes
 }
 
-double process_cpu_seconds() {
-    timespec ts{};
-    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-/// Best (least disturbed) run by wall time and, separately, by CPU time of this process
-/// (user + system, every thread): on a shared machine, waiting for a core inflates wall
-/// time, and far more for a 5 ms import than for a 2 s one, so CPU time is the fair ratio.
-struct Timing {
-    double wall = std::numeric_limits<double>::infinity();
-    double cpu = std::numeric_limits<double>::infinity();
-};
-
-class Stopwatch {
-  public:
-    Stopwatch() : wall0_(std::chrono::steady_clock::now()), cpu0_(process_cpu_seconds()) {}
-    void stop_into(Timing& best) const {
-        const double cpu = process_cpu_seconds() - cpu0_;
-        const double wall =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
-        best.wall = std::min(best.wall, wall);
-        best.cpu = std::min(best.cpu, cpu);
-    }
-
-  private:
-    std::chrono::steady_clock::time_point wall0_;
-    double cpu0_;
-};
-
-double median(std::vector<double> v) {
-    if (v.empty())
-        return std::nan("");
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+// The best run by CPU time (the headline: on a shared machine waiting for a core inflates a
+// 5 ms import's wall time far more than a 1 s one's) and by wall time.
+using bench::Stopwatch;
+using bench::Timing;
 
 double relative_difference(double a, double b) {
     const double scale = std::max(std::abs(a), std::abs(b));
@@ -410,22 +378,23 @@ int main(int argc, char** argv) {
     std::printf(
         "speed ratio OCCT/brepscope by CPU time: median file %.1fx, aggregate (total time) "
         "%.1fx, min %.1fx, max %.1fx\n",
-        median(speed), occt_total.cpu / ours_total.cpu, minmax(speed).first, minmax(speed).second);
+        bench::median(speed), occt_total.cpu / ours_total.cpu, minmax(speed).first,
+        minmax(speed).second);
     std::printf(
         "speed ratio OCCT/brepscope by wall time: median file %.1fx, aggregate %.1fx, min "
         "%.1fx, max %.1fx\n",
-        median(wall_speed), occt_total.wall / ours_total.wall, minmax(wall_speed).first,
+        bench::median(wall_speed), occt_total.wall / ours_total.wall, minmax(wall_speed).first,
         minmax(wall_speed).second);
     std::printf(
         "speed ratio OCCT/brepscope with p-curves attached, by CPU time: median file %.1fx, "
         "aggregate %.1fx, min %.1fx\n",
-        median(pcurves_speed), occt_total.cpu / ours_pcurves_total.cpu,
+        bench::median(pcurves_speed), occt_total.cpu / ours_pcurves_total.cpu,
         minmax(pcurves_speed).first);
     if (!mem.empty())
         std::printf(
             "peak memory ratio OCCT/brepscope (above the %.1f MB of a child that imports "
             "nothing): median file %.1fx, aggregate %.1fx, min %.1fx\n",
-            *baseline / 1e6, median(mem), occt_rss_total / ours_rss_total,
+            *baseline / 1e6, bench::median(mem), occt_rss_total / ours_rss_total,
             *std::min_element(mem.begin(), mem.end()));
     if (check) {
         std::printf("\n%-34s %6s %6s %14s %14s %8s %14s %14s %8s  %s\n", "file", "faces", "",
