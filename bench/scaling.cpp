@@ -1,16 +1,19 @@
 // How the cost of each stage grows with the face count, on parts generated at run time by
 // the fixtures library: the holed plate (10 … 10^4 through holes) and the blade hub
 // (10 … 1000 NURBS blades), each written with step::write and read back with
-// import_part21 ("import"); then, on the imported solid, the base complexity metrics
-// (compute_base_metrics: maximal view, counts, Cartesian edges, sweep detection) and the
-// cyclic-symmetry analysis about z (analyze_symmetry). A stage whose run exceeds
-// --stage-limit CPU seconds is not run on the family's larger members.
+// import_part21 ("import"); then, on the imported solids, the meshing-complexity analysis
+// (ComplexityAnalysis: maximal view, validator, base and negative metrics, C, at
+// --element-size) and the cyclic-symmetry analysis about z (analyze_symmetry). A stage
+// whose run exceeds --stage-limit CPU seconds is not run on the family's larger members.
+// STEP files named on the command line get the same stages (import_file) and a total:
+// the full-analysis time of a real part.
 // Per part and stage: the best of a few repeats by wall and by CPU time (the machine is
 // shared; the minimum is the least disturbed run); then the power law t = c · faces^k
 // fitted by least squares on log t against log faces, over all sizes and over the sizes
 // with at least kAsymptoticFaces faces.
 //
 //   brepscope_scaling [--out DIR] [--max-faces N] [--min-time S] [--stage-limit S]
+//                     [--element-size MM] [FILE.stp...]
 //
 // Writes DIR/scaling.csv (family, parameter, faces, bytes, stage, wall and CPU seconds) and
 // DIR/scaling.svg (log-log plot with the fitted laws); prints the table and the exponents.
@@ -30,7 +33,7 @@
 #include <vector>
 
 #include "best_time.hpp"
-#include "brepscope/analysis/base_metrics.hpp"
+#include "brepscope/analysis/complexity_report.hpp"
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/fixtures/families.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
@@ -94,7 +97,7 @@ void print_sample(const Sample& s) {
 int usage() {
     std::fprintf(stderr,
                  "usage: brepscope_scaling [--out DIR] [--max-faces N] [--min-time S] "
-                 "[--stage-limit S]\n");
+                 "[--stage-limit S] [--element-size MM] [FILE.stp...]\n");
     return 2;
 }
 
@@ -103,6 +106,10 @@ int usage() {
 int main(int argc, char** argv) {
     fs::path out = ".";
     double max_faces = 1e9, min_time = 0.3, stage_limit = 5.0;
+    // The analyst's element size for the complexity metrics (small features are judged
+    // against it), in millimetres: the holed plate's hole radius.
+    double element_size = 2.5;
+    std::vector<fs::path> files;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--out" && i + 1 < argc)
@@ -113,6 +120,10 @@ int main(int argc, char** argv) {
             min_time = std::atof(argv[++i]);
         else if (a == "--stage-limit" && i + 1 < argc)
             stage_limit = std::atof(argv[++i]);
+        else if (a == "--element-size" && i + 1 < argc)
+            element_size = std::atof(argv[++i]);
+        else if (!a.starts_with("--") && fs::is_regular_file(a))
+            files.emplace_back(a);
         else
             return usage();
     }
@@ -128,24 +139,31 @@ int main(int argc, char** argv) {
     // Each stage runs on the imported model's first solid.
     const std::vector<Stage> stages = {
         {"complexity",
-         [](const step::ImportResult& r) {
-             analysis::BaseMetricsOptions o;
+         [element_size](const step::ImportResult& r) {
+             analysis::ComplexityOptions o;
+             o.element_size = element_size;
              o.tolerance = r.tolerance;
-             const analysis::BaseMetricsResult m =
-                 analysis::compute_base_metrics(r.model, r.solids.front().solid, o);
-             return m.faces;
+             const analysis::ComplexityAnalysis a(r.model, o);
+             std::size_t faces = 0;
+             for (const step::ImportedSolid& s : r.solids)
+                 faces += a.analyze(s.solid).base.faces;
+             return faces;
          }},
         {"symmetry",
          [](const step::ImportResult& r) {
-             const analysis::PlacedSolid solids[] = {
-                 {r.solids.front().solid, Transform::Identity()}};
+             std::vector<analysis::PlacedSolid> solids;
+             for (const step::ImportedSolid& s : r.solids)
+                 solids.push_back({s.solid, s.placement});
              const analysis::ModelSymmetry m =
                  analysis::analyze_symmetry(r.model, solids, {}, r.tolerance);
-             return m.solids.front().faces.size();
+             std::size_t faces = 0;
+             for (const analysis::SolidSymmetry& ss : m.solids)
+                 faces += ss.faces.size();
+             return faces;
          }},
     };
 
-    std::vector<Sample> samples;
+    std::vector<Sample> samples, file_samples;
     std::vector<std::string> notes;
     int failures = 0;
     std::printf("%-12s %7s %7s %10s %-10s %10s %10s %12s\n", "part", "n", "faces", "bytes", "stage",
@@ -203,6 +221,40 @@ int main(int argc, char** argv) {
                 }
             }
         }
+    }
+    // The same stages on real files given on the command line (no fit: one size each).
+    for (const fs::path& file : files) {
+        const std::string name = file.filename().string();
+        bench::Timing t;
+        step::ImportResult r;
+        for (int i = 0; i < 3; ++i) {
+            const bench::Stopwatch clock;
+            r = step::import_file(file);
+            clock.stop_into(t);
+        }
+        const std::size_t faces = topology::counts(r.model).faces;
+        const std::size_t bytes = static_cast<std::size_t>(fs::file_size(file));
+        file_samples.push_back({name, 0, faces, bytes, "import", t});
+        if (r.solids.empty()) {
+            notes.push_back(name + ": no solid to analyse");
+            continue;
+        }
+        bench::Timing total{0, 0};
+        for (const Stage& stage : stages) {
+            const bench::Timing st = best_time([&] { stage.run(r); }, min_time);
+            file_samples.push_back({name, 0, faces, bytes, stage.name, st});
+            total.cpu += st.cpu;
+            total.wall += st.wall;
+        }
+        total.cpu += t.cpu;
+        total.wall += t.wall;
+        file_samples.push_back({name, 0, faces, bytes, "all", total});
+    }
+    if (!file_samples.empty()) {
+        std::printf("\n%-36s %7s %-10s %10s %10s\n", "file", "faces", "stage", "wall s", "cpu s");
+        for (const Sample& s : file_samples)
+            std::printf("%-36s %7zu %-10s %10.4f %10.4f\n", s.family.c_str(), s.faces,
+                        s.stage.c_str(), s.time.wall, s.time.cpu);
     }
     for (const std::string& note : notes)
         std::printf("note: %s\n", note.c_str());
