@@ -11,15 +11,18 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "bench_support.hpp"
+#include "brepscope/fixtures/families.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/export.hpp"
 #include "brepscope/step/import.hpp"
+#include "summary_reporter.hpp"
 
 namespace fs = std::filesystem;
 using namespace brepscope;
@@ -68,33 +71,6 @@ void bm_import_bytes(benchmark::State& state, const Input* in) {
     set_counters(state, *in, faces);
 }
 
-class SummaryReporter : public benchmark::ConsoleReporter {
-  public:
-    void ReportRuns(const std::vector<Run>& runs) override {
-        ConsoleReporter::ReportRuns(runs);
-        for (const Run& r : runs) {
-            if (r.run_type != Run::RT_Iteration || r.iterations == 0)
-                continue;
-            std::string name = r.benchmark_name();
-            const std::string suffix = "/real_time";
-            if (name.ends_with(suffix))
-                name.resize(name.size() - suffix.size());
-            seconds[name] = r.real_accumulated_time / static_cast<double>(r.iterations);
-            cpu_seconds[name] = r.cpu_accumulated_time / static_cast<double>(r.iterations);
-        }
-    }
-    std::map<std::string, double> seconds;
-    std::map<std::string, double> cpu_seconds;
-};
-
-double median(std::vector<double> v) {
-    if (v.empty())
-        return 0.0;
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -102,18 +78,30 @@ int main(int argc, char** argv) {
     for (const bench::InputFile& f : bench::step_files(bench::corpus_dir(BREPSCOPE_SOURCE_DIR)))
         inputs.push_back({f, true, 0});
 
-    // Generated parts: hole plates written by step::write into the temp folder.
+    // Generated parts from the fixtures library, written by step::write into the temp folder
+    // (a family not available yet is reported and left out).
     std::vector<fs::path> generated;
-    for (const int holes : {100, 1000}) {
+    const auto generate = [&](const std::string& name,
+                              const std::function<topology::Model()>& build) {
         topology::Model m;
-        bench::hole_plate(m, holes);
-        const std::string name = "hole_plate_" + std::to_string(holes) + ".stp";
+        try {
+            m = build();
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "%s not generated: %s\n", name.c_str(), e.what());
+            return;
+        }
         const fs::path path = fs::temp_directory_path() /
                               ("brepscope_bench_" + std::to_string(::getpid()) + "_" + name);
         step::write(m, path);
         generated.push_back(path);
         inputs.push_back({{name, path, static_cast<std::size_t>(fs::file_size(path))}, false, 0});
-    }
+    };
+    for (const int holes : {100, 1000})
+        generate("holed_plate_" + std::to_string(holes) + ".stp",
+                 [holes] { return fixtures::holed_plate(holes).build(); });
+    for (const int blades : {10, 100})
+        generate("blade_hub_" + std::to_string(blades) + ".stp",
+                 [blades] { return fixtures::blade_hub(blades).build(); });
 
     for (Input& in : inputs) {
         benchmark::RegisterBenchmark(("Import/" + in.file.name).c_str(), bm_import, &in)
@@ -124,7 +112,7 @@ int main(int argc, char** argv) {
             ->Unit(benchmark::kMillisecond);
     }
     benchmark::Initialize(&argc, argv);
-    SummaryReporter reporter;
+    bench::SummaryReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
     std::error_code ec;
     for (const fs::path& p : generated)
@@ -164,7 +152,7 @@ int main(int argc, char** argv) {
                     total_mb / total_cpu, "", total_faces, total_faces / total_cpu / 1e3);
         std::printf(
             "median corpus file (%zu files): %.1f MB/s by wall time, %.1f MB/s by CPU time\n",
-            cpu_rates.size(), median(wall_rates), median(cpu_rates));
+            cpu_rates.size(), bench::median(wall_rates), bench::median(cpu_rates));
     }
     std::printf(
         "(MB = 10^6 bytes. import_file = mmap + parse + build the kernel model; bytes:\n"
