@@ -16,14 +16,6 @@
 
 namespace brepscope::cli {
 
-namespace {
-
-using topology::Model;
-
-// Points sampled per edge for the bounding box: the curve's ends and interior points, so
-// an arc bulging past its vertices is included (exact boxes come with the measures issue).
-constexpr int kBoxSamplesPerEdge = 9;
-
 std::string json_number(double v) {
     if (!std::isfinite(v))
         return "null";
@@ -66,6 +58,14 @@ std::string json_string(std::string_view s) {
     o += '"';
     return o;
 }
+
+namespace {
+
+using topology::Model;
+
+// Points sampled per edge for the bounding box: the curve's ends and interior points, so
+// an arc bulging past its vertices is included (exact boxes come with the measures issue).
+constexpr int kBoxSamplesPerEdge = 9;
 
 struct Box {
     Point3 lo = Point3::Constant(std::numeric_limits<double>::infinity());
@@ -124,6 +124,8 @@ std::vector<SolidMeasures> solid_measures(const step::ImportResult& r) {
     return out;
 }
 
+}  // namespace
+
 std::string file_json(const step::ImportResult& r) {
     const std::vector<SolidMeasures> measures = solid_measures(r);
     std::string o = "{";
@@ -139,13 +141,17 @@ std::string file_json(const step::ImportResult& r) {
     o += ", \"entities\": " + std::to_string(r.entity_count);
     o += ", \"brep_entities\": " + std::to_string(r.brep_entities);
     o += ", \"skipped_entities\": " + std::to_string(r.skipped_entities);
-    o += ", \"skipped\": {";
-    for (std::size_t i = 0; i < r.skipped.size(); ++i) {
-        if (i)
-            o += ", ";
-        o += json_string(r.skipped[i].first) + ": " + std::to_string(r.skipped[i].second);
-    }
-    o += "}, \"diagnostics\": [";
+    const auto by_type = [](const std::vector<std::pair<std::string, std::size_t>>& m) {
+        std::string t = "{";
+        for (std::size_t i = 0; i < m.size(); ++i)
+            t += (i ? ", " : "") + json_string(m[i].first) + ": " + std::to_string(m[i].second);
+        return t + "}";
+    };
+    o += ", \"skipped\": " + by_type(r.skipped);
+    o += ", \"unsupported\": " + by_type(r.unsupported);
+    o += ", \"not_brep_entities\": " + std::to_string(r.not_brep_entities);
+    o += ", \"not_brep\": " + by_type(r.not_brep);
+    o += ", \"diagnostics\": [";
     for (std::size_t i = 0; i < r.diagnostics.size(); ++i) {
         const auto& d = r.diagnostics[i];
         if (i)
@@ -222,7 +228,8 @@ void file_text(const step::ImportResult& r, std::ostream& out) {
     out << "  timings     read " << json_number(r.read_seconds) << " s, import "
         << json_number(r.import_seconds) << " s\n";
     out << "  entities    " << r.entity_count << " (" << r.brep_entities << " B-Rep mapped, "
-        << r.skipped_entities << " not imported)\n";
+        << r.skipped_entities << " shape skipped, " << r.not_brep_entities
+        << " not B-Rep: presentation, PMI, product data)\n";
     out << "  solids      " << r.solids.size() << " placed, " << r.solid_definitions
         << " definitions; " << r.free_shells.size() << " free shells\n";
     for (std::size_t i = 0; i < r.solids.size(); ++i) {
@@ -238,7 +245,7 @@ void file_text(const step::ImportResult& r, std::ostream& out) {
         out << "\n";
     }
     if (!r.skipped.empty()) {
-        out << "  not imported (by type):";
+        out << "  shape skipped (by type):";
         std::size_t shown = 0;
         for (const auto& [name, count] : r.skipped) {
             out << (shown++ % 4 == 0 ? "\n    " : ", ") << name << " " << count;
@@ -250,8 +257,6 @@ void file_text(const step::ImportResult& r, std::ostream& out) {
     if (r.suppressed_diagnostics)
         out << "  (" << r.suppressed_diagnostics << " more diagnostics)\n";
 }
-
-}  // namespace
 
 int run_info(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     bool json = false, mm = false;
