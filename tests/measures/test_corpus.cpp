@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -103,9 +104,12 @@ TEST_CASE("corpus: per-solid area and volume agree with Open CASCADE to 1e-6") {
         const step::ImportResult r = step::import_file(corpus / ref.file, opt);
         INFO(ref.file);
         REQUIRE(r.solids.size() == ref.solids.size());
+        std::map<topology::SolidId, MassProperties> by_definition;  // placements are rigid
         for (std::size_t i = 0; i < ref.solids.size(); ++i) {
-            const MassProperties mp =
-                solid_mass_properties(r.model, r.solids[i].solid, r.tolerance);
+            const topology::SolidId def = r.solids[i].solid;
+            if (!by_definition.count(def))
+                by_definition.emplace(def, solid_mass_properties(r.model, def, r.tolerance));
+            const MassProperties& mp = by_definition.at(def);
             const double ea = relative(mp.area, ref.solids[i].area);
             const double ev = relative(mp.volume, ref.solids[i].volume);
             ++solids;

@@ -177,6 +177,7 @@ TEST_CASE("quadrature converges monotonically under refinement") {
     for (int n = 1; n <= 6; ++n) {
         MassOptions opt;
         opt.gauss_points = n;
+        opt.max_adaptive_levels = 0;  // the fixed rule's convergence, not the adaptive result
         const double err = rel(solid_mass_properties(m, s, Tolerance(), opt).volume, want);
         INFO("gauss points " << n << ": relative error " << err);
         if (prev > 1e-13) {
@@ -190,6 +191,7 @@ TEST_CASE("quadrature converges monotonically under refinement") {
     for (const double dev : {0.05, 0.00075}) {
         MassOptions opt;
         opt.gauss_points = 2;
+        opt.max_adaptive_levels = 0;
         opt.tessellation.chordal_deviation = dev;
         const double err = rel(solid_mass_properties(m, s, Tolerance(), opt).volume, want);
         (dev > 0.01 ? coarse : fine) = err;
