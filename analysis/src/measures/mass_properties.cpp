@@ -246,9 +246,12 @@ FaceIntegrals integrate_face(const Model& m, const FaceTriangulation& tri,
     return out;
 }
 
-MassProperties face_mass_properties(const Model& m, std::span<const FaceId> faces,
-                                    const Tolerance& tol, const MassOptions& options) {
-    MassProperties out;
+namespace {
+
+// The edges of `faces` sampled for quadrature (options' chordal deviation, or its fraction of
+// the model size).
+ModelSampling mass_sampling(const Model& m, std::span<const FaceId> faces, const Tolerance& tol,
+                            const MassOptions& options) {
     TessellationOptions topt = options.tessellation;
     if (!(topt.chordal_deviation > 0.0)) {
         topt.chordal_deviation = options.relative_chordal_deviation * model_size(m);
@@ -259,7 +262,15 @@ MassProperties face_mass_properties(const Model& m, std::span<const FaceId> face
             edges.push_back(e);
         }
     }
-    const ModelSampling sampling = sample_edges(m, tol, topt, edges);
+    return sample_edges(m, tol, topt, edges);
+}
+
+}  // namespace
+
+MassProperties face_mass_properties(const Model& m, std::span<const FaceId> faces,
+                                    const Tolerance& tol, const MassOptions& options) {
+    MassProperties out;
+    const ModelSampling sampling = mass_sampling(m, faces, tol, options);
     const Point3 ref = reference_point(sampling, faces, m);
     Vector3 moment = Vector3::Zero(), second = Vector3::Zero();
     double flux = 0.0;
@@ -314,17 +325,7 @@ std::optional<double> face_area(const Model& m, FaceId face, const Tolerance& to
 
 std::vector<std::optional<double>> face_areas(const Model& m, std::span<const FaceId> faces,
                                               const Tolerance& tol, const MassOptions& options) {
-    TessellationOptions topt = options.tessellation;
-    if (!(topt.chordal_deviation > 0.0)) {
-        topt.chordal_deviation = options.relative_chordal_deviation * model_size(m);
-    }
-    std::vector<EdgeId> edges;
-    for (const FaceId f : faces) {
-        for (const EdgeId e : face_edges(m, f)) {
-            edges.push_back(e);
-        }
-    }
-    const ModelSampling sampling = sample_edges(m, tol, topt, edges);
+    const ModelSampling sampling = mass_sampling(m, faces, tol, options);
     const Point3 ref = reference_point(sampling, faces, m);
     std::vector<std::optional<double>> out;
     out.reserve(faces.size());
