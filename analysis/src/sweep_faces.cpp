@@ -183,11 +183,11 @@ int cartesian_type(double degrees) {
 FaceSides face_sides(const Model& m, FaceId f, const Tolerance& tol) {
     FaceSides fs;
     bool point_loop = false;
-    for (const LoopId lp : face_loops(m, f)) {
+    const std::vector<LoopId> face_loop_ids = face_loops(m, f);
+    // Every boundary but one is a hole (vertex loops too), whatever the file declared.
+    fs.holes = face_loop_ids.empty() ? 0 : face_loop_ids.size() - 1;
+    for (const LoopId lp : face_loop_ids) {
         const bool outer = m.loop(lp).outer;
-        if (!outer) {
-            ++fs.holes;
-        }
         const std::vector<HalfEdgeId> hs = loop_half_edges(m, lp);
         if (hs.empty()) {
             point_loop = true;
@@ -241,13 +241,16 @@ FaceSides face_sides(const Model& m, FaceId f, const Tolerance& tol) {
     if (std::any_of(fs.loops.begin(), fs.loops.end(), [](const auto& l) { return l.seam_split; })) {
         return fs;
     }
-    std::size_t outers = 0;
-    bool sums_right = true;
-    for (const LogicalLoop& l : fs.loops) {
-        outers += l.outer;
-        sums_right = sums_right && loop_sum(l) == (l.outer ? kOuterTurns : kInnerTurns);
-    }
-    if (outers == 1 && sums_right) {
+    // Outer loops turn by 4 quarter turns and inner ones by −4 (they run clockwise), so the
+    // sums tell the outer loop from the holes even where a file declared no outer bound.
+    const auto outers = std::count_if(fs.loops.begin(), fs.loops.end(),
+                                      [](const auto& l) { return loop_sum(l) == kOuterTurns; });
+    const auto inners = std::count_if(fs.loops.begin(), fs.loops.end(),
+                                      [](const auto& l) { return loop_sum(l) == kInnerTurns; });
+    if (outers == 1 && static_cast<std::size_t>(outers + inners) == fs.loops.size()) {
+        for (LogicalLoop& l : fs.loops) {
+            l.outer = loop_sum(l) == kOuterTurns;
+        }
         fs.scheme = FaceScheme::submappable;
         label_submappable(m, fs);
     }
@@ -255,8 +258,16 @@ FaceSides face_sides(const Model& m, FaceId f, const Tolerance& tol) {
 }
 
 bool force_rectangle(const Model&, FaceSides& fs) {
-    const auto outer = std::find_if(fs.loops.begin(), fs.loops.end(),
-                                    [](const LogicalLoop& l) { return l.outer; });
+    // The outer boundary: the one declared outer when exactly one is, else the loop that
+    // turns most (an outer loop turns counter-clockwise, holes clockwise).
+    const auto declared = std::count_if(fs.loops.begin(), fs.loops.end(),
+                                        [](const LogicalLoop& l) { return l.outer; });
+    const auto outer = declared == 1 ? std::find_if(fs.loops.begin(), fs.loops.end(),
+                                                    [](const LogicalLoop& l) { return l.outer; })
+                                     : std::max_element(fs.loops.begin(), fs.loops.end(),
+                                                        [](const auto& a, const auto& b) {
+                                                            return loop_sum(a) < loop_sum(b);
+                                                        });
     if (outer == fs.loops.end() || outer->half_edges.size() < kRectangleCorners) {
         return false;
     }

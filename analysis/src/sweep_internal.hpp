@@ -34,7 +34,7 @@ struct FaceSides {
     FaceScheme scheme = FaceScheme::unstructured;
     std::vector<LogicalLoop> loops;
     bool measured = true;   ///< every vertex angle could be measured
-    std::size_t holes = 0;  ///< inner loops (seam pieces are not holes)
+    std::size_t holes = 0;  ///< boundaries beyond the first (the face's loops less one)
     /// Side label per half-edge of the face (index: half-edge index), for structured faces:
     /// the direction of travel in the face's (i, j) space, 0 = +i, 1 = +j, 2 = −i, 3 = −j.
     /// A band's two loops are labelled 0 and 2 (crossed round its period along i).

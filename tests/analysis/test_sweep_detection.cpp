@@ -184,3 +184,20 @@ TEST_CASE("sweep: a cylinder with a spherical end is a partial sweep", "[analysi
     CHECK(r.unclamped == Approx(2.0 * band / (band + disk + dome)).epsilon(1e-6));
     CHECK(r.value == kPartialSweepCap);  // clamped (item 10)
 }
+
+TEST_CASE("sweep: loops declared without an outer bound are read by their turning",
+          "[analysis][sweep]") {
+    // Some exporters write every loop as FACE_BOUND: the vertex-type sums (4 outer, −4
+    // inner) still tell the outer boundary from the holes.
+    Model m;
+    const SolidId s = make_plate_with_holes(m, Frame(), 10, 6, 1, 0);
+    const SweepResult ref = detect_sweep(m, s, kTol);
+    for (const LoopId l : std::vector<LoopId>(m.loops().begin(), m.loops().end())) {
+        m.raw(l).outer = false;
+    }
+    const SweepResult r = detect_sweep(m, s, kTol);
+    require_single_caps(r);
+    CHECK(r.source_faces == ref.source_faces);
+    CHECK(r.target_faces == ref.target_faces);
+    CHECK(r.schemes == ref.schemes);
+}
