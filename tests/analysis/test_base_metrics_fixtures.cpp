@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -105,5 +106,40 @@ TEST_CASE("base metrics fixtures: prisms sweep along their extrusion, between th
         CHECK(r.sweep.linking_faces.size() + 2 == r.faces);
         REQUIRE(r.sweep.direction);
         CHECK(r.sweep.direction->dot(*nt) == Approx(1.0));
+    }
+}
+
+TEST_CASE("base metrics fixtures: the all-edges-blended brick is a partial sweep, not Cartesian",
+          "[analysis][base][fixtures]") {
+    const auto& cat = fixtures::catalog();
+    const auto it = std::find_if(cat.begin(), cat.end(), [](const fixtures::Fixture& f) {
+        return f.name == "rounded_brick";
+    });
+    if (it == cat.end()) {
+        WARN("fixture rounded_brick is not in the catalog yet: blended-brick case skipped");
+        return;
+    }
+    const Model m = it->build();
+    for (const TopologyView v : {TopologyView::file, TopologyView::maximal}) {
+        INFO(to_string(v) << " view");
+        const BaseMetricsResult r = compute_base_metrics(m, only_solid(m), {v, Tolerance()});
+        INFO(r.sweep.reason);
+        CHECK_FALSE(r.metrics.sweepable);
+        CHECK(r.sweep.primitive == Primitive::none);
+        REQUIRE(r.sweep.partial);
+        CHECK(r.metrics.sweep_detection > 0.0);
+        CHECK(r.metrics.sweep_detection <= kPartialSweepCap);
+        // No edge joins two planes: every plane meets quarter cylinders.
+        CHECK(r.cartesian_edge_count == 0);
+        CHECK(r.metrics.cartesian_edges == 0.0);
+        // Three rings of 4 planes and 4 quarter cylinders round x, y and z (the cylinders
+        // crossed along their length end on sphere octants, which are not submappable).
+        REQUIRE(r.sweep.chains.size() == 3);
+        for (const SweepChain& c : r.sweep.chains) {
+            CHECK(c.faces.size() == 8);
+        }
+        CHECK(r.sweep.box_axes_equal == 3);
+        CHECK(r.sweep.mb == 4.0);
+        CHECK(r.sweep.unclamped > kPartialSweepCap);  // clamped (reading-the-seeds item 10)
     }
 }
