@@ -31,6 +31,20 @@ EdgeId edge_off_cap(const Model& m, HalfEdgeId p, bool forward_from_p, FaceId ca
     return {};
 }
 
+// Section 3.2.5 measures its angles as Section 3.2.2 defines an edge's angle, between the
+// two faces' normals: 90 there is a material angle of 90 or 270, 180 a material angle of 0
+// or 360 (faces tangent with opposite normals: the cusp of Figure 7 b). A smooth tangent
+// edge (material angle 180, normals alike) is Figure 7 a's harmless tangency, and its cap
+// has no small angle anyway.
+bool normals_perpendicular(double material_degrees) {
+    return detail::near_degrees(material_degrees, 90.0) ||
+           detail::near_degrees(material_degrees, 270.0);
+}
+bool normals_opposite(double material_degrees) {
+    return detail::near_degrees(material_degrees, 0.0) ||
+           detail::near_degrees(material_degrees, 360.0);
+}
+
 }  // namespace
 
 std::vector<TangentialIntersection> tangential_intersections(
@@ -48,15 +62,15 @@ std::vector<TangentialIntersection> tangential_intersections(
                 continue;
             const FaceId side = face_of(m, *p);
             const auto d = dihedral(e);
-            if (side == s.face || !d || !detail::near_degrees(*d, 90.0))
+            if (side == s.face || !d || !normals_perpendicular(*d))
                 continue;
             // The partner runs the other way: the vertex is at its start when h came in.
             const EdgeId t = edge_off_cap(m, *p, !incoming, s.face);
             if (!t.valid() || found[t.index()])
                 continue;
-            // Step 4: a tangential intersection has a dihedral angle of 180 degrees.
+            // Step 4: the faces of a tangential intersection have opposite normals.
             const auto dt = dihedral(t);
-            if (!dt || !detail::near_degrees(*dt, 180.0))
+            if (!dt || !normals_opposite(*dt))
                 continue;
             found[t.index()] = true;
             out.push_back({t, s.face, s.vertex, side, s.degrees, *dt});

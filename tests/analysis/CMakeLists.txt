@@ -15,16 +15,17 @@ brepscope_test(base_metrics_tests
 target_compile_definitions(base_metrics_tests PRIVATE
                            BREPSCOPE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The complexity report on the corpus, and the complexity / analyze commands (compiled from
-# the CLI's sources).
+# The complexity report on the fixtures and the corpus, and the complexity / analyze
+# commands (compiled from the CLI's sources).
 brepscope_test(cli_complexity_tests
   SOURCES
     test_cli_complexity.cpp
     test_complexity_report_corpus.cpp
+    test_negative_fixtures.cpp
     ${PROJECT_SOURCE_DIR}/cli/analyze.cpp
     ${PROJECT_SOURCE_DIR}/cli/complexity.cpp
     ${PROJECT_SOURCE_DIR}/cli/info.cpp
-  LIBS brepscope_analysis brepscope_step)
+  LIBS brepscope_analysis brepscope_step brepscope_fixtures)
 target_include_directories(cli_complexity_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_compile_definitions(cli_complexity_tests PRIVATE
                            BREPSCOPE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

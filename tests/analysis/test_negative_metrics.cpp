@@ -8,6 +8,7 @@
 #include "brepscope/analysis/blend_groups.hpp"
 #include "brepscope/analysis/negative_metrics.hpp"
 #include "brepscope/analysis/small_features.hpp"
+#include "brepscope/analysis/tangential_intersections.hpp"
 #include "brepscope/kernel/topology/builders.hpp"
 #include "brepscope/kernel/topology/maximal_view.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
@@ -319,6 +320,49 @@ TEST_CASE("negative metrics: invariant under rigid motion and uniform scaling", 
             CHECK(signature(a) == signature(negative_of(scaled, 7.0 * size, maximal)));
             CHECK(a.bad_angles.size() == 3);
             CHECK(a.blend_groups.size() == 2);
+        }
+    }
+}
+
+TEST_CASE("negative metrics: a cusp between a plane and a cylinder is a tangential intersection",
+          "[negative][tangential]") {
+    const Tolerance tol = tolerance();
+    SECTION("Figure 7 b: the caps' vertex angle of 0 at a cusp (one instance)") {
+        // Outside the circle of radius 5 about (0, 5): the line y = 0 runs into (0, 0) and
+        // the arc leaves it backwards, tangent to the line, for an eighth of a turn; then
+        // straight to (-5, 5) and down.
+        Model m;
+        const double h = 5.0 * std::sqrt(0.5);
+        const ProfileLoop p = {line_from({-5, 0}), arc_from({0, 0}, {0, 5}, false),
+                               line_from({-h, 5.0 - h}), line_from({-5, 5})};
+        const ProfileLoop loops[] = {p};
+        make_extrusion(m, tilted(), loops, 3.0);
+        for (const bool maximal : {false, true}) {
+            INFO("maximal " << maximal);
+            const auto r = negative_of(m, 1.0, maximal);
+            REQUIRE(r.tangential_intersections.size() == 1);
+            const auto& it = r.tangential_intersections[0];
+            CHECK(*it.value < 1.0);  // the cap's vertex angle at the cusp
+            CHECK(it.entities.front().kind == EntityKind::edge);
+            // The cusp's 0-degree corners on both caps and its knife edge are bad angles.
+            CHECK(r.bad_angles.size() == 3);
+        }
+        std::vector<FaceId> faces(m.faces().begin(), m.faces().end());
+        std::vector<SmallVertexAngle> none;
+        CHECK(tangential_intersections(m, none, tol).empty());
+    }
+    SECTION("Figure 7 a: a smooth tangency has no small angle and is not counted") {
+        // A line tangent to a quarter arc, continuing smoothly: (0,0) -> (5,0), a quarter
+        // about (5, 3) to (8, 3), up to (8, 6), back.
+        Model m;
+        const ProfileLoop p = {line_from({0, 0}), arc_from({5, 0}, {5, 3}), line_from({8, 3}),
+                               line_from({8, 6}), line_from({0, 6})};
+        const ProfileLoop loops[] = {p};
+        make_extrusion(m, tilted(), loops, 3.0);
+        for (const bool maximal : {false, true}) {
+            const auto r = negative_of(m, 1.0, maximal);
+            CHECK(r.tangential_intersections.empty());
+            CHECK(r.bad_angles.empty());
         }
     }
 }

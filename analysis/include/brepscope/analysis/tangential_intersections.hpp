@@ -24,15 +24,18 @@ struct TangentialIntersection {
     topology::VertexId vertex;
     topology::FaceId side;      ///< step 2: the face at 90 degrees to the cap
     double vertex_angle = 0.0;  ///< degrees
-    double dihedral = 0.0;      ///< step 4: of `edge`, about 180 degrees
+    double dihedral = 0.0;      ///< step 4: material angle of `edge`, about 0 or 360 degrees
 };
 
 /// Section 3.2.5's four steps: for each small vertex angle of a face F at vertex v, each
-/// face G across one of F's two edges at v whose dihedral angle with F is 90 degrees, the
-/// edge e of G at v that F does not use, counted when its dihedral angle is 180 degrees
-/// (angles within kBlendAngleToleranceDegrees). An intersection is its edge e: the same
-/// tangential edge capped at both ends, or found through both side faces, is one instance
-/// (the first finding is kept). Ordered by edge id.
+/// face G across one of F's two edges at v at "a 90 degree dihedral angle" with F, the edge
+/// e of G at v that F does not use, counted when its "dihedral angle is 180 degrees". Both
+/// angles are read as Section 3.2.2 defines an edge's angle, between the faces' normals
+/// (within kBlendAngleToleranceDegrees): 90 is a material angle of 90 or 270 degrees, 180
+/// one of 0 or 360 — faces tangent with opposite normals, the cusp that makes the capping
+/// face's small angle (Figure 7 b). An intersection is its edge e: the same tangential edge
+/// capped at both ends, or found through both side faces, is one instance (the first
+/// finding is kept). Ordered by edge id.
 std::vector<TangentialIntersection> tangential_intersections(
     const topology::Model& model, std::span<const SmallVertexAngle> small_angles,
     const Tolerance& tol);
