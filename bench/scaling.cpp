@@ -1,11 +1,19 @@
-// How the cost of each stage grows with the face count, on parts generated at run time:
-// a hole plate (10 … 10^4 through holes), each written with step::write and read back.
+// How the cost of each stage grows with the face count, on parts generated at run time by
+// the fixtures library: the holed plate (10 … 10^4 through holes) and the blade hub
+// (10 … 1000 NURBS blades), each written with step::write and read back with
+// import_part21 ("import"); then, on the imported solids, the meshing-complexity analysis
+// (ComplexityAnalysis: maximal view, validator, base and negative metrics, C, at
+// --element-size) and the cyclic-symmetry analysis about z (analyze_symmetry). A stage
+// whose run exceeds --stage-limit CPU seconds is not run on the family's larger members.
+// STEP files named on the command line get the same stages (import_file) and a total:
+// the full-analysis time of a real part.
 // Per part and stage: the best of a few repeats by wall and by CPU time (the machine is
 // shared; the minimum is the least disturbed run); then the power law t = c · faces^k
 // fitted by least squares on log t against log faces, over all sizes and over the sizes
 // with at least kAsymptoticFaces faces.
 //
-//   brepscope_scaling [--out DIR] [--max-faces N] [--min-time SECONDS]
+//   brepscope_scaling [--out DIR] [--max-faces N] [--min-time S] [--stage-limit S]
+//                     [--element-size MM] [FILE.stp...]
 //
 // Writes DIR/scaling.csv (family, parameter, faces, bytes, stage, wall and CPU seconds) and
 // DIR/scaling.svg (log-log plot with the fitted laws); prints the table and the exponents.
@@ -24,7 +32,10 @@
 #include <string>
 #include <vector>
 
-#include "bench_support.hpp"
+#include "best_time.hpp"
+#include "brepscope/analysis/complexity_report.hpp"
+#include "brepscope/analysis/symmetry.hpp"
+#include "brepscope/fixtures/families.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/export.hpp"
 #include "brepscope/step/import.hpp"
@@ -40,33 +51,16 @@ namespace {
 /// per-file costs (header, units, buffers) flatten the curve.
 constexpr double kAsymptoticFaces = 100.0;
 
-double process_cpu_seconds() {
-    timespec ts{};
-    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-struct Timing {
-    double wall = std::numeric_limits<double>::infinity();
-    double cpu = std::numeric_limits<double>::infinity();  // user + system of this process
-};
-
-// Best of at least three repeats and of as many as fit in `min_time` seconds (at most
-// 100), by wall time and, separately, by CPU time: on a shared machine the CPU time is the
-// steadier of the two.
-Timing best_time(const std::function<void()>& work, double min_time) {
-    Timing best;
+// Best of the repeats, by wall time and, separately, by CPU time: on a shared machine the
+// CPU time is the steadier of the two.
+bench::Timing best_time(const std::function<void()>& work, double min_time) {
+    bench::Timing best;
     double total = 0.0;
-    for (int i = 0; (i < 3 || total < min_time) && i < 100; ++i) {
-        const auto t0 = std::chrono::steady_clock::now();
-        const double c0 = process_cpu_seconds();
+    // At least three repeats and min_time, at most 100 repeats or 10 × min_time in all.
+    for (int i = 0; (i < 3 || total < min_time) && i < 100 && total < 10 * min_time; ++i) {
+        const bench::Stopwatch clock;
         work();
-        const double c = process_cpu_seconds() - c0;
-        const double t =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        best.wall = std::min(best.wall, t);
-        best.cpu = std::min(best.cpu, c);
-        total += t;
+        total += clock.stop_into(best);
     }
     return best;
 }
@@ -74,7 +68,14 @@ Timing best_time(const std::function<void()>& work, double min_time) {
 struct Family {
     std::string name;
     std::vector<int> parameters;
-    std::function<void(topology::Model&, int)> build;
+    std::function<topology::Model(int)> build;
+};
+
+/// An analysis timed on the imported part; returns the faces it saw (kept alive so that the
+/// work is not optimised away).
+struct Stage {
+    std::string name;
+    std::function<std::size_t(const step::ImportResult&)> run;
 };
 
 struct Sample {
@@ -83,7 +84,7 @@ struct Sample {
     std::size_t faces = 0;
     std::size_t bytes = 0;
     std::string stage;
-    Timing time;
+    bench::Timing time;
 };
 
 void print_sample(const Sample& s) {
@@ -94,7 +95,9 @@ void print_sample(const Sample& s) {
 }
 
 int usage() {
-    std::fprintf(stderr, "usage: brepscope_scaling [--out DIR] [--max-faces N] [--min-time S]\n");
+    std::fprintf(stderr,
+                 "usage: brepscope_scaling [--out DIR] [--max-faces N] [--min-time S] "
+                 "[--stage-limit S] [--element-size MM] [FILE.stp...]\n");
     return 2;
 }
 
@@ -102,7 +105,11 @@ int usage() {
 
 int main(int argc, char** argv) {
     fs::path out = ".";
-    double max_faces = 1e9, min_time = 0.3;
+    double max_faces = 1e9, min_time = 0.3, stage_limit = 5.0;
+    // The analyst's element size for the complexity metrics (small features are judged
+    // against it), in millimetres: the holed plate's hole radius.
+    double element_size = 2.5;
+    std::vector<fs::path> files;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--out" && i + 1 < argc)
@@ -111,6 +118,12 @@ int main(int argc, char** argv) {
             max_faces = std::atof(argv[++i]);
         else if (a == "--min-time" && i + 1 < argc)
             min_time = std::atof(argv[++i]);
+        else if (a == "--stage-limit" && i + 1 < argc)
+            stage_limit = std::atof(argv[++i]);
+        else if (a == "--element-size" && i + 1 < argc)
+            element_size = std::atof(argv[++i]);
+        else if (!a.starts_with("--") && fs::is_regular_file(a))
+            files.emplace_back(a);
         else
             return usage();
     }
@@ -118,23 +131,60 @@ int main(int argc, char** argv) {
     const std::vector<Family> families = {
         {"hole plate",
          {10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000},
-         [](topology::Model& m, int holes) { bench::hole_plate(m, holes); }},
+         [](int holes) { return fixtures::holed_plate(holes).build(); }},
+        {"blade hub",
+         {10, 20, 50, 100, 200, 500, 1000},
+         [](int blades) { return fixtures::blade_hub(blades).build(); }},
+    };
+    // Each stage runs on the imported model's first solid.
+    const std::vector<Stage> stages = {
+        {"complexity",
+         [element_size](const step::ImportResult& r) {
+             analysis::ComplexityOptions o;
+             o.element_size = element_size;
+             o.tolerance = r.tolerance;
+             const analysis::ComplexityAnalysis a(r.model, o);
+             std::size_t faces = 0;
+             for (const step::ImportedSolid& s : r.solids)
+                 faces += a.analyze(s.solid).base.faces;
+             return faces;
+         }},
+        {"symmetry",
+         [](const step::ImportResult& r) {
+             std::vector<analysis::PlacedSolid> solids;
+             for (const step::ImportedSolid& s : r.solids)
+                 solids.push_back({s.solid, s.placement});
+             const analysis::ModelSymmetry m =
+                 analysis::analyze_symmetry(r.model, solids, {}, r.tolerance);
+             std::size_t faces = 0;
+             for (const analysis::SolidSymmetry& ss : m.solids)
+                 faces += ss.faces.size();
+             return faces;
+         }},
     };
 
-    std::vector<Sample> samples;
+    std::vector<Sample> samples, file_samples;
+    std::vector<std::string> notes;
     int failures = 0;
     std::printf("%-12s %7s %7s %10s %-10s %10s %10s %12s\n", "part", "n", "faces", "bytes", "stage",
                 "wall s", "cpu s", "cpu us/face");
     for (const Family& family : families) {
+        std::vector<std::uint8_t> over_limit(stages.size(), 0);
         for (const int n : family.parameters) {
             topology::Model model;
-            family.build(model, n);
+            try {
+                model = family.build(n);
+            } catch (const std::exception& e) {
+                notes.push_back(family.name + " n=" + std::to_string(n) +
+                                " not built: " + e.what());
+                break;  // larger members will not build either
+            }
             const std::size_t faces = topology::counts(model).faces;
             if (static_cast<double>(faces) > max_faces)
                 continue;
             const std::string bytes = step::write_string(model, step::Schema::ap214);
             std::size_t imported_faces = 0;
-            const Timing t = best_time(
+            const bench::Timing t = best_time(
                 [&] {
                     const step::ImportResult r = step::import_part21(bytes, family.name);
                     imported_faces = topology::counts(r.model).faces;
@@ -147,9 +197,67 @@ int main(int argc, char** argv) {
             }
             samples.push_back({family.name, n, faces, bytes.size(), "import", t});
             print_sample(samples.back());
-            std::fflush(stdout);
+
+            const step::ImportResult imported = step::import_part21(bytes, family.name);
+            if (imported.solids.empty())
+                continue;
+            for (std::size_t k = 0; k < stages.size(); ++k) {
+                if (over_limit[k])
+                    continue;
+                try {
+                    const bench::Timing st = best_time([&] { stages[k].run(imported); }, min_time);
+                    samples.push_back({family.name, n, faces, bytes.size(), stages[k].name, st});
+                    print_sample(samples.back());
+                    if (st.cpu > stage_limit) {
+                        over_limit[k] = 1;
+                        notes.push_back(family.name + " " + stages[k].name +
+                                        ": stopped after n=" + std::to_string(n) + " (over " +
+                                        std::to_string(stage_limit).substr(0, 4) + " s)");
+                    }
+                } catch (const std::exception& e) {
+                    over_limit[k] = 1;
+                    notes.push_back(family.name + " n=" + std::to_string(n) + " " + stages[k].name +
+                                    " failed: " + e.what());
+                }
+            }
         }
     }
+    // The same stages on real files given on the command line (no fit: one size each).
+    for (const fs::path& file : files) {
+        const std::string name = file.filename().string();
+        bench::Timing t;
+        step::ImportResult r;
+        for (int i = 0; i < 3; ++i) {
+            const bench::Stopwatch clock;
+            r = step::import_file(file);
+            clock.stop_into(t);
+        }
+        const std::size_t faces = topology::counts(r.model).faces;
+        const std::size_t bytes = static_cast<std::size_t>(fs::file_size(file));
+        file_samples.push_back({name, 0, faces, bytes, "import", t});
+        if (r.solids.empty()) {
+            notes.push_back(name + ": no solid to analyse");
+            continue;
+        }
+        bench::Timing total{0, 0};
+        for (const Stage& stage : stages) {
+            const bench::Timing st = best_time([&] { stage.run(r); }, min_time);
+            file_samples.push_back({name, 0, faces, bytes, stage.name, st});
+            total.cpu += st.cpu;
+            total.wall += st.wall;
+        }
+        total.cpu += t.cpu;
+        total.wall += t.wall;
+        file_samples.push_back({name, 0, faces, bytes, "all", total});
+    }
+    if (!file_samples.empty()) {
+        std::printf("\n%-36s %7s %-10s %10s %10s\n", "file", "faces", "stage", "wall s", "cpu s");
+        for (const Sample& s : file_samples)
+            std::printf("%-36s %7zu %-10s %10.4f %10.4f\n", s.family.c_str(), s.faces,
+                        s.stage.c_str(), s.time.wall, s.time.cpu);
+    }
+    for (const std::string& note : notes)
+        std::printf("note: %s\n", note.c_str());
 
     // One series per (family, stage), in order of first appearance; plotted by CPU time.
     std::vector<bench::PlotSeries> series;
