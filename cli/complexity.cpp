@@ -401,10 +401,11 @@ bool complexity_json(const step::ImportResult& r, double element_size,
 }
 
 bool complexity_text(const step::ImportResult& r, double element_size,
-                     const ComplexityCliOptions& o, std::ostream& out) {
+                     const ComplexityCliOptions& o, std::ostream& out, bool file_line) {
     FileAnalysis fa;
     analyse(r, element_size, o, fa);
-    out << r.file << "\n";
+    if (file_line)
+        out << r.file << "\n";
     out << "  complexity  element size " << text_number(element_size) << " " << r.length_unit_name
         << ", " << analysis::to_string(o.view) << " view";
     if (o.timing)
@@ -455,7 +456,7 @@ int run_complexity_files(const ComplexityCliOptions& options, bool with_info, st
         } else {
             if (with_info)
                 file_text(r, out);
-            ok = complexity_text(r, size, *o, out);
+            ok = complexity_text(r, size, *o, out, !with_info);
         }
         if (!ok)
             rc = 1;

@@ -41,8 +41,9 @@ inline constexpr double kDefaultElementSizeFraction = 1.0 / 50.0;
 /// Returns false when some solid could not be analysed (the error is in the output).
 bool complexity_json(const step::ImportResult& r, double element_size,
                      const ComplexityCliOptions& o, std::string& json);
+/// `file_line`: start with the file name (analyze has printed it with the info).
 bool complexity_text(const step::ImportResult& r, double element_size,
-                     const ComplexityCliOptions& o, std::ostream& out);
+                     const ComplexityCliOptions& o, std::ostream& out, bool file_line = true);
 
 /// `brepscope complexity FILE... --element-size S [--view maximal|file] [--json] [--all]`.
 /// Exit codes as for info: 0 ok, 1 some file unreadable (or a solid not analysable), 2 usage.
