@@ -286,7 +286,8 @@ MassProperties face_mass_properties(const Model& m, std::span<const FaceId> face
         // A face whose two rules disagree (a B-spline surface whose knot lines cross the
         // triangles, where the integrand is only piecewise smooth) is re-triangulated
         // finer, alone, until they agree to the target or the levels run out.
-        TessellationOptions fine = topt;
+        TessellationOptions fine = options.tessellation;
+        fine.chordal_deviation = sampling.chordal_deviation;
         for (int level = 0; level < options.max_adaptive_levels && fi.ok() &&
                             (fi.area_error > options.relative_accuracy * std::abs(fi.area) ||
                              fi.flux_error > options.relative_accuracy * std::abs(fi.area) * size);
