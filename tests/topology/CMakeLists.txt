@@ -7,6 +7,8 @@ brepscope_test(topology_tests
     test_euler_ops.cpp
     test_maximal_view.cpp
     test_polyhedron_patterns.cpp
+    test_rounded_box.cpp
+    test_bladed_hub.cpp
   LIBS brepscope_kernel)
 
 # Not a test: prints sizeof of the entities and the footprint of a 100k-face model.

@@ -100,6 +100,8 @@ SolidId make_revolution(Model& m, const Frame& frame, const ProfileLoop& profile
                         const BuildOptions& options = {});
 
 // More builders, each in its own header: polyhedron.hpp (planar polyhedra), patterns.hpp
-// (circular and linear patterns of profile loops).
+// (circular and linear patterns of profile loops), rounded_box.hpp (boxes with filleted
+// edges and corners), bladed_hub.hpp (a hub with a circular pattern of NURBS blades);
+// exact NURBS arcs and ruled surfaces in ../nurbs_construction.hpp.
 
 }  // namespace brepscope::topology
