@@ -20,10 +20,13 @@
 #include <string>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "brepscope/step/reader.hpp"
+#include "summary_reporter.hpp"
 
 namespace fs = std::filesystem;
 using namespace brepscope::step;
+namespace bench = brepscope::bench;
 
 namespace {
 
@@ -166,51 +169,15 @@ void bm_parse_bytes(benchmark::State& state, const Input& in) {
     state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * n));
 }
 
-// Seconds per iteration of every run, by benchmark name, to print the summary.
-class SummaryReporter : public benchmark::ConsoleReporter {
-  public:
-    void ReportRuns(const std::vector<Run>& runs) override {
-        ConsoleReporter::ReportRuns(runs);
-        for (const Run& r : runs) {
-            if (r.run_type != Run::RT_Iteration || r.iterations == 0)
-                continue;
-            std::string name = r.benchmark_name();
-            const std::string suffix = "/real_time";
-            if (name.size() > suffix.size() && name.ends_with(suffix))
-                name.resize(name.size() - suffix.size());
-            seconds[name] = r.real_accumulated_time / static_cast<double>(r.iterations);
-            cpu_seconds[name] = r.cpu_accumulated_time / static_cast<double>(r.iterations);
-        }
-    }
-    std::map<std::string, double> seconds;
-    std::map<std::string, double> cpu_seconds;  // shows the parser's own cost on a busy machine
-};
-
-fs::path corpus_dir() {
-    if (const char* env = std::getenv("BREPSCOPE_CORPUS_DIR"))
-        return env;
-    return (fs::path(BREPSCOPE_SOURCE_DIR) / ".." / "shared" / "corpus" / "step")
-        .lexically_normal();
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
     std::vector<Input> inputs;
     std::error_code ec;
-    const fs::path dir = corpus_dir();
-    if (fs::is_directory(dir, ec)) {
-        for (const auto& e : fs::directory_iterator(dir)) {
-            const auto ext = e.path().extension().string();
-            if (ext == ".stp" || ext == ".step" || ext == ".STP" || ext == ".STEP")
-                inputs.push_back({e.path().filename().string(), e.path(),
-                                  static_cast<std::size_t>(e.file_size()), true});
-        }
-        std::sort(inputs.begin(), inputs.end(),
-                  [](const Input& a, const Input& b) { return a.name < b.name; });
-    } else {
-        std::fprintf(stderr, "corpus %s not found: synthetic file only\n", dir.c_str());
-    }
+    for (const bench::InputFile& f : bench::step_files(bench::corpus_dir(BREPSCOPE_SOURCE_DIR)))
+        inputs.push_back({f.name, f.path, f.bytes, true});
+    if (inputs.empty())
+        std::fprintf(stderr, "no corpus files: synthetic file only\n");
     // BREPSCOPE_SYNTHETIC_PATH keeps the synthetic file there (to profile or inspect it).
     const char* keep = std::getenv("BREPSCOPE_SYNTHETIC_PATH");
     const fs::path synthetic =
@@ -236,7 +203,7 @@ int main(int argc, char** argv) {
             ->Unit(benchmark::kMillisecond);
     }
     benchmark::Initialize(&argc, argv);
-    SummaryReporter reporter;
+    bench::SummaryReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
     if (!keep)
         fs::remove(synthetic, ec);
