@@ -19,6 +19,7 @@ brepscope_test(symmetry_tests
   SOURCES
     test_symmetry.cpp
     test_symmetry_corpus.cpp
-  LIBS brepscope_analysis brepscope_step)
+    test_symmetry_fixtures.cpp
+  LIBS brepscope_analysis brepscope_step brepscope_fixtures)
 target_compile_definitions(symmetry_tests PRIVATE
                            BREPSCOPE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,112 @@
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+
+#include "brepscope/analysis/symmetry.hpp"
+#include "brepscope/fixtures/catalog.hpp"
+#include "brepscope/step/import.hpp"
+
+using namespace brepscope;
+using namespace brepscope::analysis;
+
+namespace {
+
+std::filesystem::path source_dir() {
+    const char* src = std::getenv("BREPSCOPE_SOURCE_DIR");
+    return src ? std::filesystem::path(src) : std::filesystem::path(BREPSCOPE_TEST_SOURCE_DIR);
+}
+
+// Compares the analysis of one solid with what the fixture states, in file-view face ids.
+void check_against(const fixtures::Fixture& f, const topology::Model& model,
+                   topology::SolidId solid, const Tolerance& tol) {
+    const fixtures::Expected& e = f.expected;
+    const std::vector<PlacedSolid> solids{{solid, Transform::Identity()}};
+    SymmetryOptions o;
+    o.axis = *e.axis;
+    const ModelSymmetry r = analyze_symmetry(model, solids, o, tol);
+    const SolidSymmetry& s = r.solids.at(0);
+    auto file_id = [&](topology::FaceId vf) {
+        return r.view.face_origins.at(vf.index()).front().index();
+    };
+    std::vector<std::size_t> axi, pseudo, non;
+    for (const FaceSymmetry& fs : s.faces) {
+        if (fs.face_class == FaceClass::axisymmetric)
+            axi.push_back(file_id(fs.face));
+        else if (fs.face_class == FaceClass::pseudo_axisymmetric)
+            pseudo.push_back(file_id(fs.face));
+        else if (fs.face_class == FaceClass::non_axisymmetric)
+            non.push_back(file_id(fs.face));
+    }
+    for (auto* v : {&axi, &pseudo, &non})
+        std::sort(v->begin(), v->end());
+    CHECK(axi == e.axisymmetric_faces);
+    CHECK(pseudo == e.pseudo_axisymmetric_faces);
+    CHECK(non == e.non_axisymmetric_faces);
+    // Every stated group is one of ours (same faces, same n), and ours are no more.
+    std::size_t pattern_groups = 0;
+    for (const CyclicGroup& g : s.groups)
+        pattern_groups += g.self_symmetric ? 0 : 1;
+    CHECK(pattern_groups == e.cyclic.size());
+    for (const fixtures::CyclicGroup& want : e.cyclic) {
+        const auto found =
+            std::find_if(s.groups.begin(), s.groups.end(), [&](const CyclicGroup& g) {
+                std::vector<std::size_t> ids;
+                for (const topology::FaceId vf : g.faces)
+                    ids.push_back(file_id(vf));
+                std::sort(ids.begin(), ids.end());
+                return ids == want.faces;
+            });
+        REQUIRE(found != s.groups.end());
+        CHECK(found->n == static_cast<std::size_t>(want.n));
+        CHECK(found->full_circle);
+    }
+    // Patterns are connected sectors: each instance is a set of faces sharing edges when it
+    // has several, and the instances partition the groups' faces.
+    for (const Pattern& p : s.patterns) {
+        CHECK(p.instances.size() == p.n);
+        std::set<topology::FaceId> all;
+        for (const auto& inst : p.instances)
+            all.insert(inst.begin(), inst.end());
+        CHECK(all.size() == p.n * p.groups.size());
+        if (p.groups.size() > 1)
+            CHECK(p.shared_edges >= p.groups.size() - 1);
+    }
+    const auto& a = s.area_fraction;
+    CHECK(a.axisymmetric + a.pseudo_axisymmetric + a.cyclic + a.non_axisymmetric ==
+          Approx(1.0).epsilon(1e-9));
+}
+
+}  // namespace
+
+TEST_CASE("every symmetry fixture: classes, groups and patterns as built", "[symmetry][fixtures]") {
+    std::size_t checked = 0;
+    for (const fixtures::Fixture& f : fixtures::catalog()) {
+        if (!f.expected.axis)
+            continue;
+        INFO(f.name);
+        const topology::Model m = f.build();
+        const topology::SolidId solid = *m.solids().begin();
+        check_against(f, m, solid, Tolerance{});
+        ++checked;
+    }
+    CHECK(checked > 0);
+}
+
+TEST_CASE("every symmetry fixture read back from its STEP file", "[symmetry][fixtures]") {
+    const std::filesystem::path dir = source_dir() / "fixtures" / "step";
+    for (const fixtures::Fixture& f : fixtures::catalog()) {
+        if (!f.expected.axis)
+            continue;
+        const std::filesystem::path file = dir / (f.name + ".step");
+        if (!std::filesystem::exists(file)) {
+            WARN(file.string() + " not generated: skipped");
+            continue;
+        }
+        INFO(f.name);
+        const step::ImportResult r = step::import_file(file);
+        REQUIRE(r.solids.size() == 1);
+        check_against(f, r.model, r.solids[0].solid, r.tolerance);
+    }
+}
