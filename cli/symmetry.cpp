@@ -68,8 +68,18 @@ std::string face_ids(const std::vector<FaceId>& faces) {
     return list(faces, [](FaceId f) { return std::to_string(f.value()); });
 }
 
+// Angles are known to the angular tolerance at best, so twelve significant digits print
+// 30 degrees as 30, not 29.999999999999996.
+constexpr int kDegreeDigits = 12;
+
 std::string degrees(double rad) {
-    return number(rad * kDegreesPerRadian);
+    const double d = rad * kDegreesPerRadian;
+    if (!std::isfinite(d))
+        return "null";
+    std::array<char, 64> buf{};
+    const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), d,
+                                   std::chars_format::general, kDegreeDigits);
+    return std::string(buf.data(), res.ptr);
 }
 
 /// The axis option: nullopt for "auto", an axis for six numbers; false on a bad value.

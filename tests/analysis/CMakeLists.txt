@@ -20,6 +20,9 @@ brepscope_test(symmetry_tests
     test_symmetry.cpp
     test_symmetry_corpus.cpp
     test_symmetry_fixtures.cpp
+    test_symmetry_cli.cpp
+    ${PROJECT_SOURCE_DIR}/cli/symmetry.cpp
   LIBS brepscope_analysis brepscope_step brepscope_fixtures)
+target_include_directories(symmetry_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_compile_definitions(symmetry_tests PRIVATE
                            BREPSCOPE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

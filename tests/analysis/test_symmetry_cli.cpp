@@ -1,0 +1,80 @@
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "symmetry.hpp"
+
+namespace {
+
+std::filesystem::path fixture_file(const std::string& name) {
+    const char* src = std::getenv("BREPSCOPE_SOURCE_DIR");
+    const std::filesystem::path root = src ? src : BREPSCOPE_TEST_SOURCE_DIR;
+    return root / "fixtures" / "step" / (name + ".step");
+}
+
+struct Run {
+    int rc = 0;
+    std::string out, err;
+};
+
+Run run(std::vector<std::string> args) {
+    std::vector<std::string_view> views(args.begin(), args.end());
+    std::ostringstream out, err;
+    Run r;
+    r.rc = brepscope::cli::run_symmetry(views, out, err);
+    r.out = out.str();
+    r.err = err.str();
+    return r;
+}
+
+}  // namespace
+
+TEST_CASE("brepscope symmetry: usage errors exit 2, unreadable files 1", "[symmetry][cli]") {
+    CHECK(run({}).rc == 2);
+    CHECK(run({"--frobnicate", "x.stp"}).rc == 2);
+    CHECK(run({"x.stp", "--axis"}).rc == 2);
+    for (const std::string bad :
+         {"1,2,3", "0,0,0,0,0,0", "a,b,c,d,e,f", "0,0,0,0,0,1,7", "nan,0,0,0,0,1"}) {
+        const Run r = run({"x.stp", "--axis", bad});
+        CHECK(r.rc == 2);
+        CHECK(r.err.find("bad axis") != std::string::npos);
+    }
+    const Run missing = run({"/nonexistent/part.stp"});
+    CHECK(missing.rc == 1);
+    CHECK(missing.err.find("no B-Rep solid") != std::string::npos);
+}
+
+TEST_CASE("brepscope symmetry --json on the 12-hole flange", "[symmetry][cli]") {
+    const auto file = fixture_file("flange_12");
+    if (!std::filesystem::exists(file)) {
+        WARN("flange_12.step not generated: skipped");
+        return;
+    }
+    const Run r = run({file.string(), "--json"});
+    REQUIRE(r.rc == 0);
+    for (const char* key :
+         {"\"file\": ",
+          "\"axis\": {\"origin\": [0, 0, 0], \"direction\": [0, 0, 1], \"source\": \"given\"",
+          "\"solids\": [{\"index\": 0",
+          "\"faces\": [{\"id\": 0, \"step_id\": ", "\"class\": \"pseudo_axisymmetric\"",
+          "\"class\": \"cyclic\"", "\"groups\": [{\"n\": 12, \"step_deg\": 30",
+          "\"full_circle\": true", "\"patterns\": [{\"n\": 12", "\"instances\": [[",
+          "\"shared_edges\": 0", "\"span_deg\": ", "\"cut_angles_deg\": [", "\"interactions\": []",
+          "\"area_fraction\": {\"axisymmetric\": ", "\"pseudo_axisymmetric\": ",
+          "\"non_axisymmetric\": 0}"}) {
+        INFO(key);
+        CHECK(r.out.find(key) != std::string::npos);
+    }
+    // Byte-identical on a second run, and the same groups with the axis proposed.
+    CHECK(run({file.string(), "--json"}).out == r.out);
+    const Run a = run({file.string(), "--axis", "auto", "--json"});
+    REQUIRE(a.rc == 0);
+    CHECK(a.out.find("\"source\": \"auto\"") != std::string::npos);
+    CHECK(a.out.find("\"groups\": [{\"n\": 12, \"step_deg\": 30") != std::string::npos);
+    const Run t = run({file.string(), "--axis=0,0,0,0,0,1"});
+    REQUIRE(t.rc == 0);
+    CHECK(t.out.find("group 0: n 12, step 30 deg, full circle") != std::string::npos);
+}
