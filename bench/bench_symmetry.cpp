@@ -36,6 +36,40 @@ void run(benchmark::State& state, const topology::Model& m, topology::SolidId s,
         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// The symmetry steps alone (classes, bucketing, pairing, patterns, interactions) on the
+// maximal view, with the face areas given: what remains once measuring is paid for.
+void run_symmetry_only(benchmark::State& state, const topology::Model& m) {
+    const topology::MaximalView view = topology::maximal_view(m, {});
+    const topology::SolidId vs = *view.model.solids().begin();
+    const std::vector<double> areas(view.model.face_capacity(), 1.0);
+    std::size_t faces = 0;
+    for (auto _ : state) {
+        const analysis::SolidSymmetry r =
+            analysis::analyze_solid_symmetry(view.model, vs, Axis{}, {}, areas);
+        faces = r.faces.size();
+        benchmark::DoNotOptimize(r.groups.data());
+    }
+    state.counters["faces"] = static_cast<double>(faces);
+    state.counters["s_per_face"] = benchmark::Counter(
+        static_cast<double>(faces),
+        benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_BladeRingSymmetryOnly(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    topology::Model m;
+    blade_ring(m, Frame(), n, blade(), Tolerance());
+    run_symmetry_only(state, m);
+}
+
+void BM_BoltCircleSymmetryOnly(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    const double r = std::min(0.6, 0.3 * 2 * std::numbers::pi * 6.0 / n);
+    topology::Model m;
+    flange(m, Frame(), hole_circle(n, 6.0, r, 0.1));
+    run_symmetry_only(state, m);
+}
+
 void BM_BladeRing(benchmark::State& state) {
     const int n = static_cast<int>(state.range(0));
     topology::Model m;
@@ -62,3 +96,10 @@ BENCHMARK(BM_BladeRing)
     ->Arg(1000)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BoltCircle)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BladeRingSymmetryOnly)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BoltCircleSymmetryOnly)
+    ->Arg(10)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <numbers>
 
 #include "brepscope/analysis/measures/mass_properties.hpp"
@@ -29,9 +30,23 @@ std::vector<FaceId> solid_faces(const Model& m, topology::SolidId solid) {
     return out;
 }
 
-std::optional<double> measured_area(const Model& m, FaceId f, const Tolerance& tol) {
+// face_area() sizes its tessellation from the whole model on every call (O(model) per
+// face); fixing the chordal deviation once from the vertices' box keeps n faces O(n).
+measures::MassOptions area_options(const Model& m) {
+    Eigen::AlignedBox3d box;
+    for (const auto v : m.vertices())
+        box.extend(m.vertex(v).point);
+    measures::MassOptions o;
+    const double size = box.isEmpty() ? 0.0 : box.diagonal().norm();
+    if (size > 0.0)
+        o.tessellation.chordal_deviation = o.relative_chordal_deviation * size;
+    return o;
+}
+
+std::optional<double> measured_area(const Model& m, FaceId f, const Tolerance& tol,
+                                    const measures::MassOptions& options) {
     try {
-        return measures::face_area(m, f, tol);
+        return measures::face_area(m, f, tol, options);
     } catch (const std::exception&) {
         // A face whose domain cannot be built counts as unmeasured, not as a failure.
         return std::nullopt;
@@ -92,13 +107,18 @@ SolidSymmetry analyze_solid_symmetry(const Model& view, topology::SolidId solid,
     const std::vector<FaceId> faces = solid_faces(view, solid);
     std::vector<std::size_t> slot(view.face_capacity(), kNoGroup);
     std::vector<FaceId> candidates;
+    std::optional<measures::MassOptions> options;
     for (const FaceId f : faces) {
         FaceSymmetry fs;
         fs.face = f;
         fs.face_class = axisymmetric_class(view, f, unit_axis, tol);
         if (f.index() < face_areas.size()) {
-            fs.area = face_areas[f.index()];
-        } else if (const auto a = measured_area(view, f, tol)) {
+            if (std::isfinite(face_areas[f.index()]))
+                fs.area = face_areas[f.index()];
+            else
+                out.unmeasured_faces.push_back(f);
+        } else if (const auto a = measured_area(
+                       view, f, tol, options ? *options : *(options = area_options(view)))) {
             fs.area = *a;
         } else {
             out.unmeasured_faces.push_back(f);
@@ -246,8 +266,10 @@ ModelSymmetry analyze_symmetry(const Model& model, std::span<const PlacedSolid> 
     ModelSymmetry out;
     out.view = topology::maximal_view(model, tol);
     const Model& v = out.view.model;
-    std::vector<double> areas(v.face_capacity(), 0.0);
+    // NaN marks a face not measured (yet, or at all).
+    std::vector<double> areas(v.face_capacity(), std::numeric_limits<double>::quiet_NaN());
     std::vector<bool> measured(v.face_capacity(), false);
+    const measures::MassOptions area_opts = area_options(v);
     for (const PlacedSolid& ps : solids) {
         topology::SolidId vs;
         for (const FaceId f : solid_faces(model, ps.solid)) {
@@ -264,7 +286,8 @@ ModelSymmetry analyze_symmetry(const Model& model, std::span<const PlacedSolid> 
             if (measured[f.index()])
                 continue;
             measured[f.index()] = true;
-            areas[f.index()] = measured_area(v, f, tol).value_or(0.0);
+            areas[f.index()] = measured_area(v, f, tol, area_opts)
+                                   .value_or(std::numeric_limits<double>::quiet_NaN());
         }
     }
     if (options.axis) {
@@ -276,7 +299,8 @@ ModelSymmetry analyze_symmetry(const Model& model, std::span<const PlacedSolid> 
             if (!out.view_solids[i].valid())
                 continue;
             for (const FaceId f : solid_faces(v, out.view_solids[i]))
-                voters.push_back({&v, f, solids[i].placement, areas[f.index()]});
+                voters.push_back({&v, f, solids[i].placement,
+                                  std::isfinite(areas[f.index()]) ? areas[f.index()] : 0.0});
         }
         out.candidates = propose_axes(voters, tol);
         out.axis = out.candidates.empty() ? Axis{} : out.candidates.front().axis;

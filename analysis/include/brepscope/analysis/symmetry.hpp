@@ -58,7 +58,8 @@ struct SolidSymmetry {
 /// `axis`: face classes, cyclic groups (faces bucketed by FaceSignature and compared only
 /// within a bucket, along increasing distance from the axis, each against the first face of
 /// its group), self-symmetric faces, patterns, interactions and area fractions.
-/// `face_areas` (by face index) may be given to skip measuring them.
+/// `face_areas` (by face index; NaN: could not be measured) may be given to skip
+/// measuring them.
 SolidSymmetry analyze_solid_symmetry(const topology::Model& view, topology::SolidId solid,
                                      const Axis& axis, const Tolerance& tol,
                                      std::span<const double> face_areas = {});
