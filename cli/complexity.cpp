@@ -13,6 +13,7 @@
 #include "brepscope/analysis/measures/tessellation.hpp"
 #include "brepscope/step/import.hpp"
 #include "info.hpp"
+#include "symmetry.hpp"
 
 namespace brepscope::cli {
 
@@ -326,6 +327,14 @@ void solid_text(std::size_t index, const Entry& en, const ComplexityCliOptions& 
     list("not measured", n.unmeasured);
 }
 
+// analyze's symmetry axis: as given (validated by the parser), else the z axis.
+std::optional<Axis> analyze_axis(const ComplexityCliOptions& o) {
+    std::optional<Axis> axis = Axis{};
+    if (!o.axis.empty())
+        parse_axis_arg(o.axis, axis);
+    return axis;
+}
+
 bool parse_size(std::string_view s, double& v) {
     const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
     return res.ec == std::errc() && res.ptr == s.data() + s.size() && std::isfinite(v);
@@ -366,6 +375,11 @@ std::optional<ComplexityCliOptions> parse_complexity_args(std::span<const std::s
                                  std::string(v) + "'");
                 o.element_size = s;
             }
+        } else if (a == "--axis" && command == "analyze") {
+            std::optional<Axis> axis;
+            if (i + 1 >= args.size() || !parse_axis_arg(args[i + 1], axis))
+                return usage("--axis needs ox,oy,oz,dx,dy,dz or auto");
+            o.axis = args[++i];
         } else if (!a.empty() && a[0] == '-') {
             return usage("unknown option '" + std::string(a) + "'");
         } else {
@@ -449,13 +463,16 @@ int run_complexity_files(const ComplexityCliOptions& options, bool with_info, st
             std::string j;
             ok = complexity_json(r, size, *o, j);
             if (with_info)
-                out << "{\"info\": " << file_json(r) << ", \"complexity\": " << j << "}\n";
+                out << "{\"info\": " << file_json(r) << ", \"complexity\": " << j
+                    << ", \"symmetry\": " << symmetry_json(r, analyze_axis(*o)) << "}\n";
             else
                 out << j << "\n";
         } else {
             if (with_info)
                 file_text(r, out);
             ok = complexity_text(r, size, *o, out);
+            if (with_info)
+                symmetry_text(r, analyze_axis(*o), out);
         }
         if (!ok)
             rc = 1;

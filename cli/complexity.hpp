@@ -23,6 +23,8 @@ struct ComplexityCliOptions {
     bool json = false;
     bool all = false;     ///< every item, not the first few
     bool timing = false;  ///< add analysis seconds (makes output vary between runs)
+    /// analyze: the symmetry axis as --axis gives it (empty: the z axis).
+    std::string_view axis;
     std::vector<std::string_view> files;
 };
 

@@ -21,8 +21,8 @@ commands:
                 meshing complexity C of each solid with its base and negative metrics
                 and every counted item (--view maximal|file, --json, --all, --timing)
   analyze FILE...
-                info and complexity together (element size: --element-size S, default
-                1/50 of the part's diagonal)
+                info, complexity and symmetry together (element size: --element-size S,
+                default 1/50 of the part's diagonal; symmetry axis: --axis, default z)
   symmetry FILE... [--axis ox,oy,oz,dx,dy,dz|auto] [--json]
                 cyclic symmetry about an axis (default z): face classes, groups,
                 patterns, interactions, area fractions

@@ -10,6 +10,7 @@
 
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/step/import.hpp"
+#include "info.hpp"
 
 namespace brepscope::cli {
 
@@ -22,35 +23,8 @@ constexpr std::string_view kUsage =
     "usage: brepscope symmetry FILE... [--axis ox,oy,oz,dx,dy,dz|auto] [--json]\n";
 constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 
-std::string number(double v) {
-    if (!std::isfinite(v))
-        return "null";
-    std::array<char, 64> buf{};
-    const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-    return std::string(buf.data(), res.ptr);
-}
-
-std::string json_text(std::string_view s) {
-    std::string o = "\"";
-    for (const char ch : s) {
-        const auto c = static_cast<unsigned char>(ch);
-        if (c == '"' || c == '\\') {
-            o += '\\';
-            o += ch;
-        } else if (c < 0x20) {
-            static constexpr char kHex[] = "0123456789abcdef";
-            o += "\\u00";
-            o += kHex[c >> 4];
-            o += kHex[c & 15];
-        } else {
-            o += ch;
-        }
-    }
-    return o + '"';
-}
-
 std::string vec(const Vector3& v) {
-    return "[" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + "]";
+    return "[" + json_number(v.x()) + ", " + json_number(v.y()) + ", " + json_number(v.z()) + "]";
 }
 
 template <class T, class F>
@@ -82,35 +56,6 @@ std::string degrees(double rad) {
     return std::string(buf.data(), res.ptr);
 }
 
-/// The axis option: nullopt for "auto", an axis for six numbers; false on a bad value.
-bool parse_axis(std::string_view s, std::optional<Axis>& axis) {
-    if (s == "auto") {
-        axis.reset();
-        return true;
-    }
-    std::array<double, 6> v{};
-    std::size_t k = 0;
-    const char* p = s.data();
-    const char* end = s.data() + s.size();
-    while (k < 6) {
-        const auto res = std::from_chars(p, end, v[k]);
-        if (res.ec != std::errc() || !std::isfinite(v[k]))
-            return false;
-        p = res.ptr;
-        ++k;
-        if (k < 6) {
-            if (p == end || *p != ',')
-                return false;
-            ++p;
-        }
-    }
-    const Vector3 d(v[3], v[4], v[5]);
-    if (p != end || !(d.norm() > 0.0))
-        return false;
-    axis = Axis{Point3(v[0], v[1], v[2]), d.normalized()};
-    return true;
-}
-
 ModelSymmetry analyse(const step::ImportResult& r, const std::optional<Axis>& axis) {
     std::vector<analysis::PlacedSolid> solids;
     for (const auto& s : r.solids)
@@ -130,7 +75,7 @@ std::string step_id_of(const step::ImportResult& r, const ModelSymmetry& m, Face
 
 std::string json(const step::ImportResult& r, const ModelSymmetry& m) {
     const Axis shown = analysis::canonical_axis(m.axis);
-    std::string o = "{\"file\": " + json_text(r.file);
+    std::string o = "{\"file\": " + json_string(r.file);
     o += ", \"axis\": {\"origin\": " + vec(shown.origin) +
          ", \"direction\": " + vec(shown.direction) + ", \"source\": \"" +
          (m.axis_proposed ? "auto" : "given") + "\"";
@@ -140,8 +85,8 @@ std::string json(const step::ImportResult& r, const ModelSymmetry& m) {
         o += ", \"candidates\": " + list(m.candidates, [](const analysis::AxisCandidate& c) {
                  return "{\"origin\": " + vec(c.axis.origin) +
                         ", \"direction\": " + vec(c.axis.direction) +
-                        ", \"support_area\": " + number(c.support_area) +
-                        ", \"support_fraction\": " + number(c.support_fraction) +
+                        ", \"support_area\": " + json_number(c.support_area) +
+                        ", \"support_fraction\": " + json_number(c.support_fraction) +
                         ", \"faces\": " + std::to_string(c.faces) + "}";
              });
     }
@@ -156,7 +101,7 @@ std::string json(const step::ImportResult& r, const ModelSymmetry& m) {
                  return "{\"id\": " + std::to_string(f.face.value()) +
                         ", \"step_id\": " + step_id_of(r, m, f.face) + ", \"class\": \"" +
                         std::string(analysis::to_string(f.face_class)) +
-                        "\", \"area\": " + number(f.area) + ", \"group\": " +
+                        "\", \"area\": " + json_number(f.area) + ", \"group\": " +
                         (f.group ? std::to_string(*f.group) : std::string("null")) + "}";
              });
         o += ", \"groups\": " + list(s.groups, [](const analysis::CyclicGroup& g) {
@@ -190,31 +135,34 @@ std::string json(const step::ImportResult& r, const ModelSymmetry& m) {
                  return x + "}";
              });
         const auto& a = s.area_fraction;
-        o += ", \"area_fraction\": {\"axisymmetric\": " + number(a.axisymmetric) +
-             ", \"pseudo_axisymmetric\": " + number(a.pseudo_axisymmetric) +
-             ", \"cyclic\": " + number(a.cyclic) +
-             ", \"non_axisymmetric\": " + number(a.non_axisymmetric) + "}";
-        o += ", \"total_area\": " + number(s.total_area);
+        o += ", \"area_fraction\": {\"axisymmetric\": " + json_number(a.axisymmetric) +
+             ", \"pseudo_axisymmetric\": " + json_number(a.pseudo_axisymmetric) +
+             ", \"cyclic\": " + json_number(a.cyclic) +
+             ", \"non_axisymmetric\": " + json_number(a.non_axisymmetric) + "}";
+        o += ", \"total_area\": " + json_number(s.total_area);
         o += ", \"unmeasured_faces\": " + face_ids(s.unmeasured_faces) + "}";
     }
     return o + "]}";
 }
 
-void text(const step::ImportResult& r, const ModelSymmetry& m, std::ostream& out) {
+void text(const step::ImportResult& r, const ModelSymmetry& m, bool with_file, std::ostream& out) {
     const Axis shown = analysis::canonical_axis(m.axis);
-    out << r.file << "\n  axis        origin " << vec(shown.origin) << " direction "
+    if (with_file)
+        out << r.file << "\n";
+    out << "  symmetry    axis origin " << vec(shown.origin) << " direction "
         << vec(shown.direction) << (m.axis_proposed ? " (proposed" : " (given");
     if (m.axis_proposed && !m.candidates.empty())
-        out << ", " << number(100.0 * m.candidates.front().support_fraction)
+        out << ", " << json_number(100.0 * m.candidates.front().support_fraction)
             << " % of the area on it";
     out << ")\n";
     for (std::size_t i = 0; i < m.solids.size(); ++i) {
         const analysis::SolidSymmetry& s = m.solids[i];
         const auto& a = s.area_fraction;
         out << "  solid [" << i << "] #" << r.solids[i].step_id << ": " << s.faces.size()
-            << " faces; area " << number(100 * a.axisymmetric) << " % axisymmetric, "
-            << number(100 * a.pseudo_axisymmetric) << " % pseudo, " << number(100 * a.cyclic)
-            << " % cyclic, " << number(100 * a.non_axisymmetric) << " % non-axisymmetric\n";
+            << " faces; area " << json_number(100 * a.axisymmetric) << " % axisymmetric, "
+            << json_number(100 * a.pseudo_axisymmetric) << " % pseudo, "
+            << json_number(100 * a.cyclic) << " % cyclic, " << json_number(100 * a.non_axisymmetric)
+            << " % non-axisymmetric\n";
         for (std::size_t g = 0; g < s.groups.size(); ++g) {
             const auto& gr = s.groups[g];
             out << "    group " << g << ": n " << gr.n << ", step " << degrees(gr.step) << " deg, "
@@ -242,11 +190,41 @@ void text(const step::ImportResult& r, const ModelSymmetry& m, std::ostream& out
 
 }  // namespace
 
-std::string symmetry_json(const step::ImportResult& r, std::string_view axis_arg) {
-    std::optional<Axis> axis = Axis{};
-    if (!axis_arg.empty() && !parse_axis(axis_arg, axis))
-        axis = Axis{};
+bool parse_axis_arg(std::string_view s, std::optional<Axis>& axis) {
+    if (s == "auto") {
+        axis.reset();
+        return true;
+    }
+    std::array<double, 6> v{};
+    std::size_t k = 0;
+    const char* p = s.data();
+    const char* end = s.data() + s.size();
+    while (k < 6) {
+        const auto res = std::from_chars(p, end, v[k]);
+        if (res.ec != std::errc() || !std::isfinite(v[k]))
+            return false;
+        p = res.ptr;
+        ++k;
+        if (k < 6) {
+            if (p == end || *p != ',')
+                return false;
+            ++p;
+        }
+    }
+    const Vector3 d(v[3], v[4], v[5]);
+    if (p != end || !(d.norm() > 0.0))
+        return false;
+    axis = Axis{Point3(v[0], v[1], v[2]), d.normalized()};
+    return true;
+}
+
+std::string symmetry_json(const step::ImportResult& r, const std::optional<Axis>& axis) {
     return json(r, analyse(r, axis));
+}
+
+void symmetry_text(const step::ImportResult& r, const std::optional<Axis>& axis,
+                   std::ostream& out) {
+    text(r, analyse(r, axis), false, out);
 }
 
 int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
@@ -268,7 +246,7 @@ int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std:
             } else {
                 value = a.substr(7);
             }
-            if (!parse_axis(value, axis)) {
+            if (!parse_axis_arg(value, axis)) {
                 err << "brepscope symmetry: bad axis '" << value
                     << "' (six numbers ox,oy,oz,dx,dy,dz with a non-zero direction, or auto)\n"
                     << kUsage;
@@ -299,7 +277,7 @@ int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std:
         if (as_json)
             out << json(r, m) << "\n";
         else
-            text(r, m, out);
+            text(r, m, true, out);
     }
     return rc;
 }

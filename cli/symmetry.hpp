@@ -1,9 +1,12 @@
 #pragma once
 
 #include <iosfwd>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+
+#include "brepscope/kernel/frame.hpp"
 
 namespace brepscope::step {
 struct ImportResult;
@@ -16,8 +19,13 @@ namespace brepscope::cli {
 /// given axis (default z through the origin) or a proposed one. Exit codes as for info.
 int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
-/// The `symmetry --json` object of one imported file, about `axis_arg` (as --axis takes
-/// it; empty for the default), for commands that include it (analyze).
-std::string symmetry_json(const step::ImportResult& r, std::string_view axis_arg);
+/// Parses an --axis value: "auto" (nullopt), or six numbers ox,oy,oz,dx,dy,dz with a
+/// non-zero direction; false on anything else.
+bool parse_axis_arg(std::string_view s, std::optional<Axis>& axis);
+
+/// One imported file's symmetry about `axis` (nullopt: proposed), as `symmetry --json`
+/// prints it (one object) and as text, for commands that include it (analyze).
+std::string symmetry_json(const step::ImportResult& r, const std::optional<Axis>& axis);
+void symmetry_text(const step::ImportResult& r, const std::optional<Axis>& axis, std::ostream& out);
 
 }  // namespace brepscope::cli

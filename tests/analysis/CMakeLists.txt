@@ -23,6 +23,8 @@ brepscope_test(cli_complexity_tests
     test_complexity_report_corpus.cpp
     ${PROJECT_SOURCE_DIR}/cli/analyze.cpp
     ${PROJECT_SOURCE_DIR}/cli/complexity.cpp
+    ${PROJECT_SOURCE_DIR}/cli/analyze.cpp
+    ${PROJECT_SOURCE_DIR}/cli/complexity.cpp
     ${PROJECT_SOURCE_DIR}/cli/info.cpp
   LIBS brepscope_analysis brepscope_step)
 target_include_directories(cli_complexity_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
@@ -36,6 +38,9 @@ brepscope_test(symmetry_tests
     test_symmetry_corpus.cpp
     test_symmetry_fixtures.cpp
     test_symmetry_cli.cpp
+    ${PROJECT_SOURCE_DIR}/cli/analyze.cpp
+    ${PROJECT_SOURCE_DIR}/cli/complexity.cpp
+    ${PROJECT_SOURCE_DIR}/cli/info.cpp
     ${PROJECT_SOURCE_DIR}/cli/symmetry.cpp
   LIBS brepscope_analysis brepscope_step brepscope_fixtures)
 target_include_directories(symmetry_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "analyze.hpp"
 #include "symmetry.hpp"
 
 namespace {
@@ -77,4 +78,27 @@ TEST_CASE("brepscope symmetry --json on the 12-hole flange", "[symmetry][cli]") 
     const Run t = run({file.string(), "--axis=0,0,0,0,0,1"});
     REQUIRE(t.rc == 0);
     CHECK(t.out.find("group 0: n 12, step 30 deg, full circle") != std::string::npos);
+}
+
+TEST_CASE("brepscope analyze includes the symmetry", "[symmetry][cli]") {
+    const auto file = fixture_file("flange_7");
+    if (!std::filesystem::exists(file)) {
+        WARN("flange_7.step not generated: skipped");
+        return;
+    }
+    auto analyze = [](std::vector<std::string> args, std::string& out) {
+        std::vector<std::string_view> views(args.begin(), args.end());
+        std::ostringstream o, e;
+        const int rc = brepscope::cli::run_analyze(views, o, e);
+        out = o.str();
+        return rc;
+    };
+    std::string out;
+    REQUIRE(analyze({file.string(), "--json", "--axis", "auto"}, out) == 0);
+    CHECK(out.find("\"symmetry\": {\"file\": ") != std::string::npos);
+    CHECK(out.find("\"source\": \"auto\"") != std::string::npos);
+    CHECK(out.find("\"groups\": [{\"n\": 7,") != std::string::npos);
+    REQUIRE(analyze({file.string()}, out) == 0);
+    CHECK(out.find("group 0: n 7,") != std::string::npos);
+    CHECK(analyze({file.string(), "--axis", "0,0,1"}, out) == 2);
 }
