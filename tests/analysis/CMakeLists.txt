@@ -23,9 +23,8 @@ brepscope_test(cli_complexity_tests
     test_complexity_report_corpus.cpp
     ${PROJECT_SOURCE_DIR}/cli/analyze.cpp
     ${PROJECT_SOURCE_DIR}/cli/complexity.cpp
-    ${PROJECT_SOURCE_DIR}/cli/analyze.cpp
-    ${PROJECT_SOURCE_DIR}/cli/complexity.cpp
     ${PROJECT_SOURCE_DIR}/cli/info.cpp
+    ${PROJECT_SOURCE_DIR}/cli/symmetry.cpp
   LIBS brepscope_analysis brepscope_step)
 target_include_directories(cli_complexity_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_compile_definitions(cli_complexity_tests PRIVATE
