@@ -28,6 +28,7 @@ brepscope_test(cli_complexity_tests
     ${PROJECT_SOURCE_DIR}/cli/analyze.cpp
     ${PROJECT_SOURCE_DIR}/cli/complexity.cpp
     ${PROJECT_SOURCE_DIR}/cli/info.cpp
+    ${PROJECT_SOURCE_DIR}/cli/symmetry.cpp
   LIBS brepscope_analysis brepscope_step brepscope_fixtures)
 target_include_directories(cli_complexity_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_compile_definitions(cli_complexity_tests PRIVATE
@@ -38,6 +39,13 @@ brepscope_test(symmetry_tests
   SOURCES
     test_symmetry.cpp
     test_symmetry_corpus.cpp
-  LIBS brepscope_analysis brepscope_step)
+    test_symmetry_fixtures.cpp
+    test_symmetry_cli.cpp
+    ${PROJECT_SOURCE_DIR}/cli/analyze.cpp
+    ${PROJECT_SOURCE_DIR}/cli/complexity.cpp
+    ${PROJECT_SOURCE_DIR}/cli/info.cpp
+    ${PROJECT_SOURCE_DIR}/cli/symmetry.cpp
+  LIBS brepscope_analysis brepscope_step brepscope_fixtures)
+target_include_directories(symmetry_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_compile_definitions(symmetry_tests PRIVATE
                            BREPSCOPE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
