@@ -44,23 +44,40 @@ void check_against(const fixtures::Fixture& f, const topology::Model& model,
     CHECK(axi == e.axisymmetric_faces);
     CHECK(pseudo == e.pseudo_axisymmetric_faces);
     CHECK(non == e.non_axisymmetric_faces);
-    // Every stated group is one of ours (same faces, same n), and ours are no more.
+    // A stated cyclic entry of m sector faces is m of our groups, one per sector face i,
+    // made of faces[k·m + i] for k = 0..n-1; and ours are no more.
     std::size_t pattern_groups = 0;
     for (const CyclicGroup& g : s.groups)
         pattern_groups += g.self_symmetric ? 0 : 1;
-    CHECK(pattern_groups == e.cyclic.size());
+    std::size_t stated_groups = 0;
+    for (const fixtures::CyclicGroup& want : e.cyclic)
+        stated_groups += want.sector_faces.size();
+    CHECK(pattern_groups == stated_groups);
     for (const fixtures::CyclicGroup& want : e.cyclic) {
-        const auto found =
-            std::find_if(s.groups.begin(), s.groups.end(), [&](const CyclicGroup& g) {
-                std::vector<std::size_t> ids;
-                for (const topology::FaceId vf : g.faces)
-                    ids.push_back(file_id(vf));
-                std::sort(ids.begin(), ids.end());
-                return ids == want.faces;
-            });
-        REQUIRE(found != s.groups.end());
-        CHECK(found->n == static_cast<std::size_t>(want.n));
-        CHECK(found->full_circle);
+        const std::size_t m = want.sector_faces.size();
+        REQUIRE(want.faces.size() == m * static_cast<std::size_t>(want.n));
+        for (std::size_t i = 0; i < m; ++i) {
+            std::vector<std::size_t> wanted;
+            for (std::size_t k = 0; k < static_cast<std::size_t>(want.n); ++k)
+                wanted.push_back(want.faces[k * m + i]);
+            std::sort(wanted.begin(), wanted.end());
+            const auto found =
+                std::find_if(s.groups.begin(), s.groups.end(), [&](const CyclicGroup& g) {
+                    std::vector<std::size_t> ids;
+                    for (const topology::FaceId vf : g.faces)
+                        ids.push_back(file_id(vf));
+                    std::sort(ids.begin(), ids.end());
+                    return ids == wanted;
+                });
+            REQUIRE(found != s.groups.end());
+            CHECK(found->n == static_cast<std::size_t>(want.n));
+            CHECK(found->full_circle);
+        }
+        // A sector of several faces is one pattern of n instances.
+        if (m > 1)
+            CHECK(std::any_of(s.patterns.begin(), s.patterns.end(), [&](const Pattern& p) {
+                return p.n == static_cast<std::size_t>(want.n) && p.groups.size() == m;
+            }));
     }
     // Patterns are connected sectors: each instance is a set of faces sharing edges when it
     // has several, and the instances partition the groups' faces.
