@@ -8,6 +8,7 @@
 #include "demo.hpp"
 #include "info.hpp"
 #include "symmetry.hpp"
+#include "tessellate.hpp"
 
 namespace {
 
@@ -26,6 +27,8 @@ commands:
   symmetry FILE... [--axis ox,oy,oz,dx,dy,dz|auto] [--json]
                 cyclic symmetry about an axis (default z): face classes, groups,
                 patterns, interactions, area fractions
+  tessellate FILE -o OUT.glb|OUT.obj
+                triangle mesh of every face, with each triangle's face id
   --version     print the version
   --help        print this help
 )";
@@ -58,6 +61,10 @@ int main(int argc, char** argv) {
     if (cmd == "symmetry") {
         const std::vector<std::string_view> args(argv + 2, argv + argc);
         return brepscope::cli::run_symmetry(args, std::cout, std::cerr);
+    }
+    if (cmd == "tessellate") {
+        const std::vector<std::string_view> args(argv + 2, argv + argc);
+        return brepscope::cli::run_tessellate(args, std::cout, std::cerr);
     }
     if (cmd == "demo") {
         return brepscope::cli::run_demo(std::cout);

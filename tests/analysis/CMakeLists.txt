@@ -23,12 +23,14 @@ target_compile_definitions(base_metrics_tests PRIVATE
 brepscope_test(cli_complexity_tests
   SOURCES
     test_cli_complexity.cpp
+    test_cli_tessellate.cpp
     test_complexity_report_corpus.cpp
     test_negative_fixtures.cpp
     ${PROJECT_SOURCE_DIR}/cli/analyze.cpp
     ${PROJECT_SOURCE_DIR}/cli/complexity.cpp
     ${PROJECT_SOURCE_DIR}/cli/info.cpp
     ${PROJECT_SOURCE_DIR}/cli/symmetry.cpp
+    ${PROJECT_SOURCE_DIR}/cli/tessellate.cpp
   LIBS brepscope_analysis brepscope_step brepscope_fixtures)
 target_include_directories(cli_complexity_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_compile_definitions(cli_complexity_tests PRIVATE

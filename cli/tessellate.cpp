@@ -1,0 +1,84 @@
+#include "tessellate.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <string>
+
+#include "brepscope/analysis/measures/mesh_io.hpp"
+#include "brepscope/analysis/measures/tessellation.hpp"
+#include "brepscope/step/import.hpp"
+
+namespace brepscope::cli {
+
+namespace {
+
+constexpr std::string_view kUsage = "usage: brepscope tessellate FILE -o OUT.glb|OUT.obj\n";
+
+}  // namespace
+
+int run_tessellate(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
+    std::string input, output;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        if (args[i] == "-o" || args[i] == "--output") {
+            if (i + 1 >= args.size()) {
+                err << "brepscope tessellate: " << args[i] << " needs a file name\n" << kUsage;
+                return 2;
+            }
+            output = std::string(args[++i]);
+        } else if (!args[i].empty() && args[i].front() == '-') {
+            err << "brepscope tessellate: unknown option '" << args[i] << "'\n" << kUsage;
+            return 2;
+        } else if (input.empty()) {
+            input = std::string(args[i]);
+        } else {
+            err << "brepscope tessellate: one input file only ('" << args[i] << "')\n" << kUsage;
+            return 2;
+        }
+    }
+    if (input.empty() || output.empty()) {
+        err << "brepscope tessellate: an input file and -o OUT are required\n" << kUsage;
+        return 2;
+    }
+    const std::string ext = std::filesystem::path(output).extension().string();
+    const bool glb = ext == ".glb";
+    if (!glb && ext != ".obj") {
+        err << "brepscope tessellate: output must end in .glb or .obj, not '" << output << "'\n";
+        return 2;
+    }
+
+    step::ImportOptions options;
+    options.attach_pcurves = true;  // the file's p-curves give exact (u, v) boundaries
+    const step::ImportResult r = step::import_file(input, options);
+    if (!r.has_brep()) {
+        err << "brepscope tessellate: " << input << ": no B-Rep solid or shell could be read\n";
+        for (const auto& d : r.diagnostics)
+            err << "  " << step::to_string(d) << "\n";
+        return 1;
+    }
+    const analysis::measures::Mesh mesh = analysis::measures::tessellate(r.model, r.tolerance);
+    {
+        std::ofstream f(output, glb ? std::ios::binary : std::ios::out);
+        if (glb)
+            analysis::measures::write_glb(f, mesh);
+        else
+            analysis::measures::write_obj(f, mesh);
+        f.flush();
+        if (!f) {
+            err << "brepscope tessellate: cannot write '" << output << "'\n";
+            return 1;
+        }
+    }
+    const auto use = analysis::measures::mesh_edge_use(mesh);
+    out << output << ": " << mesh.positions.size() << " vertices, " << mesh.triangles.size()
+        << " triangles, " << use.edges << " mesh edges ("
+        << (use.watertight() ? "watertight"
+                             : "not watertight: " + std::to_string(use.used_once) + " used once, " +
+                                   std::to_string(use.used_more) + " more than twice")
+        << ")\n";
+    for (const auto& [face, why] : mesh.failed_faces)
+        err << "  face " << face.index() << " not triangulated: " << why << "\n";
+    return 0;
+}
+
+}  // namespace brepscope::cli

@@ -1,0 +1,97 @@
+// The `tessellate` command: a watertight mesh of a fixture written as glTF and as OBJ, with
+// one face group per B-Rep face, and clear errors for bad arguments and bad input.
+
+#include <catch2/catch.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tessellate.hpp"
+
+using namespace brepscope;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fixture_file(const char* name) {
+    return fs::path(BREPSCOPE_TEST_SOURCE_DIR) / "fixtures" / "step" / name;
+}
+
+int run(const std::vector<std::string>& words, std::string& out, std::string& err) {
+    std::vector<std::string_view> args(words.begin(), words.end());
+    std::ostringstream o, e;
+    const int rc = cli::run_tessellate(args, o, e);
+    out = o.str();
+    err = e.str();
+    return rc;
+}
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / "brepscope_cli_tessellate";
+    fs::create_directories(dir);
+    return dir / name;
+}
+
+}  // namespace
+
+TEST_CASE("tessellate: a fixture as OBJ has one group per face and a watertight mesh") {
+    const fs::path obj = scratch("holed_plate.obj");
+    std::string out, err;
+    REQUIRE(run({fixture_file("holed_plate_6.step").string(), "-o", obj.string()}, out, err) == 0);
+    CHECK(out.find("watertight") != std::string::npos);
+    CHECK(out.find("not watertight") == std::string::npos);
+    std::ifstream f(obj);
+    std::string line;
+    std::size_t vertices = 0, triangles = 0;
+    std::set<std::string> groups;
+    while (std::getline(f, line)) {
+        if (line.rfind("v ", 0) == 0)
+            ++vertices;
+        else if (line.rfind("f ", 0) == 0)
+            ++triangles;
+        else if (line.rfind("g ", 0) == 0)
+            groups.insert(line);
+    }
+    // The plate: 2 caps, 4 sides and 6 hole walls.
+    CHECK(groups.size() == 12);
+    CHECK(vertices > 0);
+    CHECK(triangles >= 12);
+    CHECK(out.find(std::to_string(triangles) + " triangles") != std::string::npos);
+}
+
+TEST_CASE("tessellate: glTF binary output starts with the glTF header and its length") {
+    const fs::path glb = scratch("sphere.glb");
+    std::string out, err;
+    REQUIRE(run({fixture_file("sphere.step").string(), "-o", glb.string()}, out, err) == 0);
+    std::ifstream f(glb, std::ios::binary);
+    const std::vector<char> bytes((std::istreambuf_iterator<char>(f)),
+                                  std::istreambuf_iterator<char>());
+    REQUIRE(bytes.size() > 20);
+    CHECK(std::string(bytes.data(), 4) == "glTF");
+    std::uint32_t length = 0;
+    for (int i = 0; i < 4; ++i)
+        length |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[8 + i])) << (8 * i);
+    CHECK(length == bytes.size());
+    CHECK(out.find("not watertight") == std::string::npos);
+}
+
+TEST_CASE("tessellate: bad arguments exit 2, unreadable input exits 1") {
+    std::string out, err;
+    CHECK(run({}, out, err) == 2);
+    CHECK(run({fixture_file("cube.step").string()}, out, err) == 2);
+    CHECK(err.find("-o") != std::string::npos);
+    CHECK(run({fixture_file("cube.step").string(), "-o"}, out, err) == 2);
+    CHECK(run({fixture_file("cube.step").string(), "-o", "mesh.stl"}, out, err) == 2);
+    CHECK(err.find(".glb or .obj") != std::string::npos);
+    CHECK(run({fixture_file("cube.step").string(), "--fast", "-o", "m.obj"}, out, err) == 2);
+    CHECK(run({"/nonexistent/part.step", "-o", scratch("x.obj").string()}, out, err) == 1);
+    CHECK(err.find("/nonexistent/part.step") != std::string::npos);
+    CHECK(run({fixture_file("cube.step").string(), "-o", "/nonexistent/dir/m.obj"}, out, err) == 1);
+    CHECK(err.find("cannot write") != std::string::npos);
+}
