@@ -28,51 +28,18 @@
 #include "brepscope/kernel/surface.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/import.hpp"
+#include "support/occt_reference.hpp"
 
 using namespace brepscope;
 using namespace brepscope::step;
 
 namespace {
 
-struct RefSolid {
-    long faces = 0, edges = 0, seams = 0, vertices = 0;
-};
-struct RefFile {
-    std::string file;
-    bool ok = false;
-    std::vector<RefSolid> solids;
-};
-
-long int_after(const std::string& s, std::size_t from, const std::string& key) {
-    const std::size_t k = s.find("\"" + key + "\":", from);
-    if (k == std::string::npos)
-        return -1;
-    return std::strtol(s.c_str() + k + key.size() + 3, nullptr, 10);
-}
+using RefSolid = test_support::OcctSolid;
+using RefFile = test_support::OcctFile;
 
 std::vector<RefFile> read_reference(const std::filesystem::path& p) {
-    std::vector<RefFile> out;
-    std::ifstream in(p);
-    std::string line;
-    while (std::getline(in, line)) {
-        RefFile f;
-        const std::size_t a = line.find("\"file\": \"") + 9;
-        f.file = line.substr(a, line.find('"', a) - a);
-        f.ok = line.find("\"occt_ok\": true") != std::string::npos;
-        std::size_t pos = line.find("\"per_solid\": [");
-        while (pos != std::string::npos) {
-            pos = line.find('{', pos);
-            if (pos == std::string::npos)
-                break;
-            const std::size_t end = line.find('}', pos);
-            const std::string obj = line.substr(pos, end - pos);
-            f.solids.push_back({int_after(obj, 0, "faces"), int_after(obj, 0, "edges"),
-                                int_after(obj, 0, "seam_edges"), int_after(obj, 0, "vertices")});
-            pos = end;
-        }
-        out.push_back(std::move(f));
-    }
-    return out;
+    return test_support::read_occt_reference(p);
 }
 
 // Points sampled per edge to follow a loop round a rotation axis; a loop's winding is a

@@ -21,50 +21,18 @@
 #include "brepscope/analysis/measures/measures.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/import.hpp"
+#include "support/occt_reference.hpp"
 
 using namespace brepscope;
 using namespace brepscope::analysis::measures;
 
 namespace {
 
-struct RefSolid {
-    double area = 0.0, volume = 0.0;
-};
-struct RefFile {
-    std::string file;
-    bool ok = false;
-    std::vector<RefSolid> solids;
-};
-
-double number_after(const std::string& s, const std::string& key) {
-    const std::size_t k = s.find("\"" + key + "\":");
-    if (k == std::string::npos)
-        return std::nan("");
-    return std::strtod(s.c_str() + k + key.size() + 3, nullptr);
-}
+using RefSolid = test_support::OcctSolid;
+using RefFile = test_support::OcctFile;
 
 std::vector<RefFile> read_reference(const std::filesystem::path& p) {
-    std::vector<RefFile> out;
-    std::ifstream in(p);
-    std::string line;
-    while (std::getline(in, line)) {
-        RefFile f;
-        const std::size_t a = line.find("\"file\": \"") + 9;
-        f.file = line.substr(a, line.find('"', a) - a);
-        f.ok = line.find("\"occt_ok\": true") != std::string::npos;
-        std::size_t pos = line.find("\"per_solid\": [");
-        while (pos != std::string::npos) {
-            pos = line.find('{', pos);
-            if (pos == std::string::npos)
-                break;
-            const std::size_t end = line.find('}', pos);
-            const std::string obj = line.substr(pos, end - pos);
-            f.solids.push_back({number_after(obj, "area"), number_after(obj, "volume")});
-            pos = end;
-        }
-        out.push_back(std::move(f));
-    }
-    return out;
+    return test_support::read_occt_reference(p);
 }
 
 std::filesystem::path corpus_dir() {
