@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/analysis/blend_groups.hpp"
@@ -19,6 +21,29 @@ namespace brepscope::analysis {
 using namespace topology;
 
 namespace {
+
+// The validator's inverted-shell rule reads a closed shell's volume for its sign, and for
+// its magnitude only when the sign is wrong. A low-order rule without adaptive refinement
+// (its error estimate the difference to a rule two points lower) settles the sign of a
+// shell whose volume is this many estimated errors away from zero; a shell it finds
+// inverted, or cannot settle, gets the full shell_volume, so the diagnostics are the same.
+constexpr int kVolumeScreeningGaussPoints = 4;
+constexpr double kVolumeScreeningMargin = 8.0;
+
+std::optional<double> screened_shell_volume(const Model& m, ShellId s, const Tolerance& tol) {
+    measures::MassOptions coarse;
+    coarse.gauss_points = kVolumeScreeningGaussPoints;
+    coarse.max_adaptive_levels = 0;
+    coarse.orient_by_loops = false;  // as shell_volume: same_sense as written
+    const measures::MassProperties mp = measures::shell_mass_properties(m, s, tol, coarse);
+    if (mp.ok() && mp.faces > 0 && std::isfinite(mp.volume) && std::isfinite(mp.volume_error)) {
+        const bool want_positive = !m.shell(s).is_void;
+        const bool settled = std::abs(mp.volume) > kVolumeScreeningMargin * mp.volume_error;
+        if (settled && (mp.volume > 0.0) == want_positive)
+            return mp.volume;
+    }
+    return measures::shell_volume(m, s, tol);
+}
 
 bool bad_angle(double degrees) {
     return degrees < kSmallAngleDegrees || degrees > kLargeAngleDegrees;
@@ -111,7 +136,7 @@ NegativeMetrics NegativeMetricsResult::counts() const {
 std::vector<Diagnostic> validate_for_complexity(const Model& file, const Tolerance& tol) {
     CheckOptions opt;
     opt.shell_volume = [&tol](const Model& m, ShellId s) {
-        return measures::shell_volume(m, s, tol);
+        return screened_shell_volume(m, s, tol);
     };
     return check(file, tol, opt);
 }

@@ -104,12 +104,17 @@ std::vector<NegativeItem> small_faces(const Model& m, std::span<const FaceId> fa
                                       const Provenance& prov, const Tolerance& tol,
                                       EdgeLengths& lengths, std::vector<NegativeItem>& unmeasured) {
     std::vector<NegativeItem> out;
-    // The default relative chordal deviation, resolved once for the model instead of once per
-    // face (face_mass_properties measures the model for it on every call).
+    // The model size (the default chordal deviation's scale and the flux accuracy's), resolved
+    // once for the model instead of once per face: face_mass_properties would measure the
+    // whole model on every call, O(faces x model).
     measures::MassOptions mass;
-    mass.tessellation.chordal_deviation = mass.relative_chordal_deviation * measures::model_size(m);
+    mass.model_size = measures::model_size(m);
+    mass.tessellation.chordal_deviation = mass.relative_chordal_deviation * mass.model_size;
+    // The screening pass needs only its error estimate, not the adaptive refinement to the
+    // full rule's accuracy (which would re-triangulate most B-spline faces three times).
     measures::MassOptions coarse = mass;
     coarse.gauss_points = kScreeningGaussPoints;
+    coarse.max_adaptive_levels = 0;
     for (const FaceId f : faces) {
         const double perimeter = lengths.face_perimeter(f);
         // No boundary but seams and poles (a whole sphere or torus): ACIS's face has no

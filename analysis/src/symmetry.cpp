@@ -40,6 +40,8 @@ measures::MassOptions area_options(const Model& m) {
     const double size = box.isEmpty() ? 0.0 : box.diagonal().norm();
     if (size > 0.0)
         o.tessellation.chordal_deviation = o.relative_chordal_deviation * size;
+    // The flux accuracy's scale, also resolved once (the adaptive test reads it per face).
+    o.model_size = measures::model_size(m);
     return o;
 }
 

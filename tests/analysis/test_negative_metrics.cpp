@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "brepscope/analysis/blend_groups.hpp"
+#include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/analysis/negative_metrics.hpp"
 #include "brepscope/analysis/small_features.hpp"
 #include "brepscope/analysis/tangential_intersections.hpp"
@@ -364,5 +365,43 @@ TEST_CASE("negative metrics: a cusp between a plane and a cylinder is a tangenti
             CHECK(r.tangential_intersections.empty());
             CHECK(r.bad_angles.empty());
         }
+    }
+}
+
+TEST_CASE("validate_for_complexity: inverted shells are flagged with their exact volume",
+          "[negative][validator]") {
+    // The inverted-shell rule screens each shell's volume sign with a low-order rule; a shell
+    // found inverted must still report the full-accuracy volume as its deviation.
+    const Tolerance tol = tolerance();
+    auto inverted = [&](const Model& m) {
+        std::vector<Diagnostic> out;
+        for (const Diagnostic& d : validate_for_complexity(m, tol))
+            if (d.kind == DiagnosticKind::inverted_shell)
+                out.push_back(d);
+        return out;
+    };
+    Model box;
+    make_box(box, tilted(), 2.0, 3.0, 4.0);
+    Model cyl;
+    make_cylinder(cyl, tilted(), 1.5, 4.0);
+    for (Model* m : {&box, &cyl}) {
+        CHECK(inverted(*m).empty());
+        const ShellId shell = *m->shells().begin();
+        const double exact = *measures::shell_volume(*m, shell, tol);
+        REQUIRE(exact > 0.0);
+        // An outer shell marked as a void: it encloses positive volume.
+        m->raw(shell).is_void = true;
+        auto ds = inverted(*m);
+        REQUIRE(ds.size() == 1);
+        CHECK(ds[0].entity == ref(shell));
+        CHECK(*ds[0].deviation == exact);  // the same computation, bit for bit
+        m->raw(shell).is_void = false;
+        // Every face pointing in: the outer shell encloses negative volume.
+        for (const FaceId f : m->faces())
+            m->raw(f).same_sense = !m->face(f).same_sense;
+        ds = inverted(*m);
+        REQUIRE(ds.size() == 1);
+        CHECK(*ds[0].deviation == -*measures::shell_volume(*m, shell, tol));
+        CHECK(*ds[0].deviation == Approx(exact).epsilon(1e-9));
     }
 }

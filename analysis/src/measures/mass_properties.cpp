@@ -258,7 +258,8 @@ ModelSampling mass_sampling(const Model& m, std::span<const FaceId> faces, const
                             const MassOptions& options) {
     TessellationOptions topt = options.tessellation;
     if (!(topt.chordal_deviation > 0.0)) {
-        topt.chordal_deviation = options.relative_chordal_deviation * model_size(m);
+        topt.chordal_deviation = options.relative_chordal_deviation *
+                                 (options.model_size > 0.0 ? options.model_size : model_size(m));
     }
     std::vector<EdgeId> edges;
     for (const FaceId f : faces) {
@@ -276,7 +277,7 @@ MassProperties face_mass_properties(const Model& m, std::span<const FaceId> face
     MassProperties out;
     const ModelSampling sampling = mass_sampling(m, faces, tol, options);
     const Point3 ref = reference_point(sampling, faces, m);
-    const double size = model_size(m);
+    const double size = options.model_size > 0.0 ? options.model_size : model_size(m);
     Vector3 moment = Vector3::Zero(), second = Vector3::Zero();
     double flux = 0.0;
     for (const FaceId f : faces) {

@@ -41,6 +41,10 @@ struct MassOptions {
     bool orient_by_loops = true;
     double relative_accuracy = kDefaultRelativeAccuracy;
     int max_adaptive_levels = kDefaultAdaptiveLevels;
+    /// The model size (model_size()) the flux accuracy is relative to; 0: measured from the
+    /// model on each call, which costs O(model): callers measuring faces one at a time
+    /// resolve it once.
+    double model_size = 0.0;
 };
 
 /// Surface integrals over one face with the exact surface Jacobian: Gauss quadrature on the
