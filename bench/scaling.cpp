@@ -5,8 +5,9 @@
 // (ComplexityAnalysis: maximal view, validator, base and negative metrics, C, at
 // --element-size) and the cyclic-symmetry analysis about z (analyze_symmetry). A stage
 // whose run exceeds --stage-limit CPU seconds is not run on the family's larger members.
-// STEP files named on the command line get the same stages (import_file) and a total:
-// the full-analysis time of a real part.
+// STEP files named on the command line get the same stages (import_file), the solids'
+// mass properties that `brepscope info` reports ("measures") and a total: the time of
+// `brepscope analyze` on a real part.
 // Per part and stage: the best of a few repeats by wall and by CPU time (the machine is
 // shared; the minimum is the least disturbed run); then the power law t = c · faces^k
 // fitted by least squares on log t against log faces, over all sizes and over the sizes
@@ -34,6 +35,7 @@
 
 #include "best_time.hpp"
 #include "brepscope/analysis/complexity_report.hpp"
+#include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/fixtures/families.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
@@ -246,6 +248,22 @@ int main(int argc, char** argv) {
             total.cpu += st.cpu;
             total.wall += st.wall;
         }
+        // What `brepscope info` adds to `brepscope analyze`: each distinct solid's area and
+        // volume (solid_mass_properties); files only, so "all" is the whole analyze command.
+        const bench::Timing mt = best_time(
+            [&] {
+                std::vector<topology::SolidId> done;
+                for (const step::ImportedSolid& s : r.solids) {
+                    if (std::find(done.begin(), done.end(), s.solid) != done.end())
+                        continue;
+                    done.push_back(s.solid);
+                    (void)analysis::measures::solid_mass_properties(r.model, s.solid, r.tolerance);
+                }
+            },
+            min_time);
+        file_samples.push_back({name, 0, faces, bytes, "measures", mt});
+        total.cpu += mt.cpu;
+        total.wall += mt.wall;
         total.cpu += t.cpu;
         total.wall += t.wall;
         file_samples.push_back({name, 0, faces, bytes, "all", total});
