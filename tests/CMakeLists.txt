@@ -12,6 +12,8 @@ function(brepscope_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE brepscope_catch_main ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  # Where tests find the source tree (and ../shared/corpus) when run outside CTest.
+  target_compile_definitions(${name} PRIVATE BREPSCOPE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   brepscope_set_warnings(${name})
   catch_discover_tests(${name} TEST_PREFIX "${name}: "
                        PROPERTIES ENVIRONMENT "BREPSCOPE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

@@ -15,8 +15,6 @@ brepscope_test(base_metrics_tests
     test_base_metrics_fixtures.cpp
     test_sweep_detection.cpp
   LIBS brepscope_analysis brepscope_step brepscope_fixtures)
-target_compile_definitions(base_metrics_tests PRIVATE
-                           BREPSCOPE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The complexity report on the fixtures and the corpus, and the complexity / analyze
 # commands (compiled from the CLI's sources).
@@ -33,8 +31,6 @@ brepscope_test(cli_complexity_tests
     ${PROJECT_SOURCE_DIR}/cli/tessellate.cpp
   LIBS brepscope_analysis brepscope_step brepscope_fixtures)
 target_include_directories(cli_complexity_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
-target_compile_definitions(cli_complexity_tests PRIVATE
-                           BREPSCOPE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Cyclic symmetry: builder-made parts, and every corpus solid with a proposed axis.
 brepscope_test(symmetry_tests
@@ -49,5 +45,3 @@ brepscope_test(symmetry_tests
     ${PROJECT_SOURCE_DIR}/cli/symmetry.cpp
   LIBS brepscope_analysis brepscope_step brepscope_fixtures)
 target_include_directories(symmetry_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
-target_compile_definitions(symmetry_tests PRIVATE
-                           BREPSCOPE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -14,32 +14,14 @@
 #include "brepscope/analysis/complexity_report.hpp"
 #include "brepscope/step/import.hpp"
 #include "complexity.hpp"
+#include "support/corpus.hpp"
 
 using namespace brepscope;
 
 namespace {
 
-std::optional<std::filesystem::path> corpus_dir() {
-    const char* src = std::getenv("BREPSCOPE_SOURCE_DIR");
-    const std::filesystem::path root = src ? src : BREPSCOPE_TEST_SOURCE_DIR;
-    const auto dir = (root / ".." / "shared" / "corpus" / "step").lexically_normal();
-    std::error_code ec;
-    if (std::filesystem::is_directory(dir, ec))
-        return dir;
-    return std::nullopt;
-}
-
 std::vector<std::filesystem::path> corpus_files() {
-    std::vector<std::filesystem::path> files;
-    if (const auto dir = corpus_dir()) {
-        for (const auto& e : std::filesystem::directory_iterator(*dir)) {
-            const auto ext = e.path().extension().string();
-            if (ext == ".stp" || ext == ".step")
-                files.push_back(e.path());
-        }
-    }
-    std::sort(files.begin(), files.end());
-    return files;
+    return test_support::corpus_step_files();
 }
 
 constexpr double kCorpusElementSize = 2.0;

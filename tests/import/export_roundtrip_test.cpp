@@ -23,6 +23,7 @@
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/export.hpp"
 #include "brepscope/step/import.hpp"
+#include "support/corpus.hpp"
 
 using namespace brepscope;
 using namespace brepscope::step;
@@ -520,18 +521,11 @@ WriteOptions options_of(const ImportResult& r) {
 }  // namespace
 
 TEST_CASE("export round trip: every corpus file (read, write, read)") {
-    const char* src = std::getenv("BREPSCOPE_SOURCE_DIR");
-    const std::filesystem::path dir =
-        std::filesystem::path(src ? src : ".") / ".." / "shared" / "corpus" / "step";
-    if (!std::filesystem::is_directory(dir)) {
-        WARN("corpus not found at " << dir.string() << ": skipping the corpus round trip");
+    const std::vector<std::filesystem::path> files = test_support::corpus_step_files();
+    if (files.empty()) {
+        WARN("../shared/corpus/step not found: skipping the corpus round trip");
         return;
     }
-    std::vector<std::filesystem::path> files;
-    for (const auto& e : std::filesystem::directory_iterator(dir))
-        if (e.is_regular_file())
-            files.push_back(e.path());
-    std::sort(files.begin(), files.end());
     REQUIRE(files.size() >= 30);
     std::ostringstream table;
     std::size_t passed = 0, tried = 0, exact_fixed_points = 0, renumbered = 0;

@@ -28,6 +28,7 @@
 #include "brepscope/kernel/surface.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/import.hpp"
+#include "support/corpus.hpp"
 #include "support/occt_reference.hpp"
 
 using namespace brepscope;
@@ -106,13 +107,12 @@ long seamless_full_periodic_faces(const topology::Model& m, topology::SolidId so
 }  // namespace
 
 TEST_CASE("corpus: per-solid topology agrees with Open CASCADE's reading") {
-    const char* src = std::getenv("BREPSCOPE_SOURCE_DIR");
-    const std::filesystem::path corpus =
-        std::filesystem::path(src ? src : ".") / ".." / "shared" / "corpus";
-    if (!std::filesystem::exists(corpus / "reference-occt.jsonl")) {
-        WARN("corpus not found at " << corpus.string() << ": skipping the corpus comparison");
+    const auto root = test_support::corpus_root();
+    if (!root || !std::filesystem::exists(*root / "reference-occt.jsonl")) {
+        WARN("../shared/corpus not found: skipping the corpus comparison");
         return;
     }
+    const std::filesystem::path& corpus = *root;
     const auto refs = read_reference(corpus / "reference-occt.jsonl");
     REQUIRE(refs.size() >= 30);
     std::size_t files = 0, solids = 0, exact = 0, explained = 0;

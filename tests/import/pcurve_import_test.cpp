@@ -14,6 +14,7 @@
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/export.hpp"
 #include "brepscope/step/import.hpp"
+#include "support/corpus.hpp"
 
 using namespace brepscope;
 using namespace brepscope::step;
@@ -166,17 +167,11 @@ TEST_CASE("p-curves: attached in radians, seam uses on both sides of the period"
 }
 
 TEST_CASE("p-curves: every attached corpus p-curve lies on its edge") {
-    const char* src = std::getenv("BREPSCOPE_SOURCE_DIR");
-    const std::filesystem::path dir =
-        std::filesystem::path(src ? src : ".") / ".." / "shared" / "corpus" / "step";
-    if (!std::filesystem::is_directory(dir)) {
-        WARN("corpus not found at " << dir.string() << ": skipping the corpus p-curves");
+    const std::vector<std::filesystem::path> files = test_support::corpus_step_files();
+    if (files.empty()) {
+        WARN("../shared/corpus/step not found: skipping the corpus p-curves");
         return;
     }
-    std::vector<std::filesystem::path> files;
-    for (const auto& e : std::filesystem::directory_iterator(dir))
-        files.push_back(e.path());
-    std::sort(files.begin(), files.end());
     std::string table;
     std::size_t attached = 0;
     for (const auto& path : files) {

@@ -9,8 +9,6 @@ brepscope_test(step_tests
     test_values.cpp
     test_writer_and_cycles.cpp
   LIBS brepscope_step)
-# Fallback for running the executable outside CTest (CTest sets BREPSCOPE_SOURCE_DIR).
-target_compile_definitions(step_tests PRIVATE BREPSCOPE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # ---- Fuzzing: a libFuzzer target built with clang (the project's compiler may be GCC).
 # step_fuzz_seeds writes the seed corpus; the step_fuzz test runs a bounded campaign.

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "brepscope/step/reader.hpp"
+#include "support/corpus.hpp"
 
 namespace step_test {
 
@@ -38,24 +39,11 @@ inline ReadResult read_body(std::string_view body, const ReadOptions& options = 
 
 /// The corpus folder `../shared/corpus/step` next to the project, if present.
 inline std::optional<std::filesystem::path> corpus_dir() {
-    const char* src = std::getenv("BREPSCOPE_SOURCE_DIR");
-    const std::filesystem::path root = src ? src : BREPSCOPE_TEST_SOURCE_DIR;
-    const auto dir = (root / ".." / "shared" / "corpus" / "step").lexically_normal();
-    std::error_code ec;
-    if (std::filesystem::is_directory(dir, ec))
-        return dir;
-    return std::nullopt;
+    return brepscope::test_support::corpus_step_dir();
 }
 
 inline std::vector<std::filesystem::path> corpus_files(const std::filesystem::path& dir) {
-    std::vector<std::filesystem::path> files;
-    for (const auto& e : std::filesystem::directory_iterator(dir)) {
-        const auto ext = e.path().extension().string();
-        if (ext == ".stp" || ext == ".step" || ext == ".STP" || ext == ".STEP")
-            files.push_back(e.path());
-    }
-    std::sort(files.begin(), files.end());
-    return files;
+    return brepscope::test_support::step_files_in(dir);
 }
 
 /// All diagnostics, one per line, for failure messages.
