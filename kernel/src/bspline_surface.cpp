@@ -71,56 +71,89 @@ Point3 BSplineSurface::point(double u_in, double v_in) const {
     return sum.head<3>() / sum.w();
 }
 
-SurfaceDerivatives BSplineSurface::derivatives(double u_in, double v_in) const {
-    const double u = u_periodic_ ? domain_.u.wrap(u_in) : u_in;
-    const double v = v_periodic_ ? domain_.v.wrap(v_in) : v_in;
-    const int su = knots::find_span(u_knots_, p_, u);
-    const int sv = knots::find_span(v_knots_, q_, v);
+namespace {
+
+// skl[k][l] = ∂^{k+l} S^w / ∂u^k ∂v^l in homogeneous coordinates, k + l <= Order (A3.6),
+// then the Cartesian derivatives by the quotient rule (A4.4). One template for both orders
+// so that the first derivatives are the same operations whichever order is asked for.
+template <int Order>
+SurfaceDerivatives surface_derivatives(const BSplineSurface& s, const SurfaceDomain& dom,
+                                       double u_in, double v_in) {
+    const int p = s.u_degree(), q = s.v_degree();
+    const double u = s.is_u_periodic() ? dom.u.wrap(u_in) : u_in;
+    const double v = s.is_v_periodic() ? dom.v.wrap(v_in) : v_in;
+    const int su = knots::find_span(s.u_knots(), p, u);
+    const int sv = knots::find_span(s.v_knots(), q, v);
     constexpr int kN = kMaxBSplineDegree + 1;
-    double bu[3 * kN], bv[3 * kN];
-    knots::basis_derivatives(u_knots_, p_, su, u, 2, bu);
-    knots::basis_derivatives(v_knots_, q_, sv, v, 2, bv);
-    // skl[k][l] = ∂^{k+l} S^w / ∂u^k ∂v^l in homogeneous coordinates, k + l <= 2.
-    Eigen::Vector4d skl[3][3];
+    constexpr int kRows = Order + 1;
+    double bu[kRows * kN], bv[kRows * kN];
+    knots::basis_derivatives(s.u_knots(), p, su, u, Order, bu);
+    knots::basis_derivatives(s.v_knots(), q, sv, v, Order, bv);
+    Eigen::Vector4d skl[kRows][kRows];
     for (auto& row : skl) {
         for (auto& x : row)
             x.setZero();
     }
-    for (int a = 0; a <= p_; ++a) {
-        const int i = su - p_ + a;
+    for (int a = 0; a <= p; ++a) {
+        const int i = su - p + a;
         // temp[l] = Σ_b N_b^(l)(v) P^w_{i, b}
-        Eigen::Vector4d temp[3] = {Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero(),
-                                   Eigen::Vector4d::Zero()};
-        for (int b = 0; b <= q_; ++b) {
-            const int j = sv - q_ + b;
-            const double w = weight(i, j);
+        Eigen::Vector4d temp[kRows];
+        for (auto& t : temp)
+            t.setZero();
+        for (int b = 0; b <= q; ++b) {
+            const int j = sv - q + b;
+            const double w = s.weight(i, j);
             Eigen::Vector4d pw;
-            pw << w * pole(i, j), w;
-            for (int l = 0; l < 3; ++l) {
-                temp[l] += bv[l * (q_ + 1) + b] * pw;
+            pw << w * s.pole(i, j), w;
+            for (int l = 0; l < kRows; ++l) {
+                temp[l] += bv[l * (q + 1) + b] * pw;
             }
         }
-        for (int k = 0; k < 3; ++k) {
-            for (int l = 0; k + l < 3; ++l) {
-                skl[k][l] += bu[k * (p_ + 1) + a] * temp[l];
+        for (int k = 0; k < kRows; ++k) {
+            for (int l = 0; k + l < kRows; ++l) {
+                skl[k][l] += bu[k * (p + 1) + a] * temp[l];
             }
         }
     }
-    if (!is_rational()) {
-        return {skl[0][0].head<3>(), skl[1][0].head<3>(), skl[0][1].head<3>(),
-                skl[2][0].head<3>(), skl[1][1].head<3>(), skl[0][2].head<3>()};
+    SurfaceDerivatives out{skl[0][0].template head<3>(),
+                           skl[1][0].template head<3>(),
+                           skl[0][1].template head<3>(),
+                           Vector3::Zero(),
+                           Vector3::Zero(),
+                           Vector3::Zero()};
+    if constexpr (Order >= 2) {
+        out.duu = skl[2][0].template head<3>();
+        out.duv = skl[1][1].template head<3>();
+        out.dvv = skl[0][2].template head<3>();
     }
-    // Rational surface derivatives by the quotient rule (A4.4).
+    if (!s.is_rational()) {
+        return out;
+    }
     const double w = skl[0][0].w();
     const double wu = skl[1][0].w(), wv = skl[0][1].w();
-    const double wuu = skl[2][0].w(), wuv = skl[1][1].w(), wvv = skl[0][2].w();
-    const Vector3 s = skl[0][0].head<3>() / w;
-    const Vector3 su_ = (skl[1][0].head<3>() - wu * s) / w;
-    const Vector3 sv_ = (skl[0][1].head<3>() - wv * s) / w;
-    const Vector3 suu = (skl[2][0].head<3>() - 2.0 * wu * su_ - wuu * s) / w;
-    const Vector3 svv = (skl[0][2].head<3>() - 2.0 * wv * sv_ - wvv * s) / w;
-    const Vector3 suv = (skl[1][1].head<3>() - wu * sv_ - wv * su_ - wuv * s) / w;
-    return {s, su_, sv_, suu, suv, svv};
+    const Vector3 pt = skl[0][0].template head<3>() / w;
+    const Vector3 su_ = (skl[1][0].template head<3>() - wu * pt) / w;
+    const Vector3 sv_ = (skl[0][1].template head<3>() - wv * pt) / w;
+    out.point = pt;
+    out.du = su_;
+    out.dv = sv_;
+    if constexpr (Order >= 2) {
+        const double wuu = skl[2][0].w(), wuv = skl[1][1].w(), wvv = skl[0][2].w();
+        out.duu = (skl[2][0].template head<3>() - 2.0 * wu * su_ - wuu * pt) / w;
+        out.dvv = (skl[0][2].template head<3>() - 2.0 * wv * sv_ - wvv * pt) / w;
+        out.duv = (skl[1][1].template head<3>() - wu * sv_ - wv * su_ - wuv * pt) / w;
+    }
+    return out;
+}
+
+}  // namespace
+
+SurfaceDerivatives BSplineSurface::derivatives(double u, double v) const {
+    return surface_derivatives<2>(*this, domain_, u, v);
+}
+
+SurfaceDerivatives BSplineSurface::first_derivatives(double u, double v) const {
+    return surface_derivatives<1>(*this, domain_, u, v);
 }
 
 std::optional<Vector3> BSplineSurface::unit_normal(double u, double v, const Tolerance& tol) const {

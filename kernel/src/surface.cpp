@@ -10,6 +10,12 @@ SurfaceDerivatives derivatives(const Surface& s, double u, double v) {
     return std::visit([u, v](const auto& k) { return k.derivatives(u, v); }, s);
 }
 
+SurfaceDerivatives first_derivatives(const Surface& s, double u, double v) {
+    if (const auto* b = std::get_if<BSplineSurface>(&s))
+        return b->first_derivatives(u, v);
+    return derivatives(s, u, v);
+}
+
 std::optional<Vector3> unit_normal(const Surface& s, double u, double v, const Tolerance& tol) {
     return std::visit([&](const auto& k) { return k.unit_normal(u, v, tol); }, s);
 }

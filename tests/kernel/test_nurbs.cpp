@@ -278,3 +278,30 @@ TEST_CASE("basis_functions equals the zeroth row of basis_derivatives", "[nurbs]
             CHECK(n[j] == Approx(d[j]).margin(1e-15));
     }
 }
+
+TEST_CASE("first_derivatives is derivatives' point and first derivatives, bit for bit",
+          "[nurbs][surfaces]") {
+    // The mass-property quadratures use the cheaper first_derivatives(); their results must
+    // not depend on which of the two they call.
+    for (bool rational : {false, true}) {
+        for (int degree : {1, 2, 3, 5}) {
+            INFO("degree " << degree << (rational ? " rational" : ""));
+            const Surface s = testing::wavy_bspline_surface(degree, degree + 5, rational, 23);
+            const SurfaceDomain d = domain(s);
+            for (int i = 0; i <= 20; ++i) {
+                for (int j = 0; j <= 20; ++j) {
+                    const double u = d.u.lo + d.u.length() * i / 20.0;
+                    const double v = d.v.lo + d.v.length() * j / 20.0;
+                    const SurfaceDerivatives full = derivatives(s, u, v);
+                    const SurfaceDerivatives first = first_derivatives(s, u, v);
+                    CHECK(first.point == full.point);  // exact: the same operations
+                    CHECK(first.du == full.du);
+                    CHECK(first.dv == full.dv);
+                }
+            }
+        }
+    }
+    // Other kinds: the full derivatives.
+    const Surface cyl = CylindricalSurface(Frame(), 2.0);
+    CHECK(first_derivatives(cyl, 0.3, 0.7).du == derivatives(cyl, 0.3, 0.7).du);
+}

@@ -55,7 +55,7 @@ void triangle_rule(const detail::FaceSurface& s, const Point2& a, const Point2& 
             const double xi = g.x[i];
             const Point2 p = a + (xi * (1.0 - eta)) * e1 + eta * e2;
             const double w = g.w[i] * g.w[j] * (1.0 - eta) * det;
-            out.add(s.derivatives(p), ref, sense, w);
+            out.add(s.first_derivatives(p), ref, sense, w);
         }
     }
 }
@@ -86,7 +86,7 @@ struct BoundaryCurve {
         q += detail::period_shift(s->periods(), q, chord);
         *uv = q;
         // (u', v') from C' = Su u' + Sv v' (least squares).
-        const SurfaceDerivatives sd = s->derivatives(q);
+        const SurfaceDerivatives sd = s->first_derivatives(q);
         Eigen::Matrix<double, 3, 2> jac;
         jac.col(0) = sd.du;
         jac.col(1) = sd.dv;
@@ -118,7 +118,7 @@ void sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, const de
             const Vector2 dtau = (1.0 - lambda) * chord + lambda * dgamma;
             const double det = dtau.x() * dl.y() - dtau.y() * dl.x();
             const Point2 p = c + lambda * dl;
-            out.add(s.derivatives(p), ref, sense, gt.w[i] * gl.w[j] * det);
+            out.add(s.first_derivatives(p), ref, sense, gt.w[i] * gl.w[j] * det);
         }
     }
 }

@@ -90,6 +90,11 @@ SurfaceDerivatives FaceSurface::derivatives(const Point2& uv) const {
     return brepscope::derivatives(*s_, w.x(), w.y());
 }
 
+SurfaceDerivatives FaceSurface::first_derivatives(const Point2& uv) const {
+    const Point2 w = wrapped(uv);
+    return brepscope::first_derivatives(*s_, w.x(), w.y());
+}
+
 std::optional<Vector3> FaceSurface::normal(const Point2& uv, const Tolerance& tol) const {
     const Point2 w = wrapped(uv);
     return unit_normal(*s_, w.x(), w.y(), tol);

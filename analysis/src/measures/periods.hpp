@@ -40,6 +40,8 @@ class FaceSurface {
     Point2 wrapped(const Point2& uv) const;
     Point3 point(const Point2& uv) const;
     SurfaceDerivatives derivatives(const Point2& uv) const;
+    /// The point, Su and Sv of derivatives(), bit for bit; second derivatives unspecified.
+    SurfaceDerivatives first_derivatives(const Point2& uv) const;
     std::optional<Vector3> normal(const Point2& uv, const Tolerance& tol) const;
 
   private:

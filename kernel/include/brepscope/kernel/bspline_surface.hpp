@@ -37,6 +37,10 @@ class BSplineSurface {
 
     Point3 point(double u, double v) const;
     SurfaceDerivatives derivatives(double u, double v) const;
+    /// The point, Su and Sv of derivatives() (bit for bit: the same operations), without
+    /// the second derivatives (left zero) at about half the cost: for quadratures that
+    /// need only the Jacobian.
+    SurfaceDerivatives first_derivatives(double u, double v) const;
     /// Su × Sv normalised; at a degenerate point (a collapsed pole row) the limit normal
     /// from the second derivatives; nullopt when even that vanishes.
     std::optional<Vector3> unit_normal(double u, double v, const Tolerance& tol = {}) const;

@@ -33,6 +33,9 @@ inline const Surface& basis(const OffsetSurface& s) {
 
 Point3 point(const Surface& s, double u, double v);
 SurfaceDerivatives derivatives(const Surface& s, double u, double v);
+/// The point, Su and Sv exactly as derivatives() gives them; the second derivatives are
+/// unspecified (zero for a B-spline, whose first derivatives alone cost half as much).
+SurfaceDerivatives first_derivatives(const Surface& s, double u, double v);
 std::optional<Vector3> unit_normal(const Surface& s, double u, double v, const Tolerance& tol = {});
 SurfaceDomain domain(const Surface& s);
 bool is_u_periodic(const Surface& s);
