@@ -8,6 +8,7 @@
 #include "brepscope/kernel/topology/pcurve.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "internal.hpp"
+#include "periods.hpp"
 
 namespace brepscope::analysis::measures {
 
@@ -102,9 +103,9 @@ std::optional<Singularity> singular_at(const Point3& p, const Singularities& sin
 
 // Offset that moves `from` nearest `to` by whole periods, except along the free coordinate
 // of a singular point (there the loop's jump is what the p-curves say).
-Vector2 align(const Surface& s, const Point2& from, const Point2& to,
+Vector2 align(const detail::Periods& per, const Point2& from, const Point2& to,
               const std::optional<Singularity>& pole) {
-    Vector2 off = period_offset(s, from, to);
+    Vector2 off = detail::period_shift(per, from, to);
     if (pole) {
         if (pole->iso == Singularity::Iso::v_constant) {
             off.x() = 0.0;
@@ -205,6 +206,24 @@ ModelSampling sample_edges(const Model& m, const Tolerance& tol, const Tessellat
             }
         }
     }
+    std::vector<FaceId> faces;
+    for (const EdgeId e : all) {
+        if (m.contains(e)) {
+            const std::vector<FaceId> ef = edge_faces(m, e);
+            faces.insert(faces.end(), ef.begin(), ef.end());
+        }
+    }
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    for (const FaceId f : faces) {
+        if (!m.contains(m.face(f).surface)) {
+            continue;
+        }
+        for (const Singularity& sg : singularities(m.face_surface(f), tol)) {
+            out.pole_nodes.push_back({f, sg.point, static_cast<NodeId>(out.nodes.size())});
+            out.nodes.push_back(sg.point);
+        }
+    }
     return out;
 }
 
@@ -249,7 +268,7 @@ double polygon_area(const std::vector<Piece>& pieces) {
 // the way its face says (outer loops counter-clockwise about the face normal), enclosing
 // the most area (round-off makes a collapsed polygon's area a tiny number of either sign, so
 // the file's own jumps are not taken just because their area is positive).
-void choose_pole_jumps(const Surface& s, std::vector<Piece>& pieces,
+void choose_pole_jumps(const detail::Periods& per, std::vector<Piece>& pieces,
                        const std::vector<std::size_t>& junctions, const std::vector<int>& coords,
                        bool returns, const std::optional<Singularity>& closure_pole,
                        double expected_sign, const Tolerance& tol) {
@@ -269,7 +288,7 @@ void choose_pole_jumps(const Surface& s, std::vector<Piece>& pieces,
                 combo /= 3;
                 const double step = digit == 0 ? 0.0 : (digit == 1 ? 1.0 : -1.0);
                 const int c = coords[j];
-                shift[c] += step * (c == 0 ? u_period(s) : v_period(s));
+                shift[c] += step * per.along(c);
                 ++j;
             }
             pieces[p].offset += shift;
@@ -328,6 +347,186 @@ void choose_pole_jumps(const Surface& s, std::vector<Piece>& pieces,
     apply(best.value_or(0));
 }
 
+// The direction an open loop runs a period in.
+int open_direction(const DomainLoop& dl) {
+    const Vector2 run = dl.points.back().uv - dl.points.front().uv;
+    return std::abs(run.x()) >= std::abs(run.y()) ? 0 : 1;
+}
+
+// Range of a loop's points along one coordinate.
+std::pair<double, double> extent(const DomainLoop& dl, int dir) {
+    double lo = dl.points.front().uv[dir], hi = lo;
+    for (const BoundaryPoint& p : dl.points) {
+        lo = std::min(lo, p.uv[dir]);
+        hi = std::max(hi, p.uv[dir]);
+    }
+    return {lo, hi};
+}
+
+// Rotates an open loop (its last point is its first a period on) to start at the point
+// whose periodic coordinate is farthest from every closed loop's range, so that the cuts
+// through its start cross no hole. Unchanged without closed loops.
+void start_cut_clear_of(DomainLoop& dl, const std::vector<DomainLoop>& holes) {
+    const std::size_t n = dl.points.size() - 1;  // distinct points
+    if (holes.empty() || n < 2) {
+        return;
+    }
+    const int dir = open_direction(dl);
+    const Vector2 run = dl.points.back().uv - dl.points.front().uv;
+    const double period = std::abs(run[dir]);
+    std::vector<std::pair<double, double>> ranges;
+    for (const DomainLoop& h : holes) {
+        ranges.push_back(extent(h, dir));
+    }
+    // Periodic distance from t to the range [lo, hi] (0 inside it).
+    auto clearance = [&](double t) {
+        double best = period;
+        for (const auto& [lo, hi] : ranges) {
+            const double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+            double d = std::fmod(t - mid, period);
+            d = std::abs(d - period * std::round(d / period));
+            best = std::min(best, std::max(0.0, d - half));
+        }
+        return best;
+    };
+    std::size_t j = 0;
+    double best = clearance(dl.points[0].uv[dir]);
+    for (std::size_t i = 1; i < n; ++i) {
+        const double c = clearance(dl.points[i].uv[dir]);
+        if (c > best) {
+            best = c;
+            j = i;
+        }
+    }
+    if (j == 0) {
+        return;
+    }
+    DomainLoop r = dl;
+    r.points.clear();
+    r.source.clear();
+    r.offset.clear();
+    for (std::size_t k = 0; k <= n; ++k) {
+        const std::size_t i = (j + k) % n;
+        const Vector2 shift = j + k >= n ? run : Vector2::Zero();
+        BoundaryPoint p = dl.points[i];
+        p.uv += shift;
+        r.points.push_back(p);
+        r.source.push_back(dl.source[i]);
+        r.offset.push_back(dl.offset[i] + shift);
+    }
+    dl = std::move(r);
+}
+
+// Moves every loop but the largest (the face's outer region: the outer loop, a band or a
+// cap) by whole periods so that it lies in that region's copy of the periodic domain:
+// loops are unwrapped one by one and a hole may come out a period away from its face.
+void shift_into_container(const detail::Periods& per, std::vector<DomainLoop>& loops) {
+    if (loops.size() < 2) {
+        return;
+    }
+    std::size_t outer = 0;
+    for (std::size_t i = 1; i < loops.size(); ++i) {
+        if (std::abs(loops[i].signed_area) > std::abs(loops[outer].signed_area)) {
+            outer = i;
+        }
+    }
+    for (int dir = 0; dir < 2; ++dir) {
+        if (!per.closed(dir)) {
+            continue;
+        }
+        const double period = per.along(dir);
+        const auto [olo, ohi] = extent(loops[outer], dir);
+        for (std::size_t i = 0; i < loops.size(); ++i) {
+            if (i == outer) {
+                continue;
+            }
+            const auto [lo, hi] = extent(loops[i], dir);
+            const long k = std::lround((0.5 * (olo + ohi) - 0.5 * (lo + hi)) / period);
+            if (k != 0) {
+                const double shift = static_cast<double>(k) * period;
+                for (std::size_t q = 0; q < loops[i].points.size(); ++q) {
+                    loops[i].points[q].uv[dir] += shift;
+                    loops[i].offset[q][dir] += shift;
+                }
+            }
+        }
+    }
+}
+
+// Closes a loop that runs once round the periodic coordinate `dir` through the pole of the
+// face: a straight cut from the loop's end to the singular line, along it (all at the
+// pole's node) back above the loop's start, and a cut down to the start. The pole is the
+// one at a vertex loop of the face, else the one that orients the loop as the face's
+// single boundary must be (counter-clockwise in (u, v) about the face normal).
+bool close_at_pole(const Model& m, FaceId f, const ModelSampling& sampling, const Tolerance& tol,
+                   DomainLoop& dl) {
+    const Surface& s = m.face_surface(f);
+    const Vector2 run = dl.points.back().uv - dl.points.front().uv;
+    const int dir = std::abs(run.x()) >= std::abs(run.y()) ? 0 : 1;
+    const Singularity::Iso iso =
+        dir == 0 ? Singularity::Iso::v_constant : Singularity::Iso::u_constant;
+    const double expected = m.face(f).same_sense ? 1.0 : -1.0;
+    std::vector<VertexId> loop_vertices;
+    for (const LoopId l : face_loops(m, f)) {
+        if (!m.loop(l).first.valid() && m.contains(m.loop(l).vertex)) {
+            loop_vertices.push_back(m.loop(l).vertex);
+        }
+    }
+    std::optional<DomainLoop> best;
+    bool best_at_vertex = false;
+    for (const Singularity& sg : singularities(s, tol)) {
+        if (sg.iso != iso) {
+            continue;
+        }
+        NodeId node = kNoNode;
+        bool at_vertex = false;
+        for (const VertexId v : loop_vertices) {
+            if (tol.same_point(m.vertex(v).point, sg.point)) {
+                node = sampling.vertex_nodes[v.index()];
+                at_vertex = true;
+            }
+        }
+        for (const ModelSampling::PoleNode& pn : sampling.pole_nodes) {
+            if (node == kNoNode && pn.face == f && tol.same_point(pn.point, sg.point)) {
+                node = pn.node;
+            }
+        }
+        if (node == kNoNode) {
+            continue;
+        }
+        DomainLoop c = dl;
+        const BoundaryPoint end = c.points.back();
+        const Point2 start_uv = c.points.front().uv;
+        c.source.back() = UvSource::pole;  // the cut to the pole is straight in (u, v)
+        for (int i = 0; i <= kDegenerateEdgeSegments; ++i) {
+            BoundaryPoint q = end;
+            q.node = node;
+            const double a = static_cast<double>(i) / kDegenerateEdgeSegments;
+            q.uv[dir] = end.uv[dir] + a * (start_uv[dir] - end.uv[dir]);
+            q.uv[1 - dir] = sg.parameter;
+            c.points.push_back(q);
+            c.source.push_back(UvSource::pole);
+            c.offset.push_back(Vector2::Zero());
+        }
+        std::vector<Point2> poly;
+        for (const BoundaryPoint& p : c.points) {
+            poly.push_back(p.uv);
+        }
+        c.signed_area = topology::signed_area(poly);
+        c.closed = true;
+        const bool oriented = c.signed_area * expected > 0.0;
+        if (at_vertex || (oriented && !best_at_vertex && !best)) {
+            best = std::move(c);
+            best_at_vertex = at_vertex;
+        }
+    }
+    if (!best) {
+        return false;
+    }
+    dl = std::move(*best);
+    return true;
+}
+
 }  // namespace
 
 FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
@@ -340,6 +539,7 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
     }
     const Surface& s = m.face_surface(f);
     const Singularities sing = singularities(s, tol);
+    const detail::Periods per = detail::periods(s, tol);
     std::vector<DomainLoop> open;
     for (const LoopId l : face_loops(m, f)) {
         if (!m.loop(l).first.valid()) {
@@ -394,7 +594,7 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                 // Unwrap along the piece; singular samples take the free coordinate of a
                 // regular neighbour.
                 for (std::size_t k = 1; k < n; ++k) {
-                    pc.pts[k].uv += period_offset(s, pc.pts[k].uv, pc.pts[k - 1].uv);
+                    pc.pts[k].uv += detail::period_shift(per, pc.pts[k].uv, pc.pts[k - 1].uv);
                 }
                 for (std::size_t k = 0; k < n; ++k) {
                     if (free_coord[k] < 0) {
@@ -407,6 +607,25 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                         pc.pts[k].uv[free_coord[k]] = pc.pts[k + 1].uv[free_coord[k]];
                     }
                 }
+                // A pole crossed inside the edge (a meridian through both poles of a
+                // sphere): the jump along the singular line there is chosen like one
+                // between pieces, so the piece is split at it, each side taking the free
+                // coordinate of its own regular neighbour.
+                std::size_t from = 0;
+                for (std::size_t k = 1; k + 1 < n; ++k) {
+                    const int c = free_coord[k];
+                    if (c < 0 || free_coord[k - 1] >= 0 || free_coord[k + 1] >= 0) {
+                        continue;
+                    }
+                    Piece head = pc;
+                    head.pts.assign(pc.pts.begin() + static_cast<std::ptrdiff_t>(from),
+                                    pc.pts.begin() + static_cast<std::ptrdiff_t>(k + 1));
+                    head.pts.back().uv[c] = pc.pts[k - 1].uv[c];
+                    pieces.push_back(std::move(head));
+                    pc.pts[k].uv[c] = pc.pts[k + 1].uv[c];
+                    from = k;
+                }
+                pc.pts.erase(pc.pts.begin(), pc.pts.begin() + static_cast<std::ptrdiff_t>(from));
             }
             pieces.push_back(std::move(pc));
         }
@@ -420,7 +639,7 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
         for (std::size_t k = 1; k < pieces.size(); ++k) {
             const BoundaryPoint& prev = pieces[k - 1].pts.back();
             const auto pole = singular_at(sampling.nodes[prev.node], sing, tol);
-            const Vector2 off = align(s, pieces[k].pts.front().uv, prev.uv, pole);
+            const Vector2 off = align(per, pieces[k].pts.front().uv, prev.uv, pole);
             pieces[k].offset = off;
             for (BoundaryPoint& p : pieces[k].pts) {
                 p.uv += off;
@@ -430,7 +649,7 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                 pieces[k - 1].source == UvSource::pole || pieces[k].source == UvSource::pole;
             if (pole && !explicit_pole) {
                 const int c = pole->iso == Singularity::Iso::v_constant ? 0 : 1;
-                if (c == 0 ? is_u_periodic(s) : is_v_periodic(s)) {
+                if (per.closed(c)) {
                     pole_junctions.push_back(k);
                     pole_coords.push_back(c);
                 }
@@ -440,7 +659,7 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
         const bool returns = pieces.back().pts.back().node == first_node;
         const auto closure_pole = singular_at(sampling.nodes[first_node], sing, tol);
         if (!pole_junctions.empty() && pole_junctions.size() <= kMaxPoleJunctions) {
-            choose_pole_jumps(s, pieces, pole_junctions, pole_coords, returns, closure_pole,
+            choose_pole_jumps(per, pieces, pole_junctions, pole_coords, returns, closure_pole,
                               m.loop(l).outer == m.face(f).same_sense ? 1.0 : -1.0, tol);
         }
         DomainLoop dl;
@@ -449,6 +668,14 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                         bool piece_start) {
             if (!dl.points.empty() && dl.points.back().node == p.node &&
                 same_uv(dl.points.back().uv, p.uv, tol)) {
+                if (piece_start) {
+                    // The shared vertex starts the new piece: the boundary from here on is
+                    // the new half-edge's, imaged its way.
+                    dl.points.back().half_edge = p.half_edge;
+                    dl.points.back().t = p.t;
+                    dl.source.back() = src;
+                    dl.offset.back() = off;
+                }
                 return;
             }
             // A jump along a singular line between pieces: subdivide it (all at the pole).
@@ -479,8 +706,8 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
         if (dl.points.size() >= 2 && returns) {
             const Point2 last = dl.points.back().uv, first = dl.points.front().uv;
             const bool period_jump =
-                (is_u_periodic(s) && std::abs(last.x() - first.x()) >= 0.5 * u_period(s)) ||
-                (is_v_periodic(s) && std::abs(last.y() - first.y()) >= 0.5 * v_period(s));
+                (per.closed(0) && std::abs(last.x() - first.x()) >= 0.5 * per.u) ||
+                (per.closed(1) && std::abs(last.y() - first.y()) >= 0.5 * per.v);
             if (closure_pole && !same_uv(last, first, tol)) {
                 // A pole jump back to the start, subdivided like the others.
                 const BoundaryPoint start = dl.points.front();  // a copy: push() grows points
@@ -510,6 +737,22 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
             open.push_back(std::move(dl));
         }
     }
+    // The straight cuts that close a periodic band or a cap run along the periodic
+    // direction's iso-line through an open loop's first point: start there away from the
+    // holes, which must lie wholly on one side of the cut.
+    for (DomainLoop& dl : open) {
+        start_cut_clear_of(dl, out.loops);
+    }
+    if (open.size() == 1) {
+        // One loop round a periodic direction and nothing else (a cone up to its apex, a
+        // spherical cap): the face reaches a pole, where it closes.
+        if (!close_at_pole(m, f, sampling, tol, open.front())) {
+            out.problem = "a loop does not close in (u, v) and no pole closes it";
+            return out;
+        }
+        out.loops.push_back(std::move(open.front()));
+        open.clear();
+    }
     if (!open.empty()) {
         if (open.size() != 2) {
             out.problem = "loops do not close in (u, v) and do not pair into a periodic band";
@@ -522,7 +765,7 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
         const Vector2 pa = a.points.back().uv - a.points.front().uv;
         const Vector2 pb = b.points.back().uv - b.points.front().uv;
         const int dir = std::abs(pa.x()) >= std::abs(pa.y()) ? 0 : 1;
-        const double period = dir == 0 ? u_period(s) : v_period(s);
+        const double period = per.along(dir);
         if ((pa + pb).norm() >= 0.5 * period) {
             out.problem = "open loops do not run a period in opposite directions";
             return out;
@@ -576,7 +819,14 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
     }
     if (out.loops.empty()) {
         out.problem = "face has no edge loop";
+        return out;
     }
+    shift_into_container(per, out.loops);
+    double total = 0.0;
+    for (const DomainLoop& dl : out.loops) {
+        total += dl.signed_area;
+    }
+    out.normal_along_uv = total > 0.0 || (!(total < 0.0) && m.face(f).same_sense);
     return out;
 }
 

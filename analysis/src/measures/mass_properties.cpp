@@ -6,6 +6,7 @@
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "internal.hpp"
+#include "periods.hpp"
 
 namespace brepscope::analysis::measures {
 
@@ -44,7 +45,7 @@ struct Sums {
 };
 
 // Collapsed (Duffy) product rule on the triangle a, b, c (counter-clockwise).
-void triangle_rule(const Surface& s, const Point2& a, const Point2& b, const Point2& c,
+void triangle_rule(const detail::FaceSurface& s, const Point2& a, const Point2& b, const Point2& c,
                    const detail::GaussRule& g, const Point3& ref, double sense, Sums& out) {
     const Vector2 e1 = b - a, e2 = c - a;
     const double det = e1.x() * e2.y() - e1.y() * e2.x();
@@ -54,7 +55,7 @@ void triangle_rule(const Surface& s, const Point2& a, const Point2& b, const Poi
             const double xi = g.x[i];
             const Point2 p = a + (xi * (1.0 - eta)) * e1 + eta * e2;
             const double w = g.w[i] * g.w[j] * (1.0 - eta) * det;
-            out.add(derivatives(s, p.x(), p.y()), ref, sense, w);
+            out.add(s.derivatives(p), ref, sense, w);
         }
     }
 }
@@ -62,7 +63,7 @@ void triangle_rule(const Surface& s, const Point2& a, const Point2& b, const Poi
 // The exact boundary between two boundary points of one half-edge: its (u, v) image and
 // derivative at fraction tau of the chord.
 struct BoundaryCurve {
-    const Surface* s;
+    const detail::FaceSurface* s;
     const Curve* curve = nullptr;    // projected pieces
     const PCurve* pcurve = nullptr;  // p-curve pieces
     Vector2 offset = Vector2::Zero();
@@ -79,13 +80,13 @@ struct BoundaryCurve {
         }
         const CurveDerivatives cd = derivatives(*curve, t);
         const SurfaceProjection pr =
-            project(*s, cd.point, tol->with_parametric(kBoundaryInversionParametric));
+            project(s->surface(), cd.point, tol->with_parametric(kBoundaryInversionParametric));
         const Point2 chord = a + tau * (b - a);
         Point2 q(pr.u, pr.v);
-        q += period_offset(*s, q, chord);
+        q += detail::period_shift(s->periods(), q, chord);
         *uv = q;
         // (u', v') from C' = Su u' + Sv v' (least squares).
-        const SurfaceDerivatives sd = derivatives(*s, q.x(), q.y());
+        const SurfaceDerivatives sd = s->derivatives(q);
         Eigen::Matrix<double, 3, 2> jac;
         jac.col(0) = sd.du;
         jac.col(1) = sd.dv;
@@ -102,7 +103,7 @@ struct BoundaryCurve {
 
 // ∫∫ g over the map x(tau, lambda) = c(tau) + lambda (γ(tau) − c(tau)) with its signed
 // Jacobian: the region between the chord and the exact boundary.
-void sliver_rule(const Surface& s, const BoundaryCurve& bc, const detail::GaussRule& gt,
+void sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, const detail::GaussRule& gt,
                  const detail::GaussRule& gl, const Point3& ref, double sense, Sums& out) {
     const Vector2 chord = bc.b - bc.a;
     for (std::size_t i = 0; i < gt.x.size(); ++i) {
@@ -117,7 +118,7 @@ void sliver_rule(const Surface& s, const BoundaryCurve& bc, const detail::GaussR
             const Vector2 dtau = (1.0 - lambda) * chord + lambda * dgamma;
             const double det = dtau.x() * dl.y() - dtau.y() * dl.x();
             const Point2 p = c + lambda * dl;
-            out.add(derivatives(s, p.x(), p.y()), ref, sense, gt.w[i] * gl.w[j] * det);
+            out.add(s.derivatives(p), ref, sense, gt.w[i] * gl.w[j] * det);
         }
     }
 }
@@ -136,15 +137,15 @@ bool straight_image(const Model& m, const BoundaryPoint& p, UvSource src, const 
 
 Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                const Tolerance& tol, const detail::GaussRule& g, const detail::GaussRule& gl,
-               bool with_slivers) {
-    const Surface& s = m.face_surface(tri.face);
-    const double sense = m.face(tri.face).same_sense ? 1.0 : -1.0;
+               bool orient_by_loops) {
+    const Surface& surface = m.face_surface(tri.face);
+    const detail::FaceSurface s(surface, tol);
+    const bool normal_along_uv =
+        orient_by_loops ? tri.domain.normal_along_uv : m.face(tri.face).same_sense;
+    const double sense = normal_along_uv ? 1.0 : -1.0;
     Sums sums;
     for (const auto& t : tri.triangles) {
         triangle_rule(s, tri.uv[t[0]], tri.uv[t[1]], tri.uv[t[2]], g, ref, sense, sums);
-    }
-    if (!with_slivers) {
-        return sums;
     }
     // Which side of each boundary chord the domain lies on: directed edges of the domain's
     // counter-clockwise triangles.
@@ -165,7 +166,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         for (std::uint32_t i = 0; i < n; ++i) {
             const BoundaryPoint& p = l.points[i];
             const BoundaryPoint& q = l.points[(i + 1) % n];
-            if (p.half_edge != q.half_edge || straight_image(m, p, l.source[i], s)) {
+            if (straight_image(m, p, l.source[i], surface)) {
                 continue;
             }
             const std::uint32_t a = tri.boundary_alias[base + i];
@@ -183,9 +184,12 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             bc.s = &s;
             bc.tol = &tol;
             bc.t0 = p.t;
-            // The closing segment of a loop made of one closed edge ends at the edge's end
-            // parameter, not at the first sample's (the same point, a period away).
-            bc.t1 = i + 1 == n ? m.end_parameter(p.half_edge) : q.t;
+            // A piece's last segment ends at its half-edge's end parameter: the next point
+            // starts the next half-edge (or, closing a loop of one closed edge, is its first
+            // sample, the same point a period of the curve back).
+            const double ts = m.start_parameter(p.half_edge), te = m.end_parameter(p.half_edge);
+            const bool along = q.half_edge == p.half_edge && (q.t - p.t) * (te - ts) > 0.0;
+            bc.t1 = along ? q.t : te;
             bc.a = p.uv;
             bc.b = q.uv;
             if (l.source[i] == UvSource::pcurve) {
@@ -220,7 +224,7 @@ Point3 reference_point(const ModelSampling& sampling, std::span<const FaceId> fa
 
 FaceIntegrals integrate_face(const Model& m, const FaceTriangulation& tri,
                              const ModelSampling& /*sampling*/, const Point3& ref,
-                             const Tolerance& tol, int gauss_points) {
+                             const Tolerance& tol, int gauss_points, bool orient_by_loops) {
     FaceIntegrals out;
     if (!tri.ok()) {
         out.problem = tri.problem;
@@ -234,8 +238,8 @@ FaceIntegrals integrate_face(const Model& m, const FaceTriangulation& tri,
     const detail::GaussRule gl = detail::gauss_legendre(std::max(1, (n + 1) / 2));
     const detail::GaussRule g_low = detail::gauss_legendre(n_low);
     const detail::GaussRule gl_low = detail::gauss_legendre(std::max(1, (n_low + 1) / 2));
-    const Sums hi = integrate(m, tri, ref, tol, g, gl, true);
-    const Sums lo = integrate(m, tri, ref, tol, g_low, gl_low, true);
+    const Sums hi = integrate(m, tri, ref, tol, g, gl, orient_by_loops);
+    const Sums lo = integrate(m, tri, ref, tol, g_low, gl_low, orient_by_loops);
     out.area = hi.area;
     out.first_moment = hi.moment;
     out.flux = hi.flux;
@@ -272,11 +276,34 @@ MassProperties face_mass_properties(const Model& m, std::span<const FaceId> face
     MassProperties out;
     const ModelSampling sampling = mass_sampling(m, faces, tol, options);
     const Point3 ref = reference_point(sampling, faces, m);
+    const double size = model_size(m);
     Vector3 moment = Vector3::Zero(), second = Vector3::Zero();
     double flux = 0.0;
     for (const FaceId f : faces) {
         const FaceTriangulation tri = triangulate_face(m, f, sampling, tol);
-        const FaceIntegrals fi = integrate_face(m, tri, sampling, ref, tol, options.gauss_points);
+        FaceIntegrals fi = integrate_face(m, tri, sampling, ref, tol, options.gauss_points,
+                                          options.orient_by_loops);
+        // A face whose two rules disagree (a B-spline surface whose knot lines cross the
+        // triangles, where the integrand is only piecewise smooth) is re-triangulated
+        // finer, alone, until they agree to the target or the levels run out.
+        TessellationOptions fine = options.tessellation;
+        fine.chordal_deviation = sampling.chordal_deviation;
+        for (int level = 0; level < options.max_adaptive_levels && fi.ok() &&
+                            (fi.area_error > options.relative_accuracy * std::abs(fi.area) ||
+                             fi.flux_error > options.relative_accuracy * std::abs(fi.area) * size);
+             ++level) {
+            fine.angle_tolerance *= kAdaptiveAngleFactor;
+            fine.chordal_deviation *= kAdaptiveDeviationFactor;
+            const std::vector<EdgeId> own = face_edges(m, f);
+            const ModelSampling local = sample_edges(m, tol, fine, own);
+            const FaceTriangulation finer = triangulate_face(m, f, local, tol);
+            FaceIntegrals next = integrate_face(m, finer, local, ref, tol, options.gauss_points,
+                                                options.orient_by_loops);
+            if (!next.ok()) {
+                break;
+            }
+            fi = std::move(next);
+        }
         if (!fi.ok()) {
             out.failed_faces.emplace_back(f, fi.problem);
             continue;
@@ -338,7 +365,9 @@ std::vector<std::optional<double>> face_areas(const Model& m, std::span<const Fa
 }
 
 std::optional<double> shell_volume(const Model& m, ShellId shell, const Tolerance& tol) {
-    const MassProperties mp = shell_mass_properties(m, shell, tol);
+    MassOptions opt;
+    opt.orient_by_loops = false;
+    const MassProperties mp = shell_mass_properties(m, shell, tol, opt);
     if (!mp.ok() || mp.faces == 0) {
         return std::nullopt;
     }

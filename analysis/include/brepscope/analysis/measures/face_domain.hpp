@@ -53,6 +53,15 @@ struct ModelSampling {
     std::vector<Point3> nodes;
     std::vector<EdgeSamples> edges;    ///< by edge index (empty: not sampled)
     std::vector<NodeId> vertex_nodes;  ///< by vertex index
+    /// A node for each singular point (sphere pole, cone apex) of the surfaces of the
+    /// sampled edges' faces, sorted by face: a face bounded by one loop round the axis
+    /// (a cap written without a vertex loop) is closed through it.
+    struct PoleNode {
+        topology::FaceId face;
+        Point3 point;
+        NodeId node;
+    };
+    std::vector<PoleNode> pole_nodes;
 };
 
 /// Bounding-box diagonal of the model's vertices and sampled edge curves: the "size" that
@@ -69,8 +78,10 @@ ModelSampling sample_edges(const topology::Model& model, const Tolerance& tol,
 struct BoundaryPoint {
     Point2 uv;
     NodeId node;
-    topology::HalfEdgeId half_edge;  ///< the half-edge whose sample this is
-    double t = 0.0;                  ///< its edge-curve parameter
+    /// The half-edge whose sample this is; at a vertex between two half-edges, the one
+    /// leaving it (the boundary from this point to the next is that half-edge's).
+    topology::HalfEdgeId half_edge;
+    double t = 0.0;  ///< its edge-curve parameter
 };
 
 /// How a piece of boundary gets its (u, v) image.
@@ -101,6 +112,11 @@ struct FaceDomain {
     /// Two loops that do not close in (u, v) (a seamless periodic band) were joined by a
     /// virtual cut between existing boundary nodes.
     bool band_cut = false;
+    /// The loops run counter-clockwise in (u, v) (their signed areas add up positive): the
+    /// face normal is Su × Sv. Normally that is the face's same_sense; an exporter
+    /// occasionally writes the flag against the loops, and then the loops, which the
+    /// neighbouring faces share, decide (as Open CASCADE's shell fixing does).
+    bool normal_along_uv = true;
     /// Empty when the domain is usable; otherwise why not.
     std::string problem;
     bool ok() const { return problem.empty(); }

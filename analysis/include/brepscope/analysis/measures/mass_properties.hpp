@@ -22,11 +22,25 @@ inline constexpr int kDefaultGaussPoints = 8;
 inline constexpr double kMassRelativeChordalDeviation = 1e-1;
 inline constexpr double kMassAngleTolerance = 0.5235987755982988;
 
+/// A face's integrals are accepted when the high- and lower-order rules agree to this
+/// fraction of its area (and of area × model size for the flux); otherwise the face is
+/// re-triangulated finer, at most kDefaultAdaptiveLevels times, each level halving the
+/// angle tolerance and quartering the chordal deviation (about four times the triangles).
+inline constexpr double kDefaultRelativeAccuracy = 1e-10;
+inline constexpr int kDefaultAdaptiveLevels = 3;
+inline constexpr double kAdaptiveAngleFactor = 0.5;
+inline constexpr double kAdaptiveDeviationFactor = 0.25;
+
 struct MassOptions {
     int gauss_points = kDefaultGaussPoints;
     TessellationOptions tessellation = {0.0, kMassAngleTolerance, kDefaultRefinementPasses, 1};
     /// Used when tessellation.chordal_deviation is 0: this fraction of the model size.
     double relative_chordal_deviation = kMassRelativeChordalDeviation;
+    /// Each face's normal side from its loops (FaceDomain::normal_along_uv), which survive
+    /// an exporter's wrong same_sense flag; false: from same_sense as written.
+    bool orient_by_loops = true;
+    double relative_accuracy = kDefaultRelativeAccuracy;
+    int max_adaptive_levels = kDefaultAdaptiveLevels;
 };
 
 /// Surface integrals over one face with the exact surface Jacobian: Gauss quadrature on the
@@ -50,7 +64,8 @@ struct FaceIntegrals {
 /// Integrates one face whose domain is given by `tri` (from triangulate_face).
 FaceIntegrals integrate_face(const topology::Model& model, const FaceTriangulation& tri,
                              const ModelSampling& sampling, const Point3& reference,
-                             const Tolerance& tol, int gauss_points = kDefaultGaussPoints);
+                             const Tolerance& tol, int gauss_points = kDefaultGaussPoints,
+                             bool orient_by_loops = true);
 
 /// Mass properties of a set of faces. For a closed shell (or solid: outer shell plus voids,
 /// whose faces point into the cavity), volume = (1/3) ∮ r·n dA (divergence theorem),
@@ -88,7 +103,7 @@ std::vector<std::optional<double>> face_areas(const topology::Model& model,
                                               const MassOptions& options = {});
 
 /// Signed enclosed volume of a shell (positive when its faces point out of the region they
-/// bound): the validator's CheckOptions::shell_volume hook.
+/// bound, by their same_sense flags): the validator's CheckOptions::shell_volume hook.
 std::optional<double> shell_volume(const topology::Model& model, topology::ShellId shell,
                                    const Tolerance& tol);
 
