@@ -166,10 +166,17 @@ SolidSymmetry analyze_solid_symmetry(const Model& view, topology::SolidId solid,
     }
     out.patterns = find_patterns(view, groups, frame, tol);
 
-    // Interactions. Several orders: where groups of different n meet.
+    // Interactions. Several orders: where groups of different rotation orders meet. A
+    // regular partial arc (copies broken away, the paper's Figure 5) keeps the order of its
+    // step, 2π/step, not its count: 5 of 6 copies is still order 6.
+    auto order_of = [](const CyclicGroup& g) {
+        return g.regular && !g.self_symmetric && !g.full_circle
+                   ? static_cast<std::size_t>(std::lround(kTwoPi / g.step))
+                   : g.n;
+    };
     std::vector<std::size_t> orders;
     for (const CyclicGroup& g : groups)
-        orders.push_back(g.n);
+        orders.push_back(order_of(g));
     std::sort(orders.begin(), orders.end());
     orders.erase(std::unique(orders.begin(), orders.end()), orders.end());
     if (orders.size() > 1) {
@@ -181,10 +188,10 @@ SolidSymmetry analyze_solid_symmetry(const Model& view, topology::SolidId solid,
         for (const FaceId f : faces) {
             std::vector<std::size_t> seen;
             if (group_of[f.index()] != kNoGroup)
-                seen.push_back(groups[group_of[f.index()]].n);
+                seen.push_back(order_of(groups[group_of[f.index()]]));
             for (const FaceId nb : topology::adjacent_faces(view, f)) {
                 if (group_of[nb.index()] != kNoGroup)
-                    seen.push_back(groups[group_of[nb.index()]].n);
+                    seen.push_back(order_of(groups[group_of[nb.index()]]));
             }
             std::sort(seen.begin(), seen.end());
             seen.erase(std::unique(seen.begin(), seen.end()), seen.end());

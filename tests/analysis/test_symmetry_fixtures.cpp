@@ -2,7 +2,9 @@
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
+#include <numbers>
 #include <set>
+#include <string>
 
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/fixtures/catalog.hpp"
@@ -55,10 +57,11 @@ void check_against(const fixtures::Fixture& f, const topology::Model& model,
     CHECK(pattern_groups == stated_groups);
     for (const fixtures::CyclicGroup& want : e.cyclic) {
         const std::size_t m = want.sector_faces.size();
-        REQUIRE(want.faces.size() == m * static_cast<std::size_t>(want.n));
+        const auto copies = static_cast<std::size_t>(want.repetitions());
+        REQUIRE(want.faces.size() == m * copies);
         for (std::size_t i = 0; i < m; ++i) {
             std::vector<std::size_t> wanted;
-            for (std::size_t k = 0; k < static_cast<std::size_t>(want.n); ++k)
+            for (std::size_t k = 0; k < copies; ++k)
                 wanted.push_back(want.faces[k * m + i]);
             std::sort(wanted.begin(), wanted.end());
             const auto found =
@@ -70,13 +73,16 @@ void check_against(const fixtures::Fixture& f, const topology::Model& model,
                     return ids == wanted;
                 });
             REQUIRE(found != s.groups.end());
-            CHECK(found->n == static_cast<std::size_t>(want.n));
-            CHECK(found->full_circle);
+            // n counts the copies present; a partial arc keeps the step of order want.n.
+            CHECK(found->n == copies);
+            CHECK(found->full_circle == want.full_circle());
+            CHECK(found->regular);
+            CHECK(found->step == Approx(2.0 * std::numbers::pi / want.n));
         }
         // A sector of several faces is one pattern of n instances.
         if (m > 1)
             CHECK(std::any_of(s.patterns.begin(), s.patterns.end(), [&](const Pattern& p) {
-                return p.n == static_cast<std::size_t>(want.n) && p.groups.size() == m;
+                return p.n == copies && p.groups.size() == m;
             }));
     }
     // Patterns are connected sectors: each instance is a set of faces sharing edges when it
@@ -90,6 +96,26 @@ void check_against(const fixtures::Fixture& f, const topology::Model& model,
         if (p.groups.size() > 1)
             CHECK(p.shared_edges >= p.groups.size() - 1);
     }
+    // Interactions: the kinds stated; a broken pattern names exactly the non-axisymmetric
+    // faces, mixed orders the distinct orders of the stated groups.
+    std::vector<std::string> kinds;
+    std::set<std::size_t> breakers;
+    for (const Interaction& in : s.interactions) {
+        kinds.emplace_back(to_string(in.kind));
+        if (in.kind == Interaction::Kind::broken_pattern) {
+            for (const topology::FaceId vf : in.faces)
+                breakers.insert(file_id(vf));
+        } else {
+            std::set<std::size_t> orders;
+            for (const fixtures::CyclicGroup& want : e.cyclic)
+                orders.insert(static_cast<std::size_t>(want.n));
+            CHECK(in.orders == std::vector<std::size_t>(orders.begin(), orders.end()));
+        }
+    }
+    std::sort(kinds.begin(), kinds.end());
+    kinds.erase(std::unique(kinds.begin(), kinds.end()), kinds.end());
+    CHECK(kinds == e.interactions);
+    CHECK(std::vector<std::size_t>(breakers.begin(), breakers.end()) == e.non_axisymmetric_faces);
     const auto& a = s.area_fraction;
     CHECK(a.axisymmetric + a.pseudo_axisymmetric + a.cyclic + a.non_axisymmetric ==
           Approx(1.0).epsilon(1e-9));

@@ -31,7 +31,9 @@ struct Interaction {
     /// non-axisymmetric faces next to the group's faces or standing where a missing
     /// repetition of a partial arc would be.
     std::vector<topology::FaceId> faces;
-    std::vector<std::size_t> orders;  ///< mixed_orders: the distinct n, ascending
+    /// mixed_orders: the distinct rotation orders, ascending (a regular partial arc counts
+    /// as 2π / step, the order its copies were broken from).
+    std::vector<std::size_t> orders;
 };
 /// "mixed_orders", "broken_pattern".
 std::string_view to_string(Interaction::Kind kind);
