@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -73,5 +74,38 @@ TEST_CASE("negative metrics of every fixture's STEP file match its stated values
         const step::ImportResult r = step::import_file(file);
         REQUIRE(r.solids.size() == 1);
         check_expected(fx, r.model, r.tolerance, "read from STEP");
+    }
+}
+
+TEST_CASE("Figure 7 fixtures: the cusp is one tangential intersection, the smooth round none",
+          "[negative][fixtures][tangential]") {
+    const char* src = std::getenv("BREPSCOPE_SOURCE_DIR");
+    const std::filesystem::path root = src ? src : BREPSCOPE_TEST_SOURCE_DIR;
+    for (const char* name : {"tangent_round_7a", "tangent_cusp_7b"}) {
+        const fixtures::Fixture& fx = fixtures::fixture(name);
+        const bool cusp = fx.name == "tangent_cusp_7b";
+        REQUIRE(fx.expected.tangential_intersections == std::size_t{cusp ? 1u : 0u});
+        const auto file = root / "fixtures" / "step" / (fx.name + ".step");
+        REQUIRE(std::filesystem::exists(file));
+        const step::ImportResult r = step::import_file(file);
+        REQUIRE(r.solids.size() == 1);
+        for (const bool maximal : {false, true}) {
+            INFO(name << (maximal ? ", maximal view" : ", file view"));
+            analysis::ComplexityOptions o;
+            o.element_size = 1.0;
+            o.tolerance = r.tolerance;
+            o.view = maximal ? analysis::TopologyView::maximal : analysis::TopologyView::file;
+            const analysis::ComplexityAnalysis ca(r.model, o);
+            const auto& n = ca.analyze(r.solids[0].solid).negative;
+            REQUIRE(n.tangential_intersections.size() == (cusp ? 1u : 0u));
+            if (!cusp)
+                continue;
+            // Counted for the cap's 0-degree corner, on the cusp edge x = 3, y = 0.
+            const analysis::NegativeItem& it = n.tangential_intersections[0];
+            REQUIRE(it.value);
+            CHECK(*it.value < 1.0);
+            REQUIRE(it.at);
+            CHECK(r.tolerance.is_zero(std::hypot(it.at->x() - 3.0, it.at->y())));
+        }
     }
 }
