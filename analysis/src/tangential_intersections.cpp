@@ -35,7 +35,10 @@ EdgeId edge_off_cap(const Model& m, HalfEdgeId p, bool forward_from_p, FaceId ca
 // two faces' normals: 90 there is a material angle of 90 or 270, 180 a material angle of 0
 // or 360 (faces tangent with opposite normals: the cusp of Figure 7 b). A smooth tangent
 // edge (material angle 180, normals alike) is Figure 7 a's harmless tangency, and its cap
-// has no small angle anyway.
+// has no small angle anyway: the cap's two edges at the vertex both lie in the tangent
+// plane the two faces share there, so they continue each other (180 degrees). Read as a
+// material angle of 180, step 4 could never follow step 1 at a three-edge vertex; only the
+// cusp (fixtures tangent_round_7a and tangent_cusp_7b) gives both.
 bool normals_perpendicular(double material_degrees) {
     return detail::near_degrees(material_degrees, 90.0) ||
            detail::near_degrees(material_degrees, 270.0);
