@@ -40,5 +40,6 @@ target_sources(brepscope_kernel PRIVATE src/same_geometry.cpp)
 target_sources(brepscope_kernel PRIVATE src/bspline_nearest.cpp)
 # Builders beyond builders.hpp: polyhedra, profile patterns (issue 7).
 target_sources(brepscope_kernel PRIVATE src/topology/polyhedron.cpp src/topology/patterns.cpp
-                                        src/topology/rounded_box.cpp src/topology/bladed_hub.cpp)
+                                        src/topology/rounded_box.cpp src/topology/bladed_hub.cpp
+                                        src/topology/strut_casing.cpp)
 target_sources(brepscope_kernel PRIVATE src/nurbs_construction.cpp)
