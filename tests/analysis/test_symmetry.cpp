@@ -310,7 +310,10 @@ TEST_CASE("an axis off by more than the tolerance finds no cyclic groups", "[sym
     // equidistant from each mirrored pair of holes, which then really are rotations of each
     // other about it: pairs, never the 12-fold group. Off every mirror line: nothing.
     const Axis on_mirror{Point3(10 * kTol.linear(), 0, 0), Vector3::UnitZ()};
-    for (const CyclicGroup& g : run(m, s, on_mirror).solids[0].groups)
+    // Kept in a local: a range-for over a member reached through [] of a temporary would
+    // read the result after it is destroyed.
+    const ModelSymmetry mirrored = run(m, s, on_mirror);
+    for (const CyclicGroup& g : mirrored.solids[0].groups)
         CHECK(g.n == 2);
     // Mirror lines of a 12-hole circle are 15 degrees apart: 7.5 degrees is as far from them
     // as it gets, and 100 tolerances away the pairs no longer match either.
