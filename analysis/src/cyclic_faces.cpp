@@ -6,7 +6,9 @@
 
 #include "brepscope/analysis/axis_frame.hpp"
 #include "brepscope/analysis/rotation_match.hpp"
+#include "brepscope/kernel/curve_projection.hpp"
 #include "brepscope/kernel/same_geometry.hpp"
+#include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 
 namespace brepscope::analysis {
@@ -138,6 +140,7 @@ FaceClass axisymmetric_class(const Model& m, FaceId face, const Axis& axis, cons
 
 struct CyclicMatcher::Boundary {
     struct BoundaryEdge {
+        EdgeId edge;
         CurveId curve;
         Point3 start, end;
         /// A closed edge's vertex is where its curve's parametrisation starts, which a
@@ -153,6 +156,11 @@ struct CyclicMatcher::Boundary {
     std::vector<std::pair<double, std::uint32_t>> by_x;
     FaceSignature signature;
     FaceId face;
+    /// A point of the face's boundary where its surface has a normal, and the face's
+    /// outward normal there (the surface normal, reversed when the face is not same_sense):
+    /// how a face's orientation is compared whatever its surface's parametrisation.
+    std::optional<Point3> probe;
+    Vector3 probe_normal = Vector3::Zero();
 };
 
 CyclicMatcher::CyclicMatcher(const Model& model, const Axis& axis, const Tolerance& tol)
@@ -195,6 +203,7 @@ const CyclicMatcher::Boundary& CyclicMatcher::boundary(FaceId face) {
         for (const EdgeId e : edges) {
             const topology::Edge& ed = model_.edge(e);
             Boundary::BoundaryEdge be;
+            be.edge = e;
             be.curve = ed.degenerate ? CurveId{} : ed.curve;
             be.start = model_.vertex(ed.start).point;
             be.end = model_.vertex(ed.end).point;
@@ -216,9 +225,25 @@ const CyclicMatcher::Boundary& CyclicMatcher::boundary(FaceId face) {
     }
     std::sort(b->by_x.begin(), b->by_x.end());
     std::sort(loop_sizes.begin(), loop_sizes.end());
+    // The orientation probe: the middle of the first edge where the surface has a normal.
+    for (const auto& be : b->edges) {
+        if (!be.curve.valid())
+            continue;
+        const Interval range = model_.edge(be.edge).range;
+        if (!range.is_bounded())
+            continue;
+        const Point3 mid = point(model_.curve(be.curve), 0.5 * (range.lo + range.hi));
+        const SurfaceProjection on = project(s, mid, tol_);
+        if (const auto n = unit_normal(s, on.u, on.v, tol_)) {
+            b->probe = on.point;
+            b->probe_normal = model_.face(face).same_sense ? *n : Vector3(-*n);
+            break;
+        }
+    }
+    // The key holds no sense flag: a face and its copy may be written on reversed surfaces
+    // with opposite senses (same_orientation compares the faces' normals instead).
     auto& key = b->signature.key;
     key.push_back(static_cast<std::uint32_t>(s.index()));
-    key.push_back(model_.face(face).same_sense ? 1u : 0u);
     key.push_back(static_cast<std::uint32_t>(loop_sizes.size()));
     key.insert(key.end(), loop_sizes.begin(), loop_sizes.end());
     key.push_back(kKeySeparator);
@@ -248,11 +273,12 @@ std::vector<double> CyclicMatcher::candidate_angles(const Boundary& a, const Bou
     if (is_axisymmetric(sa, axis_, tol_)) {
         // Table 1 leaves every angle open (a plane normal to the axis, a cylinder on it);
         // the boundary fixes it.
-        from_boundary = is_axisymmetric(sb, axis_, tol_) && same_surface(sa, sb, tol_);
+        from_boundary =
+            is_axisymmetric(sb, axis_, tol_) && same_surface(sa, sb, tol_, Orientation::ignore);
         if (!from_boundary)
             return out;
     } else {
-        const RotationMatch m = rotations_between(sa, sb, axis_, tol_);
+        const RotationMatch m = rotations_between(sa, sb, axis_, tol_, Orientation::ignore);
         out = m.angles;
     }
     if (from_boundary) {
@@ -300,7 +326,7 @@ std::vector<double> CyclicMatcher::rotations(FaceId a, FaceId b) {
     if (ba.signature.key != bb.signature.key)
         return out;
     for (const double ang : candidate_angles(ba, bb, false)) {
-        if (boundary_maps(ba, bb, ang))
+        if (boundary_maps(ba, bb, ang) && same_orientation(ba, bb, ang))
             out.push_back(ang);
     }
     return out;
@@ -311,8 +337,8 @@ bool CyclicMatcher::rotates_onto(FaceId a, FaceId b, double angle) {
     const Boundary& bb = boundary(b);
     return ba.signature.key == bb.signature.key &&
            analysis::rotates_onto(model_.face_surface(a), model_.face_surface(b), axis_, angle,
-                                  tol_) &&
-           boundary_maps(ba, bb, angle);
+                                  tol_, Orientation::ignore) &&
+           boundary_maps(ba, bb, angle) && same_orientation(ba, bb, angle);
 }
 
 std::optional<double> CyclicMatcher::self_rotation(FaceId face) {
@@ -322,10 +348,48 @@ std::optional<double> CyclicMatcher::self_rotation(FaceId face) {
         const double order = std::round(kTwoPi / ang);
         if (order < 2.0 || !at.same_angle(order * ang, kTwoPi))
             continue;
-        if (boundary_maps(b, b, ang))
+        if (boundary_maps(b, b, ang) && same_orientation(b, b, ang))
             return ang;
     }
     return std::nullopt;
+}
+
+bool CyclicMatcher::same_orientation(const Boundary& a, const Boundary& b, double angle) const {
+    // Faces without a probe (every boundary edge degenerate or unbounded) have nothing to
+    // compare; their surfaces and boundaries already matched.
+    if (!a.probe || !b.probe)
+        return !a.probe && !b.probe;
+    const Transform r = rotation_about(axis_, angle);
+    const Surface& sb = model_.face_surface(b.face);
+    const SurfaceProjection on = project(sb, r * *a.probe, tol_);
+    const auto n = unit_normal(sb, on.u, on.v, tol_);
+    if (!n)
+        return false;
+    const Vector3 nb = model_.face(b.face).same_sense ? *n : Vector3(-*n);
+    return (r.linear() * a.probe_normal).dot(nb) > 0.0;
+}
+
+bool CyclicMatcher::same_surface_pair(EdgeId ea, EdgeId eb, const Transform& r) const {
+    const std::vector<FaceId> fa = topology::edge_faces(model_, ea);
+    const std::vector<FaceId> fb = topology::edge_faces(model_, eb);
+    if (fa.size() != fb.size())
+        return false;
+    // Each surface along `ea`, rotated, is one along `eb` (a bijection: at most a handful).
+    std::vector<bool> used(fb.size(), false);
+    for (const FaceId f : fa) {
+        const Surface rotated = transformed(model_.face_surface(f), r);
+        bool found = false;
+        for (std::size_t j = 0; j < fb.size() && !found; ++j) {
+            if (!used[j] &&
+                same_surface(rotated, model_.face_surface(fb[j]), tol_, Orientation::ignore)) {
+                used[j] = true;
+                found = true;
+            }
+        }
+        if (!found)
+            return false;
+    }
+    return true;
 }
 
 bool CyclicMatcher::boundary_maps(const Boundary& a, const Boundary& b, double angle) const {
@@ -353,7 +417,8 @@ bool CyclicMatcher::boundary_maps(const Boundary& a, const Boundary& b, double a
                                  (tol_.same_point(eb.end, ps) && tol_.same_point(eb.start, pe)));
             if (!ends)
                 continue;
-            if (rotated && !same_curve(*rotated, model_.curve(eb.curve), tol_))
+            if (rotated && !same_curve(*rotated, model_.curve(eb.curve), tol_) &&
+                !same_intersection(ea.edge, eb.edge, r))
                 continue;
             used[j] = true;
             found = true;
@@ -363,6 +428,20 @@ bool CyclicMatcher::boundary_maps(const Boundary& a, const Boundary& b, double a
             return false;
     }
     return true;
+}
+
+bool CyclicMatcher::same_intersection(EdgeId ea, EdgeId eb, const Transform& r) const {
+    // The curves are written differently (an intersection curve approximated per copy):
+    // the edges are the same when they are the same intersection, i.e. their surface pairs
+    // map, and the same branch of it, i.e. a's middle, rotated, lies on b's curve.
+    const topology::Edge &a = model_.edge(ea), &b = model_.edge(eb);
+    if (!a.curve.valid() || !b.curve.valid() || !same_surface_pair(ea, eb, r))
+        return false;
+    if (!a.range.is_bounded() || !b.range.is_bounded())
+        return false;
+    const Point3 mid = r * point(model_.curve(a.curve), 0.5 * (a.range.lo + a.range.hi));
+    const CurveProjection on = project(model_.curve(b.curve), mid, tol_, b.range);
+    return tol_.same_point(on.point, mid);
 }
 
 }  // namespace brepscope::analysis

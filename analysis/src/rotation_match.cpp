@@ -90,10 +90,11 @@ struct SurfaceFeatures {
     const Axis& axis;
     std::vector<Feature>& out;
     void operator()(const Plane& k) const {
-        // The foot of the perpendicular from the axis origin, which the rotation fixes.
+        // The foot of the perpendicular from the axis origin, which the rotation fixes; the
+        // normal either way, since a reversed plane is the same point set.
         const Point3 f = axis.origin - k.signed_distance(axis.origin) * k.normal();
         add(out, f);
-        add(out, f + k.normal());
+        add_pm(out, f, k.normal());
     }
     void operator()(const CylindricalSurface& k) const {
         const Point3 f = foot_on_line(axis.origin, k.axis().origin, k.axis().direction);
@@ -197,8 +198,8 @@ Transform rotation_about(const Axis& axis, double angle) {
 }
 
 bool rotates_onto(const Surface& a, const Surface& b, const Axis& axis, double angle,
-                  const Tolerance& tol) {
-    return same_surface(transformed(a, rotation_about(axis, angle)), b, tol);
+                  const Tolerance& tol, Orientation orientation) {
+    return same_surface(transformed(a, rotation_about(axis, angle)), b, tol, orientation);
 }
 
 bool rotates_onto(const Curve& a, const Curve& b, const Axis& axis, double angle,
@@ -207,10 +208,10 @@ bool rotates_onto(const Curve& a, const Curve& b, const Axis& axis, double angle
 }
 
 RotationMatch rotations_between(const Surface& a, const Surface& b, const Axis& axis,
-                                const Tolerance& tol) {
+                                const Tolerance& tol, Orientation orientation) {
     RotationMatch m = match(a, b, axis, tol, surface_features,
                             [&](const Surface& x, const Surface& y, double ang) {
-                                return rotates_onto(x, y, axis, ang, tol);
+                                return rotates_onto(x, y, axis, ang, tol, orientation);
                             });
     if (m.any_angle) {
         m.any_angle = is_axisymmetric(a, axis, tol);

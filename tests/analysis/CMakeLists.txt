@@ -39,6 +39,7 @@ target_compile_definitions(cli_complexity_tests PRIVATE
 # Cyclic symmetry: builder-made parts, and every corpus solid with a proposed axis.
 brepscope_test(symmetry_tests
   SOURCES
+    test_cyclic_faces.cpp
     test_symmetry.cpp
     test_symmetry_corpus.cpp
     test_symmetry_fixtures.cpp

@@ -68,6 +68,13 @@ class CyclicMatcher {
     const Boundary& boundary(topology::FaceId face);
     std::vector<double> candidate_angles(const Boundary& a, const Boundary& b, bool self);
     bool boundary_maps(const Boundary& a, const Boundary& b, double angle) const;
+    /// Whether `a` rotated by `angle` faces the way `b` does (outward normals agree).
+    bool same_orientation(const Boundary& a, const Boundary& b, double angle) const;
+    /// Whether the surfaces of the faces along `ea`, rotated by `r`, are those along `eb`.
+    bool same_surface_pair(topology::EdgeId ea, topology::EdgeId eb, const Transform& r) const;
+    /// Whether edge `ea` rotated by `r` is `eb` although their curves are written
+    /// differently: the same surface pair, and a's middle lands on b's curve.
+    bool same_intersection(topology::EdgeId ea, topology::EdgeId eb, const Transform& r) const;
 
     const topology::Model& model_;
     Axis axis_;

@@ -4,6 +4,7 @@
 
 #include "brepscope/kernel/curve.hpp"
 #include "brepscope/kernel/frame.hpp"
+#include "brepscope/kernel/same_geometry.hpp"
 #include "brepscope/kernel/surface.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 
@@ -37,15 +38,17 @@ struct RotationMatch {
 /// features (poles, centres, apices, the feet of perpendiculars from the axis origin), and
 /// each candidate is verified by rotating `a` and comparing it with `b` through
 /// same_surface (so radii, half-angles, knot vectors, weights and every pole are compared
-/// within `tol`).
+/// within `tol`). With Orientation::ignore a plane matches its reversed copy: callers that
+/// compare faces then check the face normals themselves (a face's sense may flip it back).
 RotationMatch rotations_between(const Surface& a, const Surface& b, const Axis& axis,
-                                const Tolerance& tol);
+                                const Tolerance& tol,
+                                Orientation orientation = Orientation::respect);
 RotationMatch rotations_between(const Curve& a, const Curve& b, const Axis& axis,
                                 const Tolerance& tol);
 
 /// Whether rotating `a` by `angle` about `axis` gives `b`, within `tol`.
 bool rotates_onto(const Surface& a, const Surface& b, const Axis& axis, double angle,
-                  const Tolerance& tol);
+                  const Tolerance& tol, Orientation orientation = Orientation::respect);
 bool rotates_onto(const Curve& a, const Curve& b, const Axis& axis, double angle,
                   const Tolerance& tol);
 

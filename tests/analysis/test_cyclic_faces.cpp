@@ -1,0 +1,240 @@
+// The three-step face test's edge and orientation rules: edges whose curves are written
+// differently but are the same intersection of the same surface pair, and faces written on
+// reversed surfaces with opposite senses.
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "analysis/test_symmetry_parts.hpp"
+#include "brepscope/analysis/cyclic_faces.hpp"
+#include "brepscope/analysis/symmetry.hpp"
+#include "brepscope/kernel/nurbs_construction.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
+#include "brepscope/kernel/topology/validator.hpp"
+
+using namespace brepscope;
+using namespace brepscope::analysis;
+using namespace symmetry_parts;
+
+namespace {
+
+const Tolerance kTol;
+const Axis kZ{Point3::Zero(), Vector3::UnitZ()};
+
+SolidSymmetry run(const Model& m, SolidId s) {
+    const std::vector<PlacedSolid> solids{{s, Transform::Identity()}};
+    SymmetryOptions o;
+    o.axis = kZ;
+    return analyze_symmetry(m, solids, o, kTol).solids.at(0);
+}
+
+std::vector<std::size_t> group_sizes(const SolidSymmetry& s) {
+    std::vector<std::size_t> out;
+    for (const CyclicGroup& g : s.groups)
+        out.push_back(g.n);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+Transform rotation_z(double angle) {
+    Transform r = Transform::Identity();
+    r.rotate(Eigen::AngleAxisd(angle, Vector3::UnitZ()));
+    return r;
+}
+
+// Row u = i of a B-spline surface's poles: the iso-curve u = u_i of a clamped surface at
+// its u ends, as a B-spline curve in v.
+BSplineCurve v_row(const BSplineSurface& s, int i) {
+    std::vector<Point3> p;
+    std::vector<double> w;
+    for (int j = 0; j < s.v_count(); ++j) {
+        p.push_back(s.pole(i, j));
+        w.push_back(s.weight(i, j));
+    }
+    return BSplineCurve(s.v_degree(), s.v_knots(), p, w);
+}
+BSplineCurve u_column(const BSplineSurface& s, int j) {
+    std::vector<Point3> p;
+    std::vector<double> w;
+    for (int i = 0; i < s.u_count(); ++i) {
+        p.push_back(s.pole(i, j));
+        w.push_back(s.weight(i, j));
+    }
+    return BSplineCurve(s.u_degree(), s.u_knots(), p, w);
+}
+
+struct FinnedBladeOptions {
+    int rewritten_copy = -1;  ///< the copy whose shared edge's curve gets an extra knot
+    int perturbed_fin = -1;   ///< the copy whose fin has a far pole moved (not on the edge)
+};
+
+// `n` copies about z of a NURBS blade with a ruled fin along its u = 1 side: two faces
+// meeting at one edge, the intersection of their two surfaces. One copy may write that
+// edge's curve with an inserted knot (the same point set, another definition, as an
+// exporter approximating each intersection separately would).
+SolidId finned_blades(Model& m, int n, const FinnedBladeOptions& opt) {
+    const BSplineSurface base = blade();
+    const int nu = base.u_count(), nv = base.v_count();
+    const BSplineCurve c0 = v_row(base, nu - 1);
+    std::vector<Point3> far;
+    for (const Point3& p : c0.poles())
+        far.push_back(p + Vector3(0.8 * p.x(), 0.8 * p.y(), 0.0) / p.head<2>().norm());
+    const BSplineCurve c1(c0.degree(), c0.knots(), far, c0.weights());
+    const BSplineSurface fin = ruled_surface(c0, c1, kTol);
+    const SolidId solid = m.add_solid();
+    const ShellId shell = m.add_shell(solid, false);
+    const Interval unit{0.0, 1.0};
+    for (int k = 0; k < n; ++k) {
+        const Transform r = rotation_z(2 * kPi * k / n);
+        const auto s = std::get<BSplineSurface>(transformed(Surface(base), r));
+        BSplineSurface f = std::get<BSplineSurface>(transformed(Surface(fin), r));
+        if (k == opt.perturbed_fin) {
+            auto poles = f.poles();
+            poles[1 * f.v_count() + 1] += Vector3(0, 0, 100 * kTol.linear());
+            f = BSplineSurface(f.u_degree(), f.v_degree(), f.u_knots(), f.v_knots(), f.u_count(),
+                               f.v_count(), poles, f.weights());
+        }
+        BSplineCurve shared = v_row(s, nu - 1);
+        if (k == opt.rewritten_copy)
+            shared = shared.insert_knot(0.5, 1, kTol);
+        const VertexId v00 = m.add_vertex(s.pole(0, 0)), v10 = m.add_vertex(s.pole(nu - 1, 0));
+        const VertexId v11 = m.add_vertex(s.pole(nu - 1, nv - 1));
+        const VertexId v01 = m.add_vertex(s.pole(0, nv - 1));
+        const VertexId w0 = m.add_vertex(f.pole(0, 1)),
+                       w1 = m.add_vertex(f.pole(f.u_count() - 1, 1));
+        const EdgeId e0 = m.add_edge(v00, v10, m.add_curve(u_column(s, 0)), unit);
+        const EdgeId e1 = m.add_edge(v10, v11, m.add_curve(shared), unit);
+        const EdgeId e2 = m.add_edge(v01, v11, m.add_curve(u_column(s, nv - 1)), unit);
+        const EdgeId e3 = m.add_edge(v00, v01, m.add_curve(v_row(s, 0)), unit);
+        const std::vector<LoopSpec> blade_loop{
+            {{{e0, true, {}}, {e1, true, {}}, {e2, false, {}}, {e3, false, {}}}, true}};
+        add_face_from_loops(m, shell, m.add_surface(s), true, blade_loop, kTol);
+        const EdgeId g1 = add_line_edge(m, v11, w1);
+        const EdgeId g2 = m.add_edge(w0, w1, m.add_curve(u_column(f, 1)), unit);
+        const EdgeId g3 = add_line_edge(m, v10, w0);
+        const std::vector<LoopSpec> fin_loop{
+            {{{e1, false, {}}, {g3, true, {}}, {g2, true, {}}, {g1, false, {}}}, true}};
+        add_face_from_loops(m, shell, m.add_surface(f), false, fin_loop, kTol);
+    }
+    return solid;
+}
+
+// Rewrites `face` on its plane reversed (normal flipped, u and v swapped) with the opposite
+// sense: the same face, written the other way, with p-curves recomputed on the new plane.
+void rewrite_reversed(Model& m, FaceId face) {
+    const Plane& p = std::get<Plane>(m.face_surface(face));
+    const Plane reversed(Frame(p.frame().origin(), -p.frame().z(), p.frame().y()));
+    const SurfaceId sid = m.add_surface(reversed);
+    for (const LoopId l : topology::face_loops(m, face)) {
+        for (const HalfEdgeId h : topology::loop_half_edges(m, l)) {
+            const topology::Edge& e = m.edge(m.half_edge(h).edge);
+            const auto pc = pcurve_on_surface(reversed, m.curve(e.curve), e.range, kTol);
+            REQUIRE(pc);
+            m.raw(h).pcurve = m.add_pcurve(*pc);
+        }
+    }
+    m.raw(face).surface = sid;
+    m.raw(face).same_sense = !m.face(face).same_sense;
+}
+
+// The flank faces of a star (planes not normal to z), by id.
+std::vector<FaceId> flanks(const Model& m, SolidId s) {
+    std::vector<FaceId> out;
+    for (const auto sh : topology::solid_shells(m, s)) {
+        for (const FaceId f : topology::shell_faces(m, sh)) {
+            const auto* p = std::get_if<Plane>(&m.face_surface(f));
+            if (p && !kTol.parallel(p->normal(), Vector3::UnitZ()))
+                out.push_back(f);
+        }
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("a face written on the reversed plane with the opposite sense is still its copy",
+          "[symmetry][orientation]") {
+    Model m;
+    const SolidId s = star(m, Frame(), 6);
+    const std::vector<FaceId> fl = flanks(m, s);
+    REQUIRE(fl.size() == 12);
+    const FaceId first = fl[0];
+    // A flank two teeth on: the same flank rotated by 120 degrees.
+    CyclicMatcher before(m, kZ, kTol);
+    FaceId copy;
+    for (const FaceId f : fl) {
+        const auto a = before.rotations(first, f);
+        if (a.size() == 1 && kTol.same_angle(a[0], 2 * kPi / 3))
+            copy = f;
+    }
+    REQUIRE(copy.valid());
+
+    rewrite_reversed(m, copy);
+    CHECK(topology::check(m, kTol).empty());  // still a valid solid
+    CyclicMatcher after(m, kZ, kTol);
+    const auto angles = after.rotations(first, copy);
+    REQUIRE(angles.size() == 1);
+    CHECK(kTol.same_angle(angles[0], 2 * kPi / 3));
+    CHECK(after.rotates_onto(first, copy, 2 * kPi / 3));
+    const SolidSymmetry sym = run(m, s);
+    CHECK(group_sizes(sym) == std::vector<std::size_t>{6, 6, 6, 6});  // flanks twice, two ends
+    for (const FaceSymmetry& f : sym.faces)
+        CHECK(f.face_class != FaceClass::non_axisymmetric);
+
+    // Only the sense flipped: the face now points into the material, and is no copy.
+    m.raw(copy).same_sense = !m.face(copy).same_sense;
+    CyclicMatcher flipped(m, kZ, kTol);
+    CHECK(flipped.rotations(first, copy).empty());
+    CHECK_FALSE(flipped.rotates_onto(first, copy, 2 * kPi / 3));
+    // The same test through the signature key alone would have let it through: the key no
+    // longer holds the sense, the normals decide.
+    CHECK(flipped.same_signature(first, copy));
+}
+
+TEST_CASE("an intersection edge written with another knot vector matches by its surface pair",
+          "[symmetry][intersection]") {
+    const int n = 17;
+    {
+        Model m;
+        const SolidId s = finned_blades(m, n, {});
+        const SolidSymmetry sym = run(m, s);
+        CHECK(group_sizes(sym) == std::vector<std::size_t>{17, 17});
+        REQUIRE(sym.patterns.size() == 1);
+        CHECK(sym.patterns[0].instances.size() == 17);
+        CHECK(sym.patterns[0].shared_edges == 1);
+    }
+    {
+        // Copy 5's blade-fin edge has an inserted knot: by definition its curve differs
+        // from the others', but it is the same intersection of the same two surfaces.
+        Model m;
+        const SolidId s = finned_blades(m, n, {.rewritten_copy = 5});
+        const SolidSymmetry sym = run(m, s);
+        CHECK(group_sizes(sym) == std::vector<std::size_t>{17, 17});
+        for (const CyclicGroup& g : sym.groups)
+            CHECK(g.full_circle);
+        REQUIRE(sym.patterns.size() == 1);
+        CHECK(sym.patterns[0].instances.size() == 17);
+    }
+    {
+        // The same rewritten edge, but the fin beside it is not a rotated copy (a pole off
+        // the edge moved by 100 tolerances): the surface pair does not map, so neither face
+        // of copy 5 is a copy.
+        Model m;
+        const SolidId s = finned_blades(m, n, {.rewritten_copy = 5, .perturbed_fin = 5});
+        const SolidSymmetry sym = run(m, s);
+        CHECK(group_sizes(sym) == std::vector<std::size_t>{16, 16});
+        std::size_t loose = 0;
+        for (const FaceSymmetry& f : sym.faces)
+            loose += f.face_class == FaceClass::non_axisymmetric;
+        CHECK(loose == 2);
+    }
+    {
+        // The fin alone perturbed, the edge written like the others: the blade still
+        // matches by its curves, only the fin is left out.
+        Model m;
+        const SolidId s = finned_blades(m, n, {.perturbed_fin = 5});
+        CHECK(group_sizes(run(m, s)) == std::vector<std::size_t>{16, 17});
+    }
+}
