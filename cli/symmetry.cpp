@@ -109,6 +109,9 @@ std::string json(const step::ImportResult& r, const ModelSymmetry& m) {
                         ", \"full_circle\": " + (g.full_circle ? "true" : "false") +
                         ", \"regular\": " + (g.regular ? "true" : "false") +
                         ", \"self_symmetric\": " + (g.self_symmetric ? "true" : "false") +
+                        ", \"order\": " + (g.order ? std::to_string(g.order) : "null") +
+                        ", \"missing_deg\": " +
+                        list(g.missing, [](double a) { return degrees(a); }) +
                         ", \"faces\": " + face_ids(g.faces) +
                         ", \"angles_deg\": " + list(g.angles, [](double a) { return degrees(a); }) +
                         "}";
@@ -169,8 +172,11 @@ void text(const step::ImportResult& r, const ModelSymmetry& m, bool with_file, s
                 << (gr.self_symmetric ? "one self-symmetric face"
                     : gr.full_circle  ? "full circle"
                     : gr.regular      ? "partial arc"
-                                      : "irregular")
-                << ", faces " << face_ids(gr.faces) << "\n";
+                    : gr.order        ? "circle with gaps"
+                                      : "irregular");
+            if (gr.order > gr.n)
+                out << " (" << gr.n << " of " << gr.order << " positions)";
+            out << ", faces " << face_ids(gr.faces) << "\n";
         }
         for (const auto& p : s.patterns) {
             out << "    pattern: n " << p.n << ", " << p.instances.size() << " instances of "

@@ -57,6 +57,37 @@ std::size_t shared_edges_with(const Model& m, FaceId f, Pred other) {
     return count;
 }
 
+// The fewest positions N (m < N <= kMaxLatticeOrder, step 2π/N no smaller than the smallest
+// gap) of a circle on which every member stands, each at its own position (filled in
+// `position`, by member); 0 when there is none.
+std::size_t lattice_order(const std::vector<std::pair<double, FaceId>>& members, double smallest,
+                          const Tolerance& at, std::vector<std::size_t>& position) {
+    const std::size_t m = members.size();
+    const double widest = std::floor(kTwoPi / std::max(smallest - at.angular(), 0.0));
+    const std::size_t last = std::isfinite(widest) && widest < static_cast<double>(kMaxLatticeOrder)
+                                 ? static_cast<std::size_t>(widest)
+                                 : kMaxLatticeOrder;
+    std::vector<bool> taken;
+    for (std::size_t order = m + 1; order <= last; ++order) {
+        const double step = kTwoPi / static_cast<double>(order);
+        taken.assign(order, false);
+        position.assign(m, 0);
+        bool fits = true;
+        for (std::size_t i = 0; i < m && fits; ++i) {
+            const double k = std::round(members[i].first / step);
+            const std::size_t q = static_cast<std::size_t>(k) % order;
+            fits = at.same_angle(members[i].first, k * step) && !taken[q];
+            if (fits) {
+                taken[q] = true;
+                position[i] = q;
+            }
+        }
+        if (fits)
+            return order;
+    }
+    return 0;
+}
+
 }  // namespace
 
 CyclicGroup make_group(std::vector<std::pair<double, FaceId>> members, const Tolerance& at) {
@@ -78,23 +109,55 @@ CyclicGroup make_group(std::vector<std::pair<double, FaceId>> members, const Tol
         std::all_of(gaps.begin(), gaps.end(), [&](double x) { return at.same_angle(x, even); })) {
         g.full_circle = g.regular = true;
         g.step = even;
+        g.order = m;
         for (std::size_t i = 1; i < m; ++i) {
             if (members[i].second < members[root].second)
                 root = i;
         }
     } else if (m >= 2) {
-        // Start after the largest gap; equal spacing elsewhere makes a regular arc.
-        const std::size_t largest =
-            static_cast<std::size_t>(std::max_element(gaps.begin(), gaps.end()) - gaps.begin());
-        root = (largest + 1) % m;
-        std::vector<double> others;
-        for (std::size_t i = 0; i < m; ++i) {
-            if (i != largest)
-                others.push_back(gaps[i]);
+        const double smallest = *std::min_element(gaps.begin(), gaps.end());
+        std::vector<std::size_t> position;
+        if (const std::size_t order = lattice_order(members, smallest, at, position)) {
+            // The faces stand on `order` positions: start after the longest run of empty
+            // ones; one run of them makes a regular arc, more a circle with gaps.
+            g.order = order;
+            g.step = kTwoPi / static_cast<double>(order);
+            std::vector<std::size_t> member_at(order, m);
+            for (std::size_t i = 0; i < m; ++i)
+                member_at[position[i]] = i;
+            std::size_t runs = 0, longest = 0, after_longest = 0;
+            for (std::size_t i = 0; i < m; ++i) {
+                // The empty run just before member i's position (members are in angle order).
+                const std::size_t prev = position[(i + m - 1) % m];
+                const std::size_t empty = (position[i] + order - prev - 1) % order;
+                if (empty == 0)
+                    continue;
+                ++runs;
+                if (empty > longest) {
+                    longest = empty;
+                    after_longest = i;
+                }
+            }
+            root = after_longest;
+            g.regular = runs == 1;
+            for (std::size_t q = 1; q < order; ++q) {
+                if (member_at[(position[root] + q) % order] == m)
+                    g.missing.push_back(static_cast<double>(q) * g.step);
+            }
+        } else {
+            // Start after the largest gap; equal spacing elsewhere makes a regular arc.
+            const std::size_t largest =
+                static_cast<std::size_t>(std::max_element(gaps.begin(), gaps.end()) - gaps.begin());
+            root = (largest + 1) % m;
+            std::vector<double> others;
+            for (std::size_t i = 0; i < m; ++i) {
+                if (i != largest)
+                    others.push_back(gaps[i]);
+            }
+            g.regular = std::all_of(others.begin(), others.end(),
+                                    [&](double x) { return at.same_angle(x, others.front()); });
+            g.step = g.regular ? others.front() : smallest;
         }
-        g.regular = std::all_of(others.begin(), others.end(),
-                                [&](double x) { return at.same_angle(x, others.front()); });
-        g.step = g.regular ? others.front() : *std::min_element(gaps.begin(), gaps.end());
     }
     for (std::size_t k = 0; k < m; ++k) {
         const auto& [angle, face] = members[(root + k) % m];

@@ -145,7 +145,7 @@ SolidSymmetry analyze_solid_symmetry(const Model& view, topology::SolidId solid,
             g.faces = {f};
             g.angles = {0.0};
             g.step = *step;
-            g.n = static_cast<std::size_t>(std::lround(kTwoPi / *step));
+            g.n = g.order = static_cast<std::size_t>(std::lround(kTwoPi / *step));
             g.full_circle = g.regular = g.self_symmetric = true;
             g.angle_tolerance = angle_tolerance_at(tol, matcher.signature(f).r_max).angular();
             groups.push_back(std::move(g));
@@ -212,26 +212,21 @@ SolidSymmetry analyze_solid_symmetry(const Model& view, topology::SolidId solid,
                     breakers.push_back(nb);
             }
         }
-        bool missing = false;
-        if (g.regular && !g.full_circle) {
+        const bool missing = !g.missing.empty();
+        if (missing) {
             const Tolerance at = tol.with_angular(g.angle_tolerance);
-            const double whole = std::round(kTwoPi / g.step);
-            if (whole > static_cast<double>(g.n) && at.same_angle(whole * g.step, kTwoPi)) {
-                missing = true;
-                const FaceId root = g.faces.front();
-                const AngularArc ra = angular_extent(view, std::span(&root, 1), frame, tol);
-                for (std::size_t k = g.n; k < static_cast<std::size_t>(whole); ++k) {
-                    // Where repetition k would stand: the first face's arc turned k steps.
-                    const AngularArc expected{
-                        std::fmod(ra.start + static_cast<double>(k) * g.step, kTwoPi), ra.span};
-                    for (const FaceId f : loose) {
-                        auto& ext = loose_extent[f.index()];
-                        if (!ext)
-                            ext = angular_extent(view, std::span(&f, 1), frame, tol);
-                        if (arc_contains(*ext, expected.start, at) ||
-                            arc_contains(expected, ext->start, at))
-                            breakers.push_back(f);
-                    }
+            const FaceId root = g.faces.front();
+            const AngularArc ra = angular_extent(view, std::span(&root, 1), frame, tol);
+            for (const double turn : g.missing) {
+                // Where a missing repetition would stand: the first face's arc turned.
+                const AngularArc expected{std::fmod(ra.start + turn, kTwoPi), ra.span};
+                for (const FaceId f : loose) {
+                    auto& ext = loose_extent[f.index()];
+                    if (!ext)
+                        ext = angular_extent(view, std::span(&f, 1), frame, tol);
+                    if (arc_contains(*ext, expected.start, at) ||
+                        arc_contains(expected, ext->start, at))
+                        breakers.push_back(f);
                 }
             }
         }

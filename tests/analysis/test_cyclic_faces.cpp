@@ -238,3 +238,104 @@ TEST_CASE("an intersection edge written with another knot vector matches by its 
         CHECK(group_sizes(run(m, s)) == std::vector<std::size_t>{16, 17});
     }
 }
+
+namespace {
+
+// Members of a group at the given angles (degrees), faces numbered in that order.
+std::vector<std::pair<double, FaceId>> at_degrees(const std::vector<double>& angles) {
+    std::vector<std::pair<double, FaceId>> out;
+    for (std::size_t i = 0; i < angles.size(); ++i)
+        out.emplace_back(angles[i] * kPi / 180.0, FaceId(static_cast<std::uint32_t>(i)));
+    return out;
+}
+
+std::vector<double> in_degrees(const std::vector<double>& radians) {
+    std::vector<double> out;
+    for (const double r : radians)
+        out.push_back(r * 180.0 / kPi);
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("groups are fitted to the circle of positions their angles fall on",
+          "[symmetry][group]") {
+    // Angles known to 1e-4 rad, as a hole 1e-3 off at radius 10 would give them.
+    const Tolerance at = kTol.with_angular(1e-4);
+    const double jitter = 0.003;  // degrees, 5e-5 rad: inside the tolerance
+    {
+        // 10 of 12 holes, the ones at 150 and 330 degrees left out (as on NIST CTC 05).
+        const CyclicGroup g = make_group(
+            at_degrees({0, 30 + jitter, 60, 90 - jitter, 120, 180, 210 + jitter, 240, 270, 300}),
+            at);
+        CHECK(g.n == 10);
+        CHECK(g.order == 12);
+        CHECK(g.step * 180.0 / kPi == Approx(30.0).margin(1e-12));  // the circle's, not a gap
+        CHECK_FALSE(g.full_circle);
+        CHECK_FALSE(g.regular);  // two gaps: no single arc
+        REQUIRE(g.missing.size() == 2);
+        CHECK(in_degrees(g.missing)[0] == Approx(150.0));
+        CHECK(in_degrees(g.missing)[1] == Approx(330.0));
+        CHECK(g.faces.front() == FaceId(0u));
+    }
+    {
+        // 11 of 12: a regular arc starting after the gap, the missing one at its far end.
+        const CyclicGroup g =
+            make_group(at_degrees({0, 30, 60, 90, 120, 150, 210, 240, 270, 300, 330}), at);
+        CHECK(g.order == 12);
+        CHECK(g.regular);
+        CHECK_FALSE(g.full_circle);
+        CHECK(g.faces.front() == FaceId(6u));  // the face at 210 degrees
+        REQUIRE(g.missing.size() == 1);
+        CHECK(in_degrees(g.missing)[0] == Approx(330.0));
+    }
+    {
+        // Two faces 120.003 degrees apart: two of three positions, step exactly 120.
+        const CyclicGroup g = make_group(at_degrees({0, 120 + jitter}), at);
+        CHECK(g.order == 3);
+        CHECK(g.regular);
+        CHECK(g.step * 180.0 / kPi == Approx(120.0).margin(1e-12));
+        REQUIRE(g.missing.size() == 1);
+        CHECK(in_degrees(g.missing)[0] == Approx(240.0));
+    }
+    {
+        // Steps of 50 degrees fit no circle: a regular arc of its own step, no order.
+        const CyclicGroup g = make_group(at_degrees({0, 50, 100}), at);
+        CHECK(g.order == 0);
+        CHECK(g.regular);
+        CHECK(g.step * 180.0 / kPi == Approx(50.0));
+        CHECK(g.missing.empty());
+    }
+    {
+        // Beyond the tolerance the jitter breaks the circle: 30.06 is not 30.
+        const CyclicGroup g = make_group(at_degrees({0, 30.06, 60, 90, 120, 180}), at);
+        CHECK(g.order == 0);
+        CHECK_FALSE(g.regular);
+    }
+    {
+        const CyclicGroup g = make_group(at_degrees({0, 90, 180, 270}), at);
+        CHECK(g.full_circle);
+        CHECK(g.order == 4);
+        CHECK(g.missing.empty());
+    }
+}
+
+TEST_CASE("a bolt circle with two holes left out is 10 of 12 positions, a broken pattern",
+          "[symmetry][group]") {
+    Model m;
+    auto holes = hole_circle(12, 6.0, 0.5);
+    holes.erase(holes.begin() + 11);
+    holes.erase(holes.begin() + 5);
+    const SolidId s = flange(m, Frame(), holes);
+    const SolidSymmetry sym = run(m, s);
+    REQUIRE(sym.groups.size() == 1);
+    const CyclicGroup& g = sym.groups[0];
+    CHECK(g.n == 10);
+    CHECK(g.order == 12);
+    CHECK(g.step * 180.0 / kPi == Approx(30.0));
+    CHECK_FALSE(g.regular);
+    CHECK(g.missing.size() == 2);
+    CHECK(sym.patterns.empty());  // no single sector repeats over the gaps
+    REQUIRE(sym.interactions.size() == 1);
+    CHECK(sym.interactions[0].kind == Interaction::Kind::broken_pattern);
+}

@@ -19,11 +19,22 @@ struct CyclicGroup {
     std::vector<double> angles;
     /// Repetitions: the number of faces (for a self-symmetric face, its order).
     std::size_t n = 0;
-    /// The angular step (radians): 2π/n for a full circle, the constant spacing of an arc,
-    /// the smallest spacing of an irregular group.
+    /// The angular step (radians): 2π/n for a full circle, 2π/order when the faces stand on
+    /// a circle of `order` positions, else the constant spacing of an arc or the smallest
+    /// spacing of an irregular group.
     double step = 0.0;
     bool full_circle = false;  ///< n · step = 2π with equal spacing
-    bool regular = false;      ///< equal spacing (a full circle or a partial arc)
+    /// Equal spacing (a full circle or a partial arc). A group with gaps inside its run of
+    /// positions (10 of 12 holes, two left out) is not regular: its `missing` says where.
+    bool regular = false;
+    /// The number of positions of the full circle the faces stand on, every angle being a
+    /// multiple of 2π/order (within the angular tolerance): n for a full circle, more for
+    /// an arc or a circle with gaps, 0 when no circle with a step of at least the smallest
+    /// spacing (and at most kMaxLatticeOrder positions) fits.
+    std::size_t order = 0;
+    /// The positions of that circle with no face, as angles from faces[0] (radians,
+    /// ascending, in (0, 2π)).
+    std::vector<double> missing;
     /// One face invariant under rotation by step (an end face with n teeth): the cyclic
     /// axisymmetric faces the paper cuts through, never part of a pattern instance.
     bool self_symmetric = false;
@@ -31,8 +42,15 @@ struct CyclicGroup {
     double angle_tolerance = 0.0;
 };
 
+/// Most positions make_group tries for the circle a group's faces stand on (a step of a
+/// tenth of a degree): bounds the search, whose cost is the faces times the positions.
+inline constexpr std::size_t kMaxLatticeOrder = 3600;
+
 /// A group from its members: (angle taking the first member onto it, face), the first
-/// member's angle 0. Spacing is compared with `angle_tol`.
+/// member's angle 0. Spacing is compared with `angle_tol`. The faces' positions are fitted
+/// to the circle with the fewest positions (the largest step 2π/N, N >= the member count)
+/// on which every angle falls, so that 10 holes of a 12-hole circle read as 10 of 12 at
+/// 30 degrees with two missing, not as an irregular group.
 CyclicGroup make_group(std::vector<std::pair<double, topology::FaceId>> members,
                        const Tolerance& angle_tol);
 
