@@ -8,6 +8,7 @@
 
 #include "analysis/test_symmetry_parts.hpp"
 #include "brepscope/analysis/cyclic_faces.hpp"
+#include "brepscope/analysis/pattern.hpp"
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/kernel/nurbs_construction.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
@@ -338,4 +339,68 @@ TEST_CASE("a bolt circle with two holes left out is 10 of 12 positions, a broken
     CHECK(sym.patterns.empty());  // no single sector repeats over the gaps
     REQUIRE(sym.interactions.size() == 1);
     CHECK(sym.interactions[0].kind == Interaction::Kind::broken_pattern);
+}
+
+TEST_CASE("the optimisation loop swaps a face for one sharing more edges with the sector",
+          "[symmetry][pattern]") {
+    // Hand-made groups of n = 2 over the ring of a star's flanks, so that the front from the
+    // seed f1 takes the neighbour n1 first while n2 (same group) also meets f3, the seed's
+    // pick in the third group: only the swap n1 -> n2 makes the instance connected.
+    Model m;
+    const SolidId s = star(m, Frame(), 6);
+    const std::vector<FaceId> fl = flanks(m, s);
+    auto flank_neighbours = [&](FaceId f) {
+        std::vector<FaceId> out;
+        for (const FaceId g : topology::adjacent_faces(m, f))
+            if (std::binary_search(fl.begin(), fl.end(), g))
+                out.push_back(g);
+        return out;
+    };
+    // The ring of 12 flanks, in order.
+    std::vector<FaceId> ring{fl[0]};
+    while (ring.size() < fl.size()) {
+        for (const FaceId g : flank_neighbours(ring.back())) {
+            if (std::find(ring.begin(), ring.end(), g) == ring.end()) {
+                ring.push_back(g);
+                break;
+            }
+        }
+    }
+    REQUIRE(ring.size() == 12);
+    auto at_ring = [&](std::size_t i) { return ring[i % ring.size()]; };
+    // A seed f1 whose second flank neighbour n2 has a larger id (so f1 wins the tie on
+    // cardinality); n1 is the one the front reaches first.
+    std::size_t i1 = 0;
+    FaceId n1, n2;
+    for (; i1 < ring.size(); ++i1) {
+        const auto nb = flank_neighbours(at_ring(i1));
+        REQUIRE(nb.size() == 2);
+        if (at_ring(i1) < nb[1]) {
+            n1 = nb[0];
+            n2 = nb[1];
+            break;
+        }
+    }
+    REQUIRE(i1 < ring.size());
+    const bool n2_after = n2 == at_ring(i1 + 1);
+    const FaceId f1 = at_ring(i1);
+    const FaceId f3 = n2_after ? at_ring(i1 + 2) : at_ring(i1 + ring.size() - 2);
+    const FaceId x = at_ring(i1 + 6), y = n2_after ? at_ring(i1 + 8) : at_ring(i1 + 4);
+    auto pair_group = [](FaceId a, FaceId b) {
+        CyclicGroup g;
+        g.faces = {a, b};
+        g.angles = {0.0, kPi};
+        g.n = g.order = 2;
+        g.step = kPi;
+        g.full_circle = g.regular = true;
+        g.angle_tolerance = kTol.angular();
+        return g;
+    };
+    const std::vector<CyclicGroup> groups{pair_group(f1, x), pair_group(n1, n2), pair_group(f3, y)};
+    const std::vector<Pattern> p = find_patterns(m, groups, AxisFrame::about(kZ), kTol);
+    REQUIRE(p.size() == 1);
+    REQUIRE(p[0].groups == std::vector<std::size_t>{0, 1, 2});
+    REQUIRE(p[0].instances.size() == 2);
+    CHECK(p[0].instances[0] == std::vector<FaceId>{f1, n2, f3});
+    CHECK(p[0].shared_edges == 2);
 }
