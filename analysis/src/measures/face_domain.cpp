@@ -363,14 +363,35 @@ std::pair<double, double> extent(const DomainLoop& dl, int dir) {
     return {lo, hi};
 }
 
-// Rotates an open loop (its last point is its first a period on) to start at the point
-// whose periodic coordinate is farthest from every closed loop's range, so that the cuts
-// through its start cross no hole. Unchanged without closed loops.
-void start_cut_clear_of(DomainLoop& dl, const std::vector<DomainLoop>& holes) {
+// Rotates an open loop (its last point is its first a period on) to start at its point j.
+void rotate_open(DomainLoop& dl, std::size_t j) {
     const std::size_t n = dl.points.size() - 1;  // distinct points
-    if (holes.empty() || n < 2) {
+    if (j == 0 || j >= n) {
         return;
     }
+    const Vector2 run = dl.points.back().uv - dl.points.front().uv;
+    DomainLoop r = dl;
+    r.points.clear();
+    r.source.clear();
+    r.offset.clear();
+    for (std::size_t k = 0; k <= n; ++k) {
+        const std::size_t i = (j + k) % n;
+        const Vector2 shift = j + k >= n ? run : Vector2::Zero();
+        BoundaryPoint p = dl.points[i];
+        p.uv += shift;
+        r.points.push_back(p);
+        r.source.push_back(dl.source[i]);
+        r.offset.push_back(dl.offset[i] + shift);
+    }
+    dl = std::move(r);
+}
+
+// The points of an open loop (its repeated last point excluded) in the order its cuts are
+// tried: farthest first, in the periodic coordinate, from every closed loop's range (a cut
+// through a point inside a hole's range would have to pass the hole), ties by index.
+std::vector<std::size_t> cut_start_order(const DomainLoop& dl,
+                                         const std::vector<DomainLoop>& holes) {
+    const std::size_t n = dl.points.size() - 1;
     const int dir = open_direction(dl);
     const Vector2 run = dl.points.back().uv - dl.points.front().uv;
     const double period = std::abs(run[dir]);
@@ -389,32 +410,93 @@ void start_cut_clear_of(DomainLoop& dl, const std::vector<DomainLoop>& holes) {
         }
         return best;
     };
-    std::size_t j = 0;
-    double best = clearance(dl.points[0].uv[dir]);
-    for (std::size_t i = 1; i < n; ++i) {
-        const double c = clearance(dl.points[i].uv[dir]);
-        if (c > best) {
-            best = c;
-            j = i;
+    std::vector<std::pair<double, std::size_t>> keyed;
+    for (std::size_t i = 0; i < n; ++i) {
+        keyed.emplace_back(clearance(dl.points[i].uv[dir]), i);
+    }
+    std::stable_sort(keyed.begin(), keyed.end(), [](const auto& x, const auto& y) {
+        return x.first > y.first || (!(x.first < y.first) && x.second < y.second);
+    });
+    std::vector<std::size_t> out;
+    for (const auto& k : keyed) {
+        out.push_back(k.second);
+    }
+    return out;
+}
+
+// A straight piece of a loop's (u, v) polygon, for the cut checks.
+struct UvSegment {
+    Point2 a, b;
+};
+
+// Every segment of the loops' polygons: closed loops round, open loops from first to last.
+void append_segments(const DomainLoop& dl, std::vector<UvSegment>& out) {
+    const std::size_t n = dl.points.size();
+    const std::size_t count = dl.closed ? n : (n == 0 ? 0 : n - 1);
+    for (std::size_t i = 0; i < count; ++i) {
+        out.push_back({dl.points[i].uv, dl.points[(i + 1) % n].uv});
+    }
+}
+
+// Orientation (twice the signed triangle area) below this fraction of the product of the
+// two edge lengths counts as collinear: a cut grazing a boundary point is rejected, not
+// accepted by round-off.
+constexpr double kCollinearFraction = 1e-12;
+// Point pairs tried for the cut of a periodic band, shortest first; a real face has a clear
+// one among the first few, so this only bounds the work on a broken one.
+constexpr std::size_t kMaxCutCandidates = 20000;
+
+// Whether segment pq meets segment cd anywhere but at a common end point.
+bool segments_meet(const Point2& p, const Point2& q, const Point2& c, const Point2& d,
+                   const Tolerance& tol) {
+    const bool shared =
+        same_uv(p, c, tol) || same_uv(p, d, tol) || same_uv(q, c, tol) || same_uv(q, d, tol);
+    auto orient = [](const Point2& o, const Point2& x, const Point2& y) {
+        const Vector2 u = x - o, w = y - o;
+        const double cr = u.x() * w.y() - u.y() * w.x();
+        const double scale = u.norm() * w.norm();
+        return std::abs(cr) <= kCollinearFraction * scale ? 0 : (cr > 0.0 ? 1 : -1);
+    };
+    const int o1 = orient(p, q, c), o2 = orient(p, q, d);
+    const int o3 = orient(c, d, p), o4 = orient(c, d, q);
+    if (o1 * o2 < 0 && o3 * o4 < 0) {
+        return true;  // proper crossing
+    }
+    if (shared) {
+        return false;
+    }
+    auto within = [](const Point2& x, const Point2& y, const Point2& z) {
+        return z.x() >= std::min(x.x(), y.x()) && z.x() <= std::max(x.x(), y.x()) &&
+               z.y() >= std::min(x.y(), y.y()) && z.y() <= std::max(x.y(), y.y());
+    };
+    return (o1 == 0 && within(p, q, c)) || (o2 == 0 && within(p, q, d)) ||
+           (o3 == 0 && within(c, d, p)) || (o4 == 0 && within(c, d, q));
+}
+
+// Whether the straight cut pq stays clear of every boundary segment and of its copies a
+// whole period either side (the loops are unwrapped one by one, so a neighbour copy may be
+// the one in the way).
+bool cut_is_clear(const Point2& p, const Point2& q, const std::vector<UvSegment>& segs,
+                  const detail::Periods& per, const Tolerance& tol) {
+    const Point2 mid = 0.5 * (p + q);
+    for (const UvSegment& sg : segs) {
+        const Vector2 base = detail::period_shift(per, 0.5 * (sg.a + sg.b), mid);
+        for (int ku = -1; ku <= 1; ++ku) {
+            if (ku != 0 && !per.closed(0)) {
+                continue;
+            }
+            for (int kv = -1; kv <= 1; ++kv) {
+                if (kv != 0 && !per.closed(1)) {
+                    continue;
+                }
+                const Vector2 off = base + Vector2(ku * per.u, kv * per.v);
+                if (segments_meet(p, q, sg.a + off, sg.b + off, tol)) {
+                    return false;
+                }
+            }
         }
     }
-    if (j == 0) {
-        return;
-    }
-    DomainLoop r = dl;
-    r.points.clear();
-    r.source.clear();
-    r.offset.clear();
-    for (std::size_t k = 0; k <= n; ++k) {
-        const std::size_t i = (j + k) % n;
-        const Vector2 shift = j + k >= n ? run : Vector2::Zero();
-        BoundaryPoint p = dl.points[i];
-        p.uv += shift;
-        r.points.push_back(p);
-        r.source.push_back(dl.source[i]);
-        r.offset.push_back(dl.offset[i] + shift);
-    }
-    dl = std::move(r);
+    return true;
 }
 
 // Moves every loop but the largest (the face's outer region: the outer loop, a band or a
@@ -459,6 +541,7 @@ void shift_into_container(const detail::Periods& per, std::vector<DomainLoop>& l
 // one at a vertex loop of the face, else the one that orients the loop as the face's
 // single boundary must be (counter-clockwise in (u, v) about the face normal).
 bool close_at_pole(const Model& m, FaceId f, const ModelSampling& sampling, const Tolerance& tol,
+                   const detail::Periods& per, const std::vector<DomainLoop>& holes,
                    DomainLoop& dl) {
     const Surface& s = m.face_surface(f);
     const Vector2 run = dl.points.back().uv - dl.points.front().uv;
@@ -494,7 +577,22 @@ bool close_at_pole(const Model& m, FaceId f, const ModelSampling& sampling, cons
         if (node == kNoNode) {
             continue;
         }
+        // The cut runs straight from a loop point to the singular line: start the loop at
+        // the first point (in clearance order) whose cut crosses no boundary.
+        std::vector<UvSegment> segs;
+        append_segments(dl, segs);
+        for (const DomainLoop& h : holes) {
+            append_segments(h, segs);
+        }
         DomainLoop c = dl;
+        for (const std::size_t i : cut_start_order(dl, holes)) {
+            Point2 foot = dl.points[i].uv;
+            foot[1 - dir] = sg.parameter;
+            if (cut_is_clear(dl.points[i].uv, foot, segs, per, tol)) {
+                rotate_open(c, i);
+                break;
+            }
+        }
         const BoundaryPoint end = c.points.back();
         const Point2 start_uv = c.points.front().uv;
         c.source.back() = UvSource::pole;  // the cut to the pole is straight in (u, v)
@@ -666,8 +764,15 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
         dl.loop = l;
         auto push = [&](const BoundaryPoint& p, UvSource src, const Vector2& off,
                         bool piece_start) {
-            if (!dl.points.empty() && dl.points.back().node == p.node &&
-                same_uv(dl.points.back().uv, p.uv, tol)) {
+            // Two pieces meeting at one vertex whose images there differ, away from a
+            // singular point, differ only by the file's tolerance (curve ends or p-curve
+            // ends a little off the vertex): the vertex is one boundary point, imaged where
+            // the previous piece ended (the quadrature closes the gap to where the new piece
+            // starts, as the file's curves say).
+            const bool same_node = !dl.points.empty() && dl.points.back().node == p.node;
+            const bool mismatch_at_vertex =
+                same_node && piece_start && !singular_at(sampling.nodes[p.node], sing, tol);
+            if (same_node && (mismatch_at_vertex || same_uv(dl.points.back().uv, p.uv, tol))) {
                 if (piece_start) {
                     // The shared vertex starts the new piece: the boundary from here on is
                     // the new half-edge's, imaged its way.
@@ -741,12 +846,14 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
     // direction's iso-line through an open loop's first point: start there away from the
     // holes, which must lie wholly on one side of the cut.
     for (DomainLoop& dl : open) {
-        start_cut_clear_of(dl, out.loops);
+        if (dl.points.size() > 2) {
+            rotate_open(dl, cut_start_order(dl, out.loops).front());
+        }
     }
     if (open.size() == 1) {
         // One loop round a periodic direction and nothing else (a cone up to its apex, a
         // spherical cap): the face reaches a pole, where it closes.
-        if (!close_at_pole(m, f, sampling, tol, open.front())) {
+        if (!close_at_pole(m, f, sampling, tol, per, out.loops, open.front())) {
             out.problem = "a loop does not close in (u, v) and no pole closes it";
             return out;
         }
@@ -770,21 +877,68 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
             out.problem = "open loops do not run a period in opposite directions";
             return out;
         }
-        // Rotate b (dropping its repeated last point) to start nearest a's end.
+        // The cut joins a point of a to a point of b by a straight (u, v) segment that
+        // crosses no boundary (a straight cut between nearby points of a loop that winds,
+        // as round a slot, can leave the face): pairs are tried shortest first, the length
+        // measured with the surface's mean speeds so that it is short in 3D.
+        std::vector<UvSegment> segs;
+        append_segments(a, segs);
+        append_segments(b, segs);
+        for (const DomainLoop& h : out.loops) {
+            append_segments(h, segs);
+        }
+        const detail::FaceSurface fs(s, tol);
+        double su = 0.0, sv = 0.0;
+        for (const DomainLoop* dl : {&a, &b}) {
+            for (const BoundaryPoint& p : dl->points) {
+                const SurfaceDerivatives d = fs.derivatives(p.uv);
+                su += d.du.norm();
+                sv += d.dv.norm();
+            }
+        }
+        const std::size_t na = a.points.size() - 1, nb_all = b.points.size() - 1;
+        struct Pair {
+            double length;
+            std::size_t i, j;
+        };
+        std::vector<Pair> pairs;
+        pairs.reserve(na * nb_all);
+        for (std::size_t i = 0; i < na; ++i) {
+            const Point2 p = a.points[i].uv;
+            for (std::size_t j = 0; j < nb_all; ++j) {
+                Point2 q = b.points[j].uv;
+                q += detail::period_shift(per, q, p);
+                const Vector2 d = q - p;
+                pairs.push_back({std::hypot(d.x() * su, d.y() * sv), i, j});
+            }
+        }
+        std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
+            return x.length < y.length ||
+                   (!(y.length < x.length) && (x.i < y.i || (x.i == y.i && x.j < y.j)));
+        });
+        std::size_t cut_a = 0, cut_b = 0;
+        bool clear = false;
+        for (std::size_t k = 0; k < std::min(pairs.size(), kMaxCutCandidates) && !clear; ++k) {
+            const Point2 p = a.points[pairs[k].i].uv;
+            Point2 q = b.points[pairs[k].j].uv;
+            q += detail::period_shift(per, q, p);
+            if (cut_is_clear(p, q, segs, per, tol)) {
+                cut_a = pairs[k].i;
+                cut_b = pairs[k].j;
+                clear = true;
+            }
+        }
+        if (!clear) {
+            out.problem = "no straight cut joins the two loops of a periodic band";
+            return out;
+        }
+        rotate_open(a, cut_a);
+        // Rotate b (dropping its repeated last point) to start at the cut.
         b.points.pop_back();
         b.source.pop_back();
         b.offset.pop_back();
         const Point2 target = a.points.back().uv;
-        std::size_t best = 0;
-        double best_d = 0.0;
-        for (std::size_t i = 0; i < b.points.size(); ++i) {
-            double d = std::fmod(b.points[i].uv[dir] - target[dir], period);
-            d = std::abs(d - period * std::round(d / period));
-            if (i == 0 || d < best_d) {
-                best = i;
-                best_d = d;
-            }
-        }
+        const std::size_t best = cut_b;
         DomainLoop joined;
         joined.loop = a.loop;
         joined.points = a.points;
@@ -792,11 +946,7 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
         joined.offset = a.offset;
         joined.source.back() = UvSource::pole;  // the cut is straight in (u, v)
         const std::size_t nb = b.points.size();
-        Vector2 shift = Vector2::Zero();
-        {
-            const Point2 q = b.points[best].uv;
-            shift[dir] = period * std::round((target[dir] - q[dir]) / period);
-        }
+        const Vector2 shift = detail::period_shift(per, b.points[best].uv, target);
         for (std::size_t k = 0; k <= nb; ++k) {
             const std::size_t i = (best + k) % nb;
             BoundaryPoint p = b.points[i];

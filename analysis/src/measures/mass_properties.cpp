@@ -123,6 +123,10 @@ void sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, const de
     }
 }
 
+bool same_uv(const Point2& a, const Point2& b, const Tolerance& tol) {
+    return tol.same_parameter(a.x(), b.x()) && tol.same_parameter(a.y(), b.y());
+}
+
 bool straight_image(const Model& m, const BoundaryPoint& p, UvSource src, const Surface& s) {
     if (src == UvSource::pole) {
         return true;
@@ -166,7 +170,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         for (std::uint32_t i = 0; i < n; ++i) {
             const BoundaryPoint& p = l.points[i];
             const BoundaryPoint& q = l.points[(i + 1) % n];
-            if (straight_image(m, p, l.source[i], surface)) {
+            if (l.source[i] == UvSource::pole) {
                 continue;
             }
             const std::uint32_t a = tri.boundary_alias[base + i];
@@ -197,6 +201,18 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                 bc.offset = l.offset[i];
             } else {
                 bc.curve = &m.curve(m.edge(he.edge).curve);
+            }
+            if (straight_image(m, p, l.source[i], surface)) {
+                // A straight image needs no sliver unless its ends are off the chord's: a
+                // piece that starts (or ends) a tolerance away from the vertex where the
+                // loop's previous piece ended.
+                Point2 e0, e1;
+                Vector2 unused;
+                bc.eval(0.0, &e0, &unused);
+                bc.eval(1.0, &e1, &unused);
+                if (same_uv(e0, bc.a, tol) && same_uv(e1, bc.b, tol)) {
+                    continue;
+                }
             }
             Sums sl;
             sliver_rule(s, bc, g, gl, ref, sense, sl);

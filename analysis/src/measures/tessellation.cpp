@@ -54,6 +54,50 @@ Scale uv_scale(const detail::FaceSurface& s, const FaceDomain& d) {
     return sc;
 }
 
+// Sine of the turn below which a boundary point where the loop turns back on itself is a
+// spike: far below any real corner, at the level of (u, v) round-off.
+constexpr double kSpikeSine = 1e-9;
+
+// Cuts the spikes off a loop's ring of face vertices: a point where the boundary turns back
+// along itself (the segments at it collinear and opposite, or one of zero length in (u, v)),
+// as where a curve that overshoots a B-spline patch is projected onto its clamped edge. No
+// triangle of positive area has such a corner, so a constrained triangulation cannot keep
+// both its segments; each spike becomes one flat triangle (prev, tip, next), oriented like
+// the domain's triangles, which keeps the two boundary edges at the tip in the mesh (and
+// the mesh watertight) and adds no area.
+void cut_spikes(const std::vector<Point2>& uv, const Scale& sc, bool domain_left,
+                std::vector<std::uint32_t>& ring,
+                std::vector<std::array<std::uint32_t, 3>>& spikes) {
+    auto at = [&](std::uint32_t v) { return Point2(uv[v].x() * sc.su, uv[v].y() * sc.sv); };
+    bool changed = true;
+    while (changed && ring.size() > 3) {
+        changed = false;
+        for (std::size_t i = 0; i < ring.size() && ring.size() > 3;) {
+            const std::size_t n = ring.size();
+            const std::uint32_t prev = ring[(i + n - 1) % n], tip = ring[i],
+                                next = ring[(i + 1) % n];
+            const Vector2 a = at(tip) - at(prev), b = at(next) - at(tip);
+            const double la = a.norm(), lb = b.norm();
+            bool spike = !(la > 0.0) || !(lb > 0.0);
+            if (!spike) {
+                const double cross = a.x() * b.y() - a.y() * b.x();
+                spike = a.dot(b) < 0.0 && std::abs(cross) <= kSpikeSine * la * lb;
+            }
+            if (!spike) {
+                ++i;
+                continue;
+            }
+            spikes.push_back(domain_left ? std::array<std::uint32_t, 3>{prev, tip, next}
+                                         : std::array<std::uint32_t, 3>{next, tip, prev});
+            ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
+            changed = true;
+            if (i > 0) {
+                --i;
+            }
+        }
+    }
+}
+
 }  // namespace
 
 FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling& sampling,
@@ -68,36 +112,68 @@ FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling
     const Surface& surface = m.face_surface(f);
     const detail::FaceSurface s(surface, tol);
     const Scale sc = uv_scale(s, out.domain);
-    std::vector<Point2> scaled;
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> segs;
-    std::set<std::pair<std::uint32_t, std::uint32_t>> boundary;
+    // Boundary points of every loop (face vertex indices), then the spikes cut off them.
+    std::vector<std::array<std::uint32_t, 3>> spikes;
+    std::vector<std::vector<std::uint32_t>> kept_loops;
     for (const DomainLoop& l : out.domain.loops) {
-        const auto base = static_cast<std::uint32_t>(out.uv.size());
-        const auto n = static_cast<std::uint32_t>(l.points.size());
+        std::vector<std::uint32_t> ring;
         for (const BoundaryPoint& p : l.points) {
+            ring.push_back(static_cast<std::uint32_t>(out.uv.size()));
             out.uv.push_back(p.uv);
             out.nodes.push_back(p.node);
-            scaled.emplace_back(p.uv.x() * sc.su, p.uv.y() * sc.sv);
+        }
+        cut_spikes(out.uv, sc, out.domain.normal_along_uv, ring, spikes);
+        kept_loops.push_back(std::move(ring));
+    }
+    const std::size_t n_boundary = out.uv.size();
+    // The constrained triangulation sees the kept boundary points only (a spike's tip lies
+    // on the chord that replaces it, which would split that constraint).
+    std::vector<Point2> scaled;
+    std::vector<std::uint32_t> to_face;  // by triangulation vertex: the face vertex
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> segs;
+    for (const std::vector<std::uint32_t>& ring : kept_loops) {
+        const auto base = static_cast<std::uint32_t>(scaled.size());
+        const auto n = static_cast<std::uint32_t>(ring.size());
+        for (const std::uint32_t v : ring) {
+            to_face.push_back(v);
+            scaled.emplace_back(out.uv[v].x() * sc.su, out.uv[v].y() * sc.sv);
         }
         for (std::uint32_t i = 0; i < n; ++i) {
             segs.emplace_back(base + i, base + (i + 1) % n);
         }
     }
-    const std::size_t n_boundary = out.uv.size();
+    const std::size_t n_input = scaled.size();
     detail::DomainTriangulation dt(scaled, segs);
-    out.boundary_alias = dt.alias();
+    // By boundary point: the face vertex it became (itself, unless CGAL merged it with an
+    // earlier one at the same place).
+    out.boundary_alias.resize(n_boundary);
+    for (std::uint32_t v = 0; v < n_boundary; ++v) {
+        out.boundary_alias[v] = v;
+    }
+    for (std::size_t k = 0; k < n_input; ++k) {
+        out.boundary_alias[to_face[k]] = to_face[dt.alias()[k]];
+    }
+    std::set<std::pair<std::uint32_t, std::uint32_t>> boundary;
     for (const auto& [a, b] : segs) {
-        const std::uint32_t x = dt.alias()[a], y = dt.alias()[b];
+        const std::uint32_t x = to_face[dt.alias()[a]], y = to_face[dt.alias()[b]];
         boundary.emplace(std::min(x, y), std::max(x, y));
     }
     auto sync = [&] {
-        for (std::size_t i = out.uv.size(); i < dt.points().size(); ++i) {
+        for (std::size_t i = to_face.size(); i < dt.points().size(); ++i) {
             const Point2& q = dt.points()[i];
+            to_face.push_back(static_cast<std::uint32_t>(out.uv.size()));
             out.uv.emplace_back(q.x() / sc.su, q.y() / sc.sv);
             out.nodes.push_back(kInteriorVertex);
         }
     };
     sync();
+    auto face_triangles = [&] {
+        std::vector<std::array<std::uint32_t, 3>> tris = spikes;
+        for (const auto& t : dt.domain_triangles()) {
+            tris.push_back({to_face[t[0]], to_face[t[1]], to_face[t[2]]});
+        }
+        return tris;
+    };
     auto position = [&](std::uint32_t i) -> Point3 {
         if (i < n_boundary) {
             return sampling.nodes[out.nodes[i]];
@@ -123,7 +199,7 @@ FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling
     std::vector<std::optional<Vector3>> normal_cache;
     int passes = 0;
     for (;;) {
-        out.triangles = dt.domain_triangles();
+        out.triangles = face_triangles();
         if (passes >= sampling.refinement_passes || inserted >= kMaxInteriorPoints) {
             break;
         }
@@ -138,7 +214,8 @@ FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling
             return normal_cache[i];
         };
         std::vector<Point2> to_insert;
-        for (const auto& t : out.triangles) {
+        for (std::size_t ti = spikes.size(); ti < out.triangles.size(); ++ti) {
+            const auto& t = out.triangles[ti];
             const Point3 p0 = position(t[0]), p1 = position(t[1]), p2 = position(t[2]);
             // A triangle smaller than the deviation cannot be improved by splitting it (near
             // an apex the normals turn over any distance).
