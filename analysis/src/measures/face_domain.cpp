@@ -148,6 +148,7 @@ ModelSampling sample_edges(const Model& m, const Tolerance& tol, const Tessellat
     }
     out.angle_tolerance = opt.angle_tolerance;
     out.refinement_passes = opt.max_refinement_passes;
+    out.pole_run_ends_only = opt.pole_run_ends_only;
     out.vertex_nodes.assign(m.vertex_capacity(), kNoNode);
     out.edges.resize(m.edge_capacity());
     for (const VertexId v : m.vertices()) {

@@ -117,10 +117,20 @@ FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling
     std::vector<std::vector<std::uint32_t>> kept_loops;
     for (const DomainLoop& l : out.domain.loops) {
         std::vector<std::uint32_t> ring;
-        for (const BoundaryPoint& p : l.points) {
-            ring.push_back(static_cast<std::uint32_t>(out.uv.size()));
-            out.uv.push_back(p.uv);
-            out.nodes.push_back(p.node);
+        const std::size_t n = l.points.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            const NodeId node = l.points[i].node;
+            // Inside a run of boundary points at one node (the (u, v) image of a pole) only
+            // the run's ends are triangulated: triangles from an interior point to several
+            // copies of the pole would fold over each other in 3D.
+            const bool inside_run = sampling.pole_run_ends_only && n > 3 &&
+                                    l.points[(i + n - 1) % n].node == node &&
+                                    l.points[(i + 1) % n].node == node;
+            if (!inside_run) {
+                ring.push_back(static_cast<std::uint32_t>(out.uv.size()));
+            }
+            out.uv.push_back(l.points[i].uv);
+            out.nodes.push_back(node);
         }
         cut_spikes(out.uv, sc, out.domain.normal_along_uv, ring, spikes);
         kept_loops.push_back(std::move(ring));

@@ -33,6 +33,12 @@ struct TessellationOptions {
     /// Extra uniform subdivision of every edge (each segment split in this many): only to
     /// study convergence.
     int edge_subdivision = 1;
+    /// Triangulate a pole's run of (u, v) copies (a degenerate edge, a jump along a
+    /// singular line) by the run's two ends only: the 3D fan round the pole cannot fold, so
+    /// the mesh stays watertight there, at the price of larger (u, v) triangles at the pole.
+    /// On for meshes; the quadrature turns it off (its triangles need not meet in 3D, and
+    /// the finer fan integrates the pole more accurately).
+    bool pole_run_ends_only = true;
 };
 
 /// A mesh node is a point shared by every face that uses it: a model vertex, an interior
@@ -50,6 +56,7 @@ struct ModelSampling {
     double chordal_deviation = 0.0;  ///< the absolute value used
     double angle_tolerance = 0.0;
     int refinement_passes = 0;
+    bool pole_run_ends_only = true;  ///< TessellationOptions::pole_run_ends_only
     std::vector<Point3> nodes;
     std::vector<EdgeSamples> edges;    ///< by edge index (empty: not sampled)
     std::vector<NodeId> vertex_nodes;  ///< by vertex index

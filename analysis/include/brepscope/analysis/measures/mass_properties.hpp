@@ -33,7 +33,8 @@ inline constexpr double kAdaptiveDeviationFactor = 0.25;
 
 struct MassOptions {
     int gauss_points = kDefaultGaussPoints;
-    TessellationOptions tessellation = {0.0, kMassAngleTolerance, kDefaultRefinementPasses, 1};
+    TessellationOptions tessellation = {0.0, kMassAngleTolerance, kDefaultRefinementPasses, 1,
+                                        false};
     /// Used when tessellation.chordal_deviation is 0: this fraction of the model size.
     double relative_chordal_deviation = kMassRelativeChordalDeviation;
     /// Each face's normal side from its loops (FaceDomain::normal_along_uv), which survive
