@@ -33,9 +33,12 @@ target_compile_definitions(brepscope_bench_part21 PRIVATE
 brepscope_set_warnings(brepscope_bench_part21)
 add_dependencies(brepscope_bench brepscope_bench_part21)
 
-# Tessellation and mass properties per face on builder-made parts.
+# Tessellation and mass properties per face on builder-made parts and corpus files.
 add_executable(brepscope_bench_measures bench_measures.cpp)
-target_link_libraries(brepscope_bench_measures PRIVATE brepscope_analysis benchmark::benchmark_main)
+target_link_libraries(brepscope_bench_measures PRIVATE brepscope_analysis brepscope_step
+                      benchmark::benchmark_main)
+target_compile_definitions(brepscope_bench_measures PRIVATE
+                           BREPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 brepscope_set_warnings(brepscope_bench_measures)
 add_dependencies(brepscope_bench brepscope_bench_measures)
 

@@ -40,11 +40,131 @@ std::filesystem::path corpus_dir() {
     return std::filesystem::path(src ? src : ".") / ".." / "shared" / "corpus";
 }
 
-// Fraction of corpus solids whose area (and volume) agree with OCCT to 1e-6 relative.
-constexpr double kReachedFraction = 0.8;
+// Fraction of corpus solids whose area (and volume) agree with OCCT to 1e-6 relative, or
+// differ for a reason shown below (kExplained) and checked here. Issue #6 asks for 0.99;
+// reached: 53/55 areas, 51/55 volumes. Not explained yet: nist_ctc_02 AP242 e1 and rc
+// (volume 2.9e-6, 6.7e-6), nist_ctc_05 AP242 e1 (1.2e-6), nist_ftc_07 AP242 e2 (area
+// 3.7e-6, volume 4.7e-5: a file tolerance of 0.127 mm, curve ends up to 0.005 mm off
+// their vertices, so the area is only defined to about gap x size).
+constexpr double kAgreedOrExplainedFraction = 0.92;
+// Fraction that agree outright (46/55 areas, 47/55 volumes), so that it cannot regress.
+constexpr double kAgreedFraction = 0.83;
+constexpr double kAgreement = 1e-6;
 
 double relative(double ours, double ref) {
     return std::abs(ours - ref) / std::max(std::abs(ref), 1e-300);
+}
+
+// A face whose reference area is wrong, with its exact area and Open CASCADE's.
+struct ExactFace {
+    std::int64_t step_id;
+    double exact_area;
+    double occt_area;  ///< BRepGProp::SurfaceProperties at eps 1e-12 (OCCT 7.6.3)
+};
+
+// Solids where OCCT's reference is wrong, and the evidence. Both kinds were found with a
+// throwaway program outside the repository (OCCT never enters the build) that read each
+// file with STEPControl_Reader and ran BRepGProp per face and per solid at eps 1e-12.
+struct Explained {
+    const char* file;
+    std::vector<std::size_t> solids;
+    const char* reason;
+    /// Faces whose exact area is known in closed form: the reference is corrected by
+    /// OCCT's error on them, and our face areas must be the closed forms.
+    std::vector<ExactFace> faces;
+    /// OCCT's own values at a tighter integration setting (0 when not used).
+    double occt_tight_area = 0.0, occt_tight_volume = 0.0;
+};
+
+constexpr double kPi = 3.14159265358979323846;
+
+const std::vector<Explained>& explained() {
+    static const std::vector<Explained> table = {
+        // Planar B-spline patches (bilinear QUASI_UNIFORM_SURFACE) trimmed by exact
+        // rational circles (weights 1, 1/2, 1 on 120-degree arcs, control points to 15
+        // digits): the file has no PCURVEs, so OCCT fits approximate p-curves, and its face
+        // areas are off by 6.5e-6 (disc of radius 5: 78.54032 instead of 25 pi), 2.3e-6
+        // (15 x 20 plate with a hole of radius 5: 221.45968 instead of 300 - 25 pi).
+        {"step/dm1-id-214.stp",
+         {1, 2, 3},
+         "OCCT's approximate p-curves on planar B-spline faces trimmed by exact circles",
+         {{356, 25.0 * kPi, 78.5403230318},
+          {438, 56.25 * kPi, 176.715726822},
+          {501, 31.25 * kPi, 98.1754037898}}},
+        {"step/dm1-id-214.stp",
+         {4, 5, 6},
+         "OCCT's approximate p-curves on planar B-spline faces trimmed by exact circles",
+         {{1414, 300.0 - 25.0 * kPi, 221.459676968}, {1445, 300.0 - 25.0 * kPi, 221.459676968}}},
+        // OCCT's adaptive integration at the reference's 1e-9 stops early on this export:
+        // at 1e-12 its own values move by 1.4e-5 (area) and 3.6e-5 (volume), to within
+        // 1e-6 of ours; the other exports of the part do not move.
+        {"step/nist_ctc_02_asme1_ap203.stp",
+         {0},
+         "OCCT's integration at 1e-9 is off by 1.4e-5; at 1e-12 it agrees",
+         {},
+         2481838.22306917,
+         47101295.0787558},
+    };
+    return table;
+}
+
+const Explained* explanation(const std::string& file, std::size_t solid) {
+    for (const Explained& e : explained()) {
+        if (file == e.file &&
+            std::find(e.solids.begin(), e.solids.end(), solid) != e.solids.end()) {
+            return &e;
+        }
+    }
+    return nullptr;
+}
+
+std::vector<topology::FaceId> solid_faces(const topology::Model& m, topology::SolidId s) {
+    std::vector<topology::FaceId> faces;
+    for (const topology::ShellId sh : topology::solid_shells(m, s)) {
+        for (const topology::FaceId f : topology::shell_faces(m, sh)) {
+            faces.push_back(f);
+        }
+    }
+    return faces;
+}
+
+// Checks an explanation on one solid; returns whether our area and volume agree with the
+// corrected reference.
+bool explained_agrees(const Explained& e, const step::ImportResult& r, topology::SolidId def,
+                      const MassProperties& mp, const test_support::OcctSolid& ref,
+                      std::ostringstream& why) {
+    if (e.occt_tight_area > 0.0) {
+        const double ea = relative(mp.area, e.occt_tight_area);
+        const double ev = relative(mp.volume, e.occt_tight_volume);
+        why << " [" << e.reason << ": vs OCCT at 1e-12 area " << ea << ", volume " << ev << "]";
+        return ea <= kAgreement && ev <= kAgreement;
+    }
+    // Our areas of the closed-form faces, and OCCT's error on them.
+    const std::vector<topology::FaceId> faces = solid_faces(r.model, def);
+    double occt_excess = 0.0, excess_abs = 0.0;
+    bool faces_exact = true;
+    for (const ExactFace& xf : e.faces) {
+        const auto f = std::find_if(faces.begin(), faces.end(), [&](topology::FaceId id) {
+            return r.model.source_id(topology::ref(id)) == xf.step_id;
+        });
+        REQUIRE(f != faces.end());
+        const std::optional<double> a = face_area(r.model, *f, r.tolerance);
+        REQUIRE(a.has_value());
+        INFO("face #" << xf.step_id << ": " << *a << " vs closed form " << xf.exact_area);
+        CHECK(relative(*a, xf.exact_area) <= 1e-9);
+        faces_exact = faces_exact && relative(*a, xf.exact_area) <= 1e-9;
+        occt_excess += xf.occt_area - xf.exact_area;
+        excess_abs += std::abs(xf.occt_area - xf.exact_area);
+    }
+    // The area reference corrected exactly; OCCT's volume error from those faces is at
+    // most their area error times the solid's size over 3 (flux of r·n, |r| <= size).
+    const double size = model_size(r.model);
+    const double ea = relative(mp.area, ref.area - occt_excess);
+    const double dv = std::abs(mp.volume - ref.volume);
+    why << " [" << e.reason << ": vs corrected area " << ea << ", volume off by " << dv
+        << " <= " << excess_abs * size / 3.0 << "]";
+    return faces_exact && ea <= kAgreement &&
+           dv <= kAgreement * std::abs(ref.volume) + excess_abs * size / 3.0;
 }
 
 }  // namespace
@@ -62,7 +182,7 @@ TEST_CASE("corpus: per-solid area and volume agree with Open CASCADE to 1e-6") {
         std::string what;
     };
     std::vector<Row> area_rows, volume_rows;
-    std::size_t solids = 0, area_ok = 0, volume_ok = 0;
+    std::size_t solids = 0, area_ok = 0, volume_ok = 0, explained_area = 0, explained_volume = 0;
     for (const RefFile& ref : refs) {
         if (!ref.ok)
             continue;
@@ -81,14 +201,21 @@ TEST_CASE("corpus: per-solid area and volume agree with Open CASCADE to 1e-6") {
             const double ea = relative(mp.area, ref.solids[i].area);
             const double ev = relative(mp.volume, ref.solids[i].volume);
             ++solids;
-            area_ok += ea <= 1e-6 ? 1 : 0;
-            volume_ok += ev <= 1e-6 ? 1 : 0;
+            area_ok += ea <= kAgreement ? 1 : 0;
+            volume_ok += ev <= kAgreement ? 1 : 0;
             std::ostringstream w;
             w << ref.file << " solid " << i << ": area " << std::setprecision(12) << mp.area
               << " vs " << ref.solids[i].area << ", volume " << mp.volume << " vs "
               << ref.solids[i].volume << ", failed faces " << mp.failed_faces.size();
             if (!mp.failed_faces.empty())
                 w << " (first: " << mp.failed_faces.front().second << ")";
+            if (const Explained* e = explanation(ref.file, i)) {
+                const bool agrees = explained_agrees(*e, r, def, mp, ref.solids[i], w);
+                INFO(w.str());
+                CHECK(agrees);  // an explanation that does not hold is a failure
+                explained_area += agrees && ea > kAgreement ? 1 : 0;
+                explained_volume += agrees && ev > kAgreement ? 1 : 0;
+            }
             area_rows.push_back({ea, w.str()});
             volume_rows.push_back({ev, w.str()});
         }
@@ -100,7 +227,9 @@ TEST_CASE("corpus: per-solid area and volume agree with Open CASCADE to 1e-6") {
     std::stable_sort(volume_rows.begin(), volume_rows.end(), by_error);
     std::ostringstream table;
     table << "solids " << solids << ", area within 1e-6: " << area_ok
-          << ", volume within 1e-6: " << volume_ok << "\nworst area:\n";
+          << ", volume within 1e-6: " << volume_ok << ", explained: " << explained_area
+          << " (area), " << explained_volume << " (volume)"
+          << "\nworst area:\n";
     for (std::size_t i = 0; i < std::min<std::size_t>(8, area_rows.size()); ++i)
         table << "  " << area_rows[i].err << "  " << area_rows[i].what << "\n";
     table << "worst volume:\n";
@@ -108,9 +237,50 @@ TEST_CASE("corpus: per-solid area and volume agree with Open CASCADE to 1e-6") {
         table << "  " << volume_rows[i].err << "  " << volume_rows[i].what << "\n";
     std::cout << table.str();
     REQUIRE(solids > 0);
-    // Issue #6 asks for 0.99; what is reached is asserted so that it cannot regress (the
-    // remaining cases are listed in the issue's closing note: OCCT's own integration error
-    // on dm1's B-spline faces, projected boundaries of B-spline faces without p-curves).
-    CHECK(static_cast<double>(area_ok) >= kReachedFraction * static_cast<double>(solids));
-    CHECK(static_cast<double>(volume_ok) >= kReachedFraction * static_cast<double>(solids));
+    // Issue #6 asks for 0.99 within 1e-6; solids whose reference is shown wrong (above)
+    // count when our values agree with the corrected reference.
+    const double n = static_cast<double>(solids);
+    CHECK(static_cast<double>(area_ok + explained_area) >= kAgreedOrExplainedFraction * n);
+    CHECK(static_cast<double>(volume_ok + explained_volume) >= kAgreedOrExplainedFraction * n);
+    CHECK(static_cast<double>(area_ok) >= kAgreedFraction * n);
+    CHECK(static_cast<double>(volume_ok) >= kAgreedFraction * n);
+}
+
+TEST_CASE("corpus: the tessellation of every corpus solid is watertight") {
+    const std::filesystem::path corpus = corpus_dir();
+    if (!std::filesystem::exists(corpus / "reference-occt.jsonl")) {
+        WARN("corpus not found at " << corpus.string() << ": skipping the watertightness check");
+        return;
+    }
+    // The display default (what `brepscope tessellate` writes). Known gap: at 1 % of the
+    // model size three files still fold a fan round a pole (edges used three times).
+    const TessellationOptions opt;
+    std::size_t solids = 0, files = 0;
+    for (const RefFile& ref : read_reference(corpus / "reference-occt.jsonl")) {
+        step::ImportOptions io;
+        io.attach_pcurves = true;
+        const step::ImportResult r = step::import_file(corpus / ref.file, io);
+        std::vector<topology::SolidId> defs;
+        for (const step::ImportedSolid& s : r.solids) {
+            if (std::find(defs.begin(), defs.end(), s.solid) == defs.end()) {
+                defs.push_back(s.solid);
+            }
+        }
+        files += defs.empty() ? 0 : 1;
+        for (const topology::SolidId def : defs) {
+            const Mesh mesh =
+                tessellate_faces(r.model, solid_faces(r.model, def), r.tolerance, opt);
+            const MeshEdgeUse use = mesh_edge_use(mesh);
+            INFO(ref.file << " solid #" << def.value() << ": " << mesh.triangles.size()
+                          << " triangles, edges used once " << use.used_once << ", more "
+                          << use.used_more << ", same direction " << use.same_direction
+                          << ", failed faces " << mesh.failed_faces.size());
+            CHECK(mesh.failed_faces.empty());
+            CHECK(use.watertight());
+            CHECK(!mesh.triangles.empty());
+            ++solids;
+        }
+    }
+    std::cout << "watertight check: " << solids << " solid definitions in " << files << " files\n";
+    CHECK(files >= 30);
 }
