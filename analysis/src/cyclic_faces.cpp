@@ -294,12 +294,17 @@ std::vector<double> CyclicMatcher::candidate_angles(const Boundary& a, const Bou
         for (const auto& eb : b.edges) {
             if (eb.kind != e0->kind || !eb.curve.valid())
                 continue;
-            // Ends at the same radii and heights, cheaply, before the exact curve test.
+            // Ends at the same radii and heights, cheaply, before the exact curve test; a
+            // closed edge by its anchor (its vertex is where its parametrisation starts,
+            // which a copy need not share).
+            auto same_place = [&](const Point3& p, const Point3& q) {
+                return tol_.same_length(frame.radius(p), frame.radius(q)) &&
+                       tol_.same_length(frame.height(p), frame.height(q));
+            };
             const bool plausible =
-                (tol_.same_length(frame.radius(e0->start), frame.radius(eb.start)) &&
-                 tol_.same_length(frame.height(e0->start), frame.height(eb.start))) ||
-                (tol_.same_length(frame.radius(e0->start), frame.radius(eb.end)) &&
-                 tol_.same_length(frame.height(e0->start), frame.height(eb.end)));
+                eb.closed == e0->closed &&
+                (e0->closed ? same_place(e0->anchor, eb.anchor)
+                            : same_place(e0->start, eb.start) || same_place(e0->start, eb.end));
             if (!plausible)
                 continue;
             const RotationMatch m = rotations_between(c0, model_.curve(eb.curve), axis_, tol_);

@@ -57,26 +57,32 @@ std::size_t shared_edges_with(const Model& m, FaceId f, Pred other) {
     return count;
 }
 
-// The fewest positions N (m < N <= kMaxLatticeOrder, step 2π/N no smaller than the smallest
+// The fewest positions N (m <= N <= kMaxLatticeOrder, step 2π/N no smaller than the smallest
 // gap) of a circle on which every member stands, each at its own position (filled in
-// `position`, by member); 0 when there is none.
+// `position`, by member); 0 when there is none. The circle may be turned by a common
+// phase: each angle is known to the tolerance, the first member's included, so members
+// fit when the spread of their offsets from the nearest positions is at most twice it.
 std::size_t lattice_order(const std::vector<std::pair<double, FaceId>>& members, double smallest,
                           const Tolerance& at, std::vector<std::size_t>& position) {
     const std::size_t m = members.size();
-    const double widest = std::floor(kTwoPi / std::max(smallest - at.angular(), 0.0));
+    const double widest = std::floor(kTwoPi / std::max(smallest - 2.0 * at.angular(), 0.0));
     const std::size_t last = std::isfinite(widest) && widest < static_cast<double>(kMaxLatticeOrder)
                                  ? static_cast<std::size_t>(widest)
                                  : kMaxLatticeOrder;
     std::vector<bool> taken;
-    for (std::size_t order = m + 1; order <= last; ++order) {
+    for (std::size_t order = std::max<std::size_t>(m, 2); order <= last; ++order) {
         const double step = kTwoPi / static_cast<double>(order);
         taken.assign(order, false);
         position.assign(m, 0);
+        double lo = 0.0, hi = 0.0;
         bool fits = true;
         for (std::size_t i = 0; i < m && fits; ++i) {
             const double k = std::round(members[i].first / step);
             const std::size_t q = static_cast<std::size_t>(k) % order;
-            fits = at.same_angle(members[i].first, k * step) && !taken[q];
+            const double offset = members[i].first - k * step;
+            lo = std::min(lo, offset);
+            hi = std::max(hi, offset);
+            fits = at.same_angle(0.5 * (hi - lo), 0.0) && !taken[q];
             if (fits) {
                 taken[q] = true;
                 position[i] = q;
@@ -117,7 +123,17 @@ CyclicGroup make_group(std::vector<std::pair<double, FaceId>> members, const Tol
     } else if (m >= 2) {
         const double smallest = *std::min_element(gaps.begin(), gaps.end());
         std::vector<std::size_t> position;
-        if (const std::size_t order = lattice_order(members, smallest, at, position)) {
+        const std::size_t order = lattice_order(members, smallest, at, position);
+        if (order == m) {
+            // Every position taken, the spacing uneven only within the angles' tolerance.
+            g.full_circle = g.regular = true;
+            g.step = even;
+            g.order = m;
+            for (std::size_t i = 1; i < m; ++i) {
+                if (members[i].second < members[root].second)
+                    root = i;
+            }
+        } else if (order) {
             // The faces stand on `order` positions: start after the longest run of empty
             // ones; one run of them makes a regular arc, more a circle with gaps.
             g.order = order;

@@ -314,6 +314,23 @@ TEST_CASE("groups are fitted to the circle of positions their angles fall on",
         CHECK_FALSE(g.regular);
     }
     {
+        // The first face itself off by +j, others by 0 or -j: offsets from it reach 2j,
+        // beyond the tolerance, but one turned circle holds every face within j of it.
+        const double j = 0.004;  // degrees, 7e-5 rad
+        const CyclicGroup arc =
+            make_group(at_degrees({0, 30 - 2 * j, 60 - j, 90 - 2 * j, 120 - j, 180 - j, 210 - 2 * j,
+                                   240 - j, 270, 300 - j}),
+                       at);
+        CHECK(arc.order == 12);
+        CHECK(arc.missing.size() == 2);
+        const CyclicGroup full = make_group(at_degrees({0, 90 - 2 * j, 180 - j, 270 - 2 * j}), at);
+        CHECK(full.full_circle);
+        CHECK(full.order == 4);
+        CHECK(full.step * 180.0 / kPi == Approx(90.0).margin(1e-12));
+        // Twice as far off, no circle holds them.
+        CHECK(make_group(at_degrees({0, 90 - 4 * j, 180 - 2 * j, 270 - 4 * j}), at).order == 0);
+    }
+    {
         const CyclicGroup g = make_group(at_degrees({0, 90, 180, 270}), at);
         CHECK(g.full_circle);
         CHECK(g.order == 4);

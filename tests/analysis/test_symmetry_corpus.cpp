@@ -47,3 +47,31 @@ TEST_CASE("symmetry with a proposed axis runs on every corpus solid", "[symmetry
         WARN(note.str());
     }
 }
+
+TEST_CASE("NIST CTC 05 from two exporters: the same groups about z", "[symmetry][corpus]") {
+    // ap203 lists a plate's hole loops before its outer loop and starts each hole circle at
+    // an unrotated vertex; ap242-e1 does neither. Both must find the same cyclic faces,
+    // among them three groups of 10 hole faces on a 12-position circle.
+    const auto dir = step_test::corpus_dir();
+    if (!dir) {
+        WARN("../shared/corpus not found: CTC 05 symmetry comparison skipped");
+        return;
+    }
+    std::vector<SolidSymmetry> results;
+    for (const char* name : {"nist_ctc_05_asme1_ap203.stp", "nist_ctc_05_asme1_ap242-e1.stp"}) {
+        const step::ImportResult r = step::import_file(*dir / name);
+        REQUIRE(r.solids.size() == 1);
+        const std::vector<PlacedSolid> solids{{r.solids[0].solid, r.solids[0].placement}};
+        results.push_back(
+            analyze_symmetry(r.model, solids, SymmetryOptions{}, r.tolerance).solids[0]);
+    }
+    const SolidSymmetry &a = results[0], &b = results[1];
+    CHECK(a.groups.size() == b.groups.size());
+    CHECK(a.area_fraction.cyclic == Approx(b.area_fraction.cyclic).epsilon(1e-6));
+    for (const SolidSymmetry* s : {&a, &b}) {
+        std::size_t gapped = 0;
+        for (const CyclicGroup& g : s->groups)
+            gapped += g.n == 10 && g.order == 12 && g.missing.size() == 2;
+        CHECK(gapped == 3);
+    }
+}
