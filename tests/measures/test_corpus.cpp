@@ -19,6 +19,8 @@
 #include <vector>
 
 #include "brepscope/analysis/measures/measures.hpp"
+#include "brepscope/kernel/curve.hpp"
+#include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/import.hpp"
 #include "support/occt_reference.hpp"
@@ -42,11 +44,15 @@ std::filesystem::path corpus_dir() {
 
 // Fraction of corpus solids whose area (and volume) agree with OCCT to 1e-6 relative, or
 // differ for a reason shown below (kExplained) and checked here. Issue #6 asks for 0.99;
-// reached: 53/55 areas, 51/55 volumes. Not explained yet: nist_ctc_02 AP242 e1 and rc
-// (volume 2.9e-6, 6.7e-6), nist_ctc_05 AP242 e1 (1.2e-6), nist_ftc_07 AP242 e2 (area
-// 3.7e-6, volume 4.7e-5: a file tolerance of 0.127 mm, curve ends up to 0.005 mm off
-// their vertices, so the area is only defined to about gap x size).
-constexpr double kAgreedOrExplainedFraction = 0.92;
+// reached: 54/55 areas, 53/55 volumes. Not explained yet: nist_ctc_02 rc (volume 6.7e-6;
+// OCCT at 1e-12 moves by 1e-11 only; per-face fluxes put -302 of the -316 mm3 on B-spline
+// faces #15455, #15552, #14741, #14841, #19173, #19334, whose edges (measured on four)
+// stay within 0.0011 mm of their surfaces, well within the file tolerance of 0.119 mm: the
+// cause is open), nist_ftc_07 AP242 e2 (area 3.7e-6, volume 4.7e-5: a file tolerance of
+// 0.127 mm, curve ends up to 0.005 mm off their vertices, so the area is only defined to
+// about gap x size).
+constexpr double kAgreedOrExplainedAreaFraction = 0.98;
+constexpr double kAgreedOrExplainedVolumeFraction = 0.96;
 // Fraction that agree outright (46/55 areas, 47/55 volumes), so that it cannot regress.
 constexpr double kAgreedFraction = 0.83;
 constexpr double kAgreement = 1e-6;
@@ -74,6 +80,9 @@ struct Explained {
     std::vector<ExactFace> faces;
     /// OCCT's own values at a tighter integration setting (0 when not used).
     double occt_tight_area = 0.0, occt_tight_volume = 0.0;
+    /// Faces whose edge curves leave the face's surface by more than the file's linear
+    /// tolerance: where a face's boundary lies is then defined only to that gap.
+    std::vector<std::int64_t> gap_faces;
 };
 
 constexpr double kPi = 3.14159265358979323846;
@@ -90,11 +99,17 @@ const std::vector<Explained>& explained() {
          "OCCT's approximate p-curves on planar B-spline faces trimmed by exact circles",
          {{356, 25.0 * kPi, 78.5403230318},
           {438, 56.25 * kPi, 176.715726822},
-          {501, 31.25 * kPi, 98.1754037898}}},
+          {501, 31.25 * kPi, 98.1754037898}},
+         0.0,
+         0.0,
+         {}},
         {"step/dm1-id-214.stp",
          {4, 5, 6},
          "OCCT's approximate p-curves on planar B-spline faces trimmed by exact circles",
-         {{1414, 300.0 - 25.0 * kPi, 221.459676968}, {1445, 300.0 - 25.0 * kPi, 221.459676968}}},
+         {{1414, 300.0 - 25.0 * kPi, 221.459676968}, {1445, 300.0 - 25.0 * kPi, 221.459676968}},
+         0.0,
+         0.0,
+         {}},
         // OCCT's adaptive integration at the reference's 1e-9 stops early on this export:
         // at 1e-12 its own values move by 1.4e-5 (area) and 3.6e-5 (volume), to within
         // 1e-6 of ours; the other exports of the part do not move.
@@ -103,7 +118,31 @@ const std::vector<Explained>& explained() {
          "OCCT's integration at 1e-9 is off by 1.4e-5; at 1e-12 it agrees",
          {},
          2481838.22306917,
-         47101295.0787558},
+         47101295.0787558,
+         {}},
+        // B-spline faces whose edges run up to 0.0072 mm (circle #5119) and 0.0096 mm
+        // (#5176) off and outside the patch (file tolerance 0.005 mm): OCCT's projected
+        // p-curves extrapolate the patch down to v = -1.57e-4, ours stop at its edge, so
+        // face #8488 is 0.494 mm2 larger in OCCT and accounts for -128 of the -137 mm3
+        // volume difference (per-face flux about the origin, BRepGProp_Vinert at 1e-12).
+        // OCCT at 1e-12 moves by 2.5e-8 only: its reference is converged.
+        {"step/nist_ctc_02_asme1_ap242-e1.stp",
+         {0},
+         "edges off their B-spline patch beyond the file tolerance",
+         {},
+         0.0,
+         0.0,
+         {8488}},
+        // The same on four 407 mm2 B-spline faces: edges #2797, #2769 (and their copies) up
+        // to 0.0207 mm off the patch edges v = 0, 1; OCCT's faces are 0.259 mm2 larger
+        // each, together the whole area difference (-1.03 mm2) and volume difference.
+        {"step/nist_ctc_05_asme1_ap242-e1.stp",
+         {0},
+         "edges off their B-spline patch beyond the file tolerance",
+         {},
+         0.0,
+         0.0,
+         {1404, 1408, 1420, 1423}},
     };
     return table;
 }
@@ -128,6 +167,35 @@ std::vector<topology::FaceId> solid_faces(const topology::Model& m, topology::So
     return faces;
 }
 
+// Samples per edge when measuring how far an edge curve leaves its face's surface.
+constexpr int kGapSamples = 64;
+
+// Largest distance of the edges of `face` from its surface, and the area within which its
+// boundary is undefined: a strip of twice that distance along each edge (the clamped and
+// the extrapolated foot points of a sample are each within the gap of it).
+struct FaceGap {
+    double max_gap = 0.0;
+    double ambiguous_area = 0.0;
+};
+
+FaceGap face_gap(const topology::Model& m, topology::FaceId face, const Tolerance& tol) {
+    FaceGap out;
+    const Surface& s = m.face_surface(face);
+    for (const topology::EdgeId e : topology::face_edges(m, face)) {
+        const topology::Edge& edge = m.edge(e);
+        if (edge.degenerate || !m.contains(edge.curve))
+            continue;
+        double gap = 0.0;
+        for (int i = 0; i <= kGapSamples; ++i) {
+            const double t = edge.range.lo + edge.range.length() * i / kGapSamples;
+            gap = std::max(gap, project(s, point(m.curve(edge.curve), t), tol).distance);
+        }
+        out.max_gap = std::max(out.max_gap, gap);
+        out.ambiguous_area += 2.0 * gap * edge_length(m, e);
+    }
+    return out;
+}
+
 // Checks an explanation on one solid; returns whether our area and volume agree with the
 // corrected reference.
 bool explained_agrees(const Explained& e, const step::ImportResult& r, topology::SolidId def,
@@ -139,8 +207,32 @@ bool explained_agrees(const Explained& e, const step::ImportResult& r, topology:
         why << " [" << e.reason << ": vs OCCT at 1e-12 area " << ea << ", volume " << ev << "]";
         return ea <= kAgreement && ev <= kAgreement;
     }
-    // Our areas of the closed-form faces, and OCCT's error on them.
     const std::vector<topology::FaceId> faces = solid_faces(r.model, def);
+    const double size = model_size(r.model);
+    if (!e.gap_faces.empty()) {
+        // The file leaves these faces' boundaries undefined by more than 1e-6 of the
+        // volume; our values must differ from OCCT's by no more than that ambiguity.
+        double ambiguous = 0.0;
+        bool gaps = true;
+        for (const std::int64_t id : e.gap_faces) {
+            const auto f = std::find_if(faces.begin(), faces.end(), [&](topology::FaceId x) {
+                return r.model.source_id(topology::ref(x)) == id;
+            });
+            REQUIRE(f != faces.end());
+            const FaceGap g = face_gap(r.model, *f, r.tolerance);
+            INFO("face #" << id << ": edges up to " << g.max_gap << " off the surface");
+            CHECK(g.max_gap > r.tolerance.linear());
+            gaps = gaps && g.max_gap > r.tolerance.linear();
+            ambiguous += g.ambiguous_area;
+        }
+        const double da = std::abs(mp.area - ref.area), dv = std::abs(mp.volume - ref.volume);
+        const double dv_max = ambiguous * size / 3.0;
+        why << " [" << e.reason << ": area off by " << da << " <= " << ambiguous
+            << ", volume off by " << dv << " <= " << dv_max << "]";
+        return gaps && dv_max > kAgreement * std::abs(ref.volume) && da <= ambiguous &&
+               dv <= dv_max;
+    }
+    // Our areas of the closed-form faces, and OCCT's error on them.
     double occt_excess = 0.0, excess_abs = 0.0;
     bool faces_exact = true;
     for (const ExactFace& xf : e.faces) {
@@ -158,7 +250,6 @@ bool explained_agrees(const Explained& e, const step::ImportResult& r, topology:
     }
     // The area reference corrected exactly; OCCT's volume error from those faces is at
     // most their area error times the solid's size over 3 (flux of r·n, |r| <= size).
-    const double size = model_size(r.model);
     const double ea = relative(mp.area, ref.area - occt_excess);
     const double dv = std::abs(mp.volume - ref.volume);
     why << " [" << e.reason << ": vs corrected area " << ea << ", volume off by " << dv
@@ -240,8 +331,9 @@ TEST_CASE("corpus: per-solid area and volume agree with Open CASCADE to 1e-6") {
     // Issue #6 asks for 0.99 within 1e-6; solids whose reference is shown wrong (above)
     // count when our values agree with the corrected reference.
     const double n = static_cast<double>(solids);
-    CHECK(static_cast<double>(area_ok + explained_area) >= kAgreedOrExplainedFraction * n);
-    CHECK(static_cast<double>(volume_ok + explained_volume) >= kAgreedOrExplainedFraction * n);
+    CHECK(static_cast<double>(area_ok + explained_area) >= kAgreedOrExplainedAreaFraction * n);
+    CHECK(static_cast<double>(volume_ok + explained_volume) >=
+          kAgreedOrExplainedVolumeFraction * n);
     CHECK(static_cast<double>(area_ok) >= kAgreedFraction * n);
     CHECK(static_cast<double>(volume_ok) >= kAgreedFraction * n);
 }
