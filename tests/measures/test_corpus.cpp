@@ -44,15 +44,11 @@ std::filesystem::path corpus_dir() {
 
 // Fraction of corpus solids whose area (and volume) agree with OCCT to 1e-6 relative, or
 // differ for a reason shown below (kExplained) and checked here. Issue #6 asks for 0.99;
-// reached: 54/55 areas, 53/55 volumes. Not explained yet: nist_ctc_02 rc (volume 6.7e-6;
-// OCCT at 1e-12 moves by 1e-11 only; per-face fluxes put -302 of the -316 mm3 on B-spline
-// faces #15455, #15552, #14741, #14841, #19173, #19334, whose edges (measured on four)
-// stay within 0.0011 mm of their surfaces, well within the file tolerance of 0.119 mm: the
-// cause is open), nist_ftc_07 AP242 e2 (area 3.7e-6, volume 4.7e-5: a file tolerance of
-// 0.127 mm, curve ends up to 0.005 mm off their vertices, so the area is only defined to
-// about gap x size).
+// reached: 54/55 areas, 54/55 volumes. Not explained yet: nist_ftc_07 AP242 e2 (area
+// 3.7e-6, volume 4.7e-5: a file tolerance of 0.127 mm, curve ends up to 0.005 mm off their
+// vertices, so the area is only defined to about gap x size).
 constexpr double kAgreedOrExplainedAreaFraction = 0.98;
-constexpr double kAgreedOrExplainedVolumeFraction = 0.96;
+constexpr double kAgreedOrExplainedVolumeFraction = 0.98;
 // Fraction that agree outright (46/55 areas, 47/55 volumes), so that it cannot regress.
 constexpr double kAgreedFraction = 0.83;
 constexpr double kAgreement = 1e-6;
@@ -60,6 +56,14 @@ constexpr double kAgreement = 1e-6;
 double relative(double ours, double ref) {
     return std::abs(ours - ref) / std::max(std::abs(ref), 1e-300);
 }
+
+// A face whose boundary is uncertain: its edges leave its surface (occt_pcurve_gap 0), or
+// Open CASCADE's fitted p-curves leave its edges by occt_pcurve_gap (OCCT's edge tolerance
+// after its same-parameter check, read with the throwaway program below).
+struct GapFace {
+    std::int64_t step_id;
+    double occt_pcurve_gap = 0.0;
+};
 
 // A face whose reference area is wrong, with its exact area and Open CASCADE's.
 struct ExactFace {
@@ -81,8 +85,9 @@ struct Explained {
     /// OCCT's own values at a tighter integration setting (0 when not used).
     double occt_tight_area = 0.0, occt_tight_volume = 0.0;
     /// Faces whose edge curves leave the face's surface by more than the file's linear
-    /// tolerance: where a face's boundary lies is then defined only to that gap.
-    std::vector<std::int64_t> gap_faces;
+    /// tolerance (where a face's boundary lies is then defined only to that gap), or whose
+    /// OCCT p-curves leave their edges while ours follow them.
+    std::vector<GapFace> gap_faces;
 };
 
 constexpr double kPi = 3.14159265358979323846;
@@ -132,7 +137,7 @@ const std::vector<Explained>& explained() {
          {},
          0.0,
          0.0,
-         {8488}},
+         {{8488}}},
         // The same on four 407 mm2 B-spline faces: edges #2797, #2769 (and their copies) up
         // to 0.0207 mm off the patch edges v = 0, 1; OCCT's faces are 0.259 mm2 larger
         // each, together the whole area difference (-1.03 mm2) and volume difference.
@@ -142,7 +147,24 @@ const std::vector<Explained>& explained() {
          {},
          0.0,
          0.0,
-         {1404, 1408, 1420, 1423}},
+         {{1404}, {1408}, {1420}, {1423}}},
+        // No PCURVEs in the file: OCCT fits its own, and on these B-spline faces they end up
+        // 0.092 mm (#15455, #15552) and 0.0615 mm (#14741, #14841, #19173, #19334) off
+        // their edges (OCCT's edge tolerances), while the edges lie within 0.0011 mm of the
+        // surfaces; the six faces carry -302 of the -316 mm3 volume difference (per-face
+        // flux about the origin). OCCT at 1e-12 moves by 1e-11 only.
+        {"step/nist_ctc_02_asme1_rc.stp",
+         {0},
+         "OCCT's fitted p-curves off their edges on B-spline faces",
+         {},
+         0.0,
+         0.0,
+         {{15455, 0.0924},
+          {15552, 0.0919},
+          {14741, 0.0615},
+          {14841, 0.0615},
+          {19173, 0.0615},
+          {19334, 0.0615}}},
     };
     return table;
 }
@@ -176,6 +198,7 @@ constexpr int kGapSamples = 64;
 struct FaceGap {
     double max_gap = 0.0;
     double ambiguous_area = 0.0;
+    double perimeter = 0.0;
 };
 
 FaceGap face_gap(const topology::Model& m, topology::FaceId face, const Tolerance& tol) {
@@ -192,6 +215,7 @@ FaceGap face_gap(const topology::Model& m, topology::FaceId face, const Toleranc
         }
         out.max_gap = std::max(out.max_gap, gap);
         out.ambiguous_area += 2.0 * gap * edge_length(m, e);
+        out.perimeter += edge_length(m, e);
     }
     return out;
 }
@@ -214,16 +238,24 @@ bool explained_agrees(const Explained& e, const step::ImportResult& r, topology:
         // volume; our values must differ from OCCT's by no more than that ambiguity.
         double ambiguous = 0.0;
         bool gaps = true;
-        for (const std::int64_t id : e.gap_faces) {
+        for (const GapFace& gf : e.gap_faces) {
+            const std::int64_t id = gf.step_id;
             const auto f = std::find_if(faces.begin(), faces.end(), [&](topology::FaceId x) {
                 return r.model.source_id(topology::ref(x)) == id;
             });
             REQUIRE(f != faces.end());
             const FaceGap g = face_gap(r.model, *f, r.tolerance);
             INFO("face #" << id << ": edges up to " << g.max_gap << " off the surface");
-            CHECK(g.max_gap > r.tolerance.linear());
-            gaps = gaps && g.max_gap > r.tolerance.linear();
-            ambiguous += g.ambiguous_area;
+            if (gf.occt_pcurve_gap > 0.0) {
+                // Our boundary follows the edges; OCCT's is off by up to its gap along each.
+                CHECK(g.max_gap < gf.occt_pcurve_gap);
+                gaps = gaps && g.max_gap < gf.occt_pcurve_gap;
+                ambiguous += gf.occt_pcurve_gap * g.perimeter;
+            } else {
+                CHECK(g.max_gap > r.tolerance.linear());
+                gaps = gaps && g.max_gap > r.tolerance.linear();
+                ambiguous += g.ambiguous_area;
+            }
         }
         const double da = std::abs(mp.area - ref.area), dv = std::abs(mp.volume - ref.volume);
         const double dv_max = ambiguous * size / 3.0;
