@@ -111,8 +111,17 @@ CyclicGroup make_group(std::vector<std::pair<double, FaceId>> members, const Tol
     }
     std::size_t root = 0;
     const double even = kTwoPi / static_cast<double>(m);
-    if (m >= 2 &&
-        std::all_of(gaps.begin(), gaps.end(), [&](double x) { return at.same_angle(x, even); })) {
+    const bool evenly_spaced = m >= 2 && std::all_of(gaps.begin(), gaps.end(), [&](double x) {
+                                   return at.same_angle(x, even);
+                               });
+    const double smallest = *std::min_element(gaps.begin(), gaps.end());
+    std::vector<std::size_t> position;
+    // Fitted to a circle of positions only when the gaps are not all even already.
+    const std::size_t order =
+        m >= 2 && !evenly_spaced ? lattice_order(members, smallest, at, position) : 0;
+    if (evenly_spaced || (m >= 2 && order == m)) {
+        // Every position taken (the spacing uneven, if at all, within the angles' tolerance):
+        // a full circle, rooted at the lowest face id.
         g.full_circle = g.regular = true;
         g.step = even;
         g.order = m;
@@ -121,19 +130,7 @@ CyclicGroup make_group(std::vector<std::pair<double, FaceId>> members, const Tol
                 root = i;
         }
     } else if (m >= 2) {
-        const double smallest = *std::min_element(gaps.begin(), gaps.end());
-        std::vector<std::size_t> position;
-        const std::size_t order = lattice_order(members, smallest, at, position);
-        if (order == m) {
-            // Every position taken, the spacing uneven only within the angles' tolerance.
-            g.full_circle = g.regular = true;
-            g.step = even;
-            g.order = m;
-            for (std::size_t i = 1; i < m; ++i) {
-                if (members[i].second < members[root].second)
-                    root = i;
-            }
-        } else if (order) {
+        if (order) {
             // The faces stand on `order` positions: start after the longest run of empty
             // ones; one run of them makes a regular arc, more a circle with gaps.
             g.order = order;
