@@ -16,21 +16,15 @@ brepscope_test(base_metrics_tests
     test_sweep_detection.cpp
   LIBS brepscope_analysis brepscope_step brepscope_fixtures)
 
-# The complexity report on the fixtures and the corpus, and the complexity / analyze
-# commands (compiled from the CLI's sources).
+# The complexity report on the fixtures and the corpus, and the complexity / analyze /
+# tessellate commands (the CLI's command library).
 brepscope_test(cli_complexity_tests
   SOURCES
     test_cli_complexity.cpp
     test_cli_tessellate.cpp
     test_complexity_report_corpus.cpp
     test_negative_fixtures.cpp
-    ${PROJECT_SOURCE_DIR}/cli/analyze.cpp
-    ${PROJECT_SOURCE_DIR}/cli/complexity.cpp
-    ${PROJECT_SOURCE_DIR}/cli/info.cpp
-    ${PROJECT_SOURCE_DIR}/cli/symmetry.cpp
-    ${PROJECT_SOURCE_DIR}/cli/tessellate.cpp
-  LIBS brepscope_analysis brepscope_step brepscope_fixtures)
-target_include_directories(cli_complexity_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+  LIBS brepscope_cli_commands brepscope_fixtures)
 
 # Cyclic symmetry: builder-made parts, and every corpus solid with a proposed axis.
 brepscope_test(symmetry_tests
@@ -40,9 +34,4 @@ brepscope_test(symmetry_tests
     test_symmetry_corpus.cpp
     test_symmetry_fixtures.cpp
     test_symmetry_cli.cpp
-    ${PROJECT_SOURCE_DIR}/cli/analyze.cpp
-    ${PROJECT_SOURCE_DIR}/cli/complexity.cpp
-    ${PROJECT_SOURCE_DIR}/cli/info.cpp
-    ${PROJECT_SOURCE_DIR}/cli/symmetry.cpp
-  LIBS brepscope_analysis brepscope_step brepscope_fixtures)
-target_include_directories(symmetry_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+  LIBS brepscope_cli_commands brepscope_fixtures)
