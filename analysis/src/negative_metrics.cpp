@@ -34,6 +34,7 @@ std::optional<double> screened_shell_volume(const Model& m, ShellId s, const Tol
     measures::MassOptions coarse;
     coarse.gauss_points = kVolumeScreeningGaussPoints;
     coarse.max_adaptive_levels = 0;
+    coarse.max_quadrature_splits = 0;
     coarse.orient_by_loops = false;  // as shell_volume: same_sense as written
     const measures::MassProperties mp = measures::shell_mass_properties(m, s, tol, coarse);
     if (mp.ok() && mp.faces > 0 && std::isfinite(mp.volume) && std::isfinite(mp.volume_error)) {

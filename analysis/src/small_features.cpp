@@ -115,6 +115,7 @@ std::vector<NegativeItem> small_faces(const Model& m, std::span<const FaceId> fa
     measures::MassOptions coarse = mass;
     coarse.gauss_points = kScreeningGaussPoints;
     coarse.max_adaptive_levels = 0;
+    coarse.max_quadrature_splits = 0;
     for (const FaceId f : faces) {
         const double perimeter = lengths.face_perimeter(f);
         // No boundary but seams and poles (a whole sphere or torus): ACIS's face has no

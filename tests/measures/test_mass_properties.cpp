@@ -178,6 +178,7 @@ TEST_CASE("quadrature converges monotonically under refinement") {
         MassOptions opt;
         opt.gauss_points = n;
         opt.max_adaptive_levels = 0;  // the fixed rule's convergence, not the adaptive result
+        opt.max_quadrature_splits = 0;
         const double err = rel(solid_mass_properties(m, s, Tolerance(), opt).volume, want);
         INFO("gauss points " << n << ": relative error " << err);
         if (prev > 1e-13) {
@@ -192,6 +193,7 @@ TEST_CASE("quadrature converges monotonically under refinement") {
         MassOptions opt;
         opt.gauss_points = 2;
         opt.max_adaptive_levels = 0;
+        opt.max_quadrature_splits = 0;
         opt.tessellation.chordal_deviation = dev;
         const double err = rel(solid_mass_properties(m, s, Tolerance(), opt).volume, want);
         (dev > 0.01 ? coarse : fine) = err;

@@ -1,8 +1,11 @@
 #include "brepscope/analysis/measures/mass_properties.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <span>
 
+#include "brepscope/kernel/knot_vector.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "internal.hpp"
@@ -102,12 +105,14 @@ struct BoundaryCurve {
 };
 
 // ∫∫ g over the map x(tau, lambda) = c(tau) + lambda (γ(tau) − c(tau)) with its signed
-// Jacobian: the region between the chord and the exact boundary.
-void sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, const detail::GaussRule& gt,
-                 const detail::GaussRule& gl, const Point3& ref, double sense, Sums& out) {
+// Jacobian, for tau in [tau0, tau1]: the region between the chord and the exact boundary.
+void sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double tau0, double tau1,
+                 const detail::GaussRule& gt, const detail::GaussRule& gl, const Point3& ref,
+                 double sense, Sums& out) {
     const Vector2 chord = bc.b - bc.a;
+    const double span = tau1 - tau0;
     for (std::size_t i = 0; i < gt.x.size(); ++i) {
-        const double tau = gt.x[i];
+        const double tau = tau0 + span * gt.x[i];
         Point2 gamma;
         Vector2 dgamma;
         bc.eval(tau, &gamma, &dgamma);
@@ -118,7 +123,7 @@ void sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, const de
             const Vector2 dtau = (1.0 - lambda) * chord + lambda * dgamma;
             const double det = dtau.x() * dl.y() - dtau.y() * dl.x();
             const Point2 p = c + lambda * dl;
-            out.add(s.first_derivatives(p), ref, sense, gt.w[i] * gl.w[j] * det);
+            out.add(s.first_derivatives(p), ref, sense, span * gt.w[i] * gl.w[j] * det);
         }
     }
 }
@@ -139,17 +144,159 @@ bool straight_image(const Model& m, const BoundaryPoint& p, UvSource src, const 
     return std::holds_alternative<Plane>(s) && std::holds_alternative<Line>(m.curve(e.curve));
 }
 
+// Lines of the (u, v) domain across which the surface is only piecewise smooth: a
+// B-spline's knot lines (and their copies a period apart). A Gauss rule across one converges
+// only algebraically, on either side spectrally, so the triangles are cut along them.
+struct KnotLines {
+    std::vector<double> at[2];
+    double period[2] = {0.0, 0.0};
+};
+
+void add_knots(std::span<const double> knots, const Interval& dom, const Tolerance& tol,
+               std::vector<double>& out) {
+    for (const double k : knots::distinct(knots, tol).values) {
+        if (k >= dom.lo && k <= dom.hi) {
+            out.push_back(k);
+        }
+    }
+}
+
+void add_curve_knots(const Curve& c, const Tolerance& tol, std::vector<double>& out) {
+    if (const auto* b = std::get_if<BSplineCurve>(&c)) {
+        add_knots(b->knots(), knots::domain(b->knots(), b->degree()), tol, out);
+    }
+}
+
+void add_surface_knots(const Surface& s, const Tolerance& tol, KnotLines& out) {
+    if (const auto* b = std::get_if<BSplineSurface>(&s)) {
+        add_knots(b->u_knots(), b->domain().u, tol, out.at[0]);
+        add_knots(b->v_knots(), b->domain().v, tol, out.at[1]);
+    } else if (const auto* r = std::get_if<SurfaceOfRevolution>(&s)) {
+        add_curve_knots(r->swept_curve(), tol, out.at[0]);
+    } else if (const auto* e = std::get_if<SurfaceOfExtrusion>(&s)) {
+        add_curve_knots(e->swept_curve(), tol, out.at[0]);
+    } else if (const auto* o = std::get_if<OffsetSurface>(&s)) {
+        add_surface_knots(o->basis_holder().surface, tol, out);
+    }
+}
+
+KnotLines knot_lines(const Surface& s, const detail::Periods& p, const Tolerance& tol) {
+    KnotLines out;
+    add_surface_knots(s, tol, out);
+    out.period[0] = p.u;
+    out.period[1] = p.v;
+    return out;
+}
+
+using Polygon = std::vector<Point2>;
+
+// Splits a convex polygon by the line {x[axis] = c} into the parts below and above it.
+void split_polygon(const Polygon& poly, int axis, double c, Polygon& below, Polygon& above) {
+    below.clear();
+    above.clear();
+    const std::size_t n = poly.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const Point2& p = poly[i];
+        const Point2& q = poly[(i + 1) % n];
+        const double dp = p[axis] - c, dq = q[axis] - c;
+        if (dp <= 0.0) {
+            below.push_back(p);
+        }
+        if (dp >= 0.0) {
+            above.push_back(p);
+        }
+        if ((dp < 0.0 && dq > 0.0) || (dp > 0.0 && dq < 0.0)) {
+            const Point2 x = p + (dp / (dp - dq)) * (q - p);
+            below.push_back(x);
+            above.push_back(x);
+        }
+    }
+}
+
+// The triangle a, b, c cut along the knot lines that cross it, as counter-clockwise
+// triangles (a fan over each convex piece).
+void cut_along_knots(const Point2& a, const Point2& b, const Point2& c, const KnotLines& lines,
+                     const Tolerance& tol, std::vector<std::array<Point2, 3>>& out) {
+    std::vector<Polygon> pieces{Polygon{a, b, c}};
+    Polygon below, above;
+    for (int axis = 0; axis < 2; ++axis) {
+        if (lines.at[axis].empty()) {
+            continue;
+        }
+        const double lo = std::min({a[axis], b[axis], c[axis]});
+        const double hi = std::max({a[axis], b[axis], c[axis]});
+        const double period = lines.period[axis];
+        const double first = lines.at[axis].front(), last = lines.at[axis].back();
+        // Copies of the lines a whole number of periods away that can fall inside [lo, hi].
+        const double m0 = period > 0.0 ? std::floor((lo - last) / period) : 0.0;
+        const double m1 = period > 0.0 ? std::ceil((hi - first) / period) : 0.0;
+        for (double m = m0; m <= m1; m += 1.0) {
+            for (const double k : lines.at[axis]) {
+                const double line = k + m * period;
+                if (!(line > lo && line < hi) || tol.same_parameter(line, lo) ||
+                    tol.same_parameter(line, hi)) {
+                    continue;
+                }
+                std::vector<Polygon> next;
+                next.reserve(pieces.size() + 1);
+                for (const Polygon& poly : pieces) {
+                    split_polygon(poly, axis, line, below, above);
+                    if (below.size() >= 3) {
+                        next.push_back(below);
+                    }
+                    if (above.size() >= 3) {
+                        next.push_back(above);
+                    }
+                }
+                pieces = std::move(next);
+            }
+        }
+    }
+    for (const Polygon& poly : pieces) {
+        for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
+            out.push_back({poly[0], poly[i], poly[i + 1]});
+        }
+    }
+}
+
+// A piece of a face's quadrature: a (u, v) triangle, or the part tau in [tau0, tau1] of a
+// curved-boundary sliver, with the high-order rule's sums and its disagreement with the
+// lower-order rule.
+struct Piece {
+    std::array<Point2, 3> triangle;
+    int sliver = -1;  // index of its boundary curve, or -1 for a triangle
+    double tau0 = 0.0, tau1 = 1.0;
+    Sums hi;
+    double area_error = 0.0, flux_error = 0.0;
+};
+
+struct Rules {
+    detail::GaussRule g, gl, g_low, gl_low;
+};
+
 Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
-               const Tolerance& tol, const detail::GaussRule& g, const detail::GaussRule& gl,
-               bool orient_by_loops) {
+               const Tolerance& tol, const Rules& rules, bool orient_by_loops,
+               const QuadratureRefinement& refine, FaceIntegrals& out) {
     const Surface& surface = m.face_surface(tri.face);
     const detail::FaceSurface s(surface, tol);
     const bool normal_along_uv =
         orient_by_loops ? tri.domain.normal_along_uv : m.face(tri.face).same_sense;
     const double sense = normal_along_uv ? 1.0 : -1.0;
-    Sums sums;
-    for (const auto& t : tri.triangles) {
-        triangle_rule(s, tri.uv[t[0]], tri.uv[t[1]], tri.uv[t[2]], g, ref, sense, sums);
+    std::vector<BoundaryCurve> curves;
+    std::vector<double> curve_scale;  // −1 where the domain lies left of the chord
+    std::vector<Piece> pieces;
+    const KnotLines lines = knot_lines(surface, s.periods(), tol);
+    {
+        std::vector<std::array<Point2, 3>> cut;
+        for (const auto& t : tri.triangles) {
+            cut.clear();
+            cut_along_knots(tri.uv[t[0]], tri.uv[t[1]], tri.uv[t[2]], lines, tol, cut);
+            for (const auto& c : cut) {
+                Piece p;
+                p.triangle = c;
+                pieces.push_back(p);
+            }
+        }
     }
     // Which side of each boundary chord the domain lies on: directed edges of the domain's
     // counter-clockwise triangles.
@@ -214,11 +361,116 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                     continue;
                 }
             }
-            Sums sl;
-            sliver_rule(s, bc, g, gl, ref, sense, sl);
-            sums.add(sl, -side);
+            Piece piece;
+            piece.sliver = static_cast<int>(curves.size());
+            curves.push_back(bc);
+            curve_scale.push_back(-side);
+            pieces.push_back(piece);
         }
         base += n;
+    }
+
+    const auto evaluate = [&](Piece& p) {
+        Sums hi, lo;
+        if (p.sliver < 0) {
+            const auto& [a, b, c] = p.triangle;
+            triangle_rule(s, a, b, c, rules.g, ref, sense, hi);
+            triangle_rule(s, a, b, c, rules.g_low, ref, sense, lo);
+        } else {
+            const auto k = static_cast<std::size_t>(p.sliver);
+            Sums h, l;
+            sliver_rule(s, curves[k], p.tau0, p.tau1, rules.g, rules.gl, ref, sense, h);
+            sliver_rule(s, curves[k], p.tau0, p.tau1, rules.g_low, rules.gl_low, ref, sense, l);
+            hi.add(h, curve_scale[k]);
+            lo.add(l, curve_scale[k]);
+        }
+        p.hi = hi;
+        p.area_error = std::abs(hi.area - lo.area);
+        p.flux_error = std::abs(hi.flux - lo.flux);
+    };
+    for (Piece& p : pieces) {
+        evaluate(p);
+    }
+
+    // Local refinement: split the piece that disagrees most (flux in area units), until the
+    // face's summed disagreement meets the target or the budget runs out.
+    const double scale = refine.length_scale > 0.0 ? refine.length_scale : 1.0;
+    const auto weight = [&](const Piece& p) {
+        return std::max(p.area_error, p.flux_error / scale);
+    };
+    double area = 0.0, area_error = 0.0, flux_error = 0.0;
+    for (const Piece& p : pieces) {
+        area += p.hi.area;
+        area_error += p.area_error;
+        flux_error += p.flux_error;
+    }
+    const auto unmet = [&] {
+        const double target = refine.relative_accuracy * std::abs(area);
+        return area_error > target || flux_error > target * scale;
+    };
+    if (refine.relative_accuracy > 0.0 && refine.max_splits > 0 && unmet()) {
+        // Largest weight first; ties by index, so the order is the same on every run.
+        std::vector<std::pair<double, std::size_t>> heap;
+        heap.reserve(pieces.size());
+        const auto before = [](const auto& x, const auto& y) {
+            return x.first < y.first || (!(y.first < x.first) && x.second > y.second);
+        };
+        for (std::size_t i = 0; i < pieces.size(); ++i) {
+            heap.emplace_back(weight(pieces[i]), i);
+        }
+        std::make_heap(heap.begin(), heap.end(), before);
+        for (int split = 0; split < refine.max_splits && !heap.empty() && unmet(); ++split) {
+            std::pop_heap(heap.begin(), heap.end(), before);
+            const std::size_t k = heap.back().second;
+            heap.pop_back();
+            const Piece parent = pieces[k];
+            std::vector<Piece> children;
+            if (parent.sliver < 0) {
+                const auto& [a, b, c] = parent.triangle;
+                const Point2 ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
+                for (const std::array<Point2, 3>& t :
+                     {std::array<Point2, 3>{a, ab, ca}, std::array<Point2, 3>{ab, b, bc},
+                      std::array<Point2, 3>{ca, bc, c}, std::array<Point2, 3>{ab, bc, ca}}) {
+                    Piece child;
+                    child.triangle = t;
+                    children.push_back(child);
+                }
+            } else {
+                const double mid = 0.5 * (parent.tau0 + parent.tau1);
+                Piece first = parent, second = parent;
+                first.tau1 = mid;
+                second.tau0 = mid;
+                children = {first, second};
+            }
+            area -= parent.hi.area;
+            area_error -= parent.area_error;
+            flux_error -= parent.flux_error;
+            for (std::size_t c = 0; c < children.size(); ++c) {
+                Piece& child = children[c];
+                evaluate(child);
+                area += child.hi.area;
+                area_error += child.area_error;
+                flux_error += child.flux_error;
+                const std::size_t at = c == 0 ? k : pieces.size();
+                if (c == 0) {
+                    pieces[k] = child;
+                } else {
+                    pieces.push_back(child);
+                }
+                heap.emplace_back(weight(pieces[at]), at);
+                std::push_heap(heap.begin(), heap.end(), before);
+            }
+        }
+    }
+    Sums sums;
+    out.area_error = 0.0;
+    out.flux_error = 0.0;
+    out.triangles = 0;
+    for (const Piece& p : pieces) {
+        sums.add(p.hi, 1.0);
+        out.area_error += p.area_error;
+        out.flux_error += p.flux_error;
+        out.triangles += p.sliver < 0 ? 1 : 0;
     }
     return sums;
 }
@@ -240,7 +492,8 @@ Point3 reference_point(const ModelSampling& sampling, std::span<const FaceId> fa
 
 FaceIntegrals integrate_face(const Model& m, const FaceTriangulation& tri,
                              const ModelSampling& /*sampling*/, const Point3& ref,
-                             const Tolerance& tol, int gauss_points, bool orient_by_loops) {
+                             const Tolerance& tol, int gauss_points, bool orient_by_loops,
+                             const QuadratureRefinement& refine) {
     FaceIntegrals out;
     if (!tri.ok()) {
         out.problem = tri.problem;
@@ -250,19 +503,16 @@ FaceIntegrals integrate_face(const Model& m, const FaceTriangulation& tri,
     const int n_low = std::max(1, n - kErrorRuleDrop);
     // The λ direction of a sliver: its Jacobian is linear in λ and the sliver is thin, so
     // half the points suffice.
-    const detail::GaussRule g = detail::gauss_legendre(n);
-    const detail::GaussRule gl = detail::gauss_legendre(std::max(1, (n + 1) / 2));
-    const detail::GaussRule g_low = detail::gauss_legendre(n_low);
-    const detail::GaussRule gl_low = detail::gauss_legendre(std::max(1, (n_low + 1) / 2));
-    const Sums hi = integrate(m, tri, ref, tol, g, gl, orient_by_loops);
-    const Sums lo = integrate(m, tri, ref, tol, g_low, gl_low, orient_by_loops);
+    Rules rules;
+    rules.g = detail::gauss_legendre(n);
+    rules.gl = detail::gauss_legendre(std::max(1, (n + 1) / 2));
+    rules.g_low = detail::gauss_legendre(n_low);
+    rules.gl_low = detail::gauss_legendre(std::max(1, (n_low + 1) / 2));
+    const Sums hi = integrate(m, tri, ref, tol, rules, orient_by_loops, refine, out);
     out.area = hi.area;
     out.first_moment = hi.moment;
     out.flux = hi.flux;
     out.second_flux = hi.second;
-    out.area_error = std::abs(hi.area - lo.area);
-    out.flux_error = std::abs(hi.flux - lo.flux);
-    out.triangles = tri.triangles.size();
     return out;
 }
 
@@ -296,13 +546,15 @@ MassProperties face_mass_properties(const Model& m, std::span<const FaceId> face
     const double size = options.model_size > 0.0 ? options.model_size : model_size(m);
     Vector3 moment = Vector3::Zero(), second = Vector3::Zero();
     double flux = 0.0;
+    const QuadratureRefinement refine{options.relative_accuracy, size,
+                                      options.max_quadrature_splits};
     for (const FaceId f : faces) {
         const FaceTriangulation tri = triangulate_face(m, f, sampling, tol);
         FaceIntegrals fi = integrate_face(m, tri, sampling, ref, tol, options.gauss_points,
-                                          options.orient_by_loops);
-        // A face whose two rules disagree (a B-spline surface whose knot lines cross the
-        // triangles, where the integrand is only piecewise smooth) is re-triangulated
-        // finer, alone, until they agree to the target or the levels run out.
+                                          options.orient_by_loops, refine);
+        // A face whose two rules still disagree after the local refinement is
+        // re-triangulated finer, alone, until they agree to the target or the levels run
+        // out.
         TessellationOptions fine = options.tessellation;
         fine.chordal_deviation = sampling.chordal_deviation;
         for (int level = 0; level < options.max_adaptive_levels && fi.ok() &&
@@ -315,7 +567,7 @@ MassProperties face_mass_properties(const Model& m, std::span<const FaceId> face
             const ModelSampling local = sample_edges(m, tol, fine, own);
             const FaceTriangulation finer = triangulate_face(m, f, local, tol);
             FaceIntegrals next = integrate_face(m, finer, local, ref, tol, options.gauss_points,
-                                                options.orient_by_loops);
+                                                options.orient_by_loops, refine);
             if (!next.ok()) {
                 break;
             }

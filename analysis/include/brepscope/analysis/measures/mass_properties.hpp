@@ -23,11 +23,15 @@ inline constexpr double kMassRelativeChordalDeviation = 1e-1;
 inline constexpr double kMassAngleTolerance = 0.5235987755982988;
 
 /// A face's integrals are accepted when the high- and lower-order rules agree to this
-/// fraction of its area (and of area × model size for the flux); otherwise the face is
-/// re-triangulated finer, at most kDefaultAdaptiveLevels times, each level halving the
-/// angle tolerance and quartering the chordal deviation (about four times the triangles).
+/// fraction of its area (and of area × model size for the flux). Until they do, the piece
+/// of the face's quadrature that disagrees most (a triangle, split into four, or a stretch
+/// of curved boundary, split in two) is refined, at most kDefaultQuadratureSplits times;
+/// a face still short of the target is then re-triangulated finer, at most
+/// kDefaultAdaptiveLevels times, each level halving the angle tolerance and quartering the
+/// chordal deviation (about four times the triangles).
 inline constexpr double kDefaultRelativeAccuracy = 1e-10;
-inline constexpr int kDefaultAdaptiveLevels = 3;
+inline constexpr int kDefaultQuadratureSplits = 512;
+inline constexpr int kDefaultAdaptiveLevels = 0;
 inline constexpr double kAdaptiveAngleFactor = 0.5;
 inline constexpr double kAdaptiveDeviationFactor = 0.25;
 
@@ -41,6 +45,8 @@ struct MassOptions {
     /// an exporter's wrong same_sense flag; false: from same_sense as written.
     bool orient_by_loops = true;
     double relative_accuracy = kDefaultRelativeAccuracy;
+    /// Local refinements per face (0: the rule on the triangulation as it is).
+    int max_quadrature_splits = kDefaultQuadratureSplits;
     int max_adaptive_levels = kDefaultAdaptiveLevels;
     /// The model size (model_size()) the flux accuracy is relative to; 0: measured from the
     /// model on each call, which costs O(model): callers measuring faces one at a time
@@ -57,20 +63,31 @@ struct FaceIntegrals {
     Vector3 first_moment = Vector3::Zero();  ///< ∫ r dA
     double flux = 0.0;                       ///< ∫ r·n dA (3 × the cone volume)
     Vector3 second_flux = Vector3::Zero();  ///< (∫ r_x² n_x dA, ∫ r_y² n_y dA, ∫ r_z² n_z dA)
-    /// |high-order − lower-order rule| (the rule with two points fewer per direction), a
-    /// conservative bound on the error of the values above.
+    /// Σ over the quadrature's pieces of |high-order − lower-order rule| (the rule with two
+    /// points fewer per direction), a conservative bound on the error of the values above.
     double area_error = 0.0;
     double flux_error = 0.0;
-    std::size_t triangles = 0;
-    std::string problem;  ///< empty when the face was integrated
+    std::size_t triangles = 0;  ///< quadrature triangles, after cuts and refinement
+    std::string problem;        ///< empty when the face was integrated
     bool ok() const { return problem.empty(); }
 };
 
-/// Integrates one face whose domain is given by `tri` (from triangulate_face).
+/// Local refinement of one face's quadrature: pieces are split, the most disagreeing
+/// first, until the summed disagreement of the two rules is within relative_accuracy of the
+/// face's area (and of area × length_scale for the flux) or max_splits is reached.
+struct QuadratureRefinement {
+    double relative_accuracy = 0.0;  ///< 0: no refinement
+    double length_scale = 0.0;
+    int max_splits = 0;
+};
+
+/// Integrates one face whose domain is given by `tri` (from triangulate_face). Triangles of
+/// a surface that is only piecewise smooth (a B-spline's knot lines) are first cut along
+/// those lines, so that the rule sees a smooth integrand on every piece.
 FaceIntegrals integrate_face(const topology::Model& model, const FaceTriangulation& tri,
                              const ModelSampling& sampling, const Point3& reference,
                              const Tolerance& tol, int gauss_points = kDefaultGaussPoints,
-                             bool orient_by_loops = true);
+                             bool orient_by_loops = true, const QuadratureRefinement& refine = {});
 
 /// Mass properties of a set of faces. For a closed shell (or solid: outer shell plus voids,
 /// whose faces point into the cavity), volume = (1/3) ∮ r·n dA (divergence theorem),
