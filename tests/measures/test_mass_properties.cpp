@@ -302,3 +302,73 @@ TEST_CASE("box whose top face lies on a B-spline surface (projected boundary)") 
     CHECK((mp.centroid - Point3(0.5, 0.5, 0.5)).norm() < kRel);
     CHECK(mesh_edge_use(tessellate(m, Tolerance())).watertight());
 }
+
+TEST_CASE("a B-spline face whose parametrisation kinks at a knot line: triangles cut there") {
+    // The unit box's top face on a degree-1 patch of the plane z = 1 whose x(u) bends at the
+    // interior knot u = 1/2 (x' = 1.6 before, 1.4 after): the area element jumps across the
+    // knot line, which crosses both triangles of the square. Cut along it, the fixed rule
+    // (no refinement at all) is exact to round-off; across it, a Gauss rule errs by ~1e-3.
+    Model m;
+    const SolidId s = make_box(m, Frame(), 1, 1, 1);
+    std::size_t replaced = 0;
+    for (const FaceId f : m.faces()) {
+        const auto* pl = std::get_if<Plane>(&m.face_surface(f));
+        REQUIRE(pl);
+        const Vector3 outward = m.face(f).same_sense ? pl->normal() : Vector3(-pl->normal());
+        if (outward.z() < 0.5) {
+            continue;
+        }
+        std::vector<Point3> poles;
+        for (const double x : {-0.2, 0.6, 1.3}) {
+            for (const double y : {-0.2, 1.3}) {
+                poles.emplace_back(x, y, 1.0);
+            }
+        }
+        m.raw(m.face(f).surface) =
+            BSplineSurface(1, 1, {0, 0, 0.5, 1, 1}, {0, 0, 1, 1}, 3, 2, poles);
+        m.raw(f).same_sense = true;
+        for (const LoopId l : face_loops(m, f)) {
+            for (const HalfEdgeId h : loop_half_edges(m, l)) {
+                m.raw(h).pcurve = PCurveId();
+            }
+        }
+        ++replaced;
+    }
+    REQUIRE(replaced == 1);
+    MassOptions fixed;
+    fixed.max_quadrature_splits = 0;
+    fixed.max_adaptive_levels = 0;
+    const MassProperties mp = solid_mass_properties(m, s, Tolerance(), fixed);
+    REQUIRE(mp.ok());
+    CHECK(rel(mp.area, 6.0) < 1e-13);
+    CHECK(rel(mp.volume, 1.0) < 1e-13);
+    CHECK((mp.centroid - Point3(0.5, 0.5, 0.5)).norm() < 1e-13);
+}
+
+TEST_CASE("local refinement: splitting the pieces whose two rules disagree most") {
+    // A sphere at 3 Gauss points per direction: the rule on the quadrature triangulation is
+    // off by more than 1e-9. Splitting the pieces whose two rules disagree most, without
+    // re-triangulating, brings the error down by orders of magnitude, and the reported
+    // error (a conservative bound) still covers the true one.
+    Model m;
+    const SolidId s = make_sphere(m, random_frame(45), 1.0);
+    MassOptions opt;
+    opt.gauss_points = 3;
+    opt.max_adaptive_levels = 0;
+    MassOptions fixed = opt;
+    fixed.max_quadrature_splits = 0;
+    const MassProperties coarse = solid_mass_properties(m, s, Tolerance(), fixed);
+    const MassProperties refined = solid_mass_properties(m, s, Tolerance(), opt);
+    REQUIRE(coarse.ok());
+    REQUIRE(refined.ok());
+    const double area0 = rel(coarse.area, 4 * kPi), area1 = rel(refined.area, 4 * kPi);
+    const double vol0 = rel(coarse.volume, 4 * kPi / 3), vol1 = rel(refined.volume, 4 * kPi / 3);
+    INFO("fixed rule: area " << area0 << ", volume " << vol0 << "; refined: area " << area1
+                             << ", volume " << vol1);
+    CHECK(area0 > 1e-9);
+    CHECK(area1 < 1e-2 * area0);
+    CHECK(vol1 < 0.5 * vol0);
+    CHECK(refined.triangles > coarse.triangles);
+    CHECK(std::abs(refined.area - 4 * kPi) <= refined.area_error);
+    CHECK(std::abs(refined.volume - 4 * kPi / 3) <= refined.volume_error);
+}

@@ -30,7 +30,7 @@ inline constexpr double kMassAngleTolerance = 0.5235987755982988;
 /// kDefaultAdaptiveLevels times, each level halving the angle tolerance and quartering the
 /// chordal deviation (about four times the triangles).
 inline constexpr double kDefaultRelativeAccuracy = 1e-10;
-inline constexpr int kDefaultQuadratureSplits = 512;
+inline constexpr int kDefaultQuadratureSplits = 128;
 inline constexpr int kDefaultAdaptiveLevels = 0;
 inline constexpr double kAdaptiveAngleFactor = 0.5;
 inline constexpr double kAdaptiveDeviationFactor = 0.25;
