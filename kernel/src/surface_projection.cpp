@@ -1,6 +1,7 @@
 #include "brepscope/kernel/surface_projection.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "brepscope/kernel/curve_projection.hpp"
@@ -248,6 +249,24 @@ SurfaceProjection project(const Surface& s, const Point3& p, const Tolerance& to
     // A restricted but unbounded window: the clamped free minimum (exact where u and v
     // separate, as on planes and cylinders).
     return make(s, fu.value_or(d.u.clamp(u)), fv.value_or(d.v.clamp(v)), p);
+}
+
+SurfaceProjection project_near(const Surface& s, const Point3& p, double u, double v,
+                               const Tolerance& tol, double max_distance) {
+    if (const auto* b = std::get_if<BSplineSurface>(&s)) {
+        const SurfaceDomain d = b->domain();
+        const bool pu = b->is_u_periodic(), pv = b->is_v_periodic();
+        const auto eval = [b](double x, double y) { return b->derivatives(x, y); };
+        detail::Nearest2D local{u, v, Point3::Zero(), std::numeric_limits<double>::infinity()};
+        detail::refine_2d(eval, p, pu ? d.u.wrap(u) : u, pv ? d.v.wrap(v) : v, d.u, d.v, pu, pv,
+                          tol, local);
+        // Near the surface: no other point can be nearer by more than max_distance.
+        if (std::sqrt(local.dist2) <= max_distance) {
+            return {pu ? d.u.wrap(local.u) : local.u, pv ? d.v.wrap(local.v) : local.v, local.point,
+                    std::sqrt(local.dist2)};
+        }
+    }
+    return project(s, p, tol);
 }
 
 }  // namespace brepscope

@@ -18,9 +18,12 @@ using namespace topology;
 namespace {
 
 // The exact boundary of a projected piece (no p-curve) is found by point inversion to this
-// parametric accuracy: a boundary off by δ in (u, v) costs perimeter × δ of area, so the
-// Newton iteration runs to round-off rather than to the model's parametric tolerance.
+// parametric accuracy and this fraction of the linear tolerance: a boundary off by δ costs
+// perimeter × δ of area, so the Newton iteration runs to near round-off rather than to the
+// model's tolerances (its steps stop at 1e-3 of the linear tolerance, 5e-5 mm on a typical
+// file: 1e-7 of a small face's area).
 constexpr double kBoundaryInversionParametric = 1e-15;
+constexpr double kBoundaryInversionLinearFraction = 1e-6;
 // The lower-order rule of the error estimate has this many points fewer per direction.
 constexpr int kErrorRuleDrop = 2;
 
@@ -82,9 +85,14 @@ struct BoundaryCurve {
             return;
         }
         const CurveDerivatives cd = derivatives(*curve, t);
-        const SurfaceProjection pr =
-            project(s->surface(), cd.point, tol->with_parametric(kBoundaryInversionParametric));
         const Point2 chord = a + tau * (b - a);
+        // The boundary runs near its chord: Newton from the chord's point.
+        const Point2 guess = s->wrapped(chord);
+        const Tolerance inversion =
+            tol->with_parametric(kBoundaryInversionParametric)
+                .with_linear(kBoundaryInversionLinearFraction * tol->linear());
+        const SurfaceProjection pr =
+            project_near(s->surface(), cd.point, guess.x(), guess.y(), inversion, tol->linear());
         Point2 q(pr.u, pr.v);
         q += detail::period_shift(s->periods(), q, chord);
         *uv = q;

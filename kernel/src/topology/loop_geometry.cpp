@@ -142,18 +142,24 @@ bool jacobian_independent_of_u(const Surface& s) {
 }
 
 double jacobian(const Surface& s, double u, double v) {
-    const SurfaceDerivatives d = derivatives(s, u, v);
+    const SurfaceDerivatives d = first_derivatives(s, u, v);
     return d.du.cross(d.dv).norm();
 }
 
+// The resolution of the area rule: pieces per boundary segment, panels of the inner integral.
+struct AreaRule {
+    int boundary_subsegments = kBoundarySubsegments;
+    int inner_panels = kInnerPanels;
+};
+
 // F(u, v) = ∫_{u0}^{u} J(x, v) dx.
-double inner_integral(const Surface& s, double u0, double u, double v) {
+double inner_integral(const Surface& s, double u0, double u, double v, int panels) {
     if (jacobian_independent_of_u(s)) {
         return jacobian(s, u0, v) * (u - u0);
     }
-    const double h = (u - u0) / kInnerPanels;
+    const double h = (u - u0) / panels;
     double sum = 0.0;
-    for (int p = 0; p < kInnerPanels; ++p) {
+    for (int p = 0; p < panels; ++p) {
         const double mid = u0 + (p + 0.5) * h;
         for (std::size_t i = 0; i < kGauss5X.size(); ++i) {
             sum += kGauss5W[i] * jacobian(s, mid + 0.5 * h * kGauss5X[i], v);
@@ -296,81 +302,118 @@ std::optional<std::pair<std::size_t, std::size_t>> first_self_intersection(
     return best;
 }
 
-std::optional<double> face_area(const Model& m, FaceId f, const Tolerance& tol) {
+namespace {
+
+// The (u, v) images of a face's edge loops, or nullopt when one does not close, passes
+// through a pole without a degenerate edge, or cannot be imaged.
+std::optional<std::vector<UvLoop>> closed_uv_loops(const Model& m, FaceId f, const Tolerance& tol) {
     if (!m.contains(f)) {
         return std::nullopt;
     }
     const Face& fa = m.face(f);
-    const Surface& s = m.face_surface(f);
-    double total = 0.0;
-    bool any = false;
+    std::vector<UvLoop> out;
     for (LoopId l = fa.first_loop; l.valid();) {
         if (!m.contains(l)) {
             return std::nullopt;
         }
         if (m.loop(l).first.valid()) {
-            const auto uv = uv_loop(m, l, tol);
+            auto uv = uv_loop(m, l, tol);
             if (!uv || !uv->closed || uv->through_pole) {
                 return std::nullopt;
             }
-            const auto& p = uv->points;
-            const double u0 = p.front().x();
-            // ∮ F dv: along each p-curve parametrically, along straight pieces (projected
-            // samples, junctions between pieces) as segments.
-            auto segment = [&](const Point2& a, const Point2& b) {
-                double seg = 0.0;
-                for (int piece = 0; piece < kBoundarySubsegments; ++piece) {
-                    for (std::size_t k = 0; k < kGauss3X.size(); ++k) {
-                        const double tau =
-                            (piece + 0.5 * (kGauss3X[k] + 1.0)) / kBoundarySubsegments;
-                        const Point2 q = a + tau * (b - a);
-                        seg += 0.5 * kGauss3W[k] * inner_integral(s, u0, q.x(), q.y());
-                    }
-                }
-                return seg * (b.y() - a.y()) / kBoundarySubsegments;
-            };
-            const std::size_t n_pieces = uv->pieces.size();
-            for (std::size_t k = 0; k < n_pieces; ++k) {
-                const std::size_t first = uv->piece_start[k];
-                const std::size_t last =
-                    k + 1 < n_pieces ? uv->piece_start[k + 1] : p.size();  // exclusive
-                if (first == last) {
-                    continue;
-                }
-                const HalfEdgeId h = uv->pieces[k];
-                const PCurveId pid = m.half_edge(h).pcurve;
-                if (m.contains(pid)) {
-                    const PCurve& pc = m.pcurve(pid);
-                    const double t0 = m.start_parameter(h), t1 = m.end_parameter(h);
-                    const Vector2 off = p[first] - point(pc, t0);
-                    const double dt = (t1 - t0) / kBoundarySubsegments;
-                    for (int piece = 0; piece < kBoundarySubsegments; ++piece) {
-                        for (std::size_t g = 0; g < kGauss3X.size(); ++g) {
-                            const double t = t0 + (piece + 0.5 * (kGauss3X[g] + 1.0)) * dt;
-                            const Point2 q = point(pc, t) + off;
-                            total += 0.5 * kGauss3W[g] * dt * derivative(pc, t).y() *
-                                     inner_integral(s, u0, q.x(), q.y());
-                        }
-                    }
-                } else {
-                    for (std::size_t i = first; i + 1 < last; ++i) {
-                        total += segment(p[i], p[i + 1]);
-                    }
-                }
-                // Junction to the next piece (closes pole jumps and round-off gaps).
-                total += segment(p[last - 1], p[last % p.size()]);
-            }
-            any = true;
+            out.push_back(std::move(*uv));
         }
         l = m.loop(l).next;
         if (l == fa.first_loop) {
             break;
         }
     }
-    if (!any) {
+    if (out.empty()) {
         return std::nullopt;
     }
-    return fa.same_sense ? total : -total;
+    return out;
+}
+
+// ∮ F dv over the loops (Green's theorem, F the inner integral of the Jacobian).
+double green_area(const Model& m, FaceId f, std::span<const UvLoop> loops, const AreaRule& rule) {
+    const Surface& s = m.face_surface(f);
+    const int subsegments = rule.boundary_subsegments;
+    double total = 0.0;
+    for (const UvLoop& uv : loops) {
+        const auto& p = uv.points;
+        const double u0 = p.front().x();
+        // ∮ F dv: along each p-curve parametrically, along straight pieces (projected
+        // samples, junctions between pieces) as segments.
+        auto segment = [&](const Point2& a, const Point2& b) {
+            double seg = 0.0;
+            for (int piece = 0; piece < subsegments; ++piece) {
+                for (std::size_t k = 0; k < kGauss3X.size(); ++k) {
+                    const double tau = (piece + 0.5 * (kGauss3X[k] + 1.0)) / subsegments;
+                    const Point2 q = a + tau * (b - a);
+                    seg +=
+                        0.5 * kGauss3W[k] * inner_integral(s, u0, q.x(), q.y(), rule.inner_panels);
+                }
+            }
+            return seg * (b.y() - a.y()) / subsegments;
+        };
+        const std::size_t n_pieces = uv.pieces.size();
+        for (std::size_t k = 0; k < n_pieces; ++k) {
+            const std::size_t first = uv.piece_start[k];
+            const std::size_t last =
+                k + 1 < n_pieces ? uv.piece_start[k + 1] : p.size();  // exclusive
+            if (first == last) {
+                continue;
+            }
+            const HalfEdgeId h = uv.pieces[k];
+            const PCurveId pid = m.half_edge(h).pcurve;
+            if (m.contains(pid)) {
+                const PCurve& pc = m.pcurve(pid);
+                const double t0 = m.start_parameter(h), t1 = m.end_parameter(h);
+                const Vector2 off = p[first] - point(pc, t0);
+                const double dt = (t1 - t0) / subsegments;
+                for (int piece = 0; piece < subsegments; ++piece) {
+                    for (std::size_t g = 0; g < kGauss3X.size(); ++g) {
+                        const double t = t0 + (piece + 0.5 * (kGauss3X[g] + 1.0)) * dt;
+                        const Point2 q = point(pc, t) + off;
+                        total += 0.5 * kGauss3W[g] * dt * derivative(pc, t).y() *
+                                 inner_integral(s, u0, q.x(), q.y(), rule.inner_panels);
+                    }
+                }
+            } else {
+                for (std::size_t i = first; i + 1 < last; ++i) {
+                    total += segment(p[i], p[i + 1]);
+                }
+            }
+            // Junction to the next piece (closes pole jumps and round-off gaps).
+            total += segment(p[last - 1], p[last % p.size()]);
+        }
+    }
+    return m.face(f).same_sense ? total : -total;
+}
+
+// The screening rules of face_area_estimate: an eighth and a quarter of the boundary pieces,
+// one and two inner panels.
+constexpr AreaRule kScreenCoarse{2, 1};
+constexpr AreaRule kScreenFine{4, 2};
+
+}  // namespace
+
+std::optional<double> face_area(const Model& m, FaceId f, const Tolerance& tol) {
+    const auto loops = closed_uv_loops(m, f, tol);
+    if (!loops) {
+        return std::nullopt;
+    }
+    return green_area(m, f, *loops, AreaRule{});
+}
+
+std::optional<AreaEstimate> face_area_estimate(const Model& m, FaceId f, const Tolerance& tol) {
+    const auto loops = closed_uv_loops(m, f, tol);
+    if (!loops) {
+        return std::nullopt;
+    }
+    const double coarse = green_area(m, f, *loops, kScreenCoarse);
+    const double fine = green_area(m, f, *loops, kScreenFine);
+    return AreaEstimate{fine, std::abs(fine - coarse)};
 }
 
 std::optional<LoopId> geometric_outer_loop(const Model& m, FaceId f, const Tolerance& tol) {

@@ -16,6 +16,10 @@ namespace brepscope::topology {
 
 namespace {
 
+// The zero-area rule's screen: a face whose coarse area exceeds the limit by this many of
+// the coarse rules' disagreements is not zero-area, as with the full rule.
+constexpr double kAreaScreeningMargin = 8.0;
+
 // A B-spline is degenerate at t when its speed times its whole parameter span is within
 // the linear tolerance: the curve would not move by a tolerance if it kept that speed over
 // its entire domain. Same for surfaces with |Su × Sv| times the domain's area against
@@ -686,15 +690,6 @@ class Checker {
             if (!oriented) {
                 continue;
             }
-            std::optional<double> area;
-            try {
-                area = face_area(m_, f, tol_);
-            } catch (const std::exception&) {
-                area.reset();
-            }
-            if (!area) {
-                continue;
-            }
             // Zero area: thinner than the linear tolerance on average, A <= tol * perimeter.
             double perimeter = 0.0;
             for (const LoopId l : face_loops(m_, f)) {
@@ -703,7 +698,24 @@ class Checker {
                     perimeter += (pts[(i + 1) % pts.size()] - pts[i]).norm();
                 }
             }
-            if (std::abs(*area) <= tol_.linear() * perimeter) {
+            const double limit = tol_.linear() * perimeter;
+            std::optional<double> area;
+            try {
+                // Almost every face is far above the limit, which two coarse rules settle;
+                // the others get the full rule, which also gives the reported value.
+                const auto screen = face_area_estimate(m_, f, tol_);
+                if (screen &&
+                    std::abs(screen->area) - limit > kAreaScreeningMargin * screen->error) {
+                    continue;
+                }
+                area = face_area(m_, f, tol_);
+            } catch (const std::exception&) {
+                area.reset();
+            }
+            if (!area) {
+                continue;
+            }
+            if (std::abs(*area) <= limit) {
                 emit(DiagnosticKind::zero_area_face, ref(f), {}, std::abs(*area),
                      "face area is below the linear tolerance times its perimeter");
             }

@@ -22,4 +22,13 @@ struct SurfaceProjection {
 SurfaceProjection project(const Surface& s, const Point3& p, const Tolerance& tol,
                           std::optional<SurfaceDomain> domain = std::nullopt);
 
+/// The closest point of `s` to `p` found from the guess (u, v) in the natural domain, for
+/// points known to lie near the surface close to the guess (the points of a boundary curve
+/// near its chord): Newton iteration from the guess (to `tol`), its local minimum accepted
+/// when within `max_distance` of `p`, at a fraction of project()'s cost on B-spline
+/// surfaces; otherwise, and for the kinds project() solves in closed form or in 1D,
+/// project()'s global answer.
+SurfaceProjection project_near(const Surface& s, const Point3& p, double u, double v,
+                               const Tolerance& tol, double max_distance);
+
 }  // namespace brepscope

@@ -53,6 +53,16 @@ std::optional<std::pair<std::size_t, std::size_t>> first_self_intersection(
 /// edge, or cannot be imaged.
 std::optional<double> face_area(const Model& model, FaceId face, const Tolerance& tol);
 
+/// face_area() by two much coarser rules: the finer one's value and its difference to the
+/// coarser, for callers that only compare an area with a threshold, usually far from it
+/// (a few percent of face_area()'s cost).
+struct AreaEstimate {
+    double area = 0.0;
+    double error = 0.0;
+};
+std::optional<AreaEstimate> face_area_estimate(const Model& model, FaceId face,
+                                               const Tolerance& tol);
+
 /// The loop of a face that geometry says is outer, for files that mark no FACE_OUTER_BOUND:
 /// the loop whose closed (u, v) polygon has the largest area. nullopt when some edge loop
 /// does not image to a closed polygon (a seamless periodic band has no outer loop) or the
