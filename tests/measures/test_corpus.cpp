@@ -44,11 +44,9 @@ std::filesystem::path corpus_dir() {
 
 // Fraction of corpus solids whose area (and volume) agree with OCCT to 1e-6 relative, or
 // differ for a reason shown below (kExplained) and checked here. Issue #6 asks for 0.99;
-// reached: 54/55 areas, 54/55 volumes. Not explained yet: nist_ftc_07 AP242 e2 (area
-// 3.7e-6, volume 4.7e-5: a file tolerance of 0.127 mm, curve ends up to 0.005 mm off their
-// vertices, so the area is only defined to about gap x size).
-constexpr double kAgreedOrExplainedAreaFraction = 0.98;
-constexpr double kAgreedOrExplainedVolumeFraction = 0.98;
+// reached: 55/55 areas, 55/55 volumes.
+constexpr double kAgreedOrExplainedAreaFraction = 1.0;
+constexpr double kAgreedOrExplainedVolumeFraction = 1.0;
 // Fraction that agree outright (46/55 areas, 47/55 volumes), so that it cannot regress.
 constexpr double kAgreedFraction = 0.83;
 constexpr double kAgreement = 1e-6;
@@ -72,6 +70,17 @@ struct ExactFace {
     double occt_area;  ///< BRepGProp::SurfaceProperties at eps 1e-12 (OCCT 7.6.3)
 };
 
+// A face whose exact area follows from its edges alone (independent of our (u, v) domain,
+// triangulation and quadrature): a plane's by Green's theorem, a sphere's as r² times the
+// solid angle its loops enclose. `band` is how far the file leaves its boundary open: the
+// file's linear tolerance along every edge (the reference's fitted p-curves may lie
+// anywhere within it), or only the distance of its edge curves' ends from their vertices.
+struct ClosedFormFace {
+    enum class Band { file_tolerance, curve_ends };
+    std::int64_t step_id;
+    Band band;
+};
+
 // Solids where OCCT's reference is wrong, and the evidence. Both kinds were found with a
 // throwaway program outside the repository (OCCT never enters the build) that read each
 // file with STEPControl_Reader and ran BRepGProp per face and per solid at eps 1e-12.
@@ -88,6 +97,9 @@ struct Explained {
     /// tolerance (where a face's boundary lies is then defined only to that gap), or whose
     /// OCCT p-curves leave their edges while ours follow them.
     std::vector<GapFace> gap_faces;
+    /// Faces whose exact areas are computed here from their edges: ours must equal them,
+    /// and the reference may differ from ours by at most the band the file leaves open.
+    std::vector<ClosedFormFace> closed_form_faces = {};
 };
 
 constexpr double kPi = 3.14159265358979323846;
@@ -165,6 +177,47 @@ const std::vector<Explained>& explained() {
           {14841, 0.0615},
           {19173, 0.0615},
           {19334, 0.0615}}},
+        // No PCURVEs in the file, tolerance 0.127 mm; per face by STEP id (BRepGProp at
+        // 1e-12, a throwaway program) the difference sits on two groups of faces.
+        // 16 sphere corners (radius 1.524, 3.048 mm): OCCT's fitted p-curves leave their
+        // edges by up to 0.126 mm (its edge tolerances; 0.0008 mm on the two corners it gets
+        // right, #6743 and #8272) and its areas are off by -0.23 to +0.22 mm2, up to 9 %
+        // (#8201: 3.796 mm2, where ours, the closed form and all 8 copies of the corner give
+        // 3.5672). Ours are the closed forms (r² × solid angle of the edges) to 4e-7, except
+        // #4808, whose vertex 0.067 mm from the pole (inside the tolerance) we take, as OCCT
+        // does, for the pole: 0.0078 mm2 of the 0.0141 mm2 cap it leaves open. Three planes,
+        // each with one line edge (#7432, #8362, #7798) 0.00074 mm beside both its vertices:
+        // ours follow the lines (Green's theorem on the edges, to 1e-11), OCCT the vertices,
+        // 0.222, 0.222, 0.156 mm2 apart. Spheres carry -1.03 mm2 and +144 mm3 (flux about
+        // the origin), planes -0.60 mm2 and -24 mm3 of the -1.46 mm2 and +81 mm3. OCCT's
+        // surface does not close (its ∮ n dA is 1.56 mm2, ours 0.021 mm2), so its volume
+        // moves by up to 160 mm3 with the reference point; at 1e-12 it moves by 1e-11 only.
+        {"step/nist_ftc_07_asme1_ap242-e2.stp",
+         {0},
+         "OCCT's fitted p-curves off the edges of sphere corners; line edges off their vertices",
+         {},
+         0.0,
+         0.0,
+         {},
+         {{8201, ClosedFormFace::Band::file_tolerance},
+          {7531, ClosedFormFace::Band::file_tolerance},
+          {7236, ClosedFormFace::Band::file_tolerance},
+          {12261, ClosedFormFace::Band::file_tolerance},
+          {12523, ClosedFormFace::Band::file_tolerance},
+          {12233, ClosedFormFace::Band::file_tolerance},
+          {12599, ClosedFormFace::Band::file_tolerance},
+          {4044, ClosedFormFace::Band::file_tolerance},
+          {5538, ClosedFormFace::Band::file_tolerance},
+          {5475, ClosedFormFace::Band::file_tolerance},
+          {7602, ClosedFormFace::Band::file_tolerance},
+          {4745, ClosedFormFace::Band::file_tolerance},
+          {4127, ClosedFormFace::Band::file_tolerance},
+          {6926, ClosedFormFace::Band::file_tolerance},
+          {7173, ClosedFormFace::Band::file_tolerance},
+          {4808, ClosedFormFace::Band::file_tolerance},
+          {7449, ClosedFormFace::Band::curve_ends},
+          {8395, ClosedFormFace::Band::curve_ends},
+          {8127, ClosedFormFace::Band::curve_ends}}},
     };
     return table;
 }
@@ -220,6 +273,131 @@ FaceGap face_gap(const topology::Model& m, topology::FaceId face, const Toleranc
     return out;
 }
 
+// Samples per edge for the closed-form areas: the straight (plane) or great-circle (sphere)
+// polygon through them converges as 1/n², and two levels are extrapolated.
+constexpr int kClosedFormSamples = 256;
+// How closely our area of a closed-form face must match it (relative).
+constexpr double kClosedFormAgreement = 1e-6;
+
+// A loop as points: each half-edge from its start vertex through its curve to its end
+// vertex (a curve end off its vertex is joined to it straight, as our domain does).
+std::vector<Point3> loop_polyline(const topology::Model& m, topology::LoopId l, int n) {
+    std::vector<Point3> pts;
+    for (const topology::HalfEdgeId h : topology::loop_half_edges(m, l)) {
+        const topology::Edge& e = m.edge(m.half_edge(h).edge);
+        pts.push_back(m.vertex(m.start_vertex(h)).point);
+        if (!e.degenerate && m.contains(e.curve)) {
+            const double t0 = m.start_parameter(h), t1 = m.end_parameter(h);
+            for (int i = 0; i <= n; ++i) {
+                pts.push_back(point(m.curve(e.curve), t0 + (t1 - t0) * i / n));
+            }
+        }
+        pts.push_back(m.vertex(m.end_vertex(h)).point);
+    }
+    return pts;
+}
+
+// Area enclosed by the face's loops, counter-clockwise about the face normal: Green's
+// theorem on a plane, r² × the solid angle on a sphere (each loop's polygon fanned from
+// one point q of the sphere, Van Oosterom and Strackee's signed triangle angles).
+std::optional<double> loops_area(const topology::Model& m, topology::FaceId f, int n) {
+    const Surface& s = m.face_surface(f);
+    const double sense = m.face(f).same_sense ? 1.0 : -1.0;
+    if (const auto* pl = std::get_if<Plane>(&s)) {
+        const Point3 o = pl->frame().origin();
+        double twice = 0.0;
+        for (const topology::LoopId l : topology::face_loops(m, f)) {
+            const std::vector<Point3> p = loop_polyline(m, l, n);
+            for (std::size_t i = 0; i < p.size(); ++i) {
+                twice += (p[i] - o).cross(p[(i + 1) % p.size()] - o).dot(pl->frame().z());
+            }
+        }
+        return 0.5 * sense * twice;
+    }
+    if (const auto* sp = std::get_if<SphericalSurface>(&s)) {
+        std::vector<std::vector<Vector3>> loops;
+        Vector3 mean = Vector3::Zero();
+        for (const topology::LoopId l : topology::face_loops(m, f)) {
+            loops.emplace_back();
+            for (const Point3& p : loop_polyline(m, l, n)) {
+                loops.back().push_back((p - sp->center()).normalized());
+                mean += loops.back().back();
+            }
+        }
+        if (loops.empty() || loops.front().empty())
+            return std::nullopt;
+        const Vector3 q = mean.norm() > 0.0 ? Vector3(mean.normalized()) : loops.front().front();
+        double omega = 0.0;
+        for (const std::vector<Vector3>& p : loops) {
+            for (std::size_t i = 0; i < p.size(); ++i) {
+                const Vector3& a = p[i];
+                const Vector3& b = p[(i + 1) % p.size()];
+                omega += 2.0 * std::atan2(q.dot(a.cross(b)), 1.0 + q.dot(a) + a.dot(b) + b.dot(q));
+            }
+        }
+        omega = std::fmod(sense * omega, 4.0 * kPi);
+        if (omega < 0.0)
+            omega += 4.0 * kPi;
+        return omega * sp->radius() * sp->radius();
+    }
+    return std::nullopt;
+}
+
+// The closed form of a face's area (extrapolated from n and 2n samples per edge), and the
+// area its own definition leaves open: a vertex within the linear tolerance of a sphere's
+// pole may be the pole (the loop then passes through it) or not (it then winds round it),
+// which differ by the cap up to the vertex, of area π d² (Archimedes).
+struct ClosedForm {
+    double area = 0.0;
+    double pole_ambiguity = 0.0;
+};
+
+std::optional<ClosedForm> closed_form(const topology::Model& m, topology::FaceId f,
+                                      const Tolerance& tol) {
+    const std::optional<double> a1 = loops_area(m, f, kClosedFormSamples);
+    const std::optional<double> a2 = loops_area(m, f, 2 * kClosedFormSamples);
+    if (!a1 || !a2)
+        return std::nullopt;
+    ClosedForm out;
+    out.area = *a2 + (*a2 - *a1) / 3.0;
+    std::vector<topology::VertexId> seen;
+    for (const topology::LoopId l : topology::face_loops(m, f)) {
+        for (const topology::HalfEdgeId h : topology::loop_half_edges(m, l)) {
+            const topology::VertexId v = m.start_vertex(h);
+            if (std::find(seen.begin(), seen.end(), v) != seen.end())
+                continue;
+            seen.push_back(v);
+            for (const Singularity& sg : singularities(m.face_surface(f), tol)) {
+                const double d = (m.vertex(v).point - sg.point).norm();
+                if (d <= tol.linear())
+                    out.pole_ambiguity += kPi * d * d;
+            }
+        }
+    }
+    return out;
+}
+
+// The area within which the file leaves a face's boundary open (ClosedFormFace::Band).
+double band_area(const topology::Model& m, topology::FaceId f, ClosedFormFace::Band band,
+                 const Tolerance& tol) {
+    double area = 0.0;
+    for (const topology::EdgeId id : topology::face_edges(m, f)) {
+        const topology::Edge& e = m.edge(id);
+        if (e.degenerate || !m.contains(e.curve) || topology::is_seam(m, id))
+            continue;
+        double width = tol.linear();
+        if (band == ClosedFormFace::Band::curve_ends) {
+            const Curve& c = m.curve(e.curve);
+            const Point3 a = point(c, e.same_sense ? e.range.lo : e.range.hi);
+            const Point3 b = point(c, e.same_sense ? e.range.hi : e.range.lo);
+            width =
+                std::max((a - m.vertex(e.start).point).norm(), (b - m.vertex(e.end).point).norm());
+        }
+        area += width * edge_length(m, id);
+    }
+    return area;
+}
+
 // Checks an explanation on one solid; returns whether our area and volume agree with the
 // corrected reference.
 bool explained_agrees(const Explained& e, const step::ImportResult& r, topology::SolidId def,
@@ -233,6 +411,34 @@ bool explained_agrees(const Explained& e, const step::ImportResult& r, topology:
     }
     const std::vector<topology::FaceId> faces = solid_faces(r.model, def);
     const double size = model_size(r.model);
+    if (!e.closed_form_faces.empty()) {
+        // Ours equal the closed forms on the named faces; the reference may differ from us
+        // there by the band the file leaves open, and by that times size / 3 in volume.
+        double band = 0.0;
+        bool exact = true;
+        for (const ClosedFormFace& cf : e.closed_form_faces) {
+            const auto f = std::find_if(faces.begin(), faces.end(), [&](topology::FaceId x) {
+                return r.model.source_id(topology::ref(x)) == cf.step_id;
+            });
+            REQUIRE(f != faces.end());
+            const std::optional<ClosedForm> c = closed_form(r.model, *f, r.tolerance);
+            const std::optional<double> a = face_area(r.model, *f, r.tolerance);
+            REQUIRE(c.has_value());
+            REQUIRE(a.has_value());
+            const double off = std::abs(*a - c->area);
+            const double allowed = kClosedFormAgreement * c->area + c->pole_ambiguity;
+            INFO("face #" << cf.step_id << ": " << *a << " vs closed form " << c->area
+                          << " (pole ambiguity " << c->pole_ambiguity << ")");
+            CHECK(off <= allowed);
+            exact = exact && off <= allowed;
+            band += band_area(r.model, *f, cf.band, r.tolerance);
+        }
+        const double da = std::abs(mp.area - ref.area), dv = std::abs(mp.volume - ref.volume);
+        const double dv_max = band * size / 3.0;
+        why << " [" << e.reason << ": area off by " << da << " <= " << band << ", volume off by "
+            << dv << " <= " << dv_max << "]";
+        return exact && dv_max > kAgreement * std::abs(ref.volume) && da <= band && dv <= dv_max;
+    }
     if (!e.gap_faces.empty()) {
         // The file leaves these faces' boundaries undefined by more than 1e-6 of the
         // volume; our values must differ from OCCT's by no more than that ambiguity.
