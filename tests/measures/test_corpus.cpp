@@ -185,13 +185,14 @@ const std::vector<Explained>& explained() {
         // (#8201: 3.796 mm2, where ours, the closed form and all 8 copies of the corner give
         // 3.5672). Ours are the closed forms (r² × solid angle of the edges) to 4e-7, except
         // #4808, whose vertex 0.067 mm from the pole (inside the tolerance) we take, as OCCT
-        // does, for the pole: 0.0078 mm2 of the 0.0141 mm2 cap it leaves open. Three planes,
-        // each with one line edge (#7432, #8362, #7798) 0.00074 mm beside both its vertices:
-        // ours follow the lines (Green's theorem on the edges, to 1e-11), OCCT the vertices,
-        // 0.222, 0.222, 0.156 mm2 apart. Spheres carry -1.03 mm2 and +144 mm3 (flux about
-        // the origin), planes -0.60 mm2 and -24 mm3 of the -1.46 mm2 and +81 mm3. OCCT's
-        // surface does not close (its ∮ n dA is 1.56 mm2, ours 0.021 mm2), so its volume
-        // moves by up to 160 mm3 with the reference point; at 1e-12 it moves by 1e-11 only.
+        // does, for the pole: 0.0078 mm2 off (the cap up to the vertex is 0.0141 mm2, the
+        // one within the tolerance 0.0507 mm2). Three planes, each with one line edge
+        // (#7432, #8362, #7798) 0.00074 mm beside both its vertices: ours follow the lines
+        // (Green's theorem on the edges, to 1e-11), OCCT the vertices, 0.222, 0.222 and
+        // 0.156 mm2 apart. Spheres carry -1.03 mm2 and +144 mm3 (flux about the origin),
+        // planes -0.60 mm2 and -24 mm3 of the -1.46 mm2 and +81 mm3. OCCT's surface does not
+        // close (its ∮ n dA is 1.56 mm2, ours 0.021 mm2), so its volume moves by up to
+        // 160 mm3 with the reference point; at 1e-12 it moves by 1e-11 only.
         {"step/nist_ftc_07_asme1_ap242-e2.stp",
          {0},
          "OCCT's fitted p-curves off the edges of sphere corners; line edges off their vertices",
@@ -345,8 +346,9 @@ std::optional<double> loops_area(const topology::Model& m, topology::FaceId f, i
 
 // The closed form of a face's area (extrapolated from n and 2n samples per edge), and the
 // area its own definition leaves open: a vertex within the linear tolerance of a sphere's
-// pole may be the pole (the loop then passes through it) or not (it then winds round it),
-// which differ by the cap up to the vertex, of area π d² (Archimedes).
+// pole may be the pole (the loop then passes through it) or not (it then winds round it);
+// the two differ only inside the cap of points within the tolerance of the pole, of area
+// π tol² (Archimedes: a cap's area is π times its chord from the pole squared).
 struct ClosedForm {
     double area = 0.0;
     double pole_ambiguity = 0.0;
@@ -368,9 +370,8 @@ std::optional<ClosedForm> closed_form(const topology::Model& m, topology::FaceId
                 continue;
             seen.push_back(v);
             for (const Singularity& sg : singularities(m.face_surface(f), tol)) {
-                const double d = (m.vertex(v).point - sg.point).norm();
-                if (d <= tol.linear())
-                    out.pole_ambiguity += kPi * d * d;
+                if ((m.vertex(v).point - sg.point).norm() <= tol.linear())
+                    out.pole_ambiguity += kPi * tol.linear() * tol.linear();
             }
         }
     }
@@ -427,8 +428,8 @@ bool explained_agrees(const Explained& e, const step::ImportResult& r, topology:
             REQUIRE(a.has_value());
             const double off = std::abs(*a - c->area);
             const double allowed = kClosedFormAgreement * c->area + c->pole_ambiguity;
-            INFO("face #" << cf.step_id << ": " << *a << " vs closed form " << c->area
-                          << " (pole ambiguity " << c->pole_ambiguity << ")");
+            INFO("face #" << cf.step_id << ": " << std::setprecision(12) << *a << " vs closed form "
+                          << c->area << " (pole ambiguity " << c->pole_ambiguity << ")");
             CHECK(off <= allowed);
             exact = exact && off <= allowed;
             band += band_area(r.model, *f, cf.band, r.tolerance);
