@@ -460,20 +460,23 @@ int run_complexity_files(const ComplexityCliOptions& options, bool with_info, st
             size = diagonal > 0.0 ? kDefaultElementSizeFraction * diagonal : 1.0;
         }
         bool ok = true;
+        // Integrated once: the info's solid measures and the symmetry's face areas.
+        const ImportMeasures measures = with_info ? measure_import(r) : ImportMeasures{};
         if (o->json) {
             std::string j;
             ok = complexity_json(r, size, *o, j);
             if (with_info)
-                out << "{\"info\": " << file_json(r) << ", \"complexity\": " << j
-                    << ", \"symmetry\": " << symmetry_json(r, analyze_axis(*o)) << "}\n";
+                out << "{\"info\": " << file_json(r, measures) << ", \"complexity\": " << j
+                    << ", \"symmetry\": " << symmetry_json(r, analyze_axis(*o), measures.face_areas)
+                    << "}\n";
             else
                 out << j << "\n";
         } else {
             if (with_info)
-                file_text(r, out);
+                file_text(r, measures, out);
             ok = complexity_text(r, size, *o, out, !with_info);
             if (with_info)
-                symmetry_text(r, analyze_axis(*o), out);
+                symmetry_text(r, analyze_axis(*o), out, measures.face_areas);
         }
         if (!ok)
             rc = 1;

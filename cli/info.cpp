@@ -98,36 +98,43 @@ Box solid_box(const Model& m, topology::SolidId solid, const Transform& placemen
     return b;
 }
 
-// Surface area and enclosed volume of each solid definition (placements are rigid, so a
-// part placed n times is integrated once), with the faces that could not be integrated.
-struct SolidMeasures {
-    double area = 0.0, volume = 0.0;
-    std::size_t failed_faces = 0;
-};
+}  // namespace
 
-std::vector<SolidMeasures> solid_measures(const step::ImportResult& r) {
-    std::vector<SolidMeasures> out;
+ImportMeasures measure_import(const step::ImportResult& r) {
+    ImportMeasures out;
+    out.face_areas.assign(r.model.face_capacity(), std::numeric_limits<double>::quiet_NaN());
     std::vector<std::pair<topology::SolidId, SolidMeasures>> done;
     for (const auto& s : r.solids) {
         const auto hit = std::find_if(done.begin(), done.end(),
                                       [&](const auto& d) { return d.first == s.solid; });
         if (hit != done.end()) {
-            out.push_back(hit->second);
+            out.solids.push_back(hit->second);
             continue;
         }
-        const analysis::measures::MassProperties mp =
-            analysis::measures::solid_mass_properties(r.model, s.solid, r.tolerance);
-        const SolidMeasures sm{mp.area, mp.volume, mp.failed_faces.size()};
+        std::vector<topology::FaceId> faces;
+        for (const topology::ShellId sh : topology::solid_shells(r.model, s.solid)) {
+            for (const topology::FaceId f : topology::shell_faces(r.model, sh))
+                faces.push_back(f);
+        }
+        const analysis::measures::MassTable t =
+            analysis::measures::face_mass_table(r.model, faces, r.tolerance);
+        for (std::size_t i = 0; i < faces.size(); ++i) {
+            if (t.faces[i].ok())
+                out.face_areas[faces[i].index()] = t.faces[i].area;
+        }
+        const SolidMeasures sm{t.total.area, t.total.volume, t.total.failed_faces.size()};
         done.emplace_back(s.solid, sm);
-        out.push_back(sm);
+        out.solids.push_back(sm);
     }
     return out;
 }
 
-}  // namespace
-
 std::string file_json(const step::ImportResult& r) {
-    const std::vector<SolidMeasures> measures = solid_measures(r);
+    return file_json(r, measure_import(r));
+}
+
+std::string file_json(const step::ImportResult& r, const ImportMeasures& im) {
+    const std::vector<SolidMeasures>& measures = im.solids;
     std::string o = "{";
     o += "\"file\": " + json_string(r.file);
     o += ", \"schema\": " + json_string(r.schema);
@@ -218,7 +225,11 @@ std::string file_json(const step::ImportResult& r) {
 }
 
 void file_text(const step::ImportResult& r, std::ostream& out) {
-    const std::vector<SolidMeasures> measures = solid_measures(r);
+    file_text(r, measure_import(r), out);
+}
+
+void file_text(const step::ImportResult& r, const ImportMeasures& im, std::ostream& out) {
+    const std::vector<SolidMeasures>& measures = im.solids;
     out << r.file << "\n";
     out << "  schema      " << (r.schema.empty() ? "(none)" : r.schema) << "\n";
     out << "  units       " << r.length_unit_name << " (" << json_number(r.length_unit_m)

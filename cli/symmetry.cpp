@@ -56,12 +56,14 @@ std::string degrees(double rad) {
     return std::string(buf.data(), res.ptr);
 }
 
-ModelSymmetry analyse(const step::ImportResult& r, const std::optional<Axis>& axis) {
+ModelSymmetry analyse(const step::ImportResult& r, const std::optional<Axis>& axis,
+                      std::span<const double> face_areas = {}) {
     std::vector<analysis::PlacedSolid> solids;
     for (const auto& s : r.solids)
         solids.push_back({s.solid, s.placement});
     analysis::SymmetryOptions o;
     o.axis = axis;
+    o.face_areas = face_areas;
     return analysis::analyze_symmetry(r.model, solids, o, r.tolerance);
 }
 
@@ -224,13 +226,14 @@ bool parse_axis_arg(std::string_view s, std::optional<Axis>& axis) {
     return true;
 }
 
-std::string symmetry_json(const step::ImportResult& r, const std::optional<Axis>& axis) {
-    return json(r, analyse(r, axis));
+std::string symmetry_json(const step::ImportResult& r, const std::optional<Axis>& axis,
+                          std::span<const double> face_areas) {
+    return json(r, analyse(r, axis, face_areas));
 }
 
-void symmetry_text(const step::ImportResult& r, const std::optional<Axis>& axis,
-                   std::ostream& out) {
-    text(r, analyse(r, axis), false, out);
+void symmetry_text(const step::ImportResult& r, const std::optional<Axis>& axis, std::ostream& out,
+                   std::span<const double> face_areas) {
+    text(r, analyse(r, axis, face_areas), false, out);
 }
 
 int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {

@@ -25,7 +25,10 @@ bool parse_axis_arg(std::string_view s, std::optional<Axis>& axis);
 
 /// One imported file's symmetry about `axis` (nullopt: proposed), as `symmetry --json`
 /// prints it (one object) and as text, for commands that include it (analyze).
-std::string symmetry_json(const step::ImportResult& r, const std::optional<Axis>& axis);
-void symmetry_text(const step::ImportResult& r, const std::optional<Axis>& axis, std::ostream& out);
+/// `face_areas`: the model's face areas when already integrated (ImportMeasures), else empty.
+std::string symmetry_json(const step::ImportResult& r, const std::optional<Axis>& axis,
+                          std::span<const double> face_areas = {});
+void symmetry_text(const step::ImportResult& r, const std::optional<Axis>& axis, std::ostream& out,
+                   std::span<const double> face_areas = {});
 
 }  // namespace brepscope::cli

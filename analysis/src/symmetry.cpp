@@ -265,15 +265,52 @@ SolidSymmetry analyze_solid_symmetry(const Model& view, topology::SolidId solid,
     return out;
 }
 
+std::vector<double> original_face_areas(const Model& model,
+                                        std::span<const topology::SolidId> solids,
+                                        const Tolerance& tol) {
+    std::vector<double> out(model.face_capacity(), std::numeric_limits<double>::quiet_NaN());
+    measures::MassOptions options;
+    options.model_size = measures::model_size(model);
+    std::vector<topology::SolidId> done;
+    for (const topology::SolidId s : solids) {
+        if (!model.contains(s) || std::find(done.begin(), done.end(), s) != done.end())
+            continue;
+        done.push_back(s);
+        const std::vector<FaceId> faces = solid_faces(model, s);
+        try {
+            const measures::MassTable t = measures::face_mass_table(model, faces, tol, options);
+            for (std::size_t i = 0; i < faces.size(); ++i) {
+                if (t.faces[i].ok())
+                    out[faces[i].index()] = t.faces[i].area;
+            }
+        } catch (const std::exception&) {
+            // A face whose domain cannot be built throws: measure the faces one by one, so
+            // only it counts as unmeasured.
+            for (const FaceId f : faces)
+                out[f.index()] = measured_area(model, f, tol, options)
+                                     .value_or(std::numeric_limits<double>::quiet_NaN());
+        }
+    }
+    return out;
+}
+
 ModelSymmetry analyze_symmetry(const Model& model, std::span<const PlacedSolid> solids,
                                const SymmetryOptions& options, const Tolerance& tol) {
     ModelSymmetry out;
     out.view = topology::maximal_view(model, tol);
     const Model& v = out.view.model;
+    std::vector<double> own;
+    std::span<const double> original = options.face_areas;
+    if (original.empty()) {
+        std::vector<topology::SolidId> defs;
+        for (const PlacedSolid& ps : solids)
+            defs.push_back(ps.solid);
+        own = original_face_areas(model, defs, tol);
+        original = own;
+    }
     // NaN marks a face not measured (yet, or at all).
     std::vector<double> areas(v.face_capacity(), std::numeric_limits<double>::quiet_NaN());
     std::vector<bool> measured(v.face_capacity(), false);
-    const measures::MassOptions area_opts = area_options(v);
     for (const PlacedSolid& ps : solids) {
         topology::SolidId vs;
         for (const FaceId f : solid_faces(model, ps.solid)) {
@@ -290,8 +327,12 @@ ModelSymmetry analyze_symmetry(const Model& model, std::span<const PlacedSolid> 
             if (measured[f.index()])
                 continue;
             measured[f.index()] = true;
-            areas[f.index()] = measured_area(v, f, tol, area_opts)
-                                   .value_or(std::numeric_limits<double>::quiet_NaN());
+            // The sum over the original faces (NaN if one is unmeasured or unknown).
+            double sum = 0.0;
+            for (const FaceId o : out.view.face_origins.at(f.index()))
+                sum += o.index() < original.size() ? original[o.index()]
+                                                   : std::numeric_limits<double>::quiet_NaN();
+            areas[f.index()] = sum;
         }
     }
     if (options.axis) {

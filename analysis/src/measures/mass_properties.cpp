@@ -548,7 +548,14 @@ ModelSampling mass_sampling(const Model& m, std::span<const FaceId> faces, const
 
 MassProperties face_mass_properties(const Model& m, std::span<const FaceId> faces,
                                     const Tolerance& tol, const MassOptions& options) {
-    MassProperties out;
+    return face_mass_table(m, faces, tol, options).total;
+}
+
+MassTable face_mass_table(const Model& m, std::span<const FaceId> faces, const Tolerance& tol,
+                          const MassOptions& options) {
+    MassTable table;
+    table.faces.reserve(faces.size());
+    MassProperties& out = table.total;
     const ModelSampling sampling = mass_sampling(m, faces, tol, options);
     const Point3 ref = reference_point(sampling, faces, m);
     const double size = options.model_size > 0.0 ? options.model_size : model_size(m);
@@ -581,6 +588,7 @@ MassProperties face_mass_properties(const Model& m, std::span<const FaceId> face
             }
             fi = std::move(next);
         }
+        table.faces.push_back(fi);
         if (!fi.ok()) {
             out.failed_faces.emplace_back(f, fi.problem);
             continue;
@@ -597,7 +605,7 @@ MassProperties face_mass_properties(const Model& m, std::span<const FaceId> face
     out.volume = flux / 3.0;
     out.area_centroid = out.area > 0.0 ? Point3(ref + moment / out.area) : ref;
     out.centroid = std::abs(out.volume) > 0.0 ? Point3(ref + second / (2.0 * out.volume)) : ref;
-    return out;
+    return table;
 }
 
 MassProperties shell_mass_properties(const Model& m, ShellId shell, const Tolerance& tol,

@@ -75,7 +75,17 @@ struct PlacedSolid {
 struct SymmetryOptions {
     /// The axis in world coordinates; nullopt proposes one (propose_axes).
     std::optional<Axis> axis = Axis{Point3::Zero(), Vector3::UnitZ()};
+    /// The areas of the model's faces by face index (NaN: not measured), as
+    /// original_face_areas() gives them, from a caller that already integrated them; empty:
+    /// analyze_symmetry measures them. A maximal face's area is the sum of its faces'.
+    std::span<const double> face_areas;
 };
+
+/// The areas of the faces of `solids` (by face index of `model`, NaN elsewhere and where a
+/// face cannot be measured), integrated solid by solid as solid_mass_properties does.
+std::vector<double> original_face_areas(const topology::Model& model,
+                                        std::span<const topology::SolidId> solids,
+                                        const Tolerance& tol);
 
 struct ModelSymmetry {
     topology::MaximalView view;

@@ -108,6 +108,16 @@ struct MassProperties {
 MassProperties face_mass_properties(const topology::Model& model,
                                     std::span<const topology::FaceId> faces, const Tolerance& tol,
                                     const MassOptions& options = {});
+
+/// face_mass_properties with each face's integrals kept (in the order of `faces`; a face
+/// that could not be integrated has its problem set), for callers that need the totals and
+/// the faces' areas from one integration. Each face's values are those face_area() gives.
+struct MassTable {
+    MassProperties total;
+    std::vector<FaceIntegrals> faces;
+};
+MassTable face_mass_table(const topology::Model& model, std::span<const topology::FaceId> faces,
+                          const Tolerance& tol, const MassOptions& options = {});
 MassProperties shell_mass_properties(const topology::Model& model, topology::ShellId shell,
                                      const Tolerance& tol, const MassOptions& options = {});
 MassProperties solid_mass_properties(const topology::Model& model, topology::SolidId solid,
