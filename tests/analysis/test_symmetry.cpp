@@ -4,6 +4,7 @@
 #include <map>
 
 #include "analysis/test_symmetry_parts.hpp"
+#include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/analysis/rotation_match.hpp"
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
@@ -338,4 +339,41 @@ TEST_CASE("symmetry results are deterministic", "[symmetry]") {
         CHECK(a.patterns[i].instances == b.patterns[i].instances);
         CHECK(a.patterns[i].cut_angles == b.patterns[i].cut_angles);
     }
+}
+
+TEST_CASE("face areas: the original faces' sums, or the caller's table when given", "[symmetry]") {
+    Model m;
+    const SolidId s = flange(m, Frame(), hole_circle(7, 6.0, 0.6, 0.3));
+    const std::vector<SolidId> defs{s};
+    const std::vector<double> areas = original_face_areas(m, defs, kTol);
+    const measures::MassProperties mp = measures::solid_mass_properties(m, s, kTol);
+    double sum = 0.0;
+    for (const FaceId f : m.faces()) {
+        REQUIRE(std::isfinite(areas[f.index()]));
+        sum += areas[f.index()];
+    }
+    CHECK(std::abs(sum - mp.area) <= 1e-12 * mp.area);
+
+    const ModelSymmetry own = run(m, s);
+    REQUIRE(own.solids.size() == 1);
+    CHECK(std::abs(own.solids[0].total_area - mp.area) <= 1e-12 * mp.area);
+    // Each maximal face's area is the sum over the original faces it merges.
+    for (const FaceSymmetry& fs : own.solids[0].faces) {
+        double want = 0.0;
+        for (const FaceId o : own.view.face_origins.at(fs.face.index()))
+            want += areas[o.index()];
+        CHECK(fs.area == Approx(want).epsilon(1e-15));
+    }
+    // A caller's table is used as given: doubled areas, doubled totals, same fractions.
+    std::vector<double> doubled = areas;
+    for (double& a : doubled)
+        a *= 2.0;
+    const std::vector<PlacedSolid> solids{{s, Transform::Identity()}};
+    SymmetryOptions o;
+    o.face_areas = doubled;
+    const ModelSymmetry given = analyze_symmetry(m, solids, o, kTol);
+    REQUIRE(given.solids.size() == 1);
+    CHECK(given.solids[0].total_area == Approx(2.0 * own.solids[0].total_area).epsilon(1e-15));
+    CHECK(given.solids[0].area_fraction.cyclic ==
+          Approx(own.solids[0].area_fraction.cyclic).epsilon(1e-14));
 }

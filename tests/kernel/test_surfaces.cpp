@@ -183,6 +183,39 @@ TEST_CASE("projection onto a wavy B-spline surface is the global minimum",
     }
 }
 
+TEST_CASE("projection from a guess: local Newton for points near the surface, else global",
+          "[surfaces][projection]") {
+    const Tolerance tol;
+    const Tolerance tight = tol.with_parametric(1e-15).with_linear(1e-9);
+    for (const bool rational : {false, true}) {
+        const BSplineSurface b = testing::wavy_bspline_surface(3, 7, rational);
+        const Surface s = b;
+        std::mt19937 rng(rational ? 47 : 46);
+        std::uniform_real_distribution<double> t(0.05, 0.95), off(-0.3, 0.3);
+        for (int i = 0; i < 20; ++i) {
+            // A point within the tolerance of the surface, the guess a little away from its
+            // foot point (as a chord's point is from its boundary's).
+            const double u = t(rng), v = t(rng);
+            const SurfaceDerivatives d = b.derivatives(u, v);
+            const Vector3 n = d.du.cross(d.dv).normalized();
+            const Point3 p = d.point + 0.5 * tol.linear() * n;
+            const SurfaceProjection near =
+                project_near(s, p, u + 0.02 * off(rng), v + 0.02 * off(rng), tight, tol.linear());
+            const SurfaceProjection global = project(s, p, tight);
+            CHECK(std::abs(near.u - global.u) < 1e-9);
+            CHECK(std::abs(near.v - global.v) < 1e-9);
+            CHECK(std::abs(near.distance - global.distance) < 1e-12);
+            // Far from the surface, and from a guess in another basin, the global answer.
+            const Point3 far = d.point + 2.0 * n;
+            const SurfaceProjection g = project(s, far, tight);
+            const SurfaceProjection fall =
+                project_near(s, far, 1.0 - g.u, 1.0 - g.v, tight, tol.linear());
+            CHECK(fall.u == g.u);
+            CHECK(fall.v == g.v);
+        }
+    }
+}
+
 TEST_CASE("closed-form projections onto the analytic surfaces", "[surfaces][projection]") {
     const Tolerance tol;
     const Frame w;  // world frame for readable numbers

@@ -372,3 +372,31 @@ TEST_CASE("local refinement: splitting the pieces whose two rules disagree most"
     CHECK(std::abs(refined.area - 4 * kPi) <= refined.area_error);
     CHECK(std::abs(refined.volume - 4 * kPi / 3) <= refined.volume_error);
 }
+
+TEST_CASE("mass table: per-face integrals of one pass, as face_area gives them") {
+    Model m;
+    const SolidId s = make_torus(m, random_frame(46), 3.0, 1.0);
+    Model p;
+    const SolidId plate = make_box(p, random_frame(47), 2, 3, 1);
+    for (const auto& [model, solid] : {std::pair<const Model*, SolidId>{&m, s}, {&p, plate}}) {
+        std::vector<FaceId> faces;
+        for (const ShellId sh : solid_shells(*model, solid)) {
+            for (const FaceId f : shell_faces(*model, sh))
+                faces.push_back(f);
+        }
+        const MassTable t = face_mass_table(*model, faces, Tolerance());
+        const MassProperties mp = solid_mass_properties(*model, solid, Tolerance());
+        REQUIRE(t.faces.size() == faces.size());
+        CHECK(t.total.area == mp.area);
+        CHECK(t.total.volume == mp.volume);
+        double sum = 0.0;
+        for (std::size_t i = 0; i < faces.size(); ++i) {
+            REQUIRE(t.faces[i].ok());
+            sum += t.faces[i].area;
+            const auto alone = analysis::measures::face_area(*model, faces[i], Tolerance());
+            REQUIRE(alone);
+            CHECK(std::abs(t.faces[i].area - *alone) <= 1e-14 * *alone);
+        }
+        CHECK(std::abs(sum - t.total.area) <= 1e-14 * t.total.area);
+    }
+}

@@ -85,6 +85,13 @@ TEST_CASE("cylinder: 3 faces, 3 edges (1 seam), 2 vertices", "[topology][builder
             REQUIRE(a);
             CHECK(*a == Approx(std::numbers::pi * 1.5 * 1.5).epsilon(1e-9));
         }
+        // The validator's screen: two coarse rules whose difference bounds the finer one's
+        // error and stays a few percent of the area at most.
+        const auto e = face_area_estimate(m, f, test_tolerance());
+        const auto a = face_area(m, f, test_tolerance());
+        REQUIRE(e);
+        CHECK(std::abs(e->area - *a) <= e->error + 1e-12 * *a);
+        CHECK(e->error < 0.05 * *a);  // 2 % on the full-circle cap, 0 on the lateral face
     }
     // The seam's two p-curves are a whole period apart in u.
     for (const EdgeId e : m.edges()) {
