@@ -261,3 +261,35 @@ TEST_CASE("tight bounding boxes from the geometry") {
         }
     }
 }
+
+TEST_CASE("edge boxes of circle and ellipse arcs in closed form") {
+    // Arcs of every size and start, across the 2π seam, in a random frame, against 20001
+    // samples (whose box can only be smaller, by at most the sag between samples).
+    const Tolerance tol;
+    const Frame f = random_frame(14);
+    for (const bool ellipse : {false, true}) {
+        Model m;
+        const CurveId c = ellipse ? m.add_curve(Ellipse(f, 2.0, 0.7)) : m.add_curve(Circle(f, 1.3));
+        for (const auto& [lo, hi] : std::vector<std::pair<double, double>>{{0.0, 2.0 * kPi},
+                                                                           {0.3, 1.1},
+                                                                           {2.0, 5.9},
+                                                                           {5.5, 7.0},
+                                                                           {-1.0, 0.2},
+                                                                           {1.0, 1.0001}}) {
+            const Point3 a = point(m.curve(c), lo), b = point(m.curve(c), hi);
+            const EdgeId e = m.add_edge(m.add_vertex(a), m.add_vertex(b), c, {lo, hi});
+            const Box3 box = edge_box(m, e, tol);
+            Box3 sampled;
+            constexpr int kSamples = 20000;
+            for (int i = 0; i <= kSamples; ++i)
+                sampled.extend(point(m.curve(c), lo + (hi - lo) * i / kSamples));
+            INFO((ellipse ? "ellipse" : "circle") << " [" << lo << ", " << hi << "]");
+            for (int k = 0; k < 3; ++k) {
+                CHECK(box.min()[k] <= sampled.min()[k] + 1e-12);
+                CHECK(box.max()[k] >= sampled.max()[k] - 1e-12);
+                CHECK(box.min()[k] >= sampled.min()[k] - 1e-7);
+                CHECK(box.max()[k] <= sampled.max()[k] + 1e-7);
+            }
+        }
+    }
+}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
@@ -64,6 +65,29 @@ bool inside(const FaceDomain& d, const Point2& p) {
     return in;
 }
 
+// The box of a conic arc o + a cos t x + b sin t y, t in [lo, hi], in closed form: along
+// each axis k the coordinate is o_k + A_k cos(t − φ_k), A_k = |(a x_k, b y_k)|, extreme at
+// φ_k and φ_k + π; the box holds the ends and the extremes the arc passes.
+Box3 conic_arc_box(const Frame& f, double a, double b, double lo, double hi) {
+    const auto at = [&](double t) {
+        return Point3(f.origin() + a * std::cos(t) * f.x() + b * std::sin(t) * f.y());
+    };
+    Box3 box;
+    box.extend(at(lo));
+    box.extend(at(hi));
+    constexpr double kPi = std::numbers::pi;
+    for (int k = 0; k < 3; ++k) {
+        const double phi = std::atan2(b * f.y()[k], a * f.x()[k]);
+        for (const double extreme : {phi, phi + kPi}) {
+            // The first copy of the extreme at or after lo.
+            const double t = extreme + 2.0 * kPi * std::ceil((lo - extreme) / (2.0 * kPi));
+            if (t <= hi)
+                box.extend(at(t));
+        }
+    }
+    return box;
+}
+
 }  // namespace
 
 Box3 edge_box(const Model& m, EdgeId e, const Tolerance&) {
@@ -80,6 +104,13 @@ Box3 edge_box(const Model& m, EdgeId e, const Tolerance&) {
         box.extend(point(c, ed.range.lo));
         box.extend(point(c, ed.range.hi));
         return box;
+    }
+    if (const auto* ci = std::get_if<Circle>(&c)) {
+        return conic_arc_box(ci->frame(), ci->radius(), ci->radius(), ed.range.lo, ed.range.hi);
+    }
+    if (const auto* el = std::get_if<Ellipse>(&c)) {
+        return conic_arc_box(el->frame(), el->semi_axis_1(), el->semi_axis_2(), ed.range.lo,
+                             ed.range.hi);
     }
     std::vector<double> t(kBoxSamplesPerEdge + 1);
     std::vector<Point3> p(t.size());
