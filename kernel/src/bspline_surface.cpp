@@ -76,9 +76,11 @@ namespace {
 // skl[k][l] = ∂^{k+l} S^w / ∂u^k ∂v^l in homogeneous coordinates, k + l <= Order (A3.6),
 // then the Cartesian derivatives by the quotient rule (A4.4). One template for both orders
 // so that the first derivatives are the same operations whichever order is asked for.
-template <int Order>
-SurfaceDerivatives surface_derivatives(const BSplineSurface& s, const SurfaceDomain& dom,
-                                       double u_in, double v_in) {
+// Plain arrays rather than Eigen 4-vectors: this is the innermost loop of every surface
+// integral, and a non-rational surface needs no weight coordinate at all.
+template <int Order, bool Rational>
+SurfaceDerivatives surface_derivatives_of(const BSplineSurface& s, const SurfaceDomain& dom,
+                                          double u_in, double v_in) {
     const int p = s.u_degree(), q = s.v_degree();
     const double u = s.is_u_periodic() ? dom.u.wrap(u_in) : u_in;
     const double v = s.is_v_periodic() ? dom.v.wrap(v_in) : v_in;
@@ -86,64 +88,79 @@ SurfaceDerivatives surface_derivatives(const BSplineSurface& s, const SurfaceDom
     const int sv = knots::find_span(s.v_knots(), q, v);
     constexpr int kN = kMaxBSplineDegree + 1;
     constexpr int kRows = Order + 1;
+    constexpr int kC = Rational ? 4 : 3;  // homogeneous coordinates kept
     double bu[kRows * kN], bv[kRows * kN];
     knots::basis_derivatives(s.u_knots(), p, su, u, Order, bu);
     knots::basis_derivatives(s.v_knots(), q, sv, v, Order, bv);
-    Eigen::Vector4d skl[kRows][kRows];
-    for (auto& row : skl) {
-        for (auto& x : row)
-            x.setZero();
-    }
+    double skl[kRows][kRows][kC] = {};
+    const std::vector<Point3>& poles = s.poles();
+    const std::vector<double>& weights = s.weights();
+    const auto nv = static_cast<std::size_t>(s.v_count());
     for (int a = 0; a <= p; ++a) {
-        const int i = su - p + a;
+        const auto row = static_cast<std::size_t>(su - p + a) * nv;
         // temp[l] = Σ_b N_b^(l)(v) P^w_{i, b}
-        Eigen::Vector4d temp[kRows];
-        for (auto& t : temp)
-            t.setZero();
+        double temp[kRows][kC] = {};
         for (int b = 0; b <= q; ++b) {
-            const int j = sv - q + b;
-            const double w = s.weight(i, j);
-            Eigen::Vector4d pw;
-            pw << w * s.pole(i, j), w;
+            const std::size_t at = row + static_cast<std::size_t>(sv - q + b);
+            const Point3& pole = poles[at];
+            double pw[kC];
+            if constexpr (Rational) {
+                const double w = weights[at];
+                pw[0] = w * pole.x();
+                pw[1] = w * pole.y();
+                pw[2] = w * pole.z();
+                pw[3] = w;
+            } else {
+                pw[0] = pole.x();
+                pw[1] = pole.y();
+                pw[2] = pole.z();
+            }
             for (int l = 0; l < kRows; ++l) {
-                temp[l] += bv[l * (q + 1) + b] * pw;
+                const double n = bv[l * (q + 1) + b];
+                for (int c = 0; c < kC; ++c)
+                    temp[l][c] += n * pw[c];
             }
         }
         for (int k = 0; k < kRows; ++k) {
+            const double n = bu[k * (p + 1) + a];
             for (int l = 0; k + l < kRows; ++l) {
-                skl[k][l] += bu[k * (p + 1) + a] * temp[l];
+                for (int c = 0; c < kC; ++c)
+                    skl[k][l][c] += n * temp[l][c];
             }
         }
     }
-    SurfaceDerivatives out{skl[0][0].template head<3>(),
-                           skl[1][0].template head<3>(),
-                           skl[0][1].template head<3>(),
-                           Vector3::Zero(),
-                           Vector3::Zero(),
-                           Vector3::Zero()};
+    const auto vec = [](const double* x) { return Vector3(x[0], x[1], x[2]); };
+    SurfaceDerivatives out{vec(skl[0][0]), vec(skl[1][0]), vec(skl[0][1]),
+                           Vector3::Zero(),  Vector3::Zero(),  Vector3::Zero()};
     if constexpr (Order >= 2) {
-        out.duu = skl[2][0].template head<3>();
-        out.duv = skl[1][1].template head<3>();
-        out.dvv = skl[0][2].template head<3>();
+        out.duu = vec(skl[2][0]);
+        out.duv = vec(skl[1][1]);
+        out.dvv = vec(skl[0][2]);
     }
-    if (!s.is_rational()) {
-        return out;
-    }
-    const double w = skl[0][0].w();
-    const double wu = skl[1][0].w(), wv = skl[0][1].w();
-    const Vector3 pt = skl[0][0].template head<3>() / w;
-    const Vector3 su_ = (skl[1][0].template head<3>() - wu * pt) / w;
-    const Vector3 sv_ = (skl[0][1].template head<3>() - wv * pt) / w;
-    out.point = pt;
-    out.du = su_;
-    out.dv = sv_;
-    if constexpr (Order >= 2) {
-        const double wuu = skl[2][0].w(), wuv = skl[1][1].w(), wvv = skl[0][2].w();
-        out.duu = (skl[2][0].template head<3>() - 2.0 * wu * su_ - wuu * pt) / w;
-        out.dvv = (skl[0][2].template head<3>() - 2.0 * wv * sv_ - wvv * pt) / w;
-        out.duv = (skl[1][1].template head<3>() - wu * sv_ - wv * su_ - wuv * pt) / w;
+    if constexpr (Rational) {
+        const double w = skl[0][0][3];
+        const double wu = skl[1][0][3], wv = skl[0][1][3];
+        const Vector3 pt = out.point / w;
+        const Vector3 su_ = (out.du - wu * pt) / w;
+        const Vector3 sv_ = (out.dv - wv * pt) / w;
+        out.point = pt;
+        out.du = su_;
+        out.dv = sv_;
+        if constexpr (Order >= 2) {
+            const double wuu = skl[2][0][3], wuv = skl[1][1][3], wvv = skl[0][2][3];
+            out.duu = (out.duu - 2.0 * wu * su_ - wuu * pt) / w;
+            out.dvv = (out.dvv - 2.0 * wv * sv_ - wvv * pt) / w;
+            out.duv = (out.duv - wu * sv_ - wv * su_ - wuv * pt) / w;
+        }
     }
     return out;
+}
+
+template <int Order>
+SurfaceDerivatives surface_derivatives(const BSplineSurface& s, const SurfaceDomain& dom,
+                                       double u, double v) {
+    return s.is_rational() ? surface_derivatives_of<Order, true>(s, dom, u, v)
+                           : surface_derivatives_of<Order, false>(s, dom, u, v);
 }
 
 }  // namespace
