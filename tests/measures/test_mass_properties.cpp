@@ -45,6 +45,32 @@ void check_solid(const Model& m, SolidId s, const Frame& f, const Expected& e, c
     CHECK(std::abs(mp.volume - e.volume) <= mp.volume_error + kRel * e.volume);
 }
 
+// The unit box with its top face (outward +z) moved onto `surface`, a surface on the plane
+// z = 1 with normal +z, and its p-curves dropped, so its boundary is found by projection.
+Model box_with_top_on(const BSplineSurface& surface, SolidId& solid) {
+    Model m;
+    solid = make_box(m, Frame(), 1, 1, 1);
+    std::size_t replaced = 0;
+    for (const FaceId f : m.faces()) {
+        const auto* pl = std::get_if<Plane>(&m.face_surface(f));
+        REQUIRE(pl);
+        const Vector3 outward = m.face(f).same_sense ? pl->normal() : Vector3(-pl->normal());
+        if (outward.z() < 0.5) {
+            continue;
+        }
+        m.raw(m.face(f).surface) = surface;
+        m.raw(f).same_sense = true;
+        for (const LoopId l : face_loops(m, f)) {
+            for (const HalfEdgeId h : loop_half_edges(m, l)) {
+                m.raw(h).pcurve = PCurveId();
+            }
+        }
+        ++replaced;
+    }
+    REQUIRE(replaced == 1);
+    return m;
+}
+
 }  // namespace
 
 TEST_CASE("box: area, volume, centroid") {
@@ -266,35 +292,18 @@ TEST_CASE("validator hook: shell volume sign") {
 }
 
 TEST_CASE("box whose top face lies on a B-spline surface (projected boundary)") {
-    Model m;
-    const SolidId s = make_box(m, Frame(), 1, 1, 1);
-    std::size_t replaced = 0;
-    for (const FaceId f : m.faces()) {
-        const auto* pl = std::get_if<Plane>(&m.face_surface(f));
-        REQUIRE(pl);
-        const Vector3 outward = m.face(f).same_sense ? pl->normal() : Vector3(-pl->normal());
-        if (outward.z() < 0.5) {
-            continue;
-        }
-        // A bicubic patch on the plane z = 1 over [-0.2, 1.3]^2, non-affinely parametrised,
-        // normal +z.
-        const Frame fr(Point3(-0.2, -0.2, 1.0), Vector3::UnitZ(), Vector3::UnitX());
-        const BSplineSurface bs = planar_bspline(fr);
-        std::vector<Point3> poles = bs.poles();
-        for (Point3& p : poles) {
-            p.x() = -0.2 + 1.5 * (p.x() + 0.2);
-            p.y() = -0.2 + 1.5 * (p.y() + 0.2);
-        }
-        m.raw(m.face(f).surface) = BSplineSurface(3, 3, bs.u_knots(), bs.v_knots(), 4, 4, poles);
-        m.raw(f).same_sense = true;
-        for (const LoopId l : face_loops(m, f)) {
-            for (const HalfEdgeId h : loop_half_edges(m, l)) {
-                m.raw(h).pcurve = PCurveId();
-            }
-        }
-        ++replaced;
+    // A bicubic patch on the plane z = 1 over [-0.2, 1.3]^2, non-affinely parametrised,
+    // normal +z.
+    const Frame fr(Point3(-0.2, -0.2, 1.0), Vector3::UnitZ(), Vector3::UnitX());
+    const BSplineSurface bs = planar_bspline(fr);
+    std::vector<Point3> poles = bs.poles();
+    for (Point3& p : poles) {
+        p.x() = -0.2 + 1.5 * (p.x() + 0.2);
+        p.y() = -0.2 + 1.5 * (p.y() + 0.2);
     }
-    REQUIRE(replaced == 1);
+    SolidId s;
+    const Model m =
+        box_with_top_on(BSplineSurface(3, 3, bs.u_knots(), bs.v_knots(), 4, 4, poles), s);
     const MassProperties mp = solid_mass_properties(m, s, Tolerance());
     REQUIRE(mp.ok());
     CHECK(rel(mp.area, 6.0) < kRel);
@@ -308,33 +317,15 @@ TEST_CASE("a B-spline face whose parametrisation kinks at a knot line: triangles
     // interior knot u = 1/2 (x' = 1.6 before, 1.4 after): the area element jumps across the
     // knot line, which crosses both triangles of the square. Cut along it, the fixed rule
     // (no refinement at all) is exact to round-off; across it, a Gauss rule errs by ~1e-3.
-    Model m;
-    const SolidId s = make_box(m, Frame(), 1, 1, 1);
-    std::size_t replaced = 0;
-    for (const FaceId f : m.faces()) {
-        const auto* pl = std::get_if<Plane>(&m.face_surface(f));
-        REQUIRE(pl);
-        const Vector3 outward = m.face(f).same_sense ? pl->normal() : Vector3(-pl->normal());
-        if (outward.z() < 0.5) {
-            continue;
+    std::vector<Point3> poles;
+    for (const double x : {-0.2, 0.6, 1.3}) {
+        for (const double y : {-0.2, 1.3}) {
+            poles.emplace_back(x, y, 1.0);
         }
-        std::vector<Point3> poles;
-        for (const double x : {-0.2, 0.6, 1.3}) {
-            for (const double y : {-0.2, 1.3}) {
-                poles.emplace_back(x, y, 1.0);
-            }
-        }
-        m.raw(m.face(f).surface) =
-            BSplineSurface(1, 1, {0, 0, 0.5, 1, 1}, {0, 0, 1, 1}, 3, 2, poles);
-        m.raw(f).same_sense = true;
-        for (const LoopId l : face_loops(m, f)) {
-            for (const HalfEdgeId h : loop_half_edges(m, l)) {
-                m.raw(h).pcurve = PCurveId();
-            }
-        }
-        ++replaced;
     }
-    REQUIRE(replaced == 1);
+    SolidId s;
+    const Model m =
+        box_with_top_on(BSplineSurface(1, 1, {0, 0, 0.5, 1, 1}, {0, 0, 1, 1}, 3, 2, poles), s);
     MassOptions fixed;
     fixed.max_quadrature_splits = 0;
     fixed.max_adaptive_levels = 0;

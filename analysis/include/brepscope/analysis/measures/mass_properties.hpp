@@ -25,10 +25,13 @@ inline constexpr double kMassAngleTolerance = 0.5235987755982988;
 /// A face's integrals are accepted when the high- and lower-order rules agree to this
 /// fraction of its area (and of area × model size for the flux). Until they do, the piece
 /// of the face's quadrature that disagrees most (a triangle, split into four, or a stretch
-/// of curved boundary, split in two) is refined, at most kDefaultQuadratureSplits times;
-/// a face still short of the target is then re-triangulated finer, at most
-/// kDefaultAdaptiveLevels times, each level halving the angle tolerance and quartering the
-/// chordal deviation (about four times the triangles).
+/// of curved boundary, split in two) is refined, at most kDefaultQuadratureSplits times.
+/// Faces still short of the target are those whose projected boundary kinks (an edge off
+/// its patch, clamped at the patch border): more splits barely help them (on nist_ctc_02,
+/// 512 instead of 128 moved the solid's area by 3e-12 for twice the time). A caller may
+/// then ask for re-triangulation, max_adaptive_levels times, each level halving the angle
+/// tolerance and quartering the chordal deviation (about four times the triangles); by
+/// default none, as the local refinement does the same work where it is needed.
 inline constexpr double kDefaultRelativeAccuracy = 1e-10;
 inline constexpr int kDefaultQuadratureSplits = 128;
 inline constexpr int kDefaultAdaptiveLevels = 0;
