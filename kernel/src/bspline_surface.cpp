@@ -78,10 +78,12 @@ namespace {
 // so that the first derivatives are the same operations whichever order is asked for.
 // Plain arrays rather than Eigen 4-vectors: this is the innermost loop of every surface
 // integral, and a non-rational surface needs no weight coordinate at all.
-template <int Order, bool Rational>
+// P, Q >= 0: the degrees as compile-time constants (the loops unroll; same operations, so
+// the same values bit for bit as with the run-time degrees, P = Q = -1).
+template <int Order, bool Rational, int P, int Q>
 SurfaceDerivatives surface_derivatives_of(const BSplineSurface& s, const SurfaceDomain& dom,
                                           double u_in, double v_in) {
-    const int p = s.u_degree(), q = s.v_degree();
+    const int p = P >= 0 ? P : s.u_degree(), q = Q >= 0 ? Q : s.v_degree();
     const double u = s.is_u_periodic() ? dom.u.wrap(u_in) : u_in;
     const double v = s.is_v_periodic() ? dom.v.wrap(v_in) : v_in;
     const int su = knots::find_span(s.u_knots(), p, u);
@@ -130,8 +132,8 @@ SurfaceDerivatives surface_derivatives_of(const BSplineSurface& s, const Surface
         }
     }
     const auto vec = [](const double* x) { return Vector3(x[0], x[1], x[2]); };
-    SurfaceDerivatives out{vec(skl[0][0]), vec(skl[1][0]), vec(skl[0][1]),
-                           Vector3::Zero(),  Vector3::Zero(),  Vector3::Zero()};
+    SurfaceDerivatives out{vec(skl[0][0]),  vec(skl[1][0]),  vec(skl[0][1]),
+                           Vector3::Zero(), Vector3::Zero(), Vector3::Zero()};
     if constexpr (Order >= 2) {
         out.duu = vec(skl[2][0]);
         out.duv = vec(skl[1][1]);
@@ -156,11 +158,32 @@ SurfaceDerivatives surface_derivatives_of(const BSplineSurface& s, const Surface
     return out;
 }
 
+template <int Order, bool Rational>
+SurfaceDerivatives by_degree(const BSplineSurface& s, const SurfaceDomain& dom, double u,
+                             double v) {
+    // The corpus's surfaces are mostly bicubic, then mixed cubic-quadratic (rational
+    // revolved faces) and cubic-linear (ruled faces).
+    const int p = s.u_degree(), q = s.v_degree();
+    if (p == 3 && q == 3)
+        return surface_derivatives_of<Order, Rational, 3, 3>(s, dom, u, v);
+    if (p == 3 && q == 2)
+        return surface_derivatives_of<Order, Rational, 3, 2>(s, dom, u, v);
+    if (p == 2 && q == 3)
+        return surface_derivatives_of<Order, Rational, 2, 3>(s, dom, u, v);
+    if (p == 1 && q == 3)
+        return surface_derivatives_of<Order, Rational, 1, 3>(s, dom, u, v);
+    if (p == 3 && q == 1)
+        return surface_derivatives_of<Order, Rational, 3, 1>(s, dom, u, v);
+    if (p == 2 && q == 2)
+        return surface_derivatives_of<Order, Rational, 2, 2>(s, dom, u, v);
+    return surface_derivatives_of<Order, Rational, -1, -1>(s, dom, u, v);
+}
+
 template <int Order>
-SurfaceDerivatives surface_derivatives(const BSplineSurface& s, const SurfaceDomain& dom,
-                                       double u, double v) {
-    return s.is_rational() ? surface_derivatives_of<Order, true>(s, dom, u, v)
-                           : surface_derivatives_of<Order, false>(s, dom, u, v);
+SurfaceDerivatives surface_derivatives(const BSplineSurface& s, const SurfaceDomain& dom, double u,
+                                       double v) {
+    return s.is_rational() ? by_degree<Order, true>(s, dom, u, v)
+                           : by_degree<Order, false>(s, dom, u, v);
 }
 
 }  // namespace

@@ -106,9 +106,14 @@ void basis_functions(std::span<const double> knots, int degree, int span, double
     }
 }
 
-void basis_derivatives(std::span<const double> knots, int degree, int span, double u, int order,
-                       double* ders) {
-    const int p = degree;
+namespace {
+
+// A2.3 with the degree a compile-time constant when Degree >= 0 (the loops then unroll; the
+// operations are the same, so the values are bit for bit those of the run-time degree).
+template <int Degree>
+void basis_derivatives_of(std::span<const double> knots, int degree, int span, double u, int order,
+                          double* ders) {
+    const int p = Degree >= 0 ? Degree : degree;
     constexpr int kMax = kMaxBSplineDegree + 1;
     double ndu[kMax][kMax];
     double left[kMax], right[kMax];
@@ -165,6 +170,22 @@ void basis_derivatives(std::span<const double> knots, int degree, int span, doub
         for (int j = 0; j <= p; ++j) {
             ders[k * (p + 1) + j] = 0.0;
         }
+    }
+}
+
+}  // namespace
+
+void basis_derivatives(std::span<const double> knots, int degree, int span, double u, int order,
+                       double* ders) {
+    switch (degree) {
+        case 1:
+            return basis_derivatives_of<1>(knots, degree, span, u, order, ders);
+        case 2:
+            return basis_derivatives_of<2>(knots, degree, span, u, order, ders);
+        case 3:
+            return basis_derivatives_of<3>(knots, degree, span, u, order, ders);
+        default:
+            return basis_derivatives_of<-1>(knots, degree, span, u, order, ders);
     }
 }
 

@@ -391,3 +391,26 @@ TEST_CASE("mass table: per-face integrals of one pass, as face_area gives them")
         CHECK(std::abs(sum - t.total.area) <= 1e-14 * t.total.area);
     }
 }
+
+TEST_CASE("a face whose edges leave its patch: the image runs along the patch border") {
+    // The box's top face on a bilinear patch of z = 1 whose upper border is the slanted line
+    // y = 0.82 + 0.1 x: the top edge (y = 1) lies off the patch and projects onto the border,
+    // the side edges cross it (a kink in their images). The face is the square's part below
+    // the border, of area 0.87; along the border the image's parameter there stays fixed, and
+    // the pieces are split where the images meet it.
+    const std::vector<Point3> poles = {
+        {-0.2, -0.2, 1.0}, {-0.2, 0.8, 1.0}, {1.3, -0.2, 1.0}, {1.3, 0.95, 1.0}};
+    SolidId s;
+    const Model m =
+        box_with_top_on(BSplineSurface(1, 1, {0, 0, 1, 1}, {0, 0, 1, 1}, 2, 2, poles), s);
+    FaceId top;
+    for (const FaceId f : m.faces()) {
+        if (std::holds_alternative<BSplineSurface>(m.face_surface(f)))
+            top = f;
+    }
+    REQUIRE(top.valid());
+    const auto a = analysis::measures::face_area(m, top, Tolerance());
+    REQUIRE(a);
+    INFO("relative error " << rel(*a, 0.87));
+    CHECK(rel(*a, 0.87) < 1e-12);
+}

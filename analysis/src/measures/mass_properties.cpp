@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <span>
 
 #include "brepscope/kernel/knot_vector.hpp"
@@ -24,6 +25,11 @@ namespace {
 // file: 1e-7 of a small face's area).
 constexpr double kBoundaryInversionParametric = 1e-15;
 constexpr double kBoundaryInversionLinearFraction = 1e-6;
+// Bisections locating where a projected boundary meets a patch border: 2^-40 of the piece.
+constexpr int kBorderBisections = 40;
+// A kink closer than this fraction to a piece's end is split at the middle instead (the
+// child beside it would be a sliver of nothing).
+constexpr double kKinkMargin = 1e-6;
 // The lower-order rule of the error estimate has this many points fewer per direction.
 constexpr int kErrorRuleDrop = 2;
 
@@ -94,21 +100,80 @@ struct BoundaryCurve {
         const SurfaceProjection pr =
             project_near(s->surface(), cd.point, guess.x(), guess.y(), inversion, tol->linear());
         Point2 q(pr.u, pr.v);
+        // An edge that leaves its patch (farther than the patch edge allows) projects onto
+        // the patch border: there the image runs along the border.
+        const bool on_u = on_border(pr.u, 0), on_v = on_border(pr.v, 1);
         q += detail::period_shift(s->periods(), q, chord);
         *uv = q;
-        // (u', v') from C' = Su u' + Sv v' (least squares).
-        const SurfaceDerivatives sd = s->first_derivatives(q);
-        Eigen::Matrix<double, 3, 2> jac;
-        jac.col(0) = sd.du;
-        jac.col(1) = sd.dv;
-        const Eigen::Matrix2d jtj = jac.transpose() * jac;
-        const Eigen::Vector2d rhs = jac.transpose() * cd.d1;
-        const double dt = jtj.determinant();
+        // γ' exactly: differentiating the foot point's conditions (S − C)·Su = (S − C)·Sv = 0
+        // along the curve; the residual's curvature terms matter for an edge that runs a
+        // little off its surface. On a border, that parameter stays fixed.
+        const SurfaceDerivatives sd = s->derivatives(q);
+        const Vector3 r = sd.point - cd.point;
+        const double huu = sd.du.squaredNorm() + r.dot(sd.duu);
+        const double huv = sd.du.dot(sd.dv) + r.dot(sd.duv);
+        const double hvv = sd.dv.squaredNorm() + r.dot(sd.dvv);
+        const double gu = sd.du.dot(cd.d1), gv = sd.dv.dot(cd.d1);
         Vector2 d = Vector2::Zero();
-        if (std::abs(dt) > 0.0) {
-            d = jtj.inverse() * rhs;
+        if (on_u && on_v) {
+            // A patch corner: the image stands still.
+        } else if (on_v) {
+            d.x() = huu > 0.0 ? gu / huu : 0.0;
+        } else if (on_u) {
+            d.y() = hvv > 0.0 ? gv / hvv : 0.0;
+        } else {
+            const double det = huu * hvv - huv * huv;
+            if (std::abs(det) > 0.0) {
+                d = Vector2(hvv * gu - huv * gv, huu * gv - huv * gu) / det;
+            }
         }
         *duv = d * (t1 - t0);
+    }
+
+    // Which borders the image at tau lies on (bit 0: u, bit 1: v); 0 for p-curve pieces.
+    int borders(double tau) const {
+        if (pcurve) {
+            return 0;
+        }
+        const double t = t0 + tau * (t1 - t0);
+        const Point2 guess = s->wrapped(a + tau * (b - a));
+        const Tolerance inversion =
+            tol->with_parametric(kBoundaryInversionParametric)
+                .with_linear(kBoundaryInversionLinearFraction * tol->linear());
+        const SurfaceProjection pr = project_near(s->surface(), point(*curve, t), guess.x(),
+                                                  guess.y(), inversion, tol->linear());
+        return (on_border(pr.u, 0) ? 1 : 0) | (on_border(pr.v, 1) ? 2 : 0);
+    }
+
+    // Where in (lo, hi) the image reaches or leaves a border, when its ends differ (the
+    // image has a kink there, which a Gauss rule across converges to only slowly); nullopt
+    // when they do not.
+    std::optional<double> border_change(double lo, double hi) const {
+        int at_lo = borders(lo);
+        if (at_lo == borders(hi)) {
+            return std::nullopt;
+        }
+        for (int i = 0; i < kBorderBisections; ++i) {
+            const double mid = 0.5 * (lo + hi);
+            if (borders(mid) == at_lo) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        return 0.5 * (lo + hi);
+    }
+
+    // Whether parameter x of direction dir (0: u, 1: v) lies on a border of the surface's
+    // bounded, open domain, where projection clamps.
+    bool on_border(double x, int dir) const {
+        if (s->periods().closed(dir)) {
+            return false;
+        }
+        const SurfaceDomain dom = domain(s->surface());
+        const Interval& range = dir == 0 ? dom.u : dom.v;
+        return range.is_bounded() &&
+               (tol->same_parameter(x, range.lo) || tol->same_parameter(x, range.hi));
     }
 };
 
@@ -444,7 +509,15 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                     children.push_back(child);
                 }
             } else {
-                const double mid = 0.5 * (parent.tau0 + parent.tau1);
+                // Split at a kink where the image meets a border, else in the middle.
+                const double span = parent.tau1 - parent.tau0;
+                double mid = 0.5 * (parent.tau0 + parent.tau1);
+                const auto kink = curves[static_cast<std::size_t>(parent.sliver)].border_change(
+                    parent.tau0, parent.tau1);
+                if (kink && *kink > parent.tau0 + kKinkMargin * span &&
+                    *kink < parent.tau1 - kKinkMargin * span) {
+                    mid = *kink;
+                }
                 Piece first = parent, second = parent;
                 first.tau1 = mid;
                 second.tau0 = mid;
