@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -23,6 +22,7 @@
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/import.hpp"
+#include "support/corpus.hpp"
 #include "support/occt_reference.hpp"
 
 using namespace brepscope;
@@ -37,9 +37,11 @@ std::vector<RefFile> read_reference(const std::filesystem::path& p) {
     return test_support::read_occt_reference(p);
 }
 
+// The corpus beside the source folder (the one lookup all corpus tests share), or where it
+// would be, for the skip message.
 std::filesystem::path corpus_dir() {
-    const char* src = std::getenv("BREPSCOPE_SOURCE_DIR");
-    return std::filesystem::path(src ? src : ".") / ".." / "shared" / "corpus";
+    return test_support::corpus_root().value_or(
+        (test_support::source_dir() / ".." / "shared" / "corpus").lexically_normal());
 }
 
 // Fraction of corpus solids whose area (and volume) agree with OCCT to 1e-6 relative, or
