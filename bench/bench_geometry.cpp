@@ -193,4 +193,38 @@ void BM_SurfaceProjection(benchmark::State& state) {
 }
 BENCHMARK(BM_SurfaceProjection)->DenseRange(0, 10);
 
+// project_near against project on the B-spline kinds: points within the tolerance of the
+// surface and a guess 1 % of the domain away, as the measures' boundary inversion sees them.
+void BM_SurfaceProjectionNear(benchmark::State& state) {
+    const int kind = static_cast<int>(state.range(0));
+    const bool near = state.range(1) != 0;
+    const Surface s = surface_of_kind(kind);
+    state.SetLabel(std::string(surface_name(kind)) + (near ? " project_near" : " project"));
+    const Tolerance tol;
+    const SurfaceDomain d = domain(s);
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<double> U(d.u.lo, d.u.hi), V(d.v.lo, d.v.hi), g(-0.01, 0.01);
+    struct Query {
+        Point3 p;
+        double u, v;
+    };
+    std::vector<Query> qs;
+    for (int i = 0; i < 64; ++i) {
+        const double u = U(rng), v = V(rng);
+        qs.push_back({point(s, u, v), d.u.clamp(u + g(rng) * d.u.length()),
+                      d.v.clamp(v + g(rng) * d.v.length())});
+    }
+    std::size_t i = 0;
+    for (auto _ : state) {
+        const Query& q = qs[i++ & 63];
+        if (near) {
+            benchmark::DoNotOptimize(project_near(s, q.p, q.u, q.v, tol, tol.linear()));
+        } else {
+            benchmark::DoNotOptimize(project(s, q.p, tol));
+        }
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SurfaceProjectionNear)->ArgsProduct({{5, 6, 7}, {0, 1}});
+
 }  // namespace
