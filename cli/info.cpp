@@ -111,16 +111,11 @@ ImportMeasures measure_import(const step::ImportResult& r) {
             out.solids.push_back(hit->second);
             continue;
         }
-        std::vector<topology::FaceId> faces;
-        for (const topology::ShellId sh : topology::solid_shells(r.model, s.solid)) {
-            for (const topology::FaceId f : topology::shell_faces(r.model, sh))
-                faces.push_back(f);
-        }
         const analysis::measures::MassTable t =
-            analysis::measures::face_mass_table(r.model, faces, r.tolerance);
-        for (std::size_t i = 0; i < faces.size(); ++i) {
-            if (t.faces[i].ok())
-                out.face_areas[faces[i].index()] = t.faces[i].area;
+            analysis::measures::solid_mass_table(r.model, s.solid, r.tolerance);
+        for (const analysis::measures::FaceIntegrals& fi : t.faces) {
+            if (fi.ok())
+                out.face_areas[fi.face.index()] = fi.area;
         }
         const SolidMeasures sm{t.total.area, t.total.volume, t.total.failed_faces.size()};
         done.emplace_back(s.solid, sm);

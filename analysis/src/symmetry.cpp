@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/analysis/rotation_match.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
@@ -19,16 +20,6 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr std::size_t kNoGroup = static_cast<std::size_t>(-1);
-
-std::vector<FaceId> solid_faces(const Model& m, topology::SolidId solid) {
-    std::vector<FaceId> out;
-    for (const auto sh : topology::solid_shells(m, solid)) {
-        for (const FaceId f : topology::shell_faces(m, sh))
-            out.push_back(f);
-    }
-    std::sort(out.begin(), out.end());
-    return out;
-}
 
 // face_area() sizes its tessellation from the whole model on every call (O(model) per
 // face); fixing the chordal deviation once from the vertices' box keeps n faces O(n).
@@ -276,17 +267,16 @@ std::vector<double> original_face_areas(const Model& model,
         if (!model.contains(s) || std::find(done.begin(), done.end(), s) != done.end())
             continue;
         done.push_back(s);
-        const std::vector<FaceId> faces = solid_faces(model, s);
         try {
-            const measures::MassTable t = measures::face_mass_table(model, faces, tol, options);
-            for (std::size_t i = 0; i < faces.size(); ++i) {
-                if (t.faces[i].ok())
-                    out[faces[i].index()] = t.faces[i].area;
+            for (const measures::FaceIntegrals& fi :
+                 measures::solid_mass_table(model, s, tol, options).faces) {
+                if (fi.ok())
+                    out[fi.face.index()] = fi.area;
             }
         } catch (const std::exception&) {
             // A face whose domain cannot be built throws: measure the faces one by one, so
             // only it counts as unmeasured.
-            for (const FaceId f : faces)
+            for (const FaceId f : solid_faces(model, s))
                 out[f.index()] = measured_area(model, f, tol, options)
                                      .value_or(std::numeric_limits<double>::quiet_NaN());
         }

@@ -28,6 +28,12 @@ inline Frame tilted_frame() {
     return Frame(Point3(1.0, -2.0, 0.5), Vector3(0.3, -0.4, 0.866), Vector3(1.0, 0.2, 0.1));
 }
 
+/// The rigid turn by `angle` about the z axis of `f` (through its origin).
+inline Transform turn_about(const Frame& f, double angle) {
+    return Eigen::Translation3d(f.origin()) * Eigen::AngleAxisd(angle, f.z()) *
+           Eigen::Translation3d(-f.origin());
+}
+
 inline Tolerance test_tolerance() {
     return Tolerance(1e-7, 1e-9, 1e-9);
 }

@@ -82,9 +82,7 @@ TEST_CASE("bladed hub: counts, valid, blades are exact rotated copies", "[topolo
         std::vector<FaceId> faces(m.faces().begin(), m.faces().end());
         const Frame f = tilted_frame();
         for (int k = 0; k < n; ++k) {
-            const Transform rot = Eigen::Translation3d(f.origin()) *
-                                  Eigen::AngleAxisd(2 * kPi * k / n, f.z()) *
-                                  Eigen::Translation3d(-f.origin());
+            const Transform rot = turn_about(f, 2 * kPi * k / n);
             for (const std::size_t side : {std::size_t{0}, std::size_t{1}}) {
                 const auto& s0 = std::get<BSplineSurface>(m.face_surface(faces[3 + side]));
                 const auto& sk = std::get<BSplineSurface>(

@@ -31,9 +31,7 @@ TEST_CASE("strut casing: counts, valid, genus, struts are exact rotated copies",
         std::vector<FaceId> faces(m.faces().begin(), m.faces().end());
         const Frame f = tilted_frame();
         for (int k = 1; k < n; ++k) {
-            const Transform rot = Eigen::Translation3d(f.origin()) *
-                                  Eigen::AngleAxisd(2 * std::numbers::pi * k / n, f.z()) *
-                                  Eigen::Translation3d(-f.origin());
+            const Transform rot = turn_about(f, 2 * std::numbers::pi * k / n);
             for (std::size_t i = 0; i < 9; ++i) {
                 const FaceId a = faces[8 + i], b = faces[8 + 9 * static_cast<std::size_t>(k) + i];
                 CHECK(same_surface(transformed(m.face_surface(a), rot), m.face_surface(b), tol));

@@ -92,13 +92,7 @@ struct BoundaryCurve {
         }
         const CurveDerivatives cd = derivatives(*curve, t);
         const Point2 chord = a + tau * (b - a);
-        // The boundary runs near its chord: Newton from the chord's point.
-        const Point2 guess = s->wrapped(chord);
-        const Tolerance inversion =
-            tol->with_parametric(kBoundaryInversionParametric)
-                .with_linear(kBoundaryInversionLinearFraction * tol->linear());
-        const SurfaceProjection pr =
-            project_near(s->surface(), cd.point, guess.x(), guess.y(), inversion, tol->linear());
+        const SurfaceProjection pr = foot(tau, cd.point);
         Point2 q(pr.u, pr.v);
         // An edge that leaves its patch (farther than the patch edge allows) projects onto
         // the patch border: there the image runs along the border.
@@ -135,14 +129,18 @@ struct BoundaryCurve {
         if (pcurve) {
             return 0;
         }
-        const double t = t0 + tau * (t1 - t0);
+        const SurfaceProjection pr = foot(tau, point(*curve, t0 + tau * (t1 - t0)));
+        return (on_border(pr.u, 0) ? 1 : 0) | (on_border(pr.v, 1) ? 2 : 0);
+    }
+
+    // The foot point on the surface of the projected piece's point c at tau: the boundary
+    // runs near its chord, so Newton from the chord's point.
+    SurfaceProjection foot(double tau, const Point3& c) const {
         const Point2 guess = s->wrapped(a + tau * (b - a));
         const Tolerance inversion =
             tol->with_parametric(kBoundaryInversionParametric)
                 .with_linear(kBoundaryInversionLinearFraction * tol->linear());
-        const SurfaceProjection pr = project_near(s->surface(), point(*curve, t), guess.x(),
-                                                  guess.y(), inversion, tol->linear());
-        return (on_border(pr.u, 0) ? 1 : 0) | (on_border(pr.v, 1) ? 2 : 0);
+        return project_near(s->surface(), c, guess.x(), guess.y(), inversion, tol->linear());
     }
 
     // Where in (lo, hi) the image reaches or leaves a border, when its ends differ (the
@@ -170,8 +168,7 @@ struct BoundaryCurve {
         if (s->periods().closed(dir)) {
             return false;
         }
-        const SurfaceDomain dom = domain(s->surface());
-        const Interval& range = dir == 0 ? dom.u : dom.v;
+        const Interval& range = dir == 0 ? s->domain().u : s->domain().v;
         return range.is_bounded() &&
                (tol->same_parameter(x, range.lo) || tol->same_parameter(x, range.hi));
     }
@@ -576,6 +573,7 @@ FaceIntegrals integrate_face(const Model& m, const FaceTriangulation& tri,
                              const Tolerance& tol, int gauss_points, bool orient_by_loops,
                              const QuadratureRefinement& refine) {
     FaceIntegrals out;
+    out.face = tri.face;
     if (!tri.ok()) {
         out.problem = tri.problem;
         return out;
@@ -689,13 +687,18 @@ MassProperties shell_mass_properties(const Model& m, ShellId shell, const Tolera
 
 MassProperties solid_mass_properties(const Model& m, SolidId solid, const Tolerance& tol,
                                      const MassOptions& options) {
+    return solid_mass_table(m, solid, tol, options).total;
+}
+
+MassTable solid_mass_table(const Model& m, SolidId solid, const Tolerance& tol,
+                           const MassOptions& options) {
     std::vector<FaceId> faces;
     for (const ShellId sh : solid_shells(m, solid)) {
         for (const FaceId f : shell_faces(m, sh)) {
             faces.push_back(f);
         }
     }
-    return face_mass_properties(m, faces, tol, options);
+    return face_mass_table(m, faces, tol, options);
 }
 
 std::optional<double> face_area(const Model& m, FaceId face, const Tolerance& tol,

@@ -33,9 +33,11 @@ Vector2 period_shift(const Periods& p, const Point2& from, const Point2& to);
 /// A face's surface evaluated at unwrapped (u, v).
 class FaceSurface {
   public:
-    FaceSurface(const Surface& s, const Tolerance& tol) : s_(&s), p_(detail::periods(s, tol)) {}
+    FaceSurface(const Surface& s, const Tolerance& tol)
+        : s_(&s), p_(detail::periods(s, tol)), domain_(brepscope::domain(s)) {}
     const Surface& surface() const { return *s_; }
     const Periods& periods() const { return p_; }
+    const SurfaceDomain& domain() const { return domain_; }
     /// (u, v) moved into the surface's domain across closed, non-periodic directions.
     Point2 wrapped(const Point2& uv) const;
     Point3 point(const Point2& uv) const;
@@ -47,6 +49,7 @@ class FaceSurface {
   private:
     const Surface* s_;
     Periods p_;
+    SurfaceDomain domain_;
 };
 
 }  // namespace brepscope::analysis::measures::detail

@@ -403,7 +403,11 @@ std::optional<double> face_area(const Model& m, FaceId f, const Tolerance& tol) 
     if (!loops) {
         return std::nullopt;
     }
-    return green_area(m, f, *loops, AreaRule{});
+    return face_area(m, f, *loops);
+}
+
+double face_area(const Model& m, FaceId f, std::span<const UvLoop> loops) {
+    return green_area(m, f, loops, AreaRule{});
 }
 
 std::optional<AreaEstimate> face_area_estimate(const Model& m, FaceId f, const Tolerance& tol) {
@@ -411,8 +415,12 @@ std::optional<AreaEstimate> face_area_estimate(const Model& m, FaceId f, const T
     if (!loops) {
         return std::nullopt;
     }
-    const double coarse = green_area(m, f, *loops, kScreenCoarse);
-    const double fine = green_area(m, f, *loops, kScreenFine);
+    return face_area_estimate(m, f, *loops);
+}
+
+AreaEstimate face_area_estimate(const Model& m, FaceId f, std::span<const UvLoop> loops) {
+    const double coarse = green_area(m, f, loops, kScreenCoarse);
+    const double fine = green_area(m, f, loops, kScreenFine);
     return AreaEstimate{fine, std::abs(fine - coarse)};
 }
 

@@ -612,6 +612,7 @@ class Checker {
                 double area;
             };
             std::vector<Info> infos;
+            std::vector<UvLoop> images;  // of the edge loops, for the area
             for (const LoopId l : face_loops(m_, f)) {
                 if (!m_.loop(l).first.valid()) {
                     continue;
@@ -653,6 +654,7 @@ class Checker {
                 }
                 const double sign = m_.face(f).same_sense ? 1.0 : -1.0;
                 infos.push_back({l, sign * signed_area(uv->points)});
+                images.push_back(std::move(*uv));
             }
             if (!usable || !any_edge_loop || infos.empty()) {
                 continue;
@@ -703,12 +705,11 @@ class Checker {
             try {
                 // Almost every face is far above the limit, which two coarse rules settle;
                 // the others get the full rule, which also gives the reported value.
-                const auto screen = face_area_estimate(m_, f, tol_);
-                if (screen &&
-                    std::abs(screen->area) - limit > kAreaScreeningMargin * screen->error) {
+                const AreaEstimate screen = face_area_estimate(m_, f, images);
+                if (std::abs(screen.area) - limit > kAreaScreeningMargin * screen.error) {
                     continue;
                 }
-                area = face_area(m_, f, tol_);
+                area = face_area(m_, f, images);
             } catch (const std::exception&) {
                 area.reset();
             }

@@ -62,6 +62,7 @@ struct MassOptions {
 /// boundary chord and the exact p-curve (or projected edge), so the trimmed domain is
 /// integrated exactly, not its polygon. r = x − reference, n the unit face normal.
 struct FaceIntegrals {
+    topology::FaceId face;                   ///< the face integrated
     double area = 0.0;                       ///< ∫ dA
     Vector3 first_moment = Vector3::Zero();  ///< ∫ r dA
     double flux = 0.0;                       ///< ∫ r·n dA (3 × the cone volume)
@@ -125,6 +126,9 @@ MassProperties shell_mass_properties(const topology::Model& model, topology::She
                                      const Tolerance& tol, const MassOptions& options = {});
 MassProperties solid_mass_properties(const topology::Model& model, topology::SolidId solid,
                                      const Tolerance& tol, const MassOptions& options = {});
+/// The solid's faces (shell by shell), as solid_mass_properties integrates them, kept.
+MassTable solid_mass_table(const topology::Model& model, topology::SolidId solid,
+                           const Tolerance& tol, const MassOptions& options = {});
 
 /// Area of one face (nullopt when its domain cannot be built).
 std::optional<double> face_area(const topology::Model& model, topology::FaceId face,

@@ -63,6 +63,11 @@ struct AreaEstimate {
 std::optional<AreaEstimate> face_area_estimate(const Model& model, FaceId face,
                                                const Tolerance& tol);
 
+/// face_area() and face_area_estimate() over the face's loops already imaged: uv_loop() of
+/// each of its edge loops in face order, every one closed and not through a pole.
+double face_area(const Model& model, FaceId face, std::span<const UvLoop> loops);
+AreaEstimate face_area_estimate(const Model& model, FaceId face, std::span<const UvLoop> loops);
+
 /// The loop of a face that geometry says is outer, for files that mark no FACE_OUTER_BOUND:
 /// the loop whose closed (u, v) polygon has the largest area. nullopt when some edge loop
 /// does not image to a closed polygon (a seamless periodic band has no outer loop) or the
