@@ -480,6 +480,8 @@ int run_complexity_files(const ComplexityCliOptions& options, bool with_info, st
         }
         if (!ok)
             rc = 1;
+        else if (with_info && !measures_complete(measures) && rc == 0)
+            rc = kExitIncomplete;
     }
     return rc;
 }

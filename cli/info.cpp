@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "brepscope/analysis/measures/bounding_box.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/kernel/curve.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
@@ -63,10 +64,6 @@ namespace {
 
 using topology::Model;
 
-// Points sampled per edge for the bounding box: the curve's ends and interior points, so
-// an arc bulging past its vertices is included (exact boxes come with the measures issue).
-constexpr int kBoxSamplesPerEdge = 9;
-
 struct Box {
     Point3 lo = Point3::Constant(std::numeric_limits<double>::infinity());
     Point3 hi = Point3::Constant(-std::numeric_limits<double>::infinity());
@@ -77,28 +74,66 @@ struct Box {
     bool empty() const { return !(lo.x() <= hi.x()); }
 };
 
-Box solid_box(const Model& m, topology::SolidId solid, const Transform& placement) {
+// The placed solid's box: the definition's tight box from the exact geometry (surface
+// interiors included: a sphere's box is not its seam's), then its corners placed. Exact for
+// the identity and for quarter-turn placements; for other rotations a box around it.
+Box solid_box(const Model& m, topology::SolidId solid, const Transform& placement,
+              const Tolerance& tol) {
     Box b;
-    for (const auto s : topology::solid_shells(m, solid)) {
-        for (const auto f : topology::shell_faces(m, s)) {
-            for (const auto e : topology::face_edges(m, f)) {
-                const topology::Edge& ed = m.edge(e);
-                b.add(placement * m.vertex(ed.start).point);
-                b.add(placement * m.vertex(ed.end).point);
-                if (!ed.curve.valid())
-                    continue;
-                const Curve& c = m.curve(ed.curve);
-                for (int i = 1; i < kBoxSamplesPerEdge - 1; ++i) {
-                    const double t = ed.range.lo + ed.range.length() * i / (kBoxSamplesPerEdge - 1);
-                    b.add(placement * point(c, t));
-                }
-            }
-        }
-    }
+    const analysis::measures::Box3 d = analysis::measures::solid_box(m, solid, tol);
+    if (d.isEmpty())
+        return b;
+    for (int k = 0; k < 8; ++k)
+        b.add(placement * d.corner(static_cast<analysis::measures::Box3::CornerType>(k)));
     return b;
 }
 
+// Area and volume of a solid: the figures when every face was measured; otherwise null,
+// the partial sums under their own keys, and the faces that are missing from them.
+std::string measures_json(const SolidMeasures& sm) {
+    std::string o;
+    if (sm.complete()) {
+        o += ", \"area\": " + json_number(sm.area);
+        o += ", \"volume\": " + json_number(sm.volume);
+    } else {
+        o += ", \"area\": null, \"area_partial\": " + json_number(sm.area);
+        o += ", \"volume\": null, \"volume_partial\": " + json_number(sm.volume);
+    }
+    o += ", \"measures_complete\": " + std::string(sm.complete() ? "true" : "false");
+    o += ", \"unmeasured_faces\": [";
+    for (std::size_t k = 0; k < sm.unmeasured.size(); ++k) {
+        const UnmeasuredFace& u = sm.unmeasured[k];
+        o += std::string(k ? ", " : "") + "{\"face\": " + std::to_string(u.face) +
+             ", \"step_id\": " + (u.step_id ? std::to_string(*u.step_id) : "null") +
+             ", \"reason\": " + json_string(u.reason) + "}";
+    }
+    return o + "]";
+}
+
+void measures_text(const SolidMeasures& sm, std::size_t faces, const std::string& unit,
+                   std::ostream& out) {
+    if (sm.complete()) {
+        out << "        area " << json_number(sm.area) << ", volume " << json_number(sm.volume)
+            << " (lengths in " << unit << ")\n";
+        return;
+    }
+    out << "        area and volume incomplete: " << sm.unmeasured.size() << " of " << faces
+        << " faces not measured (partial sums: area " << json_number(sm.area) << ", volume "
+        << json_number(sm.volume) << ", lengths in " << unit << ")\n";
+    for (const UnmeasuredFace& u : sm.unmeasured) {
+        out << "          face " << u.face;
+        if (u.step_id)
+            out << " #" << *u.step_id;
+        out << ": " << u.reason << "\n";
+    }
+}
+
 }  // namespace
+
+bool measures_complete(const ImportMeasures& m) {
+    return std::all_of(m.solids.begin(), m.solids.end(),
+                       [](const SolidMeasures& s) { return s.complete(); });
+}
 
 ImportMeasures measure_import(const step::ImportResult& r) {
     ImportMeasures out;
@@ -117,7 +152,11 @@ ImportMeasures measure_import(const step::ImportResult& r) {
             if (fi.ok())
                 out.face_areas[fi.face.index()] = fi.area;
         }
-        const SolidMeasures sm{t.total.area, t.total.volume, t.total.failed_faces.size()};
+        SolidMeasures sm{t.total.area, t.total.volume, {}};
+        for (const auto& [face, why] : t.total.failed_faces) {
+            sm.unmeasured.push_back(
+                {face.index(), r.model.source_id(topology::ref(face)), why});
+        }
         done.emplace_back(s.solid, sm);
         out.solids.push_back(sm);
     }
@@ -182,9 +221,7 @@ std::string file_json(const step::ImportResult& r, const ImportMeasures& im) {
         o += ", \"seam_edges\": " + std::to_string(c.seam_edges);
         o += ", \"degenerate_edges\": " + std::to_string(c.degenerate_edges);
         o += ", \"vertices\": " + std::to_string(c.vertices);
-        o += ", \"area\": " + json_number(measures[i].area);
-        o += ", \"volume\": " + json_number(measures[i].volume);
-        o += ", \"unmeasured_faces\": " + std::to_string(measures[i].failed_faces);
+        o += measures_json(measures[i]);
         o += ", \"surface_types\": {";
         const auto st = step::surface_type_counts(r.model, s.solid);
         for (std::size_t k = 0; k < st.size(); ++k) {
@@ -193,7 +230,7 @@ std::string file_json(const step::ImportResult& r, const ImportMeasures& im) {
             o += json_string(st[k].first) + ": " + std::to_string(st[k].second);
         }
         o += "}, \"bbox\": ";
-        const Box b = solid_box(r.model, s.solid, s.placement);
+        const Box b = solid_box(r.model, s.solid, s.placement, r.tolerance);
         if (b.empty()) {
             o += "null";
         } else {
@@ -244,11 +281,7 @@ void file_text(const step::ImportResult& r, const ImportMeasures& im, std::ostre
         out << "    [" << i << "] #" << s.step_id << " " << json_string(s.name) << ": " << c.shells
             << " shells, " << c.faces << " faces, " << c.edges << " edges (+" << c.seam_edges
             << " seam, " << c.degenerate_edges << " degenerate), " << c.vertices << " vertices\n";
-        out << "        area " << json_number(measures[i].area) << ", volume "
-            << json_number(measures[i].volume) << " (lengths in " << r.length_unit_name << ")";
-        if (measures[i].failed_faces)
-            out << ", " << measures[i].failed_faces << " faces not measured";
-        out << "\n";
+        measures_text(measures[i], c.faces, r.length_unit_name, out);
     }
     if (!r.skipped.empty()) {
         out << "  shape skipped (by type):";
@@ -289,12 +322,15 @@ int run_info(std::span<const std::string_view> args, std::ostream& out, std::ost
         if (mm)
             opt.target_length_unit_m = 1e-3;
         const step::ImportResult r = step::import_file(std::string(f), opt);
+        const ImportMeasures m = measure_import(r);
         if (json)
-            out << file_json(r) << "\n";
+            out << file_json(r, m) << "\n";
         else
-            file_text(r, out);
+            file_text(r, m, out);
         if (!r.has_brep())
             rc = 1;
+        else if (!measures_complete(m) && rc == 0)
+            rc = kExitIncomplete;
     }
     return rc;
 }

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <iosfwd>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -13,15 +15,29 @@ struct ImportResult;
 
 namespace brepscope::cli {
 
+/// Exit code of a command whose files were read but some answer of which is incomplete
+/// (a face that could not be measured): the partial figures are printed as such.
+inline constexpr int kExitIncomplete = 3;
+
 /// `brepscope info FILE... [--json] [--mm]`. Returns 0 when every file was read as a
-/// B-Rep, 1 when some file could not be, 2 on usage errors.
+/// B-Rep and measured whole, 1 when some file could not be read, 2 on usage errors,
+/// kExitIncomplete when some solid has unmeasured faces.
 int run_info(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
-/// Surface area and enclosed volume of a solid definition, with the faces that could not
-/// be integrated.
+/// A face that could not be integrated: its index, its STEP #id when it came from a file,
+/// and why.
+struct UnmeasuredFace {
+    std::size_t face = 0;
+    std::optional<std::int64_t> step_id;
+    std::string reason;
+};
+
+/// Surface area and enclosed volume of a solid definition. With a face left unmeasured the
+/// sums are partial: they are printed as such, never as the solid's area and volume.
 struct SolidMeasures {
     double area = 0.0, volume = 0.0;
-    std::size_t failed_faces = 0;
+    std::vector<UnmeasuredFace> unmeasured;
+    bool complete() const { return unmeasured.empty(); }
 };
 
 /// Per entry of the import's solids, its definition's measures (placements are rigid, so a
@@ -32,6 +48,8 @@ struct ImportMeasures {
     std::vector<double> face_areas;
 };
 ImportMeasures measure_import(const step::ImportResult& r);
+/// Every solid measured whole.
+bool measures_complete(const ImportMeasures& m);
 
 /// One file's info as `info --json` prints it (one JSON object) and as text.
 std::string file_json(const step::ImportResult& r);

@@ -31,6 +31,10 @@ commands:
                 triangle mesh of every face, with each triangle's face id
   --version     print the version
   --help        print this help
+
+exit codes: 0 done; 1 a file could not be read (or no B-Rep in it); 2 usage error;
+3 read, but some answer is incomplete (info, analyze: a face could not be measured, so
+area and volume are printed as partial sums with the faces named)
 )";
 
 }  // namespace

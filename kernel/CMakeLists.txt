@@ -5,6 +5,7 @@ brepscope_library(brepscope_kernel kernel SOURCES
   src/circle.cpp
   src/conical_surface.cpp
   src/curve.cpp
+  src/curve_join.cpp
   src/curve_projection.cpp
   src/cylindrical_surface.cpp
   src/ellipse.cpp
@@ -28,6 +29,7 @@ brepscope_library(brepscope_kernel kernel SOURCES
   src/topology/loop_geometry.cpp
   src/topology/maximal_view.cpp
   src/topology/model.cpp
+  src/topology/natural_boundary.cpp
   src/topology/pcurve.cpp
   src/topology/queries.cpp
   src/topology/validator.cpp

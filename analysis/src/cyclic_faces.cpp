@@ -42,13 +42,87 @@ bool axisymmetric_edge(const Model& m, EdgeId e, const Axis& axis, const Toleran
     return ed.degenerate || !ed.curve.valid() || is_axisymmetric(m.curve(ed.curve), axis, tol);
 }
 
-bool loop_has_seam_or_pole(const Model& m, LoopId loop) {
-    for (const auto h : topology::loop_half_edges(m, loop)) {
-        const EdgeId e = m.half_edge(h).edge;
-        if (topology::is_seam(m, e) || m.edge(e).degenerate)
-            return true;
+// A loop's boundaries as a writer without seams would write them: the runs of non-seam
+// edges between seam uses, joined end to start at common vertices into closed cycles. A
+// seam joins a band's two rims, or a rim and a feature the seam happens to run into, into
+// one loop; read without it they are separate boundaries. A loop of seams only (a whole
+// sphere) gives one empty cycle; runs that close into no cycle give nullopt.
+std::optional<std::vector<std::vector<EdgeId>>> seamless_cycles(const Model& m, LoopId loop) {
+    const std::vector<topology::HalfEdgeId> hs = topology::loop_half_edges(m, loop);
+    std::vector<std::vector<topology::HalfEdgeId>> runs;
+    std::size_t first_seam = hs.size();
+    for (std::size_t i = 0; i < hs.size(); ++i) {
+        if (topology::is_seam(m, m.half_edge(hs[i]).edge)) {
+            first_seam = i;
+            break;
+        }
     }
-    return false;
+    if (first_seam == hs.size()) {
+        return std::vector<std::vector<EdgeId>>{loop_edges(m, loop)};
+    }
+    // Runs in loop order, starting after a seam so that none wraps round the loop's start.
+    for (std::size_t k = 1; k <= hs.size(); ++k) {
+        const topology::HalfEdgeId h = hs[(first_seam + k) % hs.size()];
+        if (topology::is_seam(m, m.half_edge(h).edge)) {
+            if (!runs.empty() && !runs.back().empty())
+                runs.emplace_back();
+            continue;
+        }
+        if (runs.empty())
+            runs.emplace_back();
+        runs.back().push_back(h);
+    }
+    while (!runs.empty() && runs.back().empty())
+        runs.pop_back();
+    std::vector<std::vector<EdgeId>> cycles;
+    std::vector<bool> used(runs.size(), false);
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+        if (used[r])
+            continue;
+        used[r] = true;
+        std::vector<EdgeId> cycle;
+        const topology::VertexId start = m.start_vertex(runs[r].front());
+        std::size_t cur = r;
+        for (;;) {
+            for (const topology::HalfEdgeId h : runs[cur])
+                cycle.push_back(m.half_edge(h).edge);
+            const topology::VertexId end = m.end_vertex(runs[cur].back());
+            if (end == start)
+                break;
+            std::size_t next = runs.size();
+            for (std::size_t q = 0; q < runs.size(); ++q) {
+                if (!used[q] && m.start_vertex(runs[q].front()) == end) {
+                    next = q;
+                    break;
+                }
+            }
+            if (next == runs.size())
+                return std::nullopt;
+            used[next] = true;
+            cur = next;
+        }
+        cycles.push_back(std::move(cycle));
+    }
+    if (cycles.empty())
+        cycles.emplace_back();
+    return cycles;
+}
+
+// Whether a boundary goes round the axis (a rim) rather than enclosing a patch beside it
+// (a hole): its points cover more than half a turn about the axis.
+bool winds(const Model& m, const std::vector<EdgeId>& edges, const AxisFrame& frame) {
+    std::vector<Point3> pts;
+    for (const EdgeId e : edges)
+        edge_samples(m, e, pts);
+    std::vector<double> angles;
+    for (const Point3& p : pts)
+        angles.push_back(frame.polar_angle(p));
+    return covering_arc(std::move(angles)).span > std::numbers::pi;
+}
+
+bool has_pole(const Model& m, const std::vector<EdgeId>& edges) {
+    return std::any_of(edges.begin(), edges.end(),
+                       [&](EdgeId e) { return m.edge(e).degenerate; });
 }
 
 // A point of a closed curve that moves with it under rotation whatever its parametrisation:
@@ -90,7 +164,7 @@ FaceClass axisymmetric_class(const Model& m, FaceId face, const Axis& axis, cons
     const AxisFrame frame = AxisFrame::about(axis);
     std::size_t peripheral = 0;
     double peripheral_radius = 0.0;
-    std::vector<LoopId> features;
+    std::vector<std::vector<EdgeId>> features;  // non-axisymmetric boundaries, seams left out
     for (const LoopId l : topology::face_loops(m, face)) {
         const topology::Loop& lp = m.loop(l);
         if (!lp.first.valid()) {
@@ -101,21 +175,26 @@ FaceClass axisymmetric_class(const Model& m, FaceId face, const Axis& axis, cons
                 return FaceClass::non_axisymmetric;
             continue;
         }
-        const std::vector<EdgeId> edges = loop_edges(m, l);
-        if (std::all_of(edges.begin(), edges.end(),
-                        [&](EdgeId e) { return axisymmetric_edge(m, e, axis, tol); })) {
-            ++peripheral;
-            for (const EdgeId e : edges) {
-                if (const auto* c = m.edge(e).curve.valid()
-                                        ? std::get_if<Circle>(&m.curve(m.edge(e).curve))
-                                        : nullptr)
-                    peripheral_radius = std::max(peripheral_radius, c->radius());
-            }
-        } else if (loop_has_seam_or_pole(m, l)) {
-            // A feature crossing the periphery: the outer boundary is not axisymmetric.
+        const auto cycles = seamless_cycles(m, l);
+        if (!cycles)
             return FaceClass::non_axisymmetric;
-        } else {
-            features.push_back(l);
+        for (const std::vector<EdgeId>& edges : *cycles) {
+            if (std::all_of(edges.begin(), edges.end(),
+                            [&](EdgeId e) { return axisymmetric_edge(m, e, axis, tol); })) {
+                ++peripheral;
+                for (const EdgeId e : edges) {
+                    if (const auto* c = m.edge(e).curve.valid()
+                                            ? std::get_if<Circle>(&m.curve(m.edge(e).curve))
+                                            : nullptr)
+                        peripheral_radius = std::max(peripheral_radius, c->radius());
+                }
+            } else if (has_pole(m, edges) || (cycles->size() > 1 && winds(m, edges, frame))) {
+                // A feature reaching a pole or running round the axis (a rim that a seam
+                // joined to the rest of the loop): the outer boundary is not axisymmetric.
+                return FaceClass::non_axisymmetric;
+            } else {
+                features.push_back(edges);
+            }
         }
     }
     if (peripheral == 0)
@@ -125,9 +204,9 @@ FaceClass axisymmetric_class(const Model& m, FaceId face, const Axis& axis, cons
     if (std::holds_alternative<Plane>(s)) {
         // On a plane a feature loop may be the outer boundary (a square plate with a
         // central hole): it must lie inside a peripheral circle to be a hole.
-        for (const LoopId l : features) {
+        for (const std::vector<EdgeId>& edges : features) {
             std::vector<Point3> pts;
-            for (const EdgeId e : loop_edges(m, l))
+            for (const EdgeId e : edges)
                 edge_samples(m, e, pts);
             for (const Point3& p : pts) {
                 if (frame.radius(p) >= peripheral_radius - tol.linear())
@@ -310,6 +389,17 @@ std::vector<double> CyclicMatcher::candidate_angles(const Boundary& a, const Bou
             const RotationMatch m = rotations_between(c0, model_.curve(eb.curve), axis_, tol_);
             for (const double ang : m.angles)
                 out.push_back(ang);
+            if (m.angles.empty() && !e0->closed) {
+                // The same edge written another way (a copy's intersection curve approximated
+                // on its own, B-spline pieces the maximal view joined) has no pole-by-pole
+                // rotation: its ends give the candidates, which boundary_maps then checks.
+                for (const Point3& q : {eb.start, eb.end}) {
+                    if (same_place(e0->start, q)) {
+                        const double turn = frame.polar_angle(q) - frame.polar_angle(e0->start);
+                        out.push_back(turn < 0.0 ? turn + 2.0 * std::numbers::pi : turn);
+                    }
+                }
+            }
         }
     }
     std::sort(out.begin(), out.end());

@@ -74,7 +74,7 @@ void check_fixture(const fixtures::Fixture& fx, const Model& m, const Tolerance&
 TEST_CASE("base metrics fixtures: every catalog part, built and read back from STEP",
           "[analysis][base][fixtures]") {
     for (const fixtures::Fixture& fx : fixtures::catalog()) {
-        const Model built = fx.build();
+        const Model built = fx.build_as_imported();
         check_fixture(fx, built, Tolerance());
         const auto path = source_dir() / "fixtures" / "step" / (fx.name + ".step");
         const step::ImportResult imp = step::import_file(path);
@@ -91,7 +91,7 @@ TEST_CASE("base metrics fixtures: prisms sweep along their extrusion, between th
     for (const char* name : {"cube", "l_bracket", "holed_plate_6", "flange_7", "flange_12"}) {
         INFO(name);
         const fixtures::Fixture& fx = fixtures::fixture(name);
-        const Model m = fx.build();
+        const Model m = fx.build_as_imported();
         const BaseMetricsResult r = compute_base_metrics(m, only_solid(m));
         INFO(r.sweep.reason);
         REQUIRE(r.metrics.sweepable);

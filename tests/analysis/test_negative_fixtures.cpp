@@ -58,7 +58,7 @@ void check_expected(const fixtures::Fixture& fx, const topology::Model& m, const
 TEST_CASE("negative metrics of every fixture match its stated values", "[negative][fixtures]") {
     const Tolerance tol(1e-7, 1e-9, 1e-9);
     for (const fixtures::Fixture& fx : fixtures::catalog())
-        check_expected(fx, fx.build(), tol, "built");
+        check_expected(fx, fx.build_as_imported(), tol, "built");
 }
 
 TEST_CASE("negative metrics of every fixture's STEP file match its stated values",

@@ -129,7 +129,7 @@ TEST_CASE("every symmetry fixture: classes, groups and patterns as built", "[sym
         if (!f.expected.axis)
             continue;
         INFO(f.name);
-        const topology::Model m = f.build();
+        const topology::Model m = f.build_as_imported();
         const topology::SolidId solid = *m.solids().begin();
         check_against(f, m, solid, Tolerance{});
         ++checked;

@@ -7,4 +7,5 @@ brepscope_test(kernel_tests
     test_arc_length.cpp
     test_transforms.cpp
     test_same_geometry.cpp
+    test_curve_join.cpp
   LIBS brepscope_kernel)

@@ -141,6 +141,11 @@ Box3 face_box_sampled(const Model& m, FaceId f, const ModelSampling& sampling,
     for (const EdgeId e : face_edges(m, f)) {
         box.extend(edge_box(m, e, tol));
     }
+    for (const LoopId l : face_loops(m, f)) {
+        if (!m.loop(l).first.valid() && m.contains(m.loop(l).vertex)) {
+            box.extend(m.vertex(m.loop(l).vertex).point);  // an apex or pole bound by a point
+        }
+    }
     const FaceTriangulation tri = triangulate_face(m, f, sampling, tol);
     if (!tri.ok()) {
         return box;

@@ -973,9 +973,13 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
         return out;
     }
     shift_into_container(per, out.loops);
+    // A loop of seams only runs either way round for the same face (see seam_only_loop):
+    // the other loops decide, or same_sense when there are none.
     double total = 0.0;
     for (const DomainLoop& dl : out.loops) {
-        total += dl.signed_area;
+        if (!topology::seam_only_loop(m, dl.loop)) {
+            total += dl.signed_area;
+        }
     }
     out.normal_along_uv = total > 0.0 || (!(total < 0.0) && m.face(f).same_sense);
     return out;

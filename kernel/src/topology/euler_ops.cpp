@@ -601,4 +601,16 @@ void Model::remove_face(FaceId f) {
     faces_[f.index()].alive = false;
 }
 
+void Model::remove_vertex_loop(LoopId l) {
+    if (!contains(l)) {
+        throw TopologyError(TopologyError::Kind::invalid_reference, "no such loop", {ref(l)});
+    }
+    if (loops_[l.index()].first.valid()) {
+        throw TopologyError(TopologyError::Kind::precondition_failed, "not a vertex loop",
+                            {ref(l)});
+    }
+    loop_list_remove(l);
+    loops_[l.index()].alive = false;
+}
+
 }  // namespace brepscope::topology

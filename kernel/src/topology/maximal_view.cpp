@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "brepscope/kernel/curve_join.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/geometry_match.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
@@ -57,17 +58,78 @@ bool removable_internal(const Model& m, EdgeId e) {
     return !is_u_periodic(s) && !is_v_periodic(s);  // a bridge; on a periodic face, a seam
 }
 
-bool mergeable_edges(const Model& m, VertexId v, const Tolerance& tol) {
-    const std::vector<EdgeId> es = vertex_edges(m, v);
-    if (es.size() != 2 || es[0] == es[1]) {
+// A vertex that a maximal edge runs through: apart from seams, exactly two open edges meet
+// there, and they bound the same faces. The seams (a periodic face's seam that the writer
+// happened to run through the vertex) are conventions, not model edges; they go first,
+// when each is a bridge of its loop (removing it leaves two loops: a band face without
+// seam), so the two edges can become one.
+struct Junction {
+    EdgeId a, b;
+    std::vector<EdgeId> seams;
+};
+
+std::optional<Junction> junction_at(const Model& m, VertexId v) {
+    Junction j;
+    std::vector<EdgeId> others;
+    for (const EdgeId e : vertex_edges(m, v)) {
+        std::vector<EdgeId>& into = is_seam(m, e) ? j.seams : others;
+        if (std::find(into.begin(), into.end(), e) == into.end()) {
+            into.push_back(e);
+        }
+    }
+    if (others.size() != 2) {
+        return std::nullopt;
+    }
+    j.a = others[0];
+    j.b = others[1];
+    for (const EdgeId e : others) {
+        const Edge& ed = m.edge(e);
+        if (ed.degenerate || !ed.curve.valid() || ed.start == ed.end) {
+            return std::nullopt;
+        }
+    }
+    std::vector<FaceId> fa = edge_faces(m, j.a), fb = edge_faces(m, j.b);
+    std::sort(fa.begin(), fa.end());
+    std::sort(fb.begin(), fb.end());
+    if (fa != fb) {
+        return std::nullopt;
+    }
+    for (const EdgeId s : j.seams) {
+        const std::vector<HalfEdgeId> hs = edge_half_edges(m, s);
+        const Edge& ed = m.edge(s);
+        if (ed.start == ed.end || hs.size() != 2 ||
+            m.half_edge(hs[0]).loop != m.half_edge(hs[1]).loop ||
+            m.half_edge(hs[0]).next == hs[1] || m.half_edge(hs[1]).next == hs[0]) {
+            return std::nullopt;
+        }
+    }
+    return j;
+}
+
+// Puts the smaller-id edge of the junction on one B-spline through both edges, from its
+// far end through `v` (see join_curves), so that merge_edges can extend it over the
+// other. Their p-curves belonged to the old curves and go. False when the curves cannot
+// be joined exactly.
+bool join_at(Model& m, VertexId v, EdgeId a, EdgeId b, const Tolerance& tol) {
+    const EdgeId e1 = std::min(a, b), e2 = std::max(a, b);
+    const Edge E1 = m.edge(e1), E2 = m.edge(e2);
+    const CurvePiece pieces[2] = {
+        {&m.curve(E1.curve), E1.range, E1.end == v ? !E1.same_sense : E1.same_sense},
+        {&m.curve(E2.curve), E2.range, E2.start == v ? !E2.same_sense : E2.same_sense}};
+    const std::optional<BSplineCurve> joined = join_curves(pieces, tol);
+    if (!joined) {
         return false;
     }
-    const Edge& a = m.edge(es[0]);
-    const Edge& b = m.edge(es[1]);
-    if (a.degenerate || b.degenerate || a.start == a.end || b.start == b.end) {
-        return false;
+    Edge& ne = m.raw(e1);
+    ne.curve = m.add_curve(*joined);
+    ne.range = {0.0, E1.range.length()};
+    ne.same_sense = E1.end == v;  // runs from its far end (parameter 0) to v, or back
+    for (const EdgeId e : {e1, e2}) {
+        for (const HalfEdgeId h : edge_half_edges(m, e)) {
+            m.raw(h).pcurve = PCurveId();
+        }
     }
-    return a.curve == b.curve || same_underlying_curve(m.curve(a.curve), m.curve(b.curve), tol);
+    return true;
 }
 
 }  // namespace
@@ -138,15 +200,51 @@ MaximalView maximal_view(const Model& model, const Tolerance& tol) {
         changed = false;
         for (std::size_t i = 0; i < nv; ++i) {
             const VertexId v = VertexId::from_index(i);
-            if (!w.contains(v) || !mergeable_edges(w, v, tol)) {
+            if (!w.contains(v)) {
                 continue;
             }
-            const std::vector<EdgeId> two = vertex_edges(w, v);
+            const std::optional<Junction> j = junction_at(w, v);
+            if (!j) {
+                continue;
+            }
+            const Edge& ea = w.edge(j->a);
+            const Edge& eb = w.edge(j->b);
+            const bool same_curve = ea.curve == eb.curve ||
+                                    same_underlying_curve(w.curve(ea.curve), w.curve(eb.curve), tol);
+            // Between two faces the two edges are one intersection whatever their curves; on a
+            // sheet's free boundary they may be two sides meeting at a corner.
+            if (!same_curve && edge_faces(w, j->a).size() != 2) {
+                continue;
+            }
+            // Removing seams and re-curving an edge are undone when the merge fails.
+            const bool edits = !j->seams.empty() || !same_curve;
+            Model before = edits ? w : Model();
+            std::vector<FaceId> seam_faces;
+            const std::vector<EdgeId> two = {j->a, j->b};
             EdgeId e;
             try {
+                for (const EdgeId s : j->seams) {
+                    seam_faces.push_back(edge_faces(w, s).front());
+                    w.remove_internal_edge(s, tol);
+                }
+                if (!same_curve && !join_at(w, v, j->a, j->b, tol)) {
+                    throw TopologyError(TopologyError::Kind::precondition_failed,
+                                        "curves not joinable");
+                }
                 e = w.merge_edges(v, tol);
-            } catch (const TopologyError&) {
+            } catch (const std::exception&) {  // a topology or geometry refusal
+                if (edits) {
+                    w = std::move(before);
+                }
                 continue;
+            }
+            for (std::size_t k = 0; k < j->seams.size(); ++k) {
+                const EdgeId s = j->seams[k];
+                for (const EdgeId o : edge_group[s.index()]) {
+                    edge_owner[o.index()] = EdgeId();
+                    vanished[o.index()] = seam_faces[k];
+                }
+                edge_group[s.index()].clear();
             }
             const EdgeId gone = two[0] == e ? two[1] : two[0];
             for (const EdgeId o : edge_group[gone.index()]) {

@@ -262,6 +262,25 @@ bool is_degenerate(const Model& m, EdgeId e) {
     return m.edge(e).degenerate;
 }
 
+bool seam_only_loop(const Model& m, LoopId l) {
+    if (!m.loop(l).first.valid()) {
+        return false;
+    }
+    bool any_seam = false;
+    for (const HalfEdgeId h : loop_half_edges(m, l)) {
+        const EdgeId e = m.half_edge(h).edge;
+        if (m.edge(e).degenerate) {
+            continue;
+        }
+        const std::vector<HalfEdgeId> hs = edge_half_edges(m, e);
+        if (hs.size() != 2 || m.half_edge(hs[0]).loop != l || m.half_edge(hs[1]).loop != l) {
+            return false;
+        }
+        any_seam = true;
+    }
+    return any_seam;
+}
+
 std::size_t use_count(const Model& m, EdgeId e) {
     return edge_half_edges(m, e).size();
 }

@@ -678,6 +678,9 @@ class Checker {
             }
             bool oriented = true;
             for (std::size_t i = 0; i < infos.size(); ++i) {
+                if (seam_only_loop(m_, infos[i].loop)) {
+                    continue;  // runs either way round for the same face
+                }
                 const bool want_positive = i == outer;
                 const bool positive = infos[i].area > 0.0;
                 const bool negative = infos[i].area < 0.0;

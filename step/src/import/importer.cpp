@@ -20,6 +20,7 @@
 #include "brepscope/kernel/geometry_error.hpp"
 #include "brepscope/kernel/knot_vector.hpp"
 #include "brepscope/kernel/surface.hpp"
+#include "brepscope/kernel/topology/natural_boundary.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/kernel/topology/validator.hpp"
 #include "brepscope/step/entity.hpp"
@@ -1638,6 +1639,9 @@ void Importer::face(const Entity& e, ShellId sh, bool flip) {
             const Entity be = deref(b, "bound");
             guarded(be, [&] { add_bound(be, f, flip, bounds.size() == 1, se.index()); });
         }
+        // A whole sphere or torus bounded by a vertex loop (or by nothing) gets the seams the
+        // rest of brepscope reads; see natural_boundary.hpp.
+        topology::bound_closed_surface_face(r_.model, f, r_.tolerance);
     });
 }
 

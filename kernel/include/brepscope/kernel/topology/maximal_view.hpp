@@ -16,8 +16,13 @@ namespace brepscope::topology {
 ///   removed when it is a spur, or a bridge on a non-periodic surface; on a periodic surface
 ///   it is the merged face's seam and stays (seams are not model edges: counts() and the
 ///   metrics skip them).
-/// - Maximal edges: two edges on the same underlying curve meeting at a vertex that no other
-///   edge uses are merged, repeatedly.
+/// - Maximal edges: two edges meeting at a vertex that no other edge but seams uses, and
+///   bounding the same faces, are merged, repeatedly: an intersection curve often arrives as
+///   several pieces, of one curve or of several (B-spline pieces, a line and an arc), and an
+///   exporter's seam may run into it. Seams ending there go first (each a bridge of its
+///   loop: the face becomes a band without seam). Pieces of one underlying curve keep that
+///   curve; others are joined into one exact B-spline (join_curves), which only edges
+///   between two faces get (the free boundary of a sheet may turn a corner there).
 ///
 /// The result is a new, compacted model with maps both ways.
 struct MaximalView {

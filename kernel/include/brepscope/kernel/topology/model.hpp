@@ -257,6 +257,8 @@ class Model {
     EdgeId merge_edges(VertexId vertex, const Tolerance& tol);
     /// Removes a face, its loops and half-edges; its edges stay (possibly as free edges).
     void remove_face(FaceId face);
+    /// Removes a vertex loop from its face; the vertex stays.
+    void remove_vertex_loop(LoopId loop);
 
     // -- reading ----------------------------------------------------------------------
     const Vertex& vertex(VertexId id) const { return at(vertices_, id, "vertex"); }

@@ -54,6 +54,11 @@ std::vector<FaceId> vertex_faces(const Model& m, VertexId v);
 bool is_seam(const Model& m, EdgeId e);
 /// A degenerate edge (a pole or apex: no 3D curve, zero length).
 bool is_degenerate(const Model& m, EdgeId e);
+/// An edge loop made of seams used twice by this very loop (and degenerate edges) only: the
+/// boundary of a whole closed surface (a torus's two seams, a sphere's meridian). Both ways
+/// round it bound the same face, so its direction in (u, v) says nothing about the face's
+/// side (writers differ in it); the face's same_sense does.
+bool seam_only_loop(const Model& m, LoopId loop);
 /// Number of half-edges on an edge (2 manifold, 1 free, 0 wire, more non-manifold).
 std::size_t use_count(const Model& m, EdgeId e);
 
