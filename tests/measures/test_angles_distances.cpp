@@ -136,6 +136,66 @@ TEST_CASE("seams and degenerate edges are not measured") {
     CHECK(measured == 2);
 }
 
+TEST_CASE("a regular B-spline face whose derivatives are shorter than the linear tolerance") {
+    // The top of the unit box on a B-spline patch of the plane z = 1 (not a product of its
+    // u and v curves, so Suv is not zero), with v running over [0, 5000]: |Sv| is about
+    // 3e-4 per unit of v, below the linear tolerance of 1e-3, but no iso-line of the patch
+    // collapses and every point of it is regular. The face is the same square whatever its
+    // parametrisation: every angle is 90. (nist_ftc_07's AP242 export has the same trouble
+    // on a B-spline sliver as narrow as its tolerance.)
+    const Tolerance tol(1e-3, 1e-9, 1e-9);
+    constexpr double kLongRange = 5000.0;
+    const std::vector<double> uk = {0, 0, 0, 0, 1, 1, 1, 1};
+    const std::vector<double> vk = {0, 0, 0, 0, kLongRange, kLongRange, kLongRange, kLongRange};
+    const double xs[] = {0.0, 0.1, 0.6, 1.0};
+    const double ys[] = {0.0, 0.5, 0.7, 1.0};
+    std::vector<Point3> poles;
+    for (const double x : xs) {
+        for (const double y : ys) {
+            poles.emplace_back(-0.2 + 1.5 * x + 0.2 * x * y, -0.2 + 1.5 * y - 0.1 * x * y, 1.0);
+        }
+    }
+    const BSplineSurface patch(3, 3, uk, vk, 4, 4, poles);
+    const auto d = derivatives(Surface(patch), 0.5, 0.5 * kLongRange);
+    REQUIRE(tol.is_zero_vector(d.dv));  // what the test is about
+    Model m;
+    make_box(m, Frame(), 1, 1, 1);
+    std::size_t replaced = 0;
+    for (const FaceId f : m.faces()) {
+        const auto& pl = std::get<Plane>(m.face_surface(f));
+        const Vector3 outward = m.face(f).same_sense ? pl.normal() : Vector3(-pl.normal());
+        if (outward.z() < 0.5) {
+            continue;
+        }
+        m.raw(m.face(f).surface) = patch;  // Su x Sv is +z, outward
+        m.raw(f).same_sense = true;
+        for (const LoopId l : face_loops(m, f)) {
+            for (const HalfEdgeId h : loop_half_edges(m, l)) {
+                m.raw(h).pcurve = PCurveId();
+            }
+        }
+        ++replaced;
+    }
+    REQUIRE(replaced == 1);
+    for (const EdgeId e : m.edges()) {
+        const Edge& ed = m.edge(e);
+        for (const double frac : {0.0, 0.5, 1.0}) {
+            const auto a = dihedral_angle(m, e, ed.range.lo + frac * ed.range.length(), tol);
+            REQUIRE(a);
+            CHECK(std::abs(*a - 90.0) < kAngleEps);
+        }
+    }
+    for (const FaceId f : m.faces()) {
+        std::vector<double> a;
+        for (const LoopId l : face_loops(m, f)) {
+            for (const VertexAngle& va : loop_vertex_angles(m, l, tol)) {
+                a.push_back(va.degrees);
+            }
+        }
+        CHECK(count_near(a, 90.0) == 4);
+    }
+}
+
 TEST_CASE("lengths and perimeters") {
     Model m;
     plate_with_holes(m, random_frame(7));

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <variant>
 
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
@@ -37,10 +38,41 @@ Point2 uv_on_face(const Model& m, HalfEdgeId h, double t, const Tolerance& tol) 
     return {pr.u, pr.v};
 }
 
+// On one of the surface's singular iso-lines (within the parametric tolerance).
+bool on_singular_line(const Surface& s, double u, double v, const Tolerance& tol) {
+    for (const Singularity& sg : singularities(s, tol)) {
+        const double at = sg.iso == Singularity::Iso::u_constant ? u : v;
+        if (tol.same_parameter(at, sg.parameter)) {
+            return true;
+        }
+    }
+    return false;
+}
+
+// The surface normal as the header defines it. The analytic kinds' closed forms need no
+// derivatives; an offset surface's normal is its basis's.
+std::optional<Vector3> surface_normal(const Surface& s, double u, double v, const Tolerance& tol) {
+    if (const auto* off = std::get_if<OffsetSurface>(&s)) {
+        return surface_normal(basis(*off), u, v, tol);
+    }
+    const bool general = std::holds_alternative<BSplineSurface>(s) ||
+                         std::holds_alternative<SurfaceOfRevolution>(s) ||
+                         std::holds_alternative<SurfaceOfExtrusion>(s);
+    if (!general) {
+        return unit_normal(s, u, v, tol);
+    }
+    const SurfaceDerivatives d = first_derivatives(s, u, v);
+    const Vector3 n = d.du.cross(d.dv);
+    if (!(n.squaredNorm() > 0.0) || tol.parallel(d.du, d.dv) || on_singular_line(s, u, v, tol)) {
+        return unit_normal(s, u, v, tol);
+    }
+    return n.normalized();
+}
+
 std::optional<Vector3> face_normal(const Model& m, HalfEdgeId h, double t, const Tolerance& tol) {
     const FaceId f = face_of(m, h);
     const Point2 uv = uv_on_face(m, h, t, tol);
-    auto n = unit_normal(m.face_surface(f), uv.x(), uv.y(), tol);
+    auto n = surface_normal(m.face_surface(f), uv.x(), uv.y(), tol);
     if (n && !m.face(f).same_sense) {
         *n = -*n;
     }

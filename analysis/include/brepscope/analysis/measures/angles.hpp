@@ -33,6 +33,13 @@ namespace brepscope::analysis::measures {
 //
 // Neither is measured across a seam or a degenerate edge (nullopt), nor where a face
 // normal is undefined (a pole, an apex).
+//
+// The surface normal there is Su x Sv normalised wherever the surface is regular, however
+// short its derivatives are; only on a singular iso-line of the surface (a collapsed B-spline
+// row, a sphere's pole, a cone's apex) or where Su x Sv vanishes is it the kernel's limit
+// normal (unit_normal()). A derivative is a length per unit of parameter: at a regular point
+// of a face narrower than the linear tolerance, or of a surface with a long knot range, the
+// derivatives are shorter than that tolerance, and the point is still no pole.
 
 /// Interior angle at the end vertex of `incoming` between it and the next half-edge of its
 /// loop, in degrees.
