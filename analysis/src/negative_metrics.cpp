@@ -191,11 +191,13 @@ NegativeMetricsResult compute_negative_metrics(const Model& m, SolidId solid,
     r.small_faces = small_faces(m, faces, limit, prov, tol, lengths, r.unmeasured);
     r.close_loops = close_loops(m, faces, limit, prov, tol);
 
-    // 3.2.2: vertex angles per (face, vertex use), then dihedral angles per edge.
+    // 3.2.2: vertex angles per (face, vertex use), then dihedral angles per edge, each face
+    // facing the way its loops say.
+    const measures::FaceSides sides(m, tol);
     std::vector<SmallVertexAngle> small_angles;
     for (const FaceId f : faces) {
         for (const LoopId l : face_loops(m, f)) {
-            for (const measures::VertexAngle& a : measures::loop_vertex_angles(m, l, tol)) {
+            for (const measures::VertexAngle& a : measures::loop_vertex_angles(m, l, tol, sides)) {
                 if (!bad_angle(a.degrees))
                     continue;
                 if (a.degrees < kSmallAngleDegrees)
@@ -216,7 +218,7 @@ NegativeMetricsResult compute_negative_metrics(const Model& m, SolidId solid,
     for (const EdgeId e : edges) {
         if (!detail::model_edge(m, e))
             continue;
-        const auto d = measures::dihedral_angle(m, e, tol);
+        const auto d = measures::dihedral_angle(m, e, tol, sides);
         if (!d || !bad_angle(*d))
             continue;
         NegativeItem it;

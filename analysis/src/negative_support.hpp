@@ -66,16 +66,21 @@ inline bool model_edge(const topology::Model& m, topology::EdgeId e) {
            m.contains(m.edge(e).curve);
 }
 
-/// Dihedral angles of a model's edges, measured once each at the edge middle.
+/// Dihedral angles of a model's edges, measured once each at the edge middle, each face
+/// facing the way its loops say (measures::FaceSides).
 class DihedralCache {
   public:
     DihedralCache(const topology::Model& m, const Tolerance& tol)
-        : m_(m), tol_(tol), done_(m.edge_capacity(), false), value_(m.edge_capacity()) {}
+        : m_(m),
+          tol_(tol),
+          sides_(m, tol),
+          done_(m.edge_capacity(), false),
+          value_(m.edge_capacity()) {}
     std::optional<double> operator()(topology::EdgeId e) {
         if (!done_[e.index()]) {
             done_[e.index()] = true;
             if (model_edge(m_, e))
-                value_[e.index()] = measures::dihedral_angle(m_, e, tol_);
+                value_[e.index()] = measures::dihedral_angle(m_, e, tol_, sides_);
         }
         return value_[e.index()];
     }
@@ -83,6 +88,7 @@ class DihedralCache {
   private:
     const topology::Model& m_;
     const Tolerance& tol_;
+    measures::FaceSides sides_;
     std::vector<bool> done_;
     std::vector<std::optional<double>> value_;
 };

@@ -143,6 +143,28 @@ TEST_CASE("negative metrics: a wedge with a 15 degree edge has three bad angles"
     }
 }
 
+TEST_CASE("negative metrics: a face whose same_sense is written against its loops", "[negative]") {
+    // A rounded corner: the cylinder meets both flat sides tangentially (180 degrees). An
+    // exporter writes the cylinder's same_sense flag the wrong way round (nist_ctc_02's first
+    // AP242 export does on a few faces); its loops, which the neighbouring faces share, still
+    // say which way it faces. Read by the flag, both tangent edges would be knife edges of 0
+    // or 360 degrees.
+    Model m;
+    const ProfileLoop loops[] = {rounded_rectangle(10, 6, 2, {1})};
+    make_extrusion(m, tilted(), loops, 3.0);
+    std::size_t flipped = 0;
+    for (const FaceId f : m.faces()) {
+        if (std::holds_alternative<CylindricalSurface>(m.face_surface(f))) {
+            m.raw(f).same_sense = !m.face(f).same_sense;
+            ++flipped;
+        }
+    }
+    REQUIRE(flipped == 1);
+    const auto r = negative_of(m, 2.0, false);
+    CHECK(r.bad_angles.empty());
+    CHECK(r.tangential_intersections.empty());
+}
+
 TEST_CASE("negative metrics: two holes closer than size/5 make one close loop per face",
           "[negative]") {
     Model m;

@@ -96,6 +96,45 @@ TEST_CASE("cylinder meeting planes tangentially: 180") {
     }
 }
 
+TEST_CASE("a face whose same_sense is written against its loops: the loops decide") {
+    // The slot's half-cylinder with its flag flipped: its loops still run counter-clockwise
+    // about the outward normal, and FaceSides reads that; the flag alone makes both tangent
+    // edges knife edges and the cylinder's corners 270.
+    Model m;
+    slot(m, random_frame(3));
+    const Tolerance tol;
+    std::size_t flipped = 0;
+    for (const FaceId f : m.faces()) {
+        if (std::holds_alternative<CylindricalSurface>(m.face_surface(f))) {
+            m.raw(f).same_sense = !m.face(f).same_sense;
+            ++flipped;
+        }
+    }
+    REQUIRE(flipped == 1);
+    const FaceSides by_loops(m, tol);
+    std::vector<double> d, as_written;
+    for (const EdgeId e : m.edges()) {
+        d.push_back(dihedral_angle(m, e, tol, by_loops).value());
+        as_written.push_back(dihedral_angle(m, e, tol).value());
+    }
+    CHECK(count_near(d, 180.0) == 2);
+    CHECK(count_near(d, 90.0) == d.size() - 2);
+    CHECK(count_near(as_written, 180.0) == 0);
+    for (const FaceId f : m.faces()) {
+        const bool cylinder = std::holds_alternative<CylindricalSurface>(m.face_surface(f));
+        CHECK(by_loops.along_surface_normal(m, f) == (cylinder != m.face(f).same_sense));
+        if (cylinder) {
+            std::vector<double> a;
+            for (const LoopId l : face_loops(m, f)) {
+                for (const VertexAngle& va : loop_vertex_angles(m, l, tol, by_loops)) {
+                    a.push_back(va.degrees);
+                }
+            }
+            CHECK(count_near(a, 90.0) == 4);
+        }
+    }
+}
+
 TEST_CASE("wedge with a 15-degree edge: a bad angle") {
     Model m;
     wedge(m, random_frame(4), 15.0);

@@ -4,6 +4,8 @@
 #include <numbers>
 #include <variant>
 
+#include "brepscope/analysis/measures/face_domain.hpp"
+#include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 
@@ -69,11 +71,12 @@ std::optional<Vector3> surface_normal(const Surface& s, double u, double v, cons
     return n.normalized();
 }
 
-std::optional<Vector3> face_normal(const Model& m, HalfEdgeId h, double t, const Tolerance& tol) {
+std::optional<Vector3> face_normal(const Model& m, HalfEdgeId h, double t, const Tolerance& tol,
+                                   const FaceSides& sides) {
     const FaceId f = face_of(m, h);
     const Point2 uv = uv_on_face(m, h, t, tol);
     auto n = surface_normal(m.face_surface(f), uv.x(), uv.y(), tol);
-    if (n && !m.face(f).same_sense) {
+    if (n && !sides.along_surface_normal(m, f)) {
         *n = -*n;
     }
     return n;
@@ -100,17 +103,44 @@ Vector3 in_plane(const Vector3& v, const Vector3& n) {
 
 }  // namespace
 
-std::optional<double> vertex_angle(const Model& m, HalfEdgeId in, const Tolerance& tol) {
-    return vertex_angle(m, in, m.half_edge(in).next, tol);
+FaceSides::FaceSides(const Model& m, const Tolerance& tol)
+    : model_(&m), tol_(tol), side_(m.face_capacity(), 0) {}
+
+bool FaceSides::along_surface_normal(const Model& m, FaceId f) const {
+    if (model_ == nullptr || f.index() >= side_.size()) {
+        return m.face(f).same_sense;
+    }
+    std::int8_t& side = side_[f.index()];
+    if (side == 0) {
+        // The edges sampled as the mass properties sample them for the same decision
+        // (MassOptions::orient_by_loops), so both read a face the same way.
+        const MassOptions mass;
+        if (!(chordal_deviation_ > 0.0)) {
+            chordal_deviation_ = mass.relative_chordal_deviation * model_size(*model_);
+        }
+        TessellationOptions topt = mass.tessellation;
+        topt.chordal_deviation = chordal_deviation_;
+        const std::vector<EdgeId> edges = face_edges(*model_, f);
+        const ModelSampling sampling = sample_edges(*model_, tol_, topt, edges);
+        const FaceDomain dom = face_domain(*model_, f, sampling, tol_);
+        const bool along = dom.ok() ? dom.normal_along_uv : model_->face(f).same_sense;
+        side = along ? 1 : -1;
+    }
+    return side > 0;
+}
+
+std::optional<double> vertex_angle(const Model& m, HalfEdgeId in, const Tolerance& tol,
+                                   const FaceSides& sides) {
+    return vertex_angle(m, in, m.half_edge(in).next, tol, sides);
 }
 
 std::optional<double> vertex_angle(const Model& m, HalfEdgeId in, HalfEdgeId out,
-                                   const Tolerance& tol) {
+                                   const Tolerance& tol, const FaceSides& sides) {
     if (!m.contains(out) || skipped(m, m.half_edge(in).edge) || skipped(m, m.half_edge(out).edge)) {
         return std::nullopt;
     }
     const double t_in = m.end_parameter(in), t_out = m.start_parameter(out);
-    const auto n = face_normal(m, out, t_out, tol);
+    const auto n = face_normal(m, out, t_out, tol, sides);
     if (!n) {
         return std::nullopt;
     }
@@ -138,17 +168,19 @@ std::optional<double> vertex_angle(const Model& m, HalfEdgeId in, HalfEdgeId out
     return ang * kRadToDeg;
 }
 
-std::vector<VertexAngle> loop_vertex_angles(const Model& m, LoopId l, const Tolerance& tol) {
+std::vector<VertexAngle> loop_vertex_angles(const Model& m, LoopId l, const Tolerance& tol,
+                                            const FaceSides& sides) {
     std::vector<VertexAngle> out;
     for (const HalfEdgeId h : loop_half_edges(m, l)) {
-        if (const auto a = vertex_angle(m, h, tol)) {
+        if (const auto a = vertex_angle(m, h, tol, sides)) {
             out.push_back({h, m.half_edge(h).next, m.end_vertex(h), *a});
         }
     }
     return out;
 }
 
-std::optional<double> dihedral_angle(const Model& m, EdgeId e, double t, const Tolerance& tol) {
+std::optional<double> dihedral_angle(const Model& m, EdgeId e, double t, const Tolerance& tol,
+                                     const FaceSides& sides) {
     if (skipped(m, e)) {
         return std::nullopt;
     }
@@ -156,8 +188,8 @@ std::optional<double> dihedral_angle(const Model& m, EdgeId e, double t, const T
     if (hs.size() != 2) {
         return std::nullopt;
     }
-    const auto n1 = face_normal(m, hs[0], t, tol);
-    const auto n2 = face_normal(m, hs[1], t, tol);
+    const auto n1 = face_normal(m, hs[0], t, tol, sides);
+    const auto n2 = face_normal(m, hs[1], t, tol, sides);
     if (!n1 || !n2) {
         return std::nullopt;
     }
@@ -171,9 +203,10 @@ std::optional<double> dihedral_angle(const Model& m, EdgeId e, double t, const T
     return ccw_angle(d1, d2, axis) * kRadToDeg;
 }
 
-std::optional<double> dihedral_angle(const Model& m, EdgeId e, const Tolerance& tol) {
+std::optional<double> dihedral_angle(const Model& m, EdgeId e, const Tolerance& tol,
+                                     const FaceSides& sides) {
     const Edge& ed = m.edge(e);
-    return dihedral_angle(m, e, 0.5 * (ed.range.lo + ed.range.hi), tol);
+    return dihedral_angle(m, e, 0.5 * (ed.range.lo + ed.range.hi), tol, sides);
 }
 
 }  // namespace brepscope::analysis::measures

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -34,21 +35,47 @@ namespace brepscope::analysis::measures {
 // Neither is measured across a seam or a degenerate edge (nullopt), nor where a face
 // normal is undefined (a pole, an apex).
 //
-// The surface normal there is Su x Sv normalised wherever the surface is regular, however
-// short its derivatives are; only on a singular iso-line of the surface (a collapsed B-spline
-// row, a sphere's pole, a cone's apex) or where Su x Sv vanishes is it the kernel's limit
-// normal (unit_normal()). A derivative is a length per unit of parameter: at a regular point
-// of a face narrower than the linear tolerance, or of a surface with a long knot range, the
-// derivatives are shorter than that tolerance, and the point is still no pole.
+// The outward face normal is the surface normal or its opposite, as the FaceSides argument
+// says (by default, each face's same_sense flag as written). The surface normal is Su x Sv
+// normalised wherever the surface is regular, however short its derivatives are; only on a
+// singular iso-line of the surface (a collapsed B-spline row, a sphere's pole, a cone's apex)
+// or where Su x Sv vanishes is it the kernel's limit normal (unit_normal()). A derivative is
+// a length per unit of parameter: at a regular point of a face narrower than the linear
+// tolerance, or of a surface with a long knot range, the derivatives are shorter than that
+// tolerance, and the point is still no pole.
+
+/// Which way each face's outward normal points: along the surface normal Su x Sv or against
+/// it. Default-constructed, every face's same_sense flag decides, as written. Constructed
+/// for a model, each face's loops decide (FaceDomain::normal_along_uv: counter-clockwise in
+/// (u, v) means along): the loops are shared with the neighbouring faces and run opposite
+/// ways along every edge, while an exporter occasionally writes a face's same_sense against
+/// them; Open CASCADE's shell fixing orients such a face by its loops too. A face whose
+/// (u, v) domain cannot be built keeps its flag. Each face is measured on first use, from a
+/// sampling of its own edges, and kept (so one object is not for concurrent use).
+class FaceSides {
+  public:
+    FaceSides() = default;
+    FaceSides(const topology::Model& model, const Tolerance& tol);
+    /// Whether face f of `model` (the model given at construction, if one was) points along
+    /// Su x Sv.
+    bool along_surface_normal(const topology::Model& model, topology::FaceId f) const;
+
+  private:
+    const topology::Model* model_ = nullptr;
+    Tolerance tol_;
+    mutable double chordal_deviation_ = 0.0;  ///< of the edge sampling; 0: not resolved yet
+    mutable std::vector<std::int8_t> side_;   ///< by face index: 0 unknown, +1 along, -1 against
+};
 
 /// Interior angle at the end vertex of `incoming` between it and the next half-edge of its
 /// loop, in degrees.
 std::optional<double> vertex_angle(const topology::Model& model, topology::HalfEdgeId incoming,
-                                   const Tolerance& tol);
+                                   const Tolerance& tol, const FaceSides& sides = {});
 /// The same angle between `incoming` and any half-edge `outgoing` of the same face leaving
 /// its end vertex (the sweep detection joins loop pieces across a seam this way).
 std::optional<double> vertex_angle(const topology::Model& model, topology::HalfEdgeId incoming,
-                                   topology::HalfEdgeId outgoing, const Tolerance& tol);
+                                   topology::HalfEdgeId outgoing, const Tolerance& tol,
+                                   const FaceSides& sides = {});
 
 struct VertexAngle {
     topology::HalfEdgeId incoming, outgoing;
@@ -57,13 +84,13 @@ struct VertexAngle {
 };
 /// Every measurable vertex angle of a loop, in loop order.
 std::vector<VertexAngle> loop_vertex_angles(const topology::Model& model, topology::LoopId loop,
-                                            const Tolerance& tol);
+                                            const Tolerance& tol, const FaceSides& sides = {});
 
 /// Dihedral angle of a manifold edge at edge-curve parameter t, in degrees.
 std::optional<double> dihedral_angle(const topology::Model& model, topology::EdgeId edge, double t,
-                                     const Tolerance& tol);
+                                     const Tolerance& tol, const FaceSides& sides = {});
 /// At the middle of the edge's range (where the complexity paper measures bad angles).
 std::optional<double> dihedral_angle(const topology::Model& model, topology::EdgeId edge,
-                                     const Tolerance& tol);
+                                     const Tolerance& tol, const FaceSides& sides = {});
 
 }  // namespace brepscope::analysis::measures
