@@ -145,10 +145,9 @@ TEST_CASE("negative metrics: a wedge with a 15 degree edge has three bad angles"
 
 TEST_CASE("negative metrics: a face whose same_sense is written against its loops", "[negative]") {
     // A rounded corner: the cylinder meets both flat sides tangentially (180 degrees). An
-    // exporter writes the cylinder's same_sense flag the wrong way round (nist_ctc_02's first
-    // AP242 export does on a few faces); its loops, which the neighbouring faces share, still
-    // say which way it faces. Read by the flag, both tangent edges would be knife edges of 0
-    // or 360 degrees.
+    // exporter writes the cylinder's same_sense flag the wrong way round; its loops, which the
+    // neighbouring faces share, still say which way it faces. Read by the flag, both tangent edges
+    // would be knife edges of 0 or 360 degrees.
     Model m;
     const ProfileLoop loops[] = {rounded_rectangle(10, 6, 2, {1})};
     make_extrusion(m, tilted(), loops, 3.0);
@@ -163,6 +162,31 @@ TEST_CASE("negative metrics: a face whose same_sense is written against its loop
     const auto r = negative_of(m, 2.0, false);
     CHECK(r.bad_angles.empty());
     CHECK(r.tangential_intersections.empty());
+}
+
+TEST_CASE("negative metrics: a pointed cone's side has 4A/P of twice its slant height",
+          "[negative]") {
+    // Radius 1, height 1: the side's area is pi r s and its boundary the base circle, 2 pi r
+    // (the seam and the apex are not boundary), so 4A/P = 2s = 2 sqrt(2); the base disk's is
+    // 2. Counting the seam's two uses in P (as a count on a model with seams might) would
+    // give 4 pi r s / (2 pi r + 2 s) = 1.95 and make the side small at a limit of 2.4.
+    Model m;
+    make_cone(m, tilted(), 1.0, 0.0, 1.0);
+    const double slant = std::sqrt(2.0);
+    for (const bool maximal : {false, true}) {
+        INFO("maximal " << maximal);
+        const auto at_2_4 = negative_of(m, 5.0 * 2.4, maximal);
+        REQUIRE(at_2_4.small_faces.size() == 1);
+        CHECK(*at_2_4.small_faces[0].value == Approx(2.0).epsilon(1e-6));
+        const auto at_side = negative_of(m, 5.0 * 2.0 * slant, maximal);
+        REQUIRE(at_side.small_faces.size() == 2);
+        std::vector<double> rh;
+        for (const auto& it : at_side.small_faces)
+            rh.push_back(*it.value);
+        std::sort(rh.begin(), rh.end());
+        CHECK(rh[0] == Approx(2.0).epsilon(1e-6));
+        CHECK(rh[1] == Approx(2.0 * slant).epsilon(1e-6));
+    }
 }
 
 TEST_CASE("negative metrics: two holes closer than size/5 make one close loop per face",

@@ -4,4 +4,5 @@ brepscope_test(measures_tests
     test_tessellation.cpp
     test_angles_distances.cpp
     test_corpus.cpp
+    test_bad_angles_corpus.cpp
   LIBS brepscope_analysis brepscope_step)

@@ -180,8 +180,8 @@ TEST_CASE("a regular B-spline face whose derivatives are shorter than the linear
     // u and v curves, so Suv is not zero), with v running over [0, 5000]: |Sv| is about
     // 3e-4 per unit of v, below the linear tolerance of 1e-3, but no iso-line of the patch
     // collapses and every point of it is regular. The face is the same square whatever its
-    // parametrisation: every angle is 90. (nist_ftc_07's AP242 export has the same trouble
-    // on a B-spline sliver as narrow as its tolerance.)
+    // parametrisation: every angle is 90. (A B-spline sliver as narrow as the tolerance has
+    // the same short derivatives.)
     const Tolerance tol(1e-3, 1e-9, 1e-9);
     constexpr double kLongRange = 5000.0;
     const std::vector<double> uk = {0, 0, 0, 0, 1, 1, 1, 1};
@@ -233,6 +233,50 @@ TEST_CASE("a regular B-spline face whose derivatives are shorter than the linear
         }
         CHECK(count_near(a, 90.0) == 4);
     }
+}
+
+TEST_CASE("a corner at a sphere's pole, with no degenerate edge there, is measured") {
+    // A spherical triangle: down the meridian at longitude 0 from the north pole, east along
+    // the equator to longitude alpha, up that meridian back to the pole. The loop passes
+    // through the pole vertex, as some exporters write sphere corners; the corner there is the
+    // angle between the two meridian planes, alpha, a bad angle. (A healer that puts a
+    // degenerate edge at such a pole hides the corner: no angle is measured across a
+    // degenerate edge.)
+    constexpr double kAlphaDegrees = 18.6989828041808;
+    const double alpha = kAlphaDegrees * kPi / 180.0;
+    const double r = 5.0;
+    const Frame f = random_frame(8);
+    const Vector3 x = f.x(), y = f.y(), z = f.z();
+    const Vector3 xa = std::cos(alpha) * x + std::sin(alpha) * y;
+    Model m;
+    const ShellId shell = m.add_shell(SolidId(), false);
+    const SurfaceId sphere = m.add_surface(SphericalSurface(f, r));
+    const VertexId pole = m.add_vertex(f.origin() + r * z);
+    const VertexId e0 = m.add_vertex(f.origin() + r * x);
+    const VertexId ea = m.add_vertex(f.origin() + r * xa);
+    // Meridians: Circle(Frame(o, n, d), r) is o + r (cos t d + sin t (n x d)), so n = d x z
+    // puts the pole at t = pi/2.
+    const EdgeId down =
+        add_arc_edge(m, pole, e0, Circle(Frame(f.origin(), x.cross(z), x), r), 0.5 * kPi, 0.0);
+    const EdgeId east = add_arc_edge(m, e0, ea, Circle(f, r), 0.0, alpha);
+    const EdgeId up =
+        add_arc_edge(m, ea, pole, Circle(Frame(f.origin(), xa.cross(z), xa), r), 0.0, 0.5 * kPi);
+    const LoopSpec loop[] = {
+        {{{down, true, std::nullopt}, {east, true, std::nullopt}, {up, true, std::nullopt}}, true}};
+    const FaceId face = add_face_from_loops(m, shell, sphere, true, loop, Tolerance());
+    const auto a = all_vertex_angles(m, face);
+    REQUIRE(a.size() == 3);
+    CHECK(count_near(a, 90.0) == 2);
+    std::size_t at_pole = 0;
+    for (const LoopId l : face_loops(m, face)) {
+        for (const VertexAngle& va : loop_vertex_angles(m, l, Tolerance())) {
+            if (va.vertex == pole) {
+                CHECK(std::abs(va.degrees - kAlphaDegrees) < kAngleEps);
+                ++at_pole;
+            }
+        }
+    }
+    CHECK(at_pole == 1);
 }
 
 TEST_CASE("lengths and perimeters") {
