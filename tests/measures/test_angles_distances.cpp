@@ -96,6 +96,45 @@ TEST_CASE("cylinder meeting planes tangentially: 180") {
     }
 }
 
+TEST_CASE("a face whose same_sense is written against its loops: the loops decide") {
+    // The slot's half-cylinder with its flag flipped: its loops still run counter-clockwise
+    // about the outward normal, and FaceSides reads that; the flag alone makes both tangent
+    // edges knife edges and the cylinder's corners 270.
+    Model m;
+    slot(m, random_frame(3));
+    const Tolerance tol;
+    std::size_t flipped = 0;
+    for (const FaceId f : m.faces()) {
+        if (std::holds_alternative<CylindricalSurface>(m.face_surface(f))) {
+            m.raw(f).same_sense = !m.face(f).same_sense;
+            ++flipped;
+        }
+    }
+    REQUIRE(flipped == 1);
+    const FaceSides by_loops(m, tol);
+    std::vector<double> d, as_written;
+    for (const EdgeId e : m.edges()) {
+        d.push_back(dihedral_angle(m, e, tol, by_loops).value());
+        as_written.push_back(dihedral_angle(m, e, tol).value());
+    }
+    CHECK(count_near(d, 180.0) == 2);
+    CHECK(count_near(d, 90.0) == d.size() - 2);
+    CHECK(count_near(as_written, 180.0) == 0);
+    for (const FaceId f : m.faces()) {
+        const bool cylinder = std::holds_alternative<CylindricalSurface>(m.face_surface(f));
+        CHECK(by_loops.along_surface_normal(m, f) == (cylinder != m.face(f).same_sense));
+        if (cylinder) {
+            std::vector<double> a;
+            for (const LoopId l : face_loops(m, f)) {
+                for (const VertexAngle& va : loop_vertex_angles(m, l, tol, by_loops)) {
+                    a.push_back(va.degrees);
+                }
+            }
+            CHECK(count_near(a, 90.0) == 4);
+        }
+    }
+}
+
 TEST_CASE("wedge with a 15-degree edge: a bad angle") {
     Model m;
     wedge(m, random_frame(4), 15.0);
@@ -134,6 +173,110 @@ TEST_CASE("seams and degenerate edges are not measured") {
         }
     }
     CHECK(measured == 2);
+}
+
+TEST_CASE("a regular B-spline face whose derivatives are shorter than the linear tolerance") {
+    // The top of the unit box on a B-spline patch of the plane z = 1 (not a product of its
+    // u and v curves, so Suv is not zero), with v running over [0, 5000]: |Sv| is about
+    // 3e-4 per unit of v, below the linear tolerance of 1e-3, but no iso-line of the patch
+    // collapses and every point of it is regular. The face is the same square whatever its
+    // parametrisation: every angle is 90. (A B-spline sliver as narrow as the tolerance has
+    // the same short derivatives.)
+    const Tolerance tol(1e-3, 1e-9, 1e-9);
+    constexpr double kLongRange = 5000.0;
+    const std::vector<double> uk = {0, 0, 0, 0, 1, 1, 1, 1};
+    const std::vector<double> vk = {0, 0, 0, 0, kLongRange, kLongRange, kLongRange, kLongRange};
+    const double xs[] = {0.0, 0.1, 0.6, 1.0};
+    const double ys[] = {0.0, 0.5, 0.7, 1.0};
+    std::vector<Point3> poles;
+    for (const double x : xs) {
+        for (const double y : ys) {
+            poles.emplace_back(-0.2 + 1.5 * x + 0.2 * x * y, -0.2 + 1.5 * y - 0.1 * x * y, 1.0);
+        }
+    }
+    const BSplineSurface patch(3, 3, uk, vk, 4, 4, poles);
+    const auto d = derivatives(Surface(patch), 0.5, 0.5 * kLongRange);
+    REQUIRE(tol.is_zero_vector(d.dv));  // what the test is about
+    Model m;
+    make_box(m, Frame(), 1, 1, 1);
+    std::size_t replaced = 0;
+    for (const FaceId f : m.faces()) {
+        const auto& pl = std::get<Plane>(m.face_surface(f));
+        const Vector3 outward = m.face(f).same_sense ? pl.normal() : Vector3(-pl.normal());
+        if (outward.z() < 0.5) {
+            continue;
+        }
+        m.raw(m.face(f).surface) = patch;  // Su x Sv is +z, outward
+        m.raw(f).same_sense = true;
+        for (const LoopId l : face_loops(m, f)) {
+            for (const HalfEdgeId h : loop_half_edges(m, l)) {
+                m.raw(h).pcurve = PCurveId();
+            }
+        }
+        ++replaced;
+    }
+    REQUIRE(replaced == 1);
+    for (const EdgeId e : m.edges()) {
+        const Edge& ed = m.edge(e);
+        for (const double frac : {0.0, 0.5, 1.0}) {
+            const auto a = dihedral_angle(m, e, ed.range.lo + frac * ed.range.length(), tol);
+            REQUIRE(a);
+            CHECK(std::abs(*a - 90.0) < kAngleEps);
+        }
+    }
+    for (const FaceId f : m.faces()) {
+        std::vector<double> a;
+        for (const LoopId l : face_loops(m, f)) {
+            for (const VertexAngle& va : loop_vertex_angles(m, l, tol)) {
+                a.push_back(va.degrees);
+            }
+        }
+        CHECK(count_near(a, 90.0) == 4);
+    }
+}
+
+TEST_CASE("a corner at a sphere's pole, with no degenerate edge there, is measured") {
+    // A spherical triangle: down the meridian at longitude 0 from the north pole, east along
+    // the equator to longitude alpha, up that meridian back to the pole. The loop passes
+    // through the pole vertex, as some exporters write sphere corners; the corner there is the
+    // angle between the two meridian planes, alpha, a bad angle. (A healer that puts a
+    // degenerate edge at such a pole hides the corner: no angle is measured across a
+    // degenerate edge.)
+    constexpr double kAlphaDegrees = 18.6989828041808;
+    const double alpha = kAlphaDegrees * kPi / 180.0;
+    const double r = 5.0;
+    const Frame f = random_frame(8);
+    const Vector3 x = f.x(), y = f.y(), z = f.z();
+    const Vector3 xa = std::cos(alpha) * x + std::sin(alpha) * y;
+    Model m;
+    const ShellId shell = m.add_shell(SolidId(), false);
+    const SurfaceId sphere = m.add_surface(SphericalSurface(f, r));
+    const VertexId pole = m.add_vertex(f.origin() + r * z);
+    const VertexId e0 = m.add_vertex(f.origin() + r * x);
+    const VertexId ea = m.add_vertex(f.origin() + r * xa);
+    // Meridians: Circle(Frame(o, n, d), r) is o + r (cos t d + sin t (n x d)), so n = d x z
+    // puts the pole at t = pi/2.
+    const EdgeId down =
+        add_arc_edge(m, pole, e0, Circle(Frame(f.origin(), x.cross(z), x), r), 0.5 * kPi, 0.0);
+    const EdgeId east = add_arc_edge(m, e0, ea, Circle(f, r), 0.0, alpha);
+    const EdgeId up =
+        add_arc_edge(m, ea, pole, Circle(Frame(f.origin(), xa.cross(z), xa), r), 0.0, 0.5 * kPi);
+    const LoopSpec loop[] = {
+        {{{down, true, std::nullopt}, {east, true, std::nullopt}, {up, true, std::nullopt}}, true}};
+    const FaceId face = add_face_from_loops(m, shell, sphere, true, loop, Tolerance());
+    const auto a = all_vertex_angles(m, face);
+    REQUIRE(a.size() == 3);
+    CHECK(count_near(a, 90.0) == 2);
+    std::size_t at_pole = 0;
+    for (const LoopId l : face_loops(m, face)) {
+        for (const VertexAngle& va : loop_vertex_angles(m, l, Tolerance())) {
+            if (va.vertex == pole) {
+                CHECK(std::abs(va.degrees - kAlphaDegrees) < kAngleEps);
+                ++at_pole;
+            }
+        }
+    }
+    CHECK(at_pole == 1);
 }
 
 TEST_CASE("lengths and perimeters") {
