@@ -18,6 +18,7 @@ brepscope_library(brepscope_kernel kernel SOURCES
   src/surface.cpp
   src/surface_of_extrusion.cpp
   src/surface_of_revolution.cpp
+  src/surface_join.cpp
   src/surface_projection.cpp
   src/tolerance.cpp
   src/toroidal_surface.cpp

@@ -8,4 +8,5 @@ brepscope_test(kernel_tests
     test_transforms.cpp
     test_same_geometry.cpp
     test_curve_join.cpp
+    test_surface_join.cpp
   LIBS brepscope_kernel)

@@ -2,6 +2,8 @@
 #include <numbers>
 #include <random>
 
+#include "brepscope/kernel/nurbs_construction.hpp"
+
 #include "support.hpp"
 
 using namespace topo_test;
@@ -311,4 +313,53 @@ TEST_CASE("maximal view undoes random splits of a cylinder (property test)",
         require_same_counts(v.model, original);
         REQUIRE_VALID(v.model, kTol);
     }
+}
+
+TEST_CASE("maximal view: two B-spline pieces of one cylinder become one face",
+          "[topology][maximal]") {
+    // A sheet: the cylinder of radius 10 from 0 to 144 degrees, z in [0, 5], written as two
+    // faces on two NURBS patches cut at 60 degrees (exact circle arcs ruled up).
+    const double r = 10.0, h = 5.0, a0 = 0.0, am = std::numbers::pi / 3, a1 = 0.8 * std::numbers::pi;
+    auto at = [&](double a, double z) { return Point3(r * std::cos(a), r * std::sin(a), z); };
+    auto level = [&](double z) { return Frame(Point3(0, 0, z), Vector3::UnitZ(), Vector3::UnitX()); };
+    Model m;
+    const ShellId sh = m.add_shell(SolidId(), false);
+    const VertexId b0 = m.add_vertex(at(a0, 0)), bm = m.add_vertex(at(am, 0)),
+                   b1 = m.add_vertex(at(a1, 0)), t0 = m.add_vertex(at(a0, h)),
+                   tm = m.add_vertex(at(am, h)), t1 = m.add_vertex(at(a1, h));
+    auto arc = [&](VertexId s, VertexId e, double z, double from, double to) {
+        return m.add_edge(s, e, m.add_curve(nurbs_arc(level(z), r, from, to, kTol)), {0.0, 1.0});
+    };
+    const EdgeId low1 = arc(b0, bm, 0, a0, am), low2 = arc(bm, b1, 0, am, a1);
+    const EdgeId high1 = arc(t0, tm, h, a0, am), high2 = arc(tm, t1, h, am, a1);
+    const EdgeId up0 = add_line_edge(m, b0, t0), upm = add_line_edge(m, bm, tm),
+                 up1 = add_line_edge(m, b1, t1);
+    auto piece = [&](double from, double to) {
+        return ruled_surface(nurbs_arc(level(0), r, from, to, kTol),
+                             nurbs_arc(level(h), r, from, to, kTol), kTol);
+    };
+    const LoopSpec l1{{{low1, true, {}}, {upm, true, {}}, {high1, false, {}}, {up0, false, {}}},
+                      true};
+    const LoopSpec l2{{{low2, true, {}}, {up1, true, {}}, {high2, false, {}}, {upm, false, {}}},
+                      true};
+    const FaceId f1 = add_face_from_loops(m, sh, m.add_surface(piece(a0, am)), true,
+                                          std::span<const LoopSpec>(&l1, 1), kTol);
+    const FaceId f2 = add_face_from_loops(m, sh, m.add_surface(piece(am, a1)), true,
+                                          std::span<const LoopSpec>(&l2, 1), kTol);
+    REQUIRE_VALID(m, kTol);
+    const double area = r * a1 * h;
+    CHECK(*face_area(m, f1, kTol) + *face_area(m, f2, kTol) == Approx(area).epsilon(1e-9));
+
+    const MaximalView v = maximal_view(m, kTol);
+    REQUIRE_VALID(v.model, kTol);
+    const TopologyCounts c = counts(v.model);
+    CHECK(c.faces == 1);
+    // The cut between the pieces is gone; the sheet's free boundary keeps its arc pieces
+    // (two edges of one face, on different curves, may be a corner of a free boundary).
+    CHECK(c.model_edges == 6);
+    CHECK(c.vertices == 6);
+    CHECK_FALSE(v.edge_map[upm.index()].valid());
+    CHECK(v.face_map[f1.index()] == v.face_map[f2.index()]);
+    CHECK(v.face_origins[v.face_map[f1.index()].index()] == std::vector<FaceId>{f1, f2});
+    CHECK(*face_area(v.model, v.face_map[f1.index()], kTol) == Approx(area).epsilon(1e-9));
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "brepscope/kernel/curve_join.hpp"
+#include "brepscope/kernel/surface_join.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/geometry_match.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
@@ -22,6 +23,19 @@ std::optional<Vector3> face_normal_at(const Model& m, FaceId f, const Point3& p,
     return n;
 }
 
+// Two B-spline faces on pieces of one surface (cut along a knot line, or trimmed apart):
+// the surface holding both, with the parametrisation of the face that survives a merge
+// (the smaller id, see Model::merge_faces) kept over its part.
+std::optional<BSplineSurface> joined_pieces(const Model& m, FaceId f, FaceId g,
+                                            const Tolerance& tol) {
+    const auto* a = std::get_if<BSplineSurface>(&m.face_surface(std::min(f, g)));
+    const auto* b = std::get_if<BSplineSurface>(&m.face_surface(std::max(f, g)));
+    if (a == nullptr || b == nullptr) {
+        return std::nullopt;
+    }
+    return join_surfaces(*a, *b, tol);
+}
+
 bool mergeable_faces(const Model& m, EdgeId e, const Tolerance& tol) {
     const Edge& ed = m.edge(e);
     if (ed.degenerate || !ed.curve.valid()) {
@@ -36,7 +50,8 @@ bool mergeable_faces(const Model& m, EdgeId e, const Tolerance& tol) {
         return false;
     }
     const SurfaceId sf = m.face(f).surface, sg = m.face(g).surface;
-    if (sf != sg && !same_underlying_surface(m.surface(sf), m.surface(sg), tol)) {
+    if (sf != sg && !same_underlying_surface(m.surface(sf), m.surface(sg), tol) &&
+        !joined_pieces(m, f, g, tol)) {
         return false;
     }
     const Point3 p = point(m.curve(ed.curve), 0.5 * (ed.range.lo + ed.range.hi));
@@ -160,10 +175,21 @@ MaximalView maximal_view(const Model& model, const Tolerance& tol) {
                 continue;
             }
             const std::vector<FaceId> two = edge_faces(w, e);
+            // B-spline pieces: the survivor first moves onto the surface holding both (its
+            // own p-curves still hold there; the other face's are recomputed on it).
+            const FaceId keep = std::min(two[0], two[1]), other = std::max(two[0], two[1]);
+            const SurfaceId kept_surface = w.face(keep).surface;
+            if (kept_surface != w.face(other).surface &&
+                !same_underlying_surface(w.surface(kept_surface), w.face_surface(other), tol)) {
+                if (auto joined = joined_pieces(w, keep, other, tol)) {
+                    w.raw(keep).surface = w.add_surface(std::move(*joined));
+                }
+            }
             FaceId f;
             try {
                 f = w.merge_faces(e, tol);
             } catch (const TopologyError&) {
+                w.raw(keep).surface = kept_surface;
                 continue;
             }
             const FaceId g = two[0] == f ? two[1] : two[0];

@@ -11,7 +11,8 @@ namespace brepscope::topology {
 /// an exporter split periodic faces or edges.
 ///
 /// - Maximal faces: adjacent faces (across a manifold edge) on the same underlying surface
-///   (same_underlying_surface: same kind and geometry within tolerance, any frame) with
+///   (same_underlying_surface: same kind and geometry within tolerance, any frame; or two
+///   B-spline pieces of one surface, which join_surfaces puts back together exactly) with
 ///   agreeing face normals are merged. An edge left with both half-edges in one loop is
 ///   removed when it is a spur, or a bridge on a non-periodic surface; on a periodic surface
 ///   it is the merged face's seam and stays (seams are not model edges: counts() and the
