@@ -14,6 +14,7 @@
 //   never bought with wrong answers.
 //
 //   compare_occt [--runs N] [--no-memory] [--no-check] [FILE|DIR...]
+//   compare_occt --reference OUT.jsonl [...] FILE|DIR...   (occt_reference.cpp)
 //
 // Without files it reads every .stp / .step file of ../shared/corpus/step (or
 // BREPSCOPE_CORPUS_DIR). Built only when CMake finds Open CASCADE; nothing else needs it.
@@ -48,6 +49,7 @@
 #include "best_time.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/step/import.hpp"
+#include "occt_reference.hpp"
 
 namespace fs = std::filesystem;
 using namespace brepscope;
@@ -225,6 +227,11 @@ int usage() {
 int main(int argc, char** argv) {
     if (argc == 4 && std::strcmp(argv[1], "--child") == 0)
         return run_child(argv[2], argv[3]);
+    if (argc > 1 && std::strcmp(argv[1], "--reference-child") == 0)
+        return bench::run_reference_child(argc, argv);
+    for (int i = 1; i < argc; ++i)
+        if (std::strcmp(argv[i], "--reference") == 0)
+            return bench::run_reference(argc, argv);
 
     int runs = 3;
     bool memory = true, check = true;
