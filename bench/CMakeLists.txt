@@ -15,6 +15,23 @@ endif()
 # that the directory-wide definitions OCCT's CMake package adds stay there).
 add_subdirectory(compare_occt)
 
+# The KiCad 3D model library (6,227 files, 4 GB, about an hour of OCCT) against Open
+# CASCADE: `cmake --build --preset release --target kicad_corpus`. A target, not a test, so
+# that no ctest run starts it; -DBREPSCOPE_KICAD_CORPUS=ON also registers it as the test
+# `kicad_corpus` with the label `kicad` (`ctest --preset release -L kicad`).
+if(TARGET compare_occt AND TARGET brepscope)
+  set(brepscope_kicad_command ${PROJECT_SOURCE_DIR}/scripts/kicad-corpus --build
+                              ${PROJECT_BINARY_DIR})
+  add_custom_target(kicad_corpus COMMAND ${brepscope_kicad_command}
+                    DEPENDS brepscope compare_occt USES_TERMINAL
+                    COMMENT "KiCad library: brepscope against Open CASCADE")
+  option(BREPSCOPE_KICAD_CORPUS "Register the KiCad library comparison as a ctest test" OFF)
+  if(BREPSCOPE_KICAD_CORPUS)
+    add_test(NAME kicad_corpus COMMAND ${brepscope_kicad_command})
+    set_tests_properties(kicad_corpus PROPERTIES LABELS kicad TIMEOUT 21600)
+  endif()
+endif()
+
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
   message(STATUS "Google Benchmark not found: the bench/ suites are skipped")

@@ -1,0 +1,525 @@
+#!/usr/bin/env python3
+"""A library of STEP files (the KiCad 3D models) as a corpus: brepscope's reading of every
+file, and its comparison with Open CASCADE's (compare_occt --reference). Standard library only.
+
+  library_corpus.py run --brepscope BIN --out OURS.jsonl [--resume] [--jobs N]
+                        [--timeout S] [--memory-mb M] FILE|DIR...
+  library_corpus.py compare --ours OURS.jsonl --occt OCCT.jsonl [--report REPORT.txt]
+                        [--diffs DIFFS.jsonl] [--mesh-check MESH.jsonl]
+
+`run` reads each file with `brepscope info --json --mm` in its own process (an address-space
+limit and a wall-clock timeout: a crash or a hang is that file's record, never the end of the
+run), appends one line per file as it finishes, skips with --resume the files OURS already
+has, and rewrites OURS sorted by "file" at the end. See bench/README.md for the fields.
+
+`compare` matches solids between the two readings, compares counts, areas and volumes, and
+classifies every disagreement (bench/README.md says how).
+"""
+
+import argparse
+import json
+import math
+import os
+import resource
+import signal
+import statistics
+import sys
+import tempfile
+import time
+from collections import Counter, defaultdict
+
+# --- run ---------------------------------------------------------------------------------
+
+STEP_SUFFIXES = (".stp", ".step")
+
+
+def collect(inputs):
+    """(label, path) of every STEP file named or under a named folder, sorted by label; a
+    label is the path relative to the folder named (the files' names in the OCCT records)."""
+    jobs = []
+    for root in inputs:
+        if os.path.isdir(root):
+            for d, _, names in os.walk(root):
+                for n in names:
+                    if n.lower().endswith(STEP_SUFFIXES):
+                        p = os.path.join(d, n)
+                        jobs.append((os.path.relpath(p, root).replace(os.sep, "/"), p))
+        elif os.path.isfile(root):
+            jobs.append((root, root))
+        else:
+            sys.exit(f"library_corpus: {root}: no such file or folder")
+    return sorted(jobs)
+
+
+def read_records(path):
+    """Records of a JSON-lines file by "file"; lines cut short by a killed run are ignored."""
+    out = {}
+    if not os.path.exists(path):
+        return out
+    with open(path, encoding="utf-8") as f:
+        for line in f:
+            try:
+                r = json.loads(line)
+            except ValueError:
+                continue
+            if isinstance(r, dict) and "file" in r:
+                out[r["file"]] = r
+    return out
+
+
+def write_sorted(path, records):
+    tmp = path + ".tmp"
+    with open(tmp, "w", encoding="utf-8") as f:
+        for k in sorted(records):
+            f.write(json.dumps(records[k], sort_keys=False) + "\n")
+    os.replace(tmp, path)
+
+
+class Child:
+    def __init__(self, label, path, argv, memory_bytes):
+        self.label, self.path = label, path
+        self.out = tempfile.TemporaryFile()
+        self.err = tempfile.TemporaryFile()
+        self.start = time.monotonic()
+        self.timed_out = False
+        # fork + exec by hand rather than subprocess: wait4 gives the child's CPU time and
+        # peak memory, and this process has no threads, so the child may set its limit
+        # between fork and exec safely.
+        pid = os.fork()
+        if pid == 0:
+            try:
+                if memory_bytes:
+                    resource.setrlimit(resource.RLIMIT_AS, (memory_bytes, memory_bytes))
+                null = os.open(os.devnull, os.O_RDONLY)
+                os.dup2(null, 0)
+                os.dup2(self.out.fileno(), 1)
+                os.dup2(self.err.fileno(), 2)
+                os.execv(argv[0], argv)
+            finally:
+                os._exit(127)
+        self.pid = pid
+
+    def record(self, status, usage):
+        seconds = time.monotonic() - self.start
+        self.out.seek(0)
+        self.err.seek(0)
+        stdout = self.out.read().decode("utf-8", "replace")
+        stderr = self.err.read().decode("utf-8", "replace")
+        self.out.close()
+        self.err.close()
+        rec = {"file": self.label}
+        info = None
+        try:
+            info = json.loads(stdout) if stdout.strip() else None
+        except ValueError:
+            info = None
+        if self.timed_out:
+            rec["status"] = "timeout"
+        elif os.WIFSIGNALED(status):
+            rec["status"] = "crash"
+            rec["signal"] = os.WTERMSIG(status)
+        elif os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0 and info is not None:
+            rec["status"] = "ok"
+        else:
+            rec["status"] = "error"
+        rec["exit_code"] = os.WEXITSTATUS(status) if os.WIFEXITED(status) else None
+        rec["seconds"] = round(seconds, 4)
+        rec["cpu_seconds"] = round(usage.ru_utime + usage.ru_stime, 4)
+        rec["max_rss_mb"] = round(usage.ru_maxrss / 1024.0, 1)
+        if stderr.strip() and rec["status"] != "ok":
+            rec["stderr"] = stderr[-2000:]
+        rec["info"] = info
+        return rec
+
+
+def cmd_run(a):
+    if not os.access(a.brepscope, os.X_OK):
+        sys.exit(f"library_corpus: {a.brepscope} is not an executable")
+    binary = os.path.abspath(a.brepscope)
+    jobs = collect(a.inputs)
+    done = read_records(a.out) if a.resume else {}
+    todo = [j for j in jobs if j[0] not in done]
+    print(f"library_corpus run: {len(jobs)} files, {len(jobs) - len(todo)} already in {a.out},"
+          f" {len(todo)} to read", file=sys.stderr)
+    mode = "a" if a.resume else "w"
+    memory = a.memory_mb * 1024 * 1024 if a.memory_mb > 0 else 0
+    states = Counter()
+    t0 = time.monotonic()
+    with open(a.out, mode, encoding="utf-8") as out:
+        if a.resume and out.tell() > 0:
+            out.write("\n")  # a record cut short must not swallow the next one
+        running = []
+        nxt = 0
+        n = 0
+        while nxt < len(todo) or running:
+            while nxt < len(todo) and len(running) < a.jobs:
+                label, path = todo[nxt]
+                nxt += 1
+                running.append(Child(label, path, [binary, "info", "--json", "--mm", path],
+                                     memory))
+            time.sleep(0.005)
+            for c in list(running):
+                pid, status, usage = os.wait4(c.pid, os.WNOHANG)
+                if pid == 0:
+                    if not c.timed_out and time.monotonic() - c.start > a.timeout:
+                        os.kill(c.pid, signal.SIGKILL)
+                        c.timed_out = True
+                    continue
+                rec = c.record(status, usage)
+                out.write(json.dumps(rec) + "\n")
+                out.flush()
+                running.remove(c)
+                n += 1
+                states[rec["status"]] += 1
+                if n % 100 == 0 or rec["status"] != "ok":
+                    print(f"[{n}/{len(todo)} {time.monotonic() - t0:.0f} s] {c.label}: "
+                          f"{rec['status']} {rec['seconds']:.2f} s", file=sys.stderr)
+    write_sorted(a.out, read_records(a.out))
+    print(f"library_corpus run: {dict(states)} (this run); {a.out} sorted", file=sys.stderr)
+
+
+# --- compare -------------------------------------------------------------------------------
+
+# Relative agreement asked of area and volume: both sides integrate the exact geometry to
+# 1e-9 (OCCT, adaptive) and 1e-10 (brepscope's measures), so beyond 1e-6 the shapes or
+# the integrals differ, not round-off.
+REL_TOL = 1e-6
+# The triangulated integrals (compare_occt --reference --mesh 1e-4) are a coarse third
+# opinion: they decide between the two exact answers only when these are this far apart and
+# the mesh is at least ten times closer to one of them.
+MESH_DECISIVE = 1e-3
+
+
+def rel(a, b):
+    if a is None or b is None:
+        return math.inf
+    s = max(abs(a), abs(b))
+    return abs(a - b) / s if s > 0 else 0.0
+
+
+def unmeasured(s):
+    """How many faces brepscope could not measure in solid s, and their names if given:
+    `unmeasured_faces` is a count today, and may become a list of named faces."""
+    v = s.get("unmeasured_faces", 0)
+    if isinstance(v, list):
+        return len(v), v
+    return int(v or 0), []
+
+
+def our_measures(s):
+    """(area, volume, partial): with unmeasured faces the totals may be null with the sum
+    over the measured faces in area_partial / volume_partial."""
+    area, volume = s.get("area"), s.get("volume")
+    partial = False
+    if area is None and s.get("area_partial") is not None:
+        area, partial = s["area_partial"], True
+    if volume is None and s.get("volume_partial") is not None:
+        volume, partial = s["volume_partial"], True
+    if unmeasured(s)[0]:
+        partial = True
+    return area, volume, partial
+
+
+def centre(b):
+    if not b:
+        return None
+    return [(b[i] + b[i + 3]) / 2 for i in range(3)]
+
+
+def match_cost(o, s):
+    """How unlike OCCT's solid o and our solid s are: relative volume and area differences,
+    the distance of their box centres against the size of the box, and a small term for the
+    face count (topology is what is being compared, so it only breaks ties)."""
+    area, volume, _ = our_measures(s)
+    c = min(rel(o.get("volume"), volume), 1.0) + min(rel(o.get("area"), area), 1.0)
+    co, cs = centre(o.get("bbox")), centre(s.get("bbox"))
+    if co and cs:
+        b = o["bbox"]
+        size = max(b[3] - b[0], b[4] - b[1], b[5] - b[2], 1e-9)
+        c += min(math.dist(co, cs) / size, 1.0)
+    c += 0.1 * abs(o["faces"] - s["faces"]) / max(o["faces"], s["faces"], 1)
+    return c
+
+
+def match_solids(occt, ours):
+    """Pairs (i_occt, i_ours) and the method: "order" when the two lists line up index by
+    index (same length, each pair alike: faces equal and volume within 1e-3), else "cost"
+    (greedy on match_cost over all pairs, cheapest first). Unpaired solids are left out."""
+    if len(occt) == len(ours) and all(
+            o["faces"] == s["faces"] and rel(o.get("volume"), our_measures(s)[1]) < 1e-3
+            for o, s in zip(occt, ours)):
+        return [(i, i) for i in range(len(occt))], "order"
+    costs = sorted((match_cost(o, s), i, j) for i, o in enumerate(occt)
+                   for j, s in enumerate(ours))
+    used_o, used_s, pairs = set(), set(), []
+    for _, i, j in costs:
+        if i not in used_o and j not in used_s:
+            pairs.append((i, j))
+            used_o.add(i)
+            used_s.add(j)
+    return sorted(pairs), "cost"
+
+
+TOPO_KEYS = ("faces", "edges", "seam_edges", "degenerate_edges", "vertices")
+
+
+def topo(s):
+    return tuple(s.get(k) for k in TOPO_KEYS)
+
+
+def classify_topology(o, s):
+    """None when F/E/V, seams and degenerate edges are all equal; else (class, reason).
+
+    `convention` is an arithmetic test, not a proof: the faces agree and the rest adds up to
+    what OCCT's shape healing does to a file. ShapeFix_Face::FixMissingSeam gives a full
+    periodic face written without a seam (a cylinder between two circles, a cone with an
+    apex vertex loop) one seam; where the seam meets a closed edge away from its vertex it
+    splits it (one more edge and one more vertex each time); where it ends at a pole or apex
+    the file did not mark with a vertex, it adds the vertex with a degenerate edge. So OCCT
+    has dS >= 0 more seams, dD >= 0 more degenerate edges and dV - dE between 0 and dD;
+    a writer that left out only the degenerate edges gives dD alone."""
+    if topo(o) == topo(s):
+        return None
+    dF = o["faces"] - s["faces"]
+    dE = o["edges"] - s["edges"]
+    dS = o["seam_edges"] - s["seam_edges"]
+    dD = o["degenerate_edges"] - s["degenerate_edges"]
+    dV = o["vertices"] - s["vertices"]
+    what = f"OCCT-ours: dF={dF} dE={dE} dS={dS} dD={dD} dV={dV}"
+    if dF != 0:
+        return "unknown", "face counts differ; " + what
+    if dE == 0 and dV == 0 and dS == 0:
+        return "convention", f"degenerate edges only (OCCT {'more' if dD > 0 else 'fewer'}); " + what
+    if dS >= 0 and dD >= 0 and dE >= 0 and 0 <= dV - dE <= dD:
+        if dS == 0:
+            return "convention", "OCCT splits closed edges (dE = dV), adds degenerate edges; " + what
+        kind = "OCCT adds seams, splitting closed edges (dE = dV)" if dV == dE else \
+            "OCCT adds seams, and pole / apex vertices with degenerate edges (dV - dE <= dD)"
+        return "convention", kind + "; " + what
+    if dS <= 0 and dD <= 0 and dE <= 0 and 0 <= dE - dV <= -dD:
+        return "convention", "OCCT drops seams (the mirror of the above); " + what
+    return "unknown", "topology differs otherwise; " + what
+
+
+def size_bucket(r):
+    if r < 1e-5:
+        return "rel < 1e-5"
+    if r < 1e-3:
+        return "1e-5 <= rel < 1e-3"
+    if r < 0.1:
+        return "1e-3 <= rel < 0.1"
+    return "rel >= 0.1"
+
+
+def mesh_verdict(o_exact, ours, mesh):
+    """With OCCT's triangulated value as a third, independent method: which exact answer it
+    sides with, or None when it does not decide."""
+    if mesh is None or o_exact is None or ours is None:
+        return None
+    d_o, d_s = rel(o_exact, mesh), rel(ours, mesh)
+    if d_s < MESH_DECISIVE and d_o > 10 * max(d_s, 1e-6):
+        return "OCCT wrong"
+    if d_o < MESH_DECISIVE and d_s > 10 * max(d_o, 1e-6):
+        return "ours wrong"
+    return None
+
+
+def has_revolution(o, s):
+    return (o.get("surface_types", {}).get("revolution", 0) > 0 or
+            s.get("surface_types", {}).get("revolution", 0) > 0)
+
+
+def classify_measures(o, s, mesh_solid):
+    """None when area and volume agree to REL_TOL; else (class, reason)."""
+    area, volume, partial = our_measures(s)
+    da, dv = rel(o.get("area"), area), rel(o.get("volume"), volume)
+    if da <= REL_TOL and dv <= REL_TOL:
+        return None
+    what = (f"area OCCT {o.get('area')} ours {area} (rel {da:.2e}); volume OCCT "
+            f"{o.get('volume')} ours {volume} (rel {dv:.2e})")
+    bucket = size_bucket(max(da, dv))
+    if partial:
+        n, names = unmeasured(s)
+        return "ours unmeasured", f"{bucket}; {n} unmeasured face(s) {names[:5]}; " + what
+    if mesh_solid is not None:
+        verdicts = set()
+        if da > REL_TOL:
+            verdicts.add(mesh_verdict(o.get("area"), area, mesh_solid.get("area_mesh")))
+        if dv > REL_TOL:
+            verdicts.add(mesh_verdict(o.get("volume"), volume, mesh_solid.get("volume_mesh")))
+        mesh_what = (f"; OCCT mesh area {mesh_solid.get('area_mesh')} volume "
+                     f"{mesh_solid.get('volume_mesh')}")
+        if len(verdicts) == 1 and None not in verdicts:
+            return verdicts.pop(), bucket + ", OCCT's triangulation decides; " + what + mesh_what
+        what += mesh_what
+    if has_revolution(o, s):
+        return "unknown", bucket + ", with surfaces of revolution; " + what
+    return "unknown", bucket + "; " + what
+
+
+def file_problem(o, r):
+    """A file-level disagreement (one side read nothing, or the solid counts differ)."""
+    info = r.get("info") or {}
+    ours_solids = info.get("solids") or []
+    if r.get("status") != "ok" and not ours_solids:
+        return f"brepscope {r.get('status')} (exit {r.get('exit_code')})"
+    if o.get("status") != "ok":
+        return f"OCCT {o.get('status')}"
+    if len(o.get("per_solid") or []) != len(ours_solids):
+        return (f"solid count: OCCT {len(o.get('per_solid') or [])}, ours {len(ours_solids)}"
+                f" (OCCT free shells {o.get('free_shells')}, ours "
+                f"{len(info.get('free_shells') or [])})")
+    return None
+
+
+def percentile(v, p):
+    if not v:
+        return float("nan")
+    v = sorted(v)
+    k = min(len(v) - 1, max(0, math.ceil(p / 100 * len(v)) - 1))
+    return v[k]
+
+
+def cmd_compare(a):
+    ours = read_records(a.ours)
+    occt = read_records(a.occt)
+    mesh = read_records(a.mesh_check) if a.mesh_check else {}
+    lines = []
+    say = lines.append
+
+    # Our side alone: states and times.
+    st = Counter(r["status"] for r in ours.values())
+    secs = [r["seconds"] for r in ours.values()]
+    say(f"brepscope: {len(ours)} files: " + ", ".join(f"{k} {v}" for k, v in sorted(st.items())))
+    if secs:
+        say(f"  seconds per file (wall, whole `info --json --mm`): median {statistics.median(secs):.3f},"
+            f" p90 {percentile(secs, 90):.3f}, p99 {percentile(secs, 99):.3f}, max {max(secs):.3f},"
+            f" total {sum(secs):.0f}")
+        for r in sorted(ours.values(), key=lambda r: -r["seconds"])[:10]:
+            say(f"    {r['seconds']:8.2f} s  {r['status']:7}  {r['file']}")
+    for r in ours.values():
+        if r["status"] != "ok":
+            say(f"  {r['status']}: {r['file']} exit {r.get('exit_code')} "
+                f"{(r.get('stderr') or '').strip()[-200:]!r}")
+    ost = Counter(r.get("status") for r in occt.values())
+    say(f"OCCT: {len(occt)} files: " + ", ".join(f"{k} {v}" for k, v in sorted(ost.items())))
+    for r in occt.values():
+        if r.get("status") != "ok":
+            say(f"  {r.get('status')}: {r['file']}")
+
+    both = sorted(set(ours) & set(occt))
+    say(f"files in both: {len(both)} (only ours {len(set(ours) - set(occt))}, only OCCT "
+        f"{len(set(occt) - set(ours))})")
+
+    diffs = []  # one dict per disagreement
+    n_solids = n_topo_eq = n_meas_eq = n_both_eq = 0
+    methods = Counter()
+    unmeasured_solids = []
+    file_level = []
+    for f in both:
+        o, r = occt[f], ours[f]
+        info = r.get("info") or {}
+        our_solids = info.get("solids") or []
+        for i, s in enumerate(our_solids):
+            n, names = unmeasured(s)
+            if n:
+                unmeasured_solids.append((f, i, n, names))
+        prob = file_problem(o, r)
+        if prob:
+            file_level.append((f, prob))
+            diffs.append({"file": f, "solid": None, "class": "file", "reason": prob})
+        osol = o.get("per_solid") or []
+        if not osol or not our_solids:
+            continue
+        pairs, method = match_solids(osol, our_solids)
+        methods[method] += 1
+        msol = (mesh.get(f) or {}).get("per_solid") or []
+        for i, j in pairs:
+            oo, ss = osol[i], our_solids[j]
+            n_solids += 1
+            t = classify_topology(oo, ss)
+            mm = msol[i] if i < len(msol) else None
+            m = classify_measures(oo, ss, mm)
+            n_topo_eq += t is None
+            n_meas_eq += m is None
+            n_both_eq += t is None and m is None
+            base = {"file": f, "occt_solid": i, "solid": j, "match": method,
+                    "occt": {k: oo.get(k) for k in TOPO_KEYS + ("area", "volume")},
+                    "ours": {k: ss.get(k) for k in TOPO_KEYS + ("area", "volume")},
+                    "surface_types_occt": oo.get("surface_types"),
+                    "surface_types_ours": ss.get("surface_types")}
+            if t:
+                diffs.append(dict(base, kind="topology", **{"class": t[0], "reason": t[1]}))
+            if m:
+                diffs.append(dict(base, kind="measures", **{"class": m[0], "reason": m[1]}))
+
+    def pct(k):
+        return f"{k} ({100.0 * k / n_solids:.2f} %)" if n_solids else "0"
+
+    say(f"solids compared: {n_solids} (files matched index by index {methods['order']}, "
+        f"re-paired by cost {methods['cost']})")
+    say(f"  F/E/V with seams and degenerate edges apart equal: {pct(n_topo_eq)}")
+    say(f"  area and volume within {REL_TOL:g} relative: {pct(n_meas_eq)}")
+    say(f"  both: {pct(n_both_eq)}")
+    say(f"solids with unmeasured faces (ours): {len(unmeasured_solids)}")
+    for f, i, n, names in unmeasured_solids[:20]:
+        say(f"    {f} solid {i}: {n} {names[:5]}")
+    say(f"file-level disagreements: {len(file_level)}")
+    for f, p in file_level[:40]:
+        say(f"    {f}: {p}")
+    groups = defaultdict(list)
+    for d in diffs:
+        if d["class"] != "file":
+            groups[(d["kind"], d["class"])].append(d)
+    for (kind, cls), ds in sorted(groups.items()):
+        say(f"{kind} / {cls}: {len(ds)} solids in {len({d['file'] for d in ds})} files")
+        by_reason = defaultdict(list)
+        for d in ds:
+            by_reason[d["reason"].split(";")[0]].append(d)
+        for reason, rs in sorted(by_reason.items(), key=lambda kv: -len(kv[1])):
+            say(f"  {len(rs):6}  {reason}")
+            seen = set()
+            for d in rs:  # examples from different files
+                if len(seen) >= a.examples or d["file"] in seen:
+                    continue
+                seen.add(d["file"])
+                types = ",".join(f"{k}:{v}" for k, v in sorted((d.get("surface_types_occt") or
+                                                                 {}).items()))
+                say(f"          e.g. {d['file']} solid {d['solid']} (OCCT {d['occt_solid']}, "
+                    f"{types}): {d['reason'].split(';', 1)[-1].strip()}")
+    text = "\n".join(lines) + "\n"
+    sys.stdout.write(text)
+    if a.report:
+        with open(a.report, "w", encoding="utf-8") as fh:
+            fh.write(text)
+    if a.diffs:
+        with open(a.diffs, "w", encoding="utf-8") as fh:
+            for d in diffs:
+                fh.write(json.dumps(d) + "\n")
+    return 0
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    sub = p.add_subparsers(dest="cmd", required=True)
+    r = sub.add_parser("run", help="brepscope info --json --mm on every file, isolated")
+    r.add_argument("--brepscope", required=True, help="the brepscope executable")
+    r.add_argument("--out", required=True, help="JSON-lines output, one record per file")
+    r.add_argument("--resume", action="store_true", help="skip files already in --out")
+    r.add_argument("--jobs", type=int, default=2)
+    r.add_argument("--timeout", type=float, default=300.0, help="seconds per file")
+    r.add_argument("--memory-mb", type=int, default=4000, help="address-space limit per file")
+    r.add_argument("inputs", nargs="+")
+    c = sub.add_parser("compare", help="brepscope against OCCT, classified")
+    c.add_argument("--ours", required=True)
+    c.add_argument("--occt", required=True)
+    c.add_argument("--mesh-check", help="compare_occt --reference --mesh records (a subset)")
+    c.add_argument("--report", help="write the summary here too")
+    c.add_argument("--diffs", help="every disagreement, one JSON line each")
+    c.add_argument("--examples", type=int, default=5, help="examples printed per class")
+    a = p.parse_args()
+    return cmd_run(a) if a.cmd == "run" else cmd_compare(a)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
