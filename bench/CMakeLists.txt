@@ -16,20 +16,18 @@ endif()
 add_subdirectory(compare_occt)
 
 # The KiCad 3D model library (6,227 files, 4 GB, about an hour of OCCT) against Open
-# CASCADE: `cmake --build --preset release --target kicad_corpus`. A target, not a test, so
-# that no ctest run starts it; -DBREPSCOPE_KICAD_CORPUS=ON also registers it as the test
-# `kicad_corpus` with the label `kicad` (`ctest --preset release -L kicad`).
+# CASCADE, never part of a default ctest run: the target `kicad_corpus`, and the same as the
+# test `kicad_corpus`, which only `ctest -C kicad -L kicad` runs (a test restricted to a
+# configuration is skipped when ctest is given none, as the presets and scripts/test do).
 if(TARGET compare_occt AND TARGET brepscope)
   set(brepscope_kicad_command ${PROJECT_SOURCE_DIR}/scripts/kicad-corpus --build
                               ${PROJECT_BINARY_DIR})
   add_custom_target(kicad_corpus COMMAND ${brepscope_kicad_command}
                     DEPENDS brepscope compare_occt USES_TERMINAL
                     COMMENT "KiCad library: brepscope against Open CASCADE")
-  option(BREPSCOPE_KICAD_CORPUS "Register the KiCad library comparison as a ctest test" OFF)
-  if(BREPSCOPE_KICAD_CORPUS)
-    add_test(NAME kicad_corpus COMMAND ${brepscope_kicad_command})
-    set_tests_properties(kicad_corpus PROPERTIES LABELS kicad TIMEOUT 21600)
-  endif()
+  enable_testing()  # the top level enables it only after this folder
+  add_test(NAME kicad_corpus CONFIGURATIONS kicad COMMAND ${brepscope_kicad_command})
+  set_tests_properties(kicad_corpus PROPERTIES LABELS kicad TIMEOUT 21600)
 endif()
 
 find_package(benchmark QUIET)
