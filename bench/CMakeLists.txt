@@ -11,6 +11,11 @@ else()
   message(STATUS "fixtures not built (BREPSCOPE_BUILD_FIXTURES=OFF): brepscope_scaling is skipped")
 endif()
 
+# Every face's area and volume share with its STEP #id, to take a disagreement apart.
+add_executable(brepscope_face_areas face_areas.cpp)
+target_link_libraries(brepscope_face_areas PRIVATE brepscope_step brepscope_analysis)
+brepscope_set_warnings(brepscope_face_areas)
+
 # Side-by-side import against Open CASCADE, only when it is installed (its own folder, so
 # that the directory-wide definitions OCCT's CMake package adds stay there).
 add_subdirectory(compare_occt)

@@ -3,13 +3,13 @@
 file, and its comparison with Open CASCADE's (compare_occt --reference). Standard library only.
 
   library_corpus.py run --brepscope BIN --out OURS.jsonl [--resume] [--jobs N]
-                        [--timeout S] [--memory-mb M] FILE|DIR...
+                        [--timeout CPU_S] [--wall-factor F] [--memory-mb M] FILE|DIR...
   library_corpus.py compare --ours OURS.jsonl --occt OCCT.jsonl [--report REPORT.txt]
                         [--diffs DIFFS.jsonl] [--mesh-check MESH.jsonl]
 
 `run` reads each file with `brepscope info --json --mm` in its own process (an address-space
-limit and a wall-clock timeout: a crash or a hang is that file's record, never the end of the
-run), appends one line per file as it finishes, skips with --resume the files OURS already
+limit, a CPU-time limit and a wall-clock one: a crash or a hang is that file's record, never
+the end of the run), appends one line per file as it finishes, skips with --resume the files OURS already
 has, and rewrites OURS sorted by "file" at the end. See bench/README.md for the fields.
 
 `compare` matches solids between the two readings, compares counts, areas and volumes, and
@@ -76,7 +76,7 @@ def write_sorted(path, records):
 
 
 class Child:
-    def __init__(self, label, path, argv, memory_bytes):
+    def __init__(self, label, path, argv, memory_bytes, cpu_seconds):
         self.label, self.path = label, path
         self.out = tempfile.TemporaryFile()
         self.err = tempfile.TemporaryFile()
@@ -90,6 +90,10 @@ class Child:
             try:
                 if memory_bytes:
                     resource.setrlimit(resource.RLIMIT_AS, (memory_bytes, memory_bytes))
+                if cpu_seconds:
+                    # SIGXCPU at the limit, SIGKILL a little later should it be caught.
+                    cpu = math.ceil(cpu_seconds)
+                    resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 5))
                 null = os.open(os.devnull, os.O_RDONLY)
                 os.dup2(null, 0)
                 os.dup2(self.out.fileno(), 1)
@@ -113,7 +117,8 @@ class Child:
             info = json.loads(stdout) if stdout.strip() else None
         except ValueError:
             info = None
-        if self.timed_out:
+        if self.timed_out or (os.WIFSIGNALED(status) and
+                              os.WTERMSIG(status) == signal.SIGXCPU):
             rec["status"] = "timeout"
         elif os.WIFSIGNALED(status):
             rec["status"] = "crash"
@@ -156,12 +161,15 @@ def cmd_run(a):
                 label, path = todo[nxt]
                 nxt += 1
                 running.append(Child(label, path, [binary, "info", "--json", "--mm", path],
-                                     memory))
+                                     memory, a.timeout))
             time.sleep(0.005)
             for c in list(running):
                 pid, status, usage = os.wait4(c.pid, os.WNOHANG)
                 if pid == 0:
-                    if not c.timed_out and time.monotonic() - c.start > a.timeout:
+                    # The CPU limit decides; the wall-clock one only catches a child that
+                    # waits without computing (on a shared machine a child may wait for a
+                    # core for longer than it computes).
+                    if not c.timed_out and time.monotonic() - c.start > a.timeout * a.wall_factor:
                         os.kill(c.pid, signal.SIGKILL)
                         c.timed_out = True
                     continue
@@ -395,8 +403,17 @@ def cmd_compare(a):
         say(f"  seconds per file (wall, whole `info --json --mm`): median {statistics.median(secs):.3f},"
             f" p90 {percentile(secs, 90):.3f}, p99 {percentile(secs, 99):.3f}, max {max(secs):.3f},"
             f" total {sum(secs):.0f}")
-        for r in sorted(ours.values(), key=lambda r: -r["seconds"])[:10]:
-            say(f"    {r['seconds']:8.2f} s  {r['status']:7}  {r['file']}")
+        cpu = [r["cpu_seconds"] for r in ours.values()]
+        say(f"  CPU seconds per file (the child's user + system): median "
+            f"{statistics.median(cpu):.3f}, p90 {percentile(cpu, 90):.3f}, p99 "
+            f"{percentile(cpu, 99):.3f}, max {max(cpu):.3f}, total {sum(cpu):.0f}")
+        rss = [r["max_rss_mb"] for r in ours.values()]
+        say(f"  peak RSS MB: median {statistics.median(rss):.1f}, max {max(rss):.1f}")
+        say("  slowest by CPU time (CPU s, wall s, faces in solids):")
+        for r in sorted(ours.values(), key=lambda r: -r["cpu_seconds"])[:10]:
+            faces = sum(s.get("faces", 0) for s in ((r.get("info") or {}).get("solids") or []))
+            say(f"    {r['cpu_seconds']:8.2f} {r['seconds']:8.2f} {faces:6}  {r['status']:7}  "
+                f"{r['file']}")
     for r in ours.values():
         if r["status"] != "ok":
             say(f"  {r['status']}: {r['file']} exit {r.get('exit_code')} "
@@ -451,7 +468,10 @@ def cmd_compare(a):
             if t:
                 diffs.append(dict(base, kind="topology", **{"class": t[0], "reason": t[1]}))
             if m:
-                diffs.append(dict(base, kind="measures", **{"class": m[0], "reason": m[1]}))
+                area, volume, _ = our_measures(ss)
+                diffs.append(dict(base, kind="measures", rel_area=rel(oo.get("area"), area),
+                                  rel_volume=rel(oo.get("volume"), volume),
+                                  **{"class": m[0], "reason": m[1]}))
 
     def pct(k):
         return f"{k} ({100.0 * k / n_solids:.2f} %)" if n_solids else "0"
@@ -507,7 +527,9 @@ def main():
     r.add_argument("--out", required=True, help="JSON-lines output, one record per file")
     r.add_argument("--resume", action="store_true", help="skip files already in --out")
     r.add_argument("--jobs", type=int, default=2)
-    r.add_argument("--timeout", type=float, default=300.0, help="seconds per file")
+    r.add_argument("--timeout", type=float, default=300.0, help="CPU seconds per file")
+    r.add_argument("--wall-factor", type=float, default=10.0,
+                   help="wall-clock limit in multiples of --timeout")
     r.add_argument("--memory-mb", type=int, default=4000, help="address-space limit per file")
     r.add_argument("inputs", nargs="+")
     c = sub.add_parser("compare", help="brepscope against OCCT, classified")

@@ -1,13 +1,16 @@
 // Open CASCADE's reading of a library of STEP files, as reference records in the schema of
 // ../shared/corpus/reference-occt.jsonl (one JSON line per file):
 //
-//   compare_occt --reference OUT.jsonl [--resume] [--timeout S] [--memory-mb M] [--jobs N]
+//   compare_occt --reference OUT.jsonl [--resume] [--timeout CPU_S] [--wall-factor F]
+//                [--memory-mb M] [--jobs N]
 //                [--eps E] [--mesh REL] [--faces] FILE|DIR...
 //
 // A folder is walked recursively; a record's "file" is its path relative to the folder named
 // on the command line (a file named directly keeps the path as given). Each file is read by
-// this program re-run as `--reference-child` in a fresh process with an address-space limit
-// and a wall-clock timeout, so that a crash, an exhausted memory or a hang inside OCCT
+// this program re-run as `--reference-child` in a fresh process with an address-space limit,
+// a CPU-time limit (--timeout) and a wall-clock one (--wall-factor times it; the CPU limit
+// is the one that decides on a shared machine, where a child may wait for a core for longer
+// than it computes), so that a crash, an exhausted memory or a hang inside OCCT
 // becomes that file's record ("status": "crash" / "timeout" / "error") and never stops a run
 // of several hours. Records are appended as they finish (a killed run loses at most the
 // files in flight) and `--resume` skips every file OUT already has; at the end OUT is
@@ -54,6 +57,9 @@
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
+#include <Transfer_TransientProcess.hxx>
+#include <XSControl_TransferReader.hxx>
+#include <XSControl_WorkSession.hxx>
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
@@ -63,6 +69,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -76,8 +83,11 @@ namespace {
 
 /// The shared reference's accuracy: BRepGProp's adaptive rule, maximal relative error.
 constexpr double kDefaultEps = 1e-9;
-/// Generous: the slowest KiCad models take OCCT tens of seconds; a hang is much longer.
+/// CPU seconds; generous: the slowest KiCad models take OCCT tens of seconds.
 constexpr double kDefaultTimeoutSeconds = 600.0;
+/// The wall-clock limit, in multiples of the CPU one: only for a child that sleeps or waits
+/// (a deadlock), since a busy one meets its CPU limit first.
+constexpr double kDefaultWallFactor = 10.0;
 /// Far above any honest import of these files (a few hundred MB), far below the machine.
 constexpr long kDefaultMemoryMb = 6000;
 /// The file descriptor a child writes its record to: its stdout and stderr go to /dev/null,
@@ -231,7 +241,11 @@ struct ChildOptions {
     bool faces = false;
 };
 
-std::string solid_record(const TopoDS_Shape& solid, const ChildOptions& opt) {
+/// The STEP #id a transferred shape came from, or 0 (a face ShapeFix made).
+using StepIdOf = std::function<long(const TopoDS_Shape&)>;
+
+std::string solid_record(const TopoDS_Shape& solid, const ChildOptions& opt,
+                         const StepIdOf& step_id) {
     TopTools_IndexedMapOfShape faces, edges, vertices, shells;
     TopExp::MapShapes(solid, TopAbs_FACE, faces);
     TopExp::MapShapes(solid, TopAbs_EDGE, edges);
@@ -281,8 +295,9 @@ std::string solid_record(const TopoDS_Shape& solid, const ChildOptions& opt) {
         for (int i = 1; i <= faces.Extent(); ++i) {
             const TopoDS_Face& f = TopoDS::Face(faces(i));
             const Integrals fe = exact_integrals(f, opt.eps);
-            o += std::string(i > 1 ? ", " : "") + "{\"type\": " + json_string(surface_kind(f)) +
-                 ", \"area\": " + json_number(fe.area);
+            o += std::string(i > 1 ? ", " : "") + "{\"step_id\": " + std::to_string(step_id(f)) +
+                 ", \"type\": " + json_string(surface_kind(f)) +
+                 ", \"area\": " + json_number(fe.area) + ", \"volume\": " + json_number(fe.volume);
             if (opt.mesh > 0.0) {
                 GProp_GProps g;
                 BRepGProp::SurfaceProperties(f, g, false, true);
@@ -358,6 +373,14 @@ std::string file_record(const std::string& path, const std::string& label,
     std::vector<TopoDS_Shape> solid_list;
     for (TopExp_Explorer ex(shape, TopAbs_SOLID); ex.More(); ex.Next())
         solid_list.push_back(ex.Current());
+    const Handle(XSControl_TransferReader) transfer = reader.WS()->TransferReader();
+    const Handle(StepData_StepModel) model = reader.StepModel();
+    const StepIdOf step_id = [&](const TopoDS_Shape& s) -> long {
+        Handle(Standard_Transient) e = transfer->EntityFromShapeResult(s, 0);
+        if (e.IsNull())
+            e = transfer->EntityFromShapeResult(s, -1);
+        return e.IsNull() ? 0 : model->IdentLabel(e);
+    };
     std::vector<std::string> per_solid;
     ChildOptions exact_only = opt;
     exact_only.mesh = 0.0;
@@ -366,10 +389,10 @@ std::string file_record(const std::string& path, const std::string& label,
         BRepMesh_IncrementalMesh mesher(shape, opt.mesh > 0.0 ? opt.mesh : 1e-3, true, kMeshAngle,
                                         false);
         for (const TopoDS_Shape& s : solid_list)
-            per_solid.push_back(solid_record(s, opt));
+            per_solid.push_back(solid_record(s, opt, step_id));
     } else {
         for (const TopoDS_Shape& s : solid_list)
-            per_solid.push_back(solid_record(s, exact_only));
+            per_solid.push_back(solid_record(s, exact_only, step_id));
     }
     o += ", \"per_solid\": [";
     for (std::size_t i = 0; i < per_solid.size(); ++i)
@@ -397,6 +420,7 @@ struct ParentOptions {
     std::string out;
     bool resume = false;
     double timeout = kDefaultTimeoutSeconds;
+    double wall_factor = kDefaultWallFactor;
     long memory_mb = kDefaultMemoryMb;
     int jobs = 1;
     ChildOptions child;
@@ -475,6 +499,12 @@ Running spawn(const Job& job, const ParentOptions& opt) {
             const rlimit lim{bytes, bytes};
             ::setrlimit(RLIMIT_AS, &lim);
         }
+        if (opt.timeout > 0) {
+            // SIGXCPU at the soft limit, SIGKILL a little later should it be caught.
+            const auto cpu = static_cast<rlim_t>(std::ceil(opt.timeout));
+            const rlimit lim{cpu, cpu + 5};
+            ::setrlimit(RLIMIT_CPU, &lim);
+        }
         ::dup2(fds[1], kRecordFd);
         const int null = ::open("/dev/null", O_RDWR);
         ::dup2(null, 0);
@@ -505,7 +535,7 @@ std::string finish(Running& r, int status, const rusage& usage, double seconds, 
     const std::string head = "{\"file\": " + json_string(r.job.label);
     while (!r.out.empty() && (r.out.back() == '\n' || r.out.back() == '\r'))
         r.out.pop_back();
-    if (r.timed_out) {
+    if (r.timed_out || (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU)) {
         state = "timeout";
         rec = head + ", \"status\": \"timeout\", \"occt_ok\": false}";
     } else if (WIFSIGNALED(status)) {
@@ -531,7 +561,8 @@ std::string finish(Running& r, int status, const rusage& usage, double seconds, 
 
 int reference_usage() {
     std::fprintf(stderr,
-                 "usage: compare_occt --reference OUT.jsonl [--resume] [--timeout S] "
+                 "usage: compare_occt --reference OUT.jsonl [--resume] [--timeout CPU_S] "
+                 "[--wall-factor F] "
                  "[--memory-mb M] [--jobs N] [--eps E] [--mesh REL] [--faces] FILE|DIR...\n");
     return 2;
 }
@@ -580,6 +611,8 @@ int run_reference(int argc, char** argv) {
             opt.resume = true;
         else if (a == "--timeout" && more)
             opt.timeout = std::atof(argv[++i]);
+        else if (a == "--wall-factor" && more)
+            opt.wall_factor = std::atof(argv[++i]);
         else if (a == "--memory-mb" && more)
             opt.memory_mb = std::atol(argv[++i]);
         else if (a == "--jobs" && more)
@@ -655,7 +688,8 @@ int run_reference(int argc, char** argv) {
                 else
                     eof = true;
             }
-            if (!eof && !r.timed_out && seconds > opt.timeout) {
+            if (!eof && !r.timed_out && opt.timeout > 0 &&
+                seconds > opt.timeout * opt.wall_factor) {
                 ::kill(r.pid, SIGKILL);
                 r.timed_out = true;
             }
