@@ -2,7 +2,7 @@
 // ../shared/corpus/reference-occt.jsonl (one JSON line per file):
 //
 //   compare_occt --reference OUT.jsonl [--resume] [--timeout CPU_S] [--wall-factor F]
-//                [--memory-mb M] [--jobs N]
+//                [--memory-mb M] [--jobs N] [--interleave]
 //                [--eps E] [--mesh REL] [--faces] FILE|DIR...
 //
 // A folder is walked recursively; a record's "file" is its path relative to the folder named
@@ -15,7 +15,9 @@
 // of several hours. Records are appended as they finish (a killed run loses at most the
 // files in flight) and `--resume` skips every file OUT already has; at the end OUT is
 // rewritten sorted by "file", one record per file, so that two complete runs give the same
-// bytes. The per-file times, which are not deterministic, go to OUT.times.tsv instead.
+// bytes. --interleave reads the folders' files round robin, so that a run stopped early
+// holds a sample of every folder. The per-file times, which are not deterministic, go to
+// OUT.times.tsv instead.
 //
 // Per solid (TopExp_Explorer order over the transferred shape, assemblies expanded):
 // distinct faces, edges (seam and degenerate edges counted apart: a seam is an edge closed
@@ -423,6 +425,7 @@ struct ParentOptions {
     double wall_factor = kDefaultWallFactor;
     long memory_mb = kDefaultMemoryMb;
     int jobs = 1;
+    bool interleave = false;
     ChildOptions child;
     std::vector<std::string> inputs;
 };
@@ -562,7 +565,7 @@ std::string finish(Running& r, int status, const rusage& usage, double seconds, 
 int reference_usage() {
     std::fprintf(stderr,
                  "usage: compare_occt --reference OUT.jsonl [--resume] [--timeout CPU_S] "
-                 "[--wall-factor F] "
+                 "[--wall-factor F] [--interleave] "
                  "[--memory-mb M] [--jobs N] [--eps E] [--mesh REL] [--faces] FILE|DIR...\n");
     return 2;
 }
@@ -623,6 +626,8 @@ int run_reference(int argc, char** argv) {
             opt.child.mesh = std::atof(argv[++i]);
         else if (a == "--faces")
             opt.child.faces = true;
+        else if (a == "--interleave")
+            opt.interleave = true;
         else if (a.starts_with("--"))
             return reference_usage();
         else
@@ -641,6 +646,19 @@ int run_reference(int argc, char** argv) {
     for (const Job& j : all)
         if (!have.contains(escaped(j.label)))
             todo.push_back(j);
+    if (opt.interleave) {
+        // Round robin over the folders (the first file of each, then the second, ...): a run
+        // stopped early has read a sample of every kind of part, not the first few kinds.
+        std::map<std::string, std::size_t> seen;
+        std::vector<std::pair<std::size_t, std::size_t>> rank;  // (index in folder, position)
+        for (std::size_t i = 0; i < todo.size(); ++i)
+            rank.emplace_back(seen[fs::path(todo[i].label).parent_path().string()]++, i);
+        std::sort(rank.begin(), rank.end());
+        std::vector<Job> ordered;
+        for (const auto& [k, i] : rank)
+            ordered.push_back(todo[i]);
+        todo = std::move(ordered);
+    }
     std::fprintf(stderr, "compare_occt --reference: %zu files, %zu already in %s, %zu to read\n",
                  all.size(), all.size() - todo.size(), opt.out.c_str(), todo.size());
 
