@@ -332,12 +332,72 @@ def mesh_verdict(o_exact, ours, mesh):
     return None
 
 
+# A face whose two areas differ by less than this (relative) is the same on both sides.
+FACE_REL = 1e-6
+# OCCT's BRepGProp on a surface of revolution with a B-spline profile can return twice the
+# true area (checked against Pappus's theorem, see bench/README.md): a ratio this close to 2.
+DOUBLING = 1e-3
+# BRepMesh at --mesh 1e-4 gets a face's area to about 3e-4 (chords of its boundary curves).
+MESH_FACE = 2e-3
+
+
+def face_verdict(o_solid, s_faces):
+    """With both sides' faces by STEP #id (compare_occt --faces and brepscope_face_areas):
+    (class, reason) for the faces whose areas differ, or None when no face differs."""
+    occt = {}
+    for f in o_solid.get("face_list") or []:
+        occt.setdefault(f.get("step_id"), f)
+    differing, unexplained, doubled, ours_wrong, missing = [], [], [], [], 0
+    for f in s_faces:
+        g = occt.get(f.get("step_id"))
+        if g is None or not f.get("step_id"):
+            missing += 1
+            continue
+        if "problem" in f:
+            differing.append(f)
+            unexplained.append(f"#{f['step_id']} {f['type']} unmeasured ({f['problem']}), "
+                               f"OCCT {g['area']:.9g}")
+            continue
+        if rel(f["area"], g["area"]) <= FACE_REL:
+            continue
+        differing.append(f)
+        what = f"#{f['step_id']} {f['type']} ours {f['area']:.9g} OCCT {g['area']:.9g}"
+        if g.get("area_mesh") is not None:
+            what += f" mesh {g['area_mesh']:.9g}"
+        if f["type"] == "revolution" and abs(g["area"] / f["area"] - 2.0) < DOUBLING:
+            doubled.append(what)
+        elif (g.get("area_mesh") is not None and rel(g["area"], g["area_mesh"]) < MESH_FACE and
+              rel(f["area"], g["area_mesh"]) > max(3 * MESH_FACE,
+                                                   10 * rel(g["area"], g["area_mesh"]))):
+            ours_wrong.append(what)
+        else:
+            unexplained.append(what)
+    if not differing:
+        return None
+    parts = []
+    if doubled:
+        parts.append(f"{len(doubled)} revolution face(s) OCCT = 2 x ours: " + ", ".join(doubled[:3]))
+    if ours_wrong:
+        parts.append(f"{len(ours_wrong)} face(s) where OCCT's quadrature and mesh agree and ours "
+                     "differs: " + ", ".join(ours_wrong[:3]))
+    if unexplained:
+        parts.append(f"{len(unexplained)} other face(s): " + ", ".join(unexplained[:3]))
+    if missing:
+        parts.append(f"{missing} face(s) without a common #id")
+    detail = "; ".join(parts)
+    if doubled and not ours_wrong and not unexplained:
+        return "OCCT wrong", "revolution face areas doubled by OCCT; " + detail
+    if ours_wrong and not doubled and not unexplained:
+        return "ours wrong", "faces OCCT measures alike twice; " + detail
+    return "unknown", "faces differ; " + detail
+
+
 def has_revolution(o, s):
     return (o.get("surface_types", {}).get("revolution", 0) > 0 or
             s.get("surface_types", {}).get("revolution", 0) > 0)
 
 
-def classify_measures(o, s, mesh_solid):
+def classify_measures(o, s, mesh_solid, face_solid=None, our_faces=None):
     """None when area and volume agree to REL_TOL; else (class, reason)."""
     area, volume, partial = our_measures(s)
     da, dv = rel(o.get("area"), area), rel(o.get("volume"), volume)
@@ -348,7 +408,15 @@ def classify_measures(o, s, mesh_solid):
     bucket = size_bucket(max(da, dv))
     if partial:
         n, names = unmeasured(s)
-        return "ours unmeasured", f"{bucket}; {n} unmeasured face(s) {names[:5]}; " + what
+        extra = ""
+        if face_solid is not None and our_faces is not None:
+            v = face_verdict(face_solid, our_faces)
+            extra = "; " + v[1] if v else ""
+        return "ours unmeasured", f"{bucket}; {n} unmeasured face(s) {names[:5]}; " + what + extra
+    if face_solid is not None and our_faces is not None:
+        v = face_verdict(face_solid, our_faces)
+        if v is not None and (da > REL_TOL or v[0] != "unknown"):
+            return v[0], bucket + ", " + v[1] + "; " + what
     if mesh_solid is not None:
         verdicts = set()
         if da > REL_TOL:
@@ -392,6 +460,7 @@ def cmd_compare(a):
     ours = read_records(a.ours)
     occt = read_records(a.occt)
     mesh = read_records(a.mesh_check) if a.mesh_check else {}
+    our_faces = read_records(a.ours_faces) if a.ours_faces else {}
     lines = []
     say = lines.append
 
@@ -456,7 +525,9 @@ def cmd_compare(a):
             n_solids += 1
             t = classify_topology(oo, ss)
             mm = msol[i] if i < len(msol) else None
-            m = classify_measures(oo, ss, mm)
+            of = (our_faces.get(f) or {}).get("solids") or []
+            m = classify_measures(oo, ss, mm, mm if mm and "face_list" in mm else None,
+                                  of[j]["faces"] if j < len(of) else None)
             n_topo_eq += t is None
             n_meas_eq += m is None
             n_both_eq += t is None and m is None
@@ -535,7 +606,9 @@ def main():
     c = sub.add_parser("compare", help="brepscope against OCCT, classified")
     c.add_argument("--ours", required=True)
     c.add_argument("--occt", required=True)
-    c.add_argument("--mesh-check", help="compare_occt --reference --mesh records (a subset)")
+    c.add_argument("--mesh-check", help="compare_occt --reference --mesh [--faces] records "
+                   "(a subset of the files)")
+    c.add_argument("--ours-faces", help="brepscope_face_areas records of the same files")
     c.add_argument("--report", help="write the summary here too")
     c.add_argument("--diffs", help="every disagreement, one JSON line each")
     c.add_argument("--examples", type=int, default=5, help="examples printed per class")
