@@ -337,8 +337,13 @@ FACE_REL = 1e-6
 # OCCT's BRepGProp on a surface of revolution with a B-spline profile can return twice the
 # true area (checked against Pappus's theorem, see bench/README.md): a ratio this close to 2.
 DOUBLING = 1e-3
-# BRepMesh at --mesh 1e-4 gets a face's area to about 3e-4 (chords of its boundary curves).
+# BRepMesh at --mesh 1e-4 gets a face's area to about 3e-4 (chords of its boundary curves):
+# a face whose mesh is farther than this from OCCT's exact area decides nothing.
 MESH_FACE = 2e-3
+# Our area must be this many times farther from the mesh than OCCT's exact one (and at least
+# 10 x MESH_FLOOR) for the face to count against us: the face's own mesh error calibrates it.
+MESH_MARGIN = 10.0
+MESH_FLOOR = 1e-4
 
 
 def face_verdict(o_solid, s_faces):
@@ -367,8 +372,8 @@ def face_verdict(o_solid, s_faces):
         if f["type"] == "revolution" and abs(g["area"] / f["area"] - 2.0) < DOUBLING:
             doubled.append(what)
         elif (g.get("area_mesh") is not None and rel(g["area"], g["area_mesh"]) < MESH_FACE and
-              rel(f["area"], g["area_mesh"]) > max(3 * MESH_FACE,
-                                                   10 * rel(g["area"], g["area_mesh"]))):
+              rel(f["area"], g["area_mesh"]) >
+              MESH_MARGIN * max(rel(g["area"], g["area_mesh"]), MESH_FLOOR)):
             ours_wrong.append(what)
         else:
             unexplained.append(what)
@@ -387,7 +392,7 @@ def face_verdict(o_solid, s_faces):
     detail = "; ".join(parts)
     if doubled and not ours_wrong and not unexplained:
         return "OCCT wrong", "revolution face areas doubled by OCCT; " + detail
-    if ours_wrong and not doubled and not unexplained:
+    if ours_wrong and not unexplained:
         return "ours wrong", "faces OCCT measures alike twice; " + detail
     return "unknown", "faces differ; " + detail
 
