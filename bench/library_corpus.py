@@ -334,12 +334,14 @@ def mesh_verdict(o_exact, ours, mesh):
 
 # A face whose two areas differ by less than this (relative) is the same on both sides.
 FACE_REL = 1e-6
-# OCCT's BRepGProp on a surface of revolution with a B-spline profile can return twice the
-# true area (checked against Pappus's theorem, see bench/README.md): a ratio this close to 2.
+# OCCT's BRepGProp on a surface of revolution with a B-spline profile can return twice (even
+# three times) the true area (checked against Pappus's theorem, see bench/README.md): a ratio
+# this close to a whole number from 2 up.
 DOUBLING = 1e-3
-# BRepMesh at --mesh 1e-4 gets a face's area to about 3e-4 (chords of its boundary curves):
-# a face whose mesh is farther than this from OCCT's exact area decides nothing.
-MESH_FACE = 2e-3
+# BRepMesh at --mesh 1e-4 gets a face's area to about 3e-4 (chords of its boundary curves),
+# worse on thin B-spline faces: a mesh farther than this from both exact areas decides
+# nothing.
+MESH_FACE = 1e-2
 # Our area must be this many times farther from the mesh than OCCT's exact one (and at least
 # 10 x MESH_FLOOR) for the face to count against us: the face's own mesh error calibrates it.
 MESH_MARGIN = 10.0
@@ -352,7 +354,7 @@ def face_verdict(o_solid, s_faces):
     occt = {}
     for f in o_solid.get("face_list") or []:
         occt.setdefault(f.get("step_id"), f)
-    differing, unexplained, doubled, ours_wrong, missing = [], [], [], [], 0
+    differing, unexplained, doubled, ours_wrong, occt_wrong, missing = [], [], [], [], [], 0
     for f in s_faces:
         g = occt.get(f.get("step_id"))
         if g is None or not f.get("step_id"):
@@ -369,32 +371,46 @@ def face_verdict(o_solid, s_faces):
         what = f"#{f['step_id']} {f['type']} ours {f['area']:.9g} OCCT {g['area']:.9g}"
         if g.get("area_mesh") is not None:
             what += f" mesh {g['area_mesh']:.9g}"
-        if f["type"] == "revolution" and abs(g["area"] / f["area"] - 2.0) < DOUBLING:
+        ratio = g["area"] / f["area"] if f["area"] else 0.0
+        if f["area"] < 0.0:
+            ours_wrong.append(what + " (negative)")
+        elif f["type"] == "revolution" and round(ratio) >= 2 and abs(ratio - round(ratio)) < DOUBLING:
             doubled.append(what)
         elif (g.get("area_mesh") is not None and rel(g["area"], g["area_mesh"]) < MESH_FACE and
               rel(f["area"], g["area_mesh"]) >
               MESH_MARGIN * max(rel(g["area"], g["area_mesh"]), MESH_FLOOR)):
             ours_wrong.append(what)
+        elif (g.get("area_mesh") is not None and rel(f["area"], g["area_mesh"]) < MESH_FACE and
+              rel(g["area"], g["area_mesh"]) >
+              MESH_MARGIN * max(rel(f["area"], g["area_mesh"]), MESH_FLOOR)):
+            occt_wrong.append(what)
         else:
             unexplained.append(what)
     if not differing:
         return None
     parts = []
     if doubled:
-        parts.append(f"{len(doubled)} revolution face(s) OCCT = 2 x ours: " + ", ".join(doubled[:3]))
+        parts.append(f"{len(doubled)} revolution face(s) OCCT = k x ours (k = 2, 3, ...): " +
+                     ", ".join(doubled[:3]))
     if ours_wrong:
         parts.append(f"{len(ours_wrong)} face(s) where OCCT's quadrature and mesh agree and ours "
                      "differs: " + ", ".join(ours_wrong[:3]))
+    if occt_wrong:
+        parts.append(f"{len(occt_wrong)} face(s) where ours and OCCT's mesh agree and OCCT's "
+                     "quadrature differs: " + ", ".join(occt_wrong[:3]))
     if unexplained:
         parts.append(f"{len(unexplained)} other face(s): " + ", ".join(unexplained[:3]))
     if missing:
         parts.append(f"{missing} face(s) without a common #id")
     detail = "; ".join(parts)
-    if doubled and not ours_wrong and not unexplained:
-        return "OCCT wrong", "revolution face areas doubled by OCCT; " + detail
-    if ours_wrong and not unexplained:
-        return "ours wrong", "faces OCCT measures alike twice; " + detail
-    return "unknown", "faces differ; " + detail
+    # One face of ours shown wrong makes the solid's answer wrong, whatever the other faces.
+    if ours_wrong:
+        return "ours wrong", "faces OCCT measures alike twice (or ours negative); " + detail
+    if unexplained:
+        return "unknown", "faces differ; " + detail
+    if doubled and not occt_wrong:
+        return "OCCT wrong", "revolution face areas multiplied by OCCT; " + detail
+    return "OCCT wrong", "faces ours and OCCT's mesh measure alike; " + detail
 
 
 def has_revolution(o, s):
