@@ -17,6 +17,7 @@ classifies every disagreement (bench/README.md says how).
 """
 
 import argparse
+import functools
 import json
 import math
 import os
@@ -348,9 +349,36 @@ MESH_MARGIN = 10.0
 MESH_FLOOR = 1e-4
 
 
-def face_verdict(o_solid, s_faces):
+# A closed form (closed_form_area.py) within this of one answer, and a hundred times farther
+# from the other, decides a face.
+CLOSED_FORM_REL = 1e-6
+CLOSED_FORM_MARGIN = 100.0
+
+
+@functools.lru_cache(maxsize=8)
+def _step_file(path):
+    import closed_form_area  # next to this script
+    return closed_form_area.Step(path)
+
+
+def exact_face_area(models, label, face_id):
+    """A face's area from the file by closed_form_area.py (planar faces of lines and arcs,
+    full surfaces of revolution by Pappus's theorem), or None."""
+    if not models:
+        return None
+    try:
+        import closed_form_area
+        area, _ = closed_form_area.face_area(_step_file(os.path.join(models, label)), face_id)
+        return area
+    except Exception:  # a file or face the closed form does not cover decides nothing
+        return None
+
+
+def face_verdict(o_solid, s_faces, exact=lambda face_id: None):
     """With both sides' faces by STEP #id (compare_occt --faces and brepscope_face_areas):
-    (class, reason) for the faces whose areas differ, or None when no face differs."""
+    (class, reason) for the faces whose areas differ, or None when no face differs.
+    exact(#id) gives a face's closed-form area where there is one (planar faces of lines and
+    arcs), the strongest evidence; else OCCT's mesh is the third opinion."""
     occt = {}
     for f in o_solid.get("face_list") or []:
         occt.setdefault(f.get("step_id"), f)
@@ -362,8 +390,10 @@ def face_verdict(o_solid, s_faces):
             continue
         if "problem" in f:
             differing.append(f)
-            unexplained.append(f"#{f['step_id']} {f['type']} unmeasured ({f['problem']}), "
-                               f"OCCT {g['area']:.9g}")
+            cf = exact(f["step_id"]) if f["type"] in ("plane", "revolution") else None
+            what = (f"#{f['step_id']} {f['type']} unmeasured ({f['problem']}), OCCT "
+                    f"{g['area']:.9g}" + (f" closed form {cf:.9g}" if cf is not None else ""))
+            unexplained.append(what)
             continue
         if rel(f["area"], g["area"]) <= FACE_REL:
             continue
@@ -372,7 +402,16 @@ def face_verdict(o_solid, s_faces):
         if g.get("area_mesh") is not None:
             what += f" mesh {g['area_mesh']:.9g}"
         ratio = g["area"] / f["area"] if f["area"] else 0.0
-        if f["area"] < 0.0:
+        cf = exact(f["step_id"]) if f["type"] in ("plane", "revolution") else None
+        if cf is not None:
+            what += f" closed form {cf:.9g}"
+        if (cf is not None and rel(g["area"], cf) < CLOSED_FORM_REL and
+                rel(f["area"], cf) > CLOSED_FORM_MARGIN * max(rel(g["area"], cf), 1e-10)):
+            ours_wrong.append(what)
+        elif (cf is not None and rel(f["area"], cf) < CLOSED_FORM_REL and
+              rel(g["area"], cf) > CLOSED_FORM_MARGIN * max(rel(f["area"], cf), 1e-10)):
+            occt_wrong.append(what)
+        elif f["area"] < 0.0:
             ours_wrong.append(what + " (negative)")
         elif f["type"] == "revolution" and round(ratio) >= 2 and abs(ratio - round(ratio)) < DOUBLING:
             doubled.append(what)
@@ -418,7 +457,8 @@ def has_revolution(o, s):
             s.get("surface_types", {}).get("revolution", 0) > 0)
 
 
-def classify_measures(o, s, mesh_solid, face_solid=None, our_faces=None):
+def classify_measures(o, s, mesh_solid, face_solid=None, our_faces=None,
+                      exact=lambda face_id: None):
     """None when area and volume agree to REL_TOL; else (class, reason)."""
     area, volume, partial = our_measures(s)
     da, dv = rel(o.get("area"), area), rel(o.get("volume"), volume)
@@ -431,11 +471,11 @@ def classify_measures(o, s, mesh_solid, face_solid=None, our_faces=None):
         n, names = unmeasured(s)
         extra = ""
         if face_solid is not None and our_faces is not None:
-            v = face_verdict(face_solid, our_faces)
+            v = face_verdict(face_solid, our_faces, exact)
             extra = "; " + v[1] if v else ""
         return "ours unmeasured", f"{bucket}; {n} unmeasured face(s) {names[:5]}; " + what + extra
     if face_solid is not None and our_faces is not None:
-        v = face_verdict(face_solid, our_faces)
+        v = face_verdict(face_solid, our_faces, exact)
         if v is not None and (da > REL_TOL or v[0] != "unknown"):
             return v[0], bucket + ", " + v[1] + "; " + what
     if mesh_solid is not None:
@@ -548,7 +588,8 @@ def cmd_compare(a):
             mm = msol[i] if i < len(msol) else None
             of = (our_faces.get(f) or {}).get("solids") or []
             m = classify_measures(oo, ss, mm, mm if mm and "face_list" in mm else None,
-                                  of[j]["faces"] if j < len(of) else None)
+                                  of[j]["faces"] if j < len(of) else None,
+                                  functools.partial(exact_face_area, a.models, f))
             n_topo_eq += t is None
             n_meas_eq += m is None
             n_both_eq += t is None and m is None
@@ -630,6 +671,8 @@ def main():
     c.add_argument("--mesh-check", help="compare_occt --reference --mesh [--faces] records "
                    "(a subset of the files)")
     c.add_argument("--ours-faces", help="brepscope_face_areas records of the same files")
+    c.add_argument("--models", help="the folder of the STEP files, for the closed-form areas "
+                   "of planar and revolved faces (closed_form_area.py)")
     c.add_argument("--report", help="write the summary here too")
     c.add_argument("--diffs", help="every disagreement, one JSON line each")
     c.add_argument("--examples", type=int, default=5, help="examples printed per class")

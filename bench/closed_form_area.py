@@ -1,0 +1,291 @@
+#!/usr/bin/env python3
+"""The area of a STEP face read straight from the file, by a method independent of both
+brepscope's and Open CASCADE's surface quadratures, to decide a disagreement on such a face.
+Standard library only.
+
+  closed_form_area.py FILE ID...      (ID: the ADVANCED_FACE's #id, with or without '#')
+
+Planar faces bounded by lines and circular arcs (a closed form) and full surfaces of
+revolution (Pappus's theorem: 2 pi times the integral of the distance to the axis along the
+profile, in closed form for a line or a circle, by Gauss-Legendre per knot span for a
+non-rational B-spline profile).
+
+Green's theorem on each loop, in the plane's own (x, y) frame: a line from p0 to p1 gives
+(p0 x p1) / 2, an arc of centre c and radius r swept through the signed angle D gives
+(c x (p1 - p0) + r^2 D) / 2. The face's area is the largest loop's |area| minus the others'
+(holes do not nest in a face). A surface of revolution counts when its loops go all the way
+round: one seam edge (twice in a loop), every other edge a closed circle; the seam edge's own
+curve, between its vertices, is the profile. Lengths are in the file's units. Anything else is
+reported as not covered."""
+
+import math
+import re
+import sys
+
+
+def parse(path):
+    text = open(path, encoding="latin-1").read()
+    data = text[text.index("DATA;"):]
+    ents = {}
+    for m in re.finditer(r"#(\d+)\s*=\s*(.*?);\s*(?=#\d+\s*=|ENDSEC)", data, re.S):
+        ents[int(m.group(1))] = re.sub(r"\s+", " ", m.group(2)).strip()
+    return ents
+
+
+def kind(e):
+    return e[: e.index("(")].strip()
+
+
+def refs(e):
+    return [int(x) for x in re.findall(r"#(\d+)", e)]
+
+
+def numbers(e):
+    return [float(x) for x in re.findall(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?", e)]
+
+
+class Step:
+    def __init__(self, path):
+        self.e = parse(path)
+
+    def point(self, i):
+        e = self.e[i]
+        return numbers(e[e.index("(", e.index("(") + 1):])[:3]
+
+    def direction(self, i):
+        return self.point(i)
+
+    def placement(self, i):
+        r = refs(self.e[i])
+        z = self.direction(r[1]) if len(r) > 1 else [0.0, 0.0, 1.0]
+        x = self.direction(r[2]) if len(r) > 2 else None
+        return self.point(r[0]), norm(z), x
+
+    def vertex(self, i):
+        return self.point(refs(self.e[i])[0])
+
+
+def sub(a, b):
+    return [a[k] - b[k] for k in range(3)]
+
+
+def dot(a, b):
+    return sum(a[k] * b[k] for k in range(3))
+
+
+def cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def norm(a):
+    n = math.sqrt(dot(a, a))
+    return [x / n for x in a]
+
+
+# Gauss-Legendre nodes and weights on [-1, 1], 20 points: exact to 1e-15 on the smooth
+# integrand of one knot span.
+def _gauss(n=20):
+    xs, ws = [], []
+    for i in range(1, n + 1):
+        x = math.cos(math.pi * (i - 0.25) / (n + 0.5))
+        for _ in range(100):
+            p0, p1 = 1.0, x
+            for k in range(2, n + 1):
+                p0, p1 = p1, ((2 * k - 1) * x * p1 - (k - 1) * p0) / k
+            dp = n * (x * p1 - p0) / (x * x - 1)
+            dx = p1 / dp
+            x -= dx
+            if abs(dx) < 1e-16:
+                break
+        xs.append(x)
+        ws.append(2 / ((1 - x * x) * dp * dp))
+    return list(zip(xs, ws))
+
+
+GAUSS = _gauss()
+
+
+def bspline_profile(s, c):
+    """(point(t), derivative(t), [knot spans]) of a non-rational B_SPLINE_CURVE_WITH_KNOTS."""
+    e = s.e[c]
+    if kind(e) != "B_SPLINE_CURVE_WITH_KNOTS":
+        return None
+    head, rest = e.split("(", 1)
+    degree = int(numbers(rest.split(",", 2)[1])[0])
+    poles = [s.point(i) for i in refs(e)]
+    groups = re.findall(r"\(([^()#]*)\)", e)
+    mults = [int(float(x)) for x in groups[-2].split(",")]
+    knots = [float(x) for x in groups[-1].split(",")]
+    U = [k for k, m in zip(knots, mults) for _ in range(m)]
+    n = len(poles)
+    if len(U) != n + degree + 1:
+        return None
+
+    def deboor(t, P, p, UU):
+        k = max(p, min(len(P) - 1, next((i for i in range(p, len(P)) if UU[i] <= t < UU[i + 1]),
+                                         len(P) - 1)))
+        d = [list(P[j + k - p]) for j in range(p + 1)]
+        for r_ in range(1, p + 1):
+            for j in range(p, r_ - 1, -1):
+                den = UU[j + 1 + k - r_] - UU[j + k - p]
+                al = (t - UU[j + k - p]) / den if den else 0.0
+                d[j] = [(1 - al) * d[j - 1][q] + al * d[j][q] for q in range(3)]
+        return d[p]
+
+    dP = [[degree * (poles[i + 1][q] - poles[i][q]) / (U[i + degree + 1] - U[i + 1])
+           if U[i + degree + 1] > U[i + 1] else 0.0 for q in range(3)] for i in range(n - 1)]
+    dU = U[1:-1]
+    spans = [(knots[i], knots[i + 1]) for i in range(len(knots) - 1) if knots[i + 1] > knots[i]]
+    return (lambda t: deboor(t, poles, degree, U), lambda t: deboor(t, dP, degree - 1, dU), spans)
+
+
+def revolution_area(s, face_id, face, surface):
+    axis_e = s.e[refs(surface)[-1]]
+    ar = refs(axis_e)
+    A = s.point(ar[0])
+    d = norm(s.direction(ar[1]))
+    counts = {}
+    for b in refs(face)[:-1]:
+        loop = s.e[refs(s.e[b])[0]]
+        if kind(loop) == "VERTEX_LOOP":
+            continue
+        for oe in refs(loop):
+            counts[refs(s.e[oe])[-1]] = counts.get(refs(s.e[oe])[-1], 0) + 1
+    seams = [ec for ec, n in counts.items() if n == 2]
+    if len(seams) != 1:
+        return None, "not one seam edge"
+    for ec, n in counts.items():
+        v0, v1, c = refs(s.e[ec])[:3]
+        if ec != seams[0] and (v0 != v1 or kind(s.e[c]) != "CIRCLE"):
+            return None, "an edge that is not a closed circle"
+    v0, v1, c = refs(s.e[seams[0]])[:3]
+    P0, P1 = s.vertex(v0), s.vertex(v1)
+
+    def rho(p):
+        w = sub(p, A)
+        return math.sqrt(max(0.0, dot(w, w) - dot(w, d) ** 2))
+
+    # The surface's own profile when it is a B-spline (the seam edge's curve may be the circle
+    # it approximates); else the seam edge's curve, which gives the range too.
+    swept = refs(surface)[0]
+    if kind(s.e[swept]) == "B_SPLINE_CURVE_WITH_KNOTS":
+        c = swept
+    curve = s.e[c]
+    k = kind(curve)
+    if k == "LINE":
+        return 2 * math.pi * math.dist(P0, P1) * (rho(P0) + rho(P1)) / 2, "Pappus, line"
+    if k == "CIRCLE":
+        centre, z, x = s.placement(refs(curve)[0])
+        x = norm(sub(x, [dot(x, z) * q for q in z]))
+        y = cross(z, x)
+        R = numbers(curve.split(",")[-1])[0]
+        t0 = math.atan2(dot(sub(P0, centre), y), dot(sub(P0, centre), x))
+        t1 = math.atan2(dot(sub(P1, centre), y), dot(sub(P1, centre), x))
+        same = s.e[seams[0]].rstrip(")").rstrip().endswith(".T.")
+        if not same:
+            t0, t1 = t1, t0
+        sweep = (t1 - t0) % (2 * math.pi)
+        pts = lambda t: [centre[q] + R * (math.cos(t) * x[q] + math.sin(t) * y[q]) for q in range(3)]
+        total, n = 0.0, 64
+        for i in range(n):  # rho is smooth along the arc unless it meets the axis
+            a, b = t0 + sweep * i / n, t0 + sweep * (i + 1) / n
+            for gx, gw in GAUSS:
+                total += gw * (b - a) / 2 * rho(pts((a + b) / 2 + gx * (b - a) / 2)) * R
+        return 2 * math.pi * total, "Pappus, circle"
+    prof = bspline_profile(s, c)
+    if prof is None:
+        return None, f"profile {k}"
+    point, deriv, spans = prof
+    ends = (point(spans[0][0]), point(spans[-1][1]))
+    if not ({tuple(round(q, 6) for q in P0), tuple(round(q, 6) for q in P1)} ==
+            {tuple(round(q, 6) for q in p) for p in ends}):
+        return None, "seam is part of its B-spline only"
+    total = 0.0
+    for a, b in spans:
+        for gx, gw in GAUSS:
+            t = (a + b) / 2 + gx * (b - a) / 2
+            dp = deriv(t)
+            total += gw * (b - a) / 2 * rho(point(t)) * math.sqrt(dot(dp, dp))
+    return 2 * math.pi * total, "Pappus, B-spline profile, Gauss-Legendre"
+
+
+def face_area(s, face_id):
+    face = s.e[face_id]
+    if kind(face) != "ADVANCED_FACE":
+        return None, "not an ADVANCED_FACE"
+    r = refs(face)
+    surface = s.e[r[-1]]
+    if kind(surface) == "SURFACE_OF_REVOLUTION":
+        return revolution_area(s, face_id, face, surface)
+    if kind(surface) != "PLANE":
+        return None, f"surface is {kind(surface)}"
+    origin, zaxis, xref = s.placement(refs(surface)[0])
+    if xref is None or abs(dot(norm(xref), zaxis)) > 0.5:
+        xref = [1.0, 0.0, 0.0] if abs(zaxis[0]) < 0.9 else [0.0, 1.0, 0.0]
+    xaxis = norm(sub(xref, [dot(xref, zaxis) * z for z in zaxis]))
+    yaxis = cross(zaxis, xaxis)
+
+    def to2(p):
+        d = sub(p, origin)
+        return dot(d, xaxis), dot(d, yaxis)
+
+    loops = []
+    for b in r[:-1]:
+        loop = s.e[refs(s.e[b])[0]]
+        if kind(loop) == "VERTEX_LOOP":
+            continue
+        total = 0.0
+        for oe in refs(loop):
+            o = s.e[oe]
+            forward = o.rstrip(")").rstrip().endswith(".T.")
+            ec = s.e[refs(o)[-1]]
+            v0, v1, c = refs(ec)[:3]
+            same = ec.rstrip(")").rstrip().endswith(".T.")
+            a, b2 = (v0, v1) if forward else (v1, v0)
+            p0, p1 = to2(s.vertex(a)), to2(s.vertex(b2))
+            curve = s.e[c]
+            k = kind(curve)
+            if k == "LINE":
+                total += (p0[0] * p1[1] - p1[0] * p0[1]) / 2
+            elif k == "CIRCLE":
+                centre3, axis, _ = s.placement(refs(curve)[0])
+                radius = numbers(curve.split(",")[-1])[0]
+                if abs(abs(dot(axis, zaxis)) - 1) > 1e-9:
+                    return None, f"circle #{c} not in the plane"
+                cx, cy = to2(centre3)
+                # The circle runs counter-clockwise in the face frame when its axis is the
+                # plane's normal; the edge runs along it when same_sense and the oriented edge
+                # agree.
+                ccw = (dot(axis, zaxis) > 0) == (same == forward)
+                t0 = math.atan2(p0[1] - cy, p0[0] - cx)
+                t1 = math.atan2(p1[1] - cy, p1[0] - cx)
+                sweep = (t1 - t0) if ccw else (t0 - t1)
+                sweep %= 2 * math.pi
+                if a == b2 or sweep < 1e-12:
+                    sweep = 2 * math.pi
+                signed = sweep if ccw else -sweep
+                total += ((cx * (p1[1] - p0[1]) - cy * (p1[0] - p0[0])) + radius * radius *
+                          signed) / 2
+            else:
+                return None, f"edge curve {k}"
+        loops.append(total)
+    if not loops:
+        return None, "no edge loop"
+    loops.sort(key=abs, reverse=True)
+    return abs(loops[0]) - sum(abs(x) for x in loops[1:]), "closed form"
+
+
+def main():
+    if len(sys.argv) < 3:
+        print(__doc__, file=sys.stderr)
+        return 2
+    s = Step(sys.argv[1])
+    for a in sys.argv[2:]:
+        fid = int(a.lstrip("#"))
+        area, how = face_area(s, fid)
+        print(f"#{fid}\t{'' if area is None else repr(area)}\t{how}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
