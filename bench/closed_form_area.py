@@ -275,6 +275,32 @@ def face_area(s, face_id):
     return abs(loops[0]) - sum(abs(x) for x in loops[1:]), "closed form"
 
 
+def file_counts(s, solid_id):
+    """(faces, edges with seams, vertices) of a MANIFOLD_SOLID_BREP (or any shape item) as the
+    file writes them: the distinct ADVANCED_FACEs, EDGE_CURVEs and VERTEX_POINTs under it."""
+    faces, edges, vertices = set(), set(), set()
+    todo, seen = [solid_id], set()
+    while todo:
+        i = todo.pop()
+        if i in seen or i not in s.e:
+            continue
+        seen.add(i)
+        k = kind(s.e[i])
+        if k == "ADVANCED_FACE":
+            faces.add(i)
+            todo.extend(refs(s.e[i])[:-1])  # the bounds, not the surface
+            continue
+        if k == "EDGE_CURVE":
+            edges.add(i)
+            vertices.update(refs(s.e[i])[:2])
+            continue
+        if k == "VERTEX_POINT":
+            vertices.add(i)
+            continue
+        todo.extend(refs(s.e[i]))
+    return len(faces), len(edges), len(vertices)
+
+
 def main():
     if len(sys.argv) < 3:
         print(__doc__, file=sys.stderr)

@@ -276,7 +276,7 @@ def topo(s):
     return tuple(s.get(k) for k in TOPO_KEYS)
 
 
-def classify_topology(o, s):
+def classify_topology(o, s, in_file=None):
     """None when F/E/V, seams and degenerate edges are all equal; else (class, reason).
 
     `convention` is an arithmetic test, not a proof: the faces agree and the rest adds up to
@@ -295,6 +295,11 @@ def classify_topology(o, s):
     dD = o["degenerate_edges"] - s["degenerate_edges"]
     dV = o["vertices"] - s["vertices"]
     what = f"OCCT-ours: dF={dF} dE={dE} dS={dS} dD={dD} dV={dV}"
+    if in_file is not None:
+        ours = (s["faces"], s["edges"] + s["seam_edges"], s["vertices"])
+        what += f"; the file writes F/E+S/V {in_file[0]}/{in_file[1]}/{in_file[2]}"
+        if ours == tuple(in_file):
+            return "convention", "ours is the file's topology, OCCT's healing changed it; " + what
     if dF != 0:
         return "unknown", "face counts differ; " + what
     if dE == 0 and dV == 0 and dS == 0:
@@ -374,6 +379,17 @@ def exact_face_area(models, label, face_id):
         return None
 
 
+def file_topology(models, label, solid_id):
+    """(faces, edges with seams, vertices) the file itself writes for the solid #solid_id."""
+    if not models or not solid_id:
+        return None
+    try:
+        import closed_form_area
+        return closed_form_area.file_counts(_step_file(os.path.join(models, label)), solid_id)
+    except Exception:  # an unreadable file decides nothing
+        return None
+
+
 def face_verdict(o_solid, s_faces, exact=lambda face_id: None):
     """With both sides' faces by STEP #id (compare_occt --faces and brepscope_face_areas):
     (class, reason) for the faces whose areas differ, or None when no face differs.
@@ -432,24 +448,27 @@ def face_verdict(o_solid, s_faces, exact=lambda face_id: None):
         parts.append(f"{len(doubled)} revolution face(s) OCCT = k x ours (k = 2, 3, ...): " +
                      ", ".join(doubled[:3]))
     if ours_wrong:
-        parts.append(f"{len(ours_wrong)} face(s) where OCCT's quadrature and mesh agree and ours "
-                     "differs: " + ", ".join(ours_wrong[:3]))
+        parts.append(f"{len(ours_wrong)} face(s) where OCCT agrees with the closed form (or with "
+                     "its own mesh) and ours does not: " + ", ".join(ours_wrong[:3]))
     if occt_wrong:
-        parts.append(f"{len(occt_wrong)} face(s) where ours and OCCT's mesh agree and OCCT's "
-                     "quadrature differs: " + ", ".join(occt_wrong[:3]))
+        parts.append(f"{len(occt_wrong)} face(s) where ours agrees with the closed form (or with "
+                     "OCCT's mesh) and OCCT does not: " + ", ".join(occt_wrong[:3]))
     if unexplained:
         parts.append(f"{len(unexplained)} other face(s): " + ", ".join(unexplained[:3]))
     if missing:
         parts.append(f"{missing} face(s) without a common #id")
     detail = "; ".join(parts)
+    def how(faces):
+        return "closed form" if any("closed form" in w for w in faces) else "OCCT's mesh"
+
     # One face of ours shown wrong makes the solid's answer wrong, whatever the other faces.
     if ours_wrong:
-        return "ours wrong", "faces OCCT measures alike twice (or ours negative); " + detail
+        return "ours wrong", f"on faces decided by {how(ours_wrong)}; " + detail
     if unexplained:
         return "unknown", "faces differ; " + detail
     if doubled and not occt_wrong:
-        return "OCCT wrong", "revolution face areas multiplied by OCCT; " + detail
-    return "OCCT wrong", "faces ours and OCCT's mesh measure alike; " + detail
+        return "OCCT wrong", "revolution face areas whole multiples of ours; " + detail
+    return "OCCT wrong", f"on faces decided by {how(occt_wrong)}; " + detail
 
 
 def has_revolution(o, s):
@@ -585,6 +604,8 @@ def cmd_compare(a):
             oo, ss = osol[i], our_solids[j]
             n_solids += 1
             t = classify_topology(oo, ss)
+            if t and t[0] == "unknown":
+                t = classify_topology(oo, ss, file_topology(a.models, f, ss.get("step_id")))
             mm = msol[i] if i < len(msol) else None
             of = (our_faces.get(f) or {}).get("solids") or []
             m = classify_measures(oo, ss, mm, mm if mm and "face_list" in mm else None,
