@@ -569,6 +569,22 @@ def cmd_compare(a):
                 f"{(r.get('stderr') or '').strip()[-200:]!r}")
     ost = Counter(r.get("status") for r in occt.values())
     say(f"OCCT: {len(occt)} files: " + ", ".join(f"{k} {v}" for k, v in sorted(ost.items())))
+    times = {}  # compare_occt's OUT.times.tsv: file, status, wall s, CPU s, peak RSS MB
+    if os.path.exists(a.occt + ".times.tsv"):
+        for line in open(a.occt + ".times.tsv", encoding="utf-8"):
+            f = line.rstrip("\n").split("\t")
+            if len(f) == 5 and f[0] in occt:
+                times[f[0]] = (float(f[2]), float(f[3]), float(f[4]))
+    if times:
+        w = [t[0] for t in times.values()]
+        c = [t[1] for t in times.values()]
+        say(f"  OCCT seconds per file (read, transfer, counts, BRepGProp to 1e-9), wall: median "
+            f"{statistics.median(w):.3f}, p90 {percentile(w, 90):.3f}, p99 {percentile(w, 99):.3f},"
+            f" max {max(w):.3f}; CPU: median {statistics.median(c):.3f}, p90 "
+            f"{percentile(c, 90):.3f}, p99 {percentile(c, 99):.3f}, max {max(c):.3f}, total "
+            f"{sum(c):.0f}")
+        for k, t in sorted(times.items(), key=lambda kv: -kv[1][1])[:5]:
+            say(f"    {t[1]:8.2f} {t[0]:8.2f}  {k}")
     for r in occt.values():
         if r.get("status") != "ok":
             say(f"  {r.get('status')}: {r['file']}")
