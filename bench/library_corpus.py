@@ -652,8 +652,12 @@ def cmd_compare(a):
     say(f"  area and volume within {REL_TOL:g} relative: {pct(n_meas_eq)}")
     say(f"  both: {pct(n_both_eq)}")
     say(f"solids with unmeasured faces (ours): {len(unmeasured_solids)}")
-    for f, i, n, names in unmeasured_solids[:20]:
-        say(f"    {f} solid {i}: {n} {names[:5]}")
+    for f, i, n, names in unmeasured_solids[:40]:
+        # brepscope_face_areas names the faces and says why, when it was run on the file.
+        solids = (our_faces.get(f) or {}).get("solids") or []
+        why = [f"#{x['step_id']} {x['type']}: {x['problem']}"
+               for x in (solids[i]["faces"] if i < len(solids) else []) if "problem" in x]
+        say(f"    {f} solid {i}: {n} {names[:5] or why[:4]}")
     say(f"file-level disagreements: {len(file_level)}")
     for f, p in file_level[:40]:
         say(f"    {f}: {p}")
