@@ -598,14 +598,15 @@ def cmd_compare(a):
     methods = Counter()
     unmeasured_solids = []
     file_level = []
+    for f in sorted(ours):  # our side alone: every file, whether OCCT has read it or not
+        for i, s in enumerate((ours[f].get("info") or {}).get("solids") or []):
+            n, names = unmeasured(s)
+            if n:
+                unmeasured_solids.append((f, i, n, names))
     for f in both:
         o, r = occt[f], ours[f]
         info = r.get("info") or {}
         our_solids = info.get("solids") or []
-        for i, s in enumerate(our_solids):
-            n, names = unmeasured(s)
-            if n:
-                unmeasured_solids.append((f, i, n, names))
         prob = file_problem(o, r)
         if prob:
             file_level.append((f, prob))
