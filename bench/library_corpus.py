@@ -427,6 +427,11 @@ def face_verdict(o_solid, s_faces, exact=lambda face_id: None):
         elif (cf is not None and rel(f["area"], cf) < CLOSED_FORM_REL and
               rel(g["area"], cf) > CLOSED_FORM_MARGIN * max(rel(f["area"], cf), 1e-10)):
             occt_wrong.append(what)
+        elif (cf is not None and g.get("area_mesh") is not None and
+              rel(g["area_mesh"], cf) * MESH_MARGIN < min(rel(f["area"], cf), rel(g["area"], cf))):
+            # The closed form and OCCT's mesh agree, and both exact answers are off.
+            ours_wrong.append(what + " (OCCT off too)")
+            occt_wrong.append(what + " (ours off too)")
         elif f["area"] < 0.0:
             ours_wrong.append(what + " (negative)")
         elif f["type"] == "revolution" and round(ratio) >= 2 and abs(ratio - round(ratio)) < DOUBLING:
