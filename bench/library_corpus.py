@@ -453,11 +453,11 @@ def face_verdict(o_solid, s_faces, exact=lambda face_id: None):
         parts.append(f"{len(doubled)} revolution face(s) OCCT = k x ours (k = 2, 3, ...): " +
                      ", ".join(doubled[:3]))
     if ours_wrong:
-        parts.append(f"{len(ours_wrong)} face(s) where OCCT agrees with the closed form (or with "
-                     "its own mesh) and ours does not: " + ", ".join(ours_wrong[:3]))
+        parts.append(f"{len(ours_wrong)} face(s) against ours (the closed form, or OCCT's exact "
+                     "area and mesh, agree without us): " + ", ".join(ours_wrong[:3]))
     if occt_wrong:
-        parts.append(f"{len(occt_wrong)} face(s) where ours agrees with the closed form (or with "
-                     "OCCT's mesh) and OCCT does not: " + ", ".join(occt_wrong[:3]))
+        parts.append(f"{len(occt_wrong)} face(s) against OCCT (the closed form, or ours and "
+                     "OCCT's mesh, agree without OCCT's exact area): " + ", ".join(occt_wrong[:3]))
     if unexplained:
         parts.append(f"{len(unexplained)} other face(s): " + ", ".join(unexplained[:3]))
     if missing:
