@@ -11,9 +11,29 @@ else()
   message(STATUS "fixtures not built (BREPSCOPE_BUILD_FIXTURES=OFF): brepscope_scaling is skipped")
 endif()
 
+# Every face's area and volume share with its STEP #id, to take a disagreement apart.
+add_executable(brepscope_face_areas face_areas.cpp)
+target_link_libraries(brepscope_face_areas PRIVATE brepscope_step brepscope_analysis)
+brepscope_set_warnings(brepscope_face_areas)
+
 # Side-by-side import against Open CASCADE, only when it is installed (its own folder, so
 # that the directory-wide definitions OCCT's CMake package adds stay there).
 add_subdirectory(compare_occt)
+
+# The KiCad 3D model library (6,227 files, 4 GB, about an hour of OCCT) against Open
+# CASCADE, never part of a default ctest run: the target `kicad_corpus`, and the same as the
+# test `kicad_corpus`, which only `ctest -C kicad -L kicad` runs (a test restricted to a
+# configuration is skipped when ctest is given none, as the presets and scripts/test do).
+if(TARGET compare_occt AND TARGET brepscope)
+  set(brepscope_kicad_command ${PROJECT_SOURCE_DIR}/scripts/kicad-corpus --build
+                              ${PROJECT_BINARY_DIR})
+  add_custom_target(kicad_corpus COMMAND ${brepscope_kicad_command}
+                    DEPENDS brepscope compare_occt USES_TERMINAL
+                    COMMENT "KiCad library: brepscope against Open CASCADE")
+  enable_testing()  # the top level enables it only after this folder
+  add_test(NAME kicad_corpus CONFIGURATIONS kicad COMMAND ${brepscope_kicad_command})
+  set_tests_properties(kicad_corpus PROPERTIES LABELS kicad TIMEOUT 21600)
+endif()
 
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
