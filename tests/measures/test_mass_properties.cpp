@@ -96,6 +96,22 @@ TEST_CASE("cylinder: seam, curved boundary") {
     }
 }
 
+TEST_CASE("a shallow circular segment: its arc is no chord of the face's other edge") {
+    // A prism 100 long over the segment of a radius-23 circle cut off by a chord with a
+    // sagitta of 0.05: the default chordal deviation (1e-3 of the model's size, about 0.1)
+    // would draw the arc as the chord itself and leave the end faces without area.
+    const double R = 23.0, sag = 0.05, h = 100.0;
+    const double a = std::sqrt(2 * R * sag - sag * sag), theta = 2 * std::asin(a / R);
+    const double segment = 0.5 * R * R * (theta - std::sin(theta));
+    Model m;
+    const ProfileLoop profile = {line_from({-a, R - sag}), arc_from({a, R - sag}, {0, 0}, true)};
+    const SolidId s = make_extrusion(m, Frame(), std::span<const ProfileLoop>(&profile, 1), h);
+    const MassProperties mp = solid_mass_properties(m, s, Tolerance());
+    REQUIRE(mp.ok());
+    CHECK(mp.volume == Approx(segment * h).epsilon(1e-9));
+    CHECK(mp.area == Approx(2 * segment + h * (2 * a + R * theta)).epsilon(1e-9));
+}
+
 TEST_CASE("cylinder without seam: a periodic band face") {
     const double r = 1.5, h = 2.0;
     const Frame f = random_frame(3);

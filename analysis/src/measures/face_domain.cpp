@@ -24,6 +24,9 @@ constexpr int kPCurveCheckSamples = 5;
 // Curves other than lines and circles are bisected adaptively from this many segments (per
 // knot span of a B-spline): a smooth curve's deviation is then well estimated at midpoints.
 constexpr int kInitialCurveSegments = 4;
+// Segments of an arc at least: a shallow arc drawn as one chord would lie on a line edge
+// between the same two vertices (a face cut off by a chord), leaving the face no (u, v) area.
+constexpr int kMinArcSegments = 2;
 // Bisection depth limit: 2^20 segments per initial segment is far beyond any useful density.
 constexpr int kMaxBisectionDepth = 20;
 // Samples per edge for the model-size box.
@@ -59,7 +62,8 @@ std::vector<double> curve_params(const Curve& c, const Interval& r, double dev, 
         const double rad = ci->radius();
         const double sag_step = dev < rad ? 2.0 * std::acos(1.0 - dev / rad) : std::numbers::pi;
         const double step = std::min({sag_step, angle, std::numbers::pi / 2});
-        const int n = std::max(1, static_cast<int>(std::ceil(r.length() / step)));
+        const int n =
+            std::max(kMinArcSegments, static_cast<int>(std::ceil(r.length() / step)));
         for (int i = 1; i <= n; ++i) {
             out.push_back(i == n ? r.hi : r.lo + r.length() * i / n);
         }
