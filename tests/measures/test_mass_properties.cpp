@@ -1,10 +1,16 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 #include <numbers>
 
 #include "brepscope/analysis/measures/measures.hpp"
+#include "brepscope/step/import.hpp"
 #include "fixtures.hpp"
+#include "support/corpus.hpp"
 
 using namespace brepscope;
 using namespace brepscope::topology;
@@ -110,6 +116,31 @@ TEST_CASE("a shallow circular segment: its arc is no chord of the face's other e
     REQUIRE(mp.ok());
     CHECK(mp.volume == Approx(segment * h).epsilon(1e-9));
     CHECK(mp.area == Approx(2 * segment + h * (2 * a + R * theta)).epsilon(1e-9));
+}
+
+TEST_CASE("a loop with an edge used against its direction is mended on import") {
+    // The cube fixture with one ORIENTED_EDGE's flag flipped: the loop no longer runs end
+    // to start; the importer reverses that use back, says so, and the cube measures whole.
+    const auto file = test_support::source_dir() / "fixtures" / "step" / "cube.step";
+    REQUIRE(std::filesystem::exists(file));
+    std::ifstream in(file, std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string use = "#269=ORIENTED_EDGE('',*,*,#114,.T.);";
+    const auto at = text.find(use);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, use.size(), "#269=ORIENTED_EDGE('',*,*,#114,.F.);");
+    const step::ImportResult r = step::import_part21(text, "flipped.step");
+    bool said = false;
+    for (const step::ImportDiagnostic& d : r.diagnostics) {
+        said = said || (d.severity == step::Severity::warning &&
+                        d.message.find("#114 reversed") != std::string::npos);
+    }
+    CHECK(said);
+    REQUIRE(r.solids.size() == 1);
+    const MassProperties mp = solid_mass_properties(r.model, r.solids[0].solid, r.tolerance);
+    REQUIRE(mp.ok());
+    CHECK(mp.volume == Approx(1000.0).epsilon(1e-12));
+    CHECK(mp.area == Approx(600.0).epsilon(1e-12));
 }
 
 TEST_CASE("cylinder without seam: a periodic band face") {

@@ -12,6 +12,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -508,6 +509,7 @@ class Importer {
     std::optional<Interval> trimmed_range(const Entity& trimmed, const Curve& basis, bool& sense);
     double parameter_on(const Curve& c, const Point3& p);
     void face(const Entity& e, ShellId shell, bool flip);
+    void repair_edge_directions(const Entity& loop, std::vector<Coedge>& coedges);
     void add_bound(const Entity& bound, FaceId f, bool flip, bool only_bound,
                    EntityIndex surface_entity);
     void attach_pcurves(topology::LoopId loop, EntityIndex surface_entity);
@@ -1319,6 +1321,57 @@ EdgeId Importer::edge(const Entity& e) {
     return ok ? id : EdgeId();
 }
 
+// Writers occasionally flag an ORIENTED_EDGE against its loop (a half circle written with
+// .T. where the chain needs .F.), so the loop does not run end to start. When the loop as
+// written is broken and exactly one choice of directions (keeping the file's wherever both
+// connect, as for a closed edge) makes it a cycle, those directions are taken and the
+// reversed uses are named in a warning; a loop that no choice mends is left as written.
+void Importer::repair_edge_directions(const Entity& loop, std::vector<Coedge>& coedges) {
+    const topology::Model& m = r_.model;
+    auto start = [&](const Coedge& c) {
+        return c.forward ? m.edge(c.edge).start : m.edge(c.edge).end;
+    };
+    auto end = [&](const Coedge& c) { return c.forward ? m.edge(c.edge).end : m.edge(c.edge).start; };
+    const std::size_t n = coedges.size();
+    bool connected = true;
+    for (std::size_t i = 0; i < n && connected; ++i)
+        connected = end(coedges[i]) == start(coedges[(i + 1) % n]);
+    if (connected)
+        return;
+    std::optional<std::vector<Coedge>> mended;
+    for (const bool flip_first : {false, true}) {
+        std::vector<Coedge> c = coedges;
+        if (flip_first)
+            c[0].forward = !c[0].forward;
+        bool ok = true;
+        for (std::size_t i = 1; i < n && ok; ++i) {
+            if (start(c[i]) != end(c[i - 1])) {
+                c[i].forward = !c[i].forward;
+                ok = start(c[i]) == end(c[i - 1]);
+            }
+        }
+        if (!ok || end(c[n - 1]) != start(c[0]))
+            continue;
+        if (mended)
+            return;  // two ways to mend it: the file does not say which
+        mended = std::move(c);
+    }
+    if (!mended)
+        return;
+    std::string which;
+    for (std::size_t i = 0; i < n; ++i) {
+        if ((*mended)[i].forward != coedges[i].forward) {
+            const auto id = m.source_id(topology::ref((*mended)[i].edge));
+            which += std::string(which.empty() ? "" : ", ") + "#" +
+                     (id ? std::to_string(*id) : std::string("?"));
+        }
+    }
+    diag(ImportDiagnosticKind::invalid_geometry, Severity::warning, loop,
+         "loop does not run end to start as written; the uses of EDGE_CURVE " + which +
+             " reversed to close it");
+    coedges = std::move(*mended);
+}
+
 VertexId Importer::vertex_at_point(const Entity& pe) {
     // POLY_LOOP vertices: one per CARTESIAN_POINT (shared by the facets that use it). The
     // point itself is cached in points_; the vertex is kept in a separate map.
@@ -1412,6 +1465,9 @@ void Importer::add_bound(const Entity& bound, FaceId f, bool flip, bool only_bou
         diag(ImportDiagnosticKind::invalid_geometry, Severity::error, le,
              "loop has no usable edges; dropped");
         return;
+    }
+    if (lk == K::edge_loop) {
+        repair_edge_directions(le, coedges);
     }
     if (!orientation) {
         std::reverse(coedges.begin(), coedges.end());
