@@ -197,7 +197,8 @@ SurfaceDerivatives BSplineSurface::first_derivatives(double u, double v) const {
 }
 
 std::optional<Vector3> BSplineSurface::unit_normal(double u, double v, const Tolerance& tol) const {
-    return detail::normal_from_derivatives(derivatives(u, v), u, v, domain_, tol);
+    return detail::normal_from_derivatives(derivatives(u, v), u, v, domain_, tol,
+                                           [&] { return singularities(tol); });
 }
 
 Singularities BSplineSurface::singularities(const Tolerance& tol) const {

@@ -26,9 +26,10 @@ NormalDerivatives normal_derivatives(const Surface& s, const SurfaceDerivatives&
     const Vector3 m = d.du.cross(d.dv);
     const double len = m.norm();
     const Tolerance tol;
-    if (tol.is_zero_vector(d.du) || tol.is_zero_vector(d.dv) || tol.parallel(d.du, d.dv)) {
+    const auto singular_lines = [&] { return singularities(s, tol); };
+    if (!detail::derivative_degeneracy(d, u, v, tol, singular_lines).regular) {
         // At a singular point only the limit normal is known.
-        const auto n = detail::normal_from_derivatives(d, u, v, domain(s), tol);
+        const auto n = detail::normal_from_derivatives(d, u, v, domain(s), tol, singular_lines);
         return {n.value_or(Vector3::Zero()), Vector3::Zero(), Vector3::Zero(), false};
     }
     const Vector3 n = m / len;

@@ -27,7 +27,8 @@ SurfaceDerivatives SurfaceOfExtrusion::derivatives(double u, double v) const {
 
 std::optional<Vector3> SurfaceOfExtrusion::unit_normal(double u, double v,
                                                        const Tolerance& tol) const {
-    return detail::normal_from_derivatives(derivatives(u, v), u, v, domain(), tol);
+    return detail::normal_from_derivatives(derivatives(u, v), u, v, domain(), tol,
+                                           [&] { return singularities(tol); });
 }
 
 SurfaceOfExtrusion SurfaceOfExtrusion::transformed(const Transform& t) const {

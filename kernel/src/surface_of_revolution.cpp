@@ -43,7 +43,8 @@ SurfaceDerivatives SurfaceOfRevolution::derivatives(double u, double v) const {
 
 std::optional<Vector3> SurfaceOfRevolution::unit_normal(double u, double v,
                                                         const Tolerance& tol) const {
-    return detail::normal_from_derivatives(derivatives(u, v), u, v, domain(), tol);
+    return detail::normal_from_derivatives(derivatives(u, v), u, v, domain(), tol,
+                                           [&] { return singularities(tol); });
 }
 
 Singularities SurfaceOfRevolution::singularities(const Tolerance& tol) const {

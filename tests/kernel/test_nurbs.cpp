@@ -253,6 +253,43 @@ TEST_CASE("a B-spline surface with a collapsed pole row reports its singularity"
     CHECK((*n - *inside).norm() <= 1e-4);
 }
 
+TEST_CASE("a regular B-spline point with a short derivative is no pole", "[nurbs][surfaces]") {
+    // A twisted bilinear strip 10 long and 0.04 wide over a v range of 10: |Sv| = 0.004
+    // everywhere, below the 0.005 linear tolerance (a derivative is a length per unit of
+    // parameter), but no pole row is collapsed and the strip is regular: its normal is
+    // Su x Sv, not a limit normal at a collapsed iso-line.
+    const double width = 0.04, twist = 0.01;
+    const Tolerance tol(0.005, Tolerance::kDefaultAngular, Tolerance::kDefaultParametric);
+    const std::vector<double> ku = {0, 0, 1, 1}, kv = {0, 0, 10, 10};
+    const std::vector<Point3> poles = {{0, 0, 0}, {0, width, 0}, {10, 0, 0}, {10, width, twist}};
+    const BSplineSurface s(1, 1, ku, kv, 2, 2, poles);
+    CHECK(s.singularities(tol).empty());
+    for (const double u : {0.0, 0.25, 0.5, 1.0}) {
+        for (const double v : {0.0, 5.0, 10.0}) {
+            const SurfaceDerivatives d = s.derivatives(u, v);
+            REQUIRE(d.dv.norm() < tol.linear());
+            const Vector3 expected = d.du.cross(d.dv).normalized();
+            const auto n = s.unit_normal(u, v, tol);
+            REQUIRE(n.has_value());
+            CHECK((*n - expected).norm() <= 1e-12);
+        }
+    }
+    // The same for a surface of extrusion along a vector shorter than the tolerance, and the
+    // offset of a strip whose |Sv| is below the default tolerance lies along its normal.
+    const SurfaceOfExtrusion ext(Line(Point3(0, 0, 0), Vector3(1, 0, 0)), Vector3(0, 0, 0.004));
+    const auto ne = ext.unit_normal(0.3, 0.5, tol);
+    REQUIRE(ne.has_value());
+    CHECK((*ne - Vector3(0, -1, 0)).norm() <= 1e-12);
+    const std::vector<double> long_v = {0, 0, 100, 100};
+    const BSplineSurface narrow(1, 1, ku, long_v, 2, 2,
+                                {{0, 0, 0}, {0, 1e-5, 0}, {10, 0, 0}, {10, 1e-5, 1e-6}});
+    const Surface off = offset(Surface(narrow), 2.0);
+    const SurfaceDerivatives d = narrow.derivatives(0.5, 50.0);
+    REQUIRE(d.dv.norm() < Tolerance().linear());
+    const Point3 expected = d.point + 2.0 * d.du.cross(d.dv).normalized();
+    CHECK((point(off, 0.5, 50.0) - expected).norm() <= 1e-9);
+}
+
 TEST_CASE("de Boor evaluation agrees with the basis-function evaluation", "[nurbs]") {
     for (bool rational : {false, true}) {
         for (int degree : {1, 2, 3, 5, 7}) {
