@@ -43,6 +43,11 @@ std::vector<EdgeId> solid_model_edges(const Model& m, SolidId solid) {
 
 BaseMetricsResult compute_base_metrics(const ViewedModel& view, SolidId solid,
                                        const Tolerance& tol) {
+    return compute_base_metrics(view, solid, tol, measures::FaceSides(view.model(), tol));
+}
+
+BaseMetricsResult compute_base_metrics(const ViewedModel& view, SolidId solid, const Tolerance& tol,
+                                       const measures::FaceSides& sides) {
     const Model& m = view.model();
     BaseMetricsResult r;
     r.solid = solid;
@@ -60,14 +65,14 @@ BaseMetricsResult compute_base_metrics(const ViewedModel& view, SolidId solid,
     r.edges = edges.size();
     r.metrics.inverse_topology_count = inverse_topology_count(r.faces, r.edges);
 
-    r.cartesian_edge_count = count_cartesian_edges(m, edges, tol);
+    r.cartesian_edge_count = count_cartesian_edges(m, edges, tol, sides);
     r.cartesian_ratio = edges.empty() ? 0.0
                                       : static_cast<double>(r.cartesian_edge_count) /
                                             static_cast<double>(edges.size());
     r.metrics.cartesian_edges = r.cartesian_ratio >= kCartesianRatioFloor ? r.cartesian_ratio : 0.0;
     r.cartesian_weight = cartesian_edges_weight(r.metrics.cartesian_edges);
 
-    r.sweep = detect_sweep(m, solid, tol);
+    r.sweep = detect_sweep(m, solid, tol, sides);
     r.metrics.sweep_detection = r.sweep.value;
     r.metrics.sweepable = r.sweep.sweepable;
     return r;

@@ -51,7 +51,8 @@ struct Candidate {
 std::optional<BlendFace> try_parallel_edge(const Model& m, FaceId f,
                                            const std::vector<FaceBoundary>& boundaries,
                                            std::size_t piece, std::size_t index,
-                                           detail::DihedralCache& dihedral, const Tolerance& tol) {
+                                           detail::DihedralCache& dihedral,
+                                           const measures::FaceSides& sides, const Tolerance& tol) {
     const FaceBoundary& own = boundaries[piece];
     const EdgeId parallel = own.edges[index];
     const std::size_t n = own.half_edges.size();
@@ -61,7 +62,7 @@ std::optional<BlendFace> try_parallel_edge(const Model& m, FaceId f,
     for (std::size_t j = 0; j < n; ++j) {
         if (!own.whole_loop && j + 1 == n)
             continue;
-        const auto a = measures::vertex_angle(m, own.half_edges[j], tol);
+        const auto a = measures::vertex_angle(m, own.half_edges[j], tol, sides);
         sharp[j] = a && *a < kOppositeSearchVertexAngleDegrees;
     }
     std::vector<EdgeId> walk;
@@ -109,8 +110,8 @@ std::optional<BlendFace> try_parallel_edge(const Model& m, FaceId f,
     const auto opposite_dihedral = dihedral(best->edge);
     if (!opposite_dihedral || !detail::cartesian_degrees(*opposite_dihedral))
         return std::nullopt;
-    const auto na = detail::face_normal_at(m, f, best->pair.a, tol);
-    const auto nb = detail::face_normal_at(m, f, best->pair.b, tol);
+    const auto na = detail::face_normal_at(m, f, best->pair.a, tol, sides);
+    const auto nb = detail::face_normal_at(m, f, best->pair.b, tol, sides);
     if (!na || !nb)
         return std::nullopt;
     const double normal_angle = angle_between(*na, *nb) * kRadToDeg;
@@ -126,7 +127,7 @@ std::optional<BlendFace> try_parallel_edge(const Model& m, FaceId f,
 }
 
 std::optional<BlendFace> general_rules(const Model& m, FaceId f, detail::DihedralCache& dihedral,
-                                       const Tolerance& tol) {
+                                       const measures::FaceSides& sides, const Tolerance& tol) {
     // A plane's normal is the same at every edge: rule 3 (a Cartesian angle of 90 or 180
     // between the normals at the two edges) never holds, so the search is skipped.
     if (std::holds_alternative<Plane>(m.face_surface(f)))
@@ -140,7 +141,7 @@ std::optional<BlendFace> general_rules(const Model& m, FaceId f, detail::Dihedra
             const auto d = dihedral(e);
             if (!d || !detail::near_degrees(*d, 180.0))
                 continue;
-            if (auto bf = try_parallel_edge(m, f, boundaries, b, i, dihedral, tol))
+            if (auto bf = try_parallel_edge(m, f, boundaries, b, i, dihedral, sides, tol))
                 return bf;
         }
     }
@@ -151,7 +152,12 @@ std::optional<BlendFace> general_rules(const Model& m, FaceId f, detail::Dihedra
 
 std::vector<BlendFace> detect_blend_faces(const Model& m, std::span<const FaceId> faces,
                                           const Tolerance& tol) {
-    detail::DihedralCache dihedral(m, tol);
+    return detect_blend_faces(m, faces, tol, measures::FaceSides(m, tol));
+}
+
+std::vector<BlendFace> detect_blend_faces(const Model& m, std::span<const FaceId> faces,
+                                          const Tolerance& tol, const measures::FaceSides& sides) {
+    detail::DihedralCache dihedral(m, tol, sides);
     std::vector<BlendFace> out;
     std::vector<bool> is_blend(m.face_capacity(), false);
     std::vector<FaceId> three_curve;
@@ -168,7 +174,7 @@ std::vector<BlendFace> detect_blend_faces(const Model& m, std::span<const FaceId
                 three_curve.push_back(f);
             continue;
         }
-        if (auto bf = general_rules(m, f, dihedral, tol)) {
+        if (auto bf = general_rules(m, f, dihedral, sides, tol)) {
             is_blend[f.index()] = true;
             out.push_back(*bf);
         }

@@ -18,6 +18,11 @@ bool planar(const Model& m, FaceId f) {
 
 std::size_t count_cartesian_edges(const Model& m, const std::vector<EdgeId>& edges,
                                   const Tolerance& tol) {
+    return count_cartesian_edges(m, edges, tol, measures::FaceSides(m, tol));
+}
+
+std::size_t count_cartesian_edges(const Model& m, const std::vector<EdgeId>& edges,
+                                  const Tolerance& tol, const measures::FaceSides& sides) {
     static constexpr double kCartesian[] = {90.0, 180.0, 270.0};
     std::size_t n = 0;
     for (const EdgeId e : edges) {
@@ -25,7 +30,7 @@ std::size_t count_cartesian_edges(const Model& m, const std::vector<EdgeId>& edg
         if (fs.size() != 2 || use_count(m, e) != 2 || !planar(m, fs[0]) || !planar(m, fs[1])) {
             continue;
         }
-        const auto a = measures::dihedral_angle(m, e, tol);
+        const auto a = measures::dihedral_angle(m, e, tol, sides);
         if (!a) {
             continue;
         }

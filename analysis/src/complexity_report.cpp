@@ -24,12 +24,15 @@ ComplexityAnalysis::ComplexityAnalysis(const Model& model, const ComplexityOptio
 SolidComplexity ComplexityAnalysis::analyze(SolidId solid) const {
     SolidComplexity r;
     r.solid = solid;
-    r.base = compute_base_metrics(view_, solid, options_.tolerance);
+    // One reading of every face's side for both halves: each face's (u, v) domain is built
+    // once for it, on first use.
+    const measures::FaceSides sides(view_.model(), options_.tolerance);
+    r.base = compute_base_metrics(view_, solid, options_.tolerance, sides);
     NegativeOptions no;
     no.element_size = options_.element_size;
     no.tolerance = options_.tolerance;
     r.negative =
-        compute_negative_metrics(view_.model(), solid, provenance_, solid, diagnostics_, no);
+        compute_negative_metrics(view_.model(), solid, provenance_, solid, diagnostics_, no, sides);
     r.complexity = combine(r.base.metrics, r.negative.counts());
     return r;
 }

@@ -121,8 +121,7 @@ bool winds(const Model& m, const std::vector<EdgeId>& edges, const AxisFrame& fr
 }
 
 bool has_pole(const Model& m, const std::vector<EdgeId>& edges) {
-    return std::any_of(edges.begin(), edges.end(),
-                       [&](EdgeId e) { return m.edge(e).degenerate; });
+    return std::any_of(edges.begin(), edges.end(), [&](EdgeId e) { return m.edge(e).degenerate; });
 }
 
 // A point of a closed curve that moves with it under rotation whatever its parametrisation:
@@ -235,9 +234,9 @@ struct CyclicMatcher::Boundary {
     std::vector<std::pair<double, std::uint32_t>> by_x;
     FaceSignature signature;
     FaceId face;
-    /// A point of the face's boundary where its surface has a normal, and the face's
-    /// outward normal there (the surface normal, reversed when the face is not same_sense):
-    /// how a face's orientation is compared whatever its surface's parametrisation.
+    /// A point of the face's boundary where its surface has a normal, and the surface
+    /// normal there; with the face's side (same_orientation) its outward normal: how a face's
+    /// orientation is compared whatever its surface's parametrisation.
     std::optional<Point3> probe;
     Vector3 probe_normal = Vector3::Zero();
 };
@@ -246,6 +245,16 @@ CyclicMatcher::CyclicMatcher(const Model& model, const Axis& axis, const Toleran
     : model_(model),
       axis_{axis.origin, axis.direction.normalized()},
       tol_(tol),
+      own_sides_(std::make_unique<measures::FaceSides>(model, tol)),
+      sides_(own_sides_.get()),
+      cache_(model.face_capacity()) {}
+
+CyclicMatcher::CyclicMatcher(const Model& model, const Axis& axis, const Tolerance& tol,
+                             const measures::FaceSides& sides)
+    : model_(model),
+      axis_{axis.origin, axis.direction.normalized()},
+      tol_(tol),
+      sides_(&sides),
       cache_(model.face_capacity()) {}
 
 CyclicMatcher::~CyclicMatcher() = default;
@@ -315,7 +324,7 @@ const CyclicMatcher::Boundary& CyclicMatcher::boundary(FaceId face) {
         const SurfaceProjection on = project(s, mid, tol_);
         if (const auto n = unit_normal(s, on.u, on.v, tol_)) {
             b->probe = on.point;
-            b->probe_normal = model_.face(face).same_sense ? *n : Vector3(-*n);
+            b->probe_normal = *n;
             break;
         }
     }
@@ -460,8 +469,13 @@ bool CyclicMatcher::same_orientation(const Boundary& a, const Boundary& b, doubl
     const auto n = unit_normal(sb, on.u, on.v, tol_);
     if (!n)
         return false;
-    const Vector3 nb = model_.face(b.face).same_sense ? *n : Vector3(-*n);
-    return (r.linear() * a.probe_normal).dot(nb) > 0.0;
+    // The outward normals: each face faces the way its loops say (measures::FaceSides),
+    // asked only here, for a pair whose surfaces and boundaries already matched.
+    const bool a_along = sides_->along_surface_normal(model_, a.face);
+    const bool b_along = sides_->along_surface_normal(model_, b.face);
+    const Vector3 na = a_along ? a.probe_normal : Vector3(-a.probe_normal);
+    const Vector3 nb = b_along ? *n : Vector3(-*n);
+    return (r.linear() * na).dot(nb) > 0.0;
 }
 
 bool CyclicMatcher::same_surface_pair(EdgeId ea, EdgeId eb, const Transform& r) const {

@@ -179,6 +179,15 @@ NegativeMetricsResult compute_negative_metrics(const Model& m, SolidId solid,
                                                const Provenance& prov, SolidId file_solid,
                                                const std::vector<Diagnostic>& file_diagnostics,
                                                const NegativeOptions& options) {
+    return compute_negative_metrics(m, solid, prov, file_solid, file_diagnostics, options,
+                                    measures::FaceSides(m, options.tolerance));
+}
+
+NegativeMetricsResult compute_negative_metrics(const Model& m, SolidId solid,
+                                               const Provenance& prov, SolidId file_solid,
+                                               const std::vector<Diagnostic>& file_diagnostics,
+                                               const NegativeOptions& options,
+                                               const measures::FaceSides& sides) {
     const Tolerance& tol = options.tolerance;
     const double limit = kSmallFeatureFraction * options.element_size;
     const std::vector<FaceId> faces = solid_faces(m, solid);
@@ -193,7 +202,6 @@ NegativeMetricsResult compute_negative_metrics(const Model& m, SolidId solid,
 
     // 3.2.2: vertex angles per (face, vertex use), then dihedral angles per edge, each face
     // facing the way its loops say.
-    const measures::FaceSides sides(m, tol);
     std::vector<SmallVertexAngle> small_angles;
     for (const FaceId f : faces) {
         for (const LoopId l : face_loops(m, f)) {
@@ -236,7 +244,7 @@ NegativeMetricsResult compute_negative_metrics(const Model& m, SolidId solid,
     r.bad_definitions = bad_definition_items(prov.file_model(), file_solid, file_diagnostics);
 
     // 3.2.4
-    const std::vector<BlendFace> blends = detect_blend_faces(m, faces, tol);
+    const std::vector<BlendFace> blends = detect_blend_faces(m, faces, tol, sides);
     for (const std::vector<FaceId>& g : group_blend_faces(m, blends)) {
         NegativeItem it;
         for (const FaceId f : g)
@@ -248,7 +256,7 @@ NegativeMetricsResult compute_negative_metrics(const Model& m, SolidId solid,
     }
 
     // 3.2.5
-    for (const TangentialIntersection& t : tangential_intersections(m, small_angles, tol)) {
+    for (const TangentialIntersection& t : tangential_intersections(m, small_angles, tol, sides)) {
         NegativeItem it;
         it.entities = {{EntityKind::edge, t.edge.value()},
                        {EntityKind::face, t.cap.value()},

@@ -40,13 +40,14 @@ inline Point3 face_point(const topology::Model& m, topology::FaceId f) {
     return Point3::Zero();
 }
 
-/// The outward normal of face f at (near) point p.
+/// The outward normal of face f at (near) point p, the face facing as `sides` says.
 inline std::optional<Vector3> face_normal_at(const topology::Model& m, topology::FaceId f,
-                                             const Point3& p, const Tolerance& tol) {
+                                             const Point3& p, const Tolerance& tol,
+                                             const measures::FaceSides& sides) {
     const Surface& s = m.face_surface(f);
     const SurfaceProjection pr = project(s, p, tol);
     auto n = unit_normal(s, pr.u, pr.v, tol);
-    if (n && !m.face(f).same_sense)
+    if (n && !sides.along_surface_normal(m, f))
         *n = -*n;
     return n;
 }
@@ -67,13 +68,14 @@ inline bool model_edge(const topology::Model& m, topology::EdgeId e) {
 }
 
 /// Dihedral angles of a model's edges, measured once each at the edge middle, each face
-/// facing the way its loops say (measures::FaceSides).
+/// facing as `sides` says (the caller's measures::FaceSides of the model, which must outlive
+/// the cache: one per analysed model, so each face's side is measured once).
 class DihedralCache {
   public:
-    DihedralCache(const topology::Model& m, const Tolerance& tol)
+    DihedralCache(const topology::Model& m, const Tolerance& tol, const measures::FaceSides& sides)
         : m_(m),
           tol_(tol),
-          sides_(m, tol),
+          sides_(sides),
           done_(m.edge_capacity(), false),
           value_(m.edge_capacity()) {}
     std::optional<double> operator()(topology::EdgeId e) {
@@ -88,7 +90,7 @@ class DihedralCache {
   private:
     const topology::Model& m_;
     const Tolerance& tol_;
-    measures::FaceSides sides_;
+    const measures::FaceSides& sides_;
     std::vector<bool> done_;
     std::vector<std::optional<double>> value_;
 };

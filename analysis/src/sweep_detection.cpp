@@ -68,12 +68,12 @@ constexpr std::int8_t kUnknown = 99, kUnmeasured = 100;
 
 class EdgeTypes {
   public:
-    EdgeTypes(const Model& m, const Tolerance& tol)
-        : m_(m), tol_(tol), types_(m.edge_capacity(), kUnknown) {}
+    EdgeTypes(const Model& m, const Tolerance& tol, const measures::FaceSides& outward)
+        : m_(m), tol_(tol), outward_(outward), types_(m.edge_capacity(), kUnknown) {}
     std::int8_t operator()(EdgeId e) {
         std::int8_t& t = types_[e.index()];
         if (t == kUnknown) {
-            const auto a = measures::dihedral_angle(m_, e, tol_);
+            const auto a = measures::dihedral_angle(m_, e, tol_, outward_);
             t = a ? static_cast<std::int8_t>(cartesian_type(*a)) : kUnmeasured;
         }
         return t;
@@ -82,6 +82,7 @@ class EdgeTypes {
   private:
     const Model& m_;
     const Tolerance& tol_;
+    const measures::FaceSides& outward_;
     std::vector<std::int8_t> types_;
 };
 
@@ -102,6 +103,7 @@ struct SweepContext {
     const std::vector<FaceSides>& sides;
     const Chains& chains;
     EdgeTypes& types;
+    const measures::FaceSides& outward;
 
     std::optional<std::size_t> index_of(FaceId g) const {
         const auto it = std::lower_bound(faces.begin(), faces.end(), g);
@@ -236,7 +238,7 @@ Attempt traverse(const SweepContext& cx, std::size_t start) {
 
 // A unit outward normal of a face, at the middle of its first boundary edge.
 std::optional<Vector3> face_normal(const Model& m, FaceId f, const FaceSides& fs,
-                                   const Tolerance& tol) {
+                                   const measures::FaceSides& outward, const Tolerance& tol) {
     if (fs.loops.empty() || fs.loops[0].half_edges.empty()) {
         return std::nullopt;
     }
@@ -246,7 +248,7 @@ std::optional<Vector3> face_normal(const Model& m, FaceId f, const FaceSides& fs
     const Surface& s = m.face_surface(f);
     const SurfaceProjection pr = project(s, p, tol);
     auto n = unit_normal(s, pr.u, pr.v, tol);
-    if (n && !m.face(f).same_sense) {
+    if (n && !outward.along_surface_normal(m, f)) {
         *n = -*n;
     }
     return n;
@@ -257,7 +259,8 @@ std::optional<Vector3> sweep_direction(const SweepContext& cx, const SweepResult
     const auto add = [&](const std::vector<FaceId>& fs, double sign) {
         Vector3 sum = Vector3::Zero();
         for (const FaceId f : fs) {
-            if (const auto n = face_normal(cx.m, f, cx.sides[*cx.index_of(f)], cx.tol)) {
+            if (const auto n =
+                    face_normal(cx.m, f, cx.sides[*cx.index_of(f)], cx.outward, cx.tol)) {
                 sum += *n;
             }
         }
@@ -495,7 +498,7 @@ Model moved(const Model& m, const Transform& t) {
 
 // Algorithm 2 with Eq. (5).
 void partial_sweep(const Model& m, const std::vector<FaceId>& faces, std::vector<FaceSides> sides,
-                   const Tolerance& tol, SweepResult& r) {
+                   const measures::FaceSides& outward, const Tolerance& tol, SweepResult& r) {
     r.partial = true;
     for (std::size_t k = 0; k < faces.size(); ++k) {
         if (sides[k].scheme == FaceScheme::unstructured &&
@@ -504,7 +507,7 @@ void partial_sweep(const Model& m, const std::vector<FaceId>& faces, std::vector
             r.schemes[k] = FaceScheme::rectangle;
         }
     }
-    const Chains chains = find_chains(m, faces, sides, tol);
+    const Chains chains = find_chains(m, faces, sides, outward, tol);
     r.chains.clear();
     for (const SweepChain& c : chains.chains) {
         if (c.complete && !c.self_intersecting) {
@@ -568,22 +571,27 @@ void partial_sweep(const Model& m, const std::vector<FaceId>& faces, std::vector
 }  // namespace
 
 SweepResult detect_sweep(const Model& m, SolidId solid, const Tolerance& tol) {
+    return detect_sweep(m, solid, tol, measures::FaceSides(m, tol));
+}
+
+SweepResult detect_sweep(const Model& m, SolidId solid, const Tolerance& tol,
+                         const measures::FaceSides& outward) {
     SweepResult r;
     r.faces = solid_faces(m, solid);
     std::vector<FaceSides> sides;
     sides.reserve(r.faces.size());
     for (const FaceId f : r.faces) {
-        sides.push_back(face_sides(m, f, tol));
+        sides.push_back(face_sides(m, f, tol, outward));
         r.schemes.push_back(sides.back().scheme);
     }
-    const Chains chains = find_chains(m, r.faces, sides, tol);
+    const Chains chains = find_chains(m, r.faces, sides, outward, tol);
     for (const SweepChain& c : chains.chains) {
         if (c.complete && !c.self_intersecting) {
             r.chains.push_back(c);
         }
     }
-    EdgeTypes types(m, tol);
-    const SweepContext cx{m, tol, r.faces, sides, chains, types};
+    EdgeTypes types(m, tol, outward);
+    const SweepContext cx{m, tol, r.faces, sides, chains, types, outward};
     const std::string why = r.faces.empty() ? "no faces" : "";
     if (!r.faces.empty() && auto_sweep(cx, r)) {
         r.sweepable = true;
@@ -597,7 +605,7 @@ SweepResult detect_sweep(const Model& m, SolidId solid, const Tolerance& tol) {
         return r;
     }
     const std::string failed = r.reason;
-    partial_sweep(m, r.faces, std::move(sides), tol, r);
+    partial_sweep(m, r.faces, std::move(sides), outward, tol, r);
     r.reason += " (" + (why.empty() ? failed : why) + ")";
     return r;
 }

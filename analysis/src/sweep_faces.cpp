@@ -180,7 +180,8 @@ int cartesian_type(double degrees) {
     return -2;
 }
 
-FaceSides face_sides(const Model& m, FaceId f, const Tolerance& tol) {
+FaceSides face_sides(const Model& m, FaceId f, const Tolerance& tol,
+                     const measures::FaceSides& outward) {
     FaceSides fs;
     bool point_loop = false;
     const std::vector<LoopId> face_loop_ids = face_loops(m, f);
@@ -212,8 +213,9 @@ FaceSides face_sides(const Model& m, FaceId f, const Tolerance& tol) {
         const std::size_t n = l.half_edges.size();
         for (std::size_t k = 0; k < n; ++k) {
             const HalfEdgeId in = l.half_edges[k], out = l.half_edges[(k + 1) % n];
-            const auto a = m.half_edge(in).next == out ? measures::vertex_angle(m, in, tol)
-                                                       : measures::vertex_angle(m, in, out, tol);
+            const auto a = m.half_edge(in).next == out
+                               ? measures::vertex_angle(m, in, tol, outward)
+                               : measures::vertex_angle(m, in, out, tol, outward);
             if (!a) {
                 fs.measured = false;
             }
@@ -328,13 +330,14 @@ bool structured(FaceScheme s) {
 }
 
 // A chain of one or two faces on one cylinder, material outside it: a simple hole (Mh).
-bool cylinder_hole(const Model& m, const std::vector<FaceId>& faces, const Tolerance& tol) {
+bool cylinder_hole(const Model& m, const std::vector<FaceId>& faces,
+                   const measures::FaceSides& outward, const Tolerance& tol) {
     if (faces.empty() || faces.size() > 2) {
         return false;
     }
     for (const FaceId f : faces) {
         if (!std::holds_alternative<CylindricalSurface>(m.face_surface(f)) ||
-            m.face(f).same_sense) {
+            outward.along_surface_normal(m, f)) {
             return false;
         }
     }
@@ -345,7 +348,8 @@ bool cylinder_hole(const Model& m, const std::vector<FaceId>& faces, const Toler
 }  // namespace
 
 Chains find_chains(const Model& m, const std::vector<FaceId>& faces,
-                   const std::vector<FaceSides>& sides, const Tolerance& tol) {
+                   const std::vector<FaceSides>& sides, const measures::FaceSides& outward,
+                   const Tolerance& tol) {
     const std::size_t nodes = 2 * faces.size();
     UnionFind uf(nodes);
     std::vector<bool> complete(nodes, true), present(nodes, false);
@@ -412,7 +416,7 @@ Chains find_chains(const Model& m, const std::vector<FaceId>& faces,
         out.chain_of[k][node % 2] = ci;
     }
     for (SweepChain& c : out.chains) {
-        c.cylinder_hole = cylinder_hole(m, c.faces, tol);
+        c.cylinder_hole = cylinder_hole(m, c.faces, outward, tol);
     }
     return out;
 }

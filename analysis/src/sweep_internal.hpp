@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/analysis/sweep_detection.hpp"
 #include "brepscope/kernel/topology/model.hpp"
 
@@ -46,8 +47,10 @@ struct FaceSides {
 /// 360 and returns its type 1, 0, −1, −2.
 int cartesian_type(double degrees);
 
-/// Procedure 1 (vertex types, schemes) and the (i, j) sides for a face.
-FaceSides face_sides(const topology::Model& m, topology::FaceId f, const Tolerance& tol);
+/// Procedure 1 (vertex types, schemes) and the (i, j) sides for a face, its vertex angles
+/// about the outward normal `outward` gives it.
+FaceSides face_sides(const topology::Model& m, topology::FaceId f, const Tolerance& tol,
+                     const measures::FaceSides& outward);
 /// Algorithm 2 steps 4-6: forces an unstructured face to the rectangle primitive by picking
 /// the four outer-loop corners nearest 90 degrees; false when it has fewer than four.
 bool force_rectangle(const topology::Model& m, FaceSides& sides);
@@ -63,9 +66,11 @@ struct Chains {
     /// Per face (index in the face list) and axis: the chain it belongs to, or −1.
     std::vector<std::array<int, 2>> chain_of;
 };
-/// `faces` sorted; `sides[k]` belongs to faces[k].
+/// `faces` sorted; `sides[k]` belongs to faces[k]; `outward` tells a hole's cylinder (its
+/// material outside) from a boss's.
 Chains find_chains(const topology::Model& m, const std::vector<topology::FaceId>& faces,
-                   const std::vector<FaceSides>& sides, const Tolerance& tol);
+                   const std::vector<FaceSides>& sides, const measures::FaceSides& outward,
+                   const Tolerance& tol);
 
 /// Whether a label is a chain side of a crossing along `axis`.
 inline bool chain_label(int label, int axis) {

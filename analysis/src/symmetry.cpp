@@ -94,6 +94,13 @@ std::string_view to_string(Interaction::Kind kind) {
 
 SolidSymmetry analyze_solid_symmetry(const Model& view, topology::SolidId solid, const Axis& axis,
                                      const Tolerance& tol, std::span<const double> face_areas) {
+    return analyze_solid_symmetry(view, solid, axis, tol, face_areas,
+                                  measures::FaceSides(view, tol));
+}
+
+SolidSymmetry analyze_solid_symmetry(const Model& view, topology::SolidId solid, const Axis& axis,
+                                     const Tolerance& tol, std::span<const double> face_areas,
+                                     const measures::FaceSides& sides) {
     SolidSymmetry out;
     const Axis unit_axis{axis.origin, axis.direction.normalized()};
     const AxisFrame frame = AxisFrame::about(unit_axis);
@@ -123,7 +130,7 @@ SolidSymmetry analyze_solid_symmetry(const Model& view, topology::SolidId solid,
     }
 
     // Groups of faces equivalent by rotation, then self-symmetric faces among the rest.
-    CyclicMatcher matcher(view, unit_axis, tol);
+    CyclicMatcher matcher(view, unit_axis, tol, sides);
     std::vector<CyclicGroup> groups = pair_faces(candidates, matcher, tol);
     std::vector<bool> grouped(view.face_capacity(), false);
     for (const CyclicGroup& g : groups) {
@@ -340,13 +347,17 @@ ModelSymmetry analyze_symmetry(const Model& model, std::span<const PlacedSolid> 
         out.candidates = propose_axes(voters, tol);
         out.axis = out.candidates.empty() ? Axis{} : out.candidates.front().axis;
     }
+    // One reading of the view's face sides for every placed solid (an instanced solid is
+    // analysed once per placement).
+    const measures::FaceSides sides(v, tol);
     for (std::size_t i = 0; i < solids.size(); ++i) {
         if (!out.view_solids[i].valid()) {
             out.solids.emplace_back();
             continue;
         }
         const Axis local = out.axis.transformed(solids[i].placement.inverse());
-        out.solids.push_back(analyze_solid_symmetry(v, out.view_solids[i], local, tol, areas));
+        out.solids.push_back(
+            analyze_solid_symmetry(v, out.view_solids[i], local, tol, areas, sides));
     }
     return out;
 }

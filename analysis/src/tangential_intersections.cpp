@@ -52,7 +52,13 @@ bool normals_opposite(double material_degrees) {
 
 std::vector<TangentialIntersection> tangential_intersections(
     const Model& m, std::span<const SmallVertexAngle> small_angles, const Tolerance& tol) {
-    detail::DihedralCache dihedral(m, tol);
+    return tangential_intersections(m, small_angles, tol, measures::FaceSides(m, tol));
+}
+
+std::vector<TangentialIntersection> tangential_intersections(
+    const Model& m, std::span<const SmallVertexAngle> small_angles, const Tolerance& tol,
+    const measures::FaceSides& sides) {
+    detail::DihedralCache dihedral(m, tol, sides);
     std::vector<TangentialIntersection> out;
     std::vector<bool> found(m.edge_capacity(), false);
     for (const SmallVertexAngle& s : small_angles) {

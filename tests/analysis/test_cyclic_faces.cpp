@@ -184,14 +184,24 @@ TEST_CASE("a face written on the reversed plane with the opposite sense is still
     for (const FaceSymmetry& f : sym.faces)
         CHECK(f.face_class != FaceClass::non_axisymmetric);
 
-    // Only the sense flipped: the face now points into the material, and is no copy.
+    // Only the sense flipped: read by its flag, the face now points into the material, and
+    // is no copy.
     m.raw(copy).same_sense = !m.face(copy).same_sense;
-    CyclicMatcher flipped(m, kZ, kTol);
+    const measures::FaceSides as_written;
+    CyclicMatcher flipped(m, kZ, kTol, as_written);
     CHECK(flipped.rotations(first, copy).empty());
     CHECK_FALSE(flipped.rotates_onto(first, copy, 2 * kPi / 3));
     // The same test through the signature key alone would have let it through: the key no
     // longer holds the sense, the normals decide.
     CHECK(flipped.same_signature(first, copy));
+    // But its loops, shared with its neighbours, still run counter-clockwise about the
+    // outward normal: read by them (as an exporter's flag written against the loops is read),
+    // it is still the copy, and the groups are whole.
+    CyclicMatcher by_loops(m, kZ, kTol);
+    const auto again = by_loops.rotations(first, copy);
+    REQUIRE(again.size() == 1);
+    CHECK(kTol.same_angle(again[0], 2 * kPi / 3));
+    CHECK(group_sizes(run(m, s)) == std::vector<std::size_t>{6, 6, 6, 6});
 }
 
 TEST_CASE("an intersection edge written with another knot vector matches by its surface pair",

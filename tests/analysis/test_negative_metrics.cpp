@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "brepscope/analysis/blend_groups.hpp"
+#include "brepscope/analysis/complexity_report.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/analysis/negative_metrics.hpp"
 #include "brepscope/analysis/small_features.hpp"
@@ -13,6 +14,7 @@
 #include "brepscope/kernel/topology/builders.hpp"
 #include "brepscope/kernel/topology/maximal_view.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
+#include "brepscope/kernel/topology/rounded_box.hpp"
 
 using namespace brepscope;
 using namespace brepscope::topology;
@@ -449,5 +451,122 @@ TEST_CASE("validate_for_complexity: inverted shells are flagged with their exact
         REQUIRE(ds.size() == 1);
         CHECK(*ds[0].deviation == -*measures::shell_volume(*m, shell, tol));
         CHECK(*ds[0].deviation == Approx(exact).epsilon(1e-9));
+    }
+}
+
+namespace {
+
+// What the angle-reading metrics say about a solid, on one view: the blend groups (their
+// faces), the tangential intersections, the bad angles, the Cartesian edges, the sweep and
+// C without the bad definitions (the validator reports a flag written against the loops).
+struct AngleReadings {
+    std::vector<std::vector<EntityRef>> blend_groups;
+    std::size_t tangential = 0, bad_angles = 0, cartesian_edges = 0;
+    double sweep = 0.0, c = 0.0;
+    bool sweepable = false;
+    std::string sweep_reason;
+    std::vector<FaceId> sources, targets;
+};
+
+AngleReadings readings(const Model& m, TopologyView view) {
+    ComplexityOptions o;
+    o.element_size = 2.0;
+    o.view = view;
+    o.tolerance = tolerance();
+    const ComplexityAnalysis ca(m, o);
+    const SolidComplexity sc = ca.analyze(*m.solids().begin());
+    AngleReadings r;
+    for (const NegativeItem& g : sc.negative.blend_groups)
+        r.blend_groups.push_back(g.entities);
+    r.tangential = sc.negative.tangential_intersections.size();
+    r.bad_angles = sc.negative.bad_angles.size();
+    r.cartesian_edges = sc.base.cartesian_edge_count;
+    r.sweep = sc.base.sweep.value;
+    r.sweepable = sc.base.sweep.sweepable;
+    r.sweep_reason = sc.base.sweep.reason;
+    r.sources = sc.base.sweep.source_faces;
+    r.targets = sc.base.sweep.target_faces;
+    NegativeMetrics n = sc.negative.counts();
+    n.bad_definitions = 0;
+    r.c = combine(sc.base.metrics, n).c;
+    return r;
+}
+
+void require_same(const AngleReadings& a, const AngleReadings& b) {
+    CHECK(a.blend_groups == b.blend_groups);
+    CHECK(a.tangential == b.tangential);
+    CHECK(a.bad_angles == b.bad_angles);
+    CHECK(a.cartesian_edges == b.cartesian_edges);
+    CHECK(a.sweep == b.sweep);
+    CHECK(a.sweepable == b.sweepable);
+    CHECK(a.sweep_reason == b.sweep_reason);
+    CHECK(a.sources == b.sources);
+    CHECK(a.targets == b.targets);
+    CHECK(a.c == b.c);
+}
+
+}  // namespace
+
+TEST_CASE(
+    "complexity: faces whose same_sense is written against their loops read as written "
+    "the right way",
+    "[negative][blend][sweep]") {
+    // Each part, then the same part with the flags of its blend faces (and of one of two
+    // coplanar faces) written the wrong way round, as some exporters do: the loops, which the
+    // neighbouring faces share, still say which way each face points, and every metric that
+    // reads an angle or a normal reads it from them (one measures::FaceSides per analysis).
+    SECTION("an extruded rounded corner, one side split in two coplanar faces") {
+        Model m;
+        const ProfileLoop p = {line_from({0, 0}),  line_from({5, 0}),  arc_from({10, 0}, {10, 2}),
+                               line_from({12, 2}), line_from({12, 6}), line_from({0, 6})};
+        const ProfileLoop loops[] = {p};
+        make_extrusion(m, tilted(), loops, 3.0);
+        const AngleReadings file = readings(m, TopologyView::file);
+        const AngleReadings maximal = readings(m, TopologyView::maximal);
+        REQUIRE(file.blend_groups.size() == 1);
+        CHECK(file.sweepable);
+        // The two bottom faces meet at 180 degrees: Cartesian in the file view.
+        const measures::FaceSides sides(m, tolerance());
+        FaceId split;
+        for (const EdgeId e : m.edges()) {
+            const std::vector<FaceId> fs = edge_faces(m, e);
+            const auto d = measures::dihedral_angle(m, e, tolerance(), sides);
+            if (fs.size() == 2 && std::holds_alternative<Plane>(m.face_surface(fs[0])) &&
+                std::holds_alternative<Plane>(m.face_surface(fs[1])) && d &&
+                std::abs(*d - 180.0) < 1.0)
+                split = fs[0];
+        }
+        REQUIRE(split.valid());
+        std::size_t flipped = 0;
+        for (const FaceId f : m.faces()) {
+            if (!std::holds_alternative<Plane>(m.face_surface(f))) {
+                m.raw(f).same_sense = !m.face(f).same_sense;
+                ++flipped;
+            }
+        }
+        REQUIRE(flipped == 1);
+        require_same(readings(m, TopologyView::file), file);
+        require_same(readings(m, TopologyView::maximal), maximal);
+        // One of the coplanar faces too: their edge is still at 180 degrees, Cartesian. (The
+        // maximal view merges only faces of one sense, so it is not compared here.)
+        m.raw(split).same_sense = !m.face(split).same_sense;
+        require_same(readings(m, TopologyView::file), file);
+    }
+    SECTION("a rounded box: quarter cylinders and sphere octants") {
+        Model m;
+        make_rounded_box(m, tilted(), 10.0, 8.0, 6.0, 1.5);
+        const AngleReadings file = readings(m, TopologyView::file);
+        const AngleReadings maximal = readings(m, TopologyView::maximal);
+        REQUIRE(file.blend_groups.size() == 1);
+        std::size_t flipped = 0;
+        for (const FaceId f : m.faces()) {
+            if (!std::holds_alternative<Plane>(m.face_surface(f))) {
+                m.raw(f).same_sense = !m.face(f).same_sense;
+                ++flipped;
+            }
+        }
+        REQUIRE(flipped == 20);
+        require_same(readings(m, TopologyView::file), file);
+        require_same(readings(m, TopologyView::maximal), maximal);
     }
 }

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "brepscope/analysis/complexity_combination.hpp"
+#include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/analysis/sweep_detection.hpp"
 #include "brepscope/analysis/topology_view.hpp"
 #include "brepscope/analysis/viewed_model.hpp"
@@ -47,9 +48,13 @@ struct BaseMetricsResult {
 };
 
 /// Counts, I, B3 and sweep detection of `solid` on an already built view (build the view
-/// once per model when there are several solids).
+/// once per model when there are several solids). Angles are measured with each face facing
+/// the way its loops say (measures::FaceSides of the view's model, built for the call), or
+/// as `sides` (of the view's model) says.
 BaseMetricsResult compute_base_metrics(const ViewedModel& view, topology::SolidId solid,
                                        const Tolerance& tol);
+BaseMetricsResult compute_base_metrics(const ViewedModel& view, topology::SolidId solid,
+                                       const Tolerance& tol, const measures::FaceSides& sides);
 /// Builds the view of options.view and computes the metrics on it.
 BaseMetricsResult compute_base_metrics(const topology::Model& model, topology::SolidId solid,
                                        const BaseMetricsOptions& options = {});
@@ -60,8 +65,12 @@ std::vector<topology::FaceId> solid_faces(const topology::Model& model, topology
 std::vector<topology::EdgeId> solid_model_edges(const topology::Model& model,
                                                 topology::SolidId solid);
 
-/// Section 3.1.3 on the given edges: the number of Cartesian edges among them.
+/// Section 3.1.3 on the given edges: the number of Cartesian edges among them, each face
+/// facing the way its loops say, or as `sides` says.
 std::size_t count_cartesian_edges(const topology::Model& model,
                                   const std::vector<topology::EdgeId>& edges, const Tolerance& tol);
+std::size_t count_cartesian_edges(const topology::Model& model,
+                                  const std::vector<topology::EdgeId>& edges, const Tolerance& tol,
+                                  const measures::FaceSides& sides);
 
 }  // namespace brepscope::analysis

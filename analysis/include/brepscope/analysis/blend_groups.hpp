@@ -4,6 +4,7 @@
 #include <span>
 #include <vector>
 
+#include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/model.hpp"
 
@@ -45,10 +46,15 @@ struct BlendFace {
 /// vertex joins them to the parallel edge. Among candidates the most parallel one wins
 /// (tangents at the closest points), ties within the rule's angle tolerance going to the
 /// closest, then to the first in the walk. A three-curve face is a blend only by the
-/// three-curve rule, applied until nothing changes.
+/// three-curve rule, applied until nothing changes. Every vertex and dihedral angle and
+/// normal is measured with each face facing as `sides` says (the first overload: as its
+/// loops say, measures::FaceSides of the model).
 std::vector<BlendFace> detect_blend_faces(const topology::Model& model,
                                           std::span<const topology::FaceId> faces,
                                           const Tolerance& tol);
+std::vector<BlendFace> detect_blend_faces(const topology::Model& model,
+                                          std::span<const topology::FaceId> faces,
+                                          const Tolerance& tol, const measures::FaceSides& sides);
 
 /// Union-find over blend faces that share a model edge: each group's faces ascending,
 /// groups ordered by their first face.

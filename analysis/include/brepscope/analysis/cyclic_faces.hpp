@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/kernel/frame.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/model.hpp"
@@ -47,7 +48,11 @@ struct FaceSignature {
 /// periodic face's seam lies is a parametrisation choice.
 class CyclicMatcher {
   public:
+    /// Faces face the way their loops say (measures::FaceSides of `model`, its own).
     CyclicMatcher(const topology::Model& model, const Axis& axis, const Tolerance& tol);
+    /// Faces face as `sides` says (which must outlive the matcher).
+    CyclicMatcher(const topology::Model& model, const Axis& axis, const Tolerance& tol,
+                  const measures::FaceSides& sides);
     ~CyclicMatcher();
     CyclicMatcher(const CyclicMatcher&) = delete;
     CyclicMatcher& operator=(const CyclicMatcher&) = delete;
@@ -79,6 +84,8 @@ class CyclicMatcher {
     const topology::Model& model_;
     Axis axis_;
     Tolerance tol_;
+    std::unique_ptr<measures::FaceSides> own_sides_;
+    const measures::FaceSides* sides_;
     std::vector<std::unique_ptr<Boundary>> cache_;
 };
 

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "brepscope/analysis/complexity_combination.hpp"
+#include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/analysis/negative_item.hpp"
 #include "brepscope/analysis/negative_provenance.hpp"
 #include "brepscope/kernel/tolerance.hpp"
@@ -50,10 +51,17 @@ struct NegativeMetricsResult {
 /// All negative metrics of `solid` of the analysed view `model` (the file model or its
 /// maximal view, as `provenance` says). `file_diagnostics` are the validator's findings on
 /// the whole file model (check()); those naming entities of `file_solid` are counted.
+/// Angles are measured with each face facing the way its loops say (measures::FaceSides of
+/// `model`, built for the call), or as `sides` (of `model`) says: one FaceSides shared by
+/// every metric of a model measures each face's side once.
 NegativeMetricsResult compute_negative_metrics(
     const topology::Model& model, topology::SolidId solid, const Provenance& provenance,
     topology::SolidId file_solid, const std::vector<topology::Diagnostic>& file_diagnostics,
     const NegativeOptions& options);
+NegativeMetricsResult compute_negative_metrics(
+    const topology::Model& model, topology::SolidId solid, const Provenance& provenance,
+    topology::SolidId file_solid, const std::vector<topology::Diagnostic>& file_diagnostics,
+    const NegativeOptions& options, const measures::FaceSides& sides);
 
 /// The validator run the bad-definitions metric uses: check() with the inverted-shell rule
 /// fed by the measured enclosed volume.

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/model.hpp"
 
@@ -93,8 +94,12 @@ struct SweepResult {
     std::string reason;
 };
 
-/// Algorithms 1 and 2 on the faces of `solid` (all its shells) in `model`.
+/// Algorithms 1 and 2 on the faces of `solid` (all its shells) in `model`, each face facing
+/// as `sides` says (vertex types, edge types, the sweep direction, holes); the first
+/// overload: as its loops say (measures::FaceSides of the model).
 SweepResult detect_sweep(const topology::Model& model, topology::SolidId solid,
                          const Tolerance& tol);
+SweepResult detect_sweep(const topology::Model& model, topology::SolidId solid,
+                         const Tolerance& tol, const measures::FaceSides& sides);
 
 }  // namespace brepscope::analysis

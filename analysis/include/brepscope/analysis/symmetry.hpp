@@ -65,6 +65,12 @@ struct SolidSymmetry {
 SolidSymmetry analyze_solid_symmetry(const topology::Model& view, topology::SolidId solid,
                                      const Axis& axis, const Tolerance& tol,
                                      std::span<const double> face_areas = {});
+/// The same with the faces facing as `sides` (of `view`) says; the overload above reads each
+/// face's side from its loops (measures::FaceSides of `view`, built for the call).
+SolidSymmetry analyze_solid_symmetry(const topology::Model& view, topology::SolidId solid,
+                                     const Axis& axis, const Tolerance& tol,
+                                     std::span<const double> face_areas,
+                                     const measures::FaceSides& sides);
 
 /// A solid to analyse and where it stands in the world (an assembly occurrence).
 struct PlacedSolid {

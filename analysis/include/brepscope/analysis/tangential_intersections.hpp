@@ -3,6 +3,7 @@
 #include <span>
 #include <vector>
 
+#include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/model.hpp"
 
@@ -35,9 +36,13 @@ struct TangentialIntersection {
 /// one of 0 or 360 — faces tangent with opposite normals, the cusp that makes the capping
 /// face's small angle (Figure 7 b). An intersection is its edge e: the same tangential edge
 /// capped at both ends, or found through both side faces, is one instance (the first
-/// finding is kept). Ordered by edge id.
+/// finding is kept). Ordered by edge id. The dihedral angles are measured with each face
+/// facing as `sides` says (the first overload: as its loops say).
 std::vector<TangentialIntersection> tangential_intersections(
     const topology::Model& model, std::span<const SmallVertexAngle> small_angles,
     const Tolerance& tol);
+std::vector<TangentialIntersection> tangential_intersections(
+    const topology::Model& model, std::span<const SmallVertexAngle> small_angles,
+    const Tolerance& tol, const measures::FaceSides& sides);
 
 }  // namespace brepscope::analysis
