@@ -7,6 +7,7 @@
 
 #include "brepscope/analysis/blend_groups.hpp"
 #include "brepscope/analysis/complexity_report.hpp"
+#include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/analysis/negative_metrics.hpp"
 #include "brepscope/analysis/small_features.hpp"

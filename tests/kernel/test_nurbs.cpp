@@ -278,8 +278,8 @@ TEST_CASE("a regular B-spline point with a short derivative is no pole", "[nurbs
     // offset of a strip whose |Sv| is below the default tolerance lies along its normal.
     const SurfaceOfExtrusion ext(Line(Point3(0, 0, 0), Vector3(1, 0, 0)), Vector3(0, 0, 0.004));
     const auto ne = ext.unit_normal(0.3, 0.5, tol);
-    REQUIRE(ne.has_value());
-    CHECK((*ne - Vector3(0, -1, 0)).norm() <= 1e-12);
+    CHECK(ne.has_value());
+    CHECK((ne.value_or(Vector3::Zero()) - Vector3(0, -1, 0)).norm() <= 1e-12);
     const std::vector<double> long_v = {0, 0, 100, 100};
     const BSplineSurface narrow(1, 1, ku, long_v, 2, 2,
                                 {{0, 0, 0}, {0, 1e-5, 0}, {10, 0, 0}, {10, 1e-5, 1e-6}});
