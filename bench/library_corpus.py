@@ -126,6 +126,9 @@ class Child:
             rec["signal"] = os.WTERMSIG(status)
         elif os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0 and info is not None:
             rec["status"] = "ok"
+        elif os.WIFEXITED(status) and os.WEXITSTATUS(status) == 3 and info is not None:
+            # read whole, but some face could not be measured: info names it
+            rec["status"] = "incomplete"
         else:
             rec["status"] = "error"
         rec["exit_code"] = os.WEXITSTATUS(status) if os.WIFEXITED(status) else None
