@@ -1,4 +1,4 @@
-// Base metrics of the meshing-complexity paper per solid (issue #8): builder parts and, when
+// Base metrics of the meshing-complexity paper per solid: builder parts and, when
 // ../shared/corpus is present, NIST parts. Each benchmark is one compute_base_metrics()
 // call on a view built once (the maximal view's own cost is the ViewBuild ones), so the
 // ratios say what the sweep detection costs against the counts alone.

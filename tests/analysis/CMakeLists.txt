@@ -6,7 +6,7 @@ brepscope_test(analysis_tests
     test_topology_view.cpp
   LIBS brepscope_analysis)
 
-# Base metrics of the meshing-complexity paper (issue #8): builders' parts, fixtures and the
+# Base metrics of the meshing-complexity paper: builders' parts, fixtures and the
 # corpus (read with the STEP importer).
 brepscope_test(base_metrics_tests
   SOURCES

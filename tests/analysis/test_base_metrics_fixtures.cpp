@@ -140,6 +140,6 @@ TEST_CASE("base metrics fixtures: the all-edges-blended brick is a partial sweep
         }
         CHECK(r.sweep.box_axes_equal == 3);
         CHECK(r.sweep.mb == 4.0);
-        CHECK(r.sweep.unclamped > kPartialSweepCap);  // clamped (reading-the-seeds item 10)
+        CHECK(r.sweep.unclamped > kPartialSweepCap);  // clamped
     }
 }

@@ -1,4 +1,4 @@
-// The `complexity` and `analyze` commands: JSON keys as issue #9 documents them, item
+// The `complexity` and `analyze` commands: JSON keys as the README documents them, item
 // contents, text output, determinism and bad arguments.
 
 #include <catch2/catch.hpp>

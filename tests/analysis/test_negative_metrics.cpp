@@ -5,6 +5,7 @@
 #include <numbers>
 #include <vector>
 
+#include "support/flipped_faces.hpp"
 #include "brepscope/analysis/blend_groups.hpp"
 #include "brepscope/analysis/complexity_report.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
@@ -154,14 +155,7 @@ TEST_CASE("negative metrics: a face whose same_sense is written against its loop
     Model m;
     const ProfileLoop loops[] = {rounded_rectangle(10, 6, 2, {1})};
     make_extrusion(m, tilted(), loops, 3.0);
-    std::size_t flipped = 0;
-    for (const FaceId f : m.faces()) {
-        if (std::holds_alternative<CylindricalSurface>(m.face_surface(f))) {
-            m.raw(f).same_sense = !m.face(f).same_sense;
-            ++flipped;
-        }
-    }
-    REQUIRE(flipped == 1);
+    REQUIRE(test_support::flip_sense_of<CylindricalSurface>(m) == 1);
     const auto r = negative_of(m, 2.0, false);
     CHECK(r.bad_angles.empty());
     CHECK(r.tangential_intersections.empty());

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "support/flipped_faces.hpp"
 #include "brepscope/analysis/measures/measures.hpp"
 #include "fixtures.hpp"
 
@@ -103,14 +104,7 @@ TEST_CASE("a face whose same_sense is written against its loops: the loops decid
     Model m;
     slot(m, random_frame(3));
     const Tolerance tol;
-    std::size_t flipped = 0;
-    for (const FaceId f : m.faces()) {
-        if (std::holds_alternative<CylindricalSurface>(m.face_surface(f))) {
-            m.raw(f).same_sense = !m.face(f).same_sense;
-            ++flipped;
-        }
-    }
-    REQUIRE(flipped == 1);
+    REQUIRE(test_support::flip_sense_of<CylindricalSurface>(m) == 1);
     const FaceSides by_loops(m, tol);
     std::vector<double> d, as_written;
     for (const EdgeId e : m.edges()) {

@@ -26,7 +26,7 @@ struct BaseMetricsOptions {
 };
 
 /// The base side of the meshing-complexity metric for one solid, with the facts behind it.
-/// The negative-metrics side (issue #9) extends this result; the CLI prints it.
+/// The negative-metrics side extends this result; the CLI prints it.
 struct BaseMetricsResult {
     topology::SolidId solid;  ///< same id in the original model and the view
     TopologyView view = TopologyView::maximal;

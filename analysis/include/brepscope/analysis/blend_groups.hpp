@@ -11,7 +11,7 @@
 namespace brepscope::analysis {
 
 /// "Dihedral angle of 180" and "Cartesian angle" in the blend and tangential rules are
-/// within this of the exact value (degrees; reading-the-seeds item 15: 3 degrees, as for
+/// within this of the exact value (degrees; the papers leave it open: 3 degrees, as for
 /// Cartesian edges).
 inline constexpr double kBlendAngleToleranceDegrees = 3.0;
 /// The opposite-edge search (Section 3.2.4) tests no edge before it has passed a vertex

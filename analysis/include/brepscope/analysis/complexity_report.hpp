@@ -22,7 +22,7 @@ struct ComplexityOptions {
     Tolerance tolerance;
 };
 
-/// The meshing complexity of one solid: the base side (issue #8), the negative side with
+/// The meshing complexity of one solid: the base side, the negative side with
 /// every counted item, and their combination C (Eq. 1 as a ratio, log10 beside it).
 struct SolidComplexity {
     topology::SolidId solid;  ///< same id in the file model and the view

@@ -10,7 +10,7 @@
 
 namespace brepscope::analysis {
 
-/// Section 3.2.1 (reading-the-seeds item 12) on a set of faces, against `limit`
+/// Section 3.2.1 on a set of faces, against `limit`
 /// (= element size / 5). A value within tol.linear of the limit counts ("less than or
 /// equal").
 
@@ -42,8 +42,7 @@ std::vector<NegativeItem> small_faces(const topology::Model& model,
                                       EdgeLengths& lengths, std::vector<NegativeItem>& unmeasured);
 
 /// One boundary of a face as ACIS would see it: a loop, or one side of a loop that runs over
-/// a seam twice (a seam splits a periodic band's two boundaries into one loop; see
-/// reading-the-seeds, symmetry item 2). Seam half-edges are left out; a boundary made only
+/// a seam twice (a seam splits a periodic band's two boundaries into one loop). Seam half-edges are left out; a boundary made only
 /// of degenerate edges (a pole) is a point, not a loop, and is dropped.
 struct FaceBoundary {
     topology::LoopId loop;

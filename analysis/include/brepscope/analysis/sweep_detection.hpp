@@ -13,14 +13,14 @@
 namespace brepscope::analysis {
 
 // Sweep detection, the complexity paper's Section 3.1.2 (Algorithms 1 and 2) on the auto
-// sweep detection of White and Tautges, read as reading-the-seeds items 8-11 settle it.
+// sweep detection of White and Tautges, with the choices the papers leave open made explicit below.
 // Everything runs on the faces of one solid of the model it is given (a topology view).
 
 /// Sweep detection's value for a sweepable part (Algorithm 1 step 3).
 inline constexpr double kSweepableValue = 1.0;
 /// For a primitive shape (Algorithm 1 step 6).
 inline constexpr double kPrimitiveValue = 0.95;
-/// The partial value ζ(V) is clamped to this (reading-the-seeds item 10): Table 2's largest
+/// The partial value ζ(V) is clamped to this: Table 2's largest
 /// partial value is 0.8, below primitives and sweepable parts, while Eq. (5) with Mb = 4
 /// can exceed 1.
 inline constexpr double kPartialSweepCap = 0.8;

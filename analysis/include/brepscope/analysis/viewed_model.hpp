@@ -10,7 +10,7 @@
 
 namespace brepscope::analysis {
 
-/// A model seen through a topology view (reading-the-seeds item 7): the file view is the
+/// A model seen through a topology view: the file view is the
 /// model itself (seams and degenerate edges are skipped by every metric, not removed), the
 /// maximal view is topology::maximal_view() of it. Metrics run on model(); ids they report
 /// are the view's, mapped back to the original model's with original_faces / _edges.

@@ -9,7 +9,8 @@
 
 namespace brepscope::analysis::measures {
 
-// Definitions (reading-the-seeds items 8, 9, 13).
+// Definitions: vertex angles in the face's tangent plane, dihedral angles through the
+// material, bad angles below 20 or above 340 degrees.
 //
 // Interior angle of a face at a vertex v of a loop, in [0, 360) degrees: in the face's
 // tangent plane at v, the angle from the outgoing edge's tangent t_out to the reversed
