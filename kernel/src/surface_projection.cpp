@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "brepscope/kernel/curve_projection.hpp"
 #include "brepscope/kernel/geometry_error.hpp"
@@ -35,6 +36,71 @@ int spans(const std::vector<double>& k) {
         n += k[i] > k[i - 1] ? 1 : 0;
     }
     return std::max(n, 1);
+}
+
+// The unit direction e (orthogonal to the axis direction z) of a half-plane through the axis
+// that holds the whole profile curve, when one does: the profile is then a plane curve in
+// (e, z) coordinates. Lines, conics and B-splines (by their poles) are recognised.
+std::optional<Vector3> meridian_direction(const Curve& c, const Point3& o, const Vector3& z,
+                                          const Tolerance& tol) {
+    const auto radial = [&](const Vector3& w) { return Vector3(w - w.dot(z) * z); };
+    const auto plane_of = [&](const Vector3& w) -> std::optional<Vector3> {
+        const Vector3 q = radial(w);
+        if (tol.is_zero_vector(q)) {
+            return std::nullopt;
+        }
+        return q.normalized();
+    };
+    const auto conic = [&](const Frame& f) -> std::optional<Vector3> {
+        // The conic's plane contains the axis: its normal is orthogonal to z and its centre
+        // lies in the plane through the axis along that normal's orthogonal.
+        if (!tol.perpendicular(f.z(), z)) {
+            return std::nullopt;
+        }
+        const Vector3 e = z.cross(f.z()).normalized();
+        if (!tol.is_zero((f.origin() - o).dot(f.z()))) {
+            return std::nullopt;
+        }
+        return e;
+    };
+    if (const auto* line = std::get_if<Line>(&c)) {
+        std::optional<Vector3> e = plane_of(line->origin() - o);
+        if (!e) {
+            e = plane_of(line->direction());
+        }
+        if (!e || !tol.perpendicular(line->direction(), z.cross(*e))) {
+            return std::nullopt;
+        }
+        return e;
+    }
+    if (const auto* ci = std::get_if<Circle>(&c)) {
+        return conic(ci->frame());
+    }
+    if (const auto* el = std::get_if<Ellipse>(&c)) {
+        return conic(el->frame());
+    }
+    if (const auto* b = std::get_if<BSplineCurve>(&c)) {
+        std::optional<Vector3> e;
+        double far = 0.0;
+        for (const Point3& pole : b->poles()) {
+            const double r = radial(pole - o).norm();
+            if (r > far) {
+                far = r;
+                e = plane_of(pole - o);
+            }
+        }
+        if (!e) {
+            return std::nullopt;
+        }
+        const Vector3 m = z.cross(*e);
+        for (const Point3& pole : b->poles()) {
+            if (!tol.is_zero((pole - o).dot(m))) {
+                return std::nullopt;
+            }
+        }
+        return e;
+    }
+    return std::nullopt;
 }
 
 // Closed-form unrestricted projections: each returns (u, v) of a global minimum.
@@ -113,8 +179,29 @@ struct FreeProjection {
         } else if (const auto* b = std::get_if<BSplineCurve>(&c)) {
             samples = spans(b->knots()) * (2 * b->degree() + 2);
         }
-        const detail::Nearest1D n =
-            detail::nearest_on_curve(meridian, target, r, is_periodic(c), samples, tol);
+        detail::Nearest1D n{};
+        if (const std::optional<Vector3> e = meridian_direction(c, o, z, tol)) {
+            // A profile in one half-plane through the axis is searched as the plane curve it
+            // is, its radius signed: folded at the axis (ρ = |q|) a profile that crosses the
+            // axis is kinked there, with a false minimum on the mirrored branch. The parallel
+            // nearest p is the nearer of the curve's points nearest (±ρ_p, h_p).
+            const auto signed_meridian = [&](double u) {
+                const CurveDerivatives d = derivatives(c, u);
+                const Vector3 w = d.point - o;
+                return CurveDerivatives{Point3(w.dot(*e), w.dot(z), 0.0),
+                                        Vector3(d.d1.dot(*e), d.d1.dot(z), 0.0),
+                                        Vector3(d.d2.dot(*e), d.d2.dot(z), 0.0)};
+            };
+            n = detail::nearest_on_curve(signed_meridian, target, r, is_periodic(c), samples, tol);
+            const detail::Nearest1D mirrored =
+                detail::nearest_on_curve(signed_meridian, Point3(-target.x(), target.y(), 0.0), r,
+                                         is_periodic(c), samples, tol);
+            if (mirrored.dist2 < n.dist2) {
+                n = mirrored;
+            }
+        } else {
+            n = detail::nearest_on_curve(meridian, target, r, is_periodic(c), samples, tol);
+        }
         const Vector3 w = point(c, n.t) - o;
         const Vector3 q = w - w.dot(z) * z;
         const double v = angle_0_2pi(q.cross(qp).dot(z), q.dot(qp));

@@ -279,6 +279,39 @@ TEST_CASE("surfaces of revolution and extrusion match the analytic surfaces they
     CHECK(project(Surface(rl), Point3(0, 5, 7), tol).distance == Approx(3.0).margin(1e-12));
 }
 
+TEST_CASE("projection onto a revolved profile that crosses the axis finds the point itself",
+          "[surfaces][projection]") {
+    // An end cap written as a nearly flat arc (radius 200.5, centre 15 off the axis) revolved
+    // about z: the full profile circle crosses the axis near the cap, so the radius |q(u)|
+    // folds there and the mirrored branch has a false minimum 0.4 away. Every point of the
+    // cap (its arc from radius 0.5 to 2.25) must project onto itself.
+    const Tolerance tol;
+    const double R = 200.5;
+    const Circle profile(Frame(Point3(-15, 0, 200), Vector3(0, -1, 0), Vector3(1, 0, 0)), R);
+    const Surface rev = SurfaceOfRevolution(profile, Axis{Point3::Zero(), Vector3::UnitZ()});
+    const double u0 = 2 * kPi - std::acos(15.5 / R), u1 = 2 * kPi - std::acos(17.25 / R);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> fu(0.0, 1.0);
+    int far = 0;
+    for (int i = 0; i < 200; ++i) {
+        const double u = u0 + (u1 - u0) * fu(rng), v = 2 * kPi * fu(rng);
+        const Point3 p = point(rev, u, v);
+        const SurfaceProjection pr = project(rev, p, tol);
+        far += pr.distance > 1e-9 ? 1 : 0;
+        CHECK(pr.distance <= 1e-9);
+        CHECK((pr.point - p).norm() <= 1e-9);
+    }
+    CHECK(far == 0);
+    // Off the surface, the nearest point is still the global one (against a fine grid over
+    // the cap's piece of the surface and a band of the profile either side of it).
+    const SurfaceDomain band{{u0 - 0.01, u1 + 0.01}, {0, 2 * kPi}};
+    for (const Point3& q :
+         {Point3(1.0, 0.5, 0.4), Point3(-1.2, 0.3, -0.2), Point3(0.2, 2.0, 0.6)}) {
+        const SurfaceProjection pr = project(rev, q, tol);
+        CHECK(pr.distance <= brute_force_distance(rev, q, band, 400) + 1e-9);
+    }
+}
+
 TEST_CASE("singular points: poles, apices and revolved curve ends on the axis", "[surfaces]") {
     const Frame f = testing::tilted_frame();
     const Singularities sp = SphericalSurface(f, 2.0).singularities();

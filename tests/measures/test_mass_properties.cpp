@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <string>
 #include <numbers>
+#include <string>
 
 #include "brepscope/analysis/measures/measures.hpp"
 #include "brepscope/step/import.hpp"
@@ -215,6 +215,51 @@ TEST_CASE("plate with holes") {
     check_solid(m, s, f, {area, 60 - holes, cx}, "plate with holes");
     check_solid(without_pcurves(m), s, f, {area, 60 - holes, cx},
                 "plate with holes without p-curves");
+}
+
+TEST_CASE("holes a sagitta away from the rim: the boundary polygon is re-sampled until simple") {
+    // A disk of radius 10 whose quadrature chords (30 degrees of arc each, from the rim's
+    // start at angle 0) pass 0.34 inside the rim: a slot whose top corners stand beyond the
+    // chords at 60-90 and 90-120 degrees (the chords cross the slot's), and a small round
+    // hole wholly between the chord at 60-90 degrees and the arc (outside the outer polygon).
+    const Frame f = random_frame(47);
+    const double R = 10.0, r = 0.1, d = 9.83;
+    const double a = 75.0 * kPi / 180.0;
+    const Point2 hole(d * std::cos(a), d * std::sin(a));
+    Model m;
+    const ProfileLoop outer = {arc_from({R, 0}, {0, 0})};
+    const ProfileLoop slot = {line_from({-1, 9.5}), line_from({1, 9.5}), line_from({1, 9.9}),
+                              line_from({-1, 9.9})};
+    const ProfileLoop round = {arc_from({hole.x() + r, hole.y()}, hole)};
+    const ProfileLoop loops[] = {outer, slot, round};
+    const SolidId s = make_extrusion(m, f, loops, 1.0);
+    const double disk = kPi * R * R, slot_area = 0.8, round_area = kPi * r * r;
+    const double face = disk - slot_area - round_area;
+    const double area = 2 * face + 2 * kPi * R + 4.8 + 2 * kPi * r;
+    const Vector3 c = (-slot_area * Vector3(0, 9.7, 0.5) -
+                       round_area * Vector3(hole.x(), hole.y(), 0.5) + disk * Vector3(0, 0, 0.5)) /
+                      face;
+    check_solid(m, s, f, {area, face, c}, "disk with a slot and a hole by the rim");
+    check_solid(without_pcurves(m), s, f, {area, face, c},
+                "disk with a slot and a hole by the rim, without p-curves");
+    // The planar faces alone, with no adaptive levels and no local splits: the crossing is
+    // found and mended all the same.
+    MassOptions coarse;
+    coarse.max_adaptive_levels = 0;
+    coarse.max_quadrature_splits = 0;
+    std::vector<FaceId> planes;
+    for (const FaceId fc : m.faces()) {
+        if (std::holds_alternative<Plane>(m.face_surface(fc)) && face_edges(m, fc).size() > 4) {
+            planes.push_back(fc);
+        }
+    }
+    REQUIRE(planes.size() == 2);
+    const MassTable t = face_mass_table(m, planes, Tolerance(), coarse);
+    for (const FaceIntegrals& fi : t.faces) {
+        REQUIRE(fi.ok());
+        CHECK(fi.crossed_chords == 0);
+        CHECK(rel(fi.area, face) < kRel);
+    }
 }
 
 TEST_CASE("spherical cap trimmed by a circle") {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 #include <span>
+#include <string>
 
 #include "brepscope/kernel/knot_vector.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
@@ -381,9 +382,14 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     auto has = [&](std::uint32_t a, std::uint32_t b) {
         return std::binary_search(directed.begin(), directed.end(), std::make_pair(a, b));
     };
+    // The loops put the domain on their left when they run counter-clockwise in (u, v); a
+    // loop of seams only runs either way round for the same face and is not held to it.
+    const int domain_side = tri.domain.normal_along_uv ? 1 : -1;
+    out.crossed_chords = 0;
     std::uint32_t base = 0;
     for (const DomainLoop& l : tri.domain.loops) {
         const auto n = static_cast<std::uint32_t>(l.points.size());
+        const bool either_way = seam_only_loop(m, l.loop);
         for (std::uint32_t i = 0; i < n; ++i) {
             const BoundaryPoint& p = l.points[i];
             const BoundaryPoint& q = l.points[(i + 1) % n];
@@ -392,13 +398,20 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             }
             const std::uint32_t a = tri.boundary_alias[base + i];
             const std::uint32_t b = tri.boundary_alias[base + (i + 1) % n];
-            double side = 0.0;
+            if (a == b) {
+                continue;  // a chord of no length in (u, v)
+            }
+            int side = 0;
             if (has(a, b)) {
-                side = 1.0;
+                side = 1;
             } else if (has(b, a)) {
-                side = -1.0;
+                side = -1;
             } else {
+                ++out.crossed_chords;  // split where another chord crosses it
                 continue;
+            }
+            if (!either_way && side != domain_side) {
+                ++out.crossed_chords;
             }
             const HalfEdge& he = m.half_edge(p.half_edge);
             BoundaryCurve bc;
@@ -434,7 +447,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             Piece piece;
             piece.sliver = static_cast<int>(curves.size());
             curves.push_back(bc);
-            curve_scale.push_back(-side);
+            curve_scale.push_back(-static_cast<double>(side));
             pieces.push_back(piece);
         }
         base += n;
@@ -638,23 +651,39 @@ MassTable face_mass_table(const Model& m, std::span<const FaceId> faces, const T
         const FaceTriangulation tri = triangulate_face(m, f, sampling, tol);
         FaceIntegrals fi = integrate_face(m, tri, sampling, ref, tol, options.gauss_points,
                                           options.orient_by_loops, refine);
-        // A face whose two rules still disagree after the local refinement is
-        // re-triangulated finer, alone, until they agree to the target or the levels run
-        // out.
+        // The face alone, its edges sampled finer than last time.
         TessellationOptions fine = options.tessellation;
         fine.chordal_deviation = sampling.chordal_deviation;
-        for (int level = 0; level < options.max_adaptive_levels && fi.ok() &&
-                            (fi.area_error > options.relative_accuracy * std::abs(fi.area) ||
-                             fi.flux_error > options.relative_accuracy * std::abs(fi.area) * size);
-             ++level) {
+        const auto resample = [&] {
             fine.angle_tolerance *= kAdaptiveAngleFactor;
             fine.chordal_deviation *= kAdaptiveDeviationFactor;
             const std::vector<EdgeId> own = face_edges(m, f);
             const ModelSampling local = sample_edges(m, tol, fine, own);
             const FaceTriangulation finer = triangulate_face(m, f, local, tol);
-            FaceIntegrals next = integrate_face(m, finer, local, ref, tol, options.gauss_points,
-                                                options.orient_by_loops, refine);
+            return integrate_face(m, finer, local, ref, tol, options.gauss_points,
+                                  options.orient_by_loops, refine);
+        };
+        // Crossed chords first: until they are gone the values are not the face's at all.
+        for (int level = 0; level < kBoundaryResamplingLevels && fi.ok() && fi.crossed_chords > 0;
+             ++level) {
+            FaceIntegrals next = resample();
             if (!next.ok()) {
+                break;
+            }
+            fi = std::move(next);
+        }
+        if (fi.ok() && fi.crossed_chords > 0) {
+            fi.problem = "its boundary's (u, v) image still crosses itself after " +
+                         std::to_string(kBoundaryResamplingLevels) + " finer samplings";
+        }
+        // A face whose two rules still disagree after the local refinement is
+        // re-triangulated finer until they agree to the target or the levels run out.
+        for (int level = 0; level < options.max_adaptive_levels && fi.ok() &&
+                            (fi.area_error > options.relative_accuracy * std::abs(fi.area) ||
+                             fi.flux_error > options.relative_accuracy * std::abs(fi.area) * size);
+             ++level) {
+            FaceIntegrals next = resample();
+            if (!next.ok() || next.crossed_chords > 0) {
                 break;
             }
             fi = std::move(next);

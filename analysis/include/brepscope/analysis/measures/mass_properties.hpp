@@ -37,6 +37,12 @@ inline constexpr int kDefaultQuadratureSplits = 128;
 inline constexpr int kDefaultAdaptiveLevels = 0;
 inline constexpr double kAdaptiveAngleFactor = 0.5;
 inline constexpr double kAdaptiveDeviationFactor = 0.25;
+/// A face whose boundary polygon in (u, v) does not bound its domain as the loops say (two
+/// chords cross, or a hole's chords lie outside the outer loop's: a notch or hole a sagitta
+/// away from an arc) is re-sampled with the adaptive factors, at most this many times,
+/// whatever max_adaptive_levels says: the quadrature's triangles and boundary slivers are
+/// only exact when that polygon is. A face still crossed then is not measured.
+inline constexpr int kBoundaryResamplingLevels = 8;
 
 struct MassOptions {
     int gauss_points = kDefaultGaussPoints;
@@ -72,7 +78,11 @@ struct FaceIntegrals {
     double area_error = 0.0;
     double flux_error = 0.0;
     std::size_t triangles = 0;  ///< quadrature triangles, after cuts and refinement
-    std::string problem;        ///< empty when the face was integrated
+    /// Boundary chords that are not an edge of the triangulated domain on the side the loops
+    /// put the face on (crossed by another chord, or with the domain on the wrong side): the
+    /// values above are then not the face's.
+    std::size_t crossed_chords = 0;
+    std::string problem;  ///< empty when the face was integrated
     bool ok() const { return problem.empty(); }
 };
 
