@@ -31,6 +31,9 @@ constexpr int kBorderBisections = 40;
 // A kink closer than this fraction to a piece's end is split at the middle instead (the
 // child beside it would be a sliver of nothing).
 constexpr double kKinkMargin = 1e-6;
+// A face re-sampled finer stops at this many boundary nodes (a bound on the work a face
+// whose chords keep crossing can cause).
+constexpr std::size_t kMaxResampledNodes = 200000;
 // The lower-order rule of the error estimate has this many points fewer per direction.
 constexpr int kErrorRuleDrop = 2;
 
@@ -201,6 +204,53 @@ void sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double t
 
 bool same_uv(const Point2& a, const Point2& b, const Tolerance& tol) {
     return tol.same_parameter(a.x(), b.x()) && tol.same_parameter(a.y(), b.y());
+}
+
+// Chords of a face's boundary polygon in (u, v) that cross another chord: at a point farther
+// than the parametric tolerance from all four of their ends (samples a round-off apart, as a
+// B-spline's nearly repeated knots give, meet their neighbours only at such ends). A sweep
+// in u over the chords' extents, so a polygon of n chords costs about n log n.
+std::size_t crossing_chords(const std::vector<std::array<Point2, 2>>& chords,
+                            const Tolerance& tol) {
+    std::vector<std::size_t> order(chords.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        order[i] = i;
+    }
+    const auto lo_u = [&](std::size_t i) { return std::min(chords[i][0].x(), chords[i][1].x()); };
+    const auto hi_u = [&](std::size_t i) { return std::max(chords[i][0].x(), chords[i][1].x()); };
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return lo_u(a) < lo_u(b); });
+    const auto orient = [](const Point2& a, const Point2& b, const Point2& c) {
+        const Vector2 e = b - a, f = c - a;
+        return e.x() * f.y() - e.y() * f.x();
+    };
+    std::vector<bool> crossed(chords.size(), false);
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        const std::size_t i = order[k];
+        const auto& [a, b] = chords[i];
+        for (std::size_t l = k + 1; l < order.size() && lo_u(order[l]) <= hi_u(i); ++l) {
+            const std::size_t j = order[l];
+            const auto& [c, d] = chords[j];
+            if (std::max(c.y(), d.y()) < std::min(a.y(), b.y()) ||
+                std::max(a.y(), b.y()) < std::min(c.y(), d.y())) {
+                continue;
+            }
+            const double d1 = orient(c, d, a), d2 = orient(c, d, b);
+            const double d3 = orient(a, b, c), d4 = orient(a, b, d);
+            if (!((d1 < 0.0 && d2 > 0.0) || (d1 > 0.0 && d2 < 0.0)) ||
+                !((d3 < 0.0 && d4 > 0.0) || (d3 > 0.0 && d4 < 0.0))) {
+                continue;
+            }
+            const Point2 x = a + (d1 / (d1 - d2)) * (b - a);
+            if (same_uv(x, a, tol) || same_uv(x, b, tol) || same_uv(x, c, tol) ||
+                same_uv(x, d, tol)) {
+                continue;
+            }
+            crossed[i] = true;
+            crossed[j] = true;
+        }
+    }
+    return static_cast<std::size_t>(std::count(crossed.begin(), crossed.end(), true));
 }
 
 bool straight_image(const Model& m, const BoundaryPoint& p, UvSource src, const Surface& s) {
@@ -382,10 +432,26 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     auto has = [&](std::uint32_t a, std::uint32_t b) {
         return std::binary_search(directed.begin(), directed.end(), std::make_pair(a, b));
     };
-    // The loops put the domain on their left when they run counter-clockwise in (u, v); a
-    // loop of seams only runs either way round for the same face and is not held to it.
+    // The boundary polygon must bound the domain as the loops say: no two chords cross, and
+    // every chord has the triangulated domain on the side its loop puts the face (the left
+    // when the loops run counter-clockwise in (u, v); a loop of seams only runs either way
+    // round for the same face and is not held to it). A hole whose chords all lie beyond an
+    // arc's chord breaks the second rule only.
     const int domain_side = tri.domain.normal_along_uv ? 1 : -1;
-    out.crossed_chords = 0;
+    {
+        std::vector<std::array<Point2, 2>> chords;
+        for (const DomainLoop& l : tri.domain.loops) {
+            const std::size_t n = l.points.size();
+            for (std::size_t i = 0; i < n; ++i) {
+                const Point2& a = l.points[i].uv;
+                const Point2& b = l.points[(i + 1) % n].uv;
+                if (!same_uv(a, b, tol)) {
+                    chords.push_back({a, b});
+                }
+            }
+        }
+        out.crossed_chords = crossing_chords(chords, tol);
+    }
     std::uint32_t base = 0;
     for (const DomainLoop& l : tri.domain.loops) {
         const auto n = static_cast<std::uint32_t>(l.points.size());
@@ -398,19 +464,15 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             }
             const std::uint32_t a = tri.boundary_alias[base + i];
             const std::uint32_t b = tri.boundary_alias[base + (i + 1) % n];
-            if (a == b) {
-                continue;  // a chord of no length in (u, v)
-            }
             int side = 0;
             if (has(a, b)) {
                 side = 1;
             } else if (has(b, a)) {
                 side = -1;
             } else {
-                ++out.crossed_chords;  // split where another chord crosses it
-                continue;
+                continue;  // split where another chord crosses it, or of no length
             }
-            if (!either_way && side != domain_side) {
+            if (!either_way && side != domain_side && !same_uv(p.uv, q.uv, tol)) {
                 ++out.crossed_chords;
             }
             const HalfEdge& he = m.half_edge(p.half_edge);
@@ -659,6 +721,12 @@ MassTable face_mass_table(const Model& m, std::span<const FaceId> faces, const T
             fine.chordal_deviation *= kAdaptiveDeviationFactor;
             const std::vector<EdgeId> own = face_edges(m, f);
             const ModelSampling local = sample_edges(m, tol, fine, own);
+            if (local.nodes.size() > kMaxResampledNodes) {
+                FaceIntegrals none;
+                none.face = f;
+                none.problem = "too many boundary samples";
+                return none;
+            }
             const FaceTriangulation finer = triangulate_face(m, f, local, tol);
             return integrate_face(m, finer, local, ref, tol, options.gauss_points,
                                   options.orient_by_loops, refine);
