@@ -28,6 +28,7 @@ brepscope_library(brepscope_analysis analysis SOURCES
   src/measures/cdt_cgal.cpp
   src/measures/distances.cpp
   src/measures/face_domain.cpp
+  src/measures/face_measures.cpp
   src/measures/lengths.cpp
   src/measures/mass_properties.cpp
   src/measures/periods.cpp

@@ -9,6 +9,9 @@
 #include <string>
 
 #include "brepscope/analysis/base_metrics.hpp"
+#include "brepscope/analysis/complexity_report.hpp"
+#include "brepscope/analysis/measures/measures.hpp"
+#include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/kernel/topology/builders.hpp"
 #include "brepscope/step/import.hpp"
 
@@ -73,7 +76,9 @@ std::filesystem::path corpus_dir() {
 
 // Small, middle and large NIST parts (file view and maximal view each).
 const char* kCorpusFiles[] = {"nist_ctc_05_asme1_ap203.stp", "nist_ctc_03_asme1_ap242-e2.stp",
-                              "nist_ctc_04_asme1_ap242-e1.stp", "nist_ctc_02_asme1_rc.stp"};
+                              "nist_ctc_04_asme1_ap242-e1.stp", "nist_ctc_02_asme1_rc.stp",
+                              // the analysis-session benchmark's reference part
+                              "nist_ctc_02_asme1_ap203.stp"};
 
 void BM_BaseMetricsCorpus(benchmark::State& state) {
     const auto path = corpus_dir() / kCorpusFiles[state.range(0)];
@@ -111,5 +116,75 @@ void BM_ViewBuild(benchmark::State& state) {
     state.SetLabel(kCorpusFiles[state.range(0)]);
 }
 BENCHMARK(BM_ViewBuild)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
+// What `analyze` computes after the import (info's solid measures and boxes, the complexity
+// of every solid with the validator, the symmetry about z) with the faces measured once for
+// all of it (range 1 = 1), or by each analysis on its own (0: the per-call measures the
+// analyses fall back to without a FaceMeasures, which is how they all ran before it). The
+// counter is triangulate_face() calls per face of the file.
+void BM_AnalyzeCorpus(benchmark::State& state) {
+    const auto path = corpus_dir() / kCorpusFiles[state.range(0)];
+    if (!std::filesystem::exists(path)) {
+        state.SkipWithError("corpus absent");
+        return;
+    }
+    const step::ImportResult imp = step::import_file(path);
+    const bool shared = state.range(1) == 1;
+    std::size_t faces = 0;
+    for (const FaceId f : imp.model.faces()) {
+        (void)f;
+        ++faces;
+    }
+    std::vector<PlacedSolid> placed;
+    for (const auto& s : imp.solids)
+        placed.push_back({s.solid, s.placement});
+    const std::uint64_t before = measures::triangulations_performed();
+    for (auto _ : state) {
+        if (shared) {
+            const measures::FaceMeasures fm(imp.model, imp.tolerance);
+            for (const auto& s : imp.solids) {
+                benchmark::DoNotOptimize(fm.solid_table(s.solid));
+                benchmark::DoNotOptimize(fm.solid_box(s.solid));
+            }
+            ComplexityOptions o;
+            o.tolerance = imp.tolerance;
+            o.measures = &fm;
+            const ComplexityAnalysis ca(imp.model, o);
+            for (const auto& s : imp.solids)
+                benchmark::DoNotOptimize(ca.analyze(s.solid));
+            SymmetryOptions so;
+            so.measures = &fm;
+            benchmark::DoNotOptimize(analyze_symmetry(imp.model, placed, so, imp.tolerance));
+        } else {
+            for (const auto& s : imp.solids) {
+                benchmark::DoNotOptimize(
+                    measures::solid_mass_table(imp.model, s.solid, imp.tolerance));
+                benchmark::DoNotOptimize(measures::solid_box(imp.model, s.solid, imp.tolerance));
+            }
+            const std::vector<topology::Diagnostic> diags =
+                validate_for_complexity(imp.model, imp.tolerance);
+            const ViewedModel view(imp.model, TopologyView::maximal, imp.tolerance);
+            const Provenance prov(imp.model, *view.maximal());
+            for (const auto& s : imp.solids) {
+                const measures::FaceSides sides(view.model(), imp.tolerance);
+                benchmark::DoNotOptimize(compute_base_metrics(view, s.solid, imp.tolerance, sides));
+                NegativeOptions no;
+                no.tolerance = imp.tolerance;
+                benchmark::DoNotOptimize(compute_negative_metrics(view.model(), s.solid, prov,
+                                                                  s.solid, diags, no, sides));
+            }
+            benchmark::DoNotOptimize(
+                analyze_symmetry(imp.model, placed, SymmetryOptions{}, imp.tolerance));
+        }
+    }
+    state.counters["triangulations_per_face"] =
+        static_cast<double>(measures::triangulations_performed() - before) /
+        static_cast<double>(faces * state.iterations());
+    state.SetLabel(std::string(kCorpusFiles[state.range(0)]) + (shared ? " shared" : " per call"));
+}
+BENCHMARK(BM_AnalyzeCorpus)
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 }  // namespace

@@ -27,7 +27,7 @@ using topology::EntityKind;
 constexpr std::size_t kShownItems = 3;
 
 constexpr std::string_view kUsageTail =
-    " FILE... --element-size S [--view maximal|file] [--json] [--all] [--timing]\n";
+    " FILE... --element-size S [--view maximal|file] [--json] [--all] [--timing] [--threads N]\n";
 
 std::string text_number(double v) {
     std::array<char, 32> buf{};
@@ -153,13 +153,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 void analyse(const step::ImportResult& r, double element_size, const ComplexityCliOptions& o,
-             FileAnalysis& fa) {
+             const analysis::measures::FaceMeasures& faces, FileAnalysis& fa) {
     if (r.solids.empty())
         return;
     analysis::ComplexityOptions co;
     co.element_size = element_size;
     co.view = o.view;
     co.tolerance = r.tolerance;
+    co.measures = &faces;
     const auto t0 = std::chrono::steady_clock::now();
     std::optional<analysis::ComplexityAnalysis> ca;
     std::string setup_error;
@@ -359,6 +360,14 @@ std::optional<ComplexityCliOptions> parse_complexity_args(std::span<const std::s
             o.all = true;
         } else if (a == "--timing") {
             o.timing = true;
+        } else if (a == "--threads") {
+            unsigned n = 0;
+            const std::string_view v = i + 1 < args.size() ? args[i + 1] : std::string_view();
+            const auto res = std::from_chars(v.data(), v.data() + v.size(), n);
+            if (v.empty() || res.ec != std::errc() || res.ptr != v.data() + v.size())
+                return usage("--threads needs a whole number (0: one per core)");
+            o.threads = n;
+            ++i;
         } else if (a == "--element-size" || a == "--view") {
             if (i + 1 >= args.size())
                 return usage(std::string(a) + " needs a value");
@@ -392,9 +401,10 @@ std::optional<ComplexityCliOptions> parse_complexity_args(std::span<const std::s
 }
 
 bool complexity_json(const step::ImportResult& r, double element_size,
-                     const ComplexityCliOptions& o, std::string& j) {
+                     const ComplexityCliOptions& o, const analysis::measures::FaceMeasures& faces,
+                     std::string& j) {
     FileAnalysis fa;
-    analyse(r, element_size, o, fa);
+    analyse(r, element_size, o, faces, fa);
     j = "{\"file\": " + json_string(r.file);
     j += ", \"element_size\": " + json_number(element_size);
     j += ", \"view\": " + json_string(analysis::to_string(o.view));
@@ -415,9 +425,10 @@ bool complexity_json(const step::ImportResult& r, double element_size,
 }
 
 bool complexity_text(const step::ImportResult& r, double element_size,
-                     const ComplexityCliOptions& o, std::ostream& out, bool file_line) {
+                     const ComplexityCliOptions& o, const analysis::measures::FaceMeasures& faces,
+                     std::ostream& out, bool file_line) {
     FileAnalysis fa;
-    analyse(r, element_size, o, fa);
+    analyse(r, element_size, o, faces, fa);
     if (file_line)
         out << r.file << "\n";
     out << "  complexity  element size " << text_number(element_size) << " " << r.length_unit_name
@@ -460,23 +471,25 @@ int run_complexity_files(const ComplexityCliOptions& options, bool with_info, st
             size = diagonal > 0.0 ? kDefaultElementSizeFraction * diagonal : 1.0;
         }
         bool ok = true;
-        // Integrated once: the info's solid measures and the symmetry's face areas.
-        const ImportMeasures measures = with_info ? measure_import(r) : ImportMeasures{};
+        // Every face measured once, for the info's solid measures and boxes, the validator,
+        // the complexity's small faces and sweep, and the symmetry's face areas.
+        const analysis::measures::FaceMeasures faces(r.model, r.tolerance);
+        faces.measure_all(o->threads);
+        const ImportMeasures measures = with_info ? measure_import(r, faces) : ImportMeasures{};
         if (o->json) {
             std::string j;
-            ok = complexity_json(r, size, *o, j);
+            ok = complexity_json(r, size, *o, faces, j);
             if (with_info)
                 out << "{\"info\": " << file_json(r, measures) << ", \"complexity\": " << j
-                    << ", \"symmetry\": " << symmetry_json(r, analyze_axis(*o), measures.face_areas)
-                    << "}\n";
+                    << ", \"symmetry\": " << symmetry_json(r, analyze_axis(*o), &faces) << "}\n";
             else
                 out << j << "\n";
         } else {
             if (with_info)
                 file_text(r, measures, out);
-            ok = complexity_text(r, size, *o, out, !with_info);
+            ok = complexity_text(r, size, *o, faces, out, !with_info);
             if (with_info)
-                symmetry_text(r, analyze_axis(*o), out, measures.face_areas);
+                symmetry_text(r, analyze_axis(*o), out, &faces);
         }
         if (!ok)
             rc = 1;

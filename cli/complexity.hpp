@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "brepscope/analysis/measures/face_measures.hpp"
 #include "brepscope/analysis/topology_view.hpp"
 
 namespace brepscope::step {
@@ -23,12 +24,15 @@ struct ComplexityCliOptions {
     bool json = false;
     bool all = false;     ///< every item, not the first few
     bool timing = false;  ///< add analysis seconds (makes output vary between runs)
+    /// Threads measuring the faces (0: one per core); the output does not depend on it.
+    unsigned threads = 1;
     /// analyze: the symmetry axis as --axis gives it (empty: the z axis).
     std::string_view axis;
     std::vector<std::string_view> files;
 };
 
-/// Parses `FILE... [--element-size S] [--view maximal|file] [--json] [--all] [--timing]`;
+/// Parses `FILE... [--element-size S] [--view maximal|file] [--json] [--all] [--timing]
+/// [--threads N]`;
 /// on a usage error writes the message to `err` and returns nullopt.
 std::optional<ComplexityCliOptions> parse_complexity_args(std::span<const std::string_view> args,
                                                           std::string_view command,
@@ -41,11 +45,14 @@ inline constexpr double kDefaultElementSizeFraction = 1.0 / 50.0;
 
 /// The complexity of every placed solid of an imported file, as JSON (one object) or text.
 /// Returns false when some solid could not be analysed (the error is in the output).
+/// `faces`: the model's faces measured once (shared with the other analyses of the file).
 bool complexity_json(const step::ImportResult& r, double element_size,
-                     const ComplexityCliOptions& o, std::string& json);
+                     const ComplexityCliOptions& o, const analysis::measures::FaceMeasures& faces,
+                     std::string& json);
 /// `file_line`: start with the file name (analyze has printed it with the info).
 bool complexity_text(const step::ImportResult& r, double element_size,
-                     const ComplexityCliOptions& o, std::ostream& out, bool file_line = true);
+                     const ComplexityCliOptions& o, const analysis::measures::FaceMeasures& faces,
+                     std::ostream& out, bool file_line = true);
 
 /// `brepscope complexity FILE... --element-size S [--view maximal|file] [--json] [--all]`.
 /// Exit codes as for info: 0 ok, 1 some file unreadable (or a solid not analysable), 2 usage.

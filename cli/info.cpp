@@ -77,10 +77,8 @@ struct Box {
 // The placed solid's box: the definition's tight box from the exact geometry (surface
 // interiors included: a sphere's box is not its seam's), then its corners placed. Exact for
 // the identity and for quarter-turn placements; for other rotations a box around it.
-Box solid_box(const Model& m, topology::SolidId solid, const Transform& placement,
-              const Tolerance& tol) {
+Box placed_box(const analysis::measures::Box3& d, const Transform& placement) {
     Box b;
-    const analysis::measures::Box3 d = analysis::measures::solid_box(m, solid, tol);
     if (d.isEmpty())
         return b;
     for (int k = 0; k < 8; ++k)
@@ -135,9 +133,9 @@ bool measures_complete(const ImportMeasures& m) {
                        [](const SolidMeasures& s) { return s.complete(); });
 }
 
-ImportMeasures measure_import(const step::ImportResult& r) {
+ImportMeasures measure_import(const step::ImportResult& r,
+                              const analysis::measures::FaceMeasures& faces) {
     ImportMeasures out;
-    out.face_areas.assign(r.model.face_capacity(), std::numeric_limits<double>::quiet_NaN());
     std::vector<std::pair<topology::SolidId, SolidMeasures>> done;
     for (const auto& s : r.solids) {
         const auto hit = std::find_if(done.begin(), done.end(),
@@ -146,16 +144,10 @@ ImportMeasures measure_import(const step::ImportResult& r) {
             out.solids.push_back(hit->second);
             continue;
         }
-        const analysis::measures::MassTable t =
-            analysis::measures::solid_mass_table(r.model, s.solid, r.tolerance);
-        for (const analysis::measures::FaceIntegrals& fi : t.faces) {
-            if (fi.ok())
-                out.face_areas[fi.face.index()] = fi.area;
-        }
-        SolidMeasures sm{t.total.area, t.total.volume, {}};
+        const analysis::measures::MassTable t = faces.solid_table(s.solid);
+        SolidMeasures sm{t.total.area, t.total.volume, {}, faces.solid_box(s.solid)};
         for (const auto& [face, why] : t.total.failed_faces) {
-            sm.unmeasured.push_back(
-                {face.index(), r.model.source_id(topology::ref(face)), why});
+            sm.unmeasured.push_back({face.index(), r.model.source_id(topology::ref(face)), why});
         }
         done.emplace_back(s.solid, sm);
         out.solids.push_back(sm);
@@ -164,7 +156,8 @@ ImportMeasures measure_import(const step::ImportResult& r) {
 }
 
 std::string file_json(const step::ImportResult& r) {
-    return file_json(r, measure_import(r));
+    const analysis::measures::FaceMeasures faces(r.model, r.tolerance);
+    return file_json(r, measure_import(r, faces));
 }
 
 std::string file_json(const step::ImportResult& r, const ImportMeasures& im) {
@@ -230,7 +223,7 @@ std::string file_json(const step::ImportResult& r, const ImportMeasures& im) {
             o += json_string(st[k].first) + ": " + std::to_string(st[k].second);
         }
         o += "}, \"bbox\": ";
-        const Box b = solid_box(r.model, s.solid, s.placement, r.tolerance);
+        const Box b = placed_box(measures[i].box, s.placement);
         if (b.empty()) {
             o += "null";
         } else {
@@ -257,7 +250,8 @@ std::string file_json(const step::ImportResult& r, const ImportMeasures& im) {
 }
 
 void file_text(const step::ImportResult& r, std::ostream& out) {
-    file_text(r, measure_import(r), out);
+    const analysis::measures::FaceMeasures faces(r.model, r.tolerance);
+    file_text(r, measure_import(r, faces), out);
 }
 
 void file_text(const step::ImportResult& r, const ImportMeasures& im, std::ostream& out) {
@@ -322,7 +316,8 @@ int run_info(std::span<const std::string_view> args, std::ostream& out, std::ost
         if (mm)
             opt.target_length_unit_m = 1e-3;
         const step::ImportResult r = step::import_file(std::string(f), opt);
-        const ImportMeasures m = measure_import(r);
+        const analysis::measures::FaceMeasures faces(r.model, r.tolerance);
+        const ImportMeasures m = measure_import(r, faces);
         if (json)
             out << file_json(r, m) << "\n";
         else

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "brepscope/analysis/measures/face_measures.hpp"
+
 namespace brepscope::step {
 struct ImportResult;
 }
@@ -32,22 +34,24 @@ struct UnmeasuredFace {
     std::string reason;
 };
 
-/// Surface area and enclosed volume of a solid definition. With a face left unmeasured the
-/// sums are partial: they are printed as such, never as the solid's area and volume.
+/// Surface area and enclosed volume of a solid definition, and its tight box in its own
+/// coordinates. With a face left unmeasured the sums are partial: they are printed as such,
+/// never as the solid's area and volume.
 struct SolidMeasures {
     double area = 0.0, volume = 0.0;
     std::vector<UnmeasuredFace> unmeasured;
+    analysis::measures::Box3 box;
     bool complete() const { return unmeasured.empty(); }
 };
 
 /// Per entry of the import's solids, its definition's measures (placements are rigid, so a
-/// part placed n times is integrated once), and the faces' areas by face index (NaN where
-/// not measured) from the same integration, which `analyze` hands to the symmetry.
+/// part placed n times is measured once), read from the model's faces measured once (shared
+/// with the other analyses `analyze` runs).
 struct ImportMeasures {
     std::vector<SolidMeasures> solids;
-    std::vector<double> face_areas;
 };
-ImportMeasures measure_import(const step::ImportResult& r);
+ImportMeasures measure_import(const step::ImportResult& r,
+                              const analysis::measures::FaceMeasures& faces);
 /// Every solid measured whole.
 bool measures_complete(const ImportMeasures& m);
 

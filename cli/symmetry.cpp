@@ -57,13 +57,13 @@ std::string degrees(double rad) {
 }
 
 ModelSymmetry analyse(const step::ImportResult& r, const std::optional<Axis>& axis,
-                      std::span<const double> face_areas = {}) {
+                      const analysis::measures::FaceMeasures* faces = nullptr) {
     std::vector<analysis::PlacedSolid> solids;
     for (const auto& s : r.solids)
         solids.push_back({s.solid, s.placement});
     analysis::SymmetryOptions o;
     o.axis = axis;
-    o.face_areas = face_areas;
+    o.measures = faces;
     return analysis::analyze_symmetry(r.model, solids, o, r.tolerance);
 }
 
@@ -227,13 +227,13 @@ bool parse_axis_arg(std::string_view s, std::optional<Axis>& axis) {
 }
 
 std::string symmetry_json(const step::ImportResult& r, const std::optional<Axis>& axis,
-                          std::span<const double> face_areas) {
-    return json(r, analyse(r, axis, face_areas));
+                          const analysis::measures::FaceMeasures* faces) {
+    return json(r, analyse(r, axis, faces));
 }
 
 void symmetry_text(const step::ImportResult& r, const std::optional<Axis>& axis, std::ostream& out,
-                   std::span<const double> face_areas) {
-    text(r, analyse(r, axis, face_areas), false, out);
+                   const analysis::measures::FaceMeasures* faces) {
+    text(r, analyse(r, axis, faces), false, out);
 }
 
 int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "brepscope/analysis/measures/face_measures.hpp"
 #include "brepscope/kernel/frame.hpp"
 
 namespace brepscope::step {
@@ -25,10 +26,11 @@ bool parse_axis_arg(std::string_view s, std::optional<Axis>& axis);
 
 /// One imported file's symmetry about `axis` (nullopt: proposed), as `symmetry --json`
 /// prints it (one object) and as text, for commands that include it (analyze).
-/// `face_areas`: the model's face areas when already integrated (ImportMeasures), else empty.
+/// `faces`: the model's faces measured once, shared with the other analyses; null: measured
+/// here.
 std::string symmetry_json(const step::ImportResult& r, const std::optional<Axis>& axis,
-                          std::span<const double> face_areas = {});
+                          const analysis::measures::FaceMeasures* faces = nullptr);
 void symmetry_text(const step::ImportResult& r, const std::optional<Axis>& axis, std::ostream& out,
-                   std::span<const double> face_areas = {});
+                   const analysis::measures::FaceMeasures* faces = nullptr);
 
 }  // namespace brepscope::cli

@@ -47,7 +47,8 @@ BaseMetricsResult compute_base_metrics(const ViewedModel& view, SolidId solid,
 }
 
 BaseMetricsResult compute_base_metrics(const ViewedModel& view, SolidId solid, const Tolerance& tol,
-                                       const measures::FaceSides& sides) {
+                                       const measures::FaceSides& sides,
+                                       const measures::FaceMeasures* measures) {
     const Model& m = view.model();
     BaseMetricsResult r;
     r.solid = solid;
@@ -72,7 +73,7 @@ BaseMetricsResult compute_base_metrics(const ViewedModel& view, SolidId solid, c
     r.metrics.cartesian_edges = r.cartesian_ratio >= kCartesianRatioFloor ? r.cartesian_ratio : 0.0;
     r.cartesian_weight = cartesian_edges_weight(r.metrics.cartesian_edges);
 
-    r.sweep = detect_sweep(m, solid, tol, sides);
+    r.sweep = detect_sweep(m, solid, tol, sides, measures);
     r.metrics.sweep_detection = r.sweep.value;
     r.metrics.sweepable = r.sweep.sweepable;
     return r;

@@ -142,6 +142,15 @@ std::vector<Diagnostic> validate_for_complexity(const Model& file, const Toleran
     return check(file, tol, opt);
 }
 
+std::vector<Diagnostic> validate_for_complexity(const Model& file, const Tolerance& tol,
+                                                const measures::FaceMeasures& measures) {
+    CheckOptions opt;
+    opt.shell_volume = [&measures](const Model&, ShellId s) {
+        return measures.shell_volume_as_written(s);
+    };
+    return check(file, tol, opt);
+}
+
 std::vector<NegativeItem> bad_definition_items(const Model& file, SolidId solid,
                                                const std::vector<Diagnostic>& diagnostics) {
     const auto in = solid_members(file, solid);
@@ -197,7 +206,8 @@ NegativeMetricsResult compute_negative_metrics(const Model& m, SolidId solid,
     // 3.2.1
     EdgeLengths lengths(m);
     r.small_edges = small_edges(m, edges, limit, prov, tol, lengths);
-    r.small_faces = small_faces(m, faces, limit, prov, tol, lengths, r.unmeasured);
+    r.small_faces =
+        small_faces(m, faces, limit, prov, tol, lengths, r.unmeasured, options.measures);
     r.close_loops = close_loops(m, faces, limit, prov, tol);
 
     // 3.2.2: vertex angles per (face, vertex use), then dihedral angles per edge, each face

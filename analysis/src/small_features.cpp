@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <string>
 
 #include "brepscope/analysis/measures/bounding_box.hpp"
 #include "brepscope/analysis/measures/distances.hpp"
@@ -102,53 +103,75 @@ std::vector<NegativeItem> small_edges(const Model& m, std::span<const EdgeId> ed
 
 std::vector<NegativeItem> small_faces(const Model& m, std::span<const FaceId> faces, double limit,
                                       const Provenance& prov, const Tolerance& tol,
-                                      EdgeLengths& lengths, std::vector<NegativeItem>& unmeasured) {
+                                      EdgeLengths& lengths, std::vector<NegativeItem>& unmeasured,
+                                      const measures::FaceMeasures* measured) {
     std::vector<NegativeItem> out;
     // The model size (the default chordal deviation's scale and the flux accuracy's), resolved
     // once for the model instead of once per face: face_mass_properties would measure the
     // whole model on every call, O(faces x model).
-    measures::MassOptions mass;
-    mass.model_size = measures::model_size(m);
-    mass.tessellation.chordal_deviation = mass.relative_chordal_deviation * mass.model_size;
-    // The screening pass needs only its error estimate, not the adaptive refinement to the
-    // full rule's accuracy (which would re-triangulate most B-spline faces three times).
-    measures::MassOptions coarse = mass;
-    coarse.gauss_points = kScreeningGaussPoints;
-    coarse.max_adaptive_levels = 0;
-    coarse.max_quadrature_splits = 0;
+    measures::MassOptions mass, coarse;
+    if (measured == nullptr) {
+        mass.model_size = measures::model_size(m);
+        mass.tessellation.chordal_deviation = mass.relative_chordal_deviation * mass.model_size;
+        // The screening pass needs only its error estimate, not the adaptive refinement to
+        // the full rule's accuracy (which would re-triangulate most B-spline faces three
+        // times).
+        coarse = mass;
+        coarse.gauss_points = kScreeningGaussPoints;
+        coarse.max_adaptive_levels = 0;
+        coarse.max_quadrature_splits = 0;
+    }
     for (const FaceId f : faces) {
         const double perimeter = lengths.face_perimeter(f);
         // No boundary but seams and poles (a whole sphere or torus): ACIS's face has no
         // edges, P = 0 and the hydraulic radius is unbounded; never small.
         if (tol.is_zero(perimeter))
             continue;
-        const FaceId one[] = {f};
-        // A low-order rule first: its error estimate (the difference to a rule two points
-        // lower) settles most faces far from the limit; the others, and every face counted,
-        // get the full rule.
-        measures::MassProperties mp = measures::face_mass_properties(m, one, tol, coarse);
-        if (mp.ok()) {
-            const double lo = 4.0 * (mp.area - mp.area_error) / perimeter;
-            if (lo > limit && !tol.same_length(lo, limit))
-                continue;
+        // The face's area and area centroid, or why it has none.
+        double area = 0.0;
+        Point3 centroid = Point3::Zero();
+        std::string problem;
+        if (measured != nullptr) {
+            // Measured once for the whole model at the full rule: no screening pass.
+            const measures::FaceIntegrals fi = measured->integrals(f);
+            problem = fi.problem;
+            area = fi.area;
+            centroid = measured->reference_point();
+            if (fi.area > 0.0)
+                centroid += fi.first_moment / fi.area;
+        } else {
+            const FaceId one[] = {f};
+            // A low-order rule first: its error estimate (the difference to a rule two
+            // points lower) settles most faces far from the limit; the others, and every
+            // face counted, get the full rule.
+            measures::MassProperties mp = measures::face_mass_properties(m, one, tol, coarse);
+            if (mp.ok()) {
+                const double lo = 4.0 * (mp.area - mp.area_error) / perimeter;
+                if (lo > limit && !tol.same_length(lo, limit))
+                    continue;
+            }
+            mp = measures::face_mass_properties(m, one, tol, mass);
+            if (!mp.ok())
+                problem = mp.failed_faces.front().second;
+            area = mp.area;
+            centroid = mp.area_centroid;
         }
-        mp = measures::face_mass_properties(m, one, tol, mass);
         NegativeItem it;
         it.entities = {{EntityKind::face, f.value()}};
         it.step_ids = prov.step_ids(it.entities);
-        if (!mp.ok()) {
-            it.message = "area not measured: " + mp.failed_faces.front().second;
+        if (!problem.empty()) {
+            it.message = "area not measured: " + problem;
             it.at = detail::face_point(m, f);
             unmeasured.push_back(std::move(it));
             continue;
         }
-        const double rh = 4.0 * mp.area / perimeter;
+        const double rh = 4.0 * area / perimeter;
         if (!within_limit(rh, limit, tol))
             continue;
         it.value = rh;
         // The area centroid of a curved face is off the face: project it onto the surface.
         const Surface& s = m.face_surface(f);
-        const SurfaceProjection pr = project(s, mp.area_centroid, tol);
+        const SurfaceProjection pr = project(s, centroid, tol);
         it.at = point(s, pr.u, pr.v);
         out.push_back(std::move(it));
     }

@@ -498,7 +498,8 @@ Model moved(const Model& m, const Transform& t) {
 
 // Algorithm 2 with Eq. (5).
 void partial_sweep(const Model& m, const std::vector<FaceId>& faces, std::vector<FaceSides> sides,
-                   const measures::FaceSides& outward, const Tolerance& tol, SweepResult& r) {
+                   const measures::FaceSides& outward, const measures::FaceMeasures* measured,
+                   const Tolerance& tol, SweepResult& r) {
     r.partial = true;
     for (std::size_t k = 0; k < faces.size(); ++k) {
         if (sides[k].scheme == FaceScheme::unstructured &&
@@ -520,18 +521,32 @@ void partial_sweep(const Model& m, const std::vector<FaceId>& faces, std::vector
         return;
     }
     // A face whose area cannot be measured counts as 0 (the validator reports it).
-    measures::MassOptions area_options;
-    area_options.gauss_points = kAreaGaussPoints;
-    const std::vector<std::optional<double>> areas =
-        measures::face_areas(m, faces, tol, area_options);
+    std::vector<std::optional<double>> areas;
+    if (measured != nullptr) {
+        for (const FaceId f : faces) {
+            areas.push_back(measured->area(f));
+        }
+    } else {
+        measures::MassOptions area_options;
+        area_options.gauss_points = kAreaGaussPoints;
+        areas = measures::face_areas(m, faces, tol, area_options);
+    }
     std::vector<double> area(faces.size(), 0.0);
     double total_area = 0.0;
     for (std::size_t k = 0; k < faces.size(); ++k) {
         area[k] = areas[k].value_or(0.0);
         total_area += area[k];
     }
-    const std::vector<measures::Box3> boxes =
-        measures::face_boxes(moved(m, part_frame(m, faces, area, tol)), faces, tol);
+    // The boxes in the part's own frame: the measured faces moved, or a moved copy measured.
+    const Transform frame = part_frame(m, faces, area, tol);
+    std::vector<measures::Box3> boxes;
+    if (measured != nullptr) {
+        for (const FaceId f : faces) {
+            boxes.push_back(measured->face_box(f, &frame));
+        }
+    } else {
+        boxes = measures::face_boxes(moved(m, frame), faces, tol);
+    }
     const auto index_of = [&](FaceId f) {
         return static_cast<std::size_t>(std::lower_bound(faces.begin(), faces.end(), f) -
                                         faces.begin());
@@ -575,7 +590,8 @@ SweepResult detect_sweep(const Model& m, SolidId solid, const Tolerance& tol) {
 }
 
 SweepResult detect_sweep(const Model& m, SolidId solid, const Tolerance& tol,
-                         const measures::FaceSides& outward) {
+                         const measures::FaceSides& outward,
+                         const measures::FaceMeasures* measured) {
     SweepResult r;
     r.faces = solid_faces(m, solid);
     std::vector<FaceSides> sides;
@@ -605,7 +621,7 @@ SweepResult detect_sweep(const Model& m, SolidId solid, const Tolerance& tol,
         return r;
     }
     const std::string failed = r.reason;
-    partial_sweep(m, r.faces, std::move(sides), outward, tol, r);
+    partial_sweep(m, r.faces, std::move(sides), outward, measured, tol, r);
     r.reason += " (" + (why.empty() ? failed : why) + ")";
     return r;
 }

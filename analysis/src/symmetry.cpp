@@ -291,6 +291,19 @@ std::vector<double> original_face_areas(const Model& model,
     return out;
 }
 
+std::vector<double> original_face_areas(const measures::FaceMeasures& measures,
+                                        std::span<const topology::SolidId> solids) {
+    const Model& model = measures.model();
+    std::vector<double> out(model.face_capacity(), std::numeric_limits<double>::quiet_NaN());
+    for (const topology::SolidId s : solids) {
+        if (!model.contains(s))
+            continue;
+        for (const FaceId f : solid_faces(model, s))
+            out[f.index()] = measures.area(f).value_or(std::numeric_limits<double>::quiet_NaN());
+    }
+    return out;
+}
+
 ModelSymmetry analyze_symmetry(const Model& model, std::span<const PlacedSolid> solids,
                                const SymmetryOptions& options, const Tolerance& tol) {
     ModelSymmetry out;
@@ -302,7 +315,8 @@ ModelSymmetry analyze_symmetry(const Model& model, std::span<const PlacedSolid> 
         std::vector<topology::SolidId> defs;
         for (const PlacedSolid& ps : solids)
             defs.push_back(ps.solid);
-        own = original_face_areas(model, defs, tol);
+        own = options.measures != nullptr ? original_face_areas(*options.measures, defs)
+                                          : original_face_areas(model, defs, tol);
         original = own;
     }
     // NaN marks a face not measured (yet, or at all).

@@ -23,6 +23,7 @@ brepscope_test(cli_complexity_tests
     test_cli_complexity.cpp
     test_cli_tessellate.cpp
     test_complexity_report_corpus.cpp
+    test_face_measures.cpp
     test_negative_fixtures.cpp
   LIBS brepscope_cli_commands brepscope_fixtures)
 

@@ -113,8 +113,13 @@ TEST_CASE("complexity corpus: the JSON report is byte-identical across two runs"
             cli::ComplexityCliOptions o;
             o.view = view;
             std::string a, b;
-            CHECK(cli::complexity_json(step::import_file(*it), kCorpusElementSize, o, a));
-            CHECK(cli::complexity_json(step::import_file(*it), kCorpusElementSize, o, b));
+            // The second run measures the faces on two threads first: the same bytes.
+            const step::ImportResult ra = step::import_file(*it), rb = step::import_file(*it);
+            const analysis::measures::FaceMeasures fa(ra.model, ra.tolerance);
+            const analysis::measures::FaceMeasures fb(rb.model, rb.tolerance);
+            fb.measure_all(2);
+            CHECK(cli::complexity_json(ra, kCorpusElementSize, o, fa, a));
+            CHECK(cli::complexity_json(rb, kCorpusElementSize, o, fb, b));
             CHECK(a == b);
             CHECK(a.find("\"solids\": [{") != std::string::npos);
         }

@@ -6,6 +6,7 @@
 
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
+#include "measure_face.hpp"
 
 namespace brepscope::analysis::measures {
 
@@ -88,34 +89,24 @@ Box3 conic_arc_box(const Frame& f, double a, double b, double lo, double hi) {
     return box;
 }
 
-}  // namespace
-
-Box3 edge_box(const Model& m, EdgeId e, const Tolerance&) {
+// Box of the piece `range` of curve c.
+Box3 curve_piece_box(const Curve& c, const Interval& range) {
     Box3 box;
-    const Edge& ed = m.edge(e);
-    if (ed.degenerate || !m.contains(ed.curve)) {
-        if (m.contains(ed.start)) {
-            box.extend(m.vertex(ed.start).point);
-        }
-        return box;
-    }
-    const Curve& c = m.curve(ed.curve);
     if (std::holds_alternative<Line>(c)) {
-        box.extend(point(c, ed.range.lo));
-        box.extend(point(c, ed.range.hi));
+        box.extend(point(c, range.lo));
+        box.extend(point(c, range.hi));
         return box;
     }
     if (const auto* ci = std::get_if<Circle>(&c)) {
-        return conic_arc_box(ci->frame(), ci->radius(), ci->radius(), ed.range.lo, ed.range.hi);
+        return conic_arc_box(ci->frame(), ci->radius(), ci->radius(), range.lo, range.hi);
     }
     if (const auto* el = std::get_if<Ellipse>(&c)) {
-        return conic_arc_box(el->frame(), el->semi_axis_1(), el->semi_axis_2(), ed.range.lo,
-                             ed.range.hi);
+        return conic_arc_box(el->frame(), el->semi_axis_1(), el->semi_axis_2(), range.lo, range.hi);
     }
     std::vector<double> t(kBoxSamplesPerEdge + 1);
     std::vector<Point3> p(t.size());
     for (std::size_t i = 0; i < t.size(); ++i) {
-        t[i] = ed.range.lo + ed.range.length() * static_cast<double>(i) / kBoxSamplesPerEdge;
+        t[i] = range.lo + range.length() * static_cast<double>(i) / kBoxSamplesPerEdge;
         p[i] = point(c, t[i]);
         box.extend(p[i]);
     }
@@ -132,25 +123,49 @@ Box3 edge_box(const Model& m, EdgeId e, const Tolerance&) {
     return box;
 }
 
-namespace {
+// Box of edge e, moved by `moved` when given.
+Box3 moved_edge_box(const Model& m, EdgeId e, const Transform* moved) {
+    const Edge& ed = m.edge(e);
+    if (ed.degenerate || !m.contains(ed.curve)) {
+        Box3 box;
+        if (m.contains(ed.start)) {
+            box.extend(moved ? Point3(*moved * m.vertex(ed.start).point)
+                             : m.vertex(ed.start).point);
+        }
+        return box;
+    }
+    if (moved) {
+        return curve_piece_box(transformed(m.curve(ed.curve), *moved), ed.range);
+    }
+    return curve_piece_box(m.curve(ed.curve), ed.range);
+}
 
-// Box of one face given edge samples covering its edges.
-Box3 face_box_sampled(const Model& m, FaceId f, const ModelSampling& sampling,
-                      const Tolerance& tol) {
+}  // namespace
+
+Box3 edge_box(const Model& m, EdgeId e, const Tolerance&) {
+    return moved_edge_box(m, e, nullptr);
+}
+
+Box3 detail::face_box_from(const Model& m, FaceId f, const FaceTriangulation& tri,
+                           const Tolerance& tol, const Transform* moved) {
     Box3 box;
     for (const EdgeId e : face_edges(m, f)) {
-        box.extend(edge_box(m, e, tol));
+        box.extend(moved_edge_box(m, e, moved));
     }
     for (const LoopId l : face_loops(m, f)) {
         if (!m.loop(l).first.valid() && m.contains(m.loop(l).vertex)) {
-            box.extend(m.vertex(m.loop(l).vertex).point);  // an apex or pole bound by a point
+            // an apex or pole bound by a point
+            const Point3& p = m.vertex(m.loop(l).vertex).point;
+            box.extend(moved ? Point3(*moved * p) : p);
         }
     }
-    const FaceTriangulation tri = triangulate_face(m, f, sampling, tol);
     if (!tri.ok()) {
         return box;
     }
+    // The surface moved: points and derivatives turn with the motion (a rigid one).
     const Surface& s = m.face_surface(f);
+    const auto place = [&](const Point3& p) { return moved ? Point3(*moved * p) : p; };
+    const auto turn = [&](const Vector3& v) { return moved ? Vector3(moved->linear() * v) : v; };
     std::vector<Point2> starts;
     for (const auto& tr : tri.triangles) {
         starts.push_back((tri.uv[tr[0]] + tri.uv[tr[1]] + tri.uv[tr[2]]) / 3.0);
@@ -162,7 +177,7 @@ Box3 face_box_sampled(const Model& m, FaceId f, const ModelSampling& sampling,
     }
     std::vector<Point3> at(starts.size());
     for (std::size_t i = 0; i < starts.size(); ++i) {
-        at[i] = point(s, starts[i].x(), starts[i].y());
+        at[i] = place(point(s, starts[i].x(), starts[i].y()));
         box.extend(at[i]);
     }
     std::vector<std::size_t> order(starts.size());
@@ -181,7 +196,12 @@ Box3 face_box_sampled(const Model& m, FaceId f, const ModelSampling& sampling,
                 Point2 uv = starts[order[j]];
                 bool converged = false;
                 for (int it = 0; it < kNewtonSteps; ++it) {
-                    const SurfaceDerivatives d = derivatives(s, uv.x(), uv.y());
+                    SurfaceDerivatives d = derivatives(s, uv.x(), uv.y());
+                    d.du = turn(d.du);
+                    d.dv = turn(d.dv);
+                    d.duu = turn(d.duu);
+                    d.duv = turn(d.duv);
+                    d.dvv = turn(d.dvv);
                     const Vector2 g(sign * d.du[axis], sign * d.dv[axis]);
                     Eigen::Matrix2d h;
                     h << sign * d.duu[axis], sign * d.duv[axis], sign * d.duv[axis],
@@ -197,12 +217,20 @@ Box3 face_box_sampled(const Model& m, FaceId f, const ModelSampling& sampling,
                     }
                 }
                 if (converged && inside(tri.domain, uv)) {
-                    box.extend(point(s, uv.x(), uv.y()));
+                    box.extend(place(point(s, uv.x(), uv.y())));
                 }
             }
         }
     }
     return box;
+}
+
+namespace {
+
+// Box of one face given edge samples covering its edges.
+Box3 face_box_sampled(const Model& m, FaceId f, const ModelSampling& sampling,
+                      const Tolerance& tol) {
+    return detail::face_box_from(m, f, triangulate_face(m, f, sampling, tol), tol, nullptr);
 }
 
 ModelSampling box_sampling(const Model& m, std::span<const FaceId> faces, const Tolerance& tol) {

@@ -11,6 +11,7 @@
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "internal.hpp"
+#include "measure_face.hpp"
 #include "periods.hpp"
 
 namespace brepscope::analysis::measures {
@@ -628,8 +629,10 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     return sums;
 }
 
-Point3 reference_point(const ModelSampling& sampling, std::span<const FaceId> faces,
-                       const Model& m) {
+}  // namespace
+
+Point3 detail::reference_point(const ModelSampling& sampling, std::span<const FaceId> faces,
+                               const Model& m) {
     Eigen::AlignedBox3d box;
     for (const FaceId f : faces) {
         for (const EdgeId e : face_edges(m, f)) {
@@ -640,8 +643,6 @@ Point3 reference_point(const ModelSampling& sampling, std::span<const FaceId> fa
     }
     return box.isEmpty() ? Point3::Zero() : Point3(box.center());
 }
-
-}  // namespace
 
 FaceIntegrals integrate_face(const Model& m, const FaceTriangulation& tri,
                              const ModelSampling& /*sampling*/, const Point3& ref,
@@ -663,6 +664,7 @@ FaceIntegrals integrate_face(const Model& m, const FaceTriangulation& tri,
     rules.g_low = detail::gauss_legendre(n_low);
     rules.gl_low = detail::gauss_legendre(std::max(1, (n_low + 1) / 2));
     const Sums hi = integrate(m, tri, ref, tol, rules, orient_by_loops, refine, out);
+    out.normal_along_uv = tri.domain.normal_along_uv;
     out.area = hi.area;
     out.first_moment = hi.moment;
     out.flux = hi.flux;
@@ -670,12 +672,8 @@ FaceIntegrals integrate_face(const Model& m, const FaceTriangulation& tri,
     return out;
 }
 
-namespace {
-
-// The edges of `faces` sampled for quadrature (options' chordal deviation, or its fraction of
-// the model size).
-ModelSampling mass_sampling(const Model& m, std::span<const FaceId> faces, const Tolerance& tol,
-                            const MassOptions& options) {
+ModelSampling detail::mass_sampling(const Model& m, std::span<const FaceId> faces,
+                                    const Tolerance& tol, const MassOptions& options) {
     TessellationOptions topt = options.tessellation;
     if (!(topt.chordal_deviation > 0.0)) {
         topt.chordal_deviation = options.relative_chordal_deviation *
@@ -690,75 +688,71 @@ ModelSampling mass_sampling(const Model& m, std::span<const FaceId> faces, const
     return sample_edges(m, tol, topt, edges);
 }
 
-}  // namespace
-
 MassProperties face_mass_properties(const Model& m, std::span<const FaceId> faces,
                                     const Tolerance& tol, const MassOptions& options) {
     return face_mass_table(m, faces, tol, options).total;
 }
 
-MassTable face_mass_table(const Model& m, std::span<const FaceId> faces, const Tolerance& tol,
-                          const MassOptions& options) {
-    MassTable table;
-    table.faces.reserve(faces.size());
-    MassProperties& out = table.total;
-    const ModelSampling sampling = mass_sampling(m, faces, tol, options);
-    const Point3 ref = reference_point(sampling, faces, m);
-    const double size = options.model_size > 0.0 ? options.model_size : model_size(m);
-    Vector3 moment = Vector3::Zero(), second = Vector3::Zero();
-    double flux = 0.0;
+FaceIntegrals detail::measure_face(const Model& m, FaceId f, const FaceTriangulation& tri,
+                                   const ModelSampling& sampling, const Point3& ref,
+                                   const Tolerance& tol, const MassOptions& options, double size) {
     const QuadratureRefinement refine{options.relative_accuracy, size,
                                       options.max_quadrature_splits};
-    for (const FaceId f : faces) {
-        const FaceTriangulation tri = triangulate_face(m, f, sampling, tol);
-        FaceIntegrals fi = integrate_face(m, tri, sampling, ref, tol, options.gauss_points,
-                                          options.orient_by_loops, refine);
-        // The face alone, its edges sampled finer than last time.
-        TessellationOptions fine = options.tessellation;
-        fine.chordal_deviation = sampling.chordal_deviation;
-        const auto resample = [&] {
-            fine.angle_tolerance *= kAdaptiveAngleFactor;
-            fine.chordal_deviation *= kAdaptiveDeviationFactor;
-            const std::vector<EdgeId> own = face_edges(m, f);
-            const ModelSampling local = sample_edges(m, tol, fine, own);
-            if (local.nodes.size() > kMaxResampledNodes) {
-                FaceIntegrals none;
-                none.face = f;
-                none.problem = "too many boundary samples";
-                return none;
-            }
-            const FaceTriangulation finer = triangulate_face(m, f, local, tol);
-            return integrate_face(m, finer, local, ref, tol, options.gauss_points,
-                                  options.orient_by_loops, refine);
-        };
-        // Crossed chords first: until they are gone the values are not the face's at all.
-        for (int level = 0; level < kBoundaryResamplingLevels && fi.ok() && fi.crossed_chords > 0;
-             ++level) {
-            FaceIntegrals next = resample();
-            if (!next.ok()) {
-                break;
-            }
-            fi = std::move(next);
+    FaceIntegrals fi = integrate_face(m, tri, sampling, ref, tol, options.gauss_points,
+                                      options.orient_by_loops, refine);
+    // The face alone, its edges sampled finer than last time.
+    TessellationOptions fine = options.tessellation;
+    fine.chordal_deviation = sampling.chordal_deviation;
+    const auto resample = [&] {
+        fine.angle_tolerance *= kAdaptiveAngleFactor;
+        fine.chordal_deviation *= kAdaptiveDeviationFactor;
+        const std::vector<EdgeId> own = face_edges(m, f);
+        const ModelSampling local = sample_edges(m, tol, fine, own);
+        if (local.nodes.size() > kMaxResampledNodes) {
+            FaceIntegrals none;
+            none.face = f;
+            none.problem = "too many boundary samples";
+            return none;
         }
-        if (fi.ok() && fi.crossed_chords > 0) {
-            fi.problem = "its boundary's (u, v) image still crosses itself after " +
-                         std::to_string(kBoundaryResamplingLevels) + " finer samplings";
+        const FaceTriangulation finer = triangulate_face(m, f, local, tol);
+        return integrate_face(m, finer, local, ref, tol, options.gauss_points,
+                              options.orient_by_loops, refine);
+    };
+    // Crossed chords first: until they are gone the values are not the face's at all.
+    for (int level = 0; level < kBoundaryResamplingLevels && fi.ok() && fi.crossed_chords > 0;
+         ++level) {
+        FaceIntegrals next = resample();
+        if (!next.ok()) {
+            break;
         }
-        // A face whose two rules still disagree after the local refinement is
-        // re-triangulated finer until they agree to the target or the levels run out.
-        for (int level = 0; level < options.max_adaptive_levels && fi.ok() &&
-                            (fi.area_error > options.relative_accuracy * std::abs(fi.area) ||
-                             fi.flux_error > options.relative_accuracy * std::abs(fi.area) * size);
-             ++level) {
-            FaceIntegrals next = resample();
-            if (!next.ok() || next.crossed_chords > 0) {
-                break;
-            }
-            fi = std::move(next);
+        fi = std::move(next);
+    }
+    if (fi.ok() && fi.crossed_chords > 0) {
+        fi.problem = "its boundary's (u, v) image still crosses itself after " +
+                     std::to_string(kBoundaryResamplingLevels) + " finer samplings";
+    }
+    // A face whose two rules still disagree after the local refinement is
+    // re-triangulated finer until they agree to the target or the levels run out.
+    for (int level = 0; level < options.max_adaptive_levels && fi.ok() &&
+                        (fi.area_error > options.relative_accuracy * std::abs(fi.area) ||
+                         fi.flux_error > options.relative_accuracy * std::abs(fi.area) * size);
+         ++level) {
+        FaceIntegrals next = resample();
+        if (!next.ok() || next.crossed_chords > 0) {
+            break;
         }
-        table.faces.push_back(fi);
+        fi = std::move(next);
+    }
+    return fi;
+}
+
+MassProperties detail::total_of(std::span<const FaceIntegrals> faces, const Point3& ref) {
+    MassProperties out;
+    Vector3 moment = Vector3::Zero(), second = Vector3::Zero();
+    double flux = 0.0;
+    for (const FaceIntegrals& fi : faces) {
         if (!fi.ok()) {
-            out.failed_faces.emplace_back(f, fi.problem);
+            out.failed_faces.emplace_back(fi.face, fi.problem);
             continue;
         }
         ++out.faces;
@@ -773,6 +767,21 @@ MassTable face_mass_table(const Model& m, std::span<const FaceId> faces, const T
     out.volume = flux / 3.0;
     out.area_centroid = out.area > 0.0 ? Point3(ref + moment / out.area) : ref;
     out.centroid = std::abs(out.volume) > 0.0 ? Point3(ref + second / (2.0 * out.volume)) : ref;
+    return out;
+}
+
+MassTable face_mass_table(const Model& m, std::span<const FaceId> faces, const Tolerance& tol,
+                          const MassOptions& options) {
+    MassTable table;
+    table.faces.reserve(faces.size());
+    const ModelSampling sampling = detail::mass_sampling(m, faces, tol, options);
+    const Point3 ref = detail::reference_point(sampling, faces, m);
+    const double size = options.model_size > 0.0 ? options.model_size : model_size(m);
+    for (const FaceId f : faces) {
+        const FaceTriangulation tri = triangulate_face(m, f, sampling, tol);
+        table.faces.push_back(detail::measure_face(m, f, tri, sampling, ref, tol, options, size));
+    }
+    table.total = detail::total_of(table.faces, ref);
     return table;
 }
 
@@ -810,8 +819,8 @@ std::optional<double> face_area(const Model& m, FaceId face, const Tolerance& to
 
 std::vector<std::optional<double>> face_areas(const Model& m, std::span<const FaceId> faces,
                                               const Tolerance& tol, const MassOptions& options) {
-    const ModelSampling sampling = mass_sampling(m, faces, tol, options);
-    const Point3 ref = reference_point(sampling, faces, m);
+    const ModelSampling sampling = detail::mass_sampling(m, faces, tol, options);
+    const Point3 ref = detail::reference_point(sampling, faces, m);
     std::vector<std::optional<double>> out;
     out.reserve(faces.size());
     for (const FaceId f : faces) {

@@ -1,6 +1,7 @@
 #include "brepscope/analysis/measures/tessellation.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <set>
@@ -98,10 +99,17 @@ void cut_spikes(const std::vector<Point2>& uv, const Scale& sc, bool domain_left
     }
 }
 
+std::atomic<std::uint64_t> triangulations{0};
+
 }  // namespace
+
+std::uint64_t triangulations_performed() {
+    return triangulations.load(std::memory_order_relaxed);
+}
 
 FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling& sampling,
                                    const Tolerance& tol) {
+    triangulations.fetch_add(1, std::memory_order_relaxed);
     FaceTriangulation out;
     out.face = f;
     out.domain = face_domain(m, f, sampling, tol);

@@ -50,11 +50,13 @@ struct BaseMetricsResult {
 /// Counts, I, B3 and sweep detection of `solid` on an already built view (build the view
 /// once per model when there are several solids). Angles are measured with each face facing
 /// the way its loops say (measures::FaceSides of the view's model, built for the call), or
-/// as `sides` (of the view's model) says.
+/// as `sides` (of the view's model) says. Face areas and boxes come from `measures` (of the
+/// view's model) when given.
 BaseMetricsResult compute_base_metrics(const ViewedModel& view, topology::SolidId solid,
                                        const Tolerance& tol);
 BaseMetricsResult compute_base_metrics(const ViewedModel& view, topology::SolidId solid,
-                                       const Tolerance& tol, const measures::FaceSides& sides);
+                                       const Tolerance& tol, const measures::FaceSides& sides,
+                                       const measures::FaceMeasures* measures = nullptr);
 /// Builds the view of options.view and computes the metrics on it.
 BaseMetricsResult compute_base_metrics(const topology::Model& model, topology::SolidId solid,
                                        const BaseMetricsOptions& options = {});

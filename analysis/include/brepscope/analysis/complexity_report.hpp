@@ -1,10 +1,12 @@
 #pragma once
 
+#include <memory>
 #include <string_view>
 #include <vector>
 
 #include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/analysis/complexity_combination.hpp"
+#include "brepscope/analysis/measures/face_measures.hpp"
 #include "brepscope/analysis/negative_metrics.hpp"
 #include "brepscope/analysis/topology_view.hpp"
 #include "brepscope/analysis/viewed_model.hpp"
@@ -20,6 +22,9 @@ struct ComplexityOptions {
     TopologyView view = TopologyView::maximal;
     /// The model's tolerance (a STEP import's ImportResult::tolerance).
     Tolerance tolerance;
+    /// The model's faces measured once, shared with the other analyses of the model (it must
+    /// outlive the analysis); null: the analysis measures them itself.
+    const measures::FaceMeasures* measures = nullptr;
 };
 
 /// The meshing complexity of one solid: the base side, the negative side with
@@ -41,12 +46,17 @@ class ComplexityAnalysis {
 
     const ViewedModel& view() const { return view_; }
     const std::vector<topology::Diagnostic>& diagnostics() const { return diagnostics_; }
+    /// The file model's faces, measured once for every metric (and the validator).
+    const measures::FaceMeasures& measures() const { return *file_measures_; }
 
   private:
     const topology::Model* model_;
     ComplexityOptions options_;
     ViewedModel view_;
     Provenance provenance_;
+    std::shared_ptr<const measures::FaceMeasures> own_measures_;  ///< when none was given
+    const measures::FaceMeasures* file_measures_;
+    measures::FaceMeasures view_measures_;  ///< the view's faces, from the file's
     std::vector<topology::Diagnostic> diagnostics_;
 };
 

@@ -4,6 +4,7 @@
 
 #include "brepscope/analysis/complexity_combination.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
+#include "brepscope/analysis/measures/face_measures.hpp"
 #include "brepscope/analysis/negative_item.hpp"
 #include "brepscope/analysis/negative_provenance.hpp"
 #include "brepscope/kernel/tolerance.hpp"
@@ -23,6 +24,10 @@ struct NegativeOptions {
     /// The analyst's element size, in model units (> 0).
     double element_size = 1.0;
     Tolerance tolerance;
+    /// The analysed model's faces measured once (measures::FaceMeasures of it, or of the file
+    /// model seen through the view), for the small-face rule; null: each face is integrated
+    /// for the rule.
+    const measures::FaceMeasures* measures = nullptr;
 };
 
 /// The negative metrics of one solid with every counted item. Items are in a deterministic
@@ -64,9 +69,12 @@ NegativeMetricsResult compute_negative_metrics(
     const NegativeOptions& options, const measures::FaceSides& sides);
 
 /// The validator run the bad-definitions metric uses: check() with the inverted-shell rule
-/// fed by the measured enclosed volume.
+/// fed by the measured enclosed volume (from `measures`, of `file`, in the second form).
 std::vector<topology::Diagnostic> validate_for_complexity(const topology::Model& file,
                                                           const Tolerance& tol);
+std::vector<topology::Diagnostic> validate_for_complexity(const topology::Model& file,
+                                                          const Tolerance& tol,
+                                                          const measures::FaceMeasures& measures);
 
 /// Bad CAD definitions of one solid: one item per distinct flagged entity of the solid
 /// (several findings on one entity are one item, their messages joined).

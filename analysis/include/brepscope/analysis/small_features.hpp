@@ -3,6 +3,7 @@
 #include <span>
 #include <vector>
 
+#include "brepscope/analysis/measures/face_measures.hpp"
 #include "brepscope/analysis/negative_item.hpp"
 #include "brepscope/analysis/negative_provenance.hpp"
 #include "brepscope/kernel/tolerance.hpp"
@@ -35,15 +36,18 @@ std::vector<NegativeItem> small_edges(const topology::Model& model,
                                       EdgeLengths& lengths);
 
 /// Faces whose hydraulic radius 4A/P (P: boundary length without seams) is <= limit. Faces
-/// whose area cannot be measured go to `unmeasured`.
+/// whose area cannot be measured go to `unmeasured`. Areas come from `measures` (of `model`)
+/// when given, else each face is integrated here.
 std::vector<NegativeItem> small_faces(const topology::Model& model,
                                       std::span<const topology::FaceId> faces, double limit,
                                       const Provenance& provenance, const Tolerance& tol,
-                                      EdgeLengths& lengths, std::vector<NegativeItem>& unmeasured);
+                                      EdgeLengths& lengths, std::vector<NegativeItem>& unmeasured,
+                                      const measures::FaceMeasures* measures = nullptr);
 
 /// One boundary of a face as ACIS would see it: a loop, or one side of a loop that runs over
-/// a seam twice (a seam splits a periodic band's two boundaries into one loop). Seam half-edges are left out; a boundary made only
-/// of degenerate edges (a pole) is a point, not a loop, and is dropped.
+/// a seam twice (a seam splits a periodic band's two boundaries into one loop). Seam half-edges are
+/// left out; a boundary made only of degenerate edges (a pole) is a point, not a loop, and is
+/// dropped.
 struct FaceBoundary {
     topology::LoopId loop;
     std::vector<topology::HalfEdgeId> half_edges;  ///< in loop order; empty for a vertex loop

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "brepscope/analysis/measures/angles.hpp"
+#include "brepscope/analysis/measures/face_measures.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/model.hpp"
 
@@ -96,10 +97,12 @@ struct SweepResult {
 
 /// Algorithms 1 and 2 on the faces of `solid` (all its shells) in `model`, each face facing
 /// as `sides` says (vertex types, edge types, the sweep direction, holes); the first
-/// overload: as its loops say (measures::FaceSides of the model).
+/// overload: as its loops say (measures::FaceSides of the model). The partial sweep's face
+/// areas and boxes come from `measures` (of `model`) when given, else are measured here.
 SweepResult detect_sweep(const topology::Model& model, topology::SolidId solid,
                          const Tolerance& tol);
 SweepResult detect_sweep(const topology::Model& model, topology::SolidId solid,
-                         const Tolerance& tol, const measures::FaceSides& sides);
+                         const Tolerance& tol, const measures::FaceSides& sides,
+                         const measures::FaceMeasures* measures = nullptr);
 
 }  // namespace brepscope::analysis

@@ -7,6 +7,7 @@
 
 #include "brepscope/analysis/axis_proposal.hpp"
 #include "brepscope/analysis/cyclic_faces.hpp"
+#include "brepscope/analysis/measures/face_measures.hpp"
 #include "brepscope/analysis/pattern.hpp"
 #include "brepscope/kernel/topology/maximal_view.hpp"
 
@@ -85,6 +86,9 @@ struct SymmetryOptions {
     /// original_face_areas() gives them, from a caller that already integrated them; empty:
     /// analyze_symmetry measures them. A maximal face's area is the sum of its faces'.
     std::span<const double> face_areas;
+    /// The model's faces measured once, shared with its other analyses: the face areas are
+    /// read there when face_areas is empty.
+    const measures::FaceMeasures* measures = nullptr;
 };
 
 /// The areas of the faces of `solids` (by face index of `model`, NaN elsewhere and where a
@@ -92,6 +96,9 @@ struct SymmetryOptions {
 std::vector<double> original_face_areas(const topology::Model& model,
                                         std::span<const topology::SolidId> solids,
                                         const Tolerance& tol);
+/// The same from faces measured once (of the model).
+std::vector<double> original_face_areas(const measures::FaceMeasures& measures,
+                                        std::span<const topology::SolidId> solids);
 
 struct ModelSymmetry {
     topology::MaximalView view;

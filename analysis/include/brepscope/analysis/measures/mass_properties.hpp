@@ -82,6 +82,9 @@ struct FaceIntegrals {
     /// put the face on (crossed by another chord, or with the domain on the wrong side): the
     /// values above are then not the face's.
     std::size_t crossed_chords = 0;
+    /// The face's normal is Su x Sv (FaceDomain::normal_along_uv); the flux above is taken
+    /// with the normal so, or by same_sense as MassOptions::orient_by_loops says.
+    bool normal_along_uv = true;
     std::string problem;  ///< empty when the face was integrated
     bool ok() const { return problem.empty(); }
 };

@@ -6,6 +6,7 @@
 #include "brepscope/analysis/measures/bounding_box.hpp"
 #include "brepscope/analysis/measures/distances.hpp"
 #include "brepscope/analysis/measures/face_domain.hpp"
+#include "brepscope/analysis/measures/face_measures.hpp"
 #include "brepscope/analysis/measures/lengths.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/analysis/measures/mesh_io.hpp"

@@ -33,6 +33,10 @@ struct FaceTriangulation {
 
 inline constexpr NodeId kInteriorVertex = 0xfffffffeU;
 
+/// Calls of triangulate_face() in this process so far (every thread): what the benchmarks and
+/// tests count to see that an analysis triangulates each face once per purpose.
+std::uint64_t triangulations_performed();
+
 /// Triangulates one face; `sampling` must cover the face's edges.
 FaceTriangulation triangulate_face(const topology::Model& model, topology::FaceId face,
                                    const ModelSampling& sampling, const Tolerance& tol);

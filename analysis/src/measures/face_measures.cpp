@@ -1,0 +1,242 @@
+#include "brepscope/analysis/measures/face_measures.hpp"
+
+#include <algorithm>
+#include <thread>
+
+#include "brepscope/analysis/measures/tessellation.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
+#include "measure_face.hpp"
+
+namespace brepscope::analysis::measures {
+
+using namespace topology;
+
+struct FaceMeasures::Store {
+    const Model* model;
+    Tolerance tol;
+    MassOptions options;
+    ModelSampling sampling;
+    Point3 ref = Point3::Zero();
+    std::vector<FaceId> faces;  ///< every face of the model, ascending
+    /// By face index, filled on first use.
+    std::vector<std::optional<FaceTriangulation>> triangulations;
+    std::vector<std::optional<FaceIntegrals>> integrals;
+
+    Store(const Model& m, const Tolerance& t, const MassOptions& o)
+        : model(&m), tol(t), options(o) {
+        if (!(options.model_size > 0.0)) {
+            options.model_size = measures::model_size(m);
+        }
+        for (const FaceId f : m.faces()) {
+            faces.push_back(f);
+        }
+        sampling = detail::mass_sampling(m, faces, tol, options);
+        ref = detail::reference_point(sampling, faces, m);
+        triangulations.resize(m.face_capacity());
+        integrals.resize(m.face_capacity());
+    }
+
+    bool known(FaceId f) const { return f.index() < integrals.size() && model->contains(f); }
+
+    void measure(FaceId f) {
+        if (integrals[f.index()]) {
+            return;
+        }
+        FaceTriangulation tri = triangulate_face(*model, f, sampling, tol);
+        integrals[f.index()] =
+            detail::measure_face(*model, f, tri, sampling, ref, tol, options, options.model_size);
+        triangulations[f.index()] = std::move(tri);
+    }
+
+    const FaceIntegrals& at(FaceId f) {
+        measure(f);
+        return *integrals[f.index()];
+    }
+};
+
+FaceMeasures::FaceMeasures(const Model& model, const Tolerance& tol, const MassOptions& options)
+    : model_(&model), store_(std::make_shared<Store>(model, tol, options)) {}
+
+FaceMeasures::FaceMeasures(const Model& view, const FaceMeasures& file, Origins origins)
+    : model_(&view), store_(file.store_), origins_(std::move(origins)) {
+    if (file.origins_) {
+        // A view of a view: compose, so every face still names file faces.
+        const Origins inner = file.origins_;
+        Origins outer = std::move(origins_);
+        origins_ = [inner, outer](FaceId f) {
+            std::vector<FaceId> out;
+            for (const FaceId g : outer(f)) {
+                const std::vector<FaceId> h = inner(g);
+                out.insert(out.end(), h.begin(), h.end());
+            }
+            std::sort(out.begin(), out.end());
+            out.erase(std::unique(out.begin(), out.end()), out.end());
+            return out;
+        };
+    }
+}
+
+const Tolerance& FaceMeasures::tolerance() const {
+    return store_->tol;
+}
+
+const Point3& FaceMeasures::reference_point() const {
+    return store_->ref;
+}
+
+double FaceMeasures::model_size() const {
+    return store_->options.model_size;
+}
+
+FaceIntegrals FaceMeasures::integrals(FaceId f) const {
+    if (!origins_) {
+        if (!store_->known(f)) {
+            FaceIntegrals none;
+            none.face = f;
+            none.problem = "no such face";
+            return none;
+        }
+        return store_->at(f);
+    }
+    FaceIntegrals out;
+    out.face = f;
+    const std::vector<FaceId> from = origins_(f);
+    if (from.empty()) {
+        out.problem = "the face stands for no face of the file";
+        return out;
+    }
+    for (const FaceId g : from) {
+        if (!store_->known(g)) {
+            out.problem = "the face stands for no face of the file";
+            continue;
+        }
+        const FaceIntegrals& fi = store_->at(g);
+        if (!fi.ok()) {
+            if (out.problem.empty()) {
+                out.problem = fi.problem;
+            }
+            continue;
+        }
+        out.area += fi.area;
+        out.first_moment += fi.first_moment;
+        out.flux += fi.flux;
+        out.second_flux += fi.second_flux;
+        out.area_error += fi.area_error;
+        out.flux_error += fi.flux_error;
+        out.triangles += fi.triangles;
+        out.normal_along_uv = fi.normal_along_uv;
+    }
+    return out;
+}
+
+std::optional<double> FaceMeasures::area(FaceId f) const {
+    const FaceIntegrals fi = integrals(f);
+    if (!fi.ok()) {
+        return std::nullopt;
+    }
+    return fi.area;
+}
+
+MassTable FaceMeasures::table(std::span<const FaceId> faces) const {
+    MassTable t;
+    t.faces.reserve(faces.size());
+    for (const FaceId f : faces) {
+        t.faces.push_back(integrals(f));
+    }
+    t.total = detail::total_of(t.faces, store_->ref);
+    return t;
+}
+
+MassTable FaceMeasures::solid_table(SolidId solid) const {
+    std::vector<FaceId> faces;
+    for (const ShellId sh : solid_shells(*model_, solid)) {
+        for (const FaceId f : shell_faces(*model_, sh)) {
+            faces.push_back(f);
+        }
+    }
+    return table(faces);
+}
+
+std::optional<double> FaceMeasures::shell_volume_as_written(ShellId shell) const {
+    const std::vector<FaceId> faces = shell_faces(*model_, shell);
+    if (faces.empty()) {
+        return std::nullopt;
+    }
+    double flux = 0.0;
+    for (const FaceId f : faces) {
+        // The flux was taken with each face's normal as its loops say; as written it is
+        // the same_sense flag's, the opposite where the two disagree.
+        const std::vector<FaceId> from = origins_ ? origins_(f) : std::vector<FaceId>{f};
+        for (const FaceId g : from) {
+            if (!store_->known(g)) {
+                return std::nullopt;
+            }
+            const FaceIntegrals& fi = store_->at(g);
+            if (!fi.ok()) {
+                return std::nullopt;
+            }
+            const bool used = store_->options.orient_by_loops ? fi.normal_along_uv
+                                                              : store_->model->face(g).same_sense;
+            flux += used == store_->model->face(g).same_sense ? fi.flux : -fi.flux;
+        }
+    }
+    return flux / 3.0;
+}
+
+Box3 FaceMeasures::face_box(FaceId f, const Transform* moved) const {
+    Box3 box;
+    const std::vector<FaceId> from = origins_ ? origins_(f) : std::vector<FaceId>{f};
+    for (const FaceId g : from) {
+        if (!store_->known(g)) {
+            continue;
+        }
+        store_->measure(g);
+        box.extend(detail::face_box_from(*store_->model, g, *store_->triangulations[g.index()],
+                                         store_->tol, moved));
+    }
+    return box;
+}
+
+Box3 FaceMeasures::solid_box(SolidId solid) const {
+    Box3 box;
+    for (const ShellId sh : solid_shells(*model_, solid)) {
+        for (const FaceId f : shell_faces(*model_, sh)) {
+            box.extend(face_box(f));
+        }
+    }
+    return box;
+}
+
+void FaceMeasures::measure_all(unsigned threads) const {
+    Store& s = *store_;
+    std::vector<FaceId> todo;
+    for (const FaceId f : s.faces) {
+        if (!s.integrals[f.index()]) {
+            todo.push_back(f);
+        }
+    }
+    if (threads == 0) {
+        threads = std::max(1U, std::thread::hardware_concurrency());
+    }
+    threads = static_cast<unsigned>(std::min<std::size_t>(threads, todo.size()));
+    if (threads <= 1) {
+        for (const FaceId f : todo) {
+            s.measure(f);
+        }
+        return;
+    }
+    // Faces dealt round the threads; each writes only its own faces' slots.
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < threads; ++t) {
+        pool.emplace_back([&s, &todo, t, threads] {
+            for (std::size_t i = t; i < todo.size(); i += threads) {
+                s.measure(todo[i]);
+            }
+        });
+    }
+    for (std::thread& th : pool) {
+        th.join();
+    }
+}
+
+}  // namespace brepscope::analysis::measures

@@ -1,0 +1,38 @@
+#pragma once
+
+// The steps of the mass properties that FaceMeasures shares with face_mass_table.
+
+#include <span>
+
+#include "brepscope/analysis/measures/bounding_box.hpp"
+#include "brepscope/analysis/measures/mass_properties.hpp"
+#include "brepscope/analysis/measures/tessellation.hpp"
+
+namespace brepscope::analysis::measures::detail {
+
+/// The edges of `faces` sampled for quadrature (options' chordal deviation, or its fraction of
+/// the model size).
+ModelSampling mass_sampling(const topology::Model& m, std::span<const topology::FaceId> faces,
+                            const Tolerance& tol, const MassOptions& options);
+
+/// The centre of the sampled edges' box of `faces`: the origin of the moments.
+Point3 reference_point(const ModelSampling& sampling, std::span<const topology::FaceId> faces,
+                       const topology::Model& m);
+
+/// One face's integrals from its triangulation `tri` on `sampling`: re-sampled alone while
+/// its boundary chords cross, then as options.max_adaptive_levels say. `size` is the model
+/// size the flux accuracy is relative to.
+FaceIntegrals measure_face(const topology::Model& m, topology::FaceId f,
+                           const FaceTriangulation& tri, const ModelSampling& sampling,
+                           const Point3& ref, const Tolerance& tol, const MassOptions& options,
+                           double size);
+
+/// The totals of face integrals taken about `ref` (failed faces listed, not summed).
+MassProperties total_of(std::span<const FaceIntegrals> faces, const Point3& ref);
+
+/// Tight box of face f from its triangulation (edges' exact boxes, interior maxima by Newton
+/// from the triangles' centres), the face moved by `moved` when given.
+Box3 face_box_from(const topology::Model& m, topology::FaceId f, const FaceTriangulation& tri,
+                   const Tolerance& tol, const Transform* moved);
+
+}  // namespace brepscope::analysis::measures::detail

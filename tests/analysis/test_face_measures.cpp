@@ -1,0 +1,150 @@
+// Every face measured once per model: the analyses `analyze` runs (info's measures and
+// boxes, the validator's shell volumes, the small-face rule, the partial sweep's areas and
+// boxes, the symmetry's face areas) read one measures::FaceMeasures, and the values it gives
+// are those of the per-call measures.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "analyze.hpp"
+#include "brepscope/analysis/complexity_report.hpp"
+#include "brepscope/analysis/measures/measures.hpp"
+#include "brepscope/analysis/symmetry.hpp"
+#include "brepscope/fixtures/catalog.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
+#include "brepscope/step/import.hpp"
+
+using namespace brepscope;
+using analysis::measures::FaceMeasures;
+using analysis::measures::triangulations_performed;
+
+namespace {
+
+std::size_t face_count(const topology::Model& m) {
+    std::size_t n = 0;
+    for (const topology::FaceId f : m.faces()) {
+        (void)f;
+        ++n;
+    }
+    return n;
+}
+
+// What `analyze` runs on a model, all of it reading `faces`.
+void analyse_all(const topology::Model& m, const Tolerance& tol, const FaceMeasures& faces) {
+    analysis::ComplexityOptions o;
+    o.element_size = 1.0;
+    o.tolerance = tol;
+    o.measures = &faces;
+    const analysis::ComplexityAnalysis ca(m, o);
+    std::vector<analysis::PlacedSolid> placed;
+    for (const topology::SolidId s : m.solids()) {
+        (void)ca.analyze(s);
+        (void)faces.solid_table(s);
+        (void)faces.solid_box(s);
+        placed.push_back({s, Transform::Identity()});
+    }
+    analysis::SymmetryOptions so;
+    so.measures = &faces;
+    (void)analysis::analyze_symmetry(m, placed, so, tol);
+}
+
+}  // namespace
+
+TEST_CASE("the whole analysis of a fixture triangulates each face once",
+          "[measures][session][fixtures]") {
+    const Tolerance tol(1e-7, 1e-9, 1e-9);
+    for (const fixtures::Fixture& fx : fixtures::catalog()) {
+        const topology::Model m = fx.build_as_imported();
+        INFO(fx.name << ": " << face_count(m) << " faces");
+        const std::uint64_t before = triangulations_performed();
+        const FaceMeasures faces(m, tol);
+        analyse_all(m, tol, faces);
+        CHECK(triangulations_performed() - before == face_count(m));
+        // Asked again, everything is already there.
+        const std::uint64_t after = triangulations_performed();
+        analyse_all(m, tol, faces);
+        CHECK(triangulations_performed() == after);
+    }
+}
+
+TEST_CASE("analyze on a fixture's STEP file triangulates each face once",
+          "[measures][session][cli]") {
+    const char* src = std::getenv("BREPSCOPE_SOURCE_DIR");
+    const std::filesystem::path root = src ? src : BREPSCOPE_TEST_SOURCE_DIR;
+    for (const char* name : {"bossed_hub_9", "tangent_cusp_7b"}) {
+        const auto file = (root / "fixtures" / "step" / (std::string(name) + ".step")).string();
+        REQUIRE(std::filesystem::exists(file));
+        const std::size_t faces = face_count(step::import_file(file).model);
+        for (const std::string_view threads : {"1", "2"}) {
+            INFO(name << " on " << threads << " threads");
+            std::ostringstream out, err;
+            const std::string_view args[] = {file, "--json", "--threads", threads};
+            const std::uint64_t before = triangulations_performed();
+            CHECK(cli::run_analyze(args, out, err) == 0);
+            CHECK(triangulations_performed() - before == faces);
+        }
+    }
+}
+
+TEST_CASE("faces measured once give the per-call measures' values",
+          "[measures][session][fixtures]") {
+    const Tolerance tol(1e-7, 1e-9, 1e-9);
+    for (const char* name : {"bossed_hub_9", "tangent_cusp_7b", "sphere_vertex_loop"}) {
+        const fixtures::Fixture& fx = fixtures::fixture(name);
+        const topology::Model m = fx.build_as_imported();
+        INFO(name);
+        const FaceMeasures faces(m, tol);
+        const FaceMeasures threaded(m, tol);
+        threaded.measure_all(2);
+        const double size = faces.model_size();
+        for (const topology::SolidId s : m.solids()) {
+            const analysis::measures::MassProperties once = faces.solid_table(s).total;
+            const analysis::measures::MassProperties each =
+                analysis::measures::solid_mass_properties(m, s, tol);
+            REQUIRE(once.ok());
+            // Moments about another point: the same to round-off.
+            CHECK(std::abs(once.area - each.area) <= 1e-12 * each.area);
+            CHECK(std::abs(once.volume - each.volume) <= 1e-12 * std::abs(each.volume));
+            CHECK((once.centroid - each.centroid).norm() <= 1e-12 * size);
+            for (const topology::ShellId sh : topology::solid_shells(m, s)) {
+                const auto written = faces.shell_volume_as_written(sh);
+                const auto direct = analysis::measures::shell_volume(m, sh, tol);
+                REQUIRE(written);
+                REQUIRE(direct);
+                CHECK(std::abs(*written - *direct) <= 1e-12 * std::abs(*direct));
+            }
+        }
+        // A box of the face moved is the moved face's box; threads change no bit.
+        const Transform moved =
+            Transform(Eigen::Translation3d(3, -2, 7) *
+                      Eigen::AngleAxisd(0.7, Vector3(1, 2, 3).normalized()));
+        topology::Model copy = m;
+        for (std::size_t i = 0; i < copy.curve_count(); ++i) {
+            Curve& c = copy.raw(topology::CurveId::from_index(i));
+            c = transformed(c, moved);
+        }
+        for (std::size_t i = 0; i < copy.surface_count(); ++i) {
+            Surface& x = copy.raw(topology::SurfaceId::from_index(i));
+            x = transformed(x, moved);
+        }
+        for (const topology::VertexId v : m.vertices())
+            copy.raw(v).point = moved * m.vertex(v).point;
+        for (const topology::FaceId f : m.faces()) {
+            const analysis::measures::Box3 a = faces.face_box(f, &moved);
+            const analysis::measures::Box3 b = analysis::measures::face_box(copy, f, tol);
+            CHECK((a.min() - b.min()).norm() <= 1e-9 * size);
+            CHECK((a.max() - b.max()).norm() <= 1e-9 * size);
+            const analysis::measures::FaceIntegrals x = faces.integrals(f);
+            const analysis::measures::FaceIntegrals y = threaded.integrals(f);
+            CHECK(x.area == y.area);
+            CHECK(x.flux == y.flux);
+            CHECK(x.first_moment == y.first_moment);
+        }
+    }
+}
