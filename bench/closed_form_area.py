@@ -77,6 +77,10 @@ def cross(a, b):
     return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 
 
+def norm_len(a):
+    return math.sqrt(dot(a, a))
+
+
 def norm(a):
     n = math.sqrt(dot(a, a))
     return [x / n for x in a]
@@ -158,6 +162,15 @@ def revolution_area(s, face_id, face, surface):
         v0, v1, c = refs(s.e[ec])[:3]
         if ec != seams[0] and (v0 != v1 or kind(s.e[c]) != "CIRCLE"):
             return None, "an edge that is not a closed circle"
+        if ec != seams[0]:
+            # A parallel: a circle about the axis. A closed circle that is not (a copy of a
+            # profile circle, the seam then a parallel arc: a bend swept part way round) is
+            # not a full revolution.
+            centre, z, _ = s.placement(refs(s.e[c])[0])
+            off = sub(centre, A)
+            if (abs(abs(dot(norm(z), d)) - 1) > 1e-9 or
+                    math.sqrt(max(0.0, dot(off, off) - dot(off, d) ** 2)) > 1e-9 * (1 + norm_len(off))):
+                return None, "a closed edge that is not a parallel of the revolution"
     v0, v1, c = refs(s.e[seams[0]])[:3]
     P0, P1 = s.vertex(v0), s.vertex(v1)
 

@@ -207,18 +207,71 @@ bool same_uv(const Point2& a, const Point2& b, const Tolerance& tol) {
     return tol.same_parameter(a.x(), b.x()) && tol.same_parameter(a.y(), b.y());
 }
 
-// Chords of a face's boundary polygon in (u, v) that cross another chord: at a point farther
-// than the parametric tolerance from all four of their ends (samples a round-off apart, as a
-// B-spline's nearly repeated knots give, meet their neighbours only at such ends). A sweep
-// in u over the chords' extents, so a polygon of n chords costs about n log n.
-std::size_t crossing_chords(const std::vector<std::array<Point2, 2>>& chords,
-                            const Tolerance& tol) {
+// Crossings of a face's boundary chords whose share of the face's (u, v) area is at most
+// this fraction change nothing the quadrature's own accuracy target would notice: where two
+// boundary curves meet tangentially (a cusp) their chords may cross a round-off apart.
+constexpr double kHarmlessCrossingFraction = 1e-10;
+
+// Chords of a face's boundary polygons in (u, v) that cross another chord, and the area that
+// can be misplaced there ((u, v) area times the surface's area element at the crossing: at
+// a pole, where (u, v) area is no area, nothing).
+struct ChordCrossings {
+    std::size_t chords = 0;
+    double area = 0.0;
+};
+
+double shoelace(const std::vector<Point2>& p, std::size_t from, std::size_t to, const Point2& x) {
+    // The polygon x, p[from], ..., p[to] (indices modulo p.size()).
+    const std::size_t n = p.size();
+    double twice = 0.0;
+    Point2 prev = x;
+    for (std::size_t k = from;; k = (k + 1) % n) {
+        twice += prev.x() * p[k].y() - p[k].x() * prev.y();
+        prev = p[k];
+        if (k == to % n) {
+            break;
+        }
+    }
+    twice += prev.x() * x.y() - x.x() * prev.y();
+    return 0.5 * twice;
+}
+
+// Crossings at a point farther than the parametric tolerance from all four of the chords'
+// ends (samples a round-off apart, as a B-spline's nearly repeated knots give, meet their
+// neighbours only at such ends). Chord i of a loop runs from its point i to point i + 1. Two
+// chords of one loop crossing at x cut it in two, x, p[i + 1], ..., p[j] and the rest: the
+// smaller is what changes sides; chords of two loops can misplace the smaller loop. A sweep
+// in u over the chords' extents, so n chords cost about n log n.
+template <class Jacobian>
+ChordCrossings crossing_chords(const std::vector<std::vector<Point2>>& loops,
+                               const Jacobian& jacobian, const Tolerance& tol) {
+    ChordCrossings out;
+    struct Chord {
+        std::size_t loop, i;
+        Point2 a, b;
+    };
+    std::vector<Chord> chords;
+    std::vector<double> loop_area;
+    for (std::size_t l = 0; l < loops.size(); ++l) {
+        const std::vector<Point2>& p = loops[l];
+        const std::size_t n = p.size();
+        double twice = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const Point2& a = p[i];
+            const Point2& b = p[(i + 1) % n];
+            twice += a.x() * b.y() - b.x() * a.y();
+            if (!same_uv(a, b, tol)) {
+                chords.push_back({l, i, a, b});
+            }
+        }
+        loop_area.push_back(0.5 * twice);
+    }
     std::vector<std::size_t> order(chords.size());
     for (std::size_t i = 0; i < order.size(); ++i) {
         order[i] = i;
     }
-    const auto lo_u = [&](std::size_t i) { return std::min(chords[i][0].x(), chords[i][1].x()); };
-    const auto hi_u = [&](std::size_t i) { return std::max(chords[i][0].x(), chords[i][1].x()); };
+    const auto lo_u = [&](std::size_t i) { return std::min(chords[i].a.x(), chords[i].b.x()); };
+    const auto hi_u = [&](std::size_t i) { return std::max(chords[i].a.x(), chords[i].b.x()); };
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return lo_u(a) < lo_u(b); });
     const auto orient = [](const Point2& a, const Point2& b, const Point2& c) {
@@ -227,11 +280,11 @@ std::size_t crossing_chords(const std::vector<std::array<Point2, 2>>& chords,
     };
     std::vector<bool> crossed(chords.size(), false);
     for (std::size_t k = 0; k < order.size(); ++k) {
-        const std::size_t i = order[k];
-        const auto& [a, b] = chords[i];
-        for (std::size_t l = k + 1; l < order.size() && lo_u(order[l]) <= hi_u(i); ++l) {
-            const std::size_t j = order[l];
-            const auto& [c, d] = chords[j];
+        const Chord& ci = chords[order[k]];
+        const Point2 &a = ci.a, &b = ci.b;
+        for (std::size_t l = k + 1; l < order.size() && lo_u(order[l]) <= hi_u(order[k]); ++l) {
+            const Chord& cj = chords[order[l]];
+            const Point2 &c = cj.a, &d = cj.b;
             if (std::max(c.y(), d.y()) < std::min(a.y(), b.y()) ||
                 std::max(a.y(), b.y()) < std::min(c.y(), d.y())) {
                 continue;
@@ -247,11 +300,21 @@ std::size_t crossing_chords(const std::vector<std::array<Point2, 2>>& chords,
                 same_uv(x, d, tol)) {
                 continue;
             }
-            crossed[i] = true;
-            crossed[j] = true;
+            crossed[order[k]] = true;
+            crossed[order[l]] = true;
+            if (ci.loop == cj.loop) {
+                const std::size_t i = std::min(ci.i, cj.i), j = std::max(ci.i, cj.i);
+                const double part = shoelace(loops[ci.loop], i + 1, j, x);
+                out.area +=
+                    jacobian(x) * std::min(std::abs(part), std::abs(loop_area[ci.loop] - part));
+            } else {
+                out.area += jacobian(x) *
+                            std::min(std::abs(loop_area[ci.loop]), std::abs(loop_area[cj.loop]));
+            }
         }
     }
-    return static_cast<std::size_t>(std::count(crossed.begin(), crossed.end(), true));
+    out.chords = static_cast<std::size_t>(std::count(crossed.begin(), crossed.end(), true));
+    return out;
 }
 
 bool straight_image(const Model& m, const BoundaryPoint& p, UvSource src, const Surface& s) {
@@ -422,16 +485,30 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     }
     // Which side of each boundary chord the domain lies on: directed edges of the domain's
     // counter-clockwise triangles.
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> directed;
+    // (from, to, triangle) for every directed edge.
+    std::vector<std::array<std::uint32_t, 3>> directed;
     directed.reserve(3 * tri.triangles.size());
-    for (const auto& t : tri.triangles) {
-        directed.emplace_back(t[0], t[1]);
-        directed.emplace_back(t[1], t[2]);
-        directed.emplace_back(t[2], t[0]);
+    const auto uv_area = [&](std::size_t k) {
+        const auto& t = tri.triangles[k];
+        const Vector2 e = tri.uv[t[1]] - tri.uv[t[0]], f = tri.uv[t[2]] - tri.uv[t[0]];
+        return 0.5 * std::abs(e.x() * f.y() - e.y() * f.x());
+    };
+    for (std::size_t k = 0; k < tri.triangles.size(); ++k) {
+        const auto& t = tri.triangles[k];
+        const auto ki = static_cast<std::uint32_t>(k);
+        directed.push_back({t[0], t[1], ki});
+        directed.push_back({t[1], t[2], ki});
+        directed.push_back({t[2], t[0], ki});
     }
     std::sort(directed.begin(), directed.end());
-    auto has = [&](std::uint32_t a, std::uint32_t b) {
-        return std::binary_search(directed.begin(), directed.end(), std::make_pair(a, b));
+    // The triangle with directed edge a -> b, if any.
+    auto triangle_of = [&](std::uint32_t a, std::uint32_t b) -> std::optional<std::size_t> {
+        const std::array<std::uint32_t, 3> key{a, b, 0};
+        const auto it = std::lower_bound(directed.begin(), directed.end(), key);
+        if (it == directed.end() || (*it)[0] != a || (*it)[1] != b) {
+            return std::nullopt;
+        }
+        return (*it)[2];
     };
     // The boundary polygon must bound the domain as the loops say: no two chords cross, and
     // every chord has the triangulated domain on the side its loop puts the face (the left
@@ -439,19 +516,23 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     // round for the same face and is not held to it). A hole whose chords all lie beyond an
     // arc's chord breaks the second rule only.
     const int domain_side = tri.domain.normal_along_uv ? 1 : -1;
+    // The surface's area element |Su x Sv|.
+    const auto jacobian = [&](const Point2& p) {
+        const SurfaceDerivatives d = s.first_derivatives(p);
+        return d.du.cross(d.dv).norm();
+    };
+    double misplaced = 0.0;  // area the polygon's faults can put on the wrong side
     {
-        std::vector<std::array<Point2, 2>> chords;
+        std::vector<std::vector<Point2>> polygons;
         for (const DomainLoop& l : tri.domain.loops) {
-            const std::size_t n = l.points.size();
-            for (std::size_t i = 0; i < n; ++i) {
-                const Point2& a = l.points[i].uv;
-                const Point2& b = l.points[(i + 1) % n].uv;
-                if (!same_uv(a, b, tol)) {
-                    chords.push_back({a, b});
-                }
+            std::vector<Point2>& p = polygons.emplace_back();
+            for (const BoundaryPoint& q : l.points) {
+                p.push_back(q.uv);
             }
         }
-        out.crossed_chords = crossing_chords(chords, tol);
+        const ChordCrossings crossings = crossing_chords(polygons, jacobian, tol);
+        out.crossed_chords = crossings.chords;
+        misplaced = crossings.area;
     }
     std::uint32_t base = 0;
     for (const DomainLoop& l : tri.domain.loops) {
@@ -465,16 +546,24 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             }
             const std::uint32_t a = tri.boundary_alias[base + i];
             const std::uint32_t b = tri.boundary_alias[base + (i + 1) % n];
-            int side = 0;
-            if (has(a, b)) {
-                side = 1;
-            } else if (has(b, a)) {
+            // The domain's triangle on the chord's left (side 1) or right (side -1).
+            int side = 1;
+            std::optional<std::size_t> beside = triangle_of(a, b);
+            if (!beside) {
                 side = -1;
-            } else {
+                beside = triangle_of(b, a);
+            }
+            if (!beside) {
                 continue;  // split where another chord crosses it, or of no length
             }
-            if (!either_way && side != domain_side && !same_uv(p.uv, q.uv, tol)) {
+            // A seam's two uses lie on one line in (u, v) a round-off apart (a slit), so
+            // which side of them the domain's triangles fall on says nothing.
+            if (!either_way && side != domain_side && !same_uv(p.uv, q.uv, tol) &&
+                !is_seam(m, m.half_edge(p.half_edge).edge)) {
                 ++out.crossed_chords;
+                const auto& t = tri.triangles[*beside];
+                misplaced +=
+                    uv_area(*beside) * jacobian((tri.uv[t[0]] + tri.uv[t[1]] + tri.uv[t[2]]) / 3.0);
             }
             const HalfEdge& he = m.half_edge(p.half_edge);
             BoundaryCurve bc;
@@ -625,6 +714,10 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         out.area_error += p.area_error;
         out.flux_error += p.flux_error;
         out.triangles += p.sliver < 0 ? 1 : 0;
+    }
+    // Faults of the polygon too small to notice at the quadrature's accuracy do not count.
+    if (!(misplaced > kHarmlessCrossingFraction * std::abs(sums.area))) {
+        out.crossed_chords = 0;
     }
     return sums;
 }
