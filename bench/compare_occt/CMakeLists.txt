@@ -29,7 +29,7 @@ if(NOT BREPSCOPE_COMPARE_OCCT STREQUAL "OFF")
     target_include_directories(compare_occt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
     target_include_directories(compare_occt SYSTEM PRIVATE ${brepscope_occt_include})
     target_link_libraries(compare_occt PRIVATE brepscope_step brepscope_analysis
-                          ${brepscope_occt_libs})
+                          brepscope_cli_commands ${brepscope_occt_libs})
     target_compile_definitions(compare_occt PRIVATE BREPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     brepscope_set_warnings(compare_occt)
   elseif(BREPSCOPE_COMPARE_OCCT STREQUAL "ON")

@@ -14,7 +14,12 @@
 //   never bought with wrong answers.
 //
 //   compare_occt [--runs N] [--no-memory] [--no-check] [FILE|DIR...]
+//   compare_occt --analyze [--runs N] [FILE|DIR...]
 //   compare_occt --reference OUT.jsonl [...] FILE|DIR...   (occt_reference.cpp)
+//
+// --analyze times, in the same alternation, OCCT's ReadFile + TransferRoots against the
+// whole of `brepscope analyze FILE --json` (import, info, complexity, symmetry) and counts
+// the faces brepscope triangulated per face of the file.
 //
 // Without files it reads every .stp / .step file of ../shared/corpus/step (or
 // BREPSCOPE_CORPUS_DIR). Built only when CMake finds Open CASCADE; nothing else needs it.
@@ -42,12 +47,17 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <ostream>
+#include <streambuf>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "analyze.hpp"
 #include "bench_support.hpp"
 #include "best_time.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
+#include "brepscope/analysis/measures/tessellation.hpp"
 #include "brepscope/step/import.hpp"
 #include "occt_reference.hpp"
 
@@ -218,8 +228,63 @@ std::string mb(std::optional<double> bytes) {
 
 int usage() {
     std::fprintf(stderr,
-                 "usage: compare_occt [--runs N] [--no-memory] [--no-check] [FILE|DIR...]\n");
+                 "usage: compare_occt [--runs N] [--no-memory] [--no-check] [FILE|DIR...]\n"
+                 "       compare_occt --analyze [--runs N] [FILE|DIR...]\n");
     return 2;
+}
+
+// A stream that keeps nothing: analyze's output is not what is timed.
+struct NullBuffer : std::streambuf {
+    int overflow(int c) override { return c; }
+};
+
+// OCCT's read against brepscope's whole analysis, per file (see the header).
+int compare_analyze(const std::vector<bench::InputFile>& files, int runs) {
+    NullBuffer nothing;
+    std::ostream sink(&nothing);
+    std::printf("%-34s %8s %10s %9s %10s\n", "file", "OCCT s", "analyze s", "share", "tri/face");
+    Timing occt_total{0, 0}, ours_total{0, 0};
+    for (const bench::InputFile& f : files) {
+        Timing occt_t, ours_t;
+        double per_face = 0.0;
+        const std::string path = f.path.string();
+        for (int run = 0; run < runs; ++run) {
+            for (int k = 0; k < 2; ++k) {
+                if ((run + k) % 2 == 0) {
+                    STEPControl_Reader reader;
+                    const Stopwatch clock;
+                    occt_read(reader, f.path);
+                    clock.stop_into(occt_t);
+                } else {
+                    const std::string_view args[] = {path, "--json"};
+                    const std::uint64_t before = analysis::measures::triangulations_performed();
+                    const Stopwatch clock;
+                    cli::run_analyze(args, sink, sink);
+                    clock.stop_into(ours_t);
+                    std::size_t faces = 0;
+                    const step::ImportResult r = step::import_file(f.path);
+                    for (const topology::FaceId face : r.model.faces()) {
+                        (void)face;
+                        ++faces;
+                    }
+                    per_face = faces
+                                   ? static_cast<double>(
+                                         analysis::measures::triangulations_performed() - before) /
+                                         static_cast<double>(faces)
+                                   : 0.0;
+                }
+            }
+        }
+        std::printf("%-34s %8.3f %10.4f %8.3fx %10.2f\n", f.name.c_str(), occt_t.cpu, ours_t.cpu,
+                    ours_t.cpu / occt_t.cpu, per_face);
+        occt_total.cpu += occt_t.cpu;
+        ours_total.cpu += ours_t.cpu;
+    }
+    std::printf(
+        "\nbest of %d alternating runs per file, CPU time; share = analyze / OCCT read; "
+        "all files: %.3fx\n",
+        runs, ours_total.cpu / occt_total.cpu);
+    return 0;
 }
 
 }  // namespace
@@ -234,7 +299,7 @@ int main(int argc, char** argv) {
             return bench::run_reference(argc, argv);
 
     int runs = 3;
-    bool memory = true, check = true;
+    bool memory = true, check = true, analyze = false;
     std::vector<bench::InputFile> files;
     bool named_inputs = false;
     for (int i = 1; i < argc; ++i) {
@@ -245,6 +310,8 @@ int main(int argc, char** argv) {
             memory = false;
         } else if (a == "--no-check") {
             check = false;
+        } else if (a == "--analyze") {
+            analyze = true;
         } else if (a.starts_with("--")) {
             return usage();
         } else {
@@ -268,6 +335,13 @@ int main(int argc, char** argv) {
         return 1;
     }
     silence_occt();
+    if (analyze) {
+        {  // warm-up, as below
+            STEPControl_Reader reader;
+            occt_read(reader, files.front().path);
+        }
+        return compare_analyze(files, runs);
+    }
 
     std::vector<Row> rows;
     for (const bench::InputFile& f : files)

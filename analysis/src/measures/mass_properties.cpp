@@ -6,6 +6,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <tuple>
 
 #include "brepscope/kernel/knot_vector.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
@@ -279,6 +280,14 @@ ChordCrossings crossing_chords(const std::vector<std::vector<Point2>>& loops,
         return e.x() * f.y() - e.y() * f.x();
     };
     std::vector<bool> crossed(chords.size(), false);
+    struct Between {
+        std::size_t loop_a, loop_b, chord_a;
+        double t_a;
+        std::size_t chord_b;
+        double t_b;
+        Point2 x;
+    };
+    std::vector<Between> between;  // crossings of two loops, loop_a < loop_b
     for (std::size_t k = 0; k < order.size(); ++k) {
         const Chord& ci = chords[order[k]];
         const Point2 &a = ci.a, &b = ci.b;
@@ -308,10 +317,71 @@ ChordCrossings crossing_chords(const std::vector<std::vector<Point2>>& loops,
                 out.area +=
                     jacobian(x) * std::min(std::abs(part), std::abs(loop_area[ci.loop] - part));
             } else {
-                out.area += jacobian(x) *
-                            std::min(std::abs(loop_area[ci.loop]), std::abs(loop_area[cj.loop]));
+                // Where along each loop: chord index plus the fraction of the chord.
+                const double ti = (x - a).norm() / (b - a).norm();
+                const double tj = (x - c).norm() / (d - c).norm();
+                const bool first_is_lower = ci.loop < cj.loop;
+                const Chord& lo = first_is_lower ? ci : cj;
+                const Chord& hi = first_is_lower ? cj : ci;
+                between.push_back({lo.loop, hi.loop, lo.i, first_is_lower ? ti : tj, hi.i,
+                                   first_is_lower ? tj : ti, x});
             }
         }
+    }
+    // Two loops crossing each other: consecutive crossings along the second loop bound the
+    // pieces that changed sides, closed along the first loop the shorter way; of the two ways
+    // of pairing the crossings, the one with less area is the region between the loops'
+    // polygons (the other is the loops themselves).
+    std::stable_sort(between.begin(), between.end(), [](const Between& p, const Between& q) {
+        return std::tie(p.loop_a, p.loop_b, p.chord_b, p.t_b) <
+               std::tie(q.loop_a, q.loop_b, q.chord_b, q.t_b);
+    });
+    for (std::size_t g = 0; g < between.size();) {
+        std::size_t h = g;
+        while (h < between.size() && between[h].loop_a == between[g].loop_a &&
+               between[h].loop_b == between[g].loop_b) {
+            ++h;
+        }
+        const std::vector<Point2>& pa = loops[between[g].loop_a];
+        const std::vector<Point2>& pb = loops[between[g].loop_b];
+        const std::size_t k = h - g;
+        const auto piece = [&](const Between& from, const Between& to) {
+            // from.x, the second loop's points up to to.x, then back to from.x along the first.
+            std::vector<Point2> chain{from.x};
+            for (std::size_t i = (from.chord_b + 1) % pb.size();
+                 from.chord_b != to.chord_b || to.t_b < from.t_b; i = (i + 1) % pb.size()) {
+                chain.push_back(pb[i]);
+                if (i == to.chord_b) {
+                    break;
+                }
+            }
+            chain.push_back(to.x);
+            const auto close_along_a = [&](bool forward) {
+                std::vector<Point2> poly = chain;
+                const std::size_t n = pa.size();
+                std::size_t i = forward ? (to.chord_a + 1) % n : to.chord_a;
+                const std::size_t stop = forward ? from.chord_a : (from.chord_a + 1) % n;
+                for (std::size_t steps = 0; steps < n; ++steps) {
+                    if (forward ? i == (stop + 1) % n : i == (stop + n - 1) % n) {
+                        break;
+                    }
+                    poly.push_back(pa[i]);
+                    i = forward ? (i + 1) % n : (i + n - 1) % n;
+                }
+                return std::abs(shoelace(poly, 1, poly.size() - 1, poly.front()));
+            };
+            return std::min(close_along_a(true), close_along_a(false)) *
+                   jacobian(0.5 * (from.x + to.x));
+        };
+        double pairing[2] = {0.0, 0.0};
+        for (std::size_t q = 0; q < k; ++q) {
+            pairing[q % 2] += piece(between[g + q], between[g + (q + 1) % k]);
+        }
+        out.area += k % 2 == 0
+                        ? std::min(pairing[0], pairing[1])
+                        : jacobian(between[g].x) * std::min(std::abs(loop_area[between[g].loop_a]),
+                                                            std::abs(loop_area[between[g].loop_b]));
+        g = h;
     }
     out.chords = static_cast<std::size_t>(std::count(crossed.begin(), crossed.end(), true));
     return out;
