@@ -24,8 +24,9 @@ struct ComplexityCliOptions {
     bool json = false;
     bool all = false;     ///< every item, not the first few
     bool timing = false;  ///< add analysis seconds (makes output vary between runs)
-    /// Threads measuring the faces (0: one per core); the output does not depend on it.
-    unsigned threads = 1;
+    /// Threads measuring the faces (0, the default: one per core); the output does not
+    /// depend on it.
+    unsigned threads = 0;
     /// analyze: the symmetry axis as --axis gives it (empty: the z axis).
     std::string_view axis;
     std::vector<std::string_view> files;

@@ -262,6 +262,26 @@ TEST_CASE("holes a sagitta away from the rim: the boundary polygon is re-sampled
     }
 }
 
+TEST_CASE("a hole tangent to the outer boundary at its vertex keeps its slivers") {
+    // The outer boundary's bottom line has a vertex where a round hole touches it (an LED
+    // lens face in the KiCad library is drawn so): the hole's start lies on the outer chord
+    // a round-off from that vertex, so the triangulation splits chords there, and each
+    // split chord's sliver must still be counted (on the side its loop puts the face).
+    const Frame f = random_frame(53);
+    const double r = 2.5, gap = 1e-15;
+    Model m;
+    const ProfileLoop outer = {line_from({-3, -5.4}), line_from({0, -5.4}), line_from({3, -5.4}),
+                               line_from({3, 0}), line_from({-3, 0})};
+    const ProfileLoop hole = {arc_from({gap, -5.4}, {gap, -5.4 + r})};
+    const ProfileLoop loops[] = {outer, hole};
+    const SolidId s = make_extrusion(m, f, loops, 1.0);
+    const double face = 6 * 5.4 - kPi * r * r;
+    const double area = 2 * face + 2 * (6 + 5.4) + 2 * kPi * r;
+    const Vector3 c =
+        (6 * 5.4 * Vector3(0, -2.7, 0.5) - kPi * r * r * Vector3(gap, -5.4 + r, 0.5)) / face;
+    check_solid(m, s, f, {area, face, c}, "plate with a hole tangent to its edge");
+}
+
 TEST_CASE("spherical cap trimmed by a circle") {
     const double R = 2.0, h0 = 0.8, H = R - h0;
     const Frame f = random_frame(31);

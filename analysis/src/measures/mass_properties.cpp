@@ -624,11 +624,18 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                 beside = triangle_of(b, a);
             }
             if (!beside) {
-                continue;  // split where another chord crosses it, or of no length
+                // No triangle has the chord as an edge: it is split, by a crossing chord (the
+                // crossing test above judges that) or by another loop's vertex on it (two
+                // loops touching, a hole tangent to the outer boundary). Its sliver is still
+                // the face's: the side is the loops' own.
+                if (either_way || same_uv(p.uv, q.uv, tol)) {
+                    continue;
+                }
+                side = domain_side;
             }
             // A seam's two uses lie on one line in (u, v) a round-off apart (a slit), so
             // which side of them the domain's triangles fall on says nothing.
-            if (!either_way && side != domain_side && !same_uv(p.uv, q.uv, tol) &&
+            if (beside && !either_way && side != domain_side && !same_uv(p.uv, q.uv, tol) &&
                 !is_seam(m, m.half_edge(p.half_edge).edge)) {
                 ++out.crossed_chords;
                 const auto& t = tri.triangles[*beside];
