@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -121,9 +122,8 @@ TEST_CASE("faces measured once give the per-call measures' values",
             }
         }
         // A box of the face moved is the moved face's box; threads change no bit.
-        const Transform moved =
-            Transform(Eigen::Translation3d(3, -2, 7) *
-                      Eigen::AngleAxisd(0.7, Vector3(1, 2, 3).normalized()));
+        const Transform moved = Transform(Eigen::Translation3d(3, -2, 7) *
+                                          Eigen::AngleAxisd(0.7, Vector3(1, 2, 3).normalized()));
         topology::Model copy = m;
         for (std::size_t i = 0; i < copy.curve_count(); ++i) {
             Curve& c = copy.raw(topology::CurveId::from_index(i));
@@ -145,6 +145,36 @@ TEST_CASE("faces measured once give the per-call measures' values",
             CHECK(x.area == y.area);
             CHECK(x.flux == y.flux);
             CHECK(x.first_moment == y.first_moment);
+        }
+    }
+}
+
+TEST_CASE("an assembly's solids are measured about points of their own",
+          "[measures][session][corpus]") {
+    // as1-oc-214: eighteen small solids in a 190 x 150 x 80 assembly. About the model's one
+    // reference point a solid's volume would take in its faces' small mismatches times a
+    // lever arm of the assembly's size (2e-6 of a bolt's volume).
+    const char* src = std::getenv("BREPSCOPE_SOURCE_DIR");
+    const std::filesystem::path root = src ? src : BREPSCOPE_TEST_SOURCE_DIR;
+    const auto file = root / ".." / "shared" / "corpus" / "step" / "as1-oc-214.stp";
+    if (!std::filesystem::exists(file)) {
+        WARN(file.string() << " is absent: assembly reference-point test skipped");
+        return;
+    }
+    const step::ImportResult r = step::import_file(file);
+    const FaceMeasures faces(r.model, r.tolerance);
+    REQUIRE(r.solids.size() > 10);
+    for (const step::ImportedSolid& s : r.solids) {
+        const double once = faces.solid_table(s.solid).total.volume;
+        const double each =
+            analysis::measures::solid_mass_properties(r.model, s.solid, r.tolerance).volume;
+        CHECK(std::abs(once - each) <= 1e-9 * std::abs(each));
+        for (const topology::ShellId sh : topology::solid_shells(r.model, s.solid)) {
+            const auto written = faces.shell_volume_as_written(sh);
+            const auto direct = analysis::measures::shell_volume(r.model, sh, r.tolerance);
+            REQUIRE(written);
+            REQUIRE(direct);
+            CHECK(std::abs(*written - *direct) <= 1e-9 * std::abs(*direct));
         }
     }
 }

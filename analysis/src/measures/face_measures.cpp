@@ -121,6 +121,8 @@ FaceIntegrals FaceMeasures::integrals(FaceId f) const {
         out.first_moment += fi.first_moment;
         out.flux += fi.flux;
         out.second_flux += fi.second_flux;
+        out.vector_area += fi.vector_area;
+        out.first_flux += fi.first_flux;
         out.area_error += fi.area_error;
         out.flux_error += fi.flux_error;
         out.triangles += fi.triangles;
@@ -137,13 +139,33 @@ std::optional<double> FaceMeasures::area(FaceId f) const {
     return fi.area;
 }
 
+// The point face_mass_table takes the moments of these faces about (the centre of their
+// sampled edges' box), so that a shell's volume is the same from both: a shell that does not
+// quite close would otherwise take in its gaps times the lever arm to a far point.
+Point3 FaceMeasures::centre_of(std::span<const FaceId> faces) const {
+    std::vector<FaceId> file_faces;
+    for (const FaceId f : faces) {
+        const std::vector<FaceId> from = origins_ ? origins_(f) : std::vector<FaceId>{f};
+        for (const FaceId g : from) {
+            if (store_->known(g)) {
+                file_faces.push_back(g);
+            }
+        }
+    }
+    return detail::reference_point(store_->sampling, file_faces, *store_->model);
+}
+
 MassTable FaceMeasures::table(std::span<const FaceId> faces) const {
     MassTable t;
     t.faces.reserve(faces.size());
     for (const FaceId f : faces) {
         t.faces.push_back(integrals(f));
     }
-    t.total = detail::total_of(t.faces, store_->ref);
+    const Point3 centre = centre_of(faces);
+    for (FaceIntegrals& fi : t.faces) {
+        fi = detail::about(fi, store_->ref, centre);
+    }
+    t.total = detail::total_of(t.faces, centre);
     return t;
 }
 
@@ -162,23 +184,31 @@ std::optional<double> FaceMeasures::shell_volume_as_written(ShellId shell) const
     if (faces.empty()) {
         return std::nullopt;
     }
-    double flux = 0.0;
+    std::vector<FaceIntegrals> parts;
+    std::vector<FaceId> of;
     for (const FaceId f : faces) {
-        // The flux was taken with each face's normal as its loops say; as written it is
-        // the same_sense flag's, the opposite where the two disagree.
         const std::vector<FaceId> from = origins_ ? origins_(f) : std::vector<FaceId>{f};
         for (const FaceId g : from) {
             if (!store_->known(g)) {
                 return std::nullopt;
             }
-            const FaceIntegrals& fi = store_->at(g);
-            if (!fi.ok()) {
+            parts.push_back(store_->at(g));
+            of.push_back(g);
+            if (!parts.back().ok()) {
                 return std::nullopt;
             }
-            const bool used = store_->options.orient_by_loops ? fi.normal_along_uv
-                                                              : store_->model->face(g).same_sense;
-            flux += used == store_->model->face(g).same_sense ? fi.flux : -fi.flux;
         }
+    }
+    const Point3 centre = centre_of(faces);
+    double flux = 0.0;
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+        // The flux was taken with each face's normal as its loops say; as written it is
+        // the same_sense flag's, the opposite where the two disagree.
+        const FaceIntegrals& fi = parts[k];
+        const bool same_sense = store_->model->face(of[k]).same_sense;
+        const bool used = store_->options.orient_by_loops ? fi.normal_along_uv : same_sense;
+        const double about_centre = detail::about(fi, store_->ref, centre).flux;
+        flux += used == same_sense ? about_centre : -about_centre;
     }
     return flux / 3.0;
 }

@@ -44,6 +44,8 @@ struct Sums {
     Vector3 moment = Vector3::Zero();
     double flux = 0.0;
     Vector3 second = Vector3::Zero();
+    Vector3 normal = Vector3::Zero();      // ∫ n dA: what moving the reference needs
+    Vector3 first_flux = Vector3::Zero();  // (∫ r_x n_x dA, ...)
 
     void add(const SurfaceDerivatives& d, const Point3& ref, double sense, double w) {
         const Vector3 n = d.du.cross(d.dv);
@@ -53,12 +55,16 @@ struct Sums {
         moment += (w * j) * r;
         flux += w * sense * r.dot(n);
         second += (w * sense) * r.cwiseProduct(r).cwiseProduct(n);
+        normal += (w * sense) * n;
+        first_flux += (w * sense) * r.cwiseProduct(n);
     }
     void add(const Sums& o, double scale) {
         area += scale * o.area;
         moment += scale * o.moment;
         flux += scale * o.flux;
         second += scale * o.second;
+        normal += scale * o.normal;
+        first_flux += scale * o.first_flux;
     }
 };
 
@@ -839,6 +845,8 @@ FaceIntegrals integrate_face(const Model& m, const FaceTriangulation& tri,
     out.first_moment = hi.moment;
     out.flux = hi.flux;
     out.second_flux = hi.second;
+    out.vector_area = hi.normal;
+    out.first_flux = hi.first_flux;
     return out;
 }
 
@@ -914,6 +922,18 @@ FaceIntegrals detail::measure_face(const Model& m, FaceId f, const FaceTriangula
         fi = std::move(next);
     }
     return fi;
+}
+
+FaceIntegrals detail::about(const FaceIntegrals& fi, const Point3& from, const Point3& to) {
+    // r − to = (r − from) + d: every moment is a polynomial in d.
+    const Vector3 d = from - to;
+    FaceIntegrals out = fi;
+    out.first_moment = fi.first_moment + fi.area * d;
+    out.flux = fi.flux + d.dot(fi.vector_area);
+    out.second_flux = fi.second_flux + 2.0 * d.cwiseProduct(fi.first_flux) +
+                      d.cwiseProduct(d).cwiseProduct(fi.vector_area);
+    out.first_flux = fi.first_flux + d.cwiseProduct(fi.vector_area);
+    return out;
 }
 
 MassProperties detail::total_of(std::span<const FaceIntegrals> faces, const Point3& ref) {

@@ -27,6 +27,9 @@ FaceIntegrals measure_face(const topology::Model& m, topology::FaceId f,
                            const Point3& ref, const Tolerance& tol, const MassOptions& options,
                            double size);
 
+/// Face integrals taken about `from`, moved to be about `to`.
+FaceIntegrals about(const FaceIntegrals& fi, const Point3& from, const Point3& to);
+
 /// The totals of face integrals taken about `ref` (failed faces listed, not summed).
 MassProperties total_of(std::span<const FaceIntegrals> faces, const Point3& ref);
 

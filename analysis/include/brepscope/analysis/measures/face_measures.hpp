@@ -65,6 +65,7 @@ class FaceMeasures {
 
   private:
     struct Store;
+    Point3 centre_of(std::span<const topology::FaceId> faces) const;
     const topology::Model* model_;
     std::shared_ptr<Store> store_;  ///< the file model's faces (shared with its views)
     Origins origins_;               ///< empty for the file model itself

@@ -73,6 +73,11 @@ struct FaceIntegrals {
     Vector3 first_moment = Vector3::Zero();  ///< ∫ r dA
     double flux = 0.0;                       ///< ∫ r·n dA (3 × the cone volume)
     Vector3 second_flux = Vector3::Zero();  ///< (∫ r_x² n_x dA, ∫ r_y² n_y dA, ∫ r_z² n_z dA)
+    /// ∫ n dA and (∫ r_x n_x dA, ∫ r_y n_y dA, ∫ r_z n_z dA): with them the values above can
+    /// be taken about another point exactly (detail::about), as a closed shell's volume
+    /// should be, about a point near it, not a far one.
+    Vector3 vector_area = Vector3::Zero();
+    Vector3 first_flux = Vector3::Zero();
     /// Σ over the quadrature's pieces of |high-order − lower-order rule| (the rule with two
     /// points fewer per direction), a conservative bound on the error of the values above.
     double area_error = 0.0;
