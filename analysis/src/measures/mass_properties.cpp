@@ -802,6 +802,20 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     if (!(misplaced > kHarmlessCrossingFraction * std::abs(sums.area))) {
         out.crossed_chords = 0;
     }
+    // Whatever the chords did, the triangles must cover what the loops enclose: in (u, v)
+    // their area is the loops' signed areas summed (a loop that touches another a round-off
+    // away can leave the triangulation's inside-outside reading wrong without any chord
+    // crossing measurably).
+    double enclosed = 0.0, covered = 0.0;
+    for (const DomainLoop& l : tri.domain.loops) {
+        enclosed += l.signed_area;
+    }
+    for (std::size_t k = 0; k < tri.triangles.size(); ++k) {
+        covered += uv_area(k);
+    }
+    if (std::abs(covered - std::abs(enclosed)) > kHarmlessCrossingFraction * covered) {
+        ++out.crossed_chords;
+    }
     return sums;
 }
 
