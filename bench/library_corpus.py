@@ -702,6 +702,45 @@ def cmd_compare(a):
     return 0
 
 
+def cmd_exact(a):
+    """Our faces against the closed forms alone, no OCCT: every planar face of lines and arcs
+    and every full revolution closed_form_area.py covers, and every face left unmeasured."""
+    faces = read_records(a.ours_faces)
+    checked = 0
+    wrong, unmeasured = [], []
+    for label in sorted(faces):
+        for solid in faces[label].get("solids", []):
+            for f in solid.get("faces", []):
+                if "problem" in f:
+                    unmeasured.append({"file": label, "step_id": f["step_id"],
+                                       "problem": f["problem"]})
+                    continue
+                if f.get("type") not in ("plane", "revolution") or f.get("step_id") is None:
+                    continue
+                exact = exact_face_area(a.models, label, f["step_id"])
+                if exact is None:
+                    continue
+                checked += 1
+                if abs(f["area"] - exact) > a.relative * abs(exact) + a.absolute:
+                    wrong.append({"file": label, "step_id": f["step_id"], "type": f["type"],
+                                  "ours": f["area"], "closed_form": exact})
+    lines = [f"brepscope_face_areas records: {len(faces)} files; {checked} faces with a "
+             f"closed form; {len(wrong)} differ by more than {a.relative:g} (relative) in "
+             f"{len({w['file'] for w in wrong})} files; {len(unmeasured)} faces unmeasured in "
+             f"{len({u['file'] for u in unmeasured})} files"]
+    for w in wrong[:a.examples]:
+        lines.append(f"  differs: {w['file']} #{w['step_id']} {w['type']}: ours {w['ours']!r}, "
+                     f"closed form {w['closed_form']!r}")
+    for u in Counter(u["problem"] for u in unmeasured).most_common():
+        lines.append(f"  unmeasured: {u[1]} x {u[0]}")
+    print("\n".join(lines))
+    if a.diffs:
+        with open(a.diffs, "w", encoding="utf-8") as fh:
+            for d in wrong + unmeasured:
+                fh.write(json.dumps(d) + "\n")
+    return 0
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -726,7 +765,16 @@ def main():
     c.add_argument("--report", help="write the summary here too")
     c.add_argument("--diffs", help="every disagreement, one JSON line each")
     c.add_argument("--examples", type=int, default=5, help="examples printed per class")
+    e = sub.add_parser("exact", help="brepscope's face areas against the closed forms, no OCCT")
+    e.add_argument("--ours-faces", required=True, help="brepscope_face_areas records")
+    e.add_argument("--models", required=True, help="the folder the records' file names are in")
+    e.add_argument("--relative", type=float, default=1e-6)
+    e.add_argument("--absolute", type=float, default=1e-9, help="model units squared")
+    e.add_argument("--diffs", help="every disagreement and unmeasured face, one JSON line each")
+    e.add_argument("--examples", type=int, default=10)
     a = p.parse_args()
+    if a.cmd == "exact":
+        return cmd_exact(a)
     return cmd_run(a) if a.cmd == "run" else cmd_compare(a)
 
 
