@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -218,6 +219,10 @@ bool same_uv(const Point2& a, const Point2& b, const Tolerance& tol) {
 // this fraction change nothing the quadrature's own accuracy target would notice: where two
 // boundary curves meet tangentially (a cusp) their chords may cross a round-off apart.
 constexpr double kHarmlessCrossingFraction = 1e-10;
+// The round-off allowed between the loops' signed areas and the triangles' areas, in units of
+// the machine epsilon times the sum of the shoelace terms' magnitudes (both sums are exact up
+// to a few rounding errors per term; triangles re-add the same terms in another order).
+constexpr double kShoelaceRoundOff = 64.0;
 
 // Chords of a face's boundary polygons in (u, v) that cross another chord, and the area that
 // can be misplaced there ((u, v) area times the surface's area element at the crossing: at
@@ -806,14 +811,23 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     // their area is the loops' signed areas summed (a loop that touches another a round-off
     // away can leave the triangulation's inside-outside reading wrong without any chord
     // crossing measurably).
-    double enclosed = 0.0, covered = 0.0;
+    // Both sums carry round-off of the size of their terms, not of their result: a sliver
+    // face far from the (u, v) origin has a tiny area from large cross products.
+    double enclosed = 0.0, covered = 0.0, magnitude = 0.0;
     for (const DomainLoop& l : tri.domain.loops) {
         enclosed += l.signed_area;
+        const std::size_t n = l.points.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            const Point2& a = l.points[i].uv;
+            const Point2& b = l.points[(i + 1) % n].uv;
+            magnitude += std::abs(a.x() * b.y()) + std::abs(b.x() * a.y());
+        }
     }
     for (std::size_t k = 0; k < tri.triangles.size(); ++k) {
         covered += uv_area(k);
     }
-    if (std::abs(covered - std::abs(enclosed)) > kHarmlessCrossingFraction * covered) {
+    const double round_off = kShoelaceRoundOff * std::numeric_limits<double>::epsilon() * magnitude;
+    if (std::abs(covered - std::abs(enclosed)) > kHarmlessCrossingFraction * covered + round_off) {
         ++out.crossed_chords;
     }
     return sums;
