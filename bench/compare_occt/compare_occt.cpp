@@ -248,6 +248,12 @@ int compare_analyze(const std::vector<bench::InputFile>& files, int runs) {
         Timing occt_t, ours_t;
         double per_face = 0.0;
         const std::string path = f.path.string();
+        std::size_t faces = 0;  // of the file, read once outside the timed runs
+        const step::ImportResult counted = step::import_file(f.path);
+        for (const topology::FaceId face : counted.model.faces()) {
+            (void)face;
+            ++faces;
+        }
         for (int run = 0; run < runs; ++run) {
             for (int k = 0; k < 2; ++k) {
                 if ((run + k) % 2 == 0) {
@@ -261,12 +267,6 @@ int compare_analyze(const std::vector<bench::InputFile>& files, int runs) {
                     const Stopwatch clock;
                     cli::run_analyze(args, sink, sink);
                     clock.stop_into(ours_t);
-                    std::size_t faces = 0;
-                    const step::ImportResult r = step::import_file(f.path);
-                    for (const topology::FaceId face : r.model.faces()) {
-                        (void)face;
-                        ++faces;
-                    }
                     per_face = faces
                                    ? static_cast<double>(
                                          analysis::measures::triangulations_performed() - before) /

@@ -76,6 +76,10 @@ FaceMeasures::FaceMeasures(const Model& view, const FaceMeasures& file, Origins 
     }
 }
 
+std::vector<FaceId> FaceMeasures::file_faces(FaceId f) const {
+    return origins_ ? origins_(f) : std::vector<FaceId>{f};
+}
+
 const Tolerance& FaceMeasures::tolerance() const {
     return store_->tol;
 }
@@ -100,7 +104,7 @@ FaceIntegrals FaceMeasures::integrals(FaceId f) const {
     }
     FaceIntegrals out;
     out.face = f;
-    const std::vector<FaceId> from = origins_(f);
+    const std::vector<FaceId> from = file_faces(f);
     if (from.empty()) {
         out.problem = "the face stands for no face of the file";
         return out;
@@ -143,16 +147,15 @@ std::optional<double> FaceMeasures::area(FaceId f) const {
 // sampled edges' box), so that a shell's volume is the same from both: a shell that does not
 // quite close would otherwise take in its gaps times the lever arm to a far point.
 Point3 FaceMeasures::centre_of(std::span<const FaceId> faces) const {
-    std::vector<FaceId> file_faces;
+    std::vector<FaceId> known;
     for (const FaceId f : faces) {
-        const std::vector<FaceId> from = origins_ ? origins_(f) : std::vector<FaceId>{f};
-        for (const FaceId g : from) {
+        for (const FaceId g : file_faces(f)) {
             if (store_->known(g)) {
-                file_faces.push_back(g);
+                known.push_back(g);
             }
         }
     }
-    return detail::reference_point(store_->sampling, file_faces, *store_->model);
+    return detail::reference_point(store_->sampling, known, *store_->model);
 }
 
 MassTable FaceMeasures::table(std::span<const FaceId> faces) const {
@@ -187,7 +190,7 @@ std::optional<double> FaceMeasures::shell_volume_as_written(ShellId shell) const
     std::vector<FaceIntegrals> parts;
     std::vector<FaceId> of;
     for (const FaceId f : faces) {
-        const std::vector<FaceId> from = origins_ ? origins_(f) : std::vector<FaceId>{f};
+        const std::vector<FaceId> from = file_faces(f);
         for (const FaceId g : from) {
             if (!store_->known(g)) {
                 return std::nullopt;
@@ -215,7 +218,7 @@ std::optional<double> FaceMeasures::shell_volume_as_written(ShellId shell) const
 
 Box3 FaceMeasures::face_box(FaceId f, const Transform* moved) const {
     Box3 box;
-    const std::vector<FaceId> from = origins_ ? origins_(f) : std::vector<FaceId>{f};
+    const std::vector<FaceId> from = file_faces(f);
     for (const FaceId g : from) {
         if (!store_->known(g)) {
             continue;

@@ -66,6 +66,8 @@ class FaceMeasures {
   private:
     struct Store;
     Point3 centre_of(std::span<const topology::FaceId> faces) const;
+    /// The file faces face f stands for (itself for the file model).
+    std::vector<topology::FaceId> file_faces(topology::FaceId f) const;
     const topology::Model* model_;
     std::shared_ptr<Store> store_;  ///< the file model's faces (shared with its views)
     Origins origins_;               ///< empty for the file model itself
