@@ -7,6 +7,7 @@ brepscope_library(brepscope_analysis analysis SOURCES
   src/cartesian_edges.cpp
   src/complexity_combination.cpp
   src/cyclic_faces.cpp
+  src/part_analysis.cpp
   src/pattern.cpp
   # Negative metrics (Section 3.2) with per-item explanations, and the per-solid report.
   src/blend_groups.cpp

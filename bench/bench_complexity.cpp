@@ -141,19 +141,20 @@ void BM_AnalyzeCorpus(benchmark::State& state) {
     const std::uint64_t before = measures::triangulations_performed();
     for (auto _ : state) {
         if (shared) {
-            const measures::FaceMeasures fm(imp.model, imp.tolerance);
+            const PartAnalysis part(imp.model, imp.tolerance);
+            const measures::FaceMeasures& fm = part.measures();
             for (const auto& s : imp.solids) {
                 benchmark::DoNotOptimize(fm.solid_table(s.solid));
                 benchmark::DoNotOptimize(fm.solid_box(s.solid));
             }
             ComplexityOptions o;
             o.tolerance = imp.tolerance;
-            o.measures = &fm;
+            o.part = &part;
             const ComplexityAnalysis ca(imp.model, o);
             for (const auto& s : imp.solids)
                 benchmark::DoNotOptimize(ca.analyze(s.solid));
             SymmetryOptions so;
-            so.measures = &fm;
+            so.part = &part;
             benchmark::DoNotOptimize(analyze_symmetry(imp.model, placed, so, imp.tolerance));
         } else {
             for (const auto& s : imp.solids) {

@@ -153,14 +153,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 void analyse(const step::ImportResult& r, double element_size, const ComplexityCliOptions& o,
-             const analysis::measures::FaceMeasures& faces, FileAnalysis& fa) {
+             const analysis::PartAnalysis& part, FileAnalysis& fa) {
     if (r.solids.empty())
         return;
     analysis::ComplexityOptions co;
     co.element_size = element_size;
     co.view = o.view;
     co.tolerance = r.tolerance;
-    co.measures = &faces;
+    co.part = &part;
     const auto t0 = std::chrono::steady_clock::now();
     std::optional<analysis::ComplexityAnalysis> ca;
     std::string setup_error;
@@ -401,10 +401,10 @@ std::optional<ComplexityCliOptions> parse_complexity_args(std::span<const std::s
 }
 
 bool complexity_json(const step::ImportResult& r, double element_size,
-                     const ComplexityCliOptions& o, const analysis::measures::FaceMeasures& faces,
+                     const ComplexityCliOptions& o, const analysis::PartAnalysis& part,
                      std::string& j) {
     FileAnalysis fa;
-    analyse(r, element_size, o, faces, fa);
+    analyse(r, element_size, o, part, fa);
     j = "{\"file\": " + json_string(r.file);
     j += ", \"element_size\": " + json_number(element_size);
     j += ", \"view\": " + json_string(analysis::to_string(o.view));
@@ -425,10 +425,10 @@ bool complexity_json(const step::ImportResult& r, double element_size,
 }
 
 bool complexity_text(const step::ImportResult& r, double element_size,
-                     const ComplexityCliOptions& o, const analysis::measures::FaceMeasures& faces,
+                     const ComplexityCliOptions& o, const analysis::PartAnalysis& part,
                      std::ostream& out, bool file_line) {
     FileAnalysis fa;
-    analyse(r, element_size, o, faces, fa);
+    analyse(r, element_size, o, part, fa);
     if (file_line)
         out << r.file << "\n";
     out << "  complexity  element size " << text_number(element_size) << " " << r.length_unit_name
@@ -471,25 +471,28 @@ int run_complexity_files(const ComplexityCliOptions& options, bool with_info, st
             size = diagonal > 0.0 ? kDefaultElementSizeFraction * diagonal : 1.0;
         }
         bool ok = true;
-        // Every face measured once, for the info's solid measures and boxes, the validator,
-        // the complexity's small faces and sweep, and the symmetry's face areas.
-        const analysis::measures::FaceMeasures faces(r.model, r.tolerance);
-        faces.measure_all(o->threads);
-        const ImportMeasures measures = with_info ? measure_import(r, faces) : ImportMeasures{};
+        // One analysis state for the file: every face measured once, for the info's solid
+        // measures and boxes, the validator, the complexity's small faces and sweep, and the
+        // symmetry's face areas; one maximal view and one reading of its face sides for the
+        // complexity and the symmetry.
+        const analysis::PartAnalysis part(r.model, r.tolerance);
+        part.measures().measure_all(o->threads);
+        const ImportMeasures measures =
+            with_info ? measure_import(r, part.measures()) : ImportMeasures{};
         if (o->json) {
             std::string j;
-            ok = complexity_json(r, size, *o, faces, j);
+            ok = complexity_json(r, size, *o, part, j);
             if (with_info)
                 out << "{\"info\": " << file_json(r, measures) << ", \"complexity\": " << j
-                    << ", \"symmetry\": " << symmetry_json(r, analyze_axis(*o), &faces) << "}\n";
+                    << ", \"symmetry\": " << symmetry_json(r, analyze_axis(*o), &part) << "}\n";
             else
                 out << j << "\n";
         } else {
             if (with_info)
                 file_text(r, measures, out);
-            ok = complexity_text(r, size, *o, faces, out, !with_info);
+            ok = complexity_text(r, size, *o, part, out, !with_info);
             if (with_info)
-                symmetry_text(r, analyze_axis(*o), out, &faces);
+                symmetry_text(r, analyze_axis(*o), out, &part);
         }
         if (!ok)
             rc = 1;

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "brepscope/analysis/measures/face_measures.hpp"
+#include "brepscope/analysis/part_analysis.hpp"
 #include "brepscope/analysis/topology_view.hpp"
 
 namespace brepscope::step {
@@ -46,13 +46,14 @@ inline constexpr double kDefaultElementSizeFraction = 1.0 / 50.0;
 
 /// The complexity of every placed solid of an imported file, as JSON (one object) or text.
 /// Returns false when some solid could not be analysed (the error is in the output).
-/// `faces`: the model's faces measured once (shared with the other analyses of the file).
+/// `part`: the model's shared analysis state (its faces measured once, its views and
+/// validator diagnostics), shared with the other analyses of the file.
 bool complexity_json(const step::ImportResult& r, double element_size,
-                     const ComplexityCliOptions& o, const analysis::measures::FaceMeasures& faces,
+                     const ComplexityCliOptions& o, const analysis::PartAnalysis& part,
                      std::string& json);
 /// `file_line`: start with the file name (analyze has printed it with the info).
 bool complexity_text(const step::ImportResult& r, double element_size,
-                     const ComplexityCliOptions& o, const analysis::measures::FaceMeasures& faces,
+                     const ComplexityCliOptions& o, const analysis::PartAnalysis& part,
                      std::ostream& out, bool file_line = true);
 
 /// `brepscope complexity FILE... --element-size S [--view maximal|file] [--json] [--all]`.

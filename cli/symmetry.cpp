@@ -57,18 +57,18 @@ std::string degrees(double rad) {
 }
 
 ModelSymmetry analyse(const step::ImportResult& r, const std::optional<Axis>& axis,
-                      const analysis::measures::FaceMeasures* faces = nullptr) {
+                      const analysis::PartAnalysis* part = nullptr) {
     std::vector<analysis::PlacedSolid> solids;
     for (const auto& s : r.solids)
         solids.push_back({s.solid, s.placement});
     analysis::SymmetryOptions o;
     o.axis = axis;
-    o.measures = faces;
+    o.part = part;
     return analysis::analyze_symmetry(r.model, solids, o, r.tolerance);
 }
 
 std::string step_id_of(const step::ImportResult& r, const ModelSymmetry& m, FaceId view_face) {
-    const auto& origins = m.view.face_origins.at(view_face.index());
+    const auto& origins = m.view->face_origins.at(view_face.index());
     if (origins.empty())
         return "null";
     const auto id = r.model.source_id(topology::ref(origins.front()));
@@ -227,13 +227,13 @@ bool parse_axis_arg(std::string_view s, std::optional<Axis>& axis) {
 }
 
 std::string symmetry_json(const step::ImportResult& r, const std::optional<Axis>& axis,
-                          const analysis::measures::FaceMeasures* faces) {
-    return json(r, analyse(r, axis, faces));
+                          const analysis::PartAnalysis* part) {
+    return json(r, analyse(r, axis, part));
 }
 
 void symmetry_text(const step::ImportResult& r, const std::optional<Axis>& axis, std::ostream& out,
-                   const analysis::measures::FaceMeasures* faces) {
-    text(r, analyse(r, axis, faces), false, out);
+                   const analysis::PartAnalysis* part) {
+    text(r, analyse(r, axis, part), false, out);
 }
 
 int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {

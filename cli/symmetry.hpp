@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "brepscope/analysis/measures/face_measures.hpp"
+#include "brepscope/analysis/part_analysis.hpp"
 #include "brepscope/kernel/frame.hpp"
 
 namespace brepscope::step {
@@ -26,11 +26,11 @@ bool parse_axis_arg(std::string_view s, std::optional<Axis>& axis);
 
 /// One imported file's symmetry about `axis` (nullopt: proposed), as `symmetry --json`
 /// prints it (one object) and as text, for commands that include it (analyze).
-/// `faces`: the model's faces measured once, shared with the other analyses; null: measured
-/// here.
+/// `part`: the model's shared analysis state (faces measured once, maximal view, face
+/// sides), shared with the other analyses; null: built here.
 std::string symmetry_json(const step::ImportResult& r, const std::optional<Axis>& axis,
-                          const analysis::measures::FaceMeasures* faces = nullptr);
+                          const analysis::PartAnalysis* part = nullptr);
 void symmetry_text(const step::ImportResult& r, const std::optional<Axis>& axis, std::ostream& out,
-                   const analysis::measures::FaceMeasures* faces = nullptr);
+                   const analysis::PartAnalysis* part = nullptr);
 
 }  // namespace brepscope::cli

@@ -6,47 +6,40 @@ using namespace topology;
 
 namespace {
 
-Provenance provenance_of(const Model& model, const ViewedModel& view) {
-    if (view.maximal() != nullptr)
-        return Provenance(model, *view.maximal());
-    return Provenance(model);
-}
-
-std::shared_ptr<const measures::FaceMeasures> own_measures(const Model& model,
-                                                           const ComplexityOptions& options) {
-    if (options.measures != nullptr)
+std::shared_ptr<const PartAnalysis> own_part(const Model& model, const ComplexityOptions& options) {
+    if (options.part != nullptr)
         return nullptr;
-    return std::make_shared<const measures::FaceMeasures>(model, options.tolerance);
+    return std::make_shared<const PartAnalysis>(model, options.tolerance);
 }
 
 }  // namespace
 
 ComplexityAnalysis::ComplexityAnalysis(const Model& model, const ComplexityOptions& options)
-    : model_(&model),
-      options_(options),
-      view_(model, options.view, options.tolerance),
-      provenance_(provenance_of(model, view_)),
-      own_measures_(own_measures(model, options)),
-      file_measures_(options.measures != nullptr ? options.measures : own_measures_.get()),
-      view_measures_(view_.model(), *file_measures_,
-                     [view = view_](FaceId f) { return view.original_faces(f); }),
-      diagnostics_(validate_for_complexity(model, options.tolerance, *file_measures_)) {
-    options_.measures = file_measures_;
+    : options_(options),
+      own_part_(own_part(model, options)),
+      part_(options.part != nullptr ? options.part : own_part_.get()) {
+    options_.part = part_;
+    options_.tolerance = part_->tolerance();
+    // Built here, so that a view or validation failure is the constructor's.
+    (void)part_->viewed(options_.view);
+    (void)part_->diagnostics();
 }
 
 SolidComplexity ComplexityAnalysis::analyze(SolidId solid) const {
     SolidComplexity r;
     r.solid = solid;
-    // One reading of every face's side for both halves: each face's (u, v) domain is built
-    // once for it, on first use.
-    const measures::FaceSides sides(view_.model(), options_.tolerance);
-    r.base = compute_base_metrics(view_, solid, options_.tolerance, sides, &view_measures_);
+    const ViewedModel& view = part_->viewed(options_.view);
+    const measures::FaceMeasures& view_measures = part_->measures(options_.view);
+    // One reading of every face's side for both halves (and the symmetry): each face's
+    // (u, v) domain is built once for it, on first use.
+    const measures::FaceSides& sides = part_->sides(options_.view);
+    r.base = compute_base_metrics(view, solid, options_.tolerance, sides, &view_measures);
     NegativeOptions no;
     no.element_size = options_.element_size;
     no.tolerance = options_.tolerance;
-    no.measures = &view_measures_;
-    r.negative =
-        compute_negative_metrics(view_.model(), solid, provenance_, solid, diagnostics_, no, sides);
+    no.measures = &view_measures;
+    r.negative = compute_negative_metrics(view.model(), solid, part_->provenance(options_.view),
+                                          solid, part_->diagnostics(), no, sides);
     r.complexity = combine(r.base.metrics, r.negative.counts());
     return r;
 }

@@ -148,6 +148,7 @@ std::vector<Diagnostic> validate_for_complexity(const Model& file, const Toleran
     opt.shell_volume = [&measures](const Model&, ShellId s) {
         return measures.shell_volume_as_written(s);
     };
+    opt.face_area = [&measures](const Model&, FaceId f) { return measures.area(f); };
     return check(file, tol, opt);
 }
 

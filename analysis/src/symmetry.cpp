@@ -5,6 +5,7 @@
 #include <exception>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
@@ -307,16 +308,17 @@ std::vector<double> original_face_areas(const measures::FaceMeasures& measures,
 ModelSymmetry analyze_symmetry(const Model& model, std::span<const PlacedSolid> solids,
                                const SymmetryOptions& options, const Tolerance& tol) {
     ModelSymmetry out;
-    out.view = topology::maximal_view(model, tol);
-    const Model& v = out.view.model;
+    std::optional<PartAnalysis> built;
+    const PartAnalysis& part = options.part != nullptr ? *options.part : built.emplace(model, tol);
+    out.view = part.maximal_view();
+    const Model& v = out.view->model;
     std::vector<double> own;
     std::span<const double> original = options.face_areas;
     if (original.empty()) {
         std::vector<topology::SolidId> defs;
         for (const PlacedSolid& ps : solids)
             defs.push_back(ps.solid);
-        own = options.measures != nullptr ? original_face_areas(*options.measures, defs)
-                                          : original_face_areas(model, defs, tol);
+        own = original_face_areas(part.measures(), defs);
         original = own;
     }
     // NaN marks a face not measured (yet, or at all).
@@ -325,7 +327,7 @@ ModelSymmetry analyze_symmetry(const Model& model, std::span<const PlacedSolid> 
     for (const PlacedSolid& ps : solids) {
         topology::SolidId vs;
         for (const FaceId f : solid_faces(model, ps.solid)) {
-            const FaceId vf = out.view.face_map.at(f.index());
+            const FaceId vf = out.view->face_map.at(f.index());
             if (vf.valid()) {
                 vs = v.shell(v.face(vf).shell).solid;
                 break;
@@ -340,7 +342,7 @@ ModelSymmetry analyze_symmetry(const Model& model, std::span<const PlacedSolid> 
             measured[f.index()] = true;
             // The sum over the original faces (NaN if one is unmeasured or unknown).
             double sum = 0.0;
-            for (const FaceId o : out.view.face_origins.at(f.index()))
+            for (const FaceId o : out.view->face_origins.at(f.index()))
                 sum += o.index() < original.size() ? original[o.index()]
                                                    : std::numeric_limits<double>::quiet_NaN();
             areas[f.index()] = sum;
@@ -362,8 +364,8 @@ ModelSymmetry analyze_symmetry(const Model& model, std::span<const PlacedSolid> 
         out.axis = out.candidates.empty() ? Axis{} : out.candidates.front().axis;
     }
     // One reading of the view's face sides for every placed solid (an instanced solid is
-    // analysed once per placement).
-    const measures::FaceSides sides(v, tol);
+    // analysed once per placement), shared with the complexity.
+    const measures::FaceSides& sides = part.sides(TopologyView::maximal);
     for (std::size_t i = 0; i < solids.size(); ++i) {
         if (!out.view_solids[i].valid()) {
             out.solids.emplace_back();

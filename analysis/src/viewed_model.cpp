@@ -11,6 +11,9 @@ ViewedModel::ViewedModel(const Model& model, TopologyView view, const Tolerance&
     }
 }
 
+ViewedModel::ViewedModel(const Model& model, std::shared_ptr<const MaximalView> maximal)
+    : original_(&model), view_(TopologyView::maximal), maximal_(std::move(maximal)) {}
+
 const Model& ViewedModel::model() const {
     return maximal_ ? maximal_->model : *original_;
 }

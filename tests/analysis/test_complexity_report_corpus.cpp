@@ -115,9 +115,9 @@ TEST_CASE("complexity corpus: the JSON report is byte-identical across two runs"
             std::string a, b;
             // The second run measures the faces on two threads first: the same bytes.
             const step::ImportResult ra = step::import_file(*it), rb = step::import_file(*it);
-            const analysis::measures::FaceMeasures fa(ra.model, ra.tolerance);
-            const analysis::measures::FaceMeasures fb(rb.model, rb.tolerance);
-            fb.measure_all(2);
+            const analysis::PartAnalysis fa(ra.model, ra.tolerance);
+            const analysis::PartAnalysis fb(rb.model, rb.tolerance);
+            fb.measures().measure_all(2);
             CHECK(cli::complexity_json(ra, kCorpusElementSize, o, fa, a));
             CHECK(cli::complexity_json(rb, kCorpusElementSize, o, fb, b));
             CHECK(a == b);

@@ -36,12 +36,14 @@ std::size_t face_count(const topology::Model& m) {
     return n;
 }
 
-// What `analyze` runs on a model, all of it reading `faces`.
-void analyse_all(const topology::Model& m, const Tolerance& tol, const FaceMeasures& faces) {
+// What `analyze` runs on a model, all of it reading `part`.
+void analyse_all(const topology::Model& m, const Tolerance& tol,
+                 const analysis::PartAnalysis& part) {
+    const FaceMeasures& faces = part.measures();
     analysis::ComplexityOptions o;
     o.element_size = 1.0;
     o.tolerance = tol;
-    o.measures = &faces;
+    o.part = &part;
     const analysis::ComplexityAnalysis ca(m, o);
     std::vector<analysis::PlacedSolid> placed;
     for (const topology::SolidId s : m.solids()) {
@@ -51,8 +53,11 @@ void analyse_all(const topology::Model& m, const Tolerance& tol, const FaceMeasu
         placed.push_back({s, Transform::Identity()});
     }
     analysis::SymmetryOptions so;
-    so.measures = &faces;
-    (void)analysis::analyze_symmetry(m, placed, so, tol);
+    so.part = &part;
+    const analysis::ModelSymmetry sym = analysis::analyze_symmetry(m, placed, so, tol);
+    // One maximal view for the complexity and the symmetry.
+    CHECK(sym.view.get() == part.maximal_view().get());
+    CHECK(ca.view().maximal() == part.maximal_view().get());
 }
 
 }  // namespace
@@ -64,12 +69,12 @@ TEST_CASE("the whole analysis of a fixture triangulates each face once",
         const topology::Model m = fx.build_as_imported();
         INFO(fx.name << ": " << face_count(m) << " faces");
         const std::uint64_t before = triangulations_performed();
-        const FaceMeasures faces(m, tol);
-        analyse_all(m, tol, faces);
+        const analysis::PartAnalysis part(m, tol);
+        analyse_all(m, tol, part);
         CHECK(triangulations_performed() - before == face_count(m));
         // Asked again, everything is already there.
         const std::uint64_t after = triangulations_performed();
-        analyse_all(m, tol, faces);
+        analyse_all(m, tol, part);
         CHECK(triangulations_performed() == after);
     }
 }

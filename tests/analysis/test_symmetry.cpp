@@ -33,7 +33,7 @@ std::map<FaceClass, int> class_counts(const SolidSymmetry& s) {
 }
 
 std::string_view surface_kind(const ModelSymmetry& r, FaceId f) {
-    return kind_name(r.view.model.face_surface(f));
+    return kind_name(r.view->model.face_surface(f));
 }
 
 double deg(double rad) {
@@ -158,7 +158,7 @@ TEST_CASE("a six-tooth star: two groups in one connected-sector pattern, self-sy
     std::vector<FaceId> all;
     for (const auto& inst : p.instances) {
         CHECK(inst.size() == 2);
-        CHECK(connected(r.view.model, inst));
+        CHECK(connected(r.view->model, inst));
         all.insert(all.end(), inst.begin(), inst.end());
     }
     std::sort(all.begin(), all.end());
@@ -360,7 +360,7 @@ TEST_CASE("face areas: the original faces' sums, or the caller's table when give
     // Each maximal face's area is the sum over the original faces it merges.
     for (const FaceSymmetry& fs : own.solids[0].faces) {
         double want = 0.0;
-        for (const FaceId o : own.view.face_origins.at(fs.face.index()))
+        for (const FaceId o : own.view->face_origins.at(fs.face.index()))
             want += areas[o.index()];
         CHECK(fs.area == Approx(want).epsilon(1e-15));
     }

@@ -30,7 +30,7 @@ void check_against(const fixtures::Fixture& f, const topology::Model& model,
     const ModelSymmetry r = analyze_symmetry(model, solids, o, tol);
     const SolidSymmetry& s = r.solids.at(0);
     auto file_id = [&](topology::FaceId vf) {
-        return r.view.face_origins.at(vf.index()).front().index();
+        return r.view->face_origins.at(vf.index()).front().index();
     };
     std::vector<std::size_t> axi, pseudo, non;
     for (const FaceSymmetry& fs : s.faces) {

@@ -234,6 +234,27 @@ TEST_CASE("validator: zero-area face", "[topology][validator]") {
     CHECK(*ds[0].deviation == Approx(0.5e-9).epsilon(1e-3));
 }
 
+TEST_CASE("validator: the zero-area rule takes a caller's face areas", "[topology][validator]") {
+    Sheet s;
+    const auto a = s.point(0, 0), b = s.point(1, 0), c = s.point(0.5, 1e-9);
+    const FaceId f = s.face({a, b, c});
+    CheckOptions o;
+    // The caller's measure is the one judged: a thin face it measures large passes, and a
+    // fat one it measures tiny is flagged with the caller's value.
+    o.face_area = [](const Model&, FaceId) -> std::optional<double> { return 0.5; };
+    REQUIRE(check(s.m, kTol, o).empty());
+    Sheet fat;
+    const FaceId g = fat.face({fat.point(0, 0), fat.point(1, 0), fat.point(0, 1)});
+    REQUIRE(check(fat.m, kTol).empty());
+    o.face_area = [](const Model&, FaceId) -> std::optional<double> { return 1e-12; };
+    const auto ds = check(fat.m, kTol, o);
+    require_only(ds, DiagnosticKind::zero_area_face, {ref(g)});
+    CHECK(*ds[0].deviation == 1e-12);
+    // No value from the caller: the kernel's own area decides.
+    o.face_area = [](const Model&, FaceId) -> std::optional<double> { return std::nullopt; };
+    require_only(check(s.m, kTol, o), DiagnosticKind::zero_area_face, {ref(f)});
+}
+
 TEST_CASE("validator: inverted shells through the volume hook", "[topology][validator]") {
     Model m;
     const SolidId so = make_box(m, Frame(), 2, 3, 4);

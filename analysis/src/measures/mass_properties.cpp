@@ -538,7 +538,18 @@ struct Piece {
 
 struct Rules {
     detail::GaussRule g, gl, g_low, gl_low;
+    /// On a plane (an affine map of (u, v)) every integrand is a polynomial of degree at
+    /// most 2 in (u, v): area, ∫ n and the flux are at most linear, ∫ r_i² n_i quadratic.
+    /// The collapsed rule with 2 points per direction is exact for it (degree 3 in the
+    /// collapsed direction, with its (1 − η) factor), so a plane's triangles take that rule
+    /// alone, with no error to estimate, and its slivers 2 points across (their integrand
+    /// is of degree 3 in λ: the same polynomial times a Jacobian linear in λ).
+    detail::GaussRule exact_quadratic;
 };
+
+bool affine_parametrisation(const Surface& s) {
+    return std::holds_alternative<Plane>(s);
+}
 
 Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                const Tolerance& tol, const Rules& rules, bool orient_by_loops,
@@ -693,17 +704,27 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         base += n;
     }
 
+    const bool affine = affine_parametrisation(surface);
+    const detail::GaussRule& across = affine ? rules.exact_quadratic : rules.gl;
+    const detail::GaussRule& across_low = affine ? rules.exact_quadratic : rules.gl_low;
     const auto evaluate = [&](Piece& p) {
         Sums hi, lo;
         if (p.sliver < 0) {
             const auto& [a, b, c] = p.triangle;
+            if (affine) {
+                triangle_rule(s, a, b, c, rules.exact_quadratic, ref, sense, hi);
+                p.hi = hi;
+                p.area_error = 0.0;
+                p.flux_error = 0.0;
+                return;
+            }
             triangle_rule(s, a, b, c, rules.g, ref, sense, hi);
             triangle_rule(s, a, b, c, rules.g_low, ref, sense, lo);
         } else {
             const auto k = static_cast<std::size_t>(p.sliver);
             Sums h, l;
-            sliver_rule(s, curves[k], p.tau0, p.tau1, rules.g, rules.gl, ref, sense, h);
-            sliver_rule(s, curves[k], p.tau0, p.tau1, rules.g_low, rules.gl_low, ref, sense, l);
+            sliver_rule(s, curves[k], p.tau0, p.tau1, rules.g, across, ref, sense, h);
+            sliver_rule(s, curves[k], p.tau0, p.tau1, rules.g_low, across_low, ref, sense, l);
             hi.add(h, curve_scale[k]);
             lo.add(l, curve_scale[k]);
         }
@@ -867,6 +888,7 @@ FaceIntegrals integrate_face(const Model& m, const FaceTriangulation& tri,
     rules.gl = detail::gauss_legendre(std::max(1, (n + 1) / 2));
     rules.g_low = detail::gauss_legendre(n_low);
     rules.gl_low = detail::gauss_legendre(std::max(1, (n_low + 1) / 2));
+    rules.exact_quadratic = detail::gauss_legendre(2);
     const Sums hi = integrate(m, tri, ref, tol, rules, orient_by_loops, refine, out);
     out.normal_along_uv = tri.domain.normal_along_uv;
     out.area = hi.area;

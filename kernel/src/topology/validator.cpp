@@ -705,16 +705,21 @@ class Checker {
             }
             const double limit = tol_.linear() * perimeter;
             std::optional<double> area;
-            try {
-                // Almost every face is far above the limit, which two coarse rules settle;
-                // the others get the full rule, which also gives the reported value.
-                const AreaEstimate screen = face_area_estimate(m_, f, images);
-                if (std::abs(screen.area) - limit > kAreaScreeningMargin * screen.error) {
-                    continue;
+            if (opt_.face_area) {
+                area = opt_.face_area(m_, f);
+            }
+            if (!area) {
+                try {
+                    // Almost every face is far above the limit, which two coarse rules
+                    // settle; the others get the full rule, which also gives the value.
+                    const AreaEstimate screen = face_area_estimate(m_, f, images);
+                    if (std::abs(screen.area) - limit > kAreaScreeningMargin * screen.error) {
+                        continue;
+                    }
+                    area = face_area(m_, f, images);
+                } catch (const std::exception&) {
+                    area.reset();
                 }
-                area = face_area(m_, f, images);
-            } catch (const std::exception&) {
-                area.reset();
             }
             if (!area) {
                 continue;

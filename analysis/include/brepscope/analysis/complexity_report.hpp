@@ -8,6 +8,7 @@
 #include "brepscope/analysis/complexity_combination.hpp"
 #include "brepscope/analysis/measures/face_measures.hpp"
 #include "brepscope/analysis/negative_metrics.hpp"
+#include "brepscope/analysis/part_analysis.hpp"
 #include "brepscope/analysis/topology_view.hpp"
 #include "brepscope/analysis/viewed_model.hpp"
 #include "brepscope/kernel/tolerance.hpp"
@@ -22,9 +23,10 @@ struct ComplexityOptions {
     TopologyView view = TopologyView::maximal;
     /// The model's tolerance (a STEP import's ImportResult::tolerance).
     Tolerance tolerance;
-    /// The model's faces measured once, shared with the other analyses of the model (it must
-    /// outlive the analysis); null: the analysis measures them itself.
-    const measures::FaceMeasures* measures = nullptr;
+    /// The model's shared analysis state (its face measures, views, face sides, validator
+    /// diagnostics), shared with the model's other analyses; it must outlive the analysis,
+    /// and its tolerance is the one used. Null: the analysis builds its own.
+    const PartAnalysis* part = nullptr;
 };
 
 /// The meshing complexity of one solid: the base side, the negative side with
@@ -36,7 +38,8 @@ struct SolidComplexity {
     Complexity complexity{};
 };
 
-/// One model, analysed solid by solid: the view is built and the validator run once.
+/// One model, analysed solid by solid: the view is built and the validator run once (by
+/// the PartAnalysis, which the model's other analyses may share).
 class ComplexityAnalysis {
   public:
     /// `model` must outlive this object.
@@ -44,20 +47,16 @@ class ComplexityAnalysis {
 
     SolidComplexity analyze(topology::SolidId solid) const;
 
-    const ViewedModel& view() const { return view_; }
-    const std::vector<topology::Diagnostic>& diagnostics() const { return diagnostics_; }
+    const ViewedModel& view() const { return part_->viewed(options_.view); }
+    const std::vector<topology::Diagnostic>& diagnostics() const { return part_->diagnostics(); }
     /// The file model's faces, measured once for every metric (and the validator).
-    const measures::FaceMeasures& measures() const { return *file_measures_; }
+    const measures::FaceMeasures& measures() const { return part_->measures(); }
+    const PartAnalysis& part() const { return *part_; }
 
   private:
-    const topology::Model* model_;
     ComplexityOptions options_;
-    ViewedModel view_;
-    Provenance provenance_;
-    std::shared_ptr<const measures::FaceMeasures> own_measures_;  ///< when none was given
-    const measures::FaceMeasures* file_measures_;
-    measures::FaceMeasures view_measures_;  ///< the view's faces, from the file's
-    std::vector<topology::Diagnostic> diagnostics_;
+    std::shared_ptr<const PartAnalysis> own_part_;  ///< when none was given
+    const PartAnalysis* part_;
 };
 
 /// A reading aid for C, from the paper's 24 parts (Tables 1-3, Figure 9): sweepable parts

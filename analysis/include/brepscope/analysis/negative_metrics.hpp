@@ -69,7 +69,9 @@ NegativeMetricsResult compute_negative_metrics(
     const NegativeOptions& options, const measures::FaceSides& sides);
 
 /// The validator run the bad-definitions metric uses: check() with the inverted-shell rule
-/// fed by the measured enclosed volume (from `measures`, of `file`, in the second form).
+/// fed by the measured enclosed volume; in the second form both that volume and the
+/// zero-area rule's face areas come from `measures` (of `file`), so no face is integrated
+/// again for the validator.
 std::vector<topology::Diagnostic> validate_for_complexity(const topology::Model& file,
                                                           const Tolerance& tol);
 std::vector<topology::Diagnostic> validate_for_complexity(const topology::Model& file,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -8,6 +9,7 @@
 #include "brepscope/analysis/axis_proposal.hpp"
 #include "brepscope/analysis/cyclic_faces.hpp"
 #include "brepscope/analysis/measures/face_measures.hpp"
+#include "brepscope/analysis/part_analysis.hpp"
 #include "brepscope/analysis/pattern.hpp"
 #include "brepscope/kernel/topology/maximal_view.hpp"
 
@@ -86,9 +88,10 @@ struct SymmetryOptions {
     /// original_face_areas() gives them, from a caller that already integrated them; empty:
     /// analyze_symmetry measures them. A maximal face's area is the sum of its faces'.
     std::span<const double> face_areas;
-    /// The model's faces measured once, shared with its other analyses: the face areas are
-    /// read there when face_areas is empty.
-    const measures::FaceMeasures* measures = nullptr;
+    /// The model's shared analysis state (PartAnalysis: its maximal view, face measures and
+    /// face sides), shared with its other analyses; the face areas are read there when
+    /// face_areas is empty. Null: built for the call.
+    const PartAnalysis* part = nullptr;
 };
 
 /// The areas of the faces of `solids` (by face index of `model`, NaN elsewhere and where a
@@ -101,7 +104,7 @@ std::vector<double> original_face_areas(const measures::FaceMeasures& measures,
                                         std::span<const topology::SolidId> solids);
 
 struct ModelSymmetry {
-    topology::MaximalView view;
+    std::shared_ptr<const topology::MaximalView> view;
     Axis axis;  ///< world coordinates
     bool axis_proposed = false;
     std::vector<AxisCandidate> candidates;  ///< when proposed

@@ -20,6 +20,8 @@ namespace brepscope::analysis {
 class ViewedModel {
   public:
     ViewedModel(const topology::Model& model, TopologyView view, const Tolerance& tol);
+    /// The maximal view `maximal` (of `model`), built once and shared.
+    ViewedModel(const topology::Model& model, std::shared_ptr<const topology::MaximalView> maximal);
 
     TopologyView view() const { return view_; }
     const topology::Model& model() const;

@@ -24,6 +24,11 @@ struct CheckOptions {
     /// region they bound). The measures issue provides it; with no hook the inverted-shell
     /// rule does not run. Outer shells must enclose positive volume, void shells negative.
     std::function<std::optional<double>(const Model&, ShellId)> shell_volume;
+    /// Area of a face (its magnitude), for the zero-area rule: a caller that measures every
+    /// face anyway (the analyses) gives its value here, so the face is not integrated a
+    /// second time. Nullopt, or no hook, falls back to the kernel's own Green's-theorem area
+    /// (face_area_estimate, then face_area near the limit).
+    std::function<std::optional<double>(const Model&, FaceId)> face_area;
 };
 
 /// The validator. Each diagnostic is one entity-level problem (see DiagnosticKind for which
