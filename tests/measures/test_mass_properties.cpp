@@ -90,6 +90,23 @@ TEST_CASE("box: area, volume, centroid") {
     }
 }
 
+TEST_CASE("a plane's triangles take one exact rule: no error to estimate, values to round-off") {
+    // Every integrand on a plane is a polynomial of degree 2 at most in (u, v): a box far
+    // from the origin, whose faces have no curved boundary, has nothing to estimate.
+    const Frame f = random_frame(3);
+    Model m;
+    const SolidId s = make_box(m, f, 3, 5, 7);
+    const MassTable t = solid_mass_table(m, s, Tolerance());
+    REQUIRE(t.total.ok());
+    for (const FaceIntegrals& fi : t.faces) {
+        CHECK(fi.area_error == 0.0);
+        CHECK(fi.flux_error == 0.0);
+    }
+    CHECK(rel(t.total.area, 2 * (15 + 21 + 35)) < 1e-14);
+    CHECK(rel(t.total.volume, 105) < 1e-13);
+    CHECK((t.total.centroid - f.to_world(Point3(1.5, 2.5, 3.5))).norm() < 1e-12);
+}
+
 TEST_CASE("cylinder: seam, curved boundary") {
     const double r = 2.0, h = 3.0;
     for (const unsigned seed : {0U, 7U}) {
