@@ -13,6 +13,7 @@ brepscope_library(brepscope_kernel kernel SOURCES
   src/knot_vector.cpp
   src/line.cpp
   src/plane.cpp
+  src/gauss_legendre.cpp
   src/quadrature.cpp
   src/spherical_surface.cpp
   src/surface.cpp

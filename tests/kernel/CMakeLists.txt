@@ -5,6 +5,7 @@ brepscope_test(kernel_tests
     test_nurbs.cpp
     test_surfaces.cpp
     test_arc_length.cpp
+    test_gauss_legendre.cpp
     test_transforms.cpp
     test_same_geometry.cpp
     test_curve_join.cpp

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "brepscope/kernel/gauss_legendre.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
 
 namespace brepscope::topology {
@@ -20,14 +21,8 @@ constexpr double kCollinearRelative = 1e-12;
 // 5 points per panel of the inner u-integral, 4 panels; exact for the analytic kinds (their
 // Jacobian is independent of u and handled in closed form) and accurate to well below the
 // zero-area threshold for smooth B-spline and swept surfaces.
-constexpr std::array<double, 3> kGauss3X = {-0.7745966692414834, 0.0, 0.7745966692414834};
-constexpr std::array<double, 3> kGauss3W = {0.5555555555555556, 0.8888888888888888,
-                                            0.5555555555555556};
-constexpr std::array<double, 5> kGauss5X = {-0.9061798459386640, -0.5384693101056831, 0.0,
-                                            0.5384693101056831, 0.9061798459386640};
-constexpr std::array<double, 5> kGauss5W = {0.2369268850561891, 0.4786286704993665,
-                                            0.5688888888888889, 0.4786286704993665,
-                                            0.2369268850561891};
+constexpr int kBoundaryGaussPoints = 3;
+constexpr int kInnerGaussPoints = 5;
 constexpr int kInnerPanels = 4;
 // Each boundary segment is integrated in this many pieces: a straight p-curve can span a
 // whole period (a seam from pole to pole), over which the integrand is far from a cubic.
@@ -157,15 +152,16 @@ double inner_integral(const Surface& s, double u0, double u, double v, int panel
     if (jacobian_independent_of_u(s)) {
         return jacobian(s, u0, v) * (u - u0);
     }
+    const GaussLegendre& g = gauss_legendre_rule(kInnerGaussPoints);
     const double h = (u - u0) / panels;
     double sum = 0.0;
     for (int p = 0; p < panels; ++p) {
-        const double mid = u0 + (p + 0.5) * h;
-        for (std::size_t i = 0; i < kGauss5X.size(); ++i) {
-            sum += kGauss5W[i] * jacobian(s, mid + 0.5 * h * kGauss5X[i], v);
+        const double lo = u0 + p * h;
+        for (std::size_t i = 0; i < g.x.size(); ++i) {
+            sum += g.w[i] * jacobian(s, lo + h * g.x[i], v);
         }
     }
-    return 0.5 * h * sum;
+    return h * sum;
 }
 
 }  // namespace
@@ -337,6 +333,7 @@ std::optional<std::vector<UvLoop>> closed_uv_loops(const Model& m, FaceId f, con
 // ∮ F dv over the loops (Green's theorem, F the inner integral of the Jacobian).
 double green_area(const Model& m, FaceId f, std::span<const UvLoop> loops, const AreaRule& rule) {
     const Surface& s = m.face_surface(f);
+    const GaussLegendre& g = gauss_legendre_rule(kBoundaryGaussPoints);
     const int subsegments = rule.boundary_subsegments;
     double total = 0.0;
     for (const UvLoop& uv : loops) {
@@ -347,11 +344,10 @@ double green_area(const Model& m, FaceId f, std::span<const UvLoop> loops, const
         auto segment = [&](const Point2& a, const Point2& b) {
             double seg = 0.0;
             for (int piece = 0; piece < subsegments; ++piece) {
-                for (std::size_t k = 0; k < kGauss3X.size(); ++k) {
-                    const double tau = (piece + 0.5 * (kGauss3X[k] + 1.0)) / subsegments;
+                for (std::size_t k = 0; k < g.x.size(); ++k) {
+                    const double tau = (piece + g.x[k]) / subsegments;
                     const Point2 q = a + tau * (b - a);
-                    seg +=
-                        0.5 * kGauss3W[k] * inner_integral(s, u0, q.x(), q.y(), rule.inner_panels);
+                    seg += g.w[k] * inner_integral(s, u0, q.x(), q.y(), rule.inner_panels);
                 }
             }
             return seg * (b.y() - a.y()) / subsegments;
@@ -372,10 +368,10 @@ double green_area(const Model& m, FaceId f, std::span<const UvLoop> loops, const
                 const Vector2 off = p[first] - point(pc, t0);
                 const double dt = (t1 - t0) / subsegments;
                 for (int piece = 0; piece < subsegments; ++piece) {
-                    for (std::size_t g = 0; g < kGauss3X.size(); ++g) {
-                        const double t = t0 + (piece + 0.5 * (kGauss3X[g] + 1.0)) * dt;
+                    for (std::size_t i = 0; i < g.x.size(); ++i) {
+                        const double t = t0 + (piece + g.x[i]) * dt;
                         const Point2 q = point(pc, t) + off;
-                        total += 0.5 * kGauss3W[g] * dt * derivative(pc, t).y() *
+                        total += g.w[i] * dt * derivative(pc, t).y() *
                                  inner_integral(s, u0, q.x(), q.y(), rule.inner_panels);
                     }
                 }
