@@ -21,6 +21,14 @@ void check_counts(const Model& m, const Expect& e) {
     CHECK(c.degenerate_edges == e.degenerate);
     CHECK(c.model_edges == e.edges - e.seams - e.degenerate);
     CHECK(c.vertices == e.vertices);
+    // The solid's own counts (as Open CASCADE's maps count them) say the same.
+    const SolidCounts sc = count_solid(m, *m.solids().begin());
+    CHECK(sc.shells == 1);
+    CHECK(sc.faces == e.faces);
+    CHECK(sc.edges == e.edges - e.seams - e.degenerate);
+    CHECK(sc.seam_edges == e.seams);
+    CHECK(sc.degenerate_edges == e.degenerate);
+    CHECK(sc.vertices == e.vertices);
 }
 
 ShellEuler euler_of_only_shell(const Model& m) {

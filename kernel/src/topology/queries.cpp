@@ -1,7 +1,9 @@
 #include "brepscope/kernel/topology/queries.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <numeric>
+#include <vector>
 
 namespace brepscope::topology {
 
@@ -393,6 +395,73 @@ TopologyCounts counts(const Model& m) {
         ++c.instances;
     }
     return c;
+}
+
+namespace {
+// Distinct faces, edges (seams and degenerate edges apart) and vertices over any number of
+// shells, counted through one set of marks as TopExp does.
+class TopologyCounter {
+  public:
+    explicit TopologyCounter(const Model& m)
+        : m_(m), edge_seen_(m.edge_capacity(), 0), vertex_seen_(m.vertex_capacity(), 0) {}
+
+    void add_shell(ShellId shell) {
+        ++c_.shells;
+        for (FaceId f : shell_faces(m_, shell)) {
+            ++c_.faces;
+            for (LoopId l : face_loops(m_, f)) {
+                const Loop& lp = m_.loop(l);
+                if (!lp.first.valid()) {
+                    see_vertex(lp.vertex);
+                    continue;
+                }
+                for (HalfEdgeId h : loop_half_edges(m_, l)) {
+                    see_edge(m_.half_edge(h).edge);
+                }
+            }
+        }
+    }
+    const SolidCounts& counts() const { return c_; }
+
+  private:
+    void see_vertex(VertexId v) {
+        if (v.valid() && !vertex_seen_[v.index()]) {
+            vertex_seen_[v.index()] = 1;
+            ++c_.vertices;
+        }
+    }
+    void see_edge(EdgeId e) {
+        if (edge_seen_[e.index()])
+            return;
+        edge_seen_[e.index()] = 1;
+        if (is_degenerate(m_, e))
+            ++c_.degenerate_edges;
+        else if (is_seam(m_, e))
+            ++c_.seam_edges;
+        else
+            ++c_.edges;
+        see_vertex(m_.edge(e).start);
+        see_vertex(m_.edge(e).end);
+    }
+
+    const Model& m_;
+    SolidCounts c_;
+    std::vector<std::uint8_t> edge_seen_, vertex_seen_;
+};
+}  // namespace
+
+SolidCounts count_shell(const Model& m, ShellId shell) {
+    TopologyCounter counter(m);
+    counter.add_shell(shell);
+    return counter.counts();
+}
+
+SolidCounts count_solid(const Model& m, SolidId solid) {
+    // A void shell shares nothing with the outer one, but one set of marks serves both.
+    TopologyCounter counter(m);
+    for (ShellId s : solid_shells(m, solid))
+        counter.add_shell(s);
+    return counter.counts();
 }
 
 }  // namespace brepscope::topology

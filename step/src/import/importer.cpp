@@ -1331,7 +1331,9 @@ void Importer::repair_edge_directions(const Entity& loop, std::vector<Coedge>& c
     auto start = [&](const Coedge& c) {
         return c.forward ? m.edge(c.edge).start : m.edge(c.edge).end;
     };
-    auto end = [&](const Coedge& c) { return c.forward ? m.edge(c.edge).end : m.edge(c.edge).start; };
+    auto end = [&](const Coedge& c) {
+        return c.forward ? m.edge(c.edge).end : m.edge(c.edge).start;
+    };
     const std::size_t n = coedges.size();
     bool connected = true;
     for (std::size_t i = 0; i < n && connected; ++i)
@@ -2360,73 +2362,6 @@ ImportResult import_file(const std::filesystem::path& path, const ImportOptions&
     ImportResult r = import_read_result(std::move(read), path.string(), options);
     r.read_seconds = rs;
     return r;
-}
-
-namespace {
-// Distinct faces, edges (seams and degenerate edges apart) and vertices over any number of
-// shells, counted through one set of marks as TopExp does.
-class TopologyCounter {
-  public:
-    explicit TopologyCounter(const Model& m)
-        : m_(m), edge_seen_(m.edge_capacity(), 0), vertex_seen_(m.vertex_capacity(), 0) {}
-
-    void add_shell(ShellId shell) {
-        ++c_.shells;
-        for (FaceId f : topology::shell_faces(m_, shell)) {
-            ++c_.faces;
-            for (topology::LoopId l : topology::face_loops(m_, f)) {
-                const topology::Loop& lp = m_.loop(l);
-                if (!lp.first.valid()) {
-                    see_vertex(lp.vertex);
-                    continue;
-                }
-                for (topology::HalfEdgeId h : topology::loop_half_edges(m_, l)) {
-                    see_edge(m_.half_edge(h).edge);
-                }
-            }
-        }
-    }
-    const SolidCounts& counts() const { return c_; }
-
-  private:
-    void see_vertex(VertexId v) {
-        if (v.valid() && !vertex_seen_[v.index()]) {
-            vertex_seen_[v.index()] = 1;
-            ++c_.vertices;
-        }
-    }
-    void see_edge(EdgeId e) {
-        if (edge_seen_[e.index()])
-            return;
-        edge_seen_[e.index()] = 1;
-        if (topology::is_degenerate(m_, e))
-            ++c_.degenerate_edges;
-        else if (topology::is_seam(m_, e))
-            ++c_.seam_edges;
-        else
-            ++c_.edges;
-        see_vertex(m_.edge(e).start);
-        see_vertex(m_.edge(e).end);
-    }
-
-    const Model& m_;
-    SolidCounts c_;
-    std::vector<std::uint8_t> edge_seen_, vertex_seen_;
-};
-}  // namespace
-
-SolidCounts count_shell(const Model& m, ShellId shell) {
-    TopologyCounter counter(m);
-    counter.add_shell(shell);
-    return counter.counts();
-}
-
-SolidCounts count_solid(const Model& m, SolidId solid) {
-    // A void shell shares nothing with the outer one, but one set of marks serves both.
-    TopologyCounter counter(m);
-    for (ShellId s : topology::solid_shells(m, solid))
-        counter.add_shell(s);
-    return counter.counts();
 }
 
 std::vector<std::pair<std::string, std::size_t>> surface_type_counts(const Model& m,

@@ -10,6 +10,7 @@
 
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/model.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/diagnostic.hpp"
 #include "brepscope/step/header.hpp"
 #include "brepscope/step/reader.hpp"
@@ -143,14 +144,11 @@ ImportResult import_part21(std::string_view bytes, std::string_view file_name = 
 ImportResult import_read_result(ReadResult&& read, std::string_view file_name,
                                 const ImportOptions& options = {});
 
-/// Per-solid counts as Open CASCADE's reference counts them (TopExp maps of the solid):
-/// `edges` are distinct edges without seams and degenerate edges.
-struct SolidCounts {
-    std::size_t shells = 0, faces = 0, edges = 0, seam_edges = 0, degenerate_edges = 0;
-    std::size_t vertices = 0;
-};
-SolidCounts count_solid(const topology::Model& model, topology::SolidId solid);
-SolidCounts count_shell(const topology::Model& model, topology::ShellId shell);
+/// Per-solid counts as Open CASCADE's reference counts them: the kernel's
+/// (topology::count_solid), named here too for the reader's users.
+using topology::count_shell;
+using topology::count_solid;
+using topology::SolidCounts;
 
 /// Faces by surface kind name (kind_name(Surface)), sorted by name.
 std::vector<std::pair<std::string, std::size_t>> surface_type_counts(const topology::Model& model,

@@ -83,4 +83,14 @@ struct TopologyCounts {
 };
 TopologyCounts counts(const Model& m);
 
+/// Per-solid (or per-shell) counts as Open CASCADE's TopExp maps of the solid count them:
+/// distinct faces, edges and vertices of its shells, `edges` without seams and degenerate
+/// edges (the E of the inverse topology count).
+struct SolidCounts {
+    std::size_t shells = 0, faces = 0, edges = 0, seam_edges = 0, degenerate_edges = 0;
+    std::size_t vertices = 0;
+};
+SolidCounts count_solid(const Model& model, SolidId solid);
+SolidCounts count_shell(const Model& model, ShellId shell);
+
 }  // namespace brepscope::topology
