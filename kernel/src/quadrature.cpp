@@ -3,6 +3,7 @@
 #include "brepscope/kernel/gauss_legendre.hpp"
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace brepscope {
@@ -10,6 +11,14 @@ namespace brepscope {
 namespace {
 
 constexpr int kOrder = 10;
+// A piece whose halves disagree with it at least a tenth as much as its parent's did
+// is not converging (a smooth integrand's disagreement falls by about 2^-20 per halving
+// with this rule); when that disagreement is also below kStallRelative of the piece's value
+// it is the integrand's own round-off (a B-spline's derivative evaluated far from the
+// parameter origin is noisy at 1e-12), which no halving removes: the piece is accepted,
+// its disagreement counted in the error estimate.
+constexpr double kStallFraction = 0.1;
+constexpr double kStallRelative = 1e-9;
 
 // The kOrder-point rule on [a, b].
 double apply(const std::function<double(double)>& f, double a, double b) {
@@ -30,9 +39,10 @@ QuadratureResult integrate(const std::function<double(double)>& f, double a, dou
     }
     struct Piece {
         double a, b, whole;
+        double parent_diff;  // its parent's disagreement; infinity for the whole interval
     };
     const double whole = apply(f, a, b);
-    std::vector<Piece> stack{{a, b, whole}};
+    std::vector<Piece> stack{{a, b, whole, std::numeric_limits<double>::infinity()}};
     double total = 0.0, error = 0.0;
     int intervals = 0;
     const double span = b - a;
@@ -48,14 +58,17 @@ QuadratureResult integrate(const std::function<double(double)>& f, double a, dou
         const double diff = std::abs(left + right - piece.whole);
         const double budget = relative_accuracy * scale * (piece.b - piece.a) / span;
         const int open = intervals + static_cast<int>(stack.size()) + 2;
-        if (diff <= budget || open >= max_intervals || !(mid > piece.a && mid < piece.b)) {
+        const bool stalled = diff >= kStallFraction * piece.parent_diff &&
+                             diff <= kStallRelative * std::abs(left + right);
+        if (diff <= budget || stalled || open >= max_intervals ||
+            !(mid > piece.a && mid < piece.b)) {
             total += left + right;
             error += diff;
             ++intervals;
             continue;
         }
-        stack.push_back({mid, piece.b, right});
-        stack.push_back({piece.a, mid, left});
+        stack.push_back({mid, piece.b, right, diff});
+        stack.push_back({piece.a, mid, left, diff});
         scale = std::max(scale, std::abs(total + left + right));
     }
     return {total, error, intervals};

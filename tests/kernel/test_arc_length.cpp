@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numbers>
 
 #include "brepscope/kernel/arc_length.hpp"
@@ -46,6 +48,28 @@ TEST_CASE("Gauss-Legendre quadrature integrates smooth functions to full precisi
     CHECK(kink.value == Approx(exact).epsilon(1e-9));
     CHECK(kink.intervals > 1);
     CHECK(integrate([](double) { return 1.0; }, 2.0, 2.0, 1e-12).value == 0.0);
+}
+
+TEST_CASE("adaptive quadrature stops at the integrand's own round-off", "[quadrature]") {
+    // 1 + noise of 1e-12 (a deterministic hash of x, as a B-spline's derivative evaluated far
+    // from the parameter origin is noisy): no halving brings the halves closer than the
+    // noise, so asking for 1e-14 must not split the interval to the cap.
+    const auto noisy = [](double x) {
+        std::uint64_t h = 0;
+        std::memcpy(&h, &x, sizeof h);
+        h ^= h >> 33;
+        h *= 0xff51afd7ed558ccdULL;
+        h ^= h >> 33;
+        return 1.0 + 1e-12 * (static_cast<double>(h % 2001) / 1000.0 - 1.0);
+    };
+    const QuadratureResult r = integrate(noisy, 28.0, 28.003, 1e-14);
+    CHECK(r.intervals < 100);
+    CHECK(std::abs(r.value - 0.003) < 1e-14);
+    CHECK(r.error_estimate < 1e-14);
+    // A smooth integrand still gets the accuracy asked for.
+    const QuadratureResult s =
+        integrate([](double x) { return std::sin(40.0 * x); }, 0.0, 3.0, 1e-14);
+    CHECK(std::abs(s.value - (1.0 - std::cos(120.0)) / 40.0) < 1e-15);
 }
 
 TEST_CASE("line and circle arc lengths are exact", "[arc-length]") {
