@@ -137,6 +137,10 @@ int main(int argc, char** argv) {
         {"blade hub",
          {10, 20, 50, 100, 200, 500, 1000},
          [](int blades) { return fixtures::blade_hub(blades).build(); }},
+        // Many solids in one file: what is done per solid must not walk the whole model.
+        {"cube row",
+         {10, 20, 50, 100, 200, 500, 1000, 2000},
+         [](int cubes) { return fixtures::cube_row(cubes); }},
     };
     // Each stage runs on the imported model's first solid.
     const std::vector<Stage> stages = {

@@ -114,15 +114,13 @@ bool FaceSides::along_surface_normal(const Model& m, FaceId f) const {
     if (side == 0) {
         // The edges sampled as the mass properties sample them for the same decision
         // (MassOptions::orient_by_loops), so both read a face the same way.
-        const MassOptions mass;
-        if (!(chordal_deviation_ > 0.0)) {
-            chordal_deviation_ = mass.relative_chordal_deviation * model_size(*model_);
+        if (!sampling_) {
+            const MassOptions mass;
+            TessellationOptions topt = mass.tessellation;
+            topt.chordal_deviation = mass.relative_chordal_deviation * model_size(*model_);
+            sampling_ = std::make_shared<const ModelSampling>(sample_edges(*model_, tol_, topt));
         }
-        TessellationOptions topt = mass.tessellation;
-        topt.chordal_deviation = chordal_deviation_;
-        const std::vector<EdgeId> edges = face_edges(*model_, f);
-        const ModelSampling sampling = sample_edges(*model_, tol_, topt, edges);
-        const FaceDomain dom = face_domain(*model_, f, sampling, tol_);
+        const FaceDomain dom = face_domain(*model_, f, *sampling_, tol_);
         const bool along = dom.ok() ? dom.normal_along_uv : model_->face(f).same_sense;
         side = along ? 1 : -1;
     }

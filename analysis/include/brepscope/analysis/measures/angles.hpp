@@ -1,9 +1,11 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
+#include "brepscope/analysis/measures/face_domain.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/model.hpp"
 
@@ -64,8 +66,11 @@ class FaceSides {
   private:
     const topology::Model* model_ = nullptr;
     Tolerance tol_;
-    mutable double chordal_deviation_ = 0.0;  ///< of the edge sampling; 0: not resolved yet
-    mutable std::vector<std::int8_t> side_;   ///< by face index: 0 unknown, +1 along, -1 against
+    /// Every edge of the model sampled once, on the first face asked about (an edge's samples
+    /// do not depend on which others are sampled with it, and sampling a face's edges alone
+    /// still costs the model's size).
+    mutable std::shared_ptr<const ModelSampling> sampling_;
+    mutable std::vector<std::int8_t> side_;  ///< by face index: 0 unknown, +1 along, -1 against
 };
 
 /// Interior angle at the end vertex of `incoming` between it and the next half-edge of its
