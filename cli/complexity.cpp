@@ -12,6 +12,7 @@
 #include "brepscope/analysis/complexity_report.hpp"
 #include "brepscope/analysis/measures/tessellation.hpp"
 #include "brepscope/step/import.hpp"
+#include "import_report.hpp"
 #include "info.hpp"
 #include "symmetry.hpp"
 
@@ -402,7 +403,7 @@ std::optional<ComplexityCliOptions> parse_complexity_args(std::span<const std::s
 
 bool complexity_json(const step::ImportResult& r, double element_size,
                      const ComplexityCliOptions& o, const analysis::PartAnalysis& part,
-                     std::string& j) {
+                     std::string& j, bool with_diagnostics) {
     FileAnalysis fa;
     analyse(r, element_size, o, part, fa);
     j = "{\"file\": " + json_string(r.file);
@@ -416,6 +417,8 @@ bool complexity_json(const step::ImportResult& r, double element_size,
             r.diagnostics.empty() ? "no B-Rep" : step::to_string(r.diagnostics.front());
         j += ", \"error\": " + json_string(why);
     }
+    if (with_diagnostics)
+        j += ", " + import_diagnostics_json(r);
     j += ", \"free_shells\": " + std::to_string(r.free_shells.size());
     j += ", \"solids\": [";
     for (std::size_t i = 0; i < fa.entries.size(); ++i)
@@ -429,8 +432,10 @@ bool complexity_text(const step::ImportResult& r, double element_size,
                      std::ostream& out, bool file_line) {
     FileAnalysis fa;
     analyse(r, element_size, o, part, fa);
-    if (file_line)
+    if (file_line) {
         out << r.file << "\n";
+        import_diagnostics_text(r, out);
+    }
     out << "  complexity  element size " << text_number(element_size) << " " << r.length_unit_name
         << ", " << analysis::to_string(o.view) << " view";
     if (o.timing)
@@ -461,8 +466,8 @@ int run_complexity_files(const ComplexityCliOptions& options, bool with_info, st
             if (!r.diagnostics.empty())
                 err << " (" << step::to_string(r.diagnostics.front()) << ")";
             err << "\n";
-            rc = 1;
         }
+        rc = worse_exit_code(rc, import_exit_code(r));
         double size = 0.0;
         if (o->element_size) {
             size = *o->element_size;
@@ -481,7 +486,7 @@ int run_complexity_files(const ComplexityCliOptions& options, bool with_info, st
             with_info ? measure_import(r, part.measures()) : ImportMeasures{};
         if (o->json) {
             std::string j;
-            ok = complexity_json(r, size, *o, part, j);
+            ok = complexity_json(r, size, *o, part, j, !with_info);
             if (with_info)
                 out << "{\"info\": " << file_json(r, measures) << ", \"complexity\": " << j
                     << ", \"symmetry\": " << symmetry_json(r, analyze_axis(*o), &part) << "}\n";
@@ -495,9 +500,9 @@ int run_complexity_files(const ComplexityCliOptions& options, bool with_info, st
                 symmetry_text(r, analyze_axis(*o), out, &part);
         }
         if (!ok)
-            rc = 1;
-        else if (with_info && !measures_complete(measures) && rc == 0)
-            rc = kExitIncomplete;
+            rc = worse_exit_code(rc, kExitUnreadable);
+        else if (with_info && !measures_complete(measures))
+            rc = worse_exit_code(rc, kExitIncomplete);
     }
     return rc;
 }

@@ -47,17 +47,19 @@ inline constexpr double kDefaultElementSizeFraction = 1.0 / 50.0;
 /// The complexity of every placed solid of an imported file, as JSON (one object) or text.
 /// Returns false when some solid could not be analysed (the error is in the output).
 /// `part`: the model's shared analysis state (its faces measured once, its views and
-/// validator diagnostics), shared with the other analyses of the file.
+/// validator diagnostics), shared with the other analyses of the file. The import's
+/// diagnostics are included (`with_diagnostics`, `file_line`) unless the caller prints them.
 bool complexity_json(const step::ImportResult& r, double element_size,
                      const ComplexityCliOptions& o, const analysis::PartAnalysis& part,
-                     std::string& json);
-/// `file_line`: start with the file name (analyze has printed it with the info).
+                     std::string& json, bool with_diagnostics = true);
+/// `file_line`: start with the file name and the import's diagnostics (analyze has printed
+/// them with the info).
 bool complexity_text(const step::ImportResult& r, double element_size,
                      const ComplexityCliOptions& o, const analysis::PartAnalysis& part,
                      std::ostream& out, bool file_line = true);
 
 /// `brepscope complexity FILE... --element-size S [--view maximal|file] [--json] [--all]`.
-/// Exit codes as for info: 0 ok, 1 some file unreadable (or a solid not analysable), 2 usage.
+/// Exit codes as import_report.hpp says (1 also when a solid could not be analysed).
 int run_complexity(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
 /// Reads each file and prints its complexity (after its info when `with_info`).

@@ -185,18 +185,7 @@ std::string file_json(const step::ImportResult& r, const ImportMeasures& im) {
     o += ", \"unsupported\": " + by_type(r.unsupported);
     o += ", \"not_brep_entities\": " + std::to_string(r.not_brep_entities);
     o += ", \"not_brep\": " + by_type(r.not_brep);
-    o += ", \"diagnostics\": [";
-    for (std::size_t i = 0; i < r.diagnostics.size(); ++i) {
-        const auto& d = r.diagnostics[i];
-        if (i)
-            o += ", ";
-        o += "{\"kind\": " + json_string(d.kind_name());
-        o += ", \"severity\": " + json_string(step::to_string(d.severity));
-        o += ", \"line\": " + std::to_string(d.line);
-        o += ", \"step_id\": " + (d.step_id ? std::to_string(*d.step_id) : std::string("null"));
-        o += ", \"message\": " + json_string(d.message) + "}";
-    }
-    o += "], \"suppressed_diagnostics\": " + std::to_string(r.suppressed_diagnostics);
+    o += ", " + import_diagnostics_json(r);
     o += ", \"solid_definitions\": " + std::to_string(r.solid_definitions);
     o += ", \"solids\": [";
     for (std::size_t i = 0; i < r.solids.size(); ++i) {
@@ -285,10 +274,7 @@ void file_text(const step::ImportResult& r, const ImportMeasures& im, std::ostre
         }
         out << "\n";
     }
-    for (const auto& d : r.diagnostics)
-        out << "  " << step::to_string(d) << "\n";
-    if (r.suppressed_diagnostics)
-        out << "  (" << r.suppressed_diagnostics << " more diagnostics)\n";
+    import_diagnostics_text(r, out);
 }
 
 int run_info(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
@@ -322,10 +308,9 @@ int run_info(std::span<const std::string_view> args, std::ostream& out, std::ost
             out << file_json(r, m) << "\n";
         else
             file_text(r, m, out);
-        if (!r.has_brep())
-            rc = 1;
-        else if (!measures_complete(m) && rc == 0)
-            rc = kExitIncomplete;
+        rc = worse_exit_code(rc, import_exit_code(r));
+        if (!measures_complete(m))
+            rc = worse_exit_code(rc, kExitIncomplete);
     }
     return rc;
 }

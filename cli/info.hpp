@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "brepscope/analysis/measures/face_measures.hpp"
+#include "import_report.hpp"
 
 namespace brepscope::step {
 struct ImportResult;
@@ -17,13 +18,10 @@ struct ImportResult;
 
 namespace brepscope::cli {
 
-/// Exit code of a command whose files were read but some answer of which is incomplete
-/// (a face that could not be measured): the partial figures are printed as such.
-inline constexpr int kExitIncomplete = 3;
-
-/// `brepscope info FILE... [--json] [--mm]`. Returns 0 when every file was read as a
-/// B-Rep and measured whole, 1 when some file could not be read, 2 on usage errors,
-/// kExitIncomplete when some solid has unmeasured faces.
+/// `brepscope info FILE... [--json] [--mm]`. Exit codes as import_report.hpp says: 0 when
+/// every file was read as a B-Rep without errors and measured whole, 1 when some file could
+/// not be read, 2 on usage errors, kExitReadWithErrors when some file was read with
+/// errors, kExitIncomplete when some solid has unmeasured faces.
 int run_info(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
 /// A face that could not be integrated: its index, its STEP #id when it came from a file,

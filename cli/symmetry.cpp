@@ -10,6 +10,7 @@
 
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/step/import.hpp"
+#include "import_report.hpp"
 #include "info.hpp"
 
 namespace brepscope::cli {
@@ -75,9 +76,11 @@ std::string step_id_of(const step::ImportResult& r, const ModelSymmetry& m, Face
     return id ? std::to_string(*id) : "null";
 }
 
-std::string json(const step::ImportResult& r, const ModelSymmetry& m) {
+std::string json(const step::ImportResult& r, const ModelSymmetry& m, bool with_diagnostics) {
     const Axis shown = analysis::canonical_axis(m.axis);
     std::string o = "{\"file\": " + json_string(r.file);
+    if (with_diagnostics)
+        o += ", " + import_diagnostics_json(r);
     o += ", \"axis\": {\"origin\": " + vec(shown.origin) +
          ", \"direction\": " + vec(shown.direction) + ", \"source\": \"" +
          (m.axis_proposed ? "auto" : "given") + "\"";
@@ -152,8 +155,10 @@ std::string json(const step::ImportResult& r, const ModelSymmetry& m) {
 
 void text(const step::ImportResult& r, const ModelSymmetry& m, bool with_file, std::ostream& out) {
     const Axis shown = analysis::canonical_axis(m.axis);
-    if (with_file)
+    if (with_file) {
         out << r.file << "\n";
+        import_diagnostics_text(r, out);
+    }
     out << "  symmetry    axis origin " << vec(shown.origin) << " direction "
         << vec(shown.direction) << (m.axis_proposed ? " (proposed" : " (given");
     if (m.axis_proposed && !m.candidates.empty())
@@ -228,7 +233,7 @@ bool parse_axis_arg(std::string_view s, std::optional<Axis>& axis) {
 
 std::string symmetry_json(const step::ImportResult& r, const std::optional<Axis>& axis,
                           const analysis::PartAnalysis* part) {
-    return json(r, analyse(r, axis, part));
+    return json(r, analyse(r, axis, part), false);
 }
 
 void symmetry_text(const step::ImportResult& r, const std::optional<Axis>& axis, std::ostream& out,
@@ -280,11 +285,11 @@ int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std:
             if (!r.diagnostics.empty())
                 err << " (" << step::to_string(r.diagnostics.front()) << ")";
             err << "\n";
-            rc = 1;
         }
+        rc = worse_exit_code(rc, import_exit_code(r));
         const ModelSymmetry m = analyse(r, axis);
         if (as_json)
-            out << json(r, m) << "\n";
+            out << json(r, m, true) << "\n";
         else
             text(r, m, true, out);
     }

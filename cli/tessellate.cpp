@@ -8,6 +8,7 @@
 #include "brepscope/analysis/measures/mesh_io.hpp"
 #include "brepscope/analysis/measures/tessellation.hpp"
 #include "brepscope/step/import.hpp"
+#include "import_report.hpp"
 
 namespace brepscope::cli {
 
@@ -52,10 +53,10 @@ int run_tessellate(std::span<const std::string_view> args, std::ostream& out, st
     const step::ImportResult r = step::import_file(input, options);
     if (!r.has_brep()) {
         err << "brepscope tessellate: " << input << ": no B-Rep solid or shell could be read\n";
-        for (const auto& d : r.diagnostics)
-            err << "  " << step::to_string(d) << "\n";
-        return 1;
+        import_diagnostics_text(r, err);
+        return kExitUnreadable;
     }
+    import_diagnostics_text(r, err);
     const analysis::measures::Mesh mesh = analysis::measures::tessellate(r.model, r.tolerance);
     {
         std::ofstream f(output, glb ? std::ios::binary : std::ios::out);
@@ -78,7 +79,8 @@ int run_tessellate(std::span<const std::string_view> args, std::ostream& out, st
         << ")\n";
     for (const auto& [face, why] : mesh.failed_faces)
         err << "  face " << face.index() << " not triangulated: " << why << "\n";
-    return 0;
+    // A face left out makes the mesh incomplete.
+    return worse_exit_code(import_exit_code(r), mesh.failed_faces.empty() ? 0 : kExitIncomplete);
 }
 
 }  // namespace brepscope::cli

@@ -21,6 +21,7 @@ brepscope_test(base_metrics_tests
 brepscope_test(cli_complexity_tests
   SOURCES
     test_cli_complexity.cpp
+    test_cli_exit_codes.cpp
     test_cli_tessellate.cpp
     test_complexity_report_corpus.cpp
     test_face_measures.cpp

@@ -2297,8 +2297,11 @@ std::string_view ImportDiagnostic::kind_name() const {
 
 std::string to_string(const ImportDiagnostic& d) {
     std::string s = d.file.empty() ? std::string("<input>") : d.file;
-    if (d.line != 0)
+    if (d.line != 0) {
         s += ":" + std::to_string(d.line);
+        if (d.column != 0)
+            s += ":" + std::to_string(d.column);
+    }
     s += ": ";
     s += to_string(d.severity);
     s += ": ";
@@ -2327,6 +2330,7 @@ ImportResult import_read_result(ReadResult&& read, std::string_view file_name,
         id.severity = d.severity;
         id.file = d.file.empty() ? r.file : d.file;
         id.line = d.line;
+        id.column = d.column;
         id.step_id = d.entity;
         id.message = d.message;
         r.diagnostics.push_back(std::move(id));

@@ -38,13 +38,16 @@ struct ImportDiagnostic {
     Severity severity = Severity::error;
     std::string file;
     std::uint64_t line = 0;  ///< 1-based line of the entity's `#`; 0 when none
+    /// 1-based byte column where the reader found the problem; 0 when not known (the
+    /// importer's findings name the entity, at `line`).
+    std::uint64_t column = 0;
     std::optional<EntityId> step_id;
     std::string message;
 
     /// "kind" as reported (`wrong_parameter`, or the reader's kind for read errors).
     std::string_view kind_name() const;
 };
-/// `file:line: error: #id: kind: message`.
+/// `file:line:column: error: #id: kind: message` (the parts that are known).
 std::string to_string(const ImportDiagnostic& d);
 
 struct ImportOptions {

@@ -1,0 +1,52 @@
+#include "import_report.hpp"
+
+#include <array>
+#include <ostream>
+
+#include "brepscope/step/import.hpp"
+#include "info.hpp"
+
+namespace brepscope::cli {
+
+int import_exit_code(const step::ImportResult& r) {
+    if (!r.has_brep())
+        return kExitUnreadable;
+    return r.error_count() > 0 ? kExitReadWithErrors : 0;
+}
+
+int worse_exit_code(int a, int b) {
+    constexpr std::array<int, 5> kWorstFirst = {kExitUsage, kExitUnreadable, kExitReadWithErrors,
+                                                kExitIncomplete, 0};
+    for (const int c : kWorstFirst) {
+        if (a == c || b == c)
+            return c;
+    }
+    return a != 0 ? a : b;
+}
+
+std::string import_diagnostics_json(const step::ImportResult& r) {
+    std::string o = "\"diagnostics\": [";
+    for (std::size_t i = 0; i < r.diagnostics.size(); ++i) {
+        const step::ImportDiagnostic& d = r.diagnostics[i];
+        if (i)
+            o += ", ";
+        o += "{\"kind\": " + json_string(d.kind_name());
+        o += ", \"severity\": " + json_string(step::to_string(d.severity));
+        o += ", \"line\": " + std::to_string(d.line);
+        o += ", \"column\": " + (d.column != 0 ? std::to_string(d.column) : std::string("null"));
+        o += ", \"step_id\": " + (d.step_id ? std::to_string(*d.step_id) : std::string("null"));
+        o += ", \"message\": " + json_string(d.message) + "}";
+    }
+    o += "], \"suppressed_diagnostics\": " + std::to_string(r.suppressed_diagnostics);
+    o += ", \"errors\": " + std::to_string(r.error_count());
+    return o;
+}
+
+void import_diagnostics_text(const step::ImportResult& r, std::ostream& out) {
+    for (const step::ImportDiagnostic& d : r.diagnostics)
+        out << "  " << step::to_string(d) << "\n";
+    if (r.suppressed_diagnostics)
+        out << "  (" << r.suppressed_diagnostics << " more diagnostics)\n";
+}
+
+}  // namespace brepscope::cli

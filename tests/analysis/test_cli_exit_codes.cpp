@@ -1,0 +1,133 @@
+// Every command that reads files says when a file was read with errors: its import
+// diagnostics in the output (text and JSON) and the exit code kExitReadWithErrors.
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "analyze.hpp"
+#include "complexity.hpp"
+#include "import_report.hpp"
+#include "info.hpp"
+#include "symmetry.hpp"
+#include "tessellate.hpp"
+
+using namespace brepscope;
+namespace fs = std::filesystem;
+
+namespace {
+
+using Command = std::function<int(std::span<const std::string_view>, std::ostream&, std::ostream&)>;
+
+struct Run {
+    int rc = 0;
+    std::string out, err;
+};
+
+Run run(const Command& command, const std::vector<std::string>& words) {
+    const std::vector<std::string_view> args(words.begin(), words.end());
+    std::ostringstream o, e;
+    Run r;
+    r.rc = command(args, o, e);
+    r.out = o.str();
+    r.err = e.str();
+    return r;
+}
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / "brepscope_cli_exit_codes";
+    fs::create_directories(dir);
+    return dir / name;
+}
+
+// The cube fixture with its shell's first face reference pointing at an entity that does
+// not exist (#999999): the file reads, the solid keeps five faces.
+fs::path cube_missing_a_face() {
+    std::ifstream in(fs::path(BREPSCOPE_TEST_SOURCE_DIR) / "fixtures" / "step" / "cube.step");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string from = "#311=CLOSED_SHELL('',(#275,";
+    const auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), "#311=CLOSED_SHELL('',(#999999,");
+    const fs::path p = scratch("cube_missing_a_face.step");
+    std::ofstream(p) << text;
+    return p;
+}
+
+fs::path cube() {
+    return fs::path(BREPSCOPE_TEST_SOURCE_DIR) / "fixtures" / "step" / "cube.step";
+}
+
+struct Case {
+    const char* name;
+    Command command;
+    std::vector<std::string> extra;
+};
+
+std::vector<Case> commands() {
+    return {
+        {"info", cli::run_info, {}},
+        {"complexity", cli::run_complexity, {"--element-size", "1"}},
+        {"symmetry", cli::run_symmetry, {}},
+        {"analyze", cli::run_analyze, {}},
+    };
+}
+
+}  // namespace
+
+TEST_CASE("exit codes rank as documented", "[cli][exit-codes]") {
+    CHECK(cli::worse_exit_code(0, cli::kExitIncomplete) == cli::kExitIncomplete);
+    CHECK(cli::worse_exit_code(cli::kExitIncomplete, cli::kExitReadWithErrors) ==
+          cli::kExitReadWithErrors);
+    CHECK(cli::worse_exit_code(cli::kExitReadWithErrors, cli::kExitUnreadable) ==
+          cli::kExitUnreadable);
+    CHECK(cli::worse_exit_code(cli::kExitUsage, cli::kExitUnreadable) == cli::kExitUsage);
+    CHECK(cli::worse_exit_code(0, 0) == 0);
+}
+
+TEST_CASE("a file read with errors: every command prints its diagnostics and exits 4",
+          "[cli][exit-codes]") {
+    const std::string broken = cube_missing_a_face().string();
+    for (const Case& c : commands()) {
+        INFO(c.name);
+        std::vector<std::string> words = {broken};
+        words.insert(words.end(), c.extra.begin(), c.extra.end());
+        const Run text = run(c.command, words);
+        CHECK(text.rc == cli::kExitReadWithErrors);
+        // file:line:column, severity, the shell's #id and the missing reference.
+        CHECK(text.out.find("cube_missing_a_face.step:318:1: error: #311: dangling_reference") !=
+              std::string::npos);
+        CHECK(text.out.find("#999999") != std::string::npos);
+        words.push_back("--json");
+        const Run json = run(c.command, words);
+        CHECK(json.rc == cli::kExitReadWithErrors);
+        CHECK(json.out.find("\"kind\": \"dangling_reference\", \"severity\": \"error\", "
+                            "\"line\": 318, \"column\": 1, \"step_id\": 311") != std::string::npos);
+        CHECK(json.out.find("\"errors\": 2") != std::string::npos);
+    }
+    const Run tess = run(cli::run_tessellate, {broken, "-o", scratch("broken.obj").string()});
+    CHECK(tess.rc == cli::kExitReadWithErrors);
+    CHECK(tess.err.find("#311: dangling_reference") != std::string::npos);
+}
+
+TEST_CASE("a clean file: no diagnostics, exit 0", "[cli][exit-codes]") {
+    for (const Case& c : commands()) {
+        INFO(c.name);
+        std::vector<std::string> words = {cube().string(), "--json"};
+        words.insert(words.end(), c.extra.begin(), c.extra.end());
+        const Run json = run(c.command, words);
+        CHECK(json.rc == 0);
+        CHECK(json.out.find("\"diagnostics\": [], \"suppressed_diagnostics\": 0, \"errors\": 0") !=
+              std::string::npos);
+    }
+    const Run tess =
+        run(cli::run_tessellate, {cube().string(), "-o", scratch("cube.obj").string()});
+    CHECK(tess.rc == 0);
+    CHECK(tess.err.empty());
+}
