@@ -93,6 +93,9 @@ std::string measures_json(const SolidMeasures& sm) {
     if (sm.complete()) {
         o += ", \"area\": " + json_number(sm.area);
         o += ", \"volume\": " + json_number(sm.volume);
+    } else if (sm.area_known()) {
+        o += ", \"area\": " + json_number(sm.area);
+        o += ", \"volume\": null, \"volume_unknown\": " + json_string(sm.volume_unknown);
     } else {
         o += ", \"area\": null, \"area_partial\": " + json_number(sm.area);
         o += ", \"volume\": null, \"volume_partial\": " + json_number(sm.volume);
@@ -115,6 +118,11 @@ void measures_text(const SolidMeasures& sm, std::size_t faces, const std::string
             << " (lengths in " << unit << ")\n";
         return;
     }
+    if (sm.area_known()) {
+        out << "        area " << json_number(sm.area) << ", volume unknown: " << sm.volume_unknown
+            << " (lengths in " << unit << ")\n";
+        return;
+    }
     out << "        area and volume incomplete: " << sm.unmeasured.size() << " of " << faces
         << " faces not measured (partial sums: area " << json_number(sm.area) << ", volume "
         << json_number(sm.volume) << ", lengths in " << unit << ")\n";
@@ -133,6 +141,29 @@ bool measures_complete(const ImportMeasures& m) {
                        [](const SolidMeasures& s) { return s.complete(); });
 }
 
+namespace {
+
+// Why the solid's shells enclose no volume (empty when they do), naming the shell and the
+// first unbalanced edge by their STEP #ids.
+std::string enclosure_problem(const topology::Model& m, topology::SolidId solid) {
+    const auto id = [&](topology::EntityRef e) {
+        const auto sid = m.source_id(e);
+        return sid ? " #" + std::to_string(*sid) : std::string();
+    };
+    for (const topology::ShellId sh : topology::solid_shells(m, solid)) {
+        const auto defect = topology::enclosure_defect(m, sh);
+        if (!defect)
+            continue;
+        return "shell" + id(topology::ref(sh)) + " does not enclose a region: edge" +
+               id(topology::ref(defect->edge)) + " is traversed " +
+               std::to_string(defect->forward) + " time(s) forwards and " +
+               std::to_string(defect->backward) + " backwards (a face missing or repeated)";
+    }
+    return {};
+}
+
+}  // namespace
+
 ImportMeasures measure_import(const step::ImportResult& r,
                               const analysis::measures::FaceMeasures& faces) {
     ImportMeasures out;
@@ -145,10 +176,11 @@ ImportMeasures measure_import(const step::ImportResult& r,
             continue;
         }
         const analysis::measures::MassTable t = faces.solid_table(s.solid);
-        SolidMeasures sm{t.total.area, t.total.volume, {}, faces.solid_box(s.solid)};
+        SolidMeasures sm{t.total.area, t.total.volume, {}, faces.solid_box(s.solid), {}};
         for (const auto& [face, why] : t.total.failed_faces) {
             sm.unmeasured.push_back({face.index(), r.model.source_id(topology::ref(face)), why});
         }
+        sm.volume_unknown = enclosure_problem(r.model, s.solid);
         done.emplace_back(s.solid, sm);
         out.solids.push_back(sm);
     }

@@ -35,11 +35,16 @@ struct UnmeasuredFace {
 /// Surface area and enclosed volume of a solid definition, and its tight box in its own
 /// coordinates. With a face left unmeasured the sums are partial: they are printed as such,
 /// never as the solid's area and volume.
+/// A solid whose shells do not bound a region (a free edge, an edge used twice the same
+/// way) has no volume: `volume_unknown` says why, and the volume is not printed.
 struct SolidMeasures {
     double area = 0.0, volume = 0.0;
     std::vector<UnmeasuredFace> unmeasured;
     analysis::measures::Box3 box;
-    bool complete() const { return unmeasured.empty(); }
+    std::string volume_unknown;  ///< empty when the shells enclose a volume
+    bool area_known() const { return unmeasured.empty(); }
+    bool volume_known() const { return area_known() && volume_unknown.empty(); }
+    bool complete() const { return volume_known(); }
 };
 
 /// Per entry of the import's solids, its definition's measures (placements are rigid, so a

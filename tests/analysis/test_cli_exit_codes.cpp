@@ -131,3 +131,17 @@ TEST_CASE("a clean file: no diagnostics, exit 0", "[cli][exit-codes]") {
     CHECK(tess.rc == 0);
     CHECK(tess.err.empty());
 }
+
+TEST_CASE("a shell that encloses no region has no volume, and says why", "[cli][exit-codes]") {
+    const std::string broken = cube_missing_a_face().string();
+    const Run json = run(cli::run_info, {broken, "--json"});
+    CHECK(json.rc == cli::kExitReadWithErrors);
+    // Five faces of a cube: their area is sound, a volume is not.
+    CHECK(json.out.find("\"area\": 500") != std::string::npos);
+    CHECK(json.out.find("\"volume\": null, \"volume_unknown\": \"shell #311 does not enclose a "
+                        "region: edge #") != std::string::npos);
+    CHECK(json.out.find("\"measures_complete\": false") != std::string::npos);
+    const Run text = run(cli::run_info, {broken});
+    CHECK(text.out.find("volume unknown: shell #311") != std::string::npos);
+    CHECK(text.out.find("volume 1000") == std::string::npos);
+}

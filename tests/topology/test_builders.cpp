@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -29,6 +30,8 @@ void check_counts(const Model& m, const Expect& e) {
     CHECK(sc.seam_edges == e.seams);
     CHECK(sc.degenerate_edges == e.degenerate);
     CHECK(sc.vertices == e.vertices);
+    // A builder's solid encloses a region: every edge balances (seams within their face).
+    CHECK_FALSE(enclosure_defect(m, *m.shells().begin()).has_value());
 }
 
 ShellEuler euler_of_only_shell(const Model& m) {
@@ -287,4 +290,24 @@ TEST_CASE("assembly instances share one solid definition", "[topology][model]") 
     const Point3 p = m.instance(b).placement * m.vertex(*m.vertices().begin()).point;
     CHECK(p.x() == Approx(5.0));
     REQUIRE_VALID(m, test_tolerance());
+}
+
+TEST_CASE("enclosure_defect names the first edge a missing face leaves unbalanced",
+          "[topology][builders]") {
+    Model m;
+    make_box(m, tilted_frame(), 1, 2, 3);
+    const ShellId shell = *m.shells().begin();
+    REQUIRE_FALSE(enclosure_defect(m, shell).has_value());
+    const FaceId gone = *m.faces().begin();
+    std::vector<EdgeId> freed;
+    for (const LoopId l : face_loops(m, gone)) {
+        for (const HalfEdgeId h : loop_half_edges(m, l)) {
+            freed.push_back(m.half_edge(h).edge);
+        }
+    }
+    m.remove_face(gone);
+    const auto d = enclosure_defect(m, shell);
+    REQUIRE(d.has_value());
+    CHECK(d->forward + d->backward == 1);
+    CHECK(d->edge == *std::min_element(freed.begin(), freed.end()));
 }

@@ -464,4 +464,36 @@ SolidCounts count_solid(const Model& m, SolidId solid) {
     return counter.counts();
 }
 
+std::optional<EnclosureDefect> enclosure_defect(const Model& m, ShellId shell) {
+    // (edge, 1 when traversed forwards) for every use; sorted, each edge's run is counted.
+    std::vector<std::pair<EdgeId, int>> uses;
+    for (const FaceId f : shell_faces(m, shell)) {
+        for (const LoopId l : face_loops(m, f)) {
+            if (!m.loop(l).first.valid()) {
+                continue;  // a vertex loop
+            }
+            for (const HalfEdgeId h : loop_half_edges(m, l)) {
+                const HalfEdge& he = m.half_edge(h);
+                if (!is_degenerate(m, he.edge)) {
+                    uses.emplace_back(he.edge, he.forward ? 1 : 0);
+                }
+            }
+        }
+    }
+    std::sort(uses.begin(), uses.end());
+    for (std::size_t i = 0; i < uses.size();) {
+        std::size_t j = i, forward = 0;
+        while (j < uses.size() && uses[j].first == uses[i].first) {
+            forward += static_cast<std::size_t>(uses[j].second);
+            ++j;
+        }
+        const std::size_t backward = (j - i) - forward;
+        if (forward != backward) {
+            return EnclosureDefect{uses[i].first, forward, backward};
+        }
+        i = j;
+    }
+    return std::nullopt;
+}
+
 }  // namespace brepscope::topology

@@ -93,4 +93,15 @@ struct SolidCounts {
 SolidCounts count_solid(const Model& model, SolidId solid);
 SolidCounts count_shell(const Model& model, ShellId shell);
 
+/// Why a shell's faces do not bound a region (so the divergence theorem gives no volume):
+/// the first edge, by id, that the shell's loops do not traverse as often forwards as
+/// backwards (a free edge, one used the same way twice, a face listed twice), degenerate
+/// edges apart; a seam is traversed once each way by its own face. Nullopt when every
+/// edge balances. Costs the shell's size, not the model's.
+struct EnclosureDefect {
+    EdgeId edge;
+    std::size_t forward = 0, backward = 0;
+};
+std::optional<EnclosureDefect> enclosure_defect(const Model& model, ShellId shell);
+
 }  // namespace brepscope::topology
