@@ -224,10 +224,15 @@ bool parse_axis_arg(std::string_view s, std::optional<Axis>& axis) {
             ++p;
         }
     }
-    const Vector3 d(v[3], v[4], v[5]);
-    if (p != end || !(d.norm() > 0.0))
+    // Scaled by its largest component first: the norm of (0, 0, 1e308) overflows.
+    const Vector3 raw(v[3], v[4], v[5]);
+    const double largest = raw.cwiseAbs().maxCoeff();
+    if (p != end || !(largest > 0.0))
         return false;
-    axis = Axis{Point3(v[0], v[1], v[2]), d.normalized()};
+    const Vector3 d = (raw / largest).normalized();
+    if (!d.allFinite())
+        return false;
+    axis = Axis{Point3(v[0], v[1], v[2]), d};
     return true;
 }
 

@@ -48,6 +48,21 @@ TEST_CASE("brepscope symmetry: usage errors exit 2, unreadable files 1", "[symme
     CHECK(missing.err.find("no B-Rep solid") != std::string::npos);
 }
 
+TEST_CASE("brepscope symmetry: an axis direction of any finite size is normalised",
+          "[symmetry][cli]") {
+    // Its norm overflows (1e308) or underflows (1e-320), its direction does not.
+    using brepscope::Axis;
+    using brepscope::Vector3;
+    std::optional<Axis> axis;
+    REQUIRE(brepscope::cli::parse_axis_arg("0,0,0,0,0,1e308", axis));
+    REQUIRE(axis.has_value());
+    CHECK((axis->direction - Vector3::UnitZ()).norm() < 1e-15);
+    REQUIRE(brepscope::cli::parse_axis_arg("1,2,3,-1e308,0,-1e308", axis));
+    CHECK((axis->direction - Vector3(-1, 0, -1).normalized()).norm() < 1e-15);
+    REQUIRE(brepscope::cli::parse_axis_arg("0,0,0,1e-320,0,0", axis));
+    CHECK((axis->direction - Vector3::UnitX()).norm() < 1e-15);
+}
+
 TEST_CASE("brepscope symmetry --json on the 12-hole flange", "[symmetry][cli]") {
     const auto file = fixture_file("flange_12");
     if (!std::filesystem::exists(file)) {

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -230,6 +231,39 @@ TEST_CASE("inch file: unit reported, or converted to millimetres on request") {
         const Point3 p = conv.model.vertex(v).point;
         CHECK((p.x() == Approx(254.0) || p.x() == Approx(508.0)));
     }
+}
+
+TEST_CASE("units that are no length or angle unit, or scale by nothing, are errors") {
+    const auto errors_saying = [](const std::string& length, const std::string& angle,
+                                  const std::string& what) {
+        const ImportResult r =
+            import_part21(file(context(length, angle) + frustum("0.785")), "u.stp");
+        INFO(diagnostics_text(r));
+        const bool found =
+            std::any_of(r.diagnostics.begin(), r.diagnostics.end(), [&](const ImportDiagnostic& d) {
+                return d.severity == Severity::error && d.kind == ImportDiagnosticKind::units &&
+                       d.message.find(what) != std::string::npos;
+            });
+        CHECK(found);
+        CHECK(r.error_count() >= 1);
+    };
+    // .MILLI. of a name that is no SI unit is no millimetre; .GRADIAN. is no radian.
+    errors_saying("#901=(LENGTH_UNIT() NAMED_UNIT(*) SI_UNIT(.MILLI.,.FURLONG.));\n", kRadian,
+                  "unknown SI unit name .FURLONG.");
+    errors_saying(kMillimetre, "#902=(NAMED_UNIT(*) PLANE_ANGLE_UNIT() SI_UNIT($,.GRADIAN.));\n",
+                  "unknown SI unit name .GRADIAN.");
+    // A real SI name of the wrong kind.
+    errors_saying("#901=(LENGTH_UNIT() NAMED_UNIT(*) SI_UNIT(.MILLI.,.SECOND.));\n", kRadian,
+                  "a length unit named .SECOND.");
+    // Conversion factors of zero or below.
+    for (const char* factor : {"0.", "-25.4"}) {
+        std::string inch = kInch;
+        inch.replace(inch.find("25.4"), 4, factor);
+        errors_saying(inch, kRadian, "conversion factor of unit 'INCH' is not a positive number");
+    }
+    // The good ones stay clean.
+    const ImportResult ok = import_part21(file(context(kInch, kDegree) + frustum("45.")), "ok.stp");
+    CHECK(ok.error_count() == 0);
 }
 
 TEST_CASE("rational B-spline curve (complex instance) in a sheet model") {

@@ -204,6 +204,16 @@ struct MapError {
     std::string message;
 };
 
+// The si_unit_name values of ISO 10303-41.
+bool is_si_unit_name(std::string_view n) {
+    static constexpr std::array<std::string_view, 28> kNames = {
+        "METRE",   "GRAM",           "SECOND", "AMPERE", "KELVIN",    "MOLE",  "CANDELA",
+        "RADIAN",  "STERADIAN",      "HERTZ",  "NEWTON", "PASCAL",    "JOULE", "WATT",
+        "COULOMB", "VOLT",           "FARAD",  "OHM",    "SIEMENS",   "WEBER", "TESLA",
+        "HENRY",   "DEGREE_CELSIUS", "LUMEN",  "LUX",    "BECQUEREL", "GRAY",  "SIEVERT"};
+    return std::find(kNames.begin(), kNames.end(), n) != kNames.end();
+}
+
 double si_prefix(std::string_view p) {
     static constexpr std::pair<std::string_view, double> kPrefixes[] = {
         {"EXA", 1e18},  {"PETA", 1e15},  {"TERA", 1e12},   {"GIGA", 1e9},
@@ -236,6 +246,19 @@ std::string length_unit_label(double metres) {
 }
 
 enum class UnitKind : std::uint8_t { none, length, angle, solid_angle, other };
+
+std::string_view unit_kind_name(UnitKind k) {
+    switch (k) {
+        case UnitKind::length:
+            return "length";
+        case UnitKind::angle:
+            return "plane angle";
+        case UnitKind::solid_angle:
+            return "solid angle";
+        default:
+            return "other";
+    }
+}
 
 struct Unit {
     UnitKind kind = UnitKind::none;
@@ -597,6 +620,17 @@ Unit Importer::unit(const Entity& e, int depth) {
         if (!p[1].is_enumeration())
             throw MapError{ImportDiagnosticKind::units, "SI_UNIT name is not an enumeration"};
         const std::string_view name = p[1].as_enumeration();
+        if (!is_si_unit_name(name))
+            throw MapError{ImportDiagnosticKind::units,
+                           "unknown SI unit name ." + std::string(name) + "."};
+        // A unit declared a length (or plane angle) unit must be the metre (radian): a
+        // .MILLI. prefix on another name is no millimetre.
+        if ((u.kind == UnitKind::length && name != "METRE") ||
+            (u.kind == UnitKind::angle && name != "RADIAN") ||
+            (u.kind == UnitKind::solid_angle && name != "STERADIAN"))
+            throw MapError{ImportDiagnosticKind::units, "a " + std::string(unit_kind_name(u.kind)) +
+                                                            " unit named ." + std::string(name) +
+                                                            "."};
         if (name == "METRE") {
             u.kind = UnitKind::length;
         } else if (name == "RADIAN") {
@@ -613,6 +647,9 @@ Unit Importer::unit(const Entity& e, int depth) {
         u.name = text(p[0]);
         const Entity m = deref(p[1], "conversion_factor");
         u.factor = measure(m, u.kind, depth + 1);
+        if (!(u.factor > 0.0) || !std::isfinite(u.factor))
+            throw MapError{ImportDiagnosticKind::units,
+                           "conversion factor of unit '" + u.name + "' is not a positive number"};
         return u;
     }
     throw MapError{ImportDiagnosticKind::units,
