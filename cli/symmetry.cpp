@@ -169,10 +169,20 @@ void text(const step::ImportResult& r, const ModelSymmetry& m, bool with_file, s
         const analysis::SolidSymmetry& s = m.solids[i];
         const auto& a = s.area_fraction;
         out << "  solid [" << i << "] #" << r.solids[i].step_id << ": " << s.faces.size()
-            << " faces; area " << json_number(100 * a.axisymmetric) << " % axisymmetric, "
-            << json_number(100 * a.pseudo_axisymmetric) << " % pseudo, "
-            << json_number(100 * a.cyclic) << " % cyclic, " << json_number(100 * a.non_axisymmetric)
-            << " % non-axisymmetric\n";
+            << " faces; ";
+        if (s.total_area > 0.0) {
+            out << "area " << json_number(100 * a.axisymmetric) << " % axisymmetric, "
+                << json_number(100 * a.pseudo_axisymmetric) << " % pseudo, "
+                << json_number(100 * a.cyclic) << " % cyclic, "
+                << json_number(100 * a.non_axisymmetric) << " % non-axisymmetric";
+        } else {
+            out << "area fractions unknown";
+        }
+        if (!s.unmeasured_faces.empty())
+            out << (s.total_area > 0.0 ? " of the measured area; " : ": ")
+                << s.unmeasured_faces.size() << " face(s) not measured ("
+                << face_ids(s.unmeasured_faces) << ")";
+        out << "\n";
         for (std::size_t g = 0; g < s.groups.size(); ++g) {
             const auto& gr = s.groups[g];
             out << "    group " << g << ": n " << gr.n << ", step " << degrees(gr.step) << " deg, "
@@ -293,6 +303,10 @@ int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std:
         }
         rc = worse_exit_code(rc, import_exit_code(r));
         const ModelSymmetry m = analyse(r, axis);
+        for (const analysis::SolidSymmetry& s : m.solids) {
+            if (!s.unmeasured_faces.empty())
+                rc = worse_exit_code(rc, kExitIncomplete);
+        }
         if (as_json)
             out << json(r, m, true) << "\n";
         else

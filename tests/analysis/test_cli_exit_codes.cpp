@@ -145,3 +145,26 @@ TEST_CASE("a shell that encloses no region has no volume, and says why", "[cli][
     CHECK(text.out.find("volume unknown: shell #311") != std::string::npos);
     CHECK(text.out.find("volume 1000") == std::string::npos);
 }
+
+TEST_CASE("a face that cannot be measured: incomplete answers say so and exit 3",
+          "[cli][exit-codes]") {
+    // The cube's first face loses one edge of its loop: the file reads without error, the
+    // face's boundary no longer closes, so its area is unknown.
+    std::ifstream in(fs::path(BREPSCOPE_TEST_SOURCE_DIR) / "fixtures" / "step" / "cube.step");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string from = "#273=EDGE_LOOP('',(#269,#270,#271,#272));";
+    const auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), "#273=EDGE_LOOP('',(#269,#270,#271));");
+    const fs::path p = scratch("cube_open_loop.step");
+    std::ofstream(p) << text;
+    const Run info = run(cli::run_info, {p.string(), "--json"});
+    CHECK(info.rc == cli::kExitIncomplete);
+    CHECK(info.out.find("\"area\": null") != std::string::npos);
+    CHECK(info.out.find("loop does not return to its first vertex") != std::string::npos);
+    const Run sym = run(cli::run_symmetry, {p.string()});
+    CHECK(sym.rc == cli::kExitIncomplete);
+    CHECK(
+        sym.out.find("100 % non-axisymmetric of the measured area; 1 face(s) not measured ([0])") !=
+        std::string::npos);
+}
