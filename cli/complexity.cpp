@@ -147,6 +147,7 @@ struct FileAnalysis {
     std::vector<Entry> entries;
     double setup_seconds = 0.0;
     bool ok = true;
+    bool complete = true;  ///< no item left unmeasured
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -188,9 +189,11 @@ void analyse(const step::ImportResult& r, double element_size, const ComplexityC
         }
         Entry en;
         en.placed = &s;
-        if (const auto it = fa.by_definition.find(def); it != fa.by_definition.end())
+        if (const auto it = fa.by_definition.find(def); it != fa.by_definition.end()) {
             en.result = &it->second;
-        else {
+            if (!it->second.negative.unmeasured.empty())
+                fa.complete = false;
+        } else {
             en.error = fa.errors[def];
             fa.ok = false;
         }
@@ -403,9 +406,11 @@ std::optional<ComplexityCliOptions> parse_complexity_args(std::span<const std::s
 
 bool complexity_json(const step::ImportResult& r, double element_size,
                      const ComplexityCliOptions& o, const analysis::PartAnalysis& part,
-                     std::string& j, bool with_diagnostics) {
+                     std::string& j, bool with_diagnostics, bool* complete) {
     FileAnalysis fa;
     analyse(r, element_size, o, part, fa);
+    if (complete != nullptr)
+        *complete = fa.complete;
     j = "{\"file\": " + json_string(r.file);
     j += ", \"element_size\": " + json_number(element_size);
     j += ", \"view\": " + json_string(analysis::to_string(o.view));
@@ -429,9 +434,11 @@ bool complexity_json(const step::ImportResult& r, double element_size,
 
 bool complexity_text(const step::ImportResult& r, double element_size,
                      const ComplexityCliOptions& o, const analysis::PartAnalysis& part,
-                     std::ostream& out, bool file_line) {
+                     std::ostream& out, bool file_line, bool* complete) {
     FileAnalysis fa;
     analyse(r, element_size, o, part, fa);
+    if (complete != nullptr)
+        *complete = fa.complete;
     if (file_line) {
         out << r.file << "\n";
         import_diagnostics_text(r, out);
@@ -475,7 +482,7 @@ int run_complexity_files(const ComplexityCliOptions& options, bool with_info, st
             const double diagonal = analysis::measures::model_size(r.model);
             size = diagonal > 0.0 ? kDefaultElementSizeFraction * diagonal : 1.0;
         }
-        bool ok = true;
+        bool ok = true, complete = true;
         // One analysis state for the file: every face measured once, for the info's solid
         // measures and boxes, the validator, the complexity's small faces and sweep, and the
         // symmetry's face areas; one maximal view and one reading of its face sides for the
@@ -486,7 +493,7 @@ int run_complexity_files(const ComplexityCliOptions& options, bool with_info, st
             with_info ? measure_import(r, part.measures()) : ImportMeasures{};
         if (o->json) {
             std::string j;
-            ok = complexity_json(r, size, *o, part, j, !with_info);
+            ok = complexity_json(r, size, *o, part, j, !with_info, &complete);
             if (with_info)
                 out << "{\"info\": " << file_json(r, measures) << ", \"complexity\": " << j
                     << ", \"symmetry\": " << symmetry_json(r, analyze_axis(*o), &part) << "}\n";
@@ -495,13 +502,13 @@ int run_complexity_files(const ComplexityCliOptions& options, bool with_info, st
         } else {
             if (with_info)
                 file_text(r, measures, out);
-            ok = complexity_text(r, size, *o, part, out, !with_info);
+            ok = complexity_text(r, size, *o, part, out, !with_info, &complete);
             if (with_info)
                 symmetry_text(r, analyze_axis(*o), out, &part);
         }
         if (!ok)
             rc = worse_exit_code(rc, kExitUnreadable);
-        else if (with_info && !measures_complete(measures))
+        else if (!complete || (with_info && !measures_complete(measures)))
             rc = worse_exit_code(rc, kExitIncomplete);
     }
     return rc;

@@ -45,18 +45,19 @@ std::optional<ComplexityCliOptions> parse_complexity_args(std::span<const std::s
 inline constexpr double kDefaultElementSizeFraction = 1.0 / 50.0;
 
 /// The complexity of every placed solid of an imported file, as JSON (one object) or text.
-/// Returns false when some solid could not be analysed (the error is in the output).
+/// Returns false when some solid could not be analysed (the error is in the output);
+/// `complete`, when given, is set false when some item could not be measured.
 /// `part`: the model's shared analysis state (its faces measured once, its views and
 /// validator diagnostics), shared with the other analyses of the file. The import's
 /// diagnostics are included (`with_diagnostics`, `file_line`) unless the caller prints them.
 bool complexity_json(const step::ImportResult& r, double element_size,
                      const ComplexityCliOptions& o, const analysis::PartAnalysis& part,
-                     std::string& json, bool with_diagnostics = true);
+                     std::string& json, bool with_diagnostics = true, bool* complete = nullptr);
 /// `file_line`: start with the file name and the import's diagnostics (analyze has printed
 /// them with the info).
 bool complexity_text(const step::ImportResult& r, double element_size,
                      const ComplexityCliOptions& o, const analysis::PartAnalysis& part,
-                     std::ostream& out, bool file_line = true);
+                     std::ostream& out, bool file_line = true, bool* complete = nullptr);
 
 /// `brepscope complexity FILE... --element-size S [--view maximal|file] [--json] [--all]`.
 /// Exit codes as import_report.hpp says (1 also when a solid could not be analysed).
