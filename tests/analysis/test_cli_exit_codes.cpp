@@ -46,18 +46,23 @@ fs::path scratch(const std::string& name) {
     return dir / name;
 }
 
-// The cube fixture with its shell's first face reference pointing at an entity that does
-// not exist (#999999): the file reads, the solid keeps five faces.
-fs::path cube_missing_a_face() {
+// The cube fixture with `from` replaced by `to`, written to the scratch file `name`.
+fs::path mutated_cube(const std::string& from, const std::string& to, const std::string& name) {
     std::ifstream in(fs::path(BREPSCOPE_TEST_SOURCE_DIR) / "fixtures" / "step" / "cube.step");
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string from = "#311=CLOSED_SHELL('',(#275,";
     const auto at = text.find(from);
     REQUIRE(at != std::string::npos);
-    text.replace(at, from.size(), "#311=CLOSED_SHELL('',(#999999,");
-    const fs::path p = scratch("cube_missing_a_face.step");
+    text.replace(at, from.size(), to);
+    const fs::path p = scratch(name);
     std::ofstream(p) << text;
     return p;
+}
+
+// The shell's first face reference points at an entity that does not exist (#999999): the
+// file reads, the solid keeps five faces.
+fs::path cube_missing_a_face() {
+    return mutated_cube("#311=CLOSED_SHELL('',(#275,", "#311=CLOSED_SHELL('',(#999999,",
+                        "cube_missing_a_face.step");
 }
 
 fs::path cube() {
@@ -150,14 +155,8 @@ TEST_CASE("a face that cannot be measured: incomplete answers say so and exit 3"
           "[cli][exit-codes]") {
     // The cube's first face loses one edge of its loop: the file reads without error, the
     // face's boundary no longer closes, so its area is unknown.
-    std::ifstream in(fs::path(BREPSCOPE_TEST_SOURCE_DIR) / "fixtures" / "step" / "cube.step");
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string from = "#273=EDGE_LOOP('',(#269,#270,#271,#272));";
-    const auto at = text.find(from);
-    REQUIRE(at != std::string::npos);
-    text.replace(at, from.size(), "#273=EDGE_LOOP('',(#269,#270,#271));");
-    const fs::path p = scratch("cube_open_loop.step");
-    std::ofstream(p) << text;
+    const fs::path p = mutated_cube("#273=EDGE_LOOP('',(#269,#270,#271,#272));",
+                                    "#273=EDGE_LOOP('',(#269,#270,#271));", "cube_open_loop.step");
     const Run info = run(cli::run_info, {p.string(), "--json"});
     CHECK(info.rc == cli::kExitIncomplete);
     CHECK(info.out.find("\"area\": null") != std::string::npos);
