@@ -266,6 +266,37 @@ TEST_CASE("units that are no length or angle unit, or scale by nothing, are erro
     CHECK(ok.error_count() == 0);
 }
 
+TEST_CASE("a point too far out to be resolved at the file's tolerance is an error") {
+    // At 1e300 (or anywhere past tolerance / (16 eps), 2.8e8 mm at 1e-6) the point cannot
+    // be compared with others at the tolerance: it fails, with it what uses it, and the
+    // first diagnostic names it.
+    std::string data = frustum("0.785398163397448");
+    const std::string from = "#20=CARTESIAN_POINT('',(10.,0.,0.));";
+    data.replace(data.find(from), from.size(), "#20=CARTESIAN_POINT('',(1.E300,0.,0.));");
+    const ImportResult r =
+        import_part21(file(context(kMillimetre, kRadian, "1.E-06") + data), "far.stp");
+    INFO(diagnostics_text(r));
+    const auto root =
+        std::find_if(r.diagnostics.begin(), r.diagnostics.end(),
+                     [](const ImportDiagnostic& d) { return d.step_id == EntityId{20}; });
+    REQUIRE(root != r.diagnostics.end());
+    CHECK(root->severity == Severity::error);
+    CHECK(root->kind == ImportDiagnosticKind::invalid_geometry);
+    CHECK(root->message.find("coordinate 1e+300 lies beyond 281474976.710656") !=
+          std::string::npos);
+    // A file tolerance finer than a nanometre counts as one: the part, 20 mm across, still
+    // reads clean at 1e-15 mm.
+    CHECK(
+        import_part21(file(context(kMillimetre, kRadian, "1.E-15") + frustum("0.785398163397448")),
+                      "fine.stp")
+            .error_count() == 0);
+    // The same part where it belongs reads clean.
+    CHECK(
+        import_part21(file(context(kMillimetre, kRadian, "1.E-06") + frustum("0.785398163397448")),
+                      "near.stp")
+            .error_count() == 0);
+}
+
 TEST_CASE("rational B-spline curve (complex instance) in a sheet model") {
     const std::string data =
         context(kMillimetre, kRadian) +

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -42,6 +43,9 @@ using topology::SolidId;
 using topology::SurfaceId;
 using topology::VertexId;
 
+// A point's coordinates must be resolvable to this fraction of the linear tolerance.
+constexpr double kCoordinateResolution = 16.0;
+constexpr double kFinestResolvedLengthM = 1e-9;
 // Longest chain of nested representations (assembly depth) or unit conversions followed;
 // real assemblies are under 20 deep, so this only stops cycles and hostile files.
 constexpr int kMaxNestingDepth = 64;
@@ -203,6 +207,13 @@ struct MapError {
     ImportDiagnosticKind kind;
     std::string message;
 };
+
+// A number as its shortest round-trip text (20, 0.1), for messages.
+std::string shortest(double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
 
 // The si_unit_name values of ISO 10303-41.
 bool is_si_unit_name(std::string_view n) {
@@ -747,6 +758,21 @@ Point3 Importer::point(const Entity& e) {
                            "a point needs 1 to 3 coordinates"};
         for (std::size_t i = 0; i < c.size(); ++i)
             p[static_cast<Eigen::Index>(i)] = number(c[i], "coordinate") * scale_;
+        // Beyond this distance from the origin neighbouring doubles lie more than a
+        // kCoordinateResolution-th of the linear tolerance apart: the point cannot be
+        // compared with others at the file's own tolerance (and squares of such lengths
+        // overflow long before 1e308).
+        // (A file's tolerance below a nanometre, finer than any modeller resolves, counts
+        // as a nanometre here: it does not make a part of ordinary size unreadable.)
+        const double resolved =
+            std::max(r_.tolerance.linear(), kFinestResolvedLengthM / r_.length_unit_m);
+        const double limit =
+            resolved / (kCoordinateResolution * std::numeric_limits<double>::epsilon());
+        if (!(p.cwiseAbs().maxCoeff() <= limit))
+            throw MapError{ImportDiagnosticKind::invalid_geometry,
+                           "coordinate " + shortest(p.cwiseAbs().maxCoeff()) + " lies beyond " +
+                               shortest(limit) + ", where doubles no longer resolve the " +
+                               "linear tolerance " + shortest(r_.tolerance.linear())};
     });
     if (!ok) {
         s = kFailed;
