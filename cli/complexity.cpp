@@ -138,6 +138,7 @@ struct Entry {
     const SolidComplexity* result = nullptr;
     double seconds = 0.0;
     std::string error;
+    std::string enclosure;  ///< why the solid has no volume; empty when it has one
 };
 
 struct FileAnalysis {
@@ -189,6 +190,7 @@ void analyse(const step::ImportResult& r, double element_size, const ComplexityC
         }
         Entry en;
         en.placed = &s;
+        en.enclosure = enclosure_problem(r.model, s.solid);
         if (const auto it = fa.by_definition.find(def); it != fa.by_definition.end()) {
             en.result = &it->second;
             if (!it->second.negative.unmeasured.empty())
@@ -209,6 +211,9 @@ std::string solid_json(std::size_t index, const Entry& en, const ComplexityCliOp
     j += ", \"definition\": " + std::to_string(en.placed->solid.value());
     if (o.timing)
         j += ", \"seconds\": " + json_number(en.seconds);
+    j += ", \"encloses_region\": " + std::string(en.enclosure.empty() ? "true" : "false");
+    if (!en.enclosure.empty())
+        j += ", \"enclosure_problem\": " + json_string(en.enclosure);
     if (!en.result)
         return j + ", \"error\": " + json_string(en.error) + "}";
     const SolidComplexity& c = *en.result;
@@ -298,6 +303,8 @@ void solid_text(std::size_t index, const Entry& en, const ComplexityCliOptions& 
         out << ": " << en.error << "\n";
         return;
     }
+    if (!en.enclosure.empty())
+        out << "\n    no volume   " << en.enclosure;
     const SolidComplexity& c = *en.result;
     const auto& b = c.base;
     out << "\n    C           " << text_number(c.complexity.c) << " (log10 "

@@ -3,6 +3,7 @@
 #include <array>
 #include <ostream>
 
+#include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/import.hpp"
 #include "info.hpp"
 
@@ -47,6 +48,23 @@ void import_diagnostics_text(const step::ImportResult& r, std::ostream& out) {
         out << "  " << step::to_string(d) << "\n";
     if (r.suppressed_diagnostics)
         out << "  (" << r.suppressed_diagnostics << " more diagnostics)\n";
+}
+
+std::string enclosure_problem(const topology::Model& m, topology::SolidId solid) {
+    const auto id = [&](topology::EntityRef e) {
+        const auto sid = m.source_id(e);
+        return sid ? " #" + std::to_string(*sid) : std::string();
+    };
+    for (const topology::ShellId sh : topology::solid_shells(m, solid)) {
+        const auto defect = topology::enclosure_defect(m, sh);
+        if (!defect)
+            continue;
+        return "shell" + id(topology::ref(sh)) + " does not enclose a region: edge" +
+               id(topology::ref(defect->edge)) + " is traversed " +
+               std::to_string(defect->forward) + " time(s) forwards and " +
+               std::to_string(defect->backward) + " backwards (a face missing or repeated)";
+    }
+    return {};
 }
 
 }  // namespace brepscope::cli

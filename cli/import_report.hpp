@@ -3,6 +3,8 @@
 #include <iosfwd>
 #include <string>
 
+#include "brepscope/kernel/topology/model.hpp"
+
 namespace brepscope::step {
 struct ImportResult;
 }
@@ -30,5 +32,10 @@ std::string import_diagnostics_json(const step::ImportResult& r);
 /// One indented `file:line:column: severity: #id: kind: message` line per diagnostic, and
 /// how many more were not kept.
 void import_diagnostics_text(const step::ImportResult& r, std::ostream& out);
+
+/// Why the solid's shells bound no region, so that it has no volume (topology::
+/// enclosure_defect), naming the shell and the first unbalanced edge by their STEP #ids;
+/// empty when they do bound one.
+std::string enclosure_problem(const topology::Model& model, topology::SolidId solid);
 
 }  // namespace brepscope::cli

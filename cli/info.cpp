@@ -141,29 +141,6 @@ bool measures_complete(const ImportMeasures& m) {
                        [](const SolidMeasures& s) { return s.complete(); });
 }
 
-namespace {
-
-// Why the solid's shells enclose no volume (empty when they do), naming the shell and the
-// first unbalanced edge by their STEP #ids.
-std::string enclosure_problem(const topology::Model& m, topology::SolidId solid) {
-    const auto id = [&](topology::EntityRef e) {
-        const auto sid = m.source_id(e);
-        return sid ? " #" + std::to_string(*sid) : std::string();
-    };
-    for (const topology::ShellId sh : topology::solid_shells(m, solid)) {
-        const auto defect = topology::enclosure_defect(m, sh);
-        if (!defect)
-            continue;
-        return "shell" + id(topology::ref(sh)) + " does not enclose a region: edge" +
-               id(topology::ref(defect->edge)) + " is traversed " +
-               std::to_string(defect->forward) + " time(s) forwards and " +
-               std::to_string(defect->backward) + " backwards (a face missing or repeated)";
-    }
-    return {};
-}
-
-}  // namespace
-
 ImportMeasures measure_import(const step::ImportResult& r,
                               const analysis::measures::FaceMeasures& faces) {
     ImportMeasures out;

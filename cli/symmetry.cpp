@@ -102,6 +102,10 @@ std::string json(const step::ImportResult& r, const ModelSymmetry& m, bool with_
             o += ", ";
         o += "{\"index\": " + std::to_string(i);
         o += ", \"step_id\": " + std::to_string(r.solids[i].step_id);
+        const std::string enclosure = enclosure_problem(r.model, r.solids[i].solid);
+        o += ", \"encloses_region\": " + std::string(enclosure.empty() ? "true" : "false");
+        if (!enclosure.empty())
+            o += ", \"enclosure_problem\": " + json_string(enclosure);
         o += ", \"faces\": " + list(s.faces, [&](const analysis::FaceSymmetry& f) {
                  return "{\"id\": " + std::to_string(f.face.value()) +
                         ", \"step_id\": " + step_id_of(r, m, f.face) + ", \"class\": \"" +
@@ -183,6 +187,9 @@ void text(const step::ImportResult& r, const ModelSymmetry& m, bool with_file, s
                 << s.unmeasured_faces.size() << " face(s) not measured ("
                 << face_ids(s.unmeasured_faces) << ")";
         out << "\n";
+        if (const std::string enclosure = enclosure_problem(r.model, r.solids[i].solid);
+            !enclosure.empty())
+            out << "    no volume: " << enclosure << "\n";
         for (std::size_t g = 0; g < s.groups.size(); ++g) {
             const auto& gr = s.groups[g];
             out << "    group " << g << ": n " << gr.n << ", step " << degrees(gr.step) << " deg, "

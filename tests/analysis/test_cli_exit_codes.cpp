@@ -149,6 +149,23 @@ TEST_CASE("a shell that encloses no region has no volume, and says why", "[cli][
     const Run text = run(cli::run_info, {broken});
     CHECK(text.out.find("volume unknown: shell #311") != std::string::npos);
     CHECK(text.out.find("volume 1000") == std::string::npos);
+    // The complexity and the symmetry of the solid say so too.
+    for (const Case& c : commands()) {
+        INFO(c.name);
+        if (std::string(c.name) == "info")
+            continue;  // its volume_unknown, above
+        std::vector<std::string> words = {broken, "--json"};
+        words.insert(words.end(), c.extra.begin(), c.extra.end());
+        const Run j = run(c.command, words);
+        CHECK(j.out.find("\"enclosure_problem\": \"shell #311 does not enclose a region") !=
+              std::string::npos);
+    }
+    const Run cx = run(cli::run_complexity, {broken, "--element-size", "1"});
+    CHECK(cx.out.find("no volume   shell #311 does not enclose a region") != std::string::npos);
+    const Run sym = run(cli::run_symmetry, {broken});
+    CHECK(sym.out.find("no volume: shell #311 does not enclose a region") != std::string::npos);
+    const Run whole = run(cli::run_complexity, {cube().string(), "--element-size", "1", "--json"});
+    CHECK(whole.out.find("\"encloses_region\": true") != std::string::npos);
 }
 
 TEST_CASE("a face that cannot be measured: incomplete answers say so and exit 3",
