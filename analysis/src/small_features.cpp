@@ -232,6 +232,46 @@ std::vector<FaceBoundary> face_boundaries(const Model& m, FaceId f) {
     return out;
 }
 
+namespace {
+
+// The pairs (i < j, in increasing order) of boundaries whose boxes lie within `limit` of
+// each other (boxes farther apart cannot hold a closer pair of points), and every pair with
+// an empty box. A sweep along x over the boxes sorted by their low x: a face with thousands
+// of holes costs about its loops' count times their neighbours, not its loops squared.
+std::vector<std::pair<std::size_t, std::size_t>> candidate_pairs(
+    const std::vector<measures::Box3>& boxes, double limit, const Tolerance& tol) {
+    std::vector<std::pair<std::size_t, std::size_t>> out;
+    std::vector<std::size_t> order, unboxed;
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+        (boxes[i].isEmpty() ? unboxed : order).push_back(i);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return boxes[a].min().x() < boxes[b].min().x() ||
+               (!(boxes[b].min().x() < boxes[a].min().x()) && a < b);
+    });
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        const measures::Box3& bi = boxes[order[k]];
+        for (std::size_t l = k + 1; l < order.size(); ++l) {
+            const measures::Box3& bj = boxes[order[l]];
+            // Later boxes start farther still along x.
+            const double gap = bj.min().x() - bi.max().x();
+            if (gap > 0.0 && !within_limit(gap, limit, tol))
+                break;
+            if (within_limit(bi.exteriorDistance(bj), limit, tol))
+                out.emplace_back(std::min(order[k], order[l]), std::max(order[k], order[l]));
+        }
+    }
+    for (const std::size_t u : unboxed) {
+        for (std::size_t i = 0; i < boxes.size(); ++i) {
+            if (i != u && (!boxes[i].isEmpty() || i > u))
+                out.emplace_back(std::min(i, u), std::max(i, u));
+        }
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+}  // namespace
+
 std::vector<NegativeItem> close_loops(const Model& m, std::span<const FaceId> faces, double limit,
                                       const Provenance& prov, const Tolerance& tol) {
     std::vector<NegativeItem> out;
@@ -242,30 +282,24 @@ std::vector<NegativeItem> close_loops(const Model& m, std::span<const FaceId> fa
         std::vector<measures::Box3> boxes;
         for (const FaceBoundary& b : bs)
             boxes.push_back(boundary_box(m, b, tol));
-        for (std::size_t i = 0; i < bs.size(); ++i) {
-            for (std::size_t j = i + 1; j < bs.size(); ++j) {
-                // Boxes farther apart than the limit cannot hold a closer pair of points.
-                if (!boxes[i].isEmpty() && !boxes[j].isEmpty() &&
-                    !within_limit(boxes[i].exteriorDistance(boxes[j]), limit, tol))
-                    continue;
-                const auto d = boundary_distance(m, bs[i], bs[j], tol);
-                if (!d || !within_limit(d->distance, limit, tol))
-                    continue;
-                NegativeItem it;
-                it.entities.push_back({EntityKind::face, f.value()});
-                it.entities.push_back({EntityKind::loop, bs[i].loop.value()});
-                if (bs[j].loop != bs[i].loop)
-                    it.entities.push_back({EntityKind::loop, bs[j].loop.value()});
-                for (const EdgeId e : {d->edge_a, d->edge_b}) {
-                    if (e.valid())
-                        it.entities.push_back({EntityKind::edge, e.value()});
-                }
-                it.step_ids = prov.step_ids(it.entities);
-                it.value = d->distance;
-                it.at = Point3(0.5 * (d->a + d->b));
-                it.kind = bs[i].loop == bs[j].loop ? "band_rims" : "loops";
-                out.push_back(std::move(it));
+        for (const auto& [i, j] : candidate_pairs(boxes, limit, tol)) {
+            const auto d = boundary_distance(m, bs[i], bs[j], tol);
+            if (!d || !within_limit(d->distance, limit, tol))
+                continue;
+            NegativeItem it;
+            it.entities.push_back({EntityKind::face, f.value()});
+            it.entities.push_back({EntityKind::loop, bs[i].loop.value()});
+            if (bs[j].loop != bs[i].loop)
+                it.entities.push_back({EntityKind::loop, bs[j].loop.value()});
+            for (const EdgeId e : {d->edge_a, d->edge_b}) {
+                if (e.valid())
+                    it.entities.push_back({EntityKind::edge, e.value()});
             }
+            it.step_ids = prov.step_ids(it.entities);
+            it.value = d->distance;
+            it.at = Point3(0.5 * (d->a + d->b));
+            it.kind = bs[i].loop == bs[j].loop ? "band_rims" : "loops";
+            out.push_back(std::move(it));
         }
     }
     return out;
