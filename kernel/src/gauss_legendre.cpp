@@ -9,7 +9,9 @@
 
 namespace brepscope {
 
-GaussLegendre gauss_legendre(int n) {
+namespace {
+
+GaussLegendre computed(int n) {
     if (n < 1) {
         throw std::invalid_argument("a Gauss-Legendre rule needs at least one point");
     }
@@ -45,11 +47,17 @@ GaussLegendre gauss_legendre(int n) {
     return r;
 }
 
+}  // namespace
+
+GaussLegendre gauss_legendre(int n) {
+    return n >= 1 && n <= kMaxKeptGaussPoints ? gauss_legendre_rule(n) : computed(n);
+}
+
 const GaussLegendre& gauss_legendre_rule(int n) {
     static const std::array<GaussLegendre, kMaxKeptGaussPoints> kept = [] {
         std::array<GaussLegendre, kMaxKeptGaussPoints> t;
         for (int k = 1; k <= kMaxKeptGaussPoints; ++k) {
-            t[static_cast<std::size_t>(k - 1)] = gauss_legendre(k);
+            t[static_cast<std::size_t>(k - 1)] = computed(k);
         }
         return t;
     }();

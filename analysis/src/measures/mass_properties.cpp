@@ -9,6 +9,7 @@
 #include <string>
 #include <tuple>
 
+#include "brepscope/kernel/gauss_legendre.hpp"
 #include "brepscope/kernel/knot_vector.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
@@ -71,7 +72,7 @@ struct Sums {
 
 // Collapsed (Duffy) product rule on the triangle a, b, c (counter-clockwise).
 void triangle_rule(const detail::FaceSurface& s, const Point2& a, const Point2& b, const Point2& c,
-                   const detail::GaussRule& g, const Point3& ref, double sense, Sums& out) {
+                   const GaussLegendre& g, const Point3& ref, double sense, Sums& out) {
     const Vector2 e1 = b - a, e2 = c - a;
     const double det = e1.x() * e2.y() - e1.y() * e2.x();
     for (std::size_t j = 0; j < g.x.size(); ++j) {
@@ -190,8 +191,8 @@ struct BoundaryCurve {
 // ∫∫ g over the map x(tau, lambda) = c(tau) + lambda (γ(tau) − c(tau)) with its signed
 // Jacobian, for tau in [tau0, tau1]: the region between the chord and the exact boundary.
 void sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double tau0, double tau1,
-                 const detail::GaussRule& gt, const detail::GaussRule& gl, const Point3& ref,
-                 double sense, Sums& out) {
+                 const GaussLegendre& gt, const GaussLegendre& gl, const Point3& ref, double sense,
+                 Sums& out) {
     const Vector2 chord = bc.b - bc.a;
     const double span = tau1 - tau0;
     for (std::size_t i = 0; i < gt.x.size(); ++i) {
@@ -537,14 +538,14 @@ struct Piece {
 };
 
 struct Rules {
-    detail::GaussRule g, gl, g_low, gl_low;
+    GaussLegendre g, gl, g_low, gl_low;
     /// On a plane (an affine map of (u, v)) every integrand is a polynomial of degree at
     /// most 2 in (u, v): area, ∫ n and the flux are at most linear, ∫ r_i² n_i quadratic.
     /// The collapsed rule with 2 points per direction is exact for it (degree 3 in the
     /// collapsed direction, with its (1 − η) factor), so a plane's triangles take that rule
     /// alone, with no error to estimate, and its slivers 2 points across (their integrand
     /// is of degree 3 in λ: the same polynomial times a Jacobian linear in λ).
-    detail::GaussRule exact_quadratic;
+    GaussLegendre exact_quadratic;
 };
 
 bool affine_parametrisation(const Surface& s) {
@@ -705,8 +706,8 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     }
 
     const bool affine = affine_parametrisation(surface);
-    const detail::GaussRule& across = affine ? rules.exact_quadratic : rules.gl;
-    const detail::GaussRule& across_low = affine ? rules.exact_quadratic : rules.gl_low;
+    const GaussLegendre& across = affine ? rules.exact_quadratic : rules.gl;
+    const GaussLegendre& across_low = affine ? rules.exact_quadratic : rules.gl_low;
     const auto evaluate = [&](Piece& p) {
         Sums hi, lo;
         if (p.sliver < 0) {
@@ -884,11 +885,11 @@ FaceIntegrals integrate_face(const Model& m, const FaceTriangulation& tri,
     // The λ direction of a sliver: its Jacobian is linear in λ and the sliver is thin, so
     // half the points suffice.
     Rules rules;
-    rules.g = detail::gauss_legendre(n);
-    rules.gl = detail::gauss_legendre(std::max(1, (n + 1) / 2));
-    rules.g_low = detail::gauss_legendre(n_low);
-    rules.gl_low = detail::gauss_legendre(std::max(1, (n_low + 1) / 2));
-    rules.exact_quadratic = detail::gauss_legendre(2);
+    rules.g = gauss_legendre(n);
+    rules.gl = gauss_legendre(std::max(1, (n + 1) / 2));
+    rules.g_low = gauss_legendre(n_low);
+    rules.gl_low = gauss_legendre(std::max(1, (n_low + 1) / 2));
+    rules.exact_quadratic = gauss_legendre(2);
     const Sums hi = integrate(m, tri, ref, tol, rules, orient_by_loops, refine, out);
     out.normal_along_uv = tri.domain.normal_along_uv;
     out.area = hi.area;

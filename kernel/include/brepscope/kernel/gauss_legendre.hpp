@@ -14,7 +14,8 @@ struct GaussLegendre {
 /// Rules of up to this many points are computed once and kept.
 inline constexpr int kMaxKeptGaussPoints = 32;
 
-/// The rule with n >= 1 points, computed for the call.
+/// The rule with n >= 1 points, by value: a copy of the kept rule for n <=
+/// kMaxKeptGaussPoints, computed for the call beyond.
 GaussLegendre gauss_legendre(int n);
 /// The same for 1 <= n <= kMaxKeptGaussPoints, computed once (on first use of any) and
 /// shared, also between threads; std::invalid_argument for other n.
