@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "brepscope/kernel/same_geometry.hpp"
 
@@ -27,6 +28,55 @@ bool on_axis(const Axis& axis, const Point3& p, const Tolerance& tol) {
 
 bool axis_line_is(const Axis& axis, const Point3& o, const Vector3& d, const Tolerance& tol) {
     return tol.parallel(axis.direction, d) && on_axis(axis, o, tol);
+}
+
+// Samples along a B-spline's iso-curves (and along a curve) when telling whether they are
+// circles about the axis: more than a cubic's pieces could pass through on one circle by
+// chance.
+constexpr int kParallelSamples = 16;
+constexpr int kParallelLines = 5;
+
+// Whether the points lie on one circle about the axis (one height, one radius, not on the
+// axis): a parallel.
+bool on_one_parallel(const std::vector<Point3>& pts, const Axis& axis, const Tolerance& tol) {
+    const double h = height(axis, pts.front()), r = radial(axis, pts.front()).norm();
+    if (tol.is_zero(r)) {
+        return false;
+    }
+    return std::all_of(pts.begin(), pts.end(), [&](const Point3& p) {
+        return tol.same_length(height(axis, p), h) && tol.same_length(radial(axis, p).norm(), r);
+    });
+}
+
+// A B-spline written for a surface of revolution about the axis (exporters write
+// cylinders, cones and revolved profiles so): every iso-curve of one direction is a
+// parallel, or lies on the axis (a pole row).
+bool bspline_revolves(const BSplineSurface& s, const Axis& axis, const Tolerance& tol) {
+    const SurfaceDomain d = s.domain();
+    for (int dir = 0; dir < 2; ++dir) {
+        const Interval along = dir == 0 ? d.u : d.v, across = dir == 0 ? d.v : d.u;
+        bool all = true;
+        int parallels = 0;
+        for (int i = 0; i <= kParallelLines && all; ++i) {
+            const double c = across.lo + across.length() * i / kParallelLines;
+            std::vector<Point3> pts;
+            for (int k = 0; k <= kParallelSamples; ++k) {
+                const double t = along.lo + along.length() * k / kParallelSamples;
+                pts.push_back(dir == 0 ? s.point(t, c) : s.point(c, t));
+            }
+            const bool pole = std::all_of(pts.begin(), pts.end(),
+                                          [&](const Point3& p) { return on_axis(axis, p, tol); });
+            if (on_one_parallel(pts, axis, tol)) {
+                ++parallels;
+            } else if (!pole) {
+                all = false;
+            }
+        }
+        if (all && parallels > 0) {
+            return true;
+        }
+    }
+    return false;
 }
 
 Point3 foot_on_line(const Point3& p, const Point3& o, const Vector3& d) {
@@ -250,7 +300,7 @@ struct SurfaceAxisymmetric {
         return axis_line_is(axis, k.axis().origin, k.axis().direction, tol);
     }
     bool operator()(const OffsetSurface& k) const { return is_axisymmetric(basis(k), axis, tol); }
-    bool operator()(const BSplineSurface&) const { return false; }
+    bool operator()(const BSplineSurface& k) const { return bspline_revolves(k, axis, tol); }
     bool operator()(const SurfaceOfExtrusion& k) const {
         // Only a circle about the axis extruded along it.
         return tol.parallel(k.direction(), axis.direction) &&
@@ -266,6 +316,15 @@ bool is_axisymmetric(const Surface& s, const Axis& axis, const Tolerance& tol) {
 bool is_axisymmetric(const Curve& c, const Axis& axis, const Tolerance& tol) {
     if (const auto* line = std::get_if<Line>(&c)) {
         return axis_line_is(axis, line->origin(), line->direction(), tol);
+    }
+    if (const auto* b = std::get_if<BSplineCurve>(&c)) {
+        // A circle or arc about the axis written as a NURBS.
+        std::vector<Point3> pts;
+        const Interval r = b->range();
+        for (int k = 0; k <= kParallelSamples; ++k) {
+            pts.push_back(b->point(r.lo + r.length() * k / kParallelSamples));
+        }
+        return on_one_parallel(pts, axis, tol);
     }
     const auto* circle = std::get_if<Circle>(&c);
     return circle && on_axis(axis, circle->center(), tol) &&

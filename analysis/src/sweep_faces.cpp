@@ -10,6 +10,7 @@
 #include "brepscope/kernel/surface.hpp"
 #include "brepscope/kernel/topology/geometry_match.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
+#include "measures/periods.hpp"
 #include "sweep_internal.hpp"
 
 namespace brepscope::analysis::sweep {
@@ -233,7 +234,10 @@ FaceSides face_sides(const Model& m, FaceId f, const Tolerance& tol,
     const bool corner_free = std::all_of(fs.loops.begin(), fs.loops.end(), [](const auto& l) {
         return std::all_of(l.types.begin(), l.types.end(), [](int t) { return t == 0; });
     });
-    if ((is_u_periodic(s) || is_v_periodic(s)) && fs.loops.size() == 2 && corner_free) {
+    // (Closed counts as periodic here: a B-spline whose first and last pole rows meet, as
+    // writers give revolved bands and the maximal view joins split ones.)
+    const measures::detail::Periods per = measures::detail::periods(s, tol);
+    if ((per.closed(0) || per.closed(1)) && fs.loops.size() == 2 && corner_free) {
         fs.scheme = FaceScheme::band;
         set_labels(fs, fs.loops[0], std::vector<int>(fs.loops[0].half_edges.size(), 0));
         set_labels(fs, fs.loops[1], std::vector<int>(fs.loops[1].half_edges.size(), 2));

@@ -191,6 +191,49 @@ BSplineCurve BSplineCurve::insert_knot(double t, int times, const Tolerance& tol
     return BSplineCurve(p, std::move(uq), std::move(poles), std::move(weights), periodic_);
 }
 
+BSplineCurve BSplineCurve::restricted(Interval r, const Tolerance& tol) const {
+    const int p = degree_;
+    const auto m = static_cast<int>(knots_.size());
+    if (periodic_ || !tol.same_parameter(knots_.front(), knots_[static_cast<std::size_t>(p)]) ||
+        !tol.same_parameter(knots_.back(), knots_[static_cast<std::size_t>(m - 1 - p)])) {
+        throw GeometryError(GeometryErrorKind::invalid_knots,
+                            "restricted: the curve is periodic or not clamped");
+    }
+    if (!(r.lo < r.hi) || r.lo < domain_.lo - tol.parametric() ||
+        r.hi > domain_.hi + tol.parametric()) {
+        throw GeometryError(GeometryErrorKind::invalid_parameter,
+                            "restricted: the range is not a part of the domain");
+    }
+    const BSplineCurve b = insert_knot(r.lo, p, tol).insert_knot(r.hi, p, tol);
+    const std::vector<double>& kn = b.knots_;
+    const auto nk = static_cast<int>(kn.size());
+    // After the insertions r.lo ends a run of at least p equal knots and r.hi starts one
+    // (insert_knot snapped either to a knot within tolerance): the piece between them is
+    // shaped by the poles from the last lo knot - p to the first hi knot - 1.
+    int last_lo = 0, first_hi = nk - 1;
+    for (int i = 0; i < nk; ++i) {
+        if (tol.same_parameter(kn[static_cast<std::size_t>(i)], r.lo)) {
+            last_lo = i;
+        }
+    }
+    for (int i = nk - 1; i >= 0; --i) {
+        if (tol.same_parameter(kn[static_cast<std::size_t>(i)], r.hi)) {
+            first_hi = i;
+        }
+    }
+    const double lo = kn[static_cast<std::size_t>(last_lo)];
+    const double hi = kn[static_cast<std::size_t>(first_hi)];
+    std::vector<double> knots = {lo};
+    knots.insert(knots.end(), kn.begin() + (last_lo - p + 1), kn.begin() + (first_hi + p));
+    knots.push_back(hi);
+    std::vector<Point3> poles(b.poles_.begin() + (last_lo - p), b.poles_.begin() + first_hi);
+    std::vector<double> weights;
+    if (b.is_rational()) {
+        weights.assign(b.weights_.begin() + (last_lo - p), b.weights_.begin() + first_hi);
+    }
+    return BSplineCurve(p, std::move(knots), std::move(poles), std::move(weights));
+}
+
 BSplineCurve BSplineCurve::transformed(const Transform& t) const {
     std::vector<Point3> poles(poles_.size());
     for (std::size_t i = 0; i < poles_.size(); ++i) {

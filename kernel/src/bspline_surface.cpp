@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
+#include "brepscope/kernel/bspline_curve.hpp"
 #include "brepscope/kernel/geometry_error.hpp"
 #include "brepscope/kernel/knot_vector.hpp"
 #include "surface_normal.hpp"
@@ -232,6 +234,69 @@ Singularities BSplineSurface::singularities(const Tolerance& tol) const {
         }
     }
     return out;
+}
+
+BSplineSurface BSplineSurface::restricted(Interval u, Interval v, const Tolerance& tol) const {
+    if (u_periodic_ || v_periodic_) {
+        throw GeometryError(GeometryErrorKind::invalid_knots, "restricted: a periodic surface");
+    }
+    // Along u, column by column (each column a curve in u), then along v, row by row.
+    std::vector<double> uk = u_knots_;
+    int nu = nu_;
+    std::vector<Point3> poles = poles_;
+    std::vector<double> weights = weights_;
+    const auto column = [&](const std::vector<Point3>& ps, const std::vector<double>& ws, int count,
+                            int stride, int j) {
+        std::vector<Point3> cp(static_cast<std::size_t>(count));
+        std::vector<double> cw;
+        for (int i = 0; i < count; ++i) {
+            cp[static_cast<std::size_t>(i)] = ps[static_cast<std::size_t>(i * stride + j)];
+            if (!ws.empty()) {
+                cw.push_back(ws[static_cast<std::size_t>(i * stride + j)]);
+            }
+        }
+        return std::pair(cp, cw);
+    };
+    {
+        std::vector<Point3> np;
+        std::vector<double> nw;
+        std::vector<BSplineCurve> cols;
+        for (int j = 0; j < nv_; ++j) {
+            auto [cp, cw] = column(poles, weights, nu, nv_, j);
+            cols.push_back(BSplineCurve(p_, uk, std::move(cp), std::move(cw)).restricted(u, tol));
+        }
+        nu = static_cast<int>(cols.front().poles().size());
+        for (int i = 0; i < nu; ++i) {
+            for (int j = 0; j < nv_; ++j) {
+                const auto& c = cols[static_cast<std::size_t>(j)];
+                np.push_back(c.poles()[static_cast<std::size_t>(i)]);
+                if (c.is_rational()) {
+                    nw.push_back(c.weights()[static_cast<std::size_t>(i)]);
+                }
+            }
+        }
+        uk = cols.front().knots();
+        poles = std::move(np);
+        weights = std::move(nw);
+    }
+    std::vector<BSplineCurve> rows;
+    for (int i = 0; i < nu; ++i) {
+        std::vector<Point3> rp(poles.begin() + i * nv_, poles.begin() + (i + 1) * nv_);
+        std::vector<double> rw;
+        if (!weights.empty()) {
+            rw.assign(weights.begin() + i * nv_, weights.begin() + (i + 1) * nv_);
+        }
+        rows.push_back(BSplineCurve(q_, v_knots_, std::move(rp), std::move(rw)).restricted(v, tol));
+    }
+    const int nv = static_cast<int>(rows.front().poles().size());
+    std::vector<Point3> np;
+    std::vector<double> nw;
+    for (const BSplineCurve& r : rows) {
+        np.insert(np.end(), r.poles().begin(), r.poles().end());
+        nw.insert(nw.end(), r.weights().begin(), r.weights().end());
+    }
+    return BSplineSurface(p_, q_, std::move(uk), rows.front().knots(), nu, nv, std::move(np),
+                          std::move(nw));
 }
 
 BSplineSurface BSplineSurface::transformed(const Transform& t) const {

@@ -32,6 +32,43 @@ bool is_v_periodic(const Surface& s) {
     return std::visit([](const auto& k) { return k.is_v_periodic(); }, s);
 }
 
+namespace {
+
+// Points compared along the two boundary iso-lines: a B-spline's rows either coincide or
+// differ by far more than the tolerance, so a handful of samples decides.
+constexpr int kClosureSamples = 9;
+
+bool closes(const Surface& s, int dir, const Tolerance& tol) {
+    if (dir == 0 ? is_u_periodic(s) : is_v_periodic(s)) {
+        return false;
+    }
+    const SurfaceDomain d = domain(s);
+    const Interval& a = dir == 0 ? d.u : d.v;
+    const Interval& b = dir == 0 ? d.v : d.u;
+    if (!a.is_bounded() || !b.is_bounded() || !(a.length() > 0.0)) {
+        return false;
+    }
+    for (int i = 0; i < kClosureSamples; ++i) {
+        const double t = b.lo + b.length() * i / (kClosureSamples - 1);
+        const Point3 p = dir == 0 ? point(s, a.lo, t) : point(s, t, a.lo);
+        const Point3 q = dir == 0 ? point(s, a.hi, t) : point(s, t, a.hi);
+        if (!tol.same_point(p, q)) {
+            return false;
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
+bool closes_in_u(const Surface& s, const Tolerance& tol) {
+    return closes(s, 0, tol);
+}
+
+bool closes_in_v(const Surface& s, const Tolerance& tol) {
+    return closes(s, 1, tol);
+}
+
 double u_period(const Surface& s) {
     return std::visit([](const auto& k) { return k.u_period(); }, s);
 }

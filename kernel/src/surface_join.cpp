@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "brepscope/kernel/knot_vector.hpp"
 #include "brepscope/kernel/same_geometry.hpp"
 
@@ -83,45 +85,98 @@ struct Grid {
     }
 };
 
-// Pole row i = 0 (first) or nu - 1 (last) of a grid.
-bool same_row(const Grid& a, int ia, const Grid& b, int ib, const Tolerance& tol, double& ratio) {
+// Pole row i = 0 (first) or nu - 1 (last) of a grid. The weights may differ from one
+// common ratio by `weight_slack` (relative): pieces fitted apart match to round-off of
+// their fits, not of the arithmetic; the joined surface is checked against both pieces.
+bool same_row(const Grid& a, int ia, const Grid& b, int ib, const Tolerance& tol,
+              double weight_slack, double& ratio) {
     ratio = b.w[b.at(ib, 0)] / a.w[a.at(ia, 0)];
     for (int j = 0; j < a.nv; ++j) {
+        const double wa = a.w[a.at(ia, j)] * ratio, wb = b.w[b.at(ib, j)];
         if (!tol.same_point(a.poles[a.at(ia, j)], b.poles[b.at(ib, j)]) ||
-            !same_weight(a.w[a.at(ia, j)] * ratio, b.w[b.at(ib, j)], tol)) {
+            !(same_weight(wa, wb, tol) ||
+              std::abs(wa - wb) <= weight_slack * std::max(std::abs(wa), std::abs(wb)))) {
             return false;
         }
     }
     return true;
 }
 
-// The curvature vector of the u iso-curve at a point: (Suu - (Suu.t) t) / |Su|^2.
-Vector3 crossing_curvature(const SurfaceDerivatives& d) {
-    const double s2 = d.du.squaredNorm();
-    const Vector3 t = d.du / std::sqrt(s2);
-    return (d.duu - d.duu.dot(t) * t) / s2;
+// Whether `joined`, from parameter u = start on, reproduces `piece` (its u shifted to start
+// there, its v range mapped onto the joined one) within the linear tolerance, at a grid of
+// samples.
+bool reproduces(const BSplineSurface& joined, double start, const BSplineSurface& piece,
+                const Tolerance& tol) {
+    const SurfaceDomain d = piece.domain();
+    for (int i = 0; i <= kSideSamples; ++i) {
+        const double u = d.u.lo + d.u.length() * i / kSideSamples;
+        for (int j = 0; j <= kSideSamples; ++j) {
+            const double v = d.v.lo + d.v.length() * j / kSideSamples;
+            const double jv =
+                joined.domain().v.lo + (v - d.v.lo) / d.v.length() * joined.domain().v.length();
+            if (!tol.same_point(joined.point(start + (u - d.u.lo), jv), piece.point(u, v))) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
+// The normal curvature of the surface along u at a point: Suu.n / |Su|^2. It is the
+// surface's own (the geodesic part of the u iso-curve's bending depends on how each piece
+// happens to be parametrised; two pieces fitted apart bend their iso-curves differently).
+double crossing_curvature(const SurfaceDerivatives& d) {
+    const Vector3 n = d.du.cross(d.dv);
+    const double nn = n.norm();
+    return nn > 0.0 ? d.duu.dot(n / nn) / d.du.squaredNorm() : 0.0;
+}
+
+// The diagonal of the box of both pole grids: no piece reaches further from the shared side.
+double reach(const BSplineSurface& a, const BSplineSurface& b) {
+    Eigen::AlignedBox3d box;
+    for (const BSplineSurface* s : {&a, &b}) {
+        for (const Point3& p : s->poles()) {
+            box.extend(p);
+        }
+    }
+    return box.diagonal().norm();
 }
 
 // a joined after b's turn: a's last row is b's first, both running along v the same way.
-bool smooth_across(const BSplineSurface& a, const BSplineSurface& b, const Tolerance& tol) {
+// Across the side the two may differ by what the model's tolerance cannot tell apart: a
+// kink of angle t bends the far piece away from a's continuation by at most t L over the
+// pieces' reach L, a jump k of crossing curvature by k L^2 / 2; writers that fit each piece
+// on its own leave kinks of 1e-4 rad. A fillet against a plane jumps by all its curvature.
+// Only the part `along` of the side (in a's v, which b shares after its move) is sampled.
+bool smooth_across(const BSplineSurface& a, const BSplineSurface& b, const Tolerance& tol,
+                   Interval along) {
     const Interval av = a.domain().v, bv = b.domain().v;
+    const Interval at{std::max(av.lo, along.lo), std::min(av.hi, along.hi)};
+    if (!(at.lo <= at.hi)) {
+        return false;
+    }
     const double au = a.domain().u.hi, bu = b.domain().u.lo;
+    const double l = reach(a, b);
     for (int k = 0; k <= kSideSamples; ++k) {
         const double f = static_cast<double>(k) / kSideSamples;
-        const SurfaceDerivatives da = a.derivatives(au, av.lo + f * av.length());
-        const SurfaceDerivatives db = b.derivatives(bu, bv.lo + f * bv.length());
+        const double v = at.lo + f * at.length();
+        const SurfaceDerivatives da = a.derivatives(au, v);
+        const SurfaceDerivatives db =
+            b.derivatives(bu, bv.lo + (v - av.lo) / av.length() * bv.length());
         // (A side where the crossing derivative vanishes, a collapsed row, is not joined.)
-        if (!tol.same_point(da.point, db.point) || !(da.du.norm() > 0.0) ||
-            !(db.du.norm() > 0.0)) {
+        if (!tol.same_point(da.point, db.point) || !(da.du.norm() > 0.0) || !(db.du.norm() > 0.0)) {
             return false;
         }
         // The crossing iso-curves go on in the same direction: one tangent plane, no crease.
-        if (!tol.same_direction(da.du.normalized(), db.du.normalized())) {
+        const Vector3 ta = da.du.normalized(), tb = db.du.normalized();
+        if (!tol.same_direction(ta, tb) && !((ta - tb).norm() * l <= tol.linear())) {
             return false;
         }
-        const Vector3 ka = crossing_curvature(da), kb = crossing_curvature(db);
-        const double scale = std::max(ka.norm(), kb.norm());
-        if (!((ka - kb).norm() <= kCurvatureAgreement * scale + kFlatCurvature)) {
+        const double ka = crossing_curvature(da), kb = crossing_curvature(db);
+        const double scale = std::max(std::abs(ka), std::abs(kb));
+        const double jump = std::abs(ka - kb);
+        if (!(jump <= kCurvatureAgreement * scale + kFlatCurvature) &&
+            !(0.5 * jump * l * l <= tol.linear())) {
             return false;
         }
     }
@@ -131,11 +186,13 @@ bool smooth_across(const BSplineSurface& a, const BSplineSurface& b, const Toler
 }  // namespace
 
 std::optional<BSplineSurface> join_surfaces(const BSplineSurface& a, const BSplineSurface& b,
-                                            const Tolerance& tol) {
+                                            const Tolerance& tol,
+                                            const std::optional<SurfaceDomain>& near) {
     if (a.is_u_periodic() || a.is_v_periodic() || b.is_u_periodic() || b.is_v_periodic()) {
         return std::nullopt;
     }
     const bool rational = a.is_rational() || b.is_rational();
+    const double weight_slack = tol.linear() / std::max(reach(a, b), tol.linear());
     // Bring a's shared side to its last u row (turning a's copy), try each of b's four
     // sides as b's first u row, either way along; then undo a's turn on the result.
     for (int a_side = 0; a_side < 4; ++a_side) {
@@ -169,7 +226,7 @@ std::optional<BSplineSurface> join_surfaces(const BSplineSurface& a, const BSpli
                     first.reverse_u();  // b now ends where a starts
                 }
                 double ratio = 1.0;
-                if (!same_row(first, first.nu - 1, second, 0, tol, ratio)) {
+                if (!same_row(first, first.nu - 1, second, 0, tol, weight_slack, ratio)) {
                     continue;
                 }
                 // b takes a's v knots, and a u range laid against a's.
@@ -195,7 +252,12 @@ std::optional<BSplineSurface> join_surfaces(const BSplineSurface& a, const BSpli
                     }
                 }
                 const BSplineSurface sa = first.surface(true), sb = second.surface(true);
-                if (!smooth_across(sa, sb, tol)) {
+                // The part of the side to test, in a's parameter along it.
+                Interval along = a_turned ? a.domain().u : a.domain().v;
+                if (near) {
+                    along = a_turned ? near->u : near->v;
+                }
+                if (!smooth_across(sa, sb, tol, along)) {
                     continue;
                 }
                 Grid joined = first;
@@ -209,6 +271,13 @@ std::optional<BSplineSurface> join_surfaces(const BSplineSurface& a, const BSpli
                         joined.poles.push_back(second.poles[second.at(i, j)]);
                         joined.w.push_back(second.w[second.at(i, j)]);
                     }
+                }
+                // Both pieces as they were given, before b's turn and shift: compared in the
+                // joined grid's own orientation.
+                const BSplineSurface js = joined.surface(rational);
+                if (!reproduces(js, js.domain().u.lo, first.surface(rational), tol) ||
+                    !reproduces(js, first.u.back(), second.surface(rational), tol)) {
+                    continue;
                 }
                 if (a_turned) {
                     joined.transpose();

@@ -32,14 +32,19 @@ void check_against(const fixtures::Fixture& f, const topology::Model& model,
     auto file_id = [&](topology::FaceId vf) {
         return r.view->face_origins.at(vf.index()).front().index();
     };
+    // A class holds for every file face a maximal face stands for.
+    auto add_file_ids = [&](std::vector<std::size_t>& to, topology::FaceId vf) {
+        for (const topology::FaceId origin : r.view->face_origins.at(vf.index()))
+            to.push_back(origin.index());
+    };
     std::vector<std::size_t> axi, pseudo, non;
     for (const FaceSymmetry& fs : s.faces) {
         if (fs.face_class == FaceClass::axisymmetric)
-            axi.push_back(file_id(fs.face));
+            add_file_ids(axi, fs.face);
         else if (fs.face_class == FaceClass::pseudo_axisymmetric)
-            pseudo.push_back(file_id(fs.face));
+            add_file_ids(pseudo, fs.face);
         else if (fs.face_class == FaceClass::non_axisymmetric)
-            non.push_back(file_id(fs.face));
+            add_file_ids(non, fs.face);
     }
     for (auto* v : {&axi, &pseudo, &non})
         std::sort(v->begin(), v->end());

@@ -75,6 +75,49 @@ TEST_CASE("knot insertion leaves the curve unchanged", "[nurbs]") {
     }
 }
 
+TEST_CASE("a B-spline restricted to part of its domain is the same curve or surface there",
+          "[nurbs]") {
+    const Tolerance tol;
+    for (bool rational : {false, true}) {
+        for (int degree : {1, 2, 3, 5}) {
+            INFO("degree " << degree << (rational ? " rational" : ""));
+            const BSplineCurve c = testing::wavy_bspline(degree, degree + 6, rational);
+            const double existing = c.knots()[static_cast<std::size_t>(degree + 2)];
+            for (const Interval r : {Interval{0.2137, 0.8123}, Interval{0.0, 0.5},
+                                     Interval{existing, 1.0}, Interval{0.0, 1.0}}) {
+                INFO("range " << r.lo << " .. " << r.hi);
+                const BSplineCurve piece = c.restricted(r, tol);
+                CHECK(piece.range().lo == r.lo);
+                CHECK(piece.range().hi == r.hi);
+                // Clamped at both ends: the end poles are the end points.
+                CHECK((piece.poles().front() - c.point(r.lo)).norm() <= 1e-12);
+                CHECK((piece.poles().back() - c.point(r.hi)).norm() <= 1e-12);
+                for (int i = 0; i <= 200; ++i) {
+                    const double t = r.lo + r.length() * i / 200.0;
+                    CHECK((piece.point(t) - c.point(t)).norm() <= 1e-12);
+                }
+            }
+        }
+    }
+    const BSplineSurface s = testing::wavy_bspline_surface(3, 7, true);
+    const BSplineSurface piece = s.restricted({0.1, 0.7}, {0.35, 1.0}, tol);
+    CHECK(piece.domain().u.lo == 0.1);
+    CHECK(piece.domain().v.lo == 0.35);
+    CHECK(piece.u_count() * piece.v_count() == static_cast<int>(piece.poles().size()));
+    for (int i = 0; i <= 20; ++i) {
+        for (int j = 0; j <= 20; ++j) {
+            const double u = 0.1 + 0.6 * i / 20.0, v = 0.35 + 0.65 * j / 20.0;
+            CHECK((piece.point(u, v) - s.point(u, v)).norm() <= 1e-12);
+        }
+    }
+    // A periodic curve, and a range outside the domain, are refused.
+    CHECK_THROWS_AS(BSplineCurve::periodic_uniform(
+                        3, {Point3(0, 0, 0), Point3(1, 0, 0), Point3(1, 1, 0), Point3(0, 1, 0)})
+                        .restricted({0.1, 0.2}, tol),
+                    GeometryError);
+    CHECK_THROWS_AS(testing::wavy_bspline(3, 9, false).restricted({0.5, 1.5}, tol), GeometryError);
+}
+
 TEST_CASE("a bicubic B-spline surface reproduces a bilinear patch exactly", "[nurbs][surfaces]") {
     const Point3 p00(0, 0, 0), p10(4, 0.5, 1), p01(-0.5, 3, 0.2), p11(4.5, 3.5, -2);
     auto bilinear = [&](double u, double v) {

@@ -27,8 +27,8 @@ double worst_distance(const Surface& to, const BSplineSurface& piece, const Tole
     const SurfaceDomain d = piece.domain();
     for (int i = 0; i <= 10; ++i) {
         for (int j = 0; j <= 10; ++j) {
-            const Point3 p = piece.point(d.u.lo + d.u.length() * i / 10.0,
-                                         d.v.lo + d.v.length() * j / 10.0);
+            const Point3 p =
+                piece.point(d.u.lo + d.u.length() * i / 10.0, d.v.lo + d.v.length() * j / 10.0);
             worst = std::max(worst, project(to, p, tol).distance);
         }
     }
@@ -51,8 +51,8 @@ TEST_CASE("join_surfaces puts two pieces of one cylinder back together", "[nurbs
         const SurfaceDomain d = j->domain();
         for (int i = 0; i <= 20; ++i) {
             for (int k = 0; k <= 4; ++k) {
-                const Point3 p = j->point(d.u.lo + d.u.length() * i / 20.0,
-                                          d.v.lo + d.v.length() * k / 4.0);
+                const Point3 p =
+                    j->point(d.u.lo + d.u.length() * i / 20.0, d.v.lo + d.v.length() * k / 4.0);
                 CHECK(std::abs(std::hypot(p.x(), p.y()) - 10.0) <= 1e-12);
             }
         }
@@ -92,14 +92,37 @@ TEST_CASE("join_surfaces keeps tangent but different surfaces apart", "[nurbs][j
     const BSplineSurface b = ruled_surface(low, high, tol);
     CHECK_FALSE(join_surfaces(a, b, tol));
     // A crease: the next piece of cylinder turned about the shared line.
-    const BSplineSurface c = cylinder_piece(10.0, 0.0, kPi / 4, 5.0, tol)
-                                 .transformed(Eigen::Translation3d(10, 0, 0) *
-                                              Eigen::AngleAxisd(0.5, Vector3::UnitZ()) *
-                                              Eigen::Translation3d(-10, 0, 0));
+    const BSplineSurface c =
+        cylinder_piece(10.0, 0.0, kPi / 4, 5.0, tol)
+            .transformed(Eigen::Translation3d(10, 0, 0) * Eigen::AngleAxisd(0.5, Vector3::UnitZ()) *
+                         Eigen::Translation3d(-10, 0, 0));
     CHECK_FALSE(join_surfaces(a, c, tol));
     // Pieces that do not share a whole side.
     const BSplineSurface d = cylinder_piece(10.0, 0.0, kPi / 4, 2.5, tol);
     CHECK_FALSE(join_surfaces(a, d, tol));
     // The genuine continuation joins.
     CHECK(join_surfaces(a, cylinder_piece(10.0, 0.0, kPi / 4, 5.0, tol), tol));
+}
+
+TEST_CASE("join_surfaces joins pieces fitted apart by less than the tolerance can see",
+          "[nurbs][join]") {
+    // The next piece of cylinder turned about the shared line by a hair: writers that fit
+    // each face on its own leave such kinks. Over the pieces' reach (about 20) a kink of
+    // 1e-5 moves the far piece by 2e-4, under a linear tolerance of 1e-3; 1e-3 moves it by
+    // 0.02, which that tolerance sees.
+    const BSplineSurface a = cylinder_piece(10.0, -kPi / 2, 0.0, 5.0, Tolerance());
+    const auto turned = [](double angle) {
+        return cylinder_piece(10.0, 0.0, kPi / 4, 5.0, Tolerance())
+            .transformed(Eigen::Translation3d(10, 0, 0) *
+                         Eigen::AngleAxisd(angle, Vector3::UnitZ()) *
+                         Eigen::Translation3d(-10, 0, 0));
+    };
+    const Tolerance coarse(1e-3, 1e-9, 1e-9);
+    const auto j = join_surfaces(a, turned(1e-5), coarse);
+    REQUIRE(j);
+    CHECK(worst_distance(Surface(*j), a, Tolerance()) <= 1e-9);
+    CHECK(worst_distance(Surface(*j), turned(1e-5), Tolerance()) <= 1e-9);
+    CHECK_FALSE(join_surfaces(a, turned(1e-3), coarse));
+    // The default tolerance (1e-6) sees the hair's kink too.
+    CHECK_FALSE(join_surfaces(a, turned(1e-5), Tolerance()));
 }

@@ -3,6 +3,7 @@
 #include <random>
 
 #include "brepscope/kernel/nurbs_construction.hpp"
+#include "brepscope/kernel/surface_projection.hpp"
 
 #include "support.hpp"
 
@@ -319,9 +320,12 @@ TEST_CASE("maximal view: two B-spline pieces of one cylinder become one face",
           "[topology][maximal]") {
     // A sheet: the cylinder of radius 10 from 0 to 144 degrees, z in [0, 5], written as two
     // faces on two NURBS patches cut at 60 degrees (exact circle arcs ruled up).
-    const double r = 10.0, h = 5.0, a0 = 0.0, am = std::numbers::pi / 3, a1 = 0.8 * std::numbers::pi;
+    const double r = 10.0, h = 5.0, a0 = 0.0, am = std::numbers::pi / 3,
+                 a1 = 0.8 * std::numbers::pi;
     auto at = [&](double a, double z) { return Point3(r * std::cos(a), r * std::sin(a), z); };
-    auto level = [&](double z) { return Frame(Point3(0, 0, z), Vector3::UnitZ(), Vector3::UnitX()); };
+    auto level = [&](double z) {
+        return Frame(Point3(0, 0, z), Vector3::UnitZ(), Vector3::UnitX());
+    };
     Model m;
     const ShellId sh = m.add_shell(SolidId(), false);
     const VertexId b0 = m.add_vertex(at(a0, 0)), bm = m.add_vertex(at(am, 0)),
@@ -362,4 +366,62 @@ TEST_CASE("maximal view: two B-spline pieces of one cylinder become one face",
     CHECK(v.face_map[f1.index()] == v.face_map[f2.index()]);
     CHECK(v.face_origins[v.face_map[f1.index()].index()] == std::vector<FaceId>{f1, f2});
     CHECK(*face_area(v.model, v.face_map[f1.index()], kTol) == Approx(area).epsilon(1e-9));
+}
+
+TEST_CASE("maximal view: a band written as two halves on overlapping patches is one band",
+          "[topology][maximal]") {
+    // The side of a cylinder of radius 10, z in [0, 5], as two faces each on its own NURBS
+    // patch that runs 10 degrees past the cuts at 0 and 180 degrees (pole rows that do not
+    // meet), bounded by NURBS half circles: one band once merged.
+    const double r = 10.0, h = 5.0, pi = std::numbers::pi, margin = pi / 18;
+    auto level = [&](double z) {
+        return Frame(Point3(0, 0, z), Vector3::UnitZ(), Vector3::UnitX());
+    };
+    Model m;
+    const ShellId sh = m.add_shell(SolidId(), false);
+    const VertexId b0 = m.add_vertex(Point3(r, 0, 0)), b1 = m.add_vertex(Point3(-r, 0, 0)),
+                   t0 = m.add_vertex(Point3(r, 0, h)), t1 = m.add_vertex(Point3(-r, 0, h));
+    auto arc = [&](VertexId s, VertexId e, double z, double from, double to) {
+        return m.add_edge(s, e, m.add_curve(nurbs_arc(level(z), r, from, to, kTol)), {0.0, 1.0});
+    };
+    const EdgeId low0 = arc(b0, b1, 0, 0, pi), low1 = arc(b1, b0, 0, pi, 2 * pi);
+    const EdgeId high0 = arc(t0, t1, h, 0, pi), high1 = arc(t1, t0, h, pi, 2 * pi);
+    const EdgeId up0 = add_line_edge(m, b0, t0), up1 = add_line_edge(m, b1, t1);
+    auto patch = [&](double from, double to) {
+        return m.add_surface(ruled_surface(nurbs_arc(level(0), r, from, to, kTol),
+                                           nurbs_arc(level(h), r, from, to, kTol), kTol));
+    };
+    const LoopSpec l0{{{low0, true, {}}, {up1, true, {}}, {high0, false, {}}, {up0, false, {}}},
+                      true};
+    const LoopSpec l1{{{low1, true, {}}, {up0, true, {}}, {high1, false, {}}, {up1, false, {}}},
+                      true};
+    const FaceId f0 = add_face_from_loops(m, sh, patch(-margin, pi + margin), true,
+                                          std::span<const LoopSpec>(&l0, 1), kTol);
+    const FaceId f1 = add_face_from_loops(m, sh, patch(pi - margin, 2 * pi + margin), true,
+                                          std::span<const LoopSpec>(&l1, 1), kTol);
+    REQUIRE_VALID(m, kTol);
+
+    const MaximalView v = maximal_view(m, kTol);
+    REQUIRE_VALID(v.model, kTol);
+    const TopologyCounts c = counts(v.model);
+    CHECK(c.faces == 1);
+    // The cuts are gone; the sheet's free boundary keeps its half circles (two edges of one
+    // face on different curves may be a corner of a free boundary; between two faces, as in
+    // the cylinder_nurbs_halves fixture, they join into one closed edge).
+    CHECK(c.model_edges == 4);
+    CHECK(c.vertices == 4);
+    CHECK(c.loops == 2);
+    CHECK_FALSE(v.edge_map[up0.index()].valid());
+    CHECK_FALSE(v.edge_map[up1.index()].valid());
+    const FaceId band = v.face_map[f0.index()];
+    CHECK(v.face_map[f1.index()] == band);
+    // The band's surface holds both halves: points of each lie on it.
+    const Surface& s = v.model.face_surface(band);
+    REQUIRE(std::holds_alternative<BSplineSurface>(s));
+    for (int k = 0; k <= 36; ++k) {
+        const double a = 2 * pi * k / 36;
+        for (const double z : {0.0, 2.5, 5.0}) {
+            CHECK(project(s, Point3(r * std::cos(a), r * std::sin(a), z), kTol).distance <= 1e-9);
+        }
+    }
 }

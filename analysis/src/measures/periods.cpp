@@ -6,28 +6,6 @@ namespace brepscope::analysis::measures::detail {
 
 namespace {
 
-// Points compared along the two boundary iso-lines when deciding whether a direction closes:
-// a B-spline's rows either coincide or differ by far more than the tolerance, so a handful
-// of samples decides.
-constexpr int kClosureSamples = 9;
-
-bool closes(const Surface& s, const SurfaceDomain& d, int dir, const Tolerance& tol) {
-    const Interval& a = dir == 0 ? d.u : d.v;
-    const Interval& b = dir == 0 ? d.v : d.u;
-    if (!a.is_bounded() || !b.is_bounded() || !(a.length() > 0.0)) {
-        return false;
-    }
-    for (int i = 0; i < kClosureSamples; ++i) {
-        const double t = b.lo + b.length() * i / (kClosureSamples - 1);
-        const Point3 p = dir == 0 ? point(s, a.lo, t) : point(s, t, a.lo);
-        const Point3 q = dir == 0 ? point(s, a.hi, t) : point(s, t, a.hi);
-        if (!tol.same_point(p, q)) {
-            return false;
-        }
-    }
-    return true;
-}
-
 double wrap_into(double t, double lo, double period) {
     double w = std::fmod(t - lo, period);
     if (w < 0.0) {
@@ -45,13 +23,13 @@ Periods periods(const Surface& s, const Tolerance& tol) {
     p.v_lo = d.v.lo;
     if (is_u_periodic(s)) {
         p.u = u_period(s);
-    } else if (closes(s, d, 0, tol)) {
+    } else if (closes_in_u(s, tol)) {
         p.u = d.u.length();
         p.u_wraps = true;
     }
     if (is_v_periodic(s)) {
         p.v = v_period(s);
-    } else if (closes(s, d, 1, tol)) {
+    } else if (closes_in_v(s, tol)) {
         p.v = d.v.length();
         p.v_wraps = true;
     }

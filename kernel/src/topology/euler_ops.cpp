@@ -514,11 +514,21 @@ EdgeId Model::merge_edges(VertexId v, const Tolerance& tol) {
     const double s = t_v > t_a ? 1.0 : -1.0;
     double t_c = 0.0;
     if (far_c == far_a) {
-        if (!is_periodic(c1)) {
-            fail("merge_edges: the merged edge would close on a non-periodic curve",
-                 {ref(v), ref(e1)});
+        if (is_periodic(c1)) {
+            t_c = t_a + s * period(c1);
+        } else {
+            // A closed curve that is not periodic (a B-spline whose ends meet, as writers
+            // give whole intersection loops): the edge runs on to the curve's end, which
+            // must be the far vertex.
+            const Interval whole = range(c1);
+            t_c = s > 0.0 ? whole.hi : whole.lo;
+            if (!((t_c - t_v) * s > 0.0) ||
+                !((point(c1, t_c) - vertices_[far_a.index()].point).norm() <=
+                  tolerance_at(*this, far_a, tol))) {
+                fail("merge_edges: the merged edge would close on a non-periodic curve",
+                     {ref(v), ref(e1)});
+            }
         }
-        t_c = t_a + s * period(c1);
     } else {
         const CurveProjection pr = project(c1, vertices_[far_c.index()].point, tol);
         if (!(pr.distance <= tolerance_at(*this, far_c, tol))) {

@@ -1,8 +1,12 @@
 #include "brepscope/kernel/topology/maximal_view.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
+#include <vector>
 
 #include "brepscope/kernel/curve_join.hpp"
+#include "brepscope/kernel/geometry_error.hpp"
 #include "brepscope/kernel/surface_join.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/geometry_match.hpp"
@@ -23,17 +27,141 @@ std::optional<Vector3> face_normal_at(const Model& m, FaceId f, const Point3& p,
     return n;
 }
 
-// Two B-spline faces on pieces of one surface (cut along a knot line, or trimmed apart):
-// the surface holding both, with the parametrisation of the face that survives a merge
-// (the smaller id, see Model::merge_faces) kept over its part.
-std::optional<BSplineSurface> joined_pieces(const Model& m, FaceId f, FaceId g,
+// Points along an edge at which its image on a surface is read.
+constexpr int kEdgeSamples = 6;
+
+// The (u, v) of points along edge e on surface s.
+std::vector<Point2> edge_image(const Model& m, EdgeId e, const Surface& s, const Tolerance& tol) {
+    const Edge& ed = m.edge(e);
+    std::vector<Point2> out;
+    if (!ed.curve.valid()) {
+        return out;
+    }
+    for (int k = 0; k <= kEdgeSamples; ++k) {
+        const double t = ed.range.lo + ed.range.length() * k / kEdgeSamples;
+        const SurfaceProjection pr = project(s, point(m.curve(ed.curve), t), tol);
+        out.emplace_back(pr.u, pr.v);
+    }
+    return out;
+}
+
+// Writers often give each piece of a split surface its own patch, extended a little
+// beyond the face (a knot span past the cut): the pieces then overlap and their sides do
+// not meet pole for pole. The face's own piece is the patch cut where the face ends along
+// the direction that crosses the shared edge `e`: at the iso-parameter lines that edges of
+// the face run along, on the side all of the face's boundary lies. Only such lines are
+// cut at, so no part of the face is cut off.
+std::optional<BSplineSurface> face_piece(const Model& m, FaceId f, EdgeId e,
+                                         const BSplineSurface& s, const Tolerance& tol) {
+    const Surface surface = s;
+    const std::vector<Point2> shared = edge_image(m, e, surface, tol);
+    if (shared.empty()) {
+        return std::nullopt;
+    }
+    // An edge runs along an iso-line of direction d when its parameter d moves less than
+    // the linear tolerance allows there (tol.linear over the surface's speed along d).
+    struct Iso {
+        double value, slack;
+    };
+    const auto iso_line = [&](const std::vector<Point2>& img, int d) -> std::optional<Iso> {
+        double lo = img.front()[d], hi = lo;
+        for (const Point2& q : img) {
+            lo = std::min(lo, q[d]);
+            hi = std::max(hi, q[d]);
+        }
+        const Point2& mid = img[img.size() / 2];
+        const SurfaceDerivatives dv = s.derivatives(mid.x(), mid.y());
+        const double speed = (d == 0 ? dv.du : dv.dv).norm();
+        if (!(speed > 0.0) || !((hi - lo) * speed <= tol.linear())) {
+            return std::nullopt;
+        }
+        return Iso{0.5 * (lo + hi), tol.linear() / speed};
+    };
+    int d = -1;
+    for (int k = 0; k < 2 && d < 0; ++k) {
+        if (iso_line(shared, k)) {
+            d = k;
+        }
+    }
+    if (d < 0) {
+        return std::nullopt;
+    }
+    const SurfaceDomain dom = s.domain();
+    const Interval full = d == 0 ? dom.u : dom.v;
+    double lo = full.hi, hi = full.lo;  // the face's boundary range along d
+    std::vector<Iso> cuts;
+    for (const EdgeId x : face_edges(m, f)) {
+        const std::vector<Point2> img = edge_image(m, x, surface, tol);
+        for (const Point2& q : img) {
+            lo = std::min(lo, q[d]);
+            hi = std::max(hi, q[d]);
+        }
+        if (const auto c = iso_line(img, d)) {
+            cuts.push_back(*c);
+        }
+    }
+    // A cut where the face reaches no further than the tolerance beyond the line; on a
+    // knot within that tolerance, if there is one (a cut a hair from a knot would leave a
+    // span too short to differentiate on).
+    const std::vector<double>& knots = d == 0 ? s.u_knots() : s.v_knots();
+    for (Iso& c : cuts) {
+        const double at = c.value;
+        double best = c.slack;
+        for (const double k : knots) {
+            if (std::abs(k - at) <= best) {
+                best = std::abs(k - at);
+                c.value = k;
+            }
+        }
+    }
+    Interval keep = full;
+    for (const Iso& c : cuts) {
+        if (c.value <= lo + c.slack && c.value > keep.lo + tol.parametric()) {
+            keep.lo = c.value;
+        }
+        if (c.value >= hi - c.slack && c.value < keep.hi - tol.parametric()) {
+            keep.hi = c.value;
+        }
+    }
+    if (!(keep.lo > full.lo) && !(keep.hi < full.hi)) {
+        return std::nullopt;  // nothing to cut away
+    }
+    try {
+        return d == 0 ? s.restricted(keep, dom.v, tol) : s.restricted(dom.u, keep, tol);
+    } catch (const GeometryError&) {
+        return std::nullopt;  // periodic or unclamped: left as it is
+    }
+}
+
+// Two B-spline faces on pieces of one surface (cut along a knot line, or trimmed apart),
+// sharing edge e: the surface holding both, with the parametrisation of the face that
+// survives a merge (the smaller id, see Model::merge_faces) kept over its part.
+std::optional<BSplineSurface> joined_pieces(const Model& m, FaceId f, FaceId g, EdgeId e,
                                             const Tolerance& tol) {
-    const auto* a = std::get_if<BSplineSurface>(&m.face_surface(std::min(f, g)));
-    const auto* b = std::get_if<BSplineSurface>(&m.face_surface(std::max(f, g)));
+    const FaceId keep = std::min(f, g), other = std::max(f, g);
+    const auto* a = std::get_if<BSplineSurface>(&m.face_surface(keep));
+    const auto* b = std::get_if<BSplineSurface>(&m.face_surface(other));
     if (a == nullptr || b == nullptr) {
         return std::nullopt;
     }
-    return join_surfaces(*a, *b, tol);
+    // Smoothness is tested where the faces meet: along the shared edge's image on a.
+    std::optional<SurfaceDomain> near;
+    for (const Point2& q : edge_image(m, e, m.face_surface(keep), tol)) {
+        if (!near) {
+            near = SurfaceDomain{{q.x(), q.x()}, {q.y(), q.y()}};
+        }
+        near->u = {std::min(near->u.lo, q.x()), std::max(near->u.hi, q.x())};
+        near->v = {std::min(near->v.lo, q.y()), std::max(near->v.hi, q.y())};
+    }
+    if (auto joined = join_surfaces(*a, *b, tol, near)) {
+        return joined;
+    }
+    const std::optional<BSplineSurface> pa = face_piece(m, keep, e, *a, tol);
+    const std::optional<BSplineSurface> pb = face_piece(m, other, e, *b, tol);
+    if (!pa && !pb) {
+        return std::nullopt;
+    }
+    return join_surfaces(pa ? *pa : *a, pb ? *pb : *b, tol, near);
 }
 
 bool mergeable_faces(const Model& m, EdgeId e, const Tolerance& tol) {
@@ -51,7 +179,7 @@ bool mergeable_faces(const Model& m, EdgeId e, const Tolerance& tol) {
     }
     const SurfaceId sf = m.face(f).surface, sg = m.face(g).surface;
     if (sf != sg && !same_underlying_surface(m.surface(sf), m.surface(sg), tol) &&
-        !joined_pieces(m, f, g, tol)) {
+        !joined_pieces(m, f, g, e, tol)) {
         return false;
     }
     const Point3 p = point(m.curve(ed.curve), 0.5 * (ed.range.lo + ed.range.hi));
@@ -181,7 +309,7 @@ MaximalView maximal_view(const Model& model, const Tolerance& tol) {
             const SurfaceId kept_surface = w.face(keep).surface;
             if (kept_surface != w.face(other).surface &&
                 !same_underlying_surface(w.surface(kept_surface), w.face_surface(other), tol)) {
-                if (auto joined = joined_pieces(w, keep, other, tol)) {
+                if (auto joined = joined_pieces(w, keep, other, e, tol)) {
                     w.raw(keep).surface = w.add_surface(std::move(*joined));
                 }
             }
@@ -235,8 +363,9 @@ MaximalView maximal_view(const Model& model, const Tolerance& tol) {
             }
             const Edge& ea = w.edge(j->a);
             const Edge& eb = w.edge(j->b);
-            const bool same_curve = ea.curve == eb.curve ||
-                                    same_underlying_curve(w.curve(ea.curve), w.curve(eb.curve), tol);
+            const bool same_curve =
+                ea.curve == eb.curve ||
+                same_underlying_curve(w.curve(ea.curve), w.curve(eb.curve), tol);
             // Between two faces the two edges are one intersection whatever their curves; on a
             // sheet's free boundary they may be two sides meeting at a corner.
             if (!same_curve && edge_faces(w, j->a).size() != 2) {

@@ -15,12 +15,13 @@ Transform rotation_about(const Axis& axis, double angle);
 
 /// Whether a surface is invariant under every rotation about `axis`: a cylinder, cone,
 /// torus or surface of revolution on that axis, a sphere centred on it, a plane normal to
-/// it, or an offset of one of these. B-spline surfaces are never classified so (their
-/// candidates for symmetry are cyclic matches, which compare their poles).
+/// it, or an offset of one of these; a B-spline surface whose iso-curves of one direction
+/// are all circles about the axis (sampled; rows on the axis allowed), as exporters write
+/// such surfaces as NURBS.
 bool is_axisymmetric(const Surface& s, const Axis& axis, const Tolerance& tol);
 
 /// Whether a curve is invariant under every rotation about `axis`: a circle centred on the
-/// axis in a plane normal to it, or the axis line itself.
+/// axis in a plane normal to it (also written as a NURBS arc), or the axis line itself.
 bool is_axisymmetric(const Curve& c, const Axis& axis, const Tolerance& tol);
 
 /// The rotations about an axis that carry one surface (or curve) onto another.

@@ -50,6 +50,12 @@ class BSplineCurve {
     /// degree.
     BSplineCurve insert_knot(double t, int times = 1, const Tolerance& tol = {}) const;
 
+    /// The same curve over the part `r` of its domain, clamped at both ends (knots raised
+    /// to full multiplicity at r's ends, the poles outside dropped); parameters keep their
+    /// values. Throws GeometryError for a periodic or unclamped curve or an `r` that is not
+    /// a non-empty part of the domain.
+    BSplineCurve restricted(Interval r, const Tolerance& tol = {}) const;
+
     BSplineCurve transformed(const Transform& t) const;
 
   private:

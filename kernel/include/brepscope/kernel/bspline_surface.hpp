@@ -52,6 +52,11 @@ class BSplineSurface {
     /// Boundary rows/columns of the pole grid whose poles coincide within tol.linear.
     Singularities singularities(const Tolerance& tol = {}) const;
 
+    /// The same surface over the rectangle u x v of its domain (BSplineCurve::restricted
+    /// along each direction: where writers extend a patch beyond the face it carries, the
+    /// face's own piece). Throws GeometryError for a periodic or unclamped direction.
+    BSplineSurface restricted(Interval u, Interval v, const Tolerance& tol = {}) const;
+
     BSplineSurface transformed(const Transform& t) const;
 
   private:

@@ -40,6 +40,12 @@ std::optional<Vector3> unit_normal(const Surface& s, double u, double v, const T
 SurfaceDomain domain(const Surface& s);
 bool is_u_periodic(const Surface& s);
 bool is_v_periodic(const Surface& s);
+/// Whether the surface meets itself across the ends of its u (v) domain without being
+/// periodic there: bounded in that direction, and its two boundary iso-lines the same
+/// curve within tol.linear (sampled), as a clamped B-spline written for a revolved or
+/// swept band is.
+bool closes_in_u(const Surface& s, const Tolerance& tol);
+bool closes_in_v(const Surface& s, const Tolerance& tol);
 double u_period(const Surface& s);
 double v_period(const Surface& s);
 Singularities singularities(const Surface& s, const Tolerance& tol = {});
