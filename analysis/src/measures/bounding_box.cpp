@@ -7,6 +7,7 @@
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "measure_face.hpp"
+#include "periods.hpp"
 
 namespace brepscope::analysis::measures {
 
@@ -163,7 +164,9 @@ Box3 detail::face_box_from(const Model& m, FaceId f, const FaceTriangulation& tr
         return box;
     }
     // The surface moved: points and derivatives turn with the motion (a rigid one).
-    const Surface& s = m.face_surface(f);
+    // The triangulation's (u, v) are unwrapped across a closing B-spline's seam: evaluated
+    // wrapped back into the domain, not extrapolated past it.
+    const detail::FaceSurface s(m.face_surface(f), tol);
     const auto place = [&](const Point3& p) { return moved ? Point3(*moved * p) : p; };
     const auto turn = [&](const Vector3& v) { return moved ? Vector3(moved->linear() * v) : v; };
     std::vector<Point2> starts;
@@ -177,7 +180,7 @@ Box3 detail::face_box_from(const Model& m, FaceId f, const FaceTriangulation& tr
     }
     std::vector<Point3> at(starts.size());
     for (std::size_t i = 0; i < starts.size(); ++i) {
-        at[i] = place(point(s, starts[i].x(), starts[i].y()));
+        at[i] = place(s.point(starts[i]));
         box.extend(at[i]);
     }
     std::vector<std::size_t> order(starts.size());
@@ -196,7 +199,7 @@ Box3 detail::face_box_from(const Model& m, FaceId f, const FaceTriangulation& tr
                 Point2 uv = starts[order[j]];
                 bool converged = false;
                 for (int it = 0; it < kNewtonSteps; ++it) {
-                    SurfaceDerivatives d = derivatives(s, uv.x(), uv.y());
+                    SurfaceDerivatives d = s.derivatives(uv);
                     d.du = turn(d.du);
                     d.dv = turn(d.dv);
                     d.duu = turn(d.duu);
@@ -217,7 +220,7 @@ Box3 detail::face_box_from(const Model& m, FaceId f, const FaceTriangulation& tr
                     }
                 }
                 if (converged && inside(tri.domain, uv)) {
-                    box.extend(place(point(s, uv.x(), uv.y())));
+                    box.extend(place(s.point(uv)));
                 }
             }
         }

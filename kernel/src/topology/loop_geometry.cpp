@@ -240,19 +240,21 @@ std::optional<UvLoop> uv_loop(const Model& m, LoopId l, const Tolerance& tol) {
         // unwrapped here: a loop that crosses its closing line jumps there by about the
         // domain's length, and its polygon is no image of the face.
         const SurfaceDomain dom = domain(s);
-        for (int dir = 0; dir < 2 && closed; ++dir) {
+        for (int dir = 0; dir < 2 && !out.across_closure; ++dir) {
             if (!(dir == 0 ? closes_in_u(s, tol) : closes_in_v(s, tol))) {
                 continue;
             }
             const double half = 0.5 * (dir == 0 ? dom.u : dom.v).length();
-            for (std::size_t i = 0; i < out.points.size() && closed; ++i) {
+            for (std::size_t i = 0; i < out.points.size(); ++i) {
                 const Point2& a = out.points[i];
                 const Point2& b = out.points[(i + 1) % out.points.size()];
                 if (std::abs(a[dir] - b[dir]) >= half) {
-                    closed = false;
+                    out.across_closure = true;
+                    break;
                 }
             }
         }
+        closed = closed && !out.across_closure;
         if (closed) {
             const Point3 pf = point(s, first.x(), first.y());
             const double slack = (point(s, last.x(), last.y()) - pf).norm() + tol.linear();

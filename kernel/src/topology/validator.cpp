@@ -632,7 +632,7 @@ class Checker {
                     usable = false;
                     continue;
                 }
-                if (!uv->through_pole) {
+                if (!uv->through_pole && !uv->across_closure) {
                     if (const auto x = first_self_intersection(uv->points, uv->closed)) {
                         auto piece_of = [&](std::size_t seg) {
                             const auto it = std::upper_bound(uv->piece_start.begin(),

@@ -32,6 +32,11 @@ struct UvLoop {
     /// edge there: its (u, v) image jumps along the singular line by an amount the loop
     /// does not say, so areas and orientations of this polygon mean nothing.
     bool through_pole = false;
+    /// The loop crosses the closing line of a surface that closes on itself without being
+    /// periodic (closes_in_u / closes_in_v: a B-spline band); its image is not unwrapped
+    /// there but jumps back by about the domain's length, so, as through a pole, areas,
+    /// orientations and crossings of this polygon mean nothing.
+    bool across_closure = false;
 };
 
 /// nullopt for a vertex loop or a loop whose links are broken.
