@@ -124,3 +124,32 @@ TEST_CASE("base metrics corpus: exports of one NIST part agree better on the max
         CHECK(3 * edges[1].width() <= edges[0].width());
     }
 }
+
+TEST_CASE("base metrics corpus: exports of the same part have the same maximal topology",
+          "[analysis][base][corpus]") {
+    // Exports that carry one geometry (area and volume agree to 1e-5; the other exports of
+    // these parts leave features out). ctc_02 rc writes each of six B-spline bands as two
+    // patches fitted apart, each running past the cut; ctc_04 rd splits periodic faces.
+    const auto dir = step_test::corpus_dir();
+    if (!dir) {
+        WARN("../shared/corpus/step is absent: same-part maximal topology test skipped");
+        return;
+    }
+    const std::vector<std::vector<std::string>> same_part = {
+        {"nist_ctc_02_asme1_ap203.stp", "nist_ctc_02_asme1_ap242-e1.stp",
+         "nist_ctc_02_asme1_rc.stp"},
+        {"nist_ctc_04_asme1_ap203.stp", "nist_ctc_04_asme1_rd.stp"}};
+    for (const auto& files : same_part) {
+        std::vector<std::pair<std::size_t, std::size_t>> counts;
+        for (const std::string& name : files) {
+            const step::ImportResult imp = step::import_file(*dir / name);
+            REQUIRE(definitions(imp).size() == 1);
+            const topology::SolidId s = definitions(imp)[0];
+            const ViewedModel vm(imp.model, TopologyView::maximal, imp.tolerance);
+            counts.emplace_back(solid_faces(vm.model(), s).size(),
+                                solid_model_edges(vm.model(), s).size());
+            INFO(name << ": maximal F " << counts.back().first << " E " << counts.back().second);
+            CHECK(counts.back() == counts.front());
+        }
+    }
+}

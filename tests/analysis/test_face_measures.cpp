@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -18,6 +20,9 @@
 #include "brepscope/analysis/measures/measures.hpp"
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/fixtures/catalog.hpp"
+#include "brepscope/kernel/nurbs_construction.hpp"
+#include "brepscope/kernel/surface.hpp"
+#include "brepscope/kernel/topology/builders.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/import.hpp"
 
@@ -182,4 +187,42 @@ TEST_CASE("an assembly's solids are measured about points of their own",
             CHECK(std::abs(*written - *direct) <= 1e-9 * std::abs(*direct));
         }
     }
+}
+
+TEST_CASE("a closed B-spline band's tight box and area come from inside its domain", "[measures]") {
+    // A cylinder side of radius 10, z in [0, 20], on one NURBS patch that closes at angle 0
+    // without being periodic, bounded by two whole circles that start at 90 degrees: the
+    // triangulation's (u, v) run past the patch's end and must be evaluated wrapped back
+    // into it (extrapolated, the box of such a band in a NIST part reached kilometres out).
+    const double r = 10.0, h = 20.0, pi = std::numbers::pi;
+    const Tolerance tol;
+    const auto level = [&](double z) {
+        return Frame(Point3(0, 0, z), Vector3::UnitZ(), Vector3::UnitX());
+    };
+    topology::Model m;
+    const topology::ShellId sh = m.add_shell(topology::SolidId(), false);
+    const topology::VertexId vb = m.add_vertex(Point3(0, r, 0)), vt = m.add_vertex(Point3(0, r, h));
+    const auto circle = [&](topology::VertexId v, double z) {
+        return m.add_edge(v, v, m.add_curve(nurbs_arc(level(z), r, pi / 2, pi / 2 + 2 * pi, tol)),
+                          {0.0, 1.0});
+    };
+    const topology::EdgeId low = circle(vb, 0.0), high = circle(vt, h);
+    const topology::SurfaceId patch = m.add_surface(ruled_surface(
+        nurbs_arc(level(0), r, 0.0, 2 * pi, tol), nurbs_arc(level(h), r, 0.0, 2 * pi, tol), tol));
+    const std::vector<topology::LoopSpec> loops = {
+        topology::LoopSpec{{{low, true, std::nullopt}}, true},
+        topology::LoopSpec{{{high, false, std::nullopt}}, false}};
+    const topology::FaceId band = topology::add_face_from_loops(m, sh, patch, true, loops, tol);
+    const Surface& s = m.face_surface(band);
+    REQUIRE((closes_in_u(s, tol) || closes_in_v(s, tol)));
+    const FaceMeasures fm(m, tol);
+    REQUIRE(fm.area(band));
+    CHECK(*fm.area(band) == Approx(2 * pi * r * h).epsilon(1e-9));
+    const auto box = fm.face_box(band);
+    CHECK(box.min().x() == Approx(-r).margin(1e-6));
+    CHECK(box.max().x() == Approx(r).margin(1e-6));
+    CHECK(box.min().y() == Approx(-r).margin(1e-6));
+    CHECK(box.max().y() == Approx(r).margin(1e-6));
+    CHECK(box.min().z() == Approx(0.0).margin(1e-6));
+    CHECK(box.max().z() == Approx(h).margin(1e-6));
 }

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "brepscope/analysis/measures/face_measures.hpp"
 #include "brepscope/analysis/measures/measures.hpp"
 #include "brepscope/kernel/curve.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
@@ -616,4 +617,43 @@ TEST_CASE("corpus: the tessellation of every corpus solid is watertight") {
     }
     std::cout << "watertight check: " << solids << " solid definitions in " << files << " files\n";
     CHECK(files >= 30);
+}
+
+TEST_CASE("corpus: every file's exact box lies within Open CASCADE's") {
+    // Open CASCADE's box bounds B-splines by their poles, so it may be looser than the exact
+    // one; it is never tighter than the part. A box from surfaces evaluated past their
+    // domain (a closed B-spline band's seam) reached kilometres beyond it.
+    const std::filesystem::path corpus = corpus_dir();
+    if (!std::filesystem::exists(corpus / "reference-occt.jsonl")) {
+        WARN("corpus not found at " << corpus.string() << ": skipping the box check");
+        return;
+    }
+    std::size_t checked = 0;
+    for (const RefFile& ref : read_reference(corpus / "reference-occt.jsonl")) {
+        if (!ref.ok || ref.bbox.size() != 6)
+            continue;
+        step::ImportOptions opt;
+        opt.target_length_unit_m = 1e-3;  // OCCT reports millimetres
+        const step::ImportResult r = step::import_file(corpus / ref.file, opt);
+        const analysis::measures::FaceMeasures fm(r.model, r.tolerance);
+        analysis::measures::Box3 box;
+        for (const step::ImportedSolid& s : r.solids) {
+            const analysis::measures::Box3 b = fm.solid_box(s.solid);
+            for (int k = 0; k < 8; ++k) {
+                box.extend(Point3(s.placement *
+                                  b.corner(static_cast<analysis::measures::Box3::CornerType>(k))));
+            }
+        }
+        if (box.isEmpty())
+            continue;
+        ++checked;
+        const Vector3 lo(ref.bbox[0], ref.bbox[1], ref.bbox[2]);
+        const Vector3 hi(ref.bbox[3], ref.bbox[4], ref.bbox[5]);
+        const double slack = 1e-6 * (hi - lo).norm() + 1e-6;
+        INFO(ref.file << ": ours [" << box.min().transpose() << "] .. [" << box.max().transpose()
+                      << "], OCCT [" << lo.transpose() << "] .. [" << hi.transpose() << "]");
+        CHECK((box.min() - lo).minCoeff() >= -slack);
+        CHECK((hi - box.max()).minCoeff() >= -slack);
+    }
+    CHECK(checked >= 30);
 }

@@ -19,6 +19,7 @@ struct OcctFile {
     std::string file;  ///< relative to the corpus folder, e.g. "step/as1-oc-214.stp"
     bool ok = false;
     std::vector<OcctSolid> solids;
+    std::vector<double> bbox;  ///< xmin, ymin, zmin, xmax, ymax, zmax of the file; empty if absent
 };
 
 /// The number after `"key":` in a flat JSON object's text, NaN when absent.
@@ -42,6 +43,14 @@ inline std::vector<OcctFile> read_occt_reference(const std::filesystem::path& p)
         const std::size_t a = line.find("\"file\": \"") + 9;
         f.file = line.substr(a, line.find('"', a) - a);
         f.ok = line.find("\"occt_ok\": true") != std::string::npos;
+        if (const std::size_t b = line.find("\"bbox\": ["); b != std::string::npos) {
+            const char* c = line.c_str() + b + 9;
+            for (int k = 0; k < 6; ++k) {
+                char* end = nullptr;
+                f.bbox.push_back(std::strtod(c, &end));
+                c = end + 1;  // past the comma
+            }
+        }
         std::size_t pos = line.find("\"per_solid\": [");
         while (pos != std::string::npos) {
             pos = line.find('{', pos);
