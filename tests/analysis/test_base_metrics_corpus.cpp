@@ -6,6 +6,7 @@
 #include <string>
 
 #include "brepscope/analysis/base_metrics.hpp"
+#include "brepscope/kernel/topology/validator.hpp"
 #include "brepscope/step/import.hpp"
 #include "step/step_test_support.hpp"
 
@@ -151,5 +152,27 @@ TEST_CASE("base metrics corpus: exports of the same part have the same maximal t
             INFO(name << ": maximal F " << counts.back().first << " E " << counts.back().second);
             CHECK(counts.back() == counts.front());
         }
+    }
+}
+
+TEST_CASE("base metrics corpus: no loop of ctc_02 crosses itself in (u, v)",
+          "[analysis][base][corpus]") {
+    // Every loop_self_intersection the validator once reported on these exports was a
+    // junction: two pieces' images a round-off or a tolerance apart at a vertex, or a
+    // closed B-spline band's loop not unwrapped across its closing line.
+    const auto dir = step_test::corpus_dir();
+    if (!dir) {
+        WARN("../shared/corpus/step is absent: ctc_02 self-intersection test skipped");
+        return;
+    }
+    for (const std::string name : {"nist_ctc_02_asme1_ap203.stp", "nist_ctc_02_asme1_ap242-e2.stp",
+                                   "nist_ctc_02_asme1_rc.stp"}) {
+        const step::ImportResult imp = step::import_file(*dir / name);
+        std::size_t crossings = 0;
+        for (const topology::Diagnostic& d : topology::check(imp.model, imp.tolerance)) {
+            crossings += d.kind == topology::DiagnosticKind::loop_self_intersection ? 1 : 0;
+        }
+        INFO(name);
+        CHECK(crossings == 0);
     }
 }

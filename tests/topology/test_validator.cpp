@@ -218,6 +218,29 @@ TEST_CASE("validator: self-intersecting loop in (u, v)", "[topology][validator]"
     CHECK(ds[0].related.size() == 3);
 }
 
+TEST_CASE("first_self_intersection: junction points repeated or a tolerance apart",
+          "[topology][validator]") {
+    // A square whose corners are sampled twice (the end of one piece and the start of the
+    // next), the second copy within the parametric tolerance: the segments on either side of a
+    // corner are adjacent, so nothing crosses. (Each copy lies a hair behind its corner, so the
+    // segments after it cut the ones before: as a crossing of non-adjacent segments that was a
+    // false self-intersection.)
+    const double e = 5e-10;
+    const std::vector<Point2> square = {{0, 0},   {0.5, 0},   {1, 0},         {1 - e, -e},
+                                        {1, 0.5}, {1, 1},     {1 + e, 1 - e}, {0.5, 1},
+                                        {0, 1},   {e, 1 + e}, {0, 0.5}};
+    CHECK_FALSE(first_self_intersection(square, true, kTol));
+    // A corner whose two pieces miss each other by 1e-4 (a vertex tolerance) crosses there;
+    // a caller that passes crossings within that of a corner over gets none.
+    const std::vector<Point2> missed = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {1e-4, -1e-4}};
+    REQUIRE(first_self_intersection(missed, true, kTol));
+    const auto near_origin = [](const Point2& x) { return x.norm() <= 1e-3; };
+    CHECK_FALSE(first_self_intersection(missed, true, kTol, near_origin));
+    // A figure of eight crosses away from its corners whatever the caller says of corners.
+    const std::vector<Point2> eight = {{0, 0}, {2, 0}, {0, 1}, {2, 3}};
+    CHECK(first_self_intersection(eight, true, kTol, near_origin));
+}
+
 TEST_CASE("validator: loop orientation", "[topology][validator]") {
     Sheet s;
     const auto a = s.point(0, 0), b = s.point(1, 0), c = s.point(1, 1), d = s.point(0, 1);

@@ -281,7 +281,24 @@ double signed_area(std::span<const Point2> poly) {
 }
 
 std::optional<std::pair<std::size_t, std::size_t>> first_self_intersection(
-    std::span<const Point2> pts, bool closed) {
+    std::span<const Point2> points, bool closed, const Tolerance& tol,
+    const std::function<bool(const Point2&)>& harmless) {
+    // Repeated points dropped; kept[k] is the index in `points` of the k-th point kept.
+    std::vector<Point2> pts;
+    std::vector<std::size_t> kept;
+    const auto same = [&](const Point2& a, const Point2& b) {
+        return tol.same_parameter(a.x(), b.x()) && tol.same_parameter(a.y(), b.y());
+    };
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (pts.empty() || !same(points[i], pts.back())) {
+            pts.push_back(points[i]);
+            kept.push_back(i);
+        }
+    }
+    if (closed && pts.size() > 1 && same(pts.back(), pts.front())) {
+        pts.pop_back();
+        kept.pop_back();
+    }
     const std::size_t n = pts.size();
     if (n < 4) {
         return std::nullopt;
@@ -306,7 +323,15 @@ std::optional<std::pair<std::size_t, std::size_t>> first_self_intersection(
         std::erase_if(active, [&](std::size_t j) { return hi_x(j) < x; });
         for (const std::size_t j : active) {
             if (!adjacent(i, j) && proper_cross(a_of(i), b_of(i), a_of(j), b_of(j))) {
-                const std::pair<std::size_t, std::size_t> pair{std::min(i, j), std::max(i, j)};
+                if (harmless) {
+                    const Point2 a = a_of(i), b = b_of(i);
+                    const double d1 = orient(a_of(j), b_of(j), a), d2 = orient(a_of(j), b_of(j), b);
+                    if (harmless(a + (d1 / (d1 - d2)) * (b - a))) {
+                        continue;
+                    }
+                }
+                const std::pair<std::size_t, std::size_t> pair{kept[std::min(i, j)],
+                                                               kept[std::max(i, j)]};
                 if (!best || pair < *best) {
                     best = pair;
                 }

@@ -633,7 +633,25 @@ class Checker {
                     continue;
                 }
                 if (!uv->through_pole && !uv->across_closure) {
-                    if (const auto x = first_self_intersection(uv->points, uv->closed)) {
+                    // Where two pieces meet, their images may miss each other by what the
+                    // vertex's tolerance allows and so cross there: not the loop crossing.
+                    const Surface& surface = m_.face_surface(f);
+                    std::vector<std::pair<Point3, double>> corners;
+                    for (const HalfEdgeId h : uv->pieces) {
+                        const VertexId v = m_.start_vertex(h);
+                        if (m_.contains(v)) {
+                            corners.emplace_back(m_.vertex(v).point,
+                                                 std::max(tol_.linear(), m_.vertex(v).tolerance));
+                        }
+                    }
+                    const auto at_corner = [&](const Point2& x) {
+                        const Point3 p = point(surface, x.x(), x.y());
+                        return std::any_of(corners.begin(), corners.end(), [&](const auto& c) {
+                            return (p - c.first).norm() <= c.second;
+                        });
+                    };
+                    if (const auto x =
+                            first_self_intersection(uv->points, uv->closed, tol_, at_corner)) {
                         auto piece_of = [&](std::size_t seg) {
                             const auto it = std::upper_bound(uv->piece_start.begin(),
                                                              uv->piece_start.end(), seg);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <span>
 #include <utility>
@@ -47,9 +48,14 @@ double signed_area(std::span<const Point2> polygon);
 
 /// The first pair of non-adjacent segments of a polyline that cross properly (closed: the
 /// segment from the last point to the first is included). Segments are numbered by their
-/// first point.
+/// first point. Consecutive points within tol.parametric of each other count as one (a
+/// junction sampled at the end of one piece and the start of the next), so the segments on
+/// either side of them are adjacent. A crossing at a point for which `harmless` says true
+/// (a caller's test: within the tolerance of a vertex, where two pieces' images meet a
+/// round-off or a tolerance apart) is passed over.
 std::optional<std::pair<std::size_t, std::size_t>> first_self_intersection(
-    std::span<const Point2> points, bool closed);
+    std::span<const Point2> points, bool closed, const Tolerance& tol = {},
+    const std::function<bool(const Point2&)>& harmless = {});
 
 /// Area of a face by Green's theorem over its loops' (u, v) polygons: the integral of
 /// |Su × Sv| over the trimmed domain, positive when the loops are oriented as the face sense
