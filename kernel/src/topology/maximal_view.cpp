@@ -164,7 +164,12 @@ std::optional<BSplineSurface> joined_pieces(const Model& m, FaceId f, FaceId g, 
     return join_surfaces(pa ? *pa : *a, pb ? *pb : *b, tol, near);
 }
 
-bool mergeable_faces(const Model& m, EdgeId e, const Tolerance& tol) {
+// Whether the two faces of edge e merge; `joined` receives the surface holding both when
+// they are B-spline pieces on different surfaces (see joined_pieces), so the merge need not
+// join them again.
+bool mergeable_faces(const Model& m, EdgeId e, const Tolerance& tol,
+                     std::optional<BSplineSurface>& joined) {
+    joined.reset();
     const Edge& ed = m.edge(e);
     if (ed.degenerate || !ed.curve.valid()) {
         return false;
@@ -178,9 +183,11 @@ bool mergeable_faces(const Model& m, EdgeId e, const Tolerance& tol) {
         return false;
     }
     const SurfaceId sf = m.face(f).surface, sg = m.face(g).surface;
-    if (sf != sg && !same_underlying_surface(m.surface(sf), m.surface(sg), tol) &&
-        !joined_pieces(m, f, g, e, tol)) {
-        return false;
+    if (sf != sg && !same_underlying_surface(m.surface(sf), m.surface(sg), tol)) {
+        joined = joined_pieces(m, f, g, e, tol);
+        if (!joined) {
+            return false;
+        }
     }
     const Point3 p = point(m.curve(ed.curve), 0.5 * (ed.range.lo + ed.range.hi));
     const auto nf = face_normal_at(m, f, p, tol);
@@ -299,19 +306,17 @@ MaximalView maximal_view(const Model& model, const Tolerance& tol) {
         changed = false;
         for (std::size_t i = 0; i < ne; ++i) {
             const EdgeId e = EdgeId::from_index(i);
-            if (!w.contains(e) || !mergeable_faces(w, e, tol)) {
+            std::optional<BSplineSurface> joined;
+            if (!w.contains(e) || !mergeable_faces(w, e, tol, joined)) {
                 continue;
             }
             const std::vector<FaceId> two = edge_faces(w, e);
             // B-spline pieces: the survivor first moves onto the surface holding both (its
             // own p-curves still hold there; the other face's are recomputed on it).
-            const FaceId keep = std::min(two[0], two[1]), other = std::max(two[0], two[1]);
+            const FaceId keep = std::min(two[0], two[1]);
             const SurfaceId kept_surface = w.face(keep).surface;
-            if (kept_surface != w.face(other).surface &&
-                !same_underlying_surface(w.surface(kept_surface), w.face_surface(other), tol)) {
-                if (auto joined = joined_pieces(w, keep, other, e, tol)) {
-                    w.raw(keep).surface = w.add_surface(std::move(*joined));
-                }
+            if (joined) {
+                w.raw(keep).surface = w.add_surface(std::move(*joined));
             }
             FaceId f;
             try {
