@@ -193,7 +193,7 @@ TEST_CASE("a closed B-spline band's tight box and area come from inside its doma
     // A cylinder side of radius 10, z in [0, 20], on one NURBS patch that closes at angle 0
     // without being periodic, bounded by two whole circles that start at 90 degrees: the
     // triangulation's (u, v) run past the patch's end and must be evaluated wrapped back
-    // into it (extrapolated, the box of such a band in a NIST part reached kilometres out).
+    // into it (extrapolated, the box of such a band in a NIST part reached metres out).
     const double r = 10.0, h = 20.0, pi = std::numbers::pi;
     const Tolerance tol;
     const auto level = [&](double z) {

@@ -622,7 +622,7 @@ TEST_CASE("corpus: the tessellation of every corpus solid is watertight") {
 TEST_CASE("corpus: every file's exact box lies within Open CASCADE's") {
     // Open CASCADE's box bounds B-splines by their poles, so it may be looser than the exact
     // one; it is never tighter than the part. A box from surfaces evaluated past their
-    // domain (a closed B-spline band's seam) reached kilometres beyond it.
+    // domain (a closed B-spline band's seam) reached metres beyond a part 0.9 m across.
     const std::filesystem::path corpus = corpus_dir();
     if (!std::filesystem::exists(corpus / "reference-occt.jsonl")) {
         WARN("corpus not found at " << corpus.string() << ": skipping the box check");
