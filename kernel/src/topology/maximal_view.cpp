@@ -51,9 +51,10 @@ std::vector<Point2> edge_image(const Model& m, EdgeId e, const Surface& s, const
 // the direction that crosses the shared edge `e`: at the iso-parameter lines that edges of
 // the face run along, on the side all of the face's boundary lies. Only such lines are
 // cut at, so no part of the face is cut off.
-std::optional<BSplineSurface> face_piece(const Model& m, FaceId f, EdgeId e,
-                                         const BSplineSurface& s, const Tolerance& tol) {
-    const Surface surface = s;
+std::optional<BSplineSurface> face_piece(const Model& m, FaceId f, EdgeId e, const Tolerance& tol) {
+    // The face's own surface (a B-spline: callers checked), projected onto, not copied.
+    const Surface& surface = m.face_surface(f);
+    const BSplineSurface& s = std::get<BSplineSurface>(surface);
     const std::vector<Point2> shared = edge_image(m, e, surface, tol);
     if (shared.empty()) {
         return std::nullopt;
@@ -156,8 +157,8 @@ std::optional<BSplineSurface> joined_pieces(const Model& m, FaceId f, FaceId g, 
     if (auto joined = join_surfaces(*a, *b, tol, near)) {
         return joined;
     }
-    const std::optional<BSplineSurface> pa = face_piece(m, keep, e, *a, tol);
-    const std::optional<BSplineSurface> pb = face_piece(m, other, e, *b, tol);
+    const std::optional<BSplineSurface> pa = face_piece(m, keep, e, tol);
+    const std::optional<BSplineSurface> pb = face_piece(m, other, e, tol);
     if (!pa && !pb) {
         return std::nullopt;
     }
