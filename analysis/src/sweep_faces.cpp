@@ -10,7 +10,6 @@
 #include "brepscope/kernel/surface.hpp"
 #include "brepscope/kernel/topology/geometry_match.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
-#include "measures/periods.hpp"
 #include "sweep_internal.hpp"
 
 namespace brepscope::analysis::sweep {
@@ -236,8 +235,9 @@ FaceSides face_sides(const Model& m, FaceId f, const Tolerance& tol,
     });
     // (Closed counts as periodic here: a B-spline whose first and last pole rows meet, as
     // writers give revolved bands and the maximal view joins split ones.)
-    const measures::detail::Periods per = measures::detail::periods(s, tol);
-    if ((per.closed(0) || per.closed(1)) && fs.loops.size() == 2 && corner_free) {
+    const bool closed =
+        is_u_periodic(s) || is_v_periodic(s) || closes_in_u(s, tol) || closes_in_v(s, tol);
+    if (closed && fs.loops.size() == 2 && corner_free) {
         fs.scheme = FaceScheme::band;
         set_labels(fs, fs.loops[0], std::vector<int>(fs.loops[0].half_edges.size(), 0));
         set_labels(fs, fs.loops[1], std::vector<int>(fs.loops[1].half_edges.size(), 2));
