@@ -5,7 +5,8 @@ Standard library only.
 
   closed_form_area.py FILE ID...      (ID: the ADVANCED_FACE's #id, with or without '#')
 
-Planar faces bounded by lines and circular arcs (a closed form) and full surfaces of
+Planar faces bounded by lines, circular arcs and degree-1 B-spline polylines (a closed form;
+a B-spline surface whose poles all lie in one plane counts as that plane) and full surfaces of
 revolution (Pappus's theorem: 2 pi times the integral of the distance to the axis along the
 profile, in closed form for a line or a circle, by Gauss-Legendre per knot span for a
 non-rational B-spline profile).
@@ -222,6 +223,24 @@ def revolution_area(s, face_id, face, surface):
     return 2 * math.pi * total, "Pappus, B-spline profile, Gauss-Legendre"
 
 
+def pole_plane(poles, relative=1e-12):
+    """(origin, unit normal) of the plane through every pole, to `relative` of their spread,
+    or None."""
+    o = poles[0]
+    far = max(poles, key=lambda q: norm_len(sub(q, o)))
+    size = norm_len(sub(far, o))
+    if size == 0.0:
+        return None
+    third = max(poles, key=lambda q: norm_len(cross(sub(far, o), sub(q, o))))
+    n = cross(sub(far, o), sub(third, o))
+    if norm_len(n) <= 1e-9 * size * size:
+        return None
+    n = norm(n)
+    if any(abs(dot(sub(q, o), n)) > relative * size for q in poles):
+        return None
+    return o, n
+
+
 def face_area(s, face_id):
     face = s.e[face_id]
     if kind(face) != "ADVANCED_FACE":
@@ -230,9 +249,18 @@ def face_area(s, face_id):
     surface = s.e[r[-1]]
     if kind(surface) == "SURFACE_OF_REVOLUTION":
         return revolution_area(s, face_id, face, surface)
-    if kind(surface) != "PLANE":
+    if kind(surface) == "PLANE":
+        origin, zaxis, xref = s.placement(refs(surface)[0])
+    elif kind(surface) == "B_SPLINE_SURFACE_WITH_KNOTS":
+        # A B-spline surface all of whose poles lie in one plane is that plane (the surface
+        # is a convex combination of its poles, whatever the weights).
+        frame = pole_plane([s.point(i) for i in refs(surface)])
+        if frame is None:
+            return None, "B-spline surface not planar"
+        origin, zaxis = frame
+        xref = None
+    else:
         return None, f"surface is {kind(surface)}"
-    origin, zaxis, xref = s.placement(refs(surface)[0])
     if xref is None or abs(dot(norm(xref), zaxis)) > 0.5:
         xref = [1.0, 0.0, 0.0] if abs(zaxis[0]) < 0.9 else [0.0, 1.0, 0.0]
     xaxis = norm(sub(xref, [dot(xref, zaxis) * z for z in zaxis]))
@@ -279,6 +307,19 @@ def face_area(s, face_id):
                 signed = sweep if ccw else -sweep
                 total += ((cx * (p1[1] - p0[1]) - cy * (p1[0] - p0[0])) + radius * radius *
                           signed) / 2
+            elif (k == "B_SPLINE_CURVE_WITH_KNOTS" and int(numbers(curve.split(",")[1])[0]) == 1
+                  and kind(s.e[refs(curve)[0]]) == "CARTESIAN_POINT"):
+                # Degree 1: the polyline through its poles, from vertex to vertex.
+                q = [to2(s.point(i)) for i in refs(curve) if kind(s.e[i]) == "CARTESIAN_POINT"]
+                if not same:
+                    q.reverse()
+                if not forward:
+                    q.reverse()
+                ends = math.dist(q[0], p0) + math.dist(q[-1], p1)
+                if ends > 1e-9 * max(1.0, math.dist(p0, p1)):
+                    return None, f"polyline #{c} trimmed between its vertices"
+                total += sum((q[j][0] * q[j + 1][1] - q[j + 1][0] * q[j][1]) / 2
+                             for j in range(len(q) - 1))
             else:
                 return None, f"edge curve {k}"
         loops.append(total)

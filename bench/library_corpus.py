@@ -370,8 +370,9 @@ def _step_file(path):
 
 
 def exact_face_area(models, label, face_id):
-    """A face's area from the file by closed_form_area.py (planar faces of lines and arcs,
-    full surfaces of revolution by Pappus's theorem), or None."""
+    """A face's area from the file by closed_form_area.py (planar faces of lines and arcs, on
+    a plane or a flat B-spline surface; full surfaces of revolution by Pappus's theorem), or
+    None."""
     if not models:
         return None
     try:
@@ -402,6 +403,7 @@ def face_verdict(o_solid, s_faces, exact=lambda face_id: None):
     for f in o_solid.get("face_list") or []:
         occt.setdefault(f.get("step_id"), f)
     differing, unexplained, doubled, ours_wrong, occt_wrong, missing = [], [], [], [], [], 0
+    inconsistent, within_tolerance = [], []
     for f in s_faces:
         g = occt.get(f.get("step_id"))
         if g is None or not f.get("step_id"):
@@ -409,7 +411,7 @@ def face_verdict(o_solid, s_faces, exact=lambda face_id: None):
             continue
         if "problem" in f:
             differing.append(f)
-            cf = exact(f["step_id"]) if f["type"] in ("plane", "revolution") else None
+            cf = exact(f["step_id"]) if f["type"] in ("plane", "revolution", "bspline") else None
             what = (f"#{f['step_id']} {f['type']} unmeasured ({f['problem']}), OCCT "
                     f"{g['area']:.9g}" + (f" closed form {cf:.9g}" if cf is not None else ""))
             unexplained.append(what)
@@ -421,10 +423,24 @@ def face_verdict(o_solid, s_faces, exact=lambda face_id: None):
         if g.get("area_mesh") is not None:
             what += f" mesh {g['area_mesh']:.9g}"
         ratio = g["area"] / f["area"] if f["area"] else 0.0
-        cf = exact(f["step_id"]) if f["type"] in ("plane", "revolution") else None
+        cf = exact(f["step_id"]) if f["type"] in ("plane", "revolution", "bspline") else None
         if cf is not None:
             what += f" closed form {cf:.9g}"
-        if (cf is not None and rel(g["area"], cf) < CLOSED_FORM_REL and
+        # A face's area is defined only to about d x perimeter, d the file's linear
+        # tolerance or, where the file disagrees with itself by more (a vertex off its
+        # edge's curve, an edge off the surface, a p-curve off the edge: `gap`), that gap:
+        # readers that trust different entities differ within that band.
+        gap, tol = f.get("gap", 0.0), f.get("tolerance", 0.0)
+        band = max(gap, tol) * f.get("perimeter", 0.0)
+        if band > 0.0 and abs(f["area"] - g["area"]) <= band and (
+                cf is None or abs(f["area"] - cf) <= band):
+            if gap > tol:
+                inconsistent.append(what + f" (boundary gap {gap:.3g} x perimeter "
+                                    f"{f['perimeter']:.4g} = {band:.3g})")
+            else:
+                within_tolerance.append(what + f" (tolerance {tol:.3g} x perimeter "
+                                        f"{f['perimeter']:.4g} = {band:.3g})")
+        elif (cf is not None and rel(g["area"], cf) < CLOSED_FORM_REL and
                 rel(f["area"], cf) > CLOSED_FORM_MARGIN * max(rel(g["area"], cf), 1e-10)):
             ours_wrong.append(what)
         elif (cf is not None and rel(f["area"], cf) < CLOSED_FORM_REL and
@@ -461,6 +477,12 @@ def face_verdict(o_solid, s_faces, exact=lambda face_id: None):
     if occt_wrong:
         parts.append(f"{len(occt_wrong)} face(s) against OCCT (the closed form, or ours and "
                      "OCCT's mesh, agree without OCCT's exact area): " + ", ".join(occt_wrong[:3]))
+    if inconsistent:
+        parts.append(f"{len(inconsistent)} face(s) the file writes inconsistently, the areas "
+                     "within the band its gap allows: " + ", ".join(inconsistent[:3]))
+    if within_tolerance:
+        parts.append(f"{len(within_tolerance)} face(s) whose areas differ by less than the "
+                     "file's tolerance allows: " + ", ".join(within_tolerance[:3]))
     if unexplained:
         parts.append(f"{len(unexplained)} other face(s): " + ", ".join(unexplained[:3]))
     if missing:
@@ -474,6 +496,12 @@ def face_verdict(o_solid, s_faces, exact=lambda face_id: None):
         return "ours wrong", f"on faces decided by {how(ours_wrong)}; " + detail
     if unexplained:
         return "unknown", "faces differ; " + detail
+    if inconsistent and not occt_wrong and not doubled:
+        return "file inconsistent", "faces whose boundary the file writes off its own " \
+            "geometry, both answers within the band; " + detail
+    if within_tolerance and not occt_wrong and not doubled:
+        return "within the file's tolerance", "faces whose areas differ by less than " \
+            "tolerance x perimeter; " + detail
     if doubled and not occt_wrong:
         return "OCCT wrong", "revolution face areas whole multiples of ours; " + detail
     return "OCCT wrong", f"on faces decided by {how(occt_wrong)}; " + detail
@@ -633,8 +661,10 @@ def cmd_compare(a):
                 t = classify_topology(oo, ss, file_topology(a.models, f, ss.get("step_id")))
             mm = msol[i] if i < len(msol) else None
             of = (our_faces.get(f) or {}).get("solids") or []
+            tol = (our_faces.get(f) or {}).get("linear_tolerance", 0.0)
             m = classify_measures(oo, ss, mm, mm if mm and "face_list" in mm else None,
-                                  of[j]["faces"] if j < len(of) else None,
+                                  [dict(x, tolerance=tol) for x in of[j]["faces"]]
+                                  if j < len(of) else None,
                                   functools.partial(exact_face_area, a.models, f))
             n_topo_eq += t is None
             n_meas_eq += m is None

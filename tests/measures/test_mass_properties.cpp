@@ -299,6 +299,74 @@ TEST_CASE("a hole tangent to the outer boundary at its vertex keeps its slivers"
     check_solid(m, s, f, {area, face, c}, "plate with a hole tangent to its edge");
 }
 
+TEST_CASE("holes tangent inside the rim at its vertices: what the polygons misplace is a sliver") {
+    // A KiCad inductor's base: a disk whose rim is two arcs, with two small round holes each
+    // touching the rim from inside at one of its vertices. Near such a vertex the rim's
+    // chords run inside the hole, so the polygons cross at every sampling; what they
+    // misplace is the thin sliver between chord and hole, not the hole.
+    const Frame f = random_frame(59);
+    const double R = 11.7, r = 0.25;
+    Model m;
+    const ProfileLoop outer = {arc_from({R, 0}, {0, 0}), arc_from({-R, 0}, {0, 0})};
+    const ProfileLoop right = {arc_from({R, 0}, {R - r, 0})};
+    const ProfileLoop left = {arc_from({-R, 0}, {-R + r, 0})};
+    const ProfileLoop loops[] = {outer, right, left};
+    const SolidId s = make_extrusion(m, f, loops, 1.0);
+    const double face = kPi * (R * R - 2 * r * r);
+    const double area = 2 * face + 2 * kPi * R + 2 * 2 * kPi * r;
+    check_solid(m, s, f, {area, face, Point3(0, 0, 0.5)}, "disk with two holes touching its rim");
+}
+
+TEST_CASE("a loop the file writes across itself: measured within its tolerance, else named") {
+    // An SO package's top face as a KiCad model writes it: a rectangle whose four corners are
+    // chamfers of length e folded back across the corner, so each side overruns its
+    // neighbour by e and the loop crosses itself there (four ears of area e^2/2 each).
+    const auto plate = [](double e) {
+        const double w = 3, h = 2;
+        const ProfileLoop outer = {line_from({-w - e, -h}), line_from({w + e, -h}),
+                                   line_from({w, -h - e}),  line_from({w, h + e}),
+                                   line_from({w + e, h}),   line_from({-w - e, h}),
+                                   line_from({-w, h + e}),  line_from({-w, -h - e})};
+        Model m;
+        const ProfileLoop loops[] = {outer};
+        make_extrusion(m, random_frame(61), loops, 1.0);
+        return m;
+    };
+    const auto caps = [](const Model& m, const Tolerance& tol) {
+        std::vector<FaceId> planes;
+        for (const FaceId fc : m.faces()) {
+            if (face_edges(m, fc).size() == 8) {
+                planes.push_back(fc);
+            }
+        }
+        REQUIRE(planes.size() == 2);
+        return face_mass_table(m, planes, tol, MassOptions{});
+    };
+    const Tolerance tol = Tolerance().with_linear(1e-6);
+    {
+        // Ears inside the tolerance band (their area 2e^2 against 1e-6 x the perimeter) but
+        // not negligible at the quadrature's accuracy: the face is measured, the ears' doubt
+        // in its error bound.
+        const double e = 3e-4;
+        const MassTable t = caps(plate(e), tol);
+        for (const FaceIntegrals& fi : t.faces) {
+            INFO(fi.problem);
+            REQUIRE(fi.ok());
+            // Green's theorem counts the ears against the face, a triangulation for it.
+            CHECK(std::abs(fi.area - 24.0) <= 2 * e * e + 1e-12);
+            CHECK(fi.area_error >= 2 * e * e);
+        }
+    }
+    {
+        // Ears of 0.05: 5e-3 of area either side, far beyond what the tolerance leaves open.
+        const MassTable t = caps(plate(0.05), tol);
+        for (const FaceIntegrals& fi : t.faces) {
+            CHECK_FALSE(fi.ok());
+            CHECK_THAT(fi.problem, Catch::Contains("as the file writes them cross"));
+        }
+    }
+}
+
 TEST_CASE("spherical cap trimmed by a circle") {
     const double R = 2.0, h0 = 0.8, H = R - h0;
     const Frame f = random_frame(31);

@@ -220,6 +220,10 @@ bool same_uv(const Point2& a, const Point2& b, const Tolerance& tol) {
 // this fraction change nothing the quadrature's own accuracy target would notice: where two
 // boundary curves meet tangentially (a cusp) their chords may cross a round-off apart.
 constexpr double kHarmlessCrossingFraction = 1e-10;
+
+// Crossings that a finer sampling leaves with at least this share of the area they could
+// misplace are not the sampling's.
+constexpr double kPersistentCrossing = 0.9;
 // The round-off allowed between the loops' signed areas and the triangles' areas, in units of
 // the machine epsilon times the sum of the shoelace terms' magnitudes (both sums are exact up
 // to a few rounding errors per term; triangles re-add the same terms in another order).
@@ -247,6 +251,136 @@ double shoelace(const std::vector<Point2>& p, std::size_t from, std::size_t to, 
     }
     twice += prev.x() * x.y() - x.x() * prev.y();
     return 0.5 * twice;
+}
+
+// The area two simple polygons share, from their boundaries (Green's theorem): each taken
+// counter-clockwise, the parts of either boundary inside the other bound the intersection.
+// An edge is cut wherever another edge comes within round-off of crossing it: a cut too many
+// only splits a part, a cut missed (a crossing at a vertex, read a round-off beyond both of
+// its edges) joins an inside part to an outside one. Coordinates are taken from the first
+// polygon's first point, so a part read on the wrong side near there weighs little. Every
+// pair of edges is tried: it is for the rare loops that cross.
+double intersection_area(const std::vector<Point2>& a_in, const std::vector<Point2>& b_in) {
+    if (a_in.size() < 3 || b_in.size() < 3) {
+        return 0.0;
+    }
+    const Point2 origin = a_in.front();
+    const auto ccw = [&](const std::vector<Point2>& p) {
+        std::vector<Point2> q;
+        for (const Point2& x : p) {
+            q.push_back(Point2(x - origin));
+        }
+        double twice = 0.0;
+        for (std::size_t i = 0; i < q.size(); ++i) {
+            const Point2& u = q[i];
+            const Point2& v = q[(i + 1) % q.size()];
+            twice += u.x() * v.y() - v.x() * u.y();
+        }
+        if (twice < 0.0) {
+            std::reverse(q.begin(), q.end());
+        }
+        return q;
+    };
+    const std::vector<Point2> a = ccw(a_in), b = ccw(b_in);
+    const auto inside = [](const std::vector<Point2>& p, const Point2& x) {
+        bool in = false;
+        for (std::size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) {
+            if ((p[i].y() > x.y()) != (p[j].y() > x.y()) &&
+                x.x() <
+                    p[j].x() + (x.y() - p[j].y()) * (p[i].x() - p[j].x()) / (p[i].y() - p[j].y())) {
+                in = !in;
+            }
+        }
+        return in;
+    };
+    const auto cross = [](const Vector2& e, const Vector2& f) {
+        return e.x() * f.y() - e.y() * f.x();
+    };
+    constexpr double kSlack = 1e-9;  // of an edge's parameter, and of parallelism
+    // Each pair of edges is tested once and cuts both, so the two boundaries agree on where
+    // they cross. Edges along one line (polygons sampled alike about a point they share:
+    // a hole touching the rim) overlap instead: a stretch both boundaries run the same way
+    // bounds the intersection once (taken from the first polygon), a stretch they run
+    // opposite ways not at all.
+    struct Overlap {
+        double lo, hi;
+        bool same_way;
+    };
+    std::vector<std::vector<double>> cuts_a(a.size()), cuts_b(b.size());
+    std::vector<std::vector<Overlap>> along_a(a.size()), along_b(b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const Point2& s0 = a[i];
+        const Vector2 d = a[(i + 1) % a.size()] - s0;
+        for (std::size_t j = 0; j < b.size(); ++j) {
+            const Point2& t0 = b[j];
+            const Vector2 e = b[(j + 1) % b.size()] - t0;
+            const double den = cross(d, e);
+            if (std::abs(den) <= kSlack * d.norm() * e.norm()) {
+                if (std::abs(cross(t0 - s0, d)) > kSlack * d.norm() * (d.norm() + e.norm())) {
+                    continue;  // parallel, apart
+                }
+                const double dd = d.squaredNorm(), ee = e.squaredNorm();
+                if (dd == 0.0 || ee == 0.0) {
+                    continue;
+                }
+                const double u0 = (t0 - s0).dot(d) / dd, u1 = (t0 + e - s0).dot(d) / dd;
+                const double lo = std::max(0.0, std::min(u0, u1)),
+                             hi = std::min(1.0, std::max(u0, u1));
+                if (!(hi > lo)) {
+                    continue;
+                }
+                const bool same = d.dot(e) > 0.0;
+                const double w_lo = (s0 + lo * d - t0).dot(e) / ee,
+                             w_hi = (s0 + hi * d - t0).dot(e) / ee;
+                cuts_a[i].insert(cuts_a[i].end(), {lo, hi});
+                along_a[i].push_back({lo, hi, same});
+                const double b_lo = std::clamp(std::min(w_lo, w_hi), 0.0, 1.0),
+                             b_hi = std::clamp(std::max(w_lo, w_hi), 0.0, 1.0);
+                cuts_b[j].insert(cuts_b[j].end(), {b_lo, b_hi});
+                along_b[j].push_back({b_lo, b_hi, same});
+                continue;
+            }
+            const double t = cross(t0 - s0, e) / den, w = cross(t0 - s0, d) / den;
+            if (t > -kSlack && t < 1.0 + kSlack && w > -kSlack && w < 1.0 + kSlack) {
+                cuts_a[i].push_back(std::clamp(t, 0.0, 1.0));
+                cuts_b[j].push_back(std::clamp(w, 0.0, 1.0));
+            }
+        }
+    }
+    // Twice the area swept by p's edges where they bound the intersection.
+    const auto part = [&](const std::vector<Point2>& p, std::vector<std::vector<double>>& cuts,
+                          const std::vector<std::vector<Overlap>>& along,
+                          const std::vector<Point2>& q, bool first) {
+        double twice = 0.0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            const Point2& s0 = p[i];
+            const Vector2 d = p[(i + 1) % p.size()] - s0;
+            std::vector<double>& c = cuts[i];
+            c.push_back(0.0);
+            c.push_back(1.0);
+            std::sort(c.begin(), c.end());
+            for (std::size_t k = 0; k + 1 < c.size(); ++k) {
+                if (!(c[k + 1] > c[k])) {
+                    continue;
+                }
+                const double mid = 0.5 * (c[k] + c[k + 1]);
+                bool counts = false, decided = false;
+                for (const Overlap& o : along[i]) {
+                    if (mid > o.lo && mid < o.hi) {
+                        counts = first && o.same_way;
+                        decided = true;
+                        break;
+                    }
+                }
+                const Point2 x0 = s0 + c[k] * d, x1 = s0 + c[k + 1] * d;
+                if (decided ? counts : inside(q, Point2(0.5 * (x0 + x1)))) {
+                    twice += x0.x() * x1.y() - x1.x() * x0.y();
+                }
+            }
+        }
+        return twice;
+    };
+    return 0.5 * (part(a, cuts_a, along_a, b, true) + part(b, cuts_b, along_b, a, false));
 }
 
 // Crossings at a point farther than the parametric tolerance from all four of the chords'
@@ -293,10 +427,7 @@ ChordCrossings crossing_chords(const std::vector<std::vector<Point2>>& loops,
     };
     std::vector<bool> crossed(chords.size(), false);
     struct Between {
-        std::size_t loop_a, loop_b, chord_a;
-        double t_a;
-        std::size_t chord_b;
-        double t_b;
+        std::size_t loop_a, loop_b;
         Point2 x;
     };
     std::vector<Between> between;  // crossings of two loops, loop_a < loop_b
@@ -329,24 +460,18 @@ ChordCrossings crossing_chords(const std::vector<std::vector<Point2>>& loops,
                 out.area +=
                     jacobian(x) * std::min(std::abs(part), std::abs(loop_area[ci.loop] - part));
             } else {
-                // Where along each loop: chord index plus the fraction of the chord.
-                const double ti = (x - a).norm() / (b - a).norm();
-                const double tj = (x - c).norm() / (d - c).norm();
-                const bool first_is_lower = ci.loop < cj.loop;
-                const Chord& lo = first_is_lower ? ci : cj;
-                const Chord& hi = first_is_lower ? cj : ci;
-                between.push_back({lo.loop, hi.loop, lo.i, first_is_lower ? ti : tj, hi.i,
-                                   first_is_lower ? tj : ti, x});
+                between.push_back({std::min(ci.loop, cj.loop), std::max(ci.loop, cj.loop), x});
             }
         }
     }
-    // Two loops crossing each other: consecutive crossings along the second loop bound the
-    // pieces that changed sides, closed along the first loop the shorter way; of the two ways
-    // of pairing the crossings, the one with less area is the region between the loops'
-    // polygons (the other is the loops themselves).
+    // Two loops crossing each other: one of them was meant inside the other (a hole in the
+    // outer loop) or beside it (two holes), and what their polygons misplace is the smaller
+    // loop's part on the wrong side of the other: the smaller of their intersection and the
+    // smaller loop less it. (Counting the pieces between consecutive crossings instead fails
+    // where loops touch at a shared vertex, a hole tangent to the outer boundary: a crossing
+    // at the vertex is not one, and an odd count leaves no pairing.)
     std::stable_sort(between.begin(), between.end(), [](const Between& p, const Between& q) {
-        return std::tie(p.loop_a, p.loop_b, p.chord_b, p.t_b) <
-               std::tie(q.loop_a, q.loop_b, q.chord_b, q.t_b);
+        return std::tie(p.loop_a, p.loop_b) < std::tie(q.loop_a, q.loop_b);
     });
     for (std::size_t g = 0; g < between.size();) {
         std::size_t h = g;
@@ -354,45 +479,16 @@ ChordCrossings crossing_chords(const std::vector<std::vector<Point2>>& loops,
                between[h].loop_b == between[g].loop_b) {
             ++h;
         }
-        const std::vector<Point2>& pa = loops[between[g].loop_a];
-        const std::vector<Point2>& pb = loops[between[g].loop_b];
-        const std::size_t k = h - g;
-        const auto piece = [&](const Between& from, const Between& to) {
-            // from.x, the second loop's points up to to.x, then back to from.x along the first.
-            std::vector<Point2> chain{from.x};
-            for (std::size_t i = (from.chord_b + 1) % pb.size();
-                 from.chord_b != to.chord_b || to.t_b < from.t_b; i = (i + 1) % pb.size()) {
-                chain.push_back(pb[i]);
-                if (i == to.chord_b) {
-                    break;
-                }
-            }
-            chain.push_back(to.x);
-            const auto close_along_a = [&](bool forward) {
-                std::vector<Point2> poly = chain;
-                const std::size_t n = pa.size();
-                std::size_t i = forward ? (to.chord_a + 1) % n : to.chord_a;
-                const std::size_t stop = forward ? from.chord_a : (from.chord_a + 1) % n;
-                for (std::size_t steps = 0; steps < n; ++steps) {
-                    if (forward ? i == (stop + 1) % n : i == (stop + n - 1) % n) {
-                        break;
-                    }
-                    poly.push_back(pa[i]);
-                    i = forward ? (i + 1) % n : (i + n - 1) % n;
-                }
-                return std::abs(shoelace(poly, 1, poly.size() - 1, poly.front()));
-            };
-            return std::min(close_along_a(true), close_along_a(false)) *
-                   jacobian(0.5 * (from.x + to.x));
-        };
-        double pairing[2] = {0.0, 0.0};
-        for (std::size_t q = 0; q < k; ++q) {
-            pairing[q % 2] += piece(between[g + q], between[g + (q + 1) % k]);
-        }
-        out.area += k % 2 == 0
-                        ? std::min(pairing[0], pairing[1])
-                        : jacobian(between[g].x) * std::min(std::abs(loop_area[between[g].loop_a]),
-                                                            std::abs(loop_area[between[g].loop_b]));
+        const std::size_t la = between[g].loop_a, lb = between[g].loop_b;
+        const double common = intersection_area(loops[la], loops[lb]);
+        const double smaller = std::min(std::abs(loop_area[la]), std::abs(loop_area[lb]));
+        // Polygons that touch along a stretch (a sample of one on a chord of the other) can
+        // defeat the boundary classification; an intersection it cannot have says so, and
+        // the whole smaller loop is then what may be misplaced.
+        const double slack = 1e-9 * std::max(smaller, 1e-300);
+        const bool sound = common > -slack && common < smaller + slack;
+        out.area += jacobian(between[g].x) *
+                    (sound ? std::max(0.0, std::min(common, smaller - common)) : smaller);
         g = h;
     }
     out.chords = static_cast<std::size_t>(std::count(crossed.begin(), crossed.end(), true));
@@ -699,7 +795,12 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             Piece piece;
             piece.sliver = static_cast<int>(curves.size());
             curves.push_back(bc);
-            curve_scale.push_back(-static_cast<double>(side));
+            // The sliver lies on the side the loops put the face, whatever triangle the chord
+            // has beside it: a hole touching the rim can leave a thin triangle on the wrong
+            // side of one of its chords (too thin to matter itself), and the sliver taken by
+            // that triangle's side would count the wrong way. Only a loop of seams, which
+            // runs either way round, takes the triangle's word.
+            curve_scale.push_back(-static_cast<double>(either_way ? side : domain_side));
             pieces.push_back(piece);
         }
         base += n;
@@ -829,6 +930,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     if (!(misplaced > kHarmlessCrossingFraction * std::abs(sums.area))) {
         out.crossed_chords = 0;
     }
+    out.misplaced_area = out.crossed_chords > 0 ? misplaced : 0.0;
     // Whatever the chords did, the triangles must cover what the loops enclose: in (u, v)
     // their area is the loops' signed areas summed (a loop that touches another a round-off
     // away can leave the triangulation's inside-outside reading wrong without any chord
@@ -851,6 +953,10 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     const double round_off = kShoelaceRoundOff * std::numeric_limits<double>::epsilon() * magnitude;
     if (std::abs(covered - std::abs(enclosed)) > kHarmlessCrossingFraction * covered + round_off) {
         ++out.crossed_chords;
+        // In space, about that (u, v) area times the face's mean area element.
+        const double missing = std::abs(covered - std::abs(enclosed));
+        out.uncovered_area = covered > 0.0 ? missing * std::abs(sums.area) / covered
+                                           : std::numeric_limits<double>::infinity();
     }
     return sums;
 }
@@ -922,6 +1028,25 @@ MassProperties face_mass_properties(const Model& m, std::span<const FaceId> face
     return face_mass_table(m, faces, tol, options).total;
 }
 
+namespace {
+
+// The face's boundary polygon's length in space (short of the boundary's own by the chords'
+// sagittas).
+double boundary_length(const FaceTriangulation& tri, const ModelSampling& sampling) {
+    double length = 0.0;
+    for (const DomainLoop& l : tri.domain.loops) {
+        for (std::size_t i = 0; i < l.points.size(); ++i) {
+            const NodeId a = l.points[i].node, b = l.points[(i + 1) % l.points.size()].node;
+            if (a < sampling.nodes.size() && b < sampling.nodes.size()) {
+                length += (sampling.nodes[a] - sampling.nodes[b]).norm();
+            }
+        }
+    }
+    return length;
+}
+
+}  // namespace
+
 FaceIntegrals detail::measure_face(const Model& m, FaceId f, const FaceTriangulation& tri,
                                    const ModelSampling& sampling, const Point3& ref,
                                    const Tolerance& tol, const MassOptions& options, double size) {
@@ -947,18 +1072,47 @@ FaceIntegrals detail::measure_face(const Model& m, FaceId f, const FaceTriangula
         return integrate_face(m, finer, local, ref, tol, options.gauss_points,
                               options.orient_by_loops, refine);
     };
-    // Crossed chords first: until they are gone the values are not the face's at all.
-    for (int level = 0; level < kBoundaryResamplingLevels && fi.ok() && fi.crossed_chords > 0;
-         ++level) {
+    // Crossed chords first: until they are gone the values are not the face's at all. A
+    // crossing that finer samples leave as it was is the file's own (a loop written across
+    // itself, chamfers a round-off long folded back over their corner): sampling more
+    // changes nothing.
+    int levels = 0;
+    const double first_misplaced = fi.misplaced_area;
+    while (levels < kBoundaryResamplingLevels && fi.ok() && fi.crossed_chords > 0) {
         FaceIntegrals next = resample();
+        ++levels;
         if (!next.ok()) {
             break;
         }
+        // (A triangulation that does not cover the loops can come right at the next level.)
+        const bool stays = next.crossed_chords > 0 && next.uncovered_area == 0.0 &&
+                           next.misplaced_area >= kPersistentCrossing * fi.misplaced_area;
         fi = std::move(next);
+        if (stays) {
+            break;
+        }
+    }
+    // What the crossings can misplace is within what the file leaves undefined anyway (its
+    // linear tolerance along the face's boundary): the values stand, that much less sure.
+    const double doubt = fi.misplaced_area + fi.uncovered_area;
+    if (fi.ok() && fi.crossed_chords > 0 &&
+        doubt <= tol.linear() * boundary_length(tri, sampling)) {
+        fi.area_error += doubt;
+        fi.flux_error += doubt * size;
+        fi.crossed_chords = 0;
     }
     if (fi.ok() && fi.crossed_chords > 0) {
-        fi.problem = "its boundary's (u, v) image still crosses itself after " +
-                     std::to_string(kBoundaryResamplingLevels) + " finer samplings";
+        fi.problem = levels > 0 && fi.misplaced_area > 0.0 &&
+                             fi.misplaced_area >= kPersistentCrossing * first_misplaced
+                         ? "its loops as the file writes them cross (as much after " +
+                               std::to_string(levels) + " finer samplings)"
+                         : "its boundary's (u, v) image still crosses itself after " +
+                               std::to_string(levels) + " finer samplings";
+        if (std::isfinite(doubt)) {
+            char area[32];
+            std::snprintf(area, sizeof area, "%.3g", doubt);
+            fi.problem += std::string(": an area of ") + area + " could lie on either side";
+        }
     }
     // A face whose two rules still disagree after the local refinement is
     // re-triangulated finer until they agree to the target or the levels run out.

@@ -41,7 +41,11 @@ inline constexpr double kAdaptiveDeviationFactor = 0.25;
 /// chords cross, or a hole's chords lie outside the outer loop's: a notch or hole a sagitta
 /// away from an arc) is re-sampled with the adaptive factors, at most this many times,
 /// whatever max_adaptive_levels says: the quadrature's triangles and boundary slivers are
-/// only exact when that polygon is. A face still crossed then is not measured.
+/// only exact when that polygon is. Resampling stops early when a finer sampling leaves the
+/// crossings as they were (the file's loop crosses itself). A face still crossed then is
+/// measured only if what the crossings can misplace is within the file's linear tolerance
+/// times the face's boundary length (it is added to the face's error bounds), else it is
+/// not measured.
 inline constexpr int kBoundaryResamplingLevels = 8;
 
 struct MassOptions {
@@ -87,6 +91,11 @@ struct FaceIntegrals {
     /// put the face on (crossed by another chord, or with the domain on the wrong side): the
     /// values above are then not the face's.
     std::size_t crossed_chords = 0;
+    /// The area crossed chords can put on the wrong side; 0 without crossings.
+    double misplaced_area = 0.0;
+    /// Where the triangles do not cover what the loops enclose, that (u, v) area times the
+    /// face's mean area element (infinite where the face has no (u, v) area); else 0.
+    double uncovered_area = 0.0;
     /// The face's normal is Su x Sv (FaceDomain::normal_along_uv); the flux above is taken
     /// with the normal so, or by same_sense as MassOptions::orient_by_loops says.
     bool normal_along_uv = true;
