@@ -6,7 +6,9 @@ Standard library only.
   closed_form_area.py FILE ID...      (ID: the ADVANCED_FACE's #id, with or without '#')
 
 Planar faces bounded by lines, circular arcs and degree-1 B-spline polylines (a closed form;
-a B-spline surface whose poles all lie in one plane counts as that plane) and full surfaces of
+a B-spline surface whose poles all lie in one plane counts as that plane), full extrusions of a
+circle between two closed edges (the seam's length times the integral of |C'(t) x d| round the
+circle), and full surfaces of
 revolution (Pappus's theorem: 2 pi times the integral of the distance to the axis along the
 profile, in closed form for a line or a circle, by Gauss-Legendre per knot span for a
 non-rational B-spline profile).
@@ -223,6 +225,50 @@ def revolution_area(s, face_id, face, surface):
     return 2 * math.pi * total, "Pappus, B-spline profile, Gauss-Legendre"
 
 
+def extrusion_area(s, face, surface):
+    """A full surface of linear extrusion of a circle, between two closed edges and along
+    one seam line twice: the seam's length times the integral of |C'(t) x d| round the
+    circle (a smooth periodic integrand: the trapezoidal rule converges geometrically)."""
+    basis = s.e[refs(surface)[0]]
+    if kind(basis) != "CIRCLE":
+        return None, f"extrusion of {kind(basis)}"
+    vec = s.e[refs(surface)[1]]
+    d = norm(s.direction(refs(vec)[0]))
+    counts = {}
+    for b in refs(face)[:-1]:
+        loop = s.e[refs(s.e[b])[0]]
+        if kind(loop) == "VERTEX_LOOP":
+            return None, "a vertex loop"
+        for oe in refs(loop):
+            counts[refs(s.e[oe])[-1]] = counts.get(refs(s.e[oe])[-1], 0) + 1
+    seams = [ec for ec, n in counts.items() if n == 2]
+    closed = [ec for ec, n in counts.items() if n == 1]
+    if len(seams) != 1 or len(closed) != 2 or len(counts) != 3:
+        return None, "not one seam between two closed edges"
+    radius = numbers(basis.split(",")[-1])[0]
+    for ec in closed:
+        v0, v1, c = refs(s.e[ec])[:3]
+        if v0 != v1 or kind(s.e[c]) != "CIRCLE" or abs(
+                numbers(s.e[c].split(",")[-1])[0] - radius) > 1e-12 * radius:
+            return None, "a closed edge that is not a copy of the extruded circle"
+    v0, v1, c = refs(s.e[seams[0]])[:3]
+    if kind(s.e[c]) != "LINE":
+        return None, "seam is not a line"
+    seam = sub(s.vertex(v1), s.vertex(v0))
+    if norm_len(cross(norm(seam), d)) > 1e-9:
+        return None, "seam not along the extrusion"
+    _, z, x = s.placement(refs(basis)[0])
+    x = norm(sub(x, [dot(x, z) * q for q in z]))
+    y = cross(z, x)
+    n = 4096
+    total = 0.0
+    for i in range(n):
+        t = 2 * math.pi * i / n
+        tangent = [radius * (-math.sin(t) * x[q] + math.cos(t) * y[q]) for q in range(3)]
+        total += norm_len(cross(tangent, d))
+    return norm_len(seam) * total * 2 * math.pi / n, "extruded circle, trapezoidal rule"
+
+
 def pole_plane(poles, relative=1e-12):
     """(origin, unit normal) of the plane through every pole, to `relative` of their spread,
     or None."""
@@ -249,6 +295,8 @@ def face_area(s, face_id):
     surface = s.e[r[-1]]
     if kind(surface) == "SURFACE_OF_REVOLUTION":
         return revolution_area(s, face_id, face, surface)
+    if kind(surface) == "SURFACE_OF_LINEAR_EXTRUSION":
+        return extrusion_area(s, face, surface)
     if kind(surface) == "PLANE":
         origin, zaxis, xref = s.placement(refs(surface)[0])
     elif kind(surface) == "B_SPLINE_SURFACE_WITH_KNOTS":

@@ -411,7 +411,7 @@ def face_verdict(o_solid, s_faces, exact=lambda face_id: None):
             continue
         if "problem" in f:
             differing.append(f)
-            cf = exact(f["step_id"]) if f["type"] in ("plane", "revolution", "bspline") else None
+            cf = exact(f["step_id"]) if f["type"] in ("plane", "revolution", "bspline", "extrusion") else None
             what = (f"#{f['step_id']} {f['type']} unmeasured ({f['problem']}), OCCT "
                     f"{g['area']:.9g}" + (f" closed form {cf:.9g}" if cf is not None else ""))
             unexplained.append(what)
@@ -423,7 +423,7 @@ def face_verdict(o_solid, s_faces, exact=lambda face_id: None):
         if g.get("area_mesh") is not None:
             what += f" mesh {g['area_mesh']:.9g}"
         ratio = g["area"] / f["area"] if f["area"] else 0.0
-        cf = exact(f["step_id"]) if f["type"] in ("plane", "revolution", "bspline") else None
+        cf = exact(f["step_id"]) if f["type"] in ("plane", "revolution", "bspline", "extrusion") else None
         if cf is not None:
             what += f" closed form {cf:.9g}"
         # A face's area is defined only to about d x perimeter, d the file's linear

@@ -44,8 +44,12 @@ bool closes(const Surface& s, int dir, const Tolerance& tol) {
     }
     const SurfaceDomain d = domain(s);
     const Interval& a = dir == 0 ? d.u : d.v;
-    const Interval& b = dir == 0 ? d.v : d.u;
-    if (!a.is_bounded() || !b.is_bounded() || !(a.length() > 0.0)) {
+    // Along an unbounded other direction (an extrusion's) the ends are compared over a
+    // unit stretch of it: a surface that closes there closes everywhere along a straight
+    // generator.
+    const Interval b =
+        (dir == 0 ? d.v : d.u).is_bounded() ? (dir == 0 ? d.v : d.u) : Interval{-1.0, 1.0};
+    if (!a.is_bounded() || !(a.length() > 0.0)) {
         return false;
     }
     for (int i = 0; i < kClosureSamples; ++i) {

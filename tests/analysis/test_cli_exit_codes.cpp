@@ -178,6 +178,8 @@ TEST_CASE("a face that cannot be measured: incomplete answers say so and exit 3"
     CHECK(info.rc == cli::kExitIncomplete);
     CHECK(info.out.find("\"area\": null") != std::string::npos);
     CHECK(info.out.find("loop does not return to its first vertex") != std::string::npos);
+    // How far it stops short: the left-out edge's length, the cube's side.
+    CHECK(info.out.find("(it ends 10 away)") != std::string::npos);
     const Run cx = run(cli::run_complexity, {p.string(), "--element-size", "1"});
     CHECK(cx.rc == cli::kExitIncomplete);
     CHECK(cx.out.find("area not measured: loop does not return to its first vertex") !=

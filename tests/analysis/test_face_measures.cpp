@@ -189,6 +189,39 @@ TEST_CASE("an assembly's solids are measured about points of their own",
     }
 }
 
+TEST_CASE("an extrusion of a closed B-spline closes across its curve's ends", "[measures]") {
+    // A KiCad module's board edge: a closed outline written as one unclamped, non-periodic
+    // B-spline, extruded into the board's side wall; here a NURBS circle of radius 10 that
+    // closes at angle 0, extruded 2 along z, bounded by two whole circles that start at 90
+    // degrees. Along the extrusion the surface is unbounded: its closure across the curve's
+    // ends must still be found, or the band's (u, v) image folds back on itself.
+    const double r = 10.0, h = 2.0, pi = std::numbers::pi;
+    const Tolerance tol;
+    const auto level = [&](double z) {
+        return Frame(Point3(0, 0, z), Vector3::UnitZ(), Vector3::UnitX());
+    };
+    topology::Model m;
+    const topology::ShellId sh = m.add_shell(topology::SolidId(), false);
+    const topology::VertexId vb = m.add_vertex(Point3(0, r, 0)), vt = m.add_vertex(Point3(0, r, h));
+    const auto circle = [&](topology::VertexId v, double z) {
+        return m.add_edge(v, v, m.add_curve(nurbs_arc(level(z), r, pi / 2, pi / 2 + 2 * pi, tol)),
+                          {0.0, 1.0});
+    };
+    const topology::EdgeId low = circle(vb, 0.0), high = circle(vt, h);
+    const topology::SurfaceId wall = m.add_surface(
+        SurfaceOfExtrusion(nurbs_arc(level(0), r, 0.0, 2 * pi, tol), Vector3::UnitZ()));
+    const std::vector<topology::LoopSpec> loops = {
+        topology::LoopSpec{{{low, true, std::nullopt}}, true},
+        topology::LoopSpec{{{high, false, std::nullopt}}, false}};
+    const topology::FaceId band = topology::add_face_from_loops(m, sh, wall, true, loops, tol);
+    const Surface& s = m.face_surface(band);
+    CHECK(closes_in_u(s, tol));
+    CHECK_FALSE(closes_in_v(s, tol));
+    const FaceMeasures fm(m, tol);
+    REQUIRE(fm.area(band));
+    CHECK(*fm.area(band) == Approx(2 * pi * r * h).epsilon(1e-9));
+}
+
 TEST_CASE("a closed B-spline band's tight box and area come from inside its domain", "[measures]") {
     // A cylinder side of radius 10, z in [0, 20], on one NURBS patch that closes at angle 0
     // without being periodic, bounded by two whole circles that start at 90 degrees: the

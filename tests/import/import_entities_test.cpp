@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 
+#include "brepscope/kernel/arc_length.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/import.hpp"
 
@@ -346,6 +347,101 @@ TEST_CASE("rational B-spline curve (complex instance) in a sheet model") {
         }
     }
     CHECK(rational == 1);
+}
+
+TEST_CASE("an edge shorter than the tolerance on a spline's last span keeps its range") {
+    // A KiCad crystal writes an edge 1.2e-4 long (tolerance 2e-4) on the last sliver of a
+    // B-spline: both vertices lie within tolerance of the curve's end, and snapping each to
+    // it gave the edge an empty range, so it was dropped with an error.
+    const std::string data =
+        context(kMillimetre, kRadian) +
+        "#1=SHELL_BASED_SURFACE_MODEL('',(#2));\n"
+        "#2=OPEN_SHELL('',(#3));\n"
+        "#10=CARTESIAN_POINT('',(0.,0.,0.));\n"
+        "#11=CARTESIAN_POINT('',(1.,0.,0.));\n"
+        "#12=CARTESIAN_POINT('',(1.000005,0.,0.));\n"
+        "#13=CARTESIAN_POINT('',(0.,1.,0.));\n"
+        "#14=VERTEX_POINT('',#10);\n#15=VERTEX_POINT('',#11);\n#16=VERTEX_POINT('',#12);\n"
+        "#17=VERTEX_POINT('',#13);\n"
+        "#20=B_SPLINE_CURVE_WITH_KNOTS('',1,(#10,#11,#12),.UNSPECIFIED.,.F.,.F.,(2,1,2),"
+        "(0.,1.,1.000005),.UNSPECIFIED.);\n"
+        "#21=DIRECTION('',(1.,0.,0.));\n#22=VECTOR('',#21,1.);\n#23=LINE('',#10,#22);\n"
+        "#24=DIRECTION('',(-0.70710678118654746,0.70710678118654746,0.));\n"
+        "#25=VECTOR('',#24,1.);\n#26=LINE('',#12,#25);\n"
+        "#27=DIRECTION('',(0.,-1.,0.));\n#28=VECTOR('',#27,1.);\n#29=LINE('',#13,#28);\n"
+        "#30=EDGE_CURVE('',#14,#15,#23,.T.);\n#31=EDGE_CURVE('',#15,#16,#20,.T.);\n"
+        "#32=EDGE_CURVE('',#16,#17,#26,.T.);\n#38=EDGE_CURVE('',#17,#14,#29,.T.);\n"
+        "#33=ORIENTED_EDGE('',*,*,#30,.T.);\n#34=ORIENTED_EDGE('',*,*,#31,.T.);\n"
+        "#35=ORIENTED_EDGE('',*,*,#32,.T.);\n#39=ORIENTED_EDGE('',*,*,#38,.T.);\n"
+        "#36=EDGE_LOOP('',(#33,#34,#35,#39));\n"
+        "#37=FACE_OUTER_BOUND('',#36,.T.);\n"
+        "#40=DIRECTION('',(0.,0.,1.));\n#41=AXIS2_PLACEMENT_3D('',#10,#40,#21);\n"
+        "#42=PLANE('',#41);\n"
+        "#3=ADVANCED_FACE('',(#37),#42,.T.);\n"
+        "#50=MANIFOLD_SURFACE_SHAPE_REPRESENTATION('',(#1),#900);\n";
+    const ImportResult r = import_part21(file(data), "short_tail.stp");
+    INFO(diagnostics_text(r));
+    CHECK(r.error_count() == 0);
+    REQUIRE(r.free_shells.size() == 1);
+    CHECK(count_shell(r.model, r.free_shells[0].shell).edges == 4);
+    int splines = 0;
+    for (const auto e : r.model.edges()) {
+        if (std::holds_alternative<BSplineCurve>(r.model.curve(r.model.edge(e).curve))) {
+            ++splines;
+            CHECK(r.model.edge(e).range.lo == Approx(1.0).margin(1e-9));
+            CHECK(r.model.edge(e).range.hi == Approx(1.000005).margin(1e-9));
+        }
+    }
+    CHECK(splines == 1);
+}
+
+TEST_CASE("an edge across the ends of a closed, non-periodic B-spline runs over them") {
+    // A KiCad module's board outline is one closed B-spline in the non-periodic form (its
+    // ends meet), and an edge of it runs from near its end on over its start. Read as a
+    // range reversed, the edge took the rest of the outline instead. Here the outline is
+    // the unit square as a degree-1 spline from (0, 0) round to (0, 0); the edge runs from
+    // (0, 0.5) (parameter 3.5) over the corner (0, 0) to (0.5, 0) (parameter 0.5).
+    const std::string data =
+        context(kMillimetre, kRadian) +
+        "#1=SHELL_BASED_SURFACE_MODEL('',(#2));\n"
+        "#2=OPEN_SHELL('',(#3));\n"
+        "#10=CARTESIAN_POINT('',(0.,0.,0.));\n"
+        "#11=CARTESIAN_POINT('',(1.,0.,0.));\n"
+        "#12=CARTESIAN_POINT('',(1.,1.,0.));\n"
+        "#13=CARTESIAN_POINT('',(0.,1.,0.));\n"
+        "#14=CARTESIAN_POINT('',(0.,0.5,0.));\n"
+        "#15=CARTESIAN_POINT('',(0.5,0.,0.));\n"
+        "#16=VERTEX_POINT('',#14);\n#17=VERTEX_POINT('',#15);\n"
+        "#20=B_SPLINE_CURVE_WITH_KNOTS('',1,(#10,#11,#12,#13,#10),.UNSPECIFIED.,.T.,.F.,"
+        "(2,1,1,1,2),(0.,1.,2.,3.,4.),.UNSPECIFIED.);\n"
+        "#24=DIRECTION('',(-0.70710678118654746,0.70710678118654746,0.));\n"
+        "#25=VECTOR('',#24,1.);\n#26=LINE('',#15,#25);\n"
+        "#30=EDGE_CURVE('',#16,#17,#20,.T.);\n#31=EDGE_CURVE('',#17,#16,#26,.T.);\n"
+        "#33=ORIENTED_EDGE('',*,*,#30,.T.);\n#34=ORIENTED_EDGE('',*,*,#31,.T.);\n"
+        "#36=EDGE_LOOP('',(#33,#34));\n"
+        "#37=FACE_OUTER_BOUND('',#36,.T.);\n"
+        "#21=DIRECTION('',(1.,0.,0.));\n"
+        "#40=DIRECTION('',(0.,0.,1.));\n#41=AXIS2_PLACEMENT_3D('',#10,#40,#21);\n"
+        "#42=PLANE('',#41);\n"
+        "#3=ADVANCED_FACE('',(#37),#42,.T.);\n"
+        "#50=MANIFOLD_SURFACE_SHAPE_REPRESENTATION('',(#1),#900);\n";
+    const ImportResult r = import_part21(file(data), "wrap.stp");
+    INFO(diagnostics_text(r));
+    CHECK(r.error_count() == 0);
+    CHECK(r.diagnostics.empty());  // no "range reordered" either
+    int splines = 0;
+    for (const auto e : r.model.edges()) {
+        const topology::Edge& ed = r.model.edge(e);
+        const Curve& cv = r.model.curve(ed.curve);
+        if (std::holds_alternative<BSplineCurve>(cv)) {
+            ++splines;
+            CHECK(length(cv, ed.range) == Approx(1.0));  // not the other 3 of the outline
+            CHECK((point(cv, ed.range.lo) - Point3(0, 0.5, 0)).norm() < 1e-12);
+            CHECK((point(cv, ed.range.hi) - Point3(0.5, 0, 0)).norm() < 1e-12);
+            CHECK((point(cv, 0.5 * (ed.range.lo + ed.range.hi)) - Point3(0, 0, 0)).norm() < 1e-12);
+        }
+    }
+    CHECK(splines == 1);
 }
 
 TEST_CASE("faceted B-Rep with POLY_LOOPs shares facet edges") {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/loop_geometry.hpp"
@@ -62,8 +63,7 @@ std::vector<double> curve_params(const Curve& c, const Interval& r, double dev, 
         const double rad = ci->radius();
         const double sag_step = dev < rad ? 2.0 * std::acos(1.0 - dev / rad) : std::numbers::pi;
         const double step = std::min({sag_step, angle, std::numbers::pi / 2});
-        const int n =
-            std::max(kMinArcSegments, static_cast<int>(std::ceil(r.length() / step)));
+        const int n = std::max(kMinArcSegments, static_cast<int>(std::ceil(r.length() / step)));
         for (int i = 1; i <= n; ++i) {
             out.push_back(i == n ? r.hi : r.lo + r.length() * i / n);
         }
@@ -833,7 +833,13 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                 dl.offset.pop_back();
             }
         } else if (dl.points.size() >= 2) {
-            out.problem = "loop does not return to its first vertex";
+            // An edge the file leaves out: say how far the loop stops short.
+            const double gap =
+                (sampling.nodes[pieces.back().pts.back().node] - sampling.nodes[first_node]).norm();
+            char buf[96];
+            std::snprintf(buf, sizeof buf,
+                          "loop does not return to its first vertex (it ends %.3g away)", gap);
+            out.problem = buf;
             return out;
         }
         std::vector<Point2> poly;

@@ -1362,6 +1362,29 @@ EdgeId Importer::edge(const Entity& e) {
             const Interval d = range(cv);  // a closed B-spline edge runs over the whole curve
             lo = d.lo;
             hi = d.hi;
+        } else if (v1 != v2 && !(lo < hi) && !(hi < lo)) {
+            // Two vertices within tolerance of one curve end (an edge shorter than the
+            // tolerance on a spline's last sliver of span) snapped to the same parameter:
+            // project both finely to tell their order.
+            const Tolerance fine = r_.tolerance.with_linear(r_.tolerance.linear() * 1e-6);
+            const double f1 = project(cv, p1, fine).parameter;
+            const double f2 = project(cv, p2, fine).parameter;
+            lo = same_sense ? f1 : f2;
+            hi = same_sense ? f2 : f1;
+        }
+        CurveId edge_curve = c;
+        if (!(lo < hi) && v1 != v2) {
+            // A closed B-spline written in its unclamped, non-periodic form (its ends meet):
+            // an edge across the closure runs from near the end on over the start. Give it
+            // the curve's periodic reading, whose parameter wraps.
+            if (const auto* b = std::get_if<BSplineCurve>(&cv)) {
+                const Interval d = b->range();
+                if (!b->is_periodic() && r_.tolerance.same_point(b->point(d.lo), b->point(d.hi))) {
+                    BSplineCurve wrapped(b->degree(), b->knots(), b->poles(), b->weights(), true);
+                    hi += wrapped.period();
+                    edge_curve = r_.model.add_curve(std::move(wrapped));
+                }
+            }
         }
         if (!(lo < hi)) {
             diag(
@@ -1373,7 +1396,7 @@ EdgeId Importer::edge(const Entity& e) {
         if (!(lo < hi) || !Interval{lo, hi}.is_bounded())
             throw MapError{ImportDiagnosticKind::invalid_geometry,
                            "edge has an empty parameter range"};
-        id = r_.model.add_edge(v1, v2, c, {lo, hi}, same_sense);
+        id = r_.model.add_edge(v1, v2, edge_curve, {lo, hi}, same_sense);
         r_.model.set_source_id(topology::ref(id), static_cast<std::int64_t>(e.id()));
         if (edge_geometry_.size() <= id.index())
             edge_geometry_.resize(id.index() + 1, kNoGeometry);
