@@ -8,10 +8,11 @@ Standard library only.
 Planar faces bounded by lines, circular arcs and degree-1 B-spline polylines (a closed form;
 a B-spline surface whose poles all lie in one plane counts as that plane), full extrusions of a
 circle between two closed edges (the seam's length times the integral of |C'(t) x d| round the
-circle), and full surfaces of
+circle), spherical faces bounded by circular arcs (Gauss-Bonnet), and full surfaces of
 revolution (Pappus's theorem: 2 pi times the integral of the distance to the axis along the
 profile, in closed form for a line or a circle, by Gauss-Legendre per knot span for a
-non-rational B-spline profile).
+non-rational B-spline profile; a B-spline profile swept part way round, between two parallels,
+by the same integral times the angle its parallels' arcs sweep).
 
 Green's theorem on each loop, in the plane's own (x, y) frame: a line from p0 to p1 gives
 (p0 x p1) / 2, an arc of centre c and radius r swept through the signed angle D gives
@@ -146,6 +147,76 @@ def bspline_profile(s, c):
     return (lambda t: deboor(t, poles, degree, U), lambda t: deboor(t, dP, degree - 1, dU), spans)
 
 
+def profile_moment(s, surface, A, d):
+    """The integral of the distance to the axis along the whole profile of a surface of
+    revolution whose profile is a non-rational B-spline (Gauss-Legendre per knot span), with
+    its two end points; or None."""
+    prof = bspline_profile(s, refs(surface)[0])
+    if prof is None:
+        return None
+    point, deriv, spans = prof
+
+    def rho(p):
+        w = sub(p, A)
+        return math.sqrt(max(0.0, dot(w, w) - dot(w, d) ** 2))
+
+    total = 0.0
+    for a, b in spans:
+        for gx, gw in GAUSS:
+            t = (a + b) / 2 + gx * (b - a) / 2
+            dp = deriv(t)
+            total += gw * (b - a) / 2 * rho(point(t)) * math.sqrt(dot(dp, dp))
+    return total, point(spans[0][0]), point(spans[-1][1])
+
+
+def partial_revolution_area(s, surface, A, d, edges):
+    """The whole profile swept through an angle: four edges, two parallels (arcs about the
+    axis) and two copies of the profile between their ends. Pappus: the angle times the
+    integral of the distance to the axis along the profile."""
+    got = profile_moment(s, surface, A, d)
+    if got is None:
+        return None, "partial revolution of a profile that is no B-spline"
+    moment, e0, e1 = got
+
+    def rz(p):  # (distance to the axis, height along it)
+        w = sub(p, A)
+        h = dot(w, d)
+        return math.sqrt(max(0.0, dot(w, w) - h * h)), h
+
+    ends = {tuple(round(q, 9) for q in rz(e0)), tuple(round(q, 9) for q in rz(e1))}
+    parallels = []
+    for ec in edges:
+        v0, v1, c = refs(s.e[ec])[:3]
+        curve = s.e[c]
+        if kind(curve) == "CIRCLE":
+            centre, z, _ = s.placement(refs(curve)[0])
+            off = sub(centre, A)
+            if (abs(abs(dot(norm(z), d)) - 1) < 1e-9 and
+                    math.sqrt(max(0.0, dot(off, off) - dot(off, d) ** 2)) < 1e-9 * (1 + norm_len(off))):
+                parallels.append((ec, v0, v1))
+                continue
+        # A meridian: its ends must be the profile's.
+        if {tuple(round(q, 9) for q in rz(s.vertex(v0))),
+                tuple(round(q, 9) for q in rz(s.vertex(v1)))} != ends:
+            return None, "an edge that is neither a parallel nor the whole profile"
+    if len(parallels) != 2 or len(edges) != 4:
+        return None, "not two parallels and two profiles"
+    # The angle between the two profile copies: the sweep of a parallel's arc, from its
+    # start vertex to its end along the circle (counter-clockwise about the circle's axis
+    # when the edge runs with its curve).
+    ec, v0, v1 = next((p for p in parallels if rz(s.vertex(p[1]))[0] > 1e-9), parallels[0])
+    centre, z, x = s.placement(refs(s.e[refs(s.e[ec])[2]])[0])
+    x = norm(sub(x, [dot(x, z) * q for q in z]))
+    y = cross(z, x)
+    t0 = math.atan2(dot(sub(s.vertex(v0), centre), y), dot(sub(s.vertex(v0), centre), x))
+    t1 = math.atan2(dot(sub(s.vertex(v1), centre), y), dot(sub(s.vertex(v1), centre), x))
+    same = s.e[ec].rstrip(")").rstrip().endswith(".T.")
+    angle = ((t1 - t0) if same else (t0 - t1)) % (2 * math.pi)
+    if v0 == v1 or angle < 1e-12:
+        return None, "a parallel that is a whole circle"
+    return angle * moment, "Pappus, partial revolution of a B-spline profile"
+
+
 def revolution_area(s, face_id, face, surface):
     axis_e = s.e[refs(surface)[-1]]
     ar = refs(axis_e)
@@ -159,6 +230,8 @@ def revolution_area(s, face_id, face, surface):
         for oe in refs(loop):
             counts[refs(s.e[oe])[-1]] = counts.get(refs(s.e[oe])[-1], 0) + 1
     seams = [ec for ec, n in counts.items() if n == 2]
+    if not seams:
+        return partial_revolution_area(s, surface, A, d, list(counts))
     if len(seams) != 1:
         return None, "not one seam edge"
     for ec, n in counts.items():
@@ -269,6 +342,75 @@ def extrusion_area(s, face, surface):
     return norm_len(seam) * total * 2 * math.pi / n, "extruded circle, trapezoidal rule"
 
 
+def sphere_area(s, face, surface):
+    """A spherical face bounded by circular arcs, by the Gauss-Bonnet theorem: the sphere's
+    curvature 1/R^2 times the area, plus the boundary's geodesic curvature (constant along a
+    circle of radius r on the sphere, sqrt(R^2 - r^2) / (R r)) and the turning at its
+    vertices, make 2 pi chi (chi = 2 - the number of loops)."""
+    C, _, _ = s.placement(refs(surface)[0])
+    R = numbers(surface.split(",")[-1])[0]
+    sense = face.rstrip(")").rstrip().endswith(".T.")
+    loops = [b for b in refs(face)[:-1]]
+    geodesic, turning = 0.0, 0.0
+    for b in loops:
+        bound = s.e[b]
+        loop = s.e[refs(bound)[0]]
+        if kind(loop) != "EDGE_LOOP":
+            return None, "a vertex loop on a sphere"
+        flip = not bound.rstrip(")").rstrip().endswith(".T.")
+        arcs = []  # (start, end, centre, axis, radius, forward along the circle, closed)
+        for oe in refs(loop):
+            o = s.e[oe]
+            forward = o.rstrip(")").rstrip().endswith(".T.")
+            ec = s.e[refs(o)[-1]]
+            v0, v1, c = refs(ec)[:3]
+            same = ec.rstrip(")").rstrip().endswith(".T.")
+            curve = s.e[c]
+            if kind(curve) != "CIRCLE":
+                return None, f"edge curve {kind(curve)} on a sphere"
+            centre, axis, _ = s.placement(refs(curve)[0])
+            r = numbers(curve.split(",")[-1])[0]
+            if abs(dot(sub(centre, C), sub(centre, C)) + r * r - R * R) > 1e-9 * R * R:
+                return None, "a circle off the sphere"
+            a, b2 = (v0, v1) if forward else (v1, v0)
+            arcs.append((s.vertex(a), s.vertex(b2), centre, norm(axis), r, same == forward,
+                         v0 == v1))
+        if flip:
+            arcs = [(e1, e0, c, ax, r, not f, cl) for (e0, e1, c, ax, r, f, cl) in reversed(arcs)]
+
+        def normal(p):
+            n = norm(sub(p, C))
+            return n if sense else [-q for q in n]
+
+        def tangent(p, centre, axis, ccw):
+            t = norm(cross(axis, sub(p, centre)))
+            return t if ccw else [-q for q in t]
+
+        for k, (p0, p1, centre, axis, r, ccw, closed) in enumerate(arcs):
+            x = norm(sub(p0, centre))
+            y = cross(axis, x)
+            sweep = math.atan2(dot(sub(p1, centre), y), dot(sub(p1, centre), x))
+            sweep = sweep % (2 * math.pi) if ccw else (-sweep) % (2 * math.pi)
+            if closed or sweep < 1e-12:
+                sweep = 2 * math.pi
+            mid_angle = sweep / 2 if ccw else -sweep / 2
+            m = [centre[q] + r * (math.cos(mid_angle) * x[q] + math.sin(mid_angle) * y[q])
+                 for q in range(3)]
+            t = tangent(m, centre, axis, ccw)
+            left = cross(normal(m), t)
+            towards_centre = norm(sub(centre, m)) if r > 0 else [0.0, 0.0, 0.0]
+            geodesic += sweep * dot(towards_centre, left)  # (1/r) (N . L) times the length r sweep
+            # Turning into the next arc at this arc's end.
+            nxt = arcs[(k + 1) % len(arcs)]
+            t_in = tangent(p1, centre, axis, ccw)
+            t_out = tangent(nxt[0], nxt[2], nxt[3], nxt[5])
+            n = normal(p1)
+            if len(arcs) > 1 or not closed:
+                turning += math.atan2(dot(n, cross(t_in, t_out)), dot(t_in, t_out))
+    chi = 2 - len(loops)
+    return R * R * (2 * math.pi * chi - geodesic - turning), "Gauss-Bonnet, circles on a sphere"
+
+
 def pole_plane(poles, relative=1e-12):
     """(origin, unit normal) of the plane through every pole, to `relative` of their spread,
     or None."""
@@ -287,6 +429,34 @@ def pole_plane(poles, relative=1e-12):
     return o, n
 
 
+def loops_cross(chords, relative=1e-9):
+    """Whether two chords cross away from their ends (ends shared by neighbours touch)."""
+    if not chords:
+        return False
+    xs = [p[0] for c in chords for p in c]
+    ys = [p[1] for c in chords for p in c]
+    eps = relative * max(max(xs) - min(xs), max(ys) - min(ys), 1e-300)
+
+    def orient(a, b, c):
+        return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+
+    order = sorted(range(len(chords)), key=lambda i: min(chords[i][0][0], chords[i][1][0]))
+    for k, i in enumerate(order):
+        a, b = chords[i]
+        hi = max(a[0], b[0])
+        for j in order[k + 1:]:
+            c, d = chords[j]
+            if min(c[0], d[0]) > hi:
+                break
+            d1, d2 = orient(c, d, a), orient(c, d, b)
+            d3, d4 = orient(a, b, c), orient(a, b, d)
+            if ((d1 > 0 > d2) or (d1 < 0 < d2)) and ((d3 > 0 > d4) or (d3 < 0 < d4)):
+                x = (a[0] + (b[0] - a[0]) * d1 / (d1 - d2), a[1] + (b[1] - a[1]) * d1 / (d1 - d2))
+                if min(math.dist(x, q) for q in (a, b, c, d)) > eps:
+                    return True
+    return False
+
+
 def face_area(s, face_id):
     face = s.e[face_id]
     if kind(face) != "ADVANCED_FACE":
@@ -297,6 +467,8 @@ def face_area(s, face_id):
         return revolution_area(s, face_id, face, surface)
     if kind(surface) == "SURFACE_OF_LINEAR_EXTRUSION":
         return extrusion_area(s, face, surface)
+    if kind(surface) == "SPHERICAL_SURFACE":
+        return sphere_area(s, face, surface)
     if kind(surface) == "PLANE":
         origin, zaxis, xref = s.placement(refs(surface)[0])
     elif kind(surface) == "B_SPLINE_SURFACE_WITH_KNOTS":
@@ -319,11 +491,13 @@ def face_area(s, face_id):
         return dot(d, xaxis), dot(d, yaxis)
 
     loops = []
+    chords = []  # every loop as a polygon (arcs sampled), to refuse loops that cross
     for b in r[:-1]:
         loop = s.e[refs(s.e[b])[0]]
         if kind(loop) == "VERTEX_LOOP":
             continue
         total = 0.0
+        polygon = []
         for oe in refs(loop):
             o = s.e[oe]
             forward = o.rstrip(")").rstrip().endswith(".T.")
@@ -334,6 +508,7 @@ def face_area(s, face_id):
             p0, p1 = to2(s.vertex(a)), to2(s.vertex(b2))
             curve = s.e[c]
             k = kind(curve)
+            polygon.append(p0)
             if k == "LINE":
                 total += (p0[0] * p1[1] - p1[0] * p0[1]) / 2
             elif k == "CIRCLE":
@@ -355,6 +530,9 @@ def face_area(s, face_id):
                 signed = sweep if ccw else -sweep
                 total += ((cx * (p1[1] - p0[1]) - cy * (p1[0] - p0[0])) + radius * radius *
                           signed) / 2
+                n = max(2, int(64 * sweep / (2 * math.pi)))
+                polygon += [(cx + radius * math.cos(t0 + signed * i / n),
+                             cy + radius * math.sin(t0 + signed * i / n)) for i in range(1, n)]
             elif (k == "B_SPLINE_CURVE_WITH_KNOTS" and int(numbers(curve.split(",")[1])[0]) == 1
                   and kind(s.e[refs(curve)[0]]) == "CARTESIAN_POINT"):
                 # Degree 1: the polyline through its poles, from vertex to vertex.
@@ -368,9 +546,15 @@ def face_area(s, face_id):
                     return None, f"polyline #{c} trimmed between its vertices"
                 total += sum((q[j][0] * q[j + 1][1] - q[j + 1][0] * q[j][1]) / 2
                              for j in range(len(q) - 1))
+                polygon += q[1:-1]
             else:
                 return None, f"edge curve {k}"
         loops.append(total)
+        chords += [(polygon[i], polygon[(i + 1) % len(polygon)]) for i in range(len(polygon))]
+    if loops_cross(chords):
+        # Green's theorem counts a loop's parts by winding number; the face is then not
+        # what its loops enclose.
+        return None, "its loops cross"
     if not loops:
         return None, "no edge loop"
     loops.sort(key=abs, reverse=True)
