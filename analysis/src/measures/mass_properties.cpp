@@ -1076,6 +1076,9 @@ FaceIntegrals detail::measure_face(const Model& m, FaceId f, const FaceTriangula
     // crossing that finer samples leave as it was is the file's own (a loop written across
     // itself, chamfers a round-off long folded back over their corner): sampling more
     // changes nothing.
+    // What the crossings can misplace within what the file leaves undefined anyway (its
+    // linear tolerance along the face's boundary) lets the values stand, that much less sure.
+    const double band = tol.linear() * boundary_length(tri, sampling);
     int levels = 0;
     const double first_misplaced = fi.misplaced_area;
     while (levels < kBoundaryResamplingLevels && fi.ok() && fi.crossed_chords > 0) {
@@ -1084,19 +1087,22 @@ FaceIntegrals detail::measure_face(const Model& m, FaceId f, const FaceTriangula
         if (!next.ok()) {
             break;
         }
-        // (A triangulation that does not cover the loops can come right at the next level.)
-        const bool stays = next.crossed_chords > 0 && next.uncovered_area == 0.0 &&
-                           next.misplaced_area >= kPersistentCrossing * fi.misplaced_area;
+        // Finer samples do no more once what the crossings can misplace stays as it was
+        // (the file's own crossing), or is within the band: a face whose boundary meets
+        // itself tangentially crosses at every sampling, a sliver that only shrinks, and
+        // each level costs four times the last. (A triangulation that does not cover the
+        // loops can come right at the next level: that alone is no reason to stop.)
+        const bool stays = next.crossed_chords > 0 &&
+                           ((next.uncovered_area == 0.0 &&
+                             next.misplaced_area >= kPersistentCrossing * fi.misplaced_area) ||
+                            next.misplaced_area + next.uncovered_area <= band);
         fi = std::move(next);
         if (stays) {
             break;
         }
     }
-    // What the crossings can misplace is within what the file leaves undefined anyway (its
-    // linear tolerance along the face's boundary): the values stand, that much less sure.
     const double doubt = fi.misplaced_area + fi.uncovered_area;
-    if (fi.ok() && fi.crossed_chords > 0 &&
-        doubt <= tol.linear() * boundary_length(tri, sampling)) {
+    if (fi.ok() && fi.crossed_chords > 0 && doubt <= band) {
         fi.area_error += doubt;
         fi.flux_error += doubt * size;
         fi.crossed_chords = 0;
