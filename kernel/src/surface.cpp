@@ -52,6 +52,16 @@ bool closes(const Surface& s, int dir, const Tolerance& tol) {
     if (!a.is_bounded() || !(a.length() > 0.0)) {
         return false;
     }
+    // A surface that closes goes round: half way along it is away from its ends (a sliver
+    // face's extruded segment shorter than the tolerance has ends that meet, and no closure).
+    {
+        const double mid = 0.5 * (a.lo + a.hi), t = 0.5 * (b.lo + b.hi);
+        const Point3 p = dir == 0 ? point(s, a.lo, t) : point(s, t, a.lo);
+        const Point3 q = dir == 0 ? point(s, mid, t) : point(s, t, mid);
+        if (tol.same_point(p, q)) {
+            return false;
+        }
+    }
     for (int i = 0; i < kClosureSamples; ++i) {
         const double t = b.lo + b.length() * i / (kClosureSamples - 1);
         const Point3 p = dir == 0 ? point(s, a.lo, t) : point(s, t, a.lo);

@@ -217,6 +217,11 @@ TEST_CASE("an extrusion of a closed B-spline closes across its curve's ends", "[
     const Surface& s = m.face_surface(band);
     CHECK(closes_in_u(s, tol));
     CHECK_FALSE(closes_in_v(s, tol));
+    // A segment shorter than the tolerance, extruded (a sliver face of an ESP module): its
+    // ends meet, but it does not go round.
+    const BSplineCurve stub(1, {0.0, 0.0, 1.0, 1.0},
+                            {Point3(0, 0, 0), Point3(0.3 * tol.linear(), 0, 0)});
+    CHECK_FALSE(closes_in_u(Surface(SurfaceOfExtrusion(stub, Vector3::UnitZ())), tol));
     const FaceMeasures fm(m, tol);
     REQUIRE(fm.area(band));
     CHECK(*fm.area(band) == Approx(2 * pi * r * h).epsilon(1e-9));
