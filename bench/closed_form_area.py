@@ -8,7 +8,9 @@ Standard library only.
 Planar faces bounded by lines, circular arcs and degree-1 B-spline polylines (a closed form;
 a B-spline surface whose poles all lie in one plane counts as that plane), full extrusions of a
 circle between two closed edges (the seam's length times the integral of |C'(t) x d| round the
-circle), spherical faces bounded by circular arcs (Gauss-Bonnet), and full surfaces of
+circle), spherical faces bounded by circular arcs (Gauss-Bonnet), toroidal faces whose loops
+stay inside one period (Green's theorem in the torus's angles, along the file's circles and
+B-splines), and full surfaces of
 revolution (Pappus's theorem: 2 pi times the integral of the distance to the axis along the
 profile, in closed form for a line or a circle, by Gauss-Legendre per knot span for a
 non-rational B-spline profile; a B-spline profile swept part way round, between two parallels,
@@ -411,6 +413,97 @@ def sphere_area(s, face, surface):
     return R * R * (2 * math.pi * chi - geodesic - turning), "Gauss-Bonnet, circles on a sphere"
 
 
+def torus_area(s, face, surface):
+    """A toroidal face whose loops stay inside one period of (u, v), by Green's theorem in
+    the torus's own angles: with the area element r (R + r cos v) du dv, the area is the
+    loop integral of r (R v + r sin v) du, taken along the file's edges (circles exactly,
+    non-rational B-splines by Gauss-Legendre per knot span, through their derivatives)."""
+    O, Z, X = s.placement(refs(surface)[0])
+    R, r = numbers(surface.split(",", 2)[2])[:2]
+    X = norm(sub(X, [dot(X, Z) * q for q in Z]))
+    Y = cross(Z, X)
+
+    def uv_rate(p, dp):
+        w = sub(p, O)
+        x, y, z = dot(w, X), dot(w, Y), dot(w, Z)
+        dx, dy = dot(dp, X), dot(dp, Y)
+        rho = math.hypot(x, y)
+        return math.atan2(y, x), math.atan2(z, rho - R), (x * dy - y * dx) / (rho * rho)
+
+    loops = []
+    for b in refs(face)[:-1]:
+        loop = s.e[refs(s.e[b])[0]]
+        if kind(loop) != "EDGE_LOOP":
+            return None, "a vertex loop on a torus"
+        total, du_sum = 0.0, 0.0
+        v_first, v_prev = None, None  # v unwrapped along the loop: F(v) must be continuous
+        for oe in refs(loop):
+            o = s.e[oe]
+            forward = o.rstrip(")").rstrip().endswith(".T.")
+            ec = s.e[refs(o)[-1]]
+            v0, v1, c = refs(ec)[:3]
+            same = ec.rstrip(")").rstrip().endswith(".T.")
+            curve = s.e[c]
+            k = kind(curve)
+            a, b2 = (v0, v1) if forward else (v1, v0)
+            along = same == forward  # the loop runs with the curve's parameter
+            if k == "CIRCLE":
+                centre, axis, x = s.placement(refs(curve)[0])
+                x = norm(sub(x, [dot(x, axis) * q for q in axis]))
+                y = cross(axis, x)
+                rad = numbers(curve.split(",")[-1])[0]
+                ang = lambda p: math.atan2(dot(sub(p, centre), y), dot(sub(p, centre), x))
+                t0, t1 = ang(s.vertex(a)), ang(s.vertex(b2))
+                sweep = ((t1 - t0) if along else (t0 - t1)) % (2 * math.pi)
+                if a == b2 or sweep < 1e-12:
+                    sweep = 2 * math.pi
+                sign = 1.0 if along else -1.0
+                pts = lambda t: [centre[q] + rad * (math.cos(t) * x[q] + math.sin(t) * y[q])
+                                 for q in range(3)]
+                der = lambda t: [sign * rad * (-math.sin(t) * x[q] + math.cos(t) * y[q])
+                                 for q in range(3)]
+                n = 64
+                spans = [(t0 + sign * sweep * i / n, t0 + sign * sweep * (i + 1) / n)
+                         for i in range(n)]
+                point, deriv = pts, lambda t: der(t)
+                jac = lambda a_, b_: abs(b_ - a_) / 2
+            elif k == "B_SPLINE_CURVE_WITH_KNOTS":
+                prof = bspline_profile(s, c)
+                if prof is None:
+                    return None, "a B-spline edge the script cannot evaluate"
+                point, deriv0, kspans = prof
+                ends = (point(kspans[0][0]), point(kspans[-1][1]))
+                want = (s.vertex(v0), s.vertex(v1))
+                if max(math.dist(ends[0], want[0]), math.dist(ends[1], want[1])) > 1e-6 * (
+                        1 + R):
+                    return None, "a B-spline edge trimmed between its vertices"
+                spans = kspans if along else [(hi, lo) for lo, hi in reversed(kspans)]
+                sign = 1.0 if along else -1.0
+                deriv = lambda t, d0=deriv0, sg=sign: [sg * q for q in d0(t)]
+                jac = lambda a_, b_: abs(b_ - a_) / 2
+            else:
+                return None, f"edge curve {k} on a torus"
+            for lo, hi in spans:
+                mid, half = (lo + hi) / 2, (hi - lo) / 2
+                for gx, gw in GAUSS:
+                    t = mid + gx * half
+                    u, v, du = uv_rate(point(t), deriv(t))
+                    if v_prev is not None:
+                        v += 2 * math.pi * round((v_prev - v) / (2 * math.pi))
+                    else:
+                        v_first = v
+                    v_prev = v
+                    total += gw * jac(lo, hi) * r * (R * v + r * math.sin(v)) * du
+                    du_sum += gw * jac(lo, hi) * du
+        if abs(du_sum) > 1e-6 or v_prev is None or abs(v_prev - v_first) > 1.0:
+            return None, "a loop round the torus"
+        loops.append(total)
+    if not loops:
+        return None, "no edge loop"
+    loops.sort(key=abs, reverse=True)
+    return abs(loops[0]) - sum(abs(x) for x in loops[1:]), "Green's theorem in the torus's angles"
+
+
 def pole_plane(poles, relative=1e-12):
     """(origin, unit normal) of the plane through every pole, to `relative` of their spread,
     or None."""
@@ -469,6 +562,8 @@ def face_area(s, face_id):
         return extrusion_area(s, face, surface)
     if kind(surface) == "SPHERICAL_SURFACE":
         return sphere_area(s, face, surface)
+    if kind(surface) == "TOROIDAL_SURFACE":
+        return torus_area(s, face, surface)
     if kind(surface) == "PLANE":
         origin, zaxis, xref = s.placement(refs(surface)[0])
     elif kind(surface) == "B_SPLINE_SURFACE_WITH_KNOTS":

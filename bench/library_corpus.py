@@ -371,8 +371,9 @@ def _step_file(path):
 
 def exact_face_area(models, label, face_id):
     """A face's area from the file by closed_form_area.py (planar faces of lines and arcs, on
-    a plane or a flat B-spline surface; full surfaces of revolution by Pappus's theorem), or
-    None."""
+    a plane or a flat B-spline surface; spheres bounded by circles, by Gauss-Bonnet; toroidal
+    faces, by Green's theorem in the torus's angles; extruded circles; surfaces of revolution
+    by Pappus's theorem), or None."""
     if not models:
         return None
     try:
@@ -411,7 +412,7 @@ def face_verdict(o_solid, s_faces, exact=lambda face_id: None):
             continue
         if "problem" in f:
             differing.append(f)
-            cf = exact(f["step_id"]) if f["type"] in ("plane", "revolution", "bspline", "extrusion") else None
+            cf = exact(f["step_id"])
             what = (f"#{f['step_id']} {f['type']} unmeasured ({f['problem']}), OCCT "
                     f"{g['area']:.9g}" + (f" closed form {cf:.9g}" if cf is not None else ""))
             unexplained.append(what)
@@ -423,7 +424,7 @@ def face_verdict(o_solid, s_faces, exact=lambda face_id: None):
         if g.get("area_mesh") is not None:
             what += f" mesh {g['area_mesh']:.9g}"
         ratio = g["area"] / f["area"] if f["area"] else 0.0
-        cf = exact(f["step_id"]) if f["type"] in ("plane", "revolution", "bspline", "extrusion") else None
+        cf = exact(f["step_id"])
         if cf is not None:
             what += f" closed form {cf:.9g}"
         # A face's area is defined only to about d x perimeter, d the file's linear
