@@ -24,6 +24,7 @@ round: one seam edge (twice in a loop), every other edge a closed circle; the se
 curve, between its vertices, is the profile. Lengths are in the file's units. Anything else is
 reported as not covered."""
 
+import bisect
 import math
 import re
 import sys
@@ -132,8 +133,8 @@ def bspline_profile(s, c):
         return None
 
     def deboor(t, P, p, UU):
-        k = max(p, min(len(P) - 1, next((i for i in range(p, len(P)) if UU[i] <= t < UU[i + 1]),
-                                         len(P) - 1)))
+        # The span UU[k] <= t < UU[k + 1], p <= k < len(P) (the last one at the end).
+        k = max(p, min(len(P) - 1, bisect.bisect_right(UU, t, p, len(P)) - 1))
         d = [list(P[j + k - p]) for j in range(p + 1)]
         for r_ in range(1, p + 1):
             for j in range(p, r_ - 1, -1):
@@ -413,6 +414,34 @@ def sphere_area(s, face, surface):
     return R * R * (2 * math.pi * chi - geodesic - turning), "Gauss-Bonnet, circles on a sphere"
 
 
+def parameter_of(point, spans, p):
+    """The parameter of the curve's point nearest p: the nearest of 16 samples per span,
+    then a golden-section search about it."""
+    best, bt = None, None
+    for lo, hi in spans:
+        for i in range(17):
+            t = lo + (hi - lo) * i / 16
+            d = math.dist(point(t), p)
+            if best is None or d < best:
+                best, bt, step = d, t, (hi - lo) / 16
+    if bt is None:
+        return None
+    a, b = max(spans[0][0], bt - step), min(spans[-1][1], bt + step)
+    g = (math.sqrt(5) - 1) / 2
+    for _ in range(80):
+        c, d = b - g * (b - a), a + g * (b - a)
+        if math.dist(point(c), p) < math.dist(point(d), p):
+            b = d
+        else:
+            a = c
+    return (a + b) / 2
+
+
+def trimmed(spans, t0, t1):
+    """The knot spans cut to [t0, t1]."""
+    return [(max(lo, t0), min(hi, t1)) for lo, hi in spans if hi > t0 and lo < t1]
+
+
 def torus_area(s, face, surface):
     """A toroidal face whose loops stay inside one period of (u, v), by Green's theorem in
     the torus's own angles: with the area element r (R + r cos v) du dv, the area is the
@@ -472,11 +501,13 @@ def torus_area(s, face, surface):
                 if prof is None:
                     return None, "a B-spline edge the script cannot evaluate"
                 point, deriv0, kspans = prof
-                ends = (point(kspans[0][0]), point(kspans[-1][1]))
-                want = (s.vertex(v0), s.vertex(v1))
-                if max(math.dist(ends[0], want[0]), math.dist(ends[1], want[1])) > 1e-6 * (
-                        1 + R):
-                    return None, "a B-spline edge trimmed between its vertices"
+                t_start = parameter_of(point, kspans, s.vertex(v0))
+                t_end = parameter_of(point, kspans, s.vertex(v1))
+                if (t_start is None or t_end is None or not t_start < t_end or
+                        max(math.dist(point(t_start), s.vertex(v0)),
+                            math.dist(point(t_end), s.vertex(v1))) > 1e-6 * (1 + R)):
+                    return None, "a B-spline edge whose vertices are not on it in order"
+                kspans = trimmed(kspans, t_start, t_end)
                 spans = kspans if along else [(hi, lo) for lo, hi in reversed(kspans)]
                 sign = 1.0 if along else -1.0
                 deriv = lambda t, d0=deriv0, sg=sign: [sg * q for q in d0(t)]
