@@ -95,6 +95,17 @@ def norm(a):
 
 # Gauss-Legendre nodes and weights on [-1, 1], 20 points: exact to 1e-15 on the smooth
 # integrand of one knot span.
+def coedges(s, loop):
+    """Each ORIENTED_EDGE of an EDGE_LOOP as (forward, start vertex, end vertex, curve id,
+    the edge's same_sense, the curve's entity text)."""
+    for oe in refs(loop):
+        o = s.e[oe]
+        ec = s.e[refs(o)[-1]]
+        v0, v1, c = refs(ec)[:3]
+        yield (o.rstrip(")").rstrip().endswith(".T."), v0, v1, c,
+               ec.rstrip(")").rstrip().endswith(".T."), s.e[c])
+
+
 def _gauss(n=20):
     xs, ws = [], []
     for i in range(1, n + 1):
@@ -231,7 +242,8 @@ def revolution_area(s, face_id, face, surface):
         if kind(loop) == "VERTEX_LOOP":
             continue
         for oe in refs(loop):
-            counts[refs(s.e[oe])[-1]] = counts.get(refs(s.e[oe])[-1], 0) + 1
+            ec = refs(s.e[oe])[-1]
+            counts[ec] = counts.get(ec, 0) + 1
     seams = [ec for ec, n in counts.items() if n == 2]
     if not seams:
         return partial_revolution_area(s, surface, A, d, list(counts))
@@ -316,7 +328,8 @@ def extrusion_area(s, face, surface):
         if kind(loop) == "VERTEX_LOOP":
             return None, "a vertex loop"
         for oe in refs(loop):
-            counts[refs(s.e[oe])[-1]] = counts.get(refs(s.e[oe])[-1], 0) + 1
+            ec = refs(s.e[oe])[-1]
+            counts[ec] = counts.get(ec, 0) + 1
     seams = [ec for ec, n in counts.items() if n == 2]
     closed = [ec for ec, n in counts.items() if n == 1]
     if len(seams) != 1 or len(closed) != 2 or len(counts) != 3:
@@ -362,13 +375,7 @@ def sphere_area(s, face, surface):
             return None, "a vertex loop on a sphere"
         flip = not bound.rstrip(")").rstrip().endswith(".T.")
         arcs = []  # (start, end, centre, axis, radius, forward along the circle, closed)
-        for oe in refs(loop):
-            o = s.e[oe]
-            forward = o.rstrip(")").rstrip().endswith(".T.")
-            ec = s.e[refs(o)[-1]]
-            v0, v1, c = refs(ec)[:3]
-            same = ec.rstrip(")").rstrip().endswith(".T.")
-            curve = s.e[c]
+        for forward, v0, v1, c, same, curve in coedges(s, loop):
             if kind(curve) != "CIRCLE":
                 return None, f"edge curve {kind(curve)} on a sphere"
             centre, axis, _ = s.placement(refs(curve)[0])
@@ -466,13 +473,7 @@ def torus_area(s, face, surface):
             return None, "a vertex loop on a torus"
         total, du_sum = 0.0, 0.0
         v_first, v_prev = None, None  # v unwrapped along the loop: F(v) must be continuous
-        for oe in refs(loop):
-            o = s.e[oe]
-            forward = o.rstrip(")").rstrip().endswith(".T.")
-            ec = s.e[refs(o)[-1]]
-            v0, v1, c = refs(ec)[:3]
-            same = ec.rstrip(")").rstrip().endswith(".T.")
-            curve = s.e[c]
+        for forward, v0, v1, c, same, curve in coedges(s, loop):
             k = kind(curve)
             a, b2 = (v0, v1) if forward else (v1, v0)
             along = same == forward  # the loop runs with the curve's parameter
@@ -624,15 +625,9 @@ def face_area(s, face_id):
             continue
         total = 0.0
         polygon = []
-        for oe in refs(loop):
-            o = s.e[oe]
-            forward = o.rstrip(")").rstrip().endswith(".T.")
-            ec = s.e[refs(o)[-1]]
-            v0, v1, c = refs(ec)[:3]
-            same = ec.rstrip(")").rstrip().endswith(".T.")
+        for forward, v0, v1, c, same, curve in coedges(s, loop):
             a, b2 = (v0, v1) if forward else (v1, v0)
             p0, p1 = to2(s.vertex(a)), to2(s.vertex(b2))
-            curve = s.e[c]
             k = kind(curve)
             polygon.append(p0)
             if k == "LINE":

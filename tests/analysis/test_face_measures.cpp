@@ -65,6 +65,29 @@ void analyse_all(const topology::Model& m, const Tolerance& tol,
     CHECK(ca.view().maximal() == part.maximal_view().get());
 }
 
+Frame level_frame(double z) {
+    return Frame(Point3(0, 0, z), Vector3::UnitZ(), Vector3::UnitX());
+}
+
+// A band of radius r, z in [0, h], on `surface`, bounded by two whole NURBS circles that
+// start at 90 degrees (the surface's own seam, if any, is at angle 0).
+topology::FaceId circle_band(topology::Model& m, const Surface& surface, double r, double h,
+                             const Tolerance& tol) {
+    const double pi = std::numbers::pi;
+    const topology::ShellId sh = m.add_shell(topology::SolidId(), false);
+    const topology::VertexId vb = m.add_vertex(Point3(0, r, 0)), vt = m.add_vertex(Point3(0, r, h));
+    const auto circle = [&](topology::VertexId v, double z) {
+        return m.add_edge(v, v,
+                          m.add_curve(nurbs_arc(level_frame(z), r, pi / 2, pi / 2 + 2 * pi, tol)),
+                          {0.0, 1.0});
+    };
+    const topology::EdgeId low = circle(vb, 0.0), high = circle(vt, h);
+    const std::vector<topology::LoopSpec> loops = {
+        topology::LoopSpec{{{low, true, std::nullopt}}, true},
+        topology::LoopSpec{{{high, false, std::nullopt}}, false}};
+    return topology::add_face_from_loops(m, sh, m.add_surface(surface), true, loops, tol);
+}
+
 }  // namespace
 
 TEST_CASE("the whole analysis of a fixture triangulates each face once",
@@ -192,28 +215,15 @@ TEST_CASE("an assembly's solids are measured about points of their own",
 TEST_CASE("an extrusion of a closed B-spline closes across its curve's ends", "[measures]") {
     // A KiCad module's board edge: a closed outline written as one unclamped, non-periodic
     // B-spline, extruded into the board's side wall; here a NURBS circle of radius 10 that
-    // closes at angle 0, extruded 2 along z, bounded by two whole circles that start at 90
-    // degrees. Along the extrusion the surface is unbounded: its closure across the curve's
-    // ends must still be found, or the band's (u, v) image folds back on itself.
+    // closes at angle 0, extruded 2 along z. Along the extrusion the surface is unbounded:
+    // its closure across the curve's ends must still be found, or the band's (u, v) image
+    // folds back on itself.
     const double r = 10.0, h = 2.0, pi = std::numbers::pi;
     const Tolerance tol;
-    const auto level = [&](double z) {
-        return Frame(Point3(0, 0, z), Vector3::UnitZ(), Vector3::UnitX());
-    };
     topology::Model m;
-    const topology::ShellId sh = m.add_shell(topology::SolidId(), false);
-    const topology::VertexId vb = m.add_vertex(Point3(0, r, 0)), vt = m.add_vertex(Point3(0, r, h));
-    const auto circle = [&](topology::VertexId v, double z) {
-        return m.add_edge(v, v, m.add_curve(nurbs_arc(level(z), r, pi / 2, pi / 2 + 2 * pi, tol)),
-                          {0.0, 1.0});
-    };
-    const topology::EdgeId low = circle(vb, 0.0), high = circle(vt, h);
-    const topology::SurfaceId wall = m.add_surface(
-        SurfaceOfExtrusion(nurbs_arc(level(0), r, 0.0, 2 * pi, tol), Vector3::UnitZ()));
-    const std::vector<topology::LoopSpec> loops = {
-        topology::LoopSpec{{{low, true, std::nullopt}}, true},
-        topology::LoopSpec{{{high, false, std::nullopt}}, false}};
-    const topology::FaceId band = topology::add_face_from_loops(m, sh, wall, true, loops, tol);
+    const topology::FaceId band = circle_band(
+        m, SurfaceOfExtrusion(nurbs_arc(level_frame(0), r, 0.0, 2 * pi, tol), Vector3::UnitZ()), r,
+        h, tol);
     const Surface& s = m.face_surface(band);
     CHECK(closes_in_u(s, tol));
     CHECK_FALSE(closes_in_v(s, tol));
@@ -234,23 +244,12 @@ TEST_CASE("a closed B-spline band's tight box and area come from inside its doma
     // into it (extrapolated, the box of such a band in a NIST part reached metres out).
     const double r = 10.0, h = 20.0, pi = std::numbers::pi;
     const Tolerance tol;
-    const auto level = [&](double z) {
-        return Frame(Point3(0, 0, z), Vector3::UnitZ(), Vector3::UnitX());
-    };
     topology::Model m;
-    const topology::ShellId sh = m.add_shell(topology::SolidId(), false);
-    const topology::VertexId vb = m.add_vertex(Point3(0, r, 0)), vt = m.add_vertex(Point3(0, r, h));
-    const auto circle = [&](topology::VertexId v, double z) {
-        return m.add_edge(v, v, m.add_curve(nurbs_arc(level(z), r, pi / 2, pi / 2 + 2 * pi, tol)),
-                          {0.0, 1.0});
-    };
-    const topology::EdgeId low = circle(vb, 0.0), high = circle(vt, h);
-    const topology::SurfaceId patch = m.add_surface(ruled_surface(
-        nurbs_arc(level(0), r, 0.0, 2 * pi, tol), nurbs_arc(level(h), r, 0.0, 2 * pi, tol), tol));
-    const std::vector<topology::LoopSpec> loops = {
-        topology::LoopSpec{{{low, true, std::nullopt}}, true},
-        topology::LoopSpec{{{high, false, std::nullopt}}, false}};
-    const topology::FaceId band = topology::add_face_from_loops(m, sh, patch, true, loops, tol);
+    const topology::FaceId band =
+        circle_band(m,
+                    ruled_surface(nurbs_arc(level_frame(0), r, 0.0, 2 * pi, tol),
+                                  nurbs_arc(level_frame(h), r, 0.0, 2 * pi, tol), tol),
+                    r, h, tol);
     const Surface& s = m.face_surface(band);
     REQUIRE((closes_in_u(s, tol) || closes_in_v(s, tol)));
     const FaceMeasures fm(m, tol);
