@@ -161,11 +161,10 @@ def bspline_profile(s, c):
     return (lambda t: deboor(t, poles, degree, U), lambda t: deboor(t, dP, degree - 1, dU), spans)
 
 
-def profile_moment(s, surface, A, d):
-    """The integral of the distance to the axis along the whole profile of a surface of
-    revolution whose profile is a non-rational B-spline (Gauss-Legendre per knot span), with
-    its two end points; or None."""
-    prof = bspline_profile(s, refs(surface)[0])
+def profile_moment(s, c, A, d):
+    """The integral of the distance to the axis (A, d) along the whole of the non-rational
+    B-spline curve #c (Gauss-Legendre per knot span), with its two end points; or None."""
+    prof = bspline_profile(s, c)
     if prof is None:
         return None
     point, deriv, spans = prof
@@ -187,7 +186,7 @@ def partial_revolution_area(s, surface, A, d, edges):
     """The whole profile swept through an angle: four edges, two parallels (arcs about the
     axis) and two copies of the profile between their ends. Pappus: the angle times the
     integral of the distance to the axis along the profile."""
-    got = profile_moment(s, surface, A, d)
+    got = profile_moment(s, refs(surface)[0], A, d)
     if got is None:
         return None, "partial revolution of a profile that is no B-spline"
     moment, e0, e1 = got
@@ -296,20 +295,13 @@ def revolution_area(s, face_id, face, surface):
             for gx, gw in GAUSS:
                 total += gw * (b - a) / 2 * rho(pts((a + b) / 2 + gx * (b - a) / 2)) * R
         return 2 * math.pi * total, "Pappus, circle"
-    prof = bspline_profile(s, c)
-    if prof is None:
+    got = profile_moment(s, c, A, d)
+    if got is None:
         return None, f"profile {k}"
-    point, deriv, spans = prof
-    ends = (point(spans[0][0]), point(spans[-1][1]))
+    total, e0, e1 = got
     if not ({tuple(round(q, 6) for q in P0), tuple(round(q, 6) for q in P1)} ==
-            {tuple(round(q, 6) for q in p) for p in ends}):
+            {tuple(round(q, 6) for q in p) for p in (e0, e1)}):
         return None, "seam is part of its B-spline only"
-    total = 0.0
-    for a, b in spans:
-        for gx, gw in GAUSS:
-            t = (a + b) / 2 + gx * (b - a) / 2
-            dp = deriv(t)
-            total += gw * (b - a) / 2 * rho(point(t)) * math.sqrt(dot(dp, dp))
     return 2 * math.pi * total, "Pappus, B-spline profile, Gauss-Legendre"
 
 
