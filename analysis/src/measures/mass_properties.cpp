@@ -320,8 +320,8 @@ double intersection_area(const std::vector<Point2>& a_in, const std::vector<Poin
                     continue;  // parallel, apart
                 }
                 const double dd = d.squaredNorm(), ee = e.squaredNorm();
-                if (dd == 0.0 || ee == 0.0) {
-                    continue;
+                if (!(dd > 0.0) || !(ee > 0.0)) {
+                    continue;  // a zero-length edge overlaps nothing
                 }
                 const double u0 = (t0 - s0).dot(d) / dd, u1 = (t0 + e - s0).dot(d) / dd;
                 const double lo = std::max(0.0, std::min(u0, u1)),

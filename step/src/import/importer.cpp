@@ -1362,7 +1362,7 @@ EdgeId Importer::edge(const Entity& e) {
             const Interval d = range(cv);  // a closed B-spline edge runs over the whole curve
             lo = d.lo;
             hi = d.hi;
-        } else if (v1 != v2 && !(lo < hi) && !(hi < lo)) {
+        } else if (v1 != v2 && r_.tolerance.same_parameter(lo, hi)) {
             // Two vertices within tolerance of one curve end (an edge shorter than the
             // tolerance on a spline's last sliver of span) snapped to the same parameter:
             // project both finely to tell their order.
