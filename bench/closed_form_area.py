@@ -95,6 +95,30 @@ def norm(a):
 
 # Gauss-Legendre nodes and weights on [-1, 1], 20 points: exact to 1e-15 on the smooth
 # integrand of one knot span.
+class Circle:
+    """A CIRCLE entity: centre, unit axis, the in-plane frame (x, y) and radius; points,
+    tangents (d/dt) and the angle of a point about the centre, all in that frame."""
+
+    def __init__(self, s, c):
+        self.centre, self.axis, x = s.placement(refs(s.e[c])[0])
+        self.axis = norm(self.axis)
+        self.x = norm(sub(x, [dot(x, self.axis) * q for q in self.axis]))
+        self.y = cross(self.axis, self.x)
+        self.radius = numbers(s.e[c].split(",")[-1])[0]
+
+    def point(self, t):
+        return [self.centre[q] + self.radius * (math.cos(t) * self.x[q] + math.sin(t) * self.y[q])
+                for q in range(3)]
+
+    def tangent(self, t):
+        return [self.radius * (-math.sin(t) * self.x[q] + math.cos(t) * self.y[q])
+                for q in range(3)]
+
+    def angle(self, p):
+        w = sub(p, self.centre)
+        return math.atan2(dot(w, self.y), dot(w, self.x))
+
+
 def coedges(s, loop):
     """Each ORIENTED_EDGE of an EDGE_LOOP as (forward, start vertex, end vertex, curve id,
     the edge's same_sense, the curve's entity text)."""
@@ -218,11 +242,8 @@ def partial_revolution_area(s, surface, A, d, edges):
     # start vertex to its end along the circle (counter-clockwise about the circle's axis
     # when the edge runs with its curve).
     ec, v0, v1 = next((p for p in parallels if rz(s.vertex(p[1]))[0] > 1e-9), parallels[0])
-    centre, z, x = s.placement(refs(s.e[refs(s.e[ec])[2]])[0])
-    x = norm(sub(x, [dot(x, z) * q for q in z]))
-    y = cross(z, x)
-    t0 = math.atan2(dot(sub(s.vertex(v0), centre), y), dot(sub(s.vertex(v0), centre), x))
-    t1 = math.atan2(dot(sub(s.vertex(v1), centre), y), dot(sub(s.vertex(v1), centre), x))
+    c = Circle(s, refs(s.e[ec])[2])
+    t0, t1 = c.angle(s.vertex(v0)), c.angle(s.vertex(v1))
     same = s.e[ec].rstrip(")").rstrip().endswith(".T.")
     angle = ((t1 - t0) if same else (t0 - t1)) % (2 * math.pi)
     if v0 == v1 or angle < 1e-12:
@@ -278,17 +299,13 @@ def revolution_area(s, face_id, face, surface):
     if k == "LINE":
         return 2 * math.pi * math.dist(P0, P1) * (rho(P0) + rho(P1)) / 2, "Pappus, line"
     if k == "CIRCLE":
-        centre, z, x = s.placement(refs(curve)[0])
-        x = norm(sub(x, [dot(x, z) * q for q in z]))
-        y = cross(z, x)
-        R = numbers(curve.split(",")[-1])[0]
-        t0 = math.atan2(dot(sub(P0, centre), y), dot(sub(P0, centre), x))
-        t1 = math.atan2(dot(sub(P1, centre), y), dot(sub(P1, centre), x))
+        circ = Circle(s, c)
+        t0, t1 = circ.angle(P0), circ.angle(P1)
         same = s.e[seams[0]].rstrip(")").rstrip().endswith(".T.")
         if not same:
             t0, t1 = t1, t0
         sweep = (t1 - t0) % (2 * math.pi)
-        pts = lambda t: [centre[q] + R * (math.cos(t) * x[q] + math.sin(t) * y[q]) for q in range(3)]
+        pts, R = circ.point, circ.radius
         total, n = 0.0, 64
         for i in range(n):  # rho is smooth along the arc unless it meets the axis
             a, b = t0 + sweep * i / n, t0 + sweep * (i + 1) / n
@@ -326,7 +343,8 @@ def extrusion_area(s, face, surface):
     closed = [ec for ec, n in counts.items() if n == 1]
     if len(seams) != 1 or len(closed) != 2 or len(counts) != 3:
         return None, "not one seam between two closed edges"
-    radius = numbers(basis.split(",")[-1])[0]
+    circ = Circle(s, refs(surface)[0])
+    radius = circ.radius
     for ec in closed:
         v0, v1, c = refs(s.e[ec])[:3]
         if v0 != v1 or kind(s.e[c]) != "CIRCLE" or abs(
@@ -338,15 +356,10 @@ def extrusion_area(s, face, surface):
     seam = sub(s.vertex(v1), s.vertex(v0))
     if norm_len(cross(norm(seam), d)) > 1e-9:
         return None, "seam not along the extrusion"
-    _, z, x = s.placement(refs(basis)[0])
-    x = norm(sub(x, [dot(x, z) * q for q in z]))
-    y = cross(z, x)
     n = 4096
     total = 0.0
     for i in range(n):
-        t = 2 * math.pi * i / n
-        tangent = [radius * (-math.sin(t) * x[q] + math.cos(t) * y[q]) for q in range(3)]
-        total += norm_len(cross(tangent, d))
+        total += norm_len(cross(circ.tangent(2 * math.pi * i / n), d))
     return norm_len(seam) * total * 2 * math.pi / n, "extruded circle, trapezoidal rule"
 
 
@@ -470,20 +483,14 @@ def torus_area(s, face, surface):
             a, b2 = (v0, v1) if forward else (v1, v0)
             along = same == forward  # the loop runs with the curve's parameter
             if k == "CIRCLE":
-                centre, axis, x = s.placement(refs(curve)[0])
-                x = norm(sub(x, [dot(x, axis) * q for q in axis]))
-                y = cross(axis, x)
-                rad = numbers(curve.split(",")[-1])[0]
-                ang = lambda p: math.atan2(dot(sub(p, centre), y), dot(sub(p, centre), x))
-                t0, t1 = ang(s.vertex(a)), ang(s.vertex(b2))
+                circ = Circle(s, c)
+                t0, t1 = circ.angle(s.vertex(a)), circ.angle(s.vertex(b2))
                 sweep = ((t1 - t0) if along else (t0 - t1)) % (2 * math.pi)
                 if a == b2 or sweep < 1e-12:
                     sweep = 2 * math.pi
                 sign = 1.0 if along else -1.0
-                pts = lambda t: [centre[q] + rad * (math.cos(t) * x[q] + math.sin(t) * y[q])
-                                 for q in range(3)]
-                der = lambda t: [sign * rad * (-math.sin(t) * x[q] + math.cos(t) * y[q])
-                                 for q in range(3)]
+                pts = circ.point
+                der = lambda t, circ=circ, sign=sign: [sign * q for q in circ.tangent(t)]
                 n = 64
                 spans = [(t0 + sign * sweep * i / n, t0 + sign * sweep * (i + 1) / n)
                          for i in range(n)]

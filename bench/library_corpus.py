@@ -395,11 +395,12 @@ def file_topology(models, label, solid_id):
         return None
 
 
-def face_verdict(o_solid, s_faces, exact=lambda face_id: None):
+def face_verdict(o_solid, s_faces, exact=lambda face_id: None, tolerance=0.0):
     """With both sides' faces by STEP #id (compare_occt --faces and brepscope_face_areas):
     (class, reason) for the faces whose areas differ, or None when no face differs.
-    exact(#id) gives a face's closed-form area where there is one (planar faces of lines and
-    arcs), the strongest evidence; else OCCT's mesh is the third opinion."""
+    exact(#id) gives a face's closed-form area where there is one (closed_form_area.py), the
+    strongest evidence; else OCCT's mesh is the third opinion. `tolerance` is the file's
+    linear tolerance (brepscope_face_areas' linear_tolerance)."""
     occt = {}
     for f in o_solid.get("face_list") or []:
         occt.setdefault(f.get("step_id"), f)
@@ -431,7 +432,7 @@ def face_verdict(o_solid, s_faces, exact=lambda face_id: None):
         # tolerance or, where the file disagrees with itself by more (a vertex off its
         # edge's curve, an edge off the surface, a p-curve off the edge: `gap`), that gap:
         # readers that trust different entities differ within that band.
-        gap, tol = f.get("gap", 0.0), f.get("tolerance", 0.0)
+        gap, tol = f.get("gap", 0.0), tolerance
         band = max(gap, tol) * f.get("perimeter", 0.0)
         if band > 0.0 and abs(f["area"] - g["area"]) <= band and (
                 cf is None or abs(f["area"] - cf) <= band):
@@ -514,7 +515,7 @@ def has_revolution(o, s):
 
 
 def classify_measures(o, s, mesh_solid, face_solid=None, our_faces=None,
-                      exact=lambda face_id: None):
+                      exact=lambda face_id: None, tolerance=0.0):
     """None when area and volume agree to REL_TOL; else (class, reason)."""
     area, volume, partial = our_measures(s)
     da, dv = rel(o.get("area"), area), rel(o.get("volume"), volume)
@@ -527,11 +528,11 @@ def classify_measures(o, s, mesh_solid, face_solid=None, our_faces=None,
         n, names = unmeasured(s)
         extra = ""
         if face_solid is not None and our_faces is not None:
-            v = face_verdict(face_solid, our_faces, exact)
+            v = face_verdict(face_solid, our_faces, exact, tolerance)
             extra = "; " + v[1] if v else ""
         return "ours unmeasured", f"{bucket}; {n} unmeasured face(s) {names[:5]}; " + what + extra
     if face_solid is not None and our_faces is not None:
-        v = face_verdict(face_solid, our_faces, exact)
+        v = face_verdict(face_solid, our_faces, exact, tolerance)
         if v is not None and (da > REL_TOL or v[0] != "unknown"):
             return v[0], bucket + ", " + v[1] + "; " + what
     if mesh_solid is not None:
@@ -662,11 +663,10 @@ def cmd_compare(a):
                 t = classify_topology(oo, ss, file_topology(a.models, f, ss.get("step_id")))
             mm = msol[i] if i < len(msol) else None
             of = (our_faces.get(f) or {}).get("solids") or []
-            tol = (our_faces.get(f) or {}).get("linear_tolerance", 0.0)
             m = classify_measures(oo, ss, mm, mm if mm and "face_list" in mm else None,
-                                  [dict(x, tolerance=tol) for x in of[j]["faces"]]
-                                  if j < len(of) else None,
-                                  functools.partial(exact_face_area, a.models, f))
+                                  of[j]["faces"] if j < len(of) else None,
+                                  functools.partial(exact_face_area, a.models, f),
+                                  (our_faces.get(f) or {}).get("linear_tolerance", 0.0))
             n_topo_eq += t is None
             n_meas_eq += m is None
             n_both_eq += t is None and m is None

@@ -45,6 +45,16 @@ const std::string kDegree =
     "#907=PLANE_ANGLE_MEASURE_WITH_UNIT(PLANE_ANGLE_MEASURE(0.0174532925199433),#908);\n"
     "#908=(NAMED_UNIT(*) PLANE_ANGLE_UNIT() SI_UNIT($,.RADIAN.));\n";
 
+// A sheet of one face on the plane z = 0 bounded by #37, in millimetres: the caller's
+// entities give the face's bound #37, its plane's origin #10 and x direction #21.
+std::string planar_sheet(const std::string& entities) {
+    return context(kMillimetre, kRadian) +
+           "#1=SHELL_BASED_SURFACE_MODEL('',(#2));\n#2=OPEN_SHELL('',(#3));\n" + entities +
+           "#40=DIRECTION('',(0.,0.,1.));\n#41=AXIS2_PLACEMENT_3D('',#10,#40,#21);\n"
+           "#42=PLANE('',#41);\n#3=ADVANCED_FACE('',(#37),#42,.T.);\n"
+           "#50=MANIFOLD_SURFACE_SHAPE_REPRESENTATION('',(#1),#900);\n";
+}
+
 // A cone frustum about z: radius 10 at z = 0, 20 at z = 10 (semi-angle 45 degrees), written
 // as exporters write it: two planar caps and one conical face whose loop runs the bottom
 // circle, the seam line up, the top circle backwards and the seam down.
@@ -299,10 +309,7 @@ TEST_CASE("a point too far out to be resolved at the file's tolerance is an erro
 }
 
 TEST_CASE("rational B-spline curve (complex instance) in a sheet model") {
-    const std::string data =
-        context(kMillimetre, kRadian) +
-        "#1=SHELL_BASED_SURFACE_MODEL('',(#2));\n"
-        "#2=OPEN_SHELL('',(#3));\n"
+    const std::string data = planar_sheet(
         "#10=CARTESIAN_POINT('',(0.,0.,0.));\n"
         "#11=CARTESIAN_POINT('',(1.,0.,0.));\n"
         "#12=CARTESIAN_POINT('',(1.,1.,0.));\n"
@@ -318,11 +325,7 @@ TEST_CASE("rational B-spline curve (complex instance) in a sheet model") {
         "#32=EDGE_CURVE('',#16,#14,#26,.T.);\n"
         "#33=ORIENTED_EDGE('',*,*,#30,.T.);\n#34=ORIENTED_EDGE('',*,*,#31,.T.);\n"
         "#35=ORIENTED_EDGE('',*,*,#32,.T.);\n#36=EDGE_LOOP('',(#33,#34,#35));\n"
-        "#37=FACE_OUTER_BOUND('',#36,.T.);\n"
-        "#40=DIRECTION('',(0.,0.,1.));\n#41=AXIS2_PLACEMENT_3D('',#10,#40,#21);\n#42=PLANE('',#41);"
-        "\n"
-        "#3=ADVANCED_FACE('',(#37),#42,.T.);\n"
-        "#50=MANIFOLD_SURFACE_SHAPE_REPRESENTATION('',(#1),#900);\n";
+        "#37=FACE_OUTER_BOUND('',#36,.T.);\n");
     const ImportResult r = import_part21(file(data), "nurbs.stp");
     INFO(diagnostics_text(r));
     CHECK(r.error_count() == 0);
@@ -353,10 +356,7 @@ TEST_CASE("an edge shorter than the tolerance on a spline's last span keeps its 
     // A KiCad crystal writes an edge 1.2e-4 long (tolerance 2e-4) on the last sliver of a
     // B-spline: both vertices lie within tolerance of the curve's end, and snapping each to
     // it gave the edge an empty range, so it was dropped with an error.
-    const std::string data =
-        context(kMillimetre, kRadian) +
-        "#1=SHELL_BASED_SURFACE_MODEL('',(#2));\n"
-        "#2=OPEN_SHELL('',(#3));\n"
+    const std::string data = planar_sheet(
         "#10=CARTESIAN_POINT('',(0.,0.,0.));\n"
         "#11=CARTESIAN_POINT('',(1.,0.,0.));\n"
         "#12=CARTESIAN_POINT('',(1.000005,0.,0.));\n"
@@ -374,11 +374,7 @@ TEST_CASE("an edge shorter than the tolerance on a spline's last span keeps its 
         "#33=ORIENTED_EDGE('',*,*,#30,.T.);\n#34=ORIENTED_EDGE('',*,*,#31,.T.);\n"
         "#35=ORIENTED_EDGE('',*,*,#32,.T.);\n#39=ORIENTED_EDGE('',*,*,#38,.T.);\n"
         "#36=EDGE_LOOP('',(#33,#34,#35,#39));\n"
-        "#37=FACE_OUTER_BOUND('',#36,.T.);\n"
-        "#40=DIRECTION('',(0.,0.,1.));\n#41=AXIS2_PLACEMENT_3D('',#10,#40,#21);\n"
-        "#42=PLANE('',#41);\n"
-        "#3=ADVANCED_FACE('',(#37),#42,.T.);\n"
-        "#50=MANIFOLD_SURFACE_SHAPE_REPRESENTATION('',(#1),#900);\n";
+        "#37=FACE_OUTER_BOUND('',#36,.T.);\n");
     const ImportResult r = import_part21(file(data), "short_tail.stp");
     INFO(diagnostics_text(r));
     CHECK(r.error_count() == 0);
@@ -401,10 +397,7 @@ TEST_CASE("an edge across the ends of a closed, non-periodic B-spline runs over 
     // range reversed, the edge took the rest of the outline instead. Here the outline is
     // the unit square as a degree-1 spline from (0, 0) round to (0, 0); the edge runs from
     // (0, 0.5) (parameter 3.5) over the corner (0, 0) to (0.5, 0) (parameter 0.5).
-    const std::string data =
-        context(kMillimetre, kRadian) +
-        "#1=SHELL_BASED_SURFACE_MODEL('',(#2));\n"
-        "#2=OPEN_SHELL('',(#3));\n"
+    const std::string data = planar_sheet(
         "#10=CARTESIAN_POINT('',(0.,0.,0.));\n"
         "#11=CARTESIAN_POINT('',(1.,0.,0.));\n"
         "#12=CARTESIAN_POINT('',(1.,1.,0.));\n"
@@ -420,11 +413,7 @@ TEST_CASE("an edge across the ends of a closed, non-periodic B-spline runs over 
         "#33=ORIENTED_EDGE('',*,*,#30,.T.);\n#34=ORIENTED_EDGE('',*,*,#31,.T.);\n"
         "#36=EDGE_LOOP('',(#33,#34));\n"
         "#37=FACE_OUTER_BOUND('',#36,.T.);\n"
-        "#21=DIRECTION('',(1.,0.,0.));\n"
-        "#40=DIRECTION('',(0.,0.,1.));\n#41=AXIS2_PLACEMENT_3D('',#10,#40,#21);\n"
-        "#42=PLANE('',#41);\n"
-        "#3=ADVANCED_FACE('',(#37),#42,.T.);\n"
-        "#50=MANIFOLD_SURFACE_SHAPE_REPRESENTATION('',(#1),#900);\n";
+        "#21=DIRECTION('',(1.,0.,0.));\n");
     const ImportResult r = import_part21(file(data), "wrap.stp");
     INFO(diagnostics_text(r));
     CHECK(r.error_count() == 0);

@@ -1078,7 +1078,9 @@ FaceIntegrals detail::measure_face(const Model& m, FaceId f, const FaceTriangula
     // changes nothing.
     // What the crossings can misplace within what the file leaves undefined anyway (its
     // linear tolerance along the face's boundary) lets the values stand, that much less sure.
-    const double band = tol.linear() * boundary_length(tri, sampling);
+    // Only a crossed face needs it: not measured on the way of every other face.
+    const double band =
+        fi.ok() && fi.crossed_chords > 0 ? tol.linear() * boundary_length(tri, sampling) : 0.0;
     int levels = 0;
     const double first_misplaced = fi.misplaced_area;
     while (levels < kBoundaryResamplingLevels && fi.ok() && fi.crossed_chords > 0) {
