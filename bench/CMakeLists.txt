@@ -16,6 +16,11 @@ add_executable(brepscope_face_areas face_areas.cpp)
 target_link_libraries(brepscope_face_areas PRIVATE brepscope_step brepscope_analysis)
 brepscope_set_warnings(brepscope_face_areas)
 
+# Whether the quadrature's error bounds hold, against a far finer integration.
+add_executable(brepscope_quadrature_check quadrature_check.cpp)
+target_link_libraries(brepscope_quadrature_check PRIVATE brepscope_step brepscope_analysis)
+brepscope_set_warnings(brepscope_quadrature_check)
+
 # Side-by-side import against Open CASCADE, only when it is installed (its own folder, so
 # that the directory-wide definitions OCCT's CMake package adds stay there).
 add_subdirectory(compare_occt)

@@ -452,6 +452,33 @@ TEST_CASE("quadrature order refinement on a trimmed B-spline face and a sphere")
     }
 }
 
+TEST_CASE("the error bound follows the rules' convergence, not the lower rule's error") {
+    // Where three rules (8, 6 and 4 points) converge geometrically, the 8-point value's
+    // error is about the rate times the last difference: far below the plain difference of
+    // the two upper rules, which is the 6-point rule's error. The bound covers the actual
+    // error (round-off included) and lies far inside the accuracy target, so no piece is
+    // split for nothing: the quadrature keeps the triangulation's triangles.
+    const auto check = [](const Model& m, SolidId solid, double area, const char* what) {
+        MassOptions fixed;
+        fixed.max_quadrature_splits = 0;
+        const MassProperties mp = solid_mass_properties(m, solid, Tolerance());
+        const MassProperties unsplit = solid_mass_properties(m, solid, Tolerance(), fixed);
+        INFO(what << ": area off by " << std::abs(mp.area - area) << ", bound " << mp.area_error
+                  << "; " << mp.triangles << " triangles, " << unsplit.triangles
+                  << " before refinement");
+        REQUIRE(mp.ok());
+        CHECK(std::abs(mp.area - area) <= mp.area_error);
+        CHECK(mp.area_error <= 0.1 * kDefaultRelativeAccuracy * area);
+        CHECK(mp.triangles == unsplit.triangles);
+    };
+    Model sphere;
+    const SolidId s = make_sphere(sphere, random_frame(48), 1.0);
+    check(sphere, s, 4 * kPi, "sphere");
+    Model torus;
+    const SolidId t = make_torus(torus, random_frame(49), 3.0, 1.0);
+    check(torus, t, 4 * kPi * kPi * 3.0, "torus");
+}
+
 TEST_CASE("measures are invariant under rigid motions") {
     Model a;
     const SolidId sa = plate_with_holes(a, Frame());

@@ -38,8 +38,35 @@ constexpr double kKinkMargin = 1e-6;
 // A face re-sampled finer stops at this many boundary nodes (a bound on the work a face
 // whose chords keep crossing can cause).
 constexpr std::size_t kMaxResampledNodes = 200000;
-// The lower-order rule of the error estimate has this many points fewer per direction.
+// The error estimate compares rules of n, n - 2 and n - 4 points per direction. A Gauss
+// rule on a smooth (analytic) integrand converges geometrically, each two points more
+// multiplying the error by about the same rate q: |I(n) - I(n-2)| is then about the error
+// of I(n-2), and q is seen as the ratio of the last two differences, so the error of I(n)
+// is about q |I(n) - I(n-2)|. Where the differences do not shrink by at least
+// kEvidentRate (not yet converging, or an integrand with a kink) the estimate stays the
+// plain difference, which bounds the lower rule's error; where they do, the extrapolated
+// error is taken kRateSafety times over (on nist_ctc_02 that covers the true error of all
+// but a few dozen of its 1,800 B-spline triangles taken one by one, and their sum 12 times
+// over, where the plain difference overstates it 600 times).
 constexpr int kErrorRuleDrop = 2;
+constexpr double kEvidentRate = 0.1;
+constexpr double kRateSafety = 10.0;
+// No estimate claims less than this fraction of the value: the round-off of adding a rule's
+// dozens of terms, whose (u, v) coordinates can be far larger than the piece they span
+// (1e-12 is some 4,500 units of round-off, a hundredth of the default accuracy target).
+constexpr double kRoundOffFraction = 1e-12;
+
+// The error of the highest of three rules' values from the differences between them (step:
+// the highest and the middle one; before: the middle and the lowest, used only when rated).
+double rule_error(double step, double before, bool rated, double magnitude) {
+    double error = step;
+    if (rated) {
+        if (before > 0.0 && step <= kEvidentRate * before) {
+            error = kRateSafety * step * (step / before);
+        }
+    }
+    return std::max(error, kRoundOffFraction * magnitude);
+}
 
 struct Sums {
     double area = 0.0;
@@ -623,18 +650,26 @@ void cut_along_knots(const Point2& a, const Point2& b, const Point2& c, const Kn
 }
 
 // A piece of a face's quadrature: a (u, v) triangle, or the part tau in [tau0, tau1] of a
-// curved-boundary sliver, with the high-order rule's sums and its disagreement with the
-// lower-order rule.
+// curved-boundary sliver, with the sums of its highest rule so far (order points per
+// direction) and of the rule two points lower, and the estimated errors (the second flux,
+// the centroid's, is held to the accuracy too, in area x length^2).
 struct Piece {
     std::array<Point2, 3> triangle;
     int sliver = -1;  // index of its boundary curve, or -1 for a triangle
     double tau0 = 0.0, tau1 = 1.0;
-    Sums hi;
-    double area_error = 0.0, flux_error = 0.0;
+    int order = 0;
+    Sums hi, mid;        // the highest rule's sums and those of the rule two points lower
+    bool rated = false;  // whether the estimate uses the rate from a third rule
+    double area_error = 0.0, flux_error = 0.0, second_error = 0.0;
 };
 
 struct Rules {
-    GaussLegendre g, gl, g_low, gl_low;
+    /// By points per direction, 1 to the face's highest order.
+    std::vector<GaussLegendre> by_points;
+    const GaussLegendre& g(int n) const { return by_points[static_cast<std::size_t>(n)]; }
+    /// The λ direction of a sliver: its Jacobian is linear in λ and the sliver is thin, so
+    /// half the points suffice.
+    const GaussLegendre& across(int n) const { return g(std::max(1, (n + 1) / 2)); }
     /// On a plane (an affine map of (u, v)) every integrand is a polynomial of degree at
     /// most 2 in (u, v): area, ∫ n and the flux are at most linear, ∫ r_i² n_i quadratic.
     /// The collapsed rule with 2 points per direction is exact for it (degree 3 in the
@@ -642,6 +677,7 @@ struct Rules {
     /// alone, with no error to estimate, and its slivers 2 points across (their integrand
     /// is of degree 3 in λ: the same polynomial times a Jacobian linear in λ).
     GaussLegendre exact_quadratic;
+    int highest = 1;  ///< the face's full order
 };
 
 bool affine_parametrisation(const Surface& s) {
@@ -807,54 +843,116 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     }
 
     const bool affine = affine_parametrisation(surface);
-    const GaussLegendre& across = affine ? rules.exact_quadratic : rules.gl;
-    const GaussLegendre& across_low = affine ? rules.exact_quadratic : rules.gl_low;
-    const auto evaluate = [&](Piece& p) {
-        Sums hi, lo;
+    const double scale = refine.length_scale > 0.0 ? refine.length_scale : 1.0;
+    // The piece's sums by the rule of n points per direction.
+    const auto rule = [&](const Piece& p, int n) {
+        Sums sums;
         if (p.sliver < 0) {
             const auto& [a, b, c] = p.triangle;
-            if (affine) {
-                triangle_rule(s, a, b, c, rules.exact_quadratic, ref, sense, hi);
-                p.hi = hi;
-                p.area_error = 0.0;
-                p.flux_error = 0.0;
-                return;
-            }
-            triangle_rule(s, a, b, c, rules.g, ref, sense, hi);
-            triangle_rule(s, a, b, c, rules.g_low, ref, sense, lo);
+            triangle_rule(s, a, b, c, rules.g(n), ref, sense, sums);
         } else {
             const auto k = static_cast<std::size_t>(p.sliver);
-            Sums h, l;
-            sliver_rule(s, curves[k], p.tau0, p.tau1, rules.g, across, ref, sense, h);
-            sliver_rule(s, curves[k], p.tau0, p.tau1, rules.g_low, across_low, ref, sense, l);
-            hi.add(h, curve_scale[k]);
-            lo.add(l, curve_scale[k]);
+            Sums raw;
+            sliver_rule(s, curves[k], p.tau0, p.tau1, rules.g(n),
+                        affine ? rules.exact_quadratic : rules.across(n), ref, sense, raw);
+            sums.add(raw, curve_scale[k]);
         }
-        p.hi = hi;
-        p.area_error = std::abs(hi.area - lo.area);
-        p.flux_error = std::abs(hi.flux - lo.flux);
+        return sums;
     };
+    // Its estimates from the highest rule's sums and the lower ones' (low: none yet).
+    const auto estimate = [&](Piece& p, const Sums* low) {
+        const double magnitude = std::abs(p.hi.area);
+        const Sums& mid = p.mid;
+        const Sums none;
+        const Sums& l = low ? *low : none;
+        const bool rated = low != nullptr;
+        p.rated = rated;
+        p.area_error = rule_error(std::abs(p.hi.area - mid.area), std::abs(mid.area - l.area),
+                                  rated, magnitude);
+        p.flux_error = rule_error(std::abs(p.hi.flux - mid.flux), std::abs(mid.flux - l.flux),
+                                  rated, magnitude * scale);
+        p.second_error =
+            rule_error((p.hi.second - mid.second).norm(), (mid.second - l.second).norm(), rated,
+                       magnitude * scale * scale);
+    };
+    // Only a triangle's estimate is rated: a sliver's boundary image can kink (an edge
+    // clamped at its patch's border, a knot of the surface under it) where the rules'
+    // differences shrink without converging, so its estimate stays the plain difference.
+    const auto can_rate = [&](const Piece& p) {
+        return p.sliver < 0 && p.order - 2 * kErrorRuleDrop >= 1;
+    };
+    // The piece by the rule of `order` points and the one two points lower, with the plain
+    // estimate; a piece raised from order − kErrorRuleDrop keeps its rules as the lower ones
+    // (and, a triangle, is rated at no cost).
+    const auto evaluate = [&](Piece& p, int order) {
+        if (p.sliver < 0 && affine) {
+            const auto& [a, b, c] = p.triangle;
+            p.hi = Sums{};
+            triangle_rule(s, a, b, c, rules.exact_quadratic, ref, sense, p.hi);
+            p.order = order;
+            p.rated = true;
+            p.area_error = 0.0;
+            p.flux_error = 0.0;
+            p.second_error = 0.0;
+            return;
+        }
+        const int mid = std::max(1, order - kErrorRuleDrop);
+        const bool raised = p.order > 0 && p.order == mid;
+        const Sums previous_mid = p.mid;
+        if (raised) {
+            p.mid = p.hi;
+        } else {
+            p.mid = rule(p, mid);
+        }
+        p.hi = rule(p, order);
+        p.order = order;
+        estimate(p, raised && can_rate(p) ? &previous_mid : nullptr);
+    };
+    // The rate from a third rule, four points below the highest: only for pieces the
+    // refinement would otherwise raise or split.
+    const auto rate = [&](Piece& p) {
+        const Sums low = rule(p, p.order - 2 * kErrorRuleDrop);
+        estimate(p, &low);
+    };
+    // With refinement, a piece of an elementary surface starts two points lower and is
+    // raised to the full order only where its estimate asks for it: there the integrands are
+    // low-frequency trigonometric and polynomial, the lower rule is already exact to
+    // round-off on nearly every piece, and the raise re-uses both of its rules. Elsewhere
+    // (B-splines, revolutions, offsets) a sliver whose boundary image kinks can look
+    // converged at the lower order while it is not (on nist_ctc_02's ap242-e2 export a
+    // B-spline face came out 7e-9 off, 100 times its bound), so they start at the full order.
+    const bool refining = refine.relative_accuracy > 0.0 && refine.max_splits > 0;
+    const int full_order = rules.highest;
+    const bool elementary = std::holds_alternative<CylindricalSurface>(surface) ||
+                            std::holds_alternative<ConicalSurface>(surface) ||
+                            std::holds_alternative<SphericalSurface>(surface) ||
+                            std::holds_alternative<ToroidalSurface>(surface);
+    const int start_order = refining && elementary && full_order - 3 * kErrorRuleDrop >= 1
+                                ? full_order - kErrorRuleDrop
+                                : full_order;
     for (Piece& p : pieces) {
-        evaluate(p);
+        evaluate(p, start_order);
     }
 
-    // Local refinement: split the piece that disagrees most (flux in area units), until the
-    // face's summed disagreement meets the target or the budget runs out.
-    const double scale = refine.length_scale > 0.0 ? refine.length_scale : 1.0;
+    // Local refinement: raise the order of the piece whose estimate is largest (flux in area
+    // units), or split it once it is at the full order, until the face's summed estimate
+    // meets the target or the budget of splits runs out.
     const auto weight = [&](const Piece& p) {
-        return std::max(p.area_error, p.flux_error / scale);
+        return std::max({p.area_error, p.flux_error / scale, p.second_error / (scale * scale)});
     };
-    double area = 0.0, area_error = 0.0, flux_error = 0.0;
+    double area = 0.0, area_error = 0.0, flux_error = 0.0, second_error = 0.0;
     for (const Piece& p : pieces) {
         area += p.hi.area;
         area_error += p.area_error;
         flux_error += p.flux_error;
+        second_error += p.second_error;
     }
     const auto unmet = [&] {
         const double target = refine.relative_accuracy * std::abs(area);
-        return area_error > target || flux_error > target * scale;
+        return area_error > target || flux_error > target * scale ||
+               second_error > target * scale * scale;
     };
-    if (refine.relative_accuracy > 0.0 && refine.max_splits > 0 && unmet()) {
+    if (refining && unmet()) {
         // Largest weight first; ties by index, so the order is the same on every run.
         std::vector<std::pair<double, std::size_t>> heap;
         heap.reserve(pieces.size());
@@ -865,10 +963,39 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             heap.emplace_back(weight(pieces[i]), i);
         }
         std::make_heap(heap.begin(), heap.end(), before);
-        for (int split = 0; split < refine.max_splits && !heap.empty() && unmet(); ++split) {
+        for (int split = 0; split < refine.max_splits && !heap.empty() && unmet();) {
             std::pop_heap(heap.begin(), heap.end(), before);
             const std::size_t k = heap.back().second;
             heap.pop_back();
+            if (!pieces[k].rated && can_rate(pieces[k])) {
+                Piece& p = pieces[k];
+                area_error -= p.area_error;
+                flux_error -= p.flux_error;
+                second_error -= p.second_error;
+                rate(p);
+                area_error += p.area_error;
+                flux_error += p.flux_error;
+                second_error += p.second_error;
+                heap.emplace_back(weight(p), k);
+                std::push_heap(heap.begin(), heap.end(), before);
+                continue;
+            }
+            if (pieces[k].order < full_order) {
+                Piece& p = pieces[k];
+                area -= p.hi.area;
+                area_error -= p.area_error;
+                flux_error -= p.flux_error;
+                second_error -= p.second_error;
+                evaluate(p, full_order);
+                area += p.hi.area;
+                area_error += p.area_error;
+                flux_error += p.flux_error;
+                second_error += p.second_error;
+                heap.emplace_back(weight(p), k);
+                std::push_heap(heap.begin(), heap.end(), before);
+                continue;
+            }
+            ++split;
             const Piece parent = pieces[k];
             std::vector<Piece> children;
             if (parent.sliver < 0) {
@@ -899,12 +1026,16 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             area -= parent.hi.area;
             area_error -= parent.area_error;
             flux_error -= parent.flux_error;
+            second_error -= parent.second_error;
             for (std::size_t c = 0; c < children.size(); ++c) {
                 Piece& child = children[c];
-                evaluate(child);
+                child.order = 0;
+                child.rated = false;
+                evaluate(child, parent.order);
                 area += child.hi.area;
                 area_error += child.area_error;
                 flux_error += child.flux_error;
+                second_error += child.second_error;
                 const std::size_t at = c == 0 ? k : pieces.size();
                 if (c == 0) {
                     pieces[k] = child;
@@ -986,15 +1117,12 @@ FaceIntegrals integrate_face(const Model& m, const FaceTriangulation& tri,
         out.problem = tri.problem;
         return out;
     }
-    const int n = std::max(1, gauss_points);
-    const int n_low = std::max(1, n - kErrorRuleDrop);
-    // The λ direction of a sliver: its Jacobian is linear in λ and the sliver is thin, so
-    // half the points suffice.
     Rules rules;
-    rules.g = gauss_legendre(n);
-    rules.gl = gauss_legendre(std::max(1, (n + 1) / 2));
-    rules.g_low = gauss_legendre(n_low);
-    rules.gl_low = gauss_legendre(std::max(1, (n_low + 1) / 2));
+    rules.highest = std::max(1, gauss_points);
+    rules.by_points.resize(static_cast<std::size_t>(rules.highest) + 1);
+    for (int k = 1; k <= rules.highest; ++k) {
+        rules.by_points[static_cast<std::size_t>(k)] = gauss_legendre(k);
+    }
     rules.exact_quadratic = gauss_legendre(2);
     const Sums hi = integrate(m, tri, ref, tol, rules, orient_by_loops, refine, out);
     out.normal_along_uv = tri.domain.normal_along_uv;

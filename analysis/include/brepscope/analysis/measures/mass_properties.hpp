@@ -10,9 +10,10 @@
 namespace brepscope::analysis::measures {
 
 /// Gauss–Legendre points per direction of the collapsed (Duffy) product rule on each (u, v)
-/// triangle and of the tensor rule on each curved-boundary sliver: 8 × 8 integrates a
-/// polynomial of total degree 14 exactly; on triangles a tenth of a radian across, the
-/// analytic integrands (trigonometric in the angles) are then exact to round-off.
+/// triangle and of the tensor rule on each curved-boundary sliver, at most: 8 × 8 integrates
+/// a polynomial of total degree 14 exactly. With local refinement every piece starts at two
+/// points fewer (on analytic surfaces' 30-degree triangles 6 × 6 is already exact to
+/// round-off) and is raised to this order only where its error estimate asks for it.
 inline constexpr int kDefaultGaussPoints = 8;
 /// The quadrature triangulation is coarser than a display mesh: the integrand is smooth and
 /// the rule is high order, so triangles only need to resolve it, not the silhouette. A
@@ -22,10 +23,13 @@ inline constexpr int kDefaultGaussPoints = 8;
 inline constexpr double kMassRelativeChordalDeviation = 1e-1;
 inline constexpr double kMassAngleTolerance = 0.5235987755982988;
 
-/// A face's integrals are accepted when the high- and lower-order rules agree to this
-/// fraction of its area (and of area × model size for the flux). Until they do, the piece
-/// of the face's quadrature that disagrees most (a triangle, split into four, or a stretch
-/// of curved boundary, split in two) is refined, at most kDefaultQuadratureSplits times.
+/// A face's integrals are accepted when their estimated error is within this fraction of its
+/// area (of area × model size for the flux, and area × model size² for the second flux the
+/// centroid comes from); estimates below 1e-12 of a piece's value are not claimed (round-off),
+/// so a target below that is not reached. Until it is, the piece of the face's quadrature
+/// whose estimate is largest is raised to the full order or, once there, refined (a
+/// triangle split into four, a stretch of curved boundary in two), at most
+/// kDefaultQuadratureSplits splits.
 /// Faces still short of the target are those whose projected boundary kinks (an edge off
 /// its patch, clamped at the patch border): more splits barely help them (on nist_ctc_02,
 /// 512 instead of 128 moved the solid's area by 3e-12 for twice the time). A caller may
@@ -82,8 +86,12 @@ struct FaceIntegrals {
     /// should be, about a point near it, not a far one.
     Vector3 vector_area = Vector3::Zero();
     Vector3 first_flux = Vector3::Zero();
-    /// Σ over the quadrature's pieces of |high-order − lower-order rule| (the rule with two
-    /// points fewer per direction), a conservative bound on the error of the values above.
+    /// Σ over the quadrature's pieces of each one's estimated error: |I(n) − I(n−2)| for rules
+    /// of n and n − 2 points per direction (the lower rule's error, a conservative bound),
+    /// or, on a triangle whose three rules n, n − 2, n − 4 converge geometrically, ten times
+    /// the extrapolated error of I(n) (the rate times that difference; the third rule is
+    /// only evaluated on pieces the refinement would otherwise raise or split); never below
+    /// 1e-12 of the piece's value. `brepscope_quadrature_check` tests them on real files.
     double area_error = 0.0;
     double flux_error = 0.0;
     std::size_t triangles = 0;  ///< quadrature triangles, after cuts and refinement
