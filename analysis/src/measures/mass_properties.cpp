@@ -46,7 +46,7 @@ constexpr std::size_t kMaxResampledNodes = 200000;
 // kEvidentRate (not yet converging, or an integrand with a kink) the estimate stays the
 // plain difference, which bounds the lower rule's error; where they do, the extrapolated
 // error is taken kRateSafety times over (on nist_ctc_02 that covers the true error of all
-// but a few dozen of its 1,800 B-spline triangles taken one by one, and their sum 12 times
+// but a few dozen of its 1,800 B-spline triangles taken one by one, and their sum 13 times
 // over, where the plain difference overstates it 600 times).
 constexpr int kErrorRuleDrop = 2;
 constexpr double kEvidentRate = 0.1;
