@@ -967,26 +967,20 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             std::pop_heap(heap.begin(), heap.end(), before);
             const std::size_t k = heap.back().second;
             heap.pop_back();
-            if (!pieces[k].rated && can_rate(pieces[k])) {
-                Piece& p = pieces[k];
-                area_error -= p.area_error;
-                flux_error -= p.flux_error;
-                second_error -= p.second_error;
-                rate(p);
-                area_error += p.area_error;
-                flux_error += p.flux_error;
-                second_error += p.second_error;
-                heap.emplace_back(weight(p), k);
-                std::push_heap(heap.begin(), heap.end(), before);
-                continue;
-            }
-            if (pieces[k].order < full_order) {
+            // A piece not yet rated gets its rate from a third rule, one below the full order
+            // is raised to it; either way it is estimated afresh and queued again.
+            const bool to_rate = !pieces[k].rated && can_rate(pieces[k]);
+            if (to_rate || pieces[k].order < full_order) {
                 Piece& p = pieces[k];
                 area -= p.hi.area;
                 area_error -= p.area_error;
                 flux_error -= p.flux_error;
                 second_error -= p.second_error;
-                evaluate(p, full_order);
+                if (to_rate) {
+                    rate(p);
+                } else {
+                    evaluate(p, full_order);
+                }
                 area += p.hi.area;
                 area_error += p.area_error;
                 flux_error += p.flux_error;
