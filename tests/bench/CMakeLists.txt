@@ -10,3 +10,11 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME closed_form_area_test
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_closed_form_area.py)
 endif()
+
+# The quadrature's error bounds hold on every fixture: each face against a far finer
+# integration (bench/quadrature_check.cpp; it exits 1 on a face whose bound is broken).
+add_executable(quadrature_bounds_check ${PROJECT_SOURCE_DIR}/bench/quadrature_check.cpp)
+target_link_libraries(quadrature_bounds_check PRIVATE brepscope_step brepscope_analysis)
+brepscope_set_warnings(quadrature_bounds_check)
+file(GLOB brepscope_fixture_steps CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fixtures/step/*.step)
+add_test(NAME quadrature_bounds_fixtures COMMAND quadrature_bounds_check ${brepscope_fixture_steps})
