@@ -560,6 +560,39 @@ TEST_CASE("a B-spline face whose parametrisation kinks at a knot line: triangles
     CHECK((mp.centroid - Point3(0.5, 0.5, 0.5)).norm() < 1e-13);
 }
 
+TEST_CASE(
+    "a curved boundary across a knot line where the parametrisation kinks: its slivers cut there") {
+    // A disk of radius 0.3 about (0.5, 0.5) on the degree-1 patch of the plane z = 0 whose
+    // x(u) bends at u = 1/2 (x = 0.6), its circle found by projection: the circle crosses the
+    // knot line twice, and the slivers between the chords and the circle there have an
+    // integrand that kinks along the line, which two Gauss rules can agree on while both are
+    // wrong. Cut along the line, the area meets the accuracy target and its bound covers it.
+    std::vector<Point3> poles;
+    for (const double x : {-0.2, 0.6, 1.3}) {
+        for (const double y : {-0.2, 1.3}) {
+            poles.emplace_back(x, y, 0.0);
+        }
+    }
+    Model m;
+    const ShellId shell = m.add_shell(SolidId(), false);
+    const SurfaceId surface =
+        m.add_surface(BSplineSurface(1, 1, {0, 0, 0.5, 1, 1}, {0, 0, 1, 1}, 3, 2, poles));
+    const double r = 0.3;
+    const Circle c(Frame(Point3(0.5, 0.5, 0.0), Vector3::UnitZ(), Vector3::UnitX()), r);
+    const VertexId v = m.add_vertex(c.point(0.0));
+    const EdgeId e = add_arc_edge(m, v, v, c, 0.0, 2 * kPi);
+    const LoopSpec loop[] = {{{{e, true, std::nullopt}}, true}};
+    const FaceId faces[] = {add_face_from_loops(m, shell, surface, true, loop, Tolerance())};
+    const MassTable t = face_mass_table(m, faces, Tolerance());
+    REQUIRE(t.faces.size() == 1);
+    const FaceIntegrals& fi = t.faces[0];
+    REQUIRE(fi.ok());
+    const double area = kPi * r * r;
+    INFO("area off by " << std::abs(fi.area - area) << ", bound " << fi.area_error);
+    CHECK(std::abs(fi.area - area) <= fi.area_error);
+    CHECK(rel(fi.area, area) < kDefaultRelativeAccuracy);
+}
+
 TEST_CASE("local refinement: splitting the pieces whose two rules disagree most") {
     // A sphere at 3 Gauss points per direction: the rule on the quadrature triangulation is
     // off by more than 1e-9. Splitting the pieces whose two rules disagree most, without

@@ -215,11 +215,42 @@ struct BoundaryCurve {
     }
 };
 
+// The knot lines of a piecewise smooth surface (B-spline knots, a swept B-spline's), by
+// parameter direction, with the direction's period where it is closed.
+struct KnotLines {
+    std::vector<double> at[2];
+    double period[2] = {0.0, 0.0};
+};
+
+// Fractions s in (margin, 1 - margin) at which x0 + s (x1 - x0) meets a knot line of
+// direction axis (or a copy of it whole periods away), appended to out.
+void line_crossings(const KnotLines& lines, int axis, double x0, double x1, double margin,
+                    std::vector<double>& out) {
+    const std::vector<double>& at = lines.at[axis];
+    if (at.empty() || !(std::abs(x1 - x0) > 0.0)) {
+        return;
+    }
+    const double lo = std::min(x0, x1), hi = std::max(x0, x1);
+    const double period = lines.period[axis];
+    const double m0 = period > 0.0 ? std::floor((lo - at.back()) / period) : 0.0;
+    const double m1 = period > 0.0 ? std::ceil((hi - at.front()) / period) : 0.0;
+    for (double m = m0; m <= m1; m += 1.0) {
+        for (const double k : at) {
+            const double f = (k + m * period - x0) / (x1 - x0);
+            if (f > margin && f < 1.0 - margin) {
+                out.push_back(f);
+            }
+        }
+    }
+}
+
 // ∫∫ g over the map x(tau, lambda) = c(tau) + lambda (γ(tau) − c(tau)) with its signed
 // Jacobian, for tau in [tau0, tau1]: the region between the chord and the exact boundary.
+// Where the segment from c(tau) to γ(tau) crosses a knot line (lines, if any), the λ rule
+// runs on each side of it: the integrand kinks there.
 void sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double tau0, double tau1,
                  const GaussLegendre& gt, const GaussLegendre& gl, const Point3& ref, double sense,
-                 Sums& out) {
+                 const KnotLines* lines, Sums& out) {
     const Vector2 chord = bc.b - bc.a;
     const double span = tau1 - tau0;
     for (std::size_t i = 0; i < gt.x.size(); ++i) {
@@ -229,12 +260,30 @@ void sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double t
         bc.eval(tau, &gamma, &dgamma);
         const Point2 c = bc.a + tau * chord;
         const Vector2 dl = gamma - c;
-        for (std::size_t j = 0; j < gl.x.size(); ++j) {
-            const double lambda = gl.x[j];
-            const Vector2 dtau = (1.0 - lambda) * chord + lambda * dgamma;
-            const double det = dtau.x() * dl.y() - dtau.y() * dl.x();
-            const Point2 p = c + lambda * dl;
-            out.add(s.first_derivatives(p), ref, sense, span * gt.w[i] * gl.w[j] * det);
+        double cuts[8];
+        std::size_t n_cuts = 0;
+        if (lines) {
+            std::vector<double> at;
+            line_crossings(*lines, 0, c.x(), gamma.x(), 0.0, at);
+            line_crossings(*lines, 1, c.y(), gamma.y(), 0.0, at);
+            std::sort(at.begin(), at.end());
+            for (const double f : at) {
+                if (n_cuts < std::size(cuts)) {
+                    cuts[n_cuts++] = f;
+                }
+            }
+        }
+        for (std::size_t part = 0; part <= n_cuts; ++part) {
+            const double l0 = part == 0 ? 0.0 : cuts[part - 1];
+            const double l1 = part == n_cuts ? 1.0 : cuts[part];
+            for (std::size_t j = 0; j < gl.x.size(); ++j) {
+                const double lambda = l0 + (l1 - l0) * gl.x[j];
+                const Vector2 dtau = (1.0 - lambda) * chord + lambda * dgamma;
+                const double det = dtau.x() * dl.y() - dtau.y() * dl.x();
+                const Point2 p = c + lambda * dl;
+                out.add(s.first_derivatives(p), ref, sense,
+                        span * gt.w[i] * (l1 - l0) * gl.w[j] * det);
+            }
         }
     }
 }
@@ -537,11 +586,6 @@ bool straight_image(const Model& m, const BoundaryPoint& p, UvSource src, const 
 // Lines of the (u, v) domain across which the surface is only piecewise smooth: a
 // B-spline's knot lines (and their copies a period apart). A Gauss rule across one converges
 // only algebraically, on either side spectrally, so the triangles are cut along them.
-struct KnotLines {
-    std::vector<double> at[2];
-    double period[2] = {0.0, 0.0};
-};
-
 void add_knots(std::span<const double> knots, const Interval& dom, const Tolerance& tol,
                std::vector<double>& out) {
     for (const double k : knots::distinct(knots, tol).values) {
@@ -829,6 +873,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                 }
             }
             Piece piece;
+            piece.triangle.fill(Point2::Zero());  // unused by a sliver
             piece.sliver = static_cast<int>(curves.size());
             curves.push_back(bc);
             // The sliver lies on the side the loops put the face, whatever triangle the chord
@@ -837,6 +882,56 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             // that triangle's side would count the wrong way. Only a loop of seams, which
             // runs either way round, takes the triangle's word.
             curve_scale.push_back(-static_cast<double>(either_way ? side : domain_side));
+            // Where the chord and the exact boundary cross a knot line the sliver is only
+            // piecewise smooth in tau too: it starts as pieces split at both crossings (between
+            // them the λ rule is split at the line, see sliver_rule).
+            std::vector<double> cuts;
+            for (int axis = 0; axis < 2; ++axis) {
+                std::vector<double> chord_cuts;
+                line_crossings(lines, axis, bc.a[axis], bc.b[axis], kKinkMargin, chord_cuts);
+                for (const double tau : chord_cuts) {
+                    cuts.push_back(tau);
+                    const double line = bc.a[axis] + tau * (bc.b[axis] - bc.a[axis]);
+                    const auto off = [&](double t) {
+                        Point2 uv;
+                        Vector2 unused;
+                        bc.eval(t, &uv, &unused);
+                        return uv[axis] - line;
+                    };
+                    // The boundary's crossing lies between the chord's and the end on the
+                    // other side of the line from the boundary's point there.
+                    const double at = off(tau);
+                    if (at == 0.0) {
+                        continue;
+                    }
+                    const bool toward_start = (at > 0.0) == (bc.b[axis] > bc.a[axis]);
+                    double lo_t = tau, hi_t = toward_start ? 0.0 : 1.0;
+                    for (int step = 0; step < kBorderBisections; ++step) {
+                        const double mid_t = 0.5 * (lo_t + hi_t);
+                        if ((off(mid_t) > 0.0) == (at > 0.0)) {
+                            lo_t = mid_t;
+                        } else {
+                            hi_t = mid_t;
+                        }
+                    }
+                    const double image = 0.5 * (lo_t + hi_t);
+                    if (image > kKinkMargin && image < 1.0 - kKinkMargin) {
+                        cuts.push_back(image);
+                    }
+                }
+            }
+            std::sort(cuts.begin(), cuts.end());
+            double from = 0.0;
+            for (const double tau : cuts) {
+                if (tau - from > kKinkMargin) {
+                    Piece part = piece;
+                    part.tau0 = from;
+                    part.tau1 = tau;
+                    pieces.push_back(part);
+                    from = tau;
+                }
+            }
+            piece.tau0 = from;
             pieces.push_back(piece);
         }
         base += n;
@@ -854,7 +949,8 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             const auto k = static_cast<std::size_t>(p.sliver);
             Sums raw;
             sliver_rule(s, curves[k], p.tau0, p.tau1, rules.g(n),
-                        affine ? rules.exact_quadratic : rules.across(n), ref, sense, raw);
+                        affine ? rules.exact_quadratic : rules.across(n), ref, sense,
+                        lines.at[0].empty() && lines.at[1].empty() ? nullptr : &lines, raw);
             sums.add(raw, curve_scale[k]);
         }
         return sums;
