@@ -905,16 +905,25 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                         continue;
                     }
                     const bool toward_start = (at > 0.0) == (bc.b[axis] > bc.a[axis]);
-                    double lo_t = tau, hi_t = toward_start ? 0.0 : 1.0;
-                    for (int step = 0; step < kBorderBisections; ++step) {
-                        const double mid_t = 0.5 * (lo_t + hi_t);
-                        if ((off(mid_t) > 0.0) == (at > 0.0)) {
-                            lo_t = mid_t;
+                    // Regula falsi (Illinois) on the bracket: the boundary is smooth there, so
+                    // a few evaluations find its crossing to the kink margin.
+                    double t0 = tau, f0 = at, t1 = toward_start ? 0.0 : 1.0, f1 = off(t1);
+                    double image = t1;
+                    for (int step = 0; step < kBorderBisections && f0 * f1 < 0.0; ++step) {
+                        image = t1 - f1 * (t1 - t0) / (f1 - f0);
+                        const double f = off(image);
+                        if (f * f1 < 0.0) {
+                            t0 = t1;
+                            f0 = f1;
                         } else {
-                            hi_t = mid_t;
+                            f0 *= 0.5;
+                        }
+                        t1 = image;
+                        f1 = f;
+                        if (!(std::abs(t1 - t0) > kKinkMargin * kKinkMargin)) {
+                            break;
                         }
                     }
-                    const double image = 0.5 * (lo_t + hi_t);
                     if (image > kKinkMargin && image < 1.0 - kKinkMargin) {
                         cuts.push_back(image);
                     }
