@@ -260,22 +260,15 @@ void sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double t
         bc.eval(tau, &gamma, &dgamma);
         const Point2 c = bc.a + tau * chord;
         const Vector2 dl = gamma - c;
-        double cuts[8];
-        std::size_t n_cuts = 0;
+        std::vector<double> cuts;  // where the segment meets a knot line, as fractions of it
         if (lines) {
-            std::vector<double> at;
-            line_crossings(*lines, 0, c.x(), gamma.x(), 0.0, at);
-            line_crossings(*lines, 1, c.y(), gamma.y(), 0.0, at);
-            std::sort(at.begin(), at.end());
-            for (const double f : at) {
-                if (n_cuts < std::size(cuts)) {
-                    cuts[n_cuts++] = f;
-                }
-            }
+            line_crossings(*lines, 0, c.x(), gamma.x(), 0.0, cuts);
+            line_crossings(*lines, 1, c.y(), gamma.y(), 0.0, cuts);
+            std::sort(cuts.begin(), cuts.end());
         }
-        for (std::size_t part = 0; part <= n_cuts; ++part) {
+        for (std::size_t part = 0; part <= cuts.size(); ++part) {
             const double l0 = part == 0 ? 0.0 : cuts[part - 1];
-            const double l1 = part == n_cuts ? 1.0 : cuts[part];
+            const double l1 = part == cuts.size() ? 1.0 : cuts[part];
             for (std::size_t j = 0; j < gl.x.size(); ++j) {
                 const double lambda = l0 + (l1 - l0) * gl.x[j];
                 const Vector2 dtau = (1.0 - lambda) * chord + lambda * dgamma;
@@ -901,9 +894,6 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                     // The boundary's crossing lies between the chord's and the end on the
                     // other side of the line from the boundary's point there.
                     const double at = off(tau);
-                    if (at == 0.0) {
-                        continue;
-                    }
                     const bool toward_start = (at > 0.0) == (bc.b[axis] > bc.a[axis]);
                     // Regula falsi (Illinois) on the bracket: the boundary is smooth there, so
                     // a few evaluations find its crossing to the kink margin.
