@@ -12,9 +12,16 @@ if(Python3_Interpreter_FOUND)
 endif()
 
 # The quadrature's error bounds hold on every fixture: each face against a far finer
-# integration (bench/quadrature_check.cpp; it exits 1 on a face whose bound is broken).
-add_executable(quadrature_bounds_check ${PROJECT_SOURCE_DIR}/bench/quadrature_check.cpp)
-target_link_libraries(quadrature_bounds_check PRIVATE brepscope_step brepscope_analysis)
-brepscope_set_warnings(quadrature_bounds_check)
+# integration (bench/quadrature_check.cpp; it exits 1 on a face whose bound is broken). The
+# bench's program when the benchmarks are built, else the same source built here.
+if(TARGET brepscope_quadrature_check)
+  set(brepscope_quadrature_check brepscope_quadrature_check)
+else()
+  add_executable(quadrature_bounds_check ${PROJECT_SOURCE_DIR}/bench/quadrature_check.cpp)
+  target_link_libraries(quadrature_bounds_check PRIVATE brepscope_step brepscope_analysis)
+  brepscope_set_warnings(quadrature_bounds_check)
+  set(brepscope_quadrature_check quadrature_bounds_check)
+endif()
 file(GLOB brepscope_fixture_steps CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fixtures/step/*.step)
-add_test(NAME quadrature_bounds_fixtures COMMAND quadrature_bounds_check ${brepscope_fixture_steps})
+add_test(NAME quadrature_bounds_fixtures
+         COMMAND ${brepscope_quadrature_check} ${brepscope_fixture_steps})

@@ -55,6 +55,17 @@ std::string planar_sheet(const std::string& entities) {
            "#50=MANIFOLD_SURFACE_SHAPE_REPRESENTATION('',(#1),#900);\n";
 }
 
+// The model's edges whose curve is a B-spline, in edge order.
+std::vector<topology::EdgeId> bspline_edges(const topology::Model& m) {
+    std::vector<topology::EdgeId> out;
+    for (const auto e : m.edges()) {
+        if (std::holds_alternative<BSplineCurve>(m.curve(m.edge(e).curve))) {
+            out.push_back(e);
+        }
+    }
+    return out;
+}
+
 // A cone frustum about z: radius 10 at z = 0, 20 at z = 10 (semi-angle 45 degrees), written
 // as exporters write it: two planar caps and one conical face whose loop runs the bottom
 // circle, the seam line up, the top circle backwards and the seam down.
@@ -336,20 +347,17 @@ TEST_CASE("rational B-spline curve (complex instance) in a sheet model") {
     CHECK(c.edges == 3);
     CHECK(c.vertices == 3);
     CHECK_FALSE(r.model.shell(r.free_shells[0].shell).closed);
-    int rational = 0;
-    for (const auto e : r.model.edges()) {
-        const Curve& cv = r.model.curve(r.model.edge(e).curve);
-        if (const auto* b = std::get_if<BSplineCurve>(&cv)) {
-            ++rational;
-            CHECK(b->is_rational());
-            const Point3 mid = b->point(0.5);  // a true quarter circle about (0, 0)
-            CHECK(mid.norm() == Approx(1.0));
-            CHECK(mid.x() == Approx(std::sqrt(0.5)));
-            CHECK(r.model.edge(e).range.lo == Approx(0.0));
-            CHECK(r.model.edge(e).range.hi == Approx(1.0));
-        }
+    const auto rational = bspline_edges(r.model);
+    for (const auto e : rational) {
+        const auto& b = std::get<BSplineCurve>(r.model.curve(r.model.edge(e).curve));
+        CHECK(b.is_rational());
+        const Point3 mid = b.point(0.5);  // a true quarter circle about (0, 0)
+        CHECK(mid.norm() == Approx(1.0));
+        CHECK(mid.x() == Approx(std::sqrt(0.5)));
+        CHECK(r.model.edge(e).range.lo == Approx(0.0));
+        CHECK(r.model.edge(e).range.hi == Approx(1.0));
     }
-    CHECK(rational == 1);
+    CHECK(rational.size() == 1);
 }
 
 TEST_CASE("an edge shorter than the tolerance on a spline's last span keeps its range") {
@@ -380,15 +388,12 @@ TEST_CASE("an edge shorter than the tolerance on a spline's last span keeps its 
     CHECK(r.error_count() == 0);
     REQUIRE(r.free_shells.size() == 1);
     CHECK(count_shell(r.model, r.free_shells[0].shell).edges == 4);
-    int splines = 0;
-    for (const auto e : r.model.edges()) {
-        if (std::holds_alternative<BSplineCurve>(r.model.curve(r.model.edge(e).curve))) {
-            ++splines;
-            CHECK(r.model.edge(e).range.lo == Approx(1.0).margin(1e-9));
-            CHECK(r.model.edge(e).range.hi == Approx(1.000005).margin(1e-9));
-        }
+    const auto splines = bspline_edges(r.model);
+    for (const auto e : splines) {
+        CHECK(r.model.edge(e).range.lo == Approx(1.0).margin(1e-9));
+        CHECK(r.model.edge(e).range.hi == Approx(1.000005).margin(1e-9));
     }
-    CHECK(splines == 1);
+    CHECK(splines.size() == 1);
 }
 
 TEST_CASE("an edge across the ends of a closed, non-periodic B-spline runs over them") {
@@ -418,19 +423,16 @@ TEST_CASE("an edge across the ends of a closed, non-periodic B-spline runs over 
     INFO(diagnostics_text(r));
     CHECK(r.error_count() == 0);
     CHECK(r.diagnostics.empty());  // no "range reordered" either
-    int splines = 0;
-    for (const auto e : r.model.edges()) {
+    const auto splines = bspline_edges(r.model);
+    for (const auto e : splines) {
         const topology::Edge& ed = r.model.edge(e);
         const Curve& cv = r.model.curve(ed.curve);
-        if (std::holds_alternative<BSplineCurve>(cv)) {
-            ++splines;
-            CHECK(length(cv, ed.range) == Approx(1.0));  // not the other 3 of the outline
-            CHECK((point(cv, ed.range.lo) - Point3(0, 0.5, 0)).norm() < 1e-12);
-            CHECK((point(cv, ed.range.hi) - Point3(0.5, 0, 0)).norm() < 1e-12);
-            CHECK((point(cv, 0.5 * (ed.range.lo + ed.range.hi)) - Point3(0, 0, 0)).norm() < 1e-12);
-        }
+        CHECK(length(cv, ed.range) == Approx(1.0));  // not the other 3 of the outline
+        CHECK((point(cv, ed.range.lo) - Point3(0, 0.5, 0)).norm() < 1e-12);
+        CHECK((point(cv, ed.range.hi) - Point3(0.5, 0, 0)).norm() < 1e-12);
+        CHECK((point(cv, 0.5 * (ed.range.lo + ed.range.hi)) - Point3(0, 0, 0)).norm() < 1e-12);
     }
-    CHECK(splines == 1);
+    CHECK(splines.size() == 1);
 }
 
 TEST_CASE("faceted B-Rep with POLY_LOOPs shares facet edges") {

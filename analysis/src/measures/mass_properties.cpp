@@ -222,26 +222,37 @@ struct KnotLines {
     double period[2] = {0.0, 0.0};
 };
 
-// Fractions s in (margin, 1 - margin) at which x0 + s (x1 - x0) meets a knot line of
-// direction axis (or a copy of it whole periods away), appended to out.
-void line_crossings(const KnotLines& lines, int axis, double x0, double x1, double margin,
-                    std::vector<double>& out) {
+// Calls visit(line) for every knot line of direction axis, and every copy of one a whole
+// number of periods away, that can fall inside [lo, hi] (the caller tests where it falls).
+template <class Visit>
+void knot_lines_near(const KnotLines& lines, int axis, double lo, double hi, Visit&& visit) {
     const std::vector<double>& at = lines.at[axis];
-    if (at.empty() || !(std::abs(x1 - x0) > 0.0)) {
+    if (at.empty()) {
         return;
     }
-    const double lo = std::min(x0, x1), hi = std::max(x0, x1);
     const double period = lines.period[axis];
     const double m0 = period > 0.0 ? std::floor((lo - at.back()) / period) : 0.0;
     const double m1 = period > 0.0 ? std::ceil((hi - at.front()) / period) : 0.0;
     for (double m = m0; m <= m1; m += 1.0) {
         for (const double k : at) {
-            const double f = (k + m * period - x0) / (x1 - x0);
-            if (f > margin && f < 1.0 - margin) {
-                out.push_back(f);
-            }
+            visit(k + m * period);
         }
     }
+}
+
+// Fractions s in (margin, 1 - margin) at which x0 + s (x1 - x0) meets a knot line of
+// direction axis, appended to out.
+void line_crossings(const KnotLines& lines, int axis, double x0, double x1, double margin,
+                    std::vector<double>& out) {
+    if (!(std::abs(x1 - x0) > 0.0)) {
+        return;
+    }
+    knot_lines_near(lines, axis, std::min(x0, x1), std::max(x0, x1), [&](double line) {
+        const double f = (line - x0) / (x1 - x0);
+        if (f > margin && f < 1.0 - margin) {
+            out.push_back(f);
+        }
+    });
 }
 
 // ∫∫ g over the map x(tau, lambda) = c(tau) + lambda (γ(tau) − c(tau)) with its signed
@@ -647,43 +658,66 @@ void cut_along_knots(const Point2& a, const Point2& b, const Point2& c, const Kn
     std::vector<Polygon> pieces{Polygon{a, b, c}};
     Polygon below, above;
     for (int axis = 0; axis < 2; ++axis) {
-        if (lines.at[axis].empty()) {
-            continue;
-        }
         const double lo = std::min({a[axis], b[axis], c[axis]});
         const double hi = std::max({a[axis], b[axis], c[axis]});
-        const double period = lines.period[axis];
-        const double first = lines.at[axis].front(), last = lines.at[axis].back();
-        // Copies of the lines a whole number of periods away that can fall inside [lo, hi].
-        const double m0 = period > 0.0 ? std::floor((lo - last) / period) : 0.0;
-        const double m1 = period > 0.0 ? std::ceil((hi - first) / period) : 0.0;
-        for (double m = m0; m <= m1; m += 1.0) {
-            for (const double k : lines.at[axis]) {
-                const double line = k + m * period;
-                if (!(line > lo && line < hi) || tol.same_parameter(line, lo) ||
-                    tol.same_parameter(line, hi)) {
-                    continue;
-                }
-                std::vector<Polygon> next;
-                next.reserve(pieces.size() + 1);
-                for (const Polygon& poly : pieces) {
-                    split_polygon(poly, axis, line, below, above);
-                    if (below.size() >= 3) {
-                        next.push_back(below);
-                    }
-                    if (above.size() >= 3) {
-                        next.push_back(above);
-                    }
-                }
-                pieces = std::move(next);
+        knot_lines_near(lines, axis, lo, hi, [&](double line) {
+            if (!(line > lo && line < hi) || tol.same_parameter(line, lo) ||
+                tol.same_parameter(line, hi)) {
+                return;
             }
-        }
+            std::vector<Polygon> next;
+            next.reserve(pieces.size() + 1);
+            for (const Polygon& poly : pieces) {
+                split_polygon(poly, axis, line, below, above);
+                if (below.size() >= 3) {
+                    next.push_back(below);
+                }
+                if (above.size() >= 3) {
+                    next.push_back(above);
+                }
+            }
+            pieces = std::move(next);
+        });
     }
     for (const Polygon& poly : pieces) {
         for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
             out.push_back({poly[0], poly[i], poly[i + 1]});
         }
     }
+}
+
+// Where the exact boundary crosses the knot line that its chord crosses at tau (coordinate
+// axis): between tau and the end on the other side of the line from the boundary's point
+// there, by regula falsi (Illinois; the boundary is smooth there, so a few evaluations find
+// the crossing to the kink margin). An end (0 or 1) when the boundary does not cross there.
+double boundary_crossing(const BoundaryCurve& bc, int axis, double tau) {
+    const double line = bc.a[axis] + tau * (bc.b[axis] - bc.a[axis]);
+    const auto off = [&](double t) {
+        Point2 uv;
+        Vector2 unused;
+        bc.eval(t, &uv, &unused);
+        return uv[axis] - line;
+    };
+    const double at = off(tau);
+    const bool toward_start = (at > 0.0) == (bc.b[axis] > bc.a[axis]);
+    double t0 = tau, f0 = at, t1 = toward_start ? 0.0 : 1.0, f1 = off(t1);
+    double image = t1;
+    for (int step = 0; step < kBorderBisections && f0 * f1 < 0.0; ++step) {
+        image = t1 - f1 * (t1 - t0) / (f1 - f0);
+        const double f = off(image);
+        if (f * f1 < 0.0) {
+            t0 = t1;
+            f0 = f1;
+        } else {
+            f0 *= 0.5;
+        }
+        t1 = image;
+        f1 = f;
+        if (!(std::abs(t1 - t0) > kKinkMargin * kKinkMargin)) {
+            break;
+        }
+    }
+    return image;
 }
 
 // A piece of a face's quadrature: a (u, v) triangle, or the part tau in [tau0, tau1] of a
@@ -884,36 +918,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                 line_crossings(lines, axis, bc.a[axis], bc.b[axis], kKinkMargin, chord_cuts);
                 for (const double tau : chord_cuts) {
                     cuts.push_back(tau);
-                    const double line = bc.a[axis] + tau * (bc.b[axis] - bc.a[axis]);
-                    const auto off = [&](double t) {
-                        Point2 uv;
-                        Vector2 unused;
-                        bc.eval(t, &uv, &unused);
-                        return uv[axis] - line;
-                    };
-                    // The boundary's crossing lies between the chord's and the end on the
-                    // other side of the line from the boundary's point there.
-                    const double at = off(tau);
-                    const bool toward_start = (at > 0.0) == (bc.b[axis] > bc.a[axis]);
-                    // Regula falsi (Illinois) on the bracket: the boundary is smooth there, so
-                    // a few evaluations find its crossing to the kink margin.
-                    double t0 = tau, f0 = at, t1 = toward_start ? 0.0 : 1.0, f1 = off(t1);
-                    double image = t1;
-                    for (int step = 0; step < kBorderBisections && f0 * f1 < 0.0; ++step) {
-                        image = t1 - f1 * (t1 - t0) / (f1 - f0);
-                        const double f = off(image);
-                        if (f * f1 < 0.0) {
-                            t0 = t1;
-                            f0 = f1;
-                        } else {
-                            f0 *= 0.5;
-                        }
-                        t1 = image;
-                        f1 = f;
-                        if (!(std::abs(t1 - t0) > kKinkMargin * kKinkMargin)) {
-                            break;
-                        }
-                    }
+                    const double image = boundary_crossing(bc, axis, tau);
                     if (image > kKinkMargin && image < 1.0 - kKinkMargin) {
                         cuts.push_back(image);
                     }
