@@ -151,7 +151,8 @@ void refine_2d(const Eval& eval, const Point3& target, double u, double v, const
         const bool fix_v = !periodic_v && ((v <= dv.lo && gv > 0.0) || (v >= dv.hi && gv < 0.0));
         double stu = 0.0, stv = 0.0;
         const double det = huu * hvv - huv * huv;
-        if (!fix_u && !fix_v && huu > 0.0 && det > 0.0) {
+        const bool newton = !fix_u && !fix_v && huu > 0.0 && det > 0.0;
+        if (newton) {
             stu = -(hvv * gu - huv * gv) / det;
             stv = -(huu * gv - huv * gu) / det;
         } else {
@@ -161,10 +162,23 @@ void refine_2d(const Eval& eval, const Point3& target, double u, double v, const
             if (!fix_v)
                 stv = hvv > 0.0 ? -gv / hvv : (sv2 > 0.0 ? -gv / sv2 : 0.0);
         }
+        // A full Newton step within the tolerance lands, by quadratic convergence, a
+        // curvature times its square from the minimum: far inside the tolerance. It is taken
+        // unevaluated (the point by the first-order prediction): the distance cannot judge
+        // so short a step (its change is below the distance's rounding, and the line search
+        // would halve it for nothing).
+        const Vector3 newton_move = stu * sd.du + stv * sd.dv;
+        if (newton && newton_move.norm() <= tol.linear() && (periodic_u || du.contains(u + stu)) &&
+            (periodic_v || dv.contains(v + stv))) {
+            u += stu;
+            v += stv;
+            sd.point += newton_move;
+            f = (sd.point - target).squaredNorm();
+            break;
+        }
         // Converged: the proposed step itself is below the stopping size (trying it would
         // only meet rounding noise in the line search).
-        if ((std::abs(stu) <= t_stop && std::abs(stv) <= t_stop) ||
-            (stu * sd.du + stv * sd.dv).norm() <= p_stop) {
+        if ((std::abs(stu) <= t_stop && std::abs(stv) <= t_stop) || newton_move.norm() <= p_stop) {
             break;
         }
         bool moved = false;

@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -214,6 +215,37 @@ TEST_CASE("projection from a guess: local Newton for points near the surface, el
             CHECK(fall.v == g.v);
         }
     }
+}
+
+TEST_CASE("projection from a guess: the foot point far inside the tolerance, also for points "
+          "off the surface",
+          "[surfaces][projection]") {
+    // Edges written a little off their surfaces are inverted point by point: each foot point
+    // must be the foot point, not merely within the tolerance of it (the boundary's image
+    // feeds the face's quadrature). The distance cannot judge the last Newton step there (its
+    // change is below the distance's rounding), so a line search on it stops anywhere within
+    // the tolerance; the tangential residual says where the foot is.
+    const Tolerance tight = Tolerance().with_parametric(1e-15).with_linear(1e-7);
+    double worst = 0.0;
+    for (const bool rational : {false, true}) {
+        const BSplineSurface b = testing::wavy_bspline_surface(3, 7, rational);
+        const Surface s = b;
+        std::mt19937 rng(rational ? 49 : 48);
+        std::uniform_real_distribution<double> t(0.05, 0.95), off(-1.0, 1.0);
+        for (int i = 0; i < 400; ++i) {
+            const double u = t(rng), v = t(rng);
+            const SurfaceDerivatives d = b.derivatives(u, v);
+            const Vector3 n = d.du.cross(d.dv).normalized();
+            const Point3 p = d.point + 0.03 * off(rng) * n;
+            const SurfaceProjection foot =
+                project_near(s, p, u + 1e-3 * off(rng), v + 1e-3 * off(rng), tight, 0.1);
+            const SurfaceDerivatives f = b.derivatives(foot.u, foot.v);
+            const Vector3 r = f.point - p;
+            worst = std::max({worst, std::abs(r.dot(f.du.normalized())),
+                              std::abs(r.dot(f.dv.normalized()))});
+        }
+    }
+    CHECK(worst <= 1e-5 * tight.linear());
 }
 
 TEST_CASE("closed-form projections onto the analytic surfaces", "[surfaces][projection]") {
