@@ -124,6 +124,9 @@ struct Nearest2D {
     double u, v;
     Point3 point;
     double dist2;
+    /// At (u, v), as far as `eval` gives them.
+    SurfaceDerivatives derivatives{Point3::Zero(),  Vector3::Zero(), Vector3::Zero(),
+                                   Vector3::Zero(), Vector3::Zero(), Vector3::Zero()};
 };
 
 /// Projected Newton on |S(u, v) − target|² from (u, v), with bound constraints on the
@@ -173,6 +176,8 @@ void refine_2d(const Eval& eval, const Point3& target, double u, double v, const
             u += stu;
             v += stv;
             sd.point += newton_move;
+            sd.du += stu * sd.duu + stv * sd.duv;
+            sd.dv += stu * sd.duv + stv * sd.dvv;
             f = (sd.point - target).squaredNorm();
             break;
         }
@@ -210,7 +215,7 @@ void refine_2d(const Eval& eval, const Point3& target, double u, double v, const
         }
     }
     if (f < best.dist2) {
-        best = {u, v, sd.point, f};
+        best = {u, v, sd.point, f, sd};
     }
 }
 

@@ -338,8 +338,8 @@ SurfaceProjection project(const Surface& s, const Point3& p, const Tolerance& to
     return make(s, fu.value_or(d.u.clamp(u)), fv.value_or(d.v.clamp(v)), p);
 }
 
-SurfaceProjection project_near(const Surface& s, const Point3& p, double u, double v,
-                               const Tolerance& tol, double max_distance) {
+NearFoot near_foot(const Surface& s, const Point3& p, double u, double v, const Tolerance& tol,
+                   double max_distance) {
     if (const auto* b = std::get_if<BSplineSurface>(&s)) {
         const SurfaceDomain d = b->domain();
         const bool pu = b->is_u_periodic(), pv = b->is_v_periodic();
@@ -349,11 +349,18 @@ SurfaceProjection project_near(const Surface& s, const Point3& p, double u, doub
                           tol, local);
         // Near the surface: no other point can be nearer by more than max_distance.
         if (std::sqrt(local.dist2) <= max_distance) {
-            return {pu ? d.u.wrap(local.u) : local.u, pv ? d.v.wrap(local.v) : local.v, local.point,
-                    std::sqrt(local.dist2)};
+            return {{pu ? d.u.wrap(local.u) : local.u, pv ? d.v.wrap(local.v) : local.v,
+                     local.point, std::sqrt(local.dist2)},
+                    local.derivatives};
         }
     }
-    return project(s, p, tol);
+    const SurfaceProjection g = project(s, p, tol);
+    return {g, derivatives(s, g.u, g.v)};
+}
+
+SurfaceProjection project_near(const Surface& s, const Point3& p, double u, double v,
+                               const Tolerance& tol, double max_distance) {
+    return near_foot(s, p, u, v, tol, max_distance).projection;
 }
 
 }  // namespace brepscope

@@ -133,7 +133,8 @@ struct BoundaryCurve {
         }
         const CurveDerivatives cd = derivatives(*curve, t);
         const Point2 chord = a + tau * (b - a);
-        const SurfaceProjection pr = foot(tau, cd.point);
+        const NearFoot nf = foot(tau, cd.point);
+        const SurfaceProjection& pr = nf.projection;
         Point2 q(pr.u, pr.v);
         // An edge that leaves its patch (farther than the patch edge allows) projects onto
         // the patch border: there the image runs along the border.
@@ -142,8 +143,9 @@ struct BoundaryCurve {
         *uv = q;
         // γ' exactly: differentiating the foot point's conditions (S − C)·Su = (S − C)·Sv = 0
         // along the curve; the residual's curvature terms matter for an edge that runs a
-        // little off its surface. On a border, that parameter stays fixed.
-        const SurfaceDerivatives sd = s->derivatives(q);
+        // little off its surface. On a border, that parameter stays fixed. (The derivatives
+        // are the inversion's own at the foot: q differs from it by whole periods.)
+        const SurfaceDerivatives& sd = nf.derivatives;
         const Vector3 r = sd.point - cd.point;
         const double huu = sd.du.squaredNorm() + r.dot(sd.duu);
         const double huv = sd.du.dot(sd.dv) + r.dot(sd.duv);
@@ -170,18 +172,18 @@ struct BoundaryCurve {
         if (pcurve) {
             return 0;
         }
-        const SurfaceProjection pr = foot(tau, point(*curve, t0 + tau * (t1 - t0)));
+        const SurfaceProjection pr = foot(tau, point(*curve, t0 + tau * (t1 - t0))).projection;
         return (on_border(pr.u, 0) ? 1 : 0) | (on_border(pr.v, 1) ? 2 : 0);
     }
 
     // The foot point on the surface of the projected piece's point c at tau: the boundary
     // runs near its chord, so Newton from the chord's point.
-    SurfaceProjection foot(double tau, const Point3& c) const {
+    NearFoot foot(double tau, const Point3& c) const {
         const Point2 guess = s->wrapped(a + tau * (b - a));
         const Tolerance inversion =
             tol->with_parametric(kBoundaryInversionParametric)
                 .with_linear(kBoundaryInversionLinearFraction * tol->linear());
-        return project_near(s->surface(), c, guess.x(), guess.y(), inversion, tol->linear());
+        return near_foot(s->surface(), c, guess.x(), guess.y(), inversion, tol->linear());
     }
 
     // Where in (lo, hi) the image reaches or leaves a border, when its ends differ (the

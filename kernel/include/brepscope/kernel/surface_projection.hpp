@@ -31,4 +31,15 @@ SurfaceProjection project(const Surface& s, const Point3& p, const Tolerance& to
 SurfaceProjection project_near(const Surface& s, const Point3& p, double u, double v,
                                const Tolerance& tol, double max_distance);
 
+/// project_near's foot point with the surface's derivatives there, as a caller that goes on
+/// to differentiate the foot point needs them: on B-spline surfaces those of Newton's last
+/// evaluation, carried to the foot to first order (its last step is within `tol`), so no
+/// second evaluation is needed.
+struct NearFoot {
+    SurfaceProjection projection;
+    SurfaceDerivatives derivatives;
+};
+NearFoot near_foot(const Surface& s, const Point3& p, double u, double v, const Tolerance& tol,
+                   double max_distance);
+
 }  // namespace brepscope
