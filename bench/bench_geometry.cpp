@@ -5,7 +5,9 @@
 #include <numbers>
 #include <optional>
 #include <random>
+#include <string>
 
+#include "brepscope/kernel/bspline_patches.hpp"
 #include "brepscope/kernel/curve_projection.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
 
@@ -171,6 +173,31 @@ void BM_SurfaceDerivatives(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_SurfaceDerivatives)->DenseRange(0, 10);
+
+// The quadratures' evaluation, S, Su and Sv, on B-spline surfaces of degree 1-3 (rational
+// or not, 8 x 8 poles): the surface's own (patches 0) against its span patches in power form
+// (patches 1, their conversion included: the cache starts empty for each benchmark run).
+void BM_BSplineFirstDerivatives(benchmark::State& state) {
+    const int degree = static_cast<int>(state.range(0));
+    const bool rational = state.range(1) != 0, patched = state.range(2) != 0;
+    const BSplineSurface b = random_bspline_surface(degree, 8, rational);
+    state.SetLabel(std::string(rational ? "rational " : "") + "degree " + std::to_string(degree) +
+                   (patched ? " patches" : " surface"));
+    const BSplinePatches patches(b);
+    const SurfaceDomain d = b.domain();
+    double u = d.u.lo, v = d.v.lo;
+    for (auto _ : state) {
+        if (patched) {
+            benchmark::DoNotOptimize(patches.first_derivatives(u, v));
+        } else {
+            benchmark::DoNotOptimize(b.first_derivatives(u, v));
+        }
+        u = u + d.u.length() / 97.0 > d.u.hi ? d.u.lo : u + d.u.length() / 97.0;
+        v = v + d.v.length() / 89.0 > d.v.hi ? d.v.lo : v + d.v.length() / 89.0;
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_BSplineFirstDerivatives)->ArgsProduct({{1, 2, 3}, {0, 1}, {0, 1}});
 
 void BM_SurfaceProjection(benchmark::State& state) {
     const Surface s = surface_of_kind(static_cast<int>(state.range(0)));

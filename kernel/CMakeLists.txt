@@ -1,6 +1,7 @@
 brepscope_library(brepscope_kernel kernel SOURCES
   src/arc_length.cpp
   src/bspline_curve.cpp
+  src/bspline_patches.cpp
   src/bspline_surface.cpp
   src/circle.cpp
   src/conical_surface.cpp

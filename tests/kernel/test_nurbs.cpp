@@ -1,9 +1,11 @@
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 #include <random>
 
 #include "brepscope/kernel/arc_length.hpp"
+#include "brepscope/kernel/bspline_patches.hpp"
 #include "brepscope/kernel/geometry_error.hpp"
 #include "brepscope/kernel/knot_vector.hpp"
 #include "test_support.hpp"
@@ -384,4 +386,67 @@ TEST_CASE("first_derivatives is derivatives' point and first derivatives, bit fo
     // Other kinds: the full derivatives.
     const Surface cyl = CylindricalSurface(Frame(), 2.0);
     CHECK(first_derivatives(cyl, 0.3, 0.7).du == derivatives(cyl, 0.3, 0.7).du);
+}
+
+TEST_CASE("span patches in power form evaluate as the surface does, to round-off",
+          "[nurbs][surfaces]") {
+    // Knot vectors with a short span and a double knot (a kink in the first derivative
+    // there): each side of a knot, and the knot itself, belong to the span find_span says.
+    const auto check = [](const BSplineSurface& b, bool power_form) {
+        const BSplinePatches patches(b);
+        const SurfaceDomain d = b.domain();
+        double size = 0.0;
+        for (const Point3& p : b.poles()) {
+            size = std::max(size, p.norm());
+        }
+        double worst = 0.0;
+        std::vector<double> us, vs;
+        for (int i = 0; i <= 40; ++i) {
+            us.push_back(d.u.lo + d.u.length() * i / 40.0);
+            vs.push_back(d.v.lo + d.v.length() * i / 40.0);
+        }
+        for (const double k : b.u_knots()) {
+            us.insert(us.end(), {k, std::nextafter(k, -1e9), std::nextafter(k, 1e9)});
+        }
+        for (const double k : b.v_knots()) {
+            vs.insert(vs.end(), {k, std::nextafter(k, -1e9), std::nextafter(k, 1e9)});
+        }
+        for (const double u : us) {
+            for (const double v : vs) {
+                const SurfaceDerivatives a = b.first_derivatives(u, v);
+                const SurfaceDerivatives p = patches.first_derivatives(u, v);
+                const double scale = size * (1.0 + a.du.norm() + a.dv.norm());
+                worst = std::max({worst, (a.point - p.point).norm() / scale,
+                                  (a.du - p.du).norm() / scale, (a.dv - p.dv).norm() / scale});
+                if (!power_form) {
+                    CHECK(p.point == a.point);  // the surface's own evaluation
+                    CHECK(p.du == a.du);
+                }
+            }
+        }
+        return worst;
+    };
+    for (const bool rational : {false, true}) {
+        for (const int degree : {1, 2, 3}) {
+            INFO("degree " << degree << (rational ? " rational" : ""));
+            const BSplineSurface w =
+                testing::wavy_bspline_surface(degree, degree + 6, rational, 31);
+            CHECK(check(w, true) <= 1e-13);
+            // The same poles on uneven knots: a span of 1e-4 and a double knot.
+            std::vector<double> k(static_cast<std::size_t>(degree + 1), 0.0);
+            for (const double x : {0.1, 0.1001, 0.4, 0.4, 0.8}) {
+                k.push_back(x);
+            }
+            while (k.size() < static_cast<std::size_t>(w.u_count() + 1)) {
+                k.push_back(0.9);
+            }
+            k.insert(k.end(), static_cast<std::size_t>(degree + 1), 1.0);
+            k.resize(static_cast<std::size_t>(w.u_count() + degree + 1), 1.0);
+            const BSplineSurface uneven(degree, degree, k, w.v_knots(), w.u_count(), w.v_count(),
+                                        w.poles(), w.weights());
+            CHECK(check(uneven, true) <= 1e-13);
+        }
+    }
+    // Beyond the power form's degrees: the surface's own evaluation, bit for bit.
+    check(testing::wavy_bspline_surface(5, 8, true, 31), false);
 }

@@ -1,5 +1,5 @@
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -217,9 +217,10 @@ TEST_CASE("projection from a guess: local Newton for points near the surface, el
     }
 }
 
-TEST_CASE("projection from a guess: the foot point far inside the tolerance, also for points "
-          "off the surface",
-          "[surfaces][projection]") {
+TEST_CASE(
+    "projection from a guess: the foot point far inside the tolerance, also for points "
+    "off the surface",
+    "[surfaces][projection]") {
     // Edges written a little off their surfaces are inverted point by point: each foot point
     // must be the foot point, not merely within the tolerance of it (the boundary's image
     // feeds the face's quadrature). The distance cannot judge the last Newton step there (its
@@ -241,8 +242,8 @@ TEST_CASE("projection from a guess: the foot point far inside the tolerance, als
                 project_near(s, p, u + 1e-3 * off(rng), v + 1e-3 * off(rng), tight, 0.1);
             const SurfaceDerivatives f = b.derivatives(foot.u, foot.v);
             const Vector3 r = f.point - p;
-            worst = std::max({worst, std::abs(r.dot(f.du.normalized())),
-                              std::abs(r.dot(f.dv.normalized()))});
+            worst = std::max(
+                {worst, std::abs(r.dot(f.du.normalized())), std::abs(r.dot(f.dv.normalized()))});
         }
     }
     CHECK(worst <= 1e-5 * tight.linear());

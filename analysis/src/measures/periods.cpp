@@ -70,6 +70,9 @@ SurfaceDerivatives FaceSurface::derivatives(const Point2& uv) const {
 
 SurfaceDerivatives FaceSurface::first_derivatives(const Point2& uv) const {
     const Point2 w = wrapped(uv);
+    if (patches_) {
+        return patches_->first_derivatives(w.x(), w.y());
+    }
     return brepscope::first_derivatives(*s_, w.x(), w.y());
 }
 

@@ -5,6 +5,7 @@
 
 #include <optional>
 
+#include "brepscope/kernel/bspline_patches.hpp"
 #include "brepscope/kernel/surface.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 
@@ -34,7 +35,11 @@ Vector2 period_shift(const Periods& p, const Point2& from, const Point2& to);
 class FaceSurface {
   public:
     FaceSurface(const Surface& s, const Tolerance& tol)
-        : s_(&s), p_(detail::periods(s, tol)), domain_(brepscope::domain(s)) {}
+        : s_(&s), p_(detail::periods(s, tol)), domain_(brepscope::domain(s)) {
+        if (const auto* b = std::get_if<BSplineSurface>(&s)) {
+            patches_.emplace(*b);
+        }
+    }
     const Surface& surface() const { return *s_; }
     const Periods& periods() const { return p_; }
     const SurfaceDomain& domain() const { return domain_; }
@@ -42,7 +47,8 @@ class FaceSurface {
     Point2 wrapped(const Point2& uv) const;
     Point3 point(const Point2& uv) const;
     SurfaceDerivatives derivatives(const Point2& uv) const;
-    /// The point, Su and Sv of derivatives(), bit for bit; second derivatives unspecified.
+    /// The point, Su and Sv of derivatives() (to round-off: a B-spline surface by its span
+    /// patches in power form); second derivatives unspecified.
     SurfaceDerivatives first_derivatives(const Point2& uv) const;
     std::optional<Vector3> normal(const Point2& uv, const Tolerance& tol) const;
 
@@ -50,6 +56,7 @@ class FaceSurface {
     const Surface* s_;
     Periods p_;
     SurfaceDomain domain_;
+    std::optional<BSplinePatches> patches_;  // the quadrature's many evaluations per span
 };
 
 }  // namespace brepscope::analysis::measures::detail
