@@ -66,10 +66,8 @@ const BSplinePatches::Patch& BSplinePatches::patch(int su, int sv) const {
     return patches_.back();
 }
 
-SurfaceDerivatives BSplinePatches::first_derivatives(double u_in, double v_in) const {
-    if (!power_form_) {
-        return s_->first_derivatives(u_in, v_in);
-    }
+template <int Order>
+SurfaceDerivatives BSplinePatches::evaluate(double u_in, double v_in) const {
     const SurfaceDomain dom = s_->domain();
     const double u = s_->is_u_periodic() ? dom.u.wrap(u_in) : u_in;
     const double v = s_->is_v_periodic() ? dom.v.wrap(v_in) : v_in;
@@ -77,41 +75,71 @@ SurfaceDerivatives BSplinePatches::first_derivatives(double u_in, double v_in) c
     const int su = knots::find_span(s_->u_knots(), p, u);
     const int sv = knots::find_span(s_->v_knots(), q, v);
     const Patch& pt = patch(su, sv);
-    if (!(pt.hu > 0.0) || !(pt.hv > 0.0)) {
-        return s_->first_derivatives(u_in, v_in);
-    }
     const double s = (u - pt.u0) / pt.hu, t = (v - pt.v0) / pt.hv;
-    // Horner in t for each power of s (value and t-derivative), then in s.
-    double f[4] = {}, fs[4] = {}, ft[4] = {};
+    // Horner in t for each power of s (the value and its t-derivatives), then in s. The
+    // second-derivative accumulators collect half the second derivative.
+    double f[4] = {}, fs[4] = {}, fss[4] = {}, ft[4] = {}, fst[4] = {}, ftt[4] = {};
     for (int k = p; k >= 0; --k) {
-        double r[4], rt[4] = {};
+        double r[4], rt[4] = {}, rtt[4] = {};
         for (int c = 0; c < 4; ++c) {
             r[c] = pt.c[k][q][c];
         }
         for (int l = q - 1; l >= 0; --l) {
             for (int c = 0; c < 4; ++c) {
+                if constexpr (Order >= 2) {
+                    rtt[c] = rtt[c] * t + rt[c];
+                }
                 rt[c] = rt[c] * t + r[c];
                 r[c] = r[c] * t + pt.c[k][l][c];
             }
         }
         for (int c = 0; c < 4; ++c) {
+            if constexpr (Order >= 2) {
+                fss[c] = fss[c] * s + fs[c];
+                fst[c] = fst[c] * s + ft[c];
+                ftt[c] = ftt[c] * s + rtt[c];
+            }
             fs[c] = fs[c] * s + f[c];
             f[c] = f[c] * s + r[c];
             ft[c] = ft[c] * s + rt[c];
         }
     }
     const double iu = 1.0 / pt.hu, iv = 1.0 / pt.hv;
-    const Vector3 pw(f[0], f[1], f[2]);
-    const Vector3 pu = Vector3(fs[0], fs[1], fs[2]) * iu;
-    const Vector3 pv = Vector3(ft[0], ft[1], ft[2]) * iv;
-    SurfaceDerivatives out{pw, pu, pv, Vector3::Zero(), Vector3::Zero(), Vector3::Zero()};
+    const auto vec = [](const double* x, double scale) {
+        return Vector3(x[0] * scale, x[1] * scale, x[2] * scale);
+    };
+    SurfaceDerivatives out{vec(f, 1.0),     vec(fs, iu),     vec(ft, iv),
+                           Vector3::Zero(), Vector3::Zero(), Vector3::Zero()};
+    if constexpr (Order >= 2) {
+        out.duu = vec(fss, 2.0 * iu * iu);
+        out.duv = vec(fst, iu * iv);
+        out.dvv = vec(ftt, 2.0 * iv * iv);
+    }
     if (!s_->weights().empty()) {
         const double w = f[3], wu = fs[3] * iu, wv = ft[3] * iv;
-        out.point = pw / w;
-        out.du = (pu - wu * out.point) / w;
-        out.dv = (pv - wv * out.point) / w;
+        const Vector3 pt3 = out.point / w;
+        const Vector3 su_ = (out.du - wu * pt3) / w;
+        const Vector3 sv_ = (out.dv - wv * pt3) / w;
+        if constexpr (Order >= 2) {
+            const double wuu = 2.0 * fss[3] * iu * iu, wuv = fst[3] * iu * iv,
+                         wvv = 2.0 * ftt[3] * iv * iv;
+            out.duu = (out.duu - 2.0 * wu * su_ - wuu * pt3) / w;
+            out.dvv = (out.dvv - 2.0 * wv * sv_ - wvv * pt3) / w;
+            out.duv = (out.duv - wu * sv_ - wv * su_ - wuv * pt3) / w;
+        }
+        out.point = pt3;
+        out.du = su_;
+        out.dv = sv_;
     }
     return out;
+}
+
+SurfaceDerivatives BSplinePatches::first_derivatives(double u, double v) const {
+    return power_form_ ? evaluate<1>(u, v) : s_->first_derivatives(u, v);
+}
+
+SurfaceDerivatives BSplinePatches::derivatives(double u, double v) const {
+    return power_form_ ? evaluate<2>(u, v) : s_->derivatives(u, v);
 }
 
 }  // namespace brepscope

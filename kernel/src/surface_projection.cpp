@@ -338,24 +338,55 @@ SurfaceProjection project(const Surface& s, const Point3& p, const Tolerance& to
     return make(s, fu.value_or(d.u.clamp(u)), fv.value_or(d.v.clamp(v)), p);
 }
 
+namespace {
+
+// Newton from (u, v) on a B-spline surface evaluated by `eval`; nullopt when its local
+// minimum is farther than max_distance.
+template <class Eval>
+std::optional<NearFoot> bspline_near_foot(const BSplineSurface& b, const Eval& eval,
+                                          const Point3& p, double u, double v, const Tolerance& tol,
+                                          double max_distance) {
+    const SurfaceDomain d = b.domain();
+    const bool pu = b.is_u_periodic(), pv = b.is_v_periodic();
+    detail::Nearest2D local{u, v, Point3::Zero(), std::numeric_limits<double>::infinity()};
+    detail::refine_2d(eval, p, pu ? d.u.wrap(u) : u, pv ? d.v.wrap(v) : v, d.u, d.v, pu, pv, tol,
+                      local);
+    // Near the surface: no other point can be nearer by more than max_distance.
+    if (!(std::sqrt(local.dist2) <= max_distance)) {
+        return std::nullopt;
+    }
+    return NearFoot{{pu ? d.u.wrap(local.u) : local.u, pv ? d.v.wrap(local.v) : local.v,
+                     local.point, std::sqrt(local.dist2)},
+                    local.derivatives};
+}
+
+NearFoot global_foot(const Surface& s, const Point3& p, const Tolerance& tol) {
+    const SurfaceProjection g = project(s, p, tol);
+    return {g, derivatives(s, g.u, g.v)};
+}
+
+}  // namespace
+
 NearFoot near_foot(const Surface& s, const Point3& p, double u, double v, const Tolerance& tol,
                    double max_distance) {
     if (const auto* b = std::get_if<BSplineSurface>(&s)) {
-        const SurfaceDomain d = b->domain();
-        const bool pu = b->is_u_periodic(), pv = b->is_v_periodic();
         const auto eval = [b](double x, double y) { return b->derivatives(x, y); };
-        detail::Nearest2D local{u, v, Point3::Zero(), std::numeric_limits<double>::infinity()};
-        detail::refine_2d(eval, p, pu ? d.u.wrap(u) : u, pv ? d.v.wrap(v) : v, d.u, d.v, pu, pv,
-                          tol, local);
-        // Near the surface: no other point can be nearer by more than max_distance.
-        if (std::sqrt(local.dist2) <= max_distance) {
-            return {{pu ? d.u.wrap(local.u) : local.u, pv ? d.v.wrap(local.v) : local.v,
-                     local.point, std::sqrt(local.dist2)},
-                    local.derivatives};
+        if (auto f = bspline_near_foot(*b, eval, p, u, v, tol, max_distance)) {
+            return *f;
         }
     }
-    const SurfaceProjection g = project(s, p, tol);
-    return {g, derivatives(s, g.u, g.v)};
+    return global_foot(s, p, tol);
+}
+
+NearFoot near_foot(const BSplinePatches& patches, const Point3& p, double u, double v,
+                   const Tolerance& tol, double max_distance) {
+    const auto eval = [&patches](double x, double y) { return patches.derivatives(x, y); };
+    if (auto f = bspline_near_foot(patches.surface(), eval, p, u, v, tol, max_distance)) {
+        return *f;
+    }
+    // Far from the surface (a boundary point off its face, rare): the global search, on a
+    // copy of the surface as project() takes it.
+    return global_foot(Surface(patches.surface()), p, tol);
 }
 
 SurfaceProjection project_near(const Surface& s, const Point3& p, double u, double v,

@@ -388,8 +388,10 @@ TEST_CASE("first_derivatives is derivatives' point and first derivatives, bit fo
     CHECK(first_derivatives(cyl, 0.3, 0.7).du == derivatives(cyl, 0.3, 0.7).du);
 }
 
-TEST_CASE("span patches in power form evaluate as the surface does, to round-off",
-          "[nurbs][surfaces]") {
+TEST_CASE(
+    "span patches in power form evaluate as the surface does, second derivatives too, to "
+    "round-off",
+    "[nurbs][surfaces]") {
     // Knot vectors with a short span and a double knot (a kink in the first derivative
     // there): each side of a knot, and the knot itself, belong to the span find_span says.
     const auto check = [](const BSplineSurface& b, bool power_form) {
@@ -415,12 +417,21 @@ TEST_CASE("span patches in power form evaluate as the surface does, to round-off
             for (const double v : vs) {
                 const SurfaceDerivatives a = b.first_derivatives(u, v);
                 const SurfaceDerivatives p = patches.first_derivatives(u, v);
-                const double scale = size * (1.0 + a.du.norm() + a.dv.norm());
-                worst = std::max({worst, (a.point - p.point).norm() / scale,
-                                  (a.du - p.du).norm() / scale, (a.dv - p.dv).norm() / scale});
+                const SurfaceDerivatives a2 = b.derivatives(u, v);
+                const SurfaceDerivatives p2 = patches.derivatives(u, v);
+                const double scale = size * (1.0 + a2.du.norm() + a2.dv.norm() + a2.duu.norm() +
+                                             a2.duv.norm() + a2.dvv.norm());
+                for (const auto& [x, y] :
+                     {std::pair{a.point, p.point}, std::pair{a.du, p.du}, std::pair{a.dv, p.dv},
+                      std::pair{a2.point, p2.point}, std::pair{a2.du, p2.du},
+                      std::pair{a2.dv, p2.dv}, std::pair{a2.duu, p2.duu}, std::pair{a2.duv, p2.duv},
+                      std::pair{a2.dvv, p2.dvv}}) {
+                    worst = std::max(worst, (x - y).norm() / scale);
+                }
                 if (!power_form) {
                     CHECK(p.point == a.point);  // the surface's own evaluation
                     CHECK(p.du == a.du);
+                    CHECK(p2.duu == a2.duu);
                 }
             }
         }

@@ -183,6 +183,9 @@ struct BoundaryCurve {
         const Tolerance inversion =
             tol->with_parametric(kBoundaryInversionParametric)
                 .with_linear(kBoundaryInversionLinearFraction * tol->linear());
+        if (const BSplinePatches* patches = s->patches()) {
+            return near_foot(*patches, c, guess.x(), guess.y(), inversion, tol->linear());
+        }
         return near_foot(s->surface(), c, guess.x(), guess.y(), inversion, tol->linear());
     }
 

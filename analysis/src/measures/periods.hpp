@@ -51,6 +51,8 @@ class FaceSurface {
     /// patches in power form); second derivatives unspecified.
     SurfaceDerivatives first_derivatives(const Point2& uv) const;
     std::optional<Vector3> normal(const Point2& uv, const Tolerance& tol) const;
+    /// A B-spline surface's span patches (what first_derivatives evaluates), else null.
+    const BSplinePatches* patches() const { return patches_ ? &*patches_ : nullptr; }
 
   private:
     const Surface* s_;

@@ -12,7 +12,7 @@ namespace brepscope {
 /// quadrature that evaluates it thousands of times per span pays the basis recursion once
 /// per span and Horner's rule per point. For degrees up to kMaxDegree in both directions
 /// (the power form's conditioning worsens with the degree; bicubic and lower are most real
-/// parts); otherwise, and for spans of zero length, the surface's own evaluation.
+/// parts); otherwise the surface's own evaluation.
 ///
 /// Not thread-safe (the cache fills on evaluation): one per thread, as per face. Holds a
 /// pointer to the surface, which must outlive it.
@@ -25,6 +25,9 @@ class BSplinePatches {
     /// BSplineSurface::first_derivatives to round-off (same span, same wrapping): the
     /// point, Su and Sv; second derivatives left zero.
     SurfaceDerivatives first_derivatives(double u, double v) const;
+    /// BSplineSurface::derivatives to round-off: with the second derivatives.
+    SurfaceDerivatives derivatives(double u, double v) const;
+    const BSplineSurface& surface() const { return *s_; }
 
   private:
     static constexpr int kN = kMaxDegree + 1;
@@ -35,6 +38,8 @@ class BSplinePatches {
         double c[kN][kN][4] = {};
     };
     const Patch& patch(int su, int sv) const;
+    template <int Order>
+    SurfaceDerivatives evaluate(double u, double v) const;
 
     const BSplineSurface* s_;
     bool power_form_;

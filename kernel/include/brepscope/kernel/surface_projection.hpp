@@ -2,6 +2,7 @@
 
 #include <optional>
 
+#include "brepscope/kernel/bspline_patches.hpp"
 #include "brepscope/kernel/surface.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 
@@ -41,5 +42,9 @@ struct NearFoot {
 };
 NearFoot near_foot(const Surface& s, const Point3& p, double u, double v, const Tolerance& tol,
                    double max_distance);
+/// The same on a B-spline surface evaluated by its span patches (the same foot to
+/// round-off, at a fraction of the cost where many feet fall in few spans).
+NearFoot near_foot(const BSplinePatches& patches, const Point3& p, double u, double v,
+                   const Tolerance& tol, double max_distance);
 
 }  // namespace brepscope
