@@ -1,5 +1,6 @@
 #include "brepscope/analysis/part_analysis.hpp"
 
+#include <algorithm>
 #include <optional>
 
 #include "brepscope/analysis/negative_metrics.hpp"
@@ -7,6 +8,31 @@
 namespace brepscope::analysis {
 
 using namespace topology;
+
+namespace {
+
+// A view face's side as its file face's quadrature read it, where the view face is that
+// file face on the same surface, the same way round (a maximal face that merged others into
+// it keeps its id, surface and sense; the merged faces' loops run as its own did).
+measures::FaceSides::KnownSide file_sides(const Model& file, const ViewedModel& viewed,
+                                          const measures::FaceMeasures& file_measures) {
+    return [&file, &viewed, &file_measures](FaceId f) -> std::optional<bool> {
+        const Model& view = viewed.model();
+        const std::vector<FaceId> origins = viewed.original_faces(f);
+        if (!file.contains(f) || !std::binary_search(origins.begin(), origins.end(), f) ||
+            view.face(f).surface != file.face(f).surface ||
+            view.face(f).same_sense != file.face(f).same_sense) {
+            return std::nullopt;
+        }
+        const measures::FaceIntegrals fi = file_measures.integrals(f);
+        if (!fi.ok()) {
+            return std::nullopt;
+        }
+        return fi.normal_along_uv;
+    };
+}
+
+}  // namespace
 
 struct PartAnalysis::PerView {
     ViewedModel viewed;
@@ -19,7 +45,7 @@ struct PartAnalysis::PerView {
         : viewed(std::move(v)),
           measures(viewed.model(), file_measures,
                    [view = viewed](FaceId f) { return view.original_faces(f); }),
-          sides(viewed.model(), tol),
+          sides(viewed.model(), tol, file_sides(file, viewed, file_measures)),
           provenance(viewed.maximal() != nullptr ? Provenance(file, *viewed.maximal())
                                                  : Provenance(file)) {}
 };

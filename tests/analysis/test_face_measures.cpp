@@ -90,20 +90,33 @@ topology::FaceId circle_band(topology::Model& m, const Surface& surface, double 
 
 }  // namespace
 
-TEST_CASE("the whole analysis of a fixture triangulates each face once",
+TEST_CASE("the whole analysis of a fixture triangulates and images each face once",
           "[measures][session][fixtures]") {
     const Tolerance tol(1e-7, 1e-9, 1e-9);
     for (const fixtures::Fixture& fx : fixtures::catalog()) {
         const topology::Model m = fx.build_as_imported();
         INFO(fx.name << ": " << face_count(m) << " faces");
         const std::uint64_t before = triangulations_performed();
+        const std::uint64_t imaged_before = analysis::measures::domains_imaged();
         const analysis::PartAnalysis part(m, tol);
         analyse_all(m, tol, part);
         CHECK(triangulations_performed() - before == face_count(m));
+        // Each face imaged in (u, v) once, by its triangulation: the faces' sides in both
+        // views are the quadrature's reading, and a maximal face is imaged again only when
+        // it lies on a surface of its own (B-spline pieces joined into one).
+        const analysis::ViewedModel& maximal = part.viewed(analysis::TopologyView::maximal);
+        std::size_t own_surfaces = 0;
+        for (const topology::FaceId f : maximal.model().faces()) {
+            own_surfaces +=
+                m.contains(f) && maximal.model().face(f).surface == m.face(f).surface ? 0 : 1;
+        }
+        CHECK(analysis::measures::domains_imaged() - imaged_before == face_count(m) + own_surfaces);
         // Asked again, everything is already there.
         const std::uint64_t after = triangulations_performed();
+        const std::uint64_t imaged_after = analysis::measures::domains_imaged();
         analyse_all(m, tol, part);
         CHECK(triangulations_performed() == after);
+        CHECK(analysis::measures::domains_imaged() == imaged_after);
     }
 }
 

@@ -106,11 +106,19 @@ Vector3 in_plane(const Vector3& v, const Vector3& n) {
 FaceSides::FaceSides(const Model& m, const Tolerance& tol)
     : model_(&m), tol_(tol), side_(m.face_capacity(), 0) {}
 
+FaceSides::FaceSides(const Model& m, const Tolerance& tol, KnownSide known)
+    : model_(&m), tol_(tol), side_(m.face_capacity(), 0), known_(std::move(known)) {}
+
 bool FaceSides::along_surface_normal(const Model& m, FaceId f) const {
     if (model_ == nullptr || f.index() >= side_.size()) {
         return m.face(f).same_sense;
     }
     std::int8_t& side = side_[f.index()];
+    if (side == 0 && known_) {
+        if (const std::optional<bool> along = known_(f)) {
+            side = *along ? 1 : -1;
+        }
+    }
     if (side == 0) {
         // The edges sampled as the mass properties sample them for the same decision
         // (MassOptions::orient_by_loops), so both read a face the same way.

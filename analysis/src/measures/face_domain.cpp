@@ -1,6 +1,7 @@
 #include "brepscope/analysis/measures/face_domain.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 
@@ -630,10 +631,17 @@ bool close_at_pole(const Model& m, FaceId f, const ModelSampling& sampling, cons
     return true;
 }
 
+std::atomic<std::uint64_t> imaged{0};
+
 }  // namespace
+
+std::uint64_t domains_imaged() {
+    return imaged.load(std::memory_order_relaxed);
+}
 
 FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                        const Tolerance& tol) {
+    imaged.fetch_add(1, std::memory_order_relaxed);
     FaceDomain out;
     out.face = f;
     if (!m.contains(f) || !m.contains(m.face(f).surface)) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -59,6 +60,10 @@ class FaceSides {
   public:
     FaceSides() = default;
     FaceSides(const topology::Model& model, const Tolerance& tol);
+    /// Where `known(f)` gives face f's side (the loops' reading already made, as the mass
+    /// properties make it for each face they measure), that one; else as above.
+    using KnownSide = std::function<std::optional<bool>(topology::FaceId)>;
+    FaceSides(const topology::Model& model, const Tolerance& tol, KnownSide known);
     /// Whether face f of `model` (the model given at construction, if one was) points along
     /// Su x Sv.
     bool along_surface_normal(const topology::Model& model, topology::FaceId f) const;
@@ -71,6 +76,7 @@ class FaceSides {
     /// still costs the model's size).
     mutable std::shared_ptr<const ModelSampling> sampling_;
     mutable std::vector<std::int8_t> side_;  ///< by face index: 0 unknown, +1 along, -1 against
+    KnownSide known_;
 };
 
 /// Interior angle at the end vertex of `incoming` between it and the next half-edge of its

@@ -135,6 +135,10 @@ struct FaceDomain {
 FaceDomain face_domain(const topology::Model& model, topology::FaceId face,
                        const ModelSampling& sampling, const Tolerance& tol);
 
+/// Calls of face_domain() in this process so far (every thread): what the tests count to see
+/// that an analysis images each face in (u, v) once.
+std::uint64_t domains_imaged();
+
 /// P-curves deviating from their 3D edge by more than this multiple of tol.linear are not
 /// trusted and the edge is projected instead (exporters' p-curves are often a few
 /// tolerances off; beyond that they are wrong).
