@@ -48,11 +48,10 @@ struct Candidate {
 };
 
 // Rules 1-3 with `parallel` as the parallel edge; the blend record when they hold.
-std::optional<BlendFace> try_parallel_edge(const Model& m, FaceId f,
-                                           const std::vector<FaceBoundary>& boundaries,
-                                           std::size_t piece, std::size_t index,
-                                           detail::DihedralCache& dihedral,
-                                           const measures::FaceSides& sides, const Tolerance& tol) {
+std::optional<BlendFace> try_parallel_edge(
+    const Model& m, FaceId f, const std::vector<FaceBoundary>& boundaries, std::size_t piece,
+    std::size_t index, detail::DihedralCache& dihedral, const measures::FaceSides& sides,
+    const measures::EdgePolylines& polylines, const Tolerance& tol) {
     const FaceBoundary& own = boundaries[piece];
     const EdgeId parallel = own.edges[index];
     const std::size_t n = own.half_edges.size();
@@ -89,7 +88,7 @@ std::optional<BlendFace> try_parallel_edge(const Model& m, FaceId f,
     }
     std::optional<Candidate> best;
     for (const EdgeId e : walk) {
-        const auto pair = measures::edge_distance(m, parallel, e, tol);
+        const auto pair = measures::edge_distance(m, parallel, e, tol, polylines);
         if (!pair)
             continue;
         Candidate c{
@@ -127,7 +126,9 @@ std::optional<BlendFace> try_parallel_edge(const Model& m, FaceId f,
 }
 
 std::optional<BlendFace> general_rules(const Model& m, FaceId f, detail::DihedralCache& dihedral,
-                                       const measures::FaceSides& sides, const Tolerance& tol) {
+                                       const measures::FaceSides& sides,
+                                       const measures::EdgePolylines& polylines,
+                                       const Tolerance& tol) {
     // A plane's normal is the same at every edge: rule 3 (a Cartesian angle of 90 or 180
     // between the normals at the two edges) never holds, so the search is skipped.
     if (std::holds_alternative<Plane>(m.face_surface(f)))
@@ -141,7 +142,8 @@ std::optional<BlendFace> general_rules(const Model& m, FaceId f, detail::Dihedra
             const auto d = dihedral(e);
             if (!d || !detail::near_degrees(*d, 180.0))
                 continue;
-            if (auto bf = try_parallel_edge(m, f, boundaries, b, i, dihedral, sides, tol))
+            if (auto bf =
+                    try_parallel_edge(m, f, boundaries, b, i, dihedral, sides, polylines, tol))
                 return bf;
         }
     }
@@ -158,6 +160,8 @@ std::vector<BlendFace> detect_blend_faces(const Model& m, std::span<const FaceId
 std::vector<BlendFace> detect_blend_faces(const Model& m, std::span<const FaceId> faces,
                                           const Tolerance& tol, const measures::FaceSides& sides) {
     detail::DihedralCache dihedral(m, tol, sides);
+    // The candidate opposite edges of one face are the parallel edges' of the next.
+    const measures::EdgePolylines polylines(m);
     std::vector<BlendFace> out;
     std::vector<bool> is_blend(m.face_capacity(), false);
     std::vector<FaceId> three_curve;
@@ -174,7 +178,7 @@ std::vector<BlendFace> detect_blend_faces(const Model& m, std::span<const FaceId
                 three_curve.push_back(f);
             continue;
         }
-        if (auto bf = general_rules(m, f, dihedral, sides, tol)) {
+        if (auto bf = general_rules(m, f, dihedral, sides, polylines, tol)) {
             is_blend[f.index()] = true;
             out.push_back(*bf);
         }

@@ -29,15 +29,15 @@ bool within_limit(double value, double limit, const Tolerance& tol) {
 // Whole-loop pair: the measures' BVH search; a split boundary: every edge pair (the pieces
 // of a split band are few edges each).
 std::optional<measures::ClosestPair> boundary_distance(const Model& m, const FaceBoundary& a,
-                                                       const FaceBoundary& b,
-                                                       const Tolerance& tol) {
+                                                       const FaceBoundary& b, const Tolerance& tol,
+                                                       const measures::EdgePolylines& polylines) {
     if (a.whole_loop && b.whole_loop) {
-        return measures::loop_distance(m, a.loop, b.loop, tol);
+        return measures::loop_distance(m, a.loop, b.loop, tol, polylines);
     }
     std::optional<measures::ClosestPair> best;
     for (const EdgeId ea : a.edges) {
         for (const EdgeId eb : b.edges) {
-            const auto d = measures::edge_distance(m, ea, eb, tol);
+            const auto d = measures::edge_distance(m, ea, eb, tol, polylines);
             if (d && (!best || d->distance < best->distance))
                 best = d;
         }
@@ -275,6 +275,7 @@ std::vector<std::pair<std::size_t, std::size_t>> candidate_pairs(
 std::vector<NegativeItem> close_loops(const Model& m, std::span<const FaceId> faces, double limit,
                                       const Provenance& prov, const Tolerance& tol) {
     std::vector<NegativeItem> out;
+    const measures::EdgePolylines polylines(m);  // an edge bounds two faces: sampled once
     for (const FaceId f : faces) {
         const std::vector<FaceBoundary> bs = face_boundaries(m, f);
         if (bs.size() < 2)
@@ -283,7 +284,7 @@ std::vector<NegativeItem> close_loops(const Model& m, std::span<const FaceId> fa
         for (const FaceBoundary& b : bs)
             boxes.push_back(boundary_box(m, b, tol));
         for (const auto& [i, j] : candidate_pairs(boxes, limit, tol)) {
-            const auto d = boundary_distance(m, bs[i], bs[j], tol);
+            const auto d = boundary_distance(m, bs[i], bs[j], tol, polylines);
             if (!d || !within_limit(d->distance, limit, tol))
                 continue;
             NegativeItem it;

@@ -1,10 +1,11 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <vector>
 
-#include "support/flipped_faces.hpp"
 #include "brepscope/analysis/measures/measures.hpp"
 #include "fixtures.hpp"
+#include "support/flipped_faces.hpp"
 
 using namespace brepscope;
 using namespace brepscope::topology;
@@ -346,6 +347,48 @@ TEST_CASE("distance from a hole to a nearby outer boundary, with its location") 
         ++checked;
     }
     CHECK(checked == 2);
+}
+
+TEST_CASE(
+    "distances with kept polylines are the distances sampled afresh, each edge sampled once") {
+    const Frame f = random_frame(11);
+    Model m;
+    const ProfileLoop outer = {line_from({0, 0}), line_from({10, 0}), line_from({10, 6}),
+                               line_from({0, 6})};
+    const ProfileLoop hole = {arc_from({2.25, 3}, {1.25, 3})};
+    const ProfileLoop loops[] = {outer, hole};
+    make_extrusion(m, f, loops, 1.0);
+    const EdgePolylines polylines(m);
+    std::vector<const EdgePolyline*> first(m.edge_capacity(), nullptr);
+    for (const EdgeId e : m.edges()) {
+        first[e.index()] = &polylines(e);
+    }
+    for (const EdgeId a : m.edges()) {
+        for (const EdgeId b : m.edges()) {
+            const auto fresh = edge_distance(m, a, b, Tolerance());
+            const auto kept = edge_distance(m, a, b, Tolerance(), polylines);
+            REQUIRE(fresh.has_value() == kept.has_value());
+            if (fresh) {
+                CHECK(kept->distance == fresh->distance);
+                CHECK(kept->a == fresh->a);
+                CHECK(kept->t_b == fresh->t_b);
+            }
+        }
+    }
+    for (const FaceId face : m.faces()) {
+        const auto ls = face_loops(m, face);
+        if (ls.size() == 2) {
+            const auto fresh = loop_distance(m, ls[0], ls[1], Tolerance());
+            const auto kept = loop_distance(m, ls[0], ls[1], Tolerance(), polylines);
+            REQUIRE(fresh);
+            REQUIRE(kept);
+            CHECK(kept->distance == fresh->distance);
+        }
+    }
+    // Asked again, the same polyline (not a new sampling).
+    for (const EdgeId e : m.edges()) {
+        CHECK(&polylines(e) == first[e.index()]);
+    }
 }
 
 TEST_CASE("edge to edge distance: skew lines") {

@@ -27,11 +27,21 @@ constexpr std::size_t kLeafSegments = 4;
 
 // One sampled boundary element: an edge's polyline, or a single point (vertex).
 struct Element {
-    EdgeId edge;  // invalid: a point
-    std::vector<Point3> pts;
-    std::vector<double> params;
-    double sag = 0.0;  // bound on polyline-to-curve distance
+    EdgeId edge;                         // invalid: a point
+    const EdgePolyline* line = nullptr;  // a cached polyline, else `own`
+    EdgePolyline own;                    // a vertex's one point, or an uncached polyline
+    const EdgePolyline& polyline() const { return line ? *line : own; }
+    const std::vector<Point3>& pts() const { return polyline().points; }
+    const std::vector<double>& params() const { return polyline().params; }
+    double sag() const { return polyline().sag; }
 };
+
+Element vertex_element(const Point3& p) {
+    Element el;
+    el.own.points.push_back(p);
+    el.own.params.push_back(0.0);
+    return el;
+}
 
 struct Segment {
     std::uint32_t element;
@@ -39,37 +49,45 @@ struct Segment {
     Eigen::AlignedBox3d box;
 };
 
-Element sample(const Model& m, EdgeId e) {
-    Element el;
-    el.edge = e;
+EdgePolyline sample(const Model& m, EdgeId e) {
+    EdgePolyline el;
     const Edge& ed = m.edge(e);
     const Curve& c = m.curve(ed.curve);
     const int n = std::holds_alternative<Line>(c) ? 1 : kDistanceSegmentsPerCurvedEdge;
     for (int i = 0; i <= n; ++i) {
         const double t = ed.range.lo + ed.range.length() * i / n;
         el.params.push_back(t);
-        el.pts.push_back(point(c, t));
+        el.points.push_back(point(c, t));
     }
     for (int i = 0; i < n; ++i) {
         const double tm = 0.5 * (el.params[static_cast<std::size_t>(i)] +
                                  el.params[static_cast<std::size_t>(i + 1)]);
-        const Point3 mid =
-            0.5 * (el.pts[static_cast<std::size_t>(i)] + el.pts[static_cast<std::size_t>(i + 1)]);
+        const Point3 mid = 0.5 * (el.points[static_cast<std::size_t>(i)] +
+                                  el.points[static_cast<std::size_t>(i + 1)]);
         // Twice the midpoint sag bounds the sag of a smooth short arc.
         el.sag = std::max(el.sag, 2.0 * (point(c, tm) - mid).norm());
     }
     return el;
 }
 
-std::vector<Element> loop_elements(const Model& m, LoopId l) {
+// Edge e's element, its polyline from `polylines` (or sampled for this query alone).
+Element edge_element(const Model& m, EdgeId e, const EdgePolylines* polylines) {
+    Element el;
+    el.edge = e;
+    if (polylines) {
+        el.line = &(*polylines)(e);
+    } else {
+        el.own = sample(m, e);
+    }
+    return el;
+}
+
+std::vector<Element> loop_elements(const Model& m, LoopId l, const EdgePolylines* polylines) {
     std::vector<Element> out;
     const Loop& lp = m.loop(l);
     if (!lp.first.valid()) {
         if (m.contains(lp.vertex)) {
-            Element el;
-            el.pts.push_back(m.vertex(lp.vertex).point);
-            el.params.push_back(0.0);
-            out.push_back(el);
+            out.push_back(vertex_element(m.vertex(lp.vertex).point));
         }
         return out;
     }
@@ -81,13 +99,10 @@ std::vector<Element> loop_elements(const Model& m, LoopId l) {
         }
         seen.push_back(e);
         if (is_degenerate(m, e) || !m.contains(m.edge(e).curve)) {
-            Element el;
-            el.pts.push_back(m.vertex(m.start_vertex(h)).point);
-            el.params.push_back(0.0);
-            out.push_back(el);
+            out.push_back(vertex_element(m.vertex(m.start_vertex(h)).point));
             continue;
         }
-        out.push_back(sample(m, e));
+        out.push_back(edge_element(m, e, polylines));
     }
     return out;
 }
@@ -95,7 +110,7 @@ std::vector<Element> loop_elements(const Model& m, LoopId l) {
 std::vector<Segment> segments(const std::vector<Element>& els) {
     std::vector<Segment> out;
     for (std::size_t e = 0; e < els.size(); ++e) {
-        const auto& pts = els[e].pts;
+        const auto& pts = els[e].pts();
         if (pts.size() == 1) {
             Segment s{static_cast<std::uint32_t>(e), 0, {}};
             s.box.extend(pts[0]);
@@ -212,7 +227,7 @@ void refine(const Model& m, const Element& a, const Element& b, Candidate c, con
     cp.t_a = c.sa;
     cp.t_b = c.sb;
     auto at = [&](const Element& el, double t) {
-        return el.edge.valid() ? point(m.curve(m.edge(el.edge).curve), t) : el.pts[0];
+        return el.edge.valid() ? point(m.curve(m.edge(el.edge).curve), t) : el.pts()[0];
     };
     cp.a = at(a, cp.t_a);
     cp.b = at(b, cp.t_b);
@@ -258,16 +273,16 @@ std::optional<ClosestPair> closest(const Model& m, const std::vector<Element>& e
     double best = std::numeric_limits<double>::infinity();
     double max_sag = 0.0;
     for (const Element& e : ea) {
-        max_sag = std::max(max_sag, e.sag);
+        max_sag = std::max(max_sag, e.sag());
     }
     for (const Element& e : eb) {
-        max_sag = std::max(max_sag, e.sag);
+        max_sag = std::max(max_sag, e.sag());
     }
     std::vector<std::uint32_t> stack;
     for (const Segment& s : sa) {
         const Element& el_a = ea[s.element];
-        const Point3& p0 = el_a.pts[s.index];
-        const Point3& p1 = el_a.pts.size() > 1 ? el_a.pts[s.index + 1] : p0;
+        const Point3& p0 = el_a.pts()[s.index];
+        const Point3& p1 = el_a.pts().size() > 1 ? el_a.pts()[s.index + 1] : p0;
         stack.assign(1, 0U);
         while (!stack.empty()) {
             const Bvh::Node& nd = tree.nodes[stack.back()];
@@ -283,18 +298,19 @@ std::optional<ClosestPair> closest(const Model& m, const std::vector<Element>& e
             for (std::uint32_t i = nd.first; i < nd.first + nd.count; ++i) {
                 const Segment& t = sb[tree.order[i]];
                 const Element& el_b = eb[t.element];
-                const Point3& q0 = el_b.pts[t.index];
-                const Point3& q1 = el_b.pts.size() > 1 ? el_b.pts[t.index + 1] : q0;
+                const Point3& q0 = el_b.pts()[t.index];
+                const Point3& q1 = el_b.pts().size() > 1 ? el_b.pts()[t.index + 1] : q0;
                 double u = 0.0, w = 0.0;
                 const double d = segment_distance(p0, p1, q0, q1, &u, &w);
                 best = std::min(best, d);
                 Candidate& c = per_pair[s.element * eb.size() + t.element];
                 if (c.distance < 0.0 || d < c.distance) {
                     auto param = [](const Element& el, std::uint32_t idx, double f) {
-                        if (el.params.size() == 1) {
-                            return el.params[0];
+                        const std::vector<double>& ps = el.params();
+                        if (ps.size() == 1) {
+                            return ps[0];
                         }
-                        return el.params[idx] + f * (el.params[idx + 1] - el.params[idx]);
+                        return ps[idx] + f * (ps[idx + 1] - ps[idx]);
                     };
                     c = {d, s.element, t.element, param(el_a, s.index, u), param(el_b, t.index, w)};
                 }
@@ -327,19 +343,53 @@ std::optional<ClosestPair> closest(const Model& m, const std::vector<Element>& e
 
 }  // namespace
 
-std::optional<ClosestPair> edge_distance(const Model& m, EdgeId a, EdgeId b, const Tolerance& tol) {
+EdgePolylines::EdgePolylines(const Model& model) : model_(&model), cache_(model.edge_capacity()) {}
+
+const EdgePolyline& EdgePolylines::operator()(EdgeId e) const {
+    std::optional<EdgePolyline>& slot = cache_[e.index()];
+    if (!slot) {
+        slot = sample(*model_, e);
+    }
+    return *slot;
+}
+
+namespace {
+
+std::optional<ClosestPair> edges_closest(const Model& m, EdgeId a, EdgeId b, const Tolerance& tol,
+                                         const EdgePolylines* polylines) {
     if (!m.contains(a) || !m.contains(b) || !m.contains(m.edge(a).curve) ||
         !m.contains(m.edge(b).curve) || m.edge(a).degenerate || m.edge(b).degenerate) {
         return std::nullopt;
     }
-    return closest(m, {sample(m, a)}, {sample(m, b)}, tol);
+    return closest(m, {edge_element(m, a, polylines)}, {edge_element(m, b, polylines)}, tol);
 }
 
-std::optional<ClosestPair> loop_distance(const Model& m, LoopId a, LoopId b, const Tolerance& tol) {
+std::optional<ClosestPair> loops_closest(const Model& m, LoopId a, LoopId b, const Tolerance& tol,
+                                         const EdgePolylines* polylines) {
     if (!m.contains(a) || !m.contains(b)) {
         return std::nullopt;
     }
-    return closest(m, loop_elements(m, a), loop_elements(m, b), tol);
+    return closest(m, loop_elements(m, a, polylines), loop_elements(m, b, polylines), tol);
+}
+
+}  // namespace
+
+std::optional<ClosestPair> edge_distance(const Model& m, EdgeId a, EdgeId b, const Tolerance& tol) {
+    return edges_closest(m, a, b, tol, nullptr);
+}
+
+std::optional<ClosestPair> edge_distance(const Model& m, EdgeId a, EdgeId b, const Tolerance& tol,
+                                         const EdgePolylines& polylines) {
+    return edges_closest(m, a, b, tol, &polylines);
+}
+
+std::optional<ClosestPair> loop_distance(const Model& m, LoopId a, LoopId b, const Tolerance& tol) {
+    return loops_closest(m, a, b, tol, nullptr);
+}
+
+std::optional<ClosestPair> loop_distance(const Model& m, LoopId a, LoopId b, const Tolerance& tol,
+                                         const EdgePolylines& polylines) {
+    return loops_closest(m, a, b, tol, &polylines);
 }
 
 }  // namespace brepscope::analysis::measures

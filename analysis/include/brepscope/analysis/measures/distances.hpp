@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/model.hpp"
@@ -22,13 +23,43 @@ struct ClosestPair {
 /// only needs to separate the candidate pairs.
 inline constexpr int kDistanceSegmentsPerCurvedEdge = 64;
 
+/// An edge's polyline for the distance search: kDistanceSegmentsPerCurvedEdge segments (one
+/// for a line), its curve parameters, and a bound on its distance from the curve.
+struct EdgePolyline {
+    std::vector<Point3> points;
+    std::vector<double> params;
+    double sag = 0.0;
+};
+
+/// Each edge's polyline sampled when first asked for and kept: the negative metrics ask about
+/// the same edges many times (every pair of a face's loops, every candidate opposite edge of
+/// a blend face), and the sampling is most of a query's cost. Fills on use: not thread-safe.
+/// `model` must outlive it.
+class EdgePolylines {
+  public:
+    explicit EdgePolylines(const topology::Model& model);
+    /// Edge e's polyline (e must have a curve and a bounded range).
+    const EdgePolyline& operator()(topology::EdgeId e) const;
+
+  private:
+    const topology::Model* model_;
+    mutable std::vector<std::optional<EdgePolyline>> cache_;
+};
+
 /// Minimum 3D distance between two edges.
 std::optional<ClosestPair> edge_distance(const topology::Model& model, topology::EdgeId a,
                                          topology::EdgeId b, const Tolerance& tol);
+/// The same with the polylines of `polylines` (built on `model`).
+std::optional<ClosestPair> edge_distance(const topology::Model& model, topology::EdgeId a,
+                                         topology::EdgeId b, const Tolerance& tol,
+                                         const EdgePolylines& polylines);
 /// Minimum 3D distance between two loops (seams skipped; a degenerate edge or a vertex loop
 /// counts as its vertex). A bounding-volume hierarchy over boundary segments prunes the
 /// search, then the best candidate edge pairs are refined on the exact curves.
 std::optional<ClosestPair> loop_distance(const topology::Model& model, topology::LoopId a,
                                          topology::LoopId b, const Tolerance& tol);
+std::optional<ClosestPair> loop_distance(const topology::Model& model, topology::LoopId a,
+                                         topology::LoopId b, const Tolerance& tol,
+                                         const EdgePolylines& polylines);
 
 }  // namespace brepscope::analysis::measures
