@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "brepscope/kernel/derivatives.hpp"
@@ -18,6 +19,9 @@ namespace brepscope::detail {
 /// tol.parametric, or the point by less than this fraction of tol.linear.
 inline constexpr double kNewtonStopFraction = 1e-3;
 inline constexpr int kNewtonMaxIterations = 100;
+/// The rounding of a squared distance f = |S − p|² as a multiple of ε (|S| + |p|) √f: the
+/// error of S's coordinates (a few ε |S|, the evaluation's) times the residual, with margin.
+inline constexpr double kDistanceRoundingFactor = 16.0;
 /// How many sampled local minima are refined.
 inline constexpr std::size_t kMaxCandidates = 16;
 
@@ -165,14 +169,17 @@ void refine_2d(const Eval& eval, const Point3& target, double u, double v, const
             if (!fix_v)
                 stv = hvv > 0.0 ? -gv / hvv : (sv2 > 0.0 ? -gv / sv2 : 0.0);
         }
-        // A full Newton step within the tolerance lands, by quadratic convergence, a
-        // curvature times its square from the minimum: far inside the tolerance. It is taken
-        // unevaluated (the point by the first-order prediction): the distance cannot judge
-        // so short a step (its change is below the distance's rounding, and the line search
-        // would halve it for nothing).
+        // A Newton step so short that its effect on the squared distance (its square, near
+        // the minimum) is below that distance's rounding cannot be judged by the line search,
+        // which would halve it for nothing (up to 40 evaluations). By quadratic convergence
+        // it lands a curvature times its square from the minimum, a rounding error away: it
+        // is taken unevaluated (the point and first derivatives by the first-order
+        // prediction) and the iteration ends.
         const Vector3 newton_move = stu * sd.du + stv * sd.dv;
-        if (newton && newton_move.norm() <= tol.linear() && (periodic_u || du.contains(u + stu)) &&
-            (periodic_v || dv.contains(v + stv))) {
+        const double rounding = kDistanceRoundingFactor * std::numeric_limits<double>::epsilon() *
+                                (sd.point.norm() + target.norm()) * std::sqrt(f);
+        if (newton && newton_move.squaredNorm() <= rounding && newton_move.norm() <= tol.linear() &&
+            (periodic_u || du.contains(u + stu)) && (periodic_v || dv.contains(v + stv))) {
             u += stu;
             v += stv;
             sd.point += newton_move;

@@ -227,7 +227,11 @@ TEST_CASE(
     // change is below the distance's rounding), so a line search on it stops anywhere within
     // the tolerance; the tangential residual says where the foot is.
     const Tolerance tight = Tolerance().with_parametric(1e-15).with_linear(1e-7);
-    double worst = 0.0;
+    // A file's tolerance can be large against its curvature (0.09 mm on parts with 1 mm
+    // blends): the last step must still be judged, not assumed converged, wherever the
+    // distance can judge it.
+    const Tolerance loose = Tolerance().with_parametric(1e-15).with_linear(0.1);
+    double worst = 0.0, worst_loose = 0.0;
     for (const bool rational : {false, true}) {
         const BSplineSurface b = testing::wavy_bspline_surface(3, 7, rational);
         const Surface s = b;
@@ -244,9 +248,16 @@ TEST_CASE(
             const Vector3 r = f.point - p;
             worst = std::max(
                 {worst, std::abs(r.dot(f.du.normalized())), std::abs(r.dot(f.dv.normalized()))});
+            const SurfaceProjection lf =
+                project_near(s, p, u + 0.05 * off(rng), v + 0.05 * off(rng), loose, 0.1);
+            const SurfaceDerivatives l = b.derivatives(lf.u, lf.v);
+            const Vector3 lr = l.point - p;
+            worst_loose = std::max({worst_loose, std::abs(lr.dot(l.du.normalized())),
+                                    std::abs(lr.dot(l.dv.normalized()))});
         }
     }
     CHECK(worst <= 1e-5 * tight.linear());
+    CHECK(worst_loose <= 1e-3 * loose.linear());
 }
 
 TEST_CASE("closed-form projections onto the analytic surfaces", "[surfaces][projection]") {
