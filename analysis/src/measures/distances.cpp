@@ -343,14 +343,15 @@ std::optional<ClosestPair> closest(const Model& m, const std::vector<Element>& e
 
 }  // namespace
 
-EdgePolylines::EdgePolylines(const Model& model) : model_(&model), cache_(model.edge_capacity()) {}
+EdgePolylines::EdgePolylines(const Model& model) : model_(&model) {}
 
 const EdgePolyline& EdgePolylines::operator()(EdgeId e) const {
-    std::optional<EdgePolyline>& slot = cache_[e.index()];
-    if (!slot) {
-        slot = sample(*model_, e);
+    const auto key = static_cast<std::uint32_t>(e.index());
+    auto it = cache_.find(key);
+    if (it == cache_.end()) {
+        it = cache_.emplace(key, sample(*model_, e)).first;
     }
-    return *slot;
+    return it->second;
 }
 
 namespace {

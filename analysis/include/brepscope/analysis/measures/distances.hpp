@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+#include <map>
 #include <optional>
 #include <span>
 #include <vector>
@@ -43,7 +45,9 @@ class EdgePolylines {
 
   private:
     const topology::Model* model_;
-    mutable std::vector<std::optional<EdgePolyline>> cache_;
+    // By edge index, only the edges asked about: a search over one solid's faces must not
+    // cost the whole model's size (one per solid of an assembly).
+    mutable std::map<std::uint32_t, EdgePolyline> cache_;
 };
 
 /// Minimum 3D distance between two edges.
