@@ -391,7 +391,13 @@ NearFoot near_foot(const BSplinePatches& patches, const Point3& p, double u, dou
 
 SurfaceProjection project_near(const Surface& s, const Point3& p, double u, double v,
                                const Tolerance& tol, double max_distance) {
-    return near_foot(s, p, u, v, tol, max_distance).projection;
+    if (const auto* b = std::get_if<BSplineSurface>(&s)) {
+        const auto eval = [b](double x, double y) { return b->derivatives(x, y); };
+        if (auto f = bspline_near_foot(*b, eval, p, u, v, tol, max_distance)) {
+            return f->projection;
+        }
+    }
+    return project(s, p, tol);
 }
 
 }  // namespace brepscope

@@ -34,8 +34,8 @@ SurfaceProjection project_near(const Surface& s, const Point3& p, double u, doub
 
 /// project_near's foot point with the surface's derivatives there, as a caller that goes on
 /// to differentiate the foot point needs them: on B-spline surfaces those of Newton's last
-/// evaluation, carried to the foot to first order (its last step is within `tol`), so no
-/// second evaluation is needed.
+/// evaluation, carried to the foot to first order where its last step was too short to
+/// evaluate (a rounding error), so no second evaluation is needed.
 struct NearFoot {
     SurfaceProjection projection;
     SurfaceDerivatives derivatives;
