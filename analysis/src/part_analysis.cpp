@@ -1,6 +1,5 @@
 #include "brepscope/analysis/part_analysis.hpp"
 
-#include <algorithm>
 #include <optional>
 
 #include "brepscope/analysis/negative_metrics.hpp"
@@ -11,20 +10,24 @@ using namespace topology;
 
 namespace {
 
-// A view face's side as its file face's quadrature read it, where the view face is that
-// file face on the same surface, the same way round (a maximal face that merged others into
-// it keeps its id, surface and sense; the merged faces' loops run as its own did).
+// A view face's side as its file face's quadrature read it, where the view face is a copy of
+// one file face (the maximal view renumbers faces and surfaces, but a face it did not merge
+// keeps its surface and sense). A merged face's surface may be the pieces' joined surface:
+// its side is read afresh.
 measures::FaceSides::KnownSide file_sides(const Model& file, const ViewedModel& viewed,
                                           const measures::FaceMeasures& file_measures) {
     return [&file, &viewed, &file_measures](FaceId f) -> std::optional<bool> {
         const Model& view = viewed.model();
         const std::vector<FaceId> origins = viewed.original_faces(f);
-        if (!file.contains(f) || !std::binary_search(origins.begin(), origins.end(), f) ||
-            view.face(f).surface != file.face(f).surface ||
-            view.face(f).same_sense != file.face(f).same_sense) {
+        if (origins.size() != 1 || !file.contains(origins[0])) {
             return std::nullopt;
         }
-        const measures::FaceIntegrals fi = file_measures.integrals(f);
+        const FaceId g = origins[0];
+        if (view.face(f).same_sense != file.face(g).same_sense ||
+            view.face_surface(f).index() != file.face_surface(g).index()) {
+            return std::nullopt;
+        }
+        const measures::FaceIntegrals fi = file_measures.integrals(g);
         if (!fi.ok()) {
             return std::nullopt;
         }

@@ -242,11 +242,12 @@ struct NullBuffer : std::streambuf {
 int compare_analyze(const std::vector<bench::InputFile>& files, int runs) {
     NullBuffer nothing;
     std::ostream sink(&nothing);
-    std::printf("%-34s %8s %10s %9s %10s\n", "file", "OCCT s", "analyze s", "share", "tri/face");
+    std::printf("%-34s %8s %10s %9s %10s %10s\n", "file", "OCCT s", "analyze s", "share",
+                "tri/face", "uv/face");
     Timing occt_total{0, 0}, ours_total{0, 0};
     for (const bench::InputFile& f : files) {
         Timing occt_t, ours_t;
-        double per_face = 0.0;
+        double per_face = 0.0, imaged_per_face = 0.0;
         const std::string path = f.path.string();
         std::size_t faces = 0;  // of the file, read once outside the timed runs
         const step::ImportResult counted = step::import_file(f.path);
@@ -264,19 +265,20 @@ int compare_analyze(const std::vector<bench::InputFile>& files, int runs) {
                 } else {
                     const std::string_view args[] = {path, "--json"};
                     const std::uint64_t before = analysis::measures::triangulations_performed();
+                    const std::uint64_t imaged = analysis::measures::domains_imaged();
                     const Stopwatch clock;
                     cli::run_analyze(args, sink, sink);
                     clock.stop_into(ours_t);
-                    per_face = faces
-                                   ? static_cast<double>(
-                                         analysis::measures::triangulations_performed() - before) /
-                                         static_cast<double>(faces)
-                                   : 0.0;
+                    const auto per = [&](std::uint64_t n) {
+                        return faces ? static_cast<double>(n) / static_cast<double>(faces) : 0.0;
+                    };
+                    per_face = per(analysis::measures::triangulations_performed() - before);
+                    imaged_per_face = per(analysis::measures::domains_imaged() - imaged);
                 }
             }
         }
-        std::printf("%-34s %8.3f %10.4f %8.3fx %10.2f\n", f.name.c_str(), occt_t.cpu, ours_t.cpu,
-                    ours_t.cpu / occt_t.cpu, per_face);
+        std::printf("%-34s %8.3f %10.4f %8.3fx %10.2f %10.2f\n", f.name.c_str(), occt_t.cpu,
+                    ours_t.cpu, ours_t.cpu / occt_t.cpu, per_face, imaged_per_face);
         occt_total.cpu += occt_t.cpu;
         ours_total.cpu += ours_t.cpu;
     }

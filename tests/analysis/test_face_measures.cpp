@@ -103,14 +103,13 @@ TEST_CASE("the whole analysis of a fixture triangulates and images each face onc
         CHECK(triangulations_performed() - before == face_count(m));
         // Each face imaged in (u, v) once, by its triangulation: the faces' sides in both
         // views are the quadrature's reading, and a maximal face is imaged again only when
-        // it lies on a surface of its own (B-spline pieces joined into one).
+        // it merged file faces (its surface may be their pieces joined into one).
         const analysis::ViewedModel& maximal = part.viewed(analysis::TopologyView::maximal);
-        std::size_t own_surfaces = 0;
+        std::size_t merged = 0;
         for (const topology::FaceId f : maximal.model().faces()) {
-            own_surfaces +=
-                m.contains(f) && maximal.model().face(f).surface == m.face(f).surface ? 0 : 1;
+            merged += maximal.original_faces(f).size() > 1 ? 1 : 0;
         }
-        CHECK(analysis::measures::domains_imaged() - imaged_before == face_count(m) + own_surfaces);
+        CHECK(analysis::measures::domains_imaged() - imaged_before == face_count(m) + merged);
         // Asked again, everything is already there.
         const std::uint64_t after = triangulations_performed();
         const std::uint64_t imaged_after = analysis::measures::domains_imaged();
