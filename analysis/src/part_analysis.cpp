@@ -10,16 +10,17 @@ using namespace topology;
 
 namespace {
 
-// A view face's side as its file face's quadrature read it, where the view face is a copy of
-// one file face (the maximal view renumbers faces and surfaces, but a face it did not merge
-// keeps its surface and sense). A merged face's surface may be the pieces' joined surface:
-// its side is read afresh.
+// A view face's side as the quadrature read it on the file face whose surface and sense the
+// view face has: its first origin (topology::MaximalView::face_origins; the maximal view
+// renumbers faces and surfaces, and a merged face may lie on its pieces' joined surface,
+// parametrised as that first face's). The same surface kind and sense are checked, else the
+// side is read afresh.
 measures::FaceSides::KnownSide file_sides(const Model& file, const ViewedModel& viewed,
                                           const measures::FaceMeasures& file_measures) {
     return [&file, &viewed, &file_measures](FaceId f) -> std::optional<bool> {
         const Model& view = viewed.model();
         const std::vector<FaceId> origins = viewed.original_faces(f);
-        if (origins.size() != 1 || !file.contains(origins[0])) {
+        if (origins.empty() || !file.contains(origins[0])) {
             return std::nullopt;
         }
         const FaceId g = origins[0];

@@ -93,6 +93,7 @@ topology::FaceId circle_band(topology::Model& m, const Surface& surface, double 
 TEST_CASE("the whole analysis of a fixture triangulates and images each face once",
           "[measures][session][fixtures]") {
     const Tolerance tol(1e-7, 1e-9, 1e-9);
+    std::size_t merged_faces = 0;  // maximal faces that merged file faces, over the catalog
     for (const fixtures::Fixture& fx : fixtures::catalog()) {
         const topology::Model m = fx.build_as_imported();
         INFO(fx.name << ": " << face_count(m) << " faces");
@@ -102,21 +103,31 @@ TEST_CASE("the whole analysis of a fixture triangulates and images each face onc
         analyse_all(m, tol, part);
         CHECK(triangulations_performed() - before == face_count(m));
         // Each face imaged in (u, v) once, by its triangulation: the faces' sides in both
-        // views are the quadrature's reading, and a maximal face is imaged again only when
-        // it merged file faces (its surface may be their pieces joined into one).
+        // views are the quadrature's reading (a merged maximal face keeps its lowest file
+        // face's surface and sense, topology::MaximalView).
         const analysis::ViewedModel& maximal = part.viewed(analysis::TopologyView::maximal);
-        std::size_t merged = 0;
         for (const topology::FaceId f : maximal.model().faces()) {
-            merged += maximal.original_faces(f).size() > 1 ? 1 : 0;
+            merged_faces += maximal.original_faces(f).size() > 1 ? 1 : 0;
         }
-        CHECK(analysis::measures::domains_imaged() - imaged_before == face_count(m) + merged);
+        CHECK(analysis::measures::domains_imaged() - imaged_before == face_count(m));
         // Asked again, everything is already there.
         const std::uint64_t after = triangulations_performed();
         const std::uint64_t imaged_after = analysis::measures::domains_imaged();
         analyse_all(m, tol, part);
         CHECK(triangulations_performed() == after);
         CHECK(analysis::measures::domains_imaged() == imaged_after);
+        // The sides so read are those each view face's own loops give.
+        for (const analysis::TopologyView view :
+             {analysis::TopologyView::file, analysis::TopologyView::maximal}) {
+            const topology::Model& vm = part.viewed(view).model();
+            const analysis::measures::FaceSides own(vm, tol);
+            for (const topology::FaceId f : vm.faces()) {
+                CHECK(part.sides(view).along_surface_normal(vm, f) ==
+                      own.along_surface_normal(vm, f));
+            }
+        }
     }
+    CHECK(merged_faces > 0);  // the catalog has split faces that the maximal view merges
 }
 
 TEST_CASE("analyze on a fixture's STEP file triangulates each face once",

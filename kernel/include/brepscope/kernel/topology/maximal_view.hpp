@@ -30,7 +30,11 @@ struct MaximalView {
     Model model;
     /// By original face index: the maximal face containing it (invalid for removed faces).
     std::vector<FaceId> face_map;
-    /// By maximal face index: the original faces merged into it, in increasing order.
+    /// By maximal face index: the original faces merged into it, in increasing order. The
+    /// first is the one a merge keeps (merges keep the lower id): the maximal face has its
+    /// sense and its surface, or B-spline pieces' surface joined onto it, on which its
+    /// p-curves still hold (so its parametrisation there and its normal's side are the first
+    /// face's).
     std::vector<std::vector<FaceId>> face_origins;
     /// By original edge index: the maximal edge it is part of; invalid when it vanished
     /// inside a merged face (see vanished_into).
