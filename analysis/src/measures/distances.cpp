@@ -28,8 +28,8 @@ constexpr std::size_t kLeafSegments = 4;
 // One sampled boundary element: an edge's polyline, or a single point (vertex).
 struct Element {
     EdgeId edge;                         // invalid: a point
-    const EdgePolyline* line = nullptr;  // a cached polyline, else `own`
-    EdgePolyline own;                    // a vertex's one point, or an uncached polyline
+    const EdgePolyline* line = nullptr;  // an edge's polyline, else `own`
+    EdgePolyline own;                    // a vertex's one point
     const EdgePolyline& polyline() const { return line ? *line : own; }
     const std::vector<Point3>& pts() const { return polyline().points; }
     const std::vector<double>& params() const { return polyline().params; }
@@ -70,19 +70,14 @@ EdgePolyline sample(const Model& m, EdgeId e) {
     return el;
 }
 
-// Edge e's element, its polyline from `polylines` (or sampled for this query alone).
-Element edge_element(const Model& m, EdgeId e, const EdgePolylines* polylines) {
+Element edge_element(EdgeId e, const EdgePolylines& polylines) {
     Element el;
     el.edge = e;
-    if (polylines) {
-        el.line = &(*polylines)(e);
-    } else {
-        el.own = sample(m, e);
-    }
+    el.line = &polylines(e);
     return el;
 }
 
-std::vector<Element> loop_elements(const Model& m, LoopId l, const EdgePolylines* polylines) {
+std::vector<Element> loop_elements(const Model& m, LoopId l, const EdgePolylines& polylines) {
     std::vector<Element> out;
     const Loop& lp = m.loop(l);
     if (!lp.first.valid()) {
@@ -102,7 +97,7 @@ std::vector<Element> loop_elements(const Model& m, LoopId l, const EdgePolylines
             out.push_back(vertex_element(m.vertex(m.start_vertex(h)).point));
             continue;
         }
-        out.push_back(edge_element(m, e, polylines));
+        out.push_back(edge_element(e, polylines));
     }
     return out;
 }
@@ -346,51 +341,36 @@ std::optional<ClosestPair> closest(const Model& m, const std::vector<Element>& e
 EdgePolylines::EdgePolylines(const Model& model) : model_(&model) {}
 
 const EdgePolyline& EdgePolylines::operator()(EdgeId e) const {
-    const auto key = static_cast<std::uint32_t>(e.index());
-    auto it = cache_.find(key);
+    auto it = cache_.find(e);
     if (it == cache_.end()) {
-        it = cache_.emplace(key, sample(*model_, e)).first;
+        it = cache_.emplace(e, sample(*model_, e)).first;
     }
     return it->second;
 }
 
-namespace {
-
-std::optional<ClosestPair> edges_closest(const Model& m, EdgeId a, EdgeId b, const Tolerance& tol,
-                                         const EdgePolylines* polylines) {
-    if (!m.contains(a) || !m.contains(b) || !m.contains(m.edge(a).curve) ||
-        !m.contains(m.edge(b).curve) || m.edge(a).degenerate || m.edge(b).degenerate) {
-        return std::nullopt;
-    }
-    return closest(m, {edge_element(m, a, polylines)}, {edge_element(m, b, polylines)}, tol);
-}
-
-std::optional<ClosestPair> loops_closest(const Model& m, LoopId a, LoopId b, const Tolerance& tol,
-                                         const EdgePolylines* polylines) {
-    if (!m.contains(a) || !m.contains(b)) {
-        return std::nullopt;
-    }
-    return closest(m, loop_elements(m, a, polylines), loop_elements(m, b, polylines), tol);
-}
-
-}  // namespace
-
 std::optional<ClosestPair> edge_distance(const Model& m, EdgeId a, EdgeId b, const Tolerance& tol) {
-    return edges_closest(m, a, b, tol, nullptr);
+    return edge_distance(m, a, b, tol, EdgePolylines(m));
 }
 
 std::optional<ClosestPair> edge_distance(const Model& m, EdgeId a, EdgeId b, const Tolerance& tol,
                                          const EdgePolylines& polylines) {
-    return edges_closest(m, a, b, tol, &polylines);
+    if (!m.contains(a) || !m.contains(b) || !m.contains(m.edge(a).curve) ||
+        !m.contains(m.edge(b).curve) || m.edge(a).degenerate || m.edge(b).degenerate) {
+        return std::nullopt;
+    }
+    return closest(m, {edge_element(a, polylines)}, {edge_element(b, polylines)}, tol);
 }
 
 std::optional<ClosestPair> loop_distance(const Model& m, LoopId a, LoopId b, const Tolerance& tol) {
-    return loops_closest(m, a, b, tol, nullptr);
+    return loop_distance(m, a, b, tol, EdgePolylines(m));
 }
 
 std::optional<ClosestPair> loop_distance(const Model& m, LoopId a, LoopId b, const Tolerance& tol,
                                          const EdgePolylines& polylines) {
-    return loops_closest(m, a, b, tol, &polylines);
+    if (!m.contains(a) || !m.contains(b)) {
+        return std::nullopt;
+    }
+    return closest(m, loop_elements(m, a, polylines), loop_elements(m, b, polylines), tol);
 }
 
 }  // namespace brepscope::analysis::measures

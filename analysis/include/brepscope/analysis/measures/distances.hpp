@@ -1,6 +1,5 @@
 #pragma once
 
-#include <cstdint>
 #include <map>
 #include <optional>
 #include <span>
@@ -45,9 +44,9 @@ class EdgePolylines {
 
   private:
     const topology::Model* model_;
-    // By edge index, only the edges asked about: a search over one solid's faces must not
-    // cost the whole model's size (one per solid of an assembly).
-    mutable std::map<std::uint32_t, EdgePolyline> cache_;
+    // Only the edges asked about: a search over one solid's faces must not cost the whole
+    // model's size (one per solid of an assembly), nor does a one-off query.
+    mutable std::map<topology::EdgeId, EdgePolyline> cache_;
 };
 
 /// Minimum 3D distance between two edges.
