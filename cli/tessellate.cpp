@@ -7,6 +7,7 @@
 
 #include "brepscope/analysis/measures/mesh_io.hpp"
 #include "brepscope/analysis/measures/tessellation.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/import.hpp"
 #include "import_report.hpp"
 
@@ -14,14 +15,20 @@ namespace brepscope::cli {
 
 namespace {
 
-constexpr std::string_view kUsage = "usage: brepscope tessellate FILE -o OUT.glb|OUT.obj\n";
+constexpr std::string_view kUsage =
+    "usage: brepscope tessellate FILE -o OUT.glb|OUT.obj [--definitions]\n"
+    "  every placed solid and shell at its placement; --definitions: each definition once,\n"
+    "  in its own coordinates\n";
 
 }  // namespace
 
 int run_tessellate(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     std::string input, output;
+    bool definitions_only = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
-        if (args[i] == "-o" || args[i] == "--output") {
+        if (args[i] == "--definitions") {
+            definitions_only = true;
+        } else if (args[i] == "-o" || args[i] == "--output") {
             if (i + 1 >= args.size()) {
                 err << "brepscope tessellate: " << args[i] << " needs a file name\n" << kUsage;
                 return 2;
@@ -57,7 +64,16 @@ int run_tessellate(std::span<const std::string_view> args, std::ostream& out, st
         return kExitUnreadable;
     }
     import_diagnostics_text(r, err);
-    const analysis::measures::Mesh mesh = analysis::measures::tessellate(r.model, r.tolerance);
+    analysis::measures::Mesh mesh = analysis::measures::tessellate(r.model, r.tolerance);
+    if (!definitions_only) {
+        std::vector<analysis::measures::ShellPlacement> placements;
+        for (const step::ImportedSolid& s : r.solids)
+            for (const topology::ShellId shell : topology::solid_shells(r.model, s.solid))
+                placements.push_back({shell, s.placement});
+        for (const step::ImportedShell& s : r.free_shells)
+            placements.push_back({s.shell, s.placement});
+        mesh = analysis::measures::place_mesh(r.model, mesh, placements);
+    }
     {
         std::ofstream f(output, glb ? std::ios::binary : std::ios::out);
         if (glb)
@@ -76,7 +92,11 @@ int run_tessellate(std::span<const std::string_view> args, std::ostream& out, st
         << (use.watertight() ? "watertight"
                              : "not watertight: " + std::to_string(use.used_once) + " used once, " +
                                    std::to_string(use.used_more) + " more than twice")
-        << ")\n";
+        << "); "
+        << (definitions_only ? std::to_string(r.solid_definitions) + " solid definitions"
+                             : std::to_string(r.solids.size()) + " placed solids, " +
+                                   std::to_string(r.free_shells.size()) + " placed free shells")
+        << "\n";
     for (const auto& [face, why] : mesh.failed_faces)
         err << "  face " << face.index() << " not triangulated: " << why << "\n";
     // A face left out makes the mesh incomplete.

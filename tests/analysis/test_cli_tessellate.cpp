@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -94,4 +95,72 @@ TEST_CASE("tessellate: bad arguments exit 2, unreadable input exits 1") {
     CHECK(err.find("/nonexistent/part.step") != std::string::npos);
     CHECK(run({fixture_file("cube.step").string(), "-o", "/nonexistent/dir/m.obj"}, out, err) == 1);
     CHECK(err.find("cannot write") != std::string::npos);
+}
+
+namespace {
+
+// The cube fixture placed twice, at x = 0 and x = 20, by a representation that maps its
+// shape (the product's own shape definition left out, so that the assembly is the root).
+std::string two_placed_cubes() {
+    std::ifstream f(fixture_file("cube.step"));
+    std::string text, line;
+    while (std::getline(f, line)) {
+        if (line.rfind("#327=", 0) == 0 || line == "END-ISO-10303-21;")
+            continue;
+        text += line + "\n";
+    }
+    text.erase(text.rfind("ENDSEC;"));
+    text +=
+        "#1990=CARTESIAN_POINT('',(0.,0.,0.));\n#1991=CARTESIAN_POINT('',(20.,0.,0.));\n"
+        "#1992=DIRECTION('',(0.,0.,1.));\n#1993=DIRECTION('',(1.,0.,0.));\n"
+        "#1994=AXIS2_PLACEMENT_3D('',#1990,#1992,#1993);\n"
+        "#1995=AXIS2_PLACEMENT_3D('',#1991,#1992,#1993);\n"
+        "#2000=REPRESENTATION_MAP(#1994,#317);\n#2001=MAPPED_ITEM('',#2000,#1994);\n"
+        "#2002=MAPPED_ITEM('',#2000,#1995);\n"
+        "#2003=SHAPE_REPRESENTATION('pair',(#1994,#2001,#2002),#5);\n"
+        "ENDSEC;\nEND-ISO-10303-21;\n";
+    return text;
+}
+
+// OBJ vertex positions.
+std::vector<std::array<double, 3>> obj_vertices(const fs::path& obj) {
+    std::ifstream f(obj);
+    std::string line;
+    std::vector<std::array<double, 3>> out;
+    while (std::getline(f, line))
+        if (line.rfind("v ", 0) == 0) {
+            std::istringstream in(line.substr(2));
+            std::array<double, 3> p{};
+            in >> p[0] >> p[1] >> p[2];
+            out.push_back(p);
+        }
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("tessellate: an assembly writes every placed instance, --definitions each part once") {
+    const fs::path step = scratch("two_cubes.step");
+    {
+        std::ofstream f(step);
+        f << two_placed_cubes();
+    }
+    const fs::path obj = scratch("two_cubes.obj");
+    std::string out, err;
+    REQUIRE(run({step.string(), "-o", obj.string()}, out, err) == 0);
+    INFO(out << err);
+    CHECK(out.find("(watertight); 2 placed solids") != std::string::npos);
+    const auto placed = obj_vertices(obj);
+    REQUIRE(placed.size() == 16);
+    std::size_t far = 0;
+    for (const auto& p : placed)
+        far += p[0] >= 20.0 - 1e-9 ? 1 : 0;  // the second cube spans x 20..30
+    CHECK(far == 8);
+
+    REQUIRE(run({step.string(), "-o", obj.string(), "--definitions"}, out, err) == 0);
+    CHECK(out.find("1 solid definitions") != std::string::npos);
+    const auto defined = obj_vertices(obj);
+    REQUIRE(defined.size() == 8);
+    for (const auto& p : defined)
+        CHECK(p[0] <= 10.0 + 1e-9);
 }

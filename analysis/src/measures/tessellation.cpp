@@ -373,6 +373,45 @@ Mesh tessellate(const Model& m, const Tolerance& tol, const TessellationOptions&
     return assemble(m, faces, sampling, tol);
 }
 
+Mesh place_mesh(const Model& m, const Mesh& definitions,
+                std::span<const ShellPlacement> placements) {
+    std::vector<std::vector<std::uint32_t>> by_face(m.face_capacity());
+    for (std::uint32_t t = 0; t < definitions.triangles.size(); ++t)
+        by_face[definitions.triangle_faces[t].index()].push_back(t);
+    Mesh out;
+    // remap[v] is v's index in `out` when stamp[v] names the current placement.
+    std::vector<std::uint32_t> remap(definitions.positions.size(), 0);
+    std::vector<std::size_t> stamp(definitions.positions.size(), 0);
+    std::set<FaceId> failed_in_use;
+    for (std::size_t k = 0; k < placements.size(); ++k) {
+        const Transform& tr = placements[k].placement;
+        const bool mirrored = tr.linear().determinant() < 0.0;
+        for (const FaceId f : shell_faces(m, placements[k].shell)) {
+            failed_in_use.insert(f);
+            for (const std::uint32_t t : by_face[f.index()]) {
+                std::array<std::uint32_t, 3> tri{};
+                for (std::size_t c = 0; c < 3; ++c) {
+                    const std::uint32_t v = definitions.triangles[t][c];
+                    if (stamp[v] != k + 1) {
+                        stamp[v] = k + 1;
+                        remap[v] = static_cast<std::uint32_t>(out.positions.size());
+                        out.positions.push_back(tr * definitions.positions[v]);
+                    }
+                    tri[c] = remap[v];
+                }
+                if (mirrored)
+                    std::swap(tri[1], tri[2]);
+                out.triangles.push_back(tri);
+                out.triangle_faces.push_back(f);
+            }
+        }
+    }
+    for (const auto& failed : definitions.failed_faces)
+        if (failed_in_use.count(failed.first))
+            out.failed_faces.push_back(failed);
+    return out;
+}
+
 MeshEdgeUse mesh_edge_use(const Mesh& mesh) {
     // Directed edge counts keyed by (min, max) with the direction in the value.
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::pair<int, int>> uses;

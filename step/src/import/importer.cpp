@@ -14,6 +14,7 @@
 #include <map>
 #include <numbers>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 
@@ -49,6 +50,10 @@ constexpr double kFinestResolvedLengthM = 1e-9;
 // Longest chain of nested representations (assembly depth) or unit conversions followed;
 // real assemblies are under 20 deep, so this only stops cycles and hostile files.
 constexpr int kMaxNestingDepth = 64;
+// Placed B-Reps (solids and shell models, every use of a shared sub-assembly counted)
+// expanded at most. Large real assemblies place 10^4-10^5 parts; each placement costs
+// memory and time in every command, so a file asking for more is generated or hostile.
+constexpr std::uint64_t kMaxPlacements = 100000;
 
 enum class K : std::uint8_t {
     other,
@@ -287,7 +292,15 @@ struct Child {
     std::size_t child_group;
     Transform placement;  // child coordinates → parent coordinates
     std::string name;
+    EntityIndex via = 0;   // the MAPPED_ITEM or relationship that places it
+    bool dropped = false;  // it closes a cycle
 };
+
+std::uint64_t saturating_add(std::uint64_t a, std::uint64_t b) {
+    return a > std::numeric_limits<std::uint64_t>::max() - b
+               ? std::numeric_limits<std::uint64_t>::max()
+               : a + b;
+}
 
 class Importer {
   public:
@@ -561,7 +574,9 @@ class Importer {
     // ---- structure -----------------------------------------------------------------
     void collect_structure();
     std::string product_name(const Entity& pds_or_pd);
-    void place(std::size_t group, const Transform& placement, std::string_view name, int depth);
+    void count_placements();
+    void place(std::size_t group, const Transform& placement, std::string_view name, int depth,
+               bool first_only);
     Transform transformation(const Entity& from_item, const Entity& to_item);
     std::size_t find(std::size_t g) {
         while (parent_[g] != g) {
@@ -594,7 +609,10 @@ class Importer {
     std::vector<std::uint8_t> has_parent_;
     std::vector<std::uint8_t> product_rep_;  // by reps_ index: the shape of a product
     std::vector<std::string> group_name_;
-    std::vector<std::uint8_t> on_stack_;
+    std::vector<std::vector<EntityIndex>> group_breps_;  // by group root
+    std::vector<std::uint64_t> placements_;  // by group root: B-Reps placed by expanding it
+    std::vector<std::uint8_t> expanded_;     // by group root, when placing first uses only
+    bool too_deep_reported_ = false;
     std::map<std::uint32_t, SolidId> solid_defs_;    // entity index → solid (ordered)
     std::vector<std::uint8_t> brep_placed_;          // per entity index
     std::map<EntityIndex, VertexId> poly_vertices_;  // POLY_LOOP points → vertices
@@ -1956,7 +1974,6 @@ void Importer::collect_structure() {
     children_.resize(reps_.size());
     has_parent_.assign(reps_.size(), 0);
     group_name_.assign(reps_.size(), {});
-    on_stack_.assign(reps_.size(), 0);
 
     auto rep_index = [&](const Value& v) -> std::optional<std::size_t> {
         if (!v.is_reference())
@@ -1975,6 +1992,7 @@ void Importer::collect_structure() {
     struct Directed {
         std::size_t parent, child;
         Transform placement;
+        EntityIndex via;  // the MAPPED_ITEM or relationship that places child in parent
     };
     std::vector<Directed> directed;
     for (std::size_t ri = 0; ri < reps_.size(); ++ri) {
@@ -2018,7 +2036,7 @@ void Importer::collect_structure() {
                             return;
                         }
                         const Transform tr = transformation(origin, target);
-                        directed.push_back({ri, *child, tr});
+                        directed.push_back({ri, *child, tr, ie->index()});
                     });
                     has_brep = true;
                 }
@@ -2071,7 +2089,7 @@ void Importer::collect_structure() {
                 }
             }
             if (tr)
-                directed.push_back({*r2, *r1, *tr});
+                directed.push_back({*r2, *r1, *tr, ri});
             else {
                 const std::size_t a = find(*r1), b = find(*r2);
                 if (a != b)
@@ -2110,11 +2128,44 @@ void Importer::collect_structure() {
 
     for (const Directed& d : directed) {
         const std::size_t pg = find(d.parent), cg = find(d.child);
-        if (pg == cg)
-            continue;  // a representation mapping itself (or its twin): nothing to place
-        children_[pg].push_back({cg, d.placement, {}});
+        if (pg == cg) {
+            // A representation placed inside itself, or inside a representation that
+            // describes the same shape: no placement can come of it.
+            const Entity via = t_[d.via];
+            if (d.parent == d.child)
+                diag(ImportDiagnosticKind::structure, Severity::error, via,
+                     ref_name(via) + " places " + ref_name(t_[reps_[d.parent].entity]) +
+                         " inside itself; ignored");
+            else
+                diag(ImportDiagnosticKind::structure, Severity::warning, via,
+                     ref_name(via) + " places " + ref_name(t_[reps_[d.child].entity]) + " inside " +
+                         ref_name(t_[reps_[d.parent].entity]) +
+                         ", which describes the same shape; ignored");
+            continue;
+        }
+        children_[pg].push_back({cg, d.placement, {}, d.via});
         has_parent_[cg] = 1;
     }
+
+    // Each group's B-Reps in file order; one listed by several of its representations is
+    // one shape.
+    group_breps_.assign(reps_.size(), {});
+    {
+        std::vector<std::set<EntityIndex>> seen(reps_.size());
+        for (std::size_t ri = 0; ri < reps_.size(); ++ri) {
+            const std::size_t g = find(ri);
+            for (EntityIndex bi : reps_[ri].breps)
+                if (seen[g].insert(bi).second)
+                    group_breps_[g].push_back(bi);
+        }
+    }
+    count_placements();
+    // A cycle's closing use is gone: the group it pointed back to may now be a root.
+    has_parent_.assign(reps_.size(), 0);
+    for (const auto& uses : children_)
+        for (const Child& c : uses)
+            if (!c.dropped)
+                has_parent_[c.child_group] = 1;
 
     // Expand from the roots, in file order of their first representation. Roots are the
     // parentless groups that are a product's shape; files without product structure use
@@ -2128,15 +2179,52 @@ void Importer::collect_structure() {
         }
     }
     brep_placed_.assign(n, 0);
+    std::vector<std::size_t> roots;
+    std::uint64_t total = 0;
     for (std::size_t ri = 0; ri < reps_.size(); ++ri) {
         const std::size_t g = find(ri);
         if (g != ri || has_parent_[g] || (any_product && !product_group[g]))
             continue;
-        place(g, Transform::Identity(), group_name_[g], 0);
+        roots.push_back(g);
+        total = saturating_add(total, placements_[g]);
     }
-    // B-Reps in no representation (or only in unreachable cycles): placed where they are.
+    // Expanding every use of a shared sub-assembly costs memory and time in the number of
+    // placements, which nesting makes exponential in the file's size; past the limit each
+    // B-Rep is placed once, at its first placement, and the count is reported.
+    const bool first_only = total > kMaxPlacements;
+    if (first_only && !roots.empty())
+        diag(ImportDiagnosticKind::structure, Severity::error, t_[reps_[roots.front()].entity],
+             "the assembly would place " +
+                 (total == std::numeric_limits<std::uint64_t>::max() ? std::string("more than 2^64")
+                                                                     : std::to_string(total)) +
+                 " B-Reps, more than the limit of " + std::to_string(kMaxPlacements) +
+                 "; each B-Rep is placed once, at its first placement");
+    expanded_.assign(reps_.size(), 0);
+    for (std::size_t g : roots)
+        place(g, Transform::Identity(), group_name_[g], 0, first_only);
+    // B-Reps reached through the roots were placed or deliberately skipped (too deep);
+    // the others, in no representation or only in unreachable groups, are placed where
+    // they are.
+    std::vector<std::uint8_t> reached(n, 0);
+    {
+        std::vector<std::uint8_t> visited(reps_.size(), 0);
+        std::vector<std::size_t> todo(roots.begin(), roots.end());
+        for (std::size_t g : roots)
+            visited[g] = 1;
+        while (!todo.empty()) {
+            const std::size_t g = todo.back();
+            todo.pop_back();
+            for (EntityIndex bi : group_breps_[g])
+                reached[bi] = 1;
+            for (const Child& c : children_[g])
+                if (!c.dropped && !visited[c.child_group]) {
+                    visited[c.child_group] = 1;
+                    todo.push_back(c.child_group);
+                }
+        }
+    }
     for (EntityIndex bi : all_breps) {
-        if (brep_placed_[bi])
+        if (brep_placed_[bi] || reached[bi])
             continue;
         const Entity be = t_[bi];
         diag(ImportDiagnosticKind::structure, Severity::warning, be,
@@ -2156,52 +2244,102 @@ void Importer::collect_structure() {
     }
 }
 
-void Importer::place(std::size_t group, const Transform& placement, std::string_view name,
-                     int depth) {
-    if (depth > kMaxNestingDepth || on_stack_[group]) {
-        diag(ImportDiagnosticKind::structure, Severity::error, t_[reps_[group].entity],
-             "representation structure has a cycle or is too deep; branch skipped");
-        return;
-    }
-    on_stack_[group] = 1;
-    const std::string own = group_name_[group].empty() ? std::string(name) : group_name_[group];
-    // All representations of this group, in file order; a B-Rep listed by several of them
-    // is one shape.
-    std::vector<EntityIndex> seen;
-    for (std::size_t ri = 0; ri < reps_.size(); ++ri) {
-        if (find(ri) != group)
+void Importer::count_placements() {
+    // Depth-first over the groups, iteratively (a hostile chain can be as long as the
+    // file); a use that closes a cycle is named with the whole cycle and dropped.
+    const std::size_t n = reps_.size();
+    placements_.assign(n, 0);
+    std::vector<std::uint8_t> state(n, 0);  // 0 not seen, 1 on the path, 2 counted
+    struct Frame {
+        std::size_t group;
+        std::size_t next = 0;
+    };
+    std::vector<Frame> path;
+    for (std::size_t start = 0; start < n; ++start) {
+        if (find(start) != start || state[start])
             continue;
-        for (EntityIndex bi : reps_[ri].breps) {
-            if (std::find(seen.begin(), seen.end(), bi) != seen.end())
-                continue;
-            seen.push_back(bi);
-            const Entity be = t_[bi];
-            brep_placed_[bi] = 1;
-            const K k = kind_of(be);
-            if (k == K::shell_based_surface_model || k == K::open_shell || k == K::closed_shell) {
-                if (state_[bi] == kUnmapped || k == K::shell_based_surface_model) {
-                    // A sheet model is mapped once per placement (shells have no instances).
-                    for (ShellId s : shell_model(be))
-                        r_.free_shells.push_back({s, be.id(), placement});
-                    if (k != K::shell_based_surface_model && state_[bi] == kUnmapped)
-                        state_[bi] = kFailed;
+        path.push_back({start});
+        state[start] = 1;
+        while (!path.empty()) {
+            Frame& f = path.back();
+            if (f.next < children_[f.group].size()) {
+                Child& c = children_[f.group][f.next++];
+                if (state[c.child_group] == 0) {
+                    state[c.child_group] = 1;
+                    path.push_back({c.child_group});
+                } else if (state[c.child_group] == 1) {
+                    std::string cycle;
+                    bool on = false;
+                    for (const Frame& p : path) {
+                        on = on || p.group == c.child_group;
+                        if (on)
+                            cycle += ref_name(t_[reps_[p.group].entity]) + " -> ";
+                    }
+                    cycle += ref_name(t_[reps_[c.child_group].entity]);
+                    const Entity via = t_[c.via];
+                    diag(ImportDiagnosticKind::structure, Severity::error, via,
+                         "representations placed inside each other: " + cycle + "; " +
+                             ref_name(via) + ", the use that closes the cycle, is ignored");
+                    c.dropped = true;
                 }
                 continue;
             }
-            const SolidId so = solid(be);
-            if (!so.valid())
-                continue;
-            std::string sname = own;
-            if (sname.empty() && !be.is_complex() && !be.parameters().empty())
-                sname = text(be.parameters()[0]);
-            const auto inst = r_.model.add_instance(so, placement, sname);
-            r_.model.set_source_id(topology::ref(inst), static_cast<std::int64_t>(be.id()));
-            r_.solids.push_back({so, inst, be.id(), std::move(sname), placement});
+            std::uint64_t count = group_breps_[f.group].size();
+            for (const Child& c : children_[f.group])
+                if (!c.dropped)
+                    count = saturating_add(count, placements_[c.child_group]);
+            placements_[f.group] = count;
+            state[f.group] = 2;
+            path.pop_back();
         }
     }
+}
+
+void Importer::place(std::size_t group, const Transform& placement, std::string_view name,
+                     int depth, bool first_only) {
+    if (depth > kMaxNestingDepth) {
+        if (!too_deep_reported_) {
+            too_deep_reported_ = true;
+            diag(ImportDiagnosticKind::structure, Severity::error, t_[reps_[group].entity],
+                 ref_name(t_[reps_[group].entity]) + " is nested more than " +
+                     std::to_string(kMaxNestingDepth) +
+                     " levels deep; that branch is skipped, nothing of it placed");
+        }
+        return;
+    }
+    if (first_only) {
+        if (expanded_[group])
+            return;
+        expanded_[group] = 1;
+    }
+    const std::string own = group_name_[group].empty() ? std::string(name) : group_name_[group];
+    for (EntityIndex bi : group_breps_[group]) {
+        const Entity be = t_[bi];
+        brep_placed_[bi] = 1;
+        const K k = kind_of(be);
+        if (k == K::shell_based_surface_model || k == K::open_shell || k == K::closed_shell) {
+            if (state_[bi] == kUnmapped || k == K::shell_based_surface_model) {
+                // A sheet model is mapped once per placement (shells have no instances).
+                for (ShellId s : shell_model(be))
+                    r_.free_shells.push_back({s, be.id(), placement});
+                if (k != K::shell_based_surface_model && state_[bi] == kUnmapped)
+                    state_[bi] = kFailed;
+            }
+            continue;
+        }
+        const SolidId so = solid(be);
+        if (!so.valid())
+            continue;
+        std::string sname = own;
+        if (sname.empty() && !be.is_complex() && !be.parameters().empty())
+            sname = text(be.parameters()[0]);
+        const auto inst = r_.model.add_instance(so, placement, sname);
+        r_.model.set_source_id(topology::ref(inst), static_cast<std::int64_t>(be.id()));
+        r_.solids.push_back({so, inst, be.id(), std::move(sname), placement});
+    }
     for (const Child& c : children_[group])
-        place(c.child_group, placement * c.placement, own, depth + 1);
-    on_stack_[group] = 0;
+        if (!c.dropped)
+            place(c.child_group, placement * c.placement, own, depth + 1, first_only);
 }
 
 namespace {
@@ -2284,7 +2422,10 @@ void Importer::finish_report() {
             if (is_presentation_type(label))
                 continue;
             lost[*ii] = 1;
-            ++unsupported_roots[label];
+            // A B-Rep left unplaced by the structure (a branch too deep) was diagnosed there.
+            if (k != K::manifold_solid_brep && k != K::brep_with_voids && k != K::faceted_brep &&
+                k != K::shell_based_surface_model)
+                ++unsupported_roots[label];
             stack.push_back(*ii);
         }
     }

@@ -60,6 +60,20 @@ Mesh tessellate(const topology::Model& model, const Tolerance& tol,
 Mesh tessellate_faces(const topology::Model& model, std::span<const topology::FaceId> faces,
                       const Tolerance& tol, const TessellationOptions& options = {});
 
+/// A shell placed in the world: a placed solid's shells, or a free shell, with the
+/// placement of that use (assemblies place one definition many times).
+struct ShellPlacement {
+    topology::ShellId shell;
+    Transform placement = Transform::Identity();
+};
+
+/// The definitions' mesh at every placement: each placement's faces copied with their
+/// positions moved, vertices shared within a placement only. Triangles keep their faces;
+/// a mirroring placement has its triangles turned so that they still face outwards. Faces
+/// that failed in `definitions` are listed once.
+Mesh place_mesh(const topology::Model& model, const Mesh& definitions,
+                std::span<const ShellPlacement> placements);
+
 /// How often each undirected mesh edge is used. A watertight closed mesh uses every edge
 /// exactly twice, once in each direction (consistent orientation).
 struct MeshEdgeUse {

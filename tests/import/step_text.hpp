@@ -1,0 +1,79 @@
+// Hand-written STEP text for the import tests: a file around DATA entities, a units
+// context, a small faceted tetrahedron, and the diagnostics as text.
+#pragma once
+
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "brepscope/step/import.hpp"
+
+namespace brepscope::step::test_text {
+
+inline std::string file(const std::string& data) {
+    return "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION((''),'2;1');\n"
+           "FILE_NAME('t.stp','2024-01-01T00:00:00',(''),(''),'','','');\n"
+           "FILE_SCHEMA(('AUTOMOTIVE_DESIGN { 1 0 10303 214 1 1 1 1 }'));\nENDSEC;\nDATA;\n" +
+           data + "ENDSEC;\nEND-ISO-10303-21;\n";
+}
+
+// A representation context with the given length / angle unit entities (#900..#909).
+inline std::string context(const std::string& length_unit, const std::string& angle_unit,
+                           const std::string& uncertainty = "1.E-05") {
+    return "#900=(GEOMETRIC_REPRESENTATION_CONTEXT(3) GLOBAL_UNCERTAINTY_ASSIGNED_CONTEXT((#903)) "
+           "GLOBAL_UNIT_ASSIGNED_CONTEXT((#901,#902)) REPRESENTATION_CONTEXT('',''));\n" +
+           length_unit + angle_unit + "#903=UNCERTAINTY_MEASURE_WITH_UNIT(LENGTH_MEASURE(" +
+           uncertainty + "),#901,'distance_accuracy_value','');\n";
+}
+inline const std::string kMillimetre =
+    "#901=(LENGTH_UNIT() NAMED_UNIT(*) SI_UNIT(.MILLI.,.METRE.));\n";
+inline const std::string kRadian = "#902=(NAMED_UNIT(*) PLANE_ANGLE_UNIT() SI_UNIT($,.RADIAN.));\n";
+
+// A tetrahedron with corners o, o + s x, o + s y, o + s z, as FACE_SURFACEs on PLANEs bounded
+// by POLY_LOOPs; ids from `base`. Returns the entity text; the shell is #base.
+inline std::string tetra(int base, double s, double o) {
+    auto id = [&](int k) { return "#" + std::to_string(base + k); };
+    auto num = [](double v) {
+        std::string t = std::to_string(v);
+        return t;
+    };
+    std::string d;
+    d += id(0) + "=CLOSED_SHELL('',(" + id(20) + "," + id(21) + "," + id(22) + "," + id(23) +
+         "));\n";
+    d += id(1) + "=CARTESIAN_POINT('',(" + num(o) + "," + num(o) + "," + num(o) + "));\n";
+    d += id(2) + "=CARTESIAN_POINT('',(" + num(o + s) + "," + num(o) + "," + num(o) + "));\n";
+    d += id(3) + "=CARTESIAN_POINT('',(" + num(o) + "," + num(o + s) + "," + num(o) + "));\n";
+    d += id(4) + "=CARTESIAN_POINT('',(" + num(o) + "," + num(o) + "," + num(o + s) + "));\n";
+    d += id(5) + "=DIRECTION('',(0.,0.,-1.));\n";
+    d += id(6) + "=DIRECTION('',(0.,-1.,0.));\n";
+    d += id(7) + "=DIRECTION('',(-1.,0.,0.));\n";
+    d += id(8) + "=DIRECTION('',(1.,1.,1.));\n";
+    d += id(9) + "=AXIS2_PLACEMENT_3D(''," + id(1) + "," + id(5) + ",$);\n";
+    d += id(10) + "=AXIS2_PLACEMENT_3D(''," + id(1) + "," + id(6) + ",$);\n";
+    d += id(11) + "=AXIS2_PLACEMENT_3D(''," + id(1) + "," + id(7) + ",$);\n";
+    d += id(12) + "=AXIS2_PLACEMENT_3D(''," + id(2) + "," + id(8) + ",$);\n";
+    for (int k = 0; k < 4; ++k)
+        d += id(13 + k) + "=PLANE(''," + id(9 + k) + ");\n";
+    const char* loops[4][3] = {{"1", "3", "2"}, {"1", "2", "4"}, {"1", "4", "3"}, {"2", "3", "4"}};
+    for (int k = 0; k < 4; ++k) {
+        d += id(30 + k) + "=POLY_LOOP('',(" + id(std::stoi(loops[k][0])) + "," +
+             id(std::stoi(loops[k][1])) + "," + id(std::stoi(loops[k][2])) + "));\n";
+        d += id(40 + k) + "=FACE_OUTER_BOUND(''," + id(30 + k) + ",.T.);\n";
+        d += id(20 + k) + "=FACE_SURFACE('',(" + id(40 + k) + ")," + id(13 + k) + ",.T.);\n";
+    }
+    return d;
+}
+
+inline const ImportedSolid& only_solid(const ImportResult& r) {
+    REQUIRE(r.solids.size() == 1);
+    return r.solids.front();
+}
+
+inline std::string diagnostics_text(const ImportResult& r) {
+    std::string s;
+    for (const auto& d : r.diagnostics)
+        s += to_string(d) + "\n";
+    return s;
+}
+
+}  // namespace brepscope::step::test_text
