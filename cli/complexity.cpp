@@ -177,7 +177,10 @@ void analyse(const step::ImportResult& r, double element_size, const ComplexityC
         const std::uint32_t def = s.solid.value();
         if (!fa.by_definition.count(def) && !fa.errors.count(def)) {
             const auto t1 = std::chrono::steady_clock::now();
-            if (!ca) {
+            if (!has_faces(r.model, s.solid)) {
+                // Nothing to mesh: no complexity to give, rather than the empty sum's.
+                fa.errors[def] = "no complexity: the solid has no faces";
+            } else if (!ca) {
                 fa.errors[def] = setup_error;
             } else {
                 try {
@@ -197,7 +200,10 @@ void analyse(const step::ImportResult& r, double element_size, const ComplexityC
                 fa.complete = false;
         } else {
             en.error = fa.errors[def];
-            fa.ok = false;
+            if (!has_faces(r.model, s.solid))
+                fa.complete = false;  // an answer the data cannot give, not a failure
+            else
+                fa.ok = false;
         }
         en.seconds = fa.seconds[def];
         fa.entries.push_back(en);

@@ -55,7 +55,12 @@ std::string enclosure_problem(const topology::Model& m, topology::SolidId solid)
         const auto sid = m.source_id(e);
         return sid ? " #" + std::to_string(*sid) : std::string();
     };
-    for (const topology::ShellId sh : topology::solid_shells(m, solid)) {
+    const std::vector<topology::ShellId> shells = topology::solid_shells(m, solid);
+    if (shells.empty())
+        return "the solid has no shell";
+    for (const topology::ShellId sh : shells) {
+        if (topology::shell_faces(m, sh).empty())
+            return "shell" + id(topology::ref(sh)) + " has no faces: it bounds nothing";
         const auto defect = topology::enclosure_defect(m, sh);
         if (!defect)
             continue;
@@ -65,6 +70,13 @@ std::string enclosure_problem(const topology::Model& m, topology::SolidId solid)
                std::to_string(defect->backward) + " backwards (a face missing or repeated)";
     }
     return {};
+}
+
+bool has_faces(const topology::Model& m, topology::SolidId solid) {
+    for (const topology::ShellId sh : topology::solid_shells(m, solid))
+        if (!topology::shell_faces(m, sh).empty())
+            return true;
+    return false;
 }
 
 }  // namespace brepscope::cli

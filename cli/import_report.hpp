@@ -38,4 +38,7 @@ void import_diagnostics_text(const step::ImportResult& r, std::ostream& out);
 /// empty when they do bound one.
 std::string enclosure_problem(const topology::Model& model, topology::SolidId solid);
 
+/// Whether any shell of the solid has a face (a solid without one has no answers at all).
+bool has_faces(const topology::Model& model, topology::SolidId solid);
+
 }  // namespace brepscope::cli

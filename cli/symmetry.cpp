@@ -17,6 +17,11 @@ namespace brepscope::cli {
 
 namespace {
 
+// Why a solid's area fractions cannot be given.
+std::string area_unknown_reason(const analysis::SolidSymmetry& s) {
+    return s.faces.empty() ? "the solid has no faces" : "none of its faces has a measured area";
+}
+
 using analysis::ModelSymmetry;
 using topology::FaceId;
 
@@ -147,10 +152,14 @@ std::string json(const step::ImportResult& r, const ModelSymmetry& m, bool with_
                  return x + "}";
              });
         const auto& a = s.area_fraction;
-        o += ", \"area_fraction\": {\"axisymmetric\": " + json_number(a.axisymmetric) +
-             ", \"pseudo_axisymmetric\": " + json_number(a.pseudo_axisymmetric) +
-             ", \"cyclic\": " + json_number(a.cyclic) +
-             ", \"non_axisymmetric\": " + json_number(a.non_axisymmetric) + "}";
+        if (s.total_area > 0.0)
+            o += ", \"area_fraction\": {\"axisymmetric\": " + json_number(a.axisymmetric) +
+                 ", \"pseudo_axisymmetric\": " + json_number(a.pseudo_axisymmetric) +
+                 ", \"cyclic\": " + json_number(a.cyclic) +
+                 ", \"non_axisymmetric\": " + json_number(a.non_axisymmetric) + "}";
+        else
+            o += ", \"area_fraction\": null, \"area_fraction_unknown\": " +
+                 json_string(area_unknown_reason(s));
         o += ", \"total_area\": " + json_number(s.total_area);
         o += ", \"unmeasured_faces\": " + face_ids(s.unmeasured_faces) + "}";
     }
@@ -180,7 +189,7 @@ void text(const step::ImportResult& r, const ModelSymmetry& m, bool with_file, s
                 << json_number(100 * a.cyclic) << " % cyclic, "
                 << json_number(100 * a.non_axisymmetric) << " % non-axisymmetric";
         } else {
-            out << "area fractions unknown";
+            out << "area fractions unknown (" << area_unknown_reason(s) << ")";
         }
         if (!s.unmeasured_faces.empty())
             out << (s.total_area > 0.0 ? " of the measured area; " : ": ")
@@ -311,7 +320,7 @@ int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std:
         rc = worse_exit_code(rc, import_exit_code(r));
         const ModelSymmetry m = analyse(r, axis);
         for (const analysis::SolidSymmetry& s : m.solids) {
-            if (!s.unmeasured_faces.empty())
+            if (!s.unmeasured_faces.empty() || !(s.total_area > 0.0))
                 rc = worse_exit_code(rc, kExitIncomplete);
         }
         if (as_json)

@@ -190,3 +190,57 @@ TEST_CASE("a face that cannot be measured: incomplete answers say so and exit 3"
         sym.out.find("100 % non-axisymmetric of the measured area; 1 face(s) not measured ([0])") !=
         std::string::npos);
 }
+
+TEST_CASE("a solid with no faces has no area fractions, volume or complexity, and says so",
+          "[cli][exit-codes]") {
+    const std::string empty =
+        mutated_cube("#311=CLOSED_SHELL('',(#275,#282,#289,#296,#303,#310));",
+                     "#311=CLOSED_SHELL('',());", "cube_empty_shell.step")
+            .string();
+    for (const Case& c : commands()) {
+        INFO(c.name);
+        std::vector<std::string> words = {empty, "--json"};
+        words.insert(words.end(), c.extra.begin(), c.extra.end());
+        const Run j = run(c.command, words);
+        // The import names the shell; the file was read with an error.
+        CHECK(j.rc == cli::kExitReadWithErrors);
+        CHECK(j.out.find("\"step_id\": 311, \"message\": \"#311 CLOSED_SHELL lists no faces") !=
+              std::string::npos);
+        CHECK(j.out.find("\"C\":") == std::string::npos);
+    }
+    const Run info = run(cli::run_info, {empty, "--json"});
+    CHECK(info.out.find("\"volume\": null, \"volume_unknown\": \"shell #311 has no faces") !=
+          std::string::npos);
+    const Run cx = run(cli::run_complexity, {empty, "--element-size", "1"});
+    CHECK(cx.out.find("no complexity: the solid has no faces") != std::string::npos);
+    CHECK(cx.out.find("easy") == std::string::npos);
+    const Run sym = run(cli::run_symmetry, {empty, "--json"});
+    CHECK(sym.out.find("\"area_fraction\": null, \"area_fraction_unknown\": \"the solid has no "
+                       "faces\"") != std::string::npos);
+}
+
+TEST_CASE("a face whose boundary lies far off its surface is not measured, nor its symmetry",
+          "[cli][exit-codes]") {
+    // The torus fixture with its radii swapped: the seam circles no longer lie on the
+    // surface, which now passes through itself.
+    std::ifstream in(fs::path(BREPSCOPE_TEST_SOURCE_DIR) / "fixtures" / "step" / "torus.step");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string from = "#20=TOROIDAL_SURFACE('',#19,20.,5.);";
+    const auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), "#20=TOROIDAL_SURFACE('',#19,5.,20.);");
+    const fs::path p = scratch("torus_swapped_radii.step");
+    std::ofstream(p) << text;
+
+    const Run info = run(cli::run_info, {p.string(), "--json"});
+    CHECK(info.rc == cli::kExitIncomplete);
+    CHECK(info.out.find("\"area\": null") != std::string::npos);
+    CHECK(info.out.find("off the face's surface (edge #") != std::string::npos);
+    CHECK(info.out.find("\"kind\": \"invalid_geometry\", \"severity\": \"warning\", \"line\": 27, "
+                        "\"column\": null, \"step_id\": 20, \"message\": \"torus minor radius "
+                        "20 is not below its major radius 5") != std::string::npos);
+    const Run sym = run(cli::run_symmetry, {p.string()});
+    CHECK(sym.rc == cli::kExitIncomplete);
+    CHECK(sym.out.find("100 % axisymmetric") == std::string::npos);
+    CHECK(sym.out.find("area fractions unknown") != std::string::npos);
+}

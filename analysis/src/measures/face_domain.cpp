@@ -245,8 +245,17 @@ struct Piece {
 // Projection of one 3D sample, with the free coordinate at a singular point left NaN (filled
 // from a neighbour by the caller).
 Point2 project_uv(const Surface& s, const Point3& p, const Singularities& sing,
-                  const Tolerance& tol, int* free_coord) {
+                  const Tolerance& tol, int* free_coord, double* distance) {
     const SurfaceProjection pr = project(s, p, tol);
+    *distance = pr.distance;
+    if (pr.distance > kMaxBoundaryGapFactor * tol.linear()) {
+        // Off the surface along its normal: a boundary beside its patch (an edge past a
+        // B-spline's border, whose foot is on that border) is not a boundary off it.
+        const SurfaceDerivatives d = first_derivatives(s, pr.u, pr.v);
+        const Vector3 n = d.du.cross(d.dv);
+        if (n.norm() > 0.0)
+            *distance = std::abs((p - pr.point).dot(n.normalized()));
+    }
     Point2 uv(pr.u, pr.v);
     *free_coord = -1;
     if (const auto sg = singular_at(pr.point, sing, tol)) {
@@ -695,7 +704,13 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                 bp.t = es.params[i];
                 bp.node = es.nodes[i];
                 if (pc.source == UvSource::projected) {
-                    bp.uv = project_uv(s, point(m.curve(e.curve), bp.t), sing, tol, &free_coord[k]);
+                    double gap = 0.0;
+                    bp.uv = project_uv(s, point(m.curve(e.curve), bp.t), sing, tol,
+                                       &free_coord[k], &gap);
+                    if (gap > out.boundary_gap) {
+                        out.boundary_gap = gap;
+                        out.gap_half_edge = h;
+                    }
                 } else {
                     bp.uv = point(m.pcurve(he.pcurve), bp.t);
                 }
@@ -739,6 +754,18 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                 pc.pts.erase(pc.pts.begin(), pc.pts.begin() + static_cast<std::ptrdiff_t>(from));
             }
             pieces.push_back(std::move(pc));
+        }
+        if (out.boundary_gap > kMaxBoundaryGapFactor * tol.linear()) {
+            // Projection finds some region of the surface, but not one this boundary bounds.
+            const auto sid = m.source_id(topology::ref(m.half_edge(out.gap_half_edge).edge));
+            char buf[160];
+            std::snprintf(buf, sizeof buf,
+                          "its boundary lies up to %.3g off the face's surface (edge%s%s), more "
+                          "than %.0f times the linear tolerance",
+                          out.boundary_gap, sid ? " #" : "",
+                          sid ? std::to_string(*sid).c_str() : "", kMaxBoundaryGapFactor);
+            out.problem = buf;
+            return out;
         }
         if (pieces.empty()) {
             continue;

@@ -1106,8 +1106,23 @@ Surface Importer::make_surface(const Entity& e) {
         case K::toroidal_surface:
         case K::degenerate_toroidal_surface: {
             const List p = params(e, 4);
-            return ToroidalSurface(frame(deref(p[1], "position")), length(p[2], "major_radius"),
-                                   length(p[3], "minor_radius"));
+            const double major = length(p[2], "major_radius");
+            const double minor = length(p[3], "minor_radius");
+            // A torus whose tube reaches the axis passes through itself; STEP writes it as
+            // a DEGENERATE_TOROIDAL_SURFACE, whose faces keep to one side of the axis.
+            const bool degenerate = kind_of(e) == K::degenerate_toroidal_surface;
+            if (!degenerate && !(minor < major))
+                diag(ImportDiagnosticKind::invalid_geometry, Severity::warning, e,
+                     "torus minor radius " + shortest(minor) +
+                         " is not below its major radius " + shortest(major) +
+                         ": the surface passes through itself (a DEGENERATE_TOROIDAL_SURFACE "
+                         "is the entity for that)");
+            else if (degenerate && !(minor > major))
+                diag(ImportDiagnosticKind::invalid_geometry, Severity::warning, e,
+                     "degenerate torus minor radius " + shortest(minor) +
+                         " is not above its major radius " + shortest(major) +
+                         " (a TOROIDAL_SURFACE is the entity for that)");
+            return ToroidalSurface(frame(deref(p[1], "position")), major, minor);
         }
         case K::bspline_surface:
             return make_bspline_surface(e);
@@ -1835,6 +1850,9 @@ ShellId Importer::shell(const Entity& e, SolidId so, bool is_void, bool flip) {
         for (const Value fv : faces) {
             guarded(e, [&] { face(deref(fv, "face"), id, flip); });
         }
+        if (faces.size() == 0)
+            diag(ImportDiagnosticKind::structure, Severity::error, e,
+                 ref_name(e) + " lists no faces: it bounds nothing");
     });
     return id;
 }

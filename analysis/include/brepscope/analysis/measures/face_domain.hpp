@@ -124,6 +124,12 @@ struct FaceDomain {
     /// occasionally writes the flag against the loops, and then the loops, which the
     /// neighbouring faces share, decide (as Open CASCADE's shell fixing does).
     bool normal_along_uv = true;
+    /// Farthest a projected boundary sample lies from the surface along its normal, and on
+    /// which half-edge: a boundary off its surface bounds some other region than the face's
+    /// (one beside a patch's border, whose feet lie on the border, is measured as the part
+    /// inside).
+    double boundary_gap = 0.0;
+    topology::HalfEdgeId gap_half_edge;
     /// Empty when the domain is usable; otherwise why not.
     std::string problem;
     bool ok() const { return problem.empty(); }
@@ -143,5 +149,11 @@ std::uint64_t domains_imaged();
 /// trusted and the edge is projected instead (exporters' p-curves are often a few
 /// tolerances off; beyond that they are wrong).
 inline constexpr double kPCurveConsistencyFactor = 100.0;
+
+/// A face whose projected boundary lies farther than this multiple of tol.linear from its
+/// surface (along the normal) has no domain: the projection finds some region, not the one the face bounds.
+/// Exporters' edges sit within a few tens of tolerances of their surfaces (at most 23 in the
+/// corpus and a KiCad sample); a thousand leaves room and still catches a wrong surface.
+inline constexpr double kMaxBoundaryGapFactor = 1000.0;
 
 }  // namespace brepscope::analysis::measures
