@@ -1,5 +1,5 @@
 # The commands as a library, so the CLI tests link the same objects the executable runs.
-add_library(brepscope_cli_commands STATIC analyze.cpp complexity.cpp import_report.cpp info.cpp
+add_library(brepscope_cli_commands STATIC analyze.cpp check.cpp complexity.cpp import_report.cpp info.cpp
                                           symmetry.cpp
                                           tessellate.cpp)
 target_include_directories(brepscope_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -144,11 +145,9 @@ bool measures_complete(const ImportMeasures& m) {
 ImportMeasures measure_import(const step::ImportResult& r,
                               const analysis::measures::FaceMeasures& faces) {
     ImportMeasures out;
-    std::vector<std::pair<topology::SolidId, SolidMeasures>> done;
+    std::map<std::uint32_t, SolidMeasures> done;  // by definition: placements share it
     for (const auto& s : r.solids) {
-        const auto hit = std::find_if(done.begin(), done.end(),
-                                      [&](const auto& d) { return d.first == s.solid; });
-        if (hit != done.end()) {
+        if (const auto hit = done.find(s.solid.value()); hit != done.end()) {
             out.solids.push_back(hit->second);
             continue;
         }
@@ -158,7 +157,7 @@ ImportMeasures measure_import(const step::ImportResult& r,
             sm.unmeasured.push_back({face.index(), r.model.source_id(topology::ref(face)), why});
         }
         sm.volume_unknown = enclosure_problem(r.model, s.solid);
-        done.emplace_back(s.solid, sm);
+        done.emplace(s.solid.value(), sm);
         out.solids.push_back(sm);
     }
     return out;

@@ -4,6 +4,7 @@
 
 #include "analyze.hpp"
 #include "brepscope/kernel/version.hpp"
+#include "check.hpp"
 #include "complexity.hpp"
 #include "demo.hpp"
 #include "info.hpp"
@@ -27,14 +28,18 @@ commands:
   symmetry FILE... [--axis ox,oy,oz,dx,dy,dz|auto] [--json]
                 cyclic symmetry about an axis (default z): face classes, groups,
                 patterns, interactions, area fractions
-  tessellate FILE -o OUT.glb|OUT.obj
-                triangle mesh of every face, with each triangle's face id
+  check FILE... [--json]
+                every finding about each file (reader, importer, validator, faces not
+                measured) with line, #id, kind and a hint, and a summary
+  tessellate FILE -o OUT.glb|OUT.obj [--definitions]
+                triangle mesh of every placed solid, with each triangle's face id
   --version     print the version
   --help        print this help
 
-exit codes: 0 done; 1 a file could not be read (or no B-Rep in it); 2 usage error;
-3 read, but some answer is incomplete (info, analyze: a face could not be measured, so
-area and volume are printed as partial sums with the faces named)
+exit codes (with several files the worst decides): 0 done; 1 a file could not be read
+(or no B-Rep in it); 2 usage error; 4 read with errors that change the answers (check:
+any error finding); 3 read, but some answer is incomplete (a face not measured, a solid
+without volume or area fractions): what is known is printed, with the reason
 )";
 
 }  // namespace
@@ -65,6 +70,10 @@ int main(int argc, char** argv) {
     if (cmd == "symmetry") {
         const std::vector<std::string_view> args(argv + 2, argv + argc);
         return brepscope::cli::run_symmetry(args, std::cout, std::cerr);
+    }
+    if (cmd == "check") {
+        const std::vector<std::string_view> args(argv + 2, argv + argc);
+        return brepscope::cli::run_check(args, std::cout, std::cerr);
     }
     if (cmd == "tessellate") {
         const std::vector<std::string_view> args(argv + 2, argv + argc);

@@ -193,10 +193,9 @@ TEST_CASE("a face that cannot be measured: incomplete answers say so and exit 3"
 
 TEST_CASE("a solid with no faces has no area fractions, volume or complexity, and says so",
           "[cli][exit-codes]") {
-    const std::string empty =
-        mutated_cube("#311=CLOSED_SHELL('',(#275,#282,#289,#296,#303,#310));",
-                     "#311=CLOSED_SHELL('',());", "cube_empty_shell.step")
-            .string();
+    const std::string empty = mutated_cube("#311=CLOSED_SHELL('',(#275,#282,#289,#296,#303,#310));",
+                                           "#311=CLOSED_SHELL('',());", "cube_empty_shell.step")
+                                  .string();
     for (const Case& c : commands()) {
         INFO(c.name);
         std::vector<std::string> words = {empty, "--json"};

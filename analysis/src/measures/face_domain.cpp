@@ -705,8 +705,8 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                 bp.node = es.nodes[i];
                 if (pc.source == UvSource::projected) {
                     double gap = 0.0;
-                    bp.uv = project_uv(s, point(m.curve(e.curve), bp.t), sing, tol,
-                                       &free_coord[k], &gap);
+                    bp.uv = project_uv(s, point(m.curve(e.curve), bp.t), sing, tol, &free_coord[k],
+                                       &gap);
                     if (gap > out.boundary_gap) {
                         out.boundary_gap = gap;
                         out.gap_half_edge = h;

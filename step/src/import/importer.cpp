@@ -1113,8 +1113,8 @@ Surface Importer::make_surface(const Entity& e) {
             const bool degenerate = kind_of(e) == K::degenerate_toroidal_surface;
             if (!degenerate && !(minor < major))
                 diag(ImportDiagnosticKind::invalid_geometry, Severity::warning, e,
-                     "torus minor radius " + shortest(minor) +
-                         " is not below its major radius " + shortest(major) +
+                     "torus minor radius " + shortest(minor) + " is not below its major radius " +
+                         shortest(major) +
                          ": the surface passes through itself (a DEGENERATE_TOROIDAL_SURFACE "
                          "is the entity for that)");
             else if (degenerate && !(minor > major))
@@ -2502,6 +2502,12 @@ void Importer::finish_report() {
 void Importer::run() {
     collect_structure();
     finish_report();
+    if (options_.entity_lines) {
+        for (EntityIndex i = 0; i < t_.size(); ++i)
+            if (used_[i])
+                r_.entity_lines.emplace_back(t_[i].id(), t_[i].line());
+        std::sort(r_.entity_lines.begin(), r_.entity_lines.end());
+    }
 }
 
 }  // namespace
@@ -2562,6 +2568,12 @@ std::size_t ImportResult::error_count() const {
     return static_cast<std::size_t>(
         std::count_if(diagnostics.begin(), diagnostics.end(),
                       [](const ImportDiagnostic& d) { return d.severity == Severity::error; }));
+}
+
+std::uint64_t ImportResult::line_of(EntityId id) const {
+    const auto it = std::lower_bound(entity_lines.begin(), entity_lines.end(),
+                                     std::pair<EntityId, std::uint64_t>{id, 0});
+    return it != entity_lines.end() && it->first == id ? it->second : 0;
 }
 
 ImportResult import_read_result(ReadResult&& read, std::string_view file_name,

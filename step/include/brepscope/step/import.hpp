@@ -65,6 +65,9 @@ struct ImportOptions {
     /// kPCurveAcceptance × the linear tolerance) and dropped otherwise; the two p-curves
     /// of a seam go to its two uses by continuity along the loop. Off by default.
     bool attach_pcurves = false;
+    /// Keep the line of every entity the importer read (ImportResult::entity_lines), so
+    /// that findings made later on the model (the validator's) can name their line too.
+    bool entity_lines = false;
 };
 
 /// A file's p-curve is kept when it stays within this many linear tolerances of its edge:
@@ -125,6 +128,11 @@ struct ImportResult {
     /// surface that were not (unsupported 2D curve kinds, or off their edge).
     std::size_t pcurves_attached = 0;
     std::size_t pcurves_rejected = 0;
+
+    /// With ImportOptions::entity_lines: (#id, line) of each entity read, sorted by id.
+    std::vector<std::pair<EntityId, std::uint64_t>> entity_lines;
+    /// The line of `id` from entity_lines; 0 when not known.
+    std::uint64_t line_of(EntityId id) const;
 
     std::vector<ImportedSolid> solids;       ///< expanded occurrences, deterministic order
     std::vector<ImportedShell> free_shells;  ///< expanded occurrences of sheet shells

@@ -151,9 +151,9 @@ std::uint64_t domains_imaged();
 inline constexpr double kPCurveConsistencyFactor = 100.0;
 
 /// A face whose projected boundary lies farther than this multiple of tol.linear from its
-/// surface (along the normal) has no domain: the projection finds some region, not the one the face bounds.
-/// Exporters' edges sit within a few tens of tolerances of their surfaces (at most 23 in the
-/// corpus and a KiCad sample); a thousand leaves room and still catches a wrong surface.
+/// surface (along the normal) has no domain: the projection finds some region, not the one the face
+/// bounds. Exporters' edges sit within a few tens of tolerances of their surfaces (at most 23 in
+/// the corpus and a KiCad sample); a thousand leaves room and still catches a wrong surface.
 inline constexpr double kMaxBoundaryGapFactor = 1000.0;
 
 }  // namespace brepscope::analysis::measures
