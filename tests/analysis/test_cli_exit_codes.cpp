@@ -237,7 +237,7 @@ TEST_CASE("a face whose boundary lies far off its surface is not measured, nor i
     CHECK(info.out.find("off the face's surface (edge #") != std::string::npos);
     CHECK(info.out.find("\"kind\": \"invalid_geometry\", \"severity\": \"warning\", \"line\": 27, "
                         "\"column\": null, \"step_id\": 20, \"message\": \"torus minor radius "
-                        "20 is not below its major radius 5") != std::string::npos);
+                        "20 exceeds its major radius 5") != std::string::npos);
     const Run sym = run(cli::run_symmetry, {p.string()});
     CHECK(sym.rc == cli::kExitIncomplete);
     CHECK(sym.out.find("100 % axisymmetric") == std::string::npos);

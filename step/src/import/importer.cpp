@@ -1108,19 +1108,22 @@ Surface Importer::make_surface(const Entity& e) {
             const List p = params(e, 4);
             const double major = length(p[2], "major_radius");
             const double minor = length(p[3], "minor_radius");
-            // A torus whose tube reaches the axis passes through itself; STEP writes it as
-            // a DEGENERATE_TOROIDAL_SURFACE, whose faces keep to one side of the axis.
+            // A tube wider than its distance from the axis passes through itself (a spindle
+            // torus); STEP writes it as a DEGENERATE_TOROIDAL_SURFACE, whose faces keep to
+            // one side. One that just reaches the axis (a horn torus: a wire bent round a
+            // point) is regular but there, like a sphere's pole.
             const bool degenerate = kind_of(e) == K::degenerate_toroidal_surface;
-            if (!degenerate && !(minor < major))
+            const double lin = r_.tolerance.linear();
+            if (!degenerate && minor - major > lin)
                 diag(ImportDiagnosticKind::invalid_geometry, Severity::warning, e,
-                     "torus minor radius " + shortest(minor) + " is not below its major radius " +
+                     "torus minor radius " + shortest(minor) + " exceeds its major radius " +
                          shortest(major) +
                          ": the surface passes through itself (a DEGENERATE_TOROIDAL_SURFACE "
                          "is the entity for that)");
-            else if (degenerate && !(minor > major))
+            else if (degenerate && !(minor - major > lin))
                 diag(ImportDiagnosticKind::invalid_geometry, Severity::warning, e,
                      "degenerate torus minor radius " + shortest(minor) +
-                         " is not above its major radius " + shortest(major) +
+                         " does not exceed its major radius " + shortest(major) +
                          " (a TOROIDAL_SURFACE is the entity for that)");
             return ToroidalSurface(frame(deref(p[1], "position")), major, minor);
         }
