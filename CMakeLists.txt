@@ -13,6 +13,8 @@ option(BREPSCOPE_BUILD_BENCH "Build the Google Benchmark suite" ${PROJECT_IS_TOP
 option(BREPSCOPE_BUILD_CLI "Build the brepscope command" ON)
 option(BREPSCOPE_BUILD_FIXTURES "Build the fixture generator" ${PROJECT_IS_TOP_LEVEL})
 option(BREPSCOPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BREPSCOPE_LIBFUZZER
+       "Build the pipeline fuzz target for libFuzzer (clang: every library instrumented)" OFF)
 
 find_program(BREPSCOPE_CCACHE ccache)
 if(BREPSCOPE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -25,6 +27,12 @@ include(BrepscopeLibrary)
 
 if(BREPSCOPE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(BREPSCOPE_LIBFUZZER)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()

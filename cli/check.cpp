@@ -31,6 +31,7 @@ struct Finding {
     std::optional<double> deviation;
     std::string message;
     std::string hint;
+    std::optional<step::EntityId> root_cause;  ///< an import follow-on's first failure
 };
 
 std::string import_hint(const step::ImportDiagnostic& d) {
@@ -144,7 +145,11 @@ std::vector<Finding> findings(const step::ImportResult& r) {
         if (d.step_id)
             f.step_id = static_cast<std::int64_t>(*d.step_id);
         f.message = d.message;
-        f.hint = import_hint(d);
+        f.root_cause = d.root_cause;
+        if (d.root_cause && d.root_cause != d.step_id)
+            f.message += " (follow-on of #" + std::to_string(*d.root_cause) + ")";
+        else
+            f.hint = import_hint(d);  // a follow-on goes away with its cause
         out.push_back(std::move(f));
     }
     if (!r.has_brep())
@@ -241,6 +246,8 @@ std::string file_json(const step::ImportResult& r, const std::vector<Finding>& f
             o += (k ? ", " : "") + std::to_string(f.related[k]);
         o += "], \"deviation\": " + (f.deviation ? json_number(*f.deviation) : "null");
         o += ", \"message\": " + json_string(f.message);
+        o += ", \"root_cause\": " +
+             (f.root_cause ? std::to_string(*f.root_cause) : std::string("null"));
         o += ", \"hint\": " + (f.hint.empty() ? std::string("null") : json_string(f.hint)) + "}";
     }
     const Summary s = summarise(fs);

@@ -1,7 +1,10 @@
 #include "import_report.hpp"
 
 #include <array>
+#include <map>
 #include <ostream>
+#include <set>
+#include <vector>
 
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/import.hpp"
@@ -36,7 +39,9 @@ std::string import_diagnostics_json(const step::ImportResult& r) {
         o += ", \"line\": " + std::to_string(d.line);
         o += ", \"column\": " + (d.column != 0 ? std::to_string(d.column) : std::string("null"));
         o += ", \"step_id\": " + (d.step_id ? std::to_string(*d.step_id) : std::string("null"));
-        o += ", \"message\": " + json_string(d.message) + "}";
+        o += ", \"message\": " + json_string(d.message);
+        o += ", \"root_cause\": " +
+             (d.root_cause ? std::to_string(*d.root_cause) : std::string("null")) + "}";
     }
     o += "], \"suppressed_diagnostics\": " + std::to_string(r.suppressed_diagnostics);
     o += ", \"errors\": " + std::to_string(r.error_count());
@@ -44,8 +49,36 @@ std::string import_diagnostics_json(const step::ImportResult& r) {
 }
 
 void import_diagnostics_text(const step::ImportResult& r, std::ostream& out) {
+    // A follow-on whose root cause is listed is told under it, by #id only: one bad point
+    // can make a dozen curves, edges and faces fail.
+    std::map<step::EntityId, std::vector<step::EntityId>> followers;
+    std::set<step::EntityId> roots;
     for (const step::ImportDiagnostic& d : r.diagnostics)
+        if (d.step_id && !d.root_cause)
+            roots.insert(*d.step_id);
+    const auto folded = [&](const step::ImportDiagnostic& d) {
+        return d.root_cause && d.step_id && d.root_cause != d.step_id && roots.count(*d.root_cause);
+    };
+    for (const step::ImportDiagnostic& d : r.diagnostics)
+        if (folded(d))
+            followers[*d.root_cause].push_back(*d.step_id);
+    constexpr std::size_t kFollowersShown = 12;
+    for (const step::ImportDiagnostic& d : r.diagnostics) {
+        if (folded(d))
+            continue;
         out << "  " << step::to_string(d) << "\n";
+        const auto f = d.step_id && !d.root_cause ? followers.find(*d.step_id) : followers.end();
+        if (f == followers.end())
+            continue;
+        out << "    and " << f->second.size() << " follow-on error"
+            << (f->second.size() == 1 ? "" : "s") << " (failed because of it):";
+        for (std::size_t i = 0; i < f->second.size() && i < kFollowersShown; ++i)
+            out << " #" << f->second[i];
+        if (f->second.size() > kFollowersShown)
+            out << " ...";
+        out << "\n";
+        followers.erase(f);
+    }
     if (r.suppressed_diagnostics)
         out << "  (" << r.suppressed_diagnostics << " more diagnostics)\n";
 }

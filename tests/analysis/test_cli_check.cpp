@@ -13,6 +13,7 @@
 
 #include "check.hpp"
 #include "import_report.hpp"
+#include "info.hpp"
 
 using namespace brepscope;
 namespace fs = std::filesystem;
@@ -86,6 +87,24 @@ TEST_CASE(
     CHECK(json.out.find("\"by_source\": {\"import\": 4, \"measures\": 2, \"validator\": 2}") !=
           std::string::npos);
     CHECK(json.out.find("\"exit_code\": 4") != std::string::npos);
+    // The line through the point fails because of it: a follow-on, without a hint of its own.
+    CHECK(json.out.find("\"step_id\": 9, \"entity\": null, \"related_step_ids\": [], "
+                        "\"deviation\": null, \"message\": \"uses failed point #6 (follow-on "
+                        "of #6)\", \"root_cause\": 6, \"hint\": null}") != std::string::npos);
+}
+
+TEST_CASE("the other commands tell an import error's follow-ons under it, by #id",
+          "[cli][check]") {
+    const std::string p = mutated_cube("#6=CARTESIAN_POINT('',(0.,0.,0.));",
+                                       "#6=CARTESIAN_POINT('',(1.E300,0.,0.));", "far2.step");
+    std::ostringstream o, e;
+    const std::vector<std::string_view> args = {p};
+    CHECK(cli::run_info(args, o, e) == cli::kExitReadWithErrors);
+    const std::string out = o.str();
+    CHECK(out.find("error: #6: invalid_geometry: coordinate 1e+300") != std::string::npos);
+    CHECK(out.find("    and 3 follow-on errors (failed because of it): #9 #113 #114\n") !=
+          std::string::npos);
+    CHECK(out.find("uses failed point #6") == std::string::npos);
 }
 
 TEST_CASE("check: a face listed twice in a shell is caught by the validator, with the shell",

@@ -211,6 +211,8 @@ constexpr std::array kSimpleKinds = {
 struct MapError {
     ImportDiagnosticKind kind;
     std::string message;
+    /// A follow-on: the entity whose own failure is the cause (the first that failed).
+    std::optional<EntityId> root = std::nullopt;
 };
 
 // A number as its shortest round-trip text (20, 0.1), for messages.
@@ -311,7 +313,8 @@ class Importer {
           options_(options),
           r_(result),
           state_(table.size(), kUnmapped),
-          used_(table.size(), 0) {
+          used_(table.size(), 0),
+          failure_root_(table.size(), 0) {
         kinds_.assign(table.symbols().size(), K::other);
         for (const NamedKind& nk : kSimpleKinds) {
             if (auto s = table.symbol(nk.name))
@@ -329,7 +332,7 @@ class Importer {
 
     // ---- diagnostics ---------------------------------------------------------------
     void diag(ImportDiagnosticKind kind, Severity sev, std::optional<Entity> e,
-              std::string message) {
+              std::string message, std::optional<EntityId> root = std::nullopt) {
         if (r_.diagnostics.size() >= options_.max_diagnostics) {
             ++r_.suppressed_diagnostics;
             return;
@@ -343,7 +346,15 @@ class Importer {
             d.step_id = e->id();
         }
         d.message = std::move(message);
+        d.root_cause = root;
         r_.diagnostics.push_back(std::move(d));
+    }
+    // The error of an entity that cannot be mapped because `failed` was not: it names the
+    // first failure down the chain, so that one bad point reads as one problem.
+    MapError follow_on(const Entity& failed, std::string message) const {
+        const EntityId root = failure_root_[failed.index()];
+        return MapError{ImportDiagnosticKind::invalid_geometry, std::move(message),
+                        root != 0 ? root : failed.id()};
     }
     static std::string ref_name(const Entity& e) {
         return "#" + std::to_string(e.id()) + " " + std::string(e.type());
@@ -511,7 +522,9 @@ class Importer {
             f();
             return true;
         } catch (const MapError& m) {
-            diag(m.kind, Severity::error, e, m.message);
+            diag(m.kind, Severity::error, e, m.message, m.root);
+            failure_root_[e.index()] = m.root ? *m.root : e.id();
+            return false;
         } catch (const GeometryError& g) {
             diag(g.kind() == GeometryErrorKind::invalid_knots ||
                          g.kind() == GeometryErrorKind::invalid_poles ||
@@ -527,6 +540,7 @@ class Importer {
         } catch (const std::out_of_range& oe) {
             diag(ImportDiagnosticKind::wrong_parameter, Severity::error, e, oe.what());
         }
+        failure_root_[e.index()] = e.id();
         return false;
     }
 
@@ -595,6 +609,7 @@ class Importer {
     std::vector<K> kinds_;
     std::vector<std::uint32_t> state_;  // per entity: kernel id / kFailed / kUnmapped
     std::vector<std::uint8_t> used_;    // per entity: read by the importer
+    std::vector<EntityId> failure_root_;  // per entity: the first failure it failed by (0 none)
     std::vector<Point3> points_;        // mapped CARTESIAN_POINTs (state_ indexes these)
 
     double scale_ = 1.0;  // file length unit → model length unit
@@ -765,8 +780,7 @@ Point3 Importer::point(const Entity& e) {
     if (s < kInProgress)
         return points_[s];
     if (s == kFailed)
-        throw MapError{ImportDiagnosticKind::invalid_geometry,
-                       "uses failed point #" + std::to_string(e.id())};
+        throw follow_on(e, "uses failed point #" + std::to_string(e.id()));
     Point3 p = Point3::Zero();
     const bool ok = guarded(e, [&] {
         expect(e, K::cartesian_point, "point");
@@ -794,8 +808,7 @@ Point3 Importer::point(const Entity& e) {
     });
     if (!ok) {
         s = kFailed;
-        throw MapError{ImportDiagnosticKind::invalid_geometry,
-                       "uses failed point #" + std::to_string(e.id())};
+        throw follow_on(e, "uses failed point #" + std::to_string(e.id()));
     }
     s = static_cast<std::uint32_t>(points_.size());
     points_.push_back(p);
@@ -868,9 +881,10 @@ CurveId Importer::curve(const Entity& e) {
         const K k = kind_of(e);
         if (k == K::surface_curve) {
             const List p = params(e, 2);
-            const CurveId c3 = curve(deref(p[1], "curve_3d"));
+            const Entity c3e = deref(p[1], "curve_3d");
+            const CurveId c3 = curve(c3e);
             if (!c3.valid())
-                throw MapError{ImportDiagnosticKind::invalid_geometry, "its 3D curve failed"};
+                throw follow_on(c3e, "its 3D curve " + ref_name(c3e) + " failed");
             id = c3;
             // The associated p-curves are read for the record (their 2D geometry is not
             // attached yet: see the import note).
@@ -885,9 +899,10 @@ CurveId Importer::curve(const Entity& e) {
         }
         if (k == K::trimmed_curve) {
             const List p = params(e, 6);
-            id = curve(deref(p[1], "basis_curve"));
+            const Entity be = deref(p[1], "basis_curve");
+            id = curve(be);
             if (!id.valid())
-                throw MapError{ImportDiagnosticKind::invalid_geometry, "its basis curve failed"};
+                throw follow_on(be, "its basis curve " + ref_name(be) + " failed");
             return;
         }
         id = r_.model.add_curve(make_curve(e));
@@ -1073,9 +1088,10 @@ SurfaceId Importer::surface(const Entity& e) {
     const bool ok = guarded(e, [&] {
         if (kind_of(e) == K::rectangular_trimmed_surface) {
             // The face's loops bound it; the trim box is implied by them.
-            id = surface(deref(params(e, 2)[1], "basis_surface"));
+            const Entity be = deref(params(e, 2)[1], "basis_surface");
+            id = surface(be);
             if (!id.valid())
-                throw MapError{ImportDiagnosticKind::invalid_geometry, "its basis surface failed"};
+                throw follow_on(be, "its basis surface " + ref_name(be) + " failed");
             return;
         }
         id = r_.model.add_surface(make_surface(e));
@@ -1131,16 +1147,18 @@ Surface Importer::make_surface(const Entity& e) {
             return make_bspline_surface(e);
         case K::surface_of_revolution: {
             const List p = params(e, 3);
-            const CurveId c = curve(deref(p[1], "swept_curve"));
+            const Entity ce = deref(p[1], "swept_curve");
+            const CurveId c = curve(ce);
             if (!c.valid())
-                throw MapError{ImportDiagnosticKind::invalid_geometry, "its swept curve failed"};
+                throw follow_on(ce, "its swept curve " + ref_name(ce) + " failed");
             return SurfaceOfRevolution(r_.model.curve(c), axis1(deref(p[2], "axis_position")));
         }
         case K::surface_of_linear_extrusion: {
             const List p = params(e, 3);
-            const CurveId c = curve(deref(p[1], "swept_curve"));
+            const Entity ce = deref(p[1], "swept_curve");
+            const CurveId c = curve(ce);
             if (!c.valid())
-                throw MapError{ImportDiagnosticKind::invalid_geometry, "its swept curve failed"};
+                throw follow_on(ce, "its swept curve " + ref_name(ce) + " failed");
             const Entity ve = deref(p[2], "extrusion_axis");
             expect(ve, K::vector, "extrusion_axis");
             const List vp = params(ve, 3);
@@ -1149,9 +1167,10 @@ Surface Importer::make_surface(const Entity& e) {
         }
         case K::offset_surface: {
             const List p = params(e, 3);
-            const SurfaceId b = surface(deref(p[1], "basis_surface"));
+            const Entity be = deref(p[1], "basis_surface");
+            const SurfaceId b = surface(be);
             if (!b.valid())
-                throw MapError{ImportDiagnosticKind::invalid_geometry, "its basis surface failed"};
+                throw follow_on(be, "its basis surface " + ref_name(be) + " failed");
             return offset(r_.model.surface(b), length(p[2], "distance"));
         }
         default:
@@ -1354,14 +1373,15 @@ EdgeId Importer::edge(const Entity& e) {
         const Entity ve2 = deref(p[2], "edge_end");
         const VertexId v1 = vertex(ve1);
         const VertexId v2 = vertex(ve2);
-        if (!v1.valid() || !v2.valid())
-            throw MapError{ImportDiagnosticKind::invalid_geometry, "an end vertex failed"};
+        if (!v1.valid() || !v2.valid()) {
+            const Entity& bad = v1.valid() ? ve2 : ve1;
+            throw follow_on(bad, "its end vertex " + ref_name(bad) + " failed");
+        }
         const Entity ge = deref(p[3], "edge_geometry");
         const bool same_sense = boolean(p[4], "same_sense");
         const CurveId c = curve(ge);
         if (!c.valid())
-            throw MapError{ImportDiagnosticKind::invalid_geometry,
-                           "its curve " + ref_name(ge) + " failed"};
+            throw follow_on(ge, "its curve " + ref_name(ge) + " failed");
         const Curve& cv = r_.model.curve(c);
         const Point3 p1 = r_.model.vertex(v1).point;
         const Point3 p2 = r_.model.vertex(v2).point;
@@ -1524,9 +1544,10 @@ void Importer::add_bound(const Entity& bound, FaceId f, bool flip, bool only_bou
     ++r_.brep_entities;
     const K lk = kind_of(le);
     if (lk == K::vertex_loop) {
-        const VertexId v = vertex(deref(params(le, 2)[1], "loop_vertex"));
+        const Entity ve = deref(params(le, 2)[1], "loop_vertex");
+        const VertexId v = vertex(ve);
         if (!v.valid())
-            throw MapError{ImportDiagnosticKind::invalid_geometry, "vertex loop's vertex failed"};
+            throw follow_on(ve, "its vertex " + ref_name(ve) + " failed");
         const auto l = r_.model.add_vertex_loop(f, v, outer);
         r_.model.set_source_id(topology::ref(l), static_cast<std::int64_t>(le.id()));
         return;
@@ -1638,7 +1659,8 @@ std::optional<topology::PCurve> Importer::pcurve_2d(const Entity& c2d, const Sur
                                                     const Curve& c3d) {
     // The kernel evaluates p-curves at the edge's 3D parameter t; the file at its own, t_f,
     // with t = ps * t_f (conic parameters are angles in the file's unit).
-    const auto [su, sv] = uv_scale(s);
+    const std::pair<double, double> scale = uv_scale(s);
+    const double su = scale.first, sv = scale.second;
     const double ps = param_scale(c3d);
     auto raw2 = [&](const Entity& e, K k) {
         expect(e, k, "2D point or direction");
@@ -1808,8 +1830,7 @@ void Importer::face(const Entity& e, ShellId sh, bool flip) {
         const Entity se = deref(p[2], "face_geometry");
         const SurfaceId s = surface(se);
         if (!s.valid())
-            throw MapError{ImportDiagnosticKind::invalid_geometry,
-                           "face surface " + ref_name(se) + " failed; face dropped"};
+            throw follow_on(se, "face surface " + ref_name(se) + " failed; face dropped");
         const bool same_sense = boolean(p[3], "same_sense") != flip;
         const FaceId f = r_.model.add_face(sh, s, same_sense);
         r_.model.set_source_id(topology::ref(f), static_cast<std::int64_t>(e.id()));
@@ -2564,6 +2585,8 @@ std::string to_string(const ImportDiagnostic& d) {
     s += d.kind_name();
     s += ": ";
     s += d.message;
+    if (d.root_cause && d.root_cause != d.step_id)
+        s += " (follow-on of #" + std::to_string(*d.root_cause) + ")";
     return s;
 }
 

@@ -43,6 +43,9 @@ struct ImportDiagnostic {
     std::uint64_t column = 0;
     std::optional<EntityId> step_id;
     std::string message;
+    /// Set on a follow-on: the entity whose own failure made this one fail (the first down
+    /// the chain), which has its own diagnostic.
+    std::optional<EntityId> root_cause;
 
     /// "kind" as reported (`wrong_parameter`, or the reader's kind for read errors).
     std::string_view kind_name() const;
