@@ -93,8 +93,7 @@ TEST_CASE(
                         "of #6)\", \"root_cause\": 6, \"hint\": null}") != std::string::npos);
 }
 
-TEST_CASE("the other commands tell an import error's follow-ons under it, by #id",
-          "[cli][check]") {
+TEST_CASE("the other commands tell an import error's follow-ons under it, by #id", "[cli][check]") {
     const std::string p = mutated_cube("#6=CARTESIAN_POINT('',(0.,0.,0.));",
                                        "#6=CARTESIAN_POINT('',(1.E300,0.,0.));", "far2.step");
     std::ostringstream o, e;

@@ -58,8 +58,12 @@ bool is_number(const std::string& t) {
     return !t.empty() && (std::isdigit(static_cast<unsigned char>(t[0])) ||
                           ((t[0] == '-' || t[0] == '+') && t.size() > 1));
 }
-bool is_ref(const std::string& t) { return t.size() > 1 && t[0] == '#'; }
-bool is_enum(const std::string& t) { return t.size() > 2 && t.front() == '.' && t.back() == '.'; }
+bool is_ref(const std::string& t) {
+    return t.size() > 1 && t[0] == '#';
+}
+bool is_enum(const std::string& t) {
+    return t.size() > 2 && t.front() == '.' && t.back() == '.';
+}
 
 struct Site {
     std::size_t instance, token;
@@ -76,11 +80,12 @@ std::vector<Site> sites(const EntityGraph& g, Pred pred) {
 }
 
 constexpr std::array<std::string_view, 22> kHostileNumbers = {
-    "0.",     "-0.",   "-1.",     "1.E300", "-1.E300", "1.E-300", "1.E308", "5.E-324",
-    "1.E400", "2.",    "0.5",     "1.E-7",  "1.E7",    "3.14159265358979", "-7.",
-    "0",      "-1",    "2147483648", "99",   "1",       "7",       "31"};
-constexpr std::array<std::string_view, 6> kEnums = {".T.", ".F.", ".UNSPECIFIED.", ".U.",
-                                                     ".FURLONG.", ".GRADIAN."};
+    "0.",      "-0.",    "-1.", "1.E300",     "-1.E300", "1.E-300", "1.E308",
+    "5.E-324", "1.E400", "2.",  "0.5",        "1.E-7",   "1.E7",    "3.14159265358979",
+    "-7.",     "0",      "-1",  "2147483648", "99",      "1",       "7",
+    "31"};
+constexpr std::array<std::string_view, 6> kEnums = {".T.", ".F.",       ".UNSPECIFIED.",
+                                                    ".U.", ".FURLONG.", ".GRADIAN."};
 
 }  // namespace
 
@@ -148,7 +153,8 @@ std::string mutate(std::span<const EntityGraph> bases, std::span<const std::uint
             break;
         switch (op % 8) {
             case 0: {  // a number made hostile
-                const auto s = sites(g, [](const auto& ts, std::size_t t) { return is_number(ts[t]); });
+                const auto s =
+                    sites(g, [](const auto& ts, std::size_t t) { return is_number(ts[t]); });
                 if (!s.empty()) {
                     const Site x = s[pick % s.size()];
                     g.instances[x.instance].tokens[x.token] =
@@ -157,7 +163,8 @@ std::string mutate(std::span<const EntityGraph> bases, std::span<const std::uint
                 break;
             }
             case 1: {  // a reference to another instance, a missing one, or itself
-                const auto s = sites(g, [](const auto& ts, std::size_t t) { return is_ref(ts[t]); });
+                const auto s =
+                    sites(g, [](const auto& ts, std::size_t t) { return is_ref(ts[t]); });
                 if (!s.empty()) {
                     const Site x = s[pick % s.size()];
                     const std::uint8_t how = op >> 3;
@@ -171,11 +178,14 @@ std::string mutate(std::span<const EntityGraph> bases, std::span<const std::uint
                 break;
             }
             case 2: {  // a boolean or enumeration flipped
-                const auto s = sites(g, [](const auto& ts, std::size_t t) { return is_enum(ts[t]); });
+                const auto s =
+                    sites(g, [](const auto& ts, std::size_t t) { return is_enum(ts[t]); });
                 if (!s.empty()) {
                     const Site x = s[pick % s.size()];
                     std::string& t = g.instances[x.instance].tokens[x.token];
-                    t = t == ".T." ? ".F." : t == ".F." ? ".T." : std::string(kEnums[(op >> 3) % kEnums.size()]);
+                    t = t == ".T."   ? ".F."
+                        : t == ".F." ? ".T."
+                                     : std::string(kEnums[(op >> 3) % kEnums.size()]);
                 }
                 break;
             }
@@ -221,7 +231,8 @@ std::string mutate(std::span<const EntityGraph> bases, std::span<const std::uint
                 copy.id = top + 1;
                 const std::string old_ref = "#" + std::to_string(src.id);
                 g.instances.push_back(copy);
-                const auto s = sites(g, [&](const auto& ts, std::size_t t) { return ts[t] == old_ref; });
+                const auto s =
+                    sites(g, [&](const auto& ts, std::size_t t) { return ts[t] == old_ref; });
                 if (!s.empty()) {
                     const Site x = s[(op >> 3) % s.size()];
                     g.instances[x.instance].tokens[x.token] = "#" + std::to_string(copy.id);

@@ -28,12 +28,20 @@ namespace {
 std::vector<EntityGraph> load_bases(const std::filesystem::path& dir) {
     // Small parts, one of each surface kind and convention, so that a run spends its time
     // past the parser rather than reading big files.
-    static constexpr const char* kNames[] = {
-        "cube.step",           "cylinder.step",        "sphere.step",
-        "torus.step",          "cone.step",            "tetrahedron.step",
-        "l_bracket.step",      "holed_plate_6.step",   "cylinder_nurbs_halves.step",
-        "sphere_vertex_loop.step", "torus_occt_loop.step", "cone_apex_vertex_loop.step",
-        "wedge_15deg.step",    "flange_3.step"};
+    static constexpr const char* kNames[] = {"cube.step",
+                                             "cylinder.step",
+                                             "sphere.step",
+                                             "torus.step",
+                                             "cone.step",
+                                             "tetrahedron.step",
+                                             "l_bracket.step",
+                                             "holed_plate_6.step",
+                                             "cylinder_nurbs_halves.step",
+                                             "sphere_vertex_loop.step",
+                                             "torus_occt_loop.step",
+                                             "cone_apex_vertex_loop.step",
+                                             "wedge_15deg.step",
+                                             "flange_3.step"};
     std::vector<EntityGraph> out;
     for (const char* name : kNames) {
         std::ifstream in(dir / name, std::ios::binary);

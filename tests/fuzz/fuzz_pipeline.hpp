@@ -15,8 +15,8 @@ namespace brepscope::fuzz {
 
 struct PipelineCounts {
     std::uint64_t runs = 0;
-    std::uint64_t with_brep = 0;         ///< imported a placed solid or shell
-    std::uint64_t analysis_errors = 0;   ///< an analysis refused the model with an exception
+    std::uint64_t with_brep = 0;        ///< imported a placed solid or shell
+    std::uint64_t analysis_errors = 0;  ///< an analysis refused the model with an exception
 };
 
 /// Small fixtures whose entity graphs the mutator starts from.

@@ -84,11 +84,12 @@ int main(int argc, char** argv) {
             timed(bytes);
         }
     }
-    std::printf("fuzz_pipeline_run: %llu runs, %llu imported a B-Rep, %llu refused by an "
-                "analysis (bases %zu)\n",
-                static_cast<unsigned long long>(counts.runs),
-                static_cast<unsigned long long>(counts.with_brep),
-                static_cast<unsigned long long>(counts.analysis_errors), bases.size());
+    std::printf(
+        "fuzz_pipeline_run: %llu runs, %llu imported a B-Rep, %llu refused by an "
+        "analysis (bases %zu)\n",
+        static_cast<unsigned long long>(counts.runs),
+        static_cast<unsigned long long>(counts.with_brep),
+        static_cast<unsigned long long>(counts.analysis_errors), bases.size());
     if (!slowest_bytes.empty()) {
         // The slowest input, as the bytes a replay takes (printf '\\x..' > FILE).
         std::printf("slowest input %.3f s:", slowest);

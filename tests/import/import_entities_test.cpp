@@ -206,6 +206,13 @@ TEST_CASE("units that are no length or angle unit, or scale by nothing, are erro
             });
         CHECK(found);
         CHECK(r.error_count() >= 1);
+        // Told once, and the millimetres assumed after it name it as their cause.
+        CHECK(std::count_if(r.diagnostics.begin(), r.diagnostics.end(),
+                            [&](const ImportDiagnostic& d) {
+                                return d.message.find(what) != std::string::npos;
+                            }) == 1);
+        for (const ImportDiagnostic& d : r.diagnostics)
+            CHECK(d.message.find("no LENGTH_UNIT") == std::string::npos);
     };
     // .MILLI. of a name that is no SI unit is no millimetre; .GRADIAN. is no radian.
     errors_saying("#901=(LENGTH_UNIT() NAMED_UNIT(*) SI_UNIT(.MILLI.,.FURLONG.));\n", kRadian,

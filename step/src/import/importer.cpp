@@ -16,6 +16,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "../table_access.hpp"
@@ -331,12 +332,16 @@ class Importer {
     static constexpr EntityIndex kNoGeometry = std::numeric_limits<EntityIndex>::max();
 
     // ---- diagnostics ---------------------------------------------------------------
-    void diag(ImportDiagnosticKind kind, Severity sev, std::optional<Entity> e,
-              std::string message, std::optional<EntityId> root = std::nullopt) {
+    void diag(ImportDiagnosticKind kind, Severity sev, std::optional<Entity> e, std::string message,
+              std::optional<EntityId> root = std::nullopt) {
         if (r_.diagnostics.size() >= options_.max_diagnostics) {
             ++r_.suppressed_diagnostics;
             return;
         }
+        // The same finding reached again (a context read for its units and again for its
+        // uncertainty) is told once.
+        if (!reported_.insert({static_cast<int>(kind), e ? e->id() : EntityId{0}, message}).second)
+            return;
         ImportDiagnostic d;
         d.kind = kind;
         d.severity = sev;
@@ -607,10 +612,11 @@ class Importer {
     const ImportOptions& options_;
     ImportResult& r_;
     std::vector<K> kinds_;
-    std::vector<std::uint32_t> state_;  // per entity: kernel id / kFailed / kUnmapped
-    std::vector<std::uint8_t> used_;    // per entity: read by the importer
+    std::vector<std::uint32_t> state_;    // per entity: kernel id / kFailed / kUnmapped
+    std::vector<std::uint8_t> used_;      // per entity: read by the importer
     std::vector<EntityId> failure_root_;  // per entity: the first failure it failed by (0 none)
-    std::vector<Point3> points_;        // mapped CARTESIAN_POINTs (state_ indexes these)
+    std::set<std::tuple<int, EntityId, std::string>> reported_;  // diagnostics given
+    std::vector<Point3> points_;  // mapped CARTESIAN_POINTs (state_ indexes these)
 
     double scale_ = 1.0;  // file length unit → model length unit
     double angle_ = 1.0;  // file angle unit → radians
@@ -715,9 +721,10 @@ void Importer::resolve_context(const Entity& ctx) {
     if (!ctx.is_complex())
         return;
     std::optional<double> len, ang;
+    bool unreadable = false;
     if (auto p = ctx.find_partial("GLOBAL_UNIT_ASSIGNED_CONTEXT"); p && !p->parameters.empty()) {
         for (const Value v : list(p->parameters[0], "units")) {
-            guarded(ctx, [&] {
+            unreadable |= !guarded(ctx, [&] {
                 const Unit u = unit(deref(v, "unit"), 0);
                 if (u.kind == UnitKind::length)
                     len = u.factor;
@@ -731,7 +738,10 @@ void Importer::resolve_context(const Entity& ctx) {
         const double file_m = len.value_or(1e-3);
         if (!len)
             diag(ImportDiagnosticKind::units, Severity::warning, ctx,
-                 "no LENGTH_UNIT in the representation context; assuming millimetres");
+                 unreadable ? "its length unit could not be read (the error above); lengths "
+                              "are taken as millimetres"
+                            : "no LENGTH_UNIT in the representation context; assuming "
+                              "millimetres");
         const double model_m = options_.target_length_unit_m.value_or(file_m);
         scale_ = file_m / model_m;
         r_.length_unit_m = model_m;
