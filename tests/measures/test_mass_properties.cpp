@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -133,6 +134,32 @@ TEST_CASE("a shallow circular segment: its arc is no chord of the face's other e
     REQUIRE(mp.ok());
     CHECK(mp.volume == Approx(segment * h).epsilon(1e-9));
     CHECK(mp.area == Approx(2 * segment + h * (2 * a + R * theta)).epsilon(1e-9));
+}
+
+TEST_CASE("a closed edge turned round in its loop: the crossing is the file's, found at once") {
+    // flange_3 with one circle's use flipped (a closed edge, so the loop still closes): its
+    // face's (u, v) image crosses itself and leaves part of itself uncovered, the same at
+    // every finer sampling. Two levels tell that; all eight cost 4x each (0.47 s, 40x the
+    // whole part's import and measures).
+    const auto file = test_support::source_dir() / "fixtures" / "step" / "flange_3.step";
+    REQUIRE(std::filesystem::exists(file));
+    std::ifstream in(file, std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string use = "#370=ORIENTED_EDGE('',*,*,#341,.T.);";
+    const auto at = text.find(use);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, use.size(), "#370=ORIENTED_EDGE('',*,*,#341,.F.);");
+    const step::ImportResult r = step::import_part21(text, "turned.step");
+    REQUIRE(r.solids.size() == 1);
+    const std::uint64_t before = triangulations_performed();
+    const MassProperties mp = solid_mass_properties(r.model, r.solids[0].solid, r.tolerance);
+    const std::uint64_t used = triangulations_performed() - before;
+    CHECK_FALSE(mp.ok());
+    REQUIRE(mp.failed_faces.size() == 1);
+    INFO(mp.failed_faces[0].second);
+    CHECK(mp.failed_faces[0].second.find("its loops as the file writes them cross (as much "
+                                         "after 2 finer samplings)") != std::string::npos);
+    CHECK(used <= 7 + 2);  // one per face, two more for the crossed one
 }
 
 TEST_CASE("a loop with an edge used against its direction is mended on import") {

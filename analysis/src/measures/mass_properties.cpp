@@ -1321,10 +1321,16 @@ FaceIntegrals detail::measure_face(const Model& m, FaceId f, const FaceTriangula
         // itself tangentially crosses at every sampling, a sliver that only shrinks, and
         // each level costs four times the last. (A triangulation that does not cover the
         // loops can come right at the next level: that alone is no reason to stop.)
-        const bool stays = next.crossed_chords > 0 &&
-                           ((next.uncovered_area == 0.0 &&
-                             next.misplaced_area >= kPersistentCrossing * fi.misplaced_area) ||
-                            next.misplaced_area + next.uncovered_area <= band);
+        // A region left uncovered just as large as before is the crossing's too.
+        const bool uncovered_stays =
+            next.uncovered_area == 0.0 ||
+            (fi.uncovered_area > 0.0 &&
+             next.uncovered_area >= kPersistentCrossing * fi.uncovered_area &&
+             fi.uncovered_area >= kPersistentCrossing * next.uncovered_area);
+        const bool stays =
+            next.crossed_chords > 0 &&
+            ((uncovered_stays && next.misplaced_area >= kPersistentCrossing * fi.misplaced_area) ||
+             next.misplaced_area + next.uncovered_area <= band);
         fi = std::move(next);
         if (stays) {
             break;
