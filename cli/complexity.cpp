@@ -220,6 +220,9 @@ std::string solid_json(std::size_t index, const Entry& en, const ComplexityCliOp
     j += ", \"encloses_region\": " + std::string(en.enclosure.empty() ? "true" : "false");
     if (!en.enclosure.empty())
         j += ", \"enclosure_problem\": " + json_string(en.enclosure);
+    // Complete: an answer over every face of the solid, nothing left unmeasured.
+    const bool complete = en.result && en.result->negative.unmeasured.empty();
+    j += ", \"complete\": " + std::string(complete ? "true" : "false");
     if (!en.result)
         return j + ", \"error\": " + json_string(en.error) + "}";
     const SolidComplexity& c = *en.result;

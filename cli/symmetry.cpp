@@ -111,6 +111,9 @@ std::string json(const step::ImportResult& r, const ModelSymmetry& m, bool with_
         o += ", \"encloses_region\": " + std::string(enclosure.empty() ? "true" : "false");
         if (!enclosure.empty())
             o += ", \"enclosure_problem\": " + json_string(enclosure);
+        // Complete: the area fractions are over the whole solid's area.
+        o += ", \"complete\": " +
+             std::string(s.unmeasured_faces.empty() && s.total_area > 0.0 ? "true" : "false");
         o += ", \"faces\": " + list(s.faces, [&](const analysis::FaceSymmetry& f) {
                  return "{\"id\": " + std::to_string(f.face.value()) +
                         ", \"step_id\": " + step_id_of(r, m, f.face) + ", \"class\": \"" +

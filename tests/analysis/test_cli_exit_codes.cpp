@@ -213,7 +213,13 @@ TEST_CASE("a solid with no faces has no area fractions, volume or complexity, an
     const Run cx = run(cli::run_complexity, {empty, "--element-size", "1"});
     CHECK(cx.out.find("no complexity: the solid has no faces") != std::string::npos);
     CHECK(cx.out.find("easy") == std::string::npos);
+    const Run cxj = run(cli::run_complexity, {empty, "--element-size", "1", "--json"});
+    CHECK(cxj.out.find("\"complete\": false, \"error\": \"no complexity: the solid has no "
+                       "faces\"") != std::string::npos);
     const Run sym = run(cli::run_symmetry, {empty, "--json"});
+    CHECK(sym.out.find("\"encloses_region\": false, \"enclosure_problem\": \"shell #311 has "
+                       "no faces: it bounds nothing\"") != std::string::npos);
+    CHECK(sym.out.find("\"complete\": false") != std::string::npos);
     CHECK(sym.out.find("\"area_fraction\": null, \"area_fraction_unknown\": \"the solid has no "
                        "faces\"") != std::string::npos);
 }
