@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <numbers>
 #include <string>
@@ -13,6 +15,7 @@
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/import.hpp"
 #include "step_text.hpp"
+#include "support/corpus.hpp"
 
 using namespace brepscope;
 using namespace brepscope::step;
@@ -577,4 +580,26 @@ TEST_CASE("same input gives the same model") {
     CHECK(ca.half_edges == cb.half_edges);
     CHECK(a.skipped == b.skipped);
     CHECK(a.brep_entities == b.brep_entities);
+}
+
+TEST_CASE("a p-curve whose basis surface is a curve is named and ignored") {
+    const auto path = test_support::source_dir() / "fixtures" / "step" / "cylinder.step";
+    std::ifstream in(path, std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string pcurve = "#51=PCURVE('',#29,#50);";
+    const auto at = text.find(pcurve);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, pcurve.size(), "#51=PCURVE('',#66,#50);");  // #66 is a SURFACE_CURVE
+    ImportOptions options;
+    options.attach_pcurves = true;
+    const ImportResult r = import_part21(text, "pcurve_on_curve.stp", options);
+    INFO(diagnostics_text(r));
+    bool named = false;
+    for (const ImportDiagnostic& d : r.diagnostics)
+        named =
+            named || (d.step_id == 51 && d.kind == ImportDiagnosticKind::wrong_entity_type &&
+                      d.message.find("#66 SURFACE_CURVE is not a surface") != std::string::npos);
+    CHECK(named);
+    CHECK(r.error_count() == 0);  // the edge keeps its 3D curve; nothing else is lost
+    CHECK(r.solids.size() == 1);
 }

@@ -900,9 +900,25 @@ CurveId Importer::curve(const Entity& e) {
             // attached yet: see the import note).
             if (p.size() > 2 && p[2].is_list()) {
                 for (const Value v : p[2].as_list()) {
-                    if (v.is_reference())
-                        if (auto pc = v.referenced_entity())
-                            used_[pc->index()] = 1;
+                    if (!v.is_reference())
+                        continue;
+                    auto pc = v.referenced_entity();
+                    if (!pc)
+                        continue;
+                    used_[pc->index()] = 1;
+                    // A p-curve must lie on a surface; one "on" a curve or a point is named
+                    // (and never attached to a face).
+                    if (kind_of(*pc) != K::pcurve || pc->is_complex() ||
+                        pc->parameters().size() < 2 || !pc->parameters()[1].is_reference())
+                        continue;
+                    const auto basis = pc->parameters()[1].referenced_entity();
+                    if (!basis)
+                        continue;
+                    const K bk = kind_of(*basis);
+                    if (bk != K::other && (bk < K::plane || bk > K::rectangular_trimmed_surface))
+                        diag(ImportDiagnosticKind::wrong_entity_type, Severity::warning, *pc,
+                             "its basis surface " + ref_name(*basis) +
+                                 " is not a surface; the p-curve is ignored");
                 }
             }
             return;
