@@ -603,3 +603,25 @@ TEST_CASE("a p-curve whose basis surface is a curve is named and ignored") {
     CHECK(r.error_count() == 0);  // the edge keeps its 3D curve; nothing else is lost
     CHECK(r.solids.size() == 1);
 }
+
+TEST_CASE("a face dropped at import counts as shape skipped, with what only it reaches") {
+    // The tetrahedron's first plane has a zero normal: the plane fails, its face is dropped,
+    // and the face's bound goes with it.
+    std::string t = tetra(100, 1.0, 0.0);
+    const std::string normal = "#105=DIRECTION('',(0.,0.,-1.));";
+    REQUIRE(t.find(normal) != std::string::npos);
+    t.replace(t.find(normal), normal.size(), "#105=DIRECTION('',(0.,0.,0.));");
+    const std::string data = context(kMillimetre, kRadian) + "#1=FACETED_BREP('tet',#100);\n" + t +
+                             "#2=FACETED_BREP_SHAPE_REPRESENTATION('',(#1),#900);\n";
+    const ImportResult r = import_part21(file(data), "dropped.stp");
+    INFO(diagnostics_text(r));
+    CHECK(r.error_count() >= 1);
+    const std::map<std::string, std::size_t> skipped(r.skipped.begin(), r.skipped.end());
+    CHECK(skipped.count("FACE_SURFACE") == 1);
+    CHECK(skipped.count("PLANE") == 1);
+    CHECK(skipped.count("FACE_OUTER_BOUND") == 1);  // reached only through the dropped face
+    std::size_t total = 0;
+    for (const auto& [type, count] : r.skipped)
+        total += count;
+    CHECK(total == r.skipped_entities);
+}

@@ -2452,6 +2452,12 @@ void Importer::finish_report() {
     const std::size_t n = t_.size();
     const detail::TableStorage& st = detail::TableAccess::storage(t_);
     auto unmapped = [&](EntityIndex i) { return !used_[i] && state_[i] == kUnmapped; };
+    auto failed_shape = [&](EntityIndex i) {
+        if (failure_root_[i] == 0 || state_[i] < kInProgress)
+            return false;
+        const K k = kind_of(t_[i]);
+        return k >= K::cartesian_point && k <= K::shell_based_surface_model;
+    };
     std::vector<std::uint8_t> lost(n, 0);
     std::vector<EntityIndex> stack;
     std::map<std::string, std::size_t> unsupported_roots;
@@ -2497,6 +2503,14 @@ void Importer::finish_report() {
             stack.push_back(*ii);
         }
     }
+    // Geometry and topology that failed to map (a face dropped with its surface, the curve
+    // through a bad point) is shape lost too, with what only it reaches (a dropped face's
+    // loops and edges).
+    for (EntityIndex i = 0; i < n; ++i)
+        if (failed_shape(i) && !lost[i]) {
+            lost[i] = 1;
+            stack.push_back(i);
+        }
     while (!stack.empty()) {
         const EntityIndex e = stack.back();
         stack.pop_back();
@@ -2515,6 +2529,11 @@ void Importer::finish_report() {
 
     std::map<std::string, std::size_t> skipped, not_brep;
     for (EntityIndex i = 0; i < n; ++i) {
+        if (failed_shape(i)) {
+            ++skipped[type_label(t_[i])];
+            ++r_.skipped_entities;
+            continue;
+        }
         if (!unmapped(i))
             continue;
         if (lost[i]) {
