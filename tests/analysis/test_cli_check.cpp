@@ -14,6 +14,7 @@
 #include "check.hpp"
 #include "import_report.hpp"
 #include "info.hpp"
+#include "support/fixture_text.hpp"
 
 using namespace brepscope;
 namespace fs = std::filesystem;
@@ -41,11 +42,8 @@ fs::path fixture(const char* name) {
 
 // The cube fixture with `from` replaced by `to`, as a scratch file.
 std::string mutated_cube(const std::string& from, const std::string& to, const char* name) {
-    std::ifstream in(fixture("cube.step"));
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const auto at = text.find(from);
-    REQUIRE(at != std::string::npos);
-    text.replace(at, from.size(), to);
+    const std::string text =
+        test_support::replaced(test_support::fixture_text("cube.step"), from, to);
     const fs::path dir = fs::temp_directory_path() / "brepscope_cli_check";
     fs::create_directories(dir);
     std::ofstream(dir / name) << text;

@@ -15,6 +15,7 @@
 #include "complexity.hpp"
 #include "import_report.hpp"
 #include "info.hpp"
+#include "support/fixture_text.hpp"
 #include "symmetry.hpp"
 #include "tessellate.hpp"
 
@@ -48,11 +49,8 @@ fs::path scratch(const std::string& name) {
 
 // The cube fixture with `from` replaced by `to`, written to the scratch file `name`.
 fs::path mutated_cube(const std::string& from, const std::string& to, const std::string& name) {
-    std::ifstream in(fs::path(BREPSCOPE_TEST_SOURCE_DIR) / "fixtures" / "step" / "cube.step");
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const auto at = text.find(from);
-    REQUIRE(at != std::string::npos);
-    text.replace(at, from.size(), to);
+    const std::string text =
+        test_support::replaced(test_support::fixture_text("cube.step"), from, to);
     const fs::path p = scratch(name);
     std::ofstream(p) << text;
     return p;
@@ -228,12 +226,9 @@ TEST_CASE("a face whose boundary lies far off its surface is not measured, nor i
           "[cli][exit-codes]") {
     // The torus fixture with its radii swapped: the seam circles no longer lie on the
     // surface, which now passes through itself.
-    std::ifstream in(fs::path(BREPSCOPE_TEST_SOURCE_DIR) / "fixtures" / "step" / "torus.step");
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string from = "#20=TOROIDAL_SURFACE('',#19,20.,5.);";
-    const auto at = text.find(from);
-    REQUIRE(at != std::string::npos);
-    text.replace(at, from.size(), "#20=TOROIDAL_SURFACE('',#19,5.,20.);");
+    const std::string text = test_support::replaced(test_support::fixture_text("torus.step"),
+                                                    "#20=TOROIDAL_SURFACE('',#19,20.,5.);",
+                                                    "#20=TOROIDAL_SURFACE('',#19,5.,20.);");
     const fs::path p = scratch("torus_swapped_radii.step");
     std::ofstream(p) << text;
 

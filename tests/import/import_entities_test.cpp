@@ -5,8 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <numbers>
 #include <string>
@@ -15,7 +13,7 @@
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/import.hpp"
 #include "step_text.hpp"
-#include "support/corpus.hpp"
+#include "support/fixture_text.hpp"
 
 using namespace brepscope;
 using namespace brepscope::step;
@@ -583,13 +581,10 @@ TEST_CASE("same input gives the same model") {
 }
 
 TEST_CASE("a p-curve whose basis surface is a curve is named and ignored") {
-    const auto path = test_support::source_dir() / "fixtures" / "step" / "cylinder.step";
-    std::ifstream in(path, std::ios::binary);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string pcurve = "#51=PCURVE('',#29,#50);";
-    const auto at = text.find(pcurve);
-    REQUIRE(at != std::string::npos);
-    text.replace(at, pcurve.size(), "#51=PCURVE('',#66,#50);");  // #66 is a SURFACE_CURVE
+    // #66 is a SURFACE_CURVE.
+    const std::string text =
+        test_support::replaced(test_support::fixture_text("cylinder.step"),
+                               "#51=PCURVE('',#29,#50);", "#51=PCURVE('',#66,#50);");
     ImportOptions options;
     options.attach_pcurves = true;
     const ImportResult r = import_part21(text, "pcurve_on_curve.stp", options);

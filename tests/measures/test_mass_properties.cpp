@@ -12,6 +12,7 @@
 #include "brepscope/step/import.hpp"
 #include "fixtures.hpp"
 #include "support/corpus.hpp"
+#include "support/fixture_text.hpp"
 
 using namespace brepscope;
 using namespace brepscope::topology;
@@ -141,14 +142,9 @@ TEST_CASE("a closed edge turned round in its loop: the crossing is the file's, f
     // face's (u, v) image crosses itself and leaves part of itself uncovered, the same at
     // every finer sampling. Two levels tell that; all eight cost 4x each (0.47 s, 40x the
     // whole part's import and measures).
-    const auto file = test_support::source_dir() / "fixtures" / "step" / "flange_3.step";
-    REQUIRE(std::filesystem::exists(file));
-    std::ifstream in(file, std::ios::binary);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string use = "#370=ORIENTED_EDGE('',*,*,#341,.T.);";
-    const auto at = text.find(use);
-    REQUIRE(at != std::string::npos);
-    text.replace(at, use.size(), "#370=ORIENTED_EDGE('',*,*,#341,.F.);");
+    const std::string text = test_support::replaced(test_support::fixture_text("flange_3.step"),
+                                                    "#370=ORIENTED_EDGE('',*,*,#341,.T.);",
+                                                    "#370=ORIENTED_EDGE('',*,*,#341,.F.);");
     const step::ImportResult r = step::import_part21(text, "turned.step");
     REQUIRE(r.solids.size() == 1);
     const std::uint64_t before = triangulations_performed();
@@ -165,14 +161,9 @@ TEST_CASE("a closed edge turned round in its loop: the crossing is the file's, f
 TEST_CASE("a loop with an edge used against its direction is mended on import") {
     // The cube fixture with one ORIENTED_EDGE's flag flipped: the loop no longer runs end
     // to start; the importer reverses that use back, says so, and the cube measures whole.
-    const auto file = test_support::source_dir() / "fixtures" / "step" / "cube.step";
-    REQUIRE(std::filesystem::exists(file));
-    std::ifstream in(file, std::ios::binary);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string use = "#269=ORIENTED_EDGE('',*,*,#114,.T.);";
-    const auto at = text.find(use);
-    REQUIRE(at != std::string::npos);
-    text.replace(at, use.size(), "#269=ORIENTED_EDGE('',*,*,#114,.F.);");
+    const std::string text = test_support::replaced(test_support::fixture_text("cube.step"),
+                                                    "#269=ORIENTED_EDGE('',*,*,#114,.T.);",
+                                                    "#269=ORIENTED_EDGE('',*,*,#114,.F.);");
     const step::ImportResult r = step::import_part21(text, "flipped.step");
     bool said = false;
     for (const step::ImportDiagnostic& d : r.diagnostics) {
