@@ -244,9 +244,31 @@ struct Piece {
 
 // Projection of one 3D sample, with the free coordinate at a singular point left NaN (filled
 // from a neighbour by the caller).
+constexpr double kNearFootTightening = 1e-3;
+// Knot spans from which a boundary sample is projected from its neighbour's foot.
+constexpr double kNearFootSpans = 256;
+
 Point2 project_uv(const Surface& s, const Point3& p, const Singularities& sing,
-                  const Tolerance& tol, int* free_coord, double* distance) {
-    const SurfaceProjection pr = project(s, p, tol);
+                  const Tolerance& tol, int* free_coord, double* distance,
+                  std::optional<Point2>* seed) {
+    // Along an edge each sample's foot is next to the last one's: on a B-spline surface,
+    // Newton from there (accepted on the surface within the p-curve trust distance) costs a
+    // few evaluations where the global search visits every knot span.
+    // Newton there is run to a thousandth of the tolerance: from a start that close it stops
+    // sooner than the global search's refinement does, and a foot a tolerance off moves a
+    // loose-tolerance file's areas by ~1e-8. Surfaces of few spans keep the global search,
+    // which costs little there and whose feet are the surer (1e-9 apart on NIST ctc_02).
+    const auto* b = std::get_if<BSplineSurface>(&s);
+    const bool many_spans =
+        b && static_cast<double>(b->u_count() - b->u_degree()) * (b->v_count() - b->v_degree()) >=
+                 kNearFootSpans;
+    const SurfaceProjection pr =
+        seed->has_value() && many_spans
+            ? project_near(s, p, (**seed).x(), (**seed).y(),
+                           tol.with_linear(kNearFootTightening * tol.linear()),
+                           kPCurveConsistencyFactor * tol.linear())
+            : project(s, p, tol);
+    *seed = Point2(pr.u, pr.v);
     *distance = pr.distance;
     if (pr.distance > kMaxBoundaryGapFactor * tol.linear()) {
         // Off the surface along its normal: a boundary beside its patch (an edge past a
@@ -697,6 +719,7 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
             }
             const std::size_t n = es.params.size();
             std::vector<int> free_coord(n, -1);
+            std::optional<Point2> seed;
             for (std::size_t k = 0; k < n; ++k) {
                 const std::size_t i = ascending ? k : n - 1 - k;
                 BoundaryPoint bp;
@@ -706,7 +729,7 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                 if (pc.source == UvSource::projected) {
                     double gap = 0.0;
                     bp.uv = project_uv(s, point(m.curve(e.curve), bp.t), sing, tol, &free_coord[k],
-                                       &gap);
+                                       &gap, &seed);
                     if (gap > out.boundary_gap) {
                         out.boundary_gap = gap;
                         out.gap_half_edge = h;
