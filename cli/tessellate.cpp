@@ -89,9 +89,11 @@ int run_tessellate(std::span<const std::string_view> args, std::ostream& out, st
     const auto use = analysis::measures::mesh_edge_use(mesh);
     out << output << ": " << mesh.positions.size() << " vertices, " << mesh.triangles.size()
         << " triangles, " << use.edges << " mesh edges ("
-        << (use.watertight() ? "watertight"
-                             : "not watertight: " + std::to_string(use.used_once) + " used once, " +
-                                   std::to_string(use.used_more) + " more than twice")
+        << (mesh.triangles.empty() ? std::string("an empty mesh")
+            : use.watertight()
+                ? std::string("watertight")
+                : "not watertight: " + std::to_string(use.used_once) + " used once, " +
+                      std::to_string(use.used_more) + " more than twice")
         << "); "
         << (definitions_only ? std::to_string(r.solid_definitions) + " solid definitions"
                              : std::to_string(r.solids.size()) + " placed solids, " +

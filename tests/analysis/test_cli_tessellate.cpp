@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "support/fixture_text.hpp"
 #include "tessellate.hpp"
 
 using namespace brepscope;
@@ -163,4 +164,18 @@ TEST_CASE("tessellate: an assembly writes every placed instance, --definitions e
     REQUIRE(defined.size() == 8);
     for (const auto& p : defined)
         CHECK(p[0] <= 10.0 + 1e-9);
+}
+
+TEST_CASE("tessellate: a part none of whose faces could be triangulated is no watertight mesh") {
+    // The torus fixture with its radii swapped: its one face's boundary lies off the surface.
+    const fs::path step = scratch("torus_swapped.step");
+    std::ofstream(step) << test_support::replaced(test_support::fixture_text("torus.step"),
+                                                  "#20=TOROIDAL_SURFACE('',#19,20.,5.);",
+                                                  "#20=TOROIDAL_SURFACE('',#19,5.,20.);");
+    std::string out, err;
+    CHECK(run({step.string(), "-o", scratch("torus_swapped.obj").string()}, out, err) == 3);
+    CHECK(out.find("0 triangles") != std::string::npos);
+    CHECK(out.find("an empty mesh") != std::string::npos);
+    CHECK(out.find("watertight") == std::string::npos);
+    CHECK(err.find("face 0 not triangulated") != std::string::npos);
 }
