@@ -13,7 +13,7 @@ add_executable(fuzz_pipeline_run fuzz_pipeline_run.cpp)
 target_link_libraries(fuzz_pipeline_run PRIVATE brepscope_fuzz_pipeline)
 brepscope_set_warnings(fuzz_pipeline_run)
 
-set(BREPSCOPE_PIPELINE_FUZZ_RUNS 3000 CACHE STRING "Inputs of the bounded pipeline fuzz CTest")
+set(BREPSCOPE_PIPELINE_FUZZ_RUNS 10000 CACHE STRING "Inputs of the bounded pipeline fuzz CTest")
 set(BREPSCOPE_PIPELINE_FUZZ_SECONDS 25 CACHE STRING "Time cap of the bounded pipeline fuzz CTest")
 add_test(NAME "pipeline_fuzz: bounded run"
          COMMAND fuzz_pipeline_run --runs ${BREPSCOPE_PIPELINE_FUZZ_RUNS}

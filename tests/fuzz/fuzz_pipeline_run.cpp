@@ -6,7 +6,9 @@
 //
 // --emit writes the STEP text each replayed input makes instead of running it.
 
+#include <unistd.h>
 #include <chrono>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -18,7 +20,31 @@
 
 #include "fuzz_pipeline.hpp"
 
+namespace {
+
+// The input being run, printed if a finding aborts the run (so it can be replayed).
+const std::vector<std::uint8_t>* g_current = nullptr;
+
+extern "C" void print_current(int sig) {
+    if (g_current) {
+        static const char kHex[] = "0123456789abcdef";
+        const char head[] = "\nfuzz_pipeline_run: the input that failed (hex):";
+        (void)!write(2, head, sizeof head - 1);
+        for (const std::uint8_t b : *g_current) {
+            const char out[3] = {' ', kHex[b >> 4], kHex[b & 15]};
+            (void)!write(2, out, 3);
+        }
+        (void)!write(2, "\n", 1);
+    }
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+    std::signal(SIGABRT, print_current);
+    std::signal(SIGSEGV, print_current);
     std::uint64_t runs = 1000, seed = 1;
     double seconds = 60.0;
     std::string fixtures = BREPSCOPE_FIXTURE_DIR;
@@ -48,6 +74,7 @@ int main(int argc, char** argv) {
     double slowest = 0.0;
     std::vector<std::uint8_t> slowest_bytes;
     const auto timed = [&](const std::vector<std::uint8_t>& bytes) {
+        g_current = &bytes;
         const auto t1 = std::chrono::steady_clock::now();
         brepscope::fuzz::run_pipeline(brepscope::fuzz::mutate(bases, bytes), counts);
         const double dt =

@@ -620,3 +620,16 @@ TEST_CASE("a face dropped at import counts as shape skipped, with what only it r
         total += count;
     CHECK(total == r.skipped_entities);
 }
+
+TEST_CASE("a radius too large to be resolved at the file's tolerance is an error, as a point is") {
+    const std::string text = test_support::replaced(test_support::fixture_text("cylinder.step"),
+                                                    "#29=CYLINDRICAL_SURFACE('',#28,10.);",
+                                                    "#29=CYLINDRICAL_SURFACE('',#28,1.E308);");
+    const ImportResult r = import_part21(text, "huge_radius.stp");
+    INFO(diagnostics_text(r));
+    bool named = false;
+    for (const ImportDiagnostic& d : r.diagnostics)
+        named = named || (d.step_id == 29 && d.kind == ImportDiagnosticKind::invalid_geometry &&
+                          d.message.find("radius 1e+308 lies beyond") != std::string::npos);
+    CHECK(named);
+}

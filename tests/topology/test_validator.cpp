@@ -310,6 +310,22 @@ TEST_CASE("validator: NURBS data and degenerate NURBS", "[topology][validator]")
         CHECK(check_bspline_surface_data(2, 2, k, k, 3, 3, std::vector<double>(8, 1.0)).size() ==
               1);
     }
+    SECTION("knots no double resolves: huge beside the shortest span, or beyond 1e50") {
+        const auto one = [](const std::vector<double>& kn, std::size_t poles) {
+            const auto d = check_bspline_curve_data(2, kn, poles, {});
+            REQUIRE(d.size() == 1);
+            CHECK(d[0].kind == DiagnosticKind::invalid_nurbs);
+            CHECK(d[0].message.find("cannot be resolved") != std::string::npos);
+        };
+        one({0, 0, 0, 0.5, 1e308, 1e308, 1e308}, 4);        // a span of 0.5 beside 1e308
+        one({0, 0, 0, 1e-300, 2e-300, 2e-300, 2e-300}, 4);  // spans below 1e-50
+        one({0, 0, 0, 1e60, 2e60, 2e60, 2e60}, 4);          // derivatives squared underflow
+        // Ordinary ones: unit, arc-length in millimetres, a 1e-6 span beside 1e3.
+        const std::vector<double> unit = {0, 0, 0, 0.5, 1, 1, 1};
+        const std::vector<double> mm = {0, 0, 0, 1e-6, 1e3, 1e3, 1e3};
+        CHECK(check_bspline_curve_data(2, unit, 4, {}).empty());
+        CHECK(check_bspline_curve_data(2, mm, 4, {}).empty());
+    }
     SECTION("a B-spline edge with a zero derivative") {
         Model m;
         const std::vector<Point3> poles = {{0, 0, 0}, {0, 0, 0}, {1, 1, 0}, {2, 0, 0}};

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -864,6 +865,13 @@ class Checker {
     std::vector<std::pair<EdgeId, FaceId>> off_surface_;
 };
 
+// Knot values whose magnitude over the shortest span exceeds 1 / (16 eps): neighbouring
+// doubles there lie more than a 16th of that span apart. Beyond 1e50 (or spans below
+// 1e-50) derivatives of a part of ordinary size square to under- or overflow.
+constexpr double kMaxKnotToSpan = 1.0 / (16.0 * std::numeric_limits<double>::epsilon());
+constexpr double kMaxKnotMagnitude = 1e50;
+constexpr double kMinKnotSpan = 1e-50;
+
 void knot_checks(std::vector<Diagnostic>& out, int degree, std::span<const double> knots,
                  std::size_t poles, EntityRef entity, const char* dir) {
     auto emit = [&](std::string msg) {
@@ -889,6 +897,25 @@ void knot_checks(std::vector<Diagnostic>& out, int degree, std::span<const doubl
     }
     if (poles < static_cast<std::size_t>(degree) + 1) {
         emit("too few poles (" + std::to_string(poles) + ") for degree " + std::to_string(degree));
+    }
+    // Parameters must be told apart within the shortest span, and derivatives (lengths over
+    // the parameter's scale) squared and multiplied without leaving the range of doubles.
+    double shortest = std::numeric_limits<double>::infinity(), largest = 0.0;
+    for (std::size_t i = 0; i < knots.size(); ++i) {
+        largest = std::max(largest, std::abs(knots[i]));
+        if (i > 0 && knots[i] > knots[i - 1]) {
+            shortest = std::min(shortest, knots[i] - knots[i - 1]);
+        }
+    }
+    if (!std::isfinite(largest) || largest > kMaxKnotMagnitude ||
+        (std::isfinite(shortest) &&
+         (shortest < kMinKnotSpan || largest > kMaxKnotToSpan * shortest))) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf,
+                      "knots up to %.3g with a shortest span of %.3g: parameters of that scale "
+                      "cannot be resolved in doubles",
+                      largest, shortest);
+        emit(buf);
     }
 }
 

@@ -565,7 +565,28 @@ class Importer {
     SurfaceId surface(const Entity& e);
     Surface make_surface(const Entity& e);
     Surface make_bspline_surface(const Entity& e);
-    double length(const Value& v, std::string_view what) { return number(v, what) * scale_; }
+    // Beyond this distance from the origin neighbouring doubles lie more than a
+    // kCoordinateResolution-th of the linear tolerance apart: the point cannot be compared
+    // with others at the file's own tolerance (and squares of such lengths overflow long
+    // before 1e308). A file's tolerance below a nanometre, finer than any modeller
+    // resolves, counts as a nanometre here: it does not make a part of ordinary size
+    // unreadable. Radii, distances and magnitudes are held to the same limit.
+    double resolved_limit() const {
+        const double resolved =
+            std::max(r_.tolerance.linear(), kFinestResolvedLengthM / r_.length_unit_m);
+        return resolved / (kCoordinateResolution * std::numeric_limits<double>::epsilon());
+    }
+    std::string beyond_limit(std::string_view what, double value) const {
+        return std::string(what) + " " + shortest(value) + " lies beyond " +
+               shortest(resolved_limit()) + ", where doubles no longer resolve the linear " +
+               "tolerance " + shortest(r_.tolerance.linear());
+    }
+    double length(const Value& v, std::string_view what) {
+        const double x = number(v, what) * scale_;
+        if (!(std::abs(x) <= resolved_limit()))
+            throw MapError{ImportDiagnosticKind::invalid_geometry, beyond_limit(what, x)};
+        return x;
+    }
     double angle(const Value& v, std::string_view what) { return number(v, what) * angle_; }
 
     // ---- topology ------------------------------------------------------------------
@@ -800,21 +821,9 @@ Point3 Importer::point(const Entity& e) {
                            "a point needs 1 to 3 coordinates"};
         for (std::size_t i = 0; i < c.size(); ++i)
             p[static_cast<Eigen::Index>(i)] = number(c[i], "coordinate") * scale_;
-        // Beyond this distance from the origin neighbouring doubles lie more than a
-        // kCoordinateResolution-th of the linear tolerance apart: the point cannot be
-        // compared with others at the file's own tolerance (and squares of such lengths
-        // overflow long before 1e308).
-        // (A file's tolerance below a nanometre, finer than any modeller resolves, counts
-        // as a nanometre here: it does not make a part of ordinary size unreadable.)
-        const double resolved =
-            std::max(r_.tolerance.linear(), kFinestResolvedLengthM / r_.length_unit_m);
-        const double limit =
-            resolved / (kCoordinateResolution * std::numeric_limits<double>::epsilon());
-        if (!(p.cwiseAbs().maxCoeff() <= limit))
+        if (!(p.cwiseAbs().maxCoeff() <= resolved_limit()))
             throw MapError{ImportDiagnosticKind::invalid_geometry,
-                           "coordinate " + shortest(p.cwiseAbs().maxCoeff()) + " lies beyond " +
-                               shortest(limit) + ", where doubles no longer resolve the " +
-                               "linear tolerance " + shortest(r_.tolerance.linear())};
+                           beyond_limit("coordinate", p.cwiseAbs().maxCoeff())};
     });
     if (!ok) {
         s = kFailed;
