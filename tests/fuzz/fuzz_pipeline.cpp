@@ -1,5 +1,6 @@
 #include "fuzz_pipeline.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "brepscope/analysis/complexity_report.hpp"
+#include "brepscope/analysis/measures/face_domain.hpp"
 #include "brepscope/analysis/part_analysis.hpp"
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/step/import.hpp"
@@ -17,6 +19,11 @@
 namespace brepscope::fuzz {
 
 namespace {
+
+double size_of(const step::ImportResult& r) {
+    const double s = analysis::measures::model_size(r.model);
+    return std::isfinite(s) ? s : 1.0;
+}
 
 [[noreturn]] void finding(const char* what, double value) {
     std::fprintf(stderr, "pipeline finding: %s (%g)\n", what, value);
@@ -68,7 +75,9 @@ void run_pipeline(std::string_view text, PipelineCounts& counts) {
             const analysis::measures::MassTable t = part.measures().solid_table(s.solid);
             if (t.total.failed_faces.empty()) {
                 // A measure given as complete must be a number.
-                if (!std::isfinite(t.total.area) || t.total.area < 0.0)
+                // (A round-off below zero is allowed: an empty sheet sums to -1e-15.)
+                const double round_off = 1e-12 * std::max(1.0, size_of(r) * size_of(r));
+                if (!std::isfinite(t.total.area) || t.total.area < -round_off)
                     finding("complete area not a finite non-negative number", t.total.area);
                 if (!std::isfinite(t.total.volume))
                     finding("complete volume not finite", t.total.volume);

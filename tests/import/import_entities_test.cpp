@@ -633,3 +633,23 @@ TEST_CASE("a radius too large to be resolved at the file's tolerance is an error
                           d.message.find("radius 1e+308 lies beyond") != std::string::npos);
     CHECK(named);
 }
+
+TEST_CASE("a vertex far off its edge's curve drops the edge, named, rather than a range from it") {
+    // The tetrahedron fixture with one vertex's point moved 95 mm: the three edges at it
+    // would run to wherever the vertex projects onto their lines (a negative area followed).
+    const std::string text = test_support::replaced(
+        test_support::fixture_text("tetrahedron.step"),
+        "#50=CARTESIAN_POINT('',(3.5355339059327373,3.5355339059327373,3.5355339059327373));",
+        "#50=CARTESIAN_POINT('',(3.5355339059327373,99,3.5355339059327373));");
+    const ImportResult r = import_part21(text, "moved_vertex.stp");
+    INFO(diagnostics_text(r));
+    std::size_t dropped = 0;
+    for (const ImportDiagnostic& d : r.diagnostics)
+        dropped +=
+            d.kind == ImportDiagnosticKind::invalid_geometry &&
+                    d.message.find("its vertex #51 VERTEX_POINT lies") != std::string::npos &&
+                    d.message.find("edge dropped") != std::string::npos
+                ? 1
+                : 0;
+    CHECK(dropped == 3);
+}

@@ -158,10 +158,11 @@ TEST_CASE("a closed edge turned round in its loop: the crossing is the file's, f
     CHECK(used <= 7 + 2);  // one per face, two more for the crossed one
 }
 
-TEST_CASE("a crossing that shrinks too slowly to vanish in the levels left is given up early") {
-    // flange_3 with a placement's origin moved: a face's (u, v) image crosses itself at a
-    // tangency, and what the crossing could misplace only halves per finer sampling (each
-    // four times the cost of the last); eight levels took 21 s.
+TEST_CASE("a cone apex moved off its edges: a bounded cost, and no area called complete") {
+    // flange_3 with a placement's origin moved: a vertex now lies 11 mm off its edge's curve
+    // (the import drops that edge), and before that check a face's (u, v) image crossed
+    // itself at a tangency, what the crossing could misplace halving per finer sampling
+    // (each four times the cost of the last): eight levels, 21 s.
     const std::string text = test_support::replaced(test_support::fixture_text("flange_3.step"),
                                                     "#29=CARTESIAN_POINT('',(0.,0.,10.));",
                                                     "#29=CARTESIAN_POINT('',(0.,0.,-1.));");
@@ -171,11 +172,6 @@ TEST_CASE("a crossing that shrinks too slowly to vanish in the levels left is gi
     const MassProperties mp = solid_mass_properties(r.model, r.solids[0].solid, r.tolerance);
     const std::uint64_t used = triangulations_performed() - before;
     CHECK_FALSE(mp.ok());
-    bool early = false;
-    for (const auto& [face, why] : mp.failed_faces)
-        early =
-            early || why.find("still crosses itself after 2 finer samplings") != std::string::npos;
-    CHECK(early);
     CHECK(used <= 7 + 2 * mp.failed_faces.size());
 }
 

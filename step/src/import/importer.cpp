@@ -51,6 +51,8 @@ constexpr double kFinestResolvedLengthM = 1e-9;
 // Longest chain of nested representations (assembly depth) or unit conversions followed;
 // real assemblies are under 20 deep, so this only stops cycles and hostile files.
 constexpr int kMaxNestingDepth = 64;
+// A vertex farther than this multiple of the linear tolerance from its edge's curve.
+constexpr double kMaxVertexOffCurveFactor = 1000.0;
 // Placed B-Reps (solids and shell models, every use of a shared sub-assembly counted)
 // expanded at most. Large real assemblies place 10^4-10^5 parts; each placement costs
 // memory and time in every command, so a file asking for more is generated or hostile.
@@ -1423,6 +1425,17 @@ EdgeId Importer::edge(const Entity& e) {
         // The edge runs v1 → v2: along the curve (lo → hi) when same_sense.
         double t1 = parameter_on(cv, p1);
         double t2 = parameter_on(cv, p2);
+        // A vertex far off its edge's curve leaves the edge's extent unknown: its range,
+        // found from the vertex, would run anywhere. Exporters' vertices sit within tens of
+        // tolerances of their curves; a thousand is no such slack.
+        for (const auto& [vp, t, ve] : {std::tuple{p1, t1, ve1}, std::tuple{p2, t2, ve2}}) {
+            const double off = (brepscope::point(cv, t) - vp).norm();
+            if (!(off <= kMaxVertexOffCurveFactor * r_.tolerance.linear()))
+                throw MapError{ImportDiagnosticKind::invalid_geometry,
+                               "its vertex " + ref_name(ve) + " lies " + shortest(off) +
+                                   " off its curve " + ref_name(ge) +
+                                   ", more than 1000 times the linear tolerance; edge dropped"};
+        }
         if (kind_of(ge) == K::trimmed_curve) {
             bool sense = true;
             if (auto tr = trimmed_range(ge, cv, sense)) {
