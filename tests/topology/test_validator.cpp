@@ -325,6 +325,12 @@ TEST_CASE("validator: NURBS data and degenerate NURBS", "[topology][validator]")
         const std::vector<double> mm = {0, 0, 0, 1e-6, 1e3, 1e3, 1e3};
         CHECK(check_bspline_curve_data(2, unit, 4, {}).empty());
         CHECK(check_bspline_curve_data(2, mm, 4, {}).empty());
+        // Weights: 1e308 overflows the weighted poles; 1e-300 beside 1 vanishes.
+        const std::vector<double> huge = {1, 1e308, 1, 1}, tiny = {1, 1e-300, 1, 1};
+        const std::vector<double> conic = {1, 0.7071067811865476, 1, 1};
+        CHECK(check_bspline_curve_data(2, unit, 4, huge).size() == 1);
+        CHECK(check_bspline_curve_data(2, unit, 4, tiny).size() == 1);
+        CHECK(check_bspline_curve_data(2, unit, 4, conic).empty());
     }
     SECTION("a B-spline edge with a zero derivative") {
         Model m;

@@ -938,8 +938,18 @@ void weight_checks(std::vector<Diagnostic>& out, std::span<const double> weights
     for (std::size_t i = 0; i < weights.size(); ++i) {
         if (!(weights[i] > 0.0)) {
             emit("non-positive weight at index " + std::to_string(i));
-            break;
+            return;
         }
+    }
+    // Weighted poles must not overflow, nor the lightest weight vanish beside the heaviest:
+    // the same bounds as for knots.
+    const auto [lo, hi] = std::minmax_element(weights.begin(), weights.end());
+    if (!(*hi <= kMaxKnotMagnitude) || !(*hi <= kMaxKnotToSpan * *lo)) {
+        char buf[128];
+        std::snprintf(buf, sizeof buf,
+                      "weights from %.3g to %.3g: weighted poles cannot be resolved in doubles",
+                      *lo, *hi);
+        emit(buf);
     }
 }
 
