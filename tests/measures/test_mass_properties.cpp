@@ -137,6 +137,19 @@ TEST_CASE("a shallow circular segment: its arc is no chord of the face's other e
     CHECK(mp.area == Approx(2 * segment + h * (2 * a + R * theta)).epsilon(1e-9));
 }
 
+namespace {
+
+// The one solid of a STEP text measured, and the face triangulations that took.
+std::pair<MassProperties, std::uint64_t> measured_counting(const std::string& text) {
+    const step::ImportResult r = step::import_part21(text, "mutant.step");
+    REQUIRE(r.solids.size() == 1);
+    const std::uint64_t before = triangulations_performed();
+    MassProperties mp = solid_mass_properties(r.model, r.solids[0].solid, r.tolerance);
+    return {std::move(mp), triangulations_performed() - before};
+}
+
+}  // namespace
+
 TEST_CASE("a closed edge turned round in its loop: the crossing is the file's, found at once") {
     // flange_3 with one circle's use flipped (a closed edge, so the loop still closes): its
     // face's (u, v) image crosses itself and leaves part of itself uncovered, the same at
@@ -145,11 +158,7 @@ TEST_CASE("a closed edge turned round in its loop: the crossing is the file's, f
     const std::string text = test_support::replaced(test_support::fixture_text("flange_3.step"),
                                                     "#370=ORIENTED_EDGE('',*,*,#341,.T.);",
                                                     "#370=ORIENTED_EDGE('',*,*,#341,.F.);");
-    const step::ImportResult r = step::import_part21(text, "turned.step");
-    REQUIRE(r.solids.size() == 1);
-    const std::uint64_t before = triangulations_performed();
-    const MassProperties mp = solid_mass_properties(r.model, r.solids[0].solid, r.tolerance);
-    const std::uint64_t used = triangulations_performed() - before;
+    const auto [mp, used] = measured_counting(text);
     CHECK_FALSE(mp.ok());
     REQUIRE(mp.failed_faces.size() == 1);
     INFO(mp.failed_faces[0].second);
@@ -166,11 +175,7 @@ TEST_CASE("a cone apex moved off its edges: a bounded cost, and no area called c
     const std::string text = test_support::replaced(test_support::fixture_text("flange_3.step"),
                                                     "#29=CARTESIAN_POINT('',(0.,0.,10.));",
                                                     "#29=CARTESIAN_POINT('',(0.,0.,-1.));");
-    const step::ImportResult r = step::import_part21(text, "moved.step");
-    REQUIRE(r.solids.size() == 1);
-    const std::uint64_t before = triangulations_performed();
-    const MassProperties mp = solid_mass_properties(r.model, r.solids[0].solid, r.tolerance);
-    const std::uint64_t used = triangulations_performed() - before;
+    const auto [mp, used] = measured_counting(text);
     CHECK_FALSE(mp.ok());
     CHECK(used <= 7 + 2 * mp.failed_faces.size());
 }
