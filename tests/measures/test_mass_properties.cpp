@@ -180,6 +180,20 @@ TEST_CASE("a cone apex moved off its edges: a bounded cost, and no area called c
     CHECK(used <= 7 + 2 * mp.failed_faces.size());
 }
 
+TEST_CASE("a sphere whose frame is turned under its seam is not measured, rather than as 0") {
+    // The seam (a great semicircle used both ways) still lies on the sphere, but no longer
+    // along its period: both uses image onto one path, enclosing nothing.
+    const std::string text =
+        test_support::replaced(test_support::fixture_text("sphere.step"),
+                               "#12=DIRECTION('',(0.,0.,1.));", "#12=DIRECTION('',(0.,-7.,1.));");
+    const auto [mp, used] = measured_counting(text);
+    CHECK_FALSE(mp.ok());
+    REQUIRE(mp.failed_faces.size() == 1);
+    CHECK(mp.failed_faces[0].second.find("its seam does not run along the surface's period") !=
+          std::string::npos);
+    CHECK(used <= 1);
+}
+
 TEST_CASE("a loop with an edge used against its direction is mended on import") {
     // The cube fixture with one ORIENTED_EDGE's flag flipped: the loop no longer runs end
     // to start; the importer reverses that use back, says so, and the cube measures whole.

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/loop_geometry.hpp"
@@ -245,6 +246,8 @@ struct Piece {
 // Projection of one 3D sample, with the free coordinate at a singular point left NaN (filled
 // from a neighbour by the caller).
 constexpr double kNearFootTightening = 1e-3;
+// A loop of seams enclosing less than this share of its (u, v) box encloses nothing.
+constexpr double kCollapsedSeamLoop = 1e-9;
 // Knot spans from which a boundary sample is projected from its neighbour's foot.
 constexpr double kNearFootSpans = 256;
 
@@ -1047,6 +1050,23 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
     for (const DomainLoop& dl : out.loops) {
         if (!topology::seam_only_loop(m, dl.loop)) {
             total += dl.signed_area;
+            continue;
+        }
+        // A seam's two uses run a period apart, so its loop encloses a whole band; one
+        // whose uses image onto one path (a seam not along the surface's period, its frame
+        // turned under it) encloses nothing, and the face would measure 0.
+        Point2 lo(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+        Point2 hi = -lo;
+        for (const BoundaryPoint& p : dl.points) {
+            lo = lo.cwiseMin(p.uv);
+            hi = hi.cwiseMax(p.uv);
+        }
+        const double box = (hi - lo).prod();
+        if (!(std::abs(dl.signed_area) > kCollapsedSeamLoop * box)) {
+            out.problem =
+                "its seam does not run along the surface's period: the loop of seams "
+                "encloses no area in (u, v)";
+            return out;
         }
     }
     out.normal_along_uv = total > 0.0 || (!(total < 0.0) && m.face(f).same_sense);
