@@ -653,3 +653,20 @@ TEST_CASE("a vertex far off its edge's curve drops the edge, named, rather than 
                 : 0;
     CHECK(dropped == 3);
 }
+
+TEST_CASE("an entity referenced where another kind stands is refused, even once mapped") {
+    // The fourth face's plane is placed at a VERTEX_POINT (mapped by the faces before it)
+    // instead of its CARTESIAN_POINT: the vertex's kernel id must not be read as a point's.
+    const std::string text = test_support::replaced(test_support::fixture_text("cube.step"),
+                                                    "#72=AXIS2_PLACEMENT_3D('',#69,#70,#71);",
+                                                    "#72=AXIS2_PLACEMENT_3D('',#85,#70,#71);");
+    const ImportResult r = import_part21(text, "kind.stp");
+    INFO(diagnostics_text(r));
+    bool named = false;
+    for (const ImportDiagnostic& d : r.diagnostics)
+        named = named || (d.kind == ImportDiagnosticKind::wrong_entity_type &&
+                          d.message.find("#85 VERTEX_POINT stands where a CARTESIAN_POINT is "
+                                         "expected") != std::string::npos);
+    CHECK(named);
+    CHECK(r.error_count() >= 1);
+}

@@ -356,6 +356,13 @@ class Importer {
         d.root_cause = root;
         r_.diagnostics.push_back(std::move(d));
     }
+    // Every mapped entity's kernel id shares state_, so an entity referenced where another
+    // kind stands (a hostile or broken file) is refused before its id is read as this kind's.
+    void require_kind(const Entity& e, bool ok, const char* what) {
+        if (!ok)
+            throw MapError{ImportDiagnosticKind::wrong_entity_type,
+                           ref_name(e) + " stands where " + what + " is expected"};
+    }
     // The error of an entity that cannot be mapped because `failed` was not: it names the
     // first failure down the chain, so that one bad point reads as one problem.
     MapError follow_on(const Entity& failed, std::string message) const {
@@ -809,6 +816,7 @@ void Importer::resolve_context(const Entity& ctx) {
 // ---------------------------------------------------------------------------------------
 
 Point3 Importer::point(const Entity& e) {
+    require_kind(e, kind_of(e) == K::cartesian_point, "a CARTESIAN_POINT");
     std::uint32_t& s = state_[e.index()];
     if (s < kInProgress)
         return points_[s];
@@ -890,6 +898,8 @@ Axis Importer::axis1(const Entity& e) {
 }
 
 CurveId Importer::curve(const Entity& e) {
+    const K ck = kind_of(e);
+    require_kind(e, ck == K::other || (ck >= K::line && ck <= K::composite_curve), "a curve");
     std::uint32_t& s = state_[e.index()];
     if (s < kInProgress)
         return CurveId(s);
@@ -1114,6 +1124,9 @@ Curve Importer::make_bspline_curve(const Entity& e) {
 }
 
 SurfaceId Importer::surface(const Entity& e) {
+    const K sk = kind_of(e);
+    require_kind(e, sk == K::other || (sk >= K::plane && sk <= K::rectangular_trimmed_surface),
+                 "a surface");
     std::uint32_t& s = state_[e.index()];
     if (s < kInProgress)
         return SurfaceId(s);
@@ -1306,6 +1319,7 @@ Surface Importer::make_bspline_surface(const Entity& e) {
 // ---------------------------------------------------------------------------------------
 
 VertexId Importer::vertex(const Entity& e) {
+    require_kind(e, kind_of(e) == K::vertex_point, "a VERTEX_POINT");
     std::uint32_t& s = state_[e.index()];
     if (s < kInProgress)
         return VertexId(s);
@@ -1396,6 +1410,7 @@ std::optional<Interval> Importer::trimmed_range(const Entity& tc, const Curve& b
 }
 
 EdgeId Importer::edge(const Entity& e) {
+    require_kind(e, kind_of(e) == K::edge_curve, "an EDGE_CURVE");
     std::uint32_t& s = state_[e.index()];
     if (s < kInProgress)
         return EdgeId(s);
