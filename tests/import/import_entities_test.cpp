@@ -589,12 +589,8 @@ TEST_CASE("a p-curve whose basis surface is a curve is named and ignored") {
     options.attach_pcurves = true;
     const ImportResult r = import_part21(text, "pcurve_on_curve.stp", options);
     INFO(diagnostics_text(r));
-    bool named = false;
-    for (const ImportDiagnostic& d : r.diagnostics)
-        named =
-            named || (d.step_id == 51 && d.kind == ImportDiagnosticKind::wrong_entity_type &&
-                      d.message.find("#66 SURFACE_CURVE is not a surface") != std::string::npos);
-    CHECK(named);
+    CHECK(diagnostics_saying(r, ImportDiagnosticKind::wrong_entity_type,
+                             "#66 SURFACE_CURVE is not a surface", 51) == 1);
     CHECK(r.error_count() == 0);  // the edge keeps its 3D curve; nothing else is lost
     CHECK(r.solids.size() == 1);
 }
@@ -627,11 +623,8 @@ TEST_CASE("a radius too large to be resolved at the file's tolerance is an error
                                                     "#29=CYLINDRICAL_SURFACE('',#28,1.E308);");
     const ImportResult r = import_part21(text, "huge_radius.stp");
     INFO(diagnostics_text(r));
-    bool named = false;
-    for (const ImportDiagnostic& d : r.diagnostics)
-        named = named || (d.step_id == 29 && d.kind == ImportDiagnosticKind::invalid_geometry &&
-                          d.message.find("radius 1e+308 lies beyond") != std::string::npos);
-    CHECK(named);
+    CHECK(diagnostics_saying(r, ImportDiagnosticKind::invalid_geometry, "radius 1e+308 lies beyond",
+                             29) == 1);
 }
 
 TEST_CASE("a vertex far off its edge's curve drops the edge, named, rather than a range from it") {
@@ -643,15 +636,9 @@ TEST_CASE("a vertex far off its edge's curve drops the edge, named, rather than 
         "#50=CARTESIAN_POINT('',(3.5355339059327373,99,3.5355339059327373));");
     const ImportResult r = import_part21(text, "moved_vertex.stp");
     INFO(diagnostics_text(r));
-    std::size_t dropped = 0;
-    for (const ImportDiagnostic& d : r.diagnostics)
-        dropped +=
-            d.kind == ImportDiagnosticKind::invalid_geometry &&
-                    d.message.find("its vertex #51 VERTEX_POINT lies") != std::string::npos &&
-                    d.message.find("edge dropped") != std::string::npos
-                ? 1
-                : 0;
-    CHECK(dropped == 3);
+    CHECK(diagnostics_saying(r, ImportDiagnosticKind::invalid_geometry,
+                             "its vertex #51 VERTEX_POINT lies") == 3);
+    CHECK(diagnostics_saying(r, ImportDiagnosticKind::invalid_geometry, "edge dropped") == 3);
 }
 
 TEST_CASE("an entity referenced where another kind stands is refused, even once mapped") {
@@ -662,11 +649,7 @@ TEST_CASE("an entity referenced where another kind stands is refused, even once 
                                                     "#72=AXIS2_PLACEMENT_3D('',#85,#70,#71);");
     const ImportResult r = import_part21(text, "kind.stp");
     INFO(diagnostics_text(r));
-    bool named = false;
-    for (const ImportDiagnostic& d : r.diagnostics)
-        named = named || (d.kind == ImportDiagnosticKind::wrong_entity_type &&
-                          d.message.find("#85 VERTEX_POINT stands where a CARTESIAN_POINT is "
-                                         "expected") != std::string::npos);
-    CHECK(named);
+    CHECK(diagnostics_saying(r, ImportDiagnosticKind::wrong_entity_type,
+                             "#85 VERTEX_POINT stands where a CARTESIAN_POINT is expected") >= 1);
     CHECK(r.error_count() >= 1);
 }

@@ -4,7 +4,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "brepscope/step/import.hpp"
 
@@ -74,6 +76,17 @@ inline std::string diagnostics_text(const ImportResult& r) {
     for (const auto& d : r.diagnostics)
         s += to_string(d) + "\n";
     return s;
+}
+
+// How many of the import's diagnostics are of `kind` and say `text` (at `id`, when given).
+inline std::size_t diagnostics_saying(const ImportResult& r, ImportDiagnosticKind kind,
+                                      std::string_view text,
+                                      std::optional<EntityId> id = std::nullopt) {
+    std::size_t n = 0;
+    for (const ImportDiagnostic& d : r.diagnostics)
+        if (d.kind == kind && d.message.find(text) != std::string::npos && (!id || d.step_id == id))
+            ++n;
+    return n;
 }
 
 }  // namespace brepscope::step::test_text
