@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <map>
 #include <ostream>
+#include <set>
 #include <string>
 
 #include "brepscope/analysis/complexity_report.hpp"
@@ -145,6 +146,9 @@ struct FileAnalysis {
     std::map<std::uint32_t, SolidComplexity> by_definition;
     std::map<std::uint32_t, std::string> errors;
     std::map<std::uint32_t, double> seconds;
+    // By definition, as every placement of it shares them.
+    std::map<std::uint32_t, std::string> enclosure;
+    std::set<std::uint32_t> faceless;
     std::vector<Entry> entries;
     double setup_seconds = 0.0;
     bool ok = true;
@@ -177,9 +181,11 @@ void analyse(const step::ImportResult& r, double element_size, const ComplexityC
         const std::uint32_t def = s.solid.value();
         if (!fa.by_definition.count(def) && !fa.errors.count(def)) {
             const auto t1 = std::chrono::steady_clock::now();
+            fa.enclosure[def] = enclosure_problem(r.model, s.solid);
             if (!has_faces(r.model, s.solid)) {
                 // Nothing to mesh: no complexity to give, rather than the empty sum's.
                 fa.errors[def] = "no complexity: the solid has no faces";
+                fa.faceless.insert(def);
             } else if (!ca) {
                 fa.errors[def] = setup_error;
             } else {
@@ -193,14 +199,14 @@ void analyse(const step::ImportResult& r, double element_size, const ComplexityC
         }
         Entry en;
         en.placed = &s;
-        en.enclosure = enclosure_problem(r.model, s.solid);
+        en.enclosure = fa.enclosure[def];
         if (const auto it = fa.by_definition.find(def); it != fa.by_definition.end()) {
             en.result = &it->second;
             if (!it->second.negative.unmeasured.empty())
                 fa.complete = false;
         } else {
             en.error = fa.errors[def];
-            if (!has_faces(r.model, s.solid))
+            if (fa.faceless.count(def))
                 fa.complete = false;  // an answer the data cannot give, not a failure
             else
                 fa.ok = false;

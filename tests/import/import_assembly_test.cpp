@@ -56,6 +56,14 @@ const ImportDiagnostic* find_structure(const ImportResult& r, std::string_view t
     return nullptr;
 }
 
+// The structure error saying `text`, which must be there.
+const ImportDiagnostic& structure_error(const ImportResult& r, std::string_view text) {
+    const ImportDiagnostic* d = find_structure(r, text);
+    REQUIRE(d != nullptr);
+    CHECK(d->severity == Severity::error);
+    return *d;
+}
+
 bool any_in_place(const ImportResult& r) {
     return find_structure(r, "imported in place") != nullptr;
 }
@@ -82,11 +90,9 @@ TEST_CASE("assembly: 2^30 placements are counted, not expanded, and each B-Rep p
                                         std::pair<int, std::string>{30, "1073741824"}}) {
         const ImportResult r = import_part21(file(nested(levels, 2)), "asm.stp");
         INFO(levels << " levels\n" << diagnostics_text(r));
-        const ImportDiagnostic* d = find_structure(r, "would place " + count + " B-Reps");
-        REQUIRE(d != nullptr);
-        CHECK(d->severity == Severity::error);
-        CHECK(d->step_id == 1000);  // the root representation
-        CHECK(d->message.find("limit of 100000") != std::string::npos);
+        const ImportDiagnostic& d = structure_error(r, "would place " + count + " B-Reps");
+        CHECK(d.step_id == 1000);  // the root representation
+        CHECK(d.message.find("limit of 100000") != std::string::npos);
         // The part at its first placement: every level's first use is at the origin.
         REQUIRE(r.solids.size() == 1);
         CHECK(r.solids[0].placement.translation().norm() == Approx(0.0).margin(1e-12));
@@ -101,11 +107,9 @@ TEST_CASE("assembly: a representation placed inside itself is named and ignored"
                              "#22=MAPPED_ITEM('',#23,#500);\n#23=REPRESENTATION_MAP(#500,#2);\n";
     const ImportResult r = import_part21(file(data), "self.stp");
     INFO(diagnostics_text(r));
-    const ImportDiagnostic* d = find_structure(r, "inside itself");
-    REQUIRE(d != nullptr);
-    CHECK(d->severity == Severity::error);
-    CHECK(d->step_id == 20);
-    CHECK(d->message.find("#3 SHAPE_REPRESENTATION") != std::string::npos);
+    const ImportDiagnostic& d = structure_error(r, "inside itself");
+    CHECK(d.step_id == 20);
+    CHECK(d.message.find("#3 SHAPE_REPRESENTATION") != std::string::npos);
     CHECK(r.solids.size() == 1);  // the part, once, through #22
     CHECK_FALSE(any_in_place(r));
 }
@@ -120,11 +124,9 @@ TEST_CASE("assembly: a cycle A > B > A is named with every member and its closin
                              "#40=MAPPED_ITEM('',#41,#503);\n#41=REPRESENTATION_MAP(#500,#3);\n";
     const ImportResult r = import_part21(file(data), "cycle.stp");
     INFO(diagnostics_text(r));
-    const ImportDiagnostic* d = find_structure(r, "placed inside each other");
-    REQUIRE(d != nullptr);
-    CHECK(d->severity == Severity::error);
-    CHECK(d->step_id == 40);
-    CHECK(d->message.find("#3 SHAPE_REPRESENTATION -> #4 SHAPE_REPRESENTATION -> #3") !=
+    const ImportDiagnostic& d = structure_error(r, "placed inside each other");
+    CHECK(d.step_id == 40);
+    CHECK(d.message.find("#3 SHAPE_REPRESENTATION -> #4 SHAPE_REPRESENTATION -> #3") !=
           std::string::npos);
     // With the closing use dropped, #3 is the root: the part placed once, at the origin.
     REQUIRE(r.solids.size() == 1);
@@ -135,9 +137,7 @@ TEST_CASE("assembly: a cycle A > B > A is named with every member and its closin
 TEST_CASE("assembly: a branch past the depth limit is skipped, never placed at the origin") {
     const ImportResult r = import_part21(file(nested(70, 1)), "deep.stp");
     INFO(diagnostics_text(r));
-    const ImportDiagnostic* d = find_structure(r, "levels deep; that branch is skipped");
-    REQUIRE(d != nullptr);
-    CHECK(d->severity == Severity::error);
+    (void)structure_error(r, "levels deep; that branch is skipped");
     CHECK(r.solids.empty());
     CHECK_FALSE(any_in_place(r));
     // The B-Rep is accounted for as skipped shape, not as an unsupported type.

@@ -251,27 +251,33 @@ constexpr double kCollapsedSeamLoop = 1e-9;
 // Knot spans from which a boundary sample is projected from its neighbour's foot.
 constexpr double kNearFootSpans = 256;
 
+// Along an edge each sample's foot is next to the last one's: on a B-spline surface of many
+// knot spans, Newton from there (accepted on the surface within the p-curve trust distance)
+// costs a few evaluations where the global search visits every span. Surfaces of few spans
+// keep the global search, which costs little there and whose feet are the surer (1e-9 apart
+// on NIST ctc_02).
+bool projects_from_neighbour(const Surface& s) {
+    const auto* b = std::get_if<BSplineSurface>(&s);
+    return b &&
+           static_cast<double>(b->u_count() - b->u_degree()) * (b->v_count() - b->v_degree()) >=
+               kNearFootSpans;
+}
+
+// `seed`, when not null (projects_from_neighbour), holds the last sample's foot.
 Point2 project_uv(const Surface& s, const Point3& p, const Singularities& sing,
                   const Tolerance& tol, int* free_coord, double* distance,
                   std::optional<Point2>* seed) {
-    // Along an edge each sample's foot is next to the last one's: on a B-spline surface,
-    // Newton from there (accepted on the surface within the p-curve trust distance) costs a
-    // few evaluations where the global search visits every knot span.
     // Newton there is run to a thousandth of the tolerance: from a start that close it stops
     // sooner than the global search's refinement does, and a foot a tolerance off moves a
-    // loose-tolerance file's areas by ~1e-8. Surfaces of few spans keep the global search,
-    // which costs little there and whose feet are the surer (1e-9 apart on NIST ctc_02).
-    const auto* b = std::get_if<BSplineSurface>(&s);
-    const bool many_spans =
-        b && static_cast<double>(b->u_count() - b->u_degree()) * (b->v_count() - b->v_degree()) >=
-                 kNearFootSpans;
+    // loose-tolerance file's areas by ~1e-8.
     const SurfaceProjection pr =
-        seed->has_value() && many_spans
+        seed && seed->has_value()
             ? project_near(s, p, (**seed).x(), (**seed).y(),
                            tol.with_linear(kNearFootTightening * tol.linear()),
                            kPCurveConsistencyFactor * tol.linear())
             : project(s, p, tol);
-    *seed = Point2(pr.u, pr.v);
+    if (seed)
+        *seed = Point2(pr.u, pr.v);
     *distance = pr.distance;
     if (pr.distance > kMaxBoundaryGapFactor * tol.linear()) {
         // Off the surface along its normal: a boundary beside its patch (an edge past a
@@ -683,6 +689,7 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
         return out;
     }
     const Surface& s = m.face_surface(f);
+    const bool from_neighbour = projects_from_neighbour(s);
     const Singularities sing = singularities(s, tol);
     const detail::Periods per = detail::periods(s, tol);
     std::vector<DomainLoop> open;
@@ -732,7 +739,7 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                 if (pc.source == UvSource::projected) {
                     double gap = 0.0;
                     bp.uv = project_uv(s, point(m.curve(e.curve), bp.t), sing, tol, &free_coord[k],
-                                       &gap, &seed);
+                                       &gap, from_neighbour ? &seed : nullptr);
                     if (gap > out.boundary_gap) {
                         out.boundary_gap = gap;
                         out.gap_half_edge = h;

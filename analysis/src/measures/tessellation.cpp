@@ -382,12 +382,12 @@ Mesh place_mesh(const Model& m, const Mesh& definitions,
     // remap[v] is v's index in `out` when stamp[v] names the current placement.
     std::vector<std::uint32_t> remap(definitions.positions.size(), 0);
     std::vector<std::size_t> stamp(definitions.positions.size(), 0);
-    std::set<FaceId> failed_in_use;
+    std::set<ShellId> placed;
     for (std::size_t k = 0; k < placements.size(); ++k) {
         const Transform& tr = placements[k].placement;
         const bool mirrored = tr.linear().determinant() < 0.0;
+        placed.insert(placements[k].shell);
         for (const FaceId f : shell_faces(m, placements[k].shell)) {
-            failed_in_use.insert(f);
             for (const std::uint32_t t : by_face[f.index()]) {
                 std::array<std::uint32_t, 3> tri{};
                 for (std::size_t c = 0; c < 3; ++c) {
@@ -407,7 +407,7 @@ Mesh place_mesh(const Model& m, const Mesh& definitions,
         }
     }
     for (const auto& failed : definitions.failed_faces)
-        if (failed_in_use.count(failed.first))
+        if (placed.count(m.face(failed.first).shell))
             out.failed_faces.push_back(failed);
     return out;
 }
