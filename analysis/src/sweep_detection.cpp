@@ -7,6 +7,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <deque>
+#include <map>
 
 #include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
@@ -66,24 +68,42 @@ constexpr int kAreaGaussPoints = 4;
 // Procedure 3, cached per edge: the dihedral angle's Cartesian type, or kUnmeasured.
 constexpr std::int8_t kUnknown = 99, kUnmeasured = 100;
 
+// An edge's type, and a second type it may equally have. A dihedral angle within the
+// angular tolerance of a midpoint between two Cartesian angles (135, 225, 315 degrees:
+// a 45-degree countersink's two edges) cannot be rounded by the geometry: round-off in
+// the exporter's surfaces decides it, and two exports of one part read it differently.
+// Such an edge takes either type, whichever the roles around it need (see `traverse`).
+struct EdgeReading {
+    std::int8_t type = kUnknown;
+    std::int8_t alternative = kUnknown;  ///< kUnknown: the type is the only reading
+    bool ambiguous() const { return alternative != kUnknown; }
+};
+
 class EdgeTypes {
   public:
     EdgeTypes(const Model& m, const Tolerance& tol, const measures::FaceSides& outward)
-        : m_(m), tol_(tol), outward_(outward), types_(m.edge_capacity(), kUnknown) {}
-    std::int8_t operator()(EdgeId e) {
-        std::int8_t& t = types_[e.index()];
-        if (t == kUnknown) {
+        : m_(m), tol_(tol), outward_(outward), readings_(m.edge_capacity()) {}
+    EdgeReading operator()(EdgeId e) {
+        EdgeReading& r = readings_[e.index()];
+        if (r.type == kUnknown) {
             const auto a = measures::dihedral_angle(m_, e, tol_, outward_);
-            t = a ? static_cast<std::int8_t>(cartesian_type(*a)) : kUnmeasured;
+            r.type = a ? static_cast<std::int8_t>(cartesian_type(*a)) : kUnmeasured;
+            if (a) {
+                const double slack = measures::angle_resolution_degrees(tol_);
+                const int below = cartesian_type(*a - slack), above = cartesian_type(*a + slack);
+                if (below != above) {
+                    r.alternative = static_cast<std::int8_t>(below == r.type ? above : below);
+                }
+            }
         }
-        return t;
+        return r;
     }
 
   private:
     const Model& m_;
     const Tolerance& tol_;
     const measures::FaceSides& outward_;
-    std::vector<std::int8_t> types_;
+    std::vector<EdgeReading> readings_;
 };
 
 enum class RoleKind : std::uint8_t { unset, source, target, linking };
@@ -133,103 +153,179 @@ int side_of(int label) {
 }
 
 // Procedure 4: depth-first traversal from `start` (a source) assigning source, target and
-// linking faces; fails on the first contradiction.
+// linking faces; fails on the first contradiction. An edge with two readings (EdgeReading)
+// takes the one the roles on both sides agree with. Entering an unassigned face across such
+// an edge is put off until nothing else is left to follow, so that the face is usually
+// reached first through edges that decide; if it is not, the reading that makes it a
+// linking face is taken (else the nearer one). Either way the edge keeps the reading it
+// was given from then on.
 Attempt traverse(const SweepContext& cx, std::size_t start) {
     Attempt at;
     at.roles.assign(cx.faces.size(), Role{});
     std::vector<std::size_t> stack;
+    struct Crossing {
+        std::size_t face;
+        HalfEdgeId half_edge;
+    };
+    std::deque<Crossing> deferred;
+    std::map<std::uint32_t, std::int8_t> chosen;  // readings fixed on ambiguous edges
     at.roles[start] = {RoleKind::source, 0, 0};
     stack.push_back(start);
     const auto fail = [&](std::string why) {
         at.ok = false;
         at.why = std::move(why);
-        return at;
+        return false;
     };
     const auto face_name = [&](std::size_t k) {
         return "face " + std::to_string(cx.faces[k].value());
     };
-    while (!stack.empty()) {
+    // The role face k's role asks of the face across h for an edge of type t.
+    const auto wanted = [&](std::size_t k, HalfEdgeId h, std::size_t kg, HalfEdgeId p,
+                            std::int8_t t) -> std::optional<Role> {
+        const Role r = at.roles[k];
+        const FaceSides& gs = cx.sides[kg];
+        const int lg = gs.scheme == FaceScheme::submappable || gs.scheme == FaceScheme::band
+                           ? gs.label(p)
+                           : kNoSide;
+        // A linking face entered through its side lg, that side facing the sources
+        // (up) or the targets.
+        const auto linking = [&](bool lg_is_up) -> std::optional<Role> {
+            if (lg == kNoSide) {
+                return std::nullopt;
+            }
+            const int axis = 1 - axis_entered_by(lg);
+            if (!cx.good_chain(kg, axis)) {
+                return std::nullopt;
+            }
+            return Role{RoleKind::linking, axis, lg_is_up ? lg : side_of(lg + 2)};
+        };
+        if (r.kind != RoleKind::linking) {
+            const bool src = r.kind == RoleKind::source;
+            if (t == 0) {
+                return r;
+            }
+            if (t == 1 || t == -1) {
+                return linking(src == (t == 1));
+            }
+            return std::nullopt;
+        }
+        const int lf = cx.sides[k].label(h);
+        if (chain_label(lf, r.axis)) {
+            // Along the chain: the neighbour's up side is at the same end of the shared
+            // edge (the two half-edges run opposite ways).
+            if (lg == kNoSide) {
+                return std::nullopt;
+            }
+            const int up = r.up == side_of(lf + 1) ? side_of(lg - 1) : side_of(lg + 1);
+            return Role{RoleKind::linking, axis_entered_by(lg), up};
+        }
+        if (lf == r.up || lf == side_of(r.up + 2)) {
+            const bool up_side = lf == r.up;
+            if (t == 0) {
+                return linking(!up_side);
+            }
+            if (t == 1) {
+                return Role{up_side ? RoleKind::source : RoleKind::target, 0, 0};
+            }
+            if (t == -1) {
+                return Role{up_side ? RoleKind::target : RoleKind::source, 0, 0};
+            }
+        }
+        return std::nullopt;
+    };
+    // Follows face k across h; `may_defer`: an unassigned face across an ambiguous edge is
+    // queued instead of decided.
+    const auto cross = [&](std::size_t k, HalfEdgeId h, bool may_defer) -> bool {
+        const EdgeId e = cx.m.half_edge(h).edge;
+        const auto p = partner(cx.m, h);
+        const auto kg = p ? cx.index_of(face_of(cx.m, *p)) : std::nullopt;
+        if (!kg) {
+            return fail("edge " + std::to_string(e.value()) + " is not manifold");
+        }
+        const EdgeReading reading = cx.types(e);
+        if (reading.type == kUnmeasured) {
+            return fail("no dihedral angle at edge " + std::to_string(e.value()));
+        }
+        std::array<std::int8_t, 2> readings = {reading.type, reading.alternative};
+        std::size_t n = reading.ambiguous() ? 2 : 1;
+        if (const auto it = chosen.find(e.value()); it != chosen.end()) {
+            readings[0] = it->second;
+            n = 1;
+        }
+        std::array<std::optional<Role>, 2> want;
+        for (std::size_t i = 0; i < n; ++i) {
+            want[i] = wanted(k, h, *kg, *p, readings[i]);
+        }
+        const auto fix = [&](std::size_t i) {
+            if (n > 1) {
+                chosen.emplace(e.value(), readings[i]);
+            }
+        };
+        Role& have = at.roles[*kg];
+        if (have.kind != RoleKind::unset) {
+            for (std::size_t i = 0; i < n; ++i) {
+                if (want[i] && *want[i] == have) {
+                    if (n > 1 && !(want[1 - i] && *want[1 - i] == have)) {
+                        fix(i);
+                    }
+                    return true;
+                }
+            }
+            if (!want[0]) {
+                return fail(face_name(*kg) + " cannot follow " + face_name(k) + " across edge " +
+                            std::to_string(e.value()) + " (edge type " +
+                            std::to_string(readings[0]) + ")");
+            }
+            return fail(face_name(*kg) + " would be both a " +
+                        (have.kind == RoleKind::linking ? "linking" : "cap") + " and a " +
+                        (want[0]->kind == RoleKind::linking ? "linking" : "cap") + " face (from " +
+                        face_name(k) + ")");
+        }
+        const std::size_t viable = (want[0] ? 1 : 0) + (n > 1 && want[1] ? 1 : 0);
+        if (viable == 0) {
+            return fail(face_name(*kg) + " cannot follow " + face_name(k) + " across edge " +
+                        std::to_string(e.value()) + " (edge type " + std::to_string(readings[0]) +
+                        ")");
+        }
+        if (viable == 2 && may_defer) {
+            deferred.push_back({k, h});
+            return true;
+        }
+        // Of two readings the one that makes the face a linking face: a sweep wants as few
+        // caps as it can have, and a chamfer between a cap and a wall links them.
+        std::size_t i = want[0] ? 0 : 1;
+        if (viable == 2 && want[1]->kind == RoleKind::linking &&
+            want[0]->kind != RoleKind::linking) {
+            i = 1;
+        }
+        fix(i);
+        have = *want[i];
+        stack.push_back(*kg);
+        return true;
+    };
+    while (!stack.empty() || !deferred.empty()) {
+        if (stack.empty()) {
+            const Crossing c = deferred.front();
+            deferred.pop_front();
+            if (!cross(c.face, c.half_edge, false)) {
+                return at;
+            }
+            continue;
+        }
         const std::size_t k = stack.back();
         stack.pop_back();
-        const Role r = at.roles[k];
         for (const LogicalLoop& l : cx.sides[k].loops) {
             for (const HalfEdgeId h : l.half_edges) {
-                const EdgeId e = cx.m.half_edge(h).edge;
-                const auto p = partner(cx.m, h);
-                const auto kg = p ? cx.index_of(face_of(cx.m, *p)) : std::nullopt;
-                if (!kg) {
-                    return fail("edge " + std::to_string(e.value()) + " is not manifold");
-                }
-                const std::int8_t t = cx.types(e);
-                if (t == kUnmeasured) {
-                    return fail("no dihedral angle at edge " + std::to_string(e.value()));
-                }
-                const FaceSides& gs = cx.sides[*kg];
-                const int lg = gs.scheme == FaceScheme::submappable || gs.scheme == FaceScheme::band
-                                   ? gs.label(*p)
-                                   : kNoSide;
-                // A linking face entered through its side lg, that side facing the sources
-                // (up) or the targets.
-                const auto linking = [&](bool lg_is_up) -> std::optional<Role> {
-                    if (lg == kNoSide) {
-                        return std::nullopt;
-                    }
-                    const int axis = 1 - axis_entered_by(lg);
-                    if (!cx.good_chain(*kg, axis)) {
-                        return std::nullopt;
-                    }
-                    return Role{RoleKind::linking, axis, lg_is_up ? lg : side_of(lg + 2)};
-                };
-                std::optional<Role> want;
-                if (r.kind != RoleKind::linking) {
-                    const bool src = r.kind == RoleKind::source;
-                    if (t == 0) {
-                        want = r;
-                    } else if (t == 1 || t == -1) {
-                        want = linking(src == (t == 1));
-                    }
-                } else {
-                    const int lf = cx.sides[k].label(h);
-                    if (chain_label(lf, r.axis)) {
-                        // Along the chain: the neighbour's up side is at the same end of the
-                        // shared edge (the two half-edges run opposite ways).
-                        if (lg != kNoSide) {
-                            const int up =
-                                r.up == side_of(lf + 1) ? side_of(lg - 1) : side_of(lg + 1);
-                            want = Role{RoleKind::linking, axis_entered_by(lg), up};
-                        }
-                    } else if (lf == r.up || lf == side_of(r.up + 2)) {
-                        const bool up_side = lf == r.up;
-                        if (t == 0) {
-                            want = linking(!up_side);
-                        } else if (t == 1) {
-                            want = Role{up_side ? RoleKind::source : RoleKind::target, 0, 0};
-                        } else if (t == -1) {
-                            want = Role{up_side ? RoleKind::target : RoleKind::source, 0, 0};
-                        }
-                    }
-                }
-                if (!want) {
-                    return fail(face_name(*kg) + " cannot follow " + face_name(k) +
-                                " across edge " + std::to_string(e.value()) + " (edge type " +
-                                std::to_string(t) + ")");
-                }
-                Role& have = at.roles[*kg];
-                if (have.kind == RoleKind::unset) {
-                    have = *want;
-                    stack.push_back(*kg);
-                } else if (!(have == *want)) {
-                    return fail(face_name(*kg) + " would be both a " +
-                                (have.kind == RoleKind::linking ? "linking" : "cap") + " and a " +
-                                (want->kind == RoleKind::linking ? "linking" : "cap") +
-                                " face (from " + face_name(k) + ")");
+                if (!cross(k, h, true)) {
+                    return at;
                 }
             }
         }
     }
     for (std::size_t k = 0; k < at.roles.size(); ++k) {
         if (at.roles[k].kind == RoleKind::unset) {
-            return fail(face_name(k) + " is not reached from the sources");
+            fail(face_name(k) + " is not reached from the sources");
+            return at;
         }
     }
     at.ok = true;

@@ -176,3 +176,25 @@ TEST_CASE("base metrics corpus: no loop of ctc_02 crosses itself in (u, v)",
         CHECK(crossings == 0);
     }
 }
+
+TEST_CASE("base metrics corpus: ftc_09's two exports sweep alike", "[analysis][base][corpus]") {
+    // Its four 45-degree countersinks put two edges each at 135 degrees, between the
+    // Cartesian types 1 and 0: rd's analytic cones read one edge on each side, ap242-e1's
+    // B-spline cones both on the far side. Sweep detection takes either reading there.
+    const auto dir = step_test::corpus_dir();
+    if (!dir) {
+        WARN("../shared/corpus/step is absent: ftc_09 sweep test skipped");
+        return;
+    }
+    std::vector<std::pair<std::size_t, std::size_t>> caps;
+    for (const std::string name : {"nist_ftc_09_asme1_rd.stp", "nist_ftc_09_asme1_ap242-e1.stp"}) {
+        const step::ImportResult imp = step::import_file(*dir / name);
+        REQUIRE(definitions(imp).size() == 1);
+        const ViewedModel vm(imp.model, TopologyView::maximal, imp.tolerance);
+        const BaseMetricsResult r = compute_base_metrics(vm, definitions(imp)[0], imp.tolerance);
+        INFO(name << ": " << r.sweep.reason);
+        CHECK(r.sweep.sweepable);
+        caps.emplace_back(r.sweep.source_faces.size(), r.sweep.target_faces.size());
+    }
+    CHECK(caps[0] == caps[1]);
+}
