@@ -98,7 +98,7 @@ std::optional<BlendFace> try_parallel_edge(
             best = c;
             continue;
         }
-        const bool tie = detail::near_degrees(c.line_angle, best->line_angle);
+        const bool tie = detail::near_degrees(c.line_angle, best->line_angle, tol);
         if ((!tie && c.line_angle < best->line_angle) ||
             (tie && c.pair.distance < best->pair.distance &&
              !tol.same_length(c.pair.distance, best->pair.distance)))
@@ -107,14 +107,15 @@ std::optional<BlendFace> try_parallel_edge(
     if (!best)
         return std::nullopt;
     const auto opposite_dihedral = dihedral(best->edge);
-    if (!opposite_dihedral || !detail::cartesian_degrees(*opposite_dihedral))
+    if (!opposite_dihedral || !detail::cartesian_degrees(*opposite_dihedral, tol))
         return std::nullopt;
     const auto na = detail::face_normal_at(m, f, best->pair.a, tol, sides);
     const auto nb = detail::face_normal_at(m, f, best->pair.b, tol, sides);
     if (!na || !nb)
         return std::nullopt;
     const double normal_angle = angle_between(*na, *nb) * kRadToDeg;
-    if (!detail::near_degrees(normal_angle, 90.0) && !detail::near_degrees(normal_angle, 180.0))
+    if (!detail::near_degrees(normal_angle, 90.0, tol) &&
+        !detail::near_degrees(normal_angle, 180.0, tol))
         return std::nullopt;
     BlendFace bf;
     bf.face = f;
@@ -140,7 +141,7 @@ std::optional<BlendFace> general_rules(const Model& m, FaceId f, detail::Dihedra
             if (!detail::model_edge(m, e))
                 continue;
             const auto d = dihedral(e);
-            if (!d || !detail::near_degrees(*d, 180.0))
+            if (!d || !detail::near_degrees(*d, 180.0, tol))
                 continue;
             if (auto bf =
                     try_parallel_edge(m, f, boundaries, b, i, dihedral, sides, polylines, tol))
@@ -172,7 +173,7 @@ std::vector<BlendFace> detect_blend_faces(const Model& m, std::span<const FaceId
                 if (!detail::model_edge(m, e))
                     continue;
                 const auto d = dihedral(e);
-                all_parallel = all_parallel && d && detail::near_degrees(*d, 180.0);
+                all_parallel = all_parallel && d && detail::near_degrees(*d, 180.0, tol);
             }
             if (all_parallel)
                 three_curve.push_back(f);

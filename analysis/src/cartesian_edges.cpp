@@ -35,7 +35,7 @@ std::size_t count_cartesian_edges(const Model& m, const std::vector<EdgeId>& edg
             continue;
         }
         for (const double c : kCartesian) {
-            if (std::abs(*a - c) <= kCartesianAngleDegrees) {
+            if (measures::within_degrees(*a, c, kCartesianAngleDegrees, tol)) {
                 ++n;
                 break;
             }

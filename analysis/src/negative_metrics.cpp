@@ -46,8 +46,9 @@ std::optional<double> screened_shell_volume(const Model& m, ShellId s, const Tol
     return measures::shell_volume(m, s, tol);
 }
 
-bool bad_angle(double degrees) {
-    return degrees < kSmallAngleDegrees || degrees > kLargeAngleDegrees;
+bool bad_angle(double degrees, const Tolerance& tol) {
+    return measures::below_degrees(degrees, kSmallAngleDegrees, tol) ||
+           measures::above_degrees(degrees, kLargeAngleDegrees, tol);
 }
 
 // Every entity of a solid, by kind: which validator findings are this solid's.
@@ -217,9 +218,9 @@ NegativeMetricsResult compute_negative_metrics(const Model& m, SolidId solid,
     for (const FaceId f : faces) {
         for (const LoopId l : face_loops(m, f)) {
             for (const measures::VertexAngle& a : measures::loop_vertex_angles(m, l, tol, sides)) {
-                if (!bad_angle(a.degrees))
+                if (!bad_angle(a.degrees, tol))
                     continue;
-                if (a.degrees < kSmallAngleDegrees)
+                if (measures::below_degrees(a.degrees, kSmallAngleDegrees, tol))
                     small_angles.push_back({f, a.vertex, a.incoming, a.outgoing, a.degrees});
                 NegativeItem it;
                 it.entities = {{EntityKind::face, f.value()},
@@ -238,7 +239,7 @@ NegativeMetricsResult compute_negative_metrics(const Model& m, SolidId solid,
         if (!detail::model_edge(m, e))
             continue;
         const auto d = measures::dihedral_angle(m, e, tol, sides);
-        if (!d || !bad_angle(*d))
+        if (!d || !bad_angle(*d, tol))
             continue;
         NegativeItem it;
         it.entities = {{EntityKind::edge, e.value()}};

@@ -52,13 +52,13 @@ inline std::optional<Vector3> face_normal_at(const topology::Model& m, topology:
     return n;
 }
 
-/// |a − b| within the rules' angle tolerance (degrees).
-inline bool near_degrees(double a, double b) {
-    return std::abs(a - b) <= kBlendAngleToleranceDegrees;
+/// |a − b| within the rules' angle tolerance (degrees), read at tol's angular resolution.
+inline bool near_degrees(double a, double b, const Tolerance& tol) {
+    return measures::within_degrees(a, b, kBlendAngleToleranceDegrees, tol);
 }
 /// 90, 180 or 270 within the tolerance.
-inline bool cartesian_degrees(double a) {
-    return near_degrees(a, 90.0) || near_degrees(a, 180.0) || near_degrees(a, 270.0);
+inline bool cartesian_degrees(double a, const Tolerance& tol) {
+    return near_degrees(a, 90.0, tol) || near_degrees(a, 180.0, tol) || near_degrees(a, 270.0, tol);
 }
 
 /// A model edge: not a seam, not degenerate, with a curve.

@@ -39,13 +39,13 @@ EdgeId edge_off_cap(const Model& m, HalfEdgeId p, bool forward_from_p, FaceId ca
 // plane the two faces share there, so they continue each other (180 degrees). Read as a
 // material angle of 180, step 4 could never follow step 1 at a three-edge vertex; only the
 // cusp (fixtures tangent_round_7a and tangent_cusp_7b) gives both.
-bool normals_perpendicular(double material_degrees) {
-    return detail::near_degrees(material_degrees, 90.0) ||
-           detail::near_degrees(material_degrees, 270.0);
+bool normals_perpendicular(double material_degrees, const Tolerance& tol) {
+    return detail::near_degrees(material_degrees, 90.0, tol) ||
+           detail::near_degrees(material_degrees, 270.0, tol);
 }
-bool normals_opposite(double material_degrees) {
-    return detail::near_degrees(material_degrees, 0.0) ||
-           detail::near_degrees(material_degrees, 360.0);
+bool normals_opposite(double material_degrees, const Tolerance& tol) {
+    return detail::near_degrees(material_degrees, 0.0, tol) ||
+           detail::near_degrees(material_degrees, 360.0, tol);
 }
 
 }  // namespace
@@ -71,7 +71,7 @@ std::vector<TangentialIntersection> tangential_intersections(
                 continue;
             const FaceId side = face_of(m, *p);
             const auto d = dihedral(e);
-            if (side == s.face || !d || !normals_perpendicular(*d))
+            if (side == s.face || !d || !normals_perpendicular(*d, tol))
                 continue;
             // The partner runs the other way: the vertex is at its start when h came in.
             const EdgeId t = edge_off_cap(m, *p, !incoming, s.face);
@@ -79,7 +79,7 @@ std::vector<TangentialIntersection> tangential_intersections(
                 continue;
             // Step 4: the faces of a tangential intersection have opposite normals.
             const auto dt = dihedral(t);
-            if (!dt || !normals_opposite(*dt))
+            if (!dt || !normals_opposite(*dt, tol))
                 continue;
             found[t.index()] = true;
             out.push_back({t, s.face, s.vertex, side, s.degrees, *dt});

@@ -5,7 +5,6 @@
 #include <numbers>
 #include <vector>
 
-#include "support/flipped_faces.hpp"
 #include "brepscope/analysis/blend_groups.hpp"
 #include "brepscope/analysis/complexity_report.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
@@ -17,6 +16,7 @@
 #include "brepscope/kernel/topology/maximal_view.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/kernel/topology/rounded_box.hpp"
+#include "support/flipped_faces.hpp"
 
 using namespace brepscope;
 using namespace brepscope::topology;
@@ -267,6 +267,35 @@ TEST_CASE("negative metrics: rounded corners are blend groups", "[negative][blen
         for (const auto& b : blends)
             CHECK(b.normal_angle == Approx(180.0).epsilon(1e-6));
         CHECK(negative_of(m, 2.0, true).blend_groups.size() == 2);
+    }
+    SECTION("a round spanning the rule's limit, 87 degrees, is a blend wherever it lies") {
+        // Its normals at the two tangent lines are 87 degrees apart: exactly 3 off 90, the
+        // rule's limit, so only round-off would decide it if angles were not read at the
+        // tolerance's resolution (exports of one part disagreed on such corner faces).
+        const double pi = std::numbers::pi, a = 87.0 * pi / 180.0, r = 2.0;
+        const Point2 c(10, r);
+        const Point2 arc_end = c + r * Point2(std::sin(a), -std::cos(a));
+        const Point2 top = arc_end + 5.0 * Point2(std::cos(a), std::sin(a));
+        const ProfileLoop p = {line_from({0, 0}), arc_from({10, 0}, c), line_from(arc_end),
+                               line_from(top), line_from({0, top.y()})};
+        const ProfileLoop loops[] = {p};
+        std::size_t placements = 0;
+        for (int k = 0; k < 24; ++k) {
+            const double t = 0.26 * k;
+            const Frame f(Point3(0.1 * k, -0.3 * k, 1.7 * k),
+                          Vector3(std::cos(t), std::sin(t) * 0.6, std::sin(t) * 0.8),
+                          Vector3(-std::sin(t), std::cos(t) * 0.6, std::cos(t) * 0.8));
+            Model m;
+            make_extrusion(m, f, loops, 3.0);
+            std::vector<FaceId> faces(m.faces().begin(), m.faces().end());
+            const auto blends = detect_blend_faces(m, faces, tol);
+            INFO("placement " << k);
+            REQUIRE(blends.size() == 1);
+            CHECK(std::holds_alternative<CylindricalSurface>(m.face_surface(blends[0].face)));
+            CHECK(blends[0].normal_angle == Approx(87.0).epsilon(1e-9));
+            ++placements;
+        }
+        CHECK(placements == 24);
     }
     SECTION("a plain cylinder and a box have no blends") {
         Model m;

@@ -1,8 +1,10 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <vector>
 
@@ -78,6 +80,26 @@ class FaceSides {
     mutable std::vector<std::int8_t> side_;  ///< by face index: 0 unknown, +1 along, -1 against
     KnownSide known_;
 };
+
+/// The angular tolerance in degrees. The analyses compare measured angles with fixed limits
+/// (a blend's 90 within 3 degrees, bad angles below 20, a sweep edge's type rounded at 135);
+/// a measured angle within this of a limit is read as lying on it, so that round-off in
+/// how a file writes its surfaces cannot move it across.
+inline double angle_resolution_degrees(const Tolerance& tol) {
+    return tol.angular() * 180.0 / std::numbers::pi;
+}
+/// |a - b| <= limit, the angles in degrees, read at the tolerance's resolution.
+inline bool within_degrees(double a, double b, double limit, const Tolerance& tol) {
+    return std::abs(a - b) <= limit + angle_resolution_degrees(tol);
+}
+/// a < limit (degrees), read at the tolerance's resolution.
+inline bool below_degrees(double a, double limit, const Tolerance& tol) {
+    return a < limit - angle_resolution_degrees(tol);
+}
+/// a > limit (degrees), read at the tolerance's resolution.
+inline bool above_degrees(double a, double limit, const Tolerance& tol) {
+    return a > limit + angle_resolution_degrees(tol);
+}
 
 /// Interior angle at the end vertex of `incoming` between it and the next half-edge of its
 /// loop, in degrees.
