@@ -425,3 +425,72 @@ TEST_CASE("maximal view: a band written as two halves on overlapping patches is 
         }
     }
 }
+
+TEST_CASE("maximal view: a B-spline face lying on its planar neighbour merges into it",
+          "[topology][maximal]") {
+    // A 2 x 1 sheet: [0, 1] x [0, 1] on the plane z = 0, [1, 2] x [0, 1] on a biquadratic
+    // patch whose boundary lies on that plane and whose middle pole is raised by `bump`
+    // (the patch's middle then lies bump / 4 off the plane).
+    const auto sheet = [](double bump) {
+        Model m;
+        const ShellId sh = m.add_shell(SolidId(), false);
+        std::vector<VertexId> v;
+        for (const auto& [x, y] : std::vector<std::pair<double, double>>{
+                 {0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {0, 1}}) {
+            v.push_back(m.add_vertex({x, y, 0}));
+        }
+        const EdgeId e01 = add_line_edge(m, v[0], v[1]), e12 = add_line_edge(m, v[1], v[2]),
+                     e23 = add_line_edge(m, v[2], v[3]), e34 = add_line_edge(m, v[3], v[4]),
+                     e45 = add_line_edge(m, v[4], v[5]), e50 = add_line_edge(m, v[5], v[0]),
+                     e14 = add_line_edge(m, v[1], v[4]);
+        std::vector<Point3> poles;
+        for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 3; ++j) {
+                poles.emplace_back(1.0 + 0.5 * i, 0.5 * j, i == 1 && j == 1 ? bump : 0.0);
+            }
+        }
+        const SurfaceId patch = m.add_surface(
+            BSplineSurface(2, 2, {0, 0, 0, 1, 1, 1}, {0, 0, 0, 1, 1, 1}, 3, 3, poles));
+        const LoopSpec left{{{e01, true, {}}, {e14, true, {}}, {e45, true, {}}, {e50, true, {}}},
+                            true};
+        const LoopSpec right{{{e12, true, {}}, {e23, true, {}}, {e34, true, {}}, {e14, false, {}}},
+                             true};
+        // The patch first, so that the merge keeps it and must move it onto the plane.
+        add_face_from_loops(m, sh, patch, true, std::span(&right, 1), kTol);
+        // The plane's normal is -z, so the plane face is used against it.
+        const SurfaceId plane =
+            m.add_surface(Plane(Frame(Point3::Zero(), -Vector3::UnitZ(), Vector3::UnitX())));
+        add_face_from_loops(m, sh, plane, false, std::span(&left, 1), kTol);
+        return m;
+    };
+    SECTION("on the plane: one planar face") {
+        const Model m = sheet(0.0);
+        REQUIRE_VALID(m, kTol);
+        const MaximalView mv = maximal_view(m, kTol);
+        REQUIRE_VALID(mv.model, kTol);
+        const TopologyCounts c = counts(mv.model);
+        CHECK(c.faces == 1);
+        CHECK(c.edges == 4);
+        const FaceId f = *mv.model.faces().begin();
+        CHECK(std::holds_alternative<Plane>(mv.model.face_surface(f)));
+        CHECK(mv.face_origins[f.index()] == std::vector<FaceId>{FaceId(0), FaceId(1)});
+        // It faces as both pieces did (+z: against the plane's normal) and measures as the
+        // whole sheet.
+        CHECK_FALSE(mv.model.face(f).same_sense);
+        CHECK(*face_area(mv.model, f, kTol) == Approx(2.0));
+    }
+    SECTION("its middle ten tolerances off the plane: two faces") {
+        const Model m = sheet(40.0 * kTol.linear());
+        REQUIRE_VALID(m, kTol);
+        const MaximalView mv = maximal_view(m, kTol);
+        CHECK(counts(mv.model).faces == 2);
+    }
+    SECTION("within the linear tolerance of the plane but tilted against it: two faces") {
+        // Its middle a tenth of the tolerance off, its normals up to 4e-8 rad off: what a
+        // fitted surface, not the plane itself, looks like.
+        const Model m = sheet(0.4 * kTol.linear());
+        REQUIRE_VALID(m, kTol);
+        const MaximalView mv = maximal_view(m, kTol);
+        CHECK(counts(mv.model).faces == 2);
+    }
+}

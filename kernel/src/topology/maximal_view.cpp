@@ -165,12 +165,93 @@ std::optional<BSplineSurface> joined_pieces(const Model& m, FaceId f, FaceId g, 
     return join_surfaces(pa ? *pa : *a, pb ? *pb : *b, tol, near);
 }
 
+bool analytic(const Surface& s) {
+    return std::holds_alternative<Plane>(s) || std::holds_alternative<CylindricalSurface>(s) ||
+           std::holds_alternative<ConicalSurface>(s) ||
+           std::holds_alternative<SphericalSurface>(s) ||
+           std::holds_alternative<ToroidalSurface>(s);
+}
+
+// Samples per side of the grid over a B-spline face's part of its patch.
+constexpr int kHostGrid = 6;
+
+// Of two faces, one a B-spline and the other on a plane, cylinder, cone, sphere or torus:
+// the analytic face's surface when the B-spline face lies on it, that is when at its
+// boundary samples and on a grid over the part of its patch that its boundary spans in
+// (u, v) the B-spline is within the linear tolerance of it and their normals are parallel
+// within the angular tolerance. Writers give a piece of an analytic face as a B-spline (a
+// face converted on export, a split's piece); the geometry, not the entity kind, says it
+// is one surface. The grid covers the span's whole rectangle, so a patch running off the
+// analytic surface beside the face refuses the merge rather than allowing a wrong one.
+std::optional<SurfaceId> analytic_host(const Model& m, FaceId f, FaceId g, const Tolerance& tol) {
+    const bool f_spline = std::holds_alternative<BSplineSurface>(m.face_surface(f));
+    const FaceId spline = f_spline ? f : g, host = f_spline ? g : f;
+    const Surface& s = m.face_surface(spline);
+    const Surface& h = m.face_surface(host);
+    if (!std::holds_alternative<BSplineSurface>(s) || !analytic(h)) {
+        return std::nullopt;
+    }
+    const auto on_host = [&](const Point3& p) { return tol.is_zero(project(h, p, tol).distance); };
+    // Boundary first, in closed form on the host: most pairs fail here, cheaply.
+    for (const EdgeId e : face_edges(m, spline)) {
+        const Edge& ed = m.edge(e);
+        if (!ed.curve.valid()) {
+            continue;
+        }
+        for (int k = 0; k <= kEdgeSamples; ++k) {
+            const Point3 p =
+                point(m.curve(ed.curve), ed.range.lo + ed.range.length() * k / kEdgeSamples);
+            if (!on_host(p)) {
+                return std::nullopt;
+            }
+        }
+    }
+    std::optional<SurfaceDomain> span;
+    for (const EdgeId e : face_edges(m, spline)) {
+        for (const Point2& q : edge_image(m, e, s, tol)) {
+            if (!span) {
+                span = SurfaceDomain{{q.x(), q.x()}, {q.y(), q.y()}};
+            }
+            span->u = {std::min(span->u.lo, q.x()), std::max(span->u.hi, q.x())};
+            span->v = {std::min(span->v.lo, q.y()), std::max(span->v.hi, q.y())};
+        }
+    }
+    if (!span) {
+        return std::nullopt;
+    }
+    // Positions alone would not do: near a face a few tolerances wide, any surface tangent
+    // to its neighbour is within the linear tolerance (fitted slivers and corner strips on
+    // loosely toleranced files are). The normals must agree within the angular tolerance
+    // too, as they do where the B-spline is the analytic surface written exactly (rational
+    // arcs ruled or revolved), which is what writers that convert faces produce.
+    for (int i = 0; i <= kHostGrid; ++i) {
+        for (int j = 0; j <= kHostGrid; ++j) {
+            const double u = span->u.lo + span->u.length() * i / kHostGrid;
+            const double v = span->v.lo + span->v.length() * j / kHostGrid;
+            const Point3 p = point(s, u, v);
+            const SurfaceProjection pr = project(h, p, tol);
+            if (!tol.is_zero(pr.distance)) {
+                return std::nullopt;
+            }
+            const auto ns = unit_normal(s, u, v, tol), nh = unit_normal(h, pr.u, pr.v, tol);
+            if (!ns || !nh) {
+                return std::nullopt;
+            }
+            if (!tol.parallel(*ns, *nh)) {
+                return std::nullopt;
+            }
+        }
+    }
+    return m.face(host).surface;
+}
+
 // Whether the two faces of edge e merge; `joined` receives the surface holding both when
 // they are B-spline pieces on different surfaces (see joined_pieces), so the merge need not
-// join them again.
+// join them again; `host` the analytic surface a B-spline face lies on (see analytic_host).
 bool mergeable_faces(const Model& m, EdgeId e, const Tolerance& tol,
-                     std::optional<BSplineSurface>& joined) {
+                     std::optional<BSplineSurface>& joined, std::optional<SurfaceId>& host) {
     joined.reset();
+    host.reset();
     const Edge& ed = m.edge(e);
     if (ed.degenerate || !ed.curve.valid()) {
         return false;
@@ -187,7 +268,10 @@ bool mergeable_faces(const Model& m, EdgeId e, const Tolerance& tol,
     if (sf != sg && !same_underlying_surface(m.surface(sf), m.surface(sg), tol)) {
         joined = joined_pieces(m, f, g, e, tol);
         if (!joined) {
-            return false;
+            host = analytic_host(m, f, g, tol);
+            if (!host) {
+                return false;
+            }
         }
     }
     const Point3 p = point(m.curve(ed.curve), 0.5 * (ed.range.lo + ed.range.hi));
@@ -308,22 +392,44 @@ MaximalView maximal_view(const Model& model, const Tolerance& tol) {
         for (std::size_t i = 0; i < ne; ++i) {
             const EdgeId e = EdgeId::from_index(i);
             std::optional<BSplineSurface> joined;
-            if (!w.contains(e) || !mergeable_faces(w, e, tol, joined)) {
+            std::optional<SurfaceId> host;
+            if (!w.contains(e) || !mergeable_faces(w, e, tol, joined, host)) {
                 continue;
             }
             const std::vector<FaceId> two = edge_faces(w, e);
             // B-spline pieces: the survivor first moves onto the surface holding both (its
             // own p-curves still hold there; the other face's are recomputed on it).
             const FaceId keep = std::min(two[0], two[1]);
-            const SurfaceId kept_surface = w.face(keep).surface;
+            const Face kept = w.face(keep);
+            std::vector<std::pair<HalfEdgeId, PCurveId>> kept_pcurves;
             if (joined) {
                 w.raw(keep).surface = w.add_surface(std::move(*joined));
+            } else if (host && kept.surface != *host) {
+                // A B-spline survivor moves onto the analytic surface it lies on, facing the
+                // same way; its p-curves were on the B-spline and go.
+                const Edge& ed = w.edge(e);
+                const Point3 p = point(w.curve(ed.curve), 0.5 * (ed.range.lo + ed.range.hi));
+                const auto before = face_normal_at(w, keep, p, tol);
+                w.raw(keep).surface = *host;
+                w.raw(keep).same_sense = true;
+                const auto after = face_normal_at(w, keep, p, tol);
+                w.raw(keep).same_sense = before && after && before->dot(*after) > 0.0;
+                for (const LoopId l : face_loops(w, keep)) {
+                    for (const HalfEdgeId h : loop_half_edges(w, l)) {
+                        kept_pcurves.emplace_back(h, w.half_edge(h).pcurve);
+                        w.raw(h).pcurve = PCurveId();
+                    }
+                }
             }
             FaceId f;
             try {
                 f = w.merge_faces(e, tol);
             } catch (const TopologyError&) {
-                w.raw(keep).surface = kept_surface;
+                w.raw(keep).surface = kept.surface;
+                w.raw(keep).same_sense = kept.same_sense;
+                for (const auto& [h, pc] : kept_pcurves) {
+                    w.raw(h).pcurve = pc;
+                }
                 continue;
             }
             const FaceId g = two[0] == f ? two[1] : two[0];

@@ -12,11 +12,12 @@ namespace brepscope::topology {
 ///
 /// - Maximal faces: adjacent faces (across a manifold edge) on the same underlying surface
 ///   (same_underlying_surface: same kind and geometry within tolerance, any frame; or two
-///   B-spline pieces of one surface, which join_surfaces puts back together exactly) with
-///   agreeing face normals are merged. An edge left with both half-edges in one loop is
-///   removed when it is a spur, or a bridge on a non-periodic surface; on a periodic surface
-///   it is the merged face's seam and stays (seams are not model edges: counts() and the
-///   metrics skip them).
+///   B-spline pieces of one surface, which join_surfaces puts back together exactly; or a
+///   B-spline face lying on an analytic neighbour's surface, positions within the linear
+///   tolerance and normals within the angular one) with agreeing face normals are merged. An edge
+///   left with both half-edges in one loop is removed when it is a spur, or a bridge on a
+///   non-periodic surface; on a periodic surface it is the merged face's seam and stays (seams are
+///   not model edges: counts() and the metrics skip them).
 /// - Maximal edges: two edges meeting at a vertex that no other edge but seams uses, and
 ///   bounding the same faces, are merged, repeatedly: an intersection curve often arrives as
 ///   several pieces, of one curve or of several (B-spline pieces, a line and an arc), and an
@@ -34,7 +35,8 @@ struct MaximalView {
     /// first is the one a merge keeps (merges keep the lower id): the maximal face has its
     /// sense and its surface, or B-spline pieces' surface joined onto it, on which its
     /// p-curves still hold (so its parametrisation there and its normal's side are the first
-    /// face's).
+    /// face's). A B-spline first face that lies on an analytic neighbour moves onto that
+    /// surface instead: its sense is then the one keeping its normal, its p-curves go.
     std::vector<std::vector<FaceId>> face_origins;
     /// By original edge index: the maximal edge it is part of; invalid when it vanished
     /// inside a merged face (see vanished_into).
