@@ -378,20 +378,33 @@ std::string file_record(const std::string& path, const std::string& label,
     const Handle(XSControl_TransferReader) transfer = reader.WS()->TransferReader();
     const Handle(StepData_StepModel) model = reader.StepModel();
     const StepIdOf step_id = [&](const TopoDS_Shape& s) -> long {
-        Handle(Standard_Transient) e = transfer->EntityFromShapeResult(s, 0);
-        if (e.IsNull())
-            e = transfer->EntityFromShapeResult(s, -1);
-        return e.IsNull() ? 0 : model->IdentLabel(e);
+        try {
+            Handle(Standard_Transient) e = transfer->EntityFromShapeResult(s, 0);
+            if (e.IsNull())
+                e = transfer->EntityFromShapeResult(s, -1);
+            return e.IsNull() ? 0 : model->IdentLabel(e);
+        } catch (const Standard_Failure&) {
+            return -1;  // the transfer's map does not know the shape
+        }
     };
     std::vector<std::string> per_solid;
     ChildOptions exact_only = opt;
     exact_only.mesh = 0.0;
     exact_only.faces = false;
     if (opt.mesh > 0.0 || opt.faces) {
-        BRepMesh_IncrementalMesh mesher(shape, opt.mesh > 0.0 ? opt.mesh : 1e-3, true, kMeshAngle,
-                                        false);
+        // BRepMesh throws on some files (NCollection_IndexedDataMap::FindKey on the KiCad
+        // AMASS_XT60 connectors); the exact face integrals do not need it, so they are
+        // written without the mesh's values and the record says why.
+        ChildOptions with = opt;
+        try {
+            BRepMesh_IncrementalMesh mesher(shape, opt.mesh > 0.0 ? opt.mesh : 1e-3, true,
+                                            kMeshAngle, false);
+        } catch (const Standard_Failure& e) {
+            with.mesh = 0.0;
+            o += ", \"mesh_problem\": " + json_string(e.GetMessageString());
+        }
         for (const TopoDS_Shape& s : solid_list)
-            per_solid.push_back(solid_record(s, opt, step_id));
+            per_solid.push_back(solid_record(s, with, step_id));
     } else {
         for (const TopoDS_Shape& s : solid_list)
             per_solid.push_back(solid_record(s, exact_only, step_id));
