@@ -448,6 +448,17 @@ def face_verdict(o_solid, s_faces, exact=lambda face_id: None, tolerance=0.0):
         elif (cf is not None and rel(f["area"], cf) < CLOSED_FORM_REL and
               rel(g["area"], cf) > CLOSED_FORM_MARGIN * max(rel(f["area"], cf), 1e-10)):
             occt_wrong.append(what)
+        elif (cf is not None and band > 0.0 and abs(f["area"] - cf) <= band <
+              abs(g["area"] - cf)):
+            # The band bounds what the file's own inconsistency can move the area by; the
+            # closed form and ours lie within it of each other, OCCT beyond it: nothing in
+            # the file supports OCCT's value.
+            occt_wrong.append(what + f" (ours within the band {band:.3g} of the closed form, "
+                              f"OCCT {abs(g['area'] - cf):.3g} off)")
+        elif (cf is not None and band > 0.0 and abs(g["area"] - cf) <= band <
+              abs(f["area"] - cf)):
+            ours_wrong.append(what + f" (OCCT within the band {band:.3g} of the closed form, "
+                              f"ours {abs(f['area'] - cf):.3g} off)")
         elif (cf is not None and g.get("area_mesh") is not None and
               rel(g["area_mesh"], cf) * MESH_MARGIN < min(rel(f["area"], cf), rel(g["area"], cf))):
             # The closed form and OCCT's mesh agree, and both exact answers are off.
@@ -524,6 +535,15 @@ def classify_measures(o, s, mesh_solid, face_solid=None, our_faces=None,
     what = (f"area OCCT {o.get('area')} ours {area} (rel {da:.2e}); volume OCCT "
             f"{o.get('volume')} ours {volume} (rel {dv:.2e})")
     bucket = size_bucket(max(da, dv))
+    uncertain = s.get("volume_uncertainty") or 0.0
+    if (not partial and da <= REL_TOL and volume is not None and o.get("volume") is not None and
+            abs(volume - o["volume"]) <= uncertain):
+        # The faces do not close: the volume depends on the point it is taken about by up to
+        # the uncertainty info reports, and the two answers lie within it.
+        return "file inconsistent", (f"{bucket}; the faces do not close (|sum of n dA| "
+                                     f"{s.get('closure'):.3g}): the volume is defined only to "
+                                     f"+-{uncertain:.3g}, the answers {abs(volume - o['volume']):.3g} "
+                                     "apart; " + what)
     if partial:
         n, names = unmeasured(s)
         extra = ""

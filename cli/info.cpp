@@ -94,6 +94,8 @@ std::string measures_json(const SolidMeasures& sm) {
     if (sm.complete()) {
         o += ", \"area\": " + json_number(sm.area);
         o += ", \"volume\": " + json_number(sm.volume);
+        o += ", \"closure\": " + json_number(sm.closure);
+        o += ", \"volume_uncertainty\": " + json_number(sm.volume_uncertainty);
     } else if (sm.area_known()) {
         o += ", \"area\": " + json_number(sm.area);
         o += ", \"volume\": null, \"volume_unknown\": " + json_string(sm.volume_unknown);
@@ -112,11 +114,19 @@ std::string measures_json(const SolidMeasures& sm) {
     return o + "]";
 }
 
+// A volume uncertain by more than this (relative) says so in the text; JSON always has it.
+constexpr double kReportedVolumeUncertainty = 1e-6;
+
 void measures_text(const SolidMeasures& sm, std::size_t faces, const std::string& unit,
                    std::ostream& out) {
     if (sm.complete()) {
         out << "        area " << json_number(sm.area) << ", volume " << json_number(sm.volume)
             << " (lengths in " << unit << ")\n";
+        if (sm.volume_uncertainty > kReportedVolumeUncertainty * std::abs(sm.volume)) {
+            out << "        volume known only to +-" << json_number(sm.volume_uncertainty)
+                << ": the faces do not close (|sum of n dA| " << json_number(sm.closure)
+                << ": surfaces that miss their edges)\n";
+        }
         return;
     }
     if (sm.area_known()) {
@@ -153,6 +163,10 @@ ImportMeasures measure_import(const step::ImportResult& r,
         }
         const analysis::measures::MassTable t = faces.solid_table(s.solid);
         SolidMeasures sm{t.total.area, t.total.volume, {}, faces.solid_box(s.solid), {}};
+        sm.closure = t.total.vector_area.norm();
+        if (!sm.box.isEmpty()) {
+            sm.volume_uncertainty = sm.closure * sm.box.diagonal().norm() / 3.0;
+        }
         for (const auto& [face, why] : t.total.failed_faces) {
             sm.unmeasured.push_back({face.index(), r.model.source_id(topology::ref(face)), why});
         }

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -243,4 +244,24 @@ TEST_CASE("a face whose boundary lies far off its surface is not measured, nor i
     CHECK(sym.rc == cli::kExitIncomplete);
     CHECK(sym.out.find("100 % axisymmetric") == std::string::npos);
     CHECK(sym.out.find("area fractions unknown") != std::string::npos);
+}
+
+TEST_CASE("faces that do not close leave the volume uncertain, and info says by how much",
+          "[cli][exit-codes]") {
+    // The cube's top plane tilted by 1e-5 rad: its edges lie up to 5e-5 off it (within
+    // what the measures accept), the faces no longer close, and the volume depends on the
+    // point it is taken about: |sum of n dA| = 100 sin(1e-5), the uncertainty that times
+    // the box diagonal (10 sqrt 3) over 3.
+    const Run plain = run(cli::run_info, {cube().string(), "--json"});
+    CHECK(plain.out.find("\"closure\": 0, \"volume_uncertainty\": 0") != std::string::npos);
+    const fs::path p = mutated_cube("#60=DIRECTION('',(0.,0.,1.));",
+                                    "#60=DIRECTION('',(1.E-05,0.,1.));", "cube_tilted_top.step");
+    const Run text = run(cli::run_info, {p.string()});
+    CHECK(text.out.find("volume known only to +-0.00577") != std::string::npos);
+    CHECK(text.out.find("the faces do not close (|sum of n dA| 0.000999") != std::string::npos);
+    const Run json = run(cli::run_info, {p.string(), "--json"});
+    const auto at = json.out.find("\"volume_uncertainty\": ");
+    REQUIRE(at != std::string::npos);
+    const double u = std::stod(json.out.substr(at + 22));
+    CHECK(u == Approx(100.0 * std::sin(1e-5) * 10.0 * std::sqrt(3.0) / 3.0).epsilon(1e-3));
 }

@@ -1410,6 +1410,7 @@ MassProperties detail::total_of(std::span<const FaceIntegrals> faces, const Poin
         second += fi.second_flux;
         out.area_error += fi.area_error;
         out.volume_error += fi.flux_error / 3.0;
+        out.vector_area += fi.vector_area;
     }
     out.volume = flux / 3.0;
     out.area_centroid = out.area > 0.0 ? Point3(ref + moment / out.area) : ref;

@@ -138,6 +138,10 @@ struct MassProperties {
     Point3 area_centroid = Point3::Zero();  ///< of the surface
     double area_error = 0.0;                ///< estimated absolute errors
     double volume_error = 0.0;
+    /// ∮ n dA over the faces: zero for a surface that closes. Where it is not, the volume
+    /// depends on the point it is taken about, by (1/3) c·∮ n dA for a move c: faces that
+    /// do not meet where their shared edges say (edges off their surfaces) leave it.
+    Vector3 vector_area = Vector3::Zero();
     std::size_t faces = 0;
     std::size_t triangles = 0;
     std::vector<std::pair<topology::FaceId, std::string>> failed_faces;
