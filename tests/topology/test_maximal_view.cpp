@@ -33,6 +33,36 @@ void require_same_counts(const Model& a, const Model& b) {
     CHECK(x.loops == y.loops);
 }
 
+// A 2 x 1 sheet in z = 0: the unit squares [0, 1] x [0, 1] on `left` (used with
+// `left_sense`) and [1, 2] x [0, 1] on `right`, sharing the edge x = 1; the right face is
+// added first when `right_first` (a merge keeps the lower id). Its edges along y = 0.
+struct TwoSquares {
+    EdgeId left_bottom, right_bottom;
+};
+TwoSquares two_squares(Model& m, SurfaceId left, bool left_sense, SurfaceId right, bool right_sense,
+                       bool right_first) {
+    const ShellId sh = m.add_shell(SolidId(), false);
+    std::vector<VertexId> v;
+    for (const auto& [x, y] :
+         std::vector<std::pair<double, double>>{{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {0, 1}}) {
+        v.push_back(m.add_vertex({x, y, 0}));
+    }
+    const EdgeId e01 = add_line_edge(m, v[0], v[1]), e12 = add_line_edge(m, v[1], v[2]),
+                 e23 = add_line_edge(m, v[2], v[3]), e34 = add_line_edge(m, v[3], v[4]),
+                 e45 = add_line_edge(m, v[4], v[5]), e50 = add_line_edge(m, v[5], v[0]),
+                 e14 = add_line_edge(m, v[1], v[4]);
+    const LoopSpec l{{{e01, true, {}}, {e14, true, {}}, {e45, true, {}}, {e50, true, {}}}, true};
+    const LoopSpec r{{{e12, true, {}}, {e23, true, {}}, {e34, true, {}}, {e14, false, {}}}, true};
+    if (right_first) {
+        add_face_from_loops(m, sh, right, right_sense, std::span(&r, 1), kTol);
+    }
+    add_face_from_loops(m, sh, left, left_sense, std::span(&l, 1), kTol);
+    if (!right_first) {
+        add_face_from_loops(m, sh, right, right_sense, std::span(&r, 1), kTol);
+    }
+    return {e01, e12};
+}
+
 }  // namespace
 
 TEST_CASE("maximal view: a split box face merges back", "[topology][maximal]") {
@@ -161,25 +191,11 @@ TEST_CASE("maximal view: a cylinder split into two half-faces", "[topology][maxi
 
 TEST_CASE("maximal view: coplanar faces on different plane entities", "[topology][maximal]") {
     Model m;
-    const ShellId sh = m.add_shell(SolidId(), false);
-    std::vector<VertexId> v;
-    for (const auto& [x, y] :
-         std::vector<std::pair<double, double>>{{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {0, 1}}) {
-        v.push_back(m.add_vertex({x, y, 0}));
-    }
-    const EdgeId e01 = add_line_edge(m, v[0], v[1]), e12 = add_line_edge(m, v[1], v[2]),
-                 e23 = add_line_edge(m, v[2], v[3]), e34 = add_line_edge(m, v[3], v[4]),
-                 e45 = add_line_edge(m, v[4], v[5]), e50 = add_line_edge(m, v[5], v[0]),
-                 e14 = add_line_edge(m, v[1], v[4]);
     const SurfaceId p0 = m.add_surface(Plane(Frame()));
     // The same plane, another frame and the opposite normal (the face flips its sense).
     const SurfaceId p1 =
         m.add_surface(Plane(Frame(Point3(5, 5, 0), -Vector3::UnitZ(), Vector3(1, 1, 0))));
-    const LoopSpec left{{{e01, true, {}}, {e14, true, {}}, {e45, true, {}}, {e50, true, {}}}, true};
-    const LoopSpec right{{{e12, true, {}}, {e23, true, {}}, {e34, true, {}}, {e14, false, {}}},
-                         true};
-    add_face_from_loops(m, sh, p0, true, std::span(&left, 1), kTol);
-    add_face_from_loops(m, sh, p1, false, std::span(&right, 1), kTol);
+    const TwoSquares sq = two_squares(m, p0, true, p1, false, false);
     REQUIRE_VALID(m, kTol);
     const MaximalView mv = maximal_view(m, kTol);
     REQUIRE_VALID(mv.model, kTol);
@@ -188,7 +204,8 @@ TEST_CASE("maximal view: coplanar faces on different plane entities", "[topology
     CHECK(c.edges == 4);
     CHECK(c.vertices == 4);
     CHECK(*face_area(mv.model, FaceId(0), kTol) == Approx(2.0));
-    CHECK(mv.edge_origins[mv.edge_map[e01.index()].index()] == std::vector<EdgeId>{e01, e12});
+    CHECK(mv.edge_origins[mv.edge_map[sq.left_bottom.index()].index()] ==
+          std::vector<EdgeId>{sq.left_bottom, sq.right_bottom});
 }
 
 TEST_CASE("maximal view: two U-shaped faces make a plate with a hole", "[topology][maximal]") {
@@ -433,16 +450,6 @@ TEST_CASE("maximal view: a B-spline face lying on its planar neighbour merges in
     // (the patch's middle then lies bump / 4 off the plane).
     const auto sheet = [](double bump) {
         Model m;
-        const ShellId sh = m.add_shell(SolidId(), false);
-        std::vector<VertexId> v;
-        for (const auto& [x, y] : std::vector<std::pair<double, double>>{
-                 {0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {0, 1}}) {
-            v.push_back(m.add_vertex({x, y, 0}));
-        }
-        const EdgeId e01 = add_line_edge(m, v[0], v[1]), e12 = add_line_edge(m, v[1], v[2]),
-                     e23 = add_line_edge(m, v[2], v[3]), e34 = add_line_edge(m, v[3], v[4]),
-                     e45 = add_line_edge(m, v[4], v[5]), e50 = add_line_edge(m, v[5], v[0]),
-                     e14 = add_line_edge(m, v[1], v[4]);
         std::vector<Point3> poles;
         for (int i = 0; i < 3; ++i) {
             for (int j = 0; j < 3; ++j) {
@@ -451,16 +458,11 @@ TEST_CASE("maximal view: a B-spline face lying on its planar neighbour merges in
         }
         const SurfaceId patch = m.add_surface(
             BSplineSurface(2, 2, {0, 0, 0, 1, 1, 1}, {0, 0, 0, 1, 1, 1}, 3, 3, poles));
-        const LoopSpec left{{{e01, true, {}}, {e14, true, {}}, {e45, true, {}}, {e50, true, {}}},
-                            true};
-        const LoopSpec right{{{e12, true, {}}, {e23, true, {}}, {e34, true, {}}, {e14, false, {}}},
-                             true};
-        // The patch first, so that the merge keeps it and must move it onto the plane.
-        add_face_from_loops(m, sh, patch, true, std::span(&right, 1), kTol);
-        // The plane's normal is -z, so the plane face is used against it.
+        // The plane's normal is -z, so the plane face is used against it; the patch comes
+        // first, so that the merge keeps it and must move it onto the plane.
         const SurfaceId plane =
             m.add_surface(Plane(Frame(Point3::Zero(), -Vector3::UnitZ(), Vector3::UnitX())));
-        add_face_from_loops(m, sh, plane, false, std::span(&left, 1), kTol);
+        two_squares(m, plane, false, patch, true, true);
         return m;
     };
     SECTION("on the plane: one planar face") {
