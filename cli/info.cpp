@@ -163,7 +163,11 @@ ImportMeasures measure_import(const step::ImportResult& r,
         }
         const analysis::measures::MassTable t = faces.solid_table(s.solid);
         SolidMeasures sm{t.total.area, t.total.volume, {}, faces.solid_box(s.solid), {}};
-        sm.closure = t.total.vector_area.norm();
+        // What the quadrature does not resolve (its relative accuracy of the area) is no
+        // opening: a torus written two ways integrates to 4e-11 and 1e-9 of 3948.
+        const double closure = t.total.vector_area.norm();
+        sm.closure =
+            closure > analysis::measures::kDefaultRelativeAccuracy * t.total.area ? closure : 0.0;
         if (!sm.box.isEmpty()) {
             sm.volume_uncertainty = sm.closure * sm.box.diagonal().norm() / 3.0;
         }

@@ -42,9 +42,9 @@ struct SolidMeasures {
     std::vector<UnmeasuredFace> unmeasured;
     analysis::measures::Box3 box;
     std::string volume_unknown;  ///< empty when the shells enclose a volume
-    /// |∮ n dA| over the faces (0 when they close), and what it leaves the volume uncertain
-    /// by: its change as the point it is taken about moves across the solid's box,
-    /// |∮ n dA| × diagonal / 3.
+    /// |∮ n dA| over the faces (0 when they close, to the quadrature's relative accuracy of
+    /// the area), and what it leaves the volume uncertain by: its change as the point it is
+    /// taken about moves across the solid's box, |∮ n dA| × diagonal / 3.
     double closure = 0.0, volume_uncertainty = 0.0;
     bool area_known() const { return unmeasured.empty(); }
     bool volume_known() const { return area_known() && volume_unknown.empty(); }
