@@ -1331,20 +1331,12 @@ FaceIntegrals detail::measure_face(const Model& m, FaceId f, const FaceTriangula
             next.crossed_chords > 0 &&
             ((uncovered_stays && next.misplaced_area >= kPersistentCrossing * fi.misplaced_area) ||
              next.misplaced_area + next.uncovered_area <= band);
-        // A crossing that shrinks, but too slowly to come within the band in the levels
-        // left (one at a tangency halves per level while each level costs four times the
-        // last), is given up now rather than at the last level.
-        const double was = fi.misplaced_area + fi.uncovered_area;
-        const double now = next.misplaced_area + next.uncovered_area;
+        // (No extrapolating a crossing's shrinking from the first levels to give up early:
+        // real ones shrink slowly over the first finer samplings and then vanish, as in
+        // KiCad's Diode_Bridge_DIGITRON_KBPC_T and Fuseholder_Cylinder-5x20mm models.)
         fi = std::move(next);
         if (stays) {
             break;
-        }
-        if (levels >= 2 && was > 0.0 && now > band && now < kPersistentCrossing * was) {
-            const double needed = std::log(band / now) / std::log(now / was);
-            if (!(levels + needed <= kBoundaryResamplingLevels)) {
-                break;
-            }
         }
     }
     const double doubt = fi.misplaced_area + fi.uncovered_area;
