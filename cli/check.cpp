@@ -32,6 +32,7 @@ struct Finding {
     std::string message;
     std::string hint;
     std::optional<step::EntityId> root_cause;  ///< an import follow-on's first failure
+    bool incomplete = false;  ///< a measure is missing because of it (exit kExitIncomplete)
 };
 
 std::string import_hint(const step::ImportDiagnostic& d) {
@@ -190,8 +191,32 @@ std::vector<Finding> findings(const step::ImportResult& r) {
             f.entity = "face " + std::to_string(u.face);
             f.message = u.reason;
             f.hint = "the solid's area and volume are partial sums without this face";
+            f.incomplete = true;
             out.push_back(std::move(f));
         }
+    // Solids whose faces do not close: the volume stands, uncertain by what info reports.
+    std::set<std::uint32_t> seen;
+    for (std::size_t i = 0; i < m.solids.size() && i < r.solids.size(); ++i) {
+        const SolidMeasures& s = m.solids[i];
+        if (!seen.insert(r.solids[i].solid.value()).second || !s.complete() ||
+            !(s.volume_uncertainty > kReportedVolumeUncertainty * std::abs(s.volume)))
+            continue;
+        Finding f;
+        f.source = "measures";
+        f.kind = "faces_do_not_close";
+        f.error = false;
+        f.step_id = static_cast<std::int64_t>(r.solids[i].step_id);
+        f.line = id_line(f.step_id);
+        f.entity = "solid " + std::to_string(r.solids[i].solid.index());
+        f.deviation = s.closure;
+        f.message = "the sum of n dA over its faces is " + json_number(s.closure) +
+                    ", not 0: the volume " + json_number(s.volume) + " is known only to +-" +
+                    json_number(s.volume_uncertainty);
+        f.hint =
+            "faces whose surfaces miss their shared edges: export with a tighter tolerance, "
+            "or heal the faces onto their edges";
+        out.push_back(std::move(f));
+    }
     return out;
 }
 
@@ -202,7 +227,7 @@ int exit_code(const step::ImportResult& r, const std::vector<Finding>& fs) {
     for (const Finding& f : fs) {
         if (f.error)
             rc = worse_exit_code(rc, kExitReadWithErrors);
-        else if (f.source == "measures")
+        else if (f.incomplete)
             rc = worse_exit_code(rc, kExitIncomplete);
     }
     return rc;

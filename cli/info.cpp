@@ -114,9 +114,6 @@ std::string measures_json(const SolidMeasures& sm) {
     return o + "]";
 }
 
-// A volume uncertain by more than this (relative) says so in the text; JSON always has it.
-constexpr double kReportedVolumeUncertainty = 1e-6;
-
 void measures_text(const SolidMeasures& sm, std::size_t faces, const std::string& unit,
                    std::ostream& out) {
     if (sm.complete()) {

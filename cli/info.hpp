@@ -51,6 +51,10 @@ struct SolidMeasures {
     bool complete() const { return volume_known(); }
 };
 
+/// A volume uncertain by more than this (relative) is said to be in text output (info's
+/// line, check's finding); JSON always has the figure.
+inline constexpr double kReportedVolumeUncertainty = 1e-6;
+
 /// Per entry of the import's solids, its definition's measures (placements are rigid, so a
 /// part placed n times is measured once), read from the model's faces measured once (shared
 /// with the other analyses `analyze` runs).

@@ -125,3 +125,21 @@ TEST_CASE("check: bad arguments exit 2, a file without a B-Rep exits 1", "[cli][
     CHECK(r.rc == cli::kExitUnreadable);
     CHECK(r.out.find("io_error") != std::string::npos);
 }
+
+TEST_CASE("check: a solid whose faces do not close is a measures warning with the uncertainty",
+          "[cli][check]") {
+    // The cube's top plane tilted 1e-5 rad: the validator sees the edges off it; the measures
+    // see what that does to the volume.
+    const std::string p = mutated_cube("#60=DIRECTION('',(0.,0.,1.));",
+                                       "#60=DIRECTION('',(1.E-05,0.,1.));", "cube_tilted_top.step");
+    const Run r = check({p});
+    CHECK(r.out.find("warning: #312: faces_do_not_close: solid 0: the sum of n dA over its faces "
+                     "is 0.000999") != std::string::npos);
+    CHECK(r.out.find("is known only to +-0.00577") != std::string::npos);
+    CHECK(r.rc == cli::kExitReadWithErrors);  // the validator's errors, not the warning
+    const Run j = check({p, "--json"});
+    CHECK(j.out.find("\"kind\": \"faces_do_not_close\"") != std::string::npos);
+    // The clean cube has no such finding.
+    CHECK(check({fixture("cube.step").string()}).out.find("faces_do_not_close") ==
+          std::string::npos);
+}
