@@ -243,8 +243,6 @@ struct Piece {
     Vector2 offset = Vector2::Zero();
 };
 
-// Projection of one 3D sample, with the free coordinate at a singular point left NaN (filled
-// from a neighbour by the caller).
 constexpr double kNearFootTightening = 1e-3;
 // A loop of seams enclosing less than this share of its (u, v) box encloses nothing.
 constexpr double kCollapsedSeamLoop = 1e-9;
@@ -263,7 +261,9 @@ bool projects_from_neighbour(const Surface& s) {
                kNearFootSpans;
 }
 
-// `seed`, when not null (projects_from_neighbour), holds the last sample's foot.
+// Projection of one 3D sample, with the free coordinate at a singular point left NaN (filled
+// from a neighbour by the caller). `seed`, when not null (projects_from_neighbour), holds
+// the last sample's foot.
 Point2 project_uv(const Surface& s, const Point3& p, const Singularities& sing,
                   const Tolerance& tol, int* free_coord, double* distance,
                   std::optional<Point2>* seed) {

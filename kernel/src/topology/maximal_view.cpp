@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "brepscope/kernel/curve_join.hpp"
@@ -43,6 +44,22 @@ std::vector<Point2> edge_image(const Model& m, EdgeId e, const Surface& s, const
         out.emplace_back(pr.u, pr.v);
     }
     return out;
+}
+
+// The (u, v) box of the edges' images on s; nullopt when none has a curve.
+std::optional<SurfaceDomain> image_box(const Model& m, std::span<const EdgeId> edges,
+                                       const Surface& s, const Tolerance& tol) {
+    std::optional<SurfaceDomain> box;
+    for (const EdgeId e : edges) {
+        for (const Point2& q : edge_image(m, e, s, tol)) {
+            if (!box) {
+                box = SurfaceDomain{{q.x(), q.x()}, {q.y(), q.y()}};
+            }
+            box->u = {std::min(box->u.lo, q.x()), std::max(box->u.hi, q.x())};
+            box->v = {std::min(box->v.lo, q.y()), std::max(box->v.hi, q.y())};
+        }
+    }
+    return box;
 }
 
 // Writers often give each piece of a split surface its own patch, extended a little
@@ -146,14 +163,8 @@ std::optional<BSplineSurface> joined_pieces(const Model& m, FaceId f, FaceId g, 
         return std::nullopt;
     }
     // Smoothness is tested where the faces meet: along the shared edge's image on a.
-    std::optional<SurfaceDomain> near;
-    for (const Point2& q : edge_image(m, e, m.face_surface(keep), tol)) {
-        if (!near) {
-            near = SurfaceDomain{{q.x(), q.x()}, {q.y(), q.y()}};
-        }
-        near->u = {std::min(near->u.lo, q.x()), std::max(near->u.hi, q.x())};
-        near->v = {std::min(near->v.lo, q.y()), std::max(near->v.hi, q.y())};
-    }
+    const std::optional<SurfaceDomain> near =
+        image_box(m, std::span(&e, 1), m.face_surface(keep), tol);
     if (auto joined = join_surfaces(*a, *b, tol, near)) {
         return joined;
     }
@@ -193,7 +204,8 @@ std::optional<SurfaceId> analytic_host(const Model& m, FaceId f, FaceId g, const
     }
     const auto on_host = [&](const Point3& p) { return tol.is_zero(project(h, p, tol).distance); };
     // Boundary first, in closed form on the host: most pairs fail here, cheaply.
-    for (const EdgeId e : face_edges(m, spline)) {
+    const std::vector<EdgeId> edges = face_edges(m, spline);
+    for (const EdgeId e : edges) {
         const Edge& ed = m.edge(e);
         if (!ed.curve.valid()) {
             continue;
@@ -206,16 +218,7 @@ std::optional<SurfaceId> analytic_host(const Model& m, FaceId f, FaceId g, const
             }
         }
     }
-    std::optional<SurfaceDomain> span;
-    for (const EdgeId e : face_edges(m, spline)) {
-        for (const Point2& q : edge_image(m, e, s, tol)) {
-            if (!span) {
-                span = SurfaceDomain{{q.x(), q.x()}, {q.y(), q.y()}};
-            }
-            span->u = {std::min(span->u.lo, q.x()), std::max(span->u.hi, q.x())};
-            span->v = {std::min(span->v.lo, q.y()), std::max(span->v.hi, q.y())};
-        }
-    }
+    const std::optional<SurfaceDomain> span = image_box(m, edges, s, tol);
     if (!span) {
         return std::nullopt;
     }
