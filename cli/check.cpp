@@ -179,7 +179,7 @@ std::vector<Finding> findings(const step::ImportResult& r) {
     const ImportMeasures m = measure_import(r, part.measures());
     std::set<std::size_t> reported;
     for (const SolidMeasures& s : m.solids)
-        for (const UnmeasuredFace& u : s.unmeasured) {
+        for (const FaceNote& u : s.unmeasured) {
             if (!reported.insert(u.face).second)
                 continue;
             Finding f;
@@ -194,12 +194,33 @@ std::vector<Finding> findings(const step::ImportResult& r) {
             f.incomplete = true;
             out.push_back(std::move(f));
         }
+    // Faces measured where the file does not say them plainly: the values stand, with the
+    // remark (and the area left in doubt) beside them.
+    for (const SolidMeasures& s : m.solids)
+        for (const FaceNote& u : s.remarks) {
+            if (!reported.insert(u.face).second)
+                continue;
+            Finding f;
+            f.source = "measures";
+            f.kind = u.area_uncertainty > 0.0 ? "face_area_uncertain" : "face_loop_closed";
+            f.error = false;
+            f.step_id = u.step_id;
+            f.line = id_line(u.step_id);
+            f.entity = "face " + std::to_string(u.face);
+            f.deviation = u.area_uncertainty;
+            f.message = u.reason;
+            f.hint = u.area_uncertainty > 0.0
+                         ? "the solid's area and volume stand, uncertain by what info reports"
+                         : "the face is measured with the loop so closed";
+            out.push_back(std::move(f));
+        }
     // Solids whose faces do not close: the volume stands, uncertain by what info reports.
     std::set<std::uint32_t> seen;
     for (std::size_t i = 0; i < m.solids.size() && i < r.solids.size(); ++i) {
         const SolidMeasures& s = m.solids[i];
         if (!seen.insert(r.solids[i].solid.value()).second || !s.complete() ||
-            !(s.volume_uncertainty > kReportedVolumeUncertainty * std::abs(s.volume)))
+            !(s.volume_uncertainty - s.doubt_volume_uncertainty >
+              kReportedVolumeUncertainty * std::abs(s.volume)))
             continue;
         Finding f;
         f.source = "measures";

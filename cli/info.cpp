@@ -93,11 +93,13 @@ std::string measures_json(const SolidMeasures& sm) {
     std::string o;
     if (sm.complete()) {
         o += ", \"area\": " + json_number(sm.area);
+        o += ", \"area_uncertainty\": " + json_number(sm.area_uncertainty);
         o += ", \"volume\": " + json_number(sm.volume);
         o += ", \"closure\": " + json_number(sm.closure);
         o += ", \"volume_uncertainty\": " + json_number(sm.volume_uncertainty);
     } else if (sm.area_known()) {
         o += ", \"area\": " + json_number(sm.area);
+        o += ", \"area_uncertainty\": " + json_number(sm.area_uncertainty);
         o += ", \"volume\": null, \"volume_unknown\": " + json_string(sm.volume_unknown);
     } else {
         o += ", \"area\": null, \"area_partial\": " + json_number(sm.area);
@@ -106,12 +108,35 @@ std::string measures_json(const SolidMeasures& sm) {
     o += ", \"measures_complete\": " + std::string(sm.complete() ? "true" : "false");
     o += ", \"unmeasured_faces\": [";
     for (std::size_t k = 0; k < sm.unmeasured.size(); ++k) {
-        const UnmeasuredFace& u = sm.unmeasured[k];
+        const FaceNote& u = sm.unmeasured[k];
         o += std::string(k ? ", " : "") + "{\"face\": " + std::to_string(u.face) +
              ", \"step_id\": " + (u.step_id ? std::to_string(*u.step_id) : "null") +
              ", \"reason\": " + json_string(u.reason) + "}";
     }
+    o += "], \"face_remarks\": [";
+    for (std::size_t k = 0; k < sm.remarks.size(); ++k) {
+        const FaceNote& u = sm.remarks[k];
+        o += std::string(k ? ", " : "") + "{\"face\": " + std::to_string(u.face) +
+             ", \"step_id\": " + (u.step_id ? std::to_string(*u.step_id) : "null") +
+             ", \"remark\": " + json_string(u.reason) +
+             ", \"area_uncertainty\": " + json_number(u.area_uncertainty) + "}";
+    }
     return o + "]";
+}
+
+void area_doubt_text(const SolidMeasures& sm, std::ostream& out) {
+    if (sm.area_uncertainty > kReportedVolumeUncertainty * std::abs(sm.area))
+        out << "        area known only to +-" << json_number(sm.area_uncertainty)
+            << ": faces whose loops the file writes across themselves\n";
+}
+
+void remarks_text(const SolidMeasures& sm, std::ostream& out) {
+    for (const FaceNote& u : sm.remarks) {
+        out << "          face " << u.face;
+        if (u.step_id)
+            out << " #" << *u.step_id;
+        out << ": " << u.reason << "\n";
+    }
 }
 
 void measures_text(const SolidMeasures& sm, std::size_t faces, const std::string& unit,
@@ -119,27 +144,37 @@ void measures_text(const SolidMeasures& sm, std::size_t faces, const std::string
     if (sm.complete()) {
         out << "        area " << json_number(sm.area) << ", volume " << json_number(sm.volume)
             << " (lengths in " << unit << ")\n";
+        area_doubt_text(sm, out);
         if (sm.volume_uncertainty > kReportedVolumeUncertainty * std::abs(sm.volume)) {
-            out << "        volume known only to +-" << json_number(sm.volume_uncertainty)
-                << ": the faces do not close (|sum of n dA| " << json_number(sm.closure)
-                << ": surfaces that miss their edges)\n";
+            out << "        volume known only to +-" << json_number(sm.volume_uncertainty);
+            if (sm.closure > 0.0)
+                out << ": the faces do not close (|sum of n dA| " << json_number(sm.closure)
+                    << ": surfaces that miss their edges)";
+            if (sm.doubt_volume_uncertainty > 0.0)
+                out << (sm.closure > 0.0 ? ", and faces" : ": faces")
+                    << " whose loops the file writes across themselves";
+            out << "\n";
         }
+        remarks_text(sm, out);
         return;
     }
     if (sm.area_known()) {
         out << "        area " << json_number(sm.area) << ", volume unknown: " << sm.volume_unknown
             << " (lengths in " << unit << ")\n";
+        area_doubt_text(sm, out);
+        remarks_text(sm, out);
         return;
     }
     out << "        area and volume incomplete: " << sm.unmeasured.size() << " of " << faces
         << " faces not measured (partial sums: area " << json_number(sm.area) << ", volume "
         << json_number(sm.volume) << ", lengths in " << unit << ")\n";
-    for (const UnmeasuredFace& u : sm.unmeasured) {
+    for (const FaceNote& u : sm.unmeasured) {
         out << "          face " << u.face;
         if (u.step_id)
             out << " #" << *u.step_id;
         out << ": " << u.reason << "\n";
     }
+    remarks_text(sm, out);
 }
 
 }  // namespace
@@ -159,7 +194,10 @@ ImportMeasures measure_import(const step::ImportResult& r,
             continue;
         }
         const analysis::measures::MassTable t = faces.solid_table(s.solid);
-        SolidMeasures sm{t.total.area, t.total.volume, {}, faces.solid_box(s.solid), {}};
+        SolidMeasures sm;
+        sm.area = t.total.area;
+        sm.volume = t.total.volume;
+        sm.box = faces.solid_box(s.solid);
         // What the quadrature does not resolve (its relative accuracy of the area) is no
         // opening: a torus written two ways integrates to 4e-11 and 1e-9 of 3948.
         const double closure = t.total.vector_area.norm();
@@ -168,8 +206,17 @@ ImportMeasures measure_import(const step::ImportResult& r,
         if (!sm.box.isEmpty()) {
             sm.volume_uncertainty = sm.closure * sm.box.diagonal().norm() / 3.0;
         }
+        sm.area_uncertainty = t.total.area_uncertainty;
+        sm.doubt_volume_uncertainty = t.total.volume_uncertainty;
+        sm.volume_uncertainty += sm.doubt_volume_uncertainty;
         for (const auto& [face, why] : t.total.failed_faces) {
             sm.unmeasured.push_back({face.index(), r.model.source_id(topology::ref(face)), why});
+        }
+        for (const analysis::measures::FaceIntegrals& fi : t.faces) {
+            if (fi.ok() && !fi.remark.empty()) {
+                sm.remarks.push_back({fi.face.index(), r.model.source_id(topology::ref(fi.face)),
+                                      fi.remark, fi.area_uncertainty});
+            }
         }
         sm.volume_unknown = enclosure_problem(r.model, s.solid);
         done.emplace(s.solid.value(), sm);

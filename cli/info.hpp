@@ -24,12 +24,14 @@ namespace brepscope::cli {
 /// errors, kExitIncomplete when some solid has unmeasured faces.
 int run_info(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
-/// A face that could not be integrated: its index, its STEP #id when it came from a file,
-/// and why.
-struct UnmeasuredFace {
+/// A face that could not be integrated, or one measured with a remark (how it was read
+/// where the file does not say it plainly): its index, its STEP #id when it came from a
+/// file, why, and the area the file leaves in doubt (remarks only).
+struct FaceNote {
     std::size_t face = 0;
     std::optional<std::int64_t> step_id;
     std::string reason;
+    double area_uncertainty = 0.0;
 };
 
 /// Surface area and enclosed volume of a solid definition, and its tight box in its own
@@ -39,20 +41,24 @@ struct UnmeasuredFace {
 /// way) has no volume: `volume_unknown` says why, and the volume is not printed.
 struct SolidMeasures {
     double area = 0.0, volume = 0.0;
-    std::vector<UnmeasuredFace> unmeasured;
+    std::vector<FaceNote> unmeasured;
     analysis::measures::Box3 box;
     std::string volume_unknown;  ///< empty when the shells enclose a volume
     /// |∮ n dA| over the faces (0 when they close, to the quadrature's relative accuracy of
     /// the area), and what it leaves the volume uncertain by: its change as the point it is
     /// taken about moves across the solid's box, |∮ n dA| × diagonal / 3.
     double closure = 0.0, volume_uncertainty = 0.0;
+    /// What faces the file leaves in doubt (loops written across themselves) leave the area
+    /// uncertain by, and their share of volume_uncertainty (the rest is the closure's).
+    double area_uncertainty = 0.0, doubt_volume_uncertainty = 0.0;
+    std::vector<FaceNote> remarks;  ///< faces measured with a remark
     bool area_known() const { return unmeasured.empty(); }
     bool volume_known() const { return area_known() && volume_unknown.empty(); }
     bool complete() const { return volume_known(); }
 };
 
-/// A volume uncertain by more than this (relative) is said to be in text output (info's
-/// line, check's finding); JSON always has the figure.
+/// A volume or area uncertain by more than this (relative) is said to be in text output
+/// (info's line, check's finding); JSON always has the figure.
 inline constexpr double kReportedVolumeUncertainty = 1e-6;
 
 /// Per entry of the import's solids, its definition's measures (placements are rigid, so a

@@ -128,14 +128,16 @@ std::vector<NegativeItem> small_faces(const Model& m, std::span<const FaceId> fa
         if (tol.is_zero(perimeter))
             continue;
         // The face's area and area centroid, or why it has none.
-        double area = 0.0;
+        double area = 0.0, doubt = 0.0;
         Point3 centroid = Point3::Zero();
-        std::string problem;
+        std::string problem, remark;
         if (measured != nullptr) {
             // Measured once for the whole model at the full rule: no screening pass.
             const measures::FaceIntegrals fi = measured->integrals(f);
             problem = fi.problem;
             area = fi.area;
+            doubt = fi.area_uncertainty;
+            remark = fi.remark;
             centroid = measured->reference_point();
             if (fi.area > 0.0)
                 centroid += fi.first_moment / fi.area;
@@ -154,6 +156,9 @@ std::vector<NegativeItem> small_faces(const Model& m, std::span<const FaceId> fa
             if (!mp.ok())
                 problem = mp.failed_faces.front().second;
             area = mp.area;
+            doubt = mp.area_uncertainty;
+            if (!mp.remarks.empty())
+                remark = mp.remarks.front().second;
             centroid = mp.area_centroid;
         }
         NegativeItem it;
@@ -166,6 +171,15 @@ std::vector<NegativeItem> small_faces(const Model& m, std::span<const FaceId> fa
             continue;
         }
         const double rh = 4.0 * area / perimeter;
+        // An area the file leaves in doubt decides only where all of its range does.
+        const bool low_small = within_limit(4.0 * (area - doubt) / perimeter, limit, tol);
+        const bool high_small = within_limit(4.0 * (area + doubt) / perimeter, limit, tol);
+        if (low_small != high_small) {
+            it.message = "area not decided against the limit: " + remark;
+            it.at = detail::face_point(m, f);
+            unmeasured.push_back(std::move(it));
+            continue;
+        }
         if (!within_limit(rh, limit, tol))
             continue;
         it.value = rh;

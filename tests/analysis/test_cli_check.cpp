@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "brepscope/kernel/topology/builders.hpp"
+#include "brepscope/step/export.hpp"
 #include "check.hpp"
 #include "import_report.hpp"
 #include "info.hpp"
@@ -74,8 +76,11 @@ TEST_CASE(
           std::string::npos);
     CHECK(text.out.find("    hint: the loop's edges do not join end to start") !=
           std::string::npos);
-    CHECK(text.out.find("far.step:282: warning: #275: face_not_measured: face 0: loop does not "
-                        "return to its first vertex") != std::string::npos);
+    // The edge that failed with the point leaves two loops open; each closes along the
+    // other face's plane, where the edge ran.
+    CHECK(text.out.find("far.step:282: warning: #275: face_loop_closed: face 0: an edge of a "
+                        "loop is missing across a gap of 10; closed along the surfaces' "
+                        "intersection with face 4 #303") != std::string::npos);
 
     const Run json = check({p, "--json"});
     CHECK(json.rc == cli::kExitReadWithErrors);
@@ -142,4 +147,51 @@ TEST_CASE("check: a solid whose faces do not close is a measures warning with th
     // The clean cube has no such finding.
     CHECK(check({fixture("cube.step").string()}).out.find("faces_do_not_close") ==
           std::string::npos);
+}
+
+TEST_CASE(
+    "info and check: a face whose loops the file writes across themselves is measured "
+    "with its doubt, and said so",
+    "[cli][check]") {
+    // A 6 x 4 x 1 plate whose top and bottom loops fold their corners back by 0.05 (a KiCad
+    // SO package's top face): each cap's ears leave 4 x 0.05^2 / 2 of area either side, far
+    // beyond the tolerance band; the caps are measured, the area and volume with that doubt.
+    using namespace brepscope::topology;
+    const double w = 3, h = 2, e = 0.05;
+    const ProfileLoop outer = {line_from({-w - e, -h}), line_from({w + e, -h}),
+                               line_from({w, -h - e}),  line_from({w, h + e}),
+                               line_from({w + e, h}),   line_from({-w - e, h}),
+                               line_from({-w, h + e}),  line_from({-w, -h - e})};
+    Model m;
+    const ProfileLoop loops[] = {outer};
+    make_extrusion(m, Frame(), loops, 1.0);
+    const fs::path dir = fs::temp_directory_path() / "brepscope_cli_check";
+    fs::create_directories(dir);
+    const fs::path p = dir / "folded_plate.step";
+    step::write(m, p);
+    const std::string path = p.string();
+    std::ostringstream o, err;
+    const std::vector<std::string_view> text_args = {path};
+    CHECK(cli::run_info(text_args, o, err) == 0);
+    INFO(o.str());
+    CHECK(o.str().find("        area known only to +-") != std::string::npos);
+    CHECK(o.str().find(": its loops as the file writes them cross") != std::string::npos);
+    std::ostringstream oj, errj;
+    const std::vector<std::string_view> json_args = {path, "--json"};
+    CHECK(cli::run_info(json_args, oj, errj) == 0);
+    const std::string j = oj.str();
+    const std::size_t at = j.find("\"area_uncertainty\": ");
+    REQUIRE(at != std::string::npos);
+    const double u = std::stod(j.substr(at + 20));
+    CHECK(u >= 2 * 2 * e * e);  // both caps' ears, at least once each
+    CHECK(u < 2 * 10 * e * e);
+    CHECK(j.find("\"face_remarks\": [{\"face\": ") != std::string::npos);
+    // The validator calls the crossing an error; the measures' finding is a warning (the
+    // values stand), not an incomplete answer.
+    const Run c = check({path});
+    CHECK(c.rc == cli::kExitReadWithErrors);
+    CHECK(c.out.find(": error: #529: loop_self_intersection: loop 0") != std::string::npos);
+    CHECK(c.out.find(": warning: #531: face_area_uncertain: face 0: its loops as the file "
+                     "writes them cross") != std::string::npos);
+    CHECK(c.out.find("2 errors, 2 warnings (measures 2, validator 2)") != std::string::npos);
 }

@@ -169,16 +169,17 @@ TEST_CASE("a shell that encloses no region has no volume, and says why", "[cli][
 
 TEST_CASE("a face that cannot be measured: incomplete answers say so and exit 3",
           "[cli][exit-codes]") {
-    // The cube's first face loses one edge of its loop: the file reads without error, the
-    // face's boundary no longer closes, so its area is unknown.
+    // The cube's first face loses two edges of its loop: the file reads without error, the
+    // face's boundary no longer closes, and no other face has both ends of the gap (a
+    // diagonal of the face), so nothing says where the boundary runs: its area is unknown.
     const fs::path p = mutated_cube("#273=EDGE_LOOP('',(#269,#270,#271,#272));",
-                                    "#273=EDGE_LOOP('',(#269,#270,#271));", "cube_open_loop.step");
+                                    "#273=EDGE_LOOP('',(#269,#270));", "cube_open_loop.step");
     const Run info = run(cli::run_info, {p.string(), "--json"});
     CHECK(info.rc == cli::kExitIncomplete);
     CHECK(info.out.find("\"area\": null") != std::string::npos);
     CHECK(info.out.find("loop does not return to its first vertex") != std::string::npos);
-    // How far it stops short: the left-out edge's length, the cube's side.
-    CHECK(info.out.find("(it ends 10 away)") != std::string::npos);
+    // How far it stops short: the face's diagonal.
+    CHECK(info.out.find("(it ends 14.1 away)") != std::string::npos);
     const Run cx = run(cli::run_complexity, {p.string(), "--element-size", "1"});
     CHECK(cx.rc == cli::kExitIncomplete);
     CHECK(cx.out.find("area not measured: loop does not return to its first vertex") !=
@@ -188,6 +189,35 @@ TEST_CASE("a face that cannot be measured: incomplete answers say so and exit 3"
     CHECK(
         sym.out.find("100 % non-axisymmetric of the measured area; 1 face(s) not measured ([0])") !=
         std::string::npos);
+}
+
+TEST_CASE("a loop missing one edge closes along its neighbour's surface, and says so",
+          "[cli][exit-codes]") {
+    // One edge left out of the first face's loop: the face beside it, which still has that
+    // edge, has both ends of the gap, and the two planes meet along it. The area is the
+    // cube's, the face named with how it was closed; the shell as written uses that edge
+    // once, so it encloses no region and the volume stays unknown (a topological verdict
+    // the measures do not overrule).
+    const fs::path p = mutated_cube("#273=EDGE_LOOP('',(#269,#270,#271,#272));",
+                                    "#273=EDGE_LOOP('',(#269,#270,#271));", "cube_one_edge.step");
+    const Run info = run(cli::run_info, {p.string(), "--json"});
+    CHECK(info.rc == cli::kExitIncomplete);
+    CHECK(info.out.find("\"volume\": null, \"volume_unknown\": \"shell #311 does not enclose a "
+                        "region: edge #156 is traversed 1 time(s)") != std::string::npos);
+    // The number after a JSON key's first occurrence.
+    const auto number = [&](const std::string& key) {
+        const std::size_t at = info.out.find("\"" + key + "\": ");
+        REQUIRE(at != std::string::npos);
+        return std::stod(info.out.substr(at + key.size() + 4));
+    };
+    CHECK(number("area") == Approx(600.0).epsilon(1e-12));
+    CHECK(number("area_uncertainty") < 1e-9);
+    CHECK(info.out.find("\"face_remarks\": [{\"face\": 0, \"step_id\": 275, \"remark\": \"an "
+                        "edge of a loop is missing across a gap of 10; closed along the "
+                        "surfaces' intersection with face") != std::string::npos);
+    const Run text = run(cli::run_info, {p.string()});
+    CHECK(text.out.find("area 600") != std::string::npos);
+    CHECK(text.out.find("face 0 #275: an edge of a loop is missing") != std::string::npos);
 }
 
 TEST_CASE("a solid with no faces has no area fractions, volume or complexity, and says so",

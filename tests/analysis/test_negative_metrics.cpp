@@ -8,6 +8,7 @@
 #include "brepscope/analysis/blend_groups.hpp"
 #include "brepscope/analysis/complexity_report.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
+#include "brepscope/analysis/measures/face_measures.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/analysis/negative_metrics.hpp"
 #include "brepscope/analysis/small_features.hpp"
@@ -593,4 +594,56 @@ TEST_CASE(
         require_same(readings(m, TopologyView::file), file);
         require_same(readings(m, TopologyView::maximal), maximal);
     }
+}
+
+TEST_CASE(
+    "negative metrics: a face whose area the file leaves in doubt is small only where "
+    "all of its range is",
+    "[negative]") {
+    // A plate whose top and bottom loops fold their four corners back across themselves by
+    // e (as a KiCad SO package writes its top face): the file leaves an area in doubt about
+    // those ears, so the face's hydraulic radius is a range, decided against a limit only
+    // outside it.
+    const double w = 3, h = 2, e = 0.05;
+    const ProfileLoop outer = {line_from({-w - e, -h}), line_from({w + e, -h}),
+                               line_from({w, -h - e}),  line_from({w, h + e}),
+                               line_from({w + e, h}),   line_from({-w - e, h}),
+                               line_from({-w, h + e}),  line_from({-w, -h - e})};
+    Model m;
+    const ProfileLoop loops[] = {outer};
+    make_extrusion(m, tilted(), loops, 1.0);
+    const Tolerance tol = tolerance();
+    std::vector<FaceId> caps;
+    for (const FaceId f : m.faces())
+        if (face_edges(m, f).size() == 8)
+            caps.push_back(f);
+    REQUIRE(caps.size() == 2);
+    const measures::FaceMeasures measured(m, tol);
+    const measures::FaceIntegrals fi = measured.integrals(caps[0]);
+    REQUIRE(fi.ok());
+    REQUIRE(fi.area_uncertainty > 0.0);
+    EdgeLengths lengths(m);
+    const double perimeter = lengths.face_perimeter(caps[0]);
+    const Provenance prov(m);
+    const auto at = [&](double area) {
+        std::vector<NegativeItem> unmeasured;
+        const FaceId one[] = {caps[0]};
+        const auto small =
+            small_faces(m, one, 4.0 * area / perimeter, prov, tol, lengths, unmeasured, &measured);
+        return std::make_pair(small.size(), unmeasured);
+    };
+    const double u = fi.area_uncertainty;
+    // The limit at the measured area: within the range, not decided, and said why.
+    const auto [in_small, in_open] = at(fi.area);
+    CHECK(in_small == 0);
+    REQUIRE(in_open.size() == 1);
+    CHECK_THAT(in_open[0].message, Catch::Contains("area not decided against the limit: its "
+                                                   "loops as the file writes them cross"));
+    // Above the whole range: small; below it: not, both decided.
+    const auto [above_small, above_open] = at(fi.area + 2 * u);
+    CHECK(above_small == 1);
+    CHECK(above_open.empty());
+    const auto [below_small, below_open] = at(fi.area - 2 * u);
+    CHECK(below_small == 0);
+    CHECK(below_open.empty());
 }

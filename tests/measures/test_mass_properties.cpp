@@ -159,12 +159,59 @@ TEST_CASE("a closed edge turned round in its loop: the crossing is the file's, f
                                                     "#370=ORIENTED_EDGE('',*,*,#341,.T.);",
                                                     "#370=ORIENTED_EDGE('',*,*,#341,.F.);");
     const auto [mp, used] = measured_counting(text);
-    CHECK_FALSE(mp.ok());
-    REQUIRE(mp.failed_faces.size() == 1);
-    INFO(mp.failed_faces[0].second);
-    CHECK(mp.failed_faces[0].second.find("its loops as the file writes them cross (as much "
-                                         "after 2 finer samplings)") != std::string::npos);
+    const auto [plain, unused] = measured_counting(test_support::fixture_text("flange_3.step"));
+    REQUIRE(mp.ok());
+    REQUIRE(mp.remarks.size() == 1);
+    INFO(mp.remarks[0].second);
+    CHECK(mp.remarks[0].second.find("its loops as the file writes them cross (as much "
+                                    "after 2 finer samplings)") != std::string::npos);
     CHECK(used <= 7 + 2);  // one per face, two more for the crossed one
+    // The values stand with the doubt as their uncertainty, and the part as it should be
+    // lies within it.
+    INFO("area " << mp.area << " +- " << mp.area_uncertainty << ", unflipped " << plain.area);
+    CHECK(mp.area_uncertainty > 0.0);
+    CHECK(std::abs(mp.area - plain.area) <= mp.area_uncertainty);
+    CHECK(std::abs(mp.volume - plain.volume) <= mp.volume_uncertainty);
+}
+
+TEST_CASE("an edge left out of both its faces' loops: closed along their intersection") {
+    // brick_two_blends with one blend's end arc (#168, a quarter circle between the end
+    // plane and the blend's cylinder) left out of both loops, as a KiCad model writes a
+    // fillet: the plane's loop has a gap in the middle, the cylinder's at its end. Each closes
+    // along the two surfaces' intersection, the arc, to the polygon's accuracy.
+    const std::string plain = test_support::fixture_text("brick_two_blends.step");
+    std::string text =
+        test_support::replaced(plain, "#393=EDGE_LOOP('',(#387,#388,#389,#390,#391,#392));",
+                               "#393=EDGE_LOOP('',(#387,#388,#389,#391,#392));");
+    text = test_support::replaced(text, "#444=EDGE_LOOP('',(#440,#441,#442,#443));",
+                                  "#444=EDGE_LOOP('',(#440,#441,#442));");
+    const auto [mp, used] = measured_counting(text);
+    const auto [whole, unused] = measured_counting(plain);
+    REQUIRE(whole.ok());
+    REQUIRE(mp.ok());
+    REQUIRE(mp.remarks.size() == 2);
+    for (const auto& [face, remark] : mp.remarks) {
+        INFO(remark);
+        CHECK_THAT(remark, Catch::Contains("an edge of a loop is missing across a gap of 1.41; "
+                                           "closed along the surfaces' intersection with face"));
+    }
+    INFO("area " << mp.area << " +- " << mp.area_uncertainty << " against " << whole.area);
+    CHECK(mp.area_uncertainty > 0.0);
+    CHECK(mp.area_uncertainty < 1e-7 * whole.area);
+    CHECK(std::abs(mp.area - whole.area) <= mp.area_uncertainty);
+    INFO("volume " << mp.volume << " +- " << mp.volume_uncertainty << " against " << whole.volume);
+    CHECK(std::abs(mp.volume - whole.volume) <= mp.volume_uncertainty);
+    CHECK(used == 8);  // one triangulation per face: closing costs no resampling
+
+    // Two edges in a row left out of the plane's loop: no other face has both ends of that
+    // gap, so nothing says where the boundary runs; the face is named, not guessed.
+    const auto [open, n] = measured_counting(
+        test_support::replaced(plain, "#393=EDGE_LOOP('',(#387,#388,#389,#390,#391,#392));",
+                               "#393=EDGE_LOOP('',(#387,#388,#389,#392));"));
+    REQUIRE(open.failed_faces.size() == 1);
+    CHECK_THAT(open.failed_faces[0].second,
+               Catch::Contains("two edges in a row of a loop do not meet"));
+    CHECK(open.remarks.empty());
 }
 
 TEST_CASE("a cone apex moved off its edges: a bounded cost, and no area called complete") {
@@ -412,12 +459,23 @@ TEST_CASE("a loop the file writes across itself: measured within its tolerance, 
         }
     }
     {
-        // Ears of 0.05: 5e-3 of area either side, far beyond what the tolerance leaves open.
-        const MassTable t = caps(plate(0.05), tol);
+        // Ears of 0.05: 5e-3 of area either side, far beyond what the tolerance leaves open:
+        // measured with that doubt as the area's uncertainty, both readings of the ears
+        // (against the face, for it) within it, and said why.
+        const double e = 0.05;
+        const MassTable t = caps(plate(e), tol);
         for (const FaceIntegrals& fi : t.faces) {
-            CHECK_FALSE(fi.ok());
-            CHECK_THAT(fi.problem, Catch::Contains("as the file writes them cross"));
+            INFO(fi.problem << "; area " << fi.area << " +- " << fi.area_uncertainty);
+            REQUIRE(fi.ok());
+            CHECK_THAT(fi.remark, Catch::Contains("as the file writes them cross"));
+            CHECK(std::abs(fi.area - (24.0 - 2 * e * e)) <= fi.area_uncertainty);
+            CHECK(std::abs(fi.area - (24.0 + 2 * e * e)) <= fi.area_uncertainty);
+            // Conservative (each ear counted for both chords that cross there), not absurd.
+            CHECK(fi.area_uncertainty < 10 * e * e);
         }
+        CHECK(t.total.remarks.size() == 2);
+        CHECK(t.total.area_uncertainty ==
+              Approx(t.faces[0].area_uncertainty + t.faces[1].area_uncertainty));
     }
 }
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
+#include <string>
 
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/loop_geometry.hpp"
@@ -679,6 +681,106 @@ std::uint64_t domains_imaged() {
     return imaged.load(std::memory_order_relaxed);
 }
 
+// A loop the file writes with an edge left out (two of its edges that do not meet, or a
+// last edge that does not return to the first) is closed only where the file's own geometry
+// says where the missing edge runs: along the intersection of the face's surface with the
+// surface of another face that has both of the gap's vertices (a planar face and the fillet
+// beside it, their shared edge not written). The intersection is found by alternating
+// projections between the two surfaces from points of the (u, v) chord across the gap, at
+// kGapSegments segments; what that polygon leaves out of the curve (2/3 of each segment's
+// length times its midpoint's offset from the curve) is the area it leaves in doubt.
+constexpr int kGapSegments = 256;
+constexpr int kGapProjections = 200;
+// A point of the curve is found once a projection pair moves it less than this share of
+// the linear tolerance.
+constexpr double kGapSettled = 1e-3;
+// The closing curve is no detour: at most this multiple of the gap long.
+constexpr double kGapDetour = 2.0;
+
+struct GapClosure {
+    std::vector<Point2> uv;  ///< the closing curve's inner points, from the gap's start
+    double area_uncertainty = 0.0;
+    FaceId along;  ///< the face whose surface it lies on
+};
+
+std::optional<GapClosure> close_gap(const Model& m, FaceId f, const Surface& s,
+                                    const detail::Periods& per, const Point2& from,
+                                    const Point2& to, VertexId a, VertexId b,
+                                    const Tolerance& tol) {
+    if (!m.contains(a) || !m.contains(b) || a == b) {
+        return std::nullopt;
+    }
+    const double gap = (m.vertex(a).point - m.vertex(b).point).norm();
+    // The faces of the edges at a vertex (a fan would miss the face whose loop the gap
+    // interrupts there), sorted.
+    const auto faces_at = [&](VertexId v) {
+        std::vector<FaceId> out;
+        for (const EdgeId e : vertex_edges(m, v)) {
+            for (const FaceId g : edge_faces(m, e)) {
+                out.push_back(g);
+            }
+        }
+        std::sort(out.begin(), out.end());
+        out.erase(std::unique(out.begin(), out.end()), out.end());
+        return out;
+    };
+    const std::vector<FaceId> at_a = faces_at(a), at_b = faces_at(b);
+    for (const FaceId g : at_a) {
+        if (g == f || std::find(at_b.begin(), at_b.end(), g) == at_b.end() ||
+            !m.contains(m.face(g).surface)) {
+            continue;
+        }
+        const Surface& other = m.face_surface(g);
+        // 2 kGapSegments + 1 points on both surfaces: the even ones the polygon's, the odd
+        // ones its segments' midpoints on the curve.
+        std::vector<Point3> xyz;
+        std::vector<Point2> uv;
+        bool on = true;
+        for (int k = 0; k <= 2 * kGapSegments && on; ++k) {
+            const Point2 c = from + (to - from) * (static_cast<double>(k) / (2 * kGapSegments));
+            SurfaceProjection here{c.x(), c.y(), point(s, c.x(), c.y()), 0.0};
+            on = false;
+            for (int it = 0; it < kGapProjections; ++it) {
+                const Point3 q = project(other, here.point, tol).point;
+                const SurfaceProjection next = project_near(s, q, here.u, here.v, tol, gap);
+                const bool settled = (next.point - here.point).norm() <= kGapSettled * tol.linear();
+                here = next;
+                if (settled) {
+                    on = tol.is_zero(project(other, here.point, tol).distance);
+                    break;
+                }
+            }
+            Point2 w(here.u, here.v);
+            w += detail::period_shift(per, w, c);
+            xyz.push_back(here.point);
+            uv.push_back(w);
+        }
+        if (!on) {
+            continue;
+        }
+        GapClosure out;
+        out.along = g;
+        double length = 0.0;
+        for (int j = 0; j < kGapSegments; ++j) {
+            const Point3& p0 = xyz[static_cast<std::size_t>(2 * j)];
+            const Point3& mid = xyz[static_cast<std::size_t>(2 * j + 1)];
+            const Point3& p1 = xyz[static_cast<std::size_t>(2 * j + 2)];
+            const Vector3 d = p1 - p0;
+            const double len = d.norm();
+            length += len;
+            const double off = len > 0.0 ? (mid - p0).cross(d).norm() / len : (mid - p0).norm();
+            out.area_uncertainty += 2.0 / 3.0 * len * off;
+            if (j > 0) {
+                out.uv.push_back(uv[static_cast<std::size_t>(2 * j)]);
+            }
+        }
+        if (length <= kGapDetour * gap) {
+            return out;
+        }
+    }
+    return std::nullopt;
+}
+
 FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                        const Tolerance& tol) {
     imaged.fetch_add(1, std::memory_order_relaxed);
@@ -873,7 +975,50 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
             dl.source.push_back(src);
             dl.offset.push_back(off);
         };
-        for (const Piece& pc : pieces) {
+        // The curve closing a gap the file leaves, after the last point: its inner points,
+        // the pieces between them straight in (u, v).
+        auto add_closing = [&](const GapClosure& c, double gap) {
+            dl.source.back() = UvSource::gap;
+            dl.offset.back() = Vector2::Zero();
+            const BoundaryPoint at = dl.points.back();
+            for (const Point2& w : c.uv) {
+                BoundaryPoint q = at;
+                q.uv = w;
+                q.node = kInteriorVertex;
+                dl.points.push_back(q);
+                dl.source.push_back(UvSource::gap);
+                dl.offset.push_back(Vector2::Zero());
+            }
+            out.area_uncertainty += c.area_uncertainty;
+            const auto sid = m.source_id(topology::ref(c.along));
+            char buf[200];
+            std::snprintf(buf, sizeof buf,
+                          "an edge of a loop is missing across a gap of %.3g; closed along the "
+                          "surfaces' intersection with face %zu%s%s",
+                          gap, c.along.index(), sid ? " #" : "",
+                          sid ? std::to_string(*sid).c_str() : "");
+            out.remark += (out.remark.empty() ? "" : "; ") + std::string(buf);
+        };
+        for (std::size_t k = 0; k < pieces.size(); ++k) {
+            const Piece& pc = pieces[k];
+            if (k > 0 && !dl.points.empty()) {
+                // Two edges in a row that do not meet: an edge left out between them.
+                const VertexId end = m.end_vertex(pieces[k - 1].h), start = m.start_vertex(pc.h);
+                if (m.contains(end) && m.contains(start) && end != start &&
+                    !tol.same_point(m.vertex(end).point, m.vertex(start).point)) {
+                    const double gap = (m.vertex(end).point - m.vertex(start).point).norm();
+                    const std::optional<GapClosure> closing = close_gap(
+                        m, f, s, per, dl.points.back().uv, pc.pts.front().uv, end, start, tol);
+                    if (!closing) {
+                        char buf[120];
+                        std::snprintf(buf, sizeof buf,
+                                      "two edges in a row of a loop do not meet (%.3g apart)", gap);
+                        out.problem = buf;
+                        return out;
+                    }
+                    add_closing(*closing, gap);
+                }
+            }
             bool piece_start = true;
             for (const BoundaryPoint& p : pc.pts) {
                 push(p, pc.source, pc.offset, piece_start);
@@ -901,14 +1046,26 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                 dl.offset.pop_back();
             }
         } else if (dl.points.size() >= 2) {
-            // An edge the file leaves out: say how far the loop stops short.
+            // An edge the file leaves out: closed where a neighbour's surface says where it
+            // runs, else say how far the loop stops short.
             const double gap =
                 (sampling.nodes[pieces.back().pts.back().node] - sampling.nodes[first_node]).norm();
-            char buf[96];
-            std::snprintf(buf, sizeof buf,
-                          "loop does not return to its first vertex (it ends %.3g away)", gap);
-            out.problem = buf;
-            return out;
+            const Point2 last = dl.points.back().uv, first = dl.points.front().uv;
+            const bool period_jump =
+                (per.closed(0) && std::abs(last.x() - first.x()) >= 0.5 * per.u) ||
+                (per.closed(1) && std::abs(last.y() - first.y()) >= 0.5 * per.v);
+            const std::optional<GapClosure> closing =
+                period_jump ? std::nullopt
+                            : close_gap(m, f, s, per, last, first, m.end_vertex(pieces.back().h),
+                                        m.start_vertex(pieces.front().h), tol);
+            if (!closing) {
+                char buf[96];
+                std::snprintf(buf, sizeof buf,
+                              "loop does not return to its first vertex (it ends %.3g away)", gap);
+                out.problem = buf;
+                return out;
+            }
+            add_closing(*closing, gap);
         }
         std::vector<Point2> poly;
         for (const BoundaryPoint& p : dl.points) {

@@ -129,6 +129,11 @@ FaceIntegrals FaceMeasures::integrals(FaceId f) const {
         out.first_flux += fi.first_flux;
         out.area_error += fi.area_error;
         out.flux_error += fi.flux_error;
+        out.area_uncertainty += fi.area_uncertainty;
+        out.flux_uncertainty += fi.flux_uncertainty;
+        if (!fi.remark.empty()) {
+            out.remark += (out.remark.empty() ? "" : "; ") + fi.remark;
+        }
         out.triangles += fi.triangles;
         out.normal_along_uv = fi.normal_along_uv;
     }

@@ -581,7 +581,7 @@ ChordCrossings crossing_chords(const std::vector<std::vector<Point2>>& loops,
 }
 
 bool straight_image(const Model& m, const BoundaryPoint& p, UvSource src, const Surface& s) {
-    if (src == UvSource::pole) {
+    if (src == UvSource::pole || src == UvSource::gap) {
         return true;
     }
     const HalfEdge& he = m.half_edge(p.half_edge);
@@ -842,7 +842,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         for (std::uint32_t i = 0; i < n; ++i) {
             const BoundaryPoint& p = l.points[i];
             const BoundaryPoint& q = l.points[(i + 1) % n];
-            if (l.source[i] == UvSource::pole) {
+            if (l.source[i] == UvSource::pole || l.source[i] == UvSource::gap) {
                 continue;
             }
             const std::uint32_t a = tri.boundary_alias[base + i];
@@ -1216,6 +1216,8 @@ FaceIntegrals integrate_face(const Model& m, const FaceTriangulation& tri,
         out.problem = tri.problem;
         return out;
     }
+    out.remark = tri.domain.remark;
+    out.area_uncertainty = tri.domain.area_uncertainty;
     Rules rules;
     rules.highest = std::max(1, gauss_points);
     rules.by_points.resize(static_cast<std::size_t>(rules.highest) + 1);
@@ -1346,16 +1348,26 @@ FaceIntegrals detail::measure_face(const Model& m, FaceId f, const FaceTriangula
         fi.crossed_chords = 0;
     }
     if (fi.ok() && fi.crossed_chords > 0) {
-        fi.problem = levels > 0 && fi.misplaced_area > 0.0 &&
-                             fi.misplaced_area >= kPersistentCrossing * first_misplaced
-                         ? "its loops as the file writes them cross (as much after " +
-                               std::to_string(levels) + " finer samplings)"
-                         : "its boundary's (u, v) image still crosses itself after " +
-                               std::to_string(levels) + " finer samplings";
+        const bool files_own = levels > 0 && fi.misplaced_area > 0.0 &&
+                               fi.misplaced_area >= kPersistentCrossing * first_misplaced;
+        std::string why = files_own ? "its loops as the file writes them cross (as much after " +
+                                          std::to_string(levels) + " finer samplings)"
+                                    : "its boundary's (u, v) image still crosses itself after " +
+                                          std::to_string(levels) + " finer samplings";
         if (std::isfinite(doubt)) {
             char area[32];
             std::snprintf(area, sizeof area, "%.3g", doubt);
-            fi.problem += std::string(": an area of ") + area + " could lie on either side";
+            why += std::string(": an area of ") + area + " could lie on either side";
+        }
+        // The file's own crossing is as defined as the face will ever be: its values stand
+        // with the doubt as their uncertainty, so long as the doubt leaves a value at all.
+        // A crossing of our imaging that finer samples still shrink is not the face's.
+        if (files_own && std::isfinite(doubt) && doubt < std::abs(fi.area)) {
+            fi.area_uncertainty += doubt;
+            fi.crossed_chords = 0;
+            fi.remark += (fi.remark.empty() ? "" : "; ") + why;
+        } else {
+            fi.problem = why;
         }
     }
     // A face whose two rules still disagree after the local refinement is
@@ -1368,8 +1380,12 @@ FaceIntegrals detail::measure_face(const Model& m, FaceId f, const FaceTriangula
         if (!next.ok() || next.crossed_chords > 0) {
             break;
         }
+        next.area_uncertainty = fi.area_uncertainty;
+        next.remark = fi.remark;
         fi = std::move(next);
     }
+    // An area in doubt moves the flux by at most that area times the lever arm.
+    fi.flux_uncertainty = fi.area_uncertainty * size;
     return fi;
 }
 
@@ -1402,7 +1418,12 @@ MassProperties detail::total_of(std::span<const FaceIntegrals> faces, const Poin
         second += fi.second_flux;
         out.area_error += fi.area_error;
         out.volume_error += fi.flux_error / 3.0;
+        out.area_uncertainty += fi.area_uncertainty;
+        out.volume_uncertainty += fi.flux_uncertainty / 3.0;
         out.vector_area += fi.vector_area;
+        if (!fi.remark.empty()) {
+            out.remarks.emplace_back(fi.face, fi.remark);
+        }
     }
     out.volume = flux / 3.0;
     out.area_centroid = out.area > 0.0 ? Point3(ref + moment / out.area) : ref;

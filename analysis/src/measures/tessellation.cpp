@@ -193,7 +193,7 @@ FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling
         return tris;
     };
     auto position = [&](std::uint32_t i) -> Point3 {
-        if (i < n_boundary) {
+        if (i < n_boundary && out.nodes[i] != kInteriorVertex) {
             return sampling.nodes[out.nodes[i]];
         }
         return s.point(out.uv[i]);
@@ -205,7 +205,8 @@ FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling
         const Singularities sing = singularities(surface, tol);
         for (std::size_t i = 0; i < n_boundary; ++i) {
             for (const Singularity& sg : sing) {
-                if (tol.same_point(sampling.nodes[out.nodes[i]], sg.point)) {
+                if (out.nodes[i] != kInteriorVertex &&
+                    tol.same_point(sampling.nodes[out.nodes[i]], sg.point)) {
                     pole_node[i] = true;
                 }
             }

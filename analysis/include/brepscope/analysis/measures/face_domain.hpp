@@ -45,6 +45,9 @@ struct TessellationOptions {
 /// sample of an edge (shared by both faces of the edge, which makes meshes watertight), or
 /// an interior point of one face.
 using NodeId = std::uint32_t;
+/// The node of a point that is no sample of an edge: a triangulation's interior vertex, or a
+/// point of the curve that closes a loop across a gap (UvSource::gap).
+inline constexpr NodeId kInteriorVertex = 0xfffffffeU;
 
 /// Each edge sampled once, for all its faces, at parameters from range.lo to range.hi.
 struct EdgeSamples {
@@ -96,6 +99,9 @@ enum class UvSource : std::uint8_t {
     pcurve,     ///< the half-edge's p-curve (present and consistent with the 3D edge)
     projected,  ///< the 3D edge projected onto the surface (point inversion)
     pole,       ///< a degenerate edge or a jump along a singular line
+    /// The straight (u, v) chord closing a loop the file leaves open, where the chord lies on
+    /// a neighbouring face's surface too (FaceDomain::remark says which).
+    gap,
 };
 
 /// One loop of a face in (u, v): boundary points in traversal order (the last joins the
@@ -130,6 +136,12 @@ struct FaceDomain {
     /// inside).
     double boundary_gap = 0.0;
     topology::HalfEdgeId gap_half_edge;
+    /// How the domain departs from the boundary as written, where it does and is still
+    /// usable (a loop closed across a gap); empty otherwise.
+    std::string remark;
+    /// The area the remark's reading leaves in doubt (the closing curve's polygon against
+    /// the curve); 0 without one.
+    double area_uncertainty = 0.0;
     /// Empty when the domain is usable; otherwise why not.
     std::string problem;
     bool ok() const { return problem.empty(); }

@@ -104,6 +104,15 @@ struct FaceIntegrals {
     /// Where the triangles do not cover what the loops enclose, that (u, v) area times the
     /// face's mean area element (infinite where the face has no (u, v) area); else 0.
     double uncovered_area = 0.0;
+    /// What the file itself leaves undefined of the face's area, beyond the quadrature's
+    /// error: a loop written across itself puts this much on either side (what the crossings
+    /// misplace). The values above stand, this much less sure; flux_uncertainty is the same
+    /// for the flux (that area times the model size). 0 for a face the file defines.
+    double area_uncertainty = 0.0;
+    double flux_uncertainty = 0.0;
+    /// How the face was read where the file does not say it plainly (a loop closed across
+    /// a gap, crossing loops and the area they leave in doubt); empty otherwise.
+    std::string remark;
     /// The face's normal is Su x Sv (FaceDomain::normal_along_uv); the flux above is taken
     /// with the normal so, or by same_sense as MassOptions::orient_by_loops says.
     bool normal_along_uv = true;
@@ -142,9 +151,15 @@ struct MassProperties {
     /// depends on the point it is taken about, by (1/3) c·∮ n dA for a move c: faces that
     /// do not meet where their shared edges say (edges off their surfaces) leave it.
     Vector3 vector_area = Vector3::Zero();
+    /// Sums of the faces' FaceIntegrals::area_uncertainty, and of their flux uncertainty
+    /// over 3: what the file leaves undefined, not the quadrature's error.
+    double area_uncertainty = 0.0;
+    double volume_uncertainty = 0.0;
     std::size_t faces = 0;
     std::size_t triangles = 0;
     std::vector<std::pair<topology::FaceId, std::string>> failed_faces;
+    /// Faces measured with a remark (FaceIntegrals::remark), in the order given.
+    std::vector<std::pair<topology::FaceId, std::string>> remarks;
     bool ok() const { return failed_faces.empty(); }
 };
 

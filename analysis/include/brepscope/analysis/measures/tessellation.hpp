@@ -31,8 +31,6 @@ struct FaceTriangulation {
     bool ok() const { return problem.empty(); }
 };
 
-inline constexpr NodeId kInteriorVertex = 0xfffffffeU;
-
 /// Calls of triangulate_face() in this process so far (every thread): what the benchmarks and
 /// tests count to see that an analysis triangulates each face once per purpose.
 std::uint64_t triangulations_performed();
