@@ -14,7 +14,12 @@ B-splines), and full surfaces of
 revolution (Pappus's theorem: 2 pi times the integral of the distance to the axis along the
 profile, in closed form for a line or a circle, by Gauss-Legendre per knot span for a
 non-rational B-spline profile; a B-spline profile swept part way round, between two parallels,
-by the same integral times the angle its parallels' arcs sweep).
+by the same integral times the angle its parallels' arcs sweep), and cylindrical faces bounded
+by lines, circles and ellipses (Green's theorem in the cylinder's angle and height, Gauss-
+Legendre along each curve). A loop with an edge left out (two edges in a row that do not
+meet) is closed only along an ellipse the file's geometry gives: for a planar face, where the
+cylinder of another face with both of the gap's vertices cuts the plane; for a cylindrical
+face, where another face's plane cuts the cylinder; the shorter arc between the vertices.
 
 Green's theorem on each loop, in the plane's own (x, y) frame: a line from p0 to p1 gives
 (p0 x p1) / 2, an arc of centre c and radius r swept through the signed angle D gives
@@ -581,6 +586,186 @@ def loops_cross(chords, relative=1e-9):
     return False
 
 
+def faces_at(s, v):
+    """The ADVANCED_FACEs with an edge at vertex #v (a map built once per file)."""
+    if not hasattr(s, "_faces_at"):
+        s._faces_at = {}
+        for fid, e in s.e.items():
+            if not e.startswith("ADVANCED_FACE"):
+                continue
+            for b in refs(e)[:-1]:
+                loop = s.e[refs(s.e[b])[0]]
+                if kind(loop) != "EDGE_LOOP":
+                    continue
+                for _, v0, v1, _, _, _ in coedges(s, loop):
+                    s._faces_at.setdefault(v0, set()).add(fid)
+                    s._faces_at.setdefault(v1, set()).add(fid)
+    return s._faces_at.get(v, set())
+
+
+def gap_ellipse(s, face_id, va, vb, origin, zaxis, to2):
+    """A planar face's loop that jumps from vertex #va to #vb (an edge left out), closed along
+    the plane's intersection with the cylinder of another face that has both vertices: an
+    arc of the ellipse the plane cuts from the cylinder, the shorter way round. Its Green
+    term (c x (p1 - p0) + (A x B)(t1 - t0)) / 2 for the ellipse c + A cos t + B sin t, and
+    points along it; None when no such cylinder holds both vertices."""
+    p0, p1 = to2(s.vertex(va)), to2(s.vertex(vb))
+    for g in sorted((faces_at(s, va) & faces_at(s, vb)) - {face_id}):
+        surface = s.e[refs(s.e[g])[-1]]
+        if kind(surface) != "CYLINDRICAL_SURFACE":
+            continue
+        c0, axis, _ = s.placement(refs(surface)[0])
+        radius = numbers(surface.split(",")[-1])[0]
+        cos_tilt = dot(axis, zaxis)
+        if abs(cos_tilt) < 1e-9:
+            continue  # axis in the plane: lines, not an ellipse
+        centre = [c0[k] + axis[k] * dot(sub(origin, c0), zaxis) / cos_tilt for k in range(3)]
+        minor = norm(cross(axis, zaxis))
+        major = cross(zaxis, minor)
+        # 2D frame vectors: to2 of a direction is to2(origin + d) (to2 is affine).
+        def vec2(d, length):
+            q = to2([origin[k] + d[k] * length for k in range(3)])
+            return q[0], q[1]
+        c = to2(centre)
+        A = vec2(major, radius / abs(cos_tilt))
+        B = vec2(minor, radius)
+        det = A[0] * B[1] - A[1] * B[0]
+
+        def angle(p):
+            dx, dy = p[0] - c[0], p[1] - c[1]
+            cs = (dx * B[1] - dy * B[0]) / det
+            sn = (A[0] * dy - A[1] * dx) / det
+            return math.atan2(sn, cs), math.hypot(cs, sn)
+
+        (t0, r0), (t1, r1) = angle(p0), angle(p1)
+        if abs(r0 - 1) > 1e-9 or abs(r1 - 1) > 1e-9:
+            continue  # a vertex off the intersection
+        sweep = (t1 - t0 + math.pi) % (2 * math.pi) - math.pi
+        if abs(abs(sweep) - math.pi) < 1e-6:
+            continue  # either way round
+        term = (c[0] * (p1[1] - p0[1]) - c[1] * (p1[0] - p0[0]) + det * sweep) / 2
+        points = [(c[0] + A[0] * math.cos(t0 + sweep * i / 64) + B[0] * math.sin(t0 + sweep * i / 64),
+                   c[1] + A[1] * math.cos(t0 + sweep * i / 64) + B[1] * math.sin(t0 + sweep * i / 64))
+                  for i in range(64)]
+        return term, points
+    return None
+
+
+def conic_path(centre, major, minor, p0, p1, ccw=None):
+    """The arc of the ellipse centre + major cos t + minor sin t (3D vectors) from point p0 to
+    p1: the way `ccw` says (increasing t), or the shorter way when None. (point, derivative,
+    t0, t1), or None when a point is off the ellipse or the shorter way is ambiguous."""
+    def param(p):
+        w = sub(p, centre)
+        cs, sn = dot(w, major) / dot(major, major), dot(w, minor) / dot(minor, minor)
+        return math.atan2(sn, cs), math.hypot(cs, sn)
+    (t0, r0), (t1, r1) = param(p0), param(p1)
+    if abs(r0 - 1) > 1e-9 or abs(r1 - 1) > 1e-9:
+        return None
+    if ccw is None:
+        sweep = (t1 - t0 + math.pi) % (2 * math.pi) - math.pi
+        if abs(abs(sweep) - math.pi) < 1e-6:
+            return None
+    else:
+        sweep = (t1 - t0) % (2 * math.pi) if ccw else -((t0 - t1) % (2 * math.pi))
+        if abs(sweep) < 1e-12:
+            sweep = 2 * math.pi if ccw else -2 * math.pi
+    return (lambda t: [centre[k] + major[k] * math.cos(t) + minor[k] * math.sin(t) for k in range(3)],
+            lambda t: [-major[k] * math.sin(t) + minor[k] * math.cos(t) for k in range(3)],
+            t0, t0 + sweep)
+
+
+def cylinder_area(s, face_id, face, surface):
+    """A cylindrical face bounded by lines, circles, ellipses and edges left out where a
+    neighbour's plane cuts the cylinder (an ellipse): Green's theorem in the cylinder's
+    (angle, height), area = r |sum of the integral of h d(angle)| along each loop (the
+    largest loop less the others), by Gauss-Legendre on each curve's own parameter."""
+    origin, axis, xref = s.placement(refs(surface)[0])
+    radius = numbers(surface.split(",")[-1])[0]
+    if xref is None or abs(dot(norm(xref), axis)) > 0.5:
+        xref = [1.0, 0.0, 0.0] if abs(axis[0]) < 0.9 else [0.0, 1.0, 0.0]
+    xaxis = norm(sub(xref, [dot(xref, axis) * z for z in axis]))
+    yaxis = cross(axis, xaxis)
+
+    def integral(path):
+        point, deriv, t0, t1 = path
+        total = 0.0
+        pieces = 16
+        for j in range(pieces):
+            a = t0 + (t1 - t0) * j / pieces
+            b = t0 + (t1 - t0) * (j + 1) / pieces
+            for x, wgt in GAUSS:
+                t = (a + b) / 2 + (b - a) / 2 * x
+                w = sub(point(t), origin)
+                h = dot(w, axis)
+                perp = [w[k] - h * axis[k] for k in range(3)]
+                rate = dot(cross(perp, deriv(t)), axis) / dot(perp, perp)
+                total += wgt * (b - a) / 2 * h * rate
+        return total
+
+    loops = []
+    for bnd in refs(face)[:-1]:
+        loop = s.e[refs(s.e[bnd])[0]]
+        if kind(loop) == "VERTEX_LOOP":
+            continue
+        total = 0.0
+        uses = list(coedges(s, loop))
+        for at, (forward, v0, v1, c, same, curve) in enumerate(uses):
+            a, b2 = (v0, v1) if forward else (v1, v0)
+            pa, pb = s.vertex(a), s.vertex(b2)
+            if kind(curve) in ("SURFACE_CURVE", "SEAM_CURVE"):
+                c = refs(curve)[0]
+                curve = s.e[c]
+            k = kind(curve)
+            if k == "LINE":
+                path = (lambda t, pa=pa, pb=pb: [pa[q] + (pb[q] - pa[q]) * t for q in range(3)],
+                        lambda t, pa=pa, pb=pb: sub(pb, pa), 0.0, 1.0)
+            elif k in ("CIRCLE", "ELLIPSE"):
+                centre, z, x = s.placement(refs(curve)[0])
+                semi = numbers(curve[curve.index(",", curve.index("#")):])
+                r1 = semi[0]
+                r2 = semi[1] if k == "ELLIPSE" else r1
+                if x is None:
+                    x = [1.0, 0.0, 0.0] if abs(z[0]) < 0.9 else [0.0, 1.0, 0.0]
+                xc = norm(sub(x, [dot(x, z) * q for q in z]))
+                yc = cross(z, xc)
+                path = conic_path(centre, [r1 * q for q in xc], [r2 * q for q in yc], pa, pb,
+                                  ccw=(same == forward))
+                if path is None:
+                    return None, f"a vertex off its {k.lower()} #{c}"
+            else:
+                return None, f"edge curve {k}"
+            total += integral(path)
+            nf, n0, n1 = uses[(at + 1) % len(uses)][:3]
+            following = n0 if nf else n1
+            if following != b2:
+                closing = None
+                for g in sorted((faces_at(s, b2) & faces_at(s, following)) - {face_id}):
+                    plane = s.e[refs(s.e[g])[-1]]
+                    if kind(plane) != "PLANE":
+                        continue
+                    po, n, _ = s.placement(refs(plane)[0])
+                    tilt = dot(axis, n)
+                    if abs(tilt) < 1e-9:
+                        continue
+                    centre = [origin[q] + axis[q] * dot(sub(po, origin), n) / tilt
+                              for q in range(3)]
+                    minor = norm(cross(axis, n))
+                    major = cross(n, minor)
+                    closing = conic_path(centre, [radius / abs(tilt) * q for q in major],
+                                         [radius * q for q in minor], pb, s.vertex(following))
+                    if closing is not None:
+                        break
+                if closing is None:
+                    return None, "a loop with an edge left out"
+                total += integral(closing)
+        loops.append(radius * total)
+    if not loops:
+        return None, "no edge loop"
+    loops.sort(key=abs, reverse=True)
+    return abs(loops[0]) - sum(abs(x) for x in loops[1:]), "closed form"
+
+
 def face_area(s, face_id):
     face = s.e[face_id]
     if kind(face) != "ADVANCED_FACE":
@@ -595,6 +780,8 @@ def face_area(s, face_id):
         return sphere_area(s, face, surface)
     if kind(surface) == "TOROIDAL_SURFACE":
         return torus_area(s, face, surface)
+    if kind(surface) == "CYLINDRICAL_SURFACE":
+        return cylinder_area(s, face_id, face, surface)
     if kind(surface) == "PLANE":
         origin, zaxis, xref = s.placement(refs(surface)[0])
     elif kind(surface) == "B_SPLINE_SURFACE_WITH_KNOTS":
@@ -624,7 +811,8 @@ def face_area(s, face_id):
             continue
         total = 0.0
         polygon = []
-        for forward, v0, v1, c, same, curve in coedges(s, loop):
+        uses = list(coedges(s, loop))
+        for at, (forward, v0, v1, c, same, curve) in enumerate(uses):
             a, b2 = (v0, v1) if forward else (v1, v0)
             p0, p1 = to2(s.vertex(a)), to2(s.vertex(b2))
             k = kind(curve)
@@ -669,6 +857,16 @@ def face_area(s, face_id):
                 polygon += q[1:-1]
             else:
                 return None, f"edge curve {k}"
+            nf, n0, n1 = uses[(at + 1) % len(uses)][:3]
+            following = n0 if nf else n1
+            if following != b2:
+                # An edge the file leaves out: closed where a neighbour's cylinder meets the
+                # plane (an ellipse), else not covered.
+                arc = gap_ellipse(s, face_id, b2, following, origin, zaxis, to2)
+                if arc is None:
+                    return None, "a loop with an edge left out"
+                total += arc[0]
+                polygon += arc[1]
         loops.append(total)
         chords += [(polygon[i], polygon[(i + 1) % len(polygon)]) for i in range(len(polygon))]
     if loops_cross(chords):

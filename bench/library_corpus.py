@@ -544,6 +544,18 @@ def classify_measures(o, s, mesh_solid, face_solid=None, our_faces=None,
                                      f"{s.get('closure'):.3g}): the volume is defined only to "
                                      f"+-{uncertain:.3g}, the answers {abs(volume - o['volume']):.3g} "
                                      "apart; " + what)
+    area_doubt = s.get("area_uncertainty") or 0.0
+    if (not partial and area_doubt > 0.0 and o.get("area") is not None and
+            abs(area - o["area"]) <= area_doubt and
+            (dv <= REL_TOL or (volume is not None and o.get("volume") is not None and
+                               abs(volume - o["volume"]) <= uncertain))):
+        # Faces whose loops the file writes across themselves: the area is defined only to
+        # the doubt info reports, and the two answers lie within it.
+        doubtful = [r.get("step_id") for r in s.get("face_remarks") or []
+                    if (r.get("area_uncertainty") or 0.0) > 0.0]
+        return "file inconsistent", (f"{bucket}; faces the file leaves in doubt {doubtful[:5]}: "
+                                     f"the area is defined only to +-{area_doubt:.3g}, the "
+                                     f"answers {abs(area - o['area']):.3g} apart; " + what)
     if partial:
         n, names = unmeasured(s)
         extra = ""
@@ -754,8 +766,9 @@ def cmd_compare(a):
 
 
 def cmd_exact(a):
-    """Our faces against the closed forms alone, no OCCT: every planar face of lines and arcs
-    and every full revolution closed_form_area.py covers, and every face left unmeasured."""
+    """Our faces against the closed forms alone, no OCCT: every planar face of lines and arcs,
+    cylindrical face of lines, circles and ellipses and full revolution closed_form_area.py
+    covers, and every face left unmeasured."""
     faces = read_records(a.ours_faces)
     checked = 0
     wrong, unmeasured = [], []
@@ -766,7 +779,8 @@ def cmd_exact(a):
                     unmeasured.append({"file": label, "step_id": f["step_id"],
                                        "problem": f["problem"]})
                     continue
-                if f.get("type") not in ("plane", "revolution") or f.get("step_id") is None:
+                if (f.get("type") not in ("plane", "revolution", "cylinder") or
+                        f.get("step_id") is None):
                     continue
                 exact = exact_face_area(a.models, label, f["step_id"])
                 if exact is None:

@@ -9,6 +9,9 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME closed_form_area_test
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_closed_form_area.py)
+  # And the rules that classify each disagreement (bench/library_corpus.py).
+  add_test(NAME library_corpus_classes_test
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_library_corpus.py)
 endif()
 
 # The quadrature's error bounds hold on every fixture: each face against a far finer

@@ -139,7 +139,65 @@ f = w.face([w.loop([(w.edge(p00, p10, outer), True), (w.edge(p10, p11, m1), True
 check("torus sector (Green in the torus's angles)", area(w, f)[0],
       phi * r * (Rt * v1 + r * math.sin(v1)))
 
+# A 3 x 2 rectangle in z = 0 whose corner at (3, 0) a fillet cut off, the edge between them
+# left out of the plane's loop (as a KiCad fuse holder writes it): the fillet's cylinder,
+# radius r, axis tilted 45 degrees from the plane's normal, meets the plane in an ellipse of
+# semi-axes r (along x) and r / cos 45 (along y); the face is the rectangle less the corner
+# outside the quarter ellipse, r (r / cos 45) (1 - pi / 4). Without the cylinder's face
+# nothing says where the boundary runs: refused.
+def filleted(with_fillet):
+    L, H, r, c = 3.0, 2.0, 0.5, math.sqrt(0.5)
+    w = Writer()
+    pts = [(0, 0, 0), (L - r, 0, 0), (L, r / c, 0), (L, H, 0), (0, H, 0)]
+    vs = [w.vertex(p) for p in pts]
+    edges = []
+    for i in (0, 2, 3, 4):
+        p, q = pts[i], pts[(i + 1) % len(pts)]
+        d = [q[k] - p[k] for k in range(3)]
+        n = math.sqrt(sum(x * x for x in d))
+        edges.append((w.edge(vs[i], vs[(i + 1) % len(vs)], w.line(p, [x / n for x in d])), True))
+    plane = w.add(f"PLANE('',#{w.placement((0, 0, 0), (0, 0, 1), (1, 0, 0))})")
+    face = w.face([w.loop(edges)], plane)
+    if with_fillet:
+        axis = (0.0, c, c)
+        cylinder = w.add(f"CYLINDRICAL_SURFACE('',#{w.placement((L - r, r / c, 0), axis, (1, 0, 0))},"
+                         f"{r!r})")
+        d = [pts[2][k] - pts[1][k] for k in range(3)]
+        n = math.sqrt(sum(x * x for x in d))
+        w.face([w.loop([(w.edge(vs[1], vs[2], w.line(pts[1], [x / n for x in d])), True)])],
+               cylinder)
+    return w, face, L * H - r * (r / c) * (1 - math.pi / 4)
+
+
+w, f, want = filleted(True)
+check("a loop with the fillet's edge left out (ellipse)", area(w, f)[0], want)
+w, f, _ = filleted(False)
+got, why = area(w, f)
+if got is not None or why != "a loop with an edge left out":
+    failures.append(f"edge left out, no fillet: got {got} ({why}), want a refusal")
+
+# The fillet itself: a quarter of the cylinder of radius r about the y axis, points
+# (r cos a, y, r sin a), mitred at both ends by the planes y = +-(Y0 + x); one end an ELLIPSE
+# edge, the other left out of the loop beside the mitre plane's face. Its length at angle a
+# is 2 (Y0 + r cos a), so the area is 2 r (Y0 pi / 2 + r) (Green's theorem in the cylinder's
+# angle and height, along the ellipse and along the closing one).
+r, Y0 = 0.5, 2.0
+w = Writer()
+V1, V2 = w.vertex((r, -Y0 - r, 0)), w.vertex((r, Y0 + r, 0))
+V3, V4 = w.vertex((0, Y0, r)), w.vertex((0, -Y0, r))
+s2 = math.sqrt(0.5)
+ellipse = w.add(f"ELLIPSE('',#{w.placement((0, -Y0, 0), (s2, s2, 0), (-s2, s2, 0))},"
+                f"{r * math.sqrt(2)!r},{r!r})")
+cylinder = w.add(f"CYLINDRICAL_SURFACE('',#{w.placement((0, 0, 0), (0, 1, 0), (1, 0, 0))},{r!r})")
+f = w.face([w.loop([(w.edge(V1, V2, w.line((r, 0, 0), (0, 1, 0))), True),
+                    (w.edge(V4, V3, w.line((0, 0, r), (0, 1, 0))), False),
+                    (w.edge(V4, V1, ellipse), True)])], cylinder)
+mitre = w.add(f"PLANE('',#{w.placement((0, Y0, 0), (-s2, s2, 0), (s2, s2, 0))})")
+w.face([w.loop([(w.edge(V2, V3, w.line((r, Y0 + r, 0), (-s2 * 2 / math.sqrt(3), -s2 * 2 / math.sqrt(3), math.sqrt(1 / 3)))), True)])], mitre)
+check("a mitred fillet, one end left out (cylinder, Green in angle and height)", area(w, f)[0],
+      2 * r * (Y0 * math.pi / 2 + r))
+
 if failures:
     print("\n".join(failures))
     sys.exit(1)
-print("closed_form_area: 4 cases pass")
+print("closed_form_area: 7 cases pass")

@@ -45,3 +45,17 @@ v = lc.classify_measures(solid_o, solid_s, None)
 check(v[0], "file inconsistent", "volumes within the volume uncertainty")
 v = lc.classify_measures(solid_o, dict(solid_s, volume_uncertainty=1e-4), None)
 check(v[0], "unknown", "volumes farther apart than the uncertainty")
+
+# A solid with a face whose loops the file writes across themselves: the areas differ by
+# less than the area uncertainty brepscope reports (and the volumes by less than theirs):
+# the file does not define it better; beyond it, nothing is decided.
+doubt_o = {"area": 159.0931, "volume": 107.9421, "faces": 40}
+doubt_s = {"area": 159.0987, "volume": 107.9458, "area_uncertainty": 0.0115,
+           "volume_uncertainty": 0.0668, "closure": 0.0057, "faces": 40,
+           "face_remarks": [{"face": 38, "step_id": 1291, "area_uncertainty": 0.0115,
+                             "remark": "its loops as the file writes them cross"}]}
+v = lc.classify_measures(doubt_o, doubt_s, None)
+check(v[0], "file inconsistent", "areas within the area uncertainty")
+check("[1291]" in v[1], True, "the doubtful face named")
+v = lc.classify_measures(doubt_o, dict(doubt_s, area_uncertainty=1e-3), None)
+check(v[0], "unknown", "areas farther apart than the area uncertainty")
