@@ -150,6 +150,7 @@ std::vector<Diagnostic> validate_for_complexity(const Model& file, const Toleran
         return measures.shell_volume_as_written(s);
     };
     opt.face_area = [&measures](const Model&, FaceId f) { return measures.area(f); };
+    opt.loop_image = [&measures](const Model&, LoopId l) { return measures.loop_image(l); };
     return check(file, tol, opt);
 }
 

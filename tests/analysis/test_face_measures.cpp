@@ -23,6 +23,7 @@
 #include "brepscope/kernel/nurbs_construction.hpp"
 #include "brepscope/kernel/surface.hpp"
 #include "brepscope/kernel/topology/builders.hpp"
+#include "brepscope/kernel/topology/loop_geometry.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/import.hpp"
 
@@ -94,14 +95,33 @@ TEST_CASE("the whole analysis of a fixture triangulates and images each face onc
           "[measures][session][fixtures]") {
     const Tolerance tol(1e-7, 1e-9, 1e-9);
     std::size_t merged_faces = 0;  // maximal faces that merged file faces, over the catalog
+    std::uint64_t edge_loops = 0, self_imaged = 0;  // over the catalog
     for (const fixtures::Fixture& fx : fixtures::catalog()) {
         const topology::Model m = fx.build_as_imported();
         INFO(fx.name << ": " << face_count(m) << " faces");
         const std::uint64_t before = triangulations_performed();
         const std::uint64_t imaged_before = analysis::measures::domains_imaged();
         const analysis::PartAnalysis part(m, tol);
+        // The validator reads the loops from those domains: it images itself only the
+        // loops whose domain reads them otherwise than the file writes them.
+        const std::uint64_t loops_before = topology::uv_loops_imaged();
+        (void)part.diagnostics();
+        const std::uint64_t validator_loops = topology::uv_loops_imaged() - loops_before;
         analyse_all(m, tol, part);
         CHECK(triangulations_performed() - before == face_count(m));
+        std::uint64_t declined = 0;
+        for (const topology::FaceId f : m.faces()) {
+            for (const topology::LoopId l : topology::face_loops(m, f)) {
+                declined += m.loop(l).first.valid() && !part.measures().loop_image(l) ? 1 : 0;
+            }
+        }
+        CHECK(validator_loops == declined);
+        self_imaged += validator_loops;
+        for (const topology::FaceId f : m.faces()) {
+            for (const topology::LoopId l : topology::face_loops(m, f)) {
+                edge_loops += m.loop(l).first.valid() ? 1 : 0;
+            }
+        }
         // Each face imaged in (u, v) once, by its triangulation: the faces' sides in both
         // views are the quadrature's reading (a merged maximal face keeps its lowest file
         // face's surface and sense, topology::MaximalView).
@@ -128,6 +148,11 @@ TEST_CASE("the whole analysis of a fixture triangulates and images each face onc
         }
     }
     CHECK(merged_faces > 0);  // the catalog has split faces that the maximal view merges
+    // Most loops are read from the domains (the rest: poles, seamless bands, closed
+    // B-splines, which the validator images its own way).
+    INFO(self_imaged << " of " << edge_loops << " edge loops imaged by the validator itself");
+    CHECK(self_imaged * 4 < edge_loops);
+    CHECK(self_imaged > 0);
 }
 
 TEST_CASE("analyze on a fixture's STEP file triangulates each face once",

@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "brepscope/analysis/measures/tessellation.hpp"
+#include "brepscope/kernel/topology/loop_geometry.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "measure_face.hpp"
 
@@ -136,6 +137,80 @@ FaceIntegrals FaceMeasures::integrals(FaceId f) const {
         }
         out.triangles += fi.triangles;
         out.normal_along_uv = fi.normal_along_uv;
+    }
+    return out;
+}
+
+std::optional<UvLoop> FaceMeasures::loop_image(LoopId loop) const {
+    const Model& m = *model_;
+    if (origins_ || !m.contains(loop) || !m.loop(loop).first.valid()) {
+        return std::nullopt;
+    }
+    const FaceId f = m.loop(loop).face;
+    if (!store_->known(f)) {
+        return std::nullopt;
+    }
+    store_->measure(f);
+    const std::optional<FaceTriangulation>& tri = store_->triangulations[f.index()];
+    if (!tri || !tri->domain.ok() || tri->domain.band_cut || !tri->domain.remark.empty()) {
+        return std::nullopt;
+    }
+    const Surface& s = m.face_surface(f);
+    const Tolerance& tol = store_->tol;
+    if (closes_in_u(s, tol) && !is_u_periodic(s)) {
+        return std::nullopt;
+    }
+    if (closes_in_v(s, tol) && !is_v_periodic(s)) {
+        return std::nullopt;
+    }
+    const auto it = std::find_if(tri->domain.loops.begin(), tri->domain.loops.end(),
+                                 [&](const DomainLoop& dl) { return dl.loop == loop; });
+    if (it == tri->domain.loops.end()) {
+        return std::nullopt;
+    }
+    const DomainLoop& dl = *it;
+    const Singularities sing = singularities(s, tol);
+    const std::vector<HalfEdgeId> hs = loop_half_edges(m, loop);
+    for (const HalfEdgeId h : hs) {
+        const Edge& e = m.edge(m.half_edge(h).edge);
+        if (e.degenerate || !m.contains(e.curve)) {
+            return std::nullopt;
+        }
+        const VertexId v = m.end_vertex(h);
+        for (const Singularity& sg : sing) {
+            if (m.contains(v) && tol.same_point(m.vertex(v).point, sg.point)) {
+                return std::nullopt;
+            }
+        }
+    }
+    UvLoop out;
+    out.closed = dl.closed;
+    for (std::size_t i = 0; i < dl.points.size(); ++i) {
+        if (dl.source[i] == UvSource::pole || dl.source[i] == UvSource::gap) {
+            return std::nullopt;
+        }
+        out.from_pcurves = out.from_pcurves && dl.source[i] == UvSource::pcurve;
+        const HalfEdgeId h = dl.points[i].half_edge;
+        if (out.pieces.empty() || out.pieces.back() != h) {
+            out.pieces.push_back(h);
+            out.piece_start.push_back(out.points.size());
+        }
+        out.points.push_back(dl.points[i].uv);
+    }
+    // Every half-edge of the loop, in its order, each once: else the domain read the loop
+    // some other way.
+    if (out.pieces.size() != hs.size()) {
+        return std::nullopt;
+    }
+    const auto first = std::find(hs.begin(), hs.end(), out.pieces.front());
+    if (first == hs.end()) {
+        return std::nullopt;
+    }
+    const auto offset = static_cast<std::size_t>(first - hs.begin());
+    for (std::size_t k = 0; k < hs.size(); ++k) {
+        if (out.pieces[k] != hs[(offset + k) % hs.size()]) {
+            return std::nullopt;
+        }
     }
     return out;
 }

@@ -1,4 +1,5 @@
 #include "brepscope/kernel/topology/loop_geometry.hpp"
+#include <atomic>
 
 #include <algorithm>
 #include <array>
@@ -166,7 +167,16 @@ double inner_integral(const Surface& s, double u0, double u, double v, int panel
 
 }  // namespace
 
+namespace {
+std::atomic<std::uint64_t> loops_imaged{0};
+}  // namespace
+
+std::uint64_t uv_loops_imaged() {
+    return loops_imaged.load(std::memory_order_relaxed);
+}
+
 std::optional<UvLoop> uv_loop(const Model& m, LoopId l, const Tolerance& tol) {
+    loops_imaged.fetch_add(1, std::memory_order_relaxed);
     if (!m.contains(l)) {
         return std::nullopt;
     }

@@ -625,7 +625,12 @@ class Checker {
                 }
                 std::optional<UvLoop> uv;
                 try {
-                    uv = uv_loop(m_, l, tol_);
+                    if (opt_.loop_image) {
+                        uv = opt_.loop_image(m_, l);
+                    }
+                    if (!uv) {
+                        uv = uv_loop(m_, l, tol_);
+                    }
                 } catch (const std::exception&) {
                     uv.reset();
                 }

@@ -12,6 +12,10 @@
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/model.hpp"
 
+namespace brepscope::topology {
+struct UvLoop;
+}
+
 namespace brepscope::analysis::measures {
 
 /// Every face of one model measured once, when first asked for, and shared by all the
@@ -55,6 +59,14 @@ class FaceMeasures {
     /// says (not as its loops say): the validator's inverted-shell hook. Nullopt when a face
     /// could not be measured.
     std::optional<double> shell_volume_as_written(topology::ShellId shell) const;
+
+    /// The (u, v) image of edge loop `loop` of the file model as the face's domain has it
+    /// (the polygon the integrals are taken over), in the validator's form: the
+    /// CheckOptions::loop_image hook. Nullopt where the domain reads the loop otherwise than
+    /// the file writes it (a pole jump chosen, a band cut, a gap closed, a degenerate edge,
+    /// a vertex at a singular point, a surface that closes without being periodic) or has
+    /// none: there the validator images the loop itself. Only for the file model.
+    std::optional<topology::UvLoop> loop_image(topology::LoopId loop) const;
 
     /// Tight box of face f (bounding_box.hpp), or of f moved by `moved`.
     Box3 face_box(topology::FaceId f, const Transform* moved = nullptr) const;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <span>
@@ -42,6 +43,11 @@ struct UvLoop {
 
 /// nullopt for a vertex loop or a loop whose links are broken.
 std::optional<UvLoop> uv_loop(const Model& model, LoopId loop, const Tolerance& tol);
+
+/// Calls of uv_loop() in this process so far (every thread): what the tests count to see
+/// that an analysis, which images every face once for its measures, does not image a loop
+/// a second time for the validator.
+std::uint64_t uv_loops_imaged();
 
 /// Shoelace signed area of a closed polygon (counter-clockwise positive).
 double signed_area(std::span<const Point2> polygon);

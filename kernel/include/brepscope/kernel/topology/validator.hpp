@@ -7,6 +7,7 @@
 
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/diagnostic.hpp"
+#include "brepscope/kernel/topology/loop_geometry.hpp"
 #include "brepscope/kernel/topology/model.hpp"
 
 namespace brepscope::topology {
@@ -29,6 +30,11 @@ struct CheckOptions {
     /// second time. Nullopt, or no hook, falls back to the kernel's own Green's-theorem area
     /// (face_area_estimate, then face_area near the limit).
     std::function<std::optional<double>(const Model&, FaceId)> face_area;
+    /// The (u, v) image of an edge loop: a caller that images every face anyway (the
+    /// analyses' face domains) gives it here, so the loop-crossing, orientation and
+    /// zero-area rules read the same polygon the measures integrate, and no loop is imaged
+    /// twice. Nullopt, or no hook, falls back to uv_loop().
+    std::function<std::optional<UvLoop>(const Model&, LoopId)> loop_image;
 };
 
 /// The validator. Each diagnostic is one entity-level problem (see DiagnosticKind for which
