@@ -17,6 +17,7 @@
 #include "import_report.hpp"
 #include "info.hpp"
 #include "support/fixture_text.hpp"
+#include "support/folded_plate.hpp"
 
 using namespace brepscope;
 namespace fs = std::filesystem;
@@ -158,10 +159,7 @@ TEST_CASE(
     // beyond the tolerance band; the caps are measured, the area and volume with that doubt.
     using namespace brepscope::topology;
     const double w = 3, h = 2, e = 0.05;
-    const ProfileLoop outer = {line_from({-w - e, -h}), line_from({w + e, -h}),
-                               line_from({w, -h - e}),  line_from({w, h + e}),
-                               line_from({w + e, h}),   line_from({-w - e, h}),
-                               line_from({-w, h + e}),  line_from({-w, -h - e})};
+    const ProfileLoop outer = test_support::folded_corners(w, h, e);
     Model m;
     const ProfileLoop loops[] = {outer};
     make_extrusion(m, Frame(), loops, 1.0);

@@ -18,6 +18,7 @@
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/kernel/topology/rounded_box.hpp"
 #include "support/flipped_faces.hpp"
+#include "support/folded_plate.hpp"
 
 using namespace brepscope;
 using namespace brepscope::topology;
@@ -605,10 +606,7 @@ TEST_CASE(
     // those ears, so the face's hydraulic radius is a range, decided against a limit only
     // outside it.
     const double w = 3, h = 2, e = 0.05;
-    const ProfileLoop outer = {line_from({-w - e, -h}), line_from({w + e, -h}),
-                               line_from({w, -h - e}),  line_from({w, h + e}),
-                               line_from({w + e, h}),   line_from({-w - e, h}),
-                               line_from({-w, h + e}),  line_from({-w, -h - e})};
+    const ProfileLoop outer = test_support::folded_corners(w, h, e);
     Model m;
     const ProfileLoop loops[] = {outer};
     make_extrusion(m, tilted(), loops, 1.0);

@@ -13,6 +13,7 @@
 #include "fixtures.hpp"
 #include "support/corpus.hpp"
 #include "support/fixture_text.hpp"
+#include "support/folded_plate.hpp"
 
 using namespace brepscope;
 using namespace brepscope::topology;
@@ -424,10 +425,7 @@ TEST_CASE("a loop the file writes across itself: measured within its tolerance, 
     // neighbour by e and the loop crosses itself there (four ears of area e^2/2 each).
     const auto plate = [](double e) {
         const double w = 3, h = 2;
-        const ProfileLoop outer = {line_from({-w - e, -h}), line_from({w + e, -h}),
-                                   line_from({w, -h - e}),  line_from({w, h + e}),
-                                   line_from({w + e, h}),   line_from({-w - e, h}),
-                                   line_from({-w, h + e}),  line_from({-w, -h - e})};
+        const ProfileLoop outer = test_support::folded_corners(w, h, e);
         Model m;
         const ProfileLoop loops[] = {outer};
         make_extrusion(m, random_frame(61), loops, 1.0);

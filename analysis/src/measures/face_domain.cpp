@@ -999,6 +999,19 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                           sid ? std::to_string(*sid).c_str() : "");
             out.remark += (out.remark.empty() ? "" : "; ") + std::string(buf);
         };
+        // The closing found, added; or none, and the face's problem says how far apart the
+        // gap's ends are.
+        const auto close_or_say = [&](const std::optional<GapClosure>& c, double gap,
+                                      const char* before, const char* after) {
+            if (c) {
+                add_closing(*c, gap);
+                return true;
+            }
+            char buf[32];
+            std::snprintf(buf, sizeof buf, "%.3g", gap);
+            out.problem = before + std::string(buf) + after;
+            return false;
+        };
         for (std::size_t k = 0; k < pieces.size(); ++k) {
             const Piece& pc = pieces[k];
             if (k > 0 && !dl.points.empty()) {
@@ -1009,14 +1022,10 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                     const double gap = (m.vertex(end).point - m.vertex(start).point).norm();
                     const std::optional<GapClosure> closing = close_gap(
                         m, f, s, per, dl.points.back().uv, pc.pts.front().uv, end, start, tol);
-                    if (!closing) {
-                        char buf[120];
-                        std::snprintf(buf, sizeof buf,
-                                      "two edges in a row of a loop do not meet (%.3g apart)", gap);
-                        out.problem = buf;
+                    if (!close_or_say(closing, gap, "two edges in a row of a loop do not meet (",
+                                      " apart)")) {
                         return out;
                     }
-                    add_closing(*closing, gap);
                 }
             }
             bool piece_start = true;
@@ -1025,12 +1034,16 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                 piece_start = false;
             }
         }
+        // From the last point back to the first: a jump of a period or more (a loop round a
+        // periodic direction, open in (u, v)).
+        const auto period_jump = [&] {
+            const Point2 last = dl.points.back().uv, first = dl.points.front().uv;
+            return (per.closed(0) && std::abs(last.x() - first.x()) >= 0.5 * per.u) ||
+                   (per.closed(1) && std::abs(last.y() - first.y()) >= 0.5 * per.v);
+        };
         // Closure: the last point is the first node again.
         if (dl.points.size() >= 2 && returns) {
             const Point2 last = dl.points.back().uv, first = dl.points.front().uv;
-            const bool period_jump =
-                (per.closed(0) && std::abs(last.x() - first.x()) >= 0.5 * per.u) ||
-                (per.closed(1) && std::abs(last.y() - first.y()) >= 0.5 * per.v);
             if (closure_pole && !same_uv(last, first, tol)) {
                 // A pole jump back to the start, subdivided like the others.
                 const BoundaryPoint start = dl.points.front();  // a copy: push() grows points
@@ -1038,7 +1051,7 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                 dl.points.pop_back();
                 dl.source.pop_back();
                 dl.offset.pop_back();
-            } else if (period_jump) {
+            } else if (period_jump()) {
                 dl.closed = false;
             } else {
                 dl.points.pop_back();
@@ -1050,22 +1063,15 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
             // runs, else say how far the loop stops short.
             const double gap =
                 (sampling.nodes[pieces.back().pts.back().node] - sampling.nodes[first_node]).norm();
-            const Point2 last = dl.points.back().uv, first = dl.points.front().uv;
-            const bool period_jump =
-                (per.closed(0) && std::abs(last.x() - first.x()) >= 0.5 * per.u) ||
-                (per.closed(1) && std::abs(last.y() - first.y()) >= 0.5 * per.v);
             const std::optional<GapClosure> closing =
-                period_jump ? std::nullopt
-                            : close_gap(m, f, s, per, last, first, m.end_vertex(pieces.back().h),
-                                        m.start_vertex(pieces.front().h), tol);
-            if (!closing) {
-                char buf[96];
-                std::snprintf(buf, sizeof buf,
-                              "loop does not return to its first vertex (it ends %.3g away)", gap);
-                out.problem = buf;
+                period_jump() ? std::nullopt
+                              : close_gap(m, f, s, per, dl.points.back().uv, dl.points.front().uv,
+                                          m.end_vertex(pieces.back().h),
+                                          m.start_vertex(pieces.front().h), tol);
+            if (!close_or_say(closing, gap, "loop does not return to its first vertex (it ends ",
+                              " away)")) {
                 return out;
             }
-            add_closing(*closing, gap);
         }
         std::vector<Point2> poly;
         for (const BoundaryPoint& p : dl.points) {
