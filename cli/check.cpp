@@ -178,19 +178,26 @@ std::vector<Finding> findings(const step::ImportResult& r) {
     // Faces whose area could not be computed, once per definition.
     const ImportMeasures m = measure_import(r, part.measures());
     std::set<std::size_t> reported;
+    // A measures warning about face u, once per face.
+    const auto face_finding = [&](const FaceNote& u, const char* kind, const char* hint) {
+        Finding f;
+        f.source = "measures";
+        f.kind = kind;
+        f.error = false;
+        f.step_id = u.step_id;
+        f.line = id_line(u.step_id);
+        f.entity = "face " + std::to_string(u.face);
+        f.message = u.reason;
+        f.hint = hint;
+        return f;
+    };
     for (const SolidMeasures& s : m.solids)
         for (const FaceNote& u : s.unmeasured) {
             if (!reported.insert(u.face).second)
                 continue;
-            Finding f;
-            f.source = "measures";
-            f.kind = "face_not_measured";
-            f.error = false;
-            f.step_id = u.step_id;
-            f.line = id_line(u.step_id);
-            f.entity = "face " + std::to_string(u.face);
-            f.message = u.reason;
-            f.hint = "the solid's area and volume are partial sums without this face";
+            Finding f = face_finding(u, "face_not_measured",
+                                     "the solid's area and volume are partial sums without "
+                                     "this face");
             f.incomplete = true;
             out.push_back(std::move(f));
         }
@@ -200,18 +207,12 @@ std::vector<Finding> findings(const step::ImportResult& r) {
         for (const FaceNote& u : s.remarks) {
             if (!reported.insert(u.face).second)
                 continue;
-            Finding f;
-            f.source = "measures";
-            f.kind = u.area_uncertainty > 0.0 ? "face_area_uncertain" : "face_loop_closed";
-            f.error = false;
-            f.step_id = u.step_id;
-            f.line = id_line(u.step_id);
-            f.entity = "face " + std::to_string(u.face);
+            const bool doubt = u.area_uncertainty > 0.0;
+            Finding f = face_finding(
+                u, doubt ? "face_area_uncertain" : "face_loop_closed",
+                doubt ? "the solid's area and volume stand, uncertain by what info reports"
+                      : "the face is measured with the loop so closed");
             f.deviation = u.area_uncertainty;
-            f.message = u.reason;
-            f.hint = u.area_uncertainty > 0.0
-                         ? "the solid's area and volume stand, uncertain by what info reports"
-                         : "the face is measured with the loop so closed";
             out.push_back(std::move(f));
         }
     // Solids whose faces do not close: the volume stands, uncertain by what info reports.

@@ -107,18 +107,19 @@ std::string measures_json(const SolidMeasures& sm) {
     }
     o += ", \"measures_complete\": " + std::string(sm.complete() ? "true" : "false");
     o += ", \"unmeasured_faces\": [";
+    // A face's index and #id, opening its object.
+    const auto face_ref = [](std::size_t k, const FaceNote& u) {
+        return std::string(k ? ", " : "") + "{\"face\": " + std::to_string(u.face) +
+               ", \"step_id\": " + (u.step_id ? std::to_string(*u.step_id) : "null");
+    };
     for (std::size_t k = 0; k < sm.unmeasured.size(); ++k) {
         const FaceNote& u = sm.unmeasured[k];
-        o += std::string(k ? ", " : "") + "{\"face\": " + std::to_string(u.face) +
-             ", \"step_id\": " + (u.step_id ? std::to_string(*u.step_id) : "null") +
-             ", \"reason\": " + json_string(u.reason) + "}";
+        o += face_ref(k, u) + ", \"reason\": " + json_string(u.reason) + "}";
     }
     o += "], \"face_remarks\": [";
     for (std::size_t k = 0; k < sm.remarks.size(); ++k) {
         const FaceNote& u = sm.remarks[k];
-        o += std::string(k ? ", " : "") + "{\"face\": " + std::to_string(u.face) +
-             ", \"step_id\": " + (u.step_id ? std::to_string(*u.step_id) : "null") +
-             ", \"remark\": " + json_string(u.reason) +
+        o += face_ref(k, u) + ", \"remark\": " + json_string(u.reason) +
              ", \"area_uncertainty\": " + json_number(u.area_uncertainty) + "}";
     }
     return o + "]";
@@ -130,8 +131,9 @@ void area_doubt_text(const SolidMeasures& sm, std::ostream& out) {
             << ": faces whose loops the file writes across themselves\n";
 }
 
-void remarks_text(const SolidMeasures& sm, std::ostream& out) {
-    for (const FaceNote& u : sm.remarks) {
+// One line per face: its index, #id and why.
+void faces_text(const std::vector<FaceNote>& notes, std::ostream& out) {
+    for (const FaceNote& u : notes) {
         out << "          face " << u.face;
         if (u.step_id)
             out << " #" << *u.step_id;
@@ -155,26 +157,21 @@ void measures_text(const SolidMeasures& sm, std::size_t faces, const std::string
                     << " whose loops the file writes across themselves";
             out << "\n";
         }
-        remarks_text(sm, out);
+        faces_text(sm.remarks, out);
         return;
     }
     if (sm.area_known()) {
         out << "        area " << json_number(sm.area) << ", volume unknown: " << sm.volume_unknown
             << " (lengths in " << unit << ")\n";
         area_doubt_text(sm, out);
-        remarks_text(sm, out);
+        faces_text(sm.remarks, out);
         return;
     }
     out << "        area and volume incomplete: " << sm.unmeasured.size() << " of " << faces
         << " faces not measured (partial sums: area " << json_number(sm.area) << ", volume "
         << json_number(sm.volume) << ", lengths in " << unit << ")\n";
-    for (const FaceNote& u : sm.unmeasured) {
-        out << "          face " << u.face;
-        if (u.step_id)
-            out << " #" << *u.step_id;
-        out << ": " << u.reason << "\n";
-    }
-    remarks_text(sm, out);
+    faces_text(sm.unmeasured, out);
+    faces_text(sm.remarks, out);
 }
 
 }  // namespace

@@ -171,7 +171,8 @@ std::vector<NegativeItem> small_faces(const Model& m, std::span<const FaceId> fa
             continue;
         }
         const double rh = 4.0 * area / perimeter;
-        // An area the file leaves in doubt decides only where all of its range does.
+        // An area the file leaves in doubt decides only where all of its range does (with no
+        // doubt both ends are rh).
         const bool low_small = within_limit(4.0 * (area - doubt) / perimeter, limit, tol);
         const bool high_small = within_limit(4.0 * (area + doubt) / perimeter, limit, tol);
         if (low_small != high_small) {
@@ -180,7 +181,7 @@ std::vector<NegativeItem> small_faces(const Model& m, std::span<const FaceId> fa
             unmeasured.push_back(std::move(it));
             continue;
         }
-        if (!within_limit(rh, limit, tol))
+        if (!high_small)
             continue;
         it.value = rh;
         // The area centroid of a curved face is off the face: project it onto the surface.

@@ -36,6 +36,14 @@ void require_same_counts(const Model& a, const Model& b) {
 // A 2 x 1 sheet in z = 0: the unit squares [0, 1] x [0, 1] on `left` (used with
 // `left_sense`) and [1, 2] x [0, 1] on `right`, sharing the edge x = 1; the right face is
 // added first when `right_first` (a merge keeps the lower id). Its edges along y = 0.
+// The model validated, its maximal view built, and the view validated too.
+MaximalView validated_view(const Model& m) {
+    REQUIRE_VALID(m, kTol);
+    MaximalView mv = maximal_view(m, kTol);
+    REQUIRE_VALID(mv.model, kTol);
+    return mv;
+}
+
 struct TwoSquares {
     EdgeId left_bottom, right_bottom;
 };
@@ -196,9 +204,7 @@ TEST_CASE("maximal view: coplanar faces on different plane entities", "[topology
     const SurfaceId p1 =
         m.add_surface(Plane(Frame(Point3(5, 5, 0), -Vector3::UnitZ(), Vector3(1, 1, 0))));
     const TwoSquares sq = two_squares(m, p0, true, p1, false, false);
-    REQUIRE_VALID(m, kTol);
-    const MaximalView mv = maximal_view(m, kTol);
-    REQUIRE_VALID(mv.model, kTol);
+    const MaximalView mv = validated_view(m);
     const TopologyCounts c = counts(mv.model);
     CHECK(c.faces == 1);
     CHECK(c.edges == 4);
@@ -238,9 +244,7 @@ TEST_CASE("maximal view: two U-shaped faces make a plate with a hole", "[topolog
     };
     face({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 3}, {2, 3}, {2, 4}, {0, 4}});
     face({{2, 0}, {4, 0}, {4, 4}, {2, 4}, {2, 3}, {3, 3}, {3, 1}, {2, 1}});
-    REQUIRE_VALID(m, kTol);
-    const MaximalView mv = maximal_view(m, kTol);
-    REQUIRE_VALID(mv.model, kTol);
+    const MaximalView mv = validated_view(m);
     const TopologyCounts c = counts(mv.model);
     CHECK(c.faces == 1);
     CHECK(c.loops == 2);
@@ -467,9 +471,7 @@ TEST_CASE("maximal view: a B-spline face lying on its planar neighbour merges in
     };
     SECTION("on the plane: one planar face") {
         const Model m = sheet(0.0);
-        REQUIRE_VALID(m, kTol);
-        const MaximalView mv = maximal_view(m, kTol);
-        REQUIRE_VALID(mv.model, kTol);
+        const MaximalView mv = validated_view(m);
         const TopologyCounts c = counts(mv.model);
         CHECK(c.faces == 1);
         CHECK(c.edges == 4);
