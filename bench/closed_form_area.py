@@ -603,6 +603,20 @@ def faces_at(s, v):
     return s._faces_at.get(v, set())
 
 
+def plane_cuts_cylinder(origin, normal, c0, axis, radius):
+    """The ellipse the plane through `origin` with unit `normal` cuts from the cylinder of
+    `radius` about the line through c0 along unit `axis`, as (centre, major, minor): the
+    points centre + major cos t + minor sin t; None when the axis lies in the plane's
+    direction (lines, not an ellipse)."""
+    tilt = dot(axis, normal)
+    if abs(tilt) < 1e-9:
+        return None
+    centre = [c0[k] + axis[k] * dot(sub(origin, c0), normal) / tilt for k in range(3)]
+    minor = norm(cross(axis, normal))
+    major = cross(normal, minor)
+    return (centre, [radius / abs(tilt) * q for q in major], [radius * q for q in minor])
+
+
 def gap_ellipse(s, face_id, va, vb, origin, zaxis, to2):
     """A planar face's loop that jumps from vertex #va to #vb (an edge left out), closed along
     the plane's intersection with the cylinder of another face that has both vertices: an
@@ -615,20 +629,17 @@ def gap_ellipse(s, face_id, va, vb, origin, zaxis, to2):
         if kind(surface) != "CYLINDRICAL_SURFACE":
             continue
         c0, axis, _ = s.placement(refs(surface)[0])
-        radius = numbers(surface.split(",")[-1])[0]
-        cos_tilt = dot(axis, zaxis)
-        if abs(cos_tilt) < 1e-9:
-            continue  # axis in the plane: lines, not an ellipse
-        centre = [c0[k] + axis[k] * dot(sub(origin, c0), zaxis) / cos_tilt for k in range(3)]
-        minor = norm(cross(axis, zaxis))
-        major = cross(zaxis, minor)
+        cut = plane_cuts_cylinder(origin, zaxis, c0, axis, numbers(surface.split(",")[-1])[0])
+        if cut is None:
+            continue
+        centre, major, minor = cut
         # 2D frame vectors: to2 of a direction is to2(origin + d) (to2 is affine).
-        def vec2(d, length):
-            q = to2([origin[k] + d[k] * length for k in range(3)])
+        def vec2(d):
+            q = to2([origin[k] + d[k] for k in range(3)])
             return q[0], q[1]
         c = to2(centre)
-        A = vec2(major, radius / abs(cos_tilt))
-        B = vec2(minor, radius)
+        A = vec2(major)
+        B = vec2(minor)
         det = A[0] * B[1] - A[1] * B[0]
 
         def angle(p):
@@ -745,15 +756,10 @@ def cylinder_area(s, face_id, face, surface):
                     if kind(plane) != "PLANE":
                         continue
                     po, n, _ = s.placement(refs(plane)[0])
-                    tilt = dot(axis, n)
-                    if abs(tilt) < 1e-9:
+                    cut = plane_cuts_cylinder(po, n, origin, axis, radius)
+                    if cut is None:
                         continue
-                    centre = [origin[q] + axis[q] * dot(sub(po, origin), n) / tilt
-                              for q in range(3)]
-                    minor = norm(cross(axis, n))
-                    major = cross(n, minor)
-                    closing = conic_path(centre, [radius / abs(tilt) * q for q in major],
-                                         [radius * q for q in minor], pb, s.vertex(following))
+                    closing = conic_path(*cut, pb, s.vertex(following))
                     if closing is not None:
                         break
                 if closing is None:
