@@ -45,6 +45,8 @@ add_subdirectory(kernel)
 add_subdirectory(step)
 add_subdirectory(analysis)
 if(BREPSCOPE_BUILD_CLI)
+  # JSON read back (batch's records), for the CLI and its tests only.
+  find_package(nlohmann_json 3.11 REQUIRED)
   add_subdirectory(cli)
 endif()
 if(BREPSCOPE_BUILD_FIXTURES)

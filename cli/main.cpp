@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "analyze.hpp"
+#include "batch.hpp"
 #include "brepscope/kernel/version.hpp"
 #include "check.hpp"
 #include "complexity.hpp"
@@ -33,6 +34,11 @@ commands:
                 measured) with line, #id, kind and a hint, and a summary
   tessellate FILE -o OUT.glb|OUT.obj [--definitions]
                 triangle mesh of every placed solid, with each triangle's face id
+  batch DIR|@LIST|FILE... -o RESULTS.jsonl [--jobs N] [--shard I/N] [--timeout S]
+        [--max-memory MB] [--resume] [--element-size S|auto] [--axis ...|auto]
+                analyze a library: each file in its own worker process (a crash, hang
+                or memory blow-up is that file's record), one JSON line per file sorted
+                by path, a summary and a histogram of log10 C (RESULTS.svg)
   --version     print the version
   --help        print this help
 
@@ -74,6 +80,11 @@ int main(int argc, char** argv) {
     if (cmd == "check") {
         const std::vector<std::string_view> args(argv + 2, argv + argc);
         return brepscope::cli::run_check(args, std::cout, std::cerr);
+    }
+    if (cmd == "batch" || cmd == "batch-worker") {
+        const std::vector<std::string_view> args(argv + 2, argv + argc);
+        return cmd == "batch" ? brepscope::cli::run_batch(args, std::cout, std::cerr)
+                              : brepscope::cli::run_batch_worker(args, std::cout, std::cerr);
     }
     if (cmd == "tessellate") {
         const std::vector<std::string_view> args(argv + 2, argv + argc);

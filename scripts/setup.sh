@@ -3,7 +3,7 @@
 # Sourced, not executed.
 
 BREPSCOPE_PACKAGES=(cmake g++ ninja-build ccache pkg-config libeigen3-dev libcgal-dev
-                    libgmp-dev libmpfr-dev catch2 libbenchmark-dev
+                    libgmp-dev libmpfr-dev catch2 libbenchmark-dev nlohmann-json3-dev
                     clang-14 libclang-rt-14-dev)  # clang: the libFuzzer CTest
 
 brepscope_install_packages() {

@@ -38,3 +38,10 @@ brepscope_test(symmetry_tests
     test_symmetry_fixtures.cpp
     test_symmetry_cli.cpp
   LIBS brepscope_cli_commands brepscope_fixtures)
+
+# `brepscope batch`: worker processes (the built brepscope), faults, shards and resume.
+brepscope_test(cli_batch_tests
+  SOURCES test_cli_batch.cpp
+  LIBS brepscope_cli_commands nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_batch_tests PRIVATE BREPSCOPE_EXE="$<TARGET_FILE:brepscope>")
+add_dependencies(cli_batch_tests brepscope)

@@ -1,0 +1,38 @@
+// One file's line in a batch's results, and the summary of many.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace brepscope::cli {
+
+/// A record's status: how the file's analysis ended.
+/// ok, incomplete, read_with_errors, unreadable: as analyze's exit codes 0, 3, 4, 1 say;
+/// timeout, crashed, out_of_memory, failed: the worker did not finish (a kill at the
+/// timeout, a signal, the memory limit, anything else), so only the status is known.
+std::string_view status_of_exit_code(int code);
+/// The exit code a status counts as in the batch's own (the worst decides).
+int exit_code_of_status(std::string_view status);
+
+/// One file's record from `analyze --json`'s object and exit code: the info summary (schema,
+/// unit, tolerance, counts, diagnostics by severity) and, per solid, its counts, area and
+/// volume (null where unknown), C, log10 C, verdict, and the symmetry's group and pattern
+/// orders and area fractions, each solid saying whether its answers are complete.
+nlohmann::json file_record(std::string_view path, const nlohmann::json& analyze, int exit_code);
+
+/// The record of a file whose worker did not finish.
+nlohmann::json failed_record(std::string_view path, std::string_view status,
+                             std::string_view message);
+
+/// The end-of-run summary of all records (sorted by path): counts by status, solids by
+/// verdict band, the slowest files.
+std::string batch_summary_text(const std::vector<nlohmann::json>& records, double wall_seconds);
+
+/// A histogram of log10 C over every solid with a C, as SVG text (deterministic).
+std::string log10_c_histogram_svg(const std::vector<nlohmann::json>& records,
+                                  std::string_view title);
+
+}  // namespace brepscope::cli
