@@ -163,47 +163,6 @@ class Progress {
     std::chrono::steady_clock::time_point printed_ = start_;
 };
 
-// A worker's outcome as the file's record: its own line when it wrote one, else what the
-// way it ended says.
-json outcome_record(const std::string& path, const WorkerOutcome& w, const BatchOptions& o) {
-    json rec;
-    if (!w.started) {
-        rec = failed_record(path, "failed", "the worker could not be started: " + w.err);
-    } else if (w.timed_out) {
-        char msg[128];
-        std::snprintf(msg, sizeof msg, "killed after the timeout of %g s", o.timeout_seconds);
-        rec = failed_record(path, "timeout", msg);
-    } else if (w.signal != 0) {
-        std::string msg = "the worker crashed (" + signal_name(w.signal) + ")";
-        if (o.max_memory_mb > 0)
-            msg += "; it may have run out of memory (limit " + std::to_string(o.max_memory_mb) +
-                   " MB)";
-        rec = failed_record(path, "crashed", msg);
-    } else {
-        // The record is the worker's last line.
-        std::string last;
-        std::istringstream lines(w.out);
-        for (std::string line; std::getline(lines, line);)
-            if (!trimmed(line).empty())
-                last = line;
-        rec = json::parse(last, nullptr, false);
-        if (rec.is_discarded() || !rec.is_object() || rec.value("path", "") != path) {
-            std::string why = trimmed(w.err);
-            if (why.size() > 500)
-                why = why.substr(0, 500) + "...";
-            rec = failed_record(path, "failed",
-                                "the worker exited with code " + std::to_string(w.exit_code) +
-                                    " and no record" + (why.empty() ? "" : ": " + why));
-        }
-    }
-    if (rec.value("status", "") == "out_of_memory" && o.max_memory_mb > 0)
-        rec["message"] = "ran out of memory (limit " + std::to_string(o.max_memory_mb) + " MB)";
-    rec["seconds"] = w.seconds;
-    rec["cpu_seconds"] = w.cpu_seconds;
-    rec["peak_memory_mb"] = w.peak_memory_mb;
-    return rec;
-}
-
 bool failed_status(const json& rec) {
     const std::string s = rec.value("status", "");
     return s == "timeout" || s == "crashed" || s == "out_of_memory" || s == "failed";
@@ -362,17 +321,10 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err) {
         std::size_t done = 0, failed = 0;
         run_workers(
             todo.size(),
-            [&](std::size_t i) {
-                std::vector<std::string> argv{worker, "batch-worker", todo[i]};
-                if (o.element_size)
-                    argv.insert(argv.end(), {"--element-size", *o.element_size});
-                if (o.axis)
-                    argv.insert(argv.end(), {"--axis", *o.axis});
-                return argv;
-            },
+            [&](std::size_t i) { return worker_argv(worker, todo[i], o.element_size, o.axis); },
             limits,
             [&](const WorkerOutcome& w) {
-                json rec = outcome_record(todo[w.task], w, o);
+                json rec = outcome_record(todo[w.task], w, o.timeout_seconds, o.max_memory_mb);
                 log << rec.dump() << "\n" << std::flush;
                 ++done;
                 failed += failed_status(rec) ? 1 : 0;

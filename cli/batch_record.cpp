@@ -41,6 +41,14 @@ json orders(const json& list) {
     return out;
 }
 
+std::string trimmed(const std::string& s) {
+    const auto first = s.find_first_not_of(" \t\r\n");
+    if (first == std::string::npos)
+        return {};
+    const auto last = s.find_last_not_of(" \t\r\n");
+    return s.substr(first, last - first + 1);
+}
+
 std::string fixed(double v, int digits) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*f", digits, v);
@@ -139,6 +147,57 @@ json failed_record(std::string_view path, std::string_view status, std::string_v
     rec["message"] = std::string(message);
     rec["solids"] = json::array();
     return rec;
+}
+
+json outcome_record(std::string_view path, const WorkerOutcome& w, double timeout_seconds,
+                    std::size_t max_memory_mb) {
+    json rec;
+    if (!w.started) {
+        rec = failed_record(path, "failed", "the worker could not be started: " + w.err);
+    } else if (w.timed_out) {
+        char msg[128];
+        std::snprintf(msg, sizeof msg, "killed after the timeout of %g s", timeout_seconds);
+        rec = failed_record(path, "timeout", msg);
+    } else if (w.signal != 0) {
+        std::string msg = "the worker crashed (" + signal_name(w.signal) + ")";
+        if (max_memory_mb > 0)
+            msg +=
+                "; it may have run out of memory (limit " + std::to_string(max_memory_mb) + " MB)";
+        rec = failed_record(path, "crashed", msg);
+    } else {
+        // The record is the worker's last line.
+        std::string last;
+        std::istringstream lines(w.out);
+        for (std::string line; std::getline(lines, line);)
+            if (!trimmed(line).empty())
+                last = line;
+        rec = json::parse(last, nullptr, false);
+        if (rec.is_discarded() || !rec.is_object() || rec.value("path", "") != std::string(path)) {
+            std::string why = trimmed(w.err);
+            if (why.size() > 500)
+                why = why.substr(0, 500) + "...";
+            rec = failed_record(path, "failed",
+                                "the worker exited with code " + std::to_string(w.exit_code) +
+                                    " and no record" + (why.empty() ? "" : ": " + why));
+        }
+    }
+    if (rec.value("status", "") == "out_of_memory" && max_memory_mb > 0)
+        rec["message"] = "ran out of memory (limit " + std::to_string(max_memory_mb) + " MB)";
+    rec["seconds"] = w.seconds;
+    rec["cpu_seconds"] = w.cpu_seconds;
+    rec["peak_memory_mb"] = w.peak_memory_mb;
+    return rec;
+}
+
+std::vector<std::string> worker_argv(const std::string& worker, const std::string& path,
+                                     const std::optional<std::string>& element_size,
+                                     const std::optional<std::string>& axis) {
+    std::vector<std::string> argv{worker, "batch-worker", path};
+    if (element_size)
+        argv.insert(argv.end(), {"--element-size", *element_size});
+    if (axis)
+        argv.insert(argv.end(), {"--axis", *axis});
+    return argv;
 }
 
 std::string batch_summary_text(const std::vector<json>& records, double wall_seconds) {

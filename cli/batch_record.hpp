@@ -1,11 +1,15 @@
 // One file's line in a batch's results, and the summary of many.
 #pragma once
 
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "worker_pool.hpp"
 
 namespace brepscope::cli {
 
@@ -26,6 +30,17 @@ nlohmann::json file_record(std::string_view path, const nlohmann::json& analyze,
 /// The record of a file whose worker did not finish.
 nlohmann::json failed_record(std::string_view path, std::string_view status,
                              std::string_view message);
+
+/// A worker's outcome as the file's record: its own line when it wrote one, else what the
+/// way it ended says (timeout, crashed, failed), with the run's seconds, CPU seconds and
+/// peak memory added. The limits it ran under go into the messages.
+nlohmann::json outcome_record(std::string_view path, const WorkerOutcome& w, double timeout_seconds,
+                              std::size_t max_memory_mb);
+
+/// The command line of one file's worker (`worker batch-worker FILE [options]`).
+std::vector<std::string> worker_argv(const std::string& worker, const std::string& path,
+                                     const std::optional<std::string>& element_size,
+                                     const std::optional<std::string>& axis);
 
 /// The end-of-run summary of all records (sorted by path): counts by status, solids by
 /// verdict band, the slowest files.

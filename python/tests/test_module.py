@@ -1,0 +1,120 @@
+"""The Python module against the CLI: the same dictionaries as its JSON on every fixture,
+a watertight NumPy mesh, and bad input raised with the reader's diagnostics."""
+
+import json
+import subprocess
+
+import numpy as np
+import pytest
+
+import brepscope
+from conftest import FIXTURES, fixture_files
+
+TIMING = {"read_seconds", "import_seconds"}
+
+
+def cli_json(exe, *args):
+    done = subprocess.run([exe, *map(str, args), "--json"], capture_output=True, text=True)
+    assert done.returncode in (0, 3, 4), done.stderr
+    return json.loads(done.stdout)
+
+
+def untimed(d):
+    return {k: v for k, v in d.items() if k not in TIMING}
+
+
+@pytest.mark.parametrize("path", fixture_files(), ids=lambda p: p.name)
+def test_dictionaries_equal_the_cli_json(exe, path):
+    part = brepscope.read(str(path))
+    assert untimed(part.info()) == untimed(cli_json(exe, "info", path))
+    assert part.complexity(element_size=2.0) == cli_json(exe, "complexity", path,
+                                                         "--element-size", "2")
+    assert part.symmetry() == cli_json(exe, "symmetry", path)
+    analyzed = cli_json(exe, "analyze", path)
+    # analyze's element size is the module's default; its complexity leaves the import's
+    # diagnostics to its info.
+    ours = part.complexity()
+    ours.pop("diagnostics"), ours.pop("suppressed_diagnostics"), ours.pop("errors")
+    assert ours == analyzed["complexity"]
+    assert part.symmetry(axis="auto") == cli_json(exe, "symmetry", path, "--axis", "auto")
+
+
+@pytest.mark.parametrize("name", ["cube.step", "flange_7.step", "torus.step", "blade_hub_5.step",
+                                  "sphere.step", "holed_plate_6.step"])
+def test_mesh_is_watertight(name):
+    mesh = brepscope.read(str(FIXTURES / name)).tessellate()
+    v, t, f = mesh["vertices"], mesh["triangles"], mesh["face_ids"]
+    assert v.dtype == np.float64 and v.shape[1] == 3 and len(v) > 0
+    assert t.dtype == np.uint32 and t.shape[1] == 3 and len(t) > 0
+    assert f.shape == (len(t),)
+    assert mesh["failed_faces"] == []
+    assert t.max() < len(v)
+    # Every undirected edge used by exactly two triangles, once each way.
+    directed = np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]])
+    pairs, counts = np.unique(np.sort(directed, axis=1), axis=0, return_counts=True)
+    assert (counts == 2).all()
+    assert len(np.unique(directed, axis=0)) == len(directed)
+    # Every face of the solid has triangles.
+    faces = brepscope.read(str(FIXTURES / name)).info()["solids"][0]["faces"]
+    assert len(np.unique(f)) == faces
+
+
+def test_placed_and_definition_meshes():
+    part = brepscope.read(str(FIXTURES / "cube.step"))
+    placed, once = part.tessellate(), part.tessellate(definitions=True)
+    assert len(placed["triangles"]) == len(once["triangles"])  # one placement
+
+
+def write(tmp_path, name, text):
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+def test_no_brep_raises_with_the_diagnostics(tmp_path):
+    text = (FIXTURES / "cube.step").read_text()
+    assert "#312=MANIFOLD_SOLID_BREP('',#311);" in text
+    broken = write(tmp_path, "no_shell.step",
+                   text.replace("#312=MANIFOLD_SOLID_BREP('',#311);",
+                                "#312=MANIFOLD_SOLID_BREP('',#9999);"))
+    with pytest.raises(brepscope.ReadError) as e:
+        brepscope.read(str(broken))
+    assert "no B-Rep" in str(e.value)
+    assert e.value.file == str(broken)
+    at_312 = [d for d in e.value.diagnostics if d["step_id"] == 312]
+    assert at_312, e.value.diagnostics
+    assert at_312[0]["severity"] == "error"
+    assert at_312[0]["line"] == text.splitlines().index("#312=MANIFOLD_SOLID_BREP('',#311);") + 1
+
+
+def test_not_step_raises(tmp_path):
+    with pytest.raises(brepscope.ReadError) as e:
+        brepscope.read(str(write(tmp_path, "x.step", "hello\n")))
+    assert e.value.diagnostics[0]["kind"] == "not_step"
+    assert e.value.diagnostics[0]["line"] == 1
+
+
+def test_read_with_errors_is_a_part_unless_strict(tmp_path):
+    # One face's surface is missing: the solid is read without it (exit 4 in the CLI).
+    text = (FIXTURES / "cube.step").read_text()
+    assert "#275=ADVANCED_FACE('',(#274),#58,.T.);" in text
+    broken = write(tmp_path, "one_face_bad.step",
+                   text.replace("#275=ADVANCED_FACE('',(#274),#58,.T.);",
+                                "#275=ADVANCED_FACE('',(#274),#9998,.T.);"))
+    part = brepscope.read(str(broken))
+    assert part.exit_code == 4
+    assert any(d["step_id"] == 275 for d in part.diagnostics)
+    with pytest.raises(brepscope.ReadError):
+        brepscope.read(str(broken), strict=True)
+
+
+def test_bad_arguments_raise_value_errors():
+    part = brepscope.read(str(FIXTURES / "cube.step"))
+    with pytest.raises(ValueError):
+        part.complexity(element_size=-1.0)
+    with pytest.raises(ValueError):
+        part.complexity(view="sideways")
+    with pytest.raises(ValueError):
+        part.symmetry(axis="0,0,0,0,0,0")
+    with pytest.raises(brepscope.ReadError):
+        brepscope.read("/no/such/file.step")
