@@ -1,5 +1,6 @@
 #include "batch.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -316,12 +317,13 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err) {
         WorkerLimits limits;
         limits.jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
         limits.timeout_seconds = o.timeout_seconds;
-        limits.max_memory_mb = o.max_memory_mb;
         Progress progress(todo.size(), o.progress_bar, err);
         std::size_t done = 0, failed = 0;
         run_workers(
             todo.size(),
-            [&](std::size_t i) { return worker_argv(worker, todo[i], o.element_size, o.axis); },
+            [&](std::size_t i) {
+                return worker_argv(worker, todo[i], o.element_size, o.axis, o.max_memory_mb);
+            },
             limits,
             [&](const WorkerOutcome& w) {
                 json rec = outcome_record(todo[w.task], w, o.timeout_seconds, o.max_memory_mb);
@@ -389,13 +391,28 @@ int run_batch(std::span<const std::string_view> args, std::ostream& out, std::os
 
 int run_batch_worker(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     if (args.empty()) {
-        err << "usage: brepscope batch-worker FILE [--element-size S] [--axis A]\n";
+        err << "usage: brepscope batch-worker FILE [--element-size S] [--axis A] [--max-memory "
+               "MB]\n";
         return kExitUsage;
     }
     const std::string path(args[0]);
     std::vector<std::string_view> analyze_args{args[0], "--json", "--threads", "1"};
-    for (std::size_t i = 1; i < args.size(); ++i)
+    for (std::size_t i = 1; i < args.size(); ++i) {
+        if (args[i] == "--max-memory" && i + 1 < args.size()) {
+            // The limit is the worker's own address space, set before it reads anything.
+            std::size_t mb = 0;
+            if (!whole(args[i + 1], mb)) {
+                err << "brepscope batch-worker: --max-memory needs megabytes\n";
+                return kExitUsage;
+            }
+            const rlim_t bytes = static_cast<rlim_t>(mb) << 20;
+            const rlimit limit{bytes, bytes};
+            ::setrlimit(RLIMIT_AS, &limit);
+            ++i;
+            continue;
+        }
         analyze_args.push_back(args[i]);
+    }
     try {
         test_fault(path);
         const auto options = parse_complexity_args(analyze_args, "analyze", err);

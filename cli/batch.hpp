@@ -46,8 +46,9 @@ bool batch_files(const BatchOptions& o, std::vector<std::string>& files, std::os
 int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err);
 int run_batch(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
-/// `brepscope batch-worker FILE [--element-size S] [--axis A]`: one file's record (one JSON
-/// line, without the timings the batch adds). Not for direct use.
+/// `brepscope batch-worker FILE [--element-size S] [--axis A] [--max-memory MB]`: one file's
+/// record (one JSON line, without the timings the batch adds), under an address-space limit
+/// of MB when given. Not for direct use.
 int run_batch_worker(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
 }  // namespace brepscope::cli

@@ -191,8 +191,11 @@ json outcome_record(std::string_view path, const WorkerOutcome& w, double timeou
 
 std::vector<std::string> worker_argv(const std::string& worker, const std::string& path,
                                      const std::optional<std::string>& element_size,
-                                     const std::optional<std::string>& axis) {
+                                     const std::optional<std::string>& axis,
+                                     std::size_t max_memory_mb) {
     std::vector<std::string> argv{worker, "batch-worker", path};
+    if (max_memory_mb > 0)
+        argv.insert(argv.end(), {"--max-memory", std::to_string(max_memory_mb)});
     if (element_size)
         argv.insert(argv.end(), {"--element-size", *element_size});
     if (axis)

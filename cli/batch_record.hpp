@@ -40,7 +40,8 @@ nlohmann::json outcome_record(std::string_view path, const WorkerOutcome& w, dou
 /// The command line of one file's worker (`worker batch-worker FILE [options]`).
 std::vector<std::string> worker_argv(const std::string& worker, const std::string& path,
                                      const std::optional<std::string>& element_size,
-                                     const std::optional<std::string>& axis);
+                                     const std::optional<std::string>& axis,
+                                     std::size_t max_memory_mb);
 
 /// The end-of-run summary of all records (sorted by path): counts by status, solids by
 /// verdict band, the slowest files.

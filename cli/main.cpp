@@ -9,6 +9,7 @@
 #include "complexity.hpp"
 #include "demo.hpp"
 #include "info.hpp"
+#include "report.hpp"
 #include "symmetry.hpp"
 #include "tessellate.hpp"
 
@@ -34,6 +35,10 @@ commands:
                 measured) with line, #id, kind and a hint, and a summary
   tessellate FILE -o OUT.glb|OUT.obj [--definitions]
                 triangle mesh of every placed solid, with each triangle's face id
+  report FILE... -o OUT.html|DIR [--element-size S] [--axis ...|auto]
+                one self-contained HTML page per file: a 3D view coloured by face class,
+                cyclic groups and cut planes, each complexity item kind and the sweep,
+                and the analysis in a side panel (several files: DIR/index.html too)
   batch DIR|@LIST|FILE... -o RESULTS.jsonl [--jobs N] [--shard I/N] [--timeout S]
         [--max-memory MB] [--resume] [--element-size S|auto] [--axis ...|auto]
                 analyze a library: each file in its own worker process (a crash, hang
@@ -80,6 +85,10 @@ int main(int argc, char** argv) {
     if (cmd == "check") {
         const std::vector<std::string_view> args(argv + 2, argv + argc);
         return brepscope::cli::run_check(args, std::cout, std::cerr);
+    }
+    if (cmd == "report") {
+        const std::vector<std::string_view> args(argv + 2, argv + argc);
+        return brepscope::cli::run_report(args, std::cout, std::cerr);
     }
     if (cmd == "batch" || cmd == "batch-worker") {
         const std::vector<std::string_view> args(argv + 2, argv + argc);

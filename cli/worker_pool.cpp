@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/resource.h>
+#include <sys/syscall.h>
 #include <sys/time.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -24,6 +25,7 @@ using Clock = std::chrono::steady_clock;
 struct Running {
     pid_t pid = -1;
     int out_fd = -1, err_fd = -1;
+    int pid_fd = -1;  ///< readable when the process ends (Linux 5.3+); -1: polled for
     Clock::time_point start;
     WorkerOutcome outcome;
 };
@@ -54,9 +56,8 @@ void drain(int& fd, std::string& into) {
 }
 
 // Starts argv with stdout and stderr on pipes, in its own process group (so that a timeout
-// kills whatever it started too), under the memory limit.
-bool start(const std::vector<std::string>& argv, const WorkerLimits& limits, Running& r,
-           std::string& why) {
+// kills whatever it started too).
+bool start(const std::vector<std::string>& argv, Running& r, std::string& why) {
     int out[2], err[2];
     if (::pipe(out) != 0) {
         why = std::string("cannot create a pipe: ") + std::strerror(errno);
@@ -85,11 +86,6 @@ bool start(const std::vector<std::string>& argv, const WorkerLimits& limits, Run
         ::dup2(err[1], STDERR_FILENO);
         for (const int fd : {out[0], out[1], err[0], err[1]})
             ::close(fd);
-        if (limits.max_memory_mb > 0) {
-            const rlim_t bytes = static_cast<rlim_t>(limits.max_memory_mb) << 20;
-            const rlimit lim{bytes, bytes};
-            ::setrlimit(RLIMIT_AS, &lim);
-        }
         ::execv(args[0], args.data());
         const std::string msg = std::string("cannot run ") + args[0] + ": " + std::strerror(errno);
         [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, msg.data(), msg.size());
@@ -102,6 +98,9 @@ bool start(const std::vector<std::string>& argv, const WorkerLimits& limits, Run
         ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
         ::fcntl(fd, F_SETFD, FD_CLOEXEC);
     }
+#ifdef SYS_pidfd_open
+    r.pid_fd = static_cast<int>(::syscall(SYS_pidfd_open, pid, 0));
+#endif
     r.pid = pid;
     r.out_fd = out[0];
     r.err_fd = err[0];
@@ -125,7 +124,7 @@ void run_workers(std::size_t count,
             Running r;
             r.outcome.task = next;
             std::string why;
-            if (!start(argv_of(next), limits, r, why)) {
+            if (!start(argv_of(next), r, why)) {
                 r.outcome.err = why;
                 done(r.outcome);
             } else {
@@ -135,14 +134,17 @@ void run_workers(std::size_t count,
         }
         if (running.empty())
             continue;
-        // Wait for output, or until the nearest deadline (and at least every 100 ms, to see
-        // processes end that closed their output early).
+        // Wait for output, a process's end, or the nearest deadline (and at least every
+        // 100 ms; every 2 ms where a process's end cannot be waited for).
         std::vector<pollfd> fds;
-        for (const Running& r : running)
-            for (const int fd : {r.out_fd, r.err_fd})
+        int wait_ms = 100;
+        for (const Running& r : running) {
+            for (const int fd : {r.out_fd, r.err_fd, r.pid_fd})
                 if (fd >= 0)
                     fds.push_back({fd, POLLIN, 0});
-        int wait_ms = 100;
+            if (r.pid_fd < 0)
+                wait_ms = 2;
+        }
         if (limits.timeout_seconds > 0.0) {
             for (const Running& r : running) {
                 if (r.outcome.timed_out)
@@ -152,10 +154,7 @@ void run_workers(std::size_t count,
                     std::min(wait_ms, std::max(0, static_cast<int>(left.count() * 1000.0) + 1));
             }
         }
-        if (!fds.empty())
-            ::poll(fds.data(), fds.size(), wait_ms);
-        else
-            ::usleep(static_cast<useconds_t>(std::min(wait_ms, 20)) * 1000);
+        ::poll(fds.data(), fds.size(), wait_ms);
         for (auto it = running.begin(); it != running.end();) {
             Running& r = *it;
             drain(r.out_fd, r.outcome.out);
@@ -168,17 +167,15 @@ void run_workers(std::size_t count,
             }
             int status = 0;
             rusage ru{};
-            // Reaped only once its output is read to the end (or it was killed: then what
-            // is left in the pipes is read before the descriptors are closed).
-            const bool output_done = r.out_fd < 0 && r.err_fd < 0;
-            const pid_t w =
-                (output_done || r.outcome.timed_out) ? ::wait4(r.pid, &status, WNOHANG, &ru) : 0;
-            if (w != r.pid) {
+            if (::wait4(r.pid, &status, WNOHANG, &ru) != r.pid) {
                 ++it;
                 continue;
             }
-            for (int* fd : {&r.out_fd, &r.err_fd}) {
-                drain(*fd, fd == &r.out_fd ? r.outcome.out : r.outcome.err);
+            // Ended: what it wrote is still in the pipes (unless something it started keeps
+            // them open, which is not waited for).
+            for (int* fd : {&r.out_fd, &r.err_fd, &r.pid_fd}) {
+                if (fd != &r.pid_fd)
+                    drain(*fd, fd == &r.out_fd ? r.outcome.out : r.outcome.err);
                 if (*fd >= 0) {
                     ::close(*fd);
                     *fd = -1;

@@ -10,9 +10,8 @@
 namespace brepscope::cli {
 
 struct WorkerLimits {
-    unsigned jobs = 1;              ///< processes at once
-    double timeout_seconds = 0.0;   ///< wall time per task before it is killed; 0: none
-    std::size_t max_memory_mb = 0;  ///< address space per process (RLIMIT_AS); 0: none
+    unsigned jobs = 1;             ///< processes at once
+    double timeout_seconds = 0.0;  ///< wall time per task before it is killed; 0: none
 };
 
 /// How one task's process ended, with what it wrote.

@@ -219,11 +219,12 @@ PYBIND11_MODULE(_brepscope, m) {
     m.def(
         "worker_argv",
         [](const std::string& worker, const std::string& path,
-           std::optional<std::string> element_size, std::optional<std::string> axis) {
-            return cli::worker_argv(worker, path, element_size, axis);
+           std::optional<std::string> element_size, std::optional<std::string> axis,
+           std::size_t max_memory_mb) {
+            return cli::worker_argv(worker, path, element_size, axis, max_memory_mb);
         },
         py::arg("worker"), py::arg("path"), py::arg("element_size") = py::none(),
-        py::arg("axis") = py::none());
+        py::arg("axis") = py::none(), py::arg("max_memory_mb") = 0);
     m.def(
         "outcome_record",
         [](const std::string& path, bool started, bool timed_out, int exit_code, int signal,

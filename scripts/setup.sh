@@ -6,7 +6,9 @@ BREPSCOPE_PACKAGES=(cmake g++ ninja-build ccache pkg-config libeigen3-dev libcga
                     libgmp-dev libmpfr-dev catch2 libbenchmark-dev nlohmann-json3-dev
                     clang-14 libclang-rt-14-dev   # clang: the libFuzzer CTest
                     # the Python module, its tests and the Dask driver
-                    pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed)
+                    pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed
+                    # the report's three.js, and the headless browser its tests drive
+                    libjs-three chromium chromium-driver python3-selenium)
 
 brepscope_install_packages() {
   local missing=()

@@ -16,7 +16,6 @@ given (a shared file system).
 
 import argparse
 import os
-import resource
 import shutil
 import signal
 import subprocess
@@ -44,18 +43,13 @@ def worker_program():
 
 def analyse_file(path, exe, element_size, axis, timeout_seconds, max_memory_mb):
     """One file's record (a JSON line), as `brepscope batch` writes it."""
-    argv = _brepscope.worker_argv(exe, path, element_size, axis)
-
-    def limits():
-        os.setpgid(0, 0)
-        if max_memory_mb:
-            size = max_memory_mb << 20
-            resource.setrlimit(resource.RLIMIT_AS, (size, size))
-
+    # The worker sets its own memory limit; its own process group lets a timeout kill all
+    # it started (and needs no preexec_fn, so the large Dask worker is not forked).
+    argv = _brepscope.worker_argv(exe, path, element_size, axis, max_memory_mb)
     start = time.monotonic()
     try:
         proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                preexec_fn=limits)
+                                process_group=0)
     except OSError as e:
         return _brepscope.outcome_record(path, False, False, -1, 0, "", str(e), 0.0, 0.0, 0.0,
                                          timeout_seconds, max_memory_mb)

@@ -1,12 +1,14 @@
-"""The Dask driver on a LocalCluster of two workers: the same results file as
-`brepscope batch`, failures included."""
+"""The Dask driver, on a LocalCluster of two workers and through a scheduler's address: the
+same results file as `brepscope batch`, a worker's crash and a hostile file's timeout
+included."""
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 
-from conftest import FIXTURES
+from conftest import FIXTURES, SOURCE
 
 TIMINGS = ("seconds", "cpu_seconds", "peak_memory_mb")
 
@@ -22,21 +24,56 @@ def records(path):
     return out
 
 
+def hostile_library(tmp_path):
+    """The fixtures, and a file made to take far longer than a test's timeout: a box whose
+    top is one degree-31 B-spline of 100 x 100 poles (valid, about a minute to measure)."""
+    sys.path.insert(0, str(SOURCE / "bench"))
+    from bspline_faces import box_with_bspline_top
+
+    lib = tmp_path / "lib"
+    lib.mkdir()
+    for f in FIXTURES.glob("*.step"):
+        shutil.copy(f, lib / f.name)
+    (lib / "hostile_bspline_d31.step").write_text(box_with_bspline_top(31, 100))
+    return lib
+
+
 def test_dask_local_cluster_writes_the_batch_file(exe, tmp_path):
-    env = dict(os.environ, BREPSCOPE_BATCH_FAULT="crash:cube.step;hang:torus_occt")
+    lib = hostile_library(tmp_path)
+    env = dict(os.environ, BREPSCOPE_BATCH_FAULT="crash:cube.step")
     common = ["--timeout", "3", "--element-size", "2"]
-    batch = subprocess.run([exe, "batch", str(FIXTURES), "-o", str(tmp_path / "batch.jsonl"),
+    batch = subprocess.run([exe, "batch", str(lib), "-o", str(tmp_path / "batch.jsonl"),
                             "--jobs", "2", *common], env=env, capture_output=True, text=True)
     assert batch.returncode == 1, batch.stderr  # the crash and the timeout
-    dask = subprocess.run([sys.executable, "-m", "brepscope.dask", str(FIXTURES),
+    dask = subprocess.run([sys.executable, "-m", "brepscope.dask", str(lib),
                            "-o", str(tmp_path / "dask.jsonl"), "--workers", "2", *common],
                           env=env, capture_output=True, text=True, timeout=240)
     assert dask.returncode == 1, dask.stderr
     ours, theirs = records(tmp_path / "dask.jsonl"), records(tmp_path / "batch.jsonl")
-    assert len(ours) == 35
+    assert len(ours) == 36
     assert ours == theirs
     status = {os.path.basename(r["path"]): r["status"] for r in ours}
     assert status["cube.step"] == "crashed"
-    assert status["torus_occt_loop.step"] == "timeout"
+    assert status["hostile_bspline_d31.step"] == "timeout"
+    assert sum(s == "ok" for s in status.values()) == 34
     assert "crashed 1" in dask.stdout and "timeout 1" in dask.stdout
     assert (tmp_path / "dask.svg").read_text().startswith("<svg")
+
+
+def test_dask_with_a_scheduler_address(exe, tmp_path):
+    # A scheduler and workers started apart from the driver, as on a cluster.
+    from distributed import LocalCluster
+
+    files = [str(FIXTURES / n) for n in ("flange_7.step", "cube.step", "l_bracket.step")]
+    batch = subprocess.run([exe, "batch", *files, "-o", str(tmp_path / "batch.jsonl")],
+                           capture_output=True, text=True)
+    assert batch.returncode == 0, batch.stderr
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                      dashboard_address=None) as cluster:
+        dask = subprocess.run([sys.executable, "-m", "brepscope.dask", *files,
+                               "-o", str(tmp_path / "dask.jsonl"),
+                               "--scheduler", cluster.scheduler_address],
+                              capture_output=True, text=True, timeout=120)
+    assert dask.returncode == 0, dask.stderr
+    assert records(tmp_path / "dask.jsonl") == records(tmp_path / "batch.jsonl")
+    assert len(records(tmp_path / "dask.jsonl")) == 3

@@ -96,11 +96,19 @@ TEST_CASE("batch: a crash, a hang and a memory blow-up are their files' records"
     const fs::path out = lib.parent_path() / "results.jsonl";
     cli::BatchOptions o = options({lib.string()}, out);
     o.timeout_seconds = 2.0;
+#if defined(__SANITIZE_ADDRESS__)
+    // ASan's shadow memory is address space: under a limit every allocation would fail.
+    const bool memory_limit = false;
+    const char* faults = "crash:cube.step;hang:torus.step";
+#else
+    const bool memory_limit = true;
     o.max_memory_mb = 400;
+    const char* faults = "crash:cube.step;hang:torus.step;alloc:sphere.step";
+#endif
     std::string text;
     int rc = 0;
     {
-        const FaultHook hook("crash:cube.step;hang:torus.step;alloc:sphere.step");
+        const FaultHook hook(faults);
         rc = batch(o, &text);
     }
     CHECK(rc == 1);  // some file failed
@@ -115,7 +123,7 @@ TEST_CASE("batch: a crash, a hang and a memory blow-up are their files' records"
     REQUIRE(records.size() == 6);  // notes.txt is not a STEP file
     CHECK(status["cube.step"] == "crashed");
     CHECK(status["torus.step"] == "timeout");
-    CHECK(status["sphere.step"] == "out_of_memory");
+    CHECK(status["sphere.step"] == (memory_limit ? "out_of_memory" : "ok"));
     CHECK(status["garbage.step"] == "unreadable");
     CHECK(status["flange_7.step"] == "ok");
     CHECK(status["l_bracket.stp"] == "ok");
@@ -135,13 +143,14 @@ TEST_CASE("batch: a crash, a hang and a memory blow-up are their files' records"
     }
     CHECK(text.find("crashed 1") != std::string::npos);
     CHECK(text.find("timeout 1") != std::string::npos);
-    CHECK(text.find("out_of_memory 1") != std::string::npos);
-    CHECK(text.find("ok 2") != std::string::npos);
+    CHECK(text.find(memory_limit ? "out_of_memory 1" : "ok 3") != std::string::npos);
+    if (memory_limit)
+        CHECK(text.find("ok 2") != std::string::npos);
     // The histogram beside the results: one bar per quarter decade, a title naming the count.
     std::ifstream svg(lib.parent_path() / "results.svg");
     const std::string s((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
     CHECK(s.rfind("<svg", 0) == 0);
-    CHECK(s.find("(2 solids)") != std::string::npos);
+    CHECK(s.find(memory_limit ? "(2 solids)" : "(3 solids)") != std::string::npos);
 }
 
 TEST_CASE("batch: records agree with analyze --json, and two runs give the same file") {
