@@ -258,30 +258,40 @@ json geometry(const step::ImportResult& r, const analysis::PartAnalysis& part) {
     const auto& view = part.maximal_view();
     g["view"] = {{"faces", origins_column(view->face_origins)},
                  {"edges", origins_column(view->edge_origins)}};
-    json solids = json::array();
-    for (std::size_t i = 0; i < r.solids.size(); ++i) {
-        const step::ImportedSolid& s = r.solids[i];
+    // Each placed solid, then each free shell, drawn at its placement.
+    const auto placed = [&](std::size_t index, const std::string& name, const Transform& placement,
+                            const std::vector<topology::ShellId>& shells) {
         json js;
-        js["index"] = i;
-        js["name"] = s.name;
-        const Eigen::Matrix4d mat = s.placement.matrix();
+        js["index"] = index;
+        js["name"] = name;
+        const Eigen::Matrix4d mat = placement.matrix();
         js["matrix"] = std::vector<double>(mat.data(), mat.data() + 16);  // column-major
-        std::vector<std::uint32_t> solid_faces, solid_edges;
-        for (const topology::ShellId sh : topology::solid_shells(m, s.solid))
+        std::vector<std::uint32_t> faces_of, edges_of;
+        for (const topology::ShellId sh : shells)
             for (const FaceId f : topology::shell_faces(m, sh)) {
-                solid_faces.push_back(f.index());
+                faces_of.push_back(f.index());
                 for (const EdgeId e : topology::face_edges(m, f))
-                    solid_edges.push_back(e.index());
+                    edges_of.push_back(e.index());
             }
-        for (auto* v : {&solid_faces, &solid_edges}) {
+        for (auto* v : {&faces_of, &edges_of}) {
             std::sort(v->begin(), v->end());
             v->erase(std::unique(v->begin(), v->end()), v->end());
         }
-        js["faces"] = as_runs(solid_faces);
-        js["edges"] = as_runs(solid_edges);
-        solids.push_back(std::move(js));
-    }
+        js["faces"] = as_runs(faces_of);
+        js["edges"] = as_runs(edges_of);
+        return js;
+    };
+    json solids = json::array();
+    for (std::size_t i = 0; i < r.solids.size(); ++i)
+        solids.push_back(placed(i, r.solids[i].name, r.solids[i].placement,
+                                topology::solid_shells(m, r.solids[i].solid)));
     g["solids"] = std::move(solids);
+    json shells = json::array();
+    for (std::size_t i = 0; i < r.free_shells.size(); ++i)
+        shells.push_back(placed(r.solids.size() + i, "free shell #" +
+                                                        std::to_string(r.free_shells[i].step_id),
+                                r.free_shells[i].placement, {r.free_shells[i].shell}));
+    g["free_shells"] = std::move(shells);
     json failed = json::array();
     for (const auto& [f, why] : mesh.failed_faces)
         failed.push_back({f.index(), why});

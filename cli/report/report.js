@@ -89,7 +89,8 @@
   scene.add(overlay);
 
   const BASE = 0xb8c0cc, EDGE = 0x333844;
-  const solids = G.solids.map((s) => {
+  // Placed solids, then free shells (drawn, with no analysis of their own).
+  const solids = G.solids.concat(G.free_shells || []).map((s) => {
     const group = new THREE.Group();
     group.matrixAutoUpdate = false;
     group.matrix.fromArray(s.matrix);
@@ -439,9 +440,10 @@
       h += `<div class="${d.severity === 'error' ? 'warn' : 'muted'}">${d.line ? 'line ' + d.line + ' ' : ''}${d.step_id !== null ? '#' + d.step_id + ' ' : ''}${esc(d.kind)}: ${esc(d.message)}</div>`;
     if ((G.failed_faces || []).length)
       h += `<div class="warn">${G.failed_faces.length} faces not triangulated (not shown)</div>`;
-    if (G.solids.length > 1) {
-      h += `<h2>${G.solids.length} solids</h2>`;
-      for (const s of G.solids) {
+    const all = G.solids.concat(G.free_shells || []);
+    if (all.length > 1) {
+      h += `<h2>${G.solids.length} solids${(G.free_shells || []).length ? ', ' + G.free_shells.length + ' free shells' : ''}</h2>`;
+      for (const s of all) {
         const c = complexityOf(s.index) || {};
         h += row(s.index, 'solid', 0, `solid ${s.index}${s.name ? ': ' + esc(s.name) : ''} <span class="muted">${c.C !== undefined ? 'C ' + fmt(c.C) + ', ' + esc(c.verdict) : ''}</span>`);
       }
