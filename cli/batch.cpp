@@ -374,9 +374,11 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err) {
             err << "brepscope batch: cannot write '" << svg_path << "'\n";
     }
     out << "  results: " << o.output << "\n";
+    // The files of this run decide (a resumed file may hold others, another shard's).
+    const std::set<std::string> mine(files.begin(), files.end());
     int rc = 0;
     for (const json& r : sorted)
-        if (std::find(files.begin(), files.end(), r.value("path", "")) != files.end())
+        if (mine.count(r.value("path", "")))
             rc = worse_exit_code(rc, exit_code_of_status(r.value("status", "failed")));
     return rc;
 }
