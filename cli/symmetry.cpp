@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -71,6 +72,17 @@ ModelSymmetry analyse(const step::ImportResult& r, const std::optional<Axis>& ax
     o.axis = axis;
     o.part = part;
     return analysis::analyze_symmetry(r.model, solids, o, r.tolerance);
+}
+
+// Why mixed orders have no common sector.
+std::string no_common_sector(const analysis::Interaction& in) {
+    std::string orders;
+    for (const std::size_t n : in.orders)
+        orders += (orders.empty() ? "" : ", ") + std::to_string(n);
+    if (in.common_order == 0)
+        return "no common sector: no group is a full circle (orders " + orders + ")";
+    return "no common sector: the orders " + orders +
+           " share no rotation but the full turn (gcd 1)";
 }
 
 std::string step_id_of(const step::ImportResult& r, const ModelSymmetry& m, FaceId view_face) {
@@ -144,16 +156,28 @@ std::string json(const step::ImportResult& r, const ModelSymmetry& m, bool with_
                         ", \"start_deg\": " + degrees(p.extent.start) + ", \"cut_angles_deg\": " +
                         list(p.cut_angles, [](double a) { return degrees(a); }) + "}";
              });
-        o += ", \"interactions\": " + list(s.interactions, [](const analysis::Interaction& in) {
-                 std::string x = "{\"kind\": \"" + std::string(analysis::to_string(in.kind)) +
-                                 "\", \"groups\": " +
-                                 list(in.groups, [](std::size_t g) { return std::to_string(g); }) +
-                                 ", \"faces\": " + face_ids(in.faces);
-                 if (in.kind == analysis::Interaction::Kind::mixed_orders)
-                     x += ", \"orders\": " +
-                          list(in.orders, [](std::size_t n) { return std::to_string(n); });
-                 return x + "}";
-             });
+        o +=
+            ", \"interactions\": " + list(s.interactions, [](const analysis::Interaction& in) {
+                std::string x = "{\"kind\": \"" + std::string(analysis::to_string(in.kind)) +
+                                "\", \"groups\": " +
+                                list(in.groups, [](std::size_t g) { return std::to_string(g); }) +
+                                ", \"faces\": " + face_ids(in.faces);
+                if (in.kind == analysis::Interaction::Kind::mixed_orders) {
+                    x += ", \"orders\": " +
+                         list(in.orders, [](std::size_t n) { return std::to_string(n); });
+                    if (in.common_order > 1)
+                        x +=
+                            ", \"common_sector\": {\"order\": " + std::to_string(in.common_order) +
+                            ", \"step_deg\": " +
+                            degrees(2.0 * std::numbers::pi / static_cast<double>(in.common_order)) +
+                            ", \"covers_all_groups\": " +
+                            (in.common_covers_all ? "true" : "false") + "}";
+                    else
+                        x += ", \"common_sector\": null, \"common_sector_none\": " +
+                             json_string(no_common_sector(in));
+                }
+                return x + "}";
+            });
         const auto& a = s.area_fraction;
         if (s.total_area > 0.0)
             o += ", \"area_fraction\": {\"axisymmetric\": " + json_number(a.axisymmetric) +
@@ -226,6 +250,15 @@ void text(const step::ImportResult& r, const ModelSymmetry& m, bool with_file, s
             out << "    " << analysis::to_string(in.kind) << ": groups "
                 << list(in.groups, [](std::size_t g) { return std::to_string(g); }) << ", faces "
                 << face_ids(in.faces) << "\n";
+            if (in.kind != analysis::Interaction::Kind::mixed_orders)
+                continue;
+            if (in.common_order > 1)
+                out << "      common sector "
+                    << degrees(2.0 * std::numbers::pi / static_cast<double>(in.common_order))
+                    << " deg: " << in.common_order << " copies repeat "
+                    << (in.common_covers_all ? "every group" : "the full-circle groups") << "\n";
+            else
+                out << "      " << no_common_sector(in) << "\n";
         }
     }
 }

@@ -5,6 +5,7 @@
 #include <exception>
 #include <limits>
 #include <numbers>
+#include <numeric>
 #include <optional>
 
 #include "brepscope/analysis/base_metrics.hpp"
@@ -184,8 +185,14 @@ SolidSymmetry analyze_solid_symmetry(const Model& view, topology::SolidId solid,
         Interaction in;
         in.kind = Interaction::Kind::mixed_orders;
         in.orders = orders;
-        for (std::size_t gi = 0; gi < groups.size(); ++gi)
+        in.common_covers_all = true;
+        for (std::size_t gi = 0; gi < groups.size(); ++gi) {
             in.groups.push_back(gi);
+            if (groups[gi].full_circle)
+                in.common_order = std::gcd(in.common_order, groups[gi].n);
+            else
+                in.common_covers_all = false;
+        }
         for (const FaceId f : faces) {
             std::vector<std::size_t> seen;
             if (group_of[f.index()] != kNoGroup)

@@ -497,6 +497,12 @@
         h += '<h3>cyclic groups</h3>';
         y.groups.forEach((g, n) => { h += row(i, 'group', n, `group ${n + 1}: n = ${g.n}, step ${fmt(g.step_deg)}°, ${g.faces.length} faces`); });
       }
+      for (const it of (y.interactions || [])) {
+        if (it.kind === 'mixed_orders')
+          h += `<div>mixed orders ${esc(it.orders.join(', '))}: ${it.common_sector ? `common sector ${fmt(it.common_sector.step_deg)}° (${it.common_sector.order} copies${it.common_sector.covers_all_groups ? '' : ', full-circle groups only'})` : esc(it.common_sector_none)}</div>`;
+        else
+          h += `<div>${esc(it.kind.replace(/_/g, ' '))}: groups ${esc(it.groups.map((g) => g + 1).join(', '))}, ${it.faces.length} faces</div>`;
+      }
       if ((y.patterns || []).length) {
         h += '<h3>patterns</h3>';
         y.patterns.forEach((p, n) => { h += row(i, 'pattern', n, `pattern ${n + 1}: n = ${p.n}, cut at ${p.cut_angles_deg.slice(0, 2).map((a) => fmt(a) + '°').join(' and ')}`); });

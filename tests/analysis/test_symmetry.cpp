@@ -187,10 +187,27 @@ TEST_CASE("4 and 18 holes in one flange: mixed orders where they meet", "[symmet
     const Interaction& in = sym.interactions[0];
     CHECK(in.kind == Interaction::Kind::mixed_orders);
     CHECK(in.orders == std::vector<std::size_t>{4, 18});
+    // Half a turn repeats both: 4 and 18 are multiples of 2.
+    CHECK(in.common_order == 2);
+    CHECK(in.common_covers_all);
     // The two planar faces carry holes of both orders.
     REQUIRE(in.faces.size() == 2);
     for (const FaceId f : in.faces)
         CHECK(surface_kind(r, f) == "plane");
+}
+
+TEST_CASE("4 and 7 holes: mixed orders with no common sector but the full turn", "[symmetry]") {
+    Model m;
+    auto holes = hole_circle(4, 5.0, 0.5);
+    const auto outer = hole_circle(7, 8.0, 0.4, 0.1);
+    holes.insert(holes.end(), outer.begin(), outer.end());
+    const SolidId s = flange(m, Frame(), holes);
+    const ModelSymmetry r = run(m, s);
+    const SolidSymmetry& sym = r.solids[0];
+    REQUIRE(sym.interactions.size() == 1);
+    const Interaction& in = sym.interactions[0];
+    CHECK(in.orders == std::vector<std::size_t>{4, 7});
+    CHECK(in.common_order == 1);
 }
 
 TEST_CASE("a bolt circle with one hole replaced by a slot is a broken pattern", "[symmetry]") {

@@ -117,3 +117,15 @@ TEST_CASE("brepscope analyze includes the symmetry", "[symmetry][cli]") {
     CHECK(out.find("group 0: n 7,") != std::string::npos);
     CHECK(analyze({file.string(), "--axis", "0,0,1"}, out) == 2);
 }
+
+TEST_CASE("brepscope symmetry: mixed orders offer the common sector", "[symmetry][cli]") {
+    const std::string file = fixture_file("two_orders_4_18").string();
+    const Run j = run({file, "--json"});
+    REQUIRE(j.rc == 0);
+    CHECK(j.out.find("\"kind\": \"mixed_orders\"") != std::string::npos);
+    CHECK(j.out.find("\"common_sector\": {\"order\": 2, \"step_deg\": 180, "
+                     "\"covers_all_groups\": true}") != std::string::npos);
+    const Run t = run({file});
+    REQUIRE(t.rc == 0);
+    CHECK(t.out.find("common sector 180 deg: 2 copies repeat every group") != std::string::npos);
+}

@@ -37,6 +37,13 @@ struct Interaction {
     /// mixed_orders: the distinct rotation orders, ascending (a regular partial arc counts
     /// as 2π / step, the order its copies were broken from).
     std::vector<std::size_t> orders;
+    /// mixed_orders: the order of the rotation that repeats every full-circle group, the
+    /// gcd of their orders (each is a multiple of it, so a sector of 2π / common_order
+    /// maps onto itself under each group's step): 1 when only the full turn does, 0 when
+    /// no group is a full circle.
+    std::size_t common_order = 0;
+    /// Whether every group is a full circle (a partial arc is not repeated by any sector).
+    bool common_covers_all = false;
 };
 /// "mixed_orders", "broken_pattern".
 std::string_view to_string(Interaction::Kind kind);
