@@ -157,7 +157,7 @@ std::string json(const step::ImportResult& r, const ModelSymmetry& m, bool with_
                         list(p.cut_angles, [](double a) { return degrees(a); }) + "}";
              });
         o +=
-            ", \"interactions\": " + list(s.interactions, [](const analysis::Interaction& in) {
+            ", \"interactions\": " + list(s.interactions, [&](const analysis::Interaction& in) {
                 std::string x = "{\"kind\": \"" + std::string(analysis::to_string(in.kind)) +
                                 "\", \"groups\": " +
                                 list(in.groups, [](std::size_t g) { return std::to_string(g); }) +
@@ -175,6 +175,17 @@ std::string json(const step::ImportResult& r, const ModelSymmetry& m, bool with_
                     else
                         x += ", \"common_sector\": null, \"common_sector_none\": " +
                              json_string(no_common_sector(in));
+                }
+                if (in.kind == analysis::Interaction::Kind::non_axisymmetric_feature) {
+                    x += ", \"start_deg\": " + degrees(in.extent.start) +
+                         ", \"span_deg\": " + degrees(in.extent.span) + ", \"whole_sectors\": " +
+                         list(in.outside, [&](const analysis::Interaction::SectorsOutside& f) {
+                             return "{\"pattern\": " + std::to_string(f.pattern) +
+                                    ", \"n\": " + std::to_string(s.patterns[f.pattern].n) +
+                                    ", \"count\": " + std::to_string(f.starts.size()) +
+                                    ", \"start_deg\": " +
+                                    list(f.starts, [](double a) { return degrees(a); }) + "}";
+                         });
                 }
                 return x + "}";
             });
@@ -250,6 +261,19 @@ void text(const step::ImportResult& r, const ModelSymmetry& m, bool with_file, s
             out << "    " << analysis::to_string(in.kind) << ": groups "
                 << list(in.groups, [](std::size_t g) { return std::to_string(g); }) << ", faces "
                 << face_ids(in.faces) << "\n";
+            if (in.kind == analysis::Interaction::Kind::non_axisymmetric_feature) {
+                out << "      spans " << degrees(in.extent.span) << " deg from "
+                    << degrees(in.extent.start) << " deg";
+                for (const auto& f : in.outside)
+                    out << "; pattern " << f.pattern << ": " << f.starts.size() << " of "
+                        << s.patterns[f.pattern].n << " sectors wholly outside it"
+                        << (f.starts.empty() ? std::string()
+                                             : " (from " + list(f.starts, [](double angle) {
+                                                   return degrees(angle);
+                                               }) + " deg)");
+                out << "\n";
+                continue;
+            }
             if (in.kind != analysis::Interaction::Kind::mixed_orders)
                 continue;
             if (in.common_order > 1)

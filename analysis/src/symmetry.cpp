@@ -91,8 +91,89 @@ std::vector<CyclicGroup> pair_faces(const std::vector<FaceId>& candidates, Cycli
 }  // namespace
 
 std::string_view to_string(Interaction::Kind kind) {
-    return kind == Interaction::Kind::mixed_orders ? "mixed_orders" : "broken_pattern";
+    switch (kind) {
+        case Interaction::Kind::mixed_orders:
+            return "mixed_orders";
+        case Interaction::Kind::broken_pattern:
+            return "broken_pattern";
+        case Interaction::Kind::non_axisymmetric_feature:
+            return "non_axisymmetric_feature";
+    }
+    return "unknown";
 }
+
+namespace {
+
+// Whether angle lies inside the arc by more than the tolerance at both ends.
+bool strictly_inside(const AngularArc& arc, double angle, const Tolerance& tol) {
+    double d = std::fmod(angle - arc.start, kTwoPi);
+    if (d < 0.0)
+        d += kTwoPi;
+    return d > tol.angular() && d < arc.span - tol.angular();
+}
+
+// Whether two arcs share more than a boundary.
+bool arcs_overlap(const AngularArc& a, const AngularArc& b, const Tolerance& tol) {
+    return strictly_inside(a, b.start, tol) || strictly_inside(b, a.start, tol) ||
+           (tol.same_angle_mod_2pi(a.start, b.start) && a.span > tol.angular() &&
+            b.span > tol.angular());
+}
+
+// Non-axisymmetric features: each connected set of the faces in no group and not
+// axisymmetric, on a part with a full-circle group for it to interrupt. Its span, the groups
+// it interrupts, and per full-circle pattern the sectors between consecutive cut
+// half-planes wholly outside the span (the paper's Figure 12 b/c).
+void add_features(const Model& view, const std::vector<CyclicGroup>& groups,
+                  const std::vector<Pattern>& patterns, const std::vector<FaceId>& loose,
+                  const AxisFrame& frame, const Tolerance& tol,
+                  std::vector<Interaction>& interactions) {
+    std::vector<std::size_t> full;
+    for (std::size_t gi = 0; gi < groups.size(); ++gi)
+        if (groups[gi].full_circle && !groups[gi].self_symmetric)
+            full.push_back(gi);
+    if (full.empty() || loose.empty())
+        return;
+    std::vector<char> is_loose(view.face_capacity(), 0), seen(view.face_capacity(), 0);
+    for (const FaceId f : loose)
+        is_loose[f.index()] = 1;
+    for (const FaceId root : loose) {  // loose is in face order: components come in order
+        if (seen[root.index()])
+            continue;
+        std::vector<FaceId> component{root};
+        seen[root.index()] = 1;
+        for (std::size_t k = 0; k < component.size(); ++k)
+            for (const FaceId nb : topology::adjacent_faces(view, component[k]))
+                if (is_loose[nb.index()] && !seen[nb.index()]) {
+                    seen[nb.index()] = 1;
+                    component.push_back(nb);
+                }
+        std::sort(component.begin(), component.end());
+        Interaction in;
+        in.kind = Interaction::Kind::non_axisymmetric_feature;
+        in.groups = full;
+        in.extent = angular_extent(view, component, frame, tol);
+        in.faces = std::move(component);
+        for (std::size_t pi = 0; pi < patterns.size(); ++pi) {
+            const Pattern& p = patterns[pi];
+            if (!p.full_circle || p.cut_angles.size() < 2)
+                continue;
+            Interaction::SectorsOutside fit;
+            fit.pattern = pi;
+            for (std::size_t k = 0; k < p.cut_angles.size(); ++k) {
+                const double next = p.cut_angles[(k + 1) % p.cut_angles.size()];
+                double span = std::fmod(next - p.cut_angles[k], kTwoPi);
+                if (span <= 0.0)
+                    span += kTwoPi;
+                if (!arcs_overlap({p.cut_angles[k], span}, in.extent, tol))
+                    fit.starts.push_back(p.cut_angles[k]);
+            }
+            in.outside.push_back(std::move(fit));
+        }
+        interactions.push_back(std::move(in));
+    }
+}
+
+}  // namespace
 
 SolidSymmetry analyze_solid_symmetry(const Model& view, topology::SolidId solid, const Axis& axis,
                                      const Tolerance& tol, std::span<const double> face_areas) {
@@ -255,6 +336,8 @@ SolidSymmetry analyze_solid_symmetry(const Model& view, topology::SolidId solid,
             out.interactions.push_back(std::move(in));
         }
     }
+
+    add_features(view, groups, out.patterns, loose, frame, tol, out.interactions);
 
     double sums[4] = {0, 0, 0, 0};
     for (const FaceSymmetry& fs : out.faces) {

@@ -239,6 +239,19 @@
     overlay.add(new THREE.Line(edge, new THREE.LineBasicMaterial({ color: colour })));
   }
 
+  // The cut half-planes around a pattern's first instance: the last cut before the
+  // instance's start angle and the next one.
+  function instanceCuts(p) {
+    const cuts = p.cut_angles_deg.slice().sort((a, b) => a - b);
+    if (cuts.length < 2) return cuts;
+    const start = ((p.start_deg % 360) + 360) % 360;
+    let k = cuts.length - 1;
+    cuts.forEach((c, i) => { if (c <= start) k = i; });
+    // A partial arc's cuts lie between its instances only: the first has the next one.
+    if (!p.full_circle) return [cuts[(k + 1) % cuts.length]];
+    return [cuts[k], cuts[(k + 1) % cuts.length]];
+  }
+
   function paint() {
     clearOverlay();
     legend = [];
@@ -279,7 +292,7 @@
           if (p) {
             for (const f of (p.instances[0] || [])) paintFaces([f], SELECTED);
             addLegend('the pattern instance cut out', SELECTED);
-            for (const deg of p.cut_angles_deg.slice(0, 2)) halfPlane(A.symmetry.axis, deg, 0x2d5fa0);
+            for (const deg of instanceCuts(p)) halfPlane(A.symmetry.axis, deg, 0x2d5fa0);
             if (p.cut_angles_deg.length) addLegend('cut half-planes of that instance', 0x2d5fa0);
           }
         }
@@ -365,6 +378,9 @@
       showMode = 'sweep';
     } else if (kind === 'face') {
       faces = [index];
+    } else if (kind === 'interaction') {
+      faces = viewFaces(symmetryOf(solid).interactions[index].faces);
+      showMode = 'cyclic';
     } else if (kind === 'solid') {
       faces = [...solids[solid].faces.keys()];
     } else {
@@ -497,15 +513,17 @@
         h += '<h3>cyclic groups</h3>';
         y.groups.forEach((g, n) => { h += row(i, 'group', n, `group ${n + 1}: n = ${g.n}, step ${fmt(g.step_deg)}°, ${g.faces.length} faces`); });
       }
-      for (const it of (y.interactions || [])) {
-        if (it.kind === 'mixed_orders')
+      (y.interactions || []).forEach((it, n) => {
+        if (it.kind === 'non_axisymmetric_feature')
+          h += row(i, 'interaction', n, `feature: ${it.faces.length} faces over ${fmt(it.span_deg)}° from ${fmt(it.start_deg)}°${(it.whole_sectors || []).map((w) => `; ${w.count} of ${w.n} sectors whole outside it`).join('')}`);
+        else if (it.kind === 'mixed_orders')
           h += `<div>mixed orders ${esc(it.orders.join(', '))}: ${it.common_sector ? `common sector ${fmt(it.common_sector.step_deg)}° (${it.common_sector.order} copies${it.common_sector.covers_all_groups ? '' : ', full-circle groups only'})` : esc(it.common_sector_none)}</div>`;
         else
-          h += `<div>${esc(it.kind.replace(/_/g, ' '))}: groups ${esc(it.groups.map((g) => g + 1).join(', '))}, ${it.faces.length} faces</div>`;
-      }
+          h += row(i, 'interaction', n, `${esc(it.kind.replace(/_/g, ' '))}: groups ${esc(it.groups.map((g) => g + 1).join(', '))}, ${it.faces.length} faces`);
+      });
       if ((y.patterns || []).length) {
         h += '<h3>patterns</h3>';
-        y.patterns.forEach((p, n) => { h += row(i, 'pattern', n, `pattern ${n + 1}: n = ${p.n}, cut at ${p.cut_angles_deg.slice(0, 2).map((a) => fmt(a) + '°').join(' and ')}`); });
+        y.patterns.forEach((p, n) => { h += row(i, 'pattern', n, `pattern ${n + 1}: n = ${p.n}, first instance cut at ${instanceCuts(p).map((a) => fmt(a) + '°').join(' and ')}`); });
       }
     }
     const el = document.getElementById('panel');

@@ -210,6 +210,43 @@ TEST_CASE("4 and 7 holes: mixed orders with no common sector but the full turn",
     CHECK(in.common_order == 1);
 }
 
+TEST_CASE(
+    "8 bolt holes and one slot apart from them: a feature no sector repeats, 7 sectors "
+    "outside it",
+    "[symmetry]") {
+    Model m;
+    auto holes = hole_circle(8, 7.0, 0.6);  // the first at 0 degrees
+    // A square slot near the bore (radius 3), centred at 0 degrees: touching no hole.
+    holes.push_back({line_from({4.0, -0.5}), line_from({5.0, -0.5}), line_from({5.0, 0.5}),
+                     line_from({4.0, 0.5})});
+    const SolidId s = flange(m, Frame(), holes);
+    const ModelSymmetry r = run(m, s);
+    const SolidSymmetry& sym = r.solids[0];
+    REQUIRE(sym.groups.size() == 1);
+    CHECK(sym.groups[0].n == 8);
+    CHECK(sym.groups[0].full_circle);
+    REQUIRE(sym.patterns.size() == 1);
+    REQUIRE(sym.interactions.size() == 1);
+    const Interaction& in = sym.interactions[0];
+    CHECK(in.kind == Interaction::Kind::non_axisymmetric_feature);
+    CHECK(in.groups == std::vector<std::size_t>{0});
+    REQUIRE(in.faces.size() == 4);  // the slot's walls
+    for (const FaceId f : in.faces)
+        CHECK(surface_kind(r, f) == "plane");
+    // Its span: the slot's corners at (4, ±0.5) and (5, ±0.5) seen from the axis.
+    const double half = std::atan2(0.5, 4.0);
+    CHECK(in.extent.span == Approx(2.0 * half).epsilon(1e-9));
+    CHECK(std::remainder(in.extent.start + half, 2.0 * kPi) == Approx(0.0).margin(1e-9));
+    // The cuts fall between the holes (22.5, 67.5, ... degrees); the slot is inside the
+    // sector from -22.5 to 22.5, so the other 7 are whole, from 22.5 degrees on.
+    REQUIRE(in.outside.size() == 1);
+    const auto& fit = in.outside[0];
+    CHECK(fit.pattern == 0);
+    REQUIRE(fit.starts.size() == 7);
+    for (std::size_t k = 0; k < 7; ++k)
+        CHECK(deg(fit.starts[k]) == Approx(22.5 + 45.0 * static_cast<double>(k)));
+}
+
 TEST_CASE("a bolt circle with one hole replaced by a slot is a broken pattern", "[symmetry]") {
     Model m;
     auto holes = hole_circle(12, 6.0, 0.5, 0.0, 0);

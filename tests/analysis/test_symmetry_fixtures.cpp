@@ -110,6 +110,17 @@ void check_against(const fixtures::Fixture& f, const topology::Model& model,
         if (in.kind == Interaction::Kind::broken_pattern) {
             for (const topology::FaceId vf : in.faces)
                 breakers.insert(file_id(vf));
+        } else if (in.kind == Interaction::Kind::non_axisymmetric_feature) {
+            // The feature is the fixture's non-axisymmetric faces, and (each fixture's
+            // feature lies within one sector) every other sector of a full pattern is whole.
+            std::vector<std::size_t> feature;
+            for (const topology::FaceId vf : in.faces)
+                feature.push_back(file_id(vf));
+            std::sort(feature.begin(), feature.end());
+            CHECK(feature == e.non_axisymmetric_faces);
+            CHECK(in.extent.span > 0.0);
+            for (const auto& fit : in.outside)
+                CHECK(fit.starts.size() == s.patterns[fit.pattern].n - 1);
         } else {
             std::set<std::size_t> orders;
             for (const fixtures::CyclicGroup& want : e.cyclic)

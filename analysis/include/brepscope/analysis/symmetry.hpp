@@ -26,7 +26,10 @@ struct FaceSymmetry {
 /// Where cyclic symmetry stops: several orders in one part (the paper's Figure 6), or faces
 /// that break a pattern (its Figure 5).
 struct Interaction {
-    enum class Kind { mixed_orders, broken_pattern };
+    /// non_axisymmetric_feature: a connected set of faces in no group and not axisymmetric
+    /// (a keyway, a flat) on a part with full-circle groups, which no single sector repeats
+    /// (the paper's Figures 5 and 12).
+    enum class Kind { mixed_orders, broken_pattern, non_axisymmetric_feature };
     Kind kind = Kind::mixed_orders;
     std::vector<std::size_t> groups;
     /// mixed_orders: the faces where groups of different orders meet (a group face next to
@@ -44,8 +47,18 @@ struct Interaction {
     std::size_t common_order = 0;
     /// Whether every group is a full circle (a partial arc is not repeated by any sector).
     bool common_covers_all = false;
+    /// non_axisymmetric_feature: the features' angular span about the axis (`groups` are
+    /// the full-circle groups it interrupts) and, per full-circle pattern with cut
+    /// half-planes, the sectors between consecutive cuts that lie wholly outside it: the
+    /// cyclic region a sector model still covers.
+    AngularArc extent;
+    struct SectorsOutside {
+        std::size_t pattern = 0;     ///< index into SolidSymmetry::patterns
+        std::vector<double> starts;  ///< each whole sector's first cut angle, ascending
+    };
+    std::vector<SectorsOutside> outside;
 };
-/// "mixed_orders", "broken_pattern".
+/// "mixed_orders", "broken_pattern", "non_axisymmetric_feature".
 std::string_view to_string(Interaction::Kind kind);
 
 /// Surface-area fractions by face class (they add up to 1 when any area was measured).
