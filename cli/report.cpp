@@ -188,9 +188,15 @@ json geometry(const step::ImportResult& r, const analysis::PartAnalysis& part) {
     std::map<std::uint32_t, std::vector<std::size_t>> by_face;
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
         by_face[mesh.triangle_faces[t].index()].push_back(t);
+    // Columns filled in place: one entry per face (per edge below).
+    const auto columns = [](std::initializer_list<const char*> names) {
+        json c = json::object();
+        for (const char* n : names)
+            c[n] = json::array();
+        return c;
+    };
     NameTable surface_kinds;
-    json ids = json::array(), step_ids = json::array(), kinds = json::array(),
-         areas = json::array(), vertex_counts = json::array(), triangle_counts = json::array();
+    json faces = columns({"id", "step_id", "surface", "area", "vertices", "triangles"});
     std::vector<std::uint16_t> pos;
     std::vector<std::uint32_t> idx;
     std::size_t widest = 0;
@@ -205,53 +211,37 @@ json geometry(const step::ImportResult& r, const analysis::PartAnalysis& part) {
                 idx.push_back(it->second);
             }
         widest = std::max(widest, local.size());
-        ids.push_back(fi);
-        step_ids.push_back(optional_id(m.source_id(topology::ref(f))));
-        kinds.push_back(surface_kinds(kind_name(m.face_surface(f))));
         const std::optional<double> area = part.measures().area(f);
-        areas.push_back(area ? json(shown(*area)) : json(nullptr));
-        vertex_counts.push_back(local.size());
-        triangle_counts.push_back(tris.size());
+        faces["id"].push_back(fi);
+        faces["step_id"].push_back(optional_id(m.source_id(topology::ref(f))));
+        faces["surface"].push_back(surface_kinds(kind_name(m.face_surface(f))));
+        faces["area"].push_back(area ? json(shown(*area)) : json(nullptr));
+        faces["vertices"].push_back(local.size());
+        faces["triangles"].push_back(tris.size());
     }
-    json faces;
-    faces["id"] = std::move(ids);
-    faces["step_id"] = std::move(step_ids);
-    faces["surface"] = std::move(kinds);
     faces["surface_kinds"] = std::move(surface_kinds.names);
-    faces["area"] = std::move(areas);
-    faces["vertices"] = std::move(vertex_counts);
-    faces["triangles"] = std::move(triangle_counts);
     faces["p"] = base64_le(pos);
     faces["wide"] = widest > 65536;
-    if (widest > 65536)
-        faces["i"] = base64_le(idx);
-    else
-        faces["i"] = base64_le(std::vector<std::uint16_t>(idx.begin(), idx.end()));
+    faces["i"] = widest > 65536 ? base64_le(idx)
+                                : base64_le(std::vector<std::uint16_t>(idx.begin(), idx.end()));
     g["faces"] = std::move(faces);
     NameTable curve_kinds;
-    json edge_ids = json::array(), edge_step_ids = json::array(), curves = json::array(),
-         lengths = json::array(), point_counts = json::array();
+    json edges = columns({"id", "step_id", "curve", "length", "points"});
     std::vector<std::uint16_t> edge_pos;
     for (const EdgeId e : m.edges()) {
         if (e.index() >= sampling.edges.size() || sampling.edges[e.index()].nodes.size() < 2)
             continue;
         for (const ms::NodeId n : sampling.edges[e.index()].nodes)
             qz.add(sampling.nodes[n], edge_pos);
-        edge_ids.push_back(e.index());
-        edge_step_ids.push_back(optional_id(m.source_id(topology::ref(e))));
         const auto& edge = m.edge(e);
-        curves.push_back(curve_kinds(edge.curve.valid() ? kind_name(m.curve(edge.curve))
-                                                        : std::string_view("degenerate")));
-        lengths.push_back(shown(ms::edge_length(m, e)));
-        point_counts.push_back(sampling.edges[e.index()].nodes.size());
+        edges["id"].push_back(e.index());
+        edges["step_id"].push_back(optional_id(m.source_id(topology::ref(e))));
+        edges["curve"].push_back(curve_kinds(edge.curve.valid() ? kind_name(m.curve(edge.curve))
+                                                                : std::string_view("degenerate")));
+        edges["length"].push_back(shown(ms::edge_length(m, e)));
+        edges["points"].push_back(sampling.edges[e.index()].nodes.size());
     }
-    json edges;
-    edges["id"] = std::move(edge_ids);
-    edges["step_id"] = std::move(edge_step_ids);
-    edges["curve"] = std::move(curves);
     edges["curve_kinds"] = std::move(curve_kinds.names);
-    edges["length"] = std::move(lengths);
-    edges["points"] = std::move(point_counts);
     edges["p"] = base64_le(edge_pos);
     g["edges"] = std::move(edges);
     // The maximal view's entities (the analyses' indices) as the file's.
@@ -288,8 +278,8 @@ json geometry(const step::ImportResult& r, const analysis::PartAnalysis& part) {
     g["solids"] = std::move(solids);
     json shells = json::array();
     for (std::size_t i = 0; i < r.free_shells.size(); ++i)
-        shells.push_back(placed(r.solids.size() + i, "free shell #" +
-                                                        std::to_string(r.free_shells[i].step_id),
+        shells.push_back(placed(r.solids.size() + i,
+                                "free shell #" + std::to_string(r.free_shells[i].step_id),
                                 r.free_shells[i].placement, {r.free_shells[i].shell}));
     g["free_shells"] = std::move(shells);
     json failed = json::array();
@@ -416,6 +406,10 @@ std::optional<ThreeJs> load_three(const std::string& dir, std::string& why) {
 std::string report_page(const step::ImportResult& r, const analysis::PartAnalysis& part,
                         const std::string& analysis, const ThreeJs& three) {
     json shown_analysis = json::parse(analysis);
+    // The same file gives the same page: no run's timings in it.
+    if (shown_analysis.contains("info"))
+        for (const char* timing : {"read_seconds", "import_seconds"})
+            shown_analysis["info"].erase(timing);
     round_shown(shown_analysis);
     std::string data = "{\"title\": " + json(r.file).dump() +
                        ", \"analysis\": " + shown_analysis.dump() +

@@ -71,12 +71,16 @@ def write(tmp_path, name, text):
     return p
 
 
-def test_no_brep_raises_with_the_diagnostics(tmp_path):
+def cube_with(tmp_path, name, line, replacement):
+    """The cube fixture with one entity line replaced; the original text and the file."""
     text = (FIXTURES / "cube.step").read_text()
-    assert "#312=MANIFOLD_SOLID_BREP('',#311);" in text
-    broken = write(tmp_path, "no_shell.step",
-                   text.replace("#312=MANIFOLD_SOLID_BREP('',#311);",
-                                "#312=MANIFOLD_SOLID_BREP('',#9999);"))
+    assert line in text
+    return text, write(tmp_path, name, text.replace(line, replacement))
+
+
+def test_no_brep_raises_with_the_diagnostics(tmp_path):
+    text, broken = cube_with(tmp_path, "no_shell.step", "#312=MANIFOLD_SOLID_BREP('',#311);",
+                             "#312=MANIFOLD_SOLID_BREP('',#9999);")
     with pytest.raises(brepscope.ReadError) as e:
         brepscope.read(str(broken))
     assert "no B-Rep" in str(e.value)
@@ -96,11 +100,8 @@ def test_not_step_raises(tmp_path):
 
 def test_read_with_errors_is_a_part_unless_strict(tmp_path):
     # One face's surface is missing: the solid is read without it (exit 4 in the CLI).
-    text = (FIXTURES / "cube.step").read_text()
-    assert "#275=ADVANCED_FACE('',(#274),#58,.T.);" in text
-    broken = write(tmp_path, "one_face_bad.step",
-                   text.replace("#275=ADVANCED_FACE('',(#274),#58,.T.);",
-                                "#275=ADVANCED_FACE('',(#274),#9998,.T.);"))
+    _, broken = cube_with(tmp_path, "one_face_bad.step", "#275=ADVANCED_FACE('',(#274),#58,.T.);",
+                          "#275=ADVANCED_FACE('',(#274),#9998,.T.);")
     part = brepscope.read(str(broken))
     assert part.exit_code == 4
     assert any(d["step_id"] == 275 for d in part.diagnostics)

@@ -188,6 +188,14 @@ def test_index_of_several_files(browser, tmp_path):
         sorted(f.stem + ".html" for f in files)
 
 
+def test_the_same_file_gives_the_same_page(tmp_path):
+    step = FIXTURES / "blade_hub_5.step"
+    a, b = tmp_path / "a.html", tmp_path / "b.html"
+    assert run("report", step, "-o", a).returncode == 0
+    assert run("report", step, "-o", b).returncode == 0
+    assert a.read_bytes() == b.read_bytes()
+
+
 def test_missing_three_js_is_a_clear_error(tmp_path):
     done = run("report", FIXTURES / "cube.step", "-o", tmp_path / "x.html", "--three",
                tmp_path / "nowhere")
