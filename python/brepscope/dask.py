@@ -95,6 +95,7 @@ def run(files, output, client, element_size=None, axis=None, timeout_seconds=300
     futures = client.map(analyse_file, files, exe=exe, element_size=element_size, axis=axis,
                          timeout_seconds=timeout_seconds, max_memory_mb=max_memory_mb,
                          pure=False)
+    path_of = {f.key: path for f, path in zip(futures, files)}
     records = {}
     start = time.monotonic()
     with open(output, "w") as log:
@@ -102,8 +103,7 @@ def run(files, output, client, element_size=None, axis=None, timeout_seconds=300
             line = future.result()
             log.write(line + "\n")
             log.flush()
-            path = files[futures.index(future)]
-            records[path] = line
+            records[path_of[future.key]] = line
             if progress and (done == len(files) or done % 100 == 0):
                 rate = done / max(time.monotonic() - start, 1e-9)
                 print(f"brepscope.dask: {done}/{len(files)} files, {rate:.1f} files/s",
