@@ -581,6 +581,11 @@
       for (let i = 0; i < px.length; i += 4) { h ^= px[i] * 65599 + px[i + 1] * 257 + px[i + 2]; h = Math.imul(h, 16777619); }
       return h >>> 0;
     },
+    // A placed solid's box in the world, [min x, y, z, max x, y, z].
+    solidBox(solid) {
+      const b = new THREE.Box3().expandByObject(solids[solid].group);
+      return [b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z];
+    },
     faceColour(solid, face) {
       const m = solids[solid] && solids[solid].faces.get(face);
       return m ? m.material.color.getHex() : null;
