@@ -383,7 +383,8 @@ std::string index_page(const std::vector<json>& records, const std::vector<std::
     std::string page(report_assets::kIndexHtml);
     replace_marker(page, "@ROWS@", rows);
     replace_marker(page, "@HISTOGRAM@", log10_c_histogram_svg(records, "log10 C of the solids"));
-    replace_marker(page, "@COUNT@", std::to_string(records.size()));
+    for (int k = 0; k < 2; ++k)  // the title and the heading
+        replace_marker(page, "@COUNT@", std::to_string(records.size()));
     return page;
 }
 

@@ -174,6 +174,8 @@ def test_index_of_several_files(browser, tmp_path):
         assert (out / (f.stem + ".html")).exists()
     browser.get((out / "index.html").resolve().as_uri())
     assert console_errors(browser) == []
+    assert browser.title == "brepscope report: 3 files"
+    assert browser.find_element("css selector", "h1").text == "brepscope report: 3 files"
     b = browser.execute_script
     assert b("return window.brepscopeIndex.column(0)") == [str(f) for f in files]
     faces = lambda: [int(x) for x in b("return window.brepscopeIndex.column(3)")]
