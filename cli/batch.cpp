@@ -219,7 +219,7 @@ std::optional<BatchOptions> parse_batch_args(std::span<const std::string_view> a
         } else if (a == "--axis") {
             std::optional<Axis> axis;
             if (!parse_axis_arg(v, axis))
-                return usage("--axis needs ox,oy,oz,dx,dy,dz or auto");
+                return usage("--axis needs ox,oy,oz,dx,dy,dz, x, y, z or auto");
             o.axis = std::string(v);
         } else if (a == "--histogram") {
             o.histogram = std::string(v);

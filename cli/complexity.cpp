@@ -354,9 +354,9 @@ void solid_text(std::size_t index, const Entry& en, const ComplexityCliOptions& 
     list("not measured", n.unmeasured);
 }
 
-// analyze's symmetry axis: as given (validated by the parser), else the z axis.
+// analyze's symmetry axis: as given (validated by the parser), else proposed.
 std::optional<Axis> analyze_axis(const ComplexityCliOptions& o) {
-    std::optional<Axis> axis = Axis{};
+    std::optional<Axis> axis;
     if (!o.axis.empty())
         parse_axis_arg(o.axis, axis);
     return axis;
@@ -413,7 +413,7 @@ std::optional<ComplexityCliOptions> parse_complexity_args(std::span<const std::s
         } else if (a == "--axis" && command == "analyze") {
             std::optional<Axis> axis;
             if (i + 1 >= args.size() || !parse_axis_arg(args[i + 1], axis))
-                return usage("--axis needs ox,oy,oz,dx,dy,dz or auto");
+                return usage("--axis needs ox,oy,oz,dx,dy,dz, x, y, z or auto");
             o.axis = args[++i];
         } else if (!a.empty() && a[0] == '-') {
             return usage("unknown option '" + std::string(a) + "'");

@@ -27,7 +27,7 @@ struct ComplexityCliOptions {
     /// Threads measuring the faces (0, the default: one per core); the output does not
     /// depend on it.
     unsigned threads = 0;
-    /// analyze: the symmetry axis as --axis gives it (empty: the z axis).
+    /// analyze: the symmetry axis as --axis gives it (empty: proposed).
     std::string_view axis;
     std::vector<std::string_view> files;
 };

@@ -26,10 +26,12 @@ commands:
                 and every counted item (--view maximal|file, --json, --all, --timing)
   analyze FILE...
                 info, complexity and symmetry together (element size: --element-size S,
-                default 1/50 of the part's diagonal; symmetry axis: --axis, default z)
-  symmetry FILE... [--axis ox,oy,oz,dx,dy,dz|auto] [--json]
-                cyclic symmetry about an axis (default z): face classes, groups,
-                patterns, interactions, area fractions
+                default 1/50 of the part's diagonal; symmetry axis: --axis, default
+                proposed)
+  symmetry FILE... [--axis ox,oy,oz,dx,dy,dz|x|y|z|auto] [--json]
+                cyclic symmetry about an axis (default: proposed; "no dominant axis"
+                when none carries a tenth of the area): face classes, groups, patterns,
+                interactions, area fractions
   check FILE... [--json]
                 every finding about each file (reader, importer, validator, faces not
                 measured) with line, #id, kind and a hint, and a summary

@@ -429,7 +429,7 @@ int run_report(std::span<const std::string_view> args, std::ostream& out, std::o
     std::vector<std::string_view> files;
     std::string output, three_dir;
     std::optional<double> element_size;
-    std::optional<Axis> axis = Axis{};
+    std::optional<Axis> axis;  // proposed unless --axis gives one
     const auto usage = [&](const std::string& why) {
         err << "brepscope report: " << why << "\n" << kUsage;
         return kExitUsage;
@@ -447,7 +447,7 @@ int run_report(std::span<const std::string_view> args, std::ostream& out, std::o
                 three_dir = std::string(v);
             } else if (a == "--axis") {
                 if (!parse_axis_arg(v, axis))
-                    return usage("--axis needs ox,oy,oz,dx,dy,dz or auto");
+                    return usage("--axis needs ox,oy,oz,dx,dy,dz, x, y, z or auto");
             } else {
                 double s = 0.0;
                 if (!number(v, s) || !std::isfinite(s) || !(s > 0.0))

@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <optional>
 #include <ostream>
@@ -27,7 +28,7 @@ using analysis::ModelSymmetry;
 using topology::FaceId;
 
 constexpr std::string_view kUsage =
-    "usage: brepscope symmetry FILE... [--axis ox,oy,oz,dx,dy,dz|auto] [--json]\n";
+    "usage: brepscope symmetry FILE... [--axis ox,oy,oz,dx,dy,dz|x|y|z|auto] [--json]\n";
 constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 
 std::string vec(const Vector3& v) {
@@ -74,6 +75,16 @@ ModelSymmetry analyse(const step::ImportResult& r, const std::optional<Axis>& ax
     return analysis::analyze_symmetry(r.model, solids, o, r.tolerance);
 }
 
+// What a proposed axis that is not dominant says.
+std::string no_dominant_axis(const ModelSymmetry& m) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "no dominant axis: %.3g %% of the area is axisymmetric or cyclic about the best "
+                  "one, under the %.3g %% a symmetry needs",
+                  100.0 * m.symmetric_fraction, 100.0 * analysis::kDominantAxisFraction);
+    return std::string(buf) + "; no groups reported (--axis analyses about a given axis)";
+}
+
 // Why mixed orders have no common sector.
 std::string no_common_sector(const analysis::Interaction& in) {
     std::string orders;
@@ -111,6 +122,10 @@ std::string json(const step::ImportResult& r, const ModelSymmetry& m, bool with_
                         ", \"support_fraction\": " + json_number(c.support_fraction) +
                         ", \"faces\": " + std::to_string(c.faces) + "}";
              });
+        o += ", \"dominant\": " + std::string(m.dominant ? "true" : "false") +
+             ", \"symmetric_fraction\": " + json_number(m.symmetric_fraction);
+        if (!m.dominant)
+            o += ", \"no_dominant_axis\": " + json_string(no_dominant_axis(m));
     }
     o += "}, \"solids\": [";
     for (std::size_t i = 0; i < m.solids.size(); ++i) {
@@ -216,6 +231,8 @@ void text(const step::ImportResult& r, const ModelSymmetry& m, bool with_file, s
         out << ", " << json_number(100.0 * m.candidates.front().support_fraction)
             << " % of the area on it";
     out << ")\n";
+    if (!m.dominant)
+        out << "  " << no_dominant_axis(m) << "\n";
     for (std::size_t i = 0; i < m.solids.size(); ++i) {
         const analysis::SolidSymmetry& s = m.solids[i];
         const auto& a = s.area_fraction;
@@ -294,6 +311,12 @@ bool parse_axis_arg(std::string_view s, std::optional<Axis>& axis) {
         axis.reset();
         return true;
     }
+    if (s == "x" || s == "y" || s == "z") {  // the coordinate axes through the origin
+        axis = Axis{Point3::Zero(), s == "x"   ? Vector3::UnitX()
+                                    : s == "y" ? Vector3::UnitY()
+                                               : Vector3::UnitZ()};
+        return true;
+    }
     std::array<double, 6> v{};
     std::size_t k = 0;
     const char* p = s.data();
@@ -334,7 +357,7 @@ void symmetry_text(const step::ImportResult& r, const std::optional<Axis>& axis,
 
 int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     bool as_json = false;
-    std::optional<Axis> axis = Axis{};
+    std::optional<Axis> axis;  // proposed unless --axis gives one
     std::vector<std::string_view> files;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string_view a = args[i];
@@ -353,7 +376,8 @@ int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std:
             }
             if (!parse_axis_arg(value, axis)) {
                 err << "brepscope symmetry: bad axis '" << value
-                    << "' (six numbers ox,oy,oz,dx,dy,dz with a non-zero direction, or auto)\n"
+                    << "' (six numbers ox,oy,oz,dx,dy,dz with a non-zero direction, x, y, z or "
+                       "auto)\n"
                     << kUsage;
                 return 2;
             }

@@ -15,13 +15,13 @@ struct ImportResult;
 
 namespace brepscope::cli {
 
-/// `brepscope symmetry FILE... [--axis ox,oy,oz,dx,dy,dz|auto] [--json]`: face classes,
-/// cyclic groups, patterns, interactions and area fractions of every solid, about the
-/// given axis (default z through the origin) or a proposed one. Exit codes as for info.
+/// `brepscope symmetry FILE... [--axis ox,oy,oz,dx,dy,dz|x|y|z|auto] [--json]`: face
+/// classes, cyclic groups, patterns, interactions and area fractions of every solid, about
+/// the given axis or (the default) a proposed one. Exit codes as for info.
 int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
-/// Parses an --axis value: "auto" (nullopt), or six numbers ox,oy,oz,dx,dy,dz with a
-/// non-zero direction; false on anything else.
+/// Parses an --axis value: "auto" (nullopt), "x", "y", "z" (through the origin), or six
+/// numbers ox,oy,oz,dx,dy,dz with a non-zero direction; false on anything else.
 bool parse_axis_arg(std::string_view s, std::optional<Axis>& axis);
 
 /// One imported file's symmetry about `axis` (nullopt: proposed), as `symmetry --json`

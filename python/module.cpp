@@ -72,10 +72,10 @@ class Part {
     }
 
     py::object symmetry(const std::string& axis) const {
-        std::optional<Axis> a = Axis{};
-        if (axis != "z" && !cli::parse_axis_arg(axis, a))
-            throw py::value_error("axis must be 'z', 'auto' or 'ox,oy,oz,dx,dy,dz', not '" + axis +
-                                  "'");
+        std::optional<Axis> a;
+        if (!cli::parse_axis_arg(axis, a))
+            throw py::value_error(
+                "axis must be 'auto', 'x', 'y', 'z' or 'ox,oy,oz,dx,dy,dz', not '" + axis + "'");
         // As `symmetry --json` prints it: with the import's diagnostics.
         py::dict d = from_json(cli::symmetry_json(result(), a, &part()));
         d.attr("update")(from_json("{" + cli::import_diagnostics_json(result()) + "}"));
@@ -189,9 +189,9 @@ PYBIND11_MODULE(_brepscope, m) {
              py::arg("view") = "maximal", py::arg("all") = false,
              "Meshing complexity of every solid: `complexity --json` (element size: analyze's "
              "default when None).")
-        .def("symmetry", &Part::symmetry, py::arg("axis") = "z",
-             "Cyclic symmetry about 'z', 'auto' (a proposed axis) or 'ox,oy,oz,dx,dy,dz': "
-             "`symmetry --json`.")
+        .def("symmetry", &Part::symmetry, py::arg("axis") = "auto",
+             "Cyclic symmetry about a proposed axis ('auto'), 'x', 'y', 'z' or "
+             "'ox,oy,oz,dx,dy,dz': `symmetry --json`.")
         .def("tessellate", &Part::tessellate, py::arg("definitions") = false,
              "Triangle mesh of every placed solid (or each definition once): vertices (n, 3), "
              "triangles (m, 3), face_ids (m,), failed_faces.");

@@ -104,6 +104,50 @@ std::string_view to_string(Interaction::Kind kind) {
 
 namespace {
 
+// The solid's total area and the fraction of it in each face class.
+void area_fractions(SolidSymmetry& out) {
+    double sums[4] = {0, 0, 0, 0};
+    out.total_area = 0.0;
+    for (const FaceSymmetry& fs : out.faces) {
+        sums[static_cast<int>(fs.face_class)] += fs.area;
+        out.total_area += fs.area;
+    }
+    out.area_fraction = {};
+    if (out.total_area > 0.0) {
+        out.area_fraction.axisymmetric = sums[0] / out.total_area;
+        out.area_fraction.pseudo_axisymmetric = sums[1] / out.total_area;
+        out.area_fraction.cyclic = sums[2] / out.total_area;
+        out.area_fraction.non_axisymmetric = sums[3] / out.total_area;
+    }
+}
+
+// A proposed axis that carries too little of the area (kDominantAxisFraction): no solid
+// keeps groups about it.
+void check_dominant(ModelSymmetry& out) {
+    double total = 0.0, symmetric = 0.0;
+    for (const SolidSymmetry& s : out.solids) {
+        total += s.total_area;
+        symmetric += s.total_area * (1.0 - s.area_fraction.non_axisymmetric);
+    }
+    if (!(total > 0.0))
+        return;
+    out.symmetric_fraction = symmetric / total;
+    if (out.symmetric_fraction >= kDominantAxisFraction)
+        return;
+    out.dominant = false;
+    for (SolidSymmetry& s : out.solids) {
+        s.groups.clear();
+        s.patterns.clear();
+        s.interactions.clear();
+        for (FaceSymmetry& f : s.faces) {
+            if (f.face_class == FaceClass::cyclic)
+                f.face_class = FaceClass::non_axisymmetric;
+            f.group.reset();
+        }
+        area_fractions(s);
+    }
+}
+
 // Whether angle lies inside the arc by more than the tolerance at both ends.
 bool strictly_inside(const AngularArc& arc, double angle, const Tolerance& tol) {
     double d = std::fmod(angle - arc.start, kTwoPi);
@@ -339,17 +383,7 @@ SolidSymmetry analyze_solid_symmetry(const Model& view, topology::SolidId solid,
 
     add_features(view, groups, out.patterns, loose, frame, tol, out.interactions);
 
-    double sums[4] = {0, 0, 0, 0};
-    for (const FaceSymmetry& fs : out.faces) {
-        sums[static_cast<int>(fs.face_class)] += fs.area;
-        out.total_area += fs.area;
-    }
-    if (out.total_area > 0.0) {
-        out.area_fraction.axisymmetric = sums[0] / out.total_area;
-        out.area_fraction.pseudo_axisymmetric = sums[1] / out.total_area;
-        out.area_fraction.cyclic = sums[2] / out.total_area;
-        out.area_fraction.non_axisymmetric = sums[3] / out.total_area;
-    }
+    area_fractions(out);
     out.groups = std::move(groups);
     return out;
 }
@@ -465,6 +499,8 @@ ModelSymmetry analyze_symmetry(const Model& model, std::span<const PlacedSolid> 
         out.solids.push_back(
             analyze_solid_symmetry(v, out.view_solids[i], local, tol, areas, sides));
     }
+    if (out.axis_proposed)
+        check_dominant(out);
     return out;
 }
 

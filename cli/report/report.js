@@ -452,6 +452,8 @@
       <tr><td>element size</td><td>${fmt((A.complexity || {}).element_size)}</td></tr>
       <tr><td>symmetry axis</td><td>${esc(JSON.stringify((A.symmetry || {}).axis ? A.symmetry.axis.direction : ''))} through ${esc(JSON.stringify((A.symmetry || {}).axis ? A.symmetry.axis.origin : ''))} (${esc(((A.symmetry || {}).axis || {}).source || '')})</td></tr>
       <tr><td>diagnostics</td><td>${(info.diagnostics || []).length}${info.errors ? ` <span class="warn">(${info.errors} errors)</span>` : ''}</td></tr></table>`;
+    const axis = (A.symmetry || {}).axis || {};
+    if (axis.dominant === false) h += `<div class="warn">${esc(axis.no_dominant_axis)}</div>`;
     for (const d of (info.diagnostics || []).slice(0, 20))
       h += `<div class="${d.severity === 'error' ? 'warn' : 'muted'}">${d.line ? 'line ' + d.line + ' ' : ''}${d.step_id !== null ? '#' + d.step_id + ' ' : ''}${esc(d.kind)}: ${esc(d.message)}</div>`;
     if ((G.failed_faces || []).length)

@@ -73,8 +73,8 @@ TEST_CASE("brepscope symmetry --json on the 12-hole flange", "[symmetry][cli]") 
     REQUIRE(r.rc == 0);
     for (const char* key :
          {"\"file\": ",
-          "\"axis\": {\"origin\": [0, 0, 0], \"direction\": [0, 0, 1], \"source\": \"given\"",
-          "\"solids\": [{\"index\": 0",
+          "\"axis\": {\"origin\": [0, 0, 0], \"direction\": [0, 0, 1], \"source\": \"auto\"",
+          "\"dominant\": true, \"symmetric_fraction\": 1}", "\"solids\": [{\"index\": 0",
           "\"faces\": [{\"id\": 0, \"step_id\": ", "\"class\": \"pseudo_axisymmetric\"",
           "\"class\": \"cyclic\"", "\"groups\": [{\"n\": 12, \"step_deg\": 30",
           "\"full_circle\": true", "\"patterns\": [{\"n\": 12", "\"instances\": [[",
@@ -84,12 +84,16 @@ TEST_CASE("brepscope symmetry --json on the 12-hole flange", "[symmetry][cli]") 
         INFO(key);
         CHECK(r.out.find(key) != std::string::npos);
     }
-    // Byte-identical on a second run, and the same groups with the axis proposed.
+    // Byte-identical on a second run; the axis proposed by default is what --axis auto
+    // gives, and the z axis given by name finds the same groups.
     CHECK(run({file.string(), "--json"}).out == r.out);
     const Run a = run({file.string(), "--axis", "auto", "--json"});
     REQUIRE(a.rc == 0);
-    CHECK(a.out.find("\"source\": \"auto\"") != std::string::npos);
-    CHECK(a.out.find("\"groups\": [{\"n\": 12, \"step_deg\": 30") != std::string::npos);
+    CHECK(a.out == r.out);
+    const Run z = run({file.string(), "--axis", "z", "--json"});
+    REQUIRE(z.rc == 0);
+    CHECK(z.out.find("\"source\": \"given\"") != std::string::npos);
+    CHECK(z.out.find("\"groups\": [{\"n\": 12, \"step_deg\": 30") != std::string::npos);
     const Run t = run({file.string(), "--axis=0,0,0,0,0,1"});
     REQUIRE(t.rc == 0);
     CHECK(t.out.find("group 0: n 12, step 30 deg, full circle") != std::string::npos);
@@ -128,4 +132,30 @@ TEST_CASE("brepscope symmetry: mixed orders offer the common sector", "[symmetry
     const Run t = run({file});
     REQUIRE(t.rc == 0);
     CHECK(t.out.find("common sector 180 deg: 2 copies repeat every group") != std::string::npos);
+}
+
+TEST_CASE("brepscope symmetry: a prismatic part has no dominant axis and no groups",
+          "[symmetry][cli]") {
+    const char* src = std::getenv("BREPSCOPE_SOURCE_DIR");
+    const std::filesystem::path corpus =
+        std::filesystem::path(src ? src : BREPSCOPE_TEST_SOURCE_DIR).parent_path() / "shared" /
+        "corpus" / "step" / "nist_ctc_01_asme1_ap203.stp";
+    if (!std::filesystem::exists(corpus)) {
+        WARN("../shared/corpus is absent: skipped");
+        return;
+    }
+    const Run j = run({corpus.string(), "--json"});
+    REQUIRE(j.rc == 0);
+    CHECK(j.out.find("\"dominant\": false") != std::string::npos);
+    CHECK(j.out.find("\"groups\": []") != std::string::npos);
+    CHECK(j.out.find("\"class\": \"cyclic\"") == std::string::npos);
+    CHECK(j.out.find("\"cyclic\": 0,") != std::string::npos);
+    const Run t = run({corpus.string()});
+    CHECK(t.out.find("no dominant axis: ") != std::string::npos);
+    // About an axis given, the groups are reported as found (the user asked for that axis).
+    const Run z = run({corpus.string(), "--axis", "z", "--json"});
+    CHECK(z.out.find("\"groups\": [{") != std::string::npos);
+    // A cube: no candidate at all, nothing symmetric about the fallback axis either.
+    const Run cube = run({fixture_file("cube").string(), "--json"});
+    CHECK(cube.out.find("\"dominant\": false") != std::string::npos);
 }

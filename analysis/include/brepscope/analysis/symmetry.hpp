@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -123,11 +124,25 @@ std::vector<double> original_face_areas(const topology::Model& model,
 std::vector<double> original_face_areas(const measures::FaceMeasures& measures,
                                         std::span<const topology::SolidId> solids);
 
+/// A proposed axis is dominant when at least this fraction of the solids' measured area is
+/// axisymmetric, pseudo-axisymmetric or cyclic about it. A tenth: the prismatic NIST parts
+/// have at most 6.4 % so (their best axis is a few holes' or fillets' axis), every fixture
+/// with a cyclic pattern 24 % or more (a plate with 6 holes 24 %, the notched wheel 98 %,
+/// hubs, flanges and casings 100 %), ctc_05 86 %; below it the groups found are
+/// coincidences of a few faces, not symmetry.
+inline constexpr double kDominantAxisFraction = 0.1;
+
 struct ModelSymmetry {
     std::shared_ptr<const topology::MaximalView> view;
     Axis axis;  ///< world coordinates
     bool axis_proposed = false;
     std::vector<AxisCandidate> candidates;  ///< when proposed
+    /// Proposed axes only: whether it is dominant (kDominantAxisFraction), and the fraction
+    /// it carries (NaN when no area is known; then it counts as dominant). An axis that is
+    /// not dominant leaves every solid without groups, patterns and interactions, its
+    /// cyclic faces counted as non-axisymmetric.
+    bool dominant = true;
+    double symmetric_fraction = std::numeric_limits<double>::quiet_NaN();
     /// Per placed solid, in the order given; each about the axis brought into the solid's
     /// own coordinates. Face ids are the view's.
     std::vector<SolidSymmetry> solids;
