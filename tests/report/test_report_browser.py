@@ -249,7 +249,7 @@ def test_page_geometry_is_the_part(tmp_path):
 @pytest.mark.skipif(not CORPUS.exists(), reason="../shared/corpus is absent")
 def test_assembly_solids_at_their_placements(browser, tmp_path):
     """An assembly (18 placed solids of 5 parts): a solid list, each solid drawn where its
-    placement puts its definition's box."""
+    placement puts it (info's placed box)."""
     import numpy as np
 
     step = CORPUS / "as1-oc-214.stp"
@@ -265,87 +265,15 @@ def test_assembly_solids_at_their_placements(browser, tmp_path):
     drawn, aligned = [], 0
     for s, i in zip(solids, info["solids"]):
         box = np.array(browser.execute_script(f"return window.brepscope.solidBox({s['index']})"))
-        # The definition's box in its own coordinates, placed: the box of its corners.
-        m = np.array(s["matrix"]).reshape(4, 4).T  # column-major
-        lo, hi = np.array(i["bbox"][:3]), np.array(i["bbox"][3:])
-        corners = np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
-                            for z in (lo[2], hi[2])]) @ m.T
-        want = np.concatenate([corners[:, :3].min(axis=0), corners[:, :3].max(axis=0)])
-        size = np.linalg.norm(hi - lo)
-        # Drawn inside the placed box, and filling it where the rotation keeps the axes.
+        # info's bbox is the definition's box with its corners placed: the drawn solid lies
+        # inside it, and fills it where the rotation is a quarter-turn one.
+        want = np.array(i["bbox"], dtype=float)
+        size = np.linalg.norm(want[3:] - want[:3])
         assert (box[:3] >= want[:3] - 1e-3 * size).all() and (box[3:] <= want[3:] + 1e-3 * size).all()
-        rotation = m[:3, :3]
+        rotation = np.array(s["matrix"]).reshape(4, 4).T[:3, :3]  # column-major
         if np.allclose(np.abs(rotation), np.round(np.abs(rotation)), atol=1e-9):
             aligned += 1
             assert np.allclose(box, want, atol=1e-3 * size)
         drawn.append(tuple(np.round(box, 3)))
     assert aligned > 0
     assert len(set(drawn)) == 18  # every placement somewhere else
-
-
-def test_the_same_file_gives_the_same_page(tmp_path):
-    step = FIXTURES / "blade_hub_5.step"
-    a, b = tmp_path / "a.html", tmp_path / "b.html"
-    assert run("report", step, "-o", a).returncode == 0
-    assert run("report", step, "-o", b).returncode == 0
-    assert a.read_bytes() == b.read_bytes()
-
-
-def test_missing_three_js_is_a_clear_error(tmp_path):
-    done = run("report", FIXTURES / "cube.step", "-o", tmp_path / "x.html", "--three",
-               tmp_path / "nowhere")
-    assert done.returncode == 1
-    assert "libjs-three" in done.stderr
-    assert not (tmp_path / "x.html").exists()
-
-
-def page_json(page):
-    text = page.read_text()
-    start = text.index('<script id="brepscope-data" type="application/json">')
-    start = text.index(">", start) + 1
-    return json.loads(text[start:text.index("</script>", start)].replace("<\\/", "</"))
-
-
-def test_page_geometry_is_the_part(tmp_path):
-    """The page's blobs decode to a mesh of the part: its area is the solid's area to the
-    mesh's chordal deviation, its box the solid's box (no browser needed)."""
-    import base64
-
-    import numpy as np
-
-    step = FIXTURES / "flange_7.step"
-    page = tmp_path / "flange.html"
-    assert run("report", step, "-o", page, "--element-size", "2").returncode == 0
-    data = page_json(page)
-    g, solid = data["geometry"], data["analysis"]["info"]["solids"][0]
-    F = g["faces"]
-    pos = np.frombuffer(base64.b64decode(F["p"]), dtype="<u2").reshape(-1, 3)
-    idx = np.frombuffer(base64.b64decode(F["i"]), dtype="<u4" if F["wide"] else "<u2")
-    assert len(idx) == 3 * sum(F["triangles"]) and len(pos) == sum(F["vertices"])
-    assert len(F["id"]) == solid["faces"]
-    points = np.array(g["origin"]) + pos / 65535.0 * np.array(g["size"])
-    area, v, t = 0.0, 0, 0
-    for nv, nt in zip(F["vertices"], F["triangles"]):
-        tri = idx[3 * t: 3 * (t + nt)].reshape(-1, 3)
-        assert tri.max() < nv  # local indices stay within their face
-        p = points[v: v + nv]
-        a, b, c = p[tri[:, 0]], p[tri[:, 1]], p[tri[:, 2]]
-        area += 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1).sum()
-        v, t = v + nv, t + nt
-    assert area == pytest.approx(solid["area"], rel=2e-3)
-    lo, hi = np.array(solid["bbox"][:3]), np.array(solid["bbox"][3:])
-    assert np.allclose(points.min(axis=0), lo, atol=1e-3 * np.linalg.norm(hi - lo))
-    assert np.allclose(points.max(axis=0), hi, atol=1e-3 * np.linalg.norm(hi - lo))
-    assert {F["surface_kinds"][k] for k in F["surface"]} == {"plane", "cylinder"}
-
-
-def test_assembly_solids_at_their_placements(browser, tmp_path):
-    """Several placed solids: a solid list, each drawn where its placement puts it."""
-    step = FIXTURES / "two_orders_4_18.step"
-    page = tmp_path / "two.html"
-    assert run("report", step, "-o", page, "--element-size", "2").returncode == 0
-    data = page_json(page)
-    info = json.loads(run("info", step, "--json").stdout)
-    assert len(data["geometry"]["solids"]) == len(info["solids"])
-    open_report(browser, page)
-    assert console_errors(browser) == []
