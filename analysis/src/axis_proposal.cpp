@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "brepscope/analysis/axis_frame.hpp"
+#include "brepscope/analysis/rotation_match.hpp"
 #include "brepscope/kernel/surface.hpp"
 
 namespace brepscope::analysis {
@@ -31,6 +32,41 @@ std::optional<Point3> sphere_centre(const Surface& s) {
     return std::nullopt;
 }
 
+// The axis of the circle through three points, when they are not collinear.
+std::optional<Axis> circle_axis(const Point3& a, const Point3& b, const Point3& c,
+                                const Tolerance& tol) {
+    const Vector3 ab = b - a, ac = c - a;
+    const Vector3 n = ab.cross(ac);
+    const double nn = n.squaredNorm();
+    if (!(std::sqrt(nn) > tol.linear() * std::max(ab.norm(), ac.norm())))
+        return std::nullopt;
+    const Point3 centre =
+        a + (ac.squaredNorm() * n.cross(ab) + ab.squaredNorm() * ac.cross(n)) / (2.0 * nn);
+    return Axis{centre, n.normalized()};
+}
+
+// A B-spline surface written for a surface of revolution (a cylinder or a torus as NURBS
+// pieces) votes like the analytic one: the circle through three points of an iso-line in
+// the middle of its domain, in either direction, is a candidate, kept when the surface
+// revolves about it (is_axisymmetric, the classes' own test).
+std::optional<Axis> bspline_revolution_axis(const BSplineSurface& b, const Tolerance& tol) {
+    const SurfaceDomain d = b.domain();
+    const Surface s = b;
+    for (const int dir : {0, 1}) {
+        const Interval along = dir == 0 ? d.u : d.v;
+        const double across = dir == 0 ? d.v.lo + 0.5 * d.v.length() : d.u.lo + 0.5 * d.u.length();
+        Point3 p[3];
+        for (int k = 0; k < 3; ++k) {
+            const double t = along.lo + along.length() * (0.1 + 0.4 * k);
+            p[k] = dir == 0 ? point(s, t, across) : point(s, across, t);
+        }
+        const std::optional<Axis> axis = circle_axis(p[0], p[1], p[2], tol);
+        if (axis && is_axisymmetric(s, *axis, tol))
+            return axis;
+    }
+    return std::nullopt;
+}
+
 bool lexicographic_less(const Vector3& a, const Vector3& b) {
     return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
 }
@@ -48,7 +84,10 @@ std::vector<AxisCandidate> propose_axes(std::span<const AxisVoter> voters, const
             spheres.emplace_back(v.placement * *c, v.area);
             continue;
         }
-        if (const auto a = rotation_axis(s))
+        std::optional<Axis> a = rotation_axis(s);
+        if (const auto* b = std::get_if<BSplineSurface>(&s); !a && b)
+            a = bspline_revolution_axis(*b, tol);
+        if (a)
             votes.push_back({canonical_axis(a->transformed(v.placement)), v.area});
     }
     // Directions first: few distinct ones in practice (parallel holes, radial struts).
