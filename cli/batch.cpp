@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -24,6 +23,7 @@
 #include "complexity.hpp"
 #include "import_report.hpp"
 #include "symmetry.hpp"
+#include "text.hpp"
 #include "worker_pool.hpp"
 
 namespace brepscope::cli {
@@ -42,24 +42,6 @@ bool step_extension(const fs::path& p) {
     std::string e = p.extension().string();
     std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
     return e == ".step" || e == ".stp" || e == ".p21";
-}
-
-template <class T>
-bool whole(std::string_view s, T& v) {
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-    return r.ec == std::errc() && r.ptr == s.data() + s.size();
-}
-
-bool positive_number(std::string_view s, double& v) {
-    return whole(s, v) && std::isfinite(v) && v >= 0.0;
-}
-
-std::string trimmed(std::string s) {
-    const auto first = s.find_first_not_of(" \t\r");
-    if (first == std::string::npos)
-        return {};
-    const auto last = s.find_last_not_of(" \t\r");
-    return s.substr(first, last - first + 1);
 }
 
 // The test-only fault hook: BREPSCOPE_BATCH_FAULT="crash:NAME;hang:NAME;alloc:NAME" makes
@@ -164,11 +146,6 @@ class Progress {
     std::chrono::steady_clock::time_point printed_ = start_;
 };
 
-bool failed_status(const json& rec) {
-    const std::string s = rec.value("status", "");
-    return s == "timeout" || s == "crashed" || s == "out_of_memory" || s == "failed";
-}
-
 }  // namespace
 
 std::optional<BatchOptions> parse_batch_args(std::span<const std::string_view> args,
@@ -195,23 +172,24 @@ std::optional<BatchOptions> parse_batch_args(std::span<const std::string_view> a
         if (a == "-o" || a == "--output") {
             o.output = std::string(v);
         } else if (a == "--jobs") {
-            if (!whole(v, o.jobs))
+            if (!parse_exact(v, o.jobs))
                 return usage("--jobs needs a whole number (0: one per core)");
         } else if (a == "--shard") {
             const auto slash = v.find('/');
-            if (slash == std::string_view::npos || !whole(v.substr(0, slash), o.shard) ||
-                !whole(v.substr(slash + 1), o.shards) || o.shards == 0 || o.shard == 0 ||
+            if (slash == std::string_view::npos || !parse_exact(v.substr(0, slash), o.shard) ||
+                !parse_exact(v.substr(slash + 1), o.shards) || o.shards == 0 || o.shard == 0 ||
                 o.shard > o.shards)
                 return usage("--shard needs I/N with 1 <= I <= N, not '" + std::string(v) + "'");
         } else if (a == "--timeout") {
-            if (!positive_number(v, o.timeout_seconds))
+            if (!parse_exact(v, o.timeout_seconds) || !std::isfinite(o.timeout_seconds) ||
+                o.timeout_seconds < 0.0)
                 return usage("--timeout needs seconds (0: none)");
         } else if (a == "--max-memory") {
-            if (!whole(v, o.max_memory_mb))
+            if (!parse_exact(v, o.max_memory_mb))
                 return usage("--max-memory needs megabytes (0: none)");
         } else if (a == "--element-size") {
             double s = 0.0;
-            if (v != "auto" && (!whole(v, s) || !std::isfinite(s) || !(s > 0.0)))
+            if (v != "auto" && !parse_positive(v, s))
                 return usage("--element-size needs a positive number or auto, not '" +
                              std::string(v) + "'");
             if (v != "auto")
@@ -329,7 +307,7 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err) {
                 json rec = outcome_record(todo[w.task], w, o.timeout_seconds, o.max_memory_mb);
                 log << rec.dump() << "\n" << std::flush;
                 ++done;
-                failed += failed_status(rec) ? 1 : 0;
+                failed += worker_failed(rec.value("status", "")) ? 1 : 0;
                 records[todo[w.task]] = rec;
                 progress.update(done, failed, false);
             });
@@ -403,7 +381,7 @@ int run_batch_worker(std::span<const std::string_view> args, std::ostream& out, 
         if (args[i] == "--max-memory" && i + 1 < args.size()) {
             // The limit is the worker's own address space, set before it reads anything.
             std::size_t mb = 0;
-            if (!whole(args[i + 1], mb)) {
+            if (!parse_exact(args[i + 1], mb)) {
                 err << "brepscope batch-worker: --max-memory needs megabytes\n";
                 return kExitUsage;
             }

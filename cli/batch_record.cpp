@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "import_report.hpp"
+#include "text.hpp"
 
 namespace brepscope::cli {
 
@@ -41,14 +42,6 @@ json orders(const json& list) {
     return out;
 }
 
-std::string trimmed(const std::string& s) {
-    const auto first = s.find_first_not_of(" \t\r\n");
-    if (first == std::string::npos)
-        return {};
-    const auto last = s.find_last_not_of(" \t\r\n");
-    return s.substr(first, last - first + 1);
-}
-
 std::string fixed(double v, int digits) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*f", digits, v);
@@ -70,6 +63,11 @@ std::string_view status_of_exit_code(int code) {
         default:
             return "failed";
     }
+}
+
+bool worker_failed(std::string_view status) {
+    return status == "timeout" || status == "crashed" || status == "out_of_memory" ||
+           status == "failed";
 }
 
 int exit_code_of_status(std::string_view status) {
@@ -281,14 +279,8 @@ std::string log10_c_histogram_svg(const std::vector<json>& records, std::string_
     o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
       << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
     o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-    std::string t(title);
-    for (const auto& [from, to] :
-         {std::pair<std::string, std::string>{"&", "&amp;"}, {"<", "&lt;"}, {">", "&gt;"}}) {
-        for (std::size_t p = t.find(from); p != std::string::npos; p = t.find(from, p + to.size()))
-            t.replace(p, from.size(), to);
-    }
-    o << "<text x=\"" << width / 2 << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">" << t
-      << " (" << values.size() << " solids)</text>\n";
+    o << "<text x=\"" << width / 2 << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">"
+      << markup_escaped(title) << " (" << values.size() << " solids)</text>\n";
     for (std::size_t k = 0; k < count.size(); ++k) {
         const double h = plot_h * static_cast<double>(count[k]) / static_cast<double>(top);
         o << "<rect x=\"" << fixed(left + bar_w * static_cast<double>(k) + 1, 2) << "\" y=\""

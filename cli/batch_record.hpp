@@ -18,6 +18,8 @@ namespace brepscope::cli {
 /// timeout, crashed, out_of_memory, failed: the worker did not finish (a kill at the
 /// timeout, a signal, the memory limit, anything else), so only the status is known.
 std::string_view status_of_exit_code(int code);
+/// Whether the status says the worker did not finish (timeout, crashed, out_of_memory, failed).
+bool worker_failed(std::string_view status);
 /// The exit code a status counts as in the batch's own (the worst decides).
 int exit_code_of_status(std::string_view status);
 

@@ -16,6 +16,7 @@
 #include "import_report.hpp"
 #include "info.hpp"
 #include "symmetry.hpp"
+#include "text.hpp"
 
 namespace brepscope::cli {
 
@@ -362,11 +363,6 @@ std::optional<Axis> analyze_axis(const ComplexityCliOptions& o) {
     return axis;
 }
 
-bool parse_size(std::string_view s, double& v) {
-    const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
-    return res.ec == std::errc() && res.ptr == s.data() + s.size() && std::isfinite(v);
-}
-
 }  // namespace
 
 std::optional<ComplexityCliOptions> parse_complexity_args(std::span<const std::string_view> args,
@@ -389,8 +385,7 @@ std::optional<ComplexityCliOptions> parse_complexity_args(std::span<const std::s
         } else if (a == "--threads") {
             unsigned n = 0;
             const std::string_view v = i + 1 < args.size() ? args[i + 1] : std::string_view();
-            const auto res = std::from_chars(v.data(), v.data() + v.size(), n);
-            if (v.empty() || res.ec != std::errc() || res.ptr != v.data() + v.size())
+            if (!parse_exact(v, n))
                 return usage("--threads needs a whole number (0: one per core)");
             o.threads = n;
             ++i;
@@ -405,7 +400,7 @@ std::optional<ComplexityCliOptions> parse_complexity_args(std::span<const std::s
                 o.view = *view;
             } else {
                 double s = 0.0;
-                if (!parse_size(v, s) || !(s > 0.0))
+                if (!parse_positive(v, s))
                     return usage("the element size must be a positive number, not '" +
                                  std::string(v) + "'");
                 o.element_size = s;
@@ -478,6 +473,28 @@ bool complexity_text(const step::ImportResult& r, double element_size,
     return fa.ok;
 }
 
+double default_element_size(const topology::Model& model) {
+    const double diagonal = analysis::measures::model_size(model);
+    return diagonal > 0.0 ? kDefaultElementSizeFraction * diagonal : 1.0;
+}
+
+AnalyzeJson analyze_json(const step::ImportResult& r, double element_size,
+                         const ComplexityCliOptions& o, const analysis::PartAnalysis& part) {
+    const ImportMeasures measures = measure_import(r, part.measures());
+    std::string cx;
+    bool complete = true;
+    const bool ok = complexity_json(r, element_size, o, part, cx, false, &complete);
+    AnalyzeJson a;
+    a.json = "{\"info\": " + file_json(r, measures) + ", \"complexity\": " + cx +
+             ", \"symmetry\": " + symmetry_json(r, analyze_axis(o), &part) + "}";
+    a.exit_code = import_exit_code(r);
+    if (!ok)
+        a.exit_code = worse_exit_code(a.exit_code, kExitUnreadable);
+    else if (!complete || !measures_complete(measures))
+        a.exit_code = worse_exit_code(a.exit_code, kExitIncomplete);
+    return a;
+}
+
 int run_complexity_files(const ComplexityCliOptions& options, bool with_info, std::ostream& out,
                          std::ostream& err) {
     const std::string_view command = with_info ? "analyze" : "complexity";
@@ -497,13 +514,7 @@ int run_complexity_files(const ComplexityCliOptions& options, bool with_info, st
             err << "\n";
         }
         rc = worse_exit_code(rc, import_exit_code(r));
-        double size = 0.0;
-        if (o->element_size) {
-            size = *o->element_size;
-        } else {
-            const double diagonal = analysis::measures::model_size(r.model);
-            size = diagonal > 0.0 ? kDefaultElementSizeFraction * diagonal : 1.0;
-        }
+        const double size = o->element_size ? *o->element_size : default_element_size(r.model);
         bool ok = true, complete = true;
         // One analysis state for the file: every face measured once, for the info's solid
         // measures and boxes, the validator, the complexity's small faces and sweep, and the
@@ -511,16 +522,18 @@ int run_complexity_files(const ComplexityCliOptions& options, bool with_info, st
         // complexity and the symmetry.
         const analysis::PartAnalysis part(r.model, r.tolerance);
         part.measures().measure_all(o->threads);
+        if (o->json && with_info) {
+            const AnalyzeJson a = analyze_json(r, size, *o, part);
+            out << a.json << "\n";
+            rc = worse_exit_code(rc, a.exit_code);
+            continue;
+        }
         const ImportMeasures measures =
             with_info ? measure_import(r, part.measures()) : ImportMeasures{};
         if (o->json) {
             std::string j;
-            ok = complexity_json(r, size, *o, part, j, !with_info, &complete);
-            if (with_info)
-                out << "{\"info\": " << file_json(r, measures) << ", \"complexity\": " << j
-                    << ", \"symmetry\": " << symmetry_json(r, analyze_axis(*o), &part) << "}\n";
-            else
-                out << j << "\n";
+            ok = complexity_json(r, size, *o, part, j, true, &complete);
+            out << j << "\n";
         } else {
             if (with_info)
                 file_text(r, measures, out);

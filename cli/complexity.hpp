@@ -44,6 +44,20 @@ std::optional<ComplexityCliOptions> parse_complexity_args(std::span<const std::s
 /// scales with the part.
 inline constexpr double kDefaultElementSizeFraction = 1.0 / 50.0;
 
+/// analyze's element size when none is given: kDefaultElementSizeFraction of the model's
+/// bounding-box diagonal (1 for a model with no extent).
+double default_element_size(const topology::Model& model);
+
+/// One imported file's `analyze --json` object (info, the complexity as `o` asks, the
+/// symmetry about o.axis or a proposed one), its faces measured once in `part`, and the
+/// exit code analyze gives the file (import_report.hpp).
+struct AnalyzeJson {
+    std::string json;
+    int exit_code = 0;
+};
+AnalyzeJson analyze_json(const step::ImportResult& r, double element_size,
+                         const ComplexityCliOptions& o, const analysis::PartAnalysis& part);
+
 /// The complexity of every placed solid of an imported file, as JSON (one object) or text.
 /// Returns false when some solid could not be analysed (the error is in the output);
 /// `complete`, when given, is set false when some item could not be measured.

@@ -1,7 +1,6 @@
 #include "report.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -28,6 +27,7 @@
 #include "info.hpp"
 #include "report_assets.hpp"
 #include "symmetry.hpp"
+#include "text.hpp"
 
 namespace brepscope::cli {
 
@@ -163,8 +163,9 @@ json optional_id(const std::optional<std::int64_t>& id) {
 json geometry(const step::ImportResult& r, const analysis::PartAnalysis& part) {
     const topology::Model& m = r.model;
     namespace ms = analysis::measures;
-    const ms::Mesh mesh = ms::tessellate(m, r.tolerance);
+    // One sampling of the edges: their polylines and the faces' boundaries are the same.
     const ms::ModelSampling sampling = ms::sample_edges(m, r.tolerance, ms::TessellationOptions{});
+    const ms::Mesh mesh = ms::tessellate(m, sampling, r.tolerance);
     Eigen::AlignedBox3d box;
     for (const Point3& p : mesh.positions)
         box.extend(p);
@@ -289,29 +290,6 @@ json geometry(const step::ImportResult& r, const analysis::PartAnalysis& part) {
     return g;
 }
 
-std::string html_escaped(std::string_view s) {
-    std::string o;
-    for (const char c : s) {
-        switch (c) {
-            case '&':
-                o += "&amp;";
-                break;
-            case '<':
-                o += "&lt;";
-                break;
-            case '>':
-                o += "&gt;";
-                break;
-            case '"':
-                o += "&quot;";
-                break;
-            default:
-                o += c;
-        }
-    }
-    return o;
-}
-
 // Text inside a <script> element must not contain "</script" (nor, to be safe, any "</").
 std::string script_safe(std::string s) {
     for (std::size_t p = s.find("</"); p != std::string::npos; p = s.find("</", p + 3))
@@ -332,12 +310,6 @@ std::optional<std::string> read_text(const fs::path& p) {
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
-}
-
-template <class T>
-bool number(std::string_view s, T& v) {
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-    return r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
 
 // The index of several reports: a sortable table and the histogram of log10 C.
@@ -372,13 +344,13 @@ std::string index_page(const std::vector<json>& records, const std::vector<std::
         char c_text[32] = "";
         if (any_c)
             std::snprintf(c_text, sizeof c_text, "%.4g", worst);
-        rows += "<tr><td><a href=\"" + html_escaped(pages[i]) + "\">" +
-                html_escaped(r["path"].get<std::string>()) + "</a></td><td>" +
-                html_escaped(r["status"].get<std::string>()) + "</td><td class=\"n\">" +
+        rows += "<tr><td><a href=\"" + markup_escaped(pages[i]) + "\">" +
+                markup_escaped(r["path"].get<std::string>()) + "</a></td><td>" +
+                markup_escaped(r["status"].get<std::string>()) + "</td><td class=\"n\">" +
                 std::to_string(r["solids"].size()) + "</td><td class=\"n\">" +
                 std::to_string(faces) + "</td><td class=\"n\" data-v=\"" +
                 (any_c ? std::string(c_text) : std::string("")) + "\">" + c_text + "</td><td>" +
-                html_escaped(verdicts) + "</td><td>" + html_escaped(orders) + "</td></tr>\n";
+                markup_escaped(verdicts) + "</td><td>" + markup_escaped(orders) + "</td></tr>\n";
     }
     std::string page(report_assets::kIndexHtml);
     replace_marker(page, "@ROWS@", rows);
@@ -416,7 +388,7 @@ std::string report_page(const step::ImportResult& r, const analysis::PartAnalysi
                        ", \"analysis\": " + shown_analysis.dump() +
                        ", \"geometry\": " + geometry(r, part).dump() + "}";
     std::string page(report_assets::kPageHtml);
-    replace_marker(page, "@TITLE@", html_escaped(fs::path(r.file).filename().string()));
+    replace_marker(page, "@TITLE@", markup_escaped(fs::path(r.file).filename().string()));
     replace_marker(page, "/*@CSS@*/", std::string(report_assets::kReportCss));
     replace_marker(page, "@DATA@", script_safe(std::move(data)));
     replace_marker(page, "/*@THREE@*/", script_safe(three.three));
@@ -429,7 +401,9 @@ int run_report(std::span<const std::string_view> args, std::ostream& out, std::o
     std::vector<std::string_view> files;
     std::string output, three_dir;
     std::optional<double> element_size;
-    std::optional<Axis> axis;  // proposed unless --axis gives one
+    ComplexityCliOptions o;  // what each file is analysed with: analyze's, every item listed
+    o.json = true;
+    o.all = true;
     const auto usage = [&](const std::string& why) {
         err << "brepscope report: " << why << "\n" << kUsage;
         return kExitUsage;
@@ -446,11 +420,13 @@ int run_report(std::span<const std::string_view> args, std::ostream& out, std::o
             } else if (a == "--three") {
                 three_dir = std::string(v);
             } else if (a == "--axis") {
+                std::optional<Axis> axis;
                 if (!parse_axis_arg(v, axis))
                     return usage("--axis needs ox,oy,oz,dx,dy,dz, x, y, z or auto");
+                o.axis = v;  // proposed unless given
             } else {
                 double s = 0.0;
-                if (!number(v, s) || !std::isfinite(s) || !(s > 0.0))
+                if (!parse_positive(v, s))
                     return usage("the element size must be a positive number, not '" +
                                  std::string(v) + "'");
                 element_size = s;
@@ -503,28 +479,10 @@ int run_report(std::span<const std::string_view> args, std::ostream& out, std::o
         }
         const analysis::PartAnalysis part(r.model, r.tolerance);
         part.measures().measure_all(0);
-        const ImportMeasures measures = measure_import(r, part.measures());
-        ComplexityCliOptions o;
-        o.json = true;
-        o.all = true;
-        double size = 0.0;
-        if (element_size) {
-            size = *element_size;
-        } else {
-            const double diagonal = analysis::measures::model_size(r.model);
-            size = diagonal > 0.0 ? kDefaultElementSizeFraction * diagonal : 1.0;
-        }
-        std::string cx;
-        bool complete = true;
-        const bool ok = complexity_json(r, size, o, part, cx, false, &complete);
-        const std::string analysis = "{\"info\": " + file_json(r, measures) +
-                                     ", \"complexity\": " + cx +
-                                     ", \"symmetry\": " + symmetry_json(r, axis, &part) + "}";
-        int file_rc = import_exit_code(r);
-        if (!ok)
-            file_rc = worse_exit_code(file_rc, kExitUnreadable);
-        else if (!complete || !measures_complete(measures))
-            file_rc = worse_exit_code(file_rc, kExitIncomplete);
+        const AnalyzeJson analysed =
+            analyze_json(r, element_size ? *element_size : default_element_size(r.model), o, part);
+        const std::string& analysis = analysed.json;
+        const int file_rc = analysed.exit_code;
         rc = worse_exit_code(rc, file_rc);
         fs::path page_path(output);
         if (several) {

@@ -346,8 +346,8 @@ bool parse_axis_arg(std::string_view s, std::optional<Axis>& axis) {
 }
 
 std::string symmetry_json(const step::ImportResult& r, const std::optional<Axis>& axis,
-                          const analysis::PartAnalysis* part) {
-    return json(r, analyse(r, axis, part), false);
+                          const analysis::PartAnalysis* part, bool with_diagnostics) {
+    return json(r, analyse(r, axis, part), with_diagnostics);
 }
 
 void symmetry_text(const step::ImportResult& r, const std::optional<Axis>& axis, std::ostream& out,

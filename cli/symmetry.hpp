@@ -27,9 +27,12 @@ bool parse_axis_arg(std::string_view s, std::optional<Axis>& axis);
 /// One imported file's symmetry about `axis` (nullopt: proposed), as `symmetry --json`
 /// prints it (one object) and as text, for commands that include it (analyze).
 /// `part`: the model's shared analysis state (faces measured once, maximal view, face
-/// sides), shared with the other analyses; null: built here.
+/// sides), shared with the other analyses; null: built here. `with_diagnostics`: the
+/// import's diagnostics in the object, as `symmetry --json` prints it (analyze prints them
+/// with the info).
 std::string symmetry_json(const step::ImportResult& r, const std::optional<Axis>& axis,
-                          const analysis::PartAnalysis* part = nullptr);
+                          const analysis::PartAnalysis* part = nullptr,
+                          bool with_diagnostics = false);
 void symmetry_text(const step::ImportResult& r, const std::optional<Axis>& axis, std::ostream& out,
                    const analysis::PartAnalysis* part = nullptr);
 

@@ -67,7 +67,9 @@ class Part {
         if (element_size && !(*element_size > 0.0))
             throw py::value_error("the element size must be positive");
         std::string j;
-        cli::complexity_json(result(), element_size ? *element_size : default_size(), o, part(), j);
+        cli::complexity_json(
+            result(), element_size ? *element_size : cli::default_element_size(result().model), o,
+            part(), j);
         return from_json(j);
     }
 
@@ -76,10 +78,7 @@ class Part {
         if (!cli::parse_axis_arg(axis, a))
             throw py::value_error(
                 "axis must be 'auto', 'x', 'y', 'z' or 'ox,oy,oz,dx,dy,dz', not '" + axis + "'");
-        // As `symmetry --json` prints it: with the import's diagnostics.
-        py::dict d = from_json(cli::symmetry_json(result(), a, &part()));
-        d.attr("update")(from_json("{" + cli::import_diagnostics_json(result()) + "}"));
-        return d;
+        return from_json(cli::symmetry_json(result(), a, &part(), true));
     }
 
     py::dict tessellate(bool definitions) const {
@@ -127,12 +126,6 @@ class Part {
     }
 
   private:
-    // analyze's default: a fiftieth of the model's diagonal.
-    double default_size() const {
-        const double d = analysis::measures::model_size(result().model);
-        return d > 0.0 ? cli::kDefaultElementSizeFraction * d : 1.0;
-    }
-
     std::unique_ptr<step::ImportResult> result_;
     std::unique_ptr<analysis::PartAnalysis> part_;
     mutable bool measured_ = false;

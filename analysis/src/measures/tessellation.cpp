@@ -365,13 +365,16 @@ Mesh tessellate_faces(const Model& m, std::span<const FaceId> faces, const Toler
     return assemble(m, faces, sampling, tol);
 }
 
-Mesh tessellate(const Model& m, const Tolerance& tol, const TessellationOptions& options) {
+Mesh tessellate(const Model& m, const ModelSampling& sampling, const Tolerance& tol) {
     std::vector<FaceId> faces;
     for (const FaceId f : m.faces()) {
         faces.push_back(f);
     }
-    const ModelSampling sampling = sample_edges(m, tol, options);
     return assemble(m, faces, sampling, tol);
+}
+
+Mesh tessellate(const Model& m, const Tolerance& tol, const TessellationOptions& options) {
+    return tessellate(m, sample_edges(m, tol, options), tol);
 }
 
 Mesh place_mesh(const Model& m, const Mesh& definitions,

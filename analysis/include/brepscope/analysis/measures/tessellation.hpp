@@ -54,6 +54,10 @@ struct Mesh {
 Mesh tessellate(const topology::Model& model, const Tolerance& tol,
                 const TessellationOptions& options = {});
 
+/// The same from a sampling of the model's edges the caller already holds (sample_edges),
+/// whose polylines are then exactly the mesh's face boundaries.
+Mesh tessellate(const topology::Model& model, const ModelSampling& sampling, const Tolerance& tol);
+
 /// Tessellates the given faces only (their edges are sampled as tessellate() would).
 Mesh tessellate_faces(const topology::Model& model, std::span<const topology::FaceId> faces,
                       const Tolerance& tol, const TessellationOptions& options = {});
