@@ -18,6 +18,7 @@ brepscope_library(brepscope_analysis analysis SOURCES
   src/tangential_intersections.cpp
   src/rank_correlation.cpp
   src/rotation_match.cpp
+  src/sector.cpp
   src/symmetry.cpp
   src/sweep_detection.cpp
   src/sweep_faces.cpp

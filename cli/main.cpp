@@ -10,6 +10,7 @@
 #include "demo.hpp"
 #include "info.hpp"
 #include "report.hpp"
+#include "sector.hpp"
 #include "symmetry.hpp"
 #include "tessellate.hpp"
 
@@ -32,6 +33,11 @@ commands:
                 cyclic symmetry about an axis (default: proposed; "no dominant axis"
                 when none carries a tenth of the area): face classes, groups, patterns,
                 interactions, area fractions
+  sector FILE -o SECTOR.step [--pattern K] [--solid I] [--axis ...|auto] [--json]
+                one sector of a cyclic solid as a solid of its own, written as STEP: cut
+                by two half-planes through the axis where they cross only planes normal
+                to it and cylinders, cones, spheres and tori about it (default: the
+                sector every full-circle group repeats, 360/gcd of their copies)
   check FILE... [--json]
                 every finding about each file (reader, importer, validator, faces not
                 measured) with line, #id, kind and a hint, and a summary
@@ -83,6 +89,10 @@ int main(int argc, char** argv) {
     if (cmd == "symmetry") {
         const std::vector<std::string_view> args(argv + 2, argv + argc);
         return brepscope::cli::run_symmetry(args, std::cout, std::cerr);
+    }
+    if (cmd == "sector") {
+        const std::vector<std::string_view> args(argv + 2, argv + argc);
+        return brepscope::cli::run_sector(args, std::cout, std::cerr);
     }
     if (cmd == "check") {
         const std::vector<std::string_view> args(argv + 2, argv + argc);

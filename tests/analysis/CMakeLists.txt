@@ -37,6 +37,7 @@ brepscope_test(symmetry_tests
     test_symmetry_corpus.cpp
     test_symmetry_fixtures.cpp
     test_symmetry_cli.cpp
+    test_sector.cpp
   LIBS brepscope_cli_commands brepscope_fixtures)
 
 # `brepscope batch`: worker processes (the built brepscope), faults, shards and resume.

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -253,4 +254,137 @@ TEST_CASE("random Euler operations keep every invariant (property test)",
         CHECK(c.vertices == 8);
         REQUIRE_VALID(view.model, kTol);
     }
+}
+
+TEST_CASE("add_spur, split_face from its tip, join_loops and move_loop keep every invariant",
+          "[topology][euler]") {
+    // A square plate with a square hole: the top face has an outer loop and an inner loop.
+    Model m;
+    const SolidId solid = m.add_solid();
+    (void)solid;
+    make_box(m, Frame(), 4, 4, 1);
+    const FaceId top = FaceId(1);
+    REQUIRE(m.face_surface(top).index() == 0);
+    const Plane& plane = std::get<Plane>(m.face_surface(top));
+    REQUIRE(plane.normal().z() == Approx(1.0));
+
+    // A spur from a vertex of the top face to its centre, then a chord from the centre to
+    // the opposite vertex: the face splits into two triangles.
+    const auto hs = loop_half_edges(m, *outer_loop(m, top));
+    REQUIRE(hs.size() == 4);
+    const VertexId a = m.start_vertex(hs[0]);
+    const VertexId c = m.start_vertex(hs[2]);
+    const Point3 centre = 0.5 * (m.vertex(a).point + m.vertex(c).point);
+    const CurveId to_centre = m.add_curve(Line(m.vertex(a).point, centre - m.vertex(a).point));
+    const SplitEdge spur = m.add_spur(hs[0], to_centre, {0.0, 1.0}, true, kTol);
+    REQUIRE_STRUCTURE(m);
+    CHECK(m.vertex(spur.vertex).point.isApprox(centre));
+    CHECK(is_seam(m, spur.edge));  // both of its half-edges in the top face
+    CHECK(loop_half_edges(m, *outer_loop(m, top)).size() == 6);
+    const HalfEdgeId at_tip = leaving(m, top, spur.vertex);
+    REQUIRE(at_tip.valid());
+    const CurveId to_c = m.add_curve(Line(centre, m.vertex(c).point - centre));
+    const SplitFace sf = m.split_face(at_tip, leaving(m, top, c), to_c, {0.0, 1.0}, true, kTol);
+    REQUIRE_VALID(m, kTol);
+    CHECK(*face_area(m, top, kTol) + *face_area(m, sf.face, kTol) == Approx(16.0));
+    CHECK(*face_area(m, top, kTol) == Approx(8.0));
+    require_euler(m, 2, 0);
+}
+
+TEST_CASE("join_loops makes one loop of a face's outer loop and a hole", "[topology][euler]") {
+    Model m;
+    const ShellId shell = m.add_shell(m.add_solid(), false);
+    const SurfaceId s = m.add_surface(Plane(Frame()));
+    auto square = [&](double h) {
+        std::vector<VertexId> v;
+        for (const auto& [x, y] : {std::pair{-h, -h}, {h, -h}, {h, h}, {-h, h}}) {
+            v.push_back(m.add_vertex(Point3(x, y, 0)));
+        }
+        return v;
+    };
+    const auto outer = square(2.0), hole = square(1.0);
+    std::vector<Coedge> co, ci;
+    for (int i = 0; i < 4; ++i) {
+        co.push_back({add_line_edge(m, outer[i], outer[(i + 1) % 4]), true, {}});
+        ci.push_back({add_line_edge(m, hole[i], hole[(i + 1) % 4]), false, {}});
+    }
+    std::reverse(ci.begin(), ci.end());  // the hole runs clockwise
+    const FaceId f = m.add_face(shell, s);
+    m.add_loop(f, co, true);
+    const LoopId inner = m.add_loop(f, ci, false);
+    REQUIRE_STRUCTURE(m);
+    CHECK(*face_area(m, f, kTol) == Approx(12.0));
+
+    // The bridge from the outer square's corner to the hole's corner.
+    HalfEdgeId from, to;
+    for (const HalfEdgeId h : loop_half_edges(m, *outer_loop(m, f)))
+        if (m.start_vertex(h) == outer[0])
+            from = h;
+    for (const HalfEdgeId h : loop_half_edges(m, inner))
+        if (m.start_vertex(h) == hole[0])
+            to = h;
+    const EdgeId bridge =
+        m.join_loops(from, to, line_between(m, outer[0], hole[0]), {0.0, 1.0}, true, kTol);
+    REQUIRE_STRUCTURE(m);
+    CHECK_FALSE(m.contains(inner));
+    CHECK(face_loops(m, f).size() == 1);
+    CHECK(m.loop(face_loops(m, f)[0]).outer);
+    CHECK(loop_half_edges(m, face_loops(m, f)[0]).size() == 10);
+    CHECK(is_seam(m, bridge));
+    CHECK(*face_area(m, f, kTol) == Approx(12.0));
+    // Undone by the existing bridge removal: two loops again, the larger outer.
+    m.remove_internal_edge(bridge, kTol);
+    REQUIRE_STRUCTURE(m);
+    CHECK(face_loops(m, f).size() == 2);
+    CHECK(*face_area(m, f, kTol) == Approx(12.0));
+
+    // A hole moves to another face on the same surface; a face on another surface refuses.
+    const FaceId g = m.add_face(shell, s);
+    const LoopId hole_loop = inner_loops(m, f).at(0);
+    m.move_loop(hole_loop, g);
+    REQUIRE_STRUCTURE(m);
+    CHECK(m.loop(hole_loop).face == g);
+    CHECK(face_loops(m, f).size() == 1);
+    const FaceId other = m.add_face(
+        shell, m.add_surface(Plane(Frame(Point3(0, 0, 1), Vector3::UnitZ(), Vector3::UnitX()))));
+    CHECK_THROWS_AS(m.move_loop(hole_loop, other), TopologyError);
+    CHECK_THROWS_AS(m.move_loop(*outer_loop(m, f), g), TopologyError);
+}
+
+TEST_CASE("remove_wire_edges drops the edges and vertices a removed face leaves",
+          "[topology][euler]") {
+    Model m;
+    make_box(m, Frame(), 1, 1, 1);
+    CHECK(m.remove_wire_edges() == 0);
+    // Remove the top face and its four side faces: the top face's four edges and the four
+    // vertical edges lose every use; the top vertices go with them.
+    const auto faces = std::vector<FaceId>(m.faces().begin(), m.faces().end());
+    for (const FaceId f : faces) {
+        const Plane& p = std::get<Plane>(m.face_surface(f));
+        if (!(p.normal().z() < -0.5))  // keep only the bottom
+            m.remove_face(f);
+    }
+    CHECK(m.remove_wire_edges() == 8);
+    REQUIRE_STRUCTURE(m);
+    CHECK(counts(m).edges == 4);
+    CHECK(counts(m).vertices == 4);
+}
+
+TEST_CASE("remove_solid leaves the other solids whole", "[topology][euler]") {
+    Model m;
+    const SolidId a = make_box(m, Frame(), 1, 1, 1);
+    const SolidId b =
+        make_box(m, Frame(Point3(3, 0, 0), Vector3::UnitZ(), Vector3::UnitX()), 1, 2, 3);
+    m.add_instance(a, Transform::Identity());
+    m.remove_solid(a);
+    REQUIRE_VALID(m, kTol);
+    CHECK_FALSE(m.contains(a));
+    CHECK(m.contains(b));
+    const TopologyCounts c = counts(m);
+    CHECK(c.faces == 6);
+    CHECK(c.edges == 12);
+    CHECK(c.vertices == 8);
+    CHECK(std::distance(m.instances().begin(), m.instances().end()) == 0);
+    const Model packed = m.compacted();
+    CHECK(std::distance(packed.solids().begin(), packed.solids().end()) == 1);
 }

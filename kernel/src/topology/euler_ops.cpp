@@ -136,22 +136,7 @@ SplitFace Model::split_face(HalfEdgeId from, HalfEdgeId to, CurveId curve, const
     const HalfEdgeId pt = half_edges_[to.index()].prev;
 
     // P-curves of the two sides, each aligned with the half-edge it follows.
-    PCurveId pc1, pc2;
-    const Surface& s = surfaces_[faces_[f.index()].surface.index()];
-    if (auto base = pcurve_on_surface(s, curves_[curve.index()], range, tol)) {
-        auto aligned = [&](HalfEdgeId before, bool forward) -> PCurve {
-            const HalfEdge& hb = half_edges_[before.index()];
-            if (!hb.pcurve.valid()) {
-                return *base;
-            }
-            const Point2 end_uv = point(pcurves_[hb.pcurve.index()], end_parameter(before));
-            const Edge& ne = edges_[e.index()];
-            const double t0 = (forward == ne.same_sense) ? ne.range.lo : ne.range.hi;
-            return shifted(*base, period_offset(s, point(*base, t0), end_uv));
-        };
-        pc1 = add_pcurve(aligned(pf, true));
-        pc2 = add_pcurve(aligned(pt, false));
-    }
+    const auto [pc1, pc2] = new_edge_pcurves(f, e, pf, pt, tol);
 
     const FaceId g =
         add_face(faces_[f.index()].shell, faces_[f.index()].surface, faces_[f.index()].same_sense);
@@ -591,6 +576,153 @@ EdgeId Model::merge_edges(VertexId v, const Tolerance& tol) {
     return e1;
 }
 
+// -- p-curves of a new edge ----------------------------------------------------------------
+
+std::pair<PCurveId, PCurveId> Model::new_edge_pcurves(FaceId f, EdgeId e, HalfEdgeId before_forward,
+                                                      HalfEdgeId before_backward,
+                                                      const Tolerance& tol) {
+    PCurveId pc1, pc2;
+    const Surface& s = surfaces_[faces_[f.index()].surface.index()];
+    const Edge ne = edges_[e.index()];
+    if (auto base = pcurve_on_surface(s, curves_[ne.curve.index()], ne.range, tol)) {
+        auto aligned = [&](HalfEdgeId before, bool forward) -> PCurve {
+            const HalfEdge& hb = half_edges_[before.index()];
+            if (!hb.pcurve.valid()) {
+                return *base;
+            }
+            const Point2 end_uv = point(pcurves_[hb.pcurve.index()], end_parameter(before));
+            const double t0 = (forward == ne.same_sense) ? ne.range.lo : ne.range.hi;
+            return shifted(*base, period_offset(s, point(*base, t0), end_uv));
+        };
+        pc1 = add_pcurve(aligned(before_forward, true));
+        pc2 = add_pcurve(aligned(before_backward, false));
+    }
+    return {pc1, pc2};
+}
+
+// -- join loops ---------------------------------------------------------------------------
+
+EdgeId Model::join_loops(HalfEdgeId from, HalfEdgeId to, CurveId curve, const Interval& range,
+                         bool same_sense, const Tolerance& tol) {
+    if (!contains(from) || !contains(to)) {
+        throw TopologyError(TopologyError::Kind::invalid_reference, "no such half-edge",
+                            {ref(from), ref(to)});
+    }
+    const LoopId l1 = half_edges_[from.index()].loop;
+    const LoopId l2 = half_edges_[to.index()].loop;
+    if (l1 == l2 || loops_[l1.index()].face != loops_[l2.index()].face) {
+        fail("join_loops needs half-edges of two loops of one face", {ref(from), ref(to)});
+    }
+    const FaceId f = loops_[l1.index()].face;
+    const EdgeId e = add_edge(start_vertex(from), start_vertex(to), curve, range, same_sense);
+    const HalfEdgeId pf = half_edges_[from.index()].prev;
+    const HalfEdgeId pt = half_edges_[to.index()].prev;
+    const auto [pc1, pc2] = new_edge_pcurves(f, e, pf, pt, tol);
+    for (const HalfEdgeId h : cycle(*this, l2)) {
+        half_edges_[h.index()].loop = l1;
+    }
+    const HalfEdgeId h1 = new_half_edge(e, l1, true, pc1);   // a → b, into the other loop
+    const HalfEdgeId h2 = new_half_edge(e, l1, false, pc2);  // b → a, back
+    // ... pf, h1, to ... pt, h2, from ...
+    half_edges_[pf.index()].next = h1;
+    half_edges_[h1.index()].prev = pf;
+    half_edges_[h1.index()].next = to;
+    half_edges_[to.index()].prev = h1;
+    half_edges_[pt.index()].next = h2;
+    half_edges_[h2.index()].prev = pt;
+    half_edges_[h2.index()].next = from;
+    half_edges_[from.index()].prev = h2;
+    loops_[l1.index()].first = from;
+    loops_[l1.index()].outer = loops_[l1.index()].outer || loops_[l2.index()].outer;
+    loops_[l2.index()].first = HalfEdgeId();
+    loop_list_remove(l2);
+    loops_[l2.index()].alive = false;
+    return e;
+}
+
+// -- spur ---------------------------------------------------------------------------------
+
+SplitEdge Model::add_spur(HalfEdgeId at, CurveId curve, const Interval& range, bool same_sense,
+                          const Tolerance& tol) {
+    if (!contains(at)) {
+        throw TopologyError(TopologyError::Kind::invalid_reference, "no such half-edge", {ref(at)});
+    }
+    if (!contains(curve)) {
+        throw TopologyError(TopologyError::Kind::invalid_reference, "no such curve", {});
+    }
+    const LoopId l = half_edges_[at.index()].loop;
+    const FaceId f = loops_[l.index()].face;
+    const double far = same_sense ? range.hi : range.lo;
+    const VertexId b = add_vertex(point(curves_[curve.index()], far));
+    const EdgeId e = add_edge(start_vertex(at), b, curve, range, same_sense);
+    const HalfEdgeId pa = half_edges_[at.index()].prev;
+    // Both half-edges lie on the same stretch of surface: one p-curve serves them.
+    const PCurveId pc = new_edge_pcurves(f, e, pa, pa, tol).first;
+    const HalfEdgeId h1 = new_half_edge(e, l, true, pc);   // a → b
+    const HalfEdgeId h2 = new_half_edge(e, l, false, pc);  // b → a
+    // ... pa, h1, h2, at ...
+    half_edges_[pa.index()].next = h1;
+    half_edges_[h1.index()].prev = pa;
+    half_edges_[h1.index()].next = h2;
+    half_edges_[h2.index()].prev = h1;
+    half_edges_[h2.index()].next = at;
+    half_edges_[at.index()].prev = h2;
+    return {b, e};
+}
+
+// -- move loop ----------------------------------------------------------------------------
+
+void Model::move_loop(LoopId l, FaceId f) {
+    if (!contains(l) || !contains(f)) {
+        throw TopologyError(TopologyError::Kind::invalid_reference, "no such loop or face",
+                            {ref(l), ref(f)});
+    }
+    const FaceId old = loops_[l.index()].face;
+    if (loops_[l.index()].outer) {
+        fail("move_loop moves inner loops only", {ref(l)});
+    }
+    if (faces_[old.index()].surface != faces_[f.index()].surface) {
+        fail("move_loop needs two faces on one surface", {ref(old), ref(f)});
+    }
+    if (old == f) {
+        return;
+    }
+    loop_list_remove(l);
+    loop_list_append(f, l);
+}
+
+// -- wire edges ---------------------------------------------------------------------------
+
+std::size_t Model::remove_wire_edges() {
+    std::vector<VertexId> ends;
+    std::size_t removed = 0;
+    for (std::size_t i = 0; i < edges_.size(); ++i) {
+        Edge& ed = edges_[i];
+        if (ed.alive && !ed.first_half_edge.valid()) {
+            ends.push_back(ed.start);
+            ends.push_back(ed.end);
+            remove_edge_record(EdgeId::from_index(i));
+            ++removed;
+        }
+    }
+    if (ends.empty()) {
+        return 0;
+    }
+    std::vector<char> in_vertex_loop(vertices_.size(), 0);
+    for (const Loop& lp : loops_) {
+        if (lp.alive && lp.vertex.valid()) {
+            in_vertex_loop[lp.vertex.index()] = 1;
+        }
+    }
+    for (const VertexId v : ends) {
+        if (vertices_[v.index()].alive && !vertices_[v.index()].first_edge.valid() &&
+            !in_vertex_loop[v.index()]) {
+            vertices_[v.index()].alive = false;
+        }
+    }
+    return removed;
+}
+
 // -- remove face ------------------------------------------------------------------------
 
 void Model::remove_face(FaceId f) {
@@ -609,6 +741,29 @@ void Model::remove_face(FaceId f) {
     }
     face_list_remove(f);
     faces_[f.index()].alive = false;
+}
+
+void Model::remove_solid(SolidId solid) {
+    if (!contains(solid)) {
+        throw TopologyError(TopologyError::Kind::invalid_reference, "no such solid", {ref(solid)});
+    }
+    for (ShellId sh = solids_[solid.index()].first_shell; sh.valid();) {
+        while (shells_[sh.index()].first_face.valid()) {
+            remove_face(shells_[sh.index()].first_face);
+        }
+        shells_[sh.index()].alive = false;
+        const ShellId next = shells_[sh.index()].next;
+        shells_[sh.index()].next = ShellId();
+        sh = next;
+    }
+    solids_[solid.index()].first_shell = ShellId();
+    solids_[solid.index()].alive = false;
+    for (Instance& in : instances_) {
+        if (in.alive && in.solid == solid) {
+            in.alive = false;
+        }
+    }
+    remove_wire_edges();
 }
 
 void Model::remove_vertex_loop(LoopId l) {

@@ -5,6 +5,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "brepscope/kernel/curve.hpp"
@@ -255,8 +256,28 @@ class Model {
     /// projecting that vertex onto the curve). Every half-edge of one edge must be followed
     /// through `vertex` by a half-edge of the other in the same loop. Returns the survivor.
     EdgeId merge_edges(VertexId vertex, const Tolerance& tol);
+    /// Adds an edge inside a face from the start vertex of `from` to the start vertex of `to`,
+    /// which lie on two different loops of that face (its outer loop and a hole, or two
+    /// holes): the two loops become one, outer when either was, that uses the new edge once
+    /// each way (Euler's "make edge, kill ring": the face count stays). P-curves as split_face.
+    EdgeId join_loops(HalfEdgeId from, HalfEdgeId to, CurveId curve, const Interval& range,
+                      bool same_sense, const Tolerance& tol);
+    /// Adds an edge from the start vertex of `at` into its face, ending at a new vertex at the
+    /// curve's far end (a spur: its two half-edges follow each other in `at`'s loop, the way
+    /// out then the way back). Returns the new vertex and edge.
+    SplitEdge add_spur(HalfEdgeId at, CurveId curve, const Interval& range, bool same_sense,
+                       const Tolerance& tol);
+    /// Moves an inner loop to another face on the same surface: after a split, a hole belongs
+    /// to the piece that holds it.
+    void move_loop(LoopId loop, FaceId face);
+    /// Removes every edge that no loop uses (a wire edge, as removing faces leaves them) and
+    /// the vertices left with no edge and no vertex loop. Returns how many edges went.
+    std::size_t remove_wire_edges();
     /// Removes a face, its loops and half-edges; its edges stay (possibly as free edges).
     void remove_face(FaceId face);
+    /// Removes a solid: its shells and their faces, the instances placing it, and the edges
+    /// and vertices no other face uses.
+    void remove_solid(SolidId solid);
     /// Removes a vertex loop from its face; the vertex stays.
     void remove_vertex_loop(LoopId loop);
 
@@ -364,6 +385,12 @@ class Model {
     void remove_vertex_if_isolated(VertexId v);
     HalfEdgeId new_half_edge(EdgeId e, LoopId l, bool forward, PCurveId pc);
     void realign_pcurves(LoopId loop, std::span<const HalfEdgeId> recompute, const Tolerance& tol);
+    // P-curves for the two half-edges of a new edge `e` inside face `f`: the one running
+    // with the edge follows `before_forward`, the other `before_backward`, each shifted by
+    // whole periods to continue from where that half-edge ends.
+    std::pair<PCurveId, PCurveId> new_edge_pcurves(FaceId f, EdgeId e, HalfEdgeId before_forward,
+                                                   HalfEdgeId before_backward,
+                                                   const Tolerance& tol);
 
     std::vector<Vertex> vertices_;
     std::vector<Edge> edges_;

@@ -1,0 +1,1054 @@
+// Cutting one sector out of a cyclic solid (docs/sector.md): two half-planes through the
+// axis, each crossing only faces whose cut curve is a meridian with a closed form, the
+// crossed faces split along those meridians with the kernel's Euler operations, the faces
+// outside the wedge removed and the two sections closed by planar faces.
+
+#include "brepscope/analysis/sector.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <numeric>
+#include <set>
+#include <string>
+#include <utility>
+
+#include "brepscope/analysis/axis_frame.hpp"
+#include "brepscope/analysis/rotation_match.hpp"
+#include "brepscope/kernel/curve.hpp"
+#include "brepscope/kernel/surface.hpp"
+#include "brepscope/kernel/surface_projection.hpp"
+#include "brepscope/kernel/topology/builders.hpp"
+#include "brepscope/kernel/topology/loop_geometry.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
+
+namespace brepscope::analysis {
+
+using topology::CurveId;
+using topology::EdgeId;
+using topology::FaceId;
+using topology::HalfEdgeId;
+using topology::LoopId;
+using topology::Model;
+using topology::ShellId;
+using topology::SolidId;
+using topology::SurfaceId;
+using topology::VertexId;
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+// Intervals an edge is sampled in to find where it crosses a half-plane. The edges that
+// can cross one are coaxial circles and meridians (at most one crossing per half-plane);
+// more samples only guard curves of other kinds.
+constexpr int kCrossingSamples = 64;
+constexpr int kBisections = 200;
+// Below this cosine between the meridian and the face boundary the half-plane grazes the
+// face there, and which side is inside cannot be told reliably.
+constexpr double kGrazingCosine = 1e-6;
+// Points per edge for the angular classification of faces and loops and for the cut faces'
+// polygons.
+constexpr int kEdgeSamples = 8;
+
+double wrap(double a) {
+    a = std::fmod(a, kTwoPi);
+    return a < 0.0 ? a + kTwoPi : a;
+}
+double wrap_pm(double a) {
+    a = wrap(a);
+    return a > std::numbers::pi ? a - kTwoPi : a;
+}
+
+struct Refusal {
+    SectorProblem problem;
+};
+[[noreturn]] void refuse(std::string reason, std::vector<FaceId> faces = {}) {
+    throw Refusal{{std::move(reason), std::move(faces)}};
+}
+
+std::string step_name(const Model& m, FaceId f) {
+    const auto id = m.source_id(topology::ref(f));
+    return id ? "#" + std::to_string(*id) : "face " + std::to_string(f.value());
+}
+
+// The half-plane through the axis at `angle`: er points into it, et is its plane's normal.
+struct HalfPlane {
+    double angle = 0.0;
+    Point3 origin;
+    Vector3 d, er, et;
+    HalfPlane(const AxisFrame& f, double a)
+        : angle(wrap(a)),
+          origin(f.axis.origin),
+          d(f.axis.direction),
+          er(std::cos(a) * f.x + std::sin(a) * f.y),
+          et(-std::sin(a) * f.x + std::cos(a) * f.y) {}
+    double side(const Point3& p) const { return (p - origin).dot(et); }
+    double reach(const Point3& p) const { return (p - origin).dot(er); }
+};
+
+// The cut curve of a cuttable surface in a half-plane, with its own parameter.
+struct Meridian {
+    Curve curve = Line(Point3::Zero(), Vector3::UnitX());
+    bool periodic = false;
+    std::optional<double> axis_lo, axis_hi;  ///< parameters where it meets the axis
+    bool circular = false;
+    Point3 origin;  ///< a line's origin or a circle's centre
+    Vector3 x, y;   ///< a line's unit direction (x) or a circle's plane
+
+    double parameter(const Point3& p) const {
+        if (!circular)
+            return (p - origin).dot(x);
+        return std::atan2((p - origin).dot(y), (p - origin).dot(x));
+    }
+    Point3 at(double s) const { return point(curve, s); }
+    Vector3 direction(double s) const { return derivatives(curve, s).d1; }
+};
+
+Meridian line_meridian(const Point3& origin, const Vector3& dir, std::optional<double> axis_lo) {
+    Meridian m;
+    m.curve = Line(origin, dir);
+    m.origin = origin;
+    m.x = dir;
+    m.axis_lo = axis_lo;
+    return m;
+}
+
+Meridian circle_meridian(const Point3& centre, double radius, const HalfPlane& h, bool periodic) {
+    Meridian m;
+    m.curve = Circle(Frame(centre, h.er.cross(h.d), h.er), radius);
+    m.circular = true;
+    m.periodic = periodic;
+    m.origin = centre;
+    m.x = h.er;
+    m.y = h.d;
+    if (!periodic) {
+        m.axis_lo = -0.5 * std::numbers::pi;
+        m.axis_hi = 0.5 * std::numbers::pi;
+    }
+    return m;
+}
+
+// `hint`: a point of the face on the half-plane (it tells a cone's nappe).
+Meridian meridian_of(const Surface& s, const HalfPlane& h, const Point3& hint, const Tolerance& tol,
+                     const std::string& face) {
+    const Point3 foot_origin = h.origin;
+    auto foot = [&](const Point3& p) { return foot_origin + h.d * (p - foot_origin).dot(h.d); };
+    if (const auto* pl = std::get_if<Plane>(&s))
+        return line_meridian(foot(pl->origin()), h.er, 0.0);
+    if (const auto* cy = std::get_if<CylindricalSurface>(&s))
+        return line_meridian(h.origin + cy->radius() * h.er, h.d, std::nullopt);
+    if (const auto* co = std::get_if<ConicalSurface>(&s)) {
+        const Point3 apex = co->apex();
+        const Vector3 g = hint - apex;
+        if (tol.is_zero(g.norm()))
+            refuse("the half-plane at " + std::to_string(h.angle) + " rad meets the apex of " +
+                   face);
+        return line_meridian(apex, g.normalized(), 0.0);
+    }
+    if (const auto* sp = std::get_if<SphericalSurface>(&s))
+        return circle_meridian(sp->center(), sp->radius(), h, false);
+    if (const auto* to = std::get_if<ToroidalSurface>(&s)) {
+        if (!(to->major_radius() > to->minor_radius()))
+            refuse("the cut does not handle a spindle torus (" + face + ")");
+        return circle_meridian(foot(to->frame().origin()) + to->major_radius() * h.er,
+                               to->minor_radius(), h, true);
+    }
+    refuse("the half-plane crosses " + face + ", whose surface has no closed-form meridian");
+}
+
+// Where an edge crosses a half-plane (curve parameters strictly inside its range).
+std::vector<double> edge_crossings(const Model& m, EdgeId e, const HalfPlane& h,
+                                   const Tolerance& tol, const std::vector<FaceId>& faces) {
+    const topology::Edge& ed = m.edge(e);
+    if (ed.degenerate || !ed.curve.valid())
+        return {};
+    const Curve& c = m.curve(ed.curve);
+    const double lo = ed.range.lo, hi = ed.range.hi;
+    std::vector<double> out;
+    auto f = [&](double t) { return h.side(point(c, t)); };
+    double t0 = lo, f0 = f(lo);
+    for (int i = 1; i <= kCrossingSamples; ++i) {
+        const double t1 = lo + (hi - lo) * i / kCrossingSamples;
+        const double f1 = f(t1);
+        // A zero counts as positive, so a sample exactly on the half-plane is not missed.
+        if ((f0 < 0.0) != (f1 < 0.0)) {
+            double a = t0, b = t1, fa = f0;
+            for (int k = 0; k < kBisections && tol.same_parameter(a, b) == false; ++k) {
+                const double mid = 0.5 * (a + b);
+                if (!(mid > a && mid < b))
+                    break;
+                const double fm = f(mid);
+                if ((fm < 0.0) == (fa < 0.0)) {
+                    a = mid;
+                    fa = fm;
+                } else {
+                    b = mid;
+                }
+            }
+            const double t = 0.5 * (a + b);
+            const Point3 p = point(c, t);
+            if (h.reach(p) > tol.linear()) {
+                const double near_end =
+                    std::min((p - point(c, lo)).norm(), (p - point(c, hi)).norm());
+                if (tol.is_zero(near_end))
+                    refuse("the half-plane at " + std::to_string(h.angle) +
+                               " rad passes through a vertex",
+                           faces);
+                out.push_back(t);
+            }
+        }
+        t0 = t1;
+        f0 = f1;
+    }
+    return out;
+}
+
+// The outward unit normal of a face at a point of it.
+Vector3 face_normal(const Model& m, FaceId f, const Point3& p, const Tolerance& tol) {
+    const Surface& s = m.face_surface(f);
+    const SurfaceProjection pr = project(s, p, tol);
+    const auto n = unit_normal(s, pr.u, pr.v, tol);
+    if (!n)
+        refuse("no normal on " + step_name(m, f) + " where the half-plane crosses it", {f});
+    return m.face(f).same_sense ? *n : Vector3(-*n);
+}
+
+Vector3 leaving_tangent(const Model& m, HalfEdgeId h) {
+    const topology::HalfEdge& he = m.half_edge(h);
+    const topology::Edge& ed = m.edge(he.edge);
+    const Vector3 d1 = derivatives(m.curve(ed.curve), m.start_parameter(h)).d1;
+    return he.forward == ed.same_sense ? d1 : Vector3(-d1);
+}
+
+// An end of a chord: a vertex on the face's boundary, or the point where the meridian meets
+// the axis.
+struct ChordEnd {
+    VertexId vertex;
+    double s = 0.0;
+};
+
+struct Chord {
+    FaceId origin;
+    ChordEnd a, b;
+    Meridian meridian;
+};
+
+void edge_points(const Model& m, EdgeId e, std::vector<Point3>& out, int n, bool forward = true) {
+    const topology::Edge& ed = m.edge(e);
+    if (ed.degenerate || !ed.curve.valid()) {
+        out.push_back(m.vertex(ed.start).point);
+        return;
+    }
+    for (int i = 0; i <= n; ++i) {
+        double w = static_cast<double>(i) / n;
+        if (forward != ed.same_sense)
+            w = 1.0 - w;
+        out.push_back(point(m.curve(ed.curve), ed.range.lo + w * (ed.range.hi - ed.range.lo)));
+    }
+}
+
+class Cutter {
+  public:
+    Cutter(Model& m, SolidId solid, const Axis& axis, const Wedge& w, const Tolerance& tol)
+        : m_(m), solid_(solid), frame_(AxisFrame::about(axis)), wedge_(w), tol_(tol) {
+        for (const FaceId f : m_.faces())
+            origin_at(f) = f;
+    }
+
+    void cut(int k) {
+        const HalfPlane h(frame_, k == 0 ? wedge_.start : wedge_.start + wedge_.span);
+        const ShellId shell = m_.solid(solid_).first_shell;
+        const std::vector<FaceId> faces = topology::shell_faces(m_, shell);
+        std::vector<EdgeId> edges;
+        for (const FaceId f : faces)
+            for (const EdgeId e : topology::face_edges(m_, f))
+                edges.push_back(e);
+        std::sort(edges.begin(), edges.end());
+        edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+
+        // 1. Split every edge the half-plane crosses at the crossing.
+        std::vector<char> crossing(m_.vertex_capacity(), 0);
+        for (const EdgeId e : edges) {
+            if (on_cut(e))
+                continue;
+            const std::vector<FaceId> ef = topology::edge_faces(m_, e);
+            if (!std::all_of(ef.begin(), ef.end(), [&](FaceId f) { return cuttable(f); }))
+                continue;  // clear_cut_start keeps the half-planes off these faces
+            std::vector<double> ts = edge_crossings(m_, e, h, tol_, ef);
+            if (ts.empty())
+                continue;
+            const bool same = m_.edge(e).same_sense;
+            std::sort(ts.begin(), ts.end(),
+                      [same](double a, double b) { return same ? a < b : a > b; });
+            EdgeId piece = e;
+            for (const double t : ts) {
+                const topology::SplitEdge se = m_.split_edge(piece, t);
+                crossing.resize(m_.vertex_capacity(), 0);
+                crossing[se.vertex.index()] = 1;
+                piece = se.edge;
+            }
+        }
+        crossing.resize(m_.vertex_capacity(), 0);
+
+        // 2. The chords of each face, read from the faces before any is split.
+        std::vector<Chord> chords;
+        for (const FaceId f : faces)
+            face_chords(f, h, crossing, chords);
+
+        // 3. Each chord becomes an edge: a face split, two loops joined, or a spur to the axis.
+        for (const Chord& c : chords)
+            apply(c, k);
+    }
+
+    // After both cuts: holes to the piece that holds them, the faces outside removed, the two
+    // sections closed.
+    void finish(Sector& out) {
+        const ShellId shell = m_.solid(solid_).first_shell;
+        redistribute_holes(shell);
+        std::vector<FaceId> remove;
+        std::vector<char> crossed_origin(origin_.size(), 0), kept_origin(origin_.size(), 0);
+        std::map<FaceId, std::size_t> pieces;
+        for (const FaceId f : topology::shell_faces(m_, shell))
+            ++pieces[origin_at(f)];
+        for (const FaceId f : topology::shell_faces(m_, shell)) {
+            const bool in = inside(face_samples(f), step_name(m_, origin_at(f)), origin_at(f));
+            if (!in)
+                remove.push_back(f);
+            else
+                kept_origin[origin_at(f).index()] = 1;
+        }
+        for (const auto& [o, n] : pieces)
+            if (touched_.count(o))
+                crossed_origin[o.index()] = 1;
+        for (std::size_t i = 0; i < kept_origin.size(); ++i) {
+            if (kept_origin[i] && crossed_origin[i])
+                ++out.faces_crossed;
+            else if (kept_origin[i])
+                ++out.faces_inside;
+        }
+        if (remove.size() == pieces.size())
+            refuse("nothing of the solid lies inside the wedge");
+        for (const FaceId f : remove)
+            m_.remove_face(f);
+        m_.remove_wire_edges();
+        const std::vector<EdgeId> axis_edges = make_axis_edges();
+        for (int k = 0; k < 2; ++k)
+            cap(k, shell, axis_edges, out);
+    }
+
+  private:
+    FaceId& origin_at(FaceId f) {
+        if (origin_.size() <= f.index())
+            origin_.resize(m_.face_capacity());
+        return origin_[f.index()];
+    }
+    bool cuttable(FaceId f) {
+        const SurfaceId s = m_.face(f).surface;
+        if (cuttable_.size() <= s.index())
+            cuttable_.resize(m_.surface_count(), -1);
+        if (cuttable_[s.index()] < 0)
+            cuttable_[s.index()] = cuttable_surface(m_.surface(s), frame_.axis, tol_) ? 1 : 0;
+        return cuttable_[s.index()] == 1;
+    }
+
+    void face_chords(FaceId f, const HalfPlane& h, const std::vector<char>& crossing,
+                     std::vector<Chord>& chords) {
+        struct Entry {
+            double s;
+            bool enter;
+            VertexId v;
+        };
+        std::vector<Entry> entries;
+        std::optional<Meridian> mer;
+        const std::string name = step_name(m_, origin_at(f));
+        for (const LoopId l : topology::face_loops(m_, f)) {
+            if (!m_.loop(l).first.valid())
+                continue;
+            for (const HalfEdgeId he : topology::loop_half_edges(m_, l)) {
+                const VertexId v = m_.start_vertex(he);
+                if (!crossing[v.index()])
+                    continue;
+                const Point3 p = m_.vertex(v).point;
+                if (!mer)
+                    mer = meridian_of(m_.face_surface(f), h, p, tol_, name);
+                const double s = mer->parameter(p);
+                const Vector3 inward = face_normal(m_, f, p, tol_).cross(leaving_tangent(m_, he));
+                const Vector3 md = mer->direction(s);
+                const double c = md.normalized().dot(inward.normalized());
+                if (!(std::abs(c) > kGrazingCosine))
+                    refuse("the half-plane grazes " + name + " where it meets its boundary",
+                           {origin_at(f)});
+                entries.push_back({s, c > 0.0, v});
+            }
+        }
+        if (entries.empty()) {
+            // A face all round the axis meets every half-plane; one whose boundary the
+            // half-plane misses (a full sphere, a band bounded by seams only) is not cut.
+            bool wraps = false;
+            for (const EdgeId e : topology::face_edges(m_, f))
+                wraps = wraps || topology::is_seam(m_, e);
+            if (wraps && cuttable(f) && !std::holds_alternative<Plane>(m_.face_surface(f)))
+                refuse("the half-plane crosses " + name + " without meeting its boundary",
+                       {origin_at(f)});
+            return;
+        }
+        touched_.insert(origin_at(f));
+        std::sort(entries.begin(), entries.end(),
+                  [](const Entry& a, const Entry& b) { return a.s < b.s; });
+        auto chord = [&](ChordEnd a, ChordEnd b) { chords.push_back({origin_at(f), a, b, *mer}); };
+        auto alternation = [&] {
+            refuse("the half-plane's crossings of " + name +
+                       " do not alternate between entering and leaving it",
+                   {origin_at(f)});
+        };
+        const std::size_t n = entries.size();
+        if (mer->periodic) {
+            std::size_t j = 0;
+            while (j < n && !entries[j].enter)
+                ++j;
+            if (j == n || n % 2 != 0)
+                alternation();
+            for (std::size_t i = 0; i < n; i += 2) {
+                const Entry& a = entries[(j + i) % n];
+                const Entry& b = entries[(j + i + 1) % n];
+                if (!a.enter || b.enter)
+                    alternation();
+                const double sb = b.s < a.s ? b.s + kTwoPi : b.s;
+                chord({a.v, a.s}, {b.v, sb});
+            }
+            return;
+        }
+        std::size_t i = 0;
+        if (!entries[0].enter) {
+            if (!mer->axis_lo)
+                alternation();
+            chord({VertexId(), *mer->axis_lo}, {entries[0].v, entries[0].s});
+            i = 1;
+        }
+        for (; i < n; i += 2) {
+            if (!entries[i].enter)
+                alternation();
+            if (i + 1 < n) {
+                if (entries[i + 1].enter)
+                    alternation();
+                chord({entries[i].v, entries[i].s}, {entries[i + 1].v, entries[i + 1].s});
+            } else {
+                if (!mer->axis_hi)
+                    alternation();
+                chord({entries[i].v, entries[i].s}, {VertexId(), *mer->axis_hi});
+            }
+        }
+    }
+
+    // The half-edge leaving `v` in a face descended from `origin` (and, when `other` is
+    // valid, whose face also has a half-edge leaving `other`).
+    std::pair<HalfEdgeId, HalfEdgeId> leaving(VertexId v, FaceId origin, VertexId other) {
+        for (const EdgeId e : topology::vertex_edges(m_, v)) {
+            for (const HalfEdgeId h : topology::edge_half_edges(m_, e)) {
+                if (m_.start_vertex(h) != v)
+                    continue;
+                const FaceId f = topology::face_of(m_, h);
+                if (origin_at(f) != origin)
+                    continue;
+                if (!other.valid())
+                    return {h, HalfEdgeId()};
+                for (const LoopId l : topology::face_loops(m_, f)) {
+                    if (!m_.loop(l).first.valid())
+                        continue;
+                    for (const HalfEdgeId g : topology::loop_half_edges(m_, l))
+                        if (m_.start_vertex(g) == other)
+                            return {h, g};
+                }
+            }
+        }
+        return {};
+    }
+
+    VertexId axis_vertex(const Point3& p) const {
+        for (const auto& [q, v] : axis_vertices_)
+            if (tol_.same_point(p, q))
+                return v;
+        return VertexId();
+    }
+
+    void apply(const Chord& c, int k) {
+        const std::string name = step_name(m_, c.origin);
+        ChordEnd a = c.a, b = c.b;
+        if (!a.vertex.valid())
+            std::swap(a, b);  // the axis end, if any, is b
+        if (!b.vertex.valid()) {
+            const Point3 p = c.meridian.at(b.s);
+            b.vertex = axis_vertex(p);
+            if (!b.vertex.valid()) {
+                const auto [ha, none] = leaving(a.vertex, c.origin, VertexId());
+                if (!ha.valid())
+                    refuse("the cut lost its way on " + name, {c.origin});
+                const FaceId f = topology::face_of(m_, ha);
+                for (const LoopId l : topology::face_loops(m_, f)) {
+                    if (m_.loop(l).vertex.valid() &&
+                        tol_.same_point(m_.vertex(m_.loop(l).vertex).point, p))
+                        refuse("the cut meets the pole or apex of " + name, {c.origin});
+                    if (!m_.loop(l).first.valid())
+                        continue;
+                    for (const HalfEdgeId g : topology::loop_half_edges(m_, l))
+                        if (tol_.same_point(m_.vertex(m_.start_vertex(g)).point, p))
+                            refuse("the cut meets the pole or apex of " + name, {c.origin});
+                }
+                const CurveId curve = m_.add_curve(c.meridian.curve);
+                const bool up = a.s < b.s;
+                const Interval range = up ? Interval{a.s, b.s} : Interval{b.s, a.s};
+                const topology::SplitEdge sp = m_.add_spur(ha, curve, range, up, tol_);
+                axis_vertices_.push_back({p, sp.vertex});
+                chord_edge(k, sp.edge);
+                return;
+            }
+        }
+        const auto [ha, hb] = leaving(a.vertex, c.origin, b.vertex);
+        if (!ha.valid() || !hb.valid())
+            refuse("the cut's ends on " + name + " do not lie on one face", {c.origin});
+        const CurveId curve = m_.add_curve(c.meridian.curve);
+        const bool up = a.s < b.s;
+        const Interval range = up ? Interval{a.s, b.s} : Interval{b.s, a.s};
+        const LoopId la = m_.half_edge(ha).loop, lb = m_.half_edge(hb).loop;
+        if (la != lb) {
+            chord_edge(k, m_.join_loops(ha, hb, curve, range, up, tol_));
+            return;
+        }
+        if (!m_.loop(la).outer)
+            refuse("the half-plane cuts a piece off " + name + " between two points of one hole",
+                   {c.origin});
+        const topology::SplitFace sf = m_.split_face(ha, hb, curve, range, up, tol_);
+        origin_at(sf.face) = c.origin;
+        chord_edge(k, sf.edge);
+    }
+
+    void chord_edge(int k, EdgeId e) {
+        auto& v = chord_edges_[k];
+        v.insert(std::upper_bound(v.begin(), v.end(), e), e);
+    }
+    bool on_cut(EdgeId e) const {
+        for (const auto& v : chord_edges_)
+            if (std::binary_search(v.begin(), v.end(), e))
+                return true;
+        return false;
+    }
+
+    // Samples of a face's or loop's boundary off the cut half-planes.
+    std::vector<Point3> loop_samples(LoopId l) const {
+        std::vector<Point3> out;
+        if (m_.loop(l).vertex.valid()) {
+            out.push_back(m_.vertex(m_.loop(l).vertex).point);
+            return out;
+        }
+        for (const HalfEdgeId h : topology::loop_half_edges(m_, l)) {
+            const EdgeId e = m_.half_edge(h).edge;
+            if (!on_cut(e))
+                edge_points(m_, e, out, kEdgeSamples);
+        }
+        return out;
+    }
+    std::vector<Point3> face_samples(FaceId f) const {
+        std::vector<Point3> out;
+        for (const LoopId l : topology::face_loops(m_, f)) {
+            std::vector<Point3> s = loop_samples(l);
+            out.insert(out.end(), s.begin(), s.end());
+        }
+        return out;
+    }
+
+    // Whether the samples lie inside the wedge, read at the one farthest from both cuts.
+    bool inside(const std::vector<Point3>& samples, const std::string& name, FaceId origin) const {
+        double best = -1.0;
+        bool in = false;
+        const double c0 = wedge_.start, c1 = wedge_.start + wedge_.span;
+        for (const Point3& p : samples) {
+            const double r = frame_.radius(p);
+            if (tol_.is_zero(r))
+                continue;
+            const double phi = frame_.polar_angle(p);
+            const double clearance =
+                r * std::min(std::abs(wrap_pm(phi - c0)), std::abs(wrap_pm(phi - c1)));
+            if (clearance > best) {
+                best = clearance;
+                in = wrap(phi - c0) < wedge_.span;
+            }
+        }
+        if (!(best > 10.0 * tol_.linear()))
+            refuse("cannot tell which side of the cut " + name + " lies on", {origin});
+        return in;
+    }
+
+    void redistribute_holes(ShellId shell) {
+        std::map<FaceId, std::vector<FaceId>> by_origin;
+        for (const FaceId f : topology::shell_faces(m_, shell))
+            by_origin[origin_at(f)].push_back(f);
+        for (const auto& [origin, pieces] : by_origin) {
+            if (pieces.size() < 2)
+                continue;
+            const std::string name = step_name(m_, origin);
+            std::vector<char> piece_in;
+            for (const FaceId p : pieces) {
+                std::vector<Point3> outer;
+                if (const auto ol = topology::outer_loop(m_, p))
+                    outer = loop_samples(*ol);
+                piece_in.push_back(inside(outer, name, origin));
+            }
+            for (const FaceId p : pieces) {
+                for (const LoopId l : topology::inner_loops(m_, p)) {
+                    const std::vector<Point3> s = loop_samples(l);
+                    const bool in = inside(s, name, origin);
+                    std::vector<FaceId> targets;
+                    for (std::size_t i = 0; i < pieces.size(); ++i)
+                        if (static_cast<bool>(piece_in[i]) == in)
+                            targets.push_back(pieces[i]);
+                    if (targets.empty())
+                        refuse("a hole of " + name + " lies in no piece of it", {origin});
+                    FaceId to = targets.front();
+                    if (targets.size() > 1)
+                        to = containing_piece(targets, s.front()).value_or(to);
+                    if (to != p)
+                        m_.move_loop(l, to);
+                }
+            }
+        }
+    }
+
+    // The piece whose outer loop's (u, v) polygon holds the point.
+    std::optional<FaceId> containing_piece(const std::vector<FaceId>& pieces,
+                                           const Point3& q) const {
+        for (const FaceId f : pieces) {
+            const auto ol = topology::outer_loop(m_, f);
+            if (!ol)
+                continue;
+            const auto uv = topology::uv_loop(m_, *ol, tol_);
+            if (!uv || uv->points.size() < 3)
+                continue;
+            const Surface& s = m_.face_surface(f);
+            const SurfaceProjection pr = project(s, q, tol_);
+            double u = pr.u;
+            if (is_u_periodic(s)) {
+                double umin = uv->points.front().x();
+                for (const Point2& p : uv->points)
+                    umin = std::min(umin, p.x());
+                const double per = u_period(s);
+                u = umin + std::fmod(std::fmod(u - umin, per) + per, per);
+            }
+            bool odd = false;
+            const auto& pts = uv->points;
+            for (std::size_t i = 0, j = pts.size() - 1; i < pts.size(); j = i++) {
+                if ((pts[i].y() > pr.v) != (pts[j].y() > pr.v) &&
+                    u < (pts[j].x() - pts[i].x()) * (pr.v - pts[i].y()) /
+                                (pts[j].y() - pts[i].y()) +
+                            pts[i].x())
+                    odd = !odd;
+            }
+            if (odd)
+                return f;
+        }
+        return std::nullopt;
+    }
+
+    // The segments of the axis inside the material, between the axis vertices in height order.
+    std::vector<EdgeId> make_axis_edges() {
+        std::vector<std::pair<double, VertexId>> on_axis;
+        for (const auto& [p, v] : axis_vertices_)
+            if (m_.contains(v))
+                on_axis.push_back({frame_.height(p), v});
+        std::sort(on_axis.begin(), on_axis.end());
+        if (on_axis.size() % 2 != 0)
+            refuse("the axis enters the material and does not leave it (" +
+                   std::to_string(on_axis.size()) + " crossings)");
+        std::vector<EdgeId> out;
+        if (on_axis.empty())
+            return out;
+        const CurveId line = m_.add_curve(Line(frame_.axis.origin, frame_.axis.direction));
+        for (std::size_t i = 0; i + 1 < on_axis.size(); i += 2)
+            out.push_back(m_.add_edge(on_axis[i].second, on_axis[i + 1].second, line,
+                                      {on_axis[i].first, on_axis[i + 1].first}, true));
+        return out;
+    }
+
+    struct CapCoedge {
+        EdgeId edge;
+        bool forward = true;
+        VertexId from, to;
+    };
+
+    void cap(int k, ShellId shell, const std::vector<EdgeId>& axis_edges, Sector& out) {
+        const HalfPlane h(frame_, k == 0 ? wedge_.start : wedge_.start + wedge_.span);
+        std::vector<CapCoedge> co;
+        for (const EdgeId e : chord_edges_[k]) {
+            if (!m_.contains(e))
+                continue;
+            const std::vector<HalfEdgeId> uses = topology::edge_half_edges(m_, e);
+            if (uses.size() != 1)
+                refuse("a cut edge is used " + std::to_string(uses.size()) +
+                       " times after the faces outside were removed");
+            const bool fwd = !m_.half_edge(uses[0]).forward;
+            const topology::Edge& ed = m_.edge(e);
+            co.push_back({e, fwd, fwd ? ed.start : ed.end, fwd ? ed.end : ed.start});
+        }
+        std::vector<char> used(co.size(), 0), axis_used(axis_edges.size(), 0);
+        std::vector<std::vector<CapCoedge>> loops;
+        for (std::size_t first = 0; first < co.size(); ++first) {
+            if (used[first])
+                continue;
+            std::vector<CapCoedge> loop{co[first]};
+            used[first] = 1;
+            VertexId at = co[first].to;
+            for (std::size_t guard = 0; at != co[first].from; ++guard) {
+                if (guard > co.size() + axis_edges.size())
+                    refuse("the section on a cut half-plane does not close");
+                bool found = false;
+                for (std::size_t i = 0; i < co.size() && !found; ++i) {
+                    if (!used[i] && co[i].from == at) {
+                        used[i] = 1;
+                        loop.push_back(co[i]);
+                        at = co[i].to;
+                        found = true;
+                    }
+                }
+                for (std::size_t i = 0; i < axis_edges.size() && !found; ++i) {
+                    const topology::Edge& ed = m_.edge(axis_edges[i]);
+                    if (axis_used[i] || (ed.start != at && ed.end != at))
+                        continue;
+                    axis_used[i] = 1;
+                    const bool fwd = ed.start == at;
+                    loop.push_back({axis_edges[i], fwd, at, fwd ? ed.end : ed.start});
+                    at = loop.back().to;
+                    found = true;
+                }
+                if (!found)
+                    refuse("the section on a cut half-plane does not close");
+            }
+            loops.push_back(std::move(loop));
+        }
+        for (std::size_t i = 0; i < axis_edges.size(); ++i)
+            if (!axis_used[i])
+                refuse("an axis segment inside the material bounds no section");
+
+        // Polygons in the half-plane (x along er, y along the axis) and which are outer: the
+        // cut face at the start faces -et, which is er × d, so its outer loops turn
+        // counter-clockwise in (er, d); the one at the end faces +et, clockwise.
+        std::vector<std::vector<Point2>> poly(loops.size());
+        std::vector<double> area(loops.size());
+        for (std::size_t i = 0; i < loops.size(); ++i) {
+            std::vector<Point3> pts;
+            for (const CapCoedge& c : loops[i]) {
+                edge_points(m_, c.edge, pts, kEdgeSamples, c.forward);
+                pts.pop_back();
+            }
+            for (const Point3& p : pts)
+                poly[i].push_back({h.reach(p), (p - h.origin).dot(h.d)});
+            area[i] = topology::signed_area(poly[i]);
+        }
+        const double outer_sign = k == 0 ? 1.0 : -1.0;
+        const SurfaceId plane = m_.add_surface(Plane(Frame(h.origin, h.er.cross(h.d), h.er)));
+        std::vector<std::size_t> outers;
+        for (std::size_t i = 0; i < loops.size(); ++i)
+            if (area[i] * outer_sign > 0.0)
+                outers.push_back(i);
+        std::vector<std::vector<std::size_t>> holes(outers.size());
+        for (std::size_t i = 0; i < loops.size(); ++i) {
+            if (area[i] * outer_sign > 0.0)
+                continue;
+            std::optional<std::size_t> best;
+            for (std::size_t o = 0; o < outers.size(); ++o) {
+                if (contains(poly[outers[o]], poly[i].front()) &&
+                    (!best || std::abs(area[outers[o]]) < std::abs(area[outers[*best]])))
+                    best = o;
+            }
+            if (!best)
+                refuse("a hole of the section on a cut half-plane lies in no region of it");
+            holes[*best].push_back(i);
+        }
+        auto spec = [&](std::size_t i, bool outer) {
+            topology::LoopSpec ls;
+            ls.outer = outer;
+            for (const CapCoedge& c : loops[i])
+                ls.coedges.push_back({c.edge, c.forward, std::nullopt});
+            return ls;
+        };
+        for (std::size_t o = 0; o < outers.size(); ++o) {
+            std::vector<topology::LoopSpec> specs{spec(outers[o], true)};
+            for (const std::size_t i : holes[o])
+                specs.push_back(spec(i, false));
+            out.cut_faces[k].push_back(
+                topology::add_face_from_loops(m_, shell, plane, k == 0, specs, tol_));
+        }
+    }
+
+    static bool contains(const std::vector<Point2>& poly, const Point2& q) {
+        bool odd = false;
+        for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+            if ((poly[i].y() > q.y()) != (poly[j].y() > q.y()) &&
+                q.x() < (poly[j].x() - poly[i].x()) * (q.y() - poly[i].y()) /
+                                (poly[j].y() - poly[i].y()) +
+                            poly[i].x())
+                odd = !odd;
+        }
+        return odd;
+    }
+
+    Model& m_;
+    SolidId solid_;
+    AxisFrame frame_;
+    Wedge wedge_;
+    Tolerance tol_;
+    std::vector<FaceId> origin_;
+    std::vector<signed char> cuttable_;
+    std::array<std::vector<EdgeId>, 2> chord_edges_;
+    std::vector<std::pair<Point3, VertexId>> axis_vertices_;
+    std::set<FaceId> touched_;
+};
+
+}  // namespace
+
+bool cuttable_surface(const Surface& s, const Axis& axis, const Tolerance& tol) {
+    const bool kind =
+        std::holds_alternative<Plane>(s) || std::holds_alternative<CylindricalSurface>(s) ||
+        std::holds_alternative<ConicalSurface>(s) || std::holds_alternative<SphericalSurface>(s) ||
+        std::holds_alternative<ToroidalSurface>(s);
+    return kind && is_axisymmetric(s, axis, tol);
+}
+
+Wedge pattern_wedge(const Pattern& pattern, std::size_t instance) {
+    const double gap = std::max(0.0, pattern.step - pattern.extent.span);
+    const double start = pattern.extent.start + static_cast<double>(instance) * pattern.step;
+    return {wrap(start - 0.5 * gap), pattern.step};
+}
+
+std::optional<double> clear_cut_start(const Model& model, SolidId solid, const Axis& axis,
+                                      double preferred, double span, double window,
+                                      const Tolerance& tol, SectorProblem* why) {
+    const AxisFrame frame = AxisFrame::about(axis);
+    struct Blocked {
+        double lo, hi;  // offsets from `preferred`
+        FaceId face;    // invalid: a vertex
+    };
+    std::vector<Blocked> blocked;
+    const double half = 0.5 * window;
+    // An arc [a, a + s] of the circle, seen from both half-planes, as offsets in the window.
+    auto block = [&](double a, double s, FaceId f) {
+        for (const double shift : {0.0, -span}) {
+            const double lo = wrap_pm(a + shift - preferred);
+            for (const double k : {-kTwoPi, 0.0, kTwoPi}) {
+                const double l = lo + k, hgh = lo + k + s;
+                if (hgh >= -half && l <= half)
+                    blocked.push_back({l, hgh, f});
+            }
+        }
+    };
+    const double vertex_margin = std::max(tol.angular(), 1e-9);
+    std::vector<char> seen(model.vertex_capacity(), 0);
+    for (const ShellId sh : topology::solid_shells(model, solid)) {
+        for (const FaceId f : topology::shell_faces(model, sh)) {
+            if (!cuttable_surface(model.face_surface(f), frame.axis, tol)) {
+                const FaceId one[] = {f};
+                const AngularArc arc = angular_extent(model, one, frame, tol);
+                const double m = std::max(tol.angular(), 1e-3 * arc.span);
+                block(arc.start - m, arc.span + 2.0 * m, f);
+            }
+            for (const EdgeId e : topology::face_edges(model, f)) {
+                for (const VertexId v : {model.edge(e).start, model.edge(e).end}) {
+                    if (seen[v.index()])
+                        continue;
+                    seen[v.index()] = 1;
+                    const Point3& p = model.vertex(v).point;
+                    const double r = frame.radius(p);
+                    if (tol.is_zero(r))
+                        continue;
+                    const double m = std::max(vertex_margin, 10.0 * tol.linear() / r);
+                    block(frame.polar_angle(p) - m, 2.0 * m, FaceId());
+                }
+            }
+        }
+    }
+    std::sort(blocked.begin(), blocked.end(),
+              [](const Blocked& a, const Blocked& b) { return a.lo < b.lo; });
+    // The clear intervals of [-half, half].
+    std::vector<std::pair<double, double>> clear;
+    double at = -half;
+    for (const Blocked& b : blocked) {
+        if (b.lo > at)
+            clear.push_back({at, std::min(b.lo, half)});
+        at = std::max(at, b.hi);
+    }
+    if (at < half)
+        clear.push_back({at, half});
+    const double keep = 0.01 * window;
+    for (const auto& [lo, hi] : clear)
+        if (lo + keep <= 0.0 && 0.0 <= hi - keep)
+            return wrap(preferred);
+    std::optional<std::pair<double, double>> widest;
+    for (const auto& c : clear)
+        if (c.second > c.first && (!widest || c.second - c.first > widest->second - widest->first))
+            widest = c;
+    if (widest)
+        return wrap(preferred + 0.5 * (widest->first + widest->second));
+    if (why) {
+        why->reason =
+            "every half-plane near the cut crosses a face whose surface the cut "
+            "cannot follow (not a plane normal to the axis, nor a cylinder, cone, "
+            "sphere or torus about it)";
+        for (const Blocked& b : blocked)
+            if (b.face.valid())
+                why->faces.push_back(b.face);
+        std::sort(why->faces.begin(), why->faces.end());
+        why->faces.erase(std::unique(why->faces.begin(), why->faces.end()), why->faces.end());
+    }
+    return std::nullopt;
+}
+
+SectorResult cut_sector(const Model& model, SolidId solid, const Axis& axis, const Wedge& wedge,
+                        const Tolerance& tol) {
+    try {
+        if (!model.contains(solid))
+            refuse("no such solid");
+        if (!(wedge.span > tol.angular() && wedge.span < kTwoPi - tol.angular()))
+            refuse("a sector spans more than nothing and less than the full turn");
+        if (topology::solid_shells(model, solid).size() != 1)
+            refuse("the cut does not handle solids with voids yet");
+        Sector out;
+        out.wedge = {wrap(wedge.start), wedge.span};
+        Model m = model;
+        const std::vector<SolidId> others = [&] {
+            std::vector<SolidId> v;
+            for (const SolidId s : m.solids())
+                if (s != solid)
+                    v.push_back(s);
+            return v;
+        }();
+        for (const SolidId s : others)
+            m.remove_solid(s);
+        const Axis unit{axis.origin, axis.direction.normalized()};
+        Cutter cutter(m, solid, unit, out.wedge, tol);
+        cutter.cut(0);
+        cutter.cut(1);
+        cutter.finish(out);
+        topology::Compaction maps;
+        out.model = m.compacted(&maps);
+        out.solid = maps.solid.at(solid.index());
+        for (auto& faces : out.cut_faces)
+            for (FaceId& f : faces)
+                f = maps.face.at(f.index());
+        return {std::move(out), {}};
+    } catch (const Refusal& r) {
+        return {std::nullopt, r.problem};
+    } catch (const topology::TopologyError& e) {
+        return {std::nullopt, {std::string("the cut could not be applied: ") + e.what(), {}}};
+    }
+}
+
+SectorResult pattern_sector(const Model& model, SolidId solid, const Axis& axis,
+                            const Pattern& pattern, std::size_t instance, const Tolerance& tol) {
+    if (!pattern.full_circle || pattern.n < 2)
+        return {std::nullopt, {"only a full-circle pattern repeats one sector all round", {}}};
+    const Wedge w = pattern_wedge(pattern, instance % pattern.n);
+    const double gap = pattern.step - pattern.extent.span;
+    const double window = gap > tol.angular() ? gap : pattern.step;
+    SectorProblem why;
+    const auto start = clear_cut_start(model, solid, axis, w.start, w.span, window, tol, &why);
+    if (!start)
+        return {std::nullopt, why};
+    return cut_sector(model, solid, axis, {*start, w.span}, tol);
+}
+
+std::optional<std::string> repeat_breaker(const SolidSymmetry& symmetry, std::size_t order) {
+    for (const FaceSymmetry& f : symmetry.faces) {
+        if (!f.group && f.face_class == FaceClass::non_axisymmetric)
+            return "face " + std::to_string(f.face.value()) +
+                   " is in no cyclic group and not axisymmetric";
+    }
+    for (std::size_t g = 0; g < symmetry.groups.size(); ++g) {
+        const CyclicGroup& grp = symmetry.groups[g];
+        if (!grp.full_circle)
+            return "group " + std::to_string(g) + " is not a full circle (" +
+                   std::to_string(grp.n) + " copies)";
+        if (order == 0 || grp.n % order != 0)
+            return "group " + std::to_string(g) + " has " + std::to_string(grp.n) +
+                   " copies, not a multiple of " + std::to_string(order);
+    }
+    return std::nullopt;
+}
+
+std::optional<SectorPlan> plan_sector(const SolidSymmetry& symmetry,
+                                      std::optional<std::size_t> pattern, SectorProblem* why) {
+    auto fail = [&](std::string reason) -> std::optional<SectorPlan> {
+        if (why)
+            *why = {std::move(reason), {}};
+        return std::nullopt;
+    };
+    auto window_of = [](const Pattern& p) {
+        const double gap = p.step - p.extent.span;
+        return gap > 0.0 ? gap : p.step;
+    };
+    SectorPlan plan;
+    if (pattern) {
+        if (*pattern >= symmetry.patterns.size())
+            return fail("there is no pattern " + std::to_string(*pattern) + " (the solid has " +
+                        std::to_string(symmetry.patterns.size()) + ")");
+        const Pattern& p = symmetry.patterns[*pattern];
+        if (!p.full_circle || p.n < 2)
+            return fail("pattern " + std::to_string(*pattern) +
+                        " is not a full circle: no sector repeats it all round");
+        plan.order = p.n;
+        plan.pattern = pattern;
+        plan.preferred = pattern_wedge(p, 0);
+        plan.window = window_of(p);
+        plan.not_repeating = repeat_breaker(symmetry, p.n);
+        return plan;
+    }
+    std::size_t order = 0;
+    for (const CyclicGroup& g : symmetry.groups)
+        if (g.full_circle)
+            order = std::gcd(order, g.n);
+    if (order == 0)
+        return fail("no cyclic group is a full circle: nothing repeats all round the axis");
+    if (order < 2)
+        return fail(
+            "the groups' orders share no rotation but the full turn (gcd 1): no "
+            "common sector");
+    plan.order = order;
+    plan.preferred = {0.0, kTwoPi / static_cast<double>(order)};
+    plan.window = plan.preferred.span;
+    for (std::size_t k = 0; k < symmetry.patterns.size(); ++k) {
+        const Pattern& p = symmetry.patterns[k];
+        if (!p.full_circle || p.n % order != 0)
+            continue;
+        if (plan.pattern && symmetry.patterns[*plan.pattern].n <= p.n)
+            continue;
+        plan.pattern = k;
+        plan.preferred.start = pattern_wedge(p, 0).start;
+        plan.window = std::min(window_of(p), plan.preferred.span);
+    }
+    plan.not_repeating = repeat_breaker(symmetry, order);
+    if (plan.not_repeating && plan.pattern) {
+        for (const Interaction& in : symmetry.interactions) {
+            if (in.kind != Interaction::Kind::non_axisymmetric_feature)
+                continue;
+            for (const Interaction::SectorsOutside& o : in.outside) {
+                if (o.pattern == *plan.pattern && !o.starts.empty() &&
+                    symmetry.patterns[o.pattern].n == order) {
+                    plan.preferred.start = o.starts.front();
+                    plan.outside_feature = true;
+                    return plan;
+                }
+            }
+        }
+    }
+    return plan;
+}
+
+SectorResult cut_planned_sector(const Model& model, SolidId solid, const Axis& axis,
+                                const SectorPlan& plan, const Tolerance& tol) {
+    SectorProblem why;
+    const auto start = clear_cut_start(model, solid, axis, plan.preferred.start,
+                                       plan.preferred.span, plan.window, tol, &why);
+    if (!start)
+        return {std::nullopt, why};
+    return cut_sector(model, solid, axis, {*start, plan.preferred.span}, tol);
+}
+
+}  // namespace brepscope::analysis

@@ -1,0 +1,305 @@
+#include "sector.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "brepscope/analysis/measures/mass_properties.hpp"
+#include "brepscope/analysis/negative_metrics.hpp"
+#include "brepscope/analysis/sector.hpp"
+#include "brepscope/analysis/symmetry.hpp"
+#include "brepscope/step/export.hpp"
+#include "brepscope/step/import.hpp"
+#include "import_report.hpp"
+#include "info.hpp"
+#include "symmetry.hpp"
+#include "text.hpp"
+
+namespace brepscope::cli {
+
+namespace {
+
+constexpr std::string_view kUsage =
+    "usage: brepscope sector FILE -o SECTOR.step [--pattern K] [--solid I] "
+    "[--axis ox,oy,oz,dx,dy,dz|x|y|z|auto] [--json]\n";
+constexpr double kDegrees = 180.0 / std::numbers::pi;
+
+std::string deg(double rad) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.10g", rad * kDegrees);
+    return buf;
+}
+
+std::string vec(const Vector3& v) {
+    return "[" + json_number(v.x()) + ", " + json_number(v.y()) + ", " + json_number(v.z()) + "]";
+}
+
+struct Outcome {
+    std::string file, output;
+    std::optional<Axis> axis;  // world coordinates, canonical
+    bool axis_proposed = false;
+    std::optional<std::size_t> solid;
+    std::optional<analysis::SectorPlan> plan;
+    std::optional<analysis::Sector> sector;
+    std::string problem;  // no sector: why
+    std::vector<std::string> problem_faces;
+    double part_volume = std::nan(""), sector_volume = std::nan("");
+    std::vector<topology::Diagnostic> findings;
+    bool written = false;
+
+    bool repeats() const { return plan && !plan->not_repeating; }
+    double copies_error() const {
+        return plan ? sector_volume * static_cast<double>(plan->order) / part_volume - 1.0
+                    : std::nan("");
+    }
+};
+
+std::string json(const Outcome& o) {
+    std::string s = "{\"file\": " + json_string(o.file);
+    if (o.axis)
+        s += ", \"axis\": {\"origin\": " + vec(o.axis->origin) +
+             ", \"direction\": " + vec(o.axis->direction) + ", \"source\": \"" +
+             (o.axis_proposed ? "auto" : "given") + "\"}";
+    s += ", \"solid\": " + (o.solid ? std::to_string(*o.solid) : std::string("null"));
+    if (!o.sector) {
+        s += ", \"sector\": null, \"problem\": " + json_string(o.problem) + ", \"faces\": [";
+        for (std::size_t i = 0; i < o.problem_faces.size(); ++i)
+            s += (i ? ", " : "") + json_string(o.problem_faces[i]);
+        return s + "]}";
+    }
+    const analysis::SectorPlan& p = *o.plan;
+    const analysis::Sector& sec = *o.sector;
+    s += ", \"order\": " + std::to_string(p.order);
+    s += ", \"pattern\": " + (p.pattern ? std::to_string(*p.pattern) : std::string("null"));
+    s += ", \"wedge\": {\"start_deg\": " + deg(sec.wedge.start) +
+         ", \"span_deg\": " + deg(sec.wedge.span) +
+         ", \"end_deg\": " + deg(sec.wedge.start + sec.wedge.span) + "}";
+    s += ", \"repeats\": " + std::string(o.repeats() ? "true" : "false");
+    s += ", \"not_repeating\": " +
+         (p.not_repeating ? json_string(*p.not_repeating) : std::string("null"));
+    s += ", \"outside_feature\": " + std::string(p.outside_feature ? "true" : "false");
+    s += ", \"faces_inside\": " + std::to_string(sec.faces_inside) +
+         ", \"faces_crossed\": " + std::to_string(sec.faces_crossed) + ", \"cut_faces\": [" +
+         std::to_string(sec.cut_faces[0].size()) + ", " + std::to_string(sec.cut_faces[1].size()) +
+         "]";
+    s += ", \"volume\": {\"part\": " + json_number(o.part_volume) +
+         ", \"sector\": " + json_number(o.sector_volume) +
+         ", \"copies_relative_error\": " + json_number(o.copies_error()) + "}";
+    s += ", \"valid\": " + std::string(o.findings.empty() ? "true" : "false") + ", \"findings\": [";
+    for (std::size_t i = 0; i < o.findings.size(); ++i)
+        s += (i ? ", " : "") + json_string(std::string(topology::to_string(o.findings[i].kind)) +
+                                           ": " + o.findings[i].message);
+    s += "], \"output\": " + (o.written ? json_string(o.output) : std::string("null")) + "}";
+    return s;
+}
+
+void text(const Outcome& o, std::ostream& out) {
+    out << o.file << "\n";
+    if (o.axis)
+        out << "  axis        origin " << vec(o.axis->origin) << " direction "
+            << vec(o.axis->direction) << (o.axis_proposed ? " (proposed)" : " (given)") << "\n";
+    if (!o.sector) {
+        out << "  no sector   " << o.problem;
+        if (!o.problem_faces.empty()) {
+            out << " (faces";
+            for (const std::string& f : o.problem_faces)
+                out << " " << f;
+            out << ")";
+        }
+        out << "\n";
+        return;
+    }
+    const analysis::SectorPlan& p = *o.plan;
+    const analysis::Sector& sec = *o.sector;
+    out << "  sector      solid [" << *o.solid << "], " << deg(sec.wedge.span) << " deg (1 of "
+        << p.order << "), between the half-planes at " << deg(sec.wedge.start) << " and "
+        << deg(sec.wedge.start + sec.wedge.span) << " deg";
+    if (p.pattern)
+        out << ", holding an instance of pattern " << *p.pattern;
+    out << "\n";
+    if (p.not_repeating) {
+        out << "  not whole   the part does not repeat every " << deg(sec.wedge.span)
+            << " deg: " << *p.not_repeating << "; "
+            << (p.outside_feature
+                    ? "this is a whole sector outside the non-axisymmetric feature's span"
+                    : "this sector does not stand for the whole part")
+            << "\n";
+    }
+    out << "  faces       " << sec.faces_inside << " inside, " << sec.faces_crossed
+        << " crossed and trimmed, " << sec.cut_faces[0].size() << " + " << sec.cut_faces[1].size()
+        << " cut faces\n";
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "  volume      sector %.10g of %.10g (%zu x sector - part: %.3g relative)\n",
+                  o.sector_volume, o.part_volume, p.order, o.copies_error());
+    out << buf;
+    if (o.findings.empty()) {
+        out << "  valid       yes (the validator finds nothing)\n";
+    } else {
+        out << "  valid       no: " << o.findings.size() << " findings, the first "
+            << topology::to_string(o.findings.front().kind) << ": " << o.findings.front().message
+            << "\n";
+    }
+    if (o.written)
+        out << "  written     " << o.output << "\n";
+}
+
+}  // namespace
+
+int run_sector(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
+    bool as_json = false;
+    std::optional<Axis> axis;
+    std::optional<std::size_t> pattern, solid_index;
+    std::string file, output;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string_view a = args[i];
+        auto value = [&](std::string_view& v) {
+            if (i + 1 >= args.size()) {
+                err << "brepscope sector: " << a << " needs a value\n" << kUsage;
+                return false;
+            }
+            v = args[++i];
+            return true;
+        };
+        std::string_view v;
+        if (a == "--json") {
+            as_json = true;
+        } else if (a == "-o") {
+            if (!value(v))
+                return kExitUsage;
+            output = std::string(v);
+        } else if (a == "--axis") {
+            if (!value(v))
+                return kExitUsage;
+            if (!parse_axis_arg(v, axis)) {
+                err << "brepscope sector: bad axis '" << v << "'\n" << kUsage;
+                return kExitUsage;
+            }
+        } else if (a == "--pattern" || a == "--solid") {
+            if (!value(v))
+                return kExitUsage;
+            std::size_t n = 0;
+            if (!parse_exact(v, n)) {
+                err << "brepscope sector: " << a << " needs a count, not '" << v << "'\n" << kUsage;
+                return kExitUsage;
+            }
+            (a == "--pattern" ? pattern : solid_index) = n;
+        } else if (!a.empty() && a[0] == '-') {
+            err << "brepscope sector: unknown option '" << a << "'\n" << kUsage;
+            return kExitUsage;
+        } else if (file.empty()) {
+            file = std::string(a);
+        } else {
+            err << "brepscope sector: one file at a time\n" << kUsage;
+            return kExitUsage;
+        }
+    }
+    if (file.empty() || output.empty()) {
+        err << kUsage;
+        return kExitUsage;
+    }
+
+    const step::ImportResult r = step::import_file(file);
+    if (!r.has_brep()) {
+        err << "brepscope sector: " << file << ": no B-Rep solid could be read";
+        if (!r.diagnostics.empty())
+            err << " (" << step::to_string(r.diagnostics.front()) << ")";
+        err << "\n";
+        return kExitUnreadable;
+    }
+    int rc = import_exit_code(r);
+    Outcome o;
+    o.file = file;
+    o.output = output;
+    std::vector<analysis::PlacedSolid> placed;
+    for (const auto& s : r.solids)
+        placed.push_back({s.solid, s.placement});
+    analysis::SymmetryOptions so;
+    so.axis = axis;
+    const analysis::ModelSymmetry m = analysis::analyze_symmetry(r.model, placed, so, r.tolerance);
+    o.axis = analysis::canonical_axis(m.axis);
+    o.axis_proposed = m.axis_proposed;
+    auto finish = [&] {
+        if (as_json)
+            out << json(o) << "\n";
+        else
+            text(o, out);
+        return rc;
+    };
+    if (!m.dominant) {
+        o.problem =
+            "no dominant axis: too little of the part is axisymmetric or cyclic about "
+            "any axis (--axis cuts about a given one)";
+        rc = worse_exit_code(rc, kExitIncomplete);
+        return finish();
+    }
+    // The solid: the one asked for, else the first with a full-circle group.
+    if (solid_index) {
+        if (*solid_index >= m.solids.size()) {
+            err << "brepscope sector: " << file << " has " << m.solids.size()
+                << " solids, no solid " << *solid_index << "\n";
+            return kExitUsage;
+        }
+        o.solid = solid_index;
+    } else {
+        for (std::size_t i = 0; i < m.solids.size() && !o.solid; ++i)
+            for (const analysis::CyclicGroup& g : m.solids[i].groups)
+                if (g.full_circle)
+                    o.solid = i;
+        if (!o.solid)
+            o.solid = 0;
+    }
+    const std::size_t si = *o.solid;
+    analysis::SectorProblem why;
+    o.plan = analysis::plan_sector(m.solids.at(si), pattern, &why);
+    if (!o.plan) {
+        o.problem = why.reason;
+        rc = worse_exit_code(rc, kExitIncomplete);
+        return finish();
+    }
+    const topology::SolidId solid = r.solids.at(si).solid;
+    const Transform placement = r.solids.at(si).placement;
+    const Axis local = m.axis.transformed(placement.inverse());
+    analysis::SectorResult cut =
+        analysis::cut_planned_sector(r.model, solid, local, *o.plan, r.tolerance);
+    if (!cut.sector) {
+        o.problem = cut.problem.reason;
+        for (const topology::FaceId f : cut.problem.faces) {
+            const auto id = r.model.source_id(topology::ref(f));
+            o.problem_faces.push_back(id ? "#" + std::to_string(*id)
+                                         : "face " + std::to_string(f.value()));
+        }
+        rc = worse_exit_code(rc, kExitIncomplete);
+        return finish();
+    }
+    o.sector = std::move(cut.sector);
+    analysis::Sector& sec = *o.sector;
+    o.part_volume = analysis::measures::solid_mass_properties(r.model, solid, r.tolerance).volume;
+    o.sector_volume =
+        analysis::measures::solid_mass_properties(sec.model, sec.solid, r.tolerance).volume;
+    o.findings = analysis::validate_for_complexity(sec.model, r.tolerance);
+    if (!o.findings.empty() || o.plan->not_repeating)
+        rc = worse_exit_code(rc, kExitIncomplete);
+    if (!placement.isApprox(Transform::Identity()))
+        sec.model.add_instance(sec.solid, placement, "sector");
+    step::WriteOptions wo;
+    wo.length_unit_m = r.length_unit_m;
+    wo.tolerance = r.tolerance;
+    wo.product_name = "sector";
+    wo.file_name = std::filesystem::path(output).filename().string();
+    try {
+        step::write(sec.model, output, step::Schema::ap214, wo);
+        o.written = true;
+    } catch (const std::exception& e) {
+        err << "brepscope sector: " << e.what() << "\n";
+        rc = worse_exit_code(rc, kExitUnreadable);
+    }
+    return finish();
+}
+
+}  // namespace brepscope::cli

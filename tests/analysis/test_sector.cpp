@@ -1,0 +1,271 @@
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "brepscope/analysis/measures/mass_properties.hpp"
+#include "brepscope/analysis/negative_metrics.hpp"
+#include "brepscope/analysis/rotation_match.hpp"
+#include "brepscope/analysis/sector.hpp"
+#include "brepscope/analysis/symmetry.hpp"
+#include "brepscope/fixtures/catalog.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
+#include "brepscope/kernel/topology/validator.hpp"
+#include "brepscope/step/export.hpp"
+#include "brepscope/step/import.hpp"
+#include "test_symmetry_parts.hpp"
+
+using namespace brepscope;
+using namespace brepscope::analysis;
+using namespace symmetry_parts;
+
+namespace {
+
+const Axis kZ{Point3::Zero(), Vector3::UnitZ()};
+
+SolidSymmetry symmetry_of(const Model& m, SolidId s, const Tolerance& tol) {
+    SymmetryOptions o;
+    o.axis = kZ;
+    const std::vector<PlacedSolid> solids{{s, Transform::Identity()}};
+    return analyze_symmetry(m, solids, o, tol).solids.at(0);
+}
+
+double volume(const Model& m, SolidId s, const Tolerance& tol) {
+    return measures::solid_mass_properties(m, s, tol).volume;
+}
+
+struct Checked {
+    Sector sector;
+    double part_volume = 0.0, sector_volume = 0.0;
+    std::size_t n = 0;
+};
+
+// Cuts the sector of the first pattern's first instance and checks what every sector must
+// satisfy: the validator finds nothing, n copies make up the part's volume, one cut face
+// on each half-plane maps onto the other by the step rotation.
+Checked check_sector(const Model& m, SolidId s, const Tolerance& tol, std::size_t pattern = 0) {
+    const SolidSymmetry sym = symmetry_of(m, s, tol);
+    REQUIRE(sym.patterns.size() > pattern);
+    const Pattern& p = sym.patterns[pattern];
+    REQUIRE(p.full_circle);
+    SectorResult r = pattern_sector(m, s, kZ, p, 0, tol);
+    INFO(r.problem.reason);
+    REQUIRE(r.sector);
+    Checked c{std::move(*r.sector), volume(m, s, tol), 0.0, p.n};
+    const Sector& sec = c.sector;
+    const auto diags = validate_for_complexity(sec.model, tol);
+    for (const auto& d : diags)
+        UNSCOPED_INFO(d.message);
+    CHECK(diags.empty());
+    c.sector_volume = volume(sec.model, sec.solid, tol);
+    CHECK(c.sector_volume * p.n == Approx(c.part_volume).epsilon(1e-9));
+    CHECK(sec.wedge.span == Approx(p.step));
+    REQUIRE(!sec.cut_faces[0].empty());
+    REQUIRE(sec.cut_faces[0].size() == sec.cut_faces[1].size());
+    // The cut faces at the start, rotated by the step, are those at the end: the same area
+    // and the rotated centroid of their boundary samples.
+    const Transform turn = rotation_about(kZ, sec.wedge.span);
+    auto centre = [&](topology::FaceId f) {
+        const auto pts = topology::loop_points(sec.model, *topology::outer_loop(sec.model, f));
+        Vector3 sum = Vector3::Zero();
+        for (const Point3& q : pts)
+            sum += q;
+        return Point3(sum / static_cast<double>(pts.size()));
+    };
+    double a0 = 0.0, a1 = 0.0;
+    for (std::size_t i = 0; i < sec.cut_faces[0].size(); ++i) {
+        a0 += *topology::face_area(sec.model, sec.cut_faces[0][i], tol);
+        a1 += *topology::face_area(sec.model, sec.cut_faces[1][i], tol);
+        bool matched = false;
+        for (const topology::FaceId g : sec.cut_faces[1])
+            matched = matched || tol.same_point(turn * centre(sec.cut_faces[0][i]), centre(g));
+        CHECK(matched);
+    }
+    CHECK(a0 == Approx(a1).epsilon(1e-9));
+    return c;
+}
+
+}  // namespace
+
+TEST_CASE("sectors of the fully cyclic fixtures: valid, n copies make the part", "[sector]") {
+    const Tolerance tol;
+    // Planes and cylinders cut through; the blade hubs have no bore (the two cut faces meet
+    // on the axis) and NURBS blades; the casings need two cut faces per half-plane.
+    const std::vector<std::pair<const char*, std::size_t>> cases = {
+        {"flange_7", 7},         {"flange_12", 12},       {"blade_hub_17", 17},
+        {"blade_hub_5", 5},      {"strut_casing_14", 14}, {"casing_14_struts", 14},
+        {"six_sector_wheel", 6}, {"bossed_hub_9", 9},     {"bossed_hub_9_seam_split", 9}};
+    for (const auto& [name, n] : cases) {
+        INFO(name);
+        const Model m = fixtures::fixture(name).build_as_imported();
+        const SolidId s = *m.solids().begin();
+        const SolidSymmetry sym = symmetry_of(m, s, tol);
+        for (std::size_t k = 0; k < sym.patterns.size(); ++k) {
+            INFO("pattern " << k);
+            const Checked c = check_sector(m, s, tol, k);
+            CHECK(c.n == n);
+            CHECK(c.sector.faces_crossed > 0);
+        }
+    }
+}
+
+TEST_CASE("the blade hub's sector meets the axis: its cut faces share an axis edge", "[sector]") {
+    const Tolerance tol;
+    const Model m = fixtures::fixture("blade_hub_17").build_as_imported();
+    const Checked c = check_sector(m, *m.solids().begin(), tol);
+    const Model& sm = c.sector.model;
+    const auto e0 = topology::face_edges(sm, c.sector.cut_faces[0].at(0));
+    const auto e1 = topology::face_edges(sm, c.sector.cut_faces[1].at(0));
+    std::size_t shared = 0;
+    for (const topology::EdgeId e : e0) {
+        if (std::find(e1.begin(), e1.end(), e) == e1.end())
+            continue;
+        ++shared;
+        const Line& l = std::get<Line>(sm.curve(sm.edge(e).curve));
+        CHECK(tol.parallel(l.direction(), kZ.direction));
+        CHECK(kZ.distance(l.origin()) < tol.linear());
+    }
+    CHECK(shared == 1);
+}
+
+TEST_CASE("sector of a gear: cut through the root lands between its teeth", "[sector]") {
+    const Tolerance tol;
+    // 13 teeth with flat tips and root lands on a circle of radius 3, bore radius 1.
+    const int n = 13;
+    const double pitch = 2 * kPi / n;
+    auto polar = [](double r, double a) { return Point2(r * std::cos(a), r * std::sin(a)); };
+    ProfileLoop outer;
+    for (int k = 0; k < n; ++k) {
+        const double b = k * pitch;
+        outer.push_back(arc_from(polar(3, b - 0.15 * pitch), {0, 0}, true));
+        outer.push_back(line_from(polar(3, b + 0.15 * pitch)));
+        outer.push_back(line_from(polar(5, b + 0.3 * pitch)));
+        outer.push_back(line_from(polar(5, b + 0.7 * pitch)));
+    }
+    Model m;
+    const std::vector<ProfileLoop> loops{outer, {arc_from({1, 0}, {0, 0})}};
+    const SolidId s = make_extrusion(m, Frame(), loops, 1.5);
+    const Checked c = check_sector(m, s, tol);
+    CHECK(c.n == 13);
+}
+
+TEST_CASE("a star's tooth flanks cover every angle: no sector, and why", "[sector]") {
+    const Tolerance tol;
+    Model m;
+    const SolidId s = star(m, Frame(), 11);
+    const SolidSymmetry sym = symmetry_of(m, s, tol);
+    const auto plan = plan_sector(sym, std::nullopt);
+    REQUIRE(plan);
+    CHECK(plan->order == 11);
+    const SectorResult r = cut_planned_sector(m, s, kZ, *plan, tol);
+    CHECK_FALSE(r.sector);
+    CHECK(r.problem.reason.find("cannot follow") != std::string::npos);
+    CHECK(r.problem.faces.size() >= 2);  // the flanks on either side of the cut
+}
+
+TEST_CASE("mixed orders 4 and 18: the default plan is the 180 degree common sector", "[sector]") {
+    const Tolerance tol;
+    const Model m = fixtures::fixture("two_orders_4_18").build_as_imported();
+    const SolidId s = *m.solids().begin();
+    const SolidSymmetry sym = symmetry_of(m, s, tol);
+    SectorProblem why;
+    const auto plan = plan_sector(sym, std::nullopt, &why);
+    INFO(why.reason);
+    REQUIRE(plan);
+    CHECK(plan->order == 2);
+    CHECK(plan->preferred.span == Approx(std::numbers::pi));
+    CHECK_FALSE(plan->not_repeating);
+    const SectorResult r = cut_planned_sector(m, s, kZ, *plan, tol);
+    INFO(r.problem.reason);
+    REQUIRE(r.sector);
+    CHECK(validate_for_complexity(r.sector->model, tol).empty());
+    CHECK(2.0 * volume(r.sector->model, r.sector->solid, tol) ==
+          Approx(volume(m, s, tol)).epsilon(1e-9));
+    // The 4-fold pattern's own 90 degree sector does not repeat the 18 holes, and says so.
+    const auto four = plan_sector(sym, 0);
+    REQUIRE(four);
+    CHECK(four->order == 4);
+    REQUIRE(four->not_repeating);
+    CHECK(four->not_repeating->find("not a multiple of 4") != std::string::npos);
+}
+
+TEST_CASE("a notched wheel: the sector is a whole sector outside the notch, said to be",
+          "[sector]") {
+    const Tolerance tol;
+    const Model m = fixtures::fixture("six_sector_notched").build_as_imported();
+    const SolidId s = *m.solids().begin();
+    const SolidSymmetry sym = symmetry_of(m, s, tol);
+    const auto plan = plan_sector(sym, std::nullopt);
+    REQUIRE(plan);
+    CHECK(plan->order == 6);
+    REQUIRE(plan->not_repeating);
+    CHECK(plan->outside_feature);
+    const SectorResult r = cut_planned_sector(m, s, kZ, *plan, tol);
+    REQUIRE(r.sector);
+    CHECK(validate_for_complexity(r.sector->model, tol).empty());
+    // Six copies of a notch-free sector hold more material than the notched part.
+    CHECK(6.0 * volume(r.sector->model, r.sector->solid, tol) > volume(m, s, tol));
+    // The same sector as a notch-free wheel's: the notch lies outside it.
+    const Model whole = fixtures::fixture("six_sector_wheel").build_as_imported();
+    CHECK(6.0 * volume(r.sector->model, r.sector->solid, tol) ==
+          Approx(volume(whole, *whole.solids().begin(), tol)).epsilon(1e-9));
+}
+
+TEST_CASE("no sector where the half-planes would cross a face they cannot follow", "[sector]") {
+    const Tolerance tol;
+    // Half-planes through the middle of a blade, allowed to move by a milliradian only.
+    const Model m = fixtures::fixture("blade_hub_17").build_as_imported();
+    const SolidId s = *m.solids().begin();
+    const SolidSymmetry sym = symmetry_of(m, s, tol);
+    const Pattern& p = sym.patterns.at(0);
+    const double mid = p.extent.start + 0.5 * p.extent.span;  // through blade 0
+    SectorProblem why;
+    CHECK_FALSE(clear_cut_start(m, s, kZ, mid, p.step, 1e-3, tol, &why));
+    CHECK(why.reason.find("cannot follow") != std::string::npos);
+    CHECK_FALSE(why.faces.empty());
+    // A plan on a part with no full-circle group says why.
+    Model plain;
+    const SolidId box = make_box(plain, Frame(), 1, 2, 3);
+    SectorProblem none;
+    CHECK_FALSE(plan_sector(symmetry_of(plain, box, tol), std::nullopt, &none));
+    CHECK(none.reason.find("full circle") != std::string::npos);
+    // A wedge of the full turn is refused, not cut.
+    CHECK_FALSE(cut_sector(m, s, kZ, {0.0, 2.0 * std::numbers::pi}, tol).sector);
+}
+
+TEST_CASE("a sector written as STEP reads back valid, with one instance of the pattern",
+          "[sector]") {
+    const Tolerance tol;
+    const Model m = fixtures::fixture("flange_7").build_as_imported();
+    const SolidId s = *m.solids().begin();
+    const Checked c = check_sector(m, s, tol);
+    const std::string text = step::write_string(c.sector.model, step::Schema::ap214);
+    const step::ImportResult back = step::import_part21(text, "sector.step");
+    REQUIRE(back.solids.size() == 1);
+    CHECK(std::none_of(
+        back.diagnostics.begin(), back.diagnostics.end(),
+        [](const step::ImportDiagnostic& d) { return d.severity == step::Severity::error; }));
+    CHECK(validate_for_complexity(back.model, back.tolerance).empty());
+    CHECK(volume(back.model, back.solids[0].solid, tol) == Approx(c.sector_volume).epsilon(1e-9));
+    // One bolt hole, whole: the sector's only faces on surfaces that are not axisymmetric
+    // are one hole's (and the two cut faces), and its area is a seventh of the holes'.
+    const SolidSymmetry part = symmetry_of(m, s, tol);
+    const SolidSymmetry piece = symmetry_of(back.model, back.solids[0].solid, tol);
+    double hole_area = 0.0, piece_hole_area = 0.0;
+    for (const FaceSymmetry& f : part.faces)
+        if (f.group)
+            hole_area += f.area;
+    std::size_t other = 0;
+    for (const FaceSymmetry& f : piece.faces) {
+        const Surface& surf = back.model.face_surface(f.face);
+        if (is_axisymmetric(surf, kZ, tol))
+            continue;  // a trimmed piece of the flange's discs and cylinders
+        if (std::holds_alternative<Plane>(surf) &&
+            tol.perpendicular(std::get<Plane>(surf).normal(), kZ.direction))
+            continue;  // a cut face
+        ++other;
+        piece_hole_area += f.area;
+    }
+    CHECK(other == part.patterns.at(0).instances.at(0).size());
+    CHECK(7.0 * piece_hole_area == Approx(hole_area).epsilon(1e-9));
+}
