@@ -93,3 +93,12 @@ target_link_libraries(brepscope_bench_symmetry PRIVATE brepscope_analysis benchm
 target_include_directories(brepscope_bench_symmetry PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 brepscope_set_warnings(brepscope_bench_symmetry)
 add_dependencies(brepscope_bench brepscope_bench_symmetry)
+
+# `sector` on blade hubs of growing size, beside the symmetry analysis that plans it.
+if(TARGET brepscope_fixtures)
+  add_executable(brepscope_bench_sector bench_sector.cpp)
+  target_link_libraries(brepscope_bench_sector PRIVATE brepscope_analysis brepscope_fixtures
+                        benchmark::benchmark_main)
+  brepscope_set_warnings(brepscope_bench_sector)
+  add_dependencies(brepscope_bench brepscope_bench_sector)
+endif()

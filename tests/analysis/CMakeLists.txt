@@ -38,7 +38,8 @@ brepscope_test(symmetry_tests
     test_symmetry_fixtures.cpp
     test_symmetry_cli.cpp
     test_sector.cpp
-  LIBS brepscope_cli_commands brepscope_fixtures)
+    test_sector_cli.cpp
+  LIBS brepscope_cli_commands brepscope_fixtures nlohmann_json::nlohmann_json)
 
 # `brepscope batch`: worker processes (the built brepscope), faults, shards and resume.
 brepscope_test(cli_batch_tests

@@ -2,6 +2,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
+#include <set>
+#include <string_view>
 
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/analysis/negative_metrics.hpp"
@@ -268,4 +270,37 @@ TEST_CASE("a sector written as STEP reads back valid, with one instance of the p
     }
     CHECK(other == part.patterns.at(0).instances.at(0).size());
     CHECK(7.0 * piece_hole_area == Approx(hole_area).epsilon(1e-9));
+}
+
+TEST_CASE("wedges of a turned part: cones, tori and sphere zones cut along their meridians",
+          "[sector]") {
+    const Tolerance tol;
+    // (r, z): a disc on the axis, a cylinder, a torus fillet, a cone, a sphere zone, a disc.
+    const double top = 3.0 + std::sqrt(21.0);
+    const ProfileLoop profile{
+        line_from({0, 0}),        line_from({6, 0}),   arc_from({6, 3}, {4, 3}), line_from({4, 5}),
+        arc_from({3, 7}, {0, 3}), line_from({2, top}), line_from({0, top})};
+    Model m;
+    const SolidId s = make_revolution(m, Frame(), profile);
+    std::set<std::string_view> kinds;
+    for (const topology::FaceId f : m.faces())
+        kinds.insert(kind_name(m.face_surface(f)));
+    REQUIRE(kinds == std::set<std::string_view>{"plane", "cylinder", "torus", "cone", "sphere"});
+    const double whole = volume(m, s, tol);
+    for (const double span :
+         {std::numbers::pi / 3, 0.5 * std::numbers::pi, std::numbers::pi, 1.4 * std::numbers::pi}) {
+        INFO("span " << span);
+        const SectorResult r = cut_sector(m, s, kZ, {0.3, span}, tol);
+        INFO(r.problem.reason);
+        REQUIRE(r.sector);
+        const auto diags = validate_for_complexity(r.sector->model, tol);
+        for (const auto& d : diags)
+            UNSCOPED_INFO(d.message);
+        CHECK(diags.empty());
+        CHECK(volume(r.sector->model, r.sector->solid, tol) ==
+              Approx(whole * span / (2.0 * std::numbers::pi)).epsilon(1e-9));
+        CHECK(r.sector->faces_crossed == 6);
+        CHECK(r.sector->cut_faces[0].size() == 1);
+        CHECK(r.sector->cut_faces[1].size() == 1);
+    }
 }

@@ -1,0 +1,102 @@
+#include <nlohmann/json.hpp>
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "brepscope/step/import.hpp"
+#include "sector.hpp"
+
+namespace {
+
+std::filesystem::path fixture_file(const std::string& name) {
+    const char* src = std::getenv("BREPSCOPE_SOURCE_DIR");
+    const std::filesystem::path root = src ? src : BREPSCOPE_TEST_SOURCE_DIR;
+    return root / "fixtures" / "step" / (name + ".step");
+}
+
+struct Run {
+    int rc = 0;
+    std::string out, err;
+};
+
+Run run(std::vector<std::string> args) {
+    std::vector<std::string_view> views(args.begin(), args.end());
+    std::ostringstream out, err;
+    Run r;
+    r.rc = brepscope::cli::run_sector(views, out, err);
+    r.out = out.str();
+    r.err = err.str();
+    return r;
+}
+
+std::filesystem::path scratch(const std::string& name) {
+    const auto dir = std::filesystem::temp_directory_path() / "brepscope_sector_cli";
+    std::filesystem::create_directories(dir);
+    return dir / name;
+}
+
+}  // namespace
+
+TEST_CASE("brepscope sector: usage errors exit 2, unreadable files 1", "[sector][cli]") {
+    CHECK(run({}).rc == 2);
+    CHECK(run({fixture_file("flange_7").string()}).rc == 2);  // no -o
+    CHECK(run({"--pattern", "x", fixture_file("flange_7").string(), "-o", "a.step"}).rc == 2);
+    CHECK(run({"a.step", "b.step", "-o", "c.step"}).rc == 2);
+    CHECK(run({"--solid", "3", fixture_file("flange_7").string(), "-o", scratch("x.step").string()})
+              .rc == 2);
+    CHECK(run({"/nonexistent.step", "-o", scratch("x.step").string()}).rc == 1);
+}
+
+TEST_CASE("brepscope sector writes a valid sector that reads back", "[sector][cli]") {
+    const auto out = scratch("blade_hub_17.sector.step");
+    std::filesystem::remove(out);
+    const Run r = run({fixture_file("blade_hub_17").string(), "-o", out.string(), "--json"});
+    INFO(r.out << r.err);
+    CHECK(r.rc == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["order"] == 17);
+    CHECK(j["repeats"] == true);
+    CHECK(j["valid"] == true);
+    CHECK(j["cut_faces"] == nlohmann::json::array({1, 1}));
+    CHECK(std::abs(j["volume"]["copies_relative_error"].get<double>()) < 1e-9);
+    CHECK(j["wedge"]["span_deg"].get<double>() == Approx(360.0 / 17));
+    CHECK(j["output"] == out.string());
+    const brepscope::step::ImportResult back = brepscope::step::import_file(out);
+    REQUIRE(back.solids.size() == 1);
+    CHECK(back.diagnostics.empty());
+    // The text form says the same.
+    const Run t = run({fixture_file("blade_hub_17").string(), "-o", out.string()});
+    CHECK(t.rc == 0);
+    CHECK(t.out.find("(1 of 17)") != std::string::npos);
+    CHECK(t.out.find("valid       yes") != std::string::npos);
+}
+
+TEST_CASE("brepscope sector: mixed orders take the common sector, a broken pattern exits 3",
+          "[sector][cli]") {
+    const auto out = scratch("s.step");
+    const Run mixed = run({fixture_file("two_orders_4_18").string(), "-o", out.string(), "--json"});
+    CHECK(mixed.rc == 0);
+    const auto j = nlohmann::json::parse(mixed.out);
+    CHECK(j["order"] == 2);
+    CHECK(j["wedge"]["span_deg"].get<double>() == Approx(180.0));
+    // Asking for the 4-fold pattern's sector gives it, said not to stand for the part.
+    const Run four = run(
+        {fixture_file("two_orders_4_18").string(), "-o", out.string(), "--pattern", "0", "--json"});
+    CHECK(four.rc == 3);
+    const auto k = nlohmann::json::parse(four.out);
+    CHECK(k["repeats"] == false);
+    CHECK(k["not_repeating"].get<std::string>().find("18 copies") != std::string::npos);
+    const Run notched = run({fixture_file("six_sector_notched").string(), "-o", out.string()});
+    CHECK(notched.rc == 3);
+    CHECK(notched.out.find("outside the non-axisymmetric feature") != std::string::npos);
+    // No cyclic symmetry at all: no sector, exit 3, nothing written.
+    std::filesystem::remove(out);
+    const Run cube = run({fixture_file("cube").string(), "-o", out.string(), "--json"});
+    CHECK(cube.rc == 3);
+    CHECK(nlohmann::json::parse(cube.out)["sector"].is_null());
+    CHECK_FALSE(std::filesystem::exists(out));
+}
