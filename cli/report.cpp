@@ -26,6 +26,7 @@
 #include "import_report.hpp"
 #include "info.hpp"
 #include "report_assets.hpp"
+#include "sector.hpp"
 #include "symmetry.hpp"
 #include "text.hpp"
 
@@ -160,7 +161,47 @@ json optional_id(const std::optional<std::int64_t>& id) {
 // The geometry the page draws: each definition face's triangles and each edge's polyline
 // (quantised, base64), the maximal view's faces and edges as the file's, and each placed
 // solid with its placement and its faces and edges.
-json geometry(const step::ImportResult& r, const analysis::PartAnalysis& part) {
+// The sector `sector` would cut (drawn in its solid's coordinates, quantised as the faces
+// are): its triangles, the cut faces' last from `cut_from`, or why there is none.
+json sector_geometry(const SectorOutcome& s, const Tolerance& tol, const Quantiser& qz) {
+    if (!s.sector)
+        return {{"problem", s.problem}};
+    namespace ms = analysis::measures;
+    const analysis::Sector& sec = *s.sector;
+    const ms::Mesh mesh = ms::tessellate(sec.model, tol);
+    std::vector<char> is_cut(sec.model.face_capacity(), 0);
+    for (const auto& faces : sec.cut_faces)
+        for (const FaceId f : faces)
+            is_cut[f.index()] = 1;
+    std::vector<std::uint16_t> pos;
+    for (const Point3& p : mesh.positions)
+        qz.add(p, pos);
+    std::vector<std::uint32_t> idx;
+    std::size_t cut_from = 0;
+    for (const int cut : {0, 1}) {
+        if (cut)
+            cut_from = idx.size() / 3;
+        for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+            if (is_cut[mesh.triangle_faces[t].index()] == cut)
+                idx.insert(idx.end(), mesh.triangles[t].begin(), mesh.triangles[t].end());
+    }
+    constexpr double kDeg = 180.0 / 3.14159265358979323846;
+    json j;
+    j["solid"] = *s.solid;
+    j["order"] = s.plan->order;
+    j["start_deg"] = shown(sec.wedge.start * kDeg);
+    j["span_deg"] = shown(sec.wedge.span * kDeg);
+    j["repeats"] = s.repeats();
+    j["not_repeating"] = s.plan->not_repeating ? json(*s.plan->not_repeating) : json(nullptr);
+    j["valid"] = s.findings.empty();
+    j["p"] = base64_le(pos);
+    j["i"] = base64_le(idx);
+    j["cut_from"] = cut_from;
+    return j;
+}
+
+json geometry(const step::ImportResult& r, const analysis::PartAnalysis& part,
+              const SectorOutcome& sector) {
     const topology::Model& m = r.model;
     namespace ms = analysis::measures;
     // One sampling of the edges: their polylines and the faces' boundaries are the same.
@@ -287,6 +328,7 @@ json geometry(const step::ImportResult& r, const analysis::PartAnalysis& part) {
     for (const auto& [f, why] : mesh.failed_faces)
         failed.push_back({f.index(), why});
     g["failed_faces"] = std::move(failed);
+    g["sector"] = sector_geometry(sector, r.tolerance, qz);
     return g;
 }
 
@@ -377,7 +419,8 @@ std::optional<ThreeJs> load_three(const std::string& dir, std::string& why) {
 }
 
 std::string report_page(const step::ImportResult& r, const analysis::PartAnalysis& part,
-                        const std::string& analysis, const ThreeJs& three) {
+                        const std::string& analysis, const ThreeJs& three,
+                        const std::optional<Axis>& axis) {
     json shown_analysis = json::parse(analysis);
     // The same file gives the same page: no run's timings in it.
     if (shown_analysis.contains("info"))
@@ -386,7 +429,10 @@ std::string report_page(const step::ImportResult& r, const analysis::PartAnalysi
     round_shown(shown_analysis);
     std::string data = "{\"title\": " + json(r.file).dump() +
                        ", \"analysis\": " + shown_analysis.dump() +
-                       ", \"geometry\": " + geometry(r, part).dump() + "}";
+                       ", \"geometry\": " +
+                       geometry(r, part, part_sector(r, axis, std::nullopt, std::nullopt, &part))
+                           .dump() +
+                       "}";
     std::string page(report_assets::kPageHtml);
     replace_marker(page, "@TITLE@", markup_escaped(fs::path(r.file).filename().string()));
     replace_marker(page, "/*@CSS@*/", std::string(report_assets::kReportCss));
@@ -495,7 +541,10 @@ int run_report(std::span<const std::string_view> args, std::ostream& out, std::o
             records.push_back(file_record(f, json::parse(analysis), file_rc));
         }
         std::ofstream page(page_path, std::ios::binary | std::ios::trunc);
-        page << report_page(r, part, analysis, *three);
+        std::optional<Axis> axis;  // proposed unless --axis gives one (checked above)
+        if (!o.axis.empty())
+            parse_axis_arg(o.axis, axis);
+        page << report_page(r, part, analysis, *three, axis);
         page.flush();
         if (!page) {
             err << "brepscope report: cannot write '" << page_path.string() << "'\n";

@@ -6,6 +6,8 @@
 #include <string>
 #include <string_view>
 
+#include "brepscope/kernel/frame.hpp"
+
 namespace brepscope::step {
 struct ImportResult;
 }
@@ -31,8 +33,10 @@ struct ThreeJs {
 };
 std::optional<ThreeJs> load_three(const std::string& dir, std::string& why);
 
-/// The page of one imported file: `analysis` is the file's `analyze --json` object.
+/// The page of one imported file: `analysis` is the file's `analyze --json` object, `axis`
+/// the symmetry axis it was analysed about (nullopt: proposed), for the sector it draws.
 std::string report_page(const step::ImportResult& r, const analysis::PartAnalysis& part,
-                        const std::string& analysis, const ThreeJs& three);
+                        const std::string& analysis, const ThreeJs& three,
+                        const std::optional<Axis>& axis = std::nullopt);
 
 }  // namespace brepscope::cli

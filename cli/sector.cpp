@@ -39,24 +39,10 @@ std::string vec(const Vector3& v) {
     return "[" + json_number(v.x()) + ", " + json_number(v.y()) + ", " + json_number(v.z()) + "]";
 }
 
-struct Outcome {
+// What the command prints: the outcome, the file it read and the one it wrote.
+struct Outcome : SectorOutcome {
     std::string file, output;
-    std::optional<Axis> axis;  // world coordinates, canonical
-    bool axis_proposed = false;
-    std::optional<std::size_t> solid;
-    std::optional<analysis::SectorPlan> plan;
-    std::optional<analysis::Sector> sector;
-    std::string problem;  // no sector: why
-    std::vector<std::string> problem_faces;
-    double part_volume = std::nan(""), sector_volume = std::nan("");
-    std::vector<topology::Diagnostic> findings;
     bool written = false;
-
-    bool repeats() const { return plan && !plan->not_repeating; }
-    double copies_error() const {
-        return plan ? sector_volume * static_cast<double>(plan->order) / part_volume - 1.0
-                    : std::nan("");
-    }
 };
 
 std::string json(const Outcome& o) {
@@ -151,6 +137,70 @@ void text(const Outcome& o, std::ostream& out) {
 
 }  // namespace
 
+double SectorOutcome::copies_error() const {
+    return plan ? sector_volume * static_cast<double>(plan->order) / part_volume - 1.0
+                : std::nan("");
+}
+
+SectorOutcome part_sector(const step::ImportResult& r, const std::optional<Axis>& axis,
+                          std::optional<std::size_t> pattern, std::optional<std::size_t> solid_index,
+                          const analysis::PartAnalysis* part) {
+    SectorOutcome o;
+    std::vector<analysis::PlacedSolid> placed;
+    for (const auto& s : r.solids)
+        placed.push_back({s.solid, s.placement});
+    analysis::SymmetryOptions so;
+    so.axis = axis;
+    so.part = part;
+    const analysis::ModelSymmetry m = analysis::analyze_symmetry(r.model, placed, so, r.tolerance);
+    o.axis = analysis::canonical_axis(m.axis);
+    o.axis_proposed = m.axis_proposed;
+    if (m.solids.empty()) {
+        o.problem = "the file has no solid";
+        return o;
+    }
+    if (!m.dominant) {
+        o.problem = "no dominant axis: too little of the part is axisymmetric or cyclic about "
+                    "any axis (--axis cuts about a given one)";
+        return o;
+    }
+    // The solid: the one asked for, else the first with a full-circle group.
+    o.solid = solid_index;
+    for (std::size_t i = 0; i < m.solids.size() && !o.solid; ++i)
+        for (const analysis::CyclicGroup& g : m.solids[i].groups)
+            if (g.full_circle && !o.solid)
+                o.solid = i;
+    if (!o.solid)
+        o.solid = 0;
+    const std::size_t si = *o.solid;
+    analysis::SectorProblem why;
+    o.plan = analysis::plan_sector(m.solids.at(si), pattern, &why);
+    if (!o.plan) {
+        o.problem = why.reason;
+        return o;
+    }
+    const topology::SolidId solid = r.solids.at(si).solid;
+    const Axis local = m.axis.transformed(r.solids.at(si).placement.inverse());
+    analysis::SectorResult cut =
+        analysis::cut_planned_sector(r.model, solid, local, *o.plan, r.tolerance);
+    if (!cut.sector) {
+        o.problem = cut.problem.reason;
+        for (const topology::FaceId f : cut.problem.faces) {
+            const auto id = r.model.source_id(topology::ref(f));
+            o.problem_faces.push_back(id ? "#" + std::to_string(*id)
+                                         : "face " + std::to_string(f.value()));
+        }
+        return o;
+    }
+    o.sector = std::move(cut.sector);
+    o.part_volume = analysis::measures::solid_mass_properties(r.model, solid, r.tolerance).volume;
+    o.sector_volume = analysis::measures::solid_mass_properties(o.sector->model, o.sector->solid,
+                                                                r.tolerance)
+                          .volume;
+    o.findings = analysis::validate_for_complexity(o.sector->model, r.tolerance);
+    return o;
+}
+
 int run_sector(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     bool as_json = false;
     std::optional<Axis> axis;
@@ -212,18 +262,16 @@ int run_sector(std::span<const std::string_view> args, std::ostream& out, std::o
         err << "\n";
         return kExitUnreadable;
     }
+    if (solid_index && *solid_index >= r.solids.size()) {
+        err << "brepscope sector: " << file << " has " << r.solids.size() << " solids, no solid "
+            << *solid_index << "\n";
+        return kExitUsage;
+    }
     int rc = import_exit_code(r);
     Outcome o;
+    static_cast<SectorOutcome&>(o) = part_sector(r, axis, pattern, solid_index);
     o.file = file;
     o.output = output;
-    std::vector<analysis::PlacedSolid> placed;
-    for (const auto& s : r.solids)
-        placed.push_back({s.solid, s.placement});
-    analysis::SymmetryOptions so;
-    so.axis = axis;
-    const analysis::ModelSymmetry m = analysis::analyze_symmetry(r.model, placed, so, r.tolerance);
-    o.axis = analysis::canonical_axis(m.axis);
-    o.axis_proposed = m.axis_proposed;
     auto finish = [&] {
         if (as_json)
             out << json(o) << "\n";
@@ -231,60 +279,14 @@ int run_sector(std::span<const std::string_view> args, std::ostream& out, std::o
             text(o, out);
         return rc;
     };
-    if (!m.dominant) {
-        o.problem =
-            "no dominant axis: too little of the part is axisymmetric or cyclic about "
-            "any axis (--axis cuts about a given one)";
+    if (!o.sector) {
         rc = worse_exit_code(rc, kExitIncomplete);
         return finish();
     }
-    // The solid: the one asked for, else the first with a full-circle group.
-    if (solid_index) {
-        if (*solid_index >= m.solids.size()) {
-            err << "brepscope sector: " << file << " has " << m.solids.size()
-                << " solids, no solid " << *solid_index << "\n";
-            return kExitUsage;
-        }
-        o.solid = solid_index;
-    } else {
-        for (std::size_t i = 0; i < m.solids.size() && !o.solid; ++i)
-            for (const analysis::CyclicGroup& g : m.solids[i].groups)
-                if (g.full_circle)
-                    o.solid = i;
-        if (!o.solid)
-            o.solid = 0;
-    }
-    const std::size_t si = *o.solid;
-    analysis::SectorProblem why;
-    o.plan = analysis::plan_sector(m.solids.at(si), pattern, &why);
-    if (!o.plan) {
-        o.problem = why.reason;
-        rc = worse_exit_code(rc, kExitIncomplete);
-        return finish();
-    }
-    const topology::SolidId solid = r.solids.at(si).solid;
-    const Transform placement = r.solids.at(si).placement;
-    const Axis local = m.axis.transformed(placement.inverse());
-    analysis::SectorResult cut =
-        analysis::cut_planned_sector(r.model, solid, local, *o.plan, r.tolerance);
-    if (!cut.sector) {
-        o.problem = cut.problem.reason;
-        for (const topology::FaceId f : cut.problem.faces) {
-            const auto id = r.model.source_id(topology::ref(f));
-            o.problem_faces.push_back(id ? "#" + std::to_string(*id)
-                                         : "face " + std::to_string(f.value()));
-        }
-        rc = worse_exit_code(rc, kExitIncomplete);
-        return finish();
-    }
-    o.sector = std::move(cut.sector);
-    analysis::Sector& sec = *o.sector;
-    o.part_volume = analysis::measures::solid_mass_properties(r.model, solid, r.tolerance).volume;
-    o.sector_volume =
-        analysis::measures::solid_mass_properties(sec.model, sec.solid, r.tolerance).volume;
-    o.findings = analysis::validate_for_complexity(sec.model, r.tolerance);
     if (!o.findings.empty() || o.plan->not_repeating)
         rc = worse_exit_code(rc, kExitIncomplete);
+    analysis::Sector& sec = *o.sector;
+    const Transform placement = r.solids.at(*o.solid).placement;
     if (!placement.isApprox(Transform::Identity()))
         sec.model.add_instance(sec.solid, placement, "sector");
     step::WriteOptions wo;

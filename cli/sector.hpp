@@ -1,10 +1,48 @@
 #pragma once
 
+#include <cmath>
 #include <iosfwd>
+#include <optional>
 #include <span>
+#include <string>
 #include <string_view>
+#include <vector>
+
+#include "brepscope/analysis/part_analysis.hpp"
+#include "brepscope/analysis/sector.hpp"
+#include "brepscope/kernel/topology/diagnostic.hpp"
+
+namespace brepscope::step {
+struct ImportResult;
+}
 
 namespace brepscope::cli {
+
+/// One file's sector as `sector` cuts it (and `report` draws it): the plan, the sector or
+/// why there is none, its volume against the part's and what the validator finds in it.
+struct SectorOutcome {
+    std::optional<Axis> axis;  ///< world coordinates, canonical
+    bool axis_proposed = false;
+    std::optional<std::size_t> solid;  ///< index into the import's placed solids
+    std::optional<analysis::SectorPlan> plan;
+    std::optional<analysis::Sector> sector;  ///< in the solid's own coordinates
+    std::string problem;                     ///< no sector: why
+    std::vector<std::string> problem_faces;  ///< the faces in the way, as STEP #ids
+    double part_volume = std::nan("");
+    double sector_volume = std::nan("");
+    std::vector<topology::Diagnostic> findings;
+
+    bool repeats() const { return plan && !plan->not_repeating; }
+    /// n x the sector's volume against the part's, relative.
+    double copies_error() const;
+};
+
+/// The sector of placed solid `solid` (default: the first with a full-circle group) about
+/// `axis` (nullopt: proposed), of `pattern` (default: plan_sector's). `part`: the model's
+/// shared analysis state, or null. `solid` must be a valid index.
+SectorOutcome part_sector(const step::ImportResult& r, const std::optional<Axis>& axis,
+                          std::optional<std::size_t> pattern, std::optional<std::size_t> solid,
+                          const analysis::PartAnalysis* part = nullptr);
 
 /// `brepscope sector FILE -o SECTOR.step [--pattern K] [--solid I] [--axis ...|auto]
 /// [--json]`: one sector of a cyclic solid cut out as a solid of its own and written as

@@ -118,6 +118,19 @@
     return { info: s, group, faces, edges };
   });
 
+  // The sector `brepscope sector` cuts: trimmed faces, then the cut faces from cut_from.
+  const S = G.sector || {};
+  const sectorGeometry = (() => {
+    if (!S.p) return null;
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(positions(S.p), 3));
+    g.setIndex(new THREE.BufferAttribute(new Uint32Array(bytes(S.i)), 1));
+    g.computeVertexNormals();
+    g.addGroup(0, 3 * S.cut_from, 0);
+    g.addGroup(3 * S.cut_from, g.index.count - 3 * S.cut_from, 1);
+    return g;
+  })();
+
   const worldBox = new THREE.Box3();
   for (const s of solids) worldBox.expandByObject(s.group);
   const diagonal = worldBox.isEmpty() ? 1 : worldBox.getSize(new THREE.Vector3()).length();
@@ -173,7 +186,7 @@
     ['bad_angles', 'bad angles'], ['bad_definitions', 'bad definitions'],
     ['blend_groups', 'blend groups'], ['tangential_intersections', 'tangential intersections']];
   const MODES = [['surface', 'surface kind'], ['class', 'face class'], ['cyclic', 'cyclic groups'],
-                 ...ITEM_KINDS, ['sweep', 'sweep']];
+                 ['sector', 'sector'], ...ITEM_KINDS, ['sweep', 'sweep']];
 
   let mode = 'class';
   let selected = null;  // {solid, kind, index, faces, edges, at}
@@ -183,7 +196,7 @@
   function clearOverlay() {
     while (overlay.children.length) {
       const o = overlay.children.pop();
-      if (o.geometry) o.geometry.dispose();
+      if (o.geometry && !(o.userData && o.userData.keep)) o.geometry.dispose();
     }
   }
 
@@ -258,6 +271,29 @@
     const addLegend = (label, colour) => {
       if (!legend.some((l) => l[0] === label)) legend.push([label, colour]);
     };
+    // The sector mode shows the sector solid in place of the part's faces, the edges kept.
+    const sectorShown = mode === 'sector' && sectorGeometry !== null;
+    for (const s of solids) for (const m of s.faces.values()) m.visible = !sectorShown;
+    if (mode === 'sector') {
+      if (sectorGeometry) {
+        const m = new THREE.Mesh(sectorGeometry, [
+          new THREE.MeshLambertMaterial({ color: SELECTED, side: THREE.DoubleSide }),
+          new THREE.MeshLambertMaterial({ color: 0x2d5fa0, side: THREE.DoubleSide })]);
+        m.matrixAutoUpdate = false;
+        m.matrix.copy(solids[S.solid].group.matrix);
+        m.userData = { keep: true };
+        overlay.add(m);
+        addLegend(`the sector, 1 of ${S.order} (${fmt(S.span_deg)}°)` +
+                  (S.repeats ? '' : ': the part does not repeat it'), SELECTED);
+        addLegend('its cut faces', 0x2d5fa0);
+        if (A.symmetry && A.symmetry.axis) {
+          halfPlane(A.symmetry.axis, S.start_deg, 0x2d5fa0);
+          halfPlane(A.symmetry.axis, S.start_deg + S.span_deg, 0x2d5fa0);
+        }
+      } else {
+        addLegend('no sector: ' + (S.problem || 'not analysed'), BASE);
+      }
+    }
     for (const s of solids) {
       for (const m of s.faces.values()) m.material.color.setHex(BASE);
       const i = s.info.index;
@@ -296,6 +332,8 @@
             if (p.cut_angles_deg.length) addLegend('cut half-planes of that instance', 0x2d5fa0);
           }
         }
+      } else if (mode === 'sector') {
+        continue;  // drawn above, once for the part
       } else if (mode === 'sweep') {
         const c = complexityOf(i);
         if (!c || !c.sweep) continue;
@@ -587,6 +625,12 @@
     solidBox(solid) {
       const b = new THREE.Box3().expandByObject(solids[solid].group);
       return [b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z];
+    },
+    // What the sector mode draws: its solid, order, angles and whether the part repeats it
+    // (or why there is none), without the geometry.
+    sector() {
+      const { p, i, ...rest } = S;
+      return Object.assign(rest, { triangles: sectorGeometry ? sectorGeometry.index.count / 3 : 0 });
     },
     faceColour(solid, face) {
       const m = solids[solid] && solids[solid].faces.get(face);

@@ -150,6 +150,45 @@ def test_cyclic_part_draws_its_cut_planes(browser, tmp_path):
     assert console_errors(browser) == []
 
 
+def test_cyclic_part_draws_its_sector(browser, tmp_path):
+    step = FIXTURES / "blade_hub_17.step"
+    page = tmp_path / "hub.html"
+    assert run("report", step, "-o", page, "--element-size", "2").returncode == 0
+    check_page(browser, step, page, "2")
+    b = browser.execute_script
+    # The sector the page draws is the one `brepscope sector` cuts.
+    cut = json.loads(run("sector", step, "-o", tmp_path / "hub.sector.step", "--json").stdout)
+    shown = b("return window.brepscope.sector()")
+    assert shown["order"] == cut["order"] == 17
+    assert shown["repeats"] is True and shown["valid"] is True
+    assert shown["span_deg"] == pytest.approx(cut["wedge"]["span_deg"], abs=1e-4)
+    assert shown["start_deg"] == pytest.approx(cut["wedge"]["start_deg"], abs=1e-4)
+    assert 0 < shown["cut_from"] < shown["triangles"]
+    b("window.brepscope.setMode('class')")
+    whole = b("return window.brepscope.pictureHash()")
+    painted_whole = b("return window.brepscope.paintedPixels()")
+    b("window.brepscope.setMode('sector')")
+    assert b("return window.brepscope.mode()") == "sector"
+    assert b("return window.brepscope.pictureHash()") != whole
+    # A seventeenth of the part, drawn solid, with the rest as edges only: fewer pixels.
+    assert 0 < b("return window.brepscope.paintedPixels()") < painted_whole
+    legend = browser.find_element("css selector", "#legend").text
+    assert "1 of 17" in legend
+    assert console_errors(browser) == []
+
+
+def test_part_without_sector_says_why(browser, tmp_path):
+    step = FIXTURES / "cube.step"
+    page = tmp_path / "cube.html"
+    assert run("report", step, "-o", page, "--element-size", "2").returncode == 0
+    check_page(browser, step, page, "2")
+    b = browser.execute_script
+    assert "no dominant axis" in b("return window.brepscope.sector()")["problem"]
+    b("window.brepscope.setMode('sector')")
+    assert "no sector" in browser.find_element("css selector", "#legend").text
+    assert console_errors(browser) == []
+
+
 @pytest.mark.skipif(not CORPUS.exists(), reason="../shared/corpus is absent")
 def test_corpus_part_size_and_first_frame(browser, tmp_path):
     step = CORPUS / "nist_ctc_02_asme1_ap203.stp"
