@@ -427,12 +427,10 @@ std::string report_page(const step::ImportResult& r, const analysis::PartAnalysi
         for (const char* timing : {"read_seconds", "import_seconds"})
             shown_analysis["info"].erase(timing);
     round_shown(shown_analysis);
-    std::string data = "{\"title\": " + json(r.file).dump() +
-                       ", \"analysis\": " + shown_analysis.dump() +
-                       ", \"geometry\": " +
-                       geometry(r, part, part_sector(r, axis, std::nullopt, std::nullopt, &part))
-                           .dump() +
-                       "}";
+    std::string data =
+        "{\"title\": " + json(r.file).dump() + ", \"analysis\": " + shown_analysis.dump() +
+        ", \"geometry\": " +
+        geometry(r, part, part_sector(r, axis, std::nullopt, std::nullopt, &part)).dump() + "}";
     std::string page(report_assets::kPageHtml);
     replace_marker(page, "@TITLE@", markup_escaped(fs::path(r.file).filename().string()));
     replace_marker(page, "/*@CSS@*/", std::string(report_assets::kReportCss));

@@ -143,7 +143,8 @@ double SectorOutcome::copies_error() const {
 }
 
 SectorOutcome part_sector(const step::ImportResult& r, const std::optional<Axis>& axis,
-                          std::optional<std::size_t> pattern, std::optional<std::size_t> solid_index,
+                          std::optional<std::size_t> pattern,
+                          std::optional<std::size_t> solid_index,
                           const analysis::PartAnalysis* part) {
     SectorOutcome o;
     std::vector<analysis::PlacedSolid> placed;
@@ -160,8 +161,9 @@ SectorOutcome part_sector(const step::ImportResult& r, const std::optional<Axis>
         return o;
     }
     if (!m.dominant) {
-        o.problem = "no dominant axis: too little of the part is axisymmetric or cyclic about "
-                    "any axis (--axis cuts about a given one)";
+        o.problem =
+            "no dominant axis: too little of the part is axisymmetric or cyclic about "
+            "any axis (--axis cuts about a given one)";
         return o;
     }
     // The solid: the one asked for, else the first with a full-circle group.
@@ -179,6 +181,15 @@ SectorOutcome part_sector(const step::ImportResult& r, const std::optional<Axis>
         o.problem = why.reason;
         return o;
     }
+    if (o.plan->not_repeating && !o.plan->features.empty()) {
+        std::string ids;
+        for (const topology::FaceId vf : o.plan->features)
+            for (const topology::FaceId f : m.view->face_origins.at(vf.index()))
+                if (const auto id = r.model.source_id(topology::ref(f)))
+                    ids += (ids.empty() ? "" : ", ") + ("#" + std::to_string(*id));
+        if (!ids.empty())
+            *o.plan->not_repeating += " (" + ids + ")";
+    }
     const topology::SolidId solid = r.solids.at(si).solid;
     const Axis local = m.axis.transformed(r.solids.at(si).placement.inverse());
     analysis::SectorResult cut =
@@ -194,9 +205,9 @@ SectorOutcome part_sector(const step::ImportResult& r, const std::optional<Axis>
     }
     o.sector = std::move(cut.sector);
     o.part_volume = analysis::measures::solid_mass_properties(r.model, solid, r.tolerance).volume;
-    o.sector_volume = analysis::measures::solid_mass_properties(o.sector->model, o.sector->solid,
-                                                                r.tolerance)
-                          .volume;
+    o.sector_volume =
+        analysis::measures::solid_mass_properties(o.sector->model, o.sector->solid, r.tolerance)
+            .volume;
     o.findings = analysis::validate_for_complexity(o.sector->model, r.tolerance);
     return o;
 }

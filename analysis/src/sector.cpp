@@ -956,11 +956,13 @@ SectorResult pattern_sector(const Model& model, SolidId solid, const Axis& axis,
 }
 
 std::optional<std::string> repeat_breaker(const SolidSymmetry& symmetry, std::size_t order) {
-    for (const FaceSymmetry& f : symmetry.faces) {
+    std::size_t features = 0;
+    for (const FaceSymmetry& f : symmetry.faces)
         if (!f.group && f.face_class == FaceClass::non_axisymmetric)
-            return "face " + std::to_string(f.face.value()) +
-                   " is in no cyclic group and not axisymmetric";
-    }
+            ++features;
+    if (features)
+        return std::to_string(features) + (features == 1 ? " face is" : " faces are") +
+               " in no cyclic group and not axisymmetric";
     for (std::size_t g = 0; g < symmetry.groups.size(); ++g) {
         const CyclicGroup& grp = symmetry.groups[g];
         if (!grp.full_circle)
@@ -998,6 +1000,9 @@ std::optional<SectorPlan> plan_sector(const SolidSymmetry& symmetry,
         plan.preferred = pattern_wedge(p, 0);
         plan.window = window_of(p);
         plan.not_repeating = repeat_breaker(symmetry, p.n);
+        for (const FaceSymmetry& f : symmetry.faces)
+            if (!f.group && f.face_class == FaceClass::non_axisymmetric)
+                plan.features.push_back(f.face);
         return plan;
     }
     std::size_t order = 0;
@@ -1024,6 +1029,9 @@ std::optional<SectorPlan> plan_sector(const SolidSymmetry& symmetry,
         plan.window = std::min(window_of(p), plan.preferred.span);
     }
     plan.not_repeating = repeat_breaker(symmetry, order);
+    for (const FaceSymmetry& f : symmetry.faces)
+        if (!f.group && f.face_class == FaceClass::non_axisymmetric)
+            plan.features.push_back(f.face);
     if (plan.not_repeating && plan.pattern) {
         for (const Interaction& in : symmetry.interactions) {
             if (in.kind != Interaction::Kind::non_axisymmetric_feature)

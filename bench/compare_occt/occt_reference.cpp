@@ -3,7 +3,7 @@
 //
 //   compare_occt --reference OUT.jsonl [--resume] [--timeout CPU_S] [--wall-factor F]
 //                [--memory-mb M] [--jobs N] [--interleave]
-//                [--eps E] [--mesh REL] [--faces] FILE|DIR...
+//                [--eps E] [--mesh REL] [--faces] [--check] FILE|DIR...
 //
 // A folder is walked recursively; a record's "file" is its path relative to the folder named
 // on the command line (a file named directly keeps the path as given). Each file is read by
@@ -26,6 +26,8 @@
 // BRepMesh's triangulation at relative deflection REL ("area_mesh", "volume_mesh"): a second
 // method, independent of OCCT's surface quadrature, to decide which side of a disagreement
 // is wrong. --faces adds every face's type and areas ("face_list") for looking at one file.
+// --check adds BRepCheck_Analyzer's verdict on each solid ("valid"): whether Open CASCADE
+// finds a file brepscope wrote (a sector) a valid solid.
 #include "occt_reference.hpp"
 
 #include <fcntl.h>
@@ -39,6 +41,7 @@
 #include <BRepAdaptor_Curve.hxx>
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepBndLib.hxx>
+#include <BRepCheck_Analyzer.hxx>
 #include <BRepGProp.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRep_Tool.hxx>
@@ -241,6 +244,7 @@ struct ChildOptions {
     double eps = kDefaultEps;
     double mesh = 0.0;  // relative deflection; 0: no mesh
     bool faces = false;
+    bool check = false;
 };
 
 /// The STEP #id a transferred shape came from, or 0 (a face ShapeFix made).
@@ -292,6 +296,10 @@ std::string solid_record(const TopoDS_Shape& solid, const ChildOptions& opt,
     }
     o += ", \"surface_types\": " + json_counts(surface_types);
     o += ", \"bbox\": " + json_box(solid);
+    if (opt.check) {
+        const BRepCheck_Analyzer analyzer(solid);
+        o += std::string(", \"valid\": ") + (analyzer.IsValid() ? "true" : "false");
+    }
     if (opt.faces) {
         o += ", \"face_list\": [";
         for (int i = 1; i <= faces.Extent(); ++i) {
@@ -533,6 +541,7 @@ Running spawn(const Job& job, const ParentOptions& opt) {
                               eps.c_str(),
                               mesh.c_str(),
                               opt.child.faces ? "1" : "0",
+                              opt.child.check ? "1" : "0",
                               nullptr};
         ::execv("/proc/self/exe", const_cast<char* const*>(argv));
         ::_exit(127);
@@ -576,23 +585,25 @@ std::string finish(Running& r, int status, const rusage& usage, double seconds, 
 }
 
 int reference_usage() {
-    std::fprintf(stderr,
-                 "usage: compare_occt --reference OUT.jsonl [--resume] [--timeout CPU_S] "
-                 "[--wall-factor F] [--interleave] "
-                 "[--memory-mb M] [--jobs N] [--eps E] [--mesh REL] [--faces] FILE|DIR...\n");
+    std::fprintf(
+        stderr,
+        "usage: compare_occt --reference OUT.jsonl [--resume] [--timeout CPU_S] "
+        "[--wall-factor F] [--interleave] "
+        "[--memory-mb M] [--jobs N] [--eps E] [--mesh REL] [--faces] [--check] FILE|DIR...\n");
     return 2;
 }
 
 }  // namespace
 
 int run_reference_child(int argc, char** argv) {
-    if (argc != 7)
+    if (argc != 8)
         return 2;
     Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
     ChildOptions opt;
     opt.eps = std::atof(argv[4]);
     opt.mesh = std::atof(argv[5]);
     opt.faces = std::strcmp(argv[6], "1") == 0;
+    opt.check = std::strcmp(argv[7], "1") == 0;
     const std::string label = argv[3];
     std::string rec;
     try {
@@ -639,6 +650,8 @@ int run_reference(int argc, char** argv) {
             opt.child.mesh = std::atof(argv[++i]);
         else if (a == "--faces")
             opt.child.faces = true;
+        else if (a == "--check")
+            opt.child.check = true;
         else if (a == "--interleave")
             opt.interleave = true;
         else if (a.starts_with("--"))

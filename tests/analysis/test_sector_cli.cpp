@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -99,4 +101,16 @@ TEST_CASE("brepscope sector: mixed orders take the common sector, a broken patte
     CHECK(cube.rc == 3);
     CHECK(nlohmann::json::parse(cube.out)["sector"].is_null());
     CHECK_FALSE(std::filesystem::exists(out));
+}
+
+TEST_CASE("brepscope sector: the same input writes the same bytes", "[sector][cli]") {
+    const auto out = scratch("again.step");
+    auto bytes = [&] {
+        REQUIRE(run({fixture_file("strut_casing_14").string(), "-o", out.string()}).rc == 0);
+        std::ifstream in(out, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    const std::string first = bytes();
+    CHECK(first.size() > 1000);
+    CHECK(bytes() == first);
 }

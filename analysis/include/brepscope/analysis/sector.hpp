@@ -85,7 +85,7 @@ SectorResult pattern_sector(const topology::Model& model, topology::SolidId soli
 /// Why turning the solid by 2π/order about the axis does not give it back (nullopt: it
 /// does, so 2π/order of it stands for the whole): a face in no group that is not
 /// axisymmetric (a keyway), a group that is not a full circle, or a full circle whose copies
-/// are not a multiple of `order`. Face and group numbers are those of `symmetry`.
+/// are not a multiple of `order`. Group numbers are those of `symmetry`.
 std::optional<std::string> repeat_breaker(const SolidSymmetry& symmetry, std::size_t order);
 
 /// Which sector to cut and what it will stand for.
@@ -99,6 +99,9 @@ struct SectorPlan {
     /// The sector is one of the whole sectors outside a non-axisymmetric feature's span
     /// (the cyclic region the paper's Figure 12 keeps), not a repeating unit of the part.
     bool outside_feature = false;
+    /// The faces in no group that are not axisymmetric (symmetry's face ids): what keeps
+    /// the part from repeating, when anything does.
+    std::vector<topology::FaceId> features;
 };
 
 /// The sector of `pattern` (its step), or by default the one that repeats every full-circle
