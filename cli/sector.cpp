@@ -80,7 +80,8 @@ std::string json(const Outcome& o) {
     for (std::size_t i = 0; i < o.findings.size(); ++i)
         s += (i ? ", " : "") + json_string(std::string(topology::to_string(o.findings[i].kind)) +
                                            ": " + o.findings[i].message);
-    s += "], \"output\": " + (o.written ? json_string(o.output) : std::string("null")) + "}";
+    s += "], \"input_findings\": " + std::to_string(o.input_findings);
+    s += ", \"output\": " + (o.written ? json_string(o.output) : std::string("null")) + "}";
     return s;
 }
 
@@ -128,8 +129,11 @@ void text(const Outcome& o, std::ostream& out) {
         out << "  valid       yes (the validator finds nothing)\n";
     } else {
         out << "  valid       no: " << o.findings.size() << " findings, the first "
-            << topology::to_string(o.findings.front().kind) << ": " << o.findings.front().message
-            << "\n";
+            << topology::to_string(o.findings.front().kind) << ": " << o.findings.front().message;
+        if (o.input_findings)
+            out << " (the input has " << o.input_findings
+                << " findings itself: brepscope check FILE lists them)";
+        out << "\n";
     }
     if (o.written)
         out << "  written     " << o.output << "\n";
@@ -209,6 +213,8 @@ SectorOutcome part_sector(const step::ImportResult& r, const std::optional<Axis>
         analysis::measures::solid_mass_properties(o.sector->model, o.sector->solid, r.tolerance)
             .volume;
     o.findings = analysis::validate_for_complexity(o.sector->model, r.tolerance);
+    if (!o.findings.empty())
+        o.input_findings = analysis::validate_for_complexity(r.model, r.tolerance).size();
     return o;
 }
 

@@ -31,6 +31,9 @@ struct SectorOutcome {
     double part_volume = std::nan("");
     double sector_volume = std::nan("");
     std::vector<topology::Diagnostic> findings;
+    /// What the validator finds in the input model: a sector keeps the defects of the faces
+    /// it keeps (an edge off its surface in the file stays off it).
+    std::size_t input_findings = 0;
 
     bool repeats() const { return plan && !plan->not_repeating; }
     /// n x the sector's volume against the part's, relative.

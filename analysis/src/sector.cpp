@@ -226,6 +226,9 @@ Vector3 leaving_tangent(const Model& m, HalfEdgeId h) {
 struct ChordEnd {
     VertexId vertex;
     double s = 0.0;
+    /// The half-edge of the face leaving `vertex` where the chord meets the boundary: the
+    /// one to split at when the loop passes the vertex twice (a seam the cut crosses).
+    HalfEdgeId leaving;
 };
 
 struct Chord {
@@ -252,8 +255,15 @@ class Cutter {
   public:
     Cutter(Model& m, SolidId solid, const Axis& axis, const Wedge& w, const Tolerance& tol)
         : m_(m), solid_(solid), frame_(AxisFrame::about(axis)), wedge_(w), tol_(tol) {
-        for (const FaceId f : m_.faces())
+        const std::vector<FaceId> faces(m_.faces().begin(), m_.faces().end());
+        for (const FaceId f : faces) {
             origin_at(f) = f;
+            // A face written with FACE_BOUNDs only (no FACE_OUTER_BOUND) and several loops:
+            // the cut splits along its outer loop, which the geometry tells.
+            if (!topology::outer_loop(m_, f))
+                if (const auto outer = topology::geometric_outer_loop(m_, f, tol_))
+                    m_.raw(*outer).outer = true;
+        }
     }
 
     void cut(int k) {
@@ -358,6 +368,7 @@ class Cutter {
             double s;
             bool enter;
             VertexId v;
+            HalfEdgeId h;
         };
         std::vector<Entry> entries;
         std::optional<Meridian> mer;
@@ -379,7 +390,7 @@ class Cutter {
                 if (!(std::abs(c) > kGrazingCosine))
                     refuse("the half-plane grazes " + name + " where it meets its boundary",
                            {origin_at(f)});
-                entries.push_back({s, c > 0.0, v});
+                entries.push_back({s, c > 0.0, v, he});
             }
         }
         if (entries.empty()) {
@@ -387,7 +398,7 @@ class Cutter {
             // half-plane misses (a full sphere, a band bounded by seams only) is not cut.
             bool wraps = false;
             for (const EdgeId e : topology::face_edges(m_, f))
-                wraps = wraps || topology::is_seam(m_, e);
+                wraps = wraps || (topology::is_seam(m_, e) && meridional(e));
             if (wraps && cuttable(f) && !std::holds_alternative<Plane>(m_.face_surface(f)))
                 refuse("the half-plane crosses " + name + " without meeting its boundary",
                        {origin_at(f)});
@@ -414,8 +425,9 @@ class Cutter {
                 const Entry& b = entries[(j + i + 1) % n];
                 if (!a.enter || b.enter)
                     alternation();
-                const double sb = b.s < a.s ? b.s + kTwoPi : b.s;
-                chord({a.v, a.s}, {b.v, sb});
+                // The meridian circle from a crossing round to itself (a seam's two uses).
+                const double sb = b.s < a.s || (a.v == b.v) ? b.s + kTwoPi : b.s;
+                chord({a.v, a.s, a.h}, {b.v, sb, b.h});
             }
             return;
         }
@@ -423,7 +435,7 @@ class Cutter {
         if (!entries[0].enter) {
             if (!mer->axis_lo)
                 alternation();
-            chord({VertexId(), *mer->axis_lo}, {entries[0].v, entries[0].s});
+            chord({VertexId(), *mer->axis_lo, {}}, {entries[0].v, entries[0].s, entries[0].h});
             i = 1;
         }
         for (; i < n; i += 2) {
@@ -432,11 +444,12 @@ class Cutter {
             if (i + 1 < n) {
                 if (entries[i + 1].enter)
                     alternation();
-                chord({entries[i].v, entries[i].s}, {entries[i + 1].v, entries[i + 1].s});
+                chord({entries[i].v, entries[i].s, entries[i].h},
+                      {entries[i + 1].v, entries[i + 1].s, entries[i + 1].h});
             } else {
                 if (!mer->axis_hi)
                     alternation();
-                chord({entries[i].v, entries[i].s}, {VertexId(), *mer->axis_hi});
+                chord({entries[i].v, entries[i].s, entries[i].h}, {VertexId(), *mer->axis_hi, {}});
             }
         }
     }
@@ -465,6 +478,30 @@ class Cutter {
         return {};
     }
 
+    // Whether an edge lies in one half-plane through the axis: a seam where a face closes
+    // round the axis (a torus's other seam, a coaxial circle, does not).
+    bool meridional(EdgeId e) const {
+        std::vector<Point3> pts;
+        edge_points(m_, e, pts, kEdgeSamples);
+        std::optional<double> angle;
+        for (const Point3& p : pts) {
+            const double r = frame_.radius(p);
+            if (tol_.is_zero(r))
+                continue;
+            const double a = frame_.polar_angle(p);
+            if (!angle)
+                angle = a;
+            else if (!angle_tolerance_at(tol_, r).same_angle_mod_2pi(a, *angle))
+                return false;
+        }
+        return angle.has_value();
+    }
+
+    bool usable(HalfEdgeId h, VertexId v, FaceId origin) {
+        return h.valid() && m_.contains(h) && m_.start_vertex(h) == v &&
+               origin_at(topology::face_of(m_, h)) == origin;
+    }
+
     VertexId axis_vertex(const Point3& p) const {
         for (const auto& [q, v] : axis_vertices_)
             if (tol_.same_point(p, q))
@@ -481,7 +518,9 @@ class Cutter {
             const Point3 p = c.meridian.at(b.s);
             b.vertex = axis_vertex(p);
             if (!b.vertex.valid()) {
-                const auto [ha, none] = leaving(a.vertex, c.origin, VertexId());
+                HalfEdgeId ha = leaving(a.vertex, c.origin, VertexId()).first;
+                if (usable(a.leaving, a.vertex, c.origin))
+                    ha = a.leaving;
                 if (!ha.valid())
                     refuse("the cut lost its way on " + name, {c.origin});
                 const FaceId f = topology::face_of(m_, ha);
@@ -504,8 +543,15 @@ class Cutter {
                 return;
             }
         }
-        const auto [ha, hb] = leaving(a.vertex, c.origin, b.vertex);
-        if (!ha.valid() || !hb.valid())
+        auto [ha, hb] = leaving(a.vertex, c.origin, b.vertex);
+        // The half-edges where the chord met the boundary, when still those of one face
+        // descended from the crossed one (earlier chords of this cut may have split it).
+        if (usable(a.leaving, a.vertex, c.origin) && usable(b.leaving, b.vertex, c.origin) &&
+            topology::face_of(m_, a.leaving) == topology::face_of(m_, b.leaving)) {
+            ha = a.leaving;
+            hb = b.leaving;
+        }
+        if (!ha.valid() || !hb.valid() || ha == hb)
             refuse("the cut's ends on " + name + " do not lie on one face", {c.origin});
         const CurveId curve = m_.add_curve(c.meridian.curve);
         const bool up = a.s < b.s;

@@ -166,7 +166,10 @@ bool arcs_overlap(const AngularArc& a, const AngularArc& b, const Tolerance& tol
 // Non-axisymmetric features: each connected set of the faces in no group and not
 // axisymmetric, on a part with a full-circle group for it to interrupt. Its span, the groups
 // it interrupts, and per full-circle pattern the sectors between consecutive cut
-// half-planes wholly outside the span (the paper's Figure 12 b/c).
+// half-planes wholly outside the span (the paper's Figure 12 b/c). A face on an
+// axisymmetric surface that is not axisymmetric only because a feature meets it (a bore
+// with a keyway) goes all round the axis: it is named with the feature it touches but
+// neither joins features nor widens their span, or every keyway would span the full turn.
 void add_features(const Model& view, const std::vector<CyclicGroup>& groups,
                   const std::vector<Pattern>& patterns, const std::vector<FaceId>& loose,
                   const AxisFrame& frame, const Tolerance& tol,
@@ -177,17 +180,25 @@ void add_features(const Model& view, const std::vector<CyclicGroup>& groups,
             full.push_back(gi);
     if (full.empty() || loose.empty())
         return;
-    std::vector<char> is_loose(view.face_capacity(), 0), seen(view.face_capacity(), 0);
+    std::vector<FaceId> features, carriers;
     for (const FaceId f : loose)
-        is_loose[f.index()] = 1;
-    for (const FaceId root : loose) {  // loose is in face order: components come in order
+        (is_axisymmetric(view.face_surface(f), frame.axis, tol) ? carriers : features).push_back(f);
+    if (features.empty())
+        std::swap(features, carriers);
+    std::vector<char> is_feature(view.face_capacity(), 0), is_carrier(view.face_capacity(), 0),
+        seen(view.face_capacity(), 0);
+    for (const FaceId f : features)
+        is_feature[f.index()] = 1;
+    for (const FaceId f : carriers)
+        is_carrier[f.index()] = 1;
+    for (const FaceId root : features) {  // in face order: components come in order
         if (seen[root.index()])
             continue;
         std::vector<FaceId> component{root};
         seen[root.index()] = 1;
         for (std::size_t k = 0; k < component.size(); ++k)
             for (const FaceId nb : topology::adjacent_faces(view, component[k]))
-                if (is_loose[nb.index()] && !seen[nb.index()]) {
+                if (is_feature[nb.index()] && !seen[nb.index()]) {
                     seen[nb.index()] = 1;
                     component.push_back(nb);
                 }
@@ -196,7 +207,14 @@ void add_features(const Model& view, const std::vector<CyclicGroup>& groups,
         in.kind = Interaction::Kind::non_axisymmetric_feature;
         in.groups = full;
         in.extent = angular_extent(view, component, frame, tol);
-        in.faces = std::move(component);
+        std::vector<FaceId> named = component;
+        for (const FaceId f : component)
+            for (const FaceId nb : topology::adjacent_faces(view, f))
+                if (is_carrier[nb.index()])
+                    named.push_back(nb);
+        std::sort(named.begin(), named.end());
+        named.erase(std::unique(named.begin(), named.end()), named.end());
+        in.faces = std::move(named);
         for (std::size_t pi = 0; pi < patterns.size(); ++pi) {
             const Pattern& p = patterns[pi];
             if (!p.full_circle || p.cut_angles.size() < 2)

@@ -304,3 +304,64 @@ TEST_CASE("wedges of a turned part: cones, tori and sphere zones cut along their
         CHECK(r.sector->cut_faces[1].size() == 1);
     }
 }
+
+TEST_CASE("a flange with a keyway in its bore: one of the 7 whole sectors outside the keyway",
+          "[sector]") {
+    const Tolerance tol;
+    // 8 holes at 0, 45, ... degrees; a keyway 1 wide and 0.8 deep in the bore at 0 degrees.
+    const double x = std::sqrt(9.0 - 0.25);
+    const ProfileLoop keyed{arc_from({x, 0.5}, {0, 0}, true), line_from({x, -0.5}),
+                            line_from({3.8, -0.5}), line_from({3.8, 0.5})};
+    std::vector<ProfileLoop> loops{{arc_from({10, 0}, {0, 0})}, keyed};
+    for (const ProfileLoop& h : hole_circle(8, 7.0, 0.6))
+        loops.push_back(h);
+    Model m;
+    const SolidId s = make_extrusion(m, Frame(), loops, 2.0);
+    SymmetryOptions o;
+    o.axis = kZ;
+    const std::vector<PlacedSolid> placed{{s, Transform::Identity()}};
+    const ModelSymmetry ms = analyze_symmetry(m, placed, o, tol);
+    const SolidSymmetry& sym = ms.solids.at(0);
+    REQUIRE(sym.patterns.size() == 1);
+    const auto feature =
+        std::find_if(sym.interactions.begin(), sym.interactions.end(), [](const Interaction& in) {
+            return in.kind == Interaction::Kind::non_axisymmetric_feature;
+        });
+    REQUIRE(feature != sym.interactions.end());
+    // The keyway's three walls and the bore they cut into, its span the keyway's alone (the
+    // bore goes all round but can be cut anywhere).
+    std::size_t planes = 0, cylinders = 0;
+    for (const topology::FaceId f : feature->faces) {
+        const auto kind = kind_name(ms.view->model.face_surface(f));
+        planes += kind == "plane";
+        cylinders += kind == "cylinder";
+    }
+    CHECK(planes == 3);
+    CHECK(cylinders == 1);
+    CHECK(feature->extent.span == Approx(2.0 * std::atan2(0.5, x)).epsilon(1e-9));
+    REQUIRE(feature->outside.size() == 1);
+    CHECK(feature->outside[0].starts.size() == 7);
+    const auto plan = plan_sector(sym, std::nullopt);
+    REQUIRE(plan);
+    CHECK(plan->order == 8);
+    CHECK(plan->outside_feature);
+    REQUIRE(plan->not_repeating);
+    CHECK(plan->features.size() >= 3);  // the keyway's walls and floor
+    const SectorResult r = cut_planned_sector(m, s, kZ, *plan, tol);
+    INFO(r.problem.reason);
+    REQUIRE(r.sector);
+    CHECK(validate_for_complexity(r.sector->model, tol).empty());
+    // The sector holds no keyway: 8 of it make the flange without one.
+    Model plain;
+    const SolidId p = flange(plain, Frame(), hole_circle(8, 7.0, 0.6));
+    CHECK(8.0 * volume(r.sector->model, r.sector->solid, tol) ==
+          Approx(volume(plain, p, tol)).epsilon(1e-9));
+    // Its wedge is clear of the keyway's span.
+    const double c = r.sector->wedge.start, e = c + r.sector->wedge.span;
+    const double key = std::atan2(0.5, 3.8);
+    for (const double a : {-key, key}) {
+        const bool within =
+            std::remainder(a - c, 2 * kPi) > 0.0 && std::remainder(e - a, 2 * kPi) > 0.0;
+        CHECK_FALSE(within);
+    }
+}
