@@ -365,3 +365,46 @@ TEST_CASE("a flange with a keyway in its bore: one of the 7 whole sectors outsid
         CHECK_FALSE(within);
     }
 }
+
+TEST_CASE("wedges of a full torus: the meridian circle closes on the seam it crosses", "[sector]") {
+    const Tolerance tol;
+    // Written with both seams (the builders' way) and as Open CASCADE writes a torus: the
+    // half-plane crosses the seam circle about the axis at one vertex, met twice by the
+    // face's loop, and the cut curve is the whole meridian circle from it round to it.
+    for (const char* name : {"torus", "torus_occt_loop"}) {
+        INFO(name);
+        const Model m = fixtures::fixture(name).build_as_imported();
+        const SolidId s = *m.solids().begin();
+        const double whole = volume(m, s, tol);
+        for (const double span : {0.7, std::numbers::pi}) {
+            const SectorResult r = cut_sector(m, s, kZ, {0.4, span}, tol);
+            INFO(r.problem.reason);
+            REQUIRE(r.sector);
+            CHECK(validate_for_complexity(r.sector->model, tol).empty());
+            CHECK(volume(r.sector->model, r.sector->solid, tol) ==
+                  Approx(whole * span / (2.0 * std::numbers::pi)).epsilon(1e-9));
+            for (const auto& cut : r.sector->cut_faces) {
+                REQUIRE(cut.size() == 1);  // a disc bounded by one closed circle edge
+                const auto edges = topology::face_edges(r.sector->model, cut[0]);
+                REQUIRE(edges.size() == 1);
+                const auto& e = r.sector->model.edge(edges[0]);
+                CHECK(e.start == e.end);
+            }
+        }
+    }
+}
+
+TEST_CASE("faces written with FACE_BOUNDs only are cut along their geometric outer loop",
+          "[sector]") {
+    const Tolerance tol;
+    Model m = fixtures::fixture("flange_7").build_as_imported();
+    // As a file with no FACE_OUTER_BOUND writes it: every loop of a face with several
+    // loops (the discs with the bore and the holes) a plain bound.
+    const std::vector<topology::LoopId> loops(m.loops().begin(), m.loops().end());
+    for (const topology::LoopId l : loops)
+        if (topology::face_loops(m, m.loop(l).face).size() > 1)
+            m.raw(l).outer = false;
+    const SolidId s = *m.solids().begin();
+    const Checked c = check_sector(m, s, tol);
+    CHECK(c.n == 7);
+}
