@@ -319,9 +319,10 @@ class Cutter {
         std::vector<FaceId> remove;
         std::vector<char> crossed_origin(origin_.size(), 0), kept_origin(origin_.size(), 0);
         std::map<FaceId, std::size_t> pieces;
-        for (const FaceId f : topology::shell_faces(m_, shell))
+        const std::vector<FaceId> faces = topology::shell_faces(m_, shell);
+        for (const FaceId f : faces)
             ++pieces[origin_at(f)];
-        for (const FaceId f : topology::shell_faces(m_, shell)) {
+        for (const FaceId f : faces) {
             const bool in = inside(face_samples(f), step_name(m_, origin_at(f)), origin_at(f));
             if (!in)
                 remove.push_back(f);
@@ -337,7 +338,7 @@ class Cutter {
             else if (kept_origin[i])
                 ++out.faces_inside;
         }
-        if (remove.size() == pieces.size())
+        if (remove.size() == faces.size())
             refuse("nothing of the solid lies inside the wedge");
         for (const FaceId f : remove)
             m_.remove_face(f);
@@ -497,6 +498,91 @@ class Cutter {
         return angle.has_value();
     }
 
+    // A pole or apex of face `f` at `p`, where the cut reaches the axis: a vertex of its
+    // boundary (its degenerate edge there, if any, split where the cut meets it, so that each
+    // piece keeps the part of it on its side), with the half-edge the cut arrives before; or
+    // a vertex loop, removed, whose vertex a spur is to end at (no half-edge).
+    struct Pole {
+        VertexId vertex;
+        HalfEdgeId leaving;
+    };
+    std::optional<Pole> pole_on_cut(FaceId f, const Point3& p, const Chord& c, double sa, double sb,
+                                    const std::string& name) {
+        for (const LoopId l : topology::face_loops(m_, f)) {
+            const VertexId lv = m_.loop(l).vertex;
+            if (lv.valid()) {
+                if (tol_.same_point(m_.vertex(lv).point, p)) {
+                    m_.remove_vertex_loop(l);
+                    return Pole{lv, HalfEdgeId()};
+                }
+                continue;
+            }
+            if (!m_.loop(l).first.valid())
+                continue;
+            std::optional<VertexId> at;
+            HalfEdgeId plain, degenerate;
+            for (const HalfEdgeId g : topology::loop_half_edges(m_, l)) {
+                const VertexId v = m_.start_vertex(g);
+                if (!tol_.same_point(m_.vertex(v).point, p))
+                    continue;
+                at = v;
+                (m_.edge(m_.half_edge(g).edge).degenerate ? degenerate : plain) = g;
+            }
+            if (!at)
+                continue;
+            if (!degenerate.valid())
+                return Pole{*at, plain};
+            // Where along the pole's edge the cut arrives: its p-curve's u at the meridian's.
+            const topology::HalfEdge dh = m_.half_edge(degenerate);
+            if (!dh.pcurve.valid())
+                refuse("the pole edge of " + name + " has no p-curve to split it by", {c.origin});
+            const Surface& s = m_.face_surface(f);
+            const double u_cut = project(s, c.meridian.at(0.5 * (sa + sb)), tol_).u;
+            const double period = is_u_periodic(s) ? u_period(s) : kTwoPi;
+            const topology::PCurve& pc = m_.pcurve(dh.pcurve);
+            const Interval range = m_.edge(dh.edge).range;
+            auto off = [&](double t) {
+                double d = std::fmod(point(pc, t).x() - u_cut, period);
+                if (d > 0.5 * period)
+                    d -= period;
+                if (d < -0.5 * period)
+                    d += period;
+                return d;
+            };
+            std::optional<double> t_cut;
+            double t0 = range.lo, f0 = off(t0);
+            for (int i = 1; i <= kCrossingSamples && !t_cut; ++i) {
+                const double t1 = range.lo + (range.hi - range.lo) * i / kCrossingSamples;
+                const double f1 = off(t1);
+                if ((f0 < 0.0) != (f1 < 0.0) && std::abs(f0 - f1) < 0.5 * period) {
+                    double lo = t0, hi = t1, flo = f0;
+                    for (int it = 0; it < kBisections && !tol_.same_parameter(lo, hi); ++it) {
+                        const double mid = 0.5 * (lo + hi);
+                        if ((off(mid) < 0.0) == (flo < 0.0))
+                            lo = mid;
+                        else
+                            hi = mid;
+                    }
+                    t_cut = 0.5 * (lo + hi);
+                }
+                t0 = t1;
+                f0 = f1;
+            }
+            if (!t_cut || tol_.same_parameter(*t_cut, range.lo) ||
+                tol_.same_parameter(*t_cut, range.hi))
+                refuse("the cut meets the pole of " + name + " at an end of its pole edge",
+                       {c.origin});
+            const topology::SplitEdge se = m_.split_edge(dh.edge, *t_cut);
+            HalfEdgeId second = degenerate;
+            if (dh.forward)
+                for (const HalfEdgeId g : topology::edge_half_edges(m_, se.edge))
+                    if (m_.half_edge(g).loop == l)
+                        second = g;
+            return Pole{*at, second};
+        }
+        return std::nullopt;
+    }
+
     bool usable(HalfEdgeId h, VertexId v, FaceId origin) {
         return h.valid() && m_.contains(h) && m_.start_vertex(h) == v &&
                origin_at(topology::face_of(m_, h)) == origin;
@@ -524,23 +610,25 @@ class Cutter {
                 if (!ha.valid())
                     refuse("the cut lost its way on " + name, {c.origin});
                 const FaceId f = topology::face_of(m_, ha);
-                for (const LoopId l : topology::face_loops(m_, f)) {
-                    if (m_.loop(l).vertex.valid() &&
-                        tol_.same_point(m_.vertex(m_.loop(l).vertex).point, p))
-                        refuse("the cut meets the pole or apex of " + name, {c.origin});
-                    if (!m_.loop(l).first.valid())
-                        continue;
-                    for (const HalfEdgeId g : topology::loop_half_edges(m_, l))
-                        if (tol_.same_point(m_.vertex(m_.start_vertex(g)).point, p))
-                            refuse("the cut meets the pole or apex of " + name, {c.origin});
+                VertexId tip;
+                if (const auto pole = pole_on_cut(f, p, c, a.s, b.s, name)) {
+                    if (pole->leaving.valid()) {  // on the boundary: a chord to it
+                        b.vertex = pole->vertex;
+                        b.leaving = pole->leaving;
+                        axis_vertices_.push_back({p, pole->vertex});
+                    } else {
+                        tip = pole->vertex;  // a vertex loop, now removed
+                    }
                 }
-                const CurveId curve = m_.add_curve(c.meridian.curve);
-                const bool up = a.s < b.s;
-                const Interval range = up ? Interval{a.s, b.s} : Interval{b.s, a.s};
-                const topology::SplitEdge sp = m_.add_spur(ha, curve, range, up, tol_);
-                axis_vertices_.push_back({p, sp.vertex});
-                chord_edge(k, sp.edge);
-                return;
+                if (!b.vertex.valid()) {
+                    const CurveId curve = m_.add_curve(c.meridian.curve);
+                    const bool up = a.s < b.s;
+                    const Interval range = up ? Interval{a.s, b.s} : Interval{b.s, a.s};
+                    const topology::SplitEdge sp = m_.add_spur(ha, curve, range, up, tol_, tip);
+                    axis_vertices_.push_back({p, sp.vertex});
+                    chord_edge(k, sp.edge);
+                    return;
+                }
             }
         }
         auto [ha, hb] = leaving(a.vertex, c.origin, b.vertex);

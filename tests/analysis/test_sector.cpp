@@ -408,3 +408,54 @@ TEST_CASE("faces written with FACE_BOUNDs only are cut along their geometric out
     const Checked c = check_sector(m, s, tol);
     CHECK(c.n == 7);
 }
+
+TEST_CASE("wedges through poles and apices: a dome and a cone tip on the axis", "[sector]") {
+    const Tolerance tol;
+    // (r, z): a disc on the axis, a cylinder, a cone up to its apex on the axis; and a disc,
+    // a cylinder and a spherical dome up to its pole.
+    const ProfileLoop spike{line_from({0, 0}), line_from({3, 0}), line_from({3, 2}),
+                            line_from({0, 6})};
+    const ProfileLoop dome{line_from({0, 0}), line_from({4, 0}), arc_from({4, 3}, {0, 3}),
+                           line_from({0, 7})};
+    for (const bool degenerate_edges : {true, false}) {
+        for (const ProfileLoop* profile : {&spike, &dome}) {
+            INFO("degenerate pole edges " << degenerate_edges << ", "
+                                          << (profile == &spike ? "cone" : "dome"));
+            Model m;
+            BuildOptions o;
+            o.degenerate_pole_edges = degenerate_edges;
+            const SolidId s = make_revolution(m, Frame(), *profile, o);
+            const double whole = volume(m, s, tol);
+            for (const double span : {0.9, 2.0 * std::numbers::pi / 3.0, 4.0}) {
+                INFO("span " << span);
+                const SectorResult r = cut_sector(m, s, kZ, {0.25, span}, tol);
+                INFO(r.problem.reason);
+                REQUIRE(r.sector);
+                const auto diags = validate_for_complexity(r.sector->model, tol);
+                for (const auto& d : diags)
+                    UNSCOPED_INFO(d.message);
+                CHECK(diags.empty());
+                CHECK(volume(r.sector->model, r.sector->solid, tol) ==
+                      Approx(whole * span / (2.0 * std::numbers::pi)).epsilon(1e-9));
+            }
+        }
+    }
+    // The conventions of other writers: a vertex loop at the pole or apex.
+    for (const char* name : {"half_sphere", "cone", "cone_apex_vertex_loop"}) {
+        INFO(name);
+        const Model m = fixtures::fixture(name).build_as_imported();
+        const SolidId s = *m.solids().begin();
+        const SectorResult r = cut_sector(m, s, kZ, {0.25, 1.0}, tol);
+        INFO(r.problem.reason);
+        REQUIRE(r.sector);
+        CHECK(validate_for_complexity(r.sector->model, tol).empty());
+        CHECK(volume(r.sector->model, r.sector->solid, tol) ==
+              Approx(volume(m, s, tol) / (2.0 * std::numbers::pi)).epsilon(1e-9));
+    }
+    // A whole sphere: the half-plane runs from pole to pole without meeting its boundary,
+    // which the cut does not handle; it says so.
+    const Model ball = fixtures::fixture("sphere_vertex_loop").build_as_imported();
+    const SectorResult r = cut_sector(ball, *ball.solids().begin(), kZ, {0.25, 1.0}, tol);
+    CHECK_FALSE(r.sector);
+    CHECK(r.problem.reason.find("without meeting its boundary") != std::string::npos);
+}

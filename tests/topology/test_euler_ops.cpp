@@ -388,3 +388,33 @@ TEST_CASE("remove_solid leaves the other solids whole", "[topology][euler]") {
     const Model packed = m.compacted();
     CHECK(std::distance(packed.solids().begin(), packed.solids().end()) == 1);
 }
+
+TEST_CASE("split_edge splits a degenerate edge at its vertex", "[topology][euler]") {
+    Model m;
+    make_sphere(m, Frame(), 2.0);
+    EdgeId pole;
+    for (const EdgeId e : m.edges())
+        if (m.edge(e).degenerate && !pole.valid())
+            pole = e;
+    REQUIRE(pole.valid());
+    const Interval range = m.edge(pole).range;
+    const VertexId v = m.edge(pole).start;
+    const double t = range.lo + 0.3 * (range.hi - range.lo);
+    const SplitEdge s = m.split_edge(pole, t);
+    REQUIRE_VALID(m, kTol);
+    CHECK(s.vertex == v);
+    CHECK(m.edge(s.edge).degenerate);
+    CHECK(m.edge(s.edge).start == v);
+    CHECK(m.edge(s.edge).end == v);
+    CHECK(m.edge(pole).range.hi == Approx(t));
+    CHECK(m.edge(s.edge).range.lo == Approx(t));
+    CHECK(m.edge(s.edge).range.hi == Approx(range.hi));
+    // Both pieces follow each other in the one loop that used the pole edge.
+    const auto uses = edge_half_edges(m, s.edge);
+    REQUIRE(uses.size() == 1);
+    const HalfEdgeId h2 = uses[0];
+    const HalfEdgeId h1 = edge_half_edges(m, pole).at(0);
+    CHECK((m.half_edge(h1).next == h2 || m.half_edge(h2).next == h1));
+    CHECK(*face_area(m, face_of(m, h1), kTol) ==
+          Approx(4.0 * std::numbers::pi * 4.0).epsilon(1e-6));
+}

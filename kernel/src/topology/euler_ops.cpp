@@ -62,36 +62,50 @@ SplitEdge Model::split_edge(EdgeId e, double t) {
         throw TopologyError(TopologyError::Kind::invalid_reference, "no such edge", {ref(e)});
     }
     const Edge old = edges_[e.index()];
-    if (old.degenerate || !old.curve.valid()) {
-        fail("cannot split a degenerate edge", {ref(e)});
+    if (!old.degenerate && !old.curve.valid()) {
+        fail("cannot split an edge without a curve", {ref(e)});
     }
     if (!(t > old.range.lo && t < old.range.hi)) {
         fail("split parameter must lie strictly inside the edge's range", {ref(e)});
     }
-    const VertexId v = add_vertex(point(curves_[old.curve.index()], t));
+    // A degenerate edge (a pole) splits at its one vertex: two pieces of its p-curves' range.
+    const VertexId v =
+        old.degenerate ? old.start : add_vertex(point(curves_[old.curve.index()], t));
     const bool closed = old.start == old.end;
 
     // The original keeps [start, v], the new edge takes [v, end].
     Interval first_part = old.same_sense ? Interval{old.range.lo, t} : Interval{t, old.range.hi};
     Interval second_part = old.same_sense ? Interval{t, old.range.hi} : Interval{old.range.lo, t};
-    if (!closed) {
-        disk_remove(old.end, e);
-    }
-    edges_[e.index()].end = v;
-    edges_[e.index()].range = first_part;
-    edges_[e.index()].next_at_end = EdgeId();
-    disk_insert(v, e);
+    EdgeId e2;
+    if (old.degenerate) {
+        edges_[e.index()].range = first_part;
+        Edge ne = old;
+        ne.range = second_part;
+        ne.first_half_edge = HalfEdgeId();
+        ne.next_at_start = ne.next_at_end = EdgeId();
+        edges_.push_back(ne);
+        e2 = EdgeId::from_index(edges_.size() - 1);
+        disk_insert(v, e2);
+    } else {
+        if (!closed) {
+            disk_remove(old.end, e);
+        }
+        edges_[e.index()].end = v;
+        edges_[e.index()].range = first_part;
+        edges_[e.index()].next_at_end = EdgeId();
+        disk_insert(v, e);
 
-    Edge ne;
-    ne.start = v;
-    ne.end = old.end;
-    ne.curve = old.curve;
-    ne.range = second_part;
-    ne.same_sense = old.same_sense;
-    edges_.push_back(ne);
-    const EdgeId e2 = EdgeId::from_index(edges_.size() - 1);
-    disk_insert(v, e2);
-    disk_insert(old.end, e2);
+        Edge ne;
+        ne.start = v;
+        ne.end = old.end;
+        ne.curve = old.curve;
+        ne.range = second_part;
+        ne.same_sense = old.same_sense;
+        edges_.push_back(ne);
+        e2 = EdgeId::from_index(edges_.size() - 1);
+        disk_insert(v, e2);
+        disk_insert(old.end, e2);
+    }
 
     for (const HalfEdgeId h : ring(*this, e)) {
         const HalfEdge he = half_edges_[h.index()];
@@ -643,7 +657,7 @@ EdgeId Model::join_loops(HalfEdgeId from, HalfEdgeId to, CurveId curve, const In
 // -- spur ---------------------------------------------------------------------------------
 
 SplitEdge Model::add_spur(HalfEdgeId at, CurveId curve, const Interval& range, bool same_sense,
-                          const Tolerance& tol) {
+                          const Tolerance& tol, VertexId tip) {
     if (!contains(at)) {
         throw TopologyError(TopologyError::Kind::invalid_reference, "no such half-edge", {ref(at)});
     }
@@ -652,8 +666,11 @@ SplitEdge Model::add_spur(HalfEdgeId at, CurveId curve, const Interval& range, b
     }
     const LoopId l = half_edges_[at.index()].loop;
     const FaceId f = loops_[l.index()].face;
+    if (tip.valid() && (!contains(tip) || vertices_[tip.index()].first_edge.valid())) {
+        fail("a spur ends at a new vertex or at one no edge uses", {ref(tip)});
+    }
     const double far = same_sense ? range.hi : range.lo;
-    const VertexId b = add_vertex(point(curves_[curve.index()], far));
+    const VertexId b = tip.valid() ? tip : add_vertex(point(curves_[curve.index()], far));
     const EdgeId e = add_edge(start_vertex(at), b, curve, range, same_sense);
     const HalfEdgeId pa = half_edges_[at.index()].prev;
     // Both half-edges lie on the same stretch of surface: one p-curve serves them.

@@ -231,7 +231,9 @@ class Model {
 
     // -- Euler-style operations (each keeps every structural invariant) ------------------
     /// Splits `edge` at curve parameter t (strictly inside its range): every half-edge of the
-    /// edge is split too, in every loop that uses it; p-curves are shared by both pieces.
+    /// edge is split too, in every loop that uses it; p-curves are shared by both pieces. A
+    /// degenerate edge splits into two degenerate edges at its vertex (SplitEdge::vertex is
+    /// that vertex), each with its part of the range.
     SplitEdge split_edge(EdgeId edge, double t);
     /// Adds an edge inside face `face` from the start vertex of `from` to the start vertex of
     /// `to` (two half-edges of one outer loop), on curve `curve` over `range`, and splits the
@@ -264,9 +266,10 @@ class Model {
                       bool same_sense, const Tolerance& tol);
     /// Adds an edge from the start vertex of `at` into its face, ending at a new vertex at the
     /// curve's far end (a spur: its two half-edges follow each other in `at`'s loop, the way
-    /// out then the way back). Returns the new vertex and edge.
+    /// out then the way back), or at `tip` when given: a vertex no edge uses (one a removed
+    /// vertex loop left). Returns the end vertex and the edge.
     SplitEdge add_spur(HalfEdgeId at, CurveId curve, const Interval& range, bool same_sense,
-                       const Tolerance& tol);
+                       const Tolerance& tol, VertexId tip = {});
     /// Moves an inner loop to another face on the same surface: after a split, a hole belongs
     /// to the piece that holds it.
     void move_loop(LoopId loop, FaceId face);
