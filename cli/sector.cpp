@@ -151,13 +151,7 @@ SectorOutcome part_sector(const step::ImportResult& r, const std::optional<Axis>
                           std::optional<std::size_t> solid_index,
                           const analysis::PartAnalysis* part) {
     SectorOutcome o;
-    std::vector<analysis::PlacedSolid> placed;
-    for (const auto& s : r.solids)
-        placed.push_back({s.solid, s.placement});
-    analysis::SymmetryOptions so;
-    so.axis = axis;
-    so.part = part;
-    const analysis::ModelSymmetry m = analysis::analyze_symmetry(r.model, placed, so, r.tolerance);
+    const analysis::ModelSymmetry m = analyse_symmetry(r, axis, part);
     o.axis = analysis::canonical_axis(m.axis);
     o.axis_proposed = m.axis_proposed;
     if (m.solids.empty()) {

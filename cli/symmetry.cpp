@@ -64,17 +64,6 @@ std::string degrees(double rad) {
     return std::string(buf.data(), res.ptr);
 }
 
-ModelSymmetry analyse(const step::ImportResult& r, const std::optional<Axis>& axis,
-                      const analysis::PartAnalysis* part = nullptr) {
-    std::vector<analysis::PlacedSolid> solids;
-    for (const auto& s : r.solids)
-        solids.push_back({s.solid, s.placement});
-    analysis::SymmetryOptions o;
-    o.axis = axis;
-    o.part = part;
-    return analysis::analyze_symmetry(r.model, solids, o, r.tolerance);
-}
-
 // What a proposed axis that is not dominant says.
 std::string no_dominant_axis(const ModelSymmetry& m) {
     char buf[160];
@@ -306,6 +295,17 @@ void text(const step::ImportResult& r, const ModelSymmetry& m, bool with_file, s
 
 }  // namespace
 
+ModelSymmetry analyse_symmetry(const step::ImportResult& r, const std::optional<Axis>& axis,
+                               const analysis::PartAnalysis* part) {
+    std::vector<analysis::PlacedSolid> solids;
+    for (const auto& s : r.solids)
+        solids.push_back({s.solid, s.placement});
+    analysis::SymmetryOptions o;
+    o.axis = axis;
+    o.part = part;
+    return analysis::analyze_symmetry(r.model, solids, o, r.tolerance);
+}
+
 bool parse_axis_arg(std::string_view s, std::optional<Axis>& axis) {
     if (s == "auto") {
         axis.reset();
@@ -347,12 +347,12 @@ bool parse_axis_arg(std::string_view s, std::optional<Axis>& axis) {
 
 std::string symmetry_json(const step::ImportResult& r, const std::optional<Axis>& axis,
                           const analysis::PartAnalysis* part, bool with_diagnostics) {
-    return json(r, analyse(r, axis, part), with_diagnostics);
+    return json(r, analyse_symmetry(r, axis, part), with_diagnostics);
 }
 
 void symmetry_text(const step::ImportResult& r, const std::optional<Axis>& axis, std::ostream& out,
                    const analysis::PartAnalysis* part) {
-    text(r, analyse(r, axis, part), false, out);
+    text(r, analyse_symmetry(r, axis, part), false, out);
 }
 
 int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
@@ -402,7 +402,7 @@ int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std:
             err << "\n";
         }
         rc = worse_exit_code(rc, import_exit_code(r));
-        const ModelSymmetry m = analyse(r, axis);
+        const ModelSymmetry m = analyse_symmetry(r, axis);
         for (const analysis::SolidSymmetry& s : m.solids) {
             if (!s.unmeasured_faces.empty() || !(s.total_area > 0.0))
                 rc = worse_exit_code(rc, kExitIncomplete);

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "brepscope/analysis/part_analysis.hpp"
+#include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/kernel/frame.hpp"
 
 namespace brepscope::step {
@@ -19,6 +20,12 @@ namespace brepscope::cli {
 /// classes, cyclic groups, patterns, interactions and area fractions of every solid, about
 /// the given axis or (the default) a proposed one. Exit codes as for info.
 int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+
+/// The symmetry of every placed solid of an import about `axis` (nullopt: proposed), the
+/// faces measured in `part` when given.
+analysis::ModelSymmetry analyse_symmetry(const step::ImportResult& r,
+                                         const std::optional<Axis>& axis,
+                                         const analysis::PartAnalysis* part = nullptr);
 
 /// Parses an --axis value: "auto" (nullopt), "x", "y", "z" (through the origin), or six
 /// numbers ox,oy,oz,dx,dy,dz with a non-zero direction; false on anything else.

@@ -87,6 +87,21 @@ Checked check_sector(const Model& m, SolidId s, const Tolerance& tol, std::size_
     return c;
 }
 
+// Cuts `wedge` out of a solid of revolution and checks it: the validator finds nothing and
+// the volume is the wedge's share of the part's.
+Sector check_wedge(const Model& m, SolidId s, const Wedge& wedge, const Tolerance& tol) {
+    SectorResult r = cut_sector(m, s, kZ, wedge, tol);
+    INFO(r.problem.reason);
+    REQUIRE(r.sector);
+    const auto diags = validate_for_complexity(r.sector->model, tol);
+    for (const auto& d : diags)
+        UNSCOPED_INFO(d.message);
+    CHECK(diags.empty());
+    CHECK(volume(r.sector->model, r.sector->solid, tol) ==
+          Approx(volume(m, s, tol) * wedge.span / (2.0 * std::numbers::pi)).epsilon(1e-9));
+    return std::move(*r.sector);
+}
+
 }  // namespace
 
 TEST_CASE("sectors of the fully cyclic fixtures: valid, n copies make the part", "[sector]") {
@@ -286,22 +301,13 @@ TEST_CASE("wedges of a turned part: cones, tori and sphere zones cut along their
     for (const topology::FaceId f : m.faces())
         kinds.insert(kind_name(m.face_surface(f)));
     REQUIRE(kinds == std::set<std::string_view>{"plane", "cylinder", "torus", "cone", "sphere"});
-    const double whole = volume(m, s, tol);
     for (const double span :
          {std::numbers::pi / 3, 0.5 * std::numbers::pi, std::numbers::pi, 1.4 * std::numbers::pi}) {
         INFO("span " << span);
-        const SectorResult r = cut_sector(m, s, kZ, {0.3, span}, tol);
-        INFO(r.problem.reason);
-        REQUIRE(r.sector);
-        const auto diags = validate_for_complexity(r.sector->model, tol);
-        for (const auto& d : diags)
-            UNSCOPED_INFO(d.message);
-        CHECK(diags.empty());
-        CHECK(volume(r.sector->model, r.sector->solid, tol) ==
-              Approx(whole * span / (2.0 * std::numbers::pi)).epsilon(1e-9));
-        CHECK(r.sector->faces_crossed == 6);
-        CHECK(r.sector->cut_faces[0].size() == 1);
-        CHECK(r.sector->cut_faces[1].size() == 1);
+        const Sector sec = check_wedge(m, s, {0.3, span}, tol);
+        CHECK(sec.faces_crossed == 6);
+        CHECK(sec.cut_faces[0].size() == 1);
+        CHECK(sec.cut_faces[1].size() == 1);
     }
 }
 
@@ -375,19 +381,13 @@ TEST_CASE("wedges of a full torus: the meridian circle closes on the seam it cro
         INFO(name);
         const Model m = fixtures::fixture(name).build_as_imported();
         const SolidId s = *m.solids().begin();
-        const double whole = volume(m, s, tol);
         for (const double span : {0.7, std::numbers::pi}) {
-            const SectorResult r = cut_sector(m, s, kZ, {0.4, span}, tol);
-            INFO(r.problem.reason);
-            REQUIRE(r.sector);
-            CHECK(validate_for_complexity(r.sector->model, tol).empty());
-            CHECK(volume(r.sector->model, r.sector->solid, tol) ==
-                  Approx(whole * span / (2.0 * std::numbers::pi)).epsilon(1e-9));
-            for (const auto& cut : r.sector->cut_faces) {
+            const Sector sec = check_wedge(m, s, {0.4, span}, tol);
+            for (const auto& cut : sec.cut_faces) {
                 REQUIRE(cut.size() == 1);  // a disc bounded by one closed circle edge
-                const auto edges = topology::face_edges(r.sector->model, cut[0]);
+                const auto edges = topology::face_edges(sec.model, cut[0]);
                 REQUIRE(edges.size() == 1);
-                const auto& e = r.sector->model.edge(edges[0]);
+                const auto& e = sec.model.edge(edges[0]);
                 CHECK(e.start == e.end);
             }
         }
@@ -425,18 +425,9 @@ TEST_CASE("wedges through poles and apices: a dome and a cone tip on the axis", 
             BuildOptions o;
             o.degenerate_pole_edges = degenerate_edges;
             const SolidId s = make_revolution(m, Frame(), *profile, o);
-            const double whole = volume(m, s, tol);
             for (const double span : {0.9, 2.0 * std::numbers::pi / 3.0, 4.0}) {
                 INFO("span " << span);
-                const SectorResult r = cut_sector(m, s, kZ, {0.25, span}, tol);
-                INFO(r.problem.reason);
-                REQUIRE(r.sector);
-                const auto diags = validate_for_complexity(r.sector->model, tol);
-                for (const auto& d : diags)
-                    UNSCOPED_INFO(d.message);
-                CHECK(diags.empty());
-                CHECK(volume(r.sector->model, r.sector->solid, tol) ==
-                      Approx(whole * span / (2.0 * std::numbers::pi)).epsilon(1e-9));
+                check_wedge(m, s, {0.25, span}, tol);
             }
         }
     }
