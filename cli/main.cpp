@@ -36,7 +36,7 @@ commands:
   sector FILE -o SECTOR.step [--pattern K] [--solid I] [--axis ...|auto] [--json]
                 one sector of a cyclic solid as a solid of its own, written as STEP: cut
                 by two half-planes through the axis where they cross only planes normal
-                to it and cylinders, cones, spheres and tori about it (default: the
+                to it and surfaces turned about it (default: the
                 sector every full-circle group repeats, 360/gcd of their copies)
   check FILE... [--json]
                 every finding about each file (reader, importer, validator, faces not

@@ -17,6 +17,7 @@
 #include "brepscope/analysis/axis_frame.hpp"
 #include "brepscope/analysis/rotation_match.hpp"
 #include "brepscope/kernel/curve.hpp"
+#include "brepscope/kernel/curve_projection.hpp"
 #include "brepscope/kernel/surface.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/builders.hpp"
@@ -93,10 +94,14 @@ struct Meridian {
     bool periodic = false;
     std::optional<double> axis_lo, axis_hi;  ///< parameters where it meets the axis
     bool circular = false;
-    Point3 origin;  ///< a line's origin or a circle's centre
-    Vector3 x, y;   ///< a line's unit direction (x) or a circle's plane
+    bool profile = false;  ///< a surface of revolution's profile, turned into the half-plane
+    Point3 origin;         ///< a line's origin or a circle's centre
+    Vector3 x, y;          ///< a line's unit direction (x) or a circle's plane
+    Tolerance tol;
 
     double parameter(const Point3& p) const {
+        if (profile)
+            return project(curve, p, tol).parameter;
         if (!circular)
             return (p - origin).dot(x);
         return std::atan2((p - origin).dot(y), (p - origin).dot(x));
@@ -129,9 +134,53 @@ Meridian circle_meridian(const Point3& centre, double radius, const HalfPlane& h
     return m;
 }
 
+// The angle of the half-plane through the axis a surface of revolution's profile lies in;
+// nullopt when it lies in none (a profile that winds round the axis has no planar meridian).
+std::optional<double> profile_angle(const SurfaceOfRevolution& s, const AxisFrame& frame,
+                                    const Tolerance& tol) {
+    Interval r = range(s.swept_curve());
+    if (!r.is_bounded())
+        r = {-1.0, 1.0};  // a line: two points tell its half-plane
+    constexpr int kProfileSamples = 16;
+    std::optional<double> angle;
+    for (int i = 0; i <= kProfileSamples; ++i) {
+        const Point3 p = point(s.swept_curve(), r.lo + (r.hi - r.lo) * i / kProfileSamples);
+        const double rad = frame.radius(p);
+        if (tol.is_zero(rad))
+            continue;
+        const double a = frame.polar_angle(p);
+        if (!angle)
+            angle = a;
+        else if (!angle_tolerance_at(tol, rad).same_angle_mod_2pi(a, *angle))
+            return std::nullopt;
+    }
+    return angle;
+}
+
+Meridian profile_meridian(const SurfaceOfRevolution& s, const AxisFrame& frame, const HalfPlane& h,
+                          const Tolerance& tol, const std::string& face) {
+    const auto angle = profile_angle(s, frame, tol);
+    if (!angle)
+        refuse("the profile of " + face + " does not lie in a half-plane through the axis");
+    Meridian m;
+    m.curve = transformed(s.swept_curve(), rotation_about(frame.axis, h.angle - *angle));
+    m.profile = true;
+    m.tol = tol;
+    const Interval r = range(m.curve);
+    if (r.is_bounded()) {
+        if (tol.is_zero(frame.radius(point(m.curve, r.lo))))
+            m.axis_lo = r.lo;
+        if (tol.is_zero(frame.radius(point(m.curve, r.hi))))
+            m.axis_hi = r.hi;
+    }
+    return m;
+}
+
 // `hint`: a point of the face on the half-plane (it tells a cone's nappe).
-Meridian meridian_of(const Surface& s, const HalfPlane& h, const Point3& hint, const Tolerance& tol,
-                     const std::string& face) {
+Meridian meridian_of(const Surface& s, const AxisFrame& frame, const HalfPlane& h,
+                     const Point3& hint, const Tolerance& tol, const std::string& face) {
+    if (const auto* rev = std::get_if<SurfaceOfRevolution>(&s))
+        return profile_meridian(*rev, frame, h, tol, face);
     const Point3 foot_origin = h.origin;
     auto foot = [&](const Point3& p) { return foot_origin + h.d * (p - foot_origin).dot(h.d); };
     if (const auto* pl = std::get_if<Plane>(&s))
@@ -383,7 +432,7 @@ class Cutter {
                     continue;
                 const Point3 p = m_.vertex(v).point;
                 if (!mer)
-                    mer = meridian_of(m_.face_surface(f), h, p, tol_, name);
+                    mer = meridian_of(m_.face_surface(f), frame_, h, p, tol_, name);
                 const double s = mer->parameter(p);
                 const Vector3 inward = face_normal(m_, f, p, tol_).cross(leaving_tangent(m_, he));
                 const Vector3 md = mer->direction(s);
@@ -940,6 +989,9 @@ class Cutter {
 }  // namespace
 
 bool cuttable_surface(const Surface& s, const Axis& axis, const Tolerance& tol) {
+    if (const auto* rev = std::get_if<SurfaceOfRevolution>(&s))
+        return is_axisymmetric(s, axis, tol) &&
+               profile_angle(*rev, AxisFrame::about(axis), tol).has_value();
     const bool kind =
         std::holds_alternative<Plane>(s) || std::holds_alternative<CylindricalSurface>(s) ||
         std::holds_alternative<ConicalSurface>(s) || std::holds_alternative<SphericalSurface>(s) ||

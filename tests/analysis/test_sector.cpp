@@ -450,3 +450,46 @@ TEST_CASE("wedges through poles and apices: a dome and a cone tip on the axis", 
     CHECK_FALSE(r.sector);
     CHECK(r.problem.reason.find("without meeting its boundary") != std::string::npos);
 }
+
+TEST_CASE("a surface of revolution is cut along its profile turned into the half-plane",
+          "[sector]") {
+    const Tolerance tol;
+    const double top = 3.0 + std::sqrt(21.0);
+    const ProfileLoop profile{
+        line_from({0, 0}),        line_from({6, 0}),   arc_from({6, 3}, {4, 3}), line_from({4, 5}),
+        arc_from({3, 7}, {0, 3}), line_from({2, top}), line_from({0, top})};
+    Model m;
+    const SolidId s = make_revolution(m, Frame(), profile);
+    const double whole = volume(m, s, tol);
+    // The cone from (4, 5) to (3, 7) written as the revolution of its generator, as some
+    // writers do (SURFACE_OF_REVOLUTION of a LINE): the same face on another surface kind,
+    // without the cone's p-curves.
+    topology::FaceId cone;
+    for (const topology::FaceId f : m.faces())
+        if (std::holds_alternative<ConicalSurface>(m.face_surface(f)))
+            cone = f;
+    REQUIRE(cone.valid());
+    const SurfaceOfRevolution rev(Line(Point3(4, 0, 5), Vector3(-1, 0, 2)), kZ);
+    const Point3 probe(3.5, 0, 6);
+    const auto n_cone = unit_normal(m.face_surface(cone), 0.0, 1.0);  // u = 0, v = 1: z = 6
+    const auto n_rev = unit_normal(Surface(rev), 0.5, 0.0);
+    REQUIRE(n_cone);
+    REQUIRE(n_rev);
+    REQUIRE(point(Surface(rev), 0.5, 0.0).isApprox(probe));
+    const bool flip = n_cone->dot(*n_rev) < 0.0;
+    const topology::SurfaceId sid = m.add_surface(rev);
+    m.raw(cone).surface = sid;
+    if (flip)
+        m.raw(cone).same_sense = !m.face(cone).same_sense;
+    for (const topology::LoopId l : topology::face_loops(m, cone))
+        for (const topology::HalfEdgeId h : topology::loop_half_edges(m, l))
+            m.raw(h).pcurve = topology::PCurveId();
+    REQUIRE(validate_for_complexity(m, tol).empty());
+    REQUIRE(volume(m, s, tol) == Approx(whole).epsilon(1e-9));
+    CHECK(cuttable_surface(m.face_surface(cone), kZ, tol));
+    for (const double span : {0.8, std::numbers::pi})
+        check_wedge(m, s, {0.3, span}, tol);
+    // A profile that winds round the axis has no meridian in a half-plane: not cut.
+    const SurfaceOfRevolution twisted(Line(Point3(4, 0, 5), Vector3(-1, 1, 2)), kZ);
+    CHECK_FALSE(cuttable_surface(Surface(twisted), kZ, tol));
+}

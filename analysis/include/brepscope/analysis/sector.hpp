@@ -48,8 +48,9 @@ struct SectorResult {
 
 /// The surfaces a half-plane through `axis` may cut, because the cut curve has a closed
 /// form: a plane normal to the axis (a radial line), a cylinder or cone about it (a line),
-/// a sphere centred on it or a torus about it (a circle arc). Other axisymmetric surfaces
-/// (surfaces of revolution, B-spline and offset surfaces) are not cut.
+/// a sphere centred on it or a torus about it (a circle arc), a surface of revolution about
+/// it whose profile lies in a half-plane through it (that profile, turned). Other
+/// axisymmetric surfaces (B-spline and offset surfaces) are not cut.
 bool cuttable_surface(const Surface& s, const Axis& axis, const Tolerance& tol);
 
 /// The wedge of pattern instance `instance` (0-based) of a full-circle pattern: from the
