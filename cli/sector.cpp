@@ -298,6 +298,12 @@ int run_sector(std::span<const std::string_view> args, std::ostream& out, std::o
         rc = worse_exit_code(rc, kExitIncomplete);
     analysis::Sector& sec = *o.sector;
     const Transform placement = r.solids.at(*o.solid).placement;
+    // One sector, where the chosen placed solid stands: not at every placement of an
+    // assembly that uses the part several times.
+    const std::vector<topology::InstanceId> uses(sec.model.instances().begin(),
+                                                 sec.model.instances().end());
+    for (const topology::InstanceId i : uses)
+        sec.model.remove_instance(i);
     if (!placement.isApprox(Transform::Identity()))
         sec.model.add_instance(sec.solid, placement, "sector");
     step::WriteOptions wo;

@@ -1,6 +1,8 @@
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "brepscope/fixtures/catalog.hpp"
+#include "brepscope/step/export.hpp"
 #include "brepscope/step/import.hpp"
 #include "sector.hpp"
 
@@ -113,4 +117,48 @@ TEST_CASE("brepscope sector: the same input writes the same bytes", "[sector][cl
     const std::string first = bytes();
     CHECK(first.size() > 1000);
     CHECK(bytes() == first);
+}
+
+TEST_CASE("brepscope sector on a placed solid: the sector stands where the part does",
+          "[sector][cli]") {
+    // The 7-hole flange placed by an assembly: turned a quarter about x and moved, so its
+    // axis is the world's -y through (50, 0, 20).
+    brepscope::topology::Model m = brepscope::fixtures::fixture("flange_7").build_as_imported();
+    REQUIRE(std::distance(m.instances().begin(), m.instances().end()) == 0);
+    const brepscope::topology::SolidId s = *m.solids().begin();
+    brepscope::Transform place = brepscope::Transform::Identity();
+    place.translate(brepscope::Vector3(50, 0, 20));
+    place.rotate(Eigen::AngleAxisd(0.5 * 3.14159265358979323846, brepscope::Vector3::UnitX()));
+    m.add_instance(s, place, "placed flange");
+    const auto placed = scratch("placed_flange.step");
+    brepscope::step::write(m, placed, brepscope::step::Schema::ap214);
+    const auto out = scratch("placed_flange.sector.step");
+    const Run r = run({placed.string(), "-o", out.string(), "--json"});
+    INFO(r.out << r.err);
+    REQUIRE(r.rc == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["order"] == 7);
+    // The axis found is the placed one: along y, through (50, *, 20).
+    const auto& d = j["axis"]["direction"];
+    CHECK(std::abs(d[1].get<double>()) == Approx(1.0));
+    CHECK(j["axis"]["origin"][0].get<double>() == Approx(50.0));
+    CHECK(j["axis"]["origin"][2].get<double>() == Approx(20.0));
+    // The sector read back is placed the same way: every vertex within the flange's outer
+    // radius about that axis, some on it; and a seventh of its volume.
+    const brepscope::step::ImportResult back = brepscope::step::import_file(out);
+    REQUIRE(back.solids.size() == 1);
+    const brepscope::Transform& p = back.solids[0].placement;
+    double outer = 0.0;  // the flange's outer radius, from its own vertices about z
+    for (const brepscope::topology::VertexId v : m.vertices())
+        outer = std::max(outer, m.vertex(v).point.head<2>().norm());
+    double widest = 0.0;
+    for (const brepscope::topology::VertexId v : back.model.vertices()) {
+        const brepscope::Point3 w = p * back.model.vertex(v).point;
+        const double radius = std::hypot(w.x() - 50.0, w.z() - 20.0);
+        CHECK(radius <= outer + 1e-6);
+        widest = std::max(widest, radius);
+    }
+    CHECK(widest == Approx(outer));
+    CHECK(j["volume"]["sector"].get<double>() * 7.0 ==
+          Approx(j["volume"]["part"].get<double>()).epsilon(1e-9));
 }

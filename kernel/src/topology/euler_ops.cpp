@@ -783,6 +783,14 @@ void Model::remove_solid(SolidId solid) {
     remove_wire_edges();
 }
 
+void Model::remove_instance(InstanceId instance) {
+    if (!contains(instance)) {
+        throw TopologyError(TopologyError::Kind::invalid_reference, "no such instance",
+                            {ref(instance)});
+    }
+    instances_[instance.index()].alive = false;
+}
+
 void Model::remove_vertex_loop(LoopId l) {
     if (!contains(l)) {
         throw TopologyError(TopologyError::Kind::invalid_reference, "no such loop", {ref(l)});

@@ -281,6 +281,8 @@ class Model {
     /// Removes a solid: its shells and their faces, the instances placing it, and the edges
     /// and vertices no other face uses.
     void remove_solid(SolidId solid);
+    /// Removes an assembly occurrence; the solid it placed stays.
+    void remove_instance(InstanceId instance);
     /// Removes a vertex loop from its face; the vertex stays.
     void remove_vertex_loop(LoopId loop);
 
