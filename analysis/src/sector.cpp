@@ -366,27 +366,17 @@ class Cutter {
         const ShellId shell = m_.solid(solid_).first_shell;
         redistribute_holes(shell);
         std::vector<FaceId> remove;
-        std::vector<char> crossed_origin(origin_.size(), 0), kept_origin(origin_.size(), 0);
-        std::map<FaceId, std::size_t> pieces;
+        std::set<FaceId> kept;  // input faces with a piece inside
         const std::vector<FaceId> faces = topology::shell_faces(m_, shell);
-        for (const FaceId f : faces)
-            ++pieces[origin_at(f)];
         for (const FaceId f : faces) {
-            const bool in = inside(face_samples(f), step_name(m_, origin_at(f)), origin_at(f));
-            if (!in)
-                remove.push_back(f);
+            const FaceId o = origin_at(f);
+            if (inside(face_samples(f), step_name(m_, o), o))
+                kept.insert(o);
             else
-                kept_origin[origin_at(f).index()] = 1;
+                remove.push_back(f);
         }
-        for (const auto& [o, n] : pieces)
-            if (touched_.count(o))
-                crossed_origin[o.index()] = 1;
-        for (std::size_t i = 0; i < kept_origin.size(); ++i) {
-            if (kept_origin[i] && crossed_origin[i])
-                ++out.faces_crossed;
-            else if (kept_origin[i])
-                ++out.faces_inside;
-        }
+        for (const FaceId o : kept)
+            ++(touched_.count(o) ? out.faces_crossed : out.faces_inside);
         if (remove.size() == faces.size())
             refuse("nothing of the solid lies inside the wedge");
         for (const FaceId f : remove)
@@ -1026,7 +1016,6 @@ std::optional<double> clear_cut_start(const Model& model, SolidId solid, const A
             }
         }
     };
-    const double vertex_margin = std::max(tol.angular(), 1e-9);
     std::vector<char> seen(model.vertex_capacity(), 0);
     for (const ShellId sh : topology::solid_shells(model, solid)) {
         for (const FaceId f : topology::shell_faces(model, sh)) {
@@ -1045,7 +1034,8 @@ std::optional<double> clear_cut_start(const Model& model, SolidId solid, const A
                     const double r = frame.radius(p);
                     if (tol.is_zero(r))
                         continue;
-                    const double m = std::max(vertex_margin, 10.0 * tol.linear() / r);
+                    // Ten linear tolerances clear of it at its radius, at least the angular one.
+                    const double m = std::max(tol.angular(), 10.0 * tol.linear() / r);
                     block(frame.polar_angle(p) - m, 2.0 * m, FaceId());
                 }
             }
