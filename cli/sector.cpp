@@ -73,6 +73,7 @@ std::string json(const Outcome& o) {
          ", \"faces_crossed\": " + std::to_string(sec.faces_crossed) + ", \"cut_faces\": [" +
          std::to_string(sec.cut_faces[0].size()) + ", " + std::to_string(sec.cut_faces[1].size()) +
          "]";
+    s += ", \"volume_mismatch\": " + std::string(o.volume_mismatch() ? "true" : "false");
     s += ", \"volume\": {\"part\": " + json_number(o.part_volume) +
          ", \"sector\": " + json_number(o.sector_volume) +
          ", \"copies_relative_error\": " + json_number(o.copies_error()) + "}";
@@ -125,6 +126,10 @@ void text(const Outcome& o, std::ostream& out) {
                   "  volume      sector %.10g of %.10g (%zu x sector - part: %.3g relative)\n",
                   o.sector_volume, o.part_volume, p.order, o.copies_error());
     out << buf;
+    if (o.volume_mismatch())
+        out << "  wrong       " << p.order
+            << " copies of this sector do not make up the part although the part repeats: the "
+               "cut lost or added material here; do not use it\n";
     if (o.findings.empty()) {
         out << "  valid       yes (the validator finds nothing)\n";
     } else {
@@ -140,6 +145,10 @@ void text(const Outcome& o, std::ostream& out) {
 }
 
 }  // namespace
+
+bool SectorOutcome::volume_mismatch() const {
+    return sector && repeats() && !(std::abs(copies_error()) <= kCopiesTolerance);
+}
 
 double SectorOutcome::copies_error() const {
     return plan ? sector_volume * static_cast<double>(plan->order) / part_volume - 1.0
@@ -294,7 +303,7 @@ int run_sector(std::span<const std::string_view> args, std::ostream& out, std::o
         rc = worse_exit_code(rc, kExitIncomplete);
         return finish();
     }
-    if (!o.findings.empty() || o.plan->not_repeating)
+    if (!o.findings.empty() || o.plan->not_repeating || o.volume_mismatch())
         rc = worse_exit_code(rc, kExitIncomplete);
     analysis::Sector& sec = *o.sector;
     const Transform placement = r.solids.at(*o.solid).placement;

@@ -20,6 +20,10 @@ namespace brepscope::cli {
 
 /// One file's sector as `sector` cuts it (and `report` draws it): the plan, the sector or
 /// why there is none, its volume against the part's and what the validator finds in it.
+/// How far n copies of a repeating sector may differ from the part's volume, relative:
+/// both are integrated to about 1e-9 (the fixtures and the KiCad sectors agree to 2e-10).
+inline constexpr double kCopiesTolerance = 1e-6;
+
 struct SectorOutcome {
     std::optional<Axis> axis;  ///< world coordinates, canonical
     bool axis_proposed = false;
@@ -38,6 +42,9 @@ struct SectorOutcome {
     bool repeats() const { return plan && !plan->not_repeating; }
     /// n x the sector's volume against the part's, relative.
     double copies_error() const;
+    /// A sector said to repeat the part whose n copies do not make up its volume (beyond
+    /// kCopiesTolerance, or unknown): the cut is wrong there, and is not presented as sound.
+    bool volume_mismatch() const;
 };
 
 /// The sector of placed solid `solid` (default: the first with a full-circle group) about

@@ -166,8 +166,9 @@ Meridian profile_meridian(const SurfaceOfRevolution& s, const AxisFrame& frame, 
     m.curve = transformed(s.swept_curve(), rotation_about(frame.axis, h.angle - *angle));
     m.profile = true;
     m.tol = tol;
+    m.periodic = is_periodic(m.curve);  // a circle turned about the axis: a torus
     const Interval r = range(m.curve);
-    if (r.is_bounded()) {
+    if (r.is_bounded() && !m.periodic) {
         if (tol.is_zero(frame.radius(point(m.curve, r.lo))))
             m.axis_lo = r.lo;
         if (tol.is_zero(frame.radius(point(m.curve, r.hi))))

@@ -484,11 +484,34 @@ TEST_CASE("a surface of revolution is cut along its profile turned into the half
     for (const topology::LoopId l : topology::face_loops(m, cone))
         for (const topology::HalfEdgeId h : topology::loop_half_edges(m, l))
             m.raw(h).pcurve = topology::PCurveId();
+    // The torus fillet likewise, as the revolution of its circle (a periodic profile).
+    topology::FaceId torus;
+    for (const topology::FaceId f : m.faces())
+        if (std::holds_alternative<ToroidalSurface>(m.face_surface(f)))
+            torus = f;
+    REQUIRE(torus.valid());
+    const SurfaceOfRevolution ring(
+        Circle(Frame(Point3(4, 0, 3), Vector3(0, -1, 0), Vector3(1, 0, 0)), 2.0), kZ);
+    const auto n_torus = unit_normal(m.face_surface(torus), 0.0, 0.25 * std::numbers::pi);
+    const auto n_ring = unit_normal(Surface(ring), 0.25 * std::numbers::pi, 0.0);
+    REQUIRE(n_torus);
+    REQUIRE(n_ring);
+    REQUIRE(point(Surface(ring), 0.25 * std::numbers::pi, 0.0)
+                .isApprox(point(m.face_surface(torus), 0.0, 0.25 * std::numbers::pi)));
+    const bool flip_ring = n_torus->dot(*n_ring) < 0.0;
+    m.raw(torus).surface = m.add_surface(ring);
+    if (flip_ring)
+        m.raw(torus).same_sense = !m.face(torus).same_sense;
+    for (const topology::LoopId l : topology::face_loops(m, torus))
+        for (const topology::HalfEdgeId h : topology::loop_half_edges(m, l))
+            m.raw(h).pcurve = topology::PCurveId();
     REQUIRE(validate_for_complexity(m, tol).empty());
     REQUIRE(volume(m, s, tol) == Approx(whole).epsilon(1e-9));
     CHECK(cuttable_surface(m.face_surface(cone), kZ, tol));
-    for (const double span : {0.8, std::numbers::pi})
-        check_wedge(m, s, {0.3, span}, tol);
+    CHECK(cuttable_surface(m.face_surface(torus), kZ, tol));
+    for (const double start : {0.3, 2.0})
+        for (const double span : {0.8, std::numbers::pi})
+            check_wedge(m, s, {start, span}, tol);
     // A profile that winds round the axis has no meridian in a half-plane: not cut.
     const SurfaceOfRevolution twisted(Line(Point3(4, 0, 5), Vector3(-1, 1, 2)), kZ);
     CHECK_FALSE(cuttable_surface(Surface(twisted), kZ, tol));

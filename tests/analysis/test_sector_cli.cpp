@@ -162,3 +162,22 @@ TEST_CASE("brepscope sector on a placed solid: the sector stands where the part 
     CHECK(j["volume"]["sector"].get<double>() * 7.0 ==
           Approx(j["volume"]["part"].get<double>()).epsilon(1e-9));
 }
+
+TEST_CASE("a repeating sector whose copies do not make up the part is flagged, not sound",
+          "[sector][cli]") {
+    brepscope::cli::SectorOutcome o;
+    o.plan = brepscope::analysis::SectorPlan{};
+    o.plan->order = 2;
+    o.sector = brepscope::analysis::Sector{};
+    o.part_volume = 1.0;
+    o.sector_volume = 0.5 * (1.0 + 1e-9);
+    CHECK_FALSE(o.volume_mismatch());
+    o.sector_volume = 0.476;  // 4.8 % short, as a KiCad crystal's sector was
+    CHECK(o.volume_mismatch());
+    o.sector_volume = std::nan("");  // unknown is not sound either
+    CHECK(o.volume_mismatch());
+    // A sector said not to repeat the part is not expected to make it up.
+    o.sector_volume = 0.476;
+    o.plan->not_repeating = "a keyway";
+    CHECK_FALSE(o.volume_mismatch());
+}
