@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "brepscope/analysis/axis_frame.hpp"
+#include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/analysis/rotation_match.hpp"
 #include "brepscope/kernel/curve.hpp"
 #include "brepscope/kernel/curve_projection.hpp"
@@ -255,13 +256,15 @@ std::vector<double> edge_crossings(const Model& m, EdgeId e, const HalfPlane& h,
 }
 
 // The outward unit normal of a face at a point of it.
-Vector3 face_normal(const Model& m, FaceId f, const Point3& p, const Tolerance& tol) {
+// The outward unit normal of a face at a point of it: the surface normal, or its opposite
+// when `along` (the face's side as its loops read, measures::FaceSides) says so.
+Vector3 face_normal(const Model& m, FaceId f, const Point3& p, bool along, const Tolerance& tol) {
     const Surface& s = m.face_surface(f);
     const SurfaceProjection pr = project(s, p, tol);
     const auto n = unit_normal(s, pr.u, pr.v, tol);
     if (!n)
         refuse("no normal on " + step_name(m, f) + " where the half-plane crosses it", {f});
-    return m.face(f).same_sense ? *n : Vector3(-*n);
+    return along ? *n : Vector3(-*n);
 }
 
 Vector3 leaving_tangent(const Model& m, HalfEdgeId h) {
@@ -306,8 +309,11 @@ class Cutter {
     Cutter(Model& m, SolidId solid, const Axis& axis, const Wedge& w, const Tolerance& tol)
         : m_(m), solid_(solid), frame_(AxisFrame::about(axis)), wedge_(w), tol_(tol) {
         const std::vector<FaceId> faces(m_.faces().begin(), m_.faces().end());
+        const measures::FaceSides sides(m_, tol_);
+        along_.assign(m_.face_capacity(), 1);
         for (const FaceId f : faces) {
             origin_at(f) = f;
+            along_[f.index()] = sides.along_surface_normal(m_, f) ? 1 : 0;
             // A face written with FACE_BOUNDs only (no FACE_OUTER_BOUND) and several loops:
             // the cut splits along its outer loop, which the geometry tells.
             if (!topology::outer_loop(m_, f))
@@ -425,7 +431,11 @@ class Cutter {
                 if (!mer)
                     mer = meridian_of(m_.face_surface(f), frame_, h, p, tol_, name);
                 const double s = mer->parameter(p);
-                const Vector3 inward = face_normal(m_, f, p, tol_).cross(leaving_tangent(m_, he));
+                // Which side is inside is the loops' (an exporter may write same_sense
+                // against them, as a revolved rim of a KiCad part does).
+                const bool along = along_.at(origin_at(f).index());
+                const Vector3 inward =
+                    face_normal(m_, f, p, along, tol_).cross(leaving_tangent(m_, he));
                 const Vector3 md = mer->direction(s);
                 const double c = md.normalized().dot(inward.normalized());
                 if (!(std::abs(c) > kGrazingCosine))
@@ -972,6 +982,7 @@ class Cutter {
     Tolerance tol_;
     std::vector<FaceId> origin_;
     std::vector<signed char> cuttable_;
+    std::vector<char> along_;  ///< by input face: its outward normal along Su x Sv
     std::array<std::vector<EdgeId>, 2> chord_edges_;
     std::vector<std::pair<Point3, VertexId>> axis_vertices_;
     std::set<FaceId> touched_;
