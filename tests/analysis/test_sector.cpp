@@ -516,3 +516,28 @@ TEST_CASE("a surface of revolution is cut along its profile turned into the half
     const SurfaceOfRevolution twisted(Line(Point3(4, 0, 5), Vector3(-1, 1, 2)), kZ);
     CHECK_FALSE(cuttable_surface(Surface(twisted), kZ, tol));
 }
+
+TEST_CASE("a face written with same_sense against its loops is cut on the side its loops say",
+          "[sector]") {
+    const Tolerance tol;
+    // The turned part with its torus fillet's same_sense flipped, as an exporter may write
+    // it (the loops, shared with the neighbours, still say which side is out).
+    const double top = 3.0 + std::sqrt(21.0);
+    const ProfileLoop profile{
+        line_from({0, 0}),        line_from({6, 0}),   arc_from({6, 3}, {4, 3}), line_from({4, 5}),
+        arc_from({3, 7}, {0, 3}), line_from({2, top}), line_from({0, top})};
+    Model m;
+    const SolidId s = make_revolution(m, Frame(), profile);
+    const double whole = volume(m, s, tol);
+    for (const topology::FaceId f : m.faces())
+        if (std::holds_alternative<ToroidalSurface>(m.face_surface(f)))
+            m.raw(f).same_sense = !m.face(f).same_sense;
+    REQUIRE(volume(m, s, tol) == Approx(whole).epsilon(1e-9));  // the measures read loops too
+    for (const double span : {0.8, std::numbers::pi}) {
+        const SectorResult r = cut_sector(m, s, kZ, {0.3, span}, tol);
+        INFO(r.problem.reason);
+        REQUIRE(r.sector);
+        CHECK(volume(r.sector->model, r.sector->solid, tol) ==
+              Approx(whole * span / (2.0 * std::numbers::pi)).epsilon(1e-9));
+    }
+}
