@@ -87,6 +87,16 @@ Checked check_sector(const Model& m, SolidId s, const Tolerance& tol, std::size_
     return c;
 }
 
+// A turned part about z, in (r, z): a disc on the axis, a cylinder, a torus fillet, a cone,
+// a sphere zone, a disc.
+SolidId turned_part(Model& m) {
+    const double top = 3.0 + std::sqrt(21.0);
+    const ProfileLoop profile{
+        line_from({0, 0}),        line_from({6, 0}),   arc_from({6, 3}, {4, 3}), line_from({4, 5}),
+        arc_from({3, 7}, {0, 3}), line_from({2, top}), line_from({0, top})};
+    return make_revolution(m, Frame(), profile);
+}
+
 // Cuts `wedge` out of a solid of revolution and checks it: the validator finds nothing and
 // the volume is the wedge's share of the part's.
 Sector check_wedge(const Model& m, SolidId s, const Wedge& wedge, const Tolerance& tol) {
@@ -290,13 +300,8 @@ TEST_CASE("a sector written as STEP reads back valid, with one instance of the p
 TEST_CASE("wedges of a turned part: cones, tori and sphere zones cut along their meridians",
           "[sector]") {
     const Tolerance tol;
-    // (r, z): a disc on the axis, a cylinder, a torus fillet, a cone, a sphere zone, a disc.
-    const double top = 3.0 + std::sqrt(21.0);
-    const ProfileLoop profile{
-        line_from({0, 0}),        line_from({6, 0}),   arc_from({6, 3}, {4, 3}), line_from({4, 5}),
-        arc_from({3, 7}, {0, 3}), line_from({2, top}), line_from({0, top})};
     Model m;
-    const SolidId s = make_revolution(m, Frame(), profile);
+    const SolidId s = turned_part(m);
     std::set<std::string_view> kinds;
     for (const topology::FaceId f : m.faces())
         kinds.insert(kind_name(m.face_surface(f)));
@@ -454,12 +459,8 @@ TEST_CASE("wedges through poles and apices: a dome and a cone tip on the axis", 
 TEST_CASE("a surface of revolution is cut along its profile turned into the half-plane",
           "[sector]") {
     const Tolerance tol;
-    const double top = 3.0 + std::sqrt(21.0);
-    const ProfileLoop profile{
-        line_from({0, 0}),        line_from({6, 0}),   arc_from({6, 3}, {4, 3}), line_from({4, 5}),
-        arc_from({3, 7}, {0, 3}), line_from({2, top}), line_from({0, top})};
     Model m;
-    const SolidId s = make_revolution(m, Frame(), profile);
+    const SolidId s = turned_part(m);
     const double whole = volume(m, s, tol);
     // The cone from (4, 5) to (3, 7) written as the revolution of its generator, as some
     // writers do (SURFACE_OF_REVOLUTION of a LINE): the same face on another surface kind,
@@ -522,12 +523,8 @@ TEST_CASE("a face written with same_sense against its loops is cut on the side i
     const Tolerance tol;
     // The turned part with its torus fillet's same_sense flipped, as an exporter may write
     // it (the loops, shared with the neighbours, still say which side is out).
-    const double top = 3.0 + std::sqrt(21.0);
-    const ProfileLoop profile{
-        line_from({0, 0}),        line_from({6, 0}),   arc_from({6, 3}, {4, 3}), line_from({4, 5}),
-        arc_from({3, 7}, {0, 3}), line_from({2, top}), line_from({0, top})};
     Model m;
-    const SolidId s = make_revolution(m, Frame(), profile);
+    const SolidId s = turned_part(m);
     const double whole = volume(m, s, tol);
     for (const topology::FaceId f : m.faces())
         if (std::holds_alternative<ToroidalSurface>(m.face_surface(f)))
