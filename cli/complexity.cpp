@@ -479,14 +479,16 @@ double default_element_size(const topology::Model& model) {
 }
 
 AnalyzeJson analyze_json(const step::ImportResult& r, double element_size,
-                         const ComplexityCliOptions& o, const analysis::PartAnalysis& part) {
+                         const ComplexityCliOptions& o, const analysis::PartAnalysis& part,
+                         const analysis::ModelSymmetry* symmetry) {
     const ImportMeasures measures = measure_import(r, part.measures());
     std::string cx;
     bool complete = true;
     const bool ok = complexity_json(r, element_size, o, part, cx, false, &complete);
     AnalyzeJson a;
-    a.json = "{\"info\": " + file_json(r, measures) + ", \"complexity\": " + cx +
-             ", \"symmetry\": " + symmetry_json(r, analyze_axis(o), &part) + "}";
+    a.json =
+        "{\"info\": " + file_json(r, measures) + ", \"complexity\": " + cx + ", \"symmetry\": " +
+        (symmetry ? symmetry_json(r, *symmetry) : symmetry_json(r, analyze_axis(o), &part)) + "}";
     a.exit_code = import_exit_code(r);
     if (!ok)
         a.exit_code = worse_exit_code(a.exit_code, kExitUnreadable);

@@ -10,6 +10,10 @@
 #include "brepscope/analysis/part_analysis.hpp"
 #include "brepscope/analysis/topology_view.hpp"
 
+namespace brepscope::analysis {
+struct ModelSymmetry;
+}
+
 namespace brepscope::step {
 struct ImportResult;
 }
@@ -50,13 +54,15 @@ double default_element_size(const topology::Model& model);
 
 /// One imported file's `analyze --json` object (info, the complexity as `o` asks, the
 /// symmetry about o.axis or a proposed one), its faces measured once in `part`, and the
-/// exit code analyze gives the file (import_report.hpp).
+/// exit code analyze gives the file (import_report.hpp). `symmetry`: the file's symmetry about
+/// that axis when the caller has it (analyse_symmetry), else computed here.
 struct AnalyzeJson {
     std::string json;
     int exit_code = 0;
 };
 AnalyzeJson analyze_json(const step::ImportResult& r, double element_size,
-                         const ComplexityCliOptions& o, const analysis::PartAnalysis& part);
+                         const ComplexityCliOptions& o, const analysis::PartAnalysis& part,
+                         const analysis::ModelSymmetry* symmetry = nullptr);
 
 /// The complexity of every placed solid of an imported file, as JSON (one object) or text.
 /// Returns false when some solid could not be analysed (the error is in the output);

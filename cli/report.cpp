@@ -420,7 +420,7 @@ std::optional<ThreeJs> load_three(const std::string& dir, std::string& why) {
 
 std::string report_page(const step::ImportResult& r, const analysis::PartAnalysis& part,
                         const std::string& analysis, const ThreeJs& three,
-                        const std::optional<Axis>& axis) {
+                        const std::optional<Axis>& axis, const analysis::ModelSymmetry* symmetry) {
     json shown_analysis = json::parse(analysis);
     // The same file gives the same page: no run's timings in it.
     if (shown_analysis.contains("info"))
@@ -430,7 +430,9 @@ std::string report_page(const step::ImportResult& r, const analysis::PartAnalysi
     std::string data =
         "{\"title\": " + json(r.file).dump() + ", \"analysis\": " + shown_analysis.dump() +
         ", \"geometry\": " +
-        geometry(r, part, part_sector(r, axis, std::nullopt, std::nullopt, &part)).dump() + "}";
+        geometry(r, part, part_sector(r, axis, std::nullopt, std::nullopt, &part, symmetry))
+            .dump() +
+        "}";
     std::string page(report_assets::kPageHtml);
     replace_marker(page, "@TITLE@", markup_escaped(fs::path(r.file).filename().string()));
     replace_marker(page, "/*@CSS@*/", std::string(report_assets::kReportCss));
@@ -523,8 +525,13 @@ int run_report(std::span<const std::string_view> args, std::ostream& out, std::o
         }
         const analysis::PartAnalysis part(r.model, r.tolerance);
         part.measures().measure_all(0);
-        const AnalyzeJson analysed =
-            analyze_json(r, element_size ? *element_size : default_element_size(r.model), o, part);
+        std::optional<Axis> axis;  // proposed unless --axis gives one (checked above)
+        if (!o.axis.empty())
+            parse_axis_arg(o.axis, axis);
+        // One symmetry analysis for the page's panel and for the sector it draws.
+        const analysis::ModelSymmetry symmetry = analyse_symmetry(r, axis, &part);
+        const AnalyzeJson analysed = analyze_json(
+            r, element_size ? *element_size : default_element_size(r.model), o, part, &symmetry);
         const std::string& analysis = analysed.json;
         const int file_rc = analysed.exit_code;
         rc = worse_exit_code(rc, file_rc);
@@ -539,10 +546,7 @@ int run_report(std::span<const std::string_view> args, std::ostream& out, std::o
             records.push_back(file_record(f, json::parse(analysis), file_rc));
         }
         std::ofstream page(page_path, std::ios::binary | std::ios::trunc);
-        std::optional<Axis> axis;  // proposed unless --axis gives one (checked above)
-        if (!o.axis.empty())
-            parse_axis_arg(o.axis, axis);
-        page << report_page(r, part, analysis, *three, axis);
+        page << report_page(r, part, analysis, *three, axis, &symmetry);
         page.flush();
         if (!page) {
             err << "brepscope report: cannot write '" << page_path.string() << "'\n";

@@ -13,7 +13,8 @@ struct ImportResult;
 }
 namespace brepscope::analysis {
 class PartAnalysis;
-}
+struct ModelSymmetry;
+}  // namespace brepscope::analysis
 
 namespace brepscope::cli {
 
@@ -37,6 +38,7 @@ std::optional<ThreeJs> load_three(const std::string& dir, std::string& why);
 /// the symmetry axis it was analysed about (nullopt: proposed), for the sector it draws.
 std::string report_page(const step::ImportResult& r, const analysis::PartAnalysis& part,
                         const std::string& analysis, const ThreeJs& three,
-                        const std::optional<Axis>& axis = std::nullopt);
+                        const std::optional<Axis>& axis = std::nullopt,
+                        const analysis::ModelSymmetry* symmetry = nullptr);
 
 }  // namespace brepscope::cli

@@ -158,9 +158,13 @@ double SectorOutcome::copies_error() const {
 SectorOutcome part_sector(const step::ImportResult& r, const std::optional<Axis>& axis,
                           std::optional<std::size_t> pattern,
                           std::optional<std::size_t> solid_index,
-                          const analysis::PartAnalysis* part) {
+                          const analysis::PartAnalysis* part,
+                          const analysis::ModelSymmetry* symmetry) {
     SectorOutcome o;
-    const analysis::ModelSymmetry m = analyse_symmetry(r, axis, part);
+    std::optional<analysis::ModelSymmetry> computed;
+    if (!symmetry)
+        symmetry = &computed.emplace(analyse_symmetry(r, axis, part));
+    const analysis::ModelSymmetry& m = *symmetry;
     o.axis = analysis::canonical_axis(m.axis);
     o.axis_proposed = m.axis_proposed;
     if (m.solids.empty()) {

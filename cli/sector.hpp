@@ -49,10 +49,12 @@ struct SectorOutcome {
 
 /// The sector of placed solid `solid` (default: the first with a full-circle group) about
 /// `axis` (nullopt: proposed), of `pattern` (default: plan_sector's). `part`: the model's
-/// shared analysis state, or null. `solid` must be a valid index.
+/// shared analysis state, or null; `symmetry`: the import's symmetry about `axis` when the
+/// caller has it (analyse_symmetry), else computed here. `solid` must be a valid index.
 SectorOutcome part_sector(const step::ImportResult& r, const std::optional<Axis>& axis,
                           std::optional<std::size_t> pattern, std::optional<std::size_t> solid,
-                          const analysis::PartAnalysis* part = nullptr);
+                          const analysis::PartAnalysis* part = nullptr,
+                          const analysis::ModelSymmetry* symmetry = nullptr);
 
 /// `brepscope sector FILE -o SECTOR.step [--pattern K] [--solid I] [--axis ...|auto]
 /// [--json]`: one sector of a cyclic solid cut out as a solid of its own and written as

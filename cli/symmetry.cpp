@@ -350,6 +350,11 @@ std::string symmetry_json(const step::ImportResult& r, const std::optional<Axis>
     return json(r, analyse_symmetry(r, axis, part), with_diagnostics);
 }
 
+std::string symmetry_json(const step::ImportResult& r, const ModelSymmetry& symmetry,
+                          bool with_diagnostics) {
+    return json(r, symmetry, with_diagnostics);
+}
+
 void symmetry_text(const step::ImportResult& r, const std::optional<Axis>& axis, std::ostream& out,
                    const analysis::PartAnalysis* part) {
     text(r, analyse_symmetry(r, axis, part), false, out);

@@ -40,6 +40,9 @@ bool parse_axis_arg(std::string_view s, std::optional<Axis>& axis);
 std::string symmetry_json(const step::ImportResult& r, const std::optional<Axis>& axis,
                           const analysis::PartAnalysis* part = nullptr,
                           bool with_diagnostics = false);
+/// The same from a symmetry already computed for the import (analyse_symmetry).
+std::string symmetry_json(const step::ImportResult& r, const analysis::ModelSymmetry& symmetry,
+                          bool with_diagnostics = false);
 void symmetry_text(const step::ImportResult& r, const std::optional<Axis>& axis, std::ostream& out,
                    const analysis::PartAnalysis* part = nullptr);
 

@@ -11,6 +11,7 @@
 #include <numbers>
 #include <numeric>
 #include <set>
+#include <span>
 #include <string>
 #include <utility>
 
@@ -135,17 +136,12 @@ Meridian circle_meridian(const Point3& centre, double radius, const HalfPlane& h
     return m;
 }
 
-// The angle of the half-plane through the axis a surface of revolution's profile lies in;
-// nullopt when it lies in none (a profile that winds round the axis has no planar meridian).
-std::optional<double> profile_angle(const SurfaceOfRevolution& s, const AxisFrame& frame,
-                                    const Tolerance& tol) {
-    Interval r = range(s.swept_curve());
-    if (!r.is_bounded())
-        r = {-1.0, 1.0};  // a line: two points tell its half-plane
-    constexpr int kProfileSamples = 16;
+// The polar angle all the points share, those on the axis passed over (nullopt when they do
+// not share one, or all are on the axis): the half-plane through the axis they lie in.
+std::optional<double> common_angle(std::span<const Point3> points, const AxisFrame& frame,
+                                   const Tolerance& tol) {
     std::optional<double> angle;
-    for (int i = 0; i <= kProfileSamples; ++i) {
-        const Point3 p = point(s.swept_curve(), r.lo + (r.hi - r.lo) * i / kProfileSamples);
+    for (const Point3& p : points) {
         const double rad = frame.radius(p);
         if (tol.is_zero(rad))
             continue;
@@ -156,6 +152,20 @@ std::optional<double> profile_angle(const SurfaceOfRevolution& s, const AxisFram
             return std::nullopt;
     }
     return angle;
+}
+
+// The angle of the half-plane through the axis a surface of revolution's profile lies in;
+// nullopt when it lies in none (a profile that winds round the axis has no planar meridian).
+std::optional<double> profile_angle(const SurfaceOfRevolution& s, const AxisFrame& frame,
+                                    const Tolerance& tol) {
+    Interval r = range(s.swept_curve());
+    if (!r.is_bounded())
+        r = {-1.0, 1.0};  // a line: two points tell its half-plane
+    constexpr int kProfileSamples = 16;
+    std::vector<Point3> pts;
+    for (int i = 0; i <= kProfileSamples; ++i)
+        pts.push_back(point(s.swept_curve(), r.lo + (r.hi - r.lo) * i / kProfileSamples));
+    return common_angle(pts, frame, tol);
 }
 
 Meridian profile_meridian(const SurfaceOfRevolution& s, const AxisFrame& frame, const HalfPlane& h,
@@ -208,6 +218,34 @@ Meridian meridian_of(const Surface& s, const AxisFrame& frame, const HalfPlane& 
     refuse("the half-plane crosses " + face + ", whose surface has no closed-form meridian");
 }
 
+// Where f changes sign in [lo, hi]: between consecutive ones of kCrossingSamples samples
+// (a zero counts as positive, so a sample exactly on the root is not missed) that
+// `accept(f0, f1)` lets pass, each bisected to the parametric tolerance.
+template <class F, class Accept>
+std::vector<double> sign_changes(const F& f, double lo, double hi, const Tolerance& tol,
+                                 const Accept& accept) {
+    std::vector<double> out;
+    double t0 = lo, f0 = f(lo);
+    for (int i = 1; i <= kCrossingSamples; ++i) {
+        const double t1 = lo + (hi - lo) * i / kCrossingSamples;
+        const double f1 = f(t1);
+        if ((f0 < 0.0) != (f1 < 0.0) && accept(f0, f1)) {
+            double a = t0, b = t1;
+            const bool a_negative = f0 < 0.0;
+            for (int k = 0; k < kBisections && !tol.same_parameter(a, b); ++k) {
+                const double mid = 0.5 * (a + b);
+                if (!(mid > a && mid < b))
+                    break;
+                ((f(mid) < 0.0) == a_negative ? a : b) = mid;
+            }
+            out.push_back(0.5 * (a + b));
+        }
+        t0 = t1;
+        f0 = f1;
+    }
+    return out;
+}
+
 // Where an edge crosses a half-plane (curve parameters strictly inside its range).
 std::vector<double> edge_crossings(const Model& m, EdgeId e, const HalfPlane& h,
                                    const Tolerance& tol, const std::vector<FaceId>& faces) {
@@ -217,40 +255,16 @@ std::vector<double> edge_crossings(const Model& m, EdgeId e, const HalfPlane& h,
     const Curve& c = m.curve(ed.curve);
     const double lo = ed.range.lo, hi = ed.range.hi;
     std::vector<double> out;
-    auto f = [&](double t) { return h.side(point(c, t)); };
-    double t0 = lo, f0 = f(lo);
-    for (int i = 1; i <= kCrossingSamples; ++i) {
-        const double t1 = lo + (hi - lo) * i / kCrossingSamples;
-        const double f1 = f(t1);
-        // A zero counts as positive, so a sample exactly on the half-plane is not missed.
-        if ((f0 < 0.0) != (f1 < 0.0)) {
-            double a = t0, b = t1, fa = f0;
-            for (int k = 0; k < kBisections && tol.same_parameter(a, b) == false; ++k) {
-                const double mid = 0.5 * (a + b);
-                if (!(mid > a && mid < b))
-                    break;
-                const double fm = f(mid);
-                if ((fm < 0.0) == (fa < 0.0)) {
-                    a = mid;
-                    fa = fm;
-                } else {
-                    b = mid;
-                }
-            }
-            const double t = 0.5 * (a + b);
-            const Point3 p = point(c, t);
-            if (h.reach(p) > tol.linear()) {
-                const double near_end =
-                    std::min((p - point(c, lo)).norm(), (p - point(c, hi)).norm());
-                if (tol.is_zero(near_end))
-                    refuse("the half-plane at " + std::to_string(h.angle) +
-                               " rad passes through a vertex",
-                           faces);
-                out.push_back(t);
-            }
-        }
-        t0 = t1;
-        f0 = f1;
+    const auto side = [&](double t) { return h.side(point(c, t)); };
+    for (const double t : sign_changes(side, lo, hi, tol, [](double, double) { return true; })) {
+        const Point3 p = point(c, t);
+        if (!(h.reach(p) > tol.linear()))
+            continue;  // the other half of the plane
+        const double near_end = std::min((p - point(c, lo)).norm(), (p - point(c, hi)).norm());
+        if (tol.is_zero(near_end))
+            refuse("the half-plane at " + std::to_string(h.angle) + " rad passes through a vertex",
+                   faces);
+        out.push_back(t);
     }
     return out;
 }
@@ -534,18 +548,7 @@ class Cutter {
     bool meridional(EdgeId e) const {
         std::vector<Point3> pts;
         edge_points(m_, e, pts, kEdgeSamples);
-        std::optional<double> angle;
-        for (const Point3& p : pts) {
-            const double r = frame_.radius(p);
-            if (tol_.is_zero(r))
-                continue;
-            const double a = frame_.polar_angle(p);
-            if (!angle)
-                angle = a;
-            else if (!angle_tolerance_at(tol_, r).same_angle_mod_2pi(a, *angle))
-                return false;
-        }
-        return angle.has_value();
+        return common_angle(pts, frame_, tol_).has_value();
     }
 
     // A pole or apex of face `f` at `p`, where the cut reaches the axis: a vertex of its
@@ -599,25 +602,12 @@ class Cutter {
                     d += period;
                 return d;
             };
-            std::optional<double> t_cut;
-            double t0 = range.lo, f0 = off(t0);
-            for (int i = 1; i <= kCrossingSamples && !t_cut; ++i) {
-                const double t1 = range.lo + (range.hi - range.lo) * i / kCrossingSamples;
-                const double f1 = off(t1);
-                if ((f0 < 0.0) != (f1 < 0.0) && std::abs(f0 - f1) < 0.5 * period) {
-                    double lo = t0, hi = t1, flo = f0;
-                    for (int it = 0; it < kBisections && !tol_.same_parameter(lo, hi); ++it) {
-                        const double mid = 0.5 * (lo + hi);
-                        if ((off(mid) < 0.0) == (flo < 0.0))
-                            lo = mid;
-                        else
-                            hi = mid;
-                    }
-                    t_cut = 0.5 * (lo + hi);
-                }
-                t0 = t1;
-                f0 = f1;
-            }
+            // A jump of the wrapped difference across half a period is no root.
+            const std::vector<double> roots = sign_changes(
+                off, range.lo, range.hi, tol_,
+                [&](double f0, double f1) { return std::abs(f0 - f1) < 0.5 * period; });
+            const std::optional<double> t_cut =
+                roots.empty() ? std::nullopt : std::optional<double>(roots.front());
             if (!t_cut || tol_.same_parameter(*t_cut, range.lo) ||
                 tol_.same_parameter(*t_cut, range.hi))
                 refuse("the cut meets the pole of " + name + " at an end of its pole edge",

@@ -5,30 +5,17 @@
 #include <string>
 #include <vector>
 
+#include "analysis/cli_run.hpp"
 #include "analyze.hpp"
 #include "symmetry.hpp"
 
 namespace {
 
-std::filesystem::path fixture_file(const std::string& name) {
-    const char* src = std::getenv("BREPSCOPE_SOURCE_DIR");
-    const std::filesystem::path root = src ? src : BREPSCOPE_TEST_SOURCE_DIR;
-    return root / "fixtures" / "step" / (name + ".step");
-}
+using cli_test::fixture_file;
+using cli_test::Run;
 
-struct Run {
-    int rc = 0;
-    std::string out, err;
-};
-
-Run run(std::vector<std::string> args) {
-    std::vector<std::string_view> views(args.begin(), args.end());
-    std::ostringstream out, err;
-    Run r;
-    r.rc = brepscope::cli::run_symmetry(views, out, err);
-    r.out = out.str();
-    r.err = err.str();
-    return r;
+Run run(const std::vector<std::string>& args) {
+    return cli_test::run_command(brepscope::cli::run_symmetry, args);
 }
 
 }  // namespace
