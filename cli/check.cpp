@@ -311,7 +311,8 @@ std::string file_json(const step::ImportResult& r, const std::vector<Finding>& f
 void file_text(const step::ImportResult& r, const std::vector<Finding>& fs, int rc,
                std::ostream& out) {
     for (const Finding& f : fs) {
-        out << r.file;
+        // A line is the STEP file's: for a native file, the one it was converted from.
+        out << (f.line && !r.source.empty() ? r.source : r.file);
         if (f.line) {
             out << ":" << f.line;
             if (f.column)

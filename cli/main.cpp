@@ -7,6 +7,7 @@
 #include "brepscope/kernel/version.hpp"
 #include "check.hpp"
 #include "complexity.hpp"
+#include "convert.hpp"
 #include "demo.hpp"
 #include "info.hpp"
 #include "report.hpp"
@@ -47,6 +48,10 @@ commands:
                 one self-contained HTML page per file: a 3D view coloured by face class,
                 cyclic groups and cut planes, each complexity item kind and the sweep,
                 and the analysis in a side panel (several files: DIR/index.html too)
+  convert IN OUT [--pcurves]
+                between STEP and brepscope's native file (OUT.bsm: exact and checksummed,
+                loads tens of times faster than STEP; OUT.step|.stp). Every command reads
+                either kind of file
   batch DIR|@LIST|FILE... -o RESULTS.jsonl [--jobs N] [--shard I/N] [--timeout S]
         [--max-memory MB] [--resume] [--element-size S|auto] [--axis ...|auto]
                 analyze a library: each file in its own worker process (a crash, hang
@@ -110,6 +115,10 @@ int main(int argc, char** argv) {
     if (cmd == "tessellate") {
         const std::vector<std::string_view> args(argv + 2, argv + argc);
         return brepscope::cli::run_tessellate(args, std::cout, std::cerr);
+    }
+    if (cmd == "convert") {
+        const std::vector<std::string_view> args(argv + 2, argv + argc);
+        return brepscope::cli::run_convert(args, std::cout, std::cerr);
     }
     if (cmd == "demo") {
         return brepscope::cli::run_demo(std::cout);

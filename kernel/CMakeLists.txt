@@ -48,3 +48,6 @@ target_sources(brepscope_kernel PRIVATE src/topology/polyhedron.cpp src/topology
                                         src/topology/rounded_box.cpp src/topology/bladed_hub.cpp
                                         src/topology/strut_casing.cpp)
 target_sources(brepscope_kernel PRIVATE src/nurbs_construction.cpp)
+# The native file: container, CRC-32C, model sections (docs/native-format.md).
+target_sources(brepscope_kernel PRIVATE src/native/crc32c.cpp src/native/native_file.cpp
+                                        src/native/model_codec.cpp)

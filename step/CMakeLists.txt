@@ -20,3 +20,5 @@ target_link_libraries(brepscope_step PUBLIC brepscope_kernel)
 target_sources(brepscope_step PRIVATE src/import/importer.cpp)
 # STEP export (issue 5).
 target_sources(brepscope_step PRIVATE src/export/exporter.cpp)
+# The import as a brepscope native file (docs/native-format.md).
+target_sources(brepscope_step PRIVATE src/native/native_document.cpp)

@@ -32,6 +32,10 @@ if(NOT BREPSCOPE_COMPARE_OCCT STREQUAL "OFF")
                           brepscope_cli_commands ${brepscope_occt_libs})
     target_compile_definitions(compare_occt PRIVATE BREPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     brepscope_set_warnings(compare_occt)
+    if(TARGET brepscope_fixtures)  # --cube-row: a generated part of any size
+      target_link_libraries(compare_occt PRIVATE brepscope_fixtures)
+      target_compile_definitions(compare_occt PRIVATE BREPSCOPE_HAVE_FIXTURES)
+    endif()
   elseif(BREPSCOPE_COMPARE_OCCT STREQUAL "ON")
     message(FATAL_ERROR "BREPSCOPE_COMPARE_OCCT=ON but Open CASCADE was not found (install "
                         "libocct-data-exchange-dev and libocct-modeling-algorithms-dev)")

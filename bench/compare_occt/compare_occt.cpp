@@ -15,11 +15,19 @@
 //
 //   compare_occt [--runs N] [--no-memory] [--no-check] [FILE|DIR...]
 //   compare_occt --analyze [--runs N] [FILE|DIR...]
+//   compare_occt --native [--runs N] [--cube-row N] [FILE|DIR...]
 //   compare_occt --reference OUT.jsonl [...] FILE|DIR...   (occt_reference.cpp)
 //
 // --analyze times, in the same alternation, OCCT's ReadFile + TransferRoots against the
 // whole of `brepscope analyze FILE --json` (import, info, complexity, symmetry) and counts
 // the faces brepscope triangulated per face of the file.
+//
+// --native times, in the same alternation, OCCT's ReadFile + TransferRoots, brepscope's STEP
+// import_file and import_file on the file converted to brepscope's native format
+// (step::write_native, in the temp folder; the load maps the file and checks every
+// checksum, index and structural rule), and gives the file sizes. A load is repeated until
+// 20 ms have passed and the mean taken (one load is well under a millisecond). --cube-row N
+// adds N separate cubes (6N faces) from the fixtures library, written as STEP first.
 //
 // Without files it reads every .stp / .step file of ../shared/corpus/step (or
 // BREPSCOPE_CORPUS_DIR). Built only when CMake finds Open CASCADE; nothing else needs it.
@@ -58,7 +66,13 @@
 #include "best_time.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/analysis/measures/tessellation.hpp"
+#ifdef BREPSCOPE_HAVE_FIXTURES
+#include "brepscope/fixtures/families.hpp"
+#endif
+#include "brepscope/kernel/topology/queries.hpp"
+#include "brepscope/step/export.hpp"
 #include "brepscope/step/import.hpp"
+#include "brepscope/step/native_document.hpp"
 #include "occt_reference.hpp"
 
 namespace fs = std::filesystem;
@@ -229,7 +243,8 @@ std::string mb(std::optional<double> bytes) {
 int usage() {
     std::fprintf(stderr,
                  "usage: compare_occt [--runs N] [--no-memory] [--no-check] [FILE|DIR...]\n"
-                 "       compare_occt --analyze [--runs N] [FILE|DIR...]\n");
+                 "       compare_occt --analyze [--runs N] [FILE|DIR...]\n"
+                 "       compare_occt --native [--runs N] [--cube-row N] [FILE|DIR...]\n");
     return 2;
 }
 
@@ -289,6 +304,74 @@ int compare_analyze(const std::vector<bench::InputFile>& files, int runs) {
     return 0;
 }
 
+// One native load: import_file on the converted file, repeated for at least 20 ms.
+double native_load_seconds(const fs::path& path, std::size_t& faces) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = bench::process_cpu_seconds();
+    int loads = 0;
+    do {
+        const step::ImportResult r = step::import_file(path);
+        faces = topology::counts(r.model).faces;
+        ++loads;
+    } while (std::chrono::steady_clock::now() - t0 < std::chrono::milliseconds(20));
+    return (bench::process_cpu_seconds() - cpu0) / loads;
+}
+
+int compare_native(const std::vector<bench::InputFile>& files, int runs) {
+    std::printf("%-34s %7s %7s %6s %8s %9s %9s %8s %8s %9s\n", "file", "faces", "STEP MB", "bsm MB",
+                "OCCT s", "STEP s", "native s", "STEP/bsm", "OCCT/bsm", "identical");
+    std::vector<double> over_step, over_occt;
+    for (const bench::InputFile& f : files) {
+        const step::ImportResult imported = step::import_file(f.path);
+        if (!imported.has_brep()) {
+            std::printf("%-34s no B-Rep: skipped\n", f.name.c_str());
+            continue;
+        }
+        const std::string bytes = step::write_native(imported);
+        const fs::path native =
+            fs::temp_directory_path() / ("brepscope_native_" + std::to_string(::getpid()) + ".bsm");
+        step::write_native(imported, native);
+        Timing occt_t, step_t;
+        double native_s = std::numeric_limits<double>::infinity();
+        std::size_t faces = 0;
+        for (int run = 0; run < runs; ++run) {
+            for (int k = 0; k < 3; ++k) {
+                const int op = (run + k) % 3;
+                if (op == 0) {
+                    STEPControl_Reader reader;
+                    const Stopwatch clock;
+                    occt_read(reader, f.path);
+                    clock.stop_into(occt_t);
+                } else if (op == 1) {
+                    const Stopwatch clock;
+                    const step::ImportResult r = step::import_file(f.path);
+                    clock.stop_into(step_t);
+                } else {
+                    native_s = std::min(native_s, native_load_seconds(native, faces));
+                }
+            }
+        }
+        // The load gives back the very model: written again, the same bytes.
+        const bool identical = step::write_native(step::import_file(native)) == bytes;
+        std::error_code ec;
+        fs::remove(native, ec);
+        over_step.push_back(step_t.cpu / native_s);
+        over_occt.push_back(occt_t.cpu / native_s);
+        std::printf("%-34s %7zu %7.2f %6.2f %8.3f %9.5f %9.6f %7.0fx %7.0fx %9s\n", f.name.c_str(),
+                    faces, static_cast<double>(f.bytes) / 1e6,
+                    static_cast<double>(bytes.size()) / 1e6, occt_t.cpu, step_t.cpu, native_s,
+                    over_step.back(), over_occt.back(), identical ? "yes" : "NO");
+    }
+    if (!over_step.empty())
+        std::printf(
+            "\nbest of %d alternating runs per file, CPU time; native load faster than "
+            "brepscope's STEP import: median %.0fx, min %.0fx; than OCCT's read: median %.0fx, "
+            "min %.0fx\n",
+            runs, bench::median(over_step), *std::min_element(over_step.begin(), over_step.end()),
+            bench::median(over_occt), *std::min_element(over_occt.begin(), over_occt.end()));
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -301,7 +384,8 @@ int main(int argc, char** argv) {
             return bench::run_reference(argc, argv);
 
     int runs = 3;
-    bool memory = true, check = true, analyze = false;
+    bool memory = true, check = true, analyze = false, native = false;
+    int cube_row = 0;
     std::vector<bench::InputFile> files;
     bool named_inputs = false;
     for (int i = 1; i < argc; ++i) {
@@ -314,6 +398,10 @@ int main(int argc, char** argv) {
             check = false;
         } else if (a == "--analyze") {
             analyze = true;
+        } else if (a == "--native") {
+            native = true;
+        } else if (a == "--cube-row" && i + 1 < argc) {
+            cube_row = std::max(1, std::atoi(argv[++i]));
         } else if (a.starts_with("--")) {
             return usage();
         } else {
@@ -332,11 +420,35 @@ int main(int argc, char** argv) {
     }
     if (!named_inputs)
         files = bench::step_files(bench::corpus_dir(BREPSCOPE_SOURCE_DIR));
+    fs::path generated;
+    if (cube_row > 0) {
+#ifdef BREPSCOPE_HAVE_FIXTURES
+        generated = fs::temp_directory_path() / ("brepscope_cube_row_" + std::to_string(cube_row) +
+                                                 "_" + std::to_string(::getpid()) + ".stp");
+        step::write(fixtures::cube_row(cube_row), generated);
+        files.push_back({"cube_row_" + std::to_string(cube_row) + ".stp", generated,
+                         static_cast<std::size_t>(fs::file_size(generated))});
+#else
+        std::fprintf(stderr, "compare_occt: --cube-row needs the fixtures library\n");
+        return 2;
+#endif
+    }
     if (files.empty()) {
         std::fprintf(stderr, "compare_occt: no STEP files to compare\n");
         return 1;
     }
     silence_occt();
+    if (native) {
+        {  // warm-up, as below
+            STEPControl_Reader reader;
+            occt_read(reader, files.front().path);
+        }
+        const int rc = compare_native(files, runs);
+        std::error_code ec;
+        if (!generated.empty())
+            fs::remove(generated, ec);
+        return rc;
+    }
     if (analyze) {
         {  // warm-up, as below
             STEPControl_Reader reader;

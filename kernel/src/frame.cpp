@@ -47,6 +47,28 @@ Frame Frame::from_axis(const Point3& origin, const Vector3& axis) {
     return Frame(origin, axis, ref);
 }
 
+Frame Frame::from_axes(const Point3& origin, const Vector3& x, const Vector3& y, const Vector3& z,
+                       const Tolerance& tol) {
+    if (!origin.allFinite() || !x.allFinite() || !y.allFinite() || !z.allFinite()) {
+        throw GeometryError(GeometryErrorKind::degenerate_frame, "frame has a non-finite value");
+    }
+    const double a = tol.angular();
+    const bool unit = std::abs(x.norm() - 1.0) <= a && std::abs(y.norm() - 1.0) <= a &&
+                      std::abs(z.norm() - 1.0) <= a;
+    const bool orthogonal =
+        std::abs(x.dot(y)) <= a && std::abs(y.dot(z)) <= a && std::abs(z.dot(x)) <= a;
+    if (!unit || !orthogonal || !(x.cross(y).dot(z) > 0.0)) {
+        throw GeometryError(GeometryErrorKind::degenerate_frame,
+                            "frame axes are not unit, orthogonal and right-handed");
+    }
+    Frame f;
+    f.origin_ = origin;
+    f.x_ = x;
+    f.y_ = y;
+    f.z_ = z;
+    return f;
+}
+
 Frame Frame::transformed(const Transform& t) const {
     Frame f;
     f.origin_ = t * origin_;

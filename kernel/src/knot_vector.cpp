@@ -66,7 +66,9 @@ Interval domain(std::span<const double> knots, int degree) {
 
 int find_span(std::span<const double> knots, int degree, double u) {
     const int n = static_cast<int>(knots.size()) - degree - 2;  // index of the last pole
-    if (u >= knots[static_cast<std::size_t>(n + 1)]) {
+    // Written so that a NaN parameter takes this branch: every comparison with NaN is false,
+    // and the binary search below would return one span past the last.
+    if (!(u < knots[static_cast<std::size_t>(n + 1)])) {
         // Right end of the domain belongs to the last non-empty span.
         int i = n;
         while (i > degree &&

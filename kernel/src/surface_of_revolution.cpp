@@ -2,12 +2,25 @@
 
 #include <cmath>
 
+#include "brepscope/kernel/geometry_error.hpp"
 #include "surface_normal.hpp"
 
 namespace brepscope {
 
 SurfaceOfRevolution::SurfaceOfRevolution(Curve swept_curve, const Axis& axis)
     : curve_(std::move(swept_curve)), axis_(Axis::make(axis.origin, axis.direction)) {}
+
+SurfaceOfRevolution SurfaceOfRevolution::with_unit_axis(Curve swept_curve, const Axis& axis,
+                                                        const Tolerance& tol) {
+    if (!axis.origin.allFinite() || !axis.direction.allFinite() ||
+        !(std::abs(axis.direction.norm() - 1.0) <= tol.angular())) {
+        throw GeometryError(GeometryErrorKind::degenerate_frame,
+                            "revolution axis is not a finite unit direction");
+    }
+    SurfaceOfRevolution s(std::move(swept_curve), axis);
+    s.axis_ = axis;
+    return s;
+}
 
 Point3 SurfaceOfRevolution::point(double u, double v) const {
     const Vector3& z = axis_.direction;

@@ -22,12 +22,13 @@ brepscope_test(cli_complexity_tests
   SOURCES
     test_cli_check.cpp
     test_cli_complexity.cpp
+    test_cli_convert.cpp
     test_cli_exit_codes.cpp
     test_cli_tessellate.cpp
     test_complexity_report_corpus.cpp
     test_face_measures.cpp
     test_negative_fixtures.cpp
-  LIBS brepscope_cli_commands brepscope_fixtures)
+  LIBS brepscope_cli_commands brepscope_fixtures nlohmann_json::nlohmann_json)
 
 # Cyclic symmetry: builder-made parts, and every corpus solid with a proposed axis.
 brepscope_test(symmetry_tests

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -227,6 +228,12 @@ TEST_CASE("find_span and the basis functions partition unity", "[nurbs]") {
     CHECK(knots::find_span(k, 2, 2.0) == 5);
     CHECK(knots::find_span(k, 2, 3.999) == 6);
     CHECK(knots::find_span(k, 2, 4.0) == 6);  // the right end belongs to the last span
+    // Out of the domain, infinite or NaN: still a span whose poles exist (a NaN once gave
+    // the span past the last, and evaluation read beyond the poles).
+    CHECK(knots::find_span(k, 2, 9.0) == 6);
+    CHECK(knots::find_span(k, 2, -9.0) == 2);
+    CHECK(knots::find_span(k, 2, std::numeric_limits<double>::infinity()) == 6);
+    CHECK(knots::find_span(k, 2, std::numeric_limits<double>::quiet_NaN()) == 6);
     for (int i = 0; i <= 40; ++i) {
         const double u = i / 10.0;
         double ders[3 * 3];

@@ -5,6 +5,10 @@
 
 namespace brepscope::topology {
 
+void Model::no_such(const char* what) {
+    throw TopologyError(TopologyError::Kind::invalid_reference, std::string("no such ") + what);
+}
+
 std::string_view to_string(EntityKind kind) {
     switch (kind) {
         case EntityKind::vertex:

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <span>
 #include <sstream>
 
 #include "brepscope/kernel/arc_length.hpp"
@@ -25,6 +26,30 @@ constexpr double kAreaScreeningMargin = 8.0;
 // the linear tolerance: the curve would not move by a tolerance if it kept that speed over
 // its entire domain. Same for surfaces with |Su × Sv| times the domain's area against
 // tol.linear².
+
+// Items grouped by a dense index, in one flat array (one allocation, not one per index):
+// offsets are counted first, then the items appended in order.
+template <class T>
+class Buckets {
+  public:
+    // counts[i + 1] = number of items of index i (counts[0] = 0).
+    void start_at(std::vector<std::uint32_t> counts) {
+        for (std::size_t i = 1; i < counts.size(); ++i) {
+            counts[i] += counts[i - 1];
+        }
+        items_.resize(counts.empty() ? 0 : counts.back());
+        next_ = counts;
+        start_ = std::move(counts);
+    }
+    void append(std::size_t i, const T& item) { items_[next_[i]++] = item; }
+    std::span<const T> operator[](std::size_t i) const {
+        return {items_.data() + start_[i], start_[i + 1] - start_[i]};
+    }
+
+  private:
+    std::vector<std::uint32_t> start_, next_;
+    std::vector<T> items_;
+};
 
 class Checker {
   public:
@@ -156,16 +181,24 @@ class Checker {
         }
     }
 
-    // Inverse indices (from the half-edges' own fields, not the cycles being checked).
+    // Inverse indices (from the half-edges' own fields, not the cycles being checked), each
+    // one flat array in half-edge order.
     void build_uses() {
-        uses_.assign(m_.edge_capacity(), {});
-        loop_members_.assign(m_.loop_capacity(), {});
+        std::vector<std::uint32_t> by_edge(m_.edge_capacity() + 1, 0);
+        std::vector<std::uint32_t> by_loop(m_.loop_capacity() + 1, 0);
         for (const HalfEdgeId h : m_.half_edges()) {
-            if (bad_he_[h.index()]) {
-                continue;
+            if (!bad_he_[h.index()]) {
+                ++by_edge[m_.half_edge(h).edge.index() + 1];
+                ++by_loop[m_.half_edge(h).loop.index() + 1];
             }
-            uses_[m_.half_edge(h).edge.index()].push_back(h);
-            loop_members_[m_.half_edge(h).loop.index()].push_back(h);
+        }
+        uses_.start_at(std::move(by_edge));
+        loop_members_.start_at(std::move(by_loop));
+        for (const HalfEdgeId h : m_.half_edges()) {
+            if (!bad_he_[h.index()]) {
+                uses_.append(m_.half_edge(h).edge.index(), h);
+                loop_members_.append(m_.half_edge(h).loop.index(), h);
+            }
         }
     }
 
@@ -174,7 +207,7 @@ class Checker {
             if (bad_edge_[e.index()]) {
                 continue;
             }
-            const std::vector<HalfEdgeId>& members = uses_[e.index()];
+            const std::span<const HalfEdgeId> members = uses_[e.index()];
             const HalfEdgeId first = m_.edge(e).first_half_edge;
             std::vector<HalfEdgeId> seen;
             std::vector<HalfEdgeId> flagged;
@@ -214,21 +247,25 @@ class Checker {
     }
 
     void loop_cycles() {
+        cycle_of_.assign(m_.loop_capacity(), {0, 0});
+        has_cycle_.assign(m_.loop_capacity(), false);
+        std::vector<bool> on_cycle(m_.half_edge_capacity(), false);
         for (const LoopId l : m_.loops()) {
             if (bad_loop_[l.index()] || !m_.loop(l).first.valid()) {
                 continue;
             }
             const HalfEdgeId first = m_.loop(l).first;
-            std::vector<HalfEdgeId> seen;
+            const std::size_t begin = cycle_items_.size();
             bool ok = true;
             HalfEdgeId h = first;
             for (;;) {
                 if (!he_ok(h) || m_.half_edge(h).loop != l ||
-                    seen.size() > m_.half_edge_capacity()) {
+                    cycle_items_.size() - begin > m_.half_edge_capacity()) {
                     ok = false;
                     break;
                 }
-                seen.push_back(h);
+                cycle_items_.push_back(h);
+                on_cycle[h.index()] = true;
                 const HalfEdgeId n = m_.half_edge(h).next;
                 if (!he_ok(n) || m_.half_edge(n).prev != h) {
                     ok = false;
@@ -237,32 +274,46 @@ class Checker {
                 if (n == first) {
                     break;
                 }
-                if (std::find(seen.begin(), seen.end(), n) != seen.end()) {
+                if (on_cycle[n.index()]) {
                     ok = false;
                     break;
                 }
                 h = n;
             }
-            if (ok && seen.size() != loop_members_[l.index()].size()) {
+            const std::size_t length = cycle_items_.size() - begin;
+            for (std::size_t i = begin; i < cycle_items_.size(); ++i) {
+                on_cycle[cycle_items_[i].index()] = false;
+            }
+            if (ok && length != loop_members_[l.index()].size()) {
                 ok = false;
             }
             if (!ok) {
+                cycle_items_.resize(begin);
                 bad_loop_[l.index()] = true;
                 emit(DiagnosticKind::loop_not_closed, ref(l), {ref(m_.loop(l).face)}, {},
                      "the loop's next/prev chain is not a cycle of its half-edges");
             } else {
-                cycles_[l] = seen;
+                cycle_of_[l.index()] = {begin, length};
+                has_cycle_[l.index()] = true;
             }
         }
     }
 
-    const std::vector<HalfEdgeId>* cycle(LoopId l) const {
-        const auto it = cycles_.find(l);
-        return it == cycles_.end() ? nullptr : &it->second;
+    // The half-edges of a loop's cycle, in order; nullopt when it is not a cycle.
+    std::optional<std::span<const HalfEdgeId>> cycle(LoopId l) const {
+        if (!has_cycle_[l.index()]) {
+            return std::nullopt;
+        }
+        const auto [begin, length] = cycle_of_[l.index()];
+        return std::span<const HalfEdgeId>(cycle_items_.data() + begin, length);
     }
 
     void vertex_gaps() {
-        for (const auto& [l, hs] : cycles_) {
+        for (const LoopId l : m_.loops()) {
+            if (!has_cycle_[l.index()]) {
+                continue;
+            }
+            const std::span<const HalfEdgeId> hs = *cycle(l);
             double worst = 0.0;
             std::vector<EntityRef> related;
             for (std::size_t i = 0; i < hs.size(); ++i) {
@@ -287,19 +338,33 @@ class Checker {
     }
 
     void disk_cycles() {
-        std::vector<std::vector<EdgeId>> expected(m_.vertex_capacity());
+        Buckets<EdgeId> expected;
+        {
+            std::vector<std::uint32_t> counts(m_.vertex_capacity() + 1, 0);
+            for (const EdgeId e : m_.edges()) {
+                if (!bad_edge_[e.index()]) {
+                    const Edge& ed = m_.edge(e);
+                    ++counts[ed.start.index() + 1];
+                    if (ed.end != ed.start) {
+                        ++counts[ed.end.index() + 1];
+                    }
+                }
+            }
+            expected.start_at(std::move(counts));
+        }
         for (const EdgeId e : m_.edges()) {
             if (bad_edge_[e.index()]) {
                 continue;
             }
             const Edge& ed = m_.edge(e);
-            expected[ed.start.index()].push_back(e);
+            expected.append(ed.start.index(), e);
             if (ed.end != ed.start) {
-                expected[ed.end.index()].push_back(e);
+                expected.append(ed.end.index(), e);
             }
         }
+        std::vector<EdgeId> got;
         for (const VertexId v : m_.vertices()) {
-            std::vector<EdgeId> got;
+            got.clear();
             bool ok = true;
             const EdgeId first = m_.vertex(v).first_edge;
             for (EdgeId e = first; e.valid();) {
@@ -323,7 +388,8 @@ class Checker {
                 }
             }
             std::sort(got.begin(), got.end());
-            if (!ok || got != expected[v.index()]) {
+            const std::span<const EdgeId> want = expected[v.index()];
+            if (!ok || !std::equal(got.begin(), got.end(), want.begin(), want.end())) {
                 emit(DiagnosticKind::disk_cycle_broken, ref(v), {}, {},
                      "the vertex's edge cycle does not list exactly the edges that end there");
             }
@@ -865,8 +931,11 @@ class Checker {
     const CheckOptions& opt_;
     std::vector<Diagnostic> out_;
     std::vector<bool> bad_he_, bad_edge_, bad_loop_, bad_face_;
-    std::vector<std::vector<HalfEdgeId>> uses_, loop_members_;
-    std::map<LoopId, std::vector<HalfEdgeId>> cycles_;
+    Buckets<HalfEdgeId> uses_, loop_members_;
+    // Every loop's cycle, one flat array: (begin, length) per loop.
+    std::vector<HalfEdgeId> cycle_items_;
+    std::vector<std::pair<std::size_t, std::size_t>> cycle_of_;
+    std::vector<bool> has_cycle_;
     std::vector<std::pair<EdgeId, FaceId>> off_surface_;
 };
 

@@ -23,12 +23,15 @@
 #include "brepscope/kernel/curve_projection.hpp"
 #include "brepscope/kernel/geometry_error.hpp"
 #include "brepscope/kernel/knot_vector.hpp"
+#include "brepscope/kernel/native/native_file.hpp"
 #include "brepscope/kernel/surface.hpp"
 #include "brepscope/kernel/topology/natural_boundary.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/kernel/topology/validator.hpp"
 #include "brepscope/step/entity.hpp"
 #include "brepscope/step/import.hpp"
+#include "brepscope/step/mapped_file.hpp"
+#include "brepscope/step/native_document.hpp"
 
 namespace brepscope::step {
 
@@ -2644,6 +2647,8 @@ std::string_view to_string(ImportDiagnosticKind kind) {
             return "structure";
         case ImportDiagnosticKind::no_brep:
             return "no_brep";
+        case ImportDiagnosticKind::native_format:
+            return "native_format";
     }
     return "unknown";
 }
@@ -2688,6 +2693,8 @@ ImportResult import_read_result(ReadResult&& read, std::string_view file_name,
                                 const ImportOptions& options) {
     ImportResult r;
     r.file = std::string(file_name);
+    r.source = r.file;
+    r.pcurves_requested = options.attach_pcurves;
     for (const Diagnostic& d : read.diagnostics) {
         ImportDiagnostic id;
         id.kind = ImportDiagnosticKind::read_error;
@@ -2726,7 +2733,14 @@ ImportResult import_part21(std::string_view bytes, std::string_view file_name,
 
 ImportResult import_file(const std::filesystem::path& path, const ImportOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
-    ReadResult read = read_file(path, options.read);
+    ReadResult read;
+    {
+        const MappedFile file(path);
+        if (file.ok() && native::is_native(file.bytes()))
+            return read_native(file.bytes(), path.string(), options);
+        read = file.ok() ? read_part21(file.bytes(), path.string(), options.read)
+                         : read_file(path, options.read);  // says why it cannot be read
+    }
     const double rs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ImportResult r = import_read_result(std::move(read), path.string(), options);
     r.read_seconds = rs;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/types.hpp"
 
 namespace brepscope {
@@ -16,6 +17,11 @@ class Frame {
     Frame(const Point3& origin, const Vector3& axis, const Vector3& ref_direction);
     /// A frame with the given axis and an arbitrary (but deterministic) x direction.
     static Frame from_axis(const Point3& origin, const Vector3& axis);
+    /// The frame with exactly these axes, bit for bit (a frame read back from a file, which
+    /// must not be renormalised). Throws GeometryError unless every value is finite and the
+    /// axes are unit, mutually orthogonal and right-handed within tol.angular().
+    static Frame from_axes(const Point3& origin, const Vector3& x, const Vector3& y,
+                           const Vector3& z, const Tolerance& tol);
 
     const Point3& origin() const { return origin_; }
     const Vector3& x() const { return x_; }

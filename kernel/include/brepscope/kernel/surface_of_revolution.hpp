@@ -16,6 +16,11 @@ namespace brepscope {
 class SurfaceOfRevolution {
   public:
     SurfaceOfRevolution(Curve swept_curve, const Axis& axis);
+    /// The surface about exactly this axis, bit for bit (read back from a file, not
+    /// renormalised). Throws GeometryError unless the axis is finite and unit within
+    /// tol.angular().
+    static SurfaceOfRevolution with_unit_axis(Curve swept_curve, const Axis& axis,
+                                              const Tolerance& tol);
 
     const Curve& swept_curve() const { return curve_; }
     const Axis& axis() const { return axis_; }

@@ -29,6 +29,7 @@ enum class ImportDiagnosticKind : std::uint8_t {
     units,               ///< a unit or uncertainty that could not be understood
     structure,           ///< product / representation structure problems (cycles, orphans)
     no_brep,             ///< the file holds no B-Rep solid or shell
+    native_format,       ///< a brepscope native file that cannot be read (section, offset)
 };
 std::string_view to_string(ImportDiagnosticKind kind);
 
@@ -96,6 +97,9 @@ struct ImportedShell {
 
 struct ImportResult {
     std::string file;
+    /// The STEP file the model was read from: `file` itself, or for a native file the STEP
+    /// file it was converted from (the file its diagnostics' lines refer to).
+    std::string source;
     Header header;
     std::string schema;  ///< first FILE_SCHEMA name, e.g. AUTOMOTIVE_DESIGN
     topology::Model model;
@@ -131,6 +135,8 @@ struct ImportResult {
     /// surface that were not (unsupported 2D curve kinds, or off their edge).
     std::size_t pcurves_attached = 0;
     std::size_t pcurves_rejected = 0;
+    /// Whether the import was asked to attach p-curves (ImportOptions::attach_pcurves).
+    bool pcurves_requested = false;
 
     /// With ImportOptions::entity_lines: (#id, line) of each entity read, sorted by id.
     std::vector<std::pair<EntityId, std::uint64_t>> entity_lines;
@@ -148,7 +154,8 @@ struct ImportResult {
     std::size_t error_count() const;
 };
 
-/// Reads and maps a STEP file. Never throws for bad data: problems are diagnostics and
+/// Reads and maps a STEP file, or reads a brepscope native file (recognised by its first
+/// bytes, see native_document.hpp). Never throws for bad data: problems are diagnostics and
 /// whatever could be mapped is kept.
 ImportResult import_file(const std::filesystem::path& path, const ImportOptions& options = {});
 /// The same from bytes in memory; `file_name` labels diagnostics.

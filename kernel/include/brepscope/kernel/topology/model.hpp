@@ -366,8 +366,12 @@ class Model {
     PCurve& raw(PCurveId id);
 
   private:
+    // The native file codec reads and writes the arenas exactly as held.
+    friend struct NativeModelAccess;
+
     template <class E, class IdT>
     static const E& at(const std::vector<E>& v, IdT id, const char* what);
+    [[noreturn]] static void no_such(const char* what);
     template <class E, class IdT>
     static E& at(std::vector<E>& v, IdT id, const char* what);
     template <class E, class IdT>
@@ -428,8 +432,10 @@ struct Compaction {
 
 template <class E, class IdT>
 const E& Model::at(const std::vector<E>& v, IdT id, const char* what) {
-    if (!id.valid() || id.index() >= v.size()) {
-        throw TopologyError(TopologyError::Kind::invalid_reference, std::string("no such ") + what);
+    // One compare on the hot path (an invalid id is the largest value); the throw is out of
+    // line so that this inlines wherever the model is walked.
+    if (id.index() >= v.size()) [[unlikely]] {
+        no_such(what);
     }
     return v[id.index()];
 }

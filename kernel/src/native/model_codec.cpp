@@ -1,0 +1,900 @@
+#include "brepscope/kernel/native/model_codec.hpp"
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <utility>
+#include <variant>
+
+#include "brepscope/kernel/geometry_error.hpp"
+#include "brepscope/kernel/topology/validator.hpp"
+
+namespace brepscope::topology {
+
+// The codec's view of the Model's private arenas (Model declares it a friend).
+struct NativeModelAccess {
+    static std::vector<Vertex>& vertices(Model& m) { return m.vertices_; }
+    static std::vector<Edge>& edges(Model& m) { return m.edges_; }
+    static std::vector<HalfEdge>& half_edges(Model& m) { return m.half_edges_; }
+    static std::vector<Loop>& loops(Model& m) { return m.loops_; }
+    static std::vector<Face>& faces(Model& m) { return m.faces_; }
+    static std::vector<Shell>& shells(Model& m) { return m.shells_; }
+    static std::vector<Solid>& solids(Model& m) { return m.solids_; }
+    static std::vector<Instance>& instances(Model& m) { return m.instances_; }
+    static std::vector<Curve>& curves(Model& m) { return m.curves_; }
+    static std::vector<Surface>& surfaces(Model& m) { return m.surfaces_; }
+    static std::vector<PCurve>& pcurves(Model& m) { return m.pcurves_; }
+    static std::vector<std::vector<std::int64_t>>& source_ids(Model& m) { return m.source_ids_; }
+    static const std::vector<std::vector<std::int64_t>>& source_ids(const Model& m) {
+        return m.source_ids_;
+    }
+};
+
+}  // namespace brepscope::topology
+
+namespace brepscope::native {
+
+namespace {
+
+using namespace topology;
+using Access = NativeModelAccess;
+
+// Smallest record of each arena, in bytes: the bound a hostile count is checked against.
+constexpr std::size_t kVertexBytes = 4 * 8 + 4 + 1;
+constexpr std::size_t kEdgeBytes = 3 * 4 + 2 * 8 + 3 * 4 + 1;
+constexpr std::size_t kHalfEdgeBytes = 6 * 4 + 1;
+constexpr std::size_t kLoopBytes = 5 * 4 + 1;
+constexpr std::size_t kFaceBytes = 5 * 4 + 1;
+constexpr std::size_t kShellBytes = 3 * 4 + 1;
+constexpr std::size_t kSolidBytes = 4 + 1;
+constexpr std::size_t kInstanceBytes = 4 + 12 * 8 + 4 + 1;
+constexpr std::size_t kGeometryBytes = 1 + 8;  // a kind byte and at least one real
+// An offset surface of an offset surface ...: deeper than any CAD system writes.
+constexpr int kMaxSurfaceNesting = 16;
+
+// ---- writing ----------------------------------------------------------------------------
+
+void finite_or_throw(double v, const char* what) {
+    if (!std::isfinite(v)) {
+        throw std::invalid_argument(std::string("a native file cannot hold the non-finite ") +
+                                    what + " of this model");
+    }
+}
+
+void put(SectionWriter& w, const Eigen::Vector3d& p, const char* what) {
+    for (int i = 0; i < 3; ++i) {
+        finite_or_throw(p[i], what);
+        w.f64(p[i]);
+    }
+}
+void put(SectionWriter& w, const Eigen::Vector2d& p, const char* what) {
+    for (int i = 0; i < 2; ++i) {
+        finite_or_throw(p[i], what);
+        w.f64(p[i]);
+    }
+}
+void put_real(SectionWriter& w, double v, const char* what) {
+    finite_or_throw(v, what);
+    w.f64(v);
+}
+void put_frame(SectionWriter& w, const Frame& f) {
+    put(w, f.origin(), "frame");
+    put(w, f.x(), "frame");
+    put(w, f.y(), "frame");
+    put(w, f.z(), "frame");
+}
+void put_reals(SectionWriter& w, const std::vector<double>& v, const char* what) {
+    for (const double x : v) {
+        finite_or_throw(x, what);
+    }
+    w.f64s(v.data(), v.size());
+}
+template <class IdT>
+void put_id(SectionWriter& w, IdT id) {
+    w.u32(id.value());
+}
+
+void put_bspline(SectionWriter& w, const BSplineCurve& c) {
+    w.u32(static_cast<std::uint32_t>(c.degree()));
+    w.boolean(c.is_periodic());
+    w.u64(c.knots().size());
+    w.u64(c.poles().size());
+    w.u64(c.weights().size());
+    put_reals(w, c.knots(), "knot");
+    for (const Point3& p : c.poles()) {
+        put(w, p, "pole");
+    }
+    put_reals(w, c.weights(), "weight");
+}
+
+void put_curve(SectionWriter& w, const Curve& curve) {
+    w.u8(static_cast<std::uint8_t>(curve.index()));
+    std::visit(
+        [&](const auto& c) {
+            using T = std::decay_t<decltype(c)>;
+            if constexpr (std::is_same_v<T, Line>) {
+                put(w, c.origin(), "line");
+                put(w, c.direction(), "line");
+            } else if constexpr (std::is_same_v<T, Circle>) {
+                put_frame(w, c.frame());
+                put_real(w, c.radius(), "radius");
+            } else if constexpr (std::is_same_v<T, Ellipse>) {
+                put_frame(w, c.frame());
+                put_real(w, c.semi_axis_1(), "semi-axis");
+                put_real(w, c.semi_axis_2(), "semi-axis");
+            } else if constexpr (std::is_same_v<T, Parabola>) {
+                put_frame(w, c.frame());
+                put_real(w, c.focal_distance(), "focal distance");
+            } else if constexpr (std::is_same_v<T, Hyperbola>) {
+                put_frame(w, c.frame());
+                put_real(w, c.semi_axis(), "semi-axis");
+                put_real(w, c.semi_imag_axis(), "semi-axis");
+            } else {
+                put_bspline(w, c);
+            }
+        },
+        curve);
+}
+
+void put_surface(SectionWriter& w, const Surface& surface) {
+    w.u8(static_cast<std::uint8_t>(surface.index()));
+    std::visit(
+        [&](const auto& s) {
+            using T = std::decay_t<decltype(s)>;
+            if constexpr (std::is_same_v<T, Plane>) {
+                put_frame(w, s.frame());
+            } else if constexpr (std::is_same_v<T, CylindricalSurface> ||
+                                 std::is_same_v<T, SphericalSurface>) {
+                put_frame(w, s.frame());
+                put_real(w, s.radius(), "radius");
+            } else if constexpr (std::is_same_v<T, ConicalSurface>) {
+                put_frame(w, s.frame());
+                put_real(w, s.radius(), "radius");
+                put_real(w, s.semi_angle(), "semi-angle");
+            } else if constexpr (std::is_same_v<T, ToroidalSurface>) {
+                put_frame(w, s.frame());
+                put_real(w, s.major_radius(), "radius");
+                put_real(w, s.minor_radius(), "radius");
+            } else if constexpr (std::is_same_v<T, BSplineSurface>) {
+                w.u32(static_cast<std::uint32_t>(s.u_degree()));
+                w.u32(static_cast<std::uint32_t>(s.v_degree()));
+                w.boolean(s.is_u_periodic());
+                w.boolean(s.is_v_periodic());
+                w.u32(static_cast<std::uint32_t>(s.u_count()));
+                w.u32(static_cast<std::uint32_t>(s.v_count()));
+                w.u64(s.u_knots().size());
+                w.u64(s.v_knots().size());
+                w.u64(s.weights().size());
+                put_reals(w, s.u_knots(), "knot");
+                put_reals(w, s.v_knots(), "knot");
+                for (const Point3& p : s.poles()) {
+                    put(w, p, "pole");
+                }
+                put_reals(w, s.weights(), "weight");
+            } else if constexpr (std::is_same_v<T, SurfaceOfRevolution>) {
+                put_curve(w, s.swept_curve());
+                put(w, s.axis().origin, "axis");
+                put(w, s.axis().direction, "axis");
+            } else if constexpr (std::is_same_v<T, SurfaceOfExtrusion>) {
+                put_curve(w, s.swept_curve());
+                put(w, s.direction(), "direction");
+            } else {
+                put_real(w, s.distance(), "offset distance");
+                put_surface(w, basis(s));
+            }
+        },
+        surface);
+}
+
+void put_pcurve(SectionWriter& w, const PCurve& pcurve) {
+    w.u8(static_cast<std::uint8_t>(pcurve.index()));
+    std::visit(
+        [&](const auto& c) {
+            using T = std::decay_t<decltype(c)>;
+            if constexpr (std::is_same_v<T, PLine>) {
+                put(w, c.origin, "p-curve");
+                put(w, c.direction, "p-curve");
+            } else if constexpr (std::is_same_v<T, PConic>) {
+                put(w, c.center, "p-curve");
+                put(w, c.a, "p-curve");
+                put(w, c.b, "p-curve");
+            } else {
+                put_bspline(w, c.curve());
+            }
+        },
+        pcurve);
+}
+
+std::uint8_t flags(std::initializer_list<bool> bits) {
+    std::uint8_t f = 0, bit = 1;
+    for (const bool b : bits) {
+        if (b) {
+            f |= bit;
+        }
+        bit = static_cast<std::uint8_t>(bit << 1);
+    }
+    return f;
+}
+
+// ---- reading ----------------------------------------------------------------------------
+
+// Bounds of every id kind, known once all counts are read (the arenas refer to each other).
+struct Capacities {
+    std::size_t of[kEntityKindCount] = {};
+    std::size_t operator[](EntityKind k) const { return of[static_cast<std::size_t>(k)]; }
+};
+
+template <class IdT>
+IdT get_id(SectionReader& r, const Capacities& caps, EntityKind kind) {
+    const std::uint64_t at = r.offset();
+    const std::uint32_t v = r.u32();
+    const IdT id(v);
+    if (id.valid() && id.index() >= caps[kind]) {
+        r.fail_at(at, std::string(to_string(kind)) + " id " + std::to_string(v) + " beyond the " +
+                          std::to_string(caps[kind]) + " in the file");
+    }
+    return id;
+}
+
+std::uint8_t get_flags(SectionReader& r, int bits) {
+    const std::uint64_t at = r.offset();
+    const std::uint8_t f = r.u8();
+    if ((f >> bits) != 0) {
+        r.fail_at(at, "unknown flag bits " + std::to_string(f));
+    }
+    return f;
+}
+
+Eigen::Vector3d get3(SectionReader& r) {
+    Eigen::Vector3d p;
+    p.x() = r.finite();
+    p.y() = r.finite();
+    p.z() = r.finite();
+    return p;
+}
+Eigen::Vector2d get2(SectionReader& r) {
+    Eigen::Vector2d p;
+    p.x() = r.finite();
+    p.y() = r.finite();
+    return p;
+}
+
+// Runs a constructor; its GeometryError becomes the file's error at the record's offset.
+template <class F>
+auto checked(SectionReader& r, std::uint64_t at, F&& make) {
+    try {
+        return make();
+    } catch (const GeometryError& e) {
+        r.fail_at(at, e.what());
+    }
+}
+
+Frame get_frame(SectionReader& r) {
+    const std::uint64_t at = r.offset();
+    const Point3 o = get3(r);
+    const Vector3 x = get3(r), y = get3(r), z = get3(r);
+    return checked(r, at, [&] { return Frame::from_axes(o, x, y, z, Tolerance{}); });
+}
+
+std::vector<double> get_reals(SectionReader& r, std::size_t n) {
+    std::vector<double> v(n);
+    r.f64s(v.data(), n);
+    for (const double x : v) {
+        if (!std::isfinite(x)) {
+            r.fail("a non-finite knot or weight");
+        }
+    }
+    return v;
+}
+
+std::size_t get_size(SectionReader& r, std::size_t element_bytes, const char* what) {
+    return r.count(element_bytes, what);
+}
+
+BSplineCurve get_bspline(SectionReader& r) {
+    const std::uint64_t at = r.offset();
+    const std::uint32_t degree = r.u32();
+    const bool periodic = r.boolean();
+    const std::size_t nk = get_size(r, 8, "knots");
+    const std::size_t np = get_size(r, 24, "poles");
+    const std::size_t nw = get_size(r, 8, "weights");
+    std::vector<double> knots = get_reals(r, nk);
+    std::vector<Point3> poles(np);
+    for (Point3& p : poles) {
+        p = get3(r);
+    }
+    std::vector<double> weights = get_reals(r, nw);
+    if (degree > static_cast<std::uint32_t>(std::numeric_limits<int>::max())) {
+        r.fail_at(at, "B-spline degree " + std::to_string(degree) + " out of range");
+    }
+    return checked(r, at, [&] {
+        return BSplineCurve(static_cast<int>(degree), std::move(knots), std::move(poles),
+                            std::move(weights), periodic);
+    });
+}
+
+Curve get_curve(SectionReader& r) {
+    const std::uint64_t at = r.offset();
+    const std::uint8_t kind = r.u8();
+    switch (kind) {
+        case 0: {
+            const Point3 o = get3(r);
+            const Vector3 d = get3(r);
+            return checked(r, at, [&] { return Curve(Line(o, d)); });
+        }
+        case 1: {
+            const Frame f = get_frame(r);
+            const double radius = r.finite();
+            return checked(r, at, [&] { return Curve(Circle(f, radius)); });
+        }
+        case 2: {
+            const Frame f = get_frame(r);
+            const double a = r.finite(), b = r.finite();
+            return checked(r, at, [&] { return Curve(Ellipse(f, a, b)); });
+        }
+        case 3: {
+            const Frame f = get_frame(r);
+            const double focal = r.finite();
+            return checked(r, at, [&] { return Curve(Parabola(f, focal)); });
+        }
+        case 4: {
+            const Frame f = get_frame(r);
+            const double a = r.finite(), b = r.finite();
+            return checked(r, at, [&] { return Curve(Hyperbola(f, a, b)); });
+        }
+        case 5:
+            return get_bspline(r);
+        default:
+            r.fail_at(at, "unknown curve kind " + std::to_string(kind));
+    }
+}
+
+Surface get_surface(SectionReader& r, int depth) {
+    const std::uint64_t at = r.offset();
+    const std::uint8_t kind = r.u8();
+    switch (kind) {
+        case 0:
+            return Plane(get_frame(r));
+        case 1: {
+            const Frame f = get_frame(r);
+            const double radius = r.finite();
+            return checked(r, at, [&] { return Surface(CylindricalSurface(f, radius)); });
+        }
+        case 2: {
+            const Frame f = get_frame(r);
+            const double radius = r.finite(), angle = r.finite();
+            return checked(r, at, [&] { return Surface(ConicalSurface(f, radius, angle)); });
+        }
+        case 3: {
+            const Frame f = get_frame(r);
+            const double radius = r.finite();
+            return checked(r, at, [&] { return Surface(SphericalSurface(f, radius)); });
+        }
+        case 4: {
+            const Frame f = get_frame(r);
+            const double major = r.finite(), minor = r.finite();
+            return checked(r, at, [&] { return Surface(ToroidalSurface(f, major, minor)); });
+        }
+        case 5: {
+            const std::uint32_t p = r.u32(), q = r.u32();
+            const bool up = r.boolean(), vp = r.boolean();
+            const std::uint32_t nu = r.u32(), nv = r.u32();
+            const std::size_t nuk = get_size(r, 8, "knots");
+            const std::size_t nvk = get_size(r, 8, "knots");
+            const std::size_t nw = get_size(r, 8, "weights");
+            const std::uint64_t poles = static_cast<std::uint64_t>(nu) * nv;
+            std::vector<double> uk = get_reals(r, nuk);
+            std::vector<double> vk = get_reals(r, nvk);
+            // The grid's size is a product of two fields: check it against the bytes left
+            // before allocating.
+            if (poles > r.remaining() / 24) {
+                r.fail_at(at, "a grid of " + std::to_string(nu) + " x " + std::to_string(nv) +
+                                  " poles does not fit in the section");
+            }
+            std::vector<Point3> grid(static_cast<std::size_t>(poles));
+            for (Point3& g : grid) {
+                g = get3(r);
+            }
+            std::vector<double> weights = get_reals(r, nw);
+            const int max_int = std::numeric_limits<int>::max();
+            if (p > static_cast<std::uint32_t>(max_int) ||
+                q > static_cast<std::uint32_t>(max_int) ||
+                nu > static_cast<std::uint32_t>(max_int) ||
+                nv > static_cast<std::uint32_t>(max_int)) {
+                r.fail_at(at, "B-spline degree or pole count out of range");
+            }
+            return checked(r, at, [&] {
+                return Surface(BSplineSurface(static_cast<int>(p), static_cast<int>(q),
+                                              std::move(uk), std::move(vk), static_cast<int>(nu),
+                                              static_cast<int>(nv), std::move(grid),
+                                              std::move(weights), up, vp));
+            });
+        }
+        case 6: {
+            Curve c = get_curve(r);
+            Axis axis;
+            axis.origin = get3(r);
+            axis.direction = get3(r);
+            return checked(r, at, [&] {
+                return Surface(
+                    SurfaceOfRevolution::with_unit_axis(std::move(c), axis, Tolerance{}));
+            });
+        }
+        case 7: {
+            Curve c = get_curve(r);
+            const Vector3 d = get3(r);
+            return checked(r, at, [&] { return Surface(SurfaceOfExtrusion(std::move(c), d)); });
+        }
+        case 8: {
+            const double distance = r.finite();
+            if (depth >= kMaxSurfaceNesting) {
+                r.fail_at(
+                    at, "offset surfaces nested deeper than " + std::to_string(kMaxSurfaceNesting));
+            }
+            Surface b = get_surface(r, depth + 1);
+            return checked(r, at, [&] { return Surface(offset(std::move(b), distance)); });
+        }
+        default:
+            r.fail_at(at, "unknown surface kind " + std::to_string(kind));
+    }
+}
+
+PCurve get_pcurve(SectionReader& r) {
+    const std::uint64_t at = r.offset();
+    const std::uint8_t kind = r.u8();
+    switch (kind) {
+        case 0: {
+            PLine l;
+            l.origin = get2(r);
+            l.direction = get2(r);
+            return l;
+        }
+        case 1: {
+            PConic c;
+            c.center = get2(r);
+            c.a = get2(r);
+            c.b = get2(r);
+            return c;
+        }
+        case 2:
+            return PBSpline{std::make_shared<const BSplineCurve>(get_bspline(r))};
+        default:
+            r.fail_at(at, "unknown p-curve kind " + std::to_string(kind));
+    }
+}
+
+// The arena counts come first in each section; read them all before any record so that
+// ids can be checked as they are read.
+Capacities read_capacities(const FileReader& file) {
+    Capacities caps;
+    const std::pair<const char*, EntityKind> arenas[] = {
+        {"VERT", EntityKind::vertex},    {"EDGE", EntityKind::edge},
+        {"HALF", EntityKind::half_edge}, {"LOOP", EntityKind::loop},
+        {"FACE", EntityKind::face},      {"SHEL", EntityKind::shell},
+        {"SOLD", EntityKind::solid},     {"INST", EntityKind::instance},
+        {"CURV", EntityKind::curve},     {"SURF", EntityKind::surface},
+        {"PCRV", EntityKind::pcurve},
+    };
+    const std::size_t min_bytes[] = {kVertexBytes,   kEdgeBytes,     kHalfEdgeBytes, kLoopBytes,
+                                     kFaceBytes,     kShellBytes,    kSolidBytes,    kInstanceBytes,
+                                     kGeometryBytes, kGeometryBytes, kGeometryBytes};
+    for (std::size_t i = 0; i < std::size(arenas); ++i) {
+        SectionReader r = file.section(arenas[i].first);
+        const std::size_t n = r.count(min_bytes[i], "records");
+        if (n >= Id<VertexTag>::kInvalidValue) {
+            r.fail("more records than 32-bit ids can name");
+        }
+        caps.of[static_cast<std::size_t>(arenas[i].second)] = n;
+    }
+    return caps;
+}
+
+void check_solid_shell_lists(const Model& m, const FileReader& file) {
+    for (const SolidId s : m.solids()) {
+        std::size_t steps = 0;
+        for (ShellId sh = m.solid(s).first_shell; sh.valid(); sh = m.shell(sh).next) {
+            if (!m.contains(sh) || m.shell(sh).solid != s || ++steps > m.shell_capacity()) {
+                const SectionEntry* e = nullptr;
+                for (const SectionEntry& x : file.sections()) {
+                    if (x.tag == "SOLD") {
+                        e = &x;
+                    }
+                }
+                throw FormatError("SOLD", e ? e->offset : 0,
+                                  "solid " + std::to_string(s.value()) +
+                                      "'s shell list does not end in its own shells");
+            }
+        }
+    }
+}
+
+}  // namespace
+
+void write_model(FileWriter& file, const Model& model) {
+    Model& m = const_cast<Model&>(model);  // read only: Access hands out the arenas
+    {
+        SectionWriter w;
+        w.u64(Access::vertices(m).size());
+        for (const Vertex& v : Access::vertices(m)) {
+            put(w, v.point, "vertex");
+            put_real(w, v.tolerance, "vertex tolerance");
+            put_id(w, v.first_edge);
+            w.u8(flags({v.alive}));
+        }
+        file.add("VERT", std::move(w).take());
+    }
+    {
+        SectionWriter w;
+        w.u64(Access::edges(m).size());
+        for (const Edge& e : Access::edges(m)) {
+            put_id(w, e.start);
+            put_id(w, e.end);
+            put_id(w, e.curve);
+            w.f64(e.range.lo);
+            w.f64(e.range.hi);
+            put_id(w, e.first_half_edge);
+            put_id(w, e.next_at_start);
+            put_id(w, e.next_at_end);
+            w.u8(flags({e.same_sense, e.degenerate, e.alive}));
+        }
+        file.add("EDGE", std::move(w).take());
+    }
+    {
+        SectionWriter w;
+        w.u64(Access::half_edges(m).size());
+        for (const HalfEdge& h : Access::half_edges(m)) {
+            put_id(w, h.edge);
+            put_id(w, h.loop);
+            put_id(w, h.next);
+            put_id(w, h.prev);
+            put_id(w, h.radial_next);
+            put_id(w, h.pcurve);
+            w.u8(flags({h.forward, h.alive}));
+        }
+        file.add("HALF", std::move(w).take());
+    }
+    {
+        SectionWriter w;
+        w.u64(Access::loops(m).size());
+        for (const Loop& l : Access::loops(m)) {
+            put_id(w, l.face);
+            put_id(w, l.first);
+            put_id(w, l.vertex);
+            put_id(w, l.prev);
+            put_id(w, l.next);
+            w.u8(flags({l.outer, l.alive}));
+        }
+        file.add("LOOP", std::move(w).take());
+    }
+    {
+        SectionWriter w;
+        w.u64(Access::faces(m).size());
+        for (const Face& f : Access::faces(m)) {
+            put_id(w, f.shell);
+            put_id(w, f.surface);
+            put_id(w, f.first_loop);
+            put_id(w, f.prev);
+            put_id(w, f.next);
+            w.u8(flags({f.same_sense, f.alive}));
+        }
+        file.add("FACE", std::move(w).take());
+    }
+    {
+        SectionWriter w;
+        w.u64(Access::shells(m).size());
+        for (const Shell& s : Access::shells(m)) {
+            put_id(w, s.solid);
+            put_id(w, s.first_face);
+            put_id(w, s.next);
+            w.u8(flags({s.closed, s.is_void, s.alive}));
+        }
+        file.add("SHEL", std::move(w).take());
+    }
+    {
+        SectionWriter w;
+        w.u64(Access::solids(m).size());
+        for (const Solid& s : Access::solids(m)) {
+            put_id(w, s.first_shell);
+            w.u8(flags({s.alive}));
+        }
+        file.add("SOLD", std::move(w).take());
+    }
+    {
+        SectionWriter w;
+        w.u64(Access::instances(m).size());
+        for (const Instance& i : Access::instances(m)) {
+            put_id(w, i.solid);
+            for (int c = 0; c < 3; ++c) {
+                for (int r = 0; r < 3; ++r) {
+                    put_real(w, i.placement.linear()(r, c), "placement");
+                }
+            }
+            put(w, Vector3(i.placement.translation()), "placement");
+            w.string(i.name);
+            w.u8(flags({i.alive}));
+        }
+        file.add("INST", std::move(w).take());
+    }
+    {
+        SectionWriter w;
+        w.u64(Access::curves(m).size());
+        for (const Curve& c : Access::curves(m)) {
+            put_curve(w, c);
+        }
+        file.add("CURV", std::move(w).take());
+    }
+    {
+        SectionWriter w;
+        w.u64(Access::surfaces(m).size());
+        for (const Surface& s : Access::surfaces(m)) {
+            put_surface(w, s);
+        }
+        file.add("SURF", std::move(w).take());
+    }
+    {
+        SectionWriter w;
+        w.u64(Access::pcurves(m).size());
+        for (const PCurve& c : Access::pcurves(m)) {
+            put_pcurve(w, c);
+        }
+        file.add("PCRV", std::move(w).take());
+    }
+    {
+        SectionWriter w;
+        const auto& ids = Access::source_ids(model);
+        w.boolean(!ids.empty());
+        for (const auto& v : ids) {
+            w.u64(v.size());
+            for (const std::int64_t id : v) {
+                w.i64(id);
+            }
+        }
+        file.add("SRCI", std::move(w).take());
+    }
+}
+
+Model read_model(const FileReader& file) {
+    const Capacities caps = read_capacities(file);
+    Model m;
+    {
+        SectionReader r = file.section("VERT");
+        auto& a = Access::vertices(m);
+        a.resize(r.count(kVertexBytes, "vertices"));
+        for (Vertex& v : a) {
+            v.point = get3(r);
+            v.tolerance = r.finite();
+            if (v.tolerance < 0.0) {
+                r.fail("a negative vertex tolerance");
+            }
+            v.first_edge = get_id<EdgeId>(r, caps, EntityKind::edge);
+            v.alive = get_flags(r, 1) & 1;
+        }
+        r.expect_end();
+    }
+    {
+        SectionReader r = file.section("EDGE");
+        auto& a = Access::edges(m);
+        a.resize(r.count(kEdgeBytes, "edges"));
+        for (Edge& e : a) {
+            e.start = get_id<VertexId>(r, caps, EntityKind::vertex);
+            e.end = get_id<VertexId>(r, caps, EntityKind::vertex);
+            e.curve = get_id<CurveId>(r, caps, EntityKind::curve);
+            const std::uint64_t at = r.offset();
+            e.range.lo = r.f64();
+            e.range.hi = r.f64();
+            if (std::isnan(e.range.lo) || std::isnan(e.range.hi) || !(e.range.lo <= e.range.hi)) {
+                r.fail_at(at, "an edge range that is not an interval");
+            }
+            e.first_half_edge = get_id<HalfEdgeId>(r, caps, EntityKind::half_edge);
+            e.next_at_start = get_id<EdgeId>(r, caps, EntityKind::edge);
+            e.next_at_end = get_id<EdgeId>(r, caps, EntityKind::edge);
+            const std::uint8_t f = get_flags(r, 3);
+            e.same_sense = f & 1;
+            e.degenerate = f & 2;
+            e.alive = f & 4;
+        }
+        r.expect_end();
+    }
+    {
+        SectionReader r = file.section("HALF");
+        auto& a = Access::half_edges(m);
+        a.resize(r.count(kHalfEdgeBytes, "half-edges"));
+        for (HalfEdge& h : a) {
+            h.edge = get_id<EdgeId>(r, caps, EntityKind::edge);
+            h.loop = get_id<LoopId>(r, caps, EntityKind::loop);
+            h.next = get_id<HalfEdgeId>(r, caps, EntityKind::half_edge);
+            h.prev = get_id<HalfEdgeId>(r, caps, EntityKind::half_edge);
+            h.radial_next = get_id<HalfEdgeId>(r, caps, EntityKind::half_edge);
+            h.pcurve = get_id<PCurveId>(r, caps, EntityKind::pcurve);
+            const std::uint8_t f = get_flags(r, 2);
+            h.forward = f & 1;
+            h.alive = f & 2;
+        }
+        r.expect_end();
+    }
+    {
+        SectionReader r = file.section("LOOP");
+        auto& a = Access::loops(m);
+        a.resize(r.count(kLoopBytes, "loops"));
+        for (Loop& l : a) {
+            l.face = get_id<FaceId>(r, caps, EntityKind::face);
+            l.first = get_id<HalfEdgeId>(r, caps, EntityKind::half_edge);
+            l.vertex = get_id<VertexId>(r, caps, EntityKind::vertex);
+            l.prev = get_id<LoopId>(r, caps, EntityKind::loop);
+            l.next = get_id<LoopId>(r, caps, EntityKind::loop);
+            const std::uint8_t f = get_flags(r, 2);
+            l.outer = f & 1;
+            l.alive = f & 2;
+        }
+        r.expect_end();
+    }
+    {
+        SectionReader r = file.section("FACE");
+        auto& a = Access::faces(m);
+        a.resize(r.count(kFaceBytes, "faces"));
+        for (Face& f : a) {
+            f.shell = get_id<ShellId>(r, caps, EntityKind::shell);
+            f.surface = get_id<SurfaceId>(r, caps, EntityKind::surface);
+            f.first_loop = get_id<LoopId>(r, caps, EntityKind::loop);
+            f.prev = get_id<FaceId>(r, caps, EntityKind::face);
+            f.next = get_id<FaceId>(r, caps, EntityKind::face);
+            const std::uint8_t fl = get_flags(r, 2);
+            f.same_sense = fl & 1;
+            f.alive = fl & 2;
+        }
+        r.expect_end();
+    }
+    {
+        SectionReader r = file.section("SHEL");
+        auto& a = Access::shells(m);
+        a.resize(r.count(kShellBytes, "shells"));
+        for (Shell& s : a) {
+            s.solid = get_id<SolidId>(r, caps, EntityKind::solid);
+            s.first_face = get_id<FaceId>(r, caps, EntityKind::face);
+            s.next = get_id<ShellId>(r, caps, EntityKind::shell);
+            const std::uint8_t f = get_flags(r, 3);
+            s.closed = f & 1;
+            s.is_void = f & 2;
+            s.alive = f & 4;
+        }
+        r.expect_end();
+    }
+    {
+        SectionReader r = file.section("SOLD");
+        auto& a = Access::solids(m);
+        a.resize(r.count(kSolidBytes, "solids"));
+        for (Solid& s : a) {
+            s.first_shell = get_id<ShellId>(r, caps, EntityKind::shell);
+            s.alive = get_flags(r, 1) & 1;
+        }
+        r.expect_end();
+    }
+    {
+        SectionReader r = file.section("INST");
+        auto& a = Access::instances(m);
+        a.resize(r.count(kInstanceBytes, "instances"));
+        for (Instance& i : a) {
+            i.solid = get_id<SolidId>(r, caps, EntityKind::solid);
+            const std::uint64_t at = r.offset();
+            Transform t = Transform::Identity();
+            for (int c = 0; c < 3; ++c) {
+                for (int row = 0; row < 3; ++row) {
+                    t.linear()(row, c) = r.finite();
+                }
+            }
+            t.translation() = get3(r);
+            const Eigen::Matrix3d gram = t.linear().transpose() * t.linear();
+            if (!((gram - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <=
+                  Tolerance{}.angular()) ||
+                !(t.linear().determinant() > 0.0)) {
+                r.fail_at(at, "a placement that is not a rigid motion");
+            }
+            i.placement = t;
+            i.name = r.string();
+            i.alive = get_flags(r, 1) & 1;
+        }
+        r.expect_end();
+    }
+    {
+        SectionReader r = file.section("CURV");
+        auto& a = Access::curves(m);
+        const std::size_t n = r.count(kGeometryBytes, "curves");
+        a.reserve(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            a.push_back(get_curve(r));
+        }
+        r.expect_end();
+    }
+    {
+        SectionReader r = file.section("SURF");
+        auto& a = Access::surfaces(m);
+        const std::size_t n = r.count(kGeometryBytes, "surfaces");
+        a.reserve(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            a.push_back(get_surface(r, 0));
+        }
+        r.expect_end();
+    }
+    {
+        SectionReader r = file.section("PCRV");
+        auto& a = Access::pcurves(m);
+        const std::size_t n = r.count(kGeometryBytes, "p-curves");
+        a.reserve(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            a.push_back(get_pcurve(r));
+        }
+        r.expect_end();
+    }
+    {
+        SectionReader r = file.section("SRCI");
+        auto& ids = Access::source_ids(m);
+        if (r.boolean()) {
+            ids.resize(kEntityKindCount);
+            for (auto& v : ids) {
+                v.resize(r.count(8, "#ids"));
+                for (std::int64_t& id : v) {
+                    id = r.i64();
+                }
+            }
+        }
+        r.expect_end();
+    }
+    // Links an alive entity needs before the structural rules can walk them.
+    for (const EdgeId e : m.edges()) {
+        if (!m.edge(e).degenerate && !m.edge(e).curve.valid()) {
+            throw FormatError("EDGE", file.section("EDGE").offset(),
+                              "edge " + std::to_string(e.value()) + " has no curve");
+        }
+    }
+    for (const FaceId f : m.faces()) {
+        if (!m.face(f).surface.valid()) {
+            throw FormatError("FACE", file.section("FACE").offset(),
+                              "face " + std::to_string(f.value()) + " has no surface");
+        }
+    }
+    for (const Diagnostic& d : check_structure(m)) {
+        if (d.kind != DiagnosticKind::loop_vertex_gap) {
+            throw FormatError("model", 0,
+                              "the topology is inconsistent: " + format(d) +
+                                  " (a file written by brepscope never is: it was altered)");
+        }
+    }
+    check_solid_shell_lists(m, file);
+    return m;
+}
+
+void write_tolerance(SectionWriter& w, const Tolerance& tol) {
+    put_real(w, tol.linear(), "tolerance");
+    put_real(w, tol.angular(), "tolerance");
+    put_real(w, tol.parametric(), "tolerance");
+}
+
+Tolerance read_tolerance(SectionReader& r) {
+    const std::uint64_t at = r.offset();
+    const double linear = r.finite(), angular = r.finite(), parametric = r.finite();
+    if (!(linear > 0.0) || !(angular > 0.0) || !(parametric > 0.0)) {
+        r.fail_at(at, "a tolerance that is not positive");
+    }
+    return Tolerance(linear, angular, parametric);
+}
+
+std::string write_model_file(const Model& model, const Tolerance& tolerance) {
+    FileWriter file;
+    write_model(file, model);
+    SectionWriter w;
+    write_tolerance(w, tolerance);
+    file.add("TOLR", std::move(w).take());
+    return file.finish();
+}
+
+ModelFile read_model_file(std::string_view bytes) {
+    const FileReader file(bytes);
+    ModelFile out{read_model(file), Tolerance{}};
+    SectionReader r = file.section("TOLR");
+    out.tolerance = read_tolerance(r);
+    r.expect_end();
+    return out;
+}
+
+}  // namespace brepscope::native

@@ -1,0 +1,384 @@
+#include "brepscope/step/native_document.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include "brepscope/kernel/native/model_codec.hpp"
+
+namespace brepscope::step {
+
+namespace {
+
+using native::FormatError;
+using native::SectionReader;
+using native::SectionWriter;
+
+// Sections of the document beside the model's (docs/native-format.md):
+//   DOCM  source file name, schema, units, tolerance, counts, import options
+//   HEAD  the Part 21 header
+//   LOST  skipped / unsupported / not-B-Rep entity counts by type
+//   DIAG  the import's diagnostics
+//   LINE  (#id, line) of every entity read
+//   PLCD  placed solids and free shells
+void put_strings(SectionWriter& w, const std::vector<std::string>& v) {
+    w.u64(v.size());
+    for (const std::string& s : v) {
+        w.string(s);
+    }
+}
+std::vector<std::string> get_strings(SectionReader& r) {
+    std::vector<std::string> v(r.count(4, "strings"));
+    for (std::string& s : v) {
+        s = r.string();
+    }
+    return v;
+}
+
+void put_counts(SectionWriter& w, const std::vector<std::pair<std::string, std::size_t>>& v) {
+    w.u64(v.size());
+    for (const auto& [name, n] : v) {
+        w.string(name);
+        w.u64(n);
+    }
+}
+std::vector<std::pair<std::string, std::size_t>> get_counts(SectionReader& r) {
+    std::vector<std::pair<std::string, std::size_t>> v(r.count(12, "type counts"));
+    for (auto& [name, n] : v) {
+        name = r.string();
+        n = static_cast<std::size_t>(r.u64());
+    }
+    return v;
+}
+
+void put_placement(SectionWriter& w, const Transform& t) {
+    for (int c = 0; c < 3; ++c) {
+        for (int row = 0; row < 3; ++row) {
+            w.f64(t.linear()(row, c));
+        }
+    }
+    for (int i = 0; i < 3; ++i) {
+        w.f64(t.translation()[i]);
+    }
+}
+Transform get_placement(SectionReader& r) {
+    Transform t = Transform::Identity();
+    for (int c = 0; c < 3; ++c) {
+        for (int row = 0; row < 3; ++row) {
+            t.linear()(row, c) = r.finite();
+        }
+    }
+    for (int i = 0; i < 3; ++i) {
+        t.translation()[i] = r.finite();
+    }
+    return t;
+}
+
+template <class E>
+E get_enum(SectionReader& r, std::uint8_t last, const char* what) {
+    const std::uint64_t at = r.offset();
+    const std::uint8_t v = r.u8();
+    if (v > last) {
+        r.fail_at(at, std::string("unknown ") + what + " " + std::to_string(v));
+    }
+    return static_cast<E>(v);
+}
+
+template <class IdT>
+IdT get_model_id(SectionReader& r, std::size_t capacity, const char* what) {
+    const std::uint64_t at = r.offset();
+    const IdT id(r.u32());
+    if (!id.valid() || id.index() >= capacity) {
+        r.fail_at(at, std::string("a placed ") + what + " id beyond the model's " +
+                          std::to_string(capacity));
+    }
+    return id;
+}
+
+void write_sections(native::FileWriter& file, const ImportResult& r) {
+    native::write_model(file, r.model);
+    {
+        SectionWriter w;
+        w.string(r.source);
+        w.string(r.schema);
+        w.f64(r.length_unit_m);
+        w.string(r.length_unit_name);
+        w.f64(r.file_angle_unit_rad);
+        native::write_tolerance(w, r.tolerance);
+        w.boolean(r.tolerance_from_file);
+        w.u64(r.entity_count);
+        w.u64(r.brep_entities);
+        w.u64(r.skipped_entities);
+        w.u64(r.not_brep_entities);
+        w.u64(r.suppressed_diagnostics);
+        w.u64(r.pcurves_attached);
+        w.u64(r.pcurves_rejected);
+        w.boolean(r.pcurves_requested);
+        w.u64(r.solid_definitions);
+        file.add("DOCM", std::move(w).take());
+    }
+    {
+        SectionWriter w;
+        const Header& h = r.header;
+        put_strings(w, h.description);
+        w.string(h.implementation_level);
+        w.string(h.name);
+        w.string(h.time_stamp);
+        put_strings(w, h.author);
+        put_strings(w, h.organization);
+        w.string(h.preprocessor_version);
+        w.string(h.originating_system);
+        w.string(h.authorization);
+        w.u64(h.schemas.size());
+        for (const SchemaName& s : h.schemas) {
+            w.string(s.name);
+            w.string(s.object_identifier);
+            w.string(s.text);
+        }
+        w.boolean(h.has_file_description);
+        w.boolean(h.has_file_name);
+        w.boolean(h.has_file_schema);
+        file.add("HEAD", std::move(w).take());
+    }
+    {
+        SectionWriter w;
+        put_counts(w, r.skipped);
+        put_counts(w, r.unsupported);
+        put_counts(w, r.not_brep);
+        file.add("LOST", std::move(w).take());
+    }
+    {
+        SectionWriter w;
+        w.u64(r.diagnostics.size());
+        for (const ImportDiagnostic& d : r.diagnostics) {
+            w.u8(static_cast<std::uint8_t>(d.kind));
+            w.u8(static_cast<std::uint8_t>(d.reader_kind));
+            w.u8(static_cast<std::uint8_t>(d.severity));
+            w.string(d.file);
+            w.u64(d.line);
+            w.u64(d.column);
+            w.boolean(d.step_id.has_value());
+            w.u64(d.step_id.value_or(0));
+            w.string(d.message);
+            w.boolean(d.root_cause.has_value());
+            w.u64(d.root_cause.value_or(0));
+        }
+        file.add("DIAG", std::move(w).take());
+    }
+    {
+        SectionWriter w;
+        w.u64(r.entity_lines.size());
+        for (const auto& [id, line] : r.entity_lines) {
+            w.u64(id);
+            w.u64(line);
+        }
+        file.add("LINE", std::move(w).take());
+    }
+    {
+        SectionWriter w;
+        w.u64(r.solids.size());
+        for (const ImportedSolid& s : r.solids) {
+            w.u32(s.solid.value());
+            w.u32(s.instance.value());
+            w.u64(s.step_id);
+            w.string(s.name);
+            put_placement(w, s.placement);
+        }
+        w.u64(r.free_shells.size());
+        for (const ImportedShell& s : r.free_shells) {
+            w.u32(s.shell.value());
+            w.u64(s.step_id);
+            put_placement(w, s.placement);
+        }
+        file.add("PLCD", std::move(w).take());
+    }
+}
+
+void read_sections(const native::FileReader& file, ImportResult& r) {
+    r.model = native::read_model(file);
+    {
+        SectionReader s = file.section("DOCM");
+        r.source = s.string();
+        r.schema = s.string();
+        const std::uint64_t at = s.offset();
+        r.length_unit_m = s.finite();
+        if (!(r.length_unit_m > 0.0)) {
+            s.fail_at(at, "a length unit that is not positive");
+        }
+        r.length_unit_name = s.string();
+        r.file_angle_unit_rad = s.finite();
+        r.tolerance = native::read_tolerance(s);
+        r.tolerance_from_file = s.boolean();
+        r.entity_count = s.u64();
+        r.brep_entities = s.u64();
+        r.skipped_entities = s.u64();
+        r.not_brep_entities = s.u64();
+        r.suppressed_diagnostics = s.u64();
+        r.pcurves_attached = s.u64();
+        r.pcurves_rejected = s.u64();
+        r.pcurves_requested = s.boolean();
+        r.solid_definitions = s.u64();
+        s.expect_end();
+    }
+    {
+        SectionReader s = file.section("HEAD");
+        Header& h = r.header;
+        h.description = get_strings(s);
+        h.implementation_level = s.string();
+        h.name = s.string();
+        h.time_stamp = s.string();
+        h.author = get_strings(s);
+        h.organization = get_strings(s);
+        h.preprocessor_version = s.string();
+        h.originating_system = s.string();
+        h.authorization = s.string();
+        h.schemas.resize(s.count(12, "schemas"));
+        for (SchemaName& n : h.schemas) {
+            n.name = s.string();
+            n.object_identifier = s.string();
+            n.text = s.string();
+        }
+        h.has_file_description = s.boolean();
+        h.has_file_name = s.boolean();
+        h.has_file_schema = s.boolean();
+        s.expect_end();
+    }
+    {
+        SectionReader s = file.section("LOST");
+        r.skipped = get_counts(s);
+        r.unsupported = get_counts(s);
+        r.not_brep = get_counts(s);
+        s.expect_end();
+    }
+    {
+        SectionReader s = file.section("DIAG");
+        r.diagnostics.resize(s.count(35, "diagnostics"));
+        for (ImportDiagnostic& d : r.diagnostics) {
+            d.kind = get_enum<ImportDiagnosticKind>(
+                s, static_cast<std::uint8_t>(ImportDiagnosticKind::native_format), "kind");
+            d.reader_kind = get_enum<DiagnosticKind>(
+                s, static_cast<std::uint8_t>(DiagnosticKind::too_many_diagnostics), "reader kind");
+            d.severity =
+                get_enum<Severity>(s, static_cast<std::uint8_t>(Severity::error), "severity");
+            d.file = s.string();
+            d.line = s.u64();
+            d.column = s.u64();
+            const bool has_id = s.boolean();
+            const std::uint64_t id = s.u64();
+            if (has_id) {
+                d.step_id = id;
+            }
+            d.message = s.string();
+            const bool has_root = s.boolean();
+            const std::uint64_t root = s.u64();
+            if (has_root) {
+                d.root_cause = root;
+            }
+        }
+        s.expect_end();
+    }
+    {
+        SectionReader s = file.section("LINE");
+        r.entity_lines.resize(s.count(16, "entity lines"));
+        for (auto& [id, line] : r.entity_lines) {
+            id = s.u64();
+            line = s.u64();
+        }
+        s.expect_end();
+    }
+    {
+        SectionReader s = file.section("PLCD");
+        r.solids.resize(s.count(4 + 4 + 8 + 4 + 96, "placed solids"));
+        for (ImportedSolid& p : r.solids) {
+            p.solid = get_model_id<topology::SolidId>(s, r.model.solid_capacity(), "solid");
+            p.instance =
+                get_model_id<topology::InstanceId>(s, r.model.instance_capacity(), "instance");
+            p.step_id = s.u64();
+            p.name = s.string();
+            p.placement = get_placement(s);
+            if (!r.model.contains(p.solid) || !r.model.contains(p.instance)) {
+                s.fail("a placed solid names a removed solid or instance");
+            }
+        }
+        r.free_shells.resize(s.count(4 + 8 + 96, "free shells"));
+        for (ImportedShell& p : r.free_shells) {
+            p.shell = get_model_id<topology::ShellId>(s, r.model.shell_capacity(), "shell");
+            p.step_id = s.u64();
+            p.placement = get_placement(s);
+            if (!r.model.contains(p.shell)) {
+                s.fail("a free shell names a removed shell");
+            }
+        }
+        s.expect_end();
+    }
+}
+
+}  // namespace
+
+std::string write_native(const ImportResult& result) {
+    native::FileWriter file;
+    write_sections(file, result);
+    return file.finish();
+}
+
+void write_native(const ImportResult& result, const std::filesystem::path& path) {
+    const std::string bytes = write_native(result);
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out) {
+        throw std::runtime_error("cannot write " + path.string());
+    }
+}
+
+ImportResult read_native(std::string_view bytes, std::string_view file_name,
+                         const ImportOptions& options) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ImportResult r;
+    const auto fail = [&](const std::string& message) {
+        ImportResult bad;
+        bad.file = std::string(file_name);
+        ImportDiagnostic d;
+        d.kind = ImportDiagnosticKind::native_format;
+        d.severity = Severity::error;
+        d.file = bad.file;
+        d.message = message;
+        bad.diagnostics.push_back(std::move(d));
+        return bad;
+    };
+    try {
+        const native::FileReader file(bytes);
+        read_sections(file, r);
+    } catch (const FormatError& e) {
+        return fail(std::string("cannot read the native file: ") + e.what());
+    } catch (const std::bad_alloc&) {
+        return fail("cannot read the native file: out of memory");
+    }
+    if (options.target_length_unit_m &&
+        std::abs(*options.target_length_unit_m - r.length_unit_m) >
+            1e-12 * r.length_unit_m) {  // a unit ratio, not a geometric comparison
+        return fail("the native file holds its model in " + r.length_unit_name + " (" +
+                    std::to_string(r.length_unit_m) +
+                    " m); converting units on reading is not supported: convert the STEP file "
+                    "again, or read the native file in its own unit");
+    }
+    r.file = std::string(file_name);
+    if (!options.entity_lines) {
+        r.entity_lines.clear();
+    }
+    if (options.attach_pcurves && !r.pcurves_requested) {
+        ImportDiagnostic d;
+        d.kind = ImportDiagnosticKind::native_format;
+        d.severity = Severity::warning;
+        d.file = r.file;
+        d.message = "converted from " + r.source +
+                    " without the file's p-curves (brepscope convert --pcurves keeps them): "
+                    "(u, v) boundaries are computed from the 3D edges";
+        r.diagnostics.push_back(std::move(d));
+    }
+    r.read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
+}  // namespace brepscope::step

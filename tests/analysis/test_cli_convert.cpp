@@ -1,0 +1,182 @@
+// `brepscope convert` and every command on the native file it writes: the same answers as
+// from the STEP file (JSON byte for byte, timings and the file's own name aside), STEP
+// written back, bad arguments and damaged files refused with a located message.
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "analysis/cli_run.hpp"
+#include "analyze.hpp"
+#include "check.hpp"
+#include "complexity.hpp"
+#include "convert.hpp"
+#include "import_report.hpp"
+#include "info.hpp"
+#include "support/fixture_text.hpp"
+#include "symmetry.hpp"
+
+using namespace brepscope;
+namespace fs = std::filesystem;
+using cli_test::fixture_file;
+using cli_test::run_command;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / "brepscope_cli_convert";
+    fs::create_directories(dir);
+    return dir / name;
+}
+
+// JSON lines without what may differ between the two files: timings and the file name.
+std::string comparable(const std::string& out) {
+    std::string all;
+    std::istringstream lines(out);
+    for (std::string line; std::getline(lines, line);) {
+        if (line.empty()) {
+            continue;
+        }
+        nlohmann::json j = nlohmann::json::parse(line);
+        const std::function<void(nlohmann::json&)> strip = [&](nlohmann::json& v) {
+            if (v.is_object()) {
+                for (auto it = v.begin(); it != v.end();) {
+                    if (it.key() == "file" || it.key().find("seconds") != std::string::npos) {
+                        it = v.erase(it);
+                    } else {
+                        strip(*it);
+                        ++it;
+                    }
+                }
+            } else if (v.is_array()) {
+                for (nlohmann::json& e : v) {
+                    strip(e);
+                }
+            }
+        };
+        strip(j);
+        all += j.dump() + "\n";
+    }
+    return all;
+}
+
+fs::path converted(const fs::path& step_file) {
+    const fs::path out = scratch(step_file.stem().string() + ".bsm");
+    const cli_test::Run r = run_command(cli::run_convert, {step_file.string(), out.string()});
+    INFO(r.err);
+    REQUIRE(r.rc == 0);
+    REQUIRE(fs::exists(out));
+    CHECK_THAT(r.out, Catch::Contains(out.string() + ": native, "));
+    return out;
+}
+
+void same_answers(cli_test::Command command, std::vector<std::string> args,
+                  const fs::path& step_file, const fs::path& native_file) {
+    std::vector<std::string> a = args, b = args;
+    a.insert(a.begin(), step_file.string());
+    b.insert(b.begin(), native_file.string());
+    const cli_test::Run from_step = run_command(command, a);
+    const cli_test::Run from_native = run_command(command, b);
+    CHECK(from_step.rc == from_native.rc);
+    REQUIRE_FALSE(from_step.out.empty());
+    CHECK(comparable(from_step.out) == comparable(from_native.out));
+}
+
+}  // namespace
+
+TEST_CASE("every command answers from a native file as from its STEP file", "[cli][convert]") {
+    for (const char* name : {"flange_12", "blade_hub_5", "cylinder_half_nurbs", "bossed_hub_9",
+                             "cone_apex_vertex_loop"}) {
+        INFO(name);
+        const fs::path step_file = fixture_file(name);
+        const fs::path native_file = converted(step_file);
+        same_answers(cli::run_info, {"--json"}, step_file, native_file);
+        same_answers(cli::run_complexity, {"--json", "--element-size", "2"}, step_file,
+                     native_file);
+        same_answers(cli::run_symmetry, {"--json"}, step_file, native_file);
+        same_answers(cli::run_analyze, {"--json"}, step_file, native_file);
+        same_answers(cli::run_check, {"--json"}, step_file, native_file);
+    }
+}
+
+TEST_CASE("a STEP file read with errors keeps its findings, lines and exit code in the native file",
+          "[cli][convert]") {
+    // A point at 1e300: an import error and its follow-ons, loops the validator finds open
+    // (at their STEP lines), faces closed by the measures.
+    const fs::path step_file = scratch("far.step");
+    std::ofstream(step_file) << test_support::replaced(test_support::fixture_text("cube.step"),
+                                                       "#6=CARTESIAN_POINT('',(0.,0.,0.));",
+                                                       "#6=CARTESIAN_POINT('',(1.E300,0.,0.));");
+    const fs::path native_file = scratch("far.bsm");
+    const cli_test::Run convert =
+        run_command(cli::run_convert, {step_file.string(), native_file.string()});
+    CHECK(convert.rc == cli::kExitReadWithErrors);
+    CHECK_THAT(convert.err, Catch::Contains("error: #6: invalid_geometry: coordinate 1e+300"));
+    REQUIRE(fs::exists(native_file));
+    same_answers(cli::run_check, {"--json"}, step_file, native_file);
+    same_answers(cli::run_info, {"--json"}, step_file, native_file);
+    const cli_test::Run text = run_command(cli::run_check, {native_file.string()});
+    CHECK(text.rc == cli::kExitReadWithErrors);
+    // The lines are the STEP file's, named by it.
+    CHECK_THAT(text.out,
+               Catch::Contains(step_file.string() + ":280: error: #273: loop_vertex_gap"));
+}
+
+TEST_CASE("convert writes STEP from a native file", "[cli][convert]") {
+    const fs::path step_file = fixture_file("flange_7");
+    const fs::path native_file = converted(step_file);
+    const fs::path back = scratch("flange_7_again.step");
+    const cli_test::Run r = run_command(cli::run_convert, {native_file.string(), back.string()});
+    CHECK(r.rc == 0);
+    CHECK_THAT(r.out, Catch::Contains(back.string() + ": STEP, "));
+    // The STEP written again holds the same solid: same faces, volume and area.
+    const cli_test::Run a = run_command(cli::run_info, {step_file.string(), "--json"});
+    const cli_test::Run b = run_command(cli::run_info, {back.string(), "--json"});
+    const nlohmann::json ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+    REQUIRE(jb["solids"].size() == 1);
+    CHECK(ja["solids"][0]["faces"] == jb["solids"][0]["faces"]);
+    CHECK(jb["solids"][0]["volume"].get<double>() ==
+          Approx(ja["solids"][0]["volume"].get<double>()).epsilon(1e-12));
+}
+
+TEST_CASE("convert: bad arguments exit 2, unreadable input 1 with nothing written",
+          "[cli][convert]") {
+    const std::string cube = fixture_file("cube").string();
+    CHECK(run_command(cli::run_convert, {}).rc == cli::kExitUsage);
+    CHECK(run_command(cli::run_convert, {cube}).rc == cli::kExitUsage);
+    CHECK(run_command(cli::run_convert, {cube, scratch("x.txt").string()}).rc == cli::kExitUsage);
+    CHECK(run_command(cli::run_convert, {cube, cube}).rc == cli::kExitUsage);
+    CHECK(run_command(cli::run_convert, {"--bogus", cube, scratch("x.bsm").string()}).rc ==
+          cli::kExitUsage);
+    const fs::path out = scratch("missing.bsm");
+    fs::remove(out);
+    const cli_test::Run r = run_command(cli::run_convert, {"/nonexistent.step", out.string()});
+    CHECK(r.rc == cli::kExitUnreadable);
+    CHECK_THAT(r.err, Catch::Contains("not written"));
+    CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("a damaged native file: every command exits 1 naming the section and offset",
+          "[cli][convert]") {
+    const fs::path native_file = converted(fixture_file("cube"));
+    std::string bytes;
+    {
+        std::ifstream in(native_file, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    bytes.resize(bytes.size() / 2);
+    const fs::path cut = scratch("cut.bsm");
+    std::ofstream(cut, std::ios::binary) << bytes;
+    for (const cli_test::Command command : {cli::run_info, cli::run_analyze, cli::run_check}) {
+        const cli_test::Run r = run_command(command, {cut.string()});
+        CHECK(r.rc == cli::kExitUnreadable);
+        CHECK_THAT(r.out + r.err,
+                   Catch::Contains("native_format: cannot read the native file: header at byte "
+                                   "16: the header says"));
+    }
+}

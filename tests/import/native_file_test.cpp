@@ -1,0 +1,412 @@
+// brepscope's native file: exact round trips (STEP → model → file → model keeps every arena
+// bit for bit, file → model → file keeps every byte), versions, and every kind of damage
+// refused with the section and offset named, never a crash.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <numbers>
+#include <random>
+#include <string>
+
+#include "brepscope/kernel/native/crc32c.hpp"
+#include "brepscope/kernel/native/model_codec.hpp"
+#include "brepscope/kernel/native/native_file.hpp"
+#include "brepscope/kernel/topology/builders.hpp"
+#include "brepscope/step/import.hpp"
+#include "brepscope/step/native_document.hpp"
+#include "support/corpus.hpp"
+#include "support/native_bytes.hpp"
+#include "support/same_model.hpp"
+
+using namespace brepscope;
+using brepscope::test_support::model_difference;
+
+namespace {
+
+std::filesystem::path fixture_dir() {
+    return test_support::source_dir() / "fixtures";
+}
+
+std::string read_bytes(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    REQUIRE(in);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+using test_support::put_u32;
+using test_support::put_u64;
+using test_support::reseal;
+
+// (offset, length) of a section that must be there.
+std::pair<std::uint64_t, std::uint64_t> section_at(const std::string& b, std::string_view tag) {
+    const auto at = test_support::section_at(b, tag);
+    REQUIRE(at);
+    return *at;
+}
+
+// The one error a native file that cannot be read gives.
+std::string native_error(const step::ImportResult& r) {
+    REQUIRE_FALSE(r.has_brep());
+    REQUIRE(r.diagnostics.size() == 1);
+    CHECK(r.diagnostics[0].kind == step::ImportDiagnosticKind::native_format);
+    CHECK(r.diagnostics[0].severity == step::Severity::error);
+    return r.diagnostics[0].message;
+}
+
+void check_same_import(const step::ImportResult& a, const step::ImportResult& b) {
+    CHECK(model_difference(a.model, b.model) == "");
+    CHECK(a.source == b.source);
+    CHECK(a.schema == b.schema);
+    CHECK(std::bit_cast<std::uint64_t>(a.length_unit_m) ==
+          std::bit_cast<std::uint64_t>(b.length_unit_m));
+    CHECK(a.tolerance.linear() == b.tolerance.linear());
+    CHECK(a.entity_count == b.entity_count);
+    CHECK(a.skipped == b.skipped);
+    CHECK(a.not_brep == b.not_brep);
+    CHECK(a.header.name == b.header.name);
+    CHECK(a.header.originating_system == b.header.originating_system);
+    REQUIRE(a.diagnostics.size() == b.diagnostics.size());
+    for (std::size_t i = 0; i < a.diagnostics.size(); ++i) {
+        CHECK(step::to_string(a.diagnostics[i]) == step::to_string(b.diagnostics[i]));
+        CHECK(a.diagnostics[i].root_cause == b.diagnostics[i].root_cause);
+    }
+    REQUIRE(a.solids.size() == b.solids.size());
+    for (std::size_t i = 0; i < a.solids.size(); ++i) {
+        CHECK(a.solids[i].solid == b.solids[i].solid);
+        CHECK(a.solids[i].instance == b.solids[i].instance);
+        CHECK(a.solids[i].step_id == b.solids[i].step_id);
+        CHECK(a.solids[i].name == b.solids[i].name);
+        CHECK(a.solids[i].placement.matrix() == b.solids[i].placement.matrix());
+    }
+    CHECK(a.free_shells.size() == b.free_shells.size());
+    CHECK(a.entity_lines == b.entity_lines);
+}
+
+// STEP → model → file → model → file, on one file.
+void round_trip(const std::filesystem::path& path) {
+    INFO(path.string());
+    step::ImportOptions lines;
+    lines.entity_lines = true;
+    const step::ImportResult from_step = step::import_file(path, lines);
+    const std::string bytes = step::write_native(from_step);
+    REQUIRE(native::is_native(bytes));
+    const step::ImportResult from_file = step::read_native(bytes, "x.bsm", lines);
+    REQUIRE(from_file.has_brep() == from_step.has_brep());
+    check_same_import(from_step, from_file);
+    CHECK(step::write_native(from_file) == bytes);
+}
+
+// A model holding one of every curve, surface and p-curve kind, placed off the world axes
+// by a rotation (whose frames are then not exactly orthonormal: they must survive as they
+// are, not renormalised).
+topology::Model every_geometry_kind() {
+    const Transform t = Transform(Eigen::AngleAxisd(0.3, Vector3(1, 2, 3).normalized())) *
+                        Eigen::Translation3d(1.5, -2.25, 7.0);
+    const Frame f(Point3(1, 2, 3), Vector3(0.2, 0.3, 1.0), Vector3(1, 0, 0));
+    const BSplineCurve spline(
+        3, {0, 0, 0, 0, 0.4, 1, 1, 1, 1},
+        {Point3(0, 0, 0), Point3(1, 2, 0), Point3(2, -1, 1), Point3(3, 0, 2), Point3(4, 1, 1)},
+        {1.0, 0.8, 1.2, 0.9, 1.0});
+    topology::Model m;
+    for (const Curve& c : {Curve(Line(Point3(1, 1, 1), Vector3(0.1, 2, 3))), Curve(Circle(f, 2.5)),
+                           Curve(Ellipse(f, 3, 1.5)), Curve(Parabola(f, 0.7)),
+                           Curve(Hyperbola(f, 2, 1)), Curve(spline)}) {
+        m.add_curve(c);
+        m.add_curve(transformed(c, t));
+    }
+    const BSplineSurface patch(2, 1, {0, 0, 0, 1, 1, 1}, {0, 0, 1, 1}, 3, 2,
+                               {Point3(0, 0, 0), Point3(0, 1, 0), Point3(1, 0, 1), Point3(1, 1, 1),
+                                Point3(2, 0, 0), Point3(2, 1, 0.5)},
+                               {1, 1, 0.7, 0.7, 1, 1});
+    const Surface cylinder = CylindricalSurface(f, 4.0);
+    for (const Surface& s :
+         {Surface(Plane(f)), cylinder, Surface(ConicalSurface(f, 1.0, 0.4)),
+          Surface(SphericalSurface(f, 3.0)), Surface(ToroidalSurface(f, 5.0, 1.25)), Surface(patch),
+          Surface(SurfaceOfRevolution(Curve(spline), Axis{Point3(0, 0, -1), Vector3(0, 1, 0)})),
+          Surface(SurfaceOfExtrusion(Curve(Circle(f, 1.0)), Vector3(0.5, 0.5, 2.0))),
+          Surface(offset(Surface(offset(cylinder, 0.5)), -0.25))}) {
+        m.add_surface(s);
+        m.add_surface(transformed(s, t));
+    }
+    m.add_pcurve(topology::PLine{Point2(0.5, -1), Vector2(0.25, 3)});
+    m.add_pcurve(topology::PConic{Point2(1, 2), Vector2(0.5, 0.1), Vector2(-0.1, 0.5)});
+    m.add_pcurve(topology::make_pbspline(2, {0, 0, 0, 1, 1, 1},
+                                         {Point2(0, 0), Point2(1, 2), Point2(3, 1)}, {1, 2, 1}));
+    return m;
+}
+
+}  // namespace
+
+TEST_CASE("CRC-32C gives its published check value in hardware and software alike", "[native]") {
+    CHECK(native::crc32c("123456789") == 0xE3069283u);
+    CHECK(native::crc32c_portable("123456789") == 0xE3069283u);
+    CHECK(native::crc32c("") == 0u);
+    std::mt19937 rng(7);
+    std::string bytes(1000, '\0');
+    for (char& c : bytes) {
+        c = static_cast<char>(rng());
+    }
+    for (const std::size_t n : {1u, 7u, 8u, 9u, 63u, 1000u}) {
+        const std::string_view s = std::string_view(bytes).substr(0, n);
+        CHECK(native::crc32c(s) == native::crc32c_portable(s));
+        // A running checksum continues across pieces.
+        CHECK(native::crc32c(s.substr(n / 2), native::crc32c(s.substr(0, n / 2))) ==
+              native::crc32c(s));
+    }
+    std::string flipped = bytes;
+    flipped[500] = static_cast<char>(flipped[500] ^ 0x10);
+    CHECK(native::crc32c(flipped) != native::crc32c(bytes));
+}
+
+TEST_CASE("every curve, surface and p-curve kind comes back bit for bit", "[native]") {
+    const topology::Model m = every_geometry_kind();
+    const std::string bytes = native::write_model_file(m, Tolerance(1e-4, 1e-10, 1e-11));
+    const native::ModelFile back = native::read_model_file(bytes);
+    CHECK(model_difference(m, back.model) == "");
+    CHECK(back.tolerance.linear() == 1e-4);
+    CHECK(back.tolerance.angular() == 1e-10);
+    CHECK(back.tolerance.parametric() == 1e-11);
+    CHECK(native::write_model_file(back.model, back.tolerance) == bytes);
+    // The comparison itself sees a one-ulp change in a frame.
+    topology::Model moved = every_geometry_kind();
+    moved.raw(topology::CurveId::from_index(2)) = Circle(
+        Frame(Point3(1, 2, std::nextafter(3.0, 4.0)), Vector3(0.2, 0.3, 1.0), Vector3(1, 0, 0)),
+        2.5);
+    CHECK(model_difference(m, moved) == "curve 2 differs");
+}
+
+TEST_CASE("removed entities, STEP #ids and instances survive the native file", "[native]") {
+    topology::Model m;
+    const topology::SolidId solid = topology::make_box(m, Frame(), 2, 3, 4);
+    const topology::EdgeId e = *m.edges().begin();
+    m.split_edge(e, 0.5 * (m.edge(e).range.lo + m.edge(e).range.hi));
+    // A removed face leaves tombstones in the face, loop and half-edge arenas.
+    topology::Model cut = m;
+    cut.remove_face(*cut.faces().begin());
+    CHECK(model_difference(cut, native::read_model_file(native::write_model_file(cut, {})).model) ==
+          "");
+    m.add_instance(solid, Transform(Eigen::Translation3d(10, 0, 0)), "second");
+    m.add_instance(solid, Transform::Identity(), "gone");
+    m.remove_instance(topology::InstanceId::from_index(m.instance_capacity() - 1));
+    m.set_source_id(topology::ref(topology::FaceId::from_index(2)), 4711);
+    m.set_source_id(topology::ref(topology::VertexId::from_index(0)), 12);
+    const std::string bytes = native::write_model_file(m, Tolerance{});
+    const native::ModelFile back = native::read_model_file(bytes);
+    CHECK(model_difference(m, back.model) == "");
+    CHECK_FALSE(back.model.contains(topology::InstanceId::from_index(m.instance_capacity() - 1)));
+    CHECK(back.model.source_id(topology::ref(topology::FaceId::from_index(2))) == 4711);
+}
+
+TEST_CASE("STEP → native → model keeps every arena bit for bit on every fixture",
+          "[native][fixtures]") {
+    const auto files = test_support::step_files_in(fixture_dir() / "step");
+    REQUIRE(files.size() >= 30);
+    for (const auto& f : files) {
+        round_trip(f);
+    }
+}
+
+TEST_CASE("STEP → native → model keeps every arena bit for bit on the corpus", "[native][corpus]") {
+    const auto files = test_support::corpus_step_files();
+    if (files.empty()) {
+        WARN("SKIP: ../shared/corpus not present");
+        return;
+    }
+    for (const auto& f : files) {
+        round_trip(f);
+    }
+}
+
+TEST_CASE("import_file reads a native file as it reads STEP", "[native]") {
+    const auto step_file = fixture_dir() / "step" / "flange_3.step";
+    const step::ImportResult a = step::import_file(step_file);
+    const auto tmp = std::filesystem::temp_directory_path() / "brepscope_native_flange_3.bsm";
+    step::write_native(a, tmp);
+    const step::ImportResult b = step::import_file(tmp);
+    CHECK(b.file == tmp.string());
+    CHECK(b.source == step_file.string());
+    check_same_import(a, b);
+    std::filesystem::remove(tmp);
+}
+
+TEST_CASE("the committed version-1 file still reads", "[native]") {
+    // Written by `brepscope convert fixtures/step/flange_3.step fixtures/native/flange_3_v1.bsm`
+    // with format 1.0 and never regenerated: the reader must keep reading what it once wrote.
+    const std::string bytes = read_bytes(fixture_dir() / "native" / "flange_3_v1.bsm");
+    const native::FileReader file(bytes);
+    CHECK(file.major_version() == 1);
+    CHECK(file.minor_version() == 0);
+    const step::ImportResult r = step::read_native(bytes, "flange_3_v1.bsm");
+    REQUIRE(r.has_brep());
+    CHECK(r.diagnostics.empty());
+    CHECK(r.source == "fixtures/step/flange_3.step");
+    // The same model the STEP file imports to today (should the importer change, compare
+    // with the figures of this file instead: it is the reader that is under test).
+    const step::ImportResult today = step::import_file(fixture_dir() / "step" / "flange_3.step");
+    CHECK(model_difference(r.model, today.model) == "");
+}
+
+TEST_CASE("a newer major version is refused; a newer minor's unknown sections are skipped",
+          "[native]") {
+    const step::ImportResult a = step::import_file(fixture_dir() / "step" / "cube.step");
+    const std::string bytes = step::write_native(a);
+    {
+        std::string newer = bytes;
+        put_u32(newer, 8, 2u | (0u << 16));
+        reseal(newer);
+        const std::string why = native_error(step::read_native(newer, "newer.bsm"));
+        CHECK_THAT(why, Catch::Contains("header at byte 8") &&
+                            Catch::Contains("version 2.0 is newer than this reader (1.0)"));
+    }
+    {
+        // Format 1.3, as a later brepscope might write it: every 1.0 section plus one more.
+        const native::FileReader old(bytes);
+        native::FileWriter w;
+        for (const native::SectionEntry& e : old.sections()) {
+            w.add(e.tag, std::string(old.payload(e.tag)));
+        }
+        w.add("ZZZZ", "a section this reader does not know");
+        std::string later = w.finish();
+        put_u32(later, 8, 1u | (3u << 16));
+        reseal(later);
+        const step::ImportResult b = step::read_native(later, "later.bsm");
+        REQUIRE(b.has_brep());
+        CHECK(model_difference(a.model, b.model) == "");
+    }
+}
+
+TEST_CASE("a truncated native file is refused at every length, naming where it stopped",
+          "[native]") {
+    const step::ImportResult a = step::import_file(fixture_dir() / "step" / "cylinder.step");
+    const std::string bytes = step::write_native(a);
+    for (std::size_t n = 0; n < bytes.size(); n += 37) {
+        INFO("length " << n);
+        const step::ImportResult r = step::read_native(bytes.substr(0, n), "cut.bsm");
+        REQUIRE_FALSE(r.has_brep());
+        if (n < native::kHeaderBytes) {
+            CHECK_THAT(r.diagnostics.at(0).message, Catch::Contains("header"));
+        } else {
+            CHECK_THAT(r.diagnostics.at(0).message, Catch::Contains("(truncated)"));
+        }
+    }
+}
+
+TEST_CASE("one flipped bit anywhere in a native file is caught", "[native]") {
+    const step::ImportResult a = step::import_file(fixture_dir() / "step" / "torus.step");
+    const std::string bytes = step::write_native(a);
+    // Each section's first byte, and bytes spread through the file.
+    const native::FileReader file(bytes);
+    for (const native::SectionEntry& e : file.sections()) {
+        if (e.length == 0) {
+            continue;
+        }
+        std::string bad = bytes;
+        bad[e.offset] = static_cast<char>(bad[e.offset] ^ 0x04);
+        const std::string why = native_error(step::read_native(bad, "bad.bsm"));
+        CHECK_THAT(why, Catch::Contains(e.tag + " at byte " + std::to_string(e.offset) +
+                                        ": section checksum mismatch"));
+    }
+    for (std::size_t at = 0; at < bytes.size(); at += 53) {
+        std::string bad = bytes;
+        bad[at] = static_cast<char>(bad[at] ^ 0x01);
+        const step::ImportResult r = step::read_native(bad, "bad.bsm");
+        // Padding between sections is not checksummed; every byte that carries data is.
+        if (r.has_brep()) {
+            CHECK(model_difference(r.model, a.model) == "");
+        }
+    }
+}
+
+TEST_CASE("damage behind valid checksums is refused by the reader's own checks", "[native]") {
+    const step::ImportResult a = step::import_file(fixture_dir() / "step" / "cube.step");
+    const std::string bytes = step::write_native(a);
+    const auto refused = [&](const char* tag, std::size_t record_offset, std::uint32_t value) {
+        std::string bad = bytes;
+        const auto [offset, length] = section_at(bad, tag);
+        REQUIRE(record_offset + 4 <= length);
+        put_u32(bad, offset + record_offset, value);
+        reseal(bad);
+        return native_error(step::read_native(bad, "bad.bsm"));
+    };
+    SECTION("an id beyond its arena") {
+        // HALF: u64 count, then records of six u32 ids and a flag byte; the first id is the edge.
+        const std::string why = refused("HALF", 8, 100000);
+        CHECK_THAT(why,
+                   Catch::Contains("HALF at byte") && Catch::Contains("edge id 100000 beyond the"));
+    }
+    SECTION("a count larger than the section") {
+        std::string bad = bytes;
+        const auto [offset, length] = section_at(bad, "VERT");
+        put_u64(bad, offset, 1ull << 60);
+        reseal(bad);
+        const std::string why = native_error(step::read_native(bad, "bad.bsm"));
+        CHECK_THAT(why, Catch::Contains("VERT at byte " + std::to_string(offset)) &&
+                            Catch::Contains("does not fit"));
+    }
+    SECTION("a loop whose next link leaves its cycle") {
+        // The first half-edge's `next` (third id) pointed at itself: ids in range, cycles
+        // broken. The structural rules find it.
+        const std::string why = refused("HALF", 8 + 8, 0);
+        CHECK_THAT(why, Catch::Contains("the topology is inconsistent"));
+    }
+    SECTION("an unknown flag bit") {
+        std::string bad = bytes;
+        const auto [offset, length] = section_at(bad, "SOLD");
+        bad[offset + 8 + 4] = 0x7f;
+        reseal(bad);
+        CHECK_THAT(native_error(step::read_native(bad, "bad.bsm")),
+                   Catch::Contains("unknown flag bits"));
+    }
+    SECTION("a circle radius of zero") {
+        // torus.step has circles; replace the first circle's radius by 0.
+        const step::ImportResult t = step::import_file(fixture_dir() / "step" / "torus.step");
+        std::string bad = step::write_native(t);
+        const auto [offset, length] = section_at(bad, "CURV");
+        std::size_t at = offset + 8;
+        REQUIRE(bad[at] == 1);  // the torus's first curve is a circle: kind, frame, radius
+        const double zero = 0.0;
+        std::memcpy(bad.data() + at + 1 + 12 * 8, &zero, 8);
+        reseal(bad);
+        CHECK_THAT(native_error(step::read_native(bad, "bad.bsm")),
+                   Catch::Contains("CURV at byte " + std::to_string(at)) &&
+                       Catch::Contains("circle radius must be positive"));
+    }
+}
+
+TEST_CASE("reading options: lines kept on request, other units refused, p-curves noted",
+          "[native]") {
+    step::ImportOptions lines;
+    lines.entity_lines = true;
+    const step::ImportResult a = step::import_file(fixture_dir() / "step" / "cube.step", lines);
+    REQUIRE_FALSE(a.entity_lines.empty());
+    const std::string bytes = step::write_native(a);
+    CHECK(step::read_native(bytes, "c.bsm").entity_lines.empty());
+    CHECK(step::read_native(bytes, "c.bsm", lines).entity_lines == a.entity_lines);
+
+    step::ImportOptions metres;
+    metres.target_length_unit_m = 1.0;
+    CHECK_THAT(native_error(step::read_native(bytes, "c.bsm", metres)),
+               Catch::Contains("converting units on reading is not supported"));
+    step::ImportOptions millimetres;
+    millimetres.target_length_unit_m = a.length_unit_m;
+    CHECK(step::read_native(bytes, "c.bsm", millimetres).has_brep());
+
+    step::ImportOptions pcurves;
+    pcurves.attach_pcurves = true;
+    const step::ImportResult b = step::read_native(bytes, "c.bsm", pcurves);
+    REQUIRE(b.has_brep());
+    REQUIRE(b.diagnostics.size() == a.diagnostics.size() + 1);
+    CHECK(b.diagnostics.back().severity == step::Severity::warning);
+    CHECK_THAT(b.diagnostics.back().message, Catch::Contains("without the file's p-curves"));
+}
+
+TEST_CASE("not a native file, and a file that is not there", "[native]") {
+    CHECK_THAT(native_error(step::read_native("ISO-10303-21;\n", "t.bsm")),
+               Catch::Contains("header at byte 0: not a brepscope native file"));
+    const step::ImportResult r = step::import_file("/nonexistent/part.bsm");
+    REQUIRE_FALSE(r.has_brep());
+    REQUIRE_FALSE(r.diagnostics.empty());
+    CHECK(r.diagnostics[0].kind_name() == "io_error");
+}
