@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "batch_record.hpp"
+#include "brepscope/kernel/native/native_file.hpp"
 #include "complexity.hpp"
 #include "import_report.hpp"
 #include "symmetry.hpp"
@@ -38,10 +39,11 @@ constexpr std::string_view kUsage =
     "         [--timeout S] [--max-memory MB] [--resume] [--element-size S|auto]\n"
     "         [--axis ox,oy,oz,dx,dy,dz|auto] [--histogram OUT.svg]\n";
 
-bool step_extension(const fs::path& p) {
+// STEP files and brepscope's native files.
+bool model_extension(const fs::path& p) {
     std::string e = p.extension().string();
     std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
-    return e == ".step" || e == ".stp" || e == ".p21";
+    return e == ".step" || e == ".stp" || e == ".p21" || e == native::kExtension;
 }
 
 // The test-only fault hook: BREPSCOPE_BATCH_FAULT="crash:NAME;hang:NAME;alloc:NAME" makes
@@ -236,7 +238,7 @@ bool batch_files(const BatchOptions& o, std::vector<std::string>& files, std::os
                                                 ec),
                 end;
             for (; !ec && it != end; it.increment(ec))
-                if (it->is_regular_file(ec) && step_extension(it->path()))
+                if (it->is_regular_file(ec) && model_extension(it->path()))
                     all.insert(it->path().string());
             if (ec) {
                 err << "brepscope batch: cannot list '" << in << "': " << ec.message() << "\n";

@@ -33,7 +33,7 @@ struct BatchOptions {
 std::optional<BatchOptions> parse_batch_args(std::span<const std::string_view> args,
                                              std::ostream& err);
 
-/// The files a batch runs over: every .step / .stp / .p21 under each directory
+/// The files a batch runs over: every .step / .stp / .p21 / .bsm under each directory
 /// (recursively), each line of an @LIST file, each file named; sorted by path, each once,
 /// then the shard's share (every shards-th from shard − 1). Unreadable inputs are reported
 /// to `err` and make it return false.

@@ -1,5 +1,7 @@
 #include "convert.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <ostream>
 #include <string>
@@ -23,11 +25,13 @@ constexpr std::string_view kUsage =
 enum class Format { native, step, unknown };
 
 Format format_of(const std::string& path) {
-    const std::string ext = std::filesystem::path(path).extension().string();
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     if (ext == native::kExtension) {
         return Format::native;
     }
-    if (ext == ".step" || ext == ".stp" || ext == ".p21" || ext == ".STEP" || ext == ".STP") {
+    if (ext == ".step" || ext == ".stp" || ext == ".p21") {
         return Format::step;
     }
     return Format::unknown;

@@ -53,8 +53,10 @@ Frame Frame::from_axes(const Point3& origin, const Vector3& x, const Vector3& y,
         throw GeometryError(GeometryErrorKind::degenerate_frame, "frame has a non-finite value");
     }
     const double a = tol.angular();
-    const bool unit = std::abs(x.norm() - 1.0) <= a && std::abs(y.norm() - 1.0) <= a &&
-                      std::abs(z.norm() - 1.0) <= a;
+    // |v|² - 1 ≈ 2 (|v| - 1): unit within a, without the square roots.
+    const bool unit = std::abs(x.squaredNorm() - 1.0) <= 2.0 * a &&
+                      std::abs(y.squaredNorm() - 1.0) <= 2.0 * a &&
+                      std::abs(z.squaredNorm() - 1.0) <= 2.0 * a;
     const bool orthogonal =
         std::abs(x.dot(y)) <= a && std::abs(y.dot(z)) <= a && std::abs(z.dot(x)) <= a;
     if (!unit || !orthogonal || !(x.cross(y).dot(z) > 0.0)) {

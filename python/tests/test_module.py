@@ -119,3 +119,19 @@ def test_bad_arguments_raise_value_errors():
         part.symmetry(axis="0,0,0,0,0,0")
     with pytest.raises(brepscope.ReadError):
         brepscope.read("/no/such/file.step")
+
+
+def test_native_file_reads_as_its_step_file(exe, tmp_path):
+    step_file = FIXTURES / "flange_7.step"
+    native = tmp_path / "flange_7.bsm"
+    done = subprocess.run([exe, "convert", str(step_file), str(native)], capture_output=True,
+                          text=True)
+    assert done.returncode == 0, done.stderr
+    a, b = brepscope.read(str(step_file)), brepscope.read(str(native))
+    assert b.file == str(native)
+    drop = TIMING | {"file"}
+    assert {k: v for k, v in a.info().items() if k not in drop} == \
+        {k: v for k, v in b.info().items() if k not in drop}
+    assert a.complexity(element_size=2.0) | {"file": None} == \
+        b.complexity(element_size=2.0) | {"file": None}
+    assert a.symmetry() | {"file": None} == b.symmetry() | {"file": None}

@@ -13,6 +13,7 @@
 
 #include "analysis/cli_run.hpp"
 #include "analyze.hpp"
+#include "batch.hpp"
 #include "check.hpp"
 #include "complexity.hpp"
 #include "convert.hpp"
@@ -20,6 +21,7 @@
 #include "info.hpp"
 #include "support/fixture_text.hpp"
 #include "symmetry.hpp"
+#include "tessellate.hpp"
 
 using namespace brepscope;
 namespace fs = std::filesystem;
@@ -179,4 +181,48 @@ TEST_CASE("a damaged native file: every command exits 1 naming the section and o
                    Catch::Contains("native_format: cannot read the native file: header at byte "
                                    "16: the header says"));
     }
+}
+
+TEST_CASE("tessellate meshes a file converted with --pcurves exactly as its STEP file",
+          "[cli][convert]") {
+    const fs::path step_file = fixture_file("cylinder_half_nurbs");
+    const fs::path with = scratch("with_pcurves.bsm"), without = scratch("without_pcurves.bsm");
+    REQUIRE(run_command(cli::run_convert, {step_file.string(), with.string(), "--pcurves"}).rc ==
+            0);
+    REQUIRE(run_command(cli::run_convert, {step_file.string(), without.string()}).rc == 0);
+    const auto mesh = [](const fs::path& in, const std::string& out) {
+        const cli_test::Run r =
+            run_command(cli::run_tessellate, {in.string(), "-o", scratch(out).string()});
+        CHECK(r.rc == 0);
+        std::ifstream f(scratch(out), std::ios::binary);
+        return std::make_pair(std::string(std::istreambuf_iterator<char>(f), {}), r.err);
+    };
+    const auto [from_step, step_err] = mesh(step_file, "a.obj");
+    const auto [from_with, with_err] = mesh(with, "b.obj");
+    const auto [from_without, without_err] = mesh(without, "c.obj");
+    CHECK(from_step == from_with);
+    CHECK(with_err.empty());
+    // Without them the mesh is still made, and the command says what it did without.
+    CHECK_FALSE(from_without.empty());
+    CHECK_THAT(without_err, Catch::Contains("without the file's p-curves"));
+}
+
+TEST_CASE("batch picks native files out of a folder", "[cli][convert]") {
+    const fs::path dir = scratch("batch_dir");
+    fs::create_directories(dir);
+    const fs::path native_file = converted(fixture_file("flange_3"));
+    fs::copy_file(native_file, dir / "flange_3.bsm", fs::copy_options::overwrite_existing);
+    fs::copy_file(fixture_file("cube"), dir / "cube.step", fs::copy_options::overwrite_existing);
+    std::ofstream(dir / "notes.txt") << "not a part\n";
+    const std::string out = (dir / "results.jsonl").string();
+    const std::vector<std::string> words = {dir.string(), "-o", out};
+    const std::vector<std::string_view> args(words.begin(), words.end());
+    std::ostringstream err;
+    const auto options = cli::parse_batch_args(args, err);
+    REQUIRE(options);
+    std::vector<std::string> files;
+    REQUIRE(cli::batch_files(*options, files, err));
+    REQUIRE(files.size() == 2);
+    CHECK(fs::path(files[0]).filename() == "cube.step");
+    CHECK(fs::path(files[1]).filename() == "flange_3.bsm");
 }

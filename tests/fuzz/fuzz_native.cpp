@@ -22,7 +22,7 @@ namespace {
     std::abort();
 }
 
-void run_one(std::string_view bytes, NativeCounts& counts) {
+void run_one(std::string_view bytes, NativeCounts& counts, bool validate) {
     step::ImportResult r;
     try {
         r = step::read_native(bytes, "fuzz.bsm");
@@ -63,6 +63,9 @@ void run_one(std::string_view bytes, NativeCounts& counts) {
     if (step::write_native(back) != again) {
         finding("writing a loaded model is not a fixpoint");
     }
+    if (!validate) {
+        return;
+    }
     try {
         (void)topology::check(r.model, r.tolerance);
     } catch (const std::exception&) {
@@ -85,13 +88,13 @@ std::vector<std::string> native_seeds(const std::string& fixture_dir) {
     return seeds;
 }
 
-void run_native(std::string_view bytes, NativeCounts& counts) {
+void run_native(std::string_view bytes, NativeCounts& counts, bool validate) {
     ++counts.runs;
-    run_one(bytes, counts);
+    run_one(bytes, counts, validate);
     std::string resealed(bytes);
     test_support::reseal(resealed);
     if (resealed != bytes) {
-        run_one(resealed, counts);
+        run_one(resealed, counts, validate);
     }
 }
 

@@ -24,8 +24,9 @@ struct NativeCounts {
 /// Native files of the small fixtures under `fixture_dir` (the STEP files), the seeds.
 std::vector<std::string> native_seeds(const std::string& fixture_dir);
 
-/// Runs one input; aborts (after printing why) on a finding.
-void run_native(std::string_view bytes, NativeCounts& counts);
+/// Runs one input; aborts (after printing why) on a finding. `validate`: also run the full
+/// validator on what loads (its geometric rules dominate the time of an input).
+void run_native(std::string_view bytes, NativeCounts& counts, bool validate = true);
 
 /// A seed edited as a fuzzer would, with structure: bytes flipped, ids, counts and reals
 /// replaced by hostile values, truncated or repeated pieces; resealed most of the time.

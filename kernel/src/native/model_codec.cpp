@@ -225,32 +225,45 @@ struct Capacities {
     std::size_t operator[](EntityKind k) const { return of[static_cast<std::size_t>(k)]; }
 };
 
+[[noreturn]] [[gnu::noinline]] [[gnu::cold]] void id_beyond(const SectionReader& r,
+                                                            std::uint64_t at, EntityKind kind,
+                                                            std::uint32_t v, std::size_t cap) {
+    r.fail_at(at, std::string(to_string(kind)) + " id " + std::to_string(v) + " beyond the " +
+                      std::to_string(cap) + " in the file");
+}
+
 template <class IdT>
 IdT get_id(SectionReader& r, const Capacities& caps, EntityKind kind) {
     const std::uint64_t at = r.offset();
     const std::uint32_t v = r.u32();
     const IdT id(v);
-    if (id.valid() && id.index() >= caps[kind]) {
-        r.fail_at(at, std::string(to_string(kind)) + " id " + std::to_string(v) + " beyond the " +
-                          std::to_string(caps[kind]) + " in the file");
+    if (id.valid() && id.index() >= caps[kind]) [[unlikely]] {
+        id_beyond(r, at, kind, v, caps[kind]);
     }
     return id;
+}
+
+[[noreturn]] [[gnu::noinline]] [[gnu::cold]] void unknown_flags(const SectionReader& r,
+                                                                std::uint64_t at, std::uint8_t f) {
+    r.fail_at(at, "unknown flag bits " + std::to_string(f));
 }
 
 std::uint8_t get_flags(SectionReader& r, int bits) {
     const std::uint64_t at = r.offset();
     const std::uint8_t f = r.u8();
-    if ((f >> bits) != 0) {
-        r.fail_at(at, "unknown flag bits " + std::to_string(f));
+    if ((f >> bits) != 0) [[unlikely]] {
+        unknown_flags(r, at, f);
     }
     return f;
 }
 
 Eigen::Vector3d get3(SectionReader& r) {
+    const std::uint64_t at = r.offset();
     Eigen::Vector3d p;
-    p.x() = r.finite();
-    p.y() = r.finite();
-    p.z() = r.finite();
+    r.f64s(p.data(), 3);  // one bounds check for the three
+    if (!p.allFinite()) [[unlikely]] {
+        r.fail_at(at, "a non-finite real");
+    }
     return p;
 }
 Eigen::Vector2d get2(SectionReader& r) {

@@ -203,14 +203,15 @@ class Checker {
     }
 
     void radial_cycles() {
+        std::vector<HalfEdgeId> seen, flagged;  // per edge, reused
         for (const EdgeId e : m_.edges()) {
             if (bad_edge_[e.index()]) {
                 continue;
             }
             const std::span<const HalfEdgeId> members = uses_[e.index()];
             const HalfEdgeId first = m_.edge(e).first_half_edge;
-            std::vector<HalfEdgeId> seen;
-            std::vector<HalfEdgeId> flagged;
+            seen.clear();
+            flagged.clear();
             if (first.valid() && he_ok(first) && m_.half_edge(first).edge == e) {
                 seen.push_back(first);
                 HalfEdgeId x = first;
@@ -248,7 +249,6 @@ class Checker {
 
     void loop_cycles() {
         cycle_of_.assign(m_.loop_capacity(), {0, 0});
-        has_cycle_.assign(m_.loop_capacity(), false);
         std::vector<bool> on_cycle(m_.half_edge_capacity(), false);
         for (const LoopId l : m_.loops()) {
             if (bad_loop_[l.index()] || !m_.loop(l).first.valid()) {
@@ -293,15 +293,15 @@ class Checker {
                 emit(DiagnosticKind::loop_not_closed, ref(l), {ref(m_.loop(l).face)}, {},
                      "the loop's next/prev chain is not a cycle of its half-edges");
             } else {
-                cycle_of_[l.index()] = {begin, length};
-                has_cycle_[l.index()] = true;
+                cycle_of_[l.index()] = {static_cast<std::uint32_t>(begin),
+                                        static_cast<std::uint32_t>(length)};
             }
         }
     }
 
     // The half-edges of a loop's cycle, in order; nullopt when it is not a cycle.
     std::optional<std::span<const HalfEdgeId>> cycle(LoopId l) const {
-        if (!has_cycle_[l.index()]) {
+        if (cycle_of_[l.index()].second == 0) {
             return std::nullopt;
         }
         const auto [begin, length] = cycle_of_[l.index()];
@@ -310,7 +310,7 @@ class Checker {
 
     void vertex_gaps() {
         for (const LoopId l : m_.loops()) {
-            if (!has_cycle_[l.index()]) {
+            if (cycle_of_[l.index()].second == 0) {
                 continue;
             }
             const std::span<const HalfEdgeId> hs = *cycle(l);
@@ -397,14 +397,24 @@ class Checker {
     }
 
     void lists() {
-        std::vector<std::vector<LoopId>> loops_of(m_.face_capacity());
+        Buckets<LoopId> loops_of;
+        {
+            std::vector<std::uint32_t> counts(m_.face_capacity() + 1, 0);
+            for (const LoopId l : m_.loops()) {
+                if (m_.contains(m_.loop(l).face)) {
+                    ++counts[m_.loop(l).face.index() + 1];
+                }
+            }
+            loops_of.start_at(std::move(counts));
+        }
         for (const LoopId l : m_.loops()) {
             if (m_.contains(m_.loop(l).face)) {
-                loops_of[m_.loop(l).face.index()].push_back(l);
+                loops_of.append(m_.loop(l).face.index(), l);
             }
         }
+        std::vector<LoopId> got;
         for (const FaceId f : m_.faces()) {
-            std::vector<LoopId> got;
+            got.clear();
             bool ok = true;
             const LoopId first = m_.face(f).first_loop;
             for (LoopId l = first; l.valid();) {
@@ -420,7 +430,8 @@ class Checker {
                 }
             }
             std::sort(got.begin(), got.end());
-            if (!ok || got != loops_of[f.index()]) {
+            const std::span<const LoopId> want = loops_of[f.index()];
+            if (!ok || !std::equal(got.begin(), got.end(), want.begin(), want.end())) {
                 bad_face_[f.index()] = true;
                 emit(DiagnosticKind::list_inconsistent, ref(f), {}, {},
                      "the face's loop list does not hold exactly its loops");
@@ -432,24 +443,26 @@ class Checker {
                 faces_of[m_.face(f).shell.index()].push_back(f);
             }
         }
+        std::vector<FaceId> listed;
         for (const ShellId s : m_.shells()) {
-            std::vector<FaceId> got;
+            listed.clear();
             bool ok = true;
             const FaceId first = m_.shell(s).first_face;
             for (FaceId f = first; f.valid();) {
-                if (!m_.contains(f) || m_.face(f).shell != s || got.size() > m_.face_capacity() ||
-                    !m_.contains(m_.face(f).next) || m_.face(m_.face(f).next).prev != f) {
+                if (!m_.contains(f) || m_.face(f).shell != s ||
+                    listed.size() > m_.face_capacity() || !m_.contains(m_.face(f).next) ||
+                    m_.face(m_.face(f).next).prev != f) {
                     ok = false;
                     break;
                 }
-                got.push_back(f);
+                listed.push_back(f);
                 f = m_.face(f).next;
                 if (f == first) {
                     break;
                 }
             }
-            std::sort(got.begin(), got.end());
-            if (!ok || got != faces_of[s.index()]) {
+            std::sort(listed.begin(), listed.end());
+            if (!ok || listed != faces_of[s.index()]) {
                 emit(DiagnosticKind::list_inconsistent, ref(s), {}, {},
                      "the shell's face list does not hold exactly its faces");
             }
@@ -932,10 +945,10 @@ class Checker {
     std::vector<Diagnostic> out_;
     std::vector<bool> bad_he_, bad_edge_, bad_loop_, bad_face_;
     Buckets<HalfEdgeId> uses_, loop_members_;
-    // Every loop's cycle, one flat array: (begin, length) per loop.
+    // Every loop's cycle, one flat array: (begin, length) per loop; length 0 when the loop
+    // is not a cycle (a cycle has at least one half-edge).
     std::vector<HalfEdgeId> cycle_items_;
-    std::vector<std::pair<std::size_t, std::size_t>> cycle_of_;
-    std::vector<bool> has_cycle_;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> cycle_of_;
     std::vector<std::pair<EdgeId, FaceId>> off_surface_;
 };
 

@@ -195,7 +195,7 @@ void write_sections(native::FileWriter& file, const ImportResult& r) {
     }
 }
 
-void read_sections(const native::FileReader& file, ImportResult& r) {
+void read_sections(const native::FileReader& file, ImportResult& r, bool with_lines) {
     r.model = native::read_model(file);
     {
         SectionReader s = file.section("DOCM");
@@ -278,7 +278,7 @@ void read_sections(const native::FileReader& file, ImportResult& r) {
         }
         s.expect_end();
     }
-    {
+    if (with_lines) {  // else left unread, as a STEP import leaves them unrecorded
         SectionReader s = file.section("LINE");
         r.entity_lines.resize(s.count(16, "entity lines"));
         for (auto& [id, line] : r.entity_lines) {
@@ -349,7 +349,7 @@ ImportResult read_native(std::string_view bytes, std::string_view file_name,
     };
     try {
         const native::FileReader file(bytes);
-        read_sections(file, r);
+        read_sections(file, r, options.entity_lines);
     } catch (const FormatError& e) {
         return fail(std::string("cannot read the native file: ") + e.what());
     } catch (const std::bad_alloc&) {
@@ -364,9 +364,6 @@ ImportResult read_native(std::string_view bytes, std::string_view file_name,
                     "again, or read the native file in its own unit");
     }
     r.file = std::string(file_name);
-    if (!options.entity_lines) {
-        r.entity_lines.clear();
-    }
     if (options.attach_pcurves && !r.pcurves_requested) {
         ImportDiagnostic d;
         d.kind = ImportDiagnosticKind::native_format;

@@ -88,8 +88,8 @@ class SectionReader {
     bool boolean() {
         const std::uint64_t at = offset();
         const std::uint8_t v = u8();
-        if (v > 1) {
-            fail_at(at, "a flag byte is " + std::to_string(v) + ", not 0 or 1");
+        if (v > 1) [[unlikely]] {
+            bad_flag(at, v);
         }
         return v == 1;
     }
@@ -102,7 +102,7 @@ class SectionReader {
         const std::uint64_t at = offset();
         const double v = f64();
         if (!std::isfinite(v)) [[unlikely]] {
-            fail_at(at, "a non-finite real");
+            non_finite(at);
         }
         return v;
     }
@@ -151,6 +151,13 @@ class SectionReader {
     std::uint64_t offset() const { return base_ + pos_; }
     const std::string& section() const { return section_; }
     [[noreturn]] void fail(const std::string& message) const { fail_at(offset(), message); }
+    [[noreturn]] [[gnu::noinline]] [[gnu::cold]] void bad_flag(std::uint64_t at,
+                                                               std::uint8_t v) const {
+        fail_at(at, "a flag byte is " + std::to_string(v) + ", not 0 or 1");
+    }
+    [[noreturn]] [[gnu::noinline]] [[gnu::cold]] void non_finite(std::uint64_t at) const {
+        fail_at(at, "a non-finite real");
+    }
     [[noreturn]] void fail_at(std::uint64_t at, const std::string& message) const {
         throw FormatError(section_, at, message);
     }
@@ -161,7 +168,7 @@ class SectionReader {
             ended(n, what);
         }
     }
-    [[noreturn]] void ended(std::size_t n, const char* what) const {
+    [[noreturn]] [[gnu::noinline]] [[gnu::cold]] void ended(std::size_t n, const char* what) const {
         fail(std::string("the section ends inside a ") + what + " (" + std::to_string(n) +
              " bytes needed, " + std::to_string(bytes_.size() - pos_) + " left)");
     }
