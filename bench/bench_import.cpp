@@ -1,6 +1,6 @@
 // STEP import throughput (parse + mapping to the kernel B-Rep): MB/s and faces/s per corpus
 // file and on generated parts written by step::write, with a summary table (per file, median
-// file, aggregate).
+// file, aggregate), and the same parts loaded from brepscope's native file.
 //
 //   brepscope_bench_import [google-benchmark flags]
 //   BREPSCOPE_CORPUS_DIR=/path/to/step/files overrides ../shared/corpus/step.
@@ -22,6 +22,7 @@
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/export.hpp"
 #include "brepscope/step/import.hpp"
+#include "brepscope/step/native_document.hpp"
 #include "summary_reporter.hpp"
 
 namespace fs = std::filesystem;
@@ -71,6 +72,23 @@ void bm_import_bytes(benchmark::State& state, const Input* in) {
     set_counters(state, *in, faces);
 }
 
+// The same part from brepscope's native file (step::write_native of the import, in the
+// temp folder): what reading it again costs once it has been converted.
+void bm_load_native(benchmark::State& state, const Input* in) {
+    const fs::path native =
+        fs::temp_directory_path() / ("brepscope_bench_" + std::to_string(::getpid()) + ".bsm");
+    step::write_native(step::import_file(in->file.path), native);
+    std::size_t faces = 0;
+    for (auto _ : state) {
+        step::ImportResult r = step::import_file(native);
+        faces = topology::counts(r.model).faces;
+        benchmark::DoNotOptimize(r.model.face_capacity());
+    }
+    std::error_code ec;
+    fs::remove(native, ec);
+    set_counters(state, *in, faces);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -110,6 +128,9 @@ int main(int argc, char** argv) {
         benchmark::RegisterBenchmark(("ImportBytes/" + in.file.name).c_str(), bm_import_bytes, &in)
             ->UseRealTime()
             ->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(("LoadNative/" + in.file.name).c_str(), bm_load_native, &in)
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond);
     }
     benchmark::Initialize(&argc, argv);
     bench::SummaryReporter reporter;
@@ -120,10 +141,10 @@ int main(int argc, char** argv) {
 
     // By wall time and by CPU time (the benchmark thread's): on a shared machine the CPU
     // figures are the import's own cost, the wall figures include waiting for a core.
-    std::printf("\n%-36s %7s %8s %8s %8s %8s %8s %6s %9s\n", "file", "MB", "wall ms", "MB/s",
-                "cpu ms", "MB/s", "bytes", "faces", "kfaces/s");
-    std::printf("%-36s %7s %8s %8s %8s %8s %8s %6s %9s\n", "", "", "", "", "", "", "cpu MB/s", "",
-                "(cpu)");
+    std::printf("\n%-36s %7s %8s %8s %8s %8s %8s %6s %9s %8s\n", "file", "MB", "wall ms", "MB/s",
+                "cpu ms", "MB/s", "bytes", "faces", "kfaces/s", "native");
+    std::printf("%-36s %7s %8s %8s %8s %8s %8s %6s %9s %8s\n", "", "", "", "", "", "", "cpu MB/s",
+                "", "(cpu)", "x faster");
     std::vector<double> wall_rates, cpu_rates;
     double total_mb = 0, total_wall = 0, total_cpu = 0, total_faces = 0;
     for (const Input& in : inputs) {
@@ -134,9 +155,11 @@ int main(int argc, char** argv) {
         const double mb = static_cast<double>(in.file.bytes) / 1e6;
         const double cpu = reporter.cpu_seconds["Import/" + in.file.name];
         const double cpu_bytes = reporter.cpu_seconds["ImportBytes/" + in.file.name];
-        std::printf("%-36s %7.2f %8.2f %8.1f %8.2f %8.1f %8.1f %6zu %9.1f\n", in.file.name.c_str(),
-                    mb, t->second * 1e3, mb / t->second, cpu * 1e3, mb / cpu, mb / cpu_bytes,
-                    in.faces, static_cast<double>(in.faces) / cpu / 1e3);
+        const auto native = reporter.cpu_seconds.find("LoadNative/" + in.file.name);
+        const double speedup = native == reporter.cpu_seconds.end() ? 0.0 : cpu / native->second;
+        std::printf("%-36s %7.2f %8.2f %8.1f %8.2f %8.1f %8.1f %6zu %9.1f %7.1fx\n",
+                    in.file.name.c_str(), mb, t->second * 1e3, mb / t->second, cpu * 1e3, mb / cpu,
+                    mb / cpu_bytes, in.faces, static_cast<double>(in.faces) / cpu / 1e3, speedup);
         if (in.corpus) {
             wall_rates.push_back(mb / t->second);
             cpu_rates.push_back(mb / cpu);
@@ -156,6 +179,7 @@ int main(int argc, char** argv) {
     }
     std::printf(
         "(MB = 10^6 bytes. import_file = mmap + parse + build the kernel model; bytes:\n"
-        " import_part21 on bytes already in memory; faces = kernel faces built.)\n");
+        " import_part21 on bytes already in memory; faces = kernel faces built; native: CPU\n"
+        " time of import_file over that of the same part from its native file.)\n");
     return 0;
 }

@@ -156,107 +156,94 @@ class ModelDifference {
         real(x.range().lo, y.range().lo);
         real(x.range().hi, y.range().hi);
     }
-    void curve(const Curve& a, const Curve& b) {
+    // Same alternative, then `f(x, y)` on the two values of that alternative.
+    template <class V, class F>
+    void alternatives(const V& a, const V& b, F&& f) {
         same(a.index() == b.index());
-        if (!ok()) {
-            return;
+        if (ok()) {
+            std::visit([&](const auto& x) { f(x, std::get<std::decay_t<decltype(x)>>(b)); }, a);
         }
-        std::visit(
-            [&](const auto& x) {
-                using T = std::decay_t<decltype(x)>;
-                const T& y = std::get<T>(b);
-                if constexpr (std::is_same_v<T, Line>) {
-                    vec(x.origin(), y.origin());
-                    vec(x.direction(), y.direction());
-                } else if constexpr (std::is_same_v<T, Circle>) {
-                    frame(x.frame(), y.frame());
-                    real(x.radius(), y.radius());
-                } else if constexpr (std::is_same_v<T, Ellipse>) {
-                    frame(x.frame(), y.frame());
-                    real(x.semi_axis_1(), y.semi_axis_1());
-                    real(x.semi_axis_2(), y.semi_axis_2());
-                } else if constexpr (std::is_same_v<T, Parabola>) {
-                    frame(x.frame(), y.frame());
-                    real(x.focal_distance(), y.focal_distance());
-                } else if constexpr (std::is_same_v<T, Hyperbola>) {
-                    frame(x.frame(), y.frame());
-                    real(x.semi_axis(), y.semi_axis());
-                    real(x.semi_imag_axis(), y.semi_imag_axis());
-                } else {
-                    bspline(x, y);
-                }
-            },
-            a);
+    }
+    void curve(const Curve& a, const Curve& b) {
+        alternatives(a, b, [&](const auto& x, const auto& y) {
+            using T = std::decay_t<decltype(x)>;
+            if constexpr (std::is_same_v<T, Line>) {
+                vec(x.origin(), y.origin());
+                vec(x.direction(), y.direction());
+            } else if constexpr (std::is_same_v<T, Circle>) {
+                frame(x.frame(), y.frame());
+                real(x.radius(), y.radius());
+            } else if constexpr (std::is_same_v<T, Ellipse>) {
+                frame(x.frame(), y.frame());
+                real(x.semi_axis_1(), y.semi_axis_1());
+                real(x.semi_axis_2(), y.semi_axis_2());
+            } else if constexpr (std::is_same_v<T, Parabola>) {
+                frame(x.frame(), y.frame());
+                real(x.focal_distance(), y.focal_distance());
+            } else if constexpr (std::is_same_v<T, Hyperbola>) {
+                frame(x.frame(), y.frame());
+                real(x.semi_axis(), y.semi_axis());
+                real(x.semi_imag_axis(), y.semi_imag_axis());
+            } else {
+                bspline(x, y);
+            }
+        });
     }
     void surface(const Surface& a, const Surface& b) {
-        same(a.index() == b.index());
-        if (!ok()) {
-            return;
-        }
-        std::visit(
-            [&](const auto& x) {
-                using T = std::decay_t<decltype(x)>;
-                const T& y = std::get<T>(b);
-                if constexpr (std::is_same_v<T, Plane>) {
-                    frame(x.frame(), y.frame());
-                } else if constexpr (std::is_same_v<T, CylindricalSurface> ||
-                                     std::is_same_v<T, SphericalSurface>) {
-                    frame(x.frame(), y.frame());
-                    real(x.radius(), y.radius());
-                } else if constexpr (std::is_same_v<T, ConicalSurface>) {
-                    frame(x.frame(), y.frame());
-                    real(x.radius(), y.radius());
-                    real(x.semi_angle(), y.semi_angle());
-                    real(x.apex_parameter(), y.apex_parameter());
-                } else if constexpr (std::is_same_v<T, ToroidalSurface>) {
-                    frame(x.frame(), y.frame());
-                    real(x.major_radius(), y.major_radius());
-                    real(x.minor_radius(), y.minor_radius());
-                } else if constexpr (std::is_same_v<T, BSplineSurface>) {
-                    same(x.u_degree() == y.u_degree() && x.v_degree() == y.v_degree() &&
-                         x.u_count() == y.u_count() && x.v_count() == y.v_count() &&
-                         x.is_u_periodic() == y.is_u_periodic() &&
-                         x.is_v_periodic() == y.is_v_periodic());
-                    reals(x.u_knots(), y.u_knots());
-                    reals(x.v_knots(), y.v_knots());
-                    points(x.poles(), y.poles());
-                    reals(x.weights(), y.weights());
-                } else if constexpr (std::is_same_v<T, SurfaceOfRevolution>) {
-                    curve(x.swept_curve(), y.swept_curve());
-                    vec(x.axis().origin, y.axis().origin);
-                    vec(x.axis().direction, y.axis().direction);
-                } else if constexpr (std::is_same_v<T, SurfaceOfExtrusion>) {
-                    curve(x.swept_curve(), y.swept_curve());
-                    vec(x.direction(), y.direction());
-                } else {
-                    real(x.distance(), y.distance());
-                    surface(basis(x), basis(y));
-                }
-            },
-            a);
+        alternatives(a, b, [&](const auto& x, const auto& y) {
+            using T = std::decay_t<decltype(x)>;
+            if constexpr (std::is_same_v<T, Plane>) {
+                frame(x.frame(), y.frame());
+            } else if constexpr (std::is_same_v<T, CylindricalSurface> ||
+                                 std::is_same_v<T, SphericalSurface>) {
+                frame(x.frame(), y.frame());
+                real(x.radius(), y.radius());
+            } else if constexpr (std::is_same_v<T, ConicalSurface>) {
+                frame(x.frame(), y.frame());
+                real(x.radius(), y.radius());
+                real(x.semi_angle(), y.semi_angle());
+                real(x.apex_parameter(), y.apex_parameter());
+            } else if constexpr (std::is_same_v<T, ToroidalSurface>) {
+                frame(x.frame(), y.frame());
+                real(x.major_radius(), y.major_radius());
+                real(x.minor_radius(), y.minor_radius());
+            } else if constexpr (std::is_same_v<T, BSplineSurface>) {
+                same(x.u_degree() == y.u_degree() && x.v_degree() == y.v_degree() &&
+                     x.u_count() == y.u_count() && x.v_count() == y.v_count() &&
+                     x.is_u_periodic() == y.is_u_periodic() &&
+                     x.is_v_periodic() == y.is_v_periodic());
+                reals(x.u_knots(), y.u_knots());
+                reals(x.v_knots(), y.v_knots());
+                points(x.poles(), y.poles());
+                reals(x.weights(), y.weights());
+            } else if constexpr (std::is_same_v<T, SurfaceOfRevolution>) {
+                curve(x.swept_curve(), y.swept_curve());
+                vec(x.axis().origin, y.axis().origin);
+                vec(x.axis().direction, y.axis().direction);
+            } else if constexpr (std::is_same_v<T, SurfaceOfExtrusion>) {
+                curve(x.swept_curve(), y.swept_curve());
+                vec(x.direction(), y.direction());
+            } else {
+                real(x.distance(), y.distance());
+                surface(basis(x), basis(y));
+            }
+        });
     }
     void pcurve(const topology::PCurve& a, const topology::PCurve& b) {
         using namespace topology;
-        same(a.index() == b.index());
-        if (!ok()) {
-            return;
-        }
-        std::visit(
-            [&](const auto& x) {
-                using T = std::decay_t<decltype(x)>;
-                const T& y = std::get<T>(b);
-                if constexpr (std::is_same_v<T, PLine>) {
-                    vec(x.origin, y.origin);
-                    vec(x.direction, y.direction);
-                } else if constexpr (std::is_same_v<T, PConic>) {
-                    vec(x.center, y.center);
-                    vec(x.a, y.a);
-                    vec(x.b, y.b);
-                } else {
-                    bspline(x.curve(), y.curve());
-                }
-            },
-            a);
+        alternatives(a, b, [&](const auto& x, const auto& y) {
+            using T = std::decay_t<decltype(x)>;
+            if constexpr (std::is_same_v<T, PLine>) {
+                vec(x.origin, y.origin);
+                vec(x.direction, y.direction);
+            } else if constexpr (std::is_same_v<T, PConic>) {
+                vec(x.center, y.center);
+                vec(x.a, y.a);
+                vec(x.b, y.b);
+            } else {
+                bspline(x.curve(), y.curve());
+            }
+        });
     }
 
     std::string where_, difference_;

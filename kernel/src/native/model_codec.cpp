@@ -522,323 +522,204 @@ void check_solid_shell_lists(const Model& m, const FileReader& file) {
     }
 }
 
+// A section of one arena: the count, then each record.
+template <class E, class F>
+void put_arena(FileWriter& file, const char* tag, const std::vector<E>& arena, F&& record) {
+    SectionWriter w;
+    w.u64(arena.size());
+    for (const E& e : arena) {
+        record(w, e);
+    }
+    file.add(tag, std::move(w).take());
+}
+
+// An arena of plain records (default-constructed, then filled).
+template <class E, class F>
+void get_arena(const FileReader& file, const char* tag, std::size_t min_bytes,
+               std::vector<E>& arena, F&& record) {
+    SectionReader r = file.section(tag);
+    arena.resize(r.count(min_bytes, "records"));
+    for (E& e : arena) {
+        record(r, e);
+    }
+    r.expect_end();
+}
+
+// An arena of geometry values (variants, built by their decoders).
+template <class V, class F>
+void get_values(const FileReader& file, const char* tag, std::vector<V>& arena, F&& decode) {
+    SectionReader r = file.section(tag);
+    const std::size_t n = r.count(kGeometryBytes, "records");
+    arena.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        arena.push_back(decode(r));
+    }
+    r.expect_end();
+}
+
 }  // namespace
 
 void write_model(FileWriter& file, const Model& model) {
     Model& m = const_cast<Model&>(model);  // read only: Access hands out the arenas
-    {
-        SectionWriter w;
-        w.u64(Access::vertices(m).size());
-        for (const Vertex& v : Access::vertices(m)) {
-            put(w, v.point, "vertex");
-            put_real(w, v.tolerance, "vertex tolerance");
-            put_id(w, v.first_edge);
-            w.u8(flags({v.alive}));
+    put_arena(file, "VERT", Access::vertices(m), [](SectionWriter& w, const Vertex& v) {
+        put(w, v.point, "vertex");
+        put_real(w, v.tolerance, "vertex tolerance");
+        put_id(w, v.first_edge);
+        w.u8(flags({v.alive}));
+    });
+    put_arena(file, "EDGE", Access::edges(m), [](SectionWriter& w, const Edge& e) {
+        put_id(w, e.start);
+        put_id(w, e.end);
+        put_id(w, e.curve);
+        w.f64(e.range.lo);
+        w.f64(e.range.hi);
+        put_id(w, e.first_half_edge);
+        put_id(w, e.next_at_start);
+        put_id(w, e.next_at_end);
+        w.u8(flags({e.same_sense, e.degenerate, e.alive}));
+    });
+    put_arena(file, "HALF", Access::half_edges(m), [](SectionWriter& w, const HalfEdge& h) {
+        put_id(w, h.edge);
+        put_id(w, h.loop);
+        put_id(w, h.next);
+        put_id(w, h.prev);
+        put_id(w, h.radial_next);
+        put_id(w, h.pcurve);
+        w.u8(flags({h.forward, h.alive}));
+    });
+    put_arena(file, "LOOP", Access::loops(m), [](SectionWriter& w, const Loop& l) {
+        put_id(w, l.face);
+        put_id(w, l.first);
+        put_id(w, l.vertex);
+        put_id(w, l.prev);
+        put_id(w, l.next);
+        w.u8(flags({l.outer, l.alive}));
+    });
+    put_arena(file, "FACE", Access::faces(m), [](SectionWriter& w, const Face& f) {
+        put_id(w, f.shell);
+        put_id(w, f.surface);
+        put_id(w, f.first_loop);
+        put_id(w, f.prev);
+        put_id(w, f.next);
+        w.u8(flags({f.same_sense, f.alive}));
+    });
+    put_arena(file, "SHEL", Access::shells(m), [](SectionWriter& w, const Shell& s) {
+        put_id(w, s.solid);
+        put_id(w, s.first_face);
+        put_id(w, s.next);
+        w.u8(flags({s.closed, s.is_void, s.alive}));
+    });
+    put_arena(file, "SOLD", Access::solids(m), [](SectionWriter& w, const Solid& s) {
+        put_id(w, s.first_shell);
+        w.u8(flags({s.alive}));
+    });
+    put_arena(file, "INST", Access::instances(m), [](SectionWriter& w, const Instance& i) {
+        put_id(w, i.solid);
+        write_placement(w, i.placement);
+        w.string(i.name);
+        w.u8(flags({i.alive}));
+    });
+    put_arena(file, "CURV", Access::curves(m), put_curve);
+    put_arena(file, "SURF", Access::surfaces(m), put_surface);
+    put_arena(file, "PCRV", Access::pcurves(m), put_pcurve);
+    SectionWriter w;
+    const auto& ids = Access::source_ids(model);
+    w.boolean(!ids.empty());
+    for (const auto& v : ids) {
+        w.u64(v.size());
+        for (const std::int64_t id : v) {
+            w.i64(id);
         }
-        file.add("VERT", std::move(w).take());
     }
-    {
-        SectionWriter w;
-        w.u64(Access::edges(m).size());
-        for (const Edge& e : Access::edges(m)) {
-            put_id(w, e.start);
-            put_id(w, e.end);
-            put_id(w, e.curve);
-            w.f64(e.range.lo);
-            w.f64(e.range.hi);
-            put_id(w, e.first_half_edge);
-            put_id(w, e.next_at_start);
-            put_id(w, e.next_at_end);
-            w.u8(flags({e.same_sense, e.degenerate, e.alive}));
-        }
-        file.add("EDGE", std::move(w).take());
-    }
-    {
-        SectionWriter w;
-        w.u64(Access::half_edges(m).size());
-        for (const HalfEdge& h : Access::half_edges(m)) {
-            put_id(w, h.edge);
-            put_id(w, h.loop);
-            put_id(w, h.next);
-            put_id(w, h.prev);
-            put_id(w, h.radial_next);
-            put_id(w, h.pcurve);
-            w.u8(flags({h.forward, h.alive}));
-        }
-        file.add("HALF", std::move(w).take());
-    }
-    {
-        SectionWriter w;
-        w.u64(Access::loops(m).size());
-        for (const Loop& l : Access::loops(m)) {
-            put_id(w, l.face);
-            put_id(w, l.first);
-            put_id(w, l.vertex);
-            put_id(w, l.prev);
-            put_id(w, l.next);
-            w.u8(flags({l.outer, l.alive}));
-        }
-        file.add("LOOP", std::move(w).take());
-    }
-    {
-        SectionWriter w;
-        w.u64(Access::faces(m).size());
-        for (const Face& f : Access::faces(m)) {
-            put_id(w, f.shell);
-            put_id(w, f.surface);
-            put_id(w, f.first_loop);
-            put_id(w, f.prev);
-            put_id(w, f.next);
-            w.u8(flags({f.same_sense, f.alive}));
-        }
-        file.add("FACE", std::move(w).take());
-    }
-    {
-        SectionWriter w;
-        w.u64(Access::shells(m).size());
-        for (const Shell& s : Access::shells(m)) {
-            put_id(w, s.solid);
-            put_id(w, s.first_face);
-            put_id(w, s.next);
-            w.u8(flags({s.closed, s.is_void, s.alive}));
-        }
-        file.add("SHEL", std::move(w).take());
-    }
-    {
-        SectionWriter w;
-        w.u64(Access::solids(m).size());
-        for (const Solid& s : Access::solids(m)) {
-            put_id(w, s.first_shell);
-            w.u8(flags({s.alive}));
-        }
-        file.add("SOLD", std::move(w).take());
-    }
-    {
-        SectionWriter w;
-        w.u64(Access::instances(m).size());
-        for (const Instance& i : Access::instances(m)) {
-            put_id(w, i.solid);
-            for (int c = 0; c < 3; ++c) {
-                for (int r = 0; r < 3; ++r) {
-                    put_real(w, i.placement.linear()(r, c), "placement");
-                }
-            }
-            put(w, Vector3(i.placement.translation()), "placement");
-            w.string(i.name);
-            w.u8(flags({i.alive}));
-        }
-        file.add("INST", std::move(w).take());
-    }
-    {
-        SectionWriter w;
-        w.u64(Access::curves(m).size());
-        for (const Curve& c : Access::curves(m)) {
-            put_curve(w, c);
-        }
-        file.add("CURV", std::move(w).take());
-    }
-    {
-        SectionWriter w;
-        w.u64(Access::surfaces(m).size());
-        for (const Surface& s : Access::surfaces(m)) {
-            put_surface(w, s);
-        }
-        file.add("SURF", std::move(w).take());
-    }
-    {
-        SectionWriter w;
-        w.u64(Access::pcurves(m).size());
-        for (const PCurve& c : Access::pcurves(m)) {
-            put_pcurve(w, c);
-        }
-        file.add("PCRV", std::move(w).take());
-    }
-    {
-        SectionWriter w;
-        const auto& ids = Access::source_ids(model);
-        w.boolean(!ids.empty());
-        for (const auto& v : ids) {
-            w.u64(v.size());
-            for (const std::int64_t id : v) {
-                w.i64(id);
-            }
-        }
-        file.add("SRCI", std::move(w).take());
-    }
+    file.add("SRCI", std::move(w).take());
 }
 
 Model read_model(const FileReader& file) {
     const Capacities caps = read_capacities(file);
     Model m;
-    {
-        SectionReader r = file.section("VERT");
-        auto& a = Access::vertices(m);
-        a.resize(r.count(kVertexBytes, "vertices"));
-        for (Vertex& v : a) {
-            v.point = get3(r);
-            v.tolerance = r.finite();
-            if (v.tolerance < 0.0) {
-                r.fail("a negative vertex tolerance");
-            }
-            v.first_edge = get_id<EdgeId>(r, caps, EntityKind::edge);
-            v.alive = get_flags(r, 1) & 1;
+    get_arena(file, "VERT", kVertexBytes, Access::vertices(m), [&](SectionReader& r, Vertex& v) {
+        v.point = get3(r);
+        v.tolerance = r.finite();
+        if (v.tolerance < 0.0) {
+            r.fail("a negative vertex tolerance");
         }
-        r.expect_end();
-    }
-    {
-        SectionReader r = file.section("EDGE");
-        auto& a = Access::edges(m);
-        a.resize(r.count(kEdgeBytes, "edges"));
-        for (Edge& e : a) {
-            e.start = get_id<VertexId>(r, caps, EntityKind::vertex);
-            e.end = get_id<VertexId>(r, caps, EntityKind::vertex);
-            e.curve = get_id<CurveId>(r, caps, EntityKind::curve);
-            const std::uint64_t at = r.offset();
-            e.range.lo = r.f64();
-            e.range.hi = r.f64();
-            if (std::isnan(e.range.lo) || std::isnan(e.range.hi) || !(e.range.lo <= e.range.hi)) {
-                r.fail_at(at, "an edge range that is not an interval");
-            }
-            e.first_half_edge = get_id<HalfEdgeId>(r, caps, EntityKind::half_edge);
-            e.next_at_start = get_id<EdgeId>(r, caps, EntityKind::edge);
-            e.next_at_end = get_id<EdgeId>(r, caps, EntityKind::edge);
-            const std::uint8_t f = get_flags(r, 3);
-            e.same_sense = f & 1;
-            e.degenerate = f & 2;
-            e.alive = f & 4;
+        v.first_edge = get_id<EdgeId>(r, caps, EntityKind::edge);
+        v.alive = get_flags(r, 1) & 1;
+    });
+    get_arena(file, "EDGE", kEdgeBytes, Access::edges(m), [&](SectionReader& r, Edge& e) {
+        e.start = get_id<VertexId>(r, caps, EntityKind::vertex);
+        e.end = get_id<VertexId>(r, caps, EntityKind::vertex);
+        e.curve = get_id<CurveId>(r, caps, EntityKind::curve);
+        const std::uint64_t at = r.offset();
+        e.range.lo = r.f64();
+        e.range.hi = r.f64();
+        if (std::isnan(e.range.lo) || std::isnan(e.range.hi) || !(e.range.lo <= e.range.hi)) {
+            r.fail_at(at, "an edge range that is not an interval");
         }
-        r.expect_end();
-    }
-    {
-        SectionReader r = file.section("HALF");
-        auto& a = Access::half_edges(m);
-        a.resize(r.count(kHalfEdgeBytes, "half-edges"));
-        for (HalfEdge& h : a) {
-            h.edge = get_id<EdgeId>(r, caps, EntityKind::edge);
-            h.loop = get_id<LoopId>(r, caps, EntityKind::loop);
-            h.next = get_id<HalfEdgeId>(r, caps, EntityKind::half_edge);
-            h.prev = get_id<HalfEdgeId>(r, caps, EntityKind::half_edge);
-            h.radial_next = get_id<HalfEdgeId>(r, caps, EntityKind::half_edge);
-            h.pcurve = get_id<PCurveId>(r, caps, EntityKind::pcurve);
-            const std::uint8_t f = get_flags(r, 2);
-            h.forward = f & 1;
-            h.alive = f & 2;
-        }
-        r.expect_end();
-    }
-    {
-        SectionReader r = file.section("LOOP");
-        auto& a = Access::loops(m);
-        a.resize(r.count(kLoopBytes, "loops"));
-        for (Loop& l : a) {
-            l.face = get_id<FaceId>(r, caps, EntityKind::face);
-            l.first = get_id<HalfEdgeId>(r, caps, EntityKind::half_edge);
-            l.vertex = get_id<VertexId>(r, caps, EntityKind::vertex);
-            l.prev = get_id<LoopId>(r, caps, EntityKind::loop);
-            l.next = get_id<LoopId>(r, caps, EntityKind::loop);
-            const std::uint8_t f = get_flags(r, 2);
-            l.outer = f & 1;
-            l.alive = f & 2;
-        }
-        r.expect_end();
-    }
-    {
-        SectionReader r = file.section("FACE");
-        auto& a = Access::faces(m);
-        a.resize(r.count(kFaceBytes, "faces"));
-        for (Face& f : a) {
-            f.shell = get_id<ShellId>(r, caps, EntityKind::shell);
-            f.surface = get_id<SurfaceId>(r, caps, EntityKind::surface);
-            f.first_loop = get_id<LoopId>(r, caps, EntityKind::loop);
-            f.prev = get_id<FaceId>(r, caps, EntityKind::face);
-            f.next = get_id<FaceId>(r, caps, EntityKind::face);
-            const std::uint8_t fl = get_flags(r, 2);
-            f.same_sense = fl & 1;
-            f.alive = fl & 2;
-        }
-        r.expect_end();
-    }
-    {
-        SectionReader r = file.section("SHEL");
-        auto& a = Access::shells(m);
-        a.resize(r.count(kShellBytes, "shells"));
-        for (Shell& s : a) {
-            s.solid = get_id<SolidId>(r, caps, EntityKind::solid);
-            s.first_face = get_id<FaceId>(r, caps, EntityKind::face);
-            s.next = get_id<ShellId>(r, caps, EntityKind::shell);
-            const std::uint8_t f = get_flags(r, 3);
-            s.closed = f & 1;
-            s.is_void = f & 2;
-            s.alive = f & 4;
-        }
-        r.expect_end();
-    }
-    {
-        SectionReader r = file.section("SOLD");
-        auto& a = Access::solids(m);
-        a.resize(r.count(kSolidBytes, "solids"));
-        for (Solid& s : a) {
-            s.first_shell = get_id<ShellId>(r, caps, EntityKind::shell);
-            s.alive = get_flags(r, 1) & 1;
-        }
-        r.expect_end();
-    }
-    {
-        SectionReader r = file.section("INST");
-        auto& a = Access::instances(m);
-        a.resize(r.count(kInstanceBytes, "instances"));
-        for (Instance& i : a) {
-            i.solid = get_id<SolidId>(r, caps, EntityKind::solid);
-            const std::uint64_t at = r.offset();
-            Transform t = Transform::Identity();
-            for (int c = 0; c < 3; ++c) {
-                for (int row = 0; row < 3; ++row) {
-                    t.linear()(row, c) = r.finite();
-                }
-            }
-            t.translation() = get3(r);
-            const Eigen::Matrix3d gram = t.linear().transpose() * t.linear();
-            if (!((gram - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <=
-                  Tolerance{}.angular()) ||
-                !(t.linear().determinant() > 0.0)) {
-                r.fail_at(at, "a placement that is not a rigid motion");
-            }
-            i.placement = t;
-            i.name = r.string();
-            i.alive = get_flags(r, 1) & 1;
-        }
-        r.expect_end();
-    }
-    {
-        SectionReader r = file.section("CURV");
-        auto& a = Access::curves(m);
-        const std::size_t n = r.count(kGeometryBytes, "curves");
-        a.reserve(n);
-        for (std::size_t i = 0; i < n; ++i) {
-            a.push_back(get_curve(r));
-        }
-        r.expect_end();
-    }
-    {
-        SectionReader r = file.section("SURF");
-        auto& a = Access::surfaces(m);
-        const std::size_t n = r.count(kGeometryBytes, "surfaces");
-        a.reserve(n);
-        for (std::size_t i = 0; i < n; ++i) {
-            a.push_back(get_surface(r, 0));
-        }
-        r.expect_end();
-    }
-    {
-        SectionReader r = file.section("PCRV");
-        auto& a = Access::pcurves(m);
-        const std::size_t n = r.count(kGeometryBytes, "p-curves");
-        a.reserve(n);
-        for (std::size_t i = 0; i < n; ++i) {
-            a.push_back(get_pcurve(r));
-        }
-        r.expect_end();
-    }
+        e.first_half_edge = get_id<HalfEdgeId>(r, caps, EntityKind::half_edge);
+        e.next_at_start = get_id<EdgeId>(r, caps, EntityKind::edge);
+        e.next_at_end = get_id<EdgeId>(r, caps, EntityKind::edge);
+        const std::uint8_t f = get_flags(r, 3);
+        e.same_sense = f & 1;
+        e.degenerate = f & 2;
+        e.alive = f & 4;
+    });
+    get_arena(file, "HALF", kHalfEdgeBytes, Access::half_edges(m),
+              [&](SectionReader& r, HalfEdge& h) {
+                  h.edge = get_id<EdgeId>(r, caps, EntityKind::edge);
+                  h.loop = get_id<LoopId>(r, caps, EntityKind::loop);
+                  h.next = get_id<HalfEdgeId>(r, caps, EntityKind::half_edge);
+                  h.prev = get_id<HalfEdgeId>(r, caps, EntityKind::half_edge);
+                  h.radial_next = get_id<HalfEdgeId>(r, caps, EntityKind::half_edge);
+                  h.pcurve = get_id<PCurveId>(r, caps, EntityKind::pcurve);
+                  const std::uint8_t f = get_flags(r, 2);
+                  h.forward = f & 1;
+                  h.alive = f & 2;
+              });
+    get_arena(file, "LOOP", kLoopBytes, Access::loops(m), [&](SectionReader& r, Loop& l) {
+        l.face = get_id<FaceId>(r, caps, EntityKind::face);
+        l.first = get_id<HalfEdgeId>(r, caps, EntityKind::half_edge);
+        l.vertex = get_id<VertexId>(r, caps, EntityKind::vertex);
+        l.prev = get_id<LoopId>(r, caps, EntityKind::loop);
+        l.next = get_id<LoopId>(r, caps, EntityKind::loop);
+        const std::uint8_t f = get_flags(r, 2);
+        l.outer = f & 1;
+        l.alive = f & 2;
+    });
+    get_arena(file, "FACE", kFaceBytes, Access::faces(m), [&](SectionReader& r, Face& f) {
+        f.shell = get_id<ShellId>(r, caps, EntityKind::shell);
+        f.surface = get_id<SurfaceId>(r, caps, EntityKind::surface);
+        f.first_loop = get_id<LoopId>(r, caps, EntityKind::loop);
+        f.prev = get_id<FaceId>(r, caps, EntityKind::face);
+        f.next = get_id<FaceId>(r, caps, EntityKind::face);
+        const std::uint8_t fl = get_flags(r, 2);
+        f.same_sense = fl & 1;
+        f.alive = fl & 2;
+    });
+    get_arena(file, "SHEL", kShellBytes, Access::shells(m), [&](SectionReader& r, Shell& s) {
+        s.solid = get_id<SolidId>(r, caps, EntityKind::solid);
+        s.first_face = get_id<FaceId>(r, caps, EntityKind::face);
+        s.next = get_id<ShellId>(r, caps, EntityKind::shell);
+        const std::uint8_t f = get_flags(r, 3);
+        s.closed = f & 1;
+        s.is_void = f & 2;
+        s.alive = f & 4;
+    });
+    get_arena(file, "SOLD", kSolidBytes, Access::solids(m), [&](SectionReader& r, Solid& s) {
+        s.first_shell = get_id<ShellId>(r, caps, EntityKind::shell);
+        s.alive = get_flags(r, 1) & 1;
+    });
+    get_arena(file, "INST", kInstanceBytes, Access::instances(m),
+              [&](SectionReader& r, Instance& i) {
+                  i.solid = get_id<SolidId>(r, caps, EntityKind::solid);
+                  i.placement = read_placement(r);
+                  i.name = r.string();
+                  i.alive = get_flags(r, 1) & 1;
+              });
+    get_values(file, "CURV", Access::curves(m), get_curve);
+    get_values(file, "SURF", Access::surfaces(m),
+               [](SectionReader& r) { return get_surface(r, 0); });
+    get_values(file, "PCRV", Access::pcurves(m), get_pcurve);
     {
         SectionReader r = file.section("SRCI");
         auto& ids = Access::source_ids(m);
@@ -875,6 +756,32 @@ Model read_model(const FileReader& file) {
     }
     check_solid_shell_lists(m, file);
     return m;
+}
+
+void write_placement(SectionWriter& w, const Transform& t) {
+    for (int c = 0; c < 3; ++c) {
+        for (int r = 0; r < 3; ++r) {
+            put_real(w, t.linear()(r, c), "placement");
+        }
+    }
+    put(w, Vector3(t.translation()), "placement");
+}
+
+Transform read_placement(SectionReader& r) {
+    const std::uint64_t at = r.offset();
+    Transform t = Transform::Identity();
+    for (int c = 0; c < 3; ++c) {
+        for (int row = 0; row < 3; ++row) {
+            t.linear()(row, c) = r.finite();
+        }
+    }
+    t.translation() = get3(r);
+    const Eigen::Matrix3d gram = t.linear().transpose() * t.linear();
+    if (!((gram - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= Tolerance{}.angular()) ||
+        !(t.linear().determinant() > 0.0)) {
+        r.fail_at(at, "a placement that is not a rigid motion");
+    }
+    return t;
 }
 
 void write_tolerance(SectionWriter& w, const Tolerance& tol) {

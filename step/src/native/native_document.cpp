@@ -52,29 +52,6 @@ std::vector<std::pair<std::string, std::size_t>> get_counts(SectionReader& r) {
     return v;
 }
 
-void put_placement(SectionWriter& w, const Transform& t) {
-    for (int c = 0; c < 3; ++c) {
-        for (int row = 0; row < 3; ++row) {
-            w.f64(t.linear()(row, c));
-        }
-    }
-    for (int i = 0; i < 3; ++i) {
-        w.f64(t.translation()[i]);
-    }
-}
-Transform get_placement(SectionReader& r) {
-    Transform t = Transform::Identity();
-    for (int c = 0; c < 3; ++c) {
-        for (int row = 0; row < 3; ++row) {
-            t.linear()(row, c) = r.finite();
-        }
-    }
-    for (int i = 0; i < 3; ++i) {
-        t.translation()[i] = r.finite();
-    }
-    return t;
-}
-
 template <class E>
 E get_enum(SectionReader& r, std::uint8_t last, const char* what) {
     const std::uint64_t at = r.offset();
@@ -183,13 +160,13 @@ void write_sections(native::FileWriter& file, const ImportResult& r) {
             w.u32(s.instance.value());
             w.u64(s.step_id);
             w.string(s.name);
-            put_placement(w, s.placement);
+            native::write_placement(w, s.placement);
         }
         w.u64(r.free_shells.size());
         for (const ImportedShell& s : r.free_shells) {
             w.u32(s.shell.value());
             w.u64(s.step_id);
-            put_placement(w, s.placement);
+            native::write_placement(w, s.placement);
         }
         file.add("PLCD", std::move(w).take());
     }
@@ -296,7 +273,7 @@ void read_sections(const native::FileReader& file, ImportResult& r, bool with_li
                 get_model_id<topology::InstanceId>(s, r.model.instance_capacity(), "instance");
             p.step_id = s.u64();
             p.name = s.string();
-            p.placement = get_placement(s);
+            p.placement = native::read_placement(s);
             if (!r.model.contains(p.solid) || !r.model.contains(p.instance)) {
                 s.fail("a placed solid names a removed solid or instance");
             }
@@ -305,7 +282,7 @@ void read_sections(const native::FileReader& file, ImportResult& r, bool with_li
         for (ImportedShell& p : r.free_shells) {
             p.shell = get_model_id<topology::ShellId>(s, r.model.shell_capacity(), "shell");
             p.step_id = s.u64();
-            p.placement = get_placement(s);
+            p.placement = native::read_placement(s);
             if (!r.model.contains(p.shell)) {
                 s.fail("a free shell names a removed shell");
             }

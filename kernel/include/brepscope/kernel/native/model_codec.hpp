@@ -37,6 +37,12 @@ struct ModelFile {
 };
 ModelFile read_model_file(std::string_view bytes);
 
+/// A rigid placement as 12 reals (the rotation column-major, then the translation); reading
+/// checks that it is one (orthonormal within the default angular tolerance, not a
+/// reflection).
+void write_placement(SectionWriter& w, const Transform& t);
+Transform read_placement(SectionReader& r);
+
 /// Tolerance as three reals (linear, angular, parametric), in its own section payload.
 void write_tolerance(SectionWriter& w, const Tolerance& tol);
 Tolerance read_tolerance(SectionReader& r);
