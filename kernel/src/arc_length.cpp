@@ -59,6 +59,15 @@ double length(const Curve& c, std::optional<Interval> range_opt) {
     }
     const double sign = r.hi >= r.lo ? 1.0 : -1.0;
     const double t0 = std::min(r.lo, r.hi), t1 = std::max(r.lo, r.hi);
+    // Whole turns of a periodic curve are one turn's length each: the pieces below step
+    // through the range period by period, which a range of many periods (hostile data)
+    // would make endless.
+    if (is_periodic(c) && t1 - t0 > 2.0 * period(c)) {
+        const double p = period(c);
+        const double turns = std::floor((t1 - t0) / p);
+        const double rest = std::clamp(t0 + turns * p, t0, t1);
+        return sign * (turns * length(c, Interval{t0, t0 + p}) + length(c, Interval{rest, t1}));
+    }
     struct Visitor {
         double t0, t1;
         const Curve& c;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <string>
@@ -351,6 +352,18 @@ TEST_CASE("damage behind valid checksums is refused by the reader's own checks",
         const std::string why = refused("HALF", 8 + 8, 0);
         CHECK_THAT(why, Catch::Contains("the topology is inconsistent"));
     }
+    SECTION("an edge that runs a million turns of its circle") {
+        // EDGE: u64 count, then start, end, curve (u32), range lo, hi (f64), ...; the
+        // cube's edges are lines (unbounded), the torus's circles.
+        const step::ImportResult t = step::import_file(fixture_dir() / "step" / "torus.step");
+        std::string bad = step::write_native(t);
+        const auto [offset, length] = section_at(bad, "EDGE");
+        const double far = 1e6 * 2 * std::numbers::pi;
+        std::memcpy(bad.data() + offset + 8 + 12 + 8, &far, 8);
+        reseal(bad);
+        CHECK_THAT(native_error(step::read_native(bad, "bad.bsm")),
+                   Catch::Contains("runs more than one turn of its periodic curve"));
+    }
     SECTION("an unknown flag bit") {
         std::string bad = bytes;
         const auto [offset, length] = section_at(bad, "SOLD");
@@ -409,4 +422,55 @@ TEST_CASE("not a native file, and a file that is not there", "[native]") {
     REQUIRE_FALSE(r.has_brep());
     REQUIRE_FALSE(r.diagnostics.empty());
     CHECK(r.diagnostics[0].kind_name() == "io_error");
+}
+
+TEST_CASE("varints and zigzag varints round-trip every width, and a 65-bit one is refused",
+          "[native]") {
+    const std::uint64_t unsigned_values[] = {0,
+                                             1,
+                                             127,
+                                             128,
+                                             16383,
+                                             16384,
+                                             (1ull << 63) - 1,
+                                             1ull << 63,
+                                             std::numeric_limits<std::uint64_t>::max()};
+    const std::int64_t signed_values[] = {0,
+                                          1,
+                                          -1,
+                                          63,
+                                          -64,
+                                          64,
+                                          -65,
+                                          std::numeric_limits<std::int64_t>::max(),
+                                          std::numeric_limits<std::int64_t>::min()};
+    native::SectionWriter w;
+    for (const std::uint64_t v : unsigned_values) {
+        w.varint(v);
+    }
+    for (const std::int64_t v : signed_values) {
+        w.zigzag(v);
+    }
+    const std::string bytes = w.bytes();
+    native::SectionReader r("TEST", bytes, 0);
+    for (const std::uint64_t v : unsigned_values) {
+        CHECK(r.varint() == v);
+    }
+    for (const std::int64_t v : signed_values) {
+        CHECK(r.zigzag() == v);
+    }
+    CHECK(r.at_end());
+    // One byte below 128 and for small magnitudes of either sign.
+    native::SectionWriter small;
+    small.varint(127);
+    small.zigzag(-64);
+    CHECK(small.size() == 2);
+
+    // The reader holds a view: the bytes must outlive it.
+    const std::string too_long = std::string(9, '\xff') + std::string(1, '\x02');
+    native::SectionReader bad("TEST", too_long, 100);
+    CHECK_THROWS_WITH(bad.varint(), Catch::Contains("TEST at byte 100: a varint beyond 64 bits"));
+    const std::string unfinished("\x80\x80", 2);
+    native::SectionReader cut("TEST", unfinished, 0);
+    CHECK_THROWS_WITH(cut.varint(), Catch::Contains("the section ends inside a varint"));
 }

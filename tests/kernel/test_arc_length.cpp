@@ -99,6 +99,17 @@ TEST_CASE("ellipse arc length matches the AGM reference to 1e-10", "[arc-length]
     CHECK(ellipse_perimeter_agm(1.0, 1.0) == Approx(2 * kPi).epsilon(1e-15));
 }
 
+TEST_CASE("a range of many turns is measured turn by turn, not piece by piece", "[arc-length]") {
+    // Stepping through a million periods (or 1e300 / 2π, where k + 1 == k) never ended.
+    const Curve e = Ellipse(testing::tilted_frame(), 4.0, 1.5);
+    const double ref = ellipse_perimeter_agm(4.0, 1.5);
+    CHECK(length(e, Interval{0.25, 0.25 + 1e6 * 2 * kPi}) == Approx(1e6 * ref).epsilon(1e-9));
+    CHECK(length(e, Interval{0.0, 2.5 * 2 * kPi}) == Approx(2.5 * ref).epsilon(1e-10));
+    const double huge = length(e, Interval{0.0, 1e300});
+    CHECK(std::isfinite(huge));
+    CHECK(huge > 1e299);
+}
+
 TEST_CASE("B-spline arc lengths", "[arc-length][nurbs]") {
     // Degree 1: exactly the polygon's length.
     const Curve polyline =

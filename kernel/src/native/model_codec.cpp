@@ -625,10 +625,15 @@ void write_model(FileWriter& file, const Model& model) {
     SectionWriter w;
     const auto& ids = Access::source_ids(model);
     w.boolean(!ids.empty());
+    // Each kind's #ids as zigzag varints of the difference from the previous one: an
+    // exporter numbers an entity's kind mostly in order, so most take one or two bytes.
     for (const auto& v : ids) {
         w.u64(v.size());
+        std::int64_t previous = 0;
         for (const std::int64_t id : v) {
-            w.i64(id);
+            w.zigzag(static_cast<std::int64_t>(static_cast<std::uint64_t>(id) -
+                                               static_cast<std::uint64_t>(previous)));
+            previous = id;
         }
     }
     file.add("SRCI", std::move(w).take());
@@ -726,19 +731,41 @@ Model read_model(const FileReader& file) {
         if (r.boolean()) {
             ids.resize(kEntityKindCount);
             for (auto& v : ids) {
-                v.resize(r.count(8, "#ids"));
+                v.resize(r.count(1, "#ids"));
+                std::uint64_t previous = 0;  // unsigned: a hostile delta wraps, never overflows
                 for (std::int64_t& id : v) {
-                    id = r.i64();
+                    previous += static_cast<std::uint64_t>(r.zigzag());
+                    id = static_cast<std::int64_t>(previous);
                 }
             }
         }
         r.expect_end();
     }
     // Links an alive entity needs before the structural rules can walk them.
+    // An edge's range lies in its curve's domain and, on a periodic curve, spans at most
+    // one turn: what every import gives (code that steps along an edge relies on it).
+    const double slack = Tolerance{}.parametric();
     for (const EdgeId e : m.edges()) {
-        if (!m.edge(e).degenerate && !m.edge(e).curve.valid()) {
+        const Edge& edge = m.edge(e);
+        const auto refuse = [&](const std::string& why) {
             throw FormatError("EDGE", file.section("EDGE").offset(),
-                              "edge " + std::to_string(e.value()) + " has no curve");
+                              "edge " + std::to_string(e.value()) + " " + why);
+        };
+        if (edge.degenerate) {
+            continue;
+        }
+        if (!edge.curve.valid()) {
+            refuse("has no curve");
+        }
+        const Curve& c = m.curve(edge.curve);
+        const Interval d = range(c);
+        if (is_periodic(c)) {
+            if (!(edge.range.hi - edge.range.lo <= period(c) + slack)) {
+                refuse("runs more than one turn of its periodic curve");
+            }
+        } else if ((std::isfinite(d.lo) && edge.range.lo < d.lo - slack) ||
+                   (std::isfinite(d.hi) && edge.range.hi > d.hi + slack)) {
+            refuse("runs outside its curve's parameter range");
         }
     }
     for (const FaceId f : m.faces()) {

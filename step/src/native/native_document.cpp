@@ -145,10 +145,15 @@ void write_sections(native::FileWriter& file, const ImportResult& r) {
     }
     {
         SectionWriter w;
+        // Differences from the previous entry as varints (ids ascending, lines mostly so):
+        // two or three bytes an entity instead of sixteen.
         w.u64(r.entity_lines.size());
+        std::uint64_t id0 = 0, line0 = 0;
         for (const auto& [id, line] : r.entity_lines) {
-            w.u64(id);
-            w.u64(line);
+            w.varint(id - id0);
+            w.zigzag(static_cast<std::int64_t>(line - line0));
+            id0 = id;
+            line0 = line;
         }
         file.add("LINE", std::move(w).take());
     }
@@ -257,10 +262,11 @@ void read_sections(const native::FileReader& file, ImportResult& r, bool with_li
     }
     if (with_lines) {  // else left unread, as a STEP import leaves them unrecorded
         SectionReader s = file.section("LINE");
-        r.entity_lines.resize(s.count(16, "entity lines"));
+        r.entity_lines.resize(s.count(2, "entity lines"));
+        std::uint64_t id0 = 0, line0 = 0;  // unsigned sums: a hostile delta wraps
         for (auto& [id, line] : r.entity_lines) {
-            id = s.u64();
-            line = s.u64();
+            id = id0 += s.varint();
+            line = line0 += static_cast<std::uint64_t>(s.zigzag());
         }
         s.expect_end();
     }

@@ -46,6 +46,18 @@ class SectionWriter {
     void u64(std::uint64_t v) { put(v); }
     void i64(std::int64_t v) { put(v); }
     void f64(double v) { put(v); }
+    /// An unsigned LEB128 varint: 7 bits a byte, low first (1 byte below 128, at most 10).
+    void varint(std::uint64_t v) {
+        while (v >= 0x80) {
+            out_.push_back(static_cast<char>((v & 0x7F) | 0x80));
+            v >>= 7;
+        }
+        out_.push_back(static_cast<char>(v));
+    }
+    /// A signed value as a zigzag varint (small magnitudes of either sign take one byte).
+    void zigzag(std::int64_t v) {
+        varint((static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63));
+    }
     /// A length (u32) and the bytes.
     void string(std::string_view s) {
         u32(static_cast<std::uint32_t>(s.size()));
@@ -105,6 +117,26 @@ class SectionReader {
             non_finite(at);
         }
         return v;
+    }
+    std::uint64_t varint() {
+        const std::uint64_t at = offset();
+        std::uint64_t v = 0;
+        for (int shift = 0;; shift += 7) {
+            need(1, "varint");
+            const auto b = static_cast<std::uint8_t>(bytes_[pos_++]);
+            // The tenth byte may hold only the 64th bit.
+            if (shift == 63 && b > 1) [[unlikely]] {
+                fail_at(at, "a varint beyond 64 bits");
+            }
+            v |= static_cast<std::uint64_t>(b & 0x7F) << shift;
+            if ((b & 0x80) == 0) {
+                return v;
+            }
+        }
+    }
+    std::int64_t zigzag() {
+        const std::uint64_t v = varint();
+        return static_cast<std::int64_t>((v >> 1) ^ (~(v & 1) + 1));
     }
     std::string string() {
         const std::uint32_t n = u32();
