@@ -364,6 +364,16 @@ TEST_CASE("damage behind valid checksums is refused by the reader's own checks",
         CHECK_THAT(native_error(step::read_native(bad, "bad.bsm")),
                    Catch::Contains("runs more than one turn of its periodic curve"));
     }
+    SECTION("a vertex at 1e300, which the STEP import refuses too") {
+        std::string bad = bytes;
+        const auto [offset, length] = section_at(bad, "VERT");
+        const double far = 1e300;
+        std::memcpy(bad.data() + offset + 8, &far, 8);
+        reseal(bad);
+        CHECK_THAT(native_error(step::read_native(bad, "bad.bsm")),
+                   Catch::Contains("model: vertex 0 is defined with a length of") &&
+                       Catch::Contains("at which doubles resolve the tolerance"));
+    }
     SECTION("an unknown flag bit") {
         std::string bad = bytes;
         const auto [offset, length] = section_at(bad, "SOLD");

@@ -48,9 +48,6 @@ using topology::SolidId;
 using topology::SurfaceId;
 using topology::VertexId;
 
-// A point's coordinates must be resolvable to this fraction of the linear tolerance.
-constexpr double kCoordinateResolution = 16.0;
-constexpr double kFinestResolvedLengthM = 1e-9;
 // Longest chain of nested representations (assembly depth) or unit conversions followed;
 // real assemblies are under 20 deep, so this only stops cycles and hostile files.
 constexpr int kMaxNestingDepth = 64;
@@ -577,17 +574,9 @@ class Importer {
     SurfaceId surface(const Entity& e);
     Surface make_surface(const Entity& e);
     Surface make_bspline_surface(const Entity& e);
-    // Beyond this distance from the origin neighbouring doubles lie more than a
-    // kCoordinateResolution-th of the linear tolerance apart: the point cannot be compared
-    // with others at the file's own tolerance (and squares of such lengths overflow long
-    // before 1e308). A file's tolerance below a nanometre, finer than any modeller
-    // resolves, counts as a nanometre here: it does not make a part of ordinary size
-    // unreadable. Radii, distances and magnitudes are held to the same limit.
-    double resolved_limit() const {
-        const double resolved =
-            std::max(r_.tolerance.linear(), kFinestResolvedLengthM / r_.length_unit_m);
-        return resolved / (kCoordinateResolution * std::numeric_limits<double>::epsilon());
-    }
+    // Coordinates, radii, distances and magnitudes beyond resolved_length_limit() cannot be
+    // compared at the file's own tolerance (see import.hpp).
+    double resolved_limit() const { return resolved_length_limit(r_.tolerance, r_.length_unit_m); }
     std::string beyond_limit(std::string_view what, double value) const {
         return std::string(what) + " " + shortest(value) + " lies beyond " +
                shortest(resolved_limit()) + ", where doubles no longer resolve the linear " +
@@ -2745,6 +2734,13 @@ ImportResult import_file(const std::filesystem::path& path, const ImportOptions&
     ImportResult r = import_read_result(std::move(read), path.string(), options);
     r.read_seconds = rs;
     return r;
+}
+
+double resolved_length_limit(const Tolerance& tolerance, double length_unit_m) {
+    constexpr double kCoordinateResolution = 16.0;
+    constexpr double kFinestResolvedLengthM = 1e-9;
+    const double resolved = std::max(tolerance.linear(), kFinestResolvedLengthM / length_unit_m);
+    return resolved / (kCoordinateResolution * std::numeric_limits<double>::epsilon());
 }
 
 std::vector<std::pair<std::string, std::size_t>> surface_type_counts(const Model& m,

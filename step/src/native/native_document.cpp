@@ -4,6 +4,8 @@
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
+#include <type_traits>
+#include <variant>
 
 #include "brepscope/kernel/native/model_codec.hpp"
 
@@ -71,6 +73,97 @@ IdT get_model_id(SectionReader& r, std::size_t capacity, const char* what) {
                           std::to_string(capacity));
     }
     return id;
+}
+
+// The largest length a curve or surface is defined with (coordinates of its placement and
+// poles, radii, distances): what the importer holds to resolved_length_limit().
+double largest_length(const Curve& curve);
+double largest_length(const Surface& surface);
+
+double largest(const Eigen::Vector3d& v) {
+    return v.cwiseAbs().maxCoeff();
+}
+double largest(const std::vector<Point3>& poles) {
+    double m = 0.0;
+    for (const Point3& p : poles) {
+        m = std::max(m, largest(p));
+    }
+    return m;
+}
+
+double largest_length(const Curve& curve) {
+    return std::visit(
+        [](const auto& c) {
+            using T = std::decay_t<decltype(c)>;
+            if constexpr (std::is_same_v<T, Line>) {
+                return std::max(largest(c.origin()), largest(c.direction()));
+            } else if constexpr (std::is_same_v<T, Circle>) {
+                return std::max(largest(c.frame().origin()), c.radius());
+            } else if constexpr (std::is_same_v<T, Ellipse>) {
+                return std::max({largest(c.frame().origin()), c.semi_axis_1(), c.semi_axis_2()});
+            } else if constexpr (std::is_same_v<T, Parabola>) {
+                return std::max(largest(c.frame().origin()), c.focal_distance());
+            } else if constexpr (std::is_same_v<T, Hyperbola>) {
+                return std::max({largest(c.frame().origin()), c.semi_axis(), c.semi_imag_axis()});
+            } else {
+                return largest(c.poles());
+            }
+        },
+        curve);
+}
+
+double largest_length(const Surface& surface) {
+    return std::visit(
+        [](const auto& s) {
+            using T = std::decay_t<decltype(s)>;
+            if constexpr (std::is_same_v<T, Plane>) {
+                return largest(s.frame().origin());
+            } else if constexpr (std::is_same_v<T, CylindricalSurface> ||
+                                 std::is_same_v<T, SphericalSurface> ||
+                                 std::is_same_v<T, ConicalSurface>) {
+                return std::max(largest(s.frame().origin()), s.radius());
+            } else if constexpr (std::is_same_v<T, ToroidalSurface>) {
+                return std::max(largest(s.frame().origin()), s.major_radius());
+            } else if constexpr (std::is_same_v<T, BSplineSurface>) {
+                return largest(s.poles());
+            } else if constexpr (std::is_same_v<T, SurfaceOfRevolution>) {
+                return std::max(largest_length(s.swept_curve()), largest(s.axis().origin));
+            } else if constexpr (std::is_same_v<T, SurfaceOfExtrusion>) {
+                return std::max(largest_length(s.swept_curve()), largest(s.direction()));
+            } else {
+                return std::max(std::abs(s.distance()), largest_length(basis(s)));
+            }
+        },
+        surface);
+}
+
+// The first vertex, curve or surface defined with a length the import would not have
+// accepted (the data cannot be compared at the file's tolerance), or empty.
+std::string beyond_resolution(const ImportResult& r) {
+    const double limit = resolved_length_limit(r.tolerance, r.length_unit_m);
+    const auto beyond = [&](const char* what, std::size_t i, double v) {
+        return std::string(what) + " " + std::to_string(i) + " is defined with a length of " +
+               std::to_string(v) + ", beyond the " + std::to_string(limit) +
+               " at which doubles resolve the tolerance";
+    };
+    for (const topology::VertexId v : r.model.vertices()) {
+        if (!(largest(r.model.vertex(v).point) <= limit)) {
+            return beyond("vertex", v.index(), largest(r.model.vertex(v).point));
+        }
+    }
+    for (std::size_t i = 0; i < r.model.curve_count(); ++i) {
+        const double l = largest_length(r.model.curve(topology::CurveId::from_index(i)));
+        if (!(l <= limit)) {
+            return beyond("curve", i, l);
+        }
+    }
+    for (std::size_t i = 0; i < r.model.surface_count(); ++i) {
+        const double l = largest_length(r.model.surface(topology::SurfaceId::from_index(i)));
+        if (!(l <= limit)) {
+            return beyond("surface", i, l);
+        }
+    }
+    return {};
 }
 
 void write_sections(native::FileWriter& file, const ImportResult& r) {
@@ -333,6 +426,9 @@ ImportResult read_native(std::string_view bytes, std::string_view file_name,
     try {
         const native::FileReader file(bytes);
         read_sections(file, r, options.entity_lines);
+        if (const std::string why = beyond_resolution(r); !why.empty()) {
+            return fail("cannot read the native file: model: " + why);
+        }
     } catch (const FormatError& e) {
         return fail(std::string("cannot read the native file: ") + e.what());
     } catch (const std::bad_alloc&) {

@@ -154,6 +154,12 @@ struct ImportResult {
     std::size_t error_count() const;
 };
 
+/// The largest coordinate, radius or distance an import accepts: beyond it neighbouring
+/// doubles lie more than a sixteenth of the linear tolerance apart (a tolerance finer than a
+/// nanometre counts as a nanometre), so the value cannot be compared at the file's own
+/// tolerance, and squares of such lengths overflow long before 1e308.
+double resolved_length_limit(const Tolerance& tolerance, double length_unit_m);
+
 /// Reads and maps a STEP file, or reads a brepscope native file (recognised by its first
 /// bytes, see native_document.hpp). Never throws for bad data: problems are diagnostics and
 /// whatever could be mapped is kept.
