@@ -313,6 +313,8 @@ void file_text(const step::ImportResult& r, std::ostream& out) {
 void file_text(const step::ImportResult& r, const ImportMeasures& im, std::ostream& out) {
     const std::vector<SolidMeasures>& measures = im.solids;
     out << r.file << "\n";
+    if (!r.source.empty() && r.source != r.file)  // a native file
+        out << "  converted   from " << r.source << " (brepscope native file)\n";
     out << "  schema      " << (r.schema.empty() ? "(none)" : r.schema) << "\n";
     out << "  units       " << r.length_unit_name << " (" << json_number(r.length_unit_m)
         << " m), angles " << json_number(r.file_angle_unit_rad) << " rad\n";

@@ -129,6 +129,27 @@ TEST_CASE("a STEP file read with errors keeps its findings, lines and exit code 
                Catch::Contains(step_file.string() + ":280: error: #273: loop_vertex_gap"));
 }
 
+TEST_CASE("info says which STEP file a native file was converted from", "[cli][convert]") {
+    const fs::path step_file = fixture_file("cube");
+    const fs::path native_file = converted(step_file);
+    const cli_test::Run r = run_command(cli::run_info, {native_file.string()});
+    CHECK(r.rc == 0);
+    CHECK_THAT(r.out, Catch::Contains("  converted   from " + step_file.string() +
+                                      " (brepscope native file)\n"));
+    CHECK_THAT(run_command(cli::run_info, {step_file.string()}).out, !Catch::Contains("converted"));
+}
+
+TEST_CASE("convert from a native file to a native file gives the same bytes", "[cli][convert]") {
+    const fs::path first = converted(fixture_file("bossed_hub_9"));
+    const fs::path second = scratch("bossed_hub_9_again.bsm");
+    REQUIRE(run_command(cli::run_convert, {first.string(), second.string()}).rc == 0);
+    const auto bytes = [](const fs::path& p) {
+        std::ifstream in(p, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    CHECK(bytes(first) == bytes(second));
+}
+
 TEST_CASE("convert writes STEP from a native file", "[cli][convert]") {
     const fs::path step_file = fixture_file("flange_7");
     const fs::path native_file = converted(step_file);
