@@ -374,6 +374,12 @@ TEST_CASE("damage behind valid checksums is refused by the reader's own checks",
                    Catch::Contains("model: vertex 0 is defined with a length of") &&
                        Catch::Contains("at which doubles resolve the tolerance"));
     }
+    SECTION("a solid whose shell list names a shell that is not its own") {
+        // SHEL: u64 count, then the solid id first: the cube's shell made a free shell.
+        const std::string why = refused("SHEL", 8, 0xFFFFFFFFu);
+        CHECK_THAT(why, Catch::Contains("SOLD at byte") &&
+                            Catch::Contains("solid 0's shell list does not end in its own"));
+    }
     SECTION("an unknown flag bit") {
         std::string bad = bytes;
         const auto [offset, length] = section_at(bad, "SOLD");

@@ -14,19 +14,53 @@ namespace brepscope::topology {
 
 // The codec's view of the Model's private arenas (Model declares it a friend).
 struct NativeModelAccess {
-    static std::vector<Vertex>& vertices(Model& m) { return m.vertices_; }
-    static std::vector<Edge>& edges(Model& m) { return m.edges_; }
-    static std::vector<HalfEdge>& half_edges(Model& m) { return m.half_edges_; }
-    static std::vector<Loop>& loops(Model& m) { return m.loops_; }
-    static std::vector<Face>& faces(Model& m) { return m.faces_; }
-    static std::vector<Shell>& shells(Model& m) { return m.shells_; }
-    static std::vector<Solid>& solids(Model& m) { return m.solids_; }
-    static std::vector<Instance>& instances(Model& m) { return m.instances_; }
-    static std::vector<Curve>& curves(Model& m) { return m.curves_; }
-    static std::vector<Surface>& surfaces(Model& m) { return m.surfaces_; }
-    static std::vector<PCurve>& pcurves(Model& m) { return m.pcurves_; }
-    static std::vector<std::vector<std::int64_t>>& source_ids(Model& m) { return m.source_ids_; }
-    static const std::vector<std::vector<std::int64_t>>& source_ids(const Model& m) {
+    // Mutable for the reader, const for the writer (M = Model or const Model).
+    template <class M>
+    static auto& vertices(M& m) {
+        return m.vertices_;
+    }
+    template <class M>
+    static auto& edges(M& m) {
+        return m.edges_;
+    }
+    template <class M>
+    static auto& half_edges(M& m) {
+        return m.half_edges_;
+    }
+    template <class M>
+    static auto& loops(M& m) {
+        return m.loops_;
+    }
+    template <class M>
+    static auto& faces(M& m) {
+        return m.faces_;
+    }
+    template <class M>
+    static auto& shells(M& m) {
+        return m.shells_;
+    }
+    template <class M>
+    static auto& solids(M& m) {
+        return m.solids_;
+    }
+    template <class M>
+    static auto& instances(M& m) {
+        return m.instances_;
+    }
+    template <class M>
+    static auto& curves(M& m) {
+        return m.curves_;
+    }
+    template <class M>
+    static auto& surfaces(M& m) {
+        return m.surfaces_;
+    }
+    template <class M>
+    static auto& pcurves(M& m) {
+        return m.pcurves_;
+    }
+    template <class M>
+    static auto& source_ids(M& m) {
         return m.source_ids_;
     }
 };
@@ -508,13 +542,7 @@ void check_solid_shell_lists(const Model& m, const FileReader& file) {
         std::size_t steps = 0;
         for (ShellId sh = m.solid(s).first_shell; sh.valid(); sh = m.shell(sh).next) {
             if (!m.contains(sh) || m.shell(sh).solid != s || ++steps > m.shell_capacity()) {
-                const SectionEntry* e = nullptr;
-                for (const SectionEntry& x : file.sections()) {
-                    if (x.tag == "SOLD") {
-                        e = &x;
-                    }
-                }
-                throw FormatError("SOLD", e ? e->offset : 0,
+                throw FormatError("SOLD", file.section("SOLD").offset(),
                                   "solid " + std::to_string(s.value()) +
                                       "'s shell list does not end in its own shells");
             }
@@ -559,8 +587,7 @@ void get_values(const FileReader& file, const char* tag, std::vector<V>& arena, 
 
 }  // namespace
 
-void write_model(FileWriter& file, const Model& model) {
-    Model& m = const_cast<Model&>(model);  // read only: Access hands out the arenas
+void write_model(FileWriter& file, const Model& m) {
     put_arena(file, "VERT", Access::vertices(m), [](SectionWriter& w, const Vertex& v) {
         put(w, v.point, "vertex");
         put_real(w, v.tolerance, "vertex tolerance");
@@ -623,7 +650,7 @@ void write_model(FileWriter& file, const Model& model) {
     put_arena(file, "SURF", Access::surfaces(m), put_surface);
     put_arena(file, "PCRV", Access::pcurves(m), put_pcurve);
     SectionWriter w;
-    const auto& ids = Access::source_ids(model);
+    const auto& ids = Access::source_ids(m);
     w.boolean(!ids.empty());
     // Each kind's #ids as zigzag varints of the difference from the previous one: an
     // exporter numbers an entity's kind mostly in order, so most take one or two bytes.
