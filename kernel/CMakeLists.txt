@@ -43,7 +43,7 @@ target_sources(brepscope_kernel PRIVATE src/conics.cpp)
 target_sources(brepscope_kernel PRIVATE src/offset_surface.cpp)
 target_sources(brepscope_kernel PRIVATE src/same_geometry.cpp)
 target_sources(brepscope_kernel PRIVATE src/bspline_nearest.cpp)
-# Builders beyond builders.hpp: polyhedra, profile patterns (issue 7).
+# Builders beyond builders.hpp: polyhedra, profile patterns.
 target_sources(brepscope_kernel PRIVATE src/topology/polyhedron.cpp src/topology/patterns.cpp
                                         src/topology/rounded_box.cpp src/topology/bladed_hub.cpp
                                         src/topology/strut_casing.cpp)

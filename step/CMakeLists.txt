@@ -16,9 +16,9 @@ brepscope_library(brepscope_step step SOURCES
   src/symbol_table.cpp
 )
 target_link_libraries(brepscope_step PUBLIC brepscope_kernel)
-# STEP → kernel B-Rep import (issue 5).
+# STEP → kernel B-Rep import.
 target_sources(brepscope_step PRIVATE src/import/importer.cpp)
-# STEP export (issue 5).
+# STEP export.
 target_sources(brepscope_step PRIVATE src/export/exporter.cpp)
 # The import as a brepscope native file (docs/native-format.md).
 target_sources(brepscope_step PRIVATE src/native/native_document.cpp)

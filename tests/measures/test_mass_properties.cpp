@@ -22,7 +22,7 @@ using namespace measures_test;
 
 namespace {
 
-// Analytic fixtures must come out to this relative accuracy (issue 6).
+// Analytic fixtures must come out to this relative accuracy.
 constexpr double kRel = 1e-9;
 
 double rel(double got, double want) {

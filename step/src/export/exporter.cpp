@@ -1,4 +1,4 @@
-// Kernel B-Rep → STEP AP214 / AP203 (issue 5, export).
+// Kernel B-Rep → STEP AP214 / AP203 (export).
 
 #include <cmath>
 #include <fstream>
