@@ -10,6 +10,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -30,7 +31,6 @@
 #include "brepscope/kernel/topology/validator.hpp"
 #include "brepscope/step/entity.hpp"
 #include "brepscope/step/import.hpp"
-#include "brepscope/step/mapped_file.hpp"
 #include "brepscope/step/native_document.hpp"
 
 namespace brepscope::step {
@@ -2720,16 +2720,41 @@ ImportResult import_part21(std::string_view bytes, std::string_view file_name,
     return r;
 }
 
+namespace {
+
+// The whole file when it starts with the native magic; false (bytes untouched) when it
+// does not, or cannot be read (read_file then says why).
+bool read_if_native(const std::filesystem::path& path, std::string& bytes) {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f)
+        return false;
+    char head[sizeof(native::kMagic)];
+    bool native_file = std::fread(head, 1, sizeof head, f) == sizeof head &&
+                       native::is_native(std::string_view(head, sizeof head));
+    if (native_file) {
+        std::error_code ec;
+        const auto size = std::filesystem::file_size(path, ec);
+        bytes.assign(head, sizeof head);
+        if (!ec && size > sizeof head) {
+            bytes.resize(static_cast<std::size_t>(size));
+            const std::size_t want = bytes.size() - sizeof head;
+            // A short read leaves a truncated file, which the reader reports as such.
+            bytes.resize(sizeof head + std::fread(bytes.data() + sizeof head, 1, want, f));
+        }
+    }
+    std::fclose(f);
+    return native_file;
+}
+
+}  // namespace
+
 ImportResult import_file(const std::filesystem::path& path, const ImportOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
-    ReadResult read;
-    {
-        const MappedFile file(path);
-        if (file.ok() && native::is_native(file.bytes()))
-            return read_native(file.bytes(), path.string(), options);
-        read = file.ok() ? read_part21(file.bytes(), path.string(), options.read)
-                         : read_file(path, options.read);  // says why it cannot be read
-    }
+    // A native file is read into memory with one read: mapping it costs a fault per page,
+    // more than the whole load of a small part. STEP files are mapped (read_file).
+    if (std::string bytes; read_if_native(path, bytes))
+        return read_native(bytes, path.string(), options);
+    ReadResult read = read_file(path, options.read);
     const double rs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ImportResult r = import_read_result(std::move(read), path.string(), options);
     r.read_seconds = rs;
