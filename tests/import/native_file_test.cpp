@@ -371,7 +371,8 @@ TEST_CASE("damage behind valid checksums is refused by the reader's own checks",
         std::memcpy(bad.data() + offset + 8, &far, 8);
         reseal(bad);
         CHECK_THAT(native_error(step::read_native(bad, "bad.bsm")),
-                   Catch::Contains("model: vertex 0 is defined with a length of") &&
+                   Catch::Contains("model: vertex 0 is defined with a length of 1e+300, beyond "
+                                   "the 2.81475e+08 at which") &&
                        Catch::Contains("at which doubles resolve the tolerance"));
     }
     SECTION("a solid whose shell list names a shell that is not its own") {

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <stdexcept>
 #include <type_traits>
@@ -141,9 +142,14 @@ double largest_length(const Surface& surface) {
 // accepted (the data cannot be compared at the file's tolerance), or empty.
 std::string beyond_resolution(const ImportResult& r) {
     const double limit = resolved_length_limit(r.tolerance, r.length_unit_m);
+    const auto shortest = [](double v) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.6g", v);
+        return std::string(buf);
+    };
     const auto beyond = [&](const char* what, std::size_t i, double v) {
         return std::string(what) + " " + std::to_string(i) + " is defined with a length of " +
-               std::to_string(v) + ", beyond the " + std::to_string(limit) +
+               shortest(v) + ", beyond the " + shortest(limit) +
                " at which doubles resolve the tolerance";
     };
     for (const topology::VertexId v : r.model.vertices()) {
