@@ -7,6 +7,7 @@
 #include <string>
 
 #include "brepscope/kernel/native/native_file.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/export.hpp"
 #include "brepscope/step/import.hpp"
 #include "brepscope/step/native_document.hpp"
@@ -99,13 +100,10 @@ int run_convert(std::span<const std::string_view> args, std::ostream& out, std::
         return kExitUnreadable;
     }
     const auto size = std::filesystem::file_size(output, ec);
-    std::size_t faces = 0;
-    for ([[maybe_unused]] const topology::FaceId f : r.model.faces()) {
-        ++faces;
-    }
     out << output << ": " << (to == Format::native ? "native" : "STEP") << ", " << size
         << " bytes; " << r.solids.size() << " placed solids (" << r.solid_definitions
-        << " definitions), " << r.free_shells.size() << " free shells, " << faces << " faces\n";
+        << " definitions), " << r.free_shells.size() << " free shells, "
+        << topology::counts(r.model).faces << " faces\n";
     return import_exit_code(r);
 }
 

@@ -52,6 +52,7 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <optional>
@@ -330,7 +331,8 @@ int compare_native(const std::vector<bench::InputFile>& files, int runs) {
         const std::string bytes = step::write_native(imported);
         const fs::path native =
             fs::temp_directory_path() / ("brepscope_native_" + std::to_string(::getpid()) + ".bsm");
-        step::write_native(imported, native);
+        std::ofstream(native, std::ios::binary)
+            .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
         Timing occt_t, step_t;
         double native_s = std::numeric_limits<double>::infinity();
         std::size_t faces = 0;

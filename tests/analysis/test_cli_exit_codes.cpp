@@ -6,12 +6,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "analysis/cli_run.hpp"
 #include "analyze.hpp"
 #include "complexity.hpp"
 #include "import_report.hpp"
@@ -25,21 +25,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using Command = std::function<int(std::span<const std::string_view>, std::ostream&, std::ostream&)>;
+using cli_test::Command;
+using cli_test::Run;
 
-struct Run {
-    int rc = 0;
-    std::string out, err;
-};
-
-Run run(const Command& command, const std::vector<std::string>& words) {
-    const std::vector<std::string_view> args(words.begin(), words.end());
-    std::ostringstream o, e;
-    Run r;
-    r.rc = command(args, o, e);
-    r.out = o.str();
-    r.err = e.str();
-    return r;
+Run run(Command command, const std::vector<std::string>& words) {
+    return cli_test::run_command(command, words);
 }
 
 fs::path scratch(const std::string& name) {

@@ -112,6 +112,35 @@ Sector check_wedge(const Model& m, SolidId s, const Wedge& wedge, const Toleranc
     return std::move(*r.sector);
 }
 
+// The first face on a surface of kind T (invalid when none).
+template <class T>
+topology::FaceId first_face_on(const Model& m) {
+    for (const topology::FaceId f : m.faces())
+        if (std::holds_alternative<T>(m.face_surface(f)))
+            return f;
+    return {};
+}
+
+// Face `f` written on `rev` instead (the same surface as the revolution of its generator, as
+// some writers do), facing the same side: the normals compared at the face's (fu, fv) and
+// the revolution's (ru, rv), one point; its half-edges lose their p-curves, which were on
+// the old surface.
+void rewrite_as_revolution(Model& m, topology::FaceId f, const SurfaceOfRevolution& rev, double fu,
+                           double fv, double ru, double rv) {
+    const auto n_face = unit_normal(m.face_surface(f), fu, fv);
+    const auto n_rev = unit_normal(Surface(rev), ru, rv);
+    REQUIRE(n_face);
+    REQUIRE(n_rev);
+    REQUIRE(point(Surface(rev), ru, rv).isApprox(point(m.face_surface(f), fu, fv)));
+    const bool flip = n_face->dot(*n_rev) < 0.0;
+    m.raw(f).surface = m.add_surface(rev);
+    if (flip)
+        m.raw(f).same_sense = !m.face(f).same_sense;
+    for (const topology::LoopId l : topology::face_loops(m, f))
+        for (const topology::HalfEdgeId h : topology::loop_half_edges(m, l))
+            m.raw(h).pcurve = topology::PCurveId();
+}
+
 }  // namespace
 
 TEST_CASE("sectors of the fully cyclic fixtures: valid, n copies make the part", "[sector]") {
@@ -465,47 +494,18 @@ TEST_CASE("a surface of revolution is cut along its profile turned into the half
     // The cone from (4, 5) to (3, 7) written as the revolution of its generator, as some
     // writers do (SURFACE_OF_REVOLUTION of a LINE): the same face on another surface kind,
     // without the cone's p-curves.
-    topology::FaceId cone;
-    for (const topology::FaceId f : m.faces())
-        if (std::holds_alternative<ConicalSurface>(m.face_surface(f)))
-            cone = f;
+    const topology::FaceId cone = first_face_on<ConicalSurface>(m);
     REQUIRE(cone.valid());
     const SurfaceOfRevolution rev(Line(Point3(4, 0, 5), Vector3(-1, 0, 2)), kZ);
-    const Point3 probe(3.5, 0, 6);
-    const auto n_cone = unit_normal(m.face_surface(cone), 0.0, 1.0);  // u = 0, v = 1: z = 6
-    const auto n_rev = unit_normal(Surface(rev), 0.5, 0.0);
-    REQUIRE(n_cone);
-    REQUIRE(n_rev);
-    REQUIRE(point(Surface(rev), 0.5, 0.0).isApprox(probe));
-    const bool flip = n_cone->dot(*n_rev) < 0.0;
-    const topology::SurfaceId sid = m.add_surface(rev);
-    m.raw(cone).surface = sid;
-    if (flip)
-        m.raw(cone).same_sense = !m.face(cone).same_sense;
-    for (const topology::LoopId l : topology::face_loops(m, cone))
-        for (const topology::HalfEdgeId h : topology::loop_half_edges(m, l))
-            m.raw(h).pcurve = topology::PCurveId();
+    REQUIRE(point(Surface(rev), 0.5, 0.0).isApprox(Point3(3.5, 0, 6)));
+    rewrite_as_revolution(m, cone, rev, 0.0, 1.0, 0.5, 0.0);  // u = 0, v = 1: z = 6
     // The torus fillet likewise, as the revolution of its circle (a periodic profile).
-    topology::FaceId torus;
-    for (const topology::FaceId f : m.faces())
-        if (std::holds_alternative<ToroidalSurface>(m.face_surface(f)))
-            torus = f;
+    const topology::FaceId torus = first_face_on<ToroidalSurface>(m);
     REQUIRE(torus.valid());
     const SurfaceOfRevolution ring(
         Circle(Frame(Point3(4, 0, 3), Vector3(0, -1, 0), Vector3(1, 0, 0)), 2.0), kZ);
-    const auto n_torus = unit_normal(m.face_surface(torus), 0.0, 0.25 * std::numbers::pi);
-    const auto n_ring = unit_normal(Surface(ring), 0.25 * std::numbers::pi, 0.0);
-    REQUIRE(n_torus);
-    REQUIRE(n_ring);
-    REQUIRE(point(Surface(ring), 0.25 * std::numbers::pi, 0.0)
-                .isApprox(point(m.face_surface(torus), 0.0, 0.25 * std::numbers::pi)));
-    const bool flip_ring = n_torus->dot(*n_ring) < 0.0;
-    m.raw(torus).surface = m.add_surface(ring);
-    if (flip_ring)
-        m.raw(torus).same_sense = !m.face(torus).same_sense;
-    for (const topology::LoopId l : topology::face_loops(m, torus))
-        for (const topology::HalfEdgeId h : topology::loop_half_edges(m, l))
-            m.raw(h).pcurve = topology::PCurveId();
+    rewrite_as_revolution(m, torus, ring, 0.0, 0.25 * std::numbers::pi, 0.25 * std::numbers::pi,
+                          0.0);
     REQUIRE(validate_for_complexity(m, tol).empty());
     REQUIRE(volume(m, s, tol) == Approx(whole).epsilon(1e-9));
     CHECK(cuttable_surface(m.face_surface(cone), kZ, tol));

@@ -220,17 +220,13 @@ std::vector<double> get_reals(SectionReader& r, std::size_t n) {
     return v;
 }
 
-std::size_t get_size(SectionReader& r, std::size_t element_bytes, const char* what) {
-    return r.count(element_bytes, what);
-}
-
 BSplineCurve get_bspline(SectionReader& r) {
     const std::uint64_t at = r.offset();
     const std::uint32_t degree = r.u32();
     const bool periodic = r.boolean();
-    const std::size_t nk = get_size(r, 8, "knots");
-    const std::size_t np = get_size(r, 24, "poles");
-    const std::size_t nw = get_size(r, 8, "weights");
+    const std::size_t nk = r.count(8, "knots");
+    const std::size_t np = r.count(24, "poles");
+    const std::size_t nw = r.count(8, "weights");
     std::vector<double> knots = get_reals(r, nk);
     std::vector<Point3> poles(np);
     for (Point3& p : poles) {
@@ -316,9 +312,9 @@ Surface get_surface_nested(SectionReader& r, int depth) {
             const std::uint32_t p = r.u32(), q = r.u32();
             const bool up = r.boolean(), vp = r.boolean();
             const std::uint32_t nu = r.u32(), nv = r.u32();
-            const std::size_t nuk = get_size(r, 8, "knots");
-            const std::size_t nvk = get_size(r, 8, "knots");
-            const std::size_t nw = get_size(r, 8, "weights");
+            const std::size_t nuk = r.count(8, "knots");
+            const std::size_t nvk = r.count(8, "knots");
+            const std::size_t nw = r.count(8, "weights");
             const std::uint64_t poles = static_cast<std::uint64_t>(nu) * nv;
             std::vector<double> uk = get_reals(r, nuk);
             std::vector<double> vk = get_reals(r, nvk);

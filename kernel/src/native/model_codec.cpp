@@ -84,7 +84,6 @@ constexpr std::size_t kFaceBytes = 5 * 4 + 1;
 constexpr std::size_t kShellBytes = 3 * 4 + 1;
 constexpr std::size_t kSolidBytes = 4 + 1;
 constexpr std::size_t kInstanceBytes = 4 + 12 * 8 + 4 + 1;
-constexpr std::size_t kGeometryBytes = kGeometryRecordBytes;
 
 // ---- writing ----------------------------------------------------------------------------
 
@@ -156,9 +155,10 @@ Capacities read_capacities(const FileReader& file) {
         {"CURV", EntityKind::curve},     {"SURF", EntityKind::surface},
         {"PCRV", EntityKind::pcurve},
     };
-    const std::size_t min_bytes[] = {kVertexBytes,   kEdgeBytes,     kHalfEdgeBytes, kLoopBytes,
-                                     kFaceBytes,     kShellBytes,    kSolidBytes,    kInstanceBytes,
-                                     kGeometryBytes, kGeometryBytes, kGeometryBytes};
+    const std::size_t min_bytes[] = {
+        kVertexBytes,         kEdgeBytes,           kHalfEdgeBytes,      kLoopBytes,
+        kFaceBytes,           kShellBytes,          kSolidBytes,         kInstanceBytes,
+        kGeometryRecordBytes, kGeometryRecordBytes, kGeometryRecordBytes};
     for (std::size_t i = 0; i < std::size(arenas); ++i) {
         SectionReader r = file.section(arenas[i].first);
         const std::size_t n = r.count(min_bytes[i], "records");
@@ -210,7 +210,7 @@ void get_arena(const FileReader& file, const char* tag, std::size_t min_bytes,
 template <class V, class F>
 void get_values(const FileReader& file, const char* tag, std::vector<V>& arena, F&& decode) {
     SectionReader r = file.section(tag);
-    const std::size_t n = r.count(kGeometryBytes, "records");
+    const std::size_t n = r.count(kGeometryRecordBytes, "records");
     arena.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
         arena.push_back(decode(r));
