@@ -29,20 +29,15 @@ void run_one(std::string_view bytes, NativeCounts& counts, bool validate) {
     } catch (const std::exception& e) {
         finding(std::string("read_native threw: ") + e.what());
     }
-    if (!r.has_brep()) {
-        const bool one_error =
-            !r.diagnostics.empty() &&
-            r.diagnostics.back().kind == step::ImportDiagnosticKind::native_format;
-        // A file that loads but names no solid or shell (its PLCD empty) is not a refusal.
-        if (!one_error && r.model.face_capacity() == 0 && r.diagnostics.empty()) {
-            return;
-        }
-        if (!one_error && !r.diagnostics.empty()) {
-            finding("a refusal without its native_format error: " + r.diagnostics.back().message);
-        }
-        if (one_error) {
-            return;
-        }
+    // A refusal is read_native's own: no model and its one native_format error. Anything
+    // else loaded, whatever the diagnostics its DIAG section carries (a mutated one may
+    // hold any), and goes through every check below, placed solids or not.
+    const bool refused = !r.has_brep() && r.model.vertex_capacity() == 0 &&
+                         r.model.face_capacity() == 0 && r.diagnostics.size() == 1 &&
+                         r.diagnostics[0].kind == step::ImportDiagnosticKind::native_format &&
+                         r.diagnostics[0].message.starts_with("cannot read the native file");
+    if (refused) {
+        return;
     }
     ++counts.loaded;
     for (const topology::Diagnostic& d : topology::check_structure(r.model)) {

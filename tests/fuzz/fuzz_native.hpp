@@ -2,10 +2,9 @@
 // The native file loader under fuzzing: any bytes go to step::read_native, as they are and
 // with their checksums recomputed (so that mutations reach the section decoders behind
 // them). A finding is a crash, a sanitizer report, a hang, an exception out of the reader,
-// a refusal that is not one native_format error, or a loaded model that breaks what the
-// loader promises: structurally sound (check_structure finds nothing but vertex gaps),
-// written and read back to the same bytes and the same arenas, and checked by the full
-// validator without an escaping exception.
+// or a loaded model that breaks what the loader promises: structurally sound (check_structure finds
+// nothing but vertex gaps), written and read back to the same bytes and the same arenas, and
+// checked by the full validator without an escaping exception.
 
 #include <cstdint>
 #include <random>
