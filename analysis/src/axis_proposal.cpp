@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <tuple>
 
 #include "brepscope/analysis/axis_frame.hpp"
 #include "brepscope/analysis/rotation_match.hpp"
@@ -67,9 +66,20 @@ std::optional<Axis> bspline_revolution_axis(const BSplineSurface& b, const Toler
     return std::nullopt;
 }
 
-bool lexicographic_less(const Vector3& a, const Vector3& b) {
-    return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
+// a before b, coordinate after coordinate, where they differ by more than `within`
+// (coordinates that agree to it, as copies of one feature's do after rounding, tie).
+bool lexicographic_less(const Vector3& a, const Vector3& b, double within) {
+    for (int k = 0; k < 3; ++k) {
+        if (std::abs(a[k] - b[k]) > within)
+            return a[k] < b[k];
+    }
+    return false;
 }
+
+// Support areas that agree to this fraction tie: the copies of a pattern's feature have
+// one area to the quadrature's accuracy (about 1e-10 of each face), so rounding must not
+// order them; they go by direction, then origin.
+constexpr double kTiedSupport = 1e-9;
 
 }  // namespace
 
@@ -140,13 +150,23 @@ std::vector<AxisCandidate> propose_axes(std::span<const AxisVoter> voters, const
             }
         }
     }
-    std::stable_sort(clusters.begin(), clusters.end(), [](const Cluster& a, const Cluster& b) {
-        if (a.area != b.area)
-            return a.area > b.area;
-        if (a.axis.direction != b.axis.direction)
-            return lexicographic_less(a.axis.direction, b.axis.direction);
-        return lexicographic_less(a.axis.origin, b.axis.origin);
-    });
+    std::stable_sort(clusters.begin(), clusters.end(),
+                     [](const Cluster& a, const Cluster& b) { return a.area > b.area; });
+    for (std::size_t i = 0; i < clusters.size();) {
+        std::size_t j = i + 1;
+        while (j < clusters.size() &&
+               clusters[j].area >= clusters[i].area - kTiedSupport * std::abs(clusters[i].area))
+            ++j;
+        std::stable_sort(clusters.begin() + static_cast<std::ptrdiff_t>(i),
+                         clusters.begin() + static_cast<std::ptrdiff_t>(j),
+                         [&](const Cluster& a, const Cluster& b) {
+                             if (!tol.parallel(a.axis.direction, b.axis.direction))
+                                 return lexicographic_less(a.axis.direction, b.axis.direction,
+                                                           tol.angular());
+                             return lexicographic_less(a.axis.origin, b.axis.origin, tol.linear());
+                         });
+        i = j;
+    }
     std::vector<AxisCandidate> out;
     for (std::size_t i = 0; i < clusters.size() && i < kMaxAxisCandidates; ++i) {
         out.push_back({clusters[i].axis, clusters[i].area,

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "analysis/test_symmetry_parts.hpp"
+#include "brepscope/analysis/axis_proposal.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/analysis/rotation_match.hpp"
 #include "brepscope/analysis/symmetry.hpp"
@@ -379,6 +380,52 @@ TEST_CASE("an axis off by more than the tolerance finds no cyclic groups", "[sym
     // Within the tolerance it still holds.
     const Axis nearly{Point3(kTol.linear() / 10, 0, 0), Vector3::UnitZ()};
     CHECK(run(m, s, nearly).solids[0].groups.size() == 1);
+}
+
+TEST_CASE("axis candidates whose supports tie go by their position, not by rounding",
+          "[symmetry]") {
+    // Four equal holes parallel to z (a plate's): their areas differ in the last bits only,
+    // as the quadrature leaves copies of one feature. Given in any order and with any such
+    // noise, the candidates come out in one order: by origin, x before y.
+    topology::Model m;
+    const topology::ShellId shell = m.add_shell(topology::SolidId(), false);
+    const Point3 centres[] = {{15, 15, 0}, {5, 15, 0}, {15, 5, 0}, {5, 5, 0}};
+    std::vector<topology::FaceId> faces;
+    for (const Point3& c : centres) {
+        const topology::SurfaceId s =
+            m.add_surface(CylindricalSurface(Frame(c, Vector3::UnitZ(), Vector3::UnitX()), 2.0));
+        faces.push_back(m.add_face(shell, s));
+    }
+    const auto proposed = [&](const std::vector<std::size_t>& order, double noise) {
+        std::vector<AxisVoter> voters;
+        for (std::size_t k = 0; k < order.size(); ++k) {
+            const double area = 25.132741228718345 * (1.0 + noise * static_cast<double>(k));
+            voters.push_back({&m, faces[order[k]], Transform::Identity(), area});
+        }
+        std::vector<Point3> origins;
+        for (const AxisCandidate& c : propose_axes(voters, Tolerance()))
+            origins.push_back(c.axis.origin);
+        return origins;
+    };
+    const std::vector<Point3> expected = {{5, 5, 0}, {5, 15, 0}, {15, 5, 0}, {15, 15, 0}};
+    for (const auto& [order, noise] : {std::pair{std::vector<std::size_t>{0, 1, 2, 3}, 1e-15},
+                                       std::pair{std::vector<std::size_t>{3, 2, 1, 0}, 1e-15},
+                                       std::pair{std::vector<std::size_t>{1, 3, 0, 2}, -2e-15},
+                                       std::pair{std::vector<std::size_t>{2, 0, 3, 1}, 3e-14}}) {
+        const std::vector<Point3> got = proposed(order, noise);
+        REQUIRE(got.size() == expected.size());
+        for (std::size_t k = 0; k < got.size(); ++k) {
+            INFO("candidate " << k);
+            CHECK((got[k] - expected[k]).norm() < 1e-12);
+        }
+    }
+    // A clearly larger support still comes first.
+    std::vector<AxisVoter> voters;
+    for (std::size_t k = 0; k < faces.size(); ++k)
+        voters.push_back({&m, faces[k], Transform::Identity(), k == 2 ? 30.0 : 25.0});
+    const std::vector<AxisCandidate> c = propose_axes(voters, Tolerance());
+    REQUIRE(!c.empty());
+    CHECK((c.front().axis.origin - Point3(15, 5, 0)).norm() < 1e-12);
 }
 
 TEST_CASE("symmetry results are deterministic", "[symmetry]") {

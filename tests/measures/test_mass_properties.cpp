@@ -122,6 +122,49 @@ TEST_CASE("cylinder: seam, curved boundary") {
     }
 }
 
+TEST_CASE("edges along a surface's parallels and rulings need no slivers when projected") {
+    // A cylinder, a cone frustum and a torus, their p-curves dropped: every edge of their
+    // curved faces is a circle about the axis, a seam line (a ruling) or, on the torus, a
+    // meridian circle, so its projection runs along an iso-parametric line and the chords
+    // are the exact boundary. A circle on a plane is no such line: its slivers stay.
+    const double r = 2.0, r2 = 1.2, h = 3.0;
+    const Frame f = random_frame(11);
+    const auto check = [](Model m, SolidId s, double curved_area, std::size_t planes) {
+        const Model projected = without_pcurves(m);
+        const MassTable t = solid_mass_table(projected, s, Tolerance());
+        std::size_t curved = 0, flat = 0;
+        for (const FaceIntegrals& fi : t.faces) {
+            REQUIRE(fi.ok());
+            INFO("face " << fi.face.value() << " area " << fi.area);
+            if (std::holds_alternative<Plane>(projected.face_surface(fi.face))) {
+                ++flat;
+                CHECK(fi.slivers > 0);
+            } else {
+                ++curved;
+                CHECK(fi.slivers == 0);
+                CHECK(rel(fi.area, curved_area) < 1e-12);
+            }
+        }
+        CHECK(curved == 1);
+        CHECK(flat == planes);
+    };
+    {
+        Model m;
+        const SolidId s = make_cylinder(m, f, r, h);
+        check(m, s, 2 * kPi * r * h, 2);
+    }
+    {
+        Model m;
+        const SolidId s = make_cone(m, f, r, r2, h);
+        check(m, s, kPi * (r + r2) * std::hypot(h, r - r2), 2);
+    }
+    {
+        Model m;
+        const SolidId s = make_torus(m, f, r, 0.5);
+        check(m, s, 4 * kPi * kPi * r * 0.5, 0);
+    }
+}
+
 TEST_CASE("a shallow circular segment: its arc is no chord of the face's other edge") {
     // A prism 100 long over the segment of a radius-23 circle cut off by a chord with a
     // sagitta of 0.05: the default chordal deviation (1e-3 of the model's size, about 0.1)
@@ -644,6 +687,64 @@ TEST_CASE("box whose top face lies on a B-spline surface (projected boundary)") 
     CHECK(rel(mp.volume, 1.0) < kRel);
     CHECK((mp.centroid - Point3(0.5, 0.5, 0.5)).norm() < kRel);
     CHECK(mesh_edge_use(tessellate(m, Tolerance())).watertight());
+}
+
+TEST_CASE("an untrimmed B-spline face is integrated cell by cell of its knot grid") {
+    // The unit box's top face on a patch that covers exactly the unit square, (u, v) ->
+    // (x(u), y(v), 1) with x of degree 3 over two spans and y of degree 2 over two, neither
+    // affine: the face's domain is the patch's whole rectangle, so its four knot cells take
+    // a tensor-product rule each, with no triangles and no slivers. x' y' is of degree 3,
+    // which the fixed rule integrates exactly: area, volume and centroid to round-off.
+    const double xs[] = {0.0, 0.1, 0.5, 0.7, 1.0};
+    const double ys[] = {0.0, 0.3, 0.8, 1.0};
+    std::vector<Point3> poles;
+    for (const double x : xs) {
+        for (const double y : ys) {
+            poles.emplace_back(x, y, 1.0);
+        }
+    }
+    SolidId s;
+    const Model m = box_with_top_on(
+        BSplineSurface(3, 2, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, {0, 0, 0, 0.4, 1, 1, 1}, 5, 4, poles),
+        s);
+    MassOptions fixed;
+    fixed.max_quadrature_splits = 0;
+    const MassProperties mp = solid_mass_properties(m, s, Tolerance(), fixed);
+    REQUIRE(mp.ok());
+    CHECK(rel(mp.area, 6.0) < 1e-13);
+    CHECK(rel(mp.volume, 1.0) < 1e-13);
+    CHECK((mp.centroid - Point3(0.5, 0.5, 0.5)).norm() < 1e-13);
+    const MassTable t = solid_mass_table(m, s, Tolerance(), fixed);
+    bool seen = false;
+    for (const FaceIntegrals& fi : t.faces) {
+        if (std::holds_alternative<BSplineSurface>(m.face_surface(fi.face))) {
+            seen = true;
+            CHECK(fi.triangles == 4);  // the cells: the patch's 2 x 2 spans
+            CHECK(rel(fi.area, 1.0) < 1e-13);
+        }
+    }
+    CHECK(seen);
+}
+
+TEST_CASE("a B-spline face trimmed inside its patch keeps its triangles and slivers") {
+    // The same patch stretched beyond the square: the top face's loop runs inside the patch,
+    // not along its sides, so it is no whole rectangle.
+    const double xs[] = {-0.2, 0.1, 0.5, 0.7, 1.3};
+    const double ys[] = {-0.2, 0.3, 0.8, 1.3};
+    std::vector<Point3> poles;
+    for (const double x : xs) {
+        for (const double y : ys) {
+            poles.emplace_back(x, y, 1.0);
+        }
+    }
+    SolidId s;
+    const Model m = box_with_top_on(
+        BSplineSurface(3, 2, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, {0, 0, 0, 0.4, 1, 1, 1}, 5, 4, poles),
+        s);
+    const MassProperties mp = solid_mass_properties(m, s, Tolerance());
+    REQUIRE(mp.ok());
+    CHECK(rel(mp.area, 6.0) < kRel);
+    CHECK(rel(mp.volume, 1.0) < kRel);
 }
 
 TEST_CASE("a B-spline face whose parametrisation kinks at a knot line: triangles cut there") {

@@ -238,9 +238,14 @@ void knot_lines_near(const KnotLines& lines, int axis, double lo, double hi, Vis
     const double period = lines.period[axis];
     const double m0 = period > 0.0 ? std::floor((lo - at.back()) / period) : 0.0;
     const double m1 = period > 0.0 ? std::ceil((hi - at.front()) / period) : 0.0;
+    // The lines are sorted: only those near [lo, hi] are visited, a little wider than the
+    // shifted interval so that rounding of k + m × period loses none.
+    const double slack = 1e-9 * (std::abs(lo) + std::abs(hi) + period);
     for (double m = m0; m <= m1; m += 1.0) {
-        for (const double k : at) {
-            visit(k + m * period);
+        const double shift = m * period;
+        auto it = std::lower_bound(at.begin(), at.end(), lo - shift - slack);
+        for (; it != at.end() && *it <= hi - shift + slack; ++it) {
+            visit(*it + shift);
         }
     }
 }
@@ -580,7 +585,60 @@ ChordCrossings crossing_chords(const std::vector<std::vector<Point2>>& loops,
     return out;
 }
 
-bool straight_image(const Model& m, const BoundaryPoint& p, UvSource src, const Surface& s) {
+// Whether the piece t0..t1 of curve c has a straight (u, v) image on the elementary surface
+// s of revolution (cylinder, cone, sphere, torus). Projection onto such a surface keeps a
+// point's half-plane through the axis and, on a circle about the axis, its height along
+// the profile (both by symmetry), so the image is an iso-parametric line where the piece
+// is a circle about the axis (a parallel, v constant), or lies in one half-plane through
+// the axis (a ruling line, a torus's meridian circle: u constant). Judged at the accuracy
+// the exact boundary is found with elsewhere (kBoundaryInversionLinearFraction of the
+// linear tolerance): a piece within the model's tolerance of such a line, but not that
+// close, keeps its sliver.
+bool along_iso_line(const Curve& c, double t0, double t1, const Surface& s,
+                    const Tolerance& model_tol) {
+    if (!std::holds_alternative<CylindricalSurface>(s) &&
+        !std::holds_alternative<ConicalSurface>(s) &&
+        !std::holds_alternative<SphericalSurface>(s) &&
+        !std::holds_alternative<ToroidalSurface>(s)) {
+        return false;
+    }
+    const std::optional<Axis> axis = rotation_axis(s);
+    if (!axis) {
+        return false;
+    }
+    const Tolerance tol =
+        model_tol.with_linear(kBoundaryInversionLinearFraction * model_tol.linear());
+    const Vector3& d = axis->direction;
+    // The part of x - origin normal to the axis.
+    const auto radial = [&](const Point3& x) {
+        const Vector3 r = x - axis->origin;
+        return Vector3(r - r.dot(d) * d);
+    };
+    if (const auto* circle = std::get_if<Circle>(&c)) {
+        const Vector3& n = circle->axis();
+        const double r = circle->radius();
+        // A parallel: centred on the axis, in a plane normal to it.
+        if (tol.is_zero(axis->distance(circle->center())) && tol.is_zero(n.cross(d).norm() * r)) {
+            return true;
+        }
+        // A circle in a plane through the axis that does not reach it.
+        return tol.is_zero(std::abs(n.dot(d)) * r) &&
+               tol.is_zero(std::abs((circle->center() - axis->origin).dot(n))) &&
+               axis->distance(circle->center()) > r + tol.linear();
+    }
+    if (std::holds_alternative<Line>(c)) {
+        // Both ends, and so the segment, in one half-plane through the axis.
+        const Point3 a = point(c, t0), b = point(c, t1);
+        const Vector3 ra = radial(a), rb = radial(b);
+        const Vector3 normal = ra.cross(d);
+        return !tol.is_zero(ra.norm()) && !tol.is_zero(rb.norm()) && ra.dot(rb) > 0.0 &&
+               tol.is_zero(std::abs((b - a).dot(normal)) / normal.norm());
+    }
+    return false;
+}
+
+bool straight_image(const Model& m, const BoundaryPoint& p, UvSource src, const Surface& s,
+                    const BoundaryCurve& bc, const Tolerance& tol) {
     if (src == UvSource::pole || src == UvSource::gap) {
         return true;
     }
@@ -588,8 +646,9 @@ bool straight_image(const Model& m, const BoundaryPoint& p, UvSource src, const 
     if (src == UvSource::pcurve) {
         return std::holds_alternative<PLine>(m.pcurve(he.pcurve));
     }
-    const Edge& e = m.edge(he.edge);
-    return std::holds_alternative<Plane>(s) && std::holds_alternative<Line>(m.curve(e.curve));
+    const Curve& c = m.curve(m.edge(he.edge).curve);
+    return (std::holds_alternative<Plane>(s) && std::holds_alternative<Line>(c)) ||
+           along_iso_line(c, bc.t0, bc.t1, s, tol);
 }
 
 // Lines of the (u, v) domain across which the surface is only piecewise smooth: a
@@ -626,6 +685,8 @@ void add_surface_knots(const Surface& s, const Tolerance& tol, KnotLines& out) {
 KnotLines knot_lines(const Surface& s, const detail::Periods& p, const Tolerance& tol) {
     KnotLines out;
     add_surface_knots(s, tol, out);
+    std::sort(out.at[0].begin(), out.at[0].end());
+    std::sort(out.at[1].begin(), out.at[1].end());
     out.period[0] = p.u;
     out.period[1] = p.v;
     return out;
@@ -725,13 +786,28 @@ double boundary_crossing(const BoundaryCurve& bc, int axis, double tau) {
     return image;
 }
 
+// Tensor-product rule on the (u, v) rectangle [lo, hi].
+void rectangle_rule(const detail::FaceSurface& s, const Point2& lo, const Point2& hi,
+                    const GaussLegendre& g, const Point3& ref, double sense, Sums& out) {
+    const Vector2 size = hi - lo;
+    const double area = size.x() * size.y();
+    for (std::size_t j = 0; j < g.x.size(); ++j) {
+        const double v = lo.y() + g.x[j] * size.y();
+        for (std::size_t i = 0; i < g.x.size(); ++i) {
+            const Point2 p(lo.x() + g.x[i] * size.x(), v);
+            out.add(s.first_derivatives(p), ref, sense, g.w[i] * g.w[j] * area);
+        }
+    }
+}
+
 // A piece of a face's quadrature: a (u, v) triangle, or the part tau in [tau0, tau1] of a
 // curved-boundary sliver, with the sums of its highest rule so far (order points per
 // direction) and of the rule two points lower, and the estimated errors (the second flux,
 // the centroid's, is held to the accuracy too, in area x length^2).
 struct Piece {
-    std::array<Point2, 3> triangle;
-    int sliver = -1;  // index of its boundary curve, or -1 for a triangle
+    std::array<Point2, 3> triangle;  // a cell's: its lowest and highest corners first
+    int sliver = -1;                 // index of its boundary curve, or -1 for a triangle or cell
+    bool cell = false;               // a rectangle of the knot grid (WholeRectangle)
     double tau0 = 0.0, tau1 = 1.0;
     int order = 0;
     Sums hi, mid;        // the highest rule's sums and those of the rule two points lower
@@ -760,6 +836,114 @@ bool affine_parametrisation(const Surface& s) {
     return std::holds_alternative<Plane>(s);
 }
 
+// The exact boundary from point i of loop l to the next.
+BoundaryCurve boundary_curve(const Model& m, const DomainLoop& l, std::size_t i,
+                             const detail::FaceSurface& s, const Tolerance& tol) {
+    const BoundaryPoint& p = l.points[i];
+    const BoundaryPoint& q = l.points[(i + 1) % l.points.size()];
+    const HalfEdge& he = m.half_edge(p.half_edge);
+    BoundaryCurve bc;
+    bc.s = &s;
+    bc.tol = &tol;
+    bc.t0 = p.t;
+    // A piece's last segment ends at its half-edge's end parameter: the next point starts
+    // the next half-edge (or, closing a loop of one closed edge, is its first sample, the
+    // same point a period of the curve back).
+    const double ts = m.start_parameter(p.half_edge), te = m.end_parameter(p.half_edge);
+    const bool along = q.half_edge == p.half_edge && (q.t - p.t) * (te - ts) > 0.0;
+    bc.t1 = along ? q.t : te;
+    bc.a = p.uv;
+    bc.b = q.uv;
+    if (l.source[i] == UvSource::pcurve) {
+        bc.pcurve = &m.pcurve(he.pcurve);
+        bc.offset = l.offset[i];
+    } else {
+        bc.curve = &m.curve(m.edge(he.edge).curve);
+    }
+    return bc;
+}
+
+// Interior points of each boundary piece at which a whole-rectangle domain is checked to
+// run along a side.
+constexpr int kSideChecks = 5;
+
+// A face whose domain is its B-spline surface's whole parameter rectangle (an untrimmed
+// patch, as lofts, sweeps and fills are often exported) is integrated cell by cell of the
+// knot grid with tensor-product rules: on a cell the surface is one polynomial piece, and
+// no triangle needs cutting along knot lines nor any sliver integrating (the boundary is
+// the rectangle's sides). `off` is how far (in parameter) the boundary strays from them.
+struct WholeRectangle {
+    Point2 lo, hi;
+    double off = 0.0;
+};
+
+std::optional<WholeRectangle> whole_rectangle(const Model& m, const FaceDomain& domain,
+                                              const detail::FaceSurface& s, const Surface& surface,
+                                              const Tolerance& tol) {
+    if (!std::holds_alternative<BSplineSurface>(surface) || s.periods().closed(0) ||
+        s.periods().closed(1) || domain.loops.size() != 1 || domain.band_cut) {
+        return std::nullopt;
+    }
+    const SurfaceDomain& dom = s.domain();
+    if (!dom.u.is_bounded() || !dom.v.is_bounded()) {
+        return std::nullopt;
+    }
+    const double side[4] = {dom.u.lo, dom.u.hi, dom.v.lo, dom.v.hi};
+    WholeRectangle out{Point2(dom.u.lo, dom.v.lo), Point2(dom.u.hi, dom.v.hi), 0.0};
+    // The sides point x lies on (bit k: side[k]), the farthest it is from one noted.
+    const auto sides = [&](const Point2& x) {
+        int on = 0;
+        for (int k = 0; k < 4; ++k) {
+            if (tol.same_parameter(x[k / 2], side[k])) {
+                on |= 1 << k;
+                out.off = std::max(out.off, std::abs(x[k / 2] - side[k]));
+            }
+        }
+        return on;
+    };
+    const DomainLoop& l = domain.loops.front();
+    const std::size_t n = l.points.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (l.source[i] == UvSource::gap) {
+            return std::nullopt;
+        }
+        int common = sides(l.points[i].uv) & sides(l.points[(i + 1) % n].uv);
+        if (l.source[i] != UvSource::pole) {  // a pole's image is its chord
+            const BoundaryCurve bc = boundary_curve(m, l, i, s, tol);
+            for (int k = 1; k <= kSideChecks && common != 0; ++k) {
+                Point2 x;
+                Vector2 unused;
+                bc.eval(static_cast<double>(k) / (kSideChecks + 1), &x, &unused);
+                common &= sides(x);
+            }
+        }
+        if (common == 0) {
+            return std::nullopt;
+        }
+    }
+    // Along the sides only, the loop goes round the rectangle once or not at all.
+    const Vector2 size = out.hi - out.lo;
+    const double band = 2.0 * (size.x() + size.y()) * tol.parametric();
+    if (!(std::abs(std::abs(l.signed_area) - size.x() * size.y()) <= band)) {
+        return std::nullopt;
+    }
+    return out;
+}
+
+// The cells of the knot grid over the rectangle: consecutive distinct lines of each
+// direction.
+std::vector<double> cell_lines(const std::vector<double>& lines, double lo, double hi,
+                               const Tolerance& tol) {
+    std::vector<double> out{lo};
+    for (const double x : lines) {
+        if (x > lo && x < hi && !tol.same_parameter(x, out.back()) && !tol.same_parameter(x, hi)) {
+            out.push_back(x);
+        }
+    }
+    out.push_back(hi);
+    return out;
+}
+
 Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                const Tolerance& tol, const Rules& rules, bool orient_by_loops,
                const QuadratureRefinement& refine, FaceIntegrals& out) {
@@ -772,178 +956,174 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     std::vector<double> curve_scale;  // −1 where the domain lies left of the chord
     std::vector<Piece> pieces;
     const KnotLines lines = knot_lines(surface, s.periods(), tol);
-    {
-        std::vector<std::array<Point2, 3>> cut;
-        for (const auto& t : tri.triangles) {
-            cut.clear();
-            cut_along_knots(tri.uv[t[0]], tri.uv[t[1]], tri.uv[t[2]], lines, tol, cut);
-            for (const auto& c : cut) {
-                Piece p;
-                p.triangle = c;
-                pieces.push_back(p);
-            }
-        }
-    }
-    // Which side of each boundary chord the domain lies on: directed edges of the domain's
-    // counter-clockwise triangles.
-    // (from, to, triangle) for every directed edge.
-    std::vector<std::array<std::uint32_t, 3>> directed;
-    directed.reserve(3 * tri.triangles.size());
     const auto uv_area = [&](std::size_t k) {
         const auto& t = tri.triangles[k];
         const Vector2 e = tri.uv[t[1]] - tri.uv[t[0]], f = tri.uv[t[2]] - tri.uv[t[0]];
         return 0.5 * std::abs(e.x() * f.y() - e.y() * f.x());
     };
-    for (std::size_t k = 0; k < tri.triangles.size(); ++k) {
-        const auto& t = tri.triangles[k];
-        const auto ki = static_cast<std::uint32_t>(k);
-        directed.push_back({t[0], t[1], ki});
-        directed.push_back({t[1], t[2], ki});
-        directed.push_back({t[2], t[0], ki});
-    }
-    std::sort(directed.begin(), directed.end());
-    // The triangle with directed edge a -> b, if any.
-    auto triangle_of = [&](std::uint32_t a, std::uint32_t b) -> std::optional<std::size_t> {
-        const std::array<std::uint32_t, 3> key{a, b, 0};
-        const auto it = std::lower_bound(directed.begin(), directed.end(), key);
-        if (it == directed.end() || (*it)[0] != a || (*it)[1] != b) {
-            return std::nullopt;
-        }
-        return (*it)[2];
-    };
-    // The boundary polygon must bound the domain as the loops say: no two chords cross, and
-    // every chord has the triangulated domain on the side its loop puts the face (the left
-    // when the loops run counter-clockwise in (u, v); a loop of seams only runs either way
-    // round for the same face and is not held to it). A hole whose chords all lie beyond an
-    // arc's chord breaks the second rule only.
-    const int domain_side = tri.domain.normal_along_uv ? 1 : -1;
-    // The surface's area element |Su x Sv|.
-    const auto jacobian = [&](const Point2& p) {
-        const SurfaceDerivatives d = s.first_derivatives(p);
-        return d.du.cross(d.dv).norm();
-    };
     double misplaced = 0.0;  // area the polygon's faults can put on the wrong side
-    {
-        std::vector<std::vector<Point2>> polygons;
-        for (const DomainLoop& l : tri.domain.loops) {
-            std::vector<Point2>& p = polygons.emplace_back();
-            for (const BoundaryPoint& q : l.points) {
-                p.push_back(q.uv);
+    const std::optional<WholeRectangle> whole = whole_rectangle(m, tri.domain, s, surface, tol);
+    if (whole) {
+        const std::vector<double> us = cell_lines(lines.at[0], whole->lo.x(), whole->hi.x(), tol);
+        const std::vector<double> vs = cell_lines(lines.at[1], whole->lo.y(), whole->hi.y(), tol);
+        for (std::size_t j = 0; j + 1 < vs.size(); ++j) {
+            for (std::size_t i = 0; i + 1 < us.size(); ++i) {
+                Piece p;
+                p.cell = true;
+                p.triangle = {Point2(us[i], vs[j]), Point2(us[i + 1], vs[j + 1]), Point2::Zero()};
+                pieces.push_back(p);
             }
         }
-        const ChordCrossings crossings = crossing_chords(polygons, jacobian, tol);
-        out.crossed_chords = crossings.chords;
-        misplaced = crossings.area;
-    }
-    std::uint32_t base = 0;
-    for (const DomainLoop& l : tri.domain.loops) {
-        const auto n = static_cast<std::uint32_t>(l.points.size());
-        const bool either_way = seam_only_loop(m, l.loop);
-        for (std::uint32_t i = 0; i < n; ++i) {
-            const BoundaryPoint& p = l.points[i];
-            const BoundaryPoint& q = l.points[(i + 1) % n];
-            if (l.source[i] == UvSource::pole || l.source[i] == UvSource::gap) {
-                continue;
-            }
-            const std::uint32_t a = tri.boundary_alias[base + i];
-            const std::uint32_t b = tri.boundary_alias[base + (i + 1) % n];
-            // The domain's triangle on the chord's left (side 1) or right (side -1).
-            int side = 1;
-            std::optional<std::size_t> beside = triangle_of(a, b);
-            if (!beside) {
-                side = -1;
-                beside = triangle_of(b, a);
-            }
-            if (!beside) {
-                // No triangle has the chord as an edge: it is split, by a crossing chord (the
-                // crossing test above judges that) or by another loop's vertex on it (two
-                // loops touching, a hole tangent to the outer boundary). Its sliver is still
-                // the face's: the side is the loops' own.
-                if (either_way || same_uv(p.uv, q.uv, tol)) {
-                    continue;
-                }
-                side = domain_side;
-            }
-            // A seam's two uses lie on one line in (u, v) a round-off apart (a slit), so
-            // which side of them the domain's triangles fall on says nothing.
-            if (beside && !either_way && side != domain_side && !same_uv(p.uv, q.uv, tol) &&
-                !is_seam(m, m.half_edge(p.half_edge).edge)) {
-                ++out.crossed_chords;
-                const auto& t = tri.triangles[*beside];
-                misplaced +=
-                    uv_area(*beside) * jacobian((tri.uv[t[0]] + tri.uv[t[1]] + tri.uv[t[2]]) / 3.0);
-            }
-            const HalfEdge& he = m.half_edge(p.half_edge);
-            BoundaryCurve bc;
-            bc.s = &s;
-            bc.tol = &tol;
-            bc.t0 = p.t;
-            // A piece's last segment ends at its half-edge's end parameter: the next point
-            // starts the next half-edge (or, closing a loop of one closed edge, is its first
-            // sample, the same point a period of the curve back).
-            const double ts = m.start_parameter(p.half_edge), te = m.end_parameter(p.half_edge);
-            const bool along = q.half_edge == p.half_edge && (q.t - p.t) * (te - ts) > 0.0;
-            bc.t1 = along ? q.t : te;
-            bc.a = p.uv;
-            bc.b = q.uv;
-            if (l.source[i] == UvSource::pcurve) {
-                bc.pcurve = &m.pcurve(he.pcurve);
-                bc.offset = l.offset[i];
-            } else {
-                bc.curve = &m.curve(m.edge(he.edge).curve);
-            }
-            if (straight_image(m, p, l.source[i], surface)) {
-                // A straight image needs no sliver unless its ends are off the chord's: a
-                // piece that starts (or ends) a tolerance away from the vertex where the
-                // loop's previous piece ended.
-                Point2 e0, e1;
-                Vector2 unused;
-                bc.eval(0.0, &e0, &unused);
-                bc.eval(1.0, &e1, &unused);
-                if (same_uv(e0, bc.a, tol) && same_uv(e1, bc.b, tol)) {
-                    continue;
+    } else {
+        {
+            std::vector<std::array<Point2, 3>> cut;
+            for (const auto& t : tri.triangles) {
+                cut.clear();
+                cut_along_knots(tri.uv[t[0]], tri.uv[t[1]], tri.uv[t[2]], lines, tol, cut);
+                for (const auto& c : cut) {
+                    Piece p;
+                    p.triangle = c;
+                    pieces.push_back(p);
                 }
             }
-            Piece piece;
-            piece.triangle.fill(Point2::Zero());  // unused by a sliver
-            piece.sliver = static_cast<int>(curves.size());
-            curves.push_back(bc);
-            // The sliver lies on the side the loops put the face, whatever triangle the chord
-            // has beside it: a hole touching the rim can leave a thin triangle on the wrong
-            // side of one of its chords (too thin to matter itself), and the sliver taken by
-            // that triangle's side would count the wrong way. Only a loop of seams, which
-            // runs either way round, takes the triangle's word.
-            curve_scale.push_back(-static_cast<double>(either_way ? side : domain_side));
-            // Where the chord and the exact boundary cross a knot line the sliver is only
-            // piecewise smooth in tau too: it starts as pieces split at both crossings (between
-            // them the λ rule is split at the line, see sliver_rule).
-            std::vector<double> cuts;
-            for (int axis = 0; axis < 2; ++axis) {
-                std::vector<double> chord_cuts;
-                line_crossings(lines, axis, bc.a[axis], bc.b[axis], kKinkMargin, chord_cuts);
-                for (const double tau : chord_cuts) {
-                    cuts.push_back(tau);
-                    const double image = boundary_crossing(bc, axis, tau);
-                    if (image > kKinkMargin && image < 1.0 - kKinkMargin) {
-                        cuts.push_back(image);
+        }
+        // Which side of each boundary chord the domain lies on: directed edges of the domain's
+        // counter-clockwise triangles.
+        // (from, to, triangle) for every directed edge.
+        std::vector<std::array<std::uint32_t, 3>> directed;
+        directed.reserve(3 * tri.triangles.size());
+        for (std::size_t k = 0; k < tri.triangles.size(); ++k) {
+            const auto& t = tri.triangles[k];
+            const auto ki = static_cast<std::uint32_t>(k);
+            directed.push_back({t[0], t[1], ki});
+            directed.push_back({t[1], t[2], ki});
+            directed.push_back({t[2], t[0], ki});
+        }
+        std::sort(directed.begin(), directed.end());
+        // The triangle with directed edge a -> b, if any.
+        auto triangle_of = [&](std::uint32_t a, std::uint32_t b) -> std::optional<std::size_t> {
+            const std::array<std::uint32_t, 3> key{a, b, 0};
+            const auto it = std::lower_bound(directed.begin(), directed.end(), key);
+            if (it == directed.end() || (*it)[0] != a || (*it)[1] != b) {
+                return std::nullopt;
+            }
+            return (*it)[2];
+        };
+        // The boundary polygon must bound the domain as the loops say: no two chords cross, and
+        // every chord has the triangulated domain on the side its loop puts the face (the left
+        // when the loops run counter-clockwise in (u, v); a loop of seams only runs either way
+        // round for the same face and is not held to it). A hole whose chords all lie beyond an
+        // arc's chord breaks the second rule only.
+        const int domain_side = tri.domain.normal_along_uv ? 1 : -1;
+        // The surface's area element |Su x Sv|.
+        const auto jacobian = [&](const Point2& p) {
+            const SurfaceDerivatives d = s.first_derivatives(p);
+            return d.du.cross(d.dv).norm();
+        };
+        {
+            std::vector<std::vector<Point2>> polygons;
+            for (const DomainLoop& l : tri.domain.loops) {
+                std::vector<Point2>& p = polygons.emplace_back();
+                for (const BoundaryPoint& q : l.points) {
+                    p.push_back(q.uv);
+                }
+            }
+            const ChordCrossings crossings = crossing_chords(polygons, jacobian, tol);
+            out.crossed_chords = crossings.chords;
+            misplaced = crossings.area;
+        }
+        std::uint32_t base = 0;
+        for (const DomainLoop& l : tri.domain.loops) {
+            const auto n = static_cast<std::uint32_t>(l.points.size());
+            const bool either_way = seam_only_loop(m, l.loop);
+            for (std::uint32_t i = 0; i < n; ++i) {
+                const BoundaryPoint& p = l.points[i];
+                const BoundaryPoint& q = l.points[(i + 1) % n];
+                if (l.source[i] == UvSource::pole || l.source[i] == UvSource::gap) {
+                    continue;
+                }
+                const std::uint32_t a = tri.boundary_alias[base + i];
+                const std::uint32_t b = tri.boundary_alias[base + (i + 1) % n];
+                // The domain's triangle on the chord's left (side 1) or right (side -1).
+                int side = 1;
+                std::optional<std::size_t> beside = triangle_of(a, b);
+                if (!beside) {
+                    side = -1;
+                    beside = triangle_of(b, a);
+                }
+                if (!beside) {
+                    // No triangle has the chord as an edge: it is split, by a crossing chord (the
+                    // crossing test above judges that) or by another loop's vertex on it (two
+                    // loops touching, a hole tangent to the outer boundary). Its sliver is still
+                    // the face's: the side is the loops' own.
+                    if (either_way || same_uv(p.uv, q.uv, tol)) {
+                        continue;
+                    }
+                    side = domain_side;
+                }
+                // A seam's two uses lie on one line in (u, v) a round-off apart (a slit), so
+                // which side of them the domain's triangles fall on says nothing.
+                if (beside && !either_way && side != domain_side && !same_uv(p.uv, q.uv, tol) &&
+                    !is_seam(m, m.half_edge(p.half_edge).edge)) {
+                    ++out.crossed_chords;
+                    const auto& t = tri.triangles[*beside];
+                    misplaced += uv_area(*beside) *
+                                 jacobian((tri.uv[t[0]] + tri.uv[t[1]] + tri.uv[t[2]]) / 3.0);
+                }
+                BoundaryCurve bc = boundary_curve(m, l, i, s, tol);
+                if (straight_image(m, p, l.source[i], surface, bc, tol)) {
+                    // A straight image needs no sliver unless its ends are off the chord's: a
+                    // piece that starts (or ends) a tolerance away from the vertex where the
+                    // loop's previous piece ended.
+                    Point2 e0, e1;
+                    Vector2 unused;
+                    bc.eval(0.0, &e0, &unused);
+                    bc.eval(1.0, &e1, &unused);
+                    if (same_uv(e0, bc.a, tol) && same_uv(e1, bc.b, tol)) {
+                        continue;
                     }
                 }
-            }
-            std::sort(cuts.begin(), cuts.end());
-            double from = 0.0;
-            for (const double tau : cuts) {
-                if (tau - from > kKinkMargin) {
-                    Piece part = piece;
-                    part.tau0 = from;
-                    part.tau1 = tau;
-                    pieces.push_back(part);
-                    from = tau;
+                Piece piece;
+                piece.triangle.fill(Point2::Zero());  // unused by a sliver
+                piece.sliver = static_cast<int>(curves.size());
+                curves.push_back(bc);
+                // The sliver lies on the side the loops put the face, whatever triangle the chord
+                // has beside it: a hole touching the rim can leave a thin triangle on the wrong
+                // side of one of its chords (too thin to matter itself), and the sliver taken by
+                // that triangle's side would count the wrong way. Only a loop of seams, which
+                // runs either way round, takes the triangle's word.
+                curve_scale.push_back(-static_cast<double>(either_way ? side : domain_side));
+                // Where the chord and the exact boundary cross a knot line the sliver is only
+                // piecewise smooth in tau too: it starts as pieces split at both crossings (between
+                // them the λ rule is split at the line, see sliver_rule).
+                std::vector<double> cuts;
+                for (int axis = 0; axis < 2; ++axis) {
+                    std::vector<double> chord_cuts;
+                    line_crossings(lines, axis, bc.a[axis], bc.b[axis], kKinkMargin, chord_cuts);
+                    for (const double tau : chord_cuts) {
+                        cuts.push_back(tau);
+                        const double image = boundary_crossing(bc, axis, tau);
+                        if (image > kKinkMargin && image < 1.0 - kKinkMargin) {
+                            cuts.push_back(image);
+                        }
+                    }
                 }
+                std::sort(cuts.begin(), cuts.end());
+                double from = 0.0;
+                for (const double tau : cuts) {
+                    if (tau - from > kKinkMargin) {
+                        Piece part = piece;
+                        part.tau0 = from;
+                        part.tau1 = tau;
+                        pieces.push_back(part);
+                        from = tau;
+                    }
+                }
+                piece.tau0 = from;
+                pieces.push_back(piece);
             }
-            piece.tau0 = from;
-            pieces.push_back(piece);
+            base += n;
         }
-        base += n;
     }
 
     const bool affine = affine_parametrisation(surface);
@@ -951,7 +1131,9 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     // The piece's sums by the rule of n points per direction.
     const auto rule = [&](const Piece& p, int n) {
         Sums sums;
-        if (p.sliver < 0) {
+        if (p.cell) {
+            rectangle_rule(s, p.triangle[0], p.triangle[1], rules.g(n), ref, sense, sums);
+        } else if (p.sliver < 0) {
             const auto& [a, b, c] = p.triangle;
             triangle_rule(s, a, b, c, rules.g(n), ref, sense, sums);
         } else {
@@ -990,7 +1172,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     // estimate; a piece raised from order − kErrorRuleDrop keeps its rules as the lower ones
     // (and, a triangle, is rated at no cost).
     const auto evaluate = [&](Piece& p, int order) {
-        if (p.sliver < 0 && affine) {
+        if (p.sliver < 0 && !p.cell && affine) {
             const auto& [a, b, c] = p.triangle;
             p.hi = Sums{};
             triangle_rule(s, a, b, c, rules.exact_quadratic, ref, sense, p.hi);
@@ -1097,7 +1279,21 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             ++split;
             const Piece parent = pieces[k];
             std::vector<Piece> children;
-            if (parent.sliver < 0) {
+            if (parent.cell) {
+                const Point2& lo = parent.triangle[0];
+                const Point2& hi = parent.triangle[1];
+                const Point2 mid = 0.5 * (lo + hi);
+                for (const auto& [a, b] :
+                     {std::pair{lo, mid},
+                      std::pair{Point2(mid.x(), lo.y()), Point2(hi.x(), mid.y())},
+                      std::pair{Point2(lo.x(), mid.y()), Point2(mid.x(), hi.y())},
+                      std::pair{mid, hi}}) {
+                    Piece child;
+                    child.cell = true;
+                    child.triangle = {a, b, Point2::Zero()};
+                    children.push_back(child);
+                }
+            } else if (parent.sliver < 0) {
                 const auto& [a, b, c] = parent.triangle;
                 const Point2 ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
                 for (const std::array<Point2, 3>& t :
@@ -1150,11 +1346,13 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     out.area_error = 0.0;
     out.flux_error = 0.0;
     out.triangles = 0;
+    out.slivers = 0;
     for (const Piece& p : pieces) {
         sums.add(p.hi, 1.0);
         out.area_error += p.area_error;
         out.flux_error += p.flux_error;
         out.triangles += p.sliver < 0 ? 1 : 0;
+        out.slivers += p.sliver < 0 ? 0 : 1;
     }
     // Faults of the polygon too small to notice at the quadrature's accuracy do not count.
     if (!(misplaced > kHarmlessCrossingFraction * std::abs(sums.area))) {
@@ -1176,6 +1374,16 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             const Point2& b = l.points[(i + 1) % n].uv;
             magnitude += std::abs(a.x() * b.y()) + std::abs(b.x() * a.y());
         }
+    }
+    if (whole) {
+        // The cells cover the rectangle the loop runs round; what the loop strays from its
+        // sides, at the face's mean area element, is within the estimate.
+        const Vector2 size = whole->hi - whole->lo;
+        const double strip =
+            whole->off * 2.0 * (size.x() + size.y()) * std::abs(sums.area) / (size.x() * size.y());
+        out.area_error += strip;
+        out.flux_error += strip * scale;
+        return sums;
     }
     for (std::size_t k = 0; k < tri.triangles.size(); ++k) {
         covered += uv_area(k);

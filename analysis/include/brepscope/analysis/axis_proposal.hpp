@@ -31,8 +31,11 @@ inline constexpr std::size_t kMaxAxisCandidates = 5;
 /// The axes shared by the most surface area: the rotation axes of cylinders, cones, tori
 /// and surfaces of revolution (and offsets of them) are clustered within `tol` (parallel
 /// directions, then the same line), each weighted by its face's area; spheres add their
-/// area to every candidate through their centre. Best first (support, then the canonical
-/// direction and origin, for ties); at most kMaxAxisCandidates. Clustering sorts each
+/// area to every candidate through their centre. Best first: by support, then, among
+/// supports equal to 1e-9 (the copies of one feature, whose areas differ by rounding only),
+/// by canonical direction and origin, coordinate by coordinate to `tol`, so that rounding
+/// never picks among tied candidates and two exports of one part pick alike; at most
+/// kMaxAxisCandidates. Clustering sorts each
 /// direction class by position, so it costs O(n log n) for n voters on few directions.
 std::vector<AxisCandidate> propose_axes(std::span<const AxisVoter> voters, const Tolerance& tol);
 

@@ -94,7 +94,12 @@ struct FaceIntegrals {
     /// 1e-12 of the piece's value. `brepscope_quadrature_check` tests them on real files.
     double area_error = 0.0;
     double flux_error = 0.0;
-    std::size_t triangles = 0;  ///< quadrature triangles, after cuts and refinement
+    /// Quadrature triangles (or, on a face whose domain is its B-spline patch's whole
+    /// rectangle, knot cells), after cuts and refinement.
+    std::size_t triangles = 0;
+    /// Curved-boundary pieces integrated beside them: the slivers between boundary chords and
+    /// the exact boundary, after refinement (none where the boundary's image is straight).
+    std::size_t slivers = 0;
     /// Boundary chords that are not an edge of the triangulated domain on the side the loops
     /// put the face on (crossed by another chord, or with the domain on the wrong side): the
     /// values above are then not the face's.
