@@ -123,9 +123,17 @@ struct BoundaryCurve {
     double t0 = 0.0, t1 = 0.0;
     Point2 a, b;
     const Tolerance* tol;
+    // A projected piece whose image is known to be the straight segment s0 -> s1.
+    bool straight = false;
+    Point2 s0, s1;
 
     void eval(double tau, Point2* uv, Vector2* duv) const {
         const double t = t0 + tau * (t1 - t0);
+        if (straight) {
+            *uv = s0 + tau * (s1 - s0);
+            *duv = s1 - s0;
+            return;
+        }
         if (pcurve) {
             *uv = point(*pcurve, t) + offset;
             *duv = derivative(*pcurve, t) * (t1 - t0);
@@ -169,7 +177,7 @@ struct BoundaryCurve {
 
     // Which borders the image at tau lies on (bit 0: u, bit 1: v); 0 for p-curve pieces.
     int borders(double tau) const {
-        if (pcurve) {
+        if (pcurve || straight) {
             return 0;
         }
         const SurfaceProjection pr = foot(tau, point(*curve, t0 + tau * (t1 - t0))).projection;
@@ -637,8 +645,7 @@ bool along_iso_line(const Curve& c, double t0, double t1, const Surface& s,
     return false;
 }
 
-bool straight_image(const Model& m, const BoundaryPoint& p, UvSource src, const Surface& s,
-                    const BoundaryCurve& bc, const Tolerance& tol) {
+bool straight_image(const Model& m, const BoundaryPoint& p, UvSource src, const Surface& s) {
     if (src == UvSource::pole || src == UvSource::gap) {
         return true;
     }
@@ -646,9 +653,8 @@ bool straight_image(const Model& m, const BoundaryPoint& p, UvSource src, const 
     if (src == UvSource::pcurve) {
         return std::holds_alternative<PLine>(m.pcurve(he.pcurve));
     }
-    const Curve& c = m.curve(m.edge(he.edge).curve);
-    return (std::holds_alternative<Plane>(s) && std::holds_alternative<Line>(c)) ||
-           along_iso_line(c, bc.t0, bc.t1, s, tol);
+    const Edge& e = m.edge(he.edge);
+    return std::holds_alternative<Plane>(s) && std::holds_alternative<Line>(m.curve(e.curve));
 }
 
 // Lines of the (u, v) domain across which the surface is only piecewise smooth: a
@@ -1071,7 +1077,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                                  jacobian((tri.uv[t[0]] + tri.uv[t[1]] + tri.uv[t[2]]) / 3.0);
                 }
                 BoundaryCurve bc = boundary_curve(m, l, i, s, tol);
-                if (straight_image(m, p, l.source[i], surface, bc, tol)) {
+                if (straight_image(m, p, l.source[i], surface)) {
                     // A straight image needs no sliver unless its ends are off the chord's: a
                     // piece that starts (or ends) a tolerance away from the vertex where the
                     // loop's previous piece ended.
@@ -1082,6 +1088,22 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                     if (same_uv(e0, bc.a, tol) && same_uv(e1, bc.b, tol)) {
                         continue;
                     }
+                } else if (bc.curve && along_iso_line(*bc.curve, bc.t0, bc.t1, surface, tol)) {
+                    // The image is the straight segment between its ends' images: what lies
+                    // between it and the chord (ends off the chord's by a vertex's gap) is a
+                    // quadrilateral, integrated with no further projection; none at all where
+                    // the ends are the chord's to the accuracy the boundary is found with.
+                    Point2 e0, e1;
+                    Vector2 unused;
+                    bc.eval(0.0, &e0, &unused);
+                    bc.eval(1.0, &e1, &unused);
+                    const Tolerance exact = tol.with_parametric(kBoundaryInversionParametric);
+                    if (same_uv(e0, bc.a, exact) && same_uv(e1, bc.b, exact)) {
+                        continue;
+                    }
+                    bc.straight = true;
+                    bc.s0 = e0;
+                    bc.s1 = e1;
                 }
                 Piece piece;
                 piece.triangle.fill(Point2::Zero());  // unused by a sliver
