@@ -165,6 +165,44 @@ TEST_CASE("edges along a surface's parallels and rulings need no slivers when pr
     }
 }
 
+TEST_CASE("a ruling a gap off its vertices keeps the strip between chord and image") {
+    // A half cylinder (radius 2, height 3, a D-shaped extrusion), p-curves dropped, one of
+    // its rulings moved along the circle by 0.8e-9 rad, its vertices left: less than the
+    // parametric tolerance, so the chords from the vertices and the ruling's image agree
+    // within it, yet the strip between them is 0.8e-9 x 3 x 2 = 4.8e-9, some 2.5e-10 of the
+    // face. The image runs along an iso-line, so that strip is a straight-sided sliver: the
+    // face keeps the area its edges bound (the moved ruling's), to the quadrature's accuracy.
+    const double r = 2.0, h = 3.0, shift = 0.8e-9;
+    const ProfileLoop d = {arc_from({r, 0}, {0, 0}), line_from({-r, 0})};
+    Model m;
+    const SolidId s = make_extrusion(m, Frame(), std::span(&d, 1), h);
+    Model projected = without_pcurves(m);
+    std::size_t moved = 0;
+    for (const EdgeId e : projected.edges()) {
+        Curve& c = projected.raw(projected.edge(e).curve);
+        if (const auto* line = std::get_if<Line>(&c); line &&
+                                                      std::abs(line->direction().z()) > 0.5 &&
+                                                      std::abs(line->origin().x() - r) < 1e-12) {
+            c = Line(Point3(r * std::cos(shift), r * std::sin(shift), line->origin().z()),
+                     line->direction());
+            ++moved;
+        }
+    }
+    REQUIRE(moved == 1);
+    const double area = (kPi - shift) * r * h;  // from the moved ruling round to the other
+    const MassTable t = solid_mass_table(projected, s, Tolerance());
+    std::size_t cylinders = 0;
+    for (const FaceIntegrals& fi : t.faces) {
+        if (!std::holds_alternative<CylindricalSurface>(projected.face_surface(fi.face)))
+            continue;
+        ++cylinders;
+        REQUIRE(fi.ok());
+        INFO("area off by " << fi.area - area);
+        CHECK(rel(fi.area, area) < 1e-12);
+    }
+    CHECK(cylinders == 1);
+}
+
 TEST_CASE("a shallow circular segment: its arc is no chord of the face's other edge") {
     // A prism 100 long over the segment of a radius-23 circle cut off by a chord with a
     // sagitta of 0.05: the default chordal deviation (1e-3 of the model's size, about 0.1)
