@@ -1,6 +1,8 @@
 #include "brepscope/kernel/bspline_surface.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -196,6 +198,84 @@ SurfaceDerivatives BSplineSurface::derivatives(double u, double v) const {
 
 SurfaceDerivatives BSplineSurface::first_derivatives(double u, double v) const {
     return surface_derivatives<1>(*this, domain_, u, v);
+}
+
+void BSplineSurface::first_derivatives_grid(std::span<const double> us, std::span<const double> vs,
+                                            std::span<SurfaceDerivatives> out) const {
+    if (out.size() != us.size() * vs.size()) {
+        throw std::invalid_argument("first_derivatives_grid: out must hold us x vs points");
+    }
+    if (us.empty() || vs.empty()) {
+        return;
+    }
+    constexpr int kN = kMaxBSplineDegree + 1;
+    const int p = p_, q = q_;
+    const bool rational = is_rational();
+    const int nc = rational ? 4 : 3;
+    // Each u node's span and basis (value and first derivative).
+    std::vector<int> su(us.size());
+    std::vector<double> bu(us.size() * 2 * kN);
+    int lo = nu_, hi = -1;  // the pole rows the u nodes need
+    for (std::size_t i = 0; i < us.size(); ++i) {
+        const double u = u_periodic_ ? domain_.u.wrap(us[i]) : us[i];
+        su[i] = knots::find_span(u_knots_, p, u);
+        knots::basis_derivatives(u_knots_, p, su[i], u, 1, &bu[i * 2 * kN]);
+        lo = std::min(lo, su[i] - p);
+        hi = std::max(hi, su[i]);
+    }
+    const auto rows = static_cast<std::size_t>(hi - lo + 1);
+    // temp[a][l][c] = Σ_b N_b^(l)(v_j) P^w_{lo + a, b}, for one v node at a time.
+    std::vector<double> temp(rows * 2 * 4);
+    double bv[2 * kN];
+    for (std::size_t j = 0; j < vs.size(); ++j) {
+        const double v = v_periodic_ ? domain_.v.wrap(vs[j]) : vs[j];
+        const int sv = knots::find_span(v_knots_, q, v);
+        knots::basis_derivatives(v_knots_, q, sv, v, 1, bv);
+        std::fill(temp.begin(), temp.end(), 0.0);
+        for (std::size_t a = 0; a < rows; ++a) {
+            const auto row =
+                static_cast<std::size_t>(lo + static_cast<int>(a)) * static_cast<std::size_t>(nv_);
+            double* t = &temp[a * 8];
+            for (int b = 0; b <= q; ++b) {
+                const std::size_t at = row + static_cast<std::size_t>(sv - q + b);
+                const Point3& pole = poles_[at];
+                const double w = rational ? weights_[at] : 1.0;
+                const double pw[4] = {w * pole.x(), w * pole.y(), w * pole.z(), w};
+                const double n0 = bv[b], n1 = bv[(q + 1) + b];
+                for (int c = 0; c < nc; ++c) {
+                    t[c] += n0 * pw[c];
+                    t[4 + c] += n1 * pw[c];
+                }
+            }
+        }
+        for (std::size_t i = 0; i < us.size(); ++i) {
+            const double* n = &bu[i * 2 * kN];
+            double s00[4] = {}, s10[4] = {}, s01[4] = {};
+            for (int a = 0; a <= p; ++a) {
+                const double* t = &temp[static_cast<std::size_t>(su[i] - p + a - lo) * 8];
+                const double n0 = n[a], n1 = n[(p + 1) + a];
+                for (int c = 0; c < nc; ++c) {
+                    s00[c] += n0 * t[c];
+                    s10[c] += n1 * t[c];
+                    s01[c] += n0 * t[4 + c];
+                }
+            }
+            SurfaceDerivatives& d = out[j * us.size() + i];
+            d = SurfaceDerivatives{Vector3(s00[0], s00[1], s00[2]),
+                                   Vector3(s10[0], s10[1], s10[2]),
+                                   Vector3(s01[0], s01[1], s01[2]),
+                                   Vector3::Zero(),
+                                   Vector3::Zero(),
+                                   Vector3::Zero()};
+            if (rational) {
+                const double w = s00[3];
+                const Vector3 pt = d.point / w;
+                d.du = (d.du - s10[3] * pt) / w;
+                d.dv = (d.dv - s01[3] * pt) / w;
+                d.point = pt;
+            }
+        }
+    }
 }
 
 std::optional<Vector3> BSplineSurface::unit_normal(double u, double v, const Tolerance& tol) const {

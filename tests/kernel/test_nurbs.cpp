@@ -395,6 +395,51 @@ TEST_CASE("first_derivatives is derivatives' point and first derivatives, bit fo
     CHECK(first_derivatives(cyl, 0.3, 0.7).du == derivatives(cyl, 0.3, 0.7).du);
 }
 
+TEST_CASE("first_derivatives_grid gives first_derivatives at every grid point, to round-off",
+          "[nurbs][surfaces]") {
+    // Degrees up to the kernel's limit, rational or not, grids within one span and across
+    // several.
+    for (const bool rational : {false, true}) {
+        for (const int degree : {1, 3, 7, 15, 31}) {
+            INFO("degree " << degree << (rational ? " rational" : ""));
+            const BSplineSurface b = testing::wavy_bspline_surface(degree, degree + 6, rational, 7);
+            const SurfaceDomain d = b.domain();
+            double size = 0.0;
+            for (const Point3& p : b.poles()) {
+                size = std::max(size, p.norm());
+            }
+            for (const double spread : {0.01, 1.0}) {
+                std::vector<double> us, vs;
+                for (int i = 0; i < 7; ++i) {
+                    us.push_back(d.u.lo + d.u.length() * spread * (0.3 + i) / 7.3);
+                }
+                for (int j = 0; j < 5; ++j) {
+                    vs.push_back(d.v.lo + d.v.length() * spread * (0.1 + j) / 5.2);
+                }
+                std::vector<SurfaceDerivatives> grid(us.size() * vs.size());
+                b.first_derivatives_grid(us, vs, grid);
+                double worst = 0.0;
+                for (std::size_t j = 0; j < vs.size(); ++j) {
+                    for (std::size_t i = 0; i < us.size(); ++i) {
+                        const SurfaceDerivatives one = b.first_derivatives(us[i], vs[j]);
+                        const SurfaceDerivatives& g = grid[j * us.size() + i];
+                        const double scale = size * (1.0 + one.du.norm() + one.dv.norm());
+                        worst = std::max({worst, (g.point - one.point).norm() / scale,
+                                          (g.du - one.du).norm() / scale,
+                                          (g.dv - one.dv).norm() / scale});
+                    }
+                }
+                CHECK(worst <= 1e-13);
+            }
+        }
+    }
+    std::vector<SurfaceDerivatives> wrong(3);
+    const BSplineSurface b = testing::wavy_bspline_surface(3, 9, false, 7);
+    CHECK_THROWS_AS(b.first_derivatives_grid(std::vector<double>{0.1, 0.2},
+                                             std::vector<double>{0.3, 0.4}, wrong),
+                    std::invalid_argument);
+}
+
 TEST_CASE(
     "span patches in power form evaluate as the surface does, second derivatives too, to "
     "round-off",

@@ -762,6 +762,29 @@ TEST_CASE("an untrimmed B-spline face is integrated cell by cell of its knot gri
         }
     }
     CHECK(seen);
+    // Degrees 5 x 4 (beyond the power-form patches: the cells' grids are evaluated with the
+    // sums over the poles factored), two spans by one, x' y' of degree 4 x 3.
+    const double xs5[] = {0.0, 0.05, 0.2, 0.45, 0.6, 0.8, 1.0};
+    const double ys4[] = {0.0, 0.1, 0.5, 0.9, 1.0};
+    poles.clear();
+    for (const double x : xs5) {
+        for (const double y : ys4) {
+            poles.emplace_back(x, y, 1.0);
+        }
+    }
+    const Model m5 = box_with_top_on(BSplineSurface(5, 4, {0, 0, 0, 0, 0, 0, 0.5, 1, 1, 1, 1, 1, 1},
+                                                    {0, 0, 0, 0, 0, 1, 1, 1, 1, 1}, 7, 5, poles),
+                                     s);
+    const MassTable t5 = solid_mass_table(m5, s, Tolerance(), fixed);
+    REQUIRE(t5.total.faces == 6);
+    CHECK(rel(t5.total.area, 6.0) < 1e-13);
+    CHECK(rel(t5.total.volume, 1.0) < 1e-13);
+    for (const FaceIntegrals& fi : t5.faces) {
+        if (std::holds_alternative<BSplineSurface>(m5.face_surface(fi.face))) {
+            CHECK(fi.triangles == 2);
+            CHECK(rel(fi.area, 1.0) < 1e-13);
+        }
+    }
 }
 
 TEST_CASE("a B-spline face trimmed inside its patch keeps its triangles and slivers") {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "brepscope/kernel/derivatives.hpp"
@@ -41,6 +42,12 @@ class BSplineSurface {
     /// the second derivatives (left zero) at about half the cost: for quadratures that
     /// need only the Jacobian.
     SurfaceDerivatives first_derivatives(double u, double v) const;
+    /// first_derivatives() at every point (us[i], vs[j]) of a grid, into
+    /// out[j * us.size() + i] (out.size() must be us.size() × vs.size()): to round-off the
+    /// same values, at a fraction of the cost for high degrees, since the sums over the
+    /// poles are factored (each v node's row sums serve every u node).
+    void first_derivatives_grid(std::span<const double> us, std::span<const double> vs,
+                                std::span<SurfaceDerivatives> out) const;
     /// Su × Sv normalised; at a degenerate point (a collapsed pole row) the limit normal
     /// from the second derivatives; nullopt when even that vanishes.
     std::optional<Vector3> unit_normal(double u, double v, const Tolerance& tol = {}) const;
