@@ -1,5 +1,5 @@
 """The Dask driver, on a LocalCluster of two workers and through a scheduler's address: the
-same results file as `brepscope batch`, a worker's crash and a hostile file's timeout
+same results file as `brepscope batch`, a worker's crash and a hung worker's timeout
 included."""
 
 import json
@@ -8,7 +8,7 @@ import shutil
 import subprocess
 import sys
 
-from conftest import FIXTURES, SOURCE
+from conftest import FIXTURES
 
 TIMINGS = ("seconds", "cpu_seconds", "peak_memory_mb")
 
@@ -24,23 +24,20 @@ def records(path):
     return out
 
 
-def hostile_library(tmp_path):
-    """The fixtures, and a file made to take far longer than a test's timeout: a box whose
-    top is one degree-31 B-spline of 100 x 100 poles (valid, about a minute to measure)."""
-    sys.path.insert(0, str(SOURCE / "bench"))
-    from bspline_faces import box_with_bspline_top
-
+def fixture_library(tmp_path):
+    """The fixtures, copied: one of them is made to crash and one to hang through the
+    worker's test-only fault hook (BREPSCOPE_BATCH_FAULT), so that the timeout does not
+    depend on how fast any real file is measured."""
     lib = tmp_path / "lib"
     lib.mkdir()
     for f in FIXTURES.glob("*.step"):
         shutil.copy(f, lib / f.name)
-    (lib / "hostile_bspline_d31.step").write_text(box_with_bspline_top(31, 100))
     return lib
 
 
 def test_dask_local_cluster_writes_the_batch_file(exe, tmp_path):
-    lib = hostile_library(tmp_path)
-    env = dict(os.environ, BREPSCOPE_BATCH_FAULT="crash:cube.step")
+    lib = fixture_library(tmp_path)
+    env = dict(os.environ, BREPSCOPE_BATCH_FAULT="crash:cube.step;hang:torus.step")
     common = ["--timeout", "3", "--element-size", "2"]
     batch = subprocess.run([exe, "batch", str(lib), "-o", str(tmp_path / "batch.jsonl"),
                             "--jobs", "2", *common], env=env, capture_output=True, text=True)
@@ -50,12 +47,12 @@ def test_dask_local_cluster_writes_the_batch_file(exe, tmp_path):
                           env=env, capture_output=True, text=True, timeout=240)
     assert dask.returncode == 1, dask.stderr
     ours, theirs = records(tmp_path / "dask.jsonl"), records(tmp_path / "batch.jsonl")
-    assert len(ours) == 36
+    assert len(ours) == 35
     assert ours == theirs
     status = {os.path.basename(r["path"]): r["status"] for r in ours}
     assert status["cube.step"] == "crashed"
-    assert status["hostile_bspline_d31.step"] == "timeout"
-    assert sum(s == "ok" for s in status.values()) == 34
+    assert status["torus.step"] == "timeout"
+    assert sum(s == "ok" for s in status.values()) == 33
     assert "crashed 1" in dask.stdout and "timeout 1" in dask.stdout
     assert (tmp_path / "dask.svg").read_text().startswith("<svg")
 
