@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 #include <numbers>
+#include <span>
 #include <string>
 
 #include "brepscope/analysis/measures/measures.hpp"
@@ -78,6 +79,18 @@ Model box_with_top_on(const BSplineSurface& surface, SolidId& solid) {
     }
     REQUIRE(replaced == 1);
     return m;
+}
+
+// Poles of the patch (u, v) -> (x(u), y(v), z): the tensor product of two control
+// polygons, u-major as BSplineSurface stores them.
+std::vector<Point3> grid_poles(std::span<const double> xs, std::span<const double> ys, double z) {
+    std::vector<Point3> poles;
+    for (const double x : xs) {
+        for (const double y : ys) {
+            poles.emplace_back(x, y, z);
+        }
+    }
+    return poles;
 }
 
 }  // namespace
@@ -735,12 +748,7 @@ TEST_CASE("an untrimmed B-spline face is integrated cell by cell of its knot gri
     // which the fixed rule integrates exactly: area, volume and centroid to round-off.
     const double xs[] = {0.0, 0.1, 0.5, 0.7, 1.0};
     const double ys[] = {0.0, 0.3, 0.8, 1.0};
-    std::vector<Point3> poles;
-    for (const double x : xs) {
-        for (const double y : ys) {
-            poles.emplace_back(x, y, 1.0);
-        }
-    }
+    const std::vector<Point3> poles = grid_poles(xs, ys, 1.0);
     SolidId s;
     const Model m = box_with_top_on(
         BSplineSurface(3, 2, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, {0, 0, 0, 0.4, 1, 1, 1}, 5, 4, poles),
@@ -766,15 +774,10 @@ TEST_CASE("an untrimmed B-spline face is integrated cell by cell of its knot gri
     // sums over the poles factored), two spans by one, x' y' of degree 4 x 3.
     const double xs5[] = {0.0, 0.05, 0.2, 0.45, 0.6, 0.8, 1.0};
     const double ys4[] = {0.0, 0.1, 0.5, 0.9, 1.0};
-    poles.clear();
-    for (const double x : xs5) {
-        for (const double y : ys4) {
-            poles.emplace_back(x, y, 1.0);
-        }
-    }
-    const Model m5 = box_with_top_on(BSplineSurface(5, 4, {0, 0, 0, 0, 0, 0, 0.5, 1, 1, 1, 1, 1, 1},
-                                                    {0, 0, 0, 0, 0, 1, 1, 1, 1, 1}, 7, 5, poles),
-                                     s);
+    const Model m5 = box_with_top_on(
+        BSplineSurface(5, 4, {0, 0, 0, 0, 0, 0, 0.5, 1, 1, 1, 1, 1, 1},
+                       {0, 0, 0, 0, 0, 1, 1, 1, 1, 1}, 7, 5, grid_poles(xs5, ys4, 1.0)),
+        s);
     const MassTable t5 = solid_mass_table(m5, s, Tolerance(), fixed);
     REQUIRE(t5.total.faces == 6);
     CHECK(rel(t5.total.area, 6.0) < 1e-13);
@@ -792,12 +795,7 @@ TEST_CASE("a B-spline face trimmed inside its patch keeps its triangles and sliv
     // not along its sides, so it is no whole rectangle.
     const double xs[] = {-0.2, 0.1, 0.5, 0.7, 1.3};
     const double ys[] = {-0.2, 0.3, 0.8, 1.3};
-    std::vector<Point3> poles;
-    for (const double x : xs) {
-        for (const double y : ys) {
-            poles.emplace_back(x, y, 1.0);
-        }
-    }
+    const std::vector<Point3> poles = grid_poles(xs, ys, 1.0);
     SolidId s;
     const Model m = box_with_top_on(
         BSplineSurface(3, 2, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, {0, 0, 0, 0.4, 1, 1, 1}, 5, 4, poles),

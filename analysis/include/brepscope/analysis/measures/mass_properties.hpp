@@ -74,7 +74,11 @@ struct MassOptions {
 /// Surface integrals over one face with the exact surface Jacobian: Gauss quadrature on the
 /// (u, v) triangles plus, along every curved piece of boundary, the sliver between the
 /// boundary chord and the exact p-curve (or projected edge), so the trimmed domain is
-/// integrated exactly, not its polygon. r = x − reference, n the unit face normal.
+/// integrated exactly, not its polygon. A boundary piece whose image is straight (a p-curve
+/// line, a line on a plane, a projected circle about a surface's axis or a ruling) needs no
+/// sliver, or only the straight-sided one its ends' gap leaves. A B-spline face whose
+/// domain is its patch's whole parameter rectangle takes a tensor-product rule on each cell
+/// of the knot grid instead of triangles. r = x − reference, n the unit face normal.
 struct FaceIntegrals {
     topology::FaceId face;                   ///< the face integrated
     double area = 0.0;                       ///< ∫ dA
