@@ -184,10 +184,18 @@ std::vector<NegativeItem> small_faces(const Model& m, std::span<const FaceId> fa
         if (!high_small)
             continue;
         it.value = rh;
-        // The area centroid of a curved face is off the face: project it onto the surface.
+        // The area centroid of a curved face is off the face: project it onto the surface,
+        // unless it lies on the surface's axis of revolution (a full band's does), where
+        // every point round the axis is as near and rounding would pick one: then a point
+        // of the face's boundary.
         const Surface& s = m.face_surface(f);
-        const SurfaceProjection pr = project(s, centroid, tol);
-        it.at = point(s, pr.u, pr.v);
+        const std::optional<Axis> axis = rotation_axis(s);
+        if (axis && tol.is_zero(axis->distance(centroid))) {
+            it.at = detail::face_point(m, f);
+        } else {
+            const SurfaceProjection pr = project(s, centroid, tol);
+            it.at = point(s, pr.u, pr.v);
+        }
         out.push_back(std::move(it));
     }
     return out;

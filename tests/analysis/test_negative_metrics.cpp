@@ -107,6 +107,25 @@ TEST_CASE("negative metrics: a cube has nothing to count at a fine size", "[nega
     CHECK(bigger_than.small_faces.empty());
 }
 
+TEST_CASE("a small band round an axis is located on its boundary, not where rounding says",
+          "[negative]") {
+    // A thin disc: its cylindrical band (4A/P = 2h = 0.4) is small at size 5 (limit 1), its
+    // area centroid lies on the cylinder's axis, from which every point of the band is as near.
+    // Its location is a point of its boundary (a circle edge, at z = 0 or z = h) rather than
+    // whichever point round the axis the projection's rounding picks at mid-height.
+    const double r = 5.0, h = 0.2;
+    Model m;
+    make_cylinder(m, Frame(), r, h);
+    const auto n = negative_of(m, 5.0, false);
+    REQUIRE(n.small_faces.size() == 1);
+    const NegativeItem& band = n.small_faces.front();
+    CHECK(*band.value == Approx(2 * h).epsilon(1e-9));
+    REQUIRE(band.at);
+    const Point3& at = *band.at;
+    CHECK(std::hypot(at.x(), at.y()) == Approx(r).epsilon(1e-9));
+    CHECK(std::min(std::abs(at.z()), std::abs(at.z() - h)) < 1e-9);
+}
+
 TEST_CASE("negative metrics: a tiny edge and sliver faces at the stated size and just above",
           "[negative]") {
     Model m;
