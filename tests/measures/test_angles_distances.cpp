@@ -446,6 +446,33 @@ TEST_CASE("tight bounding boxes from the geometry") {
     }
 }
 
+TEST_CASE("edge box of a B-spline lying flat in part: the plateau and the bump both bound it") {
+    // A quadratic B-spline in the plane z = 0 over its first half (x and y vary, z stays
+    // 0 exactly: every sample there is a plateau of z) that rises to a bump past the middle:
+    // its box's top is the bump's peak, found between samples, and its bottom the plateau.
+    const Tolerance tol;
+    Model m;
+    const std::vector<Point3> poles = {{0, 0, 0},   {1, 0.5, 0}, {2, 0, 0}, {3, 0.5, 0},
+                                       {4, 0, 0.8}, {5, 0.5, 0}, {6, 0, 0}};
+    const std::vector<double> knots = {0, 0, 0, 0.2, 0.4, 0.6, 0.8, 1, 1, 1};
+    const CurveId c = m.add_curve(BSplineCurve(2, knots, poles));
+    const EdgeId e =
+        m.add_edge(m.add_vertex(poles.front()), m.add_vertex(poles.back()), c, {0.0, 1.0});
+    const Box3 box = edge_box(m, e, tol);
+    Box3 sampled;
+    constexpr int kSamples = 200000;
+    for (int i = 0; i <= kSamples; ++i)
+        sampled.extend(point(m.curve(c), static_cast<double>(i) / kSamples));
+    CHECK(box.min().z() == 0.0);
+    CHECK(sampled.max().z() > 0.3);
+    CHECK(box.max().z() >= sampled.max().z() - 1e-12);
+    CHECK(box.max().z() <= sampled.max().z() + 1e-9);
+    for (int k = 0; k < 2; ++k) {
+        CHECK(box.min()[k] <= sampled.min()[k] + 1e-12);
+        CHECK(box.max()[k] >= sampled.max()[k] - 1e-12);
+    }
+}
+
 TEST_CASE("edge boxes of circle and ellipse arcs in closed form") {
     // Arcs of every size and start, across the 2π seam, in a random frame, against 20001
     // samples (whose box can only be smaller, by at most the sag between samples).

@@ -111,11 +111,15 @@ Box3 curve_piece_box(const Curve& c, const Interval& range) {
         p[i] = point(c, t[i]);
         box.extend(p[i]);
     }
+    // A sample no lower than its neighbours brackets a local maximum, unless all three are
+    // alike (a coordinate constant along the piece, as z along a curve in a plane z = c):
+    // a plateau's inner samples bracket nothing its ends do not.
     for (int axis = 0; axis < 3; ++axis) {
         for (const double sign : {1.0, -1.0}) {
             for (std::size_t i = 1; i + 1 < t.size(); ++i) {
                 const double f = sign * p[i][axis];
-                if (f >= sign * p[i - 1][axis] && f >= sign * p[i + 1][axis]) {
+                const double before = sign * p[i - 1][axis], after = sign * p[i + 1][axis];
+                if (f >= before && f >= after && (f > before || f > after)) {
                     box.extend(point(c, golden_max(c, axis, sign, t[i - 1], t[i + 1])));
                 }
             }
