@@ -1205,9 +1205,12 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     };
     // Only a triangle's estimate is rated: a sliver's boundary image can kink (an edge
     // clamped at its patch's border, a knot of the surface under it) where the rules'
-    // differences shrink without converging, so its estimate stays the plain difference.
+    // differences shrink without converging, so its estimate stays the plain difference;
+    // so does a knot cell's, which starts as a whole span (a rational patch's cell of
+    // as1-oc-214 had its three rules shrink geometrically and still err six times the
+    // rated estimate in its flux).
     const auto can_rate = [&](const Piece& p) {
-        return p.sliver < 0 && p.order - 2 * kErrorRuleDrop >= 1;
+        return p.sliver < 0 && !p.cell && p.order - 2 * kErrorRuleDrop >= 1;
     };
     // The piece by the rule of `order` points and the one two points lower, with the plain
     // estimate; a piece raised from order − kErrorRuleDrop keeps its rules as the lower ones
