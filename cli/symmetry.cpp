@@ -109,7 +109,8 @@ std::string json(const step::ImportResult& r, const ModelSymmetry& m, bool with_
                         ", \"direction\": " + vec(c.axis.direction) +
                         ", \"support_area\": " + json_number(c.support_area) +
                         ", \"support_fraction\": " + json_number(c.support_fraction) +
-                        ", \"faces\": " + std::to_string(c.faces) + "}";
+                        ", \"faces\": " + std::to_string(c.faces) +
+                        ", \"ties\": " + std::to_string(c.ties) + "}";
              });
         o += ", \"dominant\": " + std::string(m.dominant ? "true" : "false") +
              ", \"symmetric_fraction\": " + json_number(m.symmetric_fraction);
@@ -216,9 +217,13 @@ void text(const step::ImportResult& r, const ModelSymmetry& m, bool with_file, s
     }
     out << "  symmetry    axis origin " << vec(shown.origin) << " direction "
         << vec(shown.direction) << (m.axis_proposed ? " (proposed" : " (given");
-    if (m.axis_proposed && !m.candidates.empty())
-        out << ", " << json_number(100.0 * m.candidates.front().support_fraction)
-            << " % of the area on it";
+    if (m.axis_proposed && !m.candidates.empty()) {
+        const analysis::AxisCandidate& best = m.candidates.front();
+        out << ", " << json_number(100.0 * best.support_fraction) << " % of the area on it";
+        if (best.ties > 0)
+            out << "; " << best.ties << (best.ties == 1 ? " other axis" : " other axes")
+                << " equally supported, this one first by position";
+    }
     out << ")\n";
     if (!m.dominant)
         out << "  " << no_dominant_axis(m) << "\n";

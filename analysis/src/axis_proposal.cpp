@@ -21,6 +21,7 @@ struct Cluster {
     Axis axis;  // the first (largest) vote's line
     double area = 0.0;
     std::size_t faces = 0;
+    std::size_t ties = 0;  // others in its run of tied supports
 };
 
 std::optional<Point3> sphere_centre(const Surface& s) {
@@ -165,12 +166,15 @@ std::vector<AxisCandidate> propose_axes(std::span<const AxisVoter> voters, const
                                                            tol.angular());
                              return lexicographic_less(a.axis.origin, b.axis.origin, tol.linear());
                          });
+        for (std::size_t k = i; k < j; ++k)
+            clusters[k].ties = j - i - 1;
         i = j;
     }
     std::vector<AxisCandidate> out;
     for (std::size_t i = 0; i < clusters.size() && i < kMaxAxisCandidates; ++i) {
         out.push_back({clusters[i].axis, clusters[i].area,
-                       total > 0.0 ? clusters[i].area / total : 0.0, clusters[i].faces});
+                       total > 0.0 ? clusters[i].area / total : 0.0, clusters[i].faces,
+                       clusters[i].ties});
     }
     return out;
 }

@@ -403,8 +403,10 @@ TEST_CASE("axis candidates whose supports tie go by their position, not by round
             voters.push_back({&m, faces[order[k]], Transform::Identity(), area});
         }
         std::vector<Point3> origins;
-        for (const AxisCandidate& c : propose_axes(voters, Tolerance()))
+        for (const AxisCandidate& c : propose_axes(voters, Tolerance())) {
             origins.push_back(c.axis.origin);
+            CHECK(c.ties == 3);  // each among four equally supported
+        }
         return origins;
     };
     const std::vector<Point3> expected = {{5, 5, 0}, {5, 15, 0}, {15, 5, 0}, {15, 15, 0}};
@@ -424,8 +426,10 @@ TEST_CASE("axis candidates whose supports tie go by their position, not by round
     for (std::size_t k = 0; k < faces.size(); ++k)
         voters.push_back({&m, faces[k], Transform::Identity(), k == 2 ? 30.0 : 25.0});
     const std::vector<AxisCandidate> c = propose_axes(voters, Tolerance());
-    REQUIRE(!c.empty());
+    REQUIRE(c.size() == 4);
     CHECK((c.front().axis.origin - Point3(15, 5, 0)).norm() < 1e-12);
+    CHECK(c.front().ties == 0);
+    CHECK(c[1].ties == 2);
 }
 
 TEST_CASE("symmetry results are deterministic", "[symmetry]") {

@@ -121,6 +121,24 @@ TEST_CASE("brepscope symmetry: mixed orders offer the common sector", "[symmetry
     CHECK(t.out.find("common sector 180 deg: 2 copies repeat every group") != std::string::npos);
 }
 
+TEST_CASE("brepscope symmetry: a proposed axis tied with others says so", "[symmetry][cli]") {
+    // The six equal holes of the holed plate tie: the axis taken is the first by position,
+    // and the text and every candidate's "ties" say how many it was chosen among. The
+    // flange's bore carries more than any bolt hole: no tie.
+    const Run t = run({fixture_file("holed_plate_6").string()});
+    REQUIRE(t.rc == 0);
+    CHECK(t.out.find("; 5 other axes equally supported, this one first by position)") !=
+          std::string::npos);
+    const Run j = run({fixture_file("holed_plate_6").string(), "--json"});
+    REQUIRE(j.rc == 0);
+    CHECK(j.out.find("\"faces\": 1, \"ties\": 5}") != std::string::npos);
+    const Run f = run({fixture_file("flange_7").string()});
+    REQUIRE(f.rc == 0);
+    CHECK(f.out.find("equally supported") == std::string::npos);
+    const Run fj = run({fixture_file("flange_7").string(), "--json"});
+    CHECK(fj.out.find("\"ties\": 0}") != std::string::npos);
+}
+
 TEST_CASE("brepscope symmetry: a prismatic part has no dominant axis and no groups",
           "[symmetry][cli]") {
     const char* src = std::getenv("BREPSCOPE_SOURCE_DIR");

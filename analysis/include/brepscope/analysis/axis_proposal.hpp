@@ -23,6 +23,10 @@ struct AxisCandidate {
     double support_area = 0.0;      ///< area of the faces on this axis (spheres: centred on it)
     double support_fraction = 0.0;  ///< support_area / total area of all voters
     std::size_t faces = 0;          ///< faces supporting it
+    /// Other candidates whose support ties with this one (counted among all of them, not
+    /// only the kMaxAxisCandidates reported): the first of a tie is taken by position
+    /// alone, so a tie says the choice is one of ties + 1 equally supported axes.
+    std::size_t ties = 0;
 };
 
 /// Most candidates propose_axes reports.
