@@ -220,8 +220,9 @@ void BM_SurfaceProjection(benchmark::State& state) {
 }
 BENCHMARK(BM_SurfaceProjection)->DenseRange(0, 10);
 
-// project_near against project on the B-spline kinds: points within the tolerance of the
-// surface and a guess 1 % of the domain away, as the measures' boundary inversion sees them.
+// project_near against project on the B-spline kinds and a surface of revolution: points
+// within the tolerance of the surface and a guess 1 % of the domain away, as the measures'
+// boundary inversion sees them.
 void BM_SurfaceProjectionNear(benchmark::State& state) {
     const int kind = static_cast<int>(state.range(0));
     const bool near = state.range(1) != 0;
@@ -252,6 +253,6 @@ void BM_SurfaceProjectionNear(benchmark::State& state) {
     }
     state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_SurfaceProjectionNear)->ArgsProduct({{5, 6, 7}, {0, 1}});
+BENCHMARK(BM_SurfaceProjectionNear)->ArgsProduct({{5, 6, 7, 8}, {0, 1}});
 
 }  // namespace

@@ -340,12 +340,11 @@ SurfaceProjection project(const Surface& s, const Point3& p, const Tolerance& to
 
 namespace {
 
-// Newton from (u, v) on a B-spline surface evaluated by `eval`; nullopt when its local
-// minimum is farther than max_distance.
-template <class Eval>
-std::optional<NearFoot> bspline_near_foot(const BSplineSurface& b, const Eval& eval,
-                                          const Point3& p, double u, double v, const Tolerance& tol,
-                                          double max_distance) {
+// Newton from (u, v) on a B-spline surface or a surface of revolution evaluated by `eval`;
+// nullopt when its local minimum is farther than max_distance.
+template <class S, class Eval>
+std::optional<NearFoot> local_near_foot(const S& b, const Eval& eval, const Point3& p, double u,
+                                        double v, const Tolerance& tol, double max_distance) {
     const SurfaceDomain d = b.domain();
     const bool pu = b.is_u_periodic(), pv = b.is_v_periodic();
     detail::Nearest2D local{u, v, Point3::Zero(), std::numeric_limits<double>::infinity()};
@@ -371,7 +370,15 @@ NearFoot near_foot(const Surface& s, const Point3& p, double u, double v, const 
                    double max_distance) {
     if (const auto* b = std::get_if<BSplineSurface>(&s)) {
         const auto eval = [b](double x, double y) { return b->derivatives(x, y); };
-        if (auto f = bspline_near_foot(*b, eval, p, u, v, tol, max_distance)) {
+        if (auto f = local_near_foot(*b, eval, p, u, v, tol, max_distance)) {
+            return *f;
+        }
+    }
+    // A swept profile's global search walks the whole profile curve: a point near the
+    // surface takes Newton from its guess, as on a B-spline.
+    if (const auto* r = std::get_if<SurfaceOfRevolution>(&s)) {
+        const auto eval = [r](double x, double y) { return r->derivatives(x, y); };
+        if (auto f = local_near_foot(*r, eval, p, u, v, tol, max_distance)) {
             return *f;
         }
     }
@@ -381,7 +388,7 @@ NearFoot near_foot(const Surface& s, const Point3& p, double u, double v, const 
 NearFoot near_foot(const BSplinePatches& patches, const Point3& p, double u, double v,
                    const Tolerance& tol, double max_distance) {
     const auto eval = [&patches](double x, double y) { return patches.derivatives(x, y); };
-    if (auto f = bspline_near_foot(patches.surface(), eval, p, u, v, tol, max_distance)) {
+    if (auto f = local_near_foot(patches.surface(), eval, p, u, v, tol, max_distance)) {
         return *f;
     }
     // Far from the surface (a boundary point off its face, rare): the global search, on a
@@ -393,7 +400,13 @@ SurfaceProjection project_near(const Surface& s, const Point3& p, double u, doub
                                const Tolerance& tol, double max_distance) {
     if (const auto* b = std::get_if<BSplineSurface>(&s)) {
         const auto eval = [b](double x, double y) { return b->derivatives(x, y); };
-        if (auto f = bspline_near_foot(*b, eval, p, u, v, tol, max_distance)) {
+        if (auto f = local_near_foot(*b, eval, p, u, v, tol, max_distance)) {
+            return f->projection;
+        }
+    }
+    if (const auto* r = std::get_if<SurfaceOfRevolution>(&s)) {
+        const auto eval = [r](double x, double y) { return r->derivatives(x, y); };
+        if (auto f = local_near_foot(*r, eval, p, u, v, tol, max_distance)) {
             return f->projection;
         }
     }

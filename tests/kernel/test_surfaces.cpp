@@ -217,6 +217,48 @@ TEST_CASE("projection from a guess: local Newton for points near the surface, el
     }
 }
 
+TEST_CASE("projection from a guess on a surface of revolution: its Newton, the global answer",
+          "[surfaces][projection]") {
+    // A B-spline profile swept about z: points within the tolerance of the surface, guesses a
+    // little off their feet, across the seam of the angle too, give the global search's foot;
+    // a point far off it, from a guess in another basin, the global answer itself.
+    const Tolerance tol;
+    const Tolerance tight = tol.with_parametric(1e-15).with_linear(1e-9);
+    std::optional<Surface> found;
+    for (const testing::NamedSurface& k : testing::all_surfaces()) {
+        if (std::holds_alternative<SurfaceOfRevolution>(k.surface))
+            found = k.surface;
+    }
+    REQUIRE(found);
+    const Surface& s = *found;
+    const SurfaceDomain d = domain(s);
+    std::mt19937 rng(48);
+    std::uniform_real_distribution<double> t(0.05, 0.95), off(-1.0, 1.0);
+    for (int i = 0; i < 40; ++i) {
+        const double u = d.u.lo + d.u.length() * t(rng);
+        // Half the angles near the seam, the guess on its other side.
+        const double v = i % 2 == 0 ? d.v.lo + d.v.length() * t(rng) : d.v.lo + 1e-3 * t(rng);
+        const SurfaceDerivatives sd = derivatives(s, u, v);
+        const Vector3 n = sd.du.cross(sd.dv).normalized();
+        const Point3 p = sd.point + 0.5 * tol.linear() * n;
+        const double gu = u + 0.01 * d.u.length() * off(rng);
+        const double gv = i % 2 == 0 ? v + 0.01 * off(rng) : d.v.hi - 1e-3 * t(rng);
+        const SurfaceProjection near = project_near(s, p, gu, gv, tight, tol.linear());
+        const SurfaceProjection global = project(s, p, tight);
+        INFO("u " << u << " v " << v);
+        CHECK((point(s, near.u, near.v) - point(s, global.u, global.v)).norm() < 1e-9);
+        CHECK(std::abs(near.distance - global.distance) < 1e-12);
+        const NearFoot foot = near_foot(s, p, gu, gv, tight, tol.linear());
+        CHECK((foot.projection.point - near.point).norm() < 1e-12);
+        CHECK((foot.derivatives.point - foot.projection.point).norm() < 1e-9);
+    }
+    const Point3 far = point(s, d.u.lo + 0.5 * d.u.length(), 0.3) + Vector3(0.0, 0.0, 5.0);
+    const SurfaceProjection g = project(s, far, tight);
+    const SurfaceProjection fall = project_near(s, far, d.u.lo, d.v.lo + 3.0, tight, tol.linear());
+    CHECK(fall.u == g.u);
+    CHECK(fall.v == g.v);
+}
+
 TEST_CASE(
     "projection from a guess: the foot point far inside the tolerance, also for points "
     "off the surface",

@@ -27,8 +27,9 @@ SurfaceProjection project(const Surface& s, const Point3& p, const Tolerance& to
 /// points known to lie near the surface close to the guess (the points of a boundary curve
 /// near its chord): Newton iteration from the guess (to `tol`), its local minimum accepted
 /// when within `max_distance` of `p`, at a fraction of project()'s cost on B-spline
-/// surfaces; otherwise, and for the kinds project() solves in closed form or in 1D,
-/// project()'s global answer.
+/// surfaces and surfaces of revolution (whose global search walks the whole profile);
+/// otherwise, and for the kinds project() solves in closed form or in 1D, project()'s
+/// global answer.
 SurfaceProjection project_near(const Surface& s, const Point3& p, double u, double v,
                                const Tolerance& tol, double max_distance);
 
