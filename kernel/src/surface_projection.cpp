@@ -364,23 +364,28 @@ NearFoot global_foot(const Surface& s, const Point3& p, const Tolerance& tol) {
     return {g, derivatives(s, g.u, g.v)};
 }
 
+// Newton from the guess on the kinds whose global search is costly: a B-spline's (over its
+// spans) and a swept profile's (along the whole profile curve). Nullopt for the others, or
+// where Newton's foot is farther than max_distance.
+std::optional<NearFoot> newton_foot(const Surface& s, const Point3& p, double u, double v,
+                                    const Tolerance& tol, double max_distance) {
+    if (const auto* b = std::get_if<BSplineSurface>(&s)) {
+        const auto eval = [b](double x, double y) { return b->derivatives(x, y); };
+        return local_near_foot(*b, eval, p, u, v, tol, max_distance);
+    }
+    if (const auto* r = std::get_if<SurfaceOfRevolution>(&s)) {
+        const auto eval = [r](double x, double y) { return r->derivatives(x, y); };
+        return local_near_foot(*r, eval, p, u, v, tol, max_distance);
+    }
+    return std::nullopt;
+}
+
 }  // namespace
 
 NearFoot near_foot(const Surface& s, const Point3& p, double u, double v, const Tolerance& tol,
                    double max_distance) {
-    if (const auto* b = std::get_if<BSplineSurface>(&s)) {
-        const auto eval = [b](double x, double y) { return b->derivatives(x, y); };
-        if (auto f = local_near_foot(*b, eval, p, u, v, tol, max_distance)) {
-            return *f;
-        }
-    }
-    // A swept profile's global search walks the whole profile curve: a point near the
-    // surface takes Newton from its guess, as on a B-spline.
-    if (const auto* r = std::get_if<SurfaceOfRevolution>(&s)) {
-        const auto eval = [r](double x, double y) { return r->derivatives(x, y); };
-        if (auto f = local_near_foot(*r, eval, p, u, v, tol, max_distance)) {
-            return *f;
-        }
+    if (auto f = newton_foot(s, p, u, v, tol, max_distance)) {
+        return *f;
     }
     return global_foot(s, p, tol);
 }
@@ -398,17 +403,8 @@ NearFoot near_foot(const BSplinePatches& patches, const Point3& p, double u, dou
 
 SurfaceProjection project_near(const Surface& s, const Point3& p, double u, double v,
                                const Tolerance& tol, double max_distance) {
-    if (const auto* b = std::get_if<BSplineSurface>(&s)) {
-        const auto eval = [b](double x, double y) { return b->derivatives(x, y); };
-        if (auto f = local_near_foot(*b, eval, p, u, v, tol, max_distance)) {
-            return f->projection;
-        }
-    }
-    if (const auto* r = std::get_if<SurfaceOfRevolution>(&s)) {
-        const auto eval = [r](double x, double y) { return r->derivatives(x, y); };
-        if (auto f = local_near_foot(*r, eval, p, u, v, tol, max_distance)) {
-            return f->projection;
-        }
+    if (auto f = newton_foot(s, p, u, v, tol, max_distance)) {
+        return f->projection;
     }
     return project(s, p, tol);
 }

@@ -93,6 +93,14 @@ std::vector<Point3> grid_poles(std::span<const double> xs, std::span<const doubl
     return poles;
 }
 
+// The unit box's area, volume and centroid, to round-off.
+void check_unit_box_exactly(const MassProperties& mp) {
+    REQUIRE(mp.ok());
+    CHECK(rel(mp.area, 6.0) < 1e-13);
+    CHECK(rel(mp.volume, 1.0) < 1e-13);
+    CHECK((mp.centroid - Point3(0.5, 0.5, 0.5)).norm() < 1e-13);
+}
+
 }  // namespace
 
 TEST_CASE("box: area, volume, centroid") {
@@ -756,10 +764,7 @@ TEST_CASE("an untrimmed B-spline face is integrated cell by cell of its knot gri
     MassOptions fixed;
     fixed.max_quadrature_splits = 0;
     const MassProperties mp = solid_mass_properties(m, s, Tolerance(), fixed);
-    REQUIRE(mp.ok());
-    CHECK(rel(mp.area, 6.0) < 1e-13);
-    CHECK(rel(mp.volume, 1.0) < 1e-13);
-    CHECK((mp.centroid - Point3(0.5, 0.5, 0.5)).norm() < 1e-13);
+    check_unit_box_exactly(mp);
     const MassTable t = solid_mass_table(m, s, Tolerance(), fixed);
     bool seen = false;
     for (const FaceIntegrals& fi : t.faces) {
@@ -811,12 +816,8 @@ TEST_CASE("a B-spline face whose parametrisation kinks at a knot line: triangles
     // interior knot u = 1/2 (x' = 1.6 before, 1.4 after): the area element jumps across the
     // knot line, which crosses both triangles of the square. Cut along it, the fixed rule
     // (no refinement at all) is exact to round-off; across it, a Gauss rule errs by ~1e-3.
-    std::vector<Point3> poles;
-    for (const double x : {-0.2, 0.6, 1.3}) {
-        for (const double y : {-0.2, 1.3}) {
-            poles.emplace_back(x, y, 1.0);
-        }
-    }
+    const double xs[] = {-0.2, 0.6, 1.3}, ys[] = {-0.2, 1.3};
+    const std::vector<Point3> poles = grid_poles(xs, ys, 1.0);
     SolidId s;
     const Model m =
         box_with_top_on(BSplineSurface(1, 1, {0, 0, 0.5, 1, 1}, {0, 0, 1, 1}, 3, 2, poles), s);
@@ -824,10 +825,7 @@ TEST_CASE("a B-spline face whose parametrisation kinks at a knot line: triangles
     fixed.max_quadrature_splits = 0;
     fixed.max_adaptive_levels = 0;
     const MassProperties mp = solid_mass_properties(m, s, Tolerance(), fixed);
-    REQUIRE(mp.ok());
-    CHECK(rel(mp.area, 6.0) < 1e-13);
-    CHECK(rel(mp.volume, 1.0) < 1e-13);
-    CHECK((mp.centroid - Point3(0.5, 0.5, 0.5)).norm() < 1e-13);
+    check_unit_box_exactly(mp);
 }
 
 TEST_CASE(
@@ -837,12 +835,8 @@ TEST_CASE(
     // knot line twice, and the slivers between the chords and the circle there have an
     // integrand that kinks along the line, which two Gauss rules can agree on while both are
     // wrong. Cut along the line, the area meets the accuracy target and its bound covers it.
-    std::vector<Point3> poles;
-    for (const double x : {-0.2, 0.6, 1.3}) {
-        for (const double y : {-0.2, 1.3}) {
-            poles.emplace_back(x, y, 0.0);
-        }
-    }
+    const double xs[] = {-0.2, 0.6, 1.3}, ys[] = {-0.2, 1.3};
+    const std::vector<Point3> poles = grid_poles(xs, ys, 0.0);
     Model m;
     const ShellId shell = m.add_shell(SolidId(), false);
     const SurfaceId surface =

@@ -799,8 +799,7 @@ void rectangle_rule(const detail::FaceSurface& s, const Point2& lo, const Point2
     const double area = size.x() * size.y();
     // Beyond the degrees the power-form patches take, the grid's sums over the poles are
     // factored: each v node's row sums serve all its u nodes.
-    if (const auto* b = std::get_if<BSplineSurface>(&s.surface());
-        b && !s.patches_in_power_form()) {
+    if (const BSplinePatches* patches = s.patches(); patches && !patches->power_form()) {
         const std::size_t n = g.x.size();
         std::vector<double> us(n), vs(n);
         for (std::size_t i = 0; i < n; ++i) {
@@ -808,7 +807,7 @@ void rectangle_rule(const detail::FaceSurface& s, const Point2& lo, const Point2
             vs[i] = lo.y() + g.x[i] * size.y();
         }
         std::vector<SurfaceDerivatives> d(n * n);
-        b->first_derivatives_grid(us, vs, d);
+        patches->surface().first_derivatives_grid(us, vs, d);
         for (std::size_t j = 0; j < n; ++j) {
             for (std::size_t i = 0; i < n; ++i) {
                 out.add(d[j * n + i], ref, sense, g.w[i] * g.w[j] * area);

@@ -53,13 +53,6 @@ class FaceSurface {
     std::optional<Vector3> normal(const Point2& uv, const Tolerance& tol) const;
     /// A B-spline surface's span patches (what first_derivatives evaluates), else null.
     const BSplinePatches* patches() const { return patches_ ? &*patches_ : nullptr; }
-    /// Whether first_derivatives evaluates a B-spline surface by its power-form patches
-    /// (degrees up to BSplinePatches::kMaxDegree), not by the surface's own sums.
-    bool patches_in_power_form() const {
-        const auto* b = std::get_if<BSplineSurface>(s_);
-        return b && b->u_degree() <= BSplinePatches::kMaxDegree &&
-               b->v_degree() <= BSplinePatches::kMaxDegree;
-    }
 
   private:
     const Surface* s_;

@@ -28,6 +28,9 @@ class BSplinePatches {
     /// BSplineSurface::derivatives to round-off: with the second derivatives.
     SurfaceDerivatives derivatives(double u, double v) const;
     const BSplineSurface& surface() const { return *s_; }
+    /// Whether the surface is evaluated in power form (degrees up to kMaxDegree), not by
+    /// its own sums.
+    bool power_form() const { return power_form_; }
 
   private:
     static constexpr int kN = kMaxDegree + 1;
