@@ -30,7 +30,8 @@ using topology::EntityKind;
 constexpr std::size_t kShownItems = 3;
 
 constexpr std::string_view kUsageTail =
-    " FILE... --element-size S [--view maximal|file] [--json] [--all] [--timing] [--threads N]\n";
+    " FILE... --element-size S [--view maximal|file] [--json] [--all] [--timing] [--threads N]\n"
+    "  [--definitions]\n";
 
 std::string text_number(double v) {
     std::array<char, 32> buf{};
@@ -222,6 +223,7 @@ std::string solid_json(std::size_t index, const Entry& en, const ComplexityCliOp
     j += ", \"step_id\": " + std::to_string(en.placed->step_id);
     j += ", \"name\": " + json_string(en.placed->name);
     j += ", \"definition\": " + std::to_string(en.placed->solid.value());
+    j += ", \"placements\": " + std::to_string(en.placed->placements);
     if (o.timing)
         j += ", \"seconds\": " + json_number(en.seconds);
     j += ", \"encloses_region\": " + std::string(en.enclosure.empty() ? "true" : "false");
@@ -313,6 +315,8 @@ void solid_text(std::size_t index, const Entry& en, const ComplexityCliOptions& 
                 std::ostream& out) {
     out << "  solid [" << index << "] #" << en.placed->step_id << " "
         << json_string(en.placed->name);
+    if (en.placed->placements != 1)
+        out << " (placed " << en.placed->placements << " times)";
     if (o.timing)
         out << " (" << text_number(en.seconds) << " s)";
     if (!en.result) {
@@ -382,6 +386,8 @@ std::optional<ComplexityCliOptions> parse_complexity_args(std::span<const std::s
             o.all = true;
         } else if (a == "--timing") {
             o.timing = true;
+        } else if (a == "--definitions") {
+            o.definitions = true;
         } else if (a == "--threads") {
             unsigned n = 0;
             const std::string_view v = i + 1 < args.size() ? args[i + 1] : std::string_view();
@@ -508,7 +514,10 @@ int run_complexity_files(const ComplexityCliOptions& options, bool with_info, st
     }
     int rc = 0;
     for (const std::string_view f : o->files) {
-        const step::ImportResult r = step::import_file(std::string(f));
+        step::ImportOptions io;
+        if (o->definitions)
+            io.placements = step::PlacementListing::first;
+        const step::ImportResult r = step::import_file(std::string(f), io);
         if (!r.has_brep()) {
             err << "brepscope " << command << ": " << f << ": no B-Rep solid could be read";
             if (!r.diagnostics.empty())

@@ -31,13 +31,15 @@ struct ComplexityCliOptions {
     /// Threads measuring the faces (0, the default: one per core); the output does not
     /// depend on it.
     unsigned threads = 0;
+    /// Each B-Rep once, at its first placement (step::PlacementListing::first).
+    bool definitions = false;
     /// analyze: the symmetry axis as --axis gives it (empty: proposed).
     std::string_view axis;
     std::vector<std::string_view> files;
 };
 
 /// Parses `FILE... [--element-size S] [--view maximal|file] [--json] [--all] [--timing]
-/// [--threads N]`;
+/// [--threads N] [--definitions]`;
 /// on a usage error writes the message to `err` and returns nullopt.
 std::optional<ComplexityCliOptions> parse_complexity_args(std::span<const std::string_view> args,
                                                           std::string_view command,

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -174,6 +175,49 @@ void measures_text(const SolidMeasures& sm, std::size_t faces, const std::string
     faces_text(sm.remarks, out);
 }
 
+// The product structure, each node once: what a shared sub-assembly is, however often used.
+std::string assembly_json(const step::Assembly& a) {
+    std::string o = "{\"placements\": " + std::to_string(a.placements) + ", \"roots\": [";
+    for (std::size_t i = 0; i < a.roots.size(); ++i)
+        o += (i ? ", " : "") + std::to_string(a.roots[i]);
+    o += "], \"nodes\": [";
+    for (std::size_t i = 0; i < a.nodes.size(); ++i) {
+        const step::AssemblyNode& n = a.nodes[i];
+        o += std::string(i ? ", " : "") + "{\"index\": " + std::to_string(i) +
+             ", \"step_id\": " + std::to_string(n.step_id) + ", \"name\": " + json_string(n.name) +
+             ", \"instances\": " + std::to_string(n.instances) +
+             ", \"placements\": " + std::to_string(n.placements) + ", \"breps\": [";
+        for (std::size_t k = 0; k < n.breps.size(); ++k)
+            o += (k ? ", " : "") + std::to_string(n.breps[k]);
+        o += "], \"uses\": [";
+        for (std::size_t k = 0; k < n.uses.size(); ++k) {
+            const step::AssemblyUse& u = n.uses[k];
+            o += std::string(k ? ", " : "") + "{\"node\": " + std::to_string(u.node) +
+                 ", \"via\": " + std::to_string(u.via) + ", \"matrix\": [";
+            const auto m = u.placement.matrix();
+            for (int row = 0; row < 3; ++row)
+                for (int col = 0; col < 4; ++col)
+                    o += (row || col ? ", " : "") + json_number(m(row, col));
+            o += "]}";
+        }
+        o += "]}";
+    }
+    return o + "]}";
+}
+
+void assembly_text(const step::Assembly& a, std::ostream& out) {
+    const std::size_t uses = std::accumulate(
+        a.nodes.begin(), a.nodes.end(), std::size_t{0},
+        [](std::size_t n, const step::AssemblyNode& node) { return n + node.uses.size(); });
+    if (uses == 0)
+        return;  // a part, or parts side by side: nothing placed inside anything
+    const auto shared = std::count_if(a.nodes.begin(), a.nodes.end(),
+                                      [](const step::AssemblyNode& n) { return n.instances > 1; });
+    out << "  assembly    " << a.nodes.size() << " representations (" << shared
+        << " placed more than once), " << uses << " uses, " << a.roots.size()
+        << (a.roots.size() == 1 ? " root" : " roots") << ": " << a.placements << " B-Reps placed\n";
+}
+
 }  // namespace
 
 bool measures_complete(const ImportMeasures& m) {
@@ -254,6 +298,9 @@ std::string file_json(const step::ImportResult& r, const ImportMeasures& im) {
     o += ", \"not_brep\": " + by_type(r.not_brep);
     o += ", " + import_diagnostics_json(r);
     o += ", \"solid_definitions\": " + std::to_string(r.solid_definitions);
+    o += ", \"placements\": " + std::to_string(r.placements_total());
+    o += ", \"every_placement\": " + std::string(r.every_placement ? "true" : "false");
+    o += ", \"assembly\": " + assembly_json(r.assembly);
     o += ", \"solids\": [";
     for (std::size_t i = 0; i < r.solids.size(); ++i) {
         const auto& s = r.solids[i];
@@ -264,6 +311,7 @@ std::string file_json(const step::ImportResult& r, const ImportMeasures& im) {
         o += ", \"step_id\": " + std::to_string(s.step_id);
         o += ", \"name\": " + json_string(s.name);
         o += ", \"definition\": " + std::to_string(s.solid.value());
+        o += ", \"placements\": " + std::to_string(s.placements);
         o += ", \"shells\": " + std::to_string(c.shells);
         o += ", \"faces\": " + std::to_string(c.faces);
         o += ", \"edges\": " + std::to_string(c.edges);
@@ -296,6 +344,7 @@ std::string file_json(const step::ImportResult& r, const ImportMeasures& im) {
         if (i)
             o += ", ";
         o += "{\"index\": " + std::to_string(i) + ", \"step_id\": " + std::to_string(s.step_id) +
+             ", \"placements\": " + std::to_string(s.placements) +
              ", \"closed\": " + (r.model.shell(s.shell).closed ? "true" : "false") +
              ", \"faces\": " + std::to_string(c.faces) + ", \"edges\": " + std::to_string(c.edges) +
              ", \"seam_edges\": " + std::to_string(c.seam_edges) +
@@ -325,14 +374,23 @@ void file_text(const step::ImportResult& r, const ImportMeasures& im, std::ostre
     out << "  entities    " << r.entity_count << " (" << r.brep_entities << " B-Rep mapped, "
         << r.skipped_entities << " shape skipped, " << r.not_brep_entities
         << " not B-Rep: presentation, PMI, product data)\n";
-    out << "  solids      " << r.solids.size() << " placed, " << r.solid_definitions
-        << " definitions; " << r.free_shells.size() << " free shells\n";
+    if (r.every_placement)
+        out << "  solids      " << r.solids.size() << " placed, " << r.solid_definitions
+            << " definitions; " << r.free_shells.size() << " free shells\n";
+    else
+        out << "  solids      " << r.solids.size() << " listed, each definition once, of "
+            << r.placements_total() << " placed B-Reps; " << r.solid_definitions << " definitions; "
+            << r.free_shells.size() << " free shells\n";
+    assembly_text(r.assembly, out);
     for (std::size_t i = 0; i < r.solids.size(); ++i) {
         const auto& s = r.solids[i];
         const auto c = step::count_solid(r.model, s.solid);
         out << "    [" << i << "] #" << s.step_id << " " << json_string(s.name) << ": " << c.shells
             << " shells, " << c.faces << " faces, " << c.edges << " edges (+" << c.seam_edges
-            << " seam, " << c.degenerate_edges << " degenerate), " << c.vertices << " vertices\n";
+            << " seam, " << c.degenerate_edges << " degenerate), " << c.vertices << " vertices";
+        if (!r.every_placement)
+            out << "; placed " << s.placements << " times, listed at the first";
+        out << "\n";
         measures_text(measures[i], c.faces, r.length_unit_name, out);
     }
     if (!r.skipped.empty()) {
@@ -347,22 +405,24 @@ void file_text(const step::ImportResult& r, const ImportMeasures& im, std::ostre
 }
 
 int run_info(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
-    bool json = false, mm = false;
+    bool json = false, mm = false, definitions = false;
     std::vector<std::string_view> files;
     for (const std::string_view a : args) {
         if (a == "--json")
             json = true;
         else if (a == "--mm")
             mm = true;
+        else if (a == "--definitions")
+            definitions = true;
         else if (!a.empty() && a[0] == '-') {
             err << "brepscope info: unknown option '" << a
-                << "'\nusage: brepscope info FILE... [--json] [--mm]\n";
+                << "'\nusage: brepscope info FILE... [--json] [--mm] [--definitions]\n";
             return 2;
         } else
             files.push_back(a);
     }
     if (files.empty()) {
-        err << "usage: brepscope info FILE... [--json] [--mm]\n";
+        err << "usage: brepscope info FILE... [--json] [--mm] [--definitions]\n";
         return 2;
     }
     int rc = 0;
@@ -370,6 +430,8 @@ int run_info(std::span<const std::string_view> args, std::ostream& out, std::ost
         step::ImportOptions opt;
         if (mm)
             opt.target_length_unit_m = 1e-3;
+        if (definitions)
+            opt.placements = step::PlacementListing::first;
         const step::ImportResult r = step::import_file(std::string(f), opt);
         const analysis::measures::FaceMeasures faces(r.model, r.tolerance);
         const ImportMeasures m = measure_import(r, faces);

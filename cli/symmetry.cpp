@@ -28,7 +28,8 @@ using analysis::ModelSymmetry;
 using topology::FaceId;
 
 constexpr std::string_view kUsage =
-    "usage: brepscope symmetry FILE... [--axis ox,oy,oz,dx,dy,dz|x|y|z|auto] [--json]\n";
+    "usage: brepscope symmetry FILE... [--axis ox,oy,oz,dx,dy,dz|x|y|z|auto] [--json]\n"
+    "  [--definitions]\n";
 constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 
 std::string vec(const Vector3& v) {
@@ -124,6 +125,7 @@ std::string json(const step::ImportResult& r, const ModelSymmetry& m, bool with_
             o += ", ";
         o += "{\"index\": " + std::to_string(i);
         o += ", \"step_id\": " + std::to_string(r.solids[i].step_id);
+        o += ", \"placements\": " + std::to_string(r.solids[i].placements);
         const std::string enclosure = enclosure_problem(r.model, r.solids[i].solid);
         o += ", \"encloses_region\": " + std::string(enclosure.empty() ? "true" : "false");
         if (!enclosure.empty())
@@ -230,8 +232,10 @@ void text(const step::ImportResult& r, const ModelSymmetry& m, bool with_file, s
     for (std::size_t i = 0; i < m.solids.size(); ++i) {
         const analysis::SolidSymmetry& s = m.solids[i];
         const auto& a = s.area_fraction;
-        out << "  solid [" << i << "] #" << r.solids[i].step_id << ": " << s.faces.size()
-            << " faces; ";
+        out << "  solid [" << i << "] #" << r.solids[i].step_id;
+        if (r.solids[i].placements != 1)
+            out << " (placed " << r.solids[i].placements << " times, at the first)";
+        out << ": " << s.faces.size() << " faces; ";
         if (s.total_area > 0.0) {
             out << "area " << json_number(100 * a.axisymmetric) << " % axisymmetric, "
                 << json_number(100 * a.pseudo_axisymmetric) << " % pseudo, "
@@ -367,12 +371,15 @@ void symmetry_text(const step::ImportResult& r, const std::optional<Axis>& axis,
 
 int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     bool as_json = false;
+    step::ImportOptions io;
     std::optional<Axis> axis;  // proposed unless --axis gives one
     std::vector<std::string_view> files;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string_view a = args[i];
         if (a == "--json") {
             as_json = true;
+        } else if (a == "--definitions") {
+            io.placements = step::PlacementListing::first;
         } else if (a == "--axis" || a.starts_with("--axis=")) {
             std::string_view value;
             if (a == "--axis") {
@@ -404,7 +411,7 @@ int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std:
     }
     int rc = 0;
     for (const std::string_view f : files) {
-        const step::ImportResult r = step::import_file(std::string(f));
+        const step::ImportResult r = step::import_file(std::string(f), io);
         if (!r.has_brep()) {
             err << "brepscope symmetry: " << f << ": no B-Rep solid could be read";
             if (!r.diagnostics.empty())

@@ -57,6 +57,8 @@ int run_tessellate(std::span<const std::string_view> args, std::ostream& out, st
 
     step::ImportOptions options;
     options.attach_pcurves = true;  // the file's p-curves give exact (u, v) boundaries
+    if (definitions_only)
+        options.placements = step::PlacementListing::first;  // no placement is written
     const step::ImportResult r = step::import_file(input, options);
     if (!r.has_brep()) {
         err << "brepscope tessellate: " << input << ": no B-Rep solid or shell could be read\n";
@@ -101,8 +103,17 @@ int run_tessellate(std::span<const std::string_view> args, std::ostream& out, st
         << "\n";
     for (const auto& [face, why] : mesh.failed_faces)
         err << "  face " << face.index() << " not triangulated: " << why << "\n";
+    // Placements listed by definition only (an assembly past the listing limit): the mesh
+    // holds each part at its first placement, not the assembly.
+    const bool placements_missing = !definitions_only && !r.every_placement;
+    if (placements_missing)
+        err << "brepscope tessellate: " << input << ": the assembly places " << r.placements_total()
+            << " B-Reps, more than the " << step::kMaxListedPlacements
+            << " written one by one; the mesh holds each part once, at its first placement "
+               "(incomplete; --definitions writes each part in its own coordinates)\n";
     // A face left out makes the mesh incomplete.
-    return worse_exit_code(import_exit_code(r), mesh.failed_faces.empty() ? 0 : kExitIncomplete);
+    return worse_exit_code(import_exit_code(r),
+                           mesh.failed_faces.empty() && !placements_missing ? 0 : kExitIncomplete);
 }
 
 }  // namespace brepscope::cli

@@ -152,8 +152,11 @@ PyObject* g_error = nullptr;
     throw py::error_already_set();
 }
 
-std::unique_ptr<Part> read_part(const std::string& path, bool strict) {
-    step::ImportResult r = step::import_file(path);
+std::unique_ptr<Part> read_part(const std::string& path, bool strict, bool definitions) {
+    step::ImportOptions options;
+    if (definitions)
+        options.placements = step::PlacementListing::first;
+    step::ImportResult r = step::import_file(path, options);
     if (!r.has_brep())
         raise_read_error(r, "no B-Rep solid could be read");
     if (strict && cli::import_exit_code(r) != 0)
@@ -190,8 +193,11 @@ PYBIND11_MODULE(_brepscope, m) {
              "triangles (m, 3), face_ids (m,), failed_faces.");
 
     m.def("read", &read_part, py::arg("path"), py::arg("strict") = false,
+          py::arg("definitions") = false,
           "Reads a STEP file. Raises ReadError (with .diagnostics) when no B-Rep could be read, "
-          "or, with strict=True, when it was read with errors.");
+          "or, with strict=True, when it was read with errors. definitions=True lists each "
+          "B-Rep of an assembly once, at its first placement (info()['assembly'] keeps the "
+          "structure).");
 
     // For the Dask driver: the batch's own file listing and records, so both give the same
     // results file.

@@ -135,3 +135,29 @@ def test_native_file_reads_as_its_step_file(exe, tmp_path):
     assert a.complexity(element_size=2.0) | {"file": None} == \
         b.complexity(element_size=2.0) | {"file": None}
     assert a.symmetry() | {"file": None} == b.symmetry() | {"file": None}
+
+
+def test_an_assembly_read_by_definition(tmp_path):
+    # The cube placed twice by the product's representation (#900 at the origin, #903 at
+    # x = 20): two placements of one B-Rep, and one node per representation.
+    text = (FIXTURES / "cube.step").read_text().replace(
+        "#327=SHAPE_DEFINITION_REPRESENTATION(#326,#317);",
+        "#327=SHAPE_DEFINITION_REPRESENTATION(#326,#920);")
+    assembly = ("#901=CARTESIAN_POINT('',(0.,0.,0.));\n#902=CARTESIAN_POINT('',(20.,0.,0.));\n"
+                "#904=DIRECTION('',(0.,0.,1.));\n#905=DIRECTION('',(1.,0.,0.));\n"
+                "#900=AXIS2_PLACEMENT_3D('',#901,#904,#905);\n"
+                "#903=AXIS2_PLACEMENT_3D('',#902,#904,#905);\n"
+                "#910=REPRESENTATION_MAP(#900,#317);\n"
+                "#911=MAPPED_ITEM('',#910,#900);\n#912=MAPPED_ITEM('',#910,#903);\n"
+                "#920=SHAPE_REPRESENTATION('pair',(#900,#911,#912),#5);\nENDSEC;")
+    path = write(tmp_path, "pair.step", text.replace("ENDSEC;\nEND-ISO", assembly + "\nEND-ISO"))
+    every = brepscope.read(str(path)).info()
+    once = brepscope.read(str(path), definitions=True).info()
+    assert every["every_placement"] and not once["every_placement"]
+    assert [s["placements"] for s in every["solids"]] == [1, 1]
+    assert [s["placements"] for s in once["solids"]] == [2]
+    assert once["assembly"] == every["assembly"]
+    assert [n["instances"] for n in every["assembly"]["nodes"]] == [2, 1]
+    placed = brepscope.read(str(path)).tessellate()
+    assert len(placed["triangles"]) == 2 * len(brepscope.read(str(path)).tessellate(
+        definitions=True)["triangles"])

@@ -20,6 +20,7 @@ brepscope_test(base_metrics_tests
 # tessellate commands (the CLI's command library).
 brepscope_test(cli_complexity_tests
   SOURCES
+    test_cli_assembly.cpp
     test_cli_check.cpp
     test_cli_complexity.cpp
     test_cli_convert.cpp

@@ -17,6 +17,7 @@
 #include "brepscope/kernel/topology/builders.hpp"
 #include "brepscope/step/import.hpp"
 #include "brepscope/step/native_document.hpp"
+#include "import/step_text.hpp"
 #include "support/corpus.hpp"
 #include "support/native_bytes.hpp"
 #include "support/same_model.hpp"
@@ -80,8 +81,27 @@ void check_same_import(const step::ImportResult& a, const step::ImportResult& b)
         CHECK(a.solids[i].step_id == b.solids[i].step_id);
         CHECK(a.solids[i].name == b.solids[i].name);
         CHECK(a.solids[i].placement.matrix() == b.solids[i].placement.matrix());
+        CHECK(a.solids[i].placements == b.solids[i].placements);
     }
     CHECK(a.free_shells.size() == b.free_shells.size());
+    CHECK(a.every_placement == b.every_placement);
+    CHECK(a.assembly.placements == b.assembly.placements);
+    CHECK(a.assembly.roots == b.assembly.roots);
+    REQUIRE(a.assembly.nodes.size() == b.assembly.nodes.size());
+    for (std::size_t i = 0; i < a.assembly.nodes.size(); ++i) {
+        const step::AssemblyNode &x = a.assembly.nodes[i], &y = b.assembly.nodes[i];
+        CHECK(x.step_id == y.step_id);
+        CHECK(x.name == y.name);
+        CHECK(x.breps == y.breps);
+        CHECK(x.placements == y.placements);
+        CHECK(x.instances == y.instances);
+        REQUIRE(x.uses.size() == y.uses.size());
+        for (std::size_t k = 0; k < x.uses.size(); ++k) {
+            CHECK(x.uses[k].node == y.uses[k].node);
+            CHECK(x.uses[k].via == y.uses[k].via);
+            CHECK(x.uses[k].placement.matrix() == y.uses[k].placement.matrix());
+        }
+    }
     CHECK(a.entity_lines == b.entity_lines);
 }
 
@@ -249,6 +269,43 @@ TEST_CASE("the committed version-1 file still reads", "[native]") {
     CHECK(model_difference(r.model, today.model) == "");
 }
 
+TEST_CASE("an assembly's structure and listing survive the native file", "[native]") {
+    using namespace step::test_text;
+    const std::string data = file(nested(6, 2));
+    step::ImportOptions first_only;
+    first_only.placements = step::PlacementListing::first;
+    for (const bool every : {true, false}) {
+        INFO((every ? "every placement" : "first placements"));
+        const step::ImportResult a =
+            step::import_part21(data, "asm6.stp", every ? step::ImportOptions{} : first_only);
+        REQUIRE(a.assembly.nodes.size() == 7);
+        REQUIRE(a.solids.size() == (every ? 64u : 1u));
+        const std::string bytes = step::write_native(a);
+        CHECK(native::FileReader(bytes).minor_version() == 1);
+        const step::ImportResult b = step::read_native(bytes, "asm6.bsm");
+        check_same_import(a, b);
+        CHECK(step::write_native(b) == bytes);
+        // Read by definition, a file that lists every placement lists each B-Rep once,
+        // standing for all of them, at its first.
+        const step::ImportResult c = step::read_native(bytes, "asm6.bsm", first_only);
+        CHECK_FALSE(c.every_placement);
+        REQUIRE(c.solids.size() == 1);
+        CHECK(c.solids[0].placements == 64);
+        CHECK(c.solids[0].placement.matrix() == a.solids[0].placement.matrix());
+        CHECK(c.placements_total() == 64);
+    }
+}
+
+TEST_CASE("a file of format 1.0 has no assembly section: every placement, no structure",
+          "[native]") {
+    const step::ImportResult r =
+        step::read_native(read_bytes(fixture_dir() / "native" / "flange_3_v1.bsm"), "v1.bsm");
+    REQUIRE(r.has_brep());
+    CHECK(r.every_placement);
+    CHECK(r.assembly.empty());
+    CHECK(r.placements_total() == r.solids.size());
+}
+
 TEST_CASE("a newer major version is refused; a newer minor's unknown sections are skipped",
           "[native]") {
     const step::ImportResult a = step::import_file(fixture_dir() / "step" / "cube.step");
@@ -259,10 +316,10 @@ TEST_CASE("a newer major version is refused; a newer minor's unknown sections ar
         reseal(newer);
         const std::string why = native_error(step::read_native(newer, "newer.bsm"));
         CHECK_THAT(why, Catch::Contains("header at byte 8") &&
-                            Catch::Contains("version 2.0 is newer than this reader (1.0)"));
+                            Catch::Contains("version 2.0 is newer than this reader (1.1)"));
     }
     {
-        // Format 1.3, as a later brepscope might write it: every 1.0 section plus one more.
+        // Format 1.3, as a later brepscope might write it: every 1.1 section plus one more.
         const native::FileReader old(bytes);
         native::FileWriter w;
         for (const native::SectionEntry& e : old.sections()) {
@@ -374,6 +431,16 @@ TEST_CASE("damage behind valid checksums is refused by the reader's own checks",
                    Catch::Contains("model: vertex 0 is defined with a length of 1e+300, beyond "
                                    "the 2.81475e+08 at which") &&
                        Catch::Contains("at which doubles resolve the tolerance"));
+    }
+    SECTION("an assembly root beyond the assembly's nodes") {
+        // ASMB ends with the roots (u64 count, u32 each) and the u64 placement count.
+        std::string bad = bytes;
+        const auto [offset, length] = section_at(bad, "ASMB");
+        put_u32(bad, offset + length - 12, 7);
+        reseal(bad);
+        CHECK_THAT(native_error(step::read_native(bad, "bad.bsm")),
+                   Catch::Contains("ASMB at byte " + std::to_string(offset + length - 12)) &&
+                       Catch::Contains("an assembly root names node 7 beyond the 1 in the file"));
     }
     SECTION("a solid whose shell list names a shell that is not its own") {
         // SHEL: u64 count, then the solid id first: the cube's shell made a free shell.

@@ -66,6 +66,39 @@ inline std::string tetra(int base, double s, double o) {
     return d;
 }
 
+// A tetrahedron part (#1 in representation #2) and two placements: #500 at the origin,
+// #503 at x = 10.
+inline std::string part_and_placements() {
+    return context(kMillimetre, kRadian) + "#1=MANIFOLD_SOLID_BREP('tet',#100);\n" +
+           tetra(100, 1.0, 0.0) +
+           "#2=ADVANCED_BREP_SHAPE_REPRESENTATION('part',(#1,#500),#900);\n"
+           "#510=CARTESIAN_POINT('',(0.,0.,0.));\n#512=CARTESIAN_POINT('',(10.,0.,0.));\n"
+           "#513=DIRECTION('',(0.,0.,1.));\n#514=DIRECTION('',(1.,0.,0.));\n"
+           "#500=AXIS2_PLACEMENT_3D('',#510,#513,#514);\n"
+           "#503=AXIS2_PLACEMENT_3D('',#512,#513,#514);\n";
+}
+
+// `levels` representations #1000, #1010, ...: each places the next `uses` times (the
+// first at the origin, the others at x = 10), the last places the part.
+inline std::string nested(int levels, int uses) {
+    std::string d = part_and_placements();
+    for (int k = 0; k < levels; ++k) {
+        const int base = 1000 + 10 * k;
+        const int child = k + 1 < levels ? base + 10 : 2;
+        const std::string map = "#" + std::to_string(base + 1);
+        d += map + "=REPRESENTATION_MAP(#500,#" + std::to_string(child) + ");\n";
+        std::string items = "#500";
+        for (int u = 0; u < uses; ++u) {
+            const std::string item = "#" + std::to_string(base + 2 + u);
+            d += item + "=MAPPED_ITEM(''," + map + "," + (u == 0 ? "#500" : "#503") + ");\n";
+            items += "," + item;
+        }
+        d += "#" + std::to_string(base) + "=SHAPE_REPRESENTATION('L" + std::to_string(k) + "',(" +
+             items + "),#900);\n";
+    }
+    return d;
+}
+
 inline const ImportedSolid& only_solid(const ImportResult& r) {
     REQUIRE(r.solids.size() == 1);
     return r.solids.front();

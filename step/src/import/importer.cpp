@@ -53,10 +53,6 @@ using topology::VertexId;
 constexpr int kMaxNestingDepth = 64;
 // A vertex farther than this multiple of the linear tolerance from its edge's curve.
 constexpr double kMaxVertexOffCurveFactor = 1000.0;
-// Placed B-Reps (solids and shell models, every use of a shared sub-assembly counted)
-// expanded at most. Large real assemblies place 10^4-10^5 parts; each placement costs
-// memory and time in every command, so a file asking for more is generated or hostile.
-constexpr std::uint64_t kMaxPlacements = 100000;
 
 enum class K : std::uint8_t {
     other,
@@ -616,6 +612,7 @@ class Importer {
     void collect_structure();
     std::string product_name(const Entity& pds_or_pd);
     void count_placements();
+    void build_assembly(const std::vector<std::size_t>& roots);
     void place(std::size_t group, const Transform& placement, std::string_view name, int depth,
                bool first_only);
     Transform transformation(const Entity& from_item, const Entity& to_item);
@@ -2285,17 +2282,22 @@ void Importer::collect_structure() {
         roots.push_back(g);
         total = saturating_add(total, placements_[g]);
     }
-    // Expanding every use of a shared sub-assembly costs memory and time in the number of
-    // placements, which nesting makes exponential in the file's size; past the limit each
-    // B-Rep is placed once, at its first placement, and the count is reported.
-    const bool first_only = total > kMaxPlacements;
-    if (first_only && !roots.empty())
-        diag(ImportDiagnosticKind::structure, Severity::error, t_[reps_[roots.front()].entity],
-             "the assembly would place " +
+    build_assembly(roots);
+    // Listing every use of a shared sub-assembly costs memory and time in the number of
+    // placements, which nesting makes exponential in the file's size; past the limit, or
+    // when asked, each B-Rep is listed once, at its first placement (the Assembly keeps
+    // every placement, so nothing of the structure is lost).
+    const bool too_many = total > kMaxListedPlacements;
+    const bool first_only = too_many || options_.placements == PlacementListing::first;
+    r_.every_placement = !first_only;
+    if (too_many && options_.placements == PlacementListing::every && !roots.empty())
+        diag(ImportDiagnosticKind::structure, Severity::warning, t_[reps_[roots.front()].entity],
+             "the assembly places " +
                  (total == std::numeric_limits<std::uint64_t>::max() ? std::string("more than 2^64")
                                                                      : std::to_string(total)) +
-                 " B-Reps, more than the limit of " + std::to_string(kMaxPlacements) +
-                 "; each B-Rep is placed once, at its first placement");
+                 " B-Reps, more than the " + std::to_string(kMaxListedPlacements) +
+                 " listed one by one; each B-Rep is listed once, at its first placement, with "
+                 "its number of placements (the assembly structure keeps every one)");
     expanded_.assign(reps_.size(), 0);
     for (std::size_t g : roots)
         place(g, Transform::Identity(), group_name_[g], 0, first_only);
@@ -2319,6 +2321,16 @@ void Importer::collect_structure() {
                     todo.push_back(c.child_group);
                 }
         }
+    }
+    if (first_only) {
+        std::map<EntityId, std::uint64_t> times;
+        for (const AssemblyNode& node : r_.assembly.nodes)
+            for (EntityId b : node.breps)
+                times[b] = saturating_add(times[b], node.instances);
+        for (ImportedSolid& s : r_.solids)
+            s.placements = times[s.step_id];
+        for (ImportedShell& s : r_.free_shells)
+            s.placements = times[s.step_id];
     }
     for (EntityIndex bi : all_breps) {
         if (brep_placed_[bi] || reached[bi])
@@ -2392,6 +2404,71 @@ void Importer::count_placements() {
     }
 }
 
+void Importer::build_assembly(const std::vector<std::size_t>& roots) {
+    // The groups reachable from the roots, numbered in file order; a post-order of the
+    // depth-first walk, reversed, orders every user before what it uses.
+    const std::size_t n = reps_.size();
+    constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> node_of(n, kNone);
+    std::vector<std::size_t> post;
+    {
+        std::vector<std::uint8_t> seen(n, 0);
+        struct Frame {
+            std::size_t group;
+            std::size_t next = 0;
+        };
+        std::vector<Frame> path;
+        for (std::size_t root : roots) {
+            if (seen[root])
+                continue;
+            seen[root] = 1;
+            path.push_back({root});
+            while (!path.empty()) {
+                Frame& f = path.back();
+                if (f.next < children_[f.group].size()) {
+                    const Child& c = children_[f.group][f.next++];
+                    if (!c.dropped && !seen[c.child_group]) {
+                        seen[c.child_group] = 1;
+                        path.push_back({c.child_group});
+                    }
+                    continue;
+                }
+                post.push_back(f.group);
+                path.pop_back();
+            }
+        }
+    }
+    std::vector<std::size_t> groups = post;
+    std::sort(groups.begin(), groups.end());
+    Assembly& a = r_.assembly;
+    a = Assembly{};
+    a.nodes.resize(groups.size());
+    for (std::size_t k = 0; k < groups.size(); ++k)
+        node_of[groups[k]] = static_cast<std::uint32_t>(k);
+    for (std::size_t k = 0; k < groups.size(); ++k) {
+        const std::size_t g = groups[k];
+        AssemblyNode& node = a.nodes[k];
+        node.step_id = t_[reps_[g].entity].id();
+        node.name = group_name_[g];
+        for (EntityIndex bi : group_breps_[g])
+            node.breps.push_back(t_[bi].id());
+        for (const Child& c : children_[g])
+            if (!c.dropped)
+                node.uses.push_back({node_of[c.child_group], c.placement, t_[c.via].id()});
+        node.placements = placements_[g];
+    }
+    for (std::size_t root : roots) {
+        a.roots.push_back(node_of[root]);
+        a.nodes[node_of[root]].instances = 1;
+        a.placements = saturating_add(a.placements, placements_[root]);
+    }
+    for (auto it = post.rbegin(); it != post.rend(); ++it) {
+        const AssemblyNode& user = a.nodes[node_of[*it]];
+        for (const AssemblyUse& u : user.uses)
+            a.nodes[u.node].instances = saturating_add(a.nodes[u.node].instances, user.instances);
+    }
+}
+
 void Importer::place(std::size_t group, const Transform& placement, std::string_view name,
                      int depth, bool first_only) {
     if (depth > kMaxNestingDepth) {
@@ -2412,6 +2489,8 @@ void Importer::place(std::size_t group, const Transform& placement, std::string_
     const std::string own = group_name_[group].empty() ? std::string(name) : group_name_[group];
     for (EntityIndex bi : group_breps_[group]) {
         const Entity be = t_[bi];
+        if (first_only && brep_placed_[bi])
+            continue;  // listed once, at its first placement, though in several groups
         brep_placed_[bi] = 1;
         const K k = kind_of(be);
         if (k == K::shell_based_surface_model || k == K::open_shell || k == K::closed_shell) {
@@ -2664,6 +2743,29 @@ std::string to_string(const ImportDiagnostic& d) {
     if (d.root_cause && d.root_cause != d.step_id)
         s += " (follow-on of #" + std::to_string(*d.root_cause) + ")";
     return s;
+}
+
+std::uint64_t Assembly::placements_of(EntityId brep) const {
+    std::uint64_t n = 0;
+    for (const AssemblyNode& node : nodes)
+        for (EntityId b : node.breps)
+            if (b == brep)
+                n = saturating_add(n, node.instances);
+    return n;
+}
+
+bool Assembly::shares_nodes() const {
+    return std::any_of(nodes.begin(), nodes.end(),
+                       [](const AssemblyNode& n) { return n.instances > 1; });
+}
+
+std::uint64_t ImportResult::placements_total() const {
+    std::uint64_t n = 0;
+    for (const ImportedSolid& s : solids)
+        n = saturating_add(n, s.placements);
+    for (const ImportedShell& s : free_shells)
+        n = saturating_add(n, s.placements);
+    return n;
 }
 
 std::size_t ImportResult::error_count() const {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <set>
 #include <stdexcept>
 #include <type_traits>
 #include <variant>
@@ -25,6 +27,7 @@ using native::SectionWriter;
 //   DIAG  the import's diagnostics
 //   LINE  (#id, line) of every entity read
 //   PLCD  placed solids and free shells
+//   ASMB  the assembly structure and the placements each listed entry stands for (1.1)
 void put_strings(SectionWriter& w, const std::vector<std::string>& v) {
     w.u64(v.size());
     for (const std::string& s : v) {
@@ -274,6 +277,103 @@ void write_sections(native::FileWriter& file, const ImportResult& r) {
         }
         file.add("PLCD", std::move(w).take());
     }
+    {
+        SectionWriter w;
+        w.boolean(r.every_placement);
+        for (const ImportedSolid& s : r.solids) {
+            w.u64(s.placements);
+        }
+        for (const ImportedShell& s : r.free_shells) {
+            w.u64(s.placements);
+        }
+        const Assembly& a = r.assembly;
+        w.u64(a.nodes.size());
+        for (const AssemblyNode& n : a.nodes) {
+            w.u64(n.step_id);
+            w.string(n.name);
+            w.u64(n.breps.size());
+            for (const EntityId b : n.breps) {
+                w.u64(b);
+            }
+            w.u64(n.uses.size());
+            for (const AssemblyUse& u : n.uses) {
+                w.u32(u.node);
+                native::write_placement(w, u.placement);
+                w.u64(u.via);
+            }
+            w.u64(n.placements);
+            w.u64(n.instances);
+        }
+        w.u64(a.roots.size());
+        for (const std::uint32_t root : a.roots) {
+            w.u32(root);
+        }
+        w.u64(a.placements);
+        file.add("ASMB", std::move(w).take());
+    }
+}
+
+// The assembly section (from version 1.1; an older file has none, and lists every placement).
+void read_assembly(SectionReader& s, ImportResult& r) {
+    r.every_placement = s.boolean();
+    for (ImportedSolid& p : r.solids) {
+        p.placements = s.u64();
+    }
+    for (ImportedShell& p : r.free_shells) {
+        p.placements = s.u64();
+    }
+    Assembly& a = r.assembly;
+    a.nodes.resize(s.count(8 + 4 + 8 + 8 + 8 + 8, "assembly nodes"));
+    for (AssemblyNode& n : a.nodes) {
+        n.step_id = s.u64();
+        n.name = s.string();
+        n.breps.resize(s.count(8, "assembly B-Reps"));
+        for (EntityId& b : n.breps) {
+            b = s.u64();
+        }
+        n.uses.resize(s.count(4 + 96 + 8, "assembly uses"));
+        for (AssemblyUse& u : n.uses) {
+            const std::uint64_t at = s.offset();
+            u.node = s.u32();
+            if (u.node >= a.nodes.size()) {
+                s.fail_at(at, "an assembly use names node " + std::to_string(u.node) +
+                                  " beyond the " + std::to_string(a.nodes.size()) + " in the file");
+            }
+            u.placement = native::read_placement(s);
+            u.via = s.u64();
+        }
+        n.placements = s.u64();
+        n.instances = s.u64();
+    }
+    a.roots.resize(s.count(4, "assembly roots"));
+    for (std::uint32_t& root : a.roots) {
+        const std::uint64_t at = s.offset();
+        root = s.u32();
+        if (root >= a.nodes.size()) {
+            s.fail_at(at, "an assembly root names node " + std::to_string(root) + " beyond the " +
+                              std::to_string(a.nodes.size()) + " in the file");
+        }
+    }
+    a.placements = s.u64();
+    s.expect_end();
+}
+
+// Each B-Rep once, at its first listed placement, standing for all of them.
+template <class Placed>
+void keep_first_placements(std::vector<Placed>& placed) {
+    std::map<EntityId, std::uint64_t> times;
+    for (const Placed& p : placed) {
+        times[p.step_id] += p.placements;
+    }
+    std::set<EntityId> kept;
+    std::vector<Placed> first;
+    for (Placed& p : placed) {
+        if (kept.insert(p.step_id).second) {
+            p.placements = times[p.step_id];
+            first.push_back(std::move(p));
+        }
+    }
+    placed = std::move(first);
 }
 
 void read_sections(const native::FileReader& file, ImportResult& r, bool with_lines) {
@@ -394,6 +494,10 @@ void read_sections(const native::FileReader& file, ImportResult& r, bool with_li
         }
         s.expect_end();
     }
+    if (file.has("ASMB")) {
+        SectionReader s = file.section("ASMB");
+        read_assembly(s, r);
+    }
 }
 
 }  // namespace
@@ -449,6 +553,11 @@ ImportResult read_native(std::string_view bytes, std::string_view file_name,
                     "again, or read the native file in its own unit");
     }
     r.file = std::string(file_name);
+    if (options.placements == PlacementListing::first && r.every_placement) {
+        keep_first_placements(r.solids);
+        keep_first_placements(r.free_shells);
+        r.every_placement = false;
+    }
     if (options.attach_pcurves && !r.pcurves_requested) {
         ImportDiagnostic d;
         d.kind = ImportDiagnosticKind::native_format;

@@ -11,6 +11,7 @@
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/model.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
+#include "brepscope/step/assembly.hpp"
 #include "brepscope/step/diagnostic.hpp"
 #include "brepscope/step/header.hpp"
 #include "brepscope/step/reader.hpp"
@@ -54,8 +55,24 @@ struct ImportDiagnostic {
 /// `file:line:column: error: #id: kind: message` (the parts that are known).
 std::string to_string(const ImportDiagnostic& d);
 
+/// What ImportResult::solids and free_shells list of an assembly.
+enum class PlacementListing : std::uint8_t {
+    /// One entry per placement, every use of a shared sub-assembly expanded, up to
+    /// kMaxListedPlacements; past it, as `first`.
+    every,
+    /// Each B-Rep once, at its first placement, with the number of its placements: memory
+    /// and time in the file's size (the Assembly holds every placement).
+    first,
+};
+
+/// Placements listed one by one at most (ImportResult::every_placement). Large real
+/// assemblies place 10^4-10^5 parts; each listed placement costs memory and time in every
+/// command, so a file asking for more is generated or hostile, and is listed by definition.
+inline constexpr std::uint64_t kMaxListedPlacements = 100000;
+
 struct ImportOptions {
     ReadOptions read;
+    PlacementListing placements = PlacementListing::every;
     /// Convert lengths to this unit (in metres, e.g. 0.001 for millimetres); nullopt keeps
     /// the file's length unit (ImportResult::length_unit_m says which it is).
     std::optional<double> target_length_unit_m;
@@ -78,14 +95,18 @@ struct ImportOptions {
 /// exporters fit p-curves to their own edge tolerances, which are looser than the model's.
 inline constexpr double kPCurveAcceptance = 100.0;
 
-/// One placed solid, assemblies expanded (a part placed n times gives n of these, all
-/// naming one kernel Solid): what Open CASCADE calls a solid of the transferred shape.
+/// One placed solid (a part placed n times gives n of these, all naming one kernel Solid):
+/// what Open CASCADE calls a solid of the transferred shape. When placements are listed by
+/// definition (ImportResult::every_placement false), one per B-Rep, at its first placement.
 struct ImportedSolid {
     topology::SolidId solid;
     topology::InstanceId instance;
     EntityId step_id = 0;  ///< the MANIFOLD_SOLID_BREP / BREP_WITH_VOIDS / FACETED_BREP
     std::string name;      ///< product name, else the B-Rep's own name
     Transform placement = Transform::Identity();
+    /// Placements this entry stands for: 1 when every placement is listed, else every
+    /// placement of its B-Rep in the assembly (saturating).
+    std::uint64_t placements = 1;
 };
 
 /// A shell that belongs to no solid (SHELL_BASED_SURFACE_MODEL, loose OPEN_SHELL), placed.
@@ -93,6 +114,7 @@ struct ImportedShell {
     topology::ShellId shell;
     EntityId step_id = 0;
     Transform placement = Transform::Identity();
+    std::uint64_t placements = 1;  ///< as ImportedSolid::placements
 };
 
 struct ImportResult {
@@ -143,9 +165,17 @@ struct ImportResult {
     /// The line of `id` from entity_lines; 0 when not known.
     std::uint64_t line_of(EntityId id) const;
 
-    std::vector<ImportedSolid> solids;       ///< expanded occurrences, deterministic order
-    std::vector<ImportedShell> free_shells;  ///< expanded occurrences of sheet shells
+    std::vector<ImportedSolid> solids;       ///< placed solids, deterministic order
+    std::vector<ImportedShell> free_shells;  ///< placed sheet shells
     std::size_t solid_definitions = 0;       ///< distinct kernel solids
+    /// Whether `solids` and `free_shells` list every placement; false when each B-Rep is
+    /// listed once (PlacementListing::first, or an assembly past kMaxListedPlacements).
+    bool every_placement = true;
+    /// The product structure, shared sub-assemblies held once (empty for a file without
+    /// shape representations, and for native files written before it was stored).
+    Assembly assembly;
+    /// B-Reps placed in all: the assembly's, and those in no representation, each once.
+    std::uint64_t placements_total() const;
 
     double read_seconds = 0.0;    ///< Part 21 parse
     double import_seconds = 0.0;  ///< mapping to the kernel

@@ -23,7 +23,7 @@ inline constexpr char kMagic[8] = {'\x89', 'B', 'S', 'M', '\r', '\n', '\x1a', '\
 /// (older files stay readable) and refuses newer majors; minors add sections that older
 /// readers skip.
 inline constexpr std::uint16_t kMajorVersion = 1;
-inline constexpr std::uint16_t kMinorVersion = 0;
+inline constexpr std::uint16_t kMinorVersion = 1;
 inline constexpr std::size_t kHeaderBytes = 40;
 inline constexpr std::size_t kDirectoryEntryBytes = 32;
 /// The conventional file extension.
