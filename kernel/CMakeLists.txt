@@ -35,6 +35,7 @@ brepscope_library(brepscope_kernel kernel SOURCES
   src/topology/natural_boundary.cpp
   src/topology/pcurve.cpp
   src/topology/queries.cpp
+  src/topology/query_index.cpp
   src/topology/validator.cpp
 )
 target_link_libraries(brepscope_kernel PUBLIC Eigen3::Eigen)

@@ -10,6 +10,7 @@ brepscope_test(topology_tests
     test_rounded_box.cpp
     test_bladed_hub.cpp
     test_strut_casing.cpp
+    test_query_index.cpp
   LIBS brepscope_kernel)
 
 # Not a test: prints sizeof of the entities and the footprint of a 100k-face model.
