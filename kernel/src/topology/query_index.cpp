@@ -433,6 +433,59 @@ struct QueryIndex::Impl {
         return out;
     }
 
+    // A band's two loops, each running once round the face's closed direction, bound it on
+    // either side: the point midway between them across the band is inside whichever way
+    // the loops run. When the side test calls it outside, the loops run clockwise about the
+    // face normal: the material is on the other side of the face than its sense says (how
+    // the measures read such a face too, its loops orienting its domain), and the face's
+    // normal is turned round for the side tests and the crossings' signs.
+    void orient_band(FaceData& f, const std::vector<std::vector<Point2>>& open) const {
+        if (open.size() != 2)
+            return;
+        double span_u = 0.0, span_v = 0.0;
+        for (const auto& pts : open)
+            for (const Point2& p : pts) {
+                span_u = std::max(span_u, std::abs(p.x() - pts.front().x()));
+                span_v = std::max(span_v, std::abs(p.y() - pts.front().y()));
+            }
+        const int along = span_u >= span_v ? 0 : 1, across = 1 - along;
+        const double length = along == 0 ? f.rect.u.length() : f.rect.v.length();
+        double lo = -kInf, hi = kInf;
+        for (const auto& pts : open) {
+            double a = kInf, b = -kInf;
+            for (const Point2& p : pts) {
+                a = std::min(a, p[along]);
+                b = std::max(b, p[along]);
+            }
+            lo = std::max(lo, a);
+            hi = std::min(hi, b);
+        }
+        if (!(lo < hi))
+            return;
+        const double c = 0.5 * (lo + hi);
+        std::array<double, 2> at{};
+        for (std::size_t k = 0; k < 2; ++k) {
+            const auto& pts = open[k];
+            bool found = false;
+            for (std::size_t i = 0; i + 1 < pts.size() && !found; ++i) {
+                const double a = pts[i][along], b = pts[i + 1][along];
+                if (std::abs(b - a) > 0.5 * length || (c - a) * (c - b) > 0.0 || a == b)
+                    continue;  // a jump across the closing line, or not at c
+                const double w = (c - a) / (b - a);
+                at[k] = pts[i][across] + w * (pts[i + 1][across] - pts[i][across]);
+                found = true;
+            }
+            if (!found)
+                return;
+        }
+        Point2 mid;
+        mid[along] = c;
+        mid[across] = 0.5 * (at[0] + at[1]);
+        const Point3 q = point(surface(f), mid.x(), mid.y());
+        if (in_face(f, q, std::pair{mid.x(), mid.y()}).side == Side::outside)
+            f.sign = -f.sign;
+    }
+
     // ---- closest point ------------------------------------------------------------------
 
     ClosestPoint boundary_closest(const FaceData& f, const BoundaryPoint& b) const {
@@ -711,6 +764,7 @@ void QueryIndex::Impl::build() {
         Aabb box;
         double lo_u = kInf, hi_u = -kInf, lo_v = kInf, hi_v = -kInf;
         bool open_u = false, open_v = false;
+        std::vector<std::vector<Point2>> open_images;
         for (const LoopId l : face_loops(m, fid)) {
             const Loop& loop = m.loop(l);
             if (!loop.first.valid()) {
@@ -723,6 +777,8 @@ void QueryIndex::Impl::build() {
             for (const HalfEdgeId h : loop_half_edges(m, l))
                 f.half_edges.push_back(h);
             if (const auto uv = uv_loop(m, l, tol)) {
+                if (!uv->closed && !uv->through_pole)
+                    open_images.push_back(uv->points);
                 for (const Point2& p : uv->points) {
                     lo_u = std::min(lo_u, p.x());
                     hi_u = std::max(hi_u, p.x());
@@ -806,6 +862,7 @@ void QueryIndex::Impl::build() {
         box.inflate(2.0 * sag + kBoundaryClearance * tol.linear());
         if (f.analytic)
             f.grid.clear();  // closed-form crossings need no seeds
+        orient_band(f, open_images);
         face_slot[fid.index()] = static_cast<std::uint32_t>(faces.size()) + 1;
         faces.push_back(std::move(f));
         face_boxes.push_back(box);
