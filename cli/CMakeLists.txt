@@ -31,7 +31,7 @@ endif()
 add_library(brepscope_cli_commands STATIC analyze.cpp batch.cpp batch_record.cpp check.cpp
                                           complexity.cpp convert.cpp import_report.cpp info.cpp report.cpp
                                           ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
-                                          sector.cpp symmetry.cpp tessellate.cpp worker_pool.cpp)
+                                          query.cpp sector.cpp symmetry.cpp tessellate.cpp worker_pool.cpp)
 target_include_directories(brepscope_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(brepscope_cli_commands PUBLIC brepscope_kernel brepscope_step
                                                     brepscope_analysis)

@@ -10,6 +10,7 @@
 #include "convert.hpp"
 #include "demo.hpp"
 #include "info.hpp"
+#include "query.hpp"
 #include "report.hpp"
 #include "sector.hpp"
 #include "symmetry.hpp"
@@ -44,6 +45,10 @@ commands:
                 measured) with line, #id, kind and a hint, and a summary
   tessellate FILE -o OUT.glb|OUT.obj [--definitions]
                 triangle mesh of every placed solid, with each triangle's face id
+  query FILE [--classify X,Y,Z] [--distance X,Y,Z] [--ray OX,OY,OZ,DX,DY,DZ]
+        [--points FILE --as classify|distance|ray] [--all] [--json]
+                inside / outside / on, the closest boundary point (face, edge or
+                vertex with its #id) and the hits of a ray, on the exact geometry
   report FILE... -o OUT.html|DIR [--element-size S] [--axis ...|auto]
                 one self-contained HTML page per file: a 3D view coloured by face class,
                 cyclic groups and cut planes, each complexity item kind and the sweep,
@@ -111,6 +116,10 @@ int main(int argc, char** argv) {
         const std::vector<std::string_view> args(argv + 2, argv + argc);
         return cmd == "batch" ? brepscope::cli::run_batch(args, std::cout, std::cerr)
                               : brepscope::cli::run_batch_worker(args, std::cout, std::cerr);
+    }
+    if (cmd == "query") {
+        const std::vector<std::string_view> args(argv + 2, argv + argc);
+        return brepscope::cli::run_query(args, std::cout, std::cerr);
     }
     if (cmd == "tessellate") {
         const std::vector<std::string_view> args(argv + 2, argv + argc);

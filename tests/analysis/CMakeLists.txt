@@ -25,6 +25,7 @@ brepscope_test(cli_complexity_tests
     test_cli_complexity.cpp
     test_cli_convert.cpp
     test_cli_exit_codes.cpp
+    test_cli_query.cpp
     test_cli_tessellate.cpp
     test_complexity_report_corpus.cpp
     test_face_measures.cpp

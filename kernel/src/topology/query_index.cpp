@@ -450,30 +450,32 @@ struct QueryIndex::Impl {
             }
         const int along = span_u >= span_v ? 0 : 1, across = 1 - along;
         const double length = along == 0 ? f.rect.u.length() : f.rect.v.length();
-        double lo = -kInf, hi = kInf;
-        for (const auto& pts : open) {
-            double a = kInf, b = -kInf;
-            for (const Point2& p : pts) {
-                a = std::min(a, p[along]);
-                b = std::max(b, p[along]);
-            }
-            lo = std::max(lo, a);
-            hi = std::min(hi, b);
+        const double period = along == 0 ? f.period_u : f.period_v;
+        // Midway along the first loop; the second may be imaged a whole period away.
+        double a0 = kInf, b0 = -kInf;
+        for (const Point2& p : open[0]) {
+            a0 = std::min(a0, p[along]);
+            b0 = std::max(b0, p[along]);
         }
-        if (!(lo < hi))
+        if (!(a0 < b0))
             return;
-        const double c = 0.5 * (lo + hi);
+        const double c = 0.5 * (a0 + b0);
         std::array<double, 2> at{};
         for (std::size_t k = 0; k < 2; ++k) {
             const auto& pts = open[k];
             bool found = false;
-            for (std::size_t i = 0; i + 1 < pts.size() && !found; ++i) {
-                const double a = pts[i][along], b = pts[i + 1][along];
-                if (std::abs(b - a) > 0.5 * length || (c - a) * (c - b) > 0.0 || a == b)
-                    continue;  // a jump across the closing line, or not at c
-                const double w = (c - a) / (b - a);
-                at[k] = pts[i][across] + w * (pts[i + 1][across] - pts[i][across]);
-                found = true;
+            for (int shift = -2; shift <= 2 && !found; ++shift) {
+                if (shift != 0 && !(period > 0.0))
+                    continue;
+                const double ck = c + shift * period;
+                for (std::size_t i = 0; i + 1 < pts.size() && !found; ++i) {
+                    const double a = pts[i][along], b = pts[i + 1][along];
+                    if (std::abs(b - a) > 0.5 * length || (ck - a) * (ck - b) > 0.0 || a == b)
+                        continue;  // a jump across the closing line, or not at ck
+                    const double w = (ck - a) / (b - a);
+                    at[k] = pts[i][across] + w * (pts[i + 1][across] - pts[i][across]);
+                    found = true;
+                }
             }
             if (!found)
                 return;
@@ -512,8 +514,10 @@ struct QueryIndex::Impl {
         const auto consider = [&](const SurfaceProjection& sp) {
             if (best && sp.distance >= best->distance)
                 return;
+            // A foot within the tolerance of the boundary is a point of the face too (the
+            // file's edges stray from their surfaces by up to that much).
             const InFace in = in_face(f, sp.point, std::pair{sp.u, sp.v});
-            if (in.side != Side::inside)
+            if (in.side == Side::outside)
                 return;
             ClosestPoint cp;
             cp.distance = sp.distance;
@@ -740,6 +744,9 @@ struct QueryIndex::Impl {
     }
 
     void build();
+    template <class Keep>
+    std::vector<RayHit> ray_cast(const Point3& origin, const Vector3& direction, bool all,
+                                 Keep&& keep) const;
 };
 
 void QueryIndex::Impl::build() {
@@ -1001,22 +1008,33 @@ Classification QueryIndex::classify(SolidId solid, const Point3& p) const {
 
 std::vector<RayHit> QueryIndex::ray_cast(const Point3& origin, const Vector3& direction,
                                          bool all) const {
-    const Impl& im = *impl_;
+    return impl_->ray_cast(origin, direction, all, [](SolidId) { return true; });
+}
+
+std::vector<RayHit> QueryIndex::ray_cast(SolidId solid, const Point3& origin,
+                                         const Vector3& direction, bool all) const {
+    return impl_->ray_cast(origin, direction, all, [&](SolidId s) { return s == solid; });
+}
+
+template <class Keep>
+std::vector<RayHit> QueryIndex::Impl::ray_cast(const Point3& origin, const Vector3& direction,
+                                               bool all, Keep&& keep) const {
+    const Impl& im = *this;
     std::vector<RayHit> out;
-    if (!(direction.squaredNorm() > 0.0) || !direction.allFinite())
+    if (!(direction.squaredNorm() > 0.0) || !direction.allFinite() || !origin.allFinite())
         return out;
-    const auto hits = im.all_hits(origin, direction, [](SolidId) { return true; });
+    const auto hits = im.all_hits(origin, direction, keep);
     const double dn = direction.norm();
     for (std::size_t i = 0; i < hits.size();) {
         // Crossings one tolerance apart are one hit (an edge two faces share, a tangency).
         std::size_t j = i + 1;
         while (j < hits.size() && (hits[j].t - hits[i].t) * dn <= im.tol.linear())
             ++j;
-        const Impl::FaceHit* boundary = nullptr;
+        const FaceHit* boundary = nullptr;
         for (std::size_t k = i; k < j; ++k)
-            if (hits[k].in.side == Impl::Side::on && (!boundary || hits[k].face < boundary->face))
+            if (hits[k].in.side == Side::on && (!boundary || hits[k].face < boundary->face))
                 boundary = &hits[k];
-        const Impl::FaceHit& first = *std::min_element(
+        const FaceHit& first = *std::min_element(
             hits.begin() + static_cast<std::ptrdiff_t>(i),
             hits.begin() + static_cast<std::ptrdiff_t>(j), [&](const auto& a, const auto& b) {
                 return im.faces[a.face].face.index() < im.faces[b.face].face.index();

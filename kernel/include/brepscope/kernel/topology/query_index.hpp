@@ -96,6 +96,9 @@ class QueryIndex {
     /// Hits of the ray with t > 0, ordered by t; only the first unless `all`.
     std::vector<RayHit> ray_cast(const Point3& origin, const Vector3& direction,
                                  bool all = false) const;
+    /// The same on one solid's faces only.
+    std::vector<RayHit> ray_cast(SolidId solid, const Point3& origin, const Vector3& direction,
+                                 bool all = false) const;
 
     std::vector<Classification> classify(SolidId solid, std::span<const Point3> points,
                                          unsigned threads) const;
