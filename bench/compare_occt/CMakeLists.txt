@@ -8,7 +8,7 @@ set_property(CACHE BREPSCOPE_COMPARE_OCCT PROPERTY STRINGS AUTO ON OFF)
 # to load some components without the visualisation / OCAF dev packages, and its TKernel
 # target names libtbb.so, which only libtbb-dev installs. The .so files carry their own
 # dependencies.
-set(BREPSCOPE_OCCT_LIBRARIES TKSTEP TKXSBase TKMesh TKTopAlgo TKBRep TKG3d TKMath TKernel)
+set(BREPSCOPE_OCCT_LIBRARIES TKSTEP TKXSBase TKMesh TKBO TKPrim TKTopAlgo TKGeomAlgo TKBRep TKG3d TKMath TKernel)
 if(NOT BREPSCOPE_COMPARE_OCCT STREQUAL "OFF")
   find_package(OpenCASCADE QUIET)
   find_path(BREPSCOPE_OCCT_INCLUDE_DIR STEPControl_Reader.hxx
@@ -25,7 +25,7 @@ if(NOT BREPSCOPE_COMPARE_OCCT STREQUAL "OFF")
   endforeach()
   if(brepscope_occt_include)
     message(STATUS "Open CASCADE found (${brepscope_occt_include}): building bench/compare_occt")
-    add_executable(compare_occt compare_occt.cpp occt_reference.cpp)
+    add_executable(compare_occt compare_occt.cpp occt_queries.cpp occt_reference.cpp)
     target_include_directories(compare_occt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
     target_include_directories(compare_occt SYSTEM PRIVATE ${brepscope_occt_include})
     target_link_libraries(compare_occt PRIVATE brepscope_step brepscope_analysis

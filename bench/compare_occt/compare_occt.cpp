@@ -16,6 +16,7 @@
 //   compare_occt [--runs N] [--no-memory] [--no-check] [FILE|DIR...]
 //   compare_occt --analyze [--runs N] [FILE|DIR...]
 //   compare_occt --native [--runs N] [--cube-row N] [FILE|DIR...]
+//   compare_occt --queries [--points N] [--distances M] [FILE|DIR...]   (occt_queries.cpp)
 //   compare_occt --reference OUT.jsonl [...] FILE|DIR...   (occt_reference.cpp)
 //
 // --analyze times, in the same alternation, OCCT's ReadFile + TransferRoots against the
@@ -74,6 +75,7 @@
 #include "brepscope/step/export.hpp"
 #include "brepscope/step/import.hpp"
 #include "brepscope/step/native_document.hpp"
+#include "occt_queries.hpp"
 #include "occt_reference.hpp"
 
 namespace fs = std::filesystem;
@@ -245,7 +247,8 @@ int usage() {
     std::fprintf(stderr,
                  "usage: compare_occt [--runs N] [--no-memory] [--no-check] [FILE|DIR...]\n"
                  "       compare_occt --analyze [--runs N] [FILE|DIR...]\n"
-                 "       compare_occt --native [--runs N] [--cube-row N] [FILE|DIR...]\n");
+                 "       compare_occt --native [--runs N] [--cube-row N] [FILE|DIR...]\n"
+                 "       compare_occt --queries [--points N] [--distances M] [FILE|DIR...]\n");
     return 2;
 }
 
@@ -386,7 +389,8 @@ int main(int argc, char** argv) {
             return bench::run_reference(argc, argv);
 
     int runs = 3;
-    bool memory = true, check = true, analyze = false, native = false;
+    bool memory = true, check = true, analyze = false, native = false, queries = false;
+    int points = 10000, distances = 200;
     int cube_row = 0;
     std::vector<bench::InputFile> files;
     bool named_inputs = false;
@@ -402,6 +406,12 @@ int main(int argc, char** argv) {
             analyze = true;
         } else if (a == "--native") {
             native = true;
+        } else if (a == "--queries") {
+            queries = true;
+        } else if (a == "--points" && i + 1 < argc) {
+            points = std::max(1, std::atoi(argv[++i]));
+        } else if (a == "--distances" && i + 1 < argc) {
+            distances = std::max(0, std::atoi(argv[++i]));
         } else if (a == "--cube-row" && i + 1 < argc) {
             cube_row = std::max(1, std::atoi(argv[++i]));
         } else if (a.starts_with("--")) {
@@ -440,6 +450,8 @@ int main(int argc, char** argv) {
         return 1;
     }
     silence_occt();
+    if (queries)
+        return bench::compare_queries(files, points, distances);
     if (native) {
         {  // warm-up, as below
             STEPControl_Reader reader;
