@@ -67,6 +67,14 @@ target_compile_definitions(brepscope_bench_measures PRIVATE
 brepscope_set_warnings(brepscope_bench_measures)
 add_dependencies(brepscope_bench brepscope_bench_measures)
 
+# Containment, closest point and ray casting per query, and the index build, per part kind.
+add_executable(brepscope_bench_queries bench_queries.cpp)
+target_link_libraries(brepscope_bench_queries PRIVATE brepscope_step benchmark::benchmark_main)
+target_compile_definitions(brepscope_bench_queries PRIVATE
+                           BREPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+brepscope_set_warnings(brepscope_bench_queries)
+add_dependencies(brepscope_bench brepscope_bench_queries)
+
 # Base metrics (inverse topology count, Cartesian edges, sweep detection) per solid.
 add_executable(brepscope_bench_complexity bench_complexity.cpp)
 target_link_libraries(brepscope_bench_complexity PRIVATE brepscope_analysis brepscope_step

@@ -210,6 +210,12 @@ struct QueryIndex::Impl {
         // The surface's period in u and v, or its domain's length where it closes on itself
         // without being periodic (a B-spline band); 0 otherwise.
         double period_u = 0.0, period_v = 0.0;
+        // The loops' (u, v) polygons when every loop closes in (u, v) (no pole, no closing
+        // line crossed): then a point farther than `parity_clearance` from the boundary in
+        // 3D lies in the face when it lies inside an odd number of them (which needs no
+        // orientation), and only nearer the boundary is the side test used.
+        std::vector<std::vector<Point2>> polygons;
+        double parity_clearance = kInf;
     };
     struct EdgeData {
         EdgeId edge;
@@ -342,8 +348,29 @@ struct QueryIndex::Impl {
 
     // Whether q, a point of f's surface, lies in f: the side of the boundary at the
     // boundary point nearest to q (docs/queries.md).
-    InFace in_face(const FaceData& f, const Point3& q,
-                   std::optional<std::pair<double, double>> uv) const {
+    // Even-odd rule on the face's (u, v) polygons, (u, v) moved by whole periods into the
+    // face's rectangle.
+    bool inside_polygons(const FaceData& f, double u, double v) const {
+        const auto into = [](double x, const Interval& r, double period) {
+            if (period > 0.0)
+                x = r.lo + std::fmod(std::fmod(x - r.lo, period) + period, period);
+            return x;
+        };
+        u = into(u, f.rect.u, f.period_u);
+        v = into(v, f.rect.v, f.period_v);
+        bool in = false;
+        for (const auto& poly : f.polygons)
+            for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+                const Point2 &a = poly[i], &b = poly[j];
+                if ((a.y() > v) != (b.y() > v) &&
+                    u < a.x() + (v - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+                    in = !in;
+            }
+        return in;
+    }
+
+    InFace in_face(const FaceData& f, const Point3& q, std::optional<std::pair<double, double>> uv,
+                   bool side_only = false) const {
         InFace out;
         if (uv && !in_rect(f, uv->first, uv->second))
             return out;  // another sheet of the surface (a cone's other nappe), or beyond
@@ -355,6 +382,12 @@ struct QueryIndex::Impl {
         }
         if (b.distance <= tol.linear()) {
             out.side = Side::on;
+            return out;
+        }
+        if (!side_only && !f.polygons.empty() && b.distance > f.parity_clearance) {
+            if (!uv)
+                uv = surface_uv(f, q);
+            out.side = inside_polygons(f, uv->first, uv->second) ? Side::inside : Side::outside;
             return out;
         }
         // The normal where the side is judged: at the boundary point, else (a pole or an
@@ -743,6 +776,45 @@ struct QueryIndex::Impl {
         return hits;
     }
 
+    // Where the (u, v) polygons decide, and which way round the side test reads the face:
+    // the polygons' chords stray from the boundary by at most the largest 3D gap between a
+    // segment's midpoint and the boundary, so beyond twice that (and ten tolerances) the
+    // even-odd rule is exact. The side test is checked against it on the face's sample grid;
+    // when most samples disagree, the loops run clockwise about the face normal and, as for
+    // a band, the normal is turned round.
+    void orient_by_parity(FaceData& f) const {
+        if (f.polygons.empty())
+            return;
+        const Surface& s = surface(f);
+        double gap = 0.0;
+        for (const auto& poly : f.polygons)
+            for (std::size_t i = 0; i < poly.size(); ++i) {
+                const Point2& a = poly[i];
+                const Point2& b = poly[(i + 1) % poly.size()];
+                const Point2 mid = 0.5 * (a + b);
+                const Point3 q = point(s, mid.x(), mid.y());
+                gap = std::max(gap, nearest_boundary(f, q).distance);
+            }
+        if (!std::isfinite(gap)) {
+            f.polygons.clear();
+            return;
+        }
+        f.parity_clearance = 2.0 * gap + kBoundaryClearance * tol.linear();
+        int agree = 0, disagree = 0;
+        for (int j = 1; j + 1 < kFaceGrid; j += 2)
+            for (int i = 1; i + 1 < kFaceGrid; i += 2) {
+                const auto [u, v] = grid_uv(f, static_cast<std::size_t>(j * kFaceGrid + i));
+                const Point3 q = point(s, u, v);
+                const InFace side = in_face(f, q, std::pair{u, v}, true);
+                if (side.side == Side::on || side.boundary.distance <= f.parity_clearance)
+                    continue;
+                const bool parity = inside_polygons(f, u, v);
+                ((side.side == Side::inside) == parity ? agree : disagree) += 1;
+            }
+        if (disagree > agree)
+            f.sign = -f.sign;
+    }
+
     void build();
     template <class Keep>
     std::vector<RayHit> ray_cast(const Point3& origin, const Vector3& direction, bool all,
@@ -772,6 +844,7 @@ void QueryIndex::Impl::build() {
         double lo_u = kInf, hi_u = -kInf, lo_v = kInf, hi_v = -kInf;
         bool open_u = false, open_v = false;
         std::vector<std::vector<Point2>> open_images;
+        bool all_closed = true;
         for (const LoopId l : face_loops(m, fid)) {
             const Loop& loop = m.loop(l);
             if (!loop.first.valid()) {
@@ -786,6 +859,10 @@ void QueryIndex::Impl::build() {
             if (const auto uv = uv_loop(m, l, tol)) {
                 if (!uv->closed && !uv->through_pole)
                     open_images.push_back(uv->points);
+                if (uv->closed && !uv->through_pole && !uv->across_closure && uv->points.size() > 2)
+                    f.polygons.push_back(uv->points);
+                else
+                    all_closed = false;
                 for (const Point2& p : uv->points) {
                     lo_u = std::min(lo_u, p.x());
                     hi_u = std::max(hi_u, p.x());
@@ -799,8 +876,11 @@ void QueryIndex::Impl::build() {
                 }
             } else {
                 open_u = open_v = true;
+                all_closed = false;
             }
         }
+        if (!all_closed || !f.vertex_loops.empty())
+            f.polygons.clear();
         // The rectangle: the loops' images, widened to the natural domain in a direction
         // where a loop wraps around or runs into a pole (the face may reach past it).
         if (lo_u > hi_u || open_u) {
@@ -870,6 +950,7 @@ void QueryIndex::Impl::build() {
         if (f.analytic)
             f.grid.clear();  // closed-form crossings need no seeds
         orient_band(f, open_images);
+        orient_by_parity(f);
         face_slot[fid.index()] = static_cast<std::uint32_t>(faces.size()) + 1;
         faces.push_back(std::move(f));
         face_boxes.push_back(box);
