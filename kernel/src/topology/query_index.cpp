@@ -215,6 +215,8 @@ struct QueryIndex::Impl {
         // 3D lies in the face when it lies inside an odd number of them (which needs no
         // orientation), and only nearer the boundary is the side test used.
         std::vector<std::vector<Point2>> polygons;
+        // Per polygon, the half-edge each point was sampled from (for the gap measurement).
+        std::vector<std::vector<HalfEdgeId>> polygon_edges;
         double parity_clearance = kInf;
     };
     struct EdgeData {
@@ -786,15 +788,23 @@ struct QueryIndex::Impl {
         if (f.polygons.empty())
             return;
         const Surface& s = surface(f);
+        // A segment's gap: its midpoint's distance to the edge it was sampled from.
+        const Model& m = *model;
         double gap = 0.0;
-        for (const auto& poly : f.polygons)
+        for (std::size_t k = 0; k < f.polygons.size(); ++k) {
+            const auto& poly = f.polygons[k];
             for (std::size_t i = 0; i < poly.size(); ++i) {
-                const Point2& a = poly[i];
-                const Point2& b = poly[(i + 1) % poly.size()];
-                const Point2 mid = 0.5 * (a + b);
+                const Point2 mid = 0.5 * (poly[i] + poly[(i + 1) % poly.size()]);
                 const Point3 q = point(s, mid.x(), mid.y());
-                gap = std::max(gap, nearest_boundary(f, q).distance);
+                const HalfEdgeId h = f.polygon_edges[k][i];
+                const Edge* e = h.valid() ? &m.edge(m.half_edge(h).edge) : nullptr;
+                if (e == nullptr || e->degenerate || !e->curve.valid()) {
+                    gap = std::max(gap, nearest_boundary(f, q).distance);
+                    continue;
+                }
+                gap = std::max(gap, project(m.curve(e->curve), q, tol, e->range).distance);
             }
+        }
         if (!std::isfinite(gap)) {
             f.polygons.clear();
             return;
@@ -859,9 +869,19 @@ void QueryIndex::Impl::build() {
             if (const auto uv = uv_loop(m, l, tol)) {
                 if (!uv->closed && !uv->through_pole)
                     open_images.push_back(uv->points);
-                if (uv->closed && !uv->through_pole && !uv->across_closure && uv->points.size() > 2)
+                if (uv->closed && !uv->through_pole && !uv->across_closure &&
+                    uv->points.size() > 2) {
                     f.polygons.push_back(uv->points);
-                else
+                    std::vector<HalfEdgeId> from(uv->points.size());
+                    for (std::size_t k = 0; k < uv->pieces.size(); ++k) {
+                        const std::size_t end = k + 1 < uv->piece_start.size()
+                                                    ? uv->piece_start[k + 1]
+                                                    : uv->points.size();
+                        for (std::size_t i = uv->piece_start[k]; i < end && i < from.size(); ++i)
+                            from[i] = uv->pieces[k];
+                    }
+                    f.polygon_edges.push_back(std::move(from));
+                } else
                     all_closed = false;
                 for (const Point2& p : uv->points) {
                     lo_u = std::min(lo_u, p.x());
@@ -879,8 +899,10 @@ void QueryIndex::Impl::build() {
                 all_closed = false;
             }
         }
-        if (!all_closed || !f.vertex_loops.empty())
+        if (!all_closed || !f.vertex_loops.empty()) {
             f.polygons.clear();
+            f.polygon_edges.clear();
+        }
         // The rectangle: the loops' images, widened to the natural domain in a direction
         // where a loop wraps around or runs into a pole (the face may reach past it).
         if (lo_u > hi_u || open_u) {
