@@ -14,6 +14,7 @@
 #include "brepscope/kernel/topology/query_index.hpp"
 #include "brepscope/step/import.hpp"
 #include "support/corpus.hpp"
+#include "support/random_points.hpp"
 
 using namespace brepscope;
 using namespace brepscope::topology;
@@ -24,14 +25,7 @@ std::filesystem::path fixture(const std::string& name) {
     return test_support::source_dir() / "fixtures" / "step" / (name + ".step");
 }
 
-std::vector<Point3> random_points(int n, const Vector3& lo, const Vector3& hi, unsigned seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    std::vector<Point3> out;
-    for (int i = 0; i < n; ++i)
-        out.push_back(lo + (hi - lo).cwiseProduct(Vector3(unit(rng), unit(rng), unit(rng))));
-    return out;
-}
+using test_support::random_points;
 
 }  // namespace
 
@@ -48,7 +42,7 @@ TEST_CASE("queries: a cylinder written as NURBS halves is the cylinder's closed 
             const double rho = std::hypot(p.x(), p.y());
             const bool inside = rho < 10 && p.z() > 0 && p.z() < 20;
             const double dz = std::max({-p.z(), p.z() - 20, 0.0});
-            const double distance = inside ? std::min({10 - rho, p.z(), 20 - p.z()})
+            const double distance = inside      ? std::min({10 - rho, p.z(), 20 - p.z()})
                                     : rho <= 10 ? dz
                                                 : std::hypot(rho - 10, dz);
             INFO(p.transpose());

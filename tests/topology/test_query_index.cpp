@@ -11,20 +11,14 @@
 #include "brepscope/kernel/topology/builders.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/kernel/topology/query_index.hpp"
+#include "support/random_points.hpp"
 
 using namespace brepscope;
 using namespace brepscope::topology;
 
 namespace {
 
-std::vector<Point3> random_points(int n, const Vector3& lo, const Vector3& hi, unsigned seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    std::vector<Point3> out;
-    for (int i = 0; i < n; ++i)
-        out.push_back(lo + (hi - lo).cwiseProduct(Vector3(unit(rng), unit(rng), unit(rng))));
-    return out;
-}
+using test_support::random_points;
 
 // The distance from p to the boundary of the box [0, a] x [0, b] x [0, c], and whether p
 // is inside.

@@ -825,6 +825,29 @@ struct QueryIndex::Impl {
             f.sign = -f.sign;
     }
 
+    // Adds the edge's ends and kEdgeSamples points of it to `box`; returns the largest gap
+    // between a sample chord's midpoint and the curve (what the samples can miss).
+    double add_edge_samples(EdgeId edge, Aabb& box) const {
+        const Model& m = *model;
+        const Edge& e = m.edge(edge);
+        box.add(m.vertex(e.start).point);
+        box.add(m.vertex(e.end).point);
+        if (e.degenerate || !e.curve.valid())
+            return 0.0;
+        const Curve& c = m.curve(e.curve);
+        double sag = 0.0;
+        Point3 prev = point(c, e.range.lo);
+        for (int k = 1; k < kEdgeSamples; ++k) {
+            const double t0 = e.range.lo + e.range.length() * (k - 1) / (kEdgeSamples - 1);
+            const double t1 = e.range.lo + e.range.length() * k / (kEdgeSamples - 1);
+            const Point3 p = point(c, t1);
+            sag = std::max(sag, (point(c, 0.5 * (t0 + t1)) - 0.5 * (prev + p)).norm());
+            box.add(p);
+            prev = p;
+        }
+        return sag;
+    }
+
     void build();
     template <class Keep>
     std::vector<RayHit> ray_cast(const Point3& origin, const Vector3& direction, bool all,
@@ -951,23 +974,8 @@ void QueryIndex::Impl::build() {
                                        v0 + 0.5 * f.rect.v.length() / (kFaceGrid - 1));
                 sag = std::max(sag, (c - mean).norm());
             }
-        for (const HalfEdgeId h : f.half_edges) {
-            const Edge& e = m.edge(m.half_edge(h).edge);
-            box.add(m.vertex(e.start).point);
-            box.add(m.vertex(e.end).point);
-            if (e.degenerate || !e.curve.valid())
-                continue;
-            const Curve& c = m.curve(e.curve);
-            Point3 prev = point(c, e.range.lo);
-            for (int k = 1; k < kEdgeSamples; ++k) {
-                const double t0 = e.range.lo + e.range.length() * (k - 1) / (kEdgeSamples - 1);
-                const double t1 = e.range.lo + e.range.length() * k / (kEdgeSamples - 1);
-                const Point3 p = point(c, t1);
-                sag = std::max(sag, (point(c, 0.5 * (t0 + t1)) - 0.5 * (prev + p)).norm());
-                box.add(p);
-                prev = p;
-            }
-        }
+        for (const HalfEdgeId h : f.half_edges)
+            sag = std::max(sag, add_edge_samples(m.half_edge(h).edge, box));
         box.inflate(2.0 * sag + kBoundaryClearance * tol.linear());
         if (f.analytic)
             f.grid.clear();  // closed-form crossings need no seeds
@@ -979,7 +987,6 @@ void QueryIndex::Impl::build() {
     }
     std::vector<Aabb> boxes = face_boxes;
     for (const EdgeId eid : m.edges()) {
-        const Edge& e = m.edge(eid);
         EdgeData ed;
         ed.edge = eid;
         for (const FaceId f : edge_faces(m, eid)) {
@@ -992,21 +999,7 @@ void QueryIndex::Impl::build() {
         if (!ed.face.valid())
             continue;  // a wire edge: not part of any boundary
         Aabb box;
-        box.add(m.vertex(e.start).point);
-        box.add(m.vertex(e.end).point);
-        double sag = 0.0;
-        if (!e.degenerate && e.curve.valid()) {
-            const Curve& c = m.curve(e.curve);
-            Point3 prev = point(c, e.range.lo);
-            for (int k = 1; k < kEdgeSamples; ++k) {
-                const double t0 = e.range.lo + e.range.length() * (k - 1) / (kEdgeSamples - 1);
-                const double t1 = e.range.lo + e.range.length() * k / (kEdgeSamples - 1);
-                const Point3 p = point(c, t1);
-                sag = std::max(sag, (point(c, 0.5 * (t0 + t1)) - 0.5 * (prev + p)).norm());
-                box.add(p);
-                prev = p;
-            }
-        }
+        const double sag = add_edge_samples(eid, box);
         box.inflate(2.0 * sag + kBoundaryClearance * tol.linear());
         edges.push_back(std::move(ed));
         boxes.push_back(box);
