@@ -153,6 +153,39 @@ TEST_CASE("queries: cylinder, sphere, torus and cone against their closed forms"
     }
 }
 
+TEST_CASE("queries: a plate with two holes against its closed form", "[queries]") {
+    // 10 x 6 x 1, holes of radius 1 about (3, 3) and 0.5 about (7, 3).
+    Model m;
+    const Tolerance tol;
+    const ProfileLoop outer = {line_from({0, 0}), line_from({10, 0}), line_from({10, 6}),
+                               line_from({0, 6})};
+    const ProfileLoop h1 = {arc_from({4, 3}, {3, 3})};
+    const ProfileLoop h2 = {arc_from({7.5, 3}, {7, 3})};
+    const ProfileLoop loops[] = {outer, h1, h2};
+    const SolidId plate = make_extrusion(m, Frame(), loops, 1.0);
+    const QueryIndex q(m, tol);
+    for (const Point3& p : random_points(1500, Vector3(-1, -1, -0.5), Vector3(11, 7, 1.5), 6)) {
+        const double r1 = std::hypot(p.x() - 3, p.y() - 3), r2 = std::hypot(p.x() - 7, p.y() - 3);
+        const bool in_outline = p.x() > 0 && p.x() < 10 && p.y() > 0 && p.y() < 6;
+        const bool inside = in_outline && p.z() > 0 && p.z() < 1 && r1 > 1 && r2 > 0.5;
+        INFO(p.transpose());
+        CHECK((q.classify(plate, p).containment == Containment::inside) == inside);
+        // Above or below the plate's material, away from its sides and holes: the distance
+        // is the height over (or under) it.
+        const bool clear = p.x() > 1.6 && p.x() < 8.4 && p.y() > 1.6 && p.y() < 4.4 &&
+                           r1 > 1 + 1.6 && r2 > 0.5 + 1.6;
+        if (clear && (p.z() > 1 || p.z() < 0)) {
+            const auto cp = q.closest(plate, p);
+            REQUIRE(cp);
+            CHECK(cp->distance == Approx(p.z() > 1 ? p.z() - 1 : -p.z()).margin(1e-12));
+            CHECK(cp->entity.kind == EntityKind::face);
+        }
+    }
+    // Down the axis of a hole: no hit; beside it, two.
+    CHECK(q.ray_cast(plate, Point3(3, 3, 5), Vector3(0, 0, -1), true).empty());
+    CHECK(q.ray_cast(plate, Point3(1, 1, 5), Vector3(0, 0, -1), true).size() == 2);
+}
+
 TEST_CASE("queries: rays hit faces where the closed form says, edges and vertices once",
           "[queries]") {
     Model m;
