@@ -215,6 +215,7 @@ struct QueryIndex::Impl {
         // 3D lies in the face when it lies inside an odd number of them (which needs no
         // orientation), and only nearer the boundary is the side test used.
         std::vector<std::vector<Point2>> polygons;
+        Point2 polygon_origin = Point2::Zero();  // a query's (u, v) is moved by periods above it
         // Per polygon, the half-edge each point was sampled from (for the gap measurement).
         std::vector<std::vector<HalfEdgeId>> polygon_edges;
         double parity_clearance = kInf;
@@ -358,8 +359,8 @@ struct QueryIndex::Impl {
                 x = r.lo + std::fmod(std::fmod(x - r.lo, period) + period, period);
             return x;
         };
-        u = into(u, f.rect.u, f.period_u);
-        v = into(v, f.rect.v, f.period_v);
+        u = into(u, {f.polygon_origin.x(), 0.0}, f.period_u);
+        v = into(v, {f.polygon_origin.y(), 0.0}, f.period_v);
         bool in = false;
         for (const auto& poly : f.polygons)
             for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
@@ -811,8 +812,8 @@ struct QueryIndex::Impl {
         }
         f.parity_clearance = 2.0 * gap + kBoundaryClearance * tol.linear();
         int agree = 0, disagree = 0;
-        for (int j = 1; j + 1 < kFaceGrid; j += 2)
-            for (int i = 1; i + 1 < kFaceGrid; i += 2) {
+        for (int j = 2; j + 1 < kFaceGrid; j += 4)
+            for (int i = 2; i + 1 < kFaceGrid; i += 4) {
                 const auto [u, v] = grid_uv(f, static_cast<std::size_t>(j * kFaceGrid + i));
                 const Point3 q = point(s, u, v);
                 const InFace side = in_face(f, q, std::pair{u, v}, true);
@@ -823,6 +824,47 @@ struct QueryIndex::Impl {
             }
         if (disagree > agree)
             f.sign = -f.sign;
+    }
+
+    // Loops are imaged each from its own start, so on a periodic surface a hole may come out
+    // a whole period away from the loop around it (ftc_10's half cylinders). Every polygon is
+    // moved by periods to start within one period above the widest one's lowest point, where
+    // a query's (u, v) is moved too.
+    void align_polygons(FaceData& f) const {
+        if (f.polygons.empty())
+            return;
+        const auto extent = [](const std::vector<Point2>& poly, int k) {
+            double lo = kInf, hi = -kInf;
+            for (const Point2& p : poly) {
+                lo = std::min(lo, p[k]);
+                hi = std::max(hi, p[k]);
+            }
+            return std::pair{lo, hi};
+        };
+        std::size_t widest = 0;
+        double best = -1.0;
+        for (std::size_t i = 0; i < f.polygons.size(); ++i) {
+            const auto [ulo, uhi] = extent(f.polygons[i], 0);
+            const auto [vlo, vhi] = extent(f.polygons[i], 1);
+            if ((uhi - ulo) + (vhi - vlo) > best) {
+                best = (uhi - ulo) + (vhi - vlo);
+                widest = i;
+            }
+        }
+        for (int k = 0; k < 2; ++k) {
+            const double period = k == 0 ? f.period_u : f.period_v;
+            const double origin = extent(f.polygons[widest], k).first;
+            f.polygon_origin[k] = origin;
+            if (!(period > 0.0))
+                continue;
+            for (auto& poly : f.polygons) {
+                const double lo = extent(poly, k).first;
+                const double shift = -period * std::floor((lo - origin) / period + 1e-9);
+                if (shift != 0.0)
+                    for (Point2& p : poly)
+                        p[k] += shift;
+            }
+        }
     }
 
     // Adds the edge's ends and kEdgeSamples points of it to `box`; returns the largest gap
@@ -926,6 +968,7 @@ void QueryIndex::Impl::build() {
             f.polygons.clear();
             f.polygon_edges.clear();
         }
+        align_polygons(f);
         // The rectangle: the loops' images, widened to the natural domain in a direction
         // where a loop wraps around or runs into a pole (the face may reach past it).
         if (lo_u > hi_u || open_u) {
