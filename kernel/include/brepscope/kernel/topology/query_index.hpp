@@ -78,6 +78,7 @@ struct RayHit {
 ///   sequence of directions is tried. No randomness: the same point gets the same rays.
 class QueryIndex {
   public:
+    /// Indexes `model`, which must outlive the index and not change while it is used.
     QueryIndex(const Model& model, const Tolerance& tol);
     ~QueryIndex();
     QueryIndex(QueryIndex&&) noexcept;
