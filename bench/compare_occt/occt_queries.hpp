@@ -7,9 +7,10 @@
 
 namespace brepscope::bench {
 
-/// `compare_occt --queries [--points N] [--distances M] [FILE|DIR...]`: on the first solid of
-/// each file, N random points of its box classified by both (BRepClass3d_SolidClassifier),
-/// the first M also measured (BRepExtrema_DistShapeShape) and cast a ray from
+/// `compare_occt --queries [--points N] [--distances M] [FILE|DIR...]`: on every placed solid
+/// of each file (a point is inside the part when inside one of them), N random points of the
+/// file's box classified by both (BRepClass3d_SolidClassifier), the first M also measured
+/// (BRepExtrema_DistShapeShape on all the solids) and cast a ray from
 /// (IntCurvesFace_ShapeIntersector); agreement and time per query. Returns 1 when a
 /// classification differs.
 int compare_queries(const std::vector<InputFile>& files, int points, int distances);
