@@ -229,6 +229,18 @@ struct QueryIndex::Impl {
     std::vector<EdgeData> edges;
     std::vector<std::uint32_t> face_slot;  // FaceId index -> faces index + 1 (0: none)
     BoxTree tree;                          // items: faces [0, F), edges [F, F + E)
+    // Per solid, a hierarchy over its own faces and edges (`items`: their ids in `tree`'s
+    // numbering), so that a query on one solid of an assembly walks that solid only.
+    struct SolidTree {
+        BoxTree tree;
+        std::vector<std::uint32_t> items;
+    };
+    std::vector<SolidTree> solid_trees;  // by solid index
+    const SolidTree* solid_tree(SolidId s) const {
+        if (!s.valid() || s.index() >= solid_trees.size() || solid_trees[s.index()].items.empty())
+            return nullptr;
+        return &solid_trees[s.index()];
+    }
     std::array<Vector3, kRayDirections> directions = ray_directions();
 
     const Surface& surface(const FaceData& f) const { return model->face_surface(f.face); }
@@ -614,7 +626,7 @@ struct QueryIndex::Impl {
     }
 
     template <class Keep>
-    std::optional<ClosestPoint> closest(const Point3& p, Keep&& keep) const {
+    std::optional<ClosestPoint> closest(const Point3& p, Keep&& keep, SolidId only = {}) const {
         std::optional<ClosestPoint> best;
         const auto better = [&](const ClosestPoint& c) {
             // Ties (a point equidistant from two entities) go to the lower-dimensional
@@ -630,7 +642,9 @@ struct QueryIndex::Impl {
                    std::pair(rank(best->entity.kind), best->entity.index);
         };
         const auto nf = static_cast<std::uint32_t>(faces.size());
-        tree.nearest(p, [&](std::uint32_t item, double) {
+        const SolidTree* st = solid_tree(only);
+        (st ? st->tree : tree).nearest(p, [&](std::uint32_t local, double) {
+            const std::uint32_t item = st ? st->items[local] : local;
             std::optional<ClosestPoint> c;
             if (item < nf) {
                 const FaceData& f = faces[item];
@@ -766,10 +780,13 @@ struct QueryIndex::Impl {
     }
 
     template <class Keep>
-    std::vector<FaceHit> all_hits(const Point3& o, const Vector3& d, Keep&& keep) const {
+    std::vector<FaceHit> all_hits(const Point3& o, const Vector3& d, Keep&& keep,
+                                  SolidId only = {}) const {
         std::vector<FaceHit> hits;
         const auto nf = static_cast<std::uint32_t>(faces.size());
-        tree.along_ray(o, d, kInf, [&](std::uint32_t item) {
+        const SolidTree* st = solid_tree(only);
+        (st ? st->tree : tree).along_ray(o, d, kInf, [&](std::uint32_t local) {
+            const std::uint32_t item = st ? st->items[local] : local;
             if (item < nf && keep(faces[item].solid))
                 face_hits(item, o, d, hits);
         });
@@ -893,7 +910,7 @@ struct QueryIndex::Impl {
     void build();
     template <class Keep>
     std::vector<RayHit> ray_cast(const Point3& origin, const Vector3& direction, bool all,
-                                 Keep&& keep) const;
+                                 Keep&& keep, SolidId only = {}) const;
 };
 
 void QueryIndex::Impl::build() {
@@ -1047,6 +1064,28 @@ void QueryIndex::Impl::build() {
         edges.push_back(std::move(ed));
         boxes.push_back(box);
     }
+    {
+        std::vector<std::vector<std::uint32_t>> items(m.solid_capacity());
+        const auto nf = static_cast<std::uint32_t>(faces.size());
+        for (std::uint32_t i = 0; i < nf; ++i)
+            if (faces[i].solid.valid())
+                items[faces[i].solid.index()].push_back(i);
+        for (std::uint32_t j = 0; j < edges.size(); ++j)
+            for (const SolidId so : edges[j].solids)
+                if (so.valid())
+                    items[so.index()].push_back(nf + j);
+        solid_trees.resize(items.size());
+        for (std::size_t k = 0; k < items.size(); ++k) {
+            if (items[k].empty())
+                continue;
+            std::vector<Aabb> own;
+            own.reserve(items[k].size());
+            for (const std::uint32_t item : items[k])
+                own.push_back(boxes[item]);
+            solid_trees[k].tree = BoxTree(std::move(own));
+            solid_trees[k].items = std::move(items[k]);
+        }
+    }
     tree = BoxTree(std::move(boxes));
 }
 
@@ -1075,7 +1114,8 @@ std::optional<ClosestPoint> QueryIndex::closest(const Point3& p) const {
 }
 
 std::optional<ClosestPoint> QueryIndex::closest(SolidId solid, const Point3& p) const {
-    return impl_->closest(p, [&](SolidId s) { return s == solid; });
+    return impl_->closest(
+        p, [&](SolidId s) { return s == solid; }, solid);
 }
 
 std::optional<ClosestPoint> QueryIndex::closest(FaceId face, const Point3& p) const {
@@ -1088,7 +1128,7 @@ Classification QueryIndex::classify(SolidId solid, const Point3& p) const {
     const Impl& im = *impl_;
     Classification out;
     const auto keep = [&](SolidId s) { return s == solid; };
-    const auto cp = im.closest(p, keep);
+    const auto cp = im.closest(p, keep, solid);
     if (!cp) {
         out.reason = "the solid has no faces";
         return out;
@@ -1102,7 +1142,7 @@ Classification QueryIndex::classify(SolidId solid, const Point3& p) const {
     int grazing = 0, near_edges = 0, odd = 0, votes_in = 0, votes_out = 0;
     for (const Vector3& d : im.directions) {
         ++out.rays;
-        const auto hits = im.all_hits(p, d, keep);
+        const auto hits = im.all_hits(p, d, keep, solid);
         int sum = 0;
         bool decided = true;
         for (const auto& h : hits) {
@@ -1152,17 +1192,18 @@ std::vector<RayHit> QueryIndex::ray_cast(const Point3& origin, const Vector3& di
 
 std::vector<RayHit> QueryIndex::ray_cast(SolidId solid, const Point3& origin,
                                          const Vector3& direction, bool all) const {
-    return impl_->ray_cast(origin, direction, all, [&](SolidId s) { return s == solid; });
+    return impl_->ray_cast(
+        origin, direction, all, [&](SolidId s) { return s == solid; }, solid);
 }
 
 template <class Keep>
 std::vector<RayHit> QueryIndex::Impl::ray_cast(const Point3& origin, const Vector3& direction,
-                                               bool all, Keep&& keep) const {
+                                               bool all, Keep&& keep, SolidId only) const {
     const Impl& im = *this;
     std::vector<RayHit> out;
     if (!(direction.squaredNorm() > 0.0) || !direction.allFinite() || !origin.allFinite())
         return out;
-    const auto hits = im.all_hits(origin, direction, keep);
+    const auto hits = im.all_hits(origin, direction, keep, only);
     const double dn = direction.norm();
     for (std::size_t i = 0; i < hits.size();) {
         // Crossings one tolerance apart are one hit (an edge two faces share, a tangency).
