@@ -612,7 +612,7 @@ class Importer {
     void collect_structure();
     std::string product_name(const Entity& pds_or_pd);
     void count_placements();
-    void build_assembly(const std::vector<std::size_t>& roots);
+    std::vector<std::size_t> build_assembly(const std::vector<std::size_t>& roots);
     void place(std::size_t group, const Transform& placement, std::string_view name, int depth,
                bool first_only);
     Transform transformation(const Entity& from_item, const Entity& to_item);
@@ -2282,7 +2282,8 @@ void Importer::collect_structure() {
         roots.push_back(g);
         total = saturating_add(total, placements_[g]);
     }
-    build_assembly(roots);
+    // The groups the roots reach, each once: the assembly's nodes.
+    const std::vector<std::size_t> reachable = build_assembly(roots);
     // Listing every use of a shared sub-assembly costs memory and time in the number of
     // placements, which nesting makes exponential in the file's size; past the limit, or
     // when asked, each B-Rep is listed once, at its first placement (the Assembly keeps
@@ -2305,23 +2306,9 @@ void Importer::collect_structure() {
     // the others, in no representation or only in unreachable groups, are placed where
     // they are.
     std::vector<std::uint8_t> reached(n, 0);
-    {
-        std::vector<std::uint8_t> visited(reps_.size(), 0);
-        std::vector<std::size_t> todo(roots.begin(), roots.end());
-        for (std::size_t g : roots)
-            visited[g] = 1;
-        while (!todo.empty()) {
-            const std::size_t g = todo.back();
-            todo.pop_back();
-            for (EntityIndex bi : group_breps_[g])
-                reached[bi] = 1;
-            for (const Child& c : children_[g])
-                if (!c.dropped && !visited[c.child_group]) {
-                    visited[c.child_group] = 1;
-                    todo.push_back(c.child_group);
-                }
-        }
-    }
+    for (const std::size_t g : reachable)
+        for (EntityIndex bi : group_breps_[g])
+            reached[bi] = 1;
     if (first_only) {
         std::map<EntityId, std::uint64_t> times;
         for (const AssemblyNode& node : r_.assembly.nodes)
@@ -2404,7 +2391,7 @@ void Importer::count_placements() {
     }
 }
 
-void Importer::build_assembly(const std::vector<std::size_t>& roots) {
+std::vector<std::size_t> Importer::build_assembly(const std::vector<std::size_t>& roots) {
     // The groups reachable from the roots, numbered in file order; a post-order of the
     // depth-first walk, reversed, orders every user before what it uses.
     const std::size_t n = reps_.size();
@@ -2467,6 +2454,7 @@ void Importer::build_assembly(const std::vector<std::size_t>& roots) {
         for (const AssemblyUse& u : user.uses)
             a.nodes[u.node].instances = saturating_add(a.nodes[u.node].instances, user.instances);
     }
+    return groups;
 }
 
 void Importer::place(std::size_t group, const Transform& placement, std::string_view name,
