@@ -30,6 +30,11 @@
 // 20 ms have passed and the mean taken (one load is well under a millisecond). --cube-row N
 // adds N separate cubes (6N faces) from the fixtures library, written as STEP first.
 //
+// It then times the same three reads once each in a fresh child process (this program
+// exec'd with --child-time occt|ours|native FILE, which prints the CPU time of the one
+// read), best of the runs: what a command pays that reads one file, with the page faults
+// of fresh memory and the cold caches that repeated loads in one process no longer see.
+//
 // Without files it reads every .stp / .step file of ../shared/corpus/step (or
 // BREPSCOPE_CORPUS_DIR). Built only when CMake finds Open CASCADE; nothing else needs it.
 #include <sys/resource.h>
@@ -190,6 +195,62 @@ int run_child(const std::string& mode, const fs::path& path) {
     return 2;
 }
 
+// Child mode for the fresh-process times: one read, its CPU time printed on stdout.
+int run_timed_child(const std::string& mode, const fs::path& path) {
+    if (mode == "occt")
+        silence_occt();
+    STEPControl_Reader reader;
+    const double cpu0 = bench::process_cpu_seconds();
+    bool ok = false;
+    if (mode == "occt") {
+        ok = occt_read(reader, path).read;
+    } else if (mode == "ours" || mode == "native") {
+        ok = step::import_file(path).has_brep();
+    } else {
+        return 2;
+    }
+    const double cpu = bench::process_cpu_seconds() - cpu0;
+    std::printf("%.9f\n", cpu);
+    return ok ? 0 : 3;
+}
+
+/// CPU seconds of one read in a fresh child (`--child-time mode path`); nullopt when the
+/// child could not run or failed.
+std::optional<double> child_read_seconds(const std::string& mode, const fs::path& path) {
+    int fds[2];
+    if (::pipe(fds) != 0)
+        return std::nullopt;
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+        ::close(fds[0]);
+        ::close(fds[1]);
+        return std::nullopt;
+    }
+    if (pid == 0) {
+        ::dup2(fds[1], STDOUT_FILENO);
+        ::close(fds[0]);
+        ::close(fds[1]);
+        const std::string p = path.string();
+        const char* argv[] = {"compare_occt", "--child-time", mode.c_str(), p.c_str(), nullptr};
+        ::execv("/proc/self/exe", const_cast<char* const*>(argv));
+        ::_exit(127);
+    }
+    ::close(fds[1]);
+    std::string out;
+    char buffer[256];
+    for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) > 0;)
+        out.append(buffer, static_cast<std::size_t>(n));
+    ::close(fds[0]);
+    int status = 0;
+    if (::waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        return std::nullopt;
+    char* end = nullptr;
+    const double seconds = std::strtod(out.c_str(), &end);
+    if (end == out.c_str())
+        return std::nullopt;
+    return seconds;
+}
+
 /// Peak resident set (bytes) of this program run as `--child mode path`; nullopt when the
 /// child could not run or failed.
 std::optional<double> child_peak_rss(const std::string& mode, const fs::path& path) {
@@ -324,7 +385,7 @@ double native_load_seconds(const fs::path& path, std::size_t& faces) {
 int compare_native(const std::vector<bench::InputFile>& files, int runs) {
     std::printf("%-34s %7s %7s %6s %8s %9s %9s %8s %8s %9s\n", "file", "faces", "STEP MB", "bsm MB",
                 "OCCT s", "STEP s", "native s", "STEP/bsm", "OCCT/bsm", "identical");
-    std::vector<double> over_step, over_occt;
+    std::vector<double> over_step, over_occt, fresh_over_step, fresh_over_occt;
     for (const bench::InputFile& f : files) {
         const step::ImportResult imported = step::import_file(f.path);
         if (!imported.has_brep()) {
@@ -358,14 +419,33 @@ int compare_native(const std::vector<bench::InputFile>& files, int runs) {
         }
         // The load gives back the very model: written again, the same bytes.
         const bool identical = step::write_native(step::import_file(native)) == bytes;
+        // One read per fresh process, the three kinds alternating.
+        double fresh[3] = {std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::infinity()};
+        const char* modes[3] = {"occt", "ours", "native"};
+        for (int run = 0; run < runs; ++run) {
+            for (int k = 0; k < 3; ++k) {
+                const int op = (run + k) % 3;
+                const std::optional<double> t =
+                    child_read_seconds(modes[op], op == 2 ? native : f.path);
+                if (t)
+                    fresh[op] = std::min(fresh[op], *t);
+            }
+        }
         std::error_code ec;
         fs::remove(native, ec);
         over_step.push_back(step_t.cpu / native_s);
         over_occt.push_back(occt_t.cpu / native_s);
+        fresh_over_step.push_back(fresh[1] / fresh[2]);
+        fresh_over_occt.push_back(fresh[0] / fresh[2]);
         std::printf("%-34s %7zu %7.2f %6.2f %8.3f %9.5f %9.6f %7.0fx %7.0fx %9s\n", f.name.c_str(),
                     faces, static_cast<double>(f.bytes) / 1e6,
                     static_cast<double>(bytes.size()) / 1e6, occt_t.cpu, step_t.cpu, native_s,
                     over_step.back(), over_occt.back(), identical ? "yes" : "NO");
+        std::printf("%-34s %7s %7s %6s %8.3f %9.5f %9.6f %7.0fx %7.0fx\n", "  fresh process", "",
+                    "", "", fresh[0], fresh[1], fresh[2], fresh_over_step.back(),
+                    fresh_over_occt.back());
     }
     if (!over_step.empty())
         std::printf(
@@ -374,6 +454,14 @@ int compare_native(const std::vector<bench::InputFile>& files, int runs) {
             "min %.0fx\n",
             runs, bench::median(over_step), *std::min_element(over_step.begin(), over_step.end()),
             bench::median(over_occt), *std::min_element(over_occt.begin(), over_occt.end()));
+    if (!fresh_over_step.empty())
+        std::printf(
+            "one read per fresh process, best of %d: native load faster than brepscope's STEP "
+            "import: median %.0fx, min %.0fx; than OCCT's read: median %.0fx, min %.0fx\n",
+            runs, bench::median(fresh_over_step),
+            *std::min_element(fresh_over_step.begin(), fresh_over_step.end()),
+            bench::median(fresh_over_occt),
+            *std::min_element(fresh_over_occt.begin(), fresh_over_occt.end()));
     return 0;
 }
 
@@ -382,6 +470,8 @@ int compare_native(const std::vector<bench::InputFile>& files, int runs) {
 int main(int argc, char** argv) {
     if (argc == 4 && std::strcmp(argv[1], "--child") == 0)
         return run_child(argv[2], argv[3]);
+    if (argc == 4 && std::strcmp(argv[1], "--child-time") == 0)
+        return run_timed_child(argv[2], argv[3]);
     if (argc > 1 && std::strcmp(argv[1], "--reference-child") == 0)
         return bench::run_reference_child(argc, argv);
     for (int i = 1; i < argc; ++i)

@@ -165,11 +165,14 @@ TEST_CASE("CRC-32C gives its published check value in hardware and software alik
     CHECK(native::crc32c_portable("123456789") == 0xE3069283u);
     CHECK(native::crc32c("") == 0u);
     std::mt19937 rng(7);
-    std::string bytes(1000, '\0');
+    std::string bytes(100003, '\0');
     for (char& c : bytes) {
         c = static_cast<char>(rng());
     }
-    for (const std::size_t n : {1u, 7u, 8u, 9u, 63u, 1000u}) {
+    // Lengths about the hardware path's three-stream rounds (3 x 256 and 3 x 8192 bytes),
+    // whose registers are joined by shifting: a wrong shift breaks every one past 767.
+    for (const std::size_t n : {1u, 7u, 8u, 9u, 63u, 1000u, 767u, 768u, 769u, 1543u, 24575u, 24576u,
+                                24577u, 49153u, 100003u}) {
         const std::string_view s = std::string_view(bytes).substr(0, n);
         CHECK(native::crc32c(s) == native::crc32c_portable(s));
         // A running checksum continues across pieces.
@@ -249,6 +252,28 @@ TEST_CASE("import_file reads a native file as it reads STEP", "[native]") {
     CHECK(b.file == tmp.string());
     CHECK(b.source == step_file.string());
     check_same_import(a, b);
+    std::filesystem::remove(tmp);
+}
+
+TEST_CASE("import_file maps a big native file and reads it as it reads a small one", "[native]") {
+    using namespace step::test_text;
+    // 2^12 placements: a file past the size from which import_file maps instead of reading.
+    const step::ImportResult a = step::import_part21(file(nested(12, 2)), "asm12.stp");
+    REQUIRE(a.placements_total() == 4096);
+    const std::string bytes = step::write_native(a);
+    REQUIRE(bytes.size() > (std::size_t{256} << 10));
+    const auto tmp = std::filesystem::temp_directory_path() / "brepscope_native_asm12.bsm";
+    std::ofstream(tmp, std::ios::binary)
+        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    const step::ImportResult b = step::import_file(tmp);
+    CHECK(b.file == tmp.string());
+    check_same_import(a, b);
+    CHECK(step::write_native(b) == bytes);
+    // Cut short, the mapped file is refused as a truncated one, like the bytes it holds.
+    std::filesystem::resize_file(tmp, bytes.size() - 1000);
+    const step::ImportResult cut = step::import_file(tmp);
+    REQUIRE_FALSE(cut.has_brep());
+    CHECK_THAT(cut.diagnostics.at(0).message, Catch::Contains("(truncated)"));
     std::filesystem::remove(tmp);
 }
 

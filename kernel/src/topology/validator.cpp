@@ -249,7 +249,8 @@ class Checker {
 
     void loop_cycles() {
         cycle_of_.assign(m_.loop_capacity(), {0, 0});
-        std::vector<bool> on_cycle(m_.half_edge_capacity(), false);
+        std::vector<std::uint8_t> on_cycle(m_.half_edge_capacity(), false);
+        cycle_items_.reserve(m_.half_edge_capacity());
         for (const LoopId l : m_.loops()) {
             if (bad_loop_[l.index()] || !m_.loop(l).first.valid()) {
                 continue;
@@ -943,7 +944,9 @@ class Checker {
     Tolerance tol_;
     const CheckOptions& opt_;
     std::vector<Diagnostic> out_;
-    std::vector<bool> bad_he_, bad_edge_, bad_loop_, bad_face_;
+    // Bytes, not std::vector<bool>: these are read in every inner loop of the structural
+    // rules, and a bit vector's proxy access did not inline there.
+    std::vector<std::uint8_t> bad_he_, bad_edge_, bad_loop_, bad_face_;
     Buckets<HalfEdgeId> uses_, loop_members_;
     // Every loop's cycle, one flat array: (begin, length) per loop; length 0 when the loop
     // is not a cycle (a cycle has at least one half-edge).

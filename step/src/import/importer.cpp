@@ -31,6 +31,7 @@
 #include "brepscope/kernel/topology/validator.hpp"
 #include "brepscope/step/entity.hpp"
 #include "brepscope/step/import.hpp"
+#include "brepscope/step/mapped_file.hpp"
 #include "brepscope/step/native_document.hpp"
 
 namespace brepscope::step {
@@ -2812,38 +2813,53 @@ ImportResult import_part21(std::string_view bytes, std::string_view file_name,
 
 namespace {
 
-// The whole file when it starts with the native magic; false (bytes untouched) when it
-// does not, or cannot be read (read_file then says why).
-bool read_if_native(const std::filesystem::path& path, std::string& bytes) {
+// Below this a native file is read into memory with one read; at and above it the file
+// is mapped with its pages populated at once. Reading a big file pays for zeroing and
+// faulting in a fresh buffer and for the copy, which outweigh a small part's whole load;
+// mapping a small one costs more in setting up the map than the read.
+constexpr std::uintmax_t kMapNativeFrom = std::uintmax_t{256} << 10;
+
+// Whether the file starts with the native magic, and its size; false when it does not, or
+// cannot be read (read_file then says why).
+bool native_head(const std::filesystem::path& path, std::uintmax_t& size) {
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (!f)
         return false;
     char head[sizeof(native::kMagic)];
-    bool native_file = std::fread(head, 1, sizeof head, f) == sizeof head &&
-                       native::is_native(std::string_view(head, sizeof head));
-    if (native_file) {
-        std::error_code ec;
-        const auto size = std::filesystem::file_size(path, ec);
-        bytes.assign(head, sizeof head);
-        if (!ec && size > sizeof head) {
-            bytes.resize(static_cast<std::size_t>(size));
-            const std::size_t want = bytes.size() - sizeof head;
-            // A short read leaves a truncated file, which the reader reports as such.
-            bytes.resize(sizeof head + std::fread(bytes.data() + sizeof head, 1, want, f));
-        }
-    }
+    const bool native_file = std::fread(head, 1, sizeof head, f) == sizeof head &&
+                             native::is_native(std::string_view(head, sizeof head));
     std::fclose(f);
+    std::error_code ec;
+    size = native_file ? std::filesystem::file_size(path, ec) : 0;
+    if (ec)
+        size = 0;
     return native_file;
+}
+
+// The whole of a native file, read with one read (a short read leaves a truncated file,
+// which the reader reports as such).
+std::string read_whole(const std::filesystem::path& path, std::uintmax_t size) {
+    std::string bytes;
+    if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+        bytes.resize(static_cast<std::size_t>(size));
+        bytes.resize(std::fread(bytes.data(), 1, bytes.size(), f));
+        std::fclose(f);
+    }
+    return bytes;
 }
 
 }  // namespace
 
 ImportResult import_file(const std::filesystem::path& path, const ImportOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
-    // A native file is read into memory with one read: mapping it costs a fault per page,
-    // more than the whole load of a small part. STEP files are mapped (read_file).
-    if (std::string bytes; read_if_native(path, bytes))
-        return read_native(bytes, path.string(), options);
+    if (std::uintmax_t size = 0; native_head(path, size)) {
+        if (size >= kMapNativeFrom) {
+            const MappedFile mapped(path);
+            if (mapped.ok())
+                return read_native(mapped.bytes(), path.string(), options);
+        }
+        return read_native(read_whole(path, size), path.string(), options);
+    }
     ReadResult read = read_file(path, options.read);
     const double rs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ImportResult r = import_read_result(std::move(read), path.string(), options);
