@@ -51,4 +51,5 @@ target_sources(brepscope_kernel PRIVATE src/topology/polyhedron.cpp src/topology
 target_sources(brepscope_kernel PRIVATE src/nurbs_construction.cpp)
 # The native file: container, CRC-32C, model sections (docs/native-format.md).
 target_sources(brepscope_kernel PRIVATE src/native/crc32c.cpp src/native/native_file.cpp
-                                        src/native/geometry_records.cpp src/native/model_codec.cpp)
+                                        src/native/geometry_records.cpp src/native/model_codec.cpp
+                                        src/native/prefault.cpp)

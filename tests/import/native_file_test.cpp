@@ -16,6 +16,7 @@
 #include "brepscope/kernel/native/native_file.hpp"
 #include "brepscope/kernel/topology/builders.hpp"
 #include "brepscope/step/import.hpp"
+#include "brepscope/step/mapped_file.hpp"
 #include "brepscope/step/native_document.hpp"
 #include "import/step_text.hpp"
 #include "support/corpus.hpp"
@@ -275,6 +276,30 @@ TEST_CASE("import_file maps a big native file and reads it as it reads a small o
     REQUIRE_FALSE(cut.has_brep());
     CHECK_THAT(cut.diagnostics.at(0).message, Catch::Contains("(truncated)"));
     std::filesystem::remove(tmp);
+}
+
+TEST_CASE("a native file written over one being read leaves the reader's bytes whole", "[native]") {
+    const auto dir = std::filesystem::temp_directory_path() / "brepscope_native_overwrite";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const auto path = dir / "part.bsm";
+    const step::ImportResult big = step::import_file(fixture_dir() / "step" / "flange_12.step");
+    const step::ImportResult small = step::import_file(fixture_dir() / "step" / "cube.step");
+    step::write_native(big, path);
+    const std::string before = step::write_native(big);
+    const step::MappedFile mapped(path);
+    REQUIRE(mapped.ok());
+    // Truncated in place, the mapped pages past the new end would fault on the next read.
+    step::write_native(small, path);
+    CHECK(mapped.bytes() == before);
+    CHECK(step::write_native(step::import_file(path)) == step::write_native(small));
+    std::size_t files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+        CHECK(e.path().filename() == "part.bsm");  // no partial file left behind
+        ++files;
+    }
+    CHECK(files == 1);
+    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("the committed version-1 file still reads", "[native]") {

@@ -1,9 +1,6 @@
 #include "brepscope/kernel/native/model_codec.hpp"
 
-#include <sys/mman.h>
-
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -11,6 +8,7 @@
 #include <variant>
 
 #include "brepscope/kernel/geometry_error.hpp"
+#include "brepscope/kernel/native/prefault.hpp"
 #include "brepscope/kernel/topology/validator.hpp"
 #include "geometry_records.hpp"
 
@@ -186,26 +184,6 @@ void check_solid_shell_lists(const Model& m, const FileReader& file) {
     }
 }
 
-// Asks the kernel to back an arena's fresh memory with pages at once, before the decoder
-// writes it: one call instead of a page fault per 4 KB page, which on a big model costs
-// more than the decoding itself (a hint: where the call is unknown, the faults happen).
-void prefault(const void* data, std::size_t bytes) {
-#ifdef MADV_POPULATE_WRITE
-    constexpr std::uintptr_t kPage = 4096;
-    if (bytes < 16 * kPage) {
-        return;
-    }
-    const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kPage - 1) & ~(kPage - 1);
-    const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kPage - 1);
-    if (end > begin) {
-        ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
-    }
-#else
-    (void)data;
-    (void)bytes;
-#endif
-}
-
 // A section of one arena: the count, then each record.
 template <class E, class F>
 void put_arena(FileWriter& file, const char* tag, const std::vector<E>& arena, F&& record) {
@@ -224,7 +202,7 @@ void get_arena(const FileReader& file, const char* tag, std::size_t min_bytes,
     SectionReader r = file.section(tag);
     const std::size_t n = r.count(min_bytes, "records");
     arena.reserve(n);
-    prefault(arena.data(), n * sizeof(E));
+    prefault_for_writing(arena.data(), n * sizeof(E));
     arena.resize(n);
     for (E& e : arena) {
         record(r, e);
@@ -238,7 +216,7 @@ void get_values(const FileReader& file, const char* tag, std::vector<V>& arena, 
     SectionReader r = file.section(tag);
     const std::size_t n = r.count(kGeometryRecordBytes, "records");
     arena.reserve(n);
-    prefault(arena.data(), n * sizeof(V));
+    prefault_for_writing(arena.data(), n * sizeof(V));
     for (std::size_t i = 0; i < n; ++i) {
         arena.push_back(decode(r));
     }

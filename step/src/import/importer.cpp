@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <set>
@@ -25,6 +26,7 @@
 #include "brepscope/kernel/geometry_error.hpp"
 #include "brepscope/kernel/knot_vector.hpp"
 #include "brepscope/kernel/native/native_file.hpp"
+#include "brepscope/kernel/native/prefault.hpp"
 #include "brepscope/kernel/surface.hpp"
 #include "brepscope/kernel/topology/natural_boundary.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
@@ -2814,9 +2816,11 @@ ImportResult import_part21(std::string_view bytes, std::string_view file_name,
 namespace {
 
 // Below this a native file is read into memory with one read; at and above it the file
-// is mapped with its pages populated at once. Reading a big file pays for zeroing and
-// faulting in a fresh buffer and for the copy, which outweigh a small part's whole load;
-// mapping a small one costs more in setting up the map than the read.
+// is mapped with its pages populated at once. In a process that reads one file (every
+// command) a big file's read pays for faulting in a fresh buffer and for the copy, about
+// as much as the decoding; mapping a small one costs more than reading it. (Loading the
+// same big file again and again in one process favours the read, whose buffer malloc
+// then reuses: bench/README, "brepscope's own file".)
 constexpr std::uintmax_t kMapNativeFrom = std::uintmax_t{256} << 10;
 
 // Whether the file starts with the native magic, and its size; false when it does not, or
@@ -2838,11 +2842,19 @@ bool native_head(const std::filesystem::path& path, std::uintmax_t& size) {
 
 // The whole of a native file, read with one read (a short read leaves a truncated file,
 // which the reader reports as such).
-std::string read_whole(const std::filesystem::path& path, std::uintmax_t size) {
-    std::string bytes;
+struct FileBytes {
+    std::unique_ptr<char[]> data;
+    std::size_t size = 0;
+    std::string_view view() const { return {data.get(), size}; }
+};
+
+FileBytes read_whole(const std::filesystem::path& path, std::uintmax_t size) {
+    FileBytes bytes;
     if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
-        bytes.resize(static_cast<std::size_t>(size));
-        bytes.resize(std::fread(bytes.data(), 1, bytes.size(), f));
+        // Not zeroed (the read writes every byte), and backed by pages in one call.
+        bytes.data.reset(new char[static_cast<std::size_t>(size)]);
+        native::prefault_for_writing(bytes.data.get(), static_cast<std::size_t>(size));
+        bytes.size = std::fread(bytes.data.get(), 1, static_cast<std::size_t>(size), f);
         std::fclose(f);
     }
     return bytes;
@@ -2858,7 +2870,8 @@ ImportResult import_file(const std::filesystem::path& path, const ImportOptions&
             if (mapped.ok())
                 return read_native(mapped.bytes(), path.string(), options);
         }
-        return read_native(read_whole(path, size), path.string(), options);
+        const FileBytes bytes = read_whole(path, size);
+        return read_native(bytes.view(), path.string(), options);
     }
     ReadResult read = read_file(path, options.read);
     const double rs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
