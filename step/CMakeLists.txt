@@ -9,6 +9,7 @@ brepscope_library(brepscope_step step SOURCES
   src/parser.cpp
   src/part21_writer.cpp
   src/pod_buffer.cpp
+  src/replace_file.cpp
   src/reader.cpp
   src/reference_cycles.cpp
   src/schema.cpp

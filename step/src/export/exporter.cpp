@@ -1,13 +1,13 @@
 // Kernel B-Rep → STEP AP214 / AP203 (export).
 
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <variant>
 #include <vector>
 
+#include "../replace_file.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/export.hpp"
 #include "brepscope/step/part21_writer.hpp"
@@ -647,13 +647,7 @@ std::string write_string(const topology::Model& model, Schema schema, const Writ
 
 void write(const topology::Model& model, const std::filesystem::path& path, Schema schema,
            const WriteOptions& options) {
-    const std::string bytes = write_string(model, schema, options);
-    std::ofstream f(path, std::ios::binary | std::ios::trunc);
-    if (!f)
-        throw std::runtime_error("cannot open " + path.string() + " for writing");
-    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!f)
-        throw std::runtime_error("cannot write " + path.string());
+    detail::replace_file(path, write_string(model, schema, options));
 }
 
 }  // namespace brepscope::step

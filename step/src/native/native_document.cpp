@@ -1,12 +1,8 @@
 #include "brepscope/step/native_document.hpp"
 
-#include <unistd.h>
-
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -14,6 +10,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "../replace_file.hpp"
 #include "brepscope/kernel/native/model_codec.hpp"
 
 namespace brepscope::step {
@@ -513,24 +510,7 @@ std::string write_native(const ImportResult& result) {
 }
 
 void write_native(const ImportResult& result, const std::filesystem::path& path) {
-    const std::string bytes = write_native(result);
-    // Written beside the target and renamed over it, so that a reader never sees a file
-    // half written, and a reader that has the old file mapped keeps it whole (truncating a
-    // mapped file in place would fault that reader).
-    std::filesystem::path tmp = path;
-    static std::atomic<unsigned> written{0};
-    tmp += ".partial-" + std::to_string(::getpid()) + "-" + std::to_string(written++);
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    std::error_code ec;
-    if (out) {
-        std::filesystem::rename(tmp, path, ec);
-    }
-    if (!out || ec) {
-        std::filesystem::remove(tmp, ec);
-        throw std::runtime_error("cannot write " + path.string());
-    }
+    detail::replace_file(path, write_native(result));
 }
 
 ImportResult read_native(std::string_view bytes, std::string_view file_name,
