@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <memory>
@@ -2823,56 +2824,61 @@ namespace {
 // then reuses: bench/README, "brepscope's own file".)
 constexpr std::uintmax_t kMapNativeFrom = std::uintmax_t{256} << 10;
 
-// Whether the file starts with the native magic, and its size; false when it does not, or
-// cannot be read (read_file then says why).
-bool native_head(const std::filesystem::path& path, std::uintmax_t& size) {
+// A native file's bytes: mapped, or read into a buffer that is not zeroed first (the read
+// writes every byte) and is backed by pages in one call.
+struct NativeBytes {
+    std::optional<MappedFile> mapped;
+    std::unique_ptr<char[]> data;
+    std::size_t size = 0;
+    std::string_view view() const {
+        return mapped ? mapped->bytes() : std::string_view(data.get(), size);
+    }
+};
+
+// The whole file into `out` when it starts with the native magic; false when it does not,
+// or cannot be read (read_file then says why). A short read leaves a truncated file, which
+// the reader reports as such.
+bool read_if_native(const std::filesystem::path& path, NativeBytes& out) {
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (!f)
         return false;
     char head[sizeof(native::kMagic)];
-    const bool native_file = std::fread(head, 1, sizeof head, f) == sizeof head &&
-                             native::is_native(std::string_view(head, sizeof head));
-    std::fclose(f);
-    std::error_code ec;
-    size = native_file ? std::filesystem::file_size(path, ec) : 0;
-    if (ec)
-        size = 0;
-    return native_file;
-}
-
-// The whole of a native file, read with one read (a short read leaves a truncated file,
-// which the reader reports as such).
-struct FileBytes {
-    std::unique_ptr<char[]> data;
-    std::size_t size = 0;
-    std::string_view view() const { return {data.get(), size}; }
-};
-
-FileBytes read_whole(const std::filesystem::path& path, std::uintmax_t size) {
-    FileBytes bytes;
-    if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
-        // Not zeroed (the read writes every byte), and backed by pages in one call.
-        bytes.data.reset(new char[static_cast<std::size_t>(size)]);
-        native::prefault_for_writing(bytes.data.get(), static_cast<std::size_t>(size));
-        bytes.size = std::fread(bytes.data.get(), 1, static_cast<std::size_t>(size), f);
+    if (std::fread(head, 1, sizeof head, f) != sizeof head ||
+        !native::is_native(std::string_view(head, sizeof head))) {
         std::fclose(f);
+        return false;
     }
-    return bytes;
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size >= kMapNativeFrom) {
+        std::fclose(f);
+        out.mapped.emplace(path);
+        if (out.mapped->ok())
+            return true;
+        out.mapped.reset();  // not mappable after all: read it
+        f = std::fopen(path.c_str(), "rb");
+        if (!f || std::fread(head, 1, sizeof head, f) != sizeof head) {
+            if (f)
+                std::fclose(f);
+            return true;  // nothing read: refused as a truncated file
+        }
+    }
+    const std::size_t n =
+        ec ? sizeof head : static_cast<std::size_t>(std::max<std::uintmax_t>(size, sizeof head));
+    out.data.reset(new char[n]);
+    native::prefault_for_writing(out.data.get(), n);
+    std::memcpy(out.data.get(), head, sizeof head);
+    out.size = sizeof head + std::fread(out.data.get() + sizeof head, 1, n - sizeof head, f);
+    std::fclose(f);
+    return true;
 }
 
 }  // namespace
 
 ImportResult import_file(const std::filesystem::path& path, const ImportOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
-    if (std::uintmax_t size = 0; native_head(path, size)) {
-        if (size >= kMapNativeFrom) {
-            const MappedFile mapped(path);
-            if (mapped.ok())
-                return read_native(mapped.bytes(), path.string(), options);
-        }
-        const FileBytes bytes = read_whole(path, size);
+    if (NativeBytes bytes; read_if_native(path, bytes))
         return read_native(bytes.view(), path.string(), options);
-    }
     ReadResult read = read_file(path, options.read);
     const double rs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ImportResult r = import_read_result(std::move(read), path.string(), options);
