@@ -66,8 +66,86 @@ const BSplinePatches::Patch& BSplinePatches::patch(int su, int sv) const {
     return patches_.back();
 }
 
+namespace {
+
+constexpr int kN = BSplinePatches::kMaxDegree + 1;
+
+// The Horner sums of one patch, with the degrees and the number of homogeneous coordinates
+// (3, or 4 with the weight) known at compile time so that the loops unroll; the operations
+// and their order are those of the general loop, so the values are the same bit for bit.
+// The second-derivative accumulators collect half the second derivative.
+template <int Order, int P, int Q, int C>
+void horner(const double (&c)[kN][kN][4], double s, double t, double (&f)[4], double (&fs)[4],
+            double (&fss)[4], double (&ft)[4], double (&fst)[4], double (&ftt)[4]) {
+#pragma GCC unroll 4
+    for (int k = P; k >= 0; --k) {
+        double r[4], rt[4] = {}, rtt[4] = {};
+#pragma GCC unroll 4
+        for (int i = 0; i < C; ++i) {
+            r[i] = c[k][Q][i];
+        }
+#pragma GCC unroll 4
+        for (int l = Q - 1; l >= 0; --l) {
+#pragma GCC unroll 4
+            for (int i = 0; i < C; ++i) {
+                if constexpr (Order >= 2) {
+                    rtt[i] = rtt[i] * t + rt[i];
+                }
+                rt[i] = rt[i] * t + r[i];
+                r[i] = r[i] * t + c[k][l][i];
+            }
+        }
+#pragma GCC unroll 4
+        for (int i = 0; i < C; ++i) {
+            if constexpr (Order >= 2) {
+                fss[i] = fss[i] * s + fs[i];
+                fst[i] = fst[i] * s + ft[i];
+                ftt[i] = ftt[i] * s + rtt[i];
+            }
+            fs[i] = fs[i] * s + f[i];
+            f[i] = f[i] * s + r[i];
+            ft[i] = ft[i] * s + rt[i];
+        }
+    }
+}
+
+template <int Order, int P, int C>
+void horner_q(int q, const double (&c)[kN][kN][4], double s, double t, double (&f)[4],
+              double (&fs)[4], double (&fss)[4], double (&ft)[4], double (&fst)[4],
+              double (&ftt)[4]) {
+    switch (q) {
+        case 0:
+            return horner<Order, P, 0, C>(c, s, t, f, fs, fss, ft, fst, ftt);
+        case 1:
+            return horner<Order, P, 1, C>(c, s, t, f, fs, fss, ft, fst, ftt);
+        case 2:
+            return horner<Order, P, 2, C>(c, s, t, f, fs, fss, ft, fst, ftt);
+        default:
+            return horner<Order, P, 3, C>(c, s, t, f, fs, fss, ft, fst, ftt);
+    }
+}
+
+template <int Order, int C>
+void horner_pq(int p, int q, const double (&c)[kN][kN][4], double s, double t, double (&f)[4],
+               double (&fs)[4], double (&fss)[4], double (&ft)[4], double (&fst)[4],
+               double (&ftt)[4]) {
+    switch (p) {
+        case 0:
+            return horner_q<Order, 0, C>(q, c, s, t, f, fs, fss, ft, fst, ftt);
+        case 1:
+            return horner_q<Order, 1, C>(q, c, s, t, f, fs, fss, ft, fst, ftt);
+        case 2:
+            return horner_q<Order, 2, C>(q, c, s, t, f, fs, fss, ft, fst, ftt);
+        default:
+            return horner_q<Order, 3, C>(q, c, s, t, f, fs, fss, ft, fst, ftt);
+    }
+}
+
+}  // namespace
+
 template <int Order>
 SurfaceDerivatives BSplinePatches::evaluate(double u_in, double v_in) const {
+    static_assert(kMaxDegree == 3, "horner_pq unrolls degrees 0 to 3");
     const SurfaceDomain dom = s_->domain();
     const double u = s_->is_u_periodic() ? dom.u.wrap(u_in) : u_in;
     const double v = s_->is_v_periodic() ? dom.v.wrap(v_in) : v_in;
@@ -76,33 +154,12 @@ SurfaceDerivatives BSplinePatches::evaluate(double u_in, double v_in) const {
     const int sv = knots::find_span(s_->v_knots(), q, v);
     const Patch& pt = patch(su, sv);
     const double s = (u - pt.u0) / pt.hu, t = (v - pt.v0) / pt.hv;
-    // Horner in t for each power of s (the value and its t-derivatives), then in s. The
-    // second-derivative accumulators collect half the second derivative.
+    // Horner in t for each power of s (the value and its t-derivatives), then in s.
     double f[4] = {}, fs[4] = {}, fss[4] = {}, ft[4] = {}, fst[4] = {}, ftt[4] = {};
-    for (int k = p; k >= 0; --k) {
-        double r[4], rt[4] = {}, rtt[4] = {};
-        for (int c = 0; c < 4; ++c) {
-            r[c] = pt.c[k][q][c];
-        }
-        for (int l = q - 1; l >= 0; --l) {
-            for (int c = 0; c < 4; ++c) {
-                if constexpr (Order >= 2) {
-                    rtt[c] = rtt[c] * t + rt[c];
-                }
-                rt[c] = rt[c] * t + r[c];
-                r[c] = r[c] * t + pt.c[k][l][c];
-            }
-        }
-        for (int c = 0; c < 4; ++c) {
-            if constexpr (Order >= 2) {
-                fss[c] = fss[c] * s + fs[c];
-                fst[c] = fst[c] * s + ft[c];
-                ftt[c] = ftt[c] * s + rtt[c];
-            }
-            fs[c] = fs[c] * s + f[c];
-            f[c] = f[c] * s + r[c];
-            ft[c] = ft[c] * s + rt[c];
-        }
+    if (s_->weights().empty()) {
+        horner_pq<Order, 3>(p, q, pt.c, s, t, f, fs, fss, ft, fst, ftt);
+    } else {
+        horner_pq<Order, 4>(p, q, pt.c, s, t, f, fs, fss, ft, fst, ftt);
     }
     const double iu = 1.0 / pt.hu, iv = 1.0 / pt.hv;
     const auto vec = [](const double* x, double scale) {

@@ -110,8 +110,9 @@ void basis_functions(std::span<const double> knots, int degree, int span, double
 
 namespace {
 
-// A2.3 with the degree a compile-time constant when Degree >= 0 (the loops then unroll; the
-// operations are the same, so the values are bit for bit those of the run-time degree).
+// A2.3 with the degree a compile-time constant when Degree >= 0 (the loops then unroll, as
+// the pragmas ask: GCC's -O2 keeps small loops rolled; the operations are the same, so the
+// values are bit for bit those of the run-time degree).
 template <int Degree>
 void basis_derivatives_of(std::span<const double> knots, int degree, int span, double u, int order,
                           double* ders) {
@@ -121,10 +122,12 @@ void basis_derivatives_of(std::span<const double> knots, int degree, int span, d
     double left[kMax], right[kMax];
     double a[2][kMax];
     ndu[0][0] = 1.0;
+#pragma GCC unroll 8
     for (int j = 1; j <= p; ++j) {
         left[j] = u - knots[static_cast<std::size_t>(span + 1 - j)];
         right[j] = knots[static_cast<std::size_t>(span + j)] - u;
         double saved = 0.0;
+#pragma GCC unroll 8
         for (int r = 0; r < j; ++r) {
             ndu[j][r] = right[r + 1] + left[j - r];
             const double temp = ndu[r][j - 1] / ndu[j][r];
@@ -133,13 +136,16 @@ void basis_derivatives_of(std::span<const double> knots, int degree, int span, d
         }
         ndu[j][j] = saved;
     }
+#pragma GCC unroll 8
     for (int j = 0; j <= p; ++j) {
         ders[j] = ndu[j][p];
     }
     const int n = std::min(order, p);
+#pragma GCC unroll 8
     for (int r = 0; r <= p; ++r) {
         int s1 = 0, s2 = 1;
         a[0][0] = 1.0;
+#pragma GCC unroll 8
         for (int k = 1; k <= n; ++k) {
             double d = 0.0;
             const int rk = r - k, pk = p - k;
@@ -149,6 +155,7 @@ void basis_derivatives_of(std::span<const double> knots, int degree, int span, d
             }
             const int j1 = rk >= -1 ? 1 : -rk;
             const int j2 = (r - 1 <= pk) ? k - 1 : p - r;
+#pragma GCC unroll 8
             for (int j = j1; j <= j2; ++j) {
                 a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
                 d += a[s2][j] * ndu[rk + j][pk];
@@ -162,13 +169,17 @@ void basis_derivatives_of(std::span<const double> knots, int degree, int span, d
         }
     }
     double factor = p;
+#pragma GCC unroll 8
     for (int k = 1; k <= n; ++k) {
+#pragma GCC unroll 8
         for (int j = 0; j <= p; ++j) {
             ders[k * (p + 1) + j] *= factor;
         }
         factor *= (p - k);
     }
+#pragma GCC unroll 8
     for (int k = n + 1; k <= order; ++k) {
+#pragma GCC unroll 8
         for (int j = 0; j <= p; ++j) {
             ders[k * (p + 1) + j] = 0.0;
         }
