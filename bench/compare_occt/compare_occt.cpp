@@ -195,7 +195,9 @@ int run_child(const std::string& mode, const fs::path& path) {
     return 2;
 }
 
-// Child mode for the fresh-process times: one read, its CPU time printed on stdout.
+// Child mode for the fresh-process times: one read, its CPU time printed on stdout. Every
+// mode constructs OCCT's reader first, outside the timer (as the in-process runs do for
+// OCCT), so that the three kinds of child start the read from the same state.
 int run_timed_child(const std::string& mode, const fs::path& path) {
     if (mode == "occt")
         silence_occt();
