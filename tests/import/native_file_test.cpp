@@ -1,6 +1,8 @@
 // brepscope's native file: exact round trips (STEP → model → file → model keeps every arena
 // bit for bit, file → model → file keeps every byte), versions, and every kind of damage
 // refused with the section and offset named, never a crash.
+#include <sys/stat.h>
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -10,6 +12,7 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <thread>
 
 #include "brepscope/kernel/native/crc32c.hpp"
 #include "brepscope/kernel/native/model_codec.hpp"
@@ -299,6 +302,38 @@ TEST_CASE("a native file written over one being read leaves the reader's bytes w
         ++files;
     }
     CHECK(files == 1);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a STEP or native file given as a pipe is read once, whole", "[native]") {
+    // As `brepscope info <(zcat part.bsm.gz)` gives it: a FIFO can be read only once, so
+    // looking at its first bytes to tell the kinds apart must not lose them.
+    const auto step_file = fixture_dir() / "step" / "flange_3.step";
+    const step::ImportResult a = step::import_file(step_file);
+    std::ifstream in(step_file, std::ios::binary);
+    const std::string step_bytes((std::istreambuf_iterator<char>(in)),
+                                 std::istreambuf_iterator<char>());
+    const auto dir = std::filesystem::temp_directory_path() / "brepscope_native_pipe";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    for (const std::string& bytes : {step_bytes, step::write_native(a)}) {
+        const auto fifo = dir / "part";
+        REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+        std::thread writer([&] {
+            std::ofstream(fifo, std::ios::binary)
+                .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        });
+        const step::ImportResult b = step::import_file(fifo);
+        writer.join();
+        INFO(step::test_text::diagnostics_text(b));
+        REQUIRE(b.has_brep());
+        step::ImportResult expected = a;
+        if (!native::is_native(bytes)) {
+            expected.source = fifo.string();  // read as STEP, the pipe is the source
+        }
+        check_same_import(expected, b);
+        std::filesystem::remove(fifo);
+    }
     std::filesystem::remove_all(dir);
 }
 
