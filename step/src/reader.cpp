@@ -173,6 +173,11 @@ ReadResult read_part21(std::string_view bytes, std::string_view file_name,
 
 ReadResult read_file(const std::filesystem::path& path, const ReadOptions& options) {
     const MappedFile file(path);
+    return read_file(file, path, options);
+}
+
+ReadResult read_file(const MappedFile& file, const std::filesystem::path& path,
+                     const ReadOptions& options) {
     if (!file.ok()) {
         ReadResult r;
         Diagnostic d;

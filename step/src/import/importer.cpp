@@ -2878,27 +2878,18 @@ bool read_if_native(const std::filesystem::path& path, NativeBytes& out) {
 ImportResult import_file(const std::filesystem::path& path, const ImportOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
     std::error_code ec;
+    // A pipe or a device can be read once only: all of it into memory, then told apart by
+    // its first bytes (reading the head first would lose it for the STEP reader).
+    std::optional<MappedFile> stream;
     if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
-        // A pipe or a device can be read once only: all of it into memory, then told apart
-        // by its first bytes (reading the head first would lose it for the STEP reader).
-        const MappedFile stream(path);
-        if (!stream.ok()) {
-            ReadResult failed;
-            Diagnostic d;
-            d.kind = DiagnosticKind::io_error;
-            d.severity = Severity::error;
-            d.file = path.string();
-            d.message = stream.error();
-            failed.diagnostics.push_back(std::move(d));
-            return import_read_result(std::move(failed), path.string(), options);
-        }
-        if (native::is_native(stream.bytes()))
-            return read_native(stream.bytes(), path.string(), options);
-        return import_part21(stream.bytes(), path.string(), options);
-    }
-    if (NativeBytes bytes; read_if_native(path, bytes))
+        stream.emplace(path);
+        if (stream->ok() && native::is_native(stream->bytes()))
+            return read_native(stream->bytes(), path.string(), options);
+    } else if (NativeBytes bytes; read_if_native(path, bytes)) {
         return read_native(bytes.view(), path.string(), options);
-    ReadResult read = read_file(path, options.read);
+    }
+    ReadResult read =
+        stream ? read_file(*stream, path, options.read) : read_file(path, options.read);
     const double rs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ImportResult r = import_read_result(std::move(read), path.string(), options);
     r.read_seconds = rs;

@@ -47,6 +47,12 @@ class ReadError : public std::runtime_error {
 /// Reads an ISO 10303-21 file (memory-mapped). I/O failures are an io_error diagnostic.
 ReadResult read_file(const std::filesystem::path& path, const ReadOptions& options = {});
 
+class MappedFile;
+/// read_file on a file already opened as `file` (a pipe can be read only once): its bytes,
+/// or its failure as an io_error diagnostic naming `path`.
+ReadResult read_file(const MappedFile& file, const std::filesystem::path& path,
+                     const ReadOptions& options = {});
+
 /// Reads an exchange structure held in memory; `file_name` only labels diagnostics.
 ReadResult read_part21(std::string_view bytes, std::string_view file_name = {},
                        const ReadOptions& options = {});
