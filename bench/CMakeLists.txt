@@ -49,64 +49,42 @@ add_executable(brepscope_bench bench_geometry.cpp)
 target_link_libraries(brepscope_bench PRIVATE brepscope_kernel benchmark::benchmark_main)
 brepscope_set_warnings(brepscope_bench)
 
+# One Google Benchmark suite, built along with brepscope_bench: brepscope_bench_<name> from
+# bench_<name>.cpp, linked with LIBS, told the source folder (where the corpus is found).
+function(brepscope_bench_suite name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LIBS")
+  set(target brepscope_bench_${name})
+  add_executable(${target} bench_${name}.cpp)
+  target_link_libraries(${target} PRIVATE ${arg_LIBS})
+  target_compile_definitions(${target} PRIVATE BREPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  brepscope_set_warnings(${target})
+  add_dependencies(brepscope_bench ${target})
+endfunction()
+
 # Part 21 parse throughput against a raw read of the same files (has its own main for the
-# summary table). Built along with brepscope_bench.
-add_executable(brepscope_bench_part21 bench_part21.cpp)
-target_link_libraries(brepscope_bench_part21 PRIVATE brepscope_step benchmark::benchmark)
-target_compile_definitions(brepscope_bench_part21 PRIVATE
-                           BREPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-brepscope_set_warnings(brepscope_bench_part21)
-add_dependencies(brepscope_bench brepscope_bench_part21)
+# summary table).
+brepscope_bench_suite(part21 LIBS brepscope_step benchmark::benchmark)
 
 # Tessellation and mass properties per face on builder-made parts and corpus files.
-add_executable(brepscope_bench_measures bench_measures.cpp)
-target_link_libraries(brepscope_bench_measures PRIVATE brepscope_analysis brepscope_step
-                      benchmark::benchmark_main)
-target_compile_definitions(brepscope_bench_measures PRIVATE
-                           BREPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-brepscope_set_warnings(brepscope_bench_measures)
-add_dependencies(brepscope_bench brepscope_bench_measures)
+brepscope_bench_suite(measures LIBS brepscope_analysis brepscope_step benchmark::benchmark_main)
 
 # Containment, closest point and ray casting per query, and the index build, per part kind.
-add_executable(brepscope_bench_queries bench_queries.cpp)
-target_link_libraries(brepscope_bench_queries PRIVATE brepscope_step benchmark::benchmark_main)
-target_compile_definitions(brepscope_bench_queries PRIVATE
-                           BREPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-brepscope_set_warnings(brepscope_bench_queries)
-add_dependencies(brepscope_bench brepscope_bench_queries)
+brepscope_bench_suite(queries LIBS brepscope_step benchmark::benchmark_main)
 
 # Base metrics (inverse topology count, Cartesian edges, sweep detection) per solid.
-add_executable(brepscope_bench_complexity bench_complexity.cpp)
-target_link_libraries(brepscope_bench_complexity PRIVATE brepscope_analysis brepscope_step
-                      benchmark::benchmark_main)
-target_compile_definitions(brepscope_bench_complexity PRIVATE
-                           BREPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-brepscope_set_warnings(brepscope_bench_complexity)
-add_dependencies(brepscope_bench brepscope_bench_complexity)
+brepscope_bench_suite(complexity LIBS brepscope_analysis brepscope_step benchmark::benchmark_main)
 
 # STEP import (parse + kernel model) throughput per corpus file and on generated parts.
 if(TARGET brepscope_fixtures)
-  add_executable(brepscope_bench_import bench_import.cpp)
-  target_link_libraries(brepscope_bench_import PRIVATE brepscope_step brepscope_fixtures
-                        benchmark::benchmark)
-  target_compile_definitions(brepscope_bench_import PRIVATE
-                             BREPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  brepscope_set_warnings(brepscope_bench_import)
-  add_dependencies(brepscope_bench brepscope_bench_import)
+  brepscope_bench_suite(import LIBS brepscope_step brepscope_fixtures benchmark::benchmark)
 endif()
 
 # Cyclic symmetry on generated blade rings and bolt circles of growing size.
-add_executable(brepscope_bench_symmetry bench_symmetry.cpp)
-target_link_libraries(brepscope_bench_symmetry PRIVATE brepscope_analysis benchmark::benchmark_main)
+brepscope_bench_suite(symmetry LIBS brepscope_analysis benchmark::benchmark_main)
 target_include_directories(brepscope_bench_symmetry PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-brepscope_set_warnings(brepscope_bench_symmetry)
-add_dependencies(brepscope_bench brepscope_bench_symmetry)
 
 # `sector` on blade hubs of growing size, beside the symmetry analysis that plans it.
 if(TARGET brepscope_fixtures)
-  add_executable(brepscope_bench_sector bench_sector.cpp)
-  target_link_libraries(brepscope_bench_sector PRIVATE brepscope_analysis brepscope_fixtures
+  brepscope_bench_suite(sector LIBS brepscope_analysis brepscope_fixtures
                         benchmark::benchmark_main)
-  brepscope_set_warnings(brepscope_bench_sector)
-  add_dependencies(brepscope_bench brepscope_bench_sector)
 endif()

@@ -216,9 +216,13 @@ int run_timed_child(const std::string& mode, const fs::path& path) {
     return ok ? 0 : 3;
 }
 
-/// CPU seconds of one read in a fresh child (`--child-time mode path`); nullopt when the
-/// child could not run or failed.
-std::optional<double> child_read_seconds(const std::string& mode, const fs::path& path) {
+/// This program run as `compare_occt FLAG MODE PATH`: what it printed and its resource
+/// use; nullopt when it could not run or exited other than with 0.
+struct ChildRun {
+    std::string out;
+    rusage usage{};
+};
+std::optional<ChildRun> run_self(const char* flag, const std::string& mode, const fs::path& path) {
     int fds[2];
     if (::pipe(fds) != 0)
         return std::nullopt;
@@ -233,43 +237,41 @@ std::optional<double> child_read_seconds(const std::string& mode, const fs::path
         ::close(fds[0]);
         ::close(fds[1]);
         const std::string p = path.string();
-        const char* argv[] = {"compare_occt", "--child-time", mode.c_str(), p.c_str(), nullptr};
+        const char* argv[] = {"compare_occt", flag, mode.c_str(), p.c_str(), nullptr};
         ::execv("/proc/self/exe", const_cast<char* const*>(argv));
         ::_exit(127);
     }
     ::close(fds[1]);
-    std::string out;
+    ChildRun run;
     char buffer[256];
     for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) > 0;)
-        out.append(buffer, static_cast<std::size_t>(n));
+        run.out.append(buffer, static_cast<std::size_t>(n));
     ::close(fds[0]);
     int status = 0;
-    if (::waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    if (::wait4(pid, &status, 0, &run.usage) != pid || !WIFEXITED(status) ||
+        WEXITSTATUS(status) != 0)
+        return std::nullopt;
+    return run;
+}
+
+/// CPU seconds of one read in a fresh child (`--child-time mode path`).
+std::optional<double> child_read_seconds(const std::string& mode, const fs::path& path) {
+    const std::optional<ChildRun> run = run_self("--child-time", mode, path);
+    if (!run)
         return std::nullopt;
     char* end = nullptr;
-    const double seconds = std::strtod(out.c_str(), &end);
-    if (end == out.c_str())
+    const double seconds = std::strtod(run->out.c_str(), &end);
+    if (end == run->out.c_str())
         return std::nullopt;
     return seconds;
 }
 
-/// Peak resident set (bytes) of this program run as `--child mode path`; nullopt when the
-/// child could not run or failed.
+/// Peak resident set (bytes) of this program run as `--child mode path`.
 std::optional<double> child_peak_rss(const std::string& mode, const fs::path& path) {
-    const pid_t pid = ::fork();
-    if (pid < 0)
+    const std::optional<ChildRun> run = run_self("--child", mode, path);
+    if (!run)
         return std::nullopt;
-    if (pid == 0) {
-        const std::string p = path.string();
-        const char* argv[] = {"compare_occt", "--child", mode.c_str(), p.c_str(), nullptr};
-        ::execv("/proc/self/exe", const_cast<char* const*>(argv));
-        ::_exit(127);
-    }
-    int status = 0;
-    rusage usage{};
-    if (::wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        return std::nullopt;
-    return static_cast<double>(usage.ru_maxrss) * 1024.0;  // ru_maxrss is in kilobytes
+    return static_cast<double>(run->usage.ru_maxrss) * 1024.0;  // ru_maxrss is in kilobytes
 }
 
 // The best run by CPU time (the headline: on a shared machine waiting for a core inflates a

@@ -53,7 +53,9 @@ constexpr Operator compose(const Operator& a, const Operator& b) {  // a after b
 
 // Table form of "feed `bytes` zero bytes", byte by byte of the register: shift[k][b] is the
 // register after the zeros when it held b << 8k.
-constexpr std::array<std::array<std::uint32_t, 256>, 4> zeros_shift(std::size_t bytes) {
+using ShiftTable = std::array<std::array<std::uint32_t, 256>, 4>;
+
+constexpr ShiftTable zeros_shift(std::size_t bytes) {
     Operator one_bit{};  // one zero bit: the reflected register shifts right, folding x^32
     one_bit[0] = kPolynomial;
     for (std::size_t i = 1; i < 32; ++i) {
@@ -66,7 +68,7 @@ constexpr std::array<std::array<std::uint32_t, 256>, 4> zeros_shift(std::size_t 
     for (std::size_t n = 1; n < bytes; n *= 2) {
         op = compose(op, op);
     }
-    std::array<std::array<std::uint32_t, 256>, 4> t{};
+    ShiftTable t{};
     for (std::size_t k = 0; k < 4; ++k) {
         for (std::uint32_t b = 0; b < 256; ++b) {
             t[k][b] = apply(op, b << (8 * k));
@@ -84,14 +86,14 @@ constexpr std::size_t kLongBlock = 8192, kShortBlock = 256;
 constexpr auto kShiftLong = zeros_shift(kLongBlock);
 constexpr auto kShiftShort = zeros_shift(kShortBlock);
 
-std::uint32_t shift(const std::array<std::array<std::uint32_t, 256>, 4>& t, std::uint32_t c) {
+std::uint32_t shift(const ShiftTable& t, std::uint32_t c) {
     return t[0][c & 0xFFu] ^ t[1][(c >> 8) & 0xFFu] ^ t[2][(c >> 16) & 0xFFu] ^ t[3][c >> 24];
 }
 
 __attribute__((target("sse4.2"))) std::uint64_t three_streams(const unsigned char*& p,
                                                               std::size_t& n, std::uint64_t c,
                                                               std::size_t block,
-                                                              const auto& shift_table) {
+                                                              const ShiftTable& shift_table) {
     while (n >= 3 * block) {
         std::uint64_t c1 = 0, c2 = 0;
         for (std::size_t i = 0; i < block; i += 8) {

@@ -2852,16 +2852,8 @@ bool read_if_native(const std::filesystem::path& path, NativeBytes& out) {
     const std::uintmax_t size = std::filesystem::file_size(path, ec);
     if (!ec && size >= kMapNativeFrom) {
         std::fclose(f);
-        out.mapped.emplace(path);
-        if (out.mapped->ok())
-            return true;
-        out.mapped.reset();  // not mappable after all: read it
-        f = std::fopen(path.c_str(), "rb");
-        if (!f || std::fread(head, 1, sizeof head, f) != sizeof head) {
-            if (f)
-                std::fclose(f);
-            return true;  // nothing read: refused as a truncated file
-        }
+        out.mapped.emplace(path);  // a failure leaves no bytes: refused as a truncated file
+        return true;
     }
     const std::size_t n =
         ec ? sizeof head : static_cast<std::size_t>(std::max<std::uintmax_t>(size, sizeof head));
@@ -2878,10 +2870,11 @@ bool read_if_native(const std::filesystem::path& path, NativeBytes& out) {
 ImportResult import_file(const std::filesystem::path& path, const ImportOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
     std::error_code ec;
+    const std::filesystem::file_status status = std::filesystem::status(path, ec);
     // A pipe or a device can be read once only: all of it into memory, then told apart by
     // its first bytes (reading the head first would lose it for the STEP reader).
     std::optional<MappedFile> stream;
-    if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
         stream.emplace(path);
         if (stream->ok() && native::is_native(stream->bytes()))
             return read_native(stream->bytes(), path.string(), options);
