@@ -400,6 +400,64 @@ TEST_CASE("cone with apex, and frustum") {
     }
 }
 
+TEST_CASE("a cylinder or cone band round its axis takes one exact rule") {
+    // A whole turn between two circles: its integrands are trigonometric in u and cubic at
+    // most in v, which the band rule integrates exactly, in one piece. Elsewhere (the slot's
+    // half-cylinder) the face keeps its triangles.
+    const auto band_faces = [](const Model& m, SolidId s, const Tolerance& tol) {
+        const MassTable t = solid_mass_table(m, s, tol);
+        std::vector<FaceIntegrals> out;
+        for (const FaceIntegrals& fi : t.faces) {
+            const Surface& surface = m.face_surface(fi.face);
+            if (std::holds_alternative<CylindricalSurface>(surface) ||
+                std::holds_alternative<ConicalSurface>(surface)) {
+                out.push_back(fi);
+            }
+        }
+        return out;
+    };
+    const Tolerance tol;
+    const double r = 1.5, h = 2.0;
+    for (const unsigned seed : {0U, 5U}) {
+        const Frame f = seed == 0 ? Frame() : random_frame(seed);
+        Model cyl, seamless, frustum, cone;
+        const SolidId sc = make_cylinder(cyl, f, r, h);
+        const SolidId ss = seamless_cylinder(seamless, f, r, h);
+        const SolidId sf = make_cone(frustum, f, 2.0, 0.5, h);
+        const SolidId sa = make_cone(cone, f, r, 0.0, h);
+        const double sl = std::sqrt(1.5 * 1.5 + h * h);
+        const std::pair<const Model*, SolidId> bands[] = {
+            {&cyl, sc}, {&seamless, ss}, {&frustum, sf}, {&cone, sa}};
+        const double areas[] = {2 * kPi * r * h, 2 * kPi * r * h, kPi * 2.5 * sl,
+                                kPi * r * std::sqrt(r * r + h * h)};
+        for (std::size_t k = 0; k < 4; ++k) {
+            INFO("band " << k << ", seed " << seed);
+            const std::vector<FaceIntegrals> faces =
+                band_faces(*bands[k].first, bands[k].second, tol);
+            REQUIRE(faces.size() == 1);
+            CHECK(faces[0].triangles == 1);
+            CHECK(faces[0].slivers == 0);
+            CHECK(rel(faces[0].area, areas[k]) < 1e-13);
+            CHECK(faces[0].area_error < 1e-11 * areas[k]);
+        }
+        // The frustum's volume and centroid to round-off: its band's flux and second
+        // flux are exact too.
+        const double r1 = 2.0, r2 = 0.5;
+        const double vol = kPi * h * (r1 * r1 + r1 * r2 + r2 * r2) / 3;
+        const double zc =
+            h * (r1 * r1 + 2 * r1 * r2 + 3 * r2 * r2) / (4 * (r1 * r1 + r1 * r2 + r2 * r2));
+        const MassProperties mp = solid_mass_properties(frustum, sf, tol);
+        REQUIRE(mp.ok());
+        CHECK(rel(mp.volume, vol) < 1e-13);
+        CHECK((mp.centroid - f.to_world(Point3(0, 0, zc))).norm() < 1e-13 * h);
+    }
+    Model m;
+    const SolidId s = slot(m, Frame());
+    const std::vector<FaceIntegrals> half = band_faces(m, s, tol);
+    REQUIRE(half.size() == 1);
+    CHECK(half[0].triangles > 1);
+}
+
 TEST_CASE("sphere: poles") {
     const double r = 1.3;
     for (const bool degenerate : {true, false}) {

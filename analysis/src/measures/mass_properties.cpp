@@ -901,19 +901,19 @@ struct WholeRectangle {
     double off = 0.0;
 };
 
-std::optional<WholeRectangle> whole_rectangle(const Model& m, const FaceDomain& domain,
-                                              const detail::FaceSurface& s, const Surface& surface,
-                                              const Tolerance& tol) {
-    if (!std::holds_alternative<BSplineSurface>(surface) || s.periods().closed(0) ||
-        s.periods().closed(1) || domain.loops.size() != 1 || domain.band_cut) {
+// Whether the domain's one loop runs round the rectangle [lo, hi] along its sides only, once:
+// every boundary piece (its ends and kSideChecks points between) on a common side. `off` is
+// how far (in parameter) it strays from them. A band's virtual cut (FaceDomain::band_cut)
+// qualifies where it runs along a side.
+std::optional<WholeRectangle> loop_round_rectangle(const Model& m, const FaceDomain& domain,
+                                                   const detail::FaceSurface& s,
+                                                   const Tolerance& tol, const Point2& lo,
+                                                   const Point2& hi) {
+    if (domain.loops.size() != 1) {
         return std::nullopt;
     }
-    const SurfaceDomain& dom = s.domain();
-    if (!dom.u.is_bounded() || !dom.v.is_bounded()) {
-        return std::nullopt;
-    }
-    const double side[4] = {dom.u.lo, dom.u.hi, dom.v.lo, dom.v.hi};
-    WholeRectangle out{Point2(dom.u.lo, dom.v.lo), Point2(dom.u.hi, dom.v.hi), 0.0};
+    const double side[4] = {lo.x(), hi.x(), lo.y(), hi.y()};
+    WholeRectangle out{lo, hi, 0.0};
     // The sides point x lies on (bit k: side[k]), the farthest it is from one noted.
     const auto sides = [&](const Point2& x) {
         int on = 0;
@@ -954,6 +954,77 @@ std::optional<WholeRectangle> whole_rectangle(const Model& m, const FaceDomain& 
     return out;
 }
 
+std::optional<WholeRectangle> whole_rectangle(const Model& m, const FaceDomain& domain,
+                                              const detail::FaceSurface& s, const Surface& surface,
+                                              const Tolerance& tol) {
+    if (!std::holds_alternative<BSplineSurface>(surface) || s.periods().closed(0) ||
+        s.periods().closed(1) || domain.band_cut) {
+        return std::nullopt;
+    }
+    const SurfaceDomain& dom = s.domain();
+    if (!dom.u.is_bounded() || !dom.v.is_bounded()) {
+        return std::nullopt;
+    }
+    return loop_round_rectangle(m, domain, s, tol, Point2(dom.u.lo, dom.v.lo),
+                                Point2(dom.u.hi, dom.v.hi));
+}
+
+// A cylinder or cone face that is a whole band round its axis: u over one full turn, v
+// between two circles about the axis (a hole's wall, a countersink). With S = o + ρ(v)(cos u x
+// + sin u y) + v z and ρ affine in v (constant on a cylinder), Su × Sv = ρ (cos u x + sin u y
+// − ρ' z): every integrand of Sums (|Su × Sv|, r, r·n, r∘r∘n, n, r∘n with r = S − ref) is a
+// trigonometric polynomial of degree at most 3 in u whose coefficients are polynomials of
+// degree at most 3 in v, as long as ρ keeps one sign (no apex inside: |ρ| is then ±ρ; an apex
+// at one end is allowed). Over a
+// whole period N equally spaced u nodes integrate degree below N exactly, and a K-point Gauss
+// rule in v degree 2K − 1: kBandUNodes and kBandVNodes leave two degrees spare in each.
+constexpr int kBandUNodes = 6;
+constexpr int kBandVNodes = 3;
+
+std::optional<WholeRectangle> whole_band(const Model& m, const FaceDomain& domain,
+                                         const detail::FaceSurface& s, const Surface& surface,
+                                         const Tolerance& tol) {
+    const auto* cone = std::get_if<ConicalSurface>(&surface);
+    if ((!cone && !std::holds_alternative<CylindricalSurface>(surface)) || !s.periods().closed(0) ||
+        domain.loops.size() != 1 || domain.loops.front().points.empty()) {
+        return std::nullopt;
+    }
+    Eigen::AlignedBox2d box;
+    for (const BoundaryPoint& p : domain.loops.front().points) {
+        box.extend(p.uv);
+    }
+    const double period = s.periods().along(0);
+    if (!tol.same_parameter(box.max().x() - box.min().x(), period)) {
+        return std::nullopt;
+    }
+    const Point2 lo = box.min();
+    const Point2 hi(lo.x() + period, box.max().y());
+    if (cone) {
+        const double rho_lo = cone->radius() + lo.y() * std::tan(cone->semi_angle());
+        const double rho_hi = cone->radius() + hi.y() * std::tan(cone->semi_angle());
+        // An end at the apex may lie a round-off beyond it.
+        if (rho_lo * rho_hi < 0.0 && !tol.is_zero(rho_lo) && !tol.is_zero(rho_hi)) {
+            return std::nullopt;
+        }
+    }
+    return loop_round_rectangle(m, domain, s, tol, lo, hi);
+}
+
+// The band's sums by the rule whole_band describes: exact but for round-off.
+void band_rule(const detail::FaceSurface& s, const WholeRectangle& band, const Point3& ref,
+               double sense, Sums& out) {
+    const GaussLegendre& g = gauss_legendre_rule(kBandVNodes);
+    const Vector2 size = band.hi - band.lo;
+    const double du = size.x() / kBandUNodes;
+    for (std::size_t j = 0; j < g.x.size(); ++j) {
+        const double v = band.lo.y() + g.x[j] * size.y();
+        for (int i = 0; i < kBandUNodes; ++i) {
+            const Point2 p(band.lo.x() + (i + 0.5) * du, v);
+            out.add(s.first_derivatives(p), ref, sense, du * g.w[j] * size.y());
+        }
+    }
+}
+
 // The cells of the knot grid over the rectangle: consecutive distinct lines of each
 // direction.
 std::vector<double> cell_lines(const std::vector<double>& lines, double lo, double hi,
@@ -986,6 +1057,23 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         return 0.5 * std::abs(e.x() * f.y() - e.y() * f.x());
     };
     double misplaced = 0.0;  // area the polygon's faults can put on the wrong side
+    const double scale = refine.length_scale > 0.0 ? refine.length_scale : 1.0;
+    if (const std::optional<WholeRectangle> band = whole_band(m, tri.domain, s, surface, tol)) {
+        Sums sums;
+        band_rule(s, *band, ref, sense, sums);
+        // Exact but for round-off, and what the loop strays from the band's sides at the
+        // face's mean area element.
+        const Vector2 size = band->hi - band->lo;
+        const double strip =
+            band->off * 2.0 * (size.x() + size.y()) * std::abs(sums.area) / (size.x() * size.y());
+        out.area_error = kRoundOffFraction * std::abs(sums.area) + strip;
+        out.flux_error = (kRoundOffFraction * std::abs(sums.area) + strip) * scale;
+        out.triangles = 1;
+        out.slivers = 0;
+        out.crossed_chords = 0;
+        out.misplaced_area = 0.0;
+        return sums;
+    }
     const std::optional<WholeRectangle> whole = whole_rectangle(m, tri.domain, s, surface, tol);
     if (whole) {
         const std::vector<double> us = cell_lines(lines.at[0], whole->lo.x(), whole->hi.x(), tol);
@@ -1167,7 +1255,6 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     }
 
     const bool affine = affine_parametrisation(surface);
-    const double scale = refine.length_scale > 0.0 ? refine.length_scale : 1.0;
     // The piece's sums by the rule of n points per direction.
     const auto rule = [&](const Piece& p, int n) {
         Sums sums;
