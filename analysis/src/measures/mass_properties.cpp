@@ -97,18 +97,59 @@ struct Sums {
     }
 };
 
+// A rule's points added to `out` in order, a batch at a time: the surface is evaluated at a
+// batch's points first, then the sums run over them with their accumulators in registers
+// (added one at a time between evaluations, which are calls, they go through memory). The
+// arithmetic, and so every bit of the sums, is add()'s point by point.
+class PointBatch {
+  public:
+    PointBatch(const detail::FaceSurface& s, const Point3& ref, double sense, Sums& out)
+        : s_(&s), ref_(&ref), sense_(sense), out_(&out) {}
+    PointBatch(const PointBatch&) = delete;
+    PointBatch& operator=(const PointBatch&) = delete;
+    ~PointBatch() { flush(); }
+
+    void add(const Point2& p, double w) {
+        d_[n_] = s_->first_derivatives(p);
+        w_[n_] = w;
+        if (++n_ == kSize) {
+            flush();
+        }
+    }
+
+  private:
+    static constexpr std::size_t kSize = 32;
+    void flush() {
+        Sums acc = *out_;
+        for (std::size_t k = 0; k < n_; ++k) {
+            acc.add(d_[k], *ref_, sense_, w_[k]);
+        }
+        *out_ = acc;
+        n_ = 0;
+    }
+
+    const detail::FaceSurface* s_;
+    const Point3* ref_;
+    double sense_;
+    Sums* out_;
+    std::size_t n_ = 0;
+    std::array<SurfaceDerivatives, kSize> d_;
+    std::array<double, kSize> w_;
+};
+
 // Collapsed (Duffy) product rule on the triangle a, b, c (counter-clockwise).
 void triangle_rule(const detail::FaceSurface& s, const Point2& a, const Point2& b, const Point2& c,
                    const GaussLegendre& g, const Point3& ref, double sense, Sums& out) {
     const Vector2 e1 = b - a, e2 = c - a;
     const double det = e1.x() * e2.y() - e1.y() * e2.x();
+    PointBatch batch(s, ref, sense, out);
     for (std::size_t j = 0; j < g.x.size(); ++j) {
         const double eta = g.x[j];
         for (std::size_t i = 0; i < g.x.size(); ++i) {
             const double xi = g.x[i];
             const Point2 p = a + (xi * (1.0 - eta)) * e1 + eta * e2;
             const double w = g.w[i] * g.w[j] * (1.0 - eta) * det;
-            out.add(s.first_derivatives(p), ref, sense, w);
+            batch.add(p, w);
         }
     }
 }
@@ -282,6 +323,7 @@ void sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double t
                  const KnotLines* lines, Sums& out) {
     const Vector2 chord = bc.b - bc.a;
     const double span = tau1 - tau0;
+    PointBatch batch(s, ref, sense, out);
     for (std::size_t i = 0; i < gt.x.size(); ++i) {
         const double tau = tau0 + span * gt.x[i];
         Point2 gamma;
@@ -303,8 +345,7 @@ void sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double t
                 const Vector2 dtau = (1.0 - lambda) * chord + lambda * dgamma;
                 const double det = dtau.x() * dl.y() - dtau.y() * dl.x();
                 const Point2 p = c + lambda * dl;
-                out.add(s.first_derivatives(p), ref, sense,
-                        span * gt.w[i] * (l1 - l0) * gl.w[j] * det);
+                batch.add(p, span * gt.w[i] * (l1 - l0) * gl.w[j] * det);
             }
         }
     }
@@ -815,11 +856,11 @@ void rectangle_rule(const detail::FaceSurface& s, const Point2& lo, const Point2
         }
         return;
     }
+    PointBatch batch(s, ref, sense, out);
     for (std::size_t j = 0; j < g.x.size(); ++j) {
         const double v = lo.y() + g.x[j] * size.y();
         for (std::size_t i = 0; i < g.x.size(); ++i) {
-            const Point2 p(lo.x() + g.x[i] * size.x(), v);
-            out.add(s.first_derivatives(p), ref, sense, g.w[i] * g.w[j] * area);
+            batch.add(Point2(lo.x() + g.x[i] * size.x(), v), g.w[i] * g.w[j] * area);
         }
     }
 }
@@ -1016,11 +1057,11 @@ void band_rule(const detail::FaceSurface& s, const WholeRectangle& band, const P
     const GaussLegendre& g = gauss_legendre_rule(kBandVNodes);
     const Vector2 size = band.hi - band.lo;
     const double du = size.x() / kBandUNodes;
+    PointBatch batch(s, ref, sense, out);
     for (std::size_t j = 0; j < g.x.size(); ++j) {
         const double v = band.lo.y() + g.x[j] * size.y();
         for (int i = 0; i < kBandUNodes; ++i) {
-            const Point2 p(band.lo.x() + (i + 0.5) * du, v);
-            out.add(s.first_derivatives(p), ref, sense, du * g.w[j] * size.y());
+            batch.add(Point2(band.lo.x() + (i + 0.5) * du, v), du * g.w[j] * size.y());
         }
     }
 }
