@@ -493,6 +493,8 @@ constexpr double kCollinearFraction = 1e-12;
 // Point pairs tried for the cut of a periodic band, shortest first; a real face has a clear
 // one among the first few, so this only bounds the work on a broken one.
 constexpr std::size_t kMaxCutCandidates = 20000;
+// Cut candidates put in order at a time.
+constexpr std::size_t kCutBatch = 64;
 
 // Whether segment pq meets segment cd anywhere but at a common end point.
 bool segments_meet(const Point2& p, const Point2& q, const Point2& c, const Point2& d,
@@ -1154,13 +1156,23 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                 pairs.push_back({std::hypot(d.x() * su, d.y() * sv), i, j});
             }
         }
-        std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
+        // Shortest first, ties by index (a total order: every pair is another (i, j)). The
+        // first candidate is nearly always clear, so the order is made a batch at a time.
+        const auto shorter = [](const Pair& x, const Pair& y) {
             return x.length < y.length ||
                    (!(y.length < x.length) && (x.i < y.i || (x.i == y.i && x.j < y.j)));
-        });
+        };
         std::size_t cut_a = 0, cut_b = 0;
         bool clear = false;
-        for (std::size_t k = 0; k < std::min(pairs.size(), kMaxCutCandidates) && !clear; ++k) {
+        const std::size_t candidates = std::min(pairs.size(), kMaxCutCandidates);
+        std::size_t ordered = 0;
+        for (std::size_t k = 0; k < candidates && !clear; ++k) {
+            if (k == ordered) {
+                ordered = std::min(candidates, ordered + kCutBatch);
+                std::partial_sort(pairs.begin() + static_cast<std::ptrdiff_t>(k),
+                                  pairs.begin() + static_cast<std::ptrdiff_t>(ordered),
+                                  pairs.end(), shorter);
+            }
             const Point2 p = a.points[pairs[k].i].uv;
             Point2 q = b.points[pairs[k].j].uv;
             q += detail::period_shift(per, q, p);
