@@ -869,13 +869,22 @@ void rectangle_rule(const detail::FaceSurface& s, const Point2& lo, const Point2
 // curved-boundary sliver, with the sums of its highest rule so far (order points per
 // direction) and of the rule two points lower, and the estimated errors (the second flux,
 // the centroid's, is held to the accuracy too, in area x length^2).
+// What the estimates compare of a rule's sums.
+struct Estimated {
+    double area = 0.0, flux = 0.0;
+    Vector3 second = Vector3::Zero();
+    Estimated() = default;
+    explicit Estimated(const Sums& s) : area(s.area), flux(s.flux), second(s.second) {}
+};
+
 struct Piece {
     std::array<Point2, 3> triangle;  // a cell's: its lowest and highest corners first
     int sliver = -1;                 // index of its boundary curve, or -1 for a triangle or cell
     bool cell = false;               // a rectangle of the knot grid (WholeRectangle)
     double tau0 = 0.0, tau1 = 1.0;
     int order = 0;
-    Sums hi, mid;        // the highest rule's sums and those of the rule two points lower
+    Sums hi;             // the highest rule's sums
+    Estimated mid;       // and what the estimate needs of the rule two points lower
     bool rated = false;  // whether the estimate uses the rate from a third rule
     double area_error = 0.0, flux_error = 0.0, second_error = 0.0;
 };
@@ -1129,6 +1138,12 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         }
     } else {
         {
+            // At least a piece per triangle and per boundary chord.
+            std::size_t chords = 0;
+            for (const DomainLoop& l : tri.domain.loops) {
+                chords += l.points.size();
+            }
+            pieces.reserve(tri.triangles.size() + chords);
             std::vector<std::array<Point2, 3>> cut;
             for (const auto& t : tri.triangles) {
                 cut.clear();
@@ -1315,11 +1330,11 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         return sums;
     };
     // Its estimates from the highest rule's sums and the lower ones' (low: none yet).
-    const auto estimate = [&](Piece& p, const Sums* low) {
+    const auto estimate = [&](Piece& p, const Estimated* low) {
         const double magnitude = std::abs(p.hi.area);
-        const Sums& mid = p.mid;
-        const Sums none;
-        const Sums& l = low ? *low : none;
+        const Estimated& mid = p.mid;
+        const Estimated none;
+        const Estimated& l = low ? *low : none;
         const bool rated = low != nullptr;
         p.rated = rated;
         p.area_error = rule_error(std::abs(p.hi.area - mid.area), std::abs(mid.area - l.area),
@@ -1356,12 +1371,8 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         }
         const int mid = std::max(1, order - kErrorRuleDrop);
         const bool raised = p.order > 0 && p.order == mid;
-        const Sums previous_mid = p.mid;
-        if (raised) {
-            p.mid = p.hi;
-        } else {
-            p.mid = rule(p, mid);
-        }
+        const Estimated previous_mid = p.mid;
+        p.mid = Estimated(raised ? p.hi : rule(p, mid));
         p.hi = rule(p, order);
         p.order = order;
         estimate(p, raised && can_rate(p) ? &previous_mid : nullptr);
@@ -1369,7 +1380,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     // The rate from a third rule, four points below the highest: only for pieces the
     // refinement would otherwise raise or split.
     const auto rate = [&](Piece& p) {
-        const Sums low = rule(p, p.order - 2 * kErrorRuleDrop);
+        const Estimated low(rule(p, p.order - 2 * kErrorRuleDrop));
         estimate(p, &low);
     };
     // With refinement, a piece of an elementary surface starts two points lower and is
