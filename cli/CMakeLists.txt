@@ -29,7 +29,7 @@ if(NOT assets_old STREQUAL assets_cpp)
 endif()
 
 add_library(brepscope_cli_commands STATIC analyze.cpp batch.cpp batch_record.cpp check.cpp
-                                          complexity.cpp convert.cpp import_report.cpp info.cpp report.cpp
+                                          complexity.cpp convert.cpp heap_reserve.cpp import_report.cpp info.cpp report.cpp
                                           ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
                                           query.cpp sector.cpp symmetry.cpp tessellate.cpp worker_pool.cpp)
 target_include_directories(brepscope_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

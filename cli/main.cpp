@@ -9,6 +9,7 @@
 #include "complexity.hpp"
 #include "convert.hpp"
 #include "demo.hpp"
+#include "heap_reserve.hpp"
 #include "info.hpp"
 #include "query.hpp"
 #include "report.hpp"
@@ -79,6 +80,10 @@ int main(int argc, char** argv) {
         return 2;
     }
     const std::string_view cmd = argv[1];
+    {
+        const std::vector<std::string_view> all(argv + 2, argv + argc);
+        brepscope::cli::reserve_heap(all);
+    }
     if (cmd == "--version" || cmd == "version") {
         std::cout << "brepscope " << brepscope::version() << "\n";
         return 0;

@@ -44,6 +44,11 @@ brepscope_test(symmetry_tests
     test_sector_cli.cpp
   LIBS brepscope_cli_commands brepscope_fixtures nlohmann_json::nlohmann_json)
 
+# The CLI's heap reserve, in a binary of its own: it changes how the process allocates.
+brepscope_test(cli_heap_tests
+  SOURCES test_cli_heap.cpp
+  LIBS brepscope_cli_commands)
+
 # `brepscope batch`: worker processes (the built brepscope), faults, shards and resume.
 brepscope_test(cli_batch_tests
   SOURCES test_cli_batch.cpp
