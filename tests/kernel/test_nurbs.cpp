@@ -246,6 +246,61 @@ TEST_CASE("find_span and the basis functions partition unity", "[nurbs]") {
     }
 }
 
+TEST_CASE("find_span: the span whose knots hold the parameter, on any knot vector", "[nurbs]") {
+    // Random clamped knot vectors with repeated interior knots, parameters on knots, between
+    // them and at the ends: the span is the last i with knots[i] <= u < knots[i + 1] (at the
+    // right end, the last non-empty span), as a scan from the left finds it.
+    std::mt19937 rng(17);
+    for (int trial = 0; trial < 400; ++trial) {
+        const int degree = 1 + static_cast<int>(rng() % 5);
+        std::vector<double> k(static_cast<std::size_t>(degree + 1), 0.0);
+        const int interior = static_cast<int>(rng() % 40);
+        double x = 0.0;
+        for (int i = 0; i < interior; ++i) {
+            if (i == 0 || rng() % 3 != 0) {
+                x += 0.125 * static_cast<double>(1 + rng() % 4);
+            }
+            k.push_back(x);
+            if (static_cast<int>(std::count(k.begin(), k.end(), x)) > degree) {
+                k.pop_back();
+            }
+        }
+        const double end = x + 0.125 * static_cast<double>(1 + rng() % 4);
+        k.insert(k.end(), static_cast<std::size_t>(degree + 1), end);
+        const int last = static_cast<int>(k.size()) - degree - 2;
+        const auto scan = [&](double u) {
+            if (u >= end) {
+                int i = last;
+                while (!(k[static_cast<std::size_t>(i)] < k[static_cast<std::size_t>(i + 1)])) {
+                    --i;
+                }
+                return i;
+            }
+            int i = degree;
+            while (i < last && k[static_cast<std::size_t>(i + 1)] <= u) {
+                ++i;
+            }
+            return i;
+        };
+        std::vector<double> us = {0.0, end, 0.5 * end};
+        for (const double knot : k) {
+            us.push_back(knot);
+            us.push_back(std::nextafter(knot, 0.0));
+            us.push_back(std::nextafter(knot, 2.0 * end));
+        }
+        for (int i = 0; i < 20; ++i) {
+            us.push_back(end * static_cast<double>(rng() % 100000) / 100000.0);
+        }
+        for (const double u : us) {
+            if (u < 0.0 || u > end) {
+                continue;
+            }
+            INFO("degree " << degree << ", " << k.size() << " knots, u " << u);
+            CHECK(knots::find_span(k, degree, u) == scan(u));
+        }
+    }
+}
+
 TEST_CASE("invalid NURBS are rejected with the reason", "[nurbs]") {
     const std::vector<Point3> p4 = {{0, 0, 0}, {1, 0, 0}, {2, 1, 0}, {3, 0, 0}};
     CHECK(error_kind([&] {
