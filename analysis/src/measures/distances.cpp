@@ -165,13 +165,20 @@ struct Bvh {
     std::vector<Node> nodes;
     std::vector<std::uint32_t> order;
     const std::vector<Segment>* segs = nullptr;
+    std::vector<Vector3> centres;  // of the segments' boxes, while building
 
     explicit Bvh(const std::vector<Segment>& s) : segs(&s) {
         order.resize(s.size());
         std::iota(order.begin(), order.end(), 0U);
+        centres.reserve(s.size());
+        for (const Segment& g : s) {
+            centres.push_back(g.box.center());
+        }
         if (!s.empty()) {
+            nodes.reserve(2 * (s.size() / kLeafSegments) + 1);
             build(0, static_cast<std::uint32_t>(s.size()));
         }
+        centres = {};
     }
     std::uint32_t build(std::uint32_t first, std::uint32_t count) {
         const auto id = static_cast<std::uint32_t>(nodes.size());
@@ -191,8 +198,8 @@ struct Bvh {
         const std::uint32_t mid = first + count / 2;
         std::nth_element(order.begin() + first, order.begin() + mid, order.begin() + first + count,
                          [&](std::uint32_t a, std::uint32_t b) {
-                             const double ca = (*segs)[a].box.center()[axis];
-                             const double cb = (*segs)[b].box.center()[axis];
+                             const double ca = centres[a][axis];
+                             const double cb = centres[b][axis];
                              return ca < cb || (!(cb < ca) && a < b);
                          });
         const std::uint32_t l = build(first, mid - first);
@@ -256,13 +263,27 @@ void refine(const Model& m, const Element& a, const Element& b, Candidate c, con
     }
 }
 
+}  // namespace
+
+struct EdgePolylines::SegmentIndex {
+    std::vector<Element> elements;
+    std::vector<Segment> segs;
+    Bvh tree;
+    explicit SegmentIndex(std::vector<Element> els)
+        : elements(std::move(els)), segs(segments(elements)), tree(segs) {}
+};
+
+namespace {
+
 std::optional<ClosestPair> closest(const Model& m, const std::vector<Element>& ea,
-                                   const std::vector<Element>& eb, const Tolerance& tol) {
+                                   const EdgePolylines::SegmentIndex& b, const Tolerance& tol) {
+    const std::vector<Element>& eb = b.elements;
     if (ea.empty() || eb.empty()) {
         return std::nullopt;
     }
-    const std::vector<Segment> sa = segments(ea), sb = segments(eb);
-    const Bvh tree(sb);
+    const std::vector<Segment> sa = segments(ea);
+    const std::vector<Segment>& sb = b.segs;
+    const Bvh& tree = b.tree;
     // Best polyline distance per element pair.
     std::vector<Candidate> per_pair(ea.size() * eb.size(), Candidate{-1.0, 0, 0, 0, 0});
     double best = std::numeric_limits<double>::infinity();
@@ -340,6 +361,16 @@ std::optional<ClosestPair> closest(const Model& m, const std::vector<Element>& e
 
 EdgePolylines::EdgePolylines(const Model& model) : model_(&model) {}
 
+EdgePolylines::~EdgePolylines() = default;
+
+const EdgePolylines::SegmentIndex& EdgePolylines::edge_index(EdgeId e) const {
+    std::unique_ptr<SegmentIndex>& at = edge_indices_[e];
+    if (!at) {
+        at = std::make_unique<SegmentIndex>(std::vector<Element>{edge_element(e, *this)});
+    }
+    return *at;
+}
+
 const EdgePolyline& EdgePolylines::operator()(EdgeId e) const {
     auto it = cache_.find(e);
     if (it == cache_.end()) {
@@ -358,7 +389,7 @@ std::optional<ClosestPair> edge_distance(const Model& m, EdgeId a, EdgeId b, con
         !m.contains(m.edge(b).curve) || m.edge(a).degenerate || m.edge(b).degenerate) {
         return std::nullopt;
     }
-    return closest(m, {edge_element(a, polylines)}, {edge_element(b, polylines)}, tol);
+    return closest(m, {edge_element(a, polylines)}, polylines.edge_index(b), tol);
 }
 
 std::optional<ClosestPair> loop_distance(const Model& m, LoopId a, LoopId b, const Tolerance& tol) {
@@ -370,7 +401,8 @@ std::optional<ClosestPair> loop_distance(const Model& m, LoopId a, LoopId b, con
     if (!m.contains(a) || !m.contains(b)) {
         return std::nullopt;
     }
-    return closest(m, loop_elements(m, a, polylines), loop_elements(m, b, polylines), tol);
+    const EdgePolylines::SegmentIndex b_index(loop_elements(m, b, polylines));
+    return closest(m, loop_elements(m, a, polylines), b_index, tol);
 }
 
 }  // namespace brepscope::analysis::measures

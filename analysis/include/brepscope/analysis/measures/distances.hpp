@@ -1,6 +1,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -39,14 +40,23 @@ struct EdgePolyline {
 class EdgePolylines {
   public:
     explicit EdgePolylines(const topology::Model& model);
+    ~EdgePolylines();
+    EdgePolylines(const EdgePolylines&) = delete;
+    EdgePolylines& operator=(const EdgePolylines&) = delete;
     /// Edge e's polyline (e must have a curve and a bounded range).
     const EdgePolyline& operator()(topology::EdgeId e) const;
+
+    /// The distance search's index over an edge's segments (internal), built on first use:
+    /// an edge is searched against many others (every edge of a blend candidate's face).
+    struct SegmentIndex;
+    const SegmentIndex& edge_index(topology::EdgeId e) const;
 
   private:
     const topology::Model* model_;
     // Only the edges asked about: a search over one solid's faces must not cost the whole
     // model's size (one per solid of an assembly), nor does a one-off query.
     mutable std::map<topology::EdgeId, EdgePolyline> cache_;
+    mutable std::map<topology::EdgeId, std::unique_ptr<SegmentIndex>> edge_indices_;
 };
 
 /// Minimum 3D distance between two edges.
