@@ -9,6 +9,7 @@
 
 #if defined(__GLIBC__)
 #include <malloc.h>
+#include <unistd.h>
 #endif
 
 #include "brepscope/kernel/native/prefault.hpp"
@@ -50,7 +51,14 @@ void reserve_heap(std::span<const std::string_view> args) {
     mallopt(M_ARENA_MAX, 1);
     mallopt(M_MMAP_THRESHOLD, kKeptBlock);
     mallopt(M_TRIM_THRESHOLD, kKeptBlock);
-    const std::uintmax_t reserve = std::min(input * kHeapPerInputByte, kMaxReserve);
+    std::uintmax_t reserve = std::min(input * kHeapPerInputByte, kMaxReserve);
+    // Never more than a quarter of the memory the system has free: backing pages that are not
+    // there would only push the command out of memory sooner.
+    const long pages = sysconf(_SC_AVPHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+    if (pages > 0 && page > 0) {
+        reserve = std::min(
+            reserve, static_cast<std::uintmax_t>(pages) * static_cast<std::uintmax_t>(page) / 4);
+    }
     if (reserve < kMinReserve) {
         return;
     }

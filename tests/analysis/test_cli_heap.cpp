@@ -14,7 +14,7 @@
 
 namespace {
 
-std::filesystem::path file_of(std::size_t bytes, const char* name) {
+[[maybe_unused]] std::filesystem::path file_of(std::size_t bytes, const char* name) {
     const std::filesystem::path p = std::filesystem::temp_directory_path() / name;
     std::ofstream out(p, std::ios::binary);
     const std::string block(4096, 'x');
