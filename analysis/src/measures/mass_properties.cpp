@@ -865,10 +865,6 @@ void rectangle_rule(const detail::FaceSurface& s, const Point2& lo, const Point2
     }
 }
 
-// A piece of a face's quadrature: a (u, v) triangle, or the part tau in [tau0, tau1] of a
-// curved-boundary sliver, with the sums of its highest rule so far (order points per
-// direction) and of the rule two points lower, and the estimated errors (the second flux,
-// the centroid's, is held to the accuracy too, in area x length^2).
 // What the estimates compare of a rule's sums.
 struct Estimated {
     double area = 0.0, flux = 0.0;
@@ -877,6 +873,10 @@ struct Estimated {
     explicit Estimated(const Sums& s) : area(s.area), flux(s.flux), second(s.second) {}
 };
 
+// A piece of a face's quadrature: a (u, v) triangle, or the part tau in [tau0, tau1] of a
+// curved-boundary sliver, with the sums of its highest rule so far (order points per
+// direction) and of the rule two points lower, and the estimated errors (the second flux,
+// the centroid's, is held to the accuracy too, in area x length^2).
 struct Piece {
     std::array<Point2, 3> triangle;  // a cell's: its lowest and highest corners first
     int sliver = -1;                 // index of its boundary curve, or -1 for a triangle or cell
@@ -949,6 +949,12 @@ constexpr int kSideChecks = 5;
 struct WholeRectangle {
     Point2 lo, hi;
     double off = 0.0;
+    // The area a boundary `off` from the sides can add or leave out, at the mean area element
+    // of a face of that area.
+    double strip(double area) const {
+        const Vector2 size = hi - lo;
+        return off * 2.0 * (size.x() + size.y()) * std::abs(area) / (size.x() * size.y());
+    }
 };
 
 // Whether the domain's one loop runs round the rectangle [lo, hi] along its sides only, once:
@@ -1025,9 +1031,9 @@ std::optional<WholeRectangle> whole_rectangle(const Model& m, const FaceDomain& 
 // − ρ' z): every integrand of Sums (|Su × Sv|, r, r·n, r∘r∘n, n, r∘n with r = S − ref) is a
 // trigonometric polynomial of degree at most 3 in u whose coefficients are polynomials of
 // degree at most 3 in v, as long as ρ keeps one sign (no apex inside: |ρ| is then ±ρ; an apex
-// at one end is allowed). Over a
-// whole period N equally spaced u nodes integrate degree below N exactly, and a K-point Gauss
-// rule in v degree 2K − 1: kBandUNodes and kBandVNodes leave two degrees spare in each.
+// at one end is allowed). Over a whole period N equally spaced u nodes integrate degree
+// below N exactly, and a K-point Gauss rule in v degree 2K − 1: kBandUNodes and kBandVNodes
+// leave two degrees spare in each.
 constexpr int kBandUNodes = 6;
 constexpr int kBandVNodes = 3;
 
@@ -1049,6 +1055,9 @@ std::optional<WholeRectangle> whole_band(const Model& m, const FaceDomain& domai
     }
     const Point2 lo = box.min();
     const Point2 hi(lo.x() + period, box.max().y());
+    if (tol.same_parameter(lo.y(), hi.y())) {
+        return std::nullopt;  // no width: the triangles say what it is
+    }
     if (cone) {
         const double rho_lo = cone->radius() + lo.y() * std::tan(cone->semi_angle());
         const double rho_hi = cone->radius() + hi.y() * std::tan(cone->semi_angle());
@@ -1113,9 +1122,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         band_rule(s, *band, ref, sense, sums);
         // Exact but for round-off, and what the loop strays from the band's sides at the
         // face's mean area element.
-        const Vector2 size = band->hi - band->lo;
-        const double strip =
-            band->off * 2.0 * (size.x() + size.y()) * std::abs(sums.area) / (size.x() * size.y());
+        const double strip = band->strip(sums.area);
         out.area_error = kRoundOffFraction * std::abs(sums.area) + strip;
         out.flux_error = (kRoundOffFraction * std::abs(sums.area) + strip) * scale;
         out.triangles = 1;
@@ -1560,9 +1567,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     if (whole) {
         // The cells cover the rectangle the loop runs round; what the loop strays from its
         // sides, at the face's mean area element, is within the estimate.
-        const Vector2 size = whole->hi - whole->lo;
-        const double strip =
-            whole->off * 2.0 * (size.x() + size.y()) * std::abs(sums.area) / (size.x() * size.y());
+        const double strip = whole->strip(sums.area);
         out.area_error += strip;
         out.flux_error += strip * scale;
         return sums;
