@@ -164,28 +164,27 @@ struct Bvh {
     };
     std::vector<Node> nodes;
     std::vector<std::uint32_t> order;
-    const std::vector<Segment>* segs = nullptr;
-    std::vector<Vector3> centres;  // of the segments' boxes, while building
 
-    explicit Bvh(const std::vector<Segment>& s) : segs(&s) {
+    explicit Bvh(const std::vector<Segment>& s) {
         order.resize(s.size());
         std::iota(order.begin(), order.end(), 0U);
+        std::vector<Vector3> centres;  // of the segments' boxes
         centres.reserve(s.size());
         for (const Segment& g : s) {
             centres.push_back(g.box.center());
         }
         if (!s.empty()) {
             nodes.reserve(2 * (s.size() / kLeafSegments) + 1);
-            build(0, static_cast<std::uint32_t>(s.size()));
+            build(s, centres, 0, static_cast<std::uint32_t>(s.size()));
         }
-        centres = {};
     }
-    std::uint32_t build(std::uint32_t first, std::uint32_t count) {
+    std::uint32_t build(const std::vector<Segment>& segs, const std::vector<Vector3>& centres,
+                        std::uint32_t first, std::uint32_t count) {
         const auto id = static_cast<std::uint32_t>(nodes.size());
         nodes.emplace_back();
         Eigen::AlignedBox3d box;
         for (std::uint32_t i = first; i < first + count; ++i) {
-            box.extend((*segs)[order[i]].box);
+            box.extend(segs[order[i]].box);
         }
         nodes[id].box = box;
         if (count <= kLeafSegments) {
@@ -202,8 +201,8 @@ struct Bvh {
                              const double cb = centres[b][axis];
                              return ca < cb || (!(cb < ca) && a < b);
                          });
-        const std::uint32_t l = build(first, mid - first);
-        const std::uint32_t r = build(mid, first + count - mid);
+        const std::uint32_t l = build(segs, centres, first, mid - first);
+        const std::uint32_t r = build(segs, centres, mid, first + count - mid);
         nodes[id].left = l;
         nodes[id].right = r;
         return id;

@@ -1106,6 +1106,21 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     const bool normal_along_uv =
         orient_by_loops ? tri.domain.normal_along_uv : m.face(tri.face).same_sense;
     const double sense = normal_along_uv ? 1.0 : -1.0;
+    const double scale = refine.length_scale > 0.0 ? refine.length_scale : 1.0;
+    if (const std::optional<WholeRectangle> band = whole_band(m, tri.domain, s, surface, tol)) {
+        Sums sums;
+        band_rule(s, *band, ref, sense, sums);
+        // Exact but for round-off, and what the loop strays from the band's sides at the
+        // face's mean area element.
+        const double error = kRoundOffFraction * std::abs(sums.area) + band->strip(sums.area);
+        out.area_error = error;
+        out.flux_error = error * scale;
+        out.triangles = 1;
+        out.slivers = 0;
+        out.crossed_chords = 0;
+        out.misplaced_area = 0.0;
+        return sums;
+    }
     std::vector<BoundaryCurve> curves;
     std::vector<double> curve_scale;  // −1 where the domain lies left of the chord
     std::vector<Piece> pieces;
@@ -1116,21 +1131,6 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         return 0.5 * std::abs(e.x() * f.y() - e.y() * f.x());
     };
     double misplaced = 0.0;  // area the polygon's faults can put on the wrong side
-    const double scale = refine.length_scale > 0.0 ? refine.length_scale : 1.0;
-    if (const std::optional<WholeRectangle> band = whole_band(m, tri.domain, s, surface, tol)) {
-        Sums sums;
-        band_rule(s, *band, ref, sense, sums);
-        // Exact but for round-off, and what the loop strays from the band's sides at the
-        // face's mean area element.
-        const double strip = band->strip(sums.area);
-        out.area_error = kRoundOffFraction * std::abs(sums.area) + strip;
-        out.flux_error = (kRoundOffFraction * std::abs(sums.area) + strip) * scale;
-        out.triangles = 1;
-        out.slivers = 0;
-        out.crossed_chords = 0;
-        out.misplaced_area = 0.0;
-        return sums;
-    }
     const std::optional<WholeRectangle> whole = whole_rectangle(m, tri.domain, s, surface, tol);
     if (whole) {
         const std::vector<double> us = cell_lines(lines.at[0], whole->lo.x(), whole->hi.x(), tol);
