@@ -36,6 +36,7 @@ brepscope_library(brepscope_kernel kernel SOURCES
   src/topology/pcurve.cpp
   src/topology/queries.cpp
   src/topology/query_index.cpp
+  src/topology/structure_screen.cpp
   src/topology/validator.cpp
 )
 target_link_libraries(brepscope_kernel PUBLIC Eigen3::Eigen)

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <map>
+#include <random>
 
 #include "support.hpp"
 
@@ -356,4 +357,207 @@ TEST_CASE("validator: diagnostics carry STEP ids and count entities", "[topology
     CHECK_FALSE(ds[1].step_id.has_value());
     CHECK(count_flagged_entities(ds) == 2);
     CHECK(format(ds[0]).find("#4711") != std::string::npos);
+}
+
+namespace {
+
+// One link or flag of one entity changed at random: to another id of the arena, to no id,
+// past the arena, or a flag flipped (a killed entity, a reversed half-edge).
+void corrupt(Model& m, std::mt19937& rng) {
+    const auto pick = [&](std::size_t n) {
+        return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
+    };
+    const auto id = [&]<class IdT>(IdT, std::size_t capacity) {
+        switch (pick(4)) {
+            case 0:
+                return IdT();
+            case 1:
+                return IdT::from_index(capacity + pick(3));
+            default:
+                return IdT::from_index(pick(capacity));
+        }
+    };
+    const std::size_t nv = m.vertex_capacity(), ne = m.edge_capacity(), nh = m.half_edge_capacity(),
+                      nl = m.loop_capacity(), nf = m.face_capacity(), ns = m.shell_capacity();
+    switch (pick(6)) {
+        case 0: {
+            Vertex& v = m.raw(VertexId::from_index(pick(nv)));
+            pick(4) == 0 ? void(v.alive = !v.alive) : void(v.first_edge = id(EdgeId(), ne));
+            break;
+        }
+        case 1: {
+            Edge& e = m.raw(EdgeId::from_index(pick(ne)));
+            switch (pick(7)) {
+                case 0:
+                    e.start = id(VertexId(), nv);
+                    break;
+                case 1:
+                    e.end = id(VertexId(), nv);
+                    break;
+                case 2:
+                    e.first_half_edge = id(HalfEdgeId(), nh);
+                    break;
+                case 3:
+                    e.next_at_start = id(EdgeId(), ne);
+                    break;
+                case 4:
+                    e.next_at_end = id(EdgeId(), ne);
+                    break;
+                case 5:
+                    e.alive = !e.alive;
+                    break;
+                default:
+                    e.degenerate = !e.degenerate;
+                    break;
+            }
+            break;
+        }
+        case 2: {
+            HalfEdge& h = m.raw(HalfEdgeId::from_index(pick(nh)));
+            switch (pick(8)) {
+                case 0:
+                    h.edge = id(EdgeId(), ne);
+                    break;
+                case 1:
+                    h.loop = id(LoopId(), nl);
+                    break;
+                case 2:
+                    h.next = id(HalfEdgeId(), nh);
+                    break;
+                case 3:
+                    h.prev = id(HalfEdgeId(), nh);
+                    break;
+                case 4:
+                    h.radial_next = id(HalfEdgeId(), nh);
+                    break;
+                case 5:
+                    h.pcurve = id(PCurveId(), m.pcurve_count() + 1);
+                    break;
+                case 6:
+                    h.alive = !h.alive;
+                    break;
+                default:
+                    h.forward = !h.forward;
+                    break;
+            }
+            break;
+        }
+        case 3: {
+            Loop& l = m.raw(LoopId::from_index(pick(nl)));
+            switch (pick(6)) {
+                case 0:
+                    l.face = id(FaceId(), nf);
+                    break;
+                case 1:
+                    l.first = id(HalfEdgeId(), nh);
+                    break;
+                case 2:
+                    l.vertex = id(VertexId(), nv);
+                    break;
+                case 3:
+                    l.prev = id(LoopId(), nl);
+                    break;
+                case 4:
+                    l.next = id(LoopId(), nl);
+                    break;
+                default:
+                    l.alive = !l.alive;
+                    break;
+            }
+            break;
+        }
+        case 4: {
+            Face& f = m.raw(FaceId::from_index(pick(nf)));
+            switch (pick(5)) {
+                case 0:
+                    f.shell = id(ShellId(), ns);
+                    break;
+                case 1:
+                    f.first_loop = id(LoopId(), nl);
+                    break;
+                case 2:
+                    f.prev = id(FaceId(), nf);
+                    break;
+                case 3:
+                    f.next = id(FaceId(), nf);
+                    break;
+                default:
+                    f.alive = !f.alive;
+                    break;
+            }
+            break;
+        }
+        default: {
+            Shell& s = m.raw(ShellId::from_index(pick(ns)));
+            pick(2) == 0 ? void(s.first_face = id(FaceId(), nf)) : void(s.alive = !s.alive);
+            break;
+        }
+    }
+}
+
+// A vertex loop that holds half-edges: the one case the screen leaves to the rules although
+// they find nothing.
+bool vertex_loop_holds_half_edges(const Model& m) {
+    for (const HalfEdgeId h : m.half_edges()) {
+        const LoopId l = m.half_edge(h).loop;
+        if (m.contains(l) && !m.loop(l).first.valid()) {
+            return true;
+        }
+    }
+    return false;
+}
+
+}  // namespace
+
+TEST_CASE("validator: the structural screen passes exactly what the rules pass",
+          "[topology][validator]") {
+    std::vector<Model> parts(6);
+    make_box(parts[0], Frame(), 2, 3, 4);
+    make_cylinder(parts[1], tilted_frame(), 1.5, 2.0);
+    make_cone(parts[2], Frame(), 1.0, 0.0, 2.0);
+    make_sphere(parts[3], Frame(), 1.0);
+    make_torus(parts[4], tilted_frame(), 3.0, 1.0);
+    {
+        // Two solids, one with a through hole (inner loops, more than one shell).
+        const ProfileLoop outer{line_from({0, 0}), line_from({4, 0}), line_from({4, 3}),
+                                line_from({0, 3})};
+        const ProfileLoop hole{arc_from({1, 1.5}, {1.5, 1.5}), arc_from({2, 1.5}, {1.5, 1.5})};
+        const ProfileLoop loops[] = {outer, hole};
+        make_extrusion(parts[5], Frame(), loops, 1.0);
+        make_box(parts[5], tilted_frame(), 1, 1, 1);
+    }
+    CheckOptions rules_only;
+    rules_only.geometry = false;
+    std::mt19937 rng(20261224);
+    std::size_t refused_and_found = 0, refused_not_found = 0, passed = 0;
+    for (const Model& part : parts) {
+        REQUIRE(structure_is_sound(part));
+        REQUIRE(check(part, kTol, rules_only).empty());
+        for (int trial = 0; trial < 400; ++trial) {
+            Model m = part;
+            for (int k = 0, n = trial % 3 + 1; k < n; ++k) {
+                corrupt(m, rng);
+            }
+            const std::vector<Diagnostic> rules = check(m, kTol, rules_only);
+            const bool sound = structure_is_sound(m);
+            INFO(describe(rules));
+            // The screen never hides a finding, and check_structure gives the rules' own.
+            REQUIRE(!(sound && !rules.empty()));
+            REQUIRE(describe(check_structure(m)) == describe(rules));
+            if (sound) {
+                ++passed;
+            } else if (!rules.empty()) {
+                ++refused_and_found;
+            } else {
+                CHECK(vertex_loop_holds_half_edges(m));
+                ++refused_not_found;
+            }
+        }
+    }
+    // Most changes break something; some (a link to where it already pointed, a flag the
+    // rules do not read) do not, and the screen passes those too.
+    CHECK(refused_and_found > 1500);
+    CHECK(passed > 50);
+    WARN("screen: " << passed << " passed, " << refused_and_found << " refused with findings, "
+                    << refused_not_found << " refused without");
 }

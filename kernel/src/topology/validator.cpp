@@ -1051,6 +1051,9 @@ std::vector<Diagnostic> check(const Model& model, const Tolerance& tol,
 }
 
 std::vector<Diagnostic> check_structure(const Model& model) {
+    if (structure_is_sound(model)) {
+        return {};
+    }
     const CheckOptions options;
     return Checker(model, Tolerance{}, options).run(false);
 }

@@ -321,6 +321,16 @@ class Model {
         return AliveIds<InstanceId, Instance>(instances_);
     }
 
+    /// The topology arenas as held, indexed by id (removed entities included, alive ==
+    /// false): for a pass over the whole model that would otherwise look up id by id.
+    std::span<const Vertex> vertex_records() const { return vertices_; }
+    std::span<const Edge> edge_records() const { return edges_; }
+    std::span<const HalfEdge> half_edge_records() const { return half_edges_; }
+    std::span<const Loop> loop_records() const { return loops_; }
+    std::span<const Face> face_records() const { return faces_; }
+    std::span<const Shell> shell_records() const { return shells_; }
+    std::span<const Instance> instance_records() const { return instances_; }
+
     /// Arena sizes (alive and removed entities): the bound of every id of that kind.
     std::size_t vertex_capacity() const { return vertices_.size(); }
     std::size_t edge_capacity() const { return edges_.size(); }

@@ -50,6 +50,13 @@ std::vector<Diagnostic> check(const Model& model, const Tolerance& tol,
 /// radial and disk cycles, loop cycles and vertex continuity, face and shell lists).
 std::vector<Diagnostic> check_structure(const Model& model);
 
+/// Whether the structural rules certainly find nothing: one walk per cycle and list with a
+/// mark per entity, in place of the rules' per-entity lists and sorts (check_structure runs
+/// the rules only when this is false). True implies check_structure() is empty. It is
+/// stricter than the rules in one harmless way (a vertex loop that holds half-edges is left
+/// to the rules), so false means "ask the rules", not "broken".
+bool structure_is_sound(const Model& model);
+
 /// Raw B-spline data as a file states it, before building a BSplineCurve (whose
 /// constructor throws on exactly these): knot count, decreasing knots, weight count and
 /// signs, degree. One invalid_nurbs diagnostic per problem, naming `entity`.
