@@ -1,22 +1,27 @@
 // brepscope's native file: exact round trips (STEP → model → file → model keeps every arena
 // bit for bit, file → model → file keeps every byte), versions, and every kind of damage
 // refused with the section and offset named, never a crash.
+#include <sys/mman.h>
 #include <sys/stat.h>
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
+#include <sstream>
 #include <string>
 #include <thread>
 
 #include "brepscope/kernel/native/crc32c.hpp"
 #include "brepscope/kernel/native/model_codec.hpp"
 #include "brepscope/kernel/native/native_file.hpp"
+#include "brepscope/kernel/native/prefault.hpp"
 #include "brepscope/kernel/topology/builders.hpp"
 #include "brepscope/step/import.hpp"
 #include "brepscope/step/mapped_file.hpp"
@@ -186,6 +191,76 @@ TEST_CASE("CRC-32C gives its published check value in hardware and software alik
     std::string flipped = bytes;
     flipped[500] = static_cast<char>(flipped[500] ^ 0x10);
     CHECK(native::crc32c(flipped) != native::crc32c(bytes));
+}
+
+namespace {
+
+// The Rss and AnonHugePages (kB) of the mappings of this process inside [p, p + bytes), from
+// /proc/self/smaps; nullopt where there is no such file.
+std::optional<std::pair<long, long>> resident_kb(const char* p, std::size_t bytes) {
+    std::ifstream smaps("/proc/self/smaps");
+    if (!smaps) {
+        return std::nullopt;
+    }
+    const auto begin = reinterpret_cast<std::uintptr_t>(p), end = begin + bytes;
+    bool inside = false, any = false;
+    long rss = 0, huge = 0;
+    for (std::string line; std::getline(smaps, line);) {
+        std::uintptr_t lo = 0, hi = 0;
+        char dash = 0;
+        std::istringstream head(line);
+        if (head >> std::hex >> lo >> dash >> hi && dash == '-') {
+            inside = begin <= lo && hi <= end;
+            any = any || inside;
+        } else if (inside && line.rfind("Rss:", 0) == 0) {
+            rss += std::stol(line.substr(4));
+        } else if (inside && line.rfind("AnonHugePages:", 0) == 0) {
+            huge += std::stol(line.substr(14));
+        }
+    }
+    if (!any) {
+        return std::nullopt;
+    }
+    return std::pair{rss, huge};
+}
+
+}  // namespace
+
+TEST_CASE("fresh memory about to be decoded into is backed at once, by 2 MB pages where it can be",
+          "[native]") {
+    // A block never touched, as the arenas of a fresh model are, between two inaccessible
+    // pages (so that no neighbouring mapping merges with it).
+    constexpr std::size_t kPage = 4096, kBytes = std::size_t{16} << 20;
+    void* const map =
+        ::mmap(nullptr, kBytes + 2 * kPage, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    REQUIRE(map != MAP_FAILED);
+    char* const block = static_cast<char*>(map) + kPage;
+    REQUIRE(::mprotect(block, kBytes, PROT_READ | PROT_WRITE) == 0);
+    const auto before = resident_kb(block, kBytes);
+    if (!before) {
+        ::munmap(map, kBytes + 2 * kPage);
+        WARN("no /proc/self/smaps here: the check needs Linux");
+        return;
+    }
+    CHECK(before->first == 0);
+    native::prefault_for_writing(block + 100, kBytes - 200);
+    const auto after = resident_kb(block, kBytes);
+    ::munmap(map, kBytes + 2 * kPage);
+    REQUIRE(after);
+    // Every whole page inside the block before anything wrote (the partial pages at its ends
+    // may belong to others: only a 2 MB page taken whole may hold them).
+    CHECK(after->first >= static_cast<long>(kBytes / 1024) - 8);
+    CHECK(after->first <= static_cast<long>(kBytes / 1024));
+    std::ifstream thp("/sys/kernel/mm/transparent_hugepage/enabled");
+    std::string modes;
+    std::getline(thp, modes);
+    if (modes.find("[madvise]") != std::string::npos ||
+        modes.find("[always]") != std::string::npos) {
+        // At least seven whole 2 MB pages lie inside any 16 MB block less its ends.
+        CHECK(after->second >= 7 * 2048);
+    } else {
+        WARN("transparent huge pages are '" << modes << "' here: only the backing is checked");
+    }
 }
 
 TEST_CASE("every curve, surface and p-curve kind comes back bit for bit", "[native]") {

@@ -119,8 +119,10 @@ struct Capacities {
                       std::to_string(cap) + " in the file");
 }
 
+// Inlined: an arena's records are a few ids each, read in a tight loop.
 template <class IdT>
-IdT get_id(SectionReader& r, const Capacities& caps, EntityKind kind) {
+[[gnu::always_inline]] inline IdT get_id(SectionReader& r, const Capacities& caps,
+                                         EntityKind kind) {
     const std::uint64_t at = r.offset();
     const std::uint32_t v = r.u32();
     const IdT id(v);
@@ -135,7 +137,7 @@ IdT get_id(SectionReader& r, const Capacities& caps, EntityKind kind) {
     r.fail_at(at, "unknown flag bits " + std::to_string(f));
 }
 
-std::uint8_t get_flags(SectionReader& r, int bits) {
+[[gnu::always_inline]] inline std::uint8_t get_flags(SectionReader& r, int bits) {
     const std::uint64_t at = r.offset();
     const std::uint8_t f = r.u8();
     if ((f >> bits) != 0) [[unlikely]] {
@@ -395,7 +397,10 @@ Model read_model(const FileReader& file) {
         if (r.boolean()) {
             ids.resize(kEntityKindCount);
             for (auto& v : ids) {
-                v.resize(r.count(1, "#ids"));
+                const std::size_t n = r.count(1, "#ids");
+                v.reserve(n);
+                prefault_for_writing(v.data(), n * sizeof(std::int64_t));
+                v.resize(n);
                 std::uint64_t previous = 0;  // unsigned: a hostile delta wraps, never overflows
                 for (std::int64_t& id : v) {
                     previous += static_cast<std::uint64_t>(r.zigzag());

@@ -17,9 +17,20 @@ void prefault_for_writing(const void* data, std::size_t bytes) {
     // Only whole pages inside the block: the pages at its ends may belong to others.
     const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kPage - 1) & ~(kPage - 1);
     const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kPage - 1);
-    if (end > begin) {
-        ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
+    if (end <= begin) {
+        return;
     }
+#if defined(MADV_HUGEPAGE)
+    // Where the block spans whole 2 MB pages, ask for them: one fault and one clear per
+    // 2 MB instead of 512 (first touches are most of a big load on a virtual machine).
+    constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
+    const auto huge_begin = (begin + kHugePage - 1) & ~(kHugePage - 1);
+    const auto huge_end = end & ~(kHugePage - 1);
+    if (huge_end > huge_begin) {
+        ::madvise(reinterpret_cast<void*>(huge_begin), huge_end - huge_begin, MADV_HUGEPAGE);
+    }
+#endif
+    ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
 #else
     (void)data;
     (void)bytes;
