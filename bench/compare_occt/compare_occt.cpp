@@ -373,17 +373,21 @@ int compare_analyze(const std::vector<bench::InputFile>& files, int runs) {
     return 0;
 }
 
-// One native load: import_file on the converted file, repeated for at least 20 ms.
-double native_load_seconds(const fs::path& path, std::size_t& faces) {
+// One native load: import_file on the converted file, repeated for at least 20 ms. Only
+// the load is timed, as for the STEP import and OCCT's read (the face count, which walks
+// every edge's half-edges, is taken from the STEP import outside any timer); the loop does
+// also free each model, which the other two timings do not include.
+double native_load_seconds(const fs::path& path) {
     const auto t0 = std::chrono::steady_clock::now();
     const double cpu0 = bench::process_cpu_seconds();
-    int loads = 0;
+    int loads = 0, with_brep = 0;
     do {
         const step::ImportResult r = step::import_file(path);
-        faces = topology::counts(r.model).faces;
+        with_brep += r.has_brep() ? 1 : 0;
         ++loads;
     } while (std::chrono::steady_clock::now() - t0 < std::chrono::milliseconds(20));
-    return (bench::process_cpu_seconds() - cpu0) / loads;
+    const double seconds = (bench::process_cpu_seconds() - cpu0) / loads;
+    return with_brep == loads ? seconds : std::numeric_limits<double>::quiet_NaN();
 }
 
 int compare_native(const std::vector<bench::InputFile>& files, int runs) {
@@ -403,7 +407,7 @@ int compare_native(const std::vector<bench::InputFile>& files, int runs) {
             .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
         Timing occt_t, step_t;
         double native_s = std::numeric_limits<double>::infinity();
-        std::size_t faces = 0;
+        const std::size_t faces = topology::counts(imported.model).faces;
         for (int run = 0; run < runs; ++run) {
             for (int k = 0; k < 3; ++k) {
                 const int op = (run + k) % 3;
@@ -417,7 +421,7 @@ int compare_native(const std::vector<bench::InputFile>& files, int runs) {
                     const step::ImportResult r = step::import_file(f.path);
                     clock.stop_into(step_t);
                 } else {
-                    native_s = std::min(native_s, native_load_seconds(native, faces));
+                    native_s = std::min(native_s, native_load_seconds(native));
                 }
             }
         }
