@@ -197,7 +197,8 @@ void put_arena(FileWriter& file, const char* tag, const std::vector<E>& arena, F
     file.add(tag, std::move(w).take());
 }
 
-// An arena of plain records (default-constructed, then filled).
+// An arena of plain records, each filled in place and then appended (the arena's memory
+// is written once, not defaulted first).
 template <class E, class F>
 void get_arena(const FileReader& file, const char* tag, std::size_t min_bytes,
                std::vector<E>& arena, F&& record) {
@@ -205,9 +206,10 @@ void get_arena(const FileReader& file, const char* tag, std::size_t min_bytes,
     const std::size_t n = r.count(min_bytes, "records");
     arena.reserve(n);
     prefault_for_writing(arena.data(), n * sizeof(E));
-    arena.resize(n);
-    for (E& e : arena) {
+    for (std::size_t i = 0; i < n; ++i) {
+        E e;
         record(r, e);
+        arena.push_back(std::move(e));
     }
     r.expect_end();
 }

@@ -119,20 +119,11 @@ class SectionReader {
         return v;
     }
     std::uint64_t varint() {
-        const std::uint64_t at = offset();
-        std::uint64_t v = 0;
-        for (int shift = 0;; shift += 7) {
-            need(1, "varint");
-            const auto b = static_cast<std::uint8_t>(bytes_[pos_++]);
-            // The tenth byte may hold only the 64th bit.
-            if (shift == 63 && b > 1) [[unlikely]] {
-                fail_at(at, "a varint beyond 64 bits");
-            }
-            v |= static_cast<std::uint64_t>(b & 0x7F) << shift;
-            if ((b & 0x80) == 0) {
-                return v;
-            }
+        // Most varints are one byte (small deltas): no loop for those.
+        if (pos_ < bytes_.size() && static_cast<std::uint8_t>(bytes_[pos_]) < 0x80) [[likely]] {
+            return static_cast<std::uint8_t>(bytes_[pos_++]);
         }
+        return long_varint();
     }
     std::int64_t zigzag() {
         const std::uint64_t v = varint();
@@ -195,6 +186,22 @@ class SectionReader {
     }
 
   private:
+    std::uint64_t long_varint() {
+        const std::uint64_t at = offset();
+        std::uint64_t v = 0;
+        for (int shift = 0;; shift += 7) {
+            need(1, "varint");
+            const auto b = static_cast<std::uint8_t>(bytes_[pos_++]);
+            // The tenth byte may hold only the 64th bit.
+            if (shift == 63 && b > 1) [[unlikely]] {
+                fail_at(at, "a varint beyond 64 bits");
+            }
+            v |= static_cast<std::uint64_t>(b & 0x7F) << shift;
+            if ((b & 0x80) == 0) {
+                return v;
+            }
+        }
+    }
     void need(std::size_t n, const char* what) const {
         if (n > bytes_.size() - pos_) [[unlikely]] {
             ended(n, what);
