@@ -40,7 +40,11 @@ void run_one(std::string_view bytes, NativeCounts& counts, bool validate) {
         return;
     }
     ++counts.loaded;
-    for (const topology::Diagnostic& d : topology::check_structure(r.model)) {
+    // The rules themselves, not check_structure(): the loader already went through its
+    // screen, and a screen that passed a broken model must not be the judge of it.
+    topology::CheckOptions rules_only;
+    rules_only.geometry = false;
+    for (const topology::Diagnostic& d : topology::check(r.model, r.tolerance, rules_only)) {
         if (d.kind != topology::DiagnosticKind::loop_vertex_gap) {
             finding("a loaded model breaks a structural rule: " + topology::format(d));
         }

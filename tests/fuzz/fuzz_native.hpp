@@ -2,8 +2,9 @@
 // The native file loader under fuzzing: any bytes go to step::read_native, as they are and
 // with their checksums recomputed (so that mutations reach the section decoders behind
 // them). A finding is a crash, a sanitizer report, a hang, an exception out of the reader,
-// or a loaded model that breaks what the loader promises: structurally sound (check_structure finds
-// nothing but vertex gaps), written and read back to the same bytes and the same arenas, and
+// or a loaded model that breaks what the loader promises: structurally sound (the structural
+// rules, run without check_structure's screen, find nothing but vertex gaps), written and read
+// back to the same bytes and the same arenas, and
 // checked by the full validator without an escaping exception.
 
 #include <cstdint>
