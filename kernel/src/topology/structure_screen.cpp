@@ -12,19 +12,20 @@ namespace {
 // then an id names an alive entity exactly when it is in range.
 template <class E>
 struct Arena {
-    std::span<const E> at;
+    std::span<const E> records;
     bool all_alive = true;
     std::size_t alive = 0;
 
-    explicit Arena(std::span<const E> records) : at(records) {
-        for (const E& e : at) {
+    explicit Arena(std::span<const E> of) : records(of) {
+        for (const E& e : records) {
             alive += e.alive ? 1 : 0;
         }
-        all_alive = alive == at.size();
+        all_alive = alive == records.size();
     }
     template <class IdT>
     bool has(IdT id) const {
-        return id.valid() && id.index() < at.size() && (all_alive || at[id.index()].alive);
+        return id.valid() && id.index() < records.size() &&
+               (all_alive || records[id.index()].alive);
     }
     template <class IdT>
     bool has_or_none(IdT id) const {
@@ -32,7 +33,7 @@ struct Arena {
     }
     template <class IdT>
     const E& operator[](IdT id) const {
-        return at[id.index()];
+        return records[id.index()];
     }
 };
 
@@ -58,12 +59,12 @@ class Screen {
 
   private:
     bool references() {
-        for (const Vertex& v : vertices_.at) {
+        for (const Vertex& v : vertices_.records) {
             if (v.alive && !edges_.has_or_none(v.first_edge)) {
                 return false;
             }
         }
-        for (const Edge& e : edges_.at) {
+        for (const Edge& e : edges_.records) {
             if (!e.alive) {
                 continue;
             }
@@ -75,7 +76,7 @@ class Screen {
             }
             slots_ += e.start == e.end ? 1 : 2;
         }
-        for (const HalfEdge& h : half_edges_.at) {
+        for (const HalfEdge& h : half_edges_.records) {
             if (h.alive &&
                 (!edges_.has(h.edge) || !loops_.has(h.loop) || !half_edges_.has(h.next) ||
                  !half_edges_.has(h.prev) || !half_edges_.has(h.radial_next) ||
@@ -83,20 +84,20 @@ class Screen {
                 return false;
             }
         }
-        for (const Loop& l : loops_.at) {
+        for (const Loop& l : loops_.records) {
             if (l.alive &&
                 (!faces_.has(l.face) ||
                  !(half_edges_.has(l.first) || (!l.first.valid() && vertices_.has(l.vertex))))) {
                 return false;
             }
         }
-        for (const Face& f : faces_.at) {
+        for (const Face& f : faces_.records) {
             if (f.alive && (!shells_.has(f.shell) || !m_.contains(f.surface) ||
                             !loops_.has_or_none(f.first_loop))) {
                 return false;
             }
         }
-        for (const Shell& s : shells_.at) {
+        for (const Shell& s : shells_.records) {
             if (s.alive &&
                 ((s.solid.valid() && !m_.contains(s.solid)) || !faces_.has_or_none(s.first_face))) {
                 return false;
@@ -111,10 +112,10 @@ class Screen {
     }
 
     bool radial_cycles() {
-        marks_.assign(half_edges_.at.size(), 0);
+        marks_.assign(half_edges_.records.size(), 0);
         std::size_t seen = 0;
-        for (std::size_t i = 0; i < edges_.at.size(); ++i) {
-            const Edge& ed = edges_.at[i];
+        for (std::size_t i = 0; i < edges_.records.size(); ++i) {
+            const Edge& ed = edges_.records[i];
             const HalfEdgeId first = ed.first_half_edge;
             if (!ed.alive || !first.valid()) {
                 continue;
@@ -137,11 +138,11 @@ class Screen {
     }
 
     bool loop_cycles() {
-        marks_.assign(half_edges_.at.size(), 0);
+        marks_.assign(half_edges_.records.size(), 0);
         std::size_t seen = 0;
-        for (std::size_t i = 0; i < loops_.at.size(); ++i) {
-            const HalfEdgeId first = loops_.at[i].first;
-            if (!loops_.at[i].alive || !first.valid()) {
+        for (std::size_t i = 0; i < loops_.records.size(); ++i) {
+            const HalfEdgeId first = loops_.records[i].first;
+            if (!loops_.records[i].alive || !first.valid()) {
                 continue;
             }
             const LoopId l = LoopId::from_index(i);
@@ -172,11 +173,11 @@ class Screen {
     // A slot is one end of an edge at one vertex (a closed edge has one): the disk cycle
     // of a vertex passes each of its edges' slots there once.
     bool disk_cycles() {
-        marks_.assign(2 * edges_.at.size(), 0);
+        marks_.assign(2 * edges_.records.size(), 0);
         std::size_t seen = 0;
-        for (std::size_t i = 0; i < vertices_.at.size(); ++i) {
-            const EdgeId first = vertices_.at[i].first_edge;
-            if (!vertices_.at[i].alive || !first.valid()) {
+        for (std::size_t i = 0; i < vertices_.records.size(); ++i) {
+            const EdgeId first = vertices_.records[i].first_edge;
+            if (!vertices_.records[i].alive || !first.valid()) {
                 continue;
             }
             const VertexId v = VertexId::from_index(i);
@@ -204,56 +205,44 @@ class Screen {
         return seen == slots_;
     }
 
-    bool face_loop_lists() {
-        marks_.assign(loops_.at.size(), 0);
+    // Each parent's list (a face's loops, a shell's faces): a cycle through next and prev
+    // holding exactly the children that name that parent.
+    template <class ParentId, class P, class C, class FirstChild, class ParentOf>
+    bool lists(const Arena<P>& parents, const Arena<C>& children, FirstChild first_child,
+               ParentOf parent_of) {
+        marks_.assign(children.records.size(), 0);
         std::size_t seen = 0;
-        for (std::size_t i = 0; i < faces_.at.size(); ++i) {
-            if (!faces_.at[i].alive) {
+        for (std::size_t i = 0; i < parents.records.size(); ++i) {
+            if (!parents.records[i].alive) {
                 continue;
             }
-            const FaceId f = FaceId::from_index(i);
-            const LoopId first = faces_.at[i].first_loop;
-            for (LoopId l = first; l.valid();) {
-                const Loop& lp = loops_[l];
-                if (lp.face != f || marks_[l.index()] || !loops_.has(lp.next) ||
-                    loops_[lp.next].prev != l) {
+            const ParentId parent = ParentId::from_index(i);
+            const auto first = first_child(parents.records[i]);
+            for (auto c = first; c.valid();) {
+                const C& child = children[c];
+                if (parent_of(child) != parent || marks_[c.index()] || !children.has(child.next) ||
+                    children[child.next].prev != c) {
                     return false;
                 }
-                marks_[l.index()] = 1;
+                marks_[c.index()] = 1;
                 ++seen;
-                l = lp.next;
-                if (l == first) {
+                c = child.next;
+                if (c == first) {
                     break;
                 }
             }
         }
-        return seen == loops_.alive;
+        return seen == children.alive;
     }
-
+    bool face_loop_lists() {
+        return lists<FaceId>(
+            faces_, loops_, [](const Face& f) { return f.first_loop; },
+            [](const Loop& l) { return l.face; });
+    }
     bool shell_face_lists() {
-        marks_.assign(faces_.at.size(), 0);
-        std::size_t seen = 0;
-        for (std::size_t i = 0; i < shells_.at.size(); ++i) {
-            if (!shells_.at[i].alive) {
-                continue;
-            }
-            const ShellId s = ShellId::from_index(i);
-            const FaceId first = shells_.at[i].first_face;
-            for (FaceId f = first; f.valid();) {
-                const Face& fa = faces_[f];
-                if (fa.shell != s || marks_[f.index()] || !faces_.has(fa.next) ||
-                    faces_[fa.next].prev != f) {
-                    return false;
-                }
-                marks_[f.index()] = 1;
-                ++seen;
-                f = fa.next;
-                if (f == first) {
-                    break;
-                }
-            }
-        }
-        return seen == faces_.alive;
+        return lists<ShellId>(
+            shells_, faces_, [](const Shell& s) { return s.first_face; },
+            [](const Face& f) { return f.shell; });
     }
 
     const Model& m_;
