@@ -380,14 +380,12 @@ int compare_analyze(const std::vector<bench::InputFile>& files, int runs) {
 double native_load_seconds(const fs::path& path) {
     const auto t0 = std::chrono::steady_clock::now();
     const double cpu0 = bench::process_cpu_seconds();
-    int loads = 0, with_brep = 0;
+    int loads = 0;
     do {
-        const step::ImportResult r = step::import_file(path);
-        with_brep += r.has_brep() ? 1 : 0;
+        (void)step::import_file(path);  // a failed load shows in the "identical" column
         ++loads;
     } while (std::chrono::steady_clock::now() - t0 < std::chrono::milliseconds(20));
-    const double seconds = (bench::process_cpu_seconds() - cpu0) / loads;
-    return with_brep == loads ? seconds : std::numeric_limits<double>::quiet_NaN();
+    return (bench::process_cpu_seconds() - cpu0) / loads;
 }
 
 int compare_native(const std::vector<bench::InputFile>& files, int runs) {

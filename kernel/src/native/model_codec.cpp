@@ -197,6 +197,13 @@ void put_arena(FileWriter& file, const char* tag, const std::vector<E>& arena, F
     file.add(tag, std::move(w).take());
 }
 
+// Room for n values, backed with pages before they are written.
+template <class V>
+void reserve_backed(std::vector<V>& v, std::size_t n) {
+    v.reserve(n);
+    prefault_for_writing(v.data(), n * sizeof(V));
+}
+
 // An arena of plain records, each filled in place and then appended (the arena's memory
 // is written once, not defaulted first).
 template <class E, class F>
@@ -204,8 +211,7 @@ void get_arena(const FileReader& file, const char* tag, std::size_t min_bytes,
                std::vector<E>& arena, F&& record) {
     SectionReader r = file.section(tag);
     const std::size_t n = r.count(min_bytes, "records");
-    arena.reserve(n);
-    prefault_for_writing(arena.data(), n * sizeof(E));
+    reserve_backed(arena, n);
     for (std::size_t i = 0; i < n; ++i) {
         E e;
         record(r, e);
@@ -219,8 +225,7 @@ template <class V, class F>
 void get_values(const FileReader& file, const char* tag, std::vector<V>& arena, F&& decode) {
     SectionReader r = file.section(tag);
     const std::size_t n = r.count(kGeometryRecordBytes, "records");
-    arena.reserve(n);
-    prefault_for_writing(arena.data(), n * sizeof(V));
+    reserve_backed(arena, n);
     for (std::size_t i = 0; i < n; ++i) {
         arena.push_back(decode(r));
     }
@@ -400,8 +405,7 @@ Model read_model(const FileReader& file) {
             ids.resize(kEntityKindCount);
             for (auto& v : ids) {
                 const std::size_t n = r.count(1, "#ids");
-                v.reserve(n);
-                prefault_for_writing(v.data(), n * sizeof(std::int64_t));
+                reserve_backed(v, n);
                 v.resize(n);
                 std::uint64_t previous = 0;  // unsigned: a hostile delta wraps, never overflows
                 for (std::int64_t& id : v) {

@@ -13,19 +13,18 @@ namespace {
 template <class E>
 struct Arena {
     std::span<const E> records;
-    bool all_alive = true;
     std::size_t alive = 0;
 
     explicit Arena(std::span<const E> of) : records(of) {
         for (const E& e : records) {
             alive += e.alive ? 1 : 0;
         }
-        all_alive = alive == records.size();
     }
+    bool all_alive() const { return alive == records.size(); }
     template <class IdT>
     bool has(IdT id) const {
         return id.valid() && id.index() < records.size() &&
-               (all_alive || records[id.index()].alive);
+               (all_alive() || records[id.index()].alive);
     }
     template <class IdT>
     bool has_or_none(IdT id) const {
@@ -112,62 +111,24 @@ class Screen {
     }
 
     bool radial_cycles() {
-        marks_.assign(half_edges_.records.size(), 0);
-        std::size_t seen = 0;
-        for (std::size_t i = 0; i < edges_.records.size(); ++i) {
-            const Edge& ed = edges_.records[i];
-            const HalfEdgeId first = ed.first_half_edge;
-            if (!ed.alive || !first.valid()) {
-                continue;
-            }
-            const EdgeId e = EdgeId::from_index(i);
-            for (HalfEdgeId h = first;;) {
-                const HalfEdge& he = half_edges_[h];
-                if (he.edge != e || marks_[h.index()]) {
-                    return false;
-                }
-                marks_[h.index()] = 1;
-                ++seen;
-                h = he.radial_next;
-                if (h == first) {
-                    break;
-                }
-            }
-        }
-        return seen == half_edges_.alive;
+        return cycles<EdgeId>(
+            edges_, half_edges_, [](const Edge& e) { return e.first_half_edge; },
+            [](const HalfEdge& h) { return h.edge; },
+            [](const HalfEdge& h, HalfEdgeId) { return h.radial_next; });
     }
 
     bool loop_cycles() {
-        marks_.assign(half_edges_.records.size(), 0);
-        std::size_t seen = 0;
-        for (std::size_t i = 0; i < loops_.records.size(); ++i) {
-            const HalfEdgeId first = loops_.records[i].first;
-            if (!loops_.records[i].alive || !first.valid()) {
-                continue;
-            }
-            const LoopId l = LoopId::from_index(i);
-            for (HalfEdgeId h = first;;) {
-                const HalfEdge& he = half_edges_[h];
-                if (he.loop != l || marks_[h.index()]) {
-                    return false;
-                }
-                marks_[h.index()] = 1;
-                ++seen;
+        return cycles<LoopId>(
+            loops_, half_edges_, [](const Loop& l) { return l.first; },
+            [](const HalfEdge& h) { return h.loop; },
+            [this](const HalfEdge& he, HalfEdgeId h) {
                 const HalfEdge& next = half_edges_[he.next];
                 const Edge& ed = edges_[he.edge];
                 const Edge& next_ed = edges_[next.edge];
                 const VertexId end = he.forward ? ed.end : ed.start;
                 const VertexId next_start = next.forward ? next_ed.start : next_ed.end;
-                if (next.prev != h || end != next_start) {
-                    return false;
-                }
-                h = he.next;
-                if (h == first) {
-                    break;
-                }
-            }
-        }
-        return seen == half_edges_.alive;
+                return next.prev == h && end == next_start ? he.next : HalfEdgeId();
+            });
     }
 
     // A slot is one end of an edge at one vertex (a closed edge has one): the disk cycle
@@ -205,28 +166,31 @@ class Screen {
         return seen == slots_;
     }
 
-    // Each parent's list (a face's loops, a shell's faces): a cycle through next and prev
-    // holding exactly the children that name that parent.
-    template <class ParentId, class P, class C, class FirstChild, class ParentOf>
-    bool lists(const Arena<P>& parents, const Arena<C>& children, FirstChild first_child,
-               ParentOf parent_of) {
+    // Each parent's cycle of children (an edge's radial cycle, a loop's half-edges, a face's
+    // loops, a shell's faces), from the parent's first child through `next` (an invalid id
+    // where the link is broken), holding exactly the children that name that parent.
+    template <class ParentId, class P, class C, class FirstChild, class ParentOf, class Next>
+    bool cycles(const Arena<P>& parents, const Arena<C>& children, FirstChild first_child,
+                ParentOf parent_of, Next next) {
         marks_.assign(children.records.size(), 0);
         std::size_t seen = 0;
         for (std::size_t i = 0; i < parents.records.size(); ++i) {
-            if (!parents.records[i].alive) {
+            const auto first = first_child(parents.records[i]);
+            if (!parents.records[i].alive || !first.valid()) {
                 continue;
             }
             const ParentId parent = ParentId::from_index(i);
-            const auto first = first_child(parents.records[i]);
-            for (auto c = first; c.valid();) {
+            for (auto c = first;;) {
                 const C& child = children[c];
-                if (parent_of(child) != parent || marks_[c.index()] || !children.has(child.next) ||
-                    children[child.next].prev != c) {
+                if (parent_of(child) != parent || marks_[c.index()]) {
                     return false;
                 }
                 marks_[c.index()] = 1;
                 ++seen;
-                c = child.next;
+                c = next(child, c);
+                if (!c.valid()) {
+                    return false;
+                }
                 if (c == first) {
                     break;
                 }
@@ -234,15 +198,22 @@ class Screen {
         }
         return seen == children.alive;
     }
+    // A list's link: to an alive child that links back.
+    template <class C, class ChildId>
+    static ChildId linked(const Arena<C>& children, const C& child, ChildId c) {
+        return children.has(child.next) && children[child.next].prev == c ? child.next : ChildId();
+    }
     bool face_loop_lists() {
-        return lists<FaceId>(
+        return cycles<FaceId>(
             faces_, loops_, [](const Face& f) { return f.first_loop; },
-            [](const Loop& l) { return l.face; });
+            [](const Loop& l) { return l.face; },
+            [this](const Loop& l, LoopId id) { return linked(loops_, l, id); });
     }
     bool shell_face_lists() {
-        return lists<ShellId>(
+        return cycles<ShellId>(
             shells_, faces_, [](const Shell& s) { return s.first_face; },
-            [](const Face& f) { return f.shell; });
+            [](const Face& f) { return f.shell; },
+            [this](const Face& f, FaceId id) { return linked(faces_, f, id); });
     }
 
     const Model& m_;
