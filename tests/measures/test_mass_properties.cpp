@@ -853,6 +853,45 @@ TEST_CASE("an untrimmed B-spline face is integrated cell by cell of its knot gri
     }
 }
 
+TEST_CASE("a B-spline face whose loop runs just inside its patch's sides: knot cells and slivers") {
+    // The unit box's top face on a patch of the plane z = 1 that reaches 0.002 beyond the
+    // unit square, its inner poles moved about in the plane: the square's edges, found by
+    // projection, run as curves a little inside the patch's sides (nearer than 1 % of its
+    // extent, farther than any tolerance). The face is the patch's 2 x 2 knot cells, each
+    // with a tensor-product rule, and between the cells' outer sides and the boundary a
+    // sliver per boundary piece; the square's triangles (cut along the knot lines) are not
+    // needed. Area, volume and centroid are the unit box's to the accuracy target.
+    const double xs[] = {-0.002, 0.1, 0.5, 0.7, 1.002};
+    const double ys[] = {-0.002, 0.3, 0.8, 1.002};
+    std::vector<Point3> poles = grid_poles(xs, ys, 1.0);
+    for (int i = 1; i < 4; ++i) {
+        for (int j = 1; j < 3; ++j) {
+            Point3& p = poles[static_cast<std::size_t>(i * 4 + j)];
+            p.x() += 0.02 * std::sin(3.0 * i + j);
+            p.y() += 0.02 * std::cos(2.0 * i - j);
+        }
+    }
+    SolidId s;
+    const Model m = box_with_top_on(
+        BSplineSurface(3, 2, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, {0, 0, 0, 0.4, 1, 1, 1}, 5, 4, poles),
+        s);
+    const MassTable t = solid_mass_table(m, s, Tolerance());
+    REQUIRE(t.total.ok());
+    CHECK(rel(t.total.area, 6.0) < 1e-10);
+    CHECK(rel(t.total.volume, 1.0) < 1e-10);
+    CHECK((t.total.centroid - Point3(0.5, 0.5, 0.5)).norm() < 1e-10);
+    bool seen = false;
+    for (const FaceIntegrals& fi : t.faces) {
+        if (std::holds_alternative<BSplineSurface>(m.face_surface(fi.face))) {
+            seen = true;
+            CHECK(fi.triangles == 4);  // the cells, none split
+            CHECK(fi.slivers >= 4);    // at least one per side
+            CHECK(std::abs(fi.area - 1.0) <= fi.area_error + 1e-13);
+        }
+    }
+    CHECK(seen);
+}
+
 TEST_CASE("a B-spline face trimmed inside its patch keeps its triangles and slivers") {
     // The same patch stretched beyond the square: the top face's loop runs inside the patch,
     // not along its sides, so it is no whole rectangle.

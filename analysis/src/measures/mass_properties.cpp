@@ -12,6 +12,7 @@
 #include "brepscope/kernel/gauss_legendre.hpp"
 #include "brepscope/kernel/knot_vector.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
+#include "brepscope/kernel/topology/loop_geometry.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "internal.hpp"
 #include "measure_face.hpp"
@@ -163,6 +164,9 @@ struct BoundaryCurve {
     Vector2 offset = Vector2::Zero();
     double t0 = 0.0, t1 = 0.0;
     Point2 a, b;
+    // The segment the sliver is taken from: the chord a -> b, or on a near rectangle the
+    // stretch of its side beside the piece (see NearRectangle).
+    Point2 c0, c1;
     const Tolerance* tol;
     // A projected piece whose image is known to be the straight segment s0 -> s1.
     bool straight = false;
@@ -321,7 +325,7 @@ void line_crossings(const KnotLines& lines, int axis, double x0, double x1, doub
 void sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double tau0, double tau1,
                  const GaussLegendre& gt, const GaussLegendre& gl, const Point3& ref, double sense,
                  const KnotLines* lines, Sums& out) {
-    const Vector2 chord = bc.b - bc.a;
+    const Vector2 chord = bc.c1 - bc.c0;
     const double span = tau1 - tau0;
     PointBatch batch(s, ref, sense, out);
     for (std::size_t i = 0; i < gt.x.size(); ++i) {
@@ -329,7 +333,7 @@ void sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double t
         Point2 gamma;
         Vector2 dgamma;
         bc.eval(tau, &gamma, &dgamma);
-        const Point2 c = bc.a + tau * chord;
+        const Point2 c = bc.c0 + tau * chord;
         const Vector2 dl = gamma - c;
         std::vector<double> cuts;  // where the segment meets a knot line, as fractions of it
         if (lines) {
@@ -804,7 +808,7 @@ void cut_along_knots(const Point2& a, const Point2& b, const Point2& c, const Kn
 // there, by regula falsi (Illinois; the boundary is smooth there, so a few evaluations find
 // the crossing to the kink margin). An end (0 or 1) when the boundary does not cross there.
 double boundary_crossing(const BoundaryCurve& bc, int axis, double tau) {
-    const double line = bc.a[axis] + tau * (bc.b[axis] - bc.a[axis]);
+    const double line = bc.c0[axis] + tau * (bc.c1[axis] - bc.c0[axis]);
     const auto off = [&](double t) {
         Point2 uv;
         Vector2 unused;
@@ -812,7 +816,7 @@ double boundary_crossing(const BoundaryCurve& bc, int axis, double tau) {
         return uv[axis] - line;
     };
     const double at = off(tau);
-    const bool toward_start = (at > 0.0) == (bc.b[axis] > bc.a[axis]);
+    const bool toward_start = (at > 0.0) == (bc.c1[axis] > bc.c0[axis]);
     double t0 = tau, f0 = at, t1 = toward_start ? 0.0 : 1.0, f1 = off(t1);
     double image = t1;
     for (int step = 0; step < kBorderBisections && f0 * f1 < 0.0; ++step) {
@@ -928,6 +932,8 @@ BoundaryCurve boundary_curve(const Model& m, const DomainLoop& l, std::size_t i,
     bc.t1 = along ? q.t : te;
     bc.a = p.uv;
     bc.b = q.uv;
+    bc.c0 = bc.a;
+    bc.c1 = bc.b;
     if (l.source[i] == UvSource::pcurve) {
         bc.pcurve = &m.pcurve(he.pcurve);
         bc.offset = l.offset[i];
@@ -1025,6 +1031,143 @@ std::optional<WholeRectangle> whole_rectangle(const Model& m, const FaceDomain& 
                                 Point2(dom.u.hi, dom.v.hi));
 }
 
+// A B-spline face whose one loop runs close beside the sides of a (u, v) rectangle, without
+// lying on them (a trimmed sweep whose edges are projected, a patch whose p-curves stray a
+// little from its borders), is the rectangle's knot cells plus, for every boundary piece, the
+// signed sliver between the piece and the stretch of side beside it: each boundary point is
+// moved onto the nearest side (a corner when near two), the moved points are the base
+// polygon, and the segments from each point to its moved copy cancel between the two pieces
+// that share it. The base polygon must go round the rectangle once. A periodic band's two
+// copies of its cut (FaceDomain::band_cut) are a period apart, so their slivers cancel, and
+// the base polygon, a period wide, integrates as the rectangle [lo, lo + period] does.
+// Near is within kNearSideReach of the rectangle's extent: the sliver then is thin, as the
+// λ rule across it needs.
+constexpr double kNearSideReach = 1e-2;
+
+struct NearRectangle {
+    Point2 lo, hi;
+    std::vector<Point2> base;   // by loop point: its copy on the rectangle's sides
+    std::vector<bool> skipped;  // by piece: a band's cut (no sliver)
+};
+
+std::optional<NearRectangle> near_rectangle(const Model& m, const FaceDomain& domain,
+                                            const detail::FaceSurface& s, const Surface& surface,
+                                            const Tolerance& tol) {
+    if (!std::holds_alternative<BSplineSurface>(surface) || domain.loops.size() != 1) {
+        return std::nullopt;
+    }
+    const DomainLoop& l = domain.loops.front();
+    const std::size_t n = l.points.size();
+    if (n < 3 || seam_only_loop(m, l.loop)) {
+        return std::nullopt;
+    }
+    Eigen::AlignedBox2d box;
+    for (const BoundaryPoint& p : l.points) {
+        box.extend(p.uv);
+    }
+    NearRectangle out{box.min(), box.max(), {}, {}};
+    int band = -1;  // the direction a band's cut runs across
+    if (domain.band_cut) {
+        const bool cu = s.periods().closed(0), cv = s.periods().closed(1);
+        if (cu == cv) {
+            return std::nullopt;
+        }
+        band = cu ? 0 : 1;
+        const Interval& range = band == 0 ? s.domain().u : s.domain().v;
+        if (!range.is_bounded()) {
+            return std::nullopt;
+        }
+        out.lo[band] = range.lo;
+        out.hi[band] = range.lo + s.periods().along(band);
+    }
+    const Vector2 size = out.hi - out.lo;
+    if (!(size.x() > 0.0 && size.y() > 0.0)) {
+        return std::nullopt;
+    }
+    const Vector2 reach = kNearSideReach * size;
+    // The sides a moved point lies on (bit 2d: lo of direction d, bit 2d + 1: hi); the
+    // point moved onto them.
+    const auto onto_sides = [&](const Point2& p, Point2& moved) {
+        int on = 0;
+        moved = p;
+        for (int d = 0; d < 2; ++d) {
+            if (d == band) {
+                continue;
+            }
+            if (std::abs(p[d] - out.lo[d]) <= reach[d]) {
+                moved[d] = out.lo[d];
+                on |= 1 << (2 * d);
+            } else if (std::abs(out.hi[d] - p[d]) <= reach[d]) {
+                moved[d] = out.hi[d];
+                on |= 1 << (2 * d + 1);
+            }
+        }
+        return on;
+    };
+    out.base.resize(n);
+    std::vector<int> sides(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        sides[i] = onto_sides(l.points[i].uv, out.base[i]);
+        if (sides[i] == 0) {
+            return std::nullopt;
+        }
+    }
+    out.skipped.assign(n, false);
+    std::vector<std::size_t> cuts;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t j = (i + 1) % n;
+        if (l.source[i] == UvSource::gap) {
+            return std::nullopt;
+        }
+        const int common = sides[i] & sides[j];
+        if (common == 0) {
+            if (band >= 0 && l.source[i] == UvSource::pole) {
+                cuts.push_back(i);
+                out.skipped[i] = true;
+                continue;
+            }
+            return std::nullopt;
+        }
+        if (l.source[i] == UvSource::pole) {
+            continue;  // straight: its ends say where it runs
+        }
+        // The piece's middle beside the same side as its ends.
+        Point2 mid, moved;
+        Vector2 unused;
+        boundary_curve(m, l, i, s, tol).eval(0.5, &mid, &unused);
+        if ((onto_sides(mid, moved) & common) == 0) {
+            return std::nullopt;
+        }
+    }
+    if (band >= 0) {
+        // The cut and its copy: one the other reversed, a period on or back.
+        if (cuts.size() != 2) {
+            return std::nullopt;
+        }
+        const std::size_t c = cuts[0], d = cuts[1];
+        const Point2 &c0 = l.points[c].uv, &c1 = l.points[(c + 1) % n].uv;
+        const Point2 &d0 = l.points[d].uv, &d1 = l.points[(d + 1) % n].uv;
+        Vector2 period = Vector2::Zero();
+        period[band] = s.periods().along(band);
+        bool copies = false;
+        for (const double k : {1.0, -1.0}) {
+            copies =
+                copies || (same_uv(d0, c1 + k * period, tol) && same_uv(d1, c0 + k * period, tol));
+        }
+        if (!copies) {
+            return std::nullopt;
+        }
+    }
+    // Round the rectangle once, the way the loop runs.
+    const double area = topology::signed_area(out.base);
+    const double band_area = 2.0 * (size.x() + size.y()) * tol.parametric();
+    if (!(std::abs(std::abs(area) - size.x() * size.y()) <= band_area) ||
+        (area > 0.0) != (l.signed_area > 0.0)) {
+        return std::nullopt;
+    }
+    return out;
+}
+
 // A cylinder or cone face that is a whole band round its axis: u over one full turn, v
 // between two circles about the axis (a hole's wall, a countersink). With S = o + ρ(v)(cos u x
 // + sin u y) + v z and ρ affine in v (constant on a cylinder), Su × Sv = ρ (cos u x + sin u y
@@ -1098,6 +1241,45 @@ std::vector<double> cell_lines(const std::vector<double>& lines, double lo, doub
     return out;
 }
 
+// The sliver between bc's base and its exact boundary as pieces of the quadrature, counted
+// with `scale` (+1 or -1: which side of the base the face lies on). Where the base and the
+// exact boundary cross a knot line the sliver is only piecewise smooth in tau too: it starts
+// as pieces split at both crossings (between them the λ rule is split at the line, see
+// sliver_rule).
+void add_sliver(const BoundaryCurve& bc, double scale, const KnotLines& lines,
+                std::vector<BoundaryCurve>& curves, std::vector<double>& curve_scale,
+                std::vector<Piece>& pieces, std::vector<double> cuts = {}) {
+    Piece piece;
+    piece.triangle.fill(Point2::Zero());  // unused by a sliver
+    piece.sliver = static_cast<int>(curves.size());
+    curves.push_back(bc);
+    curve_scale.push_back(scale);
+    for (int axis = 0; axis < 2; ++axis) {
+        std::vector<double> chord_cuts;
+        line_crossings(lines, axis, bc.c0[axis], bc.c1[axis], kKinkMargin, chord_cuts);
+        for (const double tau : chord_cuts) {
+            cuts.push_back(tau);
+            const double image = boundary_crossing(bc, axis, tau);
+            if (image > kKinkMargin && image < 1.0 - kKinkMargin) {
+                cuts.push_back(image);
+            }
+        }
+    }
+    std::sort(cuts.begin(), cuts.end());
+    double from = 0.0;
+    for (const double tau : cuts) {
+        if (tau - from > kKinkMargin) {
+            Piece part = piece;
+            part.tau0 = from;
+            part.tau1 = tau;
+            pieces.push_back(part);
+            from = tau;
+        }
+    }
+    piece.tau0 = from;
+    pieces.push_back(piece);
+}
+
 Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                const Tolerance& tol, const Rules& rules, bool orient_by_loops,
                const QuadratureRefinement& refine, FaceIntegrals& out) {
@@ -1132,9 +1314,11 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     };
     double misplaced = 0.0;  // area the polygon's faults can put on the wrong side
     const std::optional<WholeRectangle> whole = whole_rectangle(m, tri.domain, s, surface, tol);
-    if (whole) {
-        const std::vector<double> us = cell_lines(lines.at[0], whole->lo.x(), whole->hi.x(), tol);
-        const std::vector<double> vs = cell_lines(lines.at[1], whole->lo.y(), whole->hi.y(), tol);
+    const std::optional<NearRectangle> near =
+        whole ? std::nullopt : near_rectangle(m, tri.domain, s, surface, tol);
+    const auto add_cells = [&](const Point2& lo, const Point2& hi) {
+        const std::vector<double> us = cell_lines(lines.at[0], lo.x(), hi.x(), tol);
+        const std::vector<double> vs = cell_lines(lines.at[1], lo.y(), hi.y(), tol);
         for (std::size_t j = 0; j + 1 < vs.size(); ++j) {
             for (std::size_t i = 0; i + 1 < us.size(); ++i) {
                 Piece p;
@@ -1142,6 +1326,52 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                 p.triangle = {Point2(us[i], vs[j]), Point2(us[i + 1], vs[j + 1]), Point2::Zero()};
                 pieces.push_back(p);
             }
+        }
+    };
+    if (whole) {
+        add_cells(whole->lo, whole->hi);
+    } else if (near) {
+        add_cells(near->lo, near->hi);
+        const DomainLoop& l = tri.domain.loops.front();
+        const std::size_t n = l.points.size();
+        // The loop runs round the rectangle as the face's normal says (near_rectangle).
+        const double side_scale = tri.domain.normal_along_uv ? -1.0 : 1.0;
+        const Tolerance exact = tol.with_parametric(kBoundaryInversionParametric);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (near->skipped[i]) {
+                continue;
+            }
+            const std::size_t j = (i + 1) % n;
+            BoundaryCurve bc = boundary_curve(m, l, i, s, tol);
+            bc.c0 = near->base[i];
+            bc.c1 = near->base[j];
+            const bool straight =
+                l.source[i] == UvSource::pole ||
+                straight_image(m, l.points[i], l.source[i], surface) ||
+                (bc.curve && along_iso_line(*bc.curve, bc.t0, bc.t1, surface, tol));
+            if (straight) {
+                Point2 e0 = l.points[i].uv, e1 = l.points[j].uv;
+                if (l.source[i] != UvSource::pole) {
+                    Vector2 unused;
+                    bc.eval(0.0, &e0, &unused);
+                    bc.eval(1.0, &e1, &unused);
+                }
+                if (same_uv(e0, bc.c0, exact) && same_uv(e1, bc.c1, exact)) {
+                    continue;  // on the side itself
+                }
+                bc.straight = true;
+                bc.s0 = e0;
+                bc.s1 = e1;
+            }
+            // Where the image reaches or leaves a border of the patch (an edge beside it, its
+            // feet clamped there) it kinks: with the base on that border the sliver is nothing
+            // on one side of the kink, and neither rule need see the rest.
+            std::vector<double> kinks;
+            if (const auto kink = bc.border_change(0.0, 1.0);
+                kink && *kink > kKinkMargin && *kink < 1.0 - kKinkMargin) {
+                kinks.push_back(*kink);
+            }
+            add_sliver(bc, side_scale, lines, curves, curve_scale, pieces, std::move(kinks));
         }
     } else {
         {
@@ -1274,44 +1504,13 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                     bc.s0 = e0;
                     bc.s1 = e1;
                 }
-                Piece piece;
-                piece.triangle.fill(Point2::Zero());  // unused by a sliver
-                piece.sliver = static_cast<int>(curves.size());
-                curves.push_back(bc);
                 // The sliver lies on the side the loops put the face, whatever triangle the chord
                 // has beside it: a hole touching the rim can leave a thin triangle on the wrong
                 // side of one of its chords (too thin to matter itself), and the sliver taken by
                 // that triangle's side would count the wrong way. Only a loop of seams, which
                 // runs either way round, takes the triangle's word.
-                curve_scale.push_back(-static_cast<double>(either_way ? side : domain_side));
-                // Where the chord and the exact boundary cross a knot line the sliver is only
-                // piecewise smooth in tau too: it starts as pieces split at both crossings (between
-                // them the λ rule is split at the line, see sliver_rule).
-                std::vector<double> cuts;
-                for (int axis = 0; axis < 2; ++axis) {
-                    std::vector<double> chord_cuts;
-                    line_crossings(lines, axis, bc.a[axis], bc.b[axis], kKinkMargin, chord_cuts);
-                    for (const double tau : chord_cuts) {
-                        cuts.push_back(tau);
-                        const double image = boundary_crossing(bc, axis, tau);
-                        if (image > kKinkMargin && image < 1.0 - kKinkMargin) {
-                            cuts.push_back(image);
-                        }
-                    }
-                }
-                std::sort(cuts.begin(), cuts.end());
-                double from = 0.0;
-                for (const double tau : cuts) {
-                    if (tau - from > kKinkMargin) {
-                        Piece part = piece;
-                        part.tau0 = from;
-                        part.tau1 = tau;
-                        pieces.push_back(part);
-                        from = tau;
-                    }
-                }
-                piece.tau0 = from;
-                pieces.push_back(piece);
+                add_sliver(bc, -static_cast<double>(either_way ? side : domain_side), lines, curves,
+                           curve_scale, pieces);
             }
             base += n;
         }
@@ -1571,6 +1770,9 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         out.area_error += strip;
         out.flux_error += strip * scale;
         return sums;
+    }
+    if (near) {
+        return sums;  // the slivers make up exactly what the cells leave
     }
     for (std::size_t k = 0; k < tri.triangles.size(); ++k) {
         covered += uv_area(k);
