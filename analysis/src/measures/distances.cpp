@@ -293,6 +293,9 @@ std::optional<ClosestPair> closest(const Model& m, const std::vector<Element>& e
     for (const Element& e : eb) {
         max_sag = std::max(max_sag, e.sag());
     }
+    // Candidates are every element pair's best within 2 sags of the best; with one pair
+    // there is only its best, and nothing farther than the best so far can be it.
+    const double slack = ea.size() == 1 && eb.size() == 1 ? 0.0 : 2.0 * max_sag;
     std::vector<std::uint32_t> stack;
     for (const Segment& s : sa) {
         const Element& el_a = ea[s.element];
@@ -302,7 +305,7 @@ std::optional<ClosestPair> closest(const Model& m, const std::vector<Element>& e
         while (!stack.empty()) {
             const Bvh::Node& nd = tree.nodes[stack.back()];
             stack.pop_back();
-            if (box_distance(nd.box, s.box) > best + 2.0 * max_sag) {
+            if (box_distance(nd.box, s.box) > best + slack) {
                 continue;
             }
             if (nd.count == 0) {
@@ -370,6 +373,14 @@ const EdgePolylines::SegmentIndex& EdgePolylines::edge_index(EdgeId e) const {
     return *at;
 }
 
+const EdgePolylines::SegmentIndex& EdgePolylines::loop_index(LoopId l) const {
+    std::unique_ptr<SegmentIndex>& at = loop_indices_[l];
+    if (!at) {
+        at = std::make_unique<SegmentIndex>(loop_elements(*model_, l, *this));
+    }
+    return *at;
+}
+
 const EdgePolyline& EdgePolylines::operator()(EdgeId e) const {
     auto it = cache_.find(e);
     if (it == cache_.end()) {
@@ -400,8 +411,7 @@ std::optional<ClosestPair> loop_distance(const Model& m, LoopId a, LoopId b, con
     if (!m.contains(a) || !m.contains(b)) {
         return std::nullopt;
     }
-    const EdgePolylines::SegmentIndex b_index(loop_elements(m, b, polylines));
-    return closest(m, loop_elements(m, a, polylines), b_index, tol);
+    return closest(m, loop_elements(m, a, polylines), polylines.loop_index(b), tol);
 }
 
 }  // namespace brepscope::analysis::measures

@@ -50,6 +50,8 @@ class EdgePolylines {
     /// an edge is searched against many others (every edge of a blend candidate's face).
     struct SegmentIndex;
     const SegmentIndex& edge_index(topology::EdgeId e) const;
+    /// The same over a loop's edges (and vertices): every pair of a face's loops is asked.
+    const SegmentIndex& loop_index(topology::LoopId l) const;
 
   private:
     const topology::Model* model_;
@@ -57,6 +59,7 @@ class EdgePolylines {
     // model's size (one per solid of an assembly), nor does a one-off query.
     mutable std::map<topology::EdgeId, EdgePolyline> cache_;
     mutable std::map<topology::EdgeId, std::unique_ptr<SegmentIndex>> edge_indices_;
+    mutable std::map<topology::LoopId, std::unique_ptr<SegmentIndex>> loop_indices_;
 };
 
 /// Minimum 3D distance between two edges.
