@@ -661,11 +661,12 @@ TEST_CASE("corpus: every file's exact box lies within Open CASCADE's") {
 TEST_CASE("corpus: ctc_02's swept bands are their knot cells and the slivers beside them") {
     // Four rational B-spline faces of nist_ctc_02 (ap203), each a whole turn of a periodic
     // patch between edges projected a little inside its v sides (up to 8e-4 of the range):
-    // each is integrated as its knot grid's cells (45 spans round) plus the slivers between
-    // the cells' sides and its boundary, instead of its triangulation cut along 45 knot
-    // lines (some 450 pieces). The references are the previous method's, triangles and
-    // slivers at 20 points and up to 16,384 splits to 1e-13, where the two methods agree
-    // to 1e-13; each area must be within the error bound it claims.
+    // each is integrated as its knot grid's cells (45 spans round) plus, along each side, a
+    // sliver per run of one edge's boundary samples (cut where the boundary crosses a knot
+    // line or leaves the patch border), instead of its triangulation cut along 45 knot lines
+    // (some 450 pieces) and a sliver per boundary chord. The references are the previous
+    // method's, triangles and slivers at 20 points and up to 16,384 splits to 1e-13, where
+    // the two methods agree to 1e-13; each area must be within the error bound it claims.
     const auto corpus = test_support::corpus_step_dir();
     if (!corpus) {
         WARN("corpus not found: skipping the swept-band check");
@@ -674,14 +675,19 @@ TEST_CASE("corpus: ctc_02's swept bands are their knot cells and the slivers bes
     step::ImportOptions opt;
     opt.target_length_unit_m = 1e-3;
     const step::ImportResult r = step::import_file(*corpus / "nist_ctc_02_asme1_ap203.stp", opt);
-    const std::pair<std::int64_t, double> bands[] = {{1473, 10077.5345285586},
-                                                     {1474, 10487.9373835817},
-                                                     {1475, 10487.7310795345},
-                                                     {1476, 10077.5345285611}};
+    struct Band {
+        std::int64_t id;
+        double area;
+        std::size_t chords;  // of its boundary polygon
+    };
+    const Band bands[] = {{1473, 10077.5345285586, 158},
+                          {1474, 10487.9373835817, 250},
+                          {1475, 10487.7310795345, 246},
+                          {1476, 10077.5345285611, 158}};
     std::vector<topology::FaceId> faces;
-    for (const auto& [id, area] : bands) {
+    for (const Band& b : bands) {
         for (const topology::FaceId f : r.model.faces()) {
-            if (r.model.source_id(topology::ref(f)) == id) {
+            if (r.model.source_id(topology::ref(f)) == b.id) {
                 faces.push_back(f);
             }
         }
@@ -691,13 +697,14 @@ TEST_CASE("corpus: ctc_02's swept bands are their knot cells and the slivers bes
     REQUIRE(t.faces.size() == 4);
     for (std::size_t k = 0; k < 4; ++k) {
         const FaceIntegrals& fi = t.faces[k];
-        INFO("face #" << bands[k].first << ": " << std::setprecision(15) << fi.area << " vs "
-                      << bands[k].second << ", bound " << fi.area_error << ", " << fi.triangles
+        INFO("face #" << bands[k].id << ": " << std::setprecision(15) << fi.area << " vs "
+                      << bands[k].area << ", bound " << fi.area_error << ", " << fi.triangles
                       << " cells, " << fi.slivers << " slivers");
         REQUIRE(fi.ok());
-        CHECK(std::abs(fi.area - bands[k].second) <= fi.area_error);
+        CHECK(std::abs(fi.area - bands[k].area) <= fi.area_error);
         CHECK(fi.area_error <= 1e-10 * fi.area);
         CHECK(fi.triangles < 200);  // cells, some split by the refinement (triangles: 420-460)
-        CHECK(fi.slivers > 100);
+        CHECK(fi.slivers > 45);     // at least one per knot span round
+        CHECK(fi.slivers < bands[k].chords);  // fewer than one per chord
     }
 }

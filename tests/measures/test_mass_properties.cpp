@@ -890,6 +890,22 @@ TEST_CASE("a B-spline face whose loop runs just inside its patch's sides: knot c
         }
     }
     CHECK(seen);
+    // Each edge sampled in 6 chords: a side's chords are one sliver, cut only where the
+    // boundary crosses the knot line across that side (two pieces a side), not 6 or more.
+    MassOptions finer;
+    finer.tessellation.edge_subdivision = 6;
+    const MassTable tf = solid_mass_table(m, s, Tolerance(), finer);
+    REQUIRE(tf.total.ok());
+    CHECK(rel(tf.total.area, 6.0) < 1e-10);
+    CHECK(rel(tf.total.volume, 1.0) < 1e-10);
+    CHECK((tf.total.centroid - Point3(0.5, 0.5, 0.5)).norm() < 1e-10);
+    for (const FaceIntegrals& fi : tf.faces) {
+        if (std::holds_alternative<BSplineSurface>(m.face_surface(fi.face))) {
+            CHECK(fi.slivers >= 8);
+            CHECK(fi.slivers < 4 * 6);
+            CHECK(std::abs(fi.area - 1.0) <= fi.area_error + 1e-13);
+        }
+    }
 }
 
 TEST_CASE("a B-spline face trimmed inside its patch keeps its triangles and slivers") {

@@ -167,12 +167,21 @@ struct BoundaryCurve {
     // The segment the sliver is taken from: the chord a -> b, or on a near rectangle the
     // stretch of its side beside the piece (see NearRectangle).
     Point2 c0, c1;
+    // A sliver beside a near rectangle's side whose base is its image moved straight onto
+    // the side (coordinate base_axis set to base_value) rather than c0 -> c1: -1 for none.
+    int base_axis = -1;
+    double base_value = 0.0;
+    // Where the image passes, by tau: the boundary samples of a piece spanning several
+    // chords (Newton's starts and the unwrapping follow them); empty for one chord's piece,
+    // whose chord serves.
+    std::vector<std::pair<double, Point2>> guide;
     const Tolerance* tol;
     // A projected piece whose image is known to be the straight segment s0 -> s1.
     bool straight = false;
     Point2 s0, s1;
 
-    void eval(double tau, Point2* uv, Vector2* duv) const {
+    // border_bits, when given, is set to the borders the image lies on there (borders()).
+    void eval(double tau, Point2* uv, Vector2* duv, int* border_bits = nullptr) const {
         const double t = t0 + tau * (t1 - t0);
         if (straight) {
             *uv = s0 + tau * (s1 - s0);
@@ -185,13 +194,16 @@ struct BoundaryCurve {
             return;
         }
         const CurveDerivatives cd = derivatives(*curve, t);
-        const Point2 chord = a + tau * (b - a);
+        const Point2 chord = near_point(tau);
         const NearFoot nf = foot(tau, cd.point);
         const SurfaceProjection& pr = nf.projection;
         Point2 q(pr.u, pr.v);
         // An edge that leaves its patch (farther than the patch edge allows) projects onto
         // the patch border: there the image runs along the border.
         const bool on_u = on_border(pr.u, 0), on_v = on_border(pr.v, 1);
+        if (border_bits) {
+            *border_bits = (on_u ? 1 : 0) | (on_v ? 2 : 0);
+        }
         q += detail::period_shift(s->periods(), q, chord);
         *uv = q;
         // γ' exactly: differentiating the foot point's conditions (S − C)·Su = (S − C)·Sv = 0
@@ -220,6 +232,26 @@ struct BoundaryCurve {
         *duv = d * (t1 - t0);
     }
 
+    // A point near the image at tau: on the chord, or between the guide's samples.
+    Point2 near_point(double tau) const {
+        if (guide.empty()) {
+            return a + tau * (b - a);
+        }
+        const auto after = std::upper_bound(
+            guide.begin(), guide.end(), tau,
+            [](double x, const std::pair<double, Point2>& g) { return x < g.first; });
+        if (after == guide.begin()) {
+            return guide.front().second;
+        }
+        if (after == guide.end()) {
+            return guide.back().second;
+        }
+        const auto& [t_lo, p_lo] = *(after - 1);
+        const auto& [t_hi, p_hi] = *after;
+        const double f = t_hi > t_lo ? (tau - t_lo) / (t_hi - t_lo) : 0.0;
+        return p_lo + f * (p_hi - p_lo);
+    }
+
     // Which borders the image at tau lies on (bit 0: u, bit 1: v); 0 for p-curve pieces.
     int borders(double tau) const {
         if (pcurve || straight) {
@@ -232,7 +264,7 @@ struct BoundaryCurve {
     // The foot point on the surface of the projected piece's point c at tau: the boundary
     // runs near its chord, so Newton from the chord's point.
     NearFoot foot(double tau, const Point3& c) const {
-        const Point2 guess = s->wrapped(a + tau * (b - a));
+        const Point2 guess = s->wrapped(near_point(tau));
         const Tolerance inversion =
             tol->with_parametric(kBoundaryInversionParametric)
                 .with_linear(kBoundaryInversionLinearFraction * tol->linear());
@@ -246,11 +278,15 @@ struct BoundaryCurve {
     // image has a kink there, which a Gauss rule across converges to only slowly); nullopt
     // when they do not.
     std::optional<double> border_change(double lo, double hi) const {
-        int at_lo = borders(lo);
-        if (at_lo == borders(hi)) {
+        return border_change(lo, hi, borders(lo), borders(hi), kBorderBisections);
+    }
+    // The same where the borders at lo and hi are known, in so many bisections.
+    std::optional<double> border_change(double lo, double hi, int at_lo, int at_hi,
+                                        int bisections) const {
+        if (at_lo == at_hi) {
             return std::nullopt;
         }
-        for (int i = 0; i < kBorderBisections; ++i) {
+        for (int i = 0; i < bisections; ++i) {
             const double mid = 0.5 * (lo + hi);
             if (borders(mid) == at_lo) {
                 lo = mid;
@@ -322,9 +358,12 @@ void line_crossings(const KnotLines& lines, int axis, double x0, double x1, doub
 // Jacobian, for tau in [tau0, tau1]: the region between the chord and the exact boundary.
 // Where the segment from c(tau) to γ(tau) crosses a knot line (lines, if any), the λ rule
 // runs on each side of it: the integrand kinks there.
-void sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double tau0, double tau1,
+// Returns whether the image's nodes disagree on which patch borders they lie on (the image
+// kinks between them).
+bool sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double tau0, double tau1,
                  const GaussLegendre& gt, const GaussLegendre& gl, const Point3& ref, double sense,
                  const KnotLines* lines, Sums& out) {
+    int any_border = 0, all_borders = 3;
     const Vector2 chord = bc.c1 - bc.c0;
     const double span = tau1 - tau0;
     PointBatch batch(s, ref, sense, out);
@@ -332,8 +371,18 @@ void sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double t
         const double tau = tau0 + span * gt.x[i];
         Point2 gamma;
         Vector2 dgamma;
-        bc.eval(tau, &gamma, &dgamma);
-        const Point2 c = bc.c0 + tau * chord;
+        int borders = 0;
+        bc.eval(tau, &gamma, &dgamma, &borders);
+        any_border |= borders;
+        all_borders &= borders;
+        Point2 c = bc.c0 + tau * chord;
+        Vector2 dc = chord;
+        if (bc.base_axis >= 0) {
+            c = gamma;
+            c[bc.base_axis] = bc.base_value;
+            dc = dgamma;
+            dc[bc.base_axis] = 0.0;
+        }
         const Vector2 dl = gamma - c;
         std::vector<double> cuts;  // where the segment meets a knot line, as fractions of it
         if (lines) {
@@ -346,13 +395,14 @@ void sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double t
             const double l1 = part == cuts.size() ? 1.0 : cuts[part];
             for (std::size_t j = 0; j < gl.x.size(); ++j) {
                 const double lambda = l0 + (l1 - l0) * gl.x[j];
-                const Vector2 dtau = (1.0 - lambda) * chord + lambda * dgamma;
+                const Vector2 dtau = (1.0 - lambda) * dc + lambda * dgamma;
                 const double det = dtau.x() * dl.y() - dtau.y() * dl.x();
                 const Point2 p = c + lambda * dl;
                 batch.add(p, span * gt.w[i] * (l1 - l0) * gl.w[j] * det);
             }
         }
     }
+    return any_border != all_borders;
 }
 
 bool same_uv(const Point2& a, const Point2& b, const Tolerance& tol) {
@@ -1047,7 +1097,11 @@ constexpr double kNearSideReach = 1e-2;
 struct NearRectangle {
     Point2 lo, hi;
     std::vector<Point2> base;   // by loop point: its copy on the rectangle's sides
+    std::vector<int> sides;     // by loop point: the sides it is beside (bit 2d: lo of d)
     std::vector<bool> skipped;  // by piece: a band's cut (no sliver)
+    // By side (2d: lo of direction d, 2d + 1: hi): no knot line parallel to it lies within
+    // reach of it, short of the side itself.
+    std::array<bool, 4> along_free{};
 };
 
 std::optional<NearRectangle> near_rectangle(const Model& m, const FaceDomain& domain,
@@ -1065,7 +1119,7 @@ std::optional<NearRectangle> near_rectangle(const Model& m, const FaceDomain& do
     for (const BoundaryPoint& p : l.points) {
         box.extend(p.uv);
     }
-    NearRectangle out{box.min(), box.max(), {}, {}};
+    NearRectangle out{box.min(), box.max(), {}, {}, {}, {}};
     int band = -1;  // the direction a band's cut runs across
     if (domain.band_cut) {
         const bool cu = s.periods().closed(0), cv = s.periods().closed(1);
@@ -1105,12 +1159,30 @@ std::optional<NearRectangle> near_rectangle(const Model& m, const FaceDomain& do
         return on;
     };
     out.base.resize(n);
-    std::vector<int> sides(n);
+    out.sides.resize(n);
+    std::vector<int>& sides = out.sides;
     for (std::size_t i = 0; i < n; ++i) {
         sides[i] = onto_sides(l.points[i].uv, out.base[i]);
         if (sides[i] == 0) {
             return std::nullopt;
         }
+    }
+    const KnotLines lines = knot_lines(surface, s.periods(), tol);
+    for (int side = 0; side < 4; ++side) {
+        const int d = side / 2;
+        const double at = side % 2 == 0 ? out.lo[d] : out.hi[d];
+        // (The patch's own border, in a direction that does not close, is no line the
+        // sliver can cross: the image stays on the patch.)
+        const Interval& range = d == 0 ? s.domain().u : s.domain().v;
+        const bool open = !s.periods().closed(d) && range.is_bounded();
+        bool free = true;
+        knot_lines_near(lines, d, at - reach[d], at + reach[d], [&](double line) {
+            const bool border =
+                open && (tol.same_parameter(line, range.lo) || tol.same_parameter(line, range.hi));
+            free =
+                free && (border || tol.same_parameter(line, at) || std::abs(line - at) > reach[d]);
+        });
+        out.along_free[static_cast<std::size_t>(side)] = free;
     }
     out.skipped.assign(n, false);
     std::vector<std::size_t> cuts;
@@ -1241,6 +1313,107 @@ std::vector<double> cell_lines(const std::vector<double>& lines, double lo, doub
     return out;
 }
 
+// Where, in (lo, hi), the image's coordinate `axis` reaches x, by regula falsi (Illinois) from
+// a bracket; nullopt when the ends do not bracket it.
+std::optional<double> image_reaches(const BoundaryCurve& bc, int axis, double x, double lo,
+                                    double hi) {
+    const auto off = [&](double t) {
+        Point2 uv;
+        Vector2 unused;
+        bc.eval(t, &uv, &unused);
+        return uv[axis] - x;
+    };
+    double t0 = lo, f0 = off(lo), t1 = hi, f1 = off(hi);
+    if (!(f0 * f1 < 0.0)) {
+        return std::nullopt;
+    }
+    double at = t1;
+    for (int step = 0; step < kBorderBisections && f0 * f1 < 0.0; ++step) {
+        at = t1 - f1 * (t1 - t0) / (f1 - f0);
+        const double f = off(at);
+        if (f * f1 < 0.0) {
+            t0 = t1;
+            f0 = f1;
+        } else {
+            f0 *= 0.5;
+        }
+        t1 = at;
+        f1 = f;
+        if (!(std::abs(t1 - t0) > kKinkMargin * kKinkMargin)) {
+            break;
+        }
+    }
+    return at;
+}
+
+// Where a sliver whose base is its image moved onto a side (BoundaryCurve::base_axis) must be
+// cut, found between consecutive samples of its guide: where the image crosses a knot line
+// across the side (the base crosses it there too), and where it reaches or leaves a border
+// of the patch (an edge beside the patch, its feet clamped there: with the base on that
+// border the sliver is nothing on one side of the kink, and neither rule need see the rest).
+// Bisections locating a kink between half-samples: 2^-24 of a sample's spacing (what the
+// sliver then gets wrong is of the square of that).
+constexpr int kSideBisections = 24;
+
+std::vector<double> side_run_cuts(const BoundaryCurve& bc, const KnotLines& lines,
+                                  const Tolerance& tol) {
+    std::vector<double> cuts;
+    // The boundary curve's own knots (a piece spans several of its samples): the image is
+    // only piecewise smooth across them.
+    std::vector<double> curve_knots;
+    if (bc.curve) {
+        add_curve_knots(*bc.curve, tol, curve_knots);
+    } else if (const auto* pb = std::get_if<PBSpline>(bc.pcurve)) {
+        add_curve_knots(pb->curve(), tol, curve_knots);
+    }
+    for (const double t : curve_knots) {
+        cuts.push_back((t - bc.t0) / (bc.t1 - bc.t0));
+    }
+    const int along = 1 - bc.base_axis;
+    const std::vector<std::pair<double, Point2>>& g = bc.guide;
+    // The borders at each sample and half-way to the next.
+    std::vector<int> borders(g.size()), half_way(g.size());
+    for (std::size_t k = 0; k < g.size(); ++k) {
+        borders[k] = bc.borders(g[k].first);
+        if (k + 1 < g.size()) {
+            half_way[k] = bc.borders(0.5 * (g[k].first + g[k + 1].first));
+        }
+    }
+    for (std::size_t k = 0; k + 1 < g.size(); ++k) {
+        const double lo = g[k].first, hi = g[k + 1].first;
+        knot_lines_near(
+            lines, along, std::min(g[k].second[along], g[k + 1].second[along]),
+            std::max(g[k].second[along], g[k + 1].second[along]), [&](double line) {
+                // A sample's foot can lie a little either side of the image's:
+                // the bracket reaches to the neighbouring samples.
+                const double from = k > 0 ? g[k - 1].first : lo;
+                const double to = k + 2 < g.size() ? g[k + 2].first : hi;
+                if (const auto at = image_reaches(bc, along, line, from, to)) {
+                    cuts.push_back(*at);
+                } else if (const auto near_lo = image_reaches(bc, along, line, lo, hi)) {
+                    cuts.push_back(*near_lo);
+                }
+            });
+        const double mid = 0.5 * (lo + hi);
+        if (const auto kink = bc.border_change(lo, mid, borders[k], half_way[k], kSideBisections)) {
+            cuts.push_back(*kink);
+        }
+        if (const auto kink =
+                bc.border_change(mid, hi, half_way[k], borders[k + 1], kSideBisections)) {
+            cuts.push_back(*kink);
+        }
+    }
+    std::sort(cuts.begin(), cuts.end());
+    std::vector<double> out;
+    for (const double c : cuts) {
+        if (c > kKinkMargin && c < 1.0 - kKinkMargin &&
+            (out.empty() || c - out.back() > kKinkMargin)) {
+            out.push_back(c);
+        }
+    }
+    return out;
+}
+
 // The sliver between bc's base and its exact boundary as pieces of the quadrature, counted
 // with `scale` (+1 or -1: which side of the base the face lies on). Where the base and the
 // exact boundary cross a knot line the sliver is only piecewise smooth in tau too: it starts
@@ -1254,7 +1427,8 @@ void add_sliver(const BoundaryCurve& bc, double scale, const KnotLines& lines,
     piece.sliver = static_cast<int>(curves.size());
     curves.push_back(bc);
     curve_scale.push_back(scale);
-    for (int axis = 0; axis < 2; ++axis) {
+    // (A base on a side comes with its cuts: see side_run_cuts.)
+    for (int axis = 0; axis < 2 && bc.base_axis < 0; ++axis) {
         std::vector<double> chord_cuts;
         line_crossings(lines, axis, bc.c0[axis], bc.c1[axis], kKinkMargin, chord_cuts);
         for (const double tau : chord_cuts) {
@@ -1337,9 +1511,55 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         // The loop runs round the rectangle as the face's normal says (near_rectangle).
         const double side_scale = tri.domain.normal_along_uv ? -1.0 : 1.0;
         const Tolerance exact = tol.with_parametric(kBoundaryInversionParametric);
+        // A piece one run of a half-edge's pieces along one side can take in: curved, its
+        // ends beside that side alone (no corner), no knot line along the side within reach
+        // of it (the base keeps to the side, so only the image's crossings are cut).
+        const auto side_of = [&](std::size_t i) {
+            const std::size_t j = (i + 1) % n;
+            const int k = near->sides[i];
+            if (near->skipped[i] || k != near->sides[j] || (k & (k - 1)) != 0 ||
+                (l.source[i] != UvSource::projected && l.source[i] != UvSource::pcurve) ||
+                straight_image(m, l.points[i], l.source[i], surface)) {
+                return -1;
+            }
+            const int side = k == 1 ? 0 : k == 2 ? 1 : k == 4 ? 2 : 3;
+            return near->along_free[static_cast<std::size_t>(side)] ? side : -1;
+        };
         for (std::size_t i = 0; i < n; ++i) {
             if (near->skipped[i]) {
                 continue;
+            }
+            const int side = side_of(i);
+            if (side >= 0) {
+                // The run: the pieces of this half-edge that follow along the same side.
+                std::size_t last = i;
+                while (last + 1 < n && side_of(last + 1) == side &&
+                       l.points[last + 1].half_edge == l.points[i].half_edge &&
+                       l.source[last + 1] == l.source[i] &&
+                       same_uv(l.offset[last + 1], l.offset[i], tol)) {
+                    ++last;
+                }
+                BoundaryCurve bc = boundary_curve(m, l, i, s, tol);
+                const BoundaryCurve end = boundary_curve(m, l, last, s, tol);
+                const double span = end.t1 - bc.t0;
+                if (bc.curve && along_iso_line(*bc.curve, bc.t0, end.t1, surface, tol)) {
+                    last = i;  // straight: below, piece by piece
+                } else if (std::abs(span) > 0.0) {
+                    bc.t1 = end.t1;
+                    bc.b = end.b;
+                    bc.c0 = near->base[i];
+                    bc.c1 = near->base[(last + 1) % n];
+                    bc.base_axis = side / 2;
+                    bc.base_value = side % 2 == 0 ? near->lo[side / 2] : near->hi[side / 2];
+                    for (std::size_t k = i; k <= last; ++k) {
+                        bc.guide.emplace_back((l.points[k].t - bc.t0) / span, l.points[k].uv);
+                    }
+                    bc.guide.emplace_back(1.0, bc.b);
+                    add_sliver(bc, side_scale, lines, curves, curve_scale, pieces,
+                               side_run_cuts(bc, lines, tol));
+                    i = last;
+                    continue;
+                }
             }
             const std::size_t j = (i + 1) % n;
             BoundaryCurve bc = boundary_curve(m, l, i, s, tol);
@@ -1518,7 +1738,8 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
 
     const bool affine = affine_parametrisation(surface);
     // The piece's sums by the rule of n points per direction.
-    const auto rule = [&](const Piece& p, int n) {
+    // (kinked, when given: whether a sliver's image kinks at a patch border between nodes.)
+    const auto rule = [&](const Piece& p, int n, bool* kinked = nullptr) {
         Sums sums;
         if (p.cell) {
             rectangle_rule(s, p.triangle[0], p.triangle[1], rules.g(n), ref, sense, sums);
@@ -1528,9 +1749,13 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         } else {
             const auto k = static_cast<std::size_t>(p.sliver);
             Sums raw;
-            sliver_rule(s, curves[k], p.tau0, p.tau1, rules.g(n),
-                        affine ? rules.exact_quadratic : rules.across(n), ref, sense,
-                        lines.at[0].empty() && lines.at[1].empty() ? nullptr : &lines, raw);
+            const bool kink =
+                sliver_rule(s, curves[k], p.tau0, p.tau1, rules.g(n),
+                            affine ? rules.exact_quadratic : rules.across(n), ref, sense,
+                            lines.at[0].empty() && lines.at[1].empty() ? nullptr : &lines, raw);
+            if (kinked) {
+                *kinked = kink;
+            }
             sums.add(raw, curve_scale[k]);
         }
         return sums;
@@ -1579,9 +1804,18 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         const bool raised = p.order > 0 && p.order == mid;
         const Estimated previous_mid = p.mid;
         p.mid = Estimated(raised ? p.hi : rule(p, mid));
-        p.hi = rule(p, order);
+        bool kinked = false;
+        p.hi = rule(p, order, &kinked);
         p.order = order;
         estimate(p, raised && can_rate(p) ? &previous_mid : nullptr);
+        // A sliver beside a side whose image leaves and rejoins the patch border between
+        // the samples that set its cuts: across the kinks the rules can agree and both be
+        // wrong, so the piece is held to be as uncertain as it is large (and is split).
+        if (kinked && curves[static_cast<std::size_t>(p.sliver)].base_axis >= 0) {
+            p.area_error = std::max(p.area_error, std::abs(p.hi.area));
+            p.flux_error = std::max(p.flux_error, std::abs(p.hi.flux));
+            p.second_error = std::max(p.second_error, p.hi.second.norm());
+        }
     };
     // The rate from a third rule, four points below the highest: only for pieces the
     // refinement would otherwise raise or split.
