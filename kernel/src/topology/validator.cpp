@@ -545,8 +545,16 @@ class Checker {
                 const Surface& s = m_.face_surface(f);
                 double dev = 0.0;
                 try {
+                    // Each sample's foot from the last one's: a foot within the edge's
+                    // tolerance shows the sample on the surface (the closest point is no
+                    // farther), and any other is the global search's, so what is reported
+                    // is the same as with the global search at every sample.
+                    std::optional<SurfaceProjection> last;
                     for (const double t : samples(ed.range)) {
-                        dev = std::max(dev, project(s, point(c, t), tol_).distance);
+                        const Point3 p = point(c, t);
+                        last = last ? project_near(s, p, last->u, last->v, tol_, etol(ed))
+                                    : project(s, p, tol_);
+                        dev = std::max(dev, last->distance);
                     }
                 } catch (const std::exception&) {
                     continue;  // the surface cannot be projected onto: nothing to measure
