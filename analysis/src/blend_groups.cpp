@@ -1,5 +1,8 @@
 #include "brepscope/analysis/blend_groups.hpp"
 
+#include <map>
+#include <utility>
+
 #include <algorithm>
 #include <numeric>
 
@@ -41,6 +44,37 @@ FaceId other_face(const Model& m, EdgeId e, FaceId f) {
     return {};
 }
 
+// Edge distances asked for once per pair of edges, either way round: a face's edges are
+// each other's candidates, once as the parallel edge and once as the opposite.
+class EdgeDistances {
+  public:
+    EdgeDistances(const Model& m, const Tolerance& tol) : m_(&m), tol_(&tol), polylines_(m) {}
+    std::optional<measures::ClosestPair> operator()(EdgeId a, EdgeId b) {
+        const bool swapped = b < a;
+        const std::pair<EdgeId, EdgeId> key = swapped ? std::pair{b, a} : std::pair{a, b};
+        auto it = known_.find(key);
+        if (it == known_.end()) {
+            it = known_
+                     .emplace(key, measures::edge_distance(*m_, key.first, key.second, *tol_,
+                                                           polylines_))
+                     .first;
+        }
+        std::optional<measures::ClosestPair> out = it->second;
+        if (out && swapped) {
+            std::swap(out->a, out->b);
+            std::swap(out->edge_a, out->edge_b);
+            std::swap(out->t_a, out->t_b);
+        }
+        return out;
+    }
+
+  private:
+    const Model* m_;
+    const Tolerance* tol_;
+    measures::EdgePolylines polylines_;
+    std::map<std::pair<EdgeId, EdgeId>, std::optional<measures::ClosestPair>> known_;
+};
+
 struct Candidate {
     EdgeId edge;
     measures::ClosestPair pair;
@@ -48,10 +82,12 @@ struct Candidate {
 };
 
 // Rules 1-3 with `parallel` as the parallel edge; the blend record when they hold.
-std::optional<BlendFace> try_parallel_edge(
-    const Model& m, FaceId f, const std::vector<FaceBoundary>& boundaries, std::size_t piece,
-    std::size_t index, detail::DihedralCache& dihedral, const measures::FaceSides& sides,
-    const measures::EdgePolylines& polylines, const Tolerance& tol) {
+std::optional<BlendFace> try_parallel_edge(const Model& m, FaceId f,
+                                           const std::vector<FaceBoundary>& boundaries,
+                                           std::size_t piece, std::size_t index,
+                                           detail::DihedralCache& dihedral,
+                                           const measures::FaceSides& sides,
+                                           EdgeDistances& distances, const Tolerance& tol) {
     const FaceBoundary& own = boundaries[piece];
     const EdgeId parallel = own.edges[index];
     const std::size_t n = own.half_edges.size();
@@ -88,7 +124,7 @@ std::optional<BlendFace> try_parallel_edge(
     }
     std::optional<Candidate> best;
     for (const EdgeId e : walk) {
-        const auto pair = measures::edge_distance(m, parallel, e, tol, polylines);
+        const auto pair = distances(parallel, e);
         if (!pair)
             continue;
         Candidate c{
@@ -127,8 +163,7 @@ std::optional<BlendFace> try_parallel_edge(
 }
 
 std::optional<BlendFace> general_rules(const Model& m, FaceId f, detail::DihedralCache& dihedral,
-                                       const measures::FaceSides& sides,
-                                       const measures::EdgePolylines& polylines,
+                                       const measures::FaceSides& sides, EdgeDistances& distances,
                                        const Tolerance& tol) {
     // A plane's normal is the same at every edge: rule 3 (a Cartesian angle of 90 or 180
     // between the normals at the two edges) never holds, so the search is skipped.
@@ -144,7 +179,7 @@ std::optional<BlendFace> general_rules(const Model& m, FaceId f, detail::Dihedra
             if (!d || !detail::near_degrees(*d, 180.0, tol))
                 continue;
             if (auto bf =
-                    try_parallel_edge(m, f, boundaries, b, i, dihedral, sides, polylines, tol))
+                    try_parallel_edge(m, f, boundaries, b, i, dihedral, sides, distances, tol))
                 return bf;
         }
     }
@@ -162,7 +197,7 @@ std::vector<BlendFace> detect_blend_faces(const Model& m, std::span<const FaceId
                                           const Tolerance& tol, const measures::FaceSides& sides) {
     detail::DihedralCache dihedral(m, tol, sides);
     // The candidate opposite edges of one face are the parallel edges' of the next.
-    const measures::EdgePolylines polylines(m);
+    EdgeDistances distances(m, tol);
     std::vector<BlendFace> out;
     std::vector<bool> is_blend(m.face_capacity(), false);
     std::vector<FaceId> three_curve;
@@ -179,7 +214,7 @@ std::vector<BlendFace> detect_blend_faces(const Model& m, std::span<const FaceId
                 three_curve.push_back(f);
             continue;
         }
-        if (auto bf = general_rules(m, f, dihedral, sides, polylines, tol)) {
+        if (auto bf = general_rules(m, f, dihedral, sides, distances, tol)) {
             is_blend[f.index()] = true;
             out.push_back(*bf);
         }
