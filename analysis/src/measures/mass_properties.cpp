@@ -853,38 +853,53 @@ void cut_along_knots(const Point2& a, const Point2& b, const Point2& c, const Kn
     }
 }
 
-// Where the exact boundary crosses the knot line that its chord crosses at tau (coordinate
-// axis): between tau and the end on the other side of the line from the boundary's point
-// there, by regula falsi (Illinois; the boundary is smooth there, so a few evaluations find
-// the crossing to the kink margin). An end (0 or 1) when the boundary does not cross there.
-double boundary_crossing(const BoundaryCurve& bc, int axis, double tau) {
-    const double line = bc.c0[axis] + tau * (bc.c1[axis] - bc.c0[axis]);
+// Where between `from` and `to` the image's coordinate `axis` reaches x, by regula falsi
+// (Illinois; the boundary is smooth there, so a few evaluations find it to the kink margin);
+// nullopt when the two do not bracket it.
+std::optional<double> image_reaches(const BoundaryCurve& bc, int axis, double x, double from,
+                                    double to, const double* off_at_from = nullptr) {
     const auto off = [&](double t) {
         Point2 uv;
         Vector2 unused;
         bc.eval(t, &uv, &unused);
-        return uv[axis] - line;
+        return uv[axis] - x;
     };
-    const double at = off(tau);
-    const bool toward_start = (at > 0.0) == (bc.c1[axis] > bc.c0[axis]);
-    double t0 = tau, f0 = at, t1 = toward_start ? 0.0 : 1.0, f1 = off(t1);
-    double image = t1;
+    double t0 = from, f0 = off_at_from ? *off_at_from : off(from), t1 = to, f1 = off(to);
+    if (!(f0 * f1 < 0.0)) {
+        return std::nullopt;
+    }
+    double at = t1;
     for (int step = 0; step < kBorderBisections && f0 * f1 < 0.0; ++step) {
-        image = t1 - f1 * (t1 - t0) / (f1 - f0);
-        const double f = off(image);
+        at = t1 - f1 * (t1 - t0) / (f1 - f0);
+        const double f = off(at);
         if (f * f1 < 0.0) {
             t0 = t1;
             f0 = f1;
         } else {
             f0 *= 0.5;
         }
-        t1 = image;
+        t1 = at;
         f1 = f;
         if (!(std::abs(t1 - t0) > kKinkMargin * kKinkMargin)) {
             break;
         }
     }
-    return image;
+    return at;
+}
+
+// Where the exact boundary crosses the knot line that its chord crosses at tau (coordinate
+// axis): between tau and the end on the other side of the line from the boundary's point
+// there, by regula falsi (Illinois; the boundary is smooth there, so a few evaluations find
+// the crossing to the kink margin). An end (0 or 1) when the boundary does not cross there.
+double boundary_crossing(const BoundaryCurve& bc, int axis, double tau) {
+    const double line = bc.c0[axis] + tau * (bc.c1[axis] - bc.c0[axis]);
+    Point2 uv;
+    Vector2 unused;
+    bc.eval(tau, &uv, &unused);
+    const double at = uv[axis] - line;
+    const bool toward_start = (at > 0.0) == (bc.c1[axis] > bc.c0[axis]);
+    const double end = toward_start ? 0.0 : 1.0;
+    return image_reaches(bc, axis, line, tau, end, &at).value_or(end);
 }
 
 // Tensor-product rule on the (u, v) rectangle [lo, hi].
@@ -1091,7 +1106,9 @@ std::optional<WholeRectangle> whole_rectangle(const Model& m, const FaceDomain& 
 // copies of its cut (FaceDomain::band_cut) are a period apart, so their slivers cancel, and
 // the base polygon, a period wide, integrates as the rectangle [lo, lo + period] does.
 // Near is within kNearSideReach of the rectangle's extent: the sliver then is thin, as the
-// λ rule across it needs.
+// λ rule across it needs. A run of one edge's pieces along one side (no corner) is one sliver
+// whose base is its image moved straight onto the side: the chords, which the triangles
+// needed, need not cut it (see side_run_cuts for where it is cut instead).
 constexpr double kNearSideReach = 1e-2;
 
 struct NearRectangle {
@@ -1311,39 +1328,6 @@ std::vector<double> cell_lines(const std::vector<double>& lines, double lo, doub
     }
     out.push_back(hi);
     return out;
-}
-
-// Where, in (lo, hi), the image's coordinate `axis` reaches x, by regula falsi (Illinois) from
-// a bracket; nullopt when the ends do not bracket it.
-std::optional<double> image_reaches(const BoundaryCurve& bc, int axis, double x, double lo,
-                                    double hi) {
-    const auto off = [&](double t) {
-        Point2 uv;
-        Vector2 unused;
-        bc.eval(t, &uv, &unused);
-        return uv[axis] - x;
-    };
-    double t0 = lo, f0 = off(lo), t1 = hi, f1 = off(hi);
-    if (!(f0 * f1 < 0.0)) {
-        return std::nullopt;
-    }
-    double at = t1;
-    for (int step = 0; step < kBorderBisections && f0 * f1 < 0.0; ++step) {
-        at = t1 - f1 * (t1 - t0) / (f1 - f0);
-        const double f = off(at);
-        if (f * f1 < 0.0) {
-            t0 = t1;
-            f0 = f1;
-        } else {
-            f0 *= 0.5;
-        }
-        t1 = at;
-        f1 = f;
-        if (!(std::abs(t1 - t0) > kKinkMargin * kKinkMargin)) {
-            break;
-        }
-    }
-    return at;
 }
 
 // Where a sliver whose base is its image moved onto a side (BoundaryCurve::base_axis) must be
