@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -1123,7 +1124,7 @@ struct NearRectangle {
 
 std::optional<NearRectangle> near_rectangle(const Model& m, const FaceDomain& domain,
                                             const detail::FaceSurface& s, const Surface& surface,
-                                            const Tolerance& tol) {
+                                            const KnotLines& lines, const Tolerance& tol) {
     if (!std::holds_alternative<BSplineSurface>(surface) || domain.loops.size() != 1) {
         return std::nullopt;
     }
@@ -1184,7 +1185,6 @@ std::optional<NearRectangle> near_rectangle(const Model& m, const FaceDomain& do
             return std::nullopt;
         }
     }
-    const KnotLines lines = knot_lines(surface, s.periods(), tol);
     for (int side = 0; side < 4; ++side) {
         const int d = side / 2;
         const double at = side % 2 == 0 ? out.lo[d] : out.hi[d];
@@ -1473,7 +1473,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     double misplaced = 0.0;  // area the polygon's faults can put on the wrong side
     const std::optional<WholeRectangle> whole = whole_rectangle(m, tri.domain, s, surface, tol);
     const std::optional<NearRectangle> near =
-        whole ? std::nullopt : near_rectangle(m, tri.domain, s, surface, tol);
+        whole ? std::nullopt : near_rectangle(m, tri.domain, s, surface, lines, tol);
     const auto add_cells = [&](const Point2& lo, const Point2& hi) {
         const std::vector<double> us = cell_lines(lines.at[0], lo.x(), hi.x(), tol);
         const std::vector<double> vs = cell_lines(lines.at[1], lo.y(), hi.y(), tol);
@@ -1506,7 +1506,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                 straight_image(m, l.points[i], l.source[i], surface)) {
                 return -1;
             }
-            const int side = k == 1 ? 0 : k == 2 ? 1 : k == 4 ? 2 : 3;
+            const int side = std::countr_zero(static_cast<unsigned>(k));  // its one bit
             return near->along_free[static_cast<std::size_t>(side)] ? side : -1;
         };
         for (std::size_t i = 0; i < n; ++i) {
