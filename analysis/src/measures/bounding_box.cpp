@@ -164,7 +164,13 @@ Box3 detail::face_box_from(const Model& m, FaceId f, const FaceTriangulation& tr
             box.extend(moved ? Point3(*moved * p) : p);
         }
     }
-    if (!tri.ok()) {
+    // On a ruled surface (plane, cylinder, cone) a coordinate is linear along each ruling,
+    // whose stretch inside the face ends on the boundary: the face's extremes lie on its
+    // edges and apexes, and no interior point or critical point can add to their box.
+    const Surface& surface = m.face_surface(f);
+    if (!tri.ok() || std::holds_alternative<Plane>(surface) ||
+        std::holds_alternative<CylindricalSurface>(surface) ||
+        std::holds_alternative<ConicalSurface>(surface)) {
         return box;
     }
     // The surface moved: points and derivatives turn with the motion (a rigid one).
