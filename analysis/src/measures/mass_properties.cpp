@@ -1807,13 +1807,15 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         const Estimated low(rule(p, p.order - 2 * kErrorRuleDrop));
         estimate(p, &low);
     };
-    // With refinement, a piece of an elementary surface starts two points lower and is
-    // raised to the full order only where its estimate asks for it: there the integrands are
-    // low-frequency trigonometric and polynomial, the lower rule is already exact to
-    // round-off on nearly every piece, and the raise re-uses both of its rules. Elsewhere
-    // (B-splines, revolutions, offsets) a sliver whose boundary image kinks can look
-    // converged at the lower order while it is not (on nist_ctc_02's ap242-e2 export a
-    // B-spline face came out 7e-9 off, 100 times its bound), so they start at the full order.
+    // With refinement, a triangle, and any piece of an elementary surface, starts two points
+    // lower and is raised to the full order only where its estimate asks for it: on an
+    // elementary surface the integrands are low-frequency trigonometric and polynomial, and a
+    // triangle (cut along the knot lines) sees a smooth integrand, so the lower rule is
+    // already exact to round-off on most pieces; the raise re-uses both of its rules and
+    // rates a triangle's estimate at no cost. Elsewhere (B-splines, revolutions, offsets) a
+    // sliver whose boundary image kinks can look converged at the lower order while it is
+    // not (on nist_ctc_02's ap242-e2 export a B-spline face came out 7e-9 off, 100 times its
+    // bound), and a knot cell's estimate is never rated, so those start at the full order.
     const bool refining = refine.relative_accuracy > 0.0 && refine.max_splits > 0;
     const int full_order = rules.highest;
     const bool elementary = std::holds_alternative<CylindricalSurface>(surface) ||
@@ -1823,8 +1825,10 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     const int start_order = refining && elementary && full_order - 3 * kErrorRuleDrop >= 1
                                 ? full_order - kErrorRuleDrop
                                 : full_order;
+    const int triangle_start =
+        refining && full_order - 3 * kErrorRuleDrop >= 1 ? full_order - kErrorRuleDrop : full_order;
     for (Piece& p : pieces) {
-        evaluate(p, start_order);
+        evaluate(p, p.sliver < 0 && !p.cell ? triangle_start : start_order);
     }
 
     // Local refinement: raise the order of the piece whose estimate is largest (flux in area
