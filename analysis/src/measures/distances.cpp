@@ -24,6 +24,8 @@ constexpr int kMaxAlternations = 200;
 constexpr std::size_t kMaxRefinedPairs = 16;
 // Leaf size of the segment hierarchy.
 constexpr std::size_t kLeafSegments = 4;
+// Segments whose nearest leaf sets the search's first bound: one in this many.
+constexpr std::size_t kUpperBoundStride = 4;
 
 // One sampled boundary element: an edge's polyline, or a single point (vertex).
 struct Element {
@@ -296,6 +298,34 @@ std::optional<ClosestPair> closest(const Model& m, const std::vector<Element>& e
     // Candidates are every element pair's best within 2 sags of the best; with one pair
     // there is only its best, and nothing farther than the best so far can be it.
     const double slack = ea.size() == 1 && eb.size() == 1 ? 0.0 : 2.0 * max_sag;
+    const auto ends = [](const Element& el, std::uint32_t index) {
+        const std::vector<Point3>& pts = el.pts();
+        return std::pair<const Point3&, const Point3&>(
+            pts[index], pts.size() > 1 ? pts[index + 1] : pts[index]);
+    };
+    // A first bound on the best: from every kUpperBoundStride-th segment, the segments of
+    // the one leaf reached by always descending to the nearer child. It is a distance of two
+    // segments, so never below the best, and the search below, which prunes from the start
+    // at it, still visits every pair it kept before, in the same order.
+    for (std::size_t k = 0; k < sa.size() && !tree.nodes.empty(); k += kUpperBoundStride) {
+        const Segment& s = sa[k];
+        const auto [p0, p1] = ends(ea[s.element], s.index);
+        std::uint32_t at = 0;
+        while (tree.nodes[at].count == 0) {
+            const Bvh::Node& nd = tree.nodes[at];
+            at = box_distance(tree.nodes[nd.left].box, s.box) <=
+                         box_distance(tree.nodes[nd.right].box, s.box)
+                     ? nd.left
+                     : nd.right;
+        }
+        const Bvh::Node& leaf = tree.nodes[at];
+        for (std::uint32_t i = leaf.first; i < leaf.first + leaf.count; ++i) {
+            const Segment& t = sb[tree.order[i]];
+            const auto [q0, q1] = ends(eb[t.element], t.index);
+            double u = 0.0, w = 0.0;
+            best = std::min(best, segment_distance(p0, p1, q0, q1, &u, &w));
+        }
+    }
     std::vector<std::uint32_t> stack;
     for (const Segment& s : sa) {
         const Element& el_a = ea[s.element];
