@@ -96,6 +96,7 @@ TEST_CASE("the whole analysis of a fixture triangulates and images each face onc
     const Tolerance tol(1e-7, 1e-9, 1e-9);
     std::size_t merged_faces = 0;  // maximal faces that merged file faces, over the catalog
     std::uint64_t edge_loops = 0, self_imaged = 0;  // over the catalog
+    std::uint64_t whole_bands = 0;                  // over the catalog
     for (const fixtures::Fixture& fx : fixtures::catalog()) {
         const topology::Model m = fx.build_as_imported();
         INFO(fx.name << ": " << face_count(m) << " faces");
@@ -108,7 +109,18 @@ TEST_CASE("the whole analysis of a fixture triangulates and images each face onc
         (void)part.diagnostics();
         const std::uint64_t validator_loops = topology::uv_loops_imaged() - loops_before;
         analyse_all(m, tol, part);
-        CHECK(triangulations_performed() - before == face_count(m));
+        // Each face triangulated once, but for the whole bands round a cylinder's or cone's
+        // axis, which the quadrature integrates by a rule of its own, untriangulated.
+        std::uint64_t triangulated = 0;
+        for (const topology::FaceId f : m.faces()) {
+            const bool with_triangles = part.measures().integrals(f).triangulated;
+            triangulated += with_triangles ? 1 : 0;
+            whole_bands += with_triangles ? 0 : 1;
+        }
+        CHECK(triangulations_performed() - before == triangulated);
+        if (fx.name == "cylinder") {
+            CHECK(triangulated == 2);  // its two discs; its wall is a whole band
+        }
         std::uint64_t declined = 0;
         for (const topology::FaceId f : m.faces()) {
             for (const topology::LoopId l : topology::face_loops(m, f)) {
@@ -148,6 +160,7 @@ TEST_CASE("the whole analysis of a fixture triangulates and images each face onc
         }
     }
     CHECK(merged_faces > 0);  // the catalog has split faces that the maximal view merges
+    CHECK(whole_bands > 0);   // and holes' walls
     // Most loops are read from the domains (the rest: poles, seamless bands, closed
     // B-splines, which the validator images its own way).
     INFO(self_imaged << " of " << edge_loops << " edge loops imaged by the validator itself");
@@ -162,14 +175,23 @@ TEST_CASE("analyze on a fixture's STEP file triangulates each face once",
     for (const char* name : {"bossed_hub_9", "tangent_cusp_7b"}) {
         const auto file = (root / "fixtures" / "step" / (std::string(name) + ".step")).string();
         REQUIRE(std::filesystem::exists(file));
-        const std::size_t faces = face_count(step::import_file(file).model);
+        // The faces that need triangles: all but the whole bands.
+        const step::ImportResult imported = step::import_file(file);
+        const analysis::PartAnalysis part(imported.model, imported.tolerance);
+        std::size_t faces = 0, triangulated = 0;
+        for (const topology::FaceId f : imported.model.faces()) {
+            ++faces;
+            triangulated += part.measures().integrals(f).triangulated ? 1 : 0;
+        }
+        INFO(triangulated << " of " << faces << " faces triangulated");
+        CHECK(triangulated > 0);
         for (const std::string_view threads : {"1", "2"}) {
             INFO(name << " on " << threads << " threads");
             std::ostringstream out, err;
             const std::string_view args[] = {file, "--json", "--threads", threads};
             const std::uint64_t before = triangulations_performed();
             CHECK(cli::run_analyze(args, out, err) == 0);
-            CHECK(triangulations_performed() - before == faces);
+            CHECK(triangulations_performed() - before == triangulated);
         }
     }
 }

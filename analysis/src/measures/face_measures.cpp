@@ -43,7 +43,7 @@ struct FaceMeasures::Store {
         if (integrals[f.index()]) {
             return;
         }
-        FaceTriangulation tri = triangulate_face(*model, f, sampling, tol);
+        FaceTriangulation tri = detail::quadrature_triangulation(*model, f, sampling, tol);
         integrals[f.index()] =
             detail::measure_face(*model, f, tri, sampling, ref, tol, options, options.model_size);
         triangulations[f.index()] = std::move(tri);

@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <optional>
 #include <span>
 #include <string>
@@ -1447,15 +1448,19 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         orient_by_loops ? tri.domain.normal_along_uv : m.face(tri.face).same_sense;
     const double sense = normal_along_uv ? 1.0 : -1.0;
     const double scale = refine.length_scale > 0.0 ? refine.length_scale : 1.0;
-    if (const std::optional<WholeRectangle> band = whole_band(m, tri.domain, s, surface, tol)) {
+    // A whole band is not triangulated (quadrature_triangulation): a domain with triangles
+    // is integrated on them, whatever its shape.
+    if (tri.band) {
+        const WholeRectangle band{tri.band->lo, tri.band->hi, tri.band->off};
         Sums sums;
-        band_rule(s, *band, ref, sense, sums);
+        band_rule(s, band, ref, sense, sums);
         // Exact but for round-off, and what the loop strays from the band's sides at the
         // face's mean area element.
-        const double error = kRoundOffFraction * std::abs(sums.area) + band->strip(sums.area);
+        const double error = kRoundOffFraction * std::abs(sums.area) + band.strip(sums.area);
         out.area_error = error;
         out.flux_error = error * scale;
         out.triangles = 1;
+        out.triangulated = false;
         out.slivers = 0;
         out.crossed_chords = 0;
         out.misplaced_area = 0.0;
@@ -2116,7 +2121,7 @@ FaceIntegrals detail::measure_face(const Model& m, FaceId f, const FaceTriangula
             none.problem = "too many boundary samples";
             return none;
         }
-        const FaceTriangulation finer = triangulate_face(m, f, local, tol);
+        const FaceTriangulation finer = detail::quadrature_triangulation(m, f, local, tol);
         return integrate_face(m, finer, local, ref, tol, options.gauss_points,
                               options.orient_by_loops, refine);
     };
@@ -2250,6 +2255,34 @@ MassProperties detail::total_of(std::span<const FaceIntegrals> faces, const Poin
     return out;
 }
 
+FaceTriangulation detail::quadrature_triangulation(const Model& m, FaceId f,
+                                                   const ModelSampling& sampling,
+                                                   const Tolerance& tol) {
+    FaceDomain domain = face_domain(m, f, sampling, tol);
+    const Surface& surface = m.face_surface(f);
+    // (Only a cylinder or cone can be a whole band: no other surface's FaceSurface is built.)
+    if (domain.ok() && (std::holds_alternative<CylindricalSurface>(surface) ||
+                        std::holds_alternative<ConicalSurface>(surface))) {
+        const detail::FaceSurface s(surface, tol);
+        if (const std::optional<WholeRectangle> band = whole_band(m, domain, s, surface, tol)) {
+            FaceTriangulation out;
+            out.face = f;
+            out.band = FaceTriangulation::Band{band->lo, band->hi, band->off};
+            for (const DomainLoop& l : domain.loops) {
+                for (const BoundaryPoint& p : l.points) {
+                    out.uv.push_back(p.uv);
+                    out.nodes.push_back(p.node);
+                }
+            }
+            out.boundary_alias.resize(out.uv.size());
+            std::iota(out.boundary_alias.begin(), out.boundary_alias.end(), std::uint32_t{0});
+            out.domain = std::move(domain);
+            return out;
+        }
+    }
+    return triangulate_domain(m, f, std::move(domain), sampling, tol);
+}
+
 MassTable face_mass_table(const Model& m, std::span<const FaceId> faces, const Tolerance& tol,
                           const MassOptions& options) {
     MassTable table;
@@ -2258,7 +2291,7 @@ MassTable face_mass_table(const Model& m, std::span<const FaceId> faces, const T
     const Point3 ref = detail::reference_point(sampling, faces, m);
     const double size = options.model_size > 0.0 ? options.model_size : model_size(m);
     for (const FaceId f : faces) {
-        const FaceTriangulation tri = triangulate_face(m, f, sampling, tol);
+        const FaceTriangulation tri = detail::quadrature_triangulation(m, f, sampling, tol);
         table.faces.push_back(detail::measure_face(m, f, tri, sampling, ref, tol, options, size));
     }
     table.total = detail::total_of(table.faces, ref);
@@ -2304,7 +2337,7 @@ std::vector<std::optional<double>> face_areas(const Model& m, std::span<const Fa
     std::vector<std::optional<double>> out;
     out.reserve(faces.size());
     for (const FaceId f : faces) {
-        const FaceTriangulation tri = triangulate_face(m, f, sampling, tol);
+        const FaceTriangulation tri = detail::quadrature_triangulation(m, f, sampling, tol);
         const FaceIntegrals fi = integrate_face(m, tri, sampling, ref, tol, options.gauss_points);
         out.push_back(fi.ok() ? std::optional<double>(fi.area) : std::nullopt);
     }

@@ -19,6 +19,12 @@ ModelSampling mass_sampling(const topology::Model& m, std::span<const topology::
 Point3 reference_point(const ModelSampling& sampling, std::span<const topology::FaceId> faces,
                        const topology::Model& m);
 
+/// What the quadrature takes of face f: its domain on `sampling`, triangulated unless the
+/// quadrature integrates it without triangles (a whole band round a cylinder's or cone's
+/// axis, see FaceIntegrals::triangulated), which the face's box does not need either.
+FaceTriangulation quadrature_triangulation(const topology::Model& m, topology::FaceId f,
+                                           const ModelSampling& sampling, const Tolerance& tol);
+
 /// One face's integrals from its triangulation `tri` on `sampling`: re-sampled alone while
 /// its boundary chords cross, then as options.max_adaptive_levels say. `size` is the model
 /// size the flux accuracy is relative to.

@@ -109,10 +109,15 @@ std::uint64_t triangulations_performed() {
 
 FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling& sampling,
                                    const Tolerance& tol) {
+    return triangulate_domain(m, f, face_domain(m, f, sampling, tol), sampling, tol);
+}
+
+FaceTriangulation triangulate_domain(const Model& m, FaceId f, FaceDomain domain,
+                                     const ModelSampling& sampling, const Tolerance& tol) {
     triangulations.fetch_add(1, std::memory_order_relaxed);
     FaceTriangulation out;
     out.face = f;
-    out.domain = face_domain(m, f, sampling, tol);
+    out.domain = std::move(domain);
     if (!out.domain.ok()) {
         out.problem = out.domain.problem;
         return out;

@@ -101,6 +101,9 @@ struct FaceIntegrals {
     /// Quadrature triangles (or, on a face whose domain is its B-spline patch's whole
     /// rectangle, knot cells), after cuts and refinement.
     std::size_t triangles = 0;
+    /// Whether the domain was triangulated for the quadrature: not a whole band round a
+    /// cylinder's or cone's axis, which takes a rule of its own over its (u, v) rectangle.
+    bool triangulated = true;
     /// Curved-boundary pieces integrated beside them: the slivers between boundary chords and
     /// the exact boundary, after refinement (none where the boundary's image is straight).
     std::size_t slivers = 0;
@@ -140,7 +143,9 @@ struct QuadratureRefinement {
 
 /// Integrates one face whose domain is given by `tri` (from triangulate_face). Triangles of
 /// a surface that is only piecewise smooth (a B-spline's knot lines) are first cut along
-/// those lines, so that the rule sees a smooth integrand on every piece.
+/// those lines, so that the rule sees a smooth integrand on every piece. A whole band round a
+/// cylinder's or cone's axis, which the measures leave untriangulated (FaceTriangulation::band,
+/// FaceIntegrals::triangulated), takes the band's own rule.
 FaceIntegrals integrate_face(const topology::Model& model, const FaceTriangulation& tri,
                              const ModelSampling& sampling, const Point3& reference,
                              const Tolerance& tol, int gauss_points = kDefaultGaussPoints,

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,18 +27,32 @@ struct FaceTriangulation {
     /// By boundary point (same indexing as uv's first part): the local vertex it became
     /// (itself, unless it coincided in (u, v) with an earlier one).
     std::vector<std::uint32_t> boundary_alias;
+    /// A domain the quadrature integrates without triangles (triangles then empty): a whole
+    /// band round a cylinder's or cone's axis, its (u, v) rectangle lo..hi and how far (in
+    /// parameter) its boundary strays from the rectangle's sides.
+    struct Band {
+        Point2 lo, hi;
+        double off = 0.0;
+    };
+    std::optional<Band> band;
     /// Empty when the face was triangulated; otherwise why not.
     std::string problem;
     bool ok() const { return problem.empty(); }
 };
 
-/// Calls of triangulate_face() in this process so far (every thread): what the benchmarks and
-/// tests count to see that an analysis triangulates each face once per purpose.
+/// Calls of triangulate_face() and triangulate_domain() in this process so far (every
+/// thread): what the benchmarks and tests count to see that an analysis triangulates each
+/// face at most once per purpose.
 std::uint64_t triangulations_performed();
 
 /// Triangulates one face; `sampling` must cover the face's edges.
 FaceTriangulation triangulate_face(const topology::Model& model, topology::FaceId face,
                                    const ModelSampling& sampling, const Tolerance& tol);
+
+/// The same from the face's domain, already imaged on `sampling` (face_domain()).
+FaceTriangulation triangulate_domain(const topology::Model& model, topology::FaceId face,
+                                     FaceDomain domain, const ModelSampling& sampling,
+                                     const Tolerance& tol);
 
 /// A triangle mesh of a model: positions, triangles oriented by the face normals (outward
 /// on a solid), and the face each triangle came from.
