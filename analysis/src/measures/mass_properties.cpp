@@ -1063,7 +1063,11 @@ std::optional<WholeRectangle> loop_round_rectangle(const Model& m, const FaceDom
         int common = sides(l.points[i].uv) & sides(l.points[(i + 1) % n].uv);
         if (l.source[i] != UvSource::pole) {  // a pole's image is its chord
             const BoundaryCurve bc = boundary_curve(m, l, i, s, tol);
-            for (int k = 1; k <= kSideChecks && common != 0; ++k) {
+            // An image known to be straight is its chord, on the sides its ends share.
+            const bool straight = straight_image(m, l.points[i], l.source[i], s.surface()) ||
+                                  (bc.curve && !bc.pcurve &&
+                                   along_iso_line(*bc.curve, bc.t0, bc.t1, s.surface(), tol));
+            for (int k = 1; k <= kSideChecks && common != 0 && !straight; ++k) {
                 Point2 x;
                 Vector2 unused;
                 bc.eval(static_cast<double>(k) / (kSideChecks + 1), &x, &unused);
