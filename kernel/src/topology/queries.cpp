@@ -256,8 +256,18 @@ std::vector<FaceId> vertex_faces(const Model& m, VertexId v) {
 }
 
 bool is_seam(const Model& m, EdgeId e) {
-    const std::vector<HalfEdgeId> hs = edge_half_edges(m, e);
-    return hs.size() == 2 && face_of(m, hs[0]) == face_of(m, hs[1]);
+    // Two uses, as edge_half_edges() lists them, of one face; asked per edge by most
+    // analyses, so the radial ring is read in place.
+    const HalfEdgeId first = m.edge(e).first_half_edge;
+    if (!first.valid()) {
+        return false;
+    }
+    const HalfEdgeId second = m.half_edge(first).radial_next;
+    if (!second.valid() || second == first) {
+        return false;
+    }
+    const HalfEdgeId third = m.half_edge(second).radial_next;
+    return (!third.valid() || third == first) && face_of(m, first) == face_of(m, second);
 }
 
 bool is_degenerate(const Model& m, EdgeId e) {
