@@ -454,7 +454,7 @@ bool one_surface(const Model& m, const std::vector<FaceId>& faces, const Toleran
     });
 }
 
-// Algorithm 1 step 5 (item 11): from surface kinds and face counts.
+// Algorithm 1 step 5 (docs/complexity.md#primitives): from surface kinds and face counts.
 Primitive primitive_shape(const Model& m, const std::vector<FaceId>& faces, const Tolerance& tol) {
     if (faces.empty()) {
         return Primitive::none;

@@ -226,9 +226,9 @@ FaceSides face_sides(const Model& m, FaceId f, const Tolerance& tol,
     if (!fs.measured || point_loop || fs.loops.empty()) {
         return fs;
     }
-    // Item 8: a periodic band between two corner-free loops maps round its period, whether
-    // the file gave it a seam (one loop over the seam, split into two here) or not (two
-    // loops, as ACIS writes it).
+    // A periodic band between two corner-free loops maps round its period, whether the file
+    // gave it a seam (one loop over the seam, split into two here) or not (two loops, as
+    // ACIS writes it): docs/complexity.md#band-faces.
     const Surface& s = m.face_surface(f);
     const bool corner_free = std::all_of(fs.loops.begin(), fs.loops.end(), [](const auto& l) {
         return std::all_of(l.types.begin(), l.types.end(), [](int t) { return t == 0; });

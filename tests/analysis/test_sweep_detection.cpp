@@ -183,7 +183,7 @@ TEST_CASE("sweep: a cylinder with a spherical end is a partial sweep", "[analysi
     CHECK(r.mh == 1.0);
     CHECK(r.mc == 1.0);
     CHECK(r.unclamped == Approx(2.0 * band / (band + disk + dome)).epsilon(1e-6));
-    CHECK(r.value == kPartialSweepCap);  // clamped (item 10)
+    CHECK(r.value == kPartialSweepCap);  // clamped (docs/complexity.md#partial-sweep)
 }
 
 TEST_CASE("sweep: loops declared without an outer bound are read by their turning",

@@ -46,8 +46,8 @@ std::filesystem::path corpus_dir() {
 }
 
 // Fraction of corpus solids whose area (and volume) agree with OCCT to 1e-6 relative, or
-// differ for a reason shown below (kExplained) and checked here. Issue #6 asks for 0.99;
-// reached: 55/55 areas, 55/55 volumes.
+// differ for a reason shown below (kExplained) and checked here. The target is 0.99
+// (docs/architecture.md#measure-accuracy); reached: 55/55 areas, 55/55 volumes.
 constexpr double kAgreedOrExplainedAreaFraction = 1.0;
 constexpr double kAgreedOrExplainedVolumeFraction = 1.0;
 // Fraction that agree outright (46/55 areas, 47/55 volumes), so that it cannot regress.
@@ -570,8 +570,9 @@ TEST_CASE("corpus: per-solid area and volume agree with Open CASCADE to 1e-6") {
         table << "  " << volume_rows[i].err << "  " << volume_rows[i].what << "\n";
     std::cout << table.str();
     REQUIRE(solids > 0);
-    // Issue #6 asks for 0.99 within 1e-6; solids whose reference is shown wrong (above)
-    // count when our values agree with the corrected reference.
+    // The target is 0.99 within 1e-6 (docs/architecture.md#measure-accuracy); solids whose
+    // reference is shown wrong (above) count when our values agree with the corrected
+    // reference.
     const double n = static_cast<double>(solids);
     CHECK(static_cast<double>(area_ok + explained_area) >= kAgreedOrExplainedAreaFraction * n);
     CHECK(static_cast<double>(volume_ok + explained_volume) >=

@@ -34,7 +34,7 @@ struct BaseMetricsResult {
     BaseMetrics metrics;
 
     /// Topology counted on the view: F, E (model edges: seams and degenerate edges
-    /// excluded, item 6) and the excluded edges apart.
+    /// excluded, docs/complexity.md#seams-and-poles) and the excluded edges apart.
     std::size_t faces = 0, edges = 0, seam_edges = 0, degenerate_edges = 0;
 
     /// Cartesian edges: count, ratio over E (B3 is the ratio, or 0 below kCartesianRatioFloor)

@@ -33,17 +33,20 @@ inline constexpr double kHoleModifierFloor = 0.01;
 /// Mc applies above this many chains.
 inline constexpr std::size_t kManyChains = 10;
 /// Mb compares the chains' box and the volume's box per axis: equal when both ends agree
-/// within this fraction of the volume's extent along that axis (item 10).
+/// within this fraction of the volume's extent along that axis
+/// (docs/complexity.md#partial-sweep).
 inline constexpr double kBoxAxisRelativeTolerance = 1e-3;
 
-/// Algorithm 1 step 5, recognised from surface kinds and face counts (item 11).
+/// Algorithm 1 step 5, recognised from surface kinds and face counts
+/// (docs/complexity.md#primitives).
 enum class Primitive { none, sphere, half_sphere, torus, tetrahedron, cone };
 std::string_view to_string(Primitive p);
 
-/// Procedure 1's surface meshing scheme of a face.
+/// Procedure 1's surface meshing scheme of a face (docs/complexity.md#vertex-types; a band:
+/// docs/complexity.md#band-faces).
 enum class FaceScheme {
     submappable,  ///< every loop's vertex-type sum is right: outer 4, inner −4
-    band,         ///< a periodic band between two corner-free loops (item 8): maps round
+    band,         ///< a periodic band between two corner-free loops: maps round
     rectangle,    ///< forced to the rectangle primitive by Algorithm 2 (corners picked)
     unstructured  ///< paving / Q-Morph
 };

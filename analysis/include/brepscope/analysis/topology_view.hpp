@@ -5,7 +5,7 @@
 
 namespace brepscope::analysis {
 
-/// Which topology the metrics run on (see the complexity paper's reading notes, item 7):
+/// Which topology the metrics run on (docs/complexity.md#topology-view):
 /// the file's own faces and edges, or the exporter-independent maximal faces and edges.
 enum class TopologyView { file, maximal };
 
