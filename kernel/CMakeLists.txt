@@ -45,10 +45,9 @@ target_sources(brepscope_kernel PRIVATE src/conics.cpp)
 target_sources(brepscope_kernel PRIVATE src/offset_surface.cpp)
 target_sources(brepscope_kernel PRIVATE src/same_geometry.cpp)
 target_sources(brepscope_kernel PRIVATE src/bspline_nearest.cpp)
-# Builders beyond builders.hpp: polyhedra, profile patterns.
-target_sources(brepscope_kernel PRIVATE src/topology/polyhedron.cpp src/topology/patterns.cpp
-                                        src/topology/rounded_box.cpp src/topology/bladed_hub.cpp
-                                        src/topology/strut_casing.cpp)
+# Builders beyond builders.hpp: polyhedra, profile patterns. Builders of particular parts
+# (a rounded box, a bladed hub, ...) belong to the fixtures library, not here.
+target_sources(brepscope_kernel PRIVATE src/topology/polyhedron.cpp src/topology/patterns.cpp)
 target_sources(brepscope_kernel PRIVATE src/nurbs_construction.cpp)
 # The native file: container, CRC-32C, model sections (docs/native-format.md).
 target_sources(brepscope_kernel PRIVATE src/native/crc32c.cpp src/native/native_file.cpp

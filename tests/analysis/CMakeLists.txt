@@ -4,7 +4,7 @@ brepscope_test(analysis_tests
     test_negative_metrics.cpp
     test_rotation_match.cpp
     test_topology_view.cpp
-  LIBS brepscope_analysis)
+  LIBS brepscope_analysis brepscope_fixtures)
 
 # Base metrics of the meshing-complexity paper: builders' parts, fixtures and the
 # corpus (read with the STEP importer).

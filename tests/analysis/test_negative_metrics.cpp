@@ -13,10 +13,10 @@
 #include "brepscope/analysis/negative_metrics.hpp"
 #include "brepscope/analysis/small_features.hpp"
 #include "brepscope/analysis/tangential_intersections.hpp"
+#include "brepscope/fixtures/builders/rounded_box.hpp"
 #include "brepscope/kernel/topology/builders.hpp"
 #include "brepscope/kernel/topology/maximal_view.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
-#include "brepscope/kernel/topology/rounded_box.hpp"
 #include "support/flipped_faces.hpp"
 #include "support/folded_plate.hpp"
 
@@ -599,7 +599,7 @@ TEST_CASE(
     }
     SECTION("a rounded box: quarter cylinders and sphere octants") {
         Model m;
-        make_rounded_box(m, tilted(), 10.0, 8.0, 6.0, 1.5);
+        fixtures::make_rounded_box(m, tilted(), 10.0, 8.0, 6.0, 1.5);
         const AngleReadings file = readings(m, TopologyView::file);
         const AngleReadings maximal = readings(m, TopologyView::maximal);
         REQUIRE(file.blend_groups.size() == 1);

@@ -7,9 +7,7 @@ brepscope_test(topology_tests
     test_euler_ops.cpp
     test_maximal_view.cpp
     test_polyhedron_patterns.cpp
-    test_rounded_box.cpp
-    test_bladed_hub.cpp
-    test_strut_casing.cpp
+    test_nurbs_construction.cpp
     test_query_index.cpp
   LIBS brepscope_kernel)
 

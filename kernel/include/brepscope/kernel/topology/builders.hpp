@@ -100,8 +100,8 @@ SolidId make_revolution(Model& m, const Frame& frame, const ProfileLoop& profile
                         const BuildOptions& options = {});
 
 // More builders, each in its own header: polyhedron.hpp (planar polyhedra), patterns.hpp
-// (circular and linear patterns of profile loops), rounded_box.hpp (boxes with filleted
-// edges and corners), bladed_hub.hpp (a hub with a circular pattern of NURBS blades);
-// exact NURBS arcs and ruled surfaces in ../nurbs_construction.hpp.
+// (circular and linear patterns of profile loops); exact NURBS arcs and ruled surfaces in
+// ../nurbs_construction.hpp. Builders of particular parts (rounded boxes, a bladed hub, a
+// strut casing, the test parts) are in the fixtures library (brepscope/fixtures/builders).
 
 }  // namespace brepscope::topology
