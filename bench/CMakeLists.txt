@@ -65,26 +65,29 @@ endfunction()
 # summary table).
 brepscope_bench_suite(part21 LIBS brepscope_step benchmark::benchmark)
 
+# The suites below take their synthetic parts from the fixtures library.
+if(NOT TARGET brepscope_fixtures)
+  message(STATUS "fixtures not built (BREPSCOPE_BUILD_FIXTURES=OFF): the part benchmarks are skipped")
+  return()
+endif()
+
 # Tessellation and mass properties per face on builder-made parts and corpus files.
-brepscope_bench_suite(measures LIBS brepscope_analysis brepscope_step benchmark::benchmark_main)
+brepscope_bench_suite(measures LIBS brepscope_analysis brepscope_step brepscope_fixtures
+                      benchmark::benchmark_main)
 
 # Containment, closest point and ray casting per query, and the index build, per part kind.
-brepscope_bench_suite(queries LIBS brepscope_step benchmark::benchmark_main)
+brepscope_bench_suite(queries LIBS brepscope_step brepscope_fixtures benchmark::benchmark_main)
 
 # Base metrics (inverse topology count, Cartesian edges, sweep detection) per solid.
-brepscope_bench_suite(complexity LIBS brepscope_analysis brepscope_step benchmark::benchmark_main)
+brepscope_bench_suite(complexity LIBS brepscope_analysis brepscope_step brepscope_fixtures
+                      benchmark::benchmark_main)
 
 # STEP import (parse + kernel model) throughput per corpus file and on generated parts.
-if(TARGET brepscope_fixtures)
-  brepscope_bench_suite(import LIBS brepscope_step brepscope_fixtures benchmark::benchmark)
-endif()
+brepscope_bench_suite(import LIBS brepscope_step brepscope_fixtures benchmark::benchmark)
 
 # Cyclic symmetry on generated blade rings and bolt circles of growing size.
-brepscope_bench_suite(symmetry LIBS brepscope_analysis benchmark::benchmark_main)
-target_include_directories(brepscope_bench_symmetry PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+brepscope_bench_suite(symmetry LIBS brepscope_analysis brepscope_fixtures
+                      benchmark::benchmark_main)
 
 # `sector` on blade hubs of growing size, beside the symmetry analysis that plans it.
-if(TARGET brepscope_fixtures)
-  brepscope_bench_suite(sector LIBS brepscope_analysis brepscope_fixtures
-                        benchmark::benchmark_main)
-endif()
+brepscope_bench_suite(sector LIBS brepscope_analysis brepscope_fixtures benchmark::benchmark_main)

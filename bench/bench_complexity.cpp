@@ -12,6 +12,8 @@
 #include "brepscope/analysis/complexity_report.hpp"
 #include "brepscope/analysis/measures/measures.hpp"
 #include "brepscope/analysis/symmetry.hpp"
+#include "brepscope/fixtures/builders/prisms.hpp"
+#include "brepscope/fixtures/builders/revolved.hpp"
 #include "brepscope/kernel/topology/builders.hpp"
 #include "brepscope/step/import.hpp"
 
@@ -33,24 +35,14 @@ Part builder_part(int which) {
         case 0:
             p.solid = make_box(p.model, Frame(), 1, 2, 3);
             break;
-        case 1: {
-            const ProfileLoop l = {line_from({0, 0}), line_from({5, 0}), line_from({5, 1}),
-                                   line_from({1, 1}), line_from({1, 4}), line_from({0, 4})};
-            p.solid = make_extrusion(p.model, Frame(), std::span(&l, 1), 3.0);
+        case 1:
+            p.solid = fixtures::make_l_bracket(p.model, Frame(), 5, 4, 1, 3);
             break;
-        }
-        case 2: {
-            const ProfileLoop loops[] = {
-                {line_from({0, 0}), line_from({10, 0}), line_from({10, 6}), line_from({0, 6})},
-                {arc_from({4, 3}, {3, 3})},
-                {arc_from({7.5, 3}, {7, 3})}};
-            p.solid = make_extrusion(p.model, Frame(), loops, 1.0);
+        case 2:
+            p.solid = fixtures::make_two_hole_plate(p.model, Frame());
             break;
-        }
         default:  // not sweepable: the partial sweep with areas and boxes
-            p.solid = make_revolution(p.model, Frame(),
-                                      {line_from({0, 0}), line_from({1, 0}),
-                                       arc_from({1, 2}, {0, 2}), line_from({0, 3})});
+            p.solid = fixtures::make_domed_cylinder(p.model, Frame(), 1, 2);
     }
     return p;
 }

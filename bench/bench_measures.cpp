@@ -12,6 +12,7 @@
 
 #include "bench_support.hpp"
 #include "brepscope/analysis/measures/measures.hpp"
+#include "brepscope/fixtures/builders/prisms.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/kernel/topology/topology.hpp"
 #include "brepscope/step/import.hpp"
@@ -37,14 +38,8 @@ Model part(int which) {
         case 3:
             make_torus(m, Frame(), 3, 1);
             break;
-        default: {
-            const ProfileLoop outer = {line_from({0, 0}), line_from({10, 0}), line_from({10, 6}),
-                                       line_from({0, 6})};
-            const ProfileLoop h1 = {arc_from({4, 3}, {3, 3})};
-            const ProfileLoop h2 = {arc_from({7.5, 3}, {7, 3})};
-            const ProfileLoop loops[] = {outer, h1, h2};
-            make_extrusion(m, Frame(), loops, 1.0);
-        }
+        default:
+            fixtures::make_two_hole_plate(m, Frame());
     }
     return m;
 }

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "brepscope/fixtures/builders/prisms.hpp"
 #include "brepscope/kernel/topology/builders.hpp"
 #include "brepscope/kernel/topology/query_index.hpp"
 #include "brepscope/step/import.hpp"
@@ -34,12 +35,7 @@ const Part& part(int which) {
         out[2].lo = Vector3(-7, -7, -7), out[2].hi = Vector3(7, 7, 7);
         out[3].solid = make_torus(out[3].model, Frame(), 10, 3);
         out[3].lo = Vector3(-14, -14, -4), out[3].hi = Vector3(14, 14, 4);
-        const ProfileLoop outer = {line_from({0, 0}), line_from({10, 0}), line_from({10, 6}),
-                                   line_from({0, 6})};
-        const ProfileLoop h1 = {arc_from({4, 3}, {3, 3})};
-        const ProfileLoop h2 = {arc_from({7.5, 3}, {7, 3})};
-        const ProfileLoop loops[] = {outer, h1, h2};
-        out[4].solid = make_extrusion(out[4].model, Frame(), loops, 1.0);
+        out[4].solid = fixtures::make_two_hole_plate(out[4].model, Frame());
         out[4].lo = Vector3(-1, -1, -1), out[4].hi = Vector3(11, 7, 2);
         step::ImportResult r = step::import_file(std::filesystem::path(BREPSCOPE_SOURCE_DIR) /
                                                  "fixtures" / "step" / "blade_hub_5.step");
@@ -82,9 +78,9 @@ void per_query(benchmark::State& state, Query&& query) {
     for (auto _ : state)
         for (const Point3& x : pts)
             query(q, p, x);
-    state.counters["per_query"] = benchmark::Counter(
-        static_cast<double>(state.iterations()) * kPoints,
-        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["per_query"] =
+        benchmark::Counter(static_cast<double>(state.iterations()) * kPoints,
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
     state.SetLabel(kNames[state.range(0)]);
 }
 

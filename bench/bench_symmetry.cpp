@@ -8,13 +8,18 @@
 #include <algorithm>
 #include <numbers>
 
-#include "analysis/test_symmetry_parts.hpp"
 #include "brepscope/analysis/symmetry.hpp"
+#include "brepscope/fixtures/builders/bspline_parts.hpp"
+#include "brepscope/fixtures/builders/prisms.hpp"
 
 namespace {
 
 using namespace brepscope;
-using namespace symmetry_parts;
+using namespace brepscope::topology;
+using fixtures::hole_circle;
+using fixtures::make_blade_ring;
+using fixtures::make_flange;
+using fixtures::twisted_blade;
 
 void run(benchmark::State& state, const topology::Model& m, topology::SolidId s,
          std::size_t expected_n) {
@@ -58,7 +63,7 @@ void run_symmetry_only(benchmark::State& state, const topology::Model& m) {
 void BM_BladeRingSymmetryOnly(benchmark::State& state) {
     const int n = static_cast<int>(state.range(0));
     topology::Model m;
-    blade_ring(m, Frame(), n, blade(), Tolerance());
+    make_blade_ring(m, Frame(), n, twisted_blade(), Tolerance());
     run_symmetry_only(state, m);
 }
 
@@ -66,14 +71,14 @@ void BM_BoltCircleSymmetryOnly(benchmark::State& state) {
     const int n = static_cast<int>(state.range(0));
     const double r = std::min(0.6, 0.3 * 2 * std::numbers::pi * 6.0 / n);
     topology::Model m;
-    flange(m, Frame(), hole_circle(n, 6.0, r, 0.1));
+    make_flange(m, Frame(), hole_circle(n, 6.0, r, 0.1));
     run_symmetry_only(state, m);
 }
 
 void BM_BladeRing(benchmark::State& state) {
     const int n = static_cast<int>(state.range(0));
     topology::Model m;
-    const topology::SolidId s = blade_ring(m, Frame(), n, blade(), Tolerance());
+    const topology::SolidId s = make_blade_ring(m, Frame(), n, twisted_blade(), Tolerance());
     run(state, m, s, static_cast<std::size_t>(n));
 }
 
@@ -82,7 +87,7 @@ void BM_BoltCircle(benchmark::State& state) {
     // Holes shrink with n so that they fit the pitch circle of radius 6.
     const double r = std::min(0.6, 0.3 * 2 * std::numbers::pi * 6.0 / n);
     topology::Model m;
-    const topology::SolidId s = flange(m, Frame(), hole_circle(n, 6.0, r, 0.1));
+    const topology::SolidId s = make_flange(m, Frame(), hole_circle(n, 6.0, r, 0.1));
     run(state, m, s, static_cast<std::size_t>(n));
 }
 

@@ -5,9 +5,10 @@
 #include <Eigen/Geometry>
 
 #include "brepscope/analysis/base_metrics.hpp"
+#include "brepscope/fixtures/builders/prisms.hpp"
+#include "brepscope/fixtures/builders/revolved.hpp"
 #include "brepscope/kernel/topology/builders.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
-#include "sweep_test_parts.hpp"
 
 using namespace brepscope;
 using namespace brepscope::analysis;
@@ -15,7 +16,7 @@ using namespace brepscope::topology;
 
 namespace {
 
-using sweep_test::kTol;
+const Tolerance kTol;
 
 HalfEdgeId leaving(const Model& m, FaceId face, VertexId v) {
     for (const HalfEdgeId h : loop_half_edges(m, *outer_loop(m, face))) {
@@ -105,13 +106,13 @@ SolidId cube_part(Model& m, const Frame& f, double s) {
     return make_box(m, f, 2 * s, 3 * s, 4 * s);
 }
 SolidId l_part(Model& m, const Frame& f, double s) {
-    return sweep_test::make_l_bracket(m, f, 5 * s, 4 * s, 1 * s, 3 * s);
+    return fixtures::make_l_bracket(m, f, 5 * s, 4 * s, 1 * s, 3 * s);
 }
 SolidId plate_part(Model& m, const Frame& f, double s) {
-    return sweep_test::make_plate_with_holes(m, f, 10 * s, 6 * s, 1 * s, 2);
+    return fixtures::make_plate_with_hole_row(m, f, 10 * s, 6 * s, 1 * s, 2);
 }
 SolidId domed_part(Model& m, const Frame& f, double s) {
-    return sweep_test::make_domed_cylinder(m, f, 1 * s, 2 * s);
+    return fixtures::make_domed_cylinder(m, f, 1 * s, 2 * s);
 }
 SolidId torus_part(Model& m, const Frame& f, double s) {
     return make_torus(m, f, 3 * s, 1 * s);

@@ -5,18 +5,25 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 
-#include "analysis/test_symmetry_parts.hpp"
 #include "brepscope/analysis/cyclic_faces.hpp"
 #include "brepscope/analysis/pattern.hpp"
 #include "brepscope/analysis/symmetry.hpp"
+#include "brepscope/fixtures/builders/bspline_parts.hpp"
+#include "brepscope/fixtures/builders/prisms.hpp"
 #include "brepscope/kernel/nurbs_construction.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/kernel/topology/validator.hpp"
 
 using namespace brepscope;
 using namespace brepscope::analysis;
-using namespace symmetry_parts;
+using namespace brepscope::topology;
+using fixtures::hole_circle;
+using fixtures::make_flange;
+using fixtures::make_star_prism;
+using fixtures::twisted_blade;
+constexpr double kPi = std::numbers::pi;
 
 namespace {
 
@@ -75,7 +82,7 @@ struct FinnedBladeOptions {
 // edge's curve with an inserted knot (the same point set, another definition, as an
 // exporter approximating each intersection separately would).
 SolidId finned_blades(Model& m, int n, const FinnedBladeOptions& opt) {
-    const BSplineSurface base = blade();
+    const BSplineSurface base = twisted_blade();
     const int nu = base.u_count(), nv = base.v_count();
     const BSplineCurve c0 = v_row(base, nu - 1);
     std::vector<Point3> far;
@@ -158,7 +165,7 @@ std::vector<FaceId> flanks(const Model& m, SolidId s) {
 TEST_CASE("a face written on the reversed plane with the opposite sense is still its copy",
           "[symmetry][orientation]") {
     Model m;
-    const SolidId s = star(m, Frame(), 6);
+    const SolidId s = make_star_prism(m, Frame(), 6);
     const std::vector<FaceId> fl = flanks(m, s);
     REQUIRE(fl.size() == 12);
     const FaceId first = fl[0];
@@ -354,7 +361,7 @@ TEST_CASE("a bolt circle with two holes left out is 10 of 12 positions, a broken
     auto holes = hole_circle(12, 6.0, 0.5);
     holes.erase(holes.begin() + 11);
     holes.erase(holes.begin() + 5);
-    const SolidId s = flange(m, Frame(), holes);
+    const SolidId s = make_flange(m, Frame(), holes);
     const SolidSymmetry sym = run(m, s);
     REQUIRE(sym.groups.size() == 1);
     const CyclicGroup& g = sym.groups[0];
@@ -374,7 +381,7 @@ TEST_CASE("the optimisation loop swaps a face for one sharing more edges with th
     // seed f1 takes the neighbour n1 first while n2 (same group) also meets f3, the seed's
     // pick in the third group: only the swap n1 -> n2 makes the instance connected.
     Model m;
-    const SolidId s = star(m, Frame(), 6);
+    const SolidId s = make_star_prism(m, Frame(), 6);
     const std::vector<FaceId> fl = flanks(m, s);
     auto flank_neighbours = [&](FaceId f) {
         std::vector<FaceId> out;

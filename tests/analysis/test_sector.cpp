@@ -10,16 +10,20 @@
 #include "brepscope/analysis/rotation_match.hpp"
 #include "brepscope/analysis/sector.hpp"
 #include "brepscope/analysis/symmetry.hpp"
+#include "brepscope/fixtures/builders/prisms.hpp"
 #include "brepscope/fixtures/catalog.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/kernel/topology/validator.hpp"
 #include "brepscope/step/export.hpp"
 #include "brepscope/step/import.hpp"
-#include "test_symmetry_parts.hpp"
 
 using namespace brepscope;
 using namespace brepscope::analysis;
-using namespace symmetry_parts;
+using namespace brepscope::topology;
+using fixtures::hole_circle;
+using fixtures::make_flange;
+using fixtures::make_star_prism;
+constexpr double kPi = std::numbers::pi;
 
 namespace {
 
@@ -208,7 +212,7 @@ TEST_CASE("sector of a gear: cut through the root lands between its teeth", "[se
 TEST_CASE("a star's tooth flanks cover every angle: no sector, and why", "[sector]") {
     const Tolerance tol;
     Model m;
-    const SolidId s = star(m, Frame(), 11);
+    const SolidId s = make_star_prism(m, Frame(), 11);
     const SolidSymmetry sym = symmetry_of(m, s, tol);
     const auto plan = plan_sector(sym, std::nullopt);
     REQUIRE(plan);
@@ -393,7 +397,7 @@ TEST_CASE("a flange with a keyway in its bore: one of the 7 whole sectors outsid
     CHECK(validate_for_complexity(r.sector->model, tol).empty());
     // The sector holds no keyway: 8 of it make the flange without one.
     Model plain;
-    const SolidId p = flange(plain, Frame(), hole_circle(8, 7.0, 0.6));
+    const SolidId p = make_flange(plain, Frame(), hole_circle(8, 7.0, 0.6));
     CHECK(8.0 * volume(r.sector->model, r.sector->solid, tol) ==
           Approx(volume(plain, p, tol)).epsilon(1e-9));
     // Its wedge is clear of the keyway's span.

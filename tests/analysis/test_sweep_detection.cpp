@@ -6,14 +6,26 @@
 #include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/analysis/sweep_detection.hpp"
+#include "brepscope/fixtures/builders/prisms.hpp"
+#include "brepscope/fixtures/builders/revolved.hpp"
+#include "brepscope/fixtures/builders/tetrahedron.hpp"
 #include "brepscope/kernel/topology/builders.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
-#include "sweep_test_parts.hpp"
 
 using namespace brepscope;
 using namespace brepscope::analysis;
 using namespace brepscope::topology;
-using namespace sweep_test;
+using fixtures::make_domed_cylinder;
+using fixtures::make_half_sphere;
+using fixtures::make_l_bracket;
+using fixtures::make_plate_with_hole_row;
+using fixtures::make_tetrahedron;
+
+namespace {
+
+const Tolerance kTol;
+
+}  // namespace
 
 namespace {
 
@@ -104,7 +116,7 @@ TEST_CASE("sweep: an extruded L-bracket sweeps between its two L faces", "[analy
 
 TEST_CASE("sweep: a plate with through holes sweeps through its thickness", "[analysis][sweep]") {
     Model m;
-    const SolidId s = make_plate_with_holes(m, Frame(), 10, 6, 1, 2);
+    const SolidId s = make_plate_with_hole_row(m, Frame(), 10, 6, 1, 2);
     const SweepResult r = detect_sweep(m, s, kTol);
     require_single_caps(r);
     CHECK(face_loops(m, r.source_faces[0]).size() == 3);
@@ -144,7 +156,8 @@ TEST_CASE("sweep: primitives score 0.95", "[analysis][sweep]") {
         {make_torus(m, f, 3.0, 1.0), Primitive::torus},
         {make_cone(m, f, 2.0, 0.0, 3.0), Primitive::cone},
         {make_half_sphere(m, f, 2.0), Primitive::half_sphere},
-        {make_tetrahedron(m), Primitive::tetrahedron},
+        {make_tetrahedron(m, {Point3(0, 0, 0), Point3(1, 0, 0), Point3(0, 1, 0), Point3(0, 0, 1)}),
+         Primitive::tetrahedron},
     };
     for (const auto& [s, p] : parts) {
         const SweepResult r = detect_sweep(m, s, kTol);
@@ -191,7 +204,7 @@ TEST_CASE("sweep: loops declared without an outer bound are read by their turnin
     // Some exporters write every loop as FACE_BOUND: the vertex-type sums (4 outer, −4
     // inner) still tell the outer boundary from the holes.
     Model m;
-    const SolidId s = make_plate_with_holes(m, Frame(), 10, 6, 1, 0);
+    const SolidId s = make_plate_with_hole_row(m, Frame(), 10, 6, 1, 0);
     const SweepResult ref = detect_sweep(m, s, kTol);
     for (const LoopId l : std::vector<LoopId>(m.loops().begin(), m.loops().end())) {
         m.raw(l).outer = false;

@@ -2,17 +2,27 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
+#include <numbers>
 
-#include "analysis/test_symmetry_parts.hpp"
 #include "brepscope/analysis/axis_proposal.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/analysis/rotation_match.hpp"
 #include "brepscope/analysis/symmetry.hpp"
+#include "brepscope/fixtures/builders/bspline_parts.hpp"
+#include "brepscope/fixtures/builders/prisms.hpp"
+#include "brepscope/fixtures/builders/revolved.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 
 using namespace brepscope;
 using namespace brepscope::analysis;
-using namespace symmetry_parts;
+using namespace brepscope::topology;
+using fixtures::hole_circle;
+using fixtures::make_blade_ring;
+using fixtures::make_chamfered_shaft;
+using fixtures::make_flange;
+using fixtures::make_star_prism;
+using fixtures::twisted_blade;
+constexpr double kPi = std::numbers::pi;
 
 namespace {
 
@@ -73,7 +83,7 @@ TEST_CASE("flanges with 3, 7 and 12 bolt holes: one full-circle group of hole cy
           "[symmetry]") {
     for (const int n : {3, 7, 12}) {
         Model m;
-        const SolidId s = flange(m, Frame(), hole_circle(n, 6.0, 0.6, 0.3));
+        const SolidId s = make_flange(m, Frame(), hole_circle(n, 6.0, 0.6, 0.3));
         const ModelSymmetry r = run(m, s);
         REQUIRE(r.solids.size() == 1);
         const SolidSymmetry& sym = r.solids[0];
@@ -110,7 +120,7 @@ TEST_CASE("flanges with 3, 7 and 12 bolt holes: one full-circle group of hole cy
 
 TEST_CASE("a stepped shaft is fully axisymmetric", "[symmetry]") {
     Model m;
-    const SolidId s = shaft(m, Frame());
+    const SolidId s = make_chamfered_shaft(m, Frame());
     const ModelSymmetry r = run(m, s);
     const SolidSymmetry& sym = r.solids[0];
     REQUIRE(!sym.faces.empty());
@@ -131,7 +141,7 @@ TEST_CASE("a stepped shaft is fully axisymmetric", "[symmetry]") {
 TEST_CASE("a six-tooth star: two groups in one connected-sector pattern, self-symmetric ends",
           "[symmetry]") {
     Model m;
-    const SolidId s = star(m, Frame(), 6);
+    const SolidId s = make_star_prism(m, Frame(), 6);
     const ModelSymmetry r = run(m, s);
     const SolidSymmetry& sym = r.solids[0];
     const auto c = class_counts(sym);
@@ -176,7 +186,7 @@ TEST_CASE("4 and 18 holes in one flange: mixed orders where they meet", "[symmet
     auto holes = hole_circle(4, 5.0, 0.5);
     const auto outer = hole_circle(18, 8.0, 0.4, 0.1);
     holes.insert(holes.end(), outer.begin(), outer.end());
-    const SolidId s = flange(m, Frame(), holes);
+    const SolidId s = make_flange(m, Frame(), holes);
     const ModelSymmetry r = run(m, s);
     const SolidSymmetry& sym = r.solids[0];
     REQUIRE(sym.groups.size() == 2);
@@ -202,7 +212,7 @@ TEST_CASE("4 and 7 holes: mixed orders with no common sector but the full turn",
     auto holes = hole_circle(4, 5.0, 0.5);
     const auto outer = hole_circle(7, 8.0, 0.4, 0.1);
     holes.insert(holes.end(), outer.begin(), outer.end());
-    const SolidId s = flange(m, Frame(), holes);
+    const SolidId s = make_flange(m, Frame(), holes);
     const ModelSymmetry r = run(m, s);
     const SolidSymmetry& sym = r.solids[0];
     REQUIRE(sym.interactions.size() == 1);
@@ -220,7 +230,7 @@ TEST_CASE(
     // A square slot near the bore (radius 3), centred at 0 degrees: touching no hole.
     holes.push_back({line_from({4.0, -0.5}), line_from({5.0, -0.5}), line_from({5.0, 0.5}),
                      line_from({4.0, 0.5})});
-    const SolidId s = flange(m, Frame(), holes);
+    const SolidId s = make_flange(m, Frame(), holes);
     const ModelSymmetry r = run(m, s);
     const SolidSymmetry& sym = r.solids[0];
     REQUIRE(sym.groups.size() == 1);
@@ -254,7 +264,7 @@ TEST_CASE("a bolt circle with one hole replaced by a slot is a broken pattern", 
     // A square slot where hole 0 would be.
     holes.push_back({line_from({5.6, -0.4}), line_from({6.4, -0.4}), line_from({6.4, 0.4}),
                      line_from({5.6, 0.4})});
-    const SolidId s = flange(m, Frame(), holes);
+    const SolidId s = make_flange(m, Frame(), holes);
     const ModelSymmetry r = run(m, s);
     const SolidSymmetry& sym = r.solids[0];
     REQUIRE(sym.groups.size() == 1);
@@ -278,10 +288,10 @@ TEST_CASE("a bolt circle with one hole replaced by a slot is a broken pattern", 
 }
 
 TEST_CASE("a ring of 17 NURBS blades, and one perturbed blade", "[symmetry][nurbs]") {
-    const BSplineSurface b = blade();
+    const BSplineSurface b = twisted_blade();
     {
         Model m;
-        const SolidId s = blade_ring(m, Frame(), 17, b, kTol);
+        const SolidId s = make_blade_ring(m, Frame(), 17, b, kTol);
         const SolidSymmetry sym = run(m, s).solids[0];
         REQUIRE(sym.groups.size() == 1);
         CHECK(sym.groups[0].n == 17);
@@ -296,7 +306,7 @@ TEST_CASE("a ring of 17 NURBS blades, and one perturbed blade", "[symmetry][nurb
     };
     auto groups_with = [&](const BSplineSurface& other) {
         Model m;
-        const SolidId s = blade_ring(m, Frame(), 17, b, kTol, 5, &other);
+        const SolidId s = make_blade_ring(m, Frame(), 17, b, kTol, 5, &other);
         return run(m, s).solids[0];
     };
     const SolidSymmetry near = groups_with(with_pole(kTol.linear() / 10));
@@ -331,10 +341,10 @@ TEST_CASE("axis auto under a rigid motion gives the same groups and patterns", "
     const Frame moved(Point3(3.5, -7.25, 12.0), Vector3(0.3, -0.5, 0.81), Vector3(1, 0.2, 0));
     for (const int which : {0, 1}) {
         Model a, b;
-        const SolidId sa =
-            which == 0 ? flange(a, Frame(), hole_circle(7, 6.0, 0.6, 0.3)) : star(a, Frame(), 6);
-        const SolidId sb =
-            which == 0 ? flange(b, moved, hole_circle(7, 6.0, 0.6, 0.3)) : star(b, moved, 6);
+        const SolidId sa = which == 0 ? make_flange(a, Frame(), hole_circle(7, 6.0, 0.6, 0.3))
+                                      : make_star_prism(a, Frame(), 6);
+        const SolidId sb = which == 0 ? make_flange(b, moved, hole_circle(7, 6.0, 0.6, 0.3))
+                                      : make_star_prism(b, moved, 6);
         const ModelSymmetry ra = run(a, sa);
         const ModelSymmetry rb = run(b, sb, std::nullopt);
         INFO("part " << which);
@@ -357,7 +367,7 @@ TEST_CASE("axis auto under a rigid motion gives the same groups and patterns", "
 
 TEST_CASE("an axis off by more than the tolerance finds no cyclic groups", "[symmetry]") {
     Model m;
-    const SolidId s = flange(m, Frame(), hole_circle(12, 6.0, 0.6));
+    const SolidId s = make_flange(m, Frame(), hole_circle(12, 6.0, 0.6));
     CHECK(run(m, s).solids[0].groups.size() == 1);
     const double tilt = 10 * kTol.angular();
     const Axis tilted{Point3::Zero(), Vector3(std::sin(tilt), 0, std::cos(tilt))};
@@ -434,7 +444,7 @@ TEST_CASE("axis candidates whose supports tie go by their position, not by round
 
 TEST_CASE("symmetry results are deterministic", "[symmetry]") {
     Model m;
-    const SolidId s = star(m, Frame(), 5);
+    const SolidId s = make_star_prism(m, Frame(), 5);
     const SolidSymmetry a = run(m, s).solids[0], b = run(m, s).solids[0];
     REQUIRE(a.groups.size() == b.groups.size());
     for (std::size_t i = 0; i < a.groups.size(); ++i)
@@ -448,7 +458,7 @@ TEST_CASE("symmetry results are deterministic", "[symmetry]") {
 
 TEST_CASE("face areas: the original faces' sums, or the caller's table when given", "[symmetry]") {
     Model m;
-    const SolidId s = flange(m, Frame(), hole_circle(7, 6.0, 0.6, 0.3));
+    const SolidId s = make_flange(m, Frame(), hole_circle(7, 6.0, 0.6, 0.3));
     const std::vector<SolidId> defs{s};
     const std::vector<double> areas = original_face_areas(m, defs, kTol);
     const measures::MassProperties mp = measures::solid_mass_properties(m, s, kTol);

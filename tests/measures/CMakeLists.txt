@@ -5,4 +5,4 @@ brepscope_test(measures_tests
     test_angles_distances.cpp
     test_corpus.cpp
     test_bad_angles_corpus.cpp
-  LIBS brepscope_analysis brepscope_step)
+  LIBS brepscope_analysis brepscope_step brepscope_fixtures)

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "brepscope/analysis/measures/measures.hpp"
-#include "fixtures.hpp"
+#include "measures_support.hpp"
 #include "support/flipped_faces.hpp"
 
 using namespace brepscope;
@@ -55,7 +55,7 @@ TEST_CASE("box: every vertex angle and dihedral angle is 90") {
 
 TEST_CASE("L-bracket: a 270 vertex on each cap, a 270 (concave) edge") {
     Model m;
-    l_bracket(m, random_frame(2));
+    make_l_bracket(m, random_frame(2), 2, 2, 1, 1);
     std::size_t caps = 0;
     for (const FaceId f : m.faces()) {
         const auto a = all_vertex_angles(m, f);
@@ -79,7 +79,7 @@ TEST_CASE("L-bracket: a 270 vertex on each cap, a 270 (concave) edge") {
 
 TEST_CASE("cylinder meeting planes tangentially: 180") {
     Model m;
-    slot(m, random_frame(3));
+    make_slot(m, random_frame(3));
     std::vector<double> d;
     for (const EdgeId e : m.edges()) {
         d.push_back(dihedral_angle(m, e, Tolerance()).value());
@@ -103,7 +103,7 @@ TEST_CASE("a face whose same_sense is written against its loops: the loops decid
     // about the outward normal, and FaceSides reads that; the flag alone makes both tangent
     // edges knife edges and the cylinder's corners 270.
     Model m;
-    slot(m, random_frame(3));
+    make_slot(m, random_frame(3));
     const Tolerance tol;
     REQUIRE(test_support::flip_sense_of<CylindricalSurface>(m) == 1);
     const FaceSides by_loops(m, tol);
@@ -132,7 +132,7 @@ TEST_CASE("a face whose same_sense is written against its loops: the loops decid
 
 TEST_CASE("wedge with a 15-degree edge: a bad angle") {
     Model m;
-    wedge(m, random_frame(4), 15.0);
+    make_wedge(m, random_frame(4), 4.0, 1.0, 15.0);
     std::vector<double> d;
     for (const EdgeId e : m.edges()) {
         d.push_back(dihedral_angle(m, e, Tolerance()).value());
@@ -276,7 +276,7 @@ TEST_CASE("a corner at a sphere's pole, with no degenerate edge there, is measur
 
 TEST_CASE("lengths and perimeters") {
     Model m;
-    plate_with_holes(m, random_frame(7));
+    make_two_hole_plate(m, random_frame(7));
     for (const FaceId f : m.faces()) {
         if (face_loops(m, f).size() == 3) {  // a cap
             CHECK(std::abs(face_perimeter(m, f) - (32 + 2 * kPi * 1.5)) < kRel * 40);

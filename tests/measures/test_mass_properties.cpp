@@ -11,7 +11,7 @@
 
 #include "brepscope/analysis/measures/measures.hpp"
 #include "brepscope/step/import.hpp"
-#include "fixtures.hpp"
+#include "measures_support.hpp"
 #include "support/corpus.hpp"
 #include "support/fixture_text.hpp"
 #include "support/folded_plate.hpp"
@@ -368,7 +368,7 @@ TEST_CASE("cylinder without seam: a periodic band face") {
     const double r = 1.5, h = 2.0;
     const Frame f = random_frame(3);
     Model m;
-    const SolidId s = seamless_cylinder(m, f, r, h);
+    const SolidId s = make_seamless_cylinder(m, f, r, h);
     const Expected e{2 * kPi * r * h + 2 * kPi * r * r, kPi * r * r * h, {0, 0, h / 2}};
     check_solid(m, s, f, e, "seamless cylinder");
     check_solid(without_pcurves(m), s, f, e, "seamless cylinder without p-curves");
@@ -422,7 +422,7 @@ TEST_CASE("a cylinder or cone band round its axis takes one exact rule") {
         const Frame f = seed == 0 ? Frame() : random_frame(seed);
         Model cyl, seamless, frustum, cone;
         const SolidId sc = make_cylinder(cyl, f, r, h);
-        const SolidId ss = seamless_cylinder(seamless, f, r, h);
+        const SolidId ss = make_seamless_cylinder(seamless, f, r, h);
         const SolidId sf = make_cone(frustum, f, 2.0, 0.5, h);
         const SolidId sa = make_cone(cone, f, r, 0.0, h);
         const double sl = std::sqrt(1.5 * 1.5 + h * h);
@@ -452,7 +452,7 @@ TEST_CASE("a cylinder or cone band round its axis takes one exact rule") {
         CHECK((mp.centroid - f.to_world(Point3(0, 0, zc))).norm() < 1e-13 * h);
     }
     Model m;
-    const SolidId s = slot(m, Frame());
+    const SolidId s = make_slot(m, Frame());
     const std::vector<FaceIntegrals> half = band_faces(m, s, tol);
     REQUIRE(half.size() == 1);
     CHECK(half[0].triangles > 1);
@@ -484,7 +484,7 @@ TEST_CASE("torus") {
 TEST_CASE("plate with holes") {
     const Frame f = random_frame(21);
     Model m;
-    const SolidId s = plate_with_holes(m, f);
+    const SolidId s = make_two_hole_plate(m, f);
     const double holes = kPi * (1.0 + 0.25);
     const double area = 2 * (60 - holes) + 32 + 2 * kPi * 1.5;
     // Centroid: plate minus holes.
@@ -641,7 +641,7 @@ TEST_CASE("spherical cap trimmed by a circle") {
     const double R = 2.0, h0 = 0.8, H = R - h0;
     const Frame f = random_frame(31);
     Model m;
-    const SolidId s = spherical_cap(m, f, R, h0);
+    const SolidId s = make_spherical_cap(m, f, R, h0);
     const double a2 = R * R - h0 * h0;
     const double vol = kPi * H * H * (3 * R - H) / 3;
     const double zc = 3 * (2 * R - H) * (2 * R - H) / (4 * (3 * R - H));  // from the centre
@@ -652,7 +652,7 @@ TEST_CASE("B-spline patch reproducing a plane region") {
     const double r = 0.3;
     const Frame f = random_frame(41);
     Model m;
-    const FaceId face = bspline_disk(m, f, r);
+    const FaceId face = make_bspline_disk(m, f, r);
     const Tolerance tol;
     const auto a = analysis::measures::face_area(m, face, tol);
     REQUIRE(a);
@@ -697,7 +697,7 @@ TEST_CASE("quadrature converges monotonically under refinement") {
 TEST_CASE("quadrature order refinement on a trimmed B-spline face and a sphere") {
     const double r = 0.3;
     Model m;
-    const FaceId face = bspline_disk(m, random_frame(43), r);
+    const FaceId face = make_bspline_disk(m, random_frame(43), r);
     Model ms;
     const SolidId sphere = make_sphere(ms, random_frame(44), 1.0);
     double prev_a = std::numeric_limits<double>::infinity();
@@ -751,12 +751,12 @@ TEST_CASE("the error bound follows the rules' convergence, not the lower rule's 
 
 TEST_CASE("measures are invariant under rigid motions") {
     Model a;
-    const SolidId sa = plate_with_holes(a, Frame());
+    const SolidId sa = make_two_hole_plate(a, Frame());
     const MassProperties ma = solid_mass_properties(a, sa, Tolerance());
     for (const unsigned seed : {101U, 102U, 103U}) {
         const Frame f = random_frame(seed);
         Model b;
-        const SolidId sb = plate_with_holes(b, f);
+        const SolidId sb = make_two_hole_plate(b, f);
         const MassProperties mb = solid_mass_properties(b, sb, Tolerance());
         CHECK(rel(mb.area, ma.area) < kRel);
         CHECK(rel(mb.volume, ma.volume) < kRel);

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "brepscope/analysis/measures/measures.hpp"
-#include "fixtures.hpp"
+#include "measures_support.hpp"
 
 using namespace brepscope;
 using namespace brepscope::topology;
@@ -110,7 +110,7 @@ std::vector<std::pair<const char*, Model>> parts() {
     };
     add("box", [](Model& m) { make_box(m, random_frame(1), 1, 2, 3); });
     add("cylinder", [](Model& m) { make_cylinder(m, random_frame(2), 1, 2); });
-    add("seamless cylinder", [](Model& m) { seamless_cylinder(m, random_frame(3), 1, 2); });
+    add("seamless cylinder", [](Model& m) { make_seamless_cylinder(m, random_frame(3), 1, 2); });
     add("cone", [](Model& m) { make_cone(m, random_frame(4), 1, 0, 2); });
     add("frustum", [](Model& m) { make_cone(m, random_frame(5), 2, 0.5, 1); });
     add("sphere", [](Model& m) { make_sphere(m, random_frame(6), 1.5); });
@@ -127,10 +127,10 @@ std::vector<std::pair<const char*, Model>> parts() {
         make_sphere(m, random_frame(5), 1.3, o);
     });
     add("torus", [](Model& m) { make_torus(m, random_frame(8), 3, 1); });
-    add("plate with holes", [](Model& m) { plate_with_holes(m, random_frame(9)); });
-    add("L-bracket", [](Model& m) { l_bracket(m, random_frame(10)); });
-    add("spherical cap", [](Model& m) { spherical_cap(m, random_frame(11), 2, 0.8); });
-    add("slot", [](Model& m) { slot(m, random_frame(12)); });
+    add("plate with holes", [](Model& m) { make_two_hole_plate(m, random_frame(9)); });
+    add("L-bracket", [](Model& m) { make_l_bracket(m, random_frame(10), 2, 2, 1, 1); });
+    add("spherical cap", [](Model& m) { make_spherical_cap(m, random_frame(11), 2, 0.8); });
+    add("slot", [](Model& m) { make_slot(m, random_frame(12)); });
     return out;
 }
 
@@ -186,7 +186,7 @@ TEST_CASE("mesh volume converges to the exact volume, triangles lie within the d
 
 TEST_CASE("tessellation output is deterministic, OBJ and glb byte-identical") {
     Model m;
-    plate_with_holes(m, random_frame(3));
+    make_two_hole_plate(m, random_frame(3));
     const Mesh a = tessellate(m, Tolerance());
     const Mesh b = tessellate(m, Tolerance());
     std::ostringstream oa, ob;
