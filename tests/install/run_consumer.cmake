@@ -14,6 +14,16 @@ run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 if(NOT EXISTS ${prefix}/include/brepscope/kernel/curve.hpp)
   message(FATAL_ERROR "installed tree lacks brepscope/kernel/curve.hpp")
 endif()
+# The kernel installs generic builders only; builders of particular parts belong to the
+# fixtures library, which is not installed.
+foreach(part rounded_box bladed_hub strut_casing)
+  if(EXISTS ${prefix}/include/brepscope/kernel/topology/${part}.hpp)
+    message(FATAL_ERROR "installed kernel carries the part builder ${part}.hpp")
+  endif()
+endforeach()
+if(EXISTS ${prefix}/include/brepscope/fixtures)
+  message(FATAL_ERROR "installed tree carries the fixtures library's headers")
+endif()
 # A sanitized build installs instrumented libraries: the consumer must link the runtimes.
 set(flags "")
 if(SANITIZE)

@@ -1,5 +1,10 @@
 cmake_minimum_required(VERSION 3.25)
 project(brepscope_consumer LANGUAGES CXX)
 find_package(brepscope 0.1 REQUIRED)
+# The kernel depends on Eigen and nothing else.
+get_target_property(kernel_links brepscope::kernel INTERFACE_LINK_LIBRARIES)
+if(NOT kernel_links STREQUAL "Eigen3::Eigen")
+  message(FATAL_ERROR "brepscope::kernel links '${kernel_links}', not Eigen alone")
+endif()
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE brepscope::kernel)
