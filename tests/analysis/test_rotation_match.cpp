@@ -4,30 +4,16 @@
 #include <random>
 
 #include "brepscope/analysis/rotation_match.hpp"
+#include "brepscope/fixtures/builders/bspline_parts.hpp"
 
 using namespace brepscope;
 using namespace brepscope::analysis;
+using brepscope::fixtures::twisted_blade;
 
 namespace {
 constexpr double kPi = std::numbers::pi;
 const Tolerance kTol(1e-6, 1e-9, 1e-9);
 const Axis kZ{Point3::Zero(), Vector3::UnitZ()};
-
-// A twisted, rational, bicubic blade standing off the z axis.
-BSplineSurface blade() {
-    std::vector<Point3> poles;
-    std::vector<double> weights;
-    const int nu = 5, nv = 4;
-    for (int i = 0; i < nu; ++i) {
-        for (int j = 0; j < nv; ++j) {
-            const double r = 2.0 + 0.5 * i, a = 0.1 * j + 0.05 * i * i, z = 0.3 * j + 0.02 * i;
-            poles.emplace_back(r * std::cos(a), r * std::sin(a), z);
-            weights.push_back(1.0 + 0.1 * ((i + j) % 3));
-        }
-    }
-    const std::vector<double> ku = {0, 0, 0, 0, 0.4, 1, 1, 1, 1}, kv = {0, 0, 0, 0, 1, 1, 1, 1};
-    return BSplineSurface(3, 3, ku, kv, nu, nv, poles, weights);
-}
 
 BSplineSurface with_poles(const BSplineSurface& s, std::vector<Point3> poles) {
     return BSplineSurface(s.u_degree(), s.v_degree(), s.u_knots(), s.v_knots(), s.u_count(),
@@ -42,7 +28,7 @@ bool has_angle(const RotationMatch& m, double a) {
 }  // namespace
 
 TEST_CASE("a NURBS blade matches its copy rotated by 360/17 degrees", "[symmetry][nurbs]") {
-    const Surface a = blade();
+    const Surface a = twisted_blade();
     const double step = 2 * kPi / 17;
     for (int k = 1; k < 17; ++k) {
         const Surface b = transformed(a, rotation_about(kZ, k * step));
@@ -56,7 +42,7 @@ TEST_CASE("a NURBS blade matches its copy rotated by 360/17 degrees", "[symmetry
 }
 
 TEST_CASE("NURBS equivalence is exact to the tolerance", "[symmetry][nurbs]") {
-    const BSplineSurface a = blade();
+    const BSplineSurface a = twisted_blade();
     const double step = 2 * kPi / 17;
     const BSplineSurface b =
         std::get<BSplineSurface>(transformed(Surface(a), rotation_about(kZ, step)));
@@ -203,7 +189,7 @@ TEST_CASE("matching is independent of where the part and its axis are", "[symmet
     std::mt19937 rng(61);
     std::normal_distribution<double> n(0.0, 1.0);
     const double step = 2 * kPi / 5;
-    const Surface a = blade();
+    const Surface a = twisted_blade();
     const Surface b = transformed(a, rotation_about(kZ, 2 * step));
     for (int trial = 0; trial < 5; ++trial) {
         Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
