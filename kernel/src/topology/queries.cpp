@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <map>
 #include <numeric>
 #include <vector>
 
@@ -462,6 +463,15 @@ SolidCounts count_solid(const Model& m, SolidId solid) {
     for (ShellId s : solid_shells(m, solid))
         counter.add_shell(s);
     return counter.counts();
+}
+
+std::vector<std::pair<std::string, std::size_t>> surface_type_counts(const Model& m,
+                                                                     SolidId solid) {
+    std::map<std::string, std::size_t> counts;
+    for (ShellId s : solid_shells(m, solid))
+        for (FaceId f : shell_faces(m, s))
+            ++counts[std::string(kind_name(m.face_surface(f)))];
+    return {counts.begin(), counts.end()};
 }
 
 std::optional<EnclosureDefect> enclosure_defect(const Model& m, ShellId shell) {

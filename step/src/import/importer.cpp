@@ -2896,13 +2896,4 @@ double resolved_length_limit(const Tolerance& tolerance, double length_unit_m) {
     return resolved / (kCoordinateResolution * std::numeric_limits<double>::epsilon());
 }
 
-std::vector<std::pair<std::string, std::size_t>> surface_type_counts(const Model& m,
-                                                                     SolidId solid) {
-    std::map<std::string, std::size_t> counts;
-    for (ShellId s : topology::solid_shells(m, solid))
-        for (FaceId f : topology::shell_faces(m, s))
-            ++counts[std::string(kind_name(m.face_surface(f)))];
-    return {counts.begin(), counts.end()};
-}
-
 }  // namespace brepscope::step

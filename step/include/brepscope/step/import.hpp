@@ -201,14 +201,11 @@ ImportResult import_part21(std::string_view bytes, std::string_view file_name = 
 ImportResult import_read_result(ReadResult&& read, std::string_view file_name,
                                 const ImportOptions& options = {});
 
-/// Per-solid counts as Open CASCADE's reference counts them: the kernel's
-/// (topology::count_solid), named here too for the reader's users.
+/// Per-solid counts as Open CASCADE's reference counts them, and a solid's faces by surface
+/// kind: the kernel's (topology/queries.hpp), named here too for the reader's users.
 using topology::count_shell;
 using topology::count_solid;
 using topology::SolidCounts;
-
-/// Faces by surface kind name (kind_name(Surface)), sorted by name.
-std::vector<std::pair<std::string, std::size_t>> surface_type_counts(const topology::Model& model,
-                                                                     topology::SolidId solid);
+using topology::surface_type_counts;
 
 }  // namespace brepscope::step

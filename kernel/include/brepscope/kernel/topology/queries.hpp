@@ -1,6 +1,9 @@
 #pragma once
 
+#include <cstddef>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "brepscope/kernel/topology/model.hpp"
@@ -92,6 +95,9 @@ struct SolidCounts {
 };
 SolidCounts count_solid(const Model& model, SolidId solid);
 SolidCounts count_shell(const Model& model, ShellId shell);
+/// A solid's faces by surface kind name (kind_name(Surface)), sorted by name.
+std::vector<std::pair<std::string, std::size_t>> surface_type_counts(const Model& model,
+                                                                     SolidId solid);
 
 /// Why a shell's faces do not bound a region (so the divergence theorem gives no volume):
 /// the first edge, by id, that the shell's loops do not traverse as often forwards as
