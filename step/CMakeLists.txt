@@ -17,8 +17,25 @@ brepscope_library(brepscope_step step SOURCES
   src/symbol_table.cpp
 )
 target_link_libraries(brepscope_step PUBLIC brepscope_kernel)
-# STEP → kernel B-Rep import.
-target_sources(brepscope_step PRIVATE src/import/importer.cpp)
+# STEP → kernel B-Rep import (src/import/importer.hpp: which file maps what).
+target_sources(brepscope_step PRIVATE
+  src/import/assembly.cpp
+  src/import/bspline_forms.cpp
+  src/import/curves.cpp
+  src/import/edges.cpp
+  src/import/entity_classifier.cpp
+  src/import/import_diagnostic.cpp
+  src/import/import_result.cpp
+  src/import/importer.cpp
+  src/import/loops.cpp
+  src/import/pcurves.cpp
+  src/import/placements.cpp
+  src/import/product_structure.cpp
+  src/import/skipped_report.cpp
+  src/import/solids.cpp
+  src/import/surfaces.cpp
+  src/import/units.cpp
+)
 # STEP export.
 target_sources(brepscope_step PRIVATE src/export/exporter.cpp)
 # The import as a brepscope native file (docs/native-format.md).
