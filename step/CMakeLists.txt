@@ -6,7 +6,6 @@ brepscope_library(brepscope_step step SOURCES
   src/id_index.cpp
   src/iso8859_tables.cpp
   src/mapped_file.cpp
-  src/parser.cpp
   src/part21_writer.cpp
   src/pod_buffer.cpp
   src/replace_file.cpp
@@ -17,6 +16,13 @@ brepscope_library(brepscope_step step SOURCES
   src/symbol_table.cpp
 )
 target_link_libraries(brepscope_step PUBLIC brepscope_kernel)
+# Parsing (src/parser.hpp): the lexer, simple values, the tape builder, the sections.
+target_sources(brepscope_step PRIVATE
+  src/parse/lexer.cpp
+  src/parse/number_value.cpp
+  src/parse/sections.cpp
+  src/parse/tape_builder.cpp
+)
 # STEP → kernel B-Rep import (src/import/importer.hpp: which file maps what).
 target_sources(brepscope_step PRIVATE
   src/import/assembly.cpp

@@ -1,6 +1,10 @@
 #pragma once
 
-// The one-pass Part 21 lexer/parser: bytes in, tape + entity slots + raw diagnostics out.
+// The one-pass Part 21 parser: bytes in, tape + entity slots + raw diagnostics out. One pass,
+// in layers (parse/): the lexer (stage one: blanks, comments, keywords, ids, recovery), the
+// simple values (numbers, strings, binaries, enumerations), the tape builder (stage two:
+// parameter lists onto the tape) and the sections (HEADER, DATA, entity instances), where
+// parse_exchange_structure is.
 
 #include <cstdint>
 #include <optional>

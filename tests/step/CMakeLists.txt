@@ -38,7 +38,9 @@ if(BREPSCOPE_FUZZ_CXX AND NOT DEFINED BREPSCOPE_FUZZ_USABLE)
 endif()
 
 if(BREPSCOPE_FUZZ_CXX AND BREPSCOPE_FUZZ_USABLE)
-  file(GLOB step_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/step/src/*.cpp)
+  # The reader and its parser (src/parse/); not import/, export/ or native/.
+  file(GLOB step_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/step/src/*.cpp
+                                           ${PROJECT_SOURCE_DIR}/step/src/parse/*.cpp)
   file(GLOB_RECURSE step_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/step/include/*.hpp
                                                     ${PROJECT_SOURCE_DIR}/step/src/*.hpp)
   set(fuzz_flags -std=c++20 -O1 -g -fno-omit-frame-pointer
