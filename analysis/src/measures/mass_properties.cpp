@@ -1816,9 +1816,10 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         const Estimated low(rule(p, p.order - 2 * kErrorRuleDrop));
         estimate(p, &low);
     };
-    // With refinement, a triangle, and any piece of an elementary surface, starts two points
-    // lower and is raised to the full order only where its estimate asks for it: on an
-    // elementary surface the integrands are low-frequency trigonometric and polynomial, and a
+    // With refinement, a triangle, and any piece of a plane or elementary surface, starts two
+    // points lower and is raised to the full order only where its estimate asks for it: there
+    // the integrands are low-frequency trigonometric and polynomial (a plane's slivers: its
+    // boundary images are affine images of its edges, sampled knot span by knot span), and a
     // triangle (cut along the knot lines) sees a smooth integrand, so the lower rule is
     // already exact to round-off on most pieces; the raise re-uses both of its rules and
     // rates a triangle's estimate at no cost. Elsewhere (B-splines, revolutions, offsets) a
@@ -1827,7 +1828,8 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     // bound), and a knot cell's estimate is never rated, so those start at the full order.
     const bool refining = refine.relative_accuracy > 0.0 && refine.max_splits > 0;
     const int full_order = rules.highest;
-    const bool elementary = std::holds_alternative<CylindricalSurface>(surface) ||
+    const bool elementary = std::holds_alternative<Plane>(surface) ||
+                            std::holds_alternative<CylindricalSurface>(surface) ||
                             std::holds_alternative<ConicalSurface>(surface) ||
                             std::holds_alternative<SphericalSurface>(surface) ||
                             std::holds_alternative<ToroidalSurface>(surface);
