@@ -24,8 +24,6 @@ constexpr int kMaxAlternations = 200;
 constexpr std::size_t kMaxRefinedPairs = 16;
 // Leaf size of the segment hierarchy.
 constexpr std::size_t kLeafSegments = 4;
-// Segments whose nearest leaf sets the search's first bound: one in this many.
-constexpr std::size_t kUpperBoundStride = 4;
 
 // One sampled boundary element: an edge's polyline, or a single point (vertex).
 struct Element {
@@ -270,23 +268,48 @@ struct EdgePolylines::SegmentIndex {
     std::vector<Element> elements;
     std::vector<Segment> segs;
     Bvh tree;
+    // By segment: its place in a depth-first walk of the tree that takes the right child
+    // first, the order a search from one segment would meet them in (ties are kept by it).
+    std::vector<std::uint32_t> rank;
     explicit SegmentIndex(std::vector<Element> els)
-        : elements(std::move(els)), segs(segments(elements)), tree(segs) {}
+        : elements(std::move(els)), segs(segments(elements)), tree(segs), rank(segs.size()) {
+        std::uint32_t next = 0;
+        std::vector<std::uint32_t> stack;
+        if (!tree.nodes.empty()) {
+            stack.push_back(0U);
+        }
+        while (!stack.empty()) {
+            const Bvh::Node& nd = tree.nodes[stack.back()];
+            stack.pop_back();
+            if (nd.count == 0) {
+                stack.push_back(nd.left);
+                stack.push_back(nd.right);
+                continue;
+            }
+            for (std::uint32_t i = nd.first; i < nd.first + nd.count; ++i) {
+                rank[tree.order[i]] = next++;
+            }
+        }
+    }
 };
 
 namespace {
 
-std::optional<ClosestPair> closest(const Model& m, const std::vector<Element>& ea,
+std::optional<ClosestPair> closest(const Model& m, const EdgePolylines::SegmentIndex& a,
                                    const EdgePolylines::SegmentIndex& b, const Tolerance& tol) {
+    const std::vector<Element>& ea = a.elements;
     const std::vector<Element>& eb = b.elements;
     if (ea.empty() || eb.empty()) {
         return std::nullopt;
     }
-    const std::vector<Segment> sa = segments(ea);
+    const std::vector<Segment>& sa = a.segs;
     const std::vector<Segment>& sb = b.segs;
-    const Bvh& tree = b.tree;
-    // Best polyline distance per element pair.
-    std::vector<Candidate> per_pair(ea.size() * eb.size(), Candidate{-1.0, 0, 0, 0, 0});
+    // Best polyline distance per element pair, and the pair of segments it is from.
+    struct Best {
+        Candidate c{-1.0, 0, 0, 0, 0};
+        std::uint32_t first = 0, second = 0;  // sa index, b.rank
+    };
+    std::vector<Best> per_pair(ea.size() * eb.size());
     double best = std::numeric_limits<double>::infinity();
     double max_sag = 0.0;
     for (const Element& e : ea) {
@@ -303,70 +326,80 @@ std::optional<ClosestPair> closest(const Model& m, const std::vector<Element>& e
         return std::pair<const Point3&, const Point3&>(
             pts[index], pts.size() > 1 ? pts[index + 1] : pts[index]);
     };
-    // A first bound on the best: from every kUpperBoundStride-th segment, the segments of
-    // the one leaf reached by always descending to the nearer child. It is a distance of two
-    // segments, so never below the best, and the search below, which prunes from the start
-    // at it, still visits every pair it kept before, in the same order.
-    for (std::size_t k = 0; k < sa.size() && !tree.nodes.empty(); k += kUpperBoundStride) {
-        const Segment& s = sa[k];
-        const auto [p0, p1] = ends(ea[s.element], s.index);
-        std::uint32_t at = 0;
-        while (tree.nodes[at].count == 0) {
-            const Bvh::Node& nd = tree.nodes[at];
-            at = box_distance(tree.nodes[nd.left].box, s.box) <=
-                         box_distance(tree.nodes[nd.right].box, s.box)
-                     ? nd.left
-                     : nd.right;
+    // Both hierarchies walked together, the nearer pair of nodes first, a pair of nodes
+    // farther apart than the best so far (and the slack) pruned. Every pair of segments
+    // within the final best and the slack is reached, so each element pair's best is found;
+    // among equally near pairs of segments the one kept is the first in segment order of
+    // `a` and then in b's depth-first order (SegmentIndex::rank), whatever the walk's order.
+    using NodePair = std::pair<std::uint32_t, std::uint32_t>;
+    std::vector<NodePair> stack{{0U, 0U}};
+    while (!stack.empty()) {
+        const auto [ia, ib] = stack.back();
+        stack.pop_back();
+        const Bvh::Node& na = a.tree.nodes[ia];
+        const Bvh::Node& nb = b.tree.nodes[ib];
+        if (box_distance(na.box, nb.box) > best + slack) {
+            continue;
         }
-        const Bvh::Node& leaf = tree.nodes[at];
-        for (std::uint32_t i = leaf.first; i < leaf.first + leaf.count; ++i) {
-            const Segment& t = sb[tree.order[i]];
-            const auto [q0, q1] = ends(eb[t.element], t.index);
-            double u = 0.0, w = 0.0;
-            best = std::min(best, segment_distance(p0, p1, q0, q1, &u, &w));
-        }
-    }
-    std::vector<std::uint32_t> stack;
-    for (const Segment& s : sa) {
-        const Element& el_a = ea[s.element];
-        const Point3& p0 = el_a.pts()[s.index];
-        const Point3& p1 = el_a.pts().size() > 1 ? el_a.pts()[s.index + 1] : p0;
-        stack.assign(1, 0U);
-        while (!stack.empty()) {
-            const Bvh::Node& nd = tree.nodes[stack.back()];
-            stack.pop_back();
-            if (box_distance(nd.box, s.box) > best + slack) {
-                continue;
-            }
-            if (nd.count == 0) {
-                stack.push_back(nd.left);
-                stack.push_back(nd.right);
-                continue;
-            }
-            for (std::uint32_t i = nd.first; i < nd.first + nd.count; ++i) {
-                const Segment& t = sb[tree.order[i]];
-                const Element& el_b = eb[t.element];
-                const Point3& q0 = el_b.pts()[t.index];
-                const Point3& q1 = el_b.pts().size() > 1 ? el_b.pts()[t.index + 1] : q0;
-                double u = 0.0, w = 0.0;
-                const double d = segment_distance(p0, p1, q0, q1, &u, &w);
-                best = std::min(best, d);
-                Candidate& c = per_pair[s.element * eb.size() + t.element];
-                if (c.distance < 0.0 || d < c.distance) {
-                    auto param = [](const Element& el, std::uint32_t idx, double f) {
-                        const std::vector<double>& ps = el.params();
-                        if (ps.size() == 1) {
-                            return ps[0];
-                        }
-                        return ps[idx] + f * (ps[idx + 1] - ps[idx]);
-                    };
-                    c = {d, s.element, t.element, param(el_a, s.index, u), param(el_b, t.index, w)};
+        if (na.count > 0 && nb.count > 0) {
+            for (std::uint32_t i = na.first; i < na.first + na.count; ++i) {
+                const std::uint32_t k = a.tree.order[i];
+                const Segment& s = sa[k];
+                const Element& el_a = ea[s.element];
+                const auto [p0, p1] = ends(el_a, s.index);
+                for (std::uint32_t j = nb.first; j < nb.first + nb.count; ++j) {
+                    const std::uint32_t l = b.tree.order[j];
+                    const Segment& t = sb[l];
+                    if (box_distance(s.box, t.box) > best + slack) {
+                        continue;
+                    }
+                    const Element& el_b = eb[t.element];
+                    const auto [q0, q1] = ends(el_b, t.index);
+                    double u = 0.0, w = 0.0;
+                    const double d = segment_distance(p0, p1, q0, q1, &u, &w);
+                    best = std::min(best, d);
+                    Best& c = per_pair[s.element * eb.size() + t.element];
+                    const std::uint32_t rank = b.rank[l];
+                    if (c.c.distance < 0.0 || d < c.c.distance ||
+                        (!(c.c.distance < d) &&
+                         std::pair{k, rank} < std::pair{c.first, c.second})) {
+                        auto param = [](const Element& el, std::uint32_t idx, double f) {
+                            const std::vector<double>& ps = el.params();
+                            if (ps.size() == 1) {
+                                return ps[0];
+                            }
+                            return ps[idx] + f * (ps[idx + 1] - ps[idx]);
+                        };
+                        c.c = {d, s.element, t.element, param(el_a, s.index, u),
+                               param(el_b, t.index, w)};
+                        c.first = k;
+                        c.second = rank;
+                    }
                 }
             }
+            continue;
         }
+        // Split the larger node (a leaf is not split), the farther child pair pushed first.
+        const bool split_a = nb.count > 0 || (na.count == 0 && na.box.diagonal().squaredNorm() >=
+                                                                   nb.box.diagonal().squaredNorm());
+        NodePair near_pair, far_pair;
+        if (split_a) {
+            const double dl = box_distance(a.tree.nodes[na.left].box, nb.box);
+            const double dr = box_distance(a.tree.nodes[na.right].box, nb.box);
+            near_pair = {dl <= dr ? na.left : na.right, ib};
+            far_pair = {dl <= dr ? na.right : na.left, ib};
+        } else {
+            const double dl = box_distance(na.box, b.tree.nodes[nb.left].box);
+            const double dr = box_distance(na.box, b.tree.nodes[nb.right].box);
+            near_pair = {ia, dl <= dr ? nb.left : nb.right};
+            far_pair = {ia, dl <= dr ? nb.right : nb.left};
+        }
+        stack.push_back(far_pair);
+        stack.push_back(near_pair);
     }
     std::vector<Candidate> cands;
-    for (const Candidate& c : per_pair) {
+    for (const Best& pb : per_pair) {
+        const Candidate& c = pb.c;
         if (c.distance >= 0.0 && c.distance <= best + 2.0 * max_sag) {
             cands.push_back(c);
         }
@@ -429,7 +462,7 @@ std::optional<ClosestPair> edge_distance(const Model& m, EdgeId a, EdgeId b, con
         !m.contains(m.edge(b).curve) || m.edge(a).degenerate || m.edge(b).degenerate) {
         return std::nullopt;
     }
-    return closest(m, {edge_element(a, polylines)}, polylines.edge_index(b), tol);
+    return closest(m, polylines.edge_index(a), polylines.edge_index(b), tol);
 }
 
 std::optional<ClosestPair> loop_distance(const Model& m, LoopId a, LoopId b, const Tolerance& tol) {
@@ -441,7 +474,7 @@ std::optional<ClosestPair> loop_distance(const Model& m, LoopId a, LoopId b, con
     if (!m.contains(a) || !m.contains(b)) {
         return std::nullopt;
     }
-    return closest(m, loop_elements(m, a, polylines), polylines.loop_index(b), tol);
+    return closest(m, polylines.loop_index(a), polylines.loop_index(b), tol);
 }
 
 }  // namespace brepscope::analysis::measures
