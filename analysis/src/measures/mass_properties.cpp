@@ -183,7 +183,9 @@ struct BoundaryCurve {
     Point2 s0, s1;
 
     // border_bits, when given, is set to the borders the image lies on there (borders()).
-    void eval(double tau, Point2* uv, Vector2* duv, int* border_bits = nullptr) const {
+    // start, when given, is where Newton starts for a projected piece (else on the chord).
+    void eval(double tau, Point2* uv, Vector2* duv, int* border_bits = nullptr,
+              const Point2* start = nullptr) const {
         const double t = t0 + tau * (t1 - t0);
         if (straight) {
             *uv = s0 + tau * (s1 - s0);
@@ -197,7 +199,7 @@ struct BoundaryCurve {
         }
         const CurveDerivatives cd = derivatives(*curve, t);
         const Point2 chord = near_point(tau);
-        const NearFoot nf = foot(tau, cd.point);
+        const NearFoot nf = start ? foot_from(*start, cd.point) : foot(tau, cd.point);
         const SurfaceProjection& pr = nf.projection;
         Point2 q(pr.u, pr.v);
         // An edge that leaves its patch (farther than the patch edge allows) projects onto
@@ -265,8 +267,10 @@ struct BoundaryCurve {
 
     // The foot point on the surface of the projected piece's point c at tau: the boundary
     // runs near its chord, so Newton from the chord's point.
-    NearFoot foot(double tau, const Point3& c) const {
-        const Point2 guess = s->wrapped(near_point(tau));
+    NearFoot foot(double tau, const Point3& c) const { return foot_from(near_point(tau), c); }
+    // The same from a point near the image.
+    NearFoot foot_from(const Point2& near, const Point3& c) const {
+        const Point2 guess = s->wrapped(near);
         const Tolerance inversion =
             tol->with_parametric(kBoundaryInversionParametric)
                 .with_linear(kBoundaryInversionLinearFraction * tol->linear());
@@ -369,12 +373,24 @@ bool sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double t
     const Vector2 chord = bc.c1 - bc.c0;
     const double span = tau1 - tau0;
     PointBatch batch(s, ref, sense, out);
+    std::vector<double> cuts;  // where a segment meets a knot line, as fractions of it
+    // Each node's image starts Newton from the last one's, moved along its tangent: nearer
+    // than the chord, so the inversion takes fewer steps.
+    bool have_last = false;
+    double last_tau = 0.0;
+    Point2 last_gamma = Point2::Zero();
+    Vector2 last_dgamma = Vector2::Zero();
     for (std::size_t i = 0; i < gt.x.size(); ++i) {
         const double tau = tau0 + span * gt.x[i];
         Point2 gamma;
         Vector2 dgamma;
         int borders = 0;
-        bc.eval(tau, &gamma, &dgamma, &borders);
+        const Point2 predicted = last_gamma + (tau - last_tau) * last_dgamma;
+        bc.eval(tau, &gamma, &dgamma, &borders, have_last ? &predicted : nullptr);
+        have_last = true;
+        last_tau = tau;
+        last_gamma = gamma;
+        last_dgamma = dgamma;
         any_border |= borders;
         all_borders &= borders;
         Point2 c = bc.c0 + tau * chord;
@@ -386,7 +402,7 @@ bool sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double t
             dc[bc.base_axis] = 0.0;
         }
         const Vector2 dl = gamma - c;
-        std::vector<double> cuts;  // where the segment meets a knot line, as fractions of it
+        cuts.clear();
         if (lines) {
             line_crossings(*lines, 0, c.x(), gamma.x(), 0.0, cuts);
             line_crossings(*lines, 1, c.y(), gamma.y(), 0.0, cuts);
