@@ -54,6 +54,16 @@ inline std::string hex_byte(unsigned char c) {
     return std::string("byte 0x") + kDigits[c >> 4] + kDigits[c & 0xF];
 }
 
+// The n characters at s in upper case, in `buffer`: a keyword or enumeration written in
+// lower case reads as the upper-case name the schema uses.
+inline std::string_view upper_case(const char* s, std::size_t n, std::string& buffer) {
+    buffer.assign(s, n);
+    for (char& c : buffer)
+        if (c >= 'a' && c <= 'z')
+            c = static_cast<char>(c - 'a' + 'A');
+    return buffer;
+}
+
 inline std::string excerpt(const char* p, std::size_t n) {
     if (n <= kMaxQuoted)
         return std::string(p, n);

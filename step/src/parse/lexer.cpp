@@ -196,14 +196,7 @@ bool Lexer::scan_keyword(std::string_view& name) {
         });
         return false;
     }
-    name = std::string_view(s, n);
-    if (lower) {
-        upper_.assign(s, n);
-        for (char& c : upper_)
-            if (c >= 'a' && c <= 'z')
-                c = static_cast<char>(c - 'a' + 'A');
-        name = upper_;
-    }
+    name = lower ? upper_case(s, n, upper_) : std::string_view(s, n);
     return true;
 }
 

@@ -141,14 +141,7 @@ class ValueReader : public Lexer {
             });
             return false;
         }
-        std::string_view name(s, n);
-        if (lower) {
-            upper_.assign(s, n);
-            for (char& c : upper_)
-                if (c >= 'a' && c <= 'z')
-                    c = static_cast<char>(c - 'a' + 'A');
-            name = upper_;
-        }
+        const std::string_view name = lower ? upper_case(s, n, upper_) : std::string_view(s, n);
         ++p_;
         scratch_.push_back(box(Tag::enumeration, st_.symbols.intern(name).index));
         return true;
