@@ -28,14 +28,16 @@ if(NOT assets_old STREQUAL assets_cpp)
   file(WRITE ${assets_out} "${assets_cpp}")
 endif()
 
-add_library(brepscope_cli_commands STATIC analyze.cpp batch.cpp batch_record.cpp check.cpp
-                                          complexity.cpp convert.cpp heap_reserve.cpp import_report.cpp info.cpp report.cpp
-                                          ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
-                                          query.cpp sector.cpp symmetry.cpp tessellate.cpp worker_pool.cpp)
+add_library(brepscope_cli_commands STATIC
+            analyze.cpp batch.cpp batch_record.cpp check.cpp complexity.cpp convert.cpp
+            heap_reserve.cpp import_report.cpp info.cpp json.cpp query.cpp report.cpp
+            ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
+            sector.cpp solid_measures.cpp symmetry.cpp tessellate.cpp worker_pool.cpp)
 target_include_directories(brepscope_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(brepscope_cli_commands PUBLIC brepscope_kernel brepscope_step
                                                     brepscope_analysis)
-target_link_libraries(brepscope_cli_commands PRIVATE nlohmann_json::nlohmann_json)
+# json.hpp, the commands' one JSON layer, is built on nlohmann::ordered_json.
+target_link_libraries(brepscope_cli_commands PUBLIC nlohmann_json::nlohmann_json)
 brepscope_set_warnings(brepscope_cli_commands)
 
 add_executable(brepscope main.cpp demo.cpp)

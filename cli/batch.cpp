@@ -19,9 +19,9 @@
 #include <sstream>
 #include <thread>
 
+#include "analyze.hpp"
 #include "batch_record.hpp"
 #include "brepscope/kernel/native/native_file.hpp"
-#include "complexity.hpp"
 #include "import_report.hpp"
 #include "symmetry.hpp"
 #include "text.hpp"
@@ -401,7 +401,7 @@ int run_batch_worker(std::span<const std::string_view> args, std::ostream& out, 
         if (!options)
             return kExitUsage;
         std::ostringstream json_out, json_err;
-        const int rc = run_complexity_files(*options, true, json_out, json_err);
+        const int rc = run_analyze_files(*options, json_out, json_err);
         const json analyzed = json::parse(json_out.str(), nullptr, false);
         if (analyzed.is_discarded()) {
             out << failed_record(path, "failed", "analyze printed no JSON: " + json_err.str())

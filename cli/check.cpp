@@ -270,41 +270,49 @@ Summary summarise(const std::vector<Finding>& fs) {
     return s;
 }
 
-std::string counts_json(const std::map<std::string, std::size_t>& m) {
-    std::string o = "{";
+Json counts_json(const std::map<std::string, std::size_t>& m) {
+    Json o = Json::object();
     for (const auto& [k, n] : m)
-        o += (o.size() > 1 ? ", " : "") + json_string(k) + ": " + std::to_string(n);
-    return o + "}";
+        o[k] = n;
+    return o;
 }
 
-std::string file_json(const step::ImportResult& r, const std::vector<Finding>& fs, int rc) {
-    std::string o = "{\"file\": " + json_string(r.file) + ", \"findings\": [";
-    for (std::size_t i = 0; i < fs.size(); ++i) {
-        const Finding& f = fs[i];
-        o += i ? ", " : "";
-        o += "{\"source\": " + json_string(f.source) + ", \"kind\": " + json_string(f.kind);
-        o += ", \"severity\": " + json_string(f.error ? "error" : "warning");
-        o += ", \"line\": " + (f.line ? std::to_string(f.line) : std::string("null"));
-        o += ", \"column\": " + (f.column ? std::to_string(f.column) : std::string("null"));
-        o += ", \"step_id\": " + (f.step_id ? std::to_string(*f.step_id) : std::string("null"));
-        o += ", \"entity\": " + (f.entity.empty() ? std::string("null") : json_string(f.entity));
-        o += ", \"related_step_ids\": [";
-        for (std::size_t k = 0; k < f.related.size(); ++k)
-            o += (k ? ", " : "") + std::to_string(f.related[k]);
-        o += "], \"deviation\": " + (f.deviation ? json_number(*f.deviation) : "null");
-        o += ", \"message\": " + json_string(f.message);
-        o += ", \"root_cause\": " +
-             (f.root_cause ? std::to_string(*f.root_cause) : std::string("null"));
-        o += ", \"hint\": " + (f.hint.empty() ? std::string("null") : json_string(f.hint)) + "}";
-    }
+Json finding_json(const Finding& f) {
+    // 0 and empty mean "not known" in a finding, null in its JSON.
+    const auto known = [](const auto& v, bool is_known) { return is_known ? Json(v) : Json(); };
+    Json o;
+    o["source"] = f.source;
+    o["kind"] = f.kind;
+    o["severity"] = f.error ? "error" : "warning";
+    o["line"] = known(f.line, f.line != 0);
+    o["column"] = known(f.column, f.column != 0);
+    o["step_id"] = f.step_id ? Json(*f.step_id) : Json();
+    o["entity"] = known(f.entity, !f.entity.empty());
+    o["related_step_ids"] = f.related;
+    o["deviation"] = f.deviation ? Json(*f.deviation) : Json();
+    o["message"] = f.message;
+    o["root_cause"] = f.root_cause ? Json(*f.root_cause) : Json();
+    o["hint"] = known(f.hint, !f.hint.empty());
+    return o;
+}
+
+Json file_json(const step::ImportResult& r, const std::vector<Finding>& fs, int rc) {
+    Json o;
+    o["file"] = r.file;
+    Json findings = Json::array();
+    for (const Finding& f : fs)
+        findings.push_back(finding_json(f));
+    o["findings"] = std::move(findings);
     const Summary s = summarise(fs);
-    o += "], \"summary\": {\"findings\": " + std::to_string(fs.size()) +
-         ", \"errors\": " + std::to_string(s.errors) +
-         ", \"warnings\": " + std::to_string(s.warnings) +
-         ", \"by_source\": " + counts_json(s.by_source) +
-         ", \"by_kind\": " + counts_json(s.by_kind) +
-         ", \"solids\": " + std::to_string(r.solids.size()) +
-         ", \"exit_code\": " + std::to_string(rc) + "}}";
+    Json summary;
+    summary["findings"] = fs.size();
+    summary["errors"] = s.errors;
+    summary["warnings"] = s.warnings;
+    summary["by_source"] = counts_json(s.by_source);
+    summary["by_kind"] = counts_json(s.by_kind);
+    summary["solids"] = r.solids.size();
+    summary["exit_code"] = rc;
+    o["summary"] = std::move(summary);
     return o;
 }
 
@@ -380,7 +388,7 @@ int run_check(std::span<const std::string_view> args, std::ostream& out, std::os
         const int file_rc = exit_code(r, fs);
         rc = worse_exit_code(rc, file_rc);
         if (as_json)
-            out << file_json(r, fs, file_rc) << "\n";
+            out << json_text(file_json(r, fs, file_rc)) << "\n";
         else
             file_text(r, fs, file_rc, out);
     }

@@ -11,10 +11,9 @@
 #include <string>
 
 #include "brepscope/analysis/complexity_report.hpp"
-#include "brepscope/analysis/measures/tessellation.hpp"
 #include "brepscope/step/import.hpp"
 #include "import_report.hpp"
-#include "info.hpp"
+#include "json.hpp"
 #include "symmetry.hpp"
 #include "text.hpp"
 
@@ -82,42 +81,36 @@ std::vector<std::pair<EntityKind, std::vector<std::uint32_t>>> grouped(const Neg
     return out;
 }
 
-template <class T, class F>
-std::string json_list(const std::vector<T>& v, F&& f) {
-    std::string o = "[";
-    for (std::size_t i = 0; i < v.size(); ++i) {
-        if (i)
-            o += ", ";
-        o += f(v[i]);
-    }
-    return o + "]";
+Json json_point(const Point3& p) {
+    return {p.x(), p.y(), p.z()};
 }
 
-std::string json_point(const Point3& p) {
-    return "[" + json_number(p.x()) + ", " + json_number(p.y()) + ", " + json_number(p.z()) + "]";
-}
-
-std::string item_json(const NegativeItem& it, const Transform& placement) {
-    std::string o = "{";
-    bool first = true;
-    for (const auto& [kind, ids] : grouped(it)) {
-        o += (first ? "" : ", ") + json_string(plural(kind)) + ": " +
-             json_list(ids, [](std::uint32_t i) { return std::to_string(i); });
-        first = false;
-    }
-    o += std::string(first ? "" : ", ") + "\"step_ids\": " +
-         json_list(it.step_ids, [](std::int64_t i) { return std::to_string(i); });
+Json item_json(const NegativeItem& it, const Transform& placement) {
+    Json o;
+    for (const auto& [kind, ids] : grouped(it))
+        o[std::string(plural(kind))] = ids;
+    o["step_ids"] = it.step_ids;
     if (!it.kind.empty())
-        o += ", \"kind\": " + json_string(it.kind);
-    o += ", \"value\": " + (it.value ? json_number(*it.value) : std::string("null"));
-    o += ", \"at\": " + (it.at ? json_point(placement * *it.at) : std::string("null"));
+        o["kind"] = it.kind;
+    o["value"] = it.value ? Json(*it.value) : Json(nullptr);
+    o["at"] = it.at ? json_point(placement * *it.at) : Json(nullptr);
     if (!it.message.empty())
-        o += ", \"message\": " + json_string(it.message);
-    return o + "}";
+        o["message"] = it.message;
+    return o;
 }
 
-std::string faces_json(const std::vector<topology::FaceId>& fs) {
-    return json_list(fs, [](topology::FaceId f) { return std::to_string(f.value()); });
+Json items_json(const std::vector<NegativeItem>& items, const Transform& placement) {
+    Json o = Json::array();
+    for (const NegativeItem& it : items)
+        o.push_back(item_json(it, placement));
+    return o;
+}
+
+Json faces_json(const std::vector<topology::FaceId>& fs) {
+    Json o = Json::array();
+    for (const topology::FaceId f : fs)
+        o.push_back(f.value());
+    return o;
 }
 
 // The metrics in report order, with their JSON key and text label.
@@ -218,69 +211,67 @@ void analyse(const step::ImportResult& r, double element_size, const ComplexityC
     }
 }
 
-std::string solid_json(std::size_t index, const Entry& en, const ComplexityCliOptions& o) {
-    std::string j = "{\"index\": " + std::to_string(index);
-    j += ", \"step_id\": " + std::to_string(en.placed->step_id);
-    j += ", \"name\": " + json_string(en.placed->name);
-    j += ", \"definition\": " + std::to_string(en.placed->solid.value());
-    j += ", \"placements\": " + std::to_string(en.placed->placements);
+Json solid_json(std::size_t index, const Entry& en, const ComplexityCliOptions& o) {
+    Json j;
+    j["index"] = index;
+    j["step_id"] = en.placed->step_id;
+    j["name"] = en.placed->name;
+    j["definition"] = en.placed->solid.value();
+    j["placements"] = en.placed->placements;
     if (o.timing)
-        j += ", \"seconds\": " + json_number(en.seconds);
-    j += ", \"encloses_region\": " + std::string(en.enclosure.empty() ? "true" : "false");
+        j["seconds"] = en.seconds;
+    j["encloses_region"] = en.enclosure.empty();
     if (!en.enclosure.empty())
-        j += ", \"enclosure_problem\": " + json_string(en.enclosure);
+        j["enclosure_problem"] = en.enclosure;
     // Complete: an answer over every face of the solid, nothing left unmeasured.
-    const bool complete = en.result && en.result->negative.unmeasured.empty();
-    j += ", \"complete\": " + std::string(complete ? "true" : "false");
-    if (!en.result)
-        return j + ", \"error\": " + json_string(en.error) + "}";
+    j["complete"] = en.result && en.result->negative.unmeasured.empty();
+    if (!en.result) {
+        j["error"] = en.error;
+        return j;
+    }
     const SolidComplexity& c = *en.result;
     const auto& b = c.base;
-    j += ", \"C\": " + json_number(c.complexity.c);
-    j += ", \"log10_C\": " + json_number(c.complexity.log10_c);
-    j += ", \"verdict\": " + json_string(analysis::verdict(c));
-    j += ", \"topology\": {\"faces\": " + std::to_string(b.faces) +
-         ", \"edges\": " + std::to_string(b.edges) +
-         ", \"seam_edges\": " + std::to_string(b.seam_edges) +
-         ", \"degenerate_edges\": " + std::to_string(b.degenerate_edges) + "}";
-    j += ", \"base\": {\"inverse_topology\": " + json_number(b.metrics.inverse_topology_count);
-    j += ", \"sweep_detection\": " + json_number(b.metrics.sweep_detection);
-    j += ", \"cartesian_edges\": " + json_number(b.metrics.cartesian_edges);
-    j += ", \"cartesian_edge_count\": " + std::to_string(b.cartesian_edge_count);
-    j += ", \"cartesian_ratio\": " + json_number(b.cartesian_ratio);
-    j += ", \"weights\": {\"inverse_topology\": " + json_number(analysis::kInverseTopologyWeight) +
-         ", \"sweep_detection\": " + json_number(analysis::kSweepDetectionWeight) +
-         ", \"cartesian_edges\": " + json_number(b.cartesian_weight) + "}}";
+    j["C"] = c.complexity.c;
+    j["log10_C"] = c.complexity.log10_c;
+    j["verdict"] = analysis::verdict(c);
+    j["topology"] = {{"faces", b.faces},
+                     {"edges", b.edges},
+                     {"seam_edges", b.seam_edges},
+                     {"degenerate_edges", b.degenerate_edges}};
+    Json& base = j["base"];
+    base["inverse_topology"] = b.metrics.inverse_topology_count;
+    base["sweep_detection"] = b.metrics.sweep_detection;
+    base["cartesian_edges"] = b.metrics.cartesian_edges;
+    base["cartesian_edge_count"] = b.cartesian_edge_count;
+    base["cartesian_ratio"] = b.cartesian_ratio;
+    base["weights"] = {{"inverse_topology", analysis::kInverseTopologyWeight},
+                       {"sweep_detection", analysis::kSweepDetectionWeight},
+                       {"cartesian_edges", b.cartesian_weight}};
     const auto& sw = b.sweep;
-    j += ", \"sweep\": {\"sweepable\": " + std::string(sw.sweepable ? "true" : "false");
-    j += ", \"primitive\": " + (sw.primitive == analysis::Primitive::none
-                                    ? std::string("null")
-                                    : json_string(analysis::to_string(sw.primitive)));
-    j += ", \"reason\": " + json_string(sw.reason);
-    j += ", \"partial\": " + std::string(sw.partial ? "true" : "false");
-    j += ", \"source_faces\": " + faces_json(sw.source_faces);
-    j += ", \"target_faces\": " + faces_json(sw.target_faces);
-    j += ", \"chains\": " +
-         json_list(sw.chains, [](const analysis::SweepChain& ch) { return faces_json(ch.faces); });
-    j += "}";
+    Json& sweep = j["sweep"];
+    sweep["sweepable"] = sw.sweepable;
+    sweep["primitive"] = sw.primitive == analysis::Primitive::none
+                             ? Json(nullptr)
+                             : Json(analysis::to_string(sw.primitive));
+    sweep["reason"] = sw.reason;
+    sweep["partial"] = sw.partial;
+    sweep["source_faces"] = faces_json(sw.source_faces);
+    sweep["target_faces"] = faces_json(sw.target_faces);
+    Json& chains = sweep["chains"] = Json::array();
+    for (const analysis::SweepChain& ch : sw.chains)
+        chains.push_back(faces_json(ch.faces));
     const auto& n = c.negative;
     const auto lists = metric_lists(n);
-    j += ", \"negative\": {";
-    for (std::size_t i = 0; i < lists.size(); ++i)
-        j += (i ? ", " : "") + json_string(lists[i].key) + ": " +
-             std::to_string(lists[i].items->size());
-    j += ", \"small_items\": " + std::to_string(n.small_items()) + "}";
-    j += ", \"negative_sum\": " + std::to_string(c.complexity.negative_sum);
-    j += ", \"items\": {";
-    for (std::size_t i = 0; i < lists.size(); ++i) {
-        j += (i ? ", " : "") + json_string(lists[i].key) + ": " +
-             json_list(*lists[i].items,
-                       [&](const NegativeItem& it) { return item_json(it, en.placed->placement); });
-    }
-    j += "}, \"unmeasured\": " + json_list(n.unmeasured, [&](const NegativeItem& it) {
-             return item_json(it, en.placed->placement);
-         });
-    return j + "}";
+    Json& negative = j["negative"];
+    for (const MetricList& m : lists)
+        negative[std::string(m.key)] = m.items->size();
+    negative["small_items"] = n.small_items();
+    j["negative_sum"] = c.complexity.negative_sum;
+    Json& items = j["items"] = Json::object();
+    for (const MetricList& m : lists)
+        items[std::string(m.key)] = items_json(*m.items, en.placed->placement);
+    j["unmeasured"] = items_json(n.unmeasured, en.placed->placement);
+    return j;
 }
 
 std::string item_text(const NegativeItem& it, const Transform& placement) {
@@ -359,14 +350,6 @@ void solid_text(std::size_t index, const Entry& en, const ComplexityCliOptions& 
     list("not measured", n.unmeasured);
 }
 
-// analyze's symmetry axis: as given (validated by the parser), else proposed.
-std::optional<Axis> analyze_axis(const ComplexityCliOptions& o) {
-    std::optional<Axis> axis;
-    if (!o.axis.empty())
-        parse_axis_arg(o.axis, axis);
-    return axis;
-}
-
 }  // namespace
 
 std::optional<ComplexityCliOptions> parse_complexity_args(std::span<const std::string_view> args,
@@ -427,32 +410,39 @@ std::optional<ComplexityCliOptions> parse_complexity_args(std::span<const std::s
     return o;
 }
 
-bool complexity_json(const step::ImportResult& r, double element_size,
+Json complexity_json(const step::ImportResult& r, double element_size,
                      const ComplexityCliOptions& o, const analysis::PartAnalysis& part,
-                     std::string& j, bool with_diagnostics, bool* complete) {
+                     bool with_diagnostics, bool* ok, bool* complete) {
     FileAnalysis fa;
     analyse(r, element_size, o, part, fa);
+    if (ok != nullptr)
+        *ok = fa.ok;
     if (complete != nullptr)
         *complete = fa.complete;
-    j = "{\"file\": " + json_string(r.file);
-    j += ", \"element_size\": " + json_number(element_size);
-    j += ", \"view\": " + json_string(analysis::to_string(o.view));
-    j += ", \"length_unit\": " + json_string(r.length_unit_name);
+    Json j;
+    j["file"] = r.file;
+    j["element_size"] = element_size;
+    j["view"] = analysis::to_string(o.view);
+    j["length_unit"] = r.length_unit_name;
     if (o.timing)
-        j += ", \"setup_seconds\": " + json_number(fa.setup_seconds);
-    if (!r.has_brep()) {
-        const std::string why =
-            r.diagnostics.empty() ? "no B-Rep" : step::to_string(r.diagnostics.front());
-        j += ", \"error\": " + json_string(why);
-    }
+        j["setup_seconds"] = fa.setup_seconds;
+    if (!r.has_brep())
+        j["error"] = r.diagnostics.empty() ? "no B-Rep" : step::to_string(r.diagnostics.front());
     if (with_diagnostics)
-        j += ", " + import_diagnostics_json(r);
-    j += ", \"free_shells\": " + std::to_string(r.free_shells.size());
-    j += ", \"solids\": [";
+        add_import_diagnostics(j, r);
+    j["free_shells"] = r.free_shells.size();
+    Json& solids = j["solids"] = Json::array();
     for (std::size_t i = 0; i < fa.entries.size(); ++i)
-        j += (i ? ", " : "") + solid_json(i, fa.entries[i], o);
-    j += "]}";
-    return fa.ok;
+        solids.push_back(solid_json(i, fa.entries[i], o));
+    return j;
+}
+
+bool complexity_json(const step::ImportResult& r, double element_size,
+                     const ComplexityCliOptions& o, const analysis::PartAnalysis& part,
+                     std::string& json, bool with_diagnostics, bool* complete) {
+    bool ok = true;
+    json = json_text(complexity_json(r, element_size, o, part, with_diagnostics, &ok, complete));
+    return ok;
 }
 
 bool complexity_text(const step::ImportResult& r, double element_size,
@@ -479,90 +469,48 @@ bool complexity_text(const step::ImportResult& r, double element_size,
     return fa.ok;
 }
 
-double default_element_size(const topology::Model& model) {
-    const double diagonal = analysis::measures::model_size(model);
-    return diagonal > 0.0 ? kDefaultElementSizeFraction * diagonal : 1.0;
-}
-
-AnalyzeJson analyze_json(const step::ImportResult& r, double element_size,
-                         const ComplexityCliOptions& o, const analysis::PartAnalysis& part,
-                         const analysis::ModelSymmetry* symmetry) {
-    const ImportMeasures measures = measure_import(r, part.measures());
-    std::string cx;
-    bool complete = true;
-    const bool ok = complexity_json(r, element_size, o, part, cx, false, &complete);
-    AnalyzeJson a;
-    a.json =
-        "{\"info\": " + file_json(r, measures) + ", \"complexity\": " + cx + ", \"symmetry\": " +
-        (symmetry ? symmetry_json(r, *symmetry) : symmetry_json(r, analyze_axis(o), &part)) + "}";
-    a.exit_code = import_exit_code(r);
-    if (!ok)
-        a.exit_code = worse_exit_code(a.exit_code, kExitUnreadable);
-    else if (!complete || !measures_complete(measures))
-        a.exit_code = worse_exit_code(a.exit_code, kExitIncomplete);
-    return a;
-}
-
-int run_complexity_files(const ComplexityCliOptions& options, bool with_info, std::ostream& out,
-                         std::ostream& err) {
-    const std::string_view command = with_info ? "analyze" : "complexity";
-    const ComplexityCliOptions* o = &options;
-    if (!with_info && !o->element_size) {
-        err << "brepscope complexity: --element-size is required\nusage: brepscope complexity"
-            << kUsageTail;
-        return 2;
+step::ImportResult import_for_analysis(std::string_view file, const ComplexityCliOptions& o,
+                                       std::string_view command, std::ostream& err) {
+    step::ImportOptions io;
+    if (o.definitions)
+        io.placements = step::PlacementListing::first;
+    step::ImportResult r = step::import_file(std::string(file), io);
+    if (!r.has_brep()) {
+        err << "brepscope " << command << ": " << file << ": no B-Rep solid could be read";
+        if (!r.diagnostics.empty())
+            err << " (" << step::to_string(r.diagnostics.front()) << ")";
+        err << "\n";
     }
-    int rc = 0;
-    for (const std::string_view f : o->files) {
-        step::ImportOptions io;
-        if (o->definitions)
-            io.placements = step::PlacementListing::first;
-        const step::ImportResult r = step::import_file(std::string(f), io);
-        if (!r.has_brep()) {
-            err << "brepscope " << command << ": " << f << ": no B-Rep solid could be read";
-            if (!r.diagnostics.empty())
-                err << " (" << step::to_string(r.diagnostics.front()) << ")";
-            err << "\n";
-        }
-        rc = worse_exit_code(rc, import_exit_code(r));
-        const double size = o->element_size ? *o->element_size : default_element_size(r.model);
-        bool ok = true, complete = true;
-        // One analysis state for the file: every face measured once, for the info's solid
-        // measures and boxes, the validator, the complexity's small faces and sweep, and the
-        // symmetry's face areas; one maximal view and one reading of its face sides for the
-        // complexity and the symmetry.
-        const analysis::PartAnalysis part(r.model, r.tolerance);
-        part.measures().measure_all(o->threads);
-        if (o->json && with_info) {
-            const AnalyzeJson a = analyze_json(r, size, *o, part);
-            out << a.json << "\n";
-            rc = worse_exit_code(rc, a.exit_code);
-            continue;
-        }
-        const ImportMeasures measures =
-            with_info ? measure_import(r, part.measures()) : ImportMeasures{};
-        if (o->json) {
-            std::string j;
-            ok = complexity_json(r, size, *o, part, j, true, &complete);
-            out << j << "\n";
-        } else {
-            if (with_info)
-                file_text(r, measures, out);
-            ok = complexity_text(r, size, *o, part, out, !with_info, &complete);
-            if (with_info)
-                symmetry_text(r, analyze_axis(*o), out, &part);
-        }
-        if (!ok)
-            rc = worse_exit_code(rc, kExitUnreadable);
-        else if (!complete || (with_info && !measures_complete(measures)))
-            rc = worse_exit_code(rc, kExitIncomplete);
-    }
-    return rc;
+    return r;
 }
 
 int run_complexity(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     const auto o = parse_complexity_args(args, "complexity", err);
-    return o ? run_complexity_files(*o, false, out, err) : 2;
+    if (!o)
+        return kExitUsage;
+    if (!o->element_size) {
+        err << "brepscope complexity: --element-size is required\nusage: brepscope complexity"
+            << kUsageTail;
+        return kExitUsage;
+    }
+    int rc = 0;
+    for (const std::string_view f : o->files) {
+        const step::ImportResult r = import_for_analysis(f, *o, "complexity", err);
+        rc = worse_exit_code(rc, import_exit_code(r));
+        const analysis::PartAnalysis part(r.model, r.tolerance);
+        part.measures().measure_all(o->threads);
+        bool ok = true, complete = true;
+        if (o->json)
+            out << json_text(complexity_json(r, *o->element_size, *o, part, true, &ok, &complete))
+                << "\n";
+        else
+            ok = complexity_text(r, *o->element_size, *o, part, out, true, &complete);
+        if (!ok)
+            rc = worse_exit_code(rc, kExitUnreadable);
+        else if (!complete)
+            rc = worse_exit_code(rc, kExitIncomplete);
+    }
+    return rc;
 }
 
 }  // namespace brepscope::cli

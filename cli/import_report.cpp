@@ -8,7 +8,6 @@
 
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/import.hpp"
-#include "info.hpp"
 
 namespace brepscope::cli {
 
@@ -28,24 +27,21 @@ int worse_exit_code(int a, int b) {
     return a != 0 ? a : b;
 }
 
-std::string import_diagnostics_json(const step::ImportResult& r) {
-    std::string o = "\"diagnostics\": [";
-    for (std::size_t i = 0; i < r.diagnostics.size(); ++i) {
-        const step::ImportDiagnostic& d = r.diagnostics[i];
-        if (i)
-            o += ", ";
-        o += "{\"kind\": " + json_string(d.kind_name());
-        o += ", \"severity\": " + json_string(step::to_string(d.severity));
-        o += ", \"line\": " + std::to_string(d.line);
-        o += ", \"column\": " + (d.column != 0 ? std::to_string(d.column) : std::string("null"));
-        o += ", \"step_id\": " + (d.step_id ? std::to_string(*d.step_id) : std::string("null"));
-        o += ", \"message\": " + json_string(d.message);
-        o += ", \"root_cause\": " +
-             (d.root_cause ? std::to_string(*d.root_cause) : std::string("null")) + "}";
+void add_import_diagnostics(Json& o, const step::ImportResult& r) {
+    Json& diagnostics = o["diagnostics"] = Json::array();
+    for (const step::ImportDiagnostic& d : r.diagnostics) {
+        Json j;
+        j["kind"] = d.kind_name();
+        j["severity"] = step::to_string(d.severity);
+        j["line"] = d.line;
+        j["column"] = d.column != 0 ? Json(d.column) : Json(nullptr);
+        j["step_id"] = d.step_id ? Json(*d.step_id) : Json(nullptr);
+        j["message"] = d.message;
+        j["root_cause"] = d.root_cause ? Json(*d.root_cause) : Json(nullptr);
+        diagnostics.push_back(std::move(j));
     }
-    o += "], \"suppressed_diagnostics\": " + std::to_string(r.suppressed_diagnostics);
-    o += ", \"errors\": " + std::to_string(r.error_count());
-    return o;
+    o["suppressed_diagnostics"] = r.suppressed_diagnostics;
+    o["errors"] = r.error_count();
 }
 
 void import_diagnostics_text(const step::ImportResult& r, std::ostream& out) {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "brepscope/kernel/topology/model.hpp"
+#include "json.hpp"
 
 namespace brepscope::step {
 struct ImportResult;
@@ -26,9 +27,10 @@ int import_exit_code(const step::ImportResult& r);
 /// The code of the two that the precedence above puts first.
 int worse_exit_code(int a, int b);
 
-/// The import's diagnostics as members of a JSON object: `"diagnostics": [{kind, severity,
-/// line, column, step_id, message}...], "suppressed_diagnostics": N, "errors": E`.
-std::string import_diagnostics_json(const step::ImportResult& r);
+/// The import's diagnostics added to a JSON object as its next members: `"diagnostics":
+/// [{kind, severity, line, column, step_id, message, root_cause}...],
+/// "suppressed_diagnostics": N, "errors": E`.
+void add_import_diagnostics(Json& object, const step::ImportResult& r);
 /// One indented `file:line:column: severity: #id: kind: message` line per diagnostic, and
 /// how many more were not kept.
 void import_diagnostics_text(const step::ImportResult& r, std::ostream& out);

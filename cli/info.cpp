@@ -5,62 +5,17 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <numeric>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "brepscope/analysis/measures/bounding_box.hpp"
-#include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/kernel/curve.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/import.hpp"
 
 namespace brepscope::cli {
-
-std::string json_number(double v) {
-    if (!std::isfinite(v))
-        return "null";
-    std::array<char, 64> buf{};
-    const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-    return std::string(buf.data(), res.ptr);
-}
-
-std::string json_string(std::string_view s) {
-    std::string o = "\"";
-    for (const char ch : s) {
-        const auto c = static_cast<unsigned char>(ch);
-        switch (c) {
-            case '"':
-                o += "\\\"";
-                break;
-            case '\\':
-                o += "\\\\";
-                break;
-            case '\n':
-                o += "\\n";
-                break;
-            case '\r':
-                o += "\\r";
-                break;
-            case '\t':
-                o += "\\t";
-                break;
-            default:
-                if (c < 0x20) {
-                    static constexpr char kHex[] = "0123456789abcdef";
-                    o += "\\u00";
-                    o += kHex[c >> 4];
-                    o += kHex[c & 15];
-                } else {
-                    o += ch;
-                }
-        }
-    }
-    o += '"';
-    return o;
-}
 
 namespace {
 
@@ -90,40 +45,45 @@ Box placed_box(const analysis::measures::Box3& d, const Transform& placement) {
 
 // Area and volume of a solid: the figures when every face was measured; otherwise null,
 // the partial sums under their own keys, and the faces that are missing from them.
-std::string measures_json(const SolidMeasures& sm) {
-    std::string o;
+void add_measures(Json& o, const SolidMeasures& sm) {
     if (sm.complete()) {
-        o += ", \"area\": " + json_number(sm.area);
-        o += ", \"area_uncertainty\": " + json_number(sm.area_uncertainty);
-        o += ", \"volume\": " + json_number(sm.volume);
-        o += ", \"closure\": " + json_number(sm.closure);
-        o += ", \"volume_uncertainty\": " + json_number(sm.volume_uncertainty);
+        o["area"] = sm.area;
+        o["area_uncertainty"] = sm.area_uncertainty;
+        o["volume"] = sm.volume;
+        o["closure"] = sm.closure;
+        o["volume_uncertainty"] = sm.volume_uncertainty;
     } else if (sm.area_known()) {
-        o += ", \"area\": " + json_number(sm.area);
-        o += ", \"area_uncertainty\": " + json_number(sm.area_uncertainty);
-        o += ", \"volume\": null, \"volume_unknown\": " + json_string(sm.volume_unknown);
+        o["area"] = sm.area;
+        o["area_uncertainty"] = sm.area_uncertainty;
+        o["volume"] = nullptr;
+        o["volume_unknown"] = sm.volume_unknown;
     } else {
-        o += ", \"area\": null, \"area_partial\": " + json_number(sm.area);
-        o += ", \"volume\": null, \"volume_partial\": " + json_number(sm.volume);
+        o["area"] = nullptr;
+        o["area_partial"] = sm.area;
+        o["volume"] = nullptr;
+        o["volume_partial"] = sm.volume;
     }
-    o += ", \"measures_complete\": " + std::string(sm.complete() ? "true" : "false");
-    o += ", \"unmeasured_faces\": [";
+    o["measures_complete"] = sm.complete();
     // A face's index and #id, opening its object.
-    const auto face_ref = [](std::size_t k, const FaceNote& u) {
-        return std::string(k ? ", " : "") + "{\"face\": " + std::to_string(u.face) +
-               ", \"step_id\": " + (u.step_id ? std::to_string(*u.step_id) : "null");
+    const auto face_ref = [](const FaceNote& u) {
+        Json f;
+        f["face"] = u.face;
+        f["step_id"] = u.step_id ? Json(*u.step_id) : Json(nullptr);
+        return f;
     };
-    for (std::size_t k = 0; k < sm.unmeasured.size(); ++k) {
-        const FaceNote& u = sm.unmeasured[k];
-        o += face_ref(k, u) + ", \"reason\": " + json_string(u.reason) + "}";
+    Json& unmeasured = o["unmeasured_faces"] = Json::array();
+    for (const FaceNote& u : sm.unmeasured) {
+        Json f = face_ref(u);
+        f["reason"] = u.reason;
+        unmeasured.push_back(std::move(f));
     }
-    o += "], \"face_remarks\": [";
-    for (std::size_t k = 0; k < sm.remarks.size(); ++k) {
-        const FaceNote& u = sm.remarks[k];
-        o += face_ref(k, u) + ", \"remark\": " + json_string(u.reason) +
-             ", \"area_uncertainty\": " + json_number(u.area_uncertainty) + "}";
+    Json& remarks = o["face_remarks"] = Json::array();
+    for (const FaceNote& u : sm.remarks) {
+        Json f = face_ref(u);
+        f["remark"] = u.reason;
+        f["area_uncertainty"] = u.area_uncertainty;
+        remarks.push_back(std::move(f));
     }
-    return o + "]";
 }
 
 void area_doubt_text(const SolidMeasures& sm, std::ostream& out) {
@@ -176,33 +136,35 @@ void measures_text(const SolidMeasures& sm, std::size_t faces, const std::string
 }
 
 // The product structure, each node once: what a shared sub-assembly is, however often used.
-std::string assembly_json(const step::Assembly& a) {
-    std::string o = "{\"placements\": " + std::to_string(a.placements) + ", \"roots\": [";
-    for (std::size_t i = 0; i < a.roots.size(); ++i)
-        o += (i ? ", " : "") + std::to_string(a.roots[i]);
-    o += "], \"nodes\": [";
+Json assembly_json(const step::Assembly& a) {
+    Json o;
+    o["placements"] = a.placements;
+    o["roots"] = a.roots;
+    Json& nodes = o["nodes"] = Json::array();
     for (std::size_t i = 0; i < a.nodes.size(); ++i) {
         const step::AssemblyNode& n = a.nodes[i];
-        o += std::string(i ? ", " : "") + "{\"index\": " + std::to_string(i) +
-             ", \"step_id\": " + std::to_string(n.step_id) + ", \"name\": " + json_string(n.name) +
-             ", \"instances\": " + std::to_string(n.instances) +
-             ", \"placements\": " + std::to_string(n.placements) + ", \"breps\": [";
-        for (std::size_t k = 0; k < n.breps.size(); ++k)
-            o += (k ? ", " : "") + std::to_string(n.breps[k]);
-        o += "], \"uses\": [";
-        for (std::size_t k = 0; k < n.uses.size(); ++k) {
-            const step::AssemblyUse& u = n.uses[k];
-            o += std::string(k ? ", " : "") + "{\"node\": " + std::to_string(u.node) +
-                 ", \"via\": " + std::to_string(u.via) + ", \"matrix\": [";
+        Json node;
+        node["index"] = i;
+        node["step_id"] = n.step_id;
+        node["name"] = n.name;
+        node["instances"] = n.instances;
+        node["placements"] = n.placements;
+        node["breps"] = n.breps;
+        Json& uses = node["uses"] = Json::array();
+        for (const step::AssemblyUse& u : n.uses) {
+            Json use;
+            use["node"] = u.node;
+            use["via"] = u.via;
+            Json& matrix = use["matrix"] = Json::array();
             const auto m = u.placement.matrix();
             for (int row = 0; row < 3; ++row)
                 for (int col = 0; col < 4; ++col)
-                    o += (row || col ? ", " : "") + json_number(m(row, col));
-            o += "]}";
+                    matrix.push_back(m(row, col));
+            uses.push_back(std::move(use));
         }
-        o += "]}";
+        nodes.push_back(std::move(node));
     }
-    return o + "]}";
+    return o;
 }
 
 void assembly_text(const step::Assembly& a, std::ostream& out) {
@@ -220,137 +182,83 @@ void assembly_text(const step::Assembly& a, std::ostream& out) {
 
 }  // namespace
 
-bool measures_complete(const ImportMeasures& m) {
-    return std::all_of(m.solids.begin(), m.solids.end(),
-                       [](const SolidMeasures& s) { return s.complete(); });
-}
-
-ImportMeasures measure_import(const step::ImportResult& r,
-                              const analysis::measures::FaceMeasures& faces) {
-    ImportMeasures out;
-    std::map<std::uint32_t, SolidMeasures> done;  // by definition: placements share it
-    for (const auto& s : r.solids) {
-        if (const auto hit = done.find(s.solid.value()); hit != done.end()) {
-            out.solids.push_back(hit->second);
-            continue;
-        }
-        const analysis::measures::MassTable t = faces.solid_table(s.solid);
-        SolidMeasures sm;
-        sm.area = t.total.area;
-        sm.volume = t.total.volume;
-        sm.box = faces.solid_box(s.solid);
-        // What the quadrature does not resolve (its relative accuracy of the area) is no
-        // opening: a torus written two ways integrates to 4e-11 and 1e-9 of 3948.
-        const double closure = t.total.vector_area.norm();
-        sm.closure =
-            closure > analysis::measures::kDefaultRelativeAccuracy * t.total.area ? closure : 0.0;
-        if (!sm.box.isEmpty()) {
-            sm.volume_uncertainty = sm.closure * sm.box.diagonal().norm() / 3.0;
-        }
-        sm.area_uncertainty = t.total.area_uncertainty;
-        sm.doubt_volume_uncertainty = t.total.volume_uncertainty;
-        sm.volume_uncertainty += sm.doubt_volume_uncertainty;
-        for (const auto& [face, why] : t.total.failed_faces) {
-            sm.unmeasured.push_back({face.index(), r.model.source_id(topology::ref(face)), why});
-        }
-        for (const analysis::measures::FaceIntegrals& fi : t.faces) {
-            if (fi.ok() && !fi.remark.empty()) {
-                sm.remarks.push_back({fi.face.index(), r.model.source_id(topology::ref(fi.face)),
-                                      fi.remark, fi.area_uncertainty});
-            }
-        }
-        sm.volume_unknown = enclosure_problem(r.model, s.solid);
-        done.emplace(s.solid.value(), sm);
-        out.solids.push_back(sm);
-    }
-    return out;
-}
-
-std::string file_json(const step::ImportResult& r) {
+Json file_json(const step::ImportResult& r) {
     const analysis::measures::FaceMeasures faces(r.model, r.tolerance);
     return file_json(r, measure_import(r, faces));
 }
 
-std::string file_json(const step::ImportResult& r, const ImportMeasures& im) {
+Json file_json(const step::ImportResult& r, const ImportMeasures& im) {
     const std::vector<SolidMeasures>& measures = im.solids;
-    std::string o = "{";
-    o += "\"file\": " + json_string(r.file);
-    o += ", \"schema\": " + json_string(r.schema);
-    o += ", \"length_unit_m\": " + json_number(r.length_unit_m);
-    o += ", \"length_unit\": " + json_string(r.length_unit_name);
-    o += ", \"angle_unit_rad\": " + json_number(r.file_angle_unit_rad);
-    o += ", \"tolerance\": " + json_number(r.tolerance.linear());
-    o += ", \"tolerance_from_file\": " + std::string(r.tolerance_from_file ? "true" : "false");
-    o += ", \"read_seconds\": " + json_number(r.read_seconds);
-    o += ", \"import_seconds\": " + json_number(r.import_seconds);
-    o += ", \"entities\": " + std::to_string(r.entity_count);
-    o += ", \"brep_entities\": " + std::to_string(r.brep_entities);
-    o += ", \"skipped_entities\": " + std::to_string(r.skipped_entities);
+    Json o;
+    o["file"] = r.file;
+    o["schema"] = r.schema;
+    o["length_unit_m"] = r.length_unit_m;
+    o["length_unit"] = r.length_unit_name;
+    o["angle_unit_rad"] = r.file_angle_unit_rad;
+    o["tolerance"] = r.tolerance.linear();
+    o["tolerance_from_file"] = r.tolerance_from_file;
+    o["read_seconds"] = r.read_seconds;
+    o["import_seconds"] = r.import_seconds;
+    o["entities"] = r.entity_count;
+    o["brep_entities"] = r.brep_entities;
+    o["skipped_entities"] = r.skipped_entities;
     const auto by_type = [](const std::vector<std::pair<std::string, std::size_t>>& m) {
-        std::string t = "{";
-        for (std::size_t i = 0; i < m.size(); ++i)
-            t += (i ? ", " : "") + json_string(m[i].first) + ": " + std::to_string(m[i].second);
-        return t + "}";
+        Json t = Json::object();
+        for (const auto& [type, count] : m)
+            t[type] = count;
+        return t;
     };
-    o += ", \"skipped\": " + by_type(r.skipped);
-    o += ", \"unsupported\": " + by_type(r.unsupported);
-    o += ", \"not_brep_entities\": " + std::to_string(r.not_brep_entities);
-    o += ", \"not_brep\": " + by_type(r.not_brep);
-    o += ", " + import_diagnostics_json(r);
-    o += ", \"solid_definitions\": " + std::to_string(r.solid_definitions);
-    o += ", \"placements\": " + std::to_string(r.placements_total());
-    o += ", \"every_placement\": " + std::string(r.every_placement ? "true" : "false");
-    o += ", \"assembly\": " + assembly_json(r.assembly);
-    o += ", \"solids\": [";
+    o["skipped"] = by_type(r.skipped);
+    o["unsupported"] = by_type(r.unsupported);
+    o["not_brep_entities"] = r.not_brep_entities;
+    o["not_brep"] = by_type(r.not_brep);
+    add_import_diagnostics(o, r);
+    o["solid_definitions"] = r.solid_definitions;
+    o["placements"] = r.placements_total();
+    o["every_placement"] = r.every_placement;
+    o["assembly"] = assembly_json(r.assembly);
+    Json& solids = o["solids"] = Json::array();
     for (std::size_t i = 0; i < r.solids.size(); ++i) {
         const auto& s = r.solids[i];
         const auto c = step::count_solid(r.model, s.solid);
-        if (i)
-            o += ", ";
-        o += "{\"index\": " + std::to_string(i);
-        o += ", \"step_id\": " + std::to_string(s.step_id);
-        o += ", \"name\": " + json_string(s.name);
-        o += ", \"definition\": " + std::to_string(s.solid.value());
-        o += ", \"placements\": " + std::to_string(s.placements);
-        o += ", \"shells\": " + std::to_string(c.shells);
-        o += ", \"faces\": " + std::to_string(c.faces);
-        o += ", \"edges\": " + std::to_string(c.edges);
-        o += ", \"seam_edges\": " + std::to_string(c.seam_edges);
-        o += ", \"degenerate_edges\": " + std::to_string(c.degenerate_edges);
-        o += ", \"vertices\": " + std::to_string(c.vertices);
-        o += measures_json(measures[i]);
-        o += ", \"surface_types\": {";
-        const auto st = step::surface_type_counts(r.model, s.solid);
-        for (std::size_t k = 0; k < st.size(); ++k) {
-            if (k)
-                o += ", ";
-            o += json_string(st[k].first) + ": " + std::to_string(st[k].second);
-        }
-        o += "}, \"bbox\": ";
+        Json j;
+        j["index"] = i;
+        j["step_id"] = s.step_id;
+        j["name"] = s.name;
+        j["definition"] = s.solid.value();
+        j["placements"] = s.placements;
+        j["shells"] = c.shells;
+        j["faces"] = c.faces;
+        j["edges"] = c.edges;
+        j["seam_edges"] = c.seam_edges;
+        j["degenerate_edges"] = c.degenerate_edges;
+        j["vertices"] = c.vertices;
+        add_measures(j, measures[i]);
+        Json& types = j["surface_types"] = Json::object();
+        for (const auto& [type, count] : step::surface_type_counts(r.model, s.solid))
+            types[type] = count;
         const Box b = placed_box(measures[i].box, s.placement);
-        if (b.empty()) {
-            o += "null";
-        } else {
-            o += "[" + json_number(b.lo.x()) + ", " + json_number(b.lo.y()) + ", " +
-                 json_number(b.lo.z()) + ", " + json_number(b.hi.x()) + ", " +
-                 json_number(b.hi.y()) + ", " + json_number(b.hi.z()) + "]";
-        }
-        o += "}";
+        if (b.empty())
+            j["bbox"] = nullptr;
+        else
+            j["bbox"] = {b.lo.x(), b.lo.y(), b.lo.z(), b.hi.x(), b.hi.y(), b.hi.z()};
+        solids.push_back(std::move(j));
     }
-    o += "], \"free_shells\": [";
+    Json& free_shells = o["free_shells"] = Json::array();
     for (std::size_t i = 0; i < r.free_shells.size(); ++i) {
         const auto& s = r.free_shells[i];
         const auto c = step::count_shell(r.model, s.shell);
-        if (i)
-            o += ", ";
-        o += "{\"index\": " + std::to_string(i) + ", \"step_id\": " + std::to_string(s.step_id) +
-             ", \"placements\": " + std::to_string(s.placements) +
-             ", \"closed\": " + (r.model.shell(s.shell).closed ? "true" : "false") +
-             ", \"faces\": " + std::to_string(c.faces) + ", \"edges\": " + std::to_string(c.edges) +
-             ", \"seam_edges\": " + std::to_string(c.seam_edges) +
-             ", \"vertices\": " + std::to_string(c.vertices) + "}";
+        Json j;
+        j["index"] = i;
+        j["step_id"] = s.step_id;
+        j["placements"] = s.placements;
+        j["closed"] = r.model.shell(s.shell).closed;
+        j["faces"] = c.faces;
+        j["edges"] = c.edges;
+        j["seam_edges"] = c.seam_edges;
+        j["vertices"] = c.vertices;
+        free_shells.push_back(std::move(j));
     }
-    o += "]}";
     return o;
 }
 
@@ -436,7 +344,7 @@ int run_info(std::span<const std::string_view> args, std::ostream& out, std::ost
         const analysis::measures::FaceMeasures faces(r.model, r.tolerance);
         const ImportMeasures m = measure_import(r, faces);
         if (json)
-            out << file_json(r, m) << "\n";
+            out << json_text(file_json(r, m)) << "\n";
         else
             file_text(r, m, out);
         rc = worse_exit_code(rc, import_exit_code(r));

@@ -14,7 +14,7 @@
 #include "brepscope/kernel/topology/query_index.hpp"
 #include "brepscope/step/import.hpp"
 #include "import_report.hpp"
-#include "info.hpp"
+#include "json.hpp"
 
 namespace brepscope::cli {
 
@@ -95,9 +95,8 @@ std::string_view entity_name(EntityKind k) {
 }
 
 // Components + 0.0: a negated zero prints as 0.
-std::string json_vector(const Vector3& v) {
-    return "[" + json_number(v.x() + 0.0) + ", " + json_number(v.y() + 0.0) + ", " +
-           json_number(v.z() + 0.0) + "]";
+Json json_vector(const Vector3& v) {
+    return {v.x() + 0.0, v.y() + 0.0, v.z() + 0.0};
 }
 
 std::string text_vector(const Vector3& v) {
@@ -105,8 +104,8 @@ std::string text_vector(const Vector3& v) {
            json_number(v.z() + 0.0) + ")";
 }
 
-std::string json_id(const std::optional<std::int64_t>& id) {
-    return id ? std::to_string(*id) : std::string("null");
+Json json_id(const std::optional<std::int64_t>& id) {
+    return id ? Json(*id) : Json();
 }
 
 // One answer, in world coordinates, with the placed solid it concerns.
@@ -174,49 +173,58 @@ Answer answer(const step::ImportResult& r, const QueryIndex& index, const Query&
     return a;
 }
 
-std::string query_json(const step::ImportResult& r, const Query& q, const Answer& a) {
-    const auto solid = [&](std::optional<std::size_t> i) {
-        return i ? std::to_string(*i) : std::string("null");
+Json query_json(const step::ImportResult& r, const Query& q, const Answer& a) {
+    const auto solid = [](std::optional<std::size_t> i) { return i ? Json(*i) : Json(); };
+    const auto add_closest = [](Json& o, const ClosestPoint& c) {
+        o["distance"] = c.distance;
+        o["closest"] = json_vector(c.point);
+        o["entity"] = entity_name(c.entity.kind);
+        o["step_id"] = json_id(c.step_id);
+        o["u"] = c.u;
+        o["v"] = c.v;
     };
-    const auto closest_json = [&](const ClosestPoint& c) {
-        return ", \"distance\": " + json_number(c.distance) +
-               ", \"closest\": " + json_vector(c.point) + ", \"entity\": \"" +
-               std::string(entity_name(c.entity.kind)) + "\", \"step_id\": " + json_id(c.step_id) +
-               ", \"u\": " + json_number(c.u) + ", \"v\": " + json_number(c.v);
-    };
-    std::string o;
+    Json o;
     if (q.kind == Kind::classify) {
-        o = "{\"kind\": \"classify\", \"point\": " + json_vector(q.point) +
-            ", \"containment\": \"" + std::string(topology::to_string(a.containment)) +
-            "\", \"solid\": " + solid(a.solid);
+        o["kind"] = "classify";
+        o["point"] = json_vector(q.point);
+        o["containment"] = topology::to_string(a.containment);
+        o["solid"] = solid(a.solid);
         if (a.solid)
-            o += ", \"solid_step_id\": " + std::to_string(r.solids[*a.solid].step_id);
+            o["solid_step_id"] = r.solids[*a.solid].step_id;
         if (a.closest)
-            o += closest_json(*a.closest);
+            add_closest(o, *a.closest);
         if (!a.reason.empty())
-            o += ", \"reason\": " + json_string(a.reason);
-        return o + "}";
+            o["reason"] = a.reason;
+        return o;
     }
     if (q.kind == Kind::distance) {
-        o = "{\"kind\": \"distance\", \"point\": " + json_vector(q.point) +
-            ", \"solid\": " + solid(a.solid);
+        o["kind"] = "distance";
+        o["point"] = json_vector(q.point);
+        o["solid"] = solid(a.solid);
         if (a.closest)
-            o += closest_json(*a.closest);
+            add_closest(o, *a.closest);
         else
-            o += ", \"distance\": null";
-        return o + "}";
+            o["distance"] = nullptr;
+        return o;
     }
-    o = "{\"kind\": \"ray\", \"origin\": " + json_vector(q.point) +
-        ", \"direction\": " + json_vector(q.direction) + ", \"hits\": [";
-    for (std::size_t k = 0; k < a.hits.size(); ++k) {
-        const auto& [i, h] = a.hits[k];
-        o += std::string(k ? ", " : "") + "{\"t\": " + json_number(h.t) +
-             ", \"point\": " + json_vector(h.point) + ", \"normal\": " + json_vector(h.normal) +
-             ", \"entity\": \"" + std::string(entity_name(h.entity.kind)) +
-             "\", \"step_id\": " + json_id(h.step_id) + ", \"solid\": " + std::to_string(i) +
-             ", \"u\": " + json_number(h.u) + ", \"v\": " + json_number(h.v) + "}";
+    o["kind"] = "ray";
+    o["origin"] = json_vector(q.point);
+    o["direction"] = json_vector(q.direction);
+    Json hits = Json::array();
+    for (const auto& [i, h] : a.hits) {
+        Json hit;
+        hit["t"] = h.t;
+        hit["point"] = json_vector(h.point);
+        hit["normal"] = json_vector(h.normal);
+        hit["entity"] = entity_name(h.entity.kind);
+        hit["step_id"] = json_id(h.step_id);
+        hit["solid"] = i;
+        hit["u"] = h.u;
+        hit["v"] = h.v;
+        hits.push_back(std::move(hit));
     }
-    return o + "]}";
+    o["hits"] = std::move(hits);
+    return o;
 }
 
 void query_text(const step::ImportResult& r, const Query& q, const Answer& a, std::ostream& out) {
@@ -374,12 +382,15 @@ int run_query(std::span<const std::string_view> args, std::ostream& out, std::os
         if (a.containment == Containment::unknown && !a.reason.empty())
             rc = worse_exit_code(rc, kExitIncomplete);
     if (json) {
-        out << "{\"file\": " << json_string(r.file)
-            << ", \"length_unit\": " << json_string(r.length_unit_name) << ", "
-            << import_diagnostics_json(r) << ", \"queries\": [";
+        Json o;
+        o["file"] = r.file;
+        o["length_unit"] = r.length_unit_name;
+        add_import_diagnostics(o, r);
+        Json answered = Json::array();
         for (std::size_t i = 0; i < queries.size(); ++i)
-            out << (i ? ", " : "") << query_json(r, queries[i], answers[i]);
-        out << "]}\n";
+            answered.push_back(query_json(r, queries[i], answers[i]));
+        o["queries"] = std::move(answered);
+        out << json_text(o) << "\n";
     } else {
         out << r.file << " (lengths in " << r.length_unit_name << ")\n";
         import_diagnostics_text(r, out);

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analyze.hpp"
 #include "batch_record.hpp"
 #include "brepscope/analysis/measures/face_domain.hpp"
 #include "brepscope/analysis/measures/face_measures.hpp"
@@ -22,7 +23,6 @@
 #include "brepscope/analysis/part_analysis.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/import.hpp"
-#include "complexity.hpp"
 #include "import_report.hpp"
 #include "info.hpp"
 #include "report_assets.hpp"

@@ -16,7 +16,7 @@
 #include "brepscope/step/export.hpp"
 #include "brepscope/step/import.hpp"
 #include "import_report.hpp"
-#include "info.hpp"
+#include "json.hpp"
 #include "symmetry.hpp"
 #include "text.hpp"
 
@@ -29,14 +29,21 @@ constexpr std::string_view kUsage =
     "[--axis ox,oy,oz,dx,dy,dz|x|y|z|auto] [--json]\n";
 constexpr double kDegrees = 180.0 / std::numbers::pi;
 
+// An angle in degrees as the text output writes it (as kSectorJson does, but "nan" when
+// there is none).
 std::string deg(double rad) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.10g", rad * kDegrees);
     return buf;
 }
 
+Json vec_json(const Vector3& v) {
+    return {v.x(), v.y(), v.z()};
+}
+
+// A vector as the text output writes it, [x, y, z].
 std::string vec(const Vector3& v) {
-    return "[" + json_number(v.x()) + ", " + json_number(v.y()) + ", " + json_number(v.z()) + "]";
+    return json_text(vec_json(v));
 }
 
 // What the command prints: the outcome, the file it read and the one it wrote.
@@ -45,44 +52,47 @@ struct Outcome : SectorOutcome {
     bool written = false;
 };
 
-std::string json(const Outcome& o) {
-    std::string s = "{\"file\": " + json_string(o.file);
-    if (o.axis)
-        s += ", \"axis\": {\"origin\": " + vec(o.axis->origin) +
-             ", \"direction\": " + vec(o.axis->direction) + ", \"source\": \"" +
-             (o.axis_proposed ? "auto" : "given") + "\"}";
-    s += ", \"solid\": " + (o.solid ? std::to_string(*o.solid) : std::string("null"));
+Json json(const Outcome& o) {
+    Json s;
+    s["file"] = o.file;
+    if (o.axis) {
+        Json axis;
+        axis["origin"] = vec_json(o.axis->origin);
+        axis["direction"] = vec_json(o.axis->direction);
+        axis["source"] = o.axis_proposed ? "auto" : "given";
+        s["axis"] = std::move(axis);
+    }
+    s["solid"] = o.solid ? Json(*o.solid) : Json();
     if (!o.sector) {
-        s += ", \"sector\": null, \"problem\": " + json_string(o.problem) + ", \"faces\": [";
-        for (std::size_t i = 0; i < o.problem_faces.size(); ++i)
-            s += (i ? ", " : "") + json_string(o.problem_faces[i]);
-        return s + "]}";
+        s["sector"] = nullptr;
+        s["problem"] = o.problem;
+        s["faces"] = o.problem_faces;
+        return s;
     }
     const analysis::SectorPlan& p = *o.plan;
     const analysis::Sector& sec = *o.sector;
-    s += ", \"order\": " + std::to_string(p.order);
-    s += ", \"pattern\": " + (p.pattern ? std::to_string(*p.pattern) : std::string("null"));
-    s += ", \"wedge\": {\"start_deg\": " + deg(sec.wedge.start) +
-         ", \"span_deg\": " + deg(sec.wedge.span) +
-         ", \"end_deg\": " + deg(sec.wedge.start + sec.wedge.span) + "}";
-    s += ", \"repeats\": " + std::string(o.repeats() ? "true" : "false");
-    s += ", \"not_repeating\": " +
-         (p.not_repeating ? json_string(*p.not_repeating) : std::string("null"));
-    s += ", \"outside_feature\": " + std::string(p.outside_feature ? "true" : "false");
-    s += ", \"faces_inside\": " + std::to_string(sec.faces_inside) +
-         ", \"faces_crossed\": " + std::to_string(sec.faces_crossed) + ", \"cut_faces\": [" +
-         std::to_string(sec.cut_faces[0].size()) + ", " + std::to_string(sec.cut_faces[1].size()) +
-         "]";
-    s += ", \"volume_mismatch\": " + std::string(o.volume_mismatch() ? "true" : "false");
-    s += ", \"volume\": {\"part\": " + json_number(o.part_volume) +
-         ", \"sector\": " + json_number(o.sector_volume) +
-         ", \"copies_relative_error\": " + json_number(o.copies_error()) + "}";
-    s += ", \"valid\": " + std::string(o.findings.empty() ? "true" : "false") + ", \"findings\": [";
-    for (std::size_t i = 0; i < o.findings.size(); ++i)
-        s += (i ? ", " : "") + json_string(std::string(topology::to_string(o.findings[i].kind)) +
-                                           ": " + o.findings[i].message);
-    s += "], \"input_findings\": " + std::to_string(o.input_findings);
-    s += ", \"output\": " + (o.written ? json_string(o.output) : std::string("null")) + "}";
+    s["order"] = p.order;
+    s["pattern"] = p.pattern ? Json(*p.pattern) : Json();
+    s["wedge"] = {{"start_deg", sec.wedge.start * kDegrees},
+                  {"span_deg", sec.wedge.span * kDegrees},
+                  {"end_deg", (sec.wedge.start + sec.wedge.span) * kDegrees}};
+    s["repeats"] = o.repeats();
+    s["not_repeating"] = p.not_repeating ? Json(*p.not_repeating) : Json();
+    s["outside_feature"] = p.outside_feature;
+    s["faces_inside"] = sec.faces_inside;
+    s["faces_crossed"] = sec.faces_crossed;
+    s["cut_faces"] = {sec.cut_faces[0].size(), sec.cut_faces[1].size()};
+    s["volume_mismatch"] = o.volume_mismatch();
+    s["volume"] = {{"part", o.part_volume},
+                   {"sector", o.sector_volume},
+                   {"copies_relative_error", o.copies_error()}};
+    s["valid"] = o.findings.empty();
+    Json findings = Json::array();
+    for (const topology::Diagnostic& f : o.findings)
+        findings.push_back(std::string(topology::to_string(f.kind)) + ": " + f.message);
+    s["findings"] = std::move(findings);
+    s["input_findings"] = o.input_findings;
+    s["output"] = o.written ? Json(o.output) : Json();
     return s;
 }
 
@@ -298,7 +308,7 @@ int run_sector(std::span<const std::string_view> args, std::ostream& out, std::o
     o.output = output;
     auto finish = [&] {
         if (as_json)
-            out << json(o) << "\n";
+            out << json_text(json(o), kSectorJson) << "\n";
         else
             text(o, out);
         return rc;

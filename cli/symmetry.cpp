@@ -13,7 +13,7 @@
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/step/import.hpp"
 #include "import_report.hpp"
-#include "info.hpp"
+#include "json.hpp"
 
 namespace brepscope::cli {
 
@@ -32,8 +32,13 @@ constexpr std::string_view kUsage =
     "  [--definitions]\n";
 constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 
+Json vec_json(const Vector3& v) {
+    return {v.x(), v.y(), v.z()};
+}
+
+// A vector as the text output writes it, [x, y, z].
 std::string vec(const Vector3& v) {
-    return "[" + json_number(v.x()) + ", " + json_number(v.y()) + ", " + json_number(v.z()) + "]";
+    return json_text(vec_json(v));
 }
 
 template <class T, class F>
@@ -51,18 +56,27 @@ std::string face_ids(const std::vector<FaceId>& faces) {
     return list(faces, [](FaceId f) { return std::to_string(f.value()); });
 }
 
-// Angles are known to the angular tolerance at best, so twelve significant digits print
-// 30 degrees as 30, not 29.999999999999996.
-constexpr int kDegreeDigits = 12;
+Json face_ids_json(const std::vector<FaceId>& faces) {
+    Json o = Json::array();
+    for (const FaceId f : faces)
+        o.push_back(f.value());
+    return o;
+}
 
+double degrees_of(double rad) {
+    return rad * kDegreesPerRadian;
+}
+
+// An angle in degrees as the text output writes it: to kSymmetryJson's digits.
 std::string degrees(double rad) {
-    const double d = rad * kDegreesPerRadian;
-    if (!std::isfinite(d))
-        return "null";
-    std::array<char, 64> buf{};
-    const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), d,
-                                   std::chars_format::general, kDegreeDigits);
-    return std::string(buf.data(), res.ptr);
+    return json_number(degrees_of(rad), kSymmetryJson.degree_digits);
+}
+
+Json degrees_json(const std::vector<double>& rads) {
+    Json o = Json::array();
+    for (const double a : rads)
+        o.push_back(degrees_of(a));
+    return o;
 }
 
 // What a proposed axis that is not dominant says.
@@ -86,129 +100,163 @@ std::string no_common_sector(const analysis::Interaction& in) {
            " share no rotation but the full turn (gcd 1)";
 }
 
-std::string step_id_of(const step::ImportResult& r, const ModelSymmetry& m, FaceId view_face) {
+Json step_id_of(const step::ImportResult& r, const ModelSymmetry& m, FaceId view_face) {
     const auto& origins = m.view->face_origins.at(view_face.index());
     if (origins.empty())
-        return "null";
+        return nullptr;
     const auto id = r.model.source_id(topology::ref(origins.front()));
-    return id ? std::to_string(*id) : "null";
+    return id ? Json(*id) : Json(nullptr);
 }
 
-std::string json(const step::ImportResult& r, const ModelSymmetry& m, bool with_diagnostics) {
-    const Axis shown = analysis::canonical_axis(m.axis);
-    std::string o = "{\"file\": " + json_string(r.file);
-    if (with_diagnostics)
-        o += ", " + import_diagnostics_json(r);
-    o += ", \"axis\": {\"origin\": " + vec(shown.origin) +
-         ", \"direction\": " + vec(shown.direction) + ", \"source\": \"" +
-         (m.axis_proposed ? "auto" : "given") + "\"";
-    const analysis::AxisFrame frame = analysis::AxisFrame::about(m.axis);
-    o += ", \"angle_reference\": " + vec(frame.x);
-    if (m.axis_proposed) {
-        o += ", \"candidates\": " + list(m.candidates, [](const analysis::AxisCandidate& c) {
-                 return "{\"origin\": " + vec(c.axis.origin) +
-                        ", \"direction\": " + vec(c.axis.direction) +
-                        ", \"support_area\": " + json_number(c.support_area) +
-                        ", \"support_fraction\": " + json_number(c.support_fraction) +
-                        ", \"faces\": " + std::to_string(c.faces) +
-                        ", \"ties\": " + std::to_string(c.ties) + "}";
-             });
-        o += ", \"dominant\": " + std::string(m.dominant ? "true" : "false") +
-             ", \"symmetric_fraction\": " + json_number(m.symmetric_fraction);
-        if (!m.dominant)
-            o += ", \"no_dominant_axis\": " + json_string(no_dominant_axis(m));
+Json group_json(const analysis::CyclicGroup& g) {
+    Json o;
+    o["n"] = g.n;
+    o["step_deg"] = degrees_of(g.step);
+    o["full_circle"] = g.full_circle;
+    o["regular"] = g.regular;
+    o["self_symmetric"] = g.self_symmetric;
+    o["order"] = g.order ? Json(g.order) : Json(nullptr);
+    o["missing_deg"] = degrees_json(g.missing);
+    o["faces"] = face_ids_json(g.faces);
+    o["angles_deg"] = degrees_json(g.angles);
+    return o;
+}
+
+Json pattern_json(const analysis::Pattern& p) {
+    Json o;
+    o["n"] = p.n;
+    o["step_deg"] = degrees_of(p.step);
+    o["full_circle"] = p.full_circle;
+    o["groups"] = p.groups;
+    Json instances = Json::array();
+    for (const auto& instance : p.instances)
+        instances.push_back(face_ids_json(instance));
+    o["instances"] = std::move(instances);
+    o["shared_edges"] = p.shared_edges;
+    o["span_deg"] = degrees_of(p.extent.span);
+    o["start_deg"] = degrees_of(p.extent.start);
+    o["cut_angles_deg"] = degrees_json(p.cut_angles);
+    return o;
+}
+
+Json interaction_json(const analysis::Interaction& in, const analysis::SolidSymmetry& s) {
+    Json o;
+    o["kind"] = analysis::to_string(in.kind);
+    o["groups"] = in.groups;
+    o["faces"] = face_ids_json(in.faces);
+    if (in.kind == analysis::Interaction::Kind::mixed_orders) {
+        o["orders"] = in.orders;
+        if (in.common_order > 1) {
+            Json common;
+            common["order"] = in.common_order;
+            common["step_deg"] =
+                degrees_of(2.0 * std::numbers::pi / static_cast<double>(in.common_order));
+            common["covers_all_groups"] = in.common_covers_all;
+            o["common_sector"] = std::move(common);
+        } else {
+            o["common_sector"] = nullptr;
+            o["common_sector_none"] = no_common_sector(in);
+        }
     }
-    o += "}, \"solids\": [";
+    if (in.kind == analysis::Interaction::Kind::non_axisymmetric_feature) {
+        o["start_deg"] = degrees_of(in.extent.start);
+        o["span_deg"] = degrees_of(in.extent.span);
+        Json whole = Json::array();
+        for (const analysis::Interaction::SectorsOutside& f : in.outside) {
+            Json w;
+            w["pattern"] = f.pattern;
+            w["n"] = s.patterns[f.pattern].n;
+            w["count"] = f.starts.size();
+            w["start_deg"] = degrees_json(f.starts);
+            whole.push_back(std::move(w));
+        }
+        o["whole_sectors"] = std::move(whole);
+    }
+    return o;
+}
+
+Json json(const step::ImportResult& r, const ModelSymmetry& m, bool with_diagnostics) {
+    const Axis shown = analysis::canonical_axis(m.axis);
+    Json o;
+    o["file"] = r.file;
+    if (with_diagnostics)
+        add_import_diagnostics(o, r);
+    Json axis;
+    axis["origin"] = vec_json(shown.origin);
+    axis["direction"] = vec_json(shown.direction);
+    axis["source"] = m.axis_proposed ? "auto" : "given";
+    axis["angle_reference"] = vec_json(analysis::AxisFrame::about(m.axis).x);
+    if (m.axis_proposed) {
+        Json candidates = Json::array();
+        for (const analysis::AxisCandidate& c : m.candidates) {
+            Json j;
+            j["origin"] = vec_json(c.axis.origin);
+            j["direction"] = vec_json(c.axis.direction);
+            j["support_area"] = c.support_area;
+            j["support_fraction"] = c.support_fraction;
+            j["faces"] = c.faces;
+            j["ties"] = c.ties;
+            candidates.push_back(std::move(j));
+        }
+        axis["candidates"] = std::move(candidates);
+        axis["dominant"] = m.dominant;
+        axis["symmetric_fraction"] = m.symmetric_fraction;
+        if (!m.dominant)
+            axis["no_dominant_axis"] = no_dominant_axis(m);
+    }
+    o["axis"] = std::move(axis);
+    Json solids = Json::array();
     for (std::size_t i = 0; i < m.solids.size(); ++i) {
         const analysis::SolidSymmetry& s = m.solids[i];
-        if (i)
-            o += ", ";
-        o += "{\"index\": " + std::to_string(i);
-        o += ", \"step_id\": " + std::to_string(r.solids[i].step_id);
-        o += ", \"placements\": " + std::to_string(r.solids[i].placements);
+        Json j;
+        j["index"] = i;
+        j["step_id"] = r.solids[i].step_id;
+        j["placements"] = r.solids[i].placements;
         const std::string enclosure = enclosure_problem(r.model, r.solids[i].solid);
-        o += ", \"encloses_region\": " + std::string(enclosure.empty() ? "true" : "false");
+        j["encloses_region"] = enclosure.empty();
         if (!enclosure.empty())
-            o += ", \"enclosure_problem\": " + json_string(enclosure);
+            j["enclosure_problem"] = enclosure;
         // Complete: the area fractions are over the whole solid's area.
-        o += ", \"complete\": " +
-             std::string(s.unmeasured_faces.empty() && s.total_area > 0.0 ? "true" : "false");
-        o += ", \"faces\": " + list(s.faces, [&](const analysis::FaceSymmetry& f) {
-                 return "{\"id\": " + std::to_string(f.face.value()) +
-                        ", \"step_id\": " + step_id_of(r, m, f.face) + ", \"class\": \"" +
-                        std::string(analysis::to_string(f.face_class)) +
-                        "\", \"area\": " + json_number(f.area) + ", \"group\": " +
-                        (f.group ? std::to_string(*f.group) : std::string("null")) + "}";
-             });
-        o += ", \"groups\": " + list(s.groups, [](const analysis::CyclicGroup& g) {
-                 return "{\"n\": " + std::to_string(g.n) + ", \"step_deg\": " + degrees(g.step) +
-                        ", \"full_circle\": " + (g.full_circle ? "true" : "false") +
-                        ", \"regular\": " + (g.regular ? "true" : "false") +
-                        ", \"self_symmetric\": " + (g.self_symmetric ? "true" : "false") +
-                        ", \"order\": " + (g.order ? std::to_string(g.order) : "null") +
-                        ", \"missing_deg\": " +
-                        list(g.missing, [](double a) { return degrees(a); }) +
-                        ", \"faces\": " + face_ids(g.faces) +
-                        ", \"angles_deg\": " + list(g.angles, [](double a) { return degrees(a); }) +
-                        "}";
-             });
-        o += ", \"patterns\": " + list(s.patterns, [](const analysis::Pattern& p) {
-                 return "{\"n\": " + std::to_string(p.n) + ", \"step_deg\": " + degrees(p.step) +
-                        ", \"full_circle\": " + (p.full_circle ? "true" : "false") +
-                        ", \"groups\": " +
-                        list(p.groups, [](std::size_t g) { return std::to_string(g); }) +
-                        ", \"instances\": " + list(p.instances, face_ids) +
-                        ", \"shared_edges\": " + std::to_string(p.shared_edges) +
-                        ", \"span_deg\": " + degrees(p.extent.span) +
-                        ", \"start_deg\": " + degrees(p.extent.start) + ", \"cut_angles_deg\": " +
-                        list(p.cut_angles, [](double a) { return degrees(a); }) + "}";
-             });
-        o +=
-            ", \"interactions\": " + list(s.interactions, [&](const analysis::Interaction& in) {
-                std::string x = "{\"kind\": \"" + std::string(analysis::to_string(in.kind)) +
-                                "\", \"groups\": " +
-                                list(in.groups, [](std::size_t g) { return std::to_string(g); }) +
-                                ", \"faces\": " + face_ids(in.faces);
-                if (in.kind == analysis::Interaction::Kind::mixed_orders) {
-                    x += ", \"orders\": " +
-                         list(in.orders, [](std::size_t n) { return std::to_string(n); });
-                    if (in.common_order > 1)
-                        x +=
-                            ", \"common_sector\": {\"order\": " + std::to_string(in.common_order) +
-                            ", \"step_deg\": " +
-                            degrees(2.0 * std::numbers::pi / static_cast<double>(in.common_order)) +
-                            ", \"covers_all_groups\": " +
-                            (in.common_covers_all ? "true" : "false") + "}";
-                    else
-                        x += ", \"common_sector\": null, \"common_sector_none\": " +
-                             json_string(no_common_sector(in));
-                }
-                if (in.kind == analysis::Interaction::Kind::non_axisymmetric_feature) {
-                    x += ", \"start_deg\": " + degrees(in.extent.start) +
-                         ", \"span_deg\": " + degrees(in.extent.span) + ", \"whole_sectors\": " +
-                         list(in.outside, [&](const analysis::Interaction::SectorsOutside& f) {
-                             return "{\"pattern\": " + std::to_string(f.pattern) +
-                                    ", \"n\": " + std::to_string(s.patterns[f.pattern].n) +
-                                    ", \"count\": " + std::to_string(f.starts.size()) +
-                                    ", \"start_deg\": " +
-                                    list(f.starts, [](double a) { return degrees(a); }) + "}";
-                         });
-                }
-                return x + "}";
-            });
+        j["complete"] = s.unmeasured_faces.empty() && s.total_area > 0.0;
+        Json faces = Json::array();
+        for (const analysis::FaceSymmetry& f : s.faces) {
+            Json face;
+            face["id"] = f.face.value();
+            face["step_id"] = step_id_of(r, m, f.face);
+            face["class"] = analysis::to_string(f.face_class);
+            face["area"] = f.area;
+            face["group"] = f.group ? Json(*f.group) : Json(nullptr);
+            faces.push_back(std::move(face));
+        }
+        j["faces"] = std::move(faces);
+        Json groups = Json::array();
+        for (const analysis::CyclicGroup& g : s.groups)
+            groups.push_back(group_json(g));
+        j["groups"] = std::move(groups);
+        Json patterns = Json::array();
+        for (const analysis::Pattern& p : s.patterns)
+            patterns.push_back(pattern_json(p));
+        j["patterns"] = std::move(patterns);
+        Json interactions = Json::array();
+        for (const analysis::Interaction& in : s.interactions)
+            interactions.push_back(interaction_json(in, s));
+        j["interactions"] = std::move(interactions);
         const auto& a = s.area_fraction;
-        if (s.total_area > 0.0)
-            o += ", \"area_fraction\": {\"axisymmetric\": " + json_number(a.axisymmetric) +
-                 ", \"pseudo_axisymmetric\": " + json_number(a.pseudo_axisymmetric) +
-                 ", \"cyclic\": " + json_number(a.cyclic) +
-                 ", \"non_axisymmetric\": " + json_number(a.non_axisymmetric) + "}";
-        else
-            o += ", \"area_fraction\": null, \"area_fraction_unknown\": " +
-                 json_string(area_unknown_reason(s));
-        o += ", \"total_area\": " + json_number(s.total_area);
-        o += ", \"unmeasured_faces\": " + face_ids(s.unmeasured_faces) + "}";
+        if (s.total_area > 0.0) {
+            j["area_fraction"] = {{"axisymmetric", a.axisymmetric},
+                                  {"pseudo_axisymmetric", a.pseudo_axisymmetric},
+                                  {"cyclic", a.cyclic},
+                                  {"non_axisymmetric", a.non_axisymmetric}};
+        } else {
+            j["area_fraction"] = nullptr;
+            j["area_fraction_unknown"] = area_unknown_reason(s);
+        }
+        j["total_area"] = s.total_area;
+        j["unmeasured_faces"] = face_ids_json(s.unmeasured_faces);
+        solids.push_back(std::move(j));
     }
-    return o + "]}";
+    o["solids"] = std::move(solids);
+    return o;
 }
 
 void text(const step::ImportResult& r, const ModelSymmetry& m, bool with_file, std::ostream& out) {
@@ -354,13 +402,13 @@ bool parse_axis_arg(std::string_view s, std::optional<Axis>& axis) {
     return true;
 }
 
-std::string symmetry_json(const step::ImportResult& r, const std::optional<Axis>& axis,
-                          const analysis::PartAnalysis* part, bool with_diagnostics) {
+Json symmetry_json(const step::ImportResult& r, const std::optional<Axis>& axis,
+                   const analysis::PartAnalysis* part, bool with_diagnostics) {
     return json(r, analyse_symmetry(r, axis, part), with_diagnostics);
 }
 
-std::string symmetry_json(const step::ImportResult& r, const ModelSymmetry& symmetry,
-                          bool with_diagnostics) {
+Json symmetry_json(const step::ImportResult& r, const ModelSymmetry& symmetry,
+                   bool with_diagnostics) {
     return json(r, symmetry, with_diagnostics);
 }
 
@@ -425,7 +473,7 @@ int run_symmetry(std::span<const std::string_view> args, std::ostream& out, std:
                 rc = worse_exit_code(rc, kExitIncomplete);
         }
         if (as_json)
-            out << json(r, m, true) << "\n";
+            out << json_text(json(r, m, true), kSymmetryJson) << "\n";
         else
             text(r, m, true, out);
     }

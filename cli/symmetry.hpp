@@ -9,6 +9,7 @@
 #include "brepscope/analysis/part_analysis.hpp"
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/kernel/frame.hpp"
+#include "json.hpp"
 
 namespace brepscope::step {
 struct ImportResult;
@@ -37,12 +38,12 @@ bool parse_axis_arg(std::string_view s, std::optional<Axis>& axis);
 /// sides), shared with the other analyses; null: built here. `with_diagnostics`: the
 /// import's diagnostics in the object, as `symmetry --json` prints it (analyze prints them
 /// with the info).
-std::string symmetry_json(const step::ImportResult& r, const std::optional<Axis>& axis,
-                          const analysis::PartAnalysis* part = nullptr,
-                          bool with_diagnostics = false);
+/// The JSON is written with kSymmetryJson (json.hpp).
+Json symmetry_json(const step::ImportResult& r, const std::optional<Axis>& axis,
+                   const analysis::PartAnalysis* part = nullptr, bool with_diagnostics = false);
 /// The same from a symmetry already computed for the import (analyse_symmetry).
-std::string symmetry_json(const step::ImportResult& r, const analysis::ModelSymmetry& symmetry,
-                          bool with_diagnostics = false);
+Json symmetry_json(const step::ImportResult& r, const analysis::ModelSymmetry& symmetry,
+                   bool with_diagnostics = false);
 void symmetry_text(const step::ImportResult& r, const std::optional<Axis>& axis, std::ostream& out,
                    const analysis::PartAnalysis* part = nullptr);
 

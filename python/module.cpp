@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "analyze.hpp"
 #include "batch.hpp"
 #include "batch_record.hpp"
 #include "brepscope/analysis/measures/face_measures.hpp"
@@ -34,6 +35,13 @@ py::object from_json(const std::string& text) {
     return py::module_::import("json").attr("loads")(text);
 }
 
+// The import's diagnostics as `info --json` lists them.
+py::object diagnostics_of(const step::ImportResult& r) {
+    cli::Json o;
+    cli::add_import_diagnostics(o, r);
+    return from_json(cli::json_text(o))["diagnostics"];
+}
+
 // One file read: the import and the analysis state every call shares (faces measured once).
 class Part {
   public:
@@ -51,8 +59,8 @@ class Part {
     }
 
     py::object info() const {
-        return from_json(
-            cli::file_json(result(), cli::measure_import(result(), part().measures())));
+        return from_json(cli::json_text(
+            cli::file_json(result(), cli::measure_import(result(), part().measures()))));
     }
 
     py::object complexity(std::optional<double> element_size, const std::string& view,
@@ -78,7 +86,8 @@ class Part {
         if (!cli::parse_axis_arg(axis, a))
             throw py::value_error(
                 "axis must be 'auto', 'x', 'y', 'z' or 'ox,oy,oz,dx,dy,dz', not '" + axis + "'");
-        return from_json(cli::symmetry_json(result(), a, &part(), true));
+        return from_json(
+            cli::json_text(cli::symmetry_json(result(), a, &part(), true), cli::kSymmetryJson));
     }
 
     py::dict tessellate(bool definitions) const {
@@ -121,9 +130,7 @@ class Part {
         return out;
     }
 
-    py::object diagnostics() const {
-        return from_json("{" + cli::import_diagnostics_json(result()) + "}")["diagnostics"];
-    }
+    py::object diagnostics() const { return diagnostics_of(result()); }
 
   private:
     std::unique_ptr<step::ImportResult> result_;
@@ -141,7 +148,7 @@ std::vector<nlohmann::json> parsed(const std::vector<std::string>& lines) {
 PyObject* g_error = nullptr;
 
 [[noreturn]] void raise_read_error(const step::ImportResult& r, const std::string& why) {
-    const py::object diags = from_json("{" + cli::import_diagnostics_json(r) + "}")["diagnostics"];
+    const py::object diags = diagnostics_of(r);
     std::string msg = r.file + ": " + why;
     if (!r.diagnostics.empty())
         msg += " (" + step::to_string(r.diagnostics.front()) + ")";
