@@ -1,5 +1,8 @@
+#include <array>
 #include <iostream>
+#include <span>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "analyze.hpp"
@@ -74,16 +77,32 @@ without volume or area fractions): what is known is printed, with the reason
 
 }  // namespace
 
+using Verb = int (*)(std::span<const std::string_view>, std::ostream&, std::ostream&);
+
+// Each command and the function that runs it (one file per command in cli/).
+constexpr std::array<std::pair<std::string_view, Verb>, 12> kVerbs = {{
+    {"info", brepscope::cli::run_info},
+    {"complexity", brepscope::cli::run_complexity},
+    {"analyze", brepscope::cli::run_analyze},
+    {"symmetry", brepscope::cli::run_symmetry},
+    {"sector", brepscope::cli::run_sector},
+    {"check", brepscope::cli::run_check},
+    {"report", brepscope::cli::run_report},
+    {"batch", brepscope::cli::run_batch},
+    {"batch-worker", brepscope::cli::run_batch_worker},
+    {"query", brepscope::cli::run_query},
+    {"tessellate", brepscope::cli::run_tessellate},
+    {"convert", brepscope::cli::run_convert},
+}};
+
 int main(int argc, char** argv) {
     if (argc < 2) {
         std::cerr << kUsage;
         return 2;
     }
     const std::string_view cmd = argv[1];
-    {
-        const std::vector<std::string_view> all(argv + 2, argv + argc);
-        brepscope::cli::reserve_heap(all);
-    }
+    const std::vector<std::string_view> args(argv + 2, argv + argc);
+    brepscope::cli::reserve_heap(args);
     if (cmd == "--version" || cmd == "version") {
         std::cout << "brepscope " << brepscope::version() << "\n";
         return 0;
@@ -92,51 +111,11 @@ int main(int argc, char** argv) {
         std::cout << kUsage;
         return 0;
     }
-    if (cmd == "info") {
-        const std::vector<std::string_view> args(argv + 2, argv + argc);
-        return brepscope::cli::run_info(args, std::cout, std::cerr);
-    }
-    if (cmd == "complexity" || cmd == "analyze") {
-        const std::vector<std::string_view> args(argv + 2, argv + argc);
-        return cmd == "complexity" ? brepscope::cli::run_complexity(args, std::cout, std::cerr)
-                                   : brepscope::cli::run_analyze(args, std::cout, std::cerr);
-    }
-    if (cmd == "symmetry") {
-        const std::vector<std::string_view> args(argv + 2, argv + argc);
-        return brepscope::cli::run_symmetry(args, std::cout, std::cerr);
-    }
-    if (cmd == "sector") {
-        const std::vector<std::string_view> args(argv + 2, argv + argc);
-        return brepscope::cli::run_sector(args, std::cout, std::cerr);
-    }
-    if (cmd == "check") {
-        const std::vector<std::string_view> args(argv + 2, argv + argc);
-        return brepscope::cli::run_check(args, std::cout, std::cerr);
-    }
-    if (cmd == "report") {
-        const std::vector<std::string_view> args(argv + 2, argv + argc);
-        return brepscope::cli::run_report(args, std::cout, std::cerr);
-    }
-    if (cmd == "batch" || cmd == "batch-worker") {
-        const std::vector<std::string_view> args(argv + 2, argv + argc);
-        return cmd == "batch" ? brepscope::cli::run_batch(args, std::cout, std::cerr)
-                              : brepscope::cli::run_batch_worker(args, std::cout, std::cerr);
-    }
-    if (cmd == "query") {
-        const std::vector<std::string_view> args(argv + 2, argv + argc);
-        return brepscope::cli::run_query(args, std::cout, std::cerr);
-    }
-    if (cmd == "tessellate") {
-        const std::vector<std::string_view> args(argv + 2, argv + argc);
-        return brepscope::cli::run_tessellate(args, std::cout, std::cerr);
-    }
-    if (cmd == "convert") {
-        const std::vector<std::string_view> args(argv + 2, argv + argc);
-        return brepscope::cli::run_convert(args, std::cout, std::cerr);
-    }
-    if (cmd == "demo") {
+    for (const auto& [name, run] : kVerbs)
+        if (cmd == name)
+            return run(args, std::cout, std::cerr);
+    if (cmd == "demo")
         return brepscope::cli::run_demo(std::cout);
-    }
     std::cerr << "brepscope: unknown command '" << cmd << "'\n" << kUsage;
     return 2;
 }
