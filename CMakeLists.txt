@@ -12,6 +12,7 @@ option(BREPSCOPE_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVE
 option(BREPSCOPE_BUILD_BENCH "Build the Google Benchmark suite" ${PROJECT_IS_TOP_LEVEL})
 option(BREPSCOPE_BUILD_CLI "Build the brepscope command" ON)
 option(BREPSCOPE_BUILD_FIXTURES "Build the fixture generator" ${PROJECT_IS_TOP_LEVEL})
+option(BREPSCOPE_BUILD_EXAMPLES "Build the library's example (examples/)" ${PROJECT_IS_TOP_LEVEL})
 option(BREPSCOPE_PYTHON "Build the Python module (pybind11) and its pytest suite" OFF)
 option(BREPSCOPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BREPSCOPE_LIBFUZZER
@@ -59,6 +60,9 @@ endif()
 if(BREPSCOPE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(BREPSCOPE_BUILD_EXAMPLES)
+  add_subdirectory(examples)
 endif()
 
 if(BREPSCOPE_PYTHON)
