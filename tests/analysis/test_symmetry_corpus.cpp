@@ -1,5 +1,4 @@
 #include <catch2/catch.hpp>
-#include <sstream>
 
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/step/import.hpp"
@@ -24,17 +23,10 @@ TEST_CASE("symmetry with a proposed axis runs on every corpus solid", "[symmetry
         ModelSymmetry sym;
         REQUIRE_NOTHROW(sym = analyze_symmetry(r.model, solids, o, r.tolerance));
         REQUIRE(sym.solids.size() == solids.size());
-        std::ostringstream note;
-        note << file.filename().string() << ": " << solids.size() << " solids";
-        if (!sym.candidates.empty())
-            note << ", axis support " << sym.candidates.front().support_fraction;
+        // The axis, groups, patterns and area fractions of each file are pinned by its golden
+        // result (tests/golden/README.md); here the invariants of every solid.
+        INFO(file.filename().string());
         for (const SolidSymmetry& s : sym.solids) {
-            note << " | faces " << s.faces.size() << " groups";
-            for (const CyclicGroup& g : s.groups)
-                note << " " << g.n << (g.self_symmetric ? "s" : "") << (g.full_circle ? "" : "p");
-            note << " patterns " << s.patterns.size() << " axi "
-                 << s.area_fraction.axisymmetric + s.area_fraction.pseudo_axisymmetric << " cyclic "
-                 << s.area_fraction.cyclic;
             double sum = s.area_fraction.axisymmetric + s.area_fraction.pseudo_axisymmetric +
                          s.area_fraction.cyclic + s.area_fraction.non_axisymmetric;
             if (s.total_area > 0.0)
@@ -44,7 +36,6 @@ TEST_CASE("symmetry with a proposed axis runs on every corpus solid", "[symmetry
                 CHECK(g.n >= 2);
             }
         }
-        WARN(note.str());
     }
 }
 
