@@ -31,10 +31,18 @@ if(SANITIZE)
 endif()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -G ${GENERATOR}
     -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_PREFIX_PATH=${prefix}
-    -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS=${flags}" "-DCMAKE_EXE_LINKER_FLAGS=${flags}")
+    -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS=${flags}" "-DCMAKE_EXE_LINKER_FLAGS=${flags}"
+    -DBREPSCOPE_EXAMPLE=${EXAMPLE})
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run(${WORK_DIR}/build/consumer)
 if(NOT last_output MATCHES "consumer: circle length 6.2831853071[78]")
   message(FATAL_ERROR "consumer printed an unexpected result: ${last_output}")
 endif()
 message(STATUS "${last_output}")
+# The example, built from the installed headers and libraries, as the in-tree test runs it.
+run(${WORK_DIR}/build/analyze_part ${EXAMPLE_INPUT})
+if(NOT last_output MATCHES
+   "^solid 0: C 0\\.411705 \\(easy\\)\n(solid 0: cyclic group of 9 faces, step 40 deg, full circle\n)+$")
+  message(FATAL_ERROR "the installed example printed an unexpected result: ${last_output}")
+endif()
+message(STATUS "example: ${last_output}")

@@ -8,3 +8,8 @@ if(NOT kernel_links STREQUAL "Eigen3::Eigen")
 endif()
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE brepscope::kernel)
+# The library's example (examples/analyze_part.cpp) on the installed step and analysis.
+if(BREPSCOPE_EXAMPLE)
+  add_executable(analyze_part ${BREPSCOPE_EXAMPLE})
+  target_link_libraries(analyze_part PRIVATE brepscope::step brepscope::analysis)
+endif()
