@@ -155,9 +155,11 @@ def _short(v, limit=120):
     return s if len(s) <= limit else s[:limit - 3] + "..."
 
 
-def regenerate_hint(which, name):
-    return (f"If the change is intended, regenerate and review it:\n"
-            f"  scripts/update-golden --exe <brepscope> {which}/{name}\n"
+def regenerate_hint(exe, which, name):
+    return (f"If the change is intended, regenerate this golden (or, without the name, all of\n"
+            f"them) and review the diff:\n"
+            f"  cd {source_dir()}\n"
+            f"  scripts/update-golden --exe {os.path.abspath(exe)} {which}/{name}\n"
             f"  git diff tests/golden   # then commit the golden with the change")
 
 
@@ -186,7 +188,7 @@ def check(exe, which, name, threads=1):
         print("  " + line)
     if len(diffs) > MAX_SHOWN:
         print(f"  ... and {len(diffs) - MAX_SHOWN} more")
-    print(regenerate_hint(which, name))
+    print(regenerate_hint(exe, which, name))
     return 1
 
 
