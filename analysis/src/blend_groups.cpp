@@ -48,8 +48,7 @@ FaceId other_face(const Model& m, EdgeId e, FaceId f) {
 // each other's candidates, once as the parallel edge and once as the opposite.
 class EdgeDistances {
   public:
-    EdgeDistances(const Model& m, const Tolerance& tol, const measures::EdgePolylines& polylines)
-        : m_(&m), tol_(&tol), polylines_(&polylines) {}
+    EdgeDistances(const Model& m, const Tolerance& tol) : m_(&m), tol_(&tol), polylines_(m) {}
     std::optional<measures::ClosestPair> operator()(EdgeId a, EdgeId b) {
         const bool swapped = b < a;
         const std::pair<EdgeId, EdgeId> key = swapped ? std::pair{b, a} : std::pair{a, b};
@@ -57,7 +56,7 @@ class EdgeDistances {
         if (it == known_.end()) {
             it = known_
                      .emplace(key, measures::edge_distance(*m_, key.first, key.second, *tol_,
-                                                           *polylines_))
+                                                           polylines_))
                      .first;
         }
         std::optional<measures::ClosestPair> out = it->second;
@@ -72,7 +71,7 @@ class EdgeDistances {
   private:
     const Model* m_;
     const Tolerance* tol_;
-    const measures::EdgePolylines* polylines_;
+    measures::EdgePolylines polylines_;
     std::map<std::pair<EdgeId, EdgeId>, std::optional<measures::ClosestPair>> known_;
 };
 
@@ -196,15 +195,9 @@ std::vector<BlendFace> detect_blend_faces(const Model& m, std::span<const FaceId
 
 std::vector<BlendFace> detect_blend_faces(const Model& m, std::span<const FaceId> faces,
                                           const Tolerance& tol, const measures::FaceSides& sides) {
-    return detect_blend_faces(m, faces, tol, sides, measures::EdgePolylines(m));
-}
-
-std::vector<BlendFace> detect_blend_faces(const Model& m, std::span<const FaceId> faces,
-                                          const Tolerance& tol, const measures::FaceSides& sides,
-                                          const measures::EdgePolylines& polylines) {
     detail::DihedralCache dihedral(m, tol, sides);
     // The candidate opposite edges of one face are the parallel edges' of the next.
-    EdgeDistances distances(m, tol, polylines);
+    EdgeDistances distances(m, tol);
     std::vector<BlendFace> out;
     std::vector<bool> is_blend(m.face_capacity(), false);
     std::vector<FaceId> three_curve;

@@ -211,9 +211,7 @@ NegativeMetricsResult compute_negative_metrics(const Model& m, SolidId solid,
     r.small_edges = small_edges(m, edges, limit, prov, tol, lengths);
     r.small_faces =
         small_faces(m, faces, limit, prov, tol, lengths, r.unmeasured, options.measures);
-    // One sampling of the edges for every distance asked below (close loops, blend faces).
-    const measures::EdgePolylines polylines(m);
-    r.close_loops = close_loops(m, faces, limit, prov, tol, polylines);
+    r.close_loops = close_loops(m, faces, limit, prov, tol);
 
     // 3.2.2: vertex angles per (face, vertex use), then dihedral angles per edge, each face
     // facing the way its loops say.
@@ -259,7 +257,7 @@ NegativeMetricsResult compute_negative_metrics(const Model& m, SolidId solid,
     r.bad_definitions = bad_definition_items(prov.file_model(), file_solid, file_diagnostics);
 
     // 3.2.4
-    const std::vector<BlendFace> blends = detect_blend_faces(m, faces, tol, sides, polylines);
+    const std::vector<BlendFace> blends = detect_blend_faces(m, faces, tol, sides);
     for (const std::vector<FaceId>& g : group_blend_faces(m, blends)) {
         NegativeItem it;
         for (const FaceId f : g)

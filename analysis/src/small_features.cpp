@@ -297,14 +297,8 @@ std::vector<std::pair<std::size_t, std::size_t>> candidate_pairs(
 
 std::vector<NegativeItem> close_loops(const Model& m, std::span<const FaceId> faces, double limit,
                                       const Provenance& prov, const Tolerance& tol) {
-    // An edge bounds two faces: sampled once.
-    return close_loops(m, faces, limit, prov, tol, measures::EdgePolylines(m));
-}
-
-std::vector<NegativeItem> close_loops(const Model& m, std::span<const FaceId> faces, double limit,
-                                      const Provenance& prov, const Tolerance& tol,
-                                      const measures::EdgePolylines& polylines) {
     std::vector<NegativeItem> out;
+    const measures::EdgePolylines polylines(m);  // an edge bounds two faces: sampled once
     for (const FaceId f : faces) {
         const std::vector<FaceBoundary> bs = face_boundaries(m, f);
         if (bs.size() < 2)

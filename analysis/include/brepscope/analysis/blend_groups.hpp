@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "brepscope/analysis/measures/angles.hpp"
-#include "brepscope/analysis/measures/distances.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/model.hpp"
 
@@ -56,12 +55,6 @@ std::vector<BlendFace> detect_blend_faces(const topology::Model& model,
 std::vector<BlendFace> detect_blend_faces(const topology::Model& model,
                                           std::span<const topology::FaceId> faces,
                                           const Tolerance& tol, const measures::FaceSides& sides);
-/// The same with the edges' polylines of `polylines` (built on `model`), which other
-/// distance searches on the model can share.
-std::vector<BlendFace> detect_blend_faces(const topology::Model& model,
-                                          std::span<const topology::FaceId> faces,
-                                          const Tolerance& tol, const measures::FaceSides& sides,
-                                          const measures::EdgePolylines& polylines);
 
 /// Union-find over blend faces that share a model edge: each group's faces ascending,
 /// groups ordered by their first face.

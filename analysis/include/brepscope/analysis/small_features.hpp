@@ -3,7 +3,6 @@
 #include <span>
 #include <vector>
 
-#include "brepscope/analysis/measures/distances.hpp"
 #include "brepscope/analysis/measures/face_measures.hpp"
 #include "brepscope/analysis/negative_item.hpp"
 #include "brepscope/analysis/negative_provenance.hpp"
@@ -62,10 +61,5 @@ std::vector<FaceBoundary> face_boundaries(const topology::Model& model, topology
 std::vector<NegativeItem> close_loops(const topology::Model& model,
                                       std::span<const topology::FaceId> faces, double limit,
                                       const Provenance& provenance, const Tolerance& tol);
-/// The same with the edges' polylines of `polylines` (built on `model`), shared.
-std::vector<NegativeItem> close_loops(const topology::Model& model,
-                                      std::span<const topology::FaceId> faces, double limit,
-                                      const Provenance& provenance, const Tolerance& tol,
-                                      const measures::EdgePolylines& polylines);
 
 }  // namespace brepscope::analysis
