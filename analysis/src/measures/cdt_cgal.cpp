@@ -47,8 +47,14 @@ DomainTriangulation::DomainTriangulation(
     points_ = points;
     std::vector<Cdt::Vertex_handle> handles;
     handles.reserve(points.size());
+    // Boundary points come loop by loop in order: each is located from the last one's face,
+    // a step or two away, rather than walked to from wherever the triangulation starts (on
+    // a face with thousands of holes, a walk across all of them per point).
+    Cdt::Face_handle near;
     for (std::size_t i = 0; i < points.size(); ++i) {
-        const Cdt::Vertex_handle v = impl_->cdt.insert(K::Point_2(points[i].x(), points[i].y()));
+        const Cdt::Vertex_handle v =
+            impl_->cdt.insert(K::Point_2(points[i].x(), points[i].y()), near);
+        near = v->face();
         if (v->info().index == kNoIndex) {
             v->info().index = static_cast<std::uint32_t>(i);
         }
