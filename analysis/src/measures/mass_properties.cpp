@@ -1026,6 +1026,15 @@ BoundaryCurve boundary_curve(const Model& m, const DomainLoop& l, std::size_t i,
     return bc;
 }
 
+// Whether piece i of loop l, whose exact boundary is bc, has a straight (u, v) image known
+// without evaluating it: a p-curve line, a line on a plane, a curve along an iso-line of a
+// surface of revolution.
+bool straight_piece(const Model& m, const DomainLoop& l, std::size_t i, const BoundaryCurve& bc,
+                    const Surface& surface, const Tolerance& tol) {
+    return straight_image(m, l.points[i], l.source[i], surface) ||
+           (bc.curve && along_iso_line(*bc.curve, bc.t0, bc.t1, surface, tol));
+}
+
 // Interior points of each boundary piece at which a whole-rectangle domain is checked to
 // run along a side.
 constexpr int kSideChecks = 5;
@@ -1035,9 +1044,7 @@ constexpr int kSideChecks = 5;
 // knot grid with tensor-product rules: on a cell the surface is one polynomial piece, and
 // no triangle needs cutting along knot lines nor any sliver integrating (the boundary is
 // the rectangle's sides). `off` is how far (in parameter) the boundary strays from them.
-struct WholeRectangle {
-    Point2 lo, hi;
-    double off = 0.0;
+struct WholeRectangle : FaceTriangulation::Band {
     // The area a boundary `off` from the sides can add or leave out, at the mean area element
     // of a face of that area.
     double strip(double area) const {
@@ -1058,7 +1065,7 @@ std::optional<WholeRectangle> loop_round_rectangle(const Model& m, const FaceDom
         return std::nullopt;
     }
     const double side[4] = {lo.x(), hi.x(), lo.y(), hi.y()};
-    WholeRectangle out{lo, hi, 0.0};
+    WholeRectangle out{{lo, hi, 0.0}};
     // The sides point x lies on (bit k: side[k]), the farthest it is from one noted.
     const auto sides = [&](const Point2& x) {
         int on = 0;
@@ -1080,9 +1087,7 @@ std::optional<WholeRectangle> loop_round_rectangle(const Model& m, const FaceDom
         if (l.source[i] != UvSource::pole) {  // a pole's image is its chord
             const BoundaryCurve bc = boundary_curve(m, l, i, s, tol);
             // An image known to be straight is its chord, on the sides its ends share.
-            const bool straight = straight_image(m, l.points[i], l.source[i], s.surface()) ||
-                                  (bc.curve && !bc.pcurve &&
-                                   along_iso_line(*bc.curve, bc.t0, bc.t1, s.surface(), tol));
+            const bool straight = straight_piece(m, l, i, bc, s.surface(), tol);
             for (int k = 1; k <= kSideChecks && common != 0 && !straight; ++k) {
                 Point2 x;
                 Vector2 unused;
@@ -1471,7 +1476,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     // A whole band is not triangulated (quadrature_triangulation): a domain with triangles
     // is integrated on them, whatever its shape.
     if (tri.band) {
-        const WholeRectangle band{tri.band->lo, tri.band->hi, tri.band->off};
+        const WholeRectangle band{*tri.band};
         Sums sums;
         band_rule(s, band, ref, sense, sums);
         // Exact but for round-off, and what the loop strays from the band's sides at the
@@ -1575,9 +1580,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             bc.c0 = near->base[i];
             bc.c1 = near->base[j];
             const bool straight =
-                l.source[i] == UvSource::pole ||
-                straight_image(m, l.points[i], l.source[i], surface) ||
-                (bc.curve && along_iso_line(*bc.curve, bc.t0, bc.t1, surface, tol));
+                l.source[i] == UvSource::pole || straight_piece(m, l, i, bc, surface, tol);
             if (straight) {
                 Point2 e0 = l.points[i].uv, e1 = l.points[j].uv;
                 if (l.source[i] != UvSource::pole) {
@@ -2289,7 +2292,7 @@ FaceTriangulation detail::quadrature_triangulation(const Model& m, FaceId f,
         if (const std::optional<WholeRectangle> band = whole_band(m, domain, s, surface, tol)) {
             FaceTriangulation out;
             out.face = f;
-            out.band = FaceTriangulation::Band{band->lo, band->hi, band->off};
+            out.band = *band;
             for (const DomainLoop& l : domain.loops) {
                 for (const BoundaryPoint& p : l.points) {
                     out.uv.push_back(p.uv);

@@ -125,41 +125,41 @@ void Importer::finish_report() {
     }
 
     // Counted by type name as the table holds it (a file has tens of thousands of entities
-    // of a few dozen types), a complex entity's label built only for it.
-    std::map<std::string_view, std::size_t> skipped_simple, not_brep_simple;
-    std::map<std::string, std::size_t> skipped, not_brep;
-    const auto tally = [&](std::map<std::string_view, std::size_t>& simple,
-                           std::map<std::string, std::size_t>& labelled, const Entity& e) {
-        if (e.is_complex())
-            ++labelled[type_label(e)];
-        else
-            ++simple[e.type()];
+    // of a few dozen types): a name is copied once per type, a complex entity's label built
+    // only for it.
+    std::map<std::string, std::size_t, std::less<>> skipped, not_brep;
+    const auto tally = [&](std::map<std::string, std::size_t, std::less<>>& by_type,
+                           const Entity& e) {
+        if (e.is_complex()) {
+            ++by_type[type_label(e)];
+            return;
+        }
+        auto it = by_type.find(e.type());
+        if (it == by_type.end())
+            it = by_type.emplace(std::string(e.type()), 0).first;
+        ++it->second;
     };
     for (EntityIndex i = 0; i < n; ++i) {
         if (failed_shape(i)) {
-            tally(skipped_simple, skipped, t_[i]);
+            tally(skipped, t_[i]);
             ++r_.skipped_entities;
             continue;
         }
         if (!unmapped(i))
             continue;
         if (lost[i]) {
-            tally(skipped_simple, skipped, t_[i]);
+            tally(skipped, t_[i]);
             ++r_.skipped_entities;
         } else {
-            tally(not_brep_simple, not_brep, t_[i]);
+            tally(not_brep, t_[i]);
             ++r_.not_brep_entities;
         }
     }
-    for (const auto& [name, k] : skipped_simple)
-        skipped[std::string(name)] += k;
-    for (const auto& [name, k] : not_brep_simple)
-        not_brep[std::string(name)] += k;
     r_.skipped.assign(skipped.begin(), skipped.end());
     r_.unsupported.assign(unsupported_roots.begin(), unsupported_roots.end());
     r_.not_brep.assign(not_brep.begin(), not_brep.end());
     // " 3 TYPE_A, 1 TYPE_B"
-    const auto counted = [](const std::map<std::string, std::size_t>& by_type) {
+    const auto counted = [](const auto& by_type) {
         std::string t;
         for (const auto& [name, count] : by_type)
             t += (t.empty() ? " " : ", ") + std::to_string(count) + " " + name;
