@@ -96,7 +96,7 @@ TEST_CASE("the whole analysis of a fixture triangulates and images each face onc
     const Tolerance tol(1e-7, 1e-9, 1e-9);
     std::size_t merged_faces = 0;  // maximal faces that merged file faces, over the catalog
     std::uint64_t edge_loops = 0, self_imaged = 0;  // over the catalog
-    std::uint64_t whole_bands = 0;                  // over the catalog
+    std::uint64_t whole_bands = 0, by_boundary = 0;  // over the catalog
     for (const fixtures::Fixture& fx : fixtures::catalog()) {
         const topology::Model m = fx.build_as_imported();
         INFO(fx.name << ": " << face_count(m) << " faces");
@@ -110,16 +110,19 @@ TEST_CASE("the whole analysis of a fixture triangulates and images each face onc
         const std::uint64_t validator_loops = topology::uv_loops_imaged() - loops_before;
         analyse_all(m, tol, part);
         // Each face triangulated once, but for the whole bands round a cylinder's or cone's
-        // axis, which the quadrature integrates by a rule of its own, untriangulated.
+        // axis, which the quadrature integrates by a rule of its own, and the plane faces,
+        // integrated along their boundary: both untriangulated.
         std::uint64_t triangulated = 0;
         for (const topology::FaceId f : m.faces()) {
             const bool with_triangles = part.measures().integrals(f).triangulated;
             triangulated += with_triangles ? 1 : 0;
-            whole_bands += with_triangles ? 0 : 1;
+            const bool plane = std::holds_alternative<Plane>(m.face_surface(f));
+            whole_bands += with_triangles || plane ? 0 : 1;
+            by_boundary += !with_triangles && plane ? 1 : 0;
         }
         CHECK(triangulations_performed() - before == triangulated);
         if (fx.name == "cylinder") {
-            CHECK(triangulated == 2);  // its two discs; its wall is a whole band
+            CHECK(triangulated == 0);  // its two discs are planes; its wall is a whole band
         }
         std::uint64_t declined = 0;
         for (const topology::FaceId f : m.faces()) {
@@ -161,6 +164,7 @@ TEST_CASE("the whole analysis of a fixture triangulates and images each face onc
     }
     CHECK(merged_faces > 0);  // the catalog has split faces that the maximal view merges
     CHECK(whole_bands > 0);   // and holes' walls
+    CHECK(by_boundary > 0);   // and plane faces
     // Most loops are read from the domains (the rest: poles, seamless bands, closed
     // B-splines, which the validator images its own way).
     INFO(self_imaged << " of " << edge_loops << " edge loops imaged by the validator itself");

@@ -114,9 +114,10 @@ TEST_CASE("box: area, volume, centroid") {
     }
 }
 
-TEST_CASE("a plane's triangles take one exact rule: no error to estimate, values to round-off") {
-    // Every integrand on a plane is a polynomial of degree 2 at most in (u, v): a box far
-    // from the origin, whose faces have no curved boundary, has nothing to estimate.
+TEST_CASE("a plane face with straight edges: no error to estimate, values to round-off") {
+    // Every integrand on a plane is a polynomial of degree 2 at most in (u, v), integrated
+    // exactly along each straight edge: a box far from the origin, whose faces have no curved
+    // boundary, has nothing to estimate.
     const Frame f = random_frame(3);
     Model m;
     const SolidId s = make_box(m, f, 3, 5, 7);
@@ -289,7 +290,7 @@ TEST_CASE("an edge left out of both its faces' loops: closed along their interse
     text = test_support::replaced(text, "#444=EDGE_LOOP('',(#440,#441,#442,#443));",
                                   "#444=EDGE_LOOP('',(#440,#441,#442));");
     const auto [mp, used] = measured_counting(text);
-    const auto [whole, unused] = measured_counting(plain);
+    const auto [whole, whole_used] = measured_counting(plain);
     REQUIRE(whole.ok());
     REQUIRE(mp.ok());
     REQUIRE(mp.remarks.size() == 2);
@@ -304,7 +305,10 @@ TEST_CASE("an edge left out of both its faces' loops: closed along their interse
     CHECK(std::abs(mp.area - whole.area) <= mp.area_uncertainty);
     INFO("volume " << mp.volume << " +- " << mp.volume_uncertainty << " against " << whole.volume);
     CHECK(std::abs(mp.volume - whole.volume) <= mp.volume_uncertainty);
-    CHECK(used == 8);  // one triangulation per face: closing costs no resampling
+    // One triangulation per blend (its six planes are integrated along their boundary, the
+    // one with the gap too): closing costs no resampling.
+    CHECK(whole_used == 2);
+    CHECK(used == whole_used);
 
     // Two edges in a row left out of the plane's loop: no other face has both ends of that
     // gap, so nothing says where the boundary runs; the face is named, not guessed.
@@ -494,6 +498,45 @@ TEST_CASE("plate with holes") {
     check_solid(m, s, f, {area, 60 - holes, cx}, "plate with holes");
     check_solid(without_pcurves(m), s, f, {area, 60 - holes, cx},
                 "plate with holes without p-curves");
+}
+
+TEST_CASE("plane faces are integrated along their boundary, untriangulated, to round-off") {
+    // The plate's faces are planes (its caps with two round holes, its sides) and the holes'
+    // walls, whole bands: none needs a triangle. Green's theorem round a cap's loops gives
+    // its area and centroid as exactly as the arcs' rules converge.
+    const Frame f = random_frame(22);
+    Model m;
+    const SolidId s = make_two_hole_plate(m, f);
+    const std::uint64_t before = triangulations_performed();
+    const MassTable t = solid_mass_table(m, s, Tolerance());
+    CHECK(triangulations_performed() == before);
+    REQUIRE(t.total.ok());
+    const double cap = 60 - kPi * (1.0 + 0.25);
+    std::size_t caps = 0;
+    for (const FaceIntegrals& fi : t.faces) {
+        CHECK_FALSE(fi.triangulated);
+        if (!std::holds_alternative<Plane>(m.face_surface(fi.face))) {
+            continue;  // a hole's wall
+        }
+        CHECK(fi.triangles == 0);
+        if (fi.slivers == 0) {
+            continue;  // a side: straight edges only
+        }
+        ++caps;
+        INFO("cap " << fi.face.value() << ": area " << fi.area << " +- " << fi.area_error);
+        CHECK(rel(fi.area, cap) < 1e-14);
+        CHECK(std::abs(fi.area - cap) <= fi.area_error);
+        CHECK(fi.area_error < 1e-11 * cap);
+        // Its centroid: the plate's (5, 3) less the holes' shares.
+        const Vector3 c = (60 * Vector3(5, 3, 0) - kPi * Vector3(3, 3, 0) -
+                           0.25 * kPi * Vector3(7, 3, 0)) /
+                          cap;
+        const MassProperties one = face_mass_properties(m, std::span(&fi.face, 1), Tolerance());
+        const Point3 local = f.to_local(one.area_centroid);
+        CHECK(std::abs(local.x() - c.x()) < 1e-13);
+        CHECK(std::abs(local.y() - c.y()) < 1e-13);
+    }
+    CHECK(caps == 2);
 }
 
 TEST_CASE("holes a sagitta away from the rim: the boundary polygon is re-sampled until simple") {

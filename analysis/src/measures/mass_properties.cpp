@@ -423,6 +423,57 @@ bool sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double t
     return any_border != all_borders;
 }
 
+// A plane face by Green's theorem: ∬_D g du dv = ∮ G dv round the loops (each running with
+// the domain on its left, as a valid face's do), where G(u, v) = ∫ g(s, v) ds from u_ref to u
+// and u_ref is any constant of the loop (its terms over a closed loop cancel). On a plane
+// every integrand g of Sums is a polynomial of degree at most 2 in (u, v), so the inner
+// integral is exact with 2 points, and along a straight piece so is the outer one (G is
+// cubic there). Only curved pieces need a rule of their own, and no triangle nor sliver is
+// needed: the boundary is integrated exactly where it runs.
+void green_inner(PointBatch& batch, const Point2& uv, double u_ref, double w,
+                 const GaussLegendre& inner) {
+    const double du = uv.x() - u_ref;
+    for (std::size_t k = 0; k < inner.x.size(); ++k) {
+        batch.add(Point2(u_ref + du * inner.x[k], uv.y()), w * du * inner.w[k]);
+    }
+}
+
+// ∫ G dv along bc's image for tau in [tau0, tau1] by the rule gt.
+void green_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double tau0, double tau1,
+                const GaussLegendre& gt, const GaussLegendre& inner, double u_ref,
+                const Point3& ref, double sense, Sums& out) {
+    const double span = tau1 - tau0;
+    PointBatch batch(s, ref, sense, out);
+    // Newton starts from the last node's image moved along its tangent (as sliver_rule's).
+    bool have_last = false;
+    double last_tau = 0.0;
+    Point2 last_gamma = Point2::Zero();
+    Vector2 last_dgamma = Vector2::Zero();
+    for (std::size_t i = 0; i < gt.x.size(); ++i) {
+        const double tau = tau0 + span * gt.x[i];
+        Point2 gamma;
+        Vector2 dgamma;
+        const Point2 predicted = last_gamma + (tau - last_tau) * last_dgamma;
+        bc.eval(tau, &gamma, &dgamma, nullptr, have_last ? &predicted : nullptr);
+        have_last = true;
+        last_tau = tau;
+        last_gamma = gamma;
+        last_dgamma = dgamma;
+        green_inner(batch, gamma, u_ref, span * gt.w[i] * dgamma.y(), inner);
+    }
+}
+
+// The same along the straight segment a -> b, exactly (rule: the 2-point one).
+void green_segment(const detail::FaceSurface& s, const Point2& a, const Point2& b,
+                   const GaussLegendre& rule, double u_ref, const Point3& ref, double sense,
+                   Sums& out) {
+    const Vector2 d = b - a;
+    PointBatch batch(s, ref, sense, out);
+    for (std::size_t i = 0; i < rule.x.size(); ++i) {
+        green_inner(batch, a + rule.x[i] * d, u_ref, rule.w[i] * d.y(), rule);
+    }
+}
+
 bool same_uv(const Point2& a, const Point2& b, const Tolerance& tol) {
     return tol.same_parameter(a.x(), b.x()) && tol.same_parameter(a.y(), b.y());
 }
@@ -968,6 +1019,7 @@ struct Piece {
     std::array<Point2, 3> triangle;  // a cell's: its lowest and highest corners first
     int sliver = -1;                 // index of its boundary curve, or -1 for a triangle or cell
     bool cell = false;               // a rectangle of the knot grid (WholeRectangle)
+    bool green = false;              // a curved boundary piece of a plane's Green integral
     double tau0 = 0.0, tau1 = 1.0;
     int order = 0;
     Sums hi;             // the highest rule's sums
@@ -1501,9 +1553,17 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         return 0.5 * std::abs(e.x() * f.y() - e.y() * f.x());
     };
     double misplaced = 0.0;  // area the polygon's faults can put on the wrong side
-    const std::optional<WholeRectangle> whole = whole_rectangle(m, tri.domain, s, surface, tol);
+    const std::optional<WholeRectangle> whole =
+        tri.by_boundary ? std::nullopt : whole_rectangle(m, tri.domain, s, surface, tol);
     const std::optional<NearRectangle> near =
-        whole ? std::nullopt : near_rectangle(m, tri.domain, s, surface, lines, tol);
+        whole || tri.by_boundary ? std::nullopt
+                                 : near_rectangle(m, tri.domain, s, surface, lines, tol);
+    // A plane face integrated along its boundary (green_rule): the loops' straight pieces
+    // exactly, into green_straight, and each curved one as pieces of its own with the loop's
+    // u_ref; everything counted with the loops' sense in (u, v), which makes it the domain's.
+    Sums green_straight;
+    std::vector<double> green_ref;  // by boundary curve
+    const double green_sense = tri.domain.normal_along_uv ? 1.0 : -1.0;
     const auto add_cells = [&](const Point2& lo, const Point2& hi) {
         const std::vector<double> us = cell_lines(lines.at[0], lo.x(), hi.x(), tol);
         const std::vector<double> vs = cell_lines(lines.at[1], lo.y(), hi.y(), tol);
@@ -1516,7 +1576,85 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             }
         }
     };
-    if (whole) {
+    if (tri.by_boundary) {
+        const Tolerance exact = tol.with_parametric(kBoundaryInversionParametric);
+        for (const DomainLoop& l : tri.domain.loops) {
+            const std::size_t n = l.points.size();
+            // Near the loop's middle, so that G stays of the size of the loop's own terms.
+            double u_ref = 0.0;
+            for (const BoundaryPoint& p : l.points) {
+                u_ref += p.uv.x();
+            }
+            u_ref /= static_cast<double>(std::max<std::size_t>(n, 1));
+            const auto segment = [&](const Point2& a, const Point2& b) {
+                green_segment(s, a, b, rules.exact_quadratic, u_ref, ref, sense, green_straight);
+            };
+            // Each piece's exact ends: a gap's or pole's chord is the boundary there.
+            std::vector<std::pair<Point2, Point2>> ends(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                const Point2& a = l.points[i].uv;
+                const Point2& b = l.points[(i + 1) % n].uv;
+                ends[i] = {a, b};
+                if (l.source[i] != UvSource::gap && l.source[i] != UvSource::pole) {
+                    const BoundaryCurve bc = boundary_curve(m, l, i, s, tol);
+                    Vector2 unused;
+                    bc.eval(0.0, &ends[i].first, &unused);
+                    bc.eval(1.0, &ends[i].second, &unused);
+                }
+            }
+            for (std::size_t i = 0; i < n; ++i) {
+                // From where the last piece ends to where this one starts: nothing, or a
+                // vertex's gap.
+                const Point2& last = ends[(i + n - 1) % n].second;
+                const auto& [e0, e1] = ends[i];
+                if (!same_uv(last, e0, exact)) {
+                    segment(last, e0);
+                }
+                if (l.source[i] == UvSource::gap || l.source[i] == UvSource::pole) {
+                    segment(e0, e1);
+                    continue;
+                }
+                const BoundaryCurve bc = boundary_curve(m, l, i, s, tol);
+                if (straight_piece(m, l, i, bc, surface, tol)) {
+                    segment(e0, e1);
+                    continue;
+                }
+                // Split where the curve (or p-curve) is only piecewise smooth: its knots.
+                std::vector<double> knots_at, cuts;
+                if (bc.curve) {
+                    add_curve_knots(*bc.curve, tol, knots_at);
+                } else if (const auto* pb = std::get_if<PBSpline>(bc.pcurve)) {
+                    add_curve_knots(pb->curve(), tol, knots_at);
+                }
+                for (const double t : knots_at) {
+                    const double tau = (t - bc.t0) / (bc.t1 - bc.t0);
+                    if (tau > kKinkMargin && tau < 1.0 - kKinkMargin) {
+                        cuts.push_back(tau);
+                    }
+                }
+                std::sort(cuts.begin(), cuts.end());
+                Piece piece;
+                piece.triangle.fill(Point2::Zero());  // unused
+                piece.sliver = static_cast<int>(curves.size());
+                piece.green = true;
+                curves.push_back(bc);
+                curve_scale.push_back(green_sense);
+                green_ref.push_back(u_ref);
+                double from = 0.0;
+                for (const double tau : cuts) {
+                    if (tau - from > kKinkMargin) {
+                        Piece part = piece;
+                        part.tau0 = from;
+                        part.tau1 = tau;
+                        pieces.push_back(part);
+                        from = tau;
+                    }
+                }
+                piece.tau0 = from;
+                pieces.push_back(piece);
+            }
+        }
+    } else if (whole) {
         add_cells(whole->lo, whole->hi);
     } else if (near) {
         add_cells(near->lo, near->hi);
@@ -1758,6 +1896,12 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         } else if (p.sliver < 0) {
             const auto& [a, b, c] = p.triangle;
             triangle_rule(s, a, b, c, rules.g(n), ref, sense, sums);
+        } else if (p.green) {
+            const auto k = static_cast<std::size_t>(p.sliver);
+            Sums raw;
+            green_rule(s, curves[k], p.tau0, p.tau1, rules.g(n), rules.exact_quadratic,
+                       green_ref[k], ref, sense, raw);
+            sums.add(raw, curve_scale[k]);
         } else {
             const auto k = static_cast<std::size_t>(p.sliver);
             Sums raw;
@@ -1774,7 +1918,9 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     };
     // Its estimates from the highest rule's sums and the lower ones' (low: none yet).
     const auto estimate = [&](Piece& p, const Estimated* low) {
-        const double magnitude = std::abs(p.hi.area);
+        // (A Green piece's terms cancel round the loop, its value may be far larger than the
+        // face's: the round-off is claimed once for the face instead.)
+        const double magnitude = p.green ? 0.0 : std::abs(p.hi.area);
         const Estimated& mid = p.mid;
         const Estimated none;
         const Estimated& l = low ? *low : none;
@@ -1993,6 +2139,22 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         out.flux_error += p.flux_error;
         out.triangles += p.sliver < 0 ? 1 : 0;
         out.slivers += p.sliver < 0 ? 0 : 1;
+    }
+    if (tri.by_boundary) {
+        // Its loops bound it exactly as they run (quadrature_triangulation checked that the
+        // polygon of their samples neither crosses itself nor nests against their senses).
+        // Straight pieces are exact (as a polygon's triangles would be): only curved ones
+        // need the round-off of their terms claimed.
+        sums.add(green_straight, green_sense);
+        if (!curves.empty()) {
+            const double round_off = kRoundOffFraction * std::abs(sums.area);
+            out.area_error += round_off;
+            out.flux_error += round_off * scale;
+        }
+        out.triangulated = false;
+        out.crossed_chords = 0;
+        out.misplaced_area = 0.0;
+        return sums;
     }
     // Faults of the polygon too small to notice at the quadrature's accuracy do not count.
     if (!(misplaced > kHarmlessCrossingFraction * std::abs(sums.area))) {
@@ -2280,6 +2442,61 @@ MassProperties detail::total_of(std::span<const FaceIntegrals> faces, const Poin
     return out;
 }
 
+namespace {
+
+// A face's domain with its boundary points as the only vertices, and no triangles.
+FaceTriangulation untriangulated(FaceId f, FaceDomain domain) {
+    FaceTriangulation out;
+    out.face = f;
+    for (const DomainLoop& l : domain.loops) {
+        for (const BoundaryPoint& p : l.points) {
+            out.uv.push_back(p.uv);
+            out.nodes.push_back(p.node);
+        }
+    }
+    out.boundary_alias.resize(out.uv.size());
+    std::iota(out.boundary_alias.begin(), out.boundary_alias.end(), std::uint32_t{0});
+    out.domain = std::move(domain);
+    return out;
+}
+
+// Whether a plane face's loops bound its domain as they run, so that Green's theorem round
+// them is the domain's integral: one loop runs the domain's way round (its outer one), every
+// other the opposite way (its holes), and the polygon of their samples crosses nowhere (where
+// it does, the triangulation and its checks decide what the file means: a loop written
+// across itself, a hole turned round).
+bool bounds_as_written(const FaceDomain& domain, const Tolerance& tol) {
+    const double sense = domain.normal_along_uv ? 1.0 : -1.0;
+    int outer = 0;
+    std::vector<std::vector<Point2>> polygons;
+    for (const DomainLoop& l : domain.loops) {
+        if (l.points.size() < 2 || !l.closed) {
+            return false;
+        }
+        for (const UvSource src : l.source) {
+            if (src == UvSource::pole) {
+                return false;
+            }
+        }
+        const double along = sense * l.signed_area;
+        if (!(along > 0.0) && !(along < 0.0)) {
+            return false;  // no area to tell its sense by
+        }
+        outer += along > 0.0 ? 1 : 0;
+        std::vector<Point2>& p = polygons.emplace_back();
+        for (const BoundaryPoint& q : l.points) {
+            p.push_back(q.uv);
+        }
+    }
+    if (outer != 1) {
+        return false;
+    }
+    // On a plane the area element is one number: any will do to weigh a crossing.
+    return crossing_chords(polygons, [](const Point2&) { return 1.0; }, tol).chords == 0;
+}
+
+}  // namespace
+
 FaceTriangulation detail::quadrature_triangulation(const Model& m, FaceId f,
                                                    const ModelSampling& sampling,
                                                    const Tolerance& tol) {
@@ -2290,20 +2507,17 @@ FaceTriangulation detail::quadrature_triangulation(const Model& m, FaceId f,
                         std::holds_alternative<ConicalSurface>(surface))) {
         const detail::FaceSurface s(surface, tol);
         if (const std::optional<WholeRectangle> band = whole_band(m, domain, s, surface, tol)) {
-            FaceTriangulation out;
-            out.face = f;
+            FaceTriangulation out = untriangulated(f, std::move(domain));
             out.band = *band;
-            for (const DomainLoop& l : domain.loops) {
-                for (const BoundaryPoint& p : l.points) {
-                    out.uv.push_back(p.uv);
-                    out.nodes.push_back(p.node);
-                }
-            }
-            out.boundary_alias.resize(out.uv.size());
-            std::iota(out.boundary_alias.begin(), out.boundary_alias.end(), std::uint32_t{0});
-            out.domain = std::move(domain);
             return out;
         }
+    }
+    // A plane face is integrated along its boundary (green_rule), untriangulated, wherever
+    // its loops bound it as they run.
+    if (domain.ok() && std::holds_alternative<Plane>(surface) && bounds_as_written(domain, tol)) {
+        FaceTriangulation out = untriangulated(f, std::move(domain));
+        out.by_boundary = true;
+        return out;
     }
     return triangulate_domain(m, f, std::move(domain), sampling, tol);
 }
