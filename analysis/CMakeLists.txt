@@ -1,29 +1,33 @@
 # Meshing-complexity metrics and cyclic-symmetry analysis; kernel, and CGAL where needed
 # (kept to few translation units).
 brepscope_library(brepscope_analysis analysis SOURCES
-  src/axis_frame.cpp
-  src/axis_proposal.cpp
-  src/base_metrics.cpp
-  src/cartesian_edges.cpp
-  src/complexity_combination.cpp
-  src/cyclic_faces.cpp
-  src/part_analysis.cpp
-  src/pattern.cpp
-  # Negative metrics (Section 3.2) with per-item explanations, and the per-solid report.
-  src/blend_groups.cpp
-  src/complexity_report.cpp
-  src/negative_metrics.cpp
-  src/negative_provenance.cpp
-  src/small_features.cpp
-  src/tangential_intersections.cpp
-  src/rank_correlation.cpp
-  src/rotation_match.cpp
-  src/sector.cpp
-  src/symmetry.cpp
-  src/sweep_detection.cpp
-  src/sweep_faces.cpp
-  src/topology_view.cpp
-  src/viewed_model.cpp
+  # One model under analysis (PartAnalysis), shared by its analyses: the topology views and
+  # what their entities stand for in the file.
+  src/session/negative_provenance.cpp
+  src/session/part_analysis.cpp
+  src/session/topology_view.cpp
+  src/session/viewed_model.cpp
+  # The meshing-complexity metric: base metrics (Section 3.1), negative metrics (Section 3.2)
+  # with per-item explanations, their combination and the per-solid report.
+  src/complexity/base_metrics.cpp
+  src/complexity/blend_groups.cpp
+  src/complexity/cartesian_edges.cpp
+  src/complexity/complexity_combination.cpp
+  src/complexity/complexity_report.cpp
+  src/complexity/negative_metrics.cpp
+  src/complexity/rank_correlation.cpp
+  src/complexity/small_features.cpp
+  src/complexity/sweep_detection.cpp
+  src/complexity/sweep_faces.cpp
+  src/complexity/tangential_intersections.cpp
+  # Cyclic symmetry about an axis: face classes, groups, patterns, and the sector cut.
+  src/symmetry/axis_frame.cpp
+  src/symmetry/axis_proposal.cpp
+  src/symmetry/cyclic_faces.cpp
+  src/symmetry/pattern.cpp
+  src/symmetry/rotation_match.cpp
+  src/symmetry/sector.cpp
+  src/symmetry/symmetry.cpp
   # Geometric measures: tessellation, mass properties, lengths, angles, distances, boxes.
   src/measures/angles.cpp
   src/measures/bounding_box.cpp
