@@ -5,6 +5,8 @@ brepscope_test(analysis_tests
     test_rotation_match.cpp
     test_topology_view.cpp
   LIBS brepscope_analysis brepscope_fixtures)
+# White-box tests of pieces the library keeps internal (analysis/src/<domain>/*.hpp).
+target_include_directories(analysis_tests PRIVATE ${PROJECT_SOURCE_DIR}/analysis/src)
 
 # Base metrics of the meshing-complexity paper: builders' parts, fixtures and the
 # corpus (read with the STEP importer).
@@ -43,6 +45,7 @@ brepscope_test(symmetry_tests
     test_sector.cpp
     test_sector_cli.cpp
   LIBS brepscope_cli_commands brepscope_fixtures nlohmann_json::nlohmann_json)
+target_include_directories(symmetry_tests PRIVATE ${PROJECT_SOURCE_DIR}/analysis/src)
 
 # The CLI's heap reserve, in a binary of its own: it changes how the process allocates.
 brepscope_test(cli_heap_tests

@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "brepscope/analysis/complexity_combination.hpp"
-#include "brepscope/analysis/rank_correlation.hpp"
+#include "complexity/rank_correlation.hpp"
 
 using namespace brepscope::analysis;
 

@@ -5,18 +5,18 @@
 #include <numbers>
 #include <vector>
 
-#include "brepscope/analysis/blend_groups.hpp"
 #include "brepscope/analysis/complexity_report.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/analysis/measures/face_measures.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/analysis/negative_metrics.hpp"
-#include "brepscope/analysis/small_features.hpp"
-#include "brepscope/analysis/tangential_intersections.hpp"
 #include "brepscope/fixtures/builders/rounded_box.hpp"
 #include "brepscope/kernel/topology/builders.hpp"
 #include "brepscope/kernel/topology/maximal_view.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
+#include "complexity/blend_groups.hpp"
+#include "complexity/small_features.hpp"
+#include "complexity/tangential_intersections.hpp"
 #include "support/flipped_faces.hpp"
 #include "support/folded_plate.hpp"
 

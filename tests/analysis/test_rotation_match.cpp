@@ -3,8 +3,8 @@
 #include <numbers>
 #include <random>
 
-#include "brepscope/analysis/rotation_match.hpp"
 #include "brepscope/fixtures/builders/bspline_parts.hpp"
+#include "symmetry/rotation_match.hpp"
 
 using namespace brepscope;
 using namespace brepscope::analysis;

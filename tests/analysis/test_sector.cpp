@@ -7,7 +7,6 @@
 
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/analysis/negative_metrics.hpp"
-#include "brepscope/analysis/rotation_match.hpp"
 #include "brepscope/analysis/sector.hpp"
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/fixtures/builders/prisms.hpp"
@@ -16,6 +15,7 @@
 #include "brepscope/kernel/topology/validator.hpp"
 #include "brepscope/step/export.hpp"
 #include "brepscope/step/import.hpp"
+#include "symmetry/rotation_match.hpp"
 
 using namespace brepscope;
 using namespace brepscope::analysis;

@@ -6,12 +6,12 @@
 
 #include "brepscope/analysis/axis_proposal.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
-#include "brepscope/analysis/rotation_match.hpp"
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/fixtures/builders/bspline_parts.hpp"
 #include "brepscope/fixtures/builders/prisms.hpp"
 #include "brepscope/fixtures/builders/revolved.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
+#include "symmetry/rotation_match.hpp"
 
 using namespace brepscope;
 using namespace brepscope::analysis;

@@ -1,4 +1,4 @@
-#include "brepscope/analysis/blend_groups.hpp"
+#include "blend_groups.hpp"
 
 #include <map>
 #include <utility>
@@ -7,8 +7,9 @@
 #include <numeric>
 
 #include "brepscope/analysis/measures/distances.hpp"
-#include "brepscope/analysis/small_features.hpp"
+
 #include "negative_support.hpp"
+#include "small_features.hpp"
 
 namespace brepscope::analysis {
 

@@ -8,13 +8,14 @@
 #include <optional>
 
 #include "brepscope/analysis/base_metrics.hpp"
-#include "brepscope/analysis/blend_groups.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
-#include "brepscope/analysis/small_features.hpp"
-#include "brepscope/analysis/tangential_intersections.hpp"
 #include "brepscope/kernel/topology/validator.hpp"
+
+#include "blend_groups.hpp"
 #include "negative_support.hpp"
+#include "small_features.hpp"
+#include "tangential_intersections.hpp"
 
 namespace brepscope::analysis {
 

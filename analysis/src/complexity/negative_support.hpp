@@ -7,10 +7,11 @@
 #include <optional>
 #include <vector>
 
-#include "brepscope/analysis/blend_groups.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
+
+#include "blend_groups.hpp"
 
 namespace brepscope::analysis::detail {
 

@@ -1,4 +1,4 @@
-#include "brepscope/analysis/rank_correlation.hpp"
+#include "rank_correlation.hpp"
 
 #include <algorithm>
 #include <cmath>

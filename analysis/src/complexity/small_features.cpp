@@ -1,4 +1,4 @@
-#include "brepscope/analysis/small_features.hpp"
+#include "small_features.hpp"
 
 #include <algorithm>
 #include <optional>
@@ -10,6 +10,7 @@
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
+
 #include "negative_support.hpp"
 
 namespace brepscope::analysis {

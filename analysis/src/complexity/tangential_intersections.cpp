@@ -1,4 +1,4 @@
-#include "brepscope/analysis/tangential_intersections.hpp"
+#include "tangential_intersections.hpp"
 
 #include <algorithm>
 

@@ -5,8 +5,9 @@
 #include <optional>
 
 #include "brepscope/analysis/axis_frame.hpp"
-#include "brepscope/analysis/rotation_match.hpp"
 #include "brepscope/kernel/surface.hpp"
+
+#include "rotation_match.hpp"
 
 namespace brepscope::analysis {
 

@@ -5,11 +5,12 @@
 #include <numbers>
 
 #include "brepscope/analysis/axis_frame.hpp"
-#include "brepscope/analysis/rotation_match.hpp"
 #include "brepscope/kernel/curve_projection.hpp"
 #include "brepscope/kernel/same_geometry.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
+
+#include "rotation_match.hpp"
 
 namespace brepscope::analysis {
 

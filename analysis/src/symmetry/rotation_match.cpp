@@ -1,4 +1,4 @@
-#include "brepscope/analysis/rotation_match.hpp"
+#include "rotation_match.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -17,7 +17,6 @@
 
 #include "brepscope/analysis/axis_frame.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
-#include "brepscope/analysis/rotation_match.hpp"
 #include "brepscope/kernel/curve.hpp"
 #include "brepscope/kernel/curve_projection.hpp"
 #include "brepscope/kernel/surface.hpp"
@@ -25,6 +24,8 @@
 #include "brepscope/kernel/topology/builders.hpp"
 #include "brepscope/kernel/topology/loop_geometry.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
+
+#include "rotation_match.hpp"
 
 namespace brepscope::analysis {
 

@@ -10,8 +10,9 @@
 
 #include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
-#include "brepscope/analysis/rotation_match.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
+
+#include "rotation_match.hpp"
 
 namespace brepscope::analysis {
 
