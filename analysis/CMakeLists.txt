@@ -14,6 +14,7 @@ brepscope_library(brepscope_analysis analysis SOURCES
   src/complexity/cartesian_edges.cpp
   src/complexity/complexity_combination.cpp
   src/complexity/complexity_report.cpp
+  src/complexity/inverse_topology_count.cpp
   src/complexity/negative_metrics.cpp
   src/complexity/rank_correlation.cpp
   src/complexity/small_features.cpp

@@ -17,6 +17,7 @@ brepscope_test(base_metrics_tests
     test_base_metrics_fixtures.cpp
     test_sweep_detection.cpp
   LIBS brepscope_analysis brepscope_step brepscope_fixtures)
+target_include_directories(base_metrics_tests PRIVATE ${PROJECT_SOURCE_DIR}/analysis/src)
 
 # The complexity report on the fixtures and the corpus, and the complexity / analyze /
 # tessellate commands (the CLI's command library).

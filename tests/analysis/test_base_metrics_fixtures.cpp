@@ -10,6 +10,7 @@
 #include "brepscope/fixtures/catalog.hpp"
 #include "brepscope/fixtures/families.hpp"
 #include "brepscope/step/import.hpp"
+#include "complexity/inverse_topology_count.hpp"
 
 using namespace brepscope;
 using namespace brepscope::analysis;

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "brepscope/analysis/complexity_combination.hpp"
+#include "complexity/inverse_topology_count.hpp"
 #include "complexity/rank_correlation.hpp"
 
 using namespace brepscope::analysis;

@@ -4,6 +4,8 @@
 
 #include "brepscope/kernel/topology/queries.hpp"
 
+#include "inverse_topology_count.hpp"
+
 namespace brepscope::analysis {
 
 using namespace topology;

@@ -9,8 +9,6 @@ namespace {
 constexpr double kCartesianStep1 = 0.4, kCartesianWeight1 = 0.1;
 constexpr double kCartesianStep2 = 0.5, kCartesianWeight2 = 0.2;
 constexpr double kCartesianStep3 = 0.6, kCartesianWeight3 = 0.6;
-// Eq. (4): a part with no more topology than a box (6 faces, 12 edges) scores 1.
-constexpr double kBoxFaces = 6.0, kBoxEdges = 12.0;
 }  // namespace
 
 double cartesian_edges_weight(double ce) {
@@ -21,15 +19,6 @@ double cartesian_edges_weight(double ce) {
     if (ce >= kCartesianStep1)
         return kCartesianWeight1;
     return 0.0;
-}
-
-double inverse_topology_count(std::size_t faces, std::size_t edges) {
-    if (faces == 0 || edges == 0) {
-        return 1.0;
-    }
-    const double sum =
-        kBoxFaces / static_cast<double>(faces) + kBoxEdges / static_cast<double>(edges);
-    return sum > 2.0 ? 1.0 : sum / 2.0;
 }
 
 Complexity combine(const BaseMetrics& b, const NegativeMetrics& n) {

@@ -37,10 +37,6 @@ inline constexpr double kSweepDetectionWeight = 0.5;
 /// [0.4, 0.5), 0.2 in [0.5, 0.6), 0.6 from 0.6 up.
 double cartesian_edges_weight(double cartesian_edges);
 
-/// Eq. (4), with the paper's cap made explicit: I = (6/F + 12/E) / 2, and I = 1 when
-/// 6/F + 12/E > 2 or E = 0 (or F = 0: nothing to mesh is trivial to mesh).
-double inverse_topology_count(std::size_t faces, std::size_t edges);
-
 struct Complexity {
     double c;        ///< in [0, 1]: 1 trivial, towards 0 very hard
     double log10_c;  ///< the axis of the paper's Figure 9
@@ -48,8 +44,8 @@ struct Complexity {
     std::size_t negative_sum;
 };
 
-/// Eq. (1) read as a ratio (the text's 0 <= C <= 1 and its worked example): C = Σ w_i B_i / (1 + Σ N_j)²,
-/// and C = 1 when the part is sweepable.
+/// Eq. (1) read as a ratio (the text's 0 <= C <= 1 and its worked example):
+/// C = Σ w_i B_i / (1 + Σ N_j)², and C = 1 when the part is sweepable.
 Complexity combine(const BaseMetrics& base, const NegativeMetrics& negative);
 
 }  // namespace brepscope::analysis
