@@ -8,6 +8,7 @@
 #include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/kernel/topology/validator.hpp"
 #include "brepscope/step/import.hpp"
+#include "complexity/cartesian_edges.hpp"
 #include "step/step_test_support.hpp"
 
 using namespace brepscope;

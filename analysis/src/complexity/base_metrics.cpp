@@ -4,6 +4,7 @@
 
 #include "brepscope/kernel/topology/queries.hpp"
 
+#include "cartesian_edges.hpp"
 #include "inverse_topology_count.hpp"
 
 namespace brepscope::analysis {

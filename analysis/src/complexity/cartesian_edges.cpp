@@ -1,6 +1,7 @@
+#include "cartesian_edges.hpp"
+
 #include <cmath>
 
-#include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 
