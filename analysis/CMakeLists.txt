@@ -9,6 +9,8 @@ brepscope_library(brepscope_analysis analysis SOURCES
   src/session/viewed_model.cpp
   # The meshing-complexity metric: base metrics (Section 3.1), negative metrics (Section 3.2)
   # with per-item explanations, their combination and the per-solid report.
+  src/complexity/bad_angles.cpp
+  src/complexity/bad_definitions.cpp
   src/complexity/base_metrics.cpp
   src/complexity/blend_groups.cpp
   src/complexity/cartesian_edges.cpp

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <vector>
 
+#include "brepscope/analysis/bad_definitions.hpp"
 #include "brepscope/analysis/complexity_report.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/analysis/measures/face_measures.hpp"

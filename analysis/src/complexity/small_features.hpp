@@ -11,6 +11,10 @@
 
 namespace brepscope::analysis {
 
+/// Small edges, small faces and close loops are measured against this fraction of the
+/// element size (Section 3.2.1: "less than or equal to 1/5 the element size").
+inline constexpr double kSmallFeatureFraction = 0.2;
+
 /// Section 3.2.1 on a set of faces, against `limit`
 /// (= element size / 5). A value within tol.linear of the limit counts ("less than or
 /// equal").

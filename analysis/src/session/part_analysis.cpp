@@ -2,7 +2,7 @@
 
 #include <optional>
 
-#include "brepscope/analysis/negative_metrics.hpp"
+#include "brepscope/analysis/bad_definitions.hpp"
 
 namespace brepscope::analysis {
 

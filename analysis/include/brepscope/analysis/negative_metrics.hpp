@@ -13,13 +13,6 @@
 
 namespace brepscope::analysis {
 
-/// Small edges, small faces and close loops are measured against this fraction of the
-/// element size (Section 3.2.1: "less than or equal to 1/5 the element size").
-inline constexpr double kSmallFeatureFraction = 0.2;
-/// Bad angles (Section 3.2.2): vertex and dihedral angles below / above these (degrees).
-inline constexpr double kSmallAngleDegrees = 20.0;
-inline constexpr double kLargeAngleDegrees = 340.0;
-
 struct NegativeOptions {
     /// The analyst's element size, in model units (> 0).
     double element_size = 1.0;
@@ -67,21 +60,5 @@ NegativeMetricsResult compute_negative_metrics(
     const topology::Model& model, topology::SolidId solid, const Provenance& provenance,
     topology::SolidId file_solid, const std::vector<topology::Diagnostic>& file_diagnostics,
     const NegativeOptions& options, const measures::FaceSides& sides);
-
-/// The validator run the bad-definitions metric uses: check() with the inverted-shell rule
-/// fed by the measured enclosed volume; in the second form both that volume and the
-/// zero-area rule's face areas come from `measures` (of `file`), so no face is integrated
-/// again for the validator.
-std::vector<topology::Diagnostic> validate_for_complexity(const topology::Model& file,
-                                                          const Tolerance& tol);
-std::vector<topology::Diagnostic> validate_for_complexity(const topology::Model& file,
-                                                          const Tolerance& tol,
-                                                          const measures::FaceMeasures& measures);
-
-/// Bad CAD definitions of one solid: one item per distinct flagged entity of the solid
-/// (several findings on one entity are one item, their messages joined).
-std::vector<NegativeItem> bad_definition_items(
-    const topology::Model& file, topology::SolidId solid,
-    const std::vector<topology::Diagnostic>& diagnostics);
 
 }  // namespace brepscope::analysis
