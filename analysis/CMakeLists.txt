@@ -30,6 +30,8 @@ brepscope_library(brepscope_analysis analysis SOURCES
   src/symmetry/pattern.cpp
   src/symmetry/rotation_match.cpp
   src/symmetry/sector.cpp
+  src/symmetry/sector_meridians.cpp
+  src/symmetry/sector_plan.cpp
   src/symmetry/symmetry.cpp
   # Geometric measures: tessellation, mass properties, lengths, angles, distances, boxes.
   src/measures/angles.cpp

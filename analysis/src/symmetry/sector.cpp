@@ -2,16 +2,18 @@
 // axis, each crossing only faces whose cut curve is a meridian with a closed form, the
 // crossed faces split along those meridians with the kernel's Euler operations, the faces
 // outside the wedge removed and the two sections closed by planar faces.
+//
+// Longer than the other sources because the Cutter is one class: its steps (edges split,
+// chords, faces split, holes given to their pieces, caps) share the model and the maps it
+// holds. What a half-plane cuts from a surface is in sector_meridians.cpp; where to cut, in
+// sector_plan.cpp.
 
 #include "brepscope/analysis/sector.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numbers>
-#include <numeric>
 #include <set>
-#include <span>
 #include <string>
 #include <utility>
 
@@ -25,7 +27,7 @@
 #include "brepscope/kernel/topology/loop_geometry.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 
-#include "rotation_match.hpp"
+#include "sector_internal.hpp"
 
 namespace brepscope::analysis {
 
@@ -40,14 +42,10 @@ using topology::SolidId;
 using topology::SurfaceId;
 using topology::VertexId;
 
+using namespace sector;
+
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-// Intervals an edge is sampled in to find where it crosses a half-plane. The edges that
-// can cross one are coaxial circles and meridians (at most one crossing per half-plane);
-// more samples only guard curves of other kinds.
-constexpr int kCrossingSamples = 64;
-constexpr int kBisections = 200;
 // Below this cosine between the meridian and the face boundary the half-plane grazes the
 // face there, and which side is inside cannot be told reliably.
 constexpr double kGrazingCosine = 1e-6;
@@ -55,222 +53,11 @@ constexpr double kGrazingCosine = 1e-6;
 // polygons.
 constexpr int kEdgeSamples = 8;
 
-double wrap(double a) {
-    a = std::fmod(a, kTwoPi);
-    return a < 0.0 ? a + kTwoPi : a;
-}
-double wrap_pm(double a) {
-    a = wrap(a);
-    return a > std::numbers::pi ? a - kTwoPi : a;
-}
-
-struct Refusal {
-    SectorProblem problem;
-};
-[[noreturn]] void refuse(std::string reason, std::vector<FaceId> faces = {}) {
-    throw Refusal{{std::move(reason), std::move(faces)}};
-}
-
 std::string step_name(const Model& m, FaceId f) {
     const auto id = m.source_id(topology::ref(f));
     return id ? "#" + std::to_string(*id) : "face " + std::to_string(f.value());
 }
 
-// The half-plane through the axis at `angle`: er points into it, et is its plane's normal.
-struct HalfPlane {
-    double angle = 0.0;
-    Point3 origin;
-    Vector3 d, er, et;
-    HalfPlane(const AxisFrame& f, double a)
-        : angle(wrap(a)),
-          origin(f.axis.origin),
-          d(f.axis.direction),
-          er(std::cos(a) * f.x + std::sin(a) * f.y),
-          et(-std::sin(a) * f.x + std::cos(a) * f.y) {}
-    double side(const Point3& p) const { return (p - origin).dot(et); }
-    double reach(const Point3& p) const { return (p - origin).dot(er); }
-};
-
-// The cut curve of a cuttable surface in a half-plane, with its own parameter.
-struct Meridian {
-    Curve curve = Line(Point3::Zero(), Vector3::UnitX());
-    bool periodic = false;
-    std::optional<double> axis_lo, axis_hi;  ///< parameters where it meets the axis
-    bool circular = false;
-    bool profile = false;  ///< a surface of revolution's profile, turned into the half-plane
-    Point3 origin;         ///< a line's origin or a circle's centre
-    Vector3 x, y;          ///< a line's unit direction (x) or a circle's plane
-    Tolerance tol;
-
-    double parameter(const Point3& p) const {
-        if (profile)
-            return project(curve, p, tol).parameter;
-        if (!circular)
-            return (p - origin).dot(x);
-        return std::atan2((p - origin).dot(y), (p - origin).dot(x));
-    }
-    Point3 at(double s) const { return point(curve, s); }
-    Vector3 direction(double s) const { return derivatives(curve, s).d1; }
-};
-
-Meridian line_meridian(const Point3& origin, const Vector3& dir, std::optional<double> axis_lo) {
-    Meridian m;
-    m.curve = Line(origin, dir);
-    m.origin = origin;
-    m.x = dir;
-    m.axis_lo = axis_lo;
-    return m;
-}
-
-Meridian circle_meridian(const Point3& centre, double radius, const HalfPlane& h, bool periodic) {
-    Meridian m;
-    m.curve = Circle(Frame(centre, h.er.cross(h.d), h.er), radius);
-    m.circular = true;
-    m.periodic = periodic;
-    m.origin = centre;
-    m.x = h.er;
-    m.y = h.d;
-    if (!periodic) {
-        m.axis_lo = -0.5 * std::numbers::pi;
-        m.axis_hi = 0.5 * std::numbers::pi;
-    }
-    return m;
-}
-
-// The polar angle all the points share, those on the axis passed over (nullopt when they do
-// not share one, or all are on the axis): the half-plane through the axis they lie in.
-std::optional<double> common_angle(std::span<const Point3> points, const AxisFrame& frame,
-                                   const Tolerance& tol) {
-    std::optional<double> angle;
-    for (const Point3& p : points) {
-        const double rad = frame.radius(p);
-        if (tol.is_zero(rad))
-            continue;
-        const double a = frame.polar_angle(p);
-        if (!angle)
-            angle = a;
-        else if (!angle_tolerance_at(tol, rad).same_angle_mod_2pi(a, *angle))
-            return std::nullopt;
-    }
-    return angle;
-}
-
-// The angle of the half-plane through the axis a surface of revolution's profile lies in;
-// nullopt when it lies in none (a profile that winds round the axis has no planar meridian).
-std::optional<double> profile_angle(const SurfaceOfRevolution& s, const AxisFrame& frame,
-                                    const Tolerance& tol) {
-    Interval r = range(s.swept_curve());
-    if (!r.is_bounded())
-        r = {-1.0, 1.0};  // a line: two points tell its half-plane
-    constexpr int kProfileSamples = 16;
-    std::vector<Point3> pts;
-    for (int i = 0; i <= kProfileSamples; ++i)
-        pts.push_back(point(s.swept_curve(), r.lo + (r.hi - r.lo) * i / kProfileSamples));
-    return common_angle(pts, frame, tol);
-}
-
-Meridian profile_meridian(const SurfaceOfRevolution& s, const AxisFrame& frame, const HalfPlane& h,
-                          const Tolerance& tol, const std::string& face) {
-    const auto angle = profile_angle(s, frame, tol);
-    if (!angle)
-        refuse("the profile of " + face + " does not lie in a half-plane through the axis");
-    Meridian m;
-    m.curve = transformed(s.swept_curve(), rotation_about(frame.axis, h.angle - *angle));
-    m.profile = true;
-    m.tol = tol;
-    m.periodic = is_periodic(m.curve);  // a circle turned about the axis: a torus
-    const Interval r = range(m.curve);
-    if (r.is_bounded() && !m.periodic) {
-        if (tol.is_zero(frame.radius(point(m.curve, r.lo))))
-            m.axis_lo = r.lo;
-        if (tol.is_zero(frame.radius(point(m.curve, r.hi))))
-            m.axis_hi = r.hi;
-    }
-    return m;
-}
-
-// `hint`: a point of the face on the half-plane (it tells a cone's nappe).
-Meridian meridian_of(const Surface& s, const AxisFrame& frame, const HalfPlane& h,
-                     const Point3& hint, const Tolerance& tol, const std::string& face) {
-    if (const auto* rev = std::get_if<SurfaceOfRevolution>(&s))
-        return profile_meridian(*rev, frame, h, tol, face);
-    const Point3 foot_origin = h.origin;
-    auto foot = [&](const Point3& p) { return foot_origin + h.d * (p - foot_origin).dot(h.d); };
-    if (const auto* pl = std::get_if<Plane>(&s))
-        return line_meridian(foot(pl->origin()), h.er, 0.0);
-    if (const auto* cy = std::get_if<CylindricalSurface>(&s))
-        return line_meridian(h.origin + cy->radius() * h.er, h.d, std::nullopt);
-    if (const auto* co = std::get_if<ConicalSurface>(&s)) {
-        const Point3 apex = co->apex();
-        const Vector3 g = hint - apex;
-        if (tol.is_zero(g.norm()))
-            refuse("the half-plane at " + std::to_string(h.angle) + " rad meets the apex of " +
-                   face);
-        return line_meridian(apex, g.normalized(), 0.0);
-    }
-    if (const auto* sp = std::get_if<SphericalSurface>(&s))
-        return circle_meridian(sp->center(), sp->radius(), h, false);
-    if (const auto* to = std::get_if<ToroidalSurface>(&s)) {
-        if (!(to->major_radius() > to->minor_radius()))
-            refuse("the cut does not handle a spindle torus (" + face + ")");
-        return circle_meridian(foot(to->frame().origin()) + to->major_radius() * h.er,
-                               to->minor_radius(), h, true);
-    }
-    refuse("the half-plane crosses " + face + ", whose surface has no closed-form meridian");
-}
-
-// Where f changes sign in [lo, hi]: between consecutive ones of kCrossingSamples samples
-// (a zero counts as positive, so a sample exactly on the root is not missed) that
-// `accept(f0, f1)` lets pass, each bisected to the parametric tolerance.
-template <class F, class Accept>
-std::vector<double> sign_changes(const F& f, double lo, double hi, const Tolerance& tol,
-                                 const Accept& accept) {
-    std::vector<double> out;
-    double t0 = lo, f0 = f(lo);
-    for (int i = 1; i <= kCrossingSamples; ++i) {
-        const double t1 = lo + (hi - lo) * i / kCrossingSamples;
-        const double f1 = f(t1);
-        if ((f0 < 0.0) != (f1 < 0.0) && accept(f0, f1)) {
-            double a = t0, b = t1;
-            const bool a_negative = f0 < 0.0;
-            for (int k = 0; k < kBisections && !tol.same_parameter(a, b); ++k) {
-                const double mid = 0.5 * (a + b);
-                if (!(mid > a && mid < b))
-                    break;
-                ((f(mid) < 0.0) == a_negative ? a : b) = mid;
-            }
-            out.push_back(0.5 * (a + b));
-        }
-        t0 = t1;
-        f0 = f1;
-    }
-    return out;
-}
-
-// Where an edge crosses a half-plane (curve parameters strictly inside its range).
-std::vector<double> edge_crossings(const Model& m, EdgeId e, const HalfPlane& h,
-                                   const Tolerance& tol, const std::vector<FaceId>& faces) {
-    const topology::Edge& ed = m.edge(e);
-    if (ed.degenerate || !ed.curve.valid())
-        return {};
-    const Curve& c = m.curve(ed.curve);
-    const double lo = ed.range.lo, hi = ed.range.hi;
-    std::vector<double> out;
-    const auto side = [&](double t) { return h.side(point(c, t)); };
-    for (const double t : sign_changes(side, lo, hi, tol, [](double, double) { return true; })) {
-        const Point3 p = point(c, t);
-        if (!(h.reach(p) > tol.linear()))
-            continue;  // the other half of the plane
-        const double near_end = std::min((p - point(c, lo)).norm(), (p - point(c, hi)).norm());
-        if (tol.is_zero(near_end))
-            refuse("the half-plane at " + std::to_string(h.angle) + " rad passes through a vertex",
-                   faces);
-        out.push_back(t);
-    }
-    return out;
-}
-
-// The outward unit normal of a face at a point of it.
 // The outward unit normal of a face at a point of it: the surface normal, or its opposite
 // when `along` (the face's side as its loops read, measures::FaceSides) says so.
 Vector3 face_normal(const Model& m, FaceId f, const Point3& p, bool along, const Tolerance& tol) {
@@ -981,105 +768,6 @@ class Cutter {
 
 }  // namespace
 
-bool cuttable_surface(const Surface& s, const Axis& axis, const Tolerance& tol) {
-    if (const auto* rev = std::get_if<SurfaceOfRevolution>(&s))
-        return is_axisymmetric(s, axis, tol) &&
-               profile_angle(*rev, AxisFrame::about(axis), tol).has_value();
-    const bool kind =
-        std::holds_alternative<Plane>(s) || std::holds_alternative<CylindricalSurface>(s) ||
-        std::holds_alternative<ConicalSurface>(s) || std::holds_alternative<SphericalSurface>(s) ||
-        std::holds_alternative<ToroidalSurface>(s);
-    return kind && is_axisymmetric(s, axis, tol);
-}
-
-Wedge pattern_wedge(const Pattern& pattern, std::size_t instance) {
-    const double gap = std::max(0.0, pattern.step - pattern.extent.span);
-    const double start = pattern.extent.start + static_cast<double>(instance) * pattern.step;
-    return {wrap(start - 0.5 * gap), pattern.step};
-}
-
-std::optional<double> clear_cut_start(const Model& model, SolidId solid, const Axis& axis,
-                                      double preferred, double span, double window,
-                                      const Tolerance& tol, SectorProblem* why) {
-    const AxisFrame frame = AxisFrame::about(axis);
-    struct Blocked {
-        double lo, hi;  // offsets from `preferred`
-        FaceId face;    // invalid: a vertex
-    };
-    std::vector<Blocked> blocked;
-    const double half = 0.5 * window;
-    // An arc [a, a + s] of the circle, seen from both half-planes, as offsets in the window.
-    auto block = [&](double a, double s, FaceId f) {
-        for (const double shift : {0.0, -span}) {
-            const double lo = wrap_pm(a + shift - preferred);
-            for (const double k : {-kTwoPi, 0.0, kTwoPi}) {
-                const double l = lo + k, hgh = lo + k + s;
-                if (hgh >= -half && l <= half)
-                    blocked.push_back({l, hgh, f});
-            }
-        }
-    };
-    std::vector<char> seen(model.vertex_capacity(), 0);
-    for (const ShellId sh : topology::solid_shells(model, solid)) {
-        for (const FaceId f : topology::shell_faces(model, sh)) {
-            if (!cuttable_surface(model.face_surface(f), frame.axis, tol)) {
-                const FaceId one[] = {f};
-                const AngularArc arc = angular_extent(model, one, frame, tol);
-                const double m = std::max(tol.angular(), 1e-3 * arc.span);
-                block(arc.start - m, arc.span + 2.0 * m, f);
-            }
-            for (const EdgeId e : topology::face_edges(model, f)) {
-                for (const VertexId v : {model.edge(e).start, model.edge(e).end}) {
-                    if (seen[v.index()])
-                        continue;
-                    seen[v.index()] = 1;
-                    const Point3& p = model.vertex(v).point;
-                    const double r = frame.radius(p);
-                    if (tol.is_zero(r))
-                        continue;
-                    // Ten linear tolerances clear of it at its radius, at least the angular one.
-                    const double m = std::max(tol.angular(), 10.0 * tol.linear() / r);
-                    block(frame.polar_angle(p) - m, 2.0 * m, FaceId());
-                }
-            }
-        }
-    }
-    std::sort(blocked.begin(), blocked.end(),
-              [](const Blocked& a, const Blocked& b) { return a.lo < b.lo; });
-    // The clear intervals of [-half, half].
-    std::vector<std::pair<double, double>> clear;
-    double at = -half;
-    for (const Blocked& b : blocked) {
-        if (b.lo > at)
-            clear.push_back({at, std::min(b.lo, half)});
-        at = std::max(at, b.hi);
-    }
-    if (at < half)
-        clear.push_back({at, half});
-    const double keep = 0.01 * window;
-    for (const auto& [lo, hi] : clear)
-        if (lo + keep <= 0.0 && 0.0 <= hi - keep)
-            return wrap(preferred);
-    std::optional<std::pair<double, double>> widest;
-    for (const auto& c : clear)
-        if (c.second > c.first && (!widest || c.second - c.first > widest->second - widest->first))
-            widest = c;
-    if (widest)
-        return wrap(preferred + 0.5 * (widest->first + widest->second));
-    if (why) {
-        why->reason =
-            "every half-plane near the cut crosses a face whose surface the cut "
-            "cannot follow (not a plane normal to the axis, nor a cylinder, cone, "
-            "sphere or torus about it)";
-        for (const Blocked& b : blocked)
-            if (b.face.valid())
-                why->faces.push_back(b.face);
-        std::sort(why->faces.begin(), why->faces.end());
-        why->faces.erase(std::unique(why->faces.begin(), why->faces.end()), why->faces.end());
-    }
-    return std::nullopt;
-}
-
 SectorResult cut_sector(const Model& model, SolidId solid, const Axis& axis, const Wedge& wedge,
                         const Tolerance& tol) {
     try {
@@ -1118,124 +806,6 @@ SectorResult cut_sector(const Model& model, SolidId solid, const Axis& axis, con
     } catch (const topology::TopologyError& e) {
         return {std::nullopt, {std::string("the cut could not be applied: ") + e.what(), {}}};
     }
-}
-
-SectorResult pattern_sector(const Model& model, SolidId solid, const Axis& axis,
-                            const Pattern& pattern, std::size_t instance, const Tolerance& tol) {
-    if (!pattern.full_circle || pattern.n < 2)
-        return {std::nullopt, {"only a full-circle pattern repeats one sector all round", {}}};
-    const Wedge w = pattern_wedge(pattern, instance % pattern.n);
-    const double gap = pattern.step - pattern.extent.span;
-    const double window = gap > tol.angular() ? gap : pattern.step;
-    SectorProblem why;
-    const auto start = clear_cut_start(model, solid, axis, w.start, w.span, window, tol, &why);
-    if (!start)
-        return {std::nullopt, why};
-    return cut_sector(model, solid, axis, {*start, w.span}, tol);
-}
-
-std::optional<std::string> repeat_breaker(const SolidSymmetry& symmetry, std::size_t order) {
-    std::size_t features = 0;
-    for (const FaceSymmetry& f : symmetry.faces)
-        if (!f.group && f.face_class == FaceClass::non_axisymmetric)
-            ++features;
-    if (features)
-        return std::to_string(features) + (features == 1 ? " face is" : " faces are") +
-               " in no cyclic group and not axisymmetric";
-    for (std::size_t g = 0; g < symmetry.groups.size(); ++g) {
-        const CyclicGroup& grp = symmetry.groups[g];
-        if (!grp.full_circle)
-            return "group " + std::to_string(g) + " is not a full circle (" +
-                   std::to_string(grp.n) + " copies)";
-        if (order == 0 || grp.n % order != 0)
-            return "group " + std::to_string(g) + " has " + std::to_string(grp.n) +
-                   " copies, not a multiple of " + std::to_string(order);
-    }
-    return std::nullopt;
-}
-
-std::optional<SectorPlan> plan_sector(const SolidSymmetry& symmetry,
-                                      std::optional<std::size_t> pattern, SectorProblem* why) {
-    auto fail = [&](std::string reason) -> std::optional<SectorPlan> {
-        if (why)
-            *why = {std::move(reason), {}};
-        return std::nullopt;
-    };
-    auto window_of = [](const Pattern& p) {
-        const double gap = p.step - p.extent.span;
-        return gap > 0.0 ? gap : p.step;
-    };
-    SectorPlan plan;
-    if (pattern) {
-        if (*pattern >= symmetry.patterns.size())
-            return fail("there is no pattern " + std::to_string(*pattern) + " (the solid has " +
-                        std::to_string(symmetry.patterns.size()) + ")");
-        const Pattern& p = symmetry.patterns[*pattern];
-        if (!p.full_circle || p.n < 2)
-            return fail("pattern " + std::to_string(*pattern) +
-                        " is not a full circle: no sector repeats it all round");
-        plan.order = p.n;
-        plan.pattern = pattern;
-        plan.preferred = pattern_wedge(p, 0);
-        plan.window = window_of(p);
-        plan.not_repeating = repeat_breaker(symmetry, p.n);
-        for (const FaceSymmetry& f : symmetry.faces)
-            if (!f.group && f.face_class == FaceClass::non_axisymmetric)
-                plan.features.push_back(f.face);
-        return plan;
-    }
-    std::size_t order = 0;
-    for (const CyclicGroup& g : symmetry.groups)
-        if (g.full_circle)
-            order = std::gcd(order, g.n);
-    if (order == 0)
-        return fail("no cyclic group is a full circle: nothing repeats all round the axis");
-    if (order < 2)
-        return fail(
-            "the groups' orders share no rotation but the full turn (gcd 1): no "
-            "common sector");
-    plan.order = order;
-    plan.preferred = {0.0, kTwoPi / static_cast<double>(order)};
-    plan.window = plan.preferred.span;
-    for (std::size_t k = 0; k < symmetry.patterns.size(); ++k) {
-        const Pattern& p = symmetry.patterns[k];
-        if (!p.full_circle || p.n % order != 0)
-            continue;
-        if (plan.pattern && symmetry.patterns[*plan.pattern].n <= p.n)
-            continue;
-        plan.pattern = k;
-        plan.preferred.start = pattern_wedge(p, 0).start;
-        plan.window = std::min(window_of(p), plan.preferred.span);
-    }
-    plan.not_repeating = repeat_breaker(symmetry, order);
-    for (const FaceSymmetry& f : symmetry.faces)
-        if (!f.group && f.face_class == FaceClass::non_axisymmetric)
-            plan.features.push_back(f.face);
-    if (plan.not_repeating && plan.pattern) {
-        for (const Interaction& in : symmetry.interactions) {
-            if (in.kind != Interaction::Kind::non_axisymmetric_feature)
-                continue;
-            for (const Interaction::SectorsOutside& o : in.outside) {
-                if (o.pattern == *plan.pattern && !o.starts.empty() &&
-                    symmetry.patterns[o.pattern].n == order) {
-                    plan.preferred.start = o.starts.front();
-                    plan.outside_feature = true;
-                    return plan;
-                }
-            }
-        }
-    }
-    return plan;
-}
-
-SectorResult cut_planned_sector(const Model& model, SolidId solid, const Axis& axis,
-                                const SectorPlan& plan, const Tolerance& tol) {
-    SectorProblem why;
-    const auto start = clear_cut_start(model, solid, axis, plan.preferred.start,
-                                       plan.preferred.span, plan.window, tol, &why);
-    if (!start)
-        return {std::nullopt, why};
-    return cut_sector(model, solid, axis, {*start, plan.preferred.span}, tol);
 }
 
 }  // namespace brepscope::analysis
