@@ -3,8 +3,8 @@
 brepscope_library(brepscope_analysis analysis SOURCES
   # One model under analysis (PartAnalysis), shared by its analyses: the topology views and
   # what their entities stand for in the file.
-  src/session/negative_provenance.cpp
   src/session/part_analysis.cpp
+  src/session/provenance.cpp
   src/session/topology_view.cpp
   src/session/viewed_model.cpp
   # The meshing-complexity metric: base metrics (Section 3.1), negative metrics (Section 3.2)

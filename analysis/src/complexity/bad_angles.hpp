@@ -5,7 +5,7 @@
 
 #include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/analysis/negative_item.hpp"
-#include "brepscope/analysis/negative_provenance.hpp"
+#include "brepscope/analysis/provenance.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/model.hpp"
 

@@ -6,7 +6,7 @@
 #include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/analysis/measures/face_measures.hpp"
 #include "brepscope/analysis/negative_item.hpp"
-#include "brepscope/analysis/negative_provenance.hpp"
+#include "brepscope/analysis/provenance.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/diagnostic.hpp"
 #include "brepscope/kernel/topology/model.hpp"

@@ -5,7 +5,7 @@
 
 #include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/analysis/measures/face_measures.hpp"
-#include "brepscope/analysis/negative_provenance.hpp"
+#include "brepscope/analysis/provenance.hpp"
 #include "brepscope/analysis/topology_view.hpp"
 #include "brepscope/analysis/viewed_model.hpp"
 #include "brepscope/kernel/tolerance.hpp"

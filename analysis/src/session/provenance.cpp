@@ -1,4 +1,4 @@
-#include "brepscope/analysis/negative_provenance.hpp"
+#include "brepscope/analysis/provenance.hpp"
 
 #include <algorithm>
 
