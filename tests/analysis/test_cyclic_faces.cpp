@@ -7,7 +7,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "brepscope/analysis/cyclic_faces.hpp"
 #include "brepscope/analysis/pattern.hpp"
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/fixtures/builders/bspline_parts.hpp"
@@ -15,6 +14,7 @@
 #include "brepscope/kernel/nurbs_construction.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/kernel/topology/validator.hpp"
+#include "symmetry/cyclic_faces.hpp"
 
 using namespace brepscope;
 using namespace brepscope::analysis;

@@ -1,4 +1,4 @@
-#include "brepscope/analysis/cyclic_faces.hpp"
+#include "cyclic_faces.hpp"
 
 #include <algorithm>
 #include <cmath>

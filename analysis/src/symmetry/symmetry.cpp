@@ -12,6 +12,7 @@
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 
+#include "cyclic_faces.hpp"
 #include "rotation_match.hpp"
 
 namespace brepscope::analysis {

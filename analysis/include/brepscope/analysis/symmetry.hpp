@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "brepscope/analysis/axis_proposal.hpp"
-#include "brepscope/analysis/cyclic_faces.hpp"
+#include "brepscope/analysis/face_class.hpp"
 #include "brepscope/analysis/measures/face_measures.hpp"
 #include "brepscope/analysis/part_analysis.hpp"
 #include "brepscope/analysis/pattern.hpp"

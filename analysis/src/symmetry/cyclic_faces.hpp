@@ -3,25 +3,15 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <string_view>
 #include <vector>
 
+#include "brepscope/analysis/face_class.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/kernel/frame.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/model.hpp"
 
 namespace brepscope::analysis {
-
-/// The symmetry paper's face classes (its Section 3.2).
-enum class FaceClass : std::uint8_t {
-    axisymmetric,         ///< axisymmetric surface bounded only by axisymmetric loops
-    pseudo_axisymmetric,  ///< axisymmetric surface and outer boundary, with inner loops
-    cyclic,               ///< equivalent to other faces (or to itself) by a rotation
-    non_axisymmetric,
-};
-/// "axisymmetric", "pseudo_axisymmetric", "cyclic", "non_axisymmetric".
-std::string_view to_string(FaceClass c);
 
 /// Section 3.2, from the surface and the loop structure, seam edges ignored: a loop is
 /// peripheral when every edge of it that is not a seam is a circle about the axis or a
