@@ -11,6 +11,7 @@ add_test(NAME "install: find_package(brepscope) consumer builds and runs"
                  -DSANITIZE=${BREPSCOPE_SANITIZE}
                  -DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/analyze_part.cpp
                  -DEXAMPLE_INPUT=${PROJECT_SOURCE_DIR}/fixtures/step/bossed_hub_9.step
+                 -DANALYSIS_SRC=${PROJECT_SOURCE_DIR}/analysis/src
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties("install: find_package(brepscope) consumer builds and runs"
                      PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
