@@ -5,6 +5,8 @@ brepscope_test(analysis_tests
     test_rotation_match.cpp
     test_topology_view.cpp
   LIBS brepscope_analysis brepscope_fixtures)
+# White-box tests of pieces the library keeps internal (analysis/src/<domain>/*.hpp).
+target_include_directories(analysis_tests PRIVATE ${PROJECT_SOURCE_DIR}/analysis/src)
 
 # Base metrics of the meshing-complexity paper: builders' parts, fixtures and the
 # corpus (read with the STEP importer).
@@ -15,6 +17,7 @@ brepscope_test(base_metrics_tests
     test_base_metrics_fixtures.cpp
     test_sweep_detection.cpp
   LIBS brepscope_analysis brepscope_step brepscope_fixtures)
+target_include_directories(base_metrics_tests PRIVATE ${PROJECT_SOURCE_DIR}/analysis/src)
 
 # The complexity report on the fixtures and the corpus, and the complexity / analyze /
 # tessellate commands (the CLI's command library).
@@ -43,6 +46,7 @@ brepscope_test(symmetry_tests
     test_sector.cpp
     test_sector_cli.cpp
   LIBS brepscope_cli_commands brepscope_fixtures nlohmann_json::nlohmann_json)
+target_include_directories(symmetry_tests PRIVATE ${PROJECT_SOURCE_DIR}/analysis/src)
 
 # The CLI's heap reserve, in a binary of its own: it changes how the process allocates.
 brepscope_test(cli_heap_tests

@@ -3,7 +3,8 @@
 #include <vector>
 
 #include "brepscope/analysis/complexity_combination.hpp"
-#include "brepscope/analysis/rank_correlation.hpp"
+#include "complexity/inverse_topology_count.hpp"
+#include "complexity/rank_correlation.hpp"
 
 using namespace brepscope::analysis;
 

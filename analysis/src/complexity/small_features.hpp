@@ -5,11 +5,15 @@
 
 #include "brepscope/analysis/measures/face_measures.hpp"
 #include "brepscope/analysis/negative_item.hpp"
-#include "brepscope/analysis/negative_provenance.hpp"
+#include "brepscope/analysis/provenance.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/model.hpp"
 
 namespace brepscope::analysis {
+
+/// Small edges, small faces and close loops are measured against this fraction of the
+/// element size (Section 3.2.1: "less than or equal to 1/5 the element size").
+inline constexpr double kSmallFeatureFraction = 0.2;
 
 /// Section 3.2.1 on a set of faces, against `limit`
 /// (= element size / 5). A value within tol.linear of the limit counts ("less than or

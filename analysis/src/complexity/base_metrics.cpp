@@ -4,6 +4,9 @@
 
 #include "brepscope/kernel/topology/queries.hpp"
 
+#include "cartesian_edges.hpp"
+#include "inverse_topology_count.hpp"
+
 namespace brepscope::analysis {
 
 using namespace topology;

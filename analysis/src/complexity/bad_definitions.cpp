@@ -1,19 +1,14 @@
-#include "brepscope/analysis/negative_metrics.hpp"
+#include "brepscope/analysis/bad_definitions.hpp"
 
-#include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <optional>
+#include <string>
 
-#include "brepscope/analysis/base_metrics.hpp"
-#include "brepscope/analysis/blend_groups.hpp"
-#include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
-#include "brepscope/analysis/small_features.hpp"
-#include "brepscope/analysis/tangential_intersections.hpp"
+#include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/kernel/topology/validator.hpp"
+
 #include "negative_support.hpp"
 
 namespace brepscope::analysis {
@@ -44,11 +39,6 @@ std::optional<double> screened_shell_volume(const Model& m, ShellId s, const Tol
             return mp.volume;
     }
     return measures::shell_volume(m, s, tol);
-}
-
-bool bad_angle(double degrees, const Tolerance& tol) {
-    return measures::below_degrees(degrees, kSmallAngleDegrees, tol) ||
-           measures::above_degrees(degrees, kLargeAngleDegrees, tol);
 }
 
 // Every entity of a solid, by kind: which validator findings are this solid's.
@@ -125,16 +115,6 @@ std::optional<Point3> location(const Model& m, EntityRef e) {
 
 }  // namespace
 
-NegativeMetrics NegativeMetricsResult::counts() const {
-    NegativeMetrics n;
-    n.small_items = small_items();
-    n.bad_angles = bad_angles.size();
-    n.bad_definitions = bad_definitions.size();
-    n.blend_groups = blend_groups.size();
-    n.tangential_intersections = tangential_intersections.size();
-    return n;
-}
-
 std::vector<Diagnostic> validate_for_complexity(const Model& file, const Tolerance& tol) {
     CheckOptions opt;
     opt.shell_volume = [&tol](const Model& m, ShellId s) {
@@ -185,105 +165,6 @@ std::vector<NegativeItem> bad_definition_items(const Model& file, SolidId solid,
     for (auto& [e, it] : by_entity)
         out.push_back(std::move(it));
     return out;
-}
-
-NegativeMetricsResult compute_negative_metrics(const Model& m, SolidId solid,
-                                               const Provenance& prov, SolidId file_solid,
-                                               const std::vector<Diagnostic>& file_diagnostics,
-                                               const NegativeOptions& options) {
-    return compute_negative_metrics(m, solid, prov, file_solid, file_diagnostics, options,
-                                    measures::FaceSides(m, options.tolerance));
-}
-
-NegativeMetricsResult compute_negative_metrics(const Model& m, SolidId solid,
-                                               const Provenance& prov, SolidId file_solid,
-                                               const std::vector<Diagnostic>& file_diagnostics,
-                                               const NegativeOptions& options,
-                                               const measures::FaceSides& sides) {
-    const Tolerance& tol = options.tolerance;
-    const double limit = kSmallFeatureFraction * options.element_size;
-    const std::vector<FaceId> faces = solid_faces(m, solid);
-    const std::vector<EdgeId> edges = solid_model_edges(m, solid);
-    NegativeMetricsResult r;
-
-    // 3.2.1
-    EdgeLengths lengths(m);
-    r.small_edges = small_edges(m, edges, limit, prov, tol, lengths);
-    r.small_faces =
-        small_faces(m, faces, limit, prov, tol, lengths, r.unmeasured, options.measures);
-    r.close_loops = close_loops(m, faces, limit, prov, tol);
-
-    // 3.2.2: vertex angles per (face, vertex use), then dihedral angles per edge, each face
-    // facing the way its loops say.
-    std::vector<SmallVertexAngle> small_angles;
-    for (const FaceId f : faces) {
-        for (const LoopId l : face_loops(m, f)) {
-            for (const measures::VertexAngle& a : measures::loop_vertex_angles(m, l, tol, sides)) {
-                if (!bad_angle(a.degrees, tol))
-                    continue;
-                if (measures::below_degrees(a.degrees, kSmallAngleDegrees, tol))
-                    small_angles.push_back({f, a.vertex, a.incoming, a.outgoing, a.degrees});
-                NegativeItem it;
-                it.entities = {{EntityKind::face, f.value()},
-                               {EntityKind::vertex, a.vertex.value()},
-                               {EntityKind::edge, m.half_edge(a.incoming).edge.value()},
-                               {EntityKind::edge, m.half_edge(a.outgoing).edge.value()}};
-                it.step_ids = prov.step_ids(it.entities);
-                it.kind = "vertex_angle";
-                it.value = a.degrees;
-                it.at = m.vertex(a.vertex).point;
-                r.bad_angles.push_back(std::move(it));
-            }
-        }
-    }
-    for (const EdgeId e : edges) {
-        if (!detail::model_edge(m, e))
-            continue;
-        const auto d = measures::dihedral_angle(m, e, tol, sides);
-        if (!d || !bad_angle(*d, tol))
-            continue;
-        NegativeItem it;
-        it.entities = {{EntityKind::edge, e.value()}};
-        for (const FaceId f : edge_faces(m, e))
-            it.entities.push_back({EntityKind::face, f.value()});
-        it.step_ids = prov.step_ids(it.entities);
-        it.kind = "dihedral_angle";
-        it.value = *d;
-        it.at = detail::edge_middle(m, e);
-        r.bad_angles.push_back(std::move(it));
-    }
-
-    // 3.2.3
-    r.bad_definitions = bad_definition_items(prov.file_model(), file_solid, file_diagnostics);
-
-    // 3.2.4
-    const std::vector<BlendFace> blends = detect_blend_faces(m, faces, tol, sides);
-    for (const std::vector<FaceId>& g : group_blend_faces(m, blends)) {
-        NegativeItem it;
-        for (const FaceId f : g)
-            it.entities.push_back({EntityKind::face, f.value()});
-        it.step_ids = prov.step_ids(it.entities);
-        it.value = static_cast<double>(g.size());
-        it.at = detail::face_point(m, g.front());
-        r.blend_groups.push_back(std::move(it));
-    }
-
-    // 3.2.5
-    for (const TangentialIntersection& t : tangential_intersections(m, small_angles, tol, sides)) {
-        NegativeItem it;
-        it.entities = {{EntityKind::edge, t.edge.value()},
-                       {EntityKind::face, t.cap.value()},
-                       {EntityKind::vertex, t.vertex.value()},
-                       {EntityKind::face, t.side.value()}};
-        it.step_ids = prov.step_ids(it.entities);
-        it.value = t.vertex_angle;
-        it.at = m.vertex(t.vertex).point;
-        std::array<char, 64> buf{};
-        std::snprintf(buf.data(), buf.size(), "tangential edge dihedral %.3f deg", t.dihedral);
-        it.message = buf.data();
-        r.tangential_intersections.push_back(std::move(it));
-    }
-    return r;
 }
 
 }  // namespace brepscope::analysis
