@@ -16,17 +16,10 @@ brepscope_test(base_metrics_tests
     test_sweep_detection.cpp
   LIBS brepscope_analysis brepscope_step brepscope_fixtures)
 
-# The complexity report on the fixtures and the corpus, and the complexity / analyze /
-# tessellate commands (the CLI's command library).
+# The complexity report on the fixtures and the corpus, and the measures the analyses of
+# `analyze` share (the CLI's command library writes the report's JSON).
 brepscope_test(cli_complexity_tests
   SOURCES
-    test_cli_assembly.cpp
-    test_cli_check.cpp
-    test_cli_complexity.cpp
-    test_cli_convert.cpp
-    test_cli_exit_codes.cpp
-    test_cli_query.cpp
-    test_cli_tessellate.cpp
     test_complexity_report_corpus.cpp
     test_face_measures.cpp
     test_negative_fixtures.cpp
@@ -39,19 +32,5 @@ brepscope_test(symmetry_tests
     test_symmetry.cpp
     test_symmetry_corpus.cpp
     test_symmetry_fixtures.cpp
-    test_symmetry_cli.cpp
     test_sector.cpp
-    test_sector_cli.cpp
   LIBS brepscope_cli_commands brepscope_fixtures nlohmann_json::nlohmann_json)
-
-# The CLI's heap reserve, in a binary of its own: it changes how the process allocates.
-brepscope_test(cli_heap_tests
-  SOURCES test_cli_heap.cpp
-  LIBS brepscope_cli_commands)
-
-# `brepscope batch`: worker processes (the built brepscope), faults, shards and resume.
-brepscope_test(cli_batch_tests
-  SOURCES test_cli_batch.cpp
-  LIBS brepscope_cli_commands nlohmann_json::nlohmann_json)
-target_compile_definitions(cli_batch_tests PRIVATE BREPSCOPE_EXE="$<TARGET_FILE:brepscope>")
-add_dependencies(cli_batch_tests brepscope)

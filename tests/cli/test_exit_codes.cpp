@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/cli_run.hpp"
 #include "analyze.hpp"
+#include "cli/cli_run.hpp"
 #include "complexity.hpp"
 #include "import_report.hpp"
 #include "info.hpp"

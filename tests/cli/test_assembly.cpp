@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/cli_run.hpp"
 #include "analyze.hpp"
+#include "cli/cli_run.hpp"
 #include "complexity.hpp"
 #include "import/step_text.hpp"
 #include "import_report.hpp"

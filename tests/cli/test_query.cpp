@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/cli_run.hpp"
+#include "cli/cli_run.hpp"
 #include "import_report.hpp"
 #include "query.hpp"
 

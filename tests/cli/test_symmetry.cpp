@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/cli_run.hpp"
 #include "analyze.hpp"
+#include "cli/cli_run.hpp"
 #include "symmetry.hpp"
 
 namespace {

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "analysis/cli_run.hpp"
 #include "analyze.hpp"
 #include "batch.hpp"
 #include "check.hpp"
+#include "cli/cli_run.hpp"
 #include "complexity.hpp"
 #include "convert.hpp"
 #include "import_report.hpp"

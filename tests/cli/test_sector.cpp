@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "analysis/cli_run.hpp"
 #include "brepscope/fixtures/catalog.hpp"
 #include "brepscope/step/export.hpp"
 #include "brepscope/step/import.hpp"
+#include "cli/cli_run.hpp"
 #include "sector.hpp"
 
 namespace {
