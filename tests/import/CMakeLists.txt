@@ -1,4 +1,10 @@
-brepscope_test(import_tests SOURCES import_entities_test.cpp import_assembly_test.cpp import_corpus_test.cpp
-               export_roundtrip_test.cpp native_file_test.cpp pcurve_import_test.cpp
-               query_files_test.cpp
-               LIBS brepscope_step)
+brepscope_test(import_tests
+  SOURCES
+    test_entities.cpp
+    test_assembly.cpp
+    test_corpus.cpp
+    test_export_roundtrip.cpp
+    test_native_file.cpp
+    test_pcurves.cpp
+    test_query_files.cpp
+  LIBS brepscope_step)
