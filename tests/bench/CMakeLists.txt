@@ -1,8 +1,8 @@
 # The benchmark programs' own helpers (compiled from bench/ so that the test builds whether or
 # not the benchmarks are).
-brepscope_test(bench_support_test
+brepscope_test(bench_tests
                SOURCES test_plot.cpp ${PROJECT_SOURCE_DIR}/bench/svg_plot.cpp)
-target_include_directories(bench_support_test PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+target_include_directories(bench_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 
 # The closed forms that decide the library corpus's disagreements (bench/closed_form_area.py).
 find_package(Python3 COMPONENTS Interpreter)
