@@ -7,8 +7,8 @@
 #include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/fixtures/builders/prisms.hpp"
 #include "brepscope/fixtures/builders/revolved.hpp"
+#include "brepscope/fixtures/builders/split_box.hpp"
 #include "brepscope/kernel/topology/builders.hpp"
-#include "brepscope/kernel/topology/queries.hpp"
 
 using namespace brepscope;
 using namespace brepscope::analysis;
@@ -17,30 +17,6 @@ using namespace brepscope::topology;
 namespace {
 
 const Tolerance kTol;
-
-HalfEdgeId leaving(const Model& m, FaceId face, VertexId v) {
-    for (const HalfEdgeId h : loop_half_edges(m, *outer_loop(m, face))) {
-        if (m.start_vertex(h) == v) {
-            return h;
-        }
-    }
-    return HalfEdgeId();
-}
-
-// A box whose top face is split in two by a chord between the mid-points of two opposite
-// edges: 7 faces, 15 edges.
-SolidId make_split_box(Model& m, double dx, double dy, double dz) {
-    const SolidId s = make_box(m, Frame(), dx, dy, dz);
-    const FaceId top(1);
-    const auto hs = loop_half_edges(m, *outer_loop(m, top));
-    const EdgeId e0 = m.half_edge(hs[0]).edge, e2 = m.half_edge(hs[2]).edge;
-    const SplitEdge s0 = m.split_edge(e0, 0.5), s2 = m.split_edge(e2, 0.5);
-    const CurveId chord = m.add_curve(
-        Line(m.vertex(s0.vertex).point, m.vertex(s2.vertex).point - m.vertex(s0.vertex).point));
-    m.split_face(leaving(m, top, s0.vertex), leaving(m, top, s2.vertex), chord, {0.0, 1.0}, true,
-                 kTol);
-    return s;
-}
 
 BaseMetricsResult metrics(const Model& m, SolidId s, TopologyView view) {
     return compute_base_metrics(m, s, {view, kTol});
@@ -65,7 +41,7 @@ TEST_CASE("base metrics: a cube scores I = 1 and all edges Cartesian", "[analysi
 TEST_CASE("base metrics: a split cube has the closed-form I on the file view, 1 on the maximal",
           "[analysis][base]") {
     Model m;
-    const SolidId s = make_split_box(m, 3, 2, 1);
+    const SolidId s = fixtures::make_split_box(m, Frame(), 3, 2, 1);
     const BaseMetricsResult file = metrics(m, s, TopologyView::file);
     CHECK(file.faces == 7);
     CHECK(file.edges == 15);
@@ -178,7 +154,7 @@ TEST_CASE("base metrics: a split face changes the file view, not the maximal vie
     Model box;
     const SolidId b = make_box(box, Frame(), 3, 2, 1);
     Model split;
-    const SolidId s = make_split_box(split, 3, 2, 1);
+    const SolidId s = fixtures::make_split_box(split, Frame(), 3, 2, 1);
     const BaseMetricsResult ref = metrics(box, b, TopologyView::file);
     require_same(metrics(split, s, TopologyView::maximal), ref);
     CHECK(metrics(split, s, TopologyView::file).faces == ref.faces + 1);
