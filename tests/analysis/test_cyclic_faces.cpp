@@ -10,9 +10,8 @@
 #include "brepscope/analysis/cyclic_faces.hpp"
 #include "brepscope/analysis/pattern.hpp"
 #include "brepscope/analysis/symmetry.hpp"
-#include "brepscope/fixtures/builders/bspline_parts.hpp"
+#include "brepscope/fixtures/builders/finned_blade_ring.hpp"
 #include "brepscope/fixtures/builders/prisms.hpp"
-#include "brepscope/kernel/nurbs_construction.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/kernel/topology/validator.hpp"
 
@@ -20,9 +19,9 @@ using namespace brepscope;
 using namespace brepscope::analysis;
 using namespace brepscope::topology;
 using fixtures::hole_circle;
+using fixtures::make_finned_blade_ring;
 using fixtures::make_flange;
 using fixtures::make_star_prism;
-using fixtures::twisted_blade;
 constexpr double kPi = std::numbers::pi;
 
 namespace {
@@ -43,89 +42,6 @@ std::vector<std::size_t> group_sizes(const SolidSymmetry& s) {
         out.push_back(g.n);
     std::sort(out.begin(), out.end());
     return out;
-}
-
-Transform rotation_z(double angle) {
-    Transform r = Transform::Identity();
-    r.rotate(Eigen::AngleAxisd(angle, Vector3::UnitZ()));
-    return r;
-}
-
-// Row u = i of a B-spline surface's poles: the iso-curve u = u_i of a clamped surface at
-// its u ends, as a B-spline curve in v.
-BSplineCurve v_row(const BSplineSurface& s, int i) {
-    std::vector<Point3> p;
-    std::vector<double> w;
-    for (int j = 0; j < s.v_count(); ++j) {
-        p.push_back(s.pole(i, j));
-        w.push_back(s.weight(i, j));
-    }
-    return BSplineCurve(s.v_degree(), s.v_knots(), p, w);
-}
-BSplineCurve u_column(const BSplineSurface& s, int j) {
-    std::vector<Point3> p;
-    std::vector<double> w;
-    for (int i = 0; i < s.u_count(); ++i) {
-        p.push_back(s.pole(i, j));
-        w.push_back(s.weight(i, j));
-    }
-    return BSplineCurve(s.u_degree(), s.u_knots(), p, w);
-}
-
-struct FinnedBladeOptions {
-    int rewritten_copy = -1;  ///< the copy whose shared edge's curve gets an extra knot
-    int perturbed_fin = -1;   ///< the copy whose fin has a far pole moved (not on the edge)
-};
-
-// `n` copies about z of a NURBS blade with a ruled fin along its u = 1 side: two faces
-// meeting at one edge, the intersection of their two surfaces. One copy may write that
-// edge's curve with an inserted knot (the same point set, another definition, as an
-// exporter approximating each intersection separately would).
-SolidId finned_blades(Model& m, int n, const FinnedBladeOptions& opt) {
-    const BSplineSurface base = twisted_blade();
-    const int nu = base.u_count(), nv = base.v_count();
-    const BSplineCurve c0 = v_row(base, nu - 1);
-    std::vector<Point3> far;
-    for (const Point3& p : c0.poles())
-        far.push_back(p + Vector3(0.8 * p.x(), 0.8 * p.y(), 0.0) / p.head<2>().norm());
-    const BSplineCurve c1(c0.degree(), c0.knots(), far, c0.weights());
-    const BSplineSurface fin = ruled_surface(c0, c1, kTol);
-    const SolidId solid = m.add_solid();
-    const ShellId shell = m.add_shell(solid, false);
-    const Interval unit{0.0, 1.0};
-    for (int k = 0; k < n; ++k) {
-        const Transform r = rotation_z(2 * kPi * k / n);
-        const auto s = std::get<BSplineSurface>(transformed(Surface(base), r));
-        BSplineSurface f = std::get<BSplineSurface>(transformed(Surface(fin), r));
-        if (k == opt.perturbed_fin) {
-            auto poles = f.poles();
-            poles[1 * f.v_count() + 1] += Vector3(0, 0, 100 * kTol.linear());
-            f = BSplineSurface(f.u_degree(), f.v_degree(), f.u_knots(), f.v_knots(), f.u_count(),
-                               f.v_count(), poles, f.weights());
-        }
-        BSplineCurve shared = v_row(s, nu - 1);
-        if (k == opt.rewritten_copy)
-            shared = shared.insert_knot(0.5, 1, kTol);
-        const VertexId v00 = m.add_vertex(s.pole(0, 0)), v10 = m.add_vertex(s.pole(nu - 1, 0));
-        const VertexId v11 = m.add_vertex(s.pole(nu - 1, nv - 1));
-        const VertexId v01 = m.add_vertex(s.pole(0, nv - 1));
-        const VertexId w0 = m.add_vertex(f.pole(0, 1)),
-                       w1 = m.add_vertex(f.pole(f.u_count() - 1, 1));
-        const EdgeId e0 = m.add_edge(v00, v10, m.add_curve(u_column(s, 0)), unit);
-        const EdgeId e1 = m.add_edge(v10, v11, m.add_curve(shared), unit);
-        const EdgeId e2 = m.add_edge(v01, v11, m.add_curve(u_column(s, nv - 1)), unit);
-        const EdgeId e3 = m.add_edge(v00, v01, m.add_curve(v_row(s, 0)), unit);
-        const std::vector<LoopSpec> blade_loop{
-            {{{e0, true, {}}, {e1, true, {}}, {e2, false, {}}, {e3, false, {}}}, true}};
-        add_face_from_loops(m, shell, m.add_surface(s), true, blade_loop, kTol);
-        const EdgeId g1 = add_line_edge(m, v11, w1);
-        const EdgeId g2 = m.add_edge(w0, w1, m.add_curve(u_column(f, 1)), unit);
-        const EdgeId g3 = add_line_edge(m, v10, w0);
-        const std::vector<LoopSpec> fin_loop{
-            {{{e1, false, {}}, {g3, true, {}}, {g2, true, {}}, {g1, false, {}}}, true}};
-        add_face_from_loops(m, shell, m.add_surface(f), false, fin_loop, kTol);
-    }
-    return solid;
 }
 
 // Rewrites `face` on its plane reversed (normal flipped, u and v swapped) with the opposite
@@ -216,7 +132,7 @@ TEST_CASE("an intersection edge written with another knot vector matches by its 
     const int n = 17;
     {
         Model m;
-        const SolidId s = finned_blades(m, n, {});
+        const SolidId s = make_finned_blade_ring(m, n, {});
         const SolidSymmetry sym = run(m, s);
         CHECK(group_sizes(sym) == std::vector<std::size_t>{17, 17});
         REQUIRE(sym.patterns.size() == 1);
@@ -227,7 +143,7 @@ TEST_CASE("an intersection edge written with another knot vector matches by its 
         // Copy 5's blade-fin edge has an inserted knot: by definition its curve differs
         // from the others', but it is the same intersection of the same two surfaces.
         Model m;
-        const SolidId s = finned_blades(m, n, {.rewritten_copy = 5});
+        const SolidId s = make_finned_blade_ring(m, n, {.rewritten_copy = 5});
         const SolidSymmetry sym = run(m, s);
         CHECK(group_sizes(sym) == std::vector<std::size_t>{17, 17});
         for (const CyclicGroup& g : sym.groups)
@@ -240,7 +156,7 @@ TEST_CASE("an intersection edge written with another knot vector matches by its 
         // the edge moved by 100 tolerances): the surface pair does not map, so neither face
         // of copy 5 is a copy.
         Model m;
-        const SolidId s = finned_blades(m, n, {.rewritten_copy = 5, .perturbed_fin = 5});
+        const SolidId s = make_finned_blade_ring(m, n, {.rewritten_copy = 5, .perturbed_fin = 5});
         const SolidSymmetry sym = run(m, s);
         CHECK(group_sizes(sym) == std::vector<std::size_t>{16, 16});
         std::size_t loose = 0;
@@ -252,7 +168,7 @@ TEST_CASE("an intersection edge written with another knot vector matches by its 
         // The fin alone perturbed, the edge written like the others: the blade still
         // matches by its curves, only the fin is left out.
         Model m;
-        const SolidId s = finned_blades(m, n, {.perturbed_fin = 5});
+        const SolidId s = make_finned_blade_ring(m, n, {.perturbed_fin = 5});
         CHECK(group_sizes(run(m, s)) == std::vector<std::size_t>{16, 17});
     }
 }
