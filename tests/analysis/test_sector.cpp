@@ -11,6 +11,7 @@
 #include "brepscope/analysis/sector.hpp"
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/fixtures/builders/prisms.hpp"
+#include "brepscope/fixtures/builders/turned_part.hpp"
 #include "brepscope/fixtures/catalog.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/kernel/topology/validator.hpp"
@@ -23,6 +24,7 @@ using namespace brepscope::topology;
 using fixtures::hole_circle;
 using fixtures::make_flange;
 using fixtures::make_star_prism;
+using fixtures::make_turned_part;
 constexpr double kPi = std::numbers::pi;
 
 namespace {
@@ -89,16 +91,6 @@ Checked check_sector(const Model& m, SolidId s, const Tolerance& tol, std::size_
     }
     CHECK(a0 == Approx(a1).epsilon(1e-9));
     return c;
-}
-
-// A turned part about z, in (r, z): a disc on the axis, a cylinder, a torus fillet, a cone,
-// a sphere zone, a disc.
-SolidId turned_part(Model& m) {
-    const double top = 3.0 + std::sqrt(21.0);
-    const ProfileLoop profile{
-        line_from({0, 0}),        line_from({6, 0}),   arc_from({6, 3}, {4, 3}), line_from({4, 5}),
-        arc_from({3, 7}, {0, 3}), line_from({2, top}), line_from({0, top})};
-    return make_revolution(m, Frame(), profile);
 }
 
 // Cuts `wedge` out of a solid of revolution and checks it: the validator finds nothing and
@@ -334,7 +326,7 @@ TEST_CASE("wedges of a turned part: cones, tori and sphere zones cut along their
           "[sector]") {
     const Tolerance tol;
     Model m;
-    const SolidId s = turned_part(m);
+    const SolidId s = make_turned_part(m, Frame());
     std::set<std::string_view> kinds;
     for (const topology::FaceId f : m.faces())
         kinds.insert(kind_name(m.face_surface(f)));
@@ -493,7 +485,7 @@ TEST_CASE("a surface of revolution is cut along its profile turned into the half
           "[sector]") {
     const Tolerance tol;
     Model m;
-    const SolidId s = turned_part(m);
+    const SolidId s = make_turned_part(m, Frame());
     const double whole = volume(m, s, tol);
     // The cone from (4, 5) to (3, 7) written as the revolution of its generator, as some
     // writers do (SURFACE_OF_REVOLUTION of a LINE): the same face on another surface kind,
@@ -528,7 +520,7 @@ TEST_CASE("a face written with same_sense against its loops is cut on the side i
     // The turned part with its torus fillet's same_sense flipped, as an exporter may write
     // it (the loops, shared with the neighbours, still say which side is out).
     Model m;
-    const SolidId s = turned_part(m);
+    const SolidId s = make_turned_part(m, Frame());
     const double whole = volume(m, s, tol);
     for (const topology::FaceId f : m.faces())
         if (std::holds_alternative<ToroidalSurface>(m.face_surface(f)))
