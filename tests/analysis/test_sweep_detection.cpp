@@ -6,6 +6,7 @@
 #include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/analysis/sweep_detection.hpp"
+#include "brepscope/fixtures/builders/countersunk_washer.hpp"
 #include "brepscope/fixtures/builders/prisms.hpp"
 #include "brepscope/fixtures/builders/revolved.hpp"
 #include "brepscope/fixtures/builders/tetrahedron.hpp"
@@ -15,6 +16,7 @@
 using namespace brepscope;
 using namespace brepscope::analysis;
 using namespace brepscope::topology;
+using fixtures::make_countersunk_washer;
 using fixtures::make_domed_cylinder;
 using fixtures::make_half_sphere;
 using fixtures::make_l_bracket;
@@ -216,35 +218,6 @@ TEST_CASE("sweep: loops declared without an outer bound are read by their turnin
     CHECK(r.schemes == ref.schemes);
 }
 
-namespace {
-
-// A washer (hole radius 2, outer 6, height 4) whose hole has a 45-degree countersink of
-// depth 1, the chamfer written as two cone pieces tilted by `kink` radians against each
-// other (as a B-spline fit of one cone comes out): the countersink's two edges then
-// measure 135 + kink/2 degrees-worth each, both on the far side of 135.
-SolidId make_countersunk_washer(Model& m, double kink) {
-    const double ri = 2.0, ro = 6.0, h = 4.0, c = 1.0, pi = std::numbers::pi;
-    const double t1 = pi / 4 - kink / 2, t2 = pi / 4 + kink / 2;  // slopes below horizontal
-    const Point2 top(ri + c, h), bottom(ri, h - c);
-    if (kink == 0.0) {
-        return make_revolution(m, Frame(),
-                               {line_from({ri, 0}), line_from({ro, 0}), line_from({ro, h}),
-                                line_from(top), line_from(bottom)});
-    }
-    // The two pieces meet where the line down from `top` at t1 meets the line up to
-    // `bottom` at t2.
-    const Eigen::Vector2d d1(-std::cos(t1), -std::sin(t1)), d2(-std::cos(t2), -std::sin(t2));
-    Eigen::Matrix2d a;
-    a << d1, -d2;
-    const Eigen::Vector2d st = a.colPivHouseholderQr().solve(bottom - top);
-    const Point2 kink_point = top + st(0) * d1;
-    return make_revolution(m, Frame(),
-                           {line_from({ri, 0}), line_from({ro, 0}), line_from({ro, h}),
-                            line_from(top), line_from(kink_point), line_from(bottom)});
-}
-
-}  // namespace
-
 TEST_CASE("sweep: an edge within the angular tolerance of 135 degrees takes either type",
           "[analysis][sweep]") {
     // A 45-degree countersink's edges sit at exactly 135 degrees, halfway between the
@@ -252,7 +225,7 @@ TEST_CASE("sweep: an edge within the angular tolerance of 135 degrees takes eith
     // the exporter wrote the cone. Both readings within the tolerance must sweep alike.
     for (const double kink : {0.0, 2e-11, -2e-11}) {
         Model m;
-        const SolidId s = make_countersunk_washer(m, kink);
+        const SolidId s = make_countersunk_washer(m, Frame(), kink);
         INFO("kink " << kink);
         if (kink != 0.0) {
             // Both countersink edges on one side of 135 (their angles add to 270 only
@@ -279,7 +252,7 @@ TEST_CASE("sweep: an edge within the angular tolerance of 135 degrees takes eith
     // A kink the tolerance does see is the paper's rounding: both edges type 0, the cone
     // pieces a cap with the top face, and the hole cannot link them to the bottom.
     Model m;
-    const SolidId s = make_countersunk_washer(m, 1e-6);
+    const SolidId s = make_countersunk_washer(m, Frame(), 1e-6);
     const SweepResult r = detect_sweep(m, s, kTol);
     INFO(describe(r));
     CHECK_FALSE(r.sweepable);
