@@ -8,6 +8,7 @@
 #include <random>
 
 #include "brepscope/fixtures/builders/bspline_parts.hpp"
+#include "brepscope/fixtures/builders/plate_with_hole_near_edge.hpp"
 #include "brepscope/fixtures/builders/prisms.hpp"
 #include "brepscope/fixtures/builders/revolved.hpp"
 #include "brepscope/fixtures/builders/seamless_cylinder.hpp"
@@ -19,6 +20,7 @@ using namespace brepscope;
 using namespace brepscope::topology;
 using fixtures::make_bspline_disk;
 using fixtures::make_l_bracket;
+using fixtures::make_plate_with_hole_near_edge;
 using fixtures::make_seamless_cylinder;
 using fixtures::make_slot;
 using fixtures::make_spherical_cap;

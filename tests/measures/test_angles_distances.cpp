@@ -321,23 +321,10 @@ TEST_CASE("distance between the two circles of a thin annulus") {
     CHECK(checked == 2);
 }
 
-namespace {
-
-// A 10 x 6 x 1 plate in frame f with a hole of radius 1 a quarter from its left side.
-void plate_with_hole_near_edge(Model& m, const Frame& f) {
-    const ProfileLoop outer = {line_from({0, 0}), line_from({10, 0}), line_from({10, 6}),
-                               line_from({0, 6})};
-    const ProfileLoop hole = {arc_from({2.25, 3}, {1.25, 3})};
-    const ProfileLoop loops[] = {outer, hole};
-    make_extrusion(m, f, loops, 1.0);
-}
-
-}  // namespace
-
 TEST_CASE("distance from a hole to a nearby outer boundary, with its location") {
     const Frame f = random_frame(10);
     Model m;
-    plate_with_hole_near_edge(m, f);
+    make_plate_with_hole_near_edge(m, f);
     std::size_t checked = 0;
     for (const FaceId face : m.faces()) {
         const auto ls = face_loops(m, face);
@@ -361,7 +348,7 @@ TEST_CASE("distance from a hole to a nearby outer boundary, with its location") 
 TEST_CASE(
     "distances with kept polylines are the distances sampled afresh, each edge sampled once") {
     Model m;
-    plate_with_hole_near_edge(m, random_frame(11));
+    make_plate_with_hole_near_edge(m, random_frame(11));
     const EdgePolylines polylines(m);
     std::vector<const EdgePolyline*> first(m.edge_capacity(), nullptr);
     for (const EdgeId e : m.edges()) {
