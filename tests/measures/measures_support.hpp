@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 
+#include "brepscope/fixtures/builders/box_with_bspline_top.hpp"
 #include "brepscope/fixtures/builders/bspline_parts.hpp"
 #include "brepscope/fixtures/builders/plate_with_hole_near_edge.hpp"
 #include "brepscope/fixtures/builders/prisms.hpp"
@@ -18,6 +19,7 @@ namespace measures_test {
 
 using namespace brepscope;
 using namespace brepscope::topology;
+using fixtures::make_box_with_bspline_top;
 using fixtures::make_bspline_disk;
 using fixtures::make_l_bracket;
 using fixtures::make_plate_with_hole_near_edge;

@@ -55,32 +55,6 @@ void check_solid(const Model& m, SolidId s, const Frame& f, const Expected& e, c
     CHECK(std::abs(mp.volume - e.volume) <= mp.volume_error + kRel * e.volume);
 }
 
-// The unit box with its top face (outward +z) moved onto `surface`, a surface on the plane
-// z = 1 with normal +z, and its p-curves dropped, so its boundary is found by projection.
-Model box_with_top_on(const BSplineSurface& surface, SolidId& solid) {
-    Model m;
-    solid = make_box(m, Frame(), 1, 1, 1);
-    std::size_t replaced = 0;
-    for (const FaceId f : m.faces()) {
-        const auto* pl = std::get_if<Plane>(&m.face_surface(f));
-        REQUIRE(pl);
-        const Vector3 outward = m.face(f).same_sense ? pl->normal() : Vector3(-pl->normal());
-        if (outward.z() < 0.5) {
-            continue;
-        }
-        m.raw(m.face(f).surface) = surface;
-        m.raw(f).same_sense = true;
-        for (const LoopId l : face_loops(m, f)) {
-            for (const HalfEdgeId h : loop_half_edges(m, l)) {
-                m.raw(h).pcurve = PCurveId();
-            }
-        }
-        ++replaced;
-    }
-    REQUIRE(replaced == 1);
-    return m;
-}
-
 // Poles of the patch (u, v) -> (x(u), y(v), z): the tensor product of two control
 // polygons, u-major as BSplineSurface stores them.
 std::vector<Point3> grid_poles(std::span<const double> xs, std::span<const double> ys, double z) {
@@ -795,9 +769,9 @@ TEST_CASE("box whose top face lies on a B-spline surface (projected boundary)") 
         p.x() = -0.2 + 1.5 * (p.x() + 0.2);
         p.y() = -0.2 + 1.5 * (p.y() + 0.2);
     }
-    SolidId s;
-    const Model m =
-        box_with_top_on(BSplineSurface(3, 3, bs.u_knots(), bs.v_knots(), 4, 4, poles), s);
+    Model m;
+    const SolidId s =
+        make_box_with_bspline_top(m, BSplineSurface(3, 3, bs.u_knots(), bs.v_knots(), 4, 4, poles));
     const MassProperties mp = solid_mass_properties(m, s, Tolerance());
     REQUIRE(mp.ok());
     CHECK(rel(mp.area, 6.0) < kRel);
@@ -815,10 +789,10 @@ TEST_CASE("an untrimmed B-spline face is integrated cell by cell of its knot gri
     const double xs[] = {0.0, 0.1, 0.5, 0.7, 1.0};
     const double ys[] = {0.0, 0.3, 0.8, 1.0};
     const std::vector<Point3> poles = grid_poles(xs, ys, 1.0);
-    SolidId s;
-    const Model m = box_with_top_on(
-        BSplineSurface(3, 2, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, {0, 0, 0, 0.4, 1, 1, 1}, 5, 4, poles),
-        s);
+    Model m;
+    const SolidId s = make_box_with_bspline_top(
+        m,
+        BSplineSurface(3, 2, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, {0, 0, 0, 0.4, 1, 1, 1}, 5, 4, poles));
     MassOptions fixed;
     fixed.max_quadrature_splits = 0;
     const MassProperties mp = solid_mass_properties(m, s, Tolerance(), fixed);
@@ -837,11 +811,11 @@ TEST_CASE("an untrimmed B-spline face is integrated cell by cell of its knot gri
     // sums over the poles factored), two spans by one, x' y' of degree 4 x 3.
     const double xs5[] = {0.0, 0.05, 0.2, 0.45, 0.6, 0.8, 1.0};
     const double ys4[] = {0.0, 0.1, 0.5, 0.9, 1.0};
-    const Model m5 = box_with_top_on(
-        BSplineSurface(5, 4, {0, 0, 0, 0, 0, 0, 0.5, 1, 1, 1, 1, 1, 1},
-                       {0, 0, 0, 0, 0, 1, 1, 1, 1, 1}, 7, 5, grid_poles(xs5, ys4, 1.0)),
-        s);
-    const MassTable t5 = solid_mass_table(m5, s, Tolerance(), fixed);
+    Model m5;
+    const SolidId s5 = make_box_with_bspline_top(
+        m5, BSplineSurface(5, 4, {0, 0, 0, 0, 0, 0, 0.5, 1, 1, 1, 1, 1, 1},
+                           {0, 0, 0, 0, 0, 1, 1, 1, 1, 1}, 7, 5, grid_poles(xs5, ys4, 1.0)));
+    const MassTable t5 = solid_mass_table(m5, s5, Tolerance(), fixed);
     REQUIRE(t5.total.faces == 6);
     CHECK(rel(t5.total.area, 6.0) < 1e-13);
     CHECK(rel(t5.total.volume, 1.0) < 1e-13);
@@ -871,10 +845,10 @@ TEST_CASE("a B-spline face whose loop runs just inside its patch's sides: knot c
             p.y() += 0.02 * std::cos(2.0 * i - j);
         }
     }
-    SolidId s;
-    const Model m = box_with_top_on(
-        BSplineSurface(3, 2, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, {0, 0, 0, 0.4, 1, 1, 1}, 5, 4, poles),
-        s);
+    Model m;
+    const SolidId s = make_box_with_bspline_top(
+        m,
+        BSplineSurface(3, 2, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, {0, 0, 0, 0.4, 1, 1, 1}, 5, 4, poles));
     const MassTable t = solid_mass_table(m, s, Tolerance());
     REQUIRE(t.total.ok());
     CHECK(rel(t.total.area, 6.0) < 1e-10);
@@ -914,10 +888,10 @@ TEST_CASE("a B-spline face trimmed inside its patch keeps its triangles and sliv
     const double xs[] = {-0.2, 0.1, 0.5, 0.7, 1.3};
     const double ys[] = {-0.2, 0.3, 0.8, 1.3};
     const std::vector<Point3> poles = grid_poles(xs, ys, 1.0);
-    SolidId s;
-    const Model m = box_with_top_on(
-        BSplineSurface(3, 2, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, {0, 0, 0, 0.4, 1, 1, 1}, 5, 4, poles),
-        s);
+    Model m;
+    const SolidId s = make_box_with_bspline_top(
+        m,
+        BSplineSurface(3, 2, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, {0, 0, 0, 0.4, 1, 1, 1}, 5, 4, poles));
     const MassProperties mp = solid_mass_properties(m, s, Tolerance());
     REQUIRE(mp.ok());
     CHECK(rel(mp.area, 6.0) < kRel);
@@ -931,9 +905,9 @@ TEST_CASE("a B-spline face whose parametrisation kinks at a knot line: triangles
     // (no refinement at all) is exact to round-off; across it, a Gauss rule errs by ~1e-3.
     const double xs[] = {-0.2, 0.6, 1.3}, ys[] = {-0.2, 1.3};
     const std::vector<Point3> poles = grid_poles(xs, ys, 1.0);
-    SolidId s;
-    const Model m =
-        box_with_top_on(BSplineSurface(1, 1, {0, 0, 0.5, 1, 1}, {0, 0, 1, 1}, 3, 2, poles), s);
+    Model m;
+    const SolidId s = make_box_with_bspline_top(
+        m, BSplineSurface(1, 1, {0, 0, 0.5, 1, 1}, {0, 0, 1, 1}, 3, 2, poles));
     MassOptions fixed;
     fixed.max_quadrature_splits = 0;
     fixed.max_adaptive_levels = 0;
@@ -1034,9 +1008,8 @@ TEST_CASE("a face whose edges leave its patch: the image runs along the patch bo
     // the pieces are split where the images meet it.
     const std::vector<Point3> poles = {
         {-0.2, -0.2, 1.0}, {-0.2, 0.8, 1.0}, {1.3, -0.2, 1.0}, {1.3, 0.95, 1.0}};
-    SolidId s;
-    const Model m =
-        box_with_top_on(BSplineSurface(1, 1, {0, 0, 1, 1}, {0, 0, 1, 1}, 2, 2, poles), s);
+    Model m;
+    make_box_with_bspline_top(m, BSplineSurface(1, 1, {0, 0, 1, 1}, {0, 0, 1, 1}, 2, 2, poles));
     FaceId top;
     for (const FaceId f : m.faces()) {
         if (std::holds_alternative<BSplineSurface>(m.face_surface(f)))
