@@ -13,12 +13,12 @@
 #include "brepscope/analysis/negative_metrics.hpp"
 #include "brepscope/analysis/small_features.hpp"
 #include "brepscope/analysis/tangential_intersections.hpp"
+#include "brepscope/fixtures/builders/folded_plate.hpp"
 #include "brepscope/fixtures/builders/rounded_box.hpp"
 #include "brepscope/kernel/topology/builders.hpp"
 #include "brepscope/kernel/topology/maximal_view.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "support/flipped_faces.hpp"
-#include "support/folded_plate.hpp"
 
 using namespace brepscope;
 using namespace brepscope::topology;
@@ -625,10 +625,8 @@ TEST_CASE(
     // those ears, so the face's hydraulic radius is a range, decided against a limit only
     // outside it.
     const double w = 3, h = 2, e = 0.05;
-    const ProfileLoop outer = test_support::folded_corners(w, h, e);
     Model m;
-    const ProfileLoop loops[] = {outer};
-    make_extrusion(m, tilted(), loops, 1.0);
+    fixtures::make_folded_plate(m, tilted(), w, h, e, 1.0);
     const Tolerance tol = tolerance();
     std::vector<FaceId> caps;
     for (const FaceId f : m.faces())

@@ -11,13 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "brepscope/kernel/topology/builders.hpp"
+#include "brepscope/fixtures/builders/folded_plate.hpp"
 #include "brepscope/step/export.hpp"
 #include "check.hpp"
 #include "import_report.hpp"
 #include "info.hpp"
 #include "support/fixture_text.hpp"
-#include "support/folded_plate.hpp"
 
 using namespace brepscope;
 namespace fs = std::filesystem;
@@ -159,10 +158,8 @@ TEST_CASE(
     // beyond the tolerance band; the caps are measured, the area and volume with that doubt.
     using namespace brepscope::topology;
     const double w = 3, h = 2, e = 0.05;
-    const ProfileLoop outer = test_support::folded_corners(w, h, e);
     Model m;
-    const ProfileLoop loops[] = {outer};
-    make_extrusion(m, Frame(), loops, 1.0);
+    fixtures::make_folded_plate(m, Frame(), w, h, e, 1.0);
     const fs::path dir = fs::temp_directory_path() / "brepscope_cli_check";
     fs::create_directories(dir);
     const fs::path p = dir / "folded_plate.step";

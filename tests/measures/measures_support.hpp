@@ -9,6 +9,7 @@
 
 #include "brepscope/fixtures/builders/box_with_bspline_top.hpp"
 #include "brepscope/fixtures/builders/bspline_parts.hpp"
+#include "brepscope/fixtures/builders/folded_plate.hpp"
 #include "brepscope/fixtures/builders/plate_with_hole_near_edge.hpp"
 #include "brepscope/fixtures/builders/prisms.hpp"
 #include "brepscope/fixtures/builders/revolved.hpp"
@@ -21,6 +22,7 @@ using namespace brepscope;
 using namespace brepscope::topology;
 using fixtures::make_box_with_bspline_top;
 using fixtures::make_bspline_disk;
+using fixtures::make_folded_plate;
 using fixtures::make_l_bracket;
 using fixtures::make_plate_with_hole_near_edge;
 using fixtures::make_seamless_cylinder;

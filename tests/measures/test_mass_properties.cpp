@@ -14,7 +14,6 @@
 #include "measures_support.hpp"
 #include "support/corpus.hpp"
 #include "support/fixture_text.hpp"
-#include "support/folded_plate.hpp"
 
 using namespace brepscope;
 using namespace brepscope::topology;
@@ -559,10 +558,8 @@ TEST_CASE("a loop the file writes across itself: measured within its tolerance, 
     // neighbour by e and the loop crosses itself there (four ears of area e^2/2 each).
     const auto plate = [](double e) {
         const double w = 3, h = 2;
-        const ProfileLoop outer = test_support::folded_corners(w, h, e);
         Model m;
-        const ProfileLoop loops[] = {outer};
-        make_extrusion(m, random_frame(61), loops, 1.0);
+        make_folded_plate(m, random_frame(61), w, h, e, 1.0);
         return m;
     };
     const auto caps = [](const Model& m, const Tolerance& tol) {
