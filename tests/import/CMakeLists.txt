@@ -7,4 +7,4 @@ brepscope_test(import_tests
     test_native_file.cpp
     test_pcurves.cpp
     test_query_files.cpp
-  LIBS brepscope_step)
+  LIBS brepscope_step brepscope_fixtures)

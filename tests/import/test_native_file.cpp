@@ -18,6 +18,7 @@
 #include <string>
 #include <thread>
 
+#include "brepscope/fixtures/builders/every_geometry_kind.hpp"
 #include "brepscope/kernel/native/crc32c.hpp"
 #include "brepscope/kernel/native/model_codec.hpp"
 #include "brepscope/kernel/native/native_file.hpp"
@@ -128,45 +129,6 @@ void round_trip(const std::filesystem::path& path) {
     CHECK(step::write_native(from_file) == bytes);
 }
 
-// A model holding one of every curve, surface and p-curve kind, placed off the world axes
-// by a rotation (whose frames are then not exactly orthonormal: they must survive as they
-// are, not renormalised).
-topology::Model every_geometry_kind() {
-    const Transform t = Transform(Eigen::AngleAxisd(0.3, Vector3(1, 2, 3).normalized())) *
-                        Eigen::Translation3d(1.5, -2.25, 7.0);
-    const Frame f(Point3(1, 2, 3), Vector3(0.2, 0.3, 1.0), Vector3(1, 0, 0));
-    const BSplineCurve spline(
-        3, {0, 0, 0, 0, 0.4, 1, 1, 1, 1},
-        {Point3(0, 0, 0), Point3(1, 2, 0), Point3(2, -1, 1), Point3(3, 0, 2), Point3(4, 1, 1)},
-        {1.0, 0.8, 1.2, 0.9, 1.0});
-    topology::Model m;
-    for (const Curve& c : {Curve(Line(Point3(1, 1, 1), Vector3(0.1, 2, 3))), Curve(Circle(f, 2.5)),
-                           Curve(Ellipse(f, 3, 1.5)), Curve(Parabola(f, 0.7)),
-                           Curve(Hyperbola(f, 2, 1)), Curve(spline)}) {
-        m.add_curve(c);
-        m.add_curve(transformed(c, t));
-    }
-    const BSplineSurface patch(2, 1, {0, 0, 0, 1, 1, 1}, {0, 0, 1, 1}, 3, 2,
-                               {Point3(0, 0, 0), Point3(0, 1, 0), Point3(1, 0, 1), Point3(1, 1, 1),
-                                Point3(2, 0, 0), Point3(2, 1, 0.5)},
-                               {1, 1, 0.7, 0.7, 1, 1});
-    const Surface cylinder = CylindricalSurface(f, 4.0);
-    for (const Surface& s :
-         {Surface(Plane(f)), cylinder, Surface(ConicalSurface(f, 1.0, 0.4)),
-          Surface(SphericalSurface(f, 3.0)), Surface(ToroidalSurface(f, 5.0, 1.25)), Surface(patch),
-          Surface(SurfaceOfRevolution(Curve(spline), Axis{Point3(0, 0, -1), Vector3(0, 1, 0)})),
-          Surface(SurfaceOfExtrusion(Curve(Circle(f, 1.0)), Vector3(0.5, 0.5, 2.0))),
-          Surface(offset(Surface(offset(cylinder, 0.5)), -0.25))}) {
-        m.add_surface(s);
-        m.add_surface(transformed(s, t));
-    }
-    m.add_pcurve(topology::PLine{Point2(0.5, -1), Vector2(0.25, 3)});
-    m.add_pcurve(topology::PConic{Point2(1, 2), Vector2(0.5, 0.1), Vector2(-0.1, 0.5)});
-    m.add_pcurve(topology::make_pbspline(2, {0, 0, 0, 1, 1, 1},
-                                         {Point2(0, 0), Point2(1, 2), Point2(3, 1)}, {1, 2, 1}));
-    return m;
-}
-
 }  // namespace
 
 TEST_CASE("CRC-32C gives its published check value in hardware and software alike", "[native]") {
@@ -264,7 +226,8 @@ TEST_CASE("fresh memory about to be decoded into is backed at once, by 2 MB page
 }
 
 TEST_CASE("every curve, surface and p-curve kind comes back bit for bit", "[native]") {
-    const topology::Model m = every_geometry_kind();
+    topology::Model m;
+    fixtures::add_every_geometry_kind(m);
     const std::string bytes = native::write_model_file(m, Tolerance(1e-4, 1e-10, 1e-11));
     const native::ModelFile back = native::read_model_file(bytes);
     CHECK(model_difference(m, back.model) == "");
@@ -273,7 +236,8 @@ TEST_CASE("every curve, surface and p-curve kind comes back bit for bit", "[nati
     CHECK(back.tolerance.parametric() == 1e-11);
     CHECK(native::write_model_file(back.model, back.tolerance) == bytes);
     // The comparison itself sees a one-ulp change in a frame.
-    topology::Model moved = every_geometry_kind();
+    topology::Model moved;
+    fixtures::add_every_geometry_kind(moved);
     moved.raw(topology::CurveId::from_index(2)) = Circle(
         Frame(Point3(1, 2, std::nextafter(3.0, 4.0)), Vector3(0.2, 0.3, 1.0), Vector3(1, 0, 0)),
         2.5);
