@@ -1408,6 +1408,20 @@ std::vector<double> cell_lines(const std::vector<double>& lines, double lo, doub
     return out;
 }
 
+// The knots of a boundary curve's edge curve or p-curve, as fractions of the curve's tau.
+std::vector<double> curve_knot_fractions(const BoundaryCurve& bc, const Tolerance& tol) {
+    std::vector<double> knots_at;
+    if (bc.curve) {
+        add_curve_knots(*bc.curve, tol, knots_at);
+    } else if (const auto* pb = std::get_if<PBSpline>(bc.pcurve)) {
+        add_curve_knots(pb->curve(), tol, knots_at);
+    }
+    for (double& t : knots_at) {
+        t = (t - bc.t0) / (bc.t1 - bc.t0);
+    }
+    return knots_at;
+}
+
 // Where a sliver whose base is its image moved onto a side (BoundaryCurve::base_axis) must be
 // cut, found between consecutive samples of its guide: where the image crosses a knot line
 // across the side (the base crosses it there too), and where it reaches or leaves a border
@@ -1419,18 +1433,9 @@ constexpr int kSideBisections = 24;
 
 std::vector<double> side_run_cuts(const BoundaryCurve& bc, const KnotLines& lines,
                                   const Tolerance& tol) {
-    std::vector<double> cuts;
     // The boundary curve's own knots (a piece spans several of its samples): the image is
     // only piecewise smooth across them.
-    std::vector<double> curve_knots;
-    if (bc.curve) {
-        add_curve_knots(*bc.curve, tol, curve_knots);
-    } else if (const auto* pb = std::get_if<PBSpline>(bc.pcurve)) {
-        add_curve_knots(pb->curve(), tol, curve_knots);
-    }
-    for (const double t : curve_knots) {
-        cuts.push_back((t - bc.t0) / (bc.t1 - bc.t0));
-    }
+    std::vector<double> cuts = curve_knot_fractions(bc, tol);
     const int along = 1 - bc.base_axis;
     const std::vector<std::pair<double, Point2>>& g = bc.guide;
     // The borders at each sample and half-way to the next.
@@ -1476,6 +1481,23 @@ std::vector<double> side_run_cuts(const BoundaryCurve& bc, const KnotLines& line
     return out;
 }
 
+// `piece` (a stretch tau in [0, 1] of a boundary curve) as the parts between consecutive
+// `cuts` (sorted), each longer than kKinkMargin.
+void add_cut(Piece piece, const std::vector<double>& cuts, std::vector<Piece>& pieces) {
+    double from = 0.0;
+    for (const double tau : cuts) {
+        if (tau - from > kKinkMargin) {
+            Piece part = piece;
+            part.tau0 = from;
+            part.tau1 = tau;
+            pieces.push_back(part);
+            from = tau;
+        }
+    }
+    piece.tau0 = from;
+    pieces.push_back(piece);
+}
+
 // The sliver between bc's base and its exact boundary as pieces of the quadrature, counted
 // with `scale` (+1 or -1: which side of the base the face lies on). Where the base and the
 // exact boundary cross a knot line the sliver is only piecewise smooth in tau too: it starts
@@ -1502,18 +1524,7 @@ void add_sliver(const BoundaryCurve& bc, double scale, const KnotLines& lines,
         }
     }
     std::sort(cuts.begin(), cuts.end());
-    double from = 0.0;
-    for (const double tau : cuts) {
-        if (tau - from > kKinkMargin) {
-            Piece part = piece;
-            part.tau0 = from;
-            part.tau1 = tau;
-            pieces.push_back(part);
-            from = tau;
-        }
-    }
-    piece.tau0 = from;
-    pieces.push_back(piece);
+    add_cut(piece, cuts, pieces);
 }
 
 Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
@@ -1620,14 +1631,8 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                     continue;
                 }
                 // Split where the curve (or p-curve) is only piecewise smooth: its knots.
-                std::vector<double> knots_at, cuts;
-                if (bc.curve) {
-                    add_curve_knots(*bc.curve, tol, knots_at);
-                } else if (const auto* pb = std::get_if<PBSpline>(bc.pcurve)) {
-                    add_curve_knots(pb->curve(), tol, knots_at);
-                }
-                for (const double t : knots_at) {
-                    const double tau = (t - bc.t0) / (bc.t1 - bc.t0);
+                std::vector<double> cuts;
+                for (const double tau : curve_knot_fractions(bc, tol)) {
                     if (tau > kKinkMargin && tau < 1.0 - kKinkMargin) {
                         cuts.push_back(tau);
                     }
@@ -1640,18 +1645,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                 curves.push_back(bc);
                 curve_scale.push_back(green_sense);
                 green_ref.push_back(u_ref);
-                double from = 0.0;
-                for (const double tau : cuts) {
-                    if (tau - from > kKinkMargin) {
-                        Piece part = piece;
-                        part.tau0 = from;
-                        part.tau1 = tau;
-                        pieces.push_back(part);
-                        from = tau;
-                    }
-                }
-                piece.tau0 = from;
-                pieces.push_back(piece);
+                add_cut(piece, cuts, pieces);
             }
         }
     } else if (whole) {
