@@ -1600,14 +1600,14 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             const auto segment = [&](const Point2& a, const Point2& b) {
                 green_segment(s, a, b, rules.exact_quadratic, u_ref, ref, sense, green_straight);
             };
-            // Each piece's exact ends: a gap's or pole's chord is the boundary there.
+            // Each piece's exact boundary and ends: a gap's or pole's chord is the boundary
+            // there (no curve).
+            std::vector<std::optional<BoundaryCurve>> exact_of(n);
             std::vector<std::pair<Point2, Point2>> ends(n);
             for (std::size_t i = 0; i < n; ++i) {
-                const Point2& a = l.points[i].uv;
-                const Point2& b = l.points[(i + 1) % n].uv;
-                ends[i] = {a, b};
+                ends[i] = {l.points[i].uv, l.points[(i + 1) % n].uv};
                 if (l.source[i] != UvSource::gap && l.source[i] != UvSource::pole) {
-                    const BoundaryCurve bc = boundary_curve(m, l, i, s, tol);
+                    const BoundaryCurve& bc = exact_of[i].emplace(boundary_curve(m, l, i, s, tol));
                     Vector2 unused;
                     bc.eval(0.0, &ends[i].first, &unused);
                     bc.eval(1.0, &ends[i].second, &unused);
@@ -1621,11 +1621,11 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                 if (!same_uv(last, e0, exact)) {
                     segment(last, e0);
                 }
-                if (l.source[i] == UvSource::gap || l.source[i] == UvSource::pole) {
+                if (!exact_of[i]) {
                     segment(e0, e1);
                     continue;
                 }
-                const BoundaryCurve bc = boundary_curve(m, l, i, s, tol);
+                const BoundaryCurve& bc = *exact_of[i];
                 if (straight_piece(m, l, i, bc, surface, tol)) {
                     segment(e0, e1);
                     continue;
