@@ -37,7 +37,12 @@ brepscope_library(brepscope_kernel kernel SOURCES
   src/topology/queries.cpp
   src/topology/query_index.cpp
   src/topology/structure_screen.cpp
-  src/topology/validator.cpp
+  src/topology/validator/checker.cpp
+  src/topology/validator/geometry.cpp
+  src/topology/validator/nurbs.cpp
+  src/topology/validator/shells.cpp
+  src/topology/validator/structure.cpp
+  src/topology/validator/uv_loops.cpp
 )
 target_link_libraries(brepscope_kernel PUBLIC Eigen3::Eigen)
 target_compile_definitions(brepscope_kernel PRIVATE BREPSCOPE_VERSION="${PROJECT_VERSION}")
