@@ -23,6 +23,7 @@
 #include "batch_record.hpp"
 #include "brepscope/kernel/native/native_file.hpp"
 #include "import_report.hpp"
+#include "json.hpp"
 #include "symmetry.hpp"
 #include "text.hpp"
 #include "worker_pool.hpp"
@@ -31,7 +32,6 @@ namespace brepscope::cli {
 
 namespace {
 
-using nlohmann::json;
 namespace fs = std::filesystem;
 
 constexpr std::string_view kUsage =
@@ -79,12 +79,13 @@ void test_fault(std::string_view path) {
 
 // A results file as it stands: each line that is a record (a run killed mid-write can
 // leave a partial last line, which is dropped), by path, the last one for a path kept.
-std::map<std::string, json> read_records(const std::string& path) {
-    std::map<std::string, json> out;
+// Its keys stay in the order read: the sorted file writes the record again as it was.
+std::map<std::string, Json> read_records(const std::string& path) {
+    std::map<std::string, Json> out;
     std::ifstream in(path);
     std::string line;
     while (std::getline(in, line)) {
-        json r = json::parse(line, nullptr, false);
+        Json r = Json::parse(line, nullptr, false);
         if (r.is_discarded() || !r.is_object() || !r.contains("path") || !r["path"].is_string())
             continue;
         std::string key = r["path"].get<std::string>();
@@ -266,8 +267,8 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err) {
     if (!batch_files(o, files, err))
         return kExitUsage;
     const auto t0 = std::chrono::steady_clock::now();
-    std::map<std::string, json> records =
-        o.resume ? read_records(o.output) : std::map<std::string, json>{};
+    std::map<std::string, Json> records =
+        o.resume ? read_records(o.output) : std::map<std::string, Json>{};
     std::vector<std::string> todo;
     for (const std::string& f : files)
         if (!records.count(f))
@@ -306,8 +307,8 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err) {
             },
             limits,
             [&](const WorkerOutcome& w) {
-                json rec = outcome_record(todo[w.task], w, o.timeout_seconds, o.max_memory_mb);
-                log << rec.dump() << "\n" << std::flush;
+                Json rec = outcome_record(todo[w.task], w, o.timeout_seconds, o.max_memory_mb);
+                log << record_line(rec) << "\n" << std::flush;
                 ++done;
                 failed += worker_failed(rec.value("status", "")) ? 1 : 0;
                 records[todo[w.task]] = rec;
@@ -319,15 +320,15 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err) {
             return kExitUnreadable;
         }
     }
-    std::vector<json> sorted;
+    std::vector<Json> sorted;
     sorted.reserve(records.size());
     for (auto& [path, rec] : records)  // std::map: by path
         sorted.push_back(std::move(rec));
     {
         const std::string tmp = o.output + ".sorting";
         std::ofstream f(tmp, std::ios::trunc);
-        for (const json& r : sorted)
-            f << r.dump() << "\n";
+        for (const Json& r : sorted)
+            f << record_line(r) << "\n";
         f.flush();
         std::error_code ec;
         if (!f || (f.close(), fs::rename(tmp, o.output, ec), ec)) {
@@ -357,7 +358,7 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err) {
     // The files of this run decide (a resumed file may hold others, another shard's).
     const std::set<std::string> mine(files.begin(), files.end());
     int rc = 0;
-    for (const json& r : sorted)
+    for (const Json& r : sorted)
         if (mine.count(r.value("path", "")))
             rc = worse_exit_code(rc, exit_code_of_status(r.value("status", "failed")));
     return rc;
@@ -402,19 +403,20 @@ int run_batch_worker(std::span<const std::string_view> args, std::ostream& out, 
             return kExitUsage;
         std::ostringstream json_out, json_err;
         const int rc = run_analyze_files(*options, json_out, json_err);
-        const json analyzed = json::parse(json_out.str(), nullptr, false);
+        const Json analyzed = Json::parse(json_out.str(), nullptr, false);
         if (analyzed.is_discarded()) {
-            out << failed_record(path, "failed", "analyze printed no JSON: " + json_err.str())
-                       .dump()
+            out << record_line(
+                       failed_record(path, "failed", "analyze printed no JSON: " + json_err.str()))
                 << "\n";
             return kExitUnreadable;
         }
-        out << file_record(path, analyzed, rc).dump() << "\n";
+        out << record_line(file_record(path, analyzed, rc)) << "\n";
         return rc;
     } catch (const std::bad_alloc&) {
-        out << failed_record(path, "out_of_memory", "ran out of memory").dump() << "\n";
+        out << record_line(failed_record(path, "out_of_memory", "ran out of memory")) << "\n";
     } catch (const std::exception& e) {
-        out << failed_record(path, "failed", std::string("error: ") + e.what()).dump() << "\n";
+        out << record_line(failed_record(path, "failed", std::string("error: ") + e.what()))
+            << "\n";
     }
     return kExitUnreadable;
 }

@@ -13,9 +13,7 @@ namespace brepscope::cli {
 
 namespace {
 
-using nlohmann::json;
-
-json member(const json& o, const char* key) {
+Json member(const Json& o, const char* key) {
     if (o.is_object()) {
         const auto it = o.find(key);
         if (it != o.end())
@@ -25,19 +23,19 @@ json member(const json& o, const char* key) {
 }
 
 // The element of a list of solids whose "index" is i.
-json solid_at(const json& part, std::size_t i) {
-    const json solids = member(part, "solids");
+Json solid_at(const Json& part, std::size_t i) {
+    const Json solids = member(part, "solids");
     if (solids.is_array())
-        for (const json& s : solids)
-            if (member(s, "index") == json(i))
+        for (const Json& s : solids)
+            if (member(s, "index") == Json(i))
                 return s;
     return nullptr;
 }
 
-json orders(const json& list) {
-    json out = json::array();
+Json orders(const Json& list) {
+    Json out = Json::array();
     if (list.is_array())
-        for (const json& g : list)
+        for (const Json& g : list)
             out.push_back(member(g, "n"));
     return out;
 }
@@ -80,28 +78,29 @@ int exit_code_of_status(std::string_view status) {
     return kExitUnreadable;  // unreadable, and every way a worker can fail
 }
 
-json file_record(std::string_view path, const json& analyze, int exit_code) {
-    json rec;
+Json file_record(std::string_view path, const Json& analyze, int exit_code) {
+    Json rec;
     rec["path"] = std::string(path);
     rec["status"] = std::string(status_of_exit_code(exit_code));
     rec["exit_code"] = exit_code;
-    const json info = member(analyze, "info");
-    const json cx = member(analyze, "complexity");
-    const json sym = member(analyze, "symmetry");
-    json summary;
-    for (const char* key : {"schema", "length_unit", "tolerance", "entities", "brep_entities",
-                            "skipped_entities", "solid_definitions"})
+    const Json info = member(analyze, "info");
+    const Json cx = member(analyze, "complexity");
+    const Json sym = member(analyze, "symmetry");
+    Json summary;
+    for (const char* key :
+         {"schema", "length_unit", "tolerance", "entities", "brep_entities", "skipped_entities"})
         summary[key] = member(info, key);
     std::map<std::string, int> by_severity;
-    const json diags = member(info, "diagnostics");
+    const Json diags = member(info, "diagnostics");
     if (diags.is_array())
-        for (const json& d : diags)
+        for (const Json& d : diags)
             ++by_severity[member(d, "severity").is_string()
                               ? member(d, "severity").get<std::string>()
                               : std::string("unknown")];
     summary["diagnostics"] = by_severity;
     summary["suppressed_diagnostics"] = member(info, "suppressed_diagnostics");
-    const json free_shells = member(info, "free_shells");
+    summary["solid_definitions"] = member(info, "solid_definitions");
+    const Json free_shells = member(info, "free_shells");
     summary["free_shells"] = free_shells.is_array() ? free_shells.size() : 0;
     if (!member(info, "diagnostics").is_null() && diags.is_array() && !diags.empty())
         rec["message"] = member(diags[0], "message");
@@ -110,22 +109,22 @@ json file_record(std::string_view path, const json& analyze, int exit_code) {
     rec["info"] = summary;
     rec["element_size"] = member(cx, "element_size");
     rec["axis"] = member(sym, "axis");
-    json solids = json::array();
-    const json info_solids = member(info, "solids");
+    Json solids = Json::array();
+    const Json info_solids = member(info, "solids");
     const std::size_t n = info_solids.is_array() ? info_solids.size() : 0;
     for (std::size_t i = 0; i < n; ++i) {
-        const json is = solid_at(info, i), cs = solid_at(cx, i), ss = solid_at(sym, i);
-        json s;
+        const Json is = solid_at(info, i), cs = solid_at(cx, i), ss = solid_at(sym, i);
+        Json s;
         s["index"] = i;
         for (const char* key : {"step_id", "name", "faces", "edges", "vertices", "area", "volume",
                                 "measures_complete"})
             s[key] = member(is, key);
-        json c;
-        for (const char* key : {"C", "log10_C", "verdict", "complete", "error"})
+        Json c;
+        for (const char* key : {"complete", "error", "C", "log10_C", "verdict"})
             if (!member(cs, key).is_null())
                 c[key] = member(cs, key);
         s["complexity"] = c;
-        json y;
+        Json y;
         y["complete"] = member(ss, "complete");
         y["groups"] = orders(member(ss, "groups"));
         y["patterns"] = orders(member(ss, "patterns"));
@@ -137,19 +136,19 @@ json file_record(std::string_view path, const json& analyze, int exit_code) {
     return rec;
 }
 
-json failed_record(std::string_view path, std::string_view status, std::string_view message) {
-    json rec;
+Json failed_record(std::string_view path, std::string_view status, std::string_view message) {
+    Json rec;
     rec["path"] = std::string(path);
     rec["status"] = std::string(status);
     rec["exit_code"] = nullptr;
     rec["message"] = std::string(message);
-    rec["solids"] = json::array();
+    rec["solids"] = Json::array();
     return rec;
 }
 
-json outcome_record(std::string_view path, const WorkerOutcome& w, double timeout_seconds,
+Json outcome_record(std::string_view path, const WorkerOutcome& w, double timeout_seconds,
                     std::size_t max_memory_mb) {
-    json rec;
+    Json rec;
     if (!w.started) {
         rec = failed_record(path, "failed", "the worker could not be started: " + w.err);
     } else if (w.timed_out) {
@@ -169,7 +168,7 @@ json outcome_record(std::string_view path, const WorkerOutcome& w, double timeou
         for (std::string line; std::getline(lines, line);)
             if (!trimmed(line).empty())
                 last = line;
-        rec = json::parse(last, nullptr, false);
+        rec = Json::parse(last, nullptr, false);
         if (rec.is_discarded() || !rec.is_object() || rec.value("path", "") != std::string(path)) {
             std::string why = trimmed(w.err);
             if (why.size() > 500)
@@ -187,6 +186,10 @@ json outcome_record(std::string_view path, const WorkerOutcome& w, double timeou
     return rec;
 }
 
+std::string record_line(const Json& record) {
+    return json_text(record);
+}
+
 std::vector<std::string> worker_argv(const std::string& worker, const std::string& path,
                                      const std::optional<std::string>& element_size,
                                      const std::optional<std::string>& axis,
@@ -201,17 +204,17 @@ std::vector<std::string> worker_argv(const std::string& worker, const std::strin
     return argv;
 }
 
-std::string batch_summary_text(const std::vector<json>& records, double wall_seconds) {
+std::string batch_summary_text(const std::vector<Json>& records, double wall_seconds) {
     std::map<std::string, std::size_t> statuses, verdicts;
     std::size_t solids = 0;
-    for (const json& r : records) {
+    for (const Json& r : records) {
         ++statuses[member(r, "status").is_string() ? member(r, "status").get<std::string>() : "?"];
-        const json ss = member(r, "solids");
+        const Json ss = member(r, "solids");
         if (!ss.is_array())
             continue;
-        for (const json& s : ss) {
+        for (const Json& s : ss) {
             ++solids;
-            const json v = member(member(s, "complexity"), "verdict");
+            const Json v = member(member(s, "complexity"), "verdict");
             ++verdicts[v.is_string() ? v.get<std::string>() : std::string("no C")];
         }
     }
@@ -227,11 +230,11 @@ std::string batch_summary_text(const std::vector<json>& records, double wall_sec
     for (const auto& [k, n] : verdicts)
         o << " " << k << " " << n;
     o << "\n";
-    std::vector<const json*> timed;
-    for (const json& r : records)
+    std::vector<const Json*> timed;
+    for (const Json& r : records)
         if (member(r, "seconds").is_number())
             timed.push_back(&r);
-    std::stable_sort(timed.begin(), timed.end(), [](const json* a, const json* b) {
+    std::stable_sort(timed.begin(), timed.end(), [](const Json* a, const Json* b) {
         return member(*a, "seconds").get<double>() > member(*b, "seconds").get<double>();
     });
     if (!timed.empty()) {
@@ -244,16 +247,16 @@ std::string batch_summary_text(const std::vector<json>& records, double wall_sec
     return o.str();
 }
 
-std::string log10_c_histogram_svg(const std::vector<json>& records, std::string_view title) {
+std::string log10_c_histogram_svg(const std::vector<Json>& records, std::string_view title) {
     // Bins of a quarter decade; the range covers every value seen (at least -3 to 0).
     constexpr double kBin = 0.25;
     std::vector<double> values;
-    for (const json& r : records) {
-        const json ss = member(r, "solids");
+    for (const Json& r : records) {
+        const Json ss = member(r, "solids");
         if (!ss.is_array())
             continue;
-        for (const json& s : ss) {
-            const json v = member(member(s, "complexity"), "log10_C");
+        for (const Json& s : ss) {
+            const Json v = member(member(s, "complexity"), "log10_C");
             if (v.is_number() && std::isfinite(v.get<double>()))
                 values.push_back(v.get<double>());
         }
@@ -310,6 +313,15 @@ std::string log10_c_histogram_svg(const std::vector<json>& records, std::string_
       << ")\">solids</text>\n";
     o << "</svg>\n";
     return o.str();
+}
+
+std::string batch_summary_text(const std::vector<nlohmann::json>& records, double wall_seconds) {
+    return batch_summary_text(std::vector<Json>(records.begin(), records.end()), wall_seconds);
+}
+
+std::string log10_c_histogram_svg(const std::vector<nlohmann::json>& records,
+                                  std::string_view title) {
+    return log10_c_histogram_svg(std::vector<Json>(records.begin(), records.end()), title);
 }
 
 }  // namespace brepscope::cli

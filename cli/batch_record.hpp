@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "json.hpp"
 #include "worker_pool.hpp"
 
 namespace brepscope::cli {
@@ -26,18 +27,22 @@ int exit_code_of_status(std::string_view status);
 /// One file's record from `analyze --json`'s object and exit code: the info summary (schema,
 /// unit, tolerance, counts, diagnostics by severity) and, per solid, its counts, area and
 /// volume (null where unknown), C, log10 C, verdict, and the symmetry's group and pattern
-/// orders and area fractions, each solid saying whether its answers are complete.
-nlohmann::json file_record(std::string_view path, const nlohmann::json& analyze, int exit_code);
+/// orders and area fractions, each solid saying whether its answers are complete. Keys in
+/// the order docs/json.md lists: the file and how it ended first, then what analyze found,
+/// each part's keys in analyze's own order.
+Json file_record(std::string_view path, const Json& analyze, int exit_code);
 
 /// The record of a file whose worker did not finish.
-nlohmann::json failed_record(std::string_view path, std::string_view status,
-                             std::string_view message);
+Json failed_record(std::string_view path, std::string_view status, std::string_view message);
 
 /// A worker's outcome as the file's record: its own line when it wrote one, else what the
 /// way it ended says (timeout, crashed, failed), with the run's seconds, CPU seconds and
 /// peak memory added. The limits it ran under go into the messages.
-nlohmann::json outcome_record(std::string_view path, const WorkerOutcome& w, double timeout_seconds,
-                              std::size_t max_memory_mb);
+Json outcome_record(std::string_view path, const WorkerOutcome& w, double timeout_seconds,
+                    std::size_t max_memory_mb);
+
+/// A record as its line in the results file (json_text, without the newline).
+std::string record_line(const Json& record);
 
 /// The command line of one file's worker (`worker batch-worker FILE [options]`).
 std::vector<std::string> worker_argv(const std::string& worker, const std::string& path,
@@ -47,9 +52,14 @@ std::vector<std::string> worker_argv(const std::string& worker, const std::strin
 
 /// The end-of-run summary of all records (sorted by path): counts by status, solids by
 /// verdict band, the slowest files.
-std::string batch_summary_text(const std::vector<nlohmann::json>& records, double wall_seconds);
+std::string batch_summary_text(const std::vector<Json>& records, double wall_seconds);
 
 /// A histogram of log10 C over every solid with a C, as SVG text (deterministic).
+std::string log10_c_histogram_svg(const std::vector<Json>& records, std::string_view title);
+
+/// The same over records parsed as plain nlohmann::json, as the Python module parses the
+/// results' lines: neither the summary nor the histogram depends on the order of keys.
+std::string batch_summary_text(const std::vector<nlohmann::json>& records, double wall_seconds);
 std::string log10_c_histogram_svg(const std::vector<nlohmann::json>& records,
                                   std::string_view title);
 

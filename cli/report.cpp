@@ -25,6 +25,7 @@
 #include "brepscope/step/import.hpp"
 #include "import_report.hpp"
 #include "info.hpp"
+#include "json.hpp"
 #include "report_assets.hpp"
 #include "sector.hpp"
 #include "symmetry.hpp"
@@ -355,18 +356,18 @@ std::optional<std::string> read_text(const fs::path& p) {
 }
 
 // The index of several reports: a sortable table and the histogram of log10 C.
-std::string index_page(const std::vector<json>& records, const std::vector<std::string>& pages) {
+std::string index_page(const std::vector<Json>& records, const std::vector<std::string>& pages) {
     std::string rows;
     for (std::size_t i = 0; i < records.size(); ++i) {
-        const json& r = records[i];
+        const Json& r = records[i];
         std::size_t faces = 0;
         std::string cs, verdicts, orders;
         double worst = 0.0;
         bool any_c = false;
-        for (const json& s : r["solids"]) {
+        for (const Json& s : r["solids"]) {
             if (s["faces"].is_number())
                 faces += s["faces"].get<std::size_t>();
-            const json& c = s["complexity"];
+            const Json& c = s["complexity"];
             if (c.contains("C") && c["C"].is_number()) {
                 const double v = c["C"].get<double>();
                 worst = any_c ? std::min(worst, v) : v;
@@ -377,7 +378,7 @@ std::string index_page(const std::vector<json>& records, const std::vector<std::
                 if (verdicts.find(v) == std::string::npos)
                     verdicts += (verdicts.empty() ? "" : ", ") + v;
             }
-            for (const json& n : s["symmetry"]["groups"]) {
+            for (const Json& n : s["symmetry"]["groups"]) {
                 const std::string o = n.dump();
                 if (("," + orders + ",").find("," + o + ",") == std::string::npos)
                     orders += (orders.empty() ? "" : ",") + o;
@@ -504,7 +505,7 @@ int run_report(std::span<const std::string_view> args, std::ostream& out, std::o
         return kExitUnreadable;
     }
     int rc = 0;
-    std::vector<json> records;
+    std::vector<Json> records;
     std::vector<std::string> pages;
     std::map<std::string, int> names;
     for (const std::string_view f : files) {
@@ -543,7 +544,7 @@ int run_report(std::span<const std::string_view> args, std::ostream& out, std::o
                 stem += "-" + std::to_string(seen + 1);
             page_path = fs::path(output) / (stem + ".html");
             pages.push_back(page_path.filename().string());
-            records.push_back(file_record(f, json::parse(analysis), file_rc));
+            records.push_back(file_record(f, Json::parse(analysis), file_rc));
         }
         std::ofstream page(page_path, std::ios::binary | std::ios::trunc);
         page << report_page(r, part, analysis, *three, axis, &symmetry);

@@ -17,6 +17,7 @@
 
 #include "analyze.hpp"
 #include "batch.hpp"
+#include "json.hpp"
 
 using namespace brepscope;
 using nlohmann::json;
@@ -68,6 +69,28 @@ std::vector<json> untimed(const fs::path& p) {
         for (const char* k : {"seconds", "cpu_seconds", "peak_memory_mb"})
             r.erase(k);
         v.push_back(std::move(r));
+    }
+    return v;
+}
+
+// The keys of an object in the order they were written.
+std::vector<std::string> keys(const cli::Json& o) {
+    std::vector<std::string> v;
+    for (const auto& [k, value] : o.items())
+        v.push_back(k);
+    return v;
+}
+
+// Each line as read in written order, without the run's measurements: checked to be as the
+// JSON layer writes it, so that two files compare by their text and not only by value.
+std::vector<std::string> untimed_lines(const fs::path& p) {
+    std::vector<std::string> v;
+    for (const std::string& l : lines(p)) {
+        cli::Json r = cli::Json::parse(l);
+        CHECK(cli::json_text(r) == l);
+        for (const char* k : {"seconds", "cpu_seconds", "peak_memory_mb"})
+            r.erase(k);
+        v.push_back(cli::json_text(r));
     }
     return v;
 }
@@ -135,11 +158,16 @@ TEST_CASE("batch: a crash, a hang and a memory blow-up are their files' records"
         if (r["status"] == "out_of_memory")
             CHECK(r["message"].get<std::string>().find("400 MB") != std::string::npos);
     }
-    // The timings the batch adds to every record, failed ones too.
+    // The timings the batch adds to every record, failed ones too, after what the worker
+    // wrote (a failed worker: only how it ended).
     for (const std::string& l : lines(out)) {
-        const json r = json::parse(l);
+        const cli::Json r = cli::Json::parse(l);
         CHECK(r["seconds"].get<double>() >= 0.0);
         CHECK(r.contains("peak_memory_mb"));
+        if (r["status"] == "crashed" || r["status"] == "timeout")
+            CHECK(keys(r) == std::vector<std::string>{"path", "status", "exit_code", "message",
+                                                      "solids", "seconds", "cpu_seconds",
+                                                      "peak_memory_mb"});
     }
     CHECK(text.find("crashed 1") != std::string::npos);
     CHECK(text.find("timeout 1") != std::string::npos);
@@ -181,6 +209,27 @@ TEST_CASE("batch: records agree with analyze --json, and two runs give the same 
             CHECK(s["symmetry"]["groups"].size() == full["symmetry"]["solids"][i]["groups"].size());
         }
     }
+    // Keys in the order docs/json.md lists: the file and how it ended, then analyze's parts.
+    for (const std::string& l : lines(a)) {
+        const cli::Json r = cli::Json::parse(l);
+        CHECK(keys(r) == std::vector<std::string>{"path", "status", "exit_code", "message", "info",
+                                                  "element_size", "axis", "solids", "seconds",
+                                                  "cpu_seconds", "peak_memory_mb"});
+        CHECK(keys(r["info"]) == std::vector<std::string>{
+                                     "schema", "length_unit", "tolerance", "entities",
+                                     "brep_entities", "skipped_entities", "diagnostics",
+                                     "suppressed_diagnostics", "solid_definitions", "free_shells"});
+        for (const cli::Json& s : r["solids"]) {
+            CHECK(keys(s) == std::vector<std::string>{
+                                 "index", "step_id", "name", "faces", "edges", "vertices", "area",
+                                 "volume", "measures_complete", "complexity", "symmetry"});
+            CHECK(keys(s["complexity"]) ==
+                  std::vector<std::string>{"complete", "C", "log10_C", "verdict"});
+            CHECK(keys(s["symmetry"]) ==
+                  std::vector<std::string>{"complete", "groups", "patterns", "area_fraction"});
+        }
+    }
+    CHECK(untimed_lines(a) == untimed_lines(b));
     // two_orders_4_18: groups of 4 and 18 about z.
     const json two = untimed(a)[2];
     REQUIRE(two["path"].get<std::string>().find("two_orders") != std::string::npos);
@@ -230,6 +279,8 @@ TEST_CASE("batch: --resume after a kill runs only what is missing and ends with 
     CHECK(batch(o, nullptr, &err) == 1);
     CHECK(err.find("2 of 6 files already in") != std::string::npos);
     CHECK(untimed(resumed) == untimed(whole));
+    CHECK(untimed_lines(resumed) ==
+          untimed_lines(whole));  // the records read back kept their order
 }
 
 TEST_CASE("batch: lists, usage errors and missing inputs") {
