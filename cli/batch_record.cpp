@@ -315,13 +315,4 @@ std::string log10_c_histogram_svg(const std::vector<Json>& records, std::string_
     return o.str();
 }
 
-std::string batch_summary_text(const std::vector<nlohmann::json>& records, double wall_seconds) {
-    return batch_summary_text(std::vector<Json>(records.begin(), records.end()), wall_seconds);
-}
-
-std::string log10_c_histogram_svg(const std::vector<nlohmann::json>& records,
-                                  std::string_view title) {
-    return log10_c_histogram_svg(std::vector<Json>(records.begin(), records.end()), title);
-}
-
 }  // namespace brepscope::cli

@@ -57,10 +57,4 @@ std::string batch_summary_text(const std::vector<Json>& records, double wall_sec
 /// A histogram of log10 C over every solid with a C, as SVG text (deterministic).
 std::string log10_c_histogram_svg(const std::vector<Json>& records, std::string_view title);
 
-/// The same over records parsed as plain nlohmann::json, as the Python module parses the
-/// results' lines: neither the summary nor the histogram depends on the order of keys.
-std::string batch_summary_text(const std::vector<nlohmann::json>& records, double wall_seconds);
-std::string log10_c_histogram_svg(const std::vector<nlohmann::json>& records,
-                                  std::string_view title);
-
 }  // namespace brepscope::cli

@@ -138,10 +138,11 @@ class Part {
     mutable bool measured_ = false;
 };
 
-std::vector<nlohmann::json> parsed(const std::vector<std::string>& lines) {
-    std::vector<nlohmann::json> records;
+// The results' lines read back as the commands' JSON values (keys in the order written).
+std::vector<cli::Json> parsed(const std::vector<std::string>& lines) {
+    std::vector<cli::Json> records;
     for (const std::string& l : lines)
-        records.push_back(nlohmann::json::parse(l));
+        records.push_back(cli::Json::parse(l));
     return records;
 }
 
@@ -246,7 +247,9 @@ PYBIND11_MODULE(_brepscope, m) {
             w.seconds = seconds;
             w.cpu_seconds = cpu_seconds;
             w.peak_memory_mb = peak_memory_mb;
-            return cli::outcome_record(path, w, timeout_seconds, max_memory_mb).dump();
+            // The line `brepscope batch` writes for it, byte for byte.
+            return cli::record_line(
+                cli::outcome_record(path, w, timeout_seconds, max_memory_mb));
         },
         py::arg("path"), py::arg("started"), py::arg("timed_out"), py::arg("exit_code"),
         py::arg("signal"), py::arg("out"), py::arg("err"), py::arg("seconds"),
@@ -268,7 +271,7 @@ PYBIND11_MODULE(_brepscope, m) {
         "batch_exit_code",
         [](const std::vector<std::string>& lines) {
             int rc = 0;
-            for (const nlohmann::json& r : parsed(lines))
+            for (const cli::Json& r : parsed(lines))
                 rc =
                     cli::worse_exit_code(rc, cli::exit_code_of_status(r.value("status", "failed")));
             return rc;
