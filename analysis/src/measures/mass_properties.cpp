@@ -360,6 +360,26 @@ void line_crossings(const KnotLines& lines, int axis, double x0, double x1, doub
     });
 }
 
+// A boundary curve's image node after node along tau: each node's image starts Newton from
+// the last one's, moved along its tangent (nearer than the chord, so the inversion takes
+// fewer steps).
+struct ImageWalk {
+    bool have_last = false;
+    double last_tau = 0.0;
+    Point2 last_gamma = Point2::Zero();
+    Vector2 last_dgamma = Vector2::Zero();
+
+    void next(const BoundaryCurve& bc, double tau, Point2* gamma, Vector2* dgamma,
+              int* borders) {
+        const Point2 predicted = last_gamma + (tau - last_tau) * last_dgamma;
+        bc.eval(tau, gamma, dgamma, borders, have_last ? &predicted : nullptr);
+        have_last = true;
+        last_tau = tau;
+        last_gamma = *gamma;
+        last_dgamma = *dgamma;
+    }
+};
+
 // ∫∫ g over the map x(tau, lambda) = c(tau) + lambda (γ(tau) − c(tau)) with its signed
 // Jacobian, for tau in [tau0, tau1]: the region between the chord and the exact boundary.
 // Where the segment from c(tau) to γ(tau) crosses a knot line (lines, if any), the λ rule
@@ -374,23 +394,13 @@ bool sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double t
     const double span = tau1 - tau0;
     PointBatch batch(s, ref, sense, out);
     std::vector<double> cuts;  // where a segment meets a knot line, as fractions of it
-    // Each node's image starts Newton from the last one's, moved along its tangent: nearer
-    // than the chord, so the inversion takes fewer steps.
-    bool have_last = false;
-    double last_tau = 0.0;
-    Point2 last_gamma = Point2::Zero();
-    Vector2 last_dgamma = Vector2::Zero();
+    ImageWalk walk;
     for (std::size_t i = 0; i < gt.x.size(); ++i) {
         const double tau = tau0 + span * gt.x[i];
         Point2 gamma;
         Vector2 dgamma;
         int borders = 0;
-        const Point2 predicted = last_gamma + (tau - last_tau) * last_dgamma;
-        bc.eval(tau, &gamma, &dgamma, &borders, have_last ? &predicted : nullptr);
-        have_last = true;
-        last_tau = tau;
-        last_gamma = gamma;
-        last_dgamma = dgamma;
+        walk.next(bc, tau, &gamma, &dgamma, &borders);
         any_border |= borders;
         all_borders &= borders;
         Point2 c = bc.c0 + tau * chord;
@@ -444,21 +454,12 @@ void green_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double ta
                 const Point3& ref, double sense, Sums& out) {
     const double span = tau1 - tau0;
     PointBatch batch(s, ref, sense, out);
-    // Newton starts from the last node's image moved along its tangent (as sliver_rule's).
-    bool have_last = false;
-    double last_tau = 0.0;
-    Point2 last_gamma = Point2::Zero();
-    Vector2 last_dgamma = Vector2::Zero();
+    ImageWalk walk;
     for (std::size_t i = 0; i < gt.x.size(); ++i) {
         const double tau = tau0 + span * gt.x[i];
         Point2 gamma;
         Vector2 dgamma;
-        const Point2 predicted = last_gamma + (tau - last_tau) * last_dgamma;
-        bc.eval(tau, &gamma, &dgamma, nullptr, have_last ? &predicted : nullptr);
-        have_last = true;
-        last_tau = tau;
-        last_gamma = gamma;
-        last_dgamma = dgamma;
+        walk.next(bc, tau, &gamma, &dgamma, nullptr);
         green_inner(batch, gamma, u_ref, span * gt.w[i] * dgamma.y(), inner);
     }
 }
