@@ -2474,7 +2474,7 @@ bool bounds_as_written(const FaceDomain& domain, const Tolerance& tol) {
             }
         }
         const double along = sense * l.signed_area;
-        if (!(along > 0.0) && !(along < 0.0)) {
+        if (!(std::abs(along) > 0.0)) {
             return false;  // no area to tell its sense by
         }
         outer += along > 0.0 ? 1 : 0;
