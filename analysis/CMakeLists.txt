@@ -35,15 +35,21 @@ brepscope_library(brepscope_analysis analysis SOURCES
   src/symmetry/symmetry.cpp
   # Geometric measures: tessellation, mass properties, lengths, angles, distances, boxes.
   src/measures/angles.cpp
+  src/measures/boundary_curve.cpp
   src/measures/bounding_box.cpp
   src/measures/cdt_cgal.cpp
+  src/measures/chord_crossings.cpp
   src/measures/distances.cpp
   src/measures/face_domain.cpp
   src/measures/face_measures.cpp
+  src/measures/face_quadrature.cpp
+  src/measures/knot_lines.cpp
   src/measures/lengths.cpp
   src/measures/mass_properties.cpp
-  src/measures/periods.cpp
   src/measures/mesh_io.cpp
+  src/measures/periods.cpp
+  src/measures/quadrature_rules.cpp
+  src/measures/rectangle_domains.cpp
   src/measures/tessellation.cpp
 )
 target_link_libraries(brepscope_analysis PUBLIC brepscope_kernel)

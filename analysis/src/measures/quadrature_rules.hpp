@@ -1,0 +1,106 @@
+#pragma once
+
+// The rules a face's quadrature pieces are integrated by: triangles, rectangles, slivers
+// between a chord and the exact boundary, and a plane's boundary pieces by Green's
+// theorem; and the pieces themselves (Piece), cut where their integrand kinks.
+
+#include <array>
+#include <vector>
+
+#include "boundary_curve.hpp"
+#include "brepscope/kernel/gauss_legendre.hpp"
+#include "knot_lines.hpp"
+#include "quadrature_sums.hpp"
+
+namespace brepscope::analysis::measures::detail {
+
+// Collapsed (Duffy) product rule on the triangle a, b, c (counter-clockwise).
+void triangle_rule(const detail::FaceSurface& s, const Point2& a, const Point2& b, const Point2& c,
+                   const GaussLegendre& g, const Point3& ref, double sense, Sums& out);
+
+// ∫∫ g over the map x(tau, lambda) = c(tau) + lambda (γ(tau) − c(tau)) with its signed
+// Jacobian, for tau in [tau0, tau1]: the region between the chord and the exact boundary.
+// Where the segment from c(tau) to γ(tau) crosses a knot line (lines, if any), the λ rule
+// runs on each side of it: the integrand kinks there.
+// Returns whether the image's nodes disagree on which patch borders they lie on (the image
+// kinks between them).
+bool sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double tau0, double tau1,
+                 const GaussLegendre& gt, const GaussLegendre& gl, const Point3& ref, double sense,
+                 const KnotLines* lines, Sums& out);
+
+// A plane face by Green's theorem: ∬_D g du dv = ∮ G dv round the loops (each running with
+// the domain on its left, as a valid face's do), where G(u, v) = ∫ g(s, v) ds from u_ref to u
+// and u_ref is any constant of the loop (its terms over a closed loop cancel). On a plane
+// every integrand g of Sums is a polynomial of degree at most 2 in (u, v), so the inner
+// integral is exact with 2 points, and along a straight piece so is the outer one (G is
+// cubic there). Only curved pieces need a rule of their own, and no triangle nor sliver is
+// needed: the boundary is integrated exactly where it runs.
+void green_inner(PointBatch& batch, const Point2& uv, double u_ref, double w,
+                 const GaussLegendre& inner);
+
+// ∫ G dv along bc's image for tau in [tau0, tau1] by the rule gt.
+void green_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double tau0, double tau1,
+                const GaussLegendre& gt, const GaussLegendre& inner, double u_ref,
+                const Point3& ref, double sense, Sums& out);
+
+// The same along the straight segment a -> b, exactly (rule: the 2-point one).
+void green_segment(const detail::FaceSurface& s, const Point2& a, const Point2& b,
+                   const GaussLegendre& rule, double u_ref, const Point3& ref, double sense,
+                   Sums& out);
+
+// Tensor-product rule on the (u, v) rectangle [lo, hi].
+void rectangle_rule(const detail::FaceSurface& s, const Point2& lo, const Point2& hi,
+                    const GaussLegendre& g, const Point3& ref, double sense, Sums& out);
+
+// A piece of a face's quadrature: a (u, v) triangle, or the part tau in [tau0, tau1] of a
+// curved-boundary sliver, with the sums of its highest rule so far (order points per
+// direction) and of the rule two points lower, and the estimated errors (the second flux,
+// the centroid's, is held to the accuracy too, in area x length^2).
+struct Piece {
+    std::array<Point2, 3> triangle;  // a cell's: its lowest and highest corners first
+    int sliver = -1;                 // index of its boundary curve, or -1 for a triangle or cell
+    bool cell = false;               // a rectangle of the knot grid (WholeRectangle)
+    bool green = false;              // a curved boundary piece of a plane's Green integral
+    double tau0 = 0.0, tau1 = 1.0;
+    int order = 0;
+    Sums hi;             // the highest rule's sums
+    Estimated mid;       // and what the estimate needs of the rule two points lower
+    bool rated = false;  // whether the estimate uses the rate from a third rule
+    double area_error = 0.0, flux_error = 0.0, second_error = 0.0;
+};
+
+struct Rules {
+    /// By points per direction, 1 to the face's highest order.
+    std::vector<GaussLegendre> by_points;
+    const GaussLegendre& g(int n) const { return by_points[static_cast<std::size_t>(n)]; }
+    /// The λ direction of a sliver: its Jacobian is linear in λ and the sliver is thin, so
+    /// half the points suffice.
+    const GaussLegendre& across(int n) const { return g(std::max(1, (n + 1) / 2)); }
+    /// On a plane (an affine map of (u, v)) every integrand is a polynomial of degree at
+    /// most 2 in (u, v): area, ∫ n and the flux are at most linear, ∫ r_i² n_i quadratic.
+    /// The collapsed rule with 2 points per direction is exact for it (degree 3 in the
+    /// collapsed direction, with its (1 − η) factor), so a plane's triangles take that rule
+    /// alone, with no error to estimate, and its slivers 2 points across (their integrand
+    /// is of degree 3 in λ: the same polynomial times a Jacobian linear in λ).
+    GaussLegendre exact_quadratic;
+    int highest = 1;  ///< the face's full order
+};
+
+inline bool affine_parametrisation(const Surface& s) {
+    return std::holds_alternative<Plane>(s);
+}
+
+// `piece` (a stretch tau in [0, 1] of a boundary curve) as the parts between consecutive
+// `cuts` (sorted), each longer than kKinkMargin.
+void add_cut(Piece piece, const std::vector<double>& cuts, std::vector<Piece>& pieces);
+
+// The sliver between bc's base and its exact boundary as pieces of the quadrature, counted
+// with `scale` (+1 or -1: which side of the base the face lies on). Where the base and the
+// exact boundary cross a knot line the sliver is only piecewise smooth in tau too: it starts
+// as pieces split at both crossings (between them the λ rule is split at the line, see
+// sliver_rule).
+void add_sliver(const BoundaryCurve& bc, double scale, const KnotLines& lines,
+                std::vector<BoundaryCurve>& curves, std::vector<double>& curve_scale,
+                std::vector<Piece>& pieces, std::vector<double> cuts = {});
+
+}  // namespace brepscope::analysis::measures::detail
