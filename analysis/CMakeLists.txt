@@ -40,17 +40,21 @@ brepscope_library(brepscope_analysis analysis SOURCES
   src/measures/cdt_cgal.cpp
   src/measures/chord_crossings.cpp
   src/measures/distances.cpp
+  src/measures/domain_cuts.cpp
+  src/measures/edge_sampling.cpp
   src/measures/face_domain.cpp
   src/measures/face_measures.cpp
   src/measures/face_quadrature.cpp
   src/measures/knot_lines.cpp
   src/measures/lengths.cpp
+  src/measures/loop_closure.cpp
   src/measures/mass_properties.cpp
   src/measures/mesh_io.cpp
   src/measures/periods.cpp
   src/measures/quadrature_rules.cpp
   src/measures/rectangle_domains.cpp
   src/measures/tessellation.cpp
+  src/measures/uv_imaging.cpp
 )
 target_link_libraries(brepscope_analysis PUBLIC brepscope_kernel)
 

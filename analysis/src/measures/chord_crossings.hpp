@@ -10,12 +10,9 @@
 
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/types.hpp"
+#include "internal.hpp"
 
 namespace brepscope::analysis::measures::detail {
-
-inline bool same_uv(const Point2& a, const Point2& b, const Tolerance& tol) {
-    return tol.same_parameter(a.x(), b.x()) && tol.same_parameter(a.y(), b.y());
-}
 
 // Crossings of a face's boundary chords whose share of the face's (u, v) area is at most
 // this fraction change nothing the quadrature's own accuracy target would notice: where two
