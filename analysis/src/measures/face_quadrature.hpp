@@ -7,6 +7,7 @@
 #include <cstddef>
 
 #include "brepscope/analysis/measures/mass_properties.hpp"
+#include "measure_face.hpp"
 #include "quadrature_rules.hpp"
 #include "quadrature_sums.hpp"
 

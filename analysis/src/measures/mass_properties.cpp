@@ -35,7 +35,7 @@ Point3 detail::reference_point(const ModelSampling& sampling, std::span<const Fa
     return box.isEmpty() ? Point3::Zero() : Point3(box.center());
 }
 
-FaceIntegrals integrate_face(const Model& m, const FaceTriangulation& tri,
+FaceIntegrals detail::integrate_face(const Model& m, const FaceTriangulation& tri,
                              const ModelSampling& /*sampling*/, const Point3& ref,
                              const Tolerance& tol, int gauss_points, bool orient_by_loops,
                              const QuadratureRefinement& refine) {

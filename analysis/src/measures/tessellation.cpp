@@ -9,6 +9,7 @@
 #include "brepscope/kernel/topology/queries.hpp"
 #include "cdt.hpp"
 #include "internal.hpp"
+#include "measure_face.hpp"
 #include "periods.hpp"
 
 namespace brepscope::analysis::measures {
@@ -109,11 +110,11 @@ std::uint64_t triangulations_performed() {
 
 FaceTriangulation triangulate_face(const Model& m, FaceId f, const ModelSampling& sampling,
                                    const Tolerance& tol) {
-    return triangulate_domain(m, f, face_domain(m, f, sampling, tol), sampling, tol);
+    return detail::triangulate_domain(m, f, face_domain(m, f, sampling, tol), sampling, tol);
 }
 
-FaceTriangulation triangulate_domain(const Model& m, FaceId f, FaceDomain domain,
-                                     const ModelSampling& sampling, const Tolerance& tol) {
+FaceTriangulation detail::triangulate_domain(const Model& m, FaceId f, FaceDomain domain,
+                                             const ModelSampling& sampling, const Tolerance& tol) {
     triangulations.fetch_add(1, std::memory_order_relaxed);
     FaceTriangulation out;
     out.face = f;

@@ -137,25 +137,6 @@ struct FaceIntegrals {
     bool ok() const { return problem.empty(); }
 };
 
-/// Local refinement of one face's quadrature: pieces are split, the most disagreeing
-/// first, until the summed disagreement of the two rules is within relative_accuracy of the
-/// face's area (and of area × length_scale for the flux) or max_splits is reached.
-struct QuadratureRefinement {
-    double relative_accuracy = 0.0;  ///< 0: no refinement
-    double length_scale = 0.0;
-    int max_splits = 0;
-};
-
-/// Integrates one face whose domain is given by `tri` (from triangulate_face). Triangles of
-/// a surface that is only piecewise smooth (a B-spline's knot lines) are first cut along
-/// those lines, so that the rule sees a smooth integrand on every piece. A whole band round a
-/// cylinder's or cone's axis, which the measures leave untriangulated (FaceTriangulation::band,
-/// FaceIntegrals::triangulated), takes the band's own rule.
-FaceIntegrals integrate_face(const topology::Model& model, const FaceTriangulation& tri,
-                             const ModelSampling& sampling, const Point3& reference,
-                             const Tolerance& tol, int gauss_points = kDefaultGaussPoints,
-                             bool orient_by_loops = true, const QuadratureRefinement& refine = {});
-
 /// Mass properties of a set of faces. For a closed shell (or solid: outer shell plus voids,
 /// whose faces point into the cavity), volume = (1/3) ∮ r·n dA (divergence theorem),
 /// centroid = reference + (1/2V) ∮ r_i² n_i dA.

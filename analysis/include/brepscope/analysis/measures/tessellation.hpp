@@ -52,11 +52,6 @@ std::uint64_t triangulations_performed();
 FaceTriangulation triangulate_face(const topology::Model& model, topology::FaceId face,
                                    const ModelSampling& sampling, const Tolerance& tol);
 
-/// The same from the face's domain, already imaged on `sampling` (face_domain()).
-FaceTriangulation triangulate_domain(const topology::Model& model, topology::FaceId face,
-                                     FaceDomain domain, const ModelSampling& sampling,
-                                     const Tolerance& tol);
-
 /// A triangle mesh of a model: positions, triangles oriented by the face normals (outward
 /// on a solid), and the face each triangle came from.
 struct Mesh {
