@@ -27,7 +27,10 @@ Green's theorem on each loop, in the plane's own (x, y) frame: a line from p0 to
 (holes do not nest in a face). A surface of revolution counts when its loops go all the way
 round: one seam edge (twice in a loop), every other edge a closed circle; the seam edge's own
 curve, between its vertices, is the profile. Lengths are in the file's units. Anything else is
-reported as not covered."""
+reported as not covered.
+
+One file on purpose: it is the independent second method, so it shares no code with brepscope
+and needs nothing but Python to run beside the STEP file it checks."""
 
 import bisect
 import math

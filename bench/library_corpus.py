@@ -14,6 +14,9 @@ has, and rewrites OURS sorted by "file" at the end. See bench/README.md for the 
 
 `compare` matches solids between the two readings, compares counts, areas and volumes, and
 classifies every disagreement (bench/README.md says how).
+
+One file on purpose: its two halves share the record format, and a corpus run then needs
+nothing installed but Python and the brepscope binary.
 """
 
 import argparse
