@@ -4,6 +4,24 @@
 
 namespace brepscope {
 
+namespace {
+
+// knots::find_span's answer for x, tried first at `last` (a span it returned before): where
+// knots[last] <= x < knots[last + 1] it is that span, by the same ordering the search uses
+// (a NaN fails the test and takes the search).
+int span_from(const std::vector<double>& knots, int degree, double x, int& last) {
+    if (last >= 0) {
+        const auto i = static_cast<std::size_t>(last);
+        if (knots[i] <= x && x < knots[i + 1]) {
+            return last;
+        }
+    }
+    last = knots::find_span(knots, degree, x);
+    return last;
+}
+
+}  // namespace
+
 BSplinePatches::BSplinePatches(const BSplineSurface& s)
     : s_(&s), power_form_(s.u_degree() <= kMaxDegree && s.v_degree() <= kMaxDegree) {}
 
@@ -150,8 +168,8 @@ SurfaceDerivatives BSplinePatches::evaluate(double u_in, double v_in) const {
     const double u = s_->is_u_periodic() ? dom.u.wrap(u_in) : u_in;
     const double v = s_->is_v_periodic() ? dom.v.wrap(v_in) : v_in;
     const int p = s_->u_degree(), q = s_->v_degree();
-    const int su = knots::find_span(s_->u_knots(), p, u);
-    const int sv = knots::find_span(s_->v_knots(), q, v);
+    const int su = span_from(s_->u_knots(), p, u, last_su_);
+    const int sv = span_from(s_->v_knots(), q, v, last_sv_);
     const Patch& pt = patch(su, sv);
     const double s = (u - pt.u0) / pt.hu, t = (v - pt.v0) / pt.hv;
     // Horner in t for each power of s (the value and its t-derivatives), then in s.

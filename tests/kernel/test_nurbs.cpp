@@ -500,7 +500,9 @@ TEST_CASE(
     "round-off",
     "[nurbs][surfaces]") {
     // Knot vectors with a short span and a double knot (a kink in the first derivative
-    // there): each side of a knot, and the knot itself, belong to the span find_span says.
+    // there): each side of a knot, and the knot itself, belong to the span find_span says,
+    // whichever span the point before fell in (the points are walked forward and back, the
+    // patches trying the last span first).
     const auto check = [](const BSplineSurface& b, bool power_form) {
         const BSplinePatches patches(b);
         const SurfaceDomain d = b.domain();
@@ -520,27 +522,31 @@ TEST_CASE(
         for (const double k : b.v_knots()) {
             vs.insert(vs.end(), {k, std::nextafter(k, -1e9), std::nextafter(k, 1e9)});
         }
-        for (const double u : us) {
-            for (const double v : vs) {
-                const SurfaceDerivatives a = b.first_derivatives(u, v);
-                const SurfaceDerivatives p = patches.first_derivatives(u, v);
-                const SurfaceDerivatives a2 = b.derivatives(u, v);
-                const SurfaceDerivatives p2 = patches.derivatives(u, v);
-                const double scale = size * (1.0 + a2.du.norm() + a2.dv.norm() + a2.duu.norm() +
-                                             a2.duv.norm() + a2.dvv.norm());
-                for (const auto& [x, y] :
-                     {std::pair{a.point, p.point}, std::pair{a.du, p.du}, std::pair{a.dv, p.dv},
-                      std::pair{a2.point, p2.point}, std::pair{a2.du, p2.du},
-                      std::pair{a2.dv, p2.dv}, std::pair{a2.duu, p2.duu}, std::pair{a2.duv, p2.duv},
-                      std::pair{a2.dvv, p2.dvv}}) {
-                    worst = std::max(worst, (x - y).norm() / scale);
-                }
-                if (!power_form) {
-                    CHECK(p.point == a.point);  // the surface's own evaluation
-                    CHECK(p.du == a.du);
-                    CHECK(p2.duu == a2.duu);
+        for (int pass = 0; pass < 2; ++pass) {
+            for (const double u : us) {
+                for (const double v : vs) {
+                    const SurfaceDerivatives a = b.first_derivatives(u, v);
+                    const SurfaceDerivatives p = patches.first_derivatives(u, v);
+                    const SurfaceDerivatives a2 = b.derivatives(u, v);
+                    const SurfaceDerivatives p2 = patches.derivatives(u, v);
+                    const double scale = size * (1.0 + a2.du.norm() + a2.dv.norm() + a2.duu.norm() +
+                                                 a2.duv.norm() + a2.dvv.norm());
+                    for (const auto& [x, y] :
+                         {std::pair{a.point, p.point}, std::pair{a.du, p.du}, std::pair{a.dv, p.dv},
+                          std::pair{a2.point, p2.point}, std::pair{a2.du, p2.du},
+                          std::pair{a2.dv, p2.dv}, std::pair{a2.duu, p2.duu},
+                          std::pair{a2.duv, p2.duv}, std::pair{a2.dvv, p2.dvv}}) {
+                        worst = std::max(worst, (x - y).norm() / scale);
+                    }
+                    if (!power_form) {
+                        CHECK(p.point == a.point);  // the surface's own evaluation
+                        CHECK(p.du == a.du);
+                        CHECK(p2.duu == a2.duu);
+                    }
                 }
             }
+            std::reverse(us.begin(), us.end());
+            std::reverse(vs.begin(), vs.end());
         }
         return worst;
     };

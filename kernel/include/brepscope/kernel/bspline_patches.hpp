@@ -48,6 +48,9 @@ class BSplinePatches {
     bool power_form_;
     mutable std::vector<int> index_;  // span pair -> patches_ index + 1 (0: not built)
     mutable std::vector<Patch> patches_;
+    // The spans the last point fell in: a rule's points come in runs within one patch, and
+    // checking the last span first is cheaper than find_span's binary search (-1: none yet).
+    mutable int last_su_ = -1, last_sv_ = -1;
 };
 
 }  // namespace brepscope
