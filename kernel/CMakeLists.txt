@@ -25,17 +25,23 @@ brepscope_library(brepscope_kernel kernel SOURCES
   src/tolerance.cpp
   src/toroidal_surface.cpp
   src/version.cpp
+  src/topology/analytic_ray_roots.cpp
   src/topology/builders.cpp
+  src/topology/closest_point.cpp
   src/topology/diagnostic.cpp
   src/topology/euler_ops.cpp
+  src/topology/face_containment.cpp
   src/topology/geometry_match.cpp
   src/topology/loop_geometry.cpp
   src/topology/maximal_view.cpp
   src/topology/model.cpp
   src/topology/natural_boundary.cpp
   src/topology/pcurve.cpp
+  src/topology/point_classification.cpp
   src/topology/queries.cpp
   src/topology/query_index.cpp
+  src/topology/query_index_build.cpp
+  src/topology/ray_cast.cpp
   src/topology/structure_screen.cpp
   src/topology/validator/checker.cpp
   src/topology/validator/geometry.cpp
