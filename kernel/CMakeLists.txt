@@ -35,6 +35,7 @@ brepscope_library(brepscope_kernel kernel SOURCES
   src/topology/loop_geometry.cpp
   src/topology/maximal_view.cpp
   src/topology/model.cpp
+  src/topology/model_compaction.cpp
   src/topology/natural_boundary.cpp
   src/topology/pcurve.cpp
   src/topology/point_classification.cpp
