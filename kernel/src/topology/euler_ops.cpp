@@ -1,6 +1,12 @@
 // The Euler-style operations of Model: each takes a consistent structure to a consistent
 // structure (radial cycles, disk cycles, loop, face and shell lists), which the property
 // tests check after every step.
+//
+// One file past 800 lines on purpose: the operations come in inverse pairs (split_edge and
+// merge_edges, split_face and merge_faces, join_loops and add_spur against
+// remove_internal_edge) that are read and checked against each other, and they share the
+// ring and cycle walks and the p-curve realignment that keep (u, v) images continuous
+// across an operation. Split apart, each half would hold half of every pair.
 
 #include <algorithm>
 #include <cmath>
