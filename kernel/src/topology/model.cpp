@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <type_traits>
+#include <utility>
 
 namespace brepscope::topology {
 
@@ -318,6 +319,83 @@ InstanceId Model::add_instance(SolidId solid, const Transform& placement, std::s
     in.name = std::move(name);
     instances_.push_back(std::move(in));
     return InstanceId::from_index(instances_.size() - 1);
+}
+
+// -- changing geometry and flags ------------------------------------------------------------
+
+void Model::set_face_surface(FaceId face, SurfaceId surface, bool same_sense) {
+    if (!contains(face)) {
+        missing("face", face);
+    }
+    if (!contains(surface)) {
+        missing("surface", surface);
+    }
+    faces_[face.index()].surface = surface;
+    faces_[face.index()].same_sense = same_sense;
+}
+
+void Model::set_face_sense(FaceId face, bool same_sense) {
+    if (!contains(face)) {
+        missing("face", face);
+    }
+    faces_[face.index()].same_sense = same_sense;
+}
+
+void Model::set_edge_curve(EdgeId edge, CurveId curve, const Interval& range, bool same_sense) {
+    if (!contains(edge)) {
+        missing("edge", edge);
+    }
+    if (!contains(curve)) {
+        missing("curve", curve);
+    }
+    Edge& e = edges_[edge.index()];
+    if (e.degenerate) {
+        fail("a degenerate edge has no curve", {ref(edge), ref(curve)});
+    }
+    if (!(range.lo < range.hi) || !range.is_bounded()) {
+        fail("edge range must be bounded with lo < hi", {ref(edge), ref(curve)});
+    }
+    e.curve = curve;
+    e.range = range;
+    e.same_sense = same_sense;
+}
+
+void Model::set_pcurve(HalfEdgeId half_edge, PCurveId pcurve) {
+    if (!contains(half_edge)) {
+        missing("half-edge", half_edge);
+    }
+    if (pcurve.valid() && !contains(pcurve)) {
+        missing("pcurve", pcurve);
+    }
+    half_edges_[half_edge.index()].pcurve = pcurve;
+}
+
+void Model::set_loop_outer(LoopId loop, bool outer) {
+    if (!contains(loop)) {
+        missing("loop", loop);
+    }
+    loops_[loop.index()].outer = outer;
+}
+
+void Model::move_vertex(VertexId vertex, const Point3& point) {
+    if (!contains(vertex)) {
+        missing("vertex", vertex);
+    }
+    vertices_[vertex.index()].point = point;
+}
+
+void Model::replace_curve(CurveId id, Curve c) {
+    if (!contains(id)) {
+        missing("curve", id);
+    }
+    curves_[id.index()] = std::move(c);
+}
+
+void Model::replace_surface(SurfaceId id, Surface s) {
+    if (!contains(id)) {
+        missing("surface", id);
+    }
+    surfaces_[id.index()] = std::move(s);
 }
 
 // -- links ------------------------------------------------------------------------------

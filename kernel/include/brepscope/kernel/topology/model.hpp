@@ -150,6 +150,10 @@ struct SplitFace {
 /// Old-to-new id maps of Model::compacted(); an invalid id marks a dropped entity.
 struct Compaction;
 
+namespace testing {
+struct UncheckedAccess;
+}  // namespace testing
+
 /// Iterates the alive ids of one arena in increasing order.
 template <class IdT, class Entity>
 class AliveIds {
@@ -286,6 +290,27 @@ class Model {
     /// Removes a vertex loop from its face; the vertex stays.
     void remove_vertex_loop(LoopId loop);
 
+    // -- changing geometry and flags (ids checked; geometry left to the validator) --------
+    /// Puts a face on a surface, facing `same_sense`. Its p-curves stay: only the caller
+    /// knows whether they still hold on that surface (set_pcurve drops or replaces them).
+    void set_face_surface(FaceId face, SurfaceId surface, bool same_sense);
+    /// Sets which way a face faces with respect to its surface. Its loops stay as they run:
+    /// making the normal agree with them is the caller's part.
+    void set_face_sense(FaceId face, bool same_sense);
+    /// Puts a non-degenerate edge on a curve over `range` (lo < hi, as add_edge), running
+    /// with it when `same_sense`. Its vertices and p-curves stay, as for set_face_surface.
+    void set_edge_curve(EdgeId edge, CurveId curve, const Interval& range, bool same_sense);
+    /// Attaches a p-curve to a half-edge, or detaches its p-curve when `pcurve` is invalid.
+    void set_pcurve(HalfEdgeId half_edge, PCurveId pcurve);
+    /// Marks a loop as its face's outer bound (FACE_OUTER_BOUND) or not.
+    void set_loop_outer(LoopId loop, bool outer);
+    /// Moves a vertex. Its edges' curves stay where they are: moving them too (as a rigid
+    /// motion of the whole model does) is the caller's part.
+    void move_vertex(VertexId vertex, const Point3& point);
+    /// Replaces a curve or surface in place, for every edge or face on it (ids kept).
+    void replace_curve(CurveId id, Curve c);
+    void replace_surface(SurfaceId id, Surface s);
+
     // -- reading ----------------------------------------------------------------------
     const Vertex& vertex(VertexId id) const { return at(vertices_, id, "vertex"); }
     const Edge& edge(EdgeId id) const { return at(edges_, id, "edge"); }
@@ -378,6 +403,8 @@ class Model {
   private:
     // The native file codec reads and writes the arenas exactly as held.
     friend struct NativeModelAccess;
+    // Tests corrupting a model on purpose, to see the validator report it.
+    friend struct testing::UncheckedAccess;
 
     template <class E, class IdT>
     static const E& at(const std::vector<E>& v, IdT id, const char* what);
