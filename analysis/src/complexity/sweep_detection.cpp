@@ -579,15 +579,15 @@ Transform part_frame(const Model& m, const std::vector<FaceId>& faces,
 Model moved(const Model& m, const Transform& t) {
     Model c = m;
     for (std::size_t i = 0; i < c.curve_count(); ++i) {
-        Curve& x = c.raw(CurveId::from_index(i));
-        x = transformed(x, t);
+        const CurveId id = CurveId::from_index(i);
+        c.replace_curve(id, transformed(c.curve(id), t));
     }
     for (std::size_t i = 0; i < c.surface_count(); ++i) {
-        Surface& x = c.raw(SurfaceId::from_index(i));
-        x = transformed(x, t);
+        const SurfaceId id = SurfaceId::from_index(i);
+        c.replace_surface(id, transformed(c.surface(id), t));
     }
     for (const VertexId v : m.vertices()) {
-        c.raw(v).point = t * m.vertex(v).point;
+        c.move_vertex(v, t * m.vertex(v).point);
     }
     return c;
 }

@@ -120,7 +120,7 @@ class Cutter {
             // the cut splits along its outer loop, which the geometry tells.
             if (!topology::outer_loop(m_, f))
                 if (const auto outer = topology::geometric_outer_loop(m_, f, tol_))
-                    m_.raw(*outer).outer = true;
+                    m_.set_loop_outer(*outer, true);
         }
     }
 

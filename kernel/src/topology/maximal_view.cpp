@@ -358,13 +358,11 @@ bool join_at(Model& m, VertexId v, EdgeId a, EdgeId b, const Tolerance& tol) {
     if (!joined) {
         return false;
     }
-    Edge& ne = m.raw(e1);
-    ne.curve = m.add_curve(*joined);
-    ne.range = {0.0, E1.range.length()};
-    ne.same_sense = E1.end == v;  // runs from its far end (parameter 0) to v, or back
+    // Runs from its far end (parameter 0) to v, or back.
+    m.set_edge_curve(e1, m.add_curve(*joined), {0.0, E1.range.length()}, E1.end == v);
     for (const EdgeId e : {e1, e2}) {
         for (const HalfEdgeId h : edge_half_edges(m, e)) {
-            m.raw(h).pcurve = PCurveId();
+            m.set_pcurve(h, PCurveId());
         }
     }
     return true;
@@ -406,21 +404,20 @@ MaximalView maximal_view(const Model& model, const Tolerance& tol) {
             const Face kept = w.face(keep);
             std::vector<std::pair<HalfEdgeId, PCurveId>> kept_pcurves;
             if (joined) {
-                w.raw(keep).surface = w.add_surface(std::move(*joined));
+                w.set_face_surface(keep, w.add_surface(std::move(*joined)), kept.same_sense);
             } else if (host && kept.surface != *host) {
                 // A B-spline survivor moves onto the analytic surface it lies on, facing the
                 // same way; its p-curves were on the B-spline and go.
                 const Edge& ed = w.edge(e);
                 const Point3 p = point(w.curve(ed.curve), 0.5 * (ed.range.lo + ed.range.hi));
                 const auto before = face_normal_at(w, keep, p, tol);
-                w.raw(keep).surface = *host;
-                w.raw(keep).same_sense = true;
+                w.set_face_surface(keep, *host, true);
                 const auto after = face_normal_at(w, keep, p, tol);
-                w.raw(keep).same_sense = before && after && before->dot(*after) > 0.0;
+                w.set_face_sense(keep, before && after && before->dot(*after) > 0.0);
                 for (const LoopId l : face_loops(w, keep)) {
                     for (const HalfEdgeId h : loop_half_edges(w, l)) {
                         kept_pcurves.emplace_back(h, w.half_edge(h).pcurve);
-                        w.raw(h).pcurve = PCurveId();
+                        w.set_pcurve(h, PCurveId());
                     }
                 }
             }
@@ -428,10 +425,9 @@ MaximalView maximal_view(const Model& model, const Tolerance& tol) {
             try {
                 f = w.merge_faces(e, tol);
             } catch (const TopologyError&) {
-                w.raw(keep).surface = kept.surface;
-                w.raw(keep).same_sense = kept.same_sense;
+                w.set_face_surface(keep, kept.surface, kept.same_sense);
                 for (const auto& [h, pc] : kept_pcurves) {
-                    w.raw(h).pcurve = pc;
+                    w.set_pcurve(h, pc);
                 }
                 continue;
             }

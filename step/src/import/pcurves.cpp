@@ -190,7 +190,7 @@ void Importer::attach_pcurves(topology::LoopId l, EntityIndex surface_entity) {
     for (std::size_t i = 0; i < hs.size(); ++i) {
         if (!chosen[i])
             continue;
-        m.raw(hs[i]).pcurve = m.add_pcurve(std::move(*chosen[i]));
+        m.set_pcurve(hs[i], m.add_pcurve(std::move(*chosen[i])));
         ++r_.pcurves_attached;
     }
 }
