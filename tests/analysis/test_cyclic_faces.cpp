@@ -55,11 +55,10 @@ void rewrite_reversed(Model& m, FaceId face) {
             const topology::Edge& e = m.edge(m.half_edge(h).edge);
             const auto pc = pcurve_on_surface(reversed, m.curve(e.curve), e.range, kTol);
             REQUIRE(pc);
-            m.raw(h).pcurve = m.add_pcurve(*pc);
+            m.set_pcurve(h, m.add_pcurve(*pc));
         }
     }
-    m.raw(face).surface = sid;
-    m.raw(face).same_sense = !m.face(face).same_sense;
+    m.set_face_surface(face, sid, !m.face(face).same_sense);
 }
 
 // The flank faces of a star (planes not normal to z), by id.
@@ -109,7 +108,7 @@ TEST_CASE("a face written on the reversed plane with the opposite sense is still
 
     // Only the sense flipped: read by its flag, the face now points into the material, and
     // is no copy.
-    m.raw(copy).same_sense = !m.face(copy).same_sense;
+    m.set_face_sense(copy, !m.face(copy).same_sense);
     const measures::FaceSides as_written;
     CyclicMatcher flipped(m, kZ, kTol, as_written);
     CHECK(flipped.rotations(first, copy).empty());

@@ -233,15 +233,15 @@ TEST_CASE("faces measured once give the per-call measures' values",
                                           Eigen::AngleAxisd(0.7, Vector3(1, 2, 3).normalized()));
         topology::Model copy = m;
         for (std::size_t i = 0; i < copy.curve_count(); ++i) {
-            Curve& c = copy.raw(topology::CurveId::from_index(i));
-            c = transformed(c, moved);
+            const auto id = topology::CurveId::from_index(i);
+            copy.replace_curve(id, transformed(copy.curve(id), moved));
         }
         for (std::size_t i = 0; i < copy.surface_count(); ++i) {
-            Surface& x = copy.raw(topology::SurfaceId::from_index(i));
-            x = transformed(x, moved);
+            const auto id = topology::SurfaceId::from_index(i);
+            copy.replace_surface(id, transformed(copy.surface(id), moved));
         }
         for (const topology::VertexId v : m.vertices())
-            copy.raw(v).point = moved * m.vertex(v).point;
+            copy.move_vertex(v, moved * m.vertex(v).point);
         for (const topology::FaceId f : m.faces()) {
             const analysis::measures::Box3 a = faces.face_box(f, &moved);
             const analysis::measures::Box3 b = analysis::measures::face_box(copy, f, tol);

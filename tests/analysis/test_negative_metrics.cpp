@@ -20,6 +20,7 @@
 #include "complexity/small_features.hpp"
 #include "complexity/tangential_intersections.hpp"
 #include "support/flipped_faces.hpp"
+#include "support/unchecked_access.hpp"
 
 using namespace brepscope;
 using namespace brepscope::topology;
@@ -335,7 +336,7 @@ TEST_CASE("negative metrics: the validator's flagged entities are the bad defini
     CHECK(negative_of(m, 2.0, false).bad_definitions.empty());
     // Inject two problems: one vertex moved off its edges' ends, one face's surface moved.
     const VertexId v = *m.vertices().begin();
-    m.raw(v).point += Vector3(0.5, 0.0, 0.0);
+    m.move_vertex(v, m.vertex(v).point + Vector3(0.5, 0.0, 0.0));
     FaceId top;
     for (const FaceId f : m.faces()) {
         const auto& s = m.face_surface(f);
@@ -343,8 +344,8 @@ TEST_CASE("negative metrics: the validator's flagged entities are the bad defini
             top = f;
     }
     REQUIRE(top.valid());
-    m.raw(m.face(top).surface) =
-        Plane(Frame(Point3(0, 0, 10.7), Vector3::UnitZ(), Vector3::UnitX()));
+    m.replace_surface(m.face(top).surface,
+                      Plane(Frame(Point3(0, 0, 10.7), Vector3::UnitZ(), Vector3::UnitX())));
     const auto r = negative_of(m, 2.0, false);
     std::vector<std::string> kinds;
     for (const auto& it : r.bad_definitions) {
@@ -484,15 +485,15 @@ TEST_CASE("validate_for_complexity: inverted shells are flagged with their exact
         const double exact = *measures::shell_volume(*m, shell, tol);
         REQUIRE(exact > 0.0);
         // An outer shell marked as a void: it encloses positive volume.
-        m->raw(shell).is_void = true;
+        testing::unchecked(*m, shell).is_void = true;
         auto ds = inverted(*m);
         REQUIRE(ds.size() == 1);
         CHECK(ds[0].entity == ref(shell));
         CHECK(*ds[0].deviation == exact);  // the same computation, bit for bit
-        m->raw(shell).is_void = false;
+        testing::unchecked(*m, shell).is_void = false;
         // Every face pointing in: the outer shell encloses negative volume.
         for (const FaceId f : m->faces())
-            m->raw(f).same_sense = !m->face(f).same_sense;
+            m->set_face_sense(f, !m->face(f).same_sense);
         ds = inverted(*m);
         REQUIRE(ds.size() == 1);
         CHECK(*ds[0].deviation == -*measures::shell_volume(*m, shell, tol));
@@ -586,7 +587,7 @@ TEST_CASE(
         std::size_t flipped = 0;
         for (const FaceId f : m.faces()) {
             if (!std::holds_alternative<Plane>(m.face_surface(f))) {
-                m.raw(f).same_sense = !m.face(f).same_sense;
+                m.set_face_sense(f, !m.face(f).same_sense);
                 ++flipped;
             }
         }
@@ -595,7 +596,7 @@ TEST_CASE(
         require_same(readings(m, TopologyView::maximal), maximal);
         // One of the coplanar faces too: their edge is still at 180 degrees, Cartesian. (The
         // maximal view merges only faces of one sense, so it is not compared here.)
-        m.raw(split).same_sense = !m.face(split).same_sense;
+        m.set_face_sense(split, !m.face(split).same_sense);
         require_same(readings(m, TopologyView::file), file);
     }
     SECTION("a rounded box: quarter cylinders and sphere octants") {
@@ -607,7 +608,7 @@ TEST_CASE(
         std::size_t flipped = 0;
         for (const FaceId f : m.faces()) {
             if (!std::holds_alternative<Plane>(m.face_surface(f))) {
-                m.raw(f).same_sense = !m.face(f).same_sense;
+                m.set_face_sense(f, !m.face(f).same_sense);
                 ++flipped;
             }
         }

@@ -129,12 +129,10 @@ void rewrite_as_revolution(Model& m, topology::FaceId f, const SurfaceOfRevoluti
     REQUIRE(n_rev);
     REQUIRE(point(Surface(rev), ru, rv).isApprox(point(m.face_surface(f), fu, fv)));
     const bool flip = n_face->dot(*n_rev) < 0.0;
-    m.raw(f).surface = m.add_surface(rev);
-    if (flip)
-        m.raw(f).same_sense = !m.face(f).same_sense;
+    m.set_face_surface(f, m.add_surface(rev), m.face(f).same_sense != flip);
     for (const topology::LoopId l : topology::face_loops(m, f))
         for (const topology::HalfEdgeId h : topology::loop_half_edges(m, l))
-            m.raw(h).pcurve = topology::PCurveId();
+            m.set_pcurve(h, topology::PCurveId());
 }
 
 }  // namespace
@@ -433,7 +431,7 @@ TEST_CASE("faces written with FACE_BOUNDs only are cut along their geometric out
     const std::vector<topology::LoopId> loops(m.loops().begin(), m.loops().end());
     for (const topology::LoopId l : loops)
         if (topology::face_loops(m, m.loop(l).face).size() > 1)
-            m.raw(l).outer = false;
+            m.set_loop_outer(l, false);
     const SolidId s = *m.solids().begin();
     const Checked c = check_sector(m, s, tol);
     CHECK(c.n == 7);
@@ -524,7 +522,7 @@ TEST_CASE("a face written with same_sense against its loops is cut on the side i
     const double whole = volume(m, s, tol);
     for (const topology::FaceId f : m.faces())
         if (std::holds_alternative<ToroidalSurface>(m.face_surface(f)))
-            m.raw(f).same_sense = !m.face(f).same_sense;
+            m.set_face_sense(f, !m.face(f).same_sense);
     REQUIRE(volume(m, s, tol) == Approx(whole).epsilon(1e-9));  // the measures read loops too
     for (const double span : {0.8, std::numbers::pi}) {
         const SectorResult r = cut_sector(m, s, kZ, {0.3, span}, tol);

@@ -209,7 +209,7 @@ TEST_CASE("sweep: loops declared without an outer bound are read by their turnin
     const SolidId s = make_plate_with_hole_row(m, Frame(), 10, 6, 1, 0);
     const SweepResult ref = detect_sweep(m, s, kTol);
     for (const LoopId l : std::vector<LoopId>(m.loops().begin(), m.loops().end())) {
-        m.raw(l).outer = false;
+        m.set_loop_outer(l, false);
     }
     const SweepResult r = detect_sweep(m, s, kTol);
     require_single_caps(r);

@@ -238,9 +238,10 @@ TEST_CASE("every curve, surface and p-curve kind comes back bit for bit", "[nati
     // The comparison itself sees a one-ulp change in a frame.
     topology::Model moved;
     fixtures::add_every_geometry_kind(moved);
-    moved.raw(topology::CurveId::from_index(2)) = Circle(
-        Frame(Point3(1, 2, std::nextafter(3.0, 4.0)), Vector3(0.2, 0.3, 1.0), Vector3(1, 0, 0)),
-        2.5);
+    moved.replace_curve(topology::CurveId::from_index(2),
+                        Circle(Frame(Point3(1, 2, std::nextafter(3.0, 4.0)), Vector3(0.2, 0.3, 1.0),
+                                     Vector3(1, 0, 0)),
+                               2.5));
     CHECK(model_difference(m, moved) == "curve 2 differs");
 }
 

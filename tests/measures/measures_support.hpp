@@ -48,7 +48,7 @@ inline Frame random_frame(unsigned seed) {
 inline Model without_pcurves(const Model& m) {
     Model c = m;
     for (const HalfEdgeId h : c.half_edges()) {
-        c.raw(h).pcurve = PCurveId();
+        c.set_pcurve(h, PCurveId());
     }
     return c;
 }

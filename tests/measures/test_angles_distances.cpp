@@ -201,11 +201,11 @@ TEST_CASE("a regular B-spline face whose derivatives are shorter than the linear
         if (outward.z() < 0.5) {
             continue;
         }
-        m.raw(m.face(f).surface) = patch;  // Su x Sv is +z, outward
-        m.raw(f).same_sense = true;
+        m.replace_surface(m.face(f).surface, patch);  // Su x Sv is +z, outward
+        m.set_face_sense(f, true);
         for (const LoopId l : face_loops(m, f)) {
             for (const HalfEdgeId h : loop_half_edges(m, l)) {
-                m.raw(h).pcurve = PCurveId();
+                m.set_pcurve(h, PCurveId());
             }
         }
         ++replaced;

@@ -174,12 +174,14 @@ TEST_CASE("a ruling a gap off its vertices keeps the strip between chord and ima
     Model projected = without_pcurves(m);
     std::size_t moved = 0;
     for (const EdgeId e : projected.edges()) {
-        Curve& c = projected.raw(projected.edge(e).curve);
+        const auto id = projected.edge(e).curve;
+        const Curve& c = projected.curve(id);
         if (const auto* line = std::get_if<Line>(&c); line &&
                                                       std::abs(line->direction().z()) > 0.5 &&
                                                       std::abs(line->origin().x() - r) < 1e-12) {
-            c = Line(Point3(r * std::cos(shift), r * std::sin(shift), line->origin().z()),
-                     line->direction());
+            projected.replace_curve(
+                id, Line(Point3(r * std::cos(shift), r * std::sin(shift), line->origin().z()),
+                         line->direction()));
             ++moved;
         }
     }
@@ -792,7 +794,7 @@ TEST_CASE("validator hook: shell volume sign") {
     CHECK(check(m, Tolerance(), opt).empty());
     // Inverting every face makes the volume negative.
     for (const FaceId fc : m.faces()) {
-        m.raw(fc).same_sense = !m.face(fc).same_sense;
+        m.set_face_sense(fc, !m.face(fc).same_sense);
     }
     const auto vi = shell_volume(m, sh, Tolerance());
     REQUIRE(vi);

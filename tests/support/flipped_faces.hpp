@@ -14,7 +14,7 @@ std::size_t flip_sense_of(topology::Model& m) {
     std::size_t flipped = 0;
     for (const topology::FaceId f : m.faces()) {
         if (std::holds_alternative<S>(m.face_surface(f))) {
-            m.raw(f).same_sense = !m.face(f).same_sense;
+            m.set_face_sense(f, !m.face(f).same_sense);
             ++flipped;
         }
     }

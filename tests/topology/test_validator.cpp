@@ -3,8 +3,10 @@
 #include <random>
 
 #include "support.hpp"
+#include "support/unchecked_access.hpp"
 
 using namespace topo_test;
+using brepscope::topology::testing::unchecked;
 
 namespace {
 
@@ -64,7 +66,7 @@ TEST_CASE("validator: partner symmetry", "[topology][validator]") {
     make_box(m, Frame(), 2, 3, 4);
     const auto hs = edge_half_edges(m, EdgeId(5));
     REQUIRE(hs.size() == 2);
-    m.raw(hs[1]).radial_next = hs[1];  // a ring that never returns to the first half-edge
+    unchecked(m, hs[1]).radial_next = hs[1];  // a ring that never returns to the first half-edge
     const auto ds = check(m, kTol);
     require_only(ds, DiagnosticKind::partner_asymmetric, {ref(hs[1])});
     CHECK(ds[0].related == std::vector<EntityRef>{ref(EdgeId(5))});
@@ -75,7 +77,7 @@ TEST_CASE("validator: loop next-chain not a cycle", "[topology][validator]") {
     make_box(m, Frame(), 2, 3, 4);
     const LoopId l = LoopId(2);
     const auto hs = loop_half_edges(m, l);
-    m.raw(hs[1]).next = hs[3];  // skips hs[2]
+    unchecked(m, hs[1]).next = hs[3];  // skips hs[2]
     require_only(check(m, kTol), DiagnosticKind::loop_not_closed, {ref(l)});
 }
 
@@ -97,7 +99,7 @@ TEST_CASE("validator: vertex-edge disk cycle", "[topology][validator]") {
     make_box(m, Frame(), 2, 3, 4);
     // Vertex 0 claims an edge of the opposite corner.
     const EdgeId far = vertex_edges(m, VertexId(7))[0];
-    m.raw(VertexId(0)).first_edge = far;
+    unchecked(m, VertexId(0)).first_edge = far;
     require_only(check(m, kTol), DiagnosticKind::disk_cycle_broken, {ref(VertexId(0))});
 }
 
@@ -105,13 +107,13 @@ TEST_CASE("validator: face loop list and dangling references", "[topology][valid
     SECTION("a face that lost its loop list") {
         Model m;
         make_box(m, Frame(), 2, 3, 4);
-        m.raw(FaceId(4)).first_loop = LoopId();
+        unchecked(m, FaceId(4)).first_loop = LoopId();
         require_only(check(m, kTol), DiagnosticKind::list_inconsistent, {ref(FaceId(4))});
     }
     SECTION("a half-edge naming a missing p-curve") {
         Model m;
         make_box(m, Frame(), 2, 3, 4);
-        m.raw(HalfEdgeId(9)).pcurve = PCurveId(100000);
+        unchecked(m, HalfEdgeId(9)).pcurve = PCurveId(100000);
         require_only(check(m, kTol), DiagnosticKind::invalid_reference, {ref(HalfEdgeId(9))});
     }
 }
@@ -119,7 +121,7 @@ TEST_CASE("validator: face loop list and dangling references", "[topology][valid
 TEST_CASE("validator: vertex off its curves", "[topology][validator]") {
     Model m;
     make_box(m, Frame(), 2, 3, 4);
-    m.raw(VertexId(0)).point += Vector3(0.01, 0, 0);
+    m.move_vertex(VertexId(0), m.vertex(VertexId(0)).point + Vector3(0.01, 0, 0));
     const auto ds = check(m, kTol);
     require_only(ds, DiagnosticKind::vertex_off_curve, {ref(VertexId(0))});
     CHECK(ds[0].related.size() == 3);
@@ -140,7 +142,8 @@ TEST_CASE("validator: edge curve off its faces' surfaces", "[topology][validator
         out += std::get<Plane>(m.face_surface(f)).normal();
     }
     const Point3 mid = 0.5 * (a + b) + 0.05 * out;
-    m.raw(ed.curve) = BSplineCurve(2, {0, 0, 0, 1, 1, 1}, {a, 2.0 * mid - 0.5 * (a + b), b});
+    m.replace_curve(ed.curve,
+                    BSplineCurve(2, {0, 0, 0, 1, 1, 1}, {a, 2.0 * mid - 0.5 * (a + b), b}));
     const auto ds = check(m, kTol);
     require_only(ds, DiagnosticKind::edge_off_surface, {ref(e)});
     CHECK(ds[0].related.size() == 2);
@@ -151,7 +154,7 @@ TEST_CASE("validator: p-curve disagreeing with its edge", "[topology][validator]
     Model m;
     make_box(m, Frame(), 2, 3, 4);
     const HalfEdgeId h = HalfEdgeId(0);
-    PCurve& p = m.raw(m.half_edge(h).pcurve);
+    PCurve& p = unchecked(m, m.half_edge(h).pcurve);
     p = shifted(p, Vector2(0.0, -0.1));
     const auto ds = check(m, kTol);
     require_only(ds, DiagnosticKind::pcurve_off_curve, {ref(h)});
@@ -205,7 +208,7 @@ TEST_CASE("validator: closed shell with free edges", "[topology][validator]") {
     }
     require_only(check(m, kTol), DiagnosticKind::shell_not_closed, want);
     // Declared open, the same shell is fine.
-    m.raw(*m.shells().begin()).closed = false;
+    unchecked(m, *m.shells().begin()).closed = false;
     REQUIRE_VALID(m, kTol);
 }
 
@@ -349,8 +352,8 @@ TEST_CASE("validator: diagnostics carry STEP ids and count entities", "[topology
     Model m;
     make_box(m, Frame(), 2, 3, 4);
     m.set_source_id(ref(VertexId(0)), 4711);
-    m.raw(VertexId(0)).point += Vector3(0, 0, 0.5);
-    m.raw(VertexId(7)).point += Vector3(0, 0, 0.5);
+    m.move_vertex(VertexId(0), m.vertex(VertexId(0)).point + Vector3(0, 0, 0.5));
+    m.move_vertex(VertexId(7), m.vertex(VertexId(7)).point + Vector3(0, 0, 0.5));
     const auto ds = check(m, kTol);
     REQUIRE(ds.size() == 2);
     CHECK(ds[0].step_id == 4711);
@@ -381,12 +384,12 @@ void corrupt(Model& m, std::mt19937& rng) {
                       nl = m.loop_capacity(), nf = m.face_capacity(), ns = m.shell_capacity();
     switch (pick(6)) {
         case 0: {
-            Vertex& v = m.raw(VertexId::from_index(pick(nv)));
+            Vertex& v = unchecked(m, VertexId::from_index(pick(nv)));
             pick(4) == 0 ? void(v.alive = !v.alive) : void(v.first_edge = id(EdgeId(), ne));
             break;
         }
         case 1: {
-            Edge& e = m.raw(EdgeId::from_index(pick(ne)));
+            Edge& e = unchecked(m, EdgeId::from_index(pick(ne)));
             switch (pick(7)) {
                 case 0:
                     e.start = id(VertexId(), nv);
@@ -413,7 +416,7 @@ void corrupt(Model& m, std::mt19937& rng) {
             break;
         }
         case 2: {
-            HalfEdge& h = m.raw(HalfEdgeId::from_index(pick(nh)));
+            HalfEdge& h = unchecked(m, HalfEdgeId::from_index(pick(nh)));
             switch (pick(8)) {
                 case 0:
                     h.edge = id(EdgeId(), ne);
@@ -443,7 +446,7 @@ void corrupt(Model& m, std::mt19937& rng) {
             break;
         }
         case 3: {
-            Loop& l = m.raw(LoopId::from_index(pick(nl)));
+            Loop& l = unchecked(m, LoopId::from_index(pick(nl)));
             switch (pick(6)) {
                 case 0:
                     l.face = id(FaceId(), nf);
@@ -467,7 +470,7 @@ void corrupt(Model& m, std::mt19937& rng) {
             break;
         }
         case 4: {
-            Face& f = m.raw(FaceId::from_index(pick(nf)));
+            Face& f = unchecked(m, FaceId::from_index(pick(nf)));
             switch (pick(5)) {
                 case 0:
                     f.shell = id(ShellId(), ns);
@@ -488,7 +491,7 @@ void corrupt(Model& m, std::mt19937& rng) {
             break;
         }
         default: {
-            Shell& s = m.raw(ShellId::from_index(pick(ns)));
+            Shell& s = unchecked(m, ShellId::from_index(pick(ns)));
             pick(2) == 0 ? void(s.first_face = id(FaceId(), nf)) : void(s.alive = !s.alive);
             break;
         }
