@@ -90,16 +90,6 @@ const PCurve& Model::pcurve(PCurveId id) const {
     return pcurves_[id.index()];
 }
 
-Curve& Model::raw(CurveId id) {
-    return const_cast<Curve&>(curve(id));
-}
-Surface& Model::raw(SurfaceId id) {
-    return const_cast<Surface&>(surface(id));
-}
-PCurve& Model::raw(PCurveId id) {
-    return const_cast<PCurve&>(pcurve(id));
-}
-
 std::size_t Model::capacity(EntityKind kind) const {
     switch (kind) {
         case EntityKind::vertex:

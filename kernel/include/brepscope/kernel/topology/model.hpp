@@ -199,8 +199,11 @@ class AliveIds {
 /// Geometry (3D curves, surfaces, p-curves) is stored by value in arenas and shared by id.
 /// The make_* operations keep the structure consistent (radial cycles, disk cycles, loop,
 /// face and shell lists); the Euler-style operations (split/merge) keep it consistent too.
-/// The raw_* accessors hand out mutable entities with no invariant maintained: they exist
-/// for importers patching a model and for tests corrupting one on purpose.
+/// The operations that change one entity's geometry or flags (set_face_surface, move_vertex,
+/// ...) check the ids they are given but leave the geometry's agreement with the topology
+/// to the validator, as add_edge does. Nothing here hands out a mutable entity: a link
+/// changed by hand would break the cycles every walk relies on. Tests that corrupt a model
+/// on purpose reach its records through testing::UncheckedAccess, which is theirs alone.
 class Model {
   public:
     // -- geometry arenas --------------------------------------------------------------
@@ -388,17 +391,6 @@ class Model {
     /// Heap and inline bytes held by the model's arenas (capacities, including the heap
     /// blocks of B-spline geometry), for footprint measurements.
     std::size_t memory_bytes() const;
-
-    // -- raw access (no invariant maintained) -------------------------------------------
-    Vertex& raw(VertexId id) { return at(vertices_, id, "vertex"); }
-    Edge& raw(EdgeId id) { return at(edges_, id, "edge"); }
-    HalfEdge& raw(HalfEdgeId id) { return at(half_edges_, id, "half-edge"); }
-    Loop& raw(LoopId id) { return at(loops_, id, "loop"); }
-    Face& raw(FaceId id) { return at(faces_, id, "face"); }
-    Shell& raw(ShellId id) { return at(shells_, id, "shell"); }
-    Curve& raw(CurveId id);
-    Surface& raw(SurfaceId id);
-    PCurve& raw(PCurveId id);
 
   private:
     // The native file codec reads and writes the arenas exactly as held.
