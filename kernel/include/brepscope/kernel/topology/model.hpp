@@ -150,6 +150,10 @@ struct SplitFace {
 /// Old-to-new id maps of Model::compacted(); an invalid id marks a dropped entity.
 struct Compaction;
 
+namespace testing {
+struct UncheckedAccess;
+}  // namespace testing
+
 /// Iterates the alive ids of one arena in increasing order.
 template <class IdT, class Entity>
 class AliveIds {
@@ -195,8 +199,11 @@ class AliveIds {
 /// Geometry (3D curves, surfaces, p-curves) is stored by value in arenas and shared by id.
 /// The make_* operations keep the structure consistent (radial cycles, disk cycles, loop,
 /// face and shell lists); the Euler-style operations (split/merge) keep it consistent too.
-/// The raw_* accessors hand out mutable entities with no invariant maintained: they exist
-/// for importers patching a model and for tests corrupting one on purpose.
+/// The operations that change one entity's geometry or flags (set_face_surface, move_vertex,
+/// ...) check the ids they are given but leave the geometry's agreement with the topology
+/// to the validator, as add_edge does. Nothing here hands out a mutable entity: a link
+/// changed by hand would break the cycles every walk relies on. Tests that corrupt a model
+/// on purpose reach its records through testing::UncheckedAccess, which is theirs alone.
 class Model {
   public:
     // -- geometry arenas --------------------------------------------------------------
@@ -286,6 +293,27 @@ class Model {
     /// Removes a vertex loop from its face; the vertex stays.
     void remove_vertex_loop(LoopId loop);
 
+    // -- changing geometry and flags (ids checked; geometry left to the validator) --------
+    /// Puts a face on a surface, facing `same_sense`. Its p-curves stay: only the caller
+    /// knows whether they still hold on that surface (set_pcurve drops or replaces them).
+    void set_face_surface(FaceId face, SurfaceId surface, bool same_sense);
+    /// Sets which way a face faces with respect to its surface. Its loops stay as they run:
+    /// making the normal agree with them is the caller's part.
+    void set_face_sense(FaceId face, bool same_sense);
+    /// Puts a non-degenerate edge on a curve over `range` (lo < hi, as add_edge), running
+    /// with it when `same_sense`. Its vertices and p-curves stay, as for set_face_surface.
+    void set_edge_curve(EdgeId edge, CurveId curve, const Interval& range, bool same_sense);
+    /// Attaches a p-curve to a half-edge, or detaches its p-curve when `pcurve` is invalid.
+    void set_pcurve(HalfEdgeId half_edge, PCurveId pcurve);
+    /// Marks a loop as its face's outer bound (FACE_OUTER_BOUND) or not.
+    void set_loop_outer(LoopId loop, bool outer);
+    /// Moves a vertex. Its edges' curves stay where they are: moving them too (as a rigid
+    /// motion of the whole model does) is the caller's part.
+    void move_vertex(VertexId vertex, const Point3& point);
+    /// Replaces a curve or surface in place, for every edge or face on it (ids kept).
+    void replace_curve(CurveId id, Curve c);
+    void replace_surface(SurfaceId id, Surface s);
+
     // -- reading ----------------------------------------------------------------------
     const Vertex& vertex(VertexId id) const { return at(vertices_, id, "vertex"); }
     const Edge& edge(EdgeId id) const { return at(edges_, id, "edge"); }
@@ -364,20 +392,11 @@ class Model {
     /// blocks of B-spline geometry), for footprint measurements.
     std::size_t memory_bytes() const;
 
-    // -- raw access (no invariant maintained) -------------------------------------------
-    Vertex& raw(VertexId id) { return at(vertices_, id, "vertex"); }
-    Edge& raw(EdgeId id) { return at(edges_, id, "edge"); }
-    HalfEdge& raw(HalfEdgeId id) { return at(half_edges_, id, "half-edge"); }
-    Loop& raw(LoopId id) { return at(loops_, id, "loop"); }
-    Face& raw(FaceId id) { return at(faces_, id, "face"); }
-    Shell& raw(ShellId id) { return at(shells_, id, "shell"); }
-    Curve& raw(CurveId id);
-    Surface& raw(SurfaceId id);
-    PCurve& raw(PCurveId id);
-
   private:
     // The native file codec reads and writes the arenas exactly as held.
     friend struct NativeModelAccess;
+    // Tests corrupting a model on purpose, to see the validator report it.
+    friend struct testing::UncheckedAccess;
 
     template <class E, class IdT>
     static const E& at(const std::vector<E>& v, IdT id, const char* what);
