@@ -5,6 +5,7 @@ brepscope_library(brepscope_analysis analysis SOURCES
   # what their entities stand for in the file.
   src/session/part_analysis.cpp
   src/session/provenance.cpp
+  src/session/solid_faces.cpp
   src/session/topology_view.cpp
   src/session/viewed_model.cpp
   # The meshing-complexity metric: base metrics (Section 3.1), negative metrics (Section 3.2)
@@ -47,6 +48,9 @@ brepscope_library(brepscope_analysis analysis SOURCES
   src/measures/tessellation.cpp
 )
 target_link_libraries(brepscope_analysis PUBLIC brepscope_kernel)
+# An internal header shared across domains (session/solid_faces.hpp) is named by its path
+# under src/, as the white-box tests name every internal header.
+target_include_directories(brepscope_analysis PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 # CGAL (header-only; GMP/MPFR for its exact predicates) is used by one translation unit,
 # src/measures/cdt_cgal.cpp. Consumers of the installed static library find it again

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <string>
 
-#include "brepscope/analysis/bad_definitions.hpp"
 #include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/analysis/complexity_report.hpp"
 #include "brepscope/analysis/measures/measures.hpp"

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "brepscope/analysis/bad_definitions.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
+#include "brepscope/analysis/negative_metrics.hpp"
 #include "brepscope/analysis/sector.hpp"
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/step/export.hpp"

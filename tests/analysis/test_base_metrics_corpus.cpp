@@ -9,6 +9,8 @@
 #include "brepscope/kernel/topology/validator.hpp"
 #include "brepscope/step/import.hpp"
 #include "complexity/cartesian_edges.hpp"
+#include "complexity/sweep_detection.hpp"
+#include "session/solid_faces.hpp"
 #include "step/step_test_support.hpp"
 
 using namespace brepscope;

@@ -11,6 +11,7 @@
 #include "brepscope/fixtures/families.hpp"
 #include "brepscope/step/import.hpp"
 #include "complexity/inverse_topology_count.hpp"
+#include "complexity/sweep_detection.hpp"
 
 using namespace brepscope;
 using namespace brepscope::analysis;

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <vector>
 
-#include "brepscope/analysis/complexity_combination.hpp"
+#include "complexity/complexity_combination.hpp"
 #include "complexity/inverse_topology_count.hpp"
 #include "complexity/rank_correlation.hpp"
 

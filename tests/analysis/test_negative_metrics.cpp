@@ -5,7 +5,6 @@
 #include <numbers>
 #include <vector>
 
-#include "brepscope/analysis/bad_definitions.hpp"
 #include "brepscope/analysis/complexity_report.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/analysis/measures/face_measures.hpp"
@@ -17,6 +16,7 @@
 #include "brepscope/kernel/topology/maximal_view.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "complexity/blend_groups.hpp"
+#include "complexity/complexity_combination.hpp"
 #include "complexity/small_features.hpp"
 #include "complexity/tangential_intersections.hpp"
 #include "support/flipped_faces.hpp"

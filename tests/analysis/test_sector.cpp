@@ -5,8 +5,8 @@
 #include <set>
 #include <string_view>
 
-#include "brepscope/analysis/bad_definitions.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
+#include "brepscope/analysis/negative_metrics.hpp"
 #include "brepscope/analysis/sector.hpp"
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/fixtures/builders/prisms.hpp"

@@ -5,13 +5,13 @@
 
 #include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
-#include "brepscope/analysis/sweep_detection.hpp"
 #include "brepscope/fixtures/builders/countersunk_washer.hpp"
 #include "brepscope/fixtures/builders/prisms.hpp"
 #include "brepscope/fixtures/builders/revolved.hpp"
 #include "brepscope/fixtures/builders/tetrahedron.hpp"
 #include "brepscope/kernel/topology/builders.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
+#include "complexity/sweep_detection.hpp"
 
 using namespace brepscope;
 using namespace brepscope::analysis;

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "brepscope/analysis/measures/angles.hpp"
-#include "brepscope/analysis/negative_item.hpp"
+#include "brepscope/analysis/negative_metrics.hpp"
 #include "brepscope/analysis/provenance.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/model.hpp"

@@ -1,4 +1,4 @@
-#include "brepscope/analysis/bad_definitions.hpp"
+#include "bad_definitions.hpp"
 
 #include <cmath>
 #include <map>

@@ -5,44 +5,14 @@
 #include "brepscope/kernel/topology/queries.hpp"
 
 #include "cartesian_edges.hpp"
+#include "complexity_combination.hpp"
 #include "inverse_topology_count.hpp"
+#include "session/solid_faces.hpp"
+#include "sweep_detection.hpp"
 
 namespace brepscope::analysis {
 
 using namespace topology;
-
-std::vector<FaceId> solid_faces(const Model& m, SolidId solid) {
-    std::vector<FaceId> out;
-    for (const ShellId s : solid_shells(m, solid)) {
-        const std::vector<FaceId> fs = shell_faces(m, s);
-        out.insert(out.end(), fs.begin(), fs.end());
-    }
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-    return out;
-}
-
-namespace {
-
-// Every distinct edge of the solid's faces, increasing ids.
-std::vector<EdgeId> all_solid_edges(const Model& m, SolidId solid) {
-    std::vector<EdgeId> out;
-    for (const FaceId f : solid_faces(m, solid)) {
-        const std::vector<EdgeId> es = face_edges(m, f);
-        out.insert(out.end(), es.begin(), es.end());
-    }
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-    return out;
-}
-
-}  // namespace
-
-std::vector<EdgeId> solid_model_edges(const Model& m, SolidId solid) {
-    std::vector<EdgeId> out = all_solid_edges(m, solid);
-    std::erase_if(out, [&](EdgeId e) { return is_seam(m, e) || is_degenerate(m, e); });
-    return out;
-}
 
 BaseMetricsResult compute_base_metrics(const ViewedModel& view, SolidId solid,
                                        const Tolerance& tol) {

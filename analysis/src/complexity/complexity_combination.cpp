@@ -1,4 +1,4 @@
-#include "brepscope/analysis/complexity_combination.hpp"
+#include "complexity_combination.hpp"
 
 #include <cmath>
 

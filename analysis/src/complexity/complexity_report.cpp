@@ -1,5 +1,7 @@
 #include "brepscope/analysis/complexity_report.hpp"
 
+#include "complexity_combination.hpp"
+
 namespace brepscope::analysis {
 
 using namespace topology;

@@ -3,13 +3,13 @@
 #include <array>
 #include <cstdio>
 
-#include "brepscope/analysis/bad_definitions.hpp"
-#include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
 
 #include "bad_angles.hpp"
+#include "bad_definitions.hpp"
 #include "blend_groups.hpp"
 #include "negative_support.hpp"
+#include "session/solid_faces.hpp"
 #include "small_features.hpp"
 #include "tangential_intersections.hpp"
 

@@ -1,7 +1,7 @@
 // Sweep detection (complexity paper Section 3.1.2): procedures 3 and 4 of auto sweep
 // detection, primitives (Algorithm 1) and the partial sweep ζ(V) (Algorithm 2, Eq. 5).
 
-#include "brepscope/analysis/sweep_detection.hpp"
+#include "sweep_detection.hpp"
 
 #include <algorithm>
 #include <array>
@@ -10,13 +10,13 @@
 #include <deque>
 #include <map>
 
-#include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/analysis/measures/bounding_box.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/geometry_match.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
+#include "session/solid_faces.hpp"
 #include "sweep_internal.hpp"
 
 namespace brepscope::analysis {

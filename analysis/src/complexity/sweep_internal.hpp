@@ -7,8 +7,9 @@
 #include <vector>
 
 #include "brepscope/analysis/measures/angles.hpp"
-#include "brepscope/analysis/sweep_detection.hpp"
 #include "brepscope/kernel/topology/model.hpp"
+
+#include "sweep_detection.hpp"
 
 namespace brepscope::analysis::sweep {
 

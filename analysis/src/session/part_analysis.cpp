@@ -2,7 +2,7 @@
 
 #include <optional>
 
-#include "brepscope/analysis/bad_definitions.hpp"
+#include "brepscope/analysis/negative_metrics.hpp"
 
 namespace brepscope::analysis {
 

@@ -8,12 +8,12 @@
 #include <numeric>
 #include <optional>
 
-#include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 
 #include "cyclic_faces.hpp"
 #include "rotation_match.hpp"
+#include "session/solid_faces.hpp"
 
 namespace brepscope::analysis {
 

@@ -1,11 +1,11 @@
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <string_view>
 #include <vector>
 
 #include "brepscope/analysis/base_metrics.hpp"
-#include "brepscope/analysis/complexity_combination.hpp"
 #include "brepscope/analysis/measures/face_measures.hpp"
 #include "brepscope/analysis/negative_metrics.hpp"
 #include "brepscope/analysis/part_analysis.hpp"
@@ -27,6 +27,13 @@ struct ComplexityOptions {
     /// diagnostics), shared with the model's other analyses; it must outlive the analysis,
     /// and its tolerance is the one used. Null: the analysis builds its own.
     const PartAnalysis* part = nullptr;
+};
+
+struct Complexity {
+    double c;        ///< in [0, 1]: 1 trivial, towards 0 very hard
+    double log10_c;  ///< the axis of the paper's Figure 9
+    double weighted_base;
+    std::size_t negative_sum;
 };
 
 /// The meshing complexity of one solid: the base side, the negative side with

@@ -1,17 +1,56 @@
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
-#include "brepscope/analysis/complexity_combination.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/analysis/measures/face_measures.hpp"
-#include "brepscope/analysis/negative_item.hpp"
 #include "brepscope/analysis/provenance.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/diagnostic.hpp"
+#include "brepscope/kernel/topology/ids.hpp"
 #include "brepscope/kernel/topology/model.hpp"
+#include "brepscope/kernel/types.hpp"
 
 namespace brepscope::analysis {
+
+/// One counted occurrence of a negative metric (a small edge, a 5-degree corner, a blend
+/// group, ...), with what the analyst needs to find it in their CAD system: the kernel
+/// entities involved (ids of the analysed topology view, except where the metric says
+/// otherwise), their source STEP #ids, the measured value that made it count, and a point.
+struct NegativeItem {
+    /// Entities involved, in the order the metric names them (e.g. the face, then its vertex).
+    std::vector<topology::EntityRef> entities;
+    /// Distinct source STEP #ids of those entities (through the view's origins), ascending.
+    std::vector<std::int64_t> step_ids;
+    /// Which rule counted it, where a metric has several ("vertex_angle", "dihedral_angle",
+    /// a validator rule name); empty otherwise.
+    std::string kind;
+    /// The measured value: a length, a hydraulic radius, a distance, an angle in degrees, a
+    /// group size; nullopt where the rule measures nothing.
+    std::optional<double> value;
+    /// A point of the item in model coordinates (nullopt when it has no location, e.g. a
+    /// surface definition).
+    std::optional<Point3> at;
+    /// A readable explanation (validator diagnostics carry theirs).
+    std::string message;
+};
+
+/// The five negative metrics of Table 3 (Section 3.2), as counts.
+struct NegativeMetrics {
+    std::size_t small_items = 0;  ///< N1 = small edges + small faces + close loops
+    std::size_t bad_angles = 0;
+    std::size_t bad_definitions = 0;
+    std::size_t blend_groups = 0;
+    std::size_t tangential_intersections = 0;
+
+    std::size_t sum() const {
+        return small_items + bad_angles + bad_definitions + blend_groups + tangential_intersections;
+    }
+};
 
 struct NegativeOptions {
     /// The analyst's element size, in model units (> 0).
@@ -60,5 +99,15 @@ NegativeMetricsResult compute_negative_metrics(
     const topology::Model& model, topology::SolidId solid, const Provenance& provenance,
     topology::SolidId file_solid, const std::vector<topology::Diagnostic>& file_diagnostics,
     const NegativeOptions& options, const measures::FaceSides& sides);
+
+/// The validator run the bad-definitions metric uses: check() with the inverted-shell rule
+/// fed by the measured enclosed volume; in the second form both that volume and the
+/// zero-area rule's face areas come from `measures` (of `file`), so no face is integrated
+/// again for the validator.
+std::vector<topology::Diagnostic> validate_for_complexity(const topology::Model& file,
+                                                          const Tolerance& tol);
+std::vector<topology::Diagnostic> validate_for_complexity(const topology::Model& file,
+                                                          const Tolerance& tol,
+                                                          const measures::FaceMeasures& measures);
 
 }  // namespace brepscope::analysis
