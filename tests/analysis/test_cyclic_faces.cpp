@@ -7,13 +7,13 @@
 #include <cmath>
 #include <numbers>
 
-#include "brepscope/analysis/pattern.hpp"
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/fixtures/builders/finned_blade_ring.hpp"
 #include "brepscope/fixtures/builders/prisms.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/kernel/topology/validator.hpp"
 #include "symmetry/cyclic_faces.hpp"
+#include "symmetry/pattern.hpp"
 
 using namespace brepscope;
 using namespace brepscope::analysis;

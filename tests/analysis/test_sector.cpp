@@ -17,6 +17,7 @@
 #include "brepscope/step/export.hpp"
 #include "brepscope/step/import.hpp"
 #include "symmetry/rotation_match.hpp"
+#include "symmetry/sector_internal.hpp"
 
 using namespace brepscope;
 using namespace brepscope::analysis;

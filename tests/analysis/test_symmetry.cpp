@@ -4,13 +4,13 @@
 #include <map>
 #include <numbers>
 
-#include "brepscope/analysis/axis_proposal.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/fixtures/builders/bspline_parts.hpp"
 #include "brepscope/fixtures/builders/prisms.hpp"
 #include "brepscope/fixtures/builders/revolved.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
+#include "symmetry/axis_proposal.hpp"
 #include "symmetry/rotation_match.hpp"
 
 using namespace brepscope;

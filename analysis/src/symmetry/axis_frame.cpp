@@ -1,4 +1,4 @@
-#include "brepscope/analysis/axis_frame.hpp"
+#include "axis_frame.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,12 +1,12 @@
-#include "brepscope/analysis/axis_proposal.hpp"
+#include "axis_proposal.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
 
-#include "brepscope/analysis/axis_frame.hpp"
 #include "brepscope/kernel/surface.hpp"
 
+#include "axis_frame.hpp"
 #include "rotation_match.hpp"
 
 namespace brepscope::analysis {

@@ -4,12 +4,12 @@
 #include <cmath>
 #include <numbers>
 
-#include "brepscope/analysis/axis_frame.hpp"
 #include "brepscope/kernel/curve_projection.hpp"
 #include "brepscope/kernel/same_geometry.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 
+#include "axis_frame.hpp"
 #include "rotation_match.hpp"
 
 namespace brepscope::analysis {

@@ -5,8 +5,8 @@
 #include <optional>
 #include <vector>
 
-#include "brepscope/analysis/face_class.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
+#include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/kernel/frame.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/model.hpp"

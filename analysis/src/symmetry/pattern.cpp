@@ -1,4 +1,4 @@
-#include "brepscope/analysis/pattern.hpp"
+#include "pattern.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,6 +6,8 @@
 #include <numeric>
 
 #include "brepscope/kernel/topology/queries.hpp"
+
+#include "axis_frame.hpp"
 
 namespace brepscope::analysis {
 

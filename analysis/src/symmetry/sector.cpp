@@ -17,7 +17,6 @@
 #include <string>
 #include <utility>
 
-#include "brepscope/analysis/axis_frame.hpp"
 #include "brepscope/analysis/measures/angles.hpp"
 #include "brepscope/kernel/curve.hpp"
 #include "brepscope/kernel/curve_projection.hpp"

@@ -12,13 +12,61 @@
 #include <utility>
 #include <vector>
 
-#include "brepscope/analysis/axis_frame.hpp"
 #include "brepscope/analysis/sector.hpp"
 #include "brepscope/kernel/curve.hpp"
 #include "brepscope/kernel/curve_projection.hpp"
 #include "brepscope/kernel/surface.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/model.hpp"
+
+#include "axis_frame.hpp"
+
+namespace brepscope::analysis {
+
+/// The surfaces a half-plane through `axis` may cut, because the cut curve has a closed
+/// form: a plane normal to the axis (a radial line), a cylinder or cone about it (a line),
+/// a sphere centred on it or a torus about it (a circle arc), a surface of revolution about
+/// it whose profile lies in a half-plane through it (that profile, turned). Other
+/// axisymmetric surfaces (B-spline and offset surfaces) are not cut.
+bool cuttable_surface(const Surface& s, const Axis& axis, const Tolerance& tol);
+
+/// The wedge of pattern instance `instance` (0-based) of a full-circle pattern: from the
+/// cut half-plane before the instance, midway between it and the previous one, by `step`.
+Wedge pattern_wedge(const Pattern& pattern, std::size_t instance);
+
+/// A start angle near `preferred` at which both half-planes of a wedge of `span` cross
+/// only faces on cuttable surfaces and pass no vertex: `preferred` itself when it is clear
+/// of them by a hundredth of `window`, else the middle of the widest clear interval of
+/// [preferred - window/2, preferred + window/2]. A face's angular extent is read from its
+/// boundary (angular_extent). nullopt, with the faces in the way, when nothing is clear.
+std::optional<double> clear_cut_start(const topology::Model& model, topology::SolidId solid,
+                                      const Axis& axis, double preferred, double span,
+                                      double window, const Tolerance& tol,
+                                      SectorProblem* why = nullptr);
+
+/// Cuts `solid` of `model` along the half-planes through `axis` at the wedge's two ends and
+/// keeps what lies between them, closed by planar faces on the half-planes, as a solid the
+/// validator finds clean (docs/sector.md). Each half-plane may cross only faces on
+/// cuttable surfaces, and not through a vertex: clear_cut_start finds such angles. The
+/// problem instead when a half-plane crosses another face, meets a pole or an apex, or the
+/// topology it meets is one the cut does not handle (a solid with voids, a face it crosses
+/// without meeting the face's boundary).
+SectorResult cut_sector(const topology::Model& model, topology::SolidId solid, const Axis& axis,
+                        const Wedge& wedge, const Tolerance& tol);
+
+/// The sector of one instance of a full-circle pattern: pattern_wedge, its start moved by
+/// clear_cut_start within the gap between the instance and the previous one (the whole step
+/// when the instances overlap angularly), then cut_sector.
+SectorResult pattern_sector(const topology::Model& model, topology::SolidId solid, const Axis& axis,
+                            const Pattern& pattern, std::size_t instance, const Tolerance& tol);
+
+/// Why turning the solid by 2π/order about the axis does not give it back (nullopt: it
+/// does, so 2π/order of it stands for the whole): a face in no group that is not
+/// axisymmetric (a keyway), a group that is not a full circle, or a full circle whose copies
+/// are not a multiple of `order`. Group numbers are those of `symmetry`.
+std::optional<std::string> repeat_breaker(const SolidSymmetry& symmetry, std::size_t order);
+
+}  // namespace brepscope::analysis
 
 namespace brepscope::analysis::sector {
 

@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "brepscope/analysis/axis_frame.hpp"
 #include "brepscope/analysis/sector.hpp"
 #include "brepscope/kernel/curve.hpp"
 #include "brepscope/kernel/surface.hpp"

@@ -9,7 +9,6 @@
 #include <utility>
 #include <vector>
 
-#include "brepscope/analysis/axis_frame.hpp"
 #include "brepscope/analysis/sector.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 

@@ -11,7 +11,10 @@
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 
+#include "axis_frame.hpp"
+#include "axis_proposal.hpp"
 #include "cyclic_faces.hpp"
+#include "pattern.hpp"
 #include "rotation_match.hpp"
 #include "session/solid_faces.hpp"
 

@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "brepscope/analysis/pattern.hpp"
 #include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/kernel/frame.hpp"
 #include "brepscope/kernel/tolerance.hpp"
@@ -46,56 +45,13 @@ struct SectorResult {
     SectorProblem problem;  ///< when there is no sector
 };
 
-/// The surfaces a half-plane through `axis` may cut, because the cut curve has a closed
-/// form: a plane normal to the axis (a radial line), a cylinder or cone about it (a line),
-/// a sphere centred on it or a torus about it (a circle arc), a surface of revolution about
-/// it whose profile lies in a half-plane through it (that profile, turned). Other
-/// axisymmetric surfaces (B-spline and offset surfaces) are not cut.
-bool cuttable_surface(const Surface& s, const Axis& axis, const Tolerance& tol);
-
-/// The wedge of pattern instance `instance` (0-based) of a full-circle pattern: from the
-/// cut half-plane before the instance, midway between it and the previous one, by `step`.
-Wedge pattern_wedge(const Pattern& pattern, std::size_t instance);
-
-/// A start angle near `preferred` at which both half-planes of a wedge of `span` cross
-/// only faces on cuttable surfaces and pass no vertex: `preferred` itself when it is clear
-/// of them by a hundredth of `window`, else the middle of the widest clear interval of
-/// [preferred - window/2, preferred + window/2]. A face's angular extent is read from its
-/// boundary (angular_extent). nullopt, with the faces in the way, when nothing is clear.
-std::optional<double> clear_cut_start(const topology::Model& model, topology::SolidId solid,
-                                      const Axis& axis, double preferred, double span,
-                                      double window, const Tolerance& tol,
-                                      SectorProblem* why = nullptr);
-
-/// Cuts `solid` of `model` along the half-planes through `axis` at the wedge's two ends and
-/// keeps what lies between them, closed by planar faces on the half-planes, as a solid the
-/// validator finds clean (docs/sector.md). Each half-plane may cross only faces on
-/// cuttable surfaces, and not through a vertex: clear_cut_start finds such angles. The
-/// problem instead when a half-plane crosses another face, meets a pole or an apex, or the
-/// topology it meets is one the cut does not handle (a solid with voids, a face it crosses
-/// without meeting the face's boundary).
-SectorResult cut_sector(const topology::Model& model, topology::SolidId solid, const Axis& axis,
-                        const Wedge& wedge, const Tolerance& tol);
-
-/// The sector of one instance of a full-circle pattern: pattern_wedge, its start moved by
-/// clear_cut_start within the gap between the instance and the previous one (the whole step
-/// when the instances overlap angularly), then cut_sector.
-SectorResult pattern_sector(const topology::Model& model, topology::SolidId solid, const Axis& axis,
-                            const Pattern& pattern, std::size_t instance, const Tolerance& tol);
-
-/// Why turning the solid by 2π/order about the axis does not give it back (nullopt: it
-/// does, so 2π/order of it stands for the whole): a face in no group that is not
-/// axisymmetric (a keyway), a group that is not a full circle, or a full circle whose copies
-/// are not a multiple of `order`. Group numbers are those of `symmetry`.
-std::optional<std::string> repeat_breaker(const SolidSymmetry& symmetry, std::size_t order);
-
 /// Which sector to cut and what it will stand for.
 struct SectorPlan {
     std::size_t order = 0;               ///< the sector spans 2π / order
     std::optional<std::size_t> pattern;  ///< the pattern whose instance it holds
-    Wedge preferred;                     ///< start where clear_cut_start begins looking
+    Wedge preferred;                     ///< start where the search for a clear cut begins
     double window = 0.0;                 ///< ... and how far it may move it
-    /// Why the part does not repeat every 2π / order (repeat_breaker); nullopt: it does.
+    /// Why the part does not repeat every 2π / order; nullopt: it does.
     std::optional<std::string> not_repeating;
     /// The sector is one of the whole sectors outside a non-axisymmetric feature's span
     /// (the cyclic region the paper's Figure 12 keeps), not a repeating unit of the part.
@@ -115,7 +71,9 @@ std::optional<SectorPlan> plan_sector(const SolidSymmetry& symmetry,
                                       std::optional<std::size_t> pattern,
                                       SectorProblem* why = nullptr);
 
-/// clear_cut_start from the plan's preferred start, then cut_sector.
+/// The plan's sector: the start moved within the window, from the preferred one, to where
+/// both half-planes cross only faces they can cut and pass no vertex, then the cut
+/// (docs/sector.md).
 SectorResult cut_planned_sector(const topology::Model& model, topology::SolidId solid,
                                 const Axis& axis, const SectorPlan& plan, const Tolerance& tol);
 

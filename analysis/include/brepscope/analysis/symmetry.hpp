@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -7,14 +9,126 @@
 #include <string_view>
 #include <vector>
 
-#include "brepscope/analysis/axis_proposal.hpp"
-#include "brepscope/analysis/face_class.hpp"
 #include "brepscope/analysis/measures/face_measures.hpp"
 #include "brepscope/analysis/part_analysis.hpp"
-#include "brepscope/analysis/pattern.hpp"
+#include "brepscope/kernel/frame.hpp"
+#include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/maximal_view.hpp"
+#include "brepscope/kernel/topology/model.hpp"
 
 namespace brepscope::analysis {
+
+// Everything analyze_symmetry and the sector (sector.hpp) return is declared here; how it
+// is found (the axis proposal, face matching, groups and patterns) is internal
+// (src/symmetry/).
+
+/// The symmetry paper's face classes (its Section 3.2).
+enum class FaceClass : std::uint8_t {
+    axisymmetric,         ///< axisymmetric surface bounded only by axisymmetric loops
+    pseudo_axisymmetric,  ///< axisymmetric surface and outer boundary, with inner loops
+    cyclic,               ///< equivalent to other faces (or to itself) by a rotation
+    non_axisymmetric,
+};
+/// "axisymmetric", "pseudo_axisymmetric", "cyclic", "non_axisymmetric".
+std::string_view to_string(FaceClass c);
+
+/// The canonical form of an axis line, so that the same line always prints the same way:
+/// unit direction with its largest component positive (the first of equal ones), origin the
+/// foot of the perpendicular from the world origin.
+Axis canonical_axis(const Axis& axis);
+
+/// Cylindrical coordinates about an axis: polar angles are measured from `x` (the world x
+/// axis projected on the plane normal to the axis, or the world y axis when x is along it),
+/// right-handed about the axis direction.
+struct AxisFrame {
+    Axis axis;
+    Vector3 x = Vector3::UnitX();
+    Vector3 y = Vector3::UnitY();
+
+    static AxisFrame about(const Axis& axis);
+    double radius(const Point3& p) const;
+    double height(const Point3& p) const;
+    /// In [0, 2π).
+    double polar_angle(const Point3& p) const;
+};
+
+/// An arc of directions about the axis: from `start` counter-clockwise by `span`, both in
+/// radians, start in [0, 2π).
+struct AngularArc {
+    double start = 0.0;
+    double span = 0.0;
+};
+
+/// One proposed axis and the surface area that supports it.
+struct AxisCandidate {
+    Axis axis;                      ///< canonical_axis form
+    double support_area = 0.0;      ///< area of the faces on this axis (spheres: centred on it)
+    double support_fraction = 0.0;  ///< support_area / total area of all voters
+    std::size_t faces = 0;          ///< faces supporting it
+    /// Other candidates whose support ties with this one (counted among all of them, not
+    /// only the kMaxAxisCandidates reported): the first of a tie is taken by position
+    /// alone, so a tie says the choice is one of ties + 1 equally supported axes.
+    std::size_t ties = 0;
+};
+
+/// Most candidates a proposal reports.
+inline constexpr std::size_t kMaxAxisCandidates = 5;
+
+/// A group G(n, i) of faces equivalent by rotation about the axis.
+struct CyclicGroup {
+    /// In angle order: faces[k] is faces[0] rotated by angles[k] (radians, ascending, in
+    /// [0, 2π), angles[0] = 0). A full circle starts at its smallest face id, an arc at its
+    /// first face counter-clockwise after the gap.
+    std::vector<topology::FaceId> faces;
+    std::vector<double> angles;
+    /// Repetitions: the number of faces (for a self-symmetric face, its order).
+    std::size_t n = 0;
+    /// The angular step (radians): 2π/n for a full circle, 2π/order when the faces stand on
+    /// a circle of `order` positions, else the constant spacing of an arc or the smallest
+    /// spacing of an irregular group.
+    double step = 0.0;
+    bool full_circle = false;  ///< n · step = 2π with equal spacing
+    /// Equal spacing (a full circle or a partial arc). A group with gaps inside its run of
+    /// positions (10 of 12 holes, two left out) is not regular: its `missing` says where.
+    bool regular = false;
+    /// The number of positions of the full circle the faces stand on, every angle being a
+    /// multiple of 2π/order (within the angular tolerance): n for a full circle, more for
+    /// an arc or a circle with gaps, 0 when no circle with a step of at least the smallest
+    /// spacing (and at most kMaxLatticeOrder positions) fits.
+    std::size_t order = 0;
+    /// The positions of that circle with no face, as angles from faces[0] (radians,
+    /// ascending, in (0, 2π)).
+    std::vector<double> missing;
+    /// One face invariant under rotation by step (an end face with n teeth): the cyclic
+    /// axisymmetric faces the paper cuts through, never part of a pattern instance.
+    bool self_symmetric = false;
+    /// How precisely its angles are known (radians): the angular tolerance it was built with.
+    double angle_tolerance = 0.0;
+};
+
+/// Most positions tried for the circle a group's faces stand on (a step of a tenth of a
+/// degree): bounds the search, whose cost is the faces times the positions.
+inline constexpr std::size_t kMaxLatticeOrder = 3600;
+
+/// A repeated sector: one face from each of several groups with the same n and step.
+struct Pattern {
+    std::size_t n = 0;
+    double step = 0.0;
+    bool full_circle = false;
+    /// Indices into the groups it was found among (SolidSymmetry::groups), ascending.
+    std::vector<std::size_t> groups;
+    /// instances[k][i] is the face of groups[i] in instance k; instance k + 1 is instance k
+    /// rotated by `step`. A full circle has n instances; a partial arc those that fit.
+    std::vector<std::vector<topology::FaceId>> instances;
+    /// Edges shared by two faces of one instance (maximised by the optimisation loop).
+    std::size_t shared_edges = 0;
+    /// Angular extent of instances[0].
+    AngularArc extent;
+    /// Half-plane angles (radians, ascending, in [0, 2π)) midway between consecutive
+    /// instances; empty when the instances overlap angularly (extent.span >= step), where
+    /// no half-plane separates them.
+    std::vector<double> cut_angles;
+};
 
 /// One face of the analysed solid (a maximal face).
 struct FaceSymmetry {
@@ -103,7 +217,8 @@ struct PlacedSolid {
 };
 
 struct SymmetryOptions {
-    /// The axis in world coordinates; nullopt proposes one (propose_axes).
+    /// The axis in world coordinates; nullopt proposes one (the axis most surface area
+    /// turns about: docs/symmetry.md).
     std::optional<Axis> axis = Axis{Point3::Zero(), Vector3::UnitZ()};
     /// The areas of the model's faces by face index (NaN: not measured), as
     /// original_face_areas() gives them, from a caller that already integrated them; empty:

@@ -1,40 +1,16 @@
 #pragma once
 
+// Angles about the axis and the angular extent of faces (AxisFrame itself is public:
+// symmetry.hpp).
+
 #include <span>
 #include <vector>
 
-#include "brepscope/kernel/frame.hpp"
+#include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/model.hpp"
 
 namespace brepscope::analysis {
-
-/// The canonical form of an axis line, so that the same line always prints the same way:
-/// unit direction with its largest component positive (the first of equal ones), origin the
-/// foot of the perpendicular from the world origin.
-Axis canonical_axis(const Axis& axis);
-
-/// Cylindrical coordinates about an axis: polar angles are measured from `x` (the world x
-/// axis projected on the plane normal to the axis, or the world y axis when x is along it),
-/// right-handed about the axis direction.
-struct AxisFrame {
-    Axis axis;
-    Vector3 x = Vector3::UnitX();
-    Vector3 y = Vector3::UnitY();
-
-    static AxisFrame about(const Axis& axis);
-    double radius(const Point3& p) const;
-    double height(const Point3& p) const;
-    /// In [0, 2π).
-    double polar_angle(const Point3& p) const;
-};
-
-/// An arc of directions about the axis: from `start` counter-clockwise by `span`, both in
-/// radians, start in [0, 2π).
-struct AngularArc {
-    double start = 0.0;
-    double span = 0.0;
-};
 
 /// The shortest arc covering every angle: the complement of the largest gap between
 /// consecutive angles. An empty input gives a zero arc at 0.

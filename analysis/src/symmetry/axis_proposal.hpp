@@ -1,8 +1,12 @@
 #pragma once
 
+// Proposing the symmetry axis from the faces' surfaces (AxisCandidate, what it gives, is
+// public: symmetry.hpp).
+
 #include <span>
 #include <vector>
 
+#include "brepscope/analysis/symmetry.hpp"
 #include "brepscope/kernel/frame.hpp"
 #include "brepscope/kernel/tolerance.hpp"
 #include "brepscope/kernel/topology/model.hpp"
@@ -16,21 +20,6 @@ struct AxisVoter {
     Transform placement = Transform::Identity();
     double area = 0.0;
 };
-
-/// One proposed axis and the surface area that supports it.
-struct AxisCandidate {
-    Axis axis;                      ///< canonical_axis form
-    double support_area = 0.0;      ///< area of the faces on this axis (spheres: centred on it)
-    double support_fraction = 0.0;  ///< support_area / total area of all voters
-    std::size_t faces = 0;          ///< faces supporting it
-    /// Other candidates whose support ties with this one (counted among all of them, not
-    /// only the kMaxAxisCandidates reported): the first of a tie is taken by position
-    /// alone, so a tie says the choice is one of ties + 1 equally supported axes.
-    std::size_t ties = 0;
-};
-
-/// Most candidates propose_axes reports.
-inline constexpr std::size_t kMaxAxisCandidates = 5;
 
 /// The axes shared by the most surface area: the rotation axes of cylinders, cones, tori
 /// and surfaces of revolution (and offsets of them) are clustered within `tol` (parallel
