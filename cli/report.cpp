@@ -12,8 +12,6 @@
 #include <sstream>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "analyze.hpp"
 #include "batch_record.hpp"
 #include "brepscope/analysis/measures/face_domain.hpp"
@@ -35,7 +33,6 @@ namespace brepscope::cli {
 
 namespace {
 
-using nlohmann::json;
 namespace fs = std::filesystem;
 using topology::EdgeId;
 using topology::FaceId;
@@ -104,17 +101,17 @@ double shown(double v) {
     std::snprintf(buf, sizeof buf, "%.*g", kShownDigits, v);
     return std::strtod(buf, nullptr);
 }
-void round_shown(json& j) {
+void round_shown(Json& j) {
     if (j.is_number_float())
         j = shown(j.get<double>());
     else if (j.is_array() || j.is_object())
-        for (json& x : j)
+        for (Json& x : j)
             round_shown(x);
 }
 
 // A column of names as indices into a table of the names (kinds repeat by the thousand).
 struct NameTable {
-    json names = json::array();
+    Json names = Json::array();
     std::map<std::string, int> index;
     int operator()(std::string_view name) {
         auto [it, fresh] = index.emplace(std::string(name), static_cast<int>(names.size()));
@@ -125,8 +122,8 @@ struct NameTable {
 };
 
 // Sorted ids as runs [first, last]: a solid's faces and edges are mostly consecutive.
-json as_runs(const std::vector<std::uint32_t>& sorted) {
-    json runs = json::array();
+Json as_runs(const std::vector<std::uint32_t>& sorted) {
+    Json runs = Json::array();
     for (std::size_t i = 0; i < sorted.size();) {
         std::size_t j = i;
         while (j + 1 < sorted.size() && sorted[j + 1] == sorted[j] + 1)
@@ -140,14 +137,14 @@ json as_runs(const std::vector<std::uint32_t>& sorted) {
 // The view's entities as the file's: a number where one file entity stands for it, a list
 // where several do.
 template <class Id>
-json origins_column(const std::vector<std::vector<Id>>& origins) {
-    json out = json::array();
+Json origins_column(const std::vector<std::vector<Id>>& origins) {
+    Json out = Json::array();
     for (const auto& o : origins) {
         if (o.size() == 1) {
             out.push_back(o.front().index());
             continue;
         }
-        json list = json::array();
+        Json list = Json::array();
         for (const Id x : o)
             list.push_back(x.index());
         out.push_back(std::move(list));
@@ -155,8 +152,8 @@ json origins_column(const std::vector<std::vector<Id>>& origins) {
     return out;
 }
 
-json optional_id(const std::optional<std::int64_t>& id) {
-    return id ? json(*id) : json(nullptr);
+Json optional_id(const std::optional<std::int64_t>& id) {
+    return id ? Json(*id) : Json(nullptr);
 }
 
 // The geometry the page draws: each definition face's triangles and each edge's polyline
@@ -164,7 +161,7 @@ json optional_id(const std::optional<std::int64_t>& id) {
 // solid with its placement and its faces and edges.
 // The sector `sector` would cut (drawn in its solid's coordinates, quantised as the faces
 // are): its triangles, the cut faces' last from `cut_from`, or why there is none.
-json sector_geometry(const SectorOutcome& s, const Tolerance& tol, const Quantiser& qz) {
+Json sector_geometry(const SectorOutcome& s, const Tolerance& tol, const Quantiser& qz) {
     if (!s.sector)
         return {{"problem", s.problem}};
     namespace ms = analysis::measures;
@@ -187,13 +184,13 @@ json sector_geometry(const SectorOutcome& s, const Tolerance& tol, const Quantis
                 idx.insert(idx.end(), mesh.triangles[t].begin(), mesh.triangles[t].end());
     }
     constexpr double kDeg = 180.0 / 3.14159265358979323846;
-    json j;
+    Json j;
     j["solid"] = *s.solid;
     j["order"] = s.plan->order;
     j["start_deg"] = shown(sec.wedge.start * kDeg);
     j["span_deg"] = shown(sec.wedge.span * kDeg);
     j["repeats"] = s.repeats();
-    j["not_repeating"] = s.plan->not_repeating ? json(*s.plan->not_repeating) : json(nullptr);
+    j["not_repeating"] = s.plan->not_repeating ? Json(*s.plan->not_repeating) : Json(nullptr);
     j["valid"] = s.findings.empty();
     j["p"] = base64_le(pos);
     j["i"] = base64_le(idx);
@@ -201,7 +198,7 @@ json sector_geometry(const SectorOutcome& s, const Tolerance& tol, const Quantis
     return j;
 }
 
-json geometry(const step::ImportResult& r, const analysis::PartAnalysis& part,
+Json geometry(const step::ImportResult& r, const analysis::PartAnalysis& part,
               const SectorOutcome& sector) {
     const topology::Model& m = r.model;
     namespace ms = analysis::measures;
@@ -222,7 +219,7 @@ json geometry(const step::ImportResult& r, const analysis::PartAnalysis& part,
             if (!(qz.size[k] > 0.0))
                 qz.size[k] = 1.0;  // a flat part: any span keeps its one coordinate exact
     }
-    json g;
+    Json g;
     g["origin"] = {qz.origin.x(), qz.origin.y(), qz.origin.z()};
     g["size"] = {qz.size.x(), qz.size.y(), qz.size.z()};
     // Columns, one entry per face (and per edge below), and the points and triangles of all
@@ -233,13 +230,13 @@ json geometry(const step::ImportResult& r, const analysis::PartAnalysis& part,
         by_face[mesh.triangle_faces[t].index()].push_back(t);
     // Columns filled in place: one entry per face (per edge below).
     const auto columns = [](std::initializer_list<const char*> names) {
-        json c = json::object();
+        Json c = Json::object();
         for (const char* n : names)
-            c[n] = json::array();
+            c[n] = Json::array();
         return c;
     };
     NameTable surface_kinds;
-    json faces = columns({"id", "step_id", "surface", "area", "vertices", "triangles"});
+    Json faces = columns({"id", "step_id", "surface", "area", "vertices", "triangles"});
     std::vector<std::uint16_t> pos;
     std::vector<std::uint32_t> idx;
     std::size_t widest = 0;
@@ -258,7 +255,7 @@ json geometry(const step::ImportResult& r, const analysis::PartAnalysis& part,
         faces["id"].push_back(fi);
         faces["step_id"].push_back(optional_id(m.source_id(topology::ref(f))));
         faces["surface"].push_back(surface_kinds(kind_name(m.face_surface(f))));
-        faces["area"].push_back(area ? json(shown(*area)) : json(nullptr));
+        faces["area"].push_back(area ? Json(shown(*area)) : Json(nullptr));
         faces["vertices"].push_back(local.size());
         faces["triangles"].push_back(tris.size());
     }
@@ -269,7 +266,7 @@ json geometry(const step::ImportResult& r, const analysis::PartAnalysis& part,
                                 : base64_le(std::vector<std::uint16_t>(idx.begin(), idx.end()));
     g["faces"] = std::move(faces);
     NameTable curve_kinds;
-    json edges = columns({"id", "step_id", "curve", "length", "points"});
+    Json edges = columns({"id", "step_id", "curve", "length", "points"});
     std::vector<std::uint16_t> edge_pos;
     for (const EdgeId e : m.edges()) {
         if (e.index() >= sampling.edges.size() || sampling.edges[e.index()].nodes.size() < 2)
@@ -294,7 +291,7 @@ json geometry(const step::ImportResult& r, const analysis::PartAnalysis& part,
     // Each placed solid, then each free shell, drawn at its placement.
     const auto placed = [&](std::size_t index, const std::string& name, const Transform& placement,
                             const std::vector<topology::ShellId>& shells) {
-        json js;
+        Json js;
         js["index"] = index;
         js["name"] = name;
         const Eigen::Matrix4d mat = placement.matrix();
@@ -314,18 +311,18 @@ json geometry(const step::ImportResult& r, const analysis::PartAnalysis& part,
         js["edges"] = as_runs(edges_of);
         return js;
     };
-    json solids = json::array();
+    Json solids = Json::array();
     for (std::size_t i = 0; i < r.solids.size(); ++i)
         solids.push_back(placed(i, r.solids[i].name, r.solids[i].placement,
                                 topology::solid_shells(m, r.solids[i].solid)));
     g["solids"] = std::move(solids);
-    json shells = json::array();
+    Json shells = Json::array();
     for (std::size_t i = 0; i < r.free_shells.size(); ++i)
         shells.push_back(placed(r.solids.size() + i,
                                 "free shell #" + std::to_string(r.free_shells[i].step_id),
                                 r.free_shells[i].placement, {r.free_shells[i].shell}));
     g["free_shells"] = std::move(shells);
-    json failed = json::array();
+    Json failed = Json::array();
     for (const auto& [f, why] : mesh.failed_faces)
         failed.push_back({f.index(), why});
     g["failed_faces"] = std::move(failed);
@@ -379,7 +376,7 @@ std::string index_page(const std::vector<Json>& records, const std::vector<std::
                     verdicts += (verdicts.empty() ? "" : ", ") + v;
             }
             for (const Json& n : s["symmetry"]["groups"]) {
-                const std::string o = n.dump();
+                const std::string o = json_text(n);
                 if (("," + orders + ",").find("," + o + ",") == std::string::npos)
                     orders += (orders.empty() ? "" : ",") + o;
             }
@@ -422,22 +419,23 @@ std::optional<ThreeJs> load_three(const std::string& dir, std::string& why) {
 std::string report_page(const step::ImportResult& r, const analysis::PartAnalysis& part,
                         const std::string& analysis, const ThreeJs& three,
                         const std::optional<Axis>& axis, const analysis::ModelSymmetry* symmetry) {
-    json shown_analysis = json::parse(analysis);
+    Json shown_analysis = Json::parse(analysis);
     // The same file gives the same page: no run's timings in it.
     if (shown_analysis.contains("info"))
         for (const char* timing : {"read_seconds", "import_seconds"})
             shown_analysis["info"].erase(timing);
     round_shown(shown_analysis);
-    std::string data =
-        "{\"title\": " + json(r.file).dump() + ", \"analysis\": " + shown_analysis.dump() +
-        ", \"geometry\": " +
-        geometry(r, part, part_sector(r, axis, std::nullopt, std::nullopt, &part, symmetry))
-            .dump() +
-        "}";
+    // Written as the commands' JSON is (json_text), so a number on the page reads as it
+    // does in `analyze --json`.
+    Json data = Json::object();
+    data["title"] = r.file;
+    data["analysis"] = std::move(shown_analysis);
+    data["geometry"] =
+        geometry(r, part, part_sector(r, axis, std::nullopt, std::nullopt, &part, symmetry));
     std::string page(report_assets::kPageHtml);
     replace_marker(page, "@TITLE@", markup_escaped(fs::path(r.file).filename().string()));
     replace_marker(page, "/*@CSS@*/", std::string(report_assets::kReportCss));
-    replace_marker(page, "@DATA@", script_safe(std::move(data)));
+    replace_marker(page, "@DATA@", script_safe(json_text(data)));
     replace_marker(page, "/*@THREE@*/", script_safe(three.three));
     replace_marker(page, "/*@ORBIT@*/", script_safe(three.orbit_controls));
     replace_marker(page, "/*@APP@*/", script_safe(std::string(report_assets::kReportJs)));
