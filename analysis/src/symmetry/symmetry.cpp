@@ -8,12 +8,15 @@
 #include <numeric>
 #include <optional>
 
-#include "brepscope/analysis/base_metrics.hpp"
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 
+#include "axis_frame.hpp"
+#include "axis_proposal.hpp"
 #include "cyclic_faces.hpp"
+#include "pattern.hpp"
 #include "rotation_match.hpp"
+#include "session/solid_faces.hpp"
 
 namespace brepscope::analysis {
 
