@@ -1,6 +1,7 @@
 brepscope_test(measures_tests
   SOURCES
     test_mass_properties.cpp
+    test_bspline_quadrature.cpp
     test_tessellation.cpp
     test_angles_distances.cpp
     test_corpus.cpp

@@ -1,12 +1,18 @@
 #pragma once
 
 // What the measures tests share besides their parts (which come from the fixtures
-// library): random placements, and models stripped of their p-curves.
+// library): random placements, models stripped of their p-curves, the accuracy analytic
+// parts must reach, and the poles of flat test patches.
+
+#include <catch2/catch.hpp>
 
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <span>
+#include <vector>
 
+#include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/fixtures/builders/box_with_bspline_top.hpp"
 #include "brepscope/fixtures/builders/bspline_parts.hpp"
 #include "brepscope/fixtures/builders/folded_plate.hpp"
@@ -51,6 +57,34 @@ inline Model without_pcurves(const Model& m) {
         c.set_pcurve(h, PCurveId());
     }
     return c;
+}
+
+// Analytic fixtures must come out to this relative accuracy.
+inline constexpr double kRel = 1e-9;
+
+inline double rel(double got, double want) {
+    return std::abs(got - want) / std::abs(want);
+}
+
+// Poles of the patch (u, v) -> (x(u), y(v), z): the tensor product of two control
+// polygons, u-major as BSplineSurface stores them.
+inline std::vector<Point3> grid_poles(std::span<const double> xs, std::span<const double> ys,
+                                      double z) {
+    std::vector<Point3> poles;
+    for (const double x : xs) {
+        for (const double y : ys) {
+            poles.emplace_back(x, y, z);
+        }
+    }
+    return poles;
+}
+
+// The unit box's area, volume and centroid, to round-off.
+inline void check_unit_box_exactly(const analysis::measures::MassProperties& mp) {
+    REQUIRE(mp.ok());
+    CHECK(rel(mp.area, 6.0) < 1e-13);
+    CHECK(rel(mp.volume, 1.0) < 1e-13);
+    CHECK((mp.centroid - Point3(0.5, 0.5, 0.5)).norm() < 1e-13);
 }
 
 }  // namespace measures_test

@@ -15,7 +15,6 @@ using namespace measures_test;
 namespace {
 
 constexpr double kAngleEps = 1e-9;  // degrees
-constexpr double kRel = 1e-9;
 
 std::vector<double> all_vertex_angles(const Model& m, FaceId f) {
     std::vector<double> out;
