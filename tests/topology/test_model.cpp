@@ -115,3 +115,50 @@ TEST_CASE("operations refuse invalid input with structured errors", "[topology][
     CHECK_THROWS_AS(m.split_edge(EdgeId(0), 1.5), TopologyError);
     REQUIRE_STRUCTURE(m);
 }
+
+TEST_CASE("the named changes check their ids and leave the structure whole", "[topology][model]") {
+    Model m;
+    make_box(m, Frame(), 1, 1, 1);
+    const FaceId f(0);
+    const EdgeId e(0);
+    const SurfaceId was_surface = m.face(f).surface;
+    const bool was_sense = m.face(f).same_sense;
+    const SurfaceId other = m.add_surface(Plane(Frame()));
+    m.set_face_surface(f, other, !was_sense);
+    CHECK(m.face(f).surface == other);
+    CHECK(m.face(f).same_sense == !was_sense);
+    const auto refused = [](auto&& change, EntityRef named) {
+        try {
+            change();
+            FAIL("expected a TopologyError");
+        } catch (const TopologyError& err) {
+            CHECK(err.kind() == TopologyError::Kind::invalid_reference);
+            CHECK(err.entities() == std::vector<EntityRef>{named});
+        }
+    };
+    refused([&] { m.set_face_surface(FaceId(99), other, true); }, ref(FaceId(99)));
+    refused([&] { m.set_face_surface(f, SurfaceId(99), true); }, ref(SurfaceId(99)));
+    refused([&] { m.set_pcurve(HalfEdgeId(999), PCurveId()); }, ref(HalfEdgeId(999)));
+    refused([&] { m.move_vertex(VertexId(99), Point3::Zero()); }, ref(VertexId(99)));
+    refused([&] { m.replace_curve(CurveId(99), Line(Point3::Zero(), Vector3::UnitX())); },
+            ref(CurveId(99)));
+    // An edge's range must stay bounded and increasing.
+    const CurveId c = m.edge(e).curve;
+    const Interval range = m.edge(e).range;
+    CHECK_THROWS_AS(m.set_edge_curve(e, c, Interval{range.lo, range.lo}, true), TopologyError);
+    CHECK(m.edge(e).range.hi == range.hi);  // a refused change changes nothing
+    const VertexId v = m.edge(e).start;
+    const Point3 was_point = m.vertex(v).point;
+    m.move_vertex(v, Point3(0.25, 0.0, 0.0));
+    CHECK(m.vertex(v).point == Point3(0.25, 0.0, 0.0));
+    m.move_vertex(v, was_point);
+    m.set_face_surface(f, was_surface, was_sense);
+    REQUIRE_VALID(m, test_tolerance());
+
+    // A degenerate edge (a pole) has no curve to be put on.
+    Model pole_model;
+    const VertexId apex = pole_model.add_vertex({0, 0, 0});
+    const CurveId line = pole_model.add_curve(Line(Point3::Zero(), Vector3::UnitX()));
+    const EdgeId pole = pole_model.add_degenerate_edge(apex, Interval{0.0, 1.0});
+    CHECK_THROWS_AS(pole_model.set_edge_curve(pole, line, Interval{0.0, 1.0}, true), TopologyError);
+}
