@@ -223,6 +223,8 @@ struct ImageWalk {
 bool along_iso_line(const Curve& c, double t0, double t1, const Surface& s,
                     const Tolerance& model_tol);
 
+// Whether the image of the boundary piece from p (of source src) on s is known to be straight:
+// a pole or gap segment, a p-curve line, a line on a plane.
 bool straight_image(const Model& m, const BoundaryPoint& p, UvSource src, const Surface& s);
 
 // Where between `from` and `to` the image's coordinate `axis` reaches x, by regula falsi

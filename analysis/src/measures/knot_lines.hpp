@@ -51,10 +51,13 @@ void knot_lines_near(const KnotLines& lines, int axis, double lo, double hi, Vis
 void line_crossings(const KnotLines& lines, int axis, double x0, double x1, double margin,
                     std::vector<double>& out);
 
+// A B-spline curve's distinct knots within its domain, appended to out (none for other curves).
 void add_curve_knots(const Curve& c, const Tolerance& tol, std::vector<double>& out);
 
+// The knot lines of surface s (sorted), with the periods p of its closed directions.
 KnotLines knot_lines(const Surface& s, const detail::Periods& p, const Tolerance& tol);
 
+// A convex (u, v) polygon: a triangle, or a piece of one cut along knot lines.
 using Polygon = std::vector<Point2>;
 
 // The triangle a, b, c cut along the knot lines that cross it, as counter-clockwise

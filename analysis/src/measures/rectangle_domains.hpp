@@ -30,6 +30,8 @@ struct WholeRectangle : FaceTriangulation::Band {
     }
 };
 
+// The face's domain as its patch's whole rectangle, when its one loop runs round the sides;
+// nullopt otherwise.
 std::optional<WholeRectangle> whole_rectangle(const Model& m, const FaceDomain& domain,
                                               const detail::FaceSurface& s, const Surface& surface,
                                               const Tolerance& tol);
@@ -59,10 +61,15 @@ struct NearRectangle {
     std::array<bool, 4> along_free{};
 };
 
+// The face's domain as a near rectangle (above), when its one loop runs beside the sides;
+// nullopt otherwise.
 std::optional<NearRectangle> near_rectangle(const Model& m, const FaceDomain& domain,
                                             const detail::FaceSurface& s, const Surface& surface,
                                             const KnotLines& lines, const Tolerance& tol);
 
+// The domain of a cylinder or cone face that is a whole band round its axis (u over a full
+// turn, v between two circles about the axis, no apex inside), which one rule integrates
+// exactly (band_rule; why it is exact is at its definition); nullopt otherwise.
 std::optional<WholeRectangle> whole_band(const Model& m, const FaceDomain& domain,
                                          const detail::FaceSurface& s, const Surface& surface,
                                          const Tolerance& tol);
