@@ -432,6 +432,39 @@ TEST_CASE("tight bounding boxes from the geometry") {
     }
 }
 
+TEST_CASE("a torus band's crest inside the face bounds its box") {
+    // A seamless band of a torus about z between the circles 17 degrees below the crest's
+    // plane and 131 degrees round from it (as files write such a face: two circles, no seam):
+    // no edge reaches the crest circle (z = r) or the outer equator (radius R + r), which
+    // bound the face. Along both the coordinate is flat, so its Hessian there is singular:
+    // the search must still step across to them, not stop at the start nearest to them (which
+    // leaves the box short by r (1 - cos) of that start's angle off the crest).
+    const double R = 4.0, r = 1.0;
+    const double a0 = -17.0 * kPi / 180.0, a1 = 131.0 * kPi / 180.0;
+    const Tolerance tol;
+    Model m;
+    const ShellId sh = m.add_shell(SolidId(), false);
+    const auto circle = [&](double a) {
+        const double z = r * std::sin(a), radius = R + r * std::cos(a);
+        const VertexId v = m.add_vertex(Point3(radius, 0, z));
+        const Frame level(Point3(0, 0, z), Vector3::UnitZ(), Vector3::UnitX());
+        return m.add_edge(v, v, m.add_curve(Circle(level, radius)), {0.0, 2 * kPi});
+    };
+    const EdgeId low = circle(a0), high = circle(a1);
+    const std::vector<LoopSpec> loops = {LoopSpec{{{low, true, std::nullopt}}, true},
+                                         LoopSpec{{{high, false, std::nullopt}}, false}};
+    const FaceId f =
+        add_face_from_loops(m, sh, m.add_surface(ToroidalSurface(Frame(), R, r)), true, loops, tol);
+    const Box3 box = face_box(m, f, tol);
+    INFO("top " << box.max().z() << ", want " << r << "; outer " << box.max().x() << ", want "
+                << R + r);
+    CHECK(std::abs(box.max().z() - r) < 1e-9);
+    CHECK(std::abs(box.max().x() - (R + r)) < 1e-9);
+    CHECK(std::abs(box.min().y() + (R + r)) < 1e-9);
+    // The lower circle is the lowest: the band's bottom is an edge's.
+    CHECK(std::abs(box.min().z() - r * std::sin(a0)) < 1e-9);
+}
+
 TEST_CASE("edge box of a B-spline lying flat in part: the plateau and the bump both bound it") {
     // A quadratic B-spline in the plane z = 0 over its first half (x and y vary, z stays
     // 0 exactly: every sample there is a plateau of z) that rises to a bump past the middle:

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
+
+#include <Eigen/Eigenvalues>
 
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
@@ -65,6 +68,25 @@ bool inside(const FaceDomain& d, const Point2& p) {
         }
     }
     return in;
+}
+
+// Whether p lies on one of the domain's boundary chords, to the parametric tolerance: a
+// point of the face too (a band's extreme on its cut, the seam line its domain is opened
+// along, lies on both copies of the cut and inside neither).
+bool on_boundary(const FaceDomain& d, const Point2& p, const Tolerance& tol) {
+    for (const DomainLoop& l : d.loops) {
+        const std::size_t n = l.points.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            const Point2& a = l.points[i].uv;
+            const Vector2 ab = l.points[(i + 1) % n].uv - a;
+            const double len2 = ab.squaredNorm();
+            const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+            if (tol.same_parameter((a + t * ab - p).norm(), 0.0)) {
+                return true;
+            }
+        }
+    }
+    return false;
 }
 
 // The box of a conic arc o + a cos t x + b sin t y, t in [lo, hi], in closed form: along
@@ -145,6 +167,26 @@ Box3 moved_edge_box(const Model& m, EdgeId e, const Transform* moved) {
     return curve_piece_box(m.curve(ed.curve), ed.range);
 }
 
+// Newton's step towards a ridge's crest, where the coordinate (a torus's height along its
+// top circle) has a maximum across one direction and is flat along the other, and its Hessian
+// is singular: the step across alone, when along the flat direction the coordinate changes by
+// less than the linear tolerance over the face's reach in (u, v); nullopt otherwise.
+std::optional<Vector2> ridge_step(const Vector2& g, const Eigen::Matrix2d& h, double reach,
+                                  const Tolerance& tol) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(h);
+    const Vector2 lambda = eig.eigenvalues();  // ascending
+    if (!(lambda[0] < 0.0)) {
+        return std::nullopt;
+    }
+    const Vector2 across = eig.eigenvectors().col(0), along = eig.eigenvectors().col(1);
+    const double change =
+        std::abs(g.dot(along)) * reach + 0.5 * std::abs(lambda[1]) * reach * reach;
+    if (!tol.is_zero(change)) {
+        return std::nullopt;
+    }
+    return Vector2(-(g.dot(across) / lambda[0]) * across);
+}
+
 }  // namespace
 
 Box3 edge_box(const Model& m, EdgeId e, const Tolerance&) {
@@ -188,6 +230,17 @@ Box3 detail::face_box_from(const Model& m, FaceId f, const FaceTriangulation& tr
             starts.push_back(tri.uv[i]);
         }
     }
+    // How far apart in (u, v) the face's points can lie.
+    Eigen::AlignedBox2d extent;
+    for (const Point2& p : tri.uv) {
+        extent.extend(p);
+    }
+    for (const DomainLoop& l : tri.domain.loops) {
+        for (const BoundaryPoint& p : l.points) {
+            extent.extend(p.uv);
+        }
+    }
+    const double reach = extent.isEmpty() ? 0.0 : extent.diagonal().norm();
     std::vector<Point3> at(starts.size());
     for (std::size_t i = 0; i < starts.size(); ++i) {
         at[i] = place(s.point(starts[i]));
@@ -219,17 +272,21 @@ Box3 detail::face_box_from(const Model& m, FaceId f, const FaceTriangulation& tr
                     Eigen::Matrix2d h;
                     h << sign * d.duu[axis], sign * d.duv[axis], sign * d.duv[axis],
                         sign * d.dvv[axis];
-                    if (!(h.determinant() > 0.0 && h(0, 0) < 0.0)) {
+                    Vector2 step;
+                    if (h.determinant() > 0.0 && h(0, 0) < 0.0) {
+                        step = -h.inverse() * g;
+                    } else if (const std::optional<Vector2> across = ridge_step(g, h, reach, tol)) {
+                        step = *across;
+                    } else {
                         break;  // not near a maximum: the samples already bound it
                     }
-                    const Vector2 step = -h.inverse() * g;
                     uv += step;
                     if (tol.same_parameter(step.norm(), 0.0)) {
                         converged = true;
                         break;
                     }
                 }
-                if (converged && inside(tri.domain, uv)) {
+                if (converged && (inside(tri.domain, uv) || on_boundary(tri.domain, uv, tol))) {
                     box.extend(place(s.point(uv)));
                 }
             }
