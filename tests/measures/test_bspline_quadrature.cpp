@@ -359,3 +359,42 @@ TEST_CASE("a face whose edges leave its patch: the image runs along the patch bo
     INFO("relative error " << rel(*a, 0.87));
     CHECK(rel(*a, 0.87) < 1e-12);
 }
+
+TEST_CASE("a knot cell short of the accuracy is raised past the full order before any split") {
+    // The cylinder's side as two NURBS halves, each on a patch running 10 degrees past the cut:
+    // near rectangles, integrated over their knot cells with slivers along the sides. A cell
+    // is one rational piece, smooth throughout: two points more per direction converge it
+    // where the four quarters of a split (each as costly as the cell) were needed before.
+    const double r = 10.0, h = 20.0;
+    const std::filesystem::path file =
+        test_support::source_dir() / "fixtures" / "step" / "cylinder_nurbs_halves.step";
+    const step::ImportResult imported = step::import_file(file);
+    REQUIRE(imported.model.solids().begin() != imported.model.solids().end());
+    const Model& m = imported.model;
+    const SolidId solid = *m.solids().begin();
+    MassOptions unrefined;
+    unrefined.max_quadrature_splits = 0;
+    const MassTable refined = solid_mass_table(m, solid, imported.tolerance);
+    const MassTable fixed = solid_mass_table(m, solid, imported.tolerance, unrefined);
+    REQUIRE(refined.faces.size() == fixed.faces.size());
+    double area = 0.0, error = 0.0;
+    std::size_t bspline_faces = 0;
+    for (std::size_t i = 0; i < refined.faces.size(); ++i) {
+        const FaceIntegrals& fi = refined.faces[i];
+        if (!std::holds_alternative<BSplineSurface>(m.face_surface(fi.face))) {
+            continue;
+        }
+        ++bspline_faces;
+        REQUIRE(fi.ok());
+        INFO("face " << fi.face.index() << ": " << fi.triangles << " cells, "
+                     << fixed.faces[i].triangles << " before refinement");
+        CHECK(fi.triangles == fixed.faces[i].triangles);
+        area += fi.area;
+        error += fi.area_error;
+    }
+    CHECK(bspline_faces == 2);
+    const double want = 2.0 * kPi * r * h;
+    INFO("side " << area << " +- " << error << ", want " << want);
+    CHECK(std::abs(area - want) <= error);
+    CHECK(error <= 0.1 * kDefaultRelativeAccuracy * want);
+}

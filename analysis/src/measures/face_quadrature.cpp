@@ -488,8 +488,9 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     }
 
     // Local refinement: raise the order of the piece whose estimate is largest (flux in area
-    // units), or split it once it is at the full order, until the face's summed estimate
-    // meets the target or the budget of splits runs out.
+    // units), or split it once it is at the full order (a knot cell's: Rules::cell_highest),
+    // until the face's summed estimate meets the target or the budget of splits runs out. A
+    // cell's quarters start again from the full order.
     const auto weight = [&](const Piece& p) {
         return std::max({p.area_error, p.flux_error / scale, p.second_error / (scale * scale)});
     };
@@ -523,7 +524,8 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             // A piece not yet rated gets its rate from a third rule, one below the full order
             // is raised to it; either way it is estimated afresh and queued again.
             const bool to_rate = !pieces[k].rated && can_rate(pieces[k]);
-            if (to_rate || pieces[k].order < full_order) {
+            const int top = pieces[k].cell ? rules.cell_highest() : full_order;
+            if (to_rate || pieces[k].order < top) {
                 Piece& p = pieces[k];
                 area -= p.hi.area;
                 area_error -= p.area_error;
@@ -532,7 +534,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                 if (to_rate) {
                     rate(p);
                 } else {
-                    evaluate(p, full_order);
+                    evaluate(p, std::min(top, p.order + kErrorRuleDrop));
                 }
                 area += p.hi.area;
                 area_error += p.area_error;
@@ -592,7 +594,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                 Piece& child = children[c];
                 child.order = 0;
                 child.rated = false;
-                evaluate(child, parent.order);
+                evaluate(child, parent.cell ? std::min(parent.order, full_order) : parent.order);
                 area += child.hi.area;
                 area_error += child.area_error;
                 flux_error += child.flux_error;

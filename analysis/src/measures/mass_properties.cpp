@@ -36,9 +36,9 @@ Point3 detail::reference_point(const ModelSampling& sampling, std::span<const Fa
 }
 
 FaceIntegrals detail::integrate_face(const Model& m, const FaceTriangulation& tri,
-                             const ModelSampling& /*sampling*/, const Point3& ref,
-                             const Tolerance& tol, int gauss_points, bool orient_by_loops,
-                             const QuadratureRefinement& refine) {
+                                     const ModelSampling& /*sampling*/, const Point3& ref,
+                                     const Tolerance& tol, int gauss_points, bool orient_by_loops,
+                                     const QuadratureRefinement& refine) {
     FaceIntegrals out;
     out.face = tri.face;
     if (!tri.ok()) {
@@ -49,8 +49,8 @@ FaceIntegrals detail::integrate_face(const Model& m, const FaceTriangulation& tr
     out.area_uncertainty = tri.domain.area_uncertainty;
     Rules rules;
     rules.highest = std::max(1, gauss_points);
-    rules.by_points.resize(static_cast<std::size_t>(rules.highest) + 1);
-    for (int k = 1; k <= rules.highest; ++k) {
+    rules.by_points.resize(static_cast<std::size_t>(rules.cell_highest()) + 1);
+    for (int k = 1; k <= rules.cell_highest(); ++k) {
         rules.by_points[static_cast<std::size_t>(k)] = gauss_legendre(k);
     }
     rules.exact_quadratic = gauss_legendre(2);

@@ -70,7 +70,7 @@ struct Piece {
 };
 
 struct Rules {
-    /// By points per direction, 1 to the face's highest order.
+    /// By points per direction, 1 to the highest order of any piece (cell_highest).
     std::vector<GaussLegendre> by_points;
     const GaussLegendre& g(int n) const { return by_points[static_cast<std::size_t>(n)]; }
     /// The λ direction of a sliver: its Jacobian is linear in λ and the sliver is thin, so
@@ -84,6 +84,11 @@ struct Rules {
     /// is of degree 3 in λ: the same polynomial times a Jacobian linear in λ).
     GaussLegendre exact_quadratic;
     int highest = 1;  ///< the face's full order
+    /// A knot cell's: two points more. On a cell the surface is one polynomial (or rational)
+    /// piece, its integrands analytic, and a higher rule converges far sooner than the four
+    /// quarters a split makes (each as costly as the cell).
+    int cell_highest() const { return highest + kCellExtraPoints; }
+    static constexpr int kCellExtraPoints = 2;
 };
 
 inline bool affine_parametrisation(const Surface& s) {
