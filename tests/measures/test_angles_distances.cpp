@@ -433,10 +433,10 @@ TEST_CASE("tight bounding boxes from the geometry") {
 }
 
 TEST_CASE("a torus band's crest inside the face bounds its box") {
-    // A seamless band of a torus about z between the circles 17 degrees below the crest's
-    // plane and 131 degrees round from it (as files write such a face: two circles, no seam):
-    // no edge reaches the crest circle (z = r) or the outer equator (radius R + r), which
-    // bound the face. Along both the coordinate is flat, so its Hessian there is singular:
+    // A seamless band of a torus about z between the circles 17 degrees below its equator and
+    // 131 degrees round from it, over the crest (as files write such a face: two circles, no
+    // seam): no edge reaches the crest circle (z = r) or the outer equator (radius R + r),
+    // which bound the face. Along both the coordinate is flat, so its Hessian there is singular:
     // the search must still step across to them, not stop at the start nearest to them (which
     // leaves the box short by r (1 - cos) of that start's angle off the crest).
     const double R = 4.0, r = 1.0;
