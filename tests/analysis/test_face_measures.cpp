@@ -95,7 +95,7 @@ TEST_CASE("the whole analysis of a fixture triangulates and images each face onc
           "[measures][session][fixtures]") {
     const Tolerance tol(1e-7, 1e-9, 1e-9);
     std::size_t merged_faces = 0;  // maximal faces that merged file faces, over the catalog
-    std::uint64_t edge_loops = 0, self_imaged = 0;  // over the catalog
+    std::uint64_t edge_loops = 0, self_imaged = 0;   // over the catalog
     std::uint64_t whole_bands = 0, by_boundary = 0;  // over the catalog
     for (const fixtures::Fixture& fx : fixtures::catalog()) {
         const topology::Model m = fx.build_as_imported();
@@ -176,10 +176,11 @@ TEST_CASE("analyze on a fixture's STEP file triangulates each face once",
           "[measures][session][cli]") {
     const char* src = std::getenv("BREPSCOPE_SOURCE_DIR");
     const std::filesystem::path root = src ? src : BREPSCOPE_TEST_SOURCE_DIR;
-    for (const char* name : {"bossed_hub_9", "tangent_cusp_7b"}) {
+    for (const char* name : {"blade_hub_5", "rounded_brick"}) {
         const auto file = (root / "fixtures" / "step" / (std::string(name) + ".step")).string();
         REQUIRE(std::filesystem::exists(file));
-        // The faces that need triangles: all but the whole bands.
+        // The faces that need triangles: all but the whole bands and the faces integrated
+        // along their boundary (planes, cylinders, cones).
         const step::ImportResult imported = step::import_file(file);
         const analysis::PartAnalysis part(imported.model, imported.tolerance);
         std::size_t faces = 0, triangulated = 0;

@@ -237,8 +237,11 @@ TEST_CASE("an edge left out of both its faces' loops: closed along their interse
                                "#393=EDGE_LOOP('',(#387,#388,#389,#391,#392));");
     text = test_support::replaced(text, "#444=EDGE_LOOP('',(#440,#441,#442,#443));",
                                   "#444=EDGE_LOOP('',(#440,#441,#442));");
+    const std::uint64_t imaged_before = analysis::measures::domains_imaged();
     const auto [mp, used] = measured_counting(text);
+    const std::uint64_t imaged_between = analysis::measures::domains_imaged();
     const auto [whole, whole_used] = measured_counting(plain);
+    const std::uint64_t imaged_after = analysis::measures::domains_imaged();
     REQUIRE(whole.ok());
     REQUIRE(mp.ok());
     REQUIRE(mp.remarks.size() == 2);
@@ -253,10 +256,12 @@ TEST_CASE("an edge left out of both its faces' loops: closed along their interse
     CHECK(std::abs(mp.area - whole.area) <= mp.area_uncertainty);
     INFO("volume " << mp.volume << " +- " << mp.volume_uncertainty << " against " << whole.volume);
     CHECK(std::abs(mp.volume - whole.volume) <= mp.volume_uncertainty);
-    // One triangulation per blend (its six planes are integrated along their boundary, the
-    // one with the gap too): closing costs no resampling.
-    CHECK(whole_used == 2);
+    // No triangulation at all (the six planes and the two blends are integrated along their
+    // boundary, the two with the gap too), and each face imaged once: closing costs no
+    // resampling.
+    CHECK(whole_used == 0);
     CHECK(used == whole_used);
+    CHECK(imaged_between - imaged_before == imaged_after - imaged_between);
 
     // Two edges in a row left out of the plane's loop: no other face has both ends of that
     // gap, so nothing says where the boundary runs; the face is named, not guessed.
@@ -355,7 +360,7 @@ TEST_CASE("cone with apex, and frustum") {
 TEST_CASE("a cylinder or cone band round its axis takes one exact rule") {
     // A whole turn between two circles: its integrands are trigonometric in u and cubic at
     // most in v, which the band rule integrates exactly, in one piece. Elsewhere (the slot's
-    // half-cylinder) the face keeps its triangles.
+    // half-cylinder) the face is integrated along its boundary, exactly too.
     const auto band_faces = [](const Model& m, SolidId s, const Tolerance& tol) {
         const MassTable t = solid_mass_table(m, s, tol);
         std::vector<FaceIntegrals> out;
@@ -407,7 +412,47 @@ TEST_CASE("a cylinder or cone band round its axis takes one exact rule") {
     const SolidId s = make_slot(m, Frame());
     const std::vector<FaceIntegrals> half = band_faces(m, s, tol);
     REQUIRE(half.size() == 1);
-    CHECK(half[0].triangles > 1);
+    CHECK_FALSE(half[0].triangulated);  // along its boundary (see below)
+    CHECK(rel(half[0].area, kPi) < 1e-13);
+}
+
+TEST_CASE("a cylinder or cone face that is no band is integrated along its boundary") {
+    // Half a frustum (radius 1 at the bottom, 2 at height 2), bounded by two half circles
+    // and two rulings: on a cone every integrand is a polynomial of degree 3 at most in v (the
+    // radius affine in v and of one sign), so Green's theorem with the inner integral along v
+    // takes 2 points there, and only the outer one, along the loop, needs refining. No
+    // triangle nor sliver: its area is exact to round-off.
+    const double r1 = 1.0, r2 = 2.0, h = 2.0;
+    const Tolerance tol;
+    Model m;
+    const ShellId sh = m.add_shell(SolidId(), false);
+    const VertexId a = m.add_vertex(Point3(r1, 0, 0)), b = m.add_vertex(Point3(-r1, 0, 0));
+    const VertexId c = m.add_vertex(Point3(-r2, 0, h)), d = m.add_vertex(Point3(r2, 0, h));
+    const Circle bottom(Frame(), r1);
+    const Circle top(Frame(Point3(0, 0, h), Vector3::UnitZ(), Vector3::UnitX()), r2);
+    const EdgeId low = add_arc_edge(m, a, b, bottom, 0.0, kPi);
+    const EdgeId left = add_line_edge(m, b, c);
+    const EdgeId high = add_arc_edge(m, d, c, top, 0.0, kPi);
+    const EdgeId right = add_line_edge(m, d, a);
+    const std::vector<LoopSpec> loops = {LoopSpec{{{low, true, std::nullopt},
+                                                   {left, true, std::nullopt},
+                                                   {high, false, std::nullopt},
+                                                   {right, true, std::nullopt}},
+                                                  true}};
+    const double semi_angle = std::atan((r2 - r1) / h);
+    const FaceId f = add_face_from_loops(
+        m, sh, m.add_surface(ConicalSurface(Frame(), r1, semi_angle)), true, loops, tol);
+    const FaceId faces[] = {f};
+    const MassTable t = face_mass_table(m, faces, tol, MassOptions{});
+    REQUIRE(t.faces.size() == 1);
+    const FaceIntegrals& fi = t.faces.front();
+    REQUIRE(fi.ok());
+    CHECK_FALSE(fi.triangulated);
+    CHECK(fi.slivers > 0);  // the loop's pieces
+    const double area = 0.5 * kPi * (r1 + r2) * std::sqrt(h * h + (r1 - r2) * (r1 - r2));
+    INFO("area " << fi.area << ", want " << area << ", bound " << fi.area_error);
+    CHECK(rel(fi.area, area) < 1e-13);
+    CHECK(std::abs(fi.area - area) <= fi.area_error);
 }
 
 TEST_CASE("sphere: poles") {

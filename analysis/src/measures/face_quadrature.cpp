@@ -55,12 +55,16 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     const std::optional<NearRectangle> near =
         whole || tri.by_boundary ? std::nullopt
                                  : near_rectangle(m, tri.domain, s, surface, lines, tol);
-    // A plane face integrated along its boundary (green_rule): the loops' straight pieces
+    // A face integrated along its boundary (green_rule): on a plane the loops' straight pieces
     // exactly, into green_straight, and each curved one as pieces of its own with the loop's
-    // u_ref; everything counted with the loops' sense in (u, v), which makes it the domain's.
+    // reference coordinate; on a cylinder or cone (the inner integral along v) every piece but
+    // a vertex's gap as pieces of their own; everything counted with the loops' sense in
+    // (u, v), which makes it the domain's.
     Sums green_straight;
     std::vector<double> green_ref;  // by boundary curve
     const double green_sense = tri.domain.normal_along_uv ? 1.0 : -1.0;
+    const bool green_plane = std::holds_alternative<Plane>(surface);
+    const int green_axis = green_plane ? 0 : 1;
     const auto add_cells = [&](const Point2& lo, const Point2& hi) {
         const std::vector<double> us = cell_lines(lines.at[0], lo.x(), hi.x(), tol);
         const std::vector<double> vs = cell_lines(lines.at[1], lo.y(), hi.y(), tol);
@@ -80,11 +84,32 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             // Near the loop's middle, so that G stays of the size of the loop's own terms.
             double u_ref = 0.0;
             for (const BoundaryPoint& p : l.points) {
-                u_ref += p.uv.x();
+                u_ref += p.uv[green_axis];
             }
             u_ref /= static_cast<double>(std::max<std::size_t>(n, 1));
+            // A straight segment: on a plane exactly; elsewhere (a vertex's gap, a vertex
+            // tolerance long) by the full-order rule, exact to round-off over so short a span.
             const auto segment = [&](const Point2& a, const Point2& b) {
-                green_segment(s, a, b, rules.exact_quadratic, u_ref, ref, sense, green_straight);
+                green_segment(s, a, b, green_plane ? rules.exact_quadratic : rules.g(rules.highest),
+                              rules.exact_quadratic, u_ref, ref, sense, green_straight, green_axis);
+            };
+            // A straight piece of the loop on a cylinder or cone: its outer integrand is
+            // trigonometric in u, a piece of its own refined like the curved ones.
+            const auto straight_green = [&](const Point2& a, const Point2& b) {
+                BoundaryCurve bc;
+                bc.s = &s;
+                bc.tol = &tol;
+                bc.a = bc.c0 = bc.s0 = a;
+                bc.b = bc.c1 = bc.s1 = b;
+                bc.straight = true;
+                Piece piece;
+                piece.triangle.fill(Point2::Zero());  // unused
+                piece.sliver = static_cast<int>(curves.size());
+                piece.green = true;
+                curves.push_back(bc);
+                curve_scale.push_back(green_sense);
+                green_ref.push_back(u_ref);
+                pieces.push_back(piece);
             };
             // Each piece's exact boundary and ends: a gap's or pole's chord is the boundary
             // there (no curve).
@@ -108,12 +133,12 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                     segment(last, e0);
                 }
                 if (!exact_of[i]) {
-                    segment(e0, e1);
+                    green_plane ? segment(e0, e1) : straight_green(e0, e1);
                     continue;
                 }
                 const BoundaryCurve& bc = *exact_of[i];
                 if (straight_piece(m, l, i, bc, surface, tol)) {
-                    segment(e0, e1);
+                    green_plane ? segment(e0, e1) : straight_green(e0, e1);
                     continue;
                 }
                 // Split where the curve (or p-curve) is only piecewise smooth: its knots.
@@ -380,7 +405,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             const auto k = static_cast<std::size_t>(p.sliver);
             Sums raw;
             green_rule(s, curves[k], p.tau0, p.tau1, rules.g(n), rules.exact_quadratic,
-                       green_ref[k], ref, sense, raw);
+                       green_ref[k], ref, sense, raw, green_axis);
             sums.add(raw, curve_scale[k]);
         } else {
             const auto k = static_cast<std::size_t>(p.sliver);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <span>
@@ -315,6 +316,35 @@ bool bounds_as_written(const FaceDomain& domain, const Tolerance& tol) {
                .chords == 0;
 }
 
+// Whether Green's theorem with a 2-point inner rule integrates the face exactly but for its
+// boundary (green_rule): a plane (the inner integral along u), a cylinder, or a cone whose
+// domain keeps to one side of its apex (along v; across the apex |ρ| kinks and the
+// integrands are no polynomials in v).
+bool by_boundary_kind(const Surface& surface, const FaceDomain& domain, const Tolerance& tol) {
+    if (std::holds_alternative<Plane>(surface) ||
+        std::holds_alternative<CylindricalSurface>(surface)) {
+        return true;
+    }
+    const auto* cone = std::get_if<ConicalSurface>(&surface);
+    if (!cone) {
+        return false;
+    }
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const DomainLoop& l : domain.loops) {
+        for (const BoundaryPoint& p : l.points) {
+            lo = std::min(lo, p.uv.y());
+            hi = std::max(hi, p.uv.y());
+        }
+    }
+    if (!(lo <= hi)) {
+        return false;
+    }
+    const double rho_lo = cone->radius() + lo * std::tan(cone->semi_angle());
+    const double rho_hi = cone->radius() + hi * std::tan(cone->semi_angle());
+    // An end at the apex may lie a round-off beyond it.
+    return !(rho_lo * rho_hi < 0.0 && !tol.is_zero(rho_lo) && !tol.is_zero(rho_hi));
+}
+
 }  // namespace
 
 FaceTriangulation detail::quadrature_triangulation(const Model& m, FaceId f,
@@ -332,9 +362,10 @@ FaceTriangulation detail::quadrature_triangulation(const Model& m, FaceId f,
             return out;
         }
     }
-    // A plane face is integrated along its boundary (green_rule), untriangulated, wherever
-    // its loops bound it as they run.
-    if (domain.ok() && std::holds_alternative<Plane>(surface) && bounds_as_written(domain, tol)) {
+    // A plane, cylinder or cone face is integrated along its boundary (green_rule),
+    // untriangulated, wherever its loops bound it as they run (a cone's on one side of its
+    // apex).
+    if (domain.ok() && by_boundary_kind(surface, domain, tol) && bounds_as_written(domain, tol)) {
         FaceTriangulation out = untriangulated(f, std::move(domain));
         out.by_boundary = true;
         return out;

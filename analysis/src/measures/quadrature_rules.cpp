@@ -70,17 +70,29 @@ bool sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double t
     return any_border != all_borders;
 }
 
-void green_inner(PointBatch& batch, const Point2& uv, double u_ref, double w,
-                 const GaussLegendre& inner) {
-    const double du = uv.x() - u_ref;
+namespace {
+
+// The outer rule's weight along the boundary: dv for an inner integral along u, −du for one
+// along v.
+double green_outer(const Vector2& d, int axis) {
+    return axis == 0 ? d.y() : -d.x();
+}
+
+}  // namespace
+
+void green_inner(PointBatch& batch, const Point2& uv, double ref_coord, double w,
+                 const GaussLegendre& inner, int axis) {
+    const double d = uv[axis] - ref_coord;
     for (std::size_t k = 0; k < inner.x.size(); ++k) {
-        batch.add(Point2(u_ref + du * inner.x[k], uv.y()), w * du * inner.w[k]);
+        Point2 p = uv;
+        p[axis] = ref_coord + d * inner.x[k];
+        batch.add(p, w * d * inner.w[k]);
     }
 }
 
 void green_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double tau0, double tau1,
-                const GaussLegendre& gt, const GaussLegendre& inner, double u_ref,
-                const Point3& ref, double sense, Sums& out) {
+                const GaussLegendre& gt, const GaussLegendre& inner, double ref_coord,
+                const Point3& ref, double sense, Sums& out, int axis) {
     const double span = tau1 - tau0;
     PointBatch batch(s, ref, sense, out);
     ImageWalk walk;
@@ -89,17 +101,19 @@ void green_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double ta
         Point2 gamma;
         Vector2 dgamma;
         walk.next(bc, tau, &gamma, &dgamma, nullptr);
-        green_inner(batch, gamma, u_ref, span * gt.w[i] * dgamma.y(), inner);
+        green_inner(batch, gamma, ref_coord, span * gt.w[i] * green_outer(dgamma, axis), inner,
+                    axis);
     }
 }
 
 void green_segment(const detail::FaceSurface& s, const Point2& a, const Point2& b,
-                   const GaussLegendre& rule, double u_ref, const Point3& ref, double sense,
-                   Sums& out) {
+                   const GaussLegendre& rule, const GaussLegendre& inner, double ref_coord,
+                   const Point3& ref, double sense, Sums& out, int axis) {
     const Vector2 d = b - a;
     PointBatch batch(s, ref, sense, out);
     for (std::size_t i = 0; i < rule.x.size(); ++i) {
-        green_inner(batch, a + rule.x[i] * d, u_ref, rule.w[i] * d.y(), rule);
+        green_inner(batch, a + rule.x[i] * d, ref_coord, rule.w[i] * green_outer(d, axis), inner,
+                    axis);
     }
 }
 

@@ -28,25 +28,29 @@ bool sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double t
                  const GaussLegendre& gt, const GaussLegendre& gl, const Point3& ref, double sense,
                  const KnotLines* lines, Sums& out);
 
-// A plane face by Green's theorem: ∬_D g du dv = ∮ G dv round the loops (each running with
-// the domain on its left, as a valid face's do), where G(u, v) = ∫ g(s, v) ds from u_ref to u
-// and u_ref is any constant of the loop (its terms over a closed loop cancel). On a plane
-// every integrand g of Sums is a polynomial of degree at most 2 in (u, v), so the inner
-// integral is exact with 2 points, and along a straight piece so is the outer one (G is
-// cubic there). Only curved pieces need a rule of their own, and no triangle nor sliver is
-// needed: the boundary is integrated exactly where it runs.
-void green_inner(PointBatch& batch, const Point2& uv, double u_ref, double w,
-                 const GaussLegendre& inner);
+// A face by Green's theorem: ∬_D g du dv = ∮ G dv round the loops (each running with the
+// domain on its left, as a valid face's do), where G(u, v) = ∫ g(s, v) ds from u_ref to u
+// and u_ref is any constant of the loop (its terms over a closed loop cancel); or, along v
+// (inner axis 1), ∬_D g du dv = −∮ H du with H(u, v) = ∫ g(u, t) dt from v_ref to v. On a
+// plane every integrand g of Sums is a polynomial of degree at most 2 in (u, v), and on a
+// cylinder or cone (v along the axis, the radius affine in v and of one sign) of degree at
+// most 3 in v, so the inner integral is exact with 2 points (along u on a plane, along v on
+// the others). On a plane the outer one is exact too along a straight piece (G is cubic
+// there); elsewhere, and along curved pieces, the outer integral takes rules of its own. No
+// triangle nor sliver is needed: the boundary is integrated exactly where it runs.
+void green_inner(PointBatch& batch, const Point2& uv, double ref_coord, double w,
+                 const GaussLegendre& inner, int axis = 0);
 
-// ∫ G dv along bc's image for tau in [tau0, tau1] by the rule gt.
+// ∫ G dv (or −∫ H du, inner axis 1) along bc's image for tau in [tau0, tau1] by the rule gt.
 void green_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double tau0, double tau1,
-                const GaussLegendre& gt, const GaussLegendre& inner, double u_ref,
-                const Point3& ref, double sense, Sums& out);
+                const GaussLegendre& gt, const GaussLegendre& inner, double ref_coord,
+                const Point3& ref, double sense, Sums& out, int axis = 0);
 
-// The same along the straight segment a -> b, exactly (rule: the 2-point one).
+// The same along the straight segment a -> b by the outer rule `rule` (on a plane the 2-point
+// one, exactly) and the 2-point inner one.
 void green_segment(const detail::FaceSurface& s, const Point2& a, const Point2& b,
-                   const GaussLegendre& rule, double u_ref, const Point3& ref, double sense,
-                   Sums& out);
+                   const GaussLegendre& rule, const GaussLegendre& inner, double ref_coord,
+                   const Point3& ref, double sense, Sums& out, int axis = 0);
 
 // Tensor-product rule on the (u, v) rectangle [lo, hi].
 void rectangle_rule(const detail::FaceSurface& s, const Point2& lo, const Point2& hi,
