@@ -279,7 +279,7 @@ FaceTriangulation untriangulated(FaceId f, FaceDomain domain) {
     return out;
 }
 
-// Whether a plane face's loops bound its domain as they run, so that Green's theorem round
+// Whether a face's loops bound its domain as they run, so that Green's theorem round
 // them is the domain's integral: one loop runs the domain's way round (its outer one), every
 // other the opposite way (its holes), and the polygon of their samples crosses nowhere (where
 // it does, the triangulation and its checks decide what the file means: a loop written
@@ -310,7 +310,7 @@ bool bounds_as_written(const FaceDomain& domain, const Tolerance& tol) {
     if (outer != 1) {
         return false;
     }
-    // On a plane the area element is one number: any will do to weigh a crossing.
+    // Only whether chords cross counts here, not the area they misplace: any weight will do.
     return crossing_chords(
                polygons, [](const Point2&) { return 1.0; }, tol)
                .chords == 0;

@@ -78,10 +78,11 @@ struct MassOptions {
 /// line, a line on a plane, a projected circle about a surface's axis or a ruling) needs no
 /// sliver, or only the straight-sided one its ends' gap leaves. A B-spline face whose
 /// domain is its patch's whole parameter rectangle takes a tensor-product rule on each cell
-/// of the knot grid instead of triangles. A plane face whose loops bound it as they run is
-/// not triangulated at all: every integrand there is a polynomial of degree 2 in (u, v), and
-/// Green's theorem takes it round the exact boundary alone (exact along straight pieces, a
-/// rule along curved ones). r = x − reference, n the unit face normal.
+/// of the knot grid instead of triangles. A plane, cylinder or cone face whose loops bound it
+/// as they run is not triangulated at all: every integrand there is a polynomial of degree 2
+/// in (u, v) on a plane, of degree 3 at most in v on the others, and Green's theorem takes
+/// it round the exact boundary alone (on a plane exact along straight pieces; a rule along
+/// the others). r = x − reference, n the unit face normal.
 struct FaceIntegrals {
     topology::FaceId face;                   ///< the face integrated
     double area = 0.0;                       ///< ∫ dA
@@ -106,8 +107,8 @@ struct FaceIntegrals {
     std::size_t triangles = 0;
     /// Whether the domain was triangulated for the quadrature: not a whole band round a
     /// cylinder's or cone's axis, which takes a rule of its own over its (u, v) rectangle,
-    /// nor a plane face integrated along its boundary (then `slivers` counts the pieces of
-    /// its curved boundary).
+    /// nor a plane, cylinder or cone face integrated along its boundary (then `slivers`
+    /// counts the pieces of its boundary that take a rule of their own).
     bool triangulated = true;
     /// Curved-boundary pieces integrated beside them: the slivers between boundary chords and
     /// the exact boundary, after refinement (none where the boundary's image is straight).

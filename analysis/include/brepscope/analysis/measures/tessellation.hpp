@@ -35,8 +35,8 @@ struct FaceTriangulation {
         double off = 0.0;
     };
     std::optional<Band> band;
-    /// A plane face whose loops bound it as they run, integrated by Green's theorem along its
-    /// boundary alone (triangles then empty).
+    /// A plane, cylinder or cone face whose loops bound it as they run, integrated by Green's
+    /// theorem along its boundary alone (triangles then empty).
     bool by_boundary = false;
     /// Empty when the face was triangulated; otherwise why not.
     std::string problem;
