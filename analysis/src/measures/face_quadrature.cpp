@@ -93,6 +93,17 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                 green_segment(s, a, b, green_plane ? rules.exact_quadratic : rules.g(rules.highest),
                               rules.exact_quadratic, u_ref, ref, sense, green_straight, green_axis);
             };
+            // The boundary bc as Green pieces of their own, cut at `cuts` (sorted).
+            const auto add_green = [&](const BoundaryCurve& bc, const std::vector<double>& cuts) {
+                Piece piece;
+                piece.triangle.fill(Point2::Zero());  // unused
+                piece.sliver = static_cast<int>(curves.size());
+                piece.green = true;
+                curves.push_back(bc);
+                curve_scale.push_back(green_sense);
+                green_ref.push_back(u_ref);
+                add_cut(piece, cuts, pieces);
+            };
             // A straight piece of the loop on a cylinder or cone: its outer integrand is
             // trigonometric in u, a piece of its own refined like the curved ones.
             const auto straight_green = [&](const Point2& a, const Point2& b) {
@@ -102,14 +113,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                 bc.a = bc.c0 = bc.s0 = a;
                 bc.b = bc.c1 = bc.s1 = b;
                 bc.straight = true;
-                Piece piece;
-                piece.triangle.fill(Point2::Zero());  // unused
-                piece.sliver = static_cast<int>(curves.size());
-                piece.green = true;
-                curves.push_back(bc);
-                curve_scale.push_back(green_sense);
-                green_ref.push_back(u_ref);
-                pieces.push_back(piece);
+                add_green(bc, {});
             };
             // Each piece's exact boundary and ends: a gap's or pole's chord is the boundary
             // there (no curve).
@@ -149,14 +153,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                     }
                 }
                 std::sort(cuts.begin(), cuts.end());
-                Piece piece;
-                piece.triangle.fill(Point2::Zero());  // unused
-                piece.sliver = static_cast<int>(curves.size());
-                piece.green = true;
-                curves.push_back(bc);
-                curve_scale.push_back(green_sense);
-                green_ref.push_back(u_ref);
-                add_cut(piece, cuts, pieces);
+                add_green(bc, cuts);
             }
         }
     } else if (whole) {
