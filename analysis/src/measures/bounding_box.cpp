@@ -230,11 +230,8 @@ Box3 detail::face_box_from(const Model& m, FaceId f, const FaceTriangulation& tr
             starts.push_back(tri.uv[i]);
         }
     }
-    // How far apart in (u, v) the face's points can lie.
+    // How far apart in (u, v) the face's points can lie: its loops bound them all.
     Eigen::AlignedBox2d extent;
-    for (const Point2& p : tri.uv) {
-        extent.extend(p);
-    }
     for (const DomainLoop& l : tri.domain.loops) {
         for (const BoundaryPoint& p : l.points) {
             extent.extend(p.uv);

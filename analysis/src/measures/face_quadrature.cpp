@@ -81,17 +81,19 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         const Tolerance exact = tol.with_parametric(kBoundaryInversionParametric);
         for (const DomainLoop& l : tri.domain.loops) {
             const std::size_t n = l.points.size();
-            // Near the loop's middle, so that G stays of the size of the loop's own terms.
-            double u_ref = 0.0;
+            // The inner integral's start, near the loop's middle, so that G stays of the size
+            // of the loop's own terms.
+            double inner_ref = 0.0;
             for (const BoundaryPoint& p : l.points) {
-                u_ref += p.uv[green_axis];
+                inner_ref += p.uv[green_axis];
             }
-            u_ref /= static_cast<double>(std::max<std::size_t>(n, 1));
+            inner_ref /= static_cast<double>(std::max<std::size_t>(n, 1));
             // A straight segment: on a plane exactly; elsewhere (a vertex's gap, a vertex
             // tolerance long) by the full-order rule, exact to round-off over so short a span.
             const auto segment = [&](const Point2& a, const Point2& b) {
                 green_segment(s, a, b, green_plane ? rules.exact_quadratic : rules.g(rules.highest),
-                              rules.exact_quadratic, u_ref, ref, sense, green_straight, green_axis);
+                              rules.exact_quadratic, inner_ref, ref, sense, green_straight,
+                              green_axis);
             };
             // The boundary bc as Green pieces of their own, cut at `cuts` (sorted).
             const auto add_green = [&](const BoundaryCurve& bc, const std::vector<double>& cuts) {
@@ -101,7 +103,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
                 piece.green = true;
                 curves.push_back(bc);
                 curve_scale.push_back(green_sense);
-                green_ref.push_back(u_ref);
+                green_ref.push_back(inner_ref);
                 add_cut(piece, cuts, pieces);
             };
             // A straight piece of the loop on a cylinder or cone: its outer integrand is

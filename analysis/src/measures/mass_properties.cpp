@@ -50,11 +50,10 @@ FaceIntegrals detail::integrate_face(const Model& m, const FaceTriangulation& tr
     out.area_uncertainty = tri.domain.area_uncertainty;
     Rules rules;
     rules.highest = std::max(1, gauss_points);
-    rules.by_points.resize(static_cast<std::size_t>(rules.cell_highest()) + 1);
-    for (int k = 1; k <= rules.cell_highest(); ++k) {
-        rules.by_points[static_cast<std::size_t>(k)] = gauss_legendre(k);
+    for (int k = kMaxKeptGaussPoints + 1; k <= rules.cell_highest(); ++k) {
+        rules.beyond.push_back(gauss_legendre(k));
     }
-    rules.exact_quadratic = gauss_legendre(2);
+    rules.exact_quadratic = gauss_legendre_rule(2);
     const Sums hi = integrate(m, tri, ref, tol, rules, orient_by_loops, refine, out);
     out.normal_along_uv = tri.domain.normal_along_uv;
     out.area = hi.area;
@@ -339,10 +338,7 @@ bool by_boundary_kind(const Surface& surface, const FaceDomain& domain, const To
     if (!(lo <= hi)) {
         return false;
     }
-    const double rho_lo = cone->radius() + lo * std::tan(cone->semi_angle());
-    const double rho_hi = cone->radius() + hi * std::tan(cone->semi_angle());
-    // An end at the apex may lie a round-off beyond it.
-    return !(rho_lo * rho_hi < 0.0 && !tol.is_zero(rho_lo) && !tol.is_zero(rho_hi));
+    return !across_apex(*cone, lo, hi, tol);
 }
 
 }  // namespace

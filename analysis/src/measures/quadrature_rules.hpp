@@ -39,18 +39,18 @@ bool sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double t
 // there); elsewhere, and along curved pieces, the outer integral takes rules of its own. No
 // triangle nor sliver is needed: the boundary is integrated exactly where it runs.
 void green_inner(PointBatch& batch, const Point2& uv, double ref_coord, double w,
-                 const GaussLegendre& inner, int axis = 0);
+                 const GaussLegendre& inner, int axis);
 
 // ∫ G dv (or −∫ H du, inner axis 1) along bc's image for tau in [tau0, tau1] by the rule gt.
 void green_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double tau0, double tau1,
                 const GaussLegendre& gt, const GaussLegendre& inner, double ref_coord,
-                const Point3& ref, double sense, Sums& out, int axis = 0);
+                const Point3& ref, double sense, Sums& out, int axis);
 
 // The same along the straight segment a -> b by the outer rule `rule` (on a plane the 2-point
 // one, exactly) and the 2-point inner one.
 void green_segment(const detail::FaceSurface& s, const Point2& a, const Point2& b,
                    const GaussLegendre& rule, const GaussLegendre& inner, double ref_coord,
-                   const Point3& ref, double sense, Sums& out, int axis = 0);
+                   const Point3& ref, double sense, Sums& out, int axis);
 
 // Tensor-product rule on the (u, v) rectangle [lo, hi].
 void rectangle_rule(const detail::FaceSurface& s, const Point2& lo, const Point2& hi,
@@ -74,9 +74,14 @@ struct Piece {
 };
 
 struct Rules {
-    /// By points per direction, 1 to the highest order of any piece (cell_highest).
-    std::vector<GaussLegendre> by_points;
-    const GaussLegendre& g(int n) const { return by_points[static_cast<std::size_t>(n)]; }
+    /// By points per direction, 1 to the highest order of any piece (cell_highest): the kept
+    /// rules, and beyond them (a face asked for more) `beyond`, from kMaxKeptGaussPoints + 1.
+    std::vector<GaussLegendre> beyond;
+    const GaussLegendre& g(int n) const {
+        return n <= kMaxKeptGaussPoints
+                   ? gauss_legendre_rule(n)
+                   : beyond[static_cast<std::size_t>(n - kMaxKeptGaussPoints - 1)];
+    }
     /// The λ direction of a sliver: its Jacobian is linear in λ and the sliver is thin, so
     /// half the points suffice.
     const GaussLegendre& across(int n) const { return g(std::max(1, (n + 1) / 2)); }

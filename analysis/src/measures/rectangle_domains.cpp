@@ -258,15 +258,16 @@ std::optional<WholeRectangle> whole_band(const Model& m, const FaceDomain& domai
     if (tol.same_parameter(lo.y(), hi.y())) {
         return std::nullopt;  // no width: the triangles say what it is
     }
-    if (cone) {
-        const double rho_lo = cone->radius() + lo.y() * std::tan(cone->semi_angle());
-        const double rho_hi = cone->radius() + hi.y() * std::tan(cone->semi_angle());
-        // An end at the apex may lie a round-off beyond it.
-        if (rho_lo * rho_hi < 0.0 && !tol.is_zero(rho_lo) && !tol.is_zero(rho_hi)) {
-            return std::nullopt;
-        }
+    if (cone && across_apex(*cone, lo.y(), hi.y(), tol)) {
+        return std::nullopt;
     }
     return loop_round_rectangle(m, domain, s, tol, lo, hi);
+}
+
+bool across_apex(const ConicalSurface& cone, double lo, double hi, const Tolerance& tol) {
+    const double rho_lo = cone.radius() + lo * std::tan(cone.semi_angle());
+    const double rho_hi = cone.radius() + hi * std::tan(cone.semi_angle());
+    return rho_lo * rho_hi < 0.0 && !tol.is_zero(rho_lo) && !tol.is_zero(rho_hi);
 }
 
 void band_rule(const detail::FaceSurface& s, const WholeRectangle& band, const Point3& ref,

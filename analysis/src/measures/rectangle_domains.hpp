@@ -74,6 +74,10 @@ std::optional<WholeRectangle> whole_band(const Model& m, const FaceDomain& domai
                                          const detail::FaceSurface& s, const Surface& surface,
                                          const Tolerance& tol);
 
+// Whether a cone's v range lo..hi runs across its apex, where ρ changes sign and |ρ| kinks
+// (an end at the apex may lie a round-off beyond it).
+bool across_apex(const ConicalSurface& cone, double lo, double hi, const Tolerance& tol);
+
 // The band's sums by the rule whole_band describes: exact but for round-off.
 void band_rule(const detail::FaceSurface& s, const WholeRectangle& band, const Point3& ref,
                double sense, Sums& out);
