@@ -56,7 +56,7 @@ target_compile_definitions(brepscope_kernel PRIVATE BREPSCOPE_VERSION="${PROJECT
 target_sources(brepscope_kernel PRIVATE src/conics.cpp)
 target_sources(brepscope_kernel PRIVATE src/offset_surface.cpp)
 target_sources(brepscope_kernel PRIVATE src/same_geometry.cpp)
-target_sources(brepscope_kernel PRIVATE src/bspline_nearest.cpp)
+target_sources(brepscope_kernel PRIVATE src/bspline_nearest.cpp src/bspline_projector.cpp)
 # Builders beyond builders.hpp: polyhedra, profile patterns. Builders of particular parts
 # (a rounded box, a bladed hub, ...) belong to the fixtures library, not here.
 target_sources(brepscope_kernel PRIVATE src/topology/polyhedron.cpp src/topology/patterns.cpp)

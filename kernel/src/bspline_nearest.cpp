@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "brepscope/kernel/knot_vector.hpp"
@@ -16,10 +17,10 @@ double box_distance2(const Point3& lo, const Point3& hi, const Point3& p) {
     return (below + above).squaredNorm();
 }
 
+// A curve's knot span.
 struct Piece {
-    double bound2;       // squared lower bound of the distance
-    Interval u, v;       // parameter box, clipped to the requested domain
-    int su = 0, sv = 0;  // knot span indices (surfaces)
+    double bound2;  // squared lower bound of the distance
+    Interval u;     // parameter range, clipped to the requested one
 };
 
 // Non-empty spans of a knot vector clipped to `window`, each with the index of its last pole.
@@ -59,7 +60,7 @@ Nearest1D nearest_on_bspline(const BSplineCurve& c, const Point3& target, const 
             lo = lo.cwiseMin(c.poles()[static_cast<std::size_t>(j)]);
             hi = hi.cwiseMax(c.poles()[static_cast<std::size_t>(j)]);
         }
-        pieces.push_back({box_distance2(lo, hi, target), span, {}});
+        pieces.push_back({box_distance2(lo, hi, target), span});
     }
     std::stable_sort(pieces.begin(), pieces.end(), less_bound);
     const auto eval = [&c](double t) { return c.derivatives(t); };
@@ -91,12 +92,11 @@ Nearest1D nearest_on_bspline(const BSplineCurve& c, const Point3& target, const 
     return best;
 }
 
-Nearest2D nearest_on_bspline(const BSplineSurface& s, const Point3& target,
-                             const SurfaceDomain& domain, const Tolerance& tol) {
+std::vector<SurfacePiece> surface_pieces(const BSplineSurface& s, const SurfaceDomain& domain) {
     const int p = s.u_degree(), q = s.v_degree();
     const auto su = spans_in(s.u_knots(), p, domain.u);
     const auto sv = spans_in(s.v_knots(), q, domain.v);
-    std::vector<Piece> pieces;
+    std::vector<SurfacePiece> pieces;
     pieces.reserve(su.size() * sv.size());
     for (const auto& [iu, lu] : su) {
         for (const auto& [iv, lv] : sv) {
@@ -107,24 +107,49 @@ Nearest2D nearest_on_bspline(const BSplineSurface& s, const Point3& target,
                     hi = hi.cwiseMax(s.pole(a, b));
                 }
             }
-            pieces.push_back({box_distance2(lo, hi, target), iu, iv, lu, lv});
+            pieces.push_back({lo, hi, iu, iv, lu, lv});
         }
     }
-    std::stable_sort(pieces.begin(), pieces.end(), less_bound);
+    return pieces;
+}
+
+Nearest2D nearest_on_pieces(const BSplineSurface& s, std::span<const SurfacePiece> pieces,
+                            const Point3& target, const SurfaceDomain& domain, const Tolerance& tol,
+                            NearestScratch& scratch) {
+    const int p = s.u_degree(), q = s.v_degree();
     const auto eval = [&s](double u, double v) { return s.derivatives(u, v); };
     const bool pu = false, pv = false;  // the domain is walked span by span: no wrap needed
     Nearest2D best{domain.u.lo, domain.v.lo, s.point(domain.u.lo, domain.v.lo),
                    std::numeric_limits<double>::infinity()};
     best.dist2 = (best.point - target).squaredNorm();
+    // Pieces are visited nearest bound first (ties by index, as a stable sort would leave
+    // them), until a bound exceeds the best distance. That distance only shrinks from the
+    // corner's, so a piece bounded beyond the corner is never reached; of the others a heap
+    // gives the few visited in order without sorting the hundreds a surface may have.
+    std::vector<std::pair<double, std::size_t>>& order = scratch.order;
+    order.clear();
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+        const double b2 = box_distance2(pieces[k].lo, pieces[k].hi, target);
+        if (!(b2 > best.dist2))
+            order.emplace_back(std::isnan(b2) ? std::numeric_limits<double>::infinity() : b2, k);
+    }
+    const auto later = std::greater<std::pair<double, std::size_t>>();
+    std::make_heap(order.begin(), order.end(), later);
     // A patch is sampled (p+1) x (q+1) intervals: the grid that separates the minima of a
     // gently curved patch, with the Newton step doing the rest.
     const int mu = p + 1, mv = q + 1;
-    std::vector<double> d2(static_cast<std::size_t>((mu + 1) * (mv + 1)));
-    std::vector<std::pair<double, double>> found;
-    std::vector<Eigen::Vector4d> hom;
-    for (const Piece& piece : pieces) {
-        if (piece.bound2 > best.dist2)
+    std::vector<double>& d2 = scratch.d2;
+    d2.assign(static_cast<std::size_t>((mu + 1) * (mv + 1)), 0.0);
+    std::vector<std::pair<double, double>>& found = scratch.found;
+    found.clear();
+    std::vector<Eigen::Vector4d>& hom = scratch.hom;
+    while (!order.empty()) {
+        std::pop_heap(order.begin(), order.end(), later);
+        const auto [bound2, k] = order.back();
+        order.pop_back();
+        if (bound2 > best.dist2)
             break;
+        const SurfacePiece& piece = pieces[k];
         const double hu = piece.u.length() / mu, hv = piece.v.length() / mv;
         auto U = [&](int i) { return i == mu ? piece.u.hi : piece.u.lo + i * hu; };
         auto V = [&](int j) { return j == mv ? piece.v.hi : piece.v.lo + j * hv; };
@@ -190,6 +215,12 @@ Nearest2D nearest_on_bspline(const BSplineSurface& s, const Point3& target,
         }
     }
     return best;
+}
+
+Nearest2D nearest_on_bspline(const BSplineSurface& s, const Point3& target,
+                             const SurfaceDomain& domain, const Tolerance& tol) {
+    NearestScratch scratch;
+    return nearest_on_pieces(s, surface_pieces(s, domain), target, domain, tol, scratch);
 }
 
 }  // namespace brepscope::detail

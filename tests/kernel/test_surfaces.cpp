@@ -4,6 +4,7 @@
 #include <numbers>
 #include <random>
 
+#include "brepscope/kernel/bspline_projector.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
 #include "test_support.hpp"
 
@@ -180,6 +181,42 @@ TEST_CASE("projection onto a wavy B-spline surface is the global minimum",
             // overestimates by up to ~0.003, so it can only bound the answer that loosely.
             CHECK(proj.distance >= brute - 1e-2);
             CHECK(std::abs((point(s, proj.u, proj.v) - p).norm() - proj.distance) <= 1e-12);
+        }
+    }
+}
+
+TEST_CASE("a B-spline surface's prepared projector answers exactly as project() does",
+          "[surfaces][projection]") {
+    const Tolerance tol;
+    std::mt19937 rng(53);
+    std::uniform_real_distribution<double> t(0.0, 1.0), off(-0.5, 0.5), c(-1.0, 7.0);
+    std::vector<BSplineSurface> surfaces;
+    for (const auto& [name, s] : all_surfaces())
+        if (const auto* b = std::get_if<BSplineSurface>(&s))
+            surfaces.push_back(*b);
+    for (const bool rational : {false, true})
+        surfaces.push_back(testing::wavy_bspline_surface(3, 7, rational));
+    REQUIRE(surfaces.size() >= 3);
+    for (const BSplineSurface& b : surfaces) {
+        const Surface s = b;
+        const SurfaceDomain d = b.domain();
+        // One projector for all the points, as a face's boundary samples share one: its
+        // buffers carried from point to point must not leak into the next answer.
+        const BSplineProjector projector(b);
+        for (int i = 0; i < 60; ++i) {
+            const double u = d.u.lo + t(rng) * d.u.length(), v = d.v.lo + t(rng) * d.v.length();
+            const SurfaceDerivatives sd = b.derivatives(u, v);
+            const Vector3 n = sd.du.cross(sd.dv).normalized();
+            // On the surface, just off it, and anywhere around it.
+            const Point3 p = i % 3 == 0   ? sd.point
+                             : i % 3 == 1 ? Point3(sd.point + off(rng) * n)
+                                          : Point3(c(rng), c(rng), c(rng));
+            const SurfaceProjection want = project(s, p, tol);
+            const SurfaceProjection got = projector.project(p, tol);
+            CHECK(got.u == want.u);
+            CHECK(got.v == want.v);
+            CHECK(got.point == want.point);
+            CHECK(got.distance == want.distance);
         }
     }
 }

@@ -47,6 +47,9 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
     }
     const Surface& s = m.face_surface(f);
     const bool from_neighbour = projects_from_neighbour(s);
+    std::optional<BSplineProjector> global;
+    if (const auto* b = std::get_if<BSplineSurface>(&s); b && !from_neighbour)
+        global.emplace(*b);
     const Singularities sing = singularities(s, tol);
     const detail::Periods per = detail::periods(s, tol);
     std::vector<DomainLoop> open;
@@ -96,7 +99,8 @@ FaceDomain face_domain(const Model& m, FaceId f, const ModelSampling& sampling,
                 if (pc.source == UvSource::projected) {
                     double gap = 0.0;
                     bp.uv = project_uv(s, point(m.curve(e.curve), bp.t), sing, tol, &free_coord[k],
-                                       &gap, from_neighbour ? &seed : nullptr);
+                                       &gap, from_neighbour ? &seed : nullptr,
+                                       global ? &*global : nullptr);
                     if (gap > out.boundary_gap) {
                         out.boundary_gap = gap;
                         out.gap_half_edge = h;

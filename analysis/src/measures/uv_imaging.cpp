@@ -59,7 +59,7 @@ bool projects_from_neighbour(const Surface& s) {
 
 Point2 project_uv(const Surface& s, const Point3& p, const Singularities& sing,
                   const Tolerance& tol, int* free_coord, double* distance,
-                  std::optional<Point2>* seed) {
+                  std::optional<Point2>* seed, const BSplineProjector* global) {
     // Newton there is run to a thousandth of the tolerance: from a start that close it stops
     // sooner than the global search's refinement does, and a foot a tolerance off moves a
     // loose-tolerance file's areas by ~1e-8.
@@ -68,7 +68,7 @@ Point2 project_uv(const Surface& s, const Point3& p, const Singularities& sing,
             ? project_near(s, p, (**seed).x(), (**seed).y(),
                            tol.with_linear(kNearFootTightening * tol.linear()),
                            kPCurveConsistencyFactor * tol.linear())
-            : project(s, p, tol);
+            : (global ? global->project(p, tol) : project(s, p, tol));
     if (seed)
         *seed = Point2(pr.u, pr.v);
     *distance = pr.distance;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "brepscope/analysis/measures/face_domain.hpp"
+#include "brepscope/kernel/bspline_projector.hpp"
 #include "brepscope/kernel/surface.hpp"
 #include "brepscope/kernel/surface_domain.hpp"
 #include "brepscope/kernel/tolerance.hpp"
@@ -47,10 +48,10 @@ bool projects_from_neighbour(const Surface& s);
 
 // Projection of one 3D sample, with the free coordinate at a singular point left NaN (filled
 // from a neighbour by the caller). `seed`, when not null (projects_from_neighbour), holds
-// the last sample's foot.
+// the last sample's foot; otherwise `global`, when not null, is s's prepared global search.
 Point2 project_uv(const Surface& s, const Point3& p, const Singularities& sing,
                   const Tolerance& tol, int* free_coord, double* distance,
-                  std::optional<Point2>* seed);
+                  std::optional<Point2>* seed, const BSplineProjector* global = nullptr);
 
 // Loops through a pole without a degenerate edge there (or with one lacking a p-curve)
 // leave the jump along the singular line open: a whole number of periods. At most this

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "brepscope/kernel/bspline_projector.hpp"
 #include "brepscope/kernel/gauss_legendre.hpp"
 #include "brepscope/kernel/surface_projection.hpp"
 
@@ -66,13 +67,14 @@ bool at_singularity(const Point3& p, const Singularities& sing, const Tolerance&
 // (u, v) samples of a 3D curve projected onto the surface, unwrapped along the piece, with
 // the free coordinate at a singular point taken from the neighbouring sample.
 std::vector<Point2> projected_piece(const Surface& s, const Curve& c, double t0, double t1, int n,
-                                    const Singularities& sing, const Tolerance& tol) {
+                                    const Singularities& sing, const Tolerance& tol,
+                                    const BSplineProjector* global) {
     std::vector<Point2> pts;
     std::vector<int> singular;  // 0: regular, 1: u free, 2: v free
     for (int i = 0; i < n; ++i) {
         const double t = t0 + (t1 - t0) * i / (n - 1);
         const Point3 p = point(c, t);
-        const SurfaceProjection pr = project(s, p, tol);
+        const SurfaceProjection pr = global ? global->project(p, tol) : project(s, p, tol);
         Point2 uv(pr.u, pr.v);
         Singularity::Iso iso{};
         const bool sg = at_singularity(pr.point, sing, tol, &iso);
@@ -190,6 +192,8 @@ std::optional<UvLoop> uv_loop(const Model& m, LoopId l, const Tolerance& tol) {
     }
     const Surface& s = m.face_surface(lp.face);
     const Singularities sing = singularities(s, tol);
+    // A B-spline's global search, prepared on the first projected piece for the others.
+    std::optional<BSplineProjector> global;
     UvLoop out;
     for (const HalfEdgeId h : *hs) {
         const HalfEdge& he = m.half_edge(h);
@@ -211,7 +215,10 @@ std::optional<UvLoop> uv_loop(const Model& m, LoopId l, const Tolerance& tol) {
                 std::holds_alternative<Plane>(s) && std::holds_alternative<Line>(m.curve(e.curve))
                     ? 2
                     : kLoopSamplesPerCurvedEdge + 1;
-            piece = projected_piece(s, m.curve(e.curve), t0, t1, n, sing, tol);
+            if (const auto* b = std::get_if<BSplineSurface>(&s); b && !global)
+                global.emplace(*b);
+            piece = projected_piece(s, m.curve(e.curve), t0, t1, n, sing, tol,
+                                    global ? &*global : nullptr);
         } else {
             out.from_pcurves = false;  // a degenerate edge without p-curve: a pole jump
         }

@@ -124,37 +124,47 @@ void Importer::finish_report() {
         }
     }
 
-    // Counted by type name as the table holds it (a file has tens of thousands of entities
-    // of a few dozen types): a name is copied once per type, a complex entity's label built
-    // only for it.
+    // A file has tens of thousands of entities of a few dozen types: simple ones are counted
+    // by their interned type symbol and named once per type at the end; a complex entity's
+    // label is built only for it.
     std::map<std::string, std::size_t, std::less<>> skipped, not_brep;
+    std::vector<std::size_t> skipped_by_symbol, not_brep_by_symbol;
     const auto tally = [&](std::map<std::string, std::size_t, std::less<>>& by_type,
-                           const Entity& e) {
-        if (e.is_complex()) {
+                           std::vector<std::size_t>& by_symbol, const Entity& e) {
+        if (e.is_complex() || e.partial_count() == 0) {
             ++by_type[type_label(e)];
             return;
         }
-        auto it = by_type.find(e.type());
-        if (it == by_type.end())
-            it = by_type.emplace(std::string(e.type()), 0).first;
-        ++it->second;
+        const std::size_t sym = e.type_symbol().index;
+        if (sym >= by_symbol.size())
+            by_symbol.resize(sym + 1, 0);
+        ++by_symbol[sym];
     };
     for (EntityIndex i = 0; i < n; ++i) {
         if (failed_shape(i)) {
-            tally(skipped, t_[i]);
+            tally(skipped, skipped_by_symbol, t_[i]);
             ++r_.skipped_entities;
             continue;
         }
         if (!unmapped(i))
             continue;
         if (lost[i]) {
-            tally(skipped, t_[i]);
+            tally(skipped, skipped_by_symbol, t_[i]);
             ++r_.skipped_entities;
         } else {
-            tally(not_brep, t_[i]);
+            tally(not_brep, not_brep_by_symbol, t_[i]);
             ++r_.not_brep_entities;
         }
     }
+    const auto name_counts = [&](const std::vector<std::size_t>& by_symbol,
+                                 std::map<std::string, std::size_t, std::less<>>& by_type) {
+        for (std::size_t sym = 0; sym < by_symbol.size(); ++sym)
+            if (by_symbol[sym] > 0)
+                by_type[std::string(st.symbols.name(Symbol{static_cast<std::uint32_t>(sym)}))] +=
+                    by_symbol[sym];
+    };
+    name_counts(skipped_by_symbol, skipped);
+    name_counts(not_brep_by_symbol, not_brep);
     r_.skipped.assign(skipped.begin(), skipped.end());
     r_.unsupported.assign(unsupported_roots.begin(), unsupported_roots.end());
     r_.not_brep.assign(not_brep.begin(), not_brep.end());
