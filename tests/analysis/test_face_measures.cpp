@@ -229,25 +229,38 @@ TEST_CASE("faces measured once give the per-call measures' values",
                 CHECK(std::abs(*written - *direct) <= 1e-12 * std::abs(*direct));
             }
         }
-        // A box of the face moved is the moved face's box; threads change no bit.
-        const Transform moved = Transform(Eigen::Translation3d(3, -2, 7) *
-                                          Eigen::AngleAxisd(0.7, Vector3(1, 2, 3).normalized()));
-        topology::Model copy = m;
-        for (std::size_t i = 0; i < copy.curve_count(); ++i) {
-            const auto id = topology::CurveId::from_index(i);
-            copy.replace_curve(id, transformed(copy.curve(id), moved));
+        // A box of the face moved is the moved face's box, whether the motion's extremes are
+        // found again (a general rotation) or the box is moved (quarter turns and a mirror of
+        // the axes); threads change no bit.
+        Eigen::Matrix3d quarter;
+        quarter << 0, -1, 0, 0, 0, 1, -1, 0, 0;
+        Transform axes = Transform::Identity();
+        axes.linear() = quarter;
+        axes.translation() = Vector3(3, -2, 7);
+        const Transform general = Transform(Eigen::Translation3d(3, -2, 7) *
+                                            Eigen::AngleAxisd(0.7, Vector3(1, 2, 3).normalized()));
+        CHECK_FALSE(analysis::measures::moved_box(analysis::measures::Box3(), general, tol));
+        REQUIRE(analysis::measures::moved_box(analysis::measures::Box3(), axes, tol));
+        for (const Transform& moved : {general, axes}) {
+            topology::Model copy = m;
+            for (std::size_t i = 0; i < copy.curve_count(); ++i) {
+                const auto id = topology::CurveId::from_index(i);
+                copy.replace_curve(id, transformed(copy.curve(id), moved));
+            }
+            for (std::size_t i = 0; i < copy.surface_count(); ++i) {
+                const auto id = topology::SurfaceId::from_index(i);
+                copy.replace_surface(id, transformed(copy.surface(id), moved));
+            }
+            for (const topology::VertexId v : m.vertices())
+                copy.move_vertex(v, moved * m.vertex(v).point);
+            for (const topology::FaceId f : m.faces()) {
+                const analysis::measures::Box3 a = faces.face_box(f, &moved);
+                const analysis::measures::Box3 b = analysis::measures::face_box(copy, f, tol);
+                CHECK((a.min() - b.min()).norm() <= 1e-9 * size);
+                CHECK((a.max() - b.max()).norm() <= 1e-9 * size);
+            }
         }
-        for (std::size_t i = 0; i < copy.surface_count(); ++i) {
-            const auto id = topology::SurfaceId::from_index(i);
-            copy.replace_surface(id, transformed(copy.surface(id), moved));
-        }
-        for (const topology::VertexId v : m.vertices())
-            copy.move_vertex(v, moved * m.vertex(v).point);
         for (const topology::FaceId f : m.faces()) {
-            const analysis::measures::Box3 a = faces.face_box(f, &moved);
-            const analysis::measures::Box3 b = analysis::measures::face_box(copy, f, tol);
-            CHECK((a.min() - b.min()).norm() <= 1e-9 * size);
-            CHECK((a.max() - b.max()).norm() <= 1e-9 * size);
             const analysis::measures::FaceIntegrals x = faces.integrals(f);
             const analysis::measures::FaceIntegrals y = threaded.integrals(f);
             CHECK(x.area == y.area);

@@ -193,6 +193,34 @@ Box3 edge_box(const Model& m, EdgeId e, const Tolerance&) {
     return moved_edge_box(m, e, nullptr);
 }
 
+std::optional<Box3> moved_box(const Box3& box, const Transform& motion, const Tolerance& tol) {
+    const Eigen::Matrix3d r = motion.linear();
+    Box3 out;
+    const Vector3 t = motion.translation();
+    for (int i = 0; i < 3; ++i) {
+        // Row i of the rotation is the world direction whose coordinate becomes moved axis i.
+        const Vector3 row = r.row(i).transpose();
+        int from = -1;
+        for (int j = 0; j < 3 && from < 0; ++j) {
+            if (tol.parallel(row, Vector3::Unit(j))) {
+                from = j;
+            }
+        }
+        if (from < 0) {
+            return std::nullopt;
+        }
+        if (box.isEmpty()) {
+            continue;
+        }
+        const double sign = row[from] > 0.0 ? 1.0 : -1.0;
+        const double lo = sign > 0.0 ? box.min()[from] : -box.max()[from];
+        const double hi = sign > 0.0 ? box.max()[from] : -box.min()[from];
+        out.min()[i] = lo + t[i];
+        out.max()[i] = hi + t[i];
+    }
+    return out;
+}
+
 Box3 detail::face_box_from(const Model& m, FaceId f, const FaceTriangulation& tri,
                            const Tolerance& tol, const Transform* moved) {
     Box3 box;

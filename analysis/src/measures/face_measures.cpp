@@ -1,6 +1,7 @@
 #include "brepscope/analysis/measures/face_measures.hpp"
 
 #include <algorithm>
+#include <mutex>
 #include <thread>
 
 #include "brepscope/analysis/measures/tessellation.hpp"
@@ -22,6 +23,10 @@ struct FaceMeasures::Store {
     /// By face index, filled on first use.
     std::vector<std::optional<FaceTriangulation>> triangulations;
     std::vector<std::optional<FaceIntegrals>> integrals;
+    /// By face index: its box as it lies, found on first use (the solid's box and a moved
+    /// frame's both start from it). Guarded: readers may be many threads.
+    std::vector<std::optional<Box3>> boxes;
+    std::mutex box_mutex;
 
     Store(const Model& m, const Tolerance& t, const MassOptions& o)
         : model(&m), tol(t), options(o) {
@@ -35,6 +40,7 @@ struct FaceMeasures::Store {
         ref = detail::reference_point(sampling, faces, m);
         triangulations.resize(m.face_capacity());
         integrals.resize(m.face_capacity());
+        boxes.resize(m.face_capacity());
     }
 
     bool known(FaceId f) const { return f.index() < integrals.size() && model->contains(f); }
@@ -52,6 +58,20 @@ struct FaceMeasures::Store {
     const FaceIntegrals& at(FaceId f) {
         measure(f);
         return *integrals[f.index()];
+    }
+
+    Box3 box(FaceId f) {
+        {
+            const std::lock_guard<std::mutex> lock(box_mutex);
+            if (boxes[f.index()]) {
+                return *boxes[f.index()];
+            }
+        }
+        measure(f);
+        const Box3 b = detail::face_box_from(*model, f, *triangulations[f.index()], tol, nullptr);
+        const std::lock_guard<std::mutex> lock(box_mutex);
+        boxes[f.index()] = b;
+        return b;
     }
 };
 
@@ -299,8 +319,19 @@ std::optional<double> FaceMeasures::shell_volume_as_written(ShellId shell) const
 Box3 FaceMeasures::face_box(FaceId f, const Transform* moved) const {
     Box3 box;
     const std::vector<FaceId> from = file_faces(f);
+    // A motion that maps axes onto axes (a part already aligned with its own frame) moves
+    // the box itself.
+    const bool axis_motion = moved != nullptr && moved_box(Box3(), *moved, store_->tol);
     for (const FaceId g : from) {
         if (!store_->known(g)) {
+            continue;
+        }
+        if (moved == nullptr) {
+            box.extend(store_->box(g));
+            continue;
+        }
+        if (axis_motion) {
+            box.extend(*moved_box(store_->box(g), *moved, store_->tol));
             continue;
         }
         store_->measure(g);

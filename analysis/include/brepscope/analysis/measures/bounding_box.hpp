@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -26,5 +27,12 @@ Box3 shell_box(const topology::Model& model, topology::ShellId shell, const Tole
 Box3 solid_box(const topology::Model& model, topology::SolidId solid, const Tolerance& tol);
 /// Box of one edge.
 Box3 edge_box(const topology::Model& model, topology::EdgeId edge, const Tolerance& tol);
+
+/// The box of the points of `box`'s content moved by `motion`, when the motion takes each
+/// axis onto an axis (quarter turns and mirrors of the axes, within the angular tolerance, and
+/// any translation): the moved box is then the box moved, its sides permuted, to within the
+/// angular tolerance times its size. Nullopt for any other motion, whose moved content needs
+/// its extremes found again (an empty box tells which by the motion alone).
+std::optional<Box3> moved_box(const Box3& box, const Transform& motion, const Tolerance& tol);
 
 }  // namespace brepscope::analysis::measures
