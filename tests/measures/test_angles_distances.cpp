@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "brepscope/analysis/measures/measures.hpp"
+#include "brepscope/kernel/surface_projection.hpp"
 #include "measures_support.hpp"
 #include "support/flipped_faces.hpp"
 
@@ -227,6 +228,66 @@ TEST_CASE("a regular B-spline face whose derivatives are shorter than the linear
         }
         CHECK(count_near(a, 90.0) == 4);
     }
+}
+
+TEST_CASE("FaceSides keeps each edge point's (u, v) on its face, as projected once") {
+    // A box whose top is a B-spline patch without p-curves: its edge points are projected.
+    const Tolerance tol(1e-7, 1e-9, 1e-9);
+    const std::vector<double> k = {0, 0, 0, 0, 1, 1, 1, 1};
+    std::vector<Point3> poles;
+    for (int i = 0; i < 4; ++i) {
+        for (int j = 0; j < 4; ++j) {
+            const double x = i / 3.0, y = j / 3.0;
+            poles.emplace_back(-0.2 + 1.4 * x, -0.2 + 1.4 * y, 1.0);
+        }
+    }
+    const BSplineSurface patch(3, 3, k, k, 4, 4, poles);
+    Model m;
+    make_box(m, Frame(), 1, 1, 1);
+    FaceId top;
+    for (const FaceId f : m.faces()) {
+        const auto& pl = std::get<Plane>(m.face_surface(f));
+        const Vector3 outward = m.face(f).same_sense ? pl.normal() : Vector3(-pl.normal());
+        if (outward.z() > 0.5) {
+            top = f;
+        }
+    }
+    REQUIRE(top.valid());
+    m.replace_surface(m.face(top).surface, patch);
+    m.set_face_sense(top, true);
+    std::vector<HalfEdgeId> hs;
+    for (const LoopId l : face_loops(m, top)) {
+        for (const HalfEdgeId h : loop_half_edges(m, l)) {
+            m.set_pcurve(h, PCurveId());
+            hs.push_back(h);
+        }
+    }
+    REQUIRE(hs.size() == 4);
+    const FaceSides sides(m, tol);
+    for (const HalfEdgeId h : hs) {
+        const Edge& e = m.edge(m.half_edge(h).edge);
+        for (const double frac : {0.0, 0.3, 1.0}) {
+            const double t = e.range.lo + frac * e.range.length();
+            const SurfaceProjection pr =
+                project(m.face_surface(top), point(m.curve(e.curve), t), tol);
+            const Point2 first = sides.uv_on_face(m, h, t, tol);
+            const Point2 again = sides.uv_on_face(m, h, t, tol);
+            // The projection's foot, and the same answer when asked again.
+            CHECK(first.x() == pr.u);
+            CHECK(first.y() == pr.v);
+            CHECK(again == first);
+            CHECK(tol.same_point(point(m.face_surface(top), first.x(), first.y()),
+                                 point(m.curve(e.curve), t)));
+        }
+    }
+    // Another tolerance is not the one the answers were kept for: found afresh.
+    const Tolerance loose(1e-3, 1e-9, 1e-9);
+    const Edge& e0 = m.edge(m.half_edge(hs[0]).edge);
+    const SurfaceProjection loose_pr =
+        project(m.face_surface(top), point(m.curve(e0.curve), e0.range.lo), loose);
+    const Point2 loose_uv = sides.uv_on_face(m, hs[0], e0.range.lo, loose);
+    CHECK(loose_uv.x() == loose_pr.u);
+    CHECK(loose_uv.y() == loose_pr.v);
 }
 
 TEST_CASE("a corner at a sphere's pole, with no degenerate edge there, is measured") {

@@ -1,5 +1,6 @@
 #include "brepscope/analysis/measures/angles.hpp"
 
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <variant>
@@ -74,7 +75,7 @@ std::optional<Vector3> surface_normal(const Surface& s, double u, double v, cons
 std::optional<Vector3> face_normal(const Model& m, HalfEdgeId h, double t, const Tolerance& tol,
                                    const FaceSides& sides) {
     const FaceId f = face_of(m, h);
-    const Point2 uv = uv_on_face(m, h, t, tol);
+    const Point2 uv = sides.uv_on_face(m, h, t, tol);
     auto n = surface_normal(m.face_surface(f), uv.x(), uv.y(), tol);
     if (n && !sides.along_surface_normal(m, f)) {
         *n = -*n;
@@ -108,6 +109,19 @@ FaceSides::FaceSides(const Model& m, const Tolerance& tol)
 
 FaceSides::FaceSides(const Model& m, const Tolerance& tol, KnownSide known)
     : model_(&m), tol_(tol), side_(m.face_capacity(), 0), known_(std::move(known)) {}
+
+Point2 FaceSides::uv_on_face(const Model& m, HalfEdgeId h, double t, const Tolerance& tol) const {
+    if (model_ != &m || !(tol == tol_)) {
+        return measures::uv_on_face(m, h, t, tol);
+    }
+    const std::pair<std::uint32_t, std::uint64_t> key{static_cast<std::uint32_t>(h.index()),
+                                                      std::bit_cast<std::uint64_t>(t)};
+    const auto it = feet_.find(key);
+    if (it != feet_.end()) {
+        return it->second;
+    }
+    return feet_.emplace(key, measures::uv_on_face(m, h, t, tol)).first->second;
+}
 
 bool FaceSides::along_surface_normal(const Model& m, FaceId f) const {
     if (model_ == nullptr || f.index() >= side_.size()) {

@@ -32,6 +32,9 @@ class Tolerance {
     Tolerance with_angular(double angular) const { return {linear_, angular, parametric_}; }
     Tolerance with_parametric(double parametric) const { return {linear_, angular_, parametric}; }
 
+    /// The same three settings (what a cache of answers found with one tolerance checks).
+    friend bool operator==(const Tolerance&, const Tolerance&) = default;
+
     // Lengths and points (linear).
     bool is_zero(double length) const;
     bool same_length(double a, double b) const;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -70,6 +71,14 @@ class FaceSides {
     /// Su x Sv.
     bool along_surface_normal(const topology::Model& model, topology::FaceId f) const;
 
+    /// The surface parameters (u, v) on its face of the point at curve parameter t of
+    /// half-edge h: its p-curve's point, else the point projected. The angle metrics ask
+    /// at the same edge points again and again (a vertex's angle, an edge's dihedral, from
+    /// several metrics), so for the model and tolerance given at construction each answer is
+    /// found once and kept.
+    Point2 uv_on_face(const topology::Model& model, topology::HalfEdgeId h, double t,
+                      const Tolerance& tol) const;
+
   private:
     const topology::Model* model_ = nullptr;
     Tolerance tol_;
@@ -79,6 +88,8 @@ class FaceSides {
     mutable std::shared_ptr<const ModelSampling> sampling_;
     mutable std::vector<std::int8_t> side_;  ///< by face index: 0 unknown, +1 along, -1 against
     KnownSide known_;
+    /// By (half-edge index, bits of t).
+    mutable std::map<std::pair<std::uint32_t, std::uint64_t>, Point2> feet_;
 };
 
 /// The angular tolerance in degrees. The analyses compare measured angles with fixed limits
