@@ -95,8 +95,8 @@ TEST_CASE("the whole analysis of a fixture triangulates and images each face onc
           "[measures][session][fixtures]") {
     const Tolerance tol(1e-7, 1e-9, 1e-9);
     std::size_t merged_faces = 0;  // maximal faces that merged file faces, over the catalog
-    std::uint64_t edge_loops = 0, self_imaged = 0;   // over the catalog
-    std::uint64_t whole_bands = 0, by_boundary = 0;  // over the catalog
+    std::uint64_t edge_loops = 0, self_imaged = 0;                 // over the catalog
+    std::uint64_t whole_bands = 0, by_boundary = 0, by_cells = 0;  // over the catalog
     for (const fixtures::Fixture& fx : fixtures::catalog()) {
         const topology::Model m = fx.build_as_imported();
         INFO(fx.name << ": " << face_count(m) << " faces");
@@ -110,15 +110,18 @@ TEST_CASE("the whole analysis of a fixture triangulates and images each face onc
         const std::uint64_t validator_loops = topology::uv_loops_imaged() - loops_before;
         analyse_all(m, tol, part);
         // Each face triangulated once, but for the whole bands round a cylinder's or cone's
-        // axis, which the quadrature integrates by a rule of its own, and the plane faces,
-        // integrated along their boundary: both untriangulated.
+        // axis, which the quadrature integrates by a rule of its own, the plane faces,
+        // integrated along their boundary, and the B-spline faces integrated by their knot
+        // cells: all untriangulated.
         std::uint64_t triangulated = 0;
         for (const topology::FaceId f : m.faces()) {
             const bool with_triangles = part.measures().integrals(f).triangulated;
             triangulated += with_triangles ? 1 : 0;
             const bool plane = std::holds_alternative<Plane>(m.face_surface(f));
-            whole_bands += with_triangles || plane ? 0 : 1;
+            const bool bspline = std::holds_alternative<BSplineSurface>(m.face_surface(f));
+            whole_bands += with_triangles || plane || bspline ? 0 : 1;
             by_boundary += !with_triangles && plane ? 1 : 0;
+            by_cells += !with_triangles && bspline ? 1 : 0;
         }
         CHECK(triangulations_performed() - before == triangulated);
         if (fx.name == "cylinder") {
@@ -165,6 +168,7 @@ TEST_CASE("the whole analysis of a fixture triangulates and images each face onc
     CHECK(merged_faces > 0);  // the catalog has split faces that the maximal view merges
     CHECK(whole_bands > 0);   // and holes' walls
     CHECK(by_boundary > 0);   // and plane faces
+    CHECK(by_cells > 0);      // and B-spline patches
     // Most loops are read from the domains (the rest: poles, seamless bands, closed
     // B-splines, which the validator images its own way).
     INFO(self_imaged << " of " << edge_loops << " edge loops imaged by the validator itself");
@@ -176,11 +180,12 @@ TEST_CASE("analyze on a fixture's STEP file triangulates each face once",
           "[measures][session][cli]") {
     const char* src = std::getenv("BREPSCOPE_SOURCE_DIR");
     const std::filesystem::path root = src ? src : BREPSCOPE_TEST_SOURCE_DIR;
-    for (const char* name : {"blade_hub_5", "rounded_brick"}) {
+    for (const char* name : {"rounded_brick", "half_sphere"}) {
         const auto file = (root / "fixtures" / "step" / (std::string(name) + ".step")).string();
         REQUIRE(std::filesystem::exists(file));
-        // The faces that need triangles: all but the whole bands and the faces integrated
-        // along their boundary (planes, cylinders, cones).
+        // The faces that need triangles: all but the whole bands, the faces integrated along
+        // their boundary (planes, cylinders, cones) and the B-spline faces integrated by
+        // their knot cells (blade_hub_5's blades: none of its faces is triangulated).
         const step::ImportResult imported = step::import_file(file);
         const analysis::PartAnalysis part(imported.model, imported.tolerance);
         std::size_t faces = 0, triangulated = 0;

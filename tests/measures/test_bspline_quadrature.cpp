@@ -398,3 +398,65 @@ TEST_CASE("a knot cell short of the accuracy is raised past the full order befor
     CHECK(std::abs(area - want) <= error);
     CHECK(error <= 0.1 * kDefaultRelativeAccuracy * want);
 }
+
+TEST_CASE(
+    "a B-spline face integrated by its knot cells is not triangulated, and its box still "
+    "reaches inside it") {
+    // The same halves: each half's side is a near rectangle of knot cells, so it needs no
+    // triangles for its integrals.
+    const double r = 10.0, h = 20.0;
+    const std::filesystem::path file =
+        test_support::source_dir() / "fixtures" / "step" / "cylinder_nurbs_halves.step";
+    const step::ImportResult imported = step::import_file(file);
+    const Model& m = imported.model;
+    const FaceMeasures faces(m, imported.tolerance);
+    const std::uint64_t before = triangulations_performed();
+    faces.measure_all();
+    std::size_t bspline_faces = 0, triangulated = 0;
+    for (const FaceId f : m.faces()) {
+        const FaceIntegrals fi = faces.integrals(f);
+        REQUIRE(fi.ok());
+        triangulated += fi.triangulated ? 1 : 0;
+        if (std::holds_alternative<BSplineSurface>(m.face_surface(f))) {
+            ++bspline_faces;
+            CHECK_FALSE(fi.triangulated);
+            CHECK(std::abs(fi.area - kPi * r * h) <= fi.area_error + 1e-12 * kPi * r * h);
+        }
+    }
+    CHECK(bspline_faces == 2);
+    CHECK(triangulations_performed() - before == triangulated);
+
+    // A unit box whose top is a bicubic patch over the square, its inner poles raised: a
+    // whole rectangle of one cell, whose top (z = 1 + 0.5 (3/4)^2 at the middle) lies inside
+    // the face, away from every edge (all at z = 1). Its box finds it from the cell's starts.
+    const Tolerance tol(1e-7, 1e-9, 1e-9);
+    const std::vector<double> k = {0, 0, 0, 0, 1, 1, 1, 1};
+    std::vector<Point3> poles;
+    for (int i = 0; i < 4; ++i) {
+        for (int j = 0; j < 4; ++j) {
+            const bool inner = i > 0 && i < 3 && j > 0 && j < 3;
+            poles.emplace_back(i / 3.0, j / 3.0, inner ? 1.5 : 1.0);
+        }
+    }
+    Model bump;
+    make_box(bump, Frame(), 1, 1, 1);
+    FaceId top;
+    for (const FaceId f : bump.faces()) {
+        const auto& pl = std::get<Plane>(bump.face_surface(f));
+        const Vector3 outward = bump.face(f).same_sense ? pl.normal() : Vector3(-pl.normal());
+        top = outward.z() > 0.5 ? f : top;
+    }
+    REQUIRE(top.valid());
+    bump.replace_surface(bump.face(top).surface, BSplineSurface(3, 3, k, k, 4, 4, poles));
+    bump.set_face_sense(top, true);  // Su x Sv is +z, outward
+    for (const LoopId l : face_loops(bump, top)) {
+        for (const HalfEdgeId he : loop_half_edges(bump, l)) {
+            bump.set_pcurve(he, PCurveId());
+        }
+    }
+    const FaceMeasures bumped(bump, tol);
+    CHECK_FALSE(bumped.integrals(top).triangulated);
+    const Box3 box = bumped.face_box(top);
+    CHECK(std::abs(box.max().z() - (1.0 + 0.5 * 0.5625)) <= 1e-9);
+    CHECK(std::abs(box.min().z() - 1.0) <= 1e-9);
+}

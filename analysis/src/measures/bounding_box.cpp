@@ -9,8 +9,10 @@
 
 #include "brepscope/analysis/measures/mass_properties.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
+#include "knot_lines.hpp"
 #include "measure_face.hpp"
 #include "periods.hpp"
+#include "rectangle_domains.hpp"
 
 namespace brepscope::analysis::measures {
 
@@ -28,6 +30,10 @@ constexpr int kGoldenSteps = 60;
 constexpr int kNewtonSteps = 30;
 // Interior starts per axis direction: the best samples, in case of several local extremes.
 constexpr std::size_t kInteriorStarts = 4;
+// Samples of a knot cell (fractions of its sides) where a face integrated by its cells is
+// sampled for those starts: its centre and its quarters' centres.
+constexpr std::pair<double, double> kCellStarts[] = {
+    {0.5, 0.5}, {0.25, 0.25}, {0.75, 0.25}, {0.25, 0.75}, {0.75, 0.75}};
 
 double golden_max(const Curve& c, int axis, double sign, double lo, double hi) {
     const double g = 0.5 * (std::sqrt(5.0) - 1.0);
@@ -256,6 +262,27 @@ Box3 detail::face_box_from(const Model& m, FaceId f, const FaceTriangulation& tr
     for (std::size_t i = 0; i < tri.uv.size(); ++i) {
         if (tri.nodes[i] == kInteriorVertex) {
             starts.push_back(tri.uv[i]);
+        }
+    }
+    if (tri.cells) {
+        // Untriangulated, integrated by its knot cells: each cell's centre and its quarters'
+        // centres, those inside the face (a domain beside its rectangle can leave a thin
+        // cell's centre just outside).
+        const KnotLines lines = knot_lines(surface, s.periods(), tol);
+        const std::vector<double> us =
+            cell_lines(lines.at[0], tri.cells->lo.x(), tri.cells->hi.x(), tol);
+        const std::vector<double> vs =
+            cell_lines(lines.at[1], tri.cells->lo.y(), tri.cells->hi.y(), tol);
+        for (std::size_t j = 0; j + 1 < vs.size(); ++j) {
+            for (std::size_t i = 0; i + 1 < us.size(); ++i) {
+                const Point2 lo(us[i], vs[j]), size(us[i + 1] - us[i], vs[j + 1] - vs[j]);
+                for (const auto& [fu, fv] : kCellStarts) {
+                    const Point2 uv(lo.x() + fu * size.x(), lo.y() + fv * size.y());
+                    if (inside(tri.domain, uv)) {
+                        starts.push_back(uv);
+                    }
+                }
+            }
         }
     }
     // How far apart in (u, v) the face's points can lie: its loops bound them all.

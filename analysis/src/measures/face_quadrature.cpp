@@ -50,11 +50,15 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         return 0.5 * std::abs(e.x() * f.y() - e.y() * f.x());
     };
     double misplaced = 0.0;  // area the polygon's faults can put on the wrong side
+    // The knot cells' rectangle, whole or near, as quadrature_triangulation found it.
     const std::optional<WholeRectangle> whole =
-        tri.by_boundary ? std::nullopt : whole_rectangle(m, tri.domain, s, surface, tol);
+        tri.cells ? whole_rectangle(m, tri.domain, s, surface, tol) : std::nullopt;
     const std::optional<NearRectangle> near =
-        whole || tri.by_boundary ? std::nullopt
-                                 : near_rectangle(m, tri.domain, s, surface, lines, tol);
+        tri.cells && !whole ? near_rectangle(m, tri.domain, s, surface, lines, tol) : std::nullopt;
+    if (tri.cells && !whole && !near) {
+        out.problem = "its domain is no rectangle of knot cells";
+        return {};
+    }
     // A face integrated along its boundary (green_rule): on a plane the loops' straight pieces
     // exactly, into green_straight, and each curved one as pieces of its own with the loop's
     // reference coordinate; on a cylinder or cone (the inner integral along v) every piece but
@@ -689,9 +693,11 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
         const double strip = whole->strip(sums.area);
         out.area_error += strip;
         out.flux_error += strip * scale;
+        out.triangulated = false;
         return sums;
     }
     if (near) {
+        out.triangulated = false;
         return sums;  // the slivers make up exactly what the cells leave
     }
     for (std::size_t k = 0; k < tri.triangles.size(); ++k) {

@@ -14,6 +14,7 @@
 #include "chord_crossings.hpp"
 #include "face_quadrature.hpp"
 #include "internal.hpp"
+#include "knot_lines.hpp"
 #include "measure_face.hpp"
 #include "periods.hpp"
 #include "rectangle_domains.hpp"
@@ -365,6 +366,23 @@ FaceTriangulation detail::quadrature_triangulation(const Model& m, FaceId f,
         FaceTriangulation out = untriangulated(f, std::move(domain));
         out.by_boundary = true;
         return out;
+    }
+    // A B-spline face whose domain is, or lies close beside, a rectangle is integrated by the
+    // rectangle's knot cells (integrate): no triangles.
+    if (domain.ok() && std::holds_alternative<BSplineSurface>(surface)) {
+        const detail::FaceSurface s(surface, tol);
+        std::optional<FaceTriangulation::Band> rectangle;
+        if (const auto whole = whole_rectangle(m, domain, s, surface, tol)) {
+            rectangle = *whole;
+        } else if (const auto near = near_rectangle(m, domain, s, surface,
+                                                    knot_lines(surface, s.periods(), tol), tol)) {
+            rectangle = FaceTriangulation::Band{near->lo, near->hi, 0.0};
+        }
+        if (rectangle) {
+            FaceTriangulation out = untriangulated(f, std::move(domain));
+            out.cells = *rectangle;
+            return out;
+        }
     }
     return triangulate_domain(m, f, std::move(domain), sampling, tol);
 }

@@ -38,6 +38,10 @@ struct FaceTriangulation {
     /// A plane, cylinder or cone face whose loops bound it as they run, integrated by Green's
     /// theorem along its boundary alone (triangles then empty).
     bool by_boundary = false;
+    /// A B-spline face whose domain is its patch's whole (u, v) rectangle, or lies close
+    /// beside the sides of one, integrated cell by cell of the knot grid with slivers along
+    /// the sides where the boundary strays from them (triangles then empty): the rectangle.
+    std::optional<Band> cells;
     /// Empty when the face was triangulated; otherwise why not.
     std::string problem;
     bool ok() const { return problem.empty(); }
