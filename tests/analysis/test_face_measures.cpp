@@ -26,6 +26,11 @@
 #include "brepscope/kernel/topology/loop_geometry.hpp"
 #include "brepscope/kernel/topology/queries.hpp"
 #include "brepscope/step/import.hpp"
+#include "measures/boundary_curve.hpp"
+#include "measures/knot_lines.hpp"
+#include "measures/periods.hpp"
+#include "measures/quadrature_rules.hpp"
+#include "measures/quadrature_sums.hpp"
 
 using namespace brepscope;
 using analysis::measures::FaceMeasures;
@@ -355,4 +360,47 @@ TEST_CASE("a closed B-spline band's tight box and area come from inside its doma
     CHECK(box.max().y() == Approx(r).margin(1e-6));
     CHECK(box.min().z() == Approx(0.0).margin(1e-6));
     CHECK(box.max().z() == Approx(h).margin(1e-6));
+}
+
+TEST_CASE("a sliver thinner than kThinSliverFraction of a knot span takes two points across",
+          "[measures]") {
+    // White-box: a sliver between the straight image (0.2, 0.3) -> (0.9, 0.5) on a sphere
+    // (no knots: spans of one unit) and a chord `width` above it.
+    using namespace analysis::measures::detail;
+    const Tolerance tol(1e-7, 1e-9, 1e-9);
+    const Surface sphere = SphericalSurface(Frame(), 2.0);
+    const FaceSurface s(sphere, tol);
+    const KnotLines lines = knot_lines(sphere, s.periods(), tol);
+    const Vector2 reach = thin_sliver_reach(lines);
+    CHECK(reach.x() == kThinSliverFraction);
+    CHECK(reach.y() == kThinSliverFraction);
+    const auto sliver = [&](double width, const GaussLegendre* thin) {
+        BoundaryCurve bc;
+        bc.s = &s;
+        bc.tol = &tol;
+        bc.straight = true;
+        bc.a = bc.s0 = Point2(0.2, 0.3);
+        bc.b = bc.s1 = Point2(0.9, 0.5);
+        bc.c0 = bc.s0 + Vector2(0.0, width);
+        bc.c1 = bc.s1 + Vector2(0.0, width);
+        Sums out;
+        sliver_rule(s, bc, 0.0, 1.0, gauss_legendre_rule(8), gauss_legendre_rule(4), Point3::Zero(),
+                    1.0, nullptr, out, thin, reach);
+        return out;
+    };
+    // Thin: two points across agree with four to round-off, and the thin rule is the one
+    // taken (a one-point rule given for it shows).
+    const double thin_width = 1e-6;
+    const Sums four = sliver(thin_width, nullptr);
+    const Sums two = sliver(thin_width, &gauss_legendre_rule(2));
+    const Sums one = sliver(thin_width, &gauss_legendre_rule(1));
+    CHECK(std::abs(two.area - four.area) <= 1e-14 * std::abs(four.area));
+    CHECK(std::abs(two.flux - four.flux) <= 1e-14 * std::abs(four.flux));
+    CHECK(one.area != two.area);
+    // Wider than the reach: the rule given across, whatever thin rule is offered.
+    const double wide = 10.0 * kThinSliverFraction;
+    const Sums wide_four = sliver(wide, nullptr);
+    const Sums wide_offered = sliver(wide, &gauss_legendre_rule(1));
+    CHECK(wide_offered.area == wide_four.area);
+    CHECK(wide_offered.flux == wide_four.flux);
 }

@@ -44,6 +44,7 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     std::vector<double> curve_scale;  // −1 where the domain lies left of the chord
     std::vector<Piece> pieces;
     const KnotLines lines = knot_lines(surface, s.periods(), tol);
+    const Vector2 thin_reach = thin_sliver_reach(lines);
     const auto uv_area = [&](std::size_t k) {
         const auto& t = tri.triangles[k];
         const Vector2 e = tri.uv[t[1]] - tri.uv[t[0]], f = tri.uv[t[2]] - tri.uv[t[0]];
@@ -416,7 +417,8 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
             const bool kink =
                 sliver_rule(s, curves[k], p.tau0, p.tau1, rules.g(n),
                             affine ? rules.exact_quadratic : rules.across(n), ref, sense,
-                            lines.at[0].empty() && lines.at[1].empty() ? nullptr : &lines, raw);
+                            lines.at[0].empty() && lines.at[1].empty() ? nullptr : &lines, raw,
+                            affine ? nullptr : &rules.across(std::min(n, 3)), thin_reach);
             if (kinked) {
                 *kinked = kink;
             }

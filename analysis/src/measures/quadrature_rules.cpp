@@ -25,7 +25,8 @@ void triangle_rule(const detail::FaceSurface& s, const Point2& a, const Point2& 
 
 bool sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double tau0, double tau1,
                  const GaussLegendre& gt, const GaussLegendre& gl, const Point3& ref, double sense,
-                 const KnotLines* lines, Sums& out) {
+                 const KnotLines* lines, Sums& out, const GaussLegendre* thin,
+                 const Vector2& thin_reach) {
     int any_border = 0, all_borders = 3;
     const Vector2 chord = bc.c1 - bc.c0;
     const double span = tau1 - tau0;
@@ -49,6 +50,9 @@ bool sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double t
             dc[bc.base_axis] = 0.0;
         }
         const Vector2 dl = gamma - c;
+        const GaussLegendre& across =
+            thin && std::abs(dl.x()) <= thin_reach.x() && std::abs(dl.y()) <= thin_reach.y() ? *thin
+                                                                                             : gl;
         cuts.clear();
         if (lines) {
             line_crossings(*lines, 0, c.x(), gamma.x(), 0.0, cuts);
@@ -58,16 +62,31 @@ bool sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double t
         for (std::size_t part = 0; part <= cuts.size(); ++part) {
             const double l0 = part == 0 ? 0.0 : cuts[part - 1];
             const double l1 = part == cuts.size() ? 1.0 : cuts[part];
-            for (std::size_t j = 0; j < gl.x.size(); ++j) {
-                const double lambda = l0 + (l1 - l0) * gl.x[j];
+            for (std::size_t j = 0; j < across.x.size(); ++j) {
+                const double lambda = l0 + (l1 - l0) * across.x[j];
                 const Vector2 dtau = (1.0 - lambda) * dc + lambda * dgamma;
                 const double det = dtau.x() * dl.y() - dtau.y() * dl.x();
                 const Point2 p = c + lambda * dl;
-                batch.add(p, span * gt.w[i] * (l1 - l0) * gl.w[j] * det);
+                batch.add(p, span * gt.w[i] * (l1 - l0) * across.w[j] * det);
             }
         }
     }
     return any_border != all_borders;
+}
+
+Vector2 thin_sliver_reach(const KnotLines& lines) {
+    Vector2 reach;
+    for (int d = 0; d < 2; ++d) {
+        double finest = 1.0;
+        const std::vector<double>& at = lines.at[d];
+        for (std::size_t k = 1; k < at.size(); ++k) {
+            if (at[k] > at[k - 1]) {
+                finest = std::min(finest, at[k] - at[k - 1]);
+            }
+        }
+        reach[d] = kThinSliverFraction * finest;
+    }
+    return reach;
 }
 
 namespace {

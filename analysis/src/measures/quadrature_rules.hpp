@@ -24,9 +24,25 @@ void triangle_rule(const detail::FaceSurface& s, const Point2& a, const Point2& 
 // runs on each side of it: the integrand kinks there.
 // Returns whether the image's nodes disagree on which patch borders they lie on (the image
 // kinks between them).
+// Thin: at a node where the segment from c(tau) to γ(tau) reaches at most `thin_reach` in
+// each direction, the λ rule is `thin` instead (when given): see kThinSliverFraction.
 bool sliver_rule(const detail::FaceSurface& s, const BoundaryCurve& bc, double tau0, double tau1,
                  const GaussLegendre& gt, const GaussLegendre& gl, const Point3& ref, double sense,
-                 const KnotLines* lines, Sums& out);
+                 const KnotLines* lines, Sums& out, const GaussLegendre* thin = nullptr,
+                 const Vector2& thin_reach = Vector2::Zero());
+
+// How thin a sliver must be, at a node along it, for two points across to integrate it:
+// this fraction of the surface's finest knot span in each direction (of one unit of
+// parameter where it has no knots, or its knots are wider apart). Across, the integrand is
+// smooth (its knot lines are cut out) and varies on the scale of those spans; the two-point
+// rule's error is of the order of the fourth derivative, (1e-4)^3 / 4320 of the integrand
+// there with the Jacobian linear in λ: below round-off, so both the highest rule and the
+// one that estimates its error take it, and the estimate is the one along the boundary.
+// The side slivers of a B-spline face beside its rectangle are thinner by far.
+constexpr double kThinSliverFraction = 1e-4;
+
+// thin_reach for a face: kThinSliverFraction of its finest knot spans (KnotLines).
+Vector2 thin_sliver_reach(const KnotLines& lines);
 
 // A face by Green's theorem: ∬_D g du dv = ∮ G dv round the loops (each running with the
 // domain on its left, as a valid face's do), where G(u, v) = ∫ g(s, v) ds from u_ref to u
