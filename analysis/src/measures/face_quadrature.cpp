@@ -53,7 +53,8 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     double misplaced = 0.0;  // area the polygon's faults can put on the wrong side
     // The knot cells' rectangle, whole or near, as quadrature_triangulation found it.
     const std::optional<WholeRectangle> whole =
-        tri.cells ? whole_rectangle(m, tri.domain, s, surface, tol) : std::nullopt;
+        tri.cells && tri.cells_whole ? std::optional<WholeRectangle>(WholeRectangle{*tri.cells})
+                                     : std::nullopt;
     const std::optional<NearRectangle> near =
         tri.cells && !whole ? near_rectangle(m, tri.domain, s, surface, lines, tol) : std::nullopt;
     if (tri.cells && !whole && !near) {

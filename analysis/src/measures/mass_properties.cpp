@@ -372,7 +372,8 @@ FaceTriangulation detail::quadrature_triangulation(const Model& m, FaceId f,
     if (domain.ok() && std::holds_alternative<BSplineSurface>(surface)) {
         const detail::FaceSurface s(surface, tol);
         std::optional<FaceTriangulation::Band> rectangle;
-        if (const auto whole = whole_rectangle(m, domain, s, surface, tol)) {
+        const std::optional<WholeRectangle> whole = whole_rectangle(m, domain, s, surface, tol);
+        if (whole) {
             rectangle = *whole;
         } else if (const auto near = near_rectangle(m, domain, s, surface,
                                                     knot_lines(surface, s.periods(), tol), tol)) {
@@ -381,6 +382,7 @@ FaceTriangulation detail::quadrature_triangulation(const Model& m, FaceId f,
         if (rectangle) {
             FaceTriangulation out = untriangulated(f, std::move(domain));
             out.cells = *rectangle;
+            out.cells_whole = whole.has_value();
             return out;
         }
     }

@@ -42,6 +42,9 @@ struct FaceTriangulation {
     /// beside the sides of one, integrated cell by cell of the knot grid with slivers along
     /// the sides where the boundary strays from them (triangles then empty): the rectangle.
     std::optional<Band> cells;
+    /// The cells' rectangle is the patch's whole one, the loop running round its sides (off
+    /// them by Band::off), rather than one the loop runs close beside.
+    bool cells_whole = false;
     /// Empty when the face was triangulated; otherwise why not.
     std::string problem;
     bool ok() const { return problem.empty(); }
