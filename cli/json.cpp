@@ -13,80 +13,29 @@ bool degree_key(std::string_view key) {
     return key.ends_with("_deg");
 }
 
-void write(const Json& v, const JsonStyle& style, bool degrees, std::string& o) {
-    switch (v.type()) {
-        case Json::value_t::null:
-        case Json::value_t::discarded:
-            o += "null";
-            return;
-        case Json::value_t::boolean:
-            o += v.get<bool>() ? "true" : "false";
-            return;
-        case Json::value_t::number_integer:
-            o += std::to_string(v.get<std::int64_t>());
-            return;
-        case Json::value_t::number_unsigned:
-            o += std::to_string(v.get<std::uint64_t>());
-            return;
-        case Json::value_t::number_float:
-            o += json_number(v.get<double>(), degrees ? style.degree_digits : 0);
-            return;
-        case Json::value_t::string:
-            o += json_string(v.get_ref<const std::string&>());
-            return;
-        case Json::value_t::array: {
-            o += '[';
-            bool first = true;
-            for (const Json& e : v) {
-                if (!first)
-                    o += ", ";
-                first = false;
-                write(e, style, degrees, o);  // an array of angles is angles
-            }
-            o += ']';
-            return;
-        }
-        case Json::value_t::object: {
-            o += '{';
-            bool first = true;
-            for (const auto& [key, member] : v.items()) {
-                if (!first)
-                    o += ", ";
-                first = false;
-                o += json_string(key);
-                o += ": ";
-                write(member, style, degree_key(key), o);
-            }
-            o += '}';
-            return;
-        }
-        case Json::value_t::binary:
-            break;
+// json_number and json_string appended to o, without a string of their own each.
+void append_number(double v, int significant_digits, std::string& o) {
+    if (!std::isfinite(v)) {
+        o += "null";
+        return;
     }
-    throw std::logic_error("json_text: binary values have no JSON text");
-}
-
-}  // namespace
-
-std::string json_text(const Json& v, const JsonStyle& style) {
-    std::string o;
-    write(v, style, false, o);
-    return o;
-}
-
-std::string json_number(double v, int significant_digits) {
-    if (!std::isfinite(v))
-        return "null";
     std::array<char, 64> buf{};
     const auto res = significant_digits > 0
                          ? std::to_chars(buf.data(), buf.data() + buf.size(), v,
                                          std::chars_format::general, significant_digits)
                          : std::to_chars(buf.data(), buf.data() + buf.size(), v);
-    return std::string(buf.data(), res.ptr);
+    o.append(buf.data(), res.ptr);
 }
 
-std::string json_string(std::string_view s) {
-    std::string o = "\"";
+template <class Integer>
+void append_integer(Integer v, std::string& o) {
+    std::array<char, 24> buf{};
+    const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+    o.append(buf.data(), res.ptr);
+}
+
+void append_string(std::string_view s, std::string& o) {
+    o += '"';
     for (const char ch : s) {
         const auto c = static_cast<unsigned char>(ch);
         switch (c) {
@@ -117,6 +66,78 @@ std::string json_string(std::string_view s) {
         }
     }
     o += '"';
+}
+
+void write(const Json& v, const JsonStyle& style, bool degrees, std::string& o) {
+    switch (v.type()) {
+        case Json::value_t::null:
+        case Json::value_t::discarded:
+            o += "null";
+            return;
+        case Json::value_t::boolean:
+            o += v.get<bool>() ? "true" : "false";
+            return;
+        case Json::value_t::number_integer:
+            append_integer(v.get<std::int64_t>(), o);
+            return;
+        case Json::value_t::number_unsigned:
+            append_integer(v.get<std::uint64_t>(), o);
+            return;
+        case Json::value_t::number_float:
+            append_number(v.get<double>(), degrees ? style.degree_digits : 0, o);
+            return;
+        case Json::value_t::string:
+            append_string(v.get_ref<const std::string&>(), o);
+            return;
+        case Json::value_t::array: {
+            o += '[';
+            bool first = true;
+            for (const Json& e : v) {
+                if (!first)
+                    o += ", ";
+                first = false;
+                write(e, style, degrees, o);  // an array of angles is angles
+            }
+            o += ']';
+            return;
+        }
+        case Json::value_t::object: {
+            o += '{';
+            bool first = true;
+            for (const auto& [key, member] : v.get_ref<const Json::object_t&>()) {
+                if (!first)
+                    o += ", ";
+                first = false;
+                append_string(key, o);
+                o += ": ";
+                write(member, style, degree_key(key), o);
+            }
+            o += '}';
+            return;
+        }
+        case Json::value_t::binary:
+            break;
+    }
+    throw std::logic_error("json_text: binary values have no JSON text");
+}
+
+}  // namespace
+
+std::string json_text(const Json& v, const JsonStyle& style) {
+    std::string o;
+    write(v, style, false, o);
+    return o;
+}
+
+std::string json_number(double v, int significant_digits) {
+    std::string o;
+    append_number(v, significant_digits, o);
+    return o;
+}
+
+std::string json_string(std::string_view s) {
+    std::string o;
+    append_string(s, o);
     return o;
 }
 
