@@ -243,22 +243,15 @@ TEST_CASE("FaceSides keeps each edge point's (u, v) on its face, as projected on
     }
     const BSplineSurface patch(3, 3, k, k, 4, 4, poles);
     Model m;
-    make_box(m, Frame(), 1, 1, 1);
+    make_box_with_bspline_top(m, patch);
     FaceId top;
     for (const FaceId f : m.faces()) {
-        const auto& pl = std::get<Plane>(m.face_surface(f));
-        const Vector3 outward = m.face(f).same_sense ? pl.normal() : Vector3(-pl.normal());
-        if (outward.z() > 0.5) {
-            top = f;
-        }
+        top = std::holds_alternative<BSplineSurface>(m.face_surface(f)) ? f : top;
     }
     REQUIRE(top.valid());
-    m.replace_surface(m.face(top).surface, patch);
-    m.set_face_sense(top, true);
     std::vector<HalfEdgeId> hs;
     for (const LoopId l : face_loops(m, top)) {
         for (const HalfEdgeId h : loop_half_edges(m, l)) {
-            m.set_pcurve(h, PCurveId());
             hs.push_back(h);
         }
     }
