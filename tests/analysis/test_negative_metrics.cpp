@@ -236,6 +236,32 @@ TEST_CASE("negative metrics: two holes closer than size/5 make one close loop pe
     }
 }
 
+TEST_CASE("negative metrics: a hole inside the outer loop's box is close only near an edge",
+          "[negative]") {
+    // The hole's box lies inside the outer loop's, so the loops' boxes never tell them apart;
+    // the edges' boxes do where every outer edge is farther than the limit from the hole.
+    const ProfileLoop outer = {line_from({0, 0}), line_from({20, 0}), line_from({20, 10}),
+                               line_from({0, 10})};
+    for (const double y : {5.0, 2.5}) {
+        INFO("hole at y = " << y);
+        Model m;
+        const ProfileLoop hole = {arc_from({12, y}, {10, y})};  // radius 2 about (10, y)
+        const ProfileLoop loops[] = {outer, hole};
+        make_extrusion(m, Frame(), loops, 1.0);  // axis-aligned: the edges' boxes are tight
+        // Limit 0.6: the hole is 3 from the outer edges at y = 5, 0.5 from the bottom at 2.5
+        // (on the top and bottom faces).
+        const auto r = negative_of(m, 3.0, false);
+        std::size_t loops_kind = 0;
+        for (const auto& it : r.close_loops) {
+            if (it.kind == "loops") {
+                ++loops_kind;
+                CHECK(*it.value == Approx(0.5).epsilon(1e-6));
+            }
+        }
+        CHECK(loops_kind == (y < 3.0 ? 2U : 0U));
+    }
+}
+
 TEST_CASE("negative metrics: rounded corners are blend groups", "[negative][blend]") {
     const Tolerance tol = tolerance();
     SECTION("one rounded corner: one group") {
