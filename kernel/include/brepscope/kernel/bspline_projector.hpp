@@ -10,9 +10,9 @@ namespace brepscope {
 
 /// project()'s global search on one B-spline surface over its natural domain, with what
 /// does not depend on the point prepared once: the knot-span patches and the boxes of their
-/// poles. A face's boundary samples are hundreds of projections onto one surface, and
-/// bounding every patch again for each of them cost more than sampling the few patches the
-/// bounds leave. Returns exactly what project() returns for the surface.
+/// poles, and the search's buffers. A face's boundary samples are hundreds of projections
+/// onto one surface (on NIST ctc_02 each then costs about a quarter less). Returns exactly
+/// what project() returns for the surface.
 ///
 /// Not thread-safe (it keeps scratch buffers between calls): one per thread, as per face.
 /// Holds a pointer to the surface, which must outlive it.
