@@ -1,7 +1,6 @@
 #include "small_features.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <optional>
 #include <string>
 
@@ -47,35 +46,17 @@ std::optional<measures::ClosestPair> boundary_distance(const Model& m, const Fac
     return best;
 }
 
-// The boxes of a boundary's pieces: each edge's (a degenerate one's is its vertex), or a
-// vertex loop's point. Every element the distance search measures lies in one of them.
-std::vector<measures::Box3> boundary_piece_boxes(const Model& m, const FaceBoundary& b,
-                                                 const Tolerance& tol) {
-    std::vector<measures::Box3> out;
+measures::Box3 boundary_box(const Model& m, const FaceBoundary& b, const Tolerance& tol) {
+    measures::Box3 box;
     if (b.edges.empty()) {
         const Loop& l = m.loop(b.loop);
-        measures::Box3& box = out.emplace_back();
         if (m.contains(l.vertex))
             box.extend(m.vertex(l.vertex).point);
-        return out;
+        return box;
     }
     for (const EdgeId e : b.edges)
-        out.push_back(measures::edge_box(m, e, tol));
-    return out;
-}
-
-// How far apart two boundaries' pieces are at least: the least gap between their boxes
-// (0 where a box is empty, which bounds nothing).
-double piece_gap(const std::vector<measures::Box3>& a, const std::vector<measures::Box3>& b) {
-    double gap = std::numeric_limits<double>::infinity();
-    for (const measures::Box3& x : a) {
-        for (const measures::Box3& y : b) {
-            gap = x.isEmpty() || y.isEmpty() ? 0.0 : std::min(gap, x.exteriorDistance(y));
-            if (!(gap > 0.0))
-                return 0.0;
-        }
-    }
-    return gap;
+        box.extend(measures::edge_box(m, e, tol));
+    return box;
 }
 
 }  // namespace
@@ -323,19 +304,10 @@ std::vector<NegativeItem> close_loops(const Model& m, std::span<const FaceId> fa
         const std::vector<FaceBoundary> bs = face_boundaries(m, f);
         if (bs.size() < 2)
             continue;
-        std::vector<std::vector<measures::Box3>> pieces;
         std::vector<measures::Box3> boxes;
-        for (const FaceBoundary& b : bs) {
-            pieces.push_back(boundary_piece_boxes(m, b, tol));
-            measures::Box3& box = boxes.emplace_back();
-            for (const measures::Box3& p : pieces.back())
-                box.extend(p);
-        }
+        for (const FaceBoundary& b : bs)
+            boxes.push_back(boundary_box(m, b, tol));
         for (const auto& [i, j] : candidate_pairs(boxes, limit, tol)) {
-            // Boxes of the two boundaries' pieces all farther apart than the limit: so is
-            // every pair of their points, and the distance search has nothing to find.
-            if (!within_limit(piece_gap(pieces[i], pieces[j]), limit, tol))
-                continue;
             const auto d = boundary_distance(m, bs[i], bs[j], tol, polylines);
             if (!d || !within_limit(d->distance, limit, tol))
                 continue;
