@@ -269,18 +269,12 @@ Box3 detail::face_box_from(const Model& m, FaceId f, const FaceTriangulation& tr
         // centres, those inside the face (a domain beside its rectangle can leave a thin
         // cell's centre just outside).
         const KnotLines lines = knot_lines(surface, s.periods(), tol);
-        const std::vector<double> us =
-            cell_lines(lines.at[0], tri.cells->lo.x(), tri.cells->hi.x(), tol);
-        const std::vector<double> vs =
-            cell_lines(lines.at[1], tri.cells->lo.y(), tri.cells->hi.y(), tol);
-        for (std::size_t j = 0; j + 1 < vs.size(); ++j) {
-            for (std::size_t i = 0; i + 1 < us.size(); ++i) {
-                const Point2 lo(us[i], vs[j]), size(us[i + 1] - us[i], vs[j + 1] - vs[j]);
-                for (const auto& [fu, fv] : kCellStarts) {
-                    const Point2 uv(lo.x() + fu * size.x(), lo.y() + fv * size.y());
-                    if (inside(tri.domain, uv)) {
-                        starts.push_back(uv);
-                    }
+        for (const auto& [lo, hi] : knot_cells(lines, tri.cells->lo, tri.cells->hi, tol)) {
+            const Vector2 size = hi - lo;
+            for (const auto& [fu, fv] : kCellStarts) {
+                const Point2 uv(lo.x() + fu * size.x(), lo.y() + fv * size.y());
+                if (inside(tri.domain, uv)) {
+                    starts.push_back(uv);
                 }
             }
         }

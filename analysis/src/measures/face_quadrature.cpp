@@ -72,15 +72,11 @@ Sums integrate(const Model& m, const FaceTriangulation& tri, const Point3& ref,
     const bool green_plane = std::holds_alternative<Plane>(surface);
     const int green_axis = green_plane ? 0 : 1;
     const auto add_cells = [&](const Point2& lo, const Point2& hi) {
-        const std::vector<double> us = cell_lines(lines.at[0], lo.x(), hi.x(), tol);
-        const std::vector<double> vs = cell_lines(lines.at[1], lo.y(), hi.y(), tol);
-        for (std::size_t j = 0; j + 1 < vs.size(); ++j) {
-            for (std::size_t i = 0; i + 1 < us.size(); ++i) {
-                Piece p;
-                p.cell = true;
-                p.triangle = {Point2(us[i], vs[j]), Point2(us[i + 1], vs[j + 1]), Point2::Zero()};
-                pieces.push_back(p);
-            }
+        for (const auto& [cell_lo, cell_hi] : knot_cells(lines, lo, hi, tol)) {
+            Piece p;
+            p.cell = true;
+            p.triangle = {cell_lo, cell_hi, Point2::Zero()};
+            pieces.push_back(p);
         }
     };
     if (tri.by_boundary) {

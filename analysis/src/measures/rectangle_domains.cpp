@@ -296,6 +296,20 @@ std::vector<double> cell_lines(const std::vector<double>& lines, double lo, doub
     return out;
 }
 
+std::vector<std::pair<Point2, Point2>> knot_cells(const KnotLines& lines, const Point2& lo,
+                                                  const Point2& hi, const Tolerance& tol) {
+    const std::vector<double> us = cell_lines(lines.at[0], lo.x(), hi.x(), tol);
+    const std::vector<double> vs = cell_lines(lines.at[1], lo.y(), hi.y(), tol);
+    std::vector<std::pair<Point2, Point2>> out;
+    out.reserve((us.size() - 1) * (vs.size() - 1));
+    for (std::size_t j = 0; j + 1 < vs.size(); ++j) {
+        for (std::size_t i = 0; i + 1 < us.size(); ++i) {
+            out.emplace_back(Point2(us[i], vs[j]), Point2(us[i + 1], vs[j + 1]));
+        }
+    }
+    return out;
+}
+
 std::vector<double> side_run_cuts(const BoundaryCurve& bc, const KnotLines& lines,
                                   const Tolerance& tol) {
     // The boundary curve's own knots (a piece spans several of its samples): the image is

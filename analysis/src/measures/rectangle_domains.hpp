@@ -5,6 +5,7 @@
 // along the sides where the boundary strays from them.
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "boundary_curve.hpp"
@@ -82,10 +83,15 @@ bool across_apex(const ConicalSurface& cone, double lo, double hi, const Toleran
 void band_rule(const detail::FaceSurface& s, const WholeRectangle& band, const Point3& ref,
                double sense, Sums& out);
 
-// The cells of the knot grid over the rectangle: consecutive distinct lines of each
-// direction.
+// The lines of one direction that bound the knot grid's cells over lo..hi: lo, the distinct
+// knot lines strictly between, hi.
 std::vector<double> cell_lines(const std::vector<double>& lines, double lo, double hi,
                                const Tolerance& tol);
+
+// The knot grid's cells over the rectangle lo..hi, each as its low and high corner, row by
+// row (v outer, u inner): what the quadrature integrates and the box samples a face by.
+std::vector<std::pair<Point2, Point2>> knot_cells(const KnotLines& lines, const Point2& lo,
+                                                  const Point2& hi, const Tolerance& tol);
 
 // Where a sliver whose base is its image moved onto a side (BoundaryCurve::base_axis) must be
 // cut, found between consecutive samples of its guide: where the image crosses a knot line
